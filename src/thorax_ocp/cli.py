@@ -1,0 +1,93 @@
+"""Command line `thorax-ocp` (FORMATS.md): solve, validate, schema.
+
+Exit status: 0 success; 1 the study ran but did not succeed (the result file
+says why); 2 invalid input (the message names the key path, the value given
+and what was expected; nothing is written).
+"""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import click
+
+from .io import atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file
+from .problem import ProblemError, problem_json_schema
+
+EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
+
+
+def _load(path: str, frequency: float | None = None):
+    try:
+        spec = load_problem_file(path)
+        if frequency is not None:
+            spec = spec.with_updates("model.excitation.frequency_hz", frequency)
+        return spec
+    except ProblemError as err:
+        click.echo(f"{path}: invalid problem file:", err=True)
+        for line in str(err).splitlines():
+            click.echo(f"  {line}", err=True)
+        click.echo("Fix the keys above; `thorax-ocp schema` prints every key with its units.", err=True)
+        sys.exit(EXIT_INVALID)
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="thorax-ocp")
+def main() -> None:
+    """Steady-state cycles and design of insect-thorax flapping mechanisms."""
+
+
+@main.command()
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.option("--out", "out_dir", default="results", show_default=True, type=click.Path(file_okay=False),
+              help="Directory for <name>.yaml and <name>.png.")
+@click.option("--frequency", type=float, default=None, help="Override model.excitation.frequency_hz (Hz).")
+@click.option("--plot/--no-plot", default=True, show_default=True, help="Write the time-history figure.")
+def solve(problem: str, out_dir: str, frequency: float | None, plot: bool) -> None:
+    """Run the study of PROBLEM and write its result file."""
+    spec = _load(problem, frequency)
+    if frequency is not None and frequency <= 0:
+        click.echo("--frequency: expected a number > 0", err=True)
+        sys.exit(EXIT_INVALID)
+    from .studies import run_problem           # heavy imports only when solving
+
+    click.echo(f"{spec.name}: solving {spec.study.kind} "
+               f"({spec.model.type} model, {spec.model.excitation.frequency_hz:g} Hz, "
+               f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
+               err=True)
+    outcome = run_problem(spec)
+    out = Path(out_dir)
+    result_path = out / f"{spec.name}.yaml"
+    atomic_write_text(result_path, dump_yaml(outcome.document))
+    if plot and outcome.samples:
+        from .plots import time_history
+        atomic_write_bytes(out / f"{spec.name}.png", time_history(outcome.samples, spec.name))
+    status = outcome.document["status"]
+    click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: {status['message']}")
+    if outcome.orbit is not None:
+        m = outcome.document["orbit"]["metrics"]
+        click.echo(f"  stroke amplitude {m['stroke_amplitude_deg']:.2f} deg, mean lift {m['mean_lift_gf']:.3f} gf, "
+                   f"aero power {m['aero_power_W']:.4f} W, L/D {m['lift_to_drag']:.3f}, "
+                   f"flip phase {m['flip_phase_deg']:.1f} deg, {'stable' if m['stable'] else 'unstable'} "
+                   f"(max |mu| {max(abs(complex(*z)) for z in m['floquet_multipliers']):.3f})")
+    click.echo(f"  wrote {result_path}")
+    sys.exit(EXIT_OK if outcome.success else EXIT_FAILED)
+
+
+@main.command()
+@click.argument("problem", type=click.Path(dir_okay=False))
+def validate(problem: str) -> None:
+    """Check PROBLEM and print what is wrong (exit 2) or a summary (exit 0)."""
+    spec = _load(problem)
+    click.echo(f"{problem}: valid ({spec.name}: {spec.model.type} model, study {spec.study.kind})")
+
+
+@main.command()
+def schema() -> None:
+    """Print the JSON schema of problem files (every key, its type, units and default)."""
+    click.echo(json.dumps(problem_json_schema(), indent=2))
+
+
+if __name__ == "__main__":
+    main()

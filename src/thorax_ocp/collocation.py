@@ -1,0 +1,160 @@
+"""Direct collocation of the periodic orbit (transcription; no solver here).
+
+One cycle, phase time `tau in [0, 2 pi]`, is cut into `intervals` equal
+intervals. On each the scaled state is a polynomial of `degree` d through the
+interval start and d collocation points (Radau IIA or Gauss-Legendre). The
+NLP constraints are
+
+* collocation: the polynomial's derivative equals `rhs(z, tau, p)` at the d points;
+* continuity: the polynomial's end value equals the next interval's start;
+  the last interval continues into the first, which is the periodicity
+  condition x(T) = x(0) of MODEL.md §6.
+
+Cycle means use the scheme's quadrature, exact for the collocation
+polynomials. All decision variables live in one `Layout` (`Z`, the states at
+every node, shape nx x intervals*(d+1)).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Literal
+
+import casadi as ca
+import numpy as np
+
+from .layout import Layout
+from .model import OUTPUT_NAMES, PARAM_LAYOUT, ThoraxModel
+
+TWO_PI = 2 * np.pi
+
+
+@dataclass(frozen=True)
+class Mesh:
+    intervals: int = 60
+    degree: int = 3
+    scheme: Literal["radau", "legendre"] = "radau"
+
+    @cached_property
+    def roots(self) -> np.ndarray:
+        """Interval-local nodes in [0, 1]: 0 then the d collocation points."""
+        return np.append(0.0, ca.collocation_points(self.degree, self.scheme))
+
+    @cached_property
+    def coefficients(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(C, D, B): derivative matrix, end-value weights, quadrature weights."""
+        d, tau = self.degree, self.roots
+        C = np.zeros((d + 1, d + 1))
+        D = np.zeros(d + 1)
+        B = np.zeros(d + 1)
+        for j in range(d + 1):
+            poly = np.poly1d([1.0])
+            for r in range(d + 1):
+                if r != j:
+                    poly *= np.poly1d([1.0, -tau[r]]) / (tau[j] - tau[r])
+            D[j] = poly(1.0)
+            dpoly = np.polyder(poly)
+            for r in range(d + 1):
+                C[j, r] = dpoly(tau[r])
+            B[j] = np.polyint(poly)(1.0)
+        return C, D, B
+
+    @cached_property
+    def weights(self) -> np.ndarray:
+        """Quadrature weights on [0, 1] of the d collocation points (Gauss / Radau rule)."""
+        pts = self.roots[1:]
+        out = np.zeros(self.degree)
+        for j in range(self.degree):
+            poly = np.poly1d([1.0])
+            for r in range(self.degree):
+                if r != j:
+                    poly *= np.poly1d([1.0, -pts[r]]) / (pts[j] - pts[r])
+            out[j] = np.polyint(poly)(1.0)
+        return out
+
+    @property
+    def nodes_per_interval(self) -> int:
+        return self.degree + 1
+
+    @property
+    def nodes(self) -> int:
+        return self.intervals * (self.degree + 1)
+
+    def uniform(self) -> np.ndarray:
+        """Equal interval widths over one cycle."""
+        return np.full(self.intervals, TWO_PI / self.intervals)
+
+    def node_phases(self, widths: np.ndarray) -> np.ndarray:
+        """Phase of every node, interval by interval."""
+        starts = np.concatenate([[0.0], np.cumsum(widths)[:-1]])
+        return (starts[:, None] + widths[:, None] * self.roots[None, :]).ravel()
+
+    def interpolation_matrix(self, widths: np.ndarray, phases: np.ndarray) -> np.ndarray:
+        """E (nodes x len(phases)) with values at `phases` = Z @ E (Lagrange basis)."""
+        edges = np.concatenate([[0.0], np.cumsum(widths)])
+        phases = np.mod(np.asarray(phases, dtype=float), TWO_PI)
+        k = np.clip(np.searchsorted(edges, phases, side="right") - 1, 0, self.intervals - 1)
+        s = (phases - edges[k]) / widths[k]
+        tau = self.roots
+        E = np.zeros((self.nodes, phases.size))
+        for j in range(self.degree + 1):
+            basis = np.ones_like(s)
+            for r in range(self.degree + 1):
+                if r != j:
+                    basis *= (s - tau[r]) / (tau[j] - tau[r])
+            E[k * (self.degree + 1) + j, np.arange(phases.size)] = basis
+        return E
+
+
+class Transcription:
+    """Collocation equations and cycle means of one model on one mesh.
+
+    The mesh is `intervals` intervals of widths `h`, an NLP parameter, so a
+    refined mesh needs no rebuild. `p` is the model-parameter vector as an SX
+    expression; by default a free symbol (an NLP parameter). Studies may pass
+    an expression of other unknowns instead (continuation, co-design).
+    The decision vector has one block, `Z` (nx x nodes); model outputs are
+    evaluated at the collocation nodes. Symbols are MX.
+    """
+
+    def __init__(self, model: ThoraxModel, mesh: Mesh, p=None, prefix: str = ""):
+        self.model, self.mesh = model, mesh
+        nx, N, d = model.nx, mesh.intervals, mesh.degree
+        self.p = ca.MX.sym(prefix + "p", PARAM_LAYOUT.size) if p is None else p
+        self.h = ca.MX.sym(prefix + "h", N)
+        self.layout = Layout.of(Z=(nx, mesh.nodes))
+        self.w, blocks = self.layout.symbols(prefix + "w", kind=ca.MX)
+        Z = self.Z = blocks["Z"]
+        C, D, _ = mesh.coefficients
+
+        # one interval as an SX function, mapped over the mesh in an MX graph:
+        # fast to build, and its derivatives are maps of the interval's own
+        Zk = ca.SX.sym("Zk", nx, d + 1)
+        z_next = ca.SX.sym("z_next", nx)
+        hk, tk = ca.SX.sym("hk"), ca.SX.sym("tk")
+        pk = ca.SX.sym("pk", PARAM_LAYOUT.size)
+        tau_k = (tk + hk * ca.DM(mesh.roots[1:])).T
+        Pk = ca.repmat(pk, 1, d)
+        dz = model.rhs.map(d)(Zk[:, 1:], tau_k, Pk)
+        y = model.outputs.map(d)(Zk[:, 1:], tau_k, Pk)
+        interval = ca.Function("interval", [Zk, z_next, hk, tk, pk],
+                               [ca.mtimes(Zk, ca.DM(C[:, 1:])) - hk * dz,
+                                z_next - ca.mtimes(Zk, ca.DM(D)), y, tau_k])
+        starts = ca.vertcat(0, ca.cumsum(self.h)[:-1])
+        next_cols = [((k + 1) % N) * (d + 1) for k in range(N)]
+        coll, cont, self.outputs, self.tau = interval.map(N)(
+            Z, Z[:, next_cols], self.h.T, starts.T, ca.repmat(self.p, 1, N))
+        self.quadrature = ca.vec(ca.mtimes(ca.DM(mesh.weights), self.h.T)) / TWO_PI
+        self.collocation_columns = [k * (d + 1) + j for k in range(N) for j in range(1, d + 1)]
+
+        self.constraint_layout = Layout.of(collocation=(nx, N * d), continuity=(nx, N))
+        self.g = self.constraint_layout.concat({"collocation": coll, "continuity": cont})
+
+    # ------------------------------------------------------------------
+    def mean(self, name: str):
+        """Cycle mean of an output (OUTPUT_NAMES), by the collocation quadrature."""
+        return ca.mtimes(self.output(name), self.quadrature)
+
+    def output(self, name: str):
+        """An output at every collocation node (1 x intervals*degree)."""
+        return self.outputs[OUTPUT_NAMES.index(name), :]

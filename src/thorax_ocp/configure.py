@@ -1,0 +1,87 @@
+"""From a validated problem to the numerical objects: model structure, parameter vector, mesh.
+
+Maps the FORMATS.md problem keys onto `model.PARAMETERS` (SI, radians), and
+names every scalar model parameter by its problem key path, so that studies
+can address a parameter as `model.flap_spring.K2` (continuation, co-design).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .collocation import Mesh
+from .model import PARAM_LAYOUT, ModelStructure
+from .problem import EllipticChord, ProblemSpec, TableChord
+
+DEG = np.pi / 180
+
+#: problem key path -> (model parameter, factor from file units to SI/rad)
+KEY_PATHS: dict[str, tuple[str, float]] = {
+    "model.air_density": ("rho", 1.0),
+    "model.wing.span": ("span", 1.0),
+    "model.wing.inertia.Jx": ("Jx", 1.0),
+    "model.wing.inertia.Jy": ("Jy", 1.0),
+    "model.wing.inertia.Jz": ("Jz", 1.0),
+    "model.wing.inertia.Jyz": ("Jyz", 1.0),
+    "model.wing.pterostigma.mass": ("m_pt", 1.0),
+    "model.wing.pterostigma.span_position": ("r_pt", 1.0),
+    "model.wing.pterostigma.chord_position": ("zeta_pt", 1.0),
+    "model.flap_spring.K1": ("K_f1", 1.0),
+    "model.flap_spring.K2": ("K_f2", 1.0),
+    "model.rotation_spring.K1": ("K_r1", 1.0),
+    "model.rotation_spring.K2": ("K_r2", 1.0),
+    "model.rotation_spring.K3": ("K_r3", 1.0),
+    "model.rotation_spring.damping": ("mu_r", 1.0),
+    "model.alpha_star_deg": ("alpha_star", DEG),
+    "model.aero.velocity_point": ("v_point", 1.0),
+    "model.aero.pressure_center": ("p_cp", 1.0),
+    "model.excitation.amplitude_deg": ("Theta_e", DEG),
+    "model.excitation.frequency_hz": ("omega_e", 2 * np.pi),
+    "model.smoothing.eps_angle": ("eps_theta", 1.0),
+    "model.smoothing.eps_velocity": ("eps_V", 1.0),
+}
+
+
+def model_structure(spec: ProblemSpec) -> ModelStructure:
+    m = spec.model
+    chord = m.wing.chord
+    kwargs = {}
+    if isinstance(chord, EllipticChord):
+        shape = "elliptic"
+    elif isinstance(chord, TableChord):
+        shape = "table"
+        kwargs = {"chord_table": (tuple(chord.r), tuple(chord.c)), "table_span": m.wing.span}
+    else:
+        shape = "rectangular"
+    return ModelStructure(
+        kind=m.type, elements=m.wing.elements, chord_shape=shape,
+        normal_coefficient=m.aero.normal_coefficient,
+        lock_form=m.rotation_spring.lock_form if m.rotation_spring else "stop", **kwargs)
+
+
+def parameter_vector(spec: ProblemSpec) -> np.ndarray:
+    """The model parameter vector p of a problem (MODEL.md units: SI, rad)."""
+    m = spec.model
+    chord = m.wing.chord
+    rs = m.rotation_spring
+    pt = m.wing.pterostigma
+    values = {
+        "rho": m.air_density, "span": m.wing.span,
+        "chord": chord.root if isinstance(chord, EllipticChord) else (0.0 if isinstance(chord, TableChord) else chord),
+        "Jx": m.wing.inertia.Jx, "Jy": m.wing.inertia.Jy, "Jz": m.wing.inertia.Jz, "Jyz": m.wing.inertia.Jyz,
+        "m_pt": pt.mass if pt else 0.0, "r_pt": pt.span_position if pt else 0.0,
+        "zeta_pt": pt.chord_position if pt else 0.0,
+        "delta_Jy": 1.0, "delta_Jyz": 1.0,
+        "K_f1": m.flap_spring.K1, "K_f2": m.flap_spring.K2,
+        "K_r1": rs.K1 if rs else 0.0, "K_r2": rs.K2 if rs else 0.0, "K_r3": rs.K3 if rs else 0.0,
+        "mu_r": rs.damping if rs else 0.0,
+        "alpha_star": m.alpha_star_deg * DEG,
+        "v_point": m.aero.velocity_point, "p_cp": m.aero.pressure_center,
+        "Theta_e": m.excitation.amplitude_deg * DEG, "omega_e": 2 * np.pi * m.excitation.frequency_hz,
+        "eps_theta": m.smoothing.eps_angle, "eps_V": m.smoothing.eps_velocity,
+    }
+    return PARAM_LAYOUT.pack(values)
+
+
+def mesh(spec: ProblemSpec) -> Mesh:
+    d = spec.discretization
+    return Mesh(intervals=d.intervals, degree=d.degree, scheme=d.scheme)

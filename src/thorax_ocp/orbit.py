@@ -1,0 +1,281 @@
+"""Study `orbit`: the periodic steady state, computed directly and verified.
+
+`OrbitSolver` builds the collocation NLP of one model structure and mesh once
+(model parameters and interval widths are NLP parameters) and solves it for
+any parameter vector, warm-started from a previous orbit when one is given.
+
+Without a previous orbit it starts robustly from the problem alone:
+
+1. harmonic balance of the decoupled model (eq. 4 with c_eq = 8/(3 pi) C_a omega Theta)
+   gives the flap motion, the wing held at -theta_r* sign(dtheta_f);
+2. for the full model, a few CVODES cycles from that state give a dynamically
+   consistent seed (a simulated guess, not a march to the steady state);
+3. IPOPT solves the collocation NLP; if it fails, a homotopy in the lock
+   smoothing eps_theta (from 30x down to the problem's value) is tried.
+
+Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
+x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
+matrix gives the Floquet multipliers (`stable`), and the energy balance
+P_in = P_aero + P_damp is checked. `success` requires IPOPT convergence and a
+residual below `periodicity_tolerance`.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from .collocation import TWO_PI, Mesh, Transcription
+from .layout import Layout
+from .metrics import orbit_metrics
+from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
+from .simulate import QUADRATURES, CycleIntegrator
+from .solver import NLPSolver, SolveStats
+
+SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics
+SEED_CYCLES = 30            # CVODES cycles for the simulated seed (full model)
+HOMOTOPY = (30.0, 10.0, 3.0, 1.5, 1.0)   # eps_theta factors of the fallback homotopy
+
+
+@dataclass(frozen=True)
+class VerificationOptions:
+    periodicity_tolerance: float = 1e-3
+    energy_tolerance: float = 1e-3
+    integrator_tolerance: float = 1e-10
+
+
+@dataclass(frozen=True)
+class Orbit:
+    """A collocated orbit: node states (scaled), interval widths and its parameters."""
+
+    Z: np.ndarray
+    widths: np.ndarray
+    p: np.ndarray
+
+
+@dataclass(frozen=True)
+class OrbitResult:
+    """Outcome of one orbit solve; a failure is a result with `success=False`."""
+
+    success: bool
+    status: str                 # verified | not_converged | not_periodic | verification_failed
+    message: str
+    frequency_hz: float
+    initial_state: np.ndarray   # x(0) = (theta_f, theta_r, dtheta_f, dtheta_r), rad and rad/s
+    metrics: dict               # SI and rad, keys of metrics.orbit_metrics
+    floquet_multipliers: np.ndarray
+    stable: bool
+    periodicity_residual: float
+    energy_balance_error: float
+    samples: dict = field(repr=False)
+    orbit: Orbit = field(repr=False)
+    solver: dict = field(default_factory=dict)
+
+
+class OrbitSolver:
+    """Periodic-orbit solver of one model structure on one mesh (build once, solve many)."""
+
+    def __init__(self, structure: ModelStructure, mesh: Mesh,
+                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None):
+        build_start = time.perf_counter()
+        self.structure, self.mesh, self.verification = structure, mesh, verification
+        self.model = ThoraxModel(structure)
+        self.transcription = tr = Transcription(self.model, mesh)
+        self.nlp_parameters = Layout.of(p=PARAM_LAYOUT.size, h=mesh.intervals)
+        P = ca.vertcat(tr.p, tr.h)
+        self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, name="orbit")
+        self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
+        self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
+        self._decoupled = (self.model if structure.kind == "decoupled"
+                           else ThoraxModel(ModelStructure(**{**structure.__dict__, "kind": "decoupled"})))
+        self.build_time = time.perf_counter() - build_start
+
+    # ------------------------------------------------------------------
+    def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None) -> OrbitResult:
+        """The verified periodic orbit at parameters p (warm-started from `warm` if given)."""
+        p = np.asarray(p, dtype=float)
+        h = self.mesh.uniform() if widths is None else np.asarray(widths, dtype=float)
+        t0 = time.perf_counter()
+        if warm is not None:
+            Z0 = self._interpolate(warm, h)
+            stats = self._solve_nlp(p, h, Z0)
+            start = "warm start"
+        else:
+            Z0, start = self._seed(p, h)
+            stats = self._solve_nlp(p, h, Z0)
+            if not stats.success:
+                stats, start = self._homotopy(p, h, Z0, stats), start + ", eps homotopy"
+        stats_info = {"ipopt_status": stats.status, "iterations": stats.iterations,
+                      "solve_time_s": stats.time_s, "start": start,
+                      "total_time_s": time.perf_counter() - t0}
+        return self._result(p, h, stats, stats_info)
+
+    # ------------------------------------------------------------------
+    def _solve_nlp(self, p, h, Z0) -> SolveStats:
+        x0 = self.transcription.layout.pack({"Z": Z0})
+        return self.nlp.solve(x0, self.nlp_parameters.pack({"p": p, "h": h}))
+
+    def _interpolate(self, orbit: Orbit, h) -> np.ndarray:
+        """Node states of `orbit` on the mesh with widths h."""
+        if np.array_equal(orbit.widths, h) and orbit.Z.shape[0] == self.model.nx:
+            return orbit.Z
+        E = self.mesh.interpolation_matrix(orbit.widths, self.mesh.node_phases(h))
+        return orbit.Z @ E
+
+    def _seed(self, p, h) -> tuple[np.ndarray, str]:
+        """Initial node states from the problem alone (see module docstring)."""
+        tau = self.mesh.node_phases(h)
+        theta, dtheta = harmonic_balance(self._decoupled, p)
+        if self.structure.kind == "decoupled":
+            return np.vstack([np.real(theta * np.exp(1j * tau)), np.real(dtheta * np.exp(1j * tau))]), \
+                "harmonic balance"
+        q = PARAM_LAYOUT.unpack(p)
+        theta_r_star = np.pi / 2 - float(q["alpha_star"])
+        dtf0 = float(np.real(dtheta))
+        z = np.array([float(np.real(theta)), -theta_r_star * np.sign(dtf0 or 1.0), dtf0, 0.0])
+        method = f"harmonic balance + {SEED_CYCLES} CVODES cycles"
+        try:
+            for _ in range(SEED_CYCLES):
+                z_next, _ = self.integrator.cycle(z, p)
+                converged = np.linalg.norm(z_next - z) < 1e-7
+                z = z_next
+                if converged:
+                    break
+            phases, zs, _ = self.integrator.dense(z, p, SHAPE_SAMPLES)
+        except RuntimeError:
+            method = "harmonic balance (simulated seed failed)"
+            phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
+            zs = np.vstack([np.real(theta * np.exp(1j * phases)),
+                            -theta_r_star * np.tanh(3 * np.real(dtheta * np.exp(1j * phases)) / abs(dtheta)),
+                            np.real(dtheta * np.exp(1j * phases)), np.zeros_like(phases)])
+        Z = np.array([np.interp(tau, phases, row, period=TWO_PI) for row in zs])
+        return Z, method
+
+    def _homotopy(self, p, h, Z0, failed: SolveStats) -> SolveStats:
+        """Continuation in eps_theta from HOMOTOPY[0] x the target down to the target."""
+        i_eps = PARAM_LAYOUT.index("eps_theta")
+        Z, last, total_iter, total_time = Z0, failed, failed.iterations, failed.time_s
+        for factor in HOMOTOPY:
+            q = p.copy()
+            q[i_eps] *= factor
+            stats = self._solve_nlp(q, h, Z)
+            total_iter += stats.iterations
+            total_time += stats.time_s
+            if stats.success:
+                Z = self.transcription.layout.unpack(stats.x)["Z"]
+            last = stats
+        return SolveStats(last.success, last.status, last.message, total_iter, total_time,
+                          last.x, last.lam_g, last.lam_x, last.f)
+
+    # ------------------------------------------------------------------
+    def _result(self, p, h, stats: SolveStats, info: dict) -> OrbitResult:
+        q = PARAM_LAYOUT.unpack(p)
+        omega = float(q["omega_e"])
+        frequency = omega / TWO_PI
+        Z = self.transcription.layout.unpack(stats.x)["Z"]
+        orbit = Orbit(Z, h, p)
+        P = self.nlp_parameters.pack({"p": p, "h": h})
+        y_nodes, weights = (np.asarray(v) for v in self._node_outputs(stats.x, P))
+        weights = weights.ravel()
+        means = {name: float(y_nodes[OUTPUT_NAMES.index(name)] @ weights)
+                 for name in ("lift", "aero_power", "damping_power", "input_power")}
+        means["abs_drag"] = float(np.abs(y_nodes[OUTPUT_NAMES.index("drag")]) @ weights)
+
+        dense_phase = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
+        x_dense, _ = self.sample(orbit, dense_phase)
+        derived = self.model.derived_values(p)
+        metrics = orbit_metrics(dense_phase, x_dense, means, rho=float(q["rho"]),
+                                S_2=derived["S_2"], frequency_hz=frequency)
+        energy = (means["input_power"] - means["aero_power"] - means["damping_power"]) / max(
+            abs(means["input_power"]), 1e-300)
+
+        z0 = Z[:, 0]
+        initial_state = self.model.full_state(z0[:, None], self.model.outputs(z0, 0.0, p).full(), omega).ravel()
+        try:
+            zf, monodromy = self.integrator.monodromy(z0, p)
+            residual = float(np.linalg.norm(zf - z0))
+            multipliers = np.linalg.eigvals(monodromy)
+        except RuntimeError as err:
+            residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
+            info["verification_error"] = str(err)
+        stable = bool(np.all(np.abs(multipliers) < 1))
+        tol = self.verification
+        if not stats.success:
+            status, success = "not_converged", False
+            message = (f"{stats.message} after {stats.iterations} iterations ({info['start']}); "
+                       "try a finer mesh (discretization.intervals), or solve a nearby problem and "
+                       "continue from it")
+        elif not np.isfinite(residual):
+            status, success = "verification_failed", False
+            message = f"CVODES could not re-integrate the orbit: {info.get('verification_error')}"
+        elif residual > tol.periodicity_tolerance:
+            status, success = "not_periodic", False
+            message = (f"collocation converged but the re-integrated cycle misses x(0) by {residual:.2e} "
+                       f"> periodicity_tolerance {tol.periodicity_tolerance:g}; refine the mesh "
+                       "(discretization.intervals)")
+        else:
+            status, success = "verified", True
+            message = f"periodic orbit verified (residual {residual:.1e}, {'stable' if stable else 'unstable'})"
+        if success and abs(energy) > tol.energy_tolerance:
+            message += f"; energy balance error {energy:.1e} exceeds energy_tolerance {tol.energy_tolerance:g}"
+
+        samples = {}
+        return OrbitResult(success, status, message, frequency, initial_state, metrics, multipliers,
+                           stable, residual, float(energy), samples, orbit, info)
+
+    def sample(self, orbit: Orbit, phases: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Unscaled full state (4 x n) and outputs (ny x n) of an orbit at the given phases."""
+        E = self.mesh.interpolation_matrix(orbit.widths, phases)
+        z = orbit.Z @ E
+        n = phases.size
+        y = np.asarray(self.model.outputs.map(n)(z, phases[None, :], np.tile(orbit.p[:, None], (1, n))))
+        omega = float(PARAM_LAYOUT.unpack(orbit.p)["omega_e"])
+        return self.model.full_state(z, y, omega), y
+
+    def samples(self, result: OrbitResult, count: int) -> dict[str, np.ndarray]:
+        """The `samples` block of a result: t, states, lift and drag at `count` uniform times."""
+        phases = np.linspace(0, TWO_PI, count)
+        x, y = self.sample(result.orbit, phases)
+        omega = TWO_PI * result.frequency_hz
+        return {"t": phases / omega, "theta_f": x[0], "theta_r": x[1], "dtheta_f": x[2], "dtheta_r": x[3],
+                "lift_N": y[OUTPUT_NAMES.index("lift")], "drag_N": y[OUTPUT_NAMES.index("drag")],
+                "theta_e": y[OUTPUT_NAMES.index("theta_e")]}
+
+
+def harmonic_balance(decoupled: ThoraxModel, p: np.ndarray, iterations: int = 200) -> tuple[complex, complex]:
+    """Complex amplitudes of theta_f and dtheta_f/omega_e of the decoupled model, eq. (4).
+
+    One-harmonic balance theta_f = Re(A e^{i tau}) with the equivalent linear
+    spring k = K_f1 + 3/4 K_f2 |Theta_e - A|^2 and damping c = 8/(3 pi) C_a omega |A|;
+    solved by damped fixed-point iteration from the undamped linear response.
+    """
+    q = PARAM_LAYOUT.unpack(p)
+    d = decoupled.derived_values(p)
+    omega, theta_e = float(q["omega_e"]), float(q["Theta_e"])
+    J, C_a = d["J_flap"], d["C_a"]
+    A = complex(theta_e)
+    for _ in range(iterations):
+        U = theta_e - A
+        k = float(q["K_f1"]) + 0.75 * float(q["K_f2"]) * abs(U) ** 2
+        c = 8 / (3 * np.pi) * C_a * omega * abs(A)
+        A_new = k * theta_e / (k - J * omega ** 2 + 1j * omega * c)
+        if abs(A_new - A) < 1e-12:
+            A = A_new
+            break
+        A = 0.5 * A + 0.5 * A_new
+    return A, 1j * A
+
+
+def reference_steady_state(solver: OrbitSolver, p: np.ndarray, z0=None, tol: float = 1e-10,
+                           max_cycles: int = 3000):
+    """CVODES time-marching to the steady state (the independent reference of tests and benchmarks)."""
+    from .simulate import march_to_steady_state
+    if z0 is None:
+        z0 = np.zeros(solver.model.nx)
+    return march_to_steady_state(solver.integrator, p, z0, tol=tol, max_cycles=max_cycles)
+
+
+__all__ = ["OrbitSolver", "OrbitResult", "Orbit", "VerificationOptions", "harmonic_balance",
+           "reference_steady_state", "QUADRATURES"]
