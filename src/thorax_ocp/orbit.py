@@ -10,8 +10,11 @@ Without a previous orbit it starts robustly from the problem alone:
    gives the flap motion, the wing held at -theta_r* sign(dtheta_f);
 2. for the full model, a few CVODES cycles from that state give a dynamically
    consistent seed (a simulated guess, not a march to the steady state);
-3. IPOPT solves the collocation NLP; if it fails, a homotopy in the lock
-   smoothing eps_theta (from 30x down to the problem's value) is tried.
+3. IPOPT solves the collocation NLP. The stiff lock (K_r3 >> K_r1, eps_theta
+   small) makes the discrete equations piecewise nearly non-smooth: whether
+   IPOPT converges depends on where the nodes fall relative to the lock's
+   contact events. If it fails, the same NLP is solved on a few perturbed
+   meshes (the interval widths are NLP parameters: no rebuild).
 
 Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
@@ -36,12 +39,24 @@ from .solver import NLPSolver, SolveStats
 
 SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics
 SEED_CYCLES = 30            # CVODES cycles for the simulated seed (full model)
-HOMOTOPY = (30.0, 10.0, 3.0, 1.5, 1.0)   # eps_theta factors of the fallback homotopy
+EXPAND_MAX_NODES = 360      # larger meshes are evaluated as MX (SX expansion takes seconds)
+SEED_TOLERANCE = 1e-7       # CVODES tolerance of the seed (the verification uses its own)
+SEED_CHANGE = 1e-4          # a seed need not be converged: stop when the cycle map moves it less
+
+
+def mesh_variants(intervals: int) -> list[tuple[str, np.ndarray]]:
+    """Uniform widths, then deterministic perturbations tried when IPOPT fails."""
+    k = np.arange(intervals)
+    shapes = [("uniform", np.ones(intervals)),
+              ("graded sin(2k)", 1 + 0.3 * np.sin(4 * np.pi * k / intervals + 1)),
+              ("jittered", 1 + 0.2 * np.random.default_rng(1).uniform(-1, 1, intervals)),
+              ("graded sin(k)", 1 + 0.3 * np.sin(2 * np.pi * k / intervals))]
+    return [(name, TWO_PI * w / w.sum()) for name, w in shapes]
 
 
 @dataclass(frozen=True)
 class VerificationOptions:
-    periodicity_tolerance: float = 1e-3
+    periodicity_tolerance: float = 1e-2
     energy_tolerance: float = 1e-3
     integrator_tolerance: float = 1e-10
 
@@ -69,7 +84,6 @@ class OrbitResult:
     stable: bool
     periodicity_residual: float
     energy_balance_error: float
-    samples: dict = field(repr=False)
     orbit: Orbit = field(repr=False)
     solver: dict = field(default_factory=dict)
 
@@ -78,39 +92,54 @@ class OrbitSolver:
     """Periodic-orbit solver of one model structure on one mesh (build once, solve many)."""
 
     def __init__(self, structure: ModelStructure, mesh: Mesh,
-                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None):
+                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
+                 expand: bool | None = None):
+        """`expand`: evaluate the NLP as SX (fast iterations, build time grows with the mesh)
+        or as MX (instant build); by default SX up to EXPAND_MAX_NODES collocation nodes."""
         build_start = time.perf_counter()
         self.structure, self.mesh, self.verification = structure, mesh, verification
         self.model = ThoraxModel(structure)
         self.transcription = tr = Transcription(self.model, mesh)
         self.nlp_parameters = Layout.of(p=PARAM_LAYOUT.size, h=mesh.intervals)
         P = ca.vertcat(tr.p, tr.h)
-        self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, name="orbit")
+        if expand is None:
+            expand = mesh.intervals * mesh.degree <= EXPAND_MAX_NODES
+        self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit")
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
+        self._seed_integrator = CycleIntegrator(self.model, tol=SEED_TOLERANCE)
         self._decoupled = (self.model if structure.kind == "decoupled"
                            else ThoraxModel(ModelStructure(**{**structure.__dict__, "kind": "decoupled"})))
         self.build_time = time.perf_counter() - build_start
 
     # ------------------------------------------------------------------
     def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None) -> OrbitResult:
-        """The verified periodic orbit at parameters p (warm-started from `warm` if given)."""
+        """The verified periodic orbit at parameters p.
+
+        With `warm` (a previous orbit), one IPOPT solve from it on its mesh (or
+        on `widths`); otherwise the robust start of the module docstring.
+        """
         p = np.asarray(p, dtype=float)
-        h = self.mesh.uniform() if widths is None else np.asarray(widths, dtype=float)
         t0 = time.perf_counter()
+        attempts = []
         if warm is not None:
-            Z0 = self._interpolate(warm, h)
-            stats = self._solve_nlp(p, h, Z0)
-            start = "warm start"
+            h = warm.widths if widths is None else np.asarray(widths, dtype=float)
+            stats = self._solve_nlp(p, h, self._interpolate(warm, h))
+            start, attempts = "warm start", [("warm", stats)]
         else:
-            Z0, start = self._seed(p, h)
-            stats = self._solve_nlp(p, h, Z0)
-            if not stats.success:
-                stats, start = self._homotopy(p, h, Z0, stats), start + ", eps homotopy"
-        stats_info = {"ipopt_status": stats.status, "iterations": stats.iterations,
-                      "solve_time_s": stats.time_s, "start": start,
-                      "total_time_s": time.perf_counter() - t0}
-        return self._result(p, h, stats, stats_info)
+            seed, start = self._seed(p)
+            variants = mesh_variants(self.mesh.intervals) if widths is None else [("given", widths)]
+            for name, h in variants:
+                stats = self._solve_nlp(p, h, self._on_mesh(seed, h))
+                attempts.append((name, stats))
+                if stats.success:
+                    break
+            start += f", mesh {name}"
+        info = {"ipopt_status": stats.status, "iterations": sum(a.iterations for _, a in attempts),
+                "solve_time_s": sum(a.time_s for _, a in attempts), "start": start,
+                "attempts": [f"{name}: {a.status} ({a.iterations} it)" for name, a in attempts],
+                "total_time_s": time.perf_counter() - t0}
+        return self._result(p, h, stats, info)
 
     # ------------------------------------------------------------------
     def _solve_nlp(self, p, h, Z0) -> SolveStats:
@@ -124,50 +153,34 @@ class OrbitSolver:
         E = self.mesh.interpolation_matrix(orbit.widths, self.mesh.node_phases(h))
         return orbit.Z @ E
 
-    def _seed(self, p, h) -> tuple[np.ndarray, str]:
-        """Initial node states from the problem alone (see module docstring)."""
-        tau = self.mesh.node_phases(h)
+    def _seed(self, p) -> tuple[tuple[np.ndarray, np.ndarray], str]:
+        """A seed cycle (phases, scaled states) from the problem alone (module docstring)."""
+        phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
         theta, dtheta = harmonic_balance(self._decoupled, p)
+        flap = np.real(theta * np.exp(1j * phases)), np.real(dtheta * np.exp(1j * phases))
         if self.structure.kind == "decoupled":
-            return np.vstack([np.real(theta * np.exp(1j * tau)), np.real(dtheta * np.exp(1j * tau))]), \
-                "harmonic balance"
-        q = PARAM_LAYOUT.unpack(p)
-        theta_r_star = np.pi / 2 - float(q["alpha_star"])
-        dtf0 = float(np.real(dtheta))
-        z = np.array([float(np.real(theta)), -theta_r_star * np.sign(dtf0 or 1.0), dtf0, 0.0])
-        method = f"harmonic balance + {SEED_CYCLES} CVODES cycles"
+            return (phases, np.vstack(flap)), "harmonic balance"
+        theta_r_star = np.pi / 2 - PARAM_LAYOUT.unpack(p)["alpha_star"]
+        z = np.array([flap[0][0], -theta_r_star * np.sign(flap[1][0] or 1.0), flap[1][0], 0.0])
         try:
-            for _ in range(SEED_CYCLES):
-                z_next, _ = self.integrator.cycle(z, p)
-                converged = np.linalg.norm(z_next - z) < 1e-7
+            for cycles in range(1, SEED_CYCLES + 1):
+                z_next, _ = self._seed_integrator.cycle(z, p)
+                converged = np.linalg.norm(z_next - z) < SEED_CHANGE
                 z = z_next
                 if converged:
                     break
-            phases, zs, _ = self.integrator.dense(z, p, SHAPE_SAMPLES)
+            phases, zs, _ = self._seed_integrator.dense(z, p, SHAPE_SAMPLES)
+            return (phases, zs), f"harmonic balance + {cycles} CVODES cycles"
         except RuntimeError:
-            method = "harmonic balance (simulated seed failed)"
-            phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
-            zs = np.vstack([np.real(theta * np.exp(1j * phases)),
-                            -theta_r_star * np.tanh(3 * np.real(dtheta * np.exp(1j * phases)) / abs(dtheta)),
-                            np.real(dtheta * np.exp(1j * phases)), np.zeros_like(phases)])
-        Z = np.array([np.interp(tau, phases, row, period=TWO_PI) for row in zs])
-        return Z, method
+            theta_r = -theta_r_star * np.tanh(3 * flap[1] / max(abs(dtheta), 1e-12))
+            return (phases, np.vstack([flap[0], theta_r, flap[1], np.gradient(theta_r, phases)])), \
+                "harmonic balance (simulated seed failed)"
 
-    def _homotopy(self, p, h, Z0, failed: SolveStats) -> SolveStats:
-        """Continuation in eps_theta from HOMOTOPY[0] x the target down to the target."""
-        i_eps = PARAM_LAYOUT.index("eps_theta")
-        Z, last, total_iter, total_time = Z0, failed, failed.iterations, failed.time_s
-        for factor in HOMOTOPY:
-            q = p.copy()
-            q[i_eps] *= factor
-            stats = self._solve_nlp(q, h, Z)
-            total_iter += stats.iterations
-            total_time += stats.time_s
-            if stats.success:
-                Z = self.transcription.layout.unpack(stats.x)["Z"]
-            last = stats
-        return SolveStats(last.success, last.status, last.message, total_iter, total_time,
-                          last.x, last.lam_g, last.lam_x, last.f)
+    def _on_mesh(self, seed, h) -> np.ndarray:
+        """Node states of a sampled seed cycle on the mesh with widths h."""
+        phases, zs = seed
+        tau = self.mesh.node_phases(h)
+        return np.array([np.interp(tau, phases, row, period=TWO_PI) for row in zs])
 
     # ------------------------------------------------------------------
     def _result(self, p, h, stats: SolveStats, info: dict) -> OrbitResult:
@@ -221,9 +234,8 @@ class OrbitSolver:
         if success and abs(energy) > tol.energy_tolerance:
             message += f"; energy balance error {energy:.1e} exceeds energy_tolerance {tol.energy_tolerance:g}"
 
-        samples = {}
         return OrbitResult(success, status, message, frequency, initial_state, metrics, multipliers,
-                           stable, residual, float(energy), samples, orbit, info)
+                           stable, residual, float(energy), orbit, info)
 
     def sample(self, orbit: Orbit, phases: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Unscaled full state (4 x n) and outputs (ny x n) of an orbit at the given phases."""

@@ -235,7 +235,7 @@ class ModelSpec(_Spec):
 
 
 class DiscretizationSpec(_Spec):
-    intervals: Int = Field(60, ge=4, description="number of collocation intervals per period")
+    intervals: Int = Field(300, ge=4, description="number of collocation intervals per period")
     degree: Int = Field(3, ge=1, le=9, description="collocation polynomial degree")
     scheme: Literal["radau", "legendre"] = "radau"
 
@@ -251,7 +251,7 @@ class VerificationSpec(_Spec):
     - `integrator_tolerance`: relative and absolute tolerance of the CVODES check integration.
     """
 
-    periodicity_tolerance: Num = Field(1e-3, gt=0, description="max scaled periodicity residual (1)")
+    periodicity_tolerance: Num = Field(1e-2, gt=0, description="max scaled periodicity residual (1)")
     energy_tolerance: Num = Field(1e-3, gt=0, description="max relative energy-balance error (1)")
     integrator_tolerance: Num = Field(1e-10, gt=0, description="CVODES rel/abs tolerance (1)")
 

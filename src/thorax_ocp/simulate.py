@@ -2,9 +2,10 @@
 
 Used to verify every collocated orbit (MODEL.md §6): the cycle map
 `z(2 pi) = Phi(z(0))` re-integrated at tight tolerance gives the
-`periodicity_residual`, its Jacobian (forward sensitivities) the monodromy
-matrix and the Floquet multipliers. The same integrator time-marches to the
-steady state, the reference that the tests and benchmarks compare against.
+`periodicity_residual`, and its Jacobian (the variational equations,
+integrated with the state) the monodromy matrix and the Floquet multipliers.
+The same integrator time-marches to the steady state, the reference that the
+tests and benchmarks compare against.
 Cycle integrals of the outputs (lift, |drag|, powers) are CVODES quadratures.
 """
 from __future__ import annotations
@@ -36,10 +37,12 @@ class CycleIntegrator:
         opts = {"abstol": tol, "reltol": tol, "max_num_steps": max_steps,
                 "quad_err_con": True}
         self._cycle = ca.integrator("cycle", "cvodes", dae, 0.0, TWO_PI, opts)
-        z0 = ca.MX.sym("z0", model.nx)
-        pm = ca.MX.sym("p", PARAM_LAYOUT.size)
-        zf = self._cycle(x0=z0, p=pm)["xf"]
-        self._monodromy = ca.Function("monodromy", [z0, pm], [zf, ca.jacobian(zf, z0)])
+        # variational equations dPhi/dtau = (df/dz) Phi, integrated with the state
+        Phi = ca.SX.sym("Phi", model.nx, model.nx)
+        variational = {"x": ca.vertcat(z, ca.vec(Phi)), "p": p, "t": tau,
+                       "ode": ca.vertcat(ex["dz"], ca.vec(ca.mtimes(ca.jacobian(ex["dz"], z), Phi)))}
+        self._variational = ca.integrator("variational", "cvodes", variational, 0.0, TWO_PI,
+                                          {k: v for k, v in opts.items() if k != "quad_err_con"})
         self._dae, self._opts = dae, opts
         self._dense: dict[int, ca.Function] = {}
 
@@ -50,9 +53,11 @@ class CycleIntegrator:
         return np.asarray(out["xf"]).ravel(), dict(zip(QUADRATURES, means))
 
     def monodromy(self, z0, p) -> tuple[np.ndarray, np.ndarray]:
-        """(z(2 pi), dz(2 pi)/dz(0))."""
-        zf, jac = self._monodromy(z0, p)
-        return np.asarray(zf).ravel(), np.asarray(jac)
+        """(z(2 pi), dz(2 pi)/dz(0)) from the variational equations."""
+        nx = self.model.nx
+        x0 = np.concatenate([np.asarray(z0, dtype=float).ravel(), np.eye(nx).ravel(order="F")])
+        xf = np.asarray(self._variational(x0=x0, p=p)["xf"]).ravel()
+        return xf[:nx], xf[nx:].reshape(nx, nx, order="F")
 
     def dense(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Phases, states (nx x n) and outputs (ny x n) on a uniform grid over [0, 2 pi)."""
