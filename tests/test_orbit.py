@@ -1,0 +1,121 @@
+"""Periodic orbits by collocation against independent references.
+
+References: the exact steady state of a linear oscillator, harmonic balance
+of the decoupled (Duffing-type) model, CVODES time-marching to the steady
+state, the energy balance over a cycle, and the observed order of accuracy
+under mesh refinement.
+"""
+import numpy as np
+import pytest
+
+from thorax_ocp.collocation import Mesh
+from thorax_ocp.model import PARAM_LAYOUT, ModelStructure
+from thorax_ocp.orbit import OrbitSolver, harmonic_balance, reference_steady_state
+
+from conftest import params
+
+DECOUPLED = ModelStructure(kind="decoupled")
+
+
+def linear_case(omega_hz=8.0):
+    """Decoupled model without air (rho = 0) and with a linear spring: J th'' = K1 (th_e - th)."""
+    return params(rho=0.0, K_f2=0.0, omega_e=2 * np.pi * omega_hz)
+
+
+def linear_exact_x0(solver, p):
+    q = PARAM_LAYOUT.unpack(p)
+    J = solver.model.derived_values(p)["J_flap"]
+    amplitude = q["K_f1"] * q["Theta_e"] / (q["K_f1"] - J * q["omega_e"] ** 2)
+    return np.array([amplitude, 0.0])          # scaled state at tau = 0: theta = A, dtheta/omega = 0
+
+
+@pytest.mark.parametrize("scheme", ["radau", "legendre"])
+def test_linear_oscillator_exact_steady_state(scheme):
+    solver = OrbitSolver(DECOUPLED, Mesh(40, 3, scheme))
+    p = linear_case()
+    result = solver.solve(p)
+    assert result.success, result.message
+    np.testing.assert_allclose(result.orbit.Z[:, 0], linear_exact_x0(solver, p), atol=1e-6)
+    exact_amplitude = abs(linear_exact_x0(solver, p)[0])
+    assert result.metrics["stroke_amplitude"] == pytest.approx(exact_amplitude, rel=1e-6)
+
+
+@pytest.mark.parametrize("scheme, order", [("radau", 3), ("legendre", 4)])
+def test_convergence_order_under_mesh_refinement(scheme, order):
+    """Degree 2: Radau IIA is of order 2d-1 = 3 at the mesh points, Gauss-Legendre of order 2d = 4."""
+    p = linear_case()
+    errors = []
+    for n in (6, 12, 24):
+        solver = OrbitSolver(DECOUPLED, Mesh(n, 2, scheme))
+        result = solver.solve(p, widths=solver.mesh.uniform())
+        assert result.orbit.Z.shape[1] == n * 3
+        errors.append(abs(result.orbit.Z[0, 0] - linear_exact_x0(solver, p)[0]))
+    observed = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all(observed > order - 0.3), (errors, observed)
+
+
+def test_decoupled_resonance_amplitude_against_harmonic_balance():
+    """At linear resonance, Theta ~ sqrt(3 pi K_f1 Theta_e / (8 C_a omega^2)) (c_eq = 8/(3 pi) C_a omega Theta)."""
+    solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"))
+    p0 = params(K_f2=0.0)
+    J = solver.model.derived_values(p0)["J_flap"]
+    omega = np.sqrt(0.008 / J)
+    p = params(K_f2=0.0, omega_e=omega)
+    C_a = solver.model.derived_values(p)["C_a"]
+    estimate = np.sqrt(3 * np.pi * 0.008 * (30 * np.pi / 180) / (8 * C_a * omega ** 2))
+    result = solver.solve(p)
+    assert result.success, result.message
+    assert result.metrics["stroke_amplitude"] == pytest.approx(estimate, rel=0.03)
+    theta, _ = harmonic_balance(solver.model, p)          # the iterated one-harmonic balance
+    assert abs(theta) == pytest.approx(estimate, rel=1e-3)
+
+
+def test_decoupled_hardening_against_harmonic_balance():
+    """With the cubic spring, the one-harmonic balance (equivalent stiffness K1 + 3/4 K2 U^2) predicts the amplitude."""
+    solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"))
+    for hz in (8.0, 10.0, 12.0):
+        p = params(K_f2=0.004, omega_e=2 * np.pi * hz)
+        result = solver.solve(p)
+        assert result.success, result.message
+        theta, _ = harmonic_balance(solver.model, p)
+        assert result.metrics["stroke_amplitude"] == pytest.approx(abs(theta), rel=0.05), hz
+
+
+def test_decoupled_fine_mesh_matches_cvodes_steady_state():
+    """x(0) within 1e-4 of the CVODES steady state (scaled state) at a fine mesh; metrics to 1e-4."""
+    solver = OrbitSolver(DECOUPLED, Mesh(200, 4, "radau"))
+    p = params()
+    result = solver.solve(p)
+    reference = reference_steady_state(solver, p, tol=1e-9)
+    assert reference.success, reference.message
+    assert np.max(np.abs(result.orbit.Z[:, 0] - reference.initial_state)) < 1e-4
+    assert result.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=1e-4)
+    assert result.metrics["aero_power"] == pytest.approx(reference.means["aero_power"], rel=1e-4)
+    assert result.periodicity_residual < 1e-6
+    assert result.stable and np.all(np.abs(result.floquet_multipliers) < 1)
+
+
+def test_energy_balance_decoupled():
+    solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"))
+    result = solver.solve(params())
+    m = result.metrics
+    assert abs(m["input_power"] - m["aero_power"] - m["damping_power"]) < 1e-3 * m["input_power"]
+    assert abs(result.energy_balance_error) < 1e-3
+
+
+def test_warm_start_reuses_the_built_solver():
+    solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"))
+    first = solver.solve(params())
+    second = solver.solve(params(omega_e=2 * np.pi * 10.2), warm=first.orbit)
+    assert second.success and second.solver["start"] == "warm start"
+    assert second.solver["iterations"] <= 6
+    cold = solver.solve(params(omega_e=2 * np.pi * 10.2))
+    np.testing.assert_allclose(second.orbit.Z, cold.orbit.Z, atol=1e-7)
+
+
+def test_failure_is_a_result_not_an_exception():
+    solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"), ipopt={"max_iter": 1})
+    result = solver.solve(params())
+    assert not result.success
+    assert result.status == "not_converged"
+    assert "IPOPT" in result.message and "intervals" in result.message
