@@ -19,6 +19,7 @@ EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
 
 
 def _load(path: str, frequency: float | None = None):
+    """The validated problem of a file; on invalid input, print why and exit 2."""
     try:
         spec = load_problem_file(path)
         if frequency is not None:
@@ -39,40 +40,47 @@ def main() -> None:
 
 
 @main.command()
-@click.argument("problem", type=click.Path(dir_okay=False))
+@click.argument("problems", nargs=-1, required=True, type=click.Path(dir_okay=False))
 @click.option("--out", "out_dir", default="results", show_default=True, type=click.Path(file_okay=False),
               help="Directory for <name>.yaml and <name>.png.")
 @click.option("--frequency", type=float, default=None, help="Override model.excitation.frequency_hz (Hz).")
 @click.option("--plot/--no-plot", default=True, show_default=True, help="Write the time-history figure.")
-def solve(problem: str, out_dir: str, frequency: float | None, plot: bool) -> None:
-    """Run the study of PROBLEM and write its result file."""
-    spec = _load(problem, frequency)
+def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot: bool) -> None:
+    """Run the study of each PROBLEM file and write its result file.
+
+    All files are validated first: if any is invalid, nothing is written.
+    """
     if frequency is not None and frequency <= 0:
-        click.echo("--frequency: expected a number > 0", err=True)
+        click.echo(f"--frequency: got {frequency:g}; expected a number > 0 (Hz)", err=True)
         sys.exit(EXIT_INVALID)
+    specs = [_load(path, frequency) for path in problems]
     from .studies import run_problem           # heavy imports only when solving
 
-    click.echo(f"{spec.name}: solving {spec.study.kind} "
-               f"({spec.model.type} model, {spec.model.excitation.frequency_hz:g} Hz, "
-               f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
-               err=True)
-    outcome = run_problem(spec)
-    out = Path(out_dir)
-    result_path = out / f"{spec.name}.yaml"
-    atomic_write_text(result_path, dump_yaml(outcome.document))
-    if plot and outcome.samples:
-        from .plots import time_history
-        atomic_write_bytes(out / f"{spec.name}.png", time_history(outcome.samples, spec.name))
-    status = outcome.document["status"]
-    click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: {status['message']}")
-    if outcome.orbit is not None:
-        m = outcome.document["orbit"]["metrics"]
-        click.echo(f"  stroke amplitude {m['stroke_amplitude_deg']:.2f} deg, mean lift {m['mean_lift_gf']:.3f} gf, "
-                   f"aero power {m['aero_power_W']:.4f} W, L/D {m['lift_to_drag']:.3f}, "
-                   f"flip phase {m['flip_phase_deg']:.1f} deg, {'stable' if m['stable'] else 'unstable'} "
-                   f"(max |mu| {max(abs(complex(*z)) for z in m['floquet_multipliers']):.3f})")
-    click.echo(f"  wrote {result_path}")
-    sys.exit(EXIT_OK if outcome.success else EXIT_FAILED)
+    failed = 0
+    for spec in specs:
+        click.echo(f"{spec.name}: solving {spec.study.kind} "
+                   f"({spec.model.type} model, {spec.model.excitation.frequency_hz:g} Hz, "
+                   f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
+                   err=True)
+        outcome = run_problem(spec)
+        out = Path(out_dir)
+        result_path = out / f"{spec.name}.yaml"
+        atomic_write_text(result_path, dump_yaml(outcome.document))
+        if plot and outcome.samples:
+            from .plots import time_history
+            atomic_write_bytes(out / f"{spec.name}.png", time_history(outcome.samples, spec.name))
+        click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: "
+                   f"{outcome.document['status']['message']}")
+        if outcome.orbit is not None:
+            m = outcome.document["orbit"]["metrics"]
+            mu = max(abs(complex(*z)) for z in m["floquet_multipliers"])
+            click.echo(f"  stroke amplitude {m['stroke_amplitude_deg']:.2f} deg, mean lift {m['mean_lift_gf']:.3f} gf, "
+                       f"aero power {m['aero_power_W']:.4f} W, L/D {m['lift_to_drag']:.3f}, "
+                       f"flip phase {m['flip_phase_deg']:.1f} deg, "
+                       f"{'stable' if m['stable'] else 'unstable'} (max |mu| {mu:.3f})")
+        click.echo(f"  wrote {result_path}")
+        failed += not outcome.success
+    sys.exit(EXIT_FAILED if failed else EXIT_OK)
 
 
 @main.command()

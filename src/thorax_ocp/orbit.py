@@ -186,7 +186,7 @@ class OrbitSolver:
     def _result(self, p, h, stats: SolveStats, info: dict) -> OrbitResult:
         q = PARAM_LAYOUT.unpack(p)
         omega = float(q["omega_e"])
-        frequency = omega / TWO_PI
+        frequency = float(f"{omega / TWO_PI:.12g}")      # Hz, free of the 2 pi round trip
         Z = self.transcription.layout.unpack(stats.x)["Z"]
         orbit = Orbit(Z, h, p)
         P = self.nlp_parameters.pack({"p": p, "h": h})

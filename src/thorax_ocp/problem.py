@@ -19,6 +19,7 @@ from typing import Annotated, Any, Literal, Optional, Union, get_args, get_origi
 
 import annotated_types as at
 from pydantic import (
+    AllowInfNan,
     BaseModel,
     ConfigDict,
     Discriminator,
@@ -38,10 +39,10 @@ __all__ = [
     "SmoothingSpec", "DiscretizationSpec", "VerificationSpec", "OrbitStudy",
 ]
 
-# Strict scalars: a float field takes ints and floats, never bools or strings.
-Num = Annotated[float, Strict()]
+# Strict finite scalars: a float field takes ints and floats, never bools, strings, inf or nan.
+Num = Annotated[float, Strict(), AllowInfNan(False)]
 Int = Annotated[int, Strict()]
-NonNegNum = Annotated[float, Strict(), at.Ge(0)]
+NonNegNum = Annotated[float, Strict(), AllowInfNan(False), at.Ge(0)]
 
 
 class _Missing:
@@ -144,7 +145,7 @@ def _chord_tag(v: Any) -> Optional[str]:
 
 Chord = Annotated[
     Union[
-        Annotated[float, Strict(), at.Gt(0), Tag("rect")],
+        Annotated[float, Strict(), AllowInfNan(False), at.Gt(0), Tag("rect")],
         Annotated[EllipticChord, Tag("elliptic")],
         Annotated[TableChord, Tag("table")],
     ],

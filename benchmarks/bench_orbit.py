@@ -1,0 +1,68 @@
+"""Benchmark of the orbit solver on problems/delaware_case_a.yaml (issue 2).
+
+Measures, in one run on this machine:
+
+* cold: build the solver, start from the problem alone, solve and verify;
+* warm: IPOPT re-solves at a nearby frequency (10.05 Hz) from the 10 Hz orbit,
+  median of 20 (the solver is built once);
+* march: the baseline, CVODES time-marching from rest until the cycle map
+  changes the state by less than 1e-8.
+
+Run: python benchmarks/bench_orbit.py
+Last line: bench_orbit: cold_s=<x> warm_ms=<y> march_s=<z> march_over_warm=<r>
+"""
+from __future__ import annotations
+
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from thorax_ocp import configure
+from thorax_ocp.io import load_problem_file
+from thorax_ocp.model import PARAM_LAYOUT
+from thorax_ocp.orbit import reference_steady_state
+from thorax_ocp.studies import build_solver
+
+PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "delaware_case_a.yaml"
+WARM_REPEATS = 20
+
+
+def main() -> None:
+    spec = load_problem_file(PROBLEM)
+    p = configure.parameter_vector(spec)
+
+    start = time.perf_counter()
+    solver = build_solver(spec)
+    result = solver.solve(p)
+    cold_s = time.perf_counter() - start
+    print(f"cold: {cold_s:.2f} s (build {solver.build_time:.2f} s, {result.solver['start']}, "
+          f"{result.solver['iterations']} IPOPT iterations, status {result.status}, "
+          f"residual {result.periodicity_residual:.1e})")
+
+    nearby = p.copy()
+    nearby[PARAM_LAYOUT.index("omega_e")] *= 10.05 / 10.0
+    times, converged, iterations = [], 0, []
+    for _ in range(WARM_REPEATS):
+        stats = solver._solve_nlp(nearby, result.orbit.widths, result.orbit.Z)
+        times.append(stats.time_s)
+        converged += stats.success
+        iterations.append(stats.iterations)
+    warm_ms = 1e3 * statistics.median(times)
+    print(f"warm: median {warm_ms:.1f} ms over {WARM_REPEATS} re-solves at 10.05 Hz, "
+          f"{converged}/{WARM_REPEATS} converged, {statistics.median(iterations):.0f} iterations")
+
+    start = time.perf_counter()
+    march = reference_steady_state(solver, p, tol=1e-8, max_cycles=2000)
+    march_s = time.perf_counter() - start
+    print(f"march: {march_s:.2f} s, {march.cycles} cycles, {march.message}")
+    x0 = np.max(np.abs(result.orbit.Z[:, 0] - march.initial_state))
+    print(f"collocation vs march: |dx(0)|_max {x0:.1e}, lift {result.metrics['mean_lift'] / march.means['lift'] - 1:+.2e}, "
+          f"aero power {result.metrics['aero_power'] / march.means['aero_power'] - 1:+.2e}")
+    print(f"bench_orbit: cold_s={cold_s:.3f} warm_ms={warm_ms:.2f} march_s={march_s:.3f} "
+          f"march_over_warm={march_s / (warm_ms / 1e3):.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,330 @@
+"""The command line `thorax-ocp` (FORMATS.md "Command line"), run as a real subprocess.
+
+Every test works in pytest's ``tmp_path`` (also the working directory, so a
+default ``results/`` would land there too). Solves use ``decoupled_flap.yaml``
+on a coarse 40x3 Radau mesh, which takes about a second.
+"""
+from __future__ import annotations
+
+import json
+import random
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
+FLAP = ROOT / "problems" / "decoupled_flap.yaml"
+COARSE = {"intervals": 40, "degree": 3, "scheme": "radau"}
+
+_EXE = Path(sys.executable).with_name("thorax-ocp")
+CMD = [str(_EXE)] if _EXE.exists() else [sys.executable, "-m", "thorax_ocp.cli"]
+
+METRICS = ["stroke_amplitude_deg", "mean_lift_N", "mean_lift_gf", "mean_drag_N", "lift_to_drag",
+           "lift_coefficient", "aero_power_W", "damping_power_W", "input_power_W",
+           "rotation_amplitude_deg", "alpha_midstroke_deg", "flip_phase_deg", "flip_duration",
+           "floquet_multipliers", "stable", "periodicity_residual"]
+SAMPLES = ["t", "theta_f", "theta_r", "dtheta_f", "dtheta_r", "lift_N", "drag_N"]
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def run(cwd: Path, *args: str, timeout: float = 120) -> subprocess.CompletedProcess:
+    return subprocess.run([*CMD, *map(str, args)], cwd=cwd, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def flap_data(**top) -> dict:
+    """decoupled_flap.yaml as loaded, on the coarse mesh, with top-level keys `top` set."""
+    data = yaml.safe_load(FLAP.read_text(encoding="utf-8"))
+    data["discretization"] = dict(COARSE)
+    data.update(top)
+    return data
+
+
+def write_problem(directory: Path, data, filename: str = "decoupled_flap.yaml") -> Path:
+    path = directory / filename
+    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    return path
+
+
+def load_result(path: Path) -> dict:
+    return yaml.safe_load(path.read_text(encoding="utf-8"))
+
+
+def tree(directory: Path) -> set[str]:
+    return {str(p.relative_to(directory)) for p in directory.rglob("*")}
+
+
+# ---------------------------------------------------------------------------
+# validate on the shipped problems
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("problem", PROBLEMS, ids=lambda p: p.name)
+def test_validate_shipped_problem(problem, tmp_path):
+    proc = run(tmp_path, "validate", problem)
+    assert proc.returncode == 0, proc.stderr
+    assert "valid" in proc.stdout
+    assert "invalid" not in proc.stdout + proc.stderr
+    assert tree(tmp_path) == set()
+
+
+# ---------------------------------------------------------------------------
+# invalid inputs: exit 2, the key path (and value) on stderr, nothing written
+# ---------------------------------------------------------------------------
+
+def _edit(change):
+    """A case that writes decoupled_flap with `change(data)` applied."""
+    def make(directory: Path) -> Path:
+        data = flap_data()
+        change(data)
+        return write_problem(directory, data, "bad.yaml")
+    return make
+
+
+def _text(text: str):
+    def make(directory: Path) -> Path:
+        path = directory / "bad.yaml"
+        path.write_text(text, encoding="utf-8")
+        return path
+    return make
+
+
+def _random_bytes(directory: Path) -> Path:
+    path = directory / "bad.yaml"
+    # 0xff never occurs in UTF-8, so the file is certainly not text
+    path.write_bytes(b"\xff\xfe\x00" + random.Random(1234).randbytes(509))
+    return path
+
+
+def _nonexistent(directory: Path) -> Path:
+    return directory / "no_such_dir" / "missing.yaml"
+
+
+def _set(path: str, value):
+    def change(data):
+        *parents, last = path.split(".")
+        node = data
+        for key in parents:
+            node = node[key]
+        node[last] = value
+    return change
+
+
+def _delete(path: str):
+    def change(data):
+        *parents, last = path.split(".")
+        node = data
+        for key in parents:
+            node = node[key]
+        del node[last]
+    return change
+
+
+# id -> (how to make the bad file, strings the message must contain; "{path}" = the file's name)
+INVALID = {
+    "unknown_top_level_key": (_edit(_set("spam", 1)), ["spam", "unknown key"]),
+    "unknown_nested_key": (_edit(_set("model.wing.spam", 1)), ["model.wing.spam", "unknown key"]),
+    "wrong_type": (_edit(_set("model.wing.span", "long")), ["model.wing.span", "long"]),
+    "negative_span": (_edit(_set("model.wing.span", -0.13)), ["model.wing.span", "-0.13"]),
+    "missing_required": (_edit(_delete("model.excitation.frequency_hz")),
+                         ["model.excitation.frequency_hz", "missing"]),
+    "wrong_format_tag": (_edit(_set("format", "thorax-ocp/2")), ["format", "thorax-ocp/2", "thorax-ocp/1"]),
+    "yaml_syntax": (_text("format: [unclosed\n"), ["{path}", "YAML"]),
+    "binary_file": (_random_bytes, ["{path}"]),
+    "top_level_list": (_text(yaml.safe_dump([flap_data()])), ["top level"]),
+    "nonexistent_file": (_nonexistent, ["{path}"]),
+}
+
+
+@pytest.mark.parametrize("command", ["validate", "solve"])
+@pytest.mark.parametrize("case", list(INVALID))
+def test_invalid_input_exits_2_and_writes_nothing(case, command, tmp_path):
+    make, expected = INVALID[case]
+    bad = make(tmp_path)
+    before = tree(tmp_path)
+    args = [command, bad.name if bad.parent == tmp_path else bad]
+    if command == "solve":
+        args += ["--out", tmp_path / "out"]
+    proc = run(tmp_path, *args)
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    for text in expected:
+        text = text.format(path=bad.name)
+        assert text in proc.stderr, f"{text!r} not in stderr:\n{proc.stderr}"
+    assert "Traceback" not in proc.stderr
+    assert "valid (" not in proc.stdout
+    assert not (tmp_path / "out").exists()
+    assert tree(tmp_path) == before   # no results/ either, nothing else written
+
+
+def test_solve_one_valid_one_invalid_writes_nothing(tmp_path):
+    good = write_problem(tmp_path, flap_data(), "a.yaml")
+    bad = write_problem(tmp_path, flap_data(spam=1), "bad.yaml")
+    before = tree(tmp_path)
+    for order in ([good, bad], [bad, good]):
+        proc = run(tmp_path, "solve", *(p.name for p in order), "--out", tmp_path / "out")
+        assert proc.returncode == 2, (proc.stdout, proc.stderr)
+        assert "bad.yaml" in proc.stderr and "spam" in proc.stderr
+        assert not (tmp_path / "out").exists()
+        assert tree(tmp_path) == before
+
+
+@pytest.mark.parametrize("value", ["-3", "0"])
+def test_solve_nonpositive_frequency_exits_2(value, tmp_path):
+    write_problem(tmp_path, flap_data())
+    before = tree(tmp_path)
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--frequency", value, "--out", tmp_path / "out")
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    assert "--frequency" in proc.stderr and value in proc.stderr
+    assert not (tmp_path / "out").exists()
+    assert tree(tmp_path) == before
+
+
+def test_solve_infinite_frequency_exits_2(tmp_path):
+    write_problem(tmp_path, flap_data())
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--frequency", "inf", "--no-plot",
+               "--out", tmp_path / "out")
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    assert not (tmp_path / "out").exists()
+
+
+# ---------------------------------------------------------------------------
+# solve end to end
+# ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def solved(tmp_path_factory):
+    """One 10 Hz solve of decoupled_flap (with the figure): (process, out dir)."""
+    work = tmp_path_factory.mktemp("solve10")
+    write_problem(work, flap_data())
+    out = work / "out"
+    proc = run(work, "solve", "decoupled_flap.yaml", "--out", out)
+    return proc, out
+
+
+def test_solve_exit_and_output_files(solved):
+    proc, out = solved
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    assert "stroke amplitude" in proc.stdout
+    assert sorted(p.name for p in out.iterdir()) == ["decoupled_flap.png", "decoupled_flap.yaml"]
+    assert not [p for p in out.iterdir() if p.name.startswith(".tmp-")]
+    assert (out / "decoupled_flap.png").read_bytes().startswith(PNG_MAGIC)
+
+
+def test_solve_result_file(solved):
+    proc, out = solved
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    doc = load_result(out / "decoupled_flap.yaml")
+    assert doc["format"] == "thorax-ocp-result/1"
+    assert doc["name"] == "decoupled_flap"
+    assert doc["status"]["success"] is True
+    assert doc["status"]["message"]
+
+    orbit = doc["orbit"]
+    assert orbit["frequency_hz"] == pytest.approx(10, rel=1e-12)
+    assert set(METRICS) <= set(orbit["metrics"]), set(METRICS) - set(orbit["metrics"])
+    m = orbit["metrics"]
+    assert m["stable"] is True
+    assert all(len(z) == 2 for z in m["floquet_multipliers"])
+    assert len(orbit["initial_state"]) == 4
+    assert all(isinstance(x, float) for x in orbit["initial_state"])
+    samples = orbit["samples"]
+    assert set(SAMPLES) <= set(samples)
+    lengths = {k: len(samples[k]) for k in SAMPLES}
+    assert len(set(lengths.values())) == 1, lengths
+    assert lengths["t"] > 1
+
+    problem = doc["problem"]
+    assert problem["format"] == "thorax-ocp/1"
+    assert problem["name"] == "decoupled_flap"
+    assert problem["model"]["aero"]["velocity_point"] == 0.75        # default filled in
+    assert problem["model"]["aero"]["pressure_center"] == 0.5        # default filled in
+    assert problem["model"]["excitation"]["frequency_hz"] == 10
+    assert problem["discretization"]["intervals"] == 40
+    assert problem["study"]["kind"] == "orbit"
+
+    prov = doc["provenance"]
+    import casadi
+    assert prov["casadi"] == casadi.__version__
+    assert prov["mesh"]["intervals"] == 40
+    assert prov["mesh"]["degree"] == 3
+    assert prov["mesh"]["scheme"] == "radau"
+
+
+def test_solve_stdout_amplitude_matches_result(solved):
+    proc, out = solved
+    doc = load_result(out / "decoupled_flap.yaml")
+    amp = doc["orbit"]["metrics"]["stroke_amplitude_deg"]
+    assert f"stroke amplitude {amp:.2f}" in proc.stdout
+
+
+def test_solve_frequency_override(solved, tmp_path):
+    write_problem(tmp_path, flap_data())
+    out = tmp_path / "out"
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--frequency", "11", "--out", out)
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    doc = load_result(out / "decoupled_flap.yaml")
+    assert doc["status"]["success"] is True
+    # orbit.frequency_hz is recomputed as omega_e / 2 pi (10.999999999999998 for 11), hence approx
+    assert doc["orbit"]["frequency_hz"] == pytest.approx(11, rel=1e-12)
+    assert doc["problem"]["model"]["excitation"]["frequency_hz"] == 11
+    ref = load_result(solved[1] / "decoupled_flap.yaml")
+    amp10 = ref["orbit"]["metrics"]["stroke_amplitude_deg"]
+    amp11 = doc["orbit"]["metrics"]["stroke_amplitude_deg"]
+    assert abs(amp11 - amp10) > 0.1, (amp10, amp11)
+    # the problem file itself is untouched
+    assert yaml.safe_load((tmp_path / "decoupled_flap.yaml").read_text())["model"]["excitation"][
+        "frequency_hz"] == 10
+
+
+def test_solve_not_successful_exits_1_and_writes_result(tmp_path):
+    write_problem(tmp_path, flap_data(verification={"periodicity_tolerance": 1.0e-14}))
+    out = tmp_path / "out"
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--out", out)
+    assert proc.returncode == 1, (proc.stdout, proc.stderr)
+    result = out / "decoupled_flap.yaml"
+    assert result.exists()
+    doc = load_result(result)
+    assert doc["format"] == "thorax-ocp-result/1"
+    assert doc["status"]["success"] is False
+    assert isinstance(doc["status"]["message"], str) and doc["status"]["message"].strip()
+    assert doc["problem"]["verification"]["periodicity_tolerance"] == 1.0e-14
+    assert not [p for p in out.iterdir() if p.name.startswith(".tmp-")]
+
+
+def test_solve_no_plot_writes_no_png(tmp_path):
+    write_problem(tmp_path, flap_data())
+    out = tmp_path / "out"
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--no-plot", "--out", out)
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    assert sorted(p.name for p in out.iterdir()) == ["decoupled_flap.yaml"]
+
+
+def test_solve_default_out_is_results(tmp_path):
+    write_problem(tmp_path, flap_data())
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--no-plot")
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    assert (tmp_path / "results" / "decoupled_flap.yaml").exists()
+
+
+# ---------------------------------------------------------------------------
+# schema and help
+# ---------------------------------------------------------------------------
+
+def test_schema_prints_json(tmp_path):
+    proc = run(tmp_path, "schema")
+    assert proc.returncode == 0, proc.stderr
+    schema = json.loads(proc.stdout)
+    assert isinstance(schema, dict)
+    assert "model" in proc.stdout and "discretization" in proc.stdout
+    assert {"model", "discretization"} <= set(schema.get("properties", {}))
+
+
+@pytest.mark.parametrize("args", [["--help"], ["solve", "--help"], ["validate", "--help"]],
+                         ids=" ".join)
+def test_help(args, tmp_path):
+    proc = run(tmp_path, *args)
+    assert proc.returncode == 0, proc.stderr
+    assert "Usage" in proc.stdout
