@@ -66,9 +66,9 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         out = Path(out_dir)
         result_path = out / f"{spec.name}.yaml"
         atomic_write_text(result_path, dump_yaml(outcome.document))
-        if plot and outcome.samples:
+        if plot and outcome.plot_samples:
             from .plots import time_history
-            atomic_write_bytes(out / f"{spec.name}.png", time_history(outcome.samples, spec.name))
+            atomic_write_bytes(out / f"{spec.name}.png", time_history(outcome.plot_samples, spec.name))
         click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: "
                    f"{outcome.document['status']['message']}")
         if outcome.orbit is not None:

@@ -20,6 +20,7 @@ from .orbit import OrbitResult, OrbitSolver, VerificationOptions
 from .problem import ProblemSpec
 
 RESULT_FORMAT = "thorax-ocp-result/1"
+PLOT_SAMPLES = 2001      # figures resolve the lock's pitch ringing
 
 
 @dataclass(frozen=True)
@@ -27,7 +28,7 @@ class StudyOutcome:
     success: bool
     document: dict
     orbit: OrbitResult | None = None
-    samples: dict = field(default_factory=dict, repr=False)
+    plot_samples: dict = field(default_factory=dict, repr=False)   # dense samples for figures
 
 
 def verification_options(spec: ProblemSpec) -> VerificationOptions:
@@ -88,4 +89,4 @@ def run_problem(spec: ProblemSpec) -> StudyOutcome:
         "provenance": provenance(solver, result, time.perf_counter() - start),
         "orbit": orbit_block(result, samples),
     }
-    return StudyOutcome(result.success, document, result, samples)
+    return StudyOutcome(result.success, document, result, solver.samples(result, PLOT_SAMPLES))
