@@ -3,8 +3,9 @@
 Measures, in one run on this machine:
 
 * cold: build the solver, start from the problem alone, solve and verify;
-* warm: IPOPT re-solves at a nearby frequency (10.05 Hz) from the 10 Hz orbit,
-  median of 20 (the solver is built once);
+* warm: re-solves at a nearby frequency (10.05 Hz) warm-started from the
+  10 Hz orbit with the same built solver, median of 20 (IPOPT time, which
+  includes any re-seeded retry; the verification is reported separately);
 * march: the baseline, CVODES time-marching from rest until the cycle map
   changes the state by less than 1e-8.
 
@@ -43,15 +44,17 @@ def main() -> None:
 
     nearby = p.copy()
     nearby[PARAM_LAYOUT.index("omega_e")] *= 10.05 / 10.0
-    times, converged, iterations = [], 0, []
+    times, totals, verified, iterations = [], [], 0, []
     for _ in range(WARM_REPEATS):
-        stats = solver._solve_nlp(nearby, result.orbit.widths, result.orbit.Z)
-        times.append(stats.time_s)
-        converged += stats.success
-        iterations.append(stats.iterations)
+        warm = solver.solve(nearby, warm=result.orbit)
+        times.append(warm.solver["solve_time_s"])
+        totals.append(warm.solver["total_time_s"])
+        verified += warm.success
+        iterations.append(warm.solver["iterations"])
     warm_ms = 1e3 * statistics.median(times)
-    print(f"warm: median {warm_ms:.1f} ms over {WARM_REPEATS} re-solves at 10.05 Hz, "
-          f"{converged}/{WARM_REPEATS} converged, {statistics.median(iterations):.0f} iterations")
+    print(f"warm: median {warm_ms:.1f} ms IPOPT ({1e3 * statistics.median(totals):.0f} ms with verification) "
+          f"over {WARM_REPEATS} re-solves at 10.05 Hz, {verified}/{WARM_REPEATS} verified, "
+          f"{statistics.median(iterations):.0f} iterations; last: {warm.solver['attempts']}")
 
     start = time.perf_counter()
     march = reference_steady_state(solver, p, tol=1e-8, max_cycles=2000)

@@ -1,9 +1,9 @@
 """Direct collocation of the periodic orbit (transcription; no solver here).
 
-One cycle, phase time `tau in [0, 2 pi]`, is cut into `intervals` equal
-intervals. On each the scaled state is a polynomial of `degree` d through the
-interval start and d collocation points (Radau IIA or Gauss-Legendre). The
-NLP constraints are
+One cycle, phase time `tau in [0, 2 pi]`, is cut into `intervals` intervals
+whose widths are NLP parameters (uniform by default). On each the scaled
+state is a polynomial of `degree` d through the interval start and d
+collocation points (Radau IIA or Gauss-Legendre). The NLP constraints are
 
 * collocation: the polynomial's derivative equals `rhs(z, tau, p)` at the d points;
 * continuity: the polynomial's end value equals the next interval's start;
@@ -31,7 +31,9 @@ TWO_PI = 2 * np.pi
 
 @dataclass(frozen=True)
 class Mesh:
-    intervals: int = 60
+    """Collocation mesh structure: interval count, polynomial degree and scheme."""
+
+    intervals: int = 300
     degree: int = 3
     scheme: Literal["radau", "legendre"] = "radau"
 
@@ -71,10 +73,6 @@ class Mesh:
                     poly *= np.poly1d([1.0, -pts[r]]) / (pts[j] - pts[r])
             out[j] = np.polyint(poly)(1.0)
         return out
-
-    @property
-    def nodes_per_interval(self) -> int:
-        return self.degree + 1
 
     @property
     def nodes(self) -> int:
@@ -145,7 +143,6 @@ class Transcription:
         coll, cont, self.outputs, self.tau = interval.map(N)(
             Z, Z[:, next_cols], self.h.T, starts.T, ca.repmat(self.p, 1, N))
         self.quadrature = ca.vec(ca.mtimes(ca.DM(mesh.weights), self.h.T)) / TWO_PI
-        self.collocation_columns = [k * (d + 1) + j for k in range(N) for j in range(1, d + 1)]
 
         self.constraint_layout = Layout.of(collocation=(nx, N * d), continuity=(nx, N))
         self.g = self.constraint_layout.concat({"collocation": coll, "continuity": cont})

@@ -8,8 +8,9 @@ Without a previous orbit it starts robustly from the problem alone:
 
 1. harmonic balance of the decoupled model (eq. 4 with c_eq = 8/(3 pi) C_a omega Theta)
    gives the flap motion, the wing held at -theta_r* sign(dtheta_f);
-2. for the full model, a few CVODES cycles from that state give a dynamically
-   consistent seed (a simulated guess, not a march to the steady state);
+2. for the full model, up to SEED_CYCLES CVODES cycles from that state give a
+   dynamically consistent seed (a simulated guess, not a march to the steady
+   state: it stops once the cycle map moves the state by < SEED_CHANGE);
 3. IPOPT solves the collocation NLP. The stiff lock (K_r3 >> K_r1, eps_theta
    small) makes the discrete equations piecewise nearly non-smooth: whether
    IPOPT converges depends on where the nodes fall relative to the lock's
@@ -34,14 +35,16 @@ from .collocation import TWO_PI, Mesh, Transcription
 from .layout import Layout
 from .metrics import orbit_metrics
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
-from .simulate import QUADRATURES, CycleIntegrator
+from .simulate import CycleIntegrator, MarchResult, march_to_steady_state
 from .solver import NLPSolver, SolveStats
 
-SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics
-SEED_CYCLES = 30            # CVODES cycles for the simulated seed (full model)
+SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics and seeds
 EXPAND_MAX_NODES = 360      # larger meshes are evaluated as MX (SX expansion takes seconds)
+SEED_CYCLES = 30            # CVODES cycles at most for the simulated seed (full model)
 SEED_TOLERANCE = 1e-7       # CVODES tolerance of the seed (the verification uses its own)
 SEED_CHANGE = 1e-4          # a seed need not be converged: stop when the cycle map moves it less
+WARM_MAX_ITER = 25          # IPOPT iterations allowed to a direct warm re-solve
+WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed
 
 
 def mesh_variants(intervals: int) -> list[tuple[str, np.ndarray]]:
@@ -105,6 +108,9 @@ class OrbitSolver:
         if expand is None:
             expand = mesh.intervals * mesh.degree <= EXPAND_MAX_NODES
         self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit")
+        # a warm re-solve either converges fast or not at all (stiff lock): it gets a short budget
+        self._warm_nlp = NLPSolver(tr.w, P, tr.g, square=True, expand=expand, name="orbit_warm",
+                                   ipopt={**(ipopt or {}), "max_iter": WARM_MAX_ITER})
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self._seed_integrator = CycleIntegrator(self.model, tol=SEED_TOLERANCE)
@@ -116,24 +122,37 @@ class OrbitSolver:
     def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None) -> OrbitResult:
         """The verified periodic orbit at parameters p.
 
-        With `warm` (a previous orbit), one IPOPT solve from it on its mesh (or
-        on `widths`); otherwise the robust start of the module docstring.
+        With `warm` (a previous orbit), on its mesh (or on `widths`): for the
+        full model IPOPT first starts from a seed re-simulated from the orbit's
+        x(0) at the new parameters, then from the orbit itself (a short
+        budget), then from the seed on the perturbed meshes; for the decoupled
+        model from the orbit itself. Without `warm`: the robust start of the
+        module docstring.
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
-        attempts = []
+        attempts: list[tuple[str, SolveStats]] = []
         if warm is not None:
             h = warm.widths if widths is None else np.asarray(widths, dtype=float)
-            stats = self._solve_nlp(p, h, self._interpolate(warm, h))
-            start, attempts = "warm start", [("warm", stats)]
+            seed = None
+            if self.structure.kind == "full":
+                # the stiff lock: a seed re-simulated from the previous x(0) places the contact
+                # events where they now are, which the previous orbit does not
+                seed = self._simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES)
+            if seed is not None:
+                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
+                stats, h, name = self._solve_on_meshes(p, seed, [("warm mesh", h)], attempts)
+            if seed is None or not stats.success:
+                stats = self._solve_nlp(p, h, self._interpolate(warm, h), self._warm_nlp)
+                attempts.append(("warm", stats))
+                start = "warm start"
+            if not stats.success and seed is not None:
+                stats, h, name = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
+                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles, mesh {name}"
         else:
             seed, start = self._seed(p)
             variants = mesh_variants(self.mesh.intervals) if widths is None else [("given", widths)]
-            for name, h in variants:
-                stats = self._solve_nlp(p, h, self._on_mesh(seed, h))
-                attempts.append((name, stats))
-                if stats.success:
-                    break
+            stats, h, name = self._solve_on_meshes(p, seed, variants, attempts)
             start += f", mesh {name}"
         info = {"ipopt_status": stats.status, "iterations": sum(a.iterations for _, a in attempts),
                 "solve_time_s": sum(a.time_s for _, a in attempts), "start": start,
@@ -141,10 +160,19 @@ class OrbitSolver:
                 "total_time_s": time.perf_counter() - t0}
         return self._result(p, h, stats, info)
 
+    def _solve_on_meshes(self, p, seed, meshes, attempts):
+        """IPOPT from a sampled seed on each mesh in turn, until one converges."""
+        for name, h in meshes:
+            stats = self._solve_nlp(p, h, self._on_mesh(seed, h))
+            attempts.append((name, stats))
+            if stats.success:
+                break
+        return stats, h, name
+
     # ------------------------------------------------------------------
-    def _solve_nlp(self, p, h, Z0) -> SolveStats:
+    def _solve_nlp(self, p, h, Z0, nlp: NLPSolver | None = None) -> SolveStats:
         x0 = self.transcription.layout.pack({"Z": Z0})
-        return self.nlp.solve(x0, self.nlp_parameters.pack({"p": p, "h": h}))
+        return (nlp or self.nlp).solve(x0, self.nlp_parameters.pack({"p": p, "h": h}))
 
     def _interpolate(self, orbit: Orbit, h) -> np.ndarray:
         """Node states of `orbit` on the mesh with widths h."""
@@ -161,20 +189,29 @@ class OrbitSolver:
         if self.structure.kind == "decoupled":
             return (phases, np.vstack(flap)), "harmonic balance"
         theta_r_star = np.pi / 2 - PARAM_LAYOUT.unpack(p)["alpha_star"]
-        z = np.array([flap[0][0], -theta_r_star * np.sign(flap[1][0] or 1.0), flap[1][0], 0.0])
+        z0 = np.array([flap[0][0], -theta_r_star * np.sign(flap[1][0] or 1.0), flap[1][0], 0.0])
+        seed = self._simulated_seed(p, z0, SEED_CYCLES)
+        if seed is not None:
+            return seed, "harmonic balance + CVODES cycles"
+        theta_r = -theta_r_star * np.tanh(3 * flap[1] / max(abs(dtheta), 1e-12))
+        return (phases, np.vstack([flap[0], theta_r, flap[1], np.gradient(theta_r, phases)])), \
+            "harmonic balance (simulated seed failed)"
+
+    def _simulated_seed(self, p, z0, max_cycles: int):
+        """The last of up to `max_cycles` CVODES cycles from z0 (stopping once the cycle map
+        moves the state by less than SEED_CHANGE), sampled; None if integration fails."""
+        z = np.asarray(z0, dtype=float)
         try:
-            for cycles in range(1, SEED_CYCLES + 1):
+            for _ in range(max_cycles):
                 z_next, _ = self._seed_integrator.cycle(z, p)
                 converged = np.linalg.norm(z_next - z) < SEED_CHANGE
                 z = z_next
                 if converged:
                     break
             phases, zs, _ = self._seed_integrator.dense(z, p, SHAPE_SAMPLES)
-            return (phases, zs), f"harmonic balance + {cycles} CVODES cycles"
         except RuntimeError:
-            theta_r = -theta_r_star * np.tanh(3 * flap[1] / max(abs(dtheta), 1e-12))
-            return (phases, np.vstack([flap[0], theta_r, flap[1], np.gradient(theta_r, phases)])), \
-                "harmonic balance (simulated seed failed)"
+            return None
+        return phases, zs
 
     def _on_mesh(self, seed, h) -> np.ndarray:
         """Node states of a sampled seed cycle on the mesh with widths h."""
@@ -280,14 +317,13 @@ def harmonic_balance(decoupled: ThoraxModel, p: np.ndarray, iterations: int = 20
     return A, 1j * A
 
 
-def reference_steady_state(solver: OrbitSolver, p: np.ndarray, z0=None, tol: float = 1e-10,
-                           max_cycles: int = 3000):
+def reference_steady_state(solver: OrbitSolver, p: np.ndarray, z0=None, tol: float = 1e-8,
+                           max_cycles: int = 3000) -> MarchResult:
     """CVODES time-marching to the steady state (the independent reference of tests and benchmarks)."""
-    from .simulate import march_to_steady_state
     if z0 is None:
         z0 = np.zeros(solver.model.nx)
     return march_to_steady_state(solver.integrator, p, z0, tol=tol, max_cycles=max_cycles)
 
 
 __all__ = ["OrbitSolver", "OrbitResult", "Orbit", "VerificationOptions", "harmonic_balance",
-           "reference_steady_state", "QUADRATURES"]
+           "reference_steady_state", "mesh_variants"]
