@@ -4,8 +4,10 @@ Measures, in one run on this machine:
 
 * cold: build the solver, start from the problem alone, solve and verify;
 * warm: re-solves at a nearby frequency (10.05 Hz) warm-started from the
-  10 Hz orbit with the same built solver, median of 20 (IPOPT time, which
-  includes any re-seeded retry; the verification is reported separately);
+  10 Hz orbit, median of 20 (IPOPT time; the re-simulated seed and the
+  verification are reported separately). Re-solves use the solver built for
+  many solves (`expand=True`: SX, seconds to build, fast iterations); the
+  cold solve uses the single-solve default (MX for this mesh: instant build);
 * march: the baseline, CVODES time-marching from rest until the cycle map
   changes the state by less than 1e-8.
 
@@ -23,8 +25,8 @@ import numpy as np
 from thorax_ocp import configure
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.orbit import reference_steady_state
-from thorax_ocp.studies import build_solver
+from thorax_ocp.orbit import OrbitSolver, reference_steady_state
+from thorax_ocp.studies import build_solver, verification_options
 
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "delaware_case_a.yaml"
 WARM_REPEATS = 20
@@ -42,11 +44,15 @@ def main() -> None:
           f"{result.solver['iterations']} IPOPT iterations, status {result.status}, "
           f"residual {result.periodicity_residual:.1e})")
 
+    start = time.perf_counter()
+    many = OrbitSolver(configure.model_structure(spec), configure.mesh(spec), verification_options(spec),
+                       expand=True)
+    print(f"re-solve solver (SX) built in {time.perf_counter() - start:.2f} s")
     nearby = p.copy()
     nearby[PARAM_LAYOUT.index("omega_e")] *= 10.05 / 10.0
     times, totals, verified, iterations = [], [], 0, []
     for _ in range(WARM_REPEATS):
-        warm = solver.solve(nearby, warm=result.orbit)
+        warm = many.solve(nearby, warm=result.orbit)
         times.append(warm.solver["solve_time_s"])
         totals.append(warm.solver["total_time_s"])
         verified += warm.success

@@ -43,7 +43,7 @@ EXPAND_MAX_NODES = 360      # larger meshes are evaluated as MX (SX expansion ta
 SEED_CYCLES = 30            # CVODES cycles at most for the simulated seed (full model)
 SEED_TOLERANCE = 1e-7       # CVODES tolerance of the seed (the verification uses its own)
 SEED_CHANGE = 1e-4          # a seed need not be converged: stop when the cycle map moves it less
-WARM_MAX_ITER = 25          # IPOPT iterations allowed to a direct warm re-solve
+QUICK_MAX_ITER = 15         # IPOPT iterations of a try that has a fallback
 WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed
 
 
@@ -108,9 +108,8 @@ class OrbitSolver:
         if expand is None:
             expand = mesh.intervals * mesh.degree <= EXPAND_MAX_NODES
         self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit")
-        # a warm re-solve either converges fast or not at all (stiff lock): it gets a short budget
-        self._warm_nlp = NLPSolver(tr.w, P, tr.g, square=True, expand=expand, name="orbit_warm",
-                                   ipopt={**(ipopt or {}), "max_iter": WARM_MAX_ITER})
+        self._nlp_args = (tr.w, P, tr.g, ipopt, expand)
+        self._quick = None
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self._seed_integrator = CycleIntegrator(self.model, tol=SEED_TOLERANCE)
@@ -141,9 +140,10 @@ class OrbitSolver:
                 seed = self._simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES)
             if seed is not None:
                 start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
-                stats, h, name = self._solve_on_meshes(p, seed, [("warm mesh", h)], attempts)
+                stats, h, name = self._solve_on_meshes(p, seed, [("warm mesh", h)], attempts,
+                                                       last_is_final=False)
             if seed is None or not stats.success:
-                stats = self._solve_nlp(p, h, self._interpolate(warm, h), self._warm_nlp)
+                stats = self._solve_nlp(p, h, self._interpolate(warm, h), self.quick_nlp)
                 attempts.append(("warm", stats))
                 start = "warm start"
             if not stats.success and seed is not None:
@@ -160,14 +160,31 @@ class OrbitSolver:
                 "total_time_s": time.perf_counter() - t0}
         return self._result(p, h, stats, info)
 
-    def _solve_on_meshes(self, p, seed, meshes, attempts):
-        """IPOPT from a sampled seed on each mesh in turn, until one converges."""
-        for name, h in meshes:
-            stats = self._solve_nlp(p, h, self._on_mesh(seed, h))
+    def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True):
+        """IPOPT from a sampled seed on each mesh in turn, until one converges.
+
+        Every try but a final last one gets the quick budget."""
+        for i, (name, h) in enumerate(meshes):
+            final = last_is_final and i == len(meshes) - 1
+            stats = self._solve_nlp(p, h, self._on_mesh(seed, h), None if final else self.quick_nlp)
             attempts.append((name, stats))
             if stats.success:
                 break
         return stats, h, name
+
+    @property
+    def quick_nlp(self) -> NLPSolver:
+        """The same NLP with a short iteration budget (built on first use).
+
+        With the stiff lock a solve from a good seed either converges within a
+        few iterations or not at all; tries that have a fallback get this budget.
+        """
+        if self._quick is None:
+            w, P, g, ipopt, expand = self._nlp_args
+            self._quick = NLPSolver(w, P, g, square=True, expand=expand, name="orbit_quick",
+                                    ipopt={**(ipopt or {}), "max_iter": min(
+                                        QUICK_MAX_ITER, (ipopt or {}).get("max_iter", QUICK_MAX_ITER))})
+        return self._quick
 
     # ------------------------------------------------------------------
     def _solve_nlp(self, p, h, Z0, nlp: NLPSolver | None = None) -> SolveStats:
