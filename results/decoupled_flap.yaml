@@ -33,19 +33,20 @@ provenance:
   casadi: 3.8.2
   numpy: 2.4.6
   python: 3.11.7
-  mesh: {intervals: 300, degree: 3, scheme: radau, widths: uniform}
+  mesh: {intervals: 300, degree: 3, scheme: radau, widths: uniform, smallest_interval: 0.020943951023931952,
+    largest_interval: 0.020943951023931952}
   solver:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.1237347950000185
+    solve_time_s: 0.06840371199996298
     start: harmonic balance, mesh uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.13489843999923323
+    total_time_s: 0.09437188599986257
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11653451900019718
-  wall_time_s: 0.3912368269993749
-  date: '2026-12-14T01:25:04Z'
+  build_time_s: 0.07275491300060821
+  wall_time_s: 0.19804638499954308
+  date: '2026-12-14T01:58:54Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3549651287204931, -1.134464010288514, 97.81818241189805, 0.0]

@@ -32,19 +32,20 @@ provenance:
   casadi: 3.8.2
   numpy: 2.4.6
   python: 3.11.7
-  mesh: {intervals: 300, degree: 3, scheme: radau, widths: uniform}
+  mesh: {intervals: 300, degree: 3, scheme: radau, widths: uniform, smallest_interval: 0.020943951023931952,
+    largest_interval: 0.020943951023931952}
   solver:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
-    iterations: 5
-    solve_time_s: 0.3897134640001241
-    start: harmonic balance + 7 CVODES cycles, mesh uniform
-    attempts: ['uniform: Solve_Succeeded (5 it)']
-    total_time_s: 0.5902969919998213
+    iterations: 20
+    solve_time_s: 1.7397448319998148
+    start: harmonic balance + CVODES cycles, mesh uniform
+    attempts: ['adapted: Maximum_Iterations_Exceeded (15 it)', 'uniform: Solve_Succeeded (5 it)']
+    total_time_s: 2.016350419000446
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15435488099956274
-  wall_time_s: 1.1144926470005885
-  date: '2026-12-14T01:25:11Z'
+  build_time_s: 0.14690492499994434
+  wall_time_s: 2.5337405899999794
+  date: '2026-12-14T01:59:00Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355602, -1.1237656218480552, 52.13970712654464, 0.2260587636905569]

@@ -11,11 +11,14 @@ Without a previous orbit it starts robustly from the problem alone:
 2. for the full model, up to SEED_CYCLES CVODES cycles from that state give a
    dynamically consistent seed (a simulated guess, not a march to the steady
    state: it stops once the cycle map moves the state by < SEED_CHANGE);
-3. IPOPT solves the collocation NLP. The stiff lock (K_r3 >> K_r1, eps_theta
-   small) makes the discrete equations piecewise nearly non-smooth: whether
-   IPOPT converges depends on where the nodes fall relative to the lock's
-   contact events. If it fails, the same NLP is solved on a few perturbed
-   meshes (the interval widths are NLP parameters: no rebuild).
+3. IPOPT solves the collocation NLP, for the full model first on a mesh
+   adapted to the seed (intervals equidistribute the pitch acceleration, so
+   the lock's contacts and ringing are resolved). The stiff lock (K_r3 >> K_r1,
+   eps_theta small) makes the discrete equations piecewise nearly
+   non-smooth: whether IPOPT converges depends on where the nodes fall
+   relative to the contact events. If it fails, the same NLP is solved on
+   uniform and perturbed meshes (the interval widths are NLP parameters: no
+   rebuild).
 
 Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
@@ -43,8 +46,28 @@ EXPAND_MAX_NODES = 360      # larger meshes are evaluated as MX (SX expansion ta
 SEED_CYCLES = 30            # CVODES cycles at most for the simulated seed (full model)
 SEED_TOLERANCE = 1e-7       # CVODES tolerance of the seed (the verification uses its own)
 SEED_CHANGE = 1e-4          # a seed need not be converged: stop when the cycle map moves it less
+MONITOR_SCALE = 5.0         # pitch acceleration (scaled) at which the mesh is twice as dense
+MONITOR_SMOOTHING = 41      # samples of the moving average over the monitor
 QUICK_MAX_ITER = 15         # IPOPT iterations of a try that has a fallback
 WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed
+
+
+def adapted_widths(model: ThoraxModel, seed, p: np.ndarray, intervals: int) -> np.ndarray:
+    """Interval widths equidistributing 1 + |pitch acceleration| / MONITOR_SCALE along a seed cycle.
+
+    The lock's contacts and ringing get intervals several times narrower than
+    the free flight (dz4/dtau is O(100) in contact, O(1) in flight).
+    """
+    phases, zs = seed
+    n = phases.size
+    dz = np.asarray(model.rhs.map(n)(zs, phases[None, :], np.tile(p[:, None], (1, n))))
+    monitor = 1 + np.abs(dz[-1]) / MONITOR_SCALE
+    k = MONITOR_SMOOTHING
+    monitor = np.convolve(np.concatenate([monitor[-k:], monitor, monitor[:k]]), np.ones(2 * k + 1) / (2 * k + 1),
+                          "valid")
+    cumulative = np.concatenate([[0.0], np.cumsum(monitor)]) * (phases[1] - phases[0])
+    edges = np.interp(np.linspace(0, cumulative[-1], intervals + 1), cumulative, np.append(phases, TWO_PI))
+    return np.diff(edges)
 
 
 def mesh_variants(intervals: int) -> list[tuple[str, np.ndarray]]:
@@ -139,9 +162,10 @@ class OrbitSolver:
                 # events where they now are, which the previous orbit does not
                 seed = self._simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES)
             if seed is not None:
-                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
-                stats, h, name = self._solve_on_meshes(p, seed, [("warm mesh", h)], attempts,
-                                                       last_is_final=False)
+                meshes = [("warm mesh", h)] if widths is not None else [
+                    ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h)]
+                stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False)
+                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles, mesh {name}"
             if seed is None or not stats.success:
                 stats = self._solve_nlp(p, h, self._interpolate(warm, h), self.quick_nlp)
                 attempts.append(("warm", stats))
@@ -151,7 +175,12 @@ class OrbitSolver:
                 start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles, mesh {name}"
         else:
             seed, start = self._seed(p)
-            variants = mesh_variants(self.mesh.intervals) if widths is None else [("given", widths)]
+            if widths is not None:
+                variants = [("given", widths)]
+            else:
+                variants = mesh_variants(self.mesh.intervals)
+                if self.structure.kind == "full":
+                    variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
             stats, h, name = self._solve_on_meshes(p, seed, variants, attempts)
             start += f", mesh {name}"
         info = {"ipopt_status": stats.status, "iterations": sum(a.iterations for _, a in attempts),
