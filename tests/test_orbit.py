@@ -119,3 +119,17 @@ def test_failure_is_a_result_not_an_exception():
     assert not result.success
     assert result.status == "not_converged"
     assert "IPOPT" in result.message and "intervals" in result.message
+
+
+def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
+    """Case A at 10.05 Hz, warm from the 10 Hz orbit (re-seeded start) against CVODES time-marching."""
+    solver = OrbitSolver(ModelStructure(), Mesh(300, 3, "radau"))
+    first = solver.solve(params())
+    assert first.success, first.message
+    p = params(omega_e=2 * np.pi * 10.05)
+    warm = solver.solve(p, warm=first.orbit)
+    assert warm.success, warm.message
+    assert warm.solver["start"].startswith("warm start")
+    reference = reference_steady_state(solver, p, tol=1e-8, max_cycles=400)
+    assert warm.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=5e-3)
+    assert warm.metrics["aero_power"] == pytest.approx(reference.means["aero_power"], rel=5e-3)
