@@ -39,14 +39,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.06840371199996298
+    solve_time_s: 0.06902810900010081
     start: harmonic balance, mesh uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.09437188599986257
+    total_time_s: 0.09540452500004903
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.07275491300060821
-  wall_time_s: 0.19804638499954308
-  date: '2026-12-14T01:58:54Z'
+  build_time_s: 0.07272837100026663
+  wall_time_s: 0.22595709699999134
+  date: '2026-12-14T02:02:56Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3549651287204931, -1.134464010288514, 97.81818241189805, 0.0]

@@ -38,14 +38,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 4
-    solve_time_s: 0.39116650199957803
+    solve_time_s: 0.38320111600023665
     start: harmonic balance + CVODES cycles, mesh adapted
     attempts: ['adapted: Solve_Succeeded (4 it)']
-    total_time_s: 0.5770839569995587
+    total_time_s: 0.5695766569997431
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15356500300003972
-  wall_time_s: 1.0339041659999566
-  date: '2026-12-14T01:58:55Z'
+  build_time_s: 0.15020719200038002
+  wall_time_s: 1.0729326079999737
+  date: '2026-12-14T02:02:58Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139448900354459, -1.1287632930717282, 52.241253423625615, -8.325690370958572]

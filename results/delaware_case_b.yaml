@@ -38,14 +38,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 5
-    solve_time_s: 0.41395772800024133
+    solve_time_s: 0.38101807499970164
     start: harmonic balance + CVODES cycles, mesh adapted
     attempts: ['adapted: Solve_Succeeded (5 it)']
-    total_time_s: 0.7356153340006131
+    total_time_s: 0.7487091499997405
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1518654190003872
-  wall_time_s: 1.275566624000021
-  date: '2026-12-14T01:58:57Z'
+  build_time_s: 0.14450661599948944
+  wall_time_s: 1.2659668839996812
+  date: '2026-12-14T02:02:59Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041284646703824, -1.132922065725552, 92.38977286429407, -3.3351429905371637]

@@ -38,14 +38,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 20
-    solve_time_s: 1.7397448319998148
+    solve_time_s: 1.628163986999425
     start: harmonic balance + CVODES cycles, mesh uniform
     attempts: ['adapted: Maximum_Iterations_Exceeded (15 it)', 'uniform: Solve_Succeeded (5 it)']
-    total_time_s: 2.016350419000446
+    total_time_s: 1.9258578460003264
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14690492499994434
-  wall_time_s: 2.5337405899999794
-  date: '2026-12-14T01:59:00Z'
+  build_time_s: 0.1461166229992159
+  wall_time_s: 2.43993125399993
+  date: '2026-12-14T02:03:02Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355602, -1.1237656218480552, 52.13970712654464, 0.2260587636905569]

@@ -166,8 +166,8 @@ class OrbitSolver:
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h)]
                 stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False)
                 start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles, mesh {name}"
-            if seed is None or not stats.success:
-                stats = self._solve_nlp(p, h, self._interpolate(warm, h), self.quick_nlp)
+            if seed is None or not stats.success:      # quick budget only if a fallback follows
+                stats = self._solve_nlp(p, h, self._interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
                 start = "warm start"
             if not stats.success and seed is not None:
