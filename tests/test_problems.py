@@ -75,3 +75,18 @@ def test_result_document_has_every_metric(solved):
     assert len(samples["t"]) == spec.study.samples
     assert doc["problem"]["model"]["excitation"]["frequency_hz"] == spec.model.excitation.frequency_hz
     assert doc["provenance"]["mesh"]["intervals"] == spec.discretization.intervals
+
+
+@pytest.mark.parametrize("name", ["delaware_case_a", "delaware_case_b", "delaware_case_c"])
+def test_fine_mesh_initial_state_matches_cvodes_within_1e4(name):
+    """On a fine adapted mesh (2400 x 3) x(0) agrees with the CVODES steady state within 1e-4 (scaled)."""
+    spec = load_problem_file(next(p for p in PROBLEMS if p.stem == name))
+    spec = spec.with_updates("discretization.intervals", 2400)
+    solver = build_solver(spec)
+    p = configure.parameter_vector(spec)
+    result = solver.solve(p)
+    assert result.success, result.message
+    reference = reference_steady_state(solver, p, tol=1e-8, max_cycles=400)
+    assert reference.success, reference.message
+    assert np.max(np.abs(result.orbit.Z[:, 0] - reference.initial_state)) < 1e-4
+    assert result.periodicity_residual < 1e-4
