@@ -290,9 +290,9 @@ class OrbitSolver:
         z0 = Z[:, 0]
         initial_state = self.model.full_state(z0[:, None], self.model.outputs(z0, 0.0, p).full(), omega).ravel()
         try:
-            zf, monodromy = self.integrator.monodromy(z0, p)
+            zf, _ = self.integrator.cycle(z0, p)
             residual = float(np.linalg.norm(zf - z0))
-            multipliers = np.linalg.eigvals(monodromy)
+            multipliers = np.linalg.eigvals(self.integrator.monodromy(z0, p))
         except RuntimeError as err:
             residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
             info["verification_error"] = str(err)

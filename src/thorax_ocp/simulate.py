@@ -25,7 +25,10 @@ QUADRATURES = ("lift", "abs_drag", "aero_power", "damping_power", "input_power")
 class CycleIntegrator:
     """Cycle map, monodromy and dense cycle output of one model (CVODES, BDF)."""
 
-    def __init__(self, model: ThoraxModel, tol: float = 1e-10, max_steps: int = 200000):
+    def __init__(self, model: ThoraxModel, tol: float = 1e-10, max_steps: int = 200000,
+                 variational_tol: float | None = None):
+        """`tol`: CVODES rel/abs tolerance of the cycle map; `variational_tol`: of the
+        monodromy matrix (default max(100 tol, 1e-8): Floquet multipliers need less)."""
         self.model = model
         z = ca.SX.sym("z", model.nx)
         tau = ca.SX.sym("tau")
@@ -41,8 +44,9 @@ class CycleIntegrator:
         Phi = ca.SX.sym("Phi", model.nx, model.nx)
         variational = {"x": ca.vertcat(z, ca.vec(Phi)), "p": p, "t": tau,
                        "ode": ca.vertcat(ex["dz"], ca.vec(ca.mtimes(ca.jacobian(ex["dz"], z), Phi)))}
+        vtol = max(100 * tol, 1e-8) if variational_tol is None else variational_tol
         self._variational = ca.integrator("variational", "cvodes", variational, 0.0, TWO_PI,
-                                          {k: v for k, v in opts.items() if k != "quad_err_con"})
+                                          {"abstol": vtol, "reltol": vtol, "max_num_steps": max_steps})
         self._dae, self._opts = dae, opts
         self._dense: dict[int, ca.Function] = {}
 
@@ -52,12 +56,12 @@ class CycleIntegrator:
         means = np.asarray(out["qf"]).ravel()
         return np.asarray(out["xf"]).ravel(), dict(zip(QUADRATURES, means))
 
-    def monodromy(self, z0, p) -> tuple[np.ndarray, np.ndarray]:
-        """(z(2 pi), dz(2 pi)/dz(0)) from the variational equations."""
+    def monodromy(self, z0, p) -> np.ndarray:
+        """dz(2 pi)/dz(0), from the variational equations."""
         nx = self.model.nx
         x0 = np.concatenate([np.asarray(z0, dtype=float).ravel(), np.eye(nx).ravel(order="F")])
         xf = np.asarray(self._variational(x0=x0, p=p)["xf"]).ravel()
-        return xf[:nx], xf[nx:].reshape(nx, nx, order="F")
+        return xf[nx:].reshape(nx, nx, order="F")
 
     def dense(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Phases, states (nx x n) and outputs (ny x n) on a uniform grid over [0, 2 pi)."""
