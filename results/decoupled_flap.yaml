@@ -1,6 +1,6 @@
 format: thorax-ocp-result/1
 name: decoupled_flap
-status: {success: true, message: 'periodic orbit verified (residual 2.4e-08, stable)', code: verified,
+status: {success: true, message: 'periodic orbit verified (residual 2.7e-08, stable)', code: verified,
   stable: true}
 problem:
   format: thorax-ocp/1
@@ -39,14 +39,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.06902810900010081
+    solve_time_s: 0.07510071500018967
     start: harmonic balance, mesh uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.09540452500004903
+    total_time_s: 0.10199793599986151
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.07272837100026663
-  wall_time_s: 0.22595709699999134
-  date: '2026-12-14T02:02:56Z'
+  build_time_s: 0.10335232400029781
+  wall_time_s: 0.37363262200051395
+  date: '2026-12-14T02:14:42Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3549651287204931, -1.134464010288514, 97.81818241189805, 0.0]
@@ -65,10 +65,10 @@ orbit:
     flip_phase_deg: -0.034930641004564104
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.20007414547295838, 0.03544433949727705]
-    - [0.20007414547295838, -0.03544433949727705]
+    - [0.20007425600676754, 0.035444203527528084]
+    - [0.20007425600676754, -0.035444203527528084]
     stable: true
-    periodicity_residual: 2.4151877691866312e-08
+    periodicity_residual: 2.7218786449932038e-08
   verification: {status: verified, energy_balance_error: 9.840880273495688e-12}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,

@@ -38,14 +38,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 4
-    solve_time_s: 0.38320111600023665
+    solve_time_s: 0.3362408349994439
     start: harmonic balance + CVODES cycles, mesh adapted
     attempts: ['adapted: Solve_Succeeded (4 it)']
-    total_time_s: 0.5695766569997431
+    total_time_s: 0.5213030290005918
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15020719200038002
-  wall_time_s: 1.0729326079999737
-  date: '2026-12-14T02:02:58Z'
+  build_time_s: 0.14891443500073365
+  wall_time_s: 0.9021559129996604
+  date: '2026-12-14T02:14:43Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139448900354459, -1.1287632930717282, 52.241253423625615, -8.325690370958572]
@@ -64,12 +64,12 @@ orbit:
     flip_phase_deg: -18.499339046478923
     flip_duration: 0.1545
     floquet_multipliers:
-    - [0.06013429024286379, 0.1321562471771061]
-    - [0.06013429024286379, -0.1321562471771061]
-    - [0.01118397524747172, 0.0]
-    - [8.485316339206166e-08, 0.0]
+    - [0.060184572650419044, 0.13215972561577488]
+    - [0.060184572650419044, -0.13215972561577488]
+    - [0.011210559003957331, 0.0]
+    - [8.465767405588584e-08, 0.0]
     stable: true
-    periodicity_residual: 0.005762135861107592
+    periodicity_residual: 0.005762103771654306
   verification: {status: verified, energy_balance_error: 0.00012548030067377909}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,

@@ -38,14 +38,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 5
-    solve_time_s: 0.38101807499970164
+    solve_time_s: 0.3783679520001897
     start: harmonic balance + CVODES cycles, mesh adapted
     attempts: ['adapted: Solve_Succeeded (5 it)']
-    total_time_s: 0.7487091499997405
+    total_time_s: 0.7102042209999126
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14450661599948944
-  wall_time_s: 1.2659668839996812
-  date: '2026-12-14T02:02:59Z'
+  build_time_s: 0.1454674859996885
+  wall_time_s: 1.1697712320001301
+  date: '2026-12-14T02:14:44Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041284646703824, -1.132922065725552, 92.38977286429407, -3.3351429905371637]
@@ -64,12 +64,12 @@ orbit:
     flip_phase_deg: -18.667017604727558
     flip_duration: 0.13275
     floquet_multipliers:
-    - [0.21352258874121305, 0.038613236702103364]
-    - [0.21352258874121305, -0.038613236702103364]
-    - [7.211260354308148e-05, 0.0]
-    - [2.4946513063901643e-08, 0.0]
+    - [0.21355371570896453, 0.03853414233739137]
+    - [0.21355371570896453, -0.03853414233739137]
+    - [7.213785922906667e-05, 0.0]
+    - [2.494017721339922e-08, 0.0]
     stable: true
-    periodicity_residual: 0.008274820715014994
+    periodicity_residual: 0.008274619105158311
   verification: {status: verified, energy_balance_error: -5.598547879952339e-06}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,

@@ -38,14 +38,14 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 20
-    solve_time_s: 1.628163986999425
+    solve_time_s: 1.5717089440004202
     start: harmonic balance + CVODES cycles, mesh uniform
     attempts: ['adapted: Maximum_Iterations_Exceeded (15 it)', 'uniform: Solve_Succeeded (5 it)']
-    total_time_s: 1.9258578460003264
+    total_time_s: 1.838788881000255
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1461166229992159
-  wall_time_s: 2.43993125399993
-  date: '2026-12-14T02:03:02Z'
+  build_time_s: 0.15228093699988676
+  wall_time_s: 2.2870332869997583
+  date: '2026-12-14T02:14:47Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355602, -1.1237656218480552, 52.13970712654464, 0.2260587636905569]
@@ -64,12 +64,12 @@ orbit:
     flip_phase_deg: -31.157709961284723
     flip_duration: 0.15600000000000003
     floquet_multipliers:
-    - [0.058567174164430795, 0.12248110838122873]
-    - [0.058567174164430795, -0.12248110838122873]
-    - [0.038393240991893555, 0.0]
-    - [9.915550650809015e-08, 0.0]
+    - [0.058597215531270654, 0.12248806036889716]
+    - [0.058597215531270654, -0.12248806036889716]
+    - [0.03844677832231409, 0.0]
+    - [9.901622810781467e-08, 0.0]
     stable: true
-    periodicity_residual: 0.002488308881355669
+    periodicity_residual: 0.00248829818632533
   verification: {status: verified, energy_balance_error: 0.0005655566136245597}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,
