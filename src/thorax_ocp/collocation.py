@@ -137,7 +137,7 @@ class Transcription:
         y = model.outputs.map(d)(Zk[:, 1:], tau_k, Pk)
         interval = ca.Function("interval", [Zk, z_next, hk, tk, pk],
                                [ca.mtimes(Zk, ca.DM(C[:, 1:])) - hk * dz,
-                                z_next - ca.mtimes(Zk, ca.DM(D)), y, tau_k])
+                                z_next - ca.mtimes(Zk, ca.DM(D)), y, tau_k], {"cse": True})
         starts = ca.vertcat(0, ca.cumsum(self.h)[:-1])
         next_cols = [((k + 1) % N) * (d + 1) for k in range(N)]
         coll, cont, self.outputs, self.tau = interval.map(N)(
