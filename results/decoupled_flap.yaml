@@ -39,14 +39,15 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.07510071500018967
-    start: harmonic balance, mesh uniform
+    solve_time_s: 0.039894072000606684
+    start: harmonic balance
+    mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.10199793599986151
+    total_time_s: 0.06639806200018938
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10335232400029781
-  wall_time_s: 0.37363262200051395
-  date: '2026-12-14T02:14:42Z'
+  build_time_s: 0.0854011419996823
+  wall_time_s: 0.18321281899989117
+  date: '2026-12-14T02:22:27Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3549651287204931, -1.134464010288514, 97.81818241189805, 0.0]

@@ -38,14 +38,15 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 4
-    solve_time_s: 0.3362408349994439
-    start: harmonic balance + CVODES cycles, mesh adapted
+    solve_time_s: 0.21161967600073694
+    start: harmonic balance + CVODES cycles
+    mesh: adapted
     attempts: ['adapted: Solve_Succeeded (4 it)']
-    total_time_s: 0.5213030290005918
+    total_time_s: 0.40408746899993275
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14891443500073365
-  wall_time_s: 0.9021559129996604
-  date: '2026-12-14T02:14:43Z'
+  build_time_s: 0.1355072320002364
+  wall_time_s: 0.7926537970006393
+  date: '2026-12-14T02:22:28Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139448900354459, -1.1287632930717282, 52.241253423625615, -8.325690370958572]

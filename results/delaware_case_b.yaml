@@ -38,14 +38,15 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 5
-    solve_time_s: 0.3783679520001897
-    start: harmonic balance + CVODES cycles, mesh adapted
+    solve_time_s: 0.2115929760002473
+    start: harmonic balance + CVODES cycles
+    mesh: adapted
     attempts: ['adapted: Solve_Succeeded (5 it)']
-    total_time_s: 0.7102042209999126
+    total_time_s: 0.5788592369999606
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1454674859996885
-  wall_time_s: 1.1697712320001301
-  date: '2026-12-14T02:14:44Z'
+  build_time_s: 0.13053497500004596
+  wall_time_s: 1.0175287470001422
+  date: '2026-12-14T02:22:29Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041284646703824, -1.132922065725552, 92.38977286429407, -3.3351429905371637]

@@ -38,14 +38,15 @@ provenance:
     nlp: ipopt
     ipopt_status: Solve_Succeeded
     iterations: 20
-    solve_time_s: 1.5717089440004202
-    start: harmonic balance + CVODES cycles, mesh uniform
+    solve_time_s: 1.0703733960008321
+    start: harmonic balance + CVODES cycles
+    mesh: uniform
     attempts: ['adapted: Maximum_Iterations_Exceeded (15 it)', 'uniform: Solve_Succeeded (5 it)']
-    total_time_s: 1.838788881000255
+    total_time_s: 1.3542636009997295
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15228093699988676
-  wall_time_s: 2.2870332869997583
-  date: '2026-12-14T02:14:47Z'
+  build_time_s: 0.12943570300012652
+  wall_time_s: 1.8949620290004532
+  date: '2026-12-14T02:22:31Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355602, -1.1237656218480552, 52.13970712654464, 0.2260587636905569]

@@ -155,6 +155,16 @@ class ThoraxModel:
                                    ["z", "tau", "p"], ["y"])
         self.derived = ca.Function("derived", [p], [ca.vertcat(*[derived_quantities(structure, p)[k]
                                                                  for k in DERIVED_NAMES])])
+        self._maps: dict[tuple[str, int], ca.Function] = {}
+
+    def along(self, name: str, z: np.ndarray, phases: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """`rhs` or `outputs` evaluated numerically at n samples (z: nx x n); mapped functions are cached."""
+        n = np.size(phases)
+        key = (name, n)
+        if key not in self._maps:
+            self._maps[key] = getattr(self, name).map(n)
+        p = np.asarray(p, dtype=float).ravel()
+        return np.asarray(self._maps[key](z, np.reshape(phases, (1, n)), np.tile(p[:, None], (1, n))))
 
     # ------------------------------------------------------------------
     def expressions(self, z, tau, p) -> dict[str, object]:

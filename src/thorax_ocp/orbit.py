@@ -59,8 +59,7 @@ def adapted_widths(model: ThoraxModel, seed, p: np.ndarray, intervals: int) -> n
     the free flight (dz4/dtau is O(100) in contact, O(1) in flight).
     """
     phases, zs = seed
-    n = phases.size
-    dz = np.asarray(model.rhs.map(n)(zs, phases[None, :], np.tile(p[:, None], (1, n))))
+    dz = model.along("rhs", zs, phases, p)
     monitor = 1 + np.abs(dz[-1]) / MONITOR_SCALE
     k = MONITOR_SMOOTHING
     monitor = np.convolve(np.concatenate([monitor[-k:], monitor, monitor[:k]]), np.ones(2 * k + 1) / (2 * k + 1),
@@ -136,8 +135,6 @@ class OrbitSolver:
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self._seed_integrator = CycleIntegrator(self.model, tol=SEED_TOLERANCE)
-        self._decoupled = (self.model if structure.kind == "decoupled"
-                           else ThoraxModel(ModelStructure(**{**structure.__dict__, "kind": "decoupled"})))
         self.build_time = time.perf_counter() - build_start
 
     # ------------------------------------------------------------------
@@ -156,23 +153,23 @@ class OrbitSolver:
         attempts: list[tuple[str, SolveStats]] = []
         if warm is not None:
             h = warm.widths if widths is None else np.asarray(widths, dtype=float)
-            seed = None
+            name, seed = "warm mesh", None
             if self.structure.kind == "full":
                 # the stiff lock: a seed re-simulated from the previous x(0) places the contact
                 # events where they now are, which the previous orbit does not
                 seed = self._simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES)
             if seed is not None:
+                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
                 meshes = [("warm mesh", h)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h)]
                 stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False)
-                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles, mesh {name}"
             if seed is None or not stats.success:      # quick budget only if a fallback follows
                 stats = self._solve_nlp(p, h, self._interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
                 start = "warm start"
             if not stats.success and seed is not None:
                 stats, h, name = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
-                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles, mesh {name}"
+                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
         else:
             seed, start = self._seed(p)
             if widths is not None:
@@ -182,9 +179,8 @@ class OrbitSolver:
                 if self.structure.kind == "full":
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
             stats, h, name = self._solve_on_meshes(p, seed, variants, attempts)
-            start += f", mesh {name}"
         info = {"ipopt_status": stats.status, "iterations": sum(a.iterations for _, a in attempts),
-                "solve_time_s": sum(a.time_s for _, a in attempts), "start": start,
+                "solve_time_s": sum(a.time_s for _, a in attempts), "start": start, "mesh": name,
                 "attempts": [f"{name}: {a.status} ({a.iterations} it)" for name, a in attempts],
                 "total_time_s": time.perf_counter() - t0}
         return self._result(p, h, stats, info)
@@ -230,7 +226,7 @@ class OrbitSolver:
     def _seed(self, p) -> tuple[tuple[np.ndarray, np.ndarray], str]:
         """A seed cycle (phases, scaled states) from the problem alone (module docstring)."""
         phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
-        theta, dtheta = harmonic_balance(self._decoupled, p)
+        theta, dtheta = harmonic_balance(self.model, p)
         flap = np.real(theta * np.exp(1j * phases)), np.real(dtheta * np.exp(1j * phases))
         if self.structure.kind == "decoupled":
             return (phases, np.vstack(flap)), "harmonic balance"
@@ -324,8 +320,7 @@ class OrbitSolver:
         """Unscaled full state (4 x n) and outputs (ny x n) of an orbit at the given phases."""
         E = self.mesh.interpolation_matrix(orbit.widths, phases)
         z = orbit.Z @ E
-        n = phases.size
-        y = np.asarray(self.model.outputs.map(n)(z, phases[None, :], np.tile(orbit.p[:, None], (1, n))))
+        y = self.model.along("outputs", z, phases, orbit.p)
         omega = float(PARAM_LAYOUT.unpack(orbit.p)["omega_e"])
         return self.model.full_state(z, y, omega), y
 
@@ -339,7 +334,7 @@ class OrbitSolver:
                 "theta_e": y[OUTPUT_NAMES.index("theta_e")]}
 
 
-def harmonic_balance(decoupled: ThoraxModel, p: np.ndarray, iterations: int = 200) -> tuple[complex, complex]:
+def harmonic_balance(model: ThoraxModel, p: np.ndarray, iterations: int = 200) -> tuple[complex, complex]:
     """Complex amplitudes of theta_f and dtheta_f/omega_e of the decoupled model, eq. (4).
 
     One-harmonic balance theta_f = Re(A e^{i tau}) with the equivalent linear
@@ -347,7 +342,7 @@ def harmonic_balance(decoupled: ThoraxModel, p: np.ndarray, iterations: int = 20
     solved by damped fixed-point iteration from the undamped linear response.
     """
     q = PARAM_LAYOUT.unpack(p)
-    d = decoupled.derived_values(p)
+    d = model.derived_values(p)          # J and C_a of eq. (4), for either model kind
     omega, theta_e = float(q["omega_e"]), float(q["Theta_e"])
     J, C_a = d["J_flap"], d["C_a"]
     A = complex(theta_e)

@@ -71,7 +71,7 @@ class CycleIntegrator:
         phases = np.linspace(0.0, TWO_PI, samples + 1)[:-1]
         zs = np.asarray(self._dense[samples](x0=z0, p=p)["xf"])
         zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), zs[:, :-1]])
-        ys = np.asarray(self.model.outputs.map(samples)(zs, phases[None, :], ca.repmat(ca.DM(p), 1, samples)))
+        ys = self.model.along("outputs", zs, phases, p)
         return phases, zs, ys
 
 

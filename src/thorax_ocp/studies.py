@@ -65,7 +65,7 @@ def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> di
         "numpy": np.__version__,
         "python": platform.python_version(),
         "mesh": {"intervals": solver.mesh.intervals, "degree": solver.mesh.degree,
-                 "scheme": solver.mesh.scheme, "widths": result.solver["start"].rsplit("mesh ", 1)[-1],
+                 "scheme": solver.mesh.scheme, "widths": result.solver["mesh"],
                  "smallest_interval": float(result.orbit.widths.min()),
                  "largest_interval": float(result.orbit.widths.max())},
         "solver": {"nlp": "ipopt", **result.solver},
