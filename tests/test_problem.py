@@ -209,9 +209,9 @@ def test_bad_elliptic_chord():
 
 
 def test_study_kind_not_available():
-    err = errors_of(edited(lambda d: d.update(study={"kind": "sweep"})))
-    assert str(err) == ("study.kind: got 'sweep'; expected one of: orbit "
-                        "(sweep and codesign are not available in this version)")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "codesign"})))
+    assert str(err) == ("study.kind: got 'codesign'; expected one of: orbit, sweep "
+                        "(codesign is not available in this version)")
     err = errors_of(edited(lambda d: d.update(study={"kind": "orbit", "samples": 5})))
     assert_issue(err, "study.samples", "got 5", "an integer >= 11")
 
@@ -369,3 +369,22 @@ def test_to_builtin_and_dump_yaml(tmp_path):
     assert list(back) == ["m", "arr", "spec"]  # order kept
     with pytest.raises(TypeError):
         to_builtin(object())
+
+
+def test_sweep_study_defaults_and_errors():
+    spec = parse_problem(edited(lambda d: d.update(study={"kind": "sweep", "start": 5, "stop": 15})))
+    assert spec.study.parameter == "frequency_hz" and spec.study.verify == "all"
+    spec = parse_problem(edited(lambda d: d.update(study={"kind": "sweep", "start": 0.01, "stop": 0.001,
+                                                          "parameter": "model.flap_spring.K2"})))
+    assert spec.study.parameter == "model.flap_spring.K2"
+    err = errors_of(edited(lambda d: d.update(study={"kind": "sweep", "start": 5, "stop": 5})))
+    assert_issue(err, "study.stop", "got 5", "different from start")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "sweep", "start": 5, "stop": 9,
+                                                     "parameter": "model.flap_spring.K9"})))
+    assert_issue(err, "study.parameter", "got 'model.flap_spring.K9'", "model.flap_spring.K2")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "sweep", "start": 5, "stop": 9, "step": 2})))
+    assert_issue(err, "study.step", "got 2", "between min_step")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "sweep", "stop": 9})))
+    assert_issue(err, "study.start", "nothing", "a number")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "sweep", "start": 5, "stop": 9, "verify": "x"})))
+    assert_issue(err, "study.verify", "got 'x'", "all")

@@ -1,4 +1,5 @@
-"""Every shipped problem file is validated, solved, and checked against CVODES.
+"""Every shipped orbit problem file is validated, solved, and checked against CVODES
+(the sweep problems: tests/test_sweep.py).
 
 The reference is CVODES time-marching from rest to the periodic steady state
 (cycle-map change < 1e-8), with cycle means integrated as CVODES quadratures:
@@ -14,12 +15,12 @@ from thorax_ocp.metrics import shape_metrics
 from thorax_ocp.orbit import reference_steady_state
 from thorax_ocp.studies import build_solver, run_problem
 
-from conftest import PROBLEMS
+from conftest import ORBIT_PROBLEMS, PROBLEMS
 
 DEG = np.pi / 180
 
 
-@pytest.fixture(scope="module", params=PROBLEMS, ids=lambda p: p.stem)
+@pytest.fixture(scope="module", params=ORBIT_PROBLEMS, ids=lambda p: p.stem)
 def solved(request):
     spec = load_problem_file(request.param)
     outcome = run_problem(spec)

@@ -1,4 +1,4 @@
-"""Command line `thorax-ocp` (FORMATS.md): solve, validate, schema.
+"""Command line `thorax-ocp` (FORMATS.md): solve, validate, schema, compare.
 
 Exit status: 0 success; 1 the study ran but did not succeed (the result file
 says why); 2 invalid input (the message names the key path, the value given
@@ -11,8 +11,9 @@ import sys
 from pathlib import Path
 
 import click
+import yaml
 
-from .io import atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file
+from .io import atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file, load_yaml_file
 from .problem import ProblemError, problem_json_schema
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
@@ -62,16 +63,22 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
                    f"({spec.model.type} model, {spec.model.excitation.frequency_hz:g} Hz, "
                    f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
                    err=True)
-        outcome = run_problem(spec)
+        with _progress_bar(spec) as progress:
+            outcome = run_problem(spec, progress)
         out = Path(out_dir)
         result_path = out / f"{spec.name}.yaml"
         atomic_write_text(result_path, dump_yaml(outcome.document))
-        if plot and outcome.plot_samples:
+        if plot and outcome.sweep is not None and outcome.sweep.points:
+            from .plots import frequency_response
+            atomic_write_bytes(out / f"{spec.name}.png", frequency_response([outcome.document], spec.name))
+        elif plot and outcome.plot_samples:
             from .plots import time_history
             atomic_write_bytes(out / f"{spec.name}.png", time_history(outcome.plot_samples, spec.name))
         click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: "
                    f"{outcome.document['status']['message']}")
-        if outcome.orbit is not None:
+        if "sweep" in outcome.document:
+            _echo_sweep(outcome.document["sweep"])
+        elif outcome.orbit is not None:
             m = outcome.document["orbit"]["metrics"]
             mu = max(abs(complex(*z)) for z in m["floquet_multipliers"])
             click.echo(f"  stroke amplitude {m['stroke_amplitude_deg']:.2f} deg, mean lift {m['mean_lift_gf']:.3f} gf, "
@@ -81,6 +88,71 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         click.echo(f"  wrote {result_path}")
         failed += not outcome.success
     sys.exit(EXIT_FAILED if failed else EXIT_OK)
+
+
+class _progress_bar:
+    """tqdm bars for the phases of a sweep (continuation, verification); nothing for an orbit."""
+
+    def __init__(self, spec):
+        self.enabled = spec.study.kind == "sweep"
+        self.bars: dict = {}
+
+    def __enter__(self):
+        return self if self.enabled else None
+
+    def __call__(self, phase: str, done: float, total: float) -> None:
+        from tqdm import tqdm
+        if phase not in self.bars:
+            for bar in self.bars.values():
+                bar.close()
+            unit = "points" if phase == "verification" else "of range"
+            self.bars[phase] = tqdm(total=total, desc=phase, unit=unit, file=sys.stderr, leave=False,
+                                    bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.4g}/{total:.4g} [{elapsed}]")
+        bar = self.bars[phase]
+        bar.n = done
+        bar.refresh()
+
+    def __exit__(self, *exc):
+        for bar in self.bars.values():
+            bar.close()
+        return False
+
+
+def _echo_sweep(sweep: dict) -> None:
+    for sp in sweep["special_points"]:
+        click.echo(f"  {sp['kind']} at {sp['parameter']:.5g}: stroke amplitude {sp['stroke_amplitude_deg']:.2f} deg, "
+                   f"mean lift {sp['mean_lift_gf']:.3f} gf")
+    for name, peak in sweep["peaks"].items():
+        value = peak.get("value_deg", peak.get("value_gf"))
+        unit = "deg" if "value_deg" in peak else "gf"
+        click.echo(f"  peak {name.replace('_', ' ')} {value:.3f} {unit} at {peak['parameter']:.5g}")
+    for jump in sweep["jumps"]:
+        click.echo(f"  jump {jump['direction']} at {jump['parameter']:.5g} when sweeping "
+                   f"{'up' if jump['sweep'] == 'increasing' else 'down'} "
+                   f"({jump['from_stroke_amplitude_deg']:.1f} -> {jump['to_stroke_amplitude_deg']:.1f} deg)")
+
+
+@main.command()
+@click.argument("results", nargs=-1, required=True, type=click.Path(exists=True, dir_okay=False))
+@click.option("--out", "out_path", required=True, type=click.Path(dir_okay=False),
+              help="PNG file of the figure.")
+@click.option("--title", default="", help="Figure title.")
+def compare(results: tuple[str, ...], out_path: str, title: str) -> None:
+    """Overlay the frequency responses of sweep RESULTS files (Fig. 12 style) in one figure."""
+    documents = []
+    for path in results:
+        try:
+            doc = load_yaml_file(path)
+        except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
+            doc = err
+        if not isinstance(doc, dict) or "sweep" not in doc or "orbits" not in doc:
+            click.echo(f"{path}: not a sweep result file (no `sweep` and `orbits`); run "
+                       "`thorax-ocp solve` on a problem with study kind sweep first", err=True)
+            sys.exit(EXIT_INVALID)
+        documents.append(doc)
+    from .plots import frequency_response
+    atomic_write_bytes(Path(out_path), frequency_response(documents, title))
+    click.echo(f"wrote {out_path}")
 
 
 @main.command()

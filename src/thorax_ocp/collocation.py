@@ -104,6 +104,23 @@ class Mesh:
         return E
 
 
+def interval_symbols(model: ThoraxModel, mesh: Mesh):
+    """The collocation equations of one interval, as SX.
+
+    Returns the symbols (Zk: nx x (d+1) node states, hk: width, tk: start
+    phase, pk: model parameters), the collocation phases tau_k (1 x d) and the
+    collocation residual Zk C - hk rhs(Zk, tau_k, pk) (nx x d).
+    """
+    nx, d = model.nx, mesh.degree
+    C, _, _ = mesh.coefficients
+    Zk = ca.SX.sym("Zk", nx, d + 1)
+    hk, tk = ca.SX.sym("hk"), ca.SX.sym("tk")
+    pk = ca.SX.sym("pk", PARAM_LAYOUT.size)
+    tau_k = (tk + hk * ca.DM(mesh.roots[1:])).T
+    dz = model.rhs.map(d)(Zk[:, 1:], tau_k, ca.repmat(pk, 1, d))
+    return Zk, hk, tk, pk, tau_k, ca.mtimes(Zk, ca.DM(C[:, 1:])) - hk * dz
+
+
 class Transcription:
     """Collocation equations and cycle means of one model on one mesh.
 
@@ -123,21 +140,15 @@ class Transcription:
         self.layout = Layout.of(Z=(nx, mesh.nodes))
         self.w, blocks = self.layout.symbols(prefix + "w", kind=ca.MX)
         Z = self.Z = blocks["Z"]
-        C, D, _ = mesh.coefficients
 
         # one interval as an SX function, mapped over the mesh in an MX graph:
         # fast to build, and its derivatives are maps of the interval's own
-        Zk = ca.SX.sym("Zk", nx, d + 1)
+        Zk, hk, tk, pk, tau_k, coll = interval_symbols(model, mesh)
         z_next = ca.SX.sym("z_next", nx)
-        hk, tk = ca.SX.sym("hk"), ca.SX.sym("tk")
-        pk = ca.SX.sym("pk", PARAM_LAYOUT.size)
-        tau_k = (tk + hk * ca.DM(mesh.roots[1:])).T
-        Pk = ca.repmat(pk, 1, d)
-        dz = model.rhs.map(d)(Zk[:, 1:], tau_k, Pk)
-        y = model.outputs.map(d)(Zk[:, 1:], tau_k, Pk)
+        _, D, _ = mesh.coefficients
+        y = model.outputs.map(d)(Zk[:, 1:], tau_k, ca.repmat(pk, 1, d))
         interval = ca.Function("interval", [Zk, z_next, hk, tk, pk],
-                               [ca.mtimes(Zk, ca.DM(C[:, 1:])) - hk * dz,
-                                z_next - ca.mtimes(Zk, ca.DM(D)), y, tau_k], {"cse": True})
+                               [coll, z_next - ca.mtimes(Zk, ca.DM(D)), y, tau_k], {"cse": True})
         starts = ca.vertcat(0, ca.cumsum(self.h)[:-1])
         next_cols = [((k + 1) % N) * (d + 1) for k in range(N)]
         coll, cont, self.outputs, self.tau = interval.map(N)(

@@ -1,8 +1,8 @@
 """From a validated problem to the numerical objects: model structure, parameter vector, mesh.
 
 Maps the FORMATS.md problem keys onto `model.PARAMETERS` (SI, radians), and
-names every scalar model parameter by its problem key path, so that studies
-can address a parameter as `model.flap_spring.K2` (continuation, co-design).
+resolves the problem key paths of scalar parameters (`problem.KEY_PATHS`, e.g.
+`model.flap_spring.K2`) for the studies that vary one (continuation, co-design).
 """
 from __future__ import annotations
 
@@ -10,35 +10,9 @@ import numpy as np
 
 from .collocation import Mesh
 from .model import PARAM_LAYOUT, ModelStructure
-from .problem import EllipticChord, ProblemSpec, TableChord
+from .problem import FREQUENCY_KEY, KEY_PATHS, EllipticChord, ProblemSpec, TableChord  # noqa: F401 (KEY_PATHS re-exported)
 
 DEG = np.pi / 180
-
-#: problem key path -> (model parameter, factor from file units to SI/rad)
-KEY_PATHS: dict[str, tuple[str, float]] = {
-    "model.air_density": ("rho", 1.0),
-    "model.wing.span": ("span", 1.0),
-    "model.wing.inertia.Jx": ("Jx", 1.0),
-    "model.wing.inertia.Jy": ("Jy", 1.0),
-    "model.wing.inertia.Jz": ("Jz", 1.0),
-    "model.wing.inertia.Jyz": ("Jyz", 1.0),
-    "model.wing.pterostigma.mass": ("m_pt", 1.0),
-    "model.wing.pterostigma.span_position": ("r_pt", 1.0),
-    "model.wing.pterostigma.chord_position": ("zeta_pt", 1.0),
-    "model.flap_spring.K1": ("K_f1", 1.0),
-    "model.flap_spring.K2": ("K_f2", 1.0),
-    "model.rotation_spring.K1": ("K_r1", 1.0),
-    "model.rotation_spring.K2": ("K_r2", 1.0),
-    "model.rotation_spring.K3": ("K_r3", 1.0),
-    "model.rotation_spring.damping": ("mu_r", 1.0),
-    "model.alpha_star_deg": ("alpha_star", DEG),
-    "model.aero.velocity_point": ("v_point", 1.0),
-    "model.aero.pressure_center": ("p_cp", 1.0),
-    "model.excitation.amplitude_deg": ("Theta_e", DEG),
-    "model.excitation.frequency_hz": ("omega_e", 2 * np.pi),
-    "model.smoothing.eps_angle": ("eps_theta", 1.0),
-    "model.smoothing.eps_velocity": ("eps_V", 1.0),
-}
 
 
 def model_structure(spec: ProblemSpec) -> ModelStructure:
@@ -85,3 +59,9 @@ def parameter_vector(spec: ProblemSpec) -> np.ndarray:
 def mesh(spec: ProblemSpec) -> Mesh:
     d = spec.discretization
     return Mesh(intervals=d.intervals, degree=d.degree, scheme=d.scheme)
+
+
+def key_path_parameter(path: str) -> tuple[str, float]:
+    """(model parameter name, factor from file units to SI/rad) of a key path, or of
+    the alias `frequency_hz` (= model.excitation.frequency_hz)."""
+    return KEY_PATHS[FREQUENCY_KEY if path == "frequency_hz" else path]

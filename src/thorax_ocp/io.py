@@ -98,7 +98,7 @@ def load_problem_file(path: str | os.PathLike) -> ProblemSpec:
 def load_yaml_file(path: str | os.PathLike) -> Any:
     """Read a YAML file (e.g. a result file) with ``yaml.safe_load``."""
     with open(path, encoding="utf-8") as f:
-        return yaml.safe_load(f)
+        return yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 # ---------------------------------------------------------------------------

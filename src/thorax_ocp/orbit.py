@@ -100,7 +100,7 @@ class OrbitResult:
     """Outcome of one orbit solve; a failure is a result with `success=False`."""
 
     success: bool
-    status: str                 # verified | not_converged | not_periodic | verification_failed
+    status: str                 # verified | not_converged | not_periodic | verification_failed | unverified
     message: str
     frequency_hz: float
     initial_state: np.ndarray   # x(0) = (theta_f, theta_r, dtheta_f, dtheta_r), rad and rad/s
@@ -263,13 +263,26 @@ class OrbitSolver:
 
     # ------------------------------------------------------------------
     def _result(self, p, h, stats: SolveStats, info: dict) -> OrbitResult:
+        Z = self.transcription.layout.unpack(stats.x)["Z"]
+        solver_message = f"{stats.message} after {stats.iterations} iterations ({info['start']})"
+        return self.result_of(Orbit(Z, h, p), info, converged=stats.success, solver_message=solver_message)
+
+    def result_of(self, orbit: Orbit, info: dict, converged: bool = True, solver_message: str = "",
+                  multipliers: np.ndarray | None = None) -> OrbitResult:
+        """Metrics and verification of a collocated orbit (MODEL.md §6).
+
+        With `multipliers` (e.g. of the collocation monodromy) the CVODES
+        verification is skipped: the result has status `unverified`, no
+        periodicity residual, and stability from the given multipliers.
+        """
+        info = dict(info)
+        Z, p = orbit.Z, orbit.p
         q = PARAM_LAYOUT.unpack(p)
         omega = float(q["omega_e"])
         frequency = float(f"{omega / TWO_PI:.12g}")      # Hz, free of the 2 pi round trip
-        Z = self.transcription.layout.unpack(stats.x)["Z"]
-        orbit = Orbit(Z, h, p)
-        P = self.nlp_parameters.pack({"p": p, "h": h})
-        y_nodes, weights = (np.asarray(v) for v in self._node_outputs(stats.x, P))
+        P = self.nlp_parameters.pack({"p": p, "h": orbit.widths})
+        y_nodes, weights = (np.asarray(v) for v in self._node_outputs(
+            self.transcription.layout.pack({"Z": Z}), P))
         weights = weights.ravel()
         means = {name: float(y_nodes[OUTPUT_NAMES.index(name)] @ weights)
                  for name in ("lift", "aero_power", "damping_power", "input_power")}
@@ -285,6 +298,13 @@ class OrbitSolver:
 
         z0 = Z[:, 0]
         initial_state = self.model.full_state(z0[:, None], self.model.outputs(z0, 0.0, p).full(), omega).ravel()
+        tol = self.verification
+        if multipliers is not None:
+            stable = bool(np.all(np.abs(multipliers) < 1))
+            return OrbitResult(converged, "unverified" if converged else "not_converged",
+                               "not verified by CVODES (collocation multipliers)" if converged else solver_message,
+                               frequency, initial_state, metrics, np.asarray(multipliers), stable, float("nan"),
+                               float(energy), orbit, info)
         try:
             zf, _ = self.integrator.cycle(z0, p)
             residual = float(np.linalg.norm(zf - z0))
@@ -293,12 +313,10 @@ class OrbitSolver:
             residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
             info["verification_error"] = str(err)
         stable = bool(np.all(np.abs(multipliers) < 1))
-        tol = self.verification
-        if not stats.success:
+        if not converged:
             status, success = "not_converged", False
-            message = (f"{stats.message} after {stats.iterations} iterations ({info['start']}); "
-                       "try a finer mesh (discretization.intervals), or solve a nearby problem and "
-                       "continue from it")
+            message = (f"{solver_message}; try a finer mesh (discretization.intervals), or solve a nearby "
+                       "problem and continue from it")
         elif not np.isfinite(residual):
             status, success = "verification_failed", False
             message = f"CVODES could not re-integrate the orbit: {info.get('verification_error')}"

@@ -1,8 +1,12 @@
 """Figures in the paper's style.
 
-`time_history` draws one steady-state cycle like the paper's Fig. 2: flap
-angle theta_f, rotation theta_r and excitation theta_e (deg) against t/T,
-with the lift below.
+- `time_history` draws one steady-state cycle like the paper's Fig. 2: flap
+  angle theta_f, rotation theta_r and excitation theta_e (deg) against t/T,
+  with the lift below.
+- `frequency_response` draws sweeps like the paper's Fig. 12: stroke
+  amplitude, mean lift and aero power against the swept parameter, solid
+  where the orbit is stable and dashed where it is not, special points marked;
+  several result documents overlay in one figure.
 """
 from __future__ import annotations
 
@@ -40,6 +44,58 @@ def time_history(samples: dict, title: str = "") -> bytes:
     ax_l.set_xlabel("t / T")
     ax_l.set_xlim(0, 1)
     ax_l.grid(alpha=0.3)
+    return _png(fig)
+
+
+#: rows of the frequency-response figure: (metric key of a result file, axis label)
+RESPONSE_ROWS = (("stroke_amplitude_deg", r"$\Theta_f$ (deg)"), ("mean_lift_gf", r"$\bar L$ (gf)"),
+                 ("aero_power_W", r"$\bar P_a$ (W)"))
+SPECIAL_MARKERS = {"fold": ("o", "fold"), "period_doubling": ("s", "period doubling"),
+                   "neimark_sacker": ("D", "Neimark-Sacker"), "branch_point": ("^", "branch point")}
+
+
+def _runs(values: np.ndarray) -> list[slice]:
+    """Maximal runs of equal values, each extended by one point so that the segments join."""
+    edges = [0] + [i for i in range(1, values.size) if values[i] != values[i - 1]] + [values.size]
+    return [slice(a, min(b + 1, values.size)) for a, b in zip(edges[:-1], edges[1:])]
+
+
+def frequency_response(documents: list[dict], title: str = "") -> bytes:
+    """PNG bytes of a Fig. 12-style response of one or more sweep result documents."""
+    fig, axes = plt.subplots(len(RESPONSE_ROWS), 1, figsize=(7.0, 8.0), sharex=True)
+    seen_kinds = set()
+    for n, doc in enumerate(documents):
+        color = f"C{n}"
+        orbits = doc["orbits"]
+        x = np.array([o["parameter"] for o in orbits])
+        stable = np.array([bool(o["stable"]) for o in orbits])
+        for ax, (key, label) in zip(axes, RESPONSE_ROWS):
+            y = np.array([o["metrics"][key] for o in orbits])
+            for k, run in enumerate(_runs(stable)):
+                ax.plot(x[run], y[run], color=color, lw=1.8, ls="-" if stable[run.start] else "--",
+                        label=doc["name"] if k == 0 and ax is axes[0] else None)
+            for sp in doc["sweep"]["special_points"]:
+                marker, _ = SPECIAL_MARKERS[sp["kind"]]
+                value = {"stroke_amplitude_deg": sp["stroke_amplitude_deg"], "mean_lift_gf": sp["mean_lift_gf"],
+                         "aero_power_W": sp["aero_power_W"]}[key]
+                ax.plot(sp["parameter"], value, marker, color=color, mfc="white", mew=1.5, ms=6)
+                seen_kinds.add(sp["kind"])
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+    parameter = documents[0]["sweep"]["parameter"] if documents else ""
+    axes[-1].set_xlabel("drive frequency (Hz)" if parameter == "frequency_hz" else parameter)
+    handles = [plt.Line2D([], [], color="0.3", ls="-", label="stable"),
+               plt.Line2D([], [], color="0.3", ls="--", label="unstable")]
+    handles += [plt.Line2D([], [], color="0.3", ls="", marker=SPECIAL_MARKERS[k][0], mfc="white",
+                           label=SPECIAL_MARKERS[k][1]) for k in SPECIAL_MARKERS if k in seen_kinds]
+    first = axes[0].legend(loc="upper left", frameon=False, fontsize=8)
+    axes[0].add_artist(first)
+    axes[1].legend(handles=handles, loc="upper left", frameon=False, fontsize=8)
+    axes[0].set_title(title)
+    return _png(fig)
+
+
+def _png(fig) -> bytes:
     fig.tight_layout()
     buffer = _io.BytesIO()
     fig.savefig(buffer, format="png", dpi=120)

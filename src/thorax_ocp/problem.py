@@ -14,6 +14,7 @@ expected in plain words.
 
 from __future__ import annotations
 
+import math
 import re
 from typing import Annotated, Any, Literal, Optional, Union, get_args, get_origin
 
@@ -36,13 +37,44 @@ __all__ = [
     "MISSING", "ProblemError", "parse_problem", "problem_json_schema",
     "ProblemSpec", "ModelSpec", "WingSpec", "EllipticChord", "TableChord", "InertiaSpec",
     "PterostigmaSpec", "FlapSpringSpec", "RotationSpringSpec", "AeroSpec", "ExcitationSpec",
-    "SmoothingSpec", "DiscretizationSpec", "VerificationSpec", "OrbitStudy",
+    "SmoothingSpec", "DiscretizationSpec", "VerificationSpec", "OrbitStudy", "SweepStudy",
+    "KEY_PATHS", "FREQUENCY_KEY",
 ]
 
 # Strict finite scalars: a float field takes ints and floats, never bools, strings, inf or nan.
 Num = Annotated[float, Strict(), AllowInfNan(False)]
 Int = Annotated[int, Strict()]
 NonNegNum = Annotated[float, Strict(), AllowInfNan(False), at.Ge(0)]
+
+
+_DEG = math.pi / 180
+#: key path of every scalar model parameter -> (model parameter name, factor from file units to SI/rad);
+#: a sweep may continue in any of them
+KEY_PATHS: dict[str, tuple[str, float]] = {
+    "model.air_density": ("rho", 1.0),
+    "model.wing.span": ("span", 1.0),
+    "model.wing.inertia.Jx": ("Jx", 1.0),
+    "model.wing.inertia.Jy": ("Jy", 1.0),
+    "model.wing.inertia.Jz": ("Jz", 1.0),
+    "model.wing.inertia.Jyz": ("Jyz", 1.0),
+    "model.wing.pterostigma.mass": ("m_pt", 1.0),
+    "model.wing.pterostigma.span_position": ("r_pt", 1.0),
+    "model.wing.pterostigma.chord_position": ("zeta_pt", 1.0),
+    "model.flap_spring.K1": ("K_f1", 1.0),
+    "model.flap_spring.K2": ("K_f2", 1.0),
+    "model.rotation_spring.K1": ("K_r1", 1.0),
+    "model.rotation_spring.K2": ("K_r2", 1.0),
+    "model.rotation_spring.K3": ("K_r3", 1.0),
+    "model.rotation_spring.damping": ("mu_r", 1.0),
+    "model.alpha_star_deg": ("alpha_star", _DEG),
+    "model.aero.velocity_point": ("v_point", 1.0),
+    "model.aero.pressure_center": ("p_cp", 1.0),
+    "model.excitation.amplitude_deg": ("Theta_e", _DEG),
+    "model.excitation.frequency_hz": ("omega_e", 2 * math.pi),
+    "model.smoothing.eps_angle": ("eps_theta", 1.0),
+    "model.smoothing.eps_velocity": ("eps_V", 1.0),
+}
+FREQUENCY_KEY = "model.excitation.frequency_hz"
 
 
 class _Missing:
@@ -264,9 +296,56 @@ class OrbitStudy(_Spec):
     samples: Int = Field(201, ge=11, description="time samples of the orbit written to the result")
 
 
+class SweepStudy(_Spec):
+    """Study `sweep`: the branch of periodic orbits over a parameter range, by
+    pseudo-arclength continuation (through folds), with stability and special points.
+
+    The branch starts from the orbit at `start` (the problem's own value of the
+    parameter is replaced) and ends at `stop`. Steps are arclength steps in a
+    norm where a change of the parameter by one `scale` weighs as much as a
+    change of the scaled state by one (rms over the collocation nodes).
+    """
+
+    kind: Literal["sweep"]
+    parameter: str = Field("frequency_hz", strict=True, description=(
+        "continuation parameter: frequency_hz (= model.excitation.frequency_hz) or the key path "
+        "of any scalar model parameter, e.g. model.flap_spring.K2"))
+    start: Num = Field(description="first parameter value (file units of the parameter)")
+    stop: Num = Field(description="last parameter value")
+    step: Num = Field(0.05, gt=0, description="initial arclength step (parameter units)")
+    min_step: Num = Field(1e-5, gt=0, description="the sweep stops if the corrector fails below this step")
+    max_step: Num = Field(0.5, gt=0, description="largest arclength step")
+    scale: Optional[Num] = Field(None, gt=0, description=(
+        "parameter change that weighs as much as a unit state change (default |stop - start| / 100)"))
+    max_points: Int = Field(2000, ge=3, description="the sweep stops after this many branch points")
+    newton_tolerance: Num = Field(1e-9, gt=0, description="largest Newton correction at convergence")
+    max_newton_iterations: Int = Field(10, ge=2, description="Newton iterations per step before the step is halved")
+    target_newton_iterations: Int = Field(6, ge=1, description="the step grows below, shrinks above")
+    verify: Literal["all", "special", "none"] = Field("all", description=(
+        "CVODES verification (periodicity residual, Floquet multipliers): every branch point, "
+        "only the ends and special points, or none (multipliers of the collocation monodromy)"))
+    samples: Int = Field(0, ge=0, description="time samples written per orbit (0: none)")
+
+    @field_validator("parameter")
+    @classmethod
+    def _known_parameter(cls, v: str) -> str:
+        if v != "frequency_hz" and v not in KEY_PATHS:
+            raise ValueError("frequency_hz or the key path of a scalar model parameter: " + ", ".join(KEY_PATHS))
+        return v
+
+    @model_validator(mode="after")
+    def _range(self) -> "SweepStudy":
+        if self.start == self.stop:
+            raise _problem(("stop",), self.stop, f"a value different from start ({self.start:g})")
+        if not self.min_step <= self.step <= self.max_step:
+            raise _problem(("step",), self.step,
+                           f"a step between min_step ({self.min_step:g}) and max_step ({self.max_step:g})")
+        return self
+
+
 # Studies form a union tagged by `kind` (missing kind = orbit); add members here.
-STUDY_KINDS = {"orbit": OrbitStudy}
-PLANNED_STUDY_KINDS = ("sweep", "codesign")
+STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy}
+PLANNED_STUDY_KINDS = ("codesign",)
 
 
 def _study_tag(v: Any) -> Optional[str]:
@@ -410,7 +489,8 @@ def _issue(err: dict) -> tuple[str, object, str]:
         expected = "one of: " + ", ".join(STUDY_KINDS)
         planned = [k for k in PLANNED_STUDY_KINDS if k not in STUDY_KINDS]
         if planned:
-            expected += f" ({' and '.join(planned)} are not available in this version)"
+            verb = "is" if len(planned) == 1 else "are"
+            expected += f" ({' and '.join(planned)} {verb} not available in this version)"
         return _path(parts + ["kind"]), ctx["tag"], expected
     if kind == "union_tag_not_found":  # study given as a non-mapping
         return _path(parts), value, "a mapping such as {kind: orbit}"

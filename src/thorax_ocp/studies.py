@@ -1,8 +1,8 @@
 """Run the study of a problem and assemble its result document (FORMATS.md).
 
-`run_problem(spec)` builds the solver of the problem, runs its study and
-returns a `StudyOutcome`: the result document (plain data, ready for YAML)
-and the objects behind it (for plots). No YAML or CLI here.
+`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`
+or `sweep`) and returns a `StudyOutcome`: the result document (plain data,
+ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
 """
 from __future__ import annotations
 
@@ -16,8 +16,11 @@ import numpy as np
 
 from . import configure
 from .metrics import result_metrics
+from .continuation import ContinuationSettings
+from .metrics import GRAM_FORCE
 from .orbit import OrbitResult, OrbitSolver, VerificationOptions
-from .problem import ProblemSpec
+from .problem import FREQUENCY_KEY, ProblemSpec
+from .sweep import SweepResult, SweepSolver
 
 RESULT_FORMAT = "thorax-ocp-result/1"
 PLOT_SAMPLES = 2001      # figures resolve the lock's pitch ringing
@@ -29,6 +32,7 @@ class StudyOutcome:
     document: dict
     orbit: OrbitResult | None = None
     plot_samples: dict = field(default_factory=dict, repr=False)   # dense samples for figures
+    sweep: SweepResult | None = None
 
 
 def verification_options(spec: ProblemSpec) -> VerificationOptions:
@@ -40,8 +44,8 @@ def build_solver(spec: ProblemSpec) -> OrbitSolver:
     return OrbitSolver(configure.model_structure(spec), configure.mesh(spec), verification_options(spec))
 
 
-def orbit_block(result: OrbitResult, samples: dict) -> dict:
-    """The `orbit` mapping of a result file."""
+def orbit_block(result: OrbitResult, samples: dict | None) -> dict:
+    """The `orbit` mapping of a result file (without `samples` if None)."""
     metrics = result_metrics(result.metrics)
     metrics["floquet_multipliers"] = [[float(m.real), float(m.imag)] for m in result.floquet_multipliers]
     metrics["stable"] = result.stable
@@ -54,16 +58,14 @@ def orbit_block(result: OrbitResult, samples: dict) -> dict:
             "status": result.status,
             "energy_balance_error": result.energy_balance_error,
         },
-        "samples": {k: np.asarray(v, dtype=float).tolist() for k, v in samples.items() if k != "theta_e"},
+        **({} if samples is None else {"samples": {k: np.asarray(v, dtype=float).tolist()
+                                                   for k, v in samples.items() if k != "theta_e"}}),
     }
 
 
 def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> dict:
     return {
-        "thorax_ocp": metadata.version("thorax-ocp"),
-        "casadi": ca.__version__,
-        "numpy": np.__version__,
-        "python": platform.python_version(),
+        **_versions(),
         "mesh": {"intervals": solver.mesh.intervals, "degree": solver.mesh.degree,
                  "scheme": solver.mesh.scheme, "widths": result.solver["mesh"],
                  "smallest_interval": float(result.orbit.widths.min()),
@@ -76,8 +78,17 @@ def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> di
     }
 
 
-def run_problem(spec: ProblemSpec) -> StudyOutcome:
-    """Run the problem's study (kind `orbit`) and return its result document."""
+def _versions() -> dict:
+    return {"thorax_ocp": metadata.version("thorax-ocp"), "casadi": ca.__version__,
+            "numpy": np.__version__, "python": platform.python_version()}
+
+
+def run_problem(spec: ProblemSpec, progress=None) -> StudyOutcome:
+    """Run the problem's study and return its result document.
+
+    `progress(phase, done, total)` is called as a sweep advances."""
+    if spec.study.kind == "sweep":
+        return run_sweep(spec, progress)
     start = time.perf_counter()
     solver = build_solver(spec)
     result = solver.solve(configure.parameter_vector(spec))
@@ -92,3 +103,72 @@ def run_problem(spec: ProblemSpec) -> StudyOutcome:
         "orbit": orbit_block(result, samples),
     }
     return StudyOutcome(result.success, document, result, solver.samples(result, PLOT_SAMPLES))
+
+
+def continuation_settings(spec: ProblemSpec) -> ContinuationSettings:
+    st = spec.study
+    return ContinuationSettings(
+        start=st.start, stop=st.stop, step=st.step, min_step=st.min_step, max_step=st.max_step,
+        max_points=st.max_points, tolerance=st.newton_tolerance, max_iterations=st.max_newton_iterations,
+        target_iterations=st.target_newton_iterations, scale=st.scale)
+
+
+def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
+    """Study `sweep`: the branch, its special points, peaks and jumps (module `sweep`)."""
+    start = time.perf_counter()
+    st = spec.study
+    key = FREQUENCY_KEY if st.parameter == "frequency_hz" else st.parameter
+    name, factor = configure.key_path_parameter(key)
+    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), name, factor,
+                         verification_options(spec))
+    result = solver.solve(configure.parameter_vector(spec), continuation_settings(spec), st.verify, progress)
+    orbit_solver = solver.orbit_solver
+
+    def orbit_entry(pt) -> dict:
+        samples = orbit_solver.samples(pt.result, st.samples) if st.samples else None
+        block = orbit_block(pt.result, samples)
+        return {"parameter": pt.parameter, **block, "stable": pt.stable,
+                "collocation_multipliers": [[float(m.real), float(m.imag)] for m in pt.collocation_multipliers],
+                "arclength": pt.arclength, "newton_iterations": pt.newton_iterations}
+
+    def special_entry(sp) -> dict:
+        m = sp.point.result.metrics
+        entry = {"kind": sp.kind, "parameter": sp.point.parameter, "frequency_hz": sp.point.result.frequency_hz,
+                 "between_points": [sp.index - 1, sp.index], "located": sp.located,
+                 "stroke_amplitude_deg": float(np.degrees(m["stroke_amplitude"])),
+                 "mean_lift_gf": m["mean_lift"] / GRAM_FORCE, "aero_power_W": m["aero_power"],
+                 "collocation_multipliers": [[float(z.real), float(z.imag)] for z in sp.point.collocation_multipliers]}
+        if sp.point.result.status != "unverified":
+            entry["floquet_multipliers"] = [[float(z.real), float(z.imag)]
+                                            for z in sp.point.result.floquet_multipliers]
+            entry["periodicity_residual"] = sp.point.result.periodicity_residual
+        return entry
+
+    peaks = {name: {"value" + ("_deg" if name == "stroke_amplitude" else "_gf"):
+                    v["value"] * (180 / np.pi if name == "stroke_amplitude" else 1 / GRAM_FORCE),
+                    "parameter": v["parameter"], "frequency_hz": v["frequency_hz"], "stable": v["stable"]}
+             for name, v in result.peaks.items()}
+    jumps = [{"direction": j.direction, "parameter": j.parameter, "sweep": j.sweep,
+              "from_stroke_amplitude_deg": float(np.degrees(j.from_amplitude)),
+              "to_stroke_amplitude_deg": float(np.degrees(j.to_amplitude))} for j in result.jumps]
+    band = sorted(j["parameter"] for j in jumps)
+    document = {
+        "format": RESULT_FORMAT,
+        "name": spec.name,
+        "status": {"success": result.success, "message": result.message, "code": result.status},
+        "problem": spec.to_dict(),
+        "provenance": {**_versions(),
+                       "mesh": {"intervals": orbit_solver.mesh.intervals, "degree": orbit_solver.mesh.degree,
+                                "scheme": orbit_solver.mesh.scheme},
+                       "start_orbit": result.start.solver if result.start else {},
+                       "continuation": {"corrector": "Newton (condensed collocation)", **result.stats},
+                       "integrator": {"name": "cvodes", "tolerance": orbit_solver.verification.integrator_tolerance},
+                       "build_time_s": solver.build_time, "wall_time_s": time.perf_counter() - start,
+                       "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
+        "sweep": {"parameter": st.parameter, "key_path": key, "points": len(result.points),
+                  "special_points": [special_entry(sp) for sp in result.special_points],
+                  "peaks": peaks, "jumps": jumps,
+                  "hysteresis_band": band if len(band) >= 2 else None},
+        "orbits": [orbit_entry(pt) for pt in result.points],
+    }
+    return StudyOutcome(result.success, document, result.start, sweep=result)

@@ -1,0 +1,447 @@
+"""Pseudo-arclength continuation of collocated periodic orbits in one scalar parameter.
+
+The unknowns are the node states Z of the collocation equations g(Z, lambda) = 0
+of `collocation` (MODEL.md §6: x(T) = x(0)) and the continuation parameter
+lambda, a scalar model parameter in file units (p[i] = factor * lambda). One
+equation closes the system, the pseudo-arclength condition
+
+    <t, u - (u_prev + ds t)>_W = 0,    u = (Z, lambda),
+
+with `t` the unit tangent of the branch at the previous point and W the
+weights of `BranchMetric`. Turning points (folds) are passed in either
+direction: lambda is an unknown like the states.
+
+Newton's method solves it by condensation, as in AUTO: on every interval the
+d stage states are eliminated (a batch of small dense solves), which leaves
+each interval's discrete variational map z_{k+1} = M_k z_k + ...; chaining
+them reduces the Newton step to one (nx + 1) x (nx + 1) system. The product of
+the M_k is the monodromy matrix of the discrete orbit, so every point's
+Floquet multipliers come with its last Newton step, and so does the tangent.
+
+Special points are located by the secant method along the arclength on their
+test functions: folds (the tangent's lambda component), period doubling
+(det(M + I)), Neimark-Sacker (the bialternate product prod_{i<j}(mu_i mu_j - 1)
+with a complex pair on the unit circle) and branch points (det(M - I) without a
+fold).
+"""
+from __future__ import annotations
+
+import tempfile
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import casadi as ca
+import numpy as np
+
+from .collocation import TWO_PI, Mesh, interval_symbols
+from .model import PARAM_LAYOUT, ThoraxModel
+
+SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
+LOCATE_ITERATIONS = 12          # secant iterations locating a special point
+UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
+
+
+def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
+    """An SX function, compiled to machine code by the system C compiler (in a
+    temporary directory) unless `jit` is False; with jit=None it falls back to
+    the virtual machine when no compiler works."""
+    opts = {"cse": True}
+    if jit is not False:
+        try:
+            return ca.Function(name, inputs, outputs, {
+                **opts, "jit": True, "compiler": "shell", "jit_temp_suffix": True,
+                "jit_options": {"flags": ["-O2"], "directory": tempfile.mkdtemp(prefix="thorax_ocp_jit_")}})
+        except RuntimeError:
+            if jit:
+                raise
+    return ca.Function(name, inputs, outputs, opts)
+
+
+@dataclass(frozen=True)
+class Linearization:
+    """Condensed Newton system of the collocation equations at one (Z, lambda)."""
+
+    X: np.ndarray       # N x nx*d x nx: stage states per unit change of the interval start
+    v: np.ndarray       # N x nx*d: stage states per unit change of lambda
+    y: np.ndarray       # N x nx*d: Newton correction of the stages
+    G: np.ndarray       # (N+1) x nx x (nx+2): interval starts per unit (dz0, dlambda, Newton residual)
+    residual: float     # largest collocation or continuity residual
+
+    @property
+    def monodromy(self) -> np.ndarray:
+        """d z_N / d z_0 of the discrete orbit (the product of the interval maps)."""
+        nx = self.G.shape[1]
+        return self.G[-1, :, :nx]
+
+
+class _Buffered:
+    """A CasADi function evaluated in place on preallocated numpy arrays (no conversions)."""
+
+    def __init__(self, function: ca.Function):
+        self._buffer, self._evaluate = function.buffer()
+        self.args = [np.zeros(function.nnz_in(i)) for i in range(function.n_in())]
+        self.result = np.zeros(function.nnz_out(0))
+        for i, a in enumerate(self.args):
+            self._buffer.set_arg(i, memoryview(a))
+        self._buffer.set_res(0, memoryview(self.result))
+
+    def __call__(self, *values) -> np.ndarray:
+        for a, v in zip(self.args, values):
+            a[:] = np.ravel(v, order="F")
+        self._evaluate()
+        return self.result
+
+
+class PeriodicNewton:
+    """Newton steps of the periodic collocation equations with one free model parameter.
+
+    `parameter` is a name of `model.PARAMETERS`; lambda is in the caller's
+    units, p[parameter] = factor * lambda. Per interval one SX function
+    evaluates the residuals and Jacobian and eliminates the stages; a second
+    chains the interval maps around the cycle. Both are compiled with the C
+    compiler when available (`jit`).
+    """
+
+    def __init__(self, model: ThoraxModel, mesh: Mesh, parameter: str, factor: float = 1.0,
+                 jit: bool | None = None):
+        self.model, self.mesh = model, mesh
+        self.index, self.factor = PARAM_LAYOUT.index(parameter), float(factor)
+        nx, N, d = model.nx, mesh.intervals, mesh.degree
+        _, D, _ = mesh.coefficients
+        Zk, hk, tk, pk, _, coll = interval_symbols(model, mesh)
+        z_next, dp = ca.SX.sym("z_next", nx), ca.SX.sym("dp", PARAM_LAYOUT.size)
+        rc = ca.vec(coll)
+        J = ca.jacobian(rc, ca.vec(Zk))
+        # stages per unit start change, per unit lambda, and the Newton correction
+        sol = -ca.solve(J[:, nx:], ca.horzcat(J[:, :nx], ca.jtimes(rc, pk, dp), rc))
+        DS = ca.DM(np.hstack([D[j] * np.eye(nx) for j in range(1, d + 1)]))
+        continuity = z_next - ca.mtimes(Zk, ca.DM(D))
+        M = D[0] * ca.DM.eye(nx) + ca.mtimes(DS, sol[:, :nx])
+        forcing = ca.horzcat(ca.mtimes(DS, sol[:, nx]), ca.mtimes(DS, sol[:, nx + 1]) - continuity)
+        residual = ca.mmax(ca.fabs(ca.vertcat(rc, continuity)))
+        column = ca.vertcat(ca.vec(M), ca.vec(forcing), ca.vec(sol), residual)
+        interval = compiled("interval_newton", [Zk, z_next, hk, tk, pk, dp], [column], jit)
+        self._interval = _Buffered(interval.map(N))
+        # G_{k+1} = M_k G_k + [0 | forcing_k]: interval starts per unit (dz0, dlambda, residual)
+        G, Mk, Fk = ca.SX.sym("G", nx, nx + 2), ca.SX.sym("M", nx, nx), ca.SX.sym("F", nx, 2)
+        chain = compiled("chain", [G, Mk, Fk], [ca.mtimes(Mk, G) + ca.horzcat(ca.DM.zeros(nx, nx), Fk)], jit)
+        self._chain = _Buffered(chain.mapaccum(N))
+        self._rows = nx * nx + 2 * nx + nx * d * (nx + 2) + 1
+        self._dp = np.zeros(PARAM_LAYOUT.size)
+        self._dp[self.index] = self.factor
+        self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])
+        self._G0 = np.hstack([np.eye(nx), np.zeros((nx, 2))])
+
+    def parameters(self, p: np.ndarray, lam: float) -> np.ndarray:
+        """The model parameter vector p with the continuation parameter set to lambda."""
+        q = np.array(p, dtype=float)
+        q[self.index] = self.factor * lam
+        return q
+
+    def value(self, p: np.ndarray) -> float:
+        """lambda of a model parameter vector."""
+        return float(p[self.index]) / self.factor
+
+    def linearize(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray) -> Linearization:
+        nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
+        starts = np.concatenate([[0.0], np.cumsum(h)[:-1]])
+        cols = self._interval(Z, Z[:, self._next], h, starts, np.tile(p, N), np.tile(self._dp, N))
+        cols = cols.reshape(N, self._rows)
+        a, b = nx * nx, nx * nx + 2 * nx
+        M = cols[:, :a].reshape(N, nx, nx).transpose(0, 2, 1)
+        F = cols[:, a:b]
+        sol = cols[:, b:-1].reshape(N, nx + 2, nx * d).transpose(0, 2, 1)
+        G = np.empty((N + 1, nx, nx + 2))
+        G[0] = self._G0
+        G[1:] = self._chain(self._G0, M.transpose(0, 2, 1).reshape(N, -1).T, F.T).reshape(N, nx + 2, nx).transpose(0, 2, 1)
+        return Linearization(sol[:, :, :nx], sol[:, :, nx], sol[:, :, nx + 1], G, float(cols[:, -1].max()))
+
+    def solve(self, lin: Linearization, row_Z: np.ndarray, row_lam: float,
+              rhs: list[tuple[bool, float]]) -> list[tuple[np.ndarray, float]]:
+        """Solutions (dZ, dlambda) of the linearized equations plus one row
+        <row, du> = r, for each (newton, r) in `rhs`: newton=True includes the
+        residuals of the equations (a Newton step), False makes them zero (a
+        tangent)."""
+        nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
+        G = lin.G
+        rows = row_Z.reshape(nx, N, d + 1).transpose(1, 2, 0)
+        r_start, r_stage = rows[:, 0, :], rows[:, 1:, :].reshape(N, d * nx)
+        e = r_start + np.einsum("kab,ka->kb", lin.X, r_stage)
+        row = np.einsum("kx,kxc->c", e, G[:N])            # coefficients of (dz0, dlambda, residual)
+        row[nx] += float(np.sum(r_stage * lin.v)) + row_lam
+        row[nx + 1] += float(np.sum(r_stage * lin.y))
+        A = np.empty((nx + 1, nx + 1))
+        A[:nx, :nx] = G[N, :, :nx] - np.eye(nx)
+        A[:nx, nx] = G[N, :, nx]
+        A[nx] = row[:nx + 1]
+        flags = np.array([1.0 if newton else 0.0 for newton, _ in rhs])
+        B = np.empty((nx + 1, len(rhs)))
+        B[:nx] = -np.outer(G[N, :, nx + 1], flags)
+        B[nx] = np.array([r for _, r in rhs]) - row[nx + 1] * flags
+        sol = np.linalg.solve(A, B)
+        out = []
+        for i, flag in enumerate(flags):
+            dz0, dlam = sol[:nx, i], sol[nx, i]
+            starts = G[:N, :, :nx] @ dz0 + G[:N, :, nx] * dlam + G[:N, :, nx + 1] * flag
+            stages = np.einsum("kab,kb->ka", lin.X, starts) + lin.v * dlam + lin.y * flag
+            dZ = np.concatenate([starts[:, None, :], stages.reshape(N, d, nx)], axis=1)
+            out.append((dZ.transpose(2, 0, 1).reshape(nx, N * (d + 1)), float(dlam)))
+        return out
+
+
+@dataclass(frozen=True)
+class BranchMetric:
+    """The arclength norm: ||du||^2 = mean over nodes of |dz|^2 + (dlambda / scale)^2."""
+
+    nodes: int
+    scale: float
+
+    def inner(self, Z1, l1, Z2, l2) -> float:
+        return float(np.sum(Z1 * Z2)) / self.nodes + l1 * l2 / self.scale ** 2
+
+    def normalized(self, Z, lam) -> tuple[np.ndarray, float]:
+        n = np.sqrt(self.inner(Z, lam, Z, lam))
+        return Z / n, lam / n
+
+
+@dataclass(frozen=True)
+class ContinuationSettings:
+    """Range and step control of a continuation, in the parameter's file units."""
+
+    start: float
+    stop: float
+    step: float = 0.05              # initial arclength step
+    min_step: float = 1e-4
+    max_step: float = 0.5           # largest arclength step
+    max_points: int = 500
+    tolerance: float = 1e-9         # Newton: largest correction of a scaled state or of lambda
+    max_iterations: int = 7
+    target_iterations: int = 4      # Newton iterations per step: the step grows below, shrinks above
+    scale: float | None = None      # lambda scale of the arclength norm; default |stop - start| / 10
+
+
+@dataclass(frozen=True)
+class BranchPoint:
+    parameter: float                # lambda, file units
+    Z: np.ndarray = field(repr=False)
+    widths: np.ndarray = field(repr=False)
+    p: np.ndarray = field(repr=False)
+    tangent: tuple = field(repr=False)      # (tZ, tlambda), unit in BranchMetric
+    multipliers: np.ndarray = field(repr=False)     # of the discrete orbit (collocation monodromy)
+    iterations: int = 0
+    arclength: float = 0.0
+
+
+@dataclass(frozen=True)
+class SpecialPoint:
+    kind: str                       # one of SPECIAL_KINDS
+    index: int                      # it lies between branch points index - 1 and index
+    point: BranchPoint
+    located: bool                   # the test function was driven to zero (else interpolated)
+
+
+@dataclass(frozen=True)
+class Branch:
+    """Outcome of a continuation; a failure is a result with `success=False`."""
+
+    success: bool
+    status: str                     # complete | left_range | step_too_small | max_points | start_failed
+    message: str
+    points: tuple
+    special_points: tuple
+    stats: dict = field(default_factory=dict)
+
+
+def _test_values(point: BranchPoint) -> dict[str, float]:
+    mu = point.multipliers
+    pairs = [mu[i] * mu[j] - 1 for i in range(mu.size) for j in range(i + 1, mu.size)]
+    return {"fold": float(point.tangent[1]),
+            "period_doubling": float(np.real(np.prod(mu + 1))),
+            "neimark_sacker": float(np.real(np.prod(pairs))),
+            "branch_point": float(np.real(np.prod(mu - 1)))}
+
+
+def _sorted_multipliers(M: np.ndarray) -> np.ndarray:
+    mu = np.linalg.eigvals(M)
+    return mu[np.argsort(-np.abs(mu))]
+
+
+class ContinuationTracer:
+    """Traces a branch of periodic orbits with `PeriodicNewton` (build once, trace many)."""
+
+    def __init__(self, newton: PeriodicNewton):
+        self.newton = newton
+        self.evaluations = 0
+
+    # ------------------------------------------------------------------
+    def correct(self, Z, lam, p, h, row, target, settings: ContinuationSettings):
+        """Newton on g = 0 and <row, u> = target from (Z, lam). Returns
+        (Z, lam, linearization, iterations) or None if it does not converge."""
+        row_Z, row_lam = row
+        for it in range(1, settings.max_iterations + 1):
+            q = self.newton.parameters(p, lam)
+            lin = self.newton.linearize(Z, q, h)
+            self.evaluations += 1
+            arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
+            ((dZ, dlam),) = self.newton.solve(lin, row_Z, row_lam, [(True, -arc)])
+            size = max(float(np.abs(dZ).max()), abs(dlam))
+            if not np.isfinite(size) or size > 1.0:
+                return None
+            Z, lam = Z + dZ, lam + dlam
+            if size < settings.tolerance:
+                return Z, lam, lin, it
+        return None
+
+    def point(self, Z, lam, p, h, lin, previous_tangent, metric: BranchMetric, iterations, arclength):
+        """A branch point with its tangent (oriented along `previous_tangent`) and multipliers."""
+        tZ, tl = previous_tangent
+        ((dZ, dl),) = self.newton.solve(lin, tZ / metric.nodes, tl / metric.scale ** 2, [(False, 1.0)])
+        dZ, dl = metric.normalized(dZ, dl)
+        if metric.inner(dZ, dl, tZ, tl) < 0:
+            dZ, dl = -dZ, -dl
+        return BranchPoint(float(lam), Z, h, self.newton.parameters(p, lam), (dZ, dl),
+                           _sorted_multipliers(lin.monodromy), iterations, arclength)
+
+    def step_from(self, point: BranchPoint, ds: float, metric: BranchMetric, settings: ContinuationSettings):
+        """The branch point at arclength ds along the tangent from `point`, or None."""
+        tZ, tl = point.tangent
+        Zp, lp = point.Z + ds * tZ, point.parameter + ds * tl
+        row = (tZ / metric.nodes, tl / metric.scale ** 2)
+        target = float(np.sum(row[0] * Zp)) + row[1] * lp
+        out = self.correct(Zp, lp, point.p, point.widths, row, target, settings)
+        if out is None:
+            return None
+        Z, lam, lin, it = out
+        return self.point(Z, lam, point.p, point.widths, lin, point.tangent, metric, it, point.arclength + ds)
+
+    # ------------------------------------------------------------------
+    def trace(self, Z0: np.ndarray, p0: np.ndarray, h: np.ndarray, settings: ContinuationSettings,
+              progress: Callable[[BranchPoint], None] | None = None) -> Branch:
+        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range."""
+        t0 = time.perf_counter()
+        self.evaluations = 0
+        direction = 1.0 if settings.stop >= settings.start else -1.0
+        lo, hi = sorted((settings.start, settings.stop))
+        scale = settings.scale or abs(settings.stop - settings.start) / 10 or 1.0
+        metric = BranchMetric(self.newton.mesh.nodes, scale)
+        lam0 = settings.start
+        fixed = (np.zeros_like(Z0), 1.0)
+        out = self.correct(Z0, lam0, p0, h, fixed, lam0, settings)
+        if out is None:
+            return Branch(False, "start_failed", "Newton did not converge on the starting orbit", (), (),
+                          self._stats(t0, 0))
+        Z, lam, lin, it = out
+        first = self.point(Z, lam, p0, h, lin, (np.zeros_like(Z0), direction), metric, it, 0.0)
+        points = [first]
+        if progress:
+            progress(first)
+        ds, rejected = settings.step, 0
+        status, message = "max_points", f"stopped after max_points = {settings.max_points} points"
+        while len(points) < settings.max_points:
+            current = points[-1]
+            new = self.step_from(current, ds, metric, settings)
+            if new is None or not np.all(np.isfinite(new.Z)):
+                rejected += 1
+                ds *= 0.5
+                if ds < settings.min_step:
+                    status = "step_too_small"
+                    message = (f"the corrector failed with steps down to min_step = {settings.min_step:g} at "
+                               f"{current.parameter:.6g}; refine the mesh or lower min_step")
+                    break
+                continue
+            if not lo <= new.parameter <= hi:
+                end = settings.stop if direction * (new.parameter - settings.stop) > 0 else settings.start
+                last = self._at(current, end, metric, settings)
+                if last is not None:
+                    points.append(last)
+                    if progress:
+                        progress(last)
+                if end == settings.stop:
+                    status, message = "complete", f"branch traced from {settings.start:g} to {settings.stop:g}"
+                else:
+                    status = "left_range"
+                    message = f"the branch turned back and left the range at {settings.start:g}"
+                break
+            points.append(new)
+            if progress:
+                progress(new)
+            ds = min(ds * _step_factor(new.iterations, settings.target_iterations), settings.max_step)
+        special = self._special_points(points, metric, settings)
+        return Branch(status == "complete", status, message, tuple(points), tuple(special),
+                      self._stats(t0, rejected))
+
+    def _at(self, point: BranchPoint, lam: float, metric, settings) -> BranchPoint | None:
+        """The orbit at parameter value lam, corrected from `point` (natural parameter)."""
+        tZ, tl = point.tangent
+        ds = (lam - point.parameter) / tl if tl else 0.0
+        Zp = point.Z + ds * tZ
+        out = self.correct(Zp, lam, point.p, point.widths, (np.zeros_like(Zp), 1.0), lam, settings)
+        if out is None:
+            return None
+        Z, lam, lin, it = out
+        return self.point(Z, lam, point.p, point.widths, lin, point.tangent, metric, it, point.arclength + ds)
+
+    def _stats(self, t0, rejected) -> dict:
+        return {"time_s": time.perf_counter() - t0, "jacobian_evaluations": self.evaluations,
+                "rejected_steps": rejected}
+
+    # ------------------------------------------------------------------
+    def _special_points(self, points, metric, settings) -> list[SpecialPoint]:
+        found = []
+        values = [_test_values(pt) for pt in points]
+        for i in range(1, len(points)):
+            a, b = values[i - 1], values[i]
+            fold = a["fold"] * b["fold"] < 0
+            for kind in SPECIAL_KINDS:
+                if a[kind] * b[kind] >= 0 or (kind == "branch_point" and fold):
+                    continue
+                located = self._locate(points[i - 1], points[i], kind, metric, settings)
+                if located is None:
+                    found.append(SpecialPoint(kind, i, points[i], False))
+                    continue
+                if kind == "neimark_sacker" and not _on_unit_circle(located.multipliers):
+                    continue            # a real pair with mu_i mu_j = 1 (neutral saddle), not a bifurcation
+                found.append(SpecialPoint(kind, i, located, True))
+        return found
+
+    def _locate(self, a: BranchPoint, b: BranchPoint, kind, metric, settings) -> BranchPoint | None:
+        """Zero of the test function between a and b by the Illinois (regula falsi) method."""
+        s_lo, s_hi = 0.0, b.arclength - a.arclength
+        f_lo, f_hi = _test_values(a)[kind], _test_values(b)[kind]
+        best, side = None, 0
+        for _ in range(LOCATE_ITERATIONS):
+            s = (s_lo * f_hi - s_hi * f_lo) / (f_hi - f_lo)
+            pt = self.step_from(a, s, metric, settings)
+            if pt is None:
+                return best
+            best = pt
+            f = _test_values(pt)[kind]
+            if abs(s_hi - s_lo) < 1e-6 * max(1.0, abs(s_hi)) or f == 0:
+                break
+            if f * f_hi < 0:
+                s_lo, f_lo = s, f
+                if side == -1:
+                    f_hi *= 0.5
+                side = -1
+            else:
+                s_hi, f_hi = s, f
+                if side == 1:
+                    f_lo *= 0.5
+                side = 1
+        return best
+
+
+def _step_factor(iterations: int, target: int) -> float:
+    if iterations < target:
+        return 1.3
+    return 1.0 if iterations == target else 0.6
+
+
+def _on_unit_circle(mu: np.ndarray) -> bool:
+    complex_pair = [m for m in mu if abs(m.imag) > 1e-8 and abs(abs(m) - 1) < UNIT_CIRCLE_TOLERANCE]
+    return len(complex_pair) >= 2
+
+
+__all__ = ["PeriodicNewton", "ContinuationTracer", "ContinuationSettings", "Branch", "BranchPoint",
+           "SpecialPoint", "BranchMetric", "SPECIAL_KINDS", "compiled"]

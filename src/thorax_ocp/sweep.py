@@ -1,0 +1,208 @@
+"""Study `sweep`: the branch of periodic orbits over a parameter range (frequency response).
+
+The orbit at the start of the range is computed and verified by `orbit`; the
+branch is then traced by pseudo-arclength continuation (`continuation`) on
+the same mesh, through folds in either direction. Every branch point gets
+the metrics of MODEL.md §6 and, by default, the CVODES verification of
+`orbit` (periodicity residual, Floquet multipliers, `stable`). On top of the
+special points located by the continuation (folds, period doubling,
+Neimark-Sacker, branch points) the study reports the peaks of the stroke
+amplitude and of the mean lift (Θ_f*, ω_e* of the paper's Fig. 12) and the
+jumps that bound hysteresis bands: where a stable part of the branch ends
+at a fold, a sweep in that direction jumps to the other stable part.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from .collocation import Mesh
+from .continuation import (Branch, BranchPoint, ContinuationSettings, ContinuationTracer, PeriodicNewton)
+from .model import ModelStructure
+from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
+
+#: metrics whose branch maximum is reported (name in OrbitResult.metrics)
+PEAK_METRICS = ("stroke_amplitude", "mean_lift")
+
+Progress = Callable[[str, float, float], None]      # (phase, done, total)
+
+
+@dataclass(frozen=True)
+class SweepPoint:
+    parameter: float                 # continuation parameter, file units
+    result: OrbitResult              # metrics and verification of the orbit
+    collocation_multipliers: np.ndarray = field(repr=False)
+    arclength: float = 0.0
+    newton_iterations: int = 0
+
+    @property
+    def stable(self) -> bool:
+        return self.result.stable
+
+
+@dataclass(frozen=True)
+class SpecialSweepPoint:
+    kind: str                        # fold | period_doubling | neimark_sacker | branch_point
+    point: SweepPoint
+    index: int                       # between branch points index - 1 and index
+    located: bool
+
+
+@dataclass(frozen=True)
+class Jump:
+    direction: str                   # "up" or "down": to a larger or smaller stroke amplitude
+    parameter: float                 # the fold where the stable part of the branch ends
+    sweep: str                       # "increasing" or "decreasing": the sweep direction that jumps
+    from_amplitude: float            # rad
+    to_amplitude: float              # rad
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """Outcome of a sweep; a failure is a result with `success=False`."""
+
+    success: bool
+    status: str
+    message: str
+    points: tuple = ()
+    special_points: tuple = ()
+    peaks: dict = field(default_factory=dict)
+    jumps: tuple = ()
+    start: OrbitResult | None = None
+    stats: dict = field(default_factory=dict)
+
+
+class SweepSolver:
+    """Orbit solver plus continuation for one model structure, mesh and parameter."""
+
+    def __init__(self, structure: ModelStructure, mesh: Mesh, parameter: str, factor: float,
+                 verification: VerificationOptions = VerificationOptions(), jit: bool | None = None):
+        start = time.perf_counter()
+        self.orbit_solver = OrbitSolver(structure, mesh, verification)
+        self.newton = PeriodicNewton(self.orbit_solver.model, mesh, parameter, factor, jit=jit)
+        self.tracer = ContinuationTracer(self.newton)
+        self.build_time = time.perf_counter() - start
+
+    def solve(self, p: np.ndarray, settings: ContinuationSettings, verify: str = "all",
+              progress: Progress | None = None) -> SweepResult:
+        """The branch from settings.start to settings.stop; p gives all other parameters."""
+        t0 = time.perf_counter()
+        p0 = self.newton.parameters(p, settings.start)
+        start = self.orbit_solver.solve(p0)
+        if not start.success:
+            return SweepResult(False, "start_failed", f"no verified orbit at the start of the range "
+                               f"({settings.start:g}): {start.message}", start=start,
+                               stats={"total_time_s": time.perf_counter() - t0})
+        span = abs(settings.stop - settings.start)
+
+        def advanced(point: BranchPoint) -> None:
+            if progress:
+                progress("continuation", min(abs(point.parameter - settings.start), span), span)
+
+        branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced)
+        t_branch = time.perf_counter()
+        special_index = {sp.index for sp in branch.special_points}
+        n = len(branch.points)
+        points = []
+        for i, bp in enumerate(branch.points):
+            check = verify == "all" or (verify == "special" and (i in (0, n - 1) or i in special_index))
+            points.append(self._point(bp, check))
+            if progress:
+                progress("verification", i + 1, n)
+        special = tuple(SpecialSweepPoint(sp.kind, self._point(sp.point, verify != "none"), sp.index, sp.located)
+                        for sp in branch.special_points)
+        t_verify = time.perf_counter()
+        stats = {**branch.stats, "points": n, "continuation_time_s": t_branch - t0 - start.solver["total_time_s"],
+                 "start_time_s": start.solver["total_time_s"], "verification_time_s": t_verify - t_branch,
+                 "total_time_s": t_verify - t0}
+        return self._summary(branch, points, special, start, stats)
+
+    def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
+        result = self.orbit_solver.result_of(Orbit(bp.Z, bp.widths, bp.p), {"start": "continuation"},
+                                 multipliers=None if verify else bp.multipliers)
+        return SweepPoint(bp.parameter, result, bp.multipliers, bp.arclength, bp.iterations)
+
+    def _summary(self, branch: Branch, points, special, start, stats) -> SweepResult:
+        counts: dict[str, int] = {}
+        for pt in points:
+            counts[pt.result.status] = counts.get(pt.result.status, 0) + 1
+        failed = sum(v for k, v in counts.items() if k not in ("verified", "unverified"))
+        folds = sum(sp.kind == "fold" for sp in special)
+        message = (f"{branch.message}: {len(points)} points ("
+                   + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())) + f"), {folds} folds")
+        success = branch.success and failed == 0
+        status = branch.status if not branch.success else ("complete" if success else "not_verified")
+        if branch.success and failed:
+            message += ("; some orbits failed verification (see each point's status): refine the mesh "
+                        "(discretization.intervals)")
+        return SweepResult(success, status, message, tuple(points), special, peaks(points),
+                           tuple(jumps(points, special)), start, stats)
+
+
+def peaks(points: list[SweepPoint]) -> dict[str, dict]:
+    """Largest value of each PEAK_METRICS along the branch, refined by a parabola
+    through the largest point and its neighbours (in arclength)."""
+    out = {}
+    for name in PEAK_METRICS:
+        values = np.array([pt.result.metrics[name] for pt in points])
+        i = int(np.argmax(values))
+        s = np.array([pt.arclength for pt in points])
+        lam = np.array([pt.parameter for pt in points])
+        freq = np.array([pt.result.frequency_hz for pt in points])
+        value, at_lam, at_f = values[i], lam[i], freq[i]
+        if 0 < i < len(points) - 1:
+            window = slice(i - 1, i + 2)
+            a = np.polyfit(s[window], values[window], 2)
+            if a[0] < 0:
+                s_star = -a[1] / (2 * a[0])
+                value = float(np.polyval(a, s_star))
+                at_lam = float(np.polyval(np.polyfit(s[window], lam[window], 2), s_star))
+                at_f = float(np.polyval(np.polyfit(s[window], freq[window], 2), s_star))
+        out[name] = {"value": float(value), "parameter": float(at_lam), "frequency_hz": float(at_f),
+                     "index": i, "stable": points[i].stable}
+    return out
+
+
+def jumps(points: list[SweepPoint], special: tuple) -> list[Jump]:
+    """Jumps off the branch at folds where a stable part ends (hysteresis band edges)."""
+    lam = np.array([pt.parameter for pt in points])
+    amp = np.array([pt.result.metrics["stroke_amplitude"] for pt in points])
+    stable = np.array([pt.stable for pt in points])
+    out = []
+    for sp in special:
+        if sp.kind != "fold":
+            continue
+        i = sp.index
+        # the stable side of the fold: the neighbour before (i - 1) or after (i)
+        side = i - 1 if stable[i - 1] and not stable[i] else (i if stable[i] and not stable[i - 1] else None)
+        if side is None:
+            continue
+        fold_lam = sp.point.parameter
+        sweep = 1.0 if fold_lam > lam[side] else -1.0
+        from_amp = sp.point.result.metrics["stroke_amplitude"]
+        target = _stable_amplitude_at(lam, amp, stable, fold_lam + sweep * 1e-9, from_amp, exclude=(i - 1, i))
+        if target is None:
+            continue
+        out.append(Jump("up" if target > from_amp else "down", float(fold_lam),
+                        "increasing" if sweep > 0 else "decreasing", float(from_amp), float(target)))
+    return out
+
+
+def _stable_amplitude_at(lam, amp, stable, at, near, exclude) -> float | None:
+    """Stroke amplitude, at parameter `at`, of the stable branch segment closest in
+    amplitude to `near`; None if no stable segment crosses `at`."""
+    candidates = []
+    for k in range(1, lam.size):
+        lo, hi = sorted((lam[k - 1], lam[k]))
+        if k in exclude or not (stable[k - 1] and stable[k]) or not lo <= at <= hi or hi == lo:
+            continue
+        w = (at - lam[k - 1]) / (lam[k] - lam[k - 1])
+        candidates.append(amp[k - 1] + w * (amp[k] - amp[k - 1]))
+    return min(candidates, key=lambda a: abs(a - near)) if candidates else None
+
+
+__all__ = ["SweepSolver", "SweepResult", "SweepPoint", "SpecialSweepPoint", "Jump", "peaks", "jumps",
+           "PEAK_METRICS"]
