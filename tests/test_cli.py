@@ -328,3 +328,38 @@ def test_help(args, tmp_path):
     proc = run(tmp_path, *args)
     assert proc.returncode == 0, proc.stderr
     assert "Usage" in proc.stdout
+
+
+# ---------------------------------------------------------------------------
+# Study kind sweep and `compare`
+# ---------------------------------------------------------------------------
+
+def test_solve_sweep_writes_branch_and_figure(tmp_path):
+    problem = tmp_path / "hardening_fold.yaml"
+    problem.write_text((ROOT / "problems" / "hardening_fold.yaml").read_text())
+    proc = run(tmp_path, "solve", problem.name, "--out", "out")
+    assert proc.returncode == 0, proc.stderr
+    assert "2 folds" in proc.stdout and "jump down" in proc.stdout and "jump up" in proc.stdout
+    assert "continuation" in proc.stderr                   # the progress bar
+    doc = load_result(tmp_path / "out" / "hardening_fold.yaml")
+    assert doc["status"]["success"] is True and doc["status"]["code"] == "complete"
+    sweep = doc["sweep"]
+    assert [sp["kind"] for sp in sweep["special_points"]].count("fold") == 2
+    assert len(sweep["hysteresis_band"]) == 2 and sweep["hysteresis_band"][0] < sweep["hysteresis_band"][1]
+    assert len(doc["orbits"]) == sweep["points"]
+    first = doc["orbits"][0]
+    assert first["parameter"] == 12.0 and first["frequency_hz"] == 12.0
+    assert "samples" not in first and len(first["metrics"]["floquet_multipliers"]) == 2
+    assert (tmp_path / "out" / "hardening_fold.png").read_bytes()[:4] == b"\x89PNG"
+
+    proc = run(tmp_path, "compare", "out/hardening_fold.yaml", "out/hardening_fold.yaml", "--out", "cmp.png")
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "cmp.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_compare_rejects_a_file_that_is_not_a_sweep_result(tmp_path):
+    problem = write_problem(tmp_path, flap_data())
+    proc = run(tmp_path, "compare", problem.name, "--out", "cmp.png")
+    assert proc.returncode == 2
+    assert "not a sweep result file" in proc.stderr
+    assert not (tmp_path / "cmp.png").exists()

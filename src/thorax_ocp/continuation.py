@@ -40,6 +40,7 @@ from .model import PARAM_LAYOUT, ThoraxModel
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
+MAX_REMESHES = 200              # folds taken for discretization artifacts, per branch
 
 
 def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
@@ -192,17 +193,22 @@ class PeriodicNewton:
 
 @dataclass(frozen=True)
 class BranchMetric:
-    """The arclength norm: ||du||^2 = mean over nodes of |dz|^2 + (dlambda / scale)^2."""
+    """The arclength norm, in parameter units: ||du||^2 = dlambda^2 + scale^2 * (mean over
+    nodes of |dz|^2): a unit change of the scaled state weighs as much as `scale`."""
 
     nodes: int
     scale: float
 
     def inner(self, Z1, l1, Z2, l2) -> float:
-        return float(np.sum(Z1 * Z2)) / self.nodes + l1 * l2 / self.scale ** 2
+        return l1 * l2 + self.scale ** 2 * float(np.sum(Z1 * Z2)) / self.nodes
 
     def normalized(self, Z, lam) -> tuple[np.ndarray, float]:
         n = np.sqrt(self.inner(Z, lam, Z, lam))
         return Z / n, lam / n
+
+    def row(self, Z, lam) -> tuple[np.ndarray, float]:
+        """The coefficients of <(Z, lam), .> as a row of the linear system."""
+        return Z * (self.scale ** 2 / self.nodes), lam
 
 
 @dataclass(frozen=True)
@@ -211,14 +217,14 @@ class ContinuationSettings:
 
     start: float
     stop: float
-    step: float = 0.05              # initial arclength step
-    min_step: float = 1e-4
+    step: float = 0.05              # initial arclength step (BranchMetric: parameter units)
+    min_step: float = 1e-5
     max_step: float = 0.5           # largest arclength step
     max_points: int = 500
     tolerance: float = 1e-9         # Newton: largest correction of a scaled state or of lambda
     max_iterations: int = 7
     target_iterations: int = 4      # Newton iterations per step: the step grows below, shrinks above
-    scale: float | None = None      # lambda scale of the arclength norm; default |stop - start| / 10
+    scale: float | None = None      # lambda scale of the arclength norm; default |stop - start| / 100
 
 
 @dataclass(frozen=True)
@@ -296,7 +302,7 @@ class ContinuationTracer:
     def point(self, Z, lam, p, h, lin, previous_tangent, metric: BranchMetric, iterations, arclength):
         """A branch point with its tangent (oriented along `previous_tangent`) and multipliers."""
         tZ, tl = previous_tangent
-        ((dZ, dl),) = self.newton.solve(lin, tZ / metric.nodes, tl / metric.scale ** 2, [(False, 1.0)])
+        ((dZ, dl),) = self.newton.solve(lin, *metric.row(tZ, tl), [(False, 1.0)])
         dZ, dl = metric.normalized(dZ, dl)
         if metric.inner(dZ, dl, tZ, tl) < 0:
             dZ, dl = -dZ, -dl
@@ -307,7 +313,7 @@ class ContinuationTracer:
         """The branch point at arclength ds along the tangent from `point`, or None."""
         tZ, tl = point.tangent
         Zp, lp = point.Z + ds * tZ, point.parameter + ds * tl
-        row = (tZ / metric.nodes, tl / metric.scale ** 2)
+        row = metric.row(tZ, tl)
         target = float(np.sum(row[0] * Zp)) + row[1] * lp
         out = self.correct(Zp, lp, point.p, point.widths, row, target, settings)
         if out is None:
@@ -317,13 +323,21 @@ class ContinuationTracer:
 
     # ------------------------------------------------------------------
     def trace(self, Z0: np.ndarray, p0: np.ndarray, h: np.ndarray, settings: ContinuationSettings,
-              progress: Callable[[BranchPoint], None] | None = None) -> Branch:
-        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range."""
+              progress: Callable[[BranchPoint], None] | None = None,
+              fold_check: Callable[[BranchPoint], tuple | None] | None = None) -> Branch:
+        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range.
+
+        `fold_check(point)`, called at the first point past a fold, returns None
+        to accept the fold, or (Z, widths) of the same orbit on another mesh: the
+        fold is then taken for a discretization artifact, the orbit is
+        re-corrected at the same parameter on that mesh and the branch goes on
+        in the direction it had before the fold (at most MAX_REMESHES times).
+        """
         t0 = time.perf_counter()
         self.evaluations = 0
         direction = 1.0 if settings.stop >= settings.start else -1.0
         lo, hi = sorted((settings.start, settings.stop))
-        scale = settings.scale or abs(settings.stop - settings.start) / 10 or 1.0
+        scale = settings.scale or abs(settings.stop - settings.start) / 100 or 1.0
         metric = BranchMetric(self.newton.mesh.nodes, scale)
         lam0 = settings.start
         fixed = (np.zeros_like(Z0), 1.0)
@@ -336,7 +350,7 @@ class ContinuationTracer:
         points = [first]
         if progress:
             progress(first)
-        ds, rejected = settings.step, 0
+        ds, rejected, remeshes = settings.step, 0, 0
         status, message = "max_points", f"stopped after max_points = {settings.max_points} points"
         while len(points) < settings.max_points:
             current = points[-1]
@@ -363,13 +377,24 @@ class ContinuationTracer:
                     status = "left_range"
                     message = f"the branch turned back and left the range at {settings.start:g}"
                 break
+            if fold_check and new.tangent[1] * current.tangent[1] < 0 and remeshes < MAX_REMESHES:
+                restart = fold_check(new)
+                if restart is not None:
+                    Z1, h1 = restart
+                    out = self.correct(Z1, new.parameter, new.p, h1, (np.zeros_like(Z1), 1.0), new.parameter,
+                                       settings)
+                    if out is not None:
+                        remeshes += 1
+                        Z, lam, lin, it = out
+                        new = self.point(Z, lam, new.p, h1, lin, (np.zeros_like(Z), current.tangent[1]), metric,
+                                         it, new.arclength)
             points.append(new)
             if progress:
                 progress(new)
             ds = min(ds * _step_factor(new.iterations, settings.target_iterations), settings.max_step)
         special = self._special_points(points, metric, settings)
-        return Branch(status == "complete", status, message, tuple(points), tuple(special),
-                      self._stats(t0, rejected))
+        stats = {**self._stats(t0, rejected), "remeshed_folds": remeshes}
+        return Branch(status == "complete", status, message, tuple(points), tuple(special), stats)
 
     def _at(self, point: BranchPoint, lam: float, metric, settings) -> BranchPoint | None:
         """The orbit at parameter value lam, corrected from `point` (natural parameter)."""

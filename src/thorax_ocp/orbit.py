@@ -164,7 +164,7 @@ class OrbitSolver:
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h)]
                 stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False)
             if seed is None or not stats.success:      # quick budget only if a fallback follows
-                stats = self._solve_nlp(p, h, self._interpolate(warm, h), self.quick_nlp if seed else None)
+                stats = self._solve_nlp(p, h, self.interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
                 start = "warm start"
             if not stats.success and seed is not None:
@@ -216,7 +216,7 @@ class OrbitSolver:
         x0 = self.transcription.layout.pack({"Z": Z0})
         return (nlp or self.nlp).solve(x0, self.nlp_parameters.pack({"p": p, "h": h}))
 
-    def _interpolate(self, orbit: Orbit, h) -> np.ndarray:
+    def interpolate(self, orbit: Orbit, h) -> np.ndarray:
         """Node states of `orbit` on the mesh with widths h."""
         if np.array_equal(orbit.widths, h) and orbit.Z.shape[0] == self.model.nx:
             return orbit.Z

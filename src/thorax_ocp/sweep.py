@@ -22,10 +22,11 @@ import numpy as np
 from .collocation import Mesh
 from .continuation import (Branch, BranchPoint, ContinuationSettings, ContinuationTracer, PeriodicNewton)
 from .model import ModelStructure
-from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
+from .orbit import SHAPE_SAMPLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions, adapted_widths
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
+FOLD_CONFIRMATION = 0.2     # a fold is genuine if CVODES has a multiplier this close to +1 next to it
 
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -102,7 +103,8 @@ class SweepSolver:
             if progress:
                 progress("continuation", min(abs(point.parameter - settings.start), span), span)
 
-        branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced)
+        branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced,
+                                   self._fold_check if self.orbit_solver.structure.kind == "full" else None)
         t_branch = time.perf_counter()
         special_index = {sp.index for sp in branch.special_points}
         n = len(branch.points)
@@ -119,6 +121,22 @@ class SweepSolver:
                  "start_time_s": start.solver["total_time_s"], "verification_time_s": t_verify - t_branch,
                  "total_time_s": t_verify - t0}
         return self._summary(branch, points, special, start, stats)
+
+    def _fold_check(self, bp: BranchPoint):
+        """None if CVODES confirms a fold next to `bp` (a Floquet multiplier near +1); else the
+        orbit on a mesh adapted to it (the stiff lock's contacts move across a fixed mesh and
+        make the discrete branch fold where the true one does not)."""
+        try:
+            mu = np.linalg.eigvals(self.orbit_solver.integrator.monodromy(bp.Z[:, 0], bp.p))
+        except RuntimeError:
+            return None
+        if np.min(np.abs(mu - 1)) < FOLD_CONFIRMATION:
+            return None
+        solver = self.orbit_solver
+        phases = np.linspace(0, 2 * np.pi, SHAPE_SAMPLES, endpoint=False)
+        seed = (phases, bp.Z @ solver.mesh.interpolation_matrix(bp.widths, phases))
+        h = adapted_widths(solver.model, seed, bp.p, solver.mesh.intervals)
+        return solver.interpolate(Orbit(bp.Z, bp.widths, bp.p), h), h
 
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
         result = self.orbit_solver.result_of(Orbit(bp.Z, bp.widths, bp.p), {"start": "continuation"},

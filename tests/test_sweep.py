@@ -1,0 +1,229 @@
+"""Continuation (study `sweep`) against independent references.
+
+* The condensed Newton step against a dense solve of the CasADi Jacobian of the
+  collocation equations; the collocation monodromy against CVODES.
+* The hardening decoupled model (a Duffing-type oscillator with quadratic
+  damping, eq. 4): fold frequencies and the response curve against
+  one-harmonic balance, solved here independently by a scan over phase.
+* Stable branch points against CVODES time-marching; unstable ones have a
+  Floquet multiplier outside the unit circle and time-marching leaves them.
+* A slow up-sweep simulated by CVODES jumps near the computed fold.
+"""
+import numpy as np
+import pytest
+import casadi as ca
+
+from thorax_ocp import configure
+from thorax_ocp.collocation import Mesh, Transcription
+from thorax_ocp.continuation import ContinuationSettings, PeriodicNewton
+from thorax_ocp.io import load_problem_file
+from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
+from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
+from thorax_ocp.studies import run_problem
+from thorax_ocp.sweep import SweepSolver
+
+from conftest import ROOT, SWEEP_PROBLEMS
+
+FOLD_PROBLEM = ROOT / "problems" / "hardening_fold.yaml"
+DEG = np.pi / 180
+
+
+@pytest.fixture(scope="module")
+def fold_sweep():
+    spec = load_problem_file(FOLD_PROBLEM)
+    return spec, run_problem(spec)
+
+
+def harmonic_balance_curve(model, p, amplitudes):
+    """(amplitude, frequency) pairs of one-harmonic balance of eq. (4).
+
+    theta_f = a cos(tau + phi): with k = K1 + 3/4 K2 |Theta_e - a e^{i phi}|^2 and
+    c = 8/(3 pi) C_a omega a, the balance (k - J w^2 + i c w) a e^{i phi} = k Theta_e
+    gives w^2 = -k Theta_e sin(phi) / (c1 a^2) and one real equation in phi, whose
+    roots are found by a scan over phi in (-pi, 0)."""
+    q, d = PARAM_LAYOUT.unpack(p), model.derived_values(p)
+    J, c1 = d["J_flap"], 8 / (3 * np.pi) * d["C_a"]
+    K1, K2, Te = float(q["K_f1"]), float(q["K_f2"]), float(q["Theta_e"])
+    phis = np.linspace(-np.pi + 1e-9, -1e-9, 40001)
+    out = []
+    for a in amplitudes:
+        k = K1 + 0.75 * K2 * (Te ** 2 + a ** 2 - 2 * a * Te * np.cos(phis))
+        w2 = -k * Te * np.sin(phis) / (c1 * a ** 2)
+        R = k - J * w2 - k * Te / a * np.cos(phis)
+        for i in np.nonzero(np.sign(R[:-1]) != np.sign(R[1:]))[0]:
+            f = R[i] / (R[i] - R[i + 1])
+            out.append((a, np.sqrt(w2[i] + f * (w2[i + 1] - w2[i])) / (2 * np.pi)))
+    return np.array(out)
+
+
+def hb_folds(curve):
+    """Turning points in frequency of the harmonic-balance curve, on its right (high-frequency) side."""
+    order = np.argsort(curve[:, 0])
+    a, f = curve[order, 0], curve[order, 1]
+    right = {}
+    for ai, fi in zip(a, f):          # the larger frequency of each amplitude: the side that folds
+        right[ai] = max(right.get(ai, 0.0), fi)
+    amps = np.array(sorted(right))
+    freqs = np.array([right[x] for x in amps])
+    turns = np.nonzero(np.sign(np.diff(freqs[:-1])) != np.sign(np.diff(freqs[1:])))[0] + 1
+    return [(freqs[i], amps[i]) for i in turns]
+
+
+def test_condensed_newton_step_matches_dense_jacobian_solve():
+    spec = load_problem_file(ROOT / "problems" / "delaware_case_b.yaml")
+    model = ThoraxModel(configure.model_structure(spec))
+    mesh = Mesh(12, 3)
+    rng = np.random.default_rng(0)
+    p = configure.parameter_vector(spec)
+    Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
+    h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
+    h *= 2 * np.pi / h.sum()
+    newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=False)
+    lin = newton.linearize(Z, p, h)
+    row_Z, row_lam = rng.normal(size=Z.shape), 0.7
+    ((dZ, dlam), (tZ, tlam)) = newton.solve(lin, row_Z, row_lam, [(True, 0.3), (False, 1.0)])
+
+    # reference: the Jacobian of the transcription's constraints, with lambda an unknown
+    lam = ca.MX.sym("lam")
+    P = ca.MX.sym("P", PARAM_LAYOUT.size)
+    i = PARAM_LAYOUT.index("omega_e")
+    tr = Transcription(model, mesh, p=ca.vertcat(P[:i], 2 * np.pi * lam, P[i + 1:]))
+    u = ca.vertcat(tr.w, lam)
+    f = ca.Function("f", [u, P, tr.h], [tr.g, ca.jacobian(tr.g, u)])
+    lam0 = float(p[i]) / (2 * np.pi)
+    u0 = np.append(tr.layout.pack({"Z": Z}), lam0)
+    g, J = (np.asarray(v) for v in f(u0, p, h))
+    row = np.append(row_Z.ravel(order="F"), row_lam)
+    A = np.vstack([J, row])
+    newton_ref = np.linalg.solve(A, np.append(-g.ravel(), 0.3))
+    tangent_ref = np.linalg.solve(A, np.append(np.zeros(g.size), 1.0))
+    assert np.allclose(np.append(dZ.ravel(order="F"), dlam), newton_ref, rtol=1e-7, atol=1e-9)
+    assert np.allclose(np.append(tZ.ravel(order="F"), tlam), tangent_ref, rtol=1e-7, atol=1e-9)
+
+
+def test_fold_frequencies_and_response_match_harmonic_balance(fold_sweep):
+    spec, outcome = fold_sweep
+    result = outcome.sweep
+    assert result.success, result.message
+    folds = sorted(sp.point.parameter for sp in result.special_points if sp.kind == "fold")
+    assert len(folds) == 2
+    model = ThoraxModel(configure.model_structure(spec))
+    p = configure.parameter_vector(spec)
+    curve = harmonic_balance_curve(model, p, np.linspace(10, 110, 401) * DEG)
+    reference = sorted(f for f, _ in hb_folds(curve))
+    assert len(reference) == 2
+    # one harmonic of a strongly nonlinear oscillator: folds within 2 %
+    assert folds == pytest.approx(reference, rel=0.02)
+    # the response: at equal stroke amplitude, the frequency of every branch point agrees with
+    # harmonic balance within 3 % on either side of the resonance, away from the flat top
+    # (amplitudes within 10 deg of the balance's peak, where one harmonic underestimates the
+    # amplitude by about 4.5 deg); the peak itself within 5 deg and 6 %
+    a_peak = curve[:, 0].max()
+    peak = result.peaks["stroke_amplitude"]
+    assert peak["value"] == pytest.approx(a_peak, abs=5 * DEG)
+    assert peak["frequency_hz"] == pytest.approx(curve[np.argmax(curve[:, 0]), 1], rel=0.06)
+    sides = {}
+    for a, f in curve:
+        lo, hi = sides.get(a, (np.inf, 0.0))
+        sides[a] = (min(lo, f), max(hi, f))
+    amps = np.array(sorted(sides))
+    left, right = (np.array([sides[a][j] for a in amps]) for j in (0, 1))
+    i_peak = peak["index"]
+    checked = 0
+    for i, pt in enumerate(result.points):
+        a = pt.result.metrics["stroke_amplitude"]
+        if a > a_peak - 10 * DEG or a < amps[0]:
+            continue
+        f_hb = np.interp(a, amps, left if i < i_peak else right)
+        assert pt.parameter == pytest.approx(f_hb, rel=0.03), (pt.parameter, np.degrees(a))
+        checked += 1
+    assert checked >= 20            # the slopes of the resonance, the unstable branch and the lower branch
+    # the fold points are turning points: a Floquet multiplier at +1 (discrete and CVODES)
+    for sp in result.special_points:
+        assert np.min(np.abs(sp.point.collocation_multipliers - 1)) < 1e-6
+        assert np.min(np.abs(sp.point.result.floquet_multipliers - 1)) < 1e-3
+
+
+def test_collocation_multipliers_match_cvodes_on_smooth_model(fold_sweep):
+    _, outcome = fold_sweep
+    for pt in outcome.sweep.points[::7]:
+        assert pt.result.status == "verified"
+        mu_c = np.sort_complex(pt.collocation_multipliers)
+        mu_v = np.sort_complex(pt.result.floquet_multipliers)
+        assert np.allclose(mu_c, mu_v, atol=1e-4)
+
+
+def test_branch_stability_against_time_marching(fold_sweep):
+    spec, outcome = fold_sweep
+    points = outcome.sweep.points
+    model = ThoraxModel(configure.model_structure(spec))
+    integrator = CycleIntegrator(model, tol=1e-9)
+    stable = [pt for pt in points if pt.stable]
+    unstable = [pt for pt in points if not pt.stable]
+    assert len(unstable) >= 3 and len(stable) >= 20
+    for pt in stable[::6]:
+        z0 = pt.result.orbit.Z[:, 0]
+        march = march_to_steady_state(integrator, pt.result.orbit.p, z0, tol=1e-9, max_cycles=200)
+        assert np.max(np.abs(march.initial_state - z0)) < 1e-5, march.message    # it stays
+        assert march.means["lift"] == pytest.approx(pt.result.metrics["mean_lift"], rel=1e-5)
+    for pt in unstable[1:-1:2]:
+        assert np.max(np.abs(pt.result.floquet_multipliers)) > 1
+        z0 = pt.result.orbit.Z[:, 0]
+        march = march_to_steady_state(integrator, pt.result.orbit.p, z0 + 1e-6, tol=1e-9, max_cycles=300)
+        assert np.max(np.abs(march.initial_state - z0)) > 1e-2      # it leaves the unstable orbit
+
+
+def test_slow_up_sweep_by_time_marching_jumps_at_the_fold(fold_sweep):
+    spec, outcome = fold_sweep
+    result = outcome.sweep
+    upper = max(sp.point.parameter for sp in result.special_points if sp.kind == "fold")
+    jump = next(j for j in result.jumps if j.sweep == "increasing")
+    assert jump.direction == "down" and jump.parameter == pytest.approx(upper)
+    model = ThoraxModel(configure.model_structure(spec))
+    integrator = CycleIntegrator(model, tol=1e-8)
+    start = next(pt for pt in result.points if pt.parameter > upper - 0.6 and pt.stable)
+    z = start.result.orbit.Z[:, 0]
+    amplitudes, frequencies = [], np.arange(upper - 0.4, upper + 0.41, 0.05)
+    for f in frequencies:
+        p = configure.parameter_vector(spec.with_updates("model.excitation.frequency_hz", float(f)))
+        march = march_to_steady_state(integrator, p, z, tol=1e-7, max_cycles=400)
+        z = march.initial_state
+        _, zs, _ = integrator.dense(z, p, 1000)
+        amplitudes.append(0.5 * np.ptp(zs[0]))
+    drops = -np.diff(amplitudes)
+    k = int(np.argmax(drops))
+    assert drops[k] > 30 * DEG                             # the jump down
+    assert frequencies[k] <= upper + 0.05 and frequencies[k + 1] >= upper - 0.05
+
+
+def test_sweep_in_a_model_parameter():
+    """Continuation in the drive amplitude (key path model.excitation.amplitude_deg) ends on the
+    orbit that a direct solve finds at the end value."""
+    spec = load_problem_file(ROOT / "problems" / "decoupled_flap.yaml").with_updates(
+        "discretization.intervals", 60)
+    name, factor = configure.key_path_parameter("model.excitation.amplitude_deg")
+    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), name, factor, jit=False)
+    result = solver.solve(configure.parameter_vector(spec), ContinuationSettings(20.0, 35.0, step=0.5, max_step=2.0),
+                          verify="special")
+    assert result.success, result.message
+    last = result.points[-1]
+    assert last.parameter == pytest.approx(35.0)
+    direct = solver.orbit_solver.solve(configure.parameter_vector(
+        spec.with_updates("model.excitation.amplitude_deg", 35.0)))
+    assert direct.success
+    assert last.result.metrics["mean_lift"] == pytest.approx(direct.metrics["mean_lift"], rel=1e-8)
+    amplitudes = [pt.result.metrics["stroke_amplitude"] for pt in result.points]
+    assert np.all(np.diff(amplitudes) > 0)               # a larger drive flaps more
+
+
+@pytest.mark.parametrize("path", SWEEP_PROBLEMS, ids=lambda p: p.stem)
+def test_shipped_sweep_problem_solves(path):
+    spec = load_problem_file(path)
+    outcome = run_problem(spec)
+    doc = outcome.document
+    assert outcome.success, doc["status"]["message"]
+    assert doc["sweep"]["points"] == len(doc["orbits"]) >= 20
+    for entry in doc["orbits"]:
+        assert {"parameter", "frequency_hz", "initial_state", "metrics", "stable"} <= set(entry)
+        assert "floquet_multipliers" in entry["metrics"]
+    assert {"stroke_amplitude", "mean_lift"} <= set(doc["sweep"]["peaks"])
