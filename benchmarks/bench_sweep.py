@@ -82,7 +82,6 @@ def continuation(name: str, spec, settings: ContinuationSettings) -> tuple[Sweep
           f"({1e3 * st['continuation_time_s'] / max(st['points'], 1):.1f} ms/point, "
           f"{st['jacobian_evaluations']} Jacobian evaluations, {st['rejected_steps']} rejected steps"
           + (f", {st['remeshed_folds']} folds remeshed away" if "remeshed_folds" in st else "") + "); "
-          f"
           f"start orbit {st['start_time_s']:.2f} s; reached {lam.min():.4g}..{lam.max():.4g} Hz "
           f"(last {lam[-1]:.4g}); {stable} stable")
     print(f"{name}: special points {kinds or 'none'}; folds at "

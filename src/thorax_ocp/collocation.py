@@ -87,21 +87,21 @@ class Mesh:
         starts = np.concatenate([[0.0], np.cumsum(widths)[:-1]])
         return (starts[:, None] + widths[:, None] * self.roots[None, :]).ravel()
 
-    def interpolation_matrix(self, widths: np.ndarray, phases: np.ndarray) -> np.ndarray:
-        """E (nodes x len(phases)) with values at `phases` = Z @ E (Lagrange basis)."""
+    def interpolate(self, Z: np.ndarray, widths: np.ndarray, phases: np.ndarray) -> np.ndarray:
+        """Values at `phases` of the collocation polynomials with node values Z (nx x nodes)."""
         edges = np.concatenate([[0.0], np.cumsum(widths)])
         phases = np.mod(np.asarray(phases, dtype=float), TWO_PI)
         k = np.clip(np.searchsorted(edges, phases, side="right") - 1, 0, self.intervals - 1)
         s = (phases - edges[k]) / widths[k]
         tau = self.roots
-        E = np.zeros((self.nodes, phases.size))
+        out = np.zeros((Z.shape[0], phases.size))
         for j in range(self.degree + 1):
             basis = np.ones_like(s)
             for r in range(self.degree + 1):
                 if r != j:
                     basis *= (s - tau[r]) / (tau[j] - tau[r])
-            E[k * (self.degree + 1) + j, np.arange(phases.size)] = basis
-        return E
+            out += Z[:, k * (self.degree + 1) + j] * basis
+        return out
 
 
 def interval_symbols(model: ThoraxModel, mesh: Mesh):

@@ -220,8 +220,7 @@ class OrbitSolver:
         """Node states of `orbit` on the mesh with widths h."""
         if np.array_equal(orbit.widths, h) and orbit.Z.shape[0] == self.model.nx:
             return orbit.Z
-        E = self.mesh.interpolation_matrix(orbit.widths, self.mesh.node_phases(h))
-        return orbit.Z @ E
+        return self.mesh.interpolate(orbit.Z, orbit.widths, self.mesh.node_phases(h))
 
     def _seed(self, p) -> tuple[tuple[np.ndarray, np.ndarray], str]:
         """A seed cycle (phases, scaled states) from the problem alone (module docstring)."""
@@ -336,8 +335,7 @@ class OrbitSolver:
 
     def sample(self, orbit: Orbit, phases: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Unscaled full state (4 x n) and outputs (ny x n) of an orbit at the given phases."""
-        E = self.mesh.interpolation_matrix(orbit.widths, phases)
-        z = orbit.Z @ E
+        z = self.mesh.interpolate(orbit.Z, orbit.widths, phases)
         y = self.model.along("outputs", z, phases, orbit.p)
         omega = float(PARAM_LAYOUT.unpack(orbit.p)["omega_e"])
         return self.model.full_state(z, y, omega), y

@@ -134,7 +134,7 @@ class SweepSolver:
             return None
         solver = self.orbit_solver
         phases = np.linspace(0, 2 * np.pi, SHAPE_SAMPLES, endpoint=False)
-        seed = (phases, bp.Z @ solver.mesh.interpolation_matrix(bp.widths, phases))
+        seed = (phases, solver.mesh.interpolate(bp.Z, bp.widths, phases))
         h = adapted_widths(solver.model, seed, bp.p, solver.mesh.intervals)
         return solver.interpolate(Orbit(bp.Z, bp.widths, bp.p), h), h
 
