@@ -91,7 +91,7 @@ def continuation(name: str, spec, settings: ContinuationSettings) -> tuple[Sweep
     if len(result.jumps) > len(shown):
         print(f"{name}: {len(result.jumps)} jumps, the {len(shown)} largest:")
     for j in shown:
-        print(f"{name}: jump {j.direction} at {j.parameter:.4g} Hz on an {j.sweep} sweep "
+        print(f"{name}: jump {j.direction} at {j.parameter:.4g} Hz ({j.sweep} sweep) "
               f"({np.degrees(j.from_amplitude):.1f} -> {np.degrees(j.to_amplitude):.1f} deg)")
     return solver, result
 

@@ -1,6 +1,6 @@
 format: thorax-ocp-result/1
 name: hardening_fold
-status: {success: true, message: 'branch traced from 12 to 24: 110 points (110 verified), 2 folds', code: complete}
+status: {success: true, message: 'branch traced from 12 to 24: 86 points (86 verified), 2 folds', code: complete}
 problem:
   format: thorax-ocp/1
   name: hardening_fold
@@ -38,64 +38,66 @@ provenance:
   start_orbit:
     ipopt_status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.007124742000087281
+    solve_time_s: 0.008385987999645295
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.10982708500159788
-  continuation: {corrector: Newton (condensed collocation), time_s: 0.2057171999986167, jacobian_evaluations: 528,
-    rejected_steps: 15, remeshed_folds: 0, points: 110, continuation_time_s: 0.22612333799770568, start_time_s: 0.10982708500159788,
-    verification_time_s: 1.6509269890011637, total_time_s: 1.9868774120004673}
+    total_time_s: 0.14573457000005874
+  continuation: {corrector: Newton (condensed collocation), time_s: 0.1727153449992329, jacobian_evaluations: 325,
+    rejected_steps: 1, points: 86, continuation_time_s: 0.19464679600059753, start_time_s: 0.14573457000005874,
+    verification_time_s: 1.2455097580004804, total_time_s: 1.5858911240011366}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.5600550409999414
-  wall_time_s: 2.549933524000153
-  date: '2026-12-14T03:00:55Z'
+  build_time_s: 0.4296390599993174
+  wall_time_s: 2.017836390999946
+  date: '2026-12-14T03:08:16Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 110
+  points: 86
   special_points:
   - kind: fold
-    parameter: 19.850609463139428
+    parameter: 19.850609463139435
     frequency_hz: 19.8506094631
-    between_points: [44, 45]
+    between_points: [46, 47]
     located: true
-    stroke_amplitude_deg: 76.24173328375961
-    mean_lift_gf: 16.532868136456646
-    aero_power_W: 0.9712803569651611
+    confirmed_by_cvodes: true
+    stroke_amplitude_deg: 76.24173328374397
+    mean_lift_gf: 16.532868136449867
+    aero_power_W: 0.9712803569645629
     collocation_multipliers:
-    - [0.9999999999995884, 0.0]
-    - [0.07994307984389704, 0.0]
+    - [1.000000000000011, 0.0]
+    - [0.0799430798439047, 0.0]
     floquet_multipliers:
-    - [0.07994568426899384, 0.0]
-    - [1.000021745434841, 0.0]
-    periodicity_residual: 5.348552676048632e-07
+    - [0.0799456760996119, 0.0]
+    - [1.0000216790852485, 0.0]
+    periodicity_residual: 5.351256941008222e-07
   - kind: fold
     parameter: 18.552229383294307
     frequency_hz: 18.5522293833
-    between_points: [65, 66]
+    between_points: [55, 56]
     located: true
-    stroke_amplitude_deg: 32.22448678037322
-    mean_lift_gf: 2.6062531311070063
-    aero_power_W: 0.06122466655009344
+    confirmed_by_cvodes: true
+    stroke_amplitude_deg: 32.22448682064678
+    mean_lift_gf: 2.6062531375713163
+    aero_power_W: 0.061224666776803
     collocation_multipliers:
-    - [1.000000000000034, 0.0]
-    - [0.3437529580712495, 0.0]
+    - [1.0000000000004257, 0.0]
+    - [0.34375295802786354, 0.0]
     floquet_multipliers:
-    - [0.3437553755851871, 0.0]
-    - [1.0000172434097274, 0.0]
-    periodicity_residual: 1.501671175152438e-07
+    - [0.34375536640442994, 0.0]
+    - [1.0000171415445747, 0.0]
+    periodicity_residual: 1.5016772135398634e-07
   peaks:
-    stroke_amplitude: {value_deg: 99.2528943610584, parameter: 16.389634784661183, frequency_hz: 16.389634784675064,
+    stroke_amplitude: {value_deg: 99.25294480978724, parameter: 16.390356700402844, frequency_hz: 16.39035670043519,
       stable: true}
-    mean_lift: {value_gf: 22.562606476648728, parameter: 18.648080559727404, frequency_hz: 18.6480805597567,
+    mean_lift: {value_gf: 22.563529793141853, parameter: 18.65158954369202, frequency_hz: 18.651589543704816,
       stable: true}
   jumps:
-  - {direction: down, parameter: 19.850609463139428, sweep: increasing, from_stroke_amplitude_deg: 76.24173328375961,
-    to_stroke_amplitude_deg: 16.426043881778387}
-  - {direction: up, parameter: 18.552229383294307, sweep: decreasing, from_stroke_amplitude_deg: 32.22448678037322,
-    to_stroke_amplitude_deg: 95.21081982080169}
-  hysteresis_band: [18.552229383294307, 19.850609463139428]
+  - {direction: down, parameter: 19.850609463139435, sweep: increasing, from_stroke_amplitude_deg: 76.24173328374397,
+    to_stroke_amplitude_deg: 16.43844083085725}
+  - {direction: up, parameter: 18.552229383294307, sweep: decreasing, from_stroke_amplitude_deg: 32.22448682064678,
+    to_stroke_amplitude_deg: 95.220688267891}
+  hysteresis_band: [18.552229383294307, 19.850609463139435]
 orbits:
 - parameter: 12.0
   frequency_hz: 12.0
@@ -126,3164 +128,2468 @@ orbits:
   - [-0.10161457927079418, -0.20406672274852694]
   arclength: 0.0
   newton_iterations: 1
-- parameter: 12.049986091021895
-  frequency_hz: 12.049986091
-  initial_state: [1.128084756972823, -1.1344640078213921, 74.94987113286032, 0.0]
+- parameter: 12.04866412797202
+  frequency_hz: 12.048664128
+  initial_state: [1.1281747656957442, -1.134464007817954, 74.92831473669314, 0.0]
   metrics:
-    stroke_amplitude_deg: 89.45329734910982
-    mean_lift_N: 0.0827972086674635
-    mean_lift_gf: 8.442965606752917
-    mean_drag_N: 0.03860897230524934
-    lift_to_drag: 2.144506929965765
-    lift_coefficient: 1.3519557215303177
-    aero_power_W: 0.3568224432292479
+    stroke_amplitude_deg: 89.44765391804114
+    mean_lift_N: 0.08276880599923048
+    mean_lift_gf: 8.440069340624014
+    mean_drag_N: 0.03859572792354024
+    lift_to_drag: 2.14450692996901
+    lift_coefficient: 1.3519591114803122
+    aero_power_W: 0.3566394752210767
     damping_power_W: 0.0
-    input_power_W: 0.3568224463349325
-    rotation_amplitude_deg: 64.99999984379214
-    alpha_midstroke_deg: 25.000000156207864
-    flip_phase_deg: -0.024329086971165183
+    input_power_W: 0.3566394783244936
+    rotation_amplitude_deg: 64.99999984373805
+    alpha_midstroke_deg: 25.000000156261947
+    flip_phase_deg: -0.033068794972319376
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.0991575906291631, 0.20437963640893764]
-    - [-0.0991575906291631, -0.20437963640893764]
+    - [-0.09922273158724677, 0.2043717121723623]
+    - [-0.09922273158724677, -0.2043717121723623]
     stable: true
-    periodicity_residual: 1.3502027354046593e-08
-  verification: {status: verified, energy_balance_error: 8.703725425014519e-09}
+    periodicity_residual: 9.31440757859411e-09
+  verification: {status: verified, energy_balance_error: 8.701832245051104e-09}
   stable: true
   collocation_multipliers:
-  - [-0.09915946525391653, 0.2043813676044797]
-  - [-0.09915946525391653, -0.2043813676044797]
+  - [-0.09922427351599009, 0.20437329032059978]
+  - [-0.09922427351599009, -0.20437329032059978]
   arclength: 0.05
   newton_iterations: 3
-- parameter: 12.114967895526535
-  frequency_hz: 12.1149678955
-  initial_state: [1.123581867700254, -1.1344640079868715, 76.0098322581829, 0.0]
+- parameter: 12.111917273110867
+  frequency_hz: 12.1119172731
+  initial_state: [1.1237966977244056, -1.1344640079792554, 75.96005751063778, 0.0]
   metrics:
-    stroke_amplitude_deg: 89.72901565193905
-    mean_lift_N: 0.08419864253203226
-    mean_lift_gf: 8.585872090064624
-    mean_drag_N: 0.03926247164869622
-    lift_to_drag: 2.1445069298083332
-    lift_coefficient: 1.3517840530971126
-    aero_power_W: 0.3658891922168217
+    stroke_amplitude_deg: 89.71616915946454
+    mean_lift_N: 0.0841326211592587
+    mean_lift_gf: 8.5791397836426
+    mean_drag_N: 0.039231685376970554
+    lift_to_drag: 2.1445069298156
+    lift_coefficient: 1.3517916417296547
+    aero_power_W: 0.36546035669065946
     damping_power_W: 0.0
-    input_power_W: 0.3658891954349965
-    rotation_amplitude_deg: 64.99999984641538
-    alpha_midstroke_deg: 25.00000015358462
-    flip_phase_deg: -0.016398375922956062
+    input_power_W: 0.3654603599035879
+    rotation_amplitude_deg: 64.99999984629378
+    alpha_midstroke_deg: 25.000000153706218
+    flip_phase_deg: -0.03611669416092772
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.09597064222205816, 0.20475254291321107]
-    - [-0.09597064222205816, -0.20475254291321107]
+    - [-0.09611991262637484, 0.2047356522868483]
+    - [-0.09611991262637484, -0.2047356522868483]
     stable: true
-    periodicity_residual: 2.3204991100569745e-07
-  verification: {status: verified, energy_balance_error: 8.795490061929124e-09}
+    periodicity_residual: 2.1820836379169624e-07
+  verification: {status: verified, energy_balance_error: 8.79145531449838e-09}
   stable: true
   collocation_multipliers:
-  - [-0.09597915099806051, 0.20475948665113097]
-  - [-0.09597915099806051, -0.20475948665113097]
+  - [-0.096129910419015, 0.20474410350152664]
+  - [-0.096129910419015, -0.20474410350152664]
   arclength: 0.115
   newton_iterations: 3
-- parameter: 12.199444048892163
-  frequency_hz: 12.1994440489
-  initial_state: [1.117498576578081, -1.1344640081920352, 77.38862537225523, 0.0]
+- parameter: 12.194129090663667
+  frequency_hz: 12.1941290907
+  initial_state: [1.1178889405504415, -1.1344640081794461, 77.30185147544837, 0.0]
   metrics:
-    stroke_amplitude_deg: 90.08178660133922
-    mean_lift_N: 0.08603570904820852
-    mean_lift_gf: 8.773200741151006
-    mean_drag_N: 0.040119109833728496
-    lift_to_drag: 2.144506929609827
-    lift_coefficient: 1.3515659819367276
-    aero_power_W: 0.3778887098643607
+    stroke_amplitude_deg: 90.05975139039012
+    mean_lift_N: 0.08591962591780429
+    mean_lift_gf: 8.761363556138365
+    mean_drag_N: 0.040064979381038396
+    lift_to_drag: 2.144506929622122
+    lift_coefficient: 1.3515803980319954
+    aero_power_W: 0.3771266488744459
     damping_power_W: 0.0
-    input_power_W: 0.3778887132200883
-    rotation_amplitude_deg: 64.99999984972558
-    alpha_midstroke_deg: 25.000000150274413
-    flip_phase_deg: 0.03648201344367574
-    flip_duration: 0.00025
+    input_power_W: 0.37712665222194075
+    rotation_amplitude_deg: 64.9999998495206
+    alpha_midstroke_deg: 25.00000015047939
+    flip_phase_deg: 0.0028053172904020057
+    flip_duration: .nan
     floquet_multipliers:
-    - [-0.09184988939334948, 0.2051908498902791]
-    - [-0.09184988939334948, -0.2051908498902791]
+    - [-0.09210846473695204, 0.20516480731644823]
+    - [-0.09210846473695204, -0.20516480731644823]
     stable: true
-    periodicity_residual: 2.8110932808894876e-08
-  verification: {status: verified, energy_balance_error: 8.88020076496463e-09}
+    periodicity_residual: 3.7606122611881644e-08
+  verification: {status: verified, energy_balance_error: 8.876314673486814e-09}
   stable: true
   collocation_multipliers:
-  - [-0.0918343385172648, 0.2051760687100323]
-  - [-0.0918343385172648, -0.2051760687100323]
+  - [-0.09209339864169297, 0.2051503871643474]
+  - [-0.09209339864169297, -0.2051503871643474]
   arclength: 0.1995
   newton_iterations: 3
-- parameter: 12.309262714518102
-  frequency_hz: 12.3092627145
-  initial_state: [1.1092052010983833, -1.134464008443051, 79.18222755120551, 0.0]
+- parameter: 12.300974594028768
+  frequency_hz: 12.300974594
+  initial_state: [1.1098462019787119, -1.1344640084246953, 79.04682129863187, 0.0]
   metrics:
-    stroke_amplitude_deg: 90.53078971539728
-    mean_lift_N: 0.08844916315068292
-    mean_lift_gf: 9.019304568908131
-    mean_drag_N: 0.04124452196431801
-    lift_to_drag: 2.144506929361509
-    lift_coefficient: 1.3512932272598377
-    aero_power_W: 0.39384837125785976
+    stroke_amplitude_deg: 90.49729787420591
+    mean_lift_N: 0.08826602901188667
+    mean_lift_gf: 9.000630083860102
+    mean_drag_N: 0.04115912511292767
+    lift_to_drag: 2.144506929379876
+    lift_coefficient: 1.3513128070616962
+    aero_power_W: 0.39262962460645406
     damping_power_W: 0.0
-    input_power_W: 0.3938483747741754
-    rotation_amplitude_deg: 64.99999985386695
-    alpha_midstroke_deg: 25.00000014613305
-    flip_phase_deg: 0.008824754549200656
-    flip_duration: .nan
+    input_power_W: 0.3926296281111043
+    rotation_amplitude_deg: 64.99999985356055
+    alpha_midstroke_deg: 25.00000014643945
+    flip_phase_deg: 0.03669253669943894
+    flip_duration: 0.00025
     floquet_multipliers:
-    - [-0.08652909032636981, 0.20568423376284997]
-    - [-0.08652909032636981, -0.20568423376284997]
+    - [-0.08692910765027628, 0.2056499110081002]
+    - [-0.08692910765027628, -0.2056499110081002]
     stable: true
-    periodicity_residual: 4.389793857248317e-07
-  verification: {status: verified, energy_balance_error: 8.928094801906983e-09}
+    periodicity_residual: 4.584223846337623e-07
+  verification: {status: verified, energy_balance_error: 8.926097232004122e-09}
   stable: true
   collocation_multipliers:
-  - [-0.08653429342798394, 0.2056913270601213]
-  - [-0.08653429342798394, -0.2056913270601213]
+  - [-0.08693074330928041, 0.20565344363508198]
+  - [-0.08693074330928041, -0.20565344363508198]
   arclength: 0.30935
   newton_iterations: 3
-- parameter: 12.45202639899752
-  frequency_hz: 12.452026399
-  initial_state: [1.0977792224429634, -1.1344640087451077, 81.51535937878194, 0.0]
+- parameter: 12.439821777267714
+  frequency_hz: 12.4398217773
+  initial_state: [1.0987843920013898, -1.1344640087202928, 81.31586483833247, 0.0]
   metrics:
-    stroke_amplitude_deg: 91.09846634813914
-    mean_lift_N: 0.09162837926688805
-    mean_lift_gf: 9.343494390733639
-    mean_drag_N: 0.04272701478623417
-    lift_to_drag: 2.144506929054378
-    lift_coefficient: 1.3509534327153407
-    aero_power_W: 0.415205619746384
+    stroke_amplitude_deg: 91.05065387289254
+    mean_lift_N: 0.09135480224309686
+    mean_lift_gf: 9.315597298067827
+    mean_drag_N: 0.04259944372494507
+    lift_to_drag: 2.144506929079968
+    lift_coefficient: 1.3509817997067448
+    aero_power_W: 0.4133530312316078
     damping_power_W: 0.0
-    input_power_W: 0.4152056234847233
-    rotation_amplitude_deg: 64.9999998589915
-    alpha_midstroke_deg: 25.000000141008503
-    flip_phase_deg: 0.0344470832211465
+    input_power_W: 0.413353034948256
+    rotation_amplitude_deg: 64.99999985856452
+    alpha_midstroke_deg: 25.00000014143547
+    flip_phase_deg: 0.036412555351610754
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.07966907883508238, 0.20619956838696815]
-    - [-0.07966907883508238, -0.20619956838696815]
+    - [-0.08025302995774969, 0.20616092824853693]
+    - [-0.08025302995774969, -0.20616092824853693]
     stable: true
-    periodicity_residual: 1.9718516688260396e-07
-  verification: {status: verified, energy_balance_error: 9.003585436552718e-09}
+    periodicity_residual: 2.331097543967456e-07
+  verification: {status: verified, energy_balance_error: 8.991462119952822e-09}
   stable: true
   collocation_multipliers:
-  - [-0.0796628971167067, 0.20619244948090912]
-  - [-0.0796628971167067, -0.20619244948090912]
+  - [-0.08024862245348084, 0.20615545293291535]
+  - [-0.08024862245348084, -0.20615545293291535]
   arclength: 0.45215500000000003
   newton_iterations: 3
-- parameter: 12.637618184414723
-  frequency_hz: 12.6376181844
-  initial_state: [1.0818460061728752, -1.134464009101145, 84.549566646715, 0.0]
+- parameter: 12.620233611348768
+  frequency_hz: 12.6202336113
+  initial_state: [1.0833898917832883, -1.1344640090694162, 84.26532620246346, 0.0]
   metrics:
-    stroke_amplitude_deg: 91.80915734191058
-    mean_lift_N: 0.09582889495483056
-    mean_lift_gf: 9.771827785719951
-    mean_drag_N: 0.044685747419722095
-    lift_to_drag: 2.144506928679823
-    lift_coefficient: 1.3505373164529262
-    aero_power_W: 0.44399509577554774
+    stroke_amplitude_deg: 91.74389713628898
+    mean_lift_N: 0.09543227423304534
+    mean_lift_gf: 9.731383727679212
+    mean_drag_N: 0.044500800139771333
+    lift_to_drag: 2.144506928713748
+    lift_coefficient: 1.3505749420701418
+    aero_power_W: 0.4412492684844145
     damping_power_W: 0.0
-    input_power_W: 0.4439950998785366
-    rotation_amplitude_deg: 64.99999986524372
-    alpha_midstroke_deg: 25.00000013475628
-    flip_phase_deg: 0.014318666365669636
+    input_power_W: 0.44124927255302376
+    rotation_amplitude_deg: 64.99999986467681
+    alpha_midstroke_deg: 25.000000135323198
+    flip_phase_deg: -0.020347540424746995
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.07083951564314746, 0.20666363589951686]
-    - [-0.07083951564314746, -0.20666363589951686]
+    - [-0.07166255099515118, 0.20662976246655798]
+    - [-0.07166255099515118, -0.20662976246655798]
     stable: true
-    periodicity_residual: 2.7999302551654454e-07
-  verification: {status: verified, energy_balance_error: 9.241067837675819e-09}
+    periodicity_residual: 2.460998104758438e-07
+  verification: {status: verified, energy_balance_error: 9.22065946822766e-09}
   stable: true
   collocation_multipliers:
-  - [-0.07084054580101068, 0.20666351274302058]
-  - [-0.07084054580101068, -0.20666351274302058]
+  - [-0.07167095553484776, 0.2066377740419982]
+  - [-0.07167095553484776, -0.2066377740419982]
   arclength: 0.6378015
   newton_iterations: 3
-- parameter: 12.837557900993728
-  frequency_hz: 12.837557901
-  initial_state: [1.0633315350866313, -1.1344640094441654, 87.8183219709324, 0.0]
+- parameter: 12.814475344146308
+  frequency_hz: 12.8144753441
+  initial_state: [1.0655398196049337, -1.1344640094065221, 87.44098400672618, 0.0]
   metrics:
-    stroke_amplitude_deg: 92.54033876414489
-    mean_lift_N: 0.10043527679584777
-    mean_lift_gf: 10.241548010365188
-    mean_drag_N: 0.04683373854857534
-    lift_to_drag: 2.144506928305064
-    lift_coefficient: 1.350118384803139
-    aero_power_W: 0.4762985826663108
+    stroke_amplitude_deg: 92.45775194098793
+    mean_lift_N: 0.09989931994456833
+    mean_lift_gf: 10.186895621294562
+    mean_drag_N: 0.04658381776438228
+    lift_to_drag: 2.1445069283469245
+    lift_coefficient: 1.3501648087093503
+    aero_power_W: 0.47250117993239826
     damping_power_W: 0.0
-    input_power_W: 0.47629858711190076
-    rotation_amplitude_deg: 64.99999987150113
-    alpha_midstroke_deg: 25.000000128498872
-    flip_phase_deg: 0.015815097033662746
+    input_power_W: 0.47250118434167415
+    rotation_amplitude_deg: 64.99999987080261
+    alpha_midstroke_deg: 25.000000129197385
+    flip_phase_deg: 0.028621733336730522
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.06142680264534105, 0.20691122874293047]
-    - [-0.06142680264534105, -0.20691122874293047]
+    - [-0.06250884792126711, 0.20689586771284074]
+    - [-0.06250884792126711, -0.20689586771284074]
     stable: true
-    periodicity_residual: 3.002394553963263e-07
-  verification: {status: verified, energy_balance_error: 9.333619859497373e-09}
+    periodicity_residual: 4.6102817531011606e-07
+  verification: {status: verified, energy_balance_error: 9.331777432460126e-09}
   stable: true
   collocation_multipliers:
-  - [-0.06144509409003755, 0.20693366009603956]
-  - [-0.06144509409003755, -0.20693366009603956]
+  - [-0.06251475341534153, 0.206904789485046]
+  - [-0.06251475341534153, -0.206904789485046]
   arclength: 0.8378015000000001
   newton_iterations: 3
-- parameter: 13.037496152755766
-  frequency_hz: 13.0374961528
-  initial_state: [1.043434895615651, -1.134464009750805, 91.08574618419777, 0.0]
+- parameter: 13.008587354757712
+  frequency_hz: 13.0085873548
+  initial_state: [1.0463966668300044, -1.1344640097085228, 90.61344563272864, 0.0]
   metrics:
-    stroke_amplitude_deg: 93.23584001695919
-    mean_lift_N: 0.10512060509236462
-    mean_lift_gf: 10.719318533073437
-    mean_drag_N: 0.049018543014210894
-    lift_to_drag: 2.1445069279576354
-    lift_coefficient: 1.3497280103381724
-    aero_power_W: 0.5099239914687206
+    stroke_amplitude_deg: 93.13746478977926
+    mean_lift_N: 0.10443851288127406
+    mean_lift_gf: 10.649764484433936
+    mean_drag_N: 0.048700478192611245
+    lift_to_drag: 2.1445069280062903
+    lift_coefficient: 1.3497836108040968
+    aero_power_W: 0.5049812842303825
     damping_power_W: 0.0
-    input_power_W: 0.5099239963082743
-    rotation_amplitude_deg: 64.99999987730476
-    alpha_midstroke_deg: 25.000000122695237
-    flip_phase_deg: 0.02803935056719204
+    input_power_W: 0.5049812890042005
+    rotation_amplitude_deg: 64.99999987649223
+    alpha_midstroke_deg: 25.00000012350778
+    flip_phase_deg: -0.002364267212122497
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.05210335441122414, 0.20690447703281545]
-    - [-0.05210335441122414, -0.20690447703281545]
+    - [-0.05344649872029117, 0.20692099365573655]
+    - [-0.05344649872029117, -0.20692099365573655]
     stable: true
-    periodicity_residual: 1.9415722312615036e-08
-  verification: {status: verified, energy_balance_error: 9.490735467986956e-09}
+    periodicity_residual: 2.2365710406547727e-08
+  verification: {status: verified, energy_balance_error: 9.45345522995078e-09}
   stable: true
   collocation_multipliers:
-  - [-0.05210340077605116, 0.2069046716516342]
-  - [-0.05210340077605116, -0.2069046716516342]
+  - [-0.05344239560050404, 0.20691602252094982]
+  - [-0.05344239560050404, -0.20691602252094982]
   arclength: 1.0378015
   newton_iterations: 3
-- parameter: 13.237432872553109
-  frequency_hz: 13.2374328726
-  initial_state: [1.0221703930526294, -1.1344640100259458, 94.35069819589485, 0.0]
+- parameter: 13.202564373537301
+  frequency_hz: 13.2025643735
+  initial_state: [1.025976841642253, -1.134464009980041, 93.78152119904135, 0.0]
   metrics:
-    stroke_amplitude_deg: 93.8955022528359
-    mean_lift_N: 0.10987875282416781
-    mean_lift_gf: 11.204514571659823
-    mean_drag_N: 0.05123730374018316
-    lift_to_drag: 2.1445069276351236
-    lift_coefficient: 1.349364164206215
-    aero_power_W: 0.544847065845946
+    stroke_amplitude_deg: 93.78304421810623
+    mean_lift_N: 0.10904399601830045
+    mean_lift_gf: 11.119393066776162
+    mean_drag_N: 0.05084805024891023
+    lift_to_drag: 2.14450692768967
+    lift_coefficient: 1.3494260511941019
+    aero_power_W: 0.5386645364994072
     damping_power_W: 0.0
-    input_power_W: 0.5448470711182414
-    rotation_amplitude_deg: 64.9999998826926
-    alpha_midstroke_deg: 25.00000011730739
-    flip_phase_deg: -0.036657174887796656
+    input_power_W: 0.5386645417049258
+    rotation_amplitude_deg: 64.99999988178139
+    alpha_midstroke_deg: 25.00000011821861
+    flip_phase_deg: -0.024039807742613214
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.04285398218921166, 0.206648085575209]
-    - [-0.04285398218921166, -0.206648085575209]
+    - [-0.04446240897858226, 0.20671060561514326]
+    - [-0.04446240897858226, -0.20671060561514326]
     stable: true
-    periodicity_residual: 3.1005615764008485e-07
-  verification: {status: verified, energy_balance_error: 9.67665177539658e-09}
+    periodicity_residual: 4.9148458263066257e-08
+  verification: {status: verified, energy_balance_error: 9.663748548021281e-09}
   stable: true
   collocation_multipliers:
-  - [-0.042840765032767264, 0.20663231435311472]
-  - [-0.042840765032767264, -0.20663231435311472]
+  - [-0.04444867102922728, 0.20669317835274315]
+  - [-0.04444867102922728, -0.20669317835274315]
   arclength: 1.2378015
   newton_iterations: 3
-- parameter: 13.437367979644884
-  frequency_hz: 13.4373679796
-  initial_state: [0.9995509639343021, -1.1344640102737196, 97.61255418193907, 0.0]
+- parameter: 13.396400018028553
+  frequency_hz: 13.396400018
+  initial_state: [1.0042957083100021, -1.134464010225001, 96.94446994988634, 0.0]
   metrics:
-    stroke_amplitude_deg: 94.51922635294545
-    mean_lift_N: 0.11470348590770374
-    mean_lift_gf: 11.696500426517082
-    mean_drag_N: 0.053487113725589765
-    lift_to_drag: 2.1445069273354025
-    lift_coefficient: 1.349026405298611
-    aero_power_W: 0.5810391837694355
+    stroke_amplitude_deg: 94.39438164143766
+    mean_lift_N: 0.11370979498527017
+    mean_lift_gf: 11.595172152087631
+    mean_drag_N: 0.05302374803861994
+    lift_to_drag: 2.1445069273950503
+    lift_coefficient: 1.3490931641179664
+    aero_power_W: 0.5735217690813166
     damping_power_W: 0.0
-    input_power_W: 0.5810391894194399
-    rotation_amplitude_deg: 64.9999998876993
-    alpha_midstroke_deg: 25.0000001123007
-    flip_phase_deg: -0.0028050044616538673
+    input_power_W: 0.5735217746418163
+    rotation_amplitude_deg: 64.99999988670295
+    alpha_midstroke_deg: 25.000000113297055
+    flip_phase_deg: -0.03525070203843461
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.0336644438219323, 0.20614434229117043]
-    - [-0.0336644438219323, -0.20614434229117043]
+    - [-0.03554365023937102, 0.20626798135094973]
+    - [-0.03554365023937102, -0.20626798135094973]
     stable: true
-    periodicity_residual: 2.5040619177955913e-07
-  verification: {status: verified, energy_balance_error: 9.723964331750201e-09}
+    periodicity_residual: 2.939162436590042e-07
+  verification: {status: verified, energy_balance_error: 9.695359397301622e-09}
   stable: true
   collocation_multipliers:
-  - [-0.033659872731857776, 0.20613697344459184]
-  - [-0.033659872731857776, -0.20613697344459184]
+  - [-0.03554728122238027, 0.2062718835881362]
+  - [-0.03554728122238027, -0.2062718835881362]
   arclength: 1.4378015
   newton_iterations: 3
-- parameter: 13.637301397119508
-  frequency_hz: 13.6373013971
-  initial_state: [0.9755864547195778, -1.1344640104976118, 100.87079380782517, 0.0]
+- parameter: 13.590088116488916
+  frequency_hz: 13.5900881165
+  initial_state: [0.9813664129211692, -1.1344640104467285, 100.10170384864603, 0.0]
   metrics:
-    stroke_amplitude_deg: 95.10691086313703
-    mean_lift_N: 0.11958773679093868
-    mean_lift_gf: 12.194555407905725
-    mean_drag_N: 0.05576467731679256
-    lift_to_drag: 2.1445069270566175
-    lift_coefficient: 1.3487087925131467
-    aero_power_W: 0.6184607743243152
+    stroke_amplitude_deg: 94.9714058168324
+    mean_lift_N: 0.11842934065668273
+    mean_lift_gf: 12.07643187599055
+    mean_drag_N: 0.055224508328261805
+    lift_to_drag: 2.144506927118717
+    lift_coefficient: 1.3487815103369447
+    aero_power_W: 0.6095151064868793
     damping_power_W: 0.0
-    input_power_W: 0.6184607804777106
-    rotation_amplitude_deg: 64.9999998923555
-    alpha_midstroke_deg: 25.000000107644496
-    flip_phase_deg: -0.00020947844543323208
-    flip_duration: 0.00025
+    input_power_W: 0.6095151125215738
+    rotation_amplitude_deg: 64.99999989128607
+    alpha_midstroke_deg: 25.000000108713937
+    flip_phase_deg: -0.03633519941265845
+    flip_duration: .nan
     floquet_multipliers:
-    - [-0.02451942692689952, 0.20539290093229343]
-    - [-0.02451942692689952, -0.20539290093229343]
+    - [-0.02667556504360849, 0.20559262805918094]
+    - [-0.02667556504360849, -0.20559262805918094]
     stable: true
-    periodicity_residual: 2.92907388158396e-07
-  verification: {status: verified, energy_balance_error: 9.949532036720233e-09}
+    periodicity_residual: 1.9179959644357043e-07
+  verification: {status: verified, energy_balance_error: 9.9008117877252e-09}
   stable: true
   collocation_multipliers:
-  - [-0.02451548195775484, 0.20538581365737946]
-  - [-0.02451548195775484, -0.20538581365737946]
+  - [-0.026687842353889983, 0.20560978063211285]
+  - [-0.026687842353889983, -0.20560978063211285]
   arclength: 1.6378015
   newton_iterations: 3
-- parameter: 13.837233035664838
-  frequency_hz: 13.8372330357
-  initial_state: [0.9502840144589091, -1.1344640107005932, 104.12526155964632, 0.0]
+- parameter: 13.783621767853736
+  frequency_hz: 13.7836217679
+  initial_state: [0.9571996909979423, -1.1344640106480623, 103.25290325872915, 0.0]
   metrics:
-    stroke_amplitude_deg: 95.65817780499395
-    mean_lift_N: 0.12452406305318373
-    mean_lift_gf: 12.697920600121726
-    mean_drag_N: 0.05806652405603025
-    lift_to_drag: 2.144506926797038
-    lift_coefficient: 1.3484136377851303
-    aero_power_W: 0.6570653365087495
+    stroke_amplitude_deg: 95.51392298595222
+    mean_lift_N: 0.12319563692676419
+    mean_lift_gf: 12.562458834236379
+    mean_drag_N: 0.05744706877998646
+    lift_to_drag: 2.1445069268648806
+    lift_coefficient: 1.3484903345511798
+    aero_power_W: 0.6465996770784077
     damping_power_W: 0.0
-    input_power_W: 0.6570653430673629
-    rotation_amplitude_deg: 64.99999989668899
-    alpha_midstroke_deg: 25.000000103311002
-    flip_phase_deg: 0.015707753765705396
+    input_power_W: 0.6465996835374959
+    rotation_amplitude_deg: 64.9999998955571
+    alpha_midstroke_deg: 25.0000001044429
+    flip_phase_deg: -0.027810852552646727
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.015403726417652697, 0.20439076473112677]
-    - [-0.015403726417652697, -0.20439076473112677]
+    - [-0.017845944817575916, 0.2046843263647108]
+    - [-0.017845944817575916, -0.2046843263647108]
     stable: true
-    periodicity_residual: 7.044206662120912e-08
-  verification: {status: verified, energy_balance_error: 9.98167592965738e-09}
+    periodicity_residual: 5.462878592124178e-07
+  verification: {status: verified, energy_balance_error: 9.989315364158544e-09}
   stable: true
   collocation_multipliers:
-  - [-0.015421492694011434, 0.20441912435284632]
-  - [-0.015421492694011434, -0.20441912435284632]
+  - [-0.017847619133921726, 0.20468980919943902]
+  - [-0.017847619133921726, -0.20468980919943902]
   arclength: 1.8378014999999999
   newton_iterations: 3
-- parameter: 14.03716279864839
-  frequency_hz: 14.0371627986
-  initial_state: [0.9236484385125817, -1.1344640108852002, 107.37604390784438, 0.0]
+- parameter: 13.976992997618053
+  frequency_hz: 13.9769929976
+  initial_state: [0.931804703477131, -1.134464010831439, 106.3980816025976, 0.0]
   metrics:
-    stroke_amplitude_deg: 96.17283882557027
-    mean_lift_N: 0.12950456842532362
-    mean_lift_gf: 13.205790807801199
-    mean_drag_N: 0.06038897185254006
-    lift_to_drag: 2.1445069265552736
-    lift_coefficient: 1.3481372699232208
-    aero_power_W: 0.696797901021989
+    stroke_amplitude_deg: 96.02182220107771
+    mean_lift_N: 0.12800151739715712
+    mean_lift_gf: 13.052522257565746
+    mean_drag_N: 0.059688087647508305
+    lift_to_drag: 2.1445069266262644
+    lift_coefficient: 1.3482185784604506
+    aero_power_W: 0.6847252506940408
     damping_power_W: 0.0
-    input_power_W: 0.6967979080907613
-    rotation_amplitude_deg: 64.99999990072484
-    alpha_midstroke_deg: 25.00000009927516
-    flip_phase_deg: 0.0006215804146275917
+    input_power_W: 0.6847252575910867
+    rotation_amplitude_deg: 64.99999989954019
+    alpha_midstroke_deg: 25.000000100459815
+    flip_phase_deg: -0.006759267770334582
     flip_duration: .nan
     floquet_multipliers:
-    - [-0.006302264382467424, 0.2031322456693641]
-    - [-0.006302264382467424, -0.2031322456693641]
+    - [-0.009040804408362312, 0.20353837728677207]
+    - [-0.009040804408362312, -0.20353837728677207]
     stable: true
-    periodicity_residual: 4.1690159319100994e-08
-  verification: {status: verified, energy_balance_error: 1.0144651917208736e-08}
+    periodicity_residual: 3.1276356465192185e-08
+  verification: {status: verified, energy_balance_error: 1.0072720201146711e-08}
   stable: true
   collocation_multipliers:
-  - [-0.006305703058269014, 0.2031382208288152]
-  - [-0.006305703058269014, -0.2031382208288152]
+  - [-0.009037380381018943, 0.20353271312826748]
+  - [-0.009037380381018943, -0.20353271312826748]
   arclength: 2.0378015
   newton_iterations: 3
-- parameter: 14.237090584283097
-  frequency_hz: 14.2370905843
-  initial_state: [0.8956806271574446, -1.134464011053598, 110.62328694948985, 0.0]
+- parameter: 14.170194351947057
+  frequency_hz: 14.1701943519
+  initial_state: [0.9051871722485614, -1.1344640109989357, 109.53713935432259, 0.0]
   metrics:
-    stroke_amplitude_deg: 96.65046847778497
-    mean_lift_N: 0.1345204858280365
-    mean_lift_gf: 13.717272037651645
-    mean_drag_N: 0.06272793255009794
-    lift_to_drag: 2.144506926329847
-    lift_coefficient: 1.3478779689613902
-    aero_power_W: 0.737591616801053
+    stroke_amplitude_deg: 96.49483987878688
+    mean_lift_N: 0.13283879353605269
+    mean_lift_gf: 13.545787148114053
+    mean_drag_N: 0.06194374655568563
+    lift_to_drag: 2.1445069264035306
+    lift_coefficient: 1.3479621586713122
+    aero_power_W: 0.7238285380700388
     damping_power_W: 0.0
-    input_power_W: 0.737591624365399
-    rotation_amplitude_deg: 64.99999990448536
-    alpha_midstroke_deg: 25.000000095514636
-    flip_phase_deg: 8.604683056000757e-05
+    input_power_W: 0.7238285454918841
+    rotation_amplitude_deg: 64.99999990325648
+    alpha_midstroke_deg: 25.000000096743527
+    flip_phase_deg: 0.026509273934290308
     flip_duration: .nan
     floquet_multipliers:
-    - [0.0028013283811274756, 0.20160853529070463]
-    - [0.0028013283811274756, -0.20160853529070463]
+    - [-0.0002460694036165341, 0.2021486579140299]
+    - [-0.0002460694036165341, -0.2021486579140299]
     stable: true
-    periodicity_residual: 5.83566385398253e-07
-  verification: {status: verified, energy_balance_error: 1.0255466288603421e-08}
+    periodicity_residual: 1.1602404350724231e-07
+  verification: {status: verified, energy_balance_error: 1.0253595836660032e-08}
   stable: true
   collocation_multipliers:
-  - [0.0028059507720665858, 0.2016034009712587]
-  - [0.0028059507720665858, -0.2016034009712587]
+  - [-0.00023444250595510557, 0.20212853715931844]
+  - [-0.00023444250595510557, -0.20212853715931844]
   arclength: 2.2378015
   newton_iterations: 3
-- parameter: 14.437016272366114
-  frequency_hz: 14.4370162724
-  initial_state: [0.8663786829906317, -1.134464011207656, 113.86746512506299, 0.0]
+- parameter: 14.363216677503344
+  frequency_hz: 14.3632166775
+  initial_state: [0.8773507330889365, -1.134464011152353, 112.67030417274296, 0.0]
   metrics:
-    stroke_amplitude_deg: 97.09070502865785
-    mean_lift_N: 0.13956281065885195
-    mean_lift_gf: 14.231446075760015
-    mean_drag_N: 0.06507920723361228
-    lift_to_drag: 2.144506926119564
-    lift_coefficient: 1.3476343642775663
-    aero_power_W: 0.7793727766077022
+    stroke_amplitude_deg: 96.93261319561671
+    mean_lift_N: 0.1376991352947521
+    mean_lift_gf: 14.04140407731
+    mean_drag_N: 0.06421016113901774
+    lift_to_drag: 2.144506926195491
+    lift_coefficient: 1.3477226213113391
+    aero_power_W: 0.7638410172591961
     damping_power_W: 0.0
-    input_power_W: 0.7793727846424418
-    rotation_amplitude_deg: 64.999999907991
-    alpha_midstroke_deg: 25.000000092009003
-    flip_phase_deg: 0.01534674217513824
+    input_power_W: 0.7638410250889116
+    rotation_amplitude_deg: 64.9999999067255
+    alpha_midstroke_deg: 25.000000093274497
+    flip_phase_deg: -0.01686514248434046
     flip_duration: .nan
     floquet_multipliers:
-    - [0.011922967839454455, 0.19980739291686048]
-    - [0.011922967839454455, -0.19980739291686048]
+    - [0.008552680955902461, 0.20050546437544728]
+    - [0.008552680955902461, -0.20050546437544728]
     stable: true
-    periodicity_residual: 6.237056137620989e-08
-  verification: {status: verified, energy_balance_error: 1.0309238016374465e-08}
+    periodicity_residual: 3.529195504661359e-07
+  verification: {status: verified, energy_balance_error: 1.0250451711038953e-08}
   stable: true
   collocation_multipliers:
-  - [0.011926959751812478, 0.19979938848631787]
-  - [0.011926959751812478, -0.19979938848631787]
+  - [0.008552237078208007, 0.2005044410853859]
+  - [0.008552237078208007, -0.2005044410853859]
   arclength: 2.4378015000000004
   newton_iterations: 3
-- parameter: 14.636939743900449
-  frequency_hz: 14.6369397439
-  initial_state: [0.8357367968215138, -1.1344640113489712, 117.10881359130522, 0.0]
+- parameter: 14.556050846538062
+  frequency_hz: 14.5560508465
+  initial_state: [0.8482964367394181, -1.1344640112932376, 115.79770088845092, 0.0]
   metrics:
-    stroke_amplitude_deg: 97.4929130768698
-    mean_lift_N: 0.14462127231540883
-    mean_lift_gf: 14.747265612151839
-    mean_drag_N: 0.06743800664254818
-    lift_to_drag: 2.144506925923341
-    lift_coefficient: 1.3474047829761941
-    aero_power_W: 0.8220509894329255
+    stroke_amplitude_deg: 97.33482015222674
+    mean_lift_N: 0.14257338621183324
+    mean_lift_gf: 14.538439345937016
+    mean_drag_N: 0.06648306166942185
+    lift_to_drag: 2.1445069260010974
+    lift_coefficient: 1.3474958806313038
+    aero_power_W: 0.8046818528094164
     damping_power_W: 0.0
-    input_power_W: 0.8220509980522857
-    rotation_amplitude_deg: 64.99999991125976
-    alpha_midstroke_deg: 25.000000088740233
-    flip_phase_deg: -0.03572454642538624
+    input_power_W: 0.8046818612129867
+    rotation_amplitude_deg: 64.99999990996467
+    alpha_midstroke_deg: 25.00000009003533
+    flip_phase_deg: 0.03164828454787986
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.021080241713493732, 0.19771278463890377]
-    - [0.021080241713493732, -0.19771278463890377]
+    - [0.017369774337864345, 0.19859680518169107]
+    - [0.017369774337864345, -0.19859680518169107]
     stable: true
-    periodicity_residual: 1.4886460339645652e-07
-  verification: {status: verified, energy_balance_error: 1.0485189039316225e-08}
+    periodicity_residual: 3.555377787213704e-07
+  verification: {status: verified, energy_balance_error: 1.0443344990304929e-08}
   stable: true
   collocation_multipliers:
-  - [0.02109051844004204, 0.1976915818761389]
-  - [0.02109051844004204, -0.1976915818761389]
+  - [0.01736642575489156, 0.19860200202388695]
+  - [0.01736642575489156, -0.19860200202388695]
   arclength: 2.6378015000000006
   newton_iterations: 3
-- parameter: 14.836860853801783
-  frequency_hz: 14.8368608538
-  initial_state: [0.8037452372565902, -1.1344640114789333, 120.34784149533958, 0.0]
+- parameter: 14.748686445797906
+  frequency_hz: 14.7486864458
+  initial_state: [0.8180221051674955, -1.1344640114229314, 118.91950761754978, 0.0]
   metrics:
-    stroke_amplitude_deg: 97.85643944581207
-    mean_lift_N: 0.14968529518774054
-    mean_lift_gf: 15.263652234732609
-    mean_drag_N: 0.06979939928898848
-    lift_to_drag: 2.144506925740188
-    lift_coefficient: 1.3471899752314456
-    aero_power_W: 0.8655282172334309
+    stroke_amplitude_deg: 97.70090653542256
+    mean_lift_N: 0.14745179150458873
+    mean_lift_gf: 15.035898242987027
+    mean_drag_N: 0.06875789941701821
+    lift_to_drag: 2.1445069258193925
+    lift_coefficient: 1.34728275963045
+    aero_power_W: 0.8462605540626665
     damping_power_W: 0.0
-    input_power_W: 0.8655282262971284
-    rotation_amplitude_deg: 64.99999991430813
-    alpha_midstroke_deg: 25.000000085691862
-    flip_phase_deg: 0.0073020801878956034
+    input_power_W: 0.8462605629181221
+    rotation_amplitude_deg: 64.99999991298978
+    alpha_midstroke_deg: 25.000000087010214
+    flip_phase_deg: 0.027954249159513545
     flip_duration: .nan
     floquet_multipliers:
-    - [0.030290802953708323, 0.19530442394504707]
-    - [0.030290802953708323, -0.19530442394504707]
+    - [0.026220798594127966, 0.19640692020518033]
+    - [0.026220798594127966, -0.19640692020518033]
     stable: true
-    periodicity_residual: 3.4895499848282883e-07
-  verification: {status: verified, energy_balance_error: 1.0471868270583319e-08}
+    periodicity_residual: 3.60148702735146e-07
+  verification: {status: verified, energy_balance_error: 1.0464218680477448e-08}
   stable: true
   collocation_multipliers:
-  - [0.03029250332396586, 0.19529841224971028]
-  - [0.03029250332396586, -0.19529841224971028]
+  - [0.02620908424782751, 0.19643625927463687]
+  - [0.02620908424782751, -0.19643625927463687]
   arclength: 2.8378015000000008
   newton_iterations: 3
-- parameter: 15.036779451425087
-  frequency_hz: 15.0367794514
-  initial_state: [0.7703906132928053, -1.1344640115987377, 123.58477988548678, 0.0]
+- parameter: 14.941111553362552
+  frequency_hz: 14.9411115534
+  initial_state: [0.7865231411735617, -1.1344640115426041, 122.03600320142992, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.18061074262789
-    mean_lift_N: 0.1547431346373533
-    mean_lift_gf: 15.77940832367356
-    mean_drag_N: 0.07215790855806141
-    lift_to_drag: 2.144506925569222
-    lift_coefficient: 1.3469852587657807
-    aero_power_W: 0.9096895072384775
+    stroke_amplitude_deg: 98.03046191086437
+    mean_lift_N: 0.15232426549068437
+    mean_lift_gf: 15.532752315080518
+    mean_drag_N: 0.07102997135089491
+    lift_to_drag: 2.1445069256495657
+    lift_coefficient: 1.3470811196062953
+    aero_power_W: 0.8884785880557721
     damping_power_W: 0.0
-    input_power_W: 0.9096895169390471
-    rotation_amplitude_deg: 64.99999991715084
-    alpha_midstroke_deg: 25.00000008284916
-    flip_phase_deg: -0.013435868639680104
+    input_power_W: 0.8884785974462099
+    rotation_amplitude_deg: 64.99999991581528
+    alpha_midstroke_deg: 25.000000084184723
+    flip_phase_deg: 0.028566787368144927
     flip_duration: .nan
     floquet_multipliers:
-    - [0.03957369752590454, 0.19255631994581238]
-    - [0.03957369752590454, -0.19255631994581238]
+    - [0.035121268461337146, 0.19391571538394065]
+    - [0.035121268461337146, -0.19391571538394065]
     stable: true
-    periodicity_residual: 3.3802944997513146e-07
-  verification: {status: verified, energy_balance_error: 1.0663604877494803e-08}
+    periodicity_residual: 1.145661610118893e-08
+  verification: {status: verified, energy_balance_error: 1.0569121078130857e-08}
   stable: true
   collocation_multipliers:
-  - [0.03957669343116049, 0.19254642371924907]
-  - [0.03957669343116049, -0.19254642371924907]
+  - [0.0351207396427951, 0.1939172674652172]
+  - [0.0351207396427951, -0.1939172674652172]
   arclength: 3.037801500000001
   newton_iterations: 3
-- parameter: 15.236695360282454
-  frequency_hz: 15.2366953603
-  initial_state: [0.7356543853291093, -1.1344640117094236, 126.81982845855553, 0.0]
+- parameter: 15.13331405694354
+  frequency_hz: 15.1333140569
+  initial_state: [0.7537912930751381, -1.1344640116532623, 125.14706409145295, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.46447097037228
-    mean_lift_N: 0.1597822488207426
-    mean_lift_gf: 16.29325496685847
-    mean_drag_N: 0.07450768609209339
-    lift_to_drag: 2.144506925409651
-    lift_coefficient: 1.3467916893133633
-    aero_power_W: 0.9544072319392795
+    stroke_amplitude_deg: 98.32276215565683
+    mean_lift_N: 0.1571794198637766
+    mean_lift_gf: 16.0278402781558
+    mean_drag_N: 0.07329396701659249
+    lift_to_drag: 2.1445069254907962
+    lift_coefficient: 1.3468896685263627
+    aero_power_W: 0.9312202825107201
     damping_power_W: 0.0
-    input_power_W: 0.9544072420919741
-    rotation_amplitude_deg: 64.999999919801
-    alpha_midstroke_deg: 25.000000080198994
-    flip_phase_deg: -0.01371800349328574
-    flip_duration: .nan
+    input_power_W: 0.9312202924516583
+    rotation_amplitude_deg: 64.9999999184537
+    alpha_midstroke_deg: 25.0000000815463
+    flip_phase_deg: -0.024928790080538846
+    flip_duration: 0.00025
     floquet_multipliers:
-    - [0.048949226964560076, 0.18943644400459858]
-    - [0.048949226964560076, -0.18943644400459858]
+    - [0.04408810375966411, 0.1910986408208625]
+    - [0.04408810375966411, -0.1910986408208625]
     stable: true
-    periodicity_residual: 2.86176877899615e-07
-  verification: {status: verified, energy_balance_error: 1.063769661125782e-08}
+    periodicity_residual: 5.91623976248662e-07
+  verification: {status: verified, energy_balance_error: 1.0675173494734637e-08}
   stable: true
   collocation_multipliers:
-  - [0.04894239284082566, 0.18945466754747964]
-  - [0.04894239284082566, -0.18945466754747964]
+  - [0.04409482889810317, 0.1910845495827578]
+  - [0.04409482889810317, -0.1910845495827578]
   arclength: 3.237801500000001
   newton_iterations: 3
-- parameter: 15.43660838498353
-  frequency_hz: 15.436608385
-  initial_state: [0.699513835958596, -1.1344640118118934, 130.05292626656856, 0.0]
+- parameter: 15.325279174997569
+  frequency_hz: 15.325279175
+  initial_state: [0.7198150467337617, -1.1344640117557934, 128.2526928246316, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.70706058235668
-    mean_lift_N: 0.16478910615836243
-    mean_lift_gf: 16.803812327182314
-    mean_drag_N: 0.07684242201191832
-    lift_to_drag: 2.144506925260678
-    lift_coefficient: 1.346606969142755
-    aero_power_W: 0.9995377822694963
+    stroke_amplitude_deg: 98.57711797169586
+    mean_lift_N: 0.16200565339503872
+    mean_lift_gf: 16.51997913610037
+    mean_drag_N: 0.07554447667226441
+    lift_to_drag: 2.1445069253424043
+    lift_coefficient: 1.3467088627411743
+    aero_power_W: 0.9743630878884029
     damping_power_W: 0.0
-    input_power_W: 0.9995377930624229
-    rotation_amplitude_deg: 64.99999992227053
-    alpha_midstroke_deg: 25.00000007772947
-    flip_phase_deg: 0.00838762738304437
+    input_power_W: 0.9743630982947865
+    rotation_amplitude_deg: 64.99999992091689
+    alpha_midstroke_deg: 25.0000000790831
+    flip_phase_deg: -0.008907796399165559
     flip_duration: .nan
     floquet_multipliers:
-    - [0.05843855905826784, 0.18590492429441866]
-    - [0.05843855905826784, -0.18590492429441866]
+    - [0.053138564443318125, 0.1879252133694846]
+    - [0.053138564443318125, -0.1879252133694846]
     stable: true
-    periodicity_residual: 3.14203141175402e-07
-  verification: {status: verified, energy_balance_error: 1.0797917424828237e-08}
+    periodicity_residual: 1.4763730858327622e-07
+  verification: {status: verified, energy_balance_error: 1.0680190641356119e-08}
   stable: true
   collocation_multipliers:
-  - [0.05843235438657554, 0.18592325907750962]
-  - [0.05843235438657554, -0.18592325907750962]
+  - [0.05314186695937986, 0.18791420429267747]
+  - [0.05314186695937986, -0.18791420429267747]
   arclength: 3.4378015000000013
   newton_iterations: 3
-- parameter: 15.636518305132425
-  frequency_hz: 15.6365183051
-  initial_state: [0.6619403558123079, -1.1344640119069278, 133.28357061878606, 0.0]
+- parameter: 15.516991933652765
+  frequency_hz: 15.5169919337
+  initial_state: [0.6845797870009612, -1.1344640118509597, 131.35228087510845, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.90714934656788
-    mean_lift_N: 0.16974876888990487
-    mean_lift_gf: 17.309557177007935
-    mean_drag_N: 0.07915515072550057
-    lift_to_drag: 2.144506925121914
-    lift_coefficient: 1.3464298124173033
-    aero_power_W: 1.044918198934929
+    stroke_amplitude_deg: 98.79271268721396
+    mean_lift_N: 0.16678990519023712
+    mean_lift_gf: 17.00783704835363
+    mean_drag_N: 0.07777540992290725
+    lift_to_drag: 2.1445069252037765
+    lift_coefficient: 1.3465343694990086
+    aero_power_W: 1.017764593225768
     damping_power_W: 0.0
-    input_power_W: 1.0449182102218721
-    rotation_amplitude_deg: 64.99999992456978
-    alpha_midstroke_deg: 25.000000075430222
-    flip_phase_deg: -0.0350443694888477
-    flip_duration: .nan
+    input_power_W: 1.0177646042601949
+    rotation_amplitude_deg: 64.99999992321497
+    alpha_midstroke_deg: 25.000000076785025
+    flip_phase_deg: -0.012918772349447126
+    flip_duration: 0.00025
     floquet_multipliers:
-    - [0.06806546697394683, 0.18191168306730326]
-    - [0.06806546697394683, -0.18191168306730326]
+    - [0.06229155693243628, 0.1843580422609629]
+    - [0.06229155693243628, -0.1843580422609629]
     stable: true
-    periodicity_residual: 3.4786082738733835e-07
-  verification: {status: verified, energy_balance_error: 1.0801747971726666e-08}
+    periodicity_residual: 4.769919040752231e-08
+  verification: {status: verified, energy_balance_error: 1.0841826176257231e-08}
   stable: true
   collocation_multipliers:
-  - [0.06805710615245572, 0.18194725376173565]
-  - [0.06805710615245572, -0.18194725376173565]
+  - [0.062298244378662965, 0.18433517168002916]
+  - [0.062298244378662965, -0.18433517168002916]
   arclength: 3.6378015000000015
   newton_iterations: 3
-- parameter: 15.836424862525998
-  frequency_hz: 15.8364248625
-  initial_state: [0.6228995627392423, -1.1344640119952103, 136.51098757576267, 0.0]
+- parameter: 15.708434168375176
+  frequency_hz: 15.7084341684
+  initial_state: [0.6480664322174796, -1.1344640119394338, 134.44511679926504, 0.0]
   metrics:
-    stroke_amplitude_deg: 99.06340607866527
-    mean_lift_N: 0.17464542541433703
-    mean_lift_gf: 17.808877181742698
-    mean_drag_N: 0.08143849916219657
-    lift_to_drag: 2.14450692499263
-    lift_coefficient: 1.346260129685514
-    aero_power_W: 1.0903702999927227
+    stroke_amplitude_deg: 98.96850014748215
+    mean_lift_N: 0.171518564528295
+    mean_lift_gf: 17.490026107620338
+    mean_drag_N: 0.07998041998504983
+    lift_to_drag: 2.1445069250743587
+    lift_coefficient: 1.3463684763038681
+    aero_power_W: 1.0612723155396957
     damping_power_W: 0.0
-    input_power_W: 1.0903703118852022
-    rotation_amplitude_deg: 64.99999992670833
-    alpha_midstroke_deg: 25.00000007329167
-    flip_phase_deg: 0.03613810264305805
+    input_power_W: 1.0612723269960656
+    rotation_amplitude_deg: 64.99999992535729
+    alpha_midstroke_deg: 25.000000074642717
+    flip_phase_deg: 0.029973144582334865
     flip_duration: .nan
     floquet_multipliers:
-    - [0.07785505996492209, 0.17739376139101487]
-    - [0.07785505996492209, -0.17739376139101487]
+    - [0.07156694001334066, 0.18035056834342836]
+    - [0.07156694001334066, -0.18035056834342836]
     stable: true
-    periodicity_residual: 7.670642623324334e-08
-  verification: {status: verified, energy_balance_error: 1.0906826163582547e-08}
+    periodicity_residual: 4.303600040196477e-07
+  verification: {status: verified, energy_balance_error: 1.0794938830834873e-08}
   stable: true
   collocation_multipliers:
-  - [0.07785290762576014, 0.17740288186241077]
-  - [0.07785290762576014, -0.17740288186241077]
+  - [0.07156686611458937, 0.18034722657311075]
+  - [0.07156686611458937, -0.18034722657311075]
   arclength: 3.8378015000000016
   newton_iterations: 3
-- parameter: 16.036327773541355
-  frequency_hz: 16.0363277735
-  initial_state: [0.5823508750956607, -1.134464012077324, 139.73342333912856, 0.0]
+- parameter: 15.899586477913452
+  frequency_hz: 15.8995864779
+  initial_state: [0.610252814882614, -1.1344640120217968, 137.52981778901272, 0.0]
   metrics:
-    stroke_amplitude_deg: 99.17414484315259
-    mean_lift_N: 0.1794611168013658
-    mean_lift_gf: 18.29994104014784
-    mean_drag_N: 0.0836840929352792
-    lift_to_drag: 2.144506924872329
-    lift_coefficient: 1.346096390624881
-    aero_power_W: 1.1356880406183694
+    stroke_amplitude_deg: 99.10340815887423
+    mean_lift_N: 0.17617668640852358
+    mean_lift_gf: 17.96502234794997
+    mean_drag_N: 0.08215253789041974
+    lift_to_drag: 2.1445069249536663
+    lift_coefficient: 1.3462080089689776
+    aero_power_W: 1.1047143279800862
     damping_power_W: 0.0
-    input_power_W: 1.135688053044542
-    rotation_amplitude_deg: 64.99999992869392
-    alpha_midstroke_deg: 25.000000071306072
-    flip_phase_deg: -0.03652123712906014
-    flip_duration: 0.00025
+    input_power_W: 1.104714340092037
+    rotation_amplitude_deg: 64.9999999273519
+    alpha_midstroke_deg: 25.000000072648103
+    flip_phase_deg: 0.03655654103219068
+    flip_duration: .nan
     floquet_multipliers:
-    - [0.08783561552922872, 0.17227125243659588]
-    - [0.08783561552922872, -0.17227125243659588]
+    - [0.08098631656128268, 0.1758449546302288]
+    - [0.08098631656128268, -0.1758449546302288]
     stable: true
-    periodicity_residual: 7.05360072331753e-07
-  verification: {status: verified, energy_balance_error: 1.0941536720468906e-08}
+    periodicity_residual: 4.177404523877676e-07
+  verification: {status: verified, energy_balance_error: 1.0963875760545172e-08}
   stable: true
   collocation_multipliers:
-  - [0.08783487469063031, 0.1722848362090531]
-  - [0.08783487469063031, -0.1722848362090531]
+  - [0.08098712479560097, 0.1758369990453562]
+  - [0.08098712479560097, -0.1758369990453562]
   arclength: 4.037801500000001
   newton_iterations: 3
-- parameter: 16.236226693624115
-  frequency_hz: 16.2362266936
-  initial_state: [0.5402454432694198, -1.134464012153783, 142.9486947484571, 0.0]
+- parameter: 16.090426141065215
+  frequency_hz: 16.0904261411
+  initial_state: [0.5711115388793712, -1.1344640120985563, 140.60446891071547, 0.0]
   metrics:
-    stroke_amplitude_deg: 99.237567089117
-    mean_lift_N: 0.1841768943093312
-    mean_lift_gf: 18.780816518314737
-    mean_drag_N: 0.08588309610139853
-    lift_to_drag: 2.144506924760623
-    lift_coefficient: 1.3459387185667473
-    aero_power_W: 1.1806488235093073
+    stroke_amplitude_deg: 99.19607656968302
+    mean_lift_N: 0.1807481685151392
+    mean_lift_gf: 18.431183790095414
+    mean_drag_N: 0.08428425500585322
+    lift_to_drag: 2.144506924841264
+    lift_coefficient: 1.346053723942659
+    aero_power_W: 1.1479023293338877
     damping_power_W: 0.0
-    input_power_W: 1.1806488365028895
-    rotation_amplitude_deg: 64.9999999305339
-    alpha_midstroke_deg: 25.000000069466097
-    flip_phase_deg: -0.0009893006269365576
+    input_power_W: 1.147902341860029
+    rotation_amplitude_deg: 64.99999992920607
+    alpha_midstroke_deg: 25.000000070793927
+    flip_phase_deg: -0.021726109984577475
     flip_duration: .nan
     floquet_multipliers:
-    - [0.09803785586060305, 0.1664408001501508]
-    - [0.09803785586060305, -0.1664408001501508]
+    - [0.09057328248098931, 0.17076819814860064]
+    - [0.09057328248098931, -0.17076819814860064]
     stable: true
-    periodicity_residual: 2.883840496867434e-08
-  verification: {status: verified, energy_balance_error: 1.1005458870118362e-08}
+    periodicity_residual: 3.244636780142141e-07
+  verification: {status: verified, energy_balance_error: 1.091220113295738e-08}
   stable: true
   collocation_multipliers:
-  - [0.09803738145423557, 0.16644447670924775]
-  - [0.09803738145423557, -0.16644447670924775]
+  - [0.09056896899774186, 0.17078923187790215]
+  - [0.09056896899774186, -0.17078923187790215]
   arclength: 4.2378015000000016
   newton_iterations: 3
-- parameter: 16.436121241683136
-  frequency_hz: 16.4361212417
-  initial_state: [0.496527492697538, -1.1344640122250178, 146.15307012452945, 0.0]
+- parameter: 16.28092755929902
+  frequency_hz: 16.2809275593
+  initial_state: [0.5306112407672202, -1.1344640121701526, 143.66638627642658, 0.0]
   metrics:
-    stroke_amplitude_deg: 99.25148691503414
-    mean_lift_N: 0.18877097643606955
-    mean_lift_gf: 19.249282521153457
-    mean_drag_N: 0.08802535177928959
-    lift_to_drag: 2.144506924657166
-    lift_coefficient: 1.345783122440865
-    aero_power_W: 1.224994070648423
+    stroke_amplitude_deg: 99.24510956945521
+    mean_lift_N: 0.1852156449309328
+    mean_lift_gf: 18.88673960332354
+    mean_drag_N: 0.08636747347116545
+    lift_to_drag: 2.1445069247367607
+    lift_coefficient: 1.345902873623259
+    aero_power_W: 1.190628953054887
     damping_power_W: 0.0
-    input_power_W: 1.2249940841829436
-    rotation_amplitude_deg: 64.99999993223376
-    alpha_midstroke_deg: 25.00000006776623
-    flip_phase_deg: -0.015487976568746727
+    input_power_W: 1.1906289662140974
+    rotation_amplitude_deg: 64.99999993092602
+    alpha_midstroke_deg: 25.000000069073973
+    flip_phase_deg: 0.034832217552250765
     flip_duration: .nan
     floquet_multipliers:
-    - [0.10849712591256139, 0.159765819812928]
-    - [0.10849712591256139, -0.159765819812928]
+    - [0.10035309066191939, 0.165027107460963]
+    - [0.10035309066191939, -0.165027107460963]
     stable: true
-    periodicity_residual: 8.120904716098303e-07
-  verification: {status: verified, energy_balance_error: 1.1048641613966018e-08}
+    periodicity_residual: 4.015005303704283e-07
+  verification: {status: verified, energy_balance_error: 1.1052318364022458e-08}
   stable: true
   collocation_multipliers:
-  - [0.10849841150303655, 0.15977279779106138]
-  - [0.10849841150303655, -0.15977279779106138]
+  - [0.10034989838177222, 0.1650443690248784]
+  - [0.10034989838177222, -0.1650443690248784]
   arclength: 4.437801500000002
   newton_iterations: 3
-- parameter: 16.636010946715544
-  frequency_hz: 16.6360109467
-  initial_state: [0.45112966963398643, -1.1344640122914047, 149.3419528800558, 0.0]
+- parameter: 16.47106149565398
+  frequency_hz: 16.4710614957
+  initial_state: [0.4887150466394618, -1.134464012236963, 146.71179901702897, 0.0]
   metrics:
-    stroke_amplitude_deg: 99.2133589055377
-    mean_lift_N: 0.19322008774176092
-    mean_lift_gf: 19.702965614329145
-    mean_drag_N: 0.09010000645311747
-    lift_to_drag: 2.1445069245616626
-    lift_coefficient: 1.34563150012301
-    aero_power_W: 1.2684433997811824
+    stroke_amplitude_deg: 99.24867407158648
+    mean_lift_N: 0.1895598949210768
+    mean_lift_gf: 19.329729818141445
+    mean_drag_N: 0.08839323051082378
+    lift_to_drag: 2.1445069246322563
+    lift_coefficient: 1.345756314380513
+    aero_power_W: 1.2326628313536776
     damping_power_W: 0.0
-    input_power_W: 1.2684434138575
-    rotation_amplitude_deg: 64.99999993379849
-    alpha_midstroke_deg: 25.000000066201512
-    flip_phase_deg: 0.007497133699412705
+    input_power_W: 1.2326628449408508
+    rotation_amplitude_deg: 64.99999993251691
+    alpha_midstroke_deg: 25.000000067483086
+    flip_phase_deg: 0.030144222742394297
     flip_duration: .nan
     floquet_multipliers:
-    - [0.11925242879047285, 0.15206175731744928]
-    - [0.11925242879047285, -0.15206175731744928]
+    - [0.1103545574865614, 0.15849949959437548]
+    - [0.1103545574865614, -0.15849949959437548]
     stable: true
-    periodicity_residual: 3.643693362570321e-08
-  verification: {status: verified, energy_balance_error: 1.109731621706752e-08}
+    periodicity_residual: 1.9706755540255852e-07
+  verification: {status: verified, energy_balance_error: 1.1022619218319423e-08}
   stable: true
   collocation_multipliers:
-  - [0.11925221201703434, 0.1520659581610761]
-  - [0.11925221201703434, -0.1520659581610761]
+  - [0.11035027032913754, 0.15854787821112662]
+  - [0.11035027032913754, -0.15854787821112662]
   arclength: 4.637801500000002
   newton_iterations: 3
-- parameter: 16.835895274450554
-  frequency_hz: 16.8358952745
-  initial_state: [0.4039757270447505, -1.1344640123532481, 152.50845521254405, 0.0]
+- parameter: 16.66079359535364
+  frequency_hz: 16.6607935954
+  initial_state: [0.4453803645044988, -1.1344640122993137, 149.7359327102586, 0.0]
   metrics:
-    stroke_amplitude_deg: 99.12012201257124
-    mean_lift_N: 0.19749727516138774
-    mean_lift_gf: 20.139117350103014
-    mean_drag_N: 0.09209449170225373
-    lift_to_drag: 2.1445069244739052
-    lift_coefficient: 1.345481070615374
-    aero_power_W: 1.3106708750554268
+    stroke_amplitude_deg: 99.20488798741074
+    mean_lift_N: 0.19376031966129323
+    mean_lift_gf: 19.758053939040675
+    mean_drag_N: 0.0903519207343755
+    lift_to_drag: 2.144506924550357
+    lift_coefficient: 1.3456121599675515
+    aero_power_W: 1.2737524658215567
     damping_power_W: 0.0
-    input_power_W: 1.3106708896317818
-    rotation_amplitude_deg: 64.99999993523139
-    alpha_midstroke_deg: 25.00000006476861
-    flip_phase_deg: -0.01825690072863143
+    input_power_W: 1.2737524799900224
+    rotation_amplitude_deg: 64.99999993398328
+    alpha_midstroke_deg: 25.00000006601672
+    flip_phase_deg: -0.033353256019969774
     flip_duration: .nan
     floquet_multipliers:
-    - [0.13034940438723805, 0.14306814868046247]
-    - [0.13034940438723805, -0.14306814868046247]
+    - [0.12060880714679881, 0.15102295185314885]
+    - [0.12060880714679881, -0.15102295185314885]
     stable: true
-    periodicity_residual: 7.760678060050781e-07
-  verification: {status: verified, energy_balance_error: 1.1121293016580385e-08}
+    periodicity_residual: 1.964995570713364e-07
+  verification: {status: verified, energy_balance_error: 1.1123405808088386e-08}
   stable: true
   collocation_multipliers:
-  - [0.13035083914265186, 0.1430857625486873]
-  - [0.13035083914265186, -0.1430857625486873]
+  - [0.12060727012611698, 0.15104079867863435]
+  - [0.12060727012611698, -0.15104079867863435]
   arclength: 4.837801500000002
   newton_iterations: 3
-- parameter: 17.035773558306413
-  frequency_hz: 17.0357735583
-  initial_state: [0.35497352262415793, -1.134464012410805, 155.6439741099165, 0.0]
+- parameter: 16.85008494214316
+  frequency_hz: 16.8500849421
+  initial_state: [0.40055899276539975, -1.1344640123574734, 152.7322095532257, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.96824136407646
-    mean_lift_N: 0.20157308807049798
-    mean_lift_gf: 20.55473460055146
-    mean_drag_N: 0.09399507447497886
-    lift_to_drag: 2.144506924393746
-    lift_coefficient: 1.3453326949403492
-    aero_power_W: 1.3513182008159317
+    stroke_amplitude_deg: 99.11132928111442
+    mean_lift_N: 0.19779366172473486
+    mean_lift_gf: 20.169340368498403
+    mean_drag_N: 0.0922326990265172
+    lift_to_drag: 2.144506924467954
+    lift_coefficient: 1.345470409277026
+    aero_power_W: 1.3136134545839235
     damping_power_W: 0.0
-    input_power_W: 1.3513182159318626
-    rotation_amplitude_deg: 64.99999993653485
-    alpha_midstroke_deg: 25.000000063465166
-    flip_phase_deg: 0.002088396775671529
+    input_power_W: 1.313613469177249
+    rotation_amplitude_deg: 64.99999993532816
+    alpha_midstroke_deg: 25.00000006467183
+    flip_phase_deg: 0.025638732900700626
     flip_duration: .nan
     floquet_multipliers:
-    - [0.14183990277477831, 0.13240041095705296]
-    - [0.14183990277477831, -0.13240041095705296]
+    - [0.13115150181964882, 0.14237157333986153]
+    - [0.13115150181964882, -0.14237157333986153]
     stable: true
-    periodicity_residual: 1.4439885752149376e-07
-  verification: {status: verified, energy_balance_error: 1.1186063188645507e-08}
+    periodicity_residual: 5.035624547682675e-07
+  verification: {status: verified, energy_balance_error: 1.1109299485260708e-08}
   stable: true
   collocation_multipliers:
-  - [0.1418398503466085, 0.1324153681572314]
-  - [0.1418398503466085, -0.1324153681572314]
+  - [0.13115177848779458, 0.14240849575482606]
+  - [0.13115177848779458, -0.14240849575482606]
   arclength: 5.037801500000002
   newton_iterations: 3
-- parameter: 17.235645012942214
-  frequency_hz: 17.2356450129
-  initial_state: [0.3040175320788181, -1.1344640124642644, 158.73649329806602, 0.0]
+- parameter: 17.038888546797647
+  frequency_hz: 17.0388885468
+  initial_state: [0.3541946636298342, -1.1344640124116692, 155.69253709034638, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.75340611802872
-    mean_lift_N: 0.20541314011877138
-    mean_lift_gf: 20.94631093378181
-    mean_drag_N: 0.09578572015280444
-    lift_to_drag: 2.144506924321091
-    lift_coefficient: 1.3451835370185299
-    aero_power_W: 1.389968226587842
+    stroke_amplitude_deg: 98.9654210378631
+    mean_lift_N: 0.2016348402653478
+    mean_lift_gf: 20.561031571978994
+    mean_drag_N: 0.0940238699963453
+    lift_to_drag: 2.1445069243925543
+    lift_coefficient: 1.3453295113473143
+    aero_power_W: 1.3519370528967825
     damping_power_W: 0.0
-    input_power_W: 1.3899682420935497
-    rotation_amplitude_deg: 64.99999993770943
-    alpha_midstroke_deg: 25.000000062290564
-    flip_phase_deg: -0.01618185671890319
+    input_power_W: 1.351937068024066
+    rotation_amplitude_deg: 64.99999993655415
+    alpha_midstroke_deg: 25.000000063445853
+    flip_phase_deg: 0.03203116656384311
     flip_duration: .nan
     floquet_multipliers:
-    - [0.15378594794865136, 0.1194456668491602]
-    - [0.15378594794865136, -0.1194456668491602]
+    - [0.14202254671169456, 0.13221792926173254]
+    - [0.14202254671169456, -0.13221792926173254]
     stable: true
-    periodicity_residual: 8.970916789722081e-08
-  verification: {status: verified, energy_balance_error: 1.1155440361333619e-08}
+    periodicity_residual: 1.783601404566444e-07
+  verification: {status: verified, energy_balance_error: 1.118934010001777e-08}
   stable: true
   collocation_multipliers:
-  - [0.1537882557855033, 0.11949631037320338]
-  - [0.1537882557855033, -0.11949631037320338]
+  - [0.14202230220801304, 0.1322354218582657]
+  - [0.14202230220801304, -0.1322354218582657]
   arclength: 5.237801500000002
   newton_iterations: 3
-- parameter: 17.435508652847687
-  frequency_hz: 17.4355086528
-  initial_state: [0.25098086109046064, -1.1344640125137628, 161.77060959399265, 0.0]
+- parameter: 17.227150433347727
+  frequency_hz: 17.2271504333
+  initial_state: [0.30622475715166214, -1.1344640124620733, 158.60609819102592, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.47046939391224
-    mean_lift_N: 0.2089785930013474
-    mean_lift_gf: 21.309885944878975
-    mean_drag_N: 0.09744831813673845
-    lift_to_drag: 2.1445069242561052
-    lift_coefficient: 1.3450335342515303
-    aero_power_W: 1.4261507188558968
+    stroke_amplitude_deg: 98.76387268935432
+    mean_lift_N: 0.20525519337048664
+    mean_lift_gf: 20.9302048477805
+    mean_drag_N: 0.09571206837449969
+    lift_to_drag: 2.1445069243239994
+    lift_coefficient: 1.3451899418655708
+    aero_power_W: 1.388371809643317
     damping_power_W: 0.0
-    input_power_W: 1.4261507349297342
-    rotation_amplitude_deg: 64.99999993875436
-    alpha_midstroke_deg: 25.000000061245636
-    flip_phase_deg: 0.023691362649084488
+    input_power_W: 1.3883718251420638
+    rotation_amplitude_deg: 64.99999993766211
+    alpha_midstroke_deg: 25.00000006233789
+    flip_phase_deg: -0.010719639106476999
     flip_duration: .nan
     floquet_multipliers:
-    - [0.16625987765910671, 0.10311293492585254]
-    - [0.16625987765910671, -0.10311293492585254]
+    - [0.1532679909360386, 0.1200549157947497]
+    - [0.1532679909360386, -0.1200549157947497]
     stable: true
-    periodicity_residual: 5.905838286662163e-07
-  verification: {status: verified, energy_balance_error: 1.1270784341757814e-08}
+    periodicity_residual: 3.6933040023527807e-07
+  verification: {status: verified, energy_balance_error: 1.1163253567805605e-08}
   stable: true
   collocation_multipliers:
-  - [0.1662585829758215, 0.1031143166388689]
-  - [0.1662585829758215, -0.1031143166388689]
+  - [0.1532710604475962, 0.12010517791564487]
+  - [0.1532710604475962, -0.12010517791564487]
   arclength: 5.437801500000003
   newton_iterations: 3
-- parameter: 17.63536325676386
-  frequency_hz: 17.6353632568
-  initial_state: [0.19571351774173207, -1.1344640125593657, 164.72563622102544, 0.0]
+- parameter: 17.414804429698652
+  frequency_hz: 17.4148044297
+  initial_state: [0.25657597076256106, -1.1344640125088166, 161.459556684952, 0.0]
   metrics:
-    stroke_amplitude_deg: 98.11301220795039
-    mean_lift_N: 0.2122236042595598
-    mean_lift_gf: 21.640785004008485
-    mean_drag_N: 0.09896149173724207
-    lift_to_drag: 2.1445069241988186
-    lift_coefficient: 1.3448821172946792
-    aero_power_W: 1.459316022858869
+    stroke_amplitude_deg: 98.50310305031223
+    mean_lift_N: 0.20862325548466384
+    mean_lift_gf: 21.27365160219482
+    mean_drag_N: 0.0972826215314886
+    lift_to_drag: 2.1445069242622776
+    lift_coefficient: 1.3450494840503484
+    aero_power_W: 1.4225323100655933
     damping_power_W: 0.0
-    input_power_W: 1.4593160391763682
-    rotation_amplitude_deg: 64.99999993966654
-    alpha_midstroke_deg: 25.000000060333466
-    flip_phase_deg: 0.038418055071013306
+    input_power_W: 1.4225323260745617
+    rotation_amplitude_deg: 64.99999993865221
+    alpha_midstroke_deg: 25.000000061347794
+    flip_phase_deg: -0.008399435671341729
     flip_duration: .nan
     floquet_multipliers:
-    - [0.17935049693924804, 0.08101857844468088]
-    - [0.17935049693924804, -0.08101857844468088]
+    - [0.16494077750477643, 0.10501319323454655]
+    - [0.16494077750477643, -0.10501319323454655]
     stable: true
-    periodicity_residual: 5.84201891933565e-07
-  verification: {status: verified, energy_balance_error: 1.1181607473374637e-08}
+    periodicity_residual: 4.1598997958643996e-07
+  verification: {status: verified, energy_balance_error: 1.1253852077546477e-08}
   stable: true
   collocation_multipliers:
-  - [0.1793486074402581, 0.08101453031551809]
-  - [0.1793486074402581, -0.08101453031551809]
+  - [0.1649418443637156, 0.10504385242678718]
+  - [0.1649418443637156, -0.10504385242678718]
   arclength: 5.637801500000003
   newton_iterations: 3
-- parameter: 17.835207265649288
-  frequency_hz: 17.8352072656
-  initial_state: [0.13803475647372157, -1.1344640126010634, 167.5743373903651, 0.0]
+- parameter: 17.601772135263243
+  frequency_hz: 17.6017721353
+  initial_state: [0.20516629900076855, -1.134464012551972, 164.23552168021845, 0.0]
   metrics:
-    stroke_amplitude_deg: 97.67319399678789
-    mean_lift_N: 0.21509425436071028
-    mean_lift_gf: 21.93350984900147
-    mean_drag_N: 0.10030009786329191
-    lift_to_drag: 2.144506924149583
-    lift_coefficient: 1.344727479683689
-    aero_power_W: 1.4888238183890259
+    stroke_amplitude_deg: 98.17860990992676
+    mean_lift_N: 0.21170272464219675
+    mean_lift_gf: 21.587670064925
+    mean_drag_N: 0.0987186015826889
+    lift_to_drag: 2.1445069242078945
+    lift_coefficient: 1.344907675585052
+    aero_power_W: 1.4539781033320236
     damping_power_W: 0.0
-    input_power_W: 1.4888238352184506
-    rotation_amplitude_deg: 64.99999994044029
-    alpha_midstroke_deg: 25.000000059559714
-    flip_phase_deg: 0.038853542679920236
+    input_power_W: 1.4539781195965826
+    rotation_amplitude_deg: 64.9999999395227
+    alpha_midstroke_deg: 25.0000000604773
+    flip_phase_deg: 0.028447456761406704
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.1931660497876663, 0.044566520347561665]
-    - [0.1931660497876663, -0.044566520347561665]
+    - [0.17710277845473957, 0.08532983145419472]
+    - [0.17710277845473957, -0.08532983145419472]
     stable: true
-    periodicity_residual: 4.252538858874799e-07
-  verification: {status: verified, energy_balance_error: 1.1303838872388903e-08}
+    periodicity_residual: 3.570578113020562e-07
+  verification: {status: verified, energy_balance_error: 1.1186247450155474e-08}
   stable: true
   collocation_multipliers:
-  - [0.19316209172488383, 0.044495150483071906]
-  - [0.19316209172488383, -0.044495150483071906]
+  - [0.17710530956486642, 0.08536775134414894]
+  - [0.17710530956486642, -0.08536775134414894]
   arclength: 5.837801500000003
   newton_iterations: 3
-- parameter: 18.03503862860063
-  frequency_hz: 18.0350386286
-  initial_state: [0.07772025049076099, -1.134464012638753, 170.28053585051805, 0.0]
+- parameter: 17.787956628109296
+  frequency_hz: 17.7879566281
+  initial_state: [0.15190073405525148, -1.1344640125915615, 166.91217963923825, 0.0]
   metrics:
-    stroke_amplitude_deg: 97.14103270660607
-    mean_lift_N: 0.21752557988224244
-    mean_lift_gf: 22.181436054334807
-    mean_drag_N: 0.1014338435734502
-    lift_to_drag: 2.1445069241088945
-    lift_coefficient: 1.3445697002074595
-    aero_power_W: 1.5139152642399547
+    stroke_amplitude_deg: 97.78511732361142
+    mean_lift_N: 0.21445260596448684
+    mean_lift_gf: 21.86807992173544
+    mean_drag_N: 0.10000089230229009
+    lift_to_drag: 2.144506924160473
+    lift_coefficient: 1.3447645537726578
+    aero_power_W: 1.482215910099839
     damping_power_W: 0.0
-    input_power_W: 1.5139152812837529
-    rotation_amplitude_deg: 64.99999994106663
-    alpha_midstroke_deg: 25.000000058933374
-    flip_phase_deg: 0.03882569890837559
-    flip_duration: 0.00025
+    input_power_W: 1.4822159268618884
+    rotation_amplitude_deg: 64.99999994027026
+    alpha_midstroke_deg: 25.000000059729746
+    flip_phase_deg: -0.026972190982751255
+    flip_duration: .nan
     floquet_multipliers:
-    - [0.26441094196944614, 0.0]
-    - [0.15127379754552225, 0.0]
+    - [0.18982717152999884, 0.055851868149360134]
+    - [0.18982717152999884, -0.055851868149360134]
     stable: true
-    periodicity_residual: 1.6966983731706914e-08
-  verification: {status: verified, energy_balance_error: 1.1258092418581657e-08}
+    periodicity_residual: 5.513526757769526e-07
+  verification: {status: verified, energy_balance_error: 1.1308776946964836e-08}
   stable: true
   collocation_multipliers:
-  - [0.2644111566842043, 0.0]
-  - [0.15127412658718495, 0.0]
+  - [0.18982412988370118, 0.0558323725453169]
+  - [0.18982412988370118, -0.0558323725453169]
   arclength: 6.037801500000003
   newton_iterations: 3
-- parameter: 18.234854623762356
-  frequency_hz: 18.2348546238
-  initial_state: [0.014494096104409831, -1.134464012672197, 172.79501174317252, 0.0]
+- parameter: 17.97323787286467
+  frequency_hz: 17.9732378729
+  initial_state: [0.09667008596882794, -1.1344640126275367, 169.46151619121454, 0.0]
   metrics:
-    stroke_amplitude_deg: 96.5036197532086
-    mean_lift_N: 0.21943714043309223
-    mean_lift_gf: 22.376360982913862
-    mean_drag_N: 0.1023252188973386
-    lift_to_drag: 2.1445069240775365
-    lift_coefficient: 1.3444073823704399
-    aero_power_W: 1.5336666116164819
+    stroke_amplitude_deg: 97.31618196140636
+    mean_lift_N: 0.21682509752919288
+    mean_lift_gf: 22.11000673310385
+    mean_drag_N: 0.10110720328782064
+    lift_to_drag: 2.1445069241205252
+    lift_coefficient: 1.3446193405122764
+    aero_power_W: 1.5066794680308364
     damping_power_W: 0.0
-    input_power_W: 1.5336666288376495
-    rotation_amplitude_deg: 64.99999994153161
-    alpha_midstroke_deg: 25.000000058468387
-    flip_phase_deg: -0.03382887763286442
+    input_power_W: 1.5066794849172622
+    rotation_amplitude_deg: 64.99999994088942
+    alpha_midstroke_deg: 25.00000005911058
+    flip_phase_deg: -0.03426768331356125
     flip_duration: .nan
     floquet_multipliers:
-    - [0.3190777881812162, 0.0]
-    - [0.1280322248307544, 0.0]
+    - [0.24224112569169717, 0.0]
+    - [0.1641626078114685, 0.0]
     stable: true
-    periodicity_residual: 1.903404784700863e-07
-  verification: {status: verified, energy_balance_error: 1.122875550608153e-08}
+    periodicity_residual: 5.47104635421546e-07
+  verification: {status: verified, energy_balance_error: 1.1207709391582417e-08}
   stable: true
   collocation_multipliers:
-  - [0.31905508789076437, 0.0]
-  - [0.1280742893731792, 0.0]
+  - [0.24225771303901714, 0.0]
+  - [0.16413961680755446, 0.0]
   arclength: 6.237801500000003
   newton_iterations: 3
-- parameter: 18.434651473681555
-  frequency_hz: 18.4346514737
-  initial_state: [-0.051997802837273205, -1.134464012700975, 175.05022179582534, 0.0]
+- parameter: 18.157465011052206
+  frequency_hz: 18.1574650111
+  initial_state: [0.039349292229415626, -1.1344640126597685, 171.8476348870377, 0.0]
   metrics:
-    stroke_amplitude_deg: 95.74385366420809
-    mean_lift_N: 0.22072708266132404
-    mean_lift_gf: 22.507898483307148
-    mean_drag_N: 0.10292672883694039
-    lift_to_drag: 2.14450692405669
-    lift_coefficient: 1.344239102789272
-    aero_power_W: 1.546933028362354
+    stroke_amplitude_deg: 96.76396577660194
+    mean_lift_N: 0.21876433193091555
+    mean_lift_gf: 22.307753609123967
+    mean_drag_N: 0.10201148314030153
+    lift_to_drag: 2.1445069240885157
+    lift_coefficient: 1.3444706794577084
+    aero_power_W: 1.526716845602009
     damping_power_W: 0.0
-    input_power_W: 1.546933045887061
-    rotation_amplitude_deg: 64.99999994181432
-    alpha_midstroke_deg: 25.000000058185677
-    flip_phase_deg: 0.01548026196979727
+    input_power_W: 1.526716862877246
+    rotation_amplitude_deg: 64.9999999413718
+    alpha_midstroke_deg: 25.000000058628206
+    flip_phase_deg: 0.030312034923620407
     flip_duration: .nan
     floquet_multipliers:
-    - [0.36688116117761727, 0.0]
-    - [0.11418892690252581, 0.0]
+    - [0.2993837531133356, 0.0]
+    - [0.13528227892936362, 0.0]
     stable: true
-    periodicity_residual: 1.7700696637548259e-07
-  verification: {status: verified, energy_balance_error: 1.1328678423072696e-08}
+    periodicity_residual: 6.101834633361965e-07
+  verification: {status: verified, energy_balance_error: 1.1315285393592152e-08}
   stable: true
   collocation_multipliers:
-  - [0.3668881548228243, 0.0]
-  - [0.1141639617072418, 0.0]
+  - [0.2994108525238086, 0.0]
+  - [0.1352448747151277, 0.0]
   arclength: 6.4378015000000035
   newton_iterations: 3
-- parameter: 18.634423715071662
-  frequency_hz: 18.6344237151
-  initial_state: [-0.12222566179161246, -1.1344640127243792, 176.9508840488916, 0.0]
+- parameter: 18.34044179316894
+  frequency_hz: 18.3404417932
+  initial_state: [-0.02021069037423961, -1.1344640126880228, 174.02435567034843, 0.0]
   metrics:
-    stroke_amplitude_deg: 94.8381957316045
-    mean_lift_N: 0.22126138777142906
-    mean_lift_gf: 22.562382441652254
-    mean_drag_N: 0.10317587940157373
-    lift_to_drag: 2.144506924048124
-    lift_coefficient: 1.3440632428599173
-    aero_power_W: 1.5522453451793872
+    stroke_amplitude_deg: 96.11864678187928
+    mean_lift_N: 0.22020386694324487
+    mean_lift_gf: 22.454545328246127
+    mean_drag_N: 0.10268274934073303
+    lift_to_drag: 2.1445069240651176
+    lift_coefficient: 1.3443199096850191
+    aero_power_W: 1.5415694759460936
     damping_power_W: 0.0
-    input_power_W: 1.5522453626992585
-    rotation_amplitude_deg: 64.99999994188312
-    alpha_midstroke_deg: 25.000000058116886
-    flip_phase_deg: 0.03817036108937867
+    input_power_W: 1.5415694933200197
+    rotation_amplitude_deg: 64.99999994170543
+    alpha_midstroke_deg: 25.000000058294578
+    flip_phase_deg: -0.0009232714064108461
     flip_duration: .nan
     floquet_multipliers:
-    - [0.41389936686688944, 0.0]
-    - [0.10430100133258038, 0.0]
+    - [0.3446518162374266, 0.0]
+    - [0.12005360484397408, 0.0]
     stable: true
-    periodicity_residual: 1.145004560339559e-07
-  verification: {status: verified, energy_balance_error: 1.1286792508760885e-08}
+    periodicity_residual: 1.944103911497849e-08
+  verification: {status: verified, energy_balance_error: 1.12702840519857e-08}
   stable: true
   collocation_multipliers:
-  - [0.41389966386331445, 0.0]
-  - [0.10430875004628423, 0.0]
+  - [0.3446513073790639, 0.0]
+  - [0.12005491367244157, 0.0]
   arclength: 6.637801500000004
   newton_iterations: 3
-- parameter: 18.83416304565396
-  frequency_hz: 18.8341630457
-  initial_state: [-0.19683527653822588, -1.1344640127412196, 178.3574723761209, 0.0]
+- parameter: 18.521912842937933
+  frequency_hz: 18.5219128429
+  initial_state: [-0.08218036545045579, -1.1344640127119145, 175.93097651618095, 0.0]
   metrics:
-    stroke_amplitude_deg: 93.75271427579105
-    mean_lift_N: 0.22085562407854287
-    mean_lift_gf: 22.521006060024867
-    mean_drag_N: 0.10298666868417956
-    lift_to_drag: 2.144506924054627
-    lift_coefficient: 1.3438805939058316
-    aero_power_W: 1.5476336125480687
+    stroke_amplitude_deg: 95.36790573830001
+    mean_lift_N: 0.22106280635084177
+    mean_lift_gf: 22.542132772235348
+    mean_drag_N: 0.10308327936438676
+    lift_to_drag: 2.144506924051299
+    lift_coefficient: 1.3441634630102415
+    aero_power_W: 1.5503335778152314
     damping_power_W: 0.0
-    input_power_W: 1.5476336299006133
-    rotation_amplitude_deg: 64.99999994168867
-    alpha_midstroke_deg: 25.000000058311333
-    flip_phase_deg: -0.011747245892027225
+    input_power_W: 1.5503335952235242
+    rotation_amplitude_deg: 64.99999994187307
+    alpha_midstroke_deg: 25.000000058126925
+    flip_phase_deg: -0.02515052188233901
     flip_duration: .nan
     floquet_multipliers:
-    - [0.4626950221305943, 0.0]
-    - [0.09671832770210595, 0.0]
+    - [0.387338532225185, 0.0]
+    - [0.1095137721021017, 0.0]
     stable: true
-    periodicity_residual: 3.5779632010702535e-07
-  verification: {status: verified, energy_balance_error: 1.121230773042842e-08}
+    periodicity_residual: 2.1842905101272167e-07
+  verification: {status: verified, energy_balance_error: 1.1228739969841823e-08}
   stable: true
   collocation_multipliers:
-  - [0.4626891541480004, 0.0]
-  - [0.09671015287519008, 0.0]
+  - [0.3873348914545747, 0.0]
+  - [0.10954184545321591, 0.0]
   arclength: 6.837801500000004
-  newton_iterations: 4
-- parameter: 19.033855868204835
-  frequency_hz: 19.0338558682
-  initial_state: [-0.27677448364282214, -1.134464012749423, 179.05491502081404, 0.0]
+  newton_iterations: 3
+- parameter: 18.701531826376755
+  frequency_hz: 18.7015318264
+  initial_state: [-0.14676298327215845, -1.1344640127308476, 177.4872318403627, 0.0]
   metrics:
-    stroke_amplitude_deg: 92.43569541287816
-    mean_lift_N: 0.21923945531128375
-    mean_lift_gf: 22.3562027105366
-    mean_drag_N: 0.10223303681113576
-    lift_to_drag: 2.144506924080759
-    lift_coefficient: 1.343687593246341
-    aero_power_W: 1.5302923085336644
+    stroke_amplitude_deg: 94.49567384967781
+    mean_lift_N: 0.22124110797902616
+    mean_lift_gf: 22.560314478341347
+    mean_drag_N: 0.10316642277907041
+    lift_to_drag: 2.144506924048449
+    lift_coefficient: 1.344002826000223
+    aero_power_W: 1.551920472734235
     damping_power_W: 0.0
-    input_power_W: 1.5302923256545113
-    rotation_amplitude_deg: 64.99999994115008
-    alpha_midstroke_deg: 25.000000058849928
-    flip_phase_deg: 0.015761004694593385
+    input_power_W: 1.5519204903073294
+    rotation_amplitude_deg: 64.99999994185033
+    alpha_midstroke_deg: 25.000000058149684
+    flip_phase_deg: -0.024662458499460763
     flip_duration: .nan
     floquet_multipliers:
-    - [0.5154049582024175, 0.0]
-    - [0.09070018914779028, 0.0]
+    - [0.42999015563779475, 0.0]
+    - [0.10154386854704403, 0.0]
     stable: true
-    periodicity_residual: 6.26441225510052e-07
-  verification: {status: verified, energy_balance_error: 1.1187958454309088e-08}
+    periodicity_residual: 9.251559366782474e-08
+  verification: {status: verified, energy_balance_error: 1.1323450152765424e-08}
   stable: true
   collocation_multipliers:
-  - [0.5154079419478912, 0.0]
-  - [0.09070605878175309, 0.0]
+  - [0.4299866434718752, 0.0]
+  - [0.10152494279932449, 0.0]
   arclength: 7.037801500000004
-  newton_iterations: 4
-- parameter: 19.233477501202554
-  frequency_hz: 19.2334775012
-  initial_state: [-0.36355747191861326, -1.134464012745078, 178.68446980074035, 0.0]
+  newton_iterations: 3
+- parameter: 18.878814377481554
+  frequency_hz: 18.8788143775
+  initial_state: [-0.21420283559808043, -1.1344640127439027, 178.58467520476376, 0.0]
   metrics:
-    stroke_amplitude_deg: 90.80062829210178
-    mean_lift_N: 0.21597977111299332
-    mean_lift_gf: 22.02380742791813
-    mean_drag_N: 0.10071302110630616
-    lift_to_drag: 2.144506924134656
-    lift_coefficient: 1.3434834255799284
-    aero_power_W: 1.4958580344104007
+    stroke_amplitude_deg: 93.48072180751383
+    mean_lift_N: 0.22061131680272442
+    mean_lift_gf: 22.496093651014814
+    mean_drag_N: 0.10287274633052247
+    lift_to_drag: 2.1445069240585517
+    lift_coefficient: 1.343837670464915
+    aero_power_W: 1.5449837698059075
     damping_power_W: 0.0
-    input_power_W: 1.4958580511182622
-    rotation_amplitude_deg: 64.99999994012339
-    alpha_midstroke_deg: 25.000000059876612
-    flip_phase_deg: -0.03659177349171729
-    flip_duration: 0.00025
+    input_power_W: 1.5449837872077186
+    rotation_amplitude_deg: 64.99999994160189
+    alpha_midstroke_deg: 25.00000005839811
+    flip_phase_deg: 0.02318782130321601
+    flip_duration: .nan
     floquet_multipliers:
-    - [0.57474317021987, 0.0]
-    - [0.0858644920523037, 0.0]
+    - [0.4740595238595898, 0.0]
+    - [0.09525446594346149, 0.0]
     stable: true
-    periodicity_residual: 3.9433583421178677e-07
-  verification: {status: verified, energy_balance_error: 1.116941646050145e-08}
+    periodicity_residual: 4.565690424324909e-08
+  verification: {status: verified, energy_balance_error: 1.1263426352624225e-08}
   stable: true
   collocation_multipliers:
-  - [0.5747620258791193, 0.0]
-  - [0.0858765944437681, 0.0]
+  - [0.47406150130090435, 0.0]
+  - [0.09525752430915077, 0.0]
   arclength: 7.237801500000004
-  newton_iterations: 4
-- parameter: 19.432975288586196
-  frequency_hz: 19.4329752886
-  initial_state: [-0.45996578153095674, -1.134464012719696, 176.56563070205902, 0.0]
+  newton_iterations: 3
+- parameter: 19.053057928543627
+  frequency_hz: 19.0530579285
+  initial_state: [-0.28479208371550285, -1.1344640127496366, 179.07319371017462, 0.0]
   metrics:
-    stroke_amplitude_deg: 88.68146723899004
-    mean_lift_N: 0.21027844208149546
-    mean_lift_gf: 21.44243366302412
-    mean_drag_N: 0.0980544477172572
-    lift_to_drag: 2.144506924232946
-    lift_coefficient: 1.343268978417942
-    aero_power_W: 1.4365291455995692
+    stroke_amplitude_deg: 92.29409326903733
+    mean_lift_N: 0.21900631150845842
+    mean_lift_gf: 22.33242865896697
+    mean_drag_N: 0.1021243200704269
+    lift_to_drag: 2.144506924084561
+    lift_coefficient: 1.3436681141722058
+    aero_power_W: 1.527812185709165
     damping_power_W: 0.0
-    input_power_W: 1.4365291615795117
-    rotation_amplitude_deg: 64.9999999383144
-    alpha_midstroke_deg: 25.000000061685597
-    flip_phase_deg: 0.013591348851354447
+    input_power_W: 1.527812202798729
+    rotation_amplitude_deg: 64.99999994107566
+    alpha_midstroke_deg: 25.00000005892434
+    flip_phase_deg: -0.030101363024188886
     flip_duration: .nan
     floquet_multipliers:
-    - [0.08203073757170459, 0.0]
-    - [0.6453677055203648, 0.0]
+    - [0.5207706918536974, 0.0]
+    - [0.09018792192136048, 0.0]
     stable: true
-    periodicity_residual: 6.115998659002938e-07
-  verification: {status: verified, energy_balance_error: 1.112399449155654e-08}
+    periodicity_residual: 5.832247257899132e-07
+  verification: {status: verified, energy_balance_error: 1.1185644384077866e-08}
   stable: true
   collocation_multipliers:
-  - [0.6453569043082974, 0.0]
-  - [0.08202778076570966, 0.0]
+  - [0.5207625502019333, 0.0]
+  - [0.09018314364314872, 0.0]
   arclength: 7.437801500000004
-  newton_iterations: 4
-- parameter: 19.63219857053353
-  frequency_hz: 19.6321985705
-  initial_state: [-0.5725929076114977, -1.1344640126490944, 171.0462993507286, 0.0]
+  newton_iterations: 3
+- parameter: 19.22319172216002
+  frequency_hz: 19.2231917222
+  initial_state: [-0.35888099444415733, -1.1344640127457108, 178.73828924360222, 0.0]
   metrics:
-    stroke_amplitude_deg: 85.6659933441167
-    mean_lift_N: 0.200231655587695
-    mean_lift_gf: 20.417946555418517
-    mean_drag_N: 0.0933695542353499
-    lift_to_drag: 2.144506924419769
-    lift_coefficient: 1.343044872067275
-    aero_power_W: 1.3342447359137197
+    stroke_amplitude_deg: 90.89477489117775
+    mean_lift_N: 0.21619816804895942
+    mean_lift_gf: 22.046077717565062
+    mean_drag_N: 0.10081486127009985
+    lift_to_drag: 2.1445069241302472
+    lift_coefficient: 1.3434940555710848
+    aero_power_W: 1.4981514088121215
     damping_power_W: 0.0
-    input_power_W: 1.3342447508226398
-    rotation_amplitude_deg: 64.99999993494218
-    alpha_midstroke_deg: 25.000000065057822
-    flip_phase_deg: -0.03451486056990362
+    input_power_W: 1.4981514255719102
+    rotation_amplitude_deg: 64.99999994019187
+    alpha_midstroke_deg: 25.00000005980814
+    flip_phase_deg: 0.0370439027068971
     flip_duration: .nan
     floquet_multipliers:
-    - [0.07923394137980988, 0.0]
-    - [0.7383613852004053, 0.0]
+    - [0.5714627547491836, 0.0]
+    - [0.08608840314930102, 0.0]
     stable: true
-    periodicity_residual: 6.521929017363757e-07
-  verification: {status: verified, energy_balance_error: 1.1174051904109296e-08}
+    periodicity_residual: 2.4931446923241373e-07
+  verification: {status: verified, energy_balance_error: 1.1186979087644064e-08}
   stable: true
   collocation_multipliers:
-  - [0.7383543187996564, 0.0]
-  - [0.07923296153815296, 0.0]
+  - [0.5715038540803141, 0.0]
+  - [0.0861119382924862, 0.0]
   arclength: 7.637801500000005
   newton_iterations: 4
-- parameter: 19.83008390972567
-  frequency_hz: 19.8300839097
-  initial_state: [-0.7374507894722546, -1.1344640123622092, 152.9841729354816, 0.0]
+- parameter: 19.387472969754977
+  frequency_hz: 19.3874729698
+  initial_state: [-0.4368848112539886, -1.1344640127281282, 177.26116913040252, 0.0]
   metrics:
-    stroke_amplitude_deg: 79.3730690160425
-    mean_lift_N: 0.17535366240757125
-    mean_lift_gf: 17.881097256205866
-    mean_drag_N: 0.08176875549593034
-    lift_to_drag: 2.1445069249745234
-    lift_coefficient: 1.3428637871275897
-    aero_power_W: 1.0927304431481821
+    stroke_amplitude_deg: 89.22197974675858
+    mean_lift_N: 0.21186172297156383
+    mean_lift_gf: 21.6038833823542
+    mean_drag_N: 0.09879274372130657
+    lift_to_drag: 2.14450692420512
+    lift_coefficient: 1.3433183558602373
+    aero_power_W: 1.4529056164368666
     damping_power_W: 0.0
-    input_power_W: 1.0927304551117418
-    rotation_amplitude_deg: 64.99999992506581
-    alpha_midstroke_deg: 25.000000074934196
-    flip_phase_deg: -0.010127492451113477
+    input_power_W: 1.452905632708149
+    rotation_amplitude_deg: 64.99999993882238
+    alpha_midstroke_deg: 25.00000006117761
+    flip_phase_deg: 0.019845005218014564
     flip_duration: .nan
     floquet_multipliers:
-    - [0.07862714102269674, 0.0]
-    - [0.9165766132193857, 0.0]
+    - [0.6278700938018275, 0.0]
+    - [0.08282015140598631, 0.0]
     stable: true
-    periodicity_residual: 5.611522402295834e-07
-  verification: {status: verified, energy_balance_error: 1.0948317256550322e-08}
+    periodicity_residual: 1.1417682084146926e-06
+  verification: {status: verified, energy_balance_error: 1.1199132398728012e-08}
   stable: true
   collocation_multipliers:
-  - [0.9165979559213585, 0.0]
-  - [0.07863111850478888, 0.0]
+  - [0.6278788411251008, 0.0]
+  - [0.08282071974590238, 0.0]
   arclength: 7.837801500000005
+  newton_iterations: 4
+- parameter: 19.54283325180464
+  frequency_hz: 19.5428332518
+  initial_state: [-0.5192454579015335, -1.1344640126895313, 174.14291418848975, 0.0]
+  metrics:
+    stroke_amplitude_deg: 87.18062874251694
+    mean_lift_N: 0.20550655118682556
+    mean_lift_gf: 20.955836211838452
+    mean_drag_N: 0.09582927844919253
+    lift_to_drag: 2.1445069243194035
+    lift_coefficient: 1.343145915196136
+    aero_power_W: 1.3876009849727597
+    damping_power_W: 0.0
+    input_power_W: 1.3876010004616615
+    rotation_amplitude_deg: 64.99999993674749
+    alpha_midstroke_deg: 25.000000063252514
+    flip_phase_deg: 0.011530484915133239
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.08034380202485397, 0.0]
+    - [0.6925172423495599, 0.0]
+    stable: true
+    periodicity_residual: 1.12522230130618e-06
+  verification: {status: verified, energy_balance_error: 1.1162359865416303e-08}
+  stable: true
+  collocation_multipliers:
+  - [0.6925254109218872, 0.0]
+  - [0.08034400398389635, 0.0]
+  arclength: 8.037801500000004
+  newton_iterations: 4
+- parameter: 19.683278003932717
+  frequency_hz: 19.6832780039
+  initial_state: [-0.6062094361020082, -1.1344640126149528, 168.55654016677306, 0.0]
+  metrics:
+    stroke_amplitude_deg: 84.61318419687073
+    mean_lift_N: 0.19634991128409757
+    mean_lift_gf: 20.022118795317216
+    mean_drag_N: 0.09155946713958305
+    lift_to_drag: 2.1445069244970676
+    lift_coefficient: 1.342988673309138
+    aero_power_W: 1.295460935728965
+    damping_power_W: 0.0
+    input_power_W: 1.2954609500571646
+    rotation_amplitude_deg: 64.99999993355789
+    alpha_midstroke_deg: 25.000000066442116
+    flip_phase_deg: -0.016173167642272654
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.07873662291364081, 0.0]
+    - [0.7694024301036145, 0.0]
+    stable: true
+    periodicity_residual: 2.2935326311288633e-07
+  verification: {status: verified, energy_balance_error: 1.1060309857362275e-08}
+  stable: true
+  collocation_multipliers:
+  - [0.7694504201739523, 0.0]
+  - [0.07874831525284132, 0.0]
+  arclength: 8.237801500000003
+  newton_iterations: 4
+- parameter: 19.795640447800313
+  frequency_hz: 19.7956404478
+  initial_state: [-0.6967429921865822, -1.134464012470131, 159.08720732931096, 0.0]
+  metrics:
+    stroke_amplitude_deg: 81.25261455782527
+    mean_lift_N: 0.18312089600223538
+    mean_lift_gf: 18.67313465885245
+    mean_drag_N: 0.08539067600380107
+    lift_to_drag: 2.1445069247851367
+    lift_coefficient: 1.342878350839358
+    aero_power_W: 1.1663334685368354
+    damping_power_W: 0.0
+    input_power_W: 1.166333481400118
+    rotation_amplitude_deg: 64.99999992842615
+    alpha_midstroke_deg: 25.00000007157385
+    flip_phase_deg: -0.009421444108241792
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.07828545484366578, 0.0]
+    - [0.8649898289956224, 0.0]
+    stable: true
+    periodicity_residual: 1.5928681303879016e-08
+  verification: {status: verified, energy_balance_error: 1.1028820544374416e-08}
+  stable: true
+  collocation_multipliers:
+  - [0.8649933955843971, 0.0]
+  - [0.07828584647894221, 0.0]
+  arclength: 8.437801500000003
+  newton_iterations: 4
+- parameter: 19.85008894198439
+  frequency_hz: 19.850088942
+  initial_state: [-0.783680544343418, -1.1344640121730376, 143.79399029012134, 0.0]
+  metrics:
+    stroke_amplitude_deg: 76.75696865395165
+    mean_lift_N: 0.16432034517467287
+    mean_lift_gf: 16.75601200967434
+    mean_drag_N: 0.07662383517538249
+    lift_to_drag: 2.1445069252741513
+    lift_coefficient: 1.342899047565136
+    aero_power_W: 0.9910427771442539
+    damping_power_W: 0.0
+    input_power_W: 0.9910427879652115
+    rotation_amplitude_deg: 64.99999991975872
+    alpha_midstroke_deg: 25.000000080241282
+    flip_phase_deg: -0.032545584074095225
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.07966984230097807, 0.0]
+    - [0.9864971259412839, 0.0]
+    stable: true
+    periodicity_residual: 1.3611248373667715e-07
+  verification: {status: verified, energy_balance_error: 1.0918759215884613e-08}
+  stable: true
+  collocation_multipliers:
+  - [0.9865958080998168, 0.0]
+  - [0.0796835270936187, 0.0]
+  arclength: 8.637801500000002
+  newton_iterations: 4
+- parameter: 19.81012889059511
+  frequency_hz: 19.8101288906
+  initial_state: [-0.8449880952909165, -1.134464011602959, 123.70364940787915, 0.0]
+  metrics:
+    stroke_amplitude_deg: 71.45674414957747
+    mean_lift_N: 0.14186753305792998
+    mean_lift_gf: 14.46646235543534
+    mean_drag_N: 0.06615391693822369
+    lift_to_drag: 2.144506926028427
+    lift_coefficient: 1.3431809920885682
+    aero_power_W: 0.7948383184685056
+    damping_power_W: 0.0
+    input_power_W: 0.7948383271323115
+    rotation_amplitude_deg: 64.99999990644838
+    alpha_midstroke_deg: 25.000000093551623
+    flip_phase_deg: -0.0368667780248279
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.08351948310650559, 0.0]
+    - [1.1217020932175485, 0.0]
+    stable: false
+    periodicity_residual: 5.11315472700016e-08
+  verification: {status: verified, energy_balance_error: 1.0900085714517899e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.1216393339125585, 0.0]
+  - [0.08351225693449993, 0.0]
+  arclength: 8.837801500000001
+  newton_iterations: 4
+- parameter: 19.69782457604878
+  frequency_hz: 19.697824576
+  initial_state: [-0.86943267396409, -1.1344640107147588, 104.36431343934508, 0.0]
+  metrics:
+    stroke_amplitude_deg: 66.47488880185315
+    mean_lift_N: 0.12143607909006598
+    mean_lift_gf: 12.383033868861027
+    mean_drag_N: 0.05662657348576743
+    lift_to_drag: 2.144506926956967
+    lift_coefficient: 1.3437192461720882
+    aero_power_W: 0.629469887438154
+    damping_power_W: 0.0
+    input_power_W: 0.6294698941775678
+    rotation_amplitude_deg: 64.99999989010705
+    alpha_midstroke_deg: 25.000000109892945
+    flip_phase_deg: -0.00010120525781377806
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.08914223794134757, 0.0]
+    - [1.2395816274729754, 0.0]
+    stable: false
+    periodicity_residual: 5.950929212871828e-07
+  verification: {status: verified, energy_balance_error: 1.0706491076284036e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.2395736931162364, 0.0]
+  - [0.0891418135672366, 0.0]
+  arclength: 9.0378015
+  newton_iterations: 4
+- parameter: 19.552362920111115
+  frequency_hz: 19.5523629201
+  initial_state: [-0.8689005985090185, -1.1344640094163454, 87.53898240722857, 0.0]
+  metrics:
+    stroke_amplitude_deg: 61.985596983636675
+    mean_lift_N: 0.10409050493273203
+    mean_lift_gf: 10.614277549696586
+    mean_drag_N: 0.04853819942110733
+    lift_to_drag: 2.144506928031352
+    lift_coefficient: 1.3444467646592075
+    aero_power_W: 0.4996363064154257
+    damping_power_W: 0.0
+    input_power_W: 0.4996363117374516
+    rotation_amplitude_deg: 64.99999987125173
+    alpha_midstroke_deg: 25.000000128748265
+    flip_phase_deg: 0.030051457055716345
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.09603731679845628, 0.0]
+    - [1.3351333847111602, 0.0]
+    stable: false
+    periodicity_residual: 3.732646926811087e-08
+  verification: {status: verified, energy_balance_error: 1.0651799620101194e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.335116491772666, 0.0]
+  - [0.09603581042717502, 0.0]
+  arclength: 9.2378015
+  newton_iterations: 4
+- parameter: 19.391502726772686
+  frequency_hz: 19.3915027268
+  initial_state: [-0.852543285408275, -1.1344640074885115, 72.9454078463326, 0.0]
+  metrics:
+    stroke_amplitude_deg: 57.81134408011327
+    mean_lift_N: 0.0891193312618138
+    mean_lift_gf: 9.087642697742226
+    mean_drag_N: 0.04155702648679128
+    lift_to_drag: 2.144506929294857
+    lift_coefficient: 1.3453504417489717
+    aero_power_W: 0.39596001318637836
+    damping_power_W: 0.0
+    input_power_W: 0.3959600173789961
+    rotation_amplitude_deg: 64.9999998491456
+    alpha_midstroke_deg: 25.000000150854405
+    flip_phase_deg: 0.008201216075865464
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.10436535100847211, 0.0]
+    - [1.4108469087308144, 0.0]
+    stable: false
+    periodicity_residual: 5.890532775167008e-09
+  verification: {status: verified, energy_balance_error: 1.0588487647632522e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.410840142324321, 0.0]
+  - [0.10436477606352623, 0.0]
+  arclength: 9.437801499999999
+  newton_iterations: 4
+- parameter: 19.222932289340545
+  frequency_hz: 19.2229322893
+  initial_state: [-0.824788323367971, -1.1344640045159555, 60.13878142209639, 0.0]
+  metrics:
+    stroke_amplitude_deg: 53.78996539907574
+    mean_lift_N: 0.07587816775284778
+    mean_lift_gf: 7.737419786863789
+    mean_drag_N: 0.03538257053967617
+    lift_to_drag: 2.144506930828046
+    lift_coefficient: 1.3464418574246952
+    aero_power_W: 0.31124005993631276
+    damping_power_W: 0.0
+    input_power_W: 0.3112400632073373
+    rotation_amplitude_deg: 64.99999982242502
+    alpha_midstroke_deg: 25.00000017757497
+    flip_phase_deg: -0.029582273748992128
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.11469813581035648, 0.0]
+    - [1.4667354840745845, 0.0]
+    stable: false
+    periodicity_residual: 1.9617149697932527e-07
+  verification: {status: verified, energy_balance_error: 1.050965138811352e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.4666985310522547, 0.0]
+  - [0.11469501124550319, 0.0]
+  arclength: 9.637801499999998
+  newton_iterations: 4
+- parameter: 19.05076150999448
+  frequency_hz: 19.05076151
+  initial_state: [-0.7873744771538455, -1.1344639996648662, 48.73530354213194, 0.0]
+  metrics:
+    stroke_amplitude_deg: 49.77510335471802
+    mean_lift_N: 0.06387793725114095
+    mean_lift_gf: 6.513736826657518
+    mean_drag_N: 0.029786771157105135
+    lift_to_drag: 2.1445069327664923
+    lift_coefficient: 1.3477658039482554
+    aero_power_W: 0.24057629060991348
+    damping_power_W: 0.0
+    input_power_W: 0.2405762931246055
+    rotation_amplitude_deg: 64.99999978879481
+    alpha_midstroke_deg: 25.00000021120519
+    flip_phase_deg: -0.022602904302642553
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.12819200691885757, 0.0]
+    - [1.499081424698456, 0.0]
+    stable: false
+    periodicity_residual: 4.21315299375836e-07
+  verification: {status: verified, energy_balance_error: 1.0452783927790936e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.4990935835807708, 0.0]
+  - [0.1281935274338899, 0.0]
+  arclength: 9.837801499999998
+  newton_iterations: 4
+- parameter: 18.878161187008025
+  frequency_hz: 18.878161187
+  initial_state: [-0.739949359209808, -1.1344639910113612, 38.380704025020215, 0.0]
+  metrics:
+    stroke_amplitude_deg: 45.58935813695077
+    mean_lift_N: 0.052683966441109766
+    mean_lift_gf: 5.372269474398471
+    mean_drag_N: 0.024566936843224377
+    lift_to_drag: 2.1445069353707455
+    lift_coefficient: 1.3494124115909532
+    aero_power_W: 0.1803656279704739
+    damping_power_W: 0.0
+    input_power_W: 0.18036562985525367
+    rotation_amplitude_deg: 64.99999974387174
+    alpha_midstroke_deg: 25.00000025612826
+    flip_phase_deg: -0.014263483377569178
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.1473921385918544, 0.0]
+    - [1.4977837271768495, 0.0]
+    stable: false
+    periodicity_residual: 5.558085439557374e-07
+  verification: {status: verified, energy_balance_error: 1.044977237740792e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.4978329568141355, 0.0]
+  - [0.14739663395397762, 0.0]
+  arclength: 10.037801499999997
+  newton_iterations: 4
+- parameter: 18.709784427342463
+  frequency_hz: 18.7097844273
+  initial_state: [-0.6787782797921038, -1.134463972838833, 28.626640232458094, 0.0]
+  metrics:
+    stroke_amplitude_deg: 40.90440566896109
+    mean_lift_N: 0.041726683623547756
+    mean_lift_gf: 4.254937580473225
+    mean_drag_N: 0.01945747195282468
+    lift_to_drag: 2.1445069392732803
+    lift_coefficient: 1.351601606191898
+    aero_power_W: 0.12730086968397955
+    damping_power_W: 0.0
+    input_power_W: 0.12730087101375928
+    rotation_amplitude_deg: 64.99999967705423
+    alpha_midstroke_deg: 25.00000032294576
+    flip_phase_deg: 0.006592249588580483
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.1796403540546161, 0.0]
+    - [1.4352932222429915, 0.0]
+    stable: false
+    periodicity_residual: 3.464046573480713e-07
+  verification: {status: verified, energy_balance_error: 1.0445959404555656e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.435244534822855, 0.0]
+  - [0.17963426508353475, 0.0]
+  arclength: 10.237801499999996
+  newton_iterations: 4
+- parameter: 18.565174178210025
+  frequency_hz: 18.5651741782
+  initial_state: [-0.5845775248691883, -1.1344639123864206, 18.19268580482608, 0.0]
+  metrics:
+    stroke_amplitude_deg: 34.47992430711158
+    mean_lift_N: 0.02927081827407962
+    mean_lift_gf: 2.984792796120961
+    mean_drag_N: 0.013649206551420306
+    lift_to_drag: 2.1445069472579537
+    lift_coefficient: 1.3552417456817383
+    aero_power_W: 0.07496557846956473
+    damping_power_W: 0.0
+    input_power_W: 0.07496557925317725
+    rotation_amplitude_deg: 64.99999954185866
+    alpha_midstroke_deg: 25.000000458141344
+    flip_phase_deg: 0.03261887743031319
+    flip_duration: 0.00025
+    floquet_multipliers:
+    - [0.27094182197665106, 0.0]
+    - [1.1773966186136342, 0.0]
+    stable: false
+    periodicity_residual: 3.581464506658332e-07
+  verification: {status: verified, energy_balance_error: 1.0452964279063992e-08}
+  stable: false
+  collocation_multipliers:
+  - [1.1773812056996698, 0.0]
+  - [0.2709381281031302, 0.0]
+  arclength: 10.437801499999996
+  newton_iterations: 5
+- parameter: 18.595920776247542
+  frequency_hz: 18.5959207762
+  initial_state: [-0.4891079037846118, -1.134463743510065, 11.14358573049631, 0.0]
+  metrics:
+    stroke_amplitude_deg: 28.475814063415864
+    mean_lift_N: 0.020091310517429774
+    mean_lift_gf: 2.0487435074597107
+    mean_drag_N: 0.009368731786401255
+    lift_to_drag: 2.144506959479017
+    lift_coefficient: 1.3593558653697966
+    aero_power_W: 0.042745099546828536
+    damping_power_W: 0.0
+    input_power_W: 0.042745100000489575
+    rotation_amplitude_deg: 64.9999993377302
+    alpha_midstroke_deg: 25.000000662269798
+    flip_phase_deg: 0.023884667748473875
+    flip_duration: .nan
+    floquet_multipliers:
+    - [0.5509977736116107, 0.2926263206857412]
+    - [0.5509977736116107, -0.2926263206857412]
+    stable: true
+    periodicity_residual: 3.4428847901319425e-08
+  verification: {status: verified, energy_balance_error: 1.0613170615697142e-08}
+  stable: true
+  collocation_multipliers:
+  - [0.5509801222733648, 0.2926228782043565]
+  - [0.5509801222733648, -0.2926228782043565]
+  arclength: 10.537801499999995
   newton_iterations: 6
-- parameter: 19.841741517379948
-  frequency_hz: 19.8417415174
-  initial_state: [-0.7573612022314103, -1.1344640122923215, 149.3874565101201, 0.0]
+- parameter: 18.683231221274422
+  frequency_hz: 18.6832312213
+  initial_state: [-0.4486055582817154, -1.1344635906788991, 8.906487034665618, 0.0]
   metrics:
-    stroke_amplitude_deg: 78.32521737205832
-    mean_lift_N: 0.1709559201072381
-    mean_lift_gf: 17.43265234379101
-    mean_drag_N: 0.07971805458269292
-    lift_to_drag: 2.144506925089379
-    lift_coefficient: 1.3428698490574287
-    aero_power_W: 1.0517924531480576
+    stroke_amplitude_deg: 26.018222223251694
+    mean_lift_N: 0.016954416810750203
+    mean_lift_gf: 1.728869370350752
+    mean_drag_N: 0.007905974228160403
+    lift_to_drag: 2.144506966688561
+    lift_coefficient: 1.3612447326696078
+    aero_power_W: 0.0331772211204946
     damping_power_W: 0.0
-    input_power_W: 1.0517924647129993
-    rotation_amplitude_deg: 64.9999999230311
-    alpha_midstroke_deg: 25.0000000769689
-    flip_phase_deg: -0.009299930494084065
+    input_power_W: 0.033177221475203
+    rotation_amplitude_deg: 64.99999921839932
+    alpha_midstroke_deg: 25.000000781600676
+    flip_phase_deg: 0.02333094341455015
     flip_duration: .nan
     floquet_multipliers:
-    - [0.07897049127347378, 0.0]
-    - [0.9448355985495386, 0.0]
+    - [0.4449988014586681, 0.4735272939082933]
+    - [0.4449988014586681, -0.4735272939082933]
     stable: true
-    periodicity_residual: 1.538368582704314e-07
-  verification: {status: verified, energy_balance_error: 1.0995459711853498e-08}
+    periodicity_residual: 5.6258370397460005e-08
+  verification: {status: verified, energy_balance_error: 1.0691323316660228e-08}
   stable: true
   collocation_multipliers:
-  - [0.9448612165602387, 0.0]
-  - [0.0789744356529275, 0.0]
-  arclength: 7.850301500000005
+  - [0.44501061994588476, 0.4735381364062876]
+  - [0.44501061994588476, -0.4735381364062876]
+  arclength: 10.637801499999995
   newton_iterations: 4
-- parameter: 19.848568488413928
-  frequency_hz: 19.8485684884
-  initial_state: [-0.7757628336394485, -1.134464012212932, 145.59421205681429, 0.0]
+- parameter: 18.806078740401208
+  frequency_hz: 18.8060787404
+  initial_state: [-0.4136764814852229, -1.13446337788267, 7.265035784132758, 0.0]
   metrics:
-    stroke_amplitude_deg: 77.2548274848368
-    mean_lift_N: 0.16643190409012293
-    mean_lift_gf: 16.971331095748592
-    mean_drag_N: 0.0776084712682961
-    lift_to_drag: 2.1445069252138733
-    lift_coefficient: 1.3428871511676792
-    aero_power_W: 1.0102403110632752
+    stroke_amplitude_deg: 23.928154823101572
+    mean_lift_N: 0.014547241834302614
+    mean_lift_gf: 1.483405835254915
+    mean_drag_N: 0.006783490102122513
+    lift_to_drag: 2.1445069743303478
+    lift_coefficient: 1.3629449328629641
+    aero_power_W: 0.026398356318035027
     damping_power_W: 0.0
-    input_power_W: 1.010240322163644
-    rotation_amplitude_deg: 64.99999992082786
-    alpha_midstroke_deg: 25.000000079172132
-    flip_phase_deg: -0.015841537907332334
+    input_power_W: 0.026398356604406252
+    rotation_amplitude_deg: 64.99999909257615
+    alpha_midstroke_deg: 25.00000090742385
+    flip_phase_deg: -0.021851182000272213
     flip_duration: .nan
     floquet_multipliers:
-    - [0.07942464058174148, 0.0]
-    - [0.9733532042824061, 0.0]
+    - [0.3360509841639421, 0.5827538898615182]
+    - [0.3360509841639421, -0.5827538898615182]
     stable: true
-    periodicity_residual: 9.479129542194445e-07
-  verification: {status: verified, energy_balance_error: 1.0987849725256149e-08}
+    periodicity_residual: 1.4682720078420163e-08
+  verification: {status: verified, energy_balance_error: 1.0848070189962181e-08}
   stable: true
   collocation_multipliers:
-  - [0.9733267712444265, 0.0]
-  - [0.07941982294496097, 0.0]
-  arclength: 7.858426500000005
+  - [0.3360477067992954, 0.5827503388173684]
+  - [0.3360477067992954, -0.5827503388173684]
+  arclength: 10.767801499999996
   newton_iterations: 4
-- parameter: 19.8503419349008
-  frequency_hz: 19.8503419349
-  initial_state: [-0.796811868423481, -1.134464012096939, 140.53753956079748, 0.0]
+- parameter: 18.97037673585641
+  frequency_hz: 18.9703767359
+  initial_state: [-0.38100427010894633, -1.1344630630043282, 5.941471014427567, 0.0]
   metrics:
-    stroke_amplitude_deg: 75.86994450341086
-    mean_lift_N: 0.1605517881617187
-    mean_lift_gf: 16.371726141110237
-    mean_drag_N: 0.07486652818004204
-    lift_to_drag: 2.1445069253861657
-    lift_coefficient: 1.3429263674085499
-    aero_power_W: 0.9570934829661265
+    stroke_amplitude_deg: 21.992635611884758
+    mean_lift_N: 0.012519820197108674
+    mean_lift_gf: 1.2766663638560236
+    mean_drag_N: 0.0058380878663943665
+    lift_to_drag: 2.1445069830442582
+    lift_coefficient: 1.3645963155630343
+    aero_power_W: 0.02109991296039587
     damping_power_W: 0.0
-    input_power_W: 0.9570934933965163
-    rotation_amplitude_deg: 64.9999999177817
-    alpha_midstroke_deg: 25.000000082218303
-    flip_phase_deg: -0.03725957494066286
+    input_power_W: 0.021099913194355256
+    rotation_amplitude_deg: 64.99999894970576
+    alpha_midstroke_deg: 25.00000105029424
+    flip_phase_deg: -0.002947211536197205
     flip_duration: .nan
     floquet_multipliers:
-    - [0.08015832504926834, 0.0]
-    - [1.0097321968984971, 0.0]
-    stable: false
-    periodicity_residual: 8.008134269298927e-08
-  verification: {status: verified, energy_balance_error: 1.0897984205380412e-08}
-  stable: false
+    - [0.21870708123316684, 0.6592981685102518]
+    - [0.21870708123316684, -0.6592981685102518]
+    stable: true
+    periodicity_residual: 8.604713111751721e-08
+  verification: {status: verified, energy_balance_error: 1.1088168203882194e-08}
+  stable: true
   collocation_multipliers:
-  - [1.0097127168424525, 0.0]
-  - [0.08015567460230821, 0.0]
-  arclength: 7.863707750000005
-  newton_iterations: 5
-- parameter: 19.84495400037681
-  frequency_hz: 19.8449540004
-  initial_state: [-0.8146260429883772, -1.1344640119665332, 135.43703957878043, 0.0]
-  metrics:
-    stroke_amplitude_deg: 74.50861787838964
-    mean_lift_N: 0.1547644931597165
-    mean_lift_gf: 15.781586286827459
-    mean_drag_N: 0.07216786820060624
-    lift_to_drag: 2.1445069255685234
-    lift_coefficient: 1.3429835497536005
-    aero_power_W: 0.9057480542451669
-    damping_power_W: 0.0
-    input_power_W: 0.9057480641659312
-    rotation_amplitude_deg: 64.99999991456066
-    alpha_midstroke_deg: 25.00000008543934
-    flip_phase_deg: 0.03737308333869199
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.0810325182276388, 0.0]
-    - [1.0449293623092493, 0.0]
-    stable: false
-    periodicity_residual: 4.183722187378011e-07
-  verification: {status: verified, energy_balance_error: 1.0953116781203576e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.0448718769675507, 0.0]
-  - [0.08102476360796629, 0.0]
-  arclength: 7.870573375000005
+  - [0.21870856979790498, 0.6593044214800469]
+  - [0.21870856979790498, -0.6593044214800469]
+  arclength: 10.936801499999996
   newton_iterations: 4
-- parameter: 19.83683543865917
-  frequency_hz: 19.8368354387
-  initial_state: [-0.8259839420395131, -1.1344640118591325, 131.62907561878714, 0.0]
+- parameter: 19.167244953726655
+  frequency_hz: 19.1672449537
+  initial_state: [-0.35177748855692964, -1.1344626229629076, 4.912460324893211, 0.0]
   metrics:
-    stroke_amplitude_deg: 73.5089036947802
-    mean_lift_N: 0.15052217891431804
-    mean_lift_gf: 15.348990625169456
-    mean_drag_N: 0.07018964457967694
-    lift_to_drag: 2.144506925711104
-    lift_coefficient: 1.343038291148737
-    aero_power_W: 0.8687252576065918
+    stroke_amplitude_deg: 20.274168302131105
+    mean_lift_N: 0.010873826839404766
+    mean_lift_gf: 1.1088217525255581
+    mean_drag_N: 0.005070548558419646
+    lift_to_drag: 2.1445069925124325
+    lift_coefficient: 1.366122055790148
+    aero_power_W: 0.017096207121590507
     damping_power_W: 0.0
-    input_power_W: 0.8687252670238507
-    rotation_amplitude_deg: 64.9999999120441
-    alpha_midstroke_deg: 25.000000087955897
-    flip_phase_deg: 0.017909428813705306
+    input_power_W: 0.017096207315359754
+    rotation_amplitude_deg: 64.99999879514115
+    alpha_midstroke_deg: 25.000001204858854
+    flip_phase_deg: -0.019288293947036888
     flip_duration: .nan
     floquet_multipliers:
-    - [0.08176778164359222, 0.0]
-    - [1.07041085916953, 0.0]
-    stable: false
-    periodicity_residual: 4.863467029286362e-07
-  verification: {status: verified, energy_balance_error: 1.0840318820094626e-08}
-  stable: false
+    - [0.10093258303980854, 0.7075259063567506]
+    - [0.10093258303980854, -0.7075259063567506]
+    stable: true
+    periodicity_residual: 2.155036623211688e-08
+  verification: {status: verified, energy_balance_error: 1.1334048751345766e-08}
+  stable: true
   collocation_multipliers:
-  - [1.070450788421729, 0.0]
-  - [0.08177303624399701, 0.0]
-  arclength: 7.879498687500004
+  - [0.10092932183026213, 0.7075129293411166]
+  - [0.10092932183026213, -0.7075129293411166]
+  arclength: 11.136801499999995
   newton_iterations: 4
-- parameter: 19.825799283785088
-  frequency_hz: 19.8257992838
-  initial_state: [-0.8356903972465245, -1.1344640117441602, 127.88866517561992, 0.0]
+- parameter: 19.36527098208216
+  frequency_hz: 19.3652709821
+  initial_state: [-0.32849034169353986, -1.1344620997687953, 4.187572832983448, 0.0]
   metrics:
-    stroke_amplitude_deg: 72.5367335275235
-    mean_lift_N: 0.1464108379402781
-    mean_lift_gf: 14.929750520338555
-    mean_drag_N: 0.06827249479819589
-    lift_to_drag: 2.1445069258571614
-    lift_coefficient: 1.3431001516011443
-    aero_power_W: 0.833348469230695
+    stroke_amplitude_deg: 18.912157763766714
+    mean_lift_N: 0.009667254489937247
+    mean_lift_gf: 0.9857856138372683
+    mean_drag_N: 0.004507914631745413
+    lift_to_drag: 2.144507001498872
+    lift_coefficient: 1.3673711151904089
+    aero_power_W: 0.01434312331108329
     damping_power_W: 0.0
-    input_power_W: 0.8333484782770406
-    rotation_amplitude_deg: 64.99999990946752
-    alpha_midstroke_deg: 25.000000090532478
-    flip_phase_deg: 0.03195940862529567
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.08255717566364906, 0.0]
-    - [1.0948848068152381, 0.0]
-    stable: false
-    periodicity_residual: 1.662984328915873e-08
-  verification: {status: verified, energy_balance_error: 1.0855417388221344e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.0948860778893899, 0.0]
-  - [0.08255727322942197, 0.0]
-  arclength: 7.891101593750005
-  newton_iterations: 4
-- parameter: 19.81116886694964
-  frequency_hz: 19.8111688669
-  initial_state: [-0.8444715699358598, -1.1344640116118865, 123.9561799863928, 0.0]
-  metrics:
-    stroke_amplitude_deg: 71.52174033277555
-    mean_lift_N: 0.14214013826474758
-    mean_lift_gf: 14.494260350348751
-    mean_drag_N: 0.06628103483381566
-    lift_to_drag: 2.144506926017843
-    lift_coefficient: 1.3431761073554986
-    aero_power_W: 0.7971315698039234
-    damping_power_W: 0.0
-    input_power_W: 0.7971315784944953
-    rotation_amplitude_deg: 64.99999990663493
-    alpha_midstroke_deg: 25.000000093365077
-    flip_phase_deg: -0.018766835884812125
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.08345905696521339, 0.0]
-    - [1.1200993081067452, 0.0]
-    stable: false
-    periodicity_residual: 1.0474756901209597e-07
-  verification: {status: verified, energy_balance_error: 1.0902305420108265e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.1200394303921892, 0.0]
-  - [0.08345223863848528, 0.0]
-  arclength: 7.906185371875004
-  newton_iterations: 3
-- parameter: 19.791949983490184
-  frequency_hz: 19.7919499835
-  initial_state: [-0.8524936629944578, -1.1344640114527762, 119.67433022413337, 0.0]
-  metrics:
-    stroke_amplitude_deg: 70.421266815605
-    mean_lift_N: 0.13754221097639077
-    mean_lift_gf: 14.025402250145643
-    mean_drag_N: 0.0641369861276169
-    lift_to_drag: 2.144506926201918
-    lift_coefficient: 1.3432713010508466
-    aero_power_W: 0.7587528681443455
-    damping_power_W: 0.0
-    input_power_W: 0.7587528763376881
-    rotation_amplitude_deg: 64.99999990339055
-    alpha_midstroke_deg: 25.000000096609448
-    flip_phase_deg: -0.0018696864738349307
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.08452653914079389, 0.0]
-    - [1.1470271953007802, 0.0]
-    stable: false
-    periodicity_residual: 4.2277489450061364e-08
-  verification: {status: verified, energy_balance_error: 1.079843360794531e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.1471302656921012, 0.0]
-  - [0.08453789267838752, 0.0]
-  arclength: 7.925794283437504
-  newton_iterations: 3
-- parameter: 19.766809180078145
-  frequency_hz: 19.7668091801
-  initial_state: [-0.8596528851484646, -1.1344640112546525, 114.91537078394543, 0.0]
-  metrics:
-    stroke_amplitude_deg: 69.19970327428031
-    mean_lift_N: 0.13248640199050962
-    mean_lift_gf: 13.509853210883392
-    mean_drag_N: 0.061779423679330134
-    lift_to_drag: 2.144506926419197
-    lift_coefficient: 1.3433905005719533
-    aero_power_W: 0.7172970395790279
-    damping_power_W: 0.0
-    input_power_W: 0.7172970473207751
-    rotation_amplitude_deg: 64.99999989956555
-    alpha_midstroke_deg: 25.000000100434445
-    flip_phase_deg: 0.025487029398925855
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.08582185273544773, 0.0]
-    - [1.176382961366505, 0.0]
-    stable: false
-    periodicity_residual: 7.486560505818109e-09
-  verification: {status: verified, energy_balance_error: 1.079294453000962e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.1763839333187565, 0.0]
-  - [0.0858219033522396, 0.0]
-  arclength: 7.951285868468754
-  newton_iterations: 3
-- parameter: 19.73399493748359
-  frequency_hz: 19.7339949375
-  initial_state: [-0.8656335389106312, -1.1344640109999593, 109.55718790966691, 0.0]
-  metrics:
-    stroke_amplitude_deg: 67.82063912966571
-    mean_lift_N: 0.12685100877848804
-    mean_lift_gf: 12.935203028402976
-    mean_drag_N: 0.05915159666784944
-    lift_to_drag: 2.1445069266817463
-    lift_coefficient: 1.3435465410523042
-    aero_power_W: 0.6720243271149808
-    damping_power_W: 0.0
-    input_power_W: 0.6720243343901531
-    rotation_amplitude_deg: 64.99999989494607
-    alpha_midstroke_deg: 25.00000010505396
-    flip_phase_deg: 0.0026056287069818425
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.08742630608616309, 0.0]
-    - [1.2087878319090246, 0.0]
-    stable: false
-    periodicity_residual: 5.137419659956702e-07
-  verification: {status: verified, energy_balance_error: 1.0825757149133388e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.2087250994432543, 0.0]
-  - [0.08741945927157269, 0.0]
-  arclength: 7.984424929009379
-  newton_iterations: 3
-- parameter: 19.69122130557408
-  frequency_hz: 19.6912213056
-  initial_state: [-0.8698911094396393, -1.1344640106616461, 103.47638194412328, 0.0]
-  metrics:
-    stroke_amplitude_deg: 66.24348982307558
-    mean_lift_N: 0.12051402208417336
-    mean_lift_gf: 12.289010221041167
-    mean_drag_N: 0.056196611242664216
-    lift_to_drag: 2.144506927006297
-    lift_coefficient: 1.343749879514461
-    aero_power_W: 0.6223175062502448
-    damping_power_W: 0.0
-    input_power_W: 0.6223175129115497
-    rotation_amplitude_deg: 64.99999988924014
-    alpha_midstroke_deg: 25.000000110759864
-    flip_phase_deg: -0.03654116285828935
+    input_power_W: 0.01434312347686185
+    rotation_amplitude_deg: 64.99999864887965
+    alpha_midstroke_deg: 25.00000135112035
+    flip_phase_deg: -0.024134888494333376
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.08945275273089015, 0.0]
-    - [1.2447893727393762, 0.0]
-    stable: false
-    periodicity_residual: 4.3849489175010407e-07
-  verification: {status: verified, energy_balance_error: 1.0704029217970883e-08}
-  stable: false
+    - [-0.001316170445631315, 0.7309990848791937]
+    - [-0.001316170445631315, -0.7309990848791937]
+    stable: true
+    periodicity_residual: 1.0148518226550638e-07
+  verification: {status: verified, energy_balance_error: 1.1558051462802717e-08}
+  stable: true
   collocation_multipliers:
-  - [1.244756395299053, 0.0]
-  - [0.08944978014392979, 0.0]
-  arclength: 8.027505707712193
+  - [-0.0013161519856444426, 0.7309982787869358]
+  - [-0.0013161519856444426, -0.7309982787869358]
+  arclength: 11.336801499999995
   newton_iterations: 3
-- parameter: 19.63551186384296
-  frequency_hz: 19.6355118638
-  initial_state: [-0.8715939176226889, -1.1344640101951597, 96.54196523478785, 0.0]
+- parameter: 19.563907059721075
+  frequency_hz: 19.5639070597
+  initial_state: [-0.3090666508845213, -1.1344614838347409, 3.6423302703369895, 0.0]
   metrics:
-    stroke_amplitude_deg: 64.41836923760476
-    mean_lift_N: 0.11334380279787411
-    mean_lift_gf: 11.55785133535653
-    mean_drag_N: 0.052853083078812195
-    lift_to_drag: 2.1445069274172863
-    lift_coefficient: 1.344022204854946
-    aero_power_W: 0.5676466195594263
+    stroke_amplitude_deg: 17.780259816518384
+    mean_lift_N: 0.008727683647127305
+    mean_lift_gf: 0.8899760516718048
+    mean_drag_N: 0.004069785552825457
+    lift_to_drag: 2.144507009974541
+    lift_coefficient: 1.3684350187176002
+    aero_power_W: 0.012312517740146118
     damping_power_W: 0.0
-    input_power_W: 0.5676466256739721
-    rotation_amplitude_deg: 64.99999988202188
-    alpha_midstroke_deg: 25.000000117978118
-    flip_phase_deg: 0.014709550295544218
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.09206636847991123, 0.0]
-    - [1.2848532902303742, 0.0]
-    stable: false
-    periodicity_residual: 3.7598427465942446e-08
-  verification: {status: verified, energy_balance_error: 1.0771746861608886e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.284784835209407, 0.0]
-  - [0.09205982870066332, 0.0]
-  arclength: 8.08351072002585
-  newton_iterations: 3
-- parameter: 19.562994153367463
-  frequency_hz: 19.5629941534
-  initial_state: [-0.8695166725921737, -1.1344640095225933, 88.62044793009868, 0.0]
-  metrics:
-    stroke_amplitude_deg: 62.28249774409789
-    mean_lift_N: 0.10520000293472921
-    mean_lift_gf: 10.7274148597869
-    mean_drag_N: 0.04905556683614612
-    lift_to_drag: 2.14450692795203
-    lift_coefficient: 1.344391106715955
-    aero_power_W: 0.507636430087602
-    damping_power_W: 0.0
-    input_power_W: 0.5076364354895935
-    rotation_amplitude_deg: 64.99999987264206
-    alpha_midstroke_deg: 25.00000012735793
-    flip_phase_deg: 0.028852336021722592
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.09552087627975059, 0.0]
-    - [1.3292094843711506, 0.0]
-    stable: false
-    periodicity_residual: 2.569534122922189e-07
-  verification: {status: verified, energy_balance_error: 1.064145743510388e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.329172671890755, 0.0]
-  - [0.09551762607530478, 0.0]
-  arclength: 8.156317236033603
-  newton_iterations: 3
-- parameter: 19.468632850719697
-  frequency_hz: 19.4686328507
-  initial_state: [-0.8618649153500195, -1.134464008495871, 79.57578214878856, 0.0]
-  metrics:
-    stroke_amplitude_deg: 59.7507602906629
-    mean_lift_N: 0.0959258849304581
-    mean_lift_gf: 9.781718010784324
-    mean_drag_N: 0.044730974588121364
-    lift_to_drag: 2.144506928671568
-    lift_coefficient: 1.3449018897408946
-    aero_power_W: 0.44209427064196927
-    damping_power_W: 0.0
-    input_power_W: 0.4420942753550933
-    rotation_amplitude_deg: 64.99999986004204
-    alpha_midstroke_deg: 25.000000139957965
-    flip_phase_deg: -0.03253343913829555
+    input_power_W: 0.01231251788514906
+    rotation_amplitude_deg: 64.99999850733501
+    alpha_midstroke_deg: 25.000001492664996
+    flip_phase_deg: 0.01882666667815359
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.10023466712348306, 0.0]
-    - [1.3775538235010596, 0.0]
-    stable: false
-    periodicity_residual: 9.41641928915044e-07
-  verification: {status: verified, energy_balance_error: 1.0660902708845225e-08}
-  stable: false
+    - [-0.09190497591976572, 0.7391464579750975]
+    - [-0.09190497591976572, -0.7391464579750975]
+    stable: true
+    periodicity_residual: 1.7330432722537582e-08
+  verification: {status: verified, energy_balance_error: 1.177687157881836e-08}
+  stable: true
   collocation_multipliers:
-  - [1.3775492357072343, 0.0]
-  - [0.1002336601063678, 0.0]
-  arclength: 8.250965706843681
+  - [-0.0919060354850623, 0.7391685896595676]
+  - [-0.0919060354850623, -0.7391685896595676]
+  arclength: 11.536801499999994
   newton_iterations: 3
-- parameter: 19.34588206966717
-  frequency_hz: 19.3458820697
-  initial_state: [-0.8459617676331096, -1.1344640068027905, 69.27698468982574, 0.0]
+- parameter: 19.762907529285357
+  frequency_hz: 19.7629075293
+  initial_state: [-0.29239266459756064, -1.1344607657008536, 3.2145611162956143, 0.0]
   metrics:
-    stroke_amplitude_deg: 56.700781075944555
-    mean_lift_N: 0.08534299160910916
-    mean_lift_gf: 8.70256322078479
-    mean_drag_N: 0.03979609038693903
-    lift_to_drag: 2.1445069296836885
-    lift_coefficient: 1.3456288154550098
-    aero_power_W: 0.37110787405047085
+    stroke_amplitude_deg: 16.81120896431893
+    mean_lift_N: 0.007967204228984929
+    mean_lift_gf: 0.8124287324402246
+    mean_drag_N: 0.0037151681758153814
+    lift_to_drag: 2.144507018780203
+    lift_coefficient: 1.3693641407083565
+    aero_power_W: 0.010745523634046404
     damping_power_W: 0.0
-    input_power_W: 0.37110787799785094
-    rotation_amplitude_deg: 64.99999984235974
-    alpha_midstroke_deg: 25.000000157640258
-    flip_phase_deg: 0.03653685917786933
+    input_power_W: 0.010745523763050907
+    rotation_amplitude_deg: 64.99999836861217
+    alpha_midstroke_deg: 25.000001631387825
+    flip_phase_deg: 0.025883554499650054
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.1069615553247174, 0.0]
-    - [1.4282076239386163, 0.0]
-    stable: false
-    periodicity_residual: 4.978056115599768e-07
-  verification: {status: verified, energy_balance_error: 1.0636745602816081e-08}
-  stable: false
+    - [-0.173089015779409, 0.7368365284197]
+    - [-0.173089015779409, -0.7368365284197]
+    stable: true
+    periodicity_residual: 4.6981135963675024e-08
+  verification: {status: verified, energy_balance_error: 1.2005417893537703e-08}
+  stable: true
   collocation_multipliers:
-  - [1.4281784905355617, 0.0]
-  - [0.10695937525487831, 0.0]
-  arclength: 8.374008718896784
-  newton_iterations: 4
-- parameter: 19.186235403713997
-  frequency_hz: 19.1862354037
-  initial_state: [-0.8175639675999186, -1.1344640036760854, 57.58930552854847, 0.0]
+  - [-0.17308963211889059, 0.7368400731580538]
+  - [-0.17308963211889059, -0.7368400731580538]
+  arclength: 11.736801499999993
+  newton_iterations: 3
+- parameter: 19.96214440600115
+  frequency_hz: 19.962144406
+  initial_state: [-0.27779149832858824, -1.1344599356692637, 2.868834303437746, 0.0]
   metrics:
-    stroke_amplitude_deg: 52.934291818213836
-    mean_lift_N: 0.07321724005577512
-    mean_lift_gf: 7.466080675437088
-    mean_drag_N: 0.0341417595767346
-    lift_to_drag: 2.1445069312030403
-    lift_coefficient: 1.3467040719456218
-    aero_power_W: 0.2950520728892681
+    stroke_amplitude_deg: 15.96437293072796
+    mean_lift_N: 0.0073347650492512325
+    mean_lift_gf: 0.7479378839105334
+    mean_drag_N: 0.003420256942987648
+    lift_to_drag: 2.1445070272539817
+    lift_coefficient: 1.370189588821576
+    aero_power_W: 0.009497036836741038
     damping_power_W: 0.0
-    input_power_W: 0.2950520759998703
-    rotation_amplitude_deg: 64.99999981590582
-    alpha_midstroke_deg: 25.00000018409418
-    flip_phase_deg: 0.011440455258026028
+    input_power_W: 0.009497036953055574
+    rotation_amplitude_deg: 64.99999823157587
+    alpha_midstroke_deg: 25.000001768424124
+    flip_phase_deg: -0.019114083417508584
     flip_duration: .nan
     floquet_multipliers:
-    - [0.1172670020685953, 0.0]
-    - [1.4758637484113495, 0.0]
-    stable: false
-    periodicity_residual: 6.965227369415072e-08
-  verification: {status: verified, energy_balance_error: 1.0542553241509383e-08}
-  stable: false
+    - [-0.24635877645581344, 0.7269794778883187]
+    - [-0.24635877645581344, -0.7269794778883187]
+    stable: true
+    periodicity_residual: 3.513923542625736e-08
+  verification: {status: verified, energy_balance_error: 1.224745535925087e-08}
+  stable: true
   collocation_multipliers:
-  - [1.4758870557696866, 0.0]
-  - [0.11726917293618566, 0.0]
-  arclength: 8.533964634565818
-  newton_iterations: 4
-- parameter: 18.986576668663666
-  frequency_hz: 18.9865766687
-  initial_state: [-0.7710369282746672, -1.134463997065552, 44.78980168607997, 0.0]
+  - [-0.24635813261433223, 0.7269752329209269]
+  - [-0.24635813261433223, -0.7269752329209269]
+  arclength: 11.936801499999993
+  newton_iterations: 3
+- parameter: 20.1615438965334
+  frequency_hz: 20.1615438965
+  initial_state: [-0.2648167549616103, -1.1344589836636334, 2.583127526598865, 0.0]
   metrics:
-    stroke_amplitude_deg: 48.253690364930534
-    mean_lift_N: 0.05965388035025699
-    mean_lift_gf: 6.0830028960202505
-    mean_drag_N: 0.027817061075740546
-    lift_to_drag: 2.144506933634393
-    lift_coefficient: 1.348332084938846
-    aero_power_W: 0.2171813108057578
+    stroke_amplitude_deg: 15.213092758698071
+    mean_lift_N: 0.006798073047983809
+    mean_lift_gf: 0.6932105304037371
+    mean_drag_N: 0.0031699933527262656
+    lift_to_drag: 2.1445070356811042
+    lift_coefficient: 1.3709316411540449
+    aero_power_W: 0.008478198890386143
     damping_power_W: 0.0
-    input_power_W: 0.21718131308032762
-    rotation_amplitude_deg: 64.99999977379177
-    alpha_midstroke_deg: 25.000000226208233
-    flip_phase_deg: 0.005016841384634498
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.13443330213148252, 0.0]
-    - [1.5033969244801604, 0.0]
-    stable: false
-    periodicity_residual: 2.1255678028048515e-08
-  verification: {status: verified, energy_balance_error: 1.0473137757655815e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.5034077935752541, 0.0]
-  - [0.1344344025146953, 0.0]
-  arclength: 8.733964634565817
-  newton_iterations: 4
-- parameter: 18.78693599633542
-  frequency_hz: 18.7869359963
-  initial_state: [-0.7093925161695867, -1.1344639832008991, 33.121410815165845, 0.0]
-  metrics:
-    stroke_amplitude_deg: 43.17720387983943
-    mean_lift_N: 0.04683822782720455
-    mean_lift_gf: 4.776170030255444
-    mean_drag_N: 0.021841024159988013
-    lift_to_drag: 2.144506937225523
-    lift_coefficient: 1.3504922166913091
-    aero_power_W: 0.15129230327683435
-    damping_power_W: 0.0
-    input_power_W: 0.15129230485267994
-    rotation_amplitude_deg: 64.9999997120446
-    alpha_midstroke_deg: 25.00000028795541
-    flip_phase_deg: -0.015230232671307433
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.16209368747630926, 0.0]
-    - [1.4752658340135514, 0.0]
-    stable: false
-    periodicity_residual: 7.47379198435269e-09
-  verification: {status: verified, energy_balance_error: 1.0415900494340298e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.4752680941994705, 0.0]
-  - [0.162094015446282, 0.0]
-  arclength: 8.933964634565816
-  newton_iterations: 4
-- parameter: 18.587546068981677
-  frequency_hz: 18.587546069
-  initial_state: [-0.6083869539140211, -1.1344639334390465, 20.437341776147562, 0.0]
-  metrics:
-    stroke_amplitude_deg: 36.04289156828627
-    mean_lift_N: 0.032039146094703964
-    mean_lift_gf: 3.2670836722738104
-    mean_drag_N: 0.014940099014461049
-    lift_to_drag: 2.14450694494676
-    lift_coefficient: 1.3542852158028178
-    aero_power_W: 0.08579556086000643
-    damping_power_W: 0.0
-    input_power_W: 0.08579556175655778
-    rotation_amplitude_deg: 64.99999958081071
-    alpha_midstroke_deg: 25.00000041918929
-    flip_phase_deg: -0.03329152712614728
+    input_power_W: 0.008478198996352646
+    rotation_amplitude_deg: 64.99999809548906
+    alpha_midstroke_deg: 25.00000190451094
+    flip_phase_deg: -0.024722264121943366
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.23925252770682448, 0.0]
-    - [1.266047016031348, 0.0]
-    stable: false
-    periodicity_residual: 2.228078697366851e-07
-  verification: {status: verified, energy_balance_error: 1.0449856947093763e-08}
-  stable: false
+    - [-0.3127860823319669, 0.7114833768916032]
+    - [-0.3127860823319669, -0.7114833768916032]
+    stable: true
+    periodicity_residual: 1.6814546358828997e-08
+  verification: {status: verified, energy_balance_error: 1.2498704380384648e-08}
+  stable: true
   collocation_multipliers:
-  - [1.2660265893175968, 0.0]
-  - [0.2392500549237283, 0.0]
-  arclength: 9.133964634565816
-  newton_iterations: 5
-- parameter: 18.562837778871028
-  frequency_hz: 18.5628377789
-  initial_state: [-0.5811729896662331, -1.1344639089243889, 17.88987728018122, 0.0]
+  - [-0.31278462188588596, 0.7114781530802926]
+  - [-0.31278462188588596, -0.7114781530802926]
+  arclength: 12.136801499999992
+  newton_iterations: 3
+- parameter: 20.361060230546855
+  frequency_hz: 20.3610602305
+  initial_state: [-0.25315654138714705, -1.1344578991810557, 2.3428834714286535, 0.0]
   metrics:
-    stroke_amplitude_deg: 34.25903635805467
-    mean_lift_N: 0.028892679420349208
-    mean_lift_gf: 2.9462333641303817
-    mean_drag_N: 0.013472877508079949
-    lift_to_drag: 2.144506947608015
-    lift_coefficient: 1.3553809130030212
-    aero_power_W: 0.07352417754641796
+    stroke_amplitude_deg: 14.538813778075923
+    mean_lift_N: 0.006335421030494647
+    mean_lift_gf: 0.6460331540836725
+    mean_drag_N: 0.002954255173913138
+    lift_to_drag: 2.144507044089524
+    lift_coefficient: 1.3716058479436792
+    aero_power_W: 0.007631050074010155
     damping_power_W: 0.0
-    input_power_W: 0.07352417831469588
-    rotation_amplitude_deg: 64.99999953596978
-    alpha_midstroke_deg: 25.00000046403023
-    flip_phase_deg: -0.020988923830515198
+    input_power_W: 0.007631050171357499
+    rotation_amplitude_deg: 64.99999795984809
+    alpha_midstroke_deg: 25.000002040151912
+    flip_phase_deg: 0.017804405354383917
     flip_duration: .nan
     floquet_multipliers:
-    - [0.2763115920425714, 0.0]
-    - [1.1629976203102632, 0.0]
-    stable: false
-    periodicity_residual: 3.675721743392034e-07
-  verification: {status: verified, energy_balance_error: 1.0449323353489294e-08}
-  stable: false
+    - [-0.37318538819868663, 0.6916824932312788]
+    - [-0.37318538819868663, -0.6916824932312788]
+    stable: true
+    periodicity_residual: 2.2129936703412776e-09
+  verification: {status: verified, energy_balance_error: 1.2756742721082854e-08}
+  stable: true
   collocation_multipliers:
-  - [1.1629972224492782, 0.0]
-  - [0.2763109771686876, 0.0]
-  arclength: 9.158964634565816
-  newton_iterations: 4
-- parameter: 18.554997349632387
-  frequency_hz: 18.5549973496
-  initial_state: [-0.5654564256677531, -1.1344638912112301, 16.546957900026623, 0.0]
+  - [-0.37318443674498325, 0.6916798991619049]
+  - [-0.37318443674498325, -0.6916798991619049]
+  arclength: 12.336801499999991
+  newton_iterations: 3
+- parameter: 20.560663405070088
+  frequency_hz: 20.5606634051
+  initial_state: [-0.24258325761652486, -1.1344566712583026, 2.1380201899822144, 0.0]
   metrics:
-    stroke_amplitude_deg: 33.24697893227953
-    mean_lift_N: 0.02720087772800688
-    mean_lift_gf: 2.773717602647885
-    mean_drag_N: 0.012683977422862792
-    lift_to_drag: 2.1445069492931657
-    lift_coefficient: 1.356030068606181
-    aero_power_W: 0.06719000930696639
+    stroke_amplitude_deg: 13.928052310606214
+    mean_lift_N: 0.005931532748820823
+    mean_lift_gf: 0.6048480111782131
+    mean_drag_N: 0.002765918975132507
+    lift_to_drag: 2.144507052502021
+    lift_coefficient: 1.3722223180605957
+    aero_power_W: 0.006915937241582296
     damping_power_W: 0.0
-    input_power_W: 0.06719001000752803
-    rotation_amplitude_deg: 64.9999995076576
-    alpha_midstroke_deg: 25.000000492342394
-    flip_phase_deg: -0.006588045675265373
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.30495912855934537, 0.0]
-    - [1.0896840522529618, 0.0]
-    stable: false
-    periodicity_residual: 7.173322444185706e-08
-  verification: {status: verified, energy_balance_error: 1.0426574373202195e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.0897279466555903, 0.0]
-  - [0.304969336027588, 0.0]
-  arclength: 9.167089634565816
-  newton_iterations: 4
-- parameter: 18.552682570172184
-  frequency_hz: 18.5526825702
-  initial_state: [-0.5558497104981615, -1.1344638788120571, 15.768682643763825, 0.0]
-  metrics:
-    stroke_amplitude_deg: 32.634159743439426
-    mean_lift_N: 0.026208590997724202
-    mean_lift_gf: 2.6725325159686744
-    mean_drag_N: 0.012221266521444707
-    lift_to_drag: 2.144506950383242
-    lift_coefficient: 1.3564317489744007
-    aero_power_W: 0.06356368237955079
-    damping_power_W: 0.0
-    input_power_W: 0.06356368304220034
-    rotation_amplitude_deg: 64.99999948938394
-    alpha_midstroke_deg: 25.00000051061607
-    flip_phase_deg: -0.03237863284441661
+    input_power_W: 0.0069159373316276295
+    rotation_amplitude_deg: 64.9999978242902
+    alpha_midstroke_deg: 25.0000021757098
+    flip_phase_deg: 0.0092833055318065
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.326638370389692, 0.0]
-    - [1.038231582958126, 0.0]
-    stable: false
-    periodicity_residual: 1.9302211955770314e-07
-  verification: {status: verified, energy_balance_error: 1.0424970905254567e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.0382288919383384, 0.0]
-  - [0.32663926910994, 0.0]
-  arclength: 9.169730259565815
-  newton_iterations: 4
-- parameter: 18.552236364721203
-  frequency_hz: 18.5522363647
-  initial_state: [-0.5501902237394757, -1.134463870875799, 15.32461895099451, 0.0]
-  metrics:
-    stroke_amplitude_deg: 32.27504510799894
-    mean_lift_N: 0.025638241676222452
-    mean_lift_gf: 2.614373070949045
-    mean_drag_N: 0.011955308265004868
-    lift_to_drag: 2.1445069510478247
-    lift_coefficient: 1.356671040962483
-    aero_power_W: 0.06150965954895657
-    damping_power_W: 0.0
-    input_power_W: 0.0615096601905306
-    rotation_amplitude_deg: 64.99999947825272
-    alpha_midstroke_deg: 25.000000521747282
-    flip_phase_deg: -0.02388020630474293
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.3415043424755817, 0.0]
-    - [1.0049239749376289, 0.0]
-    stable: false
-    periodicity_residual: 1.5990211433117563e-07
-  verification: {status: verified, energy_balance_error: 1.043045967131528e-08}
-  stable: false
-  collocation_multipliers:
-  - [1.0049083526907039, 0.0]
-  - [0.34150209426525713, 0.0]
-  arclength: 9.170588462690816
-  newton_iterations: 4
-- parameter: 18.552979251056275
-  frequency_hz: 18.5529792511
-  initial_state: [-0.5411702112409182, -1.134463857158119, 14.638215335294262, 0.0]
-  metrics:
-    stroke_amplitude_deg: 31.70546874008446
-    mean_lift_N: 0.024750322409553292
-    mean_lift_gf: 2.5238305037452435
-    mean_drag_N: 0.011541264711133719
-    lift_to_drag: 2.1445069521433777
-    lift_coefficient: 1.3570559623768217
-    aero_power_W: 0.05835671830724223
-    damping_power_W: 0.0
-    input_power_W: 0.058356718916938236
-    rotation_amplitude_deg: 64.99999945992165
-    alpha_midstroke_deg: 25.000000540078346
-    flip_phase_deg: 0.006225862923029582
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.36972784743688003, 0.0]
-    - [0.9458978592154982, 0.0]
+    - [-0.42820301553945006, 0.6685528209077901]
+    - [-0.42820301553945006, -0.6685528209077901]
     stable: true
-    periodicity_residual: 5.908092480594512e-08
-  verification: {status: verified, energy_balance_error: 1.0447743126635457e-08}
+    periodicity_residual: 2.402277039561309e-09
+  verification: {status: verified, energy_balance_error: 1.3019975290577677e-08}
   stable: true
   collocation_multipliers:
-  - [0.9458801720737289, 0.0]
-  - [0.36972405778471207, 0.0]
-  arclength: 9.171704126753315
-  newton_iterations: 4
-- parameter: 18.554259867263255
-  frequency_hz: 18.5542598673
-  initial_state: [-0.535914162012795, -1.134463848506981, 14.249989703150026, 0.0]
+  - [-0.4282032021886539, 0.6685526464554341]
+  - [-0.4282032021886539, -0.6685526464554341]
+  arclength: 12.53680149999999
+  newton_iterations: 3
+- parameter: 20.760332883869673
+  frequency_hz: 20.7603328839
+  initial_state: [-0.23292510766808677, -1.1344552884512837, 1.9612962684986512, 0.0]
   metrics:
-    stroke_amplitude_deg: 31.37507803602563
-    mean_lift_N: 0.02424456771801121
-    mean_lift_gf: 2.4722578778697324
-    mean_drag_N: 0.011305427425320277
-    lift_to_drag: 2.144506952803191
-    lift_coefficient: 1.357282085482804
-    aero_power_W: 0.05658550151506022
+    stroke_amplitude_deg: 13.370654729127684
+    mean_lift_N: 0.005575265826068217
+    mean_lift_gf: 0.5685188954503543
+    mean_drag_N: 0.0025997889807018587
+    lift_to_drag: 2.1445070609396444
+    lift_coefficient: 1.372790218591424
+    aero_power_W: 0.006304698925016931
     damping_power_W: 0.0
-    input_power_W: 0.05658550210707065
-    rotation_amplitude_deg: 64.99999944889122
-    alpha_midstroke_deg: 25.000000551108776
-    flip_phase_deg: -0.0007094072255036961
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.38980193952640163, 0.0]
-    - [0.9070611899197206, 0.0]
-    stable: true
-    periodicity_residual: 1.4592524150977398e-08
-  verification: {status: verified, energy_balance_error: 1.046222803982237e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.9070510630212206, 0.0]
-  - [0.38979996167807884, 0.0]
-  arclength: 9.173154490034566
-  newton_iterations: 4
-- parameter: 18.5560314373406
-  frequency_hz: 18.5560314373
-  initial_state: [-0.5310152338940262, -1.1344638399714984, 13.895720598174517, 0.0]
-  metrics:
-    stroke_amplitude_deg: 31.06810275566841
-    mean_lift_N: 0.023780707343156186
-    mean_lift_gf: 2.4249572833899635
-    mean_drag_N: 0.011089125780227171
-    lift_to_drag: 2.144506953429923
-    lift_coefficient: 1.3574932364815886
-    aero_power_W: 0.05497695385713166
-    damping_power_W: 0.0
-    input_power_W: 0.05497695443320265
-    rotation_amplitude_deg: 64.99999943836963
-    alpha_midstroke_deg: 25.00000056163037
-    flip_phase_deg: -0.020525703979317748
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.4121228645849798, 0.0]
-    - [0.8667064548872543, 0.0]
-    stable: true
-    periodicity_residual: 1.7735316003523118e-09
-  verification: {status: verified, energy_balance_error: 1.04784085524759e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.866704221951684, 0.0]
-  - [0.41212379366766816, 0.0]
-  arclength: 9.175039962300191
-  newton_iterations: 4
-- parameter: 18.558394321451892
-  frequency_hz: 18.5583943215
-  initial_state: [-0.5260774746570311, -1.1344638308772537, 13.545887937110273, 0.0]
-  metrics:
-    stroke_amplitude_deg: 30.75959432003397
-    mean_lift_N: 0.023320383651845994
-    mean_lift_gf: 2.3780173302652785
-    mean_drag_N: 0.010874473317722552
-    lift_to_drag: 2.144506954082995
-    lift_coefficient: 1.3577076307376967
-    aero_power_W: 0.05339590744159839
-    damping_power_W: 0.0
-    input_power_W: 0.05339590800203367
-    rotation_amplitude_deg: 64.99999942752223
-    alpha_midstroke_deg: 25.00000057247778
-    flip_phase_deg: -0.025622198302485227
+    input_power_W: 0.006304699008780524
+    rotation_amplitude_deg: 64.99999768854816
+    alpha_midstroke_deg: 25.00000231145184
+    flip_phase_deg: -0.0018339537515161878
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.4400304902106593, 0.0]
-    - [0.82007896958803, 0.0]
+    - [-0.47836916080576547, 0.6428324831342748]
+    - [-0.47836916080576547, -0.6428324831342748]
     stable: true
-    periodicity_residual: 9.202257235246915e-09
-  verification: {status: verified, energy_balance_error: 1.0495847013117398e-08}
+    periodicity_residual: 4.215556056487297e-09
+  verification: {status: verified, energy_balance_error: 1.3285898708209708e-08}
   stable: true
   collocation_multipliers:
-  - [0.8200802141402459, 0.0]
-  - [0.4400324080633262, 0.0]
-  arclength: 9.177491076245504
-  newton_iterations: 4
-- parameter: 18.56150696293688
-  frequency_hz: 18.5615069629
-  initial_state: [-0.5209027264290561, -1.1344638207827262, 13.186909163424891, 0.0]
+  - [-0.4783703199780118, 0.6428342896375455]
+  - [-0.4783703199780118, -0.6428342896375455]
+  arclength: 12.73680149999999
+  newton_iterations: 3
+- parameter: 20.96005411275886
+  frequency_hz: 20.9600541128
+  initial_state: [-0.2240488521884016, -1.1344537388132876, 1.80735516813714, 0.0]
   metrics:
-    stroke_amplitude_deg: 30.437216965953972
-    mean_lift_N: 0.0228455938648491
-    mean_lift_gf: 2.3296022459095713
-    mean_drag_N: 0.010653075204032464
-    lift_to_drag: 2.1445069547806677
-    lift_coefficient: 1.3579340478760455
-    aero_power_W: 0.05178123506475257
+    stroke_amplitude_deg: 12.858771608915374
+    mean_lift_N: 0.0052582553574988386
+    mean_lift_gf: 0.5361928240019618
+    mean_drag_N: 0.00245196457150161
+    lift_to_drag: 2.144507069398081
+    lift_coefficient: 1.3733159995461142
+    aero_power_W: 0.005776722679536165
     damping_power_W: 0.0
-    input_power_W: 0.05178123560920371
-    rotation_amplitude_deg: 64.99999941588436
-    alpha_midstroke_deg: 25.000000584115632
-    flip_phase_deg: 0.030823542290497136
+    input_power_W: 0.005776722757835258
+    rotation_amplitude_deg: 64.99999755242177
+    alpha_midstroke_deg: 25.000002447578233
+    flip_phase_deg: 0.023563897922903716
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.47993841841329254, 0.0]
-    - [0.7599626212903533, 0.0]
+    - [-0.5241287738030265, 0.6150962910829134]
+    - [-0.5241287738030265, -0.6150962910829134]
     stable: true
-    periodicity_residual: 2.789905984623962e-08
-  verification: {status: verified, energy_balance_error: 1.0514448536171427e-08}
+    periodicity_residual: 1.0071131284590598e-08
+  verification: {status: verified, energy_balance_error: 1.3554241078576721e-08}
   stable: true
   collocation_multipliers:
-  - [0.7599702883950938, 0.0]
-  - [0.47994393668777846, 0.0]
-  arclength: 9.18067752437441
+  - [-0.5241321271004489, 0.6151005126015159]
+  - [-0.5241321271004489, -0.6151005126015159]
+  arclength: 12.936801499999989
   newton_iterations: 3
-- parameter: 18.565584746307156
-  frequency_hz: 18.5655847463
-  initial_state: [-0.5153553277413478, -1.134463809276141, 12.810582492918718, 0.0]
+- parameter: 21.159816478688096
+  frequency_hz: 21.1598164787
+  initial_state: [-0.215848845379767, -1.1344520098817952, 1.6721380073208367, 0.0]
   metrics:
-    stroke_amplitude_deg: 30.092659074025633
-    mean_lift_N: 0.022345116667176593
-    mean_lift_gf: 2.27856777464033
-    mean_drag_N: 0.010419698854055769
-    lift_to_drag: 2.144506955542095
-    lift_coefficient: 1.358178348764251
-    aero_power_W: 0.050097044430576325
+    stroke_amplitude_deg: 12.38619093936309
+    mean_lift_N: 0.004974071354092808
+    mean_lift_gf: 0.5072141204277514
+    mean_drag_N: 0.0023194473946079354
+    lift_to_drag: 2.144507077701408
+    lift_coefficient: 1.3738054900928582
+    aero_power_W: 0.005316542355728769
     damping_power_W: 0.0
-    input_power_W: 0.05009704495833718
-    rotation_amplitude_deg: 64.99999940309102
-    alpha_midstroke_deg: 25.00000059690897
-    flip_phase_deg: 0.027569301162808292
+    input_power_W: 0.005316542429230685
+    rotation_amplitude_deg: 64.99999741575158
+    alpha_midstroke_deg: 25.00000258424842
+    flip_phase_deg: -0.001328702388768996
     flip_duration: .nan
     floquet_multipliers:
-    - [0.5677018989589311, 0.0]
-    - [0.6498541532657791, 0.0]
+    - [-0.5658634505137239, 0.5857982899338567]
+    - [-0.5658634505137239, -0.5857982899338567]
     stable: true
-    periodicity_residual: 9.068241866988723e-08
-  verification: {status: verified, energy_balance_error: 1.053477019032999e-08}
+    periodicity_residual: 2.3435427395904948e-08
+  verification: {status: verified, energy_balance_error: 1.3825134913772314e-08}
   stable: true
   collocation_multipliers:
-  - [0.6498819421317117, 0.0]
-  - [0.5677051002936184, 0.0]
-  arclength: 9.184819906941987
+  - [-0.5658685393040437, 0.5858041848651432]
+  - [-0.5658685393040437, -0.5858041848651432]
+  arclength: 13.136801499999988
   newton_iterations: 3
-- parameter: 18.57091169591601
-  frequency_hz: 18.5709116959
-  initial_state: [-0.5093241016583151, -1.1344637959015607, 12.411193961144718, 0.0]
+- parameter: 21.35961205585692
+  frequency_hz: 21.3596120559
+  initial_state: [-0.20823976525742804, -1.1344500886722912, 1.5525066814711843, 0.0]
   metrics:
-    stroke_amplitude_deg: 29.71922363347353
-    mean_lift_N: 0.02181077312832144
-    mean_lift_gf: 2.2240798976532696
-    mean_drag_N: 0.010170530369772722
-    lift_to_drag: 2.144506956406526
-    lift_coefficient: 1.3584456317591405
-    aero_power_W: 0.048319324378967826
+    stroke_amplitude_deg: 11.947918545613666
+    mean_lift_N: 0.004717672454521697
+    mean_lift_gf: 0.48106870893951525
+    mean_drag_N: 0.0021998866239717487
+    lift_to_drag: 2.144507086462599
+    lift_coefficient: 1.3742607045226112
+    aero_power_W: 0.004912308961238631
     damping_power_W: 0.0
-    input_power_W: 0.04831932488904438
-    rotation_amplitude_deg: 64.99999938879573
-    alpha_midstroke_deg: 25.00000061120428
-    flip_phase_deg: 0.03155999672338867
+    input_power_W: 0.004912309030492271
+    rotation_amplitude_deg: 64.99999727841609
+    alpha_midstroke_deg: 25.000002721583908
+    flip_phase_deg: 0.0023227868092386868
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.59622667190912, 0.13427892932984614]
-    - [0.59622667190912, -0.13427892932984614]
+    - [-0.6039050470153255, 0.5553059661655907]
+    - [-0.6039050470153255, -0.5553059661655907]
     stable: true
-    periodicity_residual: 1.6058681876520761e-07
-  verification: {status: verified, energy_balance_error: 1.0556367490917185e-08}
+    periodicity_residual: 2.6351626265729906e-08
+  verification: {status: verified, energy_balance_error: 1.4097981156935719e-08}
   stable: true
   collocation_multipliers:
-  - [0.5962305760931574, 0.13428275438582832]
-  - [0.5962305760931574, -0.13428275438582832]
-  arclength: 9.19020500427984
+  - [-0.6039065320474938, 0.5553071916276395]
+  - [-0.6039065320474938, -0.5553071916276395]
+  arclength: 13.336801499999988
   newton_iterations: 3
-- parameter: 18.5778590399644
-  frequency_hz: 18.57785904
-  initial_state: [-0.502707239065475, -1.1344637801073383, 11.984442391874149, 0.0]
+- parameter: 21.559434803630392
+  frequency_hz: 21.5594348036
+  initial_state: [-0.2011516081019148, -1.1344479616568761, 1.445992170209818, 0.0]
   metrics:
-    stroke_amplitude_deg: 29.310875740780816
-    mean_lift_N: 0.021236019117144306
-    mean_lift_gf: 2.165471299286128
-    mean_drag_N: 0.009902518172804239
-    lift_to_drag: 2.1445069573783573
-    lift_coefficient: 1.3587412596938073
-    aero_power_W: 0.046431010194369675
+    stroke_amplitude_deg: 11.539842508489336
+    mean_lift_N: 0.004485038409107286
+    mean_lift_gf: 0.45734663815954335
+    mean_drag_N: 0.0020914075870424723
+    lift_to_drag: 2.144507095075487
+    lift_coefficient: 1.3746882848525241
+    aero_power_W: 0.004554781116686118
     damping_power_W: 0.0
-    input_power_W: 0.04643101068548888
-    rotation_amplitude_deg: 64.99999937263067
-    alpha_midstroke_deg: 25.00000062736933
-    flip_phase_deg: -0.026324545670876307
+    input_power_W: 0.004554781182151138
+    rotation_amplitude_deg: 64.99999714031318
+    alpha_midstroke_deg: 25.000002859686813
+    flip_phase_deg: -0.009586487239785571
     flip_duration: .nan
     floquet_multipliers:
-    - [0.5819633359355307, 0.1998098118681521]
-    - [0.5819633359355307, -0.1998098118681521]
+    - [-0.6385450730090233, 0.5239168832209042]
+    - [-0.6385450730090233, -0.5239168832209042]
     stable: true
-    periodicity_residual: 1.453716215117643e-07
-  verification: {status: verified, energy_balance_error: 1.0577396454459237e-08}
+    periodicity_residual: 2.5523440478674764e-08
+  verification: {status: verified, energy_balance_error: 1.4372813329966653e-08}
   stable: true
   collocation_multipliers:
-  - [0.5819551691182788, 0.19981254884720062]
-  - [0.5819551691182788, -0.19981254884720062]
-  arclength: 9.197205630819047
+  - [-0.6385439914291315, 0.5239155616167471]
+  - [-0.6385439914291315, -0.5239155616167471]
+  arclength: 13.536801499999987
   newton_iterations: 3
-- parameter: 18.586910466402756
-  frequency_hz: 18.5869104664
-  initial_state: [-0.49540460893353694, -1.1344637611902464, 11.526967005179777, 0.0]
+- parameter: 21.75928003738436
+  frequency_hz: 21.7592800374
+  initial_state: [-0.19452616431457068, -1.1344456147508777, 1.3506228203201591, 0.0]
   metrics:
-    stroke_amplitude_deg: 28.86177704991393
-    mean_lift_N: 0.020615312088797525
-    mean_lift_gf: 2.1021767972546717
-    mean_drag_N: 0.009613077732015324
-    lift_to_drag: 2.144506958488481
-    lift_coefficient: 1.3590703443194596
-    aero_power_W: 0.044419857495974976
+    stroke_amplitude_deg: 11.158569596316026
+    mean_lift_N: 0.004272916406586998
+    mean_lift_gf: 0.43571621364961516
+    mean_drag_N: 0.0019924934728029376
+    lift_to_drag: 2.1445071037427685
+    lift_coefficient: 1.3750892020411043
+    aero_power_W: 0.004236639689315766
     damping_power_W: 0.0
-    input_power_W: 0.04441985796672433
-    rotation_amplitude_deg: 64.99999935417883
-    alpha_midstroke_deg: 25.000000645821178
-    flip_phase_deg: 0.014800320952098116
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.5656144738910751, 0.2536970138748012]
-    - [0.5656144738910751, -0.2536970138748012]
-    stable: true
-    periodicity_residual: 5.865325743830374e-08
-  verification: {status: verified, energy_balance_error: 1.0597723129045479e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.5655988443255737, 0.25369616787600235]
-  - [0.5655988443255737, -0.25369616787600235]
-  arclength: 9.206306445320017
-  newton_iterations: 3
-- parameter: 18.598695430582456
-  frequency_hz: 18.5986954306
-  initial_state: [-0.487315307409289, -1.1344637382285425, 11.036280258833749, 0.0]
-  metrics:
-    stroke_amplitude_deg: 28.366138570755314
-    mean_lift_N: 0.01994399786322901
-    mean_lift_gf: 2.033721797273178
-    mean_drag_N: 0.009300038767604301
-    lift_to_drag: 2.1445069597668573
-    lift_coefficient: 1.359437935255592
-    aero_power_W: 0.04227811664195821
-    damping_power_W: 0.0
-    input_power_W: 0.04227811709083712
-    rotation_amplitude_deg: 64.99999933295298
-    alpha_midstroke_deg: 25.00000066704702
-    flip_phase_deg: -0.011186994059790803
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.5467467958807095, 0.30284256610782617]
-    - [0.5467467958807095, -0.30284256610782617]
-    stable: true
-    periodicity_residual: 7.011044532731349e-08
-  verification: {status: verified, energy_balance_error: 1.0617287077919792e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.5467299361175664, 0.3028377981949935]
-  - [0.5467299361175664, -0.3028377981949935]
-  arclength: 9.218137504171278
-  newton_iterations: 3
-- parameter: 18.614032633889458
-  frequency_hz: 18.6140326339
-  initial_state: [-0.47833626942079666, -1.1344637099854533, 10.510788014106655, 0.0]
-  metrics:
-    stroke_amplitude_deg: 27.81813365816329
-    mean_lift_N: 0.01921831423491461
-    mean_lift_gf: 1.9597226611446936
-    mean_drag_N: 0.00896164693432363
-    lift_to_drag: 2.1445069612492036
-    lift_coefficient: 1.35984979605118
-    aero_power_W: 0.040002593487279144
-    damping_power_W: 0.0
-    input_power_W: 0.040002593912751655
-    rotation_amplitude_deg: 64.99999930836927
-    alpha_midstroke_deg: 25.000000691630735
-    flip_phase_deg: -0.01512461978813203
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.5248544465515481, 0.3497590895689211]
-    - [0.5248544465515481, -0.3497590895689211]
-    stable: true
-    periodicity_residual: 1.8575506880053742e-07
-  verification: {status: verified, energy_balance_error: 1.0636123055356179e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.5248430495671139, 0.349754587069759]
-  - [0.5248430495671139, -0.349754587069759]
-  arclength: 9.233517880677915
-  newton_iterations: 3
-- parameter: 18.633986648029637
-  frequency_hz: 18.633986648
-  initial_state: [-0.46836209204999935, -1.1344636747671393, 9.949892263594688, 0.0]
-  metrics:
-    stroke_amplitude_deg: 27.211887711746265
-    mean_lift_N: 0.018435509227787136
-    mean_lift_gf: 1.8798987654078747
-    mean_drag_N: 0.008596618964658293
-    lift_to_drag: 2.1445069629790123
-    lift_coefficient: 1.3603128765939005
-    aero_power_W: 0.03759504073808896
-    damping_power_W: 0.0
-    input_power_W: 0.03759504113865163
-    rotation_amplitude_deg: 64.99999927971872
-    alpha_midstroke_deg: 25.00000072028127
-    flip_phase_deg: 0.004631376324925683
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.49934222530671973, 0.39564306236911406]
-    - [0.49934222530671973, -0.39564306236911406]
-    stable: true
-    periodicity_residual: 2.3063670061262351e-07
-  verification: {status: verified, energy_balance_error: 1.0654667590126203e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.4993427603047884, 0.3956437378422324]
-  - [0.4993427603047884, -0.3956437378422324]
-  arclength: 9.253512370136544
-  newton_iterations: 3
-- parameter: 18.659941581836122
-  frequency_hz: 18.6599415818
-  initial_state: [-0.4572858687353878, -1.134463630207637, 9.354143157299506, 0.0]
-  metrics:
-    stroke_amplitude_deg: 26.541560877378306
-    mean_lift_N: 0.017594037175703254
-    mean_lift_gf: 1.7940924959801006
-    mean_drag_N: 0.008204234102662628
-    lift_to_drag: 2.1445069650064266
-    lift_coefficient: 1.3608322647285946
-    aero_power_W: 0.03506270765008519
-    damping_power_W: 0.0
-    input_power_W: 0.03506270802433821
-    rotation_amplitude_deg: 64.99999924612634
-    alpha_midstroke_deg: 25.000000753873667
-    flip_phase_deg: -0.029501052456732724
+    input_power_W: 0.004236639751381628
+    rotation_amplitude_deg: 64.99999700136561
+    alpha_midstroke_deg: 25.00000299863438
+    flip_phase_deg: 0.01244875025031615
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.4695072101391692, 0.44108453296699757]
-    - [0.4695072101391692, -0.44108453296699757]
+    - [-0.6700440975227999, 0.49187810366626095]
+    - [-0.6700440975227999, -0.49187810366626095]
     stable: true
-    periodicity_residual: 1.0454768840128498e-07
-  verification: {status: verified, energy_balance_error: 1.06738195237441e-08}
+    periodicity_residual: 1.869178127360581e-08
+  verification: {status: verified, energy_balance_error: 1.4649785122332406e-08}
   stable: true
   collocation_multipliers:
-  - [0.4695269984658458, 0.44109866528637076]
-  - [0.4695269984658458, -0.44109866528637076]
-  arclength: 9.279505206432763
+  - [-0.6700406811897992, 0.4918750247451147]
+  - [-0.6700406811897992, -0.4918750247451147]
+  arclength: 13.736801499999986
   newton_iterations: 3
-- parameter: 18.693696882883525
-  frequency_hz: 18.6936968829
-  initial_state: [-0.44500145621470866, -1.1344635729382229, 8.725442829339388, 0.0]
+- parameter: 21.959144068835812
+  frequency_hz: 21.9591440688
+  initial_state: [-0.18831446818774783, -1.134443033304169, 1.2648037729594432, 0.0]
   metrics:
-    stroke_amplitude_deg: 25.801422405173646
-    mean_lift_N: 0.016693841034144015
-    mean_lift_gf: 1.7022980359392876
-    mean_drag_N: 0.007784465747998006
-    lift_to_drag: 2.1445069674097166
-    lift_coefficient: 1.361416953379213
-    aero_power_W: 0.03241900871947558
+    stroke_amplitude_deg: 10.801240422124593
+    mean_lift_N: 0.0040786411799008035
+    mean_lift_gf: 0.41590565380642763
+    mean_drag_N: 0.0019019014468089357
+    lift_to_drag: 2.1445071124710817
+    lift_coefficient: 1.3754664092529345
+    aero_power_W: 0.003952009835399069
     damping_power_W: 0.0
-    input_power_W: 0.032419009066399114
-    rotation_amplitude_deg: 64.99999920650434
-    alpha_midstroke_deg: 25.000000793495655
-    flip_phase_deg: 0.030221323594449147
+    input_power_W: 0.003952009894399381
+    rotation_amplitude_deg: 64.99999686150528
+    alpha_midstroke_deg: 25.00000313849472
+    flip_phase_deg: 0.022496841673501362
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.4345289384877852, 0.4862938762234727]
-    - [0.4345289384877852, -0.4862938762234727]
+    - [-0.6986342110765622, 0.4593933994876204]
+    - [-0.6986342110765622, -0.4593933994876204]
     stable: true
-    periodicity_residual: 9.012550795584994e-08
-  verification: {status: verified, energy_balance_error: 1.0701237994609946e-08}
+    periodicity_residual: 1.5626616858244105e-08
+  verification: {status: verified, energy_balance_error: 1.492919148096438e-08}
   stable: true
   collocation_multipliers:
-  - [0.43453396387301757, 0.48630147860649564]
-  - [0.43453396387301757, -0.48630147860649564]
-  arclength: 9.313295893617846
+  - [-0.6986295248170595, 0.45938963751116646]
+  - [-0.6986295248170595, -0.45938963751116646]
+  arclength: 13.936801499999985
   newton_iterations: 3
-- parameter: 18.7375918921311
-  frequency_hz: 18.7375918921
-  initial_state: [-0.4314061479944285, -1.1344634980600552, 8.067203846268566, 0.0]
+- parameter: 22.159023955331552
+  frequency_hz: 22.1590239553
+  initial_state: [-0.18247490838130234, -1.1344402020892372, 1.1872301293161334, 0.0]
   metrics:
-    stroke_amplitude_deg: 24.98606234550125
-    mean_lift_N: 0.015736608269045736
-    mean_lift_gf: 1.6046874589228468
-    mean_drag_N: 0.007338100778995118
-    lift_to_drag: 2.144506970262776
-    lift_coefficient: 1.3620734111709063
-    aero_power_W: 0.02968391229343176
+    stroke_amplitude_deg: 10.465427842452813
+    mean_lift_N: 0.0039000044389012646
+    mean_lift_gf: 0.39768977570335073
+    mean_drag_N: 0.001818601766452808
+    lift_to_drag: 2.14450712126396
+    lift_coefficient: 1.3758226129514968
+    aero_power_W: 0.0036961198918237636
     damping_power_W: 0.0
-    input_power_W: 0.02968391261259905
-    rotation_amplitude_deg: 64.9999991594816
-    alpha_midstroke_deg: 25.000000840518403
-    flip_phase_deg: -0.009018363466406934
+    input_power_W: 0.003696119948045957
+    rotation_amplitude_deg: 64.99999672067774
+    alpha_midstroke_deg: 25.00000327932226
+    flip_phase_deg: 0.018126730718309687
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.3934459818073509, 0.5311723061948158]
-    - [0.3934459818073509, -0.5311723061948158]
+    - [-0.7245264293319369, 0.42663381965369707]
+    - [-0.7245264293319369, -0.42663381965369707]
     stable: true
-    periodicity_residual: 9.977212841959207e-08
-  verification: {status: verified, energy_balance_error: 1.0752197460790373e-08}
+    periodicity_residual: 9.132839180139082e-09
+  verification: {status: verified, energy_balance_error: 1.521113880438383e-08}
   stable: true
   collocation_multipliers:
-  - [0.3934414246437744, 0.5311690524888513]
-  - [0.3934414246437744, -0.5311690524888513]
-  arclength: 9.357223786958455
+  - [-0.7245208184584957, 0.42662989504147625]
+  - [-0.7245208184584957, -0.42662989504147625]
+  arclength: 14.136801499999985
   newton_iterations: 3
-- parameter: 18.794667777594135
-  frequency_hz: 18.7946677776
-  initial_state: [-0.4164035087104045, -1.1344633982772856, 7.384414960279238, 0.0]
+- parameter: 22.35891732138761
+  frequency_hz: 22.3589173214
+  initial_state: [-0.17697180410172447, -1.134437105289262, 1.1168233481713845, 0.0]
   metrics:
-    stroke_amplitude_deg: 24.09049353884788
-    mean_lift_N: 0.014725957815123635
-    mean_lift_gf: 1.5016297935710599
-    mean_drag_N: 0.006866826732613657
-    lift_to_drag: 2.144506973677291
-    lift_coefficient: 1.3628103451360392
-    aero_power_W: 0.026883895182599607
+    stroke_amplitude_deg: 10.149055666752421
+    mean_lift_N: 0.0037351583760938277
+    mean_lift_gf: 0.38088015541431863
+    mean_drag_N: 0.0017417327849489224
+    lift_to_drag: 2.144507130124076
+    lift_coefficient: 1.3761595338037664
+    aero_power_W: 0.0034650532732856975
     damping_power_W: 0.0
-    input_power_W: 0.026883895473785984
-    rotation_amplitude_deg: 64.99999910330872
-    alpha_midstroke_deg: 25.000000896691272
-    flip_phase_deg: -0.004395505389234901
+    input_power_W: 0.0034650533269793673
+    rotation_amplitude_deg: 64.99999657883791
+    alpha_midstroke_deg: 25.000003421162088
+    flip_phase_deg: 0.014790488616487109
+    flip_duration: 0.00025
+    floquet_multipliers:
+    - [-0.7479119232865005, 0.3937429729252288]
+    - [-0.7479119232865005, -0.3937429729252288]
+    stable: true
+    periodicity_residual: 2.2140852307131817e-09
+  verification: {status: verified, energy_balance_error: 1.5495770099128747e-08}
+  stable: true
+  collocation_multipliers:
+  - [-0.7479055161019827, 0.39373891519158266]
+  - [-0.7479055161019827, -0.39373891519158266]
+  arclength: 14.336801499999984
+  newton_iterations: 3
+- parameter: 22.558822229215895
+  frequency_hz: 22.5588222292
+  initial_state: [-0.1717743144069111, -1.1344337264861672, 1.0526838581395945, 0.0]
+  metrics:
+    stroke_amplitude_deg: 9.850330792290055
+    mean_lift_N: 0.0035825431367941495
+    mean_lift_gf: 0.3653177320281798
+    mean_drag_N: 0.0016705671301123113
+    lift_to_drag: 2.144507139053608
+    lift_coefficient: 1.376478795327672
+    aero_power_W: 0.0032555648620906565
+    damping_power_W: 0.0
+    input_power_W: 0.003255564913473653
+    rotation_amplitude_deg: 64.9999964359489
+    alpha_midstroke_deg: 25.000003564051102
+    flip_phase_deg: 0.020505662767226828
+    flip_duration: 0.00025
+    floquet_multipliers:
+    - [-0.7689644794920889, 0.36084097811638766]
+    - [-0.7689644794920889, -0.36084097811638766]
+    stable: true
+    periodicity_residual: 9.657226203994998e-10
+  verification: {status: verified, energy_balance_error: 1.5783127582372117e-08}
+  stable: true
+  collocation_multipliers:
+  - [-0.7689578422223255, 0.36083724000598866]
+  - [-0.7689578422223255, -0.36083724000598866]
+  arclength: 14.536801499999983
+  newton_iterations: 3
+- parameter: 22.758737083187963
+  frequency_hz: 22.7587370832
+  initial_state: [-0.1668555903978241, -1.1344300486486194, 0.994055210813192, 0.0]
+  metrics:
+    stroke_amplitude_deg: 9.567693425950868
+    mean_lift_N: 0.0034408314756205695
+    mean_lift_gf: 0.3508671641815064
+    mean_drag_N: 0.0016044858972572376
+    lift_to_drag: 2.144507148054366
+    lift_coefficient: 1.376781920039415
+    aero_power_W: 0.0030649430135292204
+    damping_power_W: 0.0
+    input_power_W: 0.0030649430627928834
+    rotation_amplitude_deg: 64.99999629197468
+    alpha_midstroke_deg: 25.000003708025336
+    flip_phase_deg: 0.020131905894777657
+    flip_duration: 0.00025
+    floquet_multipliers:
+    - [-0.7878439214378786, 0.3280297354447239]
+    - [-0.7878439214378786, -0.3280297354447239]
+    stable: true
+    periodicity_residual: 7.842230929028505e-09
+  verification: {status: verified, energy_balance_error: 1.6073271841635393e-08}
+  stable: true
+  collocation_multipliers:
+  - [-0.7878374040675121, 0.32802662144517747]
+  - [-0.7878374040675121, -0.32802662144517747]
+  arclength: 14.736801499999983
+  newton_iterations: 3
+- parameter: 22.95866055826497
+  frequency_hz: 22.9586605583
+  initial_state: [-0.16219210754132532, -1.134426054119954, 0.9402965929226473, 0.0]
+  metrics:
+    stroke_amplitude_deg: 9.299777911370091
+    mean_lift_N: 0.003308885954182968
+    mean_lift_gf: 0.33741246543753145
+    mean_drag_N: 0.001542958690151704
+    lift_to_drag: 2.1445071571278667
+    lift_coefficient: 1.3770703301600202
+    aero_power_W: 0.002890904400094122
+    damping_power_W: 0.0
+    input_power_W: 0.0028909044474073092
+    rotation_amplitude_deg: 64.99999614689237
+    alpha_midstroke_deg: 25.000003853107636
+    flip_phase_deg: 0.009500702266976876
+    flip_duration: 0.00025
+    floquet_multipliers:
+    - [-0.8046970446291344, 0.29539564907120713]
+    - [-0.8046970446291344, -0.29539564907120713]
+    stable: true
+    periodicity_residual: 1.2353049874978203e-08
+  verification: {status: verified, energy_balance_error: 1.6366223126005962e-08}
+  stable: true
+  collocation_multipliers:
+  - [-0.8046909247867842, 0.2953930469446576]
+  - [-0.8046909247867842, -0.2953930469446576]
+  arclength: 14.936801499999982
+  newton_iterations: 3
+- parameter: 23.15859154564605
+  frequency_hz: 23.1585915456
+  initial_state: [-0.15776313363574776, -1.134421724606027, 0.8908614884795029, 0.0]
+  metrics:
+    stroke_amplitude_deg: 9.04538386139155
+    mean_lift_N: 0.003185725433932166
+    mean_lift_gf: 0.32485358750767757
+    mean_drag_N: 0.0014855279963765162
+    lift_to_drag: 2.144507166275394
+    lift_coefficient: 1.3773446429363532
+    aero_power_W: 0.002731512874353935
+    damping_power_W: 0.0
+    input_power_W: 0.0027315129198667303
+    rotation_amplitude_deg: 64.99999600067405
+    alpha_midstroke_deg: 25.00000399932595
+    flip_phase_deg: -0.007258555473465174
     flip_duration: .nan
     floquet_multipliers:
-    - [0.3451640822973002, 0.5752967923621433]
-    - [0.3451640822973002, -0.5752967923621433]
+    - [-0.819659125180173, 0.26301127849157363]
+    - [-0.819659125180173, -0.26301127849157363]
     stable: true
-    periodicity_residual: 2.6701460505213172e-08
-  verification: {status: verified, energy_balance_error: 1.0831256853298296e-08}
+    periodicity_residual: 1.3840248036566412e-08
+  verification: {status: verified, energy_balance_error: 1.666211974483751e-08}
   stable: true
   collocation_multipliers:
-  - [0.3451595354347025, 0.5752922667144703]
-  - [0.3451595354347025, -0.5752922667144703]
-  arclength: 9.414330048301245
+  - [-0.8196536844153738, 0.26300918655830846]
+  - [-0.8196536844153738, -0.26300918655830846]
+  arclength: 15.136801499999981
   newton_iterations: 3
-- parameter: 18.868878069918768
-  frequency_hz: 18.8688780699
-  initial_state: [-0.3999099616795771, -1.134463262472575, 6.683796839217871, 0.0]
+- parameter: 23.3585291109807
+  frequency_hz: 23.358529111
+  initial_state: [-0.15355030033232417, -1.1344170411629788, 0.8452809300675568, 0.0]
   metrics:
-    stroke_amplitude_deg: 23.1105587597382
-    mean_lift_N: 0.013667782335682452
-    mean_lift_gf: 1.3937259243148732
-    mean_drag_N: 0.00637339140287891
-    lift_to_drag: 2.1445069777934256
-    lift_coefficient: 1.3636332340713873
-    aero_power_W: 0.024052044131584717
+    stroke_amplitude_deg: 8.803447911742868
+    mean_lift_N: 0.0030704985557635845
+    mean_lift_gf: 0.31310371592374403
+    mean_drag_N: 0.0014317968206613752
+    lift_to_drag: 2.14450717549803
+    lift_coefficient: 1.3776055610520797
+    aero_power_W: 0.0025851161526140314
     damping_power_W: 0.0
-    input_power_W: 0.024052044394774826
-    rotation_amplitude_deg: 64.99999903573371
-    alpha_midstroke_deg: 25.00000096426629
-    flip_phase_deg: -0.02541332964793141
+    input_power_W: 0.0025851161964598303
+    rotation_amplitude_deg: 64.99999585330151
+    alpha_midstroke_deg: 25.00000414669848
+    flip_phase_deg: -0.02085493207503904
+    flip_duration: 0.00025
+    floquet_multipliers:
+    - [-0.8328556098516824, 0.23093793404748525]
+    - [-0.8328556098516824, -0.23093793404748525]
+    stable: true
+    periodicity_residual: 1.7138976272417017e-08
+  verification: {status: verified, energy_balance_error: 1.6960861957929327e-08}
+  stable: true
+  collocation_multipliers:
+  - [-0.8328507323062831, 0.2309363933822787]
+  - [-0.8328507323062831, -0.2309363933822787]
+  arclength: 15.33680149999998
+  newton_iterations: 3
+- parameter: 23.55847246187874
+  frequency_hz: 23.5584724619
+  initial_state: [-0.14953725470703008, -1.13441198418491, 0.8031502187748574, 0.0]
+  metrics:
+    stroke_amplitude_deg: 8.573019435829938
+    mean_lift_N: 0.0029624625385805373
+    mean_lift_gf: 0.3020871080930325
+    mean_drag_N: 0.0013814187984925723
+    lift_to_drag: 2.1445071847966934
+    lift_coefficient: 1.3778551609389371
+    aero_power_W: 0.002450295893738644
+    damping_power_W: 0.0
+    input_power_W: 0.002450295936036864
+    rotation_amplitude_deg: 64.99999570475883
+    alpha_midstroke_deg: 25.000004295241173
+    flip_phase_deg: 0.02062663890947404
+    flip_duration: 0.00025
+    floquet_multipliers:
+    - [-0.8444018292238322, 0.1992275450870732]
+    - [-0.8444018292238322, -0.1992275450870732]
+    stable: true
+    periodicity_residual: 1.922203639866828e-08
+  verification: {status: verified, energy_balance_error: 1.72624942939717e-08}
+  stable: true
+  collocation_multipliers:
+  - [-0.8443979182411823, 0.19922635431113994]
+  - [-0.8443979182411823, -0.19922635431113994]
+  arclength: 15.53680149999998
+  newton_iterations: 3
+- parameter: 23.758420922389337
+  frequency_hz: 23.7584209224
+  initial_state: [-0.14570937341860762, -1.1344065333914712, 0.7641182966665331, 0.0]
+  metrics:
+    stroke_amplitude_deg: 8.353251692556062
+    mean_lift_N: 0.0028609660744151675
+    mean_lift_gf: 0.29173734908609644
+    mean_drag_N: 0.0013340902199768957
+    lift_to_drag: 2.1445071941721565
+    lift_coefficient: 1.3780945006216445
+    aero_power_W: 0.002325827966576959
+    damping_power_W: 0.0
+    input_power_W: 0.0023258280074348377
+    rotation_amplitude_deg: 64.99999555502875
+    alpha_midstroke_deg: 25.000004444971253
+    flip_phase_deg: -0.00024855373406213604
     flip_duration: .nan
     floquet_multipliers:
-    - [0.2884510032957146, 0.6178639111666474]
-    - [0.2884510032957146, -0.6178639111666474]
+    - [-0.8544060051894271, 0.16792331826731488]
+    - [-0.8544060051894271, -0.16792331826731488]
     stable: true
-    periodicity_residual: 9.041399151522105e-09
-  verification: {status: verified, energy_balance_error: 1.0942525478335445e-08}
+    periodicity_residual: 1.888725579777679e-08
+  verification: {status: verified, energy_balance_error: 1.7567024982787585e-08}
   stable: true
   collocation_multipliers:
-  - [0.2884515126724864, 0.6178658814066685]
-  - [0.2884515126724864, -0.6178658814066685]
-  arclength: 9.488568188046873
+  - [-0.8544027778261999, 0.1679224637525316]
+  - [-0.8544027778261999, -0.1679224637525316]
+  arclength: 15.736801499999979
   newton_iterations: 3
-- parameter: 18.96536235587362
-  frequency_hz: 18.9653623559
-  initial_state: [-0.3818619599802528, -1.1344630732668322, 5.97379802751078, 0.0]
+- parameter: 23.958373912765325
+  frequency_hz: 23.9583739128
+  initial_state: [-0.14205352630878404, -1.1344006678153566, 0.7278791695259043, 0.0]
   metrics:
-    stroke_amplitude_deg: 22.043242563963123
-    mean_lift_N: 0.012570444680357243
-    mean_lift_gf: 1.281828624490243
-    mean_drag_N: 0.0058616944506259695
-    lift_to_drag: 2.144506982791443
-    lift_coefficient: 1.3645516010659413
-    aero_power_W: 0.021227395719444268
+    stroke_amplitude_deg: 8.143392816460768
+    mean_lift_N: 0.0027654354123292377
+    mean_lift_gf: 0.2819959325895426
+    mean_drag_N: 0.0012895435406579954
+    lift_to_drag: 2.1445072036250608
+    lift_coefficient: 1.3783218621989486
+    aero_power_W: 0.0022106505515755
     damping_power_W: 0.0
-    input_power_W: 0.02122739595467112
-    rotation_amplitude_deg: 64.99999895382632
-    alpha_midstroke_deg: 25.00000104617368
-    flip_phase_deg: -0.02267145055109186
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.22198330726086135, 0.6575885661183822]
-    - [0.22198330726086135, -0.6575885661183822]
-    stable: true
-    periodicity_residual: 8.317196673549425e-08
-  verification: {status: verified, energy_balance_error: 1.1081286295691107e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.22198320433673832, 0.6575961050740684]
-  - [0.22198320433673832, -0.6575961050740684]
-  arclength: 9.58507776971619
-  newton_iterations: 3
-- parameter: 19.090802084536325
-  frequency_hz: 19.0908020845
-  initial_state: [-0.3622246880517149, -1.1344628027325605, 5.264451889857195, 0.0]
-  metrics:
-    stroke_amplitude_deg: 20.887188246134347
-    mean_lift_N: 0.011444854010230673
-    mean_lift_gf: 1.1670503189397676
-    mean_drag_N: 0.005336822901190416
-    lift_to_drag: 2.144506988919909
-    lift_coefficient: 1.3655717256604862
-    aero_power_W: 0.018453624136990542
-    damping_power_W: 0.0
-    input_power_W: 0.018453624344464098
-    rotation_amplitude_deg: 64.99999885373312
-    alpha_midstroke_deg: 25.00000114626688
-    flip_phase_deg: 0.002470629896624336
-    flip_duration: .nan
-    floquet_multipliers:
-    - [0.14440822919539115, 0.6925717302607005]
-    - [0.14440822919539115, -0.6925717302607005]
-    stable: true
-    periodicity_residual: 3.9258095034970934e-08
-  verification: {status: verified, energy_balance_error: 1.1242970585285834e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.144404205457479, 0.6925608180050006]
-  - [0.144404205457479, -0.6925608180050006]
-  arclength: 9.710540225886302
-  newton_iterations: 3
-- parameter: 19.253883117820664
-  frequency_hz: 19.2538831178
-  initial_state: [-0.3410015519142697, -1.134462404608043, 4.567022179173181, 0.0]
-  metrics:
-    stroke_amplitude_deg: 19.643185295665212
-    mean_lift_N: 0.010304333564645185
-    mean_lift_gf: 1.0507495999801344
-    mean_drag_N: 0.004804989483131557
-    lift_to_drag: 2.144506996491809
-    lift_coefficient: 1.3666962133678078
-    aero_power_W: 0.01577694147443823
-    damping_power_W: 0.0
-    input_power_W: 0.01577694165482392
-    rotation_amplitude_deg: 64.99999873032384
-    alpha_midstroke_deg: 25.000001269676165
-    flip_phase_deg: -0.022185108499622994
+    input_power_W: 0.0022106505910897546
+    rotation_amplitude_deg: 64.99999540409853
+    alpha_midstroke_deg: 25.000004595901473
+    flip_phase_deg: -0.01954696897966995
     flip_duration: 0.00025
     floquet_multipliers:
-    - [0.05451737755630047, 0.7201394081060181]
-    - [0.05451737755630047, -0.7201394081060181]
+    - [-0.862967833207282, 0.13706144086130964]
+    - [-0.862967833207282, -0.13706144086130964]
     stable: true
-    periodicity_residual: 7.610096417115774e-08
-  verification: {status: verified, energy_balance_error: 1.1433501686914871e-08}
+    periodicity_residual: 1.6450959585098397e-08
+  verification: {status: verified, energy_balance_error: 1.7874491280872383e-08}
   stable: true
   collocation_multipliers:
-  - [0.05451582093281168, 0.7201290938893664]
-  - [0.05451582093281168, -0.7201290938893664]
-  arclength: 9.873641418907447
-  newton_iterations: 3
-- parameter: 19.45386630067551
-  frequency_hz: 19.4538663007
-  initial_state: [-0.31942433719716423, -1.1344618368949284, 3.926603135312928, 0.0]
-  metrics:
-    stroke_amplitude_deg: 18.38340572836216
-    mean_lift_N: 0.009221355000301449
-    mean_lift_gf: 0.9403165199432475
-    mean_drag_N: 0.004299988284963013
-    lift_to_drag: 2.144507005414032
-    lift_coefficient: 1.36786587328216
-    aero_power_W: 0.013366717458980305
-    damping_power_W: 0.0
-    input_power_W: 0.013366717614780688
-    rotation_amplitude_deg: 64.99999858526229
-    alpha_midstroke_deg: 25.000001414737703
-    flip_phase_deg: -0.004753290023270455
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.0430288168752718, 0.7361758616589026]
-    - [-0.0430288168752718, -0.7361758616589026]
-    stable: true
-    periodicity_residual: 8.865566665188986e-08
-  verification: {status: verified, energy_balance_error: 1.1655844576178464e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.04302855064146588, 0.7361852520668261]
-  - [-0.04302855064146588, -0.7361852520668261]
-  arclength: 10.073641418907446
-  newton_iterations: 3
-- parameter: 19.653854407394306
-  frequency_hz: 19.6538544074
-  initial_state: [-0.3012340909559438, -1.1344611723436708, 3.4368927896853014, 0.0]
-  metrics:
-    stroke_amplitude_deg: 17.32476930893265
-    mean_lift_N: 0.0083652698685866
-    mean_lift_gf: 0.85302013109335
-    mean_drag_N: 0.0039007892320131886
-    lift_to_drag: 2.144507014102196
-    lift_coefficient: 1.3688697848892843
-    aero_power_W: 0.011556990111266739
-    damping_power_W: 0.0
-    input_power_W: 0.011556990248541968
-    rotation_amplitude_deg: 64.9999984443392
-    alpha_midstroke_deg: 25.000001555660806
-    flip_phase_deg: 0.02559602313768434
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.12967727668322265, 0.7391920847653315]
-    - [-0.12967727668322265, -0.7391920847653315]
-    stable: true
-    periodicity_residual: 2.3738592080237324e-08
-  verification: {status: verified, energy_balance_error: 1.1878112417335436e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.1296785988735802, 0.7392040197906016]
-  - [-0.1296785988735802, -0.7392040197906016]
-  arclength: 10.273641418907445
-  newton_iterations: 3
-- parameter: 19.853845546396055
-  frequency_hz: 19.8538455464
-  initial_state: [-0.2855001600472628, -1.1344604012272161, 3.048090753034832, 0.0]
-  metrics:
-    stroke_amplitude_deg: 16.411262307894052
-    mean_lift_N: 0.007664838619111375
-    mean_lift_gf: 0.7815960209767224
-    mean_drag_N: 0.003574172776368161
-    lift_to_drag: 2.144507022657108
-    lift_coefficient: 1.3697532341322176
-    aero_power_W: 0.010142292898314588
-    damping_power_W: 0.0
-    input_power_W: 0.010142293021184016
-    rotation_amplitude_deg: 64.99999830589022
-    alpha_midstroke_deg: 25.000001694109777
-    flip_phase_deg: 0.00045924505079270896
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.20745031738495015, 0.7331408218848263]
-    - [-0.20745031738495015, -0.7331408218848263]
-    stable: true
-    periodicity_residual: 4.3198943744015053e-08
-  verification: {status: verified, energy_balance_error: 1.2114561067885441e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.20745037679839023, 0.7331396017317032]
-  - [-0.20745037679839023, -0.7331396017317032]
-  arclength: 10.473641418907444
-  newton_iterations: 3
-- parameter: 20.053838696759815
-  frequency_hz: 20.0538386968
-  initial_state: [-0.2716431961486475, -1.1344595135797029, 2.7309830878865515, 0.0]
-  metrics:
-    stroke_amplitude_deg: 15.608228546084655
-    mean_lift_N: 0.007077527277260652
-    mean_lift_gf: 0.721706931241622
-    mean_drag_N: 0.003300304999941709
-    lift_to_drag: 2.1445070311336853
-    lift_coefficient: 1.3705404473075717
-    aero_power_W: 0.009003952851780026
-    damping_power_W: 0.0
-    input_power_W: 0.009003952963087255
-    rotation_amplitude_deg: 64.99999816890166
-    alpha_midstroke_deg: 25.00000183109834
-    flip_phase_deg: 0.012668943245831935
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.27770720711731955, 0.7204612983699411]
-    - [-0.27770720711731955, -0.7204612983699411]
-    stable: true
-    periodicity_residual: 2.655529285036012e-08
-  verification: {status: verified, energy_balance_error: 1.2362040263319701e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.2777058958555967, 0.7204563844014351]
-  - [-0.2777058958555967, -0.7204563844014351]
-  arclength: 10.673641418907444
-  newton_iterations: 3
-- parameter: 20.253833254272916
-  frequency_hz: 20.2538332543
-  initial_state: [-0.2592743763901826, -1.134458499072427, 2.4670249525243775, 0.0]
-  metrics:
-    stroke_amplitude_deg: 14.892490110228872
-    mean_lift_N: 0.0065758772547792116
-    mean_lift_gf: 0.6705528651251152
-    mean_drag_N: 0.003066381752745568
-    lift_to_drag: 2.1445070395723955
-    lift_coefficient: 1.3712516655997797
-    aero_power_W: 0.008067675765792275
-    damping_power_W: 0.0
-    input_power_W: 0.008067675867584773
-    rotation_amplitude_deg: 64.99999803270704
-    alpha_midstroke_deg: 25.000001967292963
-    flip_phase_deg: -0.009192507303431179
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.3414352823335774, 0.7027920965522516]
-    - [-0.3414352823335774, -0.7027920965522516]
-    stable: true
-    periodicity_residual: 6.920954846980504e-09
-  verification: {status: verified, energy_balance_error: 1.2617326193130468e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.3414339762442321, 0.7027879210256717]
-  - [-0.3414339762442321, -0.7027879210256717]
-  arclength: 10.873641418907443
-  newton_iterations: 3
-- parameter: 20.453828836462826
-  frequency_hz: 20.4538288365
-  initial_state: [-0.24811825378146576, -1.1344573469523949, 2.2437525213062197, 0.0]
-  metrics:
-    stroke_amplitude_deg: 14.247704263683573
-    mean_lift_N: 0.006141133983518432
-    mean_lift_gf: 0.6262213889063474
-    mean_drag_N: 0.0028636576361239733
-    lift_to_drag: 2.144507047927209
-    lift_coefficient: 1.3718989546068612
-    aero_power_W: 0.007284157255532312
-    damping_power_W: 0.0
-    input_power_W: 0.0072841573493421675
-    rotation_amplitude_deg: 64.99999789684668
-    alpha_midstroke_deg: 25.00000210315332
-    flip_phase_deg: 0.023115062443499652
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.399393086288645, 0.6812959618078409]
-    - [-0.399393086288645, -0.6812959618078409]
-    stable: true
-    periodicity_residual: 6.1718622287964895e-09
-  verification: {status: verified, energy_balance_error: 1.2878614672609036e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.3993930252455604, 0.681295471357371]
-  - [-0.3993930252455604, -0.681295471357371]
-  arclength: 11.073641418907442
-  newton_iterations: 3
-- parameter: 20.653825188501763
-  frequency_hz: 20.6538251885
-  initial_state: [-0.23797158175310718, -1.1344560460071091, 2.052417959918406, 0.0]
-  metrics:
-    stroke_amplitude_deg: 13.661842813941464
-    mean_lift_N: 0.005759928802018716
-    mean_lift_gf: 0.587349278501702
-    mean_drag_N: 0.0026858987405652237
-    lift_to_drag: 2.1445070564375
-    lift_coefficient: 1.3724929554811056
-    aero_power_W: 0.006619194016488124
-    damping_power_W: 0.0
-    input_power_W: 0.00661919410348925
-    rotation_amplitude_deg: 64.99999776098713
-    alpha_midstroke_deg: 25.000002239012876
-    flip_phase_deg: 0.017760367407202868
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.45218608543593497, 0.6568348505983825]
-    - [-0.45218608543593497, -0.6568348505983825]
-    stable: true
-    periodicity_residual: 6.21940462990522e-10
-  verification: {status: verified, energy_balance_error: 1.3143764114081509e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.4521868215528121, 0.6568360786568339]
-  - [-0.4521868215528121, -0.6568360786568339]
-  arclength: 11.273641418907442
-  newton_iterations: 3
-- parameter: 20.853822133623066
-  frequency_hz: 20.8538221336
-  initial_state: [-0.22867953262052299, -1.1344545845395642, 1.8866683937053839, 0.0]
-  metrics:
-    stroke_amplitude_deg: 13.125772716950332
-    mean_lift_N: 0.0054224069371457025
-    mean_lift_gf: 0.5529316267171462
-    mean_drag_N: 0.002528509710181858
-    lift_to_drag: 2.1445070648970166
-    lift_coefficient: 1.3730412615914367
-    aero_power_W: 0.006048214866541154
-    damping_power_W: 0.0
-    input_power_W: 0.006048214947655052
-    rotation_amplitude_deg: 64.99999762488288
-    alpha_midstroke_deg: 25.00000237511713
-    flip_phase_deg: 0.02431921893906943
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.5003143900339581, 0.6300692330989297]
-    - [-0.5003143900339581, -0.6300692330989297]
-    stable: true
-    periodicity_residual: 6.845205701374856e-09
-  verification: {status: verified, energy_balance_error: 1.3411212942333526e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.5003165748637226, 0.6300722113833697]
-  - [-0.5003165748637226, -0.6300722113833697]
-  arclength: 11.473641418907441
-  newton_iterations: 3
-- parameter: 21.05381954514967
-  frequency_hz: 21.0538195451
-  initial_state: [-0.2201211026645194, -1.134452950346962, 1.741760989956997, 0.0]
-  metrics:
-    stroke_amplitude_deg: 12.632372893622248
-    mean_lift_N: 0.005121104226046681
-    mean_lift_gf: 0.5222073007649586
-    mean_drag_N: 0.0023880099486324182
-    lift_to_drag: 2.1445070733392337
-    lift_coefficient: 1.373550145826976
-    aero_power_W: 0.005553061270411935
-    damping_power_W: 0.0
-    input_power_W: 0.005553061346383732
-    rotation_amplitude_deg: 64.99999748834419
-    alpha_midstroke_deg: 25.00000251165581
-    flip_phase_deg: 0.010158711095706907
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.5441991892659679, 0.6015138065041203]
-    - [-0.5441991892659679, -0.6015138065041203]
-    stable: true
-    periodicity_residual: 1.86390466432558e-08
-  verification: {status: verified, energy_balance_error: 1.3681065756437697e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.5442040035752369, 0.6015195724288231]
-  - [-0.5442040035752369, -0.6015195724288231]
-  arclength: 11.67364141890744
-  newton_iterations: 3
-- parameter: 21.253817329832568
-  frequency_hz: 21.2538173298
-  initial_state: [-0.21219972076317128, -1.1344511307094853, 1.6140736442990267, 0.0]
-  metrics:
-    stroke_amplitude_deg: 12.175979384919856
-    mean_lift_N: 0.004850239581895093
-    mean_lift_gf: 0.4945867938485714
-    mean_drag_N: 0.0022617036907007153
-    lift_to_drag: 2.1445070819123986
-    lift_coefficient: 1.374023204489805
-    aero_power_W: 0.005119995963680227
-    damping_power_W: 0.0
-    input_power_W: 0.0051199960351209495
-    rotation_amplitude_deg: 64.99999735122465
-    alpha_midstroke_deg: 25.00000264877535
-    flip_phase_deg: -0.021502046438168464
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.5842034578133422, 0.5715807818173716]
-    - [-0.5842034578133422, -0.5715807818173716]
-    stable: true
-    periodicity_residual: 2.6899071052932777e-08
-  verification: {status: verified, energy_balance_error: 1.395327687199555e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.5842068686848714, 0.5715842379372562]
-  - [-0.5842068686848714, -0.5715842379372562]
-  arclength: 11.87364141890744
-  newton_iterations: 3
-- parameter: 21.4538154174647
-  frequency_hz: 21.4538154175
-  initial_state: [-0.20483694993600207, -1.134449112380402, 1.5007866757700388, 0.0]
-  metrics:
-    stroke_amplitude_deg: 11.751989514349095
-    mean_lift_N: 0.004605250553204416
-    mean_lift_gf: 0.46960486539281165
-    mean_drag_N: 0.002147463430439757
-    lift_to_drag: 2.1445070905171852
-    lift_coefficient: 1.3744658836871704
-    aero_power_W: 0.004738419149203158
-    damping_power_W: 0.0
-    input_power_W: 0.004738419216617978
-    rotation_amplitude_deg: 64.99999721340825
-    alpha_midstroke_deg: 25.00000278659175
-    flip_phase_deg: 0.01300221171649706
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.6206432833128984, 0.540603024058666]
-    - [-0.6206432833128984, -0.540603024058666]
-    stable: true
-    periodicity_residual: 2.506422897344608e-08
-  verification: {status: verified, energy_balance_error: 1.422728051375728e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.6206434840802612, 0.5406029704190939]
-  - [-0.6206434840802612, -0.5406029704190939]
-  arclength: 12.073641418907439
-  newton_iterations: 3
-- parameter: 21.65381375415778
-  frequency_hz: 21.6538137542
-  initial_state: [-0.19796811458732547, -1.1344468815609479, 1.3996681395367279, 0.0]
-  metrics:
-    stroke_amplitude_deg: 11.356625925204055
-    mean_lift_N: 0.004382477811212727
-    mean_lift_gf: 0.44688836771096424
-    mean_drag_N: 0.0020435827948185824
-    lift_to_drag: 2.144507099161489
-    lift_coefficient: 1.374880211524741
-    aero_power_W: 0.004400011887385203
-    damping_power_W: 0.0
-    input_power_W: 0.004400011951200024
-    rotation_amplitude_deg: 64.9999970748017
-    alpha_midstroke_deg: 25.0000029251983
-    flip_phase_deg: 0.001621743559040038
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.6537978969694676, 0.5088534205664252]
-    - [-0.6537978969694676, -0.5088534205664252]
-    stable: true
-    periodicity_residual: 2.9519064786104595e-08
-  verification: {status: verified, energy_balance_error: 1.4503328927979154e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.6537955987062887, 0.5088511972885191]
-  - [-0.6537955987062887, -0.5088511972885191]
-  arclength: 12.273641418907438
-  newton_iterations: 3
-- parameter: 21.85381229786183
-  frequency_hz: 21.8538122979
-  initial_state: [-0.1915392041138093, -1.1344444238933902, 1.3089264550459578, 0.0]
-  metrics:
-    stroke_amplitude_deg: 10.986728869042519
-    mean_lift_N: 0.004178945690071214
-    mean_lift_gf: 0.42613386733198527
-    mean_drag_N: 0.0019486742080490642
-    lift_to_drag: 2.1445071078633555
-    lift_coefficient: 1.3752703082378503
-    aero_power_W: 0.004098149402890451
-    damping_power_W: 0.0
-    input_power_W: 0.004098149463467839
-    rotation_amplitude_deg: 64.99999693532975
-    alpha_midstroke_deg: 25.000003064670253
-    flip_phase_deg: -0.0201644482524393
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.6839162063693608, 0.4765574606036842]
-    - [-0.6839162063693608, -0.4765574606036842]
-    stable: true
-    periodicity_residual: 1.857591572359397e-08
-  verification: {status: verified, energy_balance_error: 1.4781644527962758e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.6839120855920358, 0.4765539501585157]
-  - [-0.6839120855920358, -0.4765539501585157]
-  arclength: 12.473641418907437
-  newton_iterations: 3
-- parameter: 22.053811015287923
-  frequency_hz: 22.0538110153
-  initial_state: [-0.18550460925560408, -1.1344417244494631, 1.2271056085725829, 0.0]
-  metrics:
-    stroke_amplitude_deg: 10.639640680652635
-    mean_lift_N: 0.0039922050245121046
-    mean_lift_gf: 0.407091618902694
-    mean_drag_N: 0.0018615956056096002
-    lift_to_drag: 2.144507116627412
-    lift_coefficient: 1.3756380760426519
-    aero_power_W: 0.0038274880381028147
-    damping_power_W: 0.0
-    input_power_W: 0.0038274880957540917
-    rotation_amplitude_deg: 64.99999679492876
-    alpha_midstroke_deg: 25.000003205071234
-    flip_phase_deg: -0.010632232344447733
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.7112218258239468, 0.4439025248650273]
-    - [-0.7112218258239468, -0.4439025248650273]
-    stable: true
-    periodicity_residual: 7.1212722997189675e-09
-  verification: {status: verified, energy_balance_error: 1.506243142739984e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.7112165181535595, 0.44389855457421157]
-  - [-0.7112165181535595, -0.44389855457421157]
-  arclength: 12.673641418907437
-  newton_iterations: 3
-- parameter: 22.253809879746512
-  frequency_hz: 22.2538098797
-  initial_state: [-0.17982543696396533, -1.1344387677182766, 1.1530092812843484, 0.0]
-  metrics:
-    stroke_amplitude_deg: 10.313097063206307
-    mean_lift_N: 0.0038202183847840313
-    mean_lift_gf: 0.389553862408063
-    mean_drag_N: 0.0017813969184039269
-    lift_to_drag: 2.1445071254568138
-    lift_coefficient: 1.37598533152609
-    aero_power_W: 0.003583668423941571
-    damping_power_W: 0.0
-    input_power_W: 0.003583668478935733
-    rotation_amplitude_deg: 64.99999665354679
-    alpha_midstroke_deg: 25.000003346453212
-    flip_phase_deg: -0.006082949769748847
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.7359174632631694, 0.41104584954802664]
-    - [-0.7359174632631694, -0.41104584954802664]
-    stable: true
-    periodicity_residual: 4.397376533758842e-09
-  verification: {status: verified, energy_balance_error: 1.5345772725714103e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.7359110651949958, 0.4110418113066093]
-  - [-0.7359110651949958, -0.4110418113066093]
-  arclength: 12.873641418907436
-  newton_iterations: 3
-- parameter: 22.453808869597275
-  frequency_hz: 22.4538088696
-  initial_state: [-0.17446823355388844, -1.1344355375942647, 1.0856449162955668, 0.0]
-  metrics:
-    stroke_amplitude_deg: 10.005152031937563
-    mean_lift_N: 0.0036612747294735687
-    mean_lift_gf: 0.3733461201810576
-    mean_drag_N: 0.0017072802747174656
-    lift_to_drag: 2.1445071343540625
-    lift_coefficient: 1.376313790808552
-    aero_power_W: 0.0033630981395001034
-    damping_power_W: 0.0
-    input_power_W: 0.0033630981920714747
-    rotation_amplitude_deg: 64.99999651114331
-    alpha_midstroke_deg: 25.000003488856695
-    flip_phase_deg: -0.007165902322814129
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.75818616538403, 0.37811956608508485]
-    - [-0.75818616538403, -0.37811956608508485]
-    stable: true
-    periodicity_residual: 3.2428240174431354e-09
-  verification: {status: verified, energy_balance_error: 1.563182764787819e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.7581795444952736, 0.37811551180605635]
-  - [-0.7581795444952736, -0.37811551180605635]
-  arclength: 13.073641418907435
-  newton_iterations: 3
-- parameter: 22.653807967116997
-  frequency_hz: 22.6538079671
-  initial_state: [-0.16940400169852785, -1.1344320173651266, 1.0241818018451674, 0.0]
-  metrics:
-    stroke_amplitude_deg: 9.714120174575616
-    mean_lift_N: 0.00351392489206023
-    mean_lift_gf: 0.35832061836205326
-    mean_drag_N: 0.0016385699171037413
-    lift_to_drag: 2.1445071433212184
-    lift_coefficient: 1.3766250639313913
-    aero_power_W: 0.0031627898983764987
-    damping_power_W: 0.0
-    input_power_W: 0.003162789948730026
-    rotation_amplitude_deg: 64.99999636767856
-    alpha_midstroke_deg: 25.00000363232144
-    flip_phase_deg: -0.013044443309642814
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.7781961984581621, 0.34523416210432617]
-    - [-0.7781961984581621, -0.34523416210432617]
-    stable: true
-    periodicity_residual: 6.603285574893496e-09
-  verification: {status: verified, energy_balance_error: 1.5920604325157426e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.7781898604531351, 0.3452307460945485]
-  - [-0.7781898604531351, -0.3452307460945485]
-  arclength: 13.273641418907435
-  newton_iterations: 3
-- parameter: 22.853807157659187
-  frequency_hz: 22.8538071577
-  initial_state: [-0.16460743285668564, -1.134428189699729, 0.9679191951856415, 0.0]
-  metrics:
-    stroke_amplitude_deg: 9.438531599232103
-    mean_lift_N: 0.0033769321022530077
-    mean_lift_gf: 0.34435124147930307
-    mean_drag_N: 0.0015746891301046688
-    lift_to_drag: 2.1445071523599992
-    lift_coefficient: 1.376920654595057
-    aero_power_W: 0.002980239271095507
-    damping_power_W: 0.0
-    input_power_W: 0.0029802393194118862
-    rotation_amplitude_deg: 64.9999962231229
-    alpha_midstroke_deg: 25.000003776877094
-    flip_phase_deg: -0.020727914152747363
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.7961024911372319, 0.31248443794140457]
-    - [-0.7961024911372319, -0.31248443794140457]
-    stable: true
-    periodicity_residual: 1.127765500468982e-08
-  verification: {status: verified, energy_balance_error: 1.6212248054953396e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.7960959816872031, 0.3124813174386071]
-  - [-0.7960959816872031, -0.3124813174386071]
-  arclength: 13.473641418907434
-  newton_iterations: 3
-- parameter: 23.05380642902107
-  frequency_hz: 23.053806429
-  initial_state: [-0.16005630027834614, -1.1344240366359497, 0.9162617617296762, 0.0]
-  metrics:
-    stroke_amplitude_deg: 9.177096332982279
-    mean_lift_N: 0.003249233541011409
-    mean_lift_gf: 0.33132961215210177
-    mean_drag_N: 0.001515142313062429
-    lift_to_drag: 2.144507161471854
-    lift_coefficient: 1.3772019632783277
-    aero_power_W: 0.002813331042343178
-    damping_power_W: 0.0
-    input_power_W: 0.002813331088781941
-    rotation_amplitude_deg: 64.99999607744948
-    alpha_midstroke_deg: 25.000003922550516
-    flip_phase_deg: -0.0006388301578660078
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.8120454175235565, 0.27994883791177844]
-    - [-0.8120454175235565, -0.27994883791177844]
-    stable: true
-    periodicity_residual: 9.161384268963846e-09
-  verification: {status: verified, energy_balance_error: 1.6506682479166407e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.8120395687709439, 0.2799464843769835]
-  - [-0.8120395687709439, -0.2799464843769835]
-  arclength: 13.673641418907433
-  newton_iterations: 3
-- parameter: 23.253805770960465
-  frequency_hz: 23.253805771
-  initial_state: [-0.15573097348807274, -1.1344195395684529, 0.8687004252001123, 0.0]
-  metrics:
-    stroke_amplitude_deg: 8.928675865345328
-    mean_lift_N: 0.0031299101159743725
-    mean_lift_gf: 0.31916200904226955
-    mean_drag_N: 0.0014595008861705118
-    lift_to_drag: 2.1445071706580032
-    lift_coefficient: 1.3774702919896618
-    aero_power_W: 0.0026602666279773412
-    damping_power_W: 0.0
-    input_power_W: 0.002660266672680563
-    rotation_amplitude_deg: 64.99999593063781
-    alpha_midstroke_deg: 25.000004069362184
-    flip_phase_deg: 0.01850394014916107
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.8261564590795545, 0.24769507258408616]
-    - [-0.8261564590795545, -0.24769507258408616]
-    stable: true
-    periodicity_residual: 1.7006339774234607e-08
-  verification: {status: verified, energy_balance_error: 1.6804037750151944e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.8261513314908038, 0.2476931880275914]
-  - [-0.8261513314908038, -0.2476931880275914]
-  arclength: 13.873641418907432
-  newton_iterations: 3
-- parameter: 23.45380517482268
-  frequency_hz: 23.4538051748
-  initial_state: [-0.15161402590417175, -1.134414679236383, 0.8247972754132235, 0.0]
-  metrics:
-    stroke_amplitude_deg: 8.692260662441752
-    mean_lift_N: 0.0030181624453105398
-    mean_lift_gf: 0.3077669178884267
-    mean_drag_N: 0.0014073920915591703
-    lift_to_drag: 2.1445071799194833
-    lift_coefficient: 1.3777266928535077
-    aero_power_W: 0.0025195071968342492
-    damping_power_W: 0.0
-    input_power_W: 0.002519507239928473
-    rotation_amplitude_deg: 64.99999578266603
-    alpha_midstroke_deg: 25.000004217333966
-    flip_phase_deg: -0.0015325637918673692
-    flip_duration: .nan
-    floquet_multipliers:
-    - [-0.8385566871646895, 0.215779272975661]
-    - [-0.8385566871646895, -0.215779272975661]
-    stable: true
-    periodicity_residual: 1.8919630746096198e-08
-  verification: {status: verified, energy_balance_error: 1.7104227069848304e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.8385521738392188, 0.21577787981015242]
-  - [-0.8385521738392188, -0.21577787981015242]
-  arclength: 14.073641418907432
-  newton_iterations: 3
-- parameter: 23.653804633249173
-  frequency_hz: 23.6538046332
-  initial_state: [-0.1476899147354724, -1.1344094357109789, 0.784173556894886, 0.0]
-  metrics:
-    stroke_amplitude_deg: 8.466956781042947
-    mean_lift_N: 0.002913291588780717
-    mean_lift_gf: 0.2970730666211925
-    mean_drag_N: 0.00135849000804229
-    lift_to_drag: 2.1445071892571663
-    lift_coefficient: 1.3779702116002643
-    aero_power_W: 0.0023897286524043253
-    damping_power_W: 0.0
-    input_power_W: 0.00238972869400315
-    rotation_amplitude_deg: 64.999995633518
-    alpha_midstroke_deg: 25.00000436648201
-    flip_phase_deg: -0.020537566943194804
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.8493578122265444, 0.1842489931397577]
-    - [-0.8493578122265444, -0.1842489931397577]
-    stable: true
-    periodicity_residual: 1.456924870679837e-08
-  verification: {status: verified, energy_balance_error: 1.7407341992312777e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.8493541701145175, 0.18424803491407207]
-  - [-0.8493541701145175, -0.18424803491407207]
-  arclength: 14.273641418907431
-  newton_iterations: 3
-- parameter: 23.853804139947812
-  frequency_hz: 23.8538041399
-  initial_state: [-0.1439447175922109, -1.1344037883831009, 0.746500023362012, 0.0]
-  metrics:
-    stroke_amplitude_deg: 8.251951867945323
-    mean_lift_N: 0.002814683449876368
-    mean_lift_gf: 0.28701783482395804
-    mean_drag_N: 0.0013125082777151115
-    lift_to_drag: 2.1445071986717887
-    lift_coefficient: 1.3782038549991333
-    aero_power_W: 0.0022697856743323294
-    damping_power_W: 0.0
-    input_power_W: 0.0022697857145378055
-    rotation_amplitude_deg: 64.99999548317966
-    alpha_midstroke_deg: 25.00000451682034
-    flip_phase_deg: 0.019473723586051192
-    flip_duration: 0.00025
-    floquet_multipliers:
-    - [-0.8586643132038239, 0.153144223737122]
-    - [-0.8586643132038239, -0.153144223737122]
-    stable: true
-    periodicity_residual: 1.4789928274891989e-08
-  verification: {status: verified, energy_balance_error: 1.7713335599770867e-08}
-  stable: true
-  collocation_multipliers:
-  - [-0.8586614049200221, 0.153143415700622]
-  - [-0.8586614049200221, -0.153143415700622]
-  arclength: 14.47364141890743
+  - [-0.8629652993856414, 0.1370609754147216]
+  - [-0.8629652993856414, -0.1370609754147216]
+  arclength: 15.936801499999978
   newton_iterations: 3
 - parameter: 24.0
   frequency_hz: 24.0
-  initial_state: [-0.14131298132610884, -1.1343993925842326, 0.7206608139010972, 0.0]
+  initial_state: [-0.14131298132610862, -1.1343993925842326, 0.720660813901104, 0.0]
   metrics:
-    stroke_amplitude_deg: 8.100884943129287
-    mean_lift_N: 0.0027462503098209614
-    mean_lift_gf: 0.2800395965820093
-    mean_drag_N: 0.0012805973804359933
+    stroke_amplitude_deg: 8.10088494312928
+    mean_lift_N: 0.0027462503098209605
+    mean_lift_gf: 0.2800395965820092
+    mean_drag_N: 0.001280597380435993
     lift_to_drag: 2.1445072056027246
-    lift_coefficient: 1.3783683070998707
-    aero_power_W: 0.0021877537478277543
+    lift_coefficient: 1.3783683070998727
+    aero_power_W: 0.002187753747827754
     damping_power_W: 0.0
-    input_power_W: 0.002187753787073515
+    input_power_W: 0.00218775378707352
     rotation_amplitude_deg: 64.99999537252623
     alpha_midstroke_deg: 25.000004627473785
-    flip_phase_deg: -0.017617545889226562
+    flip_phase_deg: -0.017617545889252007
     flip_duration: 0.00025
     floquet_multipliers:
-    - [-0.864576987341614, 0.13069521144745147]
-    - [-0.864576987341614, -0.13069521144745147]
+    - [-0.8645769873413836, 0.1306952114474021]
+    - [-0.8645769873413836, -0.1306952114474021]
     stable: true
-    periodicity_residual: 1.7602079996439765e-08
-  verification: {status: verified, energy_balance_error: 1.793883797755335e-08}
+    periodicity_residual: 1.7554636955016986e-08
+  verification: {status: verified, energy_balance_error: 1.793884035632667e-08}
   stable: true
   collocation_multipliers:
-  - [-0.8645751714200869, 0.13069485256923713]
-  - [-0.8645751714200869, -0.13069485256923713]
-  arclength: 14.619837623518707
+  - [-0.8645751706260567, 0.13069485378557985]
+  - [-0.8645751706260567, -0.13069485378557985]
+  arclength: 15.978436944373339
   newton_iterations: 2

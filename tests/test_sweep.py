@@ -140,6 +140,7 @@ def test_fold_frequencies_and_response_match_harmonic_balance(fold_sweep):
     assert checked >= 20            # the slopes of the resonance, the unstable branch and the lower branch
     # the fold points are turning points: a Floquet multiplier at +1 (discrete and CVODES)
     for sp in result.special_points:
+        assert sp.confirmed is True
         assert np.min(np.abs(sp.point.collocation_multipliers - 1)) < 1e-6
         assert np.min(np.abs(sp.point.result.floquet_multipliers - 1)) < 1e-3
 

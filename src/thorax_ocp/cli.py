@@ -59,8 +59,10 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
 
     failed = 0
     for spec in specs:
+        what = (f"{spec.study.parameter} from {spec.study.start:g} to {spec.study.stop:g}"
+                if spec.study.kind == "sweep" else f"{spec.model.excitation.frequency_hz:g} Hz")
         click.echo(f"{spec.name}: solving {spec.study.kind} "
-                   f"({spec.model.type} model, {spec.model.excitation.frequency_hz:g} Hz, "
+                   f"({spec.model.type} model, {what}, "
                    f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
                    err=True)
         with _progress_bar(spec) as progress:
@@ -119,9 +121,10 @@ class _progress_bar:
 
 
 def _echo_sweep(sweep: dict) -> None:
+    note = {True: "", False: " (not confirmed by CVODES: a discretization artifact?)", None: ""}
     for sp in sweep["special_points"]:
         click.echo(f"  {sp['kind']} at {sp['parameter']:.5g}: stroke amplitude {sp['stroke_amplitude_deg']:.2f} deg, "
-                   f"mean lift {sp['mean_lift_gf']:.3f} gf")
+                   f"mean lift {sp['mean_lift_gf']:.3f} gf{note[sp['confirmed_by_cvodes']]}")
     for name, peak in sweep["peaks"].items():
         value = peak.get("value_deg", peak.get("value_gf"))
         unit = "deg" if "value_deg" in peak else "gf"

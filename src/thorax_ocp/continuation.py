@@ -40,7 +40,6 @@ from .model import PARAM_LAYOUT, ThoraxModel
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
-MAX_REMESHES = 200              # folds taken for discretization artifacts, per branch
 
 
 def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
@@ -67,7 +66,6 @@ class Linearization:
     v: np.ndarray       # N x nx*d: stage states per unit change of lambda
     y: np.ndarray       # N x nx*d: Newton correction of the stages
     G: np.ndarray       # (N+1) x nx x (nx+2): interval starts per unit (dz0, dlambda, Newton residual)
-    residual: float     # largest collocation or continuity residual
 
     @property
     def monodromy(self) -> np.ndarray:
@@ -120,15 +118,14 @@ class PeriodicNewton:
         continuity = z_next - ca.mtimes(Zk, ca.DM(D))
         M = D[0] * ca.DM.eye(nx) + ca.mtimes(DS, sol[:, :nx])
         forcing = ca.horzcat(ca.mtimes(DS, sol[:, nx]), ca.mtimes(DS, sol[:, nx + 1]) - continuity)
-        residual = ca.mmax(ca.fabs(ca.vertcat(rc, continuity)))
-        column = ca.vertcat(ca.vec(M), ca.vec(forcing), ca.vec(sol), residual)
+        column = ca.vertcat(ca.vec(M), ca.vec(forcing), ca.vec(sol))
         interval = compiled("interval_newton", [Zk, z_next, hk, tk, pk, dp], [column], jit)
         self._interval = _Buffered(interval.map(N))
         # G_{k+1} = M_k G_k + [0 | forcing_k]: interval starts per unit (dz0, dlambda, residual)
         G, Mk, Fk = ca.SX.sym("G", nx, nx + 2), ca.SX.sym("M", nx, nx), ca.SX.sym("F", nx, 2)
         chain = compiled("chain", [G, Mk, Fk], [ca.mtimes(Mk, G) + ca.horzcat(ca.DM.zeros(nx, nx), Fk)], jit)
         self._chain = _Buffered(chain.mapaccum(N))
-        self._rows = nx * nx + 2 * nx + nx * d * (nx + 2) + 1
+        self._rows = nx * nx + 2 * nx + nx * d * (nx + 2)
         self._dp = np.zeros(PARAM_LAYOUT.size)
         self._dp[self.index] = self.factor
         self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])
@@ -152,11 +149,11 @@ class PeriodicNewton:
         a, b = nx * nx, nx * nx + 2 * nx
         M = cols[:, :a].reshape(N, nx, nx).transpose(0, 2, 1)
         F = cols[:, a:b]
-        sol = cols[:, b:-1].reshape(N, nx + 2, nx * d).transpose(0, 2, 1)
+        sol = cols[:, b:].reshape(N, nx + 2, nx * d).transpose(0, 2, 1)
         G = np.empty((N + 1, nx, nx + 2))
         G[0] = self._G0
         G[1:] = self._chain(self._G0, M.transpose(0, 2, 1).reshape(N, -1).T, F.T).reshape(N, nx + 2, nx).transpose(0, 2, 1)
-        return Linearization(sol[:, :, :nx], sol[:, :, nx], sol[:, :, nx + 1], G, float(cols[:, -1].max()))
+        return Linearization(sol[:, :, :nx], sol[:, :, nx], sol[:, :, nx + 1], G)
 
     def solve(self, lin: Linearization, row_Z: np.ndarray, row_lam: float,
               rhs: list[tuple[bool, float]]) -> list[tuple[np.ndarray, float]]:
@@ -224,7 +221,7 @@ class ContinuationSettings:
     tolerance: float = 1e-9         # Newton: largest correction of a scaled state or of lambda
     max_iterations: int = 7
     target_iterations: int = 4      # Newton iterations per step: the step grows below, shrinks above
-    scale: float | None = None      # lambda scale of the arclength norm; default |stop - start| / 100
+    scale: float | None = None      # lambda scale of the arclength norm; default |stop - start| / 10
 
 
 @dataclass(frozen=True)
@@ -323,21 +320,13 @@ class ContinuationTracer:
 
     # ------------------------------------------------------------------
     def trace(self, Z0: np.ndarray, p0: np.ndarray, h: np.ndarray, settings: ContinuationSettings,
-              progress: Callable[[BranchPoint], None] | None = None,
-              fold_check: Callable[[BranchPoint], tuple | None] | None = None) -> Branch:
-        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range.
-
-        `fold_check(point)`, called at the first point past a fold, returns None
-        to accept the fold, or (Z, widths) of the same orbit on another mesh: the
-        fold is then taken for a discretization artifact, the orbit is
-        re-corrected at the same parameter on that mesh and the branch goes on
-        in the direction it had before the fold (at most MAX_REMESHES times).
-        """
+              progress: Callable[[BranchPoint], None] | None = None) -> Branch:
+        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range."""
         t0 = time.perf_counter()
         self.evaluations = 0
         direction = 1.0 if settings.stop >= settings.start else -1.0
         lo, hi = sorted((settings.start, settings.stop))
-        scale = settings.scale or abs(settings.stop - settings.start) / 100 or 1.0
+        scale = settings.scale or abs(settings.stop - settings.start) / 10 or 1.0
         metric = BranchMetric(self.newton.mesh.nodes, scale)
         lam0 = settings.start
         fixed = (np.zeros_like(Z0), 1.0)
@@ -350,7 +339,7 @@ class ContinuationTracer:
         points = [first]
         if progress:
             progress(first)
-        ds, rejected, remeshes = settings.step, 0, 0
+        ds, rejected = settings.step, 0
         status, message = "max_points", f"stopped after max_points = {settings.max_points} points"
         while len(points) < settings.max_points:
             current = points[-1]
@@ -377,24 +366,13 @@ class ContinuationTracer:
                     status = "left_range"
                     message = f"the branch turned back and left the range at {settings.start:g}"
                 break
-            if fold_check and new.tangent[1] * current.tangent[1] < 0 and remeshes < MAX_REMESHES:
-                restart = fold_check(new)
-                if restart is not None:
-                    Z1, h1 = restart
-                    out = self.correct(Z1, new.parameter, new.p, h1, (np.zeros_like(Z1), 1.0), new.parameter,
-                                       settings)
-                    if out is not None:
-                        remeshes += 1
-                        Z, lam, lin, it = out
-                        new = self.point(Z, lam, new.p, h1, lin, (np.zeros_like(Z), current.tangent[1]), metric,
-                                         it, new.arclength)
             points.append(new)
             if progress:
                 progress(new)
             ds = min(ds * _step_factor(new.iterations, settings.target_iterations), settings.max_step)
         special = self._special_points(points, metric, settings)
-        stats = {**self._stats(t0, rejected), "remeshed_folds": remeshes}
-        return Branch(status == "complete", status, message, tuple(points), tuple(special), stats)
+        return Branch(status == "complete", status, message, tuple(points), tuple(special),
+                      self._stats(t0, rejected))
 
     def _at(self, point: BranchPoint, lam: float, metric, settings) -> BranchPoint | None:
         """The orbit at parameter value lam, corrected from `point` (natural parameter)."""

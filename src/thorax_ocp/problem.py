@@ -316,7 +316,7 @@ class SweepStudy(_Spec):
     min_step: Num = Field(1e-5, gt=0, description="the sweep stops if the corrector fails below this step")
     max_step: Num = Field(0.5, gt=0, description="largest arclength step")
     scale: Optional[Num] = Field(None, gt=0, description=(
-        "parameter change that weighs as much as a unit state change (default |stop - start| / 100)"))
+        "parameter change that weighs as much as a unit state change (default |stop - start| / 10)"))
     max_points: Int = Field(2000, ge=3, description="the sweep stops after this many branch points")
     newton_tolerance: Num = Field(1e-9, gt=0, description="largest Newton correction at convergence")
     max_newton_iterations: Int = Field(10, ge=2, description="Newton iterations per step before the step is halved")

@@ -22,11 +22,11 @@ import numpy as np
 from .collocation import Mesh
 from .continuation import (Branch, BranchPoint, ContinuationSettings, ContinuationTracer, PeriodicNewton)
 from .model import ModelStructure
-from .orbit import SHAPE_SAMPLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions, adapted_widths
+from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
-FOLD_CONFIRMATION = 0.2     # a fold is genuine if CVODES has a multiplier this close to +1 next to it
+FOLD_CONFIRMATION = 0.2     # a special point is confirmed if a CVODES multiplier is this close to its value
 
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -50,6 +50,7 @@ class SpecialSweepPoint:
     point: SweepPoint
     index: int                       # between branch points index - 1 and index
     located: bool
+    confirmed: bool | None = None    # by the CVODES multipliers (None: not verified)
 
 
 @dataclass(frozen=True)
@@ -103,8 +104,7 @@ class SweepSolver:
             if progress:
                 progress("continuation", min(abs(point.parameter - settings.start), span), span)
 
-        branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced,
-                                   self._fold_check if self.orbit_solver.structure.kind == "full" else None)
+        branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced)
         t_branch = time.perf_counter()
         special_index = {sp.index for sp in branch.special_points}
         n = len(branch.points)
@@ -114,29 +114,16 @@ class SweepSolver:
             points.append(self._point(bp, check))
             if progress:
                 progress("verification", i + 1, n)
-        special = tuple(SpecialSweepPoint(sp.kind, self._point(sp.point, verify != "none"), sp.index, sp.located)
-                        for sp in branch.special_points)
+        special = []
+        for sp in branch.special_points:
+            pt = self._point(sp.point, verify != "none")
+            special.append(SpecialSweepPoint(sp.kind, pt, sp.index, sp.located, confirmed(sp.kind, pt.result)))
+        special = tuple(special)
         t_verify = time.perf_counter()
         stats = {**branch.stats, "points": n, "continuation_time_s": t_branch - t0 - start.solver["total_time_s"],
                  "start_time_s": start.solver["total_time_s"], "verification_time_s": t_verify - t_branch,
                  "total_time_s": t_verify - t0}
         return self._summary(branch, points, special, start, stats)
-
-    def _fold_check(self, bp: BranchPoint):
-        """None if CVODES confirms a fold next to `bp` (a Floquet multiplier near +1); else the
-        orbit on a mesh adapted to it (the stiff lock's contacts move across a fixed mesh and
-        make the discrete branch fold where the true one does not)."""
-        try:
-            mu = np.linalg.eigvals(self.orbit_solver.integrator.monodromy(bp.Z[:, 0], bp.p))
-        except RuntimeError:
-            return None
-        if np.min(np.abs(mu - 1)) < FOLD_CONFIRMATION:
-            return None
-        solver = self.orbit_solver
-        phases = np.linspace(0, 2 * np.pi, SHAPE_SAMPLES, endpoint=False)
-        seed = (phases, solver.mesh.interpolate(bp.Z, bp.widths, phases))
-        h = adapted_widths(solver.model, seed, bp.p, solver.mesh.intervals)
-        return solver.interpolate(Orbit(bp.Z, bp.widths, bp.p), h), h
 
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
         result = self.orbit_solver.result_of(Orbit(bp.Z, bp.widths, bp.p), {"start": "continuation"},
@@ -158,6 +145,21 @@ class SweepSolver:
                         "(discretization.intervals)")
         return SweepResult(success, status, message, tuple(points), special, peaks(points),
                            tuple(jumps(points, special)), start, stats)
+
+
+def confirmed(kind: str, result: OrbitResult) -> bool | None:
+    """Whether the CVODES Floquet multipliers of a special point show it: a multiplier
+    within FOLD_CONFIRMATION of +1 (fold, branch point) or -1 (period doubling), or a
+    complex pair within it of the unit circle (Neimark-Sacker). None if not verified."""
+    if result.status == "unverified":
+        return None
+    mu = np.asarray(result.floquet_multipliers)
+    if kind in ("fold", "branch_point"):
+        return bool(np.min(np.abs(mu - 1)) < FOLD_CONFIRMATION)
+    if kind == "period_doubling":
+        return bool(np.min(np.abs(mu + 1)) < FOLD_CONFIRMATION)
+    pair = mu[np.abs(mu.imag) > 1e-8]
+    return bool(pair.size and np.min(np.abs(np.abs(pair) - 1)) < FOLD_CONFIRMATION)
 
 
 def peaks(points: list[SweepPoint]) -> dict[str, dict]:
@@ -191,7 +193,7 @@ def jumps(points: list[SweepPoint], special: tuple) -> list[Jump]:
     stable = np.array([pt.stable for pt in points])
     out = []
     for sp in special:
-        if sp.kind != "fold":
+        if sp.kind != "fold" or sp.confirmed is False:     # not at folds that CVODES does not show
             continue
         i = sp.index
         # the stable side of the fold: the neighbour before (i - 1) or after (i)
