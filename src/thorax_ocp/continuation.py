@@ -26,6 +26,8 @@ fold).
 """
 from __future__ import annotations
 
+import atexit
+import shutil
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -34,7 +36,7 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
-from .collocation import TWO_PI, Mesh, interval_symbols
+from .collocation import Mesh, interval_symbols
 from .model import PARAM_LAYOUT, ThoraxModel
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
@@ -48,10 +50,12 @@ def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Fun
     the virtual machine when no compiler works."""
     opts = {"cse": True}
     if jit is not False:
+        directory = tempfile.mkdtemp(prefix="thorax_ocp_jit_")
+        atexit.register(shutil.rmtree, directory, ignore_errors=True)
         try:
             return ca.Function(name, inputs, outputs, {
                 **opts, "jit": True, "compiler": "shell", "jit_temp_suffix": True,
-                "jit_options": {"flags": ["-O2"], "directory": tempfile.mkdtemp(prefix="thorax_ocp_jit_")}})
+                "jit_options": {"flags": ["-O2"], "directory": directory}})
         except RuntimeError:
             if jit:
                 raise

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from .model import OUTPUT_NAMES, PARAM_LAYOUT, ThoraxModel
+from .model import PARAM_LAYOUT, ThoraxModel
 
 TWO_PI = 2 * np.pi
 #: outputs integrated over a cycle (cycle means); drag enters as |D| (eq. 3)
