@@ -4,13 +4,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
 #: shipped problems by study kind
-ORBIT_PROBLEMS = [p for p in PROBLEMS if "kind: sweep" not in p.read_text()]
-SWEEP_PROBLEMS = [p for p in PROBLEMS if "kind: sweep" in p.read_text()]
+ORBIT_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "orbit"]
+SWEEP_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "sweep"]
 DEG = np.pi / 180
 
 CASE_A = dict(rho=1.2, span=0.13, chord=0.02, Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8,

@@ -65,7 +65,7 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
                    f"({spec.model.type} model, {what}, "
                    f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
                    err=True)
-        with _progress_bar(spec) as progress:
+        with _ProgressBars(spec) as progress:
             outcome = run_problem(spec, progress)
         out = Path(out_dir)
         result_path = out / f"{spec.name}.yaml"
@@ -92,7 +92,7 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
     sys.exit(EXIT_FAILED if failed else EXIT_OK)
 
 
-class _progress_bar:
+class _ProgressBars:
     """tqdm bars for the phases of a sweep (continuation, verification); nothing for an orbit."""
 
     def __init__(self, spec):

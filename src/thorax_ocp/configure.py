@@ -10,7 +10,7 @@ import numpy as np
 
 from .collocation import Mesh
 from .model import PARAM_LAYOUT, ModelStructure
-from .problem import FREQUENCY_KEY, KEY_PATHS, EllipticChord, ProblemSpec, TableChord  # noqa: F401 (KEY_PATHS re-exported)
+from .problem import FREQUENCY_KEY, KEY_PATHS, EllipticChord, ProblemSpec, TableChord
 
 DEG = np.pi / 180
 
@@ -61,7 +61,11 @@ def mesh(spec: ProblemSpec) -> Mesh:
     return Mesh(intervals=d.intervals, degree=d.degree, scheme=d.scheme)
 
 
+def canonical_key_path(path: str) -> str:
+    """The key path of a parameter named by a key path or by the alias `frequency_hz`."""
+    return FREQUENCY_KEY if path == "frequency_hz" else path
+
+
 def key_path_parameter(path: str) -> tuple[str, float]:
-    """(model parameter name, factor from file units to SI/rad) of a key path, or of
-    the alias `frequency_hz` (= model.excitation.frequency_hz)."""
-    return KEY_PATHS[FREQUENCY_KEY if path == "frequency_hz" else path]
+    """(model parameter name, factor from file units to SI/rad) of a key path or alias."""
+    return KEY_PATHS[canonical_key_path(path)]

@@ -76,9 +76,7 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
                         label=doc["name"] if k == 0 and ax is axes[0] else None)
             for sp in doc["sweep"]["special_points"]:
                 marker, _ = SPECIAL_MARKERS[sp["kind"]]
-                value = {"stroke_amplitude_deg": sp["stroke_amplitude_deg"], "mean_lift_gf": sp["mean_lift_gf"],
-                         "aero_power_W": sp["aero_power_W"]}[key]
-                ax.plot(sp["parameter"], value, marker, color=color, mfc="white", mew=1.5, ms=6)
+                ax.plot(sp["parameter"], sp[key], marker, color=color, mfc="white", mew=1.5, ms=6)
                 seen_kinds.add(sp["kind"])
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)

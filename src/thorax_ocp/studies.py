@@ -15,15 +15,16 @@ import casadi as ca
 import numpy as np
 
 from . import configure
-from .metrics import result_metrics
 from .continuation import ContinuationSettings
-from .metrics import GRAM_FORCE
+from .metrics import GRAM_FORCE, result_metrics
 from .orbit import OrbitResult, OrbitSolver, VerificationOptions
-from .problem import FREQUENCY_KEY, ProblemSpec
+from .problem import ProblemSpec
 from .sweep import SweepResult, SweepSolver
 
 RESULT_FORMAT = "thorax-ocp-result/1"
 PLOT_SAMPLES = 2001      # figures resolve the lock's pitch ringing
+#: peaks of a sweep in the result file: metric -> (key, factor from SI/rad)
+PEAK_UNITS = {"stroke_amplitude": ("value_deg", 180 / np.pi), "mean_lift": ("value_gf", 1 / GRAM_FORCE)}
 
 
 @dataclass(frozen=True)
@@ -47,7 +48,7 @@ def build_solver(spec: ProblemSpec) -> OrbitSolver:
 def orbit_block(result: OrbitResult, samples: dict | None) -> dict:
     """The `orbit` mapping of a result file (without `samples` if None)."""
     metrics = result_metrics(result.metrics)
-    metrics["floquet_multipliers"] = [[float(m.real), float(m.imag)] for m in result.floquet_multipliers]
+    metrics["floquet_multipliers"] = complex_pairs(result.floquet_multipliers)
     metrics["stable"] = result.stable
     metrics["periodicity_residual"] = result.periodicity_residual
     return {
@@ -61,6 +62,11 @@ def orbit_block(result: OrbitResult, samples: dict | None) -> dict:
         **({} if samples is None else {"samples": {k: np.asarray(v, dtype=float).tolist()
                                                    for k, v in samples.items() if k != "theta_e"}}),
     }
+
+
+def complex_pairs(values) -> list[list[float]]:
+    """Complex numbers as [re, im] pairs (FORMATS.md floquet_multipliers)."""
+    return [[float(z.real), float(z.imag)] for z in values]
 
 
 def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> dict:
@@ -117,7 +123,7 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
     """Study `sweep`: the branch, its special points, peaks and jumps (module `sweep`)."""
     start = time.perf_counter()
     st = spec.study
-    key = FREQUENCY_KEY if st.parameter == "frequency_hz" else st.parameter
+    key = configure.canonical_key_path(st.parameter)
     name, factor = configure.key_path_parameter(key)
     solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), name, factor,
                          verification_options(spec))
@@ -128,7 +134,7 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
         samples = orbit_solver.samples(pt.result, st.samples) if st.samples else None
         block = orbit_block(pt.result, samples)
         return {"parameter": pt.parameter, **block, "stable": pt.stable,
-                "collocation_multipliers": [[float(m.real), float(m.imag)] for m in pt.collocation_multipliers],
+                "collocation_multipliers": complex_pairs(pt.collocation_multipliers),
                 "arclength": pt.arclength, "newton_iterations": pt.newton_iterations}
 
     def special_entry(sp) -> dict:
@@ -138,21 +144,21 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
                  "confirmed_by_cvodes": sp.confirmed,
                  "stroke_amplitude_deg": float(np.degrees(m["stroke_amplitude"])),
                  "mean_lift_gf": m["mean_lift"] / GRAM_FORCE, "aero_power_W": m["aero_power"],
-                 "collocation_multipliers": [[float(z.real), float(z.imag)] for z in sp.point.collocation_multipliers]}
+                 "collocation_multipliers": complex_pairs(sp.point.collocation_multipliers)}
         if sp.point.result.status != "unverified":
-            entry["floquet_multipliers"] = [[float(z.real), float(z.imag)]
-                                            for z in sp.point.result.floquet_multipliers]
+            entry["floquet_multipliers"] = complex_pairs(sp.point.result.floquet_multipliers)
             entry["periodicity_residual"] = sp.point.result.periodicity_residual
         return entry
 
-    peaks = {name: {"value" + ("_deg" if name == "stroke_amplitude" else "_gf"):
-                    v["value"] * (180 / np.pi if name == "stroke_amplitude" else 1 / GRAM_FORCE),
-                    "parameter": v["parameter"], "frequency_hz": v["frequency_hz"], "stable": v["stable"]}
+    peaks = {name: {PEAK_UNITS[name][0]: v["value"] * PEAK_UNITS[name][1], "parameter": v["parameter"],
+                    "frequency_hz": v["frequency_hz"], "stable": v["stable"]}
              for name, v in result.peaks.items()}
     jumps = [{"direction": j.direction, "parameter": j.parameter, "sweep": j.sweep,
               "from_stroke_amplitude_deg": float(np.degrees(j.from_amplitude)),
               "to_stroke_amplitude_deg": float(np.degrees(j.to_amplitude))} for j in result.jumps]
-    band = sorted(j["parameter"] for j in jumps)
+    # the band between the sweeps' jumps: from the lowest to the highest jump, if it jumps both ways
+    both_ways = {j["direction"] for j in jumps} == {"up", "down"}
+    band = [min(j["parameter"] for j in jumps), max(j["parameter"] for j in jumps)] if both_ways else None
     document = {
         "format": RESULT_FORMAT,
         "name": spec.name,
@@ -169,7 +175,7 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
         "sweep": {"parameter": st.parameter, "key_path": key, "points": len(result.points),
                   "special_points": [special_entry(sp) for sp in result.special_points],
                   "peaks": peaks, "jumps": jumps,
-                  "hysteresis_band": band if len(band) >= 2 else None},
+                  "hysteresis_band": band},
         "orbits": [orbit_entry(pt) for pt in result.points],
     }
     return StudyOutcome(result.success, document, result.start, sweep=result)
