@@ -9,9 +9,11 @@
   Floquet multiplier outside the unit circle and time-marching leaves them.
 * A slow up-sweep simulated by CVODES jumps near the computed fold.
 """
+import dataclasses
+
+import casadi as ca
 import numpy as np
 import pytest
-import casadi as ca
 
 from thorax_ocp import configure
 from thorax_ocp.collocation import Mesh, Transcription
@@ -228,3 +230,29 @@ def test_shipped_sweep_problem_solves(path):
         assert {"parameter", "frequency_hz", "initial_state", "metrics", "stable"} <= set(entry)
         assert "floquet_multipliers" in entry["metrics"]
     assert {"stroke_amplitude", "mean_lift"} <= set(doc["sweep"]["peaks"])
+
+
+def test_sweep_starts_from_the_problem_frequency_when_the_cold_start_fails(monkeypatch):
+    """If no orbit is found at `start`, the sweep solves at the problem's own frequency and
+    continues to `start` first; its first point is then the orbit a direct solve finds there."""
+    spec = load_problem_file(ROOT / "problems" / "decoupled_flap.yaml").with_updates(
+        "discretization.intervals", 60)
+    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
+    solve = solver.orbit_solver.solve
+    start_p = configure.parameter_vector(spec.with_updates("model.excitation.frequency_hz", 8.0))
+
+    def cold_start_fails_at_8_hz(p, **kwargs):
+        result = solve(p, **kwargs)
+        if np.array_equal(p, start_p):
+            return dataclasses.replace(result, success=False, status="not_converged", message="forced failure")
+        return result
+
+    monkeypatch.setattr(solver.orbit_solver, "solve", cold_start_fails_at_8_hz)
+    result = solver.solve(configure.parameter_vector(spec), ContinuationSettings(8.0, 12.0, step=0.1, max_step=0.5),
+                          verify="special")
+    assert result.success, result.message
+    assert result.stats["start"].startswith("continued from the orbit at 10")
+    first = result.points[0]
+    assert first.parameter == 8.0 and result.points[-1].parameter == pytest.approx(12.0)
+    direct = solve(start_p)
+    assert first.result.metrics["mean_lift"] == pytest.approx(direct.metrics["mean_lift"], rel=1e-7)

@@ -13,6 +13,7 @@ at a fold, a sweep in that direction jumps to the other stable part.
 """
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 from typing import Callable
@@ -93,11 +94,12 @@ class SweepSolver:
         """The branch from settings.start to settings.stop; p gives all other parameters."""
         t0 = time.perf_counter()
         p0 = self.newton.parameters(p, settings.start)
-        start = self.orbit_solver.solve(p0)
+        start = self._start(p, p0, settings)
+        t_start = time.perf_counter()
         if not start.success:
             return SweepResult(False, "start_failed", f"no verified orbit at the start of the range "
                                f"({settings.start:g}): {start.message}", start=start,
-                               stats={"total_time_s": time.perf_counter() - t0})
+                               stats={"total_time_s": t_start - t0})
         span = abs(settings.stop - settings.start)
 
         def advanced(point: BranchPoint) -> None:
@@ -120,10 +122,28 @@ class SweepSolver:
             special.append(SpecialSweepPoint(sp.kind, pt, sp.index, sp.located, confirmed(sp.kind, pt.result)))
         special = tuple(special)
         t_verify = time.perf_counter()
-        stats = {**branch.stats, "points": n, "continuation_time_s": t_branch - t0 - start.solver["total_time_s"],
-                 "start_time_s": start.solver["total_time_s"], "verification_time_s": t_verify - t_branch,
-                 "total_time_s": t_verify - t0}
+        stats = {**branch.stats, "points": n, "continuation_time_s": t_branch - t_start,
+                 "start_time_s": t_start - t0, "start": start.solver.get("start"),
+                 "verification_time_s": t_verify - t_branch, "total_time_s": t_verify - t0}
         return self._summary(branch, points, special, start, stats)
+
+    def _start(self, p, p0, settings: ContinuationSettings) -> OrbitResult:
+        """The verified orbit at the start of the range: solved there from the problem alone,
+        or else solved at p's own parameter value (if inside the range) and continued to the start."""
+        start = self.orbit_solver.solve(p0)
+        own = self.newton.value(p)
+        if start.success or not min(settings.start, settings.stop) < own < max(settings.start, settings.stop):
+            return start
+        at_own = self.orbit_solver.solve(p)
+        if not at_own.success:
+            return start
+        leg = self.tracer.trace(at_own.orbit.Z, p, at_own.orbit.widths,
+                                dataclasses.replace(settings, start=own, stop=settings.start))
+        if not leg.success:
+            return start
+        last = leg.points[-1]
+        return self.orbit_solver.result_of(Orbit(last.Z, last.widths, last.p), {
+            "start": f"continued from the orbit at {own:g} ({at_own.solver['start']})"})
 
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
         result = self.orbit_solver.result_of(Orbit(bp.Z, bp.widths, bp.p), {"start": "continuation"},
