@@ -26,8 +26,6 @@ fold).
 """
 from __future__ import annotations
 
-import atexit
-import shutil
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -45,17 +43,16 @@ UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located p
 
 
 def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
-    """An SX function, compiled to machine code by the system C compiler (in a
-    temporary directory) unless `jit` is False; with jit=None it falls back to
-    the virtual machine when no compiler works."""
+    """An SX function, compiled to machine code by the system C compiler unless `jit` is
+    False; with jit=None it falls back to the virtual machine when no compiler works.
+    The compiler's scratch files go to the system temporary directory (CasADi removes them)."""
     opts = {"cse": True}
     if jit is not False:
-        directory = tempfile.mkdtemp(prefix="thorax_ocp_jit_")
-        atexit.register(shutil.rmtree, directory, ignore_errors=True)
         try:
             return ca.Function(name, inputs, outputs, {
                 **opts, "jit": True, "compiler": "shell", "jit_temp_suffix": True,
-                "jit_options": {"flags": ["-O2"], "directory": directory}})
+                "jit_name": "thorax_ocp_" + name,
+                "jit_options": {"flags": ["-O2"], "directory": tempfile.gettempdir()}})
         except RuntimeError:
             if jit:
                 raise
