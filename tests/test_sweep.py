@@ -256,3 +256,23 @@ def test_sweep_starts_from_the_problem_frequency_when_the_cold_start_fails(monke
     assert first.parameter == 8.0 and result.points[-1].parameter == pytest.approx(12.0)
     direct = solve(start_p)
     assert first.result.metrics["mean_lift"] == pytest.approx(direct.metrics["mean_lift"], rel=1e-7)
+
+
+def test_folds_that_are_not_confirmed_are_stepped_over(monkeypatch):
+    """A fold judged not genuine is stepped over: the branch jumps past it, as a slow
+    up-sweep does, and the fold is reported as stepped over."""
+    spec = load_problem_file(FOLD_PROBLEM).with_updates("discretization.intervals", 60)
+    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
+    monkeypatch.setattr(solver, "_genuine_fold", lambda fold: False)
+    result = solver.solve(configure.parameter_vector(spec), ContinuationSettings(17.0, 22.0, step=0.05, max_step=0.2),
+                          verify="special")
+    assert result.success, result.message
+    lam = np.array([pt.parameter for pt in result.points])
+    assert np.all(np.diff(lam) > 0)                                   # never turns back
+    stepped = [sp for sp in result.special_points if sp.stepped_over]
+    assert len(stepped) == 1 and stepped[0].kind == "fold"
+    assert stepped[0].point.parameter == pytest.approx(19.85, abs=0.05)
+    amp = np.array([pt.result.metrics["stroke_amplitude"] for pt in result.points])
+    k = stepped[0].index
+    assert amp[k - 1] - amp[k] > 40 * DEG                              # the jump down
+    assert result.jumps == ()                                         # not a fold of the branch

@@ -243,6 +243,7 @@ class SpecialPoint:
     index: int                      # it lies between branch points index - 1 and index
     point: BranchPoint
     located: bool                   # the test function was driven to zero (else interpolated)
+    stepped_over: bool = False      # a fold that `fold_check` rejected: the branch jumps past it
 
 
 @dataclass(frozen=True)
@@ -321,8 +322,20 @@ class ContinuationTracer:
 
     # ------------------------------------------------------------------
     def trace(self, Z0: np.ndarray, p0: np.ndarray, h: np.ndarray, settings: ContinuationSettings,
-              progress: Callable[[BranchPoint], None] | None = None) -> Branch:
-        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range."""
+              progress: Callable[[BranchPoint], None] | None = None,
+              fold_check: Callable[[BranchPoint], bool] | None = None,
+              jump_seed: Callable[[BranchPoint, float], np.ndarray | None] | None = None) -> Branch:
+        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range.
+
+        `fold_check(fold)` judges each fold as it is met (located first): False
+        marks it as not genuine (e.g. a discretization artifact that an
+        independent check does not confirm). The tracer then steps over it:
+        the orbit is corrected at a parameter value beyond the fold (natural
+        parameter, at growing distances up to max_step), from the node states
+        `jump_seed(point, lambda)` (e.g. time-marched there: where a slow sweep
+        lands) or else from the last point's, and the branch goes on in the
+        direction it had; the fold is reported with `stepped_over`.
+        """
         t0 = time.perf_counter()
         self.evaluations = 0
         direction = 1.0 if settings.stop >= settings.start else -1.0
@@ -340,7 +353,7 @@ class ContinuationTracer:
         points = [first]
         if progress:
             progress(first)
-        ds, rejected = settings.step, 0
+        ds, rejected, stepped = settings.step, 0, []
         status, message = "max_points", f"stopped after max_points = {settings.max_points} points"
         while len(points) < settings.max_points:
             current = points[-1]
@@ -367,13 +380,39 @@ class ContinuationTracer:
                     status = "left_range"
                     message = f"the branch turned back and left the range at {settings.start:g}"
                 break
+            if fold_check and new.tangent[1] * current.tangent[1] < 0:
+                fold = self._locate(current, new, "fold", metric, settings) or new
+                if not fold_check(fold):
+                    beyond = self._step_over(current, ds, lo, hi, settings, metric, jump_seed)
+                    if beyond is not None:
+                        stepped.append(SpecialPoint("fold", len(points), fold, fold is not new, stepped_over=True))
+                        new = beyond
             points.append(new)
             if progress:
                 progress(new)
             ds = min(ds * _step_factor(new.iterations, settings.target_iterations), settings.max_step)
-        special = self._special_points(points, metric, settings)
+        special = self._special_points(points, metric, settings) + stepped
+        special.sort(key=lambda sp: sp.index)
         return Branch(status == "complete", status, message, tuple(points), tuple(special),
-                      self._stats(t0, rejected))
+                      {**self._stats(t0, rejected), "folds_stepped_over": len(stepped)})
+
+    def _step_over(self, point: BranchPoint, ds, lo, hi, settings, metric, jump_seed) -> BranchPoint | None:
+        """The orbit beyond a fold met after `point`, in the direction `point` was going:
+        corrected from point's states at parameter distances ds, 2 ds, ... up to max_step."""
+        sign = 1.0 if point.tangent[1] > 0 else -1.0
+        distance = ds
+        while True:
+            lam = min(max(point.parameter + sign * distance, lo), hi)
+            Z0 = jump_seed(point, lam) if jump_seed else None
+            Z0 = point.Z if Z0 is None else Z0
+            out = self.correct(Z0, lam, point.p, point.widths, (np.zeros_like(Z0), 1.0), lam, settings)
+            if out is not None:
+                Z, lam, lin, it = out
+                return self.point(Z, lam, point.p, point.widths, lin, (np.zeros_like(Z), sign), metric, it,
+                                  point.arclength + distance)
+            if distance >= settings.max_step or lam in (lo, hi):
+                return None
+            distance = min(2 * distance, settings.max_step)
 
     def _at(self, point: BranchPoint, lam: float, metric, settings) -> BranchPoint | None:
         """The orbit at parameter value lam, corrected from `point` (natural parameter)."""

@@ -157,7 +157,7 @@ class OrbitSolver:
             if self.structure.kind == "full":
                 # the stiff lock: a seed re-simulated from the previous x(0) places the contact
                 # events where they now are, which the previous orbit does not
-                seed = self._simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES)
+                seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES)
             if seed is not None:
                 start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
                 meshes = [("warm mesh", h)] if widths is not None else [
@@ -191,7 +191,7 @@ class OrbitSolver:
         Every try but a final last one gets the quick budget."""
         for i, (name, h) in enumerate(meshes):
             final = last_is_final and i == len(meshes) - 1
-            stats = self._solve_nlp(p, h, self._on_mesh(seed, h), None if final else self.quick_nlp)
+            stats = self._solve_nlp(p, h, self.on_mesh(seed, h), None if final else self.quick_nlp)
             attempts.append((name, stats))
             if stats.success:
                 break
@@ -231,14 +231,14 @@ class OrbitSolver:
             return (phases, np.vstack(flap)), "harmonic balance"
         theta_r_star = np.pi / 2 - PARAM_LAYOUT.unpack(p)["alpha_star"]
         z0 = np.array([flap[0][0], -theta_r_star * np.sign(flap[1][0] or 1.0), flap[1][0], 0.0])
-        seed = self._simulated_seed(p, z0, SEED_CYCLES)
+        seed = self.simulated_seed(p, z0, SEED_CYCLES)
         if seed is not None:
             return seed, "harmonic balance + CVODES cycles"
         theta_r = -theta_r_star * np.tanh(3 * flap[1] / max(abs(dtheta), 1e-12))
         return (phases, np.vstack([flap[0], theta_r, flap[1], np.gradient(theta_r, phases)])), \
             "harmonic balance (simulated seed failed)"
 
-    def _simulated_seed(self, p, z0, max_cycles: int):
+    def simulated_seed(self, p, z0, max_cycles: int):
         """The last of up to `max_cycles` CVODES cycles from z0 (stopping once the cycle map
         moves the state by less than SEED_CHANGE), sampled; None if integration fails."""
         z = np.asarray(z0, dtype=float)
@@ -254,7 +254,7 @@ class OrbitSolver:
             return None
         return phases, zs
 
-    def _on_mesh(self, seed, h) -> np.ndarray:
+    def on_mesh(self, seed, h) -> np.ndarray:
         """Node states of a sampled seed cycle on the mesh with widths h."""
         phases, zs = seed
         tau = self.mesh.node_phases(h)

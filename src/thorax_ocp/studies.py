@@ -141,7 +141,7 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
         m = sp.point.result.metrics
         entry = {"kind": sp.kind, "parameter": sp.point.parameter, "frequency_hz": sp.point.result.frequency_hz,
                  "between_points": [sp.index - 1, sp.index], "located": sp.located,
-                 "confirmed_by_cvodes": sp.confirmed,
+                 "confirmed_by_cvodes": sp.confirmed, "stepped_over": sp.stepped_over,
                  "stroke_amplitude_deg": float(np.degrees(m["stroke_amplitude"])),
                  "mean_lift_gf": m["mean_lift"] / GRAM_FORCE, "aero_power_W": m["aero_power"],
                  "collocation_multipliers": complex_pairs(sp.point.collocation_multipliers)}

@@ -23,7 +23,7 @@ import numpy as np
 from .collocation import Mesh
 from .continuation import (Branch, BranchPoint, ContinuationSettings, ContinuationTracer, PeriodicNewton)
 from .model import ModelStructure
-from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
+from .orbit import SEED_CYCLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
@@ -52,6 +52,7 @@ class SpecialSweepPoint:
     index: int                       # between branch points index - 1 and index
     located: bool
     confirmed: bool | None = None    # by the CVODES multipliers (None: not verified)
+    stepped_over: bool = False       # a fold CVODES does not confirm: the branch jumps past it
 
 
 @dataclass(frozen=True)
@@ -106,7 +107,8 @@ class SweepSolver:
             if progress:
                 progress("continuation", min(abs(point.parameter - settings.start), span), span)
 
-        branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced)
+        branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced,
+                                   self._genuine_fold, self._marched_seed)
         t_branch = time.perf_counter()
         special_index = {sp.index for sp in branch.special_points}
         n = len(branch.points)
@@ -119,7 +121,8 @@ class SweepSolver:
         special = []
         for sp in branch.special_points:
             pt = self._point(sp.point, verify != "none")
-            special.append(SpecialSweepPoint(sp.kind, pt, sp.index, sp.located, confirmed(sp.kind, pt.result)))
+            special.append(SpecialSweepPoint(sp.kind, pt, sp.index, sp.located, confirmed(sp.kind, pt.result),
+                                             sp.stepped_over))
         special = tuple(special)
         t_verify = time.perf_counter()
         stats = {**branch.stats, "points": n, "continuation_time_s": t_branch - t_start,
@@ -129,7 +132,8 @@ class SweepSolver:
 
     def _start(self, p, p0, settings: ContinuationSettings) -> OrbitResult:
         """The verified orbit at the start of the range: solved there from the problem alone,
-        or else solved at p's own parameter value (if inside the range) and continued to the start."""
+        or else solved at p's own parameter value (if inside the range) and continued to the start
+        (stepping over folds)."""
         start = self.orbit_solver.solve(p0)
         own = self.newton.value(p)
         if start.success or not min(settings.start, settings.stop) < own < max(settings.start, settings.stop):
@@ -137,13 +141,29 @@ class SweepSolver:
         at_own = self.orbit_solver.solve(p)
         if not at_own.success:
             return start
+        # the leg only has to reach the start: it jumps past every fold, as a slow sweep would
         leg = self.tracer.trace(at_own.orbit.Z, p, at_own.orbit.widths,
-                                dataclasses.replace(settings, start=own, stop=settings.start))
+                                dataclasses.replace(settings, start=own, stop=settings.start),
+                                fold_check=lambda fold: False, jump_seed=self._marched_seed)
         if not leg.success:
             return start
         last = leg.points[-1]
         return self.orbit_solver.result_of(Orbit(last.Z, last.widths, last.p), {
             "start": f"continued from the orbit at {own:g} ({at_own.solver['start']})"})
+
+    def _genuine_fold(self, fold: BranchPoint) -> bool:
+        """A located fold of the collocated branch is genuine if CVODES confirms it (a Floquet
+        multiplier within FOLD_CONFIRMATION of +1); otherwise the continuation steps over it."""
+        try:
+            mu = np.linalg.eigvals(self.orbit_solver.integrator.monodromy(fold.Z[:, 0], fold.p))
+        except RuntimeError:
+            return True
+        return bool(np.min(np.abs(mu - 1)) < FOLD_CONFIRMATION)
+
+    def _marched_seed(self, bp: BranchPoint, lam: float) -> np.ndarray | None:
+        """Node states, on bp's mesh, of CVODES cycles marched from bp's x(0) at parameter lam."""
+        seed = self.orbit_solver.simulated_seed(self.newton.parameters(bp.p, lam), bp.Z[:, 0], SEED_CYCLES)
+        return None if seed is None else self.orbit_solver.on_mesh(seed, bp.widths)
 
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
         result = self.orbit_solver.result_of(Orbit(bp.Z, bp.widths, bp.p), {"start": "continuation"},
@@ -213,7 +233,7 @@ def jumps(points: list[SweepPoint], special: tuple) -> list[Jump]:
     stable = np.array([pt.stable for pt in points])
     out = []
     for sp in special:
-        if sp.kind != "fold" or sp.confirmed is False:     # not at folds that CVODES does not show
+        if sp.kind != "fold" or sp.confirmed is False or sp.stepped_over:     # only at genuine folds
             continue
         i = sp.index
         # the stable side of the fold: the neighbour before (i - 1) or after (i)
