@@ -121,10 +121,11 @@ class _ProgressBars:
 
 
 def _echo_sweep(sweep: dict) -> None:
-    note = {True: "", False: " (not confirmed by CVODES: a discretization artifact?)", None: ""}
     for sp in sweep["special_points"]:
+        note = (" (stepped over: CVODES does not confirm it)" if sp["stepped_over"] else
+                " (not confirmed by CVODES)" if sp["confirmed_by_cvodes"] is False else "")
         click.echo(f"  {sp['kind']} at {sp['parameter']:.5g}: stroke amplitude {sp['stroke_amplitude_deg']:.2f} deg, "
-                   f"mean lift {sp['mean_lift_gf']:.3f} gf{note[sp['confirmed_by_cvodes']]}")
+                   f"mean lift {sp['mean_lift_gf']:.3f} gf{note}")
     for name, peak in sweep["peaks"].items():
         value = peak.get("value_deg", peak.get("value_gf"))
         unit = "deg" if "value_deg" in peak else "gf"

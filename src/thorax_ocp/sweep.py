@@ -27,7 +27,8 @@ from .orbit import SEED_CYCLES, Orbit, OrbitResult, OrbitSolver, VerificationOpt
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
-FOLD_CONFIRMATION = 0.2     # a special point is confirmed if a CVODES multiplier is this close to its value
+FOLD_CONFIRMATION = 0.5     # a special point is confirmed if a CVODES multiplier is this close to its value
+                            # (measured, case A on 1200 intervals: genuine folds 0.003-0.23, artifacts >= 0.8)
 
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
