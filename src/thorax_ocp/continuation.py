@@ -331,10 +331,10 @@ class ContinuationTracer:
         marks it as not genuine (e.g. a discretization artifact that an
         independent check does not confirm). The tracer then steps over it:
         the orbit is corrected at a parameter value beyond the fold (natural
-        parameter, at growing distances up to max_step), from the node states
-        `jump_seed(point, lambda)` (e.g. time-marched there: where a slow sweep
-        lands) or else from the last point's, and the branch goes on in the
-        direction it had; the fold is reported with `stepped_over`.
+        parameter, toward `stop`, at growing distances up to max_step), from the
+        node states `jump_seed(point, lambda)` (e.g. time-marched there: where a
+        slow sweep lands) or else from the last point's, and the branch goes on
+        toward `stop`; the fold is reported with `stepped_over`.
         """
         t0 = time.perf_counter()
         self.evaluations = 0
@@ -383,7 +383,7 @@ class ContinuationTracer:
             if fold_check and new.tangent[1] * current.tangent[1] < 0:
                 fold = self._locate(current, new, "fold", metric, settings) or new
                 if not fold_check(fold):
-                    beyond = self._step_over(current, ds, lo, hi, settings, metric, jump_seed)
+                    beyond = self._step_over(current, direction, ds, lo, hi, settings, metric, jump_seed)
                     if beyond is not None:
                         stepped.append(SpecialPoint("fold", len(points), fold, fold is not new, stepped_over=True))
                         new = beyond
@@ -396,10 +396,10 @@ class ContinuationTracer:
         return Branch(status == "complete", status, message, tuple(points), tuple(special),
                       {**self._stats(t0, rejected), "folds_stepped_over": len(stepped)})
 
-    def _step_over(self, point: BranchPoint, ds, lo, hi, settings, metric, jump_seed) -> BranchPoint | None:
-        """The orbit beyond a fold met after `point`, in the direction `point` was going:
-        corrected from point's states at parameter distances ds, 2 ds, ... up to max_step."""
-        sign = 1.0 if point.tangent[1] > 0 else -1.0
+    def _step_over(self, point: BranchPoint, sign, ds, lo, hi, settings, metric, jump_seed) -> BranchPoint | None:
+        """The orbit beyond a fold met after `point`, toward the end of the range (`sign`):
+        corrected from jump_seed's (or point's) states at parameter distances ds, 2 ds, ...
+        up to max_step."""
         distance = ds
         while True:
             lam = min(max(point.parameter + sign * distance, lo), hi)

@@ -5,7 +5,8 @@
   with the lift below.
 - `frequency_response` draws sweeps like the paper's Fig. 12: stroke
   amplitude, mean lift and aero power against the swept parameter, solid
-  where the orbit is stable and dashed where it is not, special points marked;
+  where the orbit is stable and dashed where it is not, special points marked
+  (those CVODES does not confirm as small grey crosses);
   several result documents overlay in one figure.
 """
 from __future__ import annotations
@@ -75,6 +76,10 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
                 ax.plot(x[run], y[run], color=color, lw=1.8, ls="-" if stable[run.start] else "--",
                         label=doc["name"] if k == 0 and ax is axes[0] else None)
             for sp in doc["sweep"]["special_points"]:
+                if sp.get("stepped_over") or sp.get("confirmed_by_cvodes") is False:
+                    ax.plot(sp["parameter"], sp[key], "x", color="0.45", ms=4, mew=1.0)
+                    seen_kinds.add("artifact")
+                    continue
                 marker, _ = SPECIAL_MARKERS[sp["kind"]]
                 ax.plot(sp["parameter"], sp[key], marker, color=color, mfc="white", mew=1.5, ms=6)
                 seen_kinds.add(sp["kind"])
@@ -86,6 +91,8 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
                plt.Line2D([], [], color="0.3", ls="--", label="unstable")]
     handles += [plt.Line2D([], [], color="0.3", ls="", marker=SPECIAL_MARKERS[k][0], mfc="white",
                            label=SPECIAL_MARKERS[k][1]) for k in SPECIAL_MARKERS if k in seen_kinds]
+    if "artifact" in seen_kinds:
+        handles.append(plt.Line2D([], [], color="0.45", ls="", marker="x", label="not confirmed by CVODES"))
     first = axes[0].legend(loc="upper left", frameon=False, fontsize=8)
     axes[0].add_artist(first)
     axes[1].legend(handles=handles, loc="upper left", frameon=False, fontsize=8)

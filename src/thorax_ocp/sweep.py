@@ -30,6 +30,7 @@ PEAK_METRICS = ("stroke_amplitude", "mean_lift")
 FOLD_CONFIRMATION = 0.5     # a special point is confirmed if a CVODES multiplier is this close to its value
                             # (measured, case A on 1200 intervals: genuine folds 0.003-0.23, artifacts >= 0.8)
 
+MIN_JUMP = np.radians(1.0)  # smaller changes of stroke amplitude at a fold (micro-folds) are not jumps
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
 
@@ -228,7 +229,8 @@ def peaks(points: list[SweepPoint]) -> dict[str, dict]:
 
 
 def jumps(points: list[SweepPoint], special: tuple) -> list[Jump]:
-    """Jumps off the branch at folds where a stable part ends (hysteresis band edges)."""
+    """Jumps off the branch at folds where a stable part ends (hysteresis band edges), if the
+    stroke amplitude changes by at least MIN_JUMP."""
     lam = np.array([pt.parameter for pt in points])
     amp = np.array([pt.result.metrics["stroke_amplitude"] for pt in points])
     stable = np.array([pt.stable for pt in points])
@@ -245,7 +247,7 @@ def jumps(points: list[SweepPoint], special: tuple) -> list[Jump]:
         sweep = 1.0 if fold_lam > lam[side] else -1.0
         from_amp = sp.point.result.metrics["stroke_amplitude"]
         target = _stable_amplitude_at(lam, amp, stable, fold_lam + sweep * 1e-9, from_amp, exclude=(i - 1, i))
-        if target is None:
+        if target is None or abs(target - from_amp) < MIN_JUMP:
             continue
         out.append(Jump("up" if target > from_amp else "down", float(fold_lam),
                         "increasing" if sweep > 0 else "decreasing", float(from_amp), float(target)))
