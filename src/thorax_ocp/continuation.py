@@ -353,7 +353,7 @@ class ContinuationTracer:
         points = [first]
         if progress:
             progress(first)
-        ds, rejected, stepped = settings.step, 0, []
+        ds, rejected, stepped, folds = settings.step, 0, [], {}
         status, message = "max_points", f"stopped after max_points = {settings.max_points} points"
         while len(points) < settings.max_points:
             current = points[-1]
@@ -381,7 +381,8 @@ class ContinuationTracer:
                     message = f"the branch turned back and left the range at {settings.start:g}"
                 break
             if fold_check and new.tangent[1] * current.tangent[1] < 0:
-                fold = self._locate(current, new, "fold", metric, settings) or new
+                fold = folds[len(points)] = self._locate(current, new, "fold", metric, settings)
+                fold = fold or new
                 if not fold_check(fold):
                     beyond = self._step_over(current, direction, ds, lo, hi, settings, metric, jump_seed)
                     if beyond is not None:
@@ -391,7 +392,7 @@ class ContinuationTracer:
             if progress:
                 progress(new)
             ds = min(ds * _step_factor(new.iterations, settings.target_iterations), settings.max_step)
-        special = self._special_points(points, metric, settings) + stepped
+        special = self._special_points(points, metric, settings, folds) + stepped
         special.sort(key=lambda sp: sp.index)
         return Branch(status == "complete", status, message, tuple(points), tuple(special),
                       {**self._stats(t0, rejected), "folds_stepped_over": len(stepped)})
@@ -430,7 +431,9 @@ class ContinuationTracer:
                 "rejected_steps": rejected}
 
     # ------------------------------------------------------------------
-    def _special_points(self, points, metric, settings) -> list[SpecialPoint]:
+    def _special_points(self, points, metric, settings, folds: dict) -> list[SpecialPoint]:
+        """Special points between consecutive branch points; `folds` holds folds already
+        located during the trace (by the index of the point after them)."""
         found = []
         values = [_test_values(pt) for pt in points]
         for i in range(1, len(points)):
@@ -439,7 +442,10 @@ class ContinuationTracer:
             for kind in SPECIAL_KINDS:
                 if a[kind] * b[kind] >= 0 or (kind == "branch_point" and fold):
                     continue
-                located = self._locate(points[i - 1], points[i], kind, metric, settings)
+                if kind == "fold" and i in folds:
+                    located = folds[i]
+                else:
+                    located = self._locate(points[i - 1], points[i], kind, metric, settings)
                 if located is None:
                     found.append(SpecialPoint(kind, i, points[i], False))
                     continue
