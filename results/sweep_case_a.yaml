@@ -39,18 +39,18 @@ provenance:
   start_orbit:
     ipopt_status: Solve_Succeeded
     iterations: 1
-    solve_time_s: 0.6215312219992484
+    solve_time_s: 0.5498746180001035
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted: Solve_Succeeded (1 it)']
-    total_time_s: 0.8474184259994217
-  continuation: {corrector: Newton (condensed collocation), time_s: 35.05669567299992, jacobian_evaluations: 3930,
-    rejected_steps: 58, folds_stepped_over: 7, points: 428, continuation_time_s: 35.05673469700014, start_time_s: 0.9464125309987139,
-    start: harmonic balance + CVODES cycles, verification_time_s: 22.651614394000717, total_time_s: 58.65476162199957}
+    total_time_s: 0.7852778389988089
+  continuation: {corrector: Newton (condensed collocation), time_s: 36.96233110799949, jacobian_evaluations: 3525,
+    rejected_steps: 58, folds_stepped_over: 7, points: 428, continuation_time_s: 36.96300089000033, start_time_s: 0.8710599209989596,
+    start: harmonic balance + CVODES cycles, verification_time_s: 23.007290617999388, total_time_s: 60.84135142899868}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 2.749799035000251
-  wall_time_s: 61.40860195300047
-  date: '2026-12-14T03:49:33Z'
+  build_time_s: 2.788533326000106
+  wall_time_s: 63.64087885400113
+  date: '2026-12-14T04:03:38Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -435,26 +435,26 @@ sweep:
     - [2.1644047842346635e-07, 0.0]
     periodicity_residual: 0.007163822980012723
   - kind: fold
-    parameter: 14.574316728708554
+    parameter: 14.5743167287085
     frequency_hz: 14.5743167287
     between_points: [415, 416]
     located: true
     confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 50.728644085371954
-    mean_lift_gf: 3.6887193479984544
-    aero_power_W: 0.15838555542719993
+    stroke_amplitude_deg: 50.72864408537206
+    mean_lift_gf: 3.688719347998467
+    aero_power_W: 0.15838555542720129
     collocation_multipliers:
-    - [1.0000000000691787, 0.0]
-    - [0.4205549992266049, 0.07010964378074613]
-    - [0.4205549992266049, -0.07010964378074613]
-    - [5.248457795491634e-08, 0.0]
+    - [0.999999999993299, 0.0]
+    - [0.4205549992455287, 0.07010964375204518]
+    - [0.4205549992455287, -0.07010964375204518]
+    - [5.248441659429963e-08, 0.0]
     floquet_multipliers:
-    - [8.66811919705564, 0.0]
-    - [0.11622141707532575, 0.16091041972502862]
-    - [0.11622141707532575, -0.16091041972502862]
-    - [2.729091219873202e-08, 0.0]
-    periodicity_residual: 0.0218203905681371
+    - [8.674968357932192, 0.0]
+    - [0.11618496376496719, 0.16089386714307735]
+    - [0.11618496376496719, -0.16089386714307735]
+    - [2.727999040504146e-08, 0.0]
+    periodicity_residual: 0.021817663552158997
   - kind: fold
     parameter: 14.5743167287085
     frequency_hz: 14.5743167287

@@ -39,18 +39,18 @@ provenance:
   start_orbit:
     ipopt_status: Solve_Succeeded
     iterations: 1
-    solve_time_s: 0.4667696189990238
+    solve_time_s: 0.371317523999096
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted: Solve_Succeeded (1 it)']
-    total_time_s: 0.6958204370002932
-  continuation: {corrector: Newton (condensed collocation), time_s: 55.953398044001005, jacobian_evaluations: 6160,
-    rejected_steps: 62, folds_stepped_over: 6, points: 719, continuation_time_s: 55.9534471470015, start_time_s: 0.7730192779999925,
-    start: harmonic balance + CVODES cycles, verification_time_s: 31.89456098899973, total_time_s: 88.62102741400122}
+    total_time_s: 0.5880133049995493
+  continuation: {corrector: Newton (condensed collocation), time_s: 51.16937736, jacobian_evaluations: 5312,
+    rejected_steps: 62, folds_stepped_over: 6, points: 719, continuation_time_s: 51.16960427900085, start_time_s: 0.6585547869999573,
+    start: harmonic balance + CVODES cycles, verification_time_s: 31.108467039999596, total_time_s: 82.9366261060004}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 2.893638097000803
-  wall_time_s: 91.54944730300122
-  date: '2026-12-14T03:50:03Z'
+  build_time_s: 2.5050737530000333
+  wall_time_s: 85.45995681400018
+  date: '2026-12-14T04:05:05Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -288,26 +288,26 @@ sweep:
     - [3.838936807531926e-08, 0.0]
     periodicity_residual: 0.010848266897259136
   - kind: fold
-    parameter: 11.930101603860496
+    parameter: 11.930101603860491
     frequency_hz: 11.9301016039
     between_points: [611, 612]
     located: true
     confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 61.07992306043161
-    mean_lift_gf: 3.728411033971557
-    aero_power_W: 0.14100668295846036
+    stroke_amplitude_deg: 61.07992306043061
+    mean_lift_gf: 3.728411033971302
+    aero_power_W: 0.14100668295845606
     collocation_multipliers:
-    - [1.000000001524555, 0.0]
-    - [0.24264193004914672, 0.08843267895319688]
-    - [0.24264193004914672, -0.08843267895319688]
-    - [9.421051604993083e-09, 0.0]
+    - [0.9999999999991354, 0.0]
+    - [0.24264193016480645, 0.08843267886984128]
+    - [0.24264193016480645, -0.08843267886984128]
+    - [9.421113964367296e-09, 0.0]
     floquet_multipliers:
-    - [2.9467368737994066, 0.0]
-    - [0.18975625712178312, 0.14520227232068783]
-    - [0.18975625712178312, -0.14520227232068783]
-    - [3.63071982104825e-09, 0.0]
-    periodicity_residual: 0.13798636524487698
+    - [2.9443935274994857, 0.0]
+    - [0.1897665970597145, 0.14520013707024224]
+    - [0.1897665970597145, -0.14520013707024224]
+    - [3.6330959604476035e-09, 0.0]
+    periodicity_residual: 0.137982947088817
   - kind: fold
     parameter: 11.930101603860491
     frequency_hz: 11.9301016039
