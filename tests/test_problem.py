@@ -208,10 +208,22 @@ def test_bad_elliptic_chord():
     assert_issue(err, "model.wing.chord.root", "got 0", "> 0")
 
 
-def test_study_kind_not_available():
+def test_study_kind_unknown_and_codesign_checks():
+    err = errors_of(edited(lambda d: d.update(study={"kind": "optimise"})))
+    assert str(err) == "study.kind: got 'optimise'; expected one of: orbit, sweep, codesign"
     err = errors_of(edited(lambda d: d.update(study={"kind": "codesign"})))
-    assert str(err) == ("study.kind: got 'codesign'; expected one of: orbit, sweep "
-                        "(codesign is not available in this version)")
+    assert_issue(err, "study.variables", "got nothing", "design variables")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "codesign", "variables": {"K_r9": {}}})))
+    assert_issue(err, "study.variables.K_r9", "", "K_r1")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "codesign", "variables": {
+        "delta_Jy": {"lower": 2.5, "upper": 1.0}}})))
+    assert_issue(err, "study.variables.delta_Jy.upper", "got 1", ">= lower (2.5)")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "codesign", "variables": {"K_f1": {}},
+                                                    "objective": {"kind": "min_power"}})))
+    assert_issue(err, "study.constraints.min_lift_gf", "got nothing", "required lift")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "codesign", "variables": {"frequency_hz": {}},
+                                                    "operating_points": [{"frequency_hz": 9}]})))
+    assert_issue(err, "study.operating_points[0].frequency_hz", "got 9", "design variable")
     err = errors_of(edited(lambda d: d.update(study={"kind": "orbit", "samples": 5})))
     assert_issue(err, "study.samples", "got 5", "an integer >= 11")
 

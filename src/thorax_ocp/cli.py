@@ -13,11 +13,10 @@ from pathlib import Path
 import click
 import yaml
 
-from .io import atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file, load_yaml_file
+from .io import atomic_write_bytes, load_problem_file, load_yaml_file
 from .problem import ProblemError, problem_json_schema
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
-
 
 def _load(path: str, frequency: float | None = None):
     """The validated problem of a file; on invalid input, print why and exit 2."""
@@ -55,31 +54,30 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         click.echo(f"--frequency: got {frequency:g}; expected a number > 0 (Hz)", err=True)
         sys.exit(EXIT_INVALID)
     specs = [_load(path, frequency) for path in problems]
-    from .studies import run_problem           # heavy imports only when solving
+    from .api import Problem                    # heavy imports only when solving
 
     failed = 0
     for spec in specs:
         what = (f"{spec.study.parameter} from {spec.study.start:g} to {spec.study.stop:g}"
-                if spec.study.kind == "sweep" else f"{spec.model.excitation.frequency_hz:g} Hz")
+                if spec.study.kind == "sweep" else
+                f"variables {', '.join(spec.study.variables)}" if spec.study.kind == "codesign" else
+                f"{spec.model.excitation.frequency_hz:g} Hz")
         click.echo(f"{spec.name}: solving {spec.study.kind} "
                    f"({spec.model.type} model, {what}, "
                    f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
                    err=True)
         with _ProgressBars(spec) as progress:
-            outcome = run_problem(spec, progress)
-        out = Path(out_dir)
-        result_path = out / f"{spec.name}.yaml"
-        atomic_write_text(result_path, dump_yaml(outcome.document))
-        if plot and outcome.sweep is not None and outcome.sweep.points:
-            from .plots import frequency_response
-            atomic_write_bytes(out / f"{spec.name}.png", frequency_response([outcome.document], spec.name))
-        elif plot and outcome.plot_samples:
-            from .plots import time_history
-            atomic_write_bytes(out / f"{spec.name}.png", time_history(outcome.plot_samples, spec.name))
+            outcome = Problem(spec).solve(progress)
+        written = Problem(spec).write(outcome, out_dir, plot)
+        result_path = written[0]
+        if outcome.spec_document is not None:
+            click.echo(f"  wrote {written[1]} (the tuned mechanism; solve it as a problem file)")
         click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: "
                    f"{outcome.document['status']['message']}")
         if "sweep" in outcome.document:
             _echo_sweep(outcome.document["sweep"])
+        elif "codesign" in outcome.document:
+            _echo_codesign(outcome.document["codesign"])
         elif outcome.orbit is not None:
             m = outcome.document["orbit"]["metrics"]
             mu = max(abs(complex(*z)) for z in m["floquet_multipliers"])
@@ -93,10 +91,10 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
 
 
 class _ProgressBars:
-    """tqdm bars for the phases of a sweep (continuation, verification); nothing for an orbit."""
+    """tqdm bars for the phases of a sweep (continuation, verification) or a co-design; nothing for an orbit."""
 
     def __init__(self, spec):
-        self.enabled = spec.study.kind == "sweep"
+        self.enabled = spec.study.kind in ("sweep", "codesign")
         self.bars: dict = {}
 
     def __enter__(self):
@@ -107,7 +105,7 @@ class _ProgressBars:
         if phase not in self.bars:
             for bar in self.bars.values():
                 bar.close()
-            unit = "points" if phase == "verification" else "of range"
+            unit = {"verification": "points", "codesign": "passes"}.get(phase, "of range")
             self.bars[phase] = tqdm(total=total, desc=phase, unit=unit, file=sys.stderr, leave=False,
                                     bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.4g}/{total:.4g} [{elapsed}]")
         bar = self.bars[phase]
@@ -118,6 +116,25 @@ class _ProgressBars:
         for bar in self.bars.values():
             bar.close()
         return False
+
+
+def _echo_codesign(codesign: dict) -> None:
+    obj = codesign["objective"]
+    click.echo(f"  objective {obj['kind']}: {obj['initial_value']:.6g} -> {obj['value']:.6g}")
+    for name, v in codesign["variables"].items():
+        bound = f" (at {v['at_bound']} bound)" if v["at_bound"] else ""
+        click.echo(f"  {name} = {v['value']:.6g} (from {v['initial']:.6g}){bound}")
+    for pt in codesign["operating_points"]:
+        m = pt["metrics"]
+        click.echo(f"  {pt['label']}: mean lift {m['mean_lift_gf']:.3f} gf, L/D {m['lift_to_drag']:.3f}, "
+                   f"aero power {m['aero_power_W']:.4f} W, stroke {m['stroke_amplitude_deg']:.2f} deg, "
+                   f"{'stable' if m['stable'] else 'unstable'}, "
+                   f"{'attracting' if pt['attracting'] else 'NOT the attracting steady state'}")
+    for sens in codesign["sensitivities"]:
+        click.echo(f"  active: {sens['constraint']}: d cost / d bound = {sens['d_cost_d_bound']:.4g} {sens['unit']}")
+    for pat in codesign.get("patterns", []):
+        click.echo(f"  pattern {pat['pattern']}: C_L {pat['lift_coefficient']:.3f}, L/D {pat['lift_to_drag']:.3f}, "
+                   f"flip phase {pat['flip_phase_deg']:.1f} deg")
 
 
 def _echo_sweep(sweep: dict) -> None:

@@ -2,15 +2,18 @@
 
 Maps the FORMATS.md problem keys onto `model.PARAMETERS` (SI, radians), and
 resolves the problem key paths of scalar parameters (`problem.KEY_PATHS`, e.g.
-`model.flap_spring.K2`) for the studies that vary one (continuation, co-design).
+`model.flap_spring.K2`) for the studies that vary one (continuation), and turns
+a codesign study into the objects of module `codesign`.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from .codesign import DESIGN_VARIABLES, DesignVariable, Objective, OperatingPoint, Requirements
 from .collocation import Mesh
+from .metrics import GRAM_FORCE
 from .model import PARAM_LAYOUT, ModelStructure
-from .problem import FREQUENCY_KEY, KEY_PATHS, EllipticChord, ProblemSpec, TableChord
+from .problem import DESIGN_BOUNDS, FREQUENCY_KEY, KEY_PATHS, EllipticChord, ProblemSpec, TableChord
 
 DEG = np.pi / 180
 
@@ -69,3 +72,49 @@ def canonical_key_path(path: str) -> str:
 def key_path_parameter(path: str) -> tuple[str, float]:
     """(model parameter name, factor from file units to SI/rad) of a key path or alias."""
     return KEY_PATHS[canonical_key_path(path)]
+
+
+# -- co-design ---------------------------------------------------------------
+def design_variables(spec: ProblemSpec, p: np.ndarray) -> list:
+    """The design variables of a codesign study, with bounds and starting values (file units)."""
+    q = PARAM_LAYOUT.unpack(p)
+    out = []
+    for name, v in spec.study.variables.items():
+        param, factor = DESIGN_VARIABLES[name][:2]
+        lo, hi = DESIGN_BOUNDS[name]
+        out.append(DesignVariable(name, lo if v.lower is None else v.lower,
+                                  (np.inf if hi is None else hi) if v.upper is None else v.upper,
+                                  q[param] / factor if v.initial is None else v.initial))
+    return out
+
+
+def operating_points(spec: ProblemSpec) -> list:
+    points = spec.study.operating_points
+    if not points:
+        return [OperatingPoint({}, 1.0, f"{spec.model.excitation.frequency_hz:g} Hz")]
+    out = []
+    for pt in points:
+        overrides, label = {}, []
+        if pt.frequency_hz is not None:
+            overrides["omega_e"] = 2 * np.pi * pt.frequency_hz
+            label.append(f"{pt.frequency_hz:g} Hz")
+        if pt.amplitude_deg is not None:
+            overrides["Theta_e"] = pt.amplitude_deg * DEG
+            label.append(f"Theta_e {pt.amplitude_deg:g} deg")
+        out.append(OperatingPoint(overrides, pt.weight, ", ".join(label) or "model excitation"))
+    return out
+
+
+def objective(spec: ProblemSpec):
+    o = spec.study.objective
+    return Objective(o.kind, o.w1, o.w2, o.L_ref_gf * GRAM_FORCE, o.aggregate)
+
+
+def requirements(spec: ProblemSpec):
+    c = spec.study.constraints
+    return Requirements(
+        min_lift_N=None if c.min_lift_gf is None else c.min_lift_gf * GRAM_FORCE,
+        max_aero_power_W=c.max_aero_power_W,
+        max_stroke_amplitude=None if c.max_stroke_amplitude_deg is None else c.max_stroke_amplitude_deg * DEG,
+        max_rotation_amplitude=None if c.max_rotation_amplitude_deg is None else c.max_rotation_amplitude_deg * DEG,
+        require_stable=c.stable)

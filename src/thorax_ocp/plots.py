@@ -106,3 +106,37 @@ def _png(fig) -> bytes:
     fig.savefig(buffer, format="png", dpi=120)
     plt.close(fig)
     return buffer.getvalue()
+
+
+def rotation_patterns(patterns: list[dict], title: str = "") -> bytes:
+    """PNG bytes of a Fig. 8-style comparison of rotational patterns.
+
+    Left: bars of C_L, L/D and flip phase phi_r per pattern; right: theta_r over one cycle.
+    `patterns` are the `codesign.patterns` entries of a result document.
+    """
+    fig, (ax_bar, ax_t) = plt.subplots(1, 2, figsize=(11.0, 4.2), gridspec_kw={"width_ratios": [1.1, 1]})
+    quantities = [("lift_coefficient", r"$C_L$", 1.0), ("lift_to_drag", r"$\bar L/\bar D$", 1.0),
+                  ("flip_phase_deg", r"$\phi_r$ / 100°", 0.01)]
+    width = 0.8 / max(len(patterns), 1)
+    x = np.arange(len(quantities))
+    for i, pat in enumerate(patterns):
+        values = [pat[key] * factor for key, _, factor in quantities]
+        bars = ax_bar.bar(x + (i - (len(patterns) - 1) / 2) * width, values, width, color=f"C{i}",
+                          label=f"({i + 1}) {pat['pattern']}")
+        for bar, (key, _, _) in zip(bars, quantities):
+            ax_bar.annotate(f"{pat[key]:.2f}" if key != "flip_phase_deg" else f"{pat[key]:.0f}°",
+                            (bar.get_x() + bar.get_width() / 2, bar.get_height()), ha="center", va="bottom",
+                            fontsize=7)
+        s = pat["samples"]
+        ax_t.plot(s["t_over_T"], s["theta_r_deg"], color=f"C{i}", lw=1.6, label=f"({i + 1})")
+    ax_bar.set_xticks(x, [label for _, label, _ in quantities])
+    ax_bar.axhline(0, color="0.6", lw=0.8)
+    ax_bar.legend(frameon=False, fontsize=8, loc="upper left")
+    ax_t.set_xlabel("t / T")
+    ax_t.set_ylabel(r"$\theta_r$ (deg)")
+    ax_t.axhline(0, color="0.8", lw=0.8)
+    ax_t.legend(frameon=False, fontsize=8)
+    ax_t.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return _png(fig)

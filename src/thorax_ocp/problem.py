@@ -38,7 +38,8 @@ __all__ = [
     "ProblemSpec", "ModelSpec", "WingSpec", "EllipticChord", "TableChord", "InertiaSpec",
     "PterostigmaSpec", "FlapSpringSpec", "RotationSpringSpec", "AeroSpec", "ExcitationSpec",
     "SmoothingSpec", "DiscretizationSpec", "VerificationSpec", "OrbitStudy", "SweepStudy",
-    "KEY_PATHS", "FREQUENCY_KEY",
+    "CodesignStudy", "DesignVariableSpec", "OperatingPointSpec", "ObjectiveSpec", "RequirementsSpec",
+    "KEY_PATHS", "FREQUENCY_KEY", "DESIGN_BOUNDS", "ROTATIONAL_VARIABLES",
 ]
 
 # Strict finite scalars: a float field takes ints and floats, never bools, strings, inf or nan.
@@ -343,9 +344,120 @@ class SweepStudy(_Spec):
         return self
 
 
+#: co-design variables (paper symbols, file units) -> (default lower, default upper): eqs. (6)-(7) and positivity
+DESIGN_BOUNDS: dict[str, tuple[float, Optional[float]]] = {
+    "K_r1": (0.0, None), "K_r2": (0.0, None), "delta_Jy": (0.5, 2.0), "delta_Jyz": (0.5, 2.0),
+    "mu_r": (0.0, None), "K_f1": (0.0, None), "K_f2": (0.0, None),
+    "frequency_hz": (0.0, None), "pterostigma_mass": (0.0, None), "alpha_star_deg": (0.0, 90.0),
+    "amplitude_deg": (0.0, 90.0),
+}
+#: design variables that act only through the rotational dynamics (no effect in the decoupled model)
+ROTATIONAL_VARIABLES = ("K_r1", "K_r2", "delta_Jy", "delta_Jyz", "mu_r")
+DesignName = Literal["K_r1", "K_r2", "delta_Jy", "delta_Jyz", "mu_r", "K_f1", "K_f2",
+                     "frequency_hz", "pterostigma_mass", "alpha_star_deg", "amplitude_deg"]
+
+
+class DesignVariableSpec(_Spec):
+    """Bounds and starting value of one design variable (file units); omitted: the defaults."""
+
+    lower: Optional[Num] = Field(None, description="lower bound (default: eqs. 6-7, or 0)")
+    upper: Optional[Num] = Field(None, description="upper bound (default: eqs. 6-7, or none)")
+    initial: Optional[Num] = Field(None, description="starting value (default: the model's value)")
+
+
+class OperatingPointSpec(_Spec):
+    """One drive condition of a multi-point design; omitted keys keep the model's excitation."""
+
+    frequency_hz: Optional[Num] = Field(None, gt=0, description="drive frequency, Hz")
+    amplitude_deg: Optional[Num] = Field(None, gt=0, description="drive amplitude Theta_e, deg")
+    weight: Num = Field(1.0, gt=0, description="weight in the weighted objective")
+
+
+class ObjectiveSpec(_Spec):
+    """Objective per operating point, aggregated over the points."""
+
+    kind: Literal["eq5", "max_lift", "max_lift_to_drag", "min_power"] = Field("eq5", description=(
+        "eq5: w1 (L_ref/L)^2 + w2 (D/L)^2 (paper eq. 5); max_lift: -L/L_ref; max_lift_to_drag: -L/D; "
+        "min_power: mean aero power (W), with constraints.min_lift_gf"))
+    w1: NonNegNum = Field(1.0, description="weight of (L_ref/L)^2 (eq5)")
+    w2: NonNegNum = Field(1.0, description="weight of (D/L)^2 (eq5)")
+    L_ref_gf: Num = Field(1.0, gt=0, description="reference lift L_ref, gf (MODEL.md §7)")
+    aggregate: Literal["weighted", "worst"] = Field("weighted", description=(
+        "weighted mean over the operating points, or the worst point (epigraph)"))
+
+
+class RequirementsSpec(_Spec):
+    """Constraints every operating point must meet (omitted: none)."""
+
+    min_lift_gf: Optional[NonNegNum] = Field(None, description="mean lift >= this weight, gf")
+    max_aero_power_W: Optional[Num] = Field(None, gt=0, description=(
+        "mean aero power <= the actuator's power, W (the paper's motor: 1.5 W)"))
+    max_stroke_amplitude_deg: Optional[Num] = Field(None, gt=0, description="stroke amplitude Theta_f <= this, deg")
+    max_rotation_amplitude_deg: Optional[Num] = Field(None, gt=0, description="max |theta_r| <= this, deg")
+    stable: bool = Field(True, strict=True, description=(
+        "the optimum counts as a success only if it is stable and the attracting steady state"))
+
+
+class CodesignStudy(_Spec):
+    """Study `codesign`: design variables and periodic orbits in one NLP (eqs. 5-7).
+
+    Any subset of the design variables, with bounds; an objective; requirements;
+    one or several operating points (each its own periodic orbit in the NLP).
+    The result holds the optimum, its verification at every operating point and
+    the sensitivity of the optimal cost to every active bound and requirement; a
+    mechanism spec `<name>.spec.yaml` (a problem file) is written beside it.
+    """
+
+    kind: Literal["codesign"]
+    variables: dict[DesignName, DesignVariableSpec] = Field(description=(
+        "design variables: K_r1, K_r2, delta_Jy, delta_Jyz, mu_r, K_f1, K_f2, frequency_hz, "
+        "pterostigma_mass, alpha_star_deg, amplitude_deg; each {lower, upper, initial} (all optional)"))
+    objective: ObjectiveSpec = ObjectiveSpec()
+    constraints: RequirementsSpec = RequirementsSpec()
+    operating_points: list[OperatingPointSpec] = Field(default_factory=list, description=(
+        "drive conditions the one design must serve (default: the model's excitation)"))
+    starts: list[dict[DesignName, Num]] = Field(default_factory=list, description=(
+        "further starting designs (values of some variables); every start is solved and reported"))
+    max_passes: Int = Field(20, ge=1, description="trust-region passes (NLP solves on re-adapted meshes)")
+    max_iterations: Int = Field(150, ge=1, description="IPOPT iterations per pass")
+    patterns: bool = Field(False, strict=True, description=(
+        "also solve the paper's Fig. 8 patterns: K_r1 = K_r2 = 0 with the optimal and with the original inertias"))
+    samples: Int = Field(201, ge=11, description="time samples of each orbit written to the result")
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "CodesignStudy":
+        if not self.variables:
+            raise _problem(("variables",), {}, "at least one design variable")
+        for name, v in self.variables.items():
+            lo, hi = DESIGN_BOUNDS[name]
+            lower = lo if v.lower is None else v.lower
+            upper = hi if v.upper is None else v.upper
+            if upper is not None and lower > upper:
+                raise _problem(("variables", name, "upper"), upper, f"a value >= lower ({lower:g})")
+            if v.initial is not None and not (lower <= v.initial <= (math.inf if upper is None else upper)):
+                raise _problem(("variables", name, "initial"), v.initial,
+                               f"a value within the bounds [{lower:g}, {'inf' if upper is None else f'{upper:g}'}]")
+        if self.objective.kind == "min_power" and self.constraints.min_lift_gf is None:
+            raise _problem(("constraints", "min_lift_gf"), MISSING,
+                           "a required lift, gf (objective min_power minimises power for a required lift)")
+        for key, name in (("frequency_hz", "frequency_hz"), ("amplitude_deg", "amplitude_deg")):
+            for i, pt in enumerate(self.operating_points):
+                if getattr(pt, key) is not None and name in self.variables:
+                    raise _problem(("operating_points", i, key), getattr(pt, key),
+                                   f"no {key} here: {name} is a design variable")
+        for i, start in enumerate(self.starts):
+            for name in start:
+                if name not in self.variables:
+                    raise _problem(("starts", i, name), start[name], "a value of one of the design variables: "
+                                   + ", ".join(self.variables))
+        if self.patterns and not {"K_r1", "K_r2"} & set(self.variables):
+            raise _problem(("patterns",), True, "false, or design variables including K_r1 or K_r2")
+        return self
+
+
 # Studies form a union tagged by `kind` (missing kind = orbit); add members here.
-STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy}
-PLANNED_STUDY_KINDS = ("codesign",)
+STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy}
+PLANNED_STUDY_KINDS: tuple[str, ...] = ()
 
 
 def _study_tag(v: Any) -> Optional[str]:
@@ -372,6 +484,9 @@ class ProblemSpec(_Spec):
     discretization: DiscretizationSpec = DiscretizationSpec()
     verification: VerificationSpec = VerificationSpec()
     study: Study = OrbitStudy()
+    mechanism: Optional[dict[str, Any]] = Field(None, description=(
+        "informational: the builder's data of a tuned mechanism (written into <name>.spec.yaml by a "
+        "codesign study); not used by any study"))
 
     @field_validator("name")
     @classmethod
@@ -379,6 +494,22 @@ class ProblemSpec(_Spec):
         if not _NAME.fullmatch(v):
             raise ValueError("a file-safe name: letters, digits, _, - and . (not starting with . or -)")
         return v
+
+    @model_validator(mode="after")
+    def _codesign_fits_model(self) -> "ProblemSpec":
+        if self.study.kind != "codesign":
+            return self
+        for name in self.study.variables:
+            if self.model.type == "decoupled" and name in ROTATIONAL_VARIABLES:
+                raise _problem(("study", "variables", name), {}, "a variable of the decoupled model: K_f1, K_f2, "
+                               "frequency_hz, alpha_star_deg, amplitude_deg, pterostigma_mass "
+                               f"({name} acts on the wing rotation, which eq. 4 does not model)")
+            if name == "pterostigma_mass" and self.model.wing.pterostigma is None:
+                raise _problem(("model", "wing", "pterostigma"), None,
+                               "a pterostigma {mass, span_position, chord_position} (its mass is a design variable)")
+        if self.study.patterns and self.model.type != "full":
+            raise _problem(("study", "patterns"), True, "false (the Fig. 8 patterns need model type full)")
+        return self
 
     def to_dict(self) -> dict:
         """Plain dict (defaults filled in), ready to dump as YAML."""
@@ -431,6 +562,7 @@ def _walk(loc: tuple) -> tuple[list, Optional[type[BaseModel]], Any]:
 
 
 def _path(parts: list) -> str:
+    parts = [p for p in parts if p != "[key]"]      # pydantic's marker of a bad mapping key
     text = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in parts).lstrip(".")
     return text or "(top level)"
 
@@ -449,6 +581,8 @@ def _describe(field: Any) -> str:
     if field is WingSpec.model_fields["chord"]:
         return CHORD_EXPECTED
     ann = field.annotation
+    if get_origin(ann) is dict:
+        return f"a mapping of {field.description}"
     if (cls := _submodel(ann)) is not None:
         return f"a mapping with keys: {_keys(cls)}"
     if get_origin(ann) is Literal:

@@ -44,10 +44,11 @@ class NLPSolver:
     `square=True` marks a feasibility problem with as many equations as
     unknowns; its Newton step does not depend on the Lagrangian Hessian, so a
     limited-memory Hessian is used and no second derivatives are built.
+    `nlpsol_options` go to `casadi.nlpsol`, e.g. a structured `hess_lag`.
     """
 
     def __init__(self, x, p, g, f=None, *, square: bool = False, ipopt: dict | None = None,
-                 expand: bool = True, name: str = "nlp"):
+                 expand: bool = True, name: str = "nlp", nlpsol_options: dict | None = None):
         opts = dict(DEFAULT_IPOPT)
         if square:
             opts["hessian_approximation"] = "limited-memory"
@@ -55,7 +56,7 @@ class NLPSolver:
         nlp = {"x": x, "p": p, "g": g, "f": 0 if f is None else f}
         self._solver = ca.nlpsol(name, "ipopt", nlp,
                                  {"ipopt": opts, "print_time": False, "expand": expand,
-                                  "error_on_fail": False})
+                                  "error_on_fail": False, **(nlpsol_options or {})})
         self.nx, self.ng = x.numel(), g.numel()
 
     def solve(self, x0, p, lbg=0.0, ubg=0.0, lbx=-np.inf, ubx=np.inf,

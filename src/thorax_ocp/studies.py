@@ -1,7 +1,7 @@
 """Run the study of a problem and assemble its result document (FORMATS.md).
 
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`
-or `sweep`) and returns a `StudyOutcome`: the result document (plain data,
+`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
+`sweep` or `codesign`) and returns a `StudyOutcome`: the result document (plain data,
 ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
 """
 from __future__ import annotations
@@ -15,10 +15,12 @@ import casadi as ca
 import numpy as np
 
 from . import configure
+from .codesign import DESIGN_VARIABLES, CodesignResult, CodesignSolver
 from .continuation import ContinuationSettings
 from .metrics import GRAM_FORCE, result_metrics
+from .model import PARAM_LAYOUT
 from .orbit import OrbitResult, OrbitSolver, VerificationOptions
-from .problem import ProblemSpec
+from .problem import ProblemSpec, parse_problem
 from .sweep import SweepResult, SweepSolver
 
 RESULT_FORMAT = "thorax-ocp-result/1"
@@ -34,6 +36,8 @@ class StudyOutcome:
     orbit: OrbitResult | None = None
     plot_samples: dict = field(default_factory=dict, repr=False)   # dense samples for figures
     sweep: SweepResult | None = None
+    codesign: CodesignResult | None = None
+    spec_document: dict | None = None       # codesign: the tuned mechanism as a problem file
 
 
 def verification_options(spec: ProblemSpec) -> VerificationOptions:
@@ -95,6 +99,8 @@ def run_problem(spec: ProblemSpec, progress=None) -> StudyOutcome:
     `progress(phase, done, total)` is called as a sweep advances."""
     if spec.study.kind == "sweep":
         return run_sweep(spec, progress)
+    if spec.study.kind == "codesign":
+        return run_codesign(spec, progress)
     start = time.perf_counter()
     solver = build_solver(spec)
     result = solver.solve(configure.parameter_vector(spec))
@@ -179,3 +185,178 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
         "orbits": [orbit_entry(pt) for pt in result.points],
     }
     return StudyOutcome(result.success, document, result.start, sweep=result)
+
+
+# ---------------------------------------------------------------------------
+# Study codesign
+# ---------------------------------------------------------------------------
+#: the paper's Fig. 8 rotational patterns: name -> design overrides (None: the problem's own value)
+PATTERNS = {"optimal": {}, "no rotational stiffness": {"K_r1": 0.0, "K_r2": 0.0},
+            "no rotational stiffness, original inertias": {"K_r1": 0.0, "K_r2": 0.0, "delta_Jy": None,
+                                                           "delta_Jyz": None}}
+
+
+def codesign_solver(spec: ProblemSpec, custom=()) -> CodesignSolver:
+    st = spec.study
+    p = configure.parameter_vector(spec)
+    return CodesignSolver(configure.model_structure(spec), configure.mesh(spec),
+                          configure.design_variables(spec, p), configure.operating_points(spec),
+                          configure.objective(spec), configure.requirements(spec), list(custom),
+                          verification_options(spec), ipopt={"max_iter": st.max_iterations})
+
+
+def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
+    """Study `codesign` (module `codesign`): the optimum, its verification, sensitivities,
+    the Fig. 8 patterns if asked, and the mechanism spec (a problem file)."""
+    start = time.perf_counter()
+    st = spec.study
+    solver = codesign_solver(spec, custom)
+    p = configure.parameter_vector(spec)
+    result = solver.solve(p, starts=list(st.starts), max_passes=st.max_passes, progress=progress)
+    orbit_solver = solver.orbit_solver
+    points = []
+    for op, pt in zip(solver.points, result.points):
+        block = orbit_block(pt.orbit, orbit_solver.samples(pt.orbit, st.samples))
+        points.append({"label": op.label, "weight": op.weight, "cost": pt.cost, "attracting": pt.attracting,
+                       "march_distance": pt.march_distance, "march_cycles": pt.march_cycles, **block})
+    variables = {v.name: {"value": result.design[v.name], "initial": v.initial, "lower": v.lower,
+                          "upper": None if not np.isfinite(v.upper) else v.upper,
+                          "at_bound": _at_bound(result.design[v.name], v)} for v in solver.variables}
+    codesign = {
+        "objective": {"kind": st.objective.kind, "aggregate": st.objective.aggregate,
+                      "value": result.cost, "initial_value": result.initial_cost},
+        "variables": variables,
+        "operating_points": points,
+        "sensitivities": list(result.sensitivities),
+        "kkt": result.kkt,
+        "starts": list(result.starts),
+    }
+    outcome_samples = {}
+    patterns = []
+    if st.patterns and result.points:
+        patterns = solve_patterns(solver, result, p)
+        codesign["patterns"] = patterns
+    if result.points:
+        outcome_samples = orbit_solver.samples(result.points[0].orbit, PLOT_SAMPLES)
+    document = {
+        "format": RESULT_FORMAT,
+        "name": spec.name,
+        "status": {"success": result.success, "message": result.message, "code": result.status,
+                   "stable": all(pt.orbit.stable for pt in result.points) if result.points else False},
+        "problem": spec.to_dict(),
+        "provenance": {**_versions(),
+                       "mesh": {"intervals": solver.mesh.intervals, "degree": solver.mesh.degree,
+                                "scheme": solver.mesh.scheme, "widths": "adapted to each pass's orbit"},
+                       "solver": {"nlp": "ipopt (structured exact Hessian)", **result.kkt},
+                       "integrator": {"name": "cvodes", "tolerance": orbit_solver.verification.integrator_tolerance},
+                       "build_time_s": solver.build_time, "wall_time_s": time.perf_counter() - start,
+                       "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
+        "codesign": codesign,
+    }
+    if points:
+        document["orbit"] = {k: v for k, v in points[0].items()
+                             if k not in ("label", "weight", "cost", "attracting", "march_distance", "march_cycles")}
+    mechanism = mechanism_spec(spec, solver, result) if result.points else None
+    return StudyOutcome(result.success, document, result.points[0].orbit if result.points else None,
+                        outcome_samples, codesign=result, spec_document=mechanism)
+
+
+def _at_bound(value: float, v) -> str | None:
+    for side, bound in (("lower", v.lower), ("upper", v.upper)):
+        if np.isfinite(bound) and abs(value - bound) <= 1e-6 * max(abs(bound), abs(v.initial), 1e-12):
+            return side
+    return None
+
+
+def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray) -> list[dict]:
+    """The paper's Fig. 8 comparison at the first operating point: the optimum, then K_r1 = K_r2 = 0
+    with everything else optimal, then also the original inertias (delta_Jy = delta_Jyz of the problem)."""
+    optimum = result.points[0].orbit
+    optimal, original = PARAM_LAYOUT.unpack(optimum.orbit.p), PARAM_LAYOUT.unpack(p)
+    out = []
+    for name, overrides in PATTERNS.items():
+        q = dict(optimal)
+        for key, value in overrides.items():
+            param, factor = DESIGN_VARIABLES[key][:2]
+            q[param] = original[param] if value is None else factor * value
+        orbit = optimum if not overrides else solver.orbit_solver.solve(PARAM_LAYOUT.pack(q), warm=optimum.orbit)
+        design = {key: float(q[DESIGN_VARIABLES[key][0]]) for key in ("K_r1", "K_r2", "delta_Jy", "delta_Jyz")}
+        m = orbit.metrics
+        samples = solver.orbit_solver.samples(orbit, 201)
+        out.append({"pattern": name, "design": design,
+                    "success": orbit.success, "stable": orbit.stable,
+                    "lift_coefficient": m["lift_coefficient"], "lift_to_drag": m["lift_to_drag"],
+                    "flip_phase_deg": float(np.degrees(m["flip_phase"])),
+                    "mean_lift_gf": m["mean_lift"] / GRAM_FORCE, "stroke_amplitude_deg": float(np.degrees(
+                        m["stroke_amplitude"])),
+                    "samples": {"t_over_T": (samples["t"] / samples["t"][-1]).tolist(),
+                                "theta_r_deg": np.degrees(samples["theta_r"]).tolist()}})
+    return out
+
+
+def _tidy(x: float) -> float:
+    """A float free of unit-conversion round-off (12 significant digits)."""
+    return float(f"{float(x):.12g}")
+
+
+def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignResult) -> dict:
+    """The tuned mechanism as a problem file (study orbit at the first operating point) plus the
+    builder's data in `mechanism`: stiffness laws, deflection ranges, peak torques and energies."""
+    first = result.points[0].orbit
+    p = first.orbit.p
+    q = PARAM_LAYOUT.unpack(p)
+    data = spec.to_dict()
+    m = data["model"]
+    m["flap_spring"].update(K1=float(q["K_f1"]), K2=float(q["K_f2"]))
+    m["excitation"].update(frequency_hz=_tidy(q["omega_e"] / (2 * np.pi)), amplitude_deg=_tidy(np.degrees(q["Theta_e"])))
+    m["alpha_star_deg"] = _tidy(np.degrees(q["alpha_star"]))
+    if m["wing"].get("pterostigma"):
+        m["wing"]["pterostigma"]["mass"] = float(q["m_pt"])
+    mass, r, zeta = q["m_pt"], q["r_pt"], q["zeta_pt"]
+    # the scalings act on wing + pterostigma; the spec states the scaled wing inertias (delta = 1)
+    m["wing"]["inertia"]["Jy"] = float(q["delta_Jy"] * (q["Jy"] + mass * zeta ** 2) - mass * zeta ** 2)
+    m["wing"]["inertia"]["Jyz"] = float(q["delta_Jyz"] * (q["Jyz"] + mass * r * zeta) - mass * r * zeta)
+    if m.get("rotation_spring"):
+        m["rotation_spring"].update(K1=float(q["K_r1"]), K2=float(q["K_r2"]), damping=float(q["mu_r"]))
+    derived = solver.model.derived_values(p)
+    ranges = [solver.orbit_solver.samples(pt.orbit, PLOT_SAMPLES) for pt in result.points]
+    deflection = np.concatenate([s["theta_e"] - s["theta_f"] for s in ranges])
+    flap_torque = q["K_f1"] * deflection + q["K_f2"] * deflection ** 3
+    flap_energy = 0.5 * q["K_f1"] * deflection ** 2 + 0.25 * q["K_f2"] * deflection ** 4
+    mechanism = {
+        "source": {"study": "codesign", "problem": spec.name, "objective": spec.study.objective.kind,
+                   "cost": result.cost, "success": result.success,
+                   "operating_points": [op.label for op in solver.points]},
+        "drive": {"frequency_hz": _tidy(q["omega_e"] / (2 * np.pi)), "amplitude_deg": _tidy(np.degrees(q["Theta_e"]))},
+        "flap_spring": {"law": "tau = K1 d + K2 d^3, d = theta_e - theta_f (N m, rad)",
+                        "K1_N_m_per_rad": float(q["K_f1"]), "K2_N_m_per_rad3": float(q["K_f2"]),
+                        "deflection_range_deg": [float(np.degrees(deflection.min())), float(np.degrees(deflection.max()))],
+                        "peak_torque_N_m": float(np.max(np.abs(flap_torque))),
+                        "peak_energy_J": float(np.max(flap_energy)),
+                        "drive_frequency_hz": _tidy(q["omega_e"] / (2 * np.pi))},
+        "inertia": {"Jy_kg_m2": float(derived["Jy"]), "Jyz_kg_m2": float(derived["Jyz"]),
+                    "delta_Jy": float(q["delta_Jy"]), "delta_Jyz": float(q["delta_Jyz"]),
+                    "note": "J_y, J_yz of wing plus pterostigma after scaling (MODEL.md §7)"},
+    }
+    if solver.model.nx == 4:
+        theta_r = np.concatenate([s["theta_r"] for s in ranges])
+        theta_star = derived["theta_r_star"]
+        lock = np.maximum(np.abs(theta_r) - theta_star, 0)
+        spring_torque = q["K_r1"] * theta_r + q["K_r2"] * theta_r ** 3
+        energy = 0.5 * q["K_r1"] * theta_r ** 2 + 0.25 * q["K_r2"] * theta_r ** 4 + 0.5 * q["K_r3"] * lock ** 2
+        mechanism["rotation_spring"] = {
+            "law": "tau = K1 theta_r + K2 theta_r^3, plus the lock K3 (|theta_r| - theta_r*) beyond theta_r*",
+            "K1_N_m_per_rad": float(q["K_r1"]), "K2_N_m_per_rad3": float(q["K_r2"]),
+            "K3_N_m_per_rad": float(q["K_r3"]), "lock_angle_deg": float(np.degrees(theta_star)),
+            "damping_N_m_s_per_rad": float(q["mu_r"]),
+            "deflection_range_deg": [float(np.degrees(theta_r.min())), float(np.degrees(theta_r.max()))],
+            "peak_spring_torque_N_m": float(np.max(np.abs(spring_torque))),
+            "peak_lock_torque_N_m": float(q["K_r3"] * lock.max()),
+            "peak_energy_J": float(np.max(energy)),
+            "drive_frequency_hz": _tidy(q["omega_e"] / (2 * np.pi))}
+    tuned = {"format": data["format"], "name": f"{spec.name}_tuned",
+             "description": f"Mechanism tuned by the codesign study {spec.name}: its optimum, as an orbit problem.",
+             "model": m, "discretization": data["discretization"], "verification": data["verification"],
+             "study": {"kind": "orbit", "samples": spec.study.samples}, "mechanism": mechanism}
+    parse_problem(tuned)          # the spec must load back as a problem file
+    return tuned

@@ -1,0 +1,107 @@
+"""Python API: load a problem file, add custom constraints and objective terms, solve, write.
+
+    from thorax_ocp.api import Problem
+    problem = Problem.from_yaml("problems/codesign_case_a.yaml")
+    problem.add_constraint(lambda orbit: orbit.outputs["flap_torque"], lower=-0.02, upper=0.02,
+                           name="peak flap torque")
+    outcome = problem.solve()
+    problem.write(outcome, "results")
+
+A constraint or objective term is a function of the symbolic orbit of one
+operating point (`codesign.OrbitSymbols`: node states, outputs at the
+collocation points, cycle means, design values, all CasADi SX expressions).
+Constraints and terms apply to the co-design NLP (study kind `codesign`);
+`write` writes the same files as `thorax-ocp solve`.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from .codesign import CustomTerm, OrbitSymbols
+from .io import atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file
+from .problem import ProblemError, ProblemSpec
+from .studies import StudyOutcome, run_codesign, run_problem
+
+SPEC_HEADER = ("# Mechanism spec written by thorax-ocp (study codesign): a problem file with the tuned\n"
+               "# parameters; `mechanism` holds what a builder needs (stiffness laws, deflection ranges,\n"
+               "# peak torques and energies, inertia targets). Solve it: thorax-ocp solve <this file>\n")
+
+
+@dataclass
+class Problem:
+    """A validated problem plus the custom terms added from Python."""
+
+    spec: ProblemSpec
+    custom: list[CustomTerm] = field(default_factory=list)
+
+    @classmethod
+    def from_yaml(cls, path: str | os.PathLike) -> "Problem":
+        """Read and validate a problem file (raises `ProblemError` naming the key path)."""
+        return cls(load_problem_file(path))
+
+    def with_updates(self, path: str, value: object) -> "Problem":
+        """A copy with one key path set, e.g. `("model.excitation.frequency_hz", 9.0)`."""
+        return Problem(self.spec.with_updates(path, value), list(self.custom))
+
+    def add_constraint(self, function: Callable[[OrbitSymbols], object], lower: float = -np.inf,
+                       upper: float = np.inf, name: str = "custom constraint",
+                       points: tuple[int, ...] | None = None) -> "Problem":
+        """Require lower <= function(orbit) <= upper (elementwise) at every operating point
+        (or at `points`, indices into the study's operating points)."""
+        if not (np.isfinite(lower) or np.isfinite(upper)):
+            raise ProblemError([(f"add_constraint({name})", (lower, upper), "a finite lower or upper bound")])
+        self._require_codesign("add_constraint")
+        self.custom.append(CustomTerm(function, float(lower), float(upper), 1.0, name,
+                                      None if points is None else tuple(points)))
+        return self
+
+    def add_objective_term(self, function: Callable[[OrbitSymbols], object], weight: float = 1.0,
+                           name: str = "custom objective term",
+                           points: tuple[int, ...] | None = None) -> "Problem":
+        """Add weight * sum(function(orbit)) to the objective of every operating point (or `points`)."""
+        self._require_codesign("add_objective_term")
+        self.custom.append(CustomTerm(function, -np.inf, np.inf, float(weight), name,
+                                      None if points is None else tuple(points)))
+        return self
+
+    def _require_codesign(self, what: str) -> None:
+        if self.spec.study.kind != "codesign":
+            raise ProblemError([("study.kind", self.spec.study.kind,
+                                 f"codesign ({what} acts on the co-design NLP)")])
+
+    def solve(self, progress=None) -> StudyOutcome:
+        """Run the study; a solver failure is an outcome with success False, not an exception."""
+        if self.spec.study.kind == "codesign":
+            return run_codesign(self.spec, progress, self.custom)
+        return run_problem(self.spec, progress)
+
+    def write(self, outcome: StudyOutcome, out_dir: str | os.PathLike = "results", plot: bool = True) -> list[Path]:
+        """Write `<name>.yaml` (and `<name>.spec.yaml`, figures) as `thorax-ocp solve` does."""
+        out = Path(out_dir)
+        name = self.spec.name
+        written = [out / f"{name}.yaml"]
+        atomic_write_text(written[0], dump_yaml(outcome.document))
+        if outcome.spec_document is not None:
+            written.append(out / f"{name}.spec.yaml")
+            atomic_write_text(written[-1], SPEC_HEADER + dump_yaml(outcome.spec_document))
+        if plot:
+            from .plots import frequency_response, rotation_patterns, time_history
+            if outcome.sweep is not None and outcome.sweep.points:
+                written.append(out / f"{name}.png")
+                atomic_write_bytes(written[-1], frequency_response([outcome.document], name))
+            elif outcome.plot_samples:
+                written.append(out / f"{name}.png")
+                atomic_write_bytes(written[-1], time_history(outcome.plot_samples, name))
+            patterns = outcome.document.get("codesign", {}).get("patterns")
+            if patterns:
+                written.append(out / f"{name}_patterns.png")
+                atomic_write_bytes(written[-1], rotation_patterns(patterns, f"{name}: rotational patterns (Fig. 8)"))
+        return written
+
+
+__all__ = ["Problem", "OrbitSymbols"]

@@ -1,0 +1,680 @@
+"""Study `codesign`: design variables and periodic orbits solved together in one NLP.
+
+The paper (eqs. 5-7, MODEL.md §7) wraps time-marched simulations in an
+optimiser. Here the design vector and the collocated periodic orbit of every
+operating point are the unknowns of one NLP:
+
+    min  aggregate_j f_j(M_j)        f_j: eq. (5) w1 (L_ref/L̄)² + w2 (D̄/L̄)², or max L̄,
+                                          max L̄/D̄, min P̄_a (see OBJECTIVES)
+    s.t. collocation and periodicity of orbit j (module `collocation`), j = 1..n_points
+         M_j = cycle means of orbit j (lifted: L̄, D̄ = mean |D|, P̄_a, P̄_in, P̄_damp)
+         L̄_j >= weight, P̄_a,j <= actuator power, Θ_f,j <= limit, max|θ_r| <= limit,
+         user constraints g(orbit) (`add_constraint`),
+         bounds of the design variables (defaults: eqs. 6-7 and positivity).
+
+Design variables are scaled internally, x_i = scale_i s_i (scale = initial value,
+or a typical value when that is zero), so IPOPT sees O(1) unknowns where the
+raw values span 1e-7 (mu_r) to 1e-2 (K_f1).
+
+Structure matters for speed. The node outputs (lift, drag, powers, ...) and the
+cycle means are lifted into unknowns, so the objective and user constraints
+act on few variables and the Lagrangian Hessian stays sparse. The Hessian is
+assembled from one SX Hessian per collocation interval (mapped over the mesh)
+plus the SX Hessian of the cheap remainder (objective, means, user terms),
+handed to IPOPT as `hess_lag`; CasADi's own MX Hessian of the mapped graph is
+orders of magnitude slower. Interval widths and the fixed model parameters are
+NLP parameters: one build serves every start, mesh pass and pattern.
+
+The optimum is verified per operating point like every orbit (CVODES residual,
+Floquet multipliers, energy balance), CVODES time-marching from rest checks
+that it is the attracting steady state, and the multipliers give the
+sensitivity of the optimal cost to every active bound and constraint.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+from typing import Callable, Literal
+
+import casadi as ca
+import numpy as np
+
+from .collocation import TWO_PI, Mesh, interval_symbols
+from .layout import Layout
+from .metrics import GRAM_FORCE
+from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
+from .orbit import (SHAPE_SAMPLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions, adapted_widths,
+                    reference_steady_state)
+from .solver import NLPSolver, SolveStats
+
+DEG = np.pi / 180
+#: design variables: name -> (model parameter, factor file units -> SI/rad, default lower, default upper,
+#: typical scale used when the initial value is zero)
+DESIGN_VARIABLES: dict[str, tuple[str, float, float, float, float]] = {
+    "K_r1": ("K_r1", 1.0, 0.0, np.inf, 1e-4),
+    "K_r2": ("K_r2", 1.0, 0.0, np.inf, 5e-5),
+    "delta_Jy": ("delta_Jy", 1.0, 0.5, 2.0, 1.0),
+    "delta_Jyz": ("delta_Jyz", 1.0, 0.5, 2.0, 1.0),
+    "mu_r": ("mu_r", 1.0, 0.0, np.inf, 2e-7),
+    "K_f1": ("K_f1", 1.0, 0.0, np.inf, 8e-3),
+    "K_f2": ("K_f2", 1.0, 0.0, np.inf, 1e-3),
+    "frequency_hz": ("omega_e", TWO_PI, 0.0, np.inf, 10.0),
+    "pterostigma_mass": ("m_pt", 1.0, 0.0, np.inf, 5e-5),
+    "alpha_star_deg": ("alpha_star", DEG, 0.0, 90.0, 25.0),
+    "amplitude_deg": ("Theta_e", DEG, 0.0, 90.0, 30.0),
+}
+OBJECTIVES = ("eq5", "max_lift", "max_lift_to_drag", "min_power")
+#: lifted cycle means of every operating point
+MEANS = ("mean_lift", "mean_drag", "aero_power", "input_power", "damping_power")
+DRAG_SMOOTHING = 1e-7       # N: |D| ~ sqrt(D² + eps²) in the mean drag (eq. 3)
+ACTIVE_TOLERANCE = 1e-6     # relative distance to a bound counted as active
+TRUST_RADIUS = 1.0          # first trust region: each scaled design variable within s ± radius max(|s|, 1)
+MIN_TRUST_RADIUS = 1e-3
+MAX_TRUST_RADIUS = 8.0
+MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re-adapted to the last orbit)
+DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it
+
+
+@dataclass(frozen=True)
+class DesignVariable:
+    name: str                   # a key of DESIGN_VARIABLES
+    lower: float
+    upper: float
+    initial: float              # file units
+
+
+@dataclass(frozen=True)
+class OperatingPoint:
+    """One drive condition of a multi-point design: model-parameter overrides (SI) and a weight."""
+
+    overrides: dict
+    weight: float = 1.0
+    label: str = ""
+
+
+@dataclass(frozen=True)
+class Requirements:
+    min_lift_N: float | None = None
+    max_aero_power_W: float | None = None
+    max_stroke_amplitude: float | None = None     # rad
+    max_rotation_amplitude: float | None = None   # rad (full model)
+    require_stable: bool = True
+
+
+@dataclass(frozen=True)
+class Objective:
+    kind: Literal["eq5", "max_lift", "max_lift_to_drag", "min_power"] = "eq5"
+    w1: float = 1.0
+    w2: float = 1.0
+    L_ref: float = GRAM_FORCE                     # N
+    aggregate: Literal["weighted", "worst"] = "weighted"
+
+    def value(self, m: dict):
+        """The per-point objective from the cycle means (SX or float)."""
+        L, D, P = m["mean_lift"], m["mean_drag"], m["aero_power"]
+        if self.kind == "eq5":
+            return self.w1 * (self.L_ref / L) ** 2 + self.w2 * (D / L) ** 2
+        if self.kind == "max_lift":
+            return -L / self.L_ref
+        if self.kind == "max_lift_to_drag":
+            return -L / D
+        return P                                  # min_power (W), with a lift requirement
+
+
+@dataclass(frozen=True)
+class OrbitSymbols:
+    """The symbolic orbit of one operating point, for custom constraints and objective terms.
+
+    All entries are CasADi SX expressions of the NLP unknowns:
+    `Z` node states (scaled, nx x nodes: interval start then its collocation points);
+    `states` unscaled (theta_f, theta_r, dtheta_f, dtheta_r) at the collocation points;
+    `outputs` name -> 1 x (intervals*degree) at the collocation points (model.OUTPUT_NAMES:
+    lift, drag, powers, theta_e, flap_torque, ...); `metrics` the cycle means (MEANS) and
+    `stroke_amplitude` if a stroke limit is set; `design` physical design values (file units);
+    `phase` the phase omega_e t of every collocation point; `weights` its quadrature weight (sum 1).
+    """
+
+    point: int
+    Z: object
+    states: object
+    outputs: dict
+    metrics: dict
+    design: dict
+    phase: object
+    weights: object
+
+
+@dataclass(frozen=True)
+class CustomTerm:
+    function: Callable[[OrbitSymbols], object]
+    lower: float = -np.inf
+    upper: float = np.inf
+    weight: float = 1.0
+    name: str = "custom"
+    points: tuple[int, ...] | None = None          # None: every operating point
+
+
+@dataclass(frozen=True)
+class PointResult:
+    """The verified optimum orbit at one operating point."""
+
+    orbit: OrbitResult
+    cost: float
+    attracting: bool              # CVODES from rest reaches this orbit
+    march_distance: float         # scaled-state distance of the marched steady state from x(0)
+    march_cycles: int
+
+
+@dataclass(frozen=True)
+class CodesignResult:
+    success: bool
+    status: str                   # optimal | not_converged | not_verified | unstable
+    message: str
+    design: dict                  # name -> value (file units)
+    initial_design: dict
+    cost: float
+    initial_cost: float
+    points: tuple[PointResult, ...]
+    sensitivities: tuple[dict, ...]
+    kkt: dict
+    starts: tuple[dict, ...] = ()
+    parameters: tuple[np.ndarray, ...] = field(default=(), repr=False)   # model parameters per point
+
+
+class CodesignSolver:
+    """The co-design NLP of one model structure, mesh and design space (build once, solve many)."""
+
+    def __init__(self, structure: ModelStructure, mesh: Mesh, variables: list[DesignVariable],
+                 points: list[OperatingPoint], objective: Objective = Objective(),
+                 requirements: Requirements = Requirements(), custom: list[CustomTerm] = (),
+                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None):
+        build_start = time.perf_counter()
+        self.structure, self.mesh = structure, mesh
+        self.variables, self.points = list(variables), list(points)
+        self.objective, self.requirements, self.custom = objective, requirements, list(custom)
+        self.model = ThoraxModel(structure)
+        self.trust_radius = TRUST_RADIUS
+        self.orbit_solver = OrbitSolver(structure, mesh, verification)
+        self.scale = np.array([v.initial if v.initial != 0 else DESIGN_VARIABLES[v.name][4]
+                               for v in self.variables], dtype=float)
+        self._build(ipopt or {})
+        self.build_time = time.perf_counter() - build_start
+
+    # ------------------------------------------------------------------
+    def design_parameters(self, base: np.ndarray, values) -> np.ndarray:
+        """The model parameter vector of a design (file units) at one operating point's base."""
+        p = np.array(base, dtype=float)
+        for v, x in zip(self.variables, values):
+            name, factor = DESIGN_VARIABLES[v.name][:2]
+            p[PARAM_LAYOUT.index(name)] = factor * x
+        return p
+
+    def _p_expression(self, base, s):
+        """Model parameters as an expression of the scaled design s and the base vector."""
+        p = [base[i] for i in range(PARAM_LAYOUT.size)]
+        for i, v in enumerate(self.variables):
+            name, factor = DESIGN_VARIABLES[v.name][:2]
+            p[PARAM_LAYOUT.index(name)] = factor * self.scale[i] * s[i]
+        return ca.vertcat(*p)
+
+    def _build(self, ipopt: dict) -> None:
+        model, mesh, req = self.model, self.mesh, self.requirements
+        nx, ny, N, d, nd = model.nx, len(OUTPUT_NAMES), mesh.intervals, mesh.degree, len(self.variables)
+        n_pts = len(self.points)
+        stroke = req.max_stroke_amplitude is not None
+        blocks = {}
+        for j in range(n_pts):
+            blocks[f"Z{j}"] = (nx, mesh.nodes)
+            blocks[f"Y{j}"] = (ny, N * d)
+            blocks[f"M{j}"] = len(MEANS)
+            if stroke:
+                blocks[f"theta_f_range{j}"] = 2          # (max, min) of theta_f over the nodes
+        blocks["s"] = nd
+        if self.objective.aggregate == "worst":
+            blocks["t"] = 1
+        self.layout = Layout.of(**blocks)
+        self.parameter_layout = Layout.of(**{f"P{j}": PARAM_LAYOUT.size for j in range(n_pts)},
+                                          **{f"h{j}": N for j in range(n_pts)})
+        self.interval_constraints = Layout.of(**{f"{kind}{j}": shape for j in range(n_pts) for kind, shape in
+                                                 (("collocation", (nx, N * d)), ("continuity", (nx, N)),
+                                                  ("outputs", (ny, N * d)))})
+
+        # -- one interval in SX: residuals and the Hessian of its Lagrangian terms ---------------
+        Zk, hk, tk, pk, tau_k, coll = interval_symbols(model, mesh)
+        _, D, _ = mesh.coefficients
+        z_next = ca.SX.sym("z_next", nx)
+        Yk = ca.SX.sym("Yk", ny, d)
+        sk, Pk = ca.SX.sym("s", nd), ca.SX.sym("P", PARAM_LAYOUT.size)
+        p_of_s = self._p_expression(Pk, sk)
+        y_model = model.outputs.map(d)(Zk[:, 1:], tau_k, ca.repmat(pk, 1, d))
+        residuals = [ca.substitute(e, pk, p_of_s) for e in (coll, Yk - y_model)]
+        cont = z_next - ca.mtimes(Zk, ca.DM(D))
+        interval = ca.Function("codesign_interval", [Zk, z_next, Yk, hk, tk, sk, Pk],
+                               [residuals[0], cont, residuals[1]], {"cse": True})
+        lam_coll, lam_y = ca.SX.sym("lam_coll", nx, d), ca.SX.sym("lam_y", ny, d)
+        # Jacobian of the interval residuals in its local unknowns (Zk, z_next, Yk, s)
+        local = ca.vertcat(ca.vec(Zk), z_next, ca.vec(Yk), sk)
+        J = ca.jacobian(ca.vertcat(ca.vec(residuals[0]), cont, ca.vec(residuals[1])), local)
+        jac_rows, jac_cols = (np.array(a, dtype=int) for a in J.sparsity().get_triplet())
+        interval_jacobian = ca.Function("codesign_interval_jacobian", [Zk, z_next, Yk, hk, tk, sk, Pk],
+                                        [ca.vertcat(*J.nonzeros())], {"cse": True})
+        # Hessian of its Lagrangian terms: nonlinear only in the collocation states and s
+        nonlinear = ca.vertcat(ca.vec(Zk[:, 1:]), sk)
+        lagrangian = ca.dot(lam_coll, residuals[0]) + ca.dot(lam_y, residuals[1])
+        H = ca.triu(ca.hessian(lagrangian, nonlinear)[0])
+        hess_rows, hess_cols = (np.array(a, dtype=int) for a in H.sparsity().get_triplet())
+        interval_hessian = ca.Function("codesign_interval_hessian", [Zk, hk, tk, sk, Pk, lam_coll, lam_y],
+                                       [ca.vertcat(*H.nonzeros())], {"cse": True})
+
+        # -- the NLP in MX ---------------------------------------------------------------------
+        w = ca.MX.sym("w", self.layout.size)
+        P = ca.MX.sym("P", self.parameter_layout.size)
+        V, Q = self.layout.unpack(w), self.parameter_layout.unpack(P)
+        lam_f = ca.MX.sym("lam_f")
+        next_cols = [((k + 1) % N) * (d + 1) for k in range(N)]
+        g_interval, jac_nz, jac_index = {}, [], []
+        for j in range(n_pts):
+            Z, Y, h = V[f"Z{j}"], V[f"Y{j}"], Q[f"h{j}"]
+            args = (Z, Z[:, next_cols], Y, h.T, _starts(h).T, ca.repmat(V["s"], 1, N), ca.repmat(Q[f"P{j}"], 1, N))
+            g_interval[f"collocation{j}"], g_interval[f"continuity{j}"], g_interval[f"outputs{j}"] = \
+                interval.map(N)(*args)
+            jac_nz.append(ca.vec(interval_jacobian.map(N)(*args)))
+            jac_index += [(self._interval_rows(j, k), self._interval_unknowns(j, k)) for k in range(N)]
+        g1 = self.interval_constraints.concat(g_interval)
+        n_interval = self.interval_constraints.size
+
+        # -- remainder (cheap, SX): means, requirements, custom terms, objective ----------------
+        ws, Ps = ca.SX.sym("w", self.layout.size), ca.SX.sym("P", self.parameter_layout.size)
+        Vs, Qs = self.layout.unpack(ws), self.parameter_layout.unpack(Ps)
+        design = {v.name: self.scale[i] * Vs["s"][i] for i, v in enumerate(self.variables)}
+        rem, self.remainder_names = [], []       # (expression, lower, upper, name, point)
+        costs = []
+        self.symbols = []
+        for j in range(n_pts):
+            h = Qs[f"h{j}"]
+            quad = ca.vec(ca.mtimes(ca.DM(mesh.weights), h.T)) / TWO_PI
+            Y = Vs[f"Y{j}"]
+            out = {name: Y[i, :] for i, name in enumerate(OUTPUT_NAMES)}
+            means_def = {"mean_lift": ca.mtimes(out["lift"], quad),
+                         "mean_drag": ca.mtimes(ca.sqrt(out["drag"] ** 2 + DRAG_SMOOTHING ** 2), quad),
+                         "aero_power": ca.mtimes(out["aero_power"], quad),
+                         "input_power": ca.mtimes(out["input_power"], quad),
+                         "damping_power": ca.mtimes(out["damping_power"], quad)}
+            M = {name: Vs[f"M{j}"][i] for i, name in enumerate(MEANS)}
+            for name in MEANS:
+                rem.append((M[name] - means_def[name], 0.0, 0.0, f"definition of {name}", j))
+            if req.min_lift_N is not None:
+                rem.append((M["mean_lift"], req.min_lift_N, np.inf, "min_lift", j))
+            if req.max_aero_power_W is not None:
+                rem.append((M["aero_power"], -np.inf, req.max_aero_power_W, "max_aero_power", j))
+            Z = Vs[f"Z{j}"]
+            metrics = dict(M)
+            if stroke:
+                hi, lo = Vs[f"theta_f_range{j}"][0], Vs[f"theta_f_range{j}"][1]
+                rem.append((Z[0, :].T - hi, -np.inf, 0.0, "theta_f range (upper)", j))
+                rem.append((Z[0, :].T - lo, 0.0, np.inf, "theta_f range (lower)", j))
+                metrics["stroke_amplitude"] = (hi - lo) / 2
+                rem.append(((hi - lo) / 2, -np.inf, req.max_stroke_amplitude, "max_stroke_amplitude", j))
+            p_j = self._p_expression(Qs[f"P{j}"], Vs["s"])
+            omega = p_j[PARAM_LAYOUT.index("omega_e")]
+            coll_cols = [k * (d + 1) + c for k in range(N) for c in range(1, d + 1)]
+            Zc = Z[:, coll_cols]
+            states = (ca.vertcat(Zc[0, :], Zc[1, :], omega * Zc[2, :], omega * Zc[3, :])
+                      if nx == 4 else ca.vertcat(Zc[0, :], out["theta_r"], omega * Zc[1, :], out["dtheta_r"]))
+            starts = ca.vertcat(0, ca.cumsum(h)[:-1])
+            phase = ca.vec(ca.repmat(starts.T, d, 1) + ca.mtimes(ca.DM(mesh.roots[1:]), h.T)).T
+            sym = OrbitSymbols(j, Z, states, out, metrics, design, phase, quad.T)
+            self.symbols.append(sym)
+            cost_j = self.objective.value(M)
+            for term in self.custom:
+                if term.points is not None and j not in term.points:
+                    continue
+                value = ca.vec(ca.SX(term.function(sym)))
+                if np.isfinite(term.lower) or np.isfinite(term.upper):
+                    rem.append((value, term.lower, term.upper, term.name, j))
+                else:
+                    cost_j = cost_j + term.weight * ca.sum1(value)
+            costs.append(cost_j)
+        weights = np.array([pt.weight for pt in self.points], dtype=float)
+        if self.objective.aggregate == "worst":
+            f = Vs["t"]
+            for j, c in enumerate(costs):
+                rem.append((Vs["t"] - c, 0.0, np.inf, "worst-case epigraph", j))
+        else:
+            f = sum(float(wt) * c for wt, c in zip(weights / weights.sum(), costs))
+        g_rem = ca.vertcat(*[e for e, *_ in rem])
+        self.remainder_rows = []
+        for e, lo, hi, name, j in rem:
+            self.remainder_rows += [(name, j)] * int(e.numel())
+        self.lbg = np.concatenate([np.zeros(self.interval_constraints.size)] +
+                                  [np.full(int(e.numel()), lo) for e, lo, _, _, _ in rem])
+        self.ubg = np.concatenate([np.zeros(self.interval_constraints.size)] +
+                                  [np.full(int(e.numel()), hi) for e, _, hi, _, _ in rem])
+        lam_rem = ca.SX.sym("lam_rem", g_rem.numel())
+        sigma = ca.SX.sym("sigma")
+        rem_hessian = ca.triu(ca.hessian(sigma * f + ca.dot(lam_rem, g_rem), ws)[0])
+        remainder = ca.Function("codesign_remainder", [ws, Ps], [f, g_rem])
+        remainder_hessian = ca.Function("codesign_remainder_hessian", [ws, Ps, sigma, lam_rem], [rem_hessian])
+        self._costs = ca.Function("codesign_costs", [ws, Ps], [ca.vertcat(*costs)])
+
+        f_mx, g2 = remainder(w, P)
+        g = ca.vertcat(g1, g2)
+        self._f_g = ca.Function("codesign_fg", [w, P], [f_mx, g])
+        lam_g = ca.MX.sym("lam_g", g.numel())
+        lam_interval = self.interval_constraints.unpack(lam_g[:n_interval])
+        hess_nz, hess_index = [], []
+        s_index = np.arange(nd) + self.layout.slice("s").start
+        for j in range(n_pts):
+            h = Q[f"h{j}"]
+            hess_nz.append(ca.vec(interval_hessian.map(N)(
+                V[f"Z{j}"], h.T, _starts(h).T, ca.repmat(V["s"], 1, N), ca.repmat(Q[f"P{j}"], 1, N),
+                lam_interval[f"collocation{j}"], lam_interval[f"outputs{j}"])))
+            for k in range(N):
+                unknowns = self._interval_unknowns(j, k)[:nx * (d + 1)].reshape((nx, d + 1), order="F")
+                nonlinear_index = np.concatenate([unknowns[:, 1:].ravel(order="F"), s_index])
+                hess_index.append((nonlinear_index, nonlinear_index))
+        size = self.layout.size
+        J_interval = _scatter((n_interval, size), jac_rows, jac_cols, jac_index, ca.vertcat(*jac_nz))
+        rem_jacobian = ca.Function("codesign_remainder_jacobian", [ws, Ps], [ca.jacobian(g_rem, ws)])
+        jac_g = ca.Function("nlp_jac_g", [w, P], [g, ca.vertcat(J_interval, rem_jacobian(w, P))],
+                            ["x", "p"], ["g", "jac_g_x"])
+        H_interval = _scatter((size, size), hess_rows, hess_cols, hess_index, ca.vertcat(*hess_nz), upper=True)
+        H_total = H_interval + remainder_hessian(w, P, lam_f, lam_g[n_interval:])
+        hess_lag = ca.Function("nlp_hess_l", [w, P, lam_f, lam_g], [ca.triu(H_total)],
+                               ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])
+        # bound_relax_factor 0: the design bounds hold exactly, not to IPOPT's 1e-8 relaxation
+        opts = {"tol": 1e-8, "acceptable_tol": 1e-6, "max_iter": 500, "mu_strategy": "adaptive",
+                "bound_relax_factor": 0.0, **ipopt}
+        self.nlp = NLPSolver(w, P, g, f_mx, ipopt=opts, expand=False, name="codesign",
+                             nlpsol_options={"hess_lag": hess_lag, "jac_g": jac_g})
+        self.ng = g.numel()
+
+    def _interval_rows(self, j: int, k: int) -> np.ndarray:
+        """Constraint rows of interval k of point j, in the order of the interval's residuals."""
+        nx, ny, d = self.model.nx, len(OUTPUT_NAMES), self.mesh.degree
+        lay = self.interval_constraints
+        return np.concatenate([lay.slice(f"collocation{j}").start + k * nx * d + np.arange(nx * d),
+                               lay.slice(f"continuity{j}").start + k * nx + np.arange(nx),
+                               lay.slice(f"outputs{j}").start + k * ny * d + np.arange(ny * d)])
+
+    def _interval_unknowns(self, j: int, k: int) -> np.ndarray:
+        """Unknowns of interval k of point j: vec(Zk), z_next, vec(Yk), s."""
+        nx, ny, d, N = self.model.nx, len(OUTPUT_NAMES), self.mesh.degree, self.mesh.intervals
+        lay = self.layout
+        z0 = lay.slice(f"Z{j}").start
+        return np.concatenate([z0 + k * (d + 1) * nx + np.arange(nx * (d + 1)),
+                               z0 + ((k + 1) % N) * (d + 1) * nx + np.arange(nx),
+                               lay.slice(f"Y{j}").start + k * ny * d + np.arange(ny * d),
+                               lay.slice("s").start + np.arange(len(self.variables))])
+
+    # ------------------------------------------------------------------
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        lo = {name: -np.inf for name in self.layout.names}
+        hi = {name: np.inf for name in self.layout.names}
+        lo["s"] = np.array([v.lower for v in self.variables]) / self.scale
+        hi["s"] = np.array([v.upper for v in self.variables]) / self.scale
+        lbx, ubx = self.layout.pack(lo), self.layout.pack(hi)
+        theta_max = self.requirements.max_rotation_amplitude
+        if theta_max is not None and self.model.nx == 4:
+            for j in range(len(self.points)):
+                sl = self.layout.slice(f"Z{j}")
+                idx = np.arange(sl.start, sl.stop)[1::4]          # row theta_r of Z (column-major)
+                lbx[idx], ubx[idx] = -theta_max, theta_max
+        return lbx, ubx
+
+    def base_parameters(self, p: np.ndarray) -> list[np.ndarray]:
+        """Base parameter vector of every operating point (the problem's, with its overrides)."""
+        out = []
+        for pt in self.points:
+            q = PARAM_LAYOUT.unpack(p)
+            q.update(pt.overrides)
+            out.append(PARAM_LAYOUT.pack(q))
+        return out
+
+    def _guess(self, orbits: list[Orbit], values, metrics_list) -> np.ndarray:
+        x = {"s": np.asarray(values, dtype=float) / self.scale}
+        for j, orb in enumerate(orbits):
+            x[f"Z{j}"] = orb.Z
+            x[f"Y{j}"] = self.model.along("outputs", *self._collocation_nodes(orb), orb.p)
+            x[f"M{j}"] = [metrics_list[j][name] for name in MEANS]
+            if f"theta_f_range{j}" in self.layout.names:
+                x[f"theta_f_range{j}"] = [orb.Z[0].max(), orb.Z[0].min()]
+        if "t" in self.layout.names:
+            x["t"] = 0.0
+        w = self.layout.pack(x)
+        if "t" in self.layout.names:
+            w[self.layout.slice("t")] = float(np.max(np.asarray(self._costs(w, self._parameters(orbits)))))
+        return w
+
+    def _collocation_nodes(self, orb: Orbit):
+        d = self.mesh.degree
+        cols = [k * (d + 1) + c for k in range(self.mesh.intervals) for c in range(1, d + 1)]
+        return orb.Z[:, cols], self.mesh.node_phases(orb.widths)[cols]
+
+    def _parameters(self, orbits: list[Orbit]) -> np.ndarray:
+        return self.parameter_layout.pack({**{f"P{j}": o.p for j, o in enumerate(orbits)},
+                                           **{f"h{j}": o.widths for j, o in enumerate(orbits)}})
+
+    # ------------------------------------------------------------------
+    def solve(self, p: np.ndarray, starts: list[dict] | None = None, max_passes: int = MAX_PASSES,
+              verify: bool = True, progress=None) -> CodesignResult:
+        """Optimise the design from the problem's parameters p (and further starting designs).
+
+        Each start solves the orbits at its design (robust start of `OrbitSolver`), then the
+        NLP; after each NLP the mesh is re-adapted to the optimum orbits and the NLP re-solved
+        warm (`mesh_passes` in all). The best converged start is verified and reported.
+        """
+        t0 = time.perf_counter()
+        initial = [v.initial for v in self.variables]
+        designs = [initial] + [[start.get(v.name, v.initial) for v in self.variables] for start in (starts or [])]
+        bases = self.base_parameters(p)
+        runs = []
+        for i, values in enumerate(designs):
+            tick = None if progress is None else (
+                lambda n, i=i: progress("codesign", i * max_passes + n, len(designs) * max_passes))
+            runs.append(self._solve_from(bases, values, max_passes, tick))
+        converged = [r for r in runs if r["stats"] is not None and r["stats"].success]
+        best = min(converged, key=lambda r: r["stats"].f) if converged else runs[0]
+        start_report = tuple({"initial": dict(zip([v.name for v in self.variables], r["initial"])),
+                              "design": r["design"], "cost": r["stats"].f if r["stats"] else float("nan"),
+                              "status": r["stats"].status if r["stats"] else r["message"],
+                              "iterations": r["iterations"]} for r in runs)
+        initial_cost = runs[0]["initial_cost"]
+        if best["stats"] is None:
+            return CodesignResult(False, "not_converged", best["message"], dict(zip(
+                [v.name for v in self.variables], initial)), dict(zip([v.name for v in self.variables], initial)),
+                float("nan"), initial_cost, (), (), {}, start_report)
+        stats, orbits = best["stats"], best["orbits"]
+        design = best["design"]
+        kkt = {"ipopt_status": stats.status, "iterations": best["iterations"], "solve_time_s": best["time_s"],
+               "constraint_violation": best["violation"], "passes": best["passes"],
+               "wall_time_s": time.perf_counter() - t0}
+        params = [o.p for o in orbits]
+        costs = np.asarray(self._costs(stats.x, self._parameters(orbits))).ravel()
+        points = tuple(self._verify(o, float(c), verify) for o, c in zip(orbits, costs))
+        sens = tuple(self.sensitivities(stats, orbits))
+        if not stats.success:
+            status, ok = "not_converged", False
+            message = f"{stats.message} after {best['iterations']} iterations; the last iterate is reported"
+        elif not all(pt.orbit.success for pt in points):
+            status, ok = "not_verified", False
+            message = "; ".join(f"point {j}: {pt.orbit.message}" for j, pt in enumerate(points) if not pt.orbit.success)
+        elif self.requirements.require_stable and not all(pt.orbit.stable and pt.attracting for pt in points):
+            status, ok = "unstable", False
+            message = ("the optimum orbit is not the attracting steady state at every operating point; "
+                       "add a stroke or rotation limit, or start from another design")
+        else:
+            status, ok = "optimal", True
+            message = (f"optimum found ({stats.status}, {best['iterations']} iterations) and verified at "
+                       f"{len(points)} operating point(s): stable, attracting, residual "
+                       f"{max(pt.orbit.periodicity_residual for pt in points):.1e}")
+        return CodesignResult(ok, status, message, design, dict(zip([v.name for v in self.variables], initial)),
+                              float(stats.f), initial_cost, points, sens, kkt, start_report, tuple(params))
+
+    def _solve_from(self, bases, values, max_passes: int, tick=None) -> dict:
+        names = [v.name for v in self.variables]
+        run = {"initial": list(values), "stats": None, "iterations": 0, "time_s": 0.0, "initial_cost": float("nan"),
+               "design": dict(zip(names, values)), "message": ""}
+        orbits, metrics = [], []
+        for base in bases:
+            res = self.orbit_solver.solve(self.design_parameters(base, values))
+            if res.status not in ("verified", "not_periodic"):
+                run["message"] = f"no periodic orbit at the starting design: {res.message}"
+                return run
+            orbits.append(res.orbit)
+            metrics.append({"mean_lift": res.metrics["mean_lift"], "mean_drag": res.metrics["mean_drag"],
+                            "aero_power": res.metrics["aero_power"], "input_power": res.metrics["input_power"],
+                            "damping_power": res.metrics["damping_power"]})
+        w = self._guess(orbits, values, metrics)
+        P = self._parameters([replace(o, p=b) for o, b in zip(orbits, bases)])
+        run["initial_cost"] = float(self.nlp_objective(w, P))
+        lbx0, ubx0 = self.bounds()
+        sl = self.layout.slice("s")
+        radius, center, stats, accepted = self.trust_radius, w[sl].copy(), None, None
+        for _ in range(max_passes):
+            # trust region: the scaled design may move by radius * max(|s|, 1) per pass
+            lbx, ubx = lbx0.copy(), ubx0.copy()
+            width = radius * np.maximum(np.abs(center), 1.0)
+            lbx[sl] = np.maximum(lbx0[sl], center - width)
+            ubx[sl] = np.minimum(ubx0[sl], center + width)
+            stats = self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx)
+            run["iterations"] += stats.iterations
+            run["time_s"] += stats.time_s
+            run["passes"] = run.get("passes", 0) + 1
+            if tick:
+                tick(run["passes"])
+            if not stats.success:
+                radius /= 4
+                if radius < MIN_TRUST_RADIUS:
+                    break
+                continue
+            s_new = stats.x[sl]
+            tol = 1e-6 * np.maximum(np.abs(s_new), 1.0)
+            limited = bool(np.any((s_new - lbx[sl] < tol) & (lbx[sl] > lbx0[sl]))
+                           or np.any((ubx[sl] - s_new < tol) & (ubx[sl] < ubx0[sl])))
+            moved = float(np.max(np.abs(s_new - center) / np.maximum(np.abs(center), 1.0)))
+            accepted, center = (stats, P), s_new.copy()
+            if not limited and moved < DESIGN_CHANGE:
+                break
+            if limited:
+                radius = min(2 * radius, MAX_TRUST_RADIUS)
+            # re-adapt the mesh to the new orbits and continue from them
+            V = self.layout.unpack(stats.x)
+            values = np.atleast_1d(V["s"]) * self.scale
+            new = []
+            for j, base in enumerate(bases):
+                orb = Orbit(V[f"Z{j}"], orbits[j].widths, self.design_parameters(base, values))
+                h = orb.widths
+                if self.model.nx == 4:
+                    phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
+                    h = adapted_widths(self.model, (phases, self.mesh.interpolate(orb.Z, orb.widths, phases)),
+                                       orb.p, self.mesh.intervals)
+                new.append(Orbit(self.mesh.interpolate(orb.Z, orb.widths, self.mesh.node_phases(h)), h, orb.p))
+            ms = [{name: float(V[f"M{j}"][i]) for i, name in enumerate(MEANS)} for j in range(len(new))]
+            w = self._guess(new, values, ms)
+            P = self._parameters([replace(o, p=b) for o, b in zip(new, bases)])
+            orbits = new
+        if accepted is None:
+            run["message"] = f"IPOPT did not converge from this start ({stats.status})"
+            return run
+        stats, P = accepted
+        V = self.layout.unpack(stats.x)
+        s = np.atleast_1d(V["s"])
+        values = s * self.scale
+        run["design"] = dict(zip(names, (float(x) for x in values)))
+        run["orbits"] = [Orbit(V[f"Z{j}"], P_h, self.design_parameters(b, values)) for j, (b, P_h) in
+                         enumerate(zip(bases, [self.parameter_layout.unpack(P)[f"h{j}"] for j in range(len(bases))]))]
+        g = np.asarray(self._g(stats.x, P)).ravel()
+        run["violation"] = float(np.max(np.maximum(self.lbg - g, 0) + np.maximum(g - self.ubg, 0)))
+        run["stats"], run["P"] = stats, P
+        return run
+
+    def nlp_objective(self, w, P) -> float:
+        return float(self._f_g(w, P)[0])
+
+    def _g(self, w, P):
+        return self._f_g(w, P)[1]
+
+    # ------------------------------------------------------------------
+    def _verify(self, orb: Orbit, cost: float, verify: bool) -> PointResult:
+        result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
+        if not verify:
+            return PointResult(result, cost, True, float("nan"), 0)
+        march = reference_steady_state(self.orbit_solver, orb.p)
+        z0 = orb.Z[:, 0]
+        distance = float(np.linalg.norm(march.initial_state - z0)) if march.success else float("inf")
+        return PointResult(result, cost, bool(march.success and distance < max(
+            10 * self.orbit_solver.verification.periodicity_tolerance, 1e-3)), distance, march.cycles)
+
+    def sensitivities(self, stats: SolveStats, orbits: list[Orbit]) -> list[dict]:
+        """d(optimal cost)/d(bound) of every active design bound and requirement, physical units.
+
+        From the multipliers: d f*/d b = -lambda (IPOPT's sign convention), times the scaling.
+        """
+        out = []
+        V = self.layout.unpack(stats.x)
+        lam_s = np.atleast_1d(self.layout.unpack(stats.lam_x)["s"])
+        s = np.atleast_1d(V["s"])
+        for i, v in enumerate(self.variables):
+            lam = float(lam_s[i])
+            x = float(s[i] * self.scale[i])
+            for side, bound in (("lower", v.lower), ("upper", v.upper)):
+                if not np.isfinite(bound):
+                    continue
+                active = abs(x - bound) <= ACTIVE_TOLERANCE * max(abs(bound), self.scale[i])
+                if active and (lam < 0) == (side == "lower"):
+                    out.append({"constraint": f"{v.name} {side} bound", "point": None, "bound": bound,
+                                "value": x, "d_cost_d_bound": -lam / self.scale[i],
+                                "unit": f"cost per {unit_of(v.name)}"})
+        lam_rem = stats.lam_g[self.interval_constraints.size:]
+        g = np.asarray(self._g(stats.x, self._parameters(orbits))).ravel()[self.interval_constraints.size:]
+        lbg, ubg = self.lbg[self.interval_constraints.size:], self.ubg[self.interval_constraints.size:]
+        for r, (name, j) in enumerate(self.remainder_rows):
+            if name.startswith("definition") or name.startswith("theta_f range") or name.startswith("worst"):
+                continue
+            if lbg[r] == ubg[r]:
+                continue
+            lam = float(lam_rem[r])
+            side, bound = ("lower", lbg[r]) if lam < 0 else ("upper", ubg[r])
+            if not np.isfinite(bound) or abs(lam) < 1e-10 or abs(g[r] - bound) > 1e-6 * max(1, abs(bound)):
+                continue
+            scale, unit = {"min_lift": (GRAM_FORCE, "gf"), "max_aero_power": (1.0, "W"),
+                           "max_stroke_amplitude": (DEG, "deg")}.get(name, (1.0, "unit of the constraint"))
+            out.append({"constraint": f"{name} ({side})", "point": j, "bound": bound / scale, "value": g[r] / scale,
+                        "d_cost_d_bound": -lam * scale, "unit": f"cost per {unit}"})
+        return out
+
+
+def _starts(h):
+    """Start phase of every interval of widths h."""
+    return ca.vertcat(0, ca.cumsum(h)[:-1])
+
+
+def _scatter(shape, rows, cols, index, nonzeros, upper: bool = False):
+    """Global sparse matrix from per-block local nonzeros (duplicates summed).
+
+    Block b has local nonzeros at (rows, cols), mapped to global rows index[b][0][rows] and
+    columns index[b][1][cols]; `nonzeros` stacks the blocks' nonzero vectors. With `upper`,
+    entries are mirrored into the upper triangle (a symmetric matrix's triu).
+    """
+    gr, gc = [], []
+    for row_index, col_index in index:
+        gr.append(row_index[rows])
+        gc.append(col_index[cols])
+    gr, gc = np.concatenate(gr), np.concatenate(gc)
+    if upper:
+        gr, gc = np.minimum(gr, gc), np.maximum(gr, gc)
+    sp, position = ca.Sparsity.triplet(shape[0], shape[1], gr.tolist(), gc.tolist(), True)
+    scatter = ca.DM(ca.Sparsity.triplet(sp.nnz(), gr.size, list(position), list(range(gr.size))),
+                    np.ones(gr.size))
+    return ca.MX(sp, ca.mtimes(scatter, nonzeros))
+
+
+def unit_of(name: str) -> str:
+    return {"K_r1": "N m/rad", "K_r2": "N m/rad^3", "K_f1": "N m/rad", "K_f2": "N m/rad^3",
+            "mu_r": "N m s/rad", "frequency_hz": "Hz", "pterostigma_mass": "kg", "alpha_star_deg": "deg",
+            "amplitude_deg": "deg"}.get(name, "unit (scaling factor)")
+
+
+__all__ = ["CodesignSolver", "CodesignResult", "DesignVariable", "OperatingPoint", "Requirements",
+           "Objective", "OrbitSymbols", "CustomTerm", "DESIGN_VARIABLES", "OBJECTIVES", "MEANS"]

@@ -1,0 +1,201 @@
+"""Co-design (study codesign) against independent references.
+
+- the structured Hessian and Jacobian against CasADi's own AD of the same NLP;
+- a known optimum (decoupled linear flap spring, max lift over K_f1) against a brute-force scan of orbits;
+- several starts reach the same optimum;
+- an active bound: the multiplier sensitivity against a finite difference of the optimal cost;
+- a custom constraint (Python API) binds when tight;
+- the exported mechanism spec solves back to the same metrics;
+- a multi-point (worst-case) design.
+"""
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+import pytest
+import yaml
+
+from thorax_ocp import configure
+from thorax_ocp.api import Problem
+from thorax_ocp.codesign import (DESIGN_VARIABLES, CodesignSolver, CustomTerm, DesignVariable, Objective,
+                                 OperatingPoint, Requirements)
+from thorax_ocp.collocation import Mesh
+from thorax_ocp.io import load_problem_file
+from thorax_ocp.metrics import GRAM_FORCE
+from thorax_ocp.model import PARAM_LAYOUT
+from thorax_ocp.orbit import OrbitSolver
+
+from conftest import ROOT
+
+FLAP = ROOT / "problems" / "decoupled_flap.yaml"
+
+
+def flap_problem(tmp_path, study: dict, **model) -> Problem:
+    data = yaml.safe_load(FLAP.read_text())
+    data["name"] = "flap_codesign"
+    data["model"]["flap_spring"]["K2"] = 0.0            # linear spring: a smooth, known optimum
+    data["model"].update(model)
+    data["discretization"] = {"intervals": 60, "degree": 3, "scheme": "radau"}
+    data["study"] = {"kind": "codesign", **study}
+    path = tmp_path / "flap_codesign.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return Problem.from_yaml(path)
+
+
+def test_structured_derivatives_match_casadi_ad():
+    spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
+    p0 = configure.parameter_vector(spec)
+    q0 = PARAM_LAYOUT.unpack(p0)
+    variables = [DesignVariable(n, DESIGN_VARIABLES[n][2], DESIGN_VARIABLES[n][3], q0[DESIGN_VARIABLES[n][0]])
+                 for n in ("K_r1", "delta_Jy", "K_f1")]
+    custom = [CustomTerm(lambda o: o.outputs["flap_torque"] ** 2, upper=1e-3, name="torque"),
+              CustomTerm(lambda o: o.states[1, :] ** 4, weight=0.1)]
+    solver = CodesignSolver(configure.model_structure(spec), Mesh(6, 2), variables,
+                            [OperatingPoint({}), OperatingPoint({"omega_e": 60.0})],
+                            Objective("eq5", aggregate="worst"), Requirements(min_lift_N=0.01, max_stroke_amplitude=1.0),
+                            custom)
+    rng = np.random.default_rng(0)
+    x = 0.3 * rng.normal(size=solver.layout.size)
+    x[solver.layout.slice("s")] = 1 + 0.1 * rng.normal(size=3)
+    for j in range(2):
+        x[solver.layout.slice(f"M{j}")] = [0.03, 0.02, 0.1, 0.1, 0.01]
+    P = rng.uniform(0.5, 1.5, solver.parameter_layout.size)
+    for j in range(2):
+        P[solver.parameter_layout.slice(f"P{j}")] = p0
+    lam = rng.normal(size=solver.ng)
+    nlp = solver.nlp._solver
+    w, Pm = ca.MX.sym("w", solver.layout.size), ca.MX.sym("P", solver.parameter_layout.size)
+    f, g = solver._f_g(w, Pm)
+    H_ref = ca.Function("h", [w, Pm], [ca.triu(ca.hessian(0.7 * f + ca.dot(ca.DM(lam), g), w)[0])])(x, P)
+    J_ref = ca.Function("j", [w, Pm], [ca.jacobian(g, w)])(x, P)
+    H = nlp.get_function("nlp_hess_l")(x, P, 0.7, lam)
+    J = nlp.get_function("nlp_jac_g")(x, P)[1]
+    assert float(ca.mmax(ca.fabs(H - H_ref))) <= 1e-12 * float(ca.mmax(ca.fabs(H_ref)))
+    assert float(ca.mmax(ca.fabs(J - J_ref))) <= 1e-12 * float(ca.mmax(ca.fabs(J_ref)))
+
+
+@pytest.fixture(scope="module")
+def flap_optimum(tmp_path_factory):
+    problem = flap_problem(tmp_path_factory.mktemp("flap"), {
+        "variables": {"K_f1": {}}, "objective": {"kind": "max_lift"},
+        "starts": [{"K_f1": 0.004}, {"K_f1": 0.02}]})
+    return problem, problem.solve()
+
+
+def test_known_optimum_against_brute_force_scan(flap_optimum):
+    problem, outcome = flap_optimum
+    assert outcome.success, outcome.document["status"]["message"]
+    K_opt = outcome.codesign.design["K_f1"]
+    # brute force: verified orbits on a grid of K_f1, the lift maximum by a parabola through the best three
+    spec = problem.spec
+    solver = OrbitSolver(configure.model_structure(spec), configure.mesh(spec))
+    p = configure.parameter_vector(spec)
+    grid = np.linspace(0.006, 0.016, 21)
+    lifts, warm = [], None
+    for K in grid:
+        res = solver.solve(PARAM_LAYOUT.pack({**PARAM_LAYOUT.unpack(p), "K_f1": K}), warm=warm)
+        assert res.success
+        lifts.append(res.metrics["mean_lift"])
+        warm = res.orbit
+    i = int(np.argmax(lifts))
+    a, b, _ = np.polyfit(grid[i - 1:i + 2], lifts[i - 1:i + 2], 2)
+    K_scan = -b / (2 * a)
+    assert abs(K_opt - K_scan) < 0.01 * K_scan
+    assert outcome.codesign.points[0].orbit.metrics["mean_lift"] >= max(lifts) * (1 - 1e-9)
+    # the optimum is verified: periodic, stable and the attracting steady state
+    pt = outcome.codesign.points[0]
+    assert pt.orbit.status == "verified" and pt.orbit.stable and pt.attracting
+
+
+def test_several_starts_reach_the_same_optimum(flap_optimum):
+    _, outcome = flap_optimum
+    starts = outcome.document["codesign"]["starts"]
+    assert len(starts) == 3
+    values = [s["design"]["K_f1"] for s in starts]
+    assert max(values) - min(values) < 1e-6 * values[0]
+    assert max(s["cost"] for s in starts) - min(s["cost"] for s in starts) < 1e-9
+
+
+def test_active_bound_and_its_sensitivity(tmp_path):
+    upper = 0.009                       # below the unconstrained optimum (about 0.0104)
+
+    def optimum(ub):
+        problem = flap_problem(tmp_path, {"variables": {"K_f1": {"upper": ub}}, "objective": {"kind": "max_lift"}})
+        return problem.solve()
+
+    outcome = optimum(upper)
+    assert outcome.success
+    variables = outcome.document["codesign"]["variables"]
+    assert variables["K_f1"]["value"] <= upper * (1 + 1e-9)
+    assert variables["K_f1"]["at_bound"] == "upper"
+    sens = [s for s in outcome.document["codesign"]["sensitivities"] if s["constraint"] == "K_f1 upper bound"]
+    assert len(sens) == 1
+    # finite difference of the optimal cost in the bound
+    step = 1e-5
+    fd = (optimum(upper + step).codesign.cost - optimum(upper - step).codesign.cost) / (2 * step)
+    assert sens[0]["d_cost_d_bound"] == pytest.approx(fd, rel=1e-3)
+    assert fd < 0                       # raising the bound lowers the cost (more lift)
+
+
+def test_custom_constraint_binds_when_tight(tmp_path):
+    free = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}).solve()
+    peak = float(np.max(np.abs(free.plot_samples["theta_e"] - free.plot_samples["theta_f"])))
+    K = free.codesign.design["K_f1"]
+    free_torque = K * peak
+    limit = 0.8 * free_torque
+    problem = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}})
+    problem.add_constraint(lambda orbit: orbit.outputs["flap_torque"], lower=-limit, upper=limit,
+                           name="peak flap torque")
+    tight = problem.solve()
+    assert tight.success
+    s = tight.plot_samples
+    torque = tight.codesign.design["K_f1"] * (s["theta_e"] - s["theta_f"])
+    assert np.max(np.abs(torque)) == pytest.approx(limit, rel=2e-3)      # binds (at the nodes)
+    assert tight.codesign.cost > free.codesign.cost                      # and costs lift
+    active = [x for x in tight.document["codesign"]["sensitivities"] if x["constraint"].startswith("peak flap")]
+    assert active and all(x["d_cost_d_bound"] != 0 for x in active)
+
+
+def test_objective_term_changes_the_optimum(tmp_path):
+    base = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}).solve()
+    problem = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}})
+    # penalise spring stiffness: the optimum moves to a softer spring
+    problem.add_objective_term(lambda orbit: orbit.design["K_f1"] / 0.008, weight=1.0)
+    soft = problem.solve()
+    assert soft.success
+    assert soft.codesign.design["K_f1"] < base.codesign.design["K_f1"]
+
+
+def test_spec_round_trip(flap_optimum, tmp_path):
+    problem, outcome = flap_optimum
+    paths = problem.write(outcome, tmp_path, plot=False)
+    spec_path = tmp_path / "flap_codesign.spec.yaml"
+    assert spec_path in paths
+    tuned = Problem.from_yaml(spec_path)
+    assert tuned.spec.study.kind == "orbit"
+    mech = tuned.spec.mechanism
+    assert mech["flap_spring"]["K1_N_m_per_rad"] == pytest.approx(outcome.codesign.design["K_f1"])
+    assert mech["flap_spring"]["peak_torque_N_m"] > 0 and mech["flap_spring"]["peak_energy_J"] > 0
+    again = tuned.solve()
+    assert again.success
+    for key in ("mean_lift", "mean_drag", "aero_power", "stroke_amplitude", "lift_to_drag"):
+        assert again.orbit.metrics[key] == pytest.approx(outcome.orbit.metrics[key], rel=1e-4), key
+
+
+def test_multipoint_worst_case(tmp_path):
+    frequencies = (9.0, 11.0)
+    study = {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}
+    singles = [flap_problem(tmp_path, {**study, "operating_points": [{"frequency_hz": f}]}).solve()
+               for f in frequencies]
+    both = flap_problem(tmp_path, {**study, "objective": {"kind": "max_lift", "aggregate": "worst"},
+                                   "operating_points": [{"frequency_hz": f} for f in frequencies]}).solve()
+    assert both.success
+    K = [s.codesign.design["K_f1"] for s in singles]
+    assert min(K) < both.codesign.design["K_f1"] < max(K)
+    costs = [pt.cost for pt in both.codesign.points]
+    # worst case: the optimum balances the two points, and the objective is the worse one
+    assert costs[0] == pytest.approx(costs[1], rel=1e-6)
+    assert both.codesign.cost == pytest.approx(max(costs), rel=1e-6)
+    lifts = [pt["metrics"]["mean_lift_gf"] for pt in both.document["codesign"]["operating_points"]]
+    assert min(lifts) == pytest.approx(-both.codesign.cost * 1.0, rel=1e-3)   # L_ref = 1 gf
+    assert all(pt.orbit.status == "verified" for pt in both.codesign.points)
