@@ -12,6 +12,7 @@ PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
 #: shipped problems by study kind
 ORBIT_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "orbit"]
 SWEEP_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "sweep"]
+CODESIGN_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "codesign"]
 DEG = np.pi / 180
 
 CASE_A = dict(rho=1.2, span=0.13, chord=0.02, Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8,

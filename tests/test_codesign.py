@@ -21,11 +21,10 @@ from thorax_ocp.codesign import (DESIGN_VARIABLES, CodesignSolver, CustomTerm, D
                                  OperatingPoint, Requirements)
 from thorax_ocp.collocation import Mesh
 from thorax_ocp.io import load_problem_file
-from thorax_ocp.metrics import GRAM_FORCE
 from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.orbit import OrbitSolver
+from thorax_ocp.orbit import OrbitSolver, reference_steady_state
 
-from conftest import ROOT
+from conftest import CODESIGN_PROBLEMS, ROOT
 
 FLAP = ROOT / "problems" / "decoupled_flap.yaml"
 
@@ -199,3 +198,56 @@ def test_multipoint_worst_case(tmp_path):
     lifts = [pt["metrics"]["mean_lift_gf"] for pt in both.document["codesign"]["operating_points"]]
     assert min(lifts) == pytest.approx(-both.codesign.cost * 1.0, rel=1e-3)   # L_ref = 1 gf
     assert all(pt.orbit.status == "verified" for pt in both.codesign.points)
+
+
+# ---------------------------------------------------------------------------
+# Shipped co-design problems
+# ---------------------------------------------------------------------------
+#: full solves in the suite; larger shipped problems get a smoke budget (their committed
+#: results are checked through their exported specs below)
+FULL_SOLVE = {"codesign_flap_multipoint"}
+SMOKE_BUDGET = {"max_passes": 1, "max_iterations": 40}
+
+
+@pytest.mark.parametrize("path", CODESIGN_PROBLEMS, ids=lambda p: p.stem)
+def test_shipped_codesign_problem(path):
+    problem = Problem.from_yaml(path)
+    full = path.stem in FULL_SOLVE
+    if not full:
+        for key, value in SMOKE_BUDGET.items():
+            problem = problem.with_updates(f"study.{key}", value)
+    outcome = problem.solve()
+    doc = outcome.document
+    assert {"format", "name", "status", "problem", "provenance", "codesign"} <= set(doc)
+    if not full:
+        assert doc["status"]["code"] in ("optimal", "not_converged", "unstable")
+        return
+    assert outcome.success, doc["status"]["message"]
+    # every operating point against CVODES time-marching (independent of the collocation)
+    solver = OrbitSolver(configure.model_structure(problem.spec), configure.mesh(problem.spec))
+    for pt in outcome.codesign.points:
+        march = reference_steady_state(solver, pt.orbit.orbit.p, tol=1e-8, max_cycles=400)
+        assert march.success
+        assert pt.orbit.metrics["mean_lift"] == pytest.approx(march.means["lift"], rel=5e-3)
+        assert pt.orbit.metrics["aero_power"] == pytest.approx(march.means["aero_power"], rel=5e-3)
+    req = problem.spec.study.constraints
+    for pt in doc["codesign"]["operating_points"]:
+        m = pt["metrics"]
+        assert m["stroke_amplitude_deg"] <= req.max_stroke_amplitude_deg * (1 + 2e-3)
+        assert m["aero_power_W"] <= req.max_aero_power_W
+
+
+SHIPPED_SPECS = sorted((ROOT / "results").glob("*.spec.yaml"))
+
+
+@pytest.mark.parametrize("path", SHIPPED_SPECS, ids=lambda p: p.name)
+def test_shipped_spec_solves_to_its_codesign_metrics(path):
+    """The committed mechanism specs load as problem files and solve back to the committed optimum."""
+    tuned = Problem.from_yaml(path)
+    outcome = tuned.solve()
+    assert outcome.success, outcome.document["status"]["message"]
+    source = yaml.safe_load((ROOT / "results" / f"{tuned.spec.mechanism['source']['problem']}.yaml").read_text())
+    committed = source["codesign"]["operating_points"][0]["metrics"]
+    m = outcome.document["orbit"]["metrics"]
+    for key in ("mean_lift_gf", "mean_drag_N", "aero_power_W", "stroke_amplitude_deg"):
+        assert m[key] == pytest.approx(committed[key], rel=5e-3), key

@@ -73,6 +73,9 @@ MIN_TRUST_RADIUS = 1e-3
 MAX_TRUST_RADIUS = 8.0
 MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re-adapted to the last orbit)
 DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it
+MARCH_TOLERANCE = 1e-7      # cycle-map change ending the march from rest (CVODES noise is ~1e-8)
+MARCH_CYCLES = 1000
+ATTRACTION = 10.0           # the march ends within this many periodicity residuals of x(0)
 
 
 @dataclass(frozen=True)
@@ -287,9 +290,9 @@ class CodesignSolver:
         ws, Ps = ca.SX.sym("w", self.layout.size), ca.SX.sym("P", self.parameter_layout.size)
         Vs, Qs = self.layout.unpack(ws), self.parameter_layout.unpack(Ps)
         design = {v.name: self.scale[i] * Vs["s"][i] for i, v in enumerate(self.variables)}
-        rem, self.remainder_names = [], []       # (expression, lower, upper, name, point)
+        rem = []                                 # (expression, lower, upper, name, point)
         costs = []
-        self.symbols = []
+        self.symbols = []                        # OrbitSymbols of every point (for inspection)
         for j in range(n_pts):
             h = Qs[f"h{j}"]
             quad = ca.vec(ca.mtimes(ca.DM(mesh.weights), h.T)) / TWO_PI
@@ -496,6 +499,10 @@ class CodesignSolver:
         if not stats.success:
             status, ok = "not_converged", False
             message = f"{stats.message} after {best['iterations']} iterations; the last iterate is reported"
+        elif best.get("trust_region_limited", False):
+            status, ok = "not_converged", False
+            message = (f"no optimum within {best['passes']} trust-region passes ({best['iterations']} IPOPT "
+                       "iterations): the last design is still moving; raise study.max_passes, or start from it")
         elif not all(pt.orbit.success for pt in points):
             status, ok = "not_verified", False
             message = "; ".join(f"point {j}: {pt.orbit.message}" for j, pt in enumerate(points) if not pt.orbit.success)
@@ -527,7 +534,7 @@ class CodesignSolver:
                             "damping_power": res.metrics["damping_power"]})
         w = self._guess(orbits, values, metrics)
         P = self._parameters([replace(o, p=b) for o, b in zip(orbits, bases)])
-        run["initial_cost"] = float(self.nlp_objective(w, P))
+        run["initial_cost"] = float(self._f_g(w, P)[0])
         lbx0, ubx0 = self.bounds()
         sl = self.layout.slice("s")
         radius, center, stats, accepted = self.trust_radius, w[sl].copy(), None, None
@@ -554,7 +561,8 @@ class CodesignSolver:
                            or np.any((ubx[sl] - s_new < tol) & (ubx[sl] < ubx0[sl])))
             moved = float(np.max(np.abs(s_new - center) / np.maximum(np.abs(center), 1.0)))
             accepted, center = (stats, P), s_new.copy()
-            if not limited and moved < DESIGN_CHANGE:
+            run["trust_region_limited"] = limited or moved >= DESIGN_CHANGE
+            if not run["trust_region_limited"]:
                 break
             if limited:
                 radius = min(2 * radius, MAX_TRUST_RADIUS)
@@ -586,25 +594,23 @@ class CodesignSolver:
                          enumerate(zip(bases, [self.parameter_layout.unpack(P)[f"h{j}"] for j in range(len(bases))]))]
         g = np.asarray(self._g(stats.x, P)).ravel()
         run["violation"] = float(np.max(np.maximum(self.lbg - g, 0) + np.maximum(g - self.ubg, 0)))
-        run["stats"], run["P"] = stats, P
+        run["stats"] = stats
         return run
-
-    def nlp_objective(self, w, P) -> float:
-        return float(self._f_g(w, P)[0])
 
     def _g(self, w, P):
         return self._f_g(w, P)[1]
 
     # ------------------------------------------------------------------
     def _verify(self, orb: Orbit, cost: float, verify: bool) -> PointResult:
+        """Verification of the orbit (module `orbit`) and CVODES time-marching from rest: the orbit is
+        the attracting steady state if the march ends on it (within ATTRACTION x its residual)."""
         result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
         if not verify:
             return PointResult(result, cost, True, float("nan"), 0)
-        march = reference_steady_state(self.orbit_solver, orb.p)
-        z0 = orb.Z[:, 0]
-        distance = float(np.linalg.norm(march.initial_state - z0)) if march.success else float("inf")
-        return PointResult(result, cost, bool(march.success and distance < max(
-            10 * self.orbit_solver.verification.periodicity_tolerance, 1e-3)), distance, march.cycles)
+        march = reference_steady_state(self.orbit_solver, orb.p, tol=MARCH_TOLERANCE, max_cycles=MARCH_CYCLES)
+        distance = float(np.linalg.norm(march.initial_state - orb.Z[:, 0])) if march.success else float("inf")
+        threshold = ATTRACTION * max(result.periodicity_residual, MARCH_TOLERANCE)
+        return PointResult(result, cost, bool(march.success and distance < threshold), distance, march.cycles)
 
     def sensitivities(self, stats: SolveStats, orbits: list[Orbit]) -> list[dict]:
         """d(optimal cost)/d(bound) of every active design bound and requirement, physical units.
