@@ -363,3 +363,20 @@ def test_compare_rejects_a_file_that_is_not_a_sweep_result(tmp_path):
     assert proc.returncode == 2
     assert "not a sweep result file" in proc.stderr
     assert not (tmp_path / "cmp.png").exists()
+
+
+def test_solve_codesign_writes_result_spec_and_figure_and_the_spec_solves(tmp_path):
+    data = flap_data(name="flap_design", study={"kind": "codesign", "variables": {"K_f1": {}},
+                                                "objective": {"kind": "max_lift"}})
+    problem = write_problem(tmp_path, data, "flap_design.yaml")
+    proc = run(tmp_path, "solve", problem, "--out", "out")
+    assert proc.returncode == 0, proc.stderr
+    assert {"out/flap_design.yaml", "out/flap_design.spec.yaml", "out/flap_design.png"} <= tree(tmp_path)
+    result = load_result(tmp_path / "out" / "flap_design.yaml")
+    assert result["status"]["success"] and result["codesign"]["variables"]["K_f1"]["value"] > 0
+    assert "K_f1 =" in proc.stdout
+    proc = run(tmp_path, "solve", "out/flap_design.spec.yaml", "--out", "again")
+    assert proc.returncode == 0, proc.stderr
+    again = load_result(tmp_path / "again" / "flap_design_tuned.yaml")
+    assert again["orbit"]["metrics"]["mean_lift_gf"] == pytest.approx(
+        result["orbit"]["metrics"]["mean_lift_gf"], rel=1e-4)
