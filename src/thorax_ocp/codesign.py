@@ -14,7 +14,10 @@ operating point are the unknowns of one NLP:
 
 Design variables are scaled internally, x_i = scale_i s_i (scale = initial value,
 or a typical value when that is zero), so IPOPT sees O(1) unknowns where the
-raw values span 1e-7 (mu_r) to 1e-2 (K_f1).
+raw values span 1e-7 (mu_r) to 1e-2 (K_f1). The NLP is solved in trust-region
+passes (`CodesignSolver.solve`): the stiff lock makes the collocation equations'
+Newton basin small, so each pass bounds the design's move and the next pass
+starts on a mesh re-adapted to the new orbit.
 
 Structure matters for speed. The node outputs (lift, drag, powers, ...) and the
 cycle means are lifted into unknowns, so the objective and user constraints
@@ -464,8 +467,9 @@ class CodesignSolver:
         """Optimise the design from the problem's parameters p (and further starting designs).
 
         Each start solves the orbits at its design (robust start of `OrbitSolver`), then the
-        NLP; after each NLP the mesh is re-adapted to the optimum orbits and the NLP re-solved
-        warm (`mesh_passes` in all). The best converged start is verified and reported.
+        NLP in trust-region passes: each pass bounds the move of the scaled design, and the
+        next pass starts from its orbits on a mesh re-adapted to them (at most `max_passes`).
+        The best converged start is verified and reported; every start is listed.
         """
         t0 = time.perf_counter()
         initial = [v.initial for v in self.variables]
