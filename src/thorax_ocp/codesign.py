@@ -51,20 +51,20 @@ from .orbit import (SHAPE_SAMPLES, Orbit, OrbitResult, OrbitSolver, Verification
 from .solver import NLPSolver, SolveStats
 
 DEG = np.pi / 180
-#: design variables: name -> (model parameter, factor file units -> SI/rad, default lower, default upper,
-#: typical scale used when the initial value is zero)
-DESIGN_VARIABLES: dict[str, tuple[str, float, float, float, float]] = {
-    "K_r1": ("K_r1", 1.0, 0.0, np.inf, 1e-4),
-    "K_r2": ("K_r2", 1.0, 0.0, np.inf, 5e-5),
-    "delta_Jy": ("delta_Jy", 1.0, 0.5, 2.0, 1.0),
-    "delta_Jyz": ("delta_Jyz", 1.0, 0.5, 2.0, 1.0),
-    "mu_r": ("mu_r", 1.0, 0.0, np.inf, 2e-7),
-    "K_f1": ("K_f1", 1.0, 0.0, np.inf, 8e-3),
-    "K_f2": ("K_f2", 1.0, 0.0, np.inf, 1e-3),
-    "frequency_hz": ("omega_e", TWO_PI, 0.0, np.inf, 10.0),
-    "pterostigma_mass": ("m_pt", 1.0, 0.0, np.inf, 5e-5),
-    "alpha_star_deg": ("alpha_star", DEG, 0.0, 90.0, 25.0),
-    "amplitude_deg": ("Theta_e", DEG, 0.0, 90.0, 30.0),
+#: design variables: name -> (model parameter, factor file units -> SI/rad, typical scale used when the
+#: initial value is zero); their default bounds are the problem schema's (`problem.DESIGN_BOUNDS`)
+DESIGN_VARIABLES: dict[str, tuple[str, float, float]] = {
+    "K_r1": ("K_r1", 1.0, 1e-4),
+    "K_r2": ("K_r2", 1.0, 5e-5),
+    "delta_Jy": ("delta_Jy", 1.0, 1.0),
+    "delta_Jyz": ("delta_Jyz", 1.0, 1.0),
+    "mu_r": ("mu_r", 1.0, 2e-7),
+    "K_f1": ("K_f1", 1.0, 8e-3),
+    "K_f2": ("K_f2", 1.0, 1e-3),
+    "frequency_hz": ("omega_e", TWO_PI, 10.0),
+    "pterostigma_mass": ("m_pt", 1.0, 5e-5),
+    "alpha_star_deg": ("alpha_star", DEG, 25.0),
+    "amplitude_deg": ("Theta_e", DEG, 30.0),
 }
 OBJECTIVES = ("eq5", "max_lift", "max_lift_to_drag", "min_power")
 #: lifted cycle means of every operating point
@@ -201,7 +201,7 @@ class CodesignSolver:
         self.model = ThoraxModel(structure)
         self.trust_radius = TRUST_RADIUS
         self.orbit_solver = OrbitSolver(structure, mesh, verification)
-        self.scale = np.array([v.initial if v.initial != 0 else DESIGN_VARIABLES[v.name][4]
+        self.scale = np.array([v.initial if v.initial != 0 else DESIGN_VARIABLES[v.name][2]
                                for v in self.variables], dtype=float)
         self._build(ipopt or {})
         self.build_time = time.perf_counter() - build_start
@@ -278,13 +278,14 @@ class CodesignSolver:
         V, Q = self.layout.unpack(w), self.parameter_layout.unpack(P)
         lam_f = ca.MX.sym("lam_f")
         next_cols = [((k + 1) % N) * (d + 1) for k in range(N)]
+        interval_map, jacobian_map = interval.map(N), interval_jacobian.map(N)
         g_interval, jac_nz, jac_index = {}, [], []
         for j in range(n_pts):
             Z, Y, h = V[f"Z{j}"], V[f"Y{j}"], Q[f"h{j}"]
             args = (Z, Z[:, next_cols], Y, h.T, _starts(h).T, ca.repmat(V["s"], 1, N), ca.repmat(Q[f"P{j}"], 1, N))
             g_interval[f"collocation{j}"], g_interval[f"continuity{j}"], g_interval[f"outputs{j}"] = \
-                interval.map(N)(*args)
-            jac_nz.append(ca.vec(interval_jacobian.map(N)(*args)))
+                interval_map(*args)
+            jac_nz.append(ca.vec(jacobian_map(*args)))
             jac_index += [(self._interval_rows(j, k), self._interval_unknowns(j, k)) for k in range(N)]
         g1 = self.interval_constraints.concat(g_interval)
         n_interval = self.interval_constraints.size
@@ -370,9 +371,10 @@ class CodesignSolver:
         lam_interval = self.interval_constraints.unpack(lam_g[:n_interval])
         hess_nz, hess_index = [], []
         s_index = np.arange(nd) + self.layout.slice("s").start
+        hessian_map = interval_hessian.map(N)
         for j in range(n_pts):
             h = Q[f"h{j}"]
-            hess_nz.append(ca.vec(interval_hessian.map(N)(
+            hess_nz.append(ca.vec(hessian_map(
                 V[f"Z{j}"], h.T, _starts(h).T, ca.repmat(V["s"], 1, N), ca.repmat(Q[f"P{j}"], 1, N),
                 lam_interval[f"collocation{j}"], lam_interval[f"outputs{j}"])))
             for k in range(N):
@@ -424,7 +426,7 @@ class CodesignSolver:
         if theta_max is not None and self.model.nx == 4:
             for j in range(len(self.points)):
                 sl = self.layout.slice(f"Z{j}")
-                idx = np.arange(sl.start, sl.stop)[1::4]          # row theta_r of Z (column-major)
+                idx = np.arange(sl.start, sl.stop)[1::self.model.nx]   # row theta_r of Z (column-major)
                 lbx[idx], ubx[idx] = -theta_max, theta_max
         return lbx, ubx
 
@@ -581,7 +583,7 @@ class CodesignSolver:
                     phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
                     h = adapted_widths(self.model, (phases, self.mesh.interpolate(orb.Z, orb.widths, phases)),
                                        orb.p, self.mesh.intervals)
-                new.append(Orbit(self.mesh.interpolate(orb.Z, orb.widths, self.mesh.node_phases(h)), h, orb.p))
+                new.append(Orbit(self.orbit_solver.interpolate(orb, h), h, orb.p))
             ms = [{name: float(V[f"M{j}"][i]) for i, name in enumerate(MEANS)} for j in range(len(new))]
             w = self._guess(new, values, ms)
             P = self._parameters([replace(o, p=b) for o, b in zip(new, bases)])

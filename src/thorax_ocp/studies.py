@@ -231,13 +231,9 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
         "kkt": result.kkt,
         "starts": list(result.starts),
     }
-    outcome_samples = {}
-    patterns = []
     if st.patterns and result.points:
-        patterns = solve_patterns(solver, result, p)
-        codesign["patterns"] = patterns
-    if result.points:
-        outcome_samples = orbit_solver.samples(result.points[0].orbit, PLOT_SAMPLES)
+        codesign["patterns"] = solve_patterns(solver, result, p)
+    dense = [orbit_solver.samples(pt.orbit, PLOT_SAMPLES) for pt in result.points]
     document = {
         "format": RESULT_FORMAT,
         "name": spec.name,
@@ -256,9 +252,9 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
     if points:
         document["orbit"] = {k: v for k, v in points[0].items()
                              if k not in ("label", "weight", "cost", "attracting", "march_distance", "march_cycles")}
-    mechanism = mechanism_spec(spec, solver, result) if result.points else None
+    mechanism = mechanism_spec(spec, solver, result, dense) if result.points else None
     return StudyOutcome(result.success, document, result.points[0].orbit if result.points else None,
-                        outcome_samples, codesign=result, spec_document=mechanism)
+                        dense[0] if dense else {}, codesign=result, spec_document=mechanism)
 
 
 def _at_bound(value: float, v) -> str | None:
@@ -299,9 +295,10 @@ def _tidy(x: float) -> float:
     return float(f"{float(x):.12g}")
 
 
-def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignResult) -> dict:
+def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignResult, dense: list[dict]) -> dict:
     """The tuned mechanism as a problem file (study orbit at the first operating point) plus the
-    builder's data in `mechanism`: stiffness laws, deflection ranges, peak torques and energies."""
+    builder's data in `mechanism`: stiffness laws, deflection ranges, peak torques and energies
+    over the cycles of every operating point (`dense`: their samples)."""
     first = result.points[0].orbit
     p = first.orbit.p
     q = PARAM_LAYOUT.unpack(p)
@@ -319,8 +316,7 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
     if m.get("rotation_spring"):
         m["rotation_spring"].update(K1=float(q["K_r1"]), K2=float(q["K_r2"]), damping=float(q["mu_r"]))
     derived = solver.model.derived_values(p)
-    ranges = [solver.orbit_solver.samples(pt.orbit, PLOT_SAMPLES) for pt in result.points]
-    deflection = np.concatenate([s["theta_e"] - s["theta_f"] for s in ranges])
+    deflection = np.concatenate([s["theta_e"] - s["theta_f"] for s in dense])
     flap_torque = q["K_f1"] * deflection + q["K_f2"] * deflection ** 3
     flap_energy = 0.5 * q["K_f1"] * deflection ** 2 + 0.25 * q["K_f2"] * deflection ** 4
     mechanism = {
@@ -339,7 +335,7 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
                     "note": "J_y, J_yz of wing plus pterostigma after scaling (MODEL.md §7)"},
     }
     if solver.model.nx == 4:
-        theta_r = np.concatenate([s["theta_r"] for s in ranges])
+        theta_r = np.concatenate([s["theta_r"] for s in dense])
         theta_star = derived["theta_r_star"]
         lock = np.maximum(np.abs(theta_r) - theta_star, 0)
         spring_torque = q["K_r1"] * theta_r + q["K_r2"] * theta_r ** 3
