@@ -4,10 +4,11 @@ Measures, in one run on this machine:
 
 * cold: build the solver, start from the problem alone, solve and verify;
 * warm: re-solves at a nearby frequency (10.05 Hz) warm-started from the
-  10 Hz orbit, median of 20 (IPOPT time; the re-simulated seed and the
-  verification are reported separately). Re-solves use the solver built for
-  many solves (`expand=True`: SX, seconds to build, fast iterations); the
-  cold solve uses the single-solve default (MX for this mesh: instant build);
+  10 Hz orbit, median of 20 (solver time: the condensed Newton of a warm
+  re-solve, or IPOPT where Newton fails; the verification is reported
+  separately). Re-solves use the solver built for many solves (SX NLP,
+  compiled Newton, built once before timing); the cold solve uses the
+  single-solve default (MX for this mesh: instant build);
 * march: the baseline, CVODES time-marching from rest until the cycle map
   changes the state by less than 1e-8.
 
@@ -47,18 +48,20 @@ def main() -> None:
     start = time.perf_counter()
     many = OrbitSolver(configure.model_structure(spec), configure.mesh(spec), verification_options(spec),
                        expand=True)
-    print(f"re-solve solver (SX) built in {time.perf_counter() - start:.2f} s")
+    many.newton                                     # compiled once, before the timed re-solves
+    print(f"re-solve solver (SX NLP, compiled Newton) built in {time.perf_counter() - start:.2f} s")
     nearby = p.copy()
     nearby[PARAM_LAYOUT.index("omega_e")] *= 10.05 / 10.0
     times, totals, verified, iterations = [], [], 0, []
     for _ in range(WARM_REPEATS):
+        start = time.perf_counter()
         warm = many.solve(nearby, warm=result.orbit)
+        totals.append(time.perf_counter() - start)
         times.append(warm.solver["solve_time_s"])
-        totals.append(warm.solver["total_time_s"])
         verified += warm.success
         iterations.append(warm.solver["iterations"])
     warm_ms = 1e3 * statistics.median(times)
-    print(f"warm: median {warm_ms:.1f} ms IPOPT ({1e3 * statistics.median(totals):.0f} ms with verification) "
+    print(f"warm: median {warm_ms:.1f} ms solver ({1e3 * statistics.median(totals):.0f} ms with verification) "
           f"over {WARM_REPEATS} re-solves at 10.05 Hz, {verified}/{WARM_REPEATS} verified, "
           f"{statistics.median(iterations):.0f} iterations; last: {warm.solver['attempts']}")
 

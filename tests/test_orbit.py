@@ -107,8 +107,8 @@ def test_warm_start_reuses_the_built_solver():
     solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"))
     first = solver.solve(params())
     second = solver.solve(params(omega_e=2 * np.pi * 10.2), warm=first.orbit)
-    assert second.success and second.solver["start"] == "warm start"
-    assert second.solver["iterations"] <= 6
+    assert second.success and second.solver["start"] == "warm start (Newton)"
+    assert second.solver["method"] == "newton" and second.solver["iterations"] <= 6
     cold = solver.solve(params(omega_e=2 * np.pi * 10.2))
     np.testing.assert_allclose(second.orbit.Z, cold.orbit.Z, atol=1e-7)
 
@@ -129,7 +129,12 @@ def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
     p = params(omega_e=2 * np.pi * 10.05)
     warm = solver.solve(p, warm=first.orbit)
     assert warm.success, warm.message
-    assert warm.solver["start"].startswith("warm start")
+    assert warm.solver["start"] == "warm start (Newton)"
     reference = reference_steady_state(solver, p, tol=1e-8, max_cycles=400)
     assert warm.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=5e-3)
     assert warm.metrics["aero_power"] == pytest.approx(reference.means["aero_power"], rel=5e-3)
+    # 10 -> 11 Hz moves the lock's contacts too far for Newton: IPOPT takes over from a re-simulated seed
+    far = solver.solve(params(omega_e=2 * np.pi * 11.0), warm=first.orbit)
+    assert far.success, far.message
+    assert far.solver["attempts"][0].startswith("Newton: Newton_Diverged") and far.solver["method"] == "ipopt"
+    assert far.solver["start"].startswith("warm start re-seeded")

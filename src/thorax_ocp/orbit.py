@@ -20,6 +20,12 @@ Without a previous orbit it starts robustly from the problem alone:
    uniform and perturbed meshes (the interval widths are NLP parameters: no
    rebuild).
 
+A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
+method on the same collocation equations, condensed as in `continuation`
+(the system is square: Newton is IPOPT's step without its barrier and
+filter, at a fraction of the cost); if Newton does not converge within
+NEWTON_MAX_ITER iterations, IPOPT takes over from a re-simulated seed.
+
 Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
 matrix gives the Floquet multipliers (`stable`), and the energy balance
@@ -35,6 +41,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, Transcription
+from .continuation import PeriodicNewton
 from .layout import Layout
 from .metrics import orbit_metrics
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
@@ -50,6 +57,9 @@ MONITOR_SCALE = 5.0         # pitch acceleration (scaled) at which the mesh is t
 MONITOR_SMOOTHING = 41      # samples of the moving average over the monitor
 QUICK_MAX_ITER = 15         # IPOPT iterations of a try that has a fallback
 WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed
+NEWTON_MAX_ITER = 12        # condensed Newton iterations of a warm re-solve
+NEWTON_TOLERANCE = 1e-9     # Newton has converged when no scaled node state moves by more
+NEWTON_MAX_STEP = 5.0       # a larger correction of a scaled node state counts as divergence
 
 
 def adapted_widths(model: ThoraxModel, seed, p: np.ndarray, intervals: int) -> np.ndarray:
@@ -132,6 +142,7 @@ class OrbitSolver:
         self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit")
         self._nlp_args = (tr.w, P, tr.g, ipopt, expand)
         self._quick = None
+        self._newton = None
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self._seed_integrator = CycleIntegrator(self.model, tol=SEED_TOLERANCE)
@@ -141,12 +152,12 @@ class OrbitSolver:
     def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None) -> OrbitResult:
         """The verified periodic orbit at parameters p.
 
-        With `warm` (a previous orbit), on its mesh (or on `widths`): for the
-        full model IPOPT first starts from a seed re-simulated from the orbit's
-        x(0) at the new parameters, then from the orbit itself (a short
-        budget), then from the seed on the perturbed meshes; for the decoupled
-        model from the orbit itself. Without `warm`: the robust start of the
-        module docstring.
+        With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
+        Newton from the orbit itself, kept if its orbit verifies; otherwise, for the full model IPOPT
+        starts from a seed re-simulated from the orbit's x(0) at the new
+        parameters, then from the orbit itself (a short budget), then from the
+        seed on the perturbed meshes; for the decoupled model from the orbit
+        itself. Without `warm`: the robust start of the module docstring.
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
@@ -154,6 +165,12 @@ class OrbitSolver:
         if warm is not None:
             h = warm.widths if widths is None else np.asarray(widths, dtype=float)
             name, seed = "warm mesh", None
+            stats = self._newton_solve(p, h, self.interpolate(warm, h))
+            attempts.append(("Newton", stats))
+            if stats.success:       # kept if it verifies (the mesh was adapted to the previous orbit)
+                result = self._result(p, h, stats, self._info(stats, attempts, "warm start (Newton)", name, t0))
+                if result.success:
+                    return result
             if self.structure.kind == "full":
                 # the stiff lock: a seed re-simulated from the previous x(0) places the contact
                 # events where they now are, which the previous orbit does not
@@ -179,11 +196,16 @@ class OrbitSolver:
                 if self.structure.kind == "full":
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
             stats, h, name = self._solve_on_meshes(p, seed, variants, attempts)
-        info = {"ipopt_status": stats.status, "iterations": sum(a.iterations for _, a in attempts),
-                "solve_time_s": sum(a.time_s for _, a in attempts), "start": start, "mesh": name,
+        return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
+
+    @staticmethod
+    def _info(stats: SolveStats, attempts, start: str, mesh: str, t0: float) -> dict:
+        """The solver statistics of a result (`OrbitResult.solver`)."""
+        return {"method": "newton" if stats.status.startswith("Newton") else "ipopt", "status": stats.status,
+                "iterations": sum(a.iterations for _, a in attempts),
+                "solve_time_s": sum(a.time_s for _, a in attempts), "start": start, "mesh": mesh,
                 "attempts": [f"{name}: {a.status} ({a.iterations} it)" for name, a in attempts],
                 "total_time_s": time.perf_counter() - t0}
-        return self._result(p, h, stats, info)
 
     def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True):
         """IPOPT from a sampled seed on each mesh in turn, until one converges.
@@ -210,6 +232,34 @@ class OrbitSolver:
                                     ipopt={**(ipopt or {}), "max_iter": min(
                                         QUICK_MAX_ITER, (ipopt or {}).get("max_iter", QUICK_MAX_ITER))})
         return self._quick
+
+    @property
+    def newton(self) -> PeriodicNewton:
+        """Condensed Newton steps of the collocation equations (compiled on first use)."""
+        if self._newton is None:
+            self._newton = PeriodicNewton(self.model, self.mesh, "omega_e")
+        return self._newton
+
+    def _newton_solve(self, p, h, Z0) -> SolveStats:
+        """Newton's method on the collocation equations at fixed parameters, from Z0."""
+        start, Z = time.perf_counter(), np.array(Z0, dtype=float)
+        rhs = [(True, 0.0)]                 # a Newton step with the parameter held (d lambda = 0)
+        row_Z = np.zeros(Z.size)
+        status, iterations = "Newton_Max_Iterations", NEWTON_MAX_ITER
+        for it in range(1, NEWTON_MAX_ITER + 1):
+            ((dZ, _),) = self.newton.solve(self.newton.linearize(Z, p, h), row_Z, 1.0, rhs)
+            size = float(np.abs(dZ).max())
+            if not np.isfinite(size) or size > NEWTON_MAX_STEP:
+                status, iterations = "Newton_Diverged", it
+                break
+            Z += dZ
+            if size < NEWTON_TOLERANCE:
+                status, iterations = "Newton_Converged", it
+                break
+        ok = status == "Newton_Converged"
+        x = self.transcription.layout.pack({"Z": Z if ok else Z0})
+        return SolveStats(ok, status, f"Newton: {status}", iterations, time.perf_counter() - start,
+                          x, np.zeros(self.nlp.ng), np.zeros(self.nlp.nx))
 
     # ------------------------------------------------------------------
     def _solve_nlp(self, p, h, Z0, nlp: NLPSolver | None = None) -> SolveStats:

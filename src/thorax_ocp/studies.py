@@ -80,7 +80,7 @@ def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> di
                  "scheme": solver.mesh.scheme, "widths": result.solver["mesh"],
                  "smallest_interval": float(result.orbit.widths.min()),
                  "largest_interval": float(result.orbit.widths.max())},
-        "solver": {"nlp": "ipopt", **result.solver},
+        "solver": dict(result.solver),
         "integrator": {"name": "cvodes", "tolerance": solver.verification.integrator_tolerance},
         "build_time_s": solver.build_time,
         "wall_time_s": wall_time,

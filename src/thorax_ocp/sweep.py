@@ -114,17 +114,20 @@ class SweepSolver:
         t_branch = time.perf_counter()
         special_index = {sp.index for sp in branch.special_points}
         n = len(branch.points)
+        total = n + len(branch.special_points)      # the special points are verified last
         points = []
         for i, bp in enumerate(branch.points):
             check = verify == "all" or (verify == "special" and (i in (0, n - 1) or i in special_index))
             points.append(self._point(bp, check))
             if progress:
-                progress("verification", i + 1, n)
+                progress("verification", i + 1, total)
         special = []
-        for sp in branch.special_points:
+        for i, sp in enumerate(branch.special_points):
             pt = self._point(sp.point, verify != "none")
             special.append(SpecialSweepPoint(sp.kind, pt, sp.index, sp.located, confirmed(sp.kind, pt.result),
                                              sp.stepped_over))
+            if progress:
+                progress("verification", n + i + 1, total)
         special = tuple(special)
         t_verify = time.perf_counter()
         stats = {**branch.stats, "points": n, "continuation_time_s": t_branch - t_start,
