@@ -26,6 +26,7 @@ fold).
 """
 from __future__ import annotations
 
+import os
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -40,6 +41,7 @@ from .model import PARAM_LAYOUT, ThoraxModel
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
+THREADS = min(os.cpu_count() or 1, 4)    # threads evaluating the interval Newton functions
 
 
 def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
@@ -98,9 +100,9 @@ class PeriodicNewton:
 
     `parameter` is a name of `model.PARAMETERS`; lambda is in the caller's
     units, p[parameter] = factor * lambda. Per interval one SX function
-    evaluates the residuals and Jacobian and eliminates the stages; a second
-    chains the interval maps around the cycle. Both are compiled with the C
-    compiler when available (`jit`).
+    evaluates the residuals and Jacobian and eliminates the stages (mapped over
+    the intervals on THREADS threads); a second chains the interval maps around
+    the cycle. Both are compiled with the C compiler when available (`jit`).
     """
 
     def __init__(self, model: ThoraxModel, mesh: Mesh, parameter: str, factor: float = 1.0,
@@ -121,7 +123,7 @@ class PeriodicNewton:
         forcing = ca.horzcat(ca.mtimes(DS, sol[:, nx]), ca.mtimes(DS, sol[:, nx + 1]) - continuity)
         column = ca.vertcat(ca.vec(M), ca.vec(forcing), ca.vec(sol))
         interval = compiled("interval_newton", [Zk, z_next, hk, tk, pk, dp], [column], jit)
-        self._interval = _Buffered(interval.map(N))
+        self._interval = _Buffered(interval.map(N, "thread", THREADS) if THREADS > 1 else interval.map(N))
         # G_{k+1} = M_k G_k + [0 | forcing_k]: interval starts per unit (dz0, dlambda, residual)
         G, Mk, Fk = ca.SX.sym("G", nx, nx + 2), ca.SX.sym("M", nx, nx), ca.SX.sym("F", nx, 2)
         chain = compiled("chain", [G, Mk, Fk], [ca.mtimes(Mk, G) + ca.horzcat(ca.DM.zeros(nx, nx), Fk)], jit)
