@@ -23,8 +23,9 @@ Without a previous orbit it starts robustly from the problem alone:
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
 method on the same collocation equations, condensed as in `continuation`
 (the system is square: Newton is IPOPT's step without its barrier and
-filter, at a fraction of the cost); if Newton does not converge within
-NEWTON_MAX_ITER iterations, IPOPT takes over from a re-simulated seed.
+filter, at a fraction of the cost). Its orbit is kept if it verifies; if
+Newton does not converge within NEWTON_MAX_ITER iterations, or its orbit
+fails verification, IPOPT takes over from a re-simulated seed.
 
 Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
@@ -153,11 +154,12 @@ class OrbitSolver:
         """The verified periodic orbit at parameters p.
 
         With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
-        Newton from the orbit itself, kept if its orbit verifies; otherwise, for the full model IPOPT
-        starts from a seed re-simulated from the orbit's x(0) at the new
-        parameters, then from the orbit itself (a short budget), then from the
-        seed on the perturbed meshes; for the decoupled model from the orbit
-        itself. Without `warm`: the robust start of the module docstring.
+        Newton from the orbit itself, kept if its orbit verifies. Otherwise,
+        for the full model IPOPT starts from a seed re-simulated from the
+        orbit's x(0) at the new parameters, then from the orbit itself (a short
+        budget), then from the seed on the perturbed meshes; for the decoupled
+        model from the orbit itself. Without `warm`: the robust start of the
+        module docstring.
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
