@@ -44,7 +44,7 @@ def scan(name: str) -> list[dict]:
         m = result.metrics
         rows.append({"f": f, "ok": result.success, "stable": result.stable,
                      "theta_f": np.degrees(m["stroke_amplitude"]), "lift": m["mean_lift"] / GRAM_FORCE,
-                     "power": m["aero_power"], "residual": result.periodicity_residual})
+                     "power": m["aero_power"]})
         print(f"{name} {f:6.2f} Hz: {result.status:13s} Theta_f {rows[-1]['theta_f']:6.2f} deg, "
               f"L {rows[-1]['lift']:5.3f} gf, P_a {rows[-1]['power']:.4f} W, stable {result.stable}, "
               f"residual {result.periodicity_residual:.1e}", flush=True)

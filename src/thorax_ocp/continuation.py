@@ -158,6 +158,26 @@ class PeriodicNewton:
         G[1:] = self._chain(self._G0, M.transpose(0, 2, 1).reshape(N, -1).T, F.T).reshape(N, nx + 2, nx).transpose(0, 2, 1)
         return Linearization(sol[:, :, :nx], sol[:, :, nx], sol[:, :, nx + 1], G)
 
+    def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0):
+        """Newton on g(Z, lambda) = 0 and <row, u> = target from (Z, lam); row = (row_Z, row_lam).
+
+        Returns (status, Z, lam, linearization, iterations); status is `converged`
+        (no correction larger than `tolerance`), `diverged` (a correction larger
+        than `max_step`, or not finite) or `max_iterations`."""
+        row_Z, row_lam = row
+        lin = None
+        for it in range(1, max_iterations + 1):
+            lin = self.linearize(Z, self.parameters(p, lam), h)
+            arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
+            ((dZ, dlam),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
+            size = max(float(np.abs(dZ).max()), abs(dlam))
+            if not np.isfinite(size) or size > max_step:
+                return "diverged", Z, lam, lin, it
+            Z, lam = Z + dZ, lam + dlam
+            if size < tolerance:
+                return "converged", Z, lam, lin, it
+        return "max_iterations", Z, lam, lin, max_iterations
+
     def solve(self, lin: Linearization, row_Z: np.ndarray, row_lam: float,
               rhs: list[tuple[bool, float]]) -> list[tuple[np.ndarray, float]]:
         """Solutions (dZ, dlambda) of the linearized equations plus one row
@@ -285,20 +305,10 @@ class ContinuationTracer:
     def correct(self, Z, lam, p, h, row, target, settings: ContinuationSettings):
         """Newton on g = 0 and <row, u> = target from (Z, lam). Returns
         (Z, lam, linearization, iterations) or None if it does not converge."""
-        row_Z, row_lam = row
-        for it in range(1, settings.max_iterations + 1):
-            q = self.newton.parameters(p, lam)
-            lin = self.newton.linearize(Z, q, h)
-            self.evaluations += 1
-            arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
-            ((dZ, dlam),) = self.newton.solve(lin, row_Z, row_lam, [(True, -arc)])
-            size = max(float(np.abs(dZ).max()), abs(dlam))
-            if not np.isfinite(size) or size > 1.0:
-                return None
-            Z, lam = Z + dZ, lam + dlam
-            if size < settings.tolerance:
-                return Z, lam, lin, it
-        return None
+        status, Z, lam, lin, it = self.newton.correct(Z, lam, p, h, row, target, settings.max_iterations,
+                                                      settings.tolerance)
+        self.evaluations += it
+        return (Z, lam, lin, it) if status == "converged" else None
 
     def point(self, Z, lam, p, h, lin, previous_tangent, metric: BranchMetric, iterations, arclength):
         """A branch point with its tangent (oriented along `previous_tangent`) and multipliers."""

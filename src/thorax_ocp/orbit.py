@@ -244,22 +244,13 @@ class OrbitSolver:
 
     def _newton_solve(self, p, h, Z0) -> SolveStats:
         """Newton's method on the collocation equations at fixed parameters, from Z0."""
-        start, Z = time.perf_counter(), np.array(Z0, dtype=float)
-        rhs = [(True, 0.0)]                 # a Newton step with the parameter held (d lambda = 0)
-        row_Z = np.zeros(Z.size)
-        status, iterations = "Newton_Max_Iterations", NEWTON_MAX_ITER
-        for it in range(1, NEWTON_MAX_ITER + 1):
-            ((dZ, _),) = self.newton.solve(self.newton.linearize(Z, p, h), row_Z, 1.0, rhs)
-            size = float(np.abs(dZ).max())
-            if not np.isfinite(size) or size > NEWTON_MAX_STEP:
-                status, iterations = "Newton_Diverged", it
-                break
-            Z += dZ
-            if size < NEWTON_TOLERANCE:
-                status, iterations = "Newton_Converged", it
-                break
-        ok = status == "Newton_Converged"
+        start, lam = time.perf_counter(), self.newton.value(p)
+        row = (np.zeros(np.shape(Z0)), 1.0)           # holds the parameter: d lambda = 0
+        status, Z, _, _, iterations = self.newton.correct(np.asarray(Z0, dtype=float), lam, p, h, row, lam,
+                                                          NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+        ok = status == "converged"
         x = self.transcription.layout.pack({"Z": Z if ok else Z0})
+        status = "Newton_" + status.capitalize()
         return SolveStats(ok, status, f"Newton: {status}", iterations, time.perf_counter() - start,
                           x, np.zeros(self.nlp.ng), np.zeros(self.nlp.nx))
 
