@@ -107,6 +107,16 @@ def test_known_optimum_against_brute_force_scan(flap_optimum):
     assert pt.orbit.status == "verified" and pt.orbit.stable and pt.attracting
 
 
+def test_reduced_and_full_space_reach_the_same_optimum(flap_optimum, tmp_path):
+    """The same NLP by its two methods (the decoupled model's default is the full space)."""
+    _, full = flap_optimum
+    reduced = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"},
+                                      "method": "reduced"}).solve()
+    assert reduced.success, reduced.document["status"]["message"]
+    assert reduced.codesign.design["K_f1"] == pytest.approx(full.codesign.design["K_f1"], rel=1e-5)
+    assert reduced.codesign.cost == pytest.approx(full.codesign.cost, rel=1e-8)
+
+
 def test_several_starts_reach_the_same_optimum(flap_optimum):
     _, outcome = flap_optimum
     starts = outcome.document["codesign"]["starts"]
@@ -252,3 +262,38 @@ def test_shipped_spec_solves_to_its_codesign_metrics(path):
     m = outcome.document["orbit"]["metrics"]
     for key in ("mean_lift_gf", "mean_drag_N", "aero_power_W", "stroke_amplitude_deg"):
         assert m[key] == pytest.approx(committed[key], rel=5e-3), key
+
+
+def test_reduced_space_gradient_matches_finite_differences():
+    """The reduced-space gradient (implicit-function theorem on the collocation equations) against
+    central differences of the reduced objective, each evaluation its own Newton-solved orbit.
+    The step is small (1e-5 of the scaled design): at 1e-3 the differences still see the
+    cost's ripples (README, smoothing continuation)."""
+    spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
+    p0 = configure.parameter_vector(spec)
+    q0 = PARAM_LAYOUT.unpack(p0)
+    names = ("K_r1", "delta_Jy", "mu_r", "K_f1")
+    variables = [DesignVariable(n, DESIGN_BOUNDS[n][0], DESIGN_BOUNDS[n][1] or np.inf, q0[DESIGN_VARIABLES[n][0]])
+                 for n in names]
+    solver = CodesignSolver(configure.model_structure(spec), configure.mesh(spec), variables, [OperatingPoint({})],
+                            Objective("eq5"), Requirements(min_lift_N=0.01))
+    start = solver.orbit_solver.solve(p0)
+    assert start.success
+    orbit = start.orbit
+    w = solver._guess([orbit], [v.initial for v in variables], [{k: start.metrics[k] for k in
+                                                                  ("mean_lift", "mean_drag", "aero_power",
+                                                                   "input_power", "damping_power")}])
+    reduced = solver.reduced
+    reduced.P = solver._parameters([orbit])
+    reduced.widths, reduced.bases, reduced.last = [orbit.widths], [p0], [(orbit.Z, p0)]
+    u0 = w[solver.layout.slice("s")]
+    f0, g0, df, dg = reduced._evaluate(u0, True)
+    assert g0[0] == pytest.approx(start.metrics["mean_lift"], rel=2e-3)      # the lift requirement row
+    step = 1e-5
+    for i in range(len(names)):
+        e = np.zeros(len(names))
+        e[i] = step
+        fp, gp = reduced._evaluate(u0 + e, False)
+        fm, gm = reduced._evaluate(u0 - e, False)
+        assert df[i] == pytest.approx((fp - fm) / (2 * step), rel=5e-3, abs=1e-5), names[i]
+        assert dg[0, i] == pytest.approx((gp[0] - gm[0]) / (2 * step), rel=5e-3, abs=1e-7), names[i]

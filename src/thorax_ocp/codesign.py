@@ -46,9 +46,9 @@ from .collocation import TWO_PI, Mesh, interval_symbols
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
-from .orbit import (SHAPE_SAMPLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions, adapted_widths,
+from .orbit import (NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, SHAPE_SAMPLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions, adapted_widths,
                     reference_steady_state)
-from .solver import NLPSolver, SolveStats
+from .solver import EvaluationError, NLPSolver, SolveStats, callback_nlp
 
 DEG = np.pi / 180
 #: design variables: name -> (model parameter, factor file units -> SI/rad, typical scale used when the
@@ -75,9 +75,16 @@ TRUST_RADIUS = 1.0          # first trust region: each scaled design variable wi
 MIN_TRUST_RADIUS = 1e-3
 MAX_TRUST_RADIUS = 8.0
 MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re-adapted to the last orbit)
-DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it
+DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it,
+COST_CHANGE = 1e-3          # and so does one that changes the optimal cost by less than this (relative)
 MARCH_TOLERANCE = 1e-7      # cycle-map change ending the march from rest (CVODES noise is ~1e-8)
 MARCH_CYCLES = 1000
+FIRST_STEP = 0.1               # reduced space: size of IPOPT's first step in the scaled design
+MIN_HOMOTOPY_STEP = 1.0 / 64   # reduced space: smallest step of the parameters towards a design
+EPS_THETA = PARAM_LAYOUT.index("eps_theta")
+#: eps_theta (rad) the design passes through before the model's own: the stiff lock's smoothing at
+#: 1e-3 leaves the cost of a 300-interval orbit rough at the 1e-3 scale of the scaled design
+SMOOTHING_SCHEDULE = (1e-2,)
 ATTRACTION = 10.0           # the march ends within this many periodicity residuals of x(0)
 
 
@@ -193,7 +200,8 @@ class CodesignSolver:
     def __init__(self, structure: ModelStructure, mesh: Mesh, variables: list[DesignVariable],
                  points: list[OperatingPoint], objective: Objective = Objective(),
                  requirements: Requirements = Requirements(), custom: list[CustomTerm] = (),
-                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None):
+                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
+                 method: Literal["auto", "reduced", "full"] = "auto", smoothing_schedule=SMOOTHING_SCHEDULE):
         build_start = time.perf_counter()
         self.structure, self.mesh = structure, mesh
         self.variables, self.points = list(variables), list(points)
@@ -203,7 +211,10 @@ class CodesignSolver:
         self.orbit_solver = OrbitSolver(structure, mesh, verification)
         self.scale = np.array([v.initial if v.initial != 0 else DESIGN_VARIABLES[v.name][2]
                                for v in self.variables], dtype=float)
+        self.method = method if method != "auto" else ("reduced" if self.model.nx == 4 else "full")
+        self.smoothing_schedule = tuple(smoothing_schedule)
         self._build(ipopt or {})
+        self.reduced = _ReducedSpace(self, ipopt or {}) if self.method == "reduced" else None
         self.build_time = time.perf_counter() - build_start
 
     # ------------------------------------------------------------------
@@ -299,14 +310,10 @@ class CodesignSolver:
         self.symbols = []                        # OrbitSymbols of every point (for inspection)
         for j in range(n_pts):
             h = Qs[f"h{j}"]
-            quad = ca.vec(ca.mtimes(ca.DM(mesh.weights), h.T)) / TWO_PI
+            quad = _quadrature(mesh, h)
             Y = Vs[f"Y{j}"]
             out = {name: Y[i, :] for i, name in enumerate(OUTPUT_NAMES)}
-            means_def = {"mean_lift": ca.mtimes(out["lift"], quad),
-                         "mean_drag": ca.mtimes(ca.sqrt(out["drag"] ** 2 + DRAG_SMOOTHING ** 2), quad),
-                         "aero_power": ca.mtimes(out["aero_power"], quad),
-                         "input_power": ca.mtimes(out["input_power"], quad),
-                         "damping_power": ca.mtimes(out["damping_power"], quad)}
+            means_def = _cycle_means(Y, quad)
             M = {name: Vs[f"M{j}"][i] for i, name in enumerate(MEANS)}
             for name in MEANS:
                 rem.append((M[name] - means_def[name], 0.0, 0.0, f"definition of {name}", j))
@@ -328,8 +335,7 @@ class CodesignSolver:
             Zc = Z[:, coll_cols]
             states = (ca.vertcat(Zc[0, :], Zc[1, :], omega * Zc[2, :], omega * Zc[3, :])
                       if nx == 4 else ca.vertcat(Zc[0, :], out["theta_r"], omega * Zc[1, :], out["dtheta_r"]))
-            starts = ca.vertcat(0, ca.cumsum(h)[:-1])
-            phase = ca.vec(ca.repmat(starts.T, d, 1) + ca.mtimes(ca.DM(mesh.roots[1:]), h.T)).T
+            phase = _collocation_phases(mesh, h)
             sym = OrbitSymbols(j, Z, states, out, metrics, design, phase, quad.T)
             self.symbols.append(sym)
             cost_j = self.objective.value(M)
@@ -361,6 +367,7 @@ class CodesignSolver:
         sigma = ca.SX.sym("sigma")
         rem_hessian = ca.triu(ca.hessian(sigma * f + ca.dot(lam_rem, g_rem), ws)[0])
         remainder = ca.Function("codesign_remainder", [ws, Ps], [f, g_rem])
+        self._remainder = remainder
         remainder_hessian = ca.Function("codesign_remainder_hessian", [ws, Ps, sigma, lam_rem], [rem_hessian])
         self._costs = ca.Function("codesign_costs", [ws, Ps], [ca.vertcat(*costs)])
 
@@ -524,70 +531,94 @@ class CodesignSolver:
         return CodesignResult(ok, status, message, design, dict(zip([v.name for v in self.variables], initial)),
                               float(stats.f), initial_cost, points, sens, kkt, start_report, tuple(params))
 
-    def _solve_from(self, bases, values, max_passes: int, tick=None) -> dict:
-        names = [v.name for v in self.variables]
-        run = {"initial": list(values), "stats": None, "iterations": 0, "time_s": 0.0, "initial_cost": float("nan"),
-               "design": dict(zip(names, values)), "message": ""}
+    def _start_orbits(self, bases, values):
+        """Orbits of a design at every operating point (robust start of `OrbitSolver`, each on a mesh
+        adapted to it) and their cycle means; None and a message if one has none."""
         orbits, metrics = [], []
         for base in bases:
             res = self.orbit_solver.solve(self.design_parameters(base, values))
             if res.status not in ("verified", "not_periodic"):
-                run["message"] = f"no periodic orbit at the starting design: {res.message}"
-                return run
+                return None, res.message
             orbits.append(res.orbit)
-            metrics.append({"mean_lift": res.metrics["mean_lift"], "mean_drag": res.metrics["mean_drag"],
-                            "aero_power": res.metrics["aero_power"], "input_power": res.metrics["input_power"],
-                            "damping_power": res.metrics["damping_power"]})
+            metrics.append({name: res.metrics[name] for name in MEANS})
+        return (orbits, metrics), ""
+
+    def _solve_from(self, bases, values, max_passes: int, tick=None) -> dict:
+        names = [v.name for v in self.variables]
+        run = {"initial": list(values), "stats": None, "iterations": 0, "time_s": 0.0, "initial_cost": float("nan"),
+               "design": dict(zip(names, values)), "message": "", "passes": 0}
+        started, message = self._start_orbits(bases, values)
+        if started is None:
+            run["message"] = f"no periodic orbit at the starting design: {message}"
+            return run
+        orbits, metrics = started
         w = self._guess(orbits, values, metrics)
-        P = self._parameters([replace(o, p=b) for o, b in zip(orbits, bases)])
-        run["initial_cost"] = float(self._f_g(w, P)[0])
+        run["initial_cost"] = float(self._f_g(w, self._parameters([replace(o, p=b) for o, b in zip(orbits, bases)]))[0])
         lbx0, ubx0 = self.bounds()
         sl = self.layout.slice("s")
-        radius, center, stats, accepted = self.trust_radius, w[sl].copy(), None, None
-        for _ in range(max_passes):
-            # trust region: the scaled design may move by radius * max(|s|, 1) per pass
-            lbx, ubx = lbx0.copy(), ubx0.copy()
-            width = radius * np.maximum(np.abs(center), 1.0)
-            lbx[sl] = np.maximum(lbx0[sl], center - width)
-            ubx[sl] = np.minimum(ubx0[sl], center + width)
-            stats = self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx)
-            run["iterations"] += stats.iterations
-            run["time_s"] += stats.time_s
-            run["passes"] = run.get("passes", 0) + 1
-            if tick:
-                tick(run["passes"])
-            if not stats.success:
-                radius /= 4
-                if radius < MIN_TRUST_RADIUS:
+        schedule = [e for e in self.smoothing_schedule if e > max(b[EPS_THETA] for b in bases)
+                    and self.model.nx == 4]                 # eps_theta smooths the lock of the full model
+        stats, accepted = None, None
+        for stage, eps in enumerate(schedule + [None]):
+            # smoothing continuation: one pass at each wider eps_theta, then passes at the model's own
+            final = eps is None
+            stage_bases = [b if final else _with(b, EPS_THETA, eps) for b in bases]
+            if stage:       # orbits at this stage's smoothing, on meshes adapted to them
+                started, message = self._start_orbits(stage_bases, values)
+                if started is None:
+                    run["message"] = f"no periodic orbit at the design of smoothing stage {stage}: {message}"
+                    return run
+                orbits, metrics = started
+                w = self._guess(orbits, values, metrics)
+            P = self._parameters([replace(o, p=b) for o, b in zip(orbits, stage_bases)])
+            radius = self.trust_radius if self.reduced is None else np.inf     # the reduced space needs none
+            center, accepted, last_cost = w[sl].copy(), None, np.inf
+            for _ in range(max_passes if final else 1):
+                # trust region (full space): the scaled design may move by radius * max(|s|, 1) per pass
+                lbx, ubx = lbx0.copy(), ubx0.copy()
+                width = radius * np.maximum(np.abs(center), 1.0)
+                lbx[sl] = np.maximum(lbx0[sl], center - width)
+                ubx[sl] = np.minimum(ubx0[sl], center + width)
+                stats = (self.reduced.solve(w, P, lbx, ubx, [o.p for o in orbits]) if self.reduced is not None
+                         else self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx))
+                run["iterations"] += stats.iterations
+                run["time_s"] += stats.time_s
+                run["passes"] += 1
+                if tick:
+                    tick(run["passes"])
+                if not stats.success:
+                    radius /= 4
+                    if radius < MIN_TRUST_RADIUS or not np.isfinite(radius):
+                        break
+                    continue
+                s_new = stats.x[sl]
+                values = np.atleast_1d(s_new) * self.scale
+                tol = 1e-6 * np.maximum(np.abs(s_new), 1.0)
+                limited = bool(np.any((s_new - lbx[sl] < tol) & (lbx[sl] > lbx0[sl]))
+                               or np.any((ubx[sl] - s_new < tol) & (ubx[sl] < ubx0[sl])))
+                moved = float(np.max(np.abs(s_new - center) / np.maximum(np.abs(center), 1.0)))
+                settled = abs(stats.f - last_cost) <= COST_CHANGE * abs(stats.f)
+                accepted, center, last_cost = (stats, P), s_new.copy(), stats.f
+                run["trust_region_limited"] = limited or (moved >= DESIGN_CHANGE and not settled)
+                if not final or not run["trust_region_limited"]:
                     break
-                continue
-            s_new = stats.x[sl]
-            tol = 1e-6 * np.maximum(np.abs(s_new), 1.0)
-            limited = bool(np.any((s_new - lbx[sl] < tol) & (lbx[sl] > lbx0[sl]))
-                           or np.any((ubx[sl] - s_new < tol) & (ubx[sl] < ubx0[sl])))
-            moved = float(np.max(np.abs(s_new - center) / np.maximum(np.abs(center), 1.0)))
-            accepted, center = (stats, P), s_new.copy()
-            run["trust_region_limited"] = limited or moved >= DESIGN_CHANGE
-            if not run["trust_region_limited"]:
-                break
-            if limited:
-                radius = min(2 * radius, MAX_TRUST_RADIUS)
-            # re-adapt the mesh to the new orbits and continue from them
-            V = self.layout.unpack(stats.x)
-            values = np.atleast_1d(V["s"]) * self.scale
-            new = []
-            for j, base in enumerate(bases):
-                orb = Orbit(V[f"Z{j}"], orbits[j].widths, self.design_parameters(base, values))
-                h = orb.widths
-                if self.model.nx == 4:
-                    phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
-                    h = adapted_widths(self.model, (phases, self.mesh.interpolate(orb.Z, orb.widths, phases)),
-                                       orb.p, self.mesh.intervals)
-                new.append(Orbit(self.orbit_solver.interpolate(orb, h), h, orb.p))
-            ms = [{name: float(V[f"M{j}"][i]) for i, name in enumerate(MEANS)} for j in range(len(new))]
-            w = self._guess(new, values, ms)
-            P = self._parameters([replace(o, p=b) for o, b in zip(new, bases)])
-            orbits = new
+                if limited:
+                    radius = min(2 * radius, MAX_TRUST_RADIUS)
+                # re-adapt the mesh to the new orbits and continue from them
+                V = self.layout.unpack(stats.x)
+                new = []
+                for j, base in enumerate(stage_bases):
+                    orb = Orbit(V[f"Z{j}"], orbits[j].widths, self.design_parameters(base, values))
+                    h = orb.widths
+                    if self.model.nx == 4:
+                        phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
+                        h = adapted_widths(self.model, (phases, self.mesh.interpolate(orb.Z, orb.widths, phases)),
+                                           orb.p, self.mesh.intervals)
+                    new.append(Orbit(self.orbit_solver.interpolate(orb, h), h, orb.p))
+                ms = [{name: float(V[f"M{j}"][i]) for i, name in enumerate(MEANS)} for j in range(len(new))]
+                w = self._guess(new, values, ms)
+                P = self._parameters([replace(o, p=b) for o, b in zip(new, stage_bases)])
+                orbits = new
         if accepted is None:
             run["message"] = f"IPOPT did not converge from this start ({stats.status})"
             return run
@@ -657,9 +688,194 @@ class CodesignSolver:
         return out
 
 
+class _ReducedSpace:
+    """The co-design NLP in the reduced space of the outer unknowns u = (s, auxiliaries).
+
+    The orbit blocks (Z, Y, M) of every operating point are eliminated: at each u,
+    Newton's method solves the collocation equations (`PeriodicNewton`, from the
+    last orbit solved, stepping from its design towards u when a full step does not
+    converge) and Y, M follow from Z. The implicit-function theorem gives dZ/ds
+    (one condensed linear solve per design variable), so IPOPT sees the same NLP
+    with exact first derivatives and the orbit equations satisfied at every
+    iterate. Bounds on orbit unknowns (the rotation limit) become constraints.
+    """
+
+    def __init__(self, solver: "CodesignSolver", ipopt: dict):
+        self.solver = solver
+        model, mesh, L = solver.model, solver.mesh, solver.layout
+        nx, N, d, n_pts = model.nx, mesh.intervals, mesh.degree, len(solver.points)
+        orbit_blocks = [f"{b}{j}" for j in range(n_pts) for b in ("Z", "Y", "M")]
+        self.outer = Layout.of(**{n: L.shape(n) for n in L.names if n not in orbit_blocks})
+        Zs = [ca.SX.sym(f"Z{j}", nx, mesh.nodes) for j in range(n_pts)]
+        us, Ps = ca.SX.sym("u", self.outer.size), ca.SX.sym("P", solver.parameter_layout.size)
+        U, Q = self.outer.unpack(us), solver.parameter_layout.unpack(Ps)
+        cols = [k * (d + 1) + c for k in range(N) for c in range(1, d + 1)]
+        blocks = dict(U)
+        for j, Z in enumerate(Zs):
+            h = Q[f"h{j}"]
+            p_j = solver._p_expression(Q[f"P{j}"], U["s"])
+            Y = model.outputs.map(N * d)(Z[:, cols], _collocation_phases(mesh, h), ca.repmat(p_j, 1, N * d))
+            means = _cycle_means(Y, _quadrature(mesh, h))
+            blocks.update({f"Z{j}": Z, f"Y{j}": Y, f"M{j}": ca.vertcat(*[means[n] for n in MEANS])})
+        w = L.concat(blocks)
+        f, g = solver._remainder(w, Ps)
+        n_interval = solver.interval_constraints.size
+        self.rows = np.array([r for r, (name, _) in enumerate(solver.remainder_rows)
+                              if not name.startswith("definition")], dtype=int)
+        lbx, ubx = solver.bounds()
+        orbit_index = np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in orbit_blocks])
+        self.bounded = orbit_index[np.isfinite(lbx[orbit_index]) | np.isfinite(ubx[orbit_index])]
+        self.lbg = np.concatenate([solver.lbg[n_interval + self.rows], lbx[self.bounded]])
+        self.ubg = np.concatenate([solver.ubg[n_interval + self.rows], ubx[self.bounded]])
+        e = ca.vertcat(f, g[self.rows.tolist()], w[self.bounded.tolist()])
+        Z_all = ca.vertcat(*[ca.vec(Z) for Z in Zs])
+        nd = len(solver.variables)
+        dZ = ca.SX.sym("dZ", Z_all.numel(), nd)
+        select = np.zeros((self.outer.size, nd))
+        select[np.arange(self.outer.slice("s").start, self.outer.slice("s").stop), np.arange(nd)] = 1.0
+        J = ca.jacobian(e, us) + ca.mtimes(ca.jtimes(e, Z_all, dZ), ca.DM(select.T))
+        self._values = ca.Function("reduced_values", [Z_all, us, Ps], [e], {"cse": True})
+        self._jacobian = ca.Function("reduced_jacobian", [Z_all, us, Ps, dZ], [J], {"cse": True})
+        # parameter directions of the scaled design variables
+        self._directions = []
+        for i, v in enumerate(solver.variables):
+            name, factor = DESIGN_VARIABLES[v.name][:2]
+            dp = np.zeros(PARAM_LAYOUT.size)
+            dp[PARAM_LAYOUT.index(name)] = factor * solver.scale[i]
+            self._directions.append(dp)
+        self.nlp = callback_nlp(self.outer.size, self.lbg.size, self._evaluate,
+                                {"bound_relax_factor": 0.0, **ipopt}, name="codesign_reduced")
+        self._cache: dict = {}
+        self.objective_scale = 1.0
+        self.orbit_solves = self.newton_iterations = 0
+
+    # ------------------------------------------------------------------
+    def solve(self, w: np.ndarray, P: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, solved_at) -> SolveStats:
+        """IPOPT in the reduced space from the full-space guess w, whose orbits solve the collocation
+        equations at the model parameters `solved_at` (one vector per point); the result in full-space
+        form."""
+        solver, L = self.solver, self.solver.layout
+        V, Q = L.unpack(w), solver.parameter_layout.unpack(P)
+        self.P, self._cache = P, {}
+        self.widths = [Q[f"h{j}"] for j in range(len(solver.points))]
+        self.bases = [Q[f"P{j}"] for j in range(len(solver.points))]
+        self.last = [(np.asarray(V[f"Z{j}"], dtype=float), np.asarray(q, dtype=float)) for j, q in enumerate(solved_at)]
+        outer = lambda x: self.outer.pack({n: L.unpack(x)[n] for n in self.outer.names})   # noqa: E731
+        u0 = outer(w)
+        # objective scale: IPOPT's first limited-memory step (identity Hessian) moves the scaled
+        # design by about FIRST_STEP, and the scaled objective is at most 1 in size
+        self.objective_scale = 1.0
+        try:
+            f0, _, gradient, _ = self._evaluate(u0, True)
+        except EvaluationError as err:
+            return SolveStats(False, "Error", str(err), 0, 0.0, w, np.zeros(solver.ng), np.zeros(L.size))
+        self.objective_scale = min(FIRST_STEP / max(float(np.max(np.abs(gradient))), 1e-300),
+                                   1.0 / max(abs(f0), 1e-300))
+        stats = self.nlp.solve(u0, [], self.lbg, self.ubg, outer(lbx), outer(ubx))
+        c = self.objective_scale
+        stats = replace(stats, f=stats.f / c, lam_x=stats.lam_x / c, lam_g=stats.lam_g / c)
+        try:
+            Zs = self._orbits(stats.x)
+        except EvaluationError as err:
+            return replace(stats, success=False, status="Error", message=str(err))
+        values = np.atleast_1d(self.outer.unpack(stats.x)["s"]) * solver.scale
+        orbits = [Orbit(Z, h, solver.design_parameters(b, values)) for Z, h, b in zip(Zs, self.widths, self.bases)]
+        full = solver._guess(orbits, values, [self._means(orb) for orb in orbits])
+        full[self._outer_index()] = stats.x
+        lam_x = np.zeros(L.size)
+        lam_x[self._outer_index()] = stats.lam_x
+        lam_g = np.zeros(solver.ng)
+        lam_g[solver.interval_constraints.size + self.rows] = stats.lam_g[:self.rows.size]
+        return replace(stats, x=full, lam_x=lam_x, lam_g=lam_g)
+
+    def _outer_index(self) -> np.ndarray:
+        L = self.solver.layout
+        return np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in self.outer.names])
+
+    def _means(self, orb: Orbit) -> dict:
+        """The cycle means of an orbit as the NLP defines them (MEANS)."""
+        Y = self.solver.model.along("outputs", *self.solver._collocation_nodes(orb), orb.p)
+        means = _cycle_means(ca.DM(Y), _quadrature(self.solver.mesh, ca.DM(orb.widths)))
+        return {name: float(value) for name, value in means.items()}
+
+    # ------------------------------------------------------------------
+    def _orbits(self, u: np.ndarray) -> list[np.ndarray]:
+        key = u.tobytes()
+        if key not in self._cache:
+            values = np.atleast_1d(self.outer.unpack(u)["s"]) * self.solver.scale
+            self._cache = {key: [self._orbit(j, self.solver.design_parameters(b, values))
+                                 for j, b in enumerate(self.bases)]}
+        return self._cache[key]
+
+    def _orbit(self, j: int, p: np.ndarray) -> np.ndarray:
+        """Newton on the collocation equations of point j at parameters p, from the last orbit
+        solved; when it does not converge, the parameters step towards p (halving the step)."""
+        newton = self.solver.orbit_solver.newton
+        Z, q = self.last[j]
+        h, t, step = self.widths[j], 0.0, 1.0
+        while t < 1.0:
+            trial = min(1.0, t + step)
+            target = q + trial * (p - q)
+            lam = newton.value(target)
+            status, Z_new, _, _, iterations = newton.correct(
+                Z, lam, target, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+            self.newton_iterations += iterations
+            if status == "converged":
+                Z, t, step = Z_new, trial, min(2 * step, 1.0)
+                self.last[j] = (Z, target)
+            else:
+                step /= 2
+                if step < MIN_HOMOTOPY_STEP:
+                    raise EvaluationError(f"no orbit at point {j} near this design (Newton: {status})")
+        self.orbit_solves += 1
+        return Z
+
+    def _evaluate(self, u: np.ndarray, jacobian: bool):
+        Zs = self._orbits(u)
+        Z_all = np.concatenate([Z.ravel(order="F") for Z in Zs])
+        e = np.asarray(self._values(Z_all, u, self.P)).ravel()
+        c = self.objective_scale
+        if not jacobian:
+            return c * e[0], e[1:]
+        newton = self.solver.orbit_solver.newton
+        values = np.atleast_1d(self.outer.unpack(u)["s"]) * self.solver.scale
+        dZ = np.vstack([np.column_stack([dz.ravel(order="F") for dz in newton.sensitivities(
+            Z, self.solver.design_parameters(b, values), h, self._directions)])
+            for Z, h, b in zip(Zs, self.widths, self.bases)])
+        J = np.asarray(self._jacobian(Z_all, u, self.P, dZ))
+        return c * e[0], e[1:], c * J[0], J[1:]
+
+
+def _with(p: np.ndarray, index: int, value: float) -> np.ndarray:
+    q = np.array(p, dtype=float)
+    q[index] = value
+    return q
+
+
 def _starts(h):
     """Start phase of every interval of widths h."""
     return ca.vertcat(0, ca.cumsum(h)[:-1])
+
+
+def _collocation_phases(mesh: Mesh, h):
+    """Phase omega_e t of every collocation point (1 x intervals*degree, interval by interval)."""
+    return ca.vec(ca.repmat(_starts(h).T, mesh.degree, 1) + ca.mtimes(ca.DM(mesh.roots[1:]), h.T)).T
+
+
+def _quadrature(mesh: Mesh, h):
+    """Quadrature weights of the collocation points for the cycle mean (they sum to 1)."""
+    return ca.vec(ca.mtimes(ca.DM(mesh.weights), h.T)) / TWO_PI
+
+
+def _cycle_means(Y, quad) -> dict:
+    """The lifted cycle means (MEANS) from the outputs Y at the collocation points; mean |D| is
+    smoothed by DRAG_SMOOTHING."""
+    out = {name: Y[i, :] for i, name in enumerate(OUTPUT_NAMES)}
+    return {"mean_lift": ca.mtimes(out["lift"], quad),
+            "mean_drag": ca.mtimes(ca.sqrt(out["drag"] ** 2 + DRAG_SMOOTHING ** 2), quad),
+            "aero_power": ca.mtimes(out["aero_power"], quad),
+            "input_power": ca.mtimes(out["input_power"], quad),
+            "damping_power": ca.mtimes(out["damping_power"], quad)}
 
 
 def _scatter(shape, rows, cols, index, nonzeros, upper: bool = False):

@@ -144,10 +144,13 @@ class PeriodicNewton:
         """lambda of a model parameter vector."""
         return float(p[self.index]) / self.factor
 
-    def linearize(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray) -> Linearization:
+    def linearize(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, dp: np.ndarray | None = None) -> Linearization:
+        """The condensed system at (Z, p); lambda moves the parameters along `dp` (default: the
+        continuation parameter, dp = factor e_parameter)."""
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
         starts = np.concatenate([[0.0], np.cumsum(h)[:-1]])
-        cols = self._interval(Z, Z[:, self._next], h, starts, np.tile(p, N), np.tile(self._dp, N))
+        dp = self._dp if dp is None else dp
+        cols = self._interval(Z, Z[:, self._next], h, starts, np.tile(p, N), np.tile(dp, N))
         cols = cols.reshape(N, self._rows)
         a, b = nx * nx, nx * nx + 2 * nx
         M = cols[:, :a].reshape(N, nx, nx).transpose(0, 2, 1)
@@ -177,6 +180,12 @@ class PeriodicNewton:
             if size < tolerance:
                 return "converged", Z, lam, lin, it
         return "max_iterations", Z, lam, lin, max_iterations
+
+    def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, directions) -> list[np.ndarray]:
+        """dZ/dt of the orbit Z(p + t dp) at t = 0 for each direction dp of the model parameters
+        (implicit-function theorem on the collocation equations; Z must solve them at p)."""
+        zero = np.zeros_like(Z)
+        return [self.solve(self.linearize(Z, p, h, dp), zero, 1.0, [(False, 1.0)])[0][0] for dp in directions]
 
     def solve(self, lin: Linearization, row_Z: np.ndarray, row_lam: float,
               rhs: list[tuple[bool, float]]) -> list[tuple[np.ndarray, float]]:

@@ -46,6 +46,7 @@ __all__ = [
 Num = Annotated[float, Strict(), AllowInfNan(False)]
 Int = Annotated[int, Strict()]
 NonNegNum = Annotated[float, Strict(), AllowInfNan(False), at.Ge(0)]
+PosNum = Annotated[float, Strict(), AllowInfNan(False), at.Gt(0)]
 
 
 _DEG = math.pi / 180
@@ -418,7 +419,16 @@ class CodesignStudy(_Spec):
         "drive conditions the one design must serve (default: the model's excitation)"))
     starts: list[dict[DesignName, Num]] = Field(default_factory=list, description=(
         "further starting designs (values of some variables); every start is solved and reported"))
-    max_passes: Int = Field(20, ge=1, description="trust-region passes (NLP solves on re-adapted meshes)")
+    method: Literal["auto", "reduced", "full"] = Field("auto", description=(
+        "reduced: IPOPT on the design, each iterate's orbits solved by Newton on the collocation "
+        "equations, exact gradients by the implicit-function theorem; full: IPOPT on design and orbits "
+        "together (full space, exact Hessian, trust-region passes); auto: reduced for the full model "
+        "(its stiff lock), full for the decoupled model"))
+    smoothing_schedule: list[PosNum] = Field(default_factory=lambda: [1e-2], description=(
+        "wider eps_angle values (rad) the design passes through, one NLP solve each, before the "
+        "model's own (only those above it are used; [] for none)"))
+    max_passes: Int = Field(20, ge=1, description=(
+        "NLP solves at the model's smoothing, each on meshes re-adapted to the last orbits"))
     max_iterations: Int = Field(150, ge=1, description="IPOPT iterations per pass")
     patterns: bool = Field(False, strict=True, description=(
         "also solve the paper's Fig. 8 patterns: K_r1 = K_r2 = 0 with the optimal and with the original inertias"))

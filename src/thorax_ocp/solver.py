@@ -2,7 +2,8 @@
 
 `NLPSolver` holds one CasADi `nlpsol` (IPOPT) for a fixed NLP structure;
 every solve passes new parameter values and a warm start. A failed solve is a
-`SolveStats` with `success=False`, never an exception.
+`SolveStats` with `success=False`, never an exception. `callback_nlp` builds
+one whose values and first derivatives come from Python (a reduced-space NLP).
 """
 from __future__ import annotations
 
@@ -80,3 +81,80 @@ class NLPSolver:
         return SolveStats(ok, status, f"IPOPT: {status}", int(stats.get("iter_count", 0)), elapsed,
                           x, np.asarray(out["lam_g"]).ravel(), np.asarray(out["lam_x"]).ravel(),
                           float(out["f"]))
+
+
+class EvaluationError(RuntimeError):
+    """A callback NLP is not defined at the point asked for: IPOPT shortens its step."""
+
+
+class _Values(ca.Callback):
+    """(f, g) of u from `evaluate(u, False)`; its Jacobian from `evaluate(u, True)`."""
+
+    def __init__(self, name: str, n: int, m: int, evaluate):
+        ca.Callback.__init__(self)
+        self.n, self.m, self.evaluate, self._jacobian = n, m, evaluate, None
+        self.construct(name, {"enable_fd": False})
+
+    def get_n_in(self):
+        return 1
+
+    def get_n_out(self):
+        return 2
+
+    def get_sparsity_in(self, i):
+        return ca.Sparsity.dense(self.n, 1)
+
+    def get_sparsity_out(self, i):
+        return ca.Sparsity.dense(1, 1) if i == 0 else ca.Sparsity.dense(self.m, 1)
+
+    def eval(self, arg):
+        f, g = self.evaluate(np.asarray(arg[0]).ravel(), False)[:2]
+        return [f, g]
+
+    def has_jacobian(self):
+        return True
+
+    def get_jacobian(self, name, inames, onames, opts):
+        self._jacobian = _Jacobian(name, self.n, self.m, self.evaluate, opts)
+        return self._jacobian
+
+
+class _Jacobian(ca.Callback):
+    """Inputs (u, f, g), outputs (df/du, dg/du): the Jacobian function CasADi asks a callback for."""
+
+    def __init__(self, name: str, n: int, m: int, evaluate, opts):
+        ca.Callback.__init__(self)
+        self.n, self.m, self.evaluate = n, m, evaluate
+        self.construct(name, opts)
+
+    def get_n_in(self):
+        return 3
+
+    def get_n_out(self):
+        return 2
+
+    def get_sparsity_in(self, i):
+        return ca.Sparsity.dense([self.n, 1, self.m][i], 1)
+
+    def get_sparsity_out(self, i):
+        return ca.Sparsity.dense(1 if i == 0 else self.m, self.n)
+
+    def eval(self, arg):
+        _, _, df, dg = self.evaluate(np.asarray(arg[0]).ravel(), True)
+        return [np.reshape(df, (1, self.n)), np.reshape(dg, (self.m, self.n))]
+
+
+def callback_nlp(n: int, m: int, evaluate, ipopt: dict | None = None, name: str = "reduced") -> NLPSolver:
+    """IPOPT on min f(u) s.t. lbg <= g(u) <= ubg, lbx <= u <= ubx, for few unknowns u.
+
+    `evaluate(u, jacobian)` returns (f, g, df/du, dg/du) as numpy arrays (the last two
+    only when `jacobian`); it raises `EvaluationError` where the NLP is not defined.
+    The Hessian is IPOPT's limited-memory approximation.
+    """
+    values = _Values(name + "_values", n, m, evaluate)
+    u = ca.MX.sym("u", n)
+    f, g = values(u)
+    solver = NLPSolver(u, ca.MX.sym("p", 0), g, f, expand=False, name=name,
+                       ipopt={"hessian_approximation": "limited-memory", **(ipopt or {})})
+    solver.callback = values            # the nlpsol holds a reference only: keep it alive
+    return solver

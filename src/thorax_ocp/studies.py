@@ -202,7 +202,8 @@ def codesign_solver(spec: ProblemSpec, custom=()) -> CodesignSolver:
     return CodesignSolver(configure.model_structure(spec), configure.mesh(spec),
                           configure.design_variables(spec, p), configure.operating_points(spec),
                           configure.objective(spec), configure.requirements(spec), list(custom),
-                          verification_options(spec), ipopt={"max_iter": st.max_iterations})
+                          verification_options(spec), ipopt={"max_iter": st.max_iterations},
+                          method=st.method, smoothing_schedule=st.smoothing_schedule)
 
 
 def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
