@@ -504,7 +504,9 @@ class CodesignSolver:
         design = best["design"]
         kkt = {"ipopt_status": stats.status, "iterations": best["iterations"], "solve_time_s": best["time_s"],
                "constraint_violation": best["violation"], "passes": best["passes"],
-               "wall_time_s": time.perf_counter() - t0}
+               "wall_time_s": time.perf_counter() - t0, "method": self.method}
+        if self.reduced is not None:
+            kkt.update(orbit_solves=self.reduced.orbit_solves, newton_iterations=self.reduced.newton_iterations)
         params = [o.p for o in orbits]
         costs = np.asarray(self._costs(stats.x, self._parameters(orbits))).ravel()
         points = tuple(self._verify(o, float(c), verify) for o, c in zip(orbits, costs))
@@ -743,8 +745,7 @@ class _ReducedSpace:
             dp = np.zeros(PARAM_LAYOUT.size)
             dp[PARAM_LAYOUT.index(name)] = factor * solver.scale[i]
             self._directions.append(dp)
-        self.nlp = callback_nlp(self.outer.size, self.lbg.size, self._evaluate,
-                                {"bound_relax_factor": 0.0, **ipopt}, name="codesign_reduced")
+        self.nlp = callback_nlp(self.outer.size, self.lbg.size, self._evaluate, ipopt, name="codesign_reduced")
         self._cache: dict = {}
         self.objective_scale = 1.0
         self.orbit_solves = self.newton_iterations = 0
@@ -771,9 +772,13 @@ class _ReducedSpace:
             return SolveStats(False, "Error", str(err), 0, 0.0, w, np.zeros(solver.ng), np.zeros(L.size))
         self.objective_scale = min(FIRST_STEP / max(float(np.max(np.abs(gradient))), 1e-300),
                                    1.0 / max(abs(f0), 1e-300))
-        stats = self.nlp.solve(u0, [], self.lbg, self.ubg, outer(lbx), outer(ubx))
+        lbu, ubu = outer(lbx), outer(ubx)
+        stats = self.nlp.solve(u0, [], self.lbg, self.ubg, lbu, ubu)
         c = self.objective_scale
-        stats = replace(stats, f=stats.f / c, lam_x=stats.lam_x / c, lam_g=stats.lam_g / c)
+        # IPOPT relaxes bounds by 1e-8 (relative); without that relaxation this NLP's line search
+        # stalls near zero bounds (measured), so the design is clipped to its bounds
+        stats = replace(stats, x=np.clip(stats.x, lbu, ubu), f=stats.f / c, lam_x=stats.lam_x / c,
+                        lam_g=stats.lam_g / c)
         try:
             Zs = self._orbits(stats.x)
         except EvaluationError as err:
@@ -831,7 +836,13 @@ class _ReducedSpace:
         return Z
 
     def _evaluate(self, u: np.ndarray, jacobian: bool):
-        Zs = self._orbits(u)
+        """(f, g[, df/du, dg/du]) at u; where no orbit is found, values NaN (IPOPT shortens its step)."""
+        try:
+            Zs = self._orbits(u)
+        except EvaluationError:
+            if jacobian:
+                raise
+            return np.nan, np.full(self.lbg.size, np.nan)
         Z_all = np.concatenate([Z.ravel(order="F") for Z in Zs])
         e = np.asarray(self._values(Z_all, u, self.P)).ravel()
         c = self.objective_scale

@@ -196,6 +196,10 @@ PATTERNS = {"optimal": {}, "no rotational stiffness": {"K_r1": 0.0, "K_r2": 0.0}
                                                            "delta_Jyz": None}}
 
 
+NLP_METHODS = {"reduced": "ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients",
+               "full": "ipopt on design and orbits (structured exact Hessian)"}
+
+
 def codesign_solver(spec: ProblemSpec, custom=()) -> CodesignSolver:
     st = spec.study
     p = configure.parameter_vector(spec)
@@ -244,7 +248,7 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
         "provenance": {**_versions(),
                        "mesh": {"intervals": solver.mesh.intervals, "degree": solver.mesh.degree,
                                 "scheme": solver.mesh.scheme, "widths": "adapted to each pass's orbit"},
-                       "solver": {"nlp": "ipopt (structured exact Hessian)", **result.kkt},
+                       "solver": {"nlp": NLP_METHODS[solver.method], **result.kkt},
                        "integrator": {"name": "cvodes", "tolerance": orbit_solver.verification.integrator_tolerance},
                        "build_time_s": solver.build_time, "wall_time_s": time.perf_counter() - start,
                        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
