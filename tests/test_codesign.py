@@ -217,7 +217,7 @@ def test_multipoint_worst_case(tmp_path):
 #: full solves in the suite; larger shipped problems get a smoke budget (their committed
 #: results are checked through their exported specs below)
 FULL_SOLVE = {"codesign_flap_multipoint"}
-SMOKE_BUDGET = {"max_passes": 1, "max_iterations": 40}
+SMOKE_BUDGET = {"max_passes": 1, "max_iterations": 40, "method": "full"}    # the reduced space: tests above
 
 
 @pytest.mark.parametrize("path", CODESIGN_PROBLEMS, ids=lambda p: p.stem)
