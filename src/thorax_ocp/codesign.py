@@ -533,45 +533,42 @@ class CodesignSolver:
         return CodesignResult(ok, status, message, design, dict(zip([v.name for v in self.variables], initial)),
                               float(stats.f), initial_cost, points, sens, kkt, start_report, tuple(params))
 
-    def _start_orbits(self, bases, values):
+    def _start_orbits(self, bases, values, run: dict, where: str):
         """Orbits of a design at every operating point (robust start of `OrbitSolver`, each on a mesh
-        adapted to it) and their cycle means; None and a message if one has none."""
+        adapted to it) and the NLP guess from them; None (and run["message"]) if one has none."""
         orbits, metrics = [], []
         for base in bases:
             res = self.orbit_solver.solve(self.design_parameters(base, values))
             if res.status not in ("verified", "not_periodic"):
-                return None, res.message
+                run["message"] = f"no periodic orbit at the {where}: {res.message}"
+                return None
             orbits.append(res.orbit)
             metrics.append({name: res.metrics[name] for name in MEANS})
-        return (orbits, metrics), ""
+        return orbits, self._guess(orbits, values, metrics)
 
     def _solve_from(self, bases, values, max_passes: int, tick=None) -> dict:
         names = [v.name for v in self.variables]
         run = {"initial": list(values), "stats": None, "iterations": 0, "time_s": 0.0, "initial_cost": float("nan"),
                "design": dict(zip(names, values)), "message": "", "passes": 0}
-        started, message = self._start_orbits(bases, values)
+        started = self._start_orbits(bases, values, run, "starting design")
         if started is None:
-            run["message"] = f"no periodic orbit at the starting design: {message}"
             return run
-        orbits, metrics = started
-        w = self._guess(orbits, values, metrics)
+        orbits, w = started
         run["initial_cost"] = float(self._f_g(w, self._parameters([replace(o, p=b) for o, b in zip(orbits, bases)]))[0])
         lbx0, ubx0 = self.bounds()
         sl = self.layout.slice("s")
         schedule = [e for e in self.smoothing_schedule if e > max(b[EPS_THETA] for b in bases)
                     and self.model.nx == 4]                 # eps_theta smooths the lock of the full model
-        stats, accepted = None, None
+        stats = accepted = None
         for stage, eps in enumerate(schedule + [None]):
             # smoothing continuation: one pass at each wider eps_theta, then passes at the model's own
             final = eps is None
             stage_bases = [b if final else _with(b, EPS_THETA, eps) for b in bases]
             if stage:       # orbits at this stage's smoothing, on meshes adapted to them
-                started, message = self._start_orbits(stage_bases, values)
+                started = self._start_orbits(stage_bases, values, run, f"design of smoothing stage {stage}")
                 if started is None:
-                    run["message"] = f"no periodic orbit at the design of smoothing stage {stage}: {message}"
                     return run
-                orbits, metrics = started
-                w = self._guess(orbits, values, metrics)
+                orbits, w = started
             P = self._parameters([replace(o, p=b) for o, b in zip(orbits, stage_bases)])
             radius = self.trust_radius if self.reduced is None else np.inf     # the reduced space needs none
             center, accepted, last_cost = w[sl].copy(), None, np.inf
