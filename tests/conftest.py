@@ -1,5 +1,9 @@
 """Shared fixtures: reference parameters of MODEL.md §8 and paths of the shipped problems."""
+import os
 from pathlib import Path
+
+if "PYTEST_XDIST_WORKER" in os.environ:         # parallel workers share the cores: one thread each
+    os.environ.setdefault("THORAX_OCP_THREADS", "1")
 
 import numpy as np
 import pytest

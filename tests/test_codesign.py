@@ -217,7 +217,7 @@ def test_multipoint_worst_case(tmp_path):
 #: full solves in the suite; larger shipped problems get a smoke budget (their committed
 #: results are checked through their exported specs below)
 FULL_SOLVE = {"codesign_flap_multipoint"}
-SMOKE_BUDGET = {"max_passes": 1, "max_iterations": 40, "method": "full"}    # the reduced space: tests above
+SMOKE_BUDGET = {"max_passes": 1, "max_iterations": 15, "smoothing_schedule": []}
 
 
 @pytest.mark.parametrize("path", CODESIGN_PROBLEMS, ids=lambda p: p.stem)
@@ -284,8 +284,7 @@ def test_reduced_space_gradient_matches_finite_differences():
                                                                   ("mean_lift", "mean_drag", "aero_power",
                                                                    "input_power", "damping_power")}])
     reduced = solver.reduced
-    reduced.P = solver._parameters([orbit])
-    reduced.widths, reduced.bases, reduced.last = [orbit.widths], [p0], [(orbit.Z, p0)]
+    reduced.start(solver._parameters([orbit]), [orbit.Z], [p0])
     u0 = w[solver.layout.slice("s")]
     f0, g0, df, dg = reduced._evaluate(u0, True)
     assert g0[0] == pytest.approx(start.metrics["mean_lift"], rel=2e-3)      # the lift requirement row

@@ -43,6 +43,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, interval_symbols
+from .continuation import compiled
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
@@ -85,6 +86,11 @@ EPS_THETA = PARAM_LAYOUT.index("eps_theta")
 #: eps_theta (rad) the design passes through before the model's own: the stiff lock's smoothing at
 #: 1e-3 leaves the cost of a 300-interval orbit rough at the 1e-3 scale of the scaled design
 SMOOTHING_SCHEDULE = (1e-2,)
+# reduced space: IPOPT also stops when the scaled cost has changed by less than 1e-5 for 5 iterations
+# with a scaled gradient below 1e-2 (on case A its limited-memory tail creeps at 1e-8 per iteration)
+REDUCED_IPOPT = {"acceptable_tol": 1e-2, "acceptable_obj_change_tol": 1e-5, "acceptable_iter": 5}
+WARM_START = {"warm_start_init_point": "yes", "mu_init": 1e-4, "warm_start_bound_push": 1e-6,
+              "warm_start_mult_bound_push": 1e-6, "warm_start_slack_bound_push": 1e-6}   # IPOPT, later passes
 ATTRACTION = 10.0           # the march ends within this many periodicity residuals of x(0)
 
 
@@ -578,8 +584,8 @@ class CodesignSolver:
                 width = radius * np.maximum(np.abs(center), 1.0)
                 lbx[sl] = np.maximum(lbx0[sl], center - width)
                 ubx[sl] = np.minimum(ubx0[sl], center + width)
-                stats = (self.reduced.solve(w, P, lbx, ubx, [o.p for o in orbits]) if self.reduced is not None
-                         else self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx))
+                stats = (self.reduced.solve(w, P, lbx, ubx, [o.p for o in orbits], accepted and accepted[0])
+                         if self.reduced is not None else self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx))
                 run["iterations"] += stats.iterations
                 run["time_s"] += stats.time_s
                 run["passes"] += 1
@@ -702,62 +708,65 @@ class _ReducedSpace:
     def __init__(self, solver: "CodesignSolver", ipopt: dict):
         self.solver = solver
         model, mesh, L = solver.model, solver.mesh, solver.layout
-        nx, N, d, n_pts = model.nx, mesh.intervals, mesh.degree, len(solver.points)
-        orbit_blocks = [f"{b}{j}" for j in range(n_pts) for b in ("Z", "Y", "M")]
-        self.outer = Layout.of(**{n: L.shape(n) for n in L.names if n not in orbit_blocks})
-        Zs = [ca.SX.sym(f"Z{j}", nx, mesh.nodes) for j in range(n_pts)]
-        us, Ps = ca.SX.sym("u", self.outer.size), ca.SX.sym("P", solver.parameter_layout.size)
-        U, Q = self.outer.unpack(us), solver.parameter_layout.unpack(Ps)
-        cols = [k * (d + 1) + c for k in range(N) for c in range(1, d + 1)]
-        blocks = dict(U)
-        for j, Z in enumerate(Zs):
-            h = Q[f"h{j}"]
-            p_j = solver._p_expression(Q[f"P{j}"], U["s"])
-            Y = model.outputs.map(N * d)(Z[:, cols], _collocation_phases(mesh, h), ca.repmat(p_j, 1, N * d))
-            means = _cycle_means(Y, _quadrature(mesh, h))
-            blocks.update({f"Z{j}": Z, f"Y{j}": Y, f"M{j}": ca.vertcat(*[means[n] for n in MEANS])})
-        w = L.concat(blocks)
-        f, g = solver._remainder(w, Ps)
-        n_interval = solver.interval_constraints.size
+        N, d, n_pts, nd = mesh.intervals, mesh.degree, len(solver.points), len(solver.variables)
+        self.orbit_blocks = [f"{b}{j}" for j in range(n_pts) for b in ("Z", "Y", "M")]
+        self.outer = Layout.of(**{n: L.shape(n) for n in L.names if n not in self.orbit_blocks})
+        self.cols = [k * (d + 1) + c for k in range(N) for c in range(1, d + 1)]
+        # one collocation point: the outputs, the integrands of the cycle means, and their
+        # derivatives along nd directions (dz, dp) of the state and the model parameters
+        z, tau, p = ca.SX.sym("z", model.nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
+        dz, dp = ca.SX.sym("dz", model.nx, nd), ca.SX.sym("dp", PARAM_LAYOUT.size, nd)
+        y = model.outputs(z, tau, p)
+        integrands = _integrands(y)
+        m = ca.vertcat(*[integrands[name] for name in MEANS])
+        seeds = ca.vertcat(dz, dp)
+        values = compiled("reduced_node_values", [z, tau, p], [y, m], None)
+        derivatives = compiled("reduced_node", [z, tau, p, dz, dp], [y, m, ca.jtimes(y, ca.vertcat(z, p), seeds),
+                                                                     ca.jtimes(m, ca.vertcat(z, p), seeds)], None)
+        self._node_values, self._nodes = values.map(N * d), derivatives.map(N * d)
+        # the remainder rows the reduced NLP keeps (the mean definitions are eliminated) and their
+        # Jacobian in the full-space unknowns
+        ws, Ps = ca.SX.sym("w", L.size), ca.SX.sym("P", solver.parameter_layout.size)
+        f, g = solver._remainder(ws, Ps)
         self.rows = np.array([r for r, (name, _) in enumerate(solver.remainder_rows)
                               if not name.startswith("definition")], dtype=int)
+        e = ca.vertcat(f, g[self.rows.tolist()])
+        self._remainder_jacobian = ca.Function("reduced_remainder_jacobian", [ws, Ps], [ca.jacobian(e, ws)])
+        # bounds on orbit unknowns (the rotation limit) become constraints
         lbx, ubx = solver.bounds()
-        orbit_index = np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in orbit_blocks])
+        orbit_index = np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in self.orbit_blocks])
         self.bounded = orbit_index[np.isfinite(lbx[orbit_index]) | np.isfinite(ubx[orbit_index])]
+        n_interval = solver.interval_constraints.size
         self.lbg = np.concatenate([solver.lbg[n_interval + self.rows], lbx[self.bounded]])
         self.ubg = np.concatenate([solver.ubg[n_interval + self.rows], ubx[self.bounded]])
-        e = ca.vertcat(f, g[self.rows.tolist()], w[self.bounded.tolist()])
-        Z_all = ca.vertcat(*[ca.vec(Z) for Z in Zs])
-        nd = len(solver.variables)
-        dZ = ca.SX.sym("dZ", Z_all.numel(), nd)
-        select = np.zeros((self.outer.size, nd))
-        select[np.arange(self.outer.slice("s").start, self.outer.slice("s").stop), np.arange(nd)] = 1.0
-        J = ca.jacobian(e, us) + ca.mtimes(ca.jtimes(e, Z_all, dZ), ca.DM(select.T))
-        self._values = ca.Function("reduced_values", [Z_all, us, Ps], [e], {"cse": True})
-        self._jacobian = ca.Function("reduced_jacobian", [Z_all, us, Ps, dZ], [J], {"cse": True})
-        # parameter directions of the scaled design variables
-        self._directions = []
+        # parameter directions of the scaled design variables (columns)
+        self._directions = np.zeros((PARAM_LAYOUT.size, nd))
         for i, v in enumerate(solver.variables):
             name, factor = DESIGN_VARIABLES[v.name][:2]
-            dp = np.zeros(PARAM_LAYOUT.size)
-            dp[PARAM_LAYOUT.index(name)] = factor * solver.scale[i]
-            self._directions.append(dp)
+            self._directions[PARAM_LAYOUT.index(name), i] = factor * solver.scale[i]
+        # d(full-space unknowns)/du: the identity on the outer blocks; orbit blocks filled per evaluation
+        self._dw_du = np.zeros((L.size, self.outer.size))
+        for name in self.outer.names:
+            self._dw_du[L.slice(name), self.outer.slice(name)] = np.eye(self.outer.slice(name).stop
+                                                                        - self.outer.slice(name).start)
+        ipopt = {**REDUCED_IPOPT, **ipopt}
         self.nlp = callback_nlp(self.outer.size, self.lbg.size, self._evaluate, ipopt, name="codesign_reduced")
+        self.nlp_warm = callback_nlp(self.outer.size, self.lbg.size, self._evaluate, {**WARM_START, **ipopt},
+                                     name="codesign_reduced_warm")
         self._cache: dict = {}
         self.objective_scale = 1.0
         self.orbit_solves = self.newton_iterations = 0
 
     # ------------------------------------------------------------------
-    def solve(self, w: np.ndarray, P: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, solved_at) -> SolveStats:
+    def solve(self, w: np.ndarray, P: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, solved_at,
+              warm: SolveStats | None = None) -> SolveStats:
         """IPOPT in the reduced space from the full-space guess w, whose orbits solve the collocation
         equations at the model parameters `solved_at` (one vector per point); the result in full-space
-        form."""
+        form. With `warm` (an earlier result near w), IPOPT starts from its multipliers, close to its
+        barrier's end, instead of pushing the design off its active bounds."""
         solver, L = self.solver, self.solver.layout
-        V, Q = L.unpack(w), solver.parameter_layout.unpack(P)
-        self.P, self._cache = P, {}
-        self.widths = [Q[f"h{j}"] for j in range(len(solver.points))]
-        self.bases = [Q[f"P{j}"] for j in range(len(solver.points))]
-        self.last = [(np.asarray(V[f"Z{j}"], dtype=float), np.asarray(q, dtype=float)) for j, q in enumerate(solved_at)]
+        V = L.unpack(w)
+        self.start(P, [V[f"Z{j}"] for j in range(len(solver.points))], solved_at)
         outer = lambda x: self.outer.pack({n: L.unpack(x)[n] for n in self.outer.names})   # noqa: E731
         u0 = outer(w)
         # objective scale: IPOPT's first limited-memory step (identity Hessian) moves the scaled
@@ -770,8 +779,13 @@ class _ReducedSpace:
         self.objective_scale = min(FIRST_STEP / max(float(np.max(np.abs(gradient))), 1e-300),
                                    1.0 / max(abs(f0), 1e-300))
         lbu, ubu = outer(lbx), outer(ubx)
-        stats = self.nlp.solve(u0, [], self.lbg, self.ubg, lbu, ubu)
         c = self.objective_scale
+        if warm is None:
+            stats = self.nlp.solve(u0, [], self.lbg, self.ubg, lbu, ubu)
+        else:
+            lam_g0 = np.concatenate([warm.lam_g[solver.interval_constraints.size + self.rows], warm.lam_x[self.bounded]])
+            stats = self.nlp_warm.solve(u0, [], self.lbg, self.ubg, lbu, ubu, lam_g0=c * lam_g0,
+                                        lam_x0=c * warm.lam_x[self._outer_index()])
         # IPOPT relaxes bounds by 1e-8 (relative); without that relaxation this NLP's line search
         # stalls near zero bounds (measured), so the design is clipped to its bounds
         stats = replace(stats, x=np.clip(stats.x, lbu, ubu), f=stats.f / c, lam_x=stats.lam_x / c,
@@ -787,8 +801,21 @@ class _ReducedSpace:
         lam_x = np.zeros(L.size)
         lam_x[self._outer_index()] = stats.lam_x
         lam_g = np.zeros(solver.ng)
+        lam_x[self.bounded] = stats.lam_g[self.rows.size:]
         lam_g[solver.interval_constraints.size + self.rows] = stats.lam_g[:self.rows.size]
         return replace(stats, x=full, lam_x=lam_x, lam_g=lam_g)
+
+    def start(self, P: np.ndarray, Zs, solved_at) -> None:
+        """Fix the NLP parameters P (bases and meshes of the points); orbits Zs solve the collocation
+        equations at the model parameters `solved_at`, and the Newton solves start from them."""
+        Q = self.solver.parameter_layout.unpack(P)
+        self.P, self._cache = P, {}
+        self.widths = [Q[f"h{j}"] for j in range(len(self.solver.points))]
+        self.bases = [Q[f"P{j}"] for j in range(len(self.solver.points))]
+        self.phases = [np.asarray(_collocation_phases(self.solver.mesh, ca.DM(h))) for h in self.widths]
+        self.quadratures = [np.asarray(_quadrature(self.solver.mesh, ca.DM(h))).ravel() for h in self.widths]
+        self.last = [(np.asarray(Z, dtype=float), np.asarray(q, dtype=float)) for Z, q in zip(Zs, solved_at)]
+        self.tangents = [None] * len(self.last)       # (s, Z, dZ/ds) of each point's last gradient
 
     def _outer_index(self) -> np.ndarray:
         L = self.solver.layout
@@ -804,17 +831,30 @@ class _ReducedSpace:
     def _orbits(self, u: np.ndarray) -> list[np.ndarray]:
         key = u.tobytes()
         if key not in self._cache:
-            values = np.atleast_1d(self.outer.unpack(u)["s"]) * self.solver.scale
-            self._cache = {key: [self._orbit(j, self.solver.design_parameters(b, values))
+            s = np.atleast_1d(self.outer.unpack(u)["s"])
+            self._cache = {key: [self._orbit(j, s, self.solver.design_parameters(b, s * self.solver.scale))
                                  for j, b in enumerate(self.bases)]}
         return self._cache[key]
 
-    def _orbit(self, j: int, p: np.ndarray) -> np.ndarray:
-        """Newton on the collocation equations of point j at parameters p, from the last orbit
-        solved; when it does not converge, the parameters step towards p (halving the step)."""
+    def _orbit(self, j: int, s: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """Newton on the collocation equations of point j at the scaled design s (parameters p): first
+        from the orbit predicted by the last gradient's sensitivities, then from the last orbit solved,
+        the parameters stepping towards p (halving the step) while a full step does not converge."""
         newton = self.solver.orbit_solver.newton
+        h = self.widths[j]
+        if self.tangents[j] is not None:
+            s0, Z0, dZ = self.tangents[j]
+            guess = Z0 + np.tensordot(s - s0, dZ, axes=1)
+            status, Z, _, _, iterations = newton.correct(
+                guess, newton.value(p), p, h, (np.zeros_like(guess), 1.0), newton.value(p), NEWTON_MAX_ITER,
+                NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+            self.newton_iterations += iterations
+            if status == "converged":
+                self.last[j] = (Z, p)
+                self.orbit_solves += 1
+                return Z
         Z, q = self.last[j]
-        h, t, step = self.widths[j], 0.0, 1.0
+        t, step = 0.0, 1.0
         while t < 1.0:
             trial = min(1.0, t + step)
             target = q + trial * (p - q)
@@ -840,17 +880,37 @@ class _ReducedSpace:
             if jacobian:
                 raise
             return np.nan, np.full(self.lbg.size, np.nan)
-        Z_all = np.concatenate([Z.ravel(order="F") for Z in Zs])
-        e = np.asarray(self._values(Z_all, u, self.P)).ravel()
-        c = self.objective_scale
+        solver, L, c = self.solver, self.solver.layout, self.objective_scale
+        nx, nd = solver.model.nx, len(solver.variables)
+        values = np.atleast_1d(self.outer.unpack(u)["s"]) * solver.scale
+        blocks = self.outer.unpack(u)
+        dw_du = self._dw_du if jacobian else None
+        newton = solver.orbit_solver.newton
+        for j, (Z, h, b) in enumerate(zip(Zs, self.widths, self.bases)):
+            p = solver.design_parameters(b, values)
+            n = len(self.cols)
+            args = (Z[:, self.cols], self.phases[j], np.tile(p, (n, 1)).T)
+            if not jacobian:
+                Y, m = (np.asarray(a) for a in self._node_values(*args))
+            else:
+                dZ = np.stack(newton.sensitivities(Z, p, h, list(self._directions.T)))   # (direction, state, node)
+                self.tangents[j] = (np.atleast_1d(blocks["s"]).copy(), Z, dZ)
+                dZc = dZ[:, :, self.cols].transpose(1, 2, 0).reshape(nx, n * nd)
+                Y, m, dY, dm = (np.asarray(a) for a in self._nodes(*args, dZc, np.tile(self._directions, n)))
+            blocks.update({f"Z{j}": Z, f"Y{j}": Y, f"M{j}": m @ self.quadratures[j]})
+            if jacobian:
+                sl = self.outer.slice("s")
+                dY = dY.reshape(-1, n, nd)
+                dM = np.einsum("mkd,k->md", dm.reshape(-1, n, nd), self.quadratures[j])
+                for name, block in ((f"Z{j}", dZ.transpose(1, 2, 0)), (f"Y{j}", dY), (f"M{j}", dM)):
+                    dw_du[L.slice(name), sl] = block.reshape(-1, nd, order="F")
+        w = L.pack(blocks)
+        f, g = (np.asarray(a).ravel() for a in solver._remainder(w, self.P))
+        e = np.concatenate([f, g[self.rows], w[self.bounded]])
         if not jacobian:
             return c * e[0], e[1:]
-        newton = self.solver.orbit_solver.newton
-        values = np.atleast_1d(self.outer.unpack(u)["s"]) * self.solver.scale
-        dZ = np.vstack([np.column_stack([dz.ravel(order="F") for dz in newton.sensitivities(
-            Z, self.solver.design_parameters(b, values), h, self._directions)])
-            for Z, h, b in zip(Zs, self.widths, self.bases)])
-        J = np.asarray(self._jacobian(Z_all, u, self.P, dZ))
+        J = np.vstack([np.asarray(ca.mtimes(self._remainder_jacobian(w, self.P), ca.DM(dw_du))),
+                       dw_du[self.bounded]])
         return c * e[0], e[1:], c * J[0], J[1:]
 
 
@@ -875,15 +935,18 @@ def _quadrature(mesh: Mesh, h):
     return ca.vec(ca.mtimes(ca.DM(mesh.weights), h.T)) / TWO_PI
 
 
-def _cycle_means(Y, quad) -> dict:
-    """The lifted cycle means (MEANS) from the outputs Y at the collocation points; mean |D| is
-    smoothed by DRAG_SMOOTHING."""
+def _integrands(Y) -> dict:
+    """The integrands of the cycle means (MEANS) from outputs Y (one column per point); mean |D|
+    is smoothed by DRAG_SMOOTHING."""
     out = {name: Y[i, :] for i, name in enumerate(OUTPUT_NAMES)}
-    return {"mean_lift": ca.mtimes(out["lift"], quad),
-            "mean_drag": ca.mtimes(ca.sqrt(out["drag"] ** 2 + DRAG_SMOOTHING ** 2), quad),
-            "aero_power": ca.mtimes(out["aero_power"], quad),
-            "input_power": ca.mtimes(out["input_power"], quad),
-            "damping_power": ca.mtimes(out["damping_power"], quad)}
+    return {"mean_lift": out["lift"], "mean_drag": ca.sqrt(out["drag"] ** 2 + DRAG_SMOOTHING ** 2),
+            "aero_power": out["aero_power"], "input_power": out["input_power"],
+            "damping_power": out["damping_power"]}
+
+
+def _cycle_means(Y, quad) -> dict:
+    """The lifted cycle means (MEANS) from the outputs Y at the collocation points."""
+    return {name: ca.mtimes(integrand, quad) for name, integrand in _integrands(Y).items()}
 
 
 def _scatter(shape, rows, cols, index, nonzeros, upper: bool = False):

@@ -41,7 +41,9 @@ from .model import PARAM_LAYOUT, ThoraxModel
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
-THREADS = min(os.cpu_count() or 1, 4)    # threads evaluating the interval Newton functions
+# threads evaluating the interval Newton functions (environment THORAX_OCP_THREADS overrides;
+# 1 where processes already share the cores, e.g. parallel test workers)
+THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
 
 
 def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
@@ -166,13 +168,16 @@ class PeriodicNewton:
 
         Returns (status, Z, lam, linearization, iterations); status is `converged`
         (no correction larger than `tolerance`), `diverged` (a correction larger
-        than `max_step`, or not finite) or `max_iterations`."""
+        than `max_step`, not finite, or a singular system) or `max_iterations`."""
         row_Z, row_lam = row
         lin = None
         for it in range(1, max_iterations + 1):
             lin = self.linearize(Z, self.parameters(p, lam), h)
             arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
-            ((dZ, dlam),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
+            try:
+                ((dZ, dlam),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
+            except np.linalg.LinAlgError:           # a singular cycle map (or a non-finite one)
+                return "diverged", Z, lam, lin, it
             size = max(float(np.abs(dZ).max()), abs(dlam))
             if not np.isfinite(size) or size > max_step:
                 return "diverged", Z, lam, lin, it

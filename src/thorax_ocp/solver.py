@@ -155,6 +155,7 @@ def callback_nlp(n: int, m: int, evaluate, ipopt: dict | None = None, name: str 
     u = ca.MX.sym("u", n)
     f, g = values(u)
     solver = NLPSolver(u, ca.MX.sym("p", 0), g, f, expand=False, name=name,
-                       ipopt={"hessian_approximation": "limited-memory", **(ipopt or {})})
+                       ipopt={"hessian_approximation": "limited-memory", **(ipopt or {})},
+                       nlpsol_options={"show_eval_warnings": False})    # NaN trial points are expected
     solver.callback = values            # the nlpsol holds a reference only: keep it alive
     return solver
