@@ -71,7 +71,8 @@ OBJECTIVES = ("eq5", "max_lift", "max_lift_to_drag", "min_power")
 #: lifted cycle means of every operating point
 MEANS = ("mean_lift", "mean_drag", "aero_power", "input_power", "damping_power")
 DRAG_SMOOTHING = 1e-7       # N: |D| ~ sqrt(D² + eps²) in the mean drag (eq. 3)
-ACTIVE_TOLERANCE = 1e-6     # relative distance to a bound counted as active
+ACTIVE_TOLERANCE = 1e-4     # relative distance to a bound counted as active (the reduced space ends at
+                            # an interior point: K_r2 of case A stops at 1.7e-5 of its scale)
 TRUST_RADIUS = 1.0          # first trust region: each scaled design variable within s ± radius max(|s|, 1)
 MIN_TRUST_RADIUS = 1e-3
 MAX_TRUST_RADIUS = 8.0
