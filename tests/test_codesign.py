@@ -147,6 +147,32 @@ def test_active_bound_and_its_sensitivity(tmp_path):
     assert fd < 0                       # raising the bound lowers the cost (more lift)
 
 
+def test_stability_margin_binds_when_tight(tmp_path):
+    """constraints.max_floquet_modulus below the free optimum's max |mu| binds (the reduced space
+    differentiates the monodromy's eigenvalue); its sensitivity against finite differences of the
+    optimal cost; a loose margin leaves the optimum alone."""
+    def optimum(rho_max=None):
+        study = {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}
+        if rho_max is not None:
+            study["constraints"] = {"max_floquet_modulus": rho_max}
+        return flap_problem(tmp_path, study).solve()
+
+    free = optimum()
+    rho = float(np.max(np.abs(free.codesign.points[0].orbit.floquet_multipliers)))    # CVODES monodromy
+    bound = 0.97 * rho
+    tight = optimum(bound)
+    assert tight.success, tight.document["status"]["message"]
+    assert tight.document["codesign"]["kkt"]["method"] == "reduced"             # auto, with the margin
+    assert float(np.max(np.abs(tight.codesign.points[0].orbit.floquet_multipliers))) == pytest.approx(bound, rel=1e-3)
+    assert tight.codesign.cost > free.codesign.cost                             # the margin costs lift
+    (sens,) = [s for s in tight.document["codesign"]["sensitivities"] if s["constraint"].startswith("max_floquet")]
+    step = 1e-3
+    fd = (optimum(bound + step).codesign.cost - optimum(bound - step).codesign.cost) / (2 * step)
+    assert sens["d_cost_d_bound"] == pytest.approx(fd, rel=1e-2)
+    loose = optimum(rho / 0.97)
+    assert loose.codesign.design["K_f1"] == pytest.approx(free.codesign.design["K_f1"], rel=1e-6)
+
+
 def test_custom_constraint_binds_when_tight(tmp_path):
     free = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}).solve()
     peak = float(np.max(np.abs(free.plot_samples["theta_e"] - free.plot_samples["theta_f"])))

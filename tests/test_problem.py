@@ -224,6 +224,9 @@ def test_study_kind_unknown_and_codesign_checks():
     err = errors_of(edited(lambda d: d.update(study={"kind": "codesign", "variables": {"frequency_hz": {}},
                                                     "operating_points": [{"frequency_hz": 9}]})))
     assert_issue(err, "study.operating_points[0].frequency_hz", "got 9", "design variable")
+    err = errors_of(edited(lambda d: d.update(study={"kind": "codesign", "variables": {"K_f1": {}}, "method": "full",
+                                                    "constraints": {"max_floquet_modulus": 0.5}})))
+    assert_issue(err, "study.method", "got 'full'", "max_floquet_modulus")
     err = errors_of(edited(lambda d: d.update(study={"kind": "orbit", "samples": 5})))
     assert_issue(err, "study.samples", "got 5", "an integer >= 11")
 

@@ -90,6 +90,7 @@ SMOOTHING_SCHEDULE = (1e-2,)
 # reduced space: IPOPT also stops when the scaled cost has changed by less than 1e-5 for 5 iterations
 # with a scaled gradient below 1e-2 (on case A its limited-memory tail creeps at 1e-8 per iteration)
 REDUCED_IPOPT = {"acceptable_tol": 1e-2, "acceptable_obj_change_tol": 1e-5, "acceptable_iter": 5}
+FLOQUET_STEP = 1e-6            # reduced space: forward-difference step of the monodromy (scaled design)
 WARM_START = {"warm_start_init_point": "yes", "mu_init": 1e-4, "warm_start_bound_push": 1e-6,
               "warm_start_mult_bound_push": 1e-6, "warm_start_slack_bound_push": 1e-6}   # IPOPT, later passes
 ATTRACTION = 10.0           # the march ends within this many periodicity residuals of x(0)
@@ -118,6 +119,7 @@ class Requirements:
     max_aero_power_W: float | None = None
     max_stroke_amplitude: float | None = None     # rad
     max_rotation_amplitude: float | None = None   # rad (full model)
+    max_floquet_modulus: float | None = None      # max |mu| of the collocation monodromy (reduced space)
     require_stable: bool = True
 
 
@@ -218,7 +220,11 @@ class CodesignSolver:
         self.orbit_solver = OrbitSolver(structure, mesh, verification)
         self.scale = np.array([v.initial if v.initial != 0 else DESIGN_VARIABLES[v.name][2]
                                for v in self.variables], dtype=float)
-        self.method = method if method != "auto" else ("reduced" if self.model.nx == 4 else "full")
+        stability = requirements.max_floquet_modulus is not None
+        if stability and method == "full":
+            raise ValueError("max_floquet_modulus needs method 'reduced' (or 'auto'): the full space has no "
+                             "monodromy at its iterates")
+        self.method = method if method != "auto" else ("reduced" if self.model.nx == 4 or stability else "full")
         self.smoothing_schedule = tuple(smoothing_schedule)
         self._build(ipopt or {})
         self.reduced = _ReducedSpace(self, ipopt or {}) if self.method == "reduced" else None
@@ -517,7 +523,7 @@ class CodesignSolver:
         params = [o.p for o in orbits]
         costs = np.asarray(self._costs(stats.x, self._parameters(orbits))).ravel()
         points = tuple(self._verify(o, float(c), verify) for o, c in zip(orbits, costs))
-        sens = tuple(self.sensitivities(stats, orbits))
+        sens = tuple(self.sensitivities(stats, orbits, best["floquet"]))
         if not stats.success:
             status, ok = "not_converged", False
             message = f"{stats.message} after {best['iterations']} iterations; the last iterate is reported"
@@ -604,7 +610,8 @@ class CodesignSolver:
                                or np.any((ubx[sl] - s_new < tol) & (ubx[sl] < ubx0[sl])))
                 moved = float(np.max(np.abs(s_new - center) / np.maximum(np.abs(center), 1.0)))
                 settled = abs(stats.f - last_cost) <= COST_CHANGE * abs(stats.f)
-                accepted, center, last_cost = (stats, P), s_new.copy(), stats.f
+                floquet = self.reduced.floquet if self.reduced is not None else (np.zeros(0), np.zeros(0))
+                accepted, center, last_cost = (stats, P, floquet), s_new.copy(), stats.f
                 run["trust_region_limited"] = limited or (moved >= DESIGN_CHANGE and not settled)
                 if not final or not run["trust_region_limited"]:
                     break
@@ -628,7 +635,7 @@ class CodesignSolver:
         if accepted is None:
             run["message"] = f"IPOPT did not converge from this start ({stats.status})"
             return run
-        stats, P = accepted
+        stats, P, run["floquet"] = accepted
         V = self.layout.unpack(stats.x)
         s = np.atleast_1d(V["s"])
         values = s * self.scale
@@ -655,10 +662,11 @@ class CodesignSolver:
         threshold = ATTRACTION * max(result.periodicity_residual, MARCH_TOLERANCE)
         return PointResult(result, cost, bool(march.success and distance < threshold), distance, march.cycles)
 
-    def sensitivities(self, stats: SolveStats, orbits: list[Orbit]) -> list[dict]:
+    def sensitivities(self, stats: SolveStats, orbits: list[Orbit], floquet=(np.zeros(0), np.zeros(0))) -> list[dict]:
         """d(optimal cost)/d(bound) of every active design bound and requirement, physical units.
 
-        From the multipliers: d f*/d b = -lambda (IPOPT's sign convention), times the scaling.
+        From the multipliers: d f*/d b = -lambda (IPOPT's sign convention), times the scaling;
+        `floquet` = (max |mu|, multiplier) of each point's stability margin (reduced space).
         """
         out = []
         V = self.layout.unpack(stats.x)
@@ -691,6 +699,11 @@ class CodesignSolver:
                            "max_stroke_amplitude": (DEG, "deg")}.get(name, (1.0, "unit of the constraint"))
             out.append({"constraint": f"{name} ({side})", "point": j, "bound": bound / scale, "value": g[r] / scale,
                         "d_cost_d_bound": -lam * scale, "unit": f"cost per {unit}"})
+        bound = self.requirements.max_floquet_modulus
+        for j, (rho, lam) in enumerate(zip(*floquet)):
+            if abs(lam) >= 1e-10 and abs(rho - bound) <= ACTIVE_TOLERANCE * bound:
+                out.append({"constraint": "max_floquet_modulus (upper)", "point": j, "bound": bound,
+                            "value": float(rho), "d_cost_d_bound": -float(lam), "unit": "cost per unit of |mu|"})
         return out
 
 
@@ -738,8 +751,12 @@ class _ReducedSpace:
         orbit_index = np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in self.orbit_blocks])
         self.bounded = orbit_index[np.isfinite(lbx[orbit_index]) | np.isfinite(ubx[orbit_index])]
         n_interval = solver.interval_constraints.size
-        self.lbg = np.concatenate([solver.lbg[n_interval + self.rows], lbx[self.bounded]])
-        self.ubg = np.concatenate([solver.ubg[n_interval + self.rows], ubx[self.bounded]])
+        # the stability margin: max |Floquet multiplier| of every point (eigenvalues of the monodromy)
+        self.rho_max = solver.requirements.max_floquet_modulus
+        n_rho = 0 if self.rho_max is None else n_pts
+        self.lbg = np.concatenate([solver.lbg[n_interval + self.rows], lbx[self.bounded], np.full(n_rho, -np.inf)])
+        self.ubg = np.concatenate([solver.ubg[n_interval + self.rows], ubx[self.bounded],
+                                   np.full(n_rho, np.inf if self.rho_max is None else self.rho_max)])
         # parameter directions of the scaled design variables (columns)
         self._directions = np.zeros((PARAM_LAYOUT.size, nd))
         for i, v in enumerate(solver.variables):
@@ -751,12 +768,15 @@ class _ReducedSpace:
             self._dw_du[L.slice(name), self.outer.slice(name)] = np.eye(self.outer.slice(name).stop
                                                                         - self.outer.slice(name).start)
         ipopt = {**REDUCED_IPOPT, **ipopt}
+        self._select_s = np.zeros((nd, self.outer.size))          # d(outer unknowns)/ds, transposed
+        self._select_s[np.arange(nd), np.arange(self.outer.slice("s").start, self.outer.slice("s").stop)] = 1.0
         self.nlp = callback_nlp(self.outer.size, self.lbg.size, self._evaluate, ipopt, name="codesign_reduced")
         self.nlp_warm = callback_nlp(self.outer.size, self.lbg.size, self._evaluate, {**WARM_START, **ipopt},
                                      name="codesign_reduced_warm")
         self._cache: dict = {}
         self.objective_scale = 1.0
         self.orbit_solves = self.newton_iterations = 0
+        self.floquet = (np.zeros(0), np.zeros(0))        # (max |mu|, multiplier) per point of the last solve
 
     # ------------------------------------------------------------------
     def solve(self, w: np.ndarray, P: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, solved_at,
@@ -784,7 +804,8 @@ class _ReducedSpace:
         if warm is None:
             stats = self.nlp.solve(u0, [], self.lbg, self.ubg, lbu, ubu)
         else:
-            lam_g0 = np.concatenate([warm.lam_g[solver.interval_constraints.size + self.rows], warm.lam_x[self.bounded]])
+            lam_g0 = np.concatenate([warm.lam_g[solver.interval_constraints.size + self.rows], warm.lam_x[self.bounded],
+                                     self.floquet[1]])
             stats = self.nlp_warm.solve(u0, [], self.lbg, self.ubg, lbu, ubu, lam_g0=c * lam_g0,
                                         lam_x0=c * warm.lam_x[self._outer_index()])
         # IPOPT relaxes bounds by 1e-8 (relative); without that relaxation this NLP's line search
@@ -802,7 +823,10 @@ class _ReducedSpace:
         lam_x = np.zeros(L.size)
         lam_x[self._outer_index()] = stats.lam_x
         lam_g = np.zeros(solver.ng)
-        lam_x[self.bounded] = stats.lam_g[self.rows.size:]
+        n_b = self.rows.size + self.bounded.size
+        lam_x[self.bounded] = stats.lam_g[self.rows.size:n_b]
+        # the stability margin's rows have no full-space counterpart: their values and multipliers
+        self.floquet = (np.asarray(self._evaluate(stats.x, False)[1][n_b:]), stats.lam_g[n_b:])
         lam_g[solver.interval_constraints.size + self.rows] = stats.lam_g[:self.rows.size]
         return replace(stats, x=full, lam_x=lam_x, lam_g=lam_g)
 
@@ -886,6 +910,8 @@ class _ReducedSpace:
         values = np.atleast_1d(self.outer.unpack(u)["s"]) * solver.scale
         blocks = self.outer.unpack(u)
         dw_du = self._dw_du if jacobian else None
+        n_rho = 0 if self.rho_max is None else len(Zs)
+        rho, drho = np.zeros(n_rho), np.zeros((n_rho, nd))
         newton = solver.orbit_solver.newton
         for j, (Z, h, b) in enumerate(zip(Zs, self.widths, self.bases)):
             p = solver.design_parameters(b, values)
@@ -899,6 +925,8 @@ class _ReducedSpace:
                 dZc = dZ[:, :, self.cols].transpose(1, 2, 0).reshape(nx, n * nd)
                 Y, m, dY, dm = (np.asarray(a) for a in self._nodes(*args, dZc, np.tile(self._directions, n)))
             blocks.update({f"Z{j}": Z, f"Y{j}": Y, f"M{j}": m @ self.quadratures[j]})
+            if self.rho_max is not None:
+                rho[j], drho[j] = self._floquet_modulus(Z, p, h, dZ if jacobian else None)
             if jacobian:
                 sl = self.outer.slice("s")
                 dY = dY.reshape(-1, n, nd)
@@ -907,12 +935,32 @@ class _ReducedSpace:
                     dw_du[L.slice(name), sl] = block.reshape(-1, nd, order="F")
         w = L.pack(blocks)
         f, g = (np.asarray(a).ravel() for a in solver._remainder(w, self.P))
-        e = np.concatenate([f, g[self.rows], w[self.bounded]])
+        e = np.concatenate([f, g[self.rows], w[self.bounded], rho])
         if not jacobian:
             return c * e[0], e[1:]
         J = np.vstack([np.asarray(ca.mtimes(self._remainder_jacobian(w, self.P), ca.DM(dw_du))),
-                       dw_du[self.bounded]])
+                       dw_du[self.bounded], drho @ self._select_s])
         return c * e[0], e[1:], c * J[0], J[1:]
+
+    def _floquet_modulus(self, Z, p, h, dZ=None):
+        """max |mu| of the collocation monodromy at the orbit Z and, with dZ (the sensitivities), its
+        derivative in the scaled design: dM by forward differences of the monodromy along each
+        direction (Z + t dZ_i, p + t dp_i), d|mu| = Re(conj(mu) w^T dM v / w^T v) / |mu|."""
+        newton = self.solver.orbit_solver.newton
+        M = newton.linearize(Z, p, h).monodromy
+        mu, V = np.linalg.eig(M)
+        k = int(np.argmax(np.abs(mu)))
+        if dZ is None:
+            return float(np.abs(mu[k])), None
+        nu, W = np.linalg.eig(M.T)
+        w, v = W[:, int(np.argmin(np.abs(nu - mu[k])))], V[:, k]
+        grad = np.empty(len(dZ))
+        for i, dz in enumerate(dZ):
+            dM = (newton.linearize(Z + FLOQUET_STEP * dz, p + FLOQUET_STEP * self._directions[:, i], h).monodromy
+                  - M) / FLOQUET_STEP
+            dmu = (w @ dM @ v) / (w @ v)
+            grad[i] = float(np.real(np.conj(mu[k]) * dmu)) / float(np.abs(mu[k]))
+        return float(np.abs(mu[k])), grad
 
 
 def _with(p: np.ndarray, index: int, value: float) -> np.ndarray:

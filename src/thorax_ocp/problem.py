@@ -395,6 +395,9 @@ class RequirementsSpec(_Spec):
         "mean aero power <= the actuator's power, W (the paper's motor: 1.5 W)"))
     max_stroke_amplitude_deg: Optional[Num] = Field(None, gt=0, description="stroke amplitude Theta_f <= this, deg")
     max_rotation_amplitude_deg: Optional[Num] = Field(None, gt=0, description="max |theta_r| <= this, deg")
+    max_floquet_modulus: Optional[Num] = Field(None, gt=0, description=(
+        "largest |Floquet multiplier| <= this at every operating point: a stability margin kept at "
+        "every iterate (< 1: stable; method reduced)"))
     stable: bool = Field(True, strict=True, description=(
         "the optimum counts as a success only if it is stable and the attracting steady state"))
 
@@ -423,7 +426,7 @@ class CodesignStudy(_Spec):
         "reduced: IPOPT on the design, each iterate's orbits solved by Newton on the collocation "
         "equations, exact gradients by the implicit-function theorem; full: IPOPT on design and orbits "
         "together (full space, exact Hessian, trust-region passes); auto: reduced for the full model "
-        "(its stiff lock), full for the decoupled model"))
+        "(its stiff lock) and with constraints.max_floquet_modulus, full otherwise"))
     smoothing_schedule: list[PosNum] = Field(default_factory=lambda: [1e-2], description=(
         "wider eps_angle values (rad) the design passes through, one NLP solve each, before the "
         "model's own (only those above it are used; [] for none)"))
@@ -460,6 +463,9 @@ class CodesignStudy(_Spec):
                 if name not in self.variables:
                     raise _problem(("starts", i, name), start[name], "a value of one of the design variables: "
                                    + ", ".join(self.variables))
+        if self.constraints.max_floquet_modulus is not None and self.method == "full":
+            raise _problem(("method",), self.method, "reduced or auto: constraints.max_floquet_modulus "
+                           "needs the orbit's monodromy at every iterate (the reduced space)")
         if self.patterns and not {"K_r1", "K_r2"} & set(self.variables):
             raise _problem(("patterns",), True, "false, or design variables including K_r1 or K_r2")
         return self
