@@ -9,15 +9,18 @@ operating point are the unknowns of one NLP:
     s.t. collocation and periodicity of orbit j (module `collocation`), j = 1..n_points
          M_j = cycle means of orbit j (lifted: L̄, D̄ = mean |D|, P̄_a, P̄_in, P̄_damp)
          L̄_j >= weight, P̄_a,j <= actuator power, Θ_f,j <= limit, max|θ_r| <= limit,
-         user constraints g(orbit) (`add_constraint`),
+         max |Floquet multiplier|_j <= margin (reduced space), user constraints g(orbit)
+         (`add_constraint`),
          bounds of the design variables (defaults: eqs. 6-7 and positivity).
 
 Design variables are scaled internally, x_i = scale_i s_i (scale = initial value,
 or a typical value when that is zero), so IPOPT sees O(1) unknowns where the
-raw values span 1e-7 (mu_r) to 1e-2 (K_f1). The NLP is solved in trust-region
-passes (`CodesignSolver.solve`): the stiff lock makes the collocation equations'
-Newton basin small, so each pass bounds the design's move and the next pass
-starts on a mesh re-adapted to the new orbit.
+raw values span 1e-7 (mu_r) to 1e-2 (K_f1). Two methods solve it in passes
+(`CodesignSolver.solve`), each pass on meshes re-adapted to the last orbits:
+`reduced` (IPOPT on the design, the orbits eliminated by Newton at every
+iterate, `_ReducedSpace`; default for the full model, whose stiff lock makes
+the collocation equations' Newton basin small) and `full` (design and orbits
+together, trust-region passes).
 
 Structure matters for speed. The node outputs (lift, drag, powers, ...) and the
 cycle means are lifted into unknowns, so the objective and user constraints
@@ -712,11 +715,13 @@ class _ReducedSpace:
 
     The orbit blocks (Z, Y, M) of every operating point are eliminated: at each u,
     Newton's method solves the collocation equations (`PeriodicNewton`, from the
-    last orbit solved, stepping from its design towards u when a full step does not
-    converge) and Y, M follow from Z. The implicit-function theorem gives dZ/ds
-    (one condensed linear solve per design variable), so IPOPT sees the same NLP
-    with exact first derivatives and the orbit equations satisfied at every
-    iterate. Bounds on orbit unknowns (the rotation limit) become constraints.
+    orbit the last gradient predicts, else from the last orbit solved, stepping
+    from its design towards u when a full step does not converge) and Y, M follow
+    from Z. The implicit-function theorem gives dZ/ds (one condensed linear solve
+    per design variable), so IPOPT sees the same NLP with exact first derivatives
+    and the orbit equations satisfied at every iterate. Bounds on orbit unknowns
+    (the rotation limit) and the stability margin (max |mu| of the monodromy)
+    become constraints.
     """
 
     def __init__(self, solver: "CodesignSolver", ipopt: dict):
@@ -756,7 +761,7 @@ class _ReducedSpace:
         n_rho = 0 if self.rho_max is None else n_pts
         self.lbg = np.concatenate([solver.lbg[n_interval + self.rows], lbx[self.bounded], np.full(n_rho, -np.inf)])
         self.ubg = np.concatenate([solver.ubg[n_interval + self.rows], ubx[self.bounded],
-                                   np.full(n_rho, np.inf if self.rho_max is None else self.rho_max)])
+                                   np.full(n_rho, self.rho_max or np.inf)])
         # parameter directions of the scaled design variables (columns)
         self._directions = np.zeros((PARAM_LAYOUT.size, nd))
         for i, v in enumerate(solver.variables):
