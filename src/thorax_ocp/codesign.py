@@ -912,8 +912,8 @@ class _ReducedSpace:
             return np.nan, np.full(self.lbg.size, np.nan)
         solver, L, c = self.solver, self.solver.layout, self.objective_scale
         nx, nd = solver.model.nx, len(solver.variables)
-        values = np.atleast_1d(self.outer.unpack(u)["s"]) * solver.scale
         blocks = self.outer.unpack(u)
+        values = np.atleast_1d(blocks["s"]) * solver.scale
         dw_du = self._dw_du if jacobian else None
         n_rho = 0 if self.rho_max is None else len(Zs)
         rho, drho = np.zeros(n_rho), np.zeros((n_rho, nd))
