@@ -32,3 +32,12 @@ def params(**changes) -> np.ndarray:
 @pytest.fixture
 def case_a_params():
     return params()
+
+
+#: the longest tests (the shipped 1200-interval sweeps), started first so that parallel workers
+#: share the rest of the suite around them
+SLOW_FIRST = ("test_shipped_sweep_problem_solves",)
+
+
+def pytest_collection_modifyitems(items):
+    items.sort(key=lambda item: getattr(item, "originalname", item.name) not in SLOW_FIRST)
