@@ -773,8 +773,6 @@ class _ReducedSpace:
             self._dw_du[L.slice(name), self.outer.slice(name)] = np.eye(self.outer.slice(name).stop
                                                                         - self.outer.slice(name).start)
         ipopt = {**REDUCED_IPOPT, **ipopt}
-        self._select_s = np.zeros((nd, self.outer.size))          # d(outer unknowns)/ds, transposed
-        self._select_s[np.arange(nd), np.arange(self.outer.slice("s").start, self.outer.slice("s").stop)] = 1.0
         self.nlp = callback_nlp(self.outer.size, self.lbg.size, self._evaluate, ipopt, name="codesign_reduced")
         self.nlp_warm = callback_nlp(self.outer.size, self.lbg.size, self._evaluate, {**WARM_START, **ipopt},
                                      name="codesign_reduced_warm")
@@ -821,18 +819,15 @@ class _ReducedSpace:
             Zs = self._orbits(stats.x)
         except EvaluationError as err:
             return replace(stats, success=False, status="Error", message=str(err))
-        values = np.atleast_1d(self.outer.unpack(stats.x)["s"]) * solver.scale
-        orbits = [Orbit(Z, h, solver.design_parameters(b, values)) for Z, h, b in zip(Zs, self.widths, self.bases)]
-        full = solver._guess(orbits, values, [self._means(orb) for orb in orbits])
-        full[self._outer_index()] = stats.x
+        full, _, rho, _ = self._point(stats.x, Zs, False)
         lam_x = np.zeros(L.size)
         lam_x[self._outer_index()] = stats.lam_x
         lam_g = np.zeros(solver.ng)
         n_b = self.rows.size + self.bounded.size
         lam_x[self.bounded] = stats.lam_g[self.rows.size:n_b]
-        # the stability margin's rows have no full-space counterpart: their values and multipliers
-        self.floquet = (np.asarray(self._evaluate(stats.x, False)[1][n_b:]), stats.lam_g[n_b:])
         lam_g[solver.interval_constraints.size + self.rows] = stats.lam_g[:self.rows.size]
+        # the stability margin's rows have no full-space counterpart: their values and multipliers
+        self.floquet = (rho, stats.lam_g[n_b:])
         return replace(stats, x=full, lam_x=lam_x, lam_g=lam_g)
 
     def start(self, P: np.ndarray, Zs, solved_at) -> None:
@@ -850,12 +845,6 @@ class _ReducedSpace:
     def _outer_index(self) -> np.ndarray:
         L = self.solver.layout
         return np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in self.outer.names])
-
-    def _means(self, orb: Orbit) -> dict:
-        """The cycle means of an orbit as the NLP defines them (MEANS)."""
-        Y = self.solver.model.along("outputs", *self.solver._collocation_nodes(orb), orb.p)
-        means = _cycle_means(ca.DM(Y), _quadrature(self.solver.mesh, ca.DM(orb.widths)))
-        return {name: float(value) for name, value in means.items()}
 
     # ------------------------------------------------------------------
     def _orbits(self, u: np.ndarray) -> list[np.ndarray]:
@@ -910,7 +899,23 @@ class _ReducedSpace:
             if jacobian:
                 raise
             return np.nan, np.full(self.lbg.size, np.nan)
-        solver, L, c = self.solver, self.solver.layout, self.objective_scale
+        c = self.objective_scale
+        w, dw_du, rho, drho = self._point(u, Zs, jacobian)
+        f, g = (np.asarray(a).ravel() for a in self.solver._remainder(w, self.P))
+        e = np.concatenate([f, g[self.rows], w[self.bounded], rho])
+        if not jacobian:
+            return c * e[0], e[1:]
+        J_rho = np.zeros((rho.size, self.outer.size))
+        J_rho[:, self.outer.slice("s")] = drho
+        J = np.vstack([np.asarray(ca.mtimes(self._remainder_jacobian(w, self.P), ca.DM(dw_du))),
+                       dw_du[self.bounded], J_rho])
+        return c * e[0], e[1:], c * J[0], J[1:]
+
+    def _point(self, u: np.ndarray, Zs, jacobian: bool):
+        """The full-space unknowns w at u with the orbits Zs (outputs and means from Z) and the stability
+        margins; with `jacobian` also dw/du and d(margin)/ds, and each point's tangent for the next
+        Newton start."""
+        solver, L = self.solver, self.solver.layout
         nx, nd = solver.model.nx, len(solver.variables)
         blocks = self.outer.unpack(u)
         values = np.atleast_1d(blocks["s"]) * solver.scale
@@ -922,37 +927,32 @@ class _ReducedSpace:
             p = solver.design_parameters(b, values)
             n = len(self.cols)
             args = (Z[:, self.cols], self.phases[j], np.tile(p, (n, 1)).T)
+            monodromy = None
             if not jacobian:
                 Y, m = (np.asarray(a) for a in self._node_values(*args))
             else:
-                dZ = np.stack(newton.sensitivities(Z, p, h, list(self._directions.T)))   # (direction, state, node)
+                dZ, monodromy = newton.sensitivities(Z, p, h, list(self._directions.T))
+                dZ = np.stack(dZ)                                                  # (direction, state, node)
                 self.tangents[j] = (np.atleast_1d(blocks["s"]).copy(), Z, dZ)
                 dZc = dZ[:, :, self.cols].transpose(1, 2, 0).reshape(nx, n * nd)
                 Y, m, dY, dm = (np.asarray(a) for a in self._nodes(*args, dZc, np.tile(self._directions, n)))
             blocks.update({f"Z{j}": Z, f"Y{j}": Y, f"M{j}": m @ self.quadratures[j]})
             if self.rho_max is not None:
-                rho[j], drho[j] = self._floquet_modulus(Z, p, h, dZ if jacobian else None)
+                rho[j], drho[j] = self._floquet_modulus(Z, p, h, monodromy, dZ if jacobian else None)
             if jacobian:
                 sl = self.outer.slice("s")
                 dY = dY.reshape(-1, n, nd)
                 dM = np.einsum("mkd,k->md", dm.reshape(-1, n, nd), self.quadratures[j])
                 for name, block in ((f"Z{j}", dZ.transpose(1, 2, 0)), (f"Y{j}", dY), (f"M{j}", dM)):
                     dw_du[L.slice(name), sl] = block.reshape(-1, nd, order="F")
-        w = L.pack(blocks)
-        f, g = (np.asarray(a).ravel() for a in solver._remainder(w, self.P))
-        e = np.concatenate([f, g[self.rows], w[self.bounded], rho])
-        if not jacobian:
-            return c * e[0], e[1:]
-        J = np.vstack([np.asarray(ca.mtimes(self._remainder_jacobian(w, self.P), ca.DM(dw_du))),
-                       dw_du[self.bounded], drho @ self._select_s])
-        return c * e[0], e[1:], c * J[0], J[1:]
+        return L.pack(blocks), dw_du, rho, drho
 
-    def _floquet_modulus(self, Z, p, h, dZ=None):
-        """max |mu| of the collocation monodromy at the orbit Z and, with dZ (the sensitivities), its
+    def _floquet_modulus(self, Z, p, h, M=None, dZ=None):
+        """max |mu| of the collocation monodromy M at the orbit Z and, with dZ (the sensitivities), its
         derivative in the scaled design: dM by forward differences of the monodromy along each
         direction (Z + t dZ_i, p + t dp_i), d|mu| = Re(conj(mu) w^T dM v / w^T v) / |mu|."""
         newton = self.solver.orbit_solver.newton
-        M = newton.linearize(Z, p, h).monodromy
+        M = newton.linearize(Z, p, h).monodromy if M is None else M
         mu, V = np.linalg.eig(M)
         k = int(np.argmax(np.abs(mu)))
         if dZ is None:

@@ -186,11 +186,15 @@ class PeriodicNewton:
                 return "converged", Z, lam, lin, it
         return "max_iterations", Z, lam, lin, max_iterations
 
-    def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, directions) -> list[np.ndarray]:
+    def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, directions):
         """dZ/dt of the orbit Z(p + t dp) at t = 0 for each direction dp of the model parameters
-        (implicit-function theorem on the collocation equations; Z must solve them at p)."""
-        zero = np.zeros_like(Z)
-        return [self.solve(self.linearize(Z, p, h, dp), zero, 1.0, [(False, 1.0)])[0][0] for dp in directions]
+        (implicit-function theorem on the collocation equations; Z must solve them at p), and the
+        orbit's monodromy (the same linearization)."""
+        zero, out, lin = np.zeros_like(Z), [], None
+        for dp in directions:
+            lin = self.linearize(Z, p, h, dp)
+            out.append(self.solve(lin, zero, 1.0, [(False, 1.0)])[0][0])
+        return out, (lin if lin is not None else self.linearize(Z, p, h)).monodromy
 
     def solve(self, lin: Linearization, row_Z: np.ndarray, row_lam: float,
               rhs: list[tuple[bool, float]]) -> list[tuple[np.ndarray, float]]:
