@@ -848,11 +848,18 @@ class _ReducedSpace:
 
     # ------------------------------------------------------------------
     def _orbits(self, u: np.ndarray) -> list[np.ndarray]:
+        """The orbits at u (cached for the last u, as is a failure: IPOPT asks for f and g apart)."""
         key = u.tobytes()
         if key not in self._cache:
             s = np.atleast_1d(self.outer.unpack(u)["s"])
-            self._cache = {key: [self._orbit(j, s, self.solver.design_parameters(b, s * self.solver.scale))
-                                 for j, b in enumerate(self.bases)]}
+            try:
+                orbits = [self._orbit(j, s, self.solver.design_parameters(b, s * self.solver.scale))
+                          for j, b in enumerate(self.bases)]
+            except EvaluationError as err:
+                orbits = err
+            self._cache = {key: orbits}
+        if isinstance(self._cache[key], EvaluationError):
+            raise self._cache[key]
         return self._cache[key]
 
     def _orbit(self, j: int, s: np.ndarray, p: np.ndarray) -> np.ndarray:
@@ -892,7 +899,8 @@ class _ReducedSpace:
         return Z
 
     def _evaluate(self, u: np.ndarray, jacobian: bool):
-        """(f, g[, df/du, dg/du]) at u; where no orbit is found, values NaN (IPOPT shortens its step)."""
+        """(f, g[, df/du, dg/du]) at u; where no orbit is found, values NaN (IPOPT shortens its step).
+        The values at the last u are cached (IPOPT asks for f and g apart)."""
         try:
             Zs = self._orbits(u)
         except EvaluationError:
@@ -900,11 +908,15 @@ class _ReducedSpace:
                 raise
             return np.nan, np.full(self.lbg.size, np.nan)
         c = self.objective_scale
+        key = ("values", u.tobytes(), c)
+        if not jacobian and key in self._cache:
+            return self._cache[key]
         w, dw_du, rho, drho = self._point(u, Zs, jacobian)
         f, g = (np.asarray(a).ravel() for a in self.solver._remainder(w, self.P))
         e = np.concatenate([f, g[self.rows], w[self.bounded], rho])
+        self._cache[key] = (c * e[0], e[1:])
         if not jacobian:
-            return c * e[0], e[1:]
+            return self._cache[key]
         J_rho = np.zeros((rho.size, self.outer.size))
         J_rho[:, self.outer.slice("s")] = drho
         J = np.vstack([np.asarray(ca.mtimes(self._remainder_jacobian(w, self.P), ca.DM(dw_du))),

@@ -40,6 +40,7 @@ from .model import PARAM_LAYOUT, ThoraxModel
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
+QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
 # threads evaluating the interval Newton functions (environment THORAX_OCP_THREADS overrides;
 # 1 where processes already share the cores, e.g. parallel test workers)
@@ -167,10 +168,12 @@ class PeriodicNewton:
         """Newton on g(Z, lambda) = 0 and <row, u> = target from (Z, lam); row = (row_Z, row_lam).
 
         Returns (status, Z, lam, linearization, iterations); status is `converged`
-        (no correction larger than `tolerance`), `diverged` (a correction larger
-        than `max_step`, not finite, or a singular system) or `max_iterations`."""
+        (no correction larger than `tolerance`, or, once Newton contracts quadratically,
+        a next correction |du_k|^3 / |du_k-1|^2 predicted below it), `diverged` (a
+        correction larger than `max_step`, not finite, or a singular system) or
+        `max_iterations`."""
         row_Z, row_lam = row
-        lin = None
+        lin, previous = None, None
         for it in range(1, max_iterations + 1):
             lin = self.linearize(Z, self.parameters(p, lam), h)
             arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
@@ -182,8 +185,10 @@ class PeriodicNewton:
             if not np.isfinite(size) or size > max_step:
                 return "diverged", Z, lam, lin, it
             Z, lam = Z + dZ, lam + dlam
-            if size < tolerance:
+            if size < tolerance or (previous is not None and size < QUADRATIC_CONTRACTION * previous
+                                    and size ** 3 < tolerance * previous ** 2):
                 return "converged", Z, lam, lin, it
+            previous = size
         return "max_iterations", Z, lam, lin, max_iterations
 
     def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, directions):
