@@ -17,7 +17,8 @@ import pytest
 
 from thorax_ocp import configure
 from thorax_ocp.collocation import Mesh, Transcription
-from thorax_ocp.continuation import ContinuationSettings, PeriodicNewton
+from thorax_ocp import continuation
+from thorax_ocp.continuation import ContinuationSettings, PeriodicNewton, compiled
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
 from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
@@ -34,6 +35,24 @@ DEG = np.pi / 180
 def fold_sweep():
     spec = load_problem_file(FOLD_PROBLEM)
     return spec, run_problem(spec)
+
+
+def test_compiled_binaries_are_cached_by_their_code(tmp_path, monkeypatch):
+    """A compiled function agrees with CasADi's virtual machine; the same code compiles once,
+    different code gets its own binary."""
+    monkeypatch.setattr(continuation, "CACHE", tmp_path / "cache")
+    x = ca.SX.sym("x", 2)
+    expression = [ca.vertcat(ca.sin(x[0]) * x[1], ca.atan2(x[1], x[0]))]
+    fast = compiled("cached", [x], expression, True)
+    reference = ca.Function("reference", [x], expression)
+    point = [0.3, -1.7]
+    np.testing.assert_allclose(np.asarray(fast(point)), np.asarray(reference(point)), rtol=1e-15)
+    binaries = sorted((tmp_path / "cache").iterdir())
+    assert len(binaries) == 1 and binaries[0].suffix == ".so"
+    compiled("cached", [x], expression, True)
+    assert sorted((tmp_path / "cache").iterdir()) == binaries
+    compiled("cached", [x], [2 * expression[0]], True)
+    assert len(list((tmp_path / "cache").iterdir())) == 2
 
 
 def harmonic_balance_curve(model, p, amplitudes):

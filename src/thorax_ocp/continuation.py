@@ -26,10 +26,13 @@ fold).
 """
 from __future__ import annotations
 
+import hashlib
 import os
+import subprocess
 import tempfile
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable
 
 import casadi as ca
@@ -42,26 +45,58 @@ SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
 QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
+# compiled functions: the C compiler and the cache of its binaries (environment CC, THORAX_OCP_CACHE)
+COMPILER = os.environ.get("CC") or "gcc"
+COMPILER_FLAGS = ("-O2", "-shared", "-fPIC")
+CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
+             or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "thorax_ocp")
 # threads evaluating the interval Newton functions (environment THORAX_OCP_THREADS overrides;
 # 1 where processes already share the cores, e.g. parallel test workers)
 THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
 
 
 def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
-    """An SX function, compiled to machine code by the system C compiler unless `jit` is
-    False; with jit=None it falls back to the virtual machine when no compiler works.
-    The compiler's scratch files go to the system temporary directory (CasADi removes them)."""
-    opts = {"cse": True}
-    if jit is not False:
+    """An SX function, as machine code from the system C compiler unless `jit` is False; with
+    jit=None, the virtual machine when no compiler works. The binaries are kept in CACHE, named by
+    a hash of the generated C code, the CasADi version and the compiler flags, so each function is
+    compiled once per machine, not once per process."""
+    function = ca.Function(name, inputs, outputs, {"cse": True})
+    if jit is False:
+        return function
+    try:
+        return _binary(function)
+    except (OSError, RuntimeError, subprocess.SubprocessError):
+        if jit:
+            raise
+        return function
+
+
+def _binary(function: ca.Function) -> ca.Function:
+    name = function.name()
+    with tempfile.TemporaryDirectory() as scratch:
+        generator = ca.CodeGenerator(name + ".c", {"with_header": False})
+        generator.add(function)
+        generator.generate(scratch + os.sep)
+        source = Path(scratch, name + ".c")
+        key = hashlib.sha256("\0".join([ca.__version__, COMPILER, *COMPILER_FLAGS, source.read_text()])
+                             .encode()).hexdigest()[:24]
         try:
-            return ca.Function(name, inputs, outputs, {
-                **opts, "jit": True, "compiler": "shell", "jit_temp_suffix": True,
-                "jit_name": "thorax_ocp_" + name,
-                "jit_options": {"flags": ["-O2"], "directory": tempfile.gettempdir()}})
-        except RuntimeError:
-            if jit:
-                raise
-    return ca.Function(name, inputs, outputs, opts)
+            CACHE.mkdir(parents=True, exist_ok=True)
+            directory = CACHE if os.access(CACHE, os.W_OK) else Path(scratch)
+        except OSError:                     # no cache: compile in the scratch directory
+            directory = Path(scratch)
+        binary = directory / f"{name}_{key}.so"
+        if not binary.exists():
+            handle, partial = tempfile.mkstemp(suffix=".so", dir=directory)
+            os.close(handle)
+            try:
+                subprocess.run([COMPILER, *COMPILER_FLAGS, "-o", partial, str(source), "-lm"], check=True,
+                               capture_output=True)
+                os.replace(partial, binary)     # whole or not at all: parallel processes may race here
+            finally:
+                if os.path.exists(partial):
+                    os.remove(partial)
+        return ca.external(name, str(binary))
 
 
 @dataclass(frozen=True)
