@@ -43,6 +43,7 @@ from scipy.optimize import minimize
 
 from thorax_ocp import configure
 from thorax_ocp.codesign import CodesignSolver
+from thorax_ocp.continuation import CACHE
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.metrics import GRAM_FORCE
 from thorax_ocp.orbit import reference_steady_state
@@ -120,6 +121,9 @@ class MarchObjective:
 
 def run_ocp(spec, max_passes: int):
     p = configure.parameter_vector(spec)
+    cached = len(list(CACHE.glob("*.so"))) if CACHE.is_dir() else 0
+    print(f"ocp: {cached} compiled binaries in {CACHE} before the build (an empty cache adds about 10 s "
+          "of compilation)")
     start = time.perf_counter()
     solver = codesign_solver(spec)
     result = solver.solve(p, max_passes=max_passes)

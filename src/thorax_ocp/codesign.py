@@ -505,6 +505,8 @@ class CodesignSolver:
             tick = None if progress is None else (
                 lambda n, i=i: progress("codesign", i * max_passes + n, len(designs) * max_passes))
             runs.append(self._solve_from(bases, values, max_passes, tick))
+            if tick:
+                tick(max_passes)            # this start is done, whether or not it used every pass
         converged = [r for r in runs if r["stats"] is not None and r["stats"].success]
         best = min(converged, key=lambda r: r["stats"].f) if converged else runs[0]
         start_report = tuple({"initial": dict(zip([v.name for v in self.variables], r["initial"])),
