@@ -6,7 +6,8 @@
 - an active bound: the multiplier sensitivity against a finite difference of the optimal cost;
 - a custom constraint (Python API) binds when tight;
 - the exported mechanism spec solves back to the same metrics;
-- a multi-point (worst-case) design.
+- a multi-point (worst-case) design;
+- an optimum whose orbit misses the periodicity tolerance is verified by CVODES on a finer mesh.
 """
 from __future__ import annotations
 
@@ -23,7 +24,8 @@ from thorax_ocp.collocation import Mesh
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
 from thorax_ocp.orbit import OrbitSolver, reference_steady_state
-from thorax_ocp.problem import DESIGN_BOUNDS
+from thorax_ocp.problem import DESIGN_BOUNDS, parse_problem
+from thorax_ocp.studies import codesign_solver
 
 from conftest import CODESIGN_PROBLEMS, ROOT
 
@@ -322,3 +324,25 @@ def test_reduced_space_gradient_matches_finite_differences():
         fm, gm = reduced._evaluate(u0 - e, False)
         assert df[i] == pytest.approx((fp - fm) / (2 * step), rel=5e-3, abs=1e-5), names[i]
         assert dg[0, i] == pytest.approx((gp[0] - gm[0]) / (2 * step), rel=5e-3, abs=1e-7), names[i]
+
+
+def test_optimum_missing_the_tolerance_is_verified_on_a_finer_mesh():
+    """Case A's 300-interval orbit misses a periodicity tolerance of 3e-3 (the lock's ringing, about
+    6e-3 by CVODES); the optimum's verification re-solves it on 600 intervals, where CVODES confirms it,
+    and an orbit solver on the first mesh starts from that orbit again."""
+    data = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml").to_dict()
+    data["verification"] = {**data.get("verification", {}), "periodicity_tolerance": 3e-3}
+    data["study"] = {"kind": "codesign", "variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}
+    spec = parse_problem(data)
+    solver = codesign_solver(spec)
+    coarse = solver.orbit_solver.solve(configure.parameter_vector(spec))
+    assert coarse.status == "not_periodic" and coarse.periodicity_residual > 3e-3
+    point = solver._verify(coarse.orbit, 0.0, verify=False)
+    assert point.orbit.success and point.orbit.periodicity_residual < 3e-3
+    assert point.orbit.orbit.widths.size == 600 and "600 intervals" in point.orbit.solver["start"]
+    assert point.orbit.metrics["mean_lift"] == pytest.approx(coarse.metrics["mean_lift"], rel=5e-3)
+    samples = solver.orbit_solver.samples(point.orbit, 50)
+    assert np.all(np.isfinite(samples["theta_f"]))
+    again = solver.orbit_solver.solve(point.orbit.orbit.p, warm=point.orbit.orbit)
+    assert again.orbit.widths.size == 300 and again.metrics["mean_lift"] == pytest.approx(
+        coarse.metrics["mean_lift"], rel=1e-3)

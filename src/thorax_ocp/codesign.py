@@ -50,8 +50,8 @@ from .continuation import compiled
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
-from .orbit import (NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, SHAPE_SAMPLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions, adapted_widths,
-                    reference_steady_state)
+from .orbit import (NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, Orbit, OrbitResult, OrbitSolver,
+                    VerificationOptions, reference_steady_state)
 from .solver import EvaluationError, NLPSolver, SolveStats, callback_nlp
 
 DEG = np.pi / 180
@@ -96,6 +96,7 @@ REDUCED_IPOPT = {"acceptable_tol": 1e-2, "acceptable_obj_change_tol": 1e-5, "acc
 FLOQUET_STEP = 1e-6            # reduced space: forward-difference step of the monodromy (scaled design)
 WARM_START = {"warm_start_init_point": "yes", "mu_init": 1e-4, "warm_start_bound_push": 1e-6,
               "warm_start_mult_bound_push": 1e-6, "warm_start_slack_bound_push": 1e-6}   # IPOPT, later passes
+REFINEMENT = 2              # an optimum whose orbit misses the periodicity tolerance is verified on a finer mesh
 ATTRACTION = 10.0           # the march ends within this many periodicity residuals of x(0)
 
 
@@ -627,11 +628,7 @@ class CodesignSolver:
                 new = []
                 for j, base in enumerate(stage_bases):
                     orb = Orbit(V[f"Z{j}"], orbits[j].widths, self.design_parameters(base, values))
-                    h = orb.widths
-                    if self.model.nx == 4:
-                        phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
-                        h = adapted_widths(self.model, (phases, self.mesh.interpolate(orb.Z, orb.widths, phases)),
-                                           orb.p, self.mesh.intervals)
+                    h = self.orbit_solver.widths_for(orb)
                     new.append(Orbit(self.orbit_solver.interpolate(orb, h), h, orb.p))
                 ms = [{name: float(V[f"M{j}"][i]) for i, name in enumerate(MEANS)} for j in range(len(new))]
                 w = self._guess(new, values, ms)
@@ -660,12 +657,26 @@ class CodesignSolver:
         """Verification of the orbit (module `orbit`) and CVODES time-marching from rest: the orbit is
         the attracting steady state if the march ends on it (within ATTRACTION x its residual)."""
         result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
+        if result.status == "not_periodic":
+            result = self._refined(orb, result)
         if not verify:
             return PointResult(result, cost, True, float("nan"), 0)
         march = reference_steady_state(self.orbit_solver, orb.p, tol=MARCH_TOLERANCE, max_cycles=MARCH_CYCLES)
-        distance = float(np.linalg.norm(march.initial_state - orb.Z[:, 0])) if march.success else float("inf")
+        distance = float(np.linalg.norm(march.initial_state - result.orbit.Z[:, 0])) if march.success else float("inf")
         threshold = ATTRACTION * max(result.periodicity_residual, MARCH_TOLERANCE)
         return PointResult(result, cost, bool(march.success and distance < threshold), distance, march.cycles)
+
+    def _refined(self, orb: Orbit, coarse: OrbitResult) -> OrbitResult:
+        """The optimum's orbit re-solved on a mesh REFINEMENT times finer (adapted to it, warm-started
+        from it), where the optimisation mesh's CVODES residual misses the tolerance (the lock's ringing:
+        see the README's *Accuracy*); `coarse` if that orbit does not verify either."""
+        mesh = replace(self.mesh, intervals=REFINEMENT * self.mesh.intervals)
+        result = OrbitSolver(self.orbit_solver.structure, mesh, self.orbit_solver.verification).solve(orb.p, warm=orb)
+        if not result.success:
+            return coarse
+        return replace(result, solver={**result.solver, "start": (
+            f"codesign optimum, re-solved on {mesh.intervals} intervals: on {self.mesh.intervals} its residual "
+            f"{coarse.periodicity_residual:.1e} missed the tolerance")})
 
     def sensitivities(self, stats: SolveStats, orbits: list[Orbit], floquet=(np.zeros(0), np.zeros(0))) -> list[dict]:
         """d(optimal cost)/d(bound) of every active design bound and requirement, physical units.
@@ -717,8 +728,8 @@ class _ReducedSpace:
 
     The orbit blocks (Z, Y, M) of every operating point are eliminated: at each u,
     Newton's method solves the collocation equations (`PeriodicNewton`, from the
-    orbit the last gradient predicts, else from the last orbit solved, stepping
-    from its design towards u when a full step does not converge) and Y, M follow
+    orbit the last gradient predicts; before the first gradient, from the last orbit
+    solved, stepping from its design towards u) and Y, M follow
     from Z. The implicit-function theorem gives dZ/ds (one condensed linear solve
     per design variable), so IPOPT sees the same NLP with exact first derivatives
     and the orbit equations satisfied at every iterate. Bounds on orbit unknowns
@@ -865,9 +876,10 @@ class _ReducedSpace:
         return self._cache[key]
 
     def _orbit(self, j: int, s: np.ndarray, p: np.ndarray) -> np.ndarray:
-        """Newton on the collocation equations of point j at the scaled design s (parameters p): first
-        from the orbit predicted by the last gradient's sensitivities, then from the last orbit solved,
-        the parameters stepping towards p (halving the step) while a full step does not converge."""
+        """Newton on the collocation equations of point j at the scaled design s (parameters p): from the
+        orbit predicted by the last gradient's sensitivities; before the first gradient of a solve, from
+        the last orbit solved, the parameters stepping towards p (halving the step) while a full step
+        does not converge."""
         newton = self.solver.orbit_solver.newton
         h = self.widths[j]
         if self.tangents[j] is not None:
@@ -881,6 +893,9 @@ class _ReducedSpace:
                 self.last[j] = (Z, p)
                 self.orbit_solves += 1
                 return Z
+            # a trial step too long for the prediction: IPOPT shortens it (measured on the benchmark: a
+            # homotopy from the last orbit here cost 53 Newton iterations on average, 79 % of them all)
+            raise EvaluationError(f"no orbit at point {j} near the predicted one (Newton: {status})")
         Z, q = self.last[j]
         t, step = 0.0, 1.0
         while t < 1.0:

@@ -88,10 +88,11 @@ class Mesh:
         return (starts[:, None] + widths[:, None] * self.roots[None, :]).ravel()
 
     def interpolate(self, Z: np.ndarray, widths: np.ndarray, phases: np.ndarray) -> np.ndarray:
-        """Values at `phases` of the collocation polynomials with node values Z (nx x nodes)."""
+        """Values at `phases` of the collocation polynomials with node values Z (nx x nodes) on the
+        intervals of `widths` (any count: the mesh gives the degree and scheme)."""
         edges = np.concatenate([[0.0], np.cumsum(widths)])
         phases = np.mod(np.asarray(phases, dtype=float), TWO_PI)
-        k = np.clip(np.searchsorted(edges, phases, side="right") - 1, 0, self.intervals - 1)
+        k = np.clip(np.searchsorted(edges, phases, side="right") - 1, 0, len(widths) - 1)
         s = (phases - edges[k]) / widths[k]
         tau = self.roots
         out = np.zeros((Z.shape[0], phases.size))

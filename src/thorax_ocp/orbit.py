@@ -166,6 +166,8 @@ class OrbitSolver:
         attempts: list[tuple[str, SolveStats]] = []
         if warm is not None:
             h = warm.widths if widths is None else np.asarray(widths, dtype=float)
+            if h.size != self.mesh.intervals:            # a warm orbit on another mesh: one adapted to it
+                h = self.widths_for(warm)
             name, seed = "warm mesh", None
             stats = self._newton_solve(p, h, self.interpolate(warm, h))
             attempts.append(("Newton", stats))
@@ -258,6 +260,15 @@ class OrbitSolver:
     def _solve_nlp(self, p, h, Z0, nlp: NLPSolver | None = None) -> SolveStats:
         x0 = self.transcription.layout.pack({"Z": Z0})
         return (nlp or self.nlp).solve(x0, self.nlp_parameters.pack({"p": p, "h": h}))
+
+    def widths_for(self, orbit: Orbit) -> np.ndarray:
+        """Interval widths of this solver's mesh for an orbit: adapted to it (full model), else its own
+        (uniform if it has another interval count)."""
+        if self.structure.kind != "full":
+            return orbit.widths if orbit.widths.size == self.mesh.intervals else self.mesh.uniform()
+        phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
+        return adapted_widths(self.model, (phases, self.mesh.interpolate(orbit.Z, orbit.widths, phases)), orbit.p,
+                              self.mesh.intervals)
 
     def interpolate(self, orbit: Orbit, h) -> np.ndarray:
         """Node states of `orbit` on the mesh with widths h."""
