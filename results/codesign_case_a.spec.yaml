@@ -11,10 +11,11 @@ model:
     span: 0.13
     chord: 0.02
     elements: 10
-    inertia: {Jx: 1.516e-06, Jy: 8.0e-09, Jz: 1.5e-06, Jyz: 3.6e-08}
+    inertia: {Jx: 1.516e-06, Jy: 8.0e-09, Jz: 1.5e-06, Jyz: 3.600000018116998e-08}
     pterostigma: null
-  flap_spring: {K1: 0.006785307665917267, K2: 1.2945451008814704e-05}
-  rotation_spring: {K1: 0.00011037472461685243, K2: 8.565442954536892e-10, K3: 0.2, lock_form: stop, damping: 5.095659662586824e-07}
+  flap_spring: {K1: 0.006933573142471626, K2: 1.3394955457245713e-05}
+  rotation_spring: {K1: 0.00011622819506068021, K2: 1.1055550019940722e-13, K3: 0.2, lock_form: stop,
+    damping: 5.161318964513968e-07}
   alpha_star_deg: 25.0
   aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
   excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
@@ -27,29 +28,29 @@ mechanism:
     study: codesign
     problem: codesign_case_a
     objective: eq5
-    cost: 0.3030680672323489
+    cost: 0.3031254699276303
     success: true
     operating_points: [10 Hz]
   drive: {frequency_hz: 10.0, amplitude_deg: 30.0}
   flap_spring:
     law: tau = K1 d + K2 d^3, d = theta_e - theta_f (N m, rad)
-    K1_N_m_per_rad: 0.006785307665917267
-    K2_N_m_per_rad3: 1.2945451008814704e-05
-    deflection_range_deg: [-71.52103517025478, 71.521034967941]
-    peak_torque_N_m: 0.008495126923173581
-    peak_energy_J: 0.0052942802878975905
+    K1_N_m_per_rad: 0.006933573142471626
+    K2_N_m_per_rad3: 1.3394955457245713e-05
+    deflection_range_deg: [-69.8893709165817, 69.88937091742127]
+    peak_torque_N_m: 0.008481881207014081
+    peak_energy_J: 0.005165684094146055
     drive_frequency_hz: 10.0
-  inertia: {Jy_kg_m2: 8.0e-09, Jyz_kg_m2: 3.6e-08, delta_Jy: 0.5, delta_Jyz: 0.5, note: 'J_y, J_yz of
-      wing plus pterostigma after scaling (MODEL.md §7)'}
+  inertia: {Jy_kg_m2: 8.0e-09, Jyz_kg_m2: 3.600000018116998e-08, delta_Jy: 0.5, delta_Jyz: 0.5000000025162498,
+    note: 'J_y, J_yz of wing plus pterostigma after scaling (MODEL.md §7)'}
   rotation_spring:
     law: tau = K1 theta_r + K2 theta_r^3, plus the lock K3 (|theta_r| - theta_r*) beyond theta_r*
-    K1_N_m_per_rad: 0.00011037472461685243
-    K2_N_m_per_rad3: 8.565442954536892e-10
+    K1_N_m_per_rad: 0.00011622819506068021
+    K2_N_m_per_rad3: 1.1055550019940722e-13
     K3_N_m_per_rad: 0.2
     lock_angle_deg: 65.0
-    damping_N_m_s_per_rad: 5.095659662586824e-07
-    deflection_range_deg: [-66.98401813928827, 66.98402028746229]
-    peak_spring_torque_N_m: 0.00012903954312566587
-    peak_lock_torque_N_m: 0.006925537288516238
-    peak_energy_J: 0.00019533679624974257
+    damping_N_m_s_per_rad: 5.161318964513968e-07
+    deflection_range_deg: [-66.95303156777798, 66.953031584541]
+    peak_spring_torque_N_m: 0.00013581855576714233
+    peak_lock_torque_N_m: 0.006817366309136475
+    peak_energy_J: 0.00019554665250824833
     drive_frequency_hz: 10.0

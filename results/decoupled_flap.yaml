@@ -28,6 +28,7 @@ problem:
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: orbit, samples: 201}
+  mechanism: null
 provenance:
   thorax_ocp: 0.1.0
   casadi: 3.8.2
@@ -36,18 +37,18 @@ provenance:
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: uniform, smallest_interval: 0.020943951023931952,
     largest_interval: 0.020943951023931952}
   solver:
-    nlp: ipopt
-    ipopt_status: Solve_Succeeded
+    method: ipopt
+    status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.040411833999314695
+    solve_time_s: 0.13912715700280387
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.0662195269997028
+    total_time_s: 0.2011213720033993
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.07674303800013149
-  wall_time_s: 0.16676312599884113
-  date: '2026-12-14T03:00:48Z'
+  build_time_s: 0.2508414609983447
+  wall_time_s: 0.5295579810044728
+  date: '2026-12-16T13:22:25Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3549651287204931, -1.134464010288514, 97.81818241189805, 0.0]

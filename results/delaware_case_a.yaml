@@ -27,6 +27,7 @@ problem:
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: orbit, samples: 201}
+  mechanism: null
 provenance:
   thorax_ocp: 0.1.0
   casadi: 3.8.2
@@ -35,18 +36,18 @@ provenance:
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted, smallest_interval: 0.0049728544536080665,
     largest_interval: 0.055099362211931346}
   solver:
-    nlp: ipopt
-    ipopt_status: Solve_Succeeded
+    method: ipopt
+    status: Solve_Succeeded
     iterations: 4
-    solve_time_s: 0.19239526800083695
+    solve_time_s: 0.7401995109976269
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted: Solve_Succeeded (4 it)']
-    total_time_s: 0.39743919000102323
+    total_time_s: 1.6797521410044283
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14616478599964466
-  wall_time_s: 0.7741215940004622
-  date: '2026-12-14T03:00:50Z'
+  build_time_s: 0.4544566390031832
+  wall_time_s: 3.5899901410011807
+  date: '2026-12-16T13:22:29Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139448900354459, -1.1287632930717282, 52.241253423625615, -8.325690370958572]

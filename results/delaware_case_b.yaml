@@ -27,6 +27,7 @@ problem:
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: orbit, samples: 201}
+  mechanism: null
 provenance:
   thorax_ocp: 0.1.0
   casadi: 3.8.2
@@ -35,18 +36,18 @@ provenance:
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted, smallest_interval: 0.004803886628912402,
     largest_interval: 0.0631196205450576}
   solver:
-    nlp: ipopt
-    ipopt_status: Solve_Succeeded
+    method: ipopt
+    status: Solve_Succeeded
     iterations: 5
-    solve_time_s: 0.2312101609986712
+    solve_time_s: 0.8499022100004368
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted: Solve_Succeeded (5 it)']
-    total_time_s: 0.5567405260007945
+    total_time_s: 2.576909085997613
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.17468407299929822
-  wall_time_s: 1.0013499270007742
-  date: '2026-12-14T03:00:51Z'
+  build_time_s: 0.5372577020025346
+  wall_time_s: 4.797216029997799
+  date: '2026-12-16T13:22:35Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041284646703824, -1.132922065725552, 92.38977286429407, -3.3351429905371637]

@@ -27,6 +27,7 @@ problem:
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: orbit, samples: 201}
+  mechanism: null
 provenance:
   thorax_ocp: 0.1.0
   casadi: 3.8.2
@@ -35,18 +36,18 @@ provenance:
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: uniform, smallest_interval: 0.020943951023931952,
     largest_interval: 0.020943951023931952}
   solver:
-    nlp: ipopt
-    ipopt_status: Solve_Succeeded
+    method: ipopt
+    status: Solve_Succeeded
     iterations: 20
-    solve_time_s: 0.9567515439994168
+    solve_time_s: 3.162933597006486
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted: Maximum_Iterations_Exceeded (15 it)', 'uniform: Solve_Succeeded (5 it)']
-    total_time_s: 1.215222338998501
+    total_time_s: 4.300603419993422
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1307561520006857
-  wall_time_s: 1.6352373640002043
-  date: '2026-12-14T03:00:53Z'
+  build_time_s: 0.46801339800003916
+  wall_time_s: 5.796139999001753
+  date: '2026-12-16T13:22:42Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355602, -1.1237656218480552, 52.13970712654464, 0.2260587636905569]
