@@ -122,7 +122,7 @@ class MarchObjective:
 def run_ocp(spec, max_passes: int):
     p = configure.parameter_vector(spec)
     cached = len(list(CACHE.glob("*.so"))) if CACHE.is_dir() else 0
-    print(f"ocp: {cached} compiled binaries in {CACHE} before the build (an empty cache adds about 10 s "
+    print(f"ocp: {cached} compiled binaries in {CACHE} before the build (an empty cache adds about 8 s "
           "of compilation)")
     start = time.perf_counter()
     solver = codesign_solver(spec)

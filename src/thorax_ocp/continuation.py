@@ -18,6 +18,9 @@ them reduces the Newton step to one (nx + 1) x (nx + 1) system. The product of
 the M_k is the monodromy matrix of the discrete orbit, so every point's
 Floquet multipliers come with its last Newton step, and so does the tangent.
 
+The interval and chain functions are compiled C, cached on disk by a hash of
+their code (`compiled`), so each is compiled once per machine.
+
 Special points are located by the secant method along the arclength on their
 test functions: folds (the tangent's lambda component), period doubling
 (det(M + I)), Neimark-Sacker (the bialternate product prod_{i<j}(mu_i mu_j - 1)
@@ -82,6 +85,7 @@ def _processor() -> str:
 
 
 def _binary(function: ca.Function) -> ca.Function:
+    """`function` as a shared library from CACHE, compiled there first if it is not yet."""
     name = function.name()
     with tempfile.TemporaryDirectory() as scratch:
         generator = ca.CodeGenerator(name + ".c", {"with_header": False})
