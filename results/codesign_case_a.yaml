@@ -58,12 +58,12 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 164, solve_time_s: 42.79928230099176, constraint_violation: 1.0253222695790626e-13, passes: 3,
-    wall_time_s: 49.345737270996324, method: reduced, orbit_solves: 392, newton_iterations: 1595}
+    iterations: 164, solve_time_s: 68.36290307799936, constraint_violation: 1.0253222695790626e-13, passes: 3,
+    wall_time_s: 80.53220160000637, method: reduced, orbit_solves: 392, newton_iterations: 1595}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 2.4677615570035414
-  wall_time_s: 75.0886893479983
-  date: '2026-12-16T13:22:06Z'
+  build_time_s: 4.322733752000204
+  wall_time_s: 124.05996819499705
+  date: '2026-12-16T13:52:07Z'
 codesign:
   objective: {kind: eq5, aggregate: weighted, value: 0.3031254699276303, initial_value: 0.4711638536260386}
   variables:
@@ -81,6 +81,8 @@ codesign:
     attracting: true
     march_distance: 0.0006729073429566308
     march_cycles: 13
+    verified_on: {intervals: 600, note: 'codesign optimum, re-solved on 600 intervals: on 300 its residual
+        1.0e-02 missed the tolerance'}
     frequency_hz: 10.0
     initial_state: [0.5581389387468512, -1.137370381496966, 72.81585289352087, 0.8726967310692927]
     metrics:
@@ -387,8 +389,8 @@ codesign:
     unit: cost per unit (scaling factor)}
   - {constraint: delta_Jyz lower bound, point: null, bound: 0.5, value: 0.5000000025162498, d_cost_d_bound: 0.0011731391973863327,
     unit: cost per unit (scaling factor)}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 164, solve_time_s: 42.79928230099176, constraint_violation: 1.0253222695790626e-13,
-    passes: 3, wall_time_s: 49.345737270996324, method: reduced, orbit_solves: 392, newton_iterations: 1595}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 164, solve_time_s: 68.36290307799936, constraint_violation: 1.0253222695790626e-13,
+    passes: 3, wall_time_s: 80.53220160000637, method: reduced, orbit_solves: 392, newton_iterations: 1595}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}

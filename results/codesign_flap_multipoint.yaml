@@ -54,12 +54,12 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 6.05212528201082, constraint_violation: 4.128641872824801e-15, passes: 2,
-    wall_time_s: 6.757915697002318, method: full}
+    iterations: 40, solve_time_s: 5.704381201998331, constraint_violation: 4.128641872824801e-15, passes: 2,
+    wall_time_s: 6.889573565997125, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 4.214983245998155
-  wall_time_s: 11.961947980998957
-  date: '2026-12-16T13:22:23Z'
+  build_time_s: 6.278966971003683
+  wall_time_s: 14.389461161998042
+  date: '2026-12-16T13:52:27Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315553, initial_value: -0.2477143715098206}
   variables:
@@ -72,6 +72,7 @@ codesign:
     attracting: true
     march_distance: 1.1573724111543342e-06
     march_cycles: 15
+    verified_on: {intervals: 100, note: codesign optimum}
     frequency_hz: 9.0
     initial_state: [-0.22438326553955804, -1.1344640094764702, 88.14607580561199, 0.0]
     metrics:
@@ -355,6 +356,7 @@ codesign:
     attracting: true
     march_distance: 5.820176383601841e-07
     march_cycles: 16
+    verified_on: {intervals: 100, note: codesign optimum}
     frequency_hz: 10.0
     initial_state: [-0.8313922246524323, -1.1344640034642908, 56.995992031136076, 0.0]
     metrics:
@@ -630,6 +632,7 @@ codesign:
     attracting: true
     march_distance: 3.5367824585293535e-07
     march_cycles: 22
+    verified_on: {intervals: 100, note: codesign optimum}
     frequency_hz: 11.0
     initial_state: [-0.7647281772408644, -1.1344639583514582, 24.604036674140247, 0.0]
     metrics:
@@ -915,8 +918,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846138,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 6.05212528201082, constraint_violation: 4.128641872824801e-15,
-    passes: 2, wall_time_s: 6.757915697002318, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 5.704381201998331, constraint_violation: 4.128641872824801e-15,
+    passes: 2, wall_time_s: 6.889573565997125, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811747, K_f2: 7.728176596993153e-15}

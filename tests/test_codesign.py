@@ -258,6 +258,8 @@ def test_shipped_codesign_problem(path):
     outcome = problem.solve()
     doc = outcome.document
     assert {"format", "name", "status", "problem", "provenance", "codesign"} <= set(doc)
+    for pt, result in zip(doc["codesign"]["operating_points"], outcome.codesign.points):
+        assert pt["verified_on"]["intervals"] == result.orbit.orbit.widths.size >= problem.spec.discretization.intervals
     if not full:
         assert doc["status"]["code"] in ("optimal", "not_converged", "unstable")
         return

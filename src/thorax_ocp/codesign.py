@@ -222,6 +222,10 @@ class CodesignSolver:
         self.model = ThoraxModel(structure)
         self.trust_radius = TRUST_RADIUS
         self.orbit_solver = OrbitSolver(structure, mesh, verification)
+        self._fine_solver = None                # the verification's finer mesh (`_refined`), built on first use
+        # node indices of the collocation points (the columns of Z where outputs are evaluated)
+        self.collocation_columns = [k * (mesh.degree + 1) + c for k in range(mesh.intervals)
+                                    for c in range(1, mesh.degree + 1)]
         self.scale = np.array([v.initial if v.initial != 0 else DESIGN_VARIABLES[v.name][2]
                                for v in self.variables], dtype=float)
         stability = requirements.max_floquet_modulus is not None
@@ -479,8 +483,7 @@ class CodesignSolver:
         return w
 
     def _collocation_nodes(self, orb: Orbit):
-        d = self.mesh.degree
-        cols = [k * (d + 1) + c for k in range(self.mesh.intervals) for c in range(1, d + 1)]
+        cols = self.collocation_columns
         return orb.Z[:, cols], self.mesh.node_phases(orb.widths)[cols]
 
     def _parameters(self, orbits: list[Orbit]) -> np.ndarray:
@@ -670,13 +673,15 @@ class CodesignSolver:
         """The optimum's orbit re-solved on a mesh REFINEMENT times finer (adapted to it, warm-started
         from it), where the optimisation mesh's CVODES residual misses the tolerance (the lock's ringing:
         see the README's *Accuracy*); `coarse` if that orbit does not verify either."""
-        mesh = replace(self.mesh, intervals=REFINEMENT * self.mesh.intervals)
-        result = OrbitSolver(self.orbit_solver.structure, mesh, self.orbit_solver.verification).solve(orb.p, warm=orb)
+        if self._fine_solver is None:
+            mesh = replace(self.mesh, intervals=REFINEMENT * self.mesh.intervals)
+            self._fine_solver = OrbitSolver(self.orbit_solver.structure, mesh, self.orbit_solver.verification)
+        result = self._fine_solver.solve(orb.p, warm=orb)
         if not result.success:
             return coarse
         return replace(result, solver={**result.solver, "start": (
-            f"codesign optimum, re-solved on {mesh.intervals} intervals: on {self.mesh.intervals} its residual "
-            f"{coarse.periodicity_residual:.1e} missed the tolerance")})
+            f"codesign optimum, re-solved on {self._fine_solver.mesh.intervals} intervals: on "
+            f"{self.mesh.intervals} its residual {coarse.periodicity_residual:.1e} missed the tolerance")})
 
     def sensitivities(self, stats: SolveStats, orbits: list[Orbit], floquet=(np.zeros(0), np.zeros(0))) -> list[dict]:
         """d(optimal cost)/d(bound) of every active design bound and requirement, physical units.
@@ -739,11 +744,11 @@ class _ReducedSpace:
 
     def __init__(self, solver: "CodesignSolver", ipopt: dict):
         self.solver = solver
-        model, mesh, L = solver.model, solver.mesh, solver.layout
-        N, d, n_pts, nd = mesh.intervals, mesh.degree, len(solver.points), len(solver.variables)
+        model, L = solver.model, solver.layout
+        n_pts, nd = len(solver.points), len(solver.variables)
         self.orbit_blocks = [f"{b}{j}" for j in range(n_pts) for b in ("Z", "Y", "M")]
         self.outer = Layout.of(**{n: L.shape(n) for n in L.names if n not in self.orbit_blocks})
-        self.cols = [k * (d + 1) + c for k in range(N) for c in range(1, d + 1)]
+        self.cols = solver.collocation_columns
         # one collocation point: the outputs, the integrands of the cycle means, and their
         # derivatives along nd directions (dz, dp) of the state and the model parameters
         z, tau, p = ca.SX.sym("z", model.nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
@@ -755,7 +760,7 @@ class _ReducedSpace:
         values = compiled("reduced_node_values", [z, tau, p], [y, m], None)
         derivatives = compiled("reduced_node", [z, tau, p, dz, dp], [y, m, ca.jtimes(y, ca.vertcat(z, p), seeds),
                                                                      ca.jtimes(m, ca.vertcat(z, p), seeds)], None)
-        self._node_values, self._nodes = values.map(N * d), derivatives.map(N * d)
+        self._node_values, self._nodes = values.map(len(self.cols)), derivatives.map(len(self.cols))
         # the remainder rows the reduced NLP keeps (the mean definitions are eliminated) and their
         # Jacobian in the full-space unknowns
         ws, Ps = ca.SX.sym("w", L.size), ca.SX.sym("P", solver.parameter_layout.size)

@@ -29,6 +29,7 @@ fold).
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import platform
@@ -75,6 +76,7 @@ def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Fun
         return function
 
 
+@functools.lru_cache(maxsize=1)
 def _processor() -> str:
     """The processor's identity (-march=native binaries run only where they were compiled)."""
     try:

@@ -223,7 +223,10 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
     for op, pt in zip(solver.points, result.points):
         block = orbit_block(pt.orbit, orbit_solver.samples(pt.orbit, st.samples))
         points.append({"label": op.label, "weight": op.weight, "cost": pt.cost, "attracting": pt.attracting,
-                       "march_distance": pt.march_distance, "march_cycles": pt.march_cycles, **block})
+                       "march_distance": pt.march_distance, "march_cycles": pt.march_cycles,
+                       # the mesh of the verified orbit: finer than the study's where its residual missed
+                       "verified_on": {"intervals": int(pt.orbit.orbit.widths.size), "note": pt.orbit.solver["start"]},
+                       **block})
     variables = {v.name: {"value": result.design[v.name], "initial": v.initial, "lower": v.lower,
                           "upper": None if not np.isfinite(v.upper) else v.upper,
                           "at_bound": _at_bound(result.design[v.name], v)} for v in solver.variables}
@@ -256,7 +259,8 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
     }
     if points:
         document["orbit"] = {k: v for k, v in points[0].items()
-                             if k not in ("label", "weight", "cost", "attracting", "march_distance", "march_cycles")}
+                             if k not in ("label", "weight", "cost", "attracting", "march_distance", "march_cycles",
+                                          "verified_on")}
     mechanism = mechanism_spec(spec, solver, result, dense) if result.points else None
     return StudyOutcome(result.success, document, result.points[0].orbit if result.points else None,
                         dense[0] if dense else {}, codesign=result, spec_document=mechanism)
