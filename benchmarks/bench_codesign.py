@@ -43,7 +43,7 @@ from scipy.optimize import minimize
 
 from thorax_ocp import configure
 from thorax_ocp.codesign import CodesignSolver
-from thorax_ocp.continuation import CACHE
+from thorax_ocp.native import CACHE
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.metrics import GRAM_FORCE
 from thorax_ocp.orbit import reference_steady_state

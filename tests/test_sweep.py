@@ -17,8 +17,9 @@ import pytest
 
 from thorax_ocp import configure
 from thorax_ocp.collocation import Mesh, Transcription
-from thorax_ocp import continuation
-from thorax_ocp.continuation import ContinuationSettings, PeriodicNewton, compiled
+from thorax_ocp import native
+from thorax_ocp.continuation import ContinuationSettings, PeriodicNewton
+from thorax_ocp.native import compiled
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
 from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
@@ -40,7 +41,7 @@ def fold_sweep():
 def test_compiled_binaries_are_cached_by_their_code(tmp_path, monkeypatch):
     """A compiled function agrees with CasADi's virtual machine; the same code compiles once,
     different code gets its own binary."""
-    monkeypatch.setattr(continuation, "CACHE", tmp_path / "cache")
+    monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
     x = ca.SX.sym("x", 2)
     expression = [ca.vertcat(ca.sin(x[0]) * x[1], ca.atan2(x[1], x[0]))]
     fast = compiled("cached", [x], expression, True)
@@ -53,6 +54,29 @@ def test_compiled_binaries_are_cached_by_their_code(tmp_path, monkeypatch):
     assert sorted((tmp_path / "cache").iterdir()) == binaries
     compiled("cached", [x], [2 * expression[0]], True)
     assert len(list((tmp_path / "cache").iterdir())) == 2
+
+
+def test_batched_simd_loop_matches_the_virtual_machine(tmp_path, monkeypatch):
+    """A batched function (one SIMD loop over the points, libmvec's sin, cos and atan2) agrees with
+    CasADi's virtual machine point by point, also when the points are split over threads; its
+    fallback (the scalar function mapped) gives the same."""
+    monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
+    monkeypatch.setattr(native, "THREADS", 2)
+    monkeypatch.setattr(native, "MIN_POINTS_PER_THREAD", 16)
+    x, q = ca.SX.sym("x", 2, 2), ca.SX.sym("q", 3)
+    y = ca.vertcat(ca.sin(x[0, 0] * q[0]) * ca.cos(x[1, 0]), ca.atan2(x[0, 1], x[1, 1]) ** 3,
+                   ca.sqrt(x[0, 0] ** 2 + q[1]), ca.if_else(x[1, 1] > q[2], x[0, 1] / x[1, 0], -x[0, 0]))
+    reference = ca.Function("reference", [x, q], [y])
+    rng = np.random.default_rng(1)
+    points, shared = rng.normal(size=(4, 37)), np.array([1.3, 0.2, 0.1])
+    expected = np.hstack([np.asarray(reference(points[:, i].reshape(2, 2, order="F"), shared))
+                          for i in range(points.shape[1])])
+    fast = native.Batched("batched_test", [x, q], [y], shared=(1,), jit=True)
+    assert fast.native
+    np.testing.assert_allclose(fast(points, shared)[0], expected, rtol=1e-14, atol=1e-15)
+    slow = native.Batched("batched_test", [x, q], [y], shared=(1,), jit=False)
+    assert not slow.native
+    np.testing.assert_allclose(slow(points, shared)[0], expected, rtol=1e-15, atol=1e-15)
 
 
 def harmonic_balance_curve(model, p, amplitudes):
@@ -90,7 +114,11 @@ def hb_folds(curve):
     return [(freqs[i], amps[i]) for i in turns]
 
 
-def test_condensed_newton_step_matches_dense_jacobian_solve():
+@pytest.mark.parametrize("jit", [False, True], ids=["virtual_machine", "simd"])
+def test_condensed_newton_step_matches_dense_jacobian_solve(jit):
+    """The condensed Newton step and tangent (stages eliminated per interval, velocities first)
+    against a dense solve with the transcription's Jacobian, on CasADi's virtual machine and in
+    the SIMD loop."""
     spec = load_problem_file(ROOT / "problems" / "delaware_case_b.yaml")
     model = ThoraxModel(configure.model_structure(spec))
     mesh = Mesh(12, 3)
@@ -99,7 +127,7 @@ def test_condensed_newton_step_matches_dense_jacobian_solve():
     Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
     h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
     h *= 2 * np.pi / h.sum()
-    newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=False)
+    newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=jit)
     lin = newton.linearize(Z, p, h)
     row_Z, row_lam = rng.normal(size=Z.shape), 0.7
     ((dZ, dlam), (tZ, tlam)) = newton.solve(lin, row_Z, row_lam, [(True, 0.3), (False, 1.0)])

@@ -46,7 +46,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, interval_symbols
-from .continuation import compiled
+from .native import compiled
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel

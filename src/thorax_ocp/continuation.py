@@ -18,8 +18,8 @@ them reduces the Newton step to one (nx + 1) x (nx + 1) system. The product of
 the M_k is the monodromy matrix of the discrete orbit, so every point's
 Floquet multipliers come with its last Newton step, and so does the tangent.
 
-The interval and chain functions are compiled C, cached on disk by a hash of
-their code (`compiled`), so each is compiled once per machine.
+The interval function runs as one SIMD loop over the intervals and the chain as
+CasADi's C code (`native`); both are cached on disk, compiled once per machine.
 
 Special points are located by the secant method along the arclength on their
 test functions: folds (the tangent's lambda component), period doubling
@@ -29,15 +29,9 @@ fold).
 """
 from __future__ import annotations
 
-import functools
-import hashlib
-import os
-import platform
-import subprocess
-import tempfile
+import ctypes
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Callable
 
 import casadi as ca
@@ -45,84 +39,19 @@ import numpy as np
 
 from .collocation import Mesh, interval_symbols
 from .model import PARAM_LAYOUT, ThoraxModel
+from .native import Batched, library, pointer
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
 QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
-# compiled functions: the C compiler and the cache of its binaries (environment CC, THORAX_OCP_CACHE)
-COMPILER = os.environ.get("CC") or "gcc"
-COMPILER_FLAGS = ("-O2", "-march=native", "-shared", "-fPIC")      # -march=native: 10-15 % faster (measured)
-CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
-             or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "thorax_ocp")
-# threads evaluating the interval Newton functions (environment THORAX_OCP_THREADS overrides;
-# 1 where processes already share the cores, e.g. parallel test workers)
-THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
-
-
-def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
-    """An SX function, as machine code from the system C compiler unless `jit` is False; with
-    jit=None, the virtual machine when no compiler works. The binaries are kept in CACHE, named by
-    a hash of the generated C code, the CasADi version, the compiler flags and the processor, so each
-    function is compiled once per machine, not once per process."""
-    function = ca.Function(name, inputs, outputs, {"cse": True})
-    if jit is False:
-        return function
-    try:
-        return _binary(function)
-    except (OSError, RuntimeError, subprocess.SubprocessError):
-        if jit:
-            raise
-        return function
-
-
-@functools.lru_cache(maxsize=1)
-def _processor() -> str:
-    """The processor's identity (-march=native binaries run only where they were compiled)."""
-    try:
-        info = Path("/proc/cpuinfo").read_text().splitlines()
-        return "\n".join(sorted({line for line in info if line.startswith(("model name", "flags"))}))
-    except OSError:
-        return platform.processor() + platform.machine()
-
-
-def _binary(function: ca.Function) -> ca.Function:
-    """`function` as a shared library from CACHE, compiled there first if it is not yet."""
-    name = function.name()
-    with tempfile.TemporaryDirectory() as scratch:
-        generator = ca.CodeGenerator(name + ".c", {"with_header": False})
-        generator.add(function)
-        generator.generate(scratch + os.sep)
-        source = Path(scratch, name + ".c")
-        key = hashlib.sha256("\0".join([ca.__version__, COMPILER, *COMPILER_FLAGS, _processor(), source.read_text()])
-                             .encode()).hexdigest()[:24]
-        try:
-            CACHE.mkdir(parents=True, exist_ok=True)
-            directory = CACHE if os.access(CACHE, os.W_OK) else Path(scratch)
-        except OSError:                     # no cache: compile in the scratch directory
-            directory = Path(scratch)
-        binary = directory / f"{name}_{key}.so"
-        if not binary.exists():
-            handle, partial = tempfile.mkstemp(suffix=".so", dir=directory)
-            os.close(handle)
-            try:
-                subprocess.run([COMPILER, *COMPILER_FLAGS, "-o", partial, str(source), "-lm"], check=True,
-                               capture_output=True)
-                os.replace(partial, binary)     # whole or not at all: parallel processes may race here
-            finally:
-                if os.path.exists(partial):
-                    os.remove(partial)
-        return ca.external(name, str(binary))
-
-
 @dataclass(frozen=True)
 class Linearization:
     """Condensed Newton system of the collocation equations at one (Z, lambda)."""
 
-    X: np.ndarray       # N x nx*d x nx: stage states per unit change of the interval start
-    v: np.ndarray       # N x nx*d: stage states per unit change of lambda
-    y: np.ndarray       # N x nx*d: Newton correction of the stages
-    G: np.ndarray       # (N+1) x nx x (nx+2): interval starts per unit (dz0, dlambda, Newton residual)
+    columns: np.ndarray     # the interval kernel's outputs, (nx^2 + 2 nx + nx d (nx+2)) x N: per interval
+                            # vec(M), vec(forcing), vec(stages per unit (start, lambda, Newton residual))
+    G: np.ndarray           # (N+1) x nx x (nx+2): interval starts per unit (dz0, dlambda, Newton residual)
 
     @property
     def monodromy(self) -> np.ndarray:
@@ -130,23 +59,103 @@ class Linearization:
         nx = self.G.shape[1]
         return self.G[-1, :, :nx]
 
+    def stages(self) -> np.ndarray:
+        """N x nx*d x (nx+2): stage states per unit (start change, dlambda, Newton residual)."""
+        nx, N = self.G.shape[1], self.columns.shape[1]
+        return self.columns[nx * nx + 2 * nx:].reshape(nx + 2, -1, N).transpose(2, 1, 0)
 
-class _Buffered:
-    """A CasADi function evaluated in place on preallocated numpy arrays (no conversions)."""
 
-    def __init__(self, function: ca.Function):
-        self._buffer, self._evaluate = function.buffer()
-        self.args = [np.zeros(function.nnz_in(i)) for i in range(function.n_in())]
-        self.result = np.zeros(function.nnz_out(0))
-        for i, a in enumerate(self.args):
-            self._buffer.set_arg(i, memoryview(a))
-        self._buffer.set_res(0, memoryview(self.result))
-
-    def __call__(self, *values) -> np.ndarray:
-        for a, v in zip(self.args, values):
-            a[:] = np.ravel(v, order="F")
-        self._evaluate()
-        return self.result
+# the chain of interval maps and the condensed Newton step, in C (numpy when no compiler works);
+# `columns` as in Linearization (row-major rows x N), G row-major (N+1) x nx x (nx+2)
+_CONDENSED_C = r"""
+#include <math.h>
+#include <string.h>
+void chain(long N, long nx, const double* col, double* G) {
+  long w = nx + 2, a = nx * nx;
+  memset(G, 0, sizeof(double) * nx * w);
+  for (long r = 0; r < nx; ++r) G[r * w + r] = 1.0;
+  for (long k = 0; k < N; ++k) {
+    const double* g = G + k * nx * w;
+    double* next = G + (k + 1) * nx * w;
+    for (long r = 0; r < nx; ++r)
+      for (long c = 0; c < w; ++c) {
+        double acc = c >= nx ? col[(a + (c - nx) * nx + r) * N + k] : 0.0;
+        for (long j = 0; j < nx; ++j) acc += col[(j * nx + r) * N + k] * g[j * w + c];
+        next[r * w + c] = acc;
+      }
+  }
+}
+/* m right-hand sides (flag_i, r_i); dZ: m x nodes x nx; returns 1 if the cycle system is singular */
+int step(long N, long nx, long d, const double* col, const double* G, const double* rowZ, double row_lam,
+         long m, const double* flag, const double* rhs, double* dZ, double* dlam) {
+  long w = nx + 2, n1 = nx + 1, ns = nx * d, b = nx * nx + 2 * nx;
+  double row[w], A[n1 * n1], B[n1 * m], e[nx], start[nx];
+  memset(row, 0, sizeof row);
+  for (long k = 0; k < N; ++k) {
+    const double* rz = rowZ + nx * k * (d + 1);
+    const double* g = G + k * nx * w;
+    for (long x = 0; x < nx; ++x) {
+      double acc = rz[x];
+      for (long s = 0; s < ns; ++s) acc += col[(b + x * ns + s) * N + k] * rz[nx + s];
+      e[x] = acc;
+    }
+    for (long c = 0; c < w; ++c)
+      for (long x = 0; x < nx; ++x) row[c] += e[x] * g[x * w + c];
+    for (long s = 0; s < ns; ++s) {
+      row[nx] += rz[nx + s] * col[(b + nx * ns + s) * N + k];
+      row[nx + 1] += rz[nx + s] * col[(b + (nx + 1) * ns + s) * N + k];
+    }
+  }
+  row[nx] += row_lam;
+  const double* gN = G + N * nx * w;
+  for (long r = 0; r < nx; ++r) {
+    for (long c = 0; c < n1; ++c) A[r * n1 + c] = gN[r * w + c] - (r == c);
+    for (long i = 0; i < m; ++i) B[r * m + i] = -gN[r * w + nx + 1] * flag[i];
+  }
+  for (long c = 0; c < n1; ++c) A[nx * n1 + c] = row[c];
+  for (long i = 0; i < m; ++i) B[nx * m + i] = rhs[i] - row[nx + 1] * flag[i];
+  for (long c = 0; c < n1; ++c) {          /* Gaussian elimination, partial pivoting */
+    long p = c;
+    for (long r = c + 1; r < n1; ++r) if (fabs(A[r * n1 + c]) > fabs(A[p * n1 + c])) p = r;
+    if (!(fabs(A[p * n1 + c]) > 0.0) || !isfinite(A[p * n1 + c])) return 1;
+    if (p != c) {
+      for (long j = 0; j < n1; ++j) { double t = A[c * n1 + j]; A[c * n1 + j] = A[p * n1 + j]; A[p * n1 + j] = t; }
+      for (long i = 0; i < m; ++i) { double t = B[c * m + i]; B[c * m + i] = B[p * m + i]; B[p * m + i] = t; }
+    }
+    for (long r = c + 1; r < n1; ++r) {
+      double f = A[r * n1 + c] / A[c * n1 + c];
+      for (long j = c; j < n1; ++j) A[r * n1 + j] -= f * A[c * n1 + j];
+      for (long i = 0; i < m; ++i) B[r * m + i] -= f * B[c * m + i];
+    }
+  }
+  for (long c = n1 - 1; c >= 0; --c)
+    for (long i = 0; i < m; ++i) {
+      double acc = B[c * m + i];
+      for (long j = c + 1; j < n1; ++j) acc -= A[c * n1 + j] * B[j * m + i];
+      B[c * m + i] = acc / A[c * n1 + c];
+    }
+  for (long i = 0; i < m; ++i) {
+    double dl = B[nx * m + i], f = flag[i];
+    double* out = dZ + i * N * (d + 1) * nx;
+    dlam[i] = dl;
+    for (long k = 0; k < N; ++k) {
+      const double* g = G + k * nx * w;
+      for (long x = 0; x < nx; ++x) {
+        double acc = g[x * w + nx] * dl + g[x * w + nx + 1] * f;
+        for (long c = 0; c < nx; ++c) acc += g[x * w + c] * B[c * m + i];
+        start[x] = acc;
+        out[k * (d + 1) * nx + x] = acc;
+      }
+      for (long s = 0; s < ns; ++s) {
+        double acc = col[(b + nx * ns + s) * N + k] * dl + col[(b + (nx + 1) * ns + s) * N + k] * f;
+        for (long c = 0; c < nx; ++c) acc += col[(b + c * ns + s) * N + k] * start[c];
+        out[(k * (d + 1) + 1) * nx + s] = acc;
+      }
+    }
+  }
+  return 0;
+}
+"""
 
 
 class PeriodicNewton:
@@ -154,9 +163,9 @@ class PeriodicNewton:
 
     `parameter` is a name of `model.PARAMETERS`; lambda is in the caller's
     units, p[parameter] = factor * lambda. Per interval one SX function
-    evaluates the residuals and Jacobian and eliminates the stages (mapped over
-    the intervals on THREADS threads); a second chains the interval maps around
-    the cycle. Both are compiled with the C compiler when available (`jit`).
+    evaluates the residuals and Jacobian and eliminates the stages, as one SIMD
+    loop over the intervals (`native.Batched`); a second chains the interval maps
+    around the cycle. Both are compiled with the C compiler when available (`jit`).
     """
 
     def __init__(self, model: ThoraxModel, mesh: Mesh, parameter: str, factor: float = 1.0,
@@ -170,23 +179,19 @@ class PeriodicNewton:
         rc = ca.vec(coll)
         J = ca.jacobian(rc, ca.vec(Zk))
         # stages per unit start change, per unit lambda, and the Newton correction
-        sol = -ca.solve(J[:, nx:], ca.horzcat(J[:, :nx], ca.jtimes(rc, pk, dp), rc))
+        sol = -_stage_solve(model, J[:, nx:], ca.horzcat(J[:, :nx], ca.jtimes(rc, pk, dp), rc), hk, d)
         DS = ca.DM(np.hstack([D[j] * np.eye(nx) for j in range(1, d + 1)]))
         continuity = z_next - ca.mtimes(Zk, ca.DM(D))
         M = D[0] * ca.DM.eye(nx) + ca.mtimes(DS, sol[:, :nx])
         forcing = ca.horzcat(ca.mtimes(DS, sol[:, nx]), ca.mtimes(DS, sol[:, nx + 1]) - continuity)
         column = ca.vertcat(ca.vec(M), ca.vec(forcing), ca.vec(sol))
-        interval = compiled("interval_newton", [Zk, z_next, hk, tk, pk, dp], [column], jit)
-        self._interval = _Buffered(interval.map(N, "thread", THREADS) if THREADS > 1 else interval.map(N))
-        # G_{k+1} = M_k G_k + [0 | forcing_k]: interval starts per unit (dz0, dlambda, residual)
-        G, Mk, Fk = ca.SX.sym("G", nx, nx + 2), ca.SX.sym("M", nx, nx), ca.SX.sym("F", nx, 2)
-        chain = compiled("chain", [G, Mk, Fk], [ca.mtimes(Mk, G) + ca.horzcat(ca.DM.zeros(nx, nx), Fk)], jit)
-        self._chain = _Buffered(chain.mapaccum(N))
-        self._rows = nx * nx + 2 * nx + nx * d * (nx + 2)
+        # one SIMD loop over the intervals (p and dp shared by all)
+        self._interval = Batched("interval_newton", [Zk, z_next, hk, tk, pk, dp], [column], shared=(4, 5), jit=jit)
+        # the chain G_{k+1} = M_k G_k + [0 | forcing_k] and the condensed step
+        self._c = library("condensed", _CONDENSED_C, jit)
         self._dp = np.zeros(PARAM_LAYOUT.size)
         self._dp[self.index] = self.factor
         self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])
-        self._G0 = np.hstack([np.eye(nx), np.zeros((nx, 2))])
 
     def parameters(self, p: np.ndarray, lam: float) -> np.ndarray:
         """The model parameter vector p with the continuation parameter set to lambda."""
@@ -204,16 +209,21 @@ class PeriodicNewton:
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
         starts = np.concatenate([[0.0], np.cumsum(h)[:-1]])
         dp = self._dp if dp is None else dp
-        cols = self._interval(Z, Z[:, self._next], h, starts, np.tile(p, N), np.tile(dp, N))
-        cols = cols.reshape(N, self._rows)
-        a, b = nx * nx, nx * nx + 2 * nx
-        M = cols[:, :a].reshape(N, nx, nx).transpose(0, 2, 1)
-        F = cols[:, a:b]
-        sol = cols[:, b:].reshape(N, nx + 2, nx * d).transpose(0, 2, 1)
+        (cols,) = self._interval(Z.reshape(nx, N, d + 1).transpose(2, 0, 1).reshape((d + 1) * nx, N),
+                                 Z[:, self._next], h[None, :], starts[None, :], p, dp)
+        cols = np.ascontiguousarray(cols, dtype=float)
         G = np.empty((N + 1, nx, nx + 2))
-        G[0] = self._G0
-        G[1:] = self._chain(self._G0, M.transpose(0, 2, 1).reshape(N, -1).T, F.T).reshape(N, nx + 2, nx).transpose(0, 2, 1)
-        return Linearization(sol[:, :, :nx], sol[:, :, nx], sol[:, :, nx + 1], G)
+        if self._c is not None:
+            self._c.chain(ctypes.c_long(N), ctypes.c_long(nx), pointer(cols), pointer(G))
+        else:
+            a = nx * nx
+            M = cols[:a].T.reshape(N, nx, nx).transpose(0, 2, 1)
+            F = cols[a:a + 2 * nx].T.reshape(N, 2, nx).transpose(0, 2, 1)
+            G[0] = np.hstack([np.eye(nx), np.zeros((nx, 2))])
+            for k in range(N):
+                G[k + 1] = M[k] @ G[k]
+                G[k + 1, :, nx:] += F[k]
+        return Linearization(cols, G)
 
     def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0):
         """Newton on g(Z, lambda) = 0 and <row, u> = target from (Z, lam); row = (row_Z, row_lam).
@@ -259,30 +269,63 @@ class PeriodicNewton:
         residuals of the equations (a Newton step), False makes them zero (a
         tangent)."""
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
-        G = lin.G
+        flags = np.array([1.0 if newton else 0.0 for newton, _ in rhs])
+        values = np.array([r for _, r in rhs], dtype=float)
+        if self._c is not None:
+            dZ, dlam = np.empty((len(rhs), N * (d + 1), nx)), np.empty(len(rhs))
+            row = np.asfortranarray(row_Z, dtype=float)        # referenced until the call returns
+            if self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), pointer(lin.columns),
+                            pointer(lin.G), pointer(row),
+                            ctypes.c_double(row_lam), ctypes.c_long(len(rhs)), pointer(flags), pointer(values),
+                            pointer(dZ), pointer(dlam)):
+                raise np.linalg.LinAlgError("singular cycle system")
+            return [(dZ[i].T, float(dlam[i])) for i in range(len(rhs))]
+        G, stages = lin.G, lin.stages()
+        X, v, y = stages[:, :, :nx], stages[:, :, nx], stages[:, :, nx + 1]
         rows = row_Z.reshape(nx, N, d + 1).transpose(1, 2, 0)
         r_start, r_stage = rows[:, 0, :], rows[:, 1:, :].reshape(N, d * nx)
-        e = r_start + np.einsum("kab,ka->kb", lin.X, r_stage)
+        e = r_start + np.einsum("kab,ka->kb", X, r_stage)
         row = np.einsum("kx,kxc->c", e, G[:N])            # coefficients of (dz0, dlambda, residual)
-        row[nx] += float(np.sum(r_stage * lin.v)) + row_lam
-        row[nx + 1] += float(np.sum(r_stage * lin.y))
+        row[nx] += float(np.sum(r_stage * v)) + row_lam
+        row[nx + 1] += float(np.sum(r_stage * y))
         A = np.empty((nx + 1, nx + 1))
         A[:nx, :nx] = G[N, :, :nx] - np.eye(nx)
         A[:nx, nx] = G[N, :, nx]
         A[nx] = row[:nx + 1]
-        flags = np.array([1.0 if newton else 0.0 for newton, _ in rhs])
         B = np.empty((nx + 1, len(rhs)))
         B[:nx] = -np.outer(G[N, :, nx + 1], flags)
-        B[nx] = np.array([r for _, r in rhs]) - row[nx + 1] * flags
+        B[nx] = values - row[nx + 1] * flags
         sol = np.linalg.solve(A, B)
         out = []
         for i, flag in enumerate(flags):
             dz0, dlam = sol[:nx, i], sol[nx, i]
             starts = G[:N, :, :nx] @ dz0 + G[:N, :, nx] * dlam + G[:N, :, nx + 1] * flag
-            stages = np.einsum("kab,kb->ka", lin.X, starts) + lin.v * dlam + lin.y * flag
-            dZ = np.concatenate([starts[:, None, :], stages.reshape(N, d, nx)], axis=1)
+            stage = np.einsum("kab,kb->ka", X, starts) + v * dlam + y * flag
+            dZ = np.concatenate([starts[:, None, :], stage.reshape(N, d, nx)], axis=1)
             out.append((dZ.transpose(2, 0, 1).reshape(nx, N * (d + 1)), float(dlam)))
         return out
+
+
+def _stage_solve(model: ThoraxModel, A, B, h, degree: int):
+    """A^{-1} B for the stage Jacobian A of one interval (rows and columns stage by stage, nx
+    each). A second-order model (dz[:m] = z[m:], the velocities) has position rows
+    [C_q | -h I]: the stage velocities are eliminated and a system half the size remains,
+    (h E + F C_q) x_q = h b_v + F b_q, x_v = (C_q x_q - b_q) / h."""
+    nx = model.nx
+    m = nx // 2
+    z, tau, p = ca.SX.sym("z", nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
+    dz = model.rhs(z, tau, p)
+    if nx % 2 or not all(ca.is_equal(dz[i], z[m + i]) for i in range(m)):
+        return ca.solve(A, B)
+    q = [j * nx + i for j in range(degree) for i in range(m)]
+    v = [j * nx + i for j in range(degree) for i in range(m, nx)]
+    Cq, E, F = A[q, q], A[v, q], A[v, v]
+    bq, bv = B[q, :], B[v, :]
+    xq = ca.solve(h * E + ca.mtimes(F, Cq), h * bv + ca.mtimes(F, bq))
+    x = ca.SX.zeros(A.shape[0], B.shape[1])
+    x[q, :] = xq
+    x[v, :] = (ca.mtimes(Cq, xq) - bq) / h
+    return x
 
 
 @dataclass(frozen=True)
@@ -579,4 +622,4 @@ def _on_unit_circle(mu: np.ndarray) -> bool:
 
 
 __all__ = ["PeriodicNewton", "ContinuationTracer", "ContinuationSettings", "Branch", "BranchPoint",
-           "SpecialPoint", "BranchMetric", "SPECIAL_KINDS", "compiled"]
+           "SpecialPoint", "BranchMetric", "SPECIAL_KINDS"]

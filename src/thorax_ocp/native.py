@@ -1,0 +1,266 @@
+"""Machine code for the numerical kernels: CasADi SX functions compiled with the C compiler.
+
+* `compiled`: a function as CasADi's own generated C code (a casadi Function).
+* `batched`: a function evaluated at many points at once (e.g. every collocation
+  interval), SIMD across the points. Its SX instructions are written as the body
+  of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
+  functions taken from glibc's vector math library (libmvec); the points are
+  split over THREADS threads.
+
+Binaries are cached in CACHE, named by a hash of the C code, the CasADi version,
+the compiler, its flags and the processor, so each is compiled once per machine.
+Without a working compiler both fall back to CasADi's virtual machine.
+"""
+from __future__ import annotations
+
+import ctypes
+import functools
+import hashlib
+import math
+import os
+import platform
+import subprocess
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+COMPILER = os.environ.get("CC") or "gcc"
+COMPILER_FLAGS = ("-O2", "-march=native", "-shared", "-fPIC")      # -march=native: 10-15 % faster (measured)
+# batched loops: vectorized (AVX-512 where the processor has it); no errno from sqrt, and sin and
+# cos stay separate calls (GCC would merge them into a complex sincos, which it cannot vectorize)
+BATCHED_FLAGS = ("-O3", "-march=native", "-mprefer-vector-width=512", "-fno-math-errno", "-fno-builtin-sin",
+                 "-fno-builtin-cos", "-fopenmp-simd", "-shared", "-fPIC")
+CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
+             or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "thorax_ocp")
+# threads evaluating batched functions (environment THORAX_OCP_THREADS overrides; 1 where
+# processes already share the cores, e.g. parallel test workers)
+THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
+MIN_POINTS_PER_THREAD = 400     # below, the thread hand-off costs more than it saves (measured)
+
+
+def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
+    """An SX function, as machine code from the system C compiler unless `jit` is False; with
+    jit=None, the virtual machine when no compiler works."""
+    function = ca.Function(name, inputs, outputs, {"cse": True})
+    if jit is False:
+        return function
+    try:
+        with tempfile.TemporaryDirectory() as scratch:
+            generator = ca.CodeGenerator(name + ".c", {"with_header": False})
+            generator.add(function)
+            generator.generate(scratch + os.sep)
+            binary = _shared_library(name, Path(scratch, name + ".c").read_text(), COMPILER_FLAGS)
+        return ca.external(name, str(binary))
+    except (OSError, RuntimeError, subprocess.SubprocessError):
+        if jit:
+            raise
+        return function
+
+
+def library(name: str, source: str, jit: bool | None = None) -> ctypes.CDLL | None:
+    """The hand-written C `source` as a loaded shared library (ctypes), compiled once per machine;
+    None if jit is False, or if no compiler works and jit is None."""
+    if jit is False:
+        return None
+    try:
+        return ctypes.CDLL(str(_shared_library(name, source, COMPILER_FLAGS)))
+    except (OSError, subprocess.SubprocessError):
+        if jit:
+            raise
+        return None
+
+
+def pointer(array: np.ndarray) -> ctypes.c_void_p:
+    """The address of a contiguous float64 array, for a C function (the caller keeps the array
+    referenced until the call returns)."""
+    return ctypes.c_void_p(array.ctypes.data)
+
+
+@functools.lru_cache(maxsize=1)
+def _processor() -> str:
+    """The processor's identity (-march=native binaries run only where they were compiled)."""
+    try:
+        info = Path("/proc/cpuinfo").read_text().splitlines()
+        return "\n".join(sorted({line for line in info if line.startswith(("model name", "flags"))}))
+    except OSError:
+        return platform.processor() + platform.machine()
+
+
+def _shared_library(name: str, source: str, flags: tuple[str, ...]) -> Path:
+    """The shared library of C `source` in CACHE, compiled there first if it is not yet."""
+    key = hashlib.sha256("\0".join([ca.__version__, COMPILER, *flags, _processor(), source])
+                         .encode()).hexdigest()[:24]
+    try:
+        CACHE.mkdir(parents=True, exist_ok=True)
+        directory = CACHE if os.access(CACHE, os.W_OK) else None
+    except OSError:
+        directory = None
+    directory = directory or Path(tempfile.mkdtemp(prefix="thorax_ocp_"))    # no cache: a scratch directory
+    binary = directory / f"{name}_{key}.so"
+    if binary.exists():
+        return binary
+    with tempfile.TemporaryDirectory() as scratch:
+        path = Path(scratch, name + ".c")
+        path.write_text(source)
+        handle, partial = tempfile.mkstemp(suffix=".so", dir=directory)
+        os.close(handle)
+        try:
+            subprocess.run([COMPILER, *flags, "-o", partial, str(path), "-lm"], check=True, capture_output=True)
+            os.replace(partial, binary)     # whole or not at all: parallel processes may race here
+        finally:
+            if os.path.exists(partial):
+                os.remove(partial)
+    return binary
+
+
+# --------------------------------------------------------------------------
+# Batched evaluation
+# --------------------------------------------------------------------------
+_UNARY = {ca.OP_ASSIGN: "{0}", ca.OP_NEG: "(-{0})", ca.OP_SQ: "({0}*{0})", ca.OP_TWICE: "(2.0*{0})",
+          ca.OP_INV: "(1.0/{0})", ca.OP_NOT: "(double)(!{0})", ca.OP_SIGN: "(double)(({0}>0)-({0}<0))"}
+_BINARY = {ca.OP_ADD: "({0}+{1})", ca.OP_SUB: "({0}-{1})", ca.OP_MUL: "({0}*{1})", ca.OP_DIV: "({0}/{1})",
+           ca.OP_LT: "(double)({0}<{1})", ca.OP_LE: "(double)({0}<={1})", ca.OP_EQ: "(double)({0}=={1})",
+           ca.OP_NE: "(double)({0}!={1})", ca.OP_AND: "(double)({0}&&{1})", ca.OP_OR: "(double)({0}||{1})",
+           ca.OP_IF_ELSE_ZERO: "({0}?{1}:0.0)"}
+# elementary functions: C name, arity, has a libmvec vector variant
+_MATH = {ca.OP_SQRT: ("sqrt", 1, False), ca.OP_FABS: ("fabs", 1, False), ca.OP_FLOOR: ("floor", 1, False),
+         ca.OP_CEIL: ("ceil", 1, False), ca.OP_FMIN: ("fmin", 2, False), ca.OP_FMAX: ("fmax", 2, False),
+         ca.OP_COPYSIGN: ("copysign", 2, False),
+         ca.OP_SIN: ("sin", 1, True), ca.OP_COS: ("cos", 1, True), ca.OP_TAN: ("tan", 1, True),
+         ca.OP_EXP: ("exp", 1, True), ca.OP_LOG: ("log", 1, True), ca.OP_POW: ("pow", 2, True),
+         ca.OP_ASIN: ("asin", 1, True), ca.OP_ACOS: ("acos", 1, True), ca.OP_ATAN: ("atan", 1, True),
+         ca.OP_ATAN2: ("atan2", 2, True), ca.OP_SINH: ("sinh", 1, True), ca.OP_COSH: ("cosh", 1, True),
+         ca.OP_TANH: ("tanh", 1, True), ca.OP_ERF: ("erf", 1, True)}
+
+
+def _constant(value: float) -> str:
+    if math.isnan(value):
+        return "NAN"
+    if math.isinf(value):
+        return "INFINITY" if value > 0 else "(-INFINITY)"
+    return repr(float(value))
+
+
+def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
+    """C source of `name(n, stride, inputs..., outputs...)`: the SX `function` (vector inputs and
+    outputs) at n points, as one loop over the points; nonzero k of batched input j at point i is
+    a_j[k*stride + i], of shared inputs a_j[k]; outputs r_j[k*stride + i]. Raises
+    NotImplementedError for an instruction it does not know."""
+    name, body, vector_math = function.name(), [], set()
+    constant_of: dict[int, float] = {}
+    for k in range(function.n_instructions()):
+        op, i, o = function.instruction_id(k), function.instruction_input(k), function.instruction_output(k)
+        w = [f"w{j}" for j in i]
+        if op == ca.OP_OUTPUT:
+            body.append(f"r{o[0]}[{o[1]}*s] = w{i[0]};")
+            continue
+        if op == ca.OP_CONST:
+            expression = _constant(function.instruction_constant(k))
+        elif op == ca.OP_INPUT:
+            expression = f"a{i[0]}[{i[1]}]" if i[0] in shared else f"a{i[0]}[{i[1]}*s]"
+        elif op == ca.OP_CONSTPOW and constant_of.get(i[1]) in (2.0, 3.0):
+            expression = "*".join([w[0]] * int(constant_of[i[1]]))
+        elif op == ca.OP_CONSTPOW:
+            expression = f"pow({w[0]},{w[1]})"
+            vector_math.add("pow")
+        elif op in _UNARY:
+            expression = _UNARY[op].format(*w)
+        elif op in _BINARY:
+            expression = _BINARY[op].format(*w)
+        elif op in _MATH:
+            c_name, arity, vector = _MATH[op]
+            expression = f"{c_name}({', '.join(w[:arity])})"
+            if vector:
+                vector_math.add(c_name)
+        else:
+            raise NotImplementedError(f"SX operation {op} in {name}")
+        constant_of.pop(o[0], None)
+        if op == ca.OP_CONST:
+            constant_of[o[0]] = function.instruction_constant(k)
+        body.append(f"w{o[0]} = {expression};")
+    arity = {c_name: a for c_name, a, _ in _MATH.values()}
+    n_in, n_out = function.n_in(), function.n_out()
+    parameters = ", ".join(["long n", "long s"]
+                           + [f"const double* restrict a{j}" if j in shared else f"const double* restrict a{j}_"
+                              for j in range(n_in)]
+                           + [f"double* restrict r{j}_" for j in range(n_out)])
+    return "\n".join([
+        "#include <math.h>",
+        *(f"#pragma omp declare simd notinbranch\nextern double {f}({', '.join(['double'] * arity[f])});"
+          for f in sorted(vector_math)),
+        f"void {name}({parameters}) {{",
+        "  #pragma omp simd",
+        "  for (long i = 0; i < n; ++i) {",
+        *(f"    const double* a{j} = a{j}_ + i;" for j in range(n_in) if j not in shared),
+        *(f"    double* r{j} = r{j}_ + i;" for j in range(n_out)),
+        f"    double {', '.join(f'w{j}' for j in range(function.sz_w()))};",
+        *("    " + line for line in body),
+        "  }", "}", ""])
+
+
+class Batched:
+    """An SX function evaluated at n points: `batched(*inputs)` with each batched input an
+    (nnz, n) array (one column per point) and each shared input its nonzeros; returns the
+    outputs as (nnz, n) arrays (every entry of the outputs, dense).
+
+    `jit`: True requires the SIMD loop; None falls back to CasADi's C code mapped over the
+    points (`compiled`), then to the virtual machine; False uses the virtual machine."""
+
+    def __init__(self, name: str, inputs: list, outputs: list, shared=(), jit: bool | None = None):
+        self.shared = frozenset(shared)
+        inputs, outputs = [ca.vec(x) for x in inputs], [ca.vec(ca.densify(y)) for y in outputs]
+        self.function = ca.Function(name, inputs, outputs, {"cse": True})
+        self.sizes_out = [self.function.nnz_out(j) for j in range(self.function.n_out())]
+        self._native, self._scalar, self._mapped = None, None, {}
+        if jit is not False:
+            try:
+                self._library = ctypes.CDLL(str(_shared_library(
+                    name, batched_source(self.function, self.shared), BATCHED_FLAGS)))
+                self._native = getattr(self._library, name)
+                self._native.restype = None
+            except (OSError, NotImplementedError, subprocess.SubprocessError):
+                if jit:
+                    raise
+        if self._native is None:
+            self._scalar = compiled(name + "_scalar", inputs, outputs, jit)
+
+    @property
+    def native(self) -> bool:
+        """Evaluated by the SIMD loop (else by the scalar fallback)."""
+        return self._native is not None
+
+    def __call__(self, *inputs) -> list[np.ndarray]:
+        n = next(np.shape(x)[1] for j, x in enumerate(inputs) if j not in self.shared)
+        if self._native is None:
+            if n not in self._mapped:
+                self._mapped[n] = self._scalar.map(n, "thread", THREADS) if THREADS > 1 else self._scalar.map(n)
+            out = self._mapped[n](*[np.reshape(x, (-1, 1)) if j in self.shared else x
+                                    for j, x in enumerate(inputs)])
+            return [np.asarray(y) for y in (out if isinstance(out, tuple) else (out,))]
+        args = [np.ascontiguousarray(x, dtype=float).reshape(-1) for x in inputs]
+        results = [np.empty((size, n)) for size in self.sizes_out]
+        chunks = min(THREADS, max(1, n // MIN_POINTS_PER_THREAD))
+        bounds = [int(b) for b in np.linspace(0, n, chunks + 1)]
+
+        def run(lo: int, hi: int) -> None:       # points lo..hi-1 (ctypes releases the GIL)
+            pointers = [ctypes.c_void_p(a.ctypes.data + (0 if j in self.shared else 8 * lo))
+                        for j, a in enumerate(args)]
+            pointers += [ctypes.c_void_p(r.ctypes.data + 8 * lo) for r in results]
+            self._native(ctypes.c_long(hi - lo), ctypes.c_long(n), *pointers)
+
+        if chunks == 1:
+            run(0, n)
+        else:
+            list(_pool().map(run, bounds[:-1], bounds[1:]))
+        return results
+
+
+@functools.lru_cache(maxsize=1)
+def _pool() -> ThreadPoolExecutor:
+    return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
+
+
+__all__ = ["compiled", "library", "pointer", "Batched", "batched_source", "CACHE", "THREADS"]
