@@ -46,7 +46,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, interval_symbols
-from .native import compiled
+from .native import Batched
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
@@ -757,10 +757,11 @@ class _ReducedSpace:
         integrands = _integrands(y)
         m = ca.vertcat(*[integrands[name] for name in MEANS])
         seeds = ca.vertcat(dz, dp)
-        values = compiled("reduced_node_values", [z, tau, p], [y, m], None)
-        derivatives = compiled("reduced_node", [z, tau, p, dz, dp], [y, m, ca.jtimes(y, ca.vertcat(z, p), seeds),
-                                                                     ca.jtimes(m, ca.vertcat(z, p), seeds)], None)
-        self._node_values, self._nodes = values.map(len(self.cols)), derivatives.map(len(self.cols))
+        # SIMD loops over the collocation points (p and dp shared)
+        self._node_values = Batched("reduced_node_values", [z, tau, p], [y, m], shared=(2,))
+        self._nodes = Batched("reduced_node", [z, tau, p, dz, dp],
+                              [y, m, ca.jtimes(y, ca.vertcat(z, p), seeds), ca.jtimes(m, ca.vertcat(z, p), seeds)],
+                              shared=(2, 4))
         # the remainder rows the reduced NLP keeps (the mean definitions are eliminated) and their
         # Jacobian in the full-space unknowns
         ws, Ps = ca.SX.sym("w", L.size), ca.SX.sym("P", solver.parameter_layout.size)
@@ -960,23 +961,23 @@ class _ReducedSpace:
         for j, (Z, h, b) in enumerate(zip(Zs, self.widths, self.bases)):
             p = solver.design_parameters(b, values)
             n = len(self.cols)
-            args = (Z[:, self.cols], self.phases[j], np.tile(p, (n, 1)).T)
+            args = (Z[:, self.cols], np.reshape(self.phases[j], (1, n)), p)
             monodromy = None
             if not jacobian:
-                Y, m = (np.asarray(a) for a in self._node_values(*args))
+                Y, m = self._node_values(*args)
             else:
                 dZ, monodromy = newton.sensitivities(Z, p, h, list(self._directions.T))
                 dZ = np.stack(dZ)                                                  # (direction, state, node)
                 self.tangents[j] = (np.atleast_1d(blocks["s"]).copy(), Z, dZ)
-                dZc = dZ[:, :, self.cols].transpose(1, 2, 0).reshape(nx, n * nd)
-                Y, m, dY, dm = (np.asarray(a) for a in self._nodes(*args, dZc, np.tile(self._directions, n)))
+                Y, m, dY, dm = self._nodes(*args, dZ[:, :, self.cols].reshape(nd * nx, n),
+                                           self._directions.ravel(order="F"))
+                dY, dm = (a.reshape(nd, -1, n).transpose(1, 2, 0) for a in (dY, dm))     # (output, node, direction)
             blocks.update({f"Z{j}": Z, f"Y{j}": Y, f"M{j}": m @ self.quadratures[j]})
             if self.rho_max is not None:
                 rho[j], drho[j] = self._floquet_modulus(Z, p, h, monodromy, dZ if jacobian else None)
             if jacobian:
                 sl = self.outer.slice("s")
-                dY = dY.reshape(-1, n, nd)
-                dM = np.einsum("mkd,k->md", dm.reshape(-1, n, nd), self.quadratures[j])
+                dM = np.einsum("mkd,k->md", dm, self.quadratures[j])
                 for name, block in ((f"Z{j}", dZ.transpose(1, 2, 0)), (f"Y{j}", dY), (f"M{j}", dM)):
                     dw_du[L.slice(name), sl] = block.reshape(-1, nd, order="F")
         return L.pack(blocks), dw_du, rho, drho

@@ -1,15 +1,16 @@
 """Machine code for the numerical kernels: CasADi SX functions compiled with the C compiler.
 
 * `compiled`: a function as CasADi's own generated C code (a casadi Function).
-* `batched`: a function evaluated at many points at once (e.g. every collocation
+* `Batched`: a function evaluated at many points at once (e.g. every collocation
   interval), SIMD across the points. Its SX instructions are written as the body
   of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
-  functions taken from glibc's vector math library (libmvec); the points are
+  functions taken from glibc's vector math library (libmvec); large batches are
   split over THREADS threads.
+* `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
 
 Binaries are cached in CACHE, named by a hash of the C code, the CasADi version,
 the compiler, its flags and the processor, so each is compiled once per machine.
-Without a working compiler both fall back to CasADi's virtual machine.
+Without a working compiler the functions fall back to CasADi's virtual machine.
 """
 from __future__ import annotations
 
