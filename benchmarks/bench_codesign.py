@@ -122,8 +122,8 @@ class MarchObjective:
 def run_ocp(spec, max_passes: int):
     p = configure.parameter_vector(spec)
     cached = len(list(CACHE.glob("*.so"))) if CACHE.is_dir() else 0
-    print(f"ocp: {cached} compiled binaries in {CACHE} before the build (an empty cache adds about 8 s "
-          "of compilation)")
+    print(f"ocp: {cached} compiled binaries in {CACHE} before the build (an empty cache adds about a "
+          "minute of compilation, mostly the SIMD loops)")
     start = time.perf_counter()
     solver = codesign_solver(spec)
     result = solver.solve(p, max_passes=max_passes)
