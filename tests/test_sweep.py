@@ -15,13 +15,12 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from thorax_ocp import configure
+from thorax_ocp import configure, native
 from thorax_ocp.collocation import Mesh, Transcription
-from thorax_ocp import native
 from thorax_ocp.continuation import ContinuationSettings, PeriodicNewton
-from thorax_ocp.native import compiled
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
+from thorax_ocp.native import compiled
 from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
 from thorax_ocp.studies import run_problem
 from thorax_ocp.sweep import SweepSolver

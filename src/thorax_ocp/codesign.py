@@ -46,7 +46,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, interval_symbols
-from .native import Batched
+from .native import Batched, InPlace
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
@@ -769,7 +769,9 @@ class _ReducedSpace:
         self.rows = np.array([r for r, (name, _) in enumerate(solver.remainder_rows)
                               if not name.startswith("definition")], dtype=int)
         e = ca.vertcat(f, g[self.rows.tolist()])
-        self._remainder_jacobian = ca.Function("reduced_remainder_jacobian", [ws, Ps], [ca.jacobian(e, ws)])
+        self._remainder = InPlace(ca.Function("reduced_remainder", [ws, Ps], [e]))
+        self._remainder_jacobian = InPlace(ca.Function("reduced_remainder_jacobian", [ws, Ps],
+                                                       [ca.jacobian(e, ws)]))
         # bounds on orbit unknowns (the rotation limit) become constraints
         lbx, ubx = solver.bounds()
         orbit_index = np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in self.orbit_blocks])
@@ -935,15 +937,14 @@ class _ReducedSpace:
         if not jacobian and key in self._cache:
             return self._cache[key]
         w, dw_du, rho, drho = self._point(u, Zs, jacobian)
-        f, g = (np.asarray(a).ravel() for a in self.solver._remainder(w, self.P))
-        e = np.concatenate([f, g[self.rows], w[self.bounded], rho])
+        (remainder,) = self._remainder(w, self.P)
+        e = np.concatenate([remainder.ravel(), w[self.bounded], rho])
         self._cache[key] = (c * e[0], e[1:])
         if not jacobian:
             return self._cache[key]
         J_rho = np.zeros((rho.size, self.outer.size))
         J_rho[:, self.outer.slice("s")] = drho
-        J = np.vstack([np.asarray(ca.mtimes(self._remainder_jacobian(w, self.P), ca.DM(dw_du))),
-                       dw_du[self.bounded], J_rho])
+        J = np.vstack([self._remainder_jacobian(w, self.P)[0] @ dw_du, dw_du[self.bounded], J_rho])
         return c * e[0], e[1:], c * J[0], J[1:]
 
     def _point(self, u: np.ndarray, Zs, jacobian: bool):

@@ -27,6 +27,7 @@ import casadi as ca
 import numpy as np
 
 from .layout import Layout
+from .native import Batched
 
 #: Scalar physical parameters, SI units, angles in rad (MODEL.md §2-8).
 PARAMETERS: tuple[tuple[str, str], ...] = (
@@ -155,16 +156,18 @@ class ThoraxModel:
                                    ["z", "tau", "p"], ["y"])
         self.derived = ca.Function("derived", [p], [ca.vertcat(*[derived_quantities(structure, p)[k]
                                                                  for k in DERIVED_NAMES])])
-        self._maps: dict[tuple[str, int], ca.Function] = {}
+        self._batched: dict[str, Batched] = {}
 
     def along(self, name: str, z: np.ndarray, phases: np.ndarray, p: np.ndarray) -> np.ndarray:
-        """`rhs` or `outputs` evaluated numerically at n samples (z: nx x n); mapped functions are cached."""
-        n = np.size(phases)
-        key = (name, n)
-        if key not in self._maps:
-            self._maps[key] = getattr(self, name).map(n)
-        p = np.asarray(p, dtype=float).ravel()
-        return np.asarray(self._maps[key](z, np.reshape(phases, (1, n)), np.tile(p[:, None], (1, n))))
+        """`rhs` or `outputs` evaluated numerically at n samples (z: nx x n), as one SIMD loop over
+        the samples (`native.Batched`, compiled on first use)."""
+        if name not in self._batched:
+            zs, tau, ps = ca.SX.sym("z", self.nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
+            self._batched[name] = Batched(f"model_{name}", [zs, tau, ps], [getattr(self, name)(zs, tau, ps)],
+                                          shared=(2,))
+        (out,) = self._batched[name](np.asarray(z, dtype=float), np.reshape(phases, (1, -1)),
+                                     np.asarray(p, dtype=float).ravel())
+        return out
 
     # ------------------------------------------------------------------
     def expressions(self, z, tau, p) -> dict[str, object]:

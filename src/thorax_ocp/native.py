@@ -8,6 +8,9 @@
   split over THREADS threads.
 * `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
 
+It knows nothing of the model or the NLP: `model` (outputs along an orbit),
+`continuation` (the Newton kernels) and `codesign` use it.
+
 Binaries are cached in CACHE, named by a hash of the C code, the CasADi version,
 the compiler, its flags and the processor, so each is compiled once per machine.
 Without a working compiler the functions fall back to CasADi's virtual machine.
@@ -259,9 +262,37 @@ class Batched:
         return results
 
 
+class InPlace:
+    """A CasADi function evaluated on preallocated numpy arrays, without DM conversions (which
+    cost tens of ms for large arrays): `f(*inputs)` returns the outputs as dense arrays, sparse
+    ones scattered from their nonzeros."""
+
+    def __init__(self, function: ca.Function):
+        self._buffer, self._evaluate = function.buffer()
+        self.args = [np.zeros(function.nnz_in(i)) for i in range(function.n_in())]
+        self.nonzeros = [np.zeros(function.nnz_out(i)) for i in range(function.n_out())]
+        for i, a in enumerate(self.args):
+            self._buffer.set_arg(i, memoryview(a))
+        for i, r in enumerate(self.nonzeros):
+            self._buffer.set_res(i, memoryview(r))
+        self._shapes = [function.size_out(i) for i in range(function.n_out())]
+        self._triplets = [function.sparsity_out(i).get_triplet() for i in range(function.n_out())]
+
+    def __call__(self, *values) -> list[np.ndarray]:
+        for a, v in zip(self.args, values):
+            a[:] = np.ravel(v, order="F")
+        self._evaluate()
+        out = []
+        for nz, shape, (rows, cols) in zip(self.nonzeros, self._shapes, self._triplets):
+            dense = np.zeros(shape)
+            dense[rows, cols] = nz
+            out.append(dense)
+        return out
+
+
 @functools.lru_cache(maxsize=1)
 def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "pointer", "Batched", "batched_source", "CACHE", "THREADS"]
+__all__ = ["compiled", "library", "pointer", "Batched", "InPlace", "batched_source", "CACHE", "THREADS"]
