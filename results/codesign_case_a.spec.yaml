@@ -11,11 +11,10 @@ model:
     span: 0.13
     chord: 0.02
     elements: 10
-    inertia: {Jx: 1.516e-06, Jy: 8.0e-09, Jz: 1.5e-06, Jyz: 3.600000018116998e-08}
+    inertia: {Jx: 1.516e-06, Jy: 8.0e-09, Jz: 1.5e-06, Jyz: 3.6661210633606784e-08}
     pterostigma: null
-  flap_spring: {K1: 0.006933573142471626, K2: 1.3394955457245713e-05}
-  rotation_spring: {K1: 0.00011622819506068021, K2: 1.1055550019940722e-13, K3: 0.2, lock_form: stop,
-    damping: 5.161318964513968e-07}
+  flap_spring: {K1: 0.006634640394222564, K2: 0.00030304505315064046}
+  rotation_spring: {K1: 0.00011374610583617495, K2: 8.103954404001678e-07, K3: 0.2, lock_form: stop, damping: 5.225971160980796e-07}
   alpha_star_deg: 25.0
   aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
   excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
@@ -28,29 +27,29 @@ mechanism:
     study: codesign
     problem: codesign_case_a
     objective: eq5
-    cost: 0.3031254699276303
+    cost: 0.3032251504792551
     success: true
     operating_points: [10 Hz]
   drive: {frequency_hz: 10.0, amplitude_deg: 30.0}
   flap_spring:
     law: tau = K1 d + K2 d^3, d = theta_e - theta_f (N m, rad)
-    K1_N_m_per_rad: 0.006933573142471626
-    K2_N_m_per_rad3: 1.3394955457245713e-05
-    deflection_range_deg: [-69.8893709165817, 69.88937091742127]
-    peak_torque_N_m: 0.008481881207014081
-    peak_energy_J: 0.005165684094146055
+    K1_N_m_per_rad: 0.006634640394222564
+    K2_N_m_per_rad3: 0.00030304505315064046
+    deflection_range_deg: [-69.9641875972837, 69.96418759713788]
+    peak_torque_N_m: 0.00865337635742756
+    peak_energy_J: 0.0051148967644018715
     drive_frequency_hz: 10.0
-  inertia: {Jy_kg_m2: 8.0e-09, Jyz_kg_m2: 3.600000018116998e-08, delta_Jy: 0.5, delta_Jyz: 0.5000000025162498,
+  inertia: {Jy_kg_m2: 8.0e-09, Jyz_kg_m2: 3.6661210633606784e-08, delta_Jy: 0.5, delta_Jyz: 0.5091834810223165,
     note: 'J_y, J_yz of wing plus pterostigma after scaling (MODEL.md §7)'}
   rotation_spring:
     law: tau = K1 theta_r + K2 theta_r^3, plus the lock K3 (|theta_r| - theta_r*) beyond theta_r*
-    K1_N_m_per_rad: 0.00011622819506068021
-    K2_N_m_per_rad3: 1.1055550019940722e-13
+    K1_N_m_per_rad: 0.00011374610583617495
+    K2_N_m_per_rad3: 8.103954404001678e-07
     K3_N_m_per_rad: 0.2
     lock_angle_deg: 65.0
-    damping_N_m_s_per_rad: 5.161318964513968e-07
-    deflection_range_deg: [-66.95303156777798, 66.953031584541]
-    peak_spring_torque_N_m: 0.00013581855576714233
-    peak_lock_torque_N_m: 0.006817366309136475
-    peak_energy_J: 0.00019554665250824833
+    damping_N_m_s_per_rad: 5.225971160980796e-07
+    deflection_range_deg: [-66.97730388959313, 66.97730389111638]
+    peak_spring_torque_N_m: 0.00013426082445201103
+    peak_lock_torque_N_m: 0.00690209264249524
+    peak_energy_J: 0.0001971926275426961
     drive_frequency_hz: 10.0

@@ -18,8 +18,10 @@ them reduces the Newton step to one (nx + 1) x (nx + 1) system. The product of
 the M_k is the monodromy matrix of the discrete orbit, so every point's
 Floquet multipliers come with its last Newton step, and so does the tangent.
 
-The interval function runs as one SIMD loop over the intervals and the chain as
-CasADi's C code (`native`); both are cached on disk, compiled once per machine.
+The interval linearization runs as one SIMD loop over the intervals
+(`native.Batched`; for second-order models the stage velocities are eliminated
+first, `_stage_solve`), the chain and the condensed step as a small C file
+(`native.library`); both are cached on disk, compiled once per machine.
 
 Special points are located by the secant method along the arclength on their
 test functions: folds (the tangent's lambda component), period doubling
@@ -164,8 +166,10 @@ class PeriodicNewton:
     `parameter` is a name of `model.PARAMETERS`; lambda is in the caller's
     units, p[parameter] = factor * lambda. Per interval one SX function
     evaluates the residuals and Jacobian and eliminates the stages, as one SIMD
-    loop over the intervals (`native.Batched`); a second chains the interval maps
-    around the cycle. Both are compiled with the C compiler when available (`jit`).
+    loop over the intervals (`native.Batched`); C code chains the interval maps
+    around the cycle and solves the condensed system. `jit`: True requires the
+    compiler, None uses it when it works (else CasADi's virtual machine and
+    numpy), False never.
     """
 
     def __init__(self, model: ThoraxModel, mesh: Mesh, parameter: str, factor: float = 1.0,
