@@ -7,6 +7,7 @@ and what was expected; nothing is written).
 from __future__ import annotations
 
 import json
+import logging
 import sys
 from pathlib import Path
 
@@ -17,6 +18,16 @@ from .io import atomic_write_bytes, load_problem_file, load_yaml_file
 from .problem import ProblemError, problem_json_schema
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
+
+def _log_to_stderr() -> None:
+    """The package's progress notes (e.g. a first-use compilation) on stderr."""
+    logger = logging.getLogger("thorax_ocp")
+    if not logger.handlers:
+        handler = logging.StreamHandler(sys.stderr)
+        handler.setFormatter(logging.Formatter("  %(message)s"))
+        logger.addHandler(handler)
+        logger.setLevel(logging.INFO)
+
 
 def _load(path: str, frequency: float | None = None):
     """The validated problem of a file; on invalid input, print why and exit 2."""
@@ -55,6 +66,8 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         sys.exit(EXIT_INVALID)
     specs = [_load(path, frequency) for path in problems]
     from .api import Problem                    # heavy imports only when solving
+
+    _log_to_stderr()
 
     failed = 0
     for spec in specs:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import ctypes
 import functools
 import hashlib
+import logging
 import math
 import os
 import platform
@@ -43,6 +44,7 @@ CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
 # processes already share the cores, e.g. parallel test workers)
 THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
 MIN_POINTS_PER_THREAD = 400     # below, the thread hand-off costs more than it saves (measured)
+LOG = logging.getLogger(__name__)
 
 
 def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
@@ -106,6 +108,7 @@ def _shared_library(name: str, source: str, flags: tuple[str, ...]) -> Path:
     binary = directory / f"{name}_{key}.so"
     if binary.exists():
         return binary
+    LOG.info("compiling %s with %s: once per machine, kept in %s", name, COMPILER, directory)
     with tempfile.TemporaryDirectory() as scratch:
         path = Path(scratch, name + ".c")
         path.write_text(source)
