@@ -46,10 +46,10 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, interval_symbols
-from .native import Batched, InPlace
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
+from .native import Batched, InPlace
 from .orbit import (NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, Orbit, OrbitResult, OrbitSolver,
                     VerificationOptions, reference_steady_state)
 from .solver import EvaluationError, NLPSolver, SolveStats, callback_nlp
