@@ -2,15 +2,17 @@
 
 References: the exact steady state of a linear oscillator, harmonic balance
 of the decoupled (Duffing-type) model, CVODES time-marching to the steady
-state, the energy balance over a cycle, and the observed order of accuracy
-under mesh refinement.
+state, the energy balance over a cycle, the observed order of accuracy
+under mesh refinement; the compiled kernels against CasADi's virtual machine.
 """
+import casadi as ca
 import numpy as np
 import pytest
 
 from thorax_ocp.collocation import Mesh
-from thorax_ocp.model import PARAM_LAYOUT, ModelStructure
+from thorax_ocp.model import PARAM_LAYOUT, ModelStructure, ThoraxModel
 from thorax_ocp.orbit import OrbitSolver, harmonic_balance, reference_steady_state
+from thorax_ocp.simulate import CycleIntegrator
 
 from conftest import params
 
@@ -138,3 +140,37 @@ def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
     assert far.success, far.message
     assert far.solver["attempts"][0].startswith("Newton: Newton_Diverged") and far.solver["method"] == "ipopt"
     assert far.solver["start"].startswith("warm start re-seeded")
+
+
+def test_compiled_integrator_matches_the_virtual_machine():
+    """The CVODES cycle map, its quadratures and the monodromy with the compiled right-hand sides
+    (and the approximate Newton matrix of the variational equations) against CasADi's virtual
+    machine with its exact Jacobians, on case A's lock contacts."""
+    model = ThoraxModel(ModelStructure())
+    compiled_rhs, virtual_machine = CycleIntegrator(model, tol=1e-10), CycleIntegrator(model, tol=1e-10, jit=False)
+    z0, p = np.array([0.81, -1.13, 0.83, -0.13]), params()
+    (z1, means1), (z2, means2) = (i.cycle(z0, p, means=True) for i in (compiled_rhs, virtual_machine))
+    np.testing.assert_allclose(z1, z2, atol=1e-7)
+    assert means1 and means1.keys() == means2.keys()
+    for name in means1:
+        assert means1[name] == pytest.approx(means2[name], rel=1e-6)
+    np.testing.assert_allclose(compiled_rhs.cycle(z0, p)[0], z1, atol=1e-7)     # without the quadratures
+    mu1, mu2 = (np.sort(np.abs(np.linalg.eigvals(i.monodromy(z0, p)))) for i in (compiled_rhs, virtual_machine))
+    np.testing.assert_allclose(mu1, mu2, rtol=1e-3)
+
+
+def test_orbit_nlp_jacobian_from_compiled_intervals_matches_casadi():
+    """The constraint Jacobian handed to IPOPT (compiled interval Jacobians, scattered) against
+    CasADi's own Jacobian of the same constraints."""
+    solver = OrbitSolver(ModelStructure(), Mesh(40, 3, "radau"))
+    tr = solver.transcription
+    jac_g = tr.constraint_jacobian()
+    rng = np.random.default_rng(3)
+    w = rng.normal(size=tr.w.numel())
+    P = np.concatenate([params(), 2 * np.pi * rng.uniform(0.5, 1.5, 40) / 40])
+    g, J = jac_g(w, P)
+    reference = ca.Function("reference", [tr.w, ca.vertcat(tr.p, tr.h)], [tr.g, ca.jacobian(tr.g, tr.w)])
+    g_ref, J_ref = reference(w, P)
+    assert J.sparsity() == J_ref.sparsity()
+    np.testing.assert_allclose(np.asarray(J.nonzeros()), np.asarray(J_ref.nonzeros()), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(np.asarray(g), np.asarray(g_ref), atol=1e-12)

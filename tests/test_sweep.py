@@ -43,16 +43,21 @@ def test_compiled_binaries_are_cached_by_their_code(tmp_path, monkeypatch):
     monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
     x = ca.SX.sym("x", 2)
     expression = [ca.vertcat(ca.sin(x[0]) * x[1], ca.atan2(x[1], x[0]))]
-    fast = compiled("cached", [x], expression, True)
+    fast = compiled(ca.Function("cached", [x], expression), True)
     reference = ca.Function("reference", [x], expression)
     point = [0.3, -1.7]
     np.testing.assert_allclose(np.asarray(fast(point)), np.asarray(reference(point)), rtol=1e-15)
     binaries = sorted((tmp_path / "cache").iterdir())
     assert len(binaries) == 1 and binaries[0].suffix == ".so"
-    compiled("cached", [x], expression, True)
+    compiled(ca.Function("cached", [x], expression), True)
     assert sorted((tmp_path / "cache").iterdir()) == binaries
-    compiled("cached", [x], [2 * expression[0]], True)
+    compiled(ca.Function("cached", [x], [2 * expression[0]]), True)
     assert len(list((tmp_path / "cache").iterdir())) == 2
+    # with its Jacobian compiled too, the compiled function has derivatives
+    differentiable = compiled(ca.Function("cached", [x], expression), True, jacobian=True)
+    np.testing.assert_allclose(np.asarray(differentiable.jacobian()(point, 0)),
+                               np.asarray(reference.jacobian()(point, 0)), rtol=1e-15)
+    assert len(list((tmp_path / "cache").iterdir())) == 3
 
 
 def test_batched_simd_loop_matches_the_virtual_machine(tmp_path, monkeypatch):

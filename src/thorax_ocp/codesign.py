@@ -45,7 +45,7 @@ from typing import Callable, Literal
 import casadi as ca
 import numpy as np
 
-from .collocation import TWO_PI, Mesh, interval_symbols
+from .collocation import TWO_PI, Mesh, interval_symbols, scatter
 from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
@@ -410,11 +410,11 @@ class CodesignSolver:
                 nonlinear_index = np.concatenate([unknowns[:, 1:].ravel(order="F"), s_index])
                 hess_index.append((nonlinear_index, nonlinear_index))
         size = self.layout.size
-        J_interval = _scatter((n_interval, size), jac_rows, jac_cols, jac_index, ca.vertcat(*jac_nz))
+        J_interval = scatter((n_interval, size), jac_rows, jac_cols, jac_index, ca.vertcat(*jac_nz))
         rem_jacobian = ca.Function("codesign_remainder_jacobian", [ws, Ps], [ca.jacobian(g_rem, ws)])
         jac_g = ca.Function("nlp_jac_g", [w, P], [g, ca.vertcat(J_interval, rem_jacobian(w, P))],
                             ["x", "p"], ["g", "jac_g_x"])
-        H_interval = _scatter((size, size), hess_rows, hess_cols, hess_index, ca.vertcat(*hess_nz), upper=True)
+        H_interval = scatter((size, size), hess_rows, hess_cols, hess_index, ca.vertcat(*hess_nz), upper=True)
         H_total = H_interval + remainder_hessian(w, P, lam_f, lam_g[n_interval:])
         hess_lag = ca.Function("nlp_hess_l", [w, P, lam_f, lam_g], [ca.triu(H_total)],
                                ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])
@@ -1037,26 +1037,6 @@ def _integrands(Y) -> dict:
 def _cycle_means(Y, quad) -> dict:
     """The lifted cycle means (MEANS) from the outputs Y at the collocation points."""
     return {name: ca.mtimes(integrand, quad) for name, integrand in _integrands(Y).items()}
-
-
-def _scatter(shape, rows, cols, index, nonzeros, upper: bool = False):
-    """Global sparse matrix from per-block local nonzeros (duplicates summed).
-
-    Block b has local nonzeros at (rows, cols), mapped to global rows index[b][0][rows] and
-    columns index[b][1][cols]; `nonzeros` stacks the blocks' nonzero vectors. With `upper`,
-    entries are mirrored into the upper triangle (a symmetric matrix's triu).
-    """
-    gr, gc = [], []
-    for row_index, col_index in index:
-        gr.append(row_index[rows])
-        gc.append(col_index[cols])
-    gr, gc = np.concatenate(gr), np.concatenate(gc)
-    if upper:
-        gr, gc = np.minimum(gr, gc), np.maximum(gr, gc)
-    sp, position = ca.Sparsity.triplet(shape[0], shape[1], gr.tolist(), gc.tolist(), True)
-    scatter = ca.DM(ca.Sparsity.triplet(sp.nnz(), gr.size, list(position), list(range(gr.size))),
-                    np.ones(gr.size))
-    return ca.MX(sp, ca.mtimes(scatter, nonzeros))
 
 
 def unit_of(name: str) -> str:

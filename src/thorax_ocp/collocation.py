@@ -25,6 +25,7 @@ import numpy as np
 
 from .layout import Layout
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ThoraxModel
+from .native import compiled
 
 TWO_PI = 2 * np.pi
 
@@ -122,6 +123,26 @@ def interval_symbols(model: ThoraxModel, mesh: Mesh):
     return Zk, hk, tk, pk, tau_k, ca.mtimes(Zk, ca.DM(C[:, 1:])) - hk * dz
 
 
+def scatter(shape, rows, cols, index, nonzeros, upper: bool = False):
+    """Global sparse MX matrix from per-block local nonzeros (duplicates summed).
+
+    Block b has local nonzeros at (rows, cols), mapped to global rows index[b][0][rows] and
+    columns index[b][1][cols]; `nonzeros` stacks the blocks' nonzero vectors. With `upper`,
+    entries are mirrored into the upper triangle (a symmetric matrix's triu).
+    """
+    gr, gc = [], []
+    for row_index, col_index in index:
+        gr.append(row_index[rows])
+        gc.append(col_index[cols])
+    gr, gc = np.concatenate(gr), np.concatenate(gc)
+    if upper:
+        gr, gc = np.minimum(gr, gc), np.maximum(gr, gc)
+    sp, position = ca.Sparsity.triplet(shape[0], shape[1], gr.tolist(), gc.tolist(), True)
+    gather = ca.DM(ca.Sparsity.triplet(sp.nnz(), gr.size, list(position), list(range(gr.size))),
+                   np.ones(gr.size))
+    return ca.MX(sp, ca.mtimes(gather, nonzeros))
+
+
 class Transcription:
     """Collocation equations and cycle means of one model on one mesh.
 
@@ -158,6 +179,42 @@ class Transcription:
 
         self.constraint_layout = Layout.of(collocation=(nx, N * d), continuity=(nx, N))
         self.g = self.constraint_layout.concat({"collocation": coll, "continuity": cont})
+        self._next_cols = next_cols
+
+    def constraint_jacobian(self, jit: bool | None = None) -> ca.Function:
+        """`nlp_jac_g(x=w, p=[p; h]) -> (g, dg/dw)`, for IPOPT's `jac_g` option.
+
+        Each interval's Jacobian nonzeros come from one compiled SX function
+        (`native.compiled`, once per machine), mapped over the mesh and scattered
+        into the sparse Jacobian: CasADi's own MX Jacobian of the mapped graph is
+        evaluated by its virtual machine, 58 ms a call against 5 ms (case A, 300 x 3).
+        Valid only where `p` is a free symbol (an NLP parameter), not an expression of `w`.
+        """
+        if not self.p.is_symbolic():
+            raise ValueError("constraint_jacobian needs the model parameters as a free symbol")
+        model, mesh = self.model, self.mesh
+        nx, N, d = model.nx, mesh.intervals, mesh.degree
+        Zk, hk, tk, pk, _, coll = interval_symbols(model, mesh)
+        z_next = ca.SX.sym("z_next", nx)
+        _, D, _ = mesh.coefficients
+        J = ca.jacobian(ca.vertcat(ca.vec(coll), z_next - ca.mtimes(Zk, ca.DM(D))), ca.vertcat(ca.vec(Zk), z_next))
+        rows, cols = (np.array(a, dtype=int) for a in J.sparsity().get_triplet())
+        nonzeros = compiled(ca.Function("orbit_interval_jacobian", [Zk, z_next, hk, tk, pk],
+                                        [ca.vertcat(*J.nonzeros())], {"cse": True}), jit)
+        Z, h = self.Z, self.h
+        starts = ca.vertcat(0, ca.cumsum(h)[:-1])
+        values = nonzeros.map(N)(Z, Z[:, self._next_cols], h.T, starts.T, ca.repmat(self.p, 1, N))
+        g_rows = {name: block.astype(int) for name, block in
+                  self.constraint_layout.unpack(np.arange(self.constraint_layout.size)).items()}
+        w_index = self.layout.unpack(np.arange(self.layout.size))["Z"].astype(int)
+        index = [(np.concatenate([g_rows["collocation"][:, k * d:(k + 1) * d].ravel(order="F"),
+                                  g_rows["continuity"][:, k]]),
+                  np.concatenate([w_index[:, k * (d + 1):(k + 1) * (d + 1)].ravel(order="F"),
+                                  w_index[:, self._next_cols[k]]]))
+                 for k in range(N)]
+        jacobian = scatter((self.g.numel(), self.w.numel()), rows, cols, index, ca.vec(values))
+        return ca.Function("nlp_jac_g", [self.w, ca.vertcat(self.p, self.h)], [self.g, jacobian],
+                           ["x", "p"], ["g", "jac_g_x"])
 
     # ------------------------------------------------------------------
     def mean(self, name: str):

@@ -1,6 +1,7 @@
 """Machine code for the numerical kernels: CasADi SX functions compiled with the C compiler.
 
-* `compiled`: a function as CasADi's own generated C code (a casadi Function).
+* `compiled`: a function as CasADi's own generated C code (a casadi Function), optionally
+  with its Jacobian (e.g. the right-hand side of the CVODES integrators).
 * `Batched`: a function evaluated at many points at once (e.g. every collocation
   interval), SIMD across the points. Its SX instructions are written as the body
   of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
@@ -20,6 +21,7 @@ from __future__ import annotations
 import ctypes
 import functools
 import hashlib
+import inspect
 import logging
 import math
 import os
@@ -47,19 +49,30 @@ MIN_POINTS_PER_THREAD = 400     # below, the thread hand-off costs more than it 
 LOG = logging.getLogger(__name__)
 
 
-def compiled(name: str, inputs: list, outputs: list, jit: bool | None) -> ca.Function:
-    """An SX function, as machine code from the system C compiler unless `jit` is False; with
-    jit=None, the virtual machine when no compiler works."""
-    function = ca.Function(name, inputs, outputs, {"cse": True})
+def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bool = False) -> ca.Function:
+    """An SX function as machine code from the system C compiler unless `jit` is False; with
+    jit=None, the function itself (the virtual machine) when no compiler works.
+
+    `jacobian`: True compiles `function.jacobian()` with it, a Function compiles that one
+    in its place (same signature: e.g. the Newton matrix of an integrator); the compiled
+    function then has derivatives (CasADi finds `jac_<name>` in the library), else none.
+    """
     if jit is False:
         return function
-    try:
+    parts = [function] + ([] if jacobian is False else [function.jacobian() if jacobian is True else jacobian])
+
+    def source() -> str:
         with tempfile.TemporaryDirectory() as scratch:
-            generator = ca.CodeGenerator(name + ".c", {"with_header": False})
-            generator.add(function)
+            generator = ca.CodeGenerator(function.name() + ".c", {"with_header": False})
+            for part in parts:
+                generator.add(part)
             generator.generate(scratch + os.sep)
-            binary = _shared_library(name, Path(scratch, name + ".c").read_text(), COMPILER_FLAGS)
-        return ca.external(name, str(binary))
+            return Path(scratch, function.name() + ".c").read_text()
+
+    try:        # identified by the serialized functions: generating the C code takes longer
+        binary = _shared_library(function.name(), source, COMPILER_FLAGS,
+                                 identity="\0".join(part.serialize() for part in parts))
+        return ca.external(function.name(), str(binary))
     except (OSError, RuntimeError, subprocess.SubprocessError):
         if jit:
             raise
@@ -95,9 +108,10 @@ def _processor() -> str:
         return platform.processor() + platform.machine()
 
 
-def _shared_library(name: str, source: str, flags: tuple[str, ...]) -> Path:
-    """The shared library of C `source` in CACHE, compiled there first if it is not yet."""
-    key = hashlib.sha256("\0".join([ca.__version__, COMPILER, *flags, _processor(), source])
+def _shared_library(name: str, source, flags: tuple[str, ...], identity: str | None = None) -> Path:
+    """The shared library of C `source` (a string, or a function returning it) in CACHE,
+    compiled there first if it is not yet; named by a hash of `identity` (default: the source)."""
+    key = hashlib.sha256("\0".join([ca.__version__, COMPILER, *flags, _processor(), identity or source])
                          .encode()).hexdigest()[:24]
     try:
         CACHE.mkdir(parents=True, exist_ok=True)
@@ -111,7 +125,7 @@ def _shared_library(name: str, source: str, flags: tuple[str, ...]) -> Path:
     LOG.info("compiling %s with %s: once per machine, kept in %s", name, COMPILER, directory)
     with tempfile.TemporaryDirectory() as scratch:
         path = Path(scratch, name + ".c")
-        path.write_text(source)
+        path.write_text(source if isinstance(source, str) else source())
         handle, partial = tempfile.mkstemp(suffix=".so", dir=directory)
         os.close(handle)
         try:
@@ -208,6 +222,12 @@ def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
         "  }", "}", ""])
 
 
+@functools.lru_cache(maxsize=1)
+def _generator_identity() -> str:
+    """The code generator of the batched loops (its binaries are identified by their functions)."""
+    return inspect.getsource(batched_source) + repr((_UNARY, _BINARY, _MATH))
+
+
 class Batched:
     """An SX function evaluated at n points: `batched(*inputs)` with each batched input an
     (nnz, n) array (one column per point) and each shared input its nonzeros; returns the
@@ -225,14 +245,15 @@ class Batched:
         if jit is not False:
             try:
                 self._library = ctypes.CDLL(str(_shared_library(
-                    name, batched_source(self.function, self.shared), BATCHED_FLAGS)))
+                    name, lambda: batched_source(self.function, self.shared), BATCHED_FLAGS,
+                    identity="\0".join([_generator_identity(), str(sorted(self.shared)), self.function.serialize()]))))
                 self._native = getattr(self._library, name)
                 self._native.restype = None
             except (OSError, NotImplementedError, subprocess.SubprocessError):
                 if jit:
                     raise
         if self._native is None:
-            self._scalar = compiled(name + "_scalar", inputs, outputs, jit)
+            self._scalar = compiled(ca.Function(name + "_scalar", inputs, outputs, {"cse": True}), jit)
 
     @property
     def native(self) -> bool:

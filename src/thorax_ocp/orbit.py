@@ -140,13 +140,16 @@ class OrbitSolver:
         P = ca.vertcat(tr.p, tr.h)
         if expand is None:
             expand = mesh.intervals * mesh.degree <= EXPAND_MAX_NODES
-        self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit")
-        self._nlp_args = (tr.w, P, tr.g, ipopt, expand)
+        # as MX, the Jacobian from compiled interval Jacobians (CasADi's own is evaluated by its VM)
+        options = {} if expand else {"jac_g": tr.constraint_jacobian()}
+        self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit",
+                             nlpsol_options=options)
+        self._nlp_args = (tr.w, P, tr.g, ipopt, expand, options)
         self._quick = None
         self._newton = None
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
-        self._seed_integrator = CycleIntegrator(self.model, tol=SEED_TOLERANCE)
+        self._seed_integrator = self.integrator.with_tolerance(SEED_TOLERANCE)
         self.build_time = time.perf_counter() - build_start
 
     # ------------------------------------------------------------------
@@ -202,6 +205,22 @@ class OrbitSolver:
             stats, h, name = self._solve_on_meshes(p, seed, variants, attempts)
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
 
+    def resolve(self, orbit: Orbit, widths: np.ndarray, start: str) -> OrbitResult:
+        """`orbit` re-solved on the mesh of `widths`: Newton from the orbit, else IPOPT (quick
+        budget) from a seed re-simulated from its x(0) (full model) or from the orbit; none of
+        the other fallbacks of `solve`."""
+        t0, attempts = time.perf_counter(), []
+        Z0 = self.interpolate(orbit, widths)
+        stats = self._newton_solve(orbit.p, widths, Z0)
+        attempts.append(("Newton", stats))
+        if not stats.success:
+            seed = (self.simulated_seed(orbit.p, orbit.Z[:, 0], WARM_RESEED_CYCLES)
+                    if self.structure.kind == "full" else None)
+            stats = self._solve_nlp(orbit.p, widths, Z0 if seed is None else self.on_mesh(seed, widths),
+                                    self.quick_nlp)
+            attempts.append(("warm" if seed is None else "re-seeded", stats))
+        return self._result(orbit.p, widths, stats, self._info(stats, attempts, start, "given", t0))
+
     @staticmethod
     def _info(stats: SolveStats, attempts, start: str, mesh: str, t0: float) -> dict:
         """The solver statistics of a result (`OrbitResult.solver`)."""
@@ -231,8 +250,8 @@ class OrbitSolver:
         few iterations or not at all; tries that have a fallback get this budget.
         """
         if self._quick is None:
-            w, P, g, ipopt, expand = self._nlp_args
-            self._quick = NLPSolver(w, P, g, square=True, expand=expand, name="orbit_quick",
+            w, P, g, ipopt, expand, options = self._nlp_args
+            self._quick = NLPSolver(w, P, g, square=True, expand=expand, name="orbit_quick", nlpsol_options=options,
                                     ipopt={**(ipopt or {}), "max_iter": min(
                                         QUICK_MAX_ITER, (ipopt or {}).get("max_iter", QUICK_MAX_ITER))})
         return self._quick

@@ -171,8 +171,18 @@ class SweepSolver:
         return None if seed is None else self.orbit_solver.on_mesh(seed, bp.widths)
 
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
-        result = self.orbit_solver.result_of(Orbit(bp.Z, bp.widths, bp.p), {"start": "continuation"},
-                                 multipliers=None if verify else bp.multipliers)
+        """A branch point with its metrics; verified by CVODES if `verify`. A collocated orbit that
+        misses x(0) is re-solved once on a mesh adapted to it (the branch keeps one mesh, on which
+        contact events move) and kept if that one verifies."""
+        orbit = Orbit(bp.Z, bp.widths, bp.p)
+        result = self.orbit_solver.result_of(orbit, {"start": "continuation"},
+                                             multipliers=None if verify else bp.multipliers)
+        if result.status == "not_periodic":
+            adapted = self.orbit_solver.resolve(orbit, self.orbit_solver.widths_for(orbit), (
+                "continuation, re-solved on a mesh adapted to the point (on the branch's mesh the cycle "
+                f"missed x(0) by {result.periodicity_residual:.2e})"))
+            if adapted.success:
+                result = adapted
         return SweepPoint(bp.parameter, result, bp.multipliers, bp.arclength, bp.iterations)
 
     def _summary(self, branch: Branch, points, special, start, stats) -> SweepResult:
