@@ -200,7 +200,7 @@ class Transcription:
         J = ca.jacobian(ca.vertcat(ca.vec(coll), z_next - ca.mtimes(Zk, ca.DM(D))), ca.vertcat(ca.vec(Zk), z_next))
         rows, cols = (np.array(a, dtype=int) for a in J.sparsity().get_triplet())
         nonzeros = compiled(ca.Function("orbit_interval_jacobian", [Zk, z_next, hk, tk, pk],
-                                        [ca.vertcat(*J.nonzeros())], {"cse": True}), jit)
+                                        [ca.vertcat(*J.nonzeros())], {}), jit)
         Z, h = self.Z, self.h
         starts = ca.vertcat(0, ca.cumsum(h)[:-1])
         values = nonzeros.map(N)(Z, Z[:, self._next_cols], h.T, starts.T, ca.repmat(self.p, 1, N))

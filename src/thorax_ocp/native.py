@@ -56,6 +56,8 @@ def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bo
     `jacobian`: True compiles `function.jacobian()` with it, a Function compiles that one
     in its place (same signature: e.g. the Newton matrix of an integrator); the compiled
     function then has derivatives (CasADi finds `jac_<name>` in the library), else none.
+    Build `function` without CasADi's "cse" option: the compiler eliminates common
+    subexpressions itself, and CasADi's takes longer than the rest of the build.
     """
     if jit is False:
         return function

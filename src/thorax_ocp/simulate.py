@@ -117,7 +117,7 @@ def _dae(name: str, tau, x, p, ode, quad=None) -> ca.Function:
     none = ca.SX(0, 1)
     return ca.Function(name, [tau, x, none, p, none], [ode, none, none if quad is None else quad, none],
                        ca.dyn_in(), ca.dyn_out(),
-                       {"cse": True, "is_diff_in": [False, True, False, False, False],
+                       {"is_diff_in": [False, True, False, False, False],
                         "is_diff_out": [True, False, False, False]})
 
 
@@ -134,7 +134,7 @@ def _newton_matrix(dae: ca.Function, A, tau, z, p) -> ca.Function:
     blocks = dae.nnz_in(1) // z.numel()
     outputs = [ca.kron(ca.SX.eye(blocks), A) if exact.name_out(i) == "jac_ode_x"
                else ca.SX(*exact.size_out(i)) for i in range(exact.n_out())]
-    return ca.Function(exact.name(), inputs, outputs, exact.name_in(), exact.name_out(), {"cse": True})
+    return ca.Function(exact.name(), inputs, outputs, exact.name_in(), exact.name_out())
 
 
 @dataclass(frozen=True)
