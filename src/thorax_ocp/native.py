@@ -8,6 +8,7 @@
   functions taken from glibc's vector math library (libmvec); large batches are
   split over THREADS threads.
 * `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
+* `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
 It knows nothing of the model or the NLP: `model` (outputs along an orbit),
 `continuation` (the Newton kernels) and `codesign` use it.
@@ -316,9 +317,19 @@ class InPlace:
         return out
 
 
+def concurrently(*calls):
+    """The results of the calls, run on THREADS threads (CasADi releases the GIL while it
+    evaluates, e.g. two CVODES integrations); the first exception raised is raised."""
+    if THREADS == 1 or len(calls) == 1:
+        return [call() for call in calls]
+    futures = [_pool().submit(call) for call in calls]
+    return [future.result() for future in futures]
+
+
 @functools.lru_cache(maxsize=1)
 def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "pointer", "Batched", "InPlace", "batched_source", "CACHE", "THREADS"]
+__all__ = ["compiled", "library", "pointer", "Batched", "InPlace", "batched_source", "concurrently", "CACHE",
+           "THREADS"]

@@ -46,6 +46,7 @@ from .continuation import PeriodicNewton
 from .layout import Layout
 from .metrics import orbit_metrics
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
+from .native import concurrently
 from .simulate import CycleIntegrator, MarchResult, march_to_steady_state
 from .solver import NLPSolver, SolveStats
 
@@ -378,9 +379,10 @@ class OrbitSolver:
                                frequency, initial_state, metrics, np.asarray(multipliers), stable, float("nan"),
                                float(energy), orbit, info)
         try:
-            zf, _ = self.integrator.cycle(z0, p)
+            (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
+                                              lambda: self.integrator.monodromy(z0, p))
             residual = float(np.linalg.norm(zf - z0))
-            multipliers = np.linalg.eigvals(self.integrator.monodromy(z0, p))
+            multipliers = np.linalg.eigvals(monodromy)
         except RuntimeError as err:
             residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
             info["verification_error"] = str(err)
