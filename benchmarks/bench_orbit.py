@@ -4,11 +4,9 @@ Measures, in one run on this machine:
 
 * cold: build the solver, start from the problem alone, solve and verify;
 * warm: re-solves at a nearby frequency (10.05 Hz) warm-started from the
-  10 Hz orbit, median of 20 (solver time: the condensed Newton of a warm
-  re-solve, or IPOPT where Newton fails; the verification is reported
-  separately). Re-solves use the solver built for many solves (SX NLP,
-  compiled Newton, built once before timing); the cold solve uses the
-  single-solve default (MX for this mesh: instant build);
+  10 Hz orbit, median of 20, by the same solver (solver time: the condensed
+  Newton of a warm re-solve, or IPOPT where Newton fails; the verification
+  is reported separately; the compiled Newton is loaded before timing);
 * march: the baseline, CVODES time-marching from rest until the cycle map
   changes the state by less than 1e-8.
 
@@ -26,8 +24,8 @@ import numpy as np
 from thorax_ocp import configure
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.orbit import OrbitSolver, reference_steady_state
-from thorax_ocp.studies import build_solver, verification_options
+from thorax_ocp.orbit import reference_steady_state
+from thorax_ocp.studies import build_solver
 
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "delaware_case_a.yaml"
 WARM_REPEATS = 20
@@ -46,16 +44,14 @@ def main() -> None:
           f"residual {result.periodicity_residual:.1e})")
 
     start = time.perf_counter()
-    many = OrbitSolver(configure.model_structure(spec), configure.mesh(spec), verification_options(spec),
-                       expand=True)
-    many.newton                                     # compiled once, before the timed re-solves
-    print(f"re-solve solver (SX NLP, compiled Newton) built in {time.perf_counter() - start:.2f} s")
+    solver.newton                                   # loaded once, before the timed re-solves
+    print(f"compiled Newton loaded in {time.perf_counter() - start:.2f} s")
     nearby = p.copy()
     nearby[PARAM_LAYOUT.index("omega_e")] *= 10.05 / 10.0
     times, totals, verified, iterations = [], [], 0, []
     for _ in range(WARM_REPEATS):
         start = time.perf_counter()
-        warm = many.solve(nearby, warm=result.orbit)
+        warm = solver.solve(nearby, warm=result.orbit)
         totals.append(time.perf_counter() - start)
         times.append(warm.solver["solve_time_s"])
         verified += warm.success

@@ -51,7 +51,6 @@ from .simulate import CycleIntegrator, MarchResult, march_to_steady_state
 from .solver import NLPSolver, SolveStats
 
 SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics and seeds
-EXPAND_MAX_NODES = 360      # larger meshes are evaluated as MX (SX expansion takes seconds)
 SEED_CYCLES = 30            # CVODES cycles at most for the simulated seed (full model)
 SEED_TOLERANCE = 1e-7       # CVODES tolerance of the seed (the verification uses its own)
 SEED_CHANGE = 1e-4          # a seed need not be converged: stop when the cycle map moves it less
@@ -130,18 +129,16 @@ class OrbitSolver:
 
     def __init__(self, structure: ModelStructure, mesh: Mesh,
                  verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
-                 expand: bool | None = None):
-        """`expand`: evaluate the NLP as SX (fast iterations, build time grows with the mesh)
-        or as MX (instant build); by default SX up to EXPAND_MAX_NODES collocation nodes."""
+                 expand: bool = False):
+        """`expand`: evaluate the NLP as SX expanded by CasADi (build time grows with the mesh:
+        15 s for 300 x 3), instead of MX whose constraint Jacobian comes from compiled interval
+        Jacobians (instant build; IPOPT as fast, measured on case A)."""
         build_start = time.perf_counter()
         self.structure, self.mesh, self.verification = structure, mesh, verification
         self.model = ThoraxModel(structure)
         self.transcription = tr = Transcription(self.model, mesh)
         self.nlp_parameters = Layout.of(p=PARAM_LAYOUT.size, h=mesh.intervals)
         P = ca.vertcat(tr.p, tr.h)
-        if expand is None:
-            expand = mesh.intervals * mesh.degree <= EXPAND_MAX_NODES
-        # as MX, the Jacobian from compiled interval Jacobians (CasADi's own is evaluated by its VM)
         options = {} if expand else {"jac_g": tr.constraint_jacobian()}
         self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit",
                              nlpsol_options=options)
