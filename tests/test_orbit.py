@@ -9,6 +9,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from thorax_ocp import native
 from thorax_ocp.collocation import Mesh
 from thorax_ocp.model import PARAM_LAYOUT, ModelStructure, ThoraxModel
 from thorax_ocp.orbit import OrbitSolver, harmonic_balance, reference_steady_state
@@ -178,3 +179,14 @@ def test_orbit_nlp_jacobian_from_compiled_intervals_matches_casadi():
     assert J.sparsity() == J_ref.sparsity()
     np.testing.assert_allclose(np.asarray(J.nonzeros()), np.asarray(J_ref.nonzeros()), rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(np.asarray(g), np.asarray(g_ref), atol=1e-12)
+
+
+def test_verification_on_two_threads_matches_serial(monkeypatch):
+    """The CVODES residual and monodromy computed concurrently (native.concurrently) equal the
+    serial ones exactly."""
+    solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"))
+    result = solver.solve(params())
+    monkeypatch.setattr(native, "THREADS", 2)
+    threaded = solver.result_of(result.orbit, {})
+    assert threaded.periodicity_residual == result.periodicity_residual
+    np.testing.assert_array_equal(threaded.floquet_multipliers, result.floquet_multipliers)

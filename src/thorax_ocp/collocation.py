@@ -12,7 +12,8 @@ collocation points (Radau IIA or Gauss-Legendre). The NLP constraints are
 
 Cycle means use the scheme's quadrature, exact for the collocation
 polynomials. All decision variables live in one `Layout` (`Z`, the states at
-every node, shape nx x intervals*(d+1)).
+every node, shape nx x intervals*(d+1)). `Transcription.constraint_jacobian`
+assembles the constraint Jacobian from compiled interval Jacobians (`scatter`).
 """
 from __future__ import annotations
 

@@ -11,10 +11,12 @@
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
 It knows nothing of the model or the NLP: `model` (outputs along an orbit),
-`continuation` (the Newton kernels) and `codesign` use it.
+`simulate` (the CVODES right-hand sides), `collocation` (interval Jacobians),
+`continuation` (the Newton kernels), `orbit` and `codesign` use it.
 
-Binaries are cached in CACHE, named by a hash of the C code, the CasADi version,
-the compiler, its flags and the processor, so each is compiled once per machine.
+Binaries are cached in CACHE, named by a hash of the serialized CasADi function
+(or the C code), the CasADi version, the compiler, its flags and the processor,
+so each is compiled once per machine.
 Without a working compiler the functions fall back to CasADi's virtual machine.
 """
 from __future__ import annotations

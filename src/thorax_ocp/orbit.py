@@ -29,7 +29,8 @@ fails verification, IPOPT takes over from a re-simulated seed.
 
 Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
-matrix gives the Floquet multipliers (`stable`), and the energy balance
+matrix gives the Floquet multipliers (`stable`; the two integrations run on
+two threads), and the energy balance
 P_in = P_aero + P_damp is checked. `success` requires IPOPT convergence and a
 residual below `periodicity_tolerance`.
 """
@@ -128,21 +129,20 @@ class OrbitSolver:
     """Periodic-orbit solver of one model structure on one mesh (build once, solve many)."""
 
     def __init__(self, structure: ModelStructure, mesh: Mesh,
-                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
-                 expand: bool = False):
-        """`expand`: evaluate the NLP as SX expanded by CasADi (build time grows with the mesh:
-        15 s for 300 x 3), instead of MX whose constraint Jacobian comes from compiled interval
-        Jacobians (instant build; IPOPT as fast, measured on case A)."""
+                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None):
+        """The NLP is an MX graph whose constraint Jacobian comes from compiled interval
+        Jacobians (instant build; CasADi's SX expansion took 15 s on 300 x 3 and made IPOPT
+        no faster, measured on case A)."""
         build_start = time.perf_counter()
         self.structure, self.mesh, self.verification = structure, mesh, verification
         self.model = ThoraxModel(structure)
         self.transcription = tr = Transcription(self.model, mesh)
         self.nlp_parameters = Layout.of(p=PARAM_LAYOUT.size, h=mesh.intervals)
         P = ca.vertcat(tr.p, tr.h)
-        options = {} if expand else {"jac_g": tr.constraint_jacobian()}
-        self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=expand, name="orbit",
+        options = {"jac_g": tr.constraint_jacobian()}
+        self.nlp = NLPSolver(tr.w, P, tr.g, square=True, ipopt=ipopt, expand=False, name="orbit",
                              nlpsol_options=options)
-        self._nlp_args = (tr.w, P, tr.g, ipopt, expand, options)
+        self._nlp_args = (tr.w, P, tr.g, ipopt, options)
         self._quick = None
         self._newton = None
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
@@ -248,8 +248,8 @@ class OrbitSolver:
         few iterations or not at all; tries that have a fallback get this budget.
         """
         if self._quick is None:
-            w, P, g, ipopt, expand, options = self._nlp_args
-            self._quick = NLPSolver(w, P, g, square=True, expand=expand, name="orbit_quick", nlpsol_options=options,
+            w, P, g, ipopt, options = self._nlp_args
+            self._quick = NLPSolver(w, P, g, square=True, expand=False, name="orbit_quick", nlpsol_options=options,
                                     ipopt={**(ipopt or {}), "max_iter": min(
                                         QUICK_MAX_ITER, (ipopt or {}).get("max_iter", QUICK_MAX_ITER))})
         return self._quick
@@ -376,6 +376,7 @@ class OrbitSolver:
                                frequency, initial_state, metrics, np.asarray(multipliers), stable, float("nan"),
                                float(energy), orbit, info)
         try:
+            self.integrator.variational             # built here, not in a thread
             (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
                                               lambda: self.integrator.monodromy(z0, p))
             residual = float(np.linalg.norm(zf - z0))

@@ -6,7 +6,9 @@ Used to verify every collocated orbit (MODEL.md §6): the cycle map
 integrated with the state) the monodromy matrix and the Floquet multipliers.
 The same integrator time-marches to the steady state, the reference that the
 tests and benchmarks compare against.
-Cycle integrals of the outputs (lift, |drag|, powers) are CVODES quadratures.
+Cycle integrals of the outputs (lift, |drag|, powers) are CVODES quadratures,
+integrated only where the means are asked for. CVODES calls the right-hand sides
+and their Jacobians as compiled code (`native.compiled`).
 """
 from __future__ import annotations
 
