@@ -4,9 +4,11 @@ Measures, in one run on this machine:
 
 * cold: build the solver, start from the problem alone, solve and verify;
 * warm: re-solves at a nearby frequency (10.05 Hz) warm-started from the
-  10 Hz orbit, median of 20, by the same solver (solver time: the condensed
-  Newton of a warm re-solve, or IPOPT where Newton fails; the verification
-  is reported separately; the compiled Newton is loaded before timing);
+  10 Hz orbit, median of 20, by the same solver: the whole solve without the
+  verification (Newton from the previous orbit and, where it fails, the
+  re-simulated seed and the solve from it; the verification and the time of
+  Newton and IPOPT alone are printed beside; the compiled Newton is loaded
+  before timing);
 * march: the baseline, CVODES time-marching from rest until the cycle map
   changes the state by less than 1e-8.
 
@@ -48,16 +50,24 @@ def main() -> None:
     print(f"compiled Newton loaded in {time.perf_counter() - start:.2f} s")
     nearby = p.copy()
     nearby[PARAM_LAYOUT.index("omega_e")] *= 10.05 / 10.0
-    times, totals, verified, iterations = [], [], 0, []
+    times, solver_times, totals, verified, iterations = [], [], [], 0, []
     for _ in range(WARM_REPEATS):
         start = time.perf_counter()
         warm = solver.solve(nearby, warm=result.orbit)
         totals.append(time.perf_counter() - start)
-        times.append(warm.solver["solve_time_s"])
+        times.append(warm.solver["total_time_s"])           # the whole solve, without the verification
+        solver_times.append(warm.solver["solve_time_s"])    # Newton and IPOPT only
         verified += warm.success
         iterations.append(warm.solver["iterations"])
     warm_ms = 1e3 * statistics.median(times)
-    print(f"warm: median {warm_ms:.1f} ms solver ({1e3 * statistics.median(totals):.0f} ms with verification) "
+    inside = p.copy()
+    inside[PARAM_LAYOUT.index("omega_e")] *= 10.01 / 10.0
+    basin = [solver.solve(inside, warm=result.orbit).solver for _ in range(WARM_REPEATS)]
+    print(f"warm at 10.01 Hz (inside Newton's basin of about +-0.02 Hz, for comparison): median "
+          f"{1e3 * statistics.median(b['total_time_s'] for b in basin):.1f} ms without the verification, "
+          f"{statistics.median(b['iterations'] for b in basin):.0f} iterations; last: {basin[-1]['attempts']}")
+    print(f"warm: median {warm_ms:.1f} ms without the verification (Newton/IPOPT {1e3 * statistics.median(solver_times):.1f} "
+          f"ms, {1e3 * statistics.median(totals):.0f} ms with the verification) "
           f"over {WARM_REPEATS} re-solves at 10.05 Hz, {verified}/{WARM_REPEATS} verified, "
           f"{statistics.median(iterations):.0f} iterations; last: {warm.solver['attempts']}")
 

@@ -140,11 +140,16 @@ def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
     reference = reference_steady_state(solver, p, tol=1e-8, max_cycles=400)
     assert warm.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=5e-3)
     assert warm.metrics["aero_power"] == pytest.approx(reference.means["aero_power"], rel=5e-3)
-    # 10 -> 11 Hz moves the lock's contacts too far for Newton: IPOPT takes over from a re-simulated seed
-    far = solver.solve(params(omega_e=2 * np.pi * 11.0), warm=first.orbit)
+    # 10 -> 11 Hz moves the lock's contacts too far for Newton from the old orbit; from a seed
+    # re-simulated from its x(0), on a mesh adapted to the seed, Newton converges (IPOPT would too)
+    far_p = params(omega_e=2 * np.pi * 11.0)
+    far = solver.solve(far_p, warm=first.orbit)
     assert far.success, far.message
-    assert far.solver["attempts"][0].startswith("Newton: Newton_Diverged") and far.solver["method"] == "ipopt"
+    assert far.solver["attempts"][0].startswith("Newton: Newton_Diverged")
+    assert far.solver["attempts"][1].startswith("adapted (Newton): Newton_Converged")
     assert far.solver["start"].startswith("warm start re-seeded")
+    reference = reference_steady_state(solver, far_p, tol=1e-8, max_cycles=400)
+    assert far.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=5e-3)
 
 
 def test_compiled_integrator_matches_the_virtual_machine():

@@ -25,7 +25,10 @@ method on the same collocation equations, condensed as in `continuation`
 (the system is square: Newton is IPOPT's step without its barrier and
 filter, at a fraction of the cost). Its orbit is kept if it verifies; if
 Newton does not converge within NEWTON_MAX_ITER iterations, or its orbit
-fails verification, IPOPT takes over from a re-simulated seed.
+fails verification, a seed is re-simulated from the previous x(0) on a mesh
+adapted to it, and Newton, then IPOPT, solve from that seed (from the same
+seed both take the same steps: measured on case A at 9-12 Hz, 4-6 iterations
+each, the same orbit to 1e-12, and both fail at 10.5 Hz).
 
 Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
@@ -184,7 +187,7 @@ class OrbitSolver:
                 start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
                 meshes = [("warm mesh", h)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h)]
-                stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False)
+                stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False, newton=True)
             if seed is None or not stats.success:      # quick budget only if a fallback follows
                 stats = self._solve_nlp(p, h, self.interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
@@ -204,9 +207,9 @@ class OrbitSolver:
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
 
     def resolve(self, orbit: Orbit, widths: np.ndarray, start: str) -> OrbitResult:
-        """`orbit` re-solved on the mesh of `widths`: Newton from the orbit, else IPOPT (quick
-        budget) from a seed re-simulated from its x(0) (full model) or from the orbit; none of
-        the other fallbacks of `solve`."""
+        """`orbit` re-solved on the mesh of `widths`: Newton from the orbit, else Newton and then
+        IPOPT (quick budget) from a seed re-simulated from its x(0) (full model), or IPOPT from
+        the orbit; none of the other fallbacks of `solve`."""
         t0, attempts = time.perf_counter(), []
         Z0 = self.interpolate(orbit, widths)
         stats = self._newton_solve(orbit.p, widths, Z0)
@@ -214,9 +217,12 @@ class OrbitSolver:
         if not stats.success:
             seed = (self.simulated_seed(orbit.p, orbit.Z[:, 0], WARM_RESEED_CYCLES)
                     if self.structure.kind == "full" else None)
-            stats = self._solve_nlp(orbit.p, widths, Z0 if seed is None else self.on_mesh(seed, widths),
-                                    self.quick_nlp)
-            attempts.append(("warm" if seed is None else "re-seeded", stats))
+            if seed is None:
+                stats = self._solve_nlp(orbit.p, widths, Z0, self.quick_nlp)
+                attempts.append(("warm", stats))
+            else:
+                stats, _, _ = self._solve_on_meshes(orbit.p, seed, [("re-seeded", widths)], attempts,
+                                                    last_is_final=False, newton=True)
         return self._result(orbit.p, widths, stats, self._info(stats, attempts, start, "given", t0))
 
     @staticmethod
@@ -228,13 +234,21 @@ class OrbitSolver:
                 "attempts": [f"{name}: {a.status} ({a.iterations} it)" for name, a in attempts],
                 "total_time_s": time.perf_counter() - t0}
 
-    def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True):
-        """IPOPT from a sampled seed on each mesh in turn, until one converges.
+    def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True, newton: bool = False):
+        """IPOPT from a sampled seed on each mesh in turn, until one converges; with `newton`,
+        the condensed Newton from the seed first on each mesh (a warm re-solve: Newton's
+        compiled kernel is loaded already).
 
         Every try but a final last one gets the quick budget."""
         for i, (name, h) in enumerate(meshes):
             final = last_is_final and i == len(meshes) - 1
-            stats = self._solve_nlp(p, h, self.on_mesh(seed, h), None if final else self.quick_nlp)
+            Z0 = self.on_mesh(seed, h)
+            if newton:
+                stats = self._newton_solve(p, h, Z0)
+                attempts.append((f"{name} (Newton)", stats))
+                if stats.success:
+                    break
+            stats = self._solve_nlp(p, h, Z0, None if final else self.quick_nlp)
             attempts.append((name, stats))
             if stats.success:
                 break
