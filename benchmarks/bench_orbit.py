@@ -60,16 +60,16 @@ def main() -> None:
         verified += warm.success
         iterations.append(warm.solver["iterations"])
     warm_ms = 1e3 * statistics.median(times)
+    print(f"warm: median {warm_ms:.1f} ms without the verification (Newton/IPOPT {1e3 * statistics.median(solver_times):.1f} "
+          f"ms, {1e3 * statistics.median(totals):.0f} ms with the verification) "
+          f"over {WARM_REPEATS} re-solves at 10.05 Hz, {verified}/{WARM_REPEATS} verified, "
+          f"{statistics.median(iterations):.0f} iterations; last: {warm.solver['attempts']}")
     inside = p.copy()
     inside[PARAM_LAYOUT.index("omega_e")] *= 10.01 / 10.0
     basin = [solver.solve(inside, warm=result.orbit).solver for _ in range(WARM_REPEATS)]
     print(f"warm at 10.01 Hz (inside Newton's basin of about +-0.02 Hz, for comparison): median "
           f"{1e3 * statistics.median(b['total_time_s'] for b in basin):.1f} ms without the verification, "
           f"{statistics.median(b['iterations'] for b in basin):.0f} iterations; last: {basin[-1]['attempts']}")
-    print(f"warm: median {warm_ms:.1f} ms without the verification (Newton/IPOPT {1e3 * statistics.median(solver_times):.1f} "
-          f"ms, {1e3 * statistics.median(totals):.0f} ms with the verification) "
-          f"over {WARM_REPEATS} re-solves at 10.05 Hz, {verified}/{WARM_REPEATS} verified, "
-          f"{statistics.median(iterations):.0f} iterations; last: {warm.solver['attempts']}")
 
     start = time.perf_counter()
     march = reference_steady_state(solver, p, tol=1e-8, max_cycles=2000)
