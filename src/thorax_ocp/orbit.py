@@ -154,16 +154,17 @@ class OrbitSolver:
         self.build_time = time.perf_counter() - build_start
 
     # ------------------------------------------------------------------
-    def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None) -> OrbitResult:
+    def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None,
+              fallbacks: bool = True) -> OrbitResult:
         """The verified periodic orbit at parameters p.
 
         With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
         Newton from the orbit itself, kept if its orbit verifies. Otherwise,
-        for the full model IPOPT starts from a seed re-simulated from the
-        orbit's x(0) at the new parameters, then from the orbit itself (a short
-        budget), then from the seed on the perturbed meshes; for the decoupled
-        model from the orbit itself. Without `warm`: the robust start of the
-        module docstring.
+        for the full model Newton and then IPOPT start from a seed re-simulated
+        from the orbit's x(0) at the new parameters; with `fallbacks`, then
+        IPOPT from the orbit itself (a short budget), then from the seed on the
+        perturbed meshes. For the decoupled model IPOPT starts from the orbit
+        itself. Without `warm`: the robust start of the module docstring.
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
@@ -188,11 +189,11 @@ class OrbitSolver:
                 meshes = [("warm mesh", h)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h)]
                 stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False, newton=True)
-            if seed is None or not stats.success:      # quick budget only if a fallback follows
+            if seed is None or (fallbacks and not stats.success):     # quick budget if a fallback follows
                 stats = self._solve_nlp(p, h, self.interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
                 start = "warm start"
-            if not stats.success and seed is not None:
+            if fallbacks and not stats.success and seed is not None:
                 stats, h, name = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
                 start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
         else:
@@ -205,25 +206,6 @@ class OrbitSolver:
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
             stats, h, name = self._solve_on_meshes(p, seed, variants, attempts)
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
-
-    def resolve(self, orbit: Orbit, widths: np.ndarray, start: str) -> OrbitResult:
-        """`orbit` re-solved on the mesh of `widths`: Newton from the orbit, else Newton and then
-        IPOPT (quick budget) from a seed re-simulated from its x(0) (full model), or IPOPT from
-        the orbit; none of the other fallbacks of `solve`."""
-        t0, attempts = time.perf_counter(), []
-        Z0 = self.interpolate(orbit, widths)
-        stats = self._newton_solve(orbit.p, widths, Z0)
-        attempts.append(("Newton", stats))
-        if not stats.success:
-            seed = (self.simulated_seed(orbit.p, orbit.Z[:, 0], WARM_RESEED_CYCLES)
-                    if self.structure.kind == "full" else None)
-            if seed is None:
-                stats = self._solve_nlp(orbit.p, widths, Z0, self.quick_nlp)
-                attempts.append(("warm", stats))
-            else:
-                stats, _, _ = self._solve_on_meshes(orbit.p, seed, [("re-seeded", widths)], attempts,
-                                                    last_is_final=False, newton=True)
-        return self._result(orbit.p, widths, stats, self._info(stats, attempts, start, "given", t0))
 
     @staticmethod
     def _info(stats: SolveStats, attempts, start: str, mesh: str, t0: float) -> dict:

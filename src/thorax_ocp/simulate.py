@@ -156,7 +156,7 @@ def march_to_steady_state(integrator: CycleIntegrator, p, z0, tol: float = 1e-8,
     """Integrate cycle after cycle from z0 until the cycle map changes z by < tol; the
     means are those of the last cycle (integrated once more, with the quadratures)."""
     z = np.asarray(z0, dtype=float)
-    change = np.inf
+    change, means = np.inf, {}
     for n in range(1, max_cycles + 1):
         try:
             z_next, _ = integrator.cycle(z, p)

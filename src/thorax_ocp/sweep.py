@@ -172,17 +172,19 @@ class SweepSolver:
 
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
         """A branch point with its metrics; verified by CVODES if `verify`. A collocated orbit that
-        misses x(0) is re-solved once on a mesh adapted to it (the branch keeps one mesh, on which
-        contact events move) and kept if that one verifies."""
+        misses x(0) is re-solved once on a mesh adapted to it (a warm solve without its last
+        fallbacks: the branch keeps one mesh, on which contact events move) and kept if that one
+        verifies."""
         orbit = Orbit(bp.Z, bp.widths, bp.p)
         result = self.orbit_solver.result_of(orbit, {"start": "continuation"},
                                              multipliers=None if verify else bp.multipliers)
         if result.status == "not_periodic":
-            adapted = self.orbit_solver.resolve(orbit, self.orbit_solver.widths_for(orbit), (
-                "continuation, re-solved on a mesh adapted to the point (on the branch's mesh the cycle "
-                f"missed x(0) by {result.periodicity_residual:.2e})"))
+            adapted = self.orbit_solver.solve(bp.p, warm=orbit, widths=self.orbit_solver.widths_for(orbit),
+                                              fallbacks=False)
             if adapted.success:
-                result = adapted
+                result = dataclasses.replace(adapted, solver={**adapted.solver, "start": (
+                    f"continuation, re-solved on a mesh adapted to the point ({adapted.solver['start']}; on "
+                    f"the branch's mesh the cycle missed x(0) by {result.periodicity_residual:.2e})")})
         return SweepPoint(bp.parameter, result, bp.multipliers, bp.arclength, bp.iterations)
 
     def _summary(self, branch: Branch, points, special, start, stats) -> SweepResult:
