@@ -55,7 +55,7 @@ def test_structured_derivatives_match_casadi_ad():
     solver = CodesignSolver(configure.model_structure(spec), Mesh(6, 2), variables,
                             [OperatingPoint({}), OperatingPoint({"omega_e": 60.0})],
                             Objective("eq5", aggregate="worst"), Requirements(min_lift_N=0.01, max_stroke_amplitude=1.0),
-                            custom)
+                            custom, method="full")
     rng = np.random.default_rng(0)
     x = 0.3 * rng.normal(size=solver.layout.size)
     x[solver.layout.slice("s")] = 1 + 0.1 * rng.normal(size=3)

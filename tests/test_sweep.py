@@ -154,6 +154,32 @@ def test_condensed_newton_step_matches_dense_jacobian_solve(jit):
     assert np.allclose(np.append(tZ.ravel(order="F"), tlam), tangent_ref, rtol=1e-7, atol=1e-9)
 
 
+@pytest.mark.parametrize("jit", [False, True], ids=["virtual_machine", "simd"])
+def test_sensitivities_in_several_directions_match_dense_jacobian_solve(jit):
+    """dZ/dt along several parameter directions (the co-design's implicit-function sensitivities)
+    against -J_Z^-1 J_p dp with the transcription's dense Jacobians."""
+    spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
+    model = ThoraxModel(configure.model_structure(spec))
+    mesh = Mesh(10, 3)
+    rng = np.random.default_rng(1)
+    p = configure.parameter_vector(spec)
+    Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
+    h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
+    h *= 2 * np.pi / h.sum()
+    directions = rng.normal(size=(3, PARAM_LAYOUT.size)) * np.abs(p)
+    newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=jit)
+    dZ, monodromy = newton.sensitivities(Z, p, h, list(directions))
+
+    P = ca.MX.sym("P", PARAM_LAYOUT.size)
+    tr = Transcription(model, mesh, p=P)
+    f = ca.Function("f", [tr.w, P, tr.h], [ca.jacobian(tr.g, tr.w), ca.jacobian(tr.g, P)])
+    J_Z, J_p = (np.asarray(v) for v in f(tr.layout.pack({"Z": Z}), p, h))
+    for dz, dp in zip(dZ, directions):
+        reference = -np.linalg.solve(J_Z, J_p @ dp)
+        assert np.allclose(dz.ravel(order="F"), reference, rtol=1e-7, atol=1e-9 * np.abs(reference).max())
+    assert np.array_equal(monodromy, newton.linearize(Z, p, h).monodromy)
+
+
 def test_fold_frequencies_and_response_match_harmonic_balance(fold_sweep):
     spec, outcome = fold_sweep
     result = outcome.sweep

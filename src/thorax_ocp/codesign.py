@@ -50,8 +50,9 @@ from .layout import Layout
 from .metrics import GRAM_FORCE
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
 from .native import Batched, InPlace
+from .simulate import march_to_steady_state
 from .orbit import (NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, Orbit, OrbitResult, OrbitSolver,
-                    VerificationOptions, reference_steady_state)
+                    VerificationOptions)
 from .solver import EvaluationError, NLPSolver, SolveStats, callback_nlp
 
 DEG = np.pi / 180
@@ -82,7 +83,8 @@ MAX_TRUST_RADIUS = 8.0
 MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re-adapted to the last orbit)
 DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it,
 COST_CHANGE = 1e-3          # and so does one that changes the optimal cost by less than this (relative)
-MARCH_TOLERANCE = 1e-7      # cycle-map change ending the march from rest (CVODES noise is ~1e-8)
+MARCH_TOLERANCE = 1e-6      # cycle-map change ending the march from rest, 1e-3 of the smallest attraction
+MARCH_INTEGRATOR_TOLERANCE = 1e-9   # its CVODES tolerance (100x below: at 1e-8 a march to 1e-7 met the noise)
 MARCH_CYCLES = 1000
 FIRST_STEP = 0.1               # reduced space: size of IPOPT's first step in the scaled design
 MIN_HOMOTOPY_STEP = 1.0 / 64   # reduced space: smallest step of the parameters towards a design
@@ -90,9 +92,11 @@ EPS_THETA = PARAM_LAYOUT.index("eps_theta")
 #: eps_theta (rad) the design passes through before the model's own: the stiff lock's smoothing at
 #: 1e-3 leaves the cost of a 300-interval orbit rough at the 1e-3 scale of the scaled design
 SMOOTHING_SCHEDULE = (1e-2,)
-# reduced space: IPOPT also stops when the scaled cost has changed by less than 1e-5 for 5 iterations
-# with a scaled gradient below 1e-2 (on case A its limited-memory tail creeps at 1e-8 per iteration)
-REDUCED_IPOPT = {"acceptable_tol": 1e-2, "acceptable_obj_change_tol": 1e-5, "acceptable_iter": 5}
+# reduced space: IPOPT also stops when the scaled cost has changed by less than 1e-4 (relative) for 5
+# iterations with a scaled optimality error below 1e-1. On case A the cost is rough at that level (its
+# ripples at the first pass's optimum: 1e-4 to 1e-3 relative over steps of 1e-3 in the scaled design
+# as the lock's contacts shift), so its gradient is noisy at 5e-2 and a tighter stop creeps along them
+REDUCED_IPOPT = {"acceptable_tol": 1e-1, "acceptable_obj_change_tol": 1e-4, "acceptable_iter": 5}
 FLOQUET_STEP = 1e-6            # reduced space: forward-difference step of the monodromy (scaled design)
 WARM_START = {"warm_start_init_point": "yes", "mu_init": 1e-4, "warm_start_bound_push": 1e-6,
               "warm_start_mult_bound_push": 1e-6, "warm_start_slack_bound_push": 1e-6}   # IPOPT, later passes
@@ -223,6 +227,7 @@ class CodesignSolver:
         self.trust_radius = TRUST_RADIUS
         self.orbit_solver = OrbitSolver(structure, mesh, verification)
         self._fine_solver = None                # the verification's finer mesh (`_refined`), built on first use
+        self._march_integrator = None           # the march from rest of the verification (`_verify`)
         # node indices of the collocation points (the columns of Z where outputs are evaluated)
         self.collocation_columns = [k * (mesh.degree + 1) + c for k in range(mesh.intervals)
                                     for c in range(1, mesh.degree + 1)]
@@ -289,36 +294,41 @@ class CodesignSolver:
         cont = z_next - ca.mtimes(Zk, ca.DM(D))
         interval = ca.Function("codesign_interval", [Zk, z_next, Yk, hk, tk, sk, Pk],
                                [residuals[0], cont, residuals[1]], {"cse": True})
-        lam_coll, lam_y = ca.SX.sym("lam_coll", nx, d), ca.SX.sym("lam_y", ny, d)
-        # Jacobian of the interval residuals in its local unknowns (Zk, z_next, Yk, s)
-        local = ca.vertcat(ca.vec(Zk), z_next, ca.vec(Yk), sk)
-        J = ca.jacobian(ca.vertcat(ca.vec(residuals[0]), cont, ca.vec(residuals[1])), local)
-        jac_rows, jac_cols = (np.array(a, dtype=int) for a in J.sparsity().get_triplet())
-        interval_jacobian = ca.Function("codesign_interval_jacobian", [Zk, z_next, Yk, hk, tk, sk, Pk],
-                                        [ca.vertcat(*J.nonzeros())], {"cse": True})
-        # Hessian of its Lagrangian terms: nonlinear only in the collocation states and s
-        nonlinear = ca.vertcat(ca.vec(Zk[:, 1:]), sk)
-        lagrangian = ca.dot(lam_coll, residuals[0]) + ca.dot(lam_y, residuals[1])
-        H = ca.triu(ca.hessian(lagrangian, nonlinear)[0])
-        hess_rows, hess_cols = (np.array(a, dtype=int) for a in H.sparsity().get_triplet())
-        interval_hessian = ca.Function("codesign_interval_hessian", [Zk, hk, tk, sk, Pk, lam_coll, lam_y],
-                                       [ca.vertcat(*H.nonzeros())], {"cse": True})
+        # the full space's derivatives (the reduced space has its own, `_ReducedSpace`; building these
+        # took 1.1 s of case A's 2.1 s build)
+        full = self.method == "full"
+        if full:
+            lam_coll, lam_y = ca.SX.sym("lam_coll", nx, d), ca.SX.sym("lam_y", ny, d)
+            # Jacobian of the interval residuals in its local unknowns (Zk, z_next, Yk, s)
+            local = ca.vertcat(ca.vec(Zk), z_next, ca.vec(Yk), sk)
+            J = ca.jacobian(ca.vertcat(ca.vec(residuals[0]), cont, ca.vec(residuals[1])), local)
+            jac_rows, jac_cols = (np.array(a, dtype=int) for a in J.sparsity().get_triplet())
+            interval_jacobian = ca.Function("codesign_interval_jacobian", [Zk, z_next, Yk, hk, tk, sk, Pk],
+                                            [ca.vertcat(*J.nonzeros())], {"cse": True})
+            jacobian_map = interval_jacobian.map(N)
+            # Hessian of its Lagrangian terms: nonlinear only in the collocation states and s
+            nonlinear = ca.vertcat(ca.vec(Zk[:, 1:]), sk)
+            lagrangian = ca.dot(lam_coll, residuals[0]) + ca.dot(lam_y, residuals[1])
+            H = ca.triu(ca.hessian(lagrangian, nonlinear)[0])
+            hess_rows, hess_cols = (np.array(a, dtype=int) for a in H.sparsity().get_triplet())
+            interval_hessian = ca.Function("codesign_interval_hessian", [Zk, hk, tk, sk, Pk, lam_coll, lam_y],
+                                           [ca.vertcat(*H.nonzeros())], {"cse": True})
 
         # -- the NLP in MX ---------------------------------------------------------------------
         w = ca.MX.sym("w", self.layout.size)
         P = ca.MX.sym("P", self.parameter_layout.size)
         V, Q = self.layout.unpack(w), self.parameter_layout.unpack(P)
-        lam_f = ca.MX.sym("lam_f")
         next_cols = [((k + 1) % N) * (d + 1) for k in range(N)]
-        interval_map, jacobian_map = interval.map(N), interval_jacobian.map(N)
+        interval_map = interval.map(N)
         g_interval, jac_nz, jac_index = {}, [], []
         for j in range(n_pts):
             Z, Y, h = V[f"Z{j}"], V[f"Y{j}"], Q[f"h{j}"]
             args = (Z, Z[:, next_cols], Y, h.T, _starts(h).T, ca.repmat(V["s"], 1, N), ca.repmat(Q[f"P{j}"], 1, N))
             g_interval[f"collocation{j}"], g_interval[f"continuity{j}"], g_interval[f"outputs{j}"] = \
                 interval_map(*args)
-            jac_nz.append(ca.vec(jacobian_map(*args)))
-            jac_index += [(self._interval_rows(j, k), self._interval_unknowns(j, k)) for k in range(N)]
+            if full:
+                jac_nz.append(ca.vec(jacobian_map(*args)))
+                jac_index += [(self._interval_rows(j, k), self._interval_unknowns(j, k)) for k in range(N)]
         g1 = self.interval_constraints.concat(g_interval)
         n_interval = self.interval_constraints.size
 
@@ -384,17 +394,22 @@ class CodesignSolver:
                                   [np.full(int(e.numel()), lo) for e, lo, _, _, _ in rem])
         self.ubg = np.concatenate([np.zeros(self.interval_constraints.size)] +
                                   [np.full(int(e.numel()), hi) for e, _, hi, _, _ in rem])
-        lam_rem = ca.SX.sym("lam_rem", g_rem.numel())
-        sigma = ca.SX.sym("sigma")
-        rem_hessian = ca.triu(ca.hessian(sigma * f + ca.dot(lam_rem, g_rem), ws)[0])
         remainder = ca.Function("codesign_remainder", [ws, Ps], [f, g_rem])
         self._remainder = remainder
-        remainder_hessian = ca.Function("codesign_remainder_hessian", [ws, Ps, sigma, lam_rem], [rem_hessian])
         self._costs = ca.Function("codesign_costs", [ws, Ps], [ca.vertcat(*costs)])
 
         f_mx, g2 = remainder(w, P)
         g = ca.vertcat(g1, g2)
         self._f_g = ca.Function("codesign_fg", [w, P], [f_mx, g])
+        self.ng = g.numel()
+        self.nlp = None
+        if not full:
+            return
+        lam_rem = ca.SX.sym("lam_rem", g_rem.numel())
+        sigma = ca.SX.sym("sigma")
+        rem_hessian = ca.triu(ca.hessian(sigma * f + ca.dot(lam_rem, g_rem), ws)[0])
+        remainder_hessian = ca.Function("codesign_remainder_hessian", [ws, Ps, sigma, lam_rem], [rem_hessian])
+        lam_f = ca.MX.sym("lam_f")
         lam_g = ca.MX.sym("lam_g", g.numel())
         lam_interval = self.interval_constraints.unpack(lam_g[:n_interval])
         hess_nz, hess_index = [], []
@@ -423,7 +438,6 @@ class CodesignSolver:
                 "bound_relax_factor": 0.0, **ipopt}
         self.nlp = NLPSolver(w, P, g, f_mx, ipopt=opts, expand=False, name="codesign",
                              nlpsol_options={"hess_lag": hess_lag, "jac_g": jac_g})
-        self.ng = g.numel()
 
     def _interval_rows(self, j: int, k: int) -> np.ndarray:
         """Constraint rows of interval k of point j, in the order of the interval's residuals."""
@@ -555,12 +569,16 @@ class CodesignSolver:
         return CodesignResult(ok, status, message, design, dict(zip([v.name for v in self.variables], initial)),
                               float(stats.f), initial_cost, points, sens, kkt, start_report, tuple(params))
 
-    def _start_orbits(self, bases, values, run: dict, where: str):
+    def _start_orbits(self, bases, values, run: dict, where: str, warm: list[Orbit] | None = None):
         """Orbits of a design at every operating point (robust start of `OrbitSolver`, each on a mesh
-        adapted to it) and the NLP guess from them; None (and run["message"]) if one has none."""
+        adapted to it; warm-started from `warm`, one orbit per point, where given) and the NLP guess
+        from them; None (and run["message"]) if one has none."""
         orbits, metrics = [], []
-        for base in bases:
-            res = self.orbit_solver.solve(self.design_parameters(base, values))
+        for j, base in enumerate(bases):
+            p = self.design_parameters(base, values)
+            res = None if warm is None else self.orbit_solver.solve(p, warm=warm[j])
+            if res is None or res.status not in ("verified", "not_periodic"):
+                res = self.orbit_solver.solve(p)
             if res.status not in ("verified", "not_periodic"):
                 run["message"] = f"no periodic orbit at the {where}: {res.message}"
                 return None
@@ -586,8 +604,12 @@ class CodesignSolver:
             # smoothing continuation: one pass at each wider eps_theta, then passes at the model's own
             final = eps is None
             stage_bases = [b if final else _with(b, EPS_THETA, eps) for b in bases]
-            if stage:       # orbits at this stage's smoothing, on meshes adapted to them
-                started = self._start_orbits(stage_bases, values, run, f"design of smoothing stage {stage}")
+            if stage:       # orbits at this stage's smoothing (from the last stage's), on meshes adapted to them
+                warm = None
+                if accepted is not None:
+                    V, widths = self.layout.unpack(accepted[0].x), self.parameter_layout.unpack(accepted[1])
+                    warm = [Orbit(V[f"Z{j}"], widths[f"h{j}"], b) for j, b in enumerate(stage_bases)]
+                started = self._start_orbits(stage_bases, values, run, f"design of smoothing stage {stage}", warm)
                 if started is None:
                     return run
                 orbits, w = started
@@ -664,7 +686,10 @@ class CodesignSolver:
             result = self._refined(orb, result)
         if not verify:
             return PointResult(result, cost, True, float("nan"), 0)
-        march = reference_steady_state(self.orbit_solver, orb.p, tol=MARCH_TOLERANCE, max_cycles=MARCH_CYCLES)
+        if self._march_integrator is None:
+            self._march_integrator = self.orbit_solver.integrator.with_tolerance(MARCH_INTEGRATOR_TOLERANCE)
+        march = march_to_steady_state(self._march_integrator, orb.p, np.zeros(self.model.nx), tol=MARCH_TOLERANCE,
+                                      max_cycles=MARCH_CYCLES)
         distance = float(np.linalg.norm(march.initial_state - result.orbit.Z[:, 0])) if march.success else float("inf")
         threshold = ATTRACTION * max(result.periodicity_residual, MARCH_TOLERANCE)
         return PointResult(result, cost, bool(march.success and distance < threshold), distance, march.cycles)
