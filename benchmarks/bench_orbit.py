@@ -42,7 +42,8 @@ def main() -> None:
     result = solver.solve(p)
     cold_s = time.perf_counter() - start
     print(f"cold: {cold_s:.2f} s (build {solver.build_time:.2f} s, {result.solver['start']}, "
-          f"mesh {result.solver['mesh']}, {result.solver['iterations']} IPOPT iterations, status {result.status}, "
+          f"mesh {result.solver['mesh']}, {result.solver['iterations']} iterations ({result.solver['attempts']}), "
+          f"status {result.status}, "
           f"residual {result.periodicity_residual:.1e})")
 
     start = time.perf_counter()

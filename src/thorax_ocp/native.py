@@ -244,14 +244,17 @@ class Batched:
     def __init__(self, name: str, inputs: list, outputs: list, shared=(), jit: bool | None = None):
         self.shared = frozenset(shared)
         inputs, outputs = [ca.vec(x) for x in inputs], [ca.vec(ca.densify(y)) for y in outputs]
-        self.function = ca.Function(name, inputs, outputs, {"cse": True})
-        self.sizes_out = [self.function.nnz_out(j) for j in range(self.function.n_out())]
+        # the binary is identified by the function as given; CasADi's CSE (0.15 s on the interval
+        # Newton kernel, against 3 ms without) runs only where code is generated or evaluated
+        plain = ca.Function(name, inputs, outputs)
+        self.sizes_out = [plain.nnz_out(j) for j in range(plain.n_out())]
         self._native, self._scalar, self._mapped = None, None, {}
         if jit is not False:
             try:
                 self._library = ctypes.CDLL(str(_shared_library(
-                    name, lambda: batched_source(self.function, self.shared), BATCHED_FLAGS,
-                    identity="\0".join([_generator_identity(), str(sorted(self.shared)), self.function.serialize()]))))
+                    name, lambda: batched_source(ca.Function(name, inputs, outputs, {"cse": True}), self.shared),
+                    BATCHED_FLAGS, identity="\0".join([_generator_identity(), str(sorted(self.shared)),
+                                                        plain.serialize()]))))
                 self._native = getattr(self._library, name)
                 self._native.restype = None
             except (OSError, NotImplementedError, subprocess.SubprocessError):

@@ -11,14 +11,17 @@ Without a previous orbit it starts robustly from the problem alone:
 2. for the full model, up to SEED_CYCLES CVODES cycles from that state give a
    dynamically consistent seed (a simulated guess, not a march to the steady
    state: it stops once the cycle map moves the state by < SEED_CHANGE);
-3. IPOPT solves the collocation NLP, for the full model first on a mesh
-   adapted to the seed (intervals equidistribute the pitch acceleration, so
-   the lock's contacts and ringing are resolved). The stiff lock (K_r3 >> K_r1,
-   eps_theta small) makes the discrete equations piecewise nearly
-   non-smooth: whether IPOPT converges depends on where the nodes fall
-   relative to the contact events. If it fails, the same NLP is solved on
-   uniform and perturbed meshes (the interval widths are NLP parameters: no
-   rebuild).
+3. The collocation equations are solved from the seed, for the full model
+   first on a mesh adapted to the seed (intervals equidistribute the pitch
+   acceleration, so the lock's contacts and ringing are resolved): for the
+   full model by the condensed Newton of the warm re-solves (below) first (on
+   case A it takes IPOPT's 4 steps, to the same orbit, in 20 ms against
+   IPOPT's 0.3 s), then, if Newton does not converge, by IPOPT. The stiff
+   lock (K_r3 >> K_r1, eps_theta small) makes the discrete equations
+   piecewise nearly non-smooth: whether Newton or IPOPT converges depends on
+   where the nodes fall relative to the contact events. If neither does, the
+   same NLP is solved on uniform and perturbed meshes (the interval widths
+   are NLP parameters: no rebuild).
 
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
 method on the same collocation equations, condensed as in `continuation`
@@ -61,7 +64,9 @@ SEED_CHANGE = 1e-4          # a seed need not be converged: stop when the cycle 
 MONITOR_SCALE = 5.0         # pitch acceleration (scaled) at which the mesh is twice as dense
 MONITOR_SMOOTHING = 41      # samples of the moving average over the monitor
 QUICK_MAX_ITER = 15         # IPOPT iterations of a try that has a fallback
-WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed
+WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed,
+WARM_RESEED_TOLERANCE = 1e-5    # at this CVODES tolerance (case A, 9-11 Hz from the 10 Hz orbit: at 1e-7
+                                # 8 of 11 re-solves verified in 270 ms; at 1e-5 9 of 11 in 130 ms)
 NEWTON_MAX_ITER = 12        # condensed Newton iterations of a warm re-solve
 NEWTON_TOLERANCE = 1e-9     # Newton has converged when no scaled node state moves by more
 NEWTON_MAX_STEP = 5.0       # a larger correction of a scaled node state counts as divergence
@@ -151,6 +156,7 @@ class OrbitSolver:
         self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self._seed_integrator = self.integrator.with_tolerance(SEED_TOLERANCE)
+        self._reseed_integrator = self.integrator.with_tolerance(WARM_RESEED_TOLERANCE)
         self.build_time = time.perf_counter() - build_start
 
     # ------------------------------------------------------------------
@@ -183,7 +189,7 @@ class OrbitSolver:
             if self.structure.kind == "full":
                 # the stiff lock: a seed re-simulated from the previous x(0) places the contact
                 # events where they now are, which the previous orbit does not
-                seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES)
+                seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES, self._reseed_integrator)
             if seed is not None:
                 start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
                 meshes = [("warm mesh", h)] if widths is not None else [
@@ -204,7 +210,7 @@ class OrbitSolver:
                 variants = mesh_variants(self.mesh.intervals)
                 if self.structure.kind == "full":
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
-            stats, h, name = self._solve_on_meshes(p, seed, variants, attempts)
+            stats, h, name = self._solve_on_meshes(p, seed, variants, attempts, newton=self.structure.kind == "full")
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
 
     @staticmethod
@@ -218,8 +224,7 @@ class OrbitSolver:
 
     def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True, newton: bool = False):
         """IPOPT from a sampled seed on each mesh in turn, until one converges; with `newton`,
-        the condensed Newton from the seed first on each mesh (a warm re-solve: Newton's
-        compiled kernel is loaded already).
+        the condensed Newton from the seed first on each mesh.
 
         Every try but a final last one gets the quick budget."""
         for i, (name, h) in enumerate(meshes):
@@ -305,18 +310,20 @@ class OrbitSolver:
         return (phases, np.vstack([flap[0], theta_r, flap[1], np.gradient(theta_r, phases)])), \
             "harmonic balance (simulated seed failed)"
 
-    def simulated_seed(self, p, z0, max_cycles: int):
+    def simulated_seed(self, p, z0, max_cycles: int, integrator: CycleIntegrator | None = None):
         """The last of up to `max_cycles` CVODES cycles from z0 (stopping once the cycle map
-        moves the state by less than SEED_CHANGE), sampled; None if integration fails."""
+        moves the state by less than SEED_CHANGE), sampled; None if integration fails.
+        `integrator`: default the seed's (SEED_TOLERANCE)."""
+        integrator = integrator or self._seed_integrator
         z = np.asarray(z0, dtype=float)
         try:
             for _ in range(max_cycles):
-                z_next, _ = self._seed_integrator.cycle(z, p)
+                z_next, _ = integrator.cycle(z, p)
                 converged = np.linalg.norm(z_next - z) < SEED_CHANGE
                 z = z_next
                 if converged:
                     break
-            phases, zs, _ = self._seed_integrator.dense(z, p, SHAPE_SAMPLES)
+            phases, zs, _ = integrator.dense(z, p, SHAPE_SAMPLES)
         except RuntimeError:
             return None
         return phases, zs
