@@ -153,7 +153,6 @@ class OrbitSolver:
         self._nlp_args = (tr.w, P, tr.g, ipopt, options)
         self._quick = None
         self._newton = None
-        self._node_outputs = ca.Function("node_outputs", [tr.w, P], [tr.outputs, tr.quadrature], {})
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self._seed_integrator = self.integrator.with_tolerance(SEED_TOLERANCE)
         self._reseed_integrator = self.integrator.with_tolerance(WARM_RESEED_TOLERANCE)
@@ -353,10 +352,12 @@ class OrbitSolver:
         q = PARAM_LAYOUT.unpack(p)
         omega = float(q["omega_e"])
         frequency = float(f"{omega / TWO_PI:.12g}")      # Hz, free of the 2 pi round trip
-        P = self.nlp_parameters.pack({"p": p, "h": orbit.widths})
-        y_nodes, weights = (np.asarray(v) for v in self._node_outputs(
-            self.transcription.layout.pack({"Z": Z}), P))
-        weights = weights.ravel()
+        # outputs at the collocation points (one SIMD loop; the transcription's MX graph took 30 ms on
+        # 1200 x 3) and the scheme's quadrature
+        d = self.mesh.degree
+        y_nodes = self.model.along("outputs", Z.reshape(-1, orbit.widths.size, d + 1)[:, :, 1:].reshape(Z.shape[0], -1),
+                                   self.mesh.node_phases(orbit.widths).reshape(-1, d + 1)[:, 1:].ravel(), p)
+        weights = (orbit.widths[:, None] * self.mesh.weights[None, :]).ravel() / TWO_PI
         means = {name: float(y_nodes[OUTPUT_NAMES.index(name)] @ weights)
                  for name in ("lift", "aero_power", "damping_power", "input_power")}
         means["abs_drag"] = float(np.abs(y_nodes[OUTPUT_NAMES.index("drag")]) @ weights)
