@@ -92,11 +92,12 @@ EPS_THETA = PARAM_LAYOUT.index("eps_theta")
 #: eps_theta (rad) the design passes through before the model's own: the stiff lock's smoothing at
 #: 1e-3 leaves the cost of a 300-interval orbit rough at the 1e-3 scale of the scaled design
 SMOOTHING_SCHEDULE = (1e-2,)
-# reduced space: IPOPT also stops when the scaled cost has changed by less than 1e-4 (relative) for 5
-# iterations with a scaled optimality error below 1e-1. On case A the cost is rough at that level (its
-# ripples at the first pass's optimum: 1e-4 to 1e-3 relative over steps of 1e-3 in the scaled design
-# as the lock's contacts shift), so its gradient is noisy at 5e-2 and a tighter stop creeps along them
-REDUCED_IPOPT = {"acceptable_tol": 1e-1, "acceptable_obj_change_tol": 1e-4, "acceptable_iter": 5}
+# reduced space: IPOPT also stops when the scaled cost has changed by less than 1e-5 (relative) for 5
+# iterations with a scaled optimality error below 1e-1. On case A the cost is rough (ripples of 1e-4 to
+# 1e-3 relative over steps of 1e-3 in the scaled design, as the lock's contacts shift), so the gradient
+# IPOPT sees is noisy at 5e-2: with 1e-2 it crept along the ripples (281 iterations, 101 now, the
+# same cost within 1e-4); a change tolerance of 1e-4 stopped 0.9 % above the optimum in one run
+REDUCED_IPOPT = {"acceptable_tol": 1e-1, "acceptable_obj_change_tol": 1e-5, "acceptable_iter": 5}
 FLOQUET_STEP = 1e-6            # reduced space: forward-difference step of the monodromy (scaled design)
 WARM_START = {"warm_start_init_point": "yes", "mu_init": 1e-4, "warm_start_bound_push": 1e-6,
               "warm_start_mult_bound_push": 1e-6, "warm_start_slack_bound_push": 1e-6}   # IPOPT, later passes
