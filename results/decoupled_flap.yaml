@@ -40,25 +40,25 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.05595435799477855
+    solve_time_s: 0.10881569799676072
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.07236272800219012
+    total_time_s: 0.13760057400213555
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1629573820027872
-  wall_time_s: 0.2658711219992256
-  date: '2026-12-16T17:44:27Z'
+  build_time_s: 0.22760918499989202
+  wall_time_s: 0.3985020740001346
+  date: '2026-12-16T20:18:07Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]
   metrics:
     stroke_amplitude_deg: 96.18487439133396
-    mean_lift_N: 0.06762519134368106
-    mean_lift_gf: 6.895850401888622
-    mean_drag_N: 0.0315341444375105
-    lift_to_drag: 2.1445069320872245
-    lift_coefficient: 1.386779821412791
+    mean_lift_N: 0.06762519134368102
+    mean_lift_gf: 6.895850401888618
+    mean_drag_N: 0.031534144437510486
+    lift_to_drag: 2.144506932087224
+    lift_coefficient: 1.3867798214127902
     aero_power_W: 0.26908090154690667
     damping_power_W: 0.0
     input_power_W: 0.26908090154955544

@@ -40,18 +40,18 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.018383752001682296
+    solve_time_s: 0.03064703800191637
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.02684602199587971
-  continuation: {corrector: Newton (condensed collocation), time_s: 0.1311275129992282, jacobian_evaluations: 224,
-    rejected_steps: 1, folds_stepped_over: 0, points: 85, continuation_time_s: 0.13116195499605965, start_time_s: 0.048643990005075466,
-    start: harmonic balance, verification_time_s: 1.1208655619993806, total_time_s: 1.3006715070005157}
+    total_time_s: 0.044598669999686535
+  continuation: {corrector: Newton (condensed collocation), time_s: 0.18473035699571483, jacobian_evaluations: 224,
+    rejected_steps: 1, folds_stepped_over: 0, points: 85, continuation_time_s: 0.18477472900121938, start_time_s: 0.07504655799857574,
+    start: harmonic balance, verification_time_s: 1.5806104259972926, total_time_s: 1.8404317129970877}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10402972000156296
-  wall_time_s: 1.4087965080034337
-  date: '2026-12-16T17:44:36Z'
+  build_time_s: 0.16416814700642135
+  wall_time_s: 2.012186091997137
+  date: '2026-12-16T20:18:18Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -65,8 +65,8 @@ sweep:
     confirmed_by_cvodes: true
     stepped_over: false
     stroke_amplitude_deg: 76.24173244571767
-    mean_lift_gf: 16.53286777344016
-    aero_power_W: 0.9712803249253444
+    mean_lift_gf: 16.53286777344015
+    aero_power_W: 0.971280324925344
     collocation_multipliers:
     - [0.9999999999999021, 0.0]
     - [0.07994308152917173, 0.0]
@@ -82,8 +82,8 @@ sweep:
     confirmed_by_cvodes: true
     stepped_over: false
     stroke_amplitude_deg: 32.22448172260631
-    mean_lift_gf: 2.6062523192844873
-    aero_power_W: 0.06122463807870449
+    mean_lift_gf: 2.6062523192844864
+    aero_power_W: 0.06122463807870447
     collocation_multipliers:
     - [1.000000000000974, 0.0]
     - [0.34375296959644186, 0.0]
@@ -94,7 +94,7 @@ sweep:
   peaks:
     stroke_amplitude: {value_deg: 99.25294480997704, parameter: 16.390356700671624, frequency_hz: 16.39035670065065,
       stable: true}
-    mean_lift: {value_gf: 22.563529797002783, parameter: 18.651589543428123, frequency_hz: 18.651589543459156,
+    mean_lift: {value_gf: 22.563529797002783, parameter: 18.651589543428116, frequency_hz: 18.65158954345915,
       stable: true}
   jumps:
   - {direction: down, parameter: 19.85060946313944, sweep: increasing, from_stroke_amplitude_deg: 76.24173244571767,
@@ -108,12 +108,12 @@ orbits:
   initial_state: [1.1314437116128393, -1.134464007689319, 74.13498930682447, 0.0]
   metrics:
     stroke_amplitude_deg: 89.23862088409618
-    mean_lift_N: 0.08172624919103938
-    mean_lift_gf: 8.333758132597715
-    mean_drag_N: 0.03810957569981909
-    lift_to_drag: 2.144506930089682
-    lift_coefficient: 1.35209107679912
-    aero_power_W: 0.34994512540876976
+    mean_lift_N: 0.08172624919103935
+    mean_lift_gf: 8.333758132597712
+    mean_drag_N: 0.038109575699819084
+    lift_to_drag: 2.1445069300896815
+    lift_coefficient: 1.3520910767991197
+    aero_power_W: 0.34994512540876965
     damping_power_W: 0.0
     input_power_W: 0.3499451284297924
     rotation_amplitude_deg: 64.99999984172744
@@ -125,7 +125,7 @@ orbits:
     - [-0.10161964090520578, -0.20407134467672164]
     stable: true
     periodicity_residual: 2.507277267829746e-08
-  verification: {status: verified, energy_balance_error: 8.632846720326295e-09}
+  verification: {status: verified, energy_balance_error: 8.632847037582611e-09}
   stable: true
   collocation_multipliers:
   - [-0.10161457927053542, 0.2040667227486486]
@@ -137,12 +137,12 @@ orbits:
   initial_state: [1.1281747656957435, -1.134464007817954, 74.92831473669315, 0.0]
   metrics:
     stroke_amplitude_deg: 89.4476539180411
-    mean_lift_N: 0.0827688059992304
-    mean_lift_gf: 8.440069340624005
-    mean_drag_N: 0.038595727923540206
+    mean_lift_N: 0.08276880599923037
+    mean_lift_gf: 8.440069340624001
+    mean_drag_N: 0.03859572792354019
     lift_to_drag: 2.14450692996901
-    lift_coefficient: 1.3519591114803124
-    aero_power_W: 0.3566394752210763
+    lift_coefficient: 1.351959111480312
+    aero_power_W: 0.35663947522107614
     damping_power_W: 0.0
     input_power_W: 0.35663947832449355
     rotation_amplitude_deg: 64.99999984373805
@@ -154,7 +154,7 @@ orbits:
     - [-0.09922260096043309, -0.2043717468808592]
     stable: true
     periodicity_residual: 9.063111021092353e-09
-  verification: {status: verified, energy_balance_error: 8.701833178954747e-09}
+  verification: {status: verified, energy_balance_error: 8.701833645906568e-09}
   stable: true
   collocation_multipliers:
   - [-0.09922427544333501, 0.20437328878113273]
@@ -166,12 +166,12 @@ orbits:
   initial_state: [1.1237966977243947, -1.1344640079792554, 75.96005751063961, 0.0]
   metrics:
     stroke_amplitude_deg: 89.71616915946494
-    mean_lift_N: 0.08413262115926098
-    mean_lift_gf: 8.579139783642832
-    mean_drag_N: 0.039231685376971595
+    mean_lift_N: 0.08413262115926096
+    mean_lift_gf: 8.57913978364283
+    mean_drag_N: 0.03923168537697158
     lift_to_drag: 2.1445069298156016
-    lift_coefficient: 1.3517916417296796
-    aero_power_W: 0.365460356690674
+    lift_coefficient: 1.3517916417296791
+    aero_power_W: 0.36546035669067384
     damping_power_W: 0.0
     input_power_W: 0.36546035990360387
     rotation_amplitude_deg: 64.99999984629378
@@ -183,7 +183,7 @@ orbits:
     - [-0.09611984041483501, -0.20473567595787737]
     stable: true
     periodicity_residual: 2.17094219286006e-07
-  verification: {status: verified, energy_balance_error: 8.791459263735972e-09}
+  verification: {status: verified, energy_balance_error: 8.791459719417277e-09}
   stable: true
   collocation_multipliers:
   - [-0.09612991595874398, 0.20474409919622077]
@@ -195,12 +195,12 @@ orbits:
   initial_state: [1.1178889405503907, -1.1344640081794461, 77.3018514754593, 0.0]
   metrics:
     stroke_amplitude_deg: 90.05975139039286
-    mean_lift_N: 0.08591962591781878
-    mean_lift_gf: 8.761363556139841
-    mean_drag_N: 0.040064979381045154
+    mean_lift_N: 0.08591962591781875
+    mean_lift_gf: 8.76136355613984
+    mean_drag_N: 0.04006497938104514
     lift_to_drag: 2.144506929622122
-    lift_coefficient: 1.3515803980321408
-    aero_power_W: 0.37712664887454095
+    lift_coefficient: 1.3515803980321404
+    aero_power_W: 0.37712664887454084
     damping_power_W: 0.0
     input_power_W: 0.3771266522220365
     rotation_amplitude_deg: 64.9999998495206
@@ -212,7 +212,7 @@ orbits:
     - [-0.09210839515623209, -0.20516482064182123]
     stable: true
     periodicity_residual: 3.8063209866208726e-08
-  verification: {status: verified, energy_balance_error: 8.876316587019342e-09}
+  verification: {status: verified, energy_balance_error: 8.876316881409307e-09}
   stable: true
   collocation_multipliers:
   - [-0.09209341476691085, 0.20515037505719919]
@@ -224,14 +224,14 @@ orbits:
   initial_state: [1.1098462019784539, -1.1344640084246953, 79.04682129868766, 0.0]
   metrics:
     stroke_amplitude_deg: 90.49729787421998
-    mean_lift_N: 0.08826602901196254
-    mean_lift_gf: 9.000630083867838
-    mean_drag_N: 0.04115912511296305
+    mean_lift_N: 0.08826602901196251
+    mean_lift_gf: 9.000630083867836
+    mean_drag_N: 0.04115912511296304
     lift_to_drag: 2.144506929379876
-    lift_coefficient: 1.3513128070624378
-    aero_power_W: 0.3926296246069586
+    lift_coefficient: 1.3513128070624374
+    aero_power_W: 0.3926296246069585
     damping_power_W: 0.0
-    input_power_W: 0.39262962811160657
+    input_power_W: 0.3926296281116066
     rotation_amplitude_deg: 64.99999985356055
     alpha_midstroke_deg: 25.00000014643945
     flip_phase_deg: 0.036692536695660444
@@ -241,7 +241,7 @@ orbits:
     - [-0.08692915707789195, -0.20564972329758835]
     stable: true
     periodicity_residual: 4.5762101299292316e-07
-  verification: {status: verified, energy_balance_error: 8.926091435290067e-09}
+  verification: {status: verified, energy_balance_error: 8.92609185943904e-09}
   stable: true
   collocation_multipliers:
   - [-0.08693078936271698, 0.20565341052180228]
@@ -253,12 +253,12 @@ orbits:
   initial_state: [1.0987843920000455, -1.1344640087202928, 81.31586483860654, 0.0]
   metrics:
     stroke_amplitude_deg: 91.05065387295997
-    mean_lift_N: 0.09135480224347507
-    mean_lift_gf: 9.315597298106395
-    mean_drag_N: 0.042599443725121436
-    lift_to_drag: 2.144506929079968
-    lift_coefficient: 1.350981799710337
-    aero_power_W: 0.41335303123416756
+    mean_lift_N: 0.09135480224347504
+    mean_lift_gf: 9.315597298106391
+    mean_drag_N: 0.042599443725121415
+    lift_to_drag: 2.1445069290799683
+    lift_coefficient: 1.3509817997103366
+    aero_power_W: 0.4133530312341674
     damping_power_W: 0.0
     input_power_W: 0.4133530349508061
     rotation_amplitude_deg: 64.99999985856452
@@ -270,7 +270,7 @@ orbits:
     - [-0.08025298602403236, -0.20616100872330387]
     stable: true
     periodicity_residual: 2.3370469365438537e-07
-  verification: {status: verified, energy_balance_error: 8.991438886901941e-09}
+  verification: {status: verified, energy_balance_error: 8.991439289786254e-09}
   stable: true
   collocation_multipliers:
   - [-0.0802487556600695, 0.20615536283231015]
@@ -282,12 +282,12 @@ orbits:
   initial_state: [1.083389891776246, -1.1344640090694162, 84.26532620381745, 0.0]
   metrics:
     stroke_amplitude_deg: 91.74389713661377
-    mean_lift_N: 0.0954322742349549
-    mean_lift_gf: 9.731383727873933
-    mean_drag_N: 0.044500800140661795
-    lift_to_drag: 2.144506928713747
-    lift_coefficient: 1.3505749420662003
-    aero_power_W: 0.4412492684976252
+    mean_lift_N: 0.09543227423495486
+    mean_lift_gf: 9.731383727873927
+    mean_drag_N: 0.04450080014066179
+    lift_to_drag: 2.144506928713746
+    lift_coefficient: 1.3505749420661999
+    aero_power_W: 0.44124926849762497
     damping_power_W: 0.0
     input_power_W: 0.4412492725661488
     rotation_amplitude_deg: 64.99999986467681
@@ -299,7 +299,7 @@ orbits:
     - [-0.07166265902015445, -0.20662981027911942]
     stable: true
     periodicity_residual: 2.4718558240180945e-07
-  verification: {status: verified, energy_balance_error: 9.220465351584988e-09}
+  verification: {status: verified, energy_balance_error: 9.220465854803054e-09}
   stable: true
   collocation_multipliers:
   - [-0.0716713431432288, 0.20663753223215417]
@@ -311,14 +311,14 @@ orbits:
   initial_state: [1.0655398195761587, -1.1344640094065221, 87.44098401175636, 0.0]
   metrics:
     stroke_amplitude_deg: 92.4577519421189
-    mean_lift_N: 0.09989931995174726
-    mean_lift_gf: 10.186895622026611
-    mean_drag_N: 0.046583817767729865
+    mean_lift_N: 0.09989931995174724
+    mean_lift_gf: 10.186895622026608
+    mean_drag_N: 0.04658381776772985
     lift_to_drag: 2.1445069283469245
-    lift_coefficient: 1.3501648086890539
-    aero_power_W: 0.4725011799832029
+    lift_coefficient: 1.3501648086890536
+    aero_power_W: 0.4725011799832028
     damping_power_W: 0.0
-    input_power_W: 0.47250118439231287
+    input_power_W: 0.4725011843923129
     rotation_amplitude_deg: 64.99999987080261
     alpha_midstroke_deg: 25.000000129197385
     flip_phase_deg: 0.028621735462791384
@@ -328,7 +328,7 @@ orbits:
     - [-0.06250872155009982, -0.2068957734706089]
     stable: true
     periodicity_residual: 4.623373584827609e-07
-  verification: {status: verified, energy_balance_error: 9.331426272909505e-09}
+  verification: {status: verified, energy_balance_error: 9.331426625360375e-09}
   stable: true
   collocation_multipliers:
   - [-0.06251529011072109, 0.20690448358652755]
@@ -340,12 +340,12 @@ orbits:
   initial_state: [1.0463966667671185, -1.1344640097085228, 90.61344564289486, 0.0]
   metrics:
     stroke_amplitude_deg: 93.1374647919233
-    mean_lift_N: 0.10443851289598177
-    mean_lift_gf: 10.649764485933705
-    mean_drag_N: 0.04870047819946954
+    mean_lift_N: 0.10443851289598174
+    mean_lift_gf: 10.649764485933703
+    mean_drag_N: 0.04870047819946953
     lift_to_drag: 2.144506928006291
-    lift_coefficient: 1.349783610807524
-    aero_power_W: 0.5049812843367952
+    lift_coefficient: 1.3497836108075236
+    aero_power_W: 0.5049812843367951
     damping_power_W: 0.0
     input_power_W: 0.5049812891104372
     rotation_amplitude_deg: 64.99999987649223
@@ -357,7 +357,7 @@ orbits:
     - [-0.053446443323916445, -0.2069209798368363]
     stable: true
     periodicity_residual: 2.2077910021196128e-08
-  verification: {status: verified, energy_balance_error: 9.453106539059046e-09}
+  verification: {status: verified, energy_balance_error: 9.453106758913335e-09}
   stable: true
   collocation_multipliers:
   - [-0.05344294558530571, 0.20691573861886114]
@@ -369,12 +369,12 @@ orbits:
   initial_state: [1.0259768415398314, -1.134464009980041, 93.78152121452766, 0.0]
   metrics:
     stroke_amplitude_deg: 93.78304422120213
-    mean_lift_N: 0.10904399604102837
-    mean_lift_gf: 11.119393069093764
-    mean_drag_N: 0.05084805025950844
+    mean_lift_N: 0.10904399604102832
+    mean_lift_gf: 11.11939306909376
+    mean_drag_N: 0.05084805025950842
     lift_to_drag: 2.1445069276896698
-    lift_coefficient: 1.3494260511818497
-    aero_power_W: 0.5386645366674263
+    lift_coefficient: 1.3494260511818492
+    aero_power_W: 0.5386645366674262
     damping_power_W: 0.0
     input_power_W: 0.5386645418727575
     rotation_amplitude_deg: 64.99999988178139
@@ -386,7 +386,7 @@ orbits:
     - [-0.04446237820251574, -0.20671060401940658]
     stable: true
     periodicity_residual: 5.4115890306629796e-08
-  verification: {status: verified, energy_balance_error: 9.663400431009365e-09}
+  verification: {status: verified, energy_balance_error: 9.663400637115937e-09}
   stable: true
   collocation_multipliers:
   - [-0.04444923586503878, 0.20669291607827855]
@@ -398,12 +398,12 @@ orbits:
   initial_state: [1.004295708162219, -1.134464010225001, 96.94446997090652, 0.0]
   metrics:
     stroke_amplitude_deg: 94.39438164541438
-    mean_lift_N: 0.11370979501653912
-    mean_lift_gf: 11.595172155276178
-    mean_drag_N: 0.05302374805320086
+    mean_lift_N: 0.11370979501653909
+    mean_lift_gf: 11.595172155276174
+    mean_drag_N: 0.05302374805320085
     lift_to_drag: 2.144506927395051
-    lift_coefficient: 1.349093164113446
-    aero_power_W: 0.573521769317366
+    lift_coefficient: 1.3490931641134456
+    aero_power_W: 0.5735217693173658
     damping_power_W: 0.0
     input_power_W: 0.5735217748776664
     rotation_amplitude_deg: 64.99999988670295
@@ -415,7 +415,7 @@ orbits:
     - [-0.035543243492732565, -0.20626763072888205]
     stable: true
     periodicity_residual: 2.968251711124416e-07
-  verification: {status: verified, energy_balance_error: 9.695011917348286e-09}
+  verification: {status: verified, energy_balance_error: 9.695012304508137e-09}
   stable: true
   collocation_multipliers:
   - [-0.03554786073425191, 0.20627164360065717]
@@ -427,14 +427,14 @@ orbits:
   initial_state: [0.9813664127218529, -1.1344640104467285, 100.10170387542756, 0.0]
   metrics:
     stroke_amplitude_deg: 94.97140582161099
-    mean_lift_N: 0.11842934069701426
-    mean_lift_gf: 12.076431880103222
-    mean_drag_N: 0.05522450834706872
-    lift_to_drag: 2.1445069271187167
-    lift_coefficient: 1.3487815103429543
-    aero_power_W: 0.6095151067975912
+    mean_lift_N: 0.11842934069701422
+    mean_lift_gf: 12.076431880103218
+    mean_drag_N: 0.055224508347068706
+    lift_to_drag: 2.1445069271187163
+    lift_coefficient: 1.348781510342954
+    aero_power_W: 0.609515106797591
     damping_power_W: 0.0
-    input_power_W: 0.6095151128320718
+    input_power_W: 0.6095151128320719
     rotation_amplitude_deg: 64.99999989128607
     alpha_midstroke_deg: 25.000000108713937
     flip_phase_deg: -0.03633519081359631
@@ -444,7 +444,7 @@ orbits:
     - [-0.026675637422268562, -0.20559271974011592]
     stable: true
     periodicity_residual: 1.8785489880502825e-07
-  verification: {status: verified, energy_balance_error: 9.900460964547524e-09}
+  verification: {status: verified, energy_balance_error: 9.900461510993215e-09}
   stable: true
   collocation_multipliers:
   - [-0.02668844222462699, 0.20560956124615787]
@@ -456,14 +456,14 @@ orbits:
   initial_state: [0.9571996907400869, -1.1344640106480623, 103.25290329156941, 0.0]
   metrics:
     stroke_amplitude_deg: 95.51392299145176
-    mean_lift_N: 0.12319563697675656
-    mean_lift_gf: 12.562458839334182
-    mean_drag_N: 0.05744706880329831
-    lift_to_drag: 2.1445069268648798
-    lift_coefficient: 1.348490334551773
-    aero_power_W: 0.6465996774712127
+    mean_lift_N: 0.1231956369767565
+    mean_lift_gf: 12.562458839334177
+    mean_drag_N: 0.05744706880329829
+    lift_to_drag: 2.1445069268648793
+    lift_coefficient: 1.3484903345517723
+    aero_power_W: 0.6465996774712125
     damping_power_W: 0.0
-    input_power_W: 0.6465996839300718
+    input_power_W: 0.646599683930072
     rotation_amplitude_deg: 64.9999998955571
     alpha_midstroke_deg: 25.0000001044429
     flip_phase_deg: -0.027810837804732726
@@ -473,7 +473,7 @@ orbits:
     - [-0.01784589158873003, -0.2046842759367625]
     stable: true
     periodicity_residual: 5.459461068613933e-07
-  verification: {status: verified, energy_balance_error: 9.988961137366855e-09}
+  verification: {status: verified, energy_balance_error: 9.988961652472128e-09}
   stable: true
   collocation_multipliers:
   - [-0.017848240232258884, 0.20468961204716024]
@@ -485,14 +485,14 @@ orbits:
   initial_state: [0.9318047031531429, -1.134464010831439, 106.39808164182288, 0.0]
   metrics:
     stroke_amplitude_deg: 96.02182220720589
-    mean_lift_N: 0.1280015174574214
-    mean_lift_gf: 13.05252226371099
-    mean_drag_N: 0.059688087675609944
-    lift_to_drag: 2.144506926626266
-    lift_coefficient: 1.348218578460108
-    aero_power_W: 0.6847252511766865
+    mean_lift_N: 0.12800151745742133
+    mean_lift_gf: 13.052522263710985
+    mean_drag_N: 0.05968808767560993
+    lift_to_drag: 2.1445069266262657
+    lift_coefficient: 1.3482185784601073
+    aero_power_W: 0.6847252511766861
     damping_power_W: 0.0
-    input_power_W: 0.6847252580734883
+    input_power_W: 0.6847252580734884
     rotation_amplitude_deg: 64.99999989954019
     alpha_midstroke_deg: 25.000000100459815
     flip_phase_deg: -0.006759249530654984
@@ -502,7 +502,7 @@ orbits:
     - [-0.00904086662998577, -0.20353845791325456]
     stable: true
     periodicity_residual: 2.4625473114219987e-08
-  verification: {status: verified, energy_balance_error: 1.0072363645142193e-08}
+  verification: {status: verified, energy_balance_error: 1.0072364293707737e-08}
   stable: true
   collocation_multipliers:
   - [-0.009038018313425128, 0.20353254093558604]
@@ -514,14 +514,14 @@ orbits:
   initial_state: [0.9051871718504894, -1.1344640109989357, 109.53713940025402, 0.0]
   metrics:
     stroke_amplitude_deg: 96.49483988550388
-    mean_lift_N: 0.13283879360714956
-    mean_lift_gf: 13.545787155363918
-    mean_drag_N: 0.061943746588838645
-    lift_to_drag: 2.144506926403531
-    lift_coefficient: 1.3479621586533606
-    aero_power_W: 0.7238285386500812
+    mean_lift_N: 0.1328387936071495
+    mean_lift_gf: 13.545787155363913
+    mean_drag_N: 0.06194374658883863
+    lift_to_drag: 2.1445069264035306
+    lift_coefficient: 1.34796215865336
+    aero_power_W: 0.723828538650081
     damping_power_W: 0.0
-    input_power_W: 0.7238285460716628
+    input_power_W: 0.7238285460716629
     rotation_amplitude_deg: 64.99999990325648
     alpha_midstroke_deg: 25.000000096743513
     flip_phase_deg: 0.026509295162520864
@@ -531,7 +531,7 @@ orbits:
     - [-0.00024592378739102597, -0.20214855494816328]
     stable: true
     periodicity_residual: 1.2075216019922558e-07
-  verification: {status: verified, energy_balance_error: 1.0253231392708631e-08}
+  verification: {status: verified, energy_balance_error: 1.0253231852854764e-08}
   stable: true
   collocation_multipliers:
   - [-0.00023510198716827566, 0.20212839032840016]
@@ -543,12 +543,12 @@ orbits:
   initial_state: [0.8773507326077131, -1.134464011152353, 112.67030422578314, 0.0]
   metrics:
     stroke_amplitude_deg: 96.93261320274162
-    mean_lift_N: 0.13769913537731568
-    mean_lift_gf: 14.041404085729141
-    mean_drag_N: 0.06421016117751775
+    mean_lift_N: 0.13769913537731565
+    mean_lift_gf: 14.041404085729138
+    mean_drag_N: 0.06421016117751774
     lift_to_drag: 2.1445069261954917
-    lift_coefficient: 1.3477226213020121
-    aero_power_W: 0.7638410179449802
+    lift_coefficient: 1.3477226213020117
+    aero_power_W: 0.7638410179449798
     damping_power_W: 0.0
     input_power_W: 0.7638410257744124
     rotation_amplitude_deg: 64.9999999067255
@@ -560,7 +560,7 @@ orbits:
     - [0.008552593789877931, -0.2005054880643336]
     stable: true
     periodicity_residual: 3.5193268757137233e-07
-  verification: {status: verified, energy_balance_error: 1.0250080775290522e-08}
+  verification: {status: verified, energy_balance_error: 1.0250081211332704e-08}
   stable: true
   collocation_multipliers:
   - [0.008551556317403442, 0.20050432146206282]
@@ -572,12 +572,12 @@ orbits:
   initial_state: [0.8482964361651083, -1.1344640112932376, 115.79770094903394, 0.0]
   metrics:
     stroke_amplitude_deg: 97.33482015971487
-    mean_lift_N: 0.14257338630648309
-    mean_lift_gf: 14.538439355588615
-    mean_drag_N: 0.06648306171355776
-    lift_to_drag: 2.1445069260010987
-    lift_coefficient: 1.3474958806149782
-    aero_power_W: 0.8046818536093506
+    mean_lift_N: 0.142573386306483
+    mean_lift_gf: 14.538439355588606
+    mean_drag_N: 0.06648306171355775
+    lift_to_drag: 2.144506926001098
+    lift_coefficient: 1.3474958806149773
+    aero_power_W: 0.8046818536093501
     damping_power_W: 0.0
     input_power_W: 0.8046818620126099
     rotation_amplitude_deg: 64.99999990996467
@@ -589,7 +589,7 @@ orbits:
     - [0.017369802421062387, -0.19859677404005105]
     stable: true
     periodicity_residual: 3.5275796854097356e-07
-  verification: {status: verified, energy_balance_error: 1.0442958524752989e-08}
+  verification: {status: verified, energy_balance_error: 1.0442959214605139e-08}
   stable: true
   collocation_multipliers:
   - [0.017365716028302725, 0.19860191107776448]
@@ -601,12 +601,12 @@ orbits:
   initial_state: [0.8180221044883598, -1.1344640114229314, 118.91950768623055, 0.0]
   metrics:
     stroke_amplitude_deg: 97.70090654314434
-    mean_lift_N: 0.14745179161205646
-    mean_lift_gf: 15.035898253945685
-    mean_drag_N: 0.06875789946713129
-    lift_to_drag: 2.1445069258193907
-    lift_coefficient: 1.3472827596320953
-    aero_power_W: 0.8462605549863024
+    mean_lift_N: 0.14745179161205643
+    mean_lift_gf: 15.035898253945684
+    mean_drag_N: 0.06875789946713128
+    lift_to_drag: 2.144506925819391
+    lift_coefficient: 1.347282759632095
+    aero_power_W: 0.846260554986302
     damping_power_W: 0.0
     input_power_W: 0.8462605638414205
     rotation_amplitude_deg: 64.99999991298978
@@ -618,7 +618,7 @@ orbits:
     - [0.026220815229699344, -0.19640697106464994]
     stable: true
     periodicity_residual: 3.598240712241886e-07
-  verification: {status: verified, energy_balance_error: 1.0463819846506561e-08}
+  verification: {status: verified, energy_balance_error: 1.046382024008145e-08}
   stable: true
   collocation_multipliers:
   - [0.02620834452517739, 0.19643619907158966]
@@ -630,12 +630,12 @@ orbits:
   initial_state: [0.7865231403764581, -1.1344640115426041, 122.03600327881281, 0.0]
   metrics:
     stroke_amplitude_deg: 98.03046191865923
-    mean_lift_N: 0.15232426561168744
-    mean_lift_gf: 15.532752327419397
-    mean_drag_N: 0.07102997140731958
-    lift_to_drag: 2.1445069256495652
-    lift_coefficient: 1.3470811196146637
-    aero_power_W: 0.8884785891126928
+    mean_lift_N: 0.15232426561168738
+    mean_lift_gf: 15.532752327419391
+    mean_drag_N: 0.07102997140731956
+    lift_to_drag: 2.144506925649565
+    lift_coefficient: 1.3470811196146633
+    aero_power_W: 0.8884785891126926
     damping_power_W: 0.0
     input_power_W: 0.888478598502756
     rotation_amplitude_deg: 64.99999991581528
@@ -647,7 +647,7 @@ orbits:
     - [0.03512126708305757, -0.19391562766527354]
     stable: true
     periodicity_residual: 2.178401256308702e-08
-  verification: {status: verified, energy_balance_error: 1.0568699333095912e-08}
+  verification: {status: verified, energy_balance_error: 1.0568699583011448e-08}
   stable: true
   collocation_multipliers:
   - [0.03511996703024928, 0.19391724258444484]
@@ -659,12 +659,12 @@ orbits:
   initial_state: [0.7537912921449013, -1.1344640116532623, 125.14706417824692, 0.0]
   metrics:
     stroke_amplitude_deg: 98.32276216333523
-    mean_lift_N: 0.1571794199990858
-    mean_lift_gf: 16.027840291953503
+    mean_lift_N: 0.15717941999908577
+    mean_lift_gf: 16.0278402919535
     mean_drag_N: 0.07329396707968819
-    lift_to_drag: 2.144506925490797
-    lift_coefficient: 1.3468896685142582
-    aero_power_W: 0.9312202837111831
+    lift_to_drag: 2.1445069254907967
+    lift_coefficient: 1.346889668514258
+    aero_power_W: 0.9312202837111828
     damping_power_W: 0.0
     input_power_W: 0.9312202936517081
     rotation_amplitude_deg: 64.9999999184537
@@ -676,7 +676,7 @@ orbits:
     - [0.04408816922836464, -0.19109849546571991]
     stable: true
     periodicity_residual: 5.956592680040498e-07
-  verification: {status: verified, energy_balance_error: 1.067472973526835e-08}
+  verification: {status: verified, energy_balance_error: 1.0674730092935498e-08}
   stable: true
   collocation_multipliers:
   - [0.044094024021275595, 0.19108456335727061]
@@ -688,14 +688,14 @@ orbits:
   initial_state: [0.7198150456532503, -1.1344640117557934, 128.25269292161872, 0.0]
   metrics:
     stroke_amplitude_deg: 98.57711797902596
-    mean_lift_N: 0.1620056535454113
-    mean_lift_gf: 16.519979151434107
-    mean_drag_N: 0.07554447674238438
+    mean_lift_N: 0.16200565354541124
+    mean_lift_gf: 16.519979151434104
+    mean_drag_N: 0.07554447674238436
     lift_to_drag: 2.1445069253424016
-    lift_coefficient: 1.346708862736401
-    aero_power_W: 0.9743630892426918
+    lift_coefficient: 1.3467088627364006
+    aero_power_W: 0.9743630892426915
     damping_power_W: 0.0
-    input_power_W: 0.9743630996486177
+    input_power_W: 0.9743630996486178
     rotation_amplitude_deg: 64.99999992091689
     alpha_midstroke_deg: 25.0000000790831
     flip_phase_deg: -0.008907747354007315
@@ -705,7 +705,7 @@ orbits:
     - [0.05313854748531626, -0.18792533669813105]
     stable: true
     periodicity_residual: 1.4294568792905048e-07
-  verification: {status: verified, energy_balance_error: 1.0679720837632647e-08}
+  verification: {status: verified, energy_balance_error: 1.0679721179463025e-08}
   stable: true
   collocation_multipliers:
   - [0.053141027434696717, 0.18791426149970328]
@@ -717,12 +717,12 @@ orbits:
   initial_state: [0.6845797857503513, -1.1344640118509597, 131.35228098316978, 0.0]
   metrics:
     stroke_amplitude_deg: 98.79271269410103
-    mean_lift_N: 0.16678990535642602
-    mean_lift_gf: 17.00783706530018
-    mean_drag_N: 0.07777541000040243
-    lift_to_drag: 2.1445069252037756
-    lift_coefficient: 1.346534369507481
-    aero_power_W: 1.0177645947442469
+    mean_lift_N: 0.166789905356426
+    mean_lift_gf: 17.007837065300176
+    mean_drag_N: 0.0777754100004024
+    lift_to_drag: 2.144506925203776
+    lift_coefficient: 1.3465343695074807
+    aero_power_W: 1.0177645947442464
     damping_power_W: 0.0
     input_power_W: 1.0177646057781509
     rotation_amplitude_deg: 64.99999992321497
@@ -734,7 +734,7 @@ orbits:
     - [0.06229156259674375, -0.18435800284890067]
     stable: true
     periodicity_residual: 4.624931490604775e-08
-  verification: {status: verified, energy_balance_error: 1.0841312372280315e-08}
+  verification: {status: verified, energy_balance_error: 1.0841312808618155e-08}
   stable: true
   collocation_multipliers:
   - [0.06229736015745886, 0.18433527930626842]
@@ -746,12 +746,12 @@ orbits:
   initial_state: [0.6480664307725753, -1.1344640119394338, 134.44511691950092, 0.0]
   metrics:
     stroke_amplitude_deg: 98.96850015363196
-    mean_lift_N: 0.17151856471120297
-    mean_lift_gf: 17.49002612627176
-    mean_drag_N: 0.07998042007034119
-    lift_to_drag: 2.1445069250743596
-    lift_coefficient: 1.346368476303809
-    aero_power_W: 1.0612723172342218
+    mean_lift_N: 0.17151856471120294
+    mean_lift_gf: 17.490026126271758
+    mean_drag_N: 0.07998042007034116
+    lift_to_drag: 2.14450692507436
+    lift_coefficient: 1.3463684763038088
+    aero_power_W: 1.0612723172342213
     damping_power_W: 0.0
     input_power_W: 1.0612723286900019
     rotation_amplitude_deg: 64.99999992535729
@@ -763,7 +763,7 @@ orbits:
     - [0.07156709653703816, -0.18035053620683678]
     stable: true
     periodicity_residual: 4.3612501688568825e-07
-  verification: {status: verified, energy_balance_error: 1.0794383112250042e-08}
+  verification: {status: verified, energy_balance_error: 1.0794383530699858e-08}
   stable: true
   collocation_multipliers:
   - [0.07156593567646027, 0.18034739183662246]
@@ -775,14 +775,14 @@ orbits:
   initial_state: [0.6102528132152616, -1.1344640120217968, 137.52981792263265, 0.0]
   metrics:
     stroke_amplitude_deg: 99.10340816390924
-    mean_lift_N: 0.1761766866089879
-    mean_lift_gf: 17.96502236839164
-    mean_drag_N: 0.0821525379838978
+    mean_lift_N: 0.17617668660898783
+    mean_lift_gf: 17.965022368391637
+    mean_drag_N: 0.08215253798389777
     lift_to_drag: 2.144506924953666
-    lift_coefficient: 1.346208008958472
-    aero_power_W: 1.1047143298619744
+    lift_coefficient: 1.3462080089584716
+    aero_power_W: 1.104714329861974
     damping_power_W: 0.0
-    input_power_W: 1.1047143419732477
+    input_power_W: 1.104714341973248
     rotation_amplitude_deg: 64.9999999273519
     alpha_midstroke_deg: 25.000000072648103
     flip_phase_deg: 0.036556598934544875
@@ -792,7 +792,7 @@ orbits:
     - [0.08098634642745935, -0.17584499080664281]
     stable: true
     periodicity_residual: 4.1893377849762646e-07
-  verification: {status: verified, energy_balance_error: 1.096326249909898e-08}
+  verification: {status: verified, energy_balance_error: 1.0963263102090892e-08}
   stable: true
   collocation_multipliers:
   - [0.08098613640274943, 0.17583723391176512]
@@ -804,12 +804,12 @@ orbits:
   initial_state: [0.5711115369546955, -1.1344640120985563, 140.60446905922097, 0.0]
   metrics:
     stroke_amplitude_deg: 99.19607657313217
-    mean_lift_N: 0.180748168734159
-    mean_lift_gf: 18.431183812429218
-    mean_drag_N: 0.08428425510798386
-    lift_to_drag: 2.1445069248412634
-    lift_coefficient: 1.346053723940856
-    aero_power_W: 1.1479023314160721
+    mean_lift_N: 0.18074816873415891
+    mean_lift_gf: 18.43118381242921
+    mean_drag_N: 0.08428425510798383
+    lift_to_drag: 2.144506924841263
+    lift_coefficient: 1.3460537239408554
+    aero_power_W: 1.147902331416072
     damping_power_W: 0.0
     input_power_W: 1.147902343941423
     rotation_amplitude_deg: 64.99999992920607
@@ -821,7 +821,7 @@ orbits:
     - [0.09057325976896474, -0.17076827314313855]
     stable: true
     periodicity_residual: 3.290130714027527e-07
-  verification: {status: verified, energy_balance_error: 1.0911512677649582e-08}
+  verification: {status: verified, energy_balance_error: 1.0911512871084681e-08}
   stable: true
   collocation_multipliers:
   - [0.0905679184589814, 0.17078954893571105]
@@ -833,12 +833,12 @@ orbits:
   initial_state: [0.5306112385435606, -1.1344640121701526, 143.6663864414891, 0.0]
   metrics:
     stroke_amplitude_deg: 99.2451095710188
-    mean_lift_N: 0.18521564516940633
-    mean_lift_gf: 18.886739627641074
-    mean_drag_N: 0.08636747358236752
-    lift_to_drag: 2.1445069247367603
-    lift_coefficient: 1.3459028736108107
-    aero_power_W: 1.1906289553492864
+    mean_lift_N: 0.18521564516940625
+    mean_lift_gf: 18.886739627641067
+    mean_drag_N: 0.0863674735823675
+    lift_to_drag: 2.1445069247367594
+    lift_coefficient: 1.34590287361081
+    aero_power_W: 1.1906289553492857
     damping_power_W: 0.0
     input_power_W: 1.190628968507572
     rotation_amplitude_deg: 64.99999993092602
@@ -850,7 +850,7 @@ orbits:
     - [0.10035309854721425, -0.16502707862053212]
     stable: true
     periodicity_residual: 4.05956520463853e-07
-  verification: {status: verified, energy_balance_error: 1.1051541597160418e-08}
+  verification: {status: verified, energy_balance_error: 1.1051542156641022e-08}
   stable: true
   collocation_multipliers:
   - [0.10034877270647875, 0.1650447884154829]
@@ -862,12 +862,12 @@ orbits:
   initial_state: [0.4887150440644798, -1.134464012236963, 146.71179920070375, 0.0]
   metrics:
     stroke_amplitude_deg: 99.248674070561
-    mean_lift_N: 0.18955989518002822
-    mean_lift_gf: 19.329729844547142
-    mean_drag_N: 0.0883932306315748
+    mean_lift_N: 0.18955989518002817
+    mean_lift_gf: 19.329729844547135
+    mean_drag_N: 0.08839323063157477
     lift_to_drag: 2.1445069246322563
-    lift_coefficient: 1.3457563143838571
-    aero_power_W: 1.2326628338734598
+    lift_coefficient: 1.3457563143838567
+    aero_power_W: 1.2326628338734593
     damping_power_W: 0.0
     input_power_W: 1.2326628474595267
     rotation_amplitude_deg: 64.99999993251691
@@ -879,7 +879,7 @@ orbits:
     - [0.11035455066650526, -0.1584995862781571]
     stable: true
     periodicity_residual: 1.9859242530415623e-07
-  verification: {status: verified, energy_balance_error: 1.1021721767742064e-08}
+  verification: {status: verified, energy_balance_error: 1.1021722128010251e-08}
   stable: true
   collocation_multipliers:
   - [0.11034906145988106, 0.1585484233491774]
@@ -891,12 +891,12 @@ orbits:
   initial_state: [0.44538036151388377, -1.1344640122993137, 149.73593291485386, 0.0]
   metrics:
     stroke_amplitude_deg: 99.20488798284929
-    mean_lift_N: 0.19376031994154674
-    mean_lift_gf: 19.75805396761858
-    mean_drag_N: 0.09035192086505986
+    mean_lift_N: 0.1937603199415467
+    mean_lift_gf: 19.758053967618572
+    mean_drag_N: 0.09035192086505983
     lift_to_drag: 2.144506924550357
-    lift_coefficient: 1.3456121599699895
-    aero_power_W: 1.2737524685776356
+    lift_coefficient: 1.3456121599699893
+    aero_power_W: 1.2737524685776351
     damping_power_W: 0.0
     input_power_W: 1.2737524827447704
     rotation_amplitude_deg: 64.99999993398328
@@ -908,7 +908,7 @@ orbits:
     - [0.12060876355539965, -0.15102288533539363]
     stable: true
     periodicity_residual: 1.978823415935247e-07
-  verification: {status: verified, energy_balance_error: 1.1122360890789201e-08}
+  verification: {status: verified, energy_balance_error: 1.1122361239435594e-08}
   stable: true
   collocation_multipliers:
   - [0.1206059621984326, 0.15104150503281016]
@@ -920,12 +920,12 @@ orbits:
   initial_state: [0.4005589892762923, -1.1344640123574732, 152.73220978160379, 0.0]
   metrics:
     stroke_amplitude_deg: 99.11132927223453
-    mean_lift_N: 0.1977936620271777
-    mean_lift_gf: 20.169340399338992
-    mean_drag_N: 0.09223269916754859
-    lift_to_drag: 2.144506924467955
-    lift_coefficient: 1.3454704092598213
-    aero_power_W: 1.3136134575877885
+    mean_lift_N: 0.19779366202717766
+    mean_lift_gf: 20.169340399338985
+    mean_drag_N: 0.09223269916754857
+    lift_to_drag: 2.1445069244679544
+    lift_coefficient: 1.3454704092598209
+    aero_power_W: 1.3136134575877878
     damping_power_W: 0.0
     input_power_W: 1.313613472179458
     rotation_amplitude_deg: 64.99999993532816
@@ -937,7 +937,7 @@ orbits:
     - [0.13115156303436346, -0.1423715913115423]
     stable: true
     periodicity_residual: 5.04490023814736e-07
-  verification: {status: verified, energy_balance_error: 1.1108038808470282e-08}
+  verification: {status: verified, energy_balance_error: 1.1108039315570603e-08}
   stable: true
   collocation_multipliers:
   - [0.1311503604039167, 0.14240940985208694]
@@ -949,12 +949,12 @@ orbits:
   initial_state: [0.3541946595375016, -1.1344640124116692, 155.69253734573437, 0.0]
   metrics:
     stroke_amplitude_deg: 98.96542102308659
-    mean_lift_N: 0.2016348405904162
-    mean_lift_gf: 20.561031605126747
-    mean_drag_N: 0.0940238701479272
+    mean_lift_N: 0.20163484059041614
+    mean_lift_gf: 20.56103160512674
+    mean_drag_N: 0.09402387014792717
     lift_to_drag: 2.144506924392554
-    lift_coefficient: 1.3453295113281765
-    aero_power_W: 1.3519370561547968
+    lift_coefficient: 1.345329511328176
+    aero_power_W: 1.351937056154796
     damping_power_W: 0.0
     input_power_W: 1.3519370712799943
     rotation_amplitude_deg: 64.99999993655415
@@ -966,7 +966,7 @@ orbits:
     - [0.14202255688318205, -0.13221788279270225]
     stable: true
     periodicity_residual: 1.7443994478821615e-07
-  verification: {status: verified, energy_balance_error: 1.1187797021172405e-08}
+  verification: {status: verified, energy_balance_error: 1.1187797513897864e-08}
   stable: true
   collocation_multipliers:
   - [0.1420207489463239, 0.13223662511373066]
@@ -978,12 +978,12 @@ orbits:
   initial_state: [0.3062247523165889, -1.1344640124620733, 158.6060984774304, 0.0]
   metrics:
     stroke_amplitude_deg: 98.7638726664914
-    mean_lift_N: 0.20525519371837458
-    mean_lift_gf: 20.930204883255197
-    mean_drag_N: 0.09571206853672251
-    lift_to_drag: 2.144506924323999
-    lift_coefficient: 1.3451899418479414
-    aero_power_W: 1.388371813159031
+    mean_lift_N: 0.20525519371837445
+    mean_lift_gf: 20.930204883255183
+    mean_drag_N: 0.09571206853672248
+    lift_to_drag: 2.144506924323998
+    lift_coefficient: 1.3451899418479403
+    aero_power_W: 1.3883718131590306
     damping_power_W: 0.0
     input_power_W: 1.3883718286550712
     rotation_amplitude_deg: 64.99999993766211
@@ -995,7 +995,7 @@ orbits:
     - [0.15326799645100242, -0.12005494722467239]
     stable: true
     periodicity_residual: 3.7547022284086954e-07
-  verification: {status: verified, energy_balance_error: 1.1161304132610968e-08}
+  verification: {status: verified, energy_balance_error: 1.1161304452474278e-08}
   stable: true
   collocation_multipliers:
   - [0.1532693469895291, 0.12010679204758148]
@@ -1007,12 +1007,12 @@ orbits:
   initial_state: [0.2565759649999943, -1.1344640125088166, 161.45955700695336, 0.0]
   metrics:
     stroke_amplitude_deg: 98.50310301698178
-    mean_lift_N: 0.20862325585452973
-    mean_lift_gf: 21.273651639910646
-    mean_drag_N: 0.09728262170395985
-    lift_to_drag: 2.1445069242622785
-    lift_coefficient: 1.3450494840395197
-    aero_power_W: 1.4225323138307566
+    mean_lift_N: 0.20862325585452965
+    mean_lift_gf: 21.273651639910636
+    mean_drag_N: 0.09728262170395983
+    lift_to_drag: 2.144506924262278
+    lift_coefficient: 1.3450494840395193
+    aero_power_W: 1.4225323138307562
     damping_power_W: 0.0
     input_power_W: 1.422532329836171
     rotation_amplitude_deg: 64.99999993865221
@@ -1024,7 +1024,7 @@ orbits:
     - [0.16494079196621458, -0.1050131849480832]
     stable: true
     periodicity_residual: 4.1528683347214856e-07
-  verification: {status: verified, energy_balance_error: 1.1251353653992593e-08}
+  verification: {status: verified, energy_balance_error: 1.125135396617475e-08}
   stable: true
   collocation_multipliers:
   - [0.16493993211093938, 0.10504611984494969]
@@ -1036,14 +1036,14 @@ orbits:
   initial_state: [0.20516629205443004, -1.134464012551972, 164.23552204343164, 0.0]
   metrics:
     stroke_amplitude_deg: 98.17860986275105
-    mean_lift_N: 0.21170272503195064
-    mean_lift_gf: 21.587670104668835
-    mean_drag_N: 0.09871860176443414
-    lift_to_drag: 2.144506924207894
-    lift_coefficient: 1.3449076755790352
-    aero_power_W: 1.4539781073245124
+    mean_lift_N: 0.21170272503195053
+    mean_lift_gf: 21.587670104668824
+    mean_drag_N: 0.09871860176443412
+    lift_to_drag: 2.1445069242078936
+    lift_coefficient: 1.3449076755790346
+    aero_power_W: 1.4539781073245117
     damping_power_W: 0.0
-    input_power_W: 1.4539781235842042
+    input_power_W: 1.453978123584204
     rotation_amplitude_deg: 64.9999999395227
     alpha_midstroke_deg: 25.0000000604773
     flip_phase_deg: 0.0284438199018832
@@ -1053,7 +1053,7 @@ orbits:
     - [0.17710275570621475, -0.08532981326956551]
     stable: true
     periodicity_residual: 3.601910461149153e-07
-  verification: {status: verified, energy_balance_error: 1.1182899901614317e-08}
+  verification: {status: verified, energy_balance_error: 1.1182900207044781e-08}
   stable: true
   collocation_multipliers:
   - [0.17710315667206844, 0.08537118008051216]
@@ -1065,12 +1065,12 @@ orbits:
   initial_state: [0.15190072556774553, -1.1344640125915615, 166.91218004995304, 0.0]
   metrics:
     stroke_amplitude_deg: 97.78511725654062
-    mean_lift_N: 0.21445260636908134
-    mean_lift_gf: 21.868079962992596
-    mean_drag_N: 0.10000089249095562
-    lift_to_drag: 2.144506924160473
-    lift_coefficient: 1.3447645537545865
-    aero_power_W: 1.4822159142647602
+    mean_lift_N: 0.21445260636908126
+    mean_lift_gf: 21.86807996299259
+    mean_drag_N: 0.10000089249095559
+    lift_to_drag: 2.1445069241604724
+    lift_coefficient: 1.3447645537545858
+    aero_power_W: 1.4822159142647593
     damping_power_W: 0.0
     input_power_W: 1.4822159310199843
     rotation_amplitude_deg: 64.99999994027026
@@ -1082,7 +1082,7 @@ orbits:
     - [0.18982716261670446, -0.055851874171040566]
     stable: true
     periodicity_residual: 5.478650030150407e-07
-  verification: {status: verified, energy_balance_error: 1.130417218328208e-08}
+  verification: {status: verified, energy_balance_error: 1.1304172782505446e-08}
   stable: true
   collocation_multipliers:
   - [0.18982167307049483, 0.055838875305390834]
@@ -1094,12 +1094,12 @@ orbits:
   initial_state: [0.09667007541826403, -1.1344640126275367, 169.46151665663407, 0.0]
   metrics:
     stroke_amplitude_deg: 97.31618186639484
-    mean_lift_N: 0.21682509793882151
-    mean_lift_gf: 22.110006774874346
-    mean_drag_N: 0.10110720347883362
+    mean_lift_N: 0.21682509793882146
+    mean_lift_gf: 22.110006774874343
+    mean_drag_N: 0.10110720347883359
     lift_to_drag: 2.144506924120525
-    lift_coefficient: 1.3446193405010876
-    aero_power_W: 1.5066794722614398
+    lift_coefficient: 1.3446193405010871
+    aero_power_W: 1.5066794722614394
     damping_power_W: 0.0
     input_power_W: 1.5066794891378703
     rotation_amplitude_deg: 64.99999994088942
@@ -1111,7 +1111,7 @@ orbits:
     - [0.16416263486197288, 0.0]
     stable: true
     periodicity_residual: 5.435429735471368e-07
-  verification: {status: verified, energy_balance_error: 1.1201075342824131e-08}
+  verification: {status: verified, energy_balance_error: 1.1201075637571099e-08}
   stable: true
   collocation_multipliers:
   - [0.24224323206426093, 0.0]
@@ -1123,12 +1123,12 @@ orbits:
   initial_state: [0.03934927883918805, -1.1344640126597685, 171.8476354139202, 0.0]
   metrics:
     stroke_amplitude_deg: 96.76396564093905
-    mean_lift_N: 0.2187643323258454
-    mean_lift_gf: 22.307753649395604
-    mean_drag_N: 0.10201148332446036
-    lift_to_drag: 2.1445069240885157
-    lift_coefficient: 1.3444706794201442
-    aero_power_W: 1.5267168496838341
+    mean_lift_N: 0.21876433232584533
+    mean_lift_gf: 22.307753649395597
+    mean_drag_N: 0.10201148332446035
+    lift_to_drag: 2.1445069240885153
+    lift_coefficient: 1.3444706794201435
+    aero_power_W: 1.5267168496838335
     damping_power_W: 0.0
     input_power_W: 1.5267168669439923
     rotation_amplitude_deg: 64.9999999413718
@@ -1140,7 +1140,7 @@ orbits:
     - [0.13528196158696346, 0.0]
     stable: true
     periodicity_residual: 6.162491468270377e-07
-  verification: {status: verified, energy_balance_error: 1.1305408727250978e-08}
+  verification: {status: verified, energy_balance_error: 1.1305409163568824e-08}
   stable: true
   collocation_multipliers:
   - [0.2994004414049544, 0.0]
@@ -1152,12 +1152,12 @@ orbits:
   initial_state: [-0.020210707824902443, -1.1344640126880228, 174.0243562633163, 0.0]
   metrics:
     stroke_amplitude_deg: 96.11864658230348
-    mean_lift_N: 0.2202038672853609
-    mean_lift_gf: 22.45454536313225
-    mean_drag_N: 0.10268274950026436
-    lift_to_drag: 2.1445069240651176
-    lift_coefficient: 1.3443199096745089
-    aero_power_W: 1.541569479466836
+    mean_lift_N: 0.2202038672853608
+    mean_lift_gf: 22.45454536313224
+    mean_drag_N: 0.10268274950026432
+    lift_to_drag: 2.144506924065117
+    lift_coefficient: 1.3443199096745082
+    aero_power_W: 1.5415694794668353
     damping_power_W: 0.0
     input_power_W: 1.5415694968168088
     rotation_amplitude_deg: 64.99999994170543
@@ -1169,7 +1169,7 @@ orbits:
     - [0.12005358947160173, 0.0]
     stable: true
     periodicity_residual: 1.2623165626467521e-08
-  verification: {status: verified, energy_balance_error: 1.1254745781891384e-08}
+  verification: {status: verified, energy_balance_error: 1.1254746214005418e-08}
   stable: true
   collocation_multipliers:
   - [0.3446405820413687, 0.0]
@@ -1181,14 +1181,14 @@ orbits:
   initial_state: [-0.08218038894738801, -1.1344640127119145, 175.93097717027769, 0.0]
   metrics:
     stroke_amplitude_deg: 95.36790543953646
-    mean_lift_N: 0.22106280656295021
-    mean_lift_gf: 22.54213279386439
-    mean_drag_N: 0.10308327946329457
-    lift_to_drag: 2.1445069240512984
-    lift_coefficient: 1.3441634629681944
-    aero_power_W: 1.5503335799452913
+    mean_lift_N: 0.22106280656295013
+    mean_lift_gf: 22.54213279386438
+    mean_drag_N: 0.10308327946329454
+    lift_to_drag: 2.144506924051298
+    lift_coefficient: 1.344163462968194
+    aero_power_W: 1.5503335799452909
     damping_power_W: 0.0
-    input_power_W: 1.5503335973137882
+    input_power_W: 1.5503335973137884
     rotation_amplitude_deg: 64.99999994187307
     alpha_midstroke_deg: 25.000000058126925
     flip_phase_deg: -0.02514964968885382
@@ -1198,7 +1198,7 @@ orbits:
     - [0.10951381756964544, 0.0]
     stable: true
     periodicity_residual: 2.1452443135750886e-07
-  verification: {status: verified, energy_balance_error: 1.1203070676563479e-08}
+  verification: {status: verified, energy_balance_error: 1.1203071106234752e-08}
   stable: true
   collocation_multipliers:
   - [0.3873226909878072, 0.0]
@@ -1210,12 +1210,12 @@ orbits:
   initial_state: [-0.1467630162416016, -1.1344640127308476, 177.48723252259492, 0.0]
   metrics:
     stroke_amplitude_deg: 94.49567338299263
-    mean_lift_N: 0.22124110789946969
-    mean_lift_gf: 22.560314470228843
-    mean_drag_N: 0.10316642274197259
-    lift_to_drag: 2.14450692404845
-    lift_coefficient: 1.3440028259425398
-    aero_power_W: 1.5519204717471549
+    mean_lift_N: 0.22124110789946957
+    mean_lift_gf: 22.560314470228832
+    mean_drag_N: 0.10316642274197257
+    lift_to_drag: 2.144506924048449
+    lift_coefficient: 1.3440028259425392
+    aero_power_W: 1.5519204717471542
     damping_power_W: 0.0
     input_power_W: 1.5519204892499276
     rotation_amplitude_deg: 64.99999994185032
@@ -1227,7 +1227,7 @@ orbits:
     - [0.10154388916687858, 0.0]
     stable: true
     periodicity_residual: 9.085562140224118e-08
-  verification: {status: verified, energy_balance_error: 1.127813757722213e-08}
+  verification: {status: verified, energy_balance_error: 1.1278138006454053e-08}
   stable: true
   collocation_multipliers:
   - [0.42997191432897885, 0.0]
@@ -1239,12 +1239,12 @@ orbits:
   initial_state: [-0.21420288445830485, -1.1344640127439027, 178.58467580433836, 0.0]
   metrics:
     stroke_amplitude_deg: 93.48072104033044
-    mean_lift_N: 0.2206113160744413
-    mean_lift_gf: 22.496093576750603
-    mean_drag_N: 0.10287274599091846
-    lift_to_drag: 2.144506924058552
-    lift_coefficient: 1.343837670304671
-    aero_power_W: 1.5449837619245623
+    mean_lift_N: 0.2206113160744412
+    mean_lift_gf: 22.496093576750592
+    mean_drag_N: 0.10287274599091843
+    lift_to_drag: 2.1445069240585517
+    lift_coefficient: 1.3438376703046704
+    aero_power_W: 1.5449837619245619
     damping_power_W: 0.0
     input_power_W: 1.5449837791902499
     rotation_amplitude_deg: 64.99999994160187
@@ -1256,7 +1256,7 @@ orbits:
     - [0.09525440067632339, 0.0]
     stable: true
     periodicity_residual: 4.780296499783808e-08
-  verification: {status: verified, energy_balance_error: 1.117531962399692e-08}
+  verification: {status: verified, energy_balance_error: 1.117531991143632e-08}
   stable: true
   collocation_multipliers:
   - [0.47404276632595677, 0.0]
@@ -1268,12 +1268,12 @@ orbits:
   initial_state: [-0.2847921612997809, -1.1344640127496366, 179.07319387425832, 0.0]
   metrics:
     stroke_amplitude_deg: 92.29409190324712
-    mean_lift_N: 0.2190063092719873
-    mean_lift_gf: 22.332428430910383
-    mean_drag_N: 0.10212431902754332
+    mean_lift_N: 0.21900630927198725
+    mean_lift_gf: 22.332428430910376
+    mean_drag_N: 0.1021243190275433
     lift_to_drag: 2.1445069240845607
-    lift_coefficient: 1.343668114026613
-    aero_power_W: 1.5278121619251943
+    lift_coefficient: 1.3436681140266127
+    aero_power_W: 1.5278121619251939
     damping_power_W: 0.0
     input_power_W: 1.527812178729648
     rotation_amplitude_deg: 64.99999994107566
@@ -1285,7 +1285,7 @@ orbits:
     - [0.09018796212338913, 0.0]
     stable: true
     periodicity_residual: 5.819997252665516e-07
-  verification: {status: verified, energy_balance_error: 1.0999031059160837e-08}
+  verification: {status: verified, energy_balance_error: 1.0999031349830865e-08}
   stable: true
   collocation_multipliers:
   - [0.5207372801477747, 0.0]
@@ -1297,12 +1297,12 @@ orbits:
   initial_state: [-0.3588811294591029, -1.1344640127457108, 178.73828783699147, 0.0]
   metrics:
     stroke_amplitude_deg: 90.89477222073178
-    mean_lift_N: 0.21619816201660386
-    mean_lift_gf: 22.046077102435984
-    mean_drag_N: 0.10081485845716619
-    lift_to_drag: 2.1445069241302486
-    lift_coefficient: 1.3434940552336456
-    aero_power_W: 1.4981513454328637
+    mean_lift_N: 0.2161981620166038
+    mean_lift_gf: 22.04607710243598
+    mean_drag_N: 0.10081485845716616
+    lift_to_drag: 2.144506924130249
+    lift_coefficient: 1.3434940552336452
+    aero_power_W: 1.498151345432863
     damping_power_W: 0.0
     input_power_W: 1.4981513615181583
     rotation_amplitude_deg: 64.99999994019187
@@ -1314,7 +1314,7 @@ orbits:
     - [0.08608835202278256, 0.0]
     stable: true
     periodicity_residual: 2.4597483270348953e-07
-  verification: {status: verified, energy_balance_error: 1.073676202883924e-08}
+  verification: {status: verified, energy_balance_error: 1.0736762473476433e-08}
   stable: true
   collocation_multipliers:
   - [0.5714674583405903, 0.0]
@@ -1326,12 +1326,12 @@ orbits:
   initial_state: [-0.43688507719749053, -1.1344640127281282, 177.26116184751757, 0.0]
   metrics:
     stroke_amplitude_deg: 89.22197365737617
-    mean_lift_N: 0.21186170555854006
-    mean_lift_gf: 21.603881606719934
-    mean_drag_N: 0.09879273560148022
+    mean_lift_N: 0.21186170555853998
+    mean_lift_gf: 21.603881606719927
+    mean_drag_N: 0.09879273560148018
     lift_to_drag: 2.1445069242051207
-    lift_coefficient: 1.34331835499525
-    aero_power_W: 1.452905435924153
+    lift_coefficient: 1.3433183549952494
+    aero_power_W: 1.4529054359241524
     damping_power_W: 0.0
     input_power_W: 1.4529054521954325
     rotation_amplitude_deg: 64.99999993882237
@@ -1343,7 +1343,7 @@ orbits:
     - [0.08282008452630152, 0.0]
     stable: true
     periodicity_residual: 1.1407098838226368e-06
-  verification: {status: verified, energy_balance_error: 1.1199131650545358e-08}
+  verification: {status: verified, energy_balance_error: 1.1199132109029297e-08}
   stable: true
   collocation_multipliers:
   - [0.6278790383131417, 0.0]
@@ -1355,12 +1355,12 @@ orbits:
   initial_state: [-0.5192457389607669, -1.1344640126895311, 174.142900325088, 0.0]
   metrics:
     stroke_amplitude_deg: 87.1806212181857
-    mean_lift_N: 0.20550652598338598
-    mean_lift_gf: 20.955833641802855
-    mean_drag_N: 0.09582926669663565
-    lift_to_drag: 2.144506924319404
-    lift_coefficient: 1.3431459141952582
-    aero_power_W: 1.387600728226483
+    mean_lift_N: 0.2055065259833859
+    mean_lift_gf: 20.955833641802847
+    mean_drag_N: 0.09582926669663562
+    lift_to_drag: 2.1445069243194035
+    lift_coefficient: 1.3431459141952578
+    aero_power_W: 1.3876007282264824
     damping_power_W: 0.0
     input_power_W: 1.387600743715381
     rotation_amplitude_deg: 64.99999993674747
@@ -1372,7 +1372,7 @@ orbits:
     - [0.6925173703501863, 0.0]
     stable: true
     periodicity_residual: 1.12547291252831e-06
-  verification: {status: verified, energy_balance_error: 1.116235921042681e-08}
+  verification: {status: verified, energy_balance_error: 1.1162359690488397e-08}
   stable: true
   collocation_multipliers:
   - [0.6925256339106196, 0.0]
@@ -1384,14 +1384,14 @@ orbits:
   initial_state: [-0.6062097322153023, -1.1344640126149526, 168.55651616304374, 0.0]
   metrics:
     stroke_amplitude_deg: 84.6131745256601
-    mean_lift_N: 0.19634987497973772
-    mean_lift_gf: 20.02211509330278
-    mean_drag_N: 0.09155945021058202
-    lift_to_drag: 2.1445069244970685
-    lift_coefficient: 1.3429886732816914
-    aero_power_W: 1.2954605749014705
+    mean_lift_N: 0.19634987497973766
+    mean_lift_gf: 20.022115093302777
+    mean_drag_N: 0.09155945021058201
+    lift_to_drag: 2.144506924497068
+    lift_coefficient: 1.342988673281691
+    aero_power_W: 1.29546057490147
     damping_power_W: 0.0
-    input_power_W: 1.2954605892296651
+    input_power_W: 1.2954605892296653
     rotation_amplitude_deg: 64.99999993355787
     alpha_midstroke_deg: 25.000000066442126
     flip_phase_deg: -0.01615846757014825
@@ -1401,7 +1401,7 @@ orbits:
     - [0.7694030959585103, 0.0]
     stable: true
     periodicity_residual: 2.3564955639068447e-07
-  verification: {status: verified, energy_balance_error: 1.1060309167169639e-08}
+  verification: {status: verified, energy_balance_error: 1.1060309681375796e-08}
   stable: true
   collocation_multipliers:
   - [0.7694506538425625, 0.0]
@@ -1413,12 +1413,12 @@ orbits:
   initial_state: [-0.69674329550558, -1.1344640124701304, 159.0871670604865, 0.0]
   metrics:
     stroke_amplitude_deg: 81.25260160038363
-    mean_lift_N: 0.1831208432300047
-    mean_lift_gf: 18.673129277582525
-    mean_drag_N: 0.08539065139570576
+    mean_lift_N: 0.18312084323000463
+    mean_lift_gf: 18.67312927758252
+    mean_drag_N: 0.08539065139570574
     lift_to_drag: 2.1445069247851376
-    lift_coefficient: 1.3428783512807958
-    aero_power_W: 1.1663329628679053
+    lift_coefficient: 1.3428783512807954
+    aero_power_W: 1.1663329628679047
     damping_power_W: 0.0
     input_power_W: 1.1663329757311498
     rotation_amplitude_deg: 64.99999992842612
@@ -1430,7 +1430,7 @@ orbits:
     - [0.8649913238600059, 0.0]
     stable: true
     periodicity_residual: 2.0173285071801097e-08
-  verification: {status: verified, energy_balance_error: 1.102879258088507e-08}
+  verification: {status: verified, energy_balance_error: 1.1028793152020268e-08}
   stable: true
   collocation_multipliers:
   - [0.8649935373442171, 0.0]
@@ -1442,12 +1442,12 @@ orbits:
   initial_state: [-0.7836808191075738, -1.1344640121730358, 143.79392583890944, 0.0]
   metrics:
     stroke_amplitude_deg: 76.75695092460968
-    mean_lift_N: 0.16432026995343085
-    mean_lift_gf: 16.756004339242335
-    mean_drag_N: 0.07662380009914127
+    mean_lift_N: 0.1643202699534308
+    mean_lift_gf: 16.75600433924233
+    mean_drag_N: 0.07662380009914124
     lift_to_drag: 2.144506925274154
-    lift_coefficient: 1.342899048332408
-    aero_power_W: 0.9910420955021233
+    lift_coefficient: 1.3428990483324075
+    aero_power_W: 0.991042095502123
     damping_power_W: 0.0
     input_power_W: 0.991042106322977
     rotation_amplitude_deg: 64.99999991975868
@@ -1459,7 +1459,7 @@ orbits:
     - [0.9864979272952316, 0.0]
     stable: true
     periodicity_residual: 1.3569291875712838e-07
-  verification: {status: verified, energy_balance_error: 1.0918661869679987e-08}
+  verification: {status: verified, energy_balance_error: 1.0918662205757442e-08}
   stable: true
   collocation_multipliers:
   - [0.9865958465046801, 0.0]
@@ -1471,12 +1471,12 @@ orbits:
   initial_state: [-0.8449882600478026, -1.134464011602956, 123.70356842097038, 0.0]
   metrics:
     stroke_amplitude_deg: 71.45672330102076
-    mean_lift_N: 0.14186744566328566
-    mean_lift_gf: 14.466453443661766
-    mean_drag_N: 0.06615387618543178
+    mean_lift_N: 0.14186744566328563
+    mean_lift_gf: 14.466453443661763
+    mean_drag_N: 0.06615387618543177
     lift_to_drag: 2.1445069260284297
-    lift_coefficient: 1.3431809939164767
-    aero_power_W: 0.794837583632362
+    lift_coefficient: 1.3431809939164763
+    aero_power_W: 0.7948375836323616
     damping_power_W: 0.0
     input_power_W: 0.7948375922961554
     rotation_amplitude_deg: 64.99999990644832
@@ -1488,7 +1488,7 @@ orbits:
     - [1.1217026251550757, 0.0]
     stable: false
     periodicity_residual: 4.458484225383316e-08
-  verification: {status: verified, energy_balance_error: 1.0900080008014918e-08}
+  verification: {status: verified, energy_balance_error: 1.0900080566731836e-08}
   stable: false
   collocation_multipliers:
   - [1.121639839794618, 0.0]
@@ -1500,12 +1500,12 @@ orbits:
   initial_state: [-0.8694327132943822, -1.1344640107147546, 104.36424159175618, 0.0]
   metrics:
     stroke_amplitude_deg: 66.4748701146449
-    mean_lift_N: 0.12143600443967328
-    mean_lift_gf: 12.383026256639452
-    mean_drag_N: 0.05662653867571761
-    lift_to_drag: 2.144506926956972
-    lift_coefficient: 1.3437192478593878
-    aero_power_W: 0.6294693072635787
+    mean_lift_N: 0.12143600443967324
+    mean_lift_gf: 12.383026256639448
+    mean_drag_N: 0.0566265386757176
+    lift_to_drag: 2.1445069269569714
+    lift_coefficient: 1.3437192478593871
+    aero_power_W: 0.6294693072635785
     damping_power_W: 0.0
     input_power_W: 0.6294693140029954
     rotation_amplitude_deg: 64.99999989010699
@@ -1517,7 +1517,7 @@ orbits:
     - [1.2395830119329527, 0.0]
     stable: false
     periodicity_residual: 5.967605882496252e-07
-  verification: {status: verified, energy_balance_error: 1.0706505530068428e-08}
+  verification: {status: verified, energy_balance_error: 1.0706505882817322e-08}
   stable: false
   collocation_multipliers:
   - [1.2395740567921925, 0.0]
@@ -1529,12 +1529,12 @@ orbits:
   initial_state: [-0.8689005607044863, -1.134464009416339, 87.53892010371496, 0.0]
   metrics:
     stroke_amplitude_deg: 61.985579843197804
-    mean_lift_N: 0.10409044102429778
-    mean_lift_gf: 10.614271032849931
-    mean_drag_N: 0.048538169620114986
-    lift_to_drag: 2.1445069280313582
-    lift_coefficient: 1.3444467676702232
-    aero_power_W: 0.4996358468283249
+    mean_lift_N: 0.10409044102429772
+    mean_lift_gf: 10.614271032849926
+    mean_drag_N: 0.04853816962011498
+    lift_to_drag: 2.1445069280313573
+    lift_coefficient: 1.3444467676702225
+    aero_power_W: 0.4996358468283247
     damping_power_W: 0.0
     input_power_W: 0.49963585215035083
     rotation_amplitude_deg: 64.99999987125165
@@ -1546,7 +1546,7 @@ orbits:
     - [1.3351332906964648, 0.0]
     stable: false
     periodicity_residual: 3.221750464163805e-08
-  verification: {status: verified, energy_balance_error: 1.0651809529199661e-08}
+  verification: {status: verified, energy_balance_error: 1.0651809973612534e-08}
   stable: false
   collocation_multipliers:
   - [1.335116826230458, 0.0]
@@ -1558,12 +1558,12 @@ orbits:
   initial_state: [-0.8525431956092409, -1.134464007488502, 72.94535351039704, 0.0]
   metrics:
     stroke_amplitude_deg: 57.81132785394383
-    mean_lift_N: 0.0891192753964733
-    mean_lift_gf: 9.08763700106288
-    mean_drag_N: 0.04155700043635519
-    lift_to_drag: 2.1445069292948618
-    lift_coefficient: 1.3453504452068807
-    aero_power_W: 0.39595964156287405
+    mean_lift_N: 0.08911927539647325
+    mean_lift_gf: 9.087637001062877
+    mean_drag_N: 0.041557000436355185
+    lift_to_drag: 2.144506929294861
+    lift_coefficient: 1.34535044520688
+    aero_power_W: 0.39595964156287394
     damping_power_W: 0.0
     input_power_W: 0.3959596457554877
     rotation_amplitude_deg: 64.9999998491455
@@ -1575,7 +1575,7 @@ orbits:
     - [1.4108478738158712, 0.0]
     stable: false
     periodicity_residual: 2.6581742238535817e-09
-  verification: {status: verified, energy_balance_error: 1.0588487210986353e-08}
+  verification: {status: verified, energy_balance_error: 1.0588487491374277e-08}
   stable: false
   collocation_multipliers:
   - [1.4108404082473678, 0.0]
@@ -1587,14 +1587,14 @@ orbits:
   initial_state: [-0.8247881929962995, -1.1344640045159406, 60.138733402038945, 0.0]
   metrics:
     stroke_amplitude_deg: 53.78994947642754
-    mean_lift_N: 0.07587811773163111
-    mean_lift_gf: 7.737414686119227
-    mean_drag_N: 0.03538254721439976
-    lift_to_drag: 2.144506930828053
-    lift_coefficient: 1.3464418623845862
-    aero_power_W: 0.31123975292195794
+    mean_lift_N: 0.07587811773163108
+    mean_lift_gf: 7.737414686119224
+    mean_drag_N: 0.035382547214399755
+    lift_to_drag: 2.1445069308280527
+    lift_coefficient: 1.3464418623845857
+    aero_power_W: 0.3112397529219578
     damping_power_W: 0.0
-    input_power_W: 0.311239756192979
+    input_power_W: 0.31123975619297894
     rotation_amplitude_deg: 64.99999982242491
     alpha_midstroke_deg: 25.000000177575085
     flip_phase_deg: -0.029570520275938983
@@ -1604,7 +1604,7 @@ orbits:
     - [1.46673620535482, 0.0]
     stable: false
     periodicity_residual: 1.9926529270191887e-07
-  verification: {status: verified, energy_balance_error: 1.0509650518723781e-08}
+  verification: {status: verified, energy_balance_error: 1.0509650697078733e-08}
   stable: false
   collocation_multipliers:
   - [1.4666987134536944, 0.0]
@@ -1616,14 +1616,14 @@ orbits:
   initial_state: [-0.7873743090567293, -1.1344639996648411, 48.735260416142026, 0.0]
   metrics:
     stroke_amplitude_deg: 49.77508714737254
-    mean_lift_N: 0.06387789131856522
-    mean_lift_gf: 6.5137321428383
-    mean_drag_N: 0.029786749738393313
-    lift_to_drag: 2.144506932766501
-    lift_coefficient: 1.3477658100535816
-    aero_power_W: 0.24057603190131685
+    mean_lift_N: 0.06387789131856521
+    mean_lift_gf: 6.5137321428382995
+    mean_drag_N: 0.02978674973839331
+    lift_to_drag: 2.1445069327665007
+    lift_coefficient: 1.3477658100535812
+    aero_power_W: 0.2405760319013168
     damping_power_W: 0.0
-    input_power_W: 0.24057603441600614
+    input_power_W: 0.2405760344160061
     rotation_amplitude_deg: 64.99999978879464
     alpha_midstroke_deg: 25.000000211205354
     flip_phase_deg: -0.022591255832052716
@@ -1633,7 +1633,7 @@ orbits:
     - [1.499081851548666, 0.0]
     stable: false
     periodicity_residual: 4.1785883752326125e-07
-  verification: {status: verified, energy_balance_error: 1.0452783862026608e-08}
+  verification: {status: verified, energy_balance_error: 1.0452783977397933e-08}
   stable: false
   collocation_multipliers:
   - [1.4990936579567555, 0.0]
@@ -1645,14 +1645,14 @@ orbits:
   initial_state: [-0.7399491471078424, -1.134463991011314, 38.38066432427767, 0.0]
   metrics:
     stroke_amplitude_deg: 45.589340768619344
-    mean_lift_N: 0.05268392278450695
-    mean_lift_gf: 5.3722650226639015
-    mean_drag_N: 0.02456691648581615
-    lift_to_drag: 2.1445069353707584
-    lift_coefficient: 1.3494124193786514
-    aero_power_W: 0.18036540456900596
+    mean_lift_N: 0.052683922784506926
+    mean_lift_gf: 5.372265022663899
+    mean_drag_N: 0.024566916485816142
+    lift_to_drag: 2.144506935370758
+    lift_coefficient: 1.349412419378651
+    aero_power_W: 0.1803654045690059
     damping_power_W: 0.0
-    input_power_W: 0.18036540645378335
+    input_power_W: 0.18036540645378332
     rotation_amplitude_deg: 64.99999974387153
     alpha_midstroke_deg: 25.000000256128477
     flip_phase_deg: -0.014251736512169273
@@ -1662,7 +1662,7 @@ orbits:
     - [1.4977834124571863, 0.0]
     stable: false
     periodicity_residual: 5.580638940651129e-07
-  verification: {status: verified, energy_balance_error: 1.0449772086415373e-08}
+  verification: {status: verified, energy_balance_error: 1.0449772240300624e-08}
   stable: false
   collocation_multipliers:
   - [1.497832885118552, 0.0]
@@ -1674,14 +1674,14 @@ orbits:
   initial_state: [-0.6787779956371474, -1.1344639728387225, 28.626601559587165, 0.0]
   metrics:
     stroke_amplitude_deg: 40.90438512148281
-    mean_lift_N: 0.041726639108175693
-    mean_lift_gf: 4.254933041168563
-    mean_drag_N: 0.019457451194965794
-    lift_to_drag: 2.1445069392732994
-    lift_coefficient: 1.3516016161419584
-    aero_power_W: 0.12730066679157284
+    mean_lift_N: 0.04172663910817568
+    mean_lift_gf: 4.254933041168562
+    mean_drag_N: 0.01945745119496579
+    lift_to_drag: 2.144506939273299
+    lift_coefficient: 1.351601616141958
+    aero_power_W: 0.1273006667915728
     damping_power_W: 0.0
-    input_power_W: 0.12730066812134114
+    input_power_W: 0.1273006681213411
     rotation_amplitude_deg: 64.99999967705389
     alpha_midstroke_deg: 25.000000322946104
     flip_phase_deg: 0.006605057525926668
@@ -1691,7 +1691,7 @@ orbits:
     - [1.4352927330275178, 0.0]
     stable: false
     periodicity_residual: 3.517416320860985e-07
-  verification: {status: verified, energy_balance_error: 1.044588622433337e-08}
+  verification: {status: verified, energy_balance_error: 1.0445886442365031e-08}
   stable: false
   collocation_multipliers:
   - [1.4352445092649024, 0.0]
@@ -1703,14 +1703,14 @@ orbits:
   initial_state: [-0.5845769534775345, -1.1344639123858498, 18.19263461723006, 0.0]
   metrics:
     stroke_amplitude_deg: 34.479887186130505
-    mean_lift_N: 0.029270754451844266
-    mean_lift_gf: 2.984786288064147
-    mean_drag_N: 0.013649176790623191
-    lift_to_drag: 2.144506947258013
-    lift_coefficient: 1.3552417687640888
-    aero_power_W: 0.07496533440923132
+    mean_lift_N: 0.029270754451844253
+    mean_lift_gf: 2.9847862880641456
+    mean_drag_N: 0.013649176790623187
+    lift_to_drag: 2.1445069472580127
+    lift_coefficient: 1.355241768764088
+    aero_power_W: 0.07496533440923128
     damping_power_W: 0.0
-    input_power_W: 0.07496533519284002
+    input_power_W: 0.07496533519284
     rotation_amplitude_deg: 64.99999954185766
     alpha_midstroke_deg: 25.000000458142335
     flip_phase_deg: 0.03262643669136639
@@ -1720,7 +1720,7 @@ orbits:
     - [1.1773955897581139, 0.0]
     stable: false
     periodicity_residual: 3.565862163244456e-07
-  verification: {status: verified, energy_balance_error: 1.045294721630499e-08}
+  verification: {status: verified, energy_balance_error: 1.0452947586550461e-08}
   stable: false
   collocation_multipliers:
   - [1.177378988975012, 0.0]
@@ -1732,14 +1732,14 @@ orbits:
   initial_state: [-0.48910694645371716, -1.1344637435072744, 11.143528208621966, 0.0]
   metrics:
     stroke_amplitude_deg: 28.475755474998728
-    mean_lift_N: 0.020091231626586017
-    mean_lift_gf: 2.048735462832467
+    mean_lift_N: 0.02009123162658601
+    mean_lift_gf: 2.0487354628324668
     mean_drag_N: 0.009368694998996657
-    lift_to_drag: 2.1445069594791693
-    lift_coefficient: 1.3593559084094877
-    aero_power_W: 0.04274484900866368
+    lift_to_drag: 2.1445069594791684
+    lift_coefficient: 1.3593559084094873
+    aero_power_W: 0.04274484900866367
     damping_power_W: 0.0
-    input_power_W: 0.04274484946232267
+    input_power_W: 0.042744849462322654
     rotation_amplitude_deg: 64.99999933772766
     alpha_midstroke_deg: 25.000000662272345
     flip_phase_deg: 0.02391015899998833
@@ -1749,7 +1749,7 @@ orbits:
     - [0.5509951727188717, -0.29263182238554303]
     stable: true
     periodicity_residual: 3.7797110169281956e-08
-  verification: {status: verified, energy_balance_error: 1.0613184771594828e-08}
+  verification: {status: verified, energy_balance_error: 1.0613184771594831e-08}
   stable: true
   collocation_multipliers:
   - [0.5509778805335627, 0.29262838105266886]
@@ -1761,14 +1761,14 @@ orbits:
   initial_state: [-0.4389645876427617, -1.1344635413158004, 8.428395864995156, 0.0]
   metrics:
     stroke_amplitude_deg: 25.438898424643178
-    mean_lift_N: 0.016263823711443182
-    mean_lift_gf: 1.6584484723573476
-    mean_drag_N: 0.00758394537728278
+    mean_lift_N: 0.01626382371144318
+    mean_lift_gf: 1.6584484723573472
+    mean_drag_N: 0.007583945377282778
     lift_to_drag: 2.144506968649909
-    lift_coefficient: 1.3617074662318243
-    aero_power_W: 0.031180486537584557
+    lift_coefficient: 1.3617074662318238
+    aero_power_W: 0.031180486537584547
     damping_power_W: 0.0
-    input_power_W: 0.0311804868717932
+    input_power_W: 0.031180486871793194
     rotation_amplitude_deg: 64.99999918605432
     alpha_midstroke_deg: 25.000000813945682
     flip_phase_deg: 0.01971783078435462
@@ -1778,7 +1778,7 @@ orbits:
     - [0.4165957229399626, -0.5068370984367239]
     stable: true
     periodicity_residual: 1.1156894995041038e-07
-  verification: {status: verified, energy_balance_error: 1.0718519078070324e-08}
+  verification: {status: verified, energy_balance_error: 1.071851918934014e-08}
   stable: true
   collocation_multipliers:
   - [0.4165948925415004, 0.5068400338235364]
@@ -1790,14 +1790,14 @@ orbits:
   initial_state: [-0.39881390282857376, -1.1344632523048628, 6.639024589920475, 0.0]
   metrics:
     stroke_amplitude_deg: 23.045591167214187
-    mean_lift_N: 0.013599365486610329
-    mean_lift_gf: 1.3867493472909025
-    mean_drag_N: 0.0063414881022097235
-    lift_to_drag: 2.1445069780816213
-    lift_coefficient: 1.3636892627016306
-    aero_power_W: 0.023872552946317033
+    mean_lift_N: 0.013599365486610322
+    mean_lift_gf: 1.3867493472909018
+    mean_drag_N: 0.006341488102209722
+    lift_to_drag: 2.144506978081621
+    lift_coefficient: 1.36368926270163
+    aero_power_W: 0.023872552946317026
     damping_power_W: 0.0
-    input_power_W: 0.02387255320773238
+    input_power_W: 0.023872553207732378
     rotation_amplitude_deg: 64.99999903100789
     alpha_midstroke_deg: 25.00000096899211
     flip_phase_deg: 0.0004921921705121683
@@ -1807,7 +1807,7 @@ orbits:
     - [0.28454617510918057, -0.6204802502550916]
     stable: true
     periodicity_residual: 8.32431039418293e-09
-  verification: {status: verified, energy_balance_error: 1.0950456175647073e-08}
+  verification: {status: verified, energy_balance_error: 1.0950456320979119e-08}
   stable: true
   collocation_multipliers:
   - [0.2845467701290194, 0.6204823782766586]
@@ -1819,14 +1819,14 @@ orbits:
   initial_state: [-0.36522811610466066, -1.1344628493713387, 5.368845688788761, 0.0]
   metrics:
     stroke_amplitude_deg: 21.06367680672471
-    mean_lift_N: 0.011612536088497823
-    mean_lift_gf: 1.1841491323232525
+    mean_lift_N: 0.01161253608849782
+    mean_lift_gf: 1.184149132323252
     mean_drag_N: 0.005415014338421793
-    lift_to_drag: 2.1445069879320577
-    lift_coefficient: 1.3654138680413312
-    aero_power_W: 0.018858679454806865
+    lift_to_drag: 2.144506987932057
+    lift_coefficient: 1.3654138680413308
+    aero_power_W: 0.01885867945480686
     damping_power_W: 0.0
-    input_power_W: 0.018858679666355432
+    input_power_W: 0.018858679666355422
     rotation_amplitude_deg: 64.99999886985798
     alpha_midstroke_deg: 25.000001130142028
     flip_phase_deg: 0.019532075640173438
@@ -1836,7 +1836,7 @@ orbits:
     - [0.15662456542027303, -0.6877926695024758]
     stable: true
     periodicity_residual: 5.403851736986508e-08
-  verification: {status: verified, energy_balance_error: 1.1217570402660597e-08}
+  verification: {status: verified, energy_balance_error: 1.1217570218689774e-08}
   stable: true
   collocation_multipliers:
   - [0.15662122672225035, 0.6877838350101922]
@@ -1848,14 +1848,14 @@ orbits:
   initial_state: [-0.3393757783277512, -1.13446236834724, 4.516419945588851, 0.0]
   metrics:
     stroke_amplitude_deg: 19.548093609954215
-    mean_lift_N: 0.010220098753333792
-    mean_lift_gf: 1.042160039700998
+    mean_lift_N: 0.010220098753333786
+    mean_lift_gf: 1.0421600397009974
     mean_drag_N: 0.004765710145533838
-    lift_to_drag: 2.1445069971180493
-    lift_coefficient: 1.3667842176939726
-    aero_power_W: 0.015584788795278666
+    lift_to_drag: 2.144506997118048
+    lift_coefficient: 1.366784217693972
+    aero_power_W: 0.01558478879527866
     damping_power_W: 0.0
-    input_power_W: 0.015584788915792524
+    input_power_W: 0.015584788915792515
     rotation_amplitude_deg: 64.99999872013126
     alpha_midstroke_deg: 25.000001279868737
     flip_phase_deg: -0.0033050353262577205
@@ -1865,7 +1865,7 @@ orbits:
     - [0.04737902498906356, -0.7217851611484418]
     stable: true
     periodicity_residual: 8.057195745515484e-08
-  verification: {status: verified, energy_balance_error: 7.732787285409673e-09}
+  verification: {status: verified, energy_balance_error: 7.732787174100921e-09}
   stable: true
   collocation_multipliers:
   - [0.04734088030131871, 0.7217886773253424]
@@ -1877,14 +1877,14 @@ orbits:
   initial_state: [-0.3182302503397825, -1.1344617992484738, 3.893084612408257, 0.0]
   metrics:
     stroke_amplitude_deg: 18.313825299283806
-    mean_lift_N: 0.009163592501552126
-    mean_lift_gf: 0.9344263842955673
+    mean_lift_N: 0.009163592501552124
+    mean_lift_gf: 0.9344263842955672
     mean_drag_N: 0.004273053189442944
-    lift_to_drag: 2.1445070059487694
-    lift_coefficient: 1.367930799867234
-    aero_power_W: 0.013241900685859372
+    lift_to_drag: 2.144507005948769
+    lift_coefficient: 1.3679307998672339
+    aero_power_W: 0.013241900685859367
     damping_power_W: 0.0
-    input_power_W: 0.01324190083299998
+    input_power_W: 0.01324190083299997
     rotation_amplitude_deg: 64.99999857657305
     alpha_midstroke_deg: 25.00000142342695
     flip_phase_deg: 0.01972876866807613
@@ -1894,7 +1894,7 @@ orbits:
     - [-0.04859837989559598, -0.7366815858406166]
     stable: true
     periodicity_residual: 8.237826181095583e-08
-  verification: {status: verified, energy_balance_error: 1.1111743742886034e-08}
+  verification: {status: verified, energy_balance_error: 1.1111743349878235e-08}
   stable: true
   collocation_multipliers:
   - [-0.048611722837274496, 0.7366955766187558]
@@ -1906,14 +1906,14 @@ orbits:
   initial_state: [-0.30030737244675076, -1.1344611326199845, 3.4131177051444404, 0.0]
   metrics:
     stroke_amplitude_deg: 17.270911685246023
-    mean_lift_N: 0.008323001751793251
-    mean_lift_gf: 0.8487099826947276
-    mean_drag_N: 0.003881079285455882
+    mean_lift_N: 0.008323001751793247
+    mean_lift_gf: 0.8487099826947273
+    mean_drag_N: 0.0038810792854558807
     lift_to_drag: 2.144507014577933
-    lift_coefficient: 1.3689213229312978
-    aero_power_W: 0.011469904666132886
+    lift_coefficient: 1.368921322931297
+    aero_power_W: 0.011469904666132883
     damping_power_W: 0.0
-    input_power_W: 0.011469904801093627
+    input_power_W: 0.011469904801093616
     rotation_amplitude_deg: 64.99999843663849
     alpha_midstroke_deg: 25.00000156336151
     flip_phase_deg: -0.02098959732637822
@@ -1923,7 +1923,7 @@ orbits:
     - [-0.13419013573481295, -0.7390671728559657]
     stable: true
     periodicity_residual: 2.8008853856410382e-08
-  verification: {status: verified, energy_balance_error: 1.1766509211744527e-08}
+  verification: {status: verified, energy_balance_error: 1.176650860677928e-08}
   stable: true
   collocation_multipliers:
   - [-0.1341974326474845, 0.7390786909971245]
@@ -1935,14 +1935,14 @@ orbits:
   initial_state: [-0.28475279337423287, -1.1344603589116513, 3.0303941877518272, 0.0]
   metrics:
     stroke_amplitude_deg: 16.367920086412955
-    mean_lift_N: 0.007632465636898482
-    mean_lift_gf: 0.778294895494229
-    mean_drag_N: 0.0035590770068449455
-    lift_to_drag: 2.144507023090382
-    lift_coefficient: 1.36979494236837
-    aero_power_W: 0.010078391018913516
+    mean_lift_N: 0.007632465636898478
+    mean_lift_gf: 0.7782948954942287
+    mean_drag_N: 0.0035590770068449447
+    lift_to_drag: 2.1445070230903815
+    lift_coefficient: 1.3697949423683693
+    aero_power_W: 0.010078391018913509
     damping_power_W: 0.0
-    input_power_W: 0.010078391140774684
+    input_power_W: 0.01007839114077467
     rotation_amplitude_deg: 64.99999829888314
     alpha_midstroke_deg: 25.000001701116858
     flip_phase_deg: 0.014795388533929107
@@ -1952,7 +1952,7 @@ orbits:
     - [-0.2112016403638443, -0.7326385563751532]
     stable: true
     periodicity_residual: 4.419769665358496e-08
-  verification: {status: verified, energy_balance_error: 1.2091331545205432e-08}
+  verification: {status: verified, energy_balance_error: 1.2091330856713227e-08}
   stable: true
   collocation_multipliers:
   - [-0.21120443675041867, 0.7326371682598096]
@@ -1964,14 +1964,14 @@ orbits:
   initial_state: [-0.2710231381431845, -1.1344594682404303, 2.7173288902400623, 0.0]
   metrics:
     stroke_amplitude_deg: 15.572326871695617
-    mean_lift_N: 0.007051877959588455
-    mean_lift_gf: 0.7190914287334059
-    mean_drag_N: 0.003288344526684719
+    mean_lift_N: 0.007051877959588454
+    mean_lift_gf: 0.7190914287334057
+    mean_drag_N: 0.0032883445266847183
     lift_to_drag: 2.144507031536047
-    lift_coefficient: 1.3705756258485635
-    aero_power_W: 0.008955263948013941
+    lift_coefficient: 1.3705756258485633
+    aero_power_W: 0.008955263948013938
     damping_power_W: 0.0
-    input_power_W: 0.008955264058717513
+    input_power_W: 0.008955264058717502
     rotation_amplitude_deg: 64.99999816240401
     alpha_midstroke_deg: 25.000001837595985
     flip_phase_deg: 0.02287920378772694
@@ -1981,7 +1981,7 @@ orbits:
     - [-0.2808824148906224, -0.7197227612163539]
     stable: true
     periodicity_residual: 2.5087283480184515e-08
-  verification: {status: verified, energy_balance_error: 1.2361843334163782e-08}
+  verification: {status: verified, energy_balance_error: 1.236184255932412e-08}
   stable: true
   collocation_multipliers:
   - [-0.2808827708421875, 0.7197174752830078]
@@ -1993,14 +1993,14 @@ orbits:
   initial_state: [-0.2587485981977008, -1.1344584503188035, 2.456191625044706, 0.0]
   metrics:
     stroke_amplitude_deg: 14.862083999580765
-    mean_lift_N: 0.006555014737290443
-    mean_lift_gf: 0.668425480392432
-    mean_drag_N: 0.0030566534010722404
+    mean_lift_N: 0.006555014737290441
+    mean_lift_gf: 0.6684254803924318
+    mean_drag_N: 0.0030566534010722395
     lift_to_drag: 2.14450703995128
-    lift_coefficient: 1.3712824043274383
-    aero_power_W: 0.008029476756593937
+    lift_coefficient: 1.3712824043274379
+    aero_power_W: 0.008029476756593936
     damping_power_W: 0.0
-    input_power_W: 0.008029476857959425
+    input_power_W: 0.008029476857959414
     rotation_amplitude_deg: 64.99999802659588
     alpha_midstroke_deg: 25.00000197340413
     flip_phase_deg: 0.0004056688744645492
@@ -2010,7 +2010,7 @@ orbits:
     - [-0.344159590255237, -0.7019006512013362]
     stable: true
     periodicity_residual: 6.8996529085049105e-09
-  verification: {status: verified, energy_balance_error: 1.2624170786924148e-08}
+  verification: {status: verified, energy_balance_error: 1.2624169706702185e-08}
   stable: true
   collocation_multipliers:
   - [-0.34415913698249, 0.7018964015073094]
@@ -2022,14 +2022,14 @@ orbits:
   initial_state: [-0.247664641022793, -1.134457294413321, 2.234963242293213, 0.0]
   metrics:
     stroke_amplitude_deg: 14.22150203510622
-    mean_lift_N: 0.006123805847213338
-    mean_lift_gf: 0.6244544107532478
+    mean_lift_N: 0.006123805847213336
+    mean_lift_gf: 0.6244544107532477
     mean_drag_N: 0.002855577393578383
-    lift_to_drag: 2.144507048201369
-    lift_coefficient: 1.371925307939826
-    aero_power_W: 0.00725347765249071
+    lift_to_drag: 2.1445070482013686
+    lift_coefficient: 1.3719253079398255
+    aero_power_W: 0.007253477652490708
     damping_power_W: 0.0
-    input_power_W: 0.007253477745972227
+    input_power_W: 0.00725347774597222
     rotation_amplitude_deg: 64.99999789103514
     alpha_midstroke_deg: 25.000002108964868
     flip_phase_deg: 0.02451212017212153
@@ -2039,7 +2039,7 @@ orbits:
     - [-0.40175407232003557, -0.6803050119380787]
     stable: true
     periodicity_residual: 1.3623183969667279e-09
-  verification: {status: verified, energy_balance_error: 1.28878201701503e-08}
+  verification: {status: verified, energy_balance_error: 1.2887819572256607e-08}
   stable: true
   collocation_multipliers:
   - [-0.40175466829435313, 0.6803042558866977]
@@ -2051,14 +2051,14 @@ orbits:
   initial_state: [-0.23757469320950533, -1.134455989319096, 2.0451554969761725, 0.0]
   metrics:
     stroke_amplitude_deg: 13.638937357412262
-    mean_lift_N: 0.0057452880129438095
-    mean_lift_gf: 0.5858563335026548
-    mean_drag_N: 0.0026790716284980933
+    mean_lift_N: 0.005745288012943808
+    mean_lift_gf: 0.5858563335026546
+    mean_drag_N: 0.0026790716284980924
     lift_to_drag: 2.1445070567839424
-    lift_coefficient: 1.3725162900182746
-    aero_power_W: 0.006594075871616696
+    lift_coefficient: 1.3725162900182741
+    aero_power_W: 0.006594075871616694
     damping_power_W: 0.0
-    input_power_W: 0.006594075958353202
+    input_power_W: 0.006594075958353194
     rotation_amplitude_deg: 64.99999775541289
     alpha_midstroke_deg: 25.0000022445871
     flip_phase_deg: -0.014142887341389113
@@ -2068,7 +2068,7 @@ orbits:
     - [-0.45424824608341385, -0.655779346684498]
     stable: true
     periodicity_residual: 1.6432409544090204e-09
-  verification: {status: verified, energy_balance_error: 1.3153701374718087e-08}
+  verification: {status: verified, energy_balance_error: 1.3153700453962534e-08}
   stable: true
   collocation_multipliers:
   - [-0.45424929815930853, 0.6557799245665011]
@@ -2080,14 +2080,14 @@ orbits:
   initial_state: [-0.22832821443769302, -1.1344545233392145, 1.8805752752133058, 0.0]
   metrics:
     stroke_amplitude_deg: 13.105512865705553
-    mean_lift_N: 0.005409859411981817
-    mean_lift_gf: 0.55165213523291
-    mean_drag_N: 0.0025226587031072943
-    lift_to_drag: 2.1445070652316947
-    lift_coefficient: 1.3730620228717696
-    aero_power_W: 0.006027317592504984
+    mean_lift_N: 0.005409859411981816
+    mean_lift_gf: 0.5516521352329099
+    mean_drag_N: 0.0025226587031072934
+    lift_to_drag: 2.144507065231695
+    lift_coefficient: 1.3730620228717694
+    aero_power_W: 0.006027317592504982
     damping_power_W: 0.0
-    input_power_W: 0.006027317673399512
+    input_power_W: 0.006027317673399503
     rotation_amplitude_deg: 64.9999976194981
     alpha_midstroke_deg: 25.000002380501897
     flip_phase_deg: 0.017011698487757607
@@ -2097,7 +2097,7 @@ orbits:
     - [-0.5021260876883955, -0.628971935145884]
     stable: true
     periodicity_residual: 7.293773495101735e-09
-  verification: {status: verified, energy_balance_error: 1.3421314826715246e-08}
+  verification: {status: verified, energy_balance_error: 1.3421313675474486e-08}
   stable: true
   collocation_multipliers:
   - [-0.5021285515498126, 0.628975081270227]
@@ -2109,14 +2109,14 @@ orbits:
   initial_state: [-0.21980706960378768, -1.1344528842664758, 1.7365824489074142, 0.0]
   metrics:
     stroke_amplitude_deg: 12.614275518388913
-    mean_lift_N: 0.005110220594595069
-    mean_lift_gf: 0.5210974792202301
-    mean_drag_N: 0.0023829348279535353
-    lift_to_drag: 2.1445070736507414
-    lift_coefficient: 1.373568699183051
-    aero_power_W: 0.005535437642260701
+    mean_lift_N: 0.005110220594595067
+    mean_lift_gf: 0.5210974792202299
+    mean_drag_N: 0.002382934827953535
+    lift_to_drag: 2.144507073650741
+    lift_coefficient: 1.3735686991830505
+    aero_power_W: 0.005535437642260699
     damping_power_W: 0.0
-    input_power_W: 0.005535437718047329
+    input_power_W: 0.0055354377180473185
     rotation_amplitude_deg: 64.99999748311292
     alpha_midstroke_deg: 25.000002516887086
     flip_phase_deg: 0.015064158424189695
@@ -2126,7 +2126,7 @@ orbits:
     - [-0.545798195684585, -0.6003927835137984]
     stable: true
     periodicity_residual: 1.566231419585251e-08
-  verification: {status: verified, energy_balance_error: 1.369117162935878e-08}
+  verification: {status: verified, energy_balance_error: 1.3691170062433513e-08}
   stable: true
   collocation_multipliers:
   - [-0.545803034756759, 0.6003981287299734]
@@ -2138,14 +2138,14 @@ orbits:
   initial_state: [-0.2119166721169731, -1.1344510593738308, 1.6096233527002564, 0.0]
   metrics:
     stroke_amplitude_deg: 12.159675596103202
-    mean_lift_N: 0.00484070157517771
-    mean_lift_gf: 0.49361418783965066
-    mean_drag_N: 0.0022572560451226257
-    lift_to_drag: 2.1445070822325514
-    lift_coefficient: 1.37404027101905
-    aero_power_W: 0.005104958705108161
+    mean_lift_N: 0.004840701575177709
+    mean_lift_gf: 0.4936141878396505
+    mean_drag_N: 0.0022572560451226253
+    lift_to_drag: 2.144507082232551
+    lift_coefficient: 1.3740402710190496
+    aero_power_W: 0.005104958705108159
     damping_power_W: 0.0
-    input_power_W: 0.005104958776390152
+    input_power_W: 0.005104958776390148
     rotation_amplitude_deg: 64.99999734611859
     alpha_midstroke_deg: 25.000002653881413
     flip_phase_deg: -0.018096696275213812
@@ -2155,7 +2155,7 @@ orbits:
     - [-0.5856189435844035, -0.5704467979767367]
     stable: true
     periodicity_residual: 2.601489464368712e-08
-  verification: {status: verified, energy_balance_error: 1.3963284468374995e-08}
+  verification: {status: verified, energy_balance_error: 1.3963283958657823e-08}
   stable: true
   collocation_multipliers:
   - [-0.5856223588498394, 0.5704501557276944]
@@ -2167,14 +2167,14 @@ orbits:
   initial_state: [-0.20457999651679543, -1.1344490354047636, 1.4969252765256942, 0.0]
   metrics:
     stroke_amplitude_deg: 11.737196905899355
-    mean_lift_N: 0.0045968170798942505
-    mean_lift_gf: 0.4687448904462024
+    mean_lift_N: 0.004596817079894249
+    mean_lift_gf: 0.4687448904462022
     mean_drag_N: 0.0021435308372502264
-    lift_to_drag: 2.144507090829241
-    lift_coefficient: 1.3744812468457617
-    aero_power_W: 0.0047254581123685625
+    lift_to_drag: 2.14450709082924
+    lift_coefficient: 1.374481246845761
+    aero_power_W: 0.004725458112368561
     damping_power_W: 0.0
-    input_power_W: 0.0047254581796456726
+    input_power_W: 0.004725458179645663
     rotation_amplitude_deg: 64.99999720840394
     alpha_midstroke_deg: 25.00000279159606
     flip_phase_deg: 0.016668845787646627
@@ -2184,7 +2184,7 @@ orbits:
     - [-0.6218993540819506, -0.539465491464427]
     stable: true
     periodicity_residual: 2.5089959986587454e-08
-  verification: {status: verified, energy_balance_error: 1.4237161253055395e-08}
+  verification: {status: verified, energy_balance_error: 1.4237159601098016e-08}
   stable: true
   collocation_multipliers:
   - [-0.6218995813252994, 0.5394652959015954]
@@ -2196,14 +2196,14 @@ orbits:
   initial_state: [-0.19773339610399196, -1.134446798549098, 1.3962893880491285, 0.0]
   metrics:
     stroke_amplitude_deg: 11.343118597537938
-    mean_lift_N: 0.004374962796411419
-    mean_lift_gf: 0.4461220494675979
-    mean_drag_N: 0.0020400784858655473
+    mean_lift_N: 0.004374962796411418
+    mean_lift_gf: 0.4461220494675978
+    mean_drag_N: 0.002040078485865547
     lift_to_drag: 2.1445070994684046
-    lift_coefficient: 1.3748944240245833
-    aero_power_W: 0.004388740887087199
+    lift_coefficient: 1.374894424024583
+    aero_power_W: 0.0043887408870871975
     damping_power_W: 0.0
-    input_power_W: 0.004388740950781409
+    input_power_W: 0.0043887409507814
     rotation_amplitude_deg: 64.99999706988163
     alpha_midstroke_deg: 25.000002930118363
     flip_phase_deg: -0.01413622458348753
@@ -2213,7 +2213,7 @@ orbits:
     - [-0.6549142102731433, -0.5077185226237846]
     stable: true
     periodicity_residual: 2.2422162339490566e-08
-  verification: {status: verified, energy_balance_error: 1.4513093924460653e-08}
+  verification: {status: verified, energy_balance_error: 1.4513092343393588e-08}
   stable: true
   collocation_multipliers:
   - [-0.6549118227550658, 0.5077163589237413]
@@ -2225,14 +2225,14 @@ orbits:
   initial_state: [-0.19132362608900894, -1.1344443344365813, 1.3059479843128936, 0.0]
   metrics:
     stroke_amplitude_deg: 10.974327352694678
-    mean_lift_N: 0.0041722031546355875
-    mean_lift_gf: 0.4254463200619567
-    mean_drag_N: 0.001945530112140036
+    mean_lift_N: 0.004172203154635587
+    mean_lift_gf: 0.4254463200619566
+    mean_drag_N: 0.0019455301121400355
     lift_to_drag: 2.1445071081661466
-    lift_coefficient: 1.3752834860450813
-    aero_power_W: 0.004088271024859122
+    lift_coefficient: 1.375283486045081
+    aero_power_W: 0.004088271024859121
     damping_power_W: 0.0
-    input_power_W: 0.004088271085329993
+    input_power_W: 0.004088271085329988
     rotation_amplitude_deg: 64.99999693047803
     alpha_midstroke_deg: 25.00000306952196
     flip_phase_deg: -0.017725147766036786
@@ -2242,7 +2242,7 @@ orbits:
     - [-0.6849087552706206, -0.47543007745879406]
     stable: true
     periodicity_residual: 1.703163215829289e-08
-  verification: {status: verified, energy_balance_error: 1.4791306668199199e-08}
+  verification: {status: verified, energy_balance_error: 1.4791305607406378e-08}
   stable: true
   collocation_multipliers:
   - [-0.6849046182579022, 0.4754267553338247]
@@ -2254,14 +2254,14 @@ orbits:
   initial_state: [-0.18530565763230342, -1.1344416281254444, 1.2244626084792558, 0.0]
   metrics:
     stroke_amplitude_deg: 10.628199254131832
-    mean_lift_N: 0.003986118779177816
-    mean_lift_gf: 0.4064709945983405
-    mean_drag_N: 0.001858757542800805
-    lift_to_drag: 2.144507116926864
-    lift_coefficient: 1.3756503208237285
-    aero_power_W: 0.003818769726572287
+    mean_lift_N: 0.003986118779177815
+    mean_lift_gf: 0.40647099459834035
+    mean_drag_N: 0.0018587575428008045
+    lift_to_drag: 2.1445071169268637
+    lift_coefficient: 1.3756503208237278
+    aero_power_W: 0.003818769726572286
     damping_power_W: 0.0
-    input_power_W: 0.003818769784128684
+    input_power_W: 0.0038187697841286757
     rotation_amplitude_deg: 64.99999679013291
     alpha_midstroke_deg: 25.00000320986709
     flip_phase_deg: -0.0077452389981647485
@@ -2271,7 +2271,7 @@ orbits:
     - [-0.7121041433807103, -0.4427864494170416]
     stable: true
     periodicity_residual: 9.179156482722072e-09
-  verification: {status: verified, energy_balance_error: 1.507197342815992e-08}
+  verification: {status: verified, energy_balance_error: 1.5071971611110407e-08}
   stable: true
   collocation_multipliers:
   - [-0.7120989403843012, 0.44278262624544595]
@@ -2283,14 +2283,14 @@ orbits:
   initial_state: [-0.17964104475191095, -1.1344386640904809, 1.1506500790082852, 0.0]
   metrics:
     stroke_amplitude_deg: 10.302495983856913
-    mean_lift_N: 0.003814694755802666
-    mean_lift_gf: 0.38899060900538573
-    mean_drag_N: 0.0017788212079091065
+    mean_lift_N: 0.003814694755802665
+    mean_lift_gf: 0.3889906090053856
+    mean_drag_N: 0.001778821207909106
     lift_to_drag: 2.144507125753578
-    lift_coefficient: 1.3759967324509954
-    aero_power_W: 0.00357592586317253
+    lift_coefficient: 1.3759967324509947
+    aero_power_W: 0.003575925863172529
     damping_power_W: 0.0
-    input_power_W: 0.0035759259180819254
+    input_power_W: 0.0035759259180819184
     rotation_amplitude_deg: 64.99999664879626
     alpha_midstroke_deg: 25.00000335120374
     flip_phase_deg: -0.003380336996822476
@@ -2300,7 +2300,7 @@ orbits:
     - [-0.7367011136736122, -0.4099438781906941]
     stable: true
     periodicity_residual: 5.087668979368752e-09
-  verification: {status: verified, energy_balance_error: 1.5355294385554044e-08}
+  verification: {status: verified, energy_balance_error: 1.5355292808941073e-08}
   stable: true
   collocation_multipliers:
   - [-0.7366949004276394, 0.40993989224883637]
@@ -2312,14 +2312,14 @@ orbits:
   initial_state: [-0.17429668309950028, -1.1344354262111176, 1.0835278237984365, 0.0]
   metrics:
     stroke_amplitude_deg: 9.995291845610852
-    mean_lift_N: 0.003656237322379397
-    mean_lift_gf: 0.37283244761252793
-    mean_drag_N: 0.0017049312932122087
-    lift_to_drag: 2.144507134648689
-    lift_coefficient: 1.3763244262684833
-    aero_power_W: 0.0033561834682838995
+    mean_lift_N: 0.0036562373223793954
+    mean_lift_gf: 0.37283244761252776
+    mean_drag_N: 0.0017049312932122082
+    lift_to_drag: 2.1445071346486886
+    lift_coefficient: 1.3763244262684826
+    aero_power_W: 0.0033561834682838986
     damping_power_W: 0.0
-    input_power_W: 0.003356183520778988
+    input_power_W: 0.0033561835207789833
     rotation_amplitude_deg: 64.99999650642854
     alpha_midstroke_deg: 25.000003493571462
     flip_phase_deg: -0.004709834023082753
@@ -2329,7 +2329,7 @@ orbits:
     - [-0.7588814264890218, -0.3770334889483406]
     stable: true
     periodicity_residual: 1.626265348387871e-09
-  verification: {status: verified, energy_balance_error: 1.5641304549113287e-08}
+  verification: {status: verified, energy_balance_error: 1.5641303386147158e-08}
   stable: true
   collocation_multipliers:
   - [-0.7588746662508532, 0.37702968081341504]
@@ -2341,14 +2341,14 @@ orbits:
   initial_state: [-0.1692438518594637, -1.1344318977594388, 1.0222728268141699, 0.0]
   metrics:
     stroke_amplitude_deg: 9.704917477747808
-    mean_lift_N: 0.003509310756023987
-    mean_lift_gf: 0.35785010742954904
-    mean_drag_N: 0.0016364183101342737
-    lift_to_drag: 2.1445071436141756
-    lift_coefficient: 1.3766350029537526
-    aero_power_W: 0.003156583199611491
+    mean_lift_N: 0.0035093107560239855
+    mean_lift_gf: 0.35785010742954887
+    mean_drag_N: 0.0016364183101342732
+    lift_to_drag: 2.144507143614175
+    lift_coefficient: 1.376635002953752
+    aero_power_W: 0.0031565831996114902
     damping_power_W: 0.0
-    input_power_W: 0.003156583249896121
+    input_power_W: 0.0031565832498961126
     rotation_amplitude_deg: 64.99999636299262
     alpha_midstroke_deg: 25.000003637007378
     flip_phase_deg: -0.01093551871329854
@@ -2358,7 +2358,7 @@ orbits:
     - [-0.7788115197751929, -0.344166077576198]
     stable: true
     periodicity_residual: 4.993792590796869e-09
-  verification: {status: verified, energy_balance_error: 1.5930081920176185e-08}
+  verification: {status: verified, energy_balance_error: 1.5930079584557557e-08}
   stable: true
   collocation_multipliers:
   - [-0.7788048028831929, 0.3441625743070016]
@@ -2370,14 +2370,14 @@ orbits:
   initial_state: [-0.16445746391777297, -1.1344280613881514, 0.9661903521472446, 0.0]
   metrics:
     stroke_amplitude_deg: 9.429915835221168
-    mean_lift_N: 0.0033726888759128713
-    mean_lift_gf: 0.3439185528098659
+    mean_lift_N: 0.00337268887591287
+    mean_lift_gf: 0.3439185528098658
     mean_drag_N: 0.0015727104811669803
-    lift_to_drag: 2.144507152651691
-    lift_coefficient: 1.3769299582075523
-    aero_power_W: 0.002974642325726802
+    lift_to_drag: 2.14450715265169
+    lift_coefficient: 1.3769299582075518
+    aero_power_W: 0.0029746423257268006
     damping_power_W: 0.0
-    input_power_W: 0.002974642373980491
+    input_power_W: 0.0029746423739804846
     rotation_amplitude_deg: 64.99999621845865
     alpha_midstroke_deg: 25.00000378154135
     flip_phase_deg: -0.019672738768897757
@@ -2387,7 +2387,7 @@ orbits:
     - [-0.7966447372671845, -0.31143505173699404]
     stable: true
     periodicity_residual: 1.1733736103198725e-08
-  verification: {status: verified, energy_balance_error: 1.6221677489991855e-08}
+  verification: {status: verified, energy_balance_error: 1.6221675740480597e-08}
   stable: true
   collocation_multipliers:
   - [-0.7966381794982264, 0.311431983191272]
@@ -2399,14 +2399,14 @@ orbits:
   initial_state: [-0.15991547172108014, -1.1344238991184756, 0.9146898078414898, 0.0]
   metrics:
     stroke_amplitude_deg: 9.16900733696899
-    mean_lift_N: 0.0032453172982846177
-    mean_lift_gf: 0.3309302665318552
-    mean_drag_N: 0.0015133161390877366
-    lift_to_drag: 2.1445071617626263
-    lift_coefficient: 1.377210685543161
-    aero_power_W: 0.0028082626774088232
+    mean_lift_N: 0.003245317298284617
+    mean_lift_gf: 0.3309302665318551
+    mean_drag_N: 0.001513316139087736
+    lift_to_drag: 2.144507161762627
+    lift_coefficient: 1.3772106855431607
+    aero_power_W: 0.0028082626774088223
     damping_power_W: 0.0
-    input_power_W: 0.0028082627237903434
+    input_power_W: 0.0028082627237903364
     rotation_amplitude_deg: 64.99999607280182
     alpha_midstroke_deg: 25.000003927198172
     flip_phase_deg: -0.008585359179495362
@@ -2416,7 +2416,7 @@ orbits:
     - [-0.8125215265354968, -0.27891947793256194]
     stable: true
     periodicity_residual: 1.4090246896944617e-08
-  verification: {status: verified, energy_balance_error: 1.6516090093503864e-08}
+  verification: {status: verified, energy_balance_error: 1.6516087931479632e-08}
   stable: true
   collocation_multipliers:
   - [-0.8125155449454546, 0.2789168588093285]
@@ -2428,14 +2428,14 @@ orbits:
   initial_state: [-0.15559839121557567, -1.1344193923279484, 0.8672659014297002, 0.0]
   metrics:
     stroke_amplitude_deg: 8.921061959960829
-    mean_lift_N: 0.003126283719090001
-    mean_lift_gf: 0.3187922194725009
-    mean_drag_N: 0.0014578098695318246
-    lift_to_drag: 2.1445071709481613
-    lift_coefficient: 1.3774784809959235
-    aero_power_W: 0.0026556592054001707
+    mean_lift_N: 0.00312628371909
+    mean_lift_gf: 0.3187922194725008
+    mean_drag_N: 0.0014578098695318244
+    lift_to_drag: 2.1445071709481605
+    lift_coefficient: 1.377478480995923
+    aero_power_W: 0.00265565920540017
     damping_power_W: 0.0
-    input_power_W: 0.0026556592500507846
+    input_power_W: 0.0026556592500507786
     rotation_amplitude_deg: 64.99999592600132
     alpha_midstroke_deg: 25.000004073998685
     flip_phase_deg: 0.01955830125284624
@@ -2445,7 +2445,7 @@ orbits:
     - [-0.826572208346838, -0.24668585748748606]
     stable: true
     periodicity_residual: 1.5457630265147464e-08
-  verification: {status: verified, energy_balance_error: 1.6813382189197685e-08}
+  verification: {status: verified, energy_balance_error: 1.6813380229544796e-08}
   stable: true
   collocation_multipliers:
   - [-0.8265668458698933, 0.2466838997442962]
@@ -2457,14 +2457,14 @@ orbits:
   initial_state: [-0.15148891651888735, -1.1344145217381472, 0.8234837705679738, 0.0]
   metrics:
     stroke_amplitude_deg: 8.685076667623198
-    mean_lift_N: 0.0030147942707375087
-    mean_lift_gf: 0.3074234596664007
-    mean_drag_N: 0.0014058214859617695
+    mean_lift_N: 0.0030147942707375074
+    mean_lift_gf: 0.3074234596664006
+    mean_drag_N: 0.0014058214859617691
     lift_to_drag: 2.14450718020929
-    lift_coefficient: 1.3777345487624113
-    aero_power_W: 0.0025153039307647383
+    lift_coefficient: 1.3777345487624106
+    aero_power_W: 0.0025153039307647374
     damping_power_W: 0.0
-    input_power_W: 0.0025153039738105586
+    input_power_W: 0.0025153039738105495
     rotation_amplitude_deg: 64.99999577803635
     alpha_midstroke_deg: 25.000004221963646
     flip_phase_deg: 0.00014772772664451984
@@ -2474,7 +2474,7 @@ orbits:
     - [-0.8389169460357517, -0.21479083520310435]
     stable: true
     periodicity_residual: 1.704138981168108e-08
-  verification: {status: verified, energy_balance_error: 1.7113565926261316e-08}
+  verification: {status: verified, energy_balance_error: 1.7113562650340617e-08}
   stable: true
   collocation_multipliers:
   - [-0.8389123419764984, 0.21478936432641574]
@@ -2486,14 +2486,14 @@ orbits:
   initial_state: [-0.14757160514434056, -1.1344092674023196, 0.7829671364686862, 0.0]
   metrics:
     stroke_amplitude_deg: 8.460164345980886
-    mean_lift_N: 0.0029101545309418195
-    mean_lift_gf: 0.2967531757472551
+    mean_lift_N: 0.0029101545309418186
+    mean_lift_gf: 0.296753175747255
     mean_drag_N: 0.001357027173947945
-    lift_to_drag: 2.1445071895468555
-    lift_coefficient: 1.377977608860539
-    aero_power_W: 0.0023858815365945417
+    lift_to_drag: 2.144507189546855
+    lift_coefficient: 1.3779776088605387
+    aero_power_W: 0.002385881536594541
     damping_power_W: 0.0
-    input_power_W: 0.002385881578148672
+    input_power_W: 0.002385881578148662
     rotation_amplitude_deg: 64.99999562889138
     alpha_midstroke_deg: 25.00000437110862
     flip_phase_deg: -0.02029595797809041
@@ -2503,7 +2503,7 @@ orbits:
     - [-0.8496671235677974, -0.18328155365918114]
     stable: true
     periodicity_residual: 1.5791465629215498e-08
-  verification: {status: verified, energy_balance_error: 1.741667765195747e-08}
+  verification: {status: verified, energy_balance_error: 1.7416673834794808e-08}
   stable: true
   collocation_multipliers:
   - [-0.8496635592815346, 0.1832805729031176]
@@ -2515,14 +2515,14 @@ orbits:
   initial_state: [-0.14383261868300778, -1.1344036086929252, 0.7453887817863591, 0.0]
   metrics:
     stroke_amplitude_deg: 8.245516986559553
-    mean_lift_N: 0.002811754134318571
-    mean_lift_gf: 0.2867191277672366
-    mean_drag_N: 0.0013111423154373704
+    mean_lift_N: 0.0028117541343185702
+    mean_lift_gf: 0.2867191277672365
+    mean_drag_N: 0.00131114231543737
     lift_to_drag: 2.1445071989615614
-    lift_coefficient: 1.3782108254644594
-    aero_power_W: 0.0022662538642895585
+    lift_coefficient: 1.378210825464459
+    aero_power_W: 0.0022662538642895576
     damping_power_W: 0.0
-    input_power_W: 0.0022662539044536892
+    input_power_W: 0.0022662539044536823
     rotation_amplitude_deg: 64.99999547855276
     alpha_midstroke_deg: 25.000004521447234
     flip_phase_deg: 0.01998754949588123
@@ -2532,7 +2532,7 @@ orbits:
     - [-0.8589270803914593, -0.15219783855855515]
     stable: true
     periodicity_residual: 1.4561719105874064e-08
-  verification: {status: verified, energy_balance_error: 1.7722696747666293e-08}
+  verification: {status: verified, energy_balance_error: 1.7722694068561346e-08}
   stable: true
   collocation_multipliers:
   - [-0.8589241123624187, 0.15219716289280955]
@@ -2544,14 +2544,14 @@ orbits:
   initial_state: [-0.14131298132610884, -1.1343993925842326, 0.7206608139011097, 0.0]
   metrics:
     stroke_amplitude_deg: 8.100884943129289
-    mean_lift_N: 0.002746250309820965
-    mean_lift_gf: 0.28003959658200966
-    mean_drag_N: 0.0012805973804359948
-    lift_to_drag: 2.144507205602725
-    lift_coefficient: 1.3783683070998716
-    aero_power_W: 0.0021877537478277587
+    mean_lift_N: 0.0027462503098209636
+    mean_lift_gf: 0.2800395965820095
+    mean_drag_N: 0.0012805973804359946
+    lift_to_drag: 2.144507205602724
+    lift_coefficient: 1.378368307099871
+    aero_power_W: 0.0021877537478277574
     damping_power_W: 0.0
-    input_power_W: 0.002187753787073538
+    input_power_W: 0.002187753787073531
     rotation_amplitude_deg: 64.99999537252623
     alpha_midstroke_deg: 25.00000462747377
     flip_phase_deg: -0.01761754588926473
@@ -2561,7 +2561,7 @@ orbits:
     - [-0.864577250081632, -0.13069533388412263]
     stable: true
     periodicity_residual: 1.3741271180427685e-08
-  verification: {status: verified, energy_balance_error: 1.7938846501491038e-08}
+  verification: {status: verified, energy_balance_error: 1.793884392448662e-08}
   stable: true
   collocation_multipliers:
   - [-0.8645751712925337, 0.13069485276354578]

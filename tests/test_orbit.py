@@ -151,11 +151,12 @@ def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
     reference = reference_steady_state(solver, far_p, tol=1e-8, max_cycles=400)
     assert far.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=5e-3)
     # without the last fallbacks (a sweep's repair of one point): at 10.5 Hz neither Newton nor IPOPT
-    # converges from the seed on the given mesh, and no perturbed mesh is tried
+    # converges from either seed (CVODES at 1e-5, then 1e-7) on the given mesh, and no perturbed mesh
+    # is tried
     short = solver.solve(params(omega_e=2 * np.pi * 10.5), warm=first.orbit, widths=first.orbit.widths,
                          fallbacks=False)
     assert not short.success and short.status == "not_converged"
-    assert [a.split(":")[0] for a in short.solver["attempts"]] == ["Newton", "warm mesh (Newton)", "warm mesh"]
+    assert [a.split(":")[0] for a in short.solver["attempts"]] == ["Newton"] + ["warm mesh (Newton)", "warm mesh"] * 2
 
 
 def test_compiled_integrator_matches_the_virtual_machine():

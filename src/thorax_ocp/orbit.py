@@ -13,10 +13,10 @@ Without a previous orbit it starts robustly from the problem alone:
    state: it stops once the cycle map moves the state by < SEED_CHANGE);
 3. The collocation equations are solved from the seed, for the full model
    first on a mesh adapted to the seed (intervals equidistribute the pitch
-   acceleration, so the lock's contacts and ringing are resolved): for the
-   full model by the condensed Newton of the warm re-solves (below) first (on
-   case A it takes IPOPT's 4 steps, to the same orbit, in 20 ms against
-   IPOPT's 0.3 s), then, if Newton does not converge, by IPOPT. The stiff
+   acceleration, so the lock's contacts and ringing are resolved), and there
+   first by the condensed Newton of the warm re-solves (below: on case A it
+   takes IPOPT's 4 steps, to the same orbit, in 20 ms against IPOPT's 0.3 s),
+   then, if Newton does not converge, by IPOPT. The stiff
    lock (K_r3 >> K_r1, eps_theta small) makes the discrete equations
    piecewise nearly non-smooth: whether Newton or IPOPT converges depends on
    where the nodes fall relative to the contact events. If neither does, the
@@ -31,7 +31,9 @@ Newton does not converge within NEWTON_MAX_ITER iterations, or its orbit
 fails verification, a seed is re-simulated from the previous x(0) on a mesh
 adapted to it, and Newton, then IPOPT, solve from that seed (from the same
 seed both take the same steps: measured on case A at 9-12 Hz, 4-6 iterations
-each, the same orbit to 1e-12, and both fail at 10.5 Hz).
+each, the same orbit to 1e-12, and both fail at 10.5 Hz). The seed is
+re-simulated quickly first (CVODES at 1e-5: it only has to put Newton in its
+basin), and at the cold seed's tolerance if that orbit does not verify.
 
 Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
@@ -65,8 +67,9 @@ MONITOR_SCALE = 5.0         # pitch acceleration (scaled) at which the mesh is t
 MONITOR_SMOOTHING = 41      # samples of the moving average over the monitor
 QUICK_MAX_ITER = 15         # IPOPT iterations of a try that has a fallback
 WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed,
-WARM_RESEED_TOLERANCE = 1e-5    # at this CVODES tolerance (case A, 9-11 Hz from the 10 Hz orbit: at 1e-7
-                                # 8 of 11 re-solves verified in 270 ms; at 1e-5 9 of 11 in 130 ms)
+WARM_RESEED_TOLERANCE = 1e-5    # first at this CVODES tolerance, then at SEED_TOLERANCE (case A, 9-11 Hz
+                                # from the 10 Hz orbit: at 1e-7 alone 8 of 11 re-solves verified in 270 ms,
+                                # at 1e-5 alone 9 of 11 in 130 ms; the case-C scan lost 2 of 17 at 1e-5 alone)
 NEWTON_MAX_ITER = 12        # condensed Newton iterations of a warm re-solve
 NEWTON_TOLERANCE = 1e-9     # Newton has converged when no scaled node state moves by more
 NEWTON_MAX_STEP = 5.0       # a larger correction of a scaled node state counts as divergence
@@ -166,7 +169,8 @@ class OrbitSolver:
         With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
         Newton from the orbit itself, kept if its orbit verifies. Otherwise,
         for the full model Newton and then IPOPT start from a seed re-simulated
-        from the orbit's x(0) at the new parameters; with `fallbacks`, then
+        from the orbit's x(0) at the new parameters (at WARM_RESEED_TOLERANCE,
+        kept if its orbit verifies, then at SEED_TOLERANCE); with `fallbacks`, then
         IPOPT from the orbit itself (a short budget), then from the seed on the
         perturbed meshes. For the decoupled model IPOPT starts from the orbit
         itself. Without `warm`: the robust start of the module docstring.
@@ -185,22 +189,32 @@ class OrbitSolver:
                 result = self._result(p, h, stats, self._info(stats, attempts, "warm start (Newton)", name, t0))
                 if result.success:
                     return result
-            if self.structure.kind == "full":
-                # the stiff lock: a seed re-simulated from the previous x(0) places the contact
-                # events where they now are, which the previous orbit does not
-                seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES, self._reseed_integrator)
-            if seed is not None:
-                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
-                meshes = [("warm mesh", h)] if widths is not None else [
-                    ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h)]
+            h_warm = h
+            # the stiff lock: a seed re-simulated from the previous x(0) places the contact events
+            # where they now are, which the previous orbit does not; first a quick one, kept if its
+            # orbit verifies, then one at the cold seed's tolerance
+            for integrator in ((self._reseed_integrator, self._seed_integrator) if self.structure.kind == "full"
+                               else ()):
+                seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES, integrator)
+                if seed is None:
+                    continue
+                start = (f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles "
+                         f"(tolerance {integrator.tol:g})")
+                meshes = [("warm mesh", h_warm)] if widths is not None else [
+                    ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h_warm)]
                 stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False, newton=True)
+                if stats.success and integrator is self._reseed_integrator:
+                    result = self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
+                    if result.success:
+                        return result
+                elif stats.success:
+                    break
             if seed is None or (fallbacks and not stats.success):     # quick budget if a fallback follows
                 stats = self._solve_nlp(p, h, self.interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
                 start = "warm start"
             if fallbacks and not stats.success and seed is not None:
                 stats, h, name = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
-                start = f"warm start re-seeded by {WARM_RESEED_CYCLES} CVODES cycles"
         else:
             seed, start = self._seed(p)
             if widths is not None:
@@ -352,8 +366,8 @@ class OrbitSolver:
         q = PARAM_LAYOUT.unpack(p)
         omega = float(q["omega_e"])
         frequency = float(f"{omega / TWO_PI:.12g}")      # Hz, free of the 2 pi round trip
-        # outputs at the collocation points (one SIMD loop; the transcription's MX graph took 30 ms on
-        # 1200 x 3) and the scheme's quadrature
+        # outputs at the collocation points (one SIMD loop, 0.8 ms on 1200 x 3; the transcription's MX
+        # graph took 15 ms) and the scheme's quadrature
         d = self.mesh.degree
         y_nodes = self.model.along("outputs", Z.reshape(-1, orbit.widths.size, d + 1)[:, :, 1:].reshape(Z.shape[0], -1),
                                    self.mesh.node_phases(orbit.widths).reshape(-1, d + 1)[:, 1:].ravel(), p)
