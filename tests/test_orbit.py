@@ -33,6 +33,24 @@ def linear_exact_x0(solver, p):
 
 
 @pytest.mark.parametrize("scheme", ["radau", "legendre"])
+def test_collocation_point_quadrature_integrates_exactly(scheme):
+    """The cycle-mean weights of the collocation points, on uneven widths: exact for polynomials of
+    degree 2d - 1 (Gauss) / 2d - 2 (Radau) on each interval, so they sum to 1 and give the mean of a
+    piecewise cubic to round-off; the phases lie inside their intervals."""
+    mesh = Mesh(7, 3, scheme)
+    h = np.random.default_rng(3).uniform(0.5, 1.5, 7)
+    h *= 2 * np.pi / h.sum()
+    q, tau = mesh.quadrature(h), mesh.collocation_phases(h)
+    starts = np.concatenate([[0.0], np.cumsum(h)[:-1]])
+    assert q.sum() == pytest.approx(1.0, abs=1e-14)
+    k = np.repeat(np.arange(7), 3)
+    s = (tau - starts[k]) / h[k]
+    assert np.all((s > 0) & (s <= 1 + 1e-12))
+    # mean of ((tau - t_k)/h_k)^3 over the cycle: sum_k h_k / 4 / (2 pi) = 1/4
+    assert q @ s ** 3 == pytest.approx(0.25, abs=1e-14)
+
+
+@pytest.mark.parametrize("scheme", ["radau", "legendre"])
 def test_linear_oscillator_exact_steady_state(scheme):
     solver = OrbitSolver(DECOUPLED, Mesh(40, 3, scheme))
     p = linear_case()

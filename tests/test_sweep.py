@@ -118,19 +118,24 @@ def hb_folds(curve):
     return [(freqs[i], amps[i]) for i in turns]
 
 
+def random_orbit_point(problem: str, mesh: Mesh, seed: int):
+    """(model, mesh, p, Z, h, rng): a shipped problem's model and parameters, random node states and
+    perturbed interval widths summing to 2 pi (a point to linearize at, not an orbit)."""
+    spec = load_problem_file(ROOT / "problems" / f"{problem}.yaml")
+    model = ThoraxModel(configure.model_structure(spec))
+    rng = np.random.default_rng(seed)
+    Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
+    h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
+    h *= 2 * np.pi / h.sum()
+    return model, mesh, configure.parameter_vector(spec), Z, h, rng
+
+
 @pytest.mark.parametrize("jit", [False, True], ids=["virtual_machine", "simd"])
 def test_condensed_newton_step_matches_dense_jacobian_solve(jit):
     """The condensed Newton step and tangent (stages eliminated per interval, velocities first)
     against a dense solve with the transcription's Jacobian, on CasADi's virtual machine and in
     the SIMD loop."""
-    spec = load_problem_file(ROOT / "problems" / "delaware_case_b.yaml")
-    model = ThoraxModel(configure.model_structure(spec))
-    mesh = Mesh(12, 3)
-    rng = np.random.default_rng(0)
-    p = configure.parameter_vector(spec)
-    Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
-    h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
-    h *= 2 * np.pi / h.sum()
+    model, mesh, p, Z, h, rng = random_orbit_point("delaware_case_b", Mesh(12, 3), seed=0)
     newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=jit)
     lin = newton.linearize(Z, p, h)
     row_Z, row_lam = rng.normal(size=Z.shape), 0.7
@@ -158,14 +163,7 @@ def test_condensed_newton_step_matches_dense_jacobian_solve(jit):
 def test_sensitivities_in_several_directions_match_dense_jacobian_solve(jit):
     """dZ/dt along several parameter directions (the co-design's implicit-function sensitivities)
     against -J_Z^-1 J_p dp with the transcription's dense Jacobians."""
-    spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
-    model = ThoraxModel(configure.model_structure(spec))
-    mesh = Mesh(10, 3)
-    rng = np.random.default_rng(1)
-    p = configure.parameter_vector(spec)
-    Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
-    h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
-    h *= 2 * np.pi / h.sum()
+    model, mesh, p, Z, h, rng = random_orbit_point("delaware_case_a", Mesh(10, 3), seed=1)
     directions = rng.normal(size=(3, PARAM_LAYOUT.size)) * np.abs(p)
     newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=jit)
     dZ, monodromy = newton.sensitivities(Z, p, h, list(directions))

@@ -229,9 +229,6 @@ class CodesignSolver:
         self.orbit_solver = OrbitSolver(structure, mesh, verification)
         self._fine_solver = None                # the verification's finer mesh (`_refined`), built on first use
         self._march_integrator = None           # the march from rest of the verification (`_verify`)
-        # node indices of the collocation points (the columns of Z where outputs are evaluated)
-        self.collocation_columns = [k * (mesh.degree + 1) + c for k in range(mesh.intervals)
-                                    for c in range(1, mesh.degree + 1)]
         self.scale = np.array([v.initial if v.initial != 0 else DESIGN_VARIABLES[v.name][2]
                                for v in self.variables], dtype=float)
         stability = requirements.max_floquet_modulus is not None
@@ -486,7 +483,8 @@ class CodesignSolver:
         x = {"s": np.asarray(values, dtype=float) / self.scale}
         for j, orb in enumerate(orbits):
             x[f"Z{j}"] = orb.Z
-            x[f"Y{j}"] = self.model.along("outputs", *self._collocation_nodes(orb), orb.p)
+            x[f"Y{j}"] = self.model.along("outputs", orb.Z[:, self.mesh.collocation_columns],
+                                          self.mesh.collocation_phases(orb.widths), orb.p)
             x[f"M{j}"] = [metrics_list[j][name] for name in MEANS]
             if f"theta_f_range{j}" in self.layout.names:
                 x[f"theta_f_range{j}"] = [orb.Z[0].max(), orb.Z[0].min()]
@@ -496,10 +494,6 @@ class CodesignSolver:
         if "t" in self.layout.names:
             w[self.layout.slice("t")] = float(np.max(np.asarray(self._costs(w, self._parameters(orbits)))))
         return w
-
-    def _collocation_nodes(self, orb: Orbit):
-        cols = self.collocation_columns
-        return orb.Z[:, cols], self.mesh.node_phases(orb.widths)[cols]
 
     def _parameters(self, orbits: list[Orbit]) -> np.ndarray:
         return self.parameter_layout.pack({**{f"P{j}": o.p for j, o in enumerate(orbits)},
@@ -774,7 +768,7 @@ class _ReducedSpace:
         n_pts, nd = len(solver.points), len(solver.variables)
         self.orbit_blocks = [f"{b}{j}" for j in range(n_pts) for b in ("Z", "Y", "M")]
         self.outer = Layout.of(**{n: L.shape(n) for n in L.names if n not in self.orbit_blocks})
-        self.cols = solver.collocation_columns
+        self.cols = solver.mesh.collocation_columns
         # one collocation point: the outputs, the integrands of the cycle means, and their
         # derivatives along nd directions (dz, dp) of the state and the model parameters
         z, tau, p = ca.SX.sym("z", model.nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
@@ -884,8 +878,8 @@ class _ReducedSpace:
         self.P, self._cache = P, {}
         self.widths = [Q[f"h{j}"] for j in range(len(self.solver.points))]
         self.bases = [Q[f"P{j}"] for j in range(len(self.solver.points))]
-        self.phases = [np.asarray(_collocation_phases(self.solver.mesh, ca.DM(h))) for h in self.widths]
-        self.quadratures = [np.asarray(_quadrature(self.solver.mesh, ca.DM(h))).ravel() for h in self.widths]
+        self.phases = [self.solver.mesh.collocation_phases(h) for h in self.widths]
+        self.quadratures = [self.solver.mesh.quadrature(h) for h in self.widths]
         self.last = [(np.asarray(Z, dtype=float), np.asarray(q, dtype=float)) for Z, q in zip(Zs, solved_at)]
         self.tangents = [None] * len(self.last)       # (s, Z, dZ/ds) of each point's last gradient
 

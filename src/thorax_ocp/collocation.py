@@ -89,6 +89,20 @@ class Mesh:
         starts = np.concatenate([[0.0], np.cumsum(widths)[:-1]])
         return (starts[:, None] + widths[:, None] * self.roots[None, :]).ravel()
 
+    @cached_property
+    def collocation_columns(self) -> np.ndarray:
+        """Node indices of the collocation points (every node but the intervals' starts)."""
+        d = self.degree
+        return np.array([k * (d + 1) + c for k in range(self.intervals) for c in range(1, d + 1)])
+
+    def collocation_phases(self, widths: np.ndarray) -> np.ndarray:
+        """Phase of every collocation point, interval by interval."""
+        return self.node_phases(widths)[self.collocation_columns]
+
+    def quadrature(self, widths: np.ndarray) -> np.ndarray:
+        """Weights of the collocation points for the cycle mean (they sum to 1)."""
+        return (np.asarray(widths)[:, None] * self.weights[None, :]).ravel() / TWO_PI
+
     def interpolate(self, Z: np.ndarray, widths: np.ndarray, phases: np.ndarray) -> np.ndarray:
         """Values at `phases` of the collocation polynomials with node values Z (nx x nodes) on the
         intervals of `widths` (any count: the mesh gives the degree and scheme)."""

@@ -193,8 +193,8 @@ class OrbitSolver:
             # the stiff lock: a seed re-simulated from the previous x(0) places the contact events
             # where they now are, which the previous orbit does not; first a quick one, kept if its
             # orbit verifies, then one at the cold seed's tolerance
-            for integrator in ((self._reseed_integrator, self._seed_integrator) if self.structure.kind == "full"
-                               else ()):
+            integrators = (self._reseed_integrator, self._seed_integrator) if self.structure.kind == "full" else ()
+            for integrator in integrators:
                 seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES, integrator)
                 if seed is None:
                     continue
@@ -203,12 +203,10 @@ class OrbitSolver:
                 meshes = [("warm mesh", h_warm)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h_warm)]
                 stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False, newton=True)
-                if stats.success and integrator is self._reseed_integrator:
+                if stats.success:
                     result = self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
-                    if result.success:
+                    if result.success or integrator is integrators[-1]:
                         return result
-                elif stats.success:
-                    break
             if seed is None or (fallbacks and not stats.success):     # quick budget if a fallback follows
                 stats = self._solve_nlp(p, h, self.interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
@@ -368,10 +366,9 @@ class OrbitSolver:
         frequency = float(f"{omega / TWO_PI:.12g}")      # Hz, free of the 2 pi round trip
         # outputs at the collocation points (one SIMD loop, 0.8 ms on 1200 x 3; the transcription's MX
         # graph took 15 ms) and the scheme's quadrature
-        d = self.mesh.degree
-        y_nodes = self.model.along("outputs", Z.reshape(-1, orbit.widths.size, d + 1)[:, :, 1:].reshape(Z.shape[0], -1),
-                                   self.mesh.node_phases(orbit.widths).reshape(-1, d + 1)[:, 1:].ravel(), p)
-        weights = (orbit.widths[:, None] * self.mesh.weights[None, :]).ravel() / TWO_PI
+        y_nodes = self.model.along("outputs", Z[:, self.mesh.collocation_columns],
+                                   self.mesh.collocation_phases(orbit.widths), p)
+        weights = self.mesh.quadrature(orbit.widths)
         means = {name: float(y_nodes[OUTPUT_NAMES.index(name)] @ weights)
                  for name in ("lift", "aero_power", "damping_power", "input_power")}
         means["abs_drag"] = float(np.abs(y_nodes[OUTPUT_NAMES.index("drag")]) @ weights)
