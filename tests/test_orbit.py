@@ -143,28 +143,30 @@ def test_failure_is_a_result_not_an_exception():
 
 
 def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
-    """Case A at 10.05 Hz, warm from the 10 Hz orbit, against CVODES time-marching. The condensed
-    Newton's basin on this mesh is about +-0.02 Hz (the lock's contacts move across nodes;
-    measured: it converges at 9.98-10.02 Hz, diverges at 10.03-10.1 Hz): a 0.005 Hz step is
-    Newton's, 10.05 Hz may need IPOPT from a re-simulated seed."""
+    """Case A at 10.05 Hz, warm from the 10 Hz orbit, against CVODES time-marching. On the previous
+    orbit's mesh the condensed Newton's basin is about +-0.02 Hz (the lock's contacts move across
+    nodes); on its event mesh (the contacts' phases unknowns) Newton converges at 9.9-10.2 Hz
+    (measured), and 10.05 Hz is Newton's there."""
     solver = OrbitSolver(ModelStructure(), Mesh(300, 3, "radau"))
     first = solver.solve(params())
     assert first.success, first.message
-    near = solver.solve(params(omega_e=2 * np.pi * 10.005), warm=first.orbit)
-    assert near.success and near.solver["start"] == "warm start (Newton)", near.solver["attempts"]
-    p = params(omega_e=2 * np.pi * 10.05)
-    warm = solver.solve(p, warm=first.orbit)
-    assert warm.success, warm.message
+    for f in (10.005, 10.05):
+        p = params(omega_e=2 * np.pi * f)
+        warm = solver.solve(p, warm=first.orbit)
+        assert warm.success and warm.solver["start"] == "warm start (Newton)", warm.solver["attempts"]
+        assert warm.solver["mesh"] == "event mesh"
+        assert warm.solver["attempts"][0].startswith("event mesh (Newton): Newton_Converged")
     reference = reference_steady_state(solver, p, tol=1e-8, max_cycles=400)
     assert warm.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=5e-3)
     assert warm.metrics["aero_power"] == pytest.approx(reference.means["aero_power"], rel=5e-3)
-    # 10 -> 11 Hz moves the lock's contacts too far for Newton from the old orbit; from a seed
+    # 10 -> 11 Hz adds contacts: Newton from the old orbit diverges on either mesh; from a seed
     # re-simulated from its x(0), on a mesh adapted to the seed, Newton converges (IPOPT would too)
     far_p = params(omega_e=2 * np.pi * 11.0)
     far = solver.solve(far_p, warm=first.orbit)
     assert far.success, far.message
-    assert far.solver["attempts"][0].startswith("Newton: Newton_Diverged")
-    assert far.solver["attempts"][1].startswith("adapted (Newton): Newton_Converged")
+    assert far.solver["attempts"][0].startswith("event mesh (Newton): Newton_Diverged")
+    assert far.solver["attempts"][1].startswith("Newton: Newton_Diverged")
+    assert far.solver["attempts"][2].startswith("adapted (Newton): Newton_Converged")
     assert far.solver["start"].startswith("warm start re-seeded")
     reference = reference_steady_state(solver, far_p, tol=1e-8, max_cycles=400)
     assert far.metrics["mean_lift"] == pytest.approx(reference.means["lift"], rel=5e-3)
@@ -174,7 +176,8 @@ def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
     short = solver.solve(params(omega_e=2 * np.pi * 10.5), warm=first.orbit, widths=first.orbit.widths,
                          fallbacks=False)
     assert not short.success and short.status == "not_converged"
-    assert [a.split(":")[0] for a in short.solver["attempts"]] == ["Newton"] + ["warm mesh (Newton)", "warm mesh"] * 2
+    assert [a.split(":")[0] for a in short.solver["attempts"]] == (
+        ["event mesh (Newton)", "Newton"] + ["warm mesh (Newton)", "warm mesh"] * 2)
 
 
 def test_compiled_integrator_matches_the_virtual_machine():

@@ -139,7 +139,7 @@ def test_condensed_newton_step_matches_dense_jacobian_solve(jit):
     newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=jit)
     lin = newton.linearize(Z, p, h)
     row_Z, row_lam = rng.normal(size=Z.shape), 0.7
-    ((dZ, dlam), (tZ, tlam)) = newton.solve(lin, row_Z, row_lam, [(True, 0.3), (False, 1.0)])
+    ((dZ, dlam, _), (tZ, tlam, _)) = newton.solve(lin, row_Z, row_lam, [(True, 0.3), (False, 1.0)])
 
     # reference: the Jacobian of the transcription's constraints, with lambda an unknown
     lam = ca.MX.sym("lam")

@@ -913,7 +913,7 @@ class _ReducedSpace:
         if self.tangents[j] is not None:
             s0, Z0, dZ = self.tangents[j]
             guess = Z0 + np.tensordot(s - s0, dZ, axes=1)
-            status, Z, _, _, iterations = newton.correct(
+            status, Z, _, _, _, iterations = newton.correct(
                 guess, newton.value(p), p, h, (np.zeros_like(guess), 1.0), newton.value(p), NEWTON_MAX_ITER,
                 NEWTON_TOLERANCE, NEWTON_MAX_STEP)
             self.newton_iterations += iterations
@@ -930,7 +930,7 @@ class _ReducedSpace:
             trial = min(1.0, t + step)
             target = q + trial * (p - q)
             lam = newton.value(target)
-            status, Z_new, _, _, iterations = newton.correct(
+            status, Z_new, _, _, _, iterations = newton.correct(
                 Z, lam, target, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
             self.newton_iterations += iterations
             if status == "converged":

@@ -40,6 +40,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import Mesh, interval_symbols
+from .events import Alignment, align, consistent
 from .model import PARAM_LAYOUT, ThoraxModel
 from .native import Batched, library, pointer
 
@@ -49,53 +50,78 @@ QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic 
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
 @dataclass(frozen=True)
 class Linearization:
-    """Condensed Newton system of the collocation equations at one (Z, lambda)."""
+    """Condensed Newton system of the collocation equations at one (Z, lambda, event phases)."""
 
-    columns: np.ndarray     # the interval kernel's outputs, (nx^2 + 2 nx + nx d (nx+2)) x N: per interval
-                            # vec(M), vec(forcing), vec(stages per unit (start, lambda, Newton residual))
-    G: np.ndarray           # (N+1) x nx x (nx+2): interval starts per unit (dz0, dlambda, Newton residual)
+    columns: np.ndarray     # the interval kernel's outputs, (nx^2 + 4 nx + nx d (nx+4)) x N: per interval
+                            # vec(M), vec(forcing per unit (lambda, h_k, t_k, Newton residual)) and
+                            # vec(stages per unit (start, lambda, h_k, t_k, Newton residual))
+    G: np.ndarray           # (N+1) x nx x (nx+ne+2): interval starts per unit (dz0, dlambda, de, residual)
+    coupling: tuple         # EventMesh.coupling(): (lo, hi, coef) per interval
+    events: tuple           # (node interval, residual, d target / d lambda) per event (empty arrays: none)
 
     @property
     def monodromy(self) -> np.ndarray:
-        """d z_N / d z_0 of the discrete orbit (the product of the interval maps)."""
+        """d z_N / d z_0 of the discrete orbit (the product of the interval maps, events held)."""
         nx = self.G.shape[1]
         return self.G[-1, :, :nx]
 
     def stages(self) -> np.ndarray:
-        """N x nx*d x (nx+2): stage states per unit (start change, dlambda, Newton residual)."""
+        """N x nx*d x (nx+4): stage states per unit (start change, dlambda, dh, dt, Newton residual)."""
         nx, N = self.G.shape[1], self.columns.shape[1]
-        return self.columns[nx * nx + 2 * nx:].reshape(nx + 2, -1, N).transpose(2, 1, 0)
+        return self.columns[nx * nx + 4 * nx:].reshape(nx + 4, -1, N).transpose(2, 1, 0)
 
 
 # the chain of interval maps and the condensed Newton step, in C (numpy when no compiler works);
-# `columns` as in Linearization (row-major rows x N), G row-major (N+1) x nx x (nx+2)
+# `columns` as in Linearization (row-major rows x N), G row-major (N+1) x nx x w, w = nx + ne + 2;
+# per interval the events at its segment's ends (lo, hi; -1: none) and
+# coef = (dh/de_lo, dh/de_hi, dt/de_lo, dt/de_hi)
 _CONDENSED_C = r"""
 #include <math.h>
 #include <string.h>
-void chain(long N, long nx, const double* col, double* G) {
-  long w = nx + 2, a = nx * nx;
-  memset(G, 0, sizeof(double) * nx * w);
+void chain(long N, long nx, long ne, const double* col, const long* lo, const long* hi, const double* coef,
+           double* G) {
+  long w = nx + ne + 2, a = nx * nx, R = w - 1;
+  double Mk[nx * nx], f[4 * nx];
+  memset(G, 0, sizeof(double) * (N + 1) * nx * w);
   for (long r = 0; r < nx; ++r) G[r * w + r] = 1.0;
   for (long k = 0; k < N; ++k) {
     const double* g = G + k * nx * w;
     double* next = G + (k + 1) * nx * w;
-    for (long r = 0; r < nx; ++r)
-      for (long c = 0; c < w; ++c) {
-        double acc = c >= nx ? col[(a + (c - nx) * nx + r) * N + k] : 0.0;
-        for (long j = 0; j < nx; ++j) acc += col[(j * nx + r) * N + k] * g[j * w + c];
-        next[r * w + c] = acc;
+    const double* cf = coef + 4 * k;
+    long last = hi[k] >= 0 ? nx + 1 + hi[k] : R - 1;     /* later events' columns are still zero */
+    for (long j = 0; j < nx; ++j)
+      for (long r = 0; r < nx; ++r) Mk[r * nx + j] = col[(j * nx + r) * N + k];
+    for (long i = 0; i < 4 * nx; ++i) f[i] = col[(a + i) * N + k];
+    for (long r = 0; r < nx; ++r) {
+      double* out = next + r * w;
+      for (long c = 0; c <= last; ++c) out[c] = 0.0;
+      out[R] = f[3 * nx + r];
+      for (long j = 0; j < nx; ++j) {
+        double m = Mk[r * nx + j];
+        const double* in = g + j * w;
+        for (long c = 0; c <= last; ++c) out[c] += m * in[c];
+        out[R] += m * in[R];
       }
+      out[nx] += f[r];
+      if (lo[k] >= 0) out[nx + 1 + lo[k]] += f[nx + r] * cf[0] + f[2 * nx + r] * cf[2];
+      if (hi[k] >= 0) out[nx + 1 + hi[k]] += f[nx + r] * cf[1] + f[2 * nx + r] * cf[3];
+    }
   }
 }
-/* m right-hand sides (flag_i, r_i); dZ: m x nodes x nx; returns 1 if the cycle system is singular */
-int step(long N, long nx, long d, const double* col, const double* G, const double* rowZ, double row_lam,
-         long m, const double* flag, const double* rhs, double* dZ, double* dlam) {
-  long w = nx + 2, n1 = nx + 1, ns = nx * d, b = nx * nx + 2 * nx;
-  double row[w], A[n1 * n1], B[n1 * m], e[nx], start[nx];
+/* m right-hand sides (flag_i, r_i); event q holds z[ecomp] at the start of interval enode[q]
+   (residual eres[q], target slope edl[q] per unit lambda); dZ: m x nodes x nx, de: m x ne;
+   returns 1 if the cycle system is singular */
+int step(long N, long nx, long d, long ne, const double* col, const double* G, const long* lo,
+         const long* hi, const double* coef, const long* enode, const long* ecomp, const double* eres,
+         const double* edl, const double* rowZ, double row_lam, long m, const double* flag,
+         const double* rhs, double* dZ, double* dlam, double* de) {
+  long w = nx + ne + 2, R = w - 1, n1 = nx + 1 + ne, ns = nx * d, b = nx * nx + 4 * nx;
+  double row[w], A[n1 * n1], B[n1 * m], e[nx], start[nx], v[n1];
   memset(row, 0, sizeof row);
   for (long k = 0; k < N; ++k) {
     const double* rz = rowZ + nx * k * (d + 1);
     const double* g = G + k * nx * w;
+    const double* cf = coef + 4 * k;
     for (long x = 0; x < nx; ++x) {
       double acc = rz[x];
       for (long s = 0; s < ns; ++s) acc += col[(b + x * ns + s) * N + k] * rz[nx + s];
@@ -103,19 +129,33 @@ int step(long N, long nx, long d, const double* col, const double* G, const doub
     }
     for (long c = 0; c < w; ++c)
       for (long x = 0; x < nx; ++x) row[c] += e[x] * g[x * w + c];
+    double sl = 0.0, sh = 0.0, st = 0.0, sr = 0.0;
     for (long s = 0; s < ns; ++s) {
-      row[nx] += rz[nx + s] * col[(b + nx * ns + s) * N + k];
-      row[nx + 1] += rz[nx + s] * col[(b + (nx + 1) * ns + s) * N + k];
+      sl += rz[nx + s] * col[(b + nx * ns + s) * N + k];
+      sh += rz[nx + s] * col[(b + (nx + 1) * ns + s) * N + k];
+      st += rz[nx + s] * col[(b + (nx + 2) * ns + s) * N + k];
+      sr += rz[nx + s] * col[(b + (nx + 3) * ns + s) * N + k];
     }
+    row[nx] += sl;
+    row[R] += sr;
+    if (lo[k] >= 0) row[nx + 1 + lo[k]] += sh * cf[0] + st * cf[2];
+    if (hi[k] >= 0) row[nx + 1 + hi[k]] += sh * cf[1] + st * cf[3];
   }
   row[nx] += row_lam;
   const double* gN = G + N * nx * w;
   for (long r = 0; r < nx; ++r) {
     for (long c = 0; c < n1; ++c) A[r * n1 + c] = gN[r * w + c] - (r == c);
-    for (long i = 0; i < m; ++i) B[r * m + i] = -gN[r * w + nx + 1] * flag[i];
+    for (long i = 0; i < m; ++i) B[r * m + i] = -gN[r * w + R] * flag[i];
   }
   for (long c = 0; c < n1; ++c) A[nx * n1 + c] = row[c];
-  for (long i = 0; i < m; ++i) B[nx * m + i] = rhs[i] - row[nx + 1] * flag[i];
+  for (long i = 0; i < m; ++i) B[nx * m + i] = rhs[i] - row[R] * flag[i];
+  for (long q = 0; q < ne; ++q) {
+    const double* gq = G + enode[q] * nx * w + ecomp[q] * w;
+    long r = nx + 1 + q;
+    for (long c = 0; c < n1; ++c) A[r * n1 + c] = gq[c];
+    A[r * n1 + nx] -= edl[q];
+    for (long i = 0; i < m; ++i) B[r * m + i] = -(eres[q] + gq[R]) * flag[i];
+  }
   for (long c = 0; c < n1; ++c) {          /* Gaussian elimination, partial pivoting */
     long p = c;
     for (long r = c + 1; r < n1; ++r) if (fabs(A[r * n1 + c]) > fabs(A[p * n1 + c])) p = r;
@@ -137,19 +177,27 @@ int step(long N, long nx, long d, const double* col, const double* G, const doub
       B[c * m + i] = acc / A[c * n1 + c];
     }
   for (long i = 0; i < m; ++i) {
-    double dl = B[nx * m + i], f = flag[i];
+    double f = flag[i];
+    for (long c = 0; c < n1; ++c) v[c] = B[c * m + i];
+    double dl = v[nx];
     double* out = dZ + i * N * (d + 1) * nx;
     dlam[i] = dl;
+    for (long q = 0; q < ne; ++q) de[i * ne + q] = v[nx + 1 + q];
     for (long k = 0; k < N; ++k) {
       const double* g = G + k * nx * w;
+      const double* cf = coef + 4 * k;
+      double dh = 0.0, dt = 0.0;
+      if (lo[k] >= 0) { dh += cf[0] * v[nx + 1 + lo[k]]; dt += cf[2] * v[nx + 1 + lo[k]]; }
+      if (hi[k] >= 0) { dh += cf[1] * v[nx + 1 + hi[k]]; dt += cf[3] * v[nx + 1 + hi[k]]; }
       for (long x = 0; x < nx; ++x) {
-        double acc = g[x * w + nx] * dl + g[x * w + nx + 1] * f;
-        for (long c = 0; c < nx; ++c) acc += g[x * w + c] * B[c * m + i];
+        double acc = g[x * w + R] * f;
+        for (long c = 0; c < n1; ++c) acc += g[x * w + c] * v[c];
         start[x] = acc;
         out[k * (d + 1) * nx + x] = acc;
       }
       for (long s = 0; s < ns; ++s) {
-        double acc = col[(b + nx * ns + s) * N + k] * dl + col[(b + (nx + 1) * ns + s) * N + k] * f;
+        double acc = col[(b + nx * ns + s) * N + k] * dl + col[(b + (nx + 1) * ns + s) * N + k] * dh
+                   + col[(b + (nx + 2) * ns + s) * N + k] * dt + col[(b + (nx + 3) * ns + s) * N + k] * f;
         for (long c = 0; c < nx; ++c) acc += col[(b + c * ns + s) * N + k] * start[c];
         out[(k * (d + 1) + 1) * nx + s] = acc;
       }
@@ -167,9 +215,10 @@ class PeriodicNewton:
     units, p[parameter] = factor * lambda. Per interval one SX function
     evaluates the residuals and Jacobian and eliminates the stages, as one SIMD
     loop over the intervals (`native.Batched`); C code chains the interval maps
-    around the cycle and solves the condensed system. `jit`: True requires the
-    compiler, None uses it when it works (else CasADi's virtual machine and
-    numpy), False never.
+    around the cycle and solves the condensed system. On an event mesh
+    (`events.Alignment`) the pinned events' phases are unknowns too, held by
+    their event conditions. `jit`: True requires the compiler, None uses it when
+    it works (else CasADi's virtual machine and numpy), False never.
     """
 
     def __init__(self, model: ThoraxModel, mesh: Mesh, parameter: str, factor: float = 1.0,
@@ -182,20 +231,23 @@ class PeriodicNewton:
         z_next, dp = ca.SX.sym("z_next", nx), ca.SX.sym("dp", PARAM_LAYOUT.size)
         rc = ca.vec(coll)
         J = ca.jacobian(rc, ca.vec(Zk))
-        # stages per unit start change, per unit lambda, and the Newton correction
-        sol = -_stage_solve(model, J[:, nx:], ca.horzcat(J[:, :nx], ca.jtimes(rc, pk, dp), rc), hk, d)
+        # stages per unit start change, lambda, width, start phase, and the Newton correction
+        sol = -_stage_solve(model, J[:, nx:], ca.horzcat(J[:, :nx], ca.jtimes(rc, pk, dp), ca.jacobian(rc, hk),
+                                                         ca.jacobian(rc, tk), rc), hk, d)
         DS = ca.DM(np.hstack([D[j] * np.eye(nx) for j in range(1, d + 1)]))
         continuity = z_next - ca.mtimes(Zk, ca.DM(D))
         M = D[0] * ca.DM.eye(nx) + ca.mtimes(DS, sol[:, :nx])
-        forcing = ca.horzcat(ca.mtimes(DS, sol[:, nx]), ca.mtimes(DS, sol[:, nx + 1]) - continuity)
+        forcing = ca.horzcat(ca.mtimes(DS, sol[:, nx:nx + 3]), ca.mtimes(DS, sol[:, nx + 3]) - continuity)
         column = ca.vertcat(ca.vec(M), ca.vec(forcing), ca.vec(sol))
         # one SIMD loop over the intervals (p and dp shared by all)
-        self._interval = Batched("interval_newton", [Zk, z_next, hk, tk, pk, dp], [column], shared=(4, 5), jit=jit)
+        self._interval = Batched("interval_newton_events", [Zk, z_next, hk, tk, pk, dp], [column], shared=(4, 5),
+                                 jit=jit)
         # the chain G_{k+1} = M_k G_k + [0 | forcing_k] and the condensed step
-        self._c = library("condensed", _CONDENSED_C, jit)
+        self._c = library("condensed_events", _CONDENSED_C, jit)
         self._dp = np.zeros(PARAM_LAYOUT.size)
         self._dp[self.index] = self.factor
         self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])
+        self._no_events = (np.full(N, -1, dtype=np.int64), np.full(N, -1, dtype=np.int64), np.zeros((N, 4)))
 
     def parameters(self, p: np.ndarray, lam: float) -> np.ndarray:
         """The model parameter vector p with the continuation parameter set to lambda."""
@@ -207,35 +259,42 @@ class PeriodicNewton:
         """lambda of a model parameter vector."""
         return float(p[self.index]) / self.factor
 
-    def linearize(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, dp: np.ndarray | None = None) -> Linearization:
-        """The condensed system at (Z, p); lambda moves the parameters along `dp` (default: the
-        continuation parameter, dp = factor e_parameter)."""
+    def linearize(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray | Alignment,
+                  dp: np.ndarray | None = None) -> Linearization:
+        """The condensed system at (Z, p) on the mesh h (widths, or an event mesh whose event phases
+        are then unknowns); lambda moves the parameters along `dp` (default: the continuation
+        parameter, dp = factor e_parameter)."""
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
-        starts = np.concatenate([[0.0], np.cumsum(h)[:-1]])
         dp = self._dp if dp is None else dp
+        if isinstance(h, Alignment):
+            coupling = h.mesh.coupling()
+            events = (h.mesh.edges.astype(np.int64), h.mesh.residuals(Z, p, d),
+                      h.mesh.signs * -float(dp[PARAM_LAYOUT.index("alpha_star")]))
+            h = h.widths
+        else:
+            coupling, events = self._no_events, (np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0))
+        ne = events[0].size
+        starts = np.concatenate([[0.0], np.cumsum(h)[:-1]])
         (cols,) = self._interval(Z.reshape(nx, N, d + 1).transpose(2, 0, 1).reshape((d + 1) * nx, N),
                                  Z[:, self._next], h[None, :], starts[None, :], p, dp)
         cols = np.ascontiguousarray(cols, dtype=float)
-        G = np.empty((N + 1, nx, nx + 2))
+        lo, hi, coef = coupling
         if self._c is not None:
-            self._c.chain(ctypes.c_long(N), ctypes.c_long(nx), pointer(cols), pointer(G))
+            G = np.empty((N + 1, nx, nx + ne + 2))
+            self._c.chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), pointer(cols), pointer(lo),
+                          pointer(hi), pointer(coef), pointer(G))
         else:
-            a = nx * nx
-            M = cols[:a].T.reshape(N, nx, nx).transpose(0, 2, 1)
-            F = cols[a:a + 2 * nx].T.reshape(N, 2, nx).transpose(0, 2, 1)
-            G[0] = np.hstack([np.eye(nx), np.zeros((nx, 2))])
-            for k in range(N):
-                G[k + 1] = M[k] @ G[k]
-                G[k + 1, :, nx:] += F[k]
-        return Linearization(cols, G)
+            G = _chain(cols, nx, ne, lo, hi, coef)
+        return Linearization(cols, G, coupling, events)
 
     def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0):
-        """Newton on g(Z, lambda) = 0 and <row, u> = target from (Z, lam); row = (row_Z, row_lam).
+        """Newton on g(Z, lambda) = 0 and <row, u> = target from (Z, lam); row = (row_Z, row_lam);
+        h: widths or an `Alignment` (its event phases solved for too).
 
-        Returns (status, Z, lam, linearization, iterations); status is `converged`
-        (no correction larger than `tolerance`, or, once Newton contracts quadratically,
-        a next correction |du_k|^3 / |du_k-1|^2 predicted below it), `diverged` (a
-        correction larger than `max_step`, not finite, or a singular system) or
+        Returns (status, Z, lam, h, linearization, iterations), h the mesh of Z; status
+        is `converged` (no correction larger than `tolerance`, or, once Newton contracts
+        quadratically, a next correction |du_k|^3 / |du_k-1|^2 predicted below it), `diverged`
+        (a correction larger than `max_step`, not finite, or a singular system) or
         `max_iterations`."""
         row_Z, row_lam = row
         lin, previous = None, None
@@ -243,18 +302,22 @@ class PeriodicNewton:
             lin = self.linearize(Z, self.parameters(p, lam), h)
             arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
             try:
-                ((dZ, dlam),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
+                ((dZ, dlam, de),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
             except np.linalg.LinAlgError:           # a singular cycle map (or a non-finite one)
-                return "diverged", Z, lam, lin, it
-            size = max(float(np.abs(dZ).max()), abs(dlam))
+                return "diverged", Z, lam, h, lin, it
+            size = max(float(np.abs(dZ).max()), abs(dlam), float(np.abs(de).max(initial=0.0)))
             if not np.isfinite(size) or size > max_step:
-                return "diverged", Z, lam, lin, it
+                return "diverged", Z, lam, h, lin, it
             Z, lam = Z + dZ, lam + dlam
+            if isinstance(h, Alignment):
+                h = h.moved(de)
+                if np.any(h.widths <= 0):
+                    return "diverged", Z, lam, h, lin, it
             if size < tolerance or (previous is not None and size < QUADRATIC_CONTRACTION * previous
                                     and size ** 3 < tolerance * previous ** 2):
-                return "converged", Z, lam, lin, it
+                return "converged", Z, lam, h, lin, it
             previous = size
-        return "max_iterations", Z, lam, lin, max_iterations
+        return "max_iterations", Z, lam, h, lin, max_iterations
 
     def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, directions):
         """dZ/dt of the orbit Z(p + t dp) at t = 0 for each direction dp of the model parameters
@@ -267,47 +330,94 @@ class PeriodicNewton:
         return out, (lin if lin is not None else self.linearize(Z, p, h)).monodromy
 
     def solve(self, lin: Linearization, row_Z: np.ndarray, row_lam: float,
-              rhs: list[tuple[bool, float]]) -> list[tuple[np.ndarray, float]]:
-        """Solutions (dZ, dlambda) of the linearized equations plus one row
+              rhs: list[tuple[bool, float]]) -> list[tuple[np.ndarray, float, np.ndarray]]:
+        """Solutions (dZ, dlambda, d event phases) of the linearized equations plus one row
         <row, du> = r, for each (newton, r) in `rhs`: newton=True includes the
         residuals of the equations (a Newton step), False makes them zero (a
         tangent)."""
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
         flags = np.array([1.0 if newton else 0.0 for newton, _ in rhs])
         values = np.array([r for _, r in rhs], dtype=float)
-        if self._c is not None:
-            dZ, dlam = np.empty((len(rhs), N * (d + 1), nx)), np.empty(len(rhs))
-            row = np.asfortranarray(row_Z, dtype=float)        # referenced until the call returns
-            if self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), pointer(lin.columns),
-                            pointer(lin.G), pointer(row),
-                            ctypes.c_double(row_lam), ctypes.c_long(len(rhs)), pointer(flags), pointer(values),
-                            pointer(dZ), pointer(dlam)):
-                raise np.linalg.LinAlgError("singular cycle system")
-            return [(dZ[i].T, float(dlam[i])) for i in range(len(rhs))]
-        G, stages = lin.G, lin.stages()
-        X, v, y = stages[:, :, :nx], stages[:, :, nx], stages[:, :, nx + 1]
-        rows = row_Z.reshape(nx, N, d + 1).transpose(1, 2, 0)
-        r_start, r_stage = rows[:, 0, :], rows[:, 1:, :].reshape(N, d * nx)
-        e = r_start + np.einsum("kab,ka->kb", X, r_stage)
-        row = np.einsum("kx,kxc->c", e, G[:N])            # coefficients of (dz0, dlambda, residual)
-        row[nx] += float(np.sum(r_stage * v)) + row_lam
-        row[nx + 1] += float(np.sum(r_stage * y))
-        A = np.empty((nx + 1, nx + 1))
-        A[:nx, :nx] = G[N, :, :nx] - np.eye(nx)
-        A[:nx, nx] = G[N, :, nx]
-        A[nx] = row[:nx + 1]
-        B = np.empty((nx + 1, len(rhs)))
-        B[:nx] = -np.outer(G[N, :, nx + 1], flags)
-        B[nx] = values - row[nx + 1] * flags
-        sol = np.linalg.solve(A, B)
-        out = []
-        for i, flag in enumerate(flags):
-            dz0, dlam = sol[:nx, i], sol[nx, i]
-            starts = G[:N, :, :nx] @ dz0 + G[:N, :, nx] * dlam + G[:N, :, nx + 1] * flag
-            stage = np.einsum("kab,kb->ka", X, starts) + v * dlam + y * flag
-            dZ = np.concatenate([starts[:, None, :], stage.reshape(N, d, nx)], axis=1)
-            out.append((dZ.transpose(2, 0, 1).reshape(nx, N * (d + 1)), float(dlam)))
-        return out
+        lo, hi, coef = lin.coupling
+        nodes, residuals, slopes = lin.events
+        ne = nodes.size
+        if self._c is None:
+            return _step(lin, nx, N, d, row_Z, row_lam, flags, values)
+        dZ, dlam, de = np.empty((len(rhs), N * (d + 1), nx)), np.empty(len(rhs)), np.empty((len(rhs), ne))
+        row = np.asfortranarray(row_Z, dtype=float)        # referenced until the call returns
+        components = np.ones(ne, dtype=np.int64)             # theta_r
+        residuals, slopes = np.ascontiguousarray(residuals, dtype=float), np.ascontiguousarray(slopes, dtype=float)
+        if self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), pointer(lin.columns),
+                        pointer(lin.G), pointer(lo), pointer(hi), pointer(coef), pointer(nodes), pointer(components),
+                        pointer(residuals), pointer(slopes), pointer(row), ctypes.c_double(row_lam),
+                        ctypes.c_long(len(rhs)), pointer(flags), pointer(values), pointer(dZ), pointer(dlam),
+                        pointer(de)):
+            raise np.linalg.LinAlgError("singular cycle system")
+        return [(dZ[i].T, float(dlam[i]), de[i]) for i in range(len(rhs))]
+
+
+def _chain(cols: np.ndarray, nx: int, ne: int, lo, hi, coef) -> np.ndarray:
+    """The C `chain` in numpy."""
+    N, a = cols.shape[1], nx * nx
+    M = cols[:a].T.reshape(N, nx, nx).transpose(0, 2, 1)
+    F = cols[a:a + 4 * nx].T.reshape(N, 4, nx).transpose(0, 2, 1)       # lambda, h, t, residual
+    w = nx + ne + 2
+    G = np.zeros((N + 1, nx, w))
+    G[0, :, :nx] = np.eye(nx)
+    for k in range(N):
+        G[k + 1] = M[k] @ G[k]
+        G[k + 1, :, nx] += F[k, :, 0]
+        G[k + 1, :, w - 1] += F[k, :, 3]
+        if lo[k] >= 0:
+            G[k + 1, :, nx + 1 + lo[k]] += F[k, :, 1] * coef[k, 0] + F[k, :, 2] * coef[k, 2]
+        if hi[k] >= 0:
+            G[k + 1, :, nx + 1 + hi[k]] += F[k, :, 1] * coef[k, 1] + F[k, :, 2] * coef[k, 3]
+    return G
+
+
+def _step(lin: Linearization, nx, N, d, row_Z, row_lam, flags, values):
+    """The C `step` in numpy."""
+    lo, hi, coef = lin.coupling
+    nodes, residuals, slopes = lin.events
+    ne = nodes.size
+    G, stages = lin.G, lin.stages()
+    w, n1 = nx + ne + 2, nx + ne + 1
+    X, v, hcol, tcol, y = (stages[:, :, :nx], stages[:, :, nx], stages[:, :, nx + 1], stages[:, :, nx + 2],
+                           stages[:, :, nx + 3])
+    # interval width and start changes per unit event change: (N, ne)
+    dh, dt = np.zeros((N, ne)), np.zeros((N, ne))
+    k = np.arange(N)
+    for side, (ch, ct) in ((lo, (0, 2)), (hi, (1, 3))):
+        has = side >= 0
+        dh[k[has], side[has]] += coef[has, ch]
+        dt[k[has], side[has]] += coef[has, ct]
+    rows = row_Z.reshape(nx, N, d + 1).transpose(1, 2, 0)
+    r_start, r_stage = rows[:, 0, :], rows[:, 1:, :].reshape(N, d * nx)
+    e = r_start + np.einsum("kab,ka->kb", X, r_stage)
+    row = np.einsum("kx,kxc->c", e, G[:N])            # coefficients of (dz0, dlambda, de, residual)
+    row[nx] += float(np.sum(r_stage * v)) + row_lam
+    row[w - 1] += float(np.sum(r_stage * y))
+    row[nx + 1:w - 1] += np.sum(r_stage * hcol, axis=1) @ dh + np.sum(r_stage * tcol, axis=1) @ dt
+    A = np.empty((n1, n1))
+    A[:nx] = G[N, :, :n1] - np.eye(nx, n1)
+    A[nx] = row[:n1]
+    B = np.empty((n1, len(flags)))
+    B[:nx] = -np.outer(G[N, :, w - 1], flags)
+    B[nx] = values - row[w - 1] * flags
+    if ne:
+        A[nx + 1:] = G[nodes, 1, :n1]
+        A[nx + 1:, nx] -= slopes
+        B[nx + 1:] = -np.outer(residuals + G[nodes, 1, w - 1], flags)
+    sol = np.linalg.solve(A, B)
+    out = []
+    for i, flag in enumerate(flags):
+        dz0, dlam, de = sol[:nx, i], sol[nx, i], sol[nx + 1:, i]
+        starts = G[:N, :, :n1] @ sol[:, i] + G[:N, :, w - 1] * flag
+        stage = (np.einsum("kab,kb->ka", X, starts) + v * dlam + hcol * (dh @ de)[:, None]
+                 + tcol * (dt @ de)[:, None] + y * flag)
+        dZ = np.concatenate([starts[:, None, :], stage.reshape(N, d, nx)], axis=1)
+        out.append((dZ.transpose(2, 0, 1).reshape(nx, N * (d + 1)), float(dlam), de))
+    return out
 
 
 def _stage_solve(model: ThoraxModel, A, B, h, degree: int):
@@ -374,10 +484,20 @@ class BranchPoint:
     Z: np.ndarray = field(repr=False)
     widths: np.ndarray = field(repr=False)
     p: np.ndarray = field(repr=False)
-    tangent: tuple = field(repr=False)      # (tZ, tlambda), unit in BranchMetric
+    tangent: tuple = field(repr=False)      # (tZ, tlambda, t event phases), (tZ, tlambda) unit in BranchMetric
     multipliers: np.ndarray = field(repr=False)     # of the discrete orbit (collocation monodromy)
     iterations: int = 0
     arclength: float = 0.0
+    alignment: Alignment | None = field(default=None, repr=False)      # the event mesh of Z, if any
+
+    @property
+    def mesh(self) -> np.ndarray | Alignment:
+        """The mesh to correct on: the event mesh, else the widths."""
+        return self.widths if self.alignment is None else self.alignment
+
+    def predicted_mesh(self, ds: float) -> np.ndarray | Alignment:
+        """The mesh at arclength ds along the tangent (events moved along theirs)."""
+        return self.widths if self.alignment is None else self.alignment.moved(ds * self.tangent[2])
 
 
 @dataclass(frozen=True)
@@ -421,37 +541,64 @@ class ContinuationTracer:
     def __init__(self, newton: PeriodicNewton):
         self.newton = newton
         self.evaluations = 0
+        self.realignments = 0
+        self.events = newton.model.structure.kind == "full"     # the lock's contacts pin the mesh
+        self._base = None       # the mesh that event meshes are made from: the starting orbit's
 
     # ------------------------------------------------------------------
     def correct(self, Z, lam, p, h, row, target, settings: ContinuationSettings):
         """Newton on g = 0 and <row, u> = target from (Z, lam). Returns
-        (Z, lam, linearization, iterations) or None if it does not converge."""
-        status, Z, lam, lin, it = self.newton.correct(Z, lam, p, h, row, target, settings.max_iterations,
-                                                      settings.tolerance)
+        (Z, lam, mesh, linearization, iterations) or None if it does not converge."""
+        status, Z, lam, h, lin, it = self.newton.correct(Z, lam, p, h, row, target, settings.max_iterations,
+                                                         settings.tolerance)
         self.evaluations += it
-        return (Z, lam, lin, it) if status == "converged" else None
+        return (Z, lam, h, lin, it) if status == "converged" else None
 
-    def point(self, Z, lam, p, h, lin, previous_tangent, metric: BranchMetric, iterations, arclength):
-        """A branch point with its tangent (oriented along `previous_tangent`) and multipliers."""
-        tZ, tl = previous_tangent
-        ((dZ, dl),) = self.newton.solve(lin, *metric.row(tZ, tl), [(False, 1.0)])
-        dZ, dl = metric.normalized(dZ, dl)
-        if metric.inner(dZ, dl, tZ, tl) < 0:
-            dZ, dl = -dZ, -dl
-        return BranchPoint(float(lam), Z, h, self.newton.parameters(p, lam), (dZ, dl),
-                           _sorted_multipliers(lin.monodromy), iterations, arclength)
+    def point(self, Z, lam, p, h, lin, previous, metric: BranchMetric, settings: ContinuationSettings, iterations,
+              arclength):
+        """A branch point with its tangent (oriented along the tangent of the point `previous` on the
+        same mesh, or along `previous` = (tZ, tlambda) given on it) and multipliers.
+
+        For the full model the orbit is then moved onto the event mesh of its contacts
+        (`events.align`) and corrected there, if its mesh is not one already or its contacts no
+        longer match the pinned events (one appeared or vanished). The new mesh's tangent keeps
+        the direction of lambda of the tangent on the old one (node states on two meshes are not
+        comparable where contacts move)."""
+        q = self.newton.parameters(p, lam)
+        tZ, tl = previous.tangent[:2] if isinstance(previous, BranchPoint) else previous
+        tangent = self._tangent(lin, tZ, tl, metric)
+        if self.events and not (isinstance(h, Alignment) and consistent(h, self.newton.mesh, Z, q)):
+            widths = h.widths if isinstance(h, Alignment) else h
+            aligned = align(self.newton.mesh, Z, widths, q, self._base)
+            if aligned is not None:
+                out = self.correct(aligned[1], lam, p, aligned[0], (np.zeros_like(Z), 1.0), lam, settings)
+                if out is not None:
+                    self.realignments += 1
+                    Z, lam, h, lin, it = out
+                    iterations += it
+                    tangent = self._tangent(lin, np.zeros_like(Z), tangent[1], metric)
+        widths = h.widths if isinstance(h, Alignment) else h
+        return BranchPoint(float(lam), Z, widths, q, tangent, _sorted_multipliers(lin.monodromy), iterations,
+                           arclength, h if isinstance(h, Alignment) else None)
+
+    def _tangent(self, lin: Linearization, tZ, tl, metric: BranchMetric) -> tuple:
+        """The unit tangent (tZ, tlambda, t events) at a linearization, oriented along (tZ, tl)."""
+        ((dZ, dl, de),) = self.newton.solve(lin, *metric.row(tZ, tl), [(False, 1.0)])
+        norm = np.sqrt(metric.inner(dZ, dl, dZ, dl))
+        sign = -1.0 if metric.inner(dZ, dl, tZ, tl) < 0 else 1.0
+        return sign * dZ / norm, sign * dl / norm, sign * de / norm
 
     def step_from(self, point: BranchPoint, ds: float, metric: BranchMetric, settings: ContinuationSettings):
         """The branch point at arclength ds along the tangent from `point`, or None."""
-        tZ, tl = point.tangent
+        tZ, tl, _ = point.tangent
         Zp, lp = point.Z + ds * tZ, point.parameter + ds * tl
         row = metric.row(tZ, tl)
         target = float(np.sum(row[0] * Zp)) + row[1] * lp
-        out = self.correct(Zp, lp, point.p, point.widths, row, target, settings)
+        out = self.correct(Zp, lp, point.p, point.predicted_mesh(ds), row, target, settings)
         if out is None:
             return None
-        Z, lam, lin, it = out
-        return self.point(Z, lam, point.p, point.widths, lin, point.tangent, metric, it, point.arclength + ds)
+        Z, lam, h, lin, it = out
+        return self.point(Z, lam, point.p, h, lin, point, metric, settings, it, point.arclength + ds)
 
     # ------------------------------------------------------------------
     def trace(self, Z0: np.ndarray, p0: np.ndarray, h: np.ndarray, settings: ContinuationSettings,
@@ -470,19 +617,20 @@ class ContinuationTracer:
         toward `stop`; the fold is reported with `stepped_over`.
         """
         t0 = time.perf_counter()
-        self.evaluations = 0
+        self.evaluations = self.realignments = 0
         direction = 1.0 if settings.stop >= settings.start else -1.0
         lo, hi = sorted((settings.start, settings.stop))
         scale = settings.scale or abs(settings.stop - settings.start) / 10 or 1.0
         metric = BranchMetric(self.newton.mesh.nodes, scale)
+        self._base = h
         lam0 = settings.start
         fixed = (np.zeros_like(Z0), 1.0)
         out = self.correct(Z0, lam0, p0, h, fixed, lam0, settings)
         if out is None:
             return Branch(False, "start_failed", "Newton did not converge on the starting orbit", (), (),
                           self._stats(t0, 0))
-        Z, lam, lin, it = out
-        first = self.point(Z, lam, p0, h, lin, (np.zeros_like(Z0), direction), metric, it, 0.0)
+        Z, lam, h, lin, it = out
+        first = self.point(Z, lam, p0, h, lin, (np.zeros_like(Z0), direction), metric, settings, it, 0.0)
         points = [first]
         if progress:
             progress(first)
@@ -541,8 +689,8 @@ class ContinuationTracer:
             Z0 = point.Z if Z0 is None else Z0
             out = self.correct(Z0, lam, point.p, point.widths, (np.zeros_like(Z0), 1.0), lam, settings)
             if out is not None:
-                Z, lam, lin, it = out
-                return self.point(Z, lam, point.p, point.widths, lin, (np.zeros_like(Z), sign), metric, it,
+                Z, lam, h, lin, it = out
+                return self.point(Z, lam, point.p, h, lin, (np.zeros_like(Z), sign), metric, settings, it,
                                   point.arclength + distance)
             if distance >= settings.max_step or lam in (lo, hi):
                 return None
@@ -550,18 +698,18 @@ class ContinuationTracer:
 
     def _at(self, point: BranchPoint, lam: float, metric, settings) -> BranchPoint | None:
         """The orbit at parameter value lam, corrected from `point` (natural parameter)."""
-        tZ, tl = point.tangent
+        tZ, tl, _ = point.tangent
         ds = (lam - point.parameter) / tl if tl else 0.0
         Zp = point.Z + ds * tZ
-        out = self.correct(Zp, lam, point.p, point.widths, (np.zeros_like(Zp), 1.0), lam, settings)
+        out = self.correct(Zp, lam, point.p, point.predicted_mesh(ds), (np.zeros_like(Zp), 1.0), lam, settings)
         if out is None:
             return None
-        Z, lam, lin, it = out
-        return self.point(Z, lam, point.p, point.widths, lin, point.tangent, metric, it, point.arclength + ds)
+        Z, lam, h, lin, it = out
+        return self.point(Z, lam, point.p, h, lin, point, metric, settings, it, point.arclength + ds)
 
     def _stats(self, t0, rejected) -> dict:
         return {"time_s": time.perf_counter() - t0, "jacobian_evaluations": self.evaluations,
-                "rejected_steps": rejected}
+                "rejected_steps": rejected, "realignments": self.realignments}
 
     # ------------------------------------------------------------------
     def _special_points(self, points, metric, settings, folds: dict) -> list[SpecialPoint]:

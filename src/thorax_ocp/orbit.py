@@ -52,6 +52,7 @@ import numpy as np
 
 from .collocation import TWO_PI, Mesh, Transcription
 from .continuation import PeriodicNewton
+from .events import Alignment, align
 from .layout import Layout
 from .metrics import orbit_metrics
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
@@ -183,12 +184,19 @@ class OrbitSolver:
             if h.size != self.mesh.intervals:            # a warm orbit on another mesh: one adapted to it
                 h = self.widths_for(warm)
             name, seed = "warm mesh", None
-            stats = self._newton_solve(p, h, self.interpolate(warm, h))
-            attempts.append(("Newton", stats))
-            if stats.success:       # kept if it verifies (the mesh was adapted to the previous orbit)
-                result = self._result(p, h, stats, self._info(stats, attempts, "warm start (Newton)", name, t0))
-                if result.success:
-                    return result
+            Z_warm = self.interpolate(warm, h)
+            # first on the event mesh of the previous orbit's contacts (events.py), the contacts' phases
+            # solved for; then on the previous mesh itself
+            aligned = align(self.mesh, Z_warm, h, warm.p) if self.structure.kind == "full" else None
+            tries = ([("event mesh (Newton)", aligned[0], aligned[1])] if aligned else []) + [("Newton", h, Z_warm)]
+            for label, mesh, Z0 in tries:
+                stats, h_new = self._newton_solve(p, mesh, Z0)
+                attempts.append((label, stats))
+                if stats.success:       # kept if it verifies
+                    result = self._result(p, h_new, stats, self._info(
+                        stats, attempts, "warm start (Newton)", "event mesh" if mesh is not h else name, t0))
+                    if result.success:
+                        return result
             h_warm = h
             # the stiff lock: a seed re-simulated from the previous x(0) places the contact events
             # where they now are, which the previous orbit does not; first a quick one, kept if its
@@ -242,7 +250,7 @@ class OrbitSolver:
             final = last_is_final and i == len(meshes) - 1
             Z0 = self.on_mesh(seed, h)
             if newton:
-                stats = self._newton_solve(p, h, Z0)
+                stats, _ = self._newton_solve(p, h, Z0)
                 attempts.append((f"{name} (Newton)", stats))
                 if stats.success:
                     break
@@ -273,17 +281,19 @@ class OrbitSolver:
             self._newton = PeriodicNewton(self.model, self.mesh, "omega_e")
         return self._newton
 
-    def _newton_solve(self, p, h, Z0) -> SolveStats:
-        """Newton's method on the collocation equations at fixed parameters, from Z0."""
+    def _newton_solve(self, p, h, Z0) -> tuple[SolveStats, np.ndarray]:
+        """Newton's method on the collocation equations at fixed parameters, from Z0, on the mesh h
+        (widths, or an event mesh whose events move); returns its statistics and the final widths."""
         start, lam = time.perf_counter(), self.newton.value(p)
         row = (np.zeros(np.shape(Z0)), 1.0)           # holds the parameter: d lambda = 0
-        status, Z, _, _, iterations = self.newton.correct(np.asarray(Z0, dtype=float), lam, p, h, row, lam,
-                                                          NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+        status, Z, _, h_new, _, iterations = self.newton.correct(
+            np.asarray(Z0, dtype=float), lam, p, h, row, lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
         ok = status == "converged"
         x = self.transcription.layout.pack({"Z": Z if ok else Z0})
         status = "Newton_" + status.capitalize()
+        widths = (h_new if ok else h).widths if isinstance(h, Alignment) else h
         return SolveStats(ok, status, f"Newton: {status}", iterations, time.perf_counter() - start,
-                          x, np.zeros(self.nlp.ng), np.zeros(self.nlp.nx))
+                          x, np.zeros(self.nlp.ng), np.zeros(self.nlp.nx)), widths
 
     # ------------------------------------------------------------------
     def _solve_nlp(self, p, h, Z0, nlp: NLPSolver | None = None) -> SolveStats:
