@@ -46,6 +46,7 @@ from .native import Batched, library, pointer
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
+LOCATE_TOLERANCE = 1e-3         # located once its test function is this fraction of the smaller at the ends
 QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
 @dataclass(frozen=True)
@@ -411,7 +412,7 @@ def _step(lin: Linearization, nx, N, d, row_Z, row_lam, flags, values):
     sol = np.linalg.solve(A, B)
     out = []
     for i, flag in enumerate(flags):
-        dz0, dlam, de = sol[:nx, i], sol[nx, i], sol[nx + 1:, i]
+        dlam, de = sol[nx, i], sol[nx + 1:, i]
         starts = G[:N, :, :n1] @ sol[:, i] + G[:N, :, w - 1] * flag
         stage = (np.einsum("kab,kb->ka", X, starts) + v * dlam + hcol * (dh @ de)[:, None]
                  + tcol * (dt @ de)[:, None] + y * flag)
@@ -736,9 +737,11 @@ class ContinuationTracer:
         return found
 
     def _locate(self, a: BranchPoint, b: BranchPoint, kind, metric, settings) -> BranchPoint | None:
-        """Zero of the test function between a and b by the Illinois (regula falsi) method."""
+        """Zero of the test function between a and b by the Illinois (regula falsi) method, until it
+        is LOCATE_TOLERANCE of its smaller value at a and b (or the bracket closes)."""
         s_lo, s_hi = 0.0, b.arclength - a.arclength
         f_lo, f_hi = _test_values(a)[kind], _test_values(b)[kind]
+        scale = min(abs(f_lo), abs(f_hi))
         best, side = None, 0
         for _ in range(LOCATE_ITERATIONS):
             s = (s_lo * f_hi - s_hi * f_lo) / (f_hi - f_lo)
@@ -747,7 +750,7 @@ class ContinuationTracer:
                 return best
             best = pt
             f = _test_values(pt)[kind]
-            if abs(s_hi - s_lo) < 1e-6 * max(1.0, abs(s_hi)) or f == 0:
+            if abs(s_hi - s_lo) < 1e-6 * max(1.0, abs(s_hi)) or abs(f) <= LOCATE_TOLERANCE * scale:
                 break
             if f * f_hi < 0:
                 s_lo, f_lo = s, f

@@ -130,35 +130,36 @@ def contacts(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray) -> li
     for sign in (1.0, -1.0):
         a = sign * theta - limit
         inside = a > CONTACT_TOLERANCE
-        change = np.flatnonzero(np.diff(inside.astype(int)))
-        entries = change[~inside[change]] + 1            # first node inside
+        change = np.flatnonzero(np.diff(inside.astype(np.int8)))
+        i0 = change[~inside[change]] + 1                 # first node inside
         exits = change[inside[change]]                   # last node inside
-        for i0 in entries:
-            later = exits[exits >= i0]
-            if not later.size:
-                continue
-            i1 = later[0]
-            w_in = -a[i0 - 1] / (a[i0] - a[i0 - 1])
-            w_out = a[i1] / (a[i1] - a[i1 + 1])
-            t_in = tau[i0 - 1] + (tau[i0] - tau[i0 - 1]) * w_in
-            t_out = tau[i1] + (tau[i1 + 1] - tau[i1]) * w_out
-            if t_out - t_in >= MIN_CONTACT:
-                found.append((float(t_in), float(t_out), sign, float(rate[i0 - 1] + w_in * (rate[i0] - rate[i0 - 1])),
-                              float(rate[i1] + w_out * (rate[i1 + 1] - rate[i1]))))
+        later = np.searchsorted(exits, i0)
+        ok = later < exits.size
+        i0, i1 = i0[ok], exits[later[ok]]
+        w_in = -a[i0 - 1] / (a[i0] - a[i0 - 1])
+        w_out = a[i1] / (a[i1] - a[i1 + 1])
+        t_in = tau[i0 - 1] + (tau[i0] - tau[i0 - 1]) * w_in
+        t_out = tau[i1] + (tau[i1 + 1] - tau[i1]) * w_out
+        r_in = rate[i0 - 1] + w_in * (rate[i0] - rate[i0 - 1])
+        r_out = rate[i1] + w_out * (rate[i1 + 1] - rate[i1])
+        long = t_out - t_in >= MIN_CONTACT
+        found += zip(t_in[long].tolist(), t_out[long].tolist(), [sign] * int(long.sum()), r_in[long].tolist(),
+                     r_out[long].tolist())
     return sorted(found)
 
 
-def _events(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray, min_rate: float,
-            base: np.ndarray | None = None) -> list[tuple]:
-    """(edge, phase, sign) of the events to pin: each contact's entry and exit crossed at a pitch
-    rate of at least `min_rate`, on the nearest edge of the mesh `base` (default `widths`), at
-    least MIN_SEGMENT_INTERVALS apart and EDGE_MARGIN from tau = 0."""
+def _events(mesh: Mesh, found: list[tuple], widths: np.ndarray, min_rate: float) -> list[tuple]:
+    """(edge, phase, sign) of the events to pin of the contacts `found`: each contact's entry and
+    exit crossed at a pitch rate of at least `min_rate`, on the nearest edge of the mesh `widths`,
+    at least MIN_SEGMENT_INTERVALS apart and EDGE_MARGIN from tau = 0."""
     N = mesh.intervals
-    at = np.concatenate([[0.0], np.cumsum(widths if base is None else base)])
+    at = np.concatenate([[0.0], np.cumsum(widths)])
+    phases = np.array([t for contact in found for t in contact[:2]])
+    right = np.clip(np.searchsorted(at, phases), 1, N)
+    nearest = np.where(at[right] - phases < phases - at[right - 1], right, right - 1).tolist()
     out: list[tuple] = []
-    for t_in, t_out, sign, r_in, r_out in contacts(mesh, Z, widths, p):
-        for t, r in ((t_in, r_in), (t_out, r_out)):
-            j = int(np.argmin(np.abs(at - t)))
+    for n, (t_in, t_out, sign, r_in, r_out) in enumerate(found):
+        for j, t, r in ((nearest[2 * n], t_in, r_in), (nearest[2 * n + 1], t_out, r_out)):
             if (abs(r) >= min_rate and MIN_SEGMENT_INTERVALS <= j <= N - MIN_SEGMENT_INTERVALS
                     and EDGE_MARGIN <= t <= TWO_PI - EDGE_MARGIN
                     and (not out or j - out[-1][0] >= MIN_SEGMENT_INTERVALS)):
@@ -172,7 +173,7 @@ def align(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray,
     of the mesh `base` (default `widths`; a fixed base keeps a branch's meshes from drifting), and
     its node states interpolated onto it; None if the orbit has no contact to pin."""
     base = widths if base is None else base
-    events = _events(mesh, Z, widths, p, PIN_RATE, base)
+    events = _events(mesh, contacts(mesh, Z, widths, p), base, PIN_RATE)
     if not events:
         return None
     edges, phases, signs = (np.array(v) for v in zip(*events))
@@ -188,8 +189,9 @@ def consistent(alignment: Alignment, mesh: Mesh, Z: np.ndarray, p: np.ndarray) -
     if np.any(change < MIN_SEGMENT_CHANGE) or np.any(change > 1 / MIN_SEGMENT_CHANGE):
         return False
     pinned = set(zip(alignment.mesh.edges.tolist(), alignment.mesh.signs.tolist()))
-    held = {(j, sign) for j, _, sign in _events(mesh, Z, alignment.widths, p, UNPIN_RATE)}
-    new = {(j, sign) for j, _, sign in _events(mesh, Z, alignment.widths, p, PIN_RATE)}
+    found = contacts(mesh, Z, alignment.widths, p)
+    held = {(j, sign) for j, _, sign in _events(mesh, found, alignment.widths, UNPIN_RATE)}
+    new = {(j, sign) for j, _, sign in _events(mesh, found, alignment.widths, PIN_RATE)}
     return pinned <= held and new <= pinned
 
 
