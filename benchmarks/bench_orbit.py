@@ -5,10 +5,10 @@ Measures, in one run on this machine:
 * cold: build the solver, start from the problem alone, solve and verify;
 * warm: re-solves at a nearby frequency (10.05 Hz) warm-started from the
   10 Hz orbit, median of 20, by the same solver: the whole solve without the
-  verification (Newton from the previous orbit and, where it fails, the
-  re-simulated seed and the solve from it; the verification and the time of
-  Newton and IPOPT alone are printed beside; the compiled Newton is loaded
-  before timing);
+  verification (Newton from the previous orbit on its event mesh and, where it
+  fails, the fallbacks of `OrbitSolver.solve`; the verification and the time
+  of Newton and IPOPT alone are printed beside; the compiled Newton is loaded
+  before timing), and single re-solves at 9.9 and 10.2 Hz for comparison;
 * march: the baseline, CVODES time-marching from rest until the cycle map
   changes the state by less than 1e-8.
 
@@ -65,12 +65,12 @@ def main() -> None:
           f"ms, {1e3 * statistics.median(totals):.0f} ms with the verification) "
           f"over {WARM_REPEATS} re-solves at 10.05 Hz, {verified}/{WARM_REPEATS} verified, "
           f"{statistics.median(iterations):.0f} iterations; last: {warm.solver['attempts']}")
-    inside = p.copy()
-    inside[PARAM_LAYOUT.index("omega_e")] *= 10.01 / 10.0
-    basin = [solver.solve(inside, warm=result.orbit).solver for _ in range(WARM_REPEATS)]
-    print(f"warm at 10.01 Hz (inside Newton's basin of about +-0.02 Hz, for comparison): median "
-          f"{1e3 * statistics.median(b['total_time_s'] for b in basin):.1f} ms without the verification, "
-          f"{statistics.median(b['iterations'] for b in basin):.0f} iterations; last: {basin[-1]['attempts']}")
+    for f in (9.9, 10.2):           # the ends of the event mesh's Newton basin (measured)
+        edge = p.copy()
+        edge[PARAM_LAYOUT.index("omega_e")] *= f / 10.0
+        info = solver.solve(edge, warm=result.orbit).solver
+        print(f"warm at {f} Hz, for comparison: {1e3 * info['total_time_s']:.1f} ms without the verification, "
+              f"{info['iterations']} iterations; {info['attempts']}")
 
     start = time.perf_counter()
     march = reference_steady_state(solver, p, tol=1e-8, max_cycles=2000)

@@ -7,9 +7,10 @@ Measures, in one run on this machine, for two cases:
   continuation settings except max_step = 0.1 so that the branch has at least
   100 points;
 * case_b: problems/delaware_case_b.yaml (full model with the stiff lock) on
-  1200 intervals, 5 -> 15 Hz (step 0.05, max_step 0.5, at most 1500 points,
-  6 target / 10 max Newton iterations). This branch is known to be rough
-  (lock ringing, micro-folds): whatever the tracer reports is printed as is.
+  600 intervals (the mesh of the shipped sweeps, on which every point of the
+  branch verifies), 5 -> 15 Hz (step 0.05, max_step 0.5, at most 1500 points,
+  6 target / 10 max Newton iterations). This branch is rough (contacts appear
+  and vanish, micro-folds): whatever the tracer reports is printed as is.
 
 For each case:
 
@@ -81,7 +82,7 @@ def continuation(name: str, spec, settings: ContinuationSettings) -> tuple[Sweep
     print(f"{name}: continuation {st['continuation_time_s']:.2f} s for {st['points']} points "
           f"({1e3 * st['continuation_time_s'] / max(st['points'], 1):.1f} ms/point, "
           f"{st['jacobian_evaluations']} Jacobian evaluations, {st['rejected_steps']} rejected steps"
-          + (f", {st['remeshed_folds']} folds remeshed away" if "remeshed_folds" in st else "") + "); "
+          + f", {st.get('event_mesh_renewals', 0)} event meshes renewed); "
           f"start orbit {st['start_time_s']:.2f} s; reached {lam.min():.4g}..{lam.max():.4g} Hz "
           f"(last {lam[-1]:.4g}); {stable} stable")
     print(f"{name}: special points {kinds or 'none'}; folds at "
@@ -174,7 +175,7 @@ def main() -> None:
     stability_check("hardening_fold", result, integ)
     cases.append((result, march_s))
 
-    spec = load_problem_file(PROBLEMS / "delaware_case_b.yaml").with_updates("discretization.intervals", 1200)
+    spec = load_problem_file(PROBLEMS / "delaware_case_b.yaml").with_updates("discretization.intervals", 600)
     settings = ContinuationSettings(start=5.0, stop=15.0, step=0.05, max_step=0.5, max_points=1500,
                                     target_iterations=6, max_iterations=10)
     solver, result = continuation("case_b", spec, settings)

@@ -18,6 +18,13 @@ them reduces the Newton step to one (nx + 1) x (nx + 1) system. The product of
 the M_k is the monodromy matrix of the discrete orbit, so every point's
 Floquet multipliers come with its last Newton step, and so does the tangent.
 
+For the full model the branch is traced on event meshes (`events`): the
+lock's contact entries and exits are pinned to interval edges whose phases are
+unknowns too, each held by its event condition (one more row of the condensed
+system per event), so contacts do not move across the nodes. A point's event
+mesh is renewed (the orbit moved onto a new one and corrected there) when a
+contact appears or fades, or a segment has shrunk or grown by half.
+
 The interval linearization runs as one SIMD loop over the intervals
 (`native.Batched`; for second-order models the stage velocities are eliminated
 first, `_stage_solve`), the chain and the condensed step as a small C file
@@ -46,7 +53,7 @@ from .native import Batched, library, pointer
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
-LOCATE_TOLERANCE = 1e-3         # located once its test function is this fraction of the smaller at the ends
+LOCATE_TOLERANCE = 1e-4         # located once its test function is this fraction of the smaller at the ends
 QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
 @dataclass(frozen=True)
@@ -710,7 +717,7 @@ class ContinuationTracer:
 
     def _stats(self, t0, rejected) -> dict:
         return {"time_s": time.perf_counter() - t0, "jacobian_evaluations": self.evaluations,
-                "rejected_steps": rejected, "realignments": self.realignments}
+                "rejected_steps": rejected, "event_mesh_renewals": self.realignments}
 
     # ------------------------------------------------------------------
     def _special_points(self, points, metric, settings, folds: dict) -> list[SpecialPoint]:

@@ -26,7 +26,11 @@ Without a previous orbit it starts robustly from the problem alone:
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
 method on the same collocation equations, condensed as in `continuation`
 (the system is square: Newton is IPOPT's step without its barrier and
-filter, at a fraction of the cost). Its orbit is kept if it verifies; if
+filter, at a fraction of the cost), for the full model on the event mesh of
+the previous orbit (`events`: the lock's contacts pinned to interval edges
+whose phases are unknowns; case A from 10 Hz: Newton converges at 9.9-10.2 Hz
+in 3-5 iterations, where on the previous mesh itself it diverges beyond
++-0.02 Hz), then on the previous mesh. Its orbit is kept if it verifies; if
 Newton does not converge within NEWTON_MAX_ITER iterations, or its orbit
 fails verification, a seed is re-simulated from the previous x(0) on a mesh
 adapted to it, and Newton, then IPOPT, solve from that seed (from the same
@@ -168,7 +172,8 @@ class OrbitSolver:
         """The verified periodic orbit at parameters p.
 
         With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
-        Newton from the orbit itself, kept if its orbit verifies. Otherwise,
+        Newton from the orbit itself, on its event mesh (full model) and then on
+        the mesh itself, kept if its orbit verifies. Otherwise,
         for the full model Newton and then IPOPT start from a seed re-simulated
         from the orbit's x(0) at the new parameters (at WARM_RESEED_TOLERANCE,
         kept if its orbit verifies, then at SEED_TOLERANCE); with `fallbacks`, then

@@ -1,8 +1,9 @@
 """Study `sweep`: the branch of periodic orbits over a parameter range (frequency response).
 
 The orbit at the start of the range is computed and verified by `orbit`; the
-branch is then traced by pseudo-arclength continuation (`continuation`) on
-the same mesh, through folds in either direction. Every branch point gets
+branch is then traced by pseudo-arclength continuation (`continuation`) from
+its mesh (for the full model on event meshes made from it), through folds in
+either direction. Every branch point gets
 the metrics of MODEL.md §6 and, by default, the CVODES verification of
 `orbit` (periodicity residual, Floquet multipliers, `stable`). On top of the
 special points located by the continuation (folds, period doubling,
@@ -176,8 +177,8 @@ class SweepSolver:
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
         """A branch point with its metrics; verified by CVODES if `verify`. A collocated orbit that
         misses x(0) is re-solved once on a mesh adapted to it (a warm solve without its last
-        fallbacks: the branch keeps one mesh, on which contact events move) and kept if that one
-        verifies."""
+        fallbacks: unpinned contacts, e.g. short ones, still move across the branch's nodes) and
+        kept if that one verifies."""
         orbit = Orbit(bp.Z, bp.widths, bp.p)
         result = self.orbit_solver.result_of(orbit, {"start": "continuation"},
                                              multipliers=None if verify else bp.multipliers)
