@@ -69,9 +69,17 @@ class Linearization:
 
     @property
     def monodromy(self) -> np.ndarray:
-        """d z_N / d z_0 of the discrete orbit (the product of the interval maps, events held)."""
+        """d z_N / d z_0 of the discrete orbit: the product of the interval maps, and on an event
+        mesh with the events' phases following z_0 (held by their event conditions), so that
+        det(M - I) vanishes where the condensed system is singular."""
         nx = self.G.shape[1]
-        return self.G[-1, :, :nx]
+        M = self.G[-1, :, :nx]
+        nodes = self.events[0]
+        if nodes.size:
+            E = self.G[nodes, 1, :]                 # the event conditions' rows (theta_r at the events)
+            ev = slice(nx + 1, nx + 1 + nodes.size)
+            M = M - self.G[-1, :, ev] @ np.linalg.solve(E[:, ev], E[:, :nx])
+        return M
 
     def stages(self) -> np.ndarray:
         """N x nx*d x (nx+4): stage states per unit (start change, dlambda, dh, dt, Newton residual)."""
