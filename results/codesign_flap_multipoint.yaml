@@ -54,12 +54,12 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 4.848421802002122, constraint_violation: 3.1415842149939976e-15, passes: 2,
-    wall_time_s: 5.0833192319987575, method: full}
+    iterations: 40, solve_time_s: 3.245078691994422, constraint_violation: 3.1415842149939976e-15, passes: 2,
+    wall_time_s: 3.381761052994989, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 3.49228886399942
-  wall_time_s: 8.927860967000015
-  date: '2026-12-16T20:18:06Z'
+  build_time_s: 2.7598018620046787
+  wall_time_s: 6.33008471201174
+  date: '2026-12-16T21:52:57Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.125151915931557, initial_value: -0.2477143715098205}
   variables:
@@ -919,8 +919,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.1276510274784634,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 4.848421802002122, constraint_violation: 3.1415842149939976e-15,
-    passes: 2, wall_time_s: 5.0833192319987575, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 3.245078691994422, constraint_violation: 3.1415842149939976e-15,
+    passes: 2, wall_time_s: 3.381761052994989, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811748, K_f2: 7.728176596993177e-15}

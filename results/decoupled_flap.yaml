@@ -40,15 +40,15 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.10881569799676072
+    solve_time_s: 0.05005566899490077
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.13760057400213555
+    total_time_s: 0.06633102500927635
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.22760918499989202
-  wall_time_s: 0.3985020740001346
-  date: '2026-12-16T20:18:07Z'
+  build_time_s: 0.11468939999758732
+  wall_time_s: 0.20301295499666594
+  date: '2026-12-16T21:52:57Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]

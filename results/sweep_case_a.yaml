@@ -1,6 +1,6 @@
 format: thorax-ocp-result/1
 name: sweep_case_a
-status: {success: true, message: 'branch traced from 5 to 15: 371 points (356 unverified, 15 verified),
+status: {success: true, message: 'branch traced from 5 to 15: 259 points (244 unverified, 15 verified),
     14 folds', code: complete}
 problem:
   format: thorax-ocp/1
@@ -25,7 +25,7 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 1200, degree: 3, scheme: radau}
+  discretization: {intervals: 600, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.05, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: sweep, parameter: frequency_hz, start: 5.0, stop: 15.0, step: 0.05, min_step: 1.0e-05,
     max_step: 0.5, scale: null, max_points: 1500, newton_tolerance: 1.0e-09, max_newton_iterations: 10,
@@ -36,12613 +36,8875 @@ provenance:
   casadi: 3.8.2
   numpy: 2.4.6
   python: 3.11.7
-  mesh: {intervals: 1200, degree: 3, scheme: radau}
+  mesh: {intervals: 600, degree: 3, scheme: radau}
   start_orbit:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.10752997799863806
+    solve_time_s: 0.07403135400090832
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.174342878999596
-  continuation: {corrector: Newton (condensed collocation), time_s: 23.41806716300198, jacobian_evaluations: 2522,
-    rejected_steps: 108, folds_stepped_over: 8, points: 371, continuation_time_s: 23.418138006003574,
-    start_time_s: 0.32101853999483865, start: harmonic balance + CVODES cycles, verification_time_s: 13.201703026999894,
-    total_time_s: 36.940859572998306}
+    total_time_s: 0.14050602799397893
+  continuation: {corrector: Newton (condensed collocation), time_s: 9.066276365003432, jacobian_evaluations: 1478,
+    rejected_steps: 64, event_mesh_renewals: 48, folds_stepped_over: 2, points: 259, continuation_time_s: 9.066327171996818,
+    start_time_s: 0.2316941110038897, start: harmonic balance + CVODES cycles, verification_time_s: 7.524955118002254,
+    total_time_s: 16.82297640100296}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.7105983520013979
-  wall_time_s: 37.66376062999916
-  date: '2026-12-16T20:18:57Z'
+  build_time_s: 0.43548674799967557
+  wall_time_s: 17.26692064999952
+  date: '2026-12-16T22:07:06Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 371
+  points: 259
   special_points:
   - kind: fold
-    parameter: 6.837154303046954
-    frequency_hz: 6.83715430305
+    parameter: 6.837155995432763
+    frequency_hz: 6.83715599543
     between_points: [12, 13]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 41.62892261018807
-    mean_lift_gf: 0.7339433341052539
-    aero_power_W: 0.013424035033996404
+    stroke_amplitude_deg: 41.62904312861541
+    mean_lift_gf: 0.733947754137589
+    aero_power_W: 0.013424221492906983
     collocation_multipliers:
-    - [0.9999999999980341, 0.0]
-    - [0.3419582826163207, 0.0]
-    - [0.0004014808175727067, 0.0]
-    - [2.6441319785862866e-05, 0.0]
+    - [1.0000030183402533, 0.0]
+    - [0.34211233518569095, 0.0]
+    - [0.00039966074919462244, 0.0]
+    - [2.638488674133782e-05, 0.0]
     floquet_multipliers:
-    - [0.9970537441546722, 0.0]
-    - [0.3421138734506363, 0.0]
-    - [2.6532262748482052e-05, 0.0]
-    - [0.0003994221795932518, 0.0]
-    periodicity_residual: 5.579611066430844e-07
+    - [1.0020679014155323, 0.0]
+    - [0.3421211867106109, 0.0]
+    - [2.6363704946093946e-05, 0.0]
+    - [0.00039991693613300054, 0.0]
+    periodicity_residual: 1.982628113791087e-06
   - kind: fold
-    parameter: 6.83524760644389
-    frequency_hz: 6.83524760644
+    parameter: 6.835257146395563
+    frequency_hz: 6.8352571464
     between_points: [15, 16]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 41.720713918815115
-    mean_lift_gf: 0.7370955625579216
-    aero_power_W: 0.013571187185409856
+    stroke_amplitude_deg: 41.72050901053881
+    mean_lift_gf: 0.737088574066723
+    aero_power_W: 0.013570857647890658
     collocation_multipliers:
-    - [0.9999999999863217, 0.0]
-    - [0.2904625104569361, 0.0]
-    - [0.0009873944034026483, 0.0]
-    - [1.1662335512724609e-05, 0.0]
+    - [1.0000000567754352, 0.0]
+    - [0.2908542852640241, 0.0]
+    - [0.0009837458922380114, 0.0]
+    - [1.1647032690130192e-05, 0.0]
     floquet_multipliers:
-    - [0.9972070086383249, 0.0]
-    - [0.29078833738901944, 0.0]
-    - [0.0009815834133920787, 0.0]
-    - [1.170342322571681e-05, 0.0]
-    periodicity_residual: 3.2395738029085804e-06
+    - [0.9988198995060444, 0.0]
+    - [0.29088211604411135, 0.0]
+    - [0.0009802735716797132, 0.0]
+    - [1.1698123055537294e-05, 0.0]
+    periodicity_residual: 1.007769385062697e-05
   - kind: fold
-    parameter: 9.30728358593497
-    frequency_hz: 9.30728358593
-    between_points: [157, 158]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 63.33824204974578
-    mean_lift_gf: 2.508336916940239
-    aero_power_W: 0.07396993710474566
-    collocation_multipliers:
-    - [1.000000001559413, 0.0]
-    - [0.07379281632648696, 0.03143792404426081]
-    - [0.07379281632648696, -0.03143792404426081]
-    - [8.095542090975858e-09, 0.0]
-    floquet_multipliers:
-    - [0.02748480316663547, 0.16782077763455563]
-    - [0.02748480316663547, -0.16782077763455563]
-    - [0.02288929129079506, 0.0]
-    - [8.514073403820843e-08, 0.0]
-    periodicity_residual: 0.001254421709790131
-  - kind: branch_point
-    parameter: 9.79281079914831
-    frequency_hz: 9.79281079915
-    between_points: [190, 191]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: false
-    stroke_amplitude_deg: 67.08440180255425
-    mean_lift_gf: 3.0667768592352505
-    aero_power_W: 0.09932168594624566
-    collocation_multipliers:
-    - [0.06410182633299114, 0.1517625510391417]
-    - [0.06410182633299114, -0.1517625510391417]
-    - [0.011906718651485529, 0.0]
-    - [8.236643146002178e-08, 0.0]
-    floquet_multipliers:
-    - [0.08101434284139696, 0.14620430199050524]
-    - [0.08101434284139696, -0.14620430199050524]
-    - [0.019804321727716317, 0.0]
-    - [4.947056337244803e-08, 0.0]
-    periodicity_residual: 0.00034337675853037664
-  - kind: fold
-    parameter: 9.78706555072212
-    frequency_hz: 9.78706555072
-    between_points: [190, 191]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 67.02982989418734
-    mean_lift_gf: 3.0594129571114697
-    aero_power_W: 0.09904161137950933
-    collocation_multipliers:
-    - [0.08884816530532341, 0.14575714558495473]
-    - [0.08884816530532341, -0.14575714558495473]
-    - [0.0009240651541730418, 0.0]
-    - [1.0298487718531098e-06, 0.0]
-    floquet_multipliers:
-    - [0.07957768005135762, 0.1489984660326469]
-    - [0.07957768005135762, -0.1489984660326469]
-    - [0.001646908246760825, 0.0]
-    - [5.891462625957248e-07, 0.0]
-    periodicity_residual: 0.004147286623231233
-  - kind: branch_point
-    parameter: 9.825772955176568
-    frequency_hz: 9.82577295518
-    between_points: [191, 192]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: false
-    stroke_amplitude_deg: 67.13402837741212
-    mean_lift_gf: 3.1090665138909346
-    aero_power_W: 0.1007063474844126
-    collocation_multipliers:
-    - [1.0000001555030185, 0.0]
-    - [0.13055549075361852, 0.0]
-    - [0.08529766678397915, 0.0]
-    - [2.1945063780749655e-09, 0.0]
-    floquet_multipliers:
-    - [0.0012908858463731784, 0.18305930316406377]
-    - [0.0012908858463731784, -0.18305930316406377]
-    - [0.07042078061020643, 0.0]
-    - [1.0406981613081801e-08, 0.0]
-    periodicity_residual: 0.003192219405996476
-  - kind: fold
-    parameter: 9.825772955176534
-    frequency_hz: 9.82577295518
-    between_points: [191, 192]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 67.13402837720251
-    mean_lift_gf: 3.109066513889556
-    aero_power_W: 0.10070634748293802
-    collocation_multipliers:
-    - [0.999999836996762, 0.0]
-    - [0.13055549348705547, 0.0]
-    - [0.08529767731109825, 0.0]
-    - [2.19450710151438e-09, 0.0]
-    floquet_multipliers:
-    - [0.0012894398521113432, 0.1830583737193689]
-    - [0.0012894398521113432, -0.1830583737193689]
-    - [0.07042087774344341, 0.0]
-    - [1.0407850080756584e-08, 0.0]
-    periodicity_residual: 0.003192163574636164
-  - kind: fold
-    parameter: 10.442490277156965
-    frequency_hz: 10.4424902772
-    between_points: [242, 243]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 70.72967591870322
-    mean_lift_gf: 3.8194253155839997
-    aero_power_W: 0.13744944980720009
-    collocation_multipliers:
-    - [5.728633968511056, 0.0]
-    - [0.1190930676865387, 0.0]
-    - [0.05998628101379802, 0.0]
-    - [3.3944848596340033e-10, 0.0]
-    floquet_multipliers:
-    - [0.14501835527525148, 0.09653650363728324]
-    - [0.14501835527525148, -0.09653650363728324]
-    - [0.07854890480261406, 0.0]
-    - [5.807165179082857e-09, 0.0]
-    periodicity_residual: 0.0035060378398269285
-  - kind: fold
-    parameter: 12.11489756315456
-    frequency_hz: 12.1148975632
-    between_points: [293, 294]
+    parameter: 12.114357535188049
+    frequency_hz: 12.1143575352
+    between_points: [130, 131]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 70.87450062393206
-    mean_lift_gf: 5.066182718402411
-    aero_power_W: 0.21382102307224182
+    stroke_amplitude_deg: 70.88876442235176
+    mean_lift_gf: 5.060962495277076
+    aero_power_W: 0.21388726787625778
     collocation_multipliers:
-    - [1.0000115542928059, 0.0]
-    - [0.151255899258634, 0.0]
-    - [0.11061204398083384, 0.0]
-    - [1.3080525280014811e-09, 0.0]
+    - [1.0000000010322159, 0.0]
+    - [0.16448741517472712, 0.0]
+    - [0.10628664144721887, 0.0]
+    - [3.7162192744089785e-10, 0.0]
     floquet_multipliers:
-    - [0.700637484545824, 0.0]
-    - [0.14901114013250968, 0.0]
-    - [0.11129992390356387, 0.0]
-    - [1.8822799194430253e-09, 0.0]
-    periodicity_residual: 0.004260002131794576
+    - [1.2454363833350732, 0.0]
+    - [0.16581984111247436, 0.0]
+    - [0.10418821941469168, 0.0]
+    - [1.039879603728577e-09, 0.0]
+    periodicity_residual: 0.005478723709957769
   - kind: fold
-    parameter: 12.096435679412084
-    frequency_hz: 12.0964356794
-    between_points: [295, 296]
+    parameter: 12.10060779557032
+    frequency_hz: 12.1006077956
+    between_points: [133, 134]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 70.97953635345559
-    mean_lift_gf: 5.040017097322778
-    aero_power_W: 0.21367463781837526
+    stroke_amplitude_deg: 70.96790022844749
+    mean_lift_gf: 5.041372192750778
+    aero_power_W: 0.2137759828937262
     collocation_multipliers:
-    - [1.0000000000219083, 0.0]
-    - [0.17154774191516842, 0.0]
-    - [0.07650739861691669, 0.0]
-    - [1.8164976971987e-09, 0.0]
+    - [1.0006417811465678, 0.0]
+    - [0.17060759045152674, 0.0]
+    - [0.07786401075857594, 0.0]
+    - [2.3160407832726884e-09, 0.0]
     floquet_multipliers:
-    - [0.7742063620832615, 0.0]
-    - [0.17324791035903053, 0.0]
-    - [0.07784315992162, 0.0]
-    - [2.217001566083927e-09, 0.0]
-    periodicity_residual: 0.0038783541916252175
+    - [0.6870689034157759, 0.0]
+    - [0.17320873169157983, 0.0]
+    - [0.07503528635324645, 0.0]
+    - [2.6072935998073702e-09, 0.0]
+    periodicity_residual: 0.00034818281716259697
   - kind: fold
-    parameter: 12.839773034791161
-    frequency_hz: 12.8397730348
-    between_points: [324, 325]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 66.87518181186302
-    mean_lift_gf: 5.05621179346977
-    aero_power_W: 0.21821006482196986
-    collocation_multipliers:
-    - [1.0131004633796257, 0.0]
-    - [0.08634792851168194, 0.0315298059704491]
-    - [0.08634792851168194, -0.0315298059704491]
-    - [8.713509252171984e-09, 0.0]
-    floquet_multipliers:
-    - [0.4072314914873727, 0.0]
-    - [0.08898899700980276, 0.054339456376613436]
-    - [0.08898899700980276, -0.054339456376613436]
-    - [1.6524441450604982e-08, 0.0]
-    periodicity_residual: 0.0039051346627569103
-  - kind: fold
-    parameter: 13.420023753973087
-    frequency_hz: 13.420023754
-    between_points: [334, 335]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 62.2069991625088
-    mean_lift_gf: 4.765927699371586
-    aero_power_W: 0.20647533130317283
-    collocation_multipliers:
-    - [0.9999999999750713, 0.0]
-    - [0.09029572211097439, 0.07305156718359042]
-    - [0.09029572211097439, -0.07305156718359042]
-    - [2.203248753365452e-08, 0.0]
-    floquet_multipliers:
-    - [0.39254560405001926, 0.0]
-    - [0.0914886661888214, 0.10404066610643518]
-    - [0.0914886661888214, -0.10404066610643518]
-    - [3.9068654659862005e-08, 0.0]
-    periodicity_residual: 0.0267749687555601
-  - kind: fold
-    parameter: 13.95188168185311
-    frequency_hz: 13.9518816819
-    between_points: [346, 347]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 57.0599284639576
-    mean_lift_gf: 4.368517965147231
-    aero_power_W: 0.18665454050763866
-    collocation_multipliers:
-    - [0.23381623531038648, 0.0]
-    - [0.06732112524906614, 0.03797810471018981]
-    - [0.06732112524906614, -0.03797810471018981]
-    - [8.595616527733643e-07, 0.0]
-    floquet_multipliers:
-    - [0.31208662793419784, 0.0]
-    - [0.06647803692423243, 0.027502797220267182]
-    - [0.06647803692423243, -0.027502797220267182]
-    - [7.239260741789859e-07, 0.0]
-    periodicity_residual: 0.0012471957198847224
-  - kind: fold
-    parameter: 14.607048313192807
-    frequency_hz: 14.6070483132
-    between_points: [360, 361]
+    parameter: 12.847270640963885
+    frequency_hz: 12.847270641
+    between_points: [159, 160]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 50.3826138226241
-    mean_lift_gf: 3.748518921520498
-    aero_power_W: 0.1572821397902148
+    stroke_amplitude_deg: 66.83756909804355
+    mean_lift_gf: 5.039784741493051
+    aero_power_W: 0.21822477910691995
     collocation_multipliers:
-    - [0.9999999997357796, 0.0]
-    - [0.062394014890711225, 0.10829119403871636]
-    - [0.062394014890711225, -0.10829119403871636]
-    - [4.994858121046778e-07, 0.0]
+    - [0.9999999985444745, 0.0]
+    - [0.1273477470133269, 0.047872639613426464]
+    - [0.1273477470133269, -0.047872639613426464]
+    - [1.699016627951493e-09, 0.0]
     floquet_multipliers:
-    - [0.5263563966517398, 0.0]
-    - [0.06417770060352618, 0.12959476374899584]
-    - [0.06417770060352618, -0.12959476374899584]
-    - [7.001834933251249e-07, 0.0]
-    periodicity_residual: 0.0010962917496327136
+    - [1.06266768836575, 0.0]
+    - [0.12770448306040602, 0.04691179324488559]
+    - [0.12770448306040602, -0.04691179324488559]
+    - [3.965232530652311e-09, 0.0]
+    periodicity_residual: 0.0018535017931709038
   - kind: fold
-    parameter: 14.574336949460221
-    frequency_hz: 14.5743369495
-    between_points: [364, 365]
+    parameter: 12.822680863252899
+    frequency_hz: 12.8226808633
+    between_points: [164, 165]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 67.02819264167263
+    mean_lift_gf: 5.01020567945919
+    aero_power_W: 0.2185750964511405
+    collocation_multipliers:
+    - [1.0000004158407678, 0.0]
+    - [0.18613635184541807, 0.0]
+    - [0.0828622049202472, 0.0]
+    - [1.7213237140883156e-09, 0.0]
+    floquet_multipliers:
+    - [0.7767545572393232, 0.0]
+    - [0.1915707981566704, 0.0]
+    - [0.07383566102037965, 0.0]
+    - [7.615617920032449e-09, 0.0]
+    periodicity_residual: 0.001645043690703907
+  - kind: fold
+    parameter: 13.419272433714072
+    frequency_hz: 13.4192724337
+    between_points: [185, 186]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 62.21259089885988
+    mean_lift_gf: 4.756574204622663
+    aero_power_W: 0.20647793462111902
+    collocation_multipliers:
+    - [1.0000012455519562, 0.0]
+    - [0.11730638923491962, 0.08621432726671759]
+    - [0.11730638923491962, -0.08621432726671759]
+    - [7.557937682979034e-08, 0.0]
+    floquet_multipliers:
+    - [0.8967632931532927, 0.0]
+    - [0.12086684192075609, 0.09013380357472227]
+    - [0.12086684192075609, -0.09013380357472227]
+    - [1.4837761010606436e-08, 0.0]
+    periodicity_residual: 0.010222107082823928
+  - kind: fold
+    parameter: 13.377878074868358
+    frequency_hz: 13.3778780749
+    between_points: [189, 190]
     located: true
     confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 50.72720101007546
-    mean_lift_gf: 3.688834629103349
-    aero_power_W: 0.15838326910200418
+    stroke_amplitude_deg: 62.56336980628059
+    mean_lift_gf: 4.723610982940868
+    aero_power_W: 0.20762705540699383
     collocation_multipliers:
-    - [1.8187939443917376, 0.0]
-    - [0.27770218943778213, 0.1767317571081073]
-    - [0.27770218943778213, -0.1767317571081073]
-    - [4.785002341590439e-08, 0.0]
+    - [1.0000071270553783, 0.0]
+    - [0.238551728819833, 0.0]
+    - [0.05687701752219435, 0.0]
+    - [2.0292573686100126e-08, 0.0]
     floquet_multipliers:
-    - [8.572152205110442, 0.0]
-    - [0.11595082301693356, 0.1608966292011689]
-    - [0.11595082301693356, -0.1608966292011689]
-    - [2.760100609211198e-08, 0.0]
-    periodicity_residual: 0.024395884122926186
+    - [3.242257678569449, 0.0]
+    - [0.176337422605499, 0.0]
+    - [0.10723497330428367, 0.0]
+    - [5.285771035729812e-09, 0.0]
+    periodicity_residual: 0.016420510509434785
   - kind: fold
-    parameter: 14.574336949460221
-    frequency_hz: 14.5743369495
-    between_points: [364, 365]
+    parameter: 13.377878074868358
+    frequency_hz: 13.3778780749
+    between_points: [189, 190]
     located: true
     confirmed_by_cvodes: false
     stepped_over: true
-    stroke_amplitude_deg: 50.72720101007546
-    mean_lift_gf: 3.688834629103349
-    aero_power_W: 0.15838326910200418
+    stroke_amplitude_deg: 62.56336980628059
+    mean_lift_gf: 4.723610982940868
+    aero_power_W: 0.20762705540699383
     collocation_multipliers:
-    - [1.8187939443917376, 0.0]
-    - [0.27770218943778213, 0.1767317571081073]
-    - [0.27770218943778213, -0.1767317571081073]
-    - [4.785002341590439e-08, 0.0]
+    - [1.0000071270553783, 0.0]
+    - [0.238551728819833, 0.0]
+    - [0.05687701752219435, 0.0]
+    - [2.0292573686100126e-08, 0.0]
     floquet_multipliers:
-    - [8.572152205110442, 0.0]
-    - [0.11595082301693356, 0.1608966292011689]
-    - [0.11595082301693356, -0.1608966292011689]
-    - [2.760100609211198e-08, 0.0]
-    periodicity_residual: 0.024395884122926186
+    - [3.242257678569449, 0.0]
+    - [0.176337422605499, 0.0]
+    - [0.10723497330428367, 0.0]
+    - [5.285771035729812e-09, 0.0]
+    periodicity_residual: 0.016420510509434785
+  - kind: fold
+    parameter: 13.42190580960339
+    frequency_hz: 13.4219058096
+    between_points: [201, 202]
+    located: true
+    confirmed_by_cvodes: false
+    stepped_over: true
+    stroke_amplitude_deg: 62.14105071956506
+    mean_lift_gf: 4.698948357772829
+    aero_power_W: 0.20623908922415554
+    collocation_multipliers:
+    - [0.9999999991110577, 0.0]
+    - [0.12001675609176399, 0.08753770420024938]
+    - [0.12001675609176399, -0.08753770420024938]
+    - [6.981029643347742e-09, 0.0]
+    floquet_multipliers:
+    - [0.16603741680292566, 0.10853336381381803]
+    - [0.16603741680292566, -0.10853336381381803]
+    - [0.10221992818486858, 0.0]
+    - [9.046012933446674e-08, 0.0]
+    periodicity_residual: 0.0002316174873838465
+  - kind: fold
+    parameter: 13.975795440102102
+    frequency_hz: 13.9757954401
+    between_points: [213, 214]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 56.84042806366211
+    mean_lift_gf: 4.318425134127282
+    aero_power_W: 0.18552097808380213
+    collocation_multipliers:
+    - [0.9998950826505797, 0.0]
+    - [0.1016329179730994, 0.11773854510119619]
+    - [0.1016329179730994, -0.11773854510119619]
+    - [7.180826233601891e-08, 0.0]
+    floquet_multipliers:
+    - [1.010933095949158, 0.0]
+    - [0.10260217198716565, 0.11811176168253273]
+    - [0.10260217198716565, -0.11811176168253273]
+    - [5.515111907638428e-08, 0.0]
+    periodicity_residual: 0.0009578857133973309
+  - kind: fold
+    parameter: 13.921616657918133
+    frequency_hz: 13.9216166579
+    between_points: [217, 218]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 57.368309494791674
+    mean_lift_gf: 4.278350921409153
+    aero_power_W: 0.18760253051619732
+    collocation_multipliers:
+    - [1.0000002572405686, 0.0]
+    - [0.23318472977099025, 0.0]
+    - [0.09859033184901535, 0.0]
+    - [3.938072523677888e-08, 0.0]
+    floquet_multipliers:
+    - [0.863747920926642, 0.0]
+    - [0.25444665568556485, 0.0]
+    - [0.08819452735914854, 0.0]
+    - [7.920603435256638e-08, 0.0]
+    periodicity_residual: 0.0014259989995450057
+  - kind: fold
+    parameter: 14.611748798472581
+    frequency_hz: 14.6117487985
+    between_points: [236, 237]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 50.3418183871611
+    mean_lift_gf: 3.724218853533831
+    aero_power_W: 0.15694386453445494
+    collocation_multipliers:
+    - [0.9999839244714013, 0.0]
+    - [0.08045505725523297, 0.1581193945758355]
+    - [0.08045505725523297, -0.1581193945758355]
+    - [3.276618933181491e-07, 0.0]
+    floquet_multipliers:
+    - [0.9897821750118841, 0.0]
+    - [0.0793940160539708, 0.1569913258766979]
+    - [0.0793940160539708, -0.1569913258766979]
+    - [2.7047794708467295e-07, 0.0]
+    periodicity_residual: 0.005191739910055139
+  - kind: fold
+    parameter: 14.532984086300676
+    frequency_hz: 14.5329840863
+    between_points: [241, 242]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 51.13599250911657
+    mean_lift_gf: 3.6800121433449373
+    aero_power_W: 0.16020871662966502
+    collocation_multipliers:
+    - [1.0000072850675588, 0.0]
+    - [0.2718083557958868, 0.0]
+    - [0.1250475298415288, 0.0]
+    - [2.0194565460274826e-07, 0.0]
+    floquet_multipliers:
+    - [1.1747971665170875, 0.0]
+    - [0.224852647460955, 0.0]
+    - [0.14751894280110647, 0.0]
+    - [2.497227398271814e-07, 0.0]
+    periodicity_residual: 0.003058565919429534
   peaks:
-    stroke_amplitude: {value_deg: 72.32812575749082, parameter: 11.307078791457851, frequency_hz: 11.307078791444106,
+    stroke_amplitude: {value_deg: 72.33114258713361, parameter: 11.30609338212776, frequency_hz: 11.306093382164377,
       stable: true}
-    mean_lift: {value_gf: 5.103346827942232, parameter: 12.536869603947885, frequency_hz: 12.536869603951986,
+    mean_lift: {value_gf: 5.10245659264486, parameter: 12.562245645511936, frequency_hz: 12.562245645531888,
       stable: true}
   jumps: []
   hysteresis_band: null
 orbits:
 - parameter: 5.0
   frequency_hz: 5.0
-  initial_state: [0.5899598035019963, 0.1022076095988811, 1.45827486667286, 36.31082087273329]
+  initial_state: [0.5899598028059387, 0.10220760768082093, 1.4582748878254963, 36.31082007757667]
   metrics:
-    stroke_amplitude_deg: 33.95149914000361
-    mean_lift_N: 0.0028898721177700606
-    mean_lift_gf: 0.29468494519229915
-    mean_drag_N: 0.00413462675744927
-    lift_to_drag: 0.6989438919881799
-    lift_coefficient: 1.9025377221499367
-    aero_power_W: 0.006255181302083122
-    damping_power_W: 8.49680116123087e-05
-    input_power_W: 0.0063401493137049195
-    rotation_amplitude_deg: 46.67614864790904
-    alpha_midstroke_deg: 44.596666821654246
-    flip_phase_deg: 11.532302923594647
+    stroke_amplitude_deg: 33.9514991068651
+    mean_lift_N: 0.002889872074923254
+    mean_lift_gf: 0.29468494082314084
+    mean_drag_N: 0.00413462778317369
+    lift_to_drag: 0.6989437082302542
+    lift_coefficient: 1.9025376976558446
+    aero_power_W: 0.006255181265021095
+    damping_power_W: 8.496801027595617e-05
+    input_power_W: 0.006340149275307144
+    rotation_amplitude_deg: 46.67614872500849
+    alpha_midstroke_deg: 44.59666656893682
+    flip_phase_deg: 11.532303156486451
     flip_duration: 0.39325
     floquet_multipliers:
-    - [0.0546134836879799, 0.0]
-    - [0.017336968214038413, 0.0]
-    - [-0.0004409757804278468, 0.00124651825182765]
-    - [-0.0004409757804278468, -0.00124651825182765]
+    - [0.05461337256320013, 0.0]
+    - [0.017337009762392653, 0.0]
+    - [-0.0004409729670109362, 0.0012465164971147216]
+    - [-0.0004409729670109362, -0.0012465164971147216]
     stable: true
-    periodicity_residual: 1.683969542262221e-08
-  verification: {status: verified, energy_balance_error: 1.4966425779723783e-12}
+    periodicity_residual: 1.7580620152735087e-08
+  verification: {status: verified, energy_balance_error: 1.5919376955440666e-12}
   stable: true
   collocation_multipliers:
-  - [0.05461335454081095, 0.0]
-  - [0.017340406244379967, 0.0]
-  - [-0.0004409917025331974, 0.0012463296879459108]
-  - [-0.0004409917025331974, -0.0012463296879459108]
+  - [0.0546158510693142, 0.0]
+  - [0.01732901372509735, 0.0]
+  - [-0.0004409895550118139, 0.0012469229737498847]
+  - [-0.0004409895550118139, -0.0012469229737498847]
   arclength: 0.0
   newton_iterations: 1
-- parameter: 5.036853770221235
-  frequency_hz: 5.03685377022
-  initial_state: [0.5930065387646619, 0.09285817182656265, 1.3404357536984863, 38.12923529062925]
+- parameter: 5.036853758376269
+  frequency_hz: 5.03685375838
+  initial_state: [0.5930065367106075, 0.09285823527366834, 1.340434975403854, 38.129236404362906]
   metrics:
-    stroke_amplitude_deg: 34.095894615305
-    mean_lift_N: 0.002958413844022453
-    mean_lift_gf: 0.3016742561448051
-    mean_drag_N: 0.004192716402377623
-    lift_to_drag: 0.7056079066890342
-    lift_coefficient: 1.9030431336973839
-    aero_power_W: 0.006380865319761997
-    damping_power_W: 9.001160382619306e-05
-    input_power_W: 0.006470876923598497
-    rotation_amplitude_deg: 46.96488430653162
-    alpha_midstroke_deg: 44.41678788091952
-    flip_phase_deg: 10.095052547966224
+    stroke_amplitude_deg: 34.09589437204638
+    mean_lift_N: 0.002958414131021775
+    mean_lift_gf: 0.30167428541059127
+    mean_drag_N: 0.00419271698038138
+    lift_to_drag: 0.705607877866507
+    lift_coefficient: 1.9030433544154677
+    aero_power_W: 0.006380865531208214
+    damping_power_W: 9.001161685117885e-05
+    input_power_W: 0.006470877148070582
+    rotation_amplitude_deg: 46.96488696950133
+    alpha_midstroke_deg: 44.416785746775545
+    flip_phase_deg: 10.09505260493641
     flip_duration: 0.39325
     floquet_multipliers:
-    - [0.03012660911532833, 0.009725676649473314]
-    - [0.03012660911532833, -0.009725676649473314]
-    - [-0.00025455254349734263, 0.0012478436273676084]
-    - [-0.00025455254349734263, -0.0012478436273676084]
+    - [0.03013137116342593, 0.009731277348683579]
+    - [0.03013137116342593, -0.009731277348683579]
+    - [-0.00025475835265673, 0.0012475291440800624]
+    - [-0.00025475835265673, -0.0012475291440800624]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.592817699493538e-12}
+  verification: {status: unverified, energy_balance_error: 1.7291078460115989e-12}
   stable: true
   collocation_multipliers:
-  - [0.03012660911532833, 0.009725676649473314]
-  - [0.03012660911532833, -0.009725676649473314]
-  - [-0.00025455254349734263, 0.0012478436273676084]
-  - [-0.00025455254349734263, -0.0012478436273676084]
+  - [0.03013137116342593, 0.009731277348683579]
+  - [0.03013137116342593, -0.009731277348683579]
+  - [-0.00025475835265673, 0.0012475291440800624]
+  - [-0.00025475835265673, -0.0012475291440800624]
   arclength: 0.05
   newton_iterations: 2
-- parameter: 5.084661766134802
-  frequency_hz: 5.08466176613
-  initial_state: [0.5971643013248759, 0.0777772238567902, 1.2261125062507903, 40.376110875114975]
+- parameter: 5.084661814664016
+  frequency_hz: 5.08466181466
+  initial_state: [0.5971643046604234, 0.07777717962111078, 1.226112874408034, 40.376111184072535]
   metrics:
-    stroke_amplitude_deg: 34.307089177654646
-    mean_lift_N: 0.0030494339594350794
-    mean_lift_gf: 0.31095572488414286
-    mean_drag_N: 0.004269421300476024
-    lift_to_drag: 0.714249952117651
-    lift_coefficient: 1.9012530475186342
-    aero_power_W: 0.006548847089385316
-    damping_power_W: 9.656605996597444e-05
-    input_power_W: 0.006645413149364094
-    rotation_amplitude_deg: 47.275505748317315
-    alpha_midstroke_deg: 44.196659078528384
-    flip_phase_deg: 8.391314749976555
+    stroke_amplitude_deg: 34.307089415298314
+    mean_lift_N: 0.0030494338980510544
+    mean_lift_gf: 0.3109557186247143
+    mean_drag_N: 0.0042694188374954615
+    lift_to_drag: 0.7142503497829512
+    lift_coefficient: 1.9012529466146928
+    aero_power_W: 0.0065488471240155955
+    damping_power_W: 9.656605579315758e-05
+    input_power_W: 0.006645413179821963
+    rotation_amplitude_deg: 47.27550463931768
+    alpha_midstroke_deg: 44.19665989731732
+    flip_phase_deg: 8.391313746299396
     flip_duration: 0.39325
     floquet_multipliers:
-    - [0.019415692984009206, 0.028585025140924127]
-    - [0.019415692984009206, -0.028585025140924127]
-    - [-3.508515717671315e-05, 0.0011523129232184983]
-    - [-3.508515717671315e-05, -0.0011523129232184983]
+    - [0.019411522834796826, 0.028571069672053667]
+    - [0.019411522834796826, -0.028571069672053667]
+    - [-3.4715905501940325e-05, 0.0011530288738121886]
+    - [-3.4715905501940325e-05, -0.0011530288738121886]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9267069323520336e-12}
+  verification: {status: unverified, energy_balance_error: 1.987829201460067e-12}
   stable: true
   collocation_multipliers:
-  - [0.019415692984009206, 0.028585025140924127]
-  - [0.019415692984009206, -0.028585025140924127]
-  - [-3.508515717671315e-05, 0.0011523129232184983]
-  - [-3.508515717671315e-05, -0.0011523129232184983]
+  - [0.019411522834796826, 0.028571069672053667]
+  - [0.019411522834796826, -0.028571069672053667]
+  - [-3.4715905501940325e-05, 0.0011530288738121886]
+  - [-3.4715905501940325e-05, -0.0011530288738121886]
   arclength: 0.115
   newton_iterations: 2
-- parameter: 5.147057173326962
-  frequency_hz: 5.14705717333
-  initial_state: [0.6027310978159066, 0.054111675745702636, 1.1465720499769965, 43.0282860066204]
+- parameter: 5.147057348277089
+  frequency_hz: 5.14705734828
+  initial_state: [0.6027311089650159, 0.05411157340425432, 1.1465728213935482, 43.02828890077148]
   metrics:
-    stroke_amplitude_deg: 34.6065292527246
-    mean_lift_N: 0.003171630556894218
-    mean_lift_gf: 0.32341631004412497
-    mean_drag_N: 0.004369826698148295
-    lift_to_drag: 0.7258023660842637
-    lift_coefficient: 1.896535991912636
-    aero_power_W: 0.0067750308570898666
-    damping_power_W: 0.00010500975367642374
-    input_power_W: 0.006880040610787884
-    rotation_amplitude_deg: 47.591722785891925
-    alpha_midstroke_deg: 44.02004990895975
-    flip_phase_deg: 6.491581338408023
+    stroke_amplitude_deg: 34.606529970287696
+    mean_lift_N: 0.0031716305342137366
+    mean_lift_gf: 0.3234163077313595
+    mean_drag_N: 0.004369827134120775
+    lift_to_drag: 0.725802288481574
+    lift_coefficient: 1.8965357707738038
+    aero_power_W: 0.006775031196487687
+    damping_power_W: 0.00010500975656456173
+    input_power_W: 0.006880040953082518
+    rotation_amplitude_deg: 47.59172176599576
+    alpha_midstroke_deg: 44.02005070809277
+    flip_phase_deg: 6.491578759535042
     flip_duration: 0.39275000000000004
     floquet_multipliers:
-    - [0.0011818597745654807, 0.04100375718864721]
-    - [0.0011818597745654807, -0.04100375718864721]
-    - [0.0001341557396613189, 0.0009492021674348299]
-    - [0.0001341557396613189, -0.0009492021674348299]
+    - [0.0011742202321417625, 0.04103115269359949]
+    - [0.0011742202321417625, -0.04103115269359949]
+    - [0.00013340932754878732, 0.0009482324063543834]
+    - [0.00013340932754878732, -0.0009482324063543834]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.1386403912168144e-12}
+  verification: {status: unverified, energy_balance_error: 4.399535824107314e-12}
   stable: true
   collocation_multipliers:
-  - [0.0011818597745654807, 0.04100375718864721]
-  - [0.0011818597745654807, -0.04100375718864721]
-  - [0.0001341557396613189, 0.0009492021674348299]
-  - [0.0001341557396613189, -0.0009492021674348299]
+  - [0.0011742202321417625, 0.04103115269359949]
+  - [0.0011742202321417625, -0.04103115269359949]
+  - [0.00013340932754878732, 0.0009482324063543834]
+  - [0.00013340932754878732, -0.0009482324063543834]
   arclength: 0.1995
   newton_iterations: 2
-- parameter: 5.2293776666374505
-  frequency_hz: 5.22937766664
-  initial_state: [0.6099409342228851, 0.018563760446260277, 1.1558843686240845, 45.94141625973252]
+- parameter: 5.229377870565196
+  frequency_hz: 5.22937787057
+  initial_state: [0.6099409550641182, 0.018563726090269596, 1.1558833846982688, 45.94142665886115]
   metrics:
-    stroke_amplitude_deg: 35.01192231053067
-    mean_lift_N: 0.003338012232383141
-    mean_lift_gf: 0.34038251924797364
-    mean_drag_N: 0.004499160908363296
-    lift_to_drag: 0.7419188378389077
-    lift_coefficient: 1.8891592417335874
-    aero_power_W: 0.007081880471572393
-    damping_power_W: 0.00011580795994969673
-    input_power_W: 0.007197688431648225
-    rotation_amplitude_deg: 47.90228885659163
-    alpha_midstroke_deg: 43.82565371758772
-    flip_phase_deg: 4.509151375431862
+    stroke_amplitude_deg: 35.011923374956574
+    mean_lift_N: 0.003338013001402893
+    mean_lift_gf: 0.3403825976661646
+    mean_drag_N: 0.004499161013482234
+    lift_to_drag: 0.7419189914297727
+    lift_coefficient: 1.8891594147520758
+    aero_power_W: 0.007081881571869721
+    damping_power_W: 0.00011580801253746228
+    input_power_W: 0.0071976895845291605
+    rotation_amplitude_deg: 47.90229299799318
+    alpha_midstroke_deg: 43.82565197374351
+    flip_phase_deg: 4.509145691295497
     flip_duration: 0.391
     floquet_multipliers:
-    - [-0.02729037468634582, 0.045022306388824915]
-    - [-0.02729037468634582, -0.045022306388824915]
-    - [0.00020013610641463671, 0.0007124373095768676]
-    - [0.00020013610641463671, -0.0007124373095768676]
+    - [-0.027293126160038567, 0.045004462526558674]
+    - [-0.027293126160038567, -0.045004462526558674]
+    - [0.000200658704676118, 0.0007127343702289315]
+    - [0.000200658704676118, -0.0007127343702289315]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7524426579567867e-11}
+  verification: {status: unverified, energy_balance_error: 1.6946746396047488e-11}
   stable: true
   collocation_multipliers:
-  - [-0.02729037468634582, 0.045022306388824915]
-  - [-0.02729037468634582, -0.045022306388824915]
-  - [0.00020013610641463671, 0.0007124373095768676]
-  - [0.00020013610641463671, -0.0007124373095768676]
+  - [-0.027293126160038567, 0.045004462526558674]
+  - [-0.027293126160038567, -0.045004462526558674]
+  - [0.000200658704676118, 0.0007127343702289315]
+  - [0.000200658704676118, -0.0007127343702289315]
   arclength: 0.30935
   newton_iterations: 2
-- parameter: 5.3396519344507825
-  frequency_hz: 5.33965193445
-  initial_state: [0.6188601535552501, -0.03158791053804864, 1.3285362730282249, 48.819524256994505]
+- parameter: 5.339652408938675
+  frequency_hz: 5.33965240894
+  initial_state: [0.6188601901612443, -0.03158818843461031, 1.3285382135119181, 48.81953254309987]
   metrics:
-    stroke_amplitude_deg: 35.532057894745314
-    mean_lift_N: 0.003568210733403427
-    mean_lift_gf: 0.3638562336173338
-    mean_drag_N: 0.004661807004087371
-    lift_to_drag: 0.7654136540347761
-    lift_coefficient: 1.880600067794245
-    aero_power_W: 0.007500813730198522
-    damping_power_W: 0.0001296654259782621
-    input_power_W: 0.007630479157155342
-    rotation_amplitude_deg: 48.22998784860758
-    alpha_midstroke_deg: 43.6059256306445
-    flip_phase_deg: 2.554067969575168
+    stroke_amplitude_deg: 35.532060160632
+    mean_lift_N: 0.0035682116541348083
+    mean_lift_gf: 0.3638563275058056
+    mean_drag_N: 0.004661808406383844
+    lift_to_drag: 0.7654136212995213
+    lift_coefficient: 1.880599978980365
+    aero_power_W: 0.007500815390587955
+    damping_power_W: 0.00012966547181342364
+    input_power_W: 0.00763048086338693
+    rotation_amplitude_deg: 48.22998581406498
+    alpha_midstroke_deg: 43.60592987873929
+    flip_phase_deg: 2.5540606842746403
     flip_duration: 0.38775000000000004
     floquet_multipliers:
-    - [-0.0652978926195179, 0.029031526197963453]
-    - [-0.0652978926195179, -0.029031526197963453]
-    - [0.00019338018153310023, 0.0005125660986102284]
-    - [0.00019338018153310023, -0.0005125660986102284]
+    - [-0.06529373111725162, 0.02903069876721676]
+    - [-0.06529373111725162, -0.02903069876721676]
+    - [0.00019338331519068246, 0.0005125752658345482]
+    - [0.00019338331519068246, -0.0005125752658345482]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.282432942538655e-10}
+  verification: {status: unverified, energy_balance_error: 1.2915974586944962e-10}
   stable: true
   collocation_multipliers:
-  - [-0.0652978926195179, 0.029031526197963453]
-  - [-0.0652978926195179, -0.029031526197963453]
-  - [0.00019338018153310023, 0.0005125660986102284]
-  - [0.00019338018153310023, -0.0005125660986102284]
+  - [-0.06529373111725162, 0.02903069876721676]
+  - [-0.06529373111725162, -0.02903069876721676]
+  - [0.00019338331519068246, 0.0005125752658345482]
+  - [0.00019338331519068246, -0.0005125752658345482]
   arclength: 0.45215500000000003
   newton_iterations: 2
-- parameter: 5.48959111432671
-  frequency_hz: 5.48959111433
-  initial_state: [0.6294111139682904, -0.096924349521857, 1.7367274815012494, 51.29792000420922]
+- parameter: 5.489592044620093
+  frequency_hz: 5.48959204462
+  initial_state: [0.6294111520679916, -0.09692475479118665, 1.7367322437777548, 51.297920188656505]
   metrics:
-    stroke_amplitude_deg: 36.17059326486847
-    mean_lift_N: 0.0038913226815336715
-    mean_lift_gf: 0.3968044828288632
-    mean_drag_N: 0.00486026454848602
-    lift_to_drag: 0.8006400974090648
-    lift_coefficient: 1.8724859038935184
-    aero_power_W: 0.008074623177032664
-    damping_power_W: 0.00014794439850487876
-    input_power_W: 0.008222567575551043
-    rotation_amplitude_deg: 48.68226743425445
-    alpha_midstroke_deg: 43.2259751011091
-    flip_phase_deg: 0.6801041445355367
+    stroke_amplitude_deg: 36.170595962864645
+    mean_lift_N: 0.0038913234840373487
+    mean_lift_gf: 0.3968045646614643
+    mean_drag_N: 0.004860265794059786
+    lift_to_drag: 0.8006400573386999
+    lift_coefficient: 1.8724853760746152
+    aero_power_W: 0.00807462554328193
+    damping_power_W: 0.00014794442895288716
+    input_power_W: 0.008222569972250392
+    rotation_amplitude_deg: 48.682266177897326
+    alpha_midstroke_deg: 43.2259740050479
+    flip_phase_deg: 0.6800983588646707
     flip_duration: 0.21975
     floquet_multipliers:
-    - [-0.09768443585661282, 0.02569239929036432]
-    - [-0.09768443585661282, -0.02569239929036432]
-    - [0.0001600548598188926, 0.00036717830124789296]
-    - [0.0001600548598188926, -0.00036717830124789296]
+    - [-0.09766470160415577, 0.025680972581130834]
+    - [-0.09766470160415577, -0.025680972581130834]
+    - [0.00016026707870352998, 0.0003672799075865329]
+    - [0.00016026707870352998, -0.0003672799075865329]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6417995597350863e-12}
+  verification: {status: unverified, energy_balance_error: 1.8941566092911945e-12}
   stable: true
   collocation_multipliers:
-  - [-0.09768443585661282, 0.02569239929036432]
-  - [-0.09768443585661282, -0.02569239929036432]
-  - [0.0001600548598188926, 0.00036717830124789296]
-  - [0.0001600548598188926, -0.00036717830124789296]
+  - [-0.09766470160415577, 0.025680972581130834]
+  - [-0.09766470160415577, -0.025680972581130834]
+  - [0.00016026707870352998, 0.0003672799075865329]
+  - [0.00016026707870352998, -0.0003672799075865329]
   arclength: 0.6378015
   newton_iterations: 3
-- parameter: 5.694735068187259
-  frequency_hz: 5.69473506819
-  initial_state: [0.641784940583767, -0.17530530718598233, 2.4124008448536456, 53.186322862961816]
+- parameter: 5.694736966737736
+  frequency_hz: 5.69473696674
+  initial_state: [0.6417850124981442, -0.17530593681859263, 2.412408975674294, 53.18632182126997]
   metrics:
-    stroke_amplitude_deg: 36.94887464138749
-    mean_lift_N: 0.0043484325120848304
-    mean_lift_gf: 0.44341671336132427
-    mean_drag_N: 0.0050946024498800015
-    lift_to_drag: 0.8535371611159284
-    lift_coefficient: 1.8633559529821508
-    aero_power_W: 0.008859256712786721
-    damping_power_W: 0.0001734478485474013
-    input_power_W: 0.009032704561349613
-    rotation_amplitude_deg: 49.49547876780575
-    alpha_midstroke_deg: 42.41682051362874
-    flip_phase_deg: -1.1474309605441753
+    stroke_amplitude_deg: 36.94887977258963
+    mean_lift_N: 0.004348434554257937
+    mean_lift_gf: 0.44341692160502694
+    mean_drag_N: 0.0050946054729768915
+    lift_to_drag: 0.853537055484112
+    lift_coefficient: 1.8633550681016344
+    aero_power_W: 0.008859261931437858
+    damping_power_W: 0.00017344795422885996
+    input_power_W: 0.009032709885684567
+    rotation_amplitude_deg: 49.495484339354974
+    alpha_midstroke_deg: 42.41680896946101
+    flip_phase_deg: -1.1474405029238317
     flip_duration: 0.20550000000000002
     floquet_multipliers:
-    - [-0.07526044123264025, 0.12626116517786776]
-    - [-0.07526044123264025, -0.12626116517786776]
-    - [0.0001271265757133968, 0.000266882557938615]
-    - [0.0001271265757133968, -0.000266882557938615]
+    - [-0.07521990648579308, 0.12631837833048654]
+    - [-0.07521990648579308, -0.12631837833048654]
+    - [0.00012730788977560303, 0.00026696550651044847]
+    - [0.00012730788977560303, -0.00026696550651044847]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7149571387506987e-12}
+  verification: {status: unverified, energy_balance_error: 1.9761128467976997e-12}
   stable: true
   collocation_multipliers:
-  - [-0.07526044123264025, 0.12626116517786776]
-  - [-0.07526044123264025, -0.12626116517786776]
-  - [0.0001271265757133968, 0.000266882557938615]
-  - [0.0001271265757133968, -0.000266882557938615]
+  - [-0.07521990648579308, 0.12631837833048654]
+  - [-0.07521990648579308, -0.12631837833048654]
+  - [0.00012730788977560303, 0.00026696550651044847]
+  - [0.00012730788977560303, -0.00026696550651044847]
   arclength: 0.8791419500000001
   newton_iterations: 3
-- parameter: 5.973609144000565
-  frequency_hz: 5.973609144
-  initial_state: [0.6572900048595651, -0.26417729811113494, 3.338487936894051, 54.67448155082734]
+- parameter: 5.9736112801655015
+  frequency_hz: 5.97361128017
+  initial_state: [0.6572901084055879, -0.2641778985452462, 3.338495317512912, 54.67448622907829]
   metrics:
-    stroke_amplitude_deg: 37.94739123651033
-    mean_lift_N: 0.004994892946780512
-    mean_lift_gf: 0.5093373319921188
-    mean_drag_N: 0.005361836323424331
-    lift_to_drag: 0.9315638608659598
-    lift_coefficient: 1.8441714732317382
-    aero_power_W: 0.009926195854778521
-    damping_power_W: 0.0002115488675484338
-    input_power_W: 0.010137744722345549
-    rotation_amplitude_deg: 53.12867569385276
-    alpha_midstroke_deg: 40.76674365716409
-    flip_phase_deg: -3.0473077972998968
+    stroke_amplitude_deg: 37.9473981455133
+    mean_lift_N: 0.004994897239652923
+    mean_lift_gf: 0.5093377697432786
+    mean_drag_N: 0.005361845518010625
+    lift_to_drag: 0.9315630640373525
+    lift_coefficient: 1.844171067723926
+    aero_power_W: 0.009926203177615903
+    damping_power_W: 0.00021154911926385745
+    input_power_W: 0.010137752296900521
+    rotation_amplitude_deg: 53.128697511936195
+    alpha_midstroke_deg: 40.76672780092926
+    flip_phase_deg: -3.0473193447963487
     flip_duration: 0.218
     floquet_multipliers:
-    - [0.07803165314336163, 0.20258093945020475]
-    - [0.07803165314336163, -0.20258093945020475]
-    - [0.00010662566693673414, 0.00019664446431723345]
-    - [0.00010662566693673414, -0.00019664446431723345]
+    - [0.07814028674622914, 0.2025219389631358]
+    - [0.07814028674622914, -0.2025219389631358]
+    - [0.00010718653903564895, 0.00019686461120778232]
+    - [0.00010718653903564895, -0.00019686461120778232]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8341102983674915e-12}
+  verification: {status: unverified, energy_balance_error: 2.0479200396432525e-12}
   stable: true
   collocation_multipliers:
-  - [0.07803165314336163, 0.20258093945020475]
-  - [0.07803165314336163, -0.20258093945020475]
-  - [0.00010662566693673414, 0.00019664446431723345]
-  - [0.00010662566693673414, -0.00019664446431723345]
+  - [0.07814028674622914, 0.2025219389631358]
+  - [0.07814028674622914, -0.2025219389631358]
+  - [0.00010718653903564895, 0.00019686461120778232]
+  - [0.00010718653903564895, -0.00019686461120778232]
   arclength: 1.1928845350000001
   newton_iterations: 3
-- parameter: 6.347784297126245
-  frequency_hz: 6.34778429713
-  initial_state: [0.6793506203099191, -0.3641426697800116, 4.500643169234889, 56.23045401418102]
+- parameter: 6.3477898935449515
+  frequency_hz: 6.34778989354
+  initial_state: [0.679351002587176, -0.3641442497030336, 4.500661716012719, 56.23047772733737]
   metrics:
-    stroke_amplitude_deg: 39.3593669917372
-    mean_lift_N: 0.0059056106542255925
-    mean_lift_gf: 0.6022046931649027
-    mean_drag_N: 0.005652827134183615
-    lift_to_drag: 1.0447180700986507
-    lift_coefficient: 1.7948859206560024
-    aero_power_W: 0.011369788686038057
-    damping_power_W: 0.00027203914947513866
-    input_power_W: 0.011641827835537131
-    rotation_amplitude_deg: 58.487221662676994
-    alpha_midstroke_deg: 37.9529461472173
-    flip_phase_deg: -5.179597741254291
+    stroke_amplitude_deg: 39.35939127116298
+    mean_lift_N: 0.005905629368328028
+    mean_lift_gf: 0.6022066014722691
+    mean_drag_N: 0.0056528317521128656
+    lift_to_drag: 1.0447205272155276
+    lift_coefficient: 1.7948862291428365
+    aero_power_W: 0.01136981349164774
+    damping_power_W: 0.00027204042120950573
+    input_power_W: 0.01164185391288282
+    rotation_amplitude_deg: 58.48736704356968
+    alpha_midstroke_deg: 37.952913166818924
+    flip_phase_deg: -5.1796315609658405
     flip_duration: 0.247
     floquet_multipliers:
-    - [0.388771652549436, 0.0]
-    - [0.2603888227546475, 0.0]
-    - [0.0001062246052660596, 0.00013871482349272671]
-    - [0.0001062246052660596, -0.00013871482349272671]
+    - [0.38884451814728194, 0.0]
+    - [0.26063623558912974, 0.0]
+    - [0.0001048240682278189, 0.00013861550978153922]
+    - [0.0001048240682278189, -0.00013861550978153922]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.056023975787433e-12}
+  verification: {status: unverified, energy_balance_error: 2.196836108590842e-12}
   stable: true
   collocation_multipliers:
-  - [0.388771652549436, 0.0]
-  - [0.2603888227546475, 0.0]
-  - [0.0001062246052660596, 0.00013871482349272671]
-  - [0.0001062246052660596, -0.00013871482349272671]
+  - [0.38884451814728194, 0.0]
+  - [0.26063623558912974, 0.0]
+  - [0.0001048240682278189, 0.00013861550978153922]
+  - [0.0001048240682278189, -0.00013861550978153922]
   arclength: 1.6007498955000004
   newton_iterations: 3
-- parameter: 6.580592867388288
-  frequency_hz: 6.58059286739
-  initial_state: [0.6949897595681067, -0.42018794238764506, 5.189893362474384, 57.19947835057517]
+- parameter: 6.58059676904144
+  frequency_hz: 6.58059676904
+  initial_state: [0.694989977206521, -0.42018876837375957, 5.189905441050222, 57.19948246957865]
   metrics:
-    stroke_amplitude_deg: 40.34255271275658
-    mean_lift_N: 0.0064967769743737615
-    mean_lift_gf: 0.6624868812870615
-    mean_drag_N: 0.005802781475374479
-    lift_to_drag: 1.119597041857327
-    lift_coefficient: 1.748854723525789
-    aero_power_W: 0.012281114798969477
-    damping_power_W: 0.0003163427728239211
-    input_power_W: 0.01259745757183324
-    rotation_amplitude_deg: 61.59400020715065
-    alpha_midstroke_deg: 35.990672149689054
-    flip_phase_deg: -6.390273330156926
+    stroke_amplitude_deg: 40.3425668968954
+    mean_lift_N: 0.0064967850338596405
+    mean_lift_gf: 0.6624877031259034
+    mean_drag_N: 0.005802783607520651
+    lift_to_drag: 1.119598019378068
+    lift_coefficient: 1.7488535894738364
+    aero_power_W: 0.012281126704991275
+    damping_power_W: 0.0003163433465069054
+    input_power_W: 0.012597470051526472
+    rotation_amplitude_deg: 61.59403289631293
+    alpha_midstroke_deg: 35.99063613344562
+    flip_phase_deg: -6.390289732309861
     flip_duration: 0.394
     floquet_multipliers:
-    - [0.3764629689805923, 0.05052480148017542]
-    - [0.3764629689805923, -0.05052480148017542]
-    - [0.00011762434100309253, 0.00010214601227217393]
-    - [0.00011762434100309253, -0.00010214601227217393]
+    - [0.37642449225585417, 0.05076759124916082]
+    - [0.37642449225585417, -0.05076759124916082]
+    - [0.00011781615394281509, 0.00010215410136578985]
+    - [0.00011781615394281509, -0.00010215410136578985]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.1627138084881087e-12}
+  verification: {status: unverified, energy_balance_error: 2.2457820001253846e-12}
   stable: true
   collocation_multipliers:
-  - [0.3764629689805923, 0.05052480148017542]
-  - [0.3764629689805923, -0.05052480148017542]
-  - [0.00011762434100309253, 0.00010214601227217393]
-  - [0.00011762434100309253, -0.00010214601227217393]
+  - [0.37642449225585417, 0.05076759124916082]
+  - [0.37642449225585417, -0.05076759124916082]
+  - [0.00011781615394281509, 0.00010215410136578985]
+  - [0.00011781615394281509, -0.00010215410136578985]
   arclength: 1.8507498955000004
   newton_iterations: 2
-- parameter: 6.732855193478782
-  frequency_hz: 6.73285519348
-  initial_state: [0.7063281391667996, -0.4555635827863316, 5.6394008174569095, 57.852421969888695]
+- parameter: 6.7328587587957065
+  frequency_hz: 6.7328587588
+  initial_state: [0.706328445332443, -0.4555645672901847, 5.639412956435751, 57.852437941095815]
   metrics:
-    stroke_amplitude_deg: 41.04776540717228
-    mean_lift_N: 0.006894531899382902
-    mean_lift_gf: 0.7030465958694255
-    mean_drag_N: 0.005891769677070393
-    lift_to_drag: 1.1701971185694957
-    lift_coefficient: 1.7125362345714765
-    aero_power_W: 0.012889368815005482
-    damping_power_W: 0.00034863897651345383
-    input_power_W: 0.013238007791573296
-    rotation_amplitude_deg: 63.560420115949576
-    alpha_midstroke_deg: 34.677473554641196
-    flip_phase_deg: -7.151953476600153
+    stroke_amplitude_deg: 41.047784465623494
+    mean_lift_N: 0.006894547029055289
+    mean_lift_gf: 0.7030481386666486
+    mean_drag_N: 0.005891775551970539
+    lift_to_drag: 1.1701985196549736
+    lift_coefficient: 1.7125365886613522
+    aero_power_W: 0.012889386598813385
+    damping_power_W: 0.0003486400890381957
+    input_power_W: 0.01323802668791199
+    rotation_amplitude_deg: 63.56052950619117
+    alpha_midstroke_deg: 34.67745445882694
+    flip_phase_deg: -7.151974553753661
     flip_duration: 0.39525
     floquet_multipliers:
-    - [0.3366904913164685, 0.23117575628625903]
-    - [0.3366904913164685, -0.23117575628625903]
-    - [0.00013466762515705686, 6.420156086988147e-05]
-    - [0.00013466762515705686, -6.420156086988147e-05]
+    - [0.3371360124609413, 0.23062961087419886]
+    - [0.3371360124609413, -0.23062961087419886]
+    - [0.000133820110458788, 6.371879934331699e-05]
+    - [0.000133820110458788, -6.371879934331699e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.106411263833594e-12}
+  verification: {status: unverified, energy_balance_error: 4.563259168350537e-12}
   stable: true
   collocation_multipliers:
-  - [0.3366904913164685, 0.23117575628625903]
-  - [0.3366904913164685, -0.23117575628625903]
-  - [0.00013466762515705686, 6.420156086988147e-05]
-  - [0.00013466762515705686, -6.420156086988147e-05]
+  - [0.3371360124609413, 0.23062961087419886]
+  - [0.3371360124609413, -0.23062961087419886]
+  - [0.000133820110458788, 6.371879934331699e-05]
+  - [0.000133820110458788, -6.371879934331699e-05]
   arclength: 2.0132498955000004
   newton_iterations: 2
-- parameter: 6.8318893137901044
-  frequency_hz: 6.83188931379
-  initial_state: [0.7145569884938235, -0.48064548047444083, 5.982345781084614, 58.25401246671476]
+- parameter: 6.831896818767236
+  frequency_hz: 6.83189681877
+  initial_state: [0.7145577254720583, -0.4806478855094148, 5.9823822830144575, 58.25404212891253]
   metrics:
-    stroke_amplitude_deg: 41.56364741937951
-    mean_lift_N: 0.007168748208388042
-    mean_lift_gf: 0.7310088774849762
-    mean_drag_N: 0.005966232199433166
-    lift_to_drag: 1.2015536721935032
-    lift_coefficient: 1.686735364625885
-    aero_power_W: 0.013338481170095125
-    damping_power_W: 0.0003727188570877263
-    input_power_W: 0.013711200027223302
-    rotation_amplitude_deg: 64.84953866353499
-    alpha_midstroke_deg: 33.93718276205916
-    flip_phase_deg: -7.655167957372423
+    stroke_amplitude_deg: 41.563694769944796
+    mean_lift_N: 0.007168769377852621
+    mean_lift_gf: 0.7310110361696013
+    mean_drag_N: 0.005966238746035386
+    lift_to_drag: 1.2015559019686106
+    lift_coefficient: 1.686732796598367
+    aero_power_W: 0.013338526498132925
+    damping_power_W: 0.00037272099125306465
+    input_power_W: 0.013711247489634051
+    rotation_amplitude_deg: 64.84960515250103
+    alpha_midstroke_deg: 33.93714596406938
+    flip_phase_deg: -7.6552094178420065
     flip_duration: 0.4
     floquet_multipliers:
-    - [0.23198043681608055, 0.0]
-    - [0.055929031495376084, 0.0]
-    - [0.0011254756302179864, 0.0]
-    - [0.00025619673370237944, 0.0]
+    - [0.23197839924639535, 0.0]
+    - [0.055766846067572796, 0.0]
+    - [0.0011135809170186126, 0.0]
+    - [0.00025861536870689213, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.950179325875785e-12}
+  verification: {status: unverified, energy_balance_error: 1.8091813839985516e-11}
   stable: true
   collocation_multipliers:
-  - [0.23198043681608055, 0.0]
-  - [0.055929031495376084, 0.0]
-  - [0.0011254756302179864, 0.0]
-  - [0.00025619673370237944, 0.0]
+  - [0.23197839924639535, 0.0]
+  - [0.055766846067572796, 0.0]
+  - [0.0011135809170186126, 0.0]
+  - [0.00025861536870689213, 0.0]
   arclength: 2.1188748955000003
   newton_iterations: 3
-- parameter: 6.8368881556913115
-  frequency_hz: 6.83688815569
-  initial_state: [0.7156607502174582, -0.4864050157855686, 6.089164136749043, 58.2311786200295]
+- parameter: 6.836890276780127
+  frequency_hz: 6.83689027678
+  initial_state: [0.7156612537276479, -0.4864075171896577, 6.08921147014182, 58.23117095150431]
   metrics:
-    stroke_amplitude_deg: 41.64491254633705
-    mean_lift_N: 0.007203196204284529
-    mean_lift_gf: 0.7345215954770007
-    mean_drag_N: 0.006008121296726808
-    lift_to_drag: 1.1989099168501793
-    lift_coefficient: 1.6857647025149425
-    aero_power_W: 0.013450636538909079
-    damping_power_W: 0.00037706651979912725
-    input_power_W: 0.013827703061467926
-    rotation_amplitude_deg: 64.99912639812815
-    alpha_midstroke_deg: 34.07325700457894
-    flip_phase_deg: -7.716133171285826
+    stroke_amplitude_deg: 41.6449494037578
+    mean_lift_N: 0.007203208236926084
+    mean_lift_gf: 0.7345228224649686
+    mean_drag_N: 0.006008155809390009
+    lift_to_drag: 1.1989050326671546
+    lift_coefficient: 1.6857634885856971
+    aero_power_W: 0.013450685913374155
+    damping_power_W: 0.0003770683692553862
+    input_power_W: 0.013827754357142827
+    rotation_amplitude_deg: 64.9991600349309
+    alpha_midstroke_deg: 34.07331660508782
+    flip_phase_deg: -7.716159415396923
     flip_duration: 0.40725000000000006
     floquet_multipliers:
-    - [1.5150910100798487, 0.0]
-    - [0.33864323030464033, 0.0]
-    - [1.4753658273922856e-05, 0.0]
-    - [0.0004708425401981237, 0.0]
+    - [1.5161009147914113, 0.0]
+    - [0.33862216706140175, 0.0]
+    - [1.4736431975671619e-05, 0.0]
+    - [0.0004710913265473216, 0.0]
     stable: false
-    periodicity_residual: 5.794953439934391e-06
-  verification: {status: verified, energy_balance_error: 1.995790750264751e-10}
+    periodicity_residual: 5.451637919655548e-07
+  verification: {status: verified, energy_balance_error: 5.388675864621883e-09}
   stable: false
   collocation_multipliers:
-  - [1.5183507645009224, 0.0]
-  - [0.338607341215841, 0.0]
-  - [0.00047182398160156334, 0.0]
-  - [1.4743838868308138e-05, 0.0]
+  - [1.52033718502457, 0.0]
+  - [0.3382853923254972, 0.0]
+  - [0.0004745538405768153, 0.0]
+  - [1.4631884415113713e-05, 0.0]
   arclength: 2.1360389580000003
   newton_iterations: 5
-- parameter: 6.836055246270423
-  frequency_hz: 6.83605524627
-  initial_state: [0.7159675841048938, -0.48845454093594215, 6.130914242247704, 58.21182090678259]
+- parameter: 6.8360530375935795
+  frequency_hz: 6.83605303759
+  initial_state: [0.7159676978835695, -0.48845606322539725, 6.130948954214677, 58.21178619125736]
   metrics:
-    stroke_amplitude_deg: 41.66994351507996
-    mean_lift_N: 0.007211483624844623
-    mean_lift_gf: 0.7353666771878902
-    mean_drag_N: 0.006027327647204283
-    lift_to_drag: 1.196464510800172
-    lift_coefficient: 1.6860880160129068
-    aero_power_W: 0.013492664421529516
-    damping_power_W: 0.00037851338092327385
-    input_power_W: 0.013871177814140411
-    rotation_amplitude_deg: 65.02689000829697
-    alpha_midstroke_deg: 34.14999641150329
-    flip_phase_deg: -7.730353309980051
+    stroke_amplitude_deg: 41.669956633944295
+    mean_lift_N: 0.007211489152587833
+    mean_lift_gf: 0.7353672408608274
+    mean_drag_N: 0.006027357120262452
+    lift_to_drag: 1.1964595773402291
+    lift_coefficient: 1.6860893363030038
+    aero_power_W: 0.013492693917861762
+    damping_power_W: 0.0003785142892224362
+    input_power_W: 0.013871208767787073
+    rotation_amplitude_deg: 65.0268923513619
+    alpha_midstroke_deg: 34.15009575415833
+    flip_phase_deg: -7.730358378402746
     flip_duration: 0.41050000000000003
     floquet_multipliers:
-    - [1.584900411081021, 0.0]
-    - [0.32391840866402904, 0.0]
-    - [0.000606918389018954, 0.0]
-    - [1.1092102797710445e-05, 0.0]
+    - [1.5867357698482394, 0.0]
+    - [0.3235388788221715, 0.0]
+    - [0.0006113685528772137, 0.0]
+    - [1.1028849107870182e-05, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.425832288447571e-10}
+  verification: {status: unverified, energy_balance_error: 4.0422062980691526e-08}
   stable: false
   collocation_multipliers:
-  - [1.584900411081021, 0.0]
-  - [0.32391840866402904, 0.0]
-  - [0.000606918389018954, 0.0]
-  - [1.1092102797710445e-05, 0.0]
+  - [1.5867357698482394, 0.0]
+  - [0.3235388788221715, 0.0]
+  - [0.0006113685528772137, 0.0]
+  - [1.1028849107870182e-05, 0.0]
   arclength: 2.147195598625
   newton_iterations: 4
-- parameter: 6.83532822322863
-  frequency_hz: 6.83532822323
-  initial_state: [0.7164078427415317, -0.49105461245034315, 6.183291300225421, 58.19411603890685]
+- parameter: 6.835335142443056
+  frequency_hz: 6.83533514244
+  initial_state: [0.7164087146437494, -0.4910577458587253, 6.18334629414566, 58.19413387704458]
   metrics:
-    stroke_amplitude_deg: 41.704374845534346
-    mean_lift_N: 0.00722289444366051
-    mean_lift_gf: 0.7365302568828815
-    mean_drag_N: 0.006051882618829087
-    lift_to_drag: 1.1934954622530318
-    lift_coefficient: 1.686327261895805
-    aero_power_W: 0.013546970434589578
-    damping_power_W: 0.0003804672426982195
-    input_power_W: 0.013927437706953791
-    rotation_amplitude_deg: 65.05557354618077
-    alpha_midstroke_deg: 34.22072102578222
-    flip_phase_deg: -7.7496359048049674
+    stroke_amplitude_deg: 41.704433378844406
+    mean_lift_N: 0.007222916170838531
+    mean_lift_gf: 0.7365324724384505
+    mean_drag_N: 0.006051904224301287
+    lift_to_drag: 1.1934947915789995
+    lift_coefficient: 1.6863241868722083
+    aero_power_W: 0.01354703102351326
+    damping_power_W: 0.00038046979764157934
+    input_power_W: 0.013927502206407916
+    rotation_amplitude_deg: 65.05555332013597
+    alpha_midstroke_deg: 34.220692394077936
+    flip_phase_deg: -7.74967899174364
     flip_duration: 0.41400000000000003
     floquet_multipliers:
-    - [1.1811544801746527, 0.0]
-    - [0.30030553148970096, 0.0]
-    - [0.0008573114393327622, 0.0]
-    - [1.1160743072236283e-05, 0.0]
+    - [1.1746175423176595, 0.0]
+    - [0.3006526438694774, 0.0]
+    - [0.0008522707130454199, 0.0]
+    - [1.1190160559672255e-05, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1300396073877197e-09}
+  verification: {status: unverified, energy_balance_error: 9.946170220835926e-08}
   stable: false
   collocation_multipliers:
-  - [1.1811544801746527, 0.0]
-  - [0.30030553148970096, 0.0]
-  - [0.0008573114393327622, 0.0]
-  - [1.1160743072236283e-05, 0.0]
+  - [1.1746175423176595, 0.0]
+  - [0.3006526438694774, 0.0]
+  - [0.0008522707130454199, 0.0]
+  - [1.1190160559672255e-05, 0.0]
   arclength: 2.1616992314375003
   newton_iterations: 4
-- parameter: 6.835566770486092
-  frequency_hz: 6.83556677049
-  initial_state: [0.7170927747070012, -0.4944739008963256, 6.250431051721098, 58.184382762157476]
+- parameter: 6.835575994896876
+  frequency_hz: 6.8355759949
+  initial_state: [0.7170936854380793, -0.49447589398677333, 6.25045835419278, 58.18444149678737]
   metrics:
-    stroke_amplitude_deg: 41.75516441090496
-    mean_lift_N: 0.007240423421534432
-    mean_lift_gf: 0.7383177151763785
-    mean_drag_N: 0.006083489754312736
-    lift_to_drag: 1.1901759868012463
-    lift_coefficient: 1.6861922148723116
-    aero_power_W: 0.013619728153674494
-    damping_power_W: 0.000383259381363732
-    input_power_W: 0.014002987613562926
-    rotation_amplitude_deg: 65.0873914102436
-    alpha_midstroke_deg: 34.26644097395983
-    flip_phase_deg: -7.7788592183575
+    stroke_amplitude_deg: 41.75521948995866
+    mean_lift_N: 0.0072404492998166805
+    mean_lift_gf: 0.7383203540267758
+    mean_drag_N: 0.006083483549050353
+    lift_to_drag: 1.1901814546612743
+    lift_coefficient: 1.6861892421182902
+    aero_power_W: 0.013619764446758283
+    damping_power_W: 0.0003832612989159266
+    input_power_W: 0.014003031600544058
+    rotation_amplitude_deg: 65.08732960795625
+    alpha_midstroke_deg: 34.26629701528237
+    flip_phase_deg: -7.778901885841709
     flip_duration: 0.41875
     floquet_multipliers:
-    - [0.7095513410346843, 0.0]
-    - [0.27216991845189525, 0.0]
-    - [1.2927855952136394e-05, 0.0]
-    - [0.001300410087265709, 0.0]
+    - [0.708957998045791, 0.0]
+    - [0.27212654099332684, 0.0]
+    - [1.2931011127898284e-05, 0.0]
+    - [0.0013013358865875185, 0.0]
     stable: true
-    periodicity_residual: 1.8013834058753878e-07
-  verification: {status: verified, energy_balance_error: 5.6077104196311085e-09}
+    periodicity_residual: 1.0560979873772616e-05
+  verification: {status: verified, energy_balance_error: 4.181144494874389e-07}
   stable: true
   collocation_multipliers:
-  - [0.7069026604463662, 0.0]
-  - [0.2722142946416909, 0.0]
-  - [0.0012956942964740946, 0.0]
-  - [1.2930509659453194e-05, 0.0]
+  - [0.7214985600072534, 0.0]
+  - [0.2727803578647357, 0.0]
+  - [0.0012913043495855427, 0.0]
+  - [1.2866374806016175e-05, 0.0]
   arclength: 2.1805539540937504
   newton_iterations: 4
-- parameter: 6.837923073131583
-  frequency_hz: 6.83792307313
-  initial_state: [0.7181655669852214, -0.49901356333128305, 6.336934011229646, 58.19102995767291]
+- parameter: 6.8379146272609015
+  frequency_hz: 6.83791462726
+  initial_state: [0.7181650593306639, -0.4990134588545077, 6.336943796406032, 58.19096867393033]
   metrics:
-    stroke_amplitude_deg: 41.831041112300596
-    mean_lift_N: 0.0072679126427465345
-    mean_lift_gf: 0.7411208356315903
-    mean_drag_N: 0.0061240537795015215
-    lift_to_drag: 1.1867813223773027
-    lift_coefficient: 1.6852972074388226
-    aero_power_W: 0.01371845165154551
-    damping_power_W: 0.00038730263967789557
-    input_power_W: 0.014105755137072006
-    rotation_amplitude_deg: 65.12452297284355
-    alpha_midstroke_deg: 34.258742304434485
-    flip_phase_deg: -7.823870533542342
+    stroke_amplitude_deg: 41.83101545547185
+    mean_lift_N: 0.007267893884680516
+    mean_lift_gf: 0.7411189228411859
+    mean_drag_N: 0.006124068628192854
+    lift_to_drag: 1.1867753818469522
+    lift_coefficient: 1.6852990883109575
+    aero_power_W: 0.01371845577315721
+    damping_power_W: 0.00038730219736879504
+    input_power_W: 0.014105752332495851
+    rotation_amplitude_deg: 65.12442515146995
+    alpha_midstroke_deg: 34.25892056814983
+    flip_phase_deg: -7.823845184473683
     flip_duration: 0.42375
     floquet_multipliers:
-    - [0.3559889958875776, 0.0]
-    - [0.23875595971899297, 0.0]
-    - [0.0023231557859406623, 0.0]
-    - [1.5664357785182562e-05, 0.0]
+    - [0.3642794277338653, 0.0]
+    - [0.23879373121923986, 0.0]
+    - [0.002240605891579261, 0.0]
+    - [1.4666324307155781e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.996478687258037e-08}
+  verification: {status: unverified, energy_balance_error: -3.9969723133169273e-07}
   stable: true
   collocation_multipliers:
-  - [0.3559889958875776, 0.0]
-  - [0.23875595971899297, 0.0]
-  - [0.0023231557859406623, 0.0]
-  - [1.5664357785182562e-05, 0.0]
+  - [0.3642794277338653, 0.0]
+  - [0.23879373121923986, 0.0]
+  - [0.002240605891579261, 0.0]
+  - [1.4666324307155781e-05, 0.0]
   arclength: 2.2050650935468754
-  newton_iterations: 5
-- parameter: 6.8440088056394375
-  frequency_hz: 6.84400880564
-  initial_state: [0.7198204160464933, -0.5050465376993957, 6.448652482460845, 58.22475806237641]
+  newton_iterations: 7
+- parameter: 6.839993452719884
+  frequency_hz: 6.83999345272
+  initial_state: [0.718802227834357, -0.50143838287355, 6.382207638322574, 58.201687161649474]
   metrics:
-    stroke_amplitude_deg: 41.943809029612005
-    mean_lift_N: 0.007310673695908879
-    mean_lift_gf: 0.7454812495509556
-    mean_drag_N: 0.006175970542032866
-    lift_to_drag: 1.1837287186124623
-    lift_coefficient: 1.6831123908200634
-    aero_power_W: 0.013853173155853733
-    damping_power_W: 0.00039314710374351106
-    input_power_W: 0.014246319828815673
-    rotation_amplitude_deg: 65.16831159350417
-    alpha_midstroke_deg: 34.1396381811157
-    flip_phase_deg: -7.892139557907791
-    flip_duration: 0.42925
+    stroke_amplitude_deg: 41.87486653922588
+    mean_lift_N: 0.00728430089932539
+    mean_lift_gf: 0.7427919727251804
+    mean_drag_N: 0.006145192333082276
+    lift_to_drag: 1.185365811922727
+    lift_coefficient: 1.6845434006618136
+    aero_power_W: 0.013772145759225118
+    damping_power_W: 0.00038959398207003487
+    input_power_W: 0.014161732722248412
+    rotation_amplitude_deg: 65.14247998171948
+    alpha_midstroke_deg: 34.220820358713574
+    flip_phase_deg: -7.850255122519188
+    flip_duration: 0.426
     floquet_multipliers:
-    - [0.19815617512503134, 0.0]
-    - [0.11699812384548779, 0.0]
-    - [0.006375220731662232, 0.0]
-    - [1.9595934075863204e-05, 0.0]
+    - [0.23485272536267524, 0.0]
+    - [0.2218083210334837, 0.0]
+    - [0.0035070981477172635, 0.0]
+    - [1.909455873754928e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.0238094899390866e-08}
+  verification: {status: unverified, energy_balance_error: -4.956347417850118e-07}
   stable: true
   collocation_multipliers:
-  - [0.19815617512503134, 0.0]
-  - [0.11699812384548779, 0.0]
-  - [0.006375220731662232, 0.0]
-  - [1.9595934075863204e-05, 0.0]
-  arclength: 2.236929574835938
-  newton_iterations: 5
-- parameter: 6.856129525204261
-  frequency_hz: 6.8561295252
-  initial_state: [0.7223271263881642, -0.5130603956684386, 6.593717240802137, 58.29774322152465]
+  - [0.23485272536267524, 0.0]
+  - [0.2218083210334837, 0.0]
+  - [0.0035070981477172635, 0.0]
+  - [1.909455873754928e-05, 0.0]
+  arclength: 2.2197717772187504
+  newton_iterations: 2
+- parameter: 6.843624072319299
+  frequency_hz: 6.84362407232
+  initial_state: [0.7197329761711284, -0.5047496970092066, 6.443240122780172, 58.22248304934366]
   metrics:
-    stroke_amplitude_deg: 42.10987288965278
-    mean_lift_N: 0.007376272118952405
-    mean_lift_gf: 0.7521704271032824
-    mean_drag_N: 0.006242338593259184
-    lift_to_drag: 1.1816520377343362
-    lift_coefficient: 1.6788952982572147
-    aero_power_W: 0.01403801983771424
-    damping_power_W: 0.00040154662262157075
-    input_power_W: 0.014439564990592735
-    rotation_amplitude_deg: 65.22068825611939
-    alpha_midstroke_deg: 33.86697317202118
-    flip_phase_deg: -7.993580565335549
-    flip_duration: 0.26125
+    stroke_amplitude_deg: 41.93794158133349
+    mean_lift_N: 0.007308393044929397
+    mean_lift_gf: 0.7452486878729634
+    mean_drag_N: 0.006173482118232786
+    lift_to_drag: 1.1838364321724948
+    lift_coefficient: 1.6832474122963337
+    aero_power_W: 0.013846460666120313
+    damping_power_W: 0.00039284820109655884
+    input_power_W: 0.014239299192218235
+    rotation_amplitude_deg: 65.16569355873305
+    alpha_midstroke_deg: 34.141994407484844
+    flip_phase_deg: -7.8885416742974135
+    flip_duration: 0.42900000000000005
     floquet_multipliers:
-    - [0.14695859389510604, 0.0]
-    - [-0.004645730664784395, 0.026859574896850903]
-    - [-0.004645730664784395, -0.026859574896850903]
-    - [2.4783479158561742e-05, 0.0]
+    - [0.20152676954014986, 0.0]
+    - [0.13569728981448276, 0.0]
+    - [0.005498735034359467, 0.0]
+    - [1.8259343714942273e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.017858278584676e-07}
+  verification: {status: unverified, energy_balance_error: -6.794575004391833e-07}
   stable: true
   collocation_multipliers:
-  - [0.14695859389510604, 0.0]
-  - [-0.004645730664784395, 0.026859574896850903]
-  - [-0.004645730664784395, -0.026859574896850903]
-  - [2.4783479158561742e-05, 0.0]
-  arclength: 2.278353400511719
-  newton_iterations: 6
-- parameter: 6.871266261003088
-  frequency_hz: 6.871266261
-  initial_state: [0.7250122267922797, -0.5208190092480928, 6.7324592645301795, 58.38618805339029]
+  - [0.20152676954014986, 0.0]
+  - [0.13569728981448276, 0.0]
+  - [0.005498735034359467, 0.0]
+  - [1.8259343714942273e-05, 0.0]
+  arclength: 2.238890465992188
+  newton_iterations: 2
+- parameter: 6.8499060671479794
+  frequency_hz: 6.84990606715
+  initial_state: [0.721109261701407, -0.5092916469667768, 6.525851711956358, 58.26027182474115]
   metrics:
-    stroke_amplitude_deg: 42.28448918818638
-    mean_lift_N: 0.007447485994899247
-    mean_lift_gf: 0.7594322214924819
-    mean_drag_N: 0.006304517242580215
-    lift_to_drag: 1.181293619850781
-    lift_coefficient: 1.6737343676502765
-    aero_power_W: 0.014223022926782092
-    damping_power_W: 0.00041021025031129105
-    input_power_W: 0.014633242675970583
-    rotation_amplitude_deg: 65.26698620693399
-    alpha_midstroke_deg: 33.5318230987043
-    flip_phase_deg: -8.100028898091383
-    flip_duration: 0.25275000000000003
+    stroke_amplitude_deg: 42.0296956615148
+    mean_lift_N: 0.007344274695430539
+    mean_lift_gf: 0.7489075979494056
+    mean_drag_N: 0.006211479334901542
+    lift_to_drag: 1.1823712676888352
+    lift_coefficient: 1.681046631632511
+    aero_power_W: 0.01395031098796182
+    damping_power_W: 0.0003975181022838034
+    input_power_W: 0.01434781428541118
+    rotation_amplitude_deg: 65.1960560327648
+    alpha_midstroke_deg: 34.01690472885071
+    flip_phase_deg: -7.944544612229899
+    flip_duration: 0.268
     floquet_multipliers:
-    - [0.1126789799945025, 0.0]
-    - [-0.022922193755946927, 0.01483806965920305]
-    - [-0.022922193755946927, -0.01483806965920305]
-    - [3.010296809304144e-05, 0.0]
+    - [0.1736272212220694, 0.0]
+    - [0.021985310013144525, 0.015728604987223165]
+    - [0.021985310013144525, -0.015728604987223165]
+    - [2.263688849319336e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.491300260580533e-07}
+  verification: {status: unverified, energy_balance_error: -1.0318529463739534e-06}
   stable: true
   collocation_multipliers:
-  - [0.1126789799945025, 0.0]
-  - [-0.022922193755946927, 0.01483806965920305]
-  - [-0.022922193755946927, -0.01483806965920305]
-  - [3.010296809304144e-05, 0.0]
-  arclength: 2.3197772261875
-  newton_iterations: 4
-- parameter: 6.89534647404008
-  frequency_hz: 6.89534647404
-  initial_state: [0.7288839235869097, -0.5311281611436983, 6.916435805388024, 58.51585338770741]
+  - [0.1736272212220694, 0.0]
+  - [0.021985310013144525, 0.015728604987223165]
+  - [0.021985310013144525, -0.015728604987223165]
+  - [2.263688849319336e-05, 0.0]
+  arclength: 2.263744761397657
+  newton_iterations: 2
+- parameter: 6.860603167697858
+  frequency_hz: 6.8606031677
+  initial_state: [0.7231578089372881, -0.5155321614830102, 6.638035424594822, 58.32461115414897]
   metrics:
-    stroke_amplitude_deg: 42.53314714650932
-    mean_lift_N: 0.007551591991867995
-    mean_lift_gf: 0.7700480787902081
-    mean_drag_N: 0.006384872729039854
-    lift_to_drag: 1.182731796284934
-    lift_coefficient: 1.6656504432200694
-    aero_power_W: 0.014477524764562197
-    damping_power_W: 0.0004223477343629485
-    input_power_W: 0.01489991628497386
-    rotation_amplitude_deg: 65.32468326697406
-    alpha_midstroke_deg: 32.94311006417298
-    flip_phase_deg: -8.249997263812237
-    flip_duration: 0.24500000000000002
+    stroke_amplitude_deg: 42.16418747424342
+    mean_lift_N: 0.007398188509148401
+    mean_lift_gf: 0.7544052769445633
+    mean_drag_N: 0.006262422194691626
+    lift_to_drag: 1.1813621437755368
+    lift_coefficient: 1.6773585005306046
+    aero_power_W: 0.014096465024130249
+    damping_power_W: 0.00040426082802945423
+    input_power_W: 0.014500701635666583
+    rotation_amplitude_deg: 65.2356133623892
+    alpha_midstroke_deg: 33.768283942601705
+    flip_phase_deg: -8.026701634742565
+    flip_duration: 0.25825000000000004
     floquet_multipliers:
-    - [0.0404815605595137, 0.0]
-    - [-0.030591892743102075, 0.023803670528311432]
-    - [-0.030591892743102075, -0.023803670528311432]
-    - [3.8281624129420145e-05, 0.0]
+    - [0.13718603378833272, 0.0]
+    - [-0.011570061741165162, 0.02458328822665173]
+    - [-0.011570061741165162, -0.02458328822665173]
+    - [2.6616451211885313e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9386774983745917e-06}
+  verification: {status: unverified, energy_balance_error: -1.6700221636458594e-06}
   stable: true
   collocation_multipliers:
-  - [0.0404815605595137, 0.0]
-  - [-0.030591892743102075, 0.023803670528311432]
-  - [-0.030591892743102075, -0.023803670528311432]
-  - [3.8281624129420145e-05, 0.0]
-  arclength: 2.373628199566016
-  newton_iterations: 4
-- parameter: 6.9326511509341024
-  frequency_hz: 6.93265115093
-  initial_state: [0.7344479228256039, -0.5448273145958338, 7.16319037428708, 58.689700856295616]
+  - [0.13718603378833272, 0.0]
+  - [-0.011570061741165162, 0.02458328822665173]
+  - [-0.011570061741165162, -0.02458328822665173]
+  - [2.6616451211885313e-05, 0.0]
+  arclength: 2.296055345424766
+  newton_iterations: 2
+- parameter: 6.8784134359165865
+  frequency_hz: 6.87841343592
+  initial_state: [0.726205835918552, -0.5240927147693825, 6.790895510091011, 58.426319737734666]
   metrics:
-    stroke_amplitude_deg: 42.887156733322065
-    mean_lift_N: 0.0077034664561750135
-    mean_lift_gf: 0.7855349641493287
-    mean_drag_N: 0.006488864519808499
-    lift_to_drag: 1.1871825082275504
-    lift_coefficient: 1.6532767664221735
-    aero_power_W: 0.014830315156249229
-    damping_power_W: 0.00043934148718386144
-    input_power_W: 0.015269724701082676
-    rotation_amplitude_deg: 65.39619537865414
-    alpha_midstroke_deg: 32.08833593324256
-    flip_phase_deg: -8.45912140767689
-    flip_duration: 0.23700000000000004
+    stroke_amplitude_deg: 42.36148044726492
+    mean_lift_N: 0.007479373027011127
+    mean_lift_gf: 0.762683793855305
+    mean_drag_N: 0.006330402914052939
+    lift_to_drag: 1.1815003134172668
+    lift_coefficient: 1.6713174744066885
+    aero_power_W: 0.014302934091964033
+    damping_power_W: 0.0004139985027902196
+    input_power_W: 0.014716892474955
+    rotation_amplitude_deg: 65.28561512784329
+    alpha_midstroke_deg: 33.3555968854816
+    flip_phase_deg: -8.146608006247092
+    flip_duration: 0.25
     floquet_multipliers:
-    - [-0.04559714275836362, 0.08712109255326092]
-    - [-0.04559714275836362, -0.08712109255326092]
-    - [0.004261462894746363, 0.0]
-    - [5.119420386999982e-05, 0.0]
+    - [0.08629087158125384, 0.0]
+    - [-0.02945385036363367, 0.002722136582134394]
+    - [-0.02945385036363367, -0.002722136582134394]
+    - [3.152256101021917e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.457031866538269e-06}
+  verification: {status: unverified, energy_balance_error: -2.726105346073158e-06}
   stable: true
   collocation_multipliers:
-  - [-0.04559714275836362, 0.08712109255326092]
-  - [-0.04559714275836362, -0.08712109255326092]
-  - [0.004261462894746363, 0.0]
-  - [5.119420386999982e-05, 0.0]
-  arclength: 2.443634464958086
-  newton_iterations: 4
-- parameter: 6.989020517106484
-  frequency_hz: 6.98902051711
-  initial_state: [0.7424097579506512, -0.563001326505985, 7.498821379301212, 58.894382009047035]
+  - [0.08629087158125384, 0.0]
+  - [-0.02945385036363367, 0.002722136582134394]
+  - [-0.02945385036363367, -0.002722136582134394]
+  - [3.152256101021917e-05, 0.0]
+  arclength: 2.338059104660008
+  newton_iterations: 2
+- parameter: 6.9071429335024845
+  frequency_hz: 6.9071429335
+  initial_state: [0.7306958262830484, -0.5357138075163143, 6.998698662693377, 58.57458263546447]
   metrics:
-    stroke_amplitude_deg: 43.39064885071374
-    mean_lift_N: 0.007924328741635976
-    mean_lift_gf: 0.808056649481319
-    mean_drag_N: 0.006623785890593448
-    lift_to_drag: 1.1963443372904687
-    lift_coefficient: 1.6347454429199166
-    aero_power_W: 0.015323428682220532
-    damping_power_W: 0.0004630786661163784
-    input_power_W: 0.015786557937030047
-    rotation_amplitude_deg: 65.48343739732337
-    alpha_midstroke_deg: 30.8158631434618
-    flip_phase_deg: -8.746812718484064
-    flip_duration: 0.229
+    stroke_amplitude_deg: 42.64878733662831
+    mean_lift_N: 0.007600699810970331
+    mean_lift_gf: 0.775055682722472
+    mean_drag_N: 0.00642018979601199
+    lift_to_drag: 1.183874628705157
+    lift_coefficient: 1.6617125162439579
+    aero_power_W: 0.014594064549914498
+    damping_power_W: 0.0004279461886125663
+    input_power_W: 0.015021946273347615
+    rotation_amplitude_deg: 65.34883366211815
+    alpha_midstroke_deg: 32.67385638752798
+    flip_phase_deg: -8.318755526200462
+    flip_duration: 0.242
     floquet_multipliers:
-    - [-0.05771876510094734, 0.11247972787874924]
-    - [-0.05771876510094734, -0.11247972787874924]
-    - [0.0014101318289939009, 0.0]
-    - [8.338085508558302e-05, 0.0]
+    - [-0.03167170095262546, 0.046156757751924654]
+    - [-0.03167170095262546, -0.046156757751924654]
+    - [0.017029668608598742, 0.0]
+    - [4.063875718703274e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.2045423288937936e-06}
+  verification: {status: unverified, energy_balance_error: -4.291399947533841e-06}
   stable: true
   collocation_multipliers:
-  - [-0.05771876510094734, 0.11247972787874924]
-  - [-0.05771876510094734, -0.11247972787874924]
-  - [0.0014101318289939009, 0.0]
-  - [8.338085508558302e-05, 0.0]
-  arclength: 2.5346426099677775
-  newton_iterations: 4
-- parameter: 7.072017906666488
-  frequency_hz: 7.07201790667
-  initial_state: [0.7537057060809569, -0.5868964754734111, 7.963100992826374, 59.064657980250914]
+  - [-0.03167170095262546, 0.046156757751924654]
+  - [-0.03167170095262546, -0.046156757751924654]
+  - [0.017029668608598742, 0.0]
+  - [4.063875718703274e-05, 0.0]
+  arclength: 2.392663991665823
+  newton_iterations: 2
+- parameter: 6.951696816827183
+  frequency_hz: 6.95169681683
+  initial_state: [0.7371927021891514, -0.5512512761744857, 7.280602028413769, 58.76695883837625]
   metrics:
-    stroke_amplitude_deg: 44.103564186907406
-    mean_lift_N: 0.008244053776624695
-    mean_lift_gf: 0.840659529668612
-    mean_drag_N: 0.006800420119107666
-    lift_to_drag: 1.2122859517841758
-    lift_coefficient: 1.6077529234168504
-    aero_power_W: 0.01602158671935542
-    damping_power_W: 0.000496011812556883
-    input_power_W: 0.016517210363039967
-    rotation_amplitude_deg: 65.59208428430745
-    alpha_midstroke_deg: 29.01742213858343
-    flip_phase_deg: -9.133968644698646
-    flip_duration: 0.221
+    stroke_amplitude_deg: 43.06104145151972
+    mean_lift_N: 0.007779079328416001
+    mean_lift_gf: 0.793245331322725
+    mean_drag_N: 0.0065371631761397455
+    lift_to_drag: 1.189977841888539
+    lift_coefficient: 1.646986604472247
+    aero_power_W: 0.015001826404423832
+    damping_power_W: 0.0004476105671020985
+    input_power_W: 0.015449338817104542
+    rotation_amplitude_deg: 65.42689286095607
+    alpha_midstroke_deg: 31.653428004923597
+    flip_phase_deg: -8.559590918129699
+    flip_duration: 0.234
     floquet_multipliers:
-    - [-0.07921187207630292, 0.13937383588107488]
-    - [-0.07921187207630292, -0.13937383588107488]
-    - [0.00029186445905112363, 0.0]
-    - [0.0002162537001066475, 0.0]
+    - [-0.05803694255426371, 0.10804757131191035]
+    - [-0.05803694255426371, -0.10804757131191035]
+    - [0.002302343714903049, 0.0]
+    - [5.714634363120053e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.350087356181781e-05}
+  verification: {status: unverified, energy_balance_error: -6.353308873009566e-06}
   stable: true
   collocation_multipliers:
-  - [-0.07921187207630292, 0.13937383588107488]
-  - [-0.07921187207630292, -0.13937383588107488]
-  - [0.00029186445905112363, 0.0]
-  - [0.0002162537001066475, 0.0]
-  arclength: 2.6529531984803763
-  newton_iterations: 4
-- parameter: 7.128071859442167
-  frequency_hz: 7.12807185944
-  initial_state: [0.760943146011604, -0.6011907159259264, 8.265997727184146, 59.03253933564097]
-  metrics:
-    stroke_amplitude_deg: 44.562353628102606
-    mean_lift_N: 0.008458604620487446
-    mean_lift_gf: 0.8625376270681064
-    mean_drag_N: 0.006911066049837142
-    lift_to_drag: 1.2239218319562684
-    lift_coefficient: 1.5904899034776907
-    aero_power_W: 0.016488839167333735
-    damping_power_W: 0.000516557059060196
-    input_power_W: 0.01700578381848521
-    rotation_amplitude_deg: 65.65409182394961
-    alpha_midstroke_deg: 27.885176337090737
-    flip_phase_deg: -9.370539808813156
-    flip_duration: 0.2175
-    floquet_multipliers:
-    - [-0.10408396357768449, 0.1700799235950185]
-    - [-0.10408396357768449, -0.1700799235950185]
-    - [0.0005301207620257196, 0.0]
-    - [7.005287398743685e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2791780456334792e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10408396357768449, 0.1700799235950185]
-  - [-0.10408396357768449, -0.1700799235950185]
-  - [0.0005301207620257196, 0.0]
-  - [7.005287398743685e-05, 0.0]
-  arclength: 2.7298550810135653
+  - [-0.05803694255426371, 0.10804757131191035]
+  - [-0.05803694255426371, -0.10804757131191035]
+  - [0.002302343714903049, 0.0]
+  - [5.714634363120053e-05, 0.0]
+  arclength: 2.463650344773382
   newton_iterations: 3
-- parameter: 7.178457381977287
-  frequency_hz: 7.17845738198
-  initial_state: [0.7650789410153134, -0.6091647383930957, 8.552932523904522, 58.18723578978196]
+- parameter: 7.017937961672893
+  frequency_hz: 7.01793796167
+  initial_state: [0.7463972054565103, -0.5716457739880645, 7.6630497017080454, 58.973653011923]
   metrics:
-    stroke_amplitude_deg: 44.851834619009615
-    mean_lift_N: 0.00865173237050371
-    mean_lift_gf: 0.8822311768548596
-    mean_drag_N: 0.007025827706860234
-    lift_to_drag: 1.231418237321119
-    lift_coefficient: 1.5834084960401715
-    aero_power_W: 0.016981038729521593
-    damping_power_W: 0.0005280243939292301
-    input_power_W: 0.017509212767067243
-    rotation_amplitude_deg: 65.69508483842556
-    alpha_midstroke_deg: 26.953726581920026
-    flip_phase_deg: -9.514397279209014
-    flip_duration: 0.21975
-    floquet_multipliers:
-    - [0.4529093311516561, 0.0]
-    - [-0.013866237592902174, 0.02623948005822907]
-    - [-0.013866237592902174, -0.02623948005822907]
-    - [3.5467543033814266e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.546564509241653e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.4529093311516561, 0.0]
-  - [-0.013866237592902174, 0.02623948005822907]
-  - [-0.013866237592902174, -0.02623948005822907]
-  - [3.5467543033814266e-06, 0.0]
-  arclength: 2.7798413046601382
-  newton_iterations: 5
-- parameter: 7.184796221188219
-  frequency_hz: 7.18479622119
-  initial_state: [0.7648375203915777, -0.6094127701091214, 8.602112484956761, 57.8160317547645]
-  metrics:
-    stroke_amplitude_deg: 44.85064047880928
-    mean_lift_N: 0.008676359973160805
-    mean_lift_gf: 0.8847424934264815
-    mean_drag_N: 0.007047513256740173
-    lift_to_drag: 1.2311236115608322
-    lift_coefficient: 1.585199493307566
-    aero_power_W: 0.01707060391188961
-    damping_power_W: 0.0005275489643227352
-    input_power_W: 0.01759771774252881
-    rotation_amplitude_deg: 65.69795646166497
-    alpha_midstroke_deg: 26.83039446377196
-    flip_phase_deg: -9.522719178369407
-    flip_duration: 0.22175000000000003
-    floquet_multipliers:
-    - [0.5353813036826147, 0.0]
-    - [0.02534988351573901, 0.0]
-    - [0.00031976983046679204, 0.0]
-    - [0.00031474617257482284, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.4726711150798704e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.5353813036826147, 0.0]
-  - [0.02534988351573901, 0.0]
-  - [0.00031976983046679204, 0.0]
-  - [0.00031474617257482284, 0.0]
-  arclength: 2.7960868273452744
-  newton_iterations: 5
-- parameter: 7.18882836630711
-  frequency_hz: 7.18882836631
-  initial_state: [0.76468186192323, -0.609773029668363, 8.634802311574472, 57.58173647961157]
-  metrics:
-    stroke_amplitude_deg: 44.85011747923962
-    mean_lift_N: 0.008691946322546945
-    mean_lift_gf: 0.8863318587435001
-    mean_drag_N: 0.007060986742697327
-    lift_to_drag: 1.2309818215614698
-    lift_coefficient: 1.5863032245059392
-    aero_power_W: 0.01712679960819325
-    damping_power_W: 0.0005272848503789535
-    input_power_W: 0.01765365305528914
-    rotation_amplitude_deg: 65.69906932171898
-    alpha_midstroke_deg: 26.759837521457086
-    flip_phase_deg: -9.531422287878204
-    flip_duration: 0.22325
-    floquet_multipliers:
-    - [0.4680838450789876, 0.0]
-    - [-0.005663451601302272, 0.032700743271756885]
-    - [-0.005663451601302272, -0.032700743271756885]
-    - [2.6817769354219352e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.4437054569587598e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.4680838450789876, 0.0]
-  - [-0.005663451601302272, 0.032700743271756885]
-  - [-0.005663451601302272, -0.032700743271756885]
-  - [2.6817769354219352e-06, 0.0]
-  arclength: 2.806646417090613
-  newton_iterations: 4
-- parameter: 7.194451761590258
-  frequency_hz: 7.19445176159
-  initial_state: [0.7645444207598622, -0.6105550988927833, 8.679604823403233, 57.28981804620074]
-  metrics:
-    stroke_amplitude_deg: 44.85349880872078
-    mean_lift_N: 0.008713313495235613
-    mean_lift_gf: 0.8885107039851134
-    mean_drag_N: 0.007078123490061586
-    lift_to_drag: 1.2310202707638545
-    lift_coefficient: 1.587478488384446
-    aero_power_W: 0.017199763303624178
-    damping_power_W: 0.0005271280340325469
-    input_power_W: 0.017727186897063207
-    rotation_amplitude_deg: 65.70073812819913
-    alpha_midstroke_deg: 26.67112545423241
-    flip_phase_deg: -9.548208264515274
-    flip_duration: 0.22475
-    floquet_multipliers:
-    - [0.39112595765947844, 0.0]
-    - [-0.001202747711437502, 0.0029496556892887904]
-    - [-0.001202747711437502, -0.0029496556892887904]
-    - [0.00034696186800072746, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.667266262825219e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.39112595765947844, 0.0]
-  - [-0.001202747711437502, 0.0029496556892887904]
-  - [-0.001202747711437502, -0.0029496556892887904]
-  - [0.00034696186800072746, 0.0]
-  arclength: 2.820373883759553
-  newton_iterations: 4
-- parameter: 7.201858383495027
-  frequency_hz: 7.2018583835
-  initial_state: [0.764436602970224, -0.6120830668096225, 8.744837915202545, 56.91398643662613]
-  metrics:
-    stroke_amplitude_deg: 44.86340730506745
-    mean_lift_N: 0.008742619663907842
-    mean_lift_gf: 0.8914991015186472
-    mean_drag_N: 0.007102539700136304
-    lift_to_drag: 1.2309145788710008
-    lift_coefficient: 1.5888412009572455
-    aero_power_W: 0.017301179479686346
-    damping_power_W: 0.0005273648107421566
-    input_power_W: 0.017829047803038095
-    rotation_amplitude_deg: 65.70468256373994
-    alpha_midstroke_deg: 26.55677266952938
-    flip_phase_deg: -9.576848559601263
-    flip_duration: 0.22675
-    floquet_multipliers:
-    - [0.2753851314139051, 0.0]
-    - [-0.005571217622500527, 0.016454021671813663]
-    - [-0.005571217622500527, -0.016454021671813663]
-    - [1.6600327318698015e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8241138570875683e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2753851314139051, 0.0]
-  - [-0.005571217622500527, 0.016454021671813663]
-  - [-0.005571217622500527, -0.016454021671813663]
-  - [1.6600327318698015e-05, 0.0]
-  arclength: 2.8382195904291754
-  newton_iterations: 5
-- parameter: 7.206549073761384
-  frequency_hz: 7.20654907376
-  initial_state: [0.7644076355732081, -0.6133370220405662, 8.790432856767877, 56.677350873425056]
-  metrics:
-    stroke_amplitude_deg: 44.87286005034669
-    mean_lift_N: 0.008761996368928306
-    mean_lift_gf: 0.893474975544993
-    mean_drag_N: 0.00711950380654593
-    lift_to_drag: 1.2307032353676401
-    lift_coefficient: 1.5896204508809424
-    aero_power_W: 0.017369915447534662
-    damping_power_W: 0.0005277943082436691
-    input_power_W: 0.017897627493754852
-    rotation_amplitude_deg: 65.70726536538305
-    alpha_midstroke_deg: 26.469577487619212
-    flip_phase_deg: -9.598494611523709
-    flip_duration: 0.22825
-    floquet_multipliers:
-    - [0.21506341527173914, 0.0]
-    - [0.013520492639309248, 0.0]
-    - [0.01053142766401576, 0.0]
-    - [4.485095192860352e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.596252967458761e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.21506341527173914, 0.0]
-  - [0.013520492639309248, 0.0]
-  - [0.01053142766401576, 0.0]
-  - [4.485095192860352e-05, 0.0]
-  arclength: 2.84981929976443
-  newton_iterations: 4
-- parameter: 7.213053655414026
-  frequency_hz: 7.21305365541
-  initial_state: [0.7644482705469199, -0.615278808044607, 8.852963349453324, 56.3810428191866]
-  metrics:
-    stroke_amplitude_deg: 44.89016472457931
-    mean_lift_N: 0.008788837301572594
-    mean_lift_gf: 0.8962119889638759
-    mean_drag_N: 0.007141923448727748
-    lift_to_drag: 1.2305980825289053
-    lift_coefficient: 1.5903886674572396
-    aero_power_W: 0.017461475625791145
-    damping_power_W: 0.0005286205051831456
-    input_power_W: 0.017989585768638804
-    rotation_amplitude_deg: 65.71369622952352
-    alpha_midstroke_deg: 26.32872452937719
-    flip_phase_deg: -9.631632426954303
-    flip_duration: 0.22975
-    floquet_multipliers:
-    - [0.15568601942763308, 0.0]
-    - [0.01280701771668658, 0.023136518729186865]
-    - [0.01280701771668658, -0.023136518729186865]
-    - [1.265519040140409e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.8369876997179368e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.15568601942763308, 0.0]
-  - [0.01280701771668658, 0.023136518729186865]
-  - [0.01280701771668658, -0.023136518729186865]
-  - [1.265519040140409e-05, 0.0]
-  arclength: 2.8648989219002607
-  newton_iterations: 4
-- parameter: 7.222296801283625
-  frequency_hz: 7.22229680128
-  initial_state: [0.7646400006678333, -0.6182414924657492, 8.937467782017993, 56.02315033344576]
-  metrics:
-    stroke_amplitude_deg: 44.9209695360132
-    mean_lift_N: 0.008826244016689671
-    mean_lift_gf: 0.9000264123517889
-    mean_drag_N: 0.007170444413397102
-    lift_to_drag: 1.2309200807970715
-    lift_coefficient: 1.5908879608146653
-    aero_power_W: 0.01758084496629305
-    damping_power_W: 0.0005300418687779818
-    input_power_W: 0.01811114553322757
-    rotation_amplitude_deg: 65.72025794119294
-    alpha_midstroke_deg: 26.18020290283599
-    flip_phase_deg: -9.682330703071965
-    flip_duration: 0.23175
-    floquet_multipliers:
-    - [0.04874163719034277, 0.0523369008570098]
-    - [0.04874163719034277, -0.0523369008570098]
-    - [0.0006408398809458227, 0.0]
-    - [0.00041524174009678584, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4283920145258666e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.04874163719034277, 0.0523369008570098]
-  - [0.04874163719034277, -0.0523369008570098]
-  - [0.0006408398809458227, 0.0]
-  - [0.00041524174009678584, 0.0]
-  arclength: 2.8845024306768408
-  newton_iterations: 5
-- parameter: 7.2346095313478225
-  frequency_hz: 7.23460953135
-  initial_state: [0.7650225225264444, -0.6227567993740258, 9.056435743763222, 55.57418405162139]
-  metrics:
-    stroke_amplitude_deg: 44.97053332444673
-    mean_lift_N: 0.008877628634588979
-    mean_lift_gf: 0.9052661851487489
-    mean_drag_N: 0.007210207744822083
-    lift_to_drag: 1.231258369908181
-    lift_coefficient: 1.5911945273012928
-    aero_power_W: 0.01774495249199272
-    damping_power_W: 0.0005325699432205888
-    input_power_W: 0.018277931233562906
-    rotation_amplitude_deg: 65.73002375795394
-    alpha_midstroke_deg: 25.95500471495455
-    flip_phase_deg: -9.75674567647698
-    flip_duration: 0.23425
-    floquet_multipliers:
-    - [0.03372537045264157, 0.08050669101130599]
-    - [0.03372537045264157, -0.08050669101130599]
-    - [0.00025031623666304793, 0.0003406993838275405]
-    - [0.00025031623666304793, -0.0003406993838275405]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.236567937446411e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.03372537045264157, 0.08050669101130599]
-  - [0.03372537045264157, -0.08050669101130599]
-  - [0.00025031623666304793, 0.0003406993838275405]
-  - [0.00025031623666304793, -0.0003406993838275405]
-  arclength: 2.9099869920863948
-  newton_iterations: 9
-- parameter: 7.241746442900798
-  frequency_hz: 7.2417464429
-  initial_state: [0.7653029857457281, -0.6256025625273918, 9.127695156998877, 55.32905779412808]
-  metrics:
-    stroke_amplitude_deg: 45.00306151053195
-    mean_lift_N: 0.008908035133861042
-    mean_lift_gf: 0.9083667851775113
-    mean_drag_N: 0.007233773782038525
-    lift_to_drag: 1.2314506096361089
-    lift_coefficient: 1.5911962415202558
-    aero_power_W: 0.017841599196424418
-    damping_power_W: 0.0005343041213660049
-    input_power_W: 0.0183761312007726
-    rotation_amplitude_deg: 65.7372170613758
-    alpha_midstroke_deg: 25.825826230318143
-    flip_phase_deg: -9.802552552209535
-    flip_duration: 0.23550000000000001
-    floquet_multipliers:
-    - [-0.0010902283107169179, 0.09461383465072017]
-    - [-0.0010902283107169179, -0.09461383465072017]
-    - [0.002035195232709045, 0.0]
-    - [7.409574906045002e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.24010315167867e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.0010902283107169179, 0.09461383465072017]
-  - [-0.0010902283107169179, -0.09461383465072017]
-  - [0.002035195232709045, 0.0]
-  - [7.409574906045002e-05, 0.0]
-  arclength: 2.925277728932127
-  newton_iterations: 4
-- parameter: 7.251048678815698
-  frequency_hz: 7.25104867882
-  initial_state: [0.7657209517468332, -0.6295610101108173, 9.224140300232374, 55.01865427344229]
-  metrics:
-    stroke_amplitude_deg: 45.049267403124276
-    mean_lift_N: 0.008948587800576988
-    mean_lift_gf: 0.9125020063504854
-    mean_drag_N: 0.007265680448540186
-    lift_to_drag: 1.2316241904603622
-    lift_coefficient: 1.5910724934896794
-    aero_power_W: 0.01797132017628545
-    damping_power_W: 0.0005368768762050078
-    input_power_W: 0.018507509591756767
-    rotation_amplitude_deg: 65.747133734694
-    alpha_midstroke_deg: 25.633987424275446
-    flip_phase_deg: -9.864931086860953
-    flip_duration: 0.23700000000000004
-    floquet_multipliers:
-    - [-0.00023732472924778078, 0.10128361943288715]
-    - [-0.00023732472924778078, -0.10128361943288715]
-    - [-0.0003426432193135582, 0.00011155196665174998]
-    - [-0.0003426432193135582, -0.00011155196665174998]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.714496163208766e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.00023732472924778078, 0.10128361943288715]
-  - [-0.00023732472924778078, -0.10128361943288715]
-  - [-0.0003426432193135582, 0.00011155196665174998]
-  - [-0.0003426432193135582, -0.00011155196665174998]
-  arclength: 2.945155686831579
-  newton_iterations: 4
-- parameter: 7.26414704746915
-  frequency_hz: 7.26414704747
-  initial_state: [0.7664221457611539, -0.6350544619633686, 9.350896575547244, 54.65188984292975]
-  metrics:
-    stroke_amplitude_deg: 45.11829533431409
-    mean_lift_N: 0.009004273933993234
-    mean_lift_gf: 0.9181804116587452
-    mean_drag_N: 0.007305396174649039
-    lift_to_drag: 1.232551078508184
-    lift_coefficient: 1.5903277996970417
-    aero_power_W: 0.018137822029002288
-    damping_power_W: 0.0005405024992219502
-    input_power_W: 0.01867869333182721
-    rotation_amplitude_deg: 65.75857412088494
-    alpha_midstroke_deg: 25.447380363490154
-    flip_phase_deg: -9.952570614554334
-    flip_duration: 0.23900000000000002
-    floquet_multipliers:
-    - [-0.01683878103258081, 0.10721500975100588]
-    - [-0.01683878103258081, -0.10721500975100588]
-    - [-0.00026723406491683773, 0.00020124669233413789]
-    - [-0.00026723406491683773, -0.00020124669233413789]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9744614701957456e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.01683878103258081, 0.10721500975100588]
-  - [-0.01683878103258081, -0.10721500975100588]
-  - [-0.00026723406491683773, 0.00020124669233413789]
-  - [-0.00026723406491683773, -0.00020124669233413789]
-  arclength: 2.9709970321008665
-  newton_iterations: 5
-- parameter: 7.272166055029909
-  frequency_hz: 7.27216605503
-  initial_state: [0.7668893197595311, -0.6386644490576904, 9.43339850798408, 54.42715754103916]
-  metrics:
-    stroke_amplitude_deg: 45.16392472683029
-    mean_lift_N: 0.009039556817953157
-    mean_lift_gf: 0.9217782645402005
-    mean_drag_N: 0.007331662423193107
-    lift_to_drag: 1.2329477676655252
-    lift_coefficient: 1.589823037556004
-    aero_power_W: 0.01824593261791551
-    damping_power_W: 0.0005430261088583781
-    input_power_W: 0.01878907247965526
-    rotation_amplitude_deg: 65.76777761569306
-    alpha_midstroke_deg: 25.329269280180952
-    flip_phase_deg: -10.008459487590407
-    flip_duration: 0.23975
-    floquet_multipliers:
-    - [-0.03977897514516032, 0.10923437482872878]
-    - [-0.03977897514516032, -0.10923437482872878]
-    - [0.0002308587462623003, 0.00020607469152702162]
-    - [0.0002308587462623003, -0.00020607469152702162]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.0542041921221595e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.03977897514516032, 0.10923437482872878]
-  - [-0.03977897514516032, -0.10923437482872878]
-  - [0.0002308587462623003, 0.00020607469152702162]
-  - [0.0002308587462623003, -0.00020607469152702162]
-  arclength: 2.9877939065259036
-  newton_iterations: 3
-- parameter: 7.282806907984045
-  frequency_hz: 7.28280690798
-  initial_state: [0.7675570305270729, -0.6435395781829708, 9.54290138550292, 54.14722860595792]
-  metrics:
-    stroke_amplitude_deg: 45.22716846736338
-    mean_lift_N: 0.009086683922525547
-    mean_lift_gf: 0.9265838918005177
-    mean_drag_N: 0.007366135112821347
-    lift_to_drag: 1.2335755159730164
-    lift_coefficient: 1.5889916102722645
-    aero_power_W: 0.018388421600573194
-    damping_power_W: 0.0005465340977672976
-    input_power_W: 0.018934822094801414
-    rotation_amplitude_deg: 65.77768644369827
-    alpha_midstroke_deg: 25.200743871800988
-    flip_phase_deg: -10.083321525430927
-    flip_duration: 0.24125000000000002
-    floquet_multipliers:
-    - [-0.03628325872642239, 0.11089755734914147]
-    - [-0.03628325872642239, -0.11089755734914147]
-    - [-0.0001743907517800585, 0.00025342248611292937]
-    - [-0.0001743907517800585, -0.00025342248611292937]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.0559701278883136e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.03628325872642239, 0.11089755734914147]
-  - [-0.03628325872642239, -0.11089755734914147]
-  - [-0.0001743907517800585, 0.00025342248611292937]
-  - [-0.0001743907517800585, -0.00025342248611292937]
-  arclength: 3.009629843278452
-  newton_iterations: 4
-- parameter: 7.297155225726139
-  frequency_hz: 7.29715522573
-  initial_state: [0.7685332866494873, -0.65015641296819, 9.688421232913376, 53.80539681207277]
-  metrics:
-    stroke_amplitude_deg: 45.31621621615134
-    mean_lift_N: 0.009150257770880903
-    mean_lift_gf: 0.9330666201894533
-    mean_drag_N: 0.0074109769178202
-    lift_to_drag: 1.234689821915176
-    lift_coefficient: 1.5875647594073534
-    aero_power_W: 0.01857588442948423
-    damping_power_W: 0.000551415726820409
-    input_power_W: 0.01912756619044472
-    rotation_amplitude_deg: 65.7933608907423
-    alpha_midstroke_deg: 25.106995463161866
-    flip_phase_deg: -10.18428032035158
-    flip_duration: 0.24300000000000002
-    floquet_multipliers:
-    - [-0.04689636730751289, 0.1114637466456091]
-    - [-0.04689636730751289, -0.1114637466456091]
-    - [-0.00016019564948268087, 0.00024566189676695284]
-    - [-0.00016019564948268087, -0.00024566189676695284]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3908415604635975e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.04689636730751289, 0.1114637466456091]
-  - [-0.04689636730751289, -0.1114637466456091]
-  - [-0.00016019564948268087, 0.00024566189676695284]
-  - [-0.00016019564948268087, -0.00024566189676695284]
-  arclength: 3.0380165610567644
-  newton_iterations: 4
-- parameter: 7.316309631216064
-  frequency_hz: 7.31630963122
-  initial_state: [0.7699468756559633, -0.659286266046999, 9.887302455403729, 53.377792272703864]
-  metrics:
-    stroke_amplitude_deg: 45.44257253919413
-    mean_lift_N: 0.009236970902814327
-    mean_lift_gf: 0.9419088988405141
-    mean_drag_N: 0.007472126712305394
-    lift_to_drag: 1.2361903455949854
-    lift_coefficient: 1.5853756180420584
-    aero_power_W: 0.01883112792231211
-    damping_power_W: 0.0005584643268791202
-    input_power_W: 0.01938964830535729
-    rotation_amplitude_deg: 65.81409662362738
-    alpha_midstroke_deg: 25.068757264093186
-    flip_phase_deg: -10.320571059733018
-    flip_duration: 0.24475
-    floquet_multipliers:
-    - [-0.07322664230177814, 0.11006417258744153]
-    - [-0.07322664230177814, -0.11006417258744153]
-    - [5.087749448670872e-05, 0.00026156561426466047]
-    - [5.087749448670872e-05, -0.00026156561426466047]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.891035730807581e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.07322664230177814, 0.11006417258744153]
-  - [-0.07322664230177814, -0.11006417258744153]
-  - [5.087749448670872e-05, 0.00026156561426466047]
-  - [5.087749448670872e-05, -0.00026156561426466047]
-  arclength: 3.074919294168571
-  newton_iterations: 5
-- parameter: 7.328176144096165
-  frequency_hz: 7.3281761441
-  initial_state: [0.7708789116433452, -0.6650035065336874, 10.01076107725043, 53.133787514958264]
-  metrics:
-    stroke_amplitude_deg: 45.524174146113104
-    mean_lift_N: 0.009291256212908886
-    mean_lift_gf: 0.9474444599235097
-    mean_drag_N: 0.007509677971719125
-    lift_to_drag: 1.2372376349424103
-    lift_coefficient: 1.5838390846359653
-    aero_power_W: 0.018988962385542152
-    damping_power_W: 0.0005630275234468907
-    input_power_W: 0.01955192178769217
-    rotation_amplitude_deg: 65.8270051392179
-    alpha_midstroke_deg: 25.054877907209384
-    flip_phase_deg: -10.404710763844799
-    flip_duration: 0.24575000000000002
-    floquet_multipliers:
-    - [-0.08254357587034872, 0.10838231657236186]
-    - [-0.08254357587034872, -0.10838231657236186]
-    - [5.469389330258901e-05, 0.0002509604574209442]
-    - [5.469389330258901e-05, -0.0002509604574209442]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.4841228199422302e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.08254357587034872, 0.10838231657236186]
-  - [-0.08254357587034872, -0.10838231657236186]
-  - [5.469389330258901e-05, 0.0002509604574209442]
-  - [5.469389330258901e-05, -0.0002509604574209442]
-  arclength: 3.098906070691245
-  newton_iterations: 4
-- parameter: 7.343935022825696
-  frequency_hz: 7.34393502283
-  initial_state: [0.7721764376284647, -0.6726752213204227, 10.175939982128327, 52.82884102901435]
-  metrics:
-    stroke_amplitude_deg: 45.63631835214875
-    mean_lift_N: 0.009364191301828957
-    mean_lift_gf: 0.954881769190188
-    mean_drag_N: 0.007559649928973396
-    lift_to_drag: 1.2387070022831888
-    lift_coefficient: 1.5816267262237704
-    aero_power_W: 0.019199710524531715
-    damping_power_W: 0.0005693077826909603
-    input_power_W: 0.019768767526763334
-    rotation_amplitude_deg: 65.84548804440726
-    alpha_midstroke_deg: 25.024219092536278
-    flip_phase_deg: -10.51601828514408
-    flip_duration: 0.2465
-    floquet_multipliers:
-    - [-0.08441436562450952, 0.10750410210321983]
-    - [-0.08441436562450952, -0.10750410210321983]
-    - [-2.461637903655416e-05, 0.0002525884309763381]
-    - [-2.461637903655416e-05, -0.0002525884309763381]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.268569014238655e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.08441436562450952, 0.10750410210321983]
-  - [-0.08441436562450952, -0.10750410210321983]
-  - [-2.461637903655416e-05, 0.0002525884309763381]
-  - [-2.461637903655416e-05, -0.0002525884309763381]
-  arclength: 3.130088880170721
-  newton_iterations: 4
-- parameter: 7.365224796215644
-  frequency_hz: 7.36522479622
-  initial_state: [0.7740245216155852, -0.6830293947604328, 10.397978008288538, 52.45606648305983]
-  metrics:
-    stroke_amplitude_deg: 45.79310963884422
-    mean_lift_N: 0.009463579704500423
-    mean_lift_gf: 0.9650165657487952
-    mean_drag_N: 0.007625775410008561
-    lift_to_drag: 1.2409990060918668
-    lift_coefficient: 1.5783224373017612
-    aero_power_W: 0.01948210781247198
-    damping_power_W: 0.0005780254598131095
-    input_power_W: 0.02006023365474663
-    rotation_amplitude_deg: 65.86681584277626
-    alpha_midstroke_deg: 24.994965895343775
-    flip_phase_deg: -10.664072591247438
-    flip_duration: 0.24725000000000003
-    floquet_multipliers:
-    - [-0.08585197554640321, 0.1064395306583752]
-    - [-0.08585197554640321, -0.1064395306583752]
-    - [-0.0001260400517509366, 0.00021349315178742514]
-    - [-0.0001260400517509366, -0.00021349315178742514]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.004052458525188e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.08585197554640321, 0.1064395306583752]
-  - [-0.08585197554640321, -0.1064395306583752]
-  - [-0.0001260400517509366, 0.00021349315178742514]
-  - [-0.0001260400517509366, -0.00021349315178742514]
-  arclength: 3.1706265324940404
-  newton_iterations: 5
-- parameter: 7.378403502579443
-  frequency_hz: 7.37840350258
-  initial_state: [0.7752164682294617, -0.6894654798596884, 10.536312527321568, 52.240864493630944]
-  metrics:
-    stroke_amplitude_deg: 45.893237815191604
-    mean_lift_N: 0.009525911947139705
-    mean_lift_gf: 0.9713726855898502
-    mean_drag_N: 0.007666606994209423
-    lift_to_drag: 1.2425199249595826
-    lift_coefficient: 1.576147774000037
-    aero_power_W: 0.019658160335229803
-    damping_power_W: 0.0005836057767189491
-    input_power_W: 0.020241954649300918
-    rotation_amplitude_deg: 65.88227325122546
-    alpha_midstroke_deg: 24.987143579607746
-    flip_phase_deg: -10.754550468996179
-    flip_duration: 0.24750000000000003
-    floquet_multipliers:
-    - [-0.11256658846362616, 0.09926122605956422]
-    - [-0.11256658846362616, -0.09926122605956422]
-    - [4.6314839265805674e-05, 0.00022018495684460117]
-    - [4.6314839265805674e-05, -0.00022018495684460117]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.314187065049372e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.11256658846362616, 0.09926122605956422]
-  - [-0.11256658846362616, -0.09926122605956422]
-  - [4.6314839265805674e-05, 0.00022018495684460117]
-  - [4.6314839265805674e-05, -0.00022018495684460117]
-  arclength: 3.196976006504198
-  newton_iterations: 3
-- parameter: 7.395798970489046
-  frequency_hz: 7.39579897049
-  initial_state: [0.77684717124269, -0.6980795979466307, 10.722939083244944, 51.9659786768623]
-  metrics:
-    stroke_amplitude_deg: 46.02985881481152
-    mean_lift_N: 0.009609850239958681
-    mean_lift_gf: 0.9799320093975701
-    mean_drag_N: 0.00772179772172755
-    lift_to_drag: 1.2445094505543106
-    lift_coefficient: 1.5731846837539167
-    aero_power_W: 0.019896581296848417
-    damping_power_W: 0.0005912996585880975
-    input_power_W: 0.020487401428557234
-    rotation_amplitude_deg: 65.90045518662049
-    alpha_midstroke_deg: 25.001923475402513
-    flip_phase_deg: -10.873231162092848
-    flip_duration: 0.24775
-    floquet_multipliers:
-    - [-0.14482035167086676, 0.08329442290704772]
-    - [-0.14482035167086676, -0.08329442290704772]
-    - [0.0003505768099333719, 0.0]
-    - [0.00011526035545143449, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.340593954549754e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.14482035167086676, 0.08329442290704772]
-  - [-0.14482035167086676, -0.08329442290704772]
-  - [0.0003505768099333719, 0.0]
-  - [0.00011526035545143449, 0.0]
-  arclength: 3.2312303227174026
-  newton_iterations: 4
-- parameter: 7.419341691650821
-  frequency_hz: 7.41934169165
-  initial_state: [0.7791422325527568, -0.7095365464297141, 10.97132813726857, 51.63787994858617]
-  metrics:
-    stroke_amplitude_deg: 46.21886331874191
-    mean_lift_N: 0.009723836643008554
-    mean_lift_gf: 0.9915553877224693
-    mean_drag_N: 0.007793575599196383
-    lift_to_drag: 1.2476733585558861
-    lift_coefficient: 1.5688483280515821
-    aero_power_W: 0.020213255205066984
-    damping_power_W: 0.0006017701435523575
-    input_power_W: 0.020814995731301855
-    rotation_amplitude_deg: 65.92654279412497
-    alpha_midstroke_deg: 24.983303411477536
-    flip_phase_deg: -11.02903120065505
-    flip_duration: 0.24625000000000002
-    floquet_multipliers:
-    - [-0.05648912282141731, 0.1022137774785818]
-    - [-0.05648912282141731, -0.1022137774785818]
-    - [-0.00028225309975761015, 6.847084798872499e-06]
-    - [-0.00028225309975761015, -6.847084798872499e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.422883668496278e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.05648912282141731, 0.1022137774785818]
-  - [-0.05648912282141731, -0.1022137774785818]
-  - [-0.00028225309975761015, 6.847084798872499e-06]
-  - [-0.00028225309975761015, -6.847084798872499e-06]
-  arclength: 3.275760933794569
-  newton_iterations: 5
-- parameter: 7.4340581995553245
-  frequency_hz: 7.43405819956
-  initial_state: [0.780630169191369, -0.7165502974362332, 11.123431148381318, 51.45975035589198]
-  metrics:
-    stroke_amplitude_deg: 46.33926147319188
-    mean_lift_N: 0.00979519457776579
-    mean_lift_gf: 0.9988318720221269
-    mean_drag_N: 0.007836402407458155
-    lift_to_drag: 1.2499606411793491
-    lift_coefficient: 1.5659414112354955
-    aero_power_W: 0.020406727805608278
-    damping_power_W: 0.000608321292710081
-    input_power_W: 0.021016225728459872
-    rotation_amplitude_deg: 65.94051077313294
-    alpha_midstroke_deg: 24.980479638245733
-    flip_phase_deg: -11.123340963835286
-    flip_duration: 0.24450000000000002
-    floquet_multipliers:
-    - [-0.07273130401677305, 0.1035340493259215]
-    - [-0.07273130401677305, -0.1035340493259215]
-    - [-0.00025220171797210307, 5.929292180867696e-05]
-    - [-0.00025220171797210307, -5.929292180867696e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.598674836842361e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07273130401677305, 0.1035340493259215]
-  - [-0.07273130401677305, -0.1035340493259215]
-  - [-0.00025220171797210307, 5.929292180867696e-05]
-  - [-0.00025220171797210307, -5.929292180867696e-05]
-  arclength: 3.3047058309947266
-  newton_iterations: 3
-- parameter: 7.453481485302153
-  frequency_hz: 7.4534814853
-  initial_state: [0.7826441321158369, -0.7259092928574056, 11.329499929187296, 51.22773176651378]
-  metrics:
-    stroke_amplitude_deg: 46.50266028589055
-    mean_lift_N: 0.00989140525742252
-    mean_lift_gf: 1.0086426310128862
-    mean_drag_N: 0.007894873442374849
-    lift_to_drag: 1.2528896542320123
-    lift_coefficient: 1.5620560598347093
-    aero_power_W: 0.020670783468380943
-    damping_power_W: 0.0006173254505607976
-    input_power_W: 0.02128965370191667
-    rotation_amplitude_deg: 65.96397309642914
-    alpha_midstroke_deg: 24.960826374418303
-    flip_phase_deg: -11.24634700000768
-    flip_duration: 0.2415
-    floquet_multipliers:
-    - [-0.18801955680199778, 0.04734029080952879]
-    - [-0.18801955680199778, -0.04734029080952879]
-    - [0.0006598716019326182, 0.0]
-    - [4.258161695862776e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.256026784453205e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.18801955680199778, 0.04734029080952879]
-  - [-0.18801955680199778, -0.04734029080952879]
-  - [0.0006598716019326182, 0.0]
-  - [4.258161695862776e-05, 0.0]
-  arclength: 3.342334197354932
-  newton_iterations: 4
-- parameter: 7.479248919467516
-  frequency_hz: 7.47924891947
-  initial_state: [0.7854100892540709, -0.7386472092540407, 11.617317891256732, 50.91250770130591]
-  metrics:
-    stroke_amplitude_deg: 46.72918284353117
-    mean_lift_N: 0.010023756724316525
-    mean_lift_gf: 1.022138724673209
-    mean_drag_N: 0.007977954876125317
-    lift_to_drag: 1.256431865052714
-    lift_coefficient: 1.5568642321197317
-    aero_power_W: 0.021044621351634964
-    damping_power_W: 0.0006301290559260697
-    input_power_W: 0.02167322271126805
-    rotation_amplitude_deg: 65.99345041059192
-    alpha_midstroke_deg: 24.954036271355694
-    flip_phase_deg: -11.407857944598103
-    flip_duration: 0.23550000000000001
-    floquet_multipliers:
-    - [-0.18218090480623514, 0.052001948063598424]
-    - [-0.18218090480623514, -0.052001948063598424]
-    - [0.00016275721407422203, 4.140746675762259e-05]
-    - [0.00016275721407422203, -4.140746675762259e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.04877310280547e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.18218090480623514, 0.052001948063598424]
-  - [-0.18218090480623514, -0.052001948063598424]
-  - [0.00016275721407422203, 4.140746675762259e-05]
-  - [0.00016275721407422203, -4.140746675762259e-05]
-  arclength: 3.391251073623199
-  newton_iterations: 5
-- parameter: 7.51491327993071
-  frequency_hz: 7.51491327993
-  initial_state: [0.7894049646518073, -0.7553260920487692, 11.995527488668115, 50.58424316947695]
-  metrics:
-    stroke_amplitude_deg: 47.046838509347424
-    mean_lift_N: 0.010205468909127127
-    mean_lift_gf: 1.0406682107679102
-    mean_drag_N: 0.008081851351246276
-    lift_to_drag: 1.2627637487484071
-    lift_coefficient: 1.548947503964871
-    aero_power_W: 0.021533490037887806
-    damping_power_W: 0.0006473019469080592
-    input_power_W: 0.022181129242374864
-    rotation_amplitude_deg: 66.03078066067737
-    alpha_midstroke_deg: 24.967587987472296
-    flip_phase_deg: -11.616643649295758
+    stroke_amplitude_deg: 43.642264229487346
+    mean_lift_N: 0.008036154231824274
+    mean_lift_gf: 0.81945967601824
+    mean_drag_N: 0.0066876734977242445
+    lift_to_drag: 1.2016367477507544
+    lift_coefficient: 1.6252764260220942
+    aero_power_W: 0.01556910464185728
+    damping_power_W: 0.0004747994917003701
+    input_power_W: 0.016043763442073353
+    rotation_amplitude_deg: 65.52306401480531
+    alpha_midstroke_deg: 30.173266096834194
+    flip_phase_deg: -8.886043153019878
     flip_duration: 0.22575000000000003
     floquet_multipliers:
-    - [-0.1182481622870718, 0.08917908409406437]
-    - [-0.1182481622870718, -0.08917908409406437]
-    - [-0.00013918246208185505, 0.00015684919705623372]
-    - [-0.00013918246208185505, -0.00015684919705623372]
+    - [-0.0931099605601329, 0.1546225588924016]
+    - [-0.0931099605601329, -0.1546225588924016]
+    - [0.0005911980593809259, 0.0]
+    - [9.193335520519885e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5204707357918964e-05}
+  verification: {status: unverified, energy_balance_error: -8.769232032422129e-06}
   stable: true
   collocation_multipliers:
-  - [-0.1182481622870718, 0.08917908409406437]
-  - [-0.1182481622870718, -0.08917908409406437]
-  - [-0.00013918246208185505, 0.00015684919705623372]
-  - [-0.00013918246208185505, -0.00015684919705623372]
-  arclength: 3.4548430127719465
-  newton_iterations: 6
-- parameter: 7.55008774464265
-  frequency_hz: 7.55008774464
-  initial_state: [0.7935203775997626, -0.7718179135164643, 12.382592901377814, 50.27798268219455]
-  metrics:
-    stroke_amplitude_deg: 47.374701981806666
-    mean_lift_N: 0.010391068325016965
-    mean_lift_gf: 1.0595940841181204
-    mean_drag_N: 0.008188647108025148
-    lift_to_drag: 1.2689603286034112
-    lift_coefficient: 1.5409047427815397
-    aero_power_W: 0.022041314984843723
-    damping_power_W: 0.0006652060971485518
-    input_power_W: 0.022705478942285258
-    rotation_amplitude_deg: 66.06955168674047
-    alpha_midstroke_deg: 24.973725945698924
-    flip_phase_deg: -11.814260879041324
-    flip_duration: 0.217
-    floquet_multipliers:
-    - [-0.2052547738903664, 0.020776899648154525]
-    - [-0.2052547738903664, -0.020776899648154525]
-    - [0.0003659730098999538, 0.0]
-    - [5.8079992283712545e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.589816007255999e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.2052547738903664, 0.020776899648154525]
-  - [-0.2052547738903664, -0.020776899648154525]
-  - [0.0003659730098999538, 0.0]
-  - [5.8079992283712545e-05, 0.0]
-  arclength: 3.5184349519206934
-  newton_iterations: 6
-- parameter: 7.5852021169071895
-  frequency_hz: 7.58520211691
-  initial_state: [0.7978069871878176, -0.7876679576087087, 12.763225436687383, 50.03833556167852]
-  metrics:
-    stroke_amplitude_deg: 47.71076816449095
-    mean_lift_N: 0.010578507288448714
-    mean_lift_gf: 1.0787075391136334
-    mean_drag_N: 0.008290550463286346
-    lift_to_drag: 1.275971642087494
-    lift_coefficient: 1.5323918294901662
-    aero_power_W: 0.022543339194475445
-    damping_power_W: 0.0006831264332934824
-    input_power_W: 0.02322636127342021
-    rotation_amplitude_deg: 66.10668131612667
-    alpha_midstroke_deg: 24.950386141270187
-    flip_phase_deg: -11.998772692347007
-    flip_duration: 0.20925000000000002
-    floquet_multipliers:
-    - [-0.07060874006229437, 0.09328744722714225]
-    - [-0.07060874006229437, -0.09328744722714225]
-    - [-0.00025403998514284416, 1.7071782314649388e-05]
-    - [-0.00025403998514284416, -1.7071782314649388e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.492927130864619e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.07060874006229437, 0.09328744722714225]
-  - [-0.07060874006229437, -0.09328744722714225]
-  - [-0.00025403998514284416, 1.7071782314649388e-05]
-  - [-0.00025403998514284416, -1.7071782314649388e-05]
-  arclength: 3.5820268910694404
-  newton_iterations: 5
-- parameter: 7.606706197653025
-  frequency_hz: 7.60670619765
-  initial_state: [0.8005247503170435, -0.7970181490272665, 12.99215812309182, 49.926235927591826]
-  metrics:
-    stroke_amplitude_deg: 47.920631946850555
-    mean_lift_N: 0.01069406243931043
-    mean_lift_gf: 1.0904908851963138
-    mean_drag_N: 0.008349987814149482
-    lift_to_drag: 1.2807279097088973
-    lift_coefficient: 1.5269222680615502
-    aero_power_W: 0.022846201648793356
-    damping_power_W: 0.0006940356085660573
-    input_power_W: 0.0235424308600091
-    rotation_amplitude_deg: 66.1289473382735
-    alpha_midstroke_deg: 24.91503977927959
-    flip_phase_deg: -12.105230510926585
-    flip_duration: 0.20525000000000002
-    floquet_multipliers:
-    - [-0.1295384837273262, 0.07688819515655126]
-    - [-0.1295384837273262, -0.07688819515655126]
-    - [-0.00010179461403400338, 0.00016613959540319497]
-    - [-0.00010179461403400338, -0.00016613959540319497]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.317655694657995e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1295384837273262, 0.07688819515655126]
-  - [-0.1295384837273262, -0.07688819515655126]
-  - [-0.00010179461403400338, 0.00016613959540319497]
-  - [-0.00010179461403400338, -0.00016613959540319497]
-  arclength: 3.623361651516126
-  newton_iterations: 4
-- parameter: 7.635409862728845
-  frequency_hz: 7.63540986273
-  initial_state: [0.8042270596505207, -0.8096162906647251, 13.311624587566905, 49.762872175346224]
-  metrics:
-    stroke_amplitude_deg: 48.20951257460641
-    mean_lift_N: 0.010853171166360993
-    mean_lift_gf: 1.1067154600562876
-    mean_drag_N: 0.008434746065580697
-    lift_to_drag: 1.2867217438411167
-    lift_coefficient: 1.5196341099463582
-    aero_power_W: 0.023275511765534378
-    damping_power_W: 0.0007092987711188188
-    input_power_W: 0.02398658514079481
-    rotation_amplitude_deg: 66.15700949552284
-    alpha_midstroke_deg: 24.904910431714057
-    flip_phase_deg: -12.243442951561262
-    flip_duration: 0.20075
-    floquet_multipliers:
-    - [-0.23018246616807891, 0.026478731557733004]
-    - [-0.23018246616807891, -0.026478731557733004]
-    - [0.0004803722161860457, 0.0]
-    - [3.18876505638889e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.398319232179883e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.23018246616807891, 0.026478731557733004]
-  - [-0.23018246616807891, -0.026478731557733004]
-  - [0.0004803722161860457, 0.0]
-  - [3.18876505638889e-05, 0.0]
-  arclength: 3.677096840096817
-  newton_iterations: 4
-- parameter: 7.674251119617674
-  frequency_hz: 7.67425111962
-  initial_state: [0.8094232511720884, -0.8262527919965513, 13.75014095870993, 49.571212361865406]
-  metrics:
-    stroke_amplitude_deg: 48.61305146939637
-    mean_lift_N: 0.011073536557421488
-    mean_lift_gf: 1.1291864762606483
-    mean_drag_N: 0.008550474323151295
-    lift_to_drag: 1.2950786282626148
-    lift_coefficient: 1.5094583588951858
-    aero_power_W: 0.02387322972493422
-    damping_power_W: 0.000730493352137656
-    input_power_W: 0.02460328534906846
-    rotation_amplitude_deg: 66.20107011570602
-    alpha_midstroke_deg: 24.94797884294772
-    flip_phase_deg: -12.418915137058779
-    flip_duration: 0.19500000000000003
-    floquet_multipliers:
-    - [-0.24136766276423433, 0.05691605220390006]
-    - [-0.24136766276423433, -0.05691605220390006]
-    - [0.000572047084661334, 0.0]
-    - [2.1893782966342394e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.7791445215727874e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.24136766276423433, 0.05691605220390006]
-  - [-0.24136766276423433, -0.05691605220390006]
-  - [0.000572047084661334, 0.0]
-  - [2.1893782966342394e-05, 0.0]
-  arclength: 3.746952585251716
-  newton_iterations: 5
-- parameter: 7.698225067152275
-  frequency_hz: 7.69822506715
-  initial_state: [0.81272987245161, -0.8361600882948503, 14.02149205324016, 49.47352377840406]
-  metrics:
-    stroke_amplitude_deg: 48.868064468796234
-    mean_lift_N: 0.011211810519766486
-    mean_lift_gf: 1.1432864963842377
-    mean_drag_N: 0.00862142979564148
-    lift_to_drag: 1.30045836775642
-    lift_coefficient: 1.5029925789454033
-    aero_power_W: 0.024247605203632887
-    damping_power_W: 0.0007436968300408844
-    input_power_W: 0.024989525258490693
-    rotation_amplitude_deg: 66.22690596980173
-    alpha_midstroke_deg: 24.915728184848398
-    flip_phase_deg: -12.519806697650871
-    flip_duration: 0.19175000000000003
-    floquet_multipliers:
-    - [-0.2438093630777532, 0.06928400839078828]
-    - [-0.2438093630777532, -0.06928400839078828]
-    - [0.0005902202530758051, 0.0]
-    - [1.950910701758438e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.110079782227279e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.2438093630777532, 0.06928400839078828]
-  - [-0.2438093630777532, -0.06928400839078828]
-  - [0.0005902202530758051, 0.0]
-  - [1.950910701758438e-05, 0.0]
-  arclength: 3.7923588196024
-  newton_iterations: 4
-- parameter: 7.730115765492477
-  frequency_hz: 7.73011576549
-  initial_state: [0.8172066162788236, -0.8487581227151325, 14.380491569143231, 49.36555412238991]
-  metrics:
-    stroke_amplitude_deg: 49.21131917840535
-    mean_lift_N: 0.011397477186642338
-    mean_lift_gf: 1.1622192274265257
-    mean_drag_N: 0.008714352983974794
-    lift_to_drag: 1.307897121863397
-    lift_coefficient: 1.4942363347834817
-    aero_power_W: 0.024748341813255456
-    damping_power_W: 0.0007611219873190432
-    input_power_W: 0.025506984123688722
-    rotation_amplitude_deg: 66.2597335421052
-    alpha_midstroke_deg: 24.905090369269246
-    flip_phase_deg: -12.644213249370672
-    flip_duration: 0.1885
-    floquet_multipliers:
-    - [-0.18273561263978894, 0.029190706047537512]
-    - [-0.18273561263978894, -0.029190706047537512]
-    - [9.847882465755654e-05, 0.00010162105187657058]
-    - [9.847882465755654e-05, -0.00010162105187657058]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.721560470467416e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.18273561263978894, 0.029190706047537512]
-  - [-0.18273561263978894, -0.029190706047537512]
-  - [9.847882465755654e-05, 0.00010162105187657058]
-  - [9.847882465755654e-05, -0.00010162105187657058]
-  arclength: 3.851386924258289
-  newton_iterations: 4
-- parameter: 7.7736324666516
-  frequency_hz: 7.77363246665
-  initial_state: [0.8234514209469047, -0.8641536432027069, 14.855755710342336, 49.271412682456784]
-  metrics:
-    stroke_amplitude_deg: 49.682812910563506
-    mean_lift_N: 0.01165279618148273
-    mean_lift_gf: 1.1882545192785232
-    mean_drag_N: 0.008835983643299053
-    lift_to_drag: 1.318788790461361
-    lift_coefficient: 1.4821165654904582
-    aero_power_W: 0.02542673771092034
-    damping_power_W: 0.0007840970655630204
-    input_power_W: 0.026210773321553894
-    rotation_amplitude_deg: 66.3002628028218
-    alpha_midstroke_deg: 24.93716426835445
-    flip_phase_deg: -12.788378180587001
-    flip_duration: 0.18425000000000002
-    floquet_multipliers:
-    - [-0.12882653713461037, 0.06435579087454393]
-    - [-0.12882653713461037, -0.06435579087454393]
-    - [3.529152626594725e-05, 0.00017254142090414608]
-    - [3.529152626594725e-05, -0.00017254142090414608]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.344643887969899e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.12882653713461037, 0.06435579087454393]
-  - [-0.12882653713461037, -0.06435579087454393]
-  - [3.529152626594725e-05, 0.00017254142090414608]
-  - [3.529152626594725e-05, -0.00017254142090414608]
-  arclength: 3.9281234603109456
-  newton_iterations: 5
-- parameter: 7.801016802983146
-  frequency_hz: 7.80101680298
-  initial_state: [0.827249022748483, -0.8715028303715837, 15.138404416391637, 49.20796347942619]
-  metrics:
-    stroke_amplitude_deg: 49.96745215728975
-    mean_lift_N: 0.011814777466824447
-    mean_lift_gf: 1.2047720135647186
-    mean_drag_N: 0.008912850808093757
-    lift_to_drag: 1.3255890535153412
-    lift_coefficient: 1.4752352459142282
-    aero_power_W: 0.025857036774781756
-    damping_power_W: 0.000797155041474862
-    input_power_W: 0.02665640092926498
-    rotation_amplitude_deg: 66.32604217011081
-    alpha_midstroke_deg: 24.894094483303167
-    flip_phase_deg: -12.847656843430745
-    flip_duration: 0.18250000000000002
-    floquet_multipliers:
-    - [-0.16839434909311313, 0.03416028498522818]
-    - [-0.16839434909311313, -0.03416028498522818]
-    - [0.0009243187532386949, 0.0]
-    - [2.242785179386198e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.28736412775768e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.16839434909311313, 0.03416028498522818]
-  - [-0.16839434909311313, -0.03416028498522818]
-  - [0.0009243187532386949, 0.0]
-  - [2.242785179386198e-05, 0.0]
-  arclength: 3.9780022087451723
-  newton_iterations: 4
-- parameter: 7.82090388907879
-  frequency_hz: 7.82090388908
-  initial_state: [0.8292800946479651, -0.8717002538455846, 15.307431734099671, 49.04703215183109]
-  metrics:
-    stroke_amplitude_deg: 50.12426467555713
-    mean_lift_N: 0.011931923679222111
-    mean_lift_gf: 1.2167176027718039
-    mean_drag_N: 0.008976470140565119
-    lift_to_drag: 1.3292445128627064
-    lift_coefficient: 1.473035152826796
-    aero_power_W: 0.026183312261164004
-    damping_power_W: 0.0008029356566283291
-    input_power_W: 0.026987955596290747
-    rotation_amplitude_deg: 66.33787677882313
-    alpha_midstroke_deg: 24.878242890489144
-    flip_phase_deg: -12.825832866942553
-    flip_duration: 0.18250000000000002
-    floquet_multipliers:
-    - [-0.22582190107649808, 0.08046626184521896]
-    - [-0.22582190107649808, -0.08046626184521896]
-    - [0.0031240675973463502, 0.0]
-    - [3.291657609751085e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.327557833423344e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.22582190107649808, 0.08046626184521896]
-  - [-0.22582190107649808, -0.08046626184521896]
-  - [0.0031240675973463502, 0.0]
-  - [3.291657609751085e-06, 0.0]
-  arclength: 4.01042339522742
+  - [-0.0931099605601329, 0.1546225588924016]
+  - [-0.0931099605601329, -0.1546225588924016]
+  - [0.0005911980593809259, 0.0]
+  - [9.193335520519885e-05, 0.0]
+  arclength: 2.5559326038132095
   newton_iterations: 3
-- parameter: 7.833537255802078
-  frequency_hz: 7.8335372558
-  initial_state: [0.8291916255123519, -0.8640879741902098, 15.35400962387798, 48.64443671318437]
+- parameter: 7.11312416927961
+  frequency_hz: 7.11312416928
+  initial_state: [0.7590883850900608, -0.5976022079519047, 8.186071368160352, 59.0640425348371]
   metrics:
-    stroke_amplitude_deg: 50.13258126432028
-    mean_lift_N: 0.01200142411313804
-    mean_lift_gf: 1.2238046746991114
-    mean_drag_N: 0.009026879181759073
-    lift_to_drag: 1.329520853385269
-    lift_coefficient: 1.476350226750925
-    aero_power_W: 0.026402339127950248
-    damping_power_W: 0.000800237126890394
-    input_power_W: 0.027202684282263002
-    rotation_amplitude_deg: 66.33624468813227
-    alpha_midstroke_deg: 24.905990402115137
-    flip_phase_deg: -12.725713889386869
-    flip_duration: 0.18525
+    stroke_amplitude_deg: 44.444242952257135
+    mean_lift_N: 0.008401693199898863
+    mean_lift_gf: 0.856734277240328
+    mean_drag_N: 0.0068823752390096676
+    lift_to_drag: 1.2207548859407753
+    lift_coefficient: 1.5948784278450674
+    aero_power_W: 0.016364826265888508
+    damping_power_W: 0.0005113712351018395
+    input_power_W: 0.016876007236451267
+    rotation_amplitude_deg: 65.63781467971083
+    alpha_midstroke_deg: 28.18494021770176
+    flip_phase_deg: -9.310537423316413
+    flip_duration: 0.218
     floquet_multipliers:
-    - [0.30727800766958147, 0.0]
-    - [0.01508045346982535, 0.0]
-    - [0.01348008874611151, 0.0]
-    - [9.248783357181282e-06, 0.0]
+    - [-0.1273844606836288, 0.18301882585404483]
+    - [-0.1273844606836288, -0.18301882585404483]
+    - [0.0003744477768281304, 0.0]
+    - [8.241508876397473e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.971204504656212e-06}
+  verification: {status: unverified, energy_balance_error: -1.1274262710077338e-05}
   stable: true
   collocation_multipliers:
-  - [0.30727800766958147, 0.0]
-  - [0.01508045346982535, 0.0]
-  - [0.01348008874611151, 0.0]
-  - [9.248783357181282e-06, 0.0]
-  arclength: 4.0314971664408805
-  newton_iterations: 5
-- parameter: 7.8394545234710975
-  frequency_hz: 7.83945452347
-  initial_state: [0.8288955948276712, -0.8596706295289809, 15.36106386635683, 48.371676974258236]
+  - [-0.1273844606836288, 0.18301882585404483]
+  - [-0.1273844606836288, -0.18301882585404483]
+  - [0.0003744477768281304, 0.0]
+  - [8.241508876397473e-05, 0.0]
+  arclength: 2.6758995405649846
+  newton_iterations: 3
+- parameter: 7.182899249990536
+  frequency_hz: 7.18289924999
+  initial_state: [0.7649243541176428, -0.6092993635241493, 8.586329655950093, 57.932963353495964]
   metrics:
-    stroke_amplitude_deg: 50.11897763629331
-    mean_lift_N: 0.012030118938042475
-    mean_lift_gf: 1.2267307325174728
-    mean_drag_N: 0.00904706375888404
-    lift_to_drag: 1.329726335379159
-    lift_coefficient: 1.4784491614743915
-    aero_power_W: 0.026490741625000546
-    damping_power_W: 0.0007976736946143312
-    input_power_W: 0.02729135328092613
-    rotation_amplitude_deg: 66.33116448744347
-    alpha_midstroke_deg: 24.896821428058836
-    flip_phase_deg: -12.677372487859802
-    flip_duration: 0.187
+    stroke_amplitude_deg: 44.851418477908716
+    mean_lift_N: 0.00866894700206414
+    mean_lift_gf: 0.8839865807451209
+    mean_drag_N: 0.007040858678224915
+    lift_to_drag: 1.2312343420376228
+    lift_coefficient: 1.5846268264900092
+    aero_power_W: 0.017043178550550948
+    damping_power_W: 0.0005276970131255708
+    input_power_W: 0.017570660705821566
+    rotation_amplitude_deg: 65.69499388065287
+    alpha_midstroke_deg: 26.878553943839382
+    flip_phase_deg: -9.519689140724772
+    flip_duration: 0.22125000000000003
     floquet_multipliers:
-    - [0.04521814646107236, 0.04924073536731496]
-    - [0.04521814646107236, -0.04924073536731496]
-    - [0.00788007676237248, 0.0]
-    - [1.6331779862050256e-05, 0.0]
+    - [0.5350447019211068, 0.0]
+    - [-0.017537964026760645, 0.006231104083619808]
+    - [-0.017537964026760645, -0.006231104083619808]
+    - [6.771528213622218e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010765172694116784}
+  verification: {status: unverified, energy_balance_error: -1.2228217171198514e-05}
   stable: true
   collocation_multipliers:
-  - [0.04521814646107236, 0.04924073536731496]
-  - [0.04521814646107236, -0.04924073536731496]
-  - [0.00788007676237248, 0.0]
-  - [1.6331779862050256e-05, 0.0]
-  arclength: 4.04519511772963
-  newton_iterations: 4
-- parameter: 7.846268645385377
-  frequency_hz: 7.84626864539
-  initial_state: [0.8286377131842222, -0.8565892136492254, 15.410134295404111, 47.98341066089105]
-  metrics:
-    stroke_amplitude_deg: 50.12144107430318
-    mean_lift_N: 0.012070699371528515
-    mean_lift_gf: 1.2308687851130116
-    mean_drag_N: 0.009083409025960809
-    lift_to_drag: 1.3288732608021825
-    lift_coefficient: 1.4807152835505069
-    aero_power_W: 0.02664681642095068
-    damping_power_W: 0.00079698741611439
-    input_power_W: 0.027439632100023613
-    rotation_amplitude_deg: 66.33477355361093
-    alpha_midstroke_deg: 24.91707680615413
-    flip_phase_deg: -12.643399390179514
-    flip_duration: 0.18875000000000003
-    floquet_multipliers:
-    - [-0.0648485585804081, 0.05346339623853601]
-    - [-0.0648485585804081, -0.05346339623853601]
-    - [0.002233743569275927, 0.0]
-    - [3.586040856677242e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001520332716652678}
-  stable: true
-  collocation_multipliers:
-  - [-0.0648485585804081, 0.05346339623853601]
-  - [-0.0648485585804081, -0.05346339623853601]
-  - [0.002233743569275927, 0.0]
-  - [3.586040856677242e-05, 0.0]
-  arclength: 4.063002454405004
-  newton_iterations: 4
-- parameter: 7.856507808244475
-  frequency_hz: 7.85650780824
-  initial_state: [0.8284513876512591, -0.8525773191151618, 15.44978166656048, 47.500686755775426]
-  metrics:
-    stroke_amplitude_deg: 50.124801878133525
-    mean_lift_N: 0.012120409981469195
-    mean_lift_gf: 1.2359378566043648
-    mean_drag_N: 0.009113570414292397
-    lift_to_drag: 1.3299299210396518
-    lift_coefficient: 1.4827415254426701
-    aero_power_W: 0.0267965871726137
-    damping_power_W: 0.000794768787589685
-    input_power_W: 0.02759423233570467
-    rotation_amplitude_deg: 66.33188622288795
-    alpha_midstroke_deg: 24.880645964397164
-    flip_phase_deg: -12.613516847260826
-    flip_duration: 0.191
-    floquet_multipliers:
-    - [-0.02981003720732483, 0.06625544539198007]
-    - [-0.02981003720732483, -0.06625544539198007]
-    - [-0.00021352502122222762, 0.000247883693186512]
-    - [-0.00021352502122222762, -0.000247883693186512]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010423828669299787}
-  stable: true
-  collocation_multipliers:
-  - [-0.02981003720732483, 0.06625544539198007]
-  - [-0.02981003720732483, -0.06625544539198007]
-  - [-0.00021352502122222762, 0.000247883693186512]
-  - [-0.00021352502122222762, -0.000247883693186512]
-  arclength: 4.086151992082991
-  newton_iterations: 5
-- parameter: 7.868587967914952
-  frequency_hz: 7.86858796791
-  initial_state: [0.8284537449038362, -0.8506521658326432, 15.543139246789943, 46.898137445026194]
-  metrics:
-    stroke_amplitude_deg: 50.15604952553212
-    mean_lift_N: 0.012187114781412014
-    mean_lift_gf: 1.242739853202879
-    mean_drag_N: 0.00916084256942942
-    lift_to_drag: 1.330348675795559
-    lift_coefficient: 1.4844761300325695
-    aero_power_W: 0.02702460979354012
-    damping_power_W: 0.000794986282979997
-    input_power_W: 0.02782167272476404
-    rotation_amplitude_deg: 66.33693783912308
-    alpha_midstroke_deg: 24.857484020037234
-    flip_phase_deg: -12.609335334265593
-    flip_duration: 0.1935
-    floquet_multipliers:
-    - [-0.015497033405576366, 0.07533797722520061]
-    - [-0.015497033405576366, -0.07533797722520061]
-    - [-0.0002854300061651781, 0.00011493495584353081]
-    - [-0.0002854300061651781, -0.00011493495584353081]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.464138711088967e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.015497033405576366, 0.07533797722520061]
-  - [-0.015497033405576366, -0.07533797722520061]
-  - [-0.0002854300061651781, 0.00011493495584353081]
-  - [-0.0002854300061651781, -0.00011493495584353081]
-  arclength: 4.116246391064373
-  newton_iterations: 5
-- parameter: 7.884604192479283
-  frequency_hz: 7.88460419248
-  initial_state: [0.8287213336396211, -0.850169322985457, 15.682206924695693, 46.135626486789626]
-  metrics:
-    stroke_amplitude_deg: 50.21672461102551
-    mean_lift_N: 0.012276489093042683
-    mean_lift_gf: 1.2518534966622326
-    mean_drag_N: 0.009220377348065991
-    lift_to_drag: 1.331451916728519
-    lift_coefficient: 1.48569682560409
-    aero_power_W: 0.027324483253139964
-    damping_power_W: 0.0007967280861885656
-    input_power_W: 0.02812350321874403
-    rotation_amplitude_deg: 66.34504019822023
-    alpha_midstroke_deg: 24.88055931573079
-    flip_phase_deg: -12.632428414880863
-    flip_duration: 0.196
-    floquet_multipliers:
-    - [-0.043969412505371494, 0.082660085247294]
-    - [-0.043969412505371494, -0.082660085247294]
-    - [-6.265336830092128e-05, 0.00024289842037127012]
-    - [-6.265336830092128e-05, -0.00024289842037127012]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.149338287179713e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.043969412505371494, 0.082660085247294]
-  - [-0.043969412505371494, -0.082660085247294]
-  - [-6.265336830092128e-05, 0.00024289842037127012]
-  - [-6.265336830092128e-05, -0.00024289842037127012]
-  arclength: 4.15536910974017
-  newton_iterations: 5
-- parameter: 7.894738505832168
-  frequency_hz: 7.89473850583
-  initial_state: [0.8289910945127866, -0.8509970719021357, 15.788559471600419, 45.65286705770816]
-  metrics:
-    stroke_amplitude_deg: 50.26668767758218
-    mean_lift_N: 0.012336375229804283
-    mean_lift_gf: 1.2579601831210743
-    mean_drag_N: 0.009262241459012485
-    lift_to_drag: 1.331899549843905
-    lift_coefficient: 1.4861549962468912
-    aero_power_W: 0.027533828909077653
-    damping_power_W: 0.0007989781383228428
-    input_power_W: 0.028332038346782204
-    rotation_amplitude_deg: 66.35187557069598
-    alpha_midstroke_deg: 24.85656061066214
-    flip_phase_deg: -12.659171826813896
-    flip_duration: 0.197
-    floquet_multipliers:
-    - [-0.07158920213954362, 0.07147707433516388]
-    - [-0.07158920213954362, -0.07147707433516388]
-    - [4.3785752162861985e-05, 0.0002265103086248002]
-    - [4.3785752162861985e-05, -0.0002265103086248002]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.7131850129634615e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07158920213954362, 0.07147707433516388]
-  - [-0.07158920213954362, -0.07147707433516388]
-  - [4.3785752162861985e-05, 0.0002265103086248002]
-  - [4.3785752162861985e-05, -0.0002265103086248002]
-  arclength: 4.180798876879439
-  newton_iterations: 4
-- parameter: 7.907864615415853
-  frequency_hz: 7.90786461542
-  initial_state: [0.8294312705304951, -0.8527414408736335, 15.930088419210751, 45.05306200316528]
-  metrics:
-    stroke_amplitude_deg: 50.33762849589113
-    mean_lift_N: 0.012414125862679485
-    mean_lift_gf: 1.265888541212288
-    mean_drag_N: 0.009314474544590081
-    lift_to_drag: 1.3327779042447119
-    lift_coefficient: 1.4863625758766787
-    aero_power_W: 0.027801419996631983
-    damping_power_W: 0.0008023262489771316
-    input_power_W: 0.02860019215150199
-    rotation_amplitude_deg: 66.36064185992535
-    alpha_midstroke_deg: 24.887868143240766
-    flip_phase_deg: -12.702785253386859
-    flip_duration: 0.1985
-    floquet_multipliers:
-    - [-0.11577881429066206, 0.02762495721644658]
-    - [-0.11577881429066206, -0.02762495721644658]
-    - [0.0005487893023468267, 0.0]
-    - [6.878552959085504e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00012426818981830045}
-  stable: true
-  collocation_multipliers:
-  - [-0.11577881429066206, 0.02762495721644658]
-  - [-0.11577881429066206, -0.02762495721644658]
-  - [0.0005487893023468267, 0.0]
-  - [6.878552959085504e-05, 0.0]
-  arclength: 4.213857574160487
-  newton_iterations: 4
-- parameter: 7.925175167776825
-  frequency_hz: 7.92517516778
-  initial_state: [0.8301714910791241, -0.8557110402608024, 16.109028484656513, 44.322915178861365]
-  metrics:
-    stroke_amplitude_deg: 50.43734733671813
-    mean_lift_N: 0.012513867792916295
-    mean_lift_gf: 1.2760593875499069
-    mean_drag_N: 0.009374537914435228
-    lift_to_drag: 1.334878359566611
-    lift_coefficient: 1.4858737772171433
-    aero_power_W: 0.028126179180326935
-    damping_power_W: 0.0008067450249085312
-    input_power_W: 0.028932397368876275
-    rotation_amplitude_deg: 66.37115197032661
-    alpha_midstroke_deg: 24.878403957431498
-    flip_phase_deg: -12.772438368038308
-    flip_duration: 0.2
-    floquet_multipliers:
-    - [-0.10127725501922191, 0.05567565832050304]
-    - [-0.10127725501922191, -0.05567565832050304]
-    - [0.0002724860971500465, 0.0]
-    - [0.00014529831242810404, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.820921897601436e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10127725501922191, 0.05567565832050304]
-  - [-0.10127725501922191, -0.05567565832050304]
-  - [0.0002724860971500465, 0.0]
-  - [0.00014529831242810404, 0.0]
-  arclength: 4.256833880625851
-  newton_iterations: 5
-- parameter: 7.9478678624817904
-  frequency_hz: 7.94786786248
-  initial_state: [0.8313186732433772, -0.8611028045869565, 16.365744847204404, 43.393085270126264]
-  metrics:
-    stroke_amplitude_deg: 50.58545383392666
-    mean_lift_N: 0.012649345406010872
-    mean_lift_gf: 1.289874259406716
-    mean_drag_N: 0.009456823173112841
-    lift_to_drag: 1.3375892912933856
-    lift_coefficient: 1.4846635464339195
-    aero_power_W: 0.028573690647934927
-    damping_power_W: 0.000814079569668004
-    input_power_W: 0.029388584671537023
-    rotation_amplitude_deg: 66.3875840411797
-    alpha_midstroke_deg: 24.846127470961076
-    flip_phase_deg: -12.879167602113531
-    flip_duration: 0.2015
-    floquet_multipliers:
-    - [-0.1459732003432588, 0.019735837429586872]
-    - [-0.1459732003432588, -0.019735837429586872]
-    - [0.0013329466818423937, 0.0]
-    - [1.7247636758837355e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7713275177924945e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1459732003432588, 0.019735837429586872]
-  - [-0.1459732003432588, -0.019735837429586872]
-  - [0.0013329466818423937, 0.0]
-  - [1.7247636758837355e-05, 0.0]
-  arclength: 4.312703079030824
-  newton_iterations: 5
-- parameter: 7.962169571673505
-  frequency_hz: 7.96216957167
-  initial_state: [0.8321229675484106, -0.8651167296674818, 16.535945224152822, 42.82600819912193]
-  metrics:
-    stroke_amplitude_deg: 50.686315318813186
-    mean_lift_N: 0.01273649113705245
-    mean_lift_gf: 1.2987606508902072
-    mean_drag_N: 0.009509732902237573
-    lift_to_drag: 1.3393111318673991
-    lift_coefficient: 1.4836042942575607
-    aero_power_W: 0.028863436655835656
-    damping_power_W: 0.0008193351200190745
-    input_power_W: 0.0296835867727807
-    rotation_amplitude_deg: 66.39860105182663
-    alpha_midstroke_deg: 24.852311074369787
-    flip_phase_deg: -12.952542582758184
-    flip_duration: 0.20225
-    floquet_multipliers:
-    - [-0.14624175730524824, 0.011080523231977732]
-    - [-0.14624175730524824, -0.011080523231977732]
-    - [0.0011676159248385834, 0.0]
-    - [1.8799023666092243e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.745614713635151e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.14624175730524824, 0.011080523231977732]
-  - [-0.14624175730524824, -0.011080523231977732]
-  - [0.0011676159248385834, 0.0]
-  - [1.8799023666092243e-05, 0.0]
-  arclength: 4.349018057994056
-  newton_iterations: 4
-- parameter: 7.980831684263649
-  frequency_hz: 7.98083168426
-  initial_state: [0.8332628058262256, -0.8709117533195196, 16.765221345635194, 42.10741359560855]
-  metrics:
-    stroke_amplitude_deg: 50.825609662276655
-    mean_lift_N: 0.012852134284606862
-    mean_lift_gf: 1.3105529701383103
-    mean_drag_N: 0.009579249994961181
-    lift_to_drag: 1.3416639393864096
-    lift_coefficient: 1.481925355912094
-    aero_power_W: 0.02924811241038271
-    damping_power_W: 0.0008268218941252915
-    input_power_W: 0.030075124580268155
-    rotation_amplitude_deg: 66.41546072460339
-    alpha_midstroke_deg: 24.912354381055614
-    flip_phase_deg: -13.053773424109409
-    flip_duration: 0.20275
-    floquet_multipliers:
-    - [-0.1409872211835108, 0.004583458085485509]
-    - [-0.1409872211835108, -0.004583458085485509]
-    - [0.000930039240177684, 0.0]
-    - [2.5367832964460227e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.326682359872469e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.1409872211835108, 0.004583458085485509]
-  - [-0.1409872211835108, -0.004583458085485509]
-  - [0.000930039240177684, 0.0]
-  - [2.5367832964460227e-05, 0.0]
-  arclength: 4.396227530646257
-  newton_iterations: 4
-- parameter: 8.005290233787564
-  frequency_hz: 8.00529023379
-  initial_state: [0.8348882024296727, -0.8793203675726395, 17.079064190227655, 41.19432771506105]
-  metrics:
-    stroke_amplitude_deg: 51.020585666943774
-    mean_lift_N: 0.01300780624786043
-    mean_lift_gf: 1.3264270926218873
-    mean_drag_N: 0.009671793969324233
-    lift_to_drag: 1.344921768300373
-    lift_coefficient: 1.4793522188824726
-    aero_power_W: 0.02976738854112964
-    damping_power_W: 0.0008376321813775812
-    input_power_W: 0.03060345378013549
-    rotation_amplitude_deg: 66.43916351550313
-    alpha_midstroke_deg: 24.870394948596537
-    flip_phase_deg: -13.193282128525038
-    flip_duration: 0.203
-    floquet_multipliers:
-    - [-0.15120892352570198, 0.016904360406083705]
-    - [-0.15120892352570198, -0.016904360406083705]
-    - [0.0009896431115541597, 0.0]
-    - [2.0330498211906233e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.1201488008128895e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.15120892352570198, 0.016904360406083705]
-  - [-0.15120892352570198, -0.016904360406083705]
-  - [0.0009896431115541597, 0.0]
-  - [2.0330498211906233e-05, 0.0]
-  arclength: 4.457599845094119
-  newton_iterations: 5
-- parameter: 8.020886283703726
-  frequency_hz: 8.0208862837
-  initial_state: [0.8359941166190105, -0.8850127346823279, 17.282834073755176, 40.63603034427798]
-  metrics:
-    stroke_amplitude_deg: 51.15036806822318
-    mean_lift_N: 0.01310832127036202
-    mean_lift_gf: 1.3366767724311583
-    mean_drag_N: 0.009730283259998872
-    lift_to_drag: 1.3471674893834016
-    lift_coefficient: 1.4774656867005231
-    aero_power_W: 0.03010053581824293
-    damping_power_W: 0.0008448467655016241
-    input_power_W: 0.03094365628064876
-    rotation_amplitude_deg: 66.45063635023527
-    alpha_midstroke_deg: 24.867529967983312
-    flip_phase_deg: -13.284816736022856
-    flip_duration: 0.20275
-    floquet_multipliers:
-    - [-0.1550760823460562, 0.020853050856608366]
-    - [-0.1550760823460562, -0.020853050856608366]
-    - [0.0009069308643198411, 0.0]
-    - [2.049862672975797e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.5788594603541976e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1550760823460562, 0.020853050856608366]
-  - [-0.1550760823460562, -0.020853050856608366]
-  - [0.0009069308643198411, 0.0]
-  - [2.049862672975797e-05, 0.0]
-  arclength: 4.49749184948523
-  newton_iterations: 4
-- parameter: 8.041349456360903
-  frequency_hz: 8.04134945636
-  initial_state: [0.8375369468572701, -0.89278332809179, 17.55102224324223, 39.938522823861746]
-  metrics:
-    stroke_amplitude_deg: 51.32635092928957
-    mean_lift_N: 0.013241065867666109
-    mean_lift_gf: 1.350212954236779
-    mean_drag_N: 0.009804807317180607
-    lift_to_drag: 1.3504667087607394
-    lift_coefficient: 1.474676866485444
-    aero_power_W: 0.03053464440846631
-    damping_power_W: 0.0008545943731479255
-    input_power_W: 0.031389017113027606
-    rotation_amplitude_deg: 66.47078093237964
-    alpha_midstroke_deg: 24.830122138803304
-    flip_phase_deg: -13.407326038308284
-    flip_duration: 0.20225
-    floquet_multipliers:
-    - [-0.14739076718012376, 0.015601068629046519]
-    - [-0.14739076718012376, -0.015601068629046519]
-    - [0.0004854522437278896, 0.0]
-    - [4.28065583901566e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.061979221268325e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.14739076718012376, 0.015601068629046519]
-  - [-0.14739076718012376, -0.015601068629046519]
-  - [0.0004854522437278896, 0.0]
-  - [4.28065583901566e-05, 0.0]
-  arclength: 4.549351455193674
-  newton_iterations: 4
-- parameter: 8.054720650595716
-  frequency_hz: 8.0547206506
-  initial_state: [0.8385717219731034, -0.8981091827216225, 17.735007058194295, 39.481931440903715]
-  metrics:
-    stroke_amplitude_deg: 51.44627608929233
-    mean_lift_N: 0.013330535573433243
-    mean_lift_gf: 1.35933632519089
-    mean_drag_N: 0.009856331678773695
-    lift_to_drag: 1.3524844747403835
-    lift_coefficient: 1.4728255688453091
-    aero_power_W: 0.03083323728169038
-    damping_power_W: 0.0008614702724330809
-    input_power_W: 0.03169334421645457
-    rotation_amplitude_deg: 66.48326766922327
-    alpha_midstroke_deg: 24.841468945563626
-    flip_phase_deg: -13.488002198745178
-    flip_duration: 0.20125000000000004
-    floquet_multipliers:
-    - [-0.12868853624260607, 0.044126823878850266]
-    - [-0.12868853624260607, -0.044126823878850266]
-    - [0.00017845035377594054, 0.0]
-    - [0.00013168345295120056, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.3016529261814106e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.12868853624260607, 0.044126823878850266]
-  - [-0.12868853624260607, -0.044126823878850266]
-  - [0.00017845035377594054, 0.0]
-  - [0.00013168345295120056, 0.0]
-  arclength: 4.583060198904162
-  newton_iterations: 4
-- parameter: 8.072391909531431
-  frequency_hz: 8.07239190953
-  initial_state: [0.8400068968605804, -0.9052903419990848, 17.976760653277424, 38.908447540251494]
-  metrics:
-    stroke_amplitude_deg: 51.608259078419934
-    mean_lift_N: 0.01344893950309074
-    mean_lift_gf: 1.3714101658660949
-    mean_drag_N: 0.009922123131832099
-    lift_to_drag: 1.3554497686028435
-    lift_coefficient: 1.4701366890440881
-    aero_power_W: 0.031222699483005024
-    damping_power_W: 0.0008706628337273356
-    input_power_W: 0.032092216080200735
-    rotation_amplitude_deg: 66.5018171302569
-    alpha_midstroke_deg: 24.821722040765906
-    flip_phase_deg: -13.595450297865808
-    flip_duration: 0.2005
-    floquet_multipliers:
-    - [-0.14291102660415583, 0.028172130208273857]
-    - [-0.14291102660415583, -0.028172130208273857]
-    - [0.00026868087139765226, 0.0]
-    - [7.60878462631305e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.571696416229879e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.14291102660415583, 0.028172130208273857]
-  - [-0.14291102660415583, -0.028172130208273857]
-  - [0.00026868087139765226, 0.0]
-  - [7.60878462631305e-05, 0.0]
-  arclength: 4.626881565727797
-  newton_iterations: 4
-- parameter: 8.095242327249101
-  frequency_hz: 8.09524232725
-  initial_state: [0.84199888735131, -0.9147654289445996, 18.28306546603289, 38.2300232680659]
-  metrics:
-    stroke_amplitude_deg: 51.82312913553945
-    mean_lift_N: 0.013601510099716652
-    mean_lift_gf: 1.3869680369664108
-    mean_drag_N: 0.010000990478561522
-    lift_to_drag: 1.3600163032724941
-    lift_coefficient: 1.4661983516537964
-    aero_power_W: 0.03170840277528958
-    damping_power_W: 0.0008824550731118271
-    input_power_W: 0.03259591342194647
-    rotation_amplitude_deg: 66.52032102611044
-    alpha_midstroke_deg: 24.828246452014927
-    flip_phase_deg: -13.735331254727225
-    flip_duration: 0.19825
-    floquet_multipliers:
-    - [-0.14409722486738386, 0.13248487583528556]
-    - [-0.14409722486738386, -0.13248487583528556]
-    - [0.0006937228706153091, 0.0]
-    - [1.6024241005078454e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00015509838548220754}
-  stable: true
-  collocation_multipliers:
-  - [-0.14409722486738386, 0.13248487583528556]
-  - [-0.14409722486738386, -0.13248487583528556]
-  - [0.0006937228706153091, 0.0]
-  - [1.6024241005078454e-05, 0.0]
-  arclength: 4.683849342598522
-  newton_iterations: 4
-- parameter: 8.126056225246561
-  frequency_hz: 8.12605622525
-  initial_state: [0.8447684439089228, -0.9281354113289113, 18.723261348862778, 37.31671471722497]
-  metrics:
-    stroke_amplitude_deg: 52.12869916208268
-    mean_lift_N: 0.013816298024707234
-    mean_lift_gf: 1.4088703099128892
-    mean_drag_N: 0.010116642746302258
-    lift_to_drag: 1.3656999037311306
-    lift_coefficient: 1.4608002780157274
-    aero_power_W: 0.03241368002389225
-    damping_power_W: 0.0008999489947986259
-    input_power_W: 0.03331954829136742
-    rotation_amplitude_deg: 66.553097354006
-    alpha_midstroke_deg: 24.810938021432285
-    flip_phase_deg: -13.92229123476244
-    flip_duration: 0.19475
-    floquet_multipliers:
-    - [-0.1638506741397427, 0.07249977967155376]
-    - [-0.1638506741397427, -0.07249977967155376]
-    - [0.0003097179565061071, 0.0]
-    - [4.206623688261942e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00017765164835919592}
-  stable: true
-  collocation_multipliers:
-  - [-0.1638506741397427, 0.07249977967155376]
-  - [-0.1638506741397427, -0.07249977967155376]
-  - [0.0003097179565061071, 0.0]
-  - [4.206623688261942e-05, 0.0]
-  arclength: 4.757907452530465
-  newton_iterations: 4
-- parameter: 8.165172759575581
-  frequency_hz: 8.16517275958
-  initial_state: [0.8483929687125651, -0.9456959133442951, 19.315348718675388, 36.17621846688983]
-  metrics:
-    stroke_amplitude_deg: 52.53746795781104
-    mean_lift_N: 0.014101216758785092
-    mean_lift_gf: 1.437923935164923
-    mean_drag_N: 0.01027360350106802
-    lift_to_drag: 1.3725677419144278
-    lift_coefficient: 1.4537848117395642
-    aero_power_W: 0.033373523363448156
-    damping_power_W: 0.0009240831809513713
-    input_power_W: 0.03429640186211016
-    rotation_amplitude_deg: 66.59702382675356
-    alpha_midstroke_deg: 24.863900353846333
-    flip_phase_deg: -14.154106975131272
-    flip_duration: 0.19000000000000003
-    floquet_multipliers:
-    - [-0.12497015407600309, 0.17278445474737303]
-    - [-0.12497015407600309, -0.17278445474737303]
-    - [3.073269499449517e-05, 8.7787276390941e-05]
-    - [3.073269499449517e-05, -8.7787276390941e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.512561738144498e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.12497015407600309, 0.17278445474737303]
-  - [-0.12497015407600309, -0.17278445474737303]
-  - [3.073269499449517e-05, 8.7787276390941e-05]
-  - [3.073269499449517e-05, -8.7787276390941e-05]
-  arclength: 4.854182995441991
-  newton_iterations: 5
-- parameter: 8.192443883580772
-  frequency_hz: 8.19244388358
-  initial_state: [0.851187077715566, -0.9580609543248982, 19.715641588500002, 35.510592394630116]
-  metrics:
-    stroke_amplitude_deg: 52.83270258906177
-    mean_lift_N: 0.01429918792202082
-    mean_lift_gf: 1.4581113756502802
-    mean_drag_N: 0.010372112625582991
-    lift_to_drag: 1.3786186515899983
-    lift_coefficient: 1.4480759487902275
-    aero_power_W: 0.034011089575952495
-    damping_power_W: 0.0009406576523828181
-    input_power_W: 0.03495605376338251
-    rotation_amplitude_deg: 66.62225913094429
-    alpha_midstroke_deg: 24.842704591319592
-    flip_phase_deg: -14.312292767940212
-    flip_duration: 0.18625
-    floquet_multipliers:
-    - [-0.1557309608316939, 0.11773338677393828]
-    - [-0.1557309608316939, -0.11773338677393828]
-    - [4.5643724555263315e-06, 9.790965257925994e-05]
-    - [4.5643724555263315e-06, -9.790965257925994e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00012319854742037732}
-  stable: true
-  collocation_multipliers:
-  - [-0.1557309608316939, 0.11773338677393828]
-  - [-0.1557309608316939, -0.11773338677393828]
-  - [4.5643724555263315e-06, 9.790965257925994e-05]
-  - [4.5643724555263315e-06, -9.790965257925994e-05]
-  arclength: 4.916762098334482
-  newton_iterations: 4
-- parameter: 8.224951842510093
-  frequency_hz: 8.22495184251
-  initial_state: [0.854625316302679, -0.9731885057243884, 20.220785645981056, 34.73047242981127]
-  metrics:
-    stroke_amplitude_deg: 53.202619069059345
-    mean_lift_N: 0.014545551395346282
-    mean_lift_gf: 1.4832334584538331
-    mean_drag_N: 0.010498693335906363
-    lift_to_drag: 1.3854630219171506
-    lift_coefficient: 1.4411527275377507
-    aero_power_W: 0.034827279055751496
-    damping_power_W: 0.000962019147909121
-    input_power_W: 0.03579225298327927
-    rotation_amplitude_deg: 66.66050530328535
-    alpha_midstroke_deg: 24.81759156582532
-    flip_phase_deg: -14.494856063479588
-    flip_duration: 0.18200000000000002
-    floquet_multipliers:
-    - [-0.15676044856792304, 0.1140002206803303]
-    - [-0.15676044856792304, -0.1140002206803303]
-    - [-5.552826297950642e-05, 7.918640086994879e-05]
-    - [-5.552826297950642e-05, -7.918640086994879e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.255360790029504e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.15676044856792304, 0.1140002206803303]
-  - [-0.15676044856792304, -0.1140002206803303]
-  - [-5.552826297950642e-05, 7.918640086994879e-05]
-  - [-5.552826297950642e-05, -7.918640086994879e-05]
-  arclength: 4.998114932094722
-  newton_iterations: 4
-- parameter: 8.268377079736728
-  frequency_hz: 8.26837707974
-  initial_state: [0.8594419815801296, -0.9933799088957708, 20.909428341421442, 33.80631536346818]
-  metrics:
-    stroke_amplitude_deg: 53.71616293819023
-    mean_lift_N: 0.014883527043834319
-    mean_lift_gf: 1.517697383289331
-    mean_drag_N: 0.010667566808260719
-    lift_to_drag: 1.3952129207486057
-    lift_coefficient: 1.431422759601697
-    aero_power_W: 0.03594536000567673
-    damping_power_W: 0.0009913039357884053
-    input_power_W: 0.036939874905200495
-    rotation_amplitude_deg: 66.70629156441363
-    alpha_midstroke_deg: 24.801448742797373
-    flip_phase_deg: -14.723444132537624
-    flip_duration: 0.17625000000000002
-    floquet_multipliers:
-    - [-0.13407968383621408, 0.15686341535811463]
-    - [-0.13407968383621408, -0.15686341535811463]
-    - [-8.008884089067794e-05, 3.7753114336009955e-05]
-    - [-8.008884089067794e-05, -3.7753114336009955e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.692405547116638e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.13407968383621408, 0.15686341535811463]
-  - [-0.13407968383621408, -0.15686341535811463]
-  - [-8.008884089067794e-05, 3.7753114336009955e-05]
-  - [-8.008884089067794e-05, -3.7753114336009955e-05]
-  arclength: 5.103873615983033
-  newton_iterations: 6
-- parameter: 8.289899203831247
-  frequency_hz: 8.28989920383
-  initial_state: [0.8618824253777538, -1.00325317729274, 21.257975996949337, 33.390777313966424]
-  metrics:
-    stroke_amplitude_deg: 53.977279661104696
-    mean_lift_N: 0.015055221762035009
-    mean_lift_gf: 1.5352053720725232
-    mean_drag_N: 0.01075309523518788
-    lift_to_drag: 1.4000826211200166
-    lift_coefficient: 1.4265245219561717
-    aero_power_W: 0.036517843908290645
-    damping_power_W: 0.0010061810856168407
-    input_power_W: 0.03752589521244533
-    rotation_amplitude_deg: 66.73132193514495
-    alpha_midstroke_deg: 24.841978790818487
-    flip_phase_deg: -14.828544639934917
-    flip_duration: 0.17400000000000002
-    floquet_multipliers:
-    - [-0.15572162605197112, 0.08748676810348822]
-    - [-0.15572162605197112, -0.08748676810348822]
-    - [-7.258750814382204e-05, 6.928571555130363e-05]
-    - [-7.258750814382204e-05, -6.928571555130363e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.983807920516902e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.15572162605197112, 0.08748676810348822]
-  - [-0.15572162605197112, -0.08748676810348822]
-  - [-7.258750814382204e-05, 6.928571555130363e-05]
-  - [-7.258750814382204e-05, -6.928571555130363e-05]
-  arclength: 5.156752957927188
-  newton_iterations: 4
-- parameter: 8.319554421980545
-  frequency_hz: 8.31955442198
-  initial_state: [0.8653517542128756, -1.0168120184055793, 21.75738872338005, 32.868850481656985]
-  metrics:
-    stroke_amplitude_deg: 54.35095294398326
-    mean_lift_N: 0.01530008372247681
-    mean_lift_gf: 1.5601743431729296
-    mean_drag_N: 0.010877840934106476
-    lift_to_drag: 1.4065368132480036
-    lift_coefficient: 1.4196847536313213
-    aero_power_W: 0.03734927679524576
-    damping_power_W: 0.0010276245369346985
-    input_power_W: 0.03837137923889325
-    rotation_amplitude_deg: 66.76433711106658
-    alpha_midstroke_deg: 24.853331155538893
-    flip_phase_deg: -14.962045581809141
-    flip_duration: 0.17049999999999998
-    floquet_multipliers:
-    - [-0.14809879772099538, 0.0871806001874366]
-    - [-0.14809879772099538, -0.0871806001874366]
-    - [-9.302586279911896e-05, 3.8675370955522666e-05]
-    - [-9.302586279911896e-05, -3.8675370955522666e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00014391177478474934}
-  stable: true
-  collocation_multipliers:
-  - [-0.14809879772099538, 0.0871806001874366]
-  - [-0.14809879772099538, -0.0871806001874366]
-  - [-9.302586279911896e-05, 3.8675370955522666e-05]
-  - [-9.302586279911896e-05, -3.8675370955522666e-05]
-  arclength: 5.22549610245459
-  newton_iterations: 6
-- parameter: 8.349125225088217
-  frequency_hz: 8.34912522509
-  initial_state: [0.8690031075556386, -1.0287739112902075, 22.2210692505957, 32.61202493449025]
-  metrics:
-    stroke_amplitude_deg: 54.71806412855902
-    mean_lift_N: 0.0155405561015825
-    mean_lift_gf: 1.5846957015476744
-    mean_drag_N: 0.010987315187861852
-    lift_to_drag: 1.4144088738576286
-    lift_coefficient: 1.412653756545724
-    aero_power_W: 0.03811789901648793
-    damping_power_W: 0.0010467430810394175
-    input_power_W: 0.039168323140361186
-    rotation_amplitude_deg: 66.79253946325608
-    alpha_midstroke_deg: 24.777360395930067
-    flip_phase_deg: -15.063409164006305
-    flip_duration: 0.16775000000000004
-    floquet_multipliers:
-    - [-0.13430532753411012, 0.10661510133458225]
-    - [-0.13430532753411012, -0.10661510133458225]
-    - [0.00020716570575984468, 0.0]
-    - [4.659700408301869e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.398009765811135e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.13430532753411012, 0.10661510133458225]
-  - [-0.13430532753411012, -0.10661510133458225]
-  - [0.00020716570575984468, 0.0]
-  - [4.659700408301869e-05, 0.0]
-  arclength: 5.294239246981992
+  - [0.5350447019211068, 0.0]
+  - [-0.017537964026760645, 0.006231104083619808]
+  - [-0.017537964026760645, -0.006231104083619808]
+  - [6.771528213622218e-06, 0.0]
+  arclength: 2.7538780494536383
   newton_iterations: 7
-- parameter: 8.358907062712385
-  frequency_hz: 8.35890706271
-  initial_state: [0.8701629509760477, -1.032020684291666, 22.38167803819403, 32.5789255974908]
+- parameter: 7.196039871213958
+  frequency_hz: 7.19603987121
+  initial_state: [0.7644900605449853, -0.6108691903538952, 8.695696403992242, 57.19019143531851]
   metrics:
-    stroke_amplitude_deg: 54.83908709680422
-    mean_lift_N: 0.015624498796232966
-    mean_lift_gf: 1.5932554742172877
-    mean_drag_N: 0.011031313987334146
-    lift_to_drag: 1.4163769442309946
-    lift_coefficient: 1.410714855937436
-    aero_power_W: 0.038399999064134466
-    damping_power_W: 0.001053130732973545
-    input_power_W: 0.039453361865224565
-    rotation_amplitude_deg: 66.80401631702776
-    alpha_midstroke_deg: 27.329679412852215
-    flip_phase_deg: -15.079978150601955
-    flip_duration: 0.167
+    stroke_amplitude_deg: 44.85438547110859
+    mean_lift_N: 0.008720065334386186
+    mean_lift_gf: 0.8891991999700394
+    mean_drag_N: 0.007084874734138444
+    lift_to_drag: 1.230800213357137
+    lift_coefficient: 1.5879446706884055
+    aero_power_W: 0.017226260957359428
+    damping_power_W: 0.0005271568046290761
+    input_power_W: 0.017753201276073095
+    rotation_amplitude_deg: 65.70126859598149
+    alpha_midstroke_deg: 26.65207591590851
+    flip_phase_deg: -9.553816012027704
+    flip_duration: 0.22525000000000003
     floquet_multipliers:
-    - [0.20458031167383733, 0.2371766406864449]
-    - [0.20458031167383733, -0.2371766406864449]
-    - [0.013175978184829094, 0.0]
-    - [2.128878613413835e-07, 0.0]
+    - [0.35678382739590486, 0.0]
+    - [-0.009858593214305048, 0.0065134441906877]
+    - [-0.009858593214305048, -0.0065134441906877]
+    - [2.5910651381661115e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.8820872438452325e-06}
+  verification: {status: unverified, energy_balance_error: -1.2194190334634525e-05}
   stable: true
   collocation_multipliers:
-  - [0.20458031167383733, 0.2371766406864449]
-  - [0.20458031167383733, -0.2371766406864449]
-  - [0.013175978184829094, 0.0]
-  - [2.128878613413835e-07, 0.0]
-  arclength: 5.314862190340213
-  newton_iterations: 6
-- parameter: 8.36435190353539
-  frequency_hz: 8.36435190354
-  initial_state: [0.8706392996696675, -1.0335179583960545, 22.478215686313696, 32.52252281129315]
+  - [0.35678382739590486, 0.0]
+  - [-0.009858593214305048, 0.0065134441906877]
+  - [-0.009858593214305048, -0.0065134441906877]
+  - [2.5910651381661115e-05, 0.0]
+  arclength: 2.7772716021202344
+  newton_iterations: 7
+- parameter: 7.203499073440025
+  frequency_hz: 7.20349907344
+  initial_state: [0.7644061524080578, -0.6125388858109184, 8.76276282013894, 56.816700183349624]
   metrics:
-    stroke_amplitude_deg: 54.90110903165235
-    mean_lift_N: 0.015673452125069567
-    mean_lift_gf: 1.59824732452668
-    mean_drag_N: 0.011061683822881361
-    lift_to_drag: 1.416913769732656
-    lift_coefficient: 1.410101600782649
-    aero_power_W: 0.038581115847551584
-    damping_power_W: 0.0010567913571012204
-    input_power_W: 0.039630572831170205
-    rotation_amplitude_deg: 66.81220967775644
-    alpha_midstroke_deg: 27.272327418125297
-    flip_phase_deg: -15.085109133741792
-    flip_duration: 0.167
+    stroke_amplitude_deg: 44.86608229073317
+    mean_lift_N: 0.008749836287386934
+    mean_lift_gf: 0.892234992315106
+    mean_drag_N: 0.007109805312144556
+    lift_to_drag: 1.230671713674209
+    lift_coefficient: 1.5892389191420446
+    aero_power_W: 0.017329377238235327
+    damping_power_W: 0.000527528615154183
+    input_power_W: 0.01785668810640079
+    rotation_amplitude_deg: 65.70561494022715
+    alpha_midstroke_deg: 26.506434319268838
+    flip_phase_deg: -9.584402323110112
+    flip_duration: 0.2275
     floquet_multipliers:
-    - [-0.13097784319245806, 0.11409779228376148]
-    - [-0.13097784319245806, -0.11409779228376148]
-    - [0.004114903354660701, 0.0]
-    - [2.1564457351892435e-06, 0.0]
+    - [0.2517614089284629, 0.0]
+    - [-0.00403329878913688, 0.007776223000000292]
+    - [-0.00403329878913688, -0.007776223000000292]
+    - [6.589177537084062e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001850685710207677}
+  verification: {status: unverified, energy_balance_error: -1.2194141904860391e-05}
   stable: true
   collocation_multipliers:
-  - [-0.13097784319245806, 0.11409779228376148]
-  - [-0.13097784319245806, -0.11409779228376148]
-  - [0.004114903354660701, 0.0]
-  - [2.1564457351892435e-06, 0.0]
-  arclength: 5.325173662019323
+  - [0.2517614089284629, 0.0]
+  - [-0.00403329878913688, 0.007776223000000292]
+  - [-0.00403329878913688, -0.007776223000000292]
+  - [6.589177537084062e-05, 0.0]
+  arclength: 2.791307733720192
   newton_iterations: 4
-- parameter: 8.371107510185055
-  frequency_hz: 8.37110751019
-  initial_state: [0.8712661548764795, -1.0340399795104105, 22.565892790434447, 32.60610399469691]
+- parameter: 7.2133559093705815
+  frequency_hz: 7.21335590937
+  initial_state: [0.7644622339127515, -0.6153441129603049, 8.854406983918432, 56.37524645324015]
   metrics:
-    stroke_amplitude_deg: 54.96467814646338
-    mean_lift_N: 0.015728051031194533
-    mean_lift_gf: 1.6038148635053289
-    mean_drag_N: 0.011089149648824927
-    lift_to_drag: 1.418327962853416
-    lift_coefficient: 1.4094648934459868
-    aero_power_W: 0.03874957736986546
-    damping_power_W: 0.0010592291598104332
-    input_power_W: 0.039803698477025626
-    rotation_amplitude_deg: 66.8158401938748
-    alpha_midstroke_deg: 27.130389175159767
-    flip_phase_deg: -15.070734605363858
-    flip_duration: 0.16675
+    stroke_amplitude_deg: 44.89115678222222
+    mean_lift_N: 0.00878984281419281
+    mean_lift_gf: 0.8963145227159947
+    mean_drag_N: 0.007142371268617969
+    lift_to_drag: 1.230661706541842
+    lift_coefficient: 1.5903670332317055
+    aero_power_W: 0.017463861742792408
+    damping_power_W: 0.0005286353933479075
+    input_power_W: 0.017992280608380918
+    rotation_amplitude_deg: 65.71199898113538
+    alpha_midstroke_deg: 26.32520169382308
+    flip_phase_deg: -9.633080445798607
+    flip_duration: 0.22975
     floquet_multipliers:
-    - [0.14312818304699002, 0.0]
-    - [-0.01999897174281278, 0.025660951367268887]
-    - [-0.01999897174281278, -0.025660951367268887]
-    - [1.7440592092575102e-06, 0.0]
+    - [0.13808130129949817, 0.0]
+    - [0.01725037103765492, 0.0]
+    - [0.00039339360874406754, 0.0006072493046302388]
+    - [0.00039339360874406754, -0.0006072493046302388]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00012833110604567932}
+  verification: {status: unverified, energy_balance_error: -1.2034481014973651e-05}
   stable: true
   collocation_multipliers:
-  - [0.14312818304699002, 0.0]
-  - [-0.01999897174281278, 0.025660951367268887]
-  - [-0.01999897174281278, -0.025660951367268887]
-  - [1.7440592092575102e-06, 0.0]
-  arclength: 5.338578575202167
-  newton_iterations: 3
-- parameter: 8.382577980197784
-  frequency_hz: 8.3825779802
-  initial_state: [0.8716227810745927, -1.0285165823874038, 22.666447695547273, 32.997996302269264]
-  metrics:
-    stroke_amplitude_deg: 55.01047759683109
-    mean_lift_N: 0.01581920126000655
-    mean_lift_gf: 1.6131096001189549
-    mean_drag_N: 0.011148246954901788
-    lift_to_drag: 1.4189855431082805
-    lift_coefficient: 1.4114031656635977
-    aero_power_W: 0.03903008627813622
-    damping_power_W: 0.0010582002644972444
-    input_power_W: 0.04008092350025821
-    rotation_amplitude_deg: 66.81595381644203
-    alpha_midstroke_deg: 26.91440424877383
-    flip_phase_deg: -14.948949099682022
-    flip_duration: 0.16824999999999998
-    floquet_multipliers:
-    - [0.33136886279761524, 0.0]
-    - [0.08487722760126697, 0.0]
-    - [0.0072938628072786605, 0.0]
-    - [1.2592484029696683e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001837044092861441}
-  stable: true
-  collocation_multipliers:
-  - [0.33136886279761524, 0.0]
-  - [0.08487722760126697, 0.0]
-  - [0.0072938628072786605, 0.0]
-  - [1.2592484029696683e-06, 0.0]
-  arclength: 5.356004962339863
+  - [0.13808130129949817, 0.0]
+  - [0.01725037103765492, 0.0]
+  - [0.00039339360874406754, 0.0006072493046302388]
+  - [0.00039339360874406754, -0.0006072493046302388]
+  arclength: 2.809554704800137
   newton_iterations: 5
-- parameter: 8.387780041818742
-  frequency_hz: 8.38778004182
-  initial_state: [0.871366477688535, -1.0227593674164293, 22.680535417147453, 33.18596015059067]
+- parameter: 7.226465450758633
+  frequency_hz: 7.22646545076
+  initial_state: [0.7647460874274907, -0.6197823208063139, 8.979736191582044, 55.855388552875446]
   metrics:
-    stroke_amplitude_deg: 54.99519248905216
-    mean_lift_N: 0.01585630514134575
-    mean_lift_gf: 1.616893143055554
-    mean_drag_N: 0.011177424036621628
-    lift_to_drag: 1.4186010201808816
-    lift_coefficient: 1.4137448854463641
-    aero_power_W: 0.03914054052029029
-    damping_power_W: 0.0010548035514826865
-    input_power_W: 0.04018735524329485
-    rotation_amplitude_deg: 66.81134922963838
-    alpha_midstroke_deg: 26.793765241046952
-    flip_phase_deg: -14.85623637797327
-    flip_duration: 0.16975
+    stroke_amplitude_deg: 44.9368982171859
+    mean_lift_N: 0.008844028315490058
+    mean_lift_gf: 0.9018399061341088
+    mean_drag_N: 0.007185264794489106
+    lift_to_drag: 1.2308562827459297
+    lift_coefficient: 1.5911262860900715
+    aero_power_W: 0.017640589659090343
+    damping_power_W: 0.0005308975733841963
+    input_power_W: 0.018171266493352815
+    rotation_amplitude_deg: 65.72260247598166
+    alpha_midstroke_deg: 26.093703551409018
+    flip_phase_deg: -9.707439714508945
+    flip_duration: 0.23275
     floquet_multipliers:
-    - [-0.2257534931101948, 0.1492712614611706]
-    - [-0.2257534931101948, -0.1492712614611706]
-    - [0.09666593091616463, 0.0]
-    - [3.5911355036952633e-08, 0.0]
+    - [0.03744898182067727, 0.0717878846011667]
+    - [0.03744898182067727, -0.0717878846011667]
+    - [-0.0004031008859803389, 0.00015466780860178749]
+    - [-0.0004031008859803389, -0.00015466780860178749]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00019878960508256844}
+  verification: {status: unverified, energy_balance_error: -1.2147701526728309e-05}
   stable: true
   collocation_multipliers:
-  - [-0.2257534931101948, 0.1492712614611706]
-  - [-0.2257534931101948, -0.1492712614611706]
-  - [0.09666593091616463, 0.0]
-  - [3.5911355036952633e-08, 0.0]
-  arclength: 5.367332113979366
+  - [0.03744898182067727, 0.0717878846011667]
+  - [0.03744898182067727, -0.0717878846011667]
+  - [-0.0004031008859803389, 0.00015466780860178749]
+  - [-0.0004031008859803389, -0.00015466780860178749]
+  arclength: 2.833275767204065
   newton_iterations: 5
-- parameter: 8.391501246337443
-  frequency_hz: 8.39150124634
-  initial_state: [0.8711678424243455, -1.0188829193088662, 22.691046775010378, 33.24369206830109]
+- parameter: 7.244090462109496
+  frequency_hz: 7.24409046211
+  initial_state: [0.7654148970063409, -0.6264277553789921, 9.146777628897597, 55.26912248067215]
   metrics:
-    stroke_amplitude_deg: 54.98463207759931
-    mean_lift_N: 0.015881809155894943
-    mean_lift_gf: 1.619493828768738
-    mean_drag_N: 0.011197032052402852
-    lift_to_drag: 1.4183945425508317
-    lift_coefficient: 1.4153067260189012
-    aero_power_W: 0.03921818743071537
-    damping_power_W: 0.001052512858643378
-    input_power_W: 0.04026303800607828
-    rotation_amplitude_deg: 66.80859450547092
-    alpha_midstroke_deg: 26.729249409708608
-    flip_phase_deg: -14.799700044920861
-    flip_duration: 0.17075
+    stroke_amplitude_deg: 45.01376308046754
+    mean_lift_N: 0.008917197980176109
+    mean_lift_gf: 0.9093011354719612
+    mean_drag_N: 0.007239325376816365
+    lift_to_drag: 1.2317719560904197
+    lift_coefficient: 1.5910455326879258
+    aero_power_W: 0.01786656242476286
+    damping_power_W: 0.000534775487779139
+    input_power_W: 0.01840244697273568
+    rotation_amplitude_deg: 65.73869435984862
+    alpha_midstroke_deg: 25.766916981614738
+    flip_phase_deg: -9.816754446869881
+    flip_duration: 0.23575000000000002
     floquet_multipliers:
-    - [-0.21006070316471953, 0.18468064876217372]
-    - [-0.21006070316471953, -0.18468064876217372]
-    - [0.07573310473571433, 0.0]
-    - [4.246537128290237e-08, 0.0]
+    - [0.008453055325767202, 0.09575169929541993]
+    - [0.008453055325767202, -0.09575169929541993]
+    - [-0.0003535985943421632, 0.00014087570535494014]
+    - [-0.0003535985943421632, -0.00014087570535494014]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00019030564159890824}
+  verification: {status: unverified, energy_balance_error: 6.02669957600936e-05}
   stable: true
   collocation_multipliers:
-  - [-0.21006070316471953, 0.18468064876217372]
-  - [-0.21006070316471953, -0.18468064876217372]
-  - [0.07573310473571433, 0.0]
-  - [4.246537128290237e-08, 0.0]
-  arclength: 5.374694762545042
-  newton_iterations: 5
-- parameter: 8.396575603875009
-  frequency_hz: 8.39657560388
-  initial_state: [0.8709590060217478, -1.0147253944844494, 22.716163233171265, 33.226293602434914]
+  - [0.008453055325767202, 0.09575169929541993]
+  - [0.008453055325767202, -0.09575169929541993]
+  - [-0.0003535985943421632, 0.00014087570535494014]
+  - [-0.0003535985943421632, -0.00014087570535494014]
+  arclength: 2.864113148329172
+  newton_iterations: 8
+- parameter: 7.255336364498047
+  frequency_hz: 7.2553363645
+  initial_state: [0.7659530919932623, -0.6311277077866732, 9.258953216907866, 54.919590321252656]
   metrics:
-    stroke_amplitude_deg: 54.979480555108694
-    mean_lift_N: 0.01591705278412115
-    mean_lift_gf: 1.6230876786793809
-    mean_drag_N: 0.011222985438125442
-    lift_to_drag: 1.4182547836201909
-    lift_coefficient: 1.4169990446364658
-    aero_power_W: 0.039332296578548566
-    damping_power_W: 0.0010503893369860893
-    input_power_W: 0.040374988204013126
-    rotation_amplitude_deg: 66.80754673607827
-    alpha_midstroke_deg: 26.66279891351061
-    flip_phase_deg: -14.743574136713786
-    flip_duration: 0.17200000000000001
+    stroke_amplitude_deg: 45.07030960055081
+    mean_lift_N: 0.008965445403545012
+    mean_lift_gf: 0.9142210034563294
+    mean_drag_N: 0.007275551589319128
+    lift_to_drag: 1.2322701988268123
+    lift_coefficient: 1.590699906311387
+    aero_power_W: 0.018016043097769007
+    damping_power_W: 0.0005378109474479691
+    input_power_W: 0.018554984460626225
+    rotation_amplitude_deg: 65.74956234472262
+    alpha_midstroke_deg: 25.57743913039973
+    flip_phase_deg: -9.891562030433812
+    flip_duration: 0.23775000000000002
     floquet_multipliers:
-    - [-0.05074296323118695, 0.09344155604184999]
-    - [-0.05074296323118695, -0.09344155604184999]
-    - [0.04764749227119307, 0.0]
-    - [4.629190424908598e-07, 0.0]
+    - [-0.00805306590160243, 0.10391925990856025]
+    - [-0.00805306590160243, -0.10391925990856025]
+    - [-0.0002710741889849376, 0.0002136788318128366]
+    - [-0.0002710741889849376, -0.0002136788318128366]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001906554494240997}
+  verification: {status: unverified, energy_balance_error: 6.0922465963105934e-05}
   stable: true
   collocation_multipliers:
-  - [-0.05074296323118695, 0.09344155604184999]
-  - [-0.05074296323118695, -0.09344155604184999]
-  - [0.04764749227119307, 0.0]
-  - [4.629190424908598e-07, 0.0]
-  arclength: 5.384266205680422
-  newton_iterations: 4
-- parameter: 8.402654412110683
-  frequency_hz: 8.40265441211
-  initial_state: [0.87079329048626, -1.0103903872203128, 22.744203413019253, 33.14440449244372]
-  metrics:
-    stroke_amplitude_deg: 54.97783492374567
-    mean_lift_N: 0.01595709760992647
-    mean_lift_gf: 1.627171114491337
-    mean_drag_N: 0.011249036005645502
-    lift_to_drag: 1.4185302280051513
-    lift_coefficient: 1.4185942748259843
-    aero_power_W: 0.0394544368680433
-    damping_power_W: 0.0010480571904876103
-    input_power_W: 0.04049909822857123
-    rotation_amplitude_deg: 66.80494098876845
-    alpha_midstroke_deg: 26.530735085709725
-    flip_phase_deg: -14.691864419315353
-    flip_duration: 0.17375000000000002
-    floquet_multipliers:
-    - [0.6809463804462753, 0.0]
-    - [0.024315160970269676, 0.0]
-    - [0.0033771631781322584, 0.0]
-    - [4.436722935856549e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.38495203156247e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.6809463804462753, 0.0]
-  - [0.024315160970269676, 0.0]
-  - [0.0033771631781322584, 0.0]
-  - [4.436722935856549e-06, 0.0]
-  arclength: 5.396709081756416
-  newton_iterations: 4
-- parameter: 8.409970744853105
-  frequency_hz: 8.40997074485
-  initial_state: [0.8707051757979231, -1.006299014863491, 22.782359796123494, 32.97648989150227]
-  metrics:
-    stroke_amplitude_deg: 54.98484537021075
-    mean_lift_N: 0.01600412434824767
-    mean_lift_gf: 1.6319665072422966
-    mean_drag_N: 0.011276231318033854
-    lift_to_drag: 1.4192795355885073
-    lift_coefficient: 1.419938393024438
-    aero_power_W: 0.039594538282179015
-    damping_power_W: 0.0010459615200010851
-    input_power_W: 0.04064527015741382
-    rotation_amplitude_deg: 66.80027232227751
-    alpha_midstroke_deg: 26.38093004899253
-    flip_phase_deg: -14.650846786080429
-    flip_duration: 0.175
-    floquet_multipliers:
-    - [-0.0588549014015838, 0.0482597639853288]
-    - [-0.0588549014015838, -0.0482597639853288]
-    - [0.013818361655369102, 0.0]
-    - [3.084248490716228e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001173655683735728}
-  stable: true
-  collocation_multipliers:
-  - [-0.0588549014015838, 0.0482597639853288]
-  - [-0.0588549014015838, -0.0482597639853288]
-  - [0.013818361655369102, 0.0]
-  - [3.084248490716228e-06, 0.0]
-  arclength: 5.412884820655208
-  newton_iterations: 4
-- parameter: 8.418494370030738
-  frequency_hz: 8.41849437003
-  initial_state: [0.8706437460941342, -1.0043614250804744, 22.885951248511223, 32.65216271512318]
-  metrics:
-    stroke_amplitude_deg: 55.022139553787035
-    mean_lift_N: 0.016070713867875692
-    mean_lift_gf: 1.6387567485202075
-    mean_drag_N: 0.011323874142429765
-    lift_to_drag: 1.4191886686253294
-    lift_coefficient: 1.4210322694005244
-    aero_power_W: 0.03985011037592321
-    damping_power_W: 0.001047324496909318
-    input_power_W: 0.04089443426112916
-    rotation_amplitude_deg: 66.80453143729429
-    alpha_midstroke_deg: 26.285162505776473
-    flip_phase_deg: -14.635447283277456
-    flip_duration: 0.17625000000000002
-    floquet_multipliers:
-    - [-0.12835323757863265, 0.002270345699618991]
-    - [-0.12835323757863265, -0.002270345699618991]
-    - [0.008856827397144572, 0.0]
-    - [1.6464511723349888e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.337457425643313e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.12835323757863265, 0.002270345699618991]
-  - [-0.12835323757863265, -0.002270345699618991]
-  - [0.008856827397144572, 0.0]
-  - [1.6464511723349888e-06, 0.0]
-  arclength: 5.433913281223637
-  newton_iterations: 4
-- parameter: 8.42909574736998
-  frequency_hz: 8.42909574737
-  initial_state: [0.8706993874242972, -1.0017748279526386, 22.987968791766896, 32.24610811100064]
-  metrics:
-    stroke_amplitude_deg: 55.06442787674439
-    mean_lift_N: 0.016145980249469522
-    mean_lift_gf: 1.6464317834805486
-    mean_drag_N: 0.011369046289818274
-    lift_to_drag: 1.4201701565705915
-    lift_coefficient: 1.4219121048899703
-    aero_power_W: 0.04010851242529593
-    damping_power_W: 0.0010477728453015182
-    input_power_W: 0.0411575411590502
-    rotation_amplitude_deg: 66.80629676079998
-    alpha_midstroke_deg: 26.13914644927014
-    flip_phase_deg: -14.624164852545567
-    flip_duration: 0.17750000000000002
-    floquet_multipliers:
-    - [-0.10451647591561065, 0.20467597022663592]
-    - [-0.10451647591561065, -0.20467597022663592]
-    - [0.0031852581966278, 0.0]
-    - [1.4106012633308821e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.0514175953844657e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10451647591561065, 0.20467597022663592]
-  - [-0.10451647591561065, -0.20467597022663592]
-  - [0.0031852581966278, 0.0]
-  - [1.4106012633308821e-06, 0.0]
-  arclength: 5.461250279962595
-  newton_iterations: 4
-- parameter: 8.443654839859338
-  frequency_hz: 8.44365483986
-  initial_state: [0.8708774309158608, -1.0001506259512019, 23.156292262737523, 31.618290355987668]
-  metrics:
-    stroke_amplitude_deg: 55.14134575453655
-    mean_lift_N: 0.016254388151687914
-    mean_lift_gf: 1.6574863130312505
-    mean_drag_N: 0.011435345318128527
-    lift_to_drag: 1.421416467932956
-    lift_coefficient: 1.4225499725754494
-    aero_power_W: 0.040499495876268624
-    damping_power_W: 0.0010505339609761667
-    input_power_W: 0.04155131908641593
-    rotation_amplitude_deg: 66.8152462838736
-    alpha_midstroke_deg: 25.887918230454485
-    flip_phase_deg: -14.63450628525466
-    flip_duration: 0.179
-    floquet_multipliers:
-    - [-0.1096293057602746, 0.14116177602473395]
-    - [-0.1096293057602746, -0.14116177602473395]
-    - [2.486291556446325e-05, 8.145458827408943e-05]
-    - [2.486291556446325e-05, -8.145458827408943e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.102787587709642e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1096293057602746, 0.14116177602473395]
-  - [-0.1096293057602746, -0.14116177602473395]
-  - [2.486291556446325e-05, 8.145458827408943e-05]
-  - [2.486291556446325e-05, -8.145458827408943e-05]
-  arclength: 5.496788378323241
-  newton_iterations: 4
-- parameter: 8.459354473115486
-  frequency_hz: 8.45935447312
-  initial_state: [0.8711549615230454, -0.9999596122005915, 23.364053572821803, 30.882347982249627]
-  metrics:
-    stroke_amplitude_deg: 55.24132641117159
-    mean_lift_N: 0.016376572020838982
-    mean_lift_gf: 1.6699456002650224
-    mean_drag_N: 0.011511518199514539
-    lift_to_drag: 1.422624864679414
-    lift_coefficient: 1.4227641955841535
-    aero_power_W: 0.040957839335470946
-    damping_power_W: 0.001055363545759924
-    input_power_W: 0.04200938544505487
-    rotation_amplitude_deg: 66.82582921241232
-    alpha_midstroke_deg: 25.692460177391123
-    flip_phase_deg: -14.666378593438893
-    flip_duration: 0.18025000000000002
-    floquet_multipliers:
-    - [-0.10801427023707338, 0.1289493011103879]
-    - [-0.10801427023707338, -0.1289493011103879]
-    - [5.549499663054789e-06, 8.90701879994806e-05]
-    - [5.549499663054789e-06, -8.90701879994806e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.087103121256466e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10801427023707338, 0.1289493011103879]
-  - [-0.10801427023707338, -0.1289493011103879]
-  - [5.549499663054789e-06, 8.90701879994806e-05]
-  - [5.549499663054789e-06, -8.90701879994806e-05]
-  arclength: 5.54298790619208
-  newton_iterations: 4
-- parameter: 8.480553712838493
-  frequency_hz: 8.48055371284
-  initial_state: [0.8717514375100893, -1.0008510922971807, 23.63266831209138, 29.893285904298487]
-  metrics:
-    stroke_amplitude_deg: 55.38429496020543
-    mean_lift_N: 0.016536650308091417
-    mean_lift_gf: 1.686269042750727
-    mean_drag_N: 0.011600419184076262
-    lift_to_drag: 1.425521788970441
-    lift_coefficient: 1.4221271656982717
-    aero_power_W: 0.04153027806126212
-    damping_power_W: 0.0010617967837948325
-    input_power_W: 0.04259532458126266
-    rotation_amplitude_deg: 66.83836538440794
-    alpha_midstroke_deg: 25.43838512247298
-    flip_phase_deg: -14.731805713574529
-    flip_duration: 0.18150000000000002
-    floquet_multipliers:
-    - [-0.10333191649852952, 0.13891353654787084]
-    - [-0.10333191649852952, -0.13891353654787084]
-    - [0.0023318086858264736, 0.0]
-    - [3.183568569353378e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.629326076645823e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10333191649852952, 0.13891353654787084]
-  - [-0.10333191649852952, -0.13891353654787084]
-  - [0.0023318086858264736, 0.0]
-  - [3.183568569353378e-06, 0.0]
-  arclength: 5.603047292421571
-  newton_iterations: 4
-- parameter: 8.505757701047497
-  frequency_hz: 8.50575770105
-  initial_state: [0.87250404874192, -1.0040187047582638, 23.996101629250745, 28.69024510527797]
-  metrics:
-    stroke_amplitude_deg: 55.577776876119295
-    mean_lift_N: 0.01673742564670894
-    mean_lift_gf: 1.7067424295461693
-    mean_drag_N: 0.011716723739014976
-    lift_to_drag: 1.428507321630855
-    lift_coefficient: 1.4209306295517392
-    aero_power_W: 0.04228147358400515
-    damping_power_W: 0.0010723408844611287
-    input_power_W: 0.04335420190105462
-    rotation_amplitude_deg: 66.85724314750362
-    alpha_midstroke_deg: 25.203683965310375
-    flip_phase_deg: -14.830284014227546
-    flip_duration: 0.18225
-    floquet_multipliers:
-    - [-0.09961561702933344, 0.14018772938333526]
-    - [-0.09961561702933344, -0.14018772938333526]
-    - [0.004868772898807808, 0.0]
-    - [1.4711888121654739e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.936448403029892e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.09961561702933344, 0.14018772938333526]
-  - [-0.09961561702933344, -0.14018772938333526]
-  - [0.004868772898807808, 0.0]
-  - [1.4711888121654739e-06, 0.0]
-  arclength: 5.681124494519909
-  newton_iterations: 4
-- parameter: 8.537853149448411
-  frequency_hz: 8.53785314945
-  initial_state: [0.8736875155301698, -1.0098376460517071, 24.476964265075168, 27.14306992253959]
-  metrics:
-    stroke_amplitude_deg: 55.846747645897096
-    mean_lift_N: 0.016997889896065738
-    mean_lift_gf: 1.7333023913431944
-    mean_drag_N: 0.011861987402854886
-    lift_to_drag: 1.4329715012152826
-    lift_coefficient: 1.4184513641089793
-    aero_power_W: 0.043255214543682745
-    damping_power_W: 0.0010875549061880267
-    input_power_W: 0.044342125737303784
-    rotation_amplitude_deg: 66.8867473906402
-    alpha_midstroke_deg: 25.093471571352477
-    flip_phase_deg: -14.98073508578614
-    flip_duration: 0.18250000000000002
-    floquet_multipliers:
-    - [-0.11430027285611072, 0.09766098173318973]
-    - [-0.11430027285611072, -0.09766098173318973]
-    - [0.0022023615680600173, 0.0]
-    - [4.075885831048018e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.451695326474483e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.11430027285611072, 0.09766098173318973]
-  - [-0.11430027285611072, -0.09766098173318973]
-  - [0.0022023615680600173, 0.0]
-  - [4.075885831048018e-06, 0.0]
-  arclength: 5.782624857247749
-  newton_iterations: 4
-- parameter: 8.578489546093381
-  frequency_hz: 8.57848954609
-  initial_state: [0.8754930585022068, -1.0194650488579406, 25.110923067306423, 25.200237481821993]
-  metrics:
-    stroke_amplitude_deg: 56.218817607387294
-    mean_lift_N: 0.017335684289298728
-    mean_lift_gf: 1.7677478332864667
-    mean_drag_N: 0.01204236982299023
-    lift_to_drag: 1.4395575409254555
-    lift_coefficient: 1.4140621346696058
-    aero_power_W: 0.0445153613525475
-    damping_power_W: 0.0011091332593580823
-    input_power_W: 0.0456278466266893
-    rotation_amplitude_deg: 66.92422817966008
-    alpha_midstroke_deg: 25.044416560719245
-    flip_phase_deg: -15.198492003957462
-    flip_duration: 0.18150000000000002
-    floquet_multipliers:
-    - [-0.08159070055020386, 0.15636568692496794]
-    - [-0.08159070055020386, -0.15636568692496794]
-    - [0.006987538277417456, 0.0]
-    - [9.047337143802887e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.346423361020307e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.08159070055020386, 0.15636568692496794]
-  - [-0.08159070055020386, -0.15636568692496794]
-  - [0.006987538277417456, 0.0]
-  - [9.047337143802887e-07, 0.0]
-  arclength: 5.9145753287939415
-  newton_iterations: 5
-- parameter: 8.633209509654945
-  frequency_hz: 8.63320950965
-  initial_state: [0.8780849830368818, -1.0350447648652281, 26.026310207834566, 22.643949354982464]
-  metrics:
-    stroke_amplitude_deg: 56.76380839140729
-    mean_lift_N: 0.01781144855839465
-    mean_lift_gf: 1.8162622871617373
-    mean_drag_N: 0.012294918125675434
-    lift_to_drag: 1.4486837875885539
-    lift_coefficient: 1.407097529072475
-    aero_power_W: 0.046325458911842685
-    damping_power_W: 0.0011423932696424427
-    input_power_W: 0.04746941888862169
-    rotation_amplitude_deg: 66.97700236065116
-    alpha_midstroke_deg: 25.044241692380773
-    flip_phase_deg: -15.508623247475972
-    flip_duration: 0.17800000000000002
-    floquet_multipliers:
-    - [-0.015800947122609328, 0.19912953489177662]
-    - [-0.015800947122609328, -0.19912953489177662]
-    - [0.014488047491539268, 0.0]
-    - [3.0533236509399117e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.3004556896685956e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.015800947122609328, 0.19912953489177662]
-  - [-0.015800947122609328, -0.19912953489177662]
-  - [0.014488047491539268, 0.0]
-  - [3.0533236509399117e-07, 0.0]
-  arclength: 6.086110941803991
-  newton_iterations: 6
-- parameter: 8.658832076950002
-  frequency_hz: 8.65883207695
-  initial_state: [0.8793398514513032, -1.0431506537395676, 26.481896319653977, 21.456586189804344]
-  metrics:
-    stroke_amplitude_deg: 57.036829051104476
-    mean_lift_N: 0.018043746331740336
-    mean_lift_gf: 1.839950067733664
-    mean_drag_N: 0.012419292118287573
-    lift_to_drag: 1.4528804186166682
-    lift_coefficient: 1.4034918769306153
-    aero_power_W: 0.04722949047578451
-    damping_power_W: 0.0011597512027785488
-    input_power_W: 0.04838414900823268
-    rotation_amplitude_deg: 67.00449978620199
-    alpha_midstroke_deg: 24.97812047050044
-    flip_phase_deg: -15.657549077492977
-    flip_duration: 0.17600000000000002
-    floquet_multipliers:
-    - [-0.13120203870776964, 0.09392399576786595]
-    - [-0.13120203870776964, -0.09392399576786595]
-    - [0.00012837612887047005, 0.0]
-    - [4.811466718021603e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00010525493234386653}
-  stable: true
-  collocation_multipliers:
-  - [-0.13120203870776964, 0.09392399576786595]
-  - [-0.13120203870776964, -0.09392399576786595]
-  - [0.00012837612887047005, 0.0]
-  - [4.811466718021603e-05, 0.0]
-  arclength: 6.171878748309016
-  newton_iterations: 5
-- parameter: 8.674881878388
-  frequency_hz: 8.67488187839
-  initial_state: [0.8803483586822985, -1.0486067859129626, 26.75289226418439, 20.75825946309549]
-  metrics:
-    stroke_amplitude_deg: 57.21330892097693
-    mean_lift_N: 0.018186500246024827
-    mean_lift_gf: 1.8545069158198597
-    mean_drag_N: 0.012486429082671698
-    lift_to_drag: 1.4565013043852162
-    lift_coefficient: 1.4006848537597114
-    aero_power_W: 0.04775522786870866
-    damping_power_W: 0.0011701676818785
-    input_power_W: 0.048928866235473704
-    rotation_amplitude_deg: 67.02208101639185
-    alpha_midstroke_deg: 25.01060783724478
-    flip_phase_deg: -15.75608760666298
-    flip_duration: 0.17425000000000002
-    floquet_multipliers:
-    - [-0.12254876935501138, 0.11068686071857942]
-    - [-0.12254876935501138, -0.11068686071857942]
-    - [0.0005526436720654541, 0.0]
-    - [1.1060739163104626e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.093327831966584e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.12254876935501138, 0.11068686071857942]
-  - [-0.12254876935501138, -0.11068686071857942]
-  - [0.0005526436720654541, 0.0]
-  - [1.1060739163104626e-05, 0.0]
-  arclength: 6.227627822537282
-  newton_iterations: 3
-- parameter: 8.695414085370011
-  frequency_hz: 8.69541408537
-  initial_state: [0.8814427862058234, -1.055512432147292, 27.12390906359864, 19.850673268271148]
-  metrics:
-    stroke_amplitude_deg: 57.44178401132437
-    mean_lift_N: 0.018376422718051944
-    mean_lift_gf: 1.8738736182133495
-    mean_drag_N: 0.012584132014012022
-    lift_to_drag: 1.4602852781256899
-    lift_coefficient: 1.3974528622305715
-    aero_power_W: 0.048490575596950615
-    damping_power_W: 0.0011846076362820078
-    input_power_W: 0.049676531328670184
-    rotation_amplitude_deg: 67.04476173178315
-    alpha_midstroke_deg: 25.01227657464429
-    flip_phase_deg: -15.875493597114685
-    flip_duration: 0.17225
-    floquet_multipliers:
-    - [-0.12492688938359817, 0.11972285795769985]
-    - [-0.12492688938359817, -0.11972285795769985]
-    - [0.0004694013457662309, 0.0]
-    - [1.144959801712448e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.713747118618641e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.12492688938359817, 0.11972285795769985]
-  - [-0.12492688938359817, -0.11972285795769985]
-  - [0.0004694013457662309, 0.0]
-  - [1.144959801712448e-05, 0.0]
-  arclength: 6.300101619034028
-  newton_iterations: 4
-- parameter: 8.724445179932841
-  frequency_hz: 8.72444517993
-  initial_state: [0.8830548310594926, -1.0657642597574548, 27.66562906148909, 18.584001611726222]
-  metrics:
-    stroke_amplitude_deg: 57.77849512046587
-    mean_lift_N: 0.018651735823606637
-    mean_lift_gf: 1.9019477419512918
-    mean_drag_N: 0.012725430889503337
-    lift_to_drag: 1.4657056397981507
-    lift_coefficient: 1.3925914943317266
-    aero_power_W: 0.04956732302252177
-    damping_power_W: 0.0012061538070913683
-    input_power_W: 0.05076918709634244
-    rotation_amplitude_deg: 67.07553255914262
-    alpha_midstroke_deg: 24.992021405631775
-    flip_phase_deg: -16.044668864447008
-    flip_duration: 0.1695
-    floquet_multipliers:
-    - [-0.11214056813693346, 0.13725179730978326]
-    - [-0.11214056813693346, -0.13725179730978326]
-    - [0.0006678282081227304, 0.0]
-    - [7.39002704225096e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.449481892548592e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.11214056813693346, 0.13725179730978326]
-  - [-0.11214056813693346, -0.13725179730978326]
-  - [0.0006678282081227304, 0.0]
-  - [7.39002704225096e-06, 0.0]
-  arclength: 6.394317554479798
-  newton_iterations: 4
-- parameter: 8.74273118325769
-  frequency_hz: 8.74273118326
-  initial_state: [0.8841086382473261, -1.0722317876326812, 28.003560575559362, 17.828023126761316]
-  metrics:
-    stroke_amplitude_deg: 57.99211266193497
-    mean_lift_N: 0.018825827495804588
-    mean_lift_gf: 1.919700152019761
-    mean_drag_N: 0.012810876866591214
-    lift_to_drag: 1.4695190416590012
-    lift_coefficient: 1.38942316339372
-    aero_power_W: 0.050238252520535265
-    damping_power_W: 0.0012195062025686515
-    input_power_W: 0.05145527943247412
-    rotation_amplitude_deg: 67.09586086518634
-    alpha_midstroke_deg: 24.993584822834034
-    flip_phase_deg: -16.148201535876417
-    flip_duration: 0.1675
-    floquet_multipliers:
-    - [0.06293064424487821, 0.21110671168770584]
-    - [0.06293064424487821, -0.21110671168770584]
-    - [0.006678563590628744, 0.0]
-    - [4.40911687781496e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.818340619549658e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.06293064424487821, 0.21110671168770584]
-  - [0.06293064424487821, -0.21110671168770584]
-  - [0.006678563590628744, 0.0]
-  - [4.40911687781496e-07, 0.0]
-  arclength: 6.455557912519549
-  newton_iterations: 4
-- parameter: 8.769948980080224
-  frequency_hz: 8.76994898008
-  initial_state: [0.885800635574992, -1.082304728679027, 28.51664619057803, 16.74902033433682]
-  metrics:
-    stroke_amplitude_deg: 58.322660973535164
-    mean_lift_N: 0.019089586702587064
-    mean_lift_gf: 1.9465961059675896
-    mean_drag_N: 0.012938935557160754
-    lift_to_drag: 1.4753599025402344
-    lift_coefficient: 1.384332141273539
-    aero_power_W: 0.051258135722348774
-    damping_power_W: 0.0012401988003780148
-    input_power_W: 0.05249742369930036
-    rotation_amplitude_deg: 67.12686521839802
-    alpha_midstroke_deg: 24.9525187801931
-    flip_phase_deg: -16.300655642406333
-    flip_duration: 0.16475
-    floquet_multipliers:
-    - [-0.1486201932298721, 0.05000144269819945]
-    - [-0.1486201932298721, -0.05000144269819945]
-    - [-5.192318764392394e-05, 5.212399761894825e-05]
-    - [-5.192318764392394e-05, -5.212399761894825e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.7349869045845048e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1486201932298721, 0.05000144269819945]
-  - [-0.1486201932298721, -0.05000144269819945]
-  - [-5.192318764392394e-05, 5.212399761894825e-05]
-  - [-5.192318764392394e-05, -5.212399761894825e-05]
-  arclength: 6.535170377971224
-  newton_iterations: 6
-- parameter: 8.78312678672994
-  frequency_hz: 8.78312678673
-  initial_state: [0.8867056373885318, -1.08749313376934, 28.77238457511411, 16.254577968555996]
-  metrics:
-    stroke_amplitude_deg: 58.4910203463101
-    mean_lift_N: 0.019220589546140362
-    mean_lift_gf: 1.9599546783193407
-    mean_drag_N: 0.013001520169230825
-    lift_to_drag: 1.478334017557999
-    lift_coefficient: 1.3816644289554496
-    aero_power_W: 0.05176438809506113
-    damping_power_W: 0.001250689186444901
-    input_power_W: 0.05301539613146963
-    rotation_amplitude_deg: 67.14284970623169
-    alpha_midstroke_deg: 24.958775095168548
-    flip_phase_deg: -16.37361674908257
-    flip_duration: 0.16325000000000003
-    floquet_multipliers:
-    - [-0.12225440013480104, 0.11777852161664767]
-    - [-0.12225440013480104, -0.11777852161664767]
-    - [5.1590753911451496e-05, 4.574323225953605e-05]
-    - [5.1590753911451496e-05, -4.574323225953605e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.014289939746257e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.12225440013480104, 0.11777852161664767]
-  - [-0.12225440013480104, -0.11777852161664767]
-  - [5.1590753911451496e-05, 4.574323225953605e-05]
-  - [5.1590753911451496e-05, -4.574323225953605e-05]
-  arclength: 6.574976610697062
-  newton_iterations: 5
-- parameter: 8.798269245952824
-  frequency_hz: 8.79826924595
-  initial_state: [0.8877450641166572, -1.0932808054827945, 29.061419998073532, 15.730421598996777]
-  metrics:
-    stroke_amplitude_deg: 58.68225823073371
-    mean_lift_N: 0.019370672539122016
-    mean_lift_gf: 1.975258884442905
-    mean_drag_N: 0.013071114673846824
-    lift_to_drag: 1.4819449620375211
-    lift_coefficient: 1.3786344856985588
-    aero_power_W: 0.05233714671780128
-    damping_power_W: 0.001262285368537967
-    input_power_W: 0.053605009541304635
-    rotation_amplitude_deg: 67.15600050962804
-    alpha_midstroke_deg: 24.948592227958258
-    flip_phase_deg: -16.452226977552915
-    flip_duration: 0.16175
-    floquet_multipliers:
-    - [0.022086073229605076, 0.22064754564741387]
-    - [0.022086073229605076, -0.22064754564741387]
-    - [0.0007429801306165975, 0.0]
-    - [3.6105978901985123e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010404727119939595}
-  stable: true
-  collocation_multipliers:
-  - [0.022086073229605076, 0.22064754564741387]
-  - [0.022086073229605076, -0.22064754564741387]
-  - [0.0007429801306165975, 0.0]
-  - [3.6105978901985123e-06, 0.0]
-  arclength: 6.626724713240652
-  newton_iterations: 4
-- parameter: 8.820283276904425
-  frequency_hz: 8.8202832769
-  initial_state: [0.8892057811023814, -1.1015444648843162, 29.491164541605645, 15.05875401393266]
-  metrics:
-    stroke_amplitude_deg: 58.96249754984017
-    mean_lift_N: 0.019593526036006958
-    mean_lift_gf: 1.9979836168321452
-    mean_drag_N: 0.013177606433284668
-    lift_to_drag: 1.4868804995205074
-    lift_coefficient: 1.374384853369832
-    aero_power_W: 0.053198172620196535
-    damping_power_W: 0.0012794363699437847
-    input_power_W: 0.054485231060725864
-    rotation_amplitude_deg: 67.18016753524891
-    alpha_midstroke_deg: 24.985508482318608
-    flip_phase_deg: -16.553727317808775
-    flip_duration: 0.1595
-    floquet_multipliers:
-    - [0.03974859919234026, 0.20986040788423482]
-    - [0.03974859919234026, -0.20986040788423482]
-    - [-5.213580236088866e-05, 1.4024648927202241e-05]
-    - [-5.213580236088866e-05, -1.4024648927202241e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00013989241556210244}
-  stable: true
-  collocation_multipliers:
-  - [0.03974859919234026, 0.20986040788423482]
-  - [0.03974859919234026, -0.20986040788423482]
-  - [-5.213580236088866e-05, 1.4024648927202241e-05]
-  - [-5.213580236088866e-05, -1.4024648927202241e-05]
-  arclength: 6.693997246547317
-  newton_iterations: 5
-- parameter: 8.853277741920044
-  frequency_hz: 8.85327774192
-  initial_state: [0.8910547547133629, -1.111115166232539, 30.12317649088556, 14.936260782771452]
-  metrics:
-    stroke_amplitude_deg: 59.34936296570031
-    mean_lift_N: 0.01993577929881201
-    mean_lift_gf: 2.0328837369348363
-    mean_drag_N: 0.013352105168278235
-    lift_to_drag: 1.4930813566519223
-    lift_coefficient: 1.3699524292473264
-    aero_power_W: 0.05450124235642624
-    damping_power_W: 0.0013013405115098356
-    input_power_W: 0.05580646617905423
-    rotation_amplitude_deg: 67.21292016635698
-    alpha_midstroke_deg: 24.973333125049102
-    flip_phase_deg: -16.600260659449535
-    flip_duration: 0.1575
-    floquet_multipliers:
-    - [0.037217495340875636, 0.22198150431794178]
-    - [0.037217495340875636, -0.22198150431794178]
-    - [0.050070344693134844, 0.0]
-    - [4.8113860470618684e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.958532557307294e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.037217495340875636, 0.22198150431794178]
-  - [0.037217495340875636, -0.22198150431794178]
-  - [0.050070344693134844, 0.0]
-  - [4.8113860470618684e-08, 0.0]
-  arclength: 6.781451539845983
-  newton_iterations: 4
-- parameter: 8.885430567270499
-  frequency_hz: 8.88543056727
-  initial_state: [0.8899060321041599, -1.09280652224641, 30.450113127424203, 18.293269882010904]
-  metrics:
-    stroke_amplitude_deg: 59.37068327017247
-    mean_lift_N: 0.020232078671939293
-    mean_lift_gf: 2.063097864402145
-    mean_drag_N: 0.013558562300472865
-    lift_to_drag: 1.492199410496029
-    lift_coefficient: 1.3792786921332967
-    aero_power_W: 0.05543369325118647
-    damping_power_W: 0.0012881597554741443
-    input_power_W: 0.05672280438433522
-    rotation_amplitude_deg: 67.20162572972463
-    alpha_midstroke_deg: 24.931890693693294
-    flip_phase_deg: -16.123273151823604
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [-0.06689518988503004, 0.015172793138363568]
-    - [-0.06689518988503004, -0.015172793138363568]
-    - [0.03427530271814079, 0.0]
-    - [6.627506835281603e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6772401945449988e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.06689518988503004, 0.015172793138363568]
-  - [-0.06689518988503004, -0.015172793138363568]
-  - [0.03427530271814079, 0.0]
-  - [6.627506835281603e-07, 0.0]
-  arclength: 6.809874185168049
-  newton_iterations: 9
-- parameter: 8.893146341475124
-  frequency_hz: 8.89314634148
-  initial_state: [0.8896884522302319, -1.08991301648463, 30.543004116152225, 18.359580988168073]
-  metrics:
-    stroke_amplitude_deg: 59.396370990909396
-    mean_lift_N: 0.020299821821671324
-    mean_lift_gf: 2.070005743212139
-    mean_drag_N: 0.013600221122339974
-    lift_to_drag: 1.4926096891414848
-    lift_coefficient: 1.380301935296769
-    aero_power_W: 0.05567665262565915
-    damping_power_W: 0.001287730773571335
-    input_power_W: 0.056968103172234316
-    rotation_amplitude_deg: 67.20020751252024
-    alpha_midstroke_deg: 24.91710267402781
-    flip_phase_deg: -16.086040732572435
-    flip_duration: 0.16550000000000004
-    floquet_multipliers:
-    - [-0.10879500626152101, 0.1054025516551822]
-    - [-0.10879500626152101, -0.1054025516551822]
-    - [0.022852724245040507, 0.0]
-    - [2.0358215245494706e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.529571456127779e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10879500626152101, 0.1054025516551822]
-  - [-0.10879500626152101, -0.1054025516551822]
-  - [0.022852724245040507, 0.0]
-  - [2.0358215245494706e-07, 0.0]
-  arclength: 6.826927772361288
-  newton_iterations: 4
-- parameter: 8.900924769111532
-  frequency_hz: 8.90092476911
-  initial_state: [0.8894715454995202, -1.087828122340676, 30.651825080606155, 18.29297176552072]
-  metrics:
-    stroke_amplitude_deg: 59.432611180942914
-    mean_lift_N: 0.020370622656270758
-    mean_lift_gf: 2.0772254191054804
-    mean_drag_N: 0.013644479625478143
-    lift_to_drag: 1.4929570944012394
-    lift_coefficient: 1.3810105345895094
-    aero_power_W: 0.0559506523958975
-    damping_power_W: 0.0012887015031639811
-    input_power_W: 0.05724106247787464
-    rotation_amplitude_deg: 67.20121837485098
-    alpha_midstroke_deg: 24.92118758245965
-    flip_phase_deg: -16.066235157915738
-    flip_duration: 0.16599999999999998
-    floquet_multipliers:
-    - [-0.07785754517898075, 0.17316899623292736]
-    - [-0.07785754517898075, -0.17316899623292736]
-    - [0.01451458962107706, 0.0]
-    - [2.0417625366790454e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.984883122703067e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07785754517898075, 0.17316899623292736]
-  - [-0.07785754517898075, -0.17316899623292736]
-  - [0.01451458962107706, 0.0]
-  - [2.0417625366790454e-07, 0.0]
-  arclength: 6.8490974357125
-  newton_iterations: 3
-- parameter: 8.909772342557561
-  frequency_hz: 8.90977234256
-  initial_state: [0.8892272947811584, -1.0861703940539238, 30.787286991856806, 18.123188738398323]
-  metrics:
-    stroke_amplitude_deg: 59.48197316722383
-    mean_lift_N: 0.02045325496123002
-    mean_lift_gf: 2.08565156921375
-    mean_drag_N: 0.013696384551872599
-    lift_to_drag: 1.493332410737081
-    lift_coefficient: 1.3815641495938642
-    aero_power_W: 0.056283495856285774
-    damping_power_W: 0.0012908876312774419
-    input_power_W: 0.057570983867312256
-    rotation_amplitude_deg: 67.2066281188971
-    alpha_midstroke_deg: 24.940965118135825
-    flip_phase_deg: -16.05761598179852
-    flip_duration: 0.167
-    floquet_multipliers:
-    - [-0.0938259022978295, 0.0628961836722363]
-    - [-0.0938259022978295, -0.0628961836722363]
-    - [0.0069672319856303525, 0.0]
-    - [1.1280186860043839e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.9050931955507075e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.0938259022978295, 0.0628961836722363]
-  - [-0.0938259022978295, -0.0628961836722363]
-  - [0.0069672319856303525, 0.0]
-  - [1.1280186860043839e-06, 0.0]
-  arclength: 6.8779179980690754
-  newton_iterations: 3
-- parameter: 8.921907650315195
-  frequency_hz: 8.92190765032
-  initial_state: [0.889067647319937, -1.0839643455432284, 30.955098229124836, 17.826725165575905]
-  metrics:
-    stroke_amplitude_deg: 59.55020090233773
-    mean_lift_N: 0.020561618931523383
-    mean_lift_gf: 2.09670161895483
-    mean_drag_N: 0.013756549968243758
-    lift_to_drag: 1.4946784607324333
-    lift_coefficient: 1.3819361195858724
-    aero_power_W: 0.056692846334940414
-    damping_power_W: 0.0012931827276767998
-    input_power_W: 0.05798878747872481
-    rotation_amplitude_deg: 67.21340657229356
-    alpha_midstroke_deg: 24.92609868847651
-    flip_phase_deg: -16.056644622208367
-    flip_duration: 0.168
-    floquet_multipliers:
-    - [-0.08061422626438536, 0.09827873105878815]
-    - [-0.08061422626438536, -0.09827873105878815]
-    - [0.0014605345675488361, 0.0]
-    - [4.297461291610377e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.7568094239048486e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.08061422626438536, 0.09827873105878815]
-  - [-0.08061422626438536, -0.09827873105878815]
-  - [0.0014605345675488361, 0.0]
-  - [4.297461291610377e-06, 0.0]
-  arclength: 6.915384729132623
-  newton_iterations: 4
-- parameter: 8.935257621312081
-  frequency_hz: 8.93525762131
-  initial_state: [0.8888106564755612, -1.0827258633347443, 31.170352125903666, 17.381087148903035]
-  metrics:
-    stroke_amplitude_deg: 59.640028398585294
-    mean_lift_N: 0.020687491469136923
-    mean_lift_gf: 2.10953704569215
-    mean_drag_N: 0.013831364253815731
-    lift_to_drag: 1.495694212769341
-    lift_coefficient: 1.382071663743936
-    aero_power_W: 0.05720826989045469
-    damping_power_W: 0.0012980050518157432
-    input_power_W: 0.058503403820462624
-    rotation_amplitude_deg: 67.22219419564557
-    alpha_midstroke_deg: 24.954105307184076
-    flip_phase_deg: -16.073637386942526
-    flip_duration: 0.16875
-    floquet_multipliers:
-    - [-0.09189307773651557, 0.09096512793580898]
-    - [-0.09189307773651557, -0.09096512793580898]
-    - [3.018137579017992e-05, 7.160943061272645e-05]
-    - [3.018137579017992e-05, -7.160943061272645e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.90761497676023e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.09189307773651557, 0.09096512793580898]
-  - [-0.09189307773651557, -0.09096512793580898]
-  - [3.018137579017992e-05, 7.160943061272645e-05]
-  - [3.018137579017992e-05, -7.160943061272645e-05]
-  arclength: 6.964091479515235
-  newton_iterations: 4
-- parameter: 8.952559617041183
-  frequency_hz: 8.95255961704
-  initial_state: [0.8885782371944015, -1.0817877882568727, 31.449339067362818, 16.72149718532316]
-  metrics:
-    stroke_amplitude_deg: 59.76389457754102
-    mean_lift_N: 0.020850259663374553
-    mean_lift_gf: 2.126134782354275
-    mean_drag_N: 0.013923573720977907
-    lift_to_drag: 1.4974790295368334
-    lift_coefficient: 1.3818210797940895
-    aero_power_W: 0.0578693009273811
-    damping_power_W: 0.001304801812610585
-    input_power_W: 0.059168886425423395
-    rotation_amplitude_deg: 67.23542165785426
-    alpha_midstroke_deg: 24.90816826067541
-    flip_phase_deg: -16.11156984404929
-    flip_duration: 0.1695
-    floquet_multipliers:
-    - [0.024398972135046618, 0.21083532384777112]
-    - [0.024398972135046618, -0.21083532384777112]
-    - [0.0013800352015585964, 0.0]
-    - [1.6008759518211056e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.81597556321382e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.024398972135046618, 0.21083532384777112]
-  - [0.024398972135046618, -0.21083532384777112]
-  - [0.0013800352015585964, 0.0]
-  - [1.6008759518211056e-06, 0.0]
-  arclength: 7.027410255012631
-  newton_iterations: 4
-- parameter: 8.976656920406334
-  frequency_hz: 8.97665692041
-  initial_state: [0.8883210123312347, -1.0816449101364425, 31.851734828765043, 15.687308190974303]
-  metrics:
-    stroke_amplitude_deg: 59.950952562431155
-    mean_lift_N: 0.0210799202500255
-    mean_lift_gf: 2.1495536447232744
-    mean_drag_N: 0.014050173140094404
-    lift_to_drag: 1.5003317069360942
-    lift_coefficient: 1.3808932423740732
-    aero_power_W: 0.05881090074263913
-    damping_power_W: 0.0013156229504615107
-    input_power_W: 0.06012100770430727
-    rotation_amplitude_deg: 67.25141992313603
-    alpha_midstroke_deg: 24.94575847391478
-    flip_phase_deg: -16.186962713385764
-    flip_duration: 0.16999999999999998
-    floquet_multipliers:
-    - [-0.09670869728657741, 0.08265209143476948]
-    - [-0.09670869728657741, -0.08265209143476948]
-    - [0.0004516696186105896, 0.0]
-    - [1.214630325720928e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.174810942126319e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.09670869728657741, 0.08265209143476948]
-  - [-0.09670869728657741, -0.08265209143476948]
-  - [0.0004516696186105896, 0.0]
-  - [1.214630325720928e-05, 0.0]
-  arclength: 7.109724663159246
-  newton_iterations: 5
-- parameter: 9.005738609059676
-  frequency_hz: 9.00573860906
-  initial_state: [0.888110616637603, -1.082767557571209, 32.347145472333594, 14.355464494400128]
-  metrics:
-    stroke_amplitude_deg: 60.19170649770803
-    mean_lift_N: 0.02135988258161941
-    mean_lift_gf: 2.178101857578216
-    mean_drag_N: 0.014198680086797637
-    lift_to_drag: 1.5043569156460166
-    lift_coefficient: 1.379111706145535
-    aero_power_W: 0.059961264973684716
-    damping_power_W: 0.0013300922093746558
-    input_power_W: 0.06128979878548603
-    rotation_amplitude_deg: 67.27646525621635
-    alpha_midstroke_deg: 24.914759402014
-    flip_phase_deg: -16.300487436771906
-    flip_duration: 0.16999999999999998
-    floquet_multipliers:
-    - [-0.07453942039330344, 0.11607019929118353]
-    - [-0.07453942039330344, -0.11607019929118353]
-    - [0.0006303823606781875, 0.0]
-    - [7.469255983004136e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.5426704022911133e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07453942039330344, 0.11607019929118353]
-  - [-0.07453942039330344, -0.11607019929118353]
-  - [0.0006303823606781875, 0.0]
-  - [7.469255983004136e-06, 0.0]
-  arclength: 7.216733393749845
-  newton_iterations: 6
-- parameter: 9.031526807309113
-  frequency_hz: 9.03152680731
-  initial_state: [0.8879667253649124, -1.0847290351000611, 32.80463891428209, 13.083675893264406]
-  metrics:
-    stroke_amplitude_deg: 60.42117333606209
-    mean_lift_N: 0.0216136665116781
-    mean_lift_gf: 2.203980616385626
-    mean_drag_N: 0.014331738677922002
-    lift_to_drag: 1.5080980052318345
-    lift_coefficient: 1.3770203464283444
-    aero_power_W: 0.061020049766682
-    damping_power_W: 0.0013446041273162425
-    input_power_W: 0.06236486131932274
-    rotation_amplitude_deg: 67.29912049570133
-    alpha_midstroke_deg: 24.885168042479954
-    flip_phase_deg: -16.418824137630516
-    flip_duration: 0.1695
-    floquet_multipliers:
-    - [0.08145693009760963, 0.19326777117090022]
-    - [0.08145693009760963, -0.19326777117090022]
-    - [0.016372700058763248, 0.0]
-    - [1.231191144286018e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.325996724909859e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.08145693009760963, 0.19326777117090022]
-  - [0.08145693009760963, -0.19326777117090022]
-  - [0.016372700058763248, 0.0]
-  - [1.231191144286018e-07, 0.0]
-  arclength: 7.323742124340444
-  newton_iterations: 4
-- parameter: 9.05033018604737
-  frequency_hz: 9.05033018605
-  initial_state: [0.8878847033135414, -1.0866807368325333, 33.14911170078885, 12.109993404906694]
-  metrics:
-    stroke_amplitude_deg: 60.597878005320865
-    mean_lift_N: 0.02180232266545896
-    mean_lift_gf: 2.223218190254466
-    mean_drag_N: 0.014429509529128826
-    lift_to_drag: 1.5109538284337836
-    lift_coefficient: 1.3752183320042692
-    aero_power_W: 0.06181540110440248
-    damping_power_W: 0.0013561277535281769
-    input_power_W: 0.06317263483910171
-    rotation_amplitude_deg: 67.31838416669578
-    alpha_midstroke_deg: 24.9195788586203
-    flip_phase_deg: -16.514080031845282
-    flip_duration: 0.169
-    floquet_multipliers:
-    - [0.10636548990467312, 0.18508294391158145]
-    - [0.10636548990467312, -0.18508294391158145]
-    - [0.028033440734021774, 0.0]
-    - [6.762216163001003e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.750728260537802e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.10636548990467312, 0.18508294391158145]
-  - [0.10636548990467312, -0.18508294391158145]
-  - [0.028033440734021774, 0.0]
-  - [6.762216163001003e-08, 0.0]
-  arclength: 7.393297799224333
-  newton_iterations: 5
-- parameter: 9.062027118618506
-  frequency_hz: 9.06202711862
-  initial_state: [0.8876751924312782, -1.0879062227256022, 33.370347111802296, 11.573716590902551]
-  metrics:
-    stroke_amplitude_deg: 60.70418936036475
-    mean_lift_N: 0.02192146784628021
-    mean_lift_gf: 2.2353676175126274
-    mean_drag_N: 0.01449440045149938
-    lift_to_drag: 1.5124094245659214
-    lift_coefficient: 1.3743399124977826
-    aero_power_W: 0.06233108822518832
-    damping_power_W: 0.0013634913680909291
-    input_power_W: 0.06369068487334817
-    rotation_amplitude_deg: 67.32911208435695
-    alpha_midstroke_deg: 24.900137124016414
-    flip_phase_deg: -16.56644353270363
-    flip_duration: 0.1685
-    floquet_multipliers:
-    - [-0.054835736349061644, 0.14480215457536486]
-    - [-0.054835736349061644, -0.14480215457536486]
-    - [0.003058315285010435, 0.0]
-    - [1.0917305870605736e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.115054248237638e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.054835736349061644, 0.14480215457536486]
-  - [-0.054835736349061644, -0.14480215457536486]
-  - [0.003058315285010435, 0.0]
-  - [1.0917305870605736e-06, 0.0]
-  arclength: 7.438508987898861
-  newton_iterations: 5
-- parameter: 9.07550012250983
-  frequency_hz: 9.07550012251
-  initial_state: [0.8877081474266493, -1.0895909431527917, 33.61279700406659, 10.866995073508859]
-  metrics:
-    stroke_amplitude_deg: 60.834728890874764
-    mean_lift_N: 0.022056209361757503
-    mean_lift_gf: 2.249107428301969
-    mean_drag_N: 0.01455912805271118
-    lift_to_drag: 1.514940268531413
-    lift_coefficient: 1.3727743591892572
-    aero_power_W: 0.06288802565837738
-    damping_power_W: 0.001371722095155621
-    input_power_W: 0.06426367726615634
-    rotation_amplitude_deg: 67.33816129924949
-    alpha_midstroke_deg: 24.905907255775197
-    flip_phase_deg: -16.639861991140982
-    flip_duration: 0.16775000000000004
-    floquet_multipliers:
-    - [-0.11243527347779307, 0.10124986673314751]
-    - [-0.11243527347779307, -0.10124986673314751]
-    - [-2.0577557360902775e-05, 5.633504968942373e-05]
-    - [-2.0577557360902775e-05, -5.633504968942373e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.11467128944732e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.11243527347779307, 0.10124986673314751]
-  - [-0.11243527347779307, -0.10124986673314751]
-  - [-2.0577557360902775e-05, 5.633504968942373e-05]
-  - [-2.0577557360902775e-05, -5.633504968942373e-05]
-  arclength: 7.4972835331757475
-  newton_iterations: 3
-- parameter: 9.095202544507288
-  frequency_hz: 9.09520254451
-  initial_state: [0.8876755626371714, -1.092328955552879, 33.98159975264569, 9.831143416152885]
-  metrics:
-    stroke_amplitude_deg: 61.03098516457126
-    mean_lift_N: 0.022257714871438655
-    mean_lift_gf: 2.269655271824594
-    mean_drag_N: 0.01465926284044878
-    lift_to_drag: 1.5183379351125172
-    lift_coefficient: 1.3704640103236698
-    aero_power_W: 0.06373972636506095
-    damping_power_W: 0.0013847232151769301
-    input_power_W: 0.06513306173429484
-    rotation_amplitude_deg: 67.36072905397059
-    alpha_midstroke_deg: 24.935707363242063
-    flip_phase_deg: -16.748416486923123
-    flip_duration: 0.16675
-    floquet_multipliers:
-    - [-0.00965143522240091, 0.17091707240548099]
-    - [-0.00965143522240091, -0.17091707240548099]
-    - [0.017056283265539835, 0.0]
-    - [1.6431520771301644e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001322240015691491}
-  stable: true
-  collocation_multipliers:
-  - [-0.00965143522240091, 0.17091707240548099]
-  - [-0.00965143522240091, -0.17091707240548099]
-  - [0.017056283265539835, 0.0]
-  - [1.6431520771301644e-07, 0.0]
-  arclength: 7.5736904420357
-  newton_iterations: 4
-- parameter: 9.116105652448683
-  frequency_hz: 9.11610565245
-  initial_state: [0.8873191539841075, -1.0952699787116857, 34.39984689773616, 8.784307742484376]
-  metrics:
-    stroke_amplitude_deg: 61.239895375137415
-    mean_lift_N: 0.022479083004153758
-    mean_lift_gf: 2.292228539221218
-    mean_drag_N: 0.014778660751543538
-    lift_to_drag: 1.5210500722676077
-    lift_coefficient: 1.3683701200131633
-    aero_power_W: 0.06471936766590816
-    damping_power_W: 0.0013998362437283684
-    input_power_W: 0.06611559772456294
-    rotation_amplitude_deg: 67.3836573170993
-    alpha_midstroke_deg: 24.884201465918515
-    flip_phase_deg: -16.856121384500053
-    flip_duration: 0.16550000000000004
-    floquet_multipliers:
-    - [-0.023436165552252756, 0.16833970462829437]
-    - [-0.023436165552252756, -0.16833970462829437]
-    - [0.0038810986893996805, 0.0]
-    - [6.924456924333276e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.4543635657927366e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.023436165552252756, 0.16833970462829437]
-  - [-0.023436165552252756, -0.16833970462829437]
-  - [0.0038810986893996805, 0.0]
-  - [6.924456924333276e-07, 0.0]
-  arclength: 7.6730194235536375
-  newton_iterations: 4
-- parameter: 9.143865494723366
-  frequency_hz: 9.14386549472
-  initial_state: [0.886958533589667, -1.0995164232990529, 34.95188408833889, 7.374518529559443]
-  metrics:
-    stroke_amplitude_deg: 61.52441893517655
-    mean_lift_N: 0.022773695924155964
-    mean_lift_gf: 2.3222706963291198
-    mean_drag_N: 0.014930830218931417
-    lift_to_drag: 1.5252799469436236
-    lift_coefficient: 1.365184627554391
-    aero_power_W: 0.06601196559446074
-    damping_power_W: 0.0014200372672297248
-    input_power_W: 0.06742121723480009
-    rotation_amplitude_deg: 67.41254150594987
-    alpha_midstroke_deg: 24.914521592968573
-    flip_phase_deg: -17.005329899653276
-    flip_duration: 0.16375
-    floquet_multipliers:
-    - [-0.11350658408124964, 0.10769537576037849]
-    - [-0.11350658408124964, -0.10769537576037849]
-    - [0.0004918029893614064, 0.0]
-    - [6.321053586513354e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001599737787707341}
-  stable: true
-  collocation_multipliers:
-  - [-0.11350658408124964, 0.10769537576037849]
-  - [-0.11350658408124964, -0.10769537576037849]
-  - [0.0004918029893614064, 0.0]
-  - [6.321053586513354e-06, 0.0]
-  arclength: 7.802147099526957
-  newton_iterations: 4
-- parameter: 9.153921143780366
-  frequency_hz: 9.15392114378
-  initial_state: [0.8871000999368339, -1.101440991353696, 35.13964384243975, 6.813745069224533]
-  metrics:
-    stroke_amplitude_deg: 61.635123896002746
-    mean_lift_N: 0.022878353866455172
-    mean_lift_gf: 2.332942836387061
-    mean_drag_N: 0.014975679325257915
-    lift_to_drag: 1.5277005716774825
-    lift_coefficient: 1.3635355452994966
-    aero_power_W: 0.06644117922330392
-    damping_power_W: 0.0014270105609415049
-    input_power_W: 0.06786986028181582
-    rotation_amplitude_deg: 67.4212594596582
-    alpha_midstroke_deg: 24.901305361140302
-    flip_phase_deg: -17.068637294057062
-    flip_duration: 0.16275000000000003
-    floquet_multipliers:
-    - [-0.0995777297002016, 0.1317873412051407]
-    - [-0.0995777297002016, -0.1317873412051407]
-    - [-3.428143020865573e-05, 3.917785580152615e-05]
-    - [-3.428143020865573e-05, -3.917785580152615e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4613246048591633e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.0995777297002016, 0.1317873412051407]
-  - [-0.0995777297002016, -0.1317873412051407]
-  - [-3.428143020865573e-05, 3.917785580152615e-05]
-  - [-3.428143020865573e-05, -3.917785580152615e-05]
-  arclength: 7.844113594218286
-  newton_iterations: 4
-- parameter: 9.167113381423778
-  frequency_hz: 9.16711338142
-  initial_state: [0.887097078743626, -1.1038109826315083, 35.39608744295085, 6.121952558100145]
-  metrics:
-    stroke_amplitude_deg: 61.77715891897469
-    mean_lift_N: 0.023018398947707363
-    mean_lift_gf: 2.347223460377128
-    mean_drag_N: 0.015041082426193151
-    lift_to_drag: 1.5303685130813585
-    lift_coefficient: 1.3616535264275715
-    aero_power_W: 0.06703715440073521
-    damping_power_W: 0.0014365951792006644
-    input_power_W: 0.06848193773147812
-    rotation_amplitude_deg: 67.43349021118362
-    alpha_midstroke_deg: 24.920025203563107
-    flip_phase_deg: -17.145039581672336
-    flip_duration: 0.16175
-    floquet_multipliers:
-    - [0.09079463337355706, 0.17045174869463914]
-    - [0.09079463337355706, -0.17045174869463914]
-    - [0.038602039268100304, 0.0]
-    - [5.166682888883549e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00011956658665752318}
-  stable: true
-  collocation_multipliers:
-  - [0.09079463337355706, 0.17045174869463914]
-  - [0.09079463337355706, -0.17045174869463914]
-  - [0.038602039268100304, 0.0]
-  - [5.166682888883549e-08, 0.0]
-  arclength: 7.898670037317014
-  newton_iterations: 5
-- parameter: 9.184324470937861
-  frequency_hz: 9.18432447094
-  initial_state: [0.886983250481955, -1.1069543310533638, 35.74323890143635, 5.223463691179759]
-  metrics:
-    stroke_amplitude_deg: 61.96529847797744
-    mean_lift_N: 0.02320486520836268
-    mean_lift_gf: 2.3662377272934876
-    mean_drag_N: 0.015131788817836441
-    lift_to_drag: 1.53351764868739
-    lift_coefficient: 1.359252349704569
-    aero_power_W: 0.06785017444274064
-    damping_power_W: 0.0014497701424549766
-    input_power_W: 0.06931011070940227
-    rotation_amplitude_deg: 67.4529562926978
-    alpha_midstroke_deg: 24.888985736588513
-    flip_phase_deg: -17.24293393983053
-    flip_duration: 0.16025
-    floquet_multipliers:
-    - [0.00948993102196308, 0.1772616674845911]
-    - [0.00948993102196308, -0.1772616674845911]
-    - [0.009430119797851792, 0.0]
-    - [2.3981911444299834e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00014667591932264142}
-  stable: true
-  collocation_multipliers:
-  - [0.00948993102196308, 0.1772616674845911]
-  - [0.00948993102196308, -0.1772616674845911]
-  - [0.009430119797851792, 0.0]
-  - [2.3981911444299834e-07, 0.0]
-  arclength: 7.969593413345359
-  newton_iterations: 6
-- parameter: 9.197736079230683
-  frequency_hz: 9.19773607923
-  initial_state: [0.8864596618245595, -1.1088652246939859, 36.03418629885017, 4.597156209283259]
-  metrics:
-    stroke_amplitude_deg: 62.10282545550541
-    mean_lift_N: 0.023354929630583394
-    mean_lift_gf: 2.3815400397264503
-    mean_drag_N: 0.015216855999272414
-    lift_to_drag: 1.5348065087623946
-    lift_coefficient: 1.3580211315374129
-    aero_power_W: 0.0685516854786165
-    damping_power_W: 0.0014607198809256654
-    input_power_W: 0.07000390301102342
-    rotation_amplitude_deg: 67.46846939449757
-    alpha_midstroke_deg: 24.923507469494197
-    flip_phase_deg: -17.30634917305905
-    flip_duration: 0.1595
-    floquet_multipliers:
-    - [-0.10208958417699236, 0.1605863372629134]
-    - [-0.10208958417699236, -0.1605863372629134]
-    - [0.00022979879856587692, 0.0]
-    - [8.154328769499123e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00012145534967381453}
-  stable: true
-  collocation_multipliers:
-  - [-0.10208958417699236, 0.1605863372629134]
-  - [-0.10208958417699236, -0.1605863372629134]
-  - [0.00022979879856587692, 0.0]
-  - [8.154328769499123e-06, 0.0]
-  arclength: 8.040516789373704
-  newton_iterations: 3
-- parameter: 9.210234896443698
-  frequency_hz: 9.21023489644
-  initial_state: [0.8866291501082693, -1.1115650047806773, 36.275347310853476, 3.9211858694191175]
-  metrics:
-    stroke_amplitude_deg: 62.247026745276315
-    mean_lift_N: 0.02348910779003341
-    mean_lift_gf: 2.395222404188322
-    mean_drag_N: 0.015272870618180487
-    lift_to_drag: 1.5379628608961367
-    lift_coefficient: 1.355815064182556
-    aero_power_W: 0.06910670949233619
-    damping_power_W: 0.0014699029634966639
-    input_power_W: 0.07058525538468818
-    rotation_amplitude_deg: 67.47867041492638
-    alpha_midstroke_deg: 24.909231260441086
-    flip_phase_deg: -17.38300228726929
-    flip_duration: 0.15825000000000003
-    floquet_multipliers:
-    - [-0.016102468124329077, 0.17541269801340478]
-    - [-0.016102468124329077, -0.17541269801340478]
-    - [0.003109467333273559, 0.0]
-    - [7.083479580157899e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00012244666124997287}
-  stable: true
-  collocation_multipliers:
-  - [-0.016102468124329077, 0.17541269801340478]
-  - [-0.016102468124329077, -0.17541269801340478]
-  - [0.003109467333273559, 0.0]
-  - [7.083479580157899e-07, 0.0]
-  arclength: 8.08661698379213
-  newton_iterations: 5
-- parameter: 9.221856271299005
-  frequency_hz: 9.2218562713
-  initial_state: [0.886326365305287, -1.113627622360413, 36.52863089058288, 3.3350189490700837]
-  metrics:
-    stroke_amplitude_deg: 62.37585971807543
-    mean_lift_N: 0.023620945012572808
-    mean_lift_gf: 2.4086660595180627
-    mean_drag_N: 0.015343158458384819
-    lift_to_drag: 1.5395099435777708
-    lift_coefficient: 1.3543785045870795
-    aero_power_W: 0.06971407079109916
-    damping_power_W: 0.0014798261200752636
-    input_power_W: 0.07119122612454931
-    rotation_amplitude_deg: 67.49652333283072
-    alpha_midstroke_deg: 24.90124283686175
-    flip_phase_deg: -17.443820900910406
-    flip_duration: 0.1575
-    floquet_multipliers:
-    - [0.07376273800317824, 0.1800817537365638]
-    - [0.07376273800317824, -0.1800817537365638]
-    - [0.013874577897649794, 0.0]
-    - [1.2709439853571663e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.7515671108695e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.07376273800317824, 0.1800817537365638]
-  - [0.07376273800317824, -0.1800817537365638]
-  - [0.013874577897649794, 0.0]
-  - [1.2709439853571663e-07, 0.0]
-  arclength: 8.146547236536081
-  newton_iterations: 4
-- parameter: 9.22991636331751
-  frequency_hz: 9.22991636332
-  initial_state: [0.886141671421294, -1.1150419274067602, 36.70002759257259, 2.9394516639051598]
-  metrics:
-    stroke_amplitude_deg: 62.46417113719585
-    mean_lift_N: 0.02371141565132452
-    mean_lift_gf: 2.417891497231422
-    mean_drag_N: 0.015389644878997185
-    lift_to_drag: 1.5407383235778471
-    lift_coefficient: 1.353357581906002
-    aero_power_W: 0.07012392517355166
-    damping_power_W: 0.0014863931221543421
-    input_power_W: 0.07160374079094906
-    rotation_amplitude_deg: 67.50308895857314
-    alpha_midstroke_deg: 24.865816699662158
-    flip_phase_deg: -17.485185402131624
-    flip_duration: 0.15675
-    floquet_multipliers:
-    - [0.3193311611549603, 0.0]
-    - [0.15237923660641933, 0.0]
-    - [0.06085630454353799, 0.0]
-    - [2.254325111131365e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.185979229985977e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3193311611549603, 0.0]
-  - [0.15237923660641933, 0.0]
-  - [0.06085630454353799, 0.0]
-  - [2.254325111131365e-08, 0.0]
-  arclength: 8.18550190081965
-  newton_iterations: 4
-- parameter: 9.230412890479272
-  frequency_hz: 9.23041289048
-  initial_state: [0.8859726664345111, -1.1148329936307313, 36.71395509391173, 2.946870968026416]
-  metrics:
-    stroke_amplitude_deg: 62.46378480592595
-    mean_lift_N: 0.023717188519043215
-    mean_lift_gf: 2.4184801659122344
-    mean_drag_N: 0.015396821244215425
-    lift_to_drag: 1.5403951337003243
-    lift_coefficient: 1.3535581857655063
-    aero_power_W: 0.07016489293116313
-    damping_power_W: 0.0014868120476026593
-    input_power_W: 0.07163791963896998
-    rotation_amplitude_deg: 67.5052146825986
-    alpha_midstroke_deg: 24.894357503833415
-    flip_phase_deg: -17.482869672920312
-    flip_duration: 0.15725
-    floquet_multipliers:
-    - [0.18214826273353868, 0.10213625967360508]
-    - [0.18214826273353868, -0.10213625967360508]
-    - [0.04833255295687111, 0.0]
-    - [3.114409343935777e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00019243076662856144}
-  stable: true
-  collocation_multipliers:
-  - [0.18214826273353868, 0.10213625967360508]
-  - [0.18214826273353868, -0.10213625967360508]
-  - [0.04833255295687111, 0.0]
-  - [3.114409343935777e-08, 0.0]
-  arclength: 8.19183203376573
-  newton_iterations: 3
-- parameter: 9.230939506608433
-  frequency_hz: 9.23093950661
-  initial_state: [0.8858879082298842, -1.114795587927802, 36.727048982534164, 2.934616217833491]
-  metrics:
-    stroke_amplitude_deg: 62.467086194740666
-    mean_lift_N: 0.023723361466405773
-    mean_lift_gf: 2.4191096313629807
-    mean_drag_N: 0.015401849436067679
-    lift_to_drag: 1.5402930385003621
-    lift_coefficient: 1.3536129180975065
-    aero_power_W: 0.07019962500501115
-    damping_power_W: 0.0014872709097035865
-    input_power_W: 0.0716696474369671
-    rotation_amplitude_deg: 67.50726924296055
-    alpha_midstroke_deg: 24.908983744758547
-    flip_phase_deg: -17.483422540016573
-    flip_duration: 0.157
-    floquet_multipliers:
-    - [0.06669289986381, 0.17520906085400942]
-    - [0.06669289986381, -0.17520906085400942]
-    - [0.016874102379512552, 0.0]
-    - [1.1115632993267271e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00024066642385534137}
-  stable: true
-  collocation_multipliers:
-  - [0.06669289986381, 0.17520906085400942]
-  - [0.06669289986381, -0.17520906085400942]
-  - [0.016874102379512552, 0.0]
-  - [1.1115632993267271e-07, 0.0]
-  arclength: 8.195946620180681
-  newton_iterations: 3
-- parameter: 9.232419779886754
-  frequency_hz: 9.23241977989
-  initial_state: [0.8859353120431556, -1.1151716573698411, 36.754933458564466, 2.852096244971442]
-  metrics:
-    stroke_amplitude_deg: 62.48524116471876
-    mean_lift_N: 0.023739321649614786
-    mean_lift_gf: 2.4207371171210132
-    mean_drag_N: 0.015407425012083064
-    lift_to_drag: 1.5407715196405334
-    lift_coefficient: 1.3533025176663172
-    aero_power_W: 0.07026249172213442
-    damping_power_W: 0.0014883339993578407
-    input_power_W: 0.07173729883786577
-    rotation_amplitude_deg: 67.50871937008623
-    alpha_midstroke_deg: 24.902416876863775
-    flip_phase_deg: -17.49290859578773
-    flip_duration: 0.157
-    floquet_multipliers:
-    - [-0.0874508877024362, 0.15056801914102544]
-    - [-0.0874508877024362, -0.15056801914102544]
-    - [-1.0828744448312202e-05, 4.5086207417342154e-05]
-    - [-1.0828744448312202e-05, -4.5086207417342154e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00018856137386861016}
-  stable: true
-  collocation_multipliers:
-  - [-0.0874508877024362, 0.15056801914102544]
-  - [-0.0874508877024362, -0.15056801914102544]
-  - [-1.0828744448312202e-05, 4.5086207417342154e-05]
-  - [-1.0828744448312202e-05, -4.5086207417342154e-05]
-  arclength: 8.20129558252012
-  newton_iterations: 3
-- parameter: 9.233948662159417
-  frequency_hz: 9.23394866216
-  initial_state: [0.8860795677560289, -1.1157142147128933, 36.78039028263992, 2.7532303909884233]
-  metrics:
-    stroke_amplitude_deg: 62.50670460784761
-    mean_lift_N: 0.02375530977836303
-    mean_lift_gf: 2.4223674525309895
-    mean_drag_N: 0.0154101887713895
-    lift_to_drag: 1.5415326918296453
-    lift_coefficient: 1.352835999495802
-    aero_power_W: 0.07031509485153359
-    damping_power_W: 0.0014893386801485228
-    input_power_W: 0.07179924411316375
-    rotation_amplitude_deg: 67.50848816450099
-    alpha_midstroke_deg: 24.879555204479615
-    flip_phase_deg: -17.505138646615688
-    flip_duration: 0.1565
-    floquet_multipliers:
-    - [-0.108285652255489, 0.1457276206264695]
-    - [-0.108285652255489, -0.1457276206264695]
-    - [0.000725757063568524, 0.0]
-    - [2.7611735349110134e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.227678483881583e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.108285652255489, 0.1457276206264695]
-  - [-0.108285652255489, -0.1457276206264695]
-  - [0.000725757063568524, 0.0]
-  - [2.7611735349110134e-06, 0.0]
-  arclength: 8.208249233561387
-  newton_iterations: 3
-- parameter: 9.235880571079925
-  frequency_hz: 9.23588057108
-  initial_state: [0.8862796351581517, -1.116429196122742, 36.8120754863679, 2.626894416737531]
-  metrics:
-    stroke_amplitude_deg: 62.53437156891088
-    mean_lift_N: 0.02377535899128385
-    mean_lift_gf: 2.4244119032782705
-    mean_drag_N: 0.015413573165287017
-    lift_to_drag: 1.5424949644270969
-    lift_coefficient: 1.352214092843462
-    aero_power_W: 0.07038050373722471
-    damping_power_W: 0.0014906334619888529
-    input_power_W: 0.07187636598667062
-    rotation_amplitude_deg: 67.50753438318834
-    alpha_midstroke_deg: 24.924179833464976
-    flip_phase_deg: -17.52085407660998
-    flip_duration: 0.15625000000000003
-    floquet_multipliers:
-    - [-0.07158938051177538, 0.1653847888465098]
-    - [-0.07158938051177538, -0.1653847888465098]
-    - [-3.8032931328100724e-05, 2.0629649119018247e-05]
-    - [-3.8032931328100724e-05, -2.0629649119018247e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.274696467021925e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07158938051177538, 0.1653847888465098]
-  - [-0.07158938051177538, -0.1653847888465098]
-  - [-3.8032931328100724e-05, 2.0629649119018247e-05]
-  - [-3.8032931328100724e-05, -2.0629649119018247e-05]
-  arclength: 8.217288979915036
+  - [-0.00805306590160243, 0.10391925990856025]
+  - [-0.00805306590160243, -0.10391925990856025]
+  - [-0.0002710741889849376, 0.0002136788318128366]
+  - [-0.0002710741889849376, -0.0002136788318128366]
+  arclength: 2.8826155770042363
   newton_iterations: 2
-- parameter: 9.239499500067648
-  frequency_hz: 9.23949950007
-  initial_state: [0.8860660693041091, -1.1169160093669641, 36.89620481354723, 2.46105396556477]
-  metrics:
-    stroke_amplitude_deg: 62.572047818477785
-    mean_lift_N: 0.023817697281913477
-    mean_lift_gf: 2.4287292074167506
-    mean_drag_N: 0.015439347389484267
-    lift_to_drag: 1.5426621787223793
-    lift_coefficient: 1.3519315792099078
-    aero_power_W: 0.07058759249297708
-    damping_power_W: 0.0014938951201116527
-    input_power_W: 0.07207817324705715
-    rotation_amplitude_deg: 67.51509796613654
-    alpha_midstroke_deg: 24.888405252494714
-    flip_phase_deg: -17.536568370743158
-    flip_duration: 0.15600000000000003
-    floquet_multipliers:
-    - [0.056568874898800345, 0.19030483092476952]
-    - [0.056568874898800345, -0.19030483092476952]
-    - [0.006108385732797138, 0.0]
-    - [2.6440072856462603e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.598293605783762e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.056568874898800345, 0.19030483092476952]
-  - [0.056568874898800345, -0.19030483092476952]
-  - [0.006108385732797138, 0.0]
-  - [2.6440072856462603e-07, 0.0]
-  arclength: 8.229040650174781
-  newton_iterations: 5
-- parameter: 9.243536242909824
-  frequency_hz: 9.24353624291
-  initial_state: [0.8861803928200801, -1.1179866831572636, 36.97580952865407, 2.2354043053341326]
-  metrics:
-    stroke_amplitude_deg: 62.62292642960349
-    mean_lift_N: 0.023862313738278424
-    mean_lift_gf: 2.4332788198088466
-    mean_drag_N: 0.015456261559240958
-    lift_to_drag: 1.543860631939919
-    lift_coefficient: 1.3510832452320718
-    aero_power_W: 0.0707684578074641
-    damping_power_W: 0.00149699901921706
-    input_power_W: 0.0722702984342128
-    rotation_amplitude_deg: 67.51785573499511
-    alpha_midstroke_deg: 24.873181478721126
-    flip_phase_deg: -17.56189971528641
-    flip_duration: 0.15575
-    floquet_multipliers:
-    - [-0.09415339635932772, 0.12745722242703003]
-    - [-0.09415339635932772, -0.12745722242703003]
-    - [6.339570725682887e-05, 0.0]
-    - [4.0576870524147084e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.699304744183694e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.09415339635932772, 0.12745722242703003]
-  - [-0.09415339635932772, -0.12745722242703003]
-  - [6.339570725682887e-05, 0.0]
-  - [4.0576870524147084e-05, 0.0]
-  arclength: 8.244317821512448
-  newton_iterations: 4
-- parameter: 9.248137418712556
-  frequency_hz: 9.24813741871
-  initial_state: [0.8858254106966862, -1.1184856984970977, 37.08632075580793, 2.0341537123589295]
-  metrics:
-    stroke_amplitude_deg: 62.66899859518743
-    mean_lift_N: 0.023916708539340102
-    mean_lift_gf: 2.438825545863277
-    mean_drag_N: 0.015491844473365591
-    lift_to_drag: 1.5438257581567507
-    lift_coefficient: 1.350827593488545
-    aero_power_W: 0.07104585295694124
-    damping_power_W: 0.0015013390207368055
-    input_power_W: 0.07253568913547319
-    rotation_amplitude_deg: 67.5265658768248
-    alpha_midstroke_deg: 24.86164124020374
-    flip_phase_deg: -17.579877390924658
-    flip_duration: 0.1555
-    floquet_multipliers:
-    - [0.19751100415731368, 0.08511445051906094]
-    - [0.19751100415731368, -0.08511445051906094]
-    - [0.03259234670235442, 0.0]
-    - [4.291051857382494e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001585818283655428}
-  stable: true
-  collocation_multipliers:
-  - [0.19751100415731368, 0.08511445051906094]
-  - [0.19751100415731368, -0.08511445051906094]
-  - [0.03259234670235442, 0.0]
-  - [4.291051857382494e-08, 0.0]
-  arclength: 8.264178144251416
-  newton_iterations: 5
-- parameter: 9.249111775119603
-  frequency_hz: 9.24911177512
-  initial_state: [0.8857151339030239, -1.1185152580002933, 37.110129016942714, 1.9987885532422833]
-  metrics:
-    stroke_amplitude_deg: 62.67728203350149
-    mean_lift_N: 0.023928235355849245
-    mean_lift_gf: 2.4400009540311163
-    mean_drag_N: 0.01550009361188961
-    lift_to_drag: 1.5437477963032873
-    lift_coefficient: 1.350836778883582
-    aero_power_W: 0.0711072453606631
-    damping_power_W: 0.0015022356289759494
-    input_power_W: 0.07259329184246487
-    rotation_amplitude_deg: 67.5282239600025
-    alpha_midstroke_deg: 24.88050392432351
-    flip_phase_deg: -17.582647131237824
-    flip_duration: 0.1555
-    floquet_multipliers:
-    - [-0.0019938425564512653, 0.17602222275925639]
-    - [-0.0019938425564512653, -0.17602222275925639]
-    - [0.003445303850608143, 0.0]
-    - [6.010685056851303e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0002230116139286216}
-  stable: true
-  collocation_multipliers:
-  - [-0.0019938425564512653, 0.17602222275925639]
-  - [-0.0019938425564512653, -0.17602222275925639]
-  - [0.003445303850608143, 0.0]
-  - [6.010685056851303e-07, 0.0]
-  arclength: 8.27063274914158
-  newton_iterations: 4
-- parameter: 9.251315130905569
-  frequency_hz: 9.25131513091
-  initial_state: [0.8858610849521861, -1.1192226772976372, 37.14972955852118, 1.870146721609359]
-  metrics:
-    stroke_amplitude_deg: 62.70682499256906
-    mean_lift_N: 0.02395203238536822
-    mean_lift_gf: 2.4424275757132374
-    mean_drag_N: 0.015506134436509583
-    lift_to_drag: 1.544681073380388
-    lift_coefficient: 1.3502630026634992
-    aero_power_W: 0.07119254327808433
-    damping_power_W: 0.0015037541386173023
-    input_power_W: 0.07268942054683977
-    rotation_amplitude_deg: 67.52610331160272
-    alpha_midstroke_deg: 24.858273937926768
-    flip_phase_deg: -17.597771579172317
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [-0.10478691938012577, 0.13223749189326267]
-    - [-0.10478691938012577, -0.13223749189326267]
-    - [0.0006474393282387708, 0.0]
-    - [3.3576700711203786e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.460620005119986e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10478691938012577, 0.13223749189326267]
-  - [-0.10478691938012577, -0.13223749189326267]
-  - [0.0006474393282387708, 0.0]
-  - [3.3576700711203786e-06, 0.0]
-  arclength: 8.279023735498793
-  newton_iterations: 3
-- parameter: 9.253754394283199
-  frequency_hz: 9.25375439428
-  initial_state: [0.8860935063637589, -1.120115193522352, 37.19081757380209, 1.7229277529627707]
-  metrics:
-    stroke_amplitude_deg: 62.741305163754085
-    mean_lift_N: 0.02397785282864353
-    mean_lift_gf: 2.4450605281766484
-    mean_drag_N: 0.015510958217518283
-    lift_to_drag: 1.545865348380774
-    lift_coefficient: 1.3495215580004527
-    aero_power_W: 0.07127798819414931
-    damping_power_W: 0.0015053667679241207
-    input_power_W: 0.07278930298540674
-    rotation_amplitude_deg: 67.52978112449492
-    alpha_midstroke_deg: 24.898557256974453
-    flip_phase_deg: -17.615510530498728
-    flip_duration: 0.155
-    floquet_multipliers:
-    - [-0.08798104572563392, 0.13888179992672767]
-    - [-0.08798104572563392, -0.13888179992672767]
-    - [2.9758449922740122e-05, 3.748484830341762e-05]
-    - [2.9758449922740122e-05, -3.748484830341762e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.171562426564319e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.08798104572563392, 0.13888179992672767]
-  - [-0.08798104572563392, -0.13888179992672767]
-  - [2.9758449922740122e-05, 3.748484830341762e-05]
-  - [2.9758449922740122e-05, -3.748484830341762e-05]
-  arclength: 8.28993201776317
-  newton_iterations: 3
-- parameter: 9.258186275532633
-  frequency_hz: 9.25818627553
-  initial_state: [0.8858603430904147, -1.120808576311282, 37.294989194748155, 1.5127351031092289]
-  metrics:
-    stroke_amplitude_deg: 62.78976740334761
-    mean_lift_N: 0.024030323158742435
-    mean_lift_gf: 2.4504110128068644
-    mean_drag_N: 0.015542273753073425
-    lift_to_drag: 1.5461266183135225
-    lift_coefficient: 1.3490952235348115
-    aero_power_W: 0.07153412063824804
-    damping_power_W: 0.0015094790159216576
-    input_power_W: 0.07303944113010974
-    rotation_amplitude_deg: 67.53633861507203
-    alpha_midstroke_deg: 24.864985542210743
-    flip_phase_deg: -17.635157497131097
-    flip_duration: 0.15475
-    floquet_multipliers:
-    - [0.054427580099621925, 0.18396422411300214]
-    - [0.054427580099621925, -0.18396422411300214]
-    - [0.00594028793111214, 0.0]
-    - [2.844384353795393e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.6935321459471505e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.054427580099621925, 0.18396422411300214]
-  - [0.054427580099621925, -0.18396422411300214]
-  - [0.00594028793111214, 0.0]
-  - [2.844384353795393e-07, 0.0]
-  arclength: 8.304112784706863
-  newton_iterations: 5
-- parameter: 9.263586994100743
-  frequency_hz: 9.2635869941
-  initial_state: [0.8860854233105621, -1.122374817395255, 37.398226378515716, 1.2262225987450508]
-  metrics:
-    stroke_amplitude_deg: 62.85911372893541
-    mean_lift_N: 0.02408996781606971
-    mean_lift_gf: 2.4564930752162777
-    mean_drag_N: 0.015562424329385033
-    lift_to_drag: 1.5479572659243672
-    lift_coefficient: 1.3478883367235814
-    aero_power_W: 0.07176441985420327
-    damping_power_W: 0.0015133834161317247
-    input_power_W: 0.07328921090284324
-    rotation_amplitude_deg: 67.53770256856482
-    alpha_midstroke_deg: 24.909101447475685
-    flip_phase_deg: -17.66678569861927
-    flip_duration: 0.15400000000000003
-    floquet_multipliers:
-    - [-0.024705348041656052, 0.16574551974451146]
-    - [-0.024705348041656052, -0.16574551974451146]
-    - [0.0010540459712155476, 0.0]
-    - [1.8937598296960168e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00015565227634068316}
-  stable: true
-  collocation_multipliers:
-  - [-0.024705348041656052, 0.16574551974451146]
-  - [-0.024705348041656052, -0.16574551974451146]
-  - [0.0010540459712155476, 0.0]
-  - [1.8937598296960168e-06, 0.0]
-  arclength: 8.322547781733663
-  newton_iterations: 4
-- parameter: 9.267798806188647
-  frequency_hz: 9.26779880619
-  initial_state: [0.8854173190939281, -1.1221345948921373, 37.504636748287844, 1.0970208991093304]
-  metrics:
-    stroke_amplitude_deg: 62.88825523173125
-    mean_lift_N: 0.024139866350236176
-    mean_lift_gf: 2.4615813096456156
-    mean_drag_N: 0.015602669265921376
-    lift_to_drag: 1.5471626001174907
-    lift_coefficient: 1.3482025568508795
-    aero_power_W: 0.07204811200727931
-    damping_power_W: 0.0015172973901771175
-    input_power_W: 0.07354923308169187
-    rotation_amplitude_deg: 67.54683030051063
-    alpha_midstroke_deg: 24.86705925031686
-    flip_phase_deg: -17.67481176183694
-    flip_duration: 0.15425
-    floquet_multipliers:
-    - [-0.07713090508148238, 0.13814148867502188]
-    - [-0.07713090508148238, -0.13814148867502188]
-    - [-4.720767572481269e-05, 1.2631243924862303e-05]
-    - [-4.720767572481269e-05, -1.2631243924862303e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00021993860556773897}
-  stable: true
-  collocation_multipliers:
-  - [-0.07713090508148238, 0.13814148867502188]
-  - [-0.07713090508148238, -0.13814148867502188]
-  - [-4.720767572481269e-05, 1.2631243924862303e-05]
-  - [-4.720767572481269e-05, -1.2631243924862303e-05]
-  arclength: 8.346513277868501
-  newton_iterations: 4
-- parameter: 9.275301702836181
-  frequency_hz: 9.27530170284
-  initial_state: [0.8856769410346069, -1.1242713531100696, 37.65169887728321, 0.7120309171822453]
-  metrics:
-    stroke_amplitude_deg: 62.98397260625458
-    mean_lift_N: 0.02422408994824287
-    mean_lift_gf: 2.4701697264858917
-    mean_drag_N: 0.01563320592644457
-    lift_to_drag: 1.549527976681115
-    lift_coefficient: 1.3466162545852849
-    aero_power_W: 0.07238020959963146
-    damping_power_W: 0.0015228829982928882
-    input_power_W: 0.07390463795396014
-    rotation_amplitude_deg: 67.55411803608013
-    alpha_midstroke_deg: 24.904050420550433
-    flip_phase_deg: -17.71524895326102
-    flip_duration: 0.15325
-    floquet_multipliers:
-    - [0.08480258817858008, 0.20343743323806]
-    - [0.08480258817858008, -0.20343743323806]
-    - [0.0016779057709501968, 0.0]
-    - [7.560552093334131e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.091013606967757e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.08480258817858008, 0.20343743323806]
-  - [0.08480258817858008, -0.20343743323806]
-  - [0.0016779057709501968, 0.0]
-  - [7.560552093334131e-07, 0.0]
-  arclength: 8.377668422843792
-  newton_iterations: 4
-- parameter: 9.284413196636736
-  frequency_hz: 9.28441319664
-  initial_state: [0.8855078024146887, -1.126184633678773, 37.85090837661109, 0.29779370086618384]
-  metrics:
-    stroke_amplitude_deg: 63.088891029373194
-    mean_lift_N: 0.024330270167189617
-    mean_lift_gf: 2.480997095561646
-    mean_drag_N: 0.015686203863889837
-    lift_to_drag: 1.5510617086393164
-    lift_coefficient: 1.3453794668905665
-    aero_power_W: 0.0728546568395976
-    damping_power_W: 0.0015303554764006565
-    input_power_W: 0.0743844852514231
-    rotation_amplitude_deg: 67.56159014399373
-    alpha_midstroke_deg: 24.857256955270408
-    flip_phase_deg: -17.752650374900224
-    flip_duration: 0.15275
-    floquet_multipliers:
-    - [0.5492923094396611, 0.0]
-    - [0.11983538048674794, 0.0]
-    - [0.0020673109913954793, 0.0]
-    - [4.41707986446957e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.085678866685463e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.5492923094396611, 0.0]
-  - [0.11983538048674794, 0.0]
-  - [0.0020673109913954793, 0.0]
-  - [4.41707986446957e-07, 0.0]
-  arclength: 8.41817011131167
-  newton_iterations: 4
-- parameter: 9.285400350024448
-  frequency_hz: 9.28540035002
-  initial_state: [0.8852007395268338, -1.1259149828199893, 37.88286985308588, 0.2667045956283498]
-  metrics:
-    stroke_amplitude_deg: 63.0932128656163
-    mean_lift_N: 0.024343142701523553
-    mean_lift_gf: 2.482309728757889
-    mean_drag_N: 0.015700563395327036
-    lift_to_drag: 1.550463004962536
-    lift_coefficient: 1.3456207092221582
-    aero_power_W: 0.07294634427240893
-    damping_power_W: 0.0015316693090483362
-    input_power_W: 0.07446268666408212
-    rotation_amplitude_deg: 67.56736543344591
-    alpha_midstroke_deg: 24.909588305302794
-    flip_phase_deg: -17.753754532311003
-    flip_duration: 0.15275
-    floquet_multipliers:
-    - [0.09481734890866447, 0.19274290808669767]
-    - [0.09481734890866447, -0.19274290808669767]
-    - [0.0010136964081107346, 0.0]
-    - [1.229283157017653e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0002058335263174381}
-  stable: true
-  collocation_multipliers:
-  - [0.09481734890866447, 0.19274290808669767]
-  - [0.09481734890866447, -0.19274290808669767]
-  - [0.0010136964081107346, 0.0]
-  - [1.229283157017653e-06, 0.0]
-  arclength: 8.43133316006373
-  newton_iterations: 3
-- parameter: 9.293522601406123
-  frequency_hz: 9.29352260141
-  initial_state: [0.8855848537729104, -1.1284363047107928, 38.03554133176955, -0.0663481805014722]
-  metrics:
-    stroke_amplitude_deg: 63.19471404626785
-    mean_lift_N: 0.024434419149862434
-    mean_lift_gf: 2.4916173361813088
-    mean_drag_N: 0.015730897973901117
-    lift_to_drag: 1.553275546659904
-    lift_coefficient: 1.34397863764802
-    aero_power_W: 0.0732806986901513
-    damping_power_W: 0.0015367558772156334
-    input_power_W: 0.07482813263049012
-    rotation_amplitude_deg: 67.57175346795053
-    alpha_midstroke_deg: 24.91600477888193
-    flip_phase_deg: -17.7821568677251
-    flip_duration: 0.15200000000000002
-    floquet_multipliers:
-    - [0.0037472421350711127, 0.17390688198458332]
-    - [0.0037472421350711127, -0.17390688198458332]
-    - [-3.302508792303073e-05, 2.7247594040508673e-05]
-    - [-3.302508792303073e-05, -2.7247594040508673e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001427011840041188}
-  stable: true
-  collocation_multipliers:
-  - [0.0037472421350711127, 0.17390688198458332]
-  - [0.0037472421350711127, -0.17390688198458332]
-  - [-3.302508792303073e-05, 2.7247594040508673e-05]
-  - [-3.302508792303073e-05, -2.7247594040508673e-05]
-  arclength: 8.448445123441408
-  newton_iterations: 5
-- parameter: 9.297574356182068
-  frequency_hz: 9.29757435618
-  initial_state: [0.8852313736296213, -1.1289432369940435, 38.13789987792244, -0.22876875688943932]
-  metrics:
-    stroke_amplitude_deg: 63.235988912913506
-    mean_lift_N: 0.024484613861199406
-    mean_lift_gf: 2.4967357722769146
-    mean_drag_N: 0.015764170906510444
-    lift_to_drag: 1.553181198453482
-    lift_coefficient: 1.3438100373464728
-    aero_power_W: 0.07353699751727177
-    damping_power_W: 0.0015405879915858724
-    input_power_W: 0.0750730102680918
-    rotation_amplitude_deg: 67.57683213999613
-    alpha_midstroke_deg: 24.89589431429777
-    flip_phase_deg: -17.79181749050874
-    flip_duration: 0.15200000000000002
-    floquet_multipliers:
-    - [0.024419110606555446, 0.1551249797856366]
-    - [0.024419110606555446, -0.1551249797856366]
-    - [0.000618966501932827, 0.0]
-    - [3.879683083614816e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.0943883154722275e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.024419110606555446, 0.1551249797856366]
-  - [0.024419110606555446, -0.1551249797856366]
-  - [0.000618966501932827, 0.0]
-  - [3.879683083614816e-06, 0.0]
-  arclength: 8.47069067583239
-  newton_iterations: 4
-- parameter: 9.326493574290344
-  frequency_hz: 9.32649357429
-  initial_state: [0.8841839385714347, -1.1331376992138502, 38.59116673925728, 5.331944817743084]
-  metrics:
-    stroke_amplitude_deg: 63.35372315033466
-    mean_lift_N: 0.024819079782788373
-    mean_lift_gf: 2.530841804570202
-    mean_drag_N: 0.01596810254036386
-    lift_to_drag: 1.5542911075408732
-    lift_coefficient: 1.3487056308905685
-    aero_power_W: 0.07462413262792764
-    damping_power_W: 0.0015351515424249901
-    input_power_W: 0.07617010949634065
-    rotation_amplitude_deg: 67.56947800178077
-    alpha_midstroke_deg: 24.843795745525505
-    flip_phase_deg: -17.389984746081325
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [-0.07270239727809405, 0.21624821736868746]
-    - [-0.07270239727809405, -0.21624821736868746]
-    - [0.15109536893604722, 0.0]
-    - [6.642842732150982e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.013222877809050591
-  verification: {status: verified, energy_balance_error: 0.0001421203942019089}
-  stable: true
-  collocation_multipliers:
-  - [0.11906485820266527, 0.0]
-  - [-0.04758788212012408, 0.048053121123904585]
-  - [-0.04758788212012408, -0.048053121123904585]
-  - [9.507969842367318e-08, 0.0]
-  arclength: 8.499609893940667
-  newton_iterations: 6
-- parameter: 9.331150279169258
-  frequency_hz: 9.33115027917
-  initial_state: [0.8838115193833187, -1.1322277833378156, 38.651505515348376, 6.384551926594452]
-  metrics:
-    stroke_amplitude_deg: 63.35800477468971
-    mean_lift_N: 0.024867706843892723
-    mean_lift_gf: 2.5358003848299595
-    mean_drag_N: 0.016001014212169977
-    lift_to_drag: 1.5541331639452554
-    lift_coefficient: 1.3498172001028883
-    aero_power_W: 0.07479130943838444
-    damping_power_W: 0.0015335173914025843
-    input_power_W: 0.07633550322432477
-    rotation_amplitude_deg: 67.56792292039567
-    alpha_midstroke_deg: 24.835941274255937
-    flip_phase_deg: -17.330593068378217
-    flip_duration: 0.15600000000000003
-    floquet_multipliers:
-    - [0.0956436034974226, 0.0]
-    - [-0.05429220991062907, 0.034952731831159656]
-    - [-0.05429220991062907, -0.034952731831159656]
-    - [1.306537112070543e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00013986145485105832}
-  stable: true
-  collocation_multipliers:
-  - [0.0956436034974226, 0.0]
-  - [-0.05429220991062907, 0.034952731831159656]
-  - [-0.05429220991062907, -0.034952731831159656]
-  - [1.306537112070543e-07, 0.0]
-  arclength: 8.506839698467736
-  newton_iterations: 4
-- parameter: 9.334031466802124
-  frequency_hz: 9.3340314668
-  initial_state: [0.8836006660149486, -1.131627246834117, 38.69067458434664, 6.872150574020987]
-  metrics:
-    stroke_amplitude_deg: 63.36319487123891
-    mean_lift_N: 0.02489735046059887
-    mean_lift_gf: 2.538823192486616
-    mean_drag_N: 0.01602006497374614
-    lift_to_drag: 1.5541354233831712
-    lift_coefficient: 1.350370831836021
-    aero_power_W: 0.07489593848939734
-    damping_power_W: 0.0015328010550414448
-    input_power_W: 0.07644027493896854
-    rotation_amplitude_deg: 67.56784102012554
-    alpha_midstroke_deg: 24.83233010725737
-    flip_phase_deg: -17.301540057532723
-    flip_duration: 0.1565
-    floquet_multipliers:
-    - [-0.09475967981817737, 0.16390902494031012]
-    - [-0.09475967981817737, -0.16390902494031012]
-    - [0.0884965742840219, 0.0]
-    - [1.6417648195439305e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00015090728727718821}
-  stable: true
-  collocation_multipliers:
-  - [-0.09475967981817737, 0.16390902494031012]
-  - [-0.09475967981817737, -0.16390902494031012]
-  - [0.0884965742840219, 0.0]
-  - [1.6417648195439305e-08, 0.0]
-  arclength: 8.511539071410331
-  newton_iterations: 4
-- parameter: 9.335879803404463
-  frequency_hz: 9.3358798034
-  initial_state: [0.8833858440678538, -1.1315253340631917, 38.72912778246598, 6.965878312867631]
-  metrics:
-    stroke_amplitude_deg: 63.37334935838647
-    mean_lift_N: 0.024918487025707228
-    mean_lift_gf: 2.5409785222993815
-    mean_drag_N: 0.016035159124431042
-    lift_to_drag: 1.553990629736977
-    lift_coefficient: 1.350549219108589
-    aero_power_W: 0.07499683402364132
-    damping_power_W: 0.0015336368309006962
-    input_power_W: 0.07653642009385239
-    rotation_amplitude_deg: 67.56988194995836
-    alpha_midstroke_deg: 24.85843192341269
-    flip_phase_deg: -17.296458960404816
-    flip_duration: 0.1565
-    floquet_multipliers:
-    - [0.6242435102709838, 0.0]
-    - [0.2652352213352996, 0.0]
-    - [0.06588076312299156, 0.0]
-    - [4.722972369964887e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.773082805646224e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.6242435102709838, 0.0]
-  - [0.2652352213352996, 0.0]
-  - [0.06588076312299156, 0.0]
-  - [4.722972369964887e-09, 0.0]
-  arclength: 8.517648256235704
-  newton_iterations: 4
-- parameter: 9.337867489227818
-  frequency_hz: 9.33786748923
-  initial_state: [0.8831499341796102, -1.1312897285039816, 38.76944697036519, 7.137972220224747]
-  metrics:
-    stroke_amplitude_deg: 63.382404530967946
-    mean_lift_N: 0.02494130001779564
-    mean_lift_gf: 2.5433048000892904
-    mean_drag_N: 0.0160521360320005
-    lift_to_drag: 1.5537682940185826
-    lift_coefficient: 1.350824168760892
-    aero_power_W: 0.0751037558470241
-    damping_power_W: 0.0015342833144817638
-    input_power_W: 0.0766373179797306
-    rotation_amplitude_deg: 67.5703351003007
-    alpha_midstroke_deg: 24.882403795131026
-    flip_phase_deg: -17.286122291389713
-    flip_duration: 0.15675
-    floquet_multipliers:
-    - [0.07135878555458995, 0.2901014874354869]
-    - [0.07135878555458995, -0.2901014874354869]
-    - [0.04636697668336271, 0.0]
-    - [1.1663202592464964e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.410321163036229e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.07135878555458995, 0.2901014874354869]
-  - [0.07135878555458995, -0.2901014874354869]
-  - [0.04636697668336271, 0.0]
-  - [1.1663202592464964e-08, 0.0]
-  arclength: 8.52559019650869
-  newton_iterations: 4
-- parameter: 9.341708504280192
-  frequency_hz: 9.34170850428
-  initial_state: [0.8828099082014932, -1.1305905540650178, 38.834016818159064, 7.550236715251313]
-  metrics:
-    stroke_amplitude_deg: 63.395837754183205
-    mean_lift_N: 0.024982693207504958
-    mean_lift_gf: 2.5475257307546366
-    mean_drag_N: 0.016079758574058092
-    lift_to_drag: 1.553673402025464
-    lift_coefficient: 1.3513807002412856
-    aero_power_W: 0.07527358205023069
-    damping_power_W: 0.0015344864228425143
-    input_power_W: 0.07680306576630946
-    rotation_amplitude_deg: 67.57098736347905
-    alpha_midstroke_deg: 24.898238418148537
-    flip_phase_deg: -17.26085702906167
-    flip_duration: 0.15725
-    floquet_multipliers:
-    - [-0.07123754088828613, 0.15114275858363277]
-    - [-0.07123754088828613, -0.15114275858363277]
-    - [0.0501787233090431, 0.0]
-    - [3.620091347350584e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.513681080073564e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07123754088828613, 0.15114275858363277]
-  - [-0.07123754088828613, -0.15114275858363277]
-  - [0.0501787233090431, 0.0]
-  - [3.620091347350584e-08, 0.0]
-  arclength: 8.535914718863571
-  newton_iterations: 3
-- parameter: 9.348412777636897
-  frequency_hz: 9.34841277764
-  initial_state: [0.8824346441886161, -1.1290364458445667, 38.92660433177773, 8.207444510180773]
-  metrics:
-    stroke_amplitude_deg: 63.41669662178339
-    mean_lift_N: 0.02504965386101796
-    mean_lift_gf: 2.5543538171565174
-    mean_drag_N: 0.016117175140605497
-    lift_to_drag: 1.5542211114842353
-    lift_coefficient: 1.3521700362651727
-    aero_power_W: 0.0755101496817756
-    damping_power_W: 0.0015335353053704925
-    input_power_W: 0.07704812875058206
-    rotation_amplitude_deg: 67.57102516642135
-    alpha_midstroke_deg: 24.882470348745695
-    flip_phase_deg: -17.219752582011644
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [0.05792625009676809, 0.0]
-    - [0.015445248217903173, 0.010465322519255313]
-    - [0.015445248217903173, -0.010465322519255313]
-    - [2.500043375778452e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.7675163667480236e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.05792625009676809, 0.0]
-  - [0.015445248217903173, 0.010465322519255313]
-  - [0.015445248217903173, -0.010465322519255313]
-  - [2.500043375778452e-06, 0.0]
-  arclength: 8.549336597924917
-  newton_iterations: 4
-- parameter: 9.354213828950238
-  frequency_hz: 9.35421382895
-  initial_state: [0.8818020383075843, -1.1290704657792372, 39.0501082051887, 8.241794353512448]
-  metrics:
-    stroke_amplitude_deg: 63.455721891552564
-    mean_lift_N: 0.025115054816521543
-    mean_lift_gf: 2.5610228586236423
-    mean_drag_N: 0.016161210172782665
-    lift_to_drag: 1.554033054951428
-    lift_coefficient: 1.3523544571689845
-    aero_power_W: 0.07583333040766714
-    damping_power_W: 0.001537126187430243
-    input_power_W: 0.07735798232665114
-    rotation_amplitude_deg: 67.57732925228034
-    alpha_midstroke_deg: 24.886047006020124
-    flip_phase_deg: -17.222854609936306
-    flip_duration: 0.15825000000000003
-    floquet_multipliers:
-    - [0.21472969958348773, 0.23602576102715386]
-    - [0.21472969958348773, -0.23602576102715386]
-    - [0.03031158594051394, 0.0]
-    - [1.5343308172061303e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00016125379787657024}
-  stable: true
-  collocation_multipliers:
-  - [0.21472969958348773, 0.23602576102715386]
-  - [0.21472969958348773, -0.23602576102715386]
-  - [0.03031158594051394, 0.0]
-  - [1.5343308172061303e-08, 0.0]
-  arclength: 8.566785040704666
-  newton_iterations: 8
-- parameter: 9.358855832915173
-  frequency_hz: 9.35885583292
-  initial_state: [0.8814906297756598, -1.1281177379790077, 39.12476386229551, 8.528973485364324]
-  metrics:
-    stroke_amplitude_deg: 63.47597989282888
-    mean_lift_N: 0.02516339470638842
-    mean_lift_gf: 2.5659521555667246
-    mean_drag_N: 0.016189322249033883
-    lift_to_drag: 1.5543204538960904
-    lift_coefficient: 1.352749738477234
-    aero_power_W: 0.07602535046972529
-    damping_power_W: 0.0015375317391715024
-    input_power_W: 0.07755122867115505
-    rotation_amplitude_deg: 67.5770872716079
-    alpha_midstroke_deg: 24.89168163931598
-    flip_phase_deg: -17.205585272992284
-    flip_duration: 0.15875
-    floquet_multipliers:
-    - [0.15259650964723975, 0.0]
-    - [0.015000456263577629, 0.03303928036992501]
-    - [0.015000456263577629, -0.03303928036992501]
-    - [2.2879311908518868e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00015026889891276134}
-  stable: true
-  collocation_multipliers:
-  - [0.15259650964723975, 0.0]
-  - [0.015000456263577629, 0.03303928036992501]
-  - [0.015000456263577629, -0.03303928036992501]
-  - [2.2879311908518868e-07, 0.0]
-  arclength: 8.577254106372514
-  newton_iterations: 4
-- parameter: 9.36419997677669
-  frequency_hz: 9.36419997678
-  initial_state: [0.8813452808507841, -1.126741054691348, 39.19076659843218, 8.825640059352844]
-  metrics:
-    stroke_amplitude_deg: 63.49664711918842
-    mean_lift_N: 0.025213732038587778
-    mean_lift_gf: 2.5710851349428987
-    mean_drag_N: 0.016211665176144162
-    lift_to_drag: 1.5552832953699516
-    lift_coefficient: 1.3530279187475933
-    aero_power_W: 0.0761884968740634
-    damping_power_W: 0.0015367164074078388
-    input_power_W: 0.07773039210130711
-    rotation_amplitude_deg: 67.57769200561918
-    alpha_midstroke_deg: 24.857914758260343
-    flip_phase_deg: -17.1877938379997
-    flip_duration: 0.15925000000000003
-    floquet_multipliers:
-    - [0.15384560525656776, 0.0]
-    - [0.010854073242276495, 0.029003522679645722]
-    - [0.010854073242276495, -0.029003522679645722]
-    - [3.355652838354731e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.662541762458822e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.15384560525656776, 0.0]
-  - [0.010854073242276495, 0.029003522679645722]
-  - [0.010854073242276495, -0.029003522679645722]
-  - [3.355652838354731e-07, 0.0]
-  arclength: 8.59086389174072
-  newton_iterations: 3
-- parameter: 9.370806617000383
-  frequency_hz: 9.370806617
-  initial_state: [0.880716960841397, -1.1262373158780976, 39.32296750976079, 8.917291347891364]
-  metrics:
-    stroke_amplitude_deg: 63.53837881732575
-    mean_lift_N: 0.025286762870425344
-    mean_lift_gf: 2.5785322072701016
-    mean_drag_N: 0.016258611497949105
-    lift_to_drag: 1.555284279571787
-    lift_coefficient: 1.3532548641363684
-    aero_power_W: 0.07653151574108649
-    damping_power_W: 0.0015398699259071835
-    input_power_W: 0.07806468891229135
-    rotation_amplitude_deg: 67.58340434836366
-    alpha_midstroke_deg: 24.846303861579027
-    flip_phase_deg: -17.18737908237918
-    flip_duration: 0.1595
-    floquet_multipliers:
-    - [-0.0378956130197248, 0.1469666295383525]
-    - [-0.0378956130197248, -0.1469666295383525]
-    - [0.00996557976332323, 0.0]
-    - [2.0894665615098428e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.57846844154205e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.0378956130197248, 0.1469666295383525]
-  - [-0.0378956130197248, -0.1469666295383525]
-  - [0.00996557976332323, 0.0]
-  - [2.0894665615098428e-07, 0.0]
-  arclength: 8.608556612719385
-  newton_iterations: 5
-- parameter: 9.378633132120115
-  frequency_hz: 9.37863313212
-  initial_state: [0.8804013723893164, -1.124771227038898, 39.43882654978427, 9.072507596930832]
-  metrics:
-    stroke_amplitude_deg: 63.58004172227329
-    mean_lift_N: 0.025364062580653775
-    mean_lift_gf: 2.5864145840479447
-    mean_drag_N: 0.016295376556923882
-    lift_to_drag: 1.5565189605806697
-    lift_coefficient: 1.3533517056871773
-    aero_power_W: 0.07682104077183624
-    damping_power_W: 0.0015406527271438473
-    input_power_W: 0.07837175471943308
-    rotation_amplitude_deg: 67.58296772263184
-    alpha_midstroke_deg: 24.832492153314785
-    flip_phase_deg: -17.182538182571175
-    flip_duration: 0.16025
-    floquet_multipliers:
-    - [0.03355806583436849, 0.19087846534894215]
-    - [0.03355806583436849, -0.19087846534894215]
-    - [0.003954458004583225, 0.0]
-    - [3.1746788069799457e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00012837814451156296}
-  stable: true
-  collocation_multipliers:
-  - [0.03355806583436849, 0.19087846534894215]
-  - [0.03355806583436849, -0.19087846534894215]
-  - [0.003954458004583225, 0.0]
-  - [3.1746788069799457e-07, 0.0]
-  arclength: 8.63155714999165
-  newton_iterations: 3
-- parameter: 9.382539617766842
-  frequency_hz: 9.38253961777
-  initial_state: [0.8797877212088285, -1.1250550348787873, 39.54133203150443, 9.049579155971498]
-  metrics:
-    stroke_amplitude_deg: 63.6110330505583
-    mean_lift_N: 0.02541270971234043
-    mean_lift_gf: 2.5913752109375197
-    mean_drag_N: 0.016332903406125095
-    lift_to_drag: 1.555921141541207
-    lift_coefficient: 1.3534986772666813
-    aero_power_W: 0.0770943223957768
-    damping_power_W: 0.0015444937805188259
-    input_power_W: 0.07862385334339086
-    rotation_amplitude_deg: 67.59171625622163
-    alpha_midstroke_deg: 24.847522558152225
-    flip_phase_deg: -17.189493840245404
-    flip_duration: 0.16025
-    floquet_multipliers:
-    - [-0.04376681821734447, 0.04287058188548784]
-    - [-0.04376681821734447, -0.04287058188548784]
-    - [0.0005836116745225248, 0.0]
-    - [2.1407674820350804e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00019030907629779677}
-  stable: true
-  collocation_multipliers:
-  - [-0.04376681821734447, 0.04287058188548784]
-  - [-0.04376681821734447, -0.04287058188548784]
-  - [0.0005836116745225248, 0.0]
-  - [2.1407674820350804e-05, 0.0]
-  arclength: 8.661457848445595
-  newton_iterations: 4
-- parameter: 9.393446357673874
-  frequency_hz: 9.39344635767
-  initial_state: [0.879159138199285, -1.1235663406927725, 39.72642372882995, 9.092416107596199]
-  metrics:
-    stroke_amplitude_deg: 63.67856663424569
-    mean_lift_N: 0.025525473351872774
-    mean_lift_gf: 2.602873902084073
-    mean_drag_N: 0.016391654039958452
-    lift_to_drag: 1.5572237731255505
-    lift_coefficient: 1.3534739398121973
-    aero_power_W: 0.07756480659516701
-    damping_power_W: 0.0015477272450207706
-    input_power_W: 0.07910608099183075
-    rotation_amplitude_deg: 67.59437217121737
-    alpha_midstroke_deg: 24.877899952600316
-    flip_phase_deg: -17.197521223733478
-    flip_duration: 0.16075
-    floquet_multipliers:
-    - [-0.02792344735153101, 0.11912701620209394]
-    - [-0.02792344735153101, -0.11912701620209394]
-    - [0.0003007340447315095, 0.0]
-    - [1.0398684701482731e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.157208998507016e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.02792344735153101, 0.11912701620209394]
-  - [-0.02792344735153101, -0.11912701620209394]
-  - [0.0003007340447315095, 0.0]
-  - [1.0398684701482731e-05, 0.0]
-  arclength: 8.700328756435722
-  newton_iterations: 4
-- parameter: 9.404457922936125
-  frequency_hz: 9.40445792294
-  initial_state: [0.8782903081755109, -1.12283279160857, 39.93673773736124, 9.047786625698285]
-  metrics:
-    stroke_amplitude_deg: 63.75390952913657
-    mean_lift_N: 0.025644484320399494
-    mean_lift_gf: 2.615009643496963
-    mean_drag_N: 0.016459703307569545
-    lift_to_drag: 1.5580161951404081
-    lift_coefficient: 1.3533974769536858
-    aero_power_W: 0.07810758963118902
-    damping_power_W: 0.0015530056455340517
-    input_power_W: 0.07964702447767223
-    rotation_amplitude_deg: 67.6043163704089
-    alpha_midstroke_deg: 24.87987081649504
-    flip_phase_deg: -17.214897753954467
-    flip_duration: 0.16100000000000003
-    floquet_multipliers:
-    - [-0.053261092988537824, 0.03139632106475092]
-    - [-0.053261092988537824, -0.03139632106475092]
-    - [0.0009440184728142675, 0.0]
-    - [1.2135518311460825e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00017038676761423587}
-  stable: true
-  collocation_multipliers:
-  - [-0.053261092988537824, 0.03139632106475092]
-  - [-0.053261092988537824, -0.03139632106475092]
-  - [0.0009440184728142675, 0.0]
-  - [1.2135518311460825e-05, 0.0]
-  arclength: 8.750860936822887
-  newton_iterations: 4
-- parameter: 9.4228786920561
-  frequency_hz: 9.42287869206
-  initial_state: [0.8769519196693852, -1.1214667068409168, 40.283680910904785, 8.8491266748023]
-  metrics:
-    stroke_amplitude_deg: 63.884128987647856
-    mean_lift_N: 0.02584234071611371
-    mean_lift_gf: 2.635185380952079
-    mean_drag_N: 0.016568300967561282
-    lift_to_drag: 1.559745973151373
-    lift_coefficient: 1.3529796459777974
-    aero_power_W: 0.07900031307512867
-    damping_power_W: 0.001561785331921008
-    input_power_W: 0.08054505757629504
-    rotation_amplitude_deg: 67.61629546525064
-    alpha_midstroke_deg: 24.839548783617737
-    flip_phase_deg: -17.254962073898483
-    flip_duration: 0.16150000000000003
-    floquet_multipliers:
-    - [0.021929891972441953, 0.16179647324376878]
-    - [0.021929891972441953, -0.16179647324376878]
-    - [0.0009007125024886856, 0.0]
-    - [1.8264304363549912e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00021156891890596036}
-  stable: true
-  collocation_multipliers:
-  - [0.021929891972441953, 0.16179647324376878]
-  - [0.021929891972441953, -0.16179647324376878]
-  - [0.0009007125024886856, 0.0]
-  - [1.8264304363549912e-06, 0.0]
-  arclength: 8.816552771326203
-  newton_iterations: 5
-- parameter: 9.44138323848228
-  frequency_hz: 9.44138323848
-  initial_state: [0.8756885874797172, -1.1202861867388176, 40.63045886728822, 8.522633338041508]
-  metrics:
-    stroke_amplitude_deg: 64.02075688514768
-    mean_lift_N: 0.026040844757022133
-    mean_lift_gf: 2.6554271598376746
-    mean_drag_N: 0.016672540478562314
-    lift_to_drag: 1.5619002269333615
-    lift_coefficient: 1.3522431119670657
-    aero_power_W: 0.07989173127612653
-    damping_power_W: 0.001570943081662631
-    input_power_W: 0.08144904144866388
-    rotation_amplitude_deg: 67.6317912311772
-    alpha_midstroke_deg: 24.868164677647655
-    flip_phase_deg: -17.30770635788355
-    flip_duration: 0.16150000000000003
-    floquet_multipliers:
-    - [0.1254554066991465, 0.16153398499848184]
-    - [0.1254554066991465, -0.16153398499848184]
-    - [0.016054677072714064, 0.0]
-    - [6.607801430826167e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00016737961408510847}
-  stable: true
-  collocation_multipliers:
-  - [0.1254554066991465, 0.16153398499848184]
-  - [0.1254554066991465, -0.16153398499848184]
-  - [0.016054677072714064, 0.0]
-  - [6.607801430826167e-08, 0.0]
-  arclength: 8.901952156180513
-  newton_iterations: 4
-- parameter: 9.46932466538843
-  frequency_hz: 9.46932466539
-  initial_state: [0.8738360094522115, -1.1189009410886082, 41.158896931838555, 7.837728660337698]
-  metrics:
-    stroke_amplitude_deg: 64.23818455546298
-    mean_lift_N: 0.026342474797858853
-    mean_lift_gf: 2.6861848641339146
-    mean_drag_N: 0.016825637070137366
-    lift_to_drag: 1.5656152981340747
-    lift_coefficient: 1.3506555663521351
-    aero_power_W: 0.08125280423914953
-    damping_power_W: 0.0015858741639714342
-    input_power_W: 0.08283526076525004
-    rotation_amplitude_deg: 67.65378784546591
-    alpha_midstroke_deg: 24.86667910351935
-    flip_phase_deg: -17.40698643212656
-    flip_duration: 0.16125
-    floquet_multipliers:
-    - [0.08225806618715573, 0.16265844110279548]
-    - [0.08225806618715573, -0.16265844110279548]
-    - [0.00999727874358051, 0.0]
-    - [1.2827797662064094e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.1258249679604944e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.08225806618715573, 0.16265844110279548]
-  - [0.08225806618715573, -0.16265844110279548]
-  - [0.00999727874358051, 0.0]
-  - [1.2827797662064094e-07, 0.0]
-  arclength: 9.012971356491118
-  newton_iterations: 7
-- parameter: 9.484771779511576
-  frequency_hz: 9.48477177951
-  initial_state: [0.8729681905027022, -1.118252395798397, 41.4435001716716, 7.351615621517818]
-  metrics:
-    stroke_amplitude_deg: 64.36344427966881
-    mean_lift_N: 0.026507995069245442
-    mean_lift_gf: 2.7030632345648558
-    mean_drag_N: 0.01690297660316859
-    lift_to_drag: 1.568244202874677
-    lift_coefficient: 1.3494510280416763
-    aero_power_W: 0.08198334745294372
-    damping_power_W: 0.0015940557703284014
-    input_power_W: 0.08359079339426077
-    rotation_amplitude_deg: 67.66430029959079
-    alpha_midstroke_deg: 24.848195742615314
-    flip_phase_deg: -17.472001755383513
-    flip_duration: 0.16125
-    floquet_multipliers:
-    - [0.01790791861754333, 0.15258824555912884]
-    - [0.01790791861754333, -0.15258824555912884]
-    - [0.013215631135601792, 0.0]
-    - [1.3413103673138777e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001601871503419548}
-  stable: true
-  collocation_multipliers:
-  - [0.01790791861754333, 0.15258824555912884]
-  - [0.01790791861754333, -0.15258824555912884]
-  - [0.013215631135601792, 0.0]
-  - [1.3413103673138777e-07, 0.0]
-  arclength: 9.07958287667748
-  newton_iterations: 5
-- parameter: 9.501015654665201
-  frequency_hz: 9.50101565467
-  initial_state: [0.8716021235588157, -1.1180929307407892, 41.77165700572003, 6.9744680701198165]
-  metrics:
-    stroke_amplitude_deg: 64.49418244576525
-    mean_lift_N: 0.026688646542053402
-    mean_lift_gf: 2.7214845581369174
-    mean_drag_N: 0.01699974149165337
-    lift_to_drag: 1.5699442579851668
-    lift_coefficient: 1.3485217956085533
-    aero_power_W: 0.0828415812359998
-    damping_power_W: 0.0016044098004052375
-    input_power_W: 0.084451888354334
-    rotation_amplitude_deg: 67.6793809527384
-    alpha_midstroke_deg: 24.82930519576194
-    flip_phase_deg: -17.533581652227664
-    flip_duration: 0.16100000000000003
-    floquet_multipliers:
-    - [-0.10000390519557734, 0.0974591417297476]
-    - [-0.10000390519557734, -0.0974591417297476]
-    - [0.002710546699193989, 0.0]
-    - [7.759810620952795e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.983050401684423e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10000390519557734, 0.0974591417297476]
-  - [-0.10000390519557734, -0.0974591417297476]
-  - [0.002710546699193989, 0.0]
-  - [7.759810620952795e-07, 0.0]
-  arclength: 9.16617785291975
-  newton_iterations: 3
-- parameter: 9.515514724585595
-  frequency_hz: 9.51551472459
-  initial_state: [0.8702095678006717, -1.1180470617536273, 42.08016674957609, 6.633557605702803]
-  metrics:
-    stroke_amplitude_deg: 64.61428416598554
-    mean_lift_N: 0.02685414305136404
-    mean_lift_gf: 2.7383605055104483
-    mean_drag_N: 0.017092933457902176
-    lift_to_drag: 1.5710669627014309
-    lift_coefficient: 1.3477279133175408
-    aero_power_W: 0.08365522897930595
-    damping_power_W: 0.0016147373634609647
-    input_power_W: 0.0852585762930706
-    rotation_amplitude_deg: 67.6954795057731
-    alpha_midstroke_deg: 24.82097701319311
-    flip_phase_deg: -17.590608435231477
-    flip_duration: 0.16075
-    floquet_multipliers:
-    - [-0.10234692402959522, 0.1008441411669837]
-    - [-0.10234692402959522, -0.1008441411669837]
-    - [0.004426620626527362, 0.0]
-    - [4.324685897108858e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001335941812723672}
-  stable: true
-  collocation_multipliers:
-  - [-0.10234692402959522, 0.1008441411669837]
-  - [-0.10234692402959522, -0.1008441411669837]
-  - [0.004426620626527362, 0.0]
-  - [4.324685897108858e-07, 0.0]
-  arclength: 9.222464587477226
-  newton_iterations: 5
-- parameter: 9.533683142325689
-  frequency_hz: 9.53368314233
-  initial_state: [0.8687986676054538, -1.117911814505394, 42.4409153304445, 6.116865775001945]
-  metrics:
-    stroke_amplitude_deg: 64.7656228632273
-    mean_lift_N: 0.027055514867119476
-    mean_lift_gf: 2.7588947160467105
-    mean_drag_N: 0.01719415508052166
-    lift_to_drag: 1.5735297687159528
-    lift_coefficient: 1.3463496240405812
-    aero_power_W: 0.08459965657006438
-    damping_power_W: 0.001626305667603321
-    input_power_W: 0.08621747561328577
-    rotation_amplitude_deg: 67.70848970505406
-    alpha_midstroke_deg: 24.79792723007211
-    flip_phase_deg: -17.669390871758754
-    flip_duration: 0.16
-    floquet_multipliers:
-    - [-0.10296825610915511, 0.1039364936146266]
-    - [-0.10296825610915511, -0.1039364936146266]
-    - [0.003913791548912174, 0.0]
-    - [4.5083118533663125e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.843276344571967e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10296825610915511, 0.1039364936146266]
-  - [-0.10296825610915511, -0.1039364936146266]
-  - [0.003913791548912174, 0.0]
-  - [4.5083118533663125e-07, 0.0]
-  arclength: 9.295637342401946
-  newton_iterations: 5
-- parameter: 9.557651198881649
-  frequency_hz: 9.55765119888
-  initial_state: [0.8668581542398605, -1.1178819073546598, 42.925473538889165, 5.410779569336484]
-  metrics:
-    stroke_amplitude_deg: 64.97008734833216
-    mean_lift_N: 0.027324543730815335
-    mean_lift_gf: 2.78632802545368
-    mean_drag_N: 0.017329843570987994
-    lift_to_drag: 1.5767334320639532
-    lift_coefficient: 1.3444239308808308
-    aero_power_W: 0.08587552957211717
-    damping_power_W: 0.0016424013932901888
-    input_power_W: 0.08751030601067793
-    rotation_amplitude_deg: 67.73147176596913
-    alpha_midstroke_deg: 24.82230412132288
-    flip_phase_deg: -17.777704442261886
-    flip_duration: 0.159
-    floquet_multipliers:
-    - [0.022438773420564474, 0.15295825991928416]
-    - [0.022438773420564474, -0.15295825991928416]
-    - [0.011000988360661936, 0.0]
-    - [1.4374326046412208e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.713207708926038e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.022438773420564474, 0.15295825991928416]
-  - [0.022438773420564474, -0.15295825991928416]
-  - [0.011000988360661936, 0.0]
-  - [1.4374326046412208e-07, 0.0]
-  arclength: 9.39076192380408
-  newton_iterations: 6
-- parameter: 9.574944654620504
-  frequency_hz: 9.57494465462
-  initial_state: [0.8654952390310698, -1.1179172048936372, 43.27882947830763, 4.8061301784613715]
-  metrics:
-    stroke_amplitude_deg: 65.12430154383445
-    mean_lift_N: 0.027520263481183357
-    mean_lift_gf: 2.8062858857187067
-    mean_drag_N: 0.017426041128989347
-    lift_to_drag: 1.5792607900713387
-    lift_coefficient: 1.3427849251906154
-    aero_power_W: 0.08680767910987697
-    damping_power_W: 0.0016545594468749278
-    input_power_W: 0.08845799020101275
-    rotation_amplitude_deg: 67.74993983653385
-    alpha_midstroke_deg: 24.788280011899577
-    flip_phase_deg: -17.86403034486125
-    flip_duration: 0.15825000000000003
-    floquet_multipliers:
-    - [0.0030690172820782777, 0.15306084378884738]
-    - [0.0030690172820782777, -0.15306084378884738]
-    - [0.008689722054201352, 0.0]
-    - [1.8457261429613195e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.8026817356948614e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.0030690172820782777, 0.15306084378884738]
-  - [0.0030690172820782777, -0.15306084378884738]
-  - [0.008689722054201352, 0.0]
-  - [1.8457261429613195e-07, 0.0]
-  arclength: 9.485886505206214
-  newton_iterations: 4
-- parameter: 9.59794058271707
-  frequency_hz: 9.59794058272
-  initial_state: [0.8636103648250812, -1.1181158668553892, 43.749683582255365, 4.041812869739498]
-  metrics:
-    stroke_amplitude_deg: 65.32902884789746
-    mean_lift_N: 0.027781366872632662
-    mean_lift_gf: 2.8329110218711446
-    mean_drag_N: 0.017553842214763762
-    lift_to_drag: 1.5826373811920778
-    lift_coefficient: 1.3405952069311542
-    aero_power_W: 0.0880565825866367
-    damping_power_W: 0.0016709049949489225
-    input_power_W: 0.08972777832528694
-    rotation_amplitude_deg: 67.77177411765128
-    alpha_midstroke_deg: 24.804060443868142
-    flip_phase_deg: -17.977561729460867
-    flip_duration: 0.15725
-    floquet_multipliers:
-    - [0.19490003359916055, 0.046463060219469686]
-    - [0.19490003359916055, -0.046463060219469686]
-    - [0.0964279290862748, 0.0]
-    - [9.113255965250176e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.24028641678851e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.19490003359916055, 0.046463060219469686]
-  - [0.19490003359916055, -0.046463060219469686]
-  - [0.0964279290862748, 0.0]
-  - [9.113255965250176e-09, 0.0]
-  arclength: 9.609548461028988
-  newton_iterations: 4
-- parameter: 9.632878816414616
-  frequency_hz: 9.63287881641
-  initial_state: [0.8601626726162985, -1.1186392179497915, 44.4891591569684, 3.1255737035170794]
-  metrics:
-    stroke_amplitude_deg: 65.63352207592742
-    mean_lift_N: 0.028184128944023584
-    mean_lift_gf: 2.8739813232881346
-    mean_drag_N: 0.017761651642593954
-    lift_to_drag: 1.586796628554275
-    lift_coefficient: 1.3376841277738196
-    aero_power_W: 0.09004567650647402
-    damping_power_W: 0.0016971088358810516
-    input_power_W: 0.0917262108132361
-    rotation_amplitude_deg: 67.80900829801438
-    alpha_midstroke_deg: 24.822725240125475
-    flip_phase_deg: -18.13747305335202
-    flip_duration: 0.1555
-    floquet_multipliers:
-    - [0.10997056055860743, 0.13018960503584434]
-    - [0.10997056055860743, -0.13018960503584434]
-    - [0.09639633388156028, 0.0]
-    - [1.2409571893546612e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00018069566999462803}
-  stable: true
-  collocation_multipliers:
-  - [0.10997056055860743, 0.13018960503584434]
-  - [0.10997056055860743, -0.13018960503584434]
-  - [0.09639633388156028, 0.0]
-  - [1.2409571893546612e-08, 0.0]
-  arclength: 9.770309003598594
-  newton_iterations: 7
-- parameter: 9.652036020430623
-  frequency_hz: 9.65203602043
-  initial_state: [0.8585489693855287, -1.1189723271160732, 44.88805542973104, 2.422190538918391]
-  metrics:
-    stroke_amplitude_deg: 65.81243279883724
-    mean_lift_N: 0.028405230252170316
-    mean_lift_gf: 2.8965273821509196
-    mean_drag_N: 0.017865463533140315
-    lift_to_drag: 1.589952043476443
-    lift_coefficient: 1.3355406986834384
-    aero_power_W: 0.09111297751201872
-    damping_power_W: 0.001711461384585719
-    input_power_W: 0.09281783265039399
-    rotation_amplitude_deg: 67.824377044415
-    alpha_midstroke_deg: 24.800668889589687
-    flip_phase_deg: -18.238584614861203
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [0.006390576645393487, 0.15810023274380397]
-    - [0.006390576645393487, -0.15810023274380397]
-    - [0.006358767700598926, 0.0]
-    - [2.0575894409607335e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.117432094463241e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.006390576645393487, 0.15810023274380397]
-  - [0.006390576645393487, -0.15810023274380397]
-  - [0.006358767700598926, 0.0]
-  - [2.0575894409607335e-07, 0.0]
-  arclength: 9.866765329140359
-  newton_iterations: 5
-- parameter: 9.67562627154386
-  frequency_hz: 9.67562627154
-  initial_state: [0.8565069071979472, -1.1194606059475871, 45.37752441072915, 1.6066575429194323]
-  metrics:
-    stroke_amplitude_deg: 66.0310635327339
-    mean_lift_N: 0.028678427734248082
-    mean_lift_gf: 2.924385772332864
-    mean_drag_N: 0.01799306757028101
-    lift_to_drag: 1.593859836419221
-    lift_coefficient: 1.332947837153971
-    aero_power_W: 0.09243161803559138
-    damping_power_W: 0.0017292028046978825
-    input_power_W: 0.09416583363284542
-    rotation_amplitude_deg: 67.84954358205205
-    alpha_midstroke_deg: 24.812492036786324
-    flip_phase_deg: -18.35911203089754
-    flip_duration: 0.153
-    floquet_multipliers:
-    - [0.07599801783897984, 0.15027568180366102]
-    - [0.07599801783897984, -0.15027568180366102]
-    - [0.024010171182414514, 0.0]
-    - [4.8590232828644234e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.323366621164977e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.07599801783897984, 0.15027568180366102]
-  - [0.07599801783897984, -0.15027568180366102]
-  - [0.024010171182414514, 0.0]
-  - [4.8590232828644234e-08, 0.0]
-  arclength: 9.992158552344652
-  newton_iterations: 4
-- parameter: 9.70384543171964
-  frequency_hz: 9.70384543172
-  initial_state: [0.8534132893279861, -1.1200356286064777, 45.986290681189246, 0.9064100148078696]
-  metrics:
-    stroke_amplitude_deg: 66.28106468786702
-    mean_lift_N: 0.029009267739774226
-    mean_lift_gf: 2.9581220640865356
-    mean_drag_N: 0.018161147041035344
-    lift_to_drag: 1.5973257456826606
-    lift_coefficient: 1.3304012526002698
-    aero_power_W: 0.0940953043081238
-    damping_power_W: 0.0017513172785723146
-    input_power_W: 0.09584045988110149
-    rotation_amplitude_deg: 67.87512728802828
-    alpha_midstroke_deg: 24.780166375457185
-    flip_phase_deg: -18.48685570775815
-    flip_duration: 0.15150000000000002
-    floquet_multipliers:
-    - [0.049862274557488984, 0.159510281953141]
-    - [0.049862274557488984, -0.159510281953141]
-    - [0.00746255000773786, 0.0]
-    - [1.3931903362539226e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.429127742362065e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.049862274557488984, 0.159510281953141]
-  - [0.049862274557488984, -0.159510281953141]
-  - [0.00746255000773786, 0.0]
-  - [1.3931903362539226e-07, 0.0]
-  arclength: 10.155169742510234
-  newton_iterations: 4
-- parameter: 9.744011482770226
-  frequency_hz: 9.74401148277
-  initial_state: [0.8496521101634793, -1.1211310384467539, 46.8398675132052, -0.5653767570349497]
-  metrics:
-    stroke_amplitude_deg: 66.6632905762915
-    mean_lift_N: 0.029485075067680066
-    mean_lift_gf: 3.006640908738465
-    mean_drag_N: 0.018380979279063195
-    lift_to_drag: 1.6041079542081287
-    lift_coefficient: 1.3257625304761746
-    aero_power_W: 0.09641848435080291
-    damping_power_W: 0.001782822820475839
-    input_power_W: 0.09821552730427885
-    rotation_amplitude_deg: 67.91600356266169
-    alpha_midstroke_deg: 24.83903357770159
-    flip_phase_deg: -18.68134016074436
-    flip_duration: 0.14900000000000002
-    floquet_multipliers:
-    - [0.012365130405483024, 0.15564159625633486]
-    - [0.012365130405483024, -0.15564159625633486]
-    - [0.0011801916191198345, 0.0]
-    - [1.0185252300794626e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001447849784081668}
-  stable: true
-  collocation_multipliers:
-  - [0.012365130405483024, 0.15564159625633486]
-  - [0.012365130405483024, -0.15564159625633486]
-  - [0.0011801916191198345, 0.0]
-  - [1.0185252300794626e-06, 0.0]
-  arclength: 10.36708428972549
-  newton_iterations: 5
-- parameter: 9.757384270558205
-  frequency_hz: 9.75738427056
-  initial_state: [0.8477301545119852, -1.1213399320631936, 47.14321980576159, -0.7336549319155686]
-  metrics:
-    stroke_amplitude_deg: 66.7737059791825
-    mean_lift_N: 0.02964533060641045
-    mean_lift_gf: 3.0229824258447535
-    mean_drag_N: 0.018471372240338242
-    lift_to_drag: 1.6049338522706094
-    lift_coefficient: 1.3249243757803746
-    aero_power_W: 0.09726682730203087
-    damping_power_W: 0.0017938586460444972
-    input_power_W: 0.09905235701575016
-    rotation_amplitude_deg: 67.92818833992591
-    alpha_midstroke_deg: 24.774301468009
-    flip_phase_deg: -18.72717246638643
-    flip_duration: 0.14825
-    floquet_multipliers:
-    - [0.03857839516217205, 0.15861023524217047]
-    - [0.03857839516217205, -0.15861023524217047]
-    - [0.0016026196867395355, 0.0]
-    - [6.820787376349159e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.408615984662275e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.03857839516217205, 0.15861023524217047]
-  - [0.03857839516217205, -0.15861023524217047]
-  - [0.0016026196867395355, 0.0]
-  - [6.820787376349159e-07, 0.0]
-  arclength: 10.435956517570448
-  newton_iterations: 5
-- parameter: 9.774061475157458
-  frequency_hz: 9.77406147516
-  initial_state: [0.8459548032622896, -1.1218186943505564, 47.5047657132859, -1.3168827253223316]
-  metrics:
-    stroke_amplitude_deg: 66.92671989972288
-    mean_lift_N: 0.0298466772748154
-    mean_lift_gf: 3.0435140720649154
-    mean_drag_N: 0.01856805191566949
-    lift_to_drag: 1.6074210375094833
-    lift_coefficient: 1.3233031525165286
-    aero_power_W: 0.09825234220617547
-    damping_power_W: 0.0018065281911994156
-    input_power_W: 0.10005499472810364
-    rotation_amplitude_deg: 67.94534642079533
-    alpha_midstroke_deg: 24.828335854441782
-    flip_phase_deg: -18.7857060417075
-    flip_duration: 0.14775000000000002
-    floquet_multipliers:
-    - [0.14932110095816603, 0.12852426396599995]
-    - [0.14932110095816603, -0.12852426396599995]
-    - [0.0010807212870073406, 0.0]
-    - [6.83187918757988e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.8735390289894866e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14932110095816603, 0.12852426396599995]
-  - [0.14932110095816603, -0.12852426396599995]
-  - [0.0010807212870073406, 0.0]
-  - [6.83187918757988e-07, 0.0]
-  arclength: 10.525490413768894
-  newton_iterations: 3
-- parameter: 9.785902537151639
-  frequency_hz: 9.78590253715
-  initial_state: [0.844570920973457, -1.1221142200275989, 47.760253849915614, -1.6560490012630273]
-  metrics:
-    stroke_amplitude_deg: 67.02651105457531
-    mean_lift_N: 0.029989789980222004
-    mean_lift_gf: 3.0581075066635397
-    mean_drag_N: 0.018641043746961024
-    lift_to_drag: 1.6088042272370677
-    lift_coefficient: 1.32248573516006
-    aero_power_W: 0.09894976129598305
-    damping_power_W: 0.0018148484740300912
-    input_power_W: 0.10075848432908759
-    rotation_amplitude_deg: 67.95745249148378
-    alpha_midstroke_deg: 24.758010179859635
-    flip_phase_deg: -18.81050956675205
-    flip_duration: 0.14725000000000002
-    floquet_multipliers:
-    - [0.5006806191943012, 0.0]
-    - [0.13793824687422798, 0.0]
-    - [0.005269132099108153, 0.0]
-    - [7.801995490945562e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.0793301589905677e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.5006806191943012, 0.0]
-  - [0.13793824687422798, 0.0]
-  - [0.005269132099108153, 0.0]
-  - [7.801995490945562e-08, 0.0]
-  arclength: 10.583687446297883
-  newton_iterations: 4
-- parameter: 9.823730608295483
-  frequency_hz: 9.8237306083
-  initial_state: [0.839887740488189, -1.1244611155007358, 48.55136167590063, -4.167022592350306]
-  metrics:
-    stroke_amplitude_deg: 67.13731659635604
-    mean_lift_N: 0.030466848952837747
-    mean_lift_gf: 3.1067539835558264
-    mean_drag_N: 0.018943285184363688
-    lift_to_drag: 1.608319183094278
-    lift_coefficient: 1.328798911300859
-    aero_power_W: 0.10066445651819111
-    damping_power_W: 0.001808330587186398
-    input_power_W: 0.10247348657630306
-    rotation_amplitude_deg: 67.94728620573383
-    alpha_midstroke_deg: 24.777612843108656
-    flip_phase_deg: -18.307610076444984
-    flip_duration: 0.15150000000000002
-    floquet_multipliers:
-    - [0.004707419983875135, 0.19342478903162882]
-    - [0.004707419983875135, -0.19342478903162882]
-    - [0.08411779997284223, 0.0]
-    - [7.836898710445968e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.00037501946509123656
-  verification: {status: verified, energy_balance_error: 6.825872222373957e-06}
-  stable: true
-  collocation_multipliers:
-  - [4.330349455332938, 0.0]
-  - [0.08576354073881529, 0.04405825195220747]
-  - [0.08576354073881529, -0.04405825195220747]
-  - [6.031530175866403e-10, 0.0]
-  arclength: 10.621515517441727
-  newton_iterations: 3
-- parameter: 9.836024731417233
-  frequency_hz: 9.83602473142
-  initial_state: [0.8382383943115586, -1.1250335814411065, 48.80192737161901, -4.695400816971846]
-  metrics:
-    stroke_amplitude_deg: 67.17716364407232
-    mean_lift_N: 0.030606838648985807
-    mean_lift_gf: 3.1210289598370298
-    mean_drag_N: 0.019026258336168902
-    lift_to_drag: 1.6086630438945648
-    lift_coefficient: 1.3299903654624061
-    aero_power_W: 0.10124549310215519
-    damping_power_W: 0.0018089070632847193
-    input_power_W: 0.10305671358650662
-    rotation_amplitude_deg: 67.95072358736402
-    alpha_midstroke_deg: 24.741652861084795
-    flip_phase_deg: -18.236104355641814
-    flip_duration: 0.1525
-    floquet_multipliers:
-    - [0.0022873682639034873, 0.16628878497228503]
-    - [0.0022873682639034873, -0.16628878497228503]
-    - [0.0483877111382366, 0.0]
-    - [1.8027008155865308e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.0004083078229440175
-  verification: {status: verified, energy_balance_error: 2.244803842654252e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.012200231223818506, 0.1011773145373387]
-  - [-0.012200231223818506, -0.1011773145373387]
-  - [0.021044340934442095, 0.0]
-  - [1.1331219968838301e-07, 0.0]
-  arclength: 10.633809640563477
-  newton_iterations: 3
-- parameter: 9.83933870724927
-  frequency_hz: 9.83933870725
-  initial_state: [0.8376360174713214, -1.1250756950790781, 48.876812835223866, -4.740152361809755]
-  metrics:
-    stroke_amplitude_deg: 67.19251516465593
-    mean_lift_N: 0.030645454498615686
-    mean_lift_gf: 3.12496668063158
-    mean_drag_N: 0.01905196578403037
-    lift_to_drag: 1.6085192911853299
-    lift_coefficient: 1.3301634803057902
-    aero_power_W: 0.10144200128070129
-    damping_power_W: 0.0018103812286988045
-    input_power_W: 0.10324731150103374
-    rotation_amplitude_deg: 67.94878181218341
-    alpha_midstroke_deg: 24.791830006202332
-    flip_phase_deg: -18.22978684662098
-    flip_duration: 0.1525
-    floquet_multipliers:
-    - [0.3125788892973654, 0.011854157271863456]
-    - [0.3125788892973654, -0.011854157271863456]
-    - [0.05142491940627609, 0.0]
-    - [4.877914780691559e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.9115161379311715e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3125788892973654, 0.011854157271863456]
-  - [0.3125788892973654, -0.011854157271863456]
-  - [0.05142491940627609, 0.0]
-  - [4.877914780691559e-09, 0.0]
-  arclength: 10.649792000621751
-  newton_iterations: 4
-- parameter: 9.846850067054694
-  frequency_hz: 9.84685006705
-  initial_state: [0.8367093688464206, -1.125412697525014, 49.02638793430544, -5.045916660869971]
-  metrics:
-    stroke_amplitude_deg: 67.2234616289779
-    mean_lift_N: 0.030729710757573882
-    mean_lift_gf: 3.133558427962034
-    mean_drag_N: 0.019097397033826437
-    lift_to_drag: 1.6091046702932135
-    lift_coefficient: 1.3305605671176486
-    aero_power_W: 0.10179765735980743
-    damping_power_W: 0.0018115171455906404
-    input_power_W: 0.10361014017514956
-    rotation_amplitude_deg: 67.95355064044053
-    alpha_midstroke_deg: 24.737752082171937
-    flip_phase_deg: -18.207002197645522
-    flip_duration: 0.15325
-    floquet_multipliers:
-    - [0.37912271861471925, 0.0]
-    - [0.03623259705297442, 0.020644701272652423]
-    - [0.03623259705297442, -0.020644701272652423]
-    - [3.6645629856420336e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.320224351192874e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.37912271861471925, 0.0]
-  - [0.03623259705297442, 0.020644701272652423]
-  - [0.03623259705297442, -0.020644701272652423]
-  - [3.6645629856420336e-08, 0.0]
-  arclength: 10.670569068697507
-  newton_iterations: 5
-- parameter: 9.857704564831787
-  frequency_hz: 9.85770456483
-  initial_state: [0.8349409821662035, -1.1255329204941789, 49.25851131599084, -5.182533750799979]
-  metrics:
-    stroke_amplitude_deg: 67.27774719929974
-    mean_lift_N: 0.03085392020388971
-    mean_lift_gf: 3.1462242665833604
-    mean_drag_N: 0.01917215330921444
-    lift_to_drag: 1.6093090695796193
-    lift_coefficient: 1.3308479667186333
-    aero_power_W: 0.1024134930489529
-    damping_power_W: 0.0018164503159362664
-    input_power_W: 0.10421604106745909
-    rotation_amplitude_deg: 67.96337657174554
-    alpha_midstroke_deg: 24.785655164080623
-    flip_phase_deg: -18.200632888303204
-    flip_duration: 0.15350000000000003
-    floquet_multipliers:
-    - [0.05138030250539383, 0.0]
-    - [0.02039591682121652, 0.03565372332456582]
-    - [0.02039591682121652, -0.03565372332456582]
-    - [2.733545268288175e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00013339882505308037}
-  stable: true
-  collocation_multipliers:
-  - [0.05138030250539383, 0.0]
-  - [0.02039591682121652, 0.03565372332456582]
-  - [0.02039591682121652, -0.03565372332456582]
-  - [2.733545268288175e-07, 0.0]
-  arclength: 10.69757925719599
-  newton_iterations: 10
-- parameter: 9.863191925466102
-  frequency_hz: 9.86319192547
-  initial_state: [0.8344569739192871, -1.125992339554592, 49.36462585225011, -5.571891918509898]
-  metrics:
-    stroke_amplitude_deg: 67.30172040935685
-    mean_lift_N: 0.03091327955481618
-    mean_lift_gf: 3.152277235836517
-    mean_drag_N: 0.019199256981586237
-    lift_to_drag: 1.6101289536602752
-    lift_coefficient: 1.3309763918118742
-    aero_power_W: 0.10264012784747764
-    damping_power_W: 0.0018164007765120993
-    input_power_W: 0.1044610146476359
-    rotation_amplitude_deg: 67.96105104018802
-    alpha_midstroke_deg: 24.779243390343733
-    flip_phase_deg: -18.18779033354256
-    flip_duration: 0.15425
-    floquet_multipliers:
-    - [0.04593503532874832, 0.1539945912205338]
-    - [0.04593503532874832, -0.1539945912205338]
-    - [0.00812217395641685, 0.0]
-    - [1.1327836811862384e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.294447704998508e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.04593503532874832, 0.1539945912205338]
-  - [0.04593503532874832, -0.1539945912205338]
-  - [0.00812217395641685, 0.0]
-  - [1.1327836811862384e-07, 0.0]
-  arclength: 10.71378537029508
-  newton_iterations: 3
-- parameter: 9.865734794526206
-  frequency_hz: 9.86573479453
-  initial_state: [0.833825786298923, -1.1258143959455758, 49.42532892536356, -5.44045823989727]
-  metrics:
-    stroke_amplitude_deg: 67.31701008636844
-    mean_lift_N: 0.03094392029119629
-    mean_lift_gf: 3.155401721402955
-    mean_drag_N: 0.019222223308273508
-    lift_to_drag: 1.6097992305540225
-    lift_coefficient: 1.3310041038528375
-    aero_power_W: 0.10282935591999146
-    damping_power_W: 0.0018188964784605181
-    input_power_W: 0.10463752046222069
-    rotation_amplitude_deg: 67.96142890515553
-    alpha_midstroke_deg: 24.762461804022188
-    flip_phase_deg: -18.19357468212579
-    flip_duration: 0.15400000000000003
-    floquet_multipliers:
-    - [0.08745411444184703, 0.1737123782765868]
-    - [0.08745411444184703, -0.1737123782765868]
-    - [0.012903145642395447, 0.0]
-    - [4.790042318119382e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001025629829900085}
-  stable: true
-  collocation_multipliers:
-  - [0.08745411444184703, 0.1737123782765868]
-  - [0.08745411444184703, -0.1737123782765868]
-  - [0.012903145642395447, 0.0]
-  - [4.790042318119382e-08, 0.0]
-  arclength: 10.734853317323896
-  newton_iterations: 4
-- parameter: 9.875785793458327
-  frequency_hz: 9.87578579346
-  initial_state: [0.8329327318137504, -1.126527542123431, 49.61672695370111, -6.043208897101562]
-  metrics:
-    stroke_amplitude_deg: 67.36685338678261
-    mean_lift_N: 0.03105279249387858
-    mean_lift_gf: 3.16650359642473
-    mean_drag_N: 0.01926970069024933
-    lift_to_drag: 1.611482865927005
-    lift_coefficient: 1.330997943148306
-    aero_power_W: 0.10326071926953029
-    damping_power_W: 0.001820007415668541
-    input_power_W: 0.1051017182708438
-    rotation_amplitude_deg: 67.96485791050983
-    alpha_midstroke_deg: 24.765125034038217
-    flip_phase_deg: -18.186928579914127
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [0.09037267398769341, 0.15192038344867412]
-    - [0.09037267398769341, -0.15192038344867412]
-    - [0.0022936332132688433, 0.0]
-    - [3.264738561108048e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00019972637926697818}
-  stable: true
-  collocation_multipliers:
-  - [0.09037267398769341, 0.15192038344867412]
-  - [0.09037267398769341, -0.15192038344867412]
-  - [0.0022936332132688433, 0.0]
-  - [3.264738561108048e-07, 0.0]
-  arclength: 10.762241648461357
-  newton_iterations: 5
-- parameter: 9.878587200201613
-  frequency_hz: 9.8785872002
-  initial_state: [0.8318711036232669, -1.1260096849663506, 49.69375932429731, -5.651282928884463]
-  metrics:
-    stroke_amplitude_deg: 67.38469709990473
-    mean_lift_N: 0.03108956601075535
-    mean_lift_gf: 3.170253451561476
-    mean_drag_N: 0.019304188143860534
-    lift_to_drag: 1.6105088584439131
-    lift_coefficient: 1.3311132122730736
-    aero_power_W: 0.10353908799570981
-    damping_power_W: 0.0018246850145709008
-    input_power_W: 0.10534508656160879
-    rotation_amplitude_deg: 67.9748436766405
-    alpha_midstroke_deg: 24.818075103459684
-    flip_phase_deg: -18.19710520436236
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [0.09134738366341505, 0.16163011046928916]
-    - [0.09134738366341505, -0.16163011046928916]
-    - [0.005413186667815762, 0.0]
-    - [1.2394395926931555e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001773832010759128}
-  stable: true
-  collocation_multipliers:
-  - [0.09134738366341505, 0.16163011046928916]
-  - [0.09134738366341505, -0.16163011046928916]
-  - [0.005413186667815762, 0.0]
-  - [1.2394395926931555e-07, 0.0]
-  arclength: 10.797846478940057
-  newton_iterations: 4
-- parameter: 9.888707481253258
-  frequency_hz: 9.88870748125
-  initial_state: [0.8304711890054183, -1.1263483101601646, 49.90456601946405, -5.9647185000821885]
-  metrics:
-    stroke_amplitude_deg: 67.43931486114018
-    mean_lift_N: 0.031203175247684064
-    mean_lift_gf: 3.181838369645502
-    mean_drag_N: 0.019364757087321896
-    lift_to_drag: 1.6113383249259956
-    lift_coefficient: 1.3310856518093972
-    aero_power_W: 0.10407495147388551
-    damping_power_W: 0.0018285650132554953
-    input_power_W: 0.10588967604991324
-    rotation_amplitude_deg: 67.97619085682933
-    alpha_midstroke_deg: 24.815630083214984
-    flip_phase_deg: -18.202160498844282
-    flip_duration: 0.15475
-    floquet_multipliers:
-    - [0.06077212198558443, 0.15802204768673545]
-    - [0.06077212198558443, -0.15802204768673545]
-    - [0.002413342156509268, 0.0]
-    - [3.225189042960655e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00013070620049155843}
-  stable: true
-  collocation_multipliers:
-  - [0.06077212198558443, 0.15802204768673545]
-  - [0.06077212198558443, -0.15802204768673545]
-  - [0.002413342156509268, 0.0]
-  - [3.225189042960655e-07, 0.0]
-  arclength: 10.844132758562367
-  newton_iterations: 4
-- parameter: 9.900136581892696
-  frequency_hz: 9.90013658189
-  initial_state: [0.8287061014061126, -1.1264895752688813, 50.143724029098486, -6.126992874415901]
-  metrics:
-    stroke_amplitude_deg: 67.50287616368954
-    mean_lift_N: 0.03133245747142931
-    mean_lift_gf: 3.195021487605789
-    mean_drag_N: 0.019436497005832186
-    lift_to_drag: 1.6120424098039674
-    lift_coefficient: 1.3310062733657593
-    aero_power_W: 0.10471803652924838
-    damping_power_W: 0.0018343288682302681
-    input_power_W: 0.10653104367363188
-    rotation_amplitude_deg: 67.98714374824284
-    alpha_midstroke_deg: 24.77359670874835
-    flip_phase_deg: -18.215439454632968
-    flip_duration: 0.15475
-    floquet_multipliers:
-    - [0.03458316667443612, 0.1394987654691997]
-    - [0.03458316667443612, -0.1394987654691997]
-    - [0.0003286183809803625, 0.0]
-    - [3.3061922616598683e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00020014563935084187}
-  stable: true
-  collocation_multipliers:
-  - [0.03458316667443612, 0.1394987654691997]
-  - [0.03458316667443612, -0.1394987654691997]
-  - [0.0003286183809803625, 0.0]
-  - [3.3061922616598683e-06, 0.0]
-  arclength: 10.90430492207137
-  newton_iterations: 4
-- parameter: 9.918004639020893
-  frequency_hz: 9.91800463902
-  initial_state: [0.8266793189041519, -1.1273872234873847, 50.502026056113074, -6.90696089028637]
-  metrics:
-    stroke_amplitude_deg: 67.60813098486237
-    mean_lift_N: 0.03152931352832128
-    mean_lift_gf: 3.2150952188893536
-    mean_drag_N: 0.01952725204400391
-    lift_to_drag: 1.6146313601765976
-    lift_coefficient: 1.3303950242937412
-    aero_power_W: 0.10560351827751528
-    damping_power_W: 0.001840507261881842
-    input_power_W: 0.10745961866443196
-    rotation_amplitude_deg: 67.99099766749919
-    alpha_midstroke_deg: 24.779376211957494
-    flip_phase_deg: -18.246555209796487
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [0.19162172497355484, 0.07926337637643052]
-    - [0.19162172497355484, -0.07926337637643052]
-    - [0.0019108798733232788, 0.0]
-    - [2.699546215230393e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00014510683388454794}
-  stable: true
-  collocation_multipliers:
-  - [0.19162172497355484, 0.07926337637643052]
-  - [0.19162172497355484, -0.07926337637643052]
-  - [0.0019108798733232788, 0.0]
-  - [2.699546215230393e-07, 0.0]
-  arclength: 10.982528734633075
-  newton_iterations: 4
-- parameter: 9.937942593424
-  frequency_hz: 9.93794259342
-  initial_state: [0.8235675941981688, -1.1276534752622078, 50.923473569547966, -7.211253778246765]
-  metrics:
-    stroke_amplitude_deg: 67.72734433236937
-    mean_lift_N: 0.03175540633150938
-    mean_lift_gf: 3.2381502685942074
-    mean_drag_N: 0.019648795717268516
-    lift_to_drag: 1.616150261239719
-    lift_coefficient: 1.3298699858359233
-    aero_power_W: 0.10674651731131878
-    damping_power_W: 0.001851582543314651
-    input_power_W: 0.10860705622670226
-    rotation_amplitude_deg: 68.00672177404648
-    alpha_midstroke_deg: 24.753087602182845
-    flip_phase_deg: -18.290203749746297
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [0.32674054153283805, 0.0]
-    - [0.14369014191539722, 0.0]
-    - [0.006688197244592619, 0.0]
-    - [6.195250591662176e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.24658395135951e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.32674054153283805, 0.0]
-  - [0.14369014191539722, 0.0]
-  - [0.006688197244592619, 0.0]
-  - [6.195250591662176e-08, 0.0]
-  arclength: 11.08421969096329
-  newton_iterations: 4
-- parameter: 9.948713329387646
-  frequency_hz: 9.94871332939
-  initial_state: [0.8214800419606533, -1.1274664291125491, 51.16066057263503, -7.122551933639269]
-  metrics:
-    stroke_amplitude_deg: 67.789653964983
-    mean_lift_N: 0.03188005773682073
-    mean_lift_gf: 3.2508611744908538
-    mean_drag_N: 0.01972451584658307
-    lift_to_drag: 1.6162656657726482
-    lift_coefficient: 1.3297530726002744
-    aero_power_W: 0.10742910986593265
-    damping_power_W: 0.001859060650364645
-    input_power_W: 0.10927157892023524
-    rotation_amplitude_deg: 68.01982713370387
-    alpha_midstroke_deg: 24.762860591945433
-    flip_phase_deg: -18.31191987097738
-    flip_duration: 0.1555
-    floquet_multipliers:
-    - [0.09124962442210818, 0.1351643146393343]
-    - [0.09124962442210818, -0.1351643146393343]
-    - [0.007874598681115159, 0.0]
-    - [1.0075782670393341e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001518381652942599}
-  stable: true
-  collocation_multipliers:
-  - [0.09124962442210818, 0.1351643146393343]
-  - [0.09124962442210818, -0.1351643146393343]
-  - [0.007874598681115159, 0.0]
-  - [1.0075782670393341e-07, 0.0]
-  arclength: 11.150318812577929
-  newton_iterations: 4
-- parameter: 9.965818760839293
-  frequency_hz: 9.96581876084
-  initial_state: [0.8191117830743739, -1.1278717091058925, 51.5101209510899, -7.524040470012026]
-  metrics:
-    stroke_amplitude_deg: 67.89619826391193
-    mean_lift_N: 0.03207138404287806
-    mean_lift_gf: 3.270371028116437
-    mean_drag_N: 0.01981681608420948
-    lift_to_drag: 1.618392374768685
-    lift_coefficient: 1.3289645281811164
-    aero_power_W: 0.10836112919743435
-    damping_power_W: 0.0018677724106231993
-    input_power_W: 0.11022872407770377
-    rotation_amplitude_deg: 68.03096903126297
-    alpha_midstroke_deg: 24.74538838473574
-    flip_phase_deg: -18.360216429739644
-    flip_duration: 0.1555
-    floquet_multipliers:
-    - [0.18481200617067983, 0.05888342751368498]
-    - [0.18481200617067983, -0.05888342751368498]
-    - [0.014671772455145619, 0.0]
-    - [3.657961255122183e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.6105634466667082e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.18481200617067983, 0.05888342751368498]
-  - [0.18481200617067983, -0.05888342751368498]
-  - [0.014671772455145619, 0.0]
-  - [3.657961255122183e-08, 0.0]
-  arclength: 11.23624767067696
-  newton_iterations: 5
-- parameter: 9.985988816238951
-  frequency_hz: 9.98598881624
-  initial_state: [0.8156766482220574, -1.1279139935395066, 51.94045261461394, -7.656392816789334]
-  metrics:
-    stroke_amplitude_deg: 68.01936354008835
-    mean_lift_N: 0.03230142186611465
-    mean_lift_gf: 3.2938283579116874
-    mean_drag_N: 0.019941941526612914
-    lift_to_drag: 1.6197731711833456
-    lift_coefficient: 1.3282717391158345
-    aero_power_W: 0.1095655060938524
-    damping_power_W: 0.0018804297454221703
-    input_power_W: 0.11143143511534184
-    rotation_amplitude_deg: 68.04766294705396
-    alpha_midstroke_deg: 24.754176885266443
-    flip_phase_deg: -18.415255224943166
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [0.14120810831351707, 0.10531522695483536]
-    - [0.14120810831351707, -0.10531522695483536]
-    - [0.022097494578628175, 0.0]
-    - [3.0023590660448734e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00013013135761666492}
-  stable: true
-  collocation_multipliers:
-  - [0.14120810831351707, 0.10531522695483536]
-  - [0.14120810831351707, -0.10531522695483536]
-  - [0.022097494578628175, 0.0]
-  - [3.0023590660448734e-08, 0.0]
-  arclength: 11.3479551862057
-  newton_iterations: 10
-- parameter: 9.999494960044268
-  frequency_hz: 9.99949496004
-  initial_state: [0.813779312094042, -1.1282183676087578, 52.21697120361008, -7.965117752007747]
-  metrics:
-    stroke_amplitude_deg: 68.10679066487707
-    mean_lift_N: 0.032452886489367
-    mean_lift_gf: 3.309273451113989
-    mean_drag_N: 0.02001306766909841
-    lift_to_drag: 1.6215848077841932
-    lift_coefficient: 1.3274829092097085
-    aero_power_W: 0.11031194917427704
-    damping_power_W: 0.0018878049520724446
-    input_power_W: 0.11220041082906368
-    rotation_amplitude_deg: 68.05798825095073
-    alpha_midstroke_deg: 24.793412091863697
-    flip_phase_deg: -18.461234971035026
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [-0.03838213256566064, 0.1141770145438459]
-    - [-0.03838213256566064, -0.1141770145438459]
-    - [0.0008513738113552211, 0.0]
-    - [1.6495060978666714e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.852943936109923e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.03838213256566064, 0.1141770145438459]
-  - [-0.03838213256566064, -0.1141770145438459]
-  - [0.0008513738113552211, 0.0]
-  - [1.6495060978666714e-06, 0.0]
-  arclength: 11.414979695522945
-  newton_iterations: 6
-- parameter: 10.013505143874061
-  frequency_hz: 10.0135051439
-  initial_state: [0.8114261337637156, -1.1282352912337286, 52.51158796091839, -8.049009605995009]
-  metrics:
-    stroke_amplitude_deg: 68.19366241611922
-    mean_lift_N: 0.0326121050357854
-    mean_lift_gf: 3.3255092244329507
-    mean_drag_N: 0.020096626048878137
-    lift_to_drag: 1.6227651823976652
-    lift_coefficient: 1.3268783940301463
-    aero_power_W: 0.1111422256110057
-    damping_power_W: 0.0018966358524587497
-    input_power_W: 0.11303454861217178
-    rotation_amplitude_deg: 68.07048814994208
-    alpha_midstroke_deg: 24.799077695880186
-    flip_phase_deg: -18.50396747446439
-    flip_duration: 0.155
-    floquet_multipliers:
-    - [0.37520351077891834, 0.0]
-    - [0.10886421731112078, 0.0]
-    - [0.09224664257521446, 0.0]
-    - [5.3804049534040915e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.815516004283689e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.37520351077891834, 0.0]
-  - [0.10886421731112078, 0.0]
-  - [0.09224664257521446, 0.0]
-  - [5.3804049534040915e-09, 0.0]
-  arclength: 11.48200420484019
-  newton_iterations: 4
-- parameter: 10.019162792419428
-  frequency_hz: 10.0191627924
-  initial_state: [0.8106997569475877, -1.1284017339178734, 52.62550988518435, -8.21344366345067]
-  metrics:
-    stroke_amplitude_deg: 68.23191162995661
-    mean_lift_N: 0.032675109275173454
-    mean_lift_gf: 3.3319338688719853
-    mean_drag_N: 0.02012344693237606
-    lift_to_drag: 1.6237332195113834
-    lift_coefficient: 1.3264524178898593
-    aero_power_W: 0.11144545947291447
-    damping_power_W: 0.0018995581513126048
-    input_power_W: 0.11335314930683732
-    rotation_amplitude_deg: 68.07238730608547
-    alpha_midstroke_deg: 24.751847064734772
-    flip_phase_deg: -18.526075735181735
-    flip_duration: 0.155
-    floquet_multipliers:
-    - [-0.001259272899546339, 0.12896702426182852]
-    - [-0.001259272899546339, -0.12896702426182852]
-    - [0.0004832388256349365, 0.0]
-    - [2.4042648438136773e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.173759758747386e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.001259272899546339, 0.12896702426182852]
-  - [-0.001259272899546339, -0.12896702426182852]
-  - [0.0004832388256349365, 0.0]
-  - [2.4042648438136773e-06, 0.0]
-  arclength: 11.503787170368295
-  newton_iterations: 8
-- parameter: 10.021455053866879
-  frequency_hz: 10.0214550539
-  initial_state: [0.8102740208444308, -1.1283830832648416, 52.67481495375419, -8.208270989511995]
-  metrics:
-    stroke_amplitude_deg: 68.24583977166803
-    mean_lift_N: 0.03270144826300303
-    mean_lift_gf: 3.33461969816431
-    mean_drag_N: 0.020138052823911436
-    lift_to_drag: 1.6238634662917422
-    lift_coefficient: 1.326372862535668
-    aero_power_W: 0.11158754761285533
-    damping_power_W: 0.0019011501496860855
-    input_power_W: 0.11349390819755188
-    rotation_amplitude_deg: 68.0719633764518
-    alpha_midstroke_deg: 24.787835336907186
-    flip_phase_deg: -18.532910002391468
-    flip_duration: 0.155
-    floquet_multipliers:
-    - [0.1870031185651732, 0.011088921867315726]
-    - [0.1870031185651732, -0.011088921867315726]
-    - [0.04765429405051265, 0.0]
-    - [1.1921004231350993e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.5909380452349465e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1870031185651732, 0.011088921867315726]
-  - [0.1870031185651732, -0.011088921867315726]
-  - [0.04765429405051265, 0.0]
-  - [1.1921004231350993e-08, 0.0]
-  arclength: 11.516856949685158
-  newton_iterations: 3
-- parameter: 10.022895904469086
-  frequency_hz: 10.0228959045
-  initial_state: [0.8096792649573917, -1.1281313286812025, 52.71203688436005, -8.000738920934802]
-  metrics:
-    stroke_amplitude_deg: 68.24994492440078
-    mean_lift_N: 0.03271924243950529
-    mean_lift_gf: 3.3364341991919044
-    mean_drag_N: 0.020156138540842472
-    lift_to_drag: 1.623289221455099
-    lift_coefficient: 1.3265534718955703
-    aero_power_W: 0.1117203972671895
-    damping_power_W: 0.0019029432279209428
-    input_power_W: 0.11360850069331771
-    rotation_amplitude_deg: 68.07769867156976
-    alpha_midstroke_deg: 24.764959153887503
-    flip_phase_deg: -18.530573858781157
-    flip_duration: 0.155
-    floquet_multipliers:
-    - [0.15447266364039006, 0.0833779899468775]
-    - [0.15447266364039006, -0.0833779899468775]
-    - [0.047390993283396944, 0.0]
-    - [1.3757819057825364e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00013062228356307666}
-  stable: true
-  collocation_multipliers:
-  - [0.15447266364039006, 0.0833779899468775]
-  - [0.15447266364039006, -0.0833779899468775]
-  - [0.047390993283396944, 0.0]
-  - [1.3757819057825364e-08, 0.0]
-  arclength: 11.53384766279708
-  newton_iterations: 3
-- parameter: 10.030338532718645
-  frequency_hz: 10.0303385327
-  initial_state: [0.8092170286237831, -1.1287396516607802, 52.853482159490156, -8.53981725154912]
-  metrics:
-    stroke_amplitude_deg: 68.30845730231964
-    mean_lift_N: 0.032800696287759404
-    mean_lift_gf: 3.3447401801593206
-    mean_drag_N: 0.020178133285011182
-    lift_to_drag: 1.6255565281712443
-    lift_coefficient: 1.3256091633173122
-    aero_power_W: 0.11205739064825311
-    damping_power_W: 0.001905792729894161
-    input_power_W: 0.11399180497107791
-    rotation_amplitude_deg: 68.07908405784218
-    alpha_midstroke_deg: 24.756165464964372
-    flip_phase_deg: -18.571857353625244
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [0.11331767800957335, 0.11566353720596556]
-    - [0.11331767800957335, -0.11566353720596556]
-    - [0.03259361584984814, 0.0]
-    - [2.3311494147975066e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002510846541811035}
-  stable: true
-  collocation_multipliers:
-  - [0.11331767800957335, 0.11566353720596556]
-  - [0.11331767800957335, -0.11566353720596556]
-  - [0.03259361584984814, 0.0]
-  - [2.3311494147975066e-08, 0.0]
-  arclength: 11.555935589842576
-  newton_iterations: 5
-- parameter: 10.03225045000337
-  frequency_hz: 10.03225045
-  initial_state: [0.8081206955422653, -1.1281776556925018, 52.90856343993262, -8.077633092149211]
-  metrics:
-    stroke_amplitude_deg: 68.30910514005348
-    mean_lift_N: 0.03282544463822882
-    mean_lift_gf: 3.347263809581133
-    mean_drag_N: 0.020210678873540215
-    lift_to_drag: 1.6241633862781242
-    lift_coefficient: 1.3260785967697126
-    aero_power_W: 0.11227493109294769
-    damping_power_W: 0.0019089436824483944
-    input_power_W: 0.11416718329853655
-    rotation_amplitude_deg: 68.0877759912935
-    alpha_midstroke_deg: 24.79619383025494
-    flip_phase_deg: -18.562059360274432
-    flip_duration: 0.15475
-    floquet_multipliers:
-    - [0.28371497521975686, 0.0]
-    - [0.1274932961882173, 0.0]
-    - [0.0667910807695666, 0.0]
-    - [7.956658301759483e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00014620205541802096}
-  stable: true
-  collocation_multipliers:
-  - [0.28371497521975686, 0.0]
-  - [0.1274932961882173, 0.0]
-  - [0.0667910807695666, 0.0]
-  - [7.956658301759483e-09, 0.0]
-  arclength: 11.584649895001723
-  newton_iterations: 4
-- parameter: 10.038083098649519
-  frequency_hz: 10.0380830986
-  initial_state: [0.8076137059288326, -1.1285508953857057, 53.02277176149074, -8.419370323298484]
-  metrics:
-    stroke_amplitude_deg: 68.35348207840424
-    mean_lift_N: 0.03288996157297122
-    mean_lift_gf: 3.35384270601798
-    mean_drag_N: 0.020230715254987694
-    lift_to_drag: 1.6257438829238877
-    lift_coefficient: 1.3254186499600844
-    aero_power_W: 0.11255776582943822
-    damping_power_W: 0.0019114912640076835
-    input_power_W: 0.11448125317468345
-    rotation_amplitude_deg: 68.08770856852134
-    alpha_midstroke_deg: 24.717937123634826
-    flip_phase_deg: -18.592396708978853
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [0.025854786676490993, 0.13355064449301365]
-    - [0.025854786676490993, -0.13355064449301365]
-    - [0.004518617841852765, 0.0]
-    - [2.329703026331728e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001047864248939405}
-  stable: true
-  collocation_multipliers:
-  - [0.025854786676490993, 0.13355064449301365]
-  - [0.025854786676490993, -0.13355064449301365]
-  - [0.004518617841852765, 0.0]
-  - [2.329703026331728e-07, 0.0]
-  arclength: 11.60331419335517
-  newton_iterations: 5
-- parameter: 10.041339547220158
-  frequency_hz: 10.0413395472
-  initial_state: [0.8065715369197233, -1.1281527613264344, 53.097722121577235, -8.09785811617835]
-  metrics:
-    stroke_amplitude_deg: 68.36530800733853
-    mean_lift_N: 0.03292828523389629
-    mean_lift_gf: 3.357750631856576
-    mean_drag_N: 0.02026342683721994
-    lift_to_drag: 1.6250106903642523
-    lift_coefficient: 1.325643756606052
-    aero_power_W: 0.11281212351638903
-    damping_power_W: 0.0019146107845559692
-    input_power_W: 0.11471011842997375
-    rotation_amplitude_deg: 68.09241410708563
-    alpha_midstroke_deg: 24.73478982978728
-    flip_phase_deg: -18.590864065535833
-    flip_duration: 0.15475
-    floquet_multipliers:
-    - [0.1521907087627008, 0.08347495625248884]
-    - [0.1521907087627008, -0.08347495625248884]
-    - [0.04751080242215224, 0.0]
-    - [1.3628278475012289e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001448509616995186}
-  stable: true
-  collocation_multipliers:
-  - [0.1521907087627008, 0.08347495625248884]
-  - [0.1521907087627008, -0.08347495625248884]
-  - [0.04751080242215224, 0.0]
-  - [1.3628278475012289e-08, 0.0]
-  arclength: 11.627577781214649
-  newton_iterations: 4
-- parameter: 10.04676805232605
-  frequency_hz: 10.0467680523
-  initial_state: [0.8062867470753942, -1.1286392275758412, 53.200797945643004, -8.53466365241153]
-  metrics:
-    stroke_amplitude_deg: 68.41009777195029
-    mean_lift_N: 0.032987893308299175
-    mean_lift_gf: 3.3638289638458776
-    mean_drag_N: 0.020277232259144254
-    lift_to_drag: 1.6268439837701667
-    lift_coefficient: 1.324872172706967
-    aero_power_W: 0.11305288362754709
-    damping_power_W: 0.0019166512914690456
-    input_power_W: 0.11499010982446492
-    rotation_amplitude_deg: 68.09227654755087
-    alpha_midstroke_deg: 24.721485788560784
-    flip_phase_deg: -18.62422721884044
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [-0.07333173263036476, 0.12000006538147832]
-    - [-0.07333173263036476, -0.12000006538147832]
-    - [0.0075783574995679235, 0.0]
-    - [1.280770611874261e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001789276093412897}
-  stable: true
-  collocation_multipliers:
-  - [-0.07333173263036476, 0.12000006538147832]
-  - [-0.07333173263036476, -0.12000006538147832]
-  - [0.0075783574995679235, 0.0]
-  - [1.280770611874261e-07, 0.0]
-  arclength: 11.64334911332331
-  newton_iterations: 4
-- parameter: 10.051907057611366
-  frequency_hz: 10.0519070576
-  initial_state: [0.8047269393629781, -1.12816452524905, 53.3215946980488, -8.146028263110624]
-  metrics:
-    stroke_amplitude_deg: 68.4320156145081
-    mean_lift_N: 0.033048642332993
-    mean_lift_gf: 3.370023640386166
-    mean_drag_N: 0.02032594708571784
-    lift_to_drag: 1.6259336991098852
-    lift_coefficient: 1.3251059420341427
-    aero_power_W: 0.1134504979273068
-    damping_power_W: 0.0019216669458643149
-    input_power_W: 0.11535124582968992
-    rotation_amplitude_deg: 68.10409805114602
-    alpha_midstroke_deg: 24.790353430555854
-    flip_phase_deg: -18.627106788950336
-    flip_duration: 0.15425
-    floquet_multipliers:
-    - [-0.02029598713998783, 0.12701314880188638]
-    - [-0.02029598713998783, -0.12701314880188638]
-    - [0.00034039806728465674, 0.0]
-    - [3.1967625592129062e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001813508240047956}
-  stable: true
-  collocation_multipliers:
-  - [-0.02029598713998783, 0.12701314880188638]
-  - [-0.02029598713998783, -0.12701314880188638]
-  - [0.00034039806728465674, 0.0]
-  - [3.1967625592129062e-06, 0.0]
-  arclength: 11.66385184506457
-  newton_iterations: 5
-- parameter: 10.057389467183254
-  frequency_hz: 10.0573894672
-  initial_state: [0.8043510248806979, -1.1285940533362253, 53.427972981826635, -8.543011407201199]
-  metrics:
-    stroke_amplitude_deg: 68.47659192866153
-    mean_lift_N: 0.03310907128474477
-    mean_lift_gf: 3.376185678569621
-    mean_drag_N: 0.020342113982387753
-    lift_to_drag: 1.6276121210121366
-    lift_coefficient: 1.3243560462797488
-    aero_power_W: 0.11370791238397454
-    damping_power_W: 0.0019240212936458088
-    input_power_W: 0.11564319590797727
-    rotation_amplitude_deg: 68.1038281135162
-    alpha_midstroke_deg: 24.788882376515467
-    flip_phase_deg: -18.66000434930994
-    flip_duration: 0.15400000000000003
-    floquet_multipliers:
-    - [0.14138759792013722, 0.09270320067840393]
-    - [0.14138759792013722, -0.09270320067840393]
-    - [0.04471474935103702, 0.0]
-    - [1.4933030782674128e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.738774744585221e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14138759792013722, 0.09270320067840393]
-  - [0.14138759792013722, -0.09270320067840393]
-  - [0.04471474935103702, 0.0]
-  - [1.4933030782674128e-08, 0.0]
-  arclength: 11.69050539632821
-  newton_iterations: 3
-- parameter: 10.061928813649699
-  frequency_hz: 10.0619288136
-  initial_state: [0.8031726023699379, -1.1282535862253475, 53.52672928895959, -8.264239626305532]
-  metrics:
-    stroke_amplitude_deg: 68.49718342866183
-    mean_lift_N: 0.03316156362320882
-    mean_lift_gf: 3.3815384074285126
-    mean_drag_N: 0.020378679554009155
-    lift_to_drag: 1.627267533959768
-    lift_coefficient: 1.3244624881761569
-    aero_power_W: 0.11402227998879078
-    damping_power_W: 0.00192759667340369
-    input_power_W: 0.11594060152395032
-    rotation_amplitude_deg: 68.10760694120366
-    alpha_midstroke_deg: 24.718379381079714
-    flip_phase_deg: -18.664371213104722
-    flip_duration: 0.15400000000000003
-    floquet_multipliers:
-    - [-0.07977148992719249, 0.11572045609914595]
-    - [-0.07977148992719249, -0.11572045609914595]
-    - [0.009258035467160747, 0.0]
-    - [1.0425230978215166e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.999905229257997e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07977148992719249, 0.11572045609914595]
-  - [-0.07977148992719249, -0.11572045609914595]
-  - [0.009258035467160747, 0.0]
-  - [1.0425230978215166e-07, 0.0]
-  arclength: 11.725155012970939
-  newton_iterations: 3
-- parameter: 10.072469808648348
-  frequency_hz: 10.0724698086
-  initial_state: [0.8015443296774921, -1.1283888905617958, 53.74442085930462, -8.425490756250163]
-  metrics:
-    stroke_amplitude_deg: 68.56743517418793
-    mean_lift_N: 0.0332806868054459
-    mean_lift_gf: 3.39368559145538
-    mean_drag_N: 0.020434144105914903
-    lift_to_drag: 1.6286802438577506
-    lift_coefficient: 1.3237229347977102
-    aero_power_W: 0.11463044003432904
-    damping_power_W: 0.0019341508595751092
-    input_power_W: 0.11656533344893993
-    rotation_amplitude_deg: 68.11522516451538
-    alpha_midstroke_deg: 24.742183749301084
-    flip_phase_deg: -18.706305393696883
-    flip_duration: 0.15400000000000003
-    floquet_multipliers:
-    - [-0.030890343244245517, 0.12844473810866364]
-    - [-0.030890343244245517, -0.12844473810866364]
-    - [0.0018564045756240804, 0.0]
-    - [5.289267217748245e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.370290495590344e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.030890343244245517, 0.12844473810866364]
-  - [-0.030890343244245517, -0.12844473810866364]
-  - [0.0018564045756240804, 0.0]
-  - [5.289267217748245e-07, 0.0]
-  arclength: 11.770199514606487
-  newton_iterations: 5
-- parameter: 10.084088599181358
-  frequency_hz: 10.0840885992
-  initial_state: [0.8000447359905459, -1.1287626118652188, 53.98000247106089, -8.802433035127164]
-  metrics:
-    stroke_amplitude_deg: 68.65117208739824
-    mean_lift_N: 0.033411442128918764
-    mean_lift_gf: 3.407018923783225
-    mean_drag_N: 0.020486353385123914
-    lift_to_drag: 1.6309121248089156
-    lift_coefficient: 1.322630624587029
-    aero_power_W: 0.11526624049073281
-    damping_power_W: 0.001940873264050331
-    input_power_W: 0.11723725596129965
-    rotation_amplitude_deg: 68.12342464896223
-    alpha_midstroke_deg: 24.741724527598183
-    flip_phase_deg: -18.761745151569023
-    flip_duration: 0.15350000000000003
-    floquet_multipliers:
-    - [-0.00737630753473421, 0.1256408844009022]
-    - [-0.00737630753473421, -0.1256408844009022]
-    - [0.0012453812535940304, 0.0]
-    - [8.527502991572305e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002571043331691514}
-  stable: true
-  collocation_multipliers:
-  - [-0.00737630753473421, 0.1256408844009022]
-  - [-0.00737630753473421, -0.1256408844009022]
-  - [0.0012453812535940304, 0.0]
-  - [8.527502991572305e-07, 0.0]
-  arclength: 11.8287573667327
-  newton_iterations: 4
-- parameter: 10.096771827428384
-  frequency_hz: 10.0967718274
-  initial_state: [0.7969196038659079, -1.1281025971700585, 54.25779370424548, -8.231844480709983]
-  metrics:
-    stroke_amplitude_deg: 68.71472644327434
-    mean_lift_N: 0.03355710113954169
-    mean_lift_gf: 3.421872009253077
-    mean_drag_N: 0.020582526542297766
-    lift_to_drag: 1.6303684132548426
-    lift_coefficient: 1.3226114568388176
-    aero_power_W: 0.1161348818479068
-    damping_power_W: 0.0019510037259783475
-    input_power_W: 0.11806598645329443
-    rotation_amplitude_deg: 68.13807474407693
-    alpha_midstroke_deg: 24.754932267333164
-    flip_phase_deg: -18.78526826147337
-    flip_duration: 0.15350000000000003
-    floquet_multipliers:
-    - [0.0013969053731758552, 0.14137578357112232]
-    - [0.0013969053731758552, -0.14137578357112232]
-    - [7.580844609877339e-05, 0.0]
-    - [1.2271864551392325e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00016854236506622962}
-  stable: true
-  collocation_multipliers:
-  - [0.0013969053731758552, 0.14137578357112232]
-  - [0.0013969053731758552, -0.14137578357112232]
-  - [7.580844609877339e-05, 0.0]
-  - [1.2271864551392325e-05, 0.0]
-  arclength: 11.904882574496778
-  newton_iterations: 5
-- parameter: 10.114739018847427
-  frequency_hz: 10.1147390188
-  initial_state: [0.7937127207812368, -1.1280393600097849, 54.63200100259737, -8.21248284104003]
-  metrics:
-    stroke_amplitude_deg: 68.8280604186447
-    mean_lift_N: 0.03376070448205201
-    mean_lift_gf: 3.4426337721905047
-    mean_drag_N: 0.020684612413165618
-    lift_to_drag: 1.6321651964125539
-    lift_coefficient: 1.3215501427836698
-    aero_power_W: 0.1172194389072612
-    damping_power_W: 0.0019630473738423966
-    input_power_W: 0.11916295619809508
-    rotation_amplitude_deg: 68.15245681439652
-    alpha_midstroke_deg: 24.726454151872836
-    flip_phase_deg: -18.850900463513412
-    flip_duration: 0.153
-    floquet_multipliers:
-    - [-0.020764657463950148, 0.12943049669708906]
-    - [-0.020764657463950148, -0.12943049669708906]
-    - [0.0010859722848964252, 0.0]
-    - [9.652626646671094e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00016389391159492072}
-  stable: true
-  collocation_multipliers:
-  - [-0.020764657463950148, 0.12943049669708906]
-  - [-0.020764657463950148, -0.12943049669708906]
-  - [0.0010859722848964252, 0.0]
-  - [9.652626646671094e-07, 0.0]
-  arclength: 12.00384534459008
-  newton_iterations: 4
-- parameter: 10.139096657011416
-  frequency_hz: 10.139096657
-  initial_state: [0.7897247673289449, -1.1282055888735452, 55.13407041998934, -8.43995076103323]
-  metrics:
-    stroke_amplitude_deg: 68.99107187382772
-    mean_lift_N: 0.0340364979866077
-    mean_lift_gf: 3.470756882993448
-    mean_drag_N: 0.020811011281598894
-    lift_to_drag: 1.6355042782905405
-    lift_coefficient: 1.3196936563513095
-    aero_power_W: 0.11865075139164281
-    damping_power_W: 0.0019789034602381126
-    input_power_W: 0.12063611664413082
-    rotation_amplitude_deg: 68.1721937039273
-    alpha_midstroke_deg: 24.733149472519333
-    flip_phase_deg: -18.953246973341283
-    flip_duration: 0.15200000000000002
-    floquet_multipliers:
-    - [0.33740920914679795, 0.0]
-    - [0.19357908379831393, 0.0]
-    - [0.10108302379930524, 0.0]
-    - [2.6179079565480836e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.3564325756231794e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.33740920914679795, 0.0]
-  - [0.19357908379831393, 0.0]
-  - [0.10108302379930524, 0.0]
-  - [2.6179079565480836e-09, 0.0]
-  arclength: 12.13249694571137
-  newton_iterations: 5
-- parameter: 10.14075245146578
-  frequency_hz: 10.1407524515
-  initial_state: [0.7888905558937239, -1.1278249848668214, 55.172454854806375, -8.036754840328472]
-  metrics:
-    stroke_amplitude_deg: 68.98890980005356
-    mean_lift_N: 0.0340554565778416
-    mean_lift_gf: 3.4726901212790913
-    mean_drag_N: 0.020834294393537303
-    lift_to_drag: 1.6345865108062136
-    lift_coefficient: 1.32008030589157
-    aero_power_W: 0.11880666732817009
-    damping_power_W: 0.0019808356590643034
-    input_power_W: 0.12076240090595466
-    rotation_amplitude_deg: 68.17718363414032
-    alpha_midstroke_deg: 24.728085817695913
-    flip_phase_deg: -18.94348374430712
-    flip_duration: 0.15225
-    floquet_multipliers:
-    - [0.1385362868294185, 0.0943262971735034]
-    - [0.1385362868294185, -0.0943262971735034]
-    - [0.028612264479685724, 0.0]
-    - [2.233679229087402e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00020786338373050893}
-  stable: true
-  collocation_multipliers:
-  - [0.1385362868294185, 0.0943262971735034]
-  - [0.1385362868294185, -0.0943262971735034]
-  - [0.028612264479685724, 0.0]
-  - [2.233679229087402e-08, 0.0]
-  arclength: 12.15340283089358
-  newton_iterations: 3
-- parameter: 10.146712462332307
-  frequency_hz: 10.1467124623
-  initial_state: [0.7883512447243045, -1.1281860688125291, 55.29341727075276, -8.436388766261588]
-  metrics:
-    stroke_amplitude_deg: 69.04039406711372
-    mean_lift_N: 0.034123158389837746
-    mean_lift_gf: 3.4795937848131366
-    mean_drag_N: 0.020852884669114786
-    lift_to_drag: 1.6363759226260703
-    lift_coefficient: 1.3191815328965875
-    aero_power_W: 0.11911501313417816
-    damping_power_W: 0.0019841749177767314
-    input_power_W: 0.12110736926496363
-    rotation_amplitude_deg: 68.17623445397847
-    alpha_midstroke_deg: 24.740352100795853
-    flip_phase_deg: -18.983242198928235
-    flip_duration: 0.15175000000000002
-    floquet_multipliers:
-    - [0.22664708645781328, 0.0]
-    - [0.13800372324944638, 0.0]
-    - [0.09853241591318837, 0.0]
-    - [5.782926800078225e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.755338720004665e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.22664708645781328, 0.0]
-  - [0.13800372324944638, 0.0]
-  - [0.09853241591318837, 0.0]
-  - [5.782926800078225e-09, 0.0]
-  arclength: 12.180580481630452
-  newton_iterations: 4
-- parameter: 10.154501996127252
-  frequency_hz: 10.1545019961
-  initial_state: [0.7872869561742182, -1.1283404502079757, 55.447963614930416, -8.613927710133716]
-  metrics:
-    stroke_amplitude_deg: 69.09609891250261
-    mean_lift_N: 0.03421090378286362
-    mean_lift_gf: 3.488541324801397
-    mean_drag_N: 0.020886743968965005
-    lift_to_drag: 1.637924218044545
-    lift_coefficient: 1.3184170279255707
-    aero_power_W: 0.11954388012050647
-    damping_power_W: 0.0019887790142428855
-    input_power_W: 0.12156375417975644
-    rotation_amplitude_deg: 68.18273185724141
-    alpha_midstroke_deg: 24.713971766091685
-    flip_phase_deg: -19.020901078643618
-    flip_duration: 0.15150000000000002
-    floquet_multipliers:
-    - [0.030033566964265623, 0.13951518909814836]
-    - [0.030033566964265623, -0.13951518909814836]
-    - [0.0014416925906564186, 0.0]
-    - [6.042395346532798e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002557920756634836}
-  stable: true
-  collocation_multipliers:
-  - [0.030033566964265623, 0.13951518909814836]
-  - [0.030033566964265623, -0.13951518909814836]
-  - [0.0014416925906564186, 0.0]
-  - [6.042395346532798e-07, 0.0]
-  arclength: 12.215911427588386
-  newton_iterations: 6
-- parameter: 10.158864854230572
-  frequency_hz: 10.1588648542
-  initial_state: [0.7855383259845938, -1.1277462676429335, 55.55055581380758, -7.964826299634139]
-  metrics:
-    stroke_amplitude_deg: 69.10381996075645
-    mean_lift_N: 0.03426092300202477
-    mean_lift_gf: 3.493641865675309
-    mean_drag_N: 0.02093625752966821
-    lift_to_drag: 1.6364397005278777
-    lift_coefficient: 1.318916051912938
-    aero_power_W: 0.11991584238781038
-    damping_power_W: 0.0019934521040238153
-    input_power_W: 0.12188454380904144
-    rotation_amplitude_deg: 68.19316986886298
-    alpha_midstroke_deg: 24.70720895964372
-    flip_phase_deg: -19.013274432770984
-    flip_duration: 0.15175000000000002
-    floquet_multipliers:
-    - [0.07712726426905903, 0.12958090070517028]
-    - [0.07712726426905903, -0.12958090070517028]
-    - [0.013061607381858057, 0.0]
-    - [5.366179856431564e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00020306662370189827}
-  stable: true
-  collocation_multipliers:
-  - [0.07712726426905903, 0.12958090070517028]
-  - [0.07712726426905903, -0.12958090070517028]
-  - [0.013061607381858057, 0.0]
-  - [5.366179856431564e-08, 0.0]
-  arclength: 12.25124237354632
-  newton_iterations: 5
-- parameter: 10.16645864099823
-  frequency_hz: 10.166458641
-  initial_state: [0.7841806239316492, -1.1276858360382607, 55.70312167521924, -7.8996971060249725]
-  metrics:
-    stroke_amplitude_deg: 69.15041531184983
-    mean_lift_N: 0.03434588586008128
-    mean_lift_gf: 3.5023056660614253
-    mean_drag_N: 0.02097627474319777
-    lift_to_drag: 1.6373682305633908
-    lift_coefficient: 1.318433749044955
-    aero_power_W: 0.1203620984516674
-    damping_power_W: 0.0019981828717885158
-    input_power_W: 0.12234342922441041
-    rotation_amplitude_deg: 68.1961949990456
-    alpha_midstroke_deg: 24.715516430055526
-    flip_phase_deg: -19.040854035284656
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.11681823722396782, 0.10935971157873649]
-    - [0.11681823722396782, -0.10935971157873649]
-    - [0.029404436880030284, 0.0]
-    - [2.3134153507598986e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00013774421031302543}
-  stable: true
-  collocation_multipliers:
-  - [0.11681823722396782, 0.10935971157873649]
-  - [0.11681823722396782, -0.10935971157873649]
-  - [0.029404436880030284, 0.0]
-  - [2.3134153507598986e-08, 0.0]
-  arclength: 12.297172603291635
-  newton_iterations: 3
-- parameter: 10.175812620673822
-  frequency_hz: 10.1758126207
-  initial_state: [0.7824277047951702, -1.1276592765739624, 55.89965113379962, -7.87095328610314]
-  metrics:
-    stroke_amplitude_deg: 69.21069368483191
-    mean_lift_N: 0.03445245463055974
-    mean_lift_gf: 3.513172656366826
-    mean_drag_N: 0.021028885513604052
-    lift_to_drag: 1.6383395405463441
-    lift_coefficient: 1.3177958454199363
-    aero_power_W: 0.12094108694124472
-    damping_power_W: 0.002004929891607654
-    input_power_W: 0.12292871954011683
-    rotation_amplitude_deg: 68.20689424678507
-    alpha_midstroke_deg: 24.755255303189088
-    flip_phase_deg: -19.07865289466331
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.1776957110548172, 0.047851462238725974]
-    - [0.1776957110548172, -0.047851462238725974]
-    - [0.015827849516432315, 0.0]
-    - [3.0443156352550287e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00014070993987618454}
-  stable: true
-  collocation_multipliers:
-  - [0.1776957110548172, 0.047851462238725974]
-  - [0.1776957110548172, -0.047851462238725974]
-  - [0.015827849516432315, 0.0]
-  - [3.0443156352550287e-08, 0.0]
-  arclength: 12.356881901960545
-  newton_iterations: 3
-- parameter: 10.19045272529715
-  frequency_hz: 10.1904527253
-  initial_state: [0.7802947328959211, -1.1279042742168812, 56.195696514209594, -8.176550397748045]
-  metrics:
-    stroke_amplitude_deg: 69.31663941395067
-    mean_lift_N: 0.03461825526872311
-    mean_lift_gf: 3.5300796162525536
-    mean_drag_N: 0.02109355357006486
-    lift_to_drag: 1.6411770142823146
-    lift_coefficient: 1.3163027588468454
-    aero_power_W: 0.12177109412672688
-    damping_power_W: 0.0020140669096138045
-    input_power_W: 0.12380842583267236
-    rotation_amplitude_deg: 68.21289388149225
-    alpha_midstroke_deg: 24.696573829886663
-    flip_phase_deg: -19.151048332705244
-    flip_duration: 0.1505
-    floquet_multipliers:
-    - [0.16095906703099538, 0.056173543037819774]
-    - [0.16095906703099538, -0.056173543037819774]
-    - [0.06777515776906447, 0.0]
-    - [8.84564655652842e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00018790963680552646}
-  stable: true
-  collocation_multipliers:
-  - [0.16095906703099538, 0.056173543037819774]
-  - [0.16095906703099538, -0.056173543037819774]
-  - [0.06777515776906447, 0.0]
-  - [8.84564655652842e-09, 0.0]
-  arclength: 12.434503990230127
-  newton_iterations: 5
-- parameter: 10.207095308711336
-  frequency_hz: 10.2070953087
-  initial_state: [0.7770650753535036, -1.1277321181244278, 56.539411281339255, -7.96683122529934]
-  metrics:
-    stroke_amplitude_deg: 69.4193444532946
-    mean_lift_N: 0.03480646269030198
-    mean_lift_gf: 3.5492714321712286
-    mean_drag_N: 0.02118695954285499
-    lift_to_drag: 1.6428248055082533
-    lift_coefficient: 1.3152463457110084
-    aero_power_W: 0.12279902841421148
-    damping_power_W: 0.002025803771420985
-    input_power_W: 0.12484797035098058
-    rotation_amplitude_deg: 68.22791311406473
-    alpha_midstroke_deg: 24.75444599977989
-    flip_phase_deg: -19.213328484925146
-    flip_duration: 0.14975000000000002
-    floquet_multipliers:
-    - [0.12638729903153345, 0.09617246621955917]
-    - [0.12638729903153345, -0.09617246621955917]
-    - [0.06113683312487898, 0.0]
-    - [1.1034718673510372e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0001853307289103133}
-  stable: true
-  collocation_multipliers:
-  - [0.12638729903153345, 0.09617246621955917]
-  - [0.12638729903153345, -0.09617246621955917]
-  - [0.06113683312487898, 0.0]
-  - [1.1034718673510372e-08, 0.0]
-  arclength: 12.535412704980583
-  newton_iterations: 6
-- parameter: 10.22258703737378
-  frequency_hz: 10.2225870374
-  initial_state: [0.773887177249567, -1.127524472062686, 56.86180185954193, -7.68117850177464]
-  metrics:
-    stroke_amplitude_deg: 69.51239259840304
-    mean_lift_N: 0.03498199496682303
-    mean_lift_gf: 3.5671707429981723
-    mean_drag_N: 0.021276881423127204
-    lift_to_drag: 1.6441316878703314
-    lift_coefficient: 1.3143500201590859
-    aero_power_W: 0.12377656002105697
-    damping_power_W: 0.002037203895136853
-    input_power_W: 0.12582762785758078
-    rotation_amplitude_deg: 68.24343976696801
-    alpha_midstroke_deg: 24.72407783924303
-    flip_phase_deg: -19.26959070539686
-    flip_duration: 0.14950000000000002
-    floquet_multipliers:
-    - [0.02246797848212922, 0.15172598967285297]
-    - [0.02246797848212922, -0.15172598967285297]
-    - [0.00013604415985698536, 0.0]
-    - [5.274401093409677e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00011018201346568432}
-  stable: true
-  collocation_multipliers:
-  - [0.02246797848212922, 0.15172598967285297]
-  - [0.02246797848212922, -0.15172598967285297]
-  - [0.00013604415985698536, 0.0]
-  - [5.274401093409677e-06, 0.0]
-  arclength: 12.63632141973104
-  newton_iterations: 5
-- parameter: 10.245469475961889
-  frequency_hz: 10.245469476
-  initial_state: [0.769095175455134, -1.1270925646052106, 57.32754827969465, -7.026715069069184]
-  metrics:
-    stroke_amplitude_deg: 69.64200429915086
-    mean_lift_N: 0.03523831028262244
-    mean_lift_gf: 3.5933076313136945
-    mean_drag_N: 0.021409725678924886
-    lift_to_drag: 1.6459019985160301
-    lift_coefficient: 1.3131713399472529
-    aero_power_W: 0.12520177219958373
-    damping_power_W: 0.0020530994349463065
-    input_power_W: 0.12726034090176874
-    rotation_amplitude_deg: 68.25899189203555
-    alpha_midstroke_deg: 24.714873444816433
-    flip_phase_deg: -19.343646820053134
-    flip_duration: 0.14875
-    floquet_multipliers:
-    - [0.12337016552256662, 0.10663233622960501]
-    - [0.12337016552256662, -0.10663233622960501]
-    - [0.021840207864042477, 0.0]
-    - [2.844763585918652e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.2976996603603404e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.12337016552256662, 0.10663233622960501]
-  - [0.12337016552256662, -0.10663233622960501]
-  - [0.021840207864042477, 0.0]
-  - [2.844763585918652e-08, 0.0]
-  arclength: 12.767502748906633
-  newton_iterations: 5
-- parameter: 10.2728511034931
-  frequency_hz: 10.2728511035
-  initial_state: [0.7636527701841892, -1.1268734287276123, 57.887826054276495, -6.570809881433876]
-  metrics:
-    stroke_amplitude_deg: 69.8101032560966
-    mean_lift_N: 0.03554701599345908
-    mean_lift_gf: 3.624786853151594
-    mean_drag_N: 0.021558582568637217
-    lift_to_drag: 1.6488568244357502
-    lift_coefficient: 1.3112852412412537
-    aero_power_W: 0.12689781854952714
-    damping_power_W: 0.002072641445630841
-    input_power_W: 0.12898179523102676
-    rotation_amplitude_deg: 68.28485615555878
-    alpha_midstroke_deg: 24.737816083345663
-    flip_phase_deg: -19.448814909352265
-    flip_duration: 0.14775000000000002
-    floquet_multipliers:
-    - [0.14935619943685885, 0.07247249926683899]
-    - [0.14935619943685885, -0.07247249926683899]
-    - [0.05028311137350071, 0.0]
-    - [1.1387939541049891e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.788244766230623e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14935619943685885, 0.07247249926683899]
-  - [0.14935619943685885, -0.07247249926683899]
-  - [0.05028311137350071, 0.0]
-  - [1.1387939541049891e-08, 0.0]
-  arclength: 12.938038476834905
-  newton_iterations: 4
-- parameter: 10.308030705855883
-  frequency_hz: 10.3080307059
-  initial_state: [0.7558389457870042, -1.1263208769487931, 58.60347009823546, -5.2686398125300045]
-  metrics:
-    stroke_amplitude_deg: 70.00304225438927
-    mean_lift_N: 0.03593980487125428
-    mean_lift_gf: 3.6648401718481116
-    mean_drag_N: 0.021763315568107414
-    lift_to_drag: 1.6513938218090953
-    lift_coefficient: 1.3094926047053073
-    aero_power_W: 0.12912491480941526
-    damping_power_W: 0.002097965404775957
-    input_power_W: 0.13121309828834454
-    rotation_amplitude_deg: 68.3133890481553
-    alpha_midstroke_deg: 24.67537123276515
-    flip_phase_deg: -19.561727837972754
-    flip_duration: 0.14700000000000002
-    floquet_multipliers:
-    - [0.16631082245474196, 0.010564370376332503]
-    - [0.16631082245474196, -0.010564370376332503]
-    - [0.11643758157677707, 0.0]
-    - [4.749097890335065e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.454991898127639e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16631082245474196, 0.010564370376332503]
-  - [0.16631082245474196, -0.010564370376332503]
-  - [0.11643758157677707, 0.0]
-  - [4.749097890335065e-09, 0.0]
-  arclength: 13.159734923141658
-  newton_iterations: 8
-- parameter: 10.331204927579495
-  frequency_hz: 10.3312049276
-  initial_state: [0.7512558353597175, -1.1262882710547126, 59.07773140160731, -4.972793859019346]
-  metrics:
-    stroke_amplitude_deg: 70.15054579928255
-    mean_lift_N: 0.036201699155343214
-    mean_lift_gf: 3.6915459566052844
-    mean_drag_N: 0.021882818061874126
-    lift_to_drag: 1.6543435609153334
-    lift_coefficient: 1.3076076870019018
-    aero_power_W: 0.13055561770657187
-    damping_power_W: 0.0021144556367606628
-    input_power_W: 0.13268367771009693
-    rotation_amplitude_deg: 68.3305337866666
-    alpha_midstroke_deg: 24.705614361538576
-    flip_phase_deg: -19.65557826688073
-    flip_duration: 0.14625
-    floquet_multipliers:
-    - [0.2015209679122007, 0.0]
-    - [0.1540603047761362, 0.0]
-    - [0.049832691896210195, 0.0]
-    - [9.762647866573618e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010253233102354905}
-  stable: true
-  collocation_multipliers:
-  - [0.2015209679122007, 0.0]
-  - [0.1540603047761362, 0.0]
-  - [0.049832691896210195, 0.0]
-  - [9.762647866573618e-09, 0.0]
-  arclength: 13.292752790925709
-  newton_iterations: 6
-- parameter: 10.351169363062434
-  frequency_hz: 10.3511693631
-  initial_state: [0.7464698081602583, -1.1259711065971656, 59.47629248139904, -3.862687335440268]
-  metrics:
-    stroke_amplitude_deg: 70.24793259405318
-    mean_lift_N: 0.03642189592108496
-    mean_lift_gf: 3.713999777812501
-    mean_drag_N: 0.022002772091296904
-    lift_to_drag: 1.6553321449660188
-    lift_coefficient: 1.306860394203062
-    aero_power_W: 0.1318329939615402
-    damping_power_W: 0.0021289173765307846
-    input_power_W: 0.13394858759022124
-    rotation_amplitude_deg: 68.35300760148158
-    alpha_midstroke_deg: 24.696005531693626
-    flip_phase_deg: -19.708896544834584
-    flip_duration: 0.14575000000000002
-    floquet_multipliers:
-    - [0.14963670949989566, 0.07409353347043166]
-    - [0.14963670949989566, -0.07409353347043166]
-    - [0.049074761752871565, 0.0]
-    - [1.03408031048919e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.946911788644069e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14963670949989566, 0.07409353347043166]
-  - [0.14963670949989566, -0.07409353347043166]
-  - [0.049074761752871565, 0.0]
-  - [1.03408031048919e-08, 0.0]
-  arclength: 13.42577065870976
-  newton_iterations: 5
-- parameter: 10.379242236922996
-  frequency_hz: 10.3792422369
-  initial_state: [0.7403412944087361, -1.1258372242919792, 60.039825879677146, -2.8979045705277438]
-  metrics:
-    stroke_amplitude_deg: 70.40545528400915
-    mean_lift_N: 0.03673564841002715
-    mean_lift_gf: 3.745993627796153
-    mean_drag_N: 0.022156064464015524
-    lift_to_drag: 1.658040328854019
-    lift_coefficient: 1.305137783926217
-    aero_power_W: 0.13358444696004357
-    damping_power_W: 0.002148612489560476
-    input_power_W: 0.13572518670292352
-    rotation_amplitude_deg: 68.3740947709481
-    alpha_midstroke_deg: 24.740467024230945
-    flip_phase_deg: -19.798218062758927
-    flip_duration: 0.14475000000000002
-    floquet_multipliers:
-    - [0.1132982361301223, 0.11199911288644353]
-    - [0.1132982361301223, -0.11199911288644353]
-    - [0.009581061991954309, 0.0]
-    - [5.940098698729846e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.800505323859688e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1132982361301223, 0.11199911288644353]
-  - [0.1132982361301223, -0.11199911288644353]
-  - [0.009581061991954309, 0.0]
-  - [5.940098698729846e-08, 0.0]
-  arclength: 13.598693886829029
-  newton_iterations: 4
-- parameter: 10.414698913853139
-  frequency_hz: 10.4146989139
-  initial_state: [0.7321614863937994, -1.1257284177656275, 60.74585199478874, -1.3133001690518231]
-  metrics:
-    stroke_amplitude_deg: 70.58833589030493
-    mean_lift_N: 0.037130693201106346
-    mean_lift_gf: 3.786276985627747
-    mean_drag_N: 0.022357395457583563
-    lift_to_drag: 1.6607790147806203
-    lift_coefficient: 1.3034257693818314
-    aero_power_W: 0.13580402668239291
-    damping_power_W: 0.0021728856122815872
-    input_power_W: 0.13796293032786103
-    rotation_amplitude_deg: 68.4020120882313
-    alpha_midstroke_deg: 24.73920489753548
-    flip_phase_deg: -19.886170119795572
-    flip_duration: 0.144
-    floquet_multipliers:
-    - [0.049584677410436206, 0.10158051550885072]
-    - [0.049584677410436206, -0.10158051550885072]
-    - [0.00011621897149349355, 0.0]
-    - [9.862599753293735e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00010134582369515276}
-  stable: true
-  collocation_multipliers:
-  - [0.049584677410436206, 0.10158051550885072]
-  - [0.049584677410436206, -0.10158051550885072]
-  - [0.00011621897149349355, 0.0]
-  - [9.862599753293735e-06, 0.0]
-  arclength: 13.823494083384077
-  newton_iterations: 5
-- parameter: 10.421714209569696
-  frequency_hz: 10.4217142096
-  initial_state: [0.7306169030175252, -1.1257151448363858, 60.87888525070893, -0.9677838658400613]
-  metrics:
-    stroke_amplitude_deg: 70.62204619751994
-    mean_lift_N: 0.03720826579284635
-    mean_lift_gf: 3.794187188575747
-    mean_drag_N: 0.022395748385102037
-    lift_to_drag: 1.6613986348229293
-    lift_coefficient: 1.3031460372978714
-    aero_power_W: 0.13622327198120704
-    damping_power_W: 0.0021771168551343823
-    input_power_W: 0.13838879136831628
-    rotation_amplitude_deg: 68.40598930711792
-    alpha_midstroke_deg: 24.74466372722462
-    flip_phase_deg: -19.89900380479371
-    flip_duration: 0.14375
-    floquet_multipliers:
-    - [0.6335870793982307, 0.0]
-    - [0.11448342903662141, 0.0]
-    - [-1.2581321580029689e-05, 5.982242404552347e-06]
-    - [-1.2581321580029689e-05, -5.982242404552347e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.380352130020383e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.6335870793982307, 0.0]
-  - [0.11448342903662141, 0.0]
-  - [-1.2581321580029689e-05, 5.982242404552347e-06]
-  - [-1.2581321580029689e-05, -5.982242404552347e-06]
-  arclength: 13.860024115324272
-  newton_iterations: 5
-- parameter: 10.431068251439513
-  frequency_hz: 10.4310682514
-  initial_state: [0.7284960431565927, -1.1257654223785691, 61.0734467881063, -0.8269731965330606]
-  metrics:
-    stroke_amplitude_deg: 70.67331472081406
-    mean_lift_N: 0.037317448258093036
-    mean_lift_gf: 3.8053207015742414
-    mean_drag_N: 0.02245199849177338
-    lift_to_drag: 1.6620991789112445
-    lift_coefficient: 1.3027347988787272
-    aero_power_W: 0.13681054972928286
-    damping_power_W: 0.002183128101480032
-    input_power_W: 0.1389835782768461
-    rotation_amplitude_deg: 68.41241217023735
-    alpha_midstroke_deg: 24.682187265056665
-    flip_phase_deg: -19.907183215825636
-    flip_duration: 0.14375
-    floquet_multipliers:
-    - [0.33291127112682467, 0.0]
-    - [0.1804197217561531, 0.0]
-    - [0.010024800287850506, 0.0]
-    - [2.3626649787493136e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.266724631795174e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.33291127112682467, 0.0]
-  - [0.1804197217561531, 0.0]
-  - [0.010024800287850506, 0.0]
-  - [2.3626649787493136e-08, 0.0]
-  arclength: 13.907513156846527
-  newton_iterations: 6
-- parameter: 10.478557292961767
-  frequency_hz: 10.478557293
-  initial_state: [0.7179275944662177, -1.1260779668782792, 61.99418852318356, -1.6361241996280664]
-  metrics:
-    stroke_amplitude_deg: 70.75882241471717
-    mean_lift_N: 0.037909623727624575
-    mean_lift_gf: 3.8657057942951543
-    mean_drag_N: 0.02282547052195708
-    lift_to_drag: 1.660847415660379
-    lift_coefficient: 1.308271459200618
-    aero_power_W: 0.1392238426690227
-    damping_power_W: 0.002182184334105805
-    input_power_W: 0.14139702037908813
-    rotation_amplitude_deg: 68.41011951713914
-    alpha_midstroke_deg: 24.72368272553594
-    flip_phase_deg: -19.425649638074518
-    flip_duration: 0.14750000000000002
-    floquet_multipliers:
-    - [0.10809639809217725, 0.17500255215867888]
-    - [0.10809639809217725, -0.17500255215867888]
-    - [0.09490192136012403, 0.0]
-    - [3.1626995685880223e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.001677532152905319
-  verification: {status: verified, energy_balance_error: -6.369741042800225e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3206406905295147, 0.0]
-  - [0.12956772277651968, 0.0]
-  - [0.01170901115384626, 0.0]
-  - [2.6437738302836352e-08, 0.0]
-  arclength: 13.955002198368781
-  newton_iterations: 5
-- parameter: 10.498765382846182
-  frequency_hz: 10.4987653828
-  initial_state: [0.7134627240519604, -1.1261362390649572, 62.364776324585726, -1.3663577018044832]
-  metrics:
-    stroke_amplitude_deg: 70.80445608892056
-    mean_lift_N: 0.03813561144668115
-    mean_lift_gf: 3.8887501284007433
-    mean_drag_N: 0.022952182314665222
-    lift_to_drag: 1.6615244216805705
-    lift_coefficient: 1.3093195185371886
-    aero_power_W: 0.14025271030626107
-    damping_power_W: 0.002184988306157384
-    input_power_W: 0.14245241429980704
-    rotation_amplitude_deg: 68.40828724788122
-    alpha_midstroke_deg: 24.71378073248935
-    flip_phase_deg: -19.344598406786893
-    flip_duration: 0.1485
-    floquet_multipliers:
-    - [0.22365671882547147, 0.13205136319252944]
-    - [0.22365671882547147, -0.13205136319252944]
-    - [0.040141337208038586, 0.0]
-    - [4.726964175909384e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010330247796018645}
-  stable: true
-  collocation_multipliers:
-  - [0.22365671882547147, 0.13205136319252944]
-  - [0.22365671882547147, -0.13205136319252944]
-  - [0.040141337208038586, 0.0]
-  - [4.726964175909384e-09, 0.0]
-  arclength: 14.016737952347711
-  newton_iterations: 6
-- parameter: 10.508890721061785
-  frequency_hz: 10.5088907211
-  initial_state: [0.7107444844786187, -1.1261267076519226, 62.55691109523697, -0.7143142368180844]
-  metrics:
-    stroke_amplitude_deg: 70.83155571646395
-    mean_lift_N: 0.03824460945965953
-    mean_lift_gf: 3.8998648325023866
-    mean_drag_N: 0.02301859437383469
-    lift_to_drag: 1.6614658931186652
-    lift_coefficient: 1.3095301097226562
-    aero_power_W: 0.14085833184549823
-    damping_power_W: 0.0021898953603869302
-    input_power_W: 0.1430462342782569
-    rotation_amplitude_deg: 68.4156495276706
-    alpha_midstroke_deg: 24.69886010431088
-    flip_phase_deg: -19.3362377244999
-    flip_duration: 0.14875
-    floquet_multipliers:
-    - [0.17687783282980662, 0.13340629824210096]
-    - [0.17687783282980662, -0.13340629824210096]
-    - [0.04344130867340476, 0.0]
-    - [5.858738489311224e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.3932052376660053e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.17687783282980662, 0.13340629824210096]
-  - [0.17687783282980662, -0.13340629824210096]
-  - [0.04344130867340476, 0.0]
-  - [5.858738489311224e-09, 0.0]
-  arclength: 14.07847370632664
-  newton_iterations: 4
-- parameter: 10.523533537896586
-  frequency_hz: 10.5235335379
-  initial_state: [0.7071520641927871, -1.126153088306559, 62.826701720037754, 0.01958910671561989]
-  metrics:
-    stroke_amplitude_deg: 70.87300047248594
-    mean_lift_N: 0.038402212808386994
-    mean_lift_gf: 3.9159359014940875
-    mean_drag_N: 0.023106683572669623
-    lift_to_drag: 1.6619525985896473
-    lift_coefficient: 1.309736719219741
-    aero_power_W: 0.14168744136585282
-    damping_power_W: 0.002195870090905112
-    input_power_W: 0.14387493063680618
-    rotation_amplitude_deg: 68.42594133957931
-    alpha_midstroke_deg: 24.717380642930287
-    flip_phase_deg: -19.324595805940213
-    flip_duration: 0.14950000000000002
-    floquet_multipliers:
-    - [0.23477475138426412, 0.06869746801543382]
-    - [0.23477475138426412, -0.06869746801543382]
-    - [0.026710314637672036, 0.0]
-    - [7.779518563910953e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.825073148365559e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23477475138426412, 0.06869746801543382]
-  - [0.23477475138426412, -0.06869746801543382]
-  - [0.026710314637672036, 0.0]
-  - [7.779518563910953e-09, 0.0]
-  arclength: 14.15873018649925
-  newton_iterations: 4
-- parameter: 10.543468284426291
-  frequency_hz: 10.5434682844
-  initial_state: [0.7024357825828769, -1.1262337353853045, 63.190295462434804, 0.9266264969876248]
-  metrics:
-    stroke_amplitude_deg: 70.93303523150658
-    mean_lift_N: 0.03861563273724501
-    mean_lift_gf: 3.937698677656999
-    mean_drag_N: 0.02322056130648061
-    lift_to_drag: 1.6629930787447331
-    lift_coefficient: 1.3098200891702088
-    aero_power_W: 0.14278805480658227
-    damping_power_W: 0.0022033983551031635
-    input_power_W: 0.1449952587285207
-    rotation_amplitude_deg: 68.43279690879268
-    alpha_midstroke_deg: 24.69261782619163
-    flip_phase_deg: -19.317707240881532
-    flip_duration: 0.14975000000000002
-    floquet_multipliers:
-    - [0.16016261552331773, 0.1041251321153316]
-    - [0.16016261552331773, -0.1041251321153316]
-    - [0.011737984302905884, 0.0]
-    - [2.874580136631588e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.6246146726734935e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16016261552331773, 0.1041251321153316]
-  - [0.16016261552331773, -0.1041251321153316]
-  - [0.011737984302905884, 0.0]
-  - [2.874580136631588e-08, 0.0]
-  arclength: 14.263063610723641
-  newton_iterations: 5
-- parameter: 10.564090007282068
-  frequency_hz: 10.5640900073
-  initial_state: [0.6967753105084287, -1.1264257590923727, 63.569305254978, 2.7759305394044564]
-  metrics:
-    stroke_amplitude_deg: 70.99266737101185
-    mean_lift_N: 0.03883105676059402
-    mean_lift_gf: 3.9596658145843913
-    mean_drag_N: 0.023347899528488522
-    lift_to_drag: 1.6631498997677858
-    lift_coefficient: 1.3097867939572352
-    aero_power_W: 0.14403844668374513
-    damping_power_W: 0.0022151769118906417
-    input_power_W: 0.1462258388145688
-    rotation_amplitude_deg: 68.44598974784634
-    alpha_midstroke_deg: 24.69826818243995
-    flip_phase_deg: -19.33312013775415
-    flip_duration: 0.15000000000000002
-    floquet_multipliers:
-    - [0.027230242571401053, 0.10204003648640105]
-    - [0.027230242571401053, -0.10204003648640105]
-    - [0.021930751222655732, 0.0]
-    - [4.778191509950745e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001900128000100468}
-  stable: true
-  collocation_multipliers:
-  - [0.027230242571401053, 0.10204003648640105]
-  - [0.027230242571401053, -0.10204003648640105]
-  - [0.021930751222655732, 0.0]
-  - [4.778191509950745e-08, 0.0]
-  arclength: 14.398697062215351
-  newton_iterations: 4
-- parameter: 10.596463873058031
-  frequency_hz: 10.5964638731
-  initial_state: [0.6892630120277677, -1.1267496884395363, 64.15420519628493, 4.190798262095734]
-  metrics:
-    stroke_amplitude_deg: 71.09784594333975
-    mean_lift_N: 0.03917367151941958
-    mean_lift_gf: 3.9946027970223854
-    mean_drag_N: 0.023518764339832812
-    lift_to_drag: 1.6656347652190493
-    lift_coefficient: 1.309399101943059
-    aero_power_W: 0.14580609053304444
-    damping_power_W: 0.0022278931473557846
-    input_power_W: 0.14804930051537413
-    rotation_amplitude_deg: 68.45761163374827
-    alpha_midstroke_deg: 24.630713916183957
-    flip_phase_deg: -19.3522378637529
-    flip_duration: 0.1505
-    floquet_multipliers:
-    - [0.02474179470711102, 0.08363374164815796]
-    - [0.02474179470711102, -0.08363374164815796]
-    - [0.0007674247645374541, 0.0]
-    - [2.026911516330763e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010345766525462695}
-  stable: true
-  collocation_multipliers:
-  - [0.02474179470711102, 0.08363374164815796]
-  - [0.02474179470711102, -0.08363374164815796]
-  - [0.0007674247645374541, 0.0]
-  - [2.026911516330763e-06, 0.0]
-  arclength: 14.575020549154573
-  newton_iterations: 4
-- parameter: 10.63529920867666
-  frequency_hz: 10.6352992087
-  initial_state: [0.6788150822419752, -1.127742490375609, 64.84718590195207, 7.904571549818279]
-  metrics:
-    stroke_amplitude_deg: 71.21221617807211
-    mean_lift_N: 0.03957320519436375
-    mean_lift_gf: 4.035343893619508
-    mean_drag_N: 0.023739589443060614
-    lift_to_drag: 1.6669709174743754
-    lift_coefficient: 1.3088966907851316
-    aero_power_W: 0.14809918707774
-    damping_power_W: 0.0022494058353244952
-    input_power_W: 0.1503388374253169
-    rotation_amplitude_deg: 68.48265210723419
-    alpha_midstroke_deg: 24.643853214882192
-    flip_phase_deg: -19.400940421127604
-    flip_duration: 0.15075
-    floquet_multipliers:
-    - [0.27507573395173535, 0.0]
-    - [0.14093764735529435, 0.0]
-    - [-5.548517630975562e-06, 1.6145504063539788e-05]
-    - [-5.548517630975562e-06, -1.6145504063539788e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.489000390499752e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.27507573395173535, 0.0]
-  - [0.14093764735529435, 0.0]
-  - [-5.548517630975562e-06, 1.6145504063539788e-05]
-  - [-5.548517630975562e-06, -1.6145504063539788e-05]
-  arclength: 14.804241082175562
-  newton_iterations: 5
-- parameter: 10.66144827899945
-  frequency_hz: 10.661448279
-  initial_state: [0.672160359189634, -1.128474099440194, 65.31528279132657, 9.793457769339305]
-  metrics:
-    stroke_amplitude_deg: 71.29431447417728
-    mean_lift_N: 0.03984242988757959
-    mean_lift_gf: 4.062797172080129
-    mean_drag_N: 0.023877881057703658
-    lift_to_drag: 1.6685915216386142
-    lift_coefficient: 1.3083266400429228
-    aero_power_W: 0.14958945258317496
-    damping_power_W: 0.002262513873696078
-    input_power_W: 0.15185457686676496
-    rotation_amplitude_deg: 68.5000909742726
-    alpha_midstroke_deg: 24.666877205106438
-    flip_phase_deg: -19.440340589538692
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.11866614714219659, 0.09506039477524753]
-    - [0.11866614714219659, -0.09506039477524753]
-    - [0.0018812426790974501, 0.0]
-    - [2.5787783152582625e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.719019569758769e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.11866614714219659, 0.09506039477524753]
-  - [0.11866614714219659, -0.09506039477524753]
-  - [0.0018812426790974501, 0.0]
-  - [2.5787783152582625e-07, 0.0]
-  arclength: 14.953234428639204
-  newton_iterations: 6
-- parameter: 10.684916882328057
-  frequency_hz: 10.6849168823
-  initial_state: [0.6660231505195477, -1.1293788556121611, 65.72884108925751, 11.880699276380216]
-  metrics:
-    stroke_amplitude_deg: 71.36560618520845
-    mean_lift_N: 0.040081518272964536
-    mean_lift_gf: 4.087177402371303
-    mean_drag_N: 0.02400068933311488
-    lift_to_drag: 1.6700152948383102
-    lift_coefficient: 1.3077855089070956
-    aero_power_W: 0.15093336330611454
-    damping_power_W: 0.0022747131691684846
-    input_power_W: 0.15322082901625506
-    rotation_amplitude_deg: 68.51021281407984
-    alpha_midstroke_deg: 24.664237408042613
-    flip_phase_deg: -19.47907845336039
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.035544604615613755, 0.0962271497870241]
-    - [0.035544604615613755, -0.0962271497870241]
-    - [1.694510830291101e-05, 2.824588241104918e-05]
-    - [1.694510830291101e-05, -2.824588241104918e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.322981316515881e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.035544604615613755, 0.0962271497870241]
-  - [0.035544604615613755, -0.0962271497870241]
-  - [1.694510830291101e-05, 2.824588241104918e-05]
-  - [1.694510830291101e-05, -2.824588241104918e-05]
-  arclength: 15.102227775102847
-  newton_iterations: 4
-- parameter: 10.716412648647161
-  frequency_hz: 10.7164126486
-  initial_state: [0.6573923168559295, -1.1311315686112615, 66.27600075777886, 15.34260907413012]
-  metrics:
-    stroke_amplitude_deg: 71.4536334073068
-    mean_lift_N: 0.0403976289779087
-    mean_lift_gf: 4.119411723464047
-    mean_drag_N: 0.02417086652284859
-    lift_to_drag: 1.6713355700227397
-    lift_coefficient: 1.307136541685335
-    aero_power_W: 0.15276809560587876
-    damping_power_W: 0.0022923735726880024
-    input_power_W: 0.15506325496389967
-    rotation_amplitude_deg: 68.53195251316274
-    alpha_midstroke_deg: 24.644334823537466
-    flip_phase_deg: -19.53064381126274
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [-0.014220826131100976, 0.079030058913037]
-    - [-0.014220826131100976, -0.079030058913037]
-    - [0.0048970280333198585, 0.0]
-    - [3.5989968265252035e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7965476950394935e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.014220826131100976, 0.079030058913037]
-  - [-0.014220826131100976, -0.079030058913037]
-  - [0.0048970280333198585, 0.0]
-  - [3.5989968265252035e-07, 0.0]
-  arclength: 15.295919125505582
-  newton_iterations: 5
-- parameter: 10.740976755807463
-  frequency_hz: 10.7409767558
-  initial_state: [0.6506267226441995, -1.1327566747558948, 66.70132449531813, 18.045458700750896]
-  metrics:
-    stroke_amplitude_deg: 71.52123905002829
-    mean_lift_N: 0.04064222517477421
-    mean_lift_gf: 4.144353594221697
-    mean_drag_N: 0.0243006860898132
-    lift_to_drag: 1.6724723336849059
-    lift_coefficient: 1.3065692594375438
-    aero_power_W: 0.15419262402725928
-    damping_power_W: 0.0023062230130972703
-    input_power_W: 0.15649590708121403
-    rotation_amplitude_deg: 68.5474665884347
-    alpha_midstroke_deg: 24.693935818793364
-    flip_phase_deg: -19.574339645329086
-    flip_duration: 0.15150000000000002
-    floquet_multipliers:
-    - [0.005438998823757769, 0.09245195031737093]
-    - [0.005438998823757769, -0.09245195031737093]
-    - [0.0012232410795200597, 0.0]
-    - [1.0389200086612048e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.8786172733565037e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.005438998823757769, 0.09245195031737093]
-  - [0.005438998823757769, -0.09245195031737093]
-  - [0.0012232410795200597, 0.0]
-  - [1.0389200086612048e-06, 0.0]
-  arclength: 15.42181850326736
-  newton_iterations: 5
-- parameter: 10.770343426527864
-  frequency_hz: 10.7703434265
-  initial_state: [0.6424106408959841, -1.135278784419539, 67.20725133132206, 21.297139674809436]
-  metrics:
-    stroke_amplitude_deg: 71.59607912047315
-    mean_lift_N: 0.040931184210369086
-    mean_lift_gf: 4.173819215569954
-    mean_drag_N: 0.02445444841922155
-    lift_to_drag: 1.673772538586337
-    lift_coefficient: 1.305958267668787
-    aero_power_W: 0.15587922567810047
-    damping_power_W: 0.002322508483114179
-    input_power_W: 0.15819602043415665
-    rotation_amplitude_deg: 68.56578493875624
-    alpha_midstroke_deg: 24.645669251900216
-    flip_phase_deg: -19.622902740314917
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.14800635499643117, 0.048705545680060566]
-    - [0.14800635499643117, -0.048705545680060566]
-    - [0.009804605585602698, 0.0]
-    - [4.686355270676945e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.611802017727758e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14800635499643117, 0.048705545680060566]
-  - [0.14800635499643117, -0.048705545680060566]
-  - [0.009804605585602698, 0.0]
-  - [4.686355270676945e-08, 0.0]
-  arclength: 15.585487694357672
-  newton_iterations: 5
-- parameter: 10.803059266963267
-  frequency_hz: 10.803059267
-  initial_state: [0.6333222634260457, -1.1380433177811105, 67.83309760537152, 21.559344151931736]
-  metrics:
-    stroke_amplitude_deg: 71.6818006234054
-    mean_lift_N: 0.04125122485435534
-    mean_lift_gf: 4.206454278918422
-    mean_drag_N: 0.024620440483741506
-    lift_to_drag: 1.675486873664841
-    lift_coefficient: 1.305082871739006
-    aero_power_W: 0.15774612378959035
-    damping_power_W: 0.00234064158201834
-    input_power_W: 0.16008538555832597
-    rotation_amplitude_deg: 68.58598253177226
-    alpha_midstroke_deg: 24.638850250879674
-    flip_phase_deg: -19.68510593563416
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.15388230029450262, 0.03237304358360919]
-    - [0.15388230029450262, -0.03237304358360919]
-    - [0.010475951758721638, 0.0]
-    - [4.2883533146209886e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.619233279261668e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.15388230029450262, 0.03237304358360919]
-  - [0.15388230029450262, -0.03237304358360919]
-  - [0.010475951758721638, 0.0]
-  - [4.2883533146209886e-08, 0.0]
-  arclength: 15.798257642775077
-  newton_iterations: 5
-- parameter: 10.846747374303305
-  frequency_hz: 10.8467473743
-  initial_state: [0.6209512479957193, -1.1413668404452475, 68.78983720918167, 15.034120172102162]
-  metrics:
-    stroke_amplitude_deg: 71.78939858649551
-    mean_lift_N: 0.04167265765928217
-    mean_lift_gf: 4.249428465304887
-    mean_drag_N: 0.02483901370390522
-    lift_to_drag: 1.6777098380814672
-    lift_coefficient: 1.3038994094919494
-    aero_power_W: 0.1602217760011747
-    damping_power_W: 0.0023648191309223895
-    input_power_W: 0.16259494975519287
-    rotation_amplitude_deg: 68.61095905476144
-    alpha_midstroke_deg: 24.63995188332268
-    flip_phase_deg: -19.768705932491468
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.04721072723725048, 0.11010163096881145]
-    - [0.04721072723725048, -0.11010163096881145]
-    - [0.001547280717519806, 0.0]
-    - [4.929685920075358e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.138304177558492e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.04721072723725048, 0.11010163096881145]
-  - [0.04721072723725048, -0.11010163096881145]
-  - [0.001547280717519806, 0.0]
-  - [4.929685920075358e-07, 0.0]
-  arclength: 16.074858575717705
-  newton_iterations: 5
-- parameter: 10.874510125996236
-  frequency_hz: 10.874510126
-  initial_state: [0.6126470862021944, -1.1427606264168808, 69.47402197151939, 6.331112403604858]
-  metrics:
-    stroke_amplitude_deg: 71.84678692583573
-    mean_lift_N: 0.041934682365946586
-    mean_lift_gf: 4.276147549463536
-    mean_drag_N: 0.024981431012386823
-    lift_to_drag: 1.678634116082207
-    lift_coefficient: 1.3033222919716323
-    aero_power_W: 0.16180858334785997
-    damping_power_W: 0.0023809971761917974
-    input_power_W: 0.1641836082611936
-    rotation_amplitude_deg: 68.62944368072836
-    alpha_midstroke_deg: 24.691196848548515
-    flip_phase_deg: -19.816938926984612
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.146745666587839, 0.04243129678008837]
-    - [0.146745666587839, -0.04243129678008837]
-    - [0.018109661365343647, 0.0]
-    - [2.5543482558780585e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.637551227807138e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.146745666587839, 0.04243129678008837]
-  - [0.146745666587839, -0.04243129678008837]
-  - [0.018109661365343647, 0.0]
-  - [2.5543482558780585e-08, 0.0]
-  arclength: 16.254649182130414
-  newton_iterations: 5
-- parameter: 10.909951891995401
-  frequency_hz: 10.909951892
-  initial_state: [0.6023960205001704, -1.1429067735257652, 70.32948515411208, -5.226045411148122]
-  metrics:
-    stroke_amplitude_deg: 71.92568175012477
-    mean_lift_N: 0.04226828617315941
-    mean_lift_gf: 4.310165670556144
-    mean_drag_N: 0.025152102223850732
-    lift_to_drag: 1.680507092289013
-    lift_coefficient: 1.3023075701205968
-    aero_power_W: 0.16377815053580771
-    damping_power_W: 0.0024003114951726733
-    input_power_W: 0.16618810360266903
-    rotation_amplitude_deg: 68.64695547469238
-    alpha_midstroke_deg: 24.642776117777892
-    flip_phase_deg: -19.885918602515833
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.13506631099296146, 0.0586492546244087]
-    - [0.13506631099296146, -0.0586492546244087]
-    - [0.03388043979584432, 0.0]
-    - [1.4675294628499339e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.801601606630501e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.13506631099296146, 0.0586492546244087]
-  - [0.13506631099296146, -0.0586492546244087]
-  - [0.03388043979584432, 0.0]
-  - [1.4675294628499339e-08, 0.0]
-  arclength: 16.488376970466934
-  newton_iterations: 5
-- parameter: 10.956128643527919
-  frequency_hz: 10.9561286435
-  initial_state: [0.5883311944120319, -1.140335236436058, 71.4014548954544, -19.705553240723503]
-  metrics:
-    stroke_amplitude_deg: 72.00972745299589
-    mean_lift_N: 0.042692292359776354
-    mean_lift_gf: 4.353402268845769
-    mean_drag_N: 0.025378970446031865
-    lift_to_drag: 1.682191657481185
-    lift_coefficient: 1.3012641519046246
-    aero_power_W: 0.16635020935972522
-    damping_power_W: 0.0024263673544068125
-    input_power_W: 0.16877840329465083
-    rotation_amplitude_deg: 68.67383238021131
-    alpha_midstroke_deg: 24.649842169484575
-    flip_phase_deg: -19.966063772219208
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.07440209994909323, 0.10175883966930463]
-    - [0.07440209994909323, -0.10175883966930463]
-    - [0.0046389560365007075, 0.0]
-    - [1.4729949760467724e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0822359277821732e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.07440209994909323, 0.10175883966930463]
-  - [0.07440209994909323, -0.10175883966930463]
-  - [0.0046389560365007075, 0.0]
-  - [1.4729949760467724e-07, 0.0]
-  arclength: 16.792223095304408
-  newton_iterations: 5
-- parameter: 10.98493576484387
-  frequency_hz: 10.9849357648
-  initial_state: [0.5792929295605654, -1.1373831657374027, 71.96815383913184, -24.323071320861683]
-  metrics:
-    stroke_amplitude_deg: 72.05364369619464
-    mean_lift_N: 0.04295107050443929
-    mean_lift_gf: 4.379790295813483
-    mean_drag_N: 0.02552087891230508
-    lift_to_drag: 1.6829777160899468
-    lift_coefficient: 1.3007074420085107
-    aero_power_W: 0.1679471816618191
-    damping_power_W: 0.0024428671570281713
-    input_power_W: 0.17037617160142401
-    rotation_amplitude_deg: 68.6936027885216
-    alpha_midstroke_deg: 24.63466688851726
-    flip_phase_deg: -20.012098342878225
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.06718807803596533, 0.10444373170887077]
-    - [0.06718807803596533, -0.10444373170887077]
-    - [0.00278917991724882, 0.0]
-    - [2.5224874506671475e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.145045925624717e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.06718807803596533, 0.10444373170887077]
-  - [0.06718807803596533, -0.10444373170887077]
-  - [0.00278917991724882, 0.0]
-  - [2.5224874506671475e-07, 0.0]
-  arclength: 16.989723076448765
-  newton_iterations: 5
-- parameter: 11.024548187489271
-  frequency_hz: 11.0245481875
-  initial_state: [0.5672494883139165, -1.1334577217620563, 72.59183838711586, -23.130033516717635]
-  metrics:
-    stroke_amplitude_deg: 72.1206124420321
-    mean_lift_N: 0.04330661118926145
-    mean_lift_gf: 4.416045355882126
-    mean_drag_N: 0.02570342861014055
-    lift_to_drag: 1.6848573723808997
-    lift_coefficient: 1.2996498461924562
-    aero_power_W: 0.17008753171820862
-    damping_power_W: 0.0024644405573892338
-    input_power_W: 0.1725520838581322
-    rotation_amplitude_deg: 68.7132463729582
-    alpha_midstroke_deg: 24.684151776431634
-    flip_phase_deg: -20.08568227903245
-    flip_duration: 0.15075
-    floquet_multipliers:
-    - [0.05894064912067269, 0.11539320179457356]
-    - [0.05894064912067269, -0.11539320179457356]
-    - [0.001715706375353963, 0.0]
-    - [3.6991337119873395e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.466600220223603e-07}
-  stable: true
-  collocation_multipliers:
-  - [0.05894064912067269, 0.11539320179457356]
-  - [0.05894064912067269, -0.11539320179457356]
-  - [0.001715706375353963, 0.0]
-  - [3.6991337119873395e-07, 0.0]
-  arclength: 17.24647305193643
-  newton_iterations: 5
-- parameter: 11.050109025266078
-  frequency_hz: 11.0501090253
-  initial_state: [0.5592917260979987, -1.1310961561129453, 72.95460850059611, -20.456804748462]
-  metrics:
-    stroke_amplitude_deg: 72.1579233167525
-    mean_lift_N: 0.04353123026642643
-    mean_lift_gf: 4.438950127355053
-    mean_drag_N: 0.02582101715713784
-    lift_to_drag: 1.6858836350834019
-    lift_coefficient: 1.2990095225045695
-    aero_power_W: 0.1714602227207589
-    damping_power_W: 0.002478396923021092
-    input_power_W: 0.1739445100732392
-    rotation_amplitude_deg: 68.72814794647697
-    alpha_midstroke_deg: 24.683954209552628
-    flip_phase_deg: -20.13128878456915
-    flip_duration: 0.15075
-    floquet_multipliers:
-    - [0.2390378077632334, 0.0]
-    - [0.10369614839647737, 0.0]
-    - [0.055472144656443664, 0.0]
-    - [7.886076230526798e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.386384230651659e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2390378077632334, 0.0]
-  - [0.10369614839647737, 0.0]
-  - [0.055472144656443664, 0.0]
-  - [7.886076230526798e-09, 0.0]
-  arclength: 17.413360536003413
-  newton_iterations: 5
-- parameter: 11.081683523968552
-  frequency_hz: 11.081683524
-  initial_state: [0.5492070129200733, -1.128448640618727, 73.38727461020807, -16.53986166555953]
-  metrics:
-    stroke_amplitude_deg: 72.19450568828701
-    mean_lift_N: 0.04380306254911551
-    mean_lift_gf: 4.466669305941938
-    mean_drag_N: 0.025969359655190937
-    lift_to_drag: 1.6867209330808373
-    lift_coefficient: 1.298366394823708
-    aero_power_W: 0.17315348709928063
-    damping_power_W: 0.0024960673940870597
-    input_power_W: 0.17564430262816436
-    rotation_amplitude_deg: 68.74844460306414
-    alpha_midstroke_deg: 24.62439926776896
-    flip_phase_deg: -20.181340929741168
-    flip_duration: 0.15075
-    floquet_multipliers:
-    - [0.22890197127038894, 0.0]
-    - [0.1048765837339238, 0.0]
-    - [0.06829486073928077, 0.0]
-    - [6.339470253322497e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.990057249084729e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.22890197127038894, 0.0]
-  - [0.1048765837339238, 0.0]
-  - [0.06829486073928077, 0.0]
-  - [6.339470253322497e-09, 0.0]
-  arclength: 17.63031426529049
-  newton_iterations: 4
-- parameter: 11.1251336590342
-  frequency_hz: 11.125133659
-  initial_state: [0.5355305052167614, -1.1258473007540029, 73.97074384399652, -10.785920364113743]
-  metrics:
-    stroke_amplitude_deg: 72.24297153547526
-    mean_lift_N: 0.04417327913755293
-    mean_lift_gf: 4.50442089169624
-    mean_drag_N: 0.026162688081184347
-    lift_to_drag: 1.6884075138028887
-    lift_coefficient: 1.2973899621635843
-    aero_power_W: 0.17541746306803624
-    damping_power_W: 0.0025190321631334603
-    input_power_W: 0.17794581248490074
-    rotation_amplitude_deg: 68.7672422963944
-    alpha_midstroke_deg: 24.67370027468945
-    flip_phase_deg: -20.25149726692065
-    flip_duration: 0.1505
-    floquet_multipliers:
-    - [0.13879971649218648, 0.044384058983613486]
-    - [0.13879971649218648, -0.044384058983613486]
-    - [0.04609704338502062, 0.0]
-    - [1.1032936092747922e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.236006175661306e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.13879971649218648, 0.044384058983613486]
-  - [0.13879971649218648, -0.044384058983613486]
-  - [0.04609704338502062, 0.0]
-  - [1.1032936092747922e-08, 0.0]
-  arclength: 17.91235411336369
-  newton_iterations: 6
-- parameter: 11.166415423236806
-  frequency_hz: 11.1664154232
-  initial_state: [0.5220952989724037, -1.1244123858005983, 74.5096192793202, -4.471641782569716]
-  metrics:
-    stroke_amplitude_deg: 72.27490540016727
-    mean_lift_N: 0.044514293781264716
-    mean_lift_gf: 4.53919470780182
-    mean_drag_N: 0.026348711616392444
-    lift_to_drag: 1.6894296172557763
-    lift_coefficient: 1.296610198949665
-    aero_power_W: 0.17755904785719828
-    damping_power_W: 0.0025415246861049227
-    input_power_W: 0.18010181528679578
-    rotation_amplitude_deg: 68.79010558757857
-    alpha_midstroke_deg: 24.61907002616816
-    flip_phase_deg: -20.312868777248994
-    flip_duration: 0.1505
-    floquet_multipliers:
-    - [0.052635181457997046, 0.11059543042999598]
-    - [0.052635181457997046, -0.11059543042999598]
-    - [-2.6227507283202588e-05, 6.362166406054437e-06]
-    - [-2.6227507283202588e-05, -6.362166406054437e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.900227466314532e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.052635181457997046, 0.11059543042999598]
-  - [0.052635181457997046, -0.11059543042999598]
-  - [-2.6227507283202588e-05, 6.362166406054437e-06]
-  - [-2.6227507283202588e-05, -6.362166406054437e-06]
-  arclength: 18.19439396143689
-  newton_iterations: 6
-- parameter: 11.212346667534144
-  frequency_hz: 11.2123466675
-  initial_state: [0.5073580874561361, -1.124300876416942, 75.10207364905166, 2.8560894912223485]
-  metrics:
-    stroke_amplitude_deg: 72.31020372507899
-    mean_lift_N: 0.044888340411543964
-    mean_lift_gf: 4.5773368491323705
-    mean_drag_N: 0.026544400403350446
-    lift_to_drag: 1.6910662787424702
-    lift_coefficient: 1.295549217028135
-    aero_power_W: 0.17988123026151465
-    damping_power_W: 0.0025656735465163557
-    input_power_W: 0.18246387849080753
-    rotation_amplitude_deg: 68.81268607573625
-    alpha_midstroke_deg: 24.63151696790464
-    flip_phase_deg: -20.38760933632159
-    flip_duration: 0.1505
-    floquet_multipliers:
-    - [0.138396498075243, 0.041889614262394195]
-    - [0.138396498075243, -0.041889614262394195]
-    - [0.0369563036491026, 0.0]
-    - [1.4031172913889827e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.303037355627988e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.138396498075243, 0.041889614262394195]
-  - [0.138396498075243, -0.041889614262394195]
-  - [0.0369563036491026, 0.0]
-  - [1.4031172913889827e-08, 0.0]
-  arclength: 18.47643380951009
-  newton_iterations: 6
-- parameter: 11.252924275026803
-  frequency_hz: 11.252924275
-  initial_state: [0.4937703644973514, -1.1256633327047871, 75.59466220380166, 10.70997287319817]
-  metrics:
-    stroke_amplitude_deg: 72.31770721203081
-    mean_lift_N: 0.045204404381021066
-    mean_lift_gf: 4.6095664045337665
-    mean_drag_N: 0.026724169574732053
-    lift_to_drag: 1.6915176449023226
-    lift_coefficient: 1.2950103292529656
-    aero_power_W: 0.1819075752422486
-    damping_power_W: 0.00258732102885377
-    input_power_W: 0.18449095053831244
-    rotation_amplitude_deg: 68.83569941099121
-    alpha_midstroke_deg: 24.588156585718604
-    flip_phase_deg: -20.435366736932252
-    flip_duration: 0.15075
-    floquet_multipliers:
-    - [0.17490179876795636, 0.0]
-    - [0.12569163040906048, 0.0]
-    - [0.12035035006994654, 0.0]
-    - [4.104165507445856e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.1387134590711335e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.17490179876795636, 0.0]
-  - [0.12569163040906048, 0.0]
-  - [0.12035035006994654, 0.0]
-  - [4.104165507445856e-09, 0.0]
-  arclength: 18.75847365758329
-  newton_iterations: 5
-- parameter: 11.31217215011105
-  frequency_hz: 11.3121721501
-  initial_state: [0.4741359708649513, -1.1302926790555274, 76.30953409641786, 22.609743676047966]
-  metrics:
-    stroke_amplitude_deg: 72.32803187615649
-    mean_lift_N: 0.045657443312010826
-    mean_lift_gf: 4.655763518837811
-    mean_drag_N: 0.026970728745257102
-    lift_to_drag: 1.6928516742447994
-    lift_coefficient: 1.2939540467495176
-    aero_power_W: 0.1847834284049982
-    damping_power_W: 0.002618017600801274
-    input_power_W: 0.18740022032173964
-    rotation_amplitude_deg: 68.86404137866086
-    alpha_midstroke_deg: 24.604998294957976
-    flip_phase_deg: -20.515626445218576
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.26873562138892754, 0.0]
-    - [0.09456208428059226, 0.0]
-    - [0.066934210054089, 0.0]
-    - [6.531821380677947e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.540462213596775e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.26873562138892754, 0.0]
-  - [0.09456208428059226, 0.0]
-  - [0.066934210054089, 0.0]
-  - [6.531821380677947e-09, 0.0]
-  arclength: 19.125125460078454
-  newton_iterations: 6
-- parameter: 11.370328316361825
-  frequency_hz: 11.3703283164
-  initial_state: [0.45449075271662537, -1.1384120527884287, 77.04486302510466, 32.459093713261645]
-  metrics:
-    stroke_amplitude_deg: 72.3133757151063
-    mean_lift_N: 0.04608129606837767
-    mean_lift_gf: 4.698984471596077
-    mean_drag_N: 0.027209332294512115
-    lift_to_drag: 1.693584229469382
-    lift_coefficient: 1.2931650996060597
-    aero_power_W: 0.1875159568642249
-    damping_power_W: 0.002647588811429228
-    input_power_W: 0.19015263970556462
-    rotation_amplitude_deg: 68.88972137765903
-    alpha_midstroke_deg: 24.635629980611636
-    flip_phase_deg: -20.58137486378146
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.2185748146334901, 0.0]
-    - [0.10667231735307767, 0.0]
-    - [0.02253943357571065, 0.0]
-    - [2.1512613492981207e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.735376646042562e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2185748146334901, 0.0]
-  - [0.10667231735307767, 0.0]
-  - [0.02253943357571065, 0.0]
-  - [2.1512613492981207e-08, 0.0]
-  arclength: 19.491777262573617
-  newton_iterations: 7
-- parameter: 11.402179604952318
-  frequency_hz: 11.402179605
-  initial_state: [0.4439983422214994, -1.1428198921220818, 77.63117052974701, 27.918315666082627]
-  metrics:
-    stroke_amplitude_deg: 72.31068075060209
-    mean_lift_N: 0.04631273621255783
-    mean_lift_gf: 4.722584798331523
-    mean_drag_N: 0.02733015740328921
-    lift_to_drag: 1.6945652939043832
-    lift_coefficient: 1.2925053697034852
-    aero_power_W: 0.18896756077177548
-    damping_power_W: 0.0026630395733133706
-    input_power_W: 0.191642077807943
-    rotation_amplitude_deg: 68.90300590362793
-    alpha_midstroke_deg: 24.668464474624113
-    flip_phase_deg: -20.625448551442172
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.013131158438942189, 0.11433380830482942]
-    - [0.013131158438942189, -0.11433380830482942]
-    - [0.01204749214660229, 0.0]
-    - [7.280982021624399e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.9890098173848226e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.013131158438942189, 0.11433380830482942]
-  - [0.013131158438942189, -0.11433380830482942]
-  - [0.01204749214660229, 0.0]
-  - [7.280982021624399e-08, 0.0]
-  arclength: 19.711768344070716
-  newton_iterations: 5
-- parameter: 11.426953078372689
-  frequency_hz: 11.4269530784
-  initial_state: [0.43539817397686503, -1.1457862676036732, 78.19616774901766, 17.433051465385315]
-  metrics:
-    stroke_amplitude_deg: 72.2900965413408
-    mean_lift_N: 0.0464822059574032
-    mean_lift_gf: 4.739865902974328
-    mean_drag_N: 0.027430720827887792
-    lift_to_drag: 1.6945309694576627
-    lift_coefficient: 1.292351955193585
-    aero_power_W: 0.19007744739743243
-    damping_power_W: 0.0026752068547052327
-    input_power_W: 0.1927518663031349
-    rotation_amplitude_deg: 68.91230032452027
-    alpha_midstroke_deg: 24.60720540186208
-    flip_phase_deg: -20.643273191001168
-    flip_duration: 0.15150000000000002
-    floquet_multipliers:
-    - [0.2636504832790878, 0.0]
-    - [0.19780002780655626, 0.0]
-    - [0.08972866096380656, 0.0]
-    - [2.5535401601131746e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.0878929884095945e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2636504832790878, 0.0]
-  - [0.19780002780655626, 0.0]
-  - [0.08972866096380656, 0.0]
-  - [2.5535401601131746e-09, 0.0]
-  arclength: 19.85476254704383
-  newton_iterations: 6
-- parameter: 11.448606122631814
-  frequency_hz: 11.4486061226
-  initial_state: [0.4281549221197588, -1.1469680616192852, 78.70613672492632, 6.8704788051623344]
-  metrics:
-    stroke_amplitude_deg: 72.28482510627724
-    mean_lift_N: 0.04663428888090907
-    mean_lift_gf: 4.75537404525593
-    mean_drag_N: 0.02750988715138987
-    lift_to_drag: 1.6951828491434937
-    lift_coefficient: 1.291868867278319
-    aero_power_W: 0.19104147739473726
-    damping_power_W: 0.002685758005510239
-    input_power_W: 0.19374219494861297
-    rotation_amplitude_deg: 68.92284733880823
-    alpha_midstroke_deg: 24.639637171928506
-    flip_phase_deg: -20.675069085083482
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.3095977103784182, 0.0]
-    - [0.08945429618888705, 0.0]
-    - [0.037571064476760264, 0.0]
-    - [1.1627286886951826e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.721368269541572e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3095977103784182, 0.0]
-  - [0.08945429618888705, 0.0]
-  - [0.037571064476760264, 0.0]
-  - [1.1627286886951826e-08, 0.0]
-  arclength: 19.997756750016944
-  newton_iterations: 6
-- parameter: 11.468574132515391
-  frequency_hz: 11.4685741325
-  initial_state: [0.4211052943065796, -1.1470309477330825, 79.21089304301859, -6.1935158388630684]
-  metrics:
-    stroke_amplitude_deg: 72.26185499116676
-    mean_lift_N: 0.046765800453408835
-    mean_lift_gf: 4.768784493523153
-    mean_drag_N: 0.027589325948847495
-    lift_to_drag: 1.6950686124088656
-    lift_coefficient: 1.291825577812741
-    aero_power_W: 0.19190810962139102
-    damping_power_W: 0.0026954025645490576
-    input_power_W: 0.19460526756812405
-    rotation_amplitude_deg: 68.93115122915259
-    alpha_midstroke_deg: 24.581127983671152
-    flip_phase_deg: -20.685469073549267
-    flip_duration: 0.15150000000000002
-    floquet_multipliers:
-    - [0.1446014283213481, 0.015320411699878671]
-    - [0.1446014283213481, -0.015320411699878671]
-    - [0.05759776345154231, 0.0]
-    - [9.274973350263072e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.020219266977256e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.1446014283213481, 0.015320411699878671]
-  - [0.1446014283213481, -0.015320411699878671]
-  - [0.05759776345154231, 0.0]
-  - [9.274973350263072e-09, 0.0]
-  arclength: 20.140750952990057
-  newton_iterations: 5
-- parameter: 11.494080142128261
-  frequency_hz: 11.4940801421
-  initial_state: [0.4120867572655956, -1.1453742986900781, 79.8035024981198, -20.64882332470837]
-  metrics:
-    stroke_amplitude_deg: 72.2389480016662
-    mean_lift_N: 0.046932407485788585
-    mean_lift_gf: 4.785773682734531
-    mean_drag_N: 0.027686314895339254
-    lift_to_drag: 1.695148222622045
-    lift_coefficient: 1.2914991849025734
-    aero_power_W: 0.1930210677275602
-    damping_power_W: 0.0027082637145932707
-    input_power_W: 0.19572235002114352
-    rotation_amplitude_deg: 68.94416345030271
-    alpha_midstroke_deg: 24.63492230090279
-    flip_phase_deg: -20.71288430499943
-    flip_duration: 0.15175000000000002
-    floquet_multipliers:
-    - [0.2709852180238306, 0.0]
-    - [0.09524754824396851, 0.0]
-    - [0.03897569204717738, 0.0]
-    - [1.1905811393826019e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.567002444632846e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2709852180238306, 0.0]
-  - [0.09524754824396851, 0.0]
-  - [0.03897569204717738, 0.0]
-  - [1.1905811393826019e-08, 0.0]
-  arclength: 20.326643416855106
-  newton_iterations: 4
-- parameter: 11.52926862362878
-  frequency_hz: 11.5292686236
-  initial_state: [0.3997079887320051, -1.1404773296007609, 80.46719486690884, -34.37361152611354]
-  metrics:
-    stroke_amplitude_deg: 72.20089816554433
-    mean_lift_N: 0.04715832610151077
-    mean_lift_gf: 4.808810970261075
-    mean_drag_N: 0.02781681334764302
-    lift_to_drag: 1.69531734322496
-    lift_coefficient: 1.2911664599745551
-    aero_power_W: 0.19449839398046753
-    damping_power_W: 0.002724856696177871
-    input_power_W: 0.19721617975009248
-    rotation_amplitude_deg: 68.95548748672907
-    alpha_midstroke_deg: 24.59215620683699
-    flip_phase_deg: -20.742124733013924
-    flip_duration: 0.15175000000000002
-    floquet_multipliers:
-    - [0.12867348880681756, 0.05249647741660111]
-    - [0.12867348880681756, -0.05249647741660111]
-    - [0.033647335402234274, 0.0]
-    - [1.915203008597165e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.5853683819874956e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.12867348880681756, 0.05249647741660111]
-  - [0.12867348880681756, -0.05249647741660111]
-  - [0.033647335402234274, 0.0]
-  - [1.915203008597165e-08, 0.0]
-  arclength: 20.568303619879668
-  newton_iterations: 5
-- parameter: 11.576175280373024
-  frequency_hz: 11.5761752804
-  initial_state: [0.3832741372548385, -1.132550410183146, 80.97533669185789, -34.06002207150689]
-  metrics:
-    stroke_amplitude_deg: 72.14954281058516
-    mean_lift_N: 0.04745307206425367
-    mean_lift_gf: 4.838866693952947
-    mean_drag_N: 0.027983132397905917
-    lift_to_drag: 1.6957741324128803
-    lift_coefficient: 1.2905640097843063
-    aero_power_W: 0.19642284329692866
-    damping_power_W: 0.0027468360180611428
-    input_power_W: 0.19917173437186717
-    rotation_amplitude_deg: 68.97480986946162
-    alpha_midstroke_deg: 24.580990059211285
-    flip_phase_deg: -20.78702102011434
-    flip_duration: 0.15200000000000002
-    floquet_multipliers:
-    - [0.14379557869740145, 0.013165517334178268]
-    - [0.14379557869740145, -0.013165517334178268]
-    - [0.029665653098145322, 0.0]
-    - [2.0693556526415294e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0318014671316103e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14379557869740145, 0.013165517334178268]
-  - [0.14379557869740145, -0.013165517334178268]
-  - [0.029665653098145322, 0.0]
-  - [2.0693556526415294e-08, 0.0]
-  arclength: 20.882461883811597
-  newton_iterations: 5
-- parameter: 11.604744345431664
-  frequency_hz: 11.6047443454
-  initial_state: [0.3731067328984928, -1.128070659363252, 81.18342922195681, -29.147171091571515]
-  metrics:
-    stroke_amplitude_deg: 72.10796655275055
-    mean_lift_N: 0.047624025359606456
-    mean_lift_gf: 4.856299078646272
-    mean_drag_N: 0.02808464183876344
-    lift_to_drag: 1.6957319816652976
-    lift_coefficient: 1.2903306697793364
-    aero_power_W: 0.19756068479337233
-    damping_power_W: 0.0027601386416729215
-    input_power_W: 0.20031825465699477
-    rotation_amplitude_deg: 68.98547531175116
-    alpha_midstroke_deg: 24.59771861653043
-    flip_phase_deg: -20.807586316489285
-    flip_duration: 0.15225
-    floquet_multipliers:
-    - [0.21852054743909466, 0.0]
-    - [0.10322684336322485, 0.0]
-    - [0.04517441699979188, 0.0]
-    - [1.172146984138478e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2823484583974498e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.21852054743909466, 0.0]
-  - [0.10322684336322485, 0.0]
-  - [0.04517441699979188, 0.0]
-  - [1.172146984138478e-08, 0.0]
-  arclength: 21.08666475536735
-  newton_iterations: 4
-- parameter: 11.642997487458672
-  frequency_hz: 11.6429974875
-  initial_state: [0.3593811052396648, -1.1232323667297657, 81.45165921244458, -21.8848838081804]
-  metrics:
-    stroke_amplitude_deg: 72.04639143644354
-    mean_lift_N: 0.04784432492766243
-    mean_lift_gf: 4.878763382772142
-    mean_drag_N: 0.028216770106729842
-    lift_to_drag: 1.6955989203119783
-    lift_coefficient: 1.2899976768442591
-    aero_power_W: 0.19904862529284448
-    damping_power_W: 0.002778043444292809
-    input_power_W: 0.20181934367539373
-    rotation_amplitude_deg: 68.99776637504186
-    alpha_midstroke_deg: 24.638351566858113
-    flip_phase_deg: -20.837529015186004
-    flip_duration: 0.15275
-    floquet_multipliers:
-    - [0.09408194581434914, 0.08005959418503433]
-    - [0.09408194581434914, -0.08005959418503433]
-    - [0.0035169888624736532, 0.0]
-    - [2.5151514476372914e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.62951420322878e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.09408194581434914, 0.08005959418503433]
-  - [0.09408194581434914, -0.08005959418503433]
-  - [0.0035169888624736532, 0.0]
-  - [2.5151514476372914e-07, 0.0]
-  arclength: 21.352128488389834
-  newton_iterations: 4
-- parameter: 11.66813735725791
-  frequency_hz: 11.6681373573
-  initial_state: [0.3505486016873434, -1.1208998443401434, 81.62712694212149, -16.90667343528348]
-  metrics:
-    stroke_amplitude_deg: 72.00722044405988
-    mean_lift_N: 0.04798865133289544
-    mean_lift_gf: 4.893480580309834
-    mean_drag_N: 0.028298021145040746
-    lift_to_drag: 1.6958306408398982
-    lift_coefficient: 1.2897215480850743
-    aero_power_W: 0.1999960728064522
-    damping_power_W: 0.002789304430534851
-    input_power_W: 0.20278800179510437
-    rotation_amplitude_deg: 69.00917524104244
-    alpha_midstroke_deg: 24.577627065626245
-    flip_phase_deg: -20.858885391341346
-    flip_duration: 0.15275
-    floquet_multipliers:
-    - [0.36460098304725813, 0.0]
-    - [0.08582091737276214, 0.0]
-    - [0.026030712045979256, 0.0]
-    - [1.6631712315551795e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.294237377988449e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.36460098304725813, 0.0]
-  - [0.08582091737276214, 0.0]
-  - [0.026030712045979256, 0.0]
-  - [1.6631712315551795e-08, 0.0]
-  arclength: 21.524679914854445
-  newton_iterations: 5
-- parameter: 11.700432508731762
-  frequency_hz: 11.7004325087
-  initial_state: [0.3388824657041249, -1.1187383502872492, 81.83618849631175, -9.797617088121804]
-  metrics:
-    stroke_amplitude_deg: 71.9452718642151
-    mean_lift_N: 0.04816195263188664
-    mean_lift_gf: 4.911152394740981
-    mean_drag_N: 0.028406276470374497
-    lift_to_drag: 1.6954686997472461
-    lift_coefficient: 1.2894612919789739
-    aero_power_W: 0.20119659988906424
-    damping_power_W: 0.0028044592946253177
-    input_power_W: 0.20399231202987864
-    rotation_amplitude_deg: 69.02099000462346
-    alpha_midstroke_deg: 24.600364911959044
-    flip_phase_deg: -20.882590515541207
-    flip_duration: 0.153
-    floquet_multipliers:
-    - [0.05575295559505002, 0.08165071397107324]
-    - [0.05575295559505002, -0.08165071397107324]
-    - [0.001253655289469382, 0.0]
-    - [1.1395283240356862e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.2879820929931896e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.05575295559505002, 0.08165071397107324]
-  - [0.05575295559505002, -0.08165071397107324]
-  - [0.001253655289469382, 0.0]
-  - [1.1395283240356862e-06, 0.0]
-  arclength: 21.74899676925844
-  newton_iterations: 5
-- parameter: 11.748477022907
-  frequency_hz: 11.7484770229
-  initial_state: [0.3217802911647932, -1.1177404595750604, 82.14004045257191, 1.481733273769631]
-  metrics:
-    stroke_amplitude_deg: 71.85136886493531
-    mean_lift_N: 0.04841425020414994
-    mean_lift_gf: 4.936879587234166
-    mean_drag_N: 0.028556928289419567
-    lift_to_drag: 1.6953591686570706
-    lift_coefficient: 1.2889988944352477
-    aero_power_W: 0.20291167696691614
-    damping_power_W: 0.002826152944341672
-    input_power_W: 0.20573292224209835
-    rotation_amplitude_deg: 69.03779220402483
-    alpha_midstroke_deg: 24.654229246389605
-    flip_phase_deg: -20.91970871471968
-    flip_duration: 0.15325
-    floquet_multipliers:
-    - [0.1918187267886824, 0.0]
-    - [0.10786972602321125, 0.0]
-    - [0.022947913605882476, 0.0]
-    - [2.856643872070394e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.3854563994800856e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1918187267886824, 0.0]
-  - [0.10786972602321125, 0.0]
-  - [0.022947913605882476, 0.0]
-  - [2.856643872070394e-08, 0.0]
-  arclength: 22.040608679983634
-  newton_iterations: 5
-- parameter: 11.775522054357998
-  frequency_hz: 11.7755220544
-  initial_state: [0.31234132125928066, -1.118367276835947, 82.31696457188696, 7.941655641134272]
-  metrics:
-    stroke_amplitude_deg: 71.80174567243668
-    mean_lift_N: 0.04855558374468358
-    mean_lift_gf: 4.951291597506139
-    mean_drag_N: 0.02863523183661857
-    lift_to_drag: 1.6956588311113645
-    lift_coefficient: 1.2886097239432412
-    aero_power_W: 0.20384600723639967
-    damping_power_W: 0.0028379178218059706
-    input_power_W: 0.20669922843812033
-    rotation_amplitude_deg: 69.04611895554439
-    alpha_midstroke_deg: 24.626538992308184
-    flip_phase_deg: -20.94608118898672
-    flip_duration: 0.15350000000000003
-    floquet_multipliers:
-    - [0.2995796326791174, 0.0]
-    - [0.09068722368809623, 0.0]
-    - [0.026703692573276983, 0.0]
-    - [2.012218288694402e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.403694745414992e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2995796326791174, 0.0]
-  - [0.09068722368809623, 0.0]
-  - [0.026703692573276983, 0.0]
-  - [2.012218288694402e-08, 0.0]
-  arclength: 22.230156421955012
-  newton_iterations: 4
-- parameter: 11.81110774188769
-  frequency_hz: 11.8111077419
-  initial_state: [0.2995582821864632, -1.1206477873421339, 82.52063153990213, 17.63217305594191]
-  metrics:
-    stroke_amplitude_deg: 71.71931303568043
-    mean_lift_N: 0.04872542119590745
-    mean_lift_gf: 4.968610197764522
-    mean_drag_N: 0.02874061066759865
-    lift_to_drag: 1.6953509359785144
-    lift_coefficient: 1.288293064251931
-    aero_power_W: 0.20503615491789323
-    damping_power_W: 0.0028539410183269598
-    input_power_W: 0.20790620371235652
-    rotation_amplitude_deg: 69.05442345300082
-    alpha_midstroke_deg: 24.628366564424184
-    flip_phase_deg: -20.972890537137896
-    flip_duration: 0.15350000000000003
-    floquet_multipliers:
-    - [0.3060986388507297, 0.0]
-    - [0.0907564272250143, 0.0]
-    - [0.024322151020844417, 0.0]
-    - [2.2598662655295563e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.747616881414761e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3060986388507297, 0.0]
-  - [0.0907564272250143, 0.0]
-  - [0.024322151020844417, 0.0]
-  - [2.2598662655295563e-08, 0.0]
-  arclength: 22.476568486517802
-  newton_iterations: 5
-- parameter: 11.859336877726399
-  frequency_hz: 11.8593368777
-  initial_state: [0.2822167006699969, -1.1267816606181205, 82.77635159395514, 32.07400368955548]
-  metrics:
-    stroke_amplitude_deg: 71.59747898996243
-    mean_lift_N: 0.04894097721498597
-    mean_lift_gf: 4.990590794510457
-    mean_drag_N: 0.0288779142849942
-    lift_to_drag: 1.6947545702917028
-    lift_coefficient: 1.2878608311642612
-    aero_power_W: 0.20658876243638324
-    damping_power_W: 0.002876092071634335
-    input_power_W: 0.209469947719429
-    rotation_amplitude_deg: 69.07463683504741
-    alpha_midstroke_deg: 24.63342239632682
-    flip_phase_deg: -21.010466071331255
-    flip_duration: 0.15375000000000003
-    floquet_multipliers:
-    - [0.09279673622974513, 0.06991328878923153]
-    - [0.09279673622974513, -0.06991328878923153]
-    - [0.0023858975161946986, 0.0]
-    - [4.890614419639956e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4314759548462105e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.09279673622974513, 0.06991328878923153]
-  - [0.09279673622974513, -0.06991328878923153]
-  - [0.0023858975161946986, 0.0]
-  - [4.890614419639956e-07, 0.0]
-  arclength: 22.79690417044943
-  newton_iterations: 5
-- parameter: 11.889124813958153
-  frequency_hz: 11.889124814
-  initial_state: [0.2714830160600763, -1.132425807858419, 82.93126976306417, 41.51502694774603]
-  metrics:
-    stroke_amplitude_deg: 71.51893236710156
-    mean_lift_N: 0.049066029409022036
-    mean_lift_gf: 5.00334256948316
-    mean_drag_N: 0.028957171143568834
-    lift_to_drag: 1.6944344862194602
-    lift_coefficient: 1.2875131334732146
-    aero_power_W: 0.20750928177907313
-    damping_power_W: 0.0028898162860454594
-    input_power_W: 0.21040410026399645
-    rotation_amplitude_deg: 69.08043888004069
-    alpha_midstroke_deg: 24.624913848817076
-    flip_phase_deg: -21.039253852506704
-    flip_duration: 0.15350000000000003
-    floquet_multipliers:
-    - [0.26960549066755335, 0.0]
-    - [0.09656629282884842, 0.0]
-    - [0.00553358934412651, 0.0]
-    - [1.068672634619241e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.377424618427819e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.26960549066755335, 0.0]
-  - [0.09656629282884842, 0.0]
-  - [0.00553358934412651, 0.0]
-  - [1.068672634619241e-07, 0.0]
-  arclength: 23.005122365004986
-  newton_iterations: 5
-- parameter: 11.92707706225078
-  frequency_hz: 11.9270770623
-  initial_state: [0.2576418379483256, -1.1415358945584277, 83.25697366115254, 47.186168324580464]
-  metrics:
-    stroke_amplitude_deg: 71.41162109490129
-    mean_lift_N: 0.04921237814159908
-    mean_lift_gf: 5.018265987018919
-    mean_drag_N: 0.02905558844875874
-    lift_to_drag: 1.6937319382943505
-    lift_coefficient: 1.287007533397427
-    aero_power_W: 0.2086552552566875
-    damping_power_W: 0.002908276667280493
-    input_power_W: 0.21155062574870087
-    rotation_amplitude_deg: 69.09877859980149
-    alpha_midstroke_deg: 24.626667277687204
-    flip_phase_deg: -21.08137301943199
-    flip_duration: 0.15375000000000003
-    floquet_multipliers:
-    - [0.17513389569111987, 0.0]
-    - [0.11493550475696111, 0.0]
-    - [0.00019612086865670436, 0.0]
-    - [4.32574161618424e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.100750220631088e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.17513389569111987, 0.0]
-  - [0.11493550475696111, 0.0]
-  - [0.00019612086865670436, 0.0]
-  - [4.32574161618424e-06, 0.0]
-  arclength: 23.275806017927213
-  newton_iterations: 5
-- parameter: 11.951529791796137
-  frequency_hz: 11.9515297918
-  initial_state: [0.24904951663447814, -1.1467937970902344, 83.67028607732105, 39.68453638729026]
-  metrics:
-    stroke_amplitude_deg: 71.35000286731162
-    mean_lift_N: 0.04931159409690174
-    mean_lift_gf: 5.02838319883974
-    mean_drag_N: 0.029110911734505
-    lift_to_drag: 1.693921322239213
-    lift_coefficient: 1.2865498745222979
-    aero_power_W: 0.20935720393904655
-    damping_power_W: 0.0029189336579864417
-    input_power_W: 0.21228835142247401
-    rotation_amplitude_deg: 69.10183545484449
-    alpha_midstroke_deg: 24.668650025098593
-    flip_phase_deg: -21.112820604538694
-    flip_duration: 0.15350000000000003
-    floquet_multipliers:
-    - [0.3286163947936807, 0.0]
-    - [0.09637053957743082, 0.0]
-    - [-7.74987095174728e-06, 2.224609078734735e-05]
-    - [-7.74987095174728e-06, -2.224609078734735e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.753412921235347e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3286163947936807, 0.0]
-  - [0.09637053957743082, 0.0]
-  - [-7.74987095174728e-06, 2.224609078734735e-05]
-  - [-7.74987095174728e-06, -2.224609078734735e-05]
-  arclength: 23.45175039232666
-  newton_iterations: 4
-- parameter: 11.982188815869348
-  frequency_hz: 11.9821888159
-  initial_state: [0.23766990205924463, -1.151764154116282, 84.39584282600326, 16.153073260706062]
-  metrics:
-    stroke_amplitude_deg: 71.25373066646947
-    mean_lift_N: 0.04941035545781666
-    mean_lift_gf: 5.038454054933811
-    mean_drag_N: 0.029180625218007933
-    lift_to_drag: 1.6932589719607711
-    lift_coefficient: 1.2860060620616218
-    aero_power_W: 0.21022655002218327
-    damping_power_W: 0.002935115747134844
-    input_power_W: 0.21314980186736796
-    rotation_amplitude_deg: 69.11592749468784
-    alpha_midstroke_deg: 24.638052380248034
-    flip_phase_deg: -21.160522286753782
-    flip_duration: 0.15325
-    floquet_multipliers:
-    - [0.12437484497480951, 0.025538325735366702]
-    - [0.12437484497480951, -0.025538325735366702]
-    - [0.002215773776016503, 0.0]
-    - [5.097404587465994e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.565992483323218e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.12437484497480951, 0.025538325735366702]
-  - [0.12437484497480951, -0.025538325735366702]
-  - [0.002215773776016503, 0.0]
-  - [5.097404587465994e-07, 0.0]
-  arclength: 23.68047807904594
-  newton_iterations: 5
-- parameter: 12.023249859884418
-  frequency_hz: 12.0232498599
-  initial_state: [0.22263177817711283, -1.151067069504158, 85.4170261743419, -22.84582932631453]
-  metrics:
-    stroke_amplitude_deg: 71.13430268801457
-    mean_lift_N: 0.04954217765168428
-    mean_lift_gf: 5.051896177765524
-    mean_drag_N: 0.029260679784418077
-    lift_to_drag: 1.6931314657312413
-    lift_coefficient: 1.2849486173307052
-    aero_power_W: 0.2113454779947749
-    damping_power_W: 0.0029560738428890355
-    input_power_W: 0.21429713294795294
-    rotation_amplitude_deg: 69.13275011881055
-    alpha_midstroke_deg: 24.634303475266673
-    flip_phase_deg: -21.241296762044236
-    flip_duration: 0.153
-    floquet_multipliers:
-    - [0.0898537007289238, 0.025726981800413946]
-    - [0.0898537007289238, -0.025726981800413946]
-    - [0.007228310569166266, 0.0]
-    - [2.938927758117331e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.06203865176033e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.0898537007289238, 0.025726981800413946]
-  - [0.0898537007289238, -0.025726981800413946]
-  - [0.007228310569166266, 0.0]
-  - [2.938927758117331e-07, 0.0]
-  arclength: 23.977824071781004
-  newton_iterations: 6
-- parameter: 12.061897236153545
-  frequency_hz: 12.0618972362
-  initial_state: [0.20806562330454287, -1.1425680138403314, 86.1330678619965, -50.93557807896194]
-  metrics:
-    stroke_amplitude_deg: 71.01655749985673
-    mean_lift_N: 0.04963910597036833
-    mean_lift_gf: 5.061780115571406
-    mean_drag_N: 0.029317502547310508
-    lift_to_drag: 1.6931560213993078
-    lift_coefficient: 1.2834709447185182
-    aero_power_W: 0.21236356825527708
-    damping_power_W: 0.0029786828821840787
-    input_power_W: 0.21534121026809117
-    rotation_amplitude_deg: 69.14508172714972
-    alpha_midstroke_deg: 24.640732471910386
-    flip_phase_deg: -21.359929971831505
-    flip_duration: 0.15200000000000002
-    floquet_multipliers:
-    - [0.2752643809290666, 0.0]
-    - [0.09565080433864684, 0.0]
-    - [0.05045474745349447, 0.0]
-    - [1.4966591973905797e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.833581870823287e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2752643809290666, 0.0]
-  - [0.09565080433864684, 0.0]
-  - [0.05045474745349447, 0.0]
-  - [1.4966591973905797e-08, 0.0]
-  arclength: 24.275170064516068
-  newton_iterations: 6
-- parameter: 12.095928214253505
-  frequency_hz: 12.0959282143
-  initial_state: [0.19497074446743254, -1.1313365892483256, 86.27137617945702, -51.58574180103648]
-  metrics:
-    stroke_amplitude_deg: 70.91800926377086
-    mean_lift_N: 0.0496919825876974
-    mean_lift_gf: 5.0671720299691945
-    mean_drag_N: 0.029337744019572894
-    lift_to_drag: 1.69379017536403
-    lift_coefficient: 1.2811719508594055
-    aero_power_W: 0.21326704122732731
-    damping_power_W: 0.0030034009480969454
-    input_power_W: 0.21627237082560055
-    rotation_amplitude_deg: 69.16580091027213
-    alpha_midstroke_deg: 24.614953218627512
-    flip_phase_deg: -21.545664920763674
-    flip_duration: 0.15075
-    floquet_multipliers:
-    - [0.6199969863452424, 0.0]
-    - [0.11088746905271413, 0.0]
-    - [0.10779211731724633, 0.0]
-    - [2.8759090008977626e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.917691006621392e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.6199969863452424, 0.0]
-  - [0.11088746905271413, 0.0]
-  - [0.10779211731724633, 0.0]
-  - [2.8759090008977626e-09, 0.0]
-  arclength: 24.572516057251132
-  newton_iterations: 5
-- parameter: 12.108214823613576
-  frequency_hz: 12.1082148236
-  initial_state: [0.18958331567684802, -1.125019316533691, 86.19421366052109, -46.614388534895646]
-  metrics:
-    stroke_amplitude_deg: 70.89779488784822
-    mean_lift_N: 0.04964279844648001
-    mean_lift_gf: 5.062156643347117
-    mean_drag_N: 0.029279956528305135
-    lift_to_drag: 1.6954532838356495
-    lift_coefficient: 1.2780361434779872
-    aero_power_W: 0.2136925360059105
-    damping_power_W: 0.0030242696009978908
-    input_power_W: 0.21671108991778487
-    rotation_amplitude_deg: 69.18527260587516
-    alpha_midstroke_deg: 24.603718280448835
-    flip_phase_deg: -21.809724037847477
-    flip_duration: 0.14875
-    floquet_multipliers:
-    - [0.15520313149550097, 0.0]
-    - [0.08727928188153283, 0.11155550785215644]
-    - [0.08727928188153283, -0.11155550785215644]
-    - [7.225928521802822e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.6374696032852897e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.15520313149550097, 0.0]
-  - [0.08727928188153283, 0.11155550785215644]
-  - [0.08727928188153283, -0.11155550785215644]
-  - [7.225928521802822e-09, 0.0]
-  arclength: 24.765790952528924
-  newton_iterations: 6
-- parameter: 12.107963555738877
-  frequency_hz: 12.1079635557
-  initial_state: [0.18899083867392358, -1.122411575642241, 86.12763885342548, -44.242270430333114]
-  metrics:
-    stroke_amplitude_deg: 70.92521113901424
-    mean_lift_N: 0.049559612863602234
-    mean_lift_gf: 5.053674074592469
-    mean_drag_N: 0.02919235522488069
-    lift_to_drag: 1.6976914840143662
-    lift_coefficient: 1.2749612679562812
-    aero_power_W: 0.2138276159468096
-    damping_power_W: 0.003038653095595609
-    input_power_W: 0.21686781583925868
-    rotation_amplitude_deg: 69.1976799795924
-    alpha_midstroke_deg: 24.669380814257043
-    flip_phase_deg: -22.072717507362395
-    flip_duration: 0.14700000000000002
-    floquet_multipliers:
-    - [1.724895773171171, 0.0]
-    - [0.1710796953885257, 0.0]
-    - [0.10051016492672686, 0.0]
-    - [7.617531894669632e-10, 0.0]
-    stable: false
-    periodicity_residual: 0.0007330677964725005
-  verification: {status: verified, energy_balance_error: 7.1324407795851984e-06}
-  stable: false
-  collocation_multipliers:
-  - [7.048220771190573, 0.0]
-  - [0.16425599420471357, 0.0]
-  - [0.08172083482398959, 0.0]
-  - [2.2599140928561752e-10, 0.0]
-  arclength: 24.86242840016782
-  newton_iterations: 6
-- parameter: 12.098311032417843
-  frequency_hz: 12.0983110324
-  initial_state: [0.19197930492158125, -1.1221943236504566, 86.05213005519725, -44.045695048242656]
-  metrics:
-    stroke_amplitude_deg: 70.97262012119714
-    mean_lift_N: 0.04945694622097012
-    mean_lift_gf: 5.043204990590071
-    mean_drag_N: 0.029100442097288137
-    lift_to_drag: 1.6995255967461402
-    lift_coefficient: 1.2726491739731092
-    aero_power_W: 0.21370638481409637
-    damping_power_W: 0.0030459390738779347
-    input_power_W: 0.21674694606178896
-    rotation_amplitude_deg: 69.21141361806177
-    alpha_midstroke_deg: 24.68359236858939
-    flip_phase_deg: -22.284204294013726
-    flip_duration: 0.14575000000000002
-    floquet_multipliers:
-    - [4.484988826018558, 0.0]
-    - [0.17027415516724959, 0.0]
-    - [0.07990154600660375, 0.0]
-    - [3.6662702255039776e-10, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.4811543060061265e-05}
-  stable: false
-  collocation_multipliers:
-  - [4.484988826018558, 0.0]
-  - [0.17027415516724959, 0.0]
-  - [0.07990154600660375, 0.0]
-  - [3.6662702255039776e-10, 0.0]
-  arclength: 24.886587762077543
-  newton_iterations: 5
-- parameter: 12.100280894909242
-  frequency_hz: 12.1002808949
-  initial_state: [0.19115930728129327, -1.121314126177894, 86.0394276311281, -43.175589331473205]
-  metrics:
-    stroke_amplitude_deg: 70.9682118591599
-    mean_lift_N: 0.04944396451723262
-    mean_lift_gf: 5.04188122521275
-    mean_drag_N: 0.029083944253245175
-    lift_to_drag: 1.7000432983471863
-    lift_coefficient: 1.27205891966024
-    aero_power_W: 0.21376154745740245
-    damping_power_W: 0.0030489922084364724
-    input_power_W: 0.21681406688296506
-    rotation_amplitude_deg: 69.21208825509876
-    alpha_midstroke_deg: 24.681945938897666
-    flip_phase_deg: -22.341089638687837
-    flip_duration: 0.14550000000000002
-    floquet_multipliers:
-    - [0.826828357961433, 0.0]
-    - [0.17377283392545959, 0.0]
-    - [0.07996136278373245, 0.0]
-    - [2.020901780559692e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.000184005961207618
-  verification: {status: verified, energy_balance_error: 1.62683961278582e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14903980298051045, 0.05674300479577528]
-  - [0.14903980298051045, -0.05674300479577528]
-  - [0.071338302729982, 0.0]
-  - [1.3072466342326246e-08, 0.0]
-  arclength: 24.917994932560184
-  newton_iterations: 5
-- parameter: 12.103125958125805
-  frequency_hz: 12.1031259581
-  initial_state: [0.19015697037520327, -1.120770995102062, 86.0435668477683, -42.60119446413567]
-  metrics:
-    stroke_amplitude_deg: 70.95971695542721
-    mean_lift_N: 0.04945217337502916
-    mean_lift_gf: 5.042718295751267
-    mean_drag_N: 0.0290902591973094
-    lift_to_drag: 1.6999564369506568
-    lift_coefficient: 1.2719765336944773
-    aero_power_W: 0.21383766151058684
-    damping_power_W: 0.0030504882756072042
-    input_power_W: 0.21688482940761794
-    rotation_amplitude_deg: 69.21829235117112
-    alpha_midstroke_deg: 24.649582612697277
-    flip_phase_deg: -22.34602511574694
-    flip_duration: 0.14575000000000002
-    floquet_multipliers:
-    - [0.954484834570074, 0.0]
-    - [0.1693211126797254, 0.0]
-    - [0.09184764262425313, 0.0]
-    - [1.593290107254695e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5309409077470623e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.954484834570074, 0.0]
-  - [0.1693211126797254, 0.0]
-  - [0.09184764262425313, 0.0]
-  - [1.593290107254695e-09, 0.0]
-  arclength: 24.9384095933739
-  newton_iterations: 4
-- parameter: 12.103667224063367
-  frequency_hz: 12.1036672241
-  initial_state: [0.18985107456547323, -1.1199999007190842, 86.01779558755827, -41.88485839860666]
-  metrics:
-    stroke_amplitude_deg: 70.95432824161969
-    mean_lift_N: 0.04943089672087647
-    mean_lift_gf: 5.040548680831525
-    mean_drag_N: 0.029071097081700026
-    lift_to_drag: 1.7003450740767792
-    lift_coefficient: 1.2715086680725525
-    aero_power_W: 0.21384039134627444
-    damping_power_W: 0.0030525125250442636
-    input_power_W: 0.21689615930241674
-    rotation_amplitude_deg: 69.21710458003938
-    alpha_midstroke_deg: 24.623951972034106
-    flip_phase_deg: -22.400450914757123
-    flip_duration: 0.14550000000000002
-    floquet_multipliers:
-    - [0.37250880886699467, 0.0]
-    - [0.16956408212720267, 0.0]
-    - [0.055847973085259274, 0.0]
-    - [6.827251390475432e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5009168942861098e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.37250880886699467, 0.0]
-  - [0.16956408212720267, 0.0]
-  - [0.055847973085259274, 0.0]
-  - [6.827251390475432e-09, 0.0]
-  arclength: 24.964948652431733
-  newton_iterations: 3
-- parameter: 12.106915085046861
-  frequency_hz: 12.106915085
-  initial_state: [0.18863839004959554, -1.1189456162362204, 85.9996688565774, -40.82003671097023]
-  metrics:
-    stroke_amplitude_deg: 70.93725039220257
-    mean_lift_N: 0.04942637671023249
-    mean_lift_gf: 5.040087768017875
-    mean_drag_N: 0.029069023832702608
-    lift_to_drag: 1.7003108530472184
-    lift_coefficient: 1.271322261686231
-    aero_power_W: 0.2139013291680038
-    damping_power_W: 0.0030545261277489873
-    input_power_W: 0.21695434919347725
-    rotation_amplitude_deg: 69.2189939082391
-    alpha_midstroke_deg: 24.63692305164843
-    flip_phase_deg: -22.427521575508493
-    flip_duration: 0.14575000000000002
-    floquet_multipliers:
-    - [0.4585746111330157, 0.0]
-    - [0.16219112120526294, 0.0]
-    - [0.03315610848677658, 0.0]
-    - [9.909366835954931e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.942023891845809e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.4585746111330157, 0.0]
-  - [0.16219112120526294, 0.0]
-  - [0.03315610848677658, 0.0]
-  - [9.909366835954931e-09, 0.0]
-  arclength: 24.999449429206916
-  newton_iterations: 3
-- parameter: 12.112726079247915
-  frequency_hz: 12.1127260792
-  initial_state: [0.1865563221088774, -1.1178375721298723, 86.00514087074754, -39.59544116401146]
-  metrics:
-    stroke_amplitude_deg: 70.9169421058993
-    mean_lift_N: 0.04943985384057933
-    mean_lift_gf: 5.041462052849783
-    mean_drag_N: 0.029077056348434063
-    lift_to_drag: 1.700304640474444
-    lift_coefficient: 1.27117679267314
-    aero_power_W: 0.2140341609336729
-    damping_power_W: 0.0030572101846757086
-    input_power_W: 0.2170885827237966
-    rotation_amplitude_deg: 69.22431305072777
-    alpha_midstroke_deg: 24.670951305159655
-    flip_phase_deg: -22.442173150697005
-    flip_duration: 0.14550000000000002
-    floquet_multipliers:
-    - [0.23166505232977092, 0.0]
-    - [0.15784503292453717, 0.0]
-    - [0.008221307772101427, 0.0]
-    - [7.598434396653451e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2844501157107198e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23166505232977092, 0.0]
-  - [0.15784503292453717, 0.0]
-  - [0.008221307772101427, 0.0]
-  - [7.598434396653451e-08, 0.0]
-  arclength: 25.044300439014652
-  newton_iterations: 4
-- parameter: 12.119738163546675
-  frequency_hz: 12.1197381635
-  initial_state: [0.18400090832182628, -1.1161489059806844, 85.9858355401992, -37.743094455187254]
-  metrics:
-    stroke_amplitude_deg: 70.88093820120991
-    mean_lift_N: 0.04944633486250283
-    mean_lift_gf: 5.0421229331629895
-    mean_drag_N: 0.029084776591641645
-    lift_to_drag: 1.700076144876171
-    lift_coefficient: 1.2711631289933456
-    aero_power_W: 0.21415013894011106
-    damping_power_W: 0.0030596413935131466
-    input_power_W: 0.2172075417026127
-    rotation_amplitude_deg: 69.22347602347625
-    alpha_midstroke_deg: 24.663219256952544
-    flip_phase_deg: -22.46064896155096
-    flip_duration: 0.14575000000000002
-    floquet_multipliers:
-    - [0.25012746161318233, 0.0]
-    - [0.14545535401229945, 0.0]
-    - [-1.619919784382372e-05, 2.0392804221387033e-05]
-    - [-1.619919784382372e-05, -2.0392804221387033e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.0306414749537709e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.25012746161318233, 0.0]
-  - [0.14545535401229945, 0.0]
-  - [-1.619919784382372e-05, 2.0392804221387033e-05]
-  - [-1.619919784382372e-05, -2.0392804221387033e-05]
-  arclength: 25.102606751764707
-  newton_iterations: 3
-- parameter: 12.1299128394335
-  frequency_hz: 12.1299128394
-  initial_state: [0.18032743140893182, -1.1143442123172318, 85.98725053065381, -35.439328489415935]
-  metrics:
-    stroke_amplitude_deg: 70.84069379776157
-    mean_lift_N: 0.04946985778887256
-    mean_lift_gf: 5.044521604102579
-    mean_drag_N: 0.029100613203246736
-    lift_to_drag: 1.6999592910074224
-    lift_coefficient: 1.2710781721838866
-    aero_power_W: 0.2143523965596518
-    damping_power_W: 0.003063381073184037
-    input_power_W: 0.21742057881650903
-    rotation_amplitude_deg: 69.22559767796736
-    alpha_midstroke_deg: 24.706758855985107
-    flip_phase_deg: -22.474550309162286
-    flip_duration: 0.146
-    floquet_multipliers:
-    - [0.1895490806807494, 0.0]
-    - [0.14576132897041696, 0.0]
-    - [0.0010426439439306927, 0.0]
-    - [8.614796094759625e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2082471214684486e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1895490806807494, 0.0]
-  - [0.14576132897041696, 0.0]
-  - [0.0010426439439306927, 0.0]
-  - [8.614796094759625e-07, 0.0]
-  arclength: 25.17840495833978
-  newton_iterations: 4
-- parameter: 12.143523021052156
-  frequency_hz: 12.1435230211
-  initial_state: [0.17546504027358842, -1.1118721890427492, 85.97050751629315, -32.17169289171042]
-  metrics:
-    stroke_amplitude_deg: 70.77436261439308
-    mean_lift_N: 0.04949588572840165
-    mean_lift_gf: 5.047175715295402
-    mean_drag_N: 0.029126051936252447
-    lift_to_drag: 1.699368175155775
-    lift_coefficient: 1.2712774305710934
-    aero_power_W: 0.2145832905600587
-    damping_power_W: 0.0030672859425524028
-    input_power_W: 0.21765140818307654
-    rotation_amplitude_deg: 69.22769455238578
-    alpha_midstroke_deg: 24.635155154072898
-    flip_phase_deg: -22.480613356324216
-    flip_duration: 0.14650000000000002
-    floquet_multipliers:
-    - [0.19224874864880018, 0.0]
-    - [0.14039422466923265, 0.0]
-    - [0.0072469410361820094, 0.0]
-    - [1.2632685785557078e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.821158210649024e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.19224874864880018, 0.0]
-  - [0.14039422466923265, 0.0]
-  - [0.0072469410361820094, 0.0]
-  - [1.2632685785557078e-07, 0.0]
-  arclength: 25.276942626887376
-  newton_iterations: 4
-- parameter: 12.16164273522425
-  frequency_hz: 12.1616427352
-  initial_state: [0.1690445512948633, -1.109271798206347, 85.97084832278867, -27.97786451156879]
-  metrics:
-    stroke_amplitude_deg: 70.69814267622331
-    mean_lift_N: 0.04953864271686508
-    mean_lift_gf: 5.051535714730829
-    mean_drag_N: 0.029160270044228262
-    lift_to_drag: 1.6988403276694053
-    lift_coefficient: 1.2713238165308158
-    aero_power_W: 0.21491918526945225
-    damping_power_W: 0.0030730522323744068
-    input_power_W: 0.21799695933065855
-    rotation_amplitude_deg: 69.23143379304442
-    alpha_midstroke_deg: 24.64984180258865
-    flip_phase_deg: -22.488900046153756
-    flip_duration: 0.14700000000000002
-    floquet_multipliers:
-    - [0.1960410549881778, 0.0]
-    - [0.13630213849206174, 0.0]
-    - [0.013110684246270826, 0.0]
-    - [7.517342445732231e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.166006739904348e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1960410549881778, 0.0]
-  - [0.13630213849206174, 0.0]
-  - [0.013110684246270826, 0.0]
-  - [7.517342445732231e-08, 0.0]
-  arclength: 25.40504159599925
-  newton_iterations: 4
-- parameter: 12.186183781860628
-  frequency_hz: 12.1861837819
-  initial_state: [0.16035087874001103, -1.106191914375047, 85.95091290458612, -21.951246761885482]
-  metrics:
-    stroke_amplitude_deg: 70.5801467518084
-    mean_lift_N: 0.04959149255240497
-    mean_lift_gf: 5.0569248981461525
-    mean_drag_N: 0.029210903494273844
-    lift_to_drag: 1.69770485059205
-    lift_coefficient: 1.2718010802504252
-    aero_power_W: 0.2153184256082644
-    damping_power_W: 0.0030796121188800415
-    input_power_W: 0.21839460049624798
-    rotation_amplitude_deg: 69.23595297641974
-    alpha_midstroke_deg: 24.61489428644949
-    flip_phase_deg: -22.479572450546065
-    flip_duration: 0.14775000000000002
-    floquet_multipliers:
-    - [0.2549056373407859, 0.0]
-    - [0.11627285728028283, 0.0]
-    - [0.0671314226180574, 0.0]
-    - [1.3548615812271445e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.573862581144772e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2549056373407859, 0.0]
-  - [0.11627285728028283, 0.0]
-  - [0.0671314226180574, 0.0]
-  - [1.3548615812271445e-08, 0.0]
-  arclength: 25.571570255844687
-  newton_iterations: 4
-- parameter: 12.219222062706129
-  frequency_hz: 12.2192220627
-  initial_state: [0.14865081079092662, -1.1032565181466005, 85.9153951897782, -13.358661079514608]
-  metrics:
-    stroke_amplitude_deg: 70.4155605533482
-    mean_lift_N: 0.04965777828440063
-    mean_lift_gf: 5.063684161706661
-    mean_drag_N: 0.02928012623686386
-    lift_to_drag: 1.6959550612142231
-    lift_coefficient: 1.2725517707997878
-    aero_power_W: 0.21580919778909208
-    damping_power_W: 0.003087749558929688
-    input_power_W: 0.21888584912212178
-    rotation_amplitude_deg: 69.23871187624155
-    alpha_midstroke_deg: 24.676440845478606
-    flip_phase_deg: -22.455810215685652
-    flip_duration: 0.14875
-    floquet_multipliers:
-    - [0.21635216982159183, 0.0]
-    - [0.12474061723172027, 0.0]
-    - [0.08600673852427906, 0.0]
-    - [1.0536557862560136e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.070325900234554e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.21635216982159183, 0.0]
-  - [0.12474061723172027, 0.0]
-  - [0.08600673852427906, 0.0]
-  - [1.0536557862560136e-08, 0.0]
-  arclength: 25.788057513643754
-  newton_iterations: 3
-- parameter: 12.263548068355497
-  frequency_hz: 12.2635480684
-  initial_state: [0.13326800440644548, -1.1017401146233916, 85.89583492969663, -1.589070064550286]
-  metrics:
-    stroke_amplitude_deg: 70.21173707731782
-    mean_lift_N: 0.04975153150467047
-    mean_lift_gf: 5.073244329579466
-    mean_drag_N: 0.02936159285033356
-    lift_to_drag: 1.6944425242278798
-    lift_coefficient: 1.2731140595837827
-    aero_power_W: 0.21645341700519527
-    damping_power_W: 0.0030990343818364137
-    input_power_W: 0.2195671917036343
-    rotation_amplitude_deg: 69.24178030065202
-    alpha_midstroke_deg: 24.6658027736071
-    flip_phase_deg: -22.438175602188196
-    flip_duration: 0.15000000000000002
-    floquet_multipliers:
-    - [0.156354578612281, 0.021838235418553058]
-    - [0.156354578612281, -0.021838235418553058]
-    - [0.009703967807571073, 0.0]
-    - [1.2317702833921903e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.713351156089293e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.156354578612281, 0.021838235418553058]
-  - [0.156354578612281, -0.021838235418553058]
-  - [0.009703967807571073, 0.0]
-  - [1.2317702833921903e-07, 0.0]
-  arclength: 26.06949094878254
-  newton_iterations: 5
-- parameter: 12.292663622138065
-  frequency_hz: 12.2926636221
-  initial_state: [0.1229968255508085, -1.1020289075842722, 85.83576280244122, 7.15105070283756]
-  metrics:
-    stroke_amplitude_deg: 70.04714438002948
-    mean_lift_N: 0.049794737142917864
-    mean_lift_gf: 5.077650078560759
-    mean_drag_N: 0.029425613932942053
-    lift_to_drag: 1.6922242389366946
-    lift_coefficient: 1.2741576023427967
-    aero_power_W: 0.21677628498144044
-    damping_power_W: 0.0031049622747097603
-    input_power_W: 0.21987238686052624
-    rotation_amplitude_deg: 69.23953689964254
-    alpha_midstroke_deg: 24.64969378660425
-    flip_phase_deg: -22.392163098419857
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.1494719646032725, 0.038422624020607164]
-    - [0.1494719646032725, -0.038422624020607164]
-    - [0.018839800911001396, 0.0]
-    - [6.870811107248886e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.0297900752706477e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1494719646032725, 0.038422624020607164]
-  - [0.1494719646032725, -0.038422624020607164]
-  - [0.018839800911001396, 0.0]
-  - [6.870811107248886e-08, 0.0]
-  arclength: 26.252422681622754
-  newton_iterations: 5
-- parameter: 12.330421433703096
-  frequency_hz: 12.3304214337
-  initial_state: [0.10994553141279395, -1.104343094473775, 85.79799339147472, 18.46514255762304]
-  metrics:
-    stroke_amplitude_deg: 69.86018120949429
-    mean_lift_N: 0.049857212419264135
-    mean_lift_gf: 5.084020783780815
-    mean_drag_N: 0.02949261415164572
-    lift_to_drag: 1.6904982434892788
-    lift_coefficient: 1.274750842766197
-    aero_power_W: 0.2172333356617694
-    damping_power_W: 0.003114574687272934
-    input_power_W: 0.22034089907443616
-    rotation_amplitude_deg: 69.24804931111518
-    alpha_midstroke_deg: 24.70159203683142
-    flip_phase_deg: -22.367387190847055
-    flip_duration: 0.1525
-    floquet_multipliers:
-    - [0.2557859542195242, 0.0]
-    - [0.22679820011878873, 0.0]
-    - [0.10796359796589126, 0.0]
-    - [4.7729530036955906e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.182012343426071e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2557859542195242, 0.0]
-  - [0.22679820011878873, 0.0]
-  - [0.10796359796589126, 0.0]
-  - [4.7729530036955906e-09, 0.0]
-  arclength: 26.49023393431503
-  newton_iterations: 5
-- parameter: 12.35512833050044
-  frequency_hz: 12.3551283305
-  initial_state: [0.10145016201966181, -1.106916624159668, 85.75366323843916, 26.37105395001347]
-  metrics:
-    stroke_amplitude_deg: 69.72426038226006
-    mean_lift_N: 0.0498910549198799
-    mean_lift_gf: 5.087471758437377
-    mean_drag_N: 0.02953975609335112
-    lift_to_drag: 1.688946068553
-    lift_coefficient: 1.2754778016506578
-    aero_power_W: 0.21746437755567355
-    damping_power_W: 0.003119445155150434
-    input_power_W: 0.2205742192467116
-    rotation_amplitude_deg: 69.24562872439358
-    alpha_midstroke_deg: 24.66732300341269
-    flip_phase_deg: -22.332038630154624
-    flip_duration: 0.15325
-    floquet_multipliers:
-    - [0.4022530139014503, 0.0]
-    - [0.22220552561892584, 0.0]
-    - [0.11211451939094398, 0.0]
-    - [3.3179999905143253e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.3538470385019505e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.4022530139014503, 0.0]
-  - [0.22220552561892584, 0.0]
-  - [0.11211451939094398, 0.0]
-  - [3.3179999905143253e-09, 0.0]
-  arclength: 26.64481124856501
-  newton_iterations: 4
-- parameter: 12.388212097367186
-  frequency_hz: 12.3882120974
-  initial_state: [0.09006555238816198, -1.1119381764063359, 85.69710422169163, 37.36880533516794]
-  metrics:
-    stroke_amplitude_deg: 69.5447339975322
-    mean_lift_N: 0.04993033427994706
-    mean_lift_gf: 5.091477138466964
-    mean_drag_N: 0.029597453951916947
-    lift_to_drag: 1.68698072344541
-    lift_coefficient: 1.2762368480971096
-    aero_power_W: 0.21776300559188055
-    damping_power_W: 0.003126878990426206
-    input_power_W: 0.22087615307627295
-    rotation_amplitude_deg: 69.24836744161081
-    alpha_midstroke_deg: 24.631769389527243
-    flip_phase_deg: -22.295383411960557
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [0.27703209659758765, 0.0]
-    - [0.20385603788227613, 0.0]
-    - [0.11433629137838767, 0.0]
-    - [5.153616151015632e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.216835019336066e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.27703209659758765, 0.0]
-  - [0.20385603788227613, 0.0]
-  - [0.11433629137838767, 0.0]
-  - [5.153616151015632e-09, 0.0]
-  arclength: 26.84576175708998
-  newton_iterations: 6
-- parameter: 12.42029921220976
-  frequency_hz: 12.4202992122
-  initial_state: [0.07913863343708556, -1.1184388658294575, 85.64548336525117, 48.396942876905115]
-  metrics:
-    stroke_amplitude_deg: 69.37271463804454
-    mean_lift_N: 0.049965035034832586
-    mean_lift_gf: 5.095015630702899
-    mean_drag_N: 0.029648005857169195
-    lift_to_drag: 1.6852747289494523
-    lift_coefficient: 1.2768423301965341
-    aero_power_W: 0.21802667671513187
-    damping_power_W: 0.0031342174327070402
-    input_power_W: 0.22115193544874828
-    rotation_amplitude_deg: 69.24864469672681
-    alpha_midstroke_deg: 24.666071448386358
-    flip_phase_deg: -22.2652517618668
-    flip_duration: 0.15575
-    floquet_multipliers:
-    - [0.26695782212980695, 0.0]
-    - [0.23752884647871025, 0.0]
-    - [0.11115575113944151, 0.0]
-    - [5.1743186425522986e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.050925022407015e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.26695782212980695, 0.0]
-  - [0.23752884647871025, 0.0]
-  - [0.11115575113944151, 0.0]
-  - [5.1743186425522986e-09, 0.0]
-  arclength: 27.046712265614953
-  newton_iterations: 6
-- parameter: 12.453014007896085
-  frequency_hz: 12.4530140079
-  initial_state: [0.0680333958546795, -1.126842742543816, 85.58371930306389, 60.18577209420977]
-  metrics:
-    stroke_amplitude_deg: 69.19042405813725
-    mean_lift_N: 0.0499922994002423
-    mean_lift_gf: 5.097795822247384
-    mean_drag_N: 0.029698327467604715
-    lift_to_drag: 1.6833371998734437
-    lift_coefficient: 1.2775407030842147
-    aero_power_W: 0.21824852427018374
-    damping_power_W: 0.003141481775624862
-    input_power_W: 0.22138039803454673
-    rotation_amplitude_deg: 69.24930942135038
-    alpha_midstroke_deg: 24.71999898779205
-    flip_phase_deg: -22.229175077077777
-    flip_duration: 0.15675
-    floquet_multipliers:
-    - [0.2509713306506921, 0.0]
-    - [0.16652151945395421, 0.0]
-    - [0.11038729641364892, 0.0]
-    - [8.160652062712479e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.340046068742599e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2509713306506921, 0.0]
-  - [0.16652151945395421, 0.0]
-  - [0.11038729641364892, 0.0]
-  - [8.160652062712479e-09, 0.0]
-  arclength: 27.247662774139926
-  newton_iterations: 4
-- parameter: 12.496154673122897
-  frequency_hz: 12.4961546731
-  initial_state: [0.053436250442096024, -1.1407872114881963, 85.56433978287068, 72.76284010023089]
-  metrics:
-    stroke_amplitude_deg: 68.94059924992033
-    mean_lift_N: 0.05001537187385023
-    mean_lift_gf: 5.1001485597885345
-    mean_drag_N: 0.029761616808075046
-    lift_to_drag: 1.6805327545336801
-    lift_coefficient: 1.2785366474063253
-    aero_power_W: 0.21847601103089154
-    damping_power_W: 0.003151138352470372
-    input_power_W: 0.22160493359452502
-    rotation_amplitude_deg: 69.25277949931855
-    alpha_midstroke_deg: 24.63670466769648
-    flip_phase_deg: -22.17683112973501
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [0.15040352646240798, 0.02456544607531047]
-    - [0.15040352646240798, -0.02456544607531047]
-    - [0.031103894271475446, 0.0]
-    - [5.641930650287337e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0001002495227725439}
-  stable: true
-  collocation_multipliers:
-  - [0.15040352646240798, 0.02456544607531047]
-  - [0.15040352646240798, -0.02456544607531047]
-  - [0.031103894271475446, 0.0]
-  - [5.641930650287337e-08, 0.0]
-  arclength: 27.508898435222388
-  newton_iterations: 6
-- parameter: 12.53904999459745
-  frequency_hz: 12.5390499946
-  initial_state: [0.03931316295861878, -1.1536442588144782, 86.11288497628286, 55.06382250902022]
-  metrics:
-    stroke_amplitude_deg: 68.71860259055379
-    mean_lift_N: 0.05004665054808128
-    mean_lift_gf: 5.10333809691192
-    mean_drag_N: 0.029805821022245098
-    lift_to_drag: 1.6790898164063242
-    lift_coefficient: 1.2788207701377696
-    aero_power_W: 0.21869957407070542
-    damping_power_W: 0.003160949462074148
-    input_power_W: 0.2218878931143909
-    rotation_amplitude_deg: 69.2495719679074
-    alpha_midstroke_deg: 24.686872206932257
-    flip_phase_deg: -22.15753844872948
-    flip_duration: 0.15925000000000003
-    floquet_multipliers:
-    - [0.12168492279322221, 0.05901526779941651]
-    - [0.12168492279322221, -0.05901526779941651]
-    - [-4.5051785108344784e-05, 1.826863626058447e-05]
-    - [-4.5051785108344784e-05, -1.826863626058447e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00012334869301412844}
-  stable: true
-  collocation_multipliers:
-  - [0.12168492279322221, 0.05901526779941651]
-  - [0.12168492279322221, -0.05901526779941651]
-  - [-4.5051785108344784e-05, 1.826863626058447e-05]
-  - [-4.5051785108344784e-05, -1.826863626058447e-05]
-  arclength: 27.77013409630485
-  newton_iterations: 5
-- parameter: 12.56807864744491
-  frequency_hz: 12.5680786474
-  initial_state: [0.029190215488613173, -1.1595462255133702, 86.75150653632083, 21.364531092244125]
-  metrics:
-    stroke_amplitude_deg: 68.52238558869749
-    mean_lift_N: 0.05002973654486462
-    mean_lift_gf: 5.101613348581281
-    mean_drag_N: 0.029848533220995288
-    lift_to_drag: 1.6761204369558094
-    lift_coefficient: 1.2797880740594645
-    aero_power_W: 0.21872512967890478
-    damping_power_W: 0.003167784682086894
-    input_power_W: 0.22187256525710203
-    rotation_amplitude_deg: 69.25316251872361
-    alpha_midstroke_deg: 24.731409697044487
-    flip_phase_deg: -22.10803146409434
-    flip_duration: 0.16
-    floquet_multipliers:
-    - [0.2274293495692648, 0.0]
-    - [0.11759194213379354, 0.0]
-    - [0.054495087342457046, 0.0]
-    - [2.7228984508168788e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.171527748854185e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2274293495692648, 0.0]
-  - [0.11759194213379354, 0.0]
-  - [0.054495087342457046, 0.0]
-  - [2.7228984508168788e-08, 0.0]
-  arclength: 27.939937276008454
-  newton_iterations: 5
-- parameter: 12.603472938917575
-  frequency_hz: 12.6034729389
-  initial_state: [0.017480712395829413, -1.159482426441721, 87.55112012456, -22.24093357165897]
-  metrics:
-    stroke_amplitude_deg: 68.33676816024736
-    mean_lift_N: 0.05004331138639257
-    mean_lift_gf: 5.102997597180747
-    mean_drag_N: 0.029874625923539476
-    lift_to_drag: 1.675110895596565
-    lift_coefficient: 1.2798800577585674
-    aero_power_W: 0.21883377555301853
-    damping_power_W: 0.003176098807636084
-    input_power_W: 0.22203883899382848
-    rotation_amplitude_deg: 69.25292828999335
-    alpha_midstroke_deg: 24.717169195098357
-    flip_phase_deg: -22.098729109967245
-    flip_duration: 0.16075
-    floquet_multipliers:
-    - [0.12628339618154744, 0.04744067619531413]
-    - [0.12628339618154744, -0.04744067619531413]
-    - [0.00030093275012318076, 0.0]
-    - [8.71013428921292e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00013044849858304857}
-  stable: true
-  collocation_multipliers:
-  - [0.12628339618154744, 0.04744067619531413]
-  - [0.12628339618154744, -0.04744067619531413]
-  - [0.00030093275012318076, 0.0]
-  - [8.71013428921292e-06, 0.0]
-  arclength: 28.160681409623137
-  newton_iterations: 4
-- parameter: 12.652648547756513
-  frequency_hz: 12.6526485478
-  initial_state: [0.0005132831678263007, -1.1470369208108249, 88.34090183118522, -74.84394689413223]
-  metrics:
-    stroke_amplitude_deg: 68.0346129696765
-    mean_lift_N: 0.05001269309091851
-    mean_lift_gf: 5.099875399949882
-    mean_drag_N: 0.02991547680125889
-    lift_to_drag: 1.6717999657225555
-    lift_coefficient: 1.280471998019626
-    aero_power_W: 0.21883571405515914
-    damping_power_W: 0.003188996625120439
-    input_power_W: 0.22204369974080973
-    rotation_amplitude_deg: 69.25454798848907
-    alpha_midstroke_deg: 24.730651891094126
-    flip_phase_deg: -22.067196185313918
-    flip_duration: 0.16150000000000003
-    floquet_multipliers:
-    - [0.31304701142193864, 0.0]
-    - [0.1082864111049533, 0.0]
-    - [0.09402875843356884, 0.0]
-    - [1.6142493948969367e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.551947455530311e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.31304701142193864, 0.0]
-  - [0.1082864111049533, 0.0]
-  - [0.09402875843356884, 0.0]
-  - [1.6142493948969367e-08, 0.0]
-  arclength: 28.447648783322226
-  newton_iterations: 6
-- parameter: 12.700149695015744
-  frequency_hz: 12.700149695
-  initial_state: [-0.01602322730303505, -1.1272949561800059, 88.17788538055336, -80.10654099297702]
-  metrics:
-    stroke_amplitude_deg: 67.72804958349484
-    mean_lift_N: 0.04995367892806202
-    mean_lift_gf: 5.093857630083874
-    mean_drag_N: 0.02994245977889371
-    lift_to_drag: 1.6683224857589727
-    lift_coefficient: 1.2809295105906209
-    aero_power_W: 0.21873807468871725
-    damping_power_W: 0.0032031798284272344
-    input_power_W: 0.22193209906989564
-    rotation_amplitude_deg: 69.25813546431499
-    alpha_midstroke_deg: 24.668972937676653
-    flip_phase_deg: -22.049109170479504
-    flip_duration: 0.162
-    floquet_multipliers:
-    - [0.3627607892353581, 0.0]
-    - [0.10695942734074293, 0.0]
-    - [0.03331179350222489, 0.0]
-    - [4.32561581162887e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.125337113117097e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3627607892353581, 0.0]
-  - [0.10695942734074293, 0.0]
-  - [0.03331179350222489, 0.0]
-  - [4.32561581162887e-08, 0.0]
-  arclength: 28.734616157021314
-  newton_iterations: 7
-- parameter: 12.727530819905155
-  frequency_hz: 12.7275308199
-  initial_state: [-0.025195975155036663, -1.1171342188132904, 87.97486349036778, -75.43066205359119]
-  metrics:
-    stroke_amplitude_deg: 67.57094855684282
-    mean_lift_N: 0.04992877778168833
-    mean_lift_gf: 5.091318419815975
-    mean_drag_N: 0.029944594125732665
-    lift_to_drag: 1.6673719995016532
-    lift_coefficient: 1.2807228566020745
-    aero_power_W: 0.21868809474367068
-    damping_power_W: 0.0032112697625537607
-    input_power_W: 0.22192294020334527
-    rotation_amplitude_deg: 69.2582677820319
-    alpha_midstroke_deg: 24.73166432768044
-    flip_phase_deg: -22.06275441985258
-    flip_duration: 0.162
-    floquet_multipliers:
-    - [0.31101221709325255, 0.0]
-    - [0.1042065938610821, 0.0]
-    - [0.005075457185511648, 0.0]
-    - [3.5022126444609197e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010623370931922282}
-  stable: true
-  collocation_multipliers:
-  - [0.31101221709325255, 0.0]
-  - [0.1042065938610821, 0.0]
-  - [0.005075457185511648, 0.0]
-  - [3.5022126444609197e-07, 0.0]
-  arclength: 28.906796581240766
-  newton_iterations: 5
-- parameter: 12.75847121478777
-  frequency_hz: 12.7584712148
-  initial_state: [-0.03606717062614277, -1.1047063032868472, 87.65774721976246, -68.7924073958174]
-  metrics:
-    stroke_amplitude_deg: 67.36245323877519
-    mean_lift_N: 0.04985414136911302
-    mean_lift_gf: 5.08370762381782
-    mean_drag_N: 0.029942891203469768
-    lift_to_drag: 1.664974201400296
-    lift_coefficient: 1.2805034282448675
-    aero_power_W: 0.21855470432752544
-    damping_power_W: 0.0032239700716843065
-    input_power_W: 0.22176424425026942
-    rotation_amplitude_deg: 69.26446627144706
-    alpha_midstroke_deg: 24.715287985974246
-    flip_phase_deg: -22.090494844420114
-    flip_duration: 0.16150000000000003
-    floquet_multipliers:
-    - [0.39026849164394606, 0.0]
-    - [0.10305877490532962, 0.0]
-    - [2.2269923169888242e-06, 3.922983400060751e-05]
-    - [2.2269923169888242e-06, -3.922983400060751e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.506977258266104e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.39026849164394606, 0.0]
-  - [0.10305877490532962, 0.0]
-  - [2.2269923169888242e-06, 3.922983400060751e-05]
-  - [2.2269923169888242e-06, -3.922983400060751e-05]
-  arclength: 29.130631132726055
-  newton_iterations: 5
-- parameter: 12.778234570620837
-  frequency_hz: 12.7782345706
-  initial_state: [-0.04285855349305287, -1.097536317677378, 87.47018933020772, -64.2956583682476]
-  metrics:
-    stroke_amplitude_deg: 67.23914371934177
-    mean_lift_N: 0.04980738048334781
-    mean_lift_gf: 5.0789393404830205
-    mean_drag_N: 0.029932099145161362
-    lift_to_drag: 1.664012277982828
-    lift_coefficient: 1.2800301875907183
-    aero_power_W: 0.21847040197231488
-    damping_power_W: 0.003232401790093876
-    input_power_W: 0.22169150752443678
-    rotation_amplitude_deg: 69.2653976376913
-    alpha_midstroke_deg: 24.67357295594845
-    flip_phase_deg: -22.12832873844793
-    flip_duration: 0.16100000000000003
-    floquet_multipliers:
-    - [0.2686813401912643, 0.0]
-    - [0.09943819427640513, 0.0]
-    - [0.002809962407062905, 0.0]
-    - [8.465100879379716e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.0954761858548566e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2686813401912643, 0.0]
-  - [0.09943819427640513, 0.0]
-  - [0.002809962407062905, 0.0]
-  - [8.465100879379716e-07, 0.0]
-  arclength: 29.276123591191492
-  newton_iterations: 5
-- parameter: 12.802608074610033
-  frequency_hz: 12.8026080746
-  initial_state: [-0.05120436786280876, -1.0892630152698959, 87.23855729639607, -58.258893685669726]
-  metrics:
-    stroke_amplitude_deg: 67.09161629385376
-    mean_lift_N: 0.04974139696160988
-    mean_lift_gf: 5.072210893792466
-    mean_drag_N: 0.029907646918151988
-    lift_to_drag: 1.6631665171698982
-    lift_coefficient: 1.2790783229098737
-    aero_power_W: 0.21836724898708476
-    damping_power_W: 0.003244300450053506
-    input_power_W: 0.2216084128845057
-    rotation_amplitude_deg: 69.27061030762012
-    alpha_midstroke_deg: 24.673333488846907
-    flip_phase_deg: -22.201126263413645
-    flip_duration: 0.16025
-    floquet_multipliers:
-    - [0.33523364411057693, 0.0]
-    - [0.08988235631583748, 0.0]
-    - [0.014145734894636166, 0.0]
-    - [1.5922869789375392e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.4153581047513049e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.33523364411057693, 0.0]
-  - [0.08988235631583748, 0.0]
-  - [0.014145734894636166, 0.0]
-  - [1.5922869789375392e-07, 0.0]
-  arclength: 29.46526378719656
-  newton_iterations: 4
-- parameter: 12.83011956830226
-  frequency_hz: 12.8301195683
-  initial_state: [-0.06089281800304294, -1.0795427909764717, 86.93067591946792, -49.813697573105614]
-  metrics:
-    stroke_amplitude_deg: 66.92455667554867
-    mean_lift_N: 0.04962062183135407
-    mean_lift_gf: 5.0598952579478285
-    mean_drag_N: 0.029842496562409095
-    lift_to_drag: 1.6627503576178129
-    lift_coefficient: 1.2768572893075736
-    aero_power_W: 0.2182387457425962
-    damping_power_W: 0.0032640346727694125
-    input_power_W: 0.2215008461907234
-    rotation_amplitude_deg: 69.28264624597901
-    alpha_midstroke_deg: 24.698938653656327
-    flip_phase_deg: -22.378509018416125
-    flip_duration: 0.15875
-    floquet_multipliers:
-    - [0.9464351379410351, 0.0]
-    - [0.07947443214120835, 0.02276703997765129]
-    - [0.07947443214120835, -0.02276703997765129]
-    - [1.1320424993841473e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.732357801140318e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.9464351379410351, 0.0]
-  - [0.07947443214120835, 0.02276703997765129]
-  - [0.07947443214120835, -0.02276703997765129]
-  - [1.1320424993841473e-08, 0.0]
-  arclength: 29.711146042003147
-  newton_iterations: 5
-- parameter: 13.149766499550825
-  frequency_hz: 13.1497664996
-  initial_state: [-0.15566089942024117, -1.080960781101527, 83.37785474093018, 62.170142775377585]
-  metrics:
-    stroke_amplitude_deg: 64.40954751189952
-    mean_lift_N: 0.048270265006462795
-    mean_lift_gf: 4.922197183183125
-    mean_drag_N: 0.029432709530772025
-    lift_to_drag: 1.6400211117497023
-    lift_coefficient: 1.276602456201973
-    aero_power_W: 0.21316573803338434
-    damping_power_W: 0.0033371902479955237
-    input_power_W: 0.21649675554255082
-    rotation_amplitude_deg: 69.28649606077543
-    alpha_midstroke_deg: 24.775050821502955
-    flip_phase_deg: -22.99622360508541
-    flip_duration: 0.16875
-    floquet_multipliers:
-    - [0.1701909370845637, 0.042042737567384095]
-    - [0.1701909370845637, -0.042042737567384095]
-    - [0.07842804115802228, 0.0]
-    - [6.334231501520258e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.001074025532230742
-  verification: {status: verified, energy_balance_error: -2.8511923024324872e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.17681944283107787, 0.03829962619040359]
-  - [0.17681944283107787, -0.03829962619040359]
-  - [0.06415367243106095, 0.0]
-  - [7.370363785834842e-08, 0.0]
-  arclength: 30.030792973251714
-  newton_iterations: 3
-- parameter: 13.186662546909835
-  frequency_hz: 13.1866625469
-  initial_state: [-0.16573337491667625, -1.0919522052042332, 83.00931831557749, 75.6818055281141]
-  metrics:
-    stroke_amplitude_deg: 64.11094916193753
-    mean_lift_N: 0.048139211352083
-    mean_lift_gf: 4.908833429569017
-    mean_drag_N: 0.029419704927697545
-    lift_to_drag: 1.6362914403931275
-    lift_coefficient: 1.277842545852983
-    aero_power_W: 0.21237542719633407
-    damping_power_W: 0.0033395197266478703
-    input_power_W: 0.215714920027822
-    rotation_amplitude_deg: 69.2804161244173
-    alpha_midstroke_deg: 24.784830911988216
-    flip_phase_deg: -22.92416834805734
-    flip_duration: 0.17025
-    floquet_multipliers:
-    - [0.16832105567839162, 0.010683479159828055]
-    - [0.16832105567839162, -0.010683479159828055]
-    - [0.011698873443773048, 0.0]
-    - [5.055596748150879e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.246791827535662e-07}
-  stable: true
-  collocation_multipliers:
-  - [0.16832105567839162, 0.010683479159828055]
-  - [0.16832105567839162, -0.010683479159828055]
-  - [0.011698873443773048, 0.0]
-  - [5.055596748150879e-07, 0.0]
-  arclength: 30.238563478563282
-  newton_iterations: 4
-- parameter: 13.236368184471145
-  frequency_hz: 13.2363681845
-  initial_state: [-0.17906980821106977, -1.110179127878762, 82.51882019354613, 94.69561220772317]
-  metrics:
-    stroke_amplitude_deg: 63.7094202193482
-    mean_lift_N: 0.04794911906508176
-    mean_lift_gf: 4.889449410867295
-    mean_drag_N: 0.029391886708287487
-    lift_to_drag: 1.631372614523646
-    lift_coefficient: 1.2792287752519862
-    aero_power_W: 0.2112611986801644
-    damping_power_W: 0.0033438202264308233
-    input_power_W: 0.21461709074502333
-    rotation_amplitude_deg: 69.27031199856967
-    alpha_midstroke_deg: 24.826707244948246
-    flip_phase_deg: -22.84136490119843
-    flip_duration: 0.1715
-    floquet_multipliers:
-    - [0.1728225392040848, 0.026948327370234622]
-    - [0.1728225392040848, -0.026948327370234622]
-    - [0.062440402310322454, 0.0]
-    - [9.596346877914142e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.62482623643507e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1728225392040848, 0.026948327370234622]
-  - [0.1728225392040848, -0.026948327370234622]
-  - [0.062440402310322454, 0.0]
-  - [9.596346877914142e-08, 0.0]
-  arclength: 30.50866513546832
-  newton_iterations: 5
-- parameter: 13.265440581734945
-  frequency_hz: 13.2654405817
-  initial_state: [-0.18694063339910627, -1.1237470423058242, 82.19264155577407, 107.11052847247417]
-  metrics:
-    stroke_amplitude_deg: 63.453804107803435
-    mean_lift_N: 0.04780724880390433
-    mean_lift_gf: 4.874982670321091
-    mean_drag_N: 0.029369440982406743
-    lift_to_drag: 1.6277888582401836
-    lift_coefficient: 1.2801110267046858
-    aero_power_W: 0.21051854806049108
-    damping_power_W: 0.003347733100567533
-    input_power_W: 0.2138533434813794
-    rotation_amplitude_deg: 69.26738137117876
-    alpha_midstroke_deg: 24.828731856879806
-    flip_phase_deg: -22.79503461910773
-    flip_duration: 0.17175
-    floquet_multipliers:
-    - [0.15331899538972046, 0.0017895367632648513]
-    - [0.15331899538972046, -0.0017895367632648513]
-    - [0.003293550416590282, 0.0]
-    - [2.549725672405373e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.049790697022098e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.15331899538972046, 0.0017895367632648513]
-  - [0.15331899538972046, -0.0017895367632648513]
-  - [0.003293550416590282, 0.0]
-  - [2.549725672405373e-06, 0.0]
-  arclength: 30.684231212456595
-  newton_iterations: 4
-- parameter: 13.304829345246077
-  frequency_hz: 13.3048293452
-  initial_state: [-0.19729653982533613, -1.1438722255763973, 81.90614276664924, 118.82926812329703]
-  metrics:
-    stroke_amplitude_deg: 63.13425089162245
-    mean_lift_N: 0.04762656750855153
-    mean_lift_gf: 4.85655830569578
-    mean_drag_N: 0.029323223182739045
-    lift_to_drag: 1.624192784393042
-    lift_coefficient: 1.2805990442029365
-    aero_power_W: 0.20955636631068117
-    damping_power_W: 0.0033542979835091665
-    input_power_W: 0.21290991290112382
-    rotation_amplitude_deg: 69.26180190609703
-    alpha_midstroke_deg: 24.788040644423692
-    flip_phase_deg: -22.768617108952736
-    flip_duration: 0.17175
-    floquet_multipliers:
-    - [0.29312482519191563, 0.0]
-    - [0.14335734271900522, 0.0]
-    - [0.01471193670658172, 0.0]
-    - [3.299233456390328e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.529159616271162e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.29312482519191563, 0.0]
-  - [0.14335734271900522, 0.0]
-  - [0.01471193670658172, 0.0]
-  - [3.299233456390328e-07, 0.0]
-  arclength: 30.912467112541353
-  newton_iterations: 5
-- parameter: 13.3275081119192
-  frequency_hz: 13.3275081119
-  initial_state: [-0.20338939840991313, -1.156520552974264, 82.08195094930015, 106.16242469174844]
-  metrics:
-    stroke_amplitude_deg: 62.94147048502808
-    mean_lift_N: 0.04749891589790317
-    mean_lift_gf: 4.843541463996693
-    mean_drag_N: 0.029287286479936434
-    lift_to_drag: 1.6218271341198784
-    lift_coefficient: 1.2806327017384294
-    aero_power_W: 0.20895715436178242
-    damping_power_W: 0.0033599938689840075
-    input_power_W: 0.21230636411550802
-    rotation_amplitude_deg: 69.26009612229305
-    alpha_midstroke_deg: 24.84225517595002
-    flip_phase_deg: -22.772845070953263
-    flip_duration: 0.1715
-    floquet_multipliers:
-    - [0.4358359932126251, 0.0]
-    - [0.13587653983100084, 0.0]
-    - [0.006515664874636761, 0.0]
-    - [5.285362434308352e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.079506355513052e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.4358359932126251, 0.0]
-  - [0.13587653983100084, 0.0]
-  - [0.006515664874636761, 0.0]
-  - [5.285362434308352e-07, 0.0]
-  arclength: 31.060820447596445
-  newton_iterations: 5
-- parameter: 13.356793038016473
-  frequency_hz: 13.356793038
-  initial_state: [-0.21136516436809744, -1.1694514575176487, 82.7209315430067, 61.494102174482265]
-  metrics:
-    stroke_amplitude_deg: 62.694211503154044
-    mean_lift_N: 0.04731675863552172
-    mean_lift_gf: 4.824966592620489
-    mean_drag_N: 0.02922434060902812
-    lift_to_drag: 1.6190872967345722
-    lift_coefficient: 1.2801718545364138
-    aero_power_W: 0.20816414466181765
-    damping_power_W: 0.0033698111730352566
-    input_power_W: 0.2115135009847819
-    rotation_amplitude_deg: 69.25866276619352
-    alpha_midstroke_deg: 24.844460948506526
-    flip_phase_deg: -22.814813401968657
-    flip_duration: 0.17049999999999998
-    floquet_multipliers:
-    - [0.29844864736695653, 0.0]
-    - [0.11926878900851426, 0.0]
-    - [0.0007704400109425614, 0.0]
-    - [8.752180882898427e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.670706586475456e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.29844864736695653, 0.0]
-  - [0.11926878900851426, 0.0]
-  - [0.0007704400109425614, 0.0]
-  - [8.752180882898427e-06, 0.0]
-  arclength: 31.253679783168064
-  newton_iterations: 6
-- parameter: 13.381959733733426
-  frequency_hz: 13.3819597337
-  initial_state: [-0.21840575283069827, -1.1739360887410741, 83.52612764941411, 1.2743487250916206]
-  metrics:
-    stroke_amplitude_deg: 62.48725266721982
-    mean_lift_N: 0.04713697530319583
-    mean_lift_gf: 4.806633794740898
-    mean_drag_N: 0.029146221582243
-    lift_to_drag: 1.617258524237443
-    lift_coefficient: 1.2789453383262153
-    aero_power_W: 0.20747656664811442
-    damping_power_W: 0.0033818673852417424
-    input_power_W: 0.21083667468652365
-    rotation_amplitude_deg: 69.26292284194409
-    alpha_midstroke_deg: 24.880607415881112
-    flip_phase_deg: -22.910262819337813
-    flip_duration: 0.169
-    floquet_multipliers:
-    - [0.39588444202929196, 0.0]
-    - [0.09495361527269486, 0.0]
-    - [0.027999536033463477, 0.0]
-    - [2.4272041294638515e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00010320475251696044}
-  stable: true
-  collocation_multipliers:
-  - [0.39588444202929196, 0.0]
-  - [0.09495361527269486, 0.0]
-  - [0.027999536033463477, 0.0]
-  - [2.4272041294638515e-07, 0.0]
-  arclength: 31.446539118739683
-  newton_iterations: 4
-- parameter: 13.41071615052147
-  frequency_hz: 13.4107161505
-  initial_state: [-0.2268060588438377, -1.1666634901261295, 84.54158800603408, -78.73980798070285]
-  metrics:
-    stroke_amplitude_deg: 62.273209840844345
-    mean_lift_N: 0.04689315355490643
-    mean_lift_gf: 4.781770895760166
-    mean_drag_N: 0.02900435674141635
-    lift_to_drag: 1.6167624047992084
-    lift_coefficient: 1.275603102181474
-    aero_power_W: 0.20672329829140035
-    damping_power_W: 0.0034025840771741258
-    input_power_W: 0.21013850722232147
-    rotation_amplitude_deg: 69.26837124172849
-    alpha_midstroke_deg: 24.454043068725287
-    flip_phase_deg: -23.156387887884698
-    flip_duration: 0.16599999999999998
-    floquet_multipliers:
-    - [0.6044405098721884, 0.0]
-    - [0.07756789608904809, 0.05982939561360926]
-    - [0.07756789608904809, -0.05982939561360926]
-    - [4.816698599396257e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.007872575985479e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.6044405098721884, 0.0]
-  - [0.07756789608904809, 0.05982939561360926]
-  - [0.07756789608904809, -0.05982939561360926]
-  - [4.816698599396257e-08, 0.0]
-  arclength: 31.697256254982786
-  newton_iterations: 6
-- parameter: 13.415429113332113
-  frequency_hz: 13.4154291133
-  initial_state: [-0.228963360635247, -1.1589813802425872, 84.89162799216997, -107.28866893742136]
-  metrics:
-    stroke_amplitude_deg: 62.228755113910154
-    mean_lift_N: 0.04674588283644188
-    mean_lift_gf: 4.766753461828644
-    mean_drag_N: 0.02890014279321876
-    lift_to_drag: 1.617496604460048
-    lift_coefficient: 1.2725198738036063
-    aero_power_W: 0.20655420145657505
-    damping_power_W: 0.003419353984592221
-    input_power_W: 0.2099619771911068
-    rotation_amplitude_deg: 69.28240976707501
-    alpha_midstroke_deg: 24.37040360365796
-    flip_phase_deg: -23.403423218182127
-    flip_duration: 0.164
-    floquet_multipliers:
-    - [0.09005231328825641, 0.18204340388186466]
-    - [0.09005231328825641, -0.18204340388186466]
-    - [0.17853124384688318, 0.0]
-    - [3.895593445272355e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.514450861709997e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.09005231328825641, 0.18204340388186466]
-  - [0.09005231328825641, -0.18204340388186466]
-  - [0.17853124384688318, 0.0]
-  - [3.895593445272355e-08, 0.0]
-  arclength: 31.822614823104338
-  newton_iterations: 4
-- parameter: 13.578395251890132
-  frequency_hz: 13.5783952519
-  initial_state: [-0.2670364130928145, -1.0441592053803863, 82.37593601654801, -120.20506448153137]
-  metrics:
-    stroke_amplitude_deg: 60.627932790957374
-    mean_lift_N: 0.04535130653486765
-    mean_lift_gf: 4.624546255333641
-    mean_drag_N: 0.028277268515014095
-    lift_to_drag: 1.6038078964659521
-    lift_coefficient: 1.2695796739120793
-    aero_power_W: 0.2009861639871646
-    damping_power_W: 0.0034453904663415847
-    input_power_W: 0.20443489766549297
-    rotation_amplitude_deg: 69.27704035076049
-    alpha_midstroke_deg: 24.463600847932536
-    flip_phase_deg: -24.260247921652994
-    flip_duration: 0.17225
-    floquet_multipliers:
-    - [0.1636235772552414, 0.10575316141100537]
-    - [0.1636235772552414, -0.10575316141100537]
-    - [0.13585310511186505, 0.0]
-    - [9.646749249484236e-08, 0.0]
-    stable: true
-    periodicity_residual: 9.852945975404773e-05
-  verification: {status: verified, energy_balance_error: 1.635343096979806e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.15847557399328177, 0.1175275990244774]
-  - [0.15847557399328177, -0.1175275990244774]
-  - [0.15130808711230334, 0.0]
-  - [8.543807226037321e-08, 0.0]
-  arclength: 31.985580961662357
+- parameter: 7.270391247571966
+  frequency_hz: 7.27039124757
+  initial_state: [0.7667902884353492, -0.6377186330008872, 9.410726279500812, 54.49154940493281]
+  metrics:
+    stroke_amplitude_deg: 45.1529438779483
+    mean_lift_N: 0.00903086531232084
+    mean_lift_gf: 0.9208919776193543
+    mean_drag_N: 0.007323787685209366
+    lift_to_drag: 1.2330867169400574
+    lift_coefficient: 1.5898429667080796
+    aero_power_W: 0.0182155275236817
+    damping_power_W: 0.0005423074998960389
+    input_power_W: 0.018758995341466106
+    rotation_amplitude_deg: 65.76448268876466
+    alpha_midstroke_deg: 25.35826437719743
+    flip_phase_deg: -9.994822874690396
+    flip_duration: 0.23950000000000002
+    floquet_multipliers:
+    - [-0.026036813909948137, 0.10901106304132588]
+    - [-0.026036813909948137, -0.10901106304132588]
+    - [-0.00018063008988659576, 0.00026363571851273793]
+    - [-0.00018063008988659576, -0.00026363571851273793]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.185394618662424e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.026036813909948137, 0.10901106304132588]
+  - [-0.026036813909948137, -0.10901106304132588]
+  - [-0.00018063008988659576, 0.00026363571851273793]
+  - [-0.00018063008988659576, -0.00026363571851273793]
+  arclength: 2.90666873428182
   newton_iterations: 2
-- parameter: 13.625207759535783
-  frequency_hz: 13.6252077595
-  initial_state: [-0.2769453586601607, -1.0244676475787124, 81.61129602750248, -114.80237711106585]
+- parameter: 7.29058224889856
+  frequency_hz: 7.2905822489
+  initial_state: [0.7680824790380464, -0.6469446667157934, 9.61667201141742, 53.97535259029605]
   metrics:
-    stroke_amplitude_deg: 60.1752583829505
-    mean_lift_N: 0.04510982448885277
-    mean_lift_gf: 4.599921939587196
-    mean_drag_N: 0.028249415148393672
-    lift_to_drag: 1.5968410054470745
-    lift_coefficient: 1.2730970583533678
-    aero_power_W: 0.19933101818338755
-    damping_power_W: 0.003436654060579236
-    input_power_W: 0.2027675087134745
-    rotation_amplitude_deg: 69.25771230633386
-    alpha_midstroke_deg: 24.386616120759072
-    flip_phase_deg: -24.07672657351544
-    flip_duration: 0.17650000000000002
+    stroke_amplitude_deg: 45.273879385997894
+    mean_lift_N: 0.009120046719242013
+    mean_lift_gf: 0.9299859502727245
+    mean_drag_N: 0.007388144523965323
+    lift_to_drag: 1.2344163936775772
+    lift_coefficient: 1.5881436686791903
+    aero_power_W: 0.018482721622459924
+    damping_power_W: 0.0005489661049130965
+    input_power_W: 0.0190328895909316
+    rotation_amplitude_deg: 65.78549035532313
+    alpha_midstroke_deg: 25.11877107037923
+    flip_phase_deg: -10.136548278085534
+    flip_duration: 0.242
     floquet_multipliers:
-    - [0.3963435856925264, 0.0]
-    - [0.14161927674963198, 0.1298683037193091]
-    - [0.14161927674963198, -0.1298683037193091]
-    - [3.813076168143792e-08, 0.0]
+    - [-0.0461886973830907, 0.11195615998878157]
+    - [-0.0461886973830907, -0.11195615998878157]
+    - [-0.0001077014609609714, 0.00026858790031849525]
+    - [-0.0001077014609609714, -0.00026858790031849525]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.064925852298025e-07}
+  verification: {status: unverified, energy_balance_error: 6.314666792115893e-05}
   stable: true
   collocation_multipliers:
-  - [0.3963435856925264, 0.0]
-  - [0.14161927674963198, 0.1298683037193091]
-  - [0.14161927674963198, -0.1298683037193091]
-  - [3.813076168143792e-08, 0.0]
-  arclength: 32.19743694178778
-  newton_iterations: 5
-- parameter: 13.655541160978068
-  frequency_hz: 13.655541161
-  initial_state: [-0.2832836524801815, -1.0119605094434199, 81.10324856076605, -110.98890432962381]
+  - [-0.0461886973830907, 0.11195615998878157]
+  - [-0.0461886973830907, -0.11195615998878157]
+  - [-0.0001077014609609714, 0.00026858790031849525]
+  - [-0.0001077014609609714, -0.00026858790031849525]
+  arclength: 2.9379378387426787
+  newton_iterations: 2
+- parameter: 7.317708110151709
+  frequency_hz: 7.31770811015
+  initial_state: [0.7700592957512455, -0.6597854381430334, 9.896622214258791, 53.36484022713599]
   metrics:
-    stroke_amplitude_deg: 59.88055374321699
-    mean_lift_N: 0.04494401356468888
-    mean_lift_gf: 4.583013930821318
-    mean_drag_N: 0.028225513911440663
-    lift_to_drag: 1.5923186981007171
-    lift_coefficient: 1.2752489574886163
-    aero_power_W: 0.198228312197254
-    damping_power_W: 0.0034316639786342927
-    input_power_W: 0.201658370173191
-    rotation_amplitude_deg: 69.24290251065098
-    alpha_midstroke_deg: 24.424973299940454
-    flip_phase_deg: -23.962663081447204
-    flip_duration: 0.17925000000000002
+    stroke_amplitude_deg: 45.45092274274195
+    mean_lift_N: 0.009242312989361137
+    mean_lift_gf: 0.9424536400668054
+    mean_drag_N: 0.007474132244916476
+    lift_to_drag: 1.2365733822340765
+    lift_coefficient: 1.5851036607498517
+    aero_power_W: 0.01884208869727716
+    damping_power_W: 0.0005587983410457044
+    input_power_W: 0.01940214594716509
+    rotation_amplitude_deg: 65.81458438635912
+    alpha_midstroke_deg: 25.0506859329701
+    flip_phase_deg: -10.329038052824668
+    flip_duration: 0.24475
     floquet_multipliers:
-    - [0.2094265575026069, 0.0]
-    - [0.15231279991579721, 0.12321489225304141]
-    - [0.15231279991579721, -0.12321489225304141]
-    - [6.914076238245263e-08, 0.0]
+    - [-0.06778145370542812, 0.11074356482530485]
+    - [-0.06778145370542812, -0.11074356482530485]
+    - [-4.550298047600012e-05, 0.0002638501338257292]
+    - [-4.550298047600012e-05, -0.0002638501338257292]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.96397737385832e-06}
+  verification: {status: unverified, energy_balance_error: 6.488503105031983e-05}
   stable: true
   collocation_multipliers:
-  - [0.2094265575026069, 0.0]
-  - [0.15231279991579721, 0.12321489225304141]
-  - [0.15231279991579721, -0.12321489225304141]
-  - [6.914076238245263e-08, 0.0]
-  arclength: 32.33514332886931
-  newton_iterations: 4
-- parameter: 13.694604729257774
-  frequency_hz: 13.6946047293
-  initial_state: [-0.2912354021716323, -0.9967440065072334, 80.44885442387675, -105.81442054644641]
+  - [-0.06778145370542812, 0.11074356482530485]
+  - [-0.06778145370542812, -0.11074356482530485]
+  - [-4.550298047600012e-05, 0.0002638501338257292]
+  - [-4.550298047600012e-05, -0.0002638501338257292]
+  arclength: 2.978587674541795
+  newton_iterations: 2
+- parameter: 7.354231462138845
+  frequency_hz: 7.35423146214
+  initial_state: [0.7730603582690496, -0.6774841277016099, 10.277366868769526, 52.66144943133886]
   metrics:
-    stroke_amplitude_deg: 59.500171468689445
-    mean_lift_N: 0.04472494152598807
-    mean_lift_gf: 4.560674799853984
-    mean_drag_N: 0.028192182430045988
-    lift_to_drag: 1.5864306226367986
-    lift_coefficient: 1.2779884085939495
-    aero_power_W: 0.19679305061666064
-    damping_power_W: 0.0034258113244601636
-    input_power_W: 0.20020726059819277
-    rotation_amplitude_deg: 69.22879683537263
-    alpha_midstroke_deg: 24.429139972848105
-    flip_phase_deg: -23.814974683688924
-    flip_duration: 0.18250000000000002
+    stroke_amplitude_deg: 45.70991559567988
+    mean_lift_N: 0.009410884282774213
+    mean_lift_gf: 0.9596431281604028
+    mean_drag_N: 0.0075890195681086875
+    lift_to_drag: 1.2400658870773693
+    lift_coefficient: 1.5799654019416571
+    aero_power_W: 0.01932765106900798
+    damping_power_W: 0.000573244006655537
+    input_power_W: 0.019902231043015393
+    rotation_amplitude_deg: 65.85373750056652
+    alpha_midstroke_deg: 25.01431173611028
+    flip_phase_deg: -10.58633915143279
+    flip_duration: 0.247
     floquet_multipliers:
-    - [0.15745511720182326, 0.12487575964152677]
-    - [0.15745511720182326, -0.12487575964152677]
-    - [0.14896744751216495, 0.0]
-    - [1.0591906481081139e-07, 0.0]
+    - [-0.09301724917396435, 0.10706873722658906]
+    - [-0.09301724917396435, -0.10706873722658906]
+    - [-2.155495407253818e-05, 0.00023547204567975596]
+    - [-2.155495407253818e-05, -0.00023547204567975596]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.79466643385737e-05}
+  verification: {status: unverified, energy_balance_error: 6.712651204717274e-05}
   stable: true
   collocation_multipliers:
-  - [0.15745511720182326, 0.12487575964152677]
-  - [0.15745511720182326, -0.12487575964152677]
-  - [0.14896744751216495, 0.0]
-  - [1.0591906481081139e-07, 0.0]
-  arclength: 32.51416163207529
-  newton_iterations: 4
-- parameter: 13.745429393492499
-  frequency_hz: 13.7454293935
-  initial_state: [-0.30149246776617583, -0.9774671641566934, 79.58563306464262, -98.3867209166496]
+  - [-0.09301724917396435, 0.10706873722658906]
+  - [-0.09301724917396435, -0.10706873722658906]
+  - [-2.155495407253818e-05, 0.00023547204567975596]
+  - [-2.155495407253818e-05, -0.00023547204567975596]
+  arclength: 3.031432461080646
+  newton_iterations: 2
+- parameter: 7.403437564308755
+  frequency_hz: 7.40343756431
+  initial_state: [0.7775847000624438, -0.7015719138890224, 10.796323250609019, 51.876396678498324]
   metrics:
-    stroke_amplitude_deg: 59.013963013144256
-    mean_lift_N: 0.044423991906432224
-    mean_lift_gf: 4.529986479218921
-    mean_drag_N: 0.0281306388436965
-    lift_to_drag: 1.57920309429399
-    lift_coefficient: 1.2808668019230836
-    aero_power_W: 0.19489403434191982
-    damping_power_W: 0.0034204578631716826
-    input_power_W: 0.1983096811707481
-    rotation_amplitude_deg: 69.2073381451392
-    alpha_midstroke_deg: 24.412294748132076
-    flip_phase_deg: -23.654522419433558
-    flip_duration: 0.18500000000000003
+    stroke_amplitude_deg: 46.08866979044809
+    mean_lift_N: 0.009645169581580406
+    mean_lift_gf: 0.983533579925908
+    mean_drag_N: 0.007741990482143129
+    lift_to_drag: 1.245825554013138
+    lift_coefficient: 1.5716913217833373
+    aero_power_W: 0.01998862668544824
+    damping_power_W: 0.0005943682325709927
+    input_power_W: 0.020584433517400653
+    rotation_amplitude_deg: 65.90770152181406
+    alpha_midstroke_deg: 24.971116170318673
+    flip_phase_deg: -10.922434358514122
+    flip_duration: 0.24725000000000003
     floquet_multipliers:
-    - [0.1573744128688131, 0.12233272975105387]
-    - [0.1573744128688131, -0.12233272975105387]
-    - [0.1745321152873238, 0.0]
-    - [1.0157506079959291e-07, 0.0]
+    - [-0.11910137501864093, 0.09503016735440142]
+    - [-0.11910137501864093, -0.09503016735440142]
+    - [7.581700461166708e-06, 0.0002189068840970874]
+    - [7.581700461166708e-06, -0.0002189068840970874]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.426020915873493e-05}
+  verification: {status: unverified, energy_balance_error: 6.988773240736646e-05}
   stable: true
   collocation_multipliers:
-  - [0.1573744128688131, 0.12233272975105387]
-  - [0.1573744128688131, -0.12233272975105387]
-  - [0.1745321152873238, 0.0]
-  - [1.0157506079959291e-07, 0.0]
-  arclength: 32.74688542624307
-  newton_iterations: 6
-- parameter: 13.769333695673659
-  frequency_hz: 13.7693336957
-  initial_state: [-0.3062126408224433, -0.9687891284130759, 79.17010056355896, -94.66094412059186]
+  - [-0.11910137501864093, 0.09503016735440142]
+  - [-0.11910137501864093, -0.09503016735440142]
+  - [7.581700461166708e-06, 0.0002189068840970874]
+  - [7.581700461166708e-06, -0.0002189068840970874]
+  arclength: 3.100130683581152
+  newton_iterations: 2
+- parameter: 7.4698173575972024
+  frequency_hz: 7.4698173576
+  initial_state: [0.784388522325024, -0.733780058924483, 11.504798223287995, 51.043465381495686]
   metrics:
-    stroke_amplitude_deg: 58.78182806710078
-    mean_lift_N: 0.04427387067536534
-    mean_lift_gf: 4.514678373895809
-    mean_drag_N: 0.0280980714610508
-    lift_to_drag: 1.575690727982425
-    lift_coefficient: 1.2821771616357909
-    aero_power_W: 0.19397888080333148
-    damping_power_W: 0.003418711606446521
-    input_power_W: 0.19738708850085845
-    rotation_amplitude_deg: 69.20017920506592
-    alpha_midstroke_deg: 24.440844005317388
-    flip_phase_deg: -23.582040944611723
-    flip_duration: 0.18575
+    stroke_amplitude_deg: 46.64353545161438
+    mean_lift_N: 0.009973570442136995
+    mean_lift_gf: 1.0170211481124538
+    mean_drag_N: 0.007944353605525561
+    lift_to_drag: 1.2554288161594476
+    lift_coefficient: 1.5586921264738887
+    aero_power_W: 0.020896723652069026
+    damping_power_W: 0.0006250914140658443
+    input_power_W: 0.0215233878197678
+    rotation_amplitude_deg: 65.98018552539922
+    alpha_midstroke_deg: 24.949767308399565
+    flip_phase_deg: -11.347797287986527
+    flip_duration: 0.23775000000000002
     floquet_multipliers:
-    - [0.17000094368267277, 0.09153780736308438]
-    - [0.17000094368267277, -0.09153780736308438]
-    - [0.059375600687804855, 0.0]
-    - [3.3807300686207144e-07, 0.0]
+    - [-0.14992259847148934, 0.07684498374751152]
+    - [-0.14992259847148934, -0.07684498374751152]
+    - [2.946415542046882e-05, 0.00018481080060160093]
+    - [2.946415542046882e-05, -0.00018481080060160093]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.321477204674591e-05}
+  verification: {status: unverified, energy_balance_error: 7.307184380542911e-05}
   stable: true
   collocation_multipliers:
-  - [0.17000094368267277, 0.09153780736308438]
-  - [0.17000094368267277, -0.09153780736308438]
-  - [0.059375600687804855, 0.0]
-  - [3.3807300686207144e-07, 0.0]
-  arclength: 32.86324732332696
-  newton_iterations: 4
-- parameter: 13.799458731622027
-  frequency_hz: 13.7994587316
-  initial_state: [-0.3121493623699761, -0.9581345936002558, 78.649018289731, -89.665107470166]
+  - [-0.14992259847148934, 0.07684498374751152]
+  - [-0.14992259847148934, -0.07684498374751152]
+  - [2.946415542046882e-05, 0.00018481080060160093]
+  - [2.946415542046882e-05, -0.00018481080060160093]
+  arclength: 3.1894383728318103
+  newton_iterations: 2
+- parameter: 7.559405895892614
+  frequency_hz: 7.55940589589
+  initial_state: [0.7946473029938034, -0.7757876521262155, 12.474326776642153, 50.234402629216376]
   metrics:
-    stroke_amplitude_deg: 58.49703074037457
-    mean_lift_N: 0.0440806902869946
-    mean_lift_gf: 4.494979456490708
-    mean_drag_N: 0.028047469662069203
-    lift_to_drag: 1.571645885283134
-    lift_coefficient: 1.2834212018338849
-    aero_power_W: 0.19282702460365392
-    damping_power_W: 0.0034177043056632843
-    input_power_W: 0.1962402128965847
-    rotation_amplitude_deg: 69.18946686172137
-    alpha_midstroke_deg: 24.406070121201182
-    flip_phase_deg: -23.51108759941999
-    flip_duration: 0.18625
+    stroke_amplitude_deg: 47.46026527761285
+    mean_lift_N: 0.010438419810267578
+    mean_lift_gf: 1.064422591839984
+    mean_drag_N: 0.00821176262250099
+    lift_to_drag: 1.27115459739001
+    lift_coefficient: 1.5385502232453134
+    aero_power_W: 0.022159799741473342
+    damping_power_W: 0.0006695177521279159
+    input_power_W: 0.022831061889428475
+    rotation_amplitude_deg: 66.07730683672723
+    alpha_midstroke_deg: 24.940674799714568
+    flip_phase_deg: -11.86242552330812
+    flip_duration: 0.21475
     floquet_multipliers:
-    - [0.16156798448417659, 0.13153733888837066]
-    - [0.16156798448417659, -0.13153733888837066]
-    - [0.14640136691201727, 0.0]
-    - [1.242675463957343e-07, 0.0]
+    - [-0.18197421307202954, 0.04546373899680651]
+    - [-0.18197421307202954, -0.04546373899680651]
+    - [8.408669750203571e-05, 0.0001361452277424156]
+    - [8.408669750203571e-05, -0.0001361452277424156]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.3012677503003778e-05}
+  verification: {status: unverified, energy_balance_error: 7.640449820798226e-05}
   stable: true
   collocation_multipliers:
-  - [0.16156798448417659, 0.13153733888837066]
-  - [0.16156798448417659, -0.13153733888837066]
-  - [0.14640136691201727, 0.0]
-  - [1.242675463957343e-07, 0.0]
-  arclength: 33.014517789536015
-  newton_iterations: 4
-- parameter: 13.839630241309266
-  frequency_hz: 13.8396302413
-  initial_state: [-0.3199753664682615, -0.9441245485098355, 77.92277721759176, -82.42762428906138]
+  - [-0.18197421307202954, 0.04546373899680651]
+  - [-0.18197421307202954, -0.04546373899680651]
+  - [8.408669750203571e-05, 0.0001361452277424156]
+  - [8.408669750203571e-05, -0.0001361452277424156]
+  arclength: 3.305538368857666
+  newton_iterations: 2
+- parameter: 7.680206079442445
+  frequency_hz: 7.68020607944
+  initial_state: [0.8102466322164255, -0.8285022686459788, 13.809115297901004, 49.56687307779415]
   metrics:
-    stroke_amplitude_deg: 58.10832191663998
-    mean_lift_N: 0.04379834481041395
-    mean_lift_gf: 4.46618823047768
-    mean_drag_N: 0.0279691209634636
-    lift_to_drag: 1.5659535695679623
-    lift_coefficient: 1.2848269206737155
-    aero_power_W: 0.1912366983410083
-    damping_power_W: 0.003418571506284705
-    input_power_W: 0.19464108327074325
-    rotation_amplitude_deg: 69.17765074397926
-    alpha_midstroke_deg: 24.468606830806124
-    flip_phase_deg: -23.43468486296362
-    flip_duration: 0.18600000000000003
+    stroke_amplitude_deg: 48.67356598847759
+    mean_lift_N: 0.011105874028237992
+    mean_lift_gf: 1.1324839805884774
+    mean_drag_N: 0.008564542107841458
+    lift_to_drag: 1.2967271207727218
+    lift_coefficient: 1.5077635386804868
+    aero_power_W: 0.023952385741558637
+    damping_power_W: 0.000733365549577444
+    input_power_W: 0.024687711554602858
+    rotation_amplitude_deg: 66.20466220738888
+    alpha_midstroke_deg: 24.917374108708266
+    flip_phase_deg: -12.443091768327482
+    flip_duration: 0.19425
     floquet_multipliers:
-    - [0.17919329642208942, 0.11871982968814179]
-    - [0.17919329642208942, -0.11871982968814179]
-    - [0.05828676949394698, 0.0]
-    - [3.2359075883860264e-07, 0.0]
+    - [-0.21301254409171594, 0.003114225105362144]
+    - [-0.21301254409171594, -0.003114225105362144]
+    - [0.00032315068668025077, 0.0]
+    - [5.059363036726841e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.288582816817674e-05}
+  verification: {status: unverified, energy_balance_error: 7.940239671227034e-05}
   stable: true
   collocation_multipliers:
-  - [0.17919329642208942, 0.11871982968814179]
-  - [0.17919329642208942, -0.11871982968814179]
-  - [0.05828676949394698, 0.0]
-  - [3.2359075883860264e-07, 0.0]
-  arclength: 33.21116939560779
-  newton_iterations: 6
-- parameter: 13.857856159640956
-  frequency_hz: 13.8578561596
-  initial_state: [-0.32348439721985794, -0.9380553791196921, 77.59252584401123, -78.9236176741911]
+  - [-0.21301254409171594, 0.003114225105362144]
+  - [-0.21301254409171594, -0.003114225105362144]
+  - [0.00032315068668025077, 0.0]
+  - [5.059363036726841e-05, 0.0]
+  arclength: 3.4564683636912785
+  newton_iterations: 2
+- parameter: 7.761208827478494
+  frequency_hz: 7.76120882748
+  initial_state: [0.8216795576421754, -0.8597734798881216, 14.712504766851934, 49.31807038473839]
   metrics:
-    stroke_amplitude_deg: 57.93339370635272
-    mean_lift_N: 0.04366414581237166
-    mean_lift_gf: 4.452503741070769
-    mean_drag_N: 0.02792761358134087
-    lift_to_drag: 1.56347572216284
-    lift_coefficient: 1.285249671310777
-    aero_power_W: 0.19050710680009553
-    damping_power_W: 0.0034198783067704024
-    input_power_W: 0.19391156415864239
-    rotation_amplitude_deg: 69.17362347300842
-    alpha_midstroke_deg: 24.522917278260543
-    flip_phase_deg: -23.41274094816087
+    stroke_amplitude_deg: 49.54597151361857
+    mean_lift_N: 0.011577521257713472
+    mean_lift_gf: 1.1805786132587044
+    mean_drag_N: 0.00879744071719795
+    lift_to_drag: 1.3160101477104353
+    lift_coefficient: 1.4854318206993704
+    aero_power_W: 0.02521747323746044
+    damping_power_W: 0.0007772359380872928
+    input_power_W: 0.025996801394730703
+    rotation_amplitude_deg: 66.28635577886645
+    alpha_midstroke_deg: 24.905550459540294
+    flip_phase_deg: -12.749632687079915
     flip_duration: 0.18550000000000003
     floquet_multipliers:
-    - [0.1965646927849506, 0.10325564719501128]
-    - [0.1965646927849506, -0.10325564719501128]
-    - [0.02064151435028773, 0.0]
-    - [8.543372788701711e-07, 0.0]
+    - [-0.22454580028791266, 0.03419869109013437]
+    - [-0.22454580028791266, -0.03419869109013437]
+    - [0.0005487538399333477, 0.0]
+    - [2.242535253457067e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.952567599799124e-05}
+  verification: {status: unverified, energy_balance_error: 8.047986947322496e-05}
   stable: true
   collocation_multipliers:
-  - [0.1965646927849506, 0.10325564719501128]
-  - [0.1965646927849506, -0.10325564719501128]
-  - [0.02064151435028773, 0.0]
-  - [8.543372788701711e-07, 0.0]
-  arclength: 33.309495198643674
-  newton_iterations: 4
-- parameter: 13.88101023209428
-  frequency_hz: 13.8810102321
-  initial_state: [-0.3279463899508782, -0.9307390518443471, 77.18624909667797, -74.24378784331084]
+  - [-0.22454580028791266, 0.03419869109013437]
+  - [-0.22454580028791266, -0.03419869109013437]
+  - [0.0005487538399333477, 0.0]
+  - [2.242535253457067e-05, 0.0]
+  arclength: 3.5545728603331264
+  newton_iterations: 2
+- parameter: 7.81721908741043
+  frequency_hz: 7.81721908741
+  initial_state: [0.829035968921102, -0.8725397568078717, 15.282866029131569, 49.099910775029684]
   metrics:
-    stroke_amplitude_deg: 57.722154808385454
-    mean_lift_N: 0.04349510878800092
-    mean_lift_gf: 4.43526676163633
-    mean_drag_N: 0.027866435988277004
-    lift_to_drag: 1.5608421832737658
-    lift_coefficient: 1.2853629381013327
-    aero_power_W: 0.18959740242567885
-    damping_power_W: 0.003422435774917974
-    input_power_W: 0.193022250640618
-    rotation_amplitude_deg: 69.16497598183584
-    alpha_midstroke_deg: 24.47961135699746
-    flip_phase_deg: -23.407185266026488
-    flip_duration: 0.18475
+    stroke_amplitude_deg: 50.104233959189315
+    mean_lift_N: 0.011910586468023565
+    mean_lift_gf: 1.2145418127519148
+    mean_drag_N: 0.008963708675722111
+    lift_to_drag: 1.328756533585587
+    lift_coefficient: 1.4729645566218847
+    aero_power_W: 0.026122150093890146
+    damping_power_W: 0.0008025252718493069
+    input_power_W: 0.026926836240653965
+    rotation_amplitude_deg: 66.33527112501424
+    alpha_midstroke_deg: 24.909573467475223
+    flip_phase_deg: -12.840832009625679
+    flip_duration: 0.18225
     floquet_multipliers:
-    - [0.2081798091484781, 0.10451227598902102]
-    - [0.2081798091484781, -0.10451227598902102]
-    - [0.01847312141754187, 0.0]
-    - [9.70962023020527e-07, 0.0]
+    - [-0.1790884354494065, 0.020112333089073144]
+    - [-0.1790884354494065, -0.020112333089073144]
+    - [0.0026558517818688837, 0.0]
+    - [6.5651290713590684e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2498248327212e-05}
+  verification: {status: unverified, energy_balance_error: 8.024986282084724e-05}
   stable: true
   collocation_multipliers:
-  - [0.2081798091484781, 0.10451227598902102]
-  - [0.2081798091484781, -0.10451227598902102]
-  - [0.01847312141754187, 0.0]
-  - [9.70962023020527e-07, 0.0]
-  arclength: 33.43731874259033
-  newton_iterations: 4
-- parameter: 13.90883724829118
-  frequency_hz: 13.9088372483
-  initial_state: [-0.33336454875650023, -0.921074192726096, 76.634000896142, -67.78852973070829]
-  metrics:
-    stroke_amplitude_deg: 57.44601372473434
-    mean_lift_N: 0.043247182474061514
-    mean_lift_gf: 4.409985313441544
-    mean_drag_N: 0.027776143796571992
-    lift_to_drag: 1.556990156401728
-    lift_coefficient: 1.2851947532903358
-    aero_power_W: 0.18841830840838358
-    damping_power_W: 0.003429397326375669
-    input_power_W: 0.1918266080124367
-    rotation_amplitude_deg: 69.16236647919442
-    alpha_midstroke_deg: 24.455812322278543
-    flip_phase_deg: -23.43297348783805
-    flip_duration: 0.18325000000000002
-    floquet_multipliers:
-    - [0.14263315768691348, 0.04504393158780781]
-    - [0.14263315768691348, -0.04504393158780781]
-    - [-2.1062320404148223e-05, 0.00021114923781021913]
-    - [-2.1062320404148223e-05, -0.00021114923781021913]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00010998329450304675}
-  stable: true
-  collocation_multipliers:
-  - [0.14263315768691348, 0.04504393158780781]
-  - [0.14263315768691348, -0.04504393158780781]
-  - [-2.1062320404148223e-05, 0.00021114923781021913]
-  - [-2.1062320404148223e-05, -0.00021114923781021913]
-  arclength: 33.603489349720974
-  newton_iterations: 6
-- parameter: 13.93520300849877
-  frequency_hz: 13.9352030085
-  initial_state: [-0.33849475202211304, -0.9132308731280292, 76.1669770222513, -61.26537535382411]
-  metrics:
-    stroke_amplitude_deg: 57.21776580877868
-    mean_lift_N: 0.04302626655917884
-    mean_lift_gf: 4.387458159430472
-    mean_drag_N: 0.027672184272987732
-    lift_to_drag: 1.5548561737925053
-    lift_coefficient: 1.2839787705846477
-    aero_power_W: 0.18737448957424138
-    damping_power_W: 0.0034373877401696275
-    input_power_W: 0.19082837898140262
-    rotation_amplitude_deg: 69.15895636454377
-    alpha_midstroke_deg: 24.498223878003085
-    flip_phase_deg: -23.512375869082128
-    flip_duration: 0.18125
-    floquet_multipliers:
-    - [0.6203254367798992, 0.0]
-    - [0.13073194307819014, 0.0]
-    - [0.009395979963268318, 0.0]
-    - [1.4466343317993477e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.64738624291182e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.6203254367798992, 0.0]
-  - [0.13073194307819014, 0.0]
-  - [0.009395979963268318, 0.0]
-  - [1.4466343317993477e-06, 0.0]
-  arclength: 33.76965995685162
-  newton_iterations: 4
-- parameter: 14.151224797768611
-  frequency_hz: 14.1512247978
-  initial_state: [-0.36807451125530233, -0.8801827786571104, 71.866857830585, 12.61670824620753]
-  metrics:
-    stroke_amplitude_deg: 54.92107378322405
-    mean_lift_N: 0.04053225653495314
-    mean_lift_gf: 4.13313991372723
-    mean_drag_N: 0.02644507476066629
-    lift_to_drag: 1.5326958574244516
-    lift_coefficient: 1.2730552567136124
-    aero_power_W: 0.17778936305394105
-    damping_power_W: 0.0034854499971017955
-    input_power_W: 0.18125965572051428
-    rotation_amplitude_deg: 69.15363608677235
-    alpha_midstroke_deg: 24.533013605246765
-    flip_phase_deg: -25.274623417086772
-    flip_duration: 0.19050000000000003
-    floquet_multipliers:
-    - [0.14549508937377767, 0.16573725794571065]
-    - [0.14549508937377767, -0.16573725794571065]
-    - [0.15419996500564848, 0.0]
-    - [3.3694793933334897e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.00047943448433810553
-  verification: {status: verified, energy_balance_error: -8.36221963917868e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.4060818085196433, 0.0]
-  - [0.1132284806064139, 0.0]
-  - [0.017504408644457008, 0.0]
-  - [3.228029796360197e-06, 0.0]
-  arclength: 33.985681746121465
+  - [-0.1790884354494065, 0.020112333089073144]
+  - [-0.1790884354494065, -0.020112333089073144]
+  - [0.0026558517818688837, 0.0]
+  - [6.5651290713590684e-06, 0.0]
+  arclength: 3.6183407831503276
   newton_iterations: 3
-- parameter: 14.248086811170278
-  frequency_hz: 14.2480868112
-  initial_state: [-0.37885982409172814, -0.884875759892587, 70.24871244053618, 30.805423379283344]
+- parameter: 7.825900931274932
+  frequency_hz: 7.82590093127
+  initial_state: [0.8294213834453932, -0.8694151532098211, 15.329170347983604, 48.94213119325003]
   metrics:
-    stroke_amplitude_deg: 53.93619692660981
-    mean_lift_N: 0.03991409148137026
-    mean_lift_gf: 4.070104620983747
-    mean_drag_N: 0.02632937414838636
-    lift_to_drag: 1.5159529146581125
-    lift_coefficient: 1.2822274580379887
-    aero_power_W: 0.1736251330652445
-    damping_power_W: 0.0034542742524512936
-    input_power_W: 0.17708446277914133
-    rotation_amplitude_deg: 69.0998705816323
-    alpha_midstroke_deg: 24.58532763467637
-    flip_phase_deg: -24.82071214137568
-    flip_duration: 0.20600000000000002
+    stroke_amplitude_deg: 50.137906102154645
+    mean_lift_N: 0.011959577992355315
+    mean_lift_gf: 1.2195375579178735
+    mean_drag_N: 0.008994198845332972
+    lift_to_drag: 1.3296990869354703
+    lift_coefficient: 1.4737619836647111
+    aero_power_W: 0.026264384107524918
+    damping_power_W: 0.0008024910028378814
+    input_power_W: 0.027069034208814714
+    rotation_amplitude_deg: 66.33480801711501
+    alpha_midstroke_deg: 24.91409802421939
+    flip_phase_deg: -12.794404287181534
+    flip_duration: 0.183375
     floquet_multipliers:
-    - [0.19693149225803286, 0.08675787004230644]
-    - [0.19693149225803286, -0.08675787004230644]
-    - [0.04581519764396535, 0.0]
-    - [1.4563783058494677e-06, 0.0]
+    - [-0.08668702373581544, 0.08826709686296534]
+    - [-0.08668702373581544, -0.08826709686296534]
+    - [0.00851614136530613, 0.0]
+    - [4.317233420119233e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.854830608065852e-05}
+  verification: {status: unverified, energy_balance_error: 7.976267033612882e-05}
   stable: true
   collocation_multipliers:
-  - [0.19693149225803286, 0.08675787004230644]
-  - [0.19693149225803286, -0.08675787004230644]
-  - [0.04581519764396535, 0.0]
-  - [1.4563783058494677e-06, 0.0]
-  arclength: 34.26651007217226
+  - [-0.08668702373581544, 0.08826709686296534]
+  - [-0.08668702373581544, -0.08826709686296534]
+  - [0.00851614136530613, 0.0]
+  - [4.317233420119233e-06, 0.0]
+  arclength: 3.6287030706081227
+  newton_iterations: 4
+- parameter: 7.830358602010918
+  frequency_hz: 7.83035860201
+  initial_state: [0.829336695040244, -0.8663188043622899, 15.340426740926809, 48.793556694254434]
+  metrics:
+    stroke_amplitude_deg: 50.136681645819394
+    mean_lift_N: 0.011983427080675629
+    mean_lift_gf: 1.2219694881203702
+    mean_drag_N: 0.00901146902322473
+    lift_to_drag: 1.3297972894088017
+    lift_coefficient: 1.475092085568447
+    aero_power_W: 0.026338547971211466
+    damping_power_W: 0.0008011943378851073
+    input_power_W: 0.027141896959191718
+    rotation_amplitude_deg: 66.33538097256192
+    alpha_midstroke_deg: 24.9004139581346
+    flip_phase_deg: -12.755139277386617
+    flip_duration: 0.1845
+    floquet_multipliers:
+    - [-0.011146286536252574, 0.09676515042749026]
+    - [-0.011146286536252574, -0.09676515042749026]
+    - [0.013061525050374386, 0.0]
+    - [4.561207951389311e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.93846538576224e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.011146286536252574, 0.09676515042749026]
+  - [-0.011146286536252574, -0.09676515042749026]
+  - [0.013061525050374386, 0.0]
+  - [4.561207951389311e-06, 0.0]
+  arclength: 3.63543855745569
+  newton_iterations: 3
+- parameter: 7.835602684767959
+  frequency_hz: 7.83560268477
+  initial_state: [0.8290873167294952, -0.8622969101930054, 15.350974820201646, 48.56069217290316]
+  metrics:
+    stroke_amplitude_deg: 50.126684707036496
+    mean_lift_N: 0.012010697929877964
+    mean_lift_gf: 1.2247503408276998
+    mean_drag_N: 0.009032598268601451
+    lift_to_drag: 1.329705758267673
+    lift_coefficient: 1.4770596653104309
+    aero_power_W: 0.02642782763967162
+    damping_power_W: 0.0007991721588675606
+    input_power_W: 0.027229148366448273
+    rotation_amplitude_deg: 66.33358538773636
+    alpha_midstroke_deg: 24.897075539830954
+    flip_phase_deg: -12.707518282311879
+    flip_duration: 0.18600000000000003
+    floquet_multipliers:
+    - [0.03230250300901716, 0.07296989372338403]
+    - [0.03230250300901716, -0.07296989372338403]
+    - [0.011806144782552416, 0.0]
+    - [7.529870553306237e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.890690814776999e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.03230250300901716, 0.07296989372338403]
+  - [0.03230250300901716, -0.07296989372338403]
+  - [0.011806144782552416, 0.0]
+  - [7.529870553306237e-06, 0.0]
+  arclength: 3.644194690357527
+  newton_iterations: 4
+- parameter: 7.842482679883341
+  frequency_hz: 7.84248267988
+  initial_state: [0.8287692871746665, -0.8579106666582735, 15.373319392470295, 48.21389731014274]
+  metrics:
+    stroke_amplitude_deg: 50.11685858183253
+    mean_lift_N: 0.01204642649679754
+    mean_lift_gf: 1.2283936407231357
+    mean_drag_N: 0.009060247910151507
+    lift_to_drag: 1.3295912668460412
+    lift_coefficient: 1.4794353382232552
+    aero_power_W: 0.026548228485492556
+    damping_power_W: 0.0007969496753693839
+    input_power_W: 0.027347321132597174
+    rotation_amplitude_deg: 66.33229351757971
+    alpha_midstroke_deg: 24.896723709489155
+    flip_phase_deg: -12.659740522919783
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [0.014542595821717762, 0.0699559009387466]
+    - [0.014542595821717762, -0.0699559009387466]
+    - [0.004891080581692413, 0.0]
+    - [2.2690022817871342e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.836130364810684e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.014542595821717762, 0.0699559009387466]
+  - [0.014542595821717762, -0.0699559009387466]
+  - [0.004891080581692413, 0.0]
+  - [2.2690022817871342e-05, 0.0]
+  arclength: 3.655577663129915
+  newton_iterations: 4
+- parameter: 7.852000218287564
+  frequency_hz: 7.85200021829
+  initial_state: [0.8285107607252096, -0.853880541291237, 15.422516030970895, 47.72476882954592]
+  metrics:
+    stroke_amplitude_deg: 50.1192169739421
+    mean_lift_N: 0.012096779654929146
+    mean_lift_gf: 1.2335282338952798
+    mean_drag_N: 0.009097562371199523
+    lift_to_drag: 1.3296726267273915
+    lift_coefficient: 1.4818804909988896
+    aero_power_W: 0.02671904647892987
+    damping_power_W: 0.0007952482088493183
+    input_power_W: 0.027516436235722013
+    rotation_amplitude_deg: 66.3323522361695
+    alpha_midstroke_deg: 24.889096190665732
+    flip_phase_deg: -12.622754771007488
+    flip_duration: 0.19025
+    floquet_multipliers:
+    - [-0.025134295195569867, 0.06999564933083026]
+    - [-0.025134295195569867, -0.06999564933083026]
+    - [9.925458675294e-05, 0.00030285180166561587]
+    - [9.925458675294e-05, -0.00030285180166561587]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.782795433528641e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.025134295195569867, 0.06999564933083026]
+  - [-0.025134295195569867, -0.06999564933083026]
+  - [9.925458675294e-05, 0.00030285180166561587]
+  - [9.925458675294e-05, -0.00030285180166561587]
+  arclength: 3.6703755277340195
+  newton_iterations: 5
+- parameter: 7.865125908132222
+  frequency_hz: 7.86512590813
+  initial_state: [0.8284384134817774, -0.851005606645512, 15.514513854200029, 47.06715701987953]
+  metrics:
+    stroke_amplitude_deg: 50.14576361206855
+    mean_lift_N: 0.012167967076363993
+    mean_lift_gf: 1.2407873306750004
+    mean_drag_N: 0.009147749266259057
+    lift_to_drag: 1.3301596624696346
+    lift_coefficient: 1.484057541517496
+    aero_power_W: 0.026960021036406084
+    damping_power_W: 0.0007948205201282972
+    input_power_W: 0.027756983900544926
+    rotation_amplitude_deg: 66.33344922604793
+    alpha_midstroke_deg: 24.864919066592307
+    flip_phase_deg: -12.608288421414072
+    flip_duration: 0.19275000000000003
+    floquet_multipliers:
+    - [-0.0629183413342213, 0.06113091293982186]
+    - [-0.0629183413342213, -0.06113091293982186]
+    - [-0.00025923697301106146, 7.250159075397651e-05]
+    - [-0.00025923697301106146, -7.250159075397651e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.718216136958692e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.0629183413342213, 0.06113091293982186]
+  - [-0.0629183413342213, -0.06113091293982186]
+  - [-0.00025923697301106146, 7.250159075397651e-05]
+  - [-0.00025923697301106146, -7.250159075397651e-05]
+  arclength: 3.689612751719355
+  newton_iterations: 5
+- parameter: 7.882976610220275
+  frequency_hz: 7.88297661022
+  initial_state: [0.8286832557981196, -0.8501307146111093, 15.66750101522191, 46.211238782393735]
+  metrics:
+    stroke_amplitude_deg: 50.20973122325714
+    mean_lift_N: 0.012267414787733449
+    mean_lift_gf: 1.2509281750376988
+    mean_drag_N: 0.009214782837617239
+    lift_to_drag: 1.3312755171673216
+    lift_coefficient: 1.4856255233440188
+    aero_power_W: 0.027295106557579208
+    damping_power_W: 0.000796496741102004
+    input_power_W: 0.028093749775523324
+    rotation_amplitude_deg: 66.34188760727922
+    alpha_midstroke_deg: 24.88556701040069
+    flip_phase_deg: -12.628804225684878
+    flip_duration: 0.1955
+    floquet_multipliers:
+    - [-0.09103160430631832, 0.0480719307886648]
+    - [-0.09103160430631832, -0.0480719307886648]
+    - [1.4849636952303758e-05, 0.00022612866380203062]
+    - [1.4849636952303758e-05, -0.00022612866380203062]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.640407063004039e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.09103160430631832, 0.0480719307886648]
+  - [-0.09103160430631832, -0.0480719307886648]
+  - [1.4849636952303758e-05, 0.00022612866380203062]
+  - [1.4849636952303758e-05, -0.00022612866380203062]
+  arclength: 3.7146211429002918
+  newton_iterations: 5
+- parameter: 7.907103656239671
+  frequency_hz: 7.90710365624
+  initial_state: [0.8293993898990046, -0.8524214683659694, 15.912162769489965, 45.10924719407835]
+  metrics:
+    stroke_amplitude_deg: 50.32991514595022
+    mean_lift_N: 0.012407098786472181
+    mean_lift_gf: 1.2651719788584461
+    mean_drag_N: 0.009306573953267228
+    lift_to_drag: 1.3331542680232464
+    lift_coefficient: 1.486262604251515
+    aero_power_W: 0.02776796919617547
+    damping_power_W: 0.0008016003131501223
+    input_power_W: 0.028570023296275126
+    rotation_amplitude_deg: 66.35589688927759
+    alpha_midstroke_deg: 24.876774801692747
+    flip_phase_deg: -12.699136854123983
+    flip_duration: 0.1985
+    floquet_multipliers:
+    - [-0.11496724069979974, 0.03141663902804823]
+    - [-0.11496724069979974, -0.03141663902804823]
+    - [0.0005454729338277811, 0.0]
+    - [7.0134609000409e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5883324449057993e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.11496724069979974, 0.03141663902804823]
+  - [-0.11496724069979974, -0.03141663902804823]
+  - [0.0005454729338277811, 0.0]
+  - [7.0134609000409e-05, 0.0]
+  arclength: 3.7471320514355093
   newton_iterations: 7
-- parameter: 14.296043154270093
-  frequency_hz: 14.2960431543
-  initial_state: [-0.3839193994033008, -0.8888803467143199, 69.44138837175005, 40.16469503102647]
+- parameter: 7.920801505448926
+  frequency_hz: 7.92080150545
+  initial_state: [0.8299590423724564, -0.8547706909839452, 16.0589744747054, 44.51526322512256]
   metrics:
-    stroke_amplitude_deg: 53.449938420734355
-    mean_lift_N: 0.03958945528174461
-    mean_lift_gf: 4.0370009413759655
-    mean_drag_N: 0.026259603849888125
-    lift_to_drag: 1.5076181464143936
-    lift_coefficient: 1.2863702219554662
-    aero_power_W: 0.17153808929445077
-    damping_power_W: 0.0034412191301000797
-    input_power_W: 0.1749864285987139
-    rotation_amplitude_deg: 69.07509606315105
-    alpha_midstroke_deg: 24.64114171547374
-    flip_phase_deg: -24.609012243839015
-    flip_duration: 0.20975000000000002
+    stroke_amplitude_deg: 50.40915804595277
+    mean_lift_N: 0.012487427156778879
+    mean_lift_gf: 1.2733631930148295
+    mean_drag_N: 0.00935727834268917
+    lift_to_drag: 1.3345148770246094
+    lift_coefficient: 1.4860327866198308
+    aero_power_W: 0.02803621894953525
+    damping_power_W: 0.0008052939085353999
+    input_power_W: 0.02884197186708617
+    rotation_amplitude_deg: 66.3671882413986
+    alpha_midstroke_deg: 24.893474502851024
+    flip_phase_deg: -12.75281636548054
+    flip_duration: 0.19949999999999998
     floquet_multipliers:
-    - [0.15758381517591996, 0.13485854702496028]
-    - [0.15758381517591996, -0.13485854702496028]
-    - [0.08737630526301575, 0.0]
-    - [8.631452951589588e-07, 0.0]
+    - [-0.12405496888129362, 0.02303837917657939]
+    - [-0.12405496888129362, -0.02303837917657939]
+    - [0.0007739310091708715, 0.0]
+    - [4.343017027753203e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.068986503739517e-05}
+  verification: {status: unverified, energy_balance_error: 1.5914619764414143e-05}
   stable: true
   collocation_multipliers:
-  - [0.15758381517591996, 0.13485854702496028]
-  - [0.15758381517591996, -0.13485854702496028]
-  - [0.08737630526301575, 0.0]
-  - [8.631452951589588e-07, 0.0]
-  arclength: 34.43500706780274
-  newton_iterations: 5
-- parameter: 14.325230090766377
-  frequency_hz: 14.3252300908
-  initial_state: [-0.38690546409888377, -0.8918859664739351, 68.9456007586843, 46.02181853462366]
+  - [-0.12405496888129362, 0.02303837917657939]
+  - [-0.12405496888129362, -0.02303837917657939]
+  - [0.0007739310091708715, 0.0]
+  - [4.343017027753203e-05, 0.0]
+  arclength: 3.7666385965566396
+  newton_iterations: 2
+- parameter: 7.9390058395808625
+  frequency_hz: 7.93900583958
+  initial_state: [0.8308273449052276, -0.8588075821136795, 16.26380796436468, 43.75294343761282]
   metrics:
-    stroke_amplitude_deg: 53.15307299846167
-    mean_lift_N: 0.039383994467059445
-    mean_lift_gf: 4.016049768989354
-    mean_drag_N: 0.02621234919814023
-    lift_to_drag: 1.5024977032525473
-    lift_coefficient: 1.2887609384878551
-    aero_power_W: 0.17025332690307993
-    damping_power_W: 0.003434165411430554
-    input_power_W: 0.17369315361306262
-    rotation_amplitude_deg: 69.05871480833305
-    alpha_midstroke_deg: 24.63008908383217
-    flip_phase_deg: -24.48583289707351
-    flip_duration: 0.21050000000000002
+    stroke_amplitude_deg: 50.524682893630576
+    mean_lift_N: 0.012596016140077894
+    mean_lift_gf: 1.284436187696909
+    mean_drag_N: 0.009424612435492773
+    lift_to_drag: 1.336502293997971
+    lift_coefficient: 1.4852731970633044
+    aero_power_W: 0.0283979356044753
+    damping_power_W: 0.0008110036524408959
+    input_power_W: 0.029209404158171155
+    rotation_amplitude_deg: 66.38027760862902
+    alpha_midstroke_deg: 24.887309342802663
+    flip_phase_deg: -12.834742943713284
+    flip_duration: 0.201
     floquet_multipliers:
-    - [0.1385152499929297, 0.1797849706343506]
-    - [0.1385152499929297, -0.1797849706343506]
-    - [0.09999227275593375, 0.0]
-    - [7.018984060567345e-07, 0.0]
+    - [-0.13322278407787988, 0.012628444390407024]
+    - [-0.13322278407787988, -0.012628444390407024]
+    - [0.0009469426496164139, 0.0]
+    - [3.08534702849665e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.2593677035471446e-05}
+  verification: {status: unverified, energy_balance_error: 1.5916149896188697e-05}
   stable: true
   collocation_multipliers:
-  - [0.1385152499929297, 0.1797849706343506]
-  - [0.1385152499929297, -0.1797849706343506]
-  - [0.09999227275593375, 0.0]
-  - [7.018984060567345e-07, 0.0]
-  arclength: 34.54453011496255
-  newton_iterations: 4
-- parameter: 14.362806077043496
-  frequency_hz: 14.362806077
-  initial_state: [-0.3906155732260542, -0.8963578190174857, 68.29478920537052, 53.81404545737917]
+  - [-0.13322278407787988, 0.012628444390407024]
+  - [-0.13322278407787988, -0.012628444390407024]
+  - [0.0009469426496164139, 0.0]
+  - [3.08534702849665e-05, 0.0]
+  arclength: 3.7919971052141093
+  newton_iterations: 2
+- parameter: 7.963196217240393
+  frequency_hz: 7.96319621724
+  initial_state: [0.8321610775182772, -0.86538161805012, 16.54881336880682, 42.78541838882241]
   metrics:
-    stroke_amplitude_deg: 52.76503163259711
-    mean_lift_N: 0.039104783594952855
-    mean_lift_gf: 3.987578183676674
-    mean_drag_N: 0.026147107692079015
-    lift_to_drag: 1.4955682309290075
-    lift_coefficient: 1.291729145609413
-    aero_power_W: 0.16857167790829358
-    damping_power_W: 0.003426333781744651
-    input_power_W: 0.17198917905020106
-    rotation_amplitude_deg: 69.03953471781962
-    alpha_midstroke_deg: 24.617760389742493
-    flip_phase_deg: -24.333192713365147
-    flip_duration: 0.21075
+    stroke_amplitude_deg: 50.692744684361514
+    mean_lift_N: 0.012742841253386572
+    mean_lift_gf: 1.299408182548227
+    mean_drag_N: 0.009513885387286055
+    lift_to_drag: 1.339394026168904
+    lift_coefficient: 1.4835848767233595
+    aero_power_W: 0.028885824973088354
+    damping_power_W: 0.0008197014982822085
+    input_power_W: 0.029705997455071832
+    rotation_amplitude_deg: 66.40008008097956
+    alpha_midstroke_deg: 24.847682529275076
+    flip_phase_deg: -12.956884143586894
+    flip_duration: 0.20225
     floquet_multipliers:
-    - [0.14420118485210348, 0.16931937528170674]
-    - [0.14420118485210348, -0.16931937528170674]
-    - [0.10148697207427144, 0.0]
-    - [7.645471468178058e-07, 0.0]
+    - [-0.1441354207340547, 0.0010677695747848695]
+    - [-0.1441354207340547, -0.0010677695747848695]
+    - [0.0010464557792757112, 0.0]
+    - [2.085255170969921e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.135578811384174e-05}
+  verification: {status: unverified, energy_balance_error: 1.5854835441301423e-05}
   stable: true
   collocation_multipliers:
-  - [0.14420118485210348, 0.16931937528170674]
-  - [0.14420118485210348, -0.16931937528170674]
-  - [0.10148697207427144, 0.0]
-  - [7.645471468178058e-07, 0.0]
-  arclength: 34.6869100762703
-  newton_iterations: 4
-- parameter: 14.411430291145914
-  frequency_hz: 14.4114302911
-  initial_state: [-0.3954095176594737, -0.9039610076406652, 67.47263303495801, 64.53983853935878]
+  - [-0.1441354207340547, 0.0010677695747848695]
+  - [-0.1441354207340547, -0.0010677695747848695]
+  - [0.0010464557792757112, 0.0]
+  - [2.085255170969921e-05, 0.0]
+  arclength: 3.82496316646882
+  newton_iterations: 2
+- parameter: 7.995291631049178
+  frequency_hz: 7.99529163105
+  initial_state: [0.8341867489404664, -0.8756833598354553, 16.946337485915848, 41.569403302393965]
   metrics:
-    stroke_amplitude_deg: 52.27783770532907
-    mean_lift_N: 0.03873584541553608
-    mean_lift_gf: 3.94995695936289
-    mean_drag_N: 0.02604401679166035
-    lift_to_drag: 1.4873222408587845
-    lift_coefficient: 1.2947210442188517
-    aero_power_W: 0.16641038841716077
-    damping_power_W: 0.0034194408678450035
-    input_power_W: 0.16981425998449445
-    rotation_amplitude_deg: 69.02104665130565
-    alpha_midstroke_deg: 24.68558594289559
-    flip_phase_deg: -24.176076725539193
-    flip_duration: 0.20950000000000002
+    stroke_amplitude_deg: 50.937237531280644
+    mean_lift_N: 0.012942808026808408
+    mean_lift_gf: 1.3197991186397402
+    mean_drag_N: 0.00963261810895051
+    lift_to_drag: 1.3436438443232903
+    lift_coefficient: 1.480477070244592
+    aero_power_W: 0.029548313467528682
+    damping_power_W: 0.0008328663019844359
+    input_power_W: 0.03038165673340792
+    rotation_amplitude_deg: 66.42653216008941
+    alpha_midstroke_deg: 24.837956374822163
+    flip_phase_deg: -13.134285054291974
+    flip_duration: 0.203
     floquet_multipliers:
-    - [0.15328953712671128, 0.15961201493095298]
-    - [0.15328953712671128, -0.15961201493095298]
-    - [0.05341697775702645, 0.0]
-    - [1.659457782185742e-06, 0.0]
+    - [-0.15175092171193189, 0.016178757955505364]
+    - [-0.15175092171193189, -0.016178757955505364]
+    - [0.0010405892356659954, 0.0]
+    - [1.8920755177664768e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.168429384400522e-05}
+  verification: {status: unverified, energy_balance_error: 1.5699074576097993e-05}
   stable: true
   collocation_multipliers:
-  - [0.15328953712671128, 0.15961201493095298]
-  - [0.15328953712671128, -0.15961201493095298]
-  - [0.05341697775702645, 0.0]
-  - [1.659457782185742e-06, 0.0]
-  arclength: 34.872004025970384
-  newton_iterations: 6
-- parameter: 14.433965382709257
-  frequency_hz: 14.4339653827
-  initial_state: [-0.39762577959741213, -0.9082643349891945, 67.10273155500349, 69.75159848134909]
+  - [-0.15175092171193189, 0.016178757955505364]
+  - [-0.15175092171193189, -0.016178757955505364]
+  - [0.0010405892356659954, 0.0]
+  - [1.8920755177664768e-05, 0.0]
+  arclength: 3.8678190460999438
+  newton_iterations: 2
+- parameter: 8.037770110404376
+  frequency_hz: 8.0377701104
+  initial_state: [0.8372346358667254, -0.8912837179139987, 17.501113971236325, 40.06199715528278]
   metrics:
-    stroke_amplitude_deg: 52.05876229620174
-    mean_lift_N: 0.038563051596811046
-    mean_lift_gf: 3.932336893517261
-    mean_drag_N: 0.02598840159620082
-    lift_to_drag: 1.4838562292514552
-    lift_coefficient: 1.2957611925351729
-    aero_power_W: 0.16540940746188304
-    damping_power_W: 0.0034170716654678083
-    input_power_W: 0.1688233397393054
-    rotation_amplitude_deg: 69.00949770043198
-    alpha_midstroke_deg: 24.684221625329226
-    flip_phase_deg: -24.119610252467925
-    flip_duration: 0.2085
+    stroke_amplitude_deg: 51.29267617480193
+    mean_lift_N: 0.01321692756189149
+    mean_lift_gf: 1.3477515320615592
+    mean_drag_N: 0.009790843697300438
+    lift_to_drag: 1.3499273372667262
+    lift_coefficient: 1.4752349810985266
+    aero_power_W: 0.030454104707793538
+    damping_power_W: 0.0008526364675459996
+    input_power_W: 0.031307223125917105
+    rotation_amplitude_deg: 66.46534179980578
+    alpha_midstroke_deg: 24.84676564213137
+    flip_phase_deg: -13.384426821738657
+    flip_duration: 0.20225
     floquet_multipliers:
-    - [0.13917058388346154, 0.19145671683081109]
-    - [0.13917058388346154, -0.19145671683081109]
-    - [0.07633794657125254, 0.0]
-    - [1.0663307327348987e-06, 0.0]
+    - [-0.15816760403897728, 0.037285166018259916]
+    - [-0.15816760403897728, -0.037285166018259916]
+    - [0.0008896622534079275, 0.0]
+    - [1.9171328521493168e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.859569921010223e-05}
+  verification: {status: unverified, energy_balance_error: 1.539422949231189e-05}
   stable: true
   collocation_multipliers:
-  - [0.13917058388346154, 0.19145671683081109]
-  - [0.13917058388346154, -0.19145671683081109]
-  - [0.07633794657125254, 0.0]
-  - [1.0663307327348987e-06, 0.0]
-  arclength: 34.96455100082042
-  newton_iterations: 3
-- parameter: 14.462775168554627
-  frequency_hz: 14.4627751686
-  initial_state: [-0.40041210938438393, -0.9144572236388362, 66.62322300443705, 76.81282425365438]
+  - [-0.15816760403897728, 0.037285166018259916]
+  - [-0.15816760403897728, -0.037285166018259916]
+  - [0.0008896622534079275, 0.0]
+  - [1.9171328521493168e-05, 0.0]
+  arclength: 3.9235316896204044
+  newton_iterations: 2
+- parameter: 8.093888890306678
+  frequency_hz: 8.09388889031
+  initial_state: [0.841797567542993, -0.9141671497900208, 18.273788124518436, 38.236373328815006]
   metrics:
-    stroke_amplitude_deg: 51.77549132032261
-    mean_lift_N: 0.03832879732982346
-    mean_lift_gf: 3.9084496061166103
-    mean_drag_N: 0.025912162459745182
-    lift_to_drag: 1.4791817313343743
-    lift_coefficient: 1.2968389205600621
-    aero_power_W: 0.16411684348088787
-    damping_power_W: 0.003415852206793524
-    input_power_W: 0.1675292874872769
-    rotation_amplitude_deg: 68.99918034753824
-    alpha_midstroke_deg: 24.649101885757787
-    flip_phase_deg: -24.062790091896662
-    flip_duration: 0.20700000000000002
+    stroke_amplitude_deg: 51.80931676417867
+    mean_lift_N: 0.013594643606977447
+    mean_lift_gf: 1.3862678495691645
+    mean_drag_N: 0.010001640341583202
+    lift_to_drag: 1.3592413986789584
+    lift_coefficient: 1.4667300548441293
+    aero_power_W: 0.03170003852273779
+    damping_power_W: 0.0008820285916554486
+    input_power_W: 0.03258255192930223
+    rotation_amplitude_deg: 66.51986161322681
+    alpha_midstroke_deg: 24.85670794659222
+    flip_phase_deg: -13.72512726056649
+    flip_duration: 0.1985
     floquet_multipliers:
-    - [0.16529207504083288, 0.11393031757229011]
-    - [0.16529207504083288, -0.11393031757229011]
-    - [0.015366440425387954, 0.0]
-    - [7.284180368573987e-06, 0.0]
+    - [-0.1617334784834742, 0.06395263293349718]
+    - [-0.1617334784834742, -0.06395263293349718]
+    - [0.0005570452551693857, 0.0]
+    - [2.51957873422058e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.0343907955439486e-05}
+  verification: {status: unverified, energy_balance_error: 1.4879586781284468e-05}
   stable: true
   collocation_multipliers:
-  - [0.16529207504083288, 0.11393031757229011]
-  - [0.16529207504083288, -0.11393031757229011]
-  - [0.015366440425387954, 0.0]
-  - [7.284180368573987e-06, 0.0]
-  arclength: 35.084862068125474
-  newton_iterations: 5
-- parameter: 14.499026578896318
-  frequency_hz: 14.4990265789
-  initial_state: [-0.40395998420679297, -0.9239049412896099, 66.04151969713324, 86.32255575071136]
+  - [-0.1617334784834742, 0.06395263293349718]
+  - [-0.1617334784834742, -0.06395263293349718]
+  - [0.0005570452551693857, 0.0]
+  - [2.51957873422058e-05, 0.0]
+  arclength: 3.9959581261970034
+  newton_iterations: 2
+- parameter: 8.16789742522362
+  frequency_hz: 8.16789742522
+  initial_state: [0.8486287166662693, -0.9467865273485279, 19.351951440237542, 36.10672784720523]
   metrics:
-    stroke_amplitude_deg: 51.43135280125252
-    mean_lift_N: 0.03802954870619305
-    mean_lift_gf: 3.877934738793885
-    mean_drag_N: 0.02579912329393265
-    lift_to_drag: 1.4740636056860394
-    lift_coefficient: 1.2974784562338844
-    aero_power_W: 0.16248974199895613
-    damping_power_W: 0.003416216959228513
-    input_power_W: 0.16593068277505885
-    rotation_amplitude_deg: 68.98271338792156
-    alpha_midstroke_deg: 24.61401595343267
-    flip_phase_deg: -24.029629160721345
-    flip_duration: 0.20475000000000002
+    stroke_amplitude_deg: 52.56324982334031
+    mean_lift_N: 0.014119857944934991
+    mean_lift_gf: 1.439824807139542
+    mean_drag_N: 0.010282867438731573
+    lift_to_drag: 1.3731440212630732
+    lift_coefficient: 1.4533088942211125
+    aero_power_W: 0.03343202451720615
+    damping_power_W: 0.0009254415170702511
+    input_power_W: 0.03435794984346095
+    rotation_amplitude_deg: 66.59826318642223
+    alpha_midstroke_deg: 24.841316823623853
+    flip_phase_deg: -14.168985371911932
+    flip_duration: 0.18950000000000003
     floquet_multipliers:
-    - [0.15768965812749133, 0.19792017302948764]
-    - [0.15768965812749133, -0.19792017302948764]
-    - [0.034043467740815264, 0.0]
-    - [2.4899022880484676e-06, 0.0]
+    - [-0.15983881886626505, 0.09779000961367768]
+    - [-0.15983881886626505, -0.09779000961367768]
+    - [6.529263752226508e-05, 8.169016672729131e-05]
+    - [6.529263752226508e-05, -8.169016672729131e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00014900087470691957}
+  verification: {status: unverified, energy_balance_error: 1.4081433460237399e-05}
   stable: true
   collocation_multipliers:
-  - [0.15768965812749133, 0.19792017302948764]
-  - [0.15768965812749133, -0.19792017302948764]
-  - [0.034043467740815264, 0.0]
-  - [2.4899022880484676e-06, 0.0]
-  arclength: 35.24126645562204
-  newton_iterations: 5
-- parameter: 14.520625217030636
-  frequency_hz: 14.520625217
-  initial_state: [-0.4059937383606465, -0.9303842939907224, 65.67889805218236, 92.63585673236729]
+  - [-0.15983881886626505, 0.09779000961367768]
+  - [-0.15983881886626505, -0.09779000961367768]
+  - [6.529263752226508e-05, 8.169016672729131e-05]
+  - [6.529263752226508e-05, -8.169016672729131e-05]
+  arclength: 4.090112493746582
+  newton_iterations: 2
+- parameter: 8.265444015762117
+  frequency_hz: 8.26544401576
+  initial_state: [0.8589705114778239, -0.9918344697033464, 20.865401210646738, 33.82417078865154]
   metrics:
-    stroke_amplitude_deg: 51.21643242472739
-    mean_lift_N: 0.03782827961852768
-    mean_lift_gf: 3.8574110036075195
-    mean_drag_N: 0.025723019738681314
-    lift_to_drag: 1.4706002639978901
-    lift_coefficient: 1.2975971471085892
-    aero_power_W: 0.16148400061140156
-    damping_power_W: 0.0034186904561929595
-    input_power_W: 0.16492233798737652
-    rotation_amplitude_deg: 68.97633483463908
-    alpha_midstroke_deg: 24.7033529619779
-    flip_phase_deg: -24.030904530312462
-    flip_duration: 0.20275
+    stroke_amplitude_deg: 53.675021511880935
+    mean_lift_N: 0.014860694486329871
+    mean_lift_gf: 1.5153691103822275
+    mean_drag_N: 0.01065967829906935
+    lift_to_drag: 1.3941034681719517
+    lift_coefficient: 1.4324347407920208
+    aero_power_W: 0.03588031265891584
+    damping_power_W: 0.0009892213870207355
+    input_power_W: 0.03687000965987629
+    rotation_amplitude_deg: 66.70285700534362
+    alpha_midstroke_deg: 24.836893791181943
+    flip_phase_deg: -14.707652581326636
+    flip_duration: 0.17675
     floquet_multipliers:
-    - [0.1819023054871095, 0.20140063054421636]
-    - [0.1819023054871095, -0.20140063054421636]
-    - [0.013391707846696075, 0.0]
-    - [5.806113385697928e-06, 0.0]
+    - [-0.1474509366496785, 0.14000928628493267]
+    - [-0.1474509366496785, -0.14000928628493267]
+    - [-8.831532768534076e-05, 4.3967066208647136e-06]
+    - [-8.831532768534076e-05, -4.3967066208647136e-06]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00011912831228176871}
+  verification: {status: unverified, energy_balance_error: 1.2899750884165555e-05}
   stable: true
   collocation_multipliers:
-  - [0.1819023054871095, 0.20140063054421636]
-  - [0.1819023054871095, -0.20140063054421636]
-  - [0.013391707846696075, 0.0]
-  - [5.806113385697928e-06, 0.0]
-  arclength: 35.342929307494806
-  newton_iterations: 5
-- parameter: 14.54705216645205
-  frequency_hz: 14.5470521665
-  initial_state: [-0.4085004439215131, -0.9398981702557375, 65.23924557925264, 101.31871372921378]
+  - [-0.1474509366496785, 0.14000928628493267]
+  - [-0.1474509366496785, -0.14000928628493267]
+  - [-8.831532768534076e-05, 4.3967066208647136e-06]
+  - [-8.831532768534076e-05, -4.3967066208647136e-06]
+  arclength: 4.212513171561034
+  newton_iterations: 2
+- parameter: 8.41723235237006
+  frequency_hz: 8.41723235237
+  initial_state: [0.8706635269454025, -1.0046837342050394, 22.86741526663759, 32.71352769417137]
   metrics:
-    stroke_amplitude_deg: 50.953846563054526
-    mean_lift_N: 0.03756189048746439
-    mean_lift_gf: 3.830246872016885
-    mean_drag_N: 0.02561411655470343
-    lift_to_drag: 1.466452704204902
-    lift_coefficient: 1.2970480673534024
-    aero_power_W: 0.16023805210043998
-    damping_power_W: 0.0034248217003887966
-    input_power_W: 0.16367008204923555
-    rotation_amplitude_deg: 68.97271046436249
-    alpha_midstroke_deg: 24.660722323777193
-    flip_phase_deg: -24.07624723588432
-    flip_duration: 0.20025
+    stroke_amplitude_deg: 55.01598957232726
+    mean_lift_N: 0.016059864905145802
+    mean_lift_gf: 1.637650462201241
+    mean_drag_N: 0.011315405959920961
+    lift_to_drag: 1.4192919778600663
+    lift_coefficient: 1.4208164258678992
+    aero_power_W: 0.03980443446099749
+    damping_power_W: 0.0010469703879479825
+    input_power_W: 0.04085178888341779
+    rotation_amplitude_deg: 66.80350588378161
+    alpha_midstroke_deg: 26.283616282462866
+    flip_phase_deg: -14.638519734046705
+    flip_duration: 0.17600000000000002
     floquet_multipliers:
-    - [0.2014760585008964, 0.14610417806958023]
-    - [0.2014760585008964, -0.14610417806958023]
-    - [-0.0002614545583786008, 0.00016250902971727405]
-    - [-0.0002614545583786008, -0.00016250902971727405]
+    - [-0.13238135253047037, 0.021952770024741525]
+    - [-0.13238135253047037, -0.021952770024741525]
+    - [0.00938818530552487, 0.0]
+    - [1.4331233010921358e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.4041331907000284e-05}
+  verification: {status: unverified, energy_balance_error: 9.400677003739998e-06}
   stable: true
   collocation_multipliers:
-  - [0.2014760585008964, 0.14610417806958023]
-  - [0.2014760585008964, -0.14610417806958023]
-  - [-0.0002614545583786008, 0.00016250902971727405]
-  - [-0.0002614545583786008, -0.00016250902971727405]
-  arclength: 35.475091014929404
-  newton_iterations: 4
-- parameter: 14.5767098320942
-  frequency_hz: 14.5767098321
-  initial_state: [-0.4114533729427511, -0.9540149019995924, 64.77052191406541, 113.10065839932837]
+  - [-0.13238135253047037, 0.021952770024741525]
+  - [-0.13238135253047037, -0.021952770024741525]
+  - [0.00938818530552487, 0.0]
+  - [1.4331233010921358e-06, 0.0]
+  arclength: 4.3716340527198225
+  newton_iterations: 10
+- parameter: 8.435672972438086
+  frequency_hz: 8.43567297244
+  initial_state: [0.8707570667710317, -1.0010864167031037, 23.066234666133088, 31.975405848346846]
   metrics:
-    stroke_amplitude_deg: 50.66799817192589
-    mean_lift_N: 0.037230018091492394
-    mean_lift_gf: 3.7964053057356377
-    mean_drag_N: 0.025457075176886886
-    lift_to_drag: 1.462462511219453
-    lift_coefficient: 1.2948495453396076
-    aero_power_W: 0.15882402993191141
-    damping_power_W: 0.0034372842449713103
-    input_power_W: 0.162263958078097
-    rotation_amplitude_deg: 68.969837393885
-    alpha_midstroke_deg: 24.626142542385825
-    flip_phase_deg: -24.224559609890118
-    flip_duration: 0.1965
-    floquet_multipliers:
-    - [0.09378209147211244, 0.07443039515572795]
-    - [0.09378209147211244, -0.07443039515572795]
-    - [0.04412383030369851, 0.0]
-    - [1.009042535761901e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6293829175482468e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.09378209147211244, 0.07443039515572795]
-  - [0.09378209147211244, -0.07443039515572795]
-  - [0.04412383030369851, 0.0]
-  - [1.009042535761901e-05, 0.0]
-  arclength: 35.64690123459438
-  newton_iterations: 6
-- parameter: 14.587743057029563
-  frequency_hz: 14.587743057
-  initial_state: [-0.4125888494651953, -0.9612833033923336, 64.59301588066606, 118.97466138068543]
-  metrics:
-    stroke_amplitude_deg: 50.555886926518426
-    mean_lift_N: 0.03707324374244704
-    mean_lift_gf: 3.7804187711855772
-    mean_drag_N: 0.025375636784534458
-    lift_to_drag: 1.4609778685452282
-    lift_coefficient: 1.2931636238416584
-    aero_power_W: 0.1582605198031715
-    damping_power_W: 0.0034460164495343937
-    input_power_W: 0.1616948963220033
-    rotation_amplitude_deg: 68.9730687099313
-    alpha_midstroke_deg: 24.694751806799626
-    flip_phase_deg: -24.34185424280328
-    flip_duration: 0.19450000000000003
-    floquet_multipliers:
-    - [0.10425124065361135, 0.0]
-    - [0.003504738908818158, 0.08047167893762454]
-    - [0.003504738908818158, -0.08047167893762454]
-    - [1.0167156811403866e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.198700124346445e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.10425124065361135, 0.0]
-  - [0.003504738908818158, 0.08047167893762454]
-  - [0.003504738908818158, -0.08047167893762454]
-  - [1.0167156811403866e-05, 0.0]
-  arclength: 35.73280634442687
-  newton_iterations: 4
-- parameter: 14.600120813754081
-  frequency_hz: 14.6001208138
-  initial_state: [-0.41400728263017966, -0.9721158525326483, 64.418211920656, 127.24341400591082]
-  metrics:
-    stroke_amplitude_deg: 50.43757257390086
-    mean_lift_N: 0.03687267573855145
-    mean_lift_gf: 3.7599665266478817
-    mean_drag_N: 0.025256119886563056
-    lift_to_drag: 1.4599501389826992
-    lift_coefficient: 1.2900186005824545
-    aero_power_W: 0.15761857125487388
-    damping_power_W: 0.0034596046793659036
-    input_power_W: 0.16106585099115414
-    rotation_amplitude_deg: 68.97518359327559
-    alpha_midstroke_deg: 24.69503830799656
-    flip_phase_deg: -24.553621222336908
-    flip_duration: 0.1915
-    floquet_multipliers:
-    - [0.47265923590397807, 0.0]
-    - [0.06407065100635587, 0.10771840975819486]
-    - [0.06407065100635587, -0.10771840975819486]
-    - [9.623300830663191e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.652114343172587e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.47265923590397807, 0.0]
-  - [0.06407065100635587, 0.10771840975819486]
-  - [0.06407065100635587, -0.10771840975819486]
-  - [9.623300830663191e-07, 0.0]
-  arclength: 35.844482987209105
-  newton_iterations: 4
-- parameter: 14.607044025216766
-  frequency_hz: 14.6070440252
-  initial_state: [-0.4149150393216474, -0.9794915913697358, 64.34547637512296, 132.50841606894056]
-  metrics:
-    stroke_amplitude_deg: 50.38225895024115
-    mean_lift_N: 0.03675898769069144
-    mean_lift_gf: 3.7483735720854154
-    mean_drag_N: 0.025178089056186057
-    lift_to_drag: 1.4599593959915735
-    lift_coefficient: 1.2876450601366667
-    aero_power_W: 0.15728029665093962
-    damping_power_W: 0.003468376447634143
-    input_power_W: 0.16075123565291596
-    rotation_amplitude_deg: 68.97940183076419
-    alpha_midstroke_deg: 24.64225244353441
-    flip_phase_deg: -24.70703414907651
-    flip_duration: 0.18975
-    floquet_multipliers:
-    - [0.5275724968865463, 0.0]
-    - [0.06422454866549548, 0.1298392308310482]
-    - [0.06422454866549548, -0.1298392308310482]
-    - [6.964057038898726e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.0009011357836190485
-  verification: {status: verified, energy_balance_error: 1.594111753972462e-05}
-  stable: true
-  collocation_multipliers:
-  - [1.095450851108659, 0.0]
-  - [0.06216740637654852, 0.10679245099048973]
-  - [0.06216740637654852, -0.10679245099048973]
-  - [4.58999299432069e-07, 0.0]
-  arclength: 35.91707280501756
-  newton_iterations: 3
-- parameter: 14.610859682113118
-  frequency_hz: 14.6108596821
-  initial_state: [-0.4156159975692821, -0.9894279682208313, 64.31975118757829, 139.75222017384658]
-  metrics:
-    stroke_amplitude_deg: 50.34503089288807
-    mean_lift_N: 0.03661032941645813
-    mean_lift_gf: 3.7332146468425127
-    mean_drag_N: 0.025067552589063336
-    lift_to_drag: 1.460466843996201
-    lift_coefficient: 1.2836642447853275
-    aero_power_W: 0.15702394104564937
-    damping_power_W: 0.0034839850926566677
-    input_power_W: 0.1605001931181003
-    rotation_amplitude_deg: 68.98978639142608
-    alpha_midstroke_deg: 24.707250079266654
-    flip_phase_deg: -24.979954088050622
-    flip_duration: 0.18725000000000003
-    floquet_multipliers:
-    - [1.0593158473254343, 0.0]
-    - [0.06792062601445993, 0.13481591024616496]
-    - [0.06792062601445993, -0.13481591024616496]
-    - [3.418398684056537e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.818075327833504e-05}
-  stable: false
-  collocation_multipliers:
-  - [1.0593158473254343, 0.0]
-  - [0.06792062601445993, 0.13481591024616496]
-  - [0.06792062601445993, -0.13481591024616496]
-  - [3.418398684056537e-07, 0.0]
-  arclength: 36.01143956816855
-  newton_iterations: 4
-- parameter: 14.611879346299013
-  frequency_hz: 14.6118793463
-  initial_state: [-0.41636101419661525, -1.0038771837953795, 64.3958527059577, 149.71440668158573]
-  metrics:
-    stroke_amplitude_deg: 50.350185622516754
-    mean_lift_N: 0.03643854685159547
-    mean_lift_gf: 3.7156977001927745
-    mean_drag_N: 0.024908836584240375
-    lift_to_drag: 1.4628763060997338
-    lift_coefficient: 1.2772011869418678
-    aero_power_W: 0.156901094830733
-    damping_power_W: 0.0035064537247303565
-    input_power_W: 0.16041189628844665
-    rotation_amplitude_deg: 69.00631298840595
-    alpha_midstroke_deg: 24.767951884109497
-    flip_phase_deg: -25.41881633715248
-    flip_duration: 0.18375000000000002
-    floquet_multipliers:
-    - [2.2797709201705176, 0.0]
-    - [0.06951141311598055, 0.13886632625608955]
-    - [0.06951141311598055, -0.13886632625608955]
-    - [1.5871079378622767e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7103557054634663e-05}
-  stable: false
-  collocation_multipliers:
-  - [2.2797709201705176, 0.0]
-  - [0.06951141311598055, 0.13886632625608955]
-  - [0.06951141311598055, -0.13886632625608955]
-  - [1.5871079378622767e-07, 0.0]
-  arclength: 36.134116360264834
-  newton_iterations: 5
-- parameter: 14.596465141213468
-  frequency_hz: 14.5964651412
-  initial_state: [-0.4160308115278009, -1.0249119833591107, 64.80507622467594, 164.1752901368442]
-  metrics:
-    stroke_amplitude_deg: 50.51126257932899
-    mean_lift_N: 0.03624899184382585
-    mean_lift_gf: 3.6963684687253906
-    mean_drag_N: 0.024661708746958253
-    lift_to_drag: 1.469849158294709
-    lift_coefficient: 1.2651344043904105
-    aero_power_W: 0.15746891658344137
-    damping_power_W: 0.003545893645665587
-    input_power_W: 0.16101042053606154
-    rotation_amplitude_deg: 69.04467810057137
-    alpha_midstroke_deg: 24.68765828753977
-    flip_phase_deg: -26.262617531336964
+    stroke_amplitude_deg: 55.09877450168985
+    mean_lift_N: 0.016195510739722443
+    mean_lift_gf: 1.6514824878753134
+    mean_drag_N: 0.01140055172328584
+    lift_to_drag: 1.42059008483272
+    lift_coefficient: 1.4222759640170997
+    aero_power_W: 0.040289617170774984
+    damping_power_W: 0.0010490933405151801
+    input_power_W: 0.04133907420551318
+    rotation_amplitude_deg: 66.81042474378023
+    alpha_midstroke_deg: 26.024778025604164
+    flip_phase_deg: -14.627206437383851
     flip_duration: 0.17825000000000002
     floquet_multipliers:
-    - [10.29858832321315, 0.0]
-    - [0.07530308408727973, 0.1383089483307892]
-    - [0.07530308408727973, -0.1383089483307892]
-    - [3.498330392491173e-08, 0.0]
-    stable: false
+    - [-0.1251124307036452, 0.044560474559121016]
+    - [-0.1251124307036452, -0.044560474559121016]
+    - [0.001320112825714991, 0.0]
+    - [9.926902452570805e-06, 0.0]
+    stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.726340960289132e-05}
+  verification: {status: unverified, energy_balance_error: 8.797831833555598e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.1251124307036452, 0.044560474559121016]
+  - [-0.1251124307036452, -0.044560474559121016]
+  - [0.001320112825714991, 0.0]
+  - [9.926902452570805e-06, 0.0]
+  arclength: 4.39550218489364
+  newton_iterations: 4
+- parameter: 8.4603600003921
+  frequency_hz: 8.46036000039
+  initial_state: [0.8711873523273445, -0.9999624126514698, 23.369627378464404, 30.86504356452697]
+  metrics:
+    stroke_amplitude_deg: 55.24532856401034
+    mean_lift_N: 0.016382057496381483
+    mean_lift_gf: 1.6705049630996807
+    mean_drag_N: 0.011512611169335578
+    lift_to_drag: 1.4229662806658425
+    lift_coefficient: 1.4226963221121212
+    aero_power_W: 0.04096862295244529
+    damping_power_W: 0.00105526262646841
+    input_power_W: 0.04202427732336606
+    rotation_amplitude_deg: 66.82369182995349
+    alpha_midstroke_deg: 25.68634307670569
+    flip_phase_deg: -14.668590959829382
+    flip_duration: 0.18025000000000002
+    floquet_multipliers:
+    - [-0.1205898143483368, 0.06956137521847647]
+    - [-0.1205898143483368, -0.06956137521847647]
+    - [-5.0343667971393654e-05, 0.00010065108040104691]
+    - [-5.0343667971393654e-05, -0.00010065108040104691]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.321860536588249e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.1205898143483368, 0.06956137521847647]
+  - [-0.1205898143483368, -0.06956137521847647]
+  - [-5.0343667971393654e-05, 0.00010065108040104691]
+  - [-5.0343667971393654e-05, -0.00010065108040104691]
+  arclength: 4.426530756719604
+  newton_iterations: 4
+- parameter: 8.492865852718326
+  frequency_hz: 8.49286585272
+  initial_state: [0.8721271448905877, -1.0021687244630229, 23.804569194151117, 29.303231401821705]
+  metrics:
+    stroke_amplitude_deg: 55.47650355740553
+    mean_lift_N: 0.01663349586670483
+    mean_lift_gf: 1.6961445413780272
+    mean_drag_N: 0.011654890947560925
+    lift_to_drag: 1.4271687261205823
+    lift_coefficient: 1.4215738106666052
+    aero_power_W: 0.0418875054351835
+    damping_power_W: 0.001066611213998245
+    input_power_W: 0.042957757664435554
+    rotation_amplitude_deg: 66.84744758896518
+    alpha_midstroke_deg: 25.341660795210856
+    flip_phase_deg: -14.778442579874156
+    flip_duration: 0.18200000000000002
+    floquet_multipliers:
+    - [-0.11685417358671374, 0.08900021533090745]
+    - [-0.11685417358671374, -0.08900021533090745]
+    - [0.0013600657255281473, 0.0]
+    - [7.729700457275812e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.475803793699715e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.11685417358671374, 0.08900021533090745]
+  - [-0.11685417358671374, -0.08900021533090745]
+  - [0.0013600657255281473, 0.0]
+  - [7.729700457275812e-06, 0.0]
+  arclength: 4.466867900093357
+  newton_iterations: 6
+- parameter: 8.523390775510448
+  frequency_hz: 8.52339077551
+  initial_state: [0.8731917516358585, -1.0069633907793594, 24.25072947905347, 27.83356794271278]
+  metrics:
+    stroke_amplitude_deg: 55.72286772067199
+    mean_lift_N: 0.016878113566693245
+    mean_lift_gf: 1.7210886048439828
+    mean_drag_N: 0.011792343707300647
+    lift_to_drag: 1.4312772749528997
+    lift_coefficient: 1.4195305969403929
+    aero_power_W: 0.04279763802394015
+    damping_power_W: 0.001080171138009203
+    input_power_W: 0.04388149748927461
+    rotation_amplitude_deg: 66.87230886069884
+    alpha_midstroke_deg: 25.124627529563654
+    flip_phase_deg: -14.912808218958427
+    flip_duration: 0.18250000000000002
+    floquet_multipliers:
+    - [-0.11301778490372545, 0.10400807134843193]
+    - [-0.11301778490372545, -0.10400807134843193]
+    - [0.0027026527274178975, 0.0]
+    - [3.392511293635574e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.405199312451433e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.11301778490372545, 0.10400807134843193]
+  - [-0.11301778490372545, -0.10400807134843193]
+  - [0.0027026527274178975, 0.0]
+  - [3.392511293635574e-06, 0.0]
+  arclength: 4.50720504346711
+  newton_iterations: 2
+- parameter: 8.563831129945111
+  frequency_hz: 8.56383112995
+  initial_state: [0.8748400357989425, -1.0157559151969622, 24.876445873757337, 25.893537349205626]
+  metrics:
+    stroke_amplitude_deg: 56.08132008981309
+    mean_lift_N: 0.01721203807053238
+    mean_lift_gf: 1.7551394278915207
+    mean_drag_N: 0.011975161346254004
+    lift_to_drag: 1.4373115795985951
+    lift_coefficient: 1.41570323251805
+    aero_power_W: 0.04404985256120327
+    damping_power_W: 0.0011009287519577195
+    input_power_W: 0.04515453340056833
+    rotation_amplitude_deg: 66.90870016210836
+    alpha_midstroke_deg: 25.095764249619407
+    flip_phase_deg: -15.118728650420643
+    flip_duration: 0.18200000000000002
+    floquet_multipliers:
+    - [-0.10672290606996232, 0.12061802394036346]
+    - [-0.10672290606996232, -0.12061802394036346]
+    - [0.0037674061869693307, 0.0]
+    - [1.9523275566542672e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.309436782472803e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.10672290606996232, 0.12061802394036346]
+  - [-0.10672290606996232, -0.12061802394036346]
+  - [0.0037674061869693307, 0.0]
+  - [1.9523275566542672e-06, 0.0]
+  arclength: 4.559643329852989
+  newton_iterations: 2
+- parameter: 8.617202613713614
+  frequency_hz: 8.61720261371
+  initial_state: [0.8773271517572511, -1.0302884003293782, 25.752464917537182, 23.379391670102915]
+  metrics:
+    stroke_amplitude_deg: 56.6006017248555
+    mean_lift_N: 0.017670155305659182
+    mean_lift_gf: 1.8018543851018627
+    mean_drag_N: 0.012218908309809541
+    lift_to_drag: 1.4461320813311358
+    lift_coefficient: 1.4092181638577448
+    aero_power_W: 0.045782925231964804
+    damping_power_W: 0.0011322300881974493
+    input_power_W: 0.04691899351749175
+    rotation_amplitude_deg: 66.96060954167908
+    alpha_midstroke_deg: 25.02849757365229
+    flip_phase_deg: -15.417675190068026
+    flip_duration: 0.17925000000000002
+    floquet_multipliers:
+    - [-0.09681654375817345, 0.1397571099689356]
+    - [-0.09681654375817345, -0.1397571099689356]
+    - [0.004032227421541543, 0.0]
+    - [1.5562972685339351e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.180476693444343e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.09681654375817345, 0.1397571099689356]
+  - [-0.09681654375817345, -0.1397571099689356]
+  - [0.004032227421541543, 0.0]
+  - [1.5562972685339351e-06, 0.0]
+  arclength: 4.627813102154631
+  newton_iterations: 2
+- parameter: 8.687414892676575
+  frequency_hz: 8.68741489268
+  initial_state: [0.8810305945514649, -1.0528083189136312, 26.976950404233826, 20.20287968039052]
+  metrics:
+    stroke_amplitude_deg: 57.35206796912464
+    mean_lift_N: 0.018301742296610208
+    mean_lift_gf: 1.8662583345597332
+    mean_drag_N: 0.012544065621274832
+    lift_to_drag: 1.458996058309063
+    lift_coefficient: 1.3987036778869721
+    aero_power_W: 0.04819778081767621
+    damping_power_W: 0.001178818713964449
+    input_power_W: 0.04938055329376096
+    rotation_amplitude_deg: 67.03364911909136
+    alpha_midstroke_deg: 24.968275535697146
+    flip_phase_deg: -15.829517016351963
+    flip_duration: 0.17300000000000001
+    floquet_multipliers:
+    - [-0.08079025500157705, 0.16096180951963077]
+    - [-0.08079025500157705, -0.16096180951963077]
+    - [0.003270223061637408, 0.0]
+    - [1.495234333273679e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.006718954289286e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.08079025500157705, 0.16096180951963077]
+  - [-0.08079025500157705, -0.16096180951963077]
+  - [0.003270223061637408, 0.0]
+  - [1.495234333273679e-06, 0.0]
+  arclength: 4.716433806146766
+  newton_iterations: 2
+- parameter: 8.779661460880655
+  frequency_hz: 8.77966146088
+  initial_state: [0.8865240964948963, -1.0861748010258092, 28.699796863743572, 16.392999963639703]
+  metrics:
+    stroke_amplitude_deg: 58.4465950536826
+    mean_lift_N: 0.019184570265189466
+    mean_lift_gf: 1.9562817338427971
+    mean_drag_N: 0.012981393292348388
+    lift_to_drag: 1.4778514010893893
+    lift_coefficient: 1.3822629765069288
+    aero_power_W: 0.05161676658005109
+    damping_power_W: 0.0012476373148424568
+    input_power_W: 0.052868511213559705
+    rotation_amplitude_deg: 67.13553831691067
+    alpha_midstroke_deg: 24.958467004139624
+    flip_phase_deg: -16.355541690675057
+    flip_duration: 0.1635
+    floquet_multipliers:
+    - [-0.05418488483018664, 0.18450684287387584]
+    - [-0.05418488483018664, -0.18450684287387584]
+    - [0.001078783487887306, 0.0]
+    - [3.486615115106076e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.768931963233452e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.05418488483018664, 0.18450684287387584]
+  - [-0.05418488483018664, -0.18450684287387584]
+  - [0.001078783487887306, 0.0]
+  - [3.486615115106076e-06, 0.0]
+  arclength: 4.831640721336541
+  newton_iterations: 2
+- parameter: 8.841103445531083
+  frequency_hz: 8.84110344553
+  initial_state: [0.8904244936274122, -1.108516800188849, 29.90080969448936, 14.660001117463977]
+  metrics:
+    stroke_amplitude_deg: 59.21879276871831
+    mean_lift_N: 0.019808677270611027
+    mean_lift_gf: 2.019922937048944
+    mean_drag_N: 0.013284992900529724
+    lift_to_drag: 1.4910566696517524
+    lift_coefficient: 1.3709954204780042
+    aero_power_W: 0.054035802450325944
+    damping_power_W: 0.001294879593164607
+    input_power_W: 0.055334881715993434
+    rotation_amplitude_deg: 67.20344290237207
+    alpha_midstroke_deg: 24.974201941434156
+    flip_phase_deg: -16.618373206263414
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [-0.03638330384697261, 0.1867956915547857]
+    - [-0.03638330384697261, -0.1867956915547857]
+    - [0.0020130683311400544, 0.0]
+    - [1.6837438210368871e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.589557206316116e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.03638330384697261, 0.1867956915547857]
+  - [-0.03638330384697261, -0.1867956915547857]
+  - [0.0020130683311400544, 0.0]
+  - [1.6837438210368871e-06, 0.0]
+  arclength: 4.906525216209895
+  newton_iterations: 3
+- parameter: 8.865865476371757
+  frequency_hz: 8.86586547637
+  initial_state: [0.8908796735305502, -1.10490562541859, 30.254960698900756, 16.920834837963053]
+  metrics:
+    stroke_amplitude_deg: 59.366261781883644
+    mean_lift_N: 0.020058827789769185
+    mean_lift_gf: 2.045431191055986
+    mean_drag_N: 0.013435692300727657
+    lift_to_drag: 1.4929508164371128
+    lift_coefficient: 1.3737143679392714
+    aero_power_W: 0.05485900174811128
+    damping_power_W: 0.0012956667845491314
+    input_power_W: 0.05615883985170363
+    rotation_amplitude_deg: 67.2056810093215
+    alpha_midstroke_deg: 24.92120610398007
+    flip_phase_deg: -16.366054450042476
+    flip_duration: 0.16
+    floquet_multipliers:
+    - [-0.16722877009055379, 0.14428127141054034]
+    - [-0.16722877009055379, -0.14428127141054034]
+    - [0.1495111054758569, 0.0]
+    - [9.876246465823434e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.427715839996266e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.16722877009055379, 0.14428127141054034]
+  - [-0.16722877009055379, -0.14428127141054034]
+  - [0.1495111054758569, 0.0]
+  - [9.876246465823434e-09, 0.0]
+  arclength: 4.930862677043734
+  newton_iterations: 6
+- parameter: 8.883757301163559
+  frequency_hz: 8.88375730116
+  initial_state: [0.8899905576431326, -1.0933669585912125, 30.424981619560878, 18.28042945644248]
+  metrics:
+    stroke_amplitude_deg: 59.3644378985084
+    mean_lift_N: 0.020216003889915332
+    mean_lift_gf: 2.061458692817153
+    mean_drag_N: 0.013546660213429103
+    lift_to_drag: 1.4923238326945532
+    lift_coefficient: 1.3789921468285373
+    aero_power_W: 0.055368978704212236
+    damping_power_W: 0.0012879495935298232
+    input_power_W: 0.056661061668798654
+    rotation_amplitude_deg: 67.19819938701391
+    alpha_midstroke_deg: 24.92336807024527
+    flip_phase_deg: -16.132130783806215
+    flip_duration: 0.164
+    floquet_multipliers:
+    - [-0.13346104314377016, 0.10340874789270542]
+    - [-0.13346104314377016, -0.10340874789270542]
+    - [0.04608345720470019, 0.0]
+    - [8.279823612013428e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.294905769248134e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.13346104314377016, 0.10340874789270542]
+  - [-0.13346104314377016, -0.10340874789270542]
+  - [0.04608345720470019, 0.0]
+  - [8.279823612013428e-08, 0.0]
+  arclength: 4.955200137877574
+  newton_iterations: 8
+- parameter: 8.895107476341172
+  frequency_hz: 8.89510747634
+  initial_state: [0.8896435604046385, -1.0893178571806361, 30.56842808303022, 18.355833836634293]
+  metrics:
+    stroke_amplitude_deg: 59.4047447215138
+    mean_lift_N: 0.020317158233400048
+    mean_lift_gf: 2.071773565223603
+    mean_drag_N: 0.013610357974352198
+    lift_to_drag: 1.4927717751205636
+    lift_coefficient: 1.3804823757962372
+    aero_power_W: 0.055742059943087535
+    damping_power_W: 0.0012878273395288743
+    input_power_W: 0.05703401330083822
+    rotation_amplitude_deg: 67.19992461878628
+    alpha_midstroke_deg: 24.912921090619715
+    flip_phase_deg: -16.079843185196836
+    flip_duration: 0.16550000000000004
+    floquet_multipliers:
+    - [-0.11227067291088316, 0.10336778181480041]
+    - [-0.11227067291088316, -0.10336778181480041]
+    - [0.022291417281751654, 0.0]
+    - [1.9773156750145116e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.234311567807555e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.11227067291088316, 0.10336778181480041]
+  - [-0.11227067291088316, -0.10336778181480041]
+  - [0.022291417281751654, 0.0]
+  - [1.9773156750145116e-07, 0.0]
+  arclength: 4.969802614377878
+  newton_iterations: 3
+- parameter: 8.910445354328786
+  frequency_hz: 8.91044535433
+  initial_state: [0.88929400304745, -1.0857128705173151, 30.7824133545667, 18.132718201559562]
+  metrics:
+    stroke_amplitude_deg: 59.48148139261347
+    mean_lift_N: 0.020455852624774562
+    mean_lift_gf: 2.085916457176973
+    mean_drag_N: 0.01369370208435218
+    lift_to_drag: 1.4938146382014186
+    lift_coefficient: 1.3815537397345479
+    aero_power_W: 0.05627437714991851
+    damping_power_W: 0.0012901280461703499
+    input_power_W: 0.0575686323178984
+    rotation_amplitude_deg: 67.2039272841357
+    alpha_midstroke_deg: 24.912159399477734
+    flip_phase_deg: -16.054553477791952
+    flip_duration: 0.167
+    floquet_multipliers:
+    - [-0.09293681515223595, 0.11032988321658292]
+    - [-0.09293681515223595, -0.11032988321658292]
+    - [0.006557713828399345, 0.0]
+    - [7.691168821632644e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.169046133922211e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.09293681515223595, 0.11032988321658292]
+  - [-0.09293681515223595, -0.11032988321658292]
+  - [0.006557713828399345, 0.0]
+  - [7.691168821632644e-07, 0.0]
+  arclength: 4.988785833828273
+  newton_iterations: 3
+- parameter: 8.930783628111303
+  frequency_hz: 8.93078362811
+  initial_state: [0.8889536817850568, -1.0829511870050483, 31.088517829810655, 17.54718862850384]
+  metrics:
+    stroke_amplitude_deg: 59.6071458368081
+    mean_lift_N: 0.020642922366827944
+    mean_lift_gf: 2.104992262069916
+    mean_drag_N: 0.013801899011828817
+    lift_to_drag: 1.4956581227797767
+    lift_coefficient: 1.3819997396912724
+    aero_power_W: 0.05701329725092419
+    damping_power_W: 0.0012957891617077187
+    input_power_W: 0.05831323767052694
+    rotation_amplitude_deg: 67.21641884979194
+    alpha_midstroke_deg: 24.924358023148645
+    flip_phase_deg: -16.066004798647555
+    flip_duration: 0.1685
+    floquet_multipliers:
+    - [-0.07709396879901828, 0.12145415766498295]
+    - [-0.07709396879901828, -0.12145415766498295]
+    - [8.704606916402105e-05, 0.0]
+    - [6.241144027939791e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.118894544135718e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.07709396879901828, 0.12145415766498295]
+  - [-0.07709396879901828, -0.12145415766498295]
+  - [8.704606916402105e-05, 0.0]
+  - [6.241144027939791e-05, 0.0]
+  arclength: 5.013464019113787
+  newton_iterations: 3
+- parameter: 8.957467014902633
+  frequency_hz: 8.9574670149
+  initial_state: [0.8886303350981716, -1.0815332247881813, 31.515828953343224, 16.523660835109023]
+  metrics:
+    stroke_amplitude_deg: 59.798414981435215
+    mean_lift_N: 0.02089299859026036
+    mean_lift_gf: 2.130492940021349
+    mean_drag_N: 0.01394192821729034
+    lift_to_drag: 1.4985731001217983
+    lift_coefficient: 1.3815403240164201
+    aero_power_W: 0.058023224668908156
+    damping_power_W: 0.0013060479575966492
+    input_power_W: 0.05933349602514582
+    rotation_amplitude_deg: 67.23469833932133
+    alpha_midstroke_deg: 24.954007068025785
+    flip_phase_deg: -16.1258690097524
+    flip_duration: 0.1695
+    floquet_multipliers:
+    - [-0.06579944013269978, 0.13142275130038708]
+    - [-0.06579944013269978, -0.13142275130038708]
+    - [0.0005878442471296651, 0.0]
+    - [8.341772197134554e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.118068079499364e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.06579944013269978, 0.13142275130038708]
+  - [-0.06579944013269978, -0.13142275130038708]
+  - [0.0005878442471296651, 0.0]
+  - [8.341772197134554e-06, 0.0]
+  arclength: 5.045545659984954
+  newton_iterations: 3
+- parameter: 8.992371922559094
+  frequency_hz: 8.99237192256
+  initial_state: [0.8883438191310894, -1.081944301064959, 32.10724408637364, 14.918085956244214]
+  metrics:
+    stroke_amplitude_deg: 60.08081436909904
+    mean_lift_N: 0.021228292875341052
+    mean_lift_gf: 2.1646834418829113
+    mean_drag_N: 0.014124040448726661
+    lift_to_drag: 1.5029900935503813
+    lift_coefficient: 1.3797725437626907
+    aero_power_W: 0.059402214269940704
+    damping_power_W: 0.0013227779086279303
+    input_power_W: 0.060729456518155554
+    rotation_amplitude_deg: 67.26405307332604
+    alpha_midstroke_deg: 24.9357527102038
+    flip_phase_deg: -16.251647507772265
+    flip_duration: 0.16999999999999998
+    floquet_multipliers:
+    - [-0.05407202158901461, 0.14222976443099303]
+    - [-0.05407202158901461, -0.14222976443099303]
+    - [0.0036710942167486414, 0.0]
+    - [1.1436106602410978e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.351193050090632e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.05407202158901461, 0.14222976443099303]
+  - [-0.05407202158901461, -0.14222976443099303]
+  - [0.0036710942167486414, 0.0]
+  - [1.1436106602410978e-06, 0.0]
+  arclength: 5.087251793117472
+  newton_iterations: 5
+- parameter: 9.035105159593206
+  frequency_hz: 9.03510515959
+  initial_state: [0.8879793120861021, -1.0851118860955022, 32.8689784707967, 12.880884755697407]
+  metrics:
+    stroke_amplitude_deg: 60.455558079435754
+    mean_lift_N: 0.021648914379673485
+    mean_lift_gf: 2.207574898632406
+    mean_drag_N: 0.01434899314778234
+    lift_to_drag: 1.5087410075890488
+    lift_coefficient: 1.376606454277395
+    aero_power_W: 0.06116645903976213
+    damping_power_W: 0.0013467104289721318
+    input_power_W: 0.06251548457877583
+    rotation_amplitude_deg: 67.30045622803657
+    alpha_midstroke_deg: 24.89210458233341
+    flip_phase_deg: -16.438796051609287
+    flip_duration: 0.1695
+    floquet_multipliers:
+    - [-0.041401258302079046, 0.1512699039287397]
+    - [-0.041401258302079046, -0.1512699039287397]
+    - [0.006931232142564993, 0.0]
+    - [4.398943983258783e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.703258572121324e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.041401258302079046, 0.1512699039287397]
+  - [-0.041401258302079046, -0.1512699039287397]
+  - [0.006931232142564993, 0.0]
+  - [4.398943983258783e-07, 0.0]
+  arclength: 5.141469766189746
+  newton_iterations: 4
+- parameter: 9.091417715177082
+  frequency_hz: 9.09141771518
+  initial_state: [0.8875944999166689, -1.091798851904714, 33.91904527324121, 10.032386593974842]
+  metrics:
+    stroke_amplitude_deg: 60.99345412673039
+    mean_lift_N: 0.022220741307850053
+    mean_lift_gf: 2.2658850176003074
+    mean_drag_N: 0.014644344182059073
+    lift_to_drag: 1.5173599467207892
+    lift_coefficient: 1.371012557240321
+    aero_power_W: 0.06359727272733823
+    damping_power_W: 0.0013825740613802337
+    input_power_W: 0.06498221669957116
+    rotation_amplitude_deg: 67.35369047225018
+    alpha_midstroke_deg: 24.880281654583822
+    flip_phase_deg: -16.726034972134116
+    flip_duration: 0.167
+    floquet_multipliers:
+    - [-0.027411750782402523, 0.1620129960049486]
+    - [-0.027411750782402523, -0.1620129960049486]
+    - [0.00901042319287142, 0.0]
+    - [3.506877369218829e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.647014480370248e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.027411750782402523, 0.1620129960049486]
+  - [-0.027411750782402523, -0.1620129960049486]
+  - [0.00901042319287142, 0.0]
+  - [3.506877369218829e-07, 0.0]
+  arclength: 5.211953131183702
+  newton_iterations: 2
+- parameter: 9.165596358783537
+  frequency_hz: 9.16559635878
+  initial_state: [0.8870025881390362, -1.1034959193012777, 35.374080939494924, 6.206093034006203]
+  metrics:
+    stroke_amplitude_deg: 61.76036335218287
+    mean_lift_N: 0.023003802196306797
+    mean_lift_gf: 2.3457350059711315
+    mean_drag_N: 0.015037523039469041
+    lift_to_drag: 1.5297600632716328
+    lift_coefficient: 1.3619810210493477
+    aero_power_W: 0.06698863448403547
+    damping_power_W: 0.001435780901100521
+    input_power_W: 0.06842685811493787
+    rotation_amplitude_deg: 67.43206076520401
+    alpha_midstroke_deg: 24.86567925359671
+    flip_phase_deg: -17.134543822486634
+    flip_duration: 0.162
+    floquet_multipliers:
+    - [-0.0071377936898056465, 0.17138616011925764]
+    - [-0.0071377936898056465, -0.17138616011925764]
+    - [0.009001268510312506, 0.0]
+    - [2.6311051552891304e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.5698406578569006e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.0071377936898056465, 0.17138616011925764]
+  - [-0.0071377936898056465, -0.17138616011925764]
+  - [0.009001268510312506, 0.0]
+  - [2.6311051552891304e-07, 0.0]
+  arclength: 5.3035815056758455
+  newton_iterations: 2
+- parameter: 9.263440567582192
+  frequency_hz: 9.26344056758
+  initial_state: [0.8858853343783039, -1.1220192076166033, 37.401629386297074, 1.2559383712457401]
+  metrics:
+    stroke_amplitude_deg: 62.851619752110025
+    mean_lift_N: 0.02408900473123364
+    mean_lift_gf: 2.4563948678940966
+    mean_drag_N: 0.01556726974527266
+    lift_to_drag: 1.5474135879574382
+    lift_coefficient: 1.3481985020875293
+    aero_power_W: 0.07178135345552096
+    damping_power_W: 0.0015134436582826389
+    input_power_W: 0.07329733335224878
+    rotation_amplitude_deg: 67.53831958964776
+    alpha_midstroke_deg: 24.868333928923693
+    flip_phase_deg: -17.662187514000337
+    flip_duration: 0.15425
+    floquet_multipliers:
+    - [0.02059867162738907, 0.17930593456252875]
+    - [0.02059867162738907, -0.17930593456252875]
+    - [0.003356211086639594, 0.0]
+    - [5.58702833709806e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.460205616199226e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.02059867162738907, 0.17930593456252875]
+  - [0.02059867162738907, -0.17930593456252875]
+  - [0.003356211086639594, 0.0]
+  - [5.58702833709806e-07, 0.0]
+  arclength: 5.422698392515631
+  newton_iterations: 3
+- parameter: 9.343621937289416
+  frequency_hz: 9.34362193729
+  initial_state: [0.8827518003912489, -1.1300868144208431, 38.85404198037145, 7.784051748659318]
+  metrics:
+    stroke_amplitude_deg: 63.39976555782358
+    mean_lift_N: 0.025000198917208283
+    mean_lift_gf: 2.549310816355053
+    mean_drag_N: 0.016087839523582177
+    lift_to_drag: 1.5539811222359612
+    lift_coefficient: 1.3516063273535952
+    aero_power_W: 0.07532295237934325
+    damping_power_W: 0.0015336869118099277
+    input_power_W: 0.07685914914544292
+    rotation_amplitude_deg: 67.56784803034219
+    alpha_midstroke_deg: 24.88502312162803
+    flip_phase_deg: -17.246646016048967
+    flip_duration: 0.1575
+    floquet_multipliers:
+    - [-0.06812346513337741, 0.15571619208647192]
+    - [-0.06812346513337741, -0.15571619208647192]
+    - [0.048395845345771134, 0.0]
+    - [3.437344083418978e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.265524427021918e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.06812346513337741, 0.15571619208647192]
+  - [-0.06812346513337741, -0.15571619208647192]
+  - [0.048395845345771134, 0.0]
+  - [3.437344083418978e-08, 0.0]
+  arclength: 5.500124368961492
+  newton_iterations: 8
+- parameter: 9.386214929942156
+  frequency_hz: 9.38621492994
+  initial_state: [0.8797670460851784, -1.1240839520639787, 39.58544684883277, 9.09892794964611]
+  metrics:
+    stroke_amplitude_deg: 63.62975613375916
+    mean_lift_N: 0.02544644543132824
+    mean_lift_gf: 2.5948152968983536
+    mean_drag_N: 0.016344591869835036
+    lift_to_drag: 1.556872489321146
+    lift_coefficient: 1.3534374500051836
+    aero_power_W: 0.07719915494388564
+    damping_power_W: 0.001544114773173529
+    input_power_W: 0.07874576490433112
+    rotation_amplitude_deg: 67.58785241154644
+    alpha_midstroke_deg: 24.81831559541999
+    flip_phase_deg: -17.18875795558045
+    flip_duration: 0.16025
+    floquet_multipliers:
+    - [-0.024661579291366153, 0.14177144240768486]
+    - [-0.024661579291366153, -0.14177144240768486]
+    - [0.0015474779356288684, 0.0]
+    - [1.4450088372844594e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.1686621813629607e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.024661579291366153, 0.14177144240768486]
+  - [-0.024661579291366153, -0.14177144240768486]
+  - [0.0015474779356288684, 0.0]
+  - [1.4450088372844594e-06, 0.0]
+  arclength: 5.546579954829008
+  newton_iterations: 4
+- parameter: 9.439860811741408
+  frequency_hz: 9.43986081174
+  initial_state: [0.8760316442216891, -1.1200783306741928, 40.585075988567546, 8.475945574135523]
+  metrics:
+    stroke_amplitude_deg: 64.0095532886379
+    mean_lift_N: 0.02602049784549788
+    mean_lift_gf: 2.6533523522811437
+    mean_drag_N: 0.01665419788638177
+    lift_to_drag: 1.562398743128601
+    lift_coefficient: 1.3520955968073103
+    aero_power_W: 0.0797656428739008
+    damping_power_W: 0.0015690752363704188
+    input_power_W: 0.08133726697722975
+    rotation_amplitude_deg: 67.62494263298497
+    alpha_midstroke_deg: 24.81868063720733
+    flip_phase_deg: -17.307219576350565
+    flip_duration: 0.16150000000000003
+    floquet_multipliers:
+    - [-0.00197208604374436, 0.14698584707179688]
+    - [-0.00197208604374436, -0.14698584707179688]
+    - [0.002709745882047073, 0.0]
+    - [7.881039102490442e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.133701258053084e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.00197208604374436, 0.14698584707179688]
+  - [-0.00197208604374436, -0.14698584707179688]
+  - [0.002709745882047073, 0.0]
+  - [7.881039102490442e-07, 0.0]
+  arclength: 5.6069722164567795
+  newton_iterations: 4
+- parameter: 9.509030064022436
+  frequency_hz: 9.50903006402
+  initial_state: [0.87087042764818, -1.1180914719992772, 41.93841201892031, 6.782367936987054]
+  metrics:
+    stroke_amplitude_deg: 64.5599323905273
+    mean_lift_N: 0.02677911154655701
+    mean_lift_gf: 2.7307094213168623
+    mean_drag_N: 0.017048983981739502
+    lift_to_drag: 1.5707159778693596
+    lift_coefficient: 1.348062912470151
+    aero_power_W: 0.08327899344618092
+    damping_power_W: 0.0016098574749697108
+    input_power_W: 0.08488895654111178
+    rotation_amplitude_deg: 67.68580922621591
+    alpha_midstroke_deg: 24.82715520566711
+    flip_phase_deg: -17.565223489033517
+    flip_duration: 0.16075
+    floquet_multipliers:
+    - [0.01738901014357484, 0.15160368114538922]
+    - [0.01738901014357484, -0.15160368114538922]
+    - [0.011237604803050858, 0.0]
+    - [1.4409417199097376e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2442132104519786e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.01738901014357484, 0.15160368114538922]
+  - [0.01738901014357484, -0.15160368114538922]
+  - [0.011237604803050858, 0.0]
+  - [1.4409417199097376e-07, 0.0]
+  arclength: 5.685482156572882
+  newton_iterations: 6
+- parameter: 9.574902013704982
+  frequency_hz: 9.5749020137
+  initial_state: [0.8655062737306612, -1.1179288226028101, 43.275319065363156, 4.836678382487301]
+  metrics:
+    stroke_amplitude_deg: 65.12228590933194
+    mean_lift_N: 0.02751889081463226
+    mean_lift_gf: 2.8061459126849906
+    mean_drag_N: 0.01742543992217469
+    lift_to_drag: 1.5792365034992992
+    lift_coefficient: 1.3428130289772573
+    aero_power_W: 0.08679868267746088
+    damping_power_W: 0.0016542886179412902
+    input_power_W: 0.0884496359365895
+    rotation_amplitude_deg: 67.74850499367213
+    alpha_midstroke_deg: 24.86423677984136
+    flip_phase_deg: -17.86174155127689
+    flip_duration: 0.15825000000000003
+    floquet_multipliers:
+    - [0.03256815044642532, 0.15405690607246136]
+    - [0.03256815044642532, -0.15405690607246136]
+    - [0.01622864981416337, 0.0]
+    - [9.913149577921272e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.7709129917316604e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.03256815044642532, 0.15405690607246136]
+  - [0.03256815044642532, -0.15405690607246136]
+  - [0.01622864981416337, 0.0]
+  - [9.913149577921272e-08, 0.0]
+  arclength: 5.763992096688985
+  newton_iterations: 5
+- parameter: 9.661711844817557
+  frequency_hz: 9.66171184482
+  initial_state: [0.8576524926495404, -1.1191473518093065, 45.08694756008964, 2.1690505978443846]
+  metrics:
+    stroke_amplitude_deg: 65.8972549451855
+    mean_lift_N: 0.02851638796792543
+    mean_lift_gf: 2.907862314646228
+    mean_drag_N: 0.017919184882229187
+    lift_to_drag: 1.5913886795266956
+    lift_coefficient: 1.3346404304582142
+    aero_power_W: 0.09164990149277705
+    damping_power_W: 0.0017184104192727442
+    input_power_W: 0.09336478059252007
+    rotation_amplitude_deg: 67.83366713445396
+    alpha_midstroke_deg: 24.794236273826183
+    flip_phase_deg: -18.28299917713791
+    flip_duration: 0.15400000000000003
+    floquet_multipliers:
+    - [0.05120827941902224, 0.1544197188219575]
+    - [0.05120827941902224, -0.1544197188219575]
+    - [0.01730661929927443, 0.0]
+    - [7.571638856785526e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.782282256019388e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.05120827941902224, 0.1544197188219575]
+  - [0.05120827941902224, -0.1544197188219575]
+  - [0.01730661929927443, 0.0]
+  - [7.571638856785526e-08, 0.0]
+  arclength: 5.866055018839918
+  newton_iterations: 3
+- parameter: 9.777067178777937
+  frequency_hz: 9.77706717878
+  initial_state: [0.8455982198416198, -1.1218409954514432, 47.56475218940551, -1.3280410914488079]
+  metrics:
+    stroke_amplitude_deg: 66.94875943140492
+    mean_lift_N: 0.029881122855150145
+    mean_lift_gf: 3.0470265437381925
+    mean_drag_N: 0.01858551031246013
+    lift_to_drag: 1.6077644548246377
+    lift_coefficient: 1.3231443235736586
+    aero_power_W: 0.09841970372761163
+    damping_power_W: 0.0018083887174981119
+    input_power_W: 0.10022429518718443
+    rotation_amplitude_deg: 67.94677671136218
+    alpha_midstroke_deg: 24.76502167700594
+    flip_phase_deg: -18.792856380705153
+    flip_duration: 0.14750000000000002
+    floquet_multipliers:
+    - [0.07628324207047885, 0.15062593302311705]
+    - [0.07628324207047885, -0.15062593302311705]
+    - [0.0003694603236645144, 0.0]
+    - [2.5604712994954152e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.788759919168453e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07628324207047885, 0.15062593302311705]
+  - [0.07628324207047885, -0.15062593302311705]
+  - [0.0003694603236645144, 0.0]
+  - [2.5604712994954152e-06, 0.0]
+  arclength: 5.998736817636132
+  newton_iterations: 3
+- parameter: 9.796725363175142
+  frequency_hz: 9.79672536318
+  initial_state: [0.8433520021424281, -1.1224743592093114, 47.993532722999035, -2.074530454973824]
+  metrics:
+    stroke_amplitude_deg: 67.11270774853377
+    mean_lift_N: 0.030123661594127646
+    mean_lift_gf: 3.0717586121792504
+    mean_drag_N: 0.018710007878021413
+    lift_to_drag: 1.6100293378023542
+    lift_coefficient: 1.3220532307375266
+    aero_power_W: 0.09956560643714114
+    damping_power_W: 0.0018210377231156485
+    input_power_W: 0.10138280297994456
+    rotation_amplitude_deg: 67.96290993992395
+    alpha_midstroke_deg: 24.82058953884064
+    flip_phase_deg: -18.80416483101308
+    flip_duration: 0.14700000000000002
+    floquet_multipliers:
+    - [0.08075257043882783, 0.14431976440582706]
+    - [0.08075257043882783, -0.14431976440582706]
+    - [0.03726683808637796, 0.0]
+    - [2.3294608223892942e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.788788827418773e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.08075257043882783, 0.14431976440582706]
+  - [0.08075257043882783, -0.14431976440582706]
+  - [0.03726683808637796, 0.0]
+  - [2.3294608223892942e-08, 0.0]
+  arclength: 6.020297609940517
+  newton_iterations: 3
+- parameter: 9.822280109739284
+  frequency_hz: 9.82228010974
+  initial_state: [0.8400228621820107, -1.1242701267556778, 48.52406992014882, -3.9878293548684023]
+  metrics:
+    stroke_amplitude_deg: 67.13986694617728
+    mean_lift_N: 0.030450516605858673
+    mean_lift_gf: 3.105088547654772
+    mean_drag_N: 0.018932634890779013
+    lift_to_drag: 1.6083612651659676
+    lift_coefficient: 1.328377936050318
+    aero_power_W: 0.10062646838991302
+    damping_power_W: 0.0018097427662018255
+    input_power_W: 0.1024323333206149
+    rotation_amplitude_deg: 67.94971236937634
+    alpha_midstroke_deg: 24.789442280824893
+    flip_phase_deg: -18.336064110479658
+    flip_duration: 0.151
+    floquet_multipliers:
+    - [0.011183558657660415, 0.2028175733294829]
+    - [0.011183558657660415, -0.2028175733294829]
+    - [0.09709486671882468, 0.0]
+    - [5.316802820469265e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.785753359544134e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.011183558657660415, 0.2028175733294829]
+  - [0.011183558657660415, -0.2028175733294829]
+  - [0.09709486671882468, 0.0]
+  - [5.316802820469265e-09, 0.0]
+  arclength: 6.048326639936217
+  newton_iterations: 7
+- parameter: 9.836574741369667
+  frequency_hz: 9.83657474137
+  initial_state: [0.8380399008477868, -1.1248955616904008, 48.81662447134806, -4.575099775841873]
+  metrics:
+    stroke_amplitude_deg: 67.18397403313358
+    mean_lift_N: 0.030613822176426303
+    mean_lift_gf: 3.1217410814525146
+    mean_drag_N: 0.019032027814801813
+    lift_to_drag: 1.6085423200473132
+    lift_coefficient: 1.3298754078743515
+    aero_power_W: 0.10130575844021697
+    damping_power_W: 0.001810231962012139
+    input_power_W: 0.10311208766996235
+    rotation_amplitude_deg: 67.95028394822579
+    alpha_midstroke_deg: 24.769997595178904
+    flip_phase_deg: -18.246161967463728
+    flip_duration: 0.1525
+    floquet_multipliers:
+    - [0.0024308772586466923, 0.169270841825167]
+    - [0.0024308772586466923, -0.169270841825167]
+    - [0.05152905582581421, 0.0]
+    - [1.9395321171018992e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.784941566934404e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.0024308772586466923, 0.169270841825167]
+  - [0.0024308772586466923, -0.169270841825167]
+  - [0.05152905582581421, 0.0]
+  - [1.9395321171018992e-08, 0.0]
+  arclength: 6.0651440579336375
+  newton_iterations: 4
+- parameter: 9.856034563150288
+  frequency_hz: 9.85603456315
+  initial_state: [0.8353173911040371, -1.1255633594970258, 49.21843141235954, -5.197696687240441]
+  metrics:
+    stroke_amplitude_deg: 67.2690958780458
+    mean_lift_N: 0.03083364215542463
+    mean_lift_gf: 3.1441564811046208
+    mean_drag_N: 0.019157947516313847
+    lift_to_drag: 1.6094439202930484
+    lift_coefficient: 1.3307662623729897
+    aero_power_W: 0.10229724549465248
+    damping_power_W: 0.001815058062898456
+    input_power_W: 0.10410836373339001
+    rotation_amplitude_deg: 67.95883332712376
+    alpha_midstroke_deg: 24.741456239241355
+    flip_phase_deg: -18.199911915380994
+    flip_duration: 0.15375000000000003
+    floquet_multipliers:
+    - [0.013375086340429033, 0.14796733361805214]
+    - [0.013375086340429033, -0.14796733361805214]
+    - [0.019989063537832683, 0.0]
+    - [5.534546985452504e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.7843493256846e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.013375086340429033, 0.14796733361805214]
+  - [0.013375086340429033, -0.14796733361805214]
+  - [0.019989063537832683, 0.0]
+  - [5.534546985452504e-08, 0.0]
+  arclength: 6.087006701330283
+  newton_iterations: 3
+- parameter: 9.881753375451222
+  frequency_hz: 9.88175337545
+  initial_state: [0.8316520022718897, -1.1262714650463053, 49.75266454370155, -5.870558744811367]
+  metrics:
+    stroke_amplitude_deg: 67.40136010532856
+    mean_lift_N: 0.031123274514479583
+    mean_lift_gf: 3.173690762337759
+    mean_drag_N: 0.019317583840620847
+    lift_to_drag: 1.611137022686752
+    lift_coefficient: 1.331044307174563
+    aero_power_W: 0.10366556882219083
+    damping_power_W: 0.0018247705434033315
+    input_power_W: 0.10548634720941619
+    rotation_amplitude_deg: 67.97265237537991
+    alpha_midstroke_deg: 24.801803223140364
+    flip_phase_deg: -18.196044782090144
+    flip_duration: 0.1545
+    floquet_multipliers:
+    - [0.027975965755518743, 0.13891949887882005]
+    - [0.027975965755518743, -0.13891949887882005]
+    - [0.0031638500518772835, 0.0]
+    - [3.074877267980581e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.7845240484516104e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.027975965755518743, 0.13891949887882005]
+  - [0.027975965755518743, -0.13891949887882005]
+  - [0.0031638500518772835, 0.0]
+  - [3.074877267980581e-07, 0.0]
+  arclength: 6.115428137745924
+  newton_iterations: 3
+- parameter: 9.915428376246373
+  frequency_hz: 9.91542837625
+  initial_state: [0.8267178094431386, -1.126994883022027, 50.45541097245612, -6.593080077926185]
+  metrics:
+    stroke_amplitude_deg: 67.5917297656614
+    mean_lift_N: 0.03150281338814886
+    mean_lift_gf: 3.212392956631353
+    mean_drag_N: 0.01952102416837836
+    lift_to_drag: 1.6137889649857362
+    lift_coefficient: 1.33061319759261
+    aero_power_W: 0.10551736854770569
+    damping_power_W: 0.0018405693335874238
+    input_power_W: 0.10735387385157147
+    rotation_amplitude_deg: 67.99401863995539
+    alpha_midstroke_deg: 24.79816400239668
+    flip_phase_deg: -18.23955243441331
+    flip_duration: 0.15525
+    floquet_multipliers:
+    - [0.04065835704158696, 0.1354628269305306]
+    - [0.04065835704158696, -0.1354628269305306]
+    - [0.00013528118358329194, 0.0]
+    - [7.396858923324527e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.7856386321566776e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.04065835704158696, 0.1354628269305306]
+  - [0.04065835704158696, -0.1354628269305306]
+  - [0.00013528118358329194, 0.0]
+  - [7.396858923324527e-06, 0.0]
+  arclength: 6.152376005086255
+  newton_iterations: 3
+- parameter: 9.959382775248011
+  frequency_hz: 9.95938277525
+  initial_state: [0.8200362944121766, -1.1276683671725722, 51.375024372799324, -7.335118436152252]
+  metrics:
+    stroke_amplitude_deg: 67.85547098370483
+    mean_lift_N: 0.03199913136593806
+    mean_lift_gf: 3.2630033055057597
+    mean_drag_N: 0.019781379671098717
+    lift_to_drag: 1.6176390068833217
+    lift_coefficient: 1.329279090946315
+    aero_power_W: 0.1080022151179779
+    damping_power_W: 0.001864259713394322
+    input_power_W: 0.10986231543243254
+    rotation_amplitude_deg: 68.02585255245656
+    alpha_midstroke_deg: 24.763211257265702
+    flip_phase_deg: -18.340064667491145
+    flip_duration: 0.1555
+    floquet_multipliers:
+    - [0.05162464092736614, 0.13368993014558875]
+    - [0.05162464092736614, -0.13368993014558875]
+    - [0.004996909546232699, 0.0]
+    - [2.177770256230247e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.786010629138489e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.05162464092736614, 0.13368993014558875]
+  - [0.05162464092736614, -0.13368993014558875]
+  - [0.004996909546232699, 0.0]
+  - [2.177770256230247e-07, 0.0]
+  arclength: 6.2004082326286865
+  newton_iterations: 3
+- parameter: 10.01671459102665
+  frequency_hz: 10.016714591
+  initial_state: [0.8108610438774048, -1.1281432568233507, 52.576255538576895, -7.989762263712506]
+  metrics:
+    stroke_amplitude_deg: 68.2120882431108
+    mean_lift_N: 0.03264842641458962
+    mean_lift_gf: 3.3292129743173886
+    mean_drag_N: 0.020115770845656227
+    lift_to_drag: 1.6230263639953761
+    lift_coefficient: 1.3267880026758812
+    aero_power_W: 0.11133005428022631
+    damping_power_W: 0.0018984830524201588
+    input_power_W: 0.11322425365736358
+    rotation_amplitude_deg: 68.0688173114047
+    alpha_midstroke_deg: 24.747758201635605
+    flip_phase_deg: -18.510937450933366
+    flip_duration: 0.155
+    floquet_multipliers:
+    - [0.06284501013716759, 0.13147598433059549]
+    - [0.06284501013716759, -0.13147598433059549]
+    - [0.013515932636270505, 0.0]
+    - [7.938811844634164e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.7833548418494165e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.06284501013716759, 0.13147598433059549]
+  - [0.06284501013716759, -0.13147598433059549]
+  - [0.013515932636270505, 0.0]
+  - [7.938811844634164e-08, 0.0]
+  arclength: 6.262850128433847
+  newton_iterations: 3
+- parameter: 10.091527852226871
+  frequency_hz: 10.0915278522
+  initial_state: [0.7981015382226382, -1.128195977885063, 54.140481703265834, -8.318890063945302]
+  metrics:
+    stroke_amplitude_deg: 68.68426443958725
+    mean_lift_N: 0.033496866716201515
+    mean_lift_gf: 3.415729807447142
+    mean_drag_N: 0.020545918134139238
+    lift_to_drag: 1.630341681374798
+    lift_coefficient: 1.322782396642388
+    aero_power_W: 0.11578168226532722
+    damping_power_W: 0.0019467143945546676
+    input_power_W: 0.11772395073176128
+    rotation_amplitude_deg: 68.12949782153308
+    alpha_midstroke_deg: 24.733148617538973
+    flip_phase_deg: -18.768502186712333
+    flip_duration: 0.15350000000000003
+    floquet_multipliers:
+    - [0.07460818557079221, 0.12784000713224064]
+    - [0.07460818557079221, -0.12784000713224064]
+    - [0.022138309702731014, 0.0]
+    - [3.673518283233295e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.7765706068843084e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07460818557079221, 0.12784000713224064]
+  - [0.07460818557079221, -0.12784000713224064]
+  - [0.022138309702731014, 0.0]
+  - [3.673518283233295e-08, 0.0]
+  arclength: 6.344024592980556
+  newton_iterations: 3
+- parameter: 10.18927201547937
+  frequency_hz: 10.1892720155
+  initial_state: [0.7800360298993931, -1.1275437142849922, 56.17015368526914, -7.750772861552847]
+  metrics:
+    stroke_amplitude_deg: 69.29450204701735
+    mean_lift_N: 0.034603816482067666
+    mean_lift_gf: 3.5286072697677255
+    mean_drag_N: 0.02109964782629147
+    lift_to_drag: 1.6400186755225918
+    lift_coefficient: 1.3168997095657287
+    aero_power_W: 0.1217370934428058
+    damping_power_W: 0.002013516918176965
+    input_power_W: 0.12374595126516763
+    rotation_amplitude_deg: 68.21449750864866
+    alpha_midstroke_deg: 24.732827645952458
+    flip_phase_deg: -19.128143075008502
+    flip_duration: 0.150625
+    floquet_multipliers:
+    - [0.08786519729309179, 0.12193008597568729]
+    - [0.08786519729309179, -0.12193008597568729]
+    - [0.028969759042587147, 0.0]
+    - [2.877828081790237e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.765049092512975e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.08786519729309179, 0.12193008597568729]
+  - [0.08786519729309179, -0.12193008597568729]
+  - [0.028969759042587147, 0.0]
+  - [2.877828081790237e-08, 0.0]
+  arclength: 6.4495513968912785
+  newton_iterations: 3
+- parameter: 10.317203917672892
+  frequency_hz: 10.3172039177
+  initial_state: [0.7540915281947246, -1.1263483698133314, 58.79115255130229, -5.195699361451763]
+  metrics:
+    stroke_amplitude_deg: 70.06386115069874
+    mean_lift_N: 0.03604365160627683
+    mean_lift_gf: 3.6754295917848427
+    mean_drag_N: 0.02180917573179653
+    lift_to_drag: 1.6526828913450062
+    lift_coefficient: 1.3086671207278031
+    aero_power_W: 0.12968846429975972
+    damping_power_W: 0.002104546125286647
+    input_power_W: 0.13179501091911033
+    rotation_amplitude_deg: 68.32075225573587
+    alpha_midstroke_deg: 24.699739180031266
+    flip_phase_deg: -19.601805316536755
+    flip_duration: 0.14650000000000002
+    floquet_multipliers:
+    - [0.10285804280791289, 0.11549038125583802]
+    - [0.10285804280791289, -0.11549038125583802]
+    - [0.02472544514174577, 0.0]
+    - [2.9172529529788617e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5178829987684664e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10285804280791289, 0.11549038125583802]
+  - [0.10285804280791289, -0.11549038125583802]
+  - [0.02472544514174577, 0.0]
+  - [2.9172529529788617e-08, 0.0]
+  arclength: 6.586736241975217
+  newton_iterations: 5
+- parameter: 10.401782192809296
+  frequency_hz: 10.4017821928
+  initial_state: [0.7354255158960771, -1.1258446810789284, 60.496881373713855, -2.3202904258402124]
+  metrics:
+    stroke_amplitude_deg: 70.53459359068464
+    mean_lift_N: 0.03699005765049568
+    mean_lift_gf: 3.7719361505198696
+    mean_drag_N: 0.02227805743035549
+    lift_to_drag: 1.6603807475643726
+    lift_coefficient: 1.3037001974908602
+    aero_power_W: 0.1349894613106207
+    damping_power_W: 0.0021641763423545035
+    input_power_W: 0.13715748580677264
+    rotation_amplitude_deg: 68.38959238320093
+    alpha_midstroke_deg: 24.698981218406637
+    flip_phase_deg: -19.862540150645298
+    flip_duration: 0.144
+    floquet_multipliers:
+    - [0.11453515541473083, 0.11056365452726635]
+    - [0.11453515541473083, -0.11056365452726635]
+    - [0.0017363994828720347, 0.0]
+    - [3.0452139545458533e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.805646206479178e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.11453515541473083, 0.11056365452726635]
+  - [0.11453515541473083, -0.11056365452726635]
+  - [0.0017363994828720347, 0.0]
+  - [3.0452139545458533e-07, 0.0]
+  arclength: 6.675906391279777
+  newton_iterations: 5
+- parameter: 10.459446266209449
+  frequency_hz: 10.4594462662
+  initial_state: [0.7225128223775443, -1.1260986777832365, 61.639403661292675, -2.2451319491015616]
+  metrics:
+    stroke_amplitude_deg: 70.72156443676019
+    mean_lift_N: 0.037692323119956406
+    mean_lift_gf: 3.8435472990222355
+    mean_drag_N: 0.022691129734247313
+    lift_to_drag: 1.6611038569431853
+    lift_coefficient: 1.3069060607759515
+    aero_power_W: 0.1381955062827218
+    damping_power_W: 0.0021783658783654843
+    input_power_W: 0.14037767109539123
+    rotation_amplitude_deg: 68.40039631196926
+    alpha_midstroke_deg: 24.711319124539582
+    flip_phase_deg: -19.522977416353562
+    flip_duration: 0.14625
+    floquet_multipliers:
+    - [0.17439045334843495, 0.14522918500000978]
+    - [0.17439045334843495, -0.14522918500000978]
+    - [0.16013352512392925, 0.0]
+    - [5.965875271649537e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.7062240556620453e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17439045334843495, 0.14522918500000978]
+  - [0.17439045334843495, -0.14522918500000978]
+  - [0.16013352512392925, 0.0]
+  - [5.965875271649537e-10, 0.0]
+  arclength: 6.733866988327741
+  newton_iterations: 7
+- parameter: 10.492988925725323
+  frequency_hz: 10.4929889257
+  initial_state: [0.7146810042668098, -1.1261656726604667, 62.264614426535395, -1.675836792293613]
+  metrics:
+    stroke_amplitude_deg: 70.78503506148338
+    mean_lift_N: 0.03807267299925253
+    mean_lift_gf: 3.882332192874481
+    mean_drag_N: 0.022920353156313456
+    lift_to_drag: 1.661085793033051
+    lift_coefficient: 1.309316400436968
+    aero_power_W: 0.13994891998277584
+    damping_power_W: 0.0021831253244269373
+    input_power_W: 0.14213580575873058
+    rotation_amplitude_deg: 68.40657859389202
+    alpha_midstroke_deg: 24.661202711602407
+    flip_phase_deg: -19.347181685045072
+    flip_duration: 0.1485
+    floquet_multipliers:
+    - [0.07721754029419733, 0.15126477880835057]
+    - [0.07721754029419733, -0.15126477880835057]
+    - [0.060209161904484575, 0.0]
+    - [4.6714298921037825e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6456750343332375e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07721754029419733, 0.15126477880835057]
+  - [0.07721754029419733, -0.15126477880835057]
+  - [0.060209161904484575, 0.0]
+  - [4.6714298921037825e-09, 0.0]
+  arclength: 6.7686433465565194
+  newton_iterations: 4
+- parameter: 10.53661530146871
+  frequency_hz: 10.5366153015
+  initial_state: [0.7040877097434582, -1.126216578061492, 63.0695989108331, 0.3742123195322283]
+  metrics:
+    stroke_amplitude_deg: 70.91037516146083
+    mean_lift_N: 0.038542782601586466
+    mean_lift_gf: 3.930270031212133
+    mean_drag_N: 0.023181828067601096
+    lift_to_drag: 1.6626291286947221
+    lift_coefficient: 1.3098869712305945
+    aero_power_W: 0.1423964290994235
+    damping_power_W: 0.002200027049028915
+    input_power_W: 0.14460016860114447
+    rotation_amplitude_deg: 68.42763304681652
+    alpha_midstroke_deg: 24.693862856494693
+    flip_phase_deg: -19.312324189450553
+    flip_duration: 0.14975000000000002
+    floquet_multipliers:
+    - [0.07740789039883036, 0.12108585620178625]
+    - [0.07740789039883036, -0.12108585620178625]
+    - [0.018269372928645167, 0.0]
+    - [2.9377936216029817e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5673916759431823e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07740789039883036, 0.12108585620178625]
+  - [0.07740789039883036, -0.12108585620178625]
+  - [0.018269372928645167, 0.0]
+  - [2.9377936216029817e-08, 0.0]
+  arclength: 6.813852612253932
+  newton_iterations: 4
+- parameter: 10.59373594885568
+  frequency_hz: 10.5937359489
+  initial_state: [0.6897495465014637, -1.1267291179186834, 64.10878810305958, 4.086168106675107]
+  metrics:
+    stroke_amplitude_deg: 71.0869445343005
+    mean_lift_N: 0.03914399651623194
+    mean_lift_gf: 3.991576788835325
+    mean_drag_N: 0.023506260558066427
+    lift_to_drag: 1.6652583433905337
+    lift_coefficient: 1.3094826604169427
+    aero_power_W: 0.14567296676079372
+    damping_power_W: 0.0022271470013049332
+    input_power_W: 0.1479037654338355
+    rotation_amplitude_deg: 68.4588683255565
+    alpha_midstroke_deg: 24.714174390764647
+    flip_phase_deg: -19.349522799064985
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.08763874786819459, 0.10776674123506566]
+    - [0.08763874786819459, -0.10776674123506566]
+    - [0.0013271879518973802, 0.0]
+    - [5.249244756907339e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.4689511630233714e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.08763874786819459, 0.10776674123506566]
+  - [0.08763874786819459, -0.10776674123506566]
+  - [0.0013271879518973802, 0.0]
+  - [5.249244756907339e-07, 0.0]
+  arclength: 6.872624657660567
+  newton_iterations: 3
+- parameter: 10.66828559164742
+  frequency_hz: 10.6682855916
+  initial_state: [0.6703624560434939, -1.128743337664513, 65.43482823213542, 10.438934223892824]
+  metrics:
+    stroke_amplitude_deg: 71.31466678122682
+    mean_lift_N: 0.03991187303658929
+    mean_lift_gf: 4.069878402572671
+    mean_drag_N: 0.02391419415315885
+    lift_to_drag: 1.6689616543619676
+    lift_coefficient: 1.308180584920112
+    aero_power_W: 0.14998100038405468
+    damping_power_W: 0.002266070245318313
+    input_power_W: 0.1522522708265878
+    rotation_amplitude_deg: 68.50307907394152
+    alpha_midstroke_deg: 24.687789994018882
+    flip_phase_deg: -19.451450639641294
+    flip_duration: 0.151
+    floquet_multipliers:
+    - [0.0967386993358938, 0.09894291825571772]
+    - [0.0967386993358938, -0.09894291825571772]
+    - [0.0012448831504906221, 0.0]
+    - [4.4096360471660305e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.415513730315966e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.0967386993358938, 0.09894291825571772]
+  - [0.0967386993358938, -0.09894291825571772]
+  - [0.0012448831504906221, 0.0]
+  - [4.4096360471660305e-07, 0.0]
+  arclength: 6.949028316689193
+  newton_iterations: 5
+- parameter: 10.716862482549605
+  frequency_hz: 10.7168624825
+  initial_state: [0.6571878684720764, -1.1312454834233108, 66.28229321400559, 15.547098956531833]
+  metrics:
+    stroke_amplitude_deg: 71.45329125184462
+    mean_lift_N: 0.04040187564524785
+    mean_lift_gf: 4.119844763017733
+    mean_drag_N: 0.02417547530774123
+    lift_to_drag: 1.6711926086644826
+    lift_coefficient: 1.3071767271067853
+    aero_power_W: 0.15280097024465877
+    damping_power_W: 0.0022928521708211144
+    input_power_W: 0.155092199855792
+    rotation_amplitude_deg: 68.53230966890206
+    alpha_midstroke_deg: 24.660896393595422
+    flip_phase_deg: -19.53036664911208
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.10143167133109207, 0.09522109174325863]
+    - [0.10143167133109207, -0.09522109174325863]
+    - [0.0043198598648059175, 0.0]
+    - [1.7391527025731887e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0461903882915898e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10143167133109207, 0.09522109174325863]
+  - [0.10143167133109207, -0.09522109174325863]
+  - [0.0043198598648059175, 0.0]
+  - [1.7391527025731887e-07, 0.0]
+  arclength: 6.9986906950578005
+  newton_iterations: 6
+- parameter: 10.765023175758468
+  frequency_hz: 10.7650231758
+  initial_state: [0.644001064350497, -1.134670235974021, 67.11436472434262, 20.682381963784714]
+  metrics:
+    stroke_amplitude_deg: 71.5852644513073
+    mean_lift_N: 0.04087953848577019
+    mean_lift_gf: 4.1685528172995046
+    mean_drag_N: 0.02442430066699443
+    lift_to_drag: 1.6737240113086391
+    lift_coefficient: 1.3059945050527175
+    aero_power_W: 0.15556594448974131
+    damping_power_W: 0.0023193296769067864
+    input_power_W: 0.15788781407540337
+    rotation_amplitude_deg: 68.5605657345508
+    alpha_midstroke_deg: 24.634817825889133
+    flip_phase_deg: -19.617450049583645
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.10552643226712928, 0.09089383282665295]
+    - [0.10552643226712928, -0.09089383282665295]
+    - [0.008461393245732128, 0.0]
+    - [6.922136898793548e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.6086794095783543e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10552643226712928, 0.09089383282665295]
+  - [0.10552643226712928, -0.09089383282665295]
+  - [0.008461393245732128, 0.0]
+  - [6.922136898793548e-08, 0.0]
+  arclength: 7.048353073426408
+  newton_iterations: 6
+- parameter: 10.81229681430794
+  frequency_hz: 10.8122968143
+  initial_state: [0.630709509245127, -1.1388336524591505, 68.02501654987732, 20.82519793468778]
+  metrics:
+    stroke_amplitude_deg: 71.70512885108063
+    mean_lift_N: 0.041340838240223485
+    mean_lift_gf: 4.215592301165381
+    mean_drag_N: 0.024666720293941034
+    lift_to_drag: 1.675976284953382
+    lift_coefficient: 1.3048346768222356
+    aero_power_W: 0.1582708484721843
+    damping_power_W: 0.0023457445771761366
+    input_power_W: 0.16061899592794468
+    rotation_amplitude_deg: 68.58999229625448
+    alpha_midstroke_deg: 24.61086578628452
+    flip_phase_deg: -19.703536862962657
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.10911051807425529, 0.08767998354854685]
+    - [0.10911051807425529, -0.08767998354854685]
+    - [0.012264212945882725, 0.0]
+    - [6.39637091854726e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.4960114588875312e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10911051807425529, 0.08767998354854685]
+  - [0.10911051807425529, -0.08767998354854685]
+  - [0.012264212945882725, 0.0]
+  - [6.39637091854726e-08, 0.0]
+  arclength: 7.098015451795015
+  newton_iterations: 4
+- parameter: 10.873426152278073
+  frequency_hz: 10.8734261523
+  initial_state: [0.6130763672916519, -1.1427112006203362, 69.44079289725644, 6.917813403051727]
+  metrics:
+    stroke_amplitude_deg: 71.84627553318606
+    mean_lift_N: 0.04192505695532219
+    mean_lift_gf: 4.27516603073651
+    mean_drag_N: 0.024973828590862068
+    lift_to_drag: 1.6787596984894253
+    lift_coefficient: 1.3033014993777077
+    aero_power_W: 0.1617355130789128
+    damping_power_W: 0.0023800446808176995
+    input_power_W: 0.16411789132865112
+    rotation_amplitude_deg: 68.62721407496232
+    alpha_midstroke_deg: 24.65976437181038
+    flip_phase_deg: -19.81639670005834
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.11321179319188565, 0.0830929126872633]
+    - [0.11321179319188565, -0.0830929126872633]
+    - [0.017517516713569183, 0.0]
+    - [4.5337345672606415e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.4218857564767948e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.11321179319188565, 0.0830929126872633]
+  - [0.11321179319188565, -0.0830929126872633]
+  - [0.017517516713569183, 0.0]
+  - [4.5337345672606415e-08, 0.0]
+  arclength: 7.162576543674204
+  newton_iterations: 4
+- parameter: 10.953544415073626
+  frequency_hz: 10.9535444151
+  initial_state: [0.5891436155901874, -1.1405398627984638, 71.3455417025273, -19.12252924533967]
+  metrics:
+    stroke_amplitude_deg: 72.0050006492884
+    mean_lift_N: 0.04266898590378709
+    mean_lift_gf: 4.351025671741838
+    mean_drag_N: 0.025365970916547104
+    lift_to_drag: 1.6821349375573333
+    lift_coefficient: 1.301338348491356
+    aero_power_W: 0.16620447379809056
+    damping_power_W: 0.0024248745588415547
+    input_power_W: 0.16863149639498698
+    rotation_amplitude_deg: 68.67380465430834
+    alpha_midstroke_deg: 24.600220585915626
+    flip_phase_deg: -19.96107457576737
+    flip_duration: 0.150875
+    floquet_multipliers:
+    - [0.1178168866335732, 0.07758949003885801]
+    - [0.1178168866335732, -0.07758949003885801]
+    - [0.020172506149430454, 0.0]
+    - [3.8449104913300294e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2738059619871029e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1178168866335732, 0.07758949003885801]
+  - [0.1178168866335732, -0.07758949003885801]
+  - [0.020172506149430454, 0.0]
+  - [3.8449104913300294e-08, 0.0]
+  arclength: 7.24650596311715
+  newton_iterations: 4
+- parameter: 11.060264513596945
+  frequency_hz: 11.0602645136
+  initial_state: [0.5560147928725683, -1.1301862877811928, 73.09549168749882, -19.211271121970903]
+  metrics:
+    stroke_amplitude_deg: 72.17079862370018
+    mean_lift_N: 0.043619031572481565
+    mean_lift_gf: 4.447903368885559
+    mean_drag_N: 0.025869511608122252
+    lift_to_drag: 1.686117319616753
+    lift_coefficient: 1.2987768561735917
+    aero_power_W: 0.172013012900628
+    damping_power_W: 0.0024843856060676175
+    input_power_W: 0.17449901052193506
+    rotation_amplitude_deg: 68.73391518128712
+    alpha_midstroke_deg: 24.596551274519435
+    flip_phase_deg: -20.150770359799445
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.12329423009745531, 0.06987710414436608]
+    - [0.12329423009745531, -0.06987710414436608]
+    - [0.025858194470908057, 0.0]
+    - [2.9471765175862812e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.23796206415168e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.12329423009745531, 0.06987710414436608]
+  - [0.12329423009745531, -0.06987710414436608]
+  - [0.025858194470908057, 0.0]
+  - [2.9471765175862812e-08, 0.0]
+  arclength: 7.355614208392979
+  newton_iterations: 8
+- parameter: 11.12412797721059
+  frequency_hz: 11.1241279772
+  initial_state: [0.5357178694050166, -1.1258374228783063, 73.95510338115614, -10.78806086035152]
+  metrics:
+    stroke_amplitude_deg: 72.23901185452958
+    mean_lift_N: 0.04416348963585436
+    mean_lift_gf: 4.503422640336339
+    mean_drag_N: 0.026160330552803673
+    lift_to_drag: 1.6881854587697953
+    lift_coefficient: 1.2974792081030109
+    aero_power_W: 0.17537483446964927
+    damping_power_W: 0.0025187913033563286
+    input_power_W: 0.1778931050976605
+    rotation_amplitude_deg: 68.7687070372876
+    alpha_midstroke_deg: 24.664177551586267
+    flip_phase_deg: -20.247221905593218
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.1248355364859437, 0.06205484021798498]
+    - [0.1248355364859437, -0.06205484021798498]
+    - [0.030324464212431398, 0.0]
+    - [6.537209458648247e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.926900088832959e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1248355364859437, 0.06205484021798498]
+  - [0.1248355364859437, -0.06205484021798498]
+  - [0.030324464212431398, 0.0]
+  - [6.537209458648247e-09, 0.0]
+  arclength: 7.421079155558477
+  newton_iterations: 6
+- parameter: 11.18856664722824
+  frequency_hz: 11.1885666472
+  initial_state: [0.5148949750265427, -1.1241421301173162, 74.79140332931598, -0.8080041608437187]
+  metrics:
+    stroke_amplitude_deg: 72.28902890460319
+    mean_lift_N: 0.044694209004630635
+    mean_lift_gf: 4.557540954824597
+    mean_drag_N: 0.02644591683933356
+    lift_to_drag: 1.690023048781429
+    lift_coefficient: 1.296194394487706
+    aero_power_W: 0.17868764444065435
+    damping_power_W: 0.002553290621588942
+    input_power_W: 0.1812403330468576
+    rotation_amplitude_deg: 68.8021971625272
+    alpha_midstroke_deg: 24.666605124979593
+    flip_phase_deg: -20.344285824821696
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.12872574143907634, 0.06046699650210131]
+    - [0.12872574143907634, -0.06046699650210131]
+    - [0.031075612908475807, 0.0]
+    - [2.6227866685443177e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.321641356367559e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.12872574143907634, 0.06046699650210131]
+  - [0.12872574143907634, -0.06046699650210131]
+  - [0.031075612908475807, 0.0]
+  - [2.6227866685443177e-08, 0.0]
+  arclength: 7.4865441027239745
+  newton_iterations: 2
+- parameter: 11.272088442019504
+  frequency_hz: 11.272088442
+  initial_state: [0.4874126534656926, -1.1268368157265172, 75.8281617587323, 14.481955572093222]
+  metrics:
+    stroke_amplitude_deg: 72.32453063535691
+    mean_lift_N: 0.045352019478447
+    mean_lift_gf: 4.624618955346321
+    mean_drag_N: 0.02680159088503246
+    lift_to_drag: 1.692139085063572
+    lift_coefficient: 1.2945808504951437
+    aero_power_W: 0.18285181671212497
+    damping_power_W: 0.002597554588138088
+    input_power_W: 0.18544865966929266
+    rotation_amplitude_deg: 68.84381905548756
+    alpha_midstroke_deg: 24.59747333031604
+    flip_phase_deg: -20.467438122646396
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.13191823682440454, 0.05418327116395644]
+    - [0.13191823682440454, -0.05418327116395644]
+    - [0.033317364992210295, 0.0]
+    - [2.6245107799444987e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.837347606947506e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.13191823682440454, 0.05418327116395644]
+  - [0.13191823682440454, -0.05418327116395644]
+  - [0.033317364992210295, 0.0]
+  - [2.6245107799444987e-08, 0.0]
+  arclength: 7.571648534039122
+  newton_iterations: 6
+- parameter: 11.313788654862416
+  frequency_hz: 11.3137886549
+  initial_state: [0.47366506326391833, -1.1304340093435579, 76.33023133249824, 22.890113734576968]
+  metrics:
+    stroke_amplitude_deg: 72.33079327554678
+    mean_lift_N: 0.04567045631905587
+    mean_lift_gf: 4.6570904762641545
+    mean_drag_N: 0.0269747510840541
+    lift_to_drag: 1.693081659094663
+    lift_coefficient: 1.2938542069728458
+    aero_power_W: 0.1848558838696337
+    damping_power_W: 0.00261867513499802
+    input_power_W: 0.18748270017132163
+    rotation_amplitude_deg: 68.86376788845313
+    alpha_midstroke_deg: 24.63778158572067
+    flip_phase_deg: -20.52121421437515
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.13234492436929363, 0.049363071445259685]
+    - [0.13234492436929363, -0.049363071445259685]
+    - [0.03379715286524503, 0.0]
+    - [-4.100860435570324e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.342356218717325e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13234492436929363, 0.049363071445259685]
+  - [0.13234492436929363, -0.049363071445259685]
+  - [0.03379715286524503, 0.0]
+  - [-4.100860435570324e-09, 0.0]
+  arclength: 7.614200749696695
+  newton_iterations: 6
+- parameter: 11.354197088232922
+  frequency_hz: 11.3541970882
+  initial_state: [0.4600429908788325, -1.1359552997749158, 76.80225858859858, 31.518034188746096]
+  metrics:
+    stroke_amplitude_deg: 72.31705440045344
+    mean_lift_N: 0.045966461049695956
+    mean_lift_gf: 4.6872745585593405
+    mean_drag_N: 0.027144996429752776
+    lift_to_drag: 1.693367732379348
+    lift_coefficient: 1.2934788337259844
+    aero_power_W: 0.1867475551064271
+    damping_power_W: 0.00263865577389566
+    input_power_W: 0.18938345527108266
+    rotation_amplitude_deg: 68.88056242376895
+    alpha_midstroke_deg: 24.675017461628222
+    flip_phase_deg: -20.555597790289788
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.13425109905865873, 0.04744191563818705]
+    - [0.13425109905865873, -0.04744191563818705]
+    - [0.03397811929150398, 0.0]
+    - [1.8963938146339553e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.455042224333724e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13425109905865873, 0.04744191563818705]
+  - [0.13425109905865873, -0.04744191563818705]
+  - [0.03397811929150398, 0.0]
+  - [1.8963938146339553e-08, 0.0]
+  arclength: 7.6567529653542685
+  newton_iterations: 7
+- parameter: 11.37694227168271
+  frequency_hz: 11.3769422717
+  initial_state: [0.45238240408514435, -1.1394781031373562, 77.15196394326298, 32.15436883051671]
+  metrics:
+    stroke_amplitude_deg: 72.31109306259745
+    mean_lift_N: 0.04613037801775157
+    mean_lift_gf: 4.70398943755019
+    mean_drag_N: 0.027235742084635407
+    lift_to_drag: 1.6937441202960746
+    lift_coefficient: 1.2931193871619249
+    aero_power_W: 0.18780320256505403
+    damping_power_W: 0.0026501705634800893
+    input_power_W: 0.19045089106768912
+    rotation_amplitude_deg: 68.88973072174736
+    alpha_midstroke_deg: 24.654210597822274
+    flip_phase_deg: -20.583708479345745
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.1351073398151818, 0.04607722137362319]
+    - [0.1351073398151818, -0.04607722137362319]
+    - [0.029457657890452144, 0.0]
+    - [2.3103564499029143e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.3032550444332242e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1351073398151818, 0.04607722137362319]
+  - [0.1351073398151818, -0.04607722137362319]
+  - [0.029457657890452144, 0.0]
+  - [2.3103564499029143e-08, 0.0]
+  arclength: 7.682284294748813
+  newton_iterations: 3
+- parameter: 11.40622448249101
+  frequency_hz: 11.4062244825
+  initial_state: [0.4424581927549098, -1.1436695971831001, 77.72627799878596, 25.869305907384444]
+  metrics:
+    stroke_amplitude_deg: 72.2991222213919
+    mean_lift_N: 0.04633761914117178
+    mean_lift_gf: 4.725122150904925
+    mean_drag_N: 0.027351306824674897
+    lift_to_drag: 1.694164722665772
+    lift_coefficient: 1.2926960106722334
+    aero_power_W: 0.18914013419662337
+    damping_power_W: 0.002664792007169636
+    input_power_W: 0.19180244797314605
+    rotation_amplitude_deg: 68.90445130141066
+    alpha_midstroke_deg: 24.669892674605887
+    flip_phase_deg: -20.61720466827609
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.13613292489159518, 0.044054599702489705]
+    - [0.13613292489159518, -0.044054599702489705]
+    - [0.02484040933517985, 0.0]
+    - [2.9572280597994794e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.2920745658595579e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13613292489159518, 0.044054599702489705]
+  - [0.13613292489159518, -0.044054599702489705]
+  - [0.02484040933517985, 0.0]
+  - [2.9572280597994794e-08, 0.0]
+  arclength: 7.71547502296172
+  newton_iterations: 3
+- parameter: 11.444065402791418
+  frequency_hz: 11.4440654028
+  initial_state: [0.4295081698939111, -1.146917533178998, 78.61628728737233, 7.8130630048831575]
+  metrics:
+    stroke_amplitude_deg: 72.27517115760789
+    mean_lift_N: 0.04659953919988013
+    mean_lift_gf: 4.751830563941828
+    mean_drag_N: 0.027499683362416764
+    lift_to_drag: 1.6945482093647206
+    lift_coefficient: 1.2922759842881748
+    aero_power_W: 0.19082506978812214
+    damping_power_W: 0.002683090546447833
+    input_power_W: 0.19350477645073402
+    rotation_amplitude_deg: 68.92107304402923
+    alpha_midstroke_deg: 24.65529539907019
+    flip_phase_deg: -20.651545771193522
+    flip_duration: 0.15150000000000002
+    floquet_multipliers:
+    - [0.13702410946422894, 0.040162398497008485]
+    - [0.13702410946422894, -0.040162398497008485]
+    - [0.0288796173979043, 0.0]
+    - [2.1167864172512164e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.7487340095755727e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13702410946422894, 0.040162398497008485]
+  - [0.13702410946422894, -0.040162398497008485]
+  - [0.0288796173979043, 0.0]
+  - [2.1167864172512164e-08, 0.0]
+  arclength: 7.7586229696385
+  newton_iterations: 4
+- parameter: 11.493777493899536
+  frequency_hz: 11.4937774939
+  initial_state: [0.4122453297687427, -1.1453198379597944, 79.79988211558046, -20.985526583232854]
+  metrics:
+    stroke_amplitude_deg: 72.23655518001603
+    mean_lift_N: 0.046930895930271097
+    mean_lift_gf: 4.78561954696773
+    mean_drag_N: 0.02768686610181098
+    lift_to_drag: 1.6950598799335175
+    lift_coefficient: 1.2916111668529837
+    aero_power_W: 0.1929901750313242
+    damping_power_W: 0.002707417690112156
+    input_power_W: 0.19569475156000196
+    rotation_amplitude_deg: 68.93996392583648
+    alpha_midstroke_deg: 24.618314447845286
+    flip_phase_deg: -20.70471908889199
+    flip_duration: 0.15175000000000002
+    floquet_multipliers:
+    - [0.13773507726312129, 0.03417919703943699]
+    - [0.13773507726312129, -0.03417919703943699]
+    - [0.034288777642478126, 0.0]
+    - [5.224270693847785e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.4518332309644304e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13773507726312129, 0.03417919703943699]
+  - [0.13773507726312129, -0.03417919703943699]
+  - [0.034288777642478126, 0.0]
+  - [5.224270693847785e-09, 0.0]
+  arclength: 7.814715300318314
+  newton_iterations: 4
+- parameter: 11.562153844888607
+  frequency_hz: 11.5621538449
+  initial_state: [0.38814966915991, -1.134679249128951, 80.85378772236855, -35.94904373208281]
+  metrics:
+    stroke_amplitude_deg: 72.1624030827236
+    mean_lift_N: 0.04736527960065953
+    mean_lift_gf: 4.829914354102526
+    mean_drag_N: 0.0279363788541283
+    lift_to_drag: 1.6954695470010825
+    lift_coefficient: 1.2908423773110673
+    aero_power_W: 0.19584535467570424
+    damping_power_W: 0.0027399970816290803
+    input_power_W: 0.19858242535448767
+    rotation_amplitude_deg: 68.96837964731675
+    alpha_midstroke_deg: 24.582841531804323
+    flip_phase_deg: -20.767588313149943
+    flip_duration: 0.15200000000000002
+    floquet_multipliers:
+    - [0.14041161783922573, 0.02847127850074696]
+    - [0.14041161783922573, -0.02847127850074696]
+    - [0.027413801869281548, 0.0]
+    - [2.7276720120779014e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.4736464419899994e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14041161783922573, 0.02847127850074696]
+  - [0.14041161783922573, -0.02847127850074696]
+  - [0.027413801869281548, 0.0]
+  - [2.7276720120779014e-08, 0.0]
+  arclength: 7.887635330202071
+  newton_iterations: 4
+- parameter: 11.65098474360889
+  frequency_hz: 11.6509847436
+  initial_state: [0.35661300928715733, -1.1224794906229973, 81.51178487484495, -20.405011342265915]
+  metrics:
+    stroke_amplitude_deg: 72.03745005171211
+    mean_lift_N: 0.04789163338617432
+    mean_lift_gf: 4.883587502987699
+    mean_drag_N: 0.028240858136005947
+    lift_to_drag: 1.6958278376503875
+    lift_coefficient: 1.2898235150108504
+    aero_power_W: 0.19935517130711566
+    damping_power_W: 0.0027816385113123023
+    input_power_W: 0.20213813360093358
+    rotation_amplitude_deg: 69.00217199449942
+    alpha_midstroke_deg: 24.600878549502163
+    flip_phase_deg: -20.848571228314004
+    flip_duration: 0.1525
+    floquet_multipliers:
+    - [0.1429122711432078, 0.01578048336977128]
+    - [0.1429122711432078, -0.01578048336977128]
+    - [0.023903335391562055, 0.0]
+    - [3.683582765279209e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.548900408002803e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1429122711432078, 0.01578048336977128]
+  - [0.1429122711432078, -0.01578048336977128]
+  - [0.023903335391562055, 0.0]
+  - [3.683582765279209e-08, 0.0]
+  arclength: 7.982431369050956
+  newton_iterations: 7
+- parameter: 11.705968595465523
+  frequency_hz: 11.7059685955
+  initial_state: [0.3370012771723657, -1.1185189219160199, 81.87667289896348, -8.666731338804857]
+  metrics:
+    stroke_amplitude_deg: 71.93911847891536
+    mean_lift_N: 0.048193943801488816
+    mean_lift_gf: 4.914414586172527
+    mean_drag_N: 0.028421218483233167
+    lift_to_drag: 1.6957029421493799
+    lift_coefficient: 1.2893181760337584
+    aero_power_W: 0.20139853706670238
+    damping_power_W: 0.0028067903296096455
+    input_power_W: 0.20420666028206466
+    rotation_amplitude_deg: 69.0227431594181
+    alpha_midstroke_deg: 24.606278507711473
+    flip_phase_deg: -20.890842477226855
+    flip_duration: 0.153
+    floquet_multipliers:
+    - [0.15405247973980835, 0.0]
+    - [0.13468949654039683, 0.0]
+    - [0.019736711515617768, 0.0]
+    - [4.980014996449249e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.527141430121063e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.15405247973980835, 0.0]
+  - [0.13468949654039683, 0.0]
+  - [0.019736711515617768, 0.0]
+  - [4.980014996449249e-08, 0.0]
+  arclength: 8.039308992360287
+  newton_iterations: 2
+- parameter: 11.776946566543156
+  frequency_hz: 11.7769465665
+  initial_state: [0.31161655160857127, -1.118465762814063, 82.31032513116969, 8.75273135400593]
+  metrics:
+    stroke_amplitude_deg: 71.7901917817144
+    mean_lift_N: 0.048556832731994036
+    mean_lift_gf: 4.951418958767166
+    mean_drag_N: 0.02864223312583468
+    lift_to_drag: 1.6952879518390909
+    lift_coefficient: 1.2887458675801147
+    aero_power_W: 0.20388861337656608
+    damping_power_W: 0.0028388727875443055
+    input_power_W: 0.2067275888240012
+    rotation_amplitude_deg: 69.04596625345685
+    alpha_midstroke_deg: 24.59003557541077
+    flip_phase_deg: -20.941242828061096
+    flip_duration: 0.15325
+    floquet_multipliers:
+    - [0.16946486013378886, 0.0]
+    - [0.12266228101270453, 0.0]
+    - [0.013064146900827944, 0.0]
+    - [6.277080992412722e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.965950185403079e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.16946486013378886, 0.0]
+  - [0.12266228101270453, 0.0]
+  - [0.013064146900827944, 0.0]
+  - [6.277080992412722e-08, 0.0]
+  arclength: 8.113249902662417
+  newton_iterations: 6
+- parameter: 11.84746675041546
+  frequency_hz: 11.8474667504
+  initial_state: [0.2863838232227984, -1.1249562231146413, 82.71315895067498, 28.47882056250439]
+  metrics:
+    stroke_amplitude_deg: 71.62658260669096
+    mean_lift_N: 0.04888712682863728
+    mean_lift_gf: 4.985099583306968
+    mean_drag_N: 0.028844962281386513
+    lift_to_drag: 1.6948237391242442
+    lift_coefficient: 1.287975571741439
+    aero_power_W: 0.20621452131831322
+    damping_power_W: 0.002870806399407241
+    input_power_W: 0.20909027511545392
+    rotation_amplitude_deg: 69.06696144657295
+    alpha_midstroke_deg: 24.573816517025953
+    flip_phase_deg: -21.001778087863407
+    flip_duration: 0.15350000000000003
+    floquet_multipliers:
+    - [0.18097846601836237, 0.0]
+    - [0.11623182969877441, 0.0]
+    - [0.008052226682377307, 0.0]
+    - [1.2640022609221745e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.366153916399411e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18097846601836237, 0.0]
+  - [0.11623182969877441, 0.0]
+  - [0.008052226682377307, 0.0]
+  - [1.2640022609221745e-07, 0.0]
+  arclength: 8.187190812964548
+  newton_iterations: 6
+- parameter: 11.914262927103117
+  frequency_hz: 11.9142629271
+  initial_state: [0.2624073294778362, -1.138237255535662, 83.10459394342656, 47.556992945468274]
+  metrics:
+    stroke_amplitude_deg: 71.4511897078744
+    mean_lift_N: 0.04916672095281305
+    mean_lift_gf: 5.013610249454508
+    mean_drag_N: 0.029022364372131723
+    lift_to_drag: 1.6940977076293837
+    lift_coefficient: 1.287154049464354
+    aero_power_W: 0.20827098863109067
+    damping_power_W: 0.0029016521353277076
+    input_power_W: 0.21117523683177916
+    rotation_amplitude_deg: 69.0921650831889
+    alpha_midstroke_deg: 24.60833363580243
+    flip_phase_deg: -21.067415802661237
+    flip_duration: 0.15375000000000003
+    floquet_multipliers:
+    - [0.1867476440037725, 0.0]
+    - [0.11167090515108886, 0.0]
+    - [0.0005607740530212694, 0.0]
+    - [1.755399154490818e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2293417541433502e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1867476440037725, 0.0]
+  - [0.11167090515108886, 0.0]
+  - [0.0005607740530212694, 0.0]
+  - [1.755399154490818e-06, 0.0]
+  arclength: 8.26113172326668
+  newton_iterations: 8
+- parameter: 11.948825874454228
+  frequency_hz: 11.9488258745
+  initial_state: [0.24993892646906474, -1.1464390561391065, 83.62231738410867, 40.60859667172733]
+  metrics:
+    stroke_amplitude_deg: 71.35428503263621
+    mean_lift_N: 0.04929794958688815
+    mean_lift_gf: 5.026991846031841
+    mean_drag_N: 0.029105907674546586
+    lift_to_drag: 1.6937437628856258
+    lift_coefficient: 1.2866216203907435
+    aero_power_W: 0.2092805515503999
+    damping_power_W: 0.0029180677863031644
+    input_power_W: 0.2122007236205205
+    rotation_amplitude_deg: 69.10295390123476
+    alpha_midstroke_deg: 24.62039520292321
+    flip_phase_deg: -21.10944408508747
+    flip_duration: 0.15375000000000003
+    floquet_multipliers:
+    - [0.18717328794127414, 0.0]
+    - [0.10833004567472351, 0.0]
+    - [-1.023747006159046e-05, 2.324816154119205e-05]
+    - [-1.023747006159046e-05, -2.324816154119205e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.916478047460083e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.18717328794127414, 0.0]
+  - [0.10833004567472351, 0.0]
+  - [-1.023747006159046e-05, 2.324816154119205e-05]
+  - [-1.023747006159046e-05, -2.324816154119205e-05]
+  arclength: 8.305496269447957
+  newton_iterations: 4
+- parameter: 11.993939581358793
+  frequency_hz: 11.9939395814
+  initial_state: [0.23349264436389874, -1.1524175994916883, 84.68361753144352, 5.986566883427438]
+  metrics:
+    stroke_amplitude_deg: 71.22278686158994
+    mean_lift_N: 0.04945405427874107
+    mean_lift_gf: 5.042910094552275
+    mean_drag_N: 0.029204974867365455
+    lift_to_drag: 1.6933434972410322
+    lift_coefficient: 1.2857390448080375
+    aero_power_W: 0.21054498190651413
+    damping_power_W: 0.002940187111879297
+    input_power_W: 0.21348842605446253
+    rotation_amplitude_deg: 69.11920760091253
+    alpha_midstroke_deg: 24.602847762750464
+    flip_phase_deg: -21.178818249123548
+    flip_duration: 0.15350000000000003
+    floquet_multipliers:
+    - [0.20603763046508178, 0.0]
+    - [0.10507797629459792, 0.0]
+    - [0.0034852286215412767, 0.0]
+    - [2.1336682780658084e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5256265312786395e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.20603763046508178, 0.0]
+  - [0.10507797629459792, 0.0]
+  - [0.0034852286215412767, 0.0]
+  - [2.1336682780658084e-07, 0.0]
+  arclength: 8.36317017948362
+  newton_iterations: 4
+- parameter: 12.052988201194882
+  frequency_hz: 12.0529882012
+  initial_state: [0.21146685905401644, -1.1451475489165541, 86.01008682743692, -46.3953576006224]
+  metrics:
+    stroke_amplitude_deg: 71.04373671493295
+    mean_lift_N: 0.04962019634602625
+    mean_lift_gf: 5.059851870519112
+    mean_drag_N: 0.029307565373488997
+    lift_to_drag: 1.6930848985126423
+    lift_coefficient: 1.2838964395378758
+    aero_power_W: 0.21212645274120964
+    damping_power_W: 0.002972840538564217
+    input_power_W: 0.2151013108801149
+    rotation_amplitude_deg: 69.14196935613113
+    alpha_midstroke_deg: 24.599018711472215
+    flip_phase_deg: -21.32511622473196
+    flip_duration: 0.152375
+    floquet_multipliers:
+    - [0.22603242437424861, 0.0]
+    - [0.09567424786190026, 0.0]
+    - [0.03909728513509193, 0.0]
+    - [2.1074726230395983e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.379767760470215e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.22603242437424861, 0.0]
+  - [0.09567424786190026, 0.0]
+  - [0.03909728513509193, 0.0]
+  - [2.1074726230395983e-08, 0.0]
+  arclength: 8.43814626252998
+  newton_iterations: 4
+- parameter: 12.090342528833922
+  frequency_hz: 12.0903425288
+  initial_state: [0.19716364304712836, -1.1332799044447572, 86.27870667427155, -52.924024914485194]
+  metrics:
+    stroke_amplitude_deg: 70.93408474240928
+    mean_lift_N: 0.049686315847235284
+    mean_lift_gf: 5.0665941832567984
+    mean_drag_N: 0.02933765484171592
+    lift_to_drag: 1.693602168111444
+    lift_coefficient: 1.2816286823379914
+    aero_power_W: 0.2131187563199741
+    damping_power_W: 0.002998891751313703
+    input_power_W: 0.2161184707627571
+    rotation_amplitude_deg: 69.16069553161678
+    alpha_midstroke_deg: 24.642850938327157
+    flip_phase_deg: -21.50745256991625
+    flip_duration: 0.151
+    floquet_multipliers:
+    - [0.28578527940903203, 0.0]
+    - [0.09998336767004755, 0.027250908460658328]
+    - [0.09998336767004755, -0.027250908460658328]
+    - [7.801849690526229e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.8066689366469374e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.28578527940903203, 0.0]
+  - [0.09998336767004755, 0.027250908460658328]
+  - [0.09998336767004755, -0.027250908460658328]
+  - [7.801849690526229e-09, 0.0]
+  arclength: 8.486880716510113
+  newton_iterations: 7
+- parameter: 12.110439665725206
+  frequency_hz: 12.1104396657
+  initial_state: [0.18880086777143587, -1.1246022759610725, 86.20269222182516, -46.22987230327669]
+  metrics:
+    stroke_amplitude_deg: 70.89450884896758
+    mean_lift_N: 0.049647217231108993
+    mean_lift_gf: 5.062607233979901
+    mean_drag_N: 0.029279540396257853
+    lift_to_drag: 1.6956282974118775
+    lift_coefficient: 1.2777987683355203
+    aero_power_W: 0.21375490788720147
+    damping_power_W: 0.003025869557278908
+    input_power_W: 0.21678122072553604
+    rotation_amplitude_deg: 69.18696205551555
+    alpha_midstroke_deg: 24.649080894655242
+    flip_phase_deg: -21.826736420647745
+    flip_duration: 0.14875
+    floquet_multipliers:
+    - [0.8515819144457595, 0.0]
+    - [0.15522674744665924, 0.0]
+    - [0.10482388670340645, 0.0]
+    - [1.4662135520062056e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.044831439642683e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.8515819144457595, 0.0]
+  - [0.15522674744665924, 0.0]
+  - [0.10482388670340645, 0.0]
+  - [1.4662135520062056e-08, 0.0]
+  arclength: 8.516121388898194
+  newton_iterations: 5
+- parameter: 12.112322930709837
+  frequency_hz: 12.1123229307
+  initial_state: [0.18756999138851804, -1.122017829394935, 86.14623435234105, -43.87668139900874]
+  metrics:
+    stroke_amplitude_deg: 70.90567000806615
+    mean_lift_N: 0.0495919476797894
+    mean_lift_gf: 5.05697130822344
+    mean_drag_N: 0.02922100260213272
+    lift_to_drag: 1.697133680011715
+    lift_coefficient: 1.2755777160631399
+    aero_power_W: 0.21389734563928622
+    damping_power_W: 0.003037181450414232
+    input_power_W: 0.21693705043270195
+    rotation_amplitude_deg: 69.19870990751923
+    alpha_midstroke_deg: 24.61352098137841
+    flip_phase_deg: -22.01674250616942
+    flip_duration: 0.14750000000000002
+    floquet_multipliers:
+    - [1.601960191138735, 0.0]
+    - [0.1707735182366206, 0.0]
+    - [0.1011976250916424, 0.0]
+    - [8.181589088185601e-10, 0.0]
+    stable: false
+    periodicity_residual: 0.006948468949310315
+  verification: {status: verified, energy_balance_error: 1.1631682999567284e-05}
   stable: false
   collocation_multipliers:
-  - [10.29858832321315, 0.0]
-  - [0.07530308408727973, 0.1383089483307892]
-  - [0.07530308408727973, -0.1383089483307892]
-  - [3.498330392491173e-08, 0.0]
-  arclength: 36.293596189990005
-  newton_iterations: 5
-- parameter: 14.70012703053483
-  frequency_hz: 14.7001270305
-  initial_state: [-0.4168261713043323, -1.1144891565342157, 63.89475174698005, 214.20453048197962]
+  - [1.765534397793429, 0.0]
+  - [0.16808394562975423, 0.0]
+  - [0.10264724178461164, 0.0]
+  - [1.188276897314369e-10, 0.0]
+  arclength: 8.52562460742432
+  newton_iterations: 3
+- parameter: 12.10344602660173
+  frequency_hz: 12.1034460266
+  initial_state: [0.19024804276807541, -1.121639439546319, 86.07547593781396, -43.505255726689505]
   metrics:
-    stroke_amplitude_deg: 49.37266593237713
-    mean_lift_N: 0.03506857707816561
-    mean_lift_gf: 3.5759996612671614
-    mean_drag_N: 0.024048486437586586
-    lift_to_drag: 1.458244666215466
-    lift_coefficient: 1.2630349962532441
-    aero_power_W: 0.15322006345553452
-    damping_power_W: 0.0035255003182769803
-    input_power_W: 0.15674937499552555
-    rotation_amplitude_deg: 69.02123685046664
-    alpha_midstroke_deg: 24.83311182652613
-    flip_phase_deg: -27.39878663754006
-    flip_duration: 0.19325
+    stroke_amplitude_deg: 70.95473163733308
+    mean_lift_N: 0.0494905204962416
+    mean_lift_gf: 5.046628613873402
+    mean_drag_N: 0.029126388358295844
+    lift_to_drag: 1.699164341539297
+    lift_coefficient: 1.2730744236595564
+    aero_power_W: 0.21380639638399118
+    damping_power_W: 0.0030455492747521336
+    input_power_W: 0.216854126366361
+    rotation_amplitude_deg: 69.209731769437
+    alpha_midstroke_deg: 24.636254123065257
+    flip_phase_deg: -22.240551895122035
+    flip_duration: 0.14625
     floquet_multipliers:
-    - [0.10528358041046752, 0.23419025617107536]
-    - [0.10528358041046752, -0.23419025617107536]
-    - [0.17359635315506278, 0.0]
-    - [1.2185250172548426e-06, 0.0]
+    - [2.1652599692853904, 0.0]
+    - [0.1717173369375781, 0.0]
+    - [0.09396667079410176, 0.0]
+    - [2.2424705290583355e-10, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0056103862213826e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.1652599692853904, 0.0]
+  - [0.1717173369375781, 0.0]
+  - [0.09396667079410176, 0.0]
+  - [2.2424705290583355e-10, 0.0]
+  arclength: 8.537978791508284
+  newton_iterations: 5
+- parameter: 12.100951547356239
+  frequency_hz: 12.1009515474
+  initial_state: [0.19098503040550996, -1.1213501336217608, 86.04698853999459, -43.22258546576988]
+  metrics:
+    stroke_amplitude_deg: 70.96677955171506
+    mean_lift_N: 0.04945335388018941
+    mean_lift_gf: 5.042838673776408
+    mean_drag_N: 0.029092582800288876
+    lift_to_drag: 1.6998612402230016
+    lift_coefficient: 1.2722108128216447
+    aero_power_W: 0.21377755703631296
+    damping_power_W: 0.0030484857441066817
+    input_power_W: 0.21682779989555562
+    rotation_amplitude_deg: 69.21308669239149
+    alpha_midstroke_deg: 24.671725550498795
+    flip_phase_deg: -22.323452446189773
+    flip_duration: 0.14575000000000002
+    floquet_multipliers:
+    - [1.409439352833221, 0.0]
+    - [0.17196746432618024, 0.0]
+    - [0.08610507411494966, 0.0]
+    - [4.633681882943503e-10, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.103735484206656e-06}
+  stable: false
+  collocation_multipliers:
+  - [1.409439352833221, 0.0]
+  - [0.17196746432618024, 0.0]
+  - [0.08610507411494966, 0.0]
+  - [4.633681882943503e-10, 0.0]
+  arclength: 8.541993901335571
+  newton_iterations: 4
+- parameter: 12.100990465570698
+  frequency_hz: 12.1009904656
+  initial_state: [0.19081166003314315, -1.1203769507702335, 86.0071185954, -42.296372841548816]
+  metrics:
+    stroke_amplitude_deg: 70.9611611042358
+    mean_lift_N: 0.04941897069263193
+    mean_lift_gf: 5.039332564395785
+    mean_drag_N: 0.029065094266664412
+    lift_to_drag: 1.7002859250765259
+    lift_coefficient: 1.2715194363662692
+    aero_power_W: 0.21377650523214808
+    damping_power_W: 0.0030515957403818702
+    input_power_W: 0.2168258406197622
+    rotation_amplitude_deg: 69.21666928870613
+    alpha_midstroke_deg: 24.673764423018103
+    flip_phase_deg: -22.402803105355794
+    flip_duration: 0.14550000000000002
+    floquet_multipliers:
+    - [0.3863349266187687, 0.0]
+    - [0.16962675691846474, 0.0]
+    - [0.0515811882807316, 0.0]
+    - [6.937706638596706e-09, 0.0]
     stable: true
-    periodicity_residual: 0.0001017649433200223
-  verification: {status: verified, energy_balance_error: 2.4314111071637908e-05}
+    periodicity_residual: 0.002486206627761617
+  verification: {status: verified, energy_balance_error: -1.0424738865477333e-05}
   stable: true
   collocation_multipliers:
-  - [0.11785333567173067, 0.22941496747387158]
-  - [0.11785333567173067, -0.22941496747387158]
-  - [0.13646497487700804, 0.0]
-  - [1.5731646366324368e-06, 0.0]
-  arclength: 36.397258079311364
+  - [0.3420302044452518, 0.0]
+  - [0.16863212265089625, 0.0]
+  - [0.04475352533001209, 0.0]
+  - [1.569637125307421e-08, 0.0]
+  arclength: 8.54460372272331
+  newton_iterations: 7
+- parameter: 12.102382883014789
+  frequency_hz: 12.102382883
+  initial_state: [0.19029674448980524, -1.119995463187651, 86.00358445333941, -41.91471157032949]
+  metrics:
+    stroke_amplitude_deg: 70.95511768952689
+    mean_lift_N: 0.049419223941070275
+    mean_lift_gf: 5.039358388549634
+    mean_drag_N: 0.029064998309282806
+    lift_to_drag: 1.7003002517047014
+    lift_coefficient: 1.2714499400763368
+    aero_power_W: 0.21380502750749592
+    damping_power_W: 0.003052376217448171
+    input_power_W: 0.21685515409118086
+    rotation_amplitude_deg: 69.21679849231278
+    alpha_midstroke_deg: 24.61714671598285
+    flip_phase_deg: -22.41170123684961
+    flip_duration: 0.14550000000000002
+    floquet_multipliers:
+    - [0.30353324093567646, 0.0]
+    - [0.1669767975006383, 0.0]
+    - [0.03632679953477041, 0.0]
+    - [2.0056691051900144e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0373900369816271e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.30353324093567646, 0.0]
+  - [0.1669767975006383, 0.0]
+  - [0.03632679953477041, 0.0]
+  - [2.0056691051900144e-08, 0.0]
+  arclength: 8.546169615555952
   newton_iterations: 2
-- parameter: 14.752754984302461
-  frequency_hz: 14.7527549843
-  initial_state: [-0.4183613522064789, -1.130550362897135, 63.15617246330002, 220.97946388658744]
+- parameter: 12.104217615836353
+  frequency_hz: 12.1042176158
+  initial_state: [0.1896227293134864, -1.1195209239546127, 85.99975260931676, -41.43286798405102]
   metrics:
-    stroke_amplitude_deg: 48.83232246933784
-    mean_lift_N: 0.0347553863266994
-    mean_lift_gf: 3.544063092564678
-    mean_drag_N: 0.024011144196789173
-    lift_to_drag: 1.447468976982237
-    lift_coefficient: 1.2704970835321805
-    aero_power_W: 0.1510450392201581
-    damping_power_W: 0.003498513376767991
-    input_power_W: 0.15454115969439128
-    rotation_amplitude_deg: 68.99058321139155
-    alpha_midstroke_deg: 24.82074680801598
-    flip_phase_deg: -27.099203389653773
-    flip_duration: 0.21000000000000002
+    stroke_amplitude_deg: 70.9471425749636
+    mean_lift_N: 0.049420390882320996
+    mean_lift_gf: 5.03947738344093
+    mean_drag_N: 0.02906565221340731
+    lift_to_drag: 1.700302147684975
+    lift_coefficient: 1.2713803170610871
+    aero_power_W: 0.2138420233087541
+    damping_power_W: 0.0030533065245809134
+    input_power_W: 0.21689309411826402
+    rotation_amplitude_deg: 69.21862328486087
+    alpha_midstroke_deg: 24.66803577965355
+    flip_phase_deg: -22.42114284647116
+    flip_duration: 0.14550000000000002
     floquet_multipliers:
-    - [0.6660399305312295, 0.0]
-    - [-0.007160291315272533, 0.23425533216757308]
-    - [-0.007160291315272533, -0.23425533216757308]
-    - [4.3133226207760255e-07, 0.0]
+    - [0.2707436075592986, 0.0]
+    - [0.16466222231664943, 0.0]
+    - [0.02660933839058996, 0.0]
+    - [2.9428689233606593e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.548391729136088e-05}
+  verification: {status: unverified, energy_balance_error: -1.0307912661220949e-05}
   stable: true
   collocation_multipliers:
-  - [0.6660399305312295, 0.0]
-  - [-0.007160291315272533, 0.23425533216757308]
-  - [-0.007160291315272533, -0.23425533216757308]
-  - [4.3133226207760255e-07, 0.0]
-  arclength: 36.53201853542913
+  - [0.2707436075592986, 0.0]
+  - [0.16466222231664943, 0.0]
+  - [0.02660933839058996, 0.0]
+  - [2.9428689233606593e-08, 0.0]
+  arclength: 8.548205276238386
+  newton_iterations: 2
+- parameter: 12.106627106154752
+  frequency_hz: 12.1066271062
+  initial_state: [0.18874272250438148, -1.1189315399909643, 85.9956415334416, -40.82295513744939]
+  metrics:
+    stroke_amplitude_deg: 70.93658136772294
+    mean_lift_N: 0.0494228547861065
+    mean_lift_gf: 5.0397286317046595
+    mean_drag_N: 0.02906738749559334
+    lift_to_drag: 1.7002854072661013
+    lift_coefficient: 1.2713161303635658
+    aero_power_W: 0.21388987715255883
+    damping_power_W: 0.0030544175331448254
+    input_power_W: 0.21694207719756906
+    rotation_amplitude_deg: 69.21916228099532
+    alpha_midstroke_deg: 24.635063819100832
+    flip_phase_deg: -22.43097564916517
+    flip_duration: 0.14575000000000002
+    floquet_multipliers:
+    - [0.24474194485648426, 0.0]
+    - [0.16153515519330808, 0.0]
+    - [0.016499529591614763, 0.0]
+    - [5.073872701091194e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0221567725578916e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.24474194485648426, 0.0]
+  - [0.16153515519330808, 0.0]
+  - [0.016499529591614763, 0.0]
+  - [5.073872701091194e-08, 0.0]
+  arclength: 8.550851635125552
+  newton_iterations: 2
+- parameter: 12.109783593589771
+  frequency_hz: 12.1097835936
+  initial_state: [0.18759579006541244, -1.1182008474421752, 85.99128114434653, -40.048225309674784]
+  metrics:
+    stroke_amplitude_deg: 70.92275249828995
+    mean_lift_N: 0.049427114880050804
+    mean_lift_gf: 5.040163040391041
+    mean_drag_N: 0.029070638368845186
+    lift_to_drag: 1.7002418128189962
+    lift_coefficient: 1.2712585984052402
+    aero_power_W: 0.213951680574243
+    damping_power_W: 0.003055749255281003
+    input_power_W: 0.21700523643448108
+    rotation_amplitude_deg: 69.21840874616323
+    alpha_midstroke_deg: 24.618986280045632
+    flip_phase_deg: -22.440926968038664
+    flip_duration: 0.14550000000000002
+    floquet_multipliers:
+    - [0.22597266699964208, 0.0]
+    - [0.15753269089847327, 0.0]
+    - [0.007563399610723016, 0.0]
+    - [1.1426924577947846e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0107567351613547e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.22597266699964208, 0.0]
+  - [0.15753269089847327, 0.0]
+  - [0.007563399610723016, 0.0]
+  - [1.1426924577947846e-07, 0.0]
+  arclength: 8.554291901678868
+  newton_iterations: 2
+- parameter: 12.113909487508414
+  frequency_hz: 12.1139094875
+  initial_state: [0.18610327571952875, -1.117297100714375, 85.98666659214666, -39.059430993620516]
+  metrics:
+    stroke_amplitude_deg: 70.90457630696245
+    mean_lift_N: 0.04943378574162513
+    mean_lift_gf: 5.040843278961228
+    mean_drag_N: 0.02907594886853966
+    lift_to_drag: 1.7001607055071128
+    lift_coefficient: 1.2712157377932987
+    aero_power_W: 0.21403129001500507
+    damping_power_W: 0.0030573535222878593
+    input_power_W: 0.21708648229691987
+    rotation_amplitude_deg: 69.21919797424366
+    alpha_midstroke_deg: 24.624342847509546
+    flip_phase_deg: -22.45074733615181
+    flip_duration: 0.14550000000000002
+    floquet_multipliers:
+    - [0.21341117615654404, 0.0]
+    - [0.15290259052386002, 0.0]
+    - [0.0015849367038851048, 0.0]
+    - [5.620364876480586e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.955665365170359e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.21341117615654404, 0.0]
+  - [0.15290259052386002, 0.0]
+  - [0.0015849367038851048, 0.0]
+  - [5.620364876480586e-07, 0.0]
+  arclength: 8.558764248198178
+  newton_iterations: 2
+- parameter: 12.11929324518658
+  frequency_hz: 12.1192932452
+  initial_state: [0.18416303100614817, -1.1161840054996552, 85.9817738888233, -37.79097933307295]
+  metrics:
+    stroke_amplitude_deg: 70.8807345465287
+    mean_lift_N: 0.049443649521952314
+    mean_lift_gf: 5.041849104633316
+    mean_drag_N: 0.029084022205843028
+    lift_to_drag: 1.7000279112707803
+    lift_coefficient: 1.271194728638764
+    aero_power_W: 0.2141335487068197
+    damping_power_W: 0.003059296782363216
+    input_power_W: 0.21719072753227067
+    rotation_amplitude_deg: 69.2223614495668
+    alpha_midstroke_deg: 24.65745676821755
+    flip_phase_deg: -22.460068222838633
+    flip_duration: 0.146
+    floquet_multipliers:
+    - [0.20565843808944112, 0.0]
+    - [0.147544503926865, 0.0]
+    - [1.6072278872282347e-05, 2.634967667611437e-05]
+    - [1.6072278872282347e-05, -2.634967667611437e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.7515991419205e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.20565843808944112, 0.0]
+  - [0.147544503926865, 0.0]
+  - [1.6072278872282347e-05, 2.634967667611437e-05]
+  - [1.6072278872282347e-05, -2.634967667611437e-05]
+  arclength: 8.56457829867328
+  newton_iterations: 2
+- parameter: 12.126310600075682
+  frequency_hz: 12.1263106001
+  initial_state: [0.18164196607413569, -1.1148220164523115, 85.97655965637864, -36.15383163209066]
+  metrics:
+    stroke_amplitude_deg: 70.84950161477245
+    mean_lift_N: 0.049457673746533794
+    mean_lift_gf: 5.043279177551335
+    mean_drag_N: 0.029095747589715358
+    lift_to_drag: 1.6998248144005719
+    lift_coefficient: 1.271204089859627
+    aero_power_W: 0.2142647556519956
+    damping_power_W: 0.0030616693942322215
+    input_power_W: 0.2173243658327059
+    rotation_amplitude_deg: 69.22386165036772
+    alpha_midstroke_deg: 24.629212748195357
+    flip_phase_deg: -22.468394348026358
+    flip_duration: 0.146
+    floquet_multipliers:
+    - [0.20007893268552338, 0.0]
+    - [0.14366599243877612, 0.0]
+    - [0.003499712431094663, 0.0]
+    - [2.652704790129782e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.475299808344529e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.20007893268552338, 0.0]
+  - [0.14366599243877612, 0.0]
+  - [0.003499712431094663, 0.0]
+  - [2.652704790129782e-07, 0.0]
+  arclength: 8.572136564290915
+  newton_iterations: 2
+- parameter: 12.135443755472629
+  frequency_hz: 12.1354437555
+  initial_state: [0.17837267707267287, -1.1131736932091694, 85.97066614667786, -34.02682878834776]
+  metrics:
+    stroke_amplitude_deg: 70.80855232796961
+    mean_lift_N: 0.04947699032448589
+    mean_lift_gf: 5.045248920323035
+    mean_drag_N: 0.029112198936264804
+    lift_to_drag: 1.6995277626676577
+    lift_coefficient: 1.2712562192415873
+    aero_power_W: 0.21443180001972637
+    damping_power_W: 0.0030645754606492817
+    input_power_W: 0.21749439646340946
+    rotation_amplitude_deg: 69.2258087018583
+    alpha_midstroke_deg: 24.647084495406773
+    flip_phase_deg: -22.475098925436015
+    flip_duration: 0.14625
+    floquet_multipliers:
+    - [0.19901673499869366, 0.0]
+    - [0.13996843816129337, 0.0]
+    - [0.011667272578485564, 0.0]
+    - [7.793897234995668e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.099163005441346e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.19901673499869366, 0.0]
+  - [0.13996843816129337, 0.0]
+  - [0.011667272578485564, 0.0]
+  - [7.793897234995668e-08, 0.0]
+  arclength: 8.58196230959384
+  newton_iterations: 2
+- parameter: 12.147319847449793
+  frequency_hz: 12.1473198474
+  initial_state: [0.17413403577363323, -1.1112139500901577, 85.96368464078925, -31.24343762899681]
+  metrics:
+    stroke_amplitude_deg: 70.75473024314584
+    mean_lift_N: 0.049502963113327816
+    mean_lift_gf: 5.047897407710871
+    mean_drag_N: 0.029134750159593437
+    lift_to_drag: 1.699103745258223
+    lift_coefficient: 1.2713697491991376
+    aero_power_W: 0.21464349857310216
+    damping_power_W: 0.0030681586001335684
+    input_power_W: 0.21770978804515687
+    rotation_amplitude_deg: 69.22761139454606
+    alpha_midstroke_deg: 24.627774915379245
+    flip_phase_deg: -22.4793085093433
+    flip_duration: 0.146625
+    floquet_multipliers:
+    - [0.19721071272257465, 0.0]
+    - [0.13700756021921529, 0.0]
+    - [0.02326921713918385, 0.0]
+    - [4.328634139739646e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.585411320505088e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.19721071272257465, 0.0]
+  - [0.13700756021921529, 0.0]
+  - [0.02326921713918385, 0.0]
+  - [4.328634139739646e-08, 0.0]
+  arclength: 8.59473577848764
+  newton_iterations: 2
+- parameter: 12.162749403233958
+  frequency_hz: 12.1627494032
+  initial_state: [0.16858621476772703, -1.1089835305037996, 85.96078766304316, -27.565875478402276]
+  metrics:
+    stroke_amplitude_deg: 70.68861171229169
+    mean_lift_N: 0.04953853745076369
+    mean_lift_gf: 5.0515249805758025
+    mean_drag_N: 0.029161228833549466
+    lift_to_drag: 1.6987808618603377
+    lift_coefficient: 1.2714325607046226
+    aero_power_W: 0.21492434891647166
+    damping_power_W: 0.0030732357202744357
+    input_power_W: 0.21800080574161507
+    rotation_amplitude_deg: 69.23110969327128
+    alpha_midstroke_deg: 24.68447516444804
+    flip_phase_deg: -22.486542922205818
+    flip_duration: 0.14700000000000002
+    floquet_multipliers:
+    - [0.1944352505620066, 0.0]
+    - [0.13503662789244722, 0.0]
+    - [0.03355814555623396, 0.0]
+    - [2.4491059780348243e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.4775655796361365e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1944352505620066, 0.0]
+  - [0.13503662789244722, 0.0]
+  - [0.03355814555623396, 0.0]
+  - [2.4491059780348243e-08, 0.0]
+  arclength: 8.611341288049582
   newton_iterations: 5
-- parameter: 14.827076220124841
-  frequency_hz: 14.8270762201
-  initial_state: [-0.4202774645968961, -1.1532144564693663, 62.31777813373309, 219.6058017376659]
+- parameter: 12.182800775488694
+  frequency_hz: 12.1828007755
+  initial_state: [0.16148060360938152, -1.10649290902956, 85.94808029044331, -22.6600477745608]
   metrics:
-    stroke_amplitude_deg: 48.07688989201587
-    mean_lift_N: 0.03430237374717557
-    mean_lift_gf: 3.4978686653623376
-    mean_drag_N: 0.023951514387364984
-    lift_to_drag: 1.4321588686380065
-    lift_coefficient: 1.2807164121803336
-    aero_power_W: 0.14799264544791485
-    damping_power_W: 0.0034621188307342086
-    input_power_W: 0.15143954590240077
-    rotation_amplitude_deg: 68.94210700733633
-    alpha_midstroke_deg: 24.790132966130198
-    flip_phase_deg: -26.671834582085914
-    flip_duration: 0.27
+    stroke_amplitude_deg: 70.59517478402323
+    mean_lift_N: 0.04958235381486315
+    mean_lift_gf: 5.055993006262399
+    mean_drag_N: 0.02920127942513758
+    lift_to_drag: 1.6979514182580904
+    lift_coefficient: 1.2717313900357488
+    aero_power_W: 0.21525611803315672
+    damping_power_W: 0.0030787388730288898
+    input_power_W: 0.2183381503074382
+    rotation_amplitude_deg: 69.23368076726939
+    alpha_midstroke_deg: 24.648279895901272
+    flip_phase_deg: -22.482823627306225
+    flip_duration: 0.14750000000000002
     floquet_multipliers:
-    - [0.07879138341502545, 0.24005819095481026]
-    - [0.07879138341502545, -0.24005819095481026]
-    - [0.23403801374064717, 0.0]
-    - [1.1934353669239773e-06, 0.0]
+    - [0.195816841379829, 0.0]
+    - [0.13274100381420634, 0.0]
+    - [0.048766486615542004, 0.0]
+    - [2.3840765647057292e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00010049142816429591}
+  verification: {status: unverified, energy_balance_error: 1.5083947756925786e-05}
   stable: true
   collocation_multipliers:
-  - [0.07879138341502545, 0.24005819095481026]
-  - [0.07879138341502545, -0.24005819095481026]
-  - [0.23403801374064717, 0.0]
-  - [1.1934353669239773e-06, 0.0]
-  arclength: 36.70720712838223
-  newton_iterations: 6
-- parameter: 14.898566538922875
-  frequency_hz: 14.8985665389
-  initial_state: [-0.4221110731906688, -1.1739984692639598, 62.00668267594478, 188.90650434839415]
+  - [0.195816841379829, 0.0]
+  - [0.13274100381420634, 0.0]
+  - [0.048766486615542004, 0.0]
+  - [2.3840765647057292e-08, 0.0]
+  arclength: 8.632928450480106
+  newton_iterations: 2
+- parameter: 12.208799309873674
+  frequency_hz: 12.2087993099
+  initial_state: [0.1523063137273364, -1.1040251692793404, 85.9295050581754, -16.07697845108064]
   metrics:
-    stroke_amplitude_deg: 47.37195652458149
-    mean_lift_N: 0.033862186057066285
-    mean_lift_gf: 3.4529820129265634
-    mean_drag_N: 0.023875931331557375
-    lift_to_drag: 1.4182561336281716
-    lift_coefficient: 1.2897215273145737
-    aero_power_W: 0.14509558997978195
-    damping_power_W: 0.003430572015608228
-    input_power_W: 0.1485110743356412
-    rotation_amplitude_deg: 68.90040171303139
-    alpha_midstroke_deg: 24.838195383001217
-    flip_phase_deg: -26.28038454535933
+    stroke_amplitude_deg: 70.47175377199207
+    mean_lift_N: 0.049637690586038646
+    mean_lift_gf: 5.061635786536549
+    mean_drag_N: 0.029253598377752748
+    lift_to_drag: 1.6968063191770597
+    lift_coefficient: 1.2721785537774384
+    aero_power_W: 0.21566313581762656
+    damping_power_W: 0.003085559819646422
+    input_power_W: 0.2187520966983594
+    rotation_amplitude_deg: 69.23591084043642
+    alpha_midstroke_deg: 24.64415379828811
+    flip_phase_deg: -22.471660486470228
+    flip_duration: 0.14825
+    floquet_multipliers:
+    - [0.1948523810013721, 0.0]
+    - [0.13051660598917242, 0.0]
+    - [0.06332415058624924, 0.0]
+    - [1.509719851288282e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.554755880176754e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1948523810013721, 0.0]
+  - [0.13051660598917242, 0.0]
+  - [0.06332415058624924, 0.0]
+  - [1.509719851288282e-08, 0.0]
+  arclength: 8.660991761639789
+  newton_iterations: 2
+- parameter: 12.242462471557676
+  frequency_hz: 12.2424624716
+  initial_state: [0.14048862262921086, -1.102114896900891, 85.90076829765086, -7.145070919525185]
+  metrics:
+    stroke_amplitude_deg: 70.30834860437774
+    mean_lift_N: 0.04970552686171752
+    mean_lift_gf: 5.068553161550327
+    mean_drag_N: 0.0293207718516784
+    lift_to_drag: 1.695232550942285
+    lift_coefficient: 1.2728167887640887
+    aero_power_W: 0.2161524724486232
+    damping_power_W: 0.003094016569433173
+    input_power_W: 0.21925004805970613
+    rotation_amplitude_deg: 69.23994255412964
+    alpha_midstroke_deg: 24.70968591140782
+    flip_phase_deg: -22.45046108541043
+    flip_duration: 0.149375
+    floquet_multipliers:
+    - [0.19736923379136373, 0.0]
+    - [0.12870451204338249, 0.0]
+    - [0.07509722274260297, 0.0]
+    - [2.1638198082749483e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.6232797580884573e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19736923379136373, 0.0]
+  - [0.12870451204338249, 0.0]
+  - [0.07509722274260297, 0.0]
+  - [2.1638198082749483e-08, 0.0]
+  arclength: 8.697474066147375
+  newton_iterations: 2
+- parameter: 12.285992668010945
+  frequency_hz: 12.285992668
+  initial_state: [0.1253223038874414, -1.1018647581282301, 85.85638585225641, 5.093318622179704]
+  metrics:
+    stroke_amplitude_deg: 70.09172588217011
+    mean_lift_N: 0.04978558599403704
+    mean_lift_gf: 5.076716921072643
+    mean_drag_N: 0.029405388550670448
+    lift_to_drag: 1.693076964728695
+    lift_coefficient: 1.2736854368565336
+    aero_power_W: 0.21672513423756065
+    damping_power_W: 0.003104515086084349
+    input_power_W: 0.21983343727364965
+    rotation_amplitude_deg: 69.24119045390414
+    alpha_midstroke_deg: 24.700980357400084
+    flip_phase_deg: -22.41617510392724
+    flip_duration: 0.150625
+    floquet_multipliers:
+    - [0.19129795207768585, 0.0]
+    - [0.1260295304109253, 0.0]
+    - [0.08557407826705046, 0.0]
+    - [2.0081544760408576e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.7231000213746062e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19129795207768585, 0.0]
+  - [0.1260295304109253, 0.0]
+  - [0.08557407826705046, 0.0]
+  - [2.0081544760408576e-10, 0.0]
+  arclength: 8.744901062007237
+  newton_iterations: 2
+- parameter: 12.342123440365057
+  frequency_hz: 12.3421234404
+  initial_state: [0.10595869844737925, -1.1054786723021428, 85.78795997872577, 22.02120082356211]
+  metrics:
+    stroke_amplitude_deg: 69.80269457941952
+    mean_lift_N: 0.04987620168969883
+    mean_lift_gf: 5.085957150474304
+    mean_drag_N: 0.02951246365697519
+    lift_to_drag: 1.6900046796977835
+    lift_coefficient: 1.2749166600665316
+    aero_power_W: 0.21735887217835323
+    damping_power_W: 0.003117100614159089
+    input_power_W: 0.22048014242094569
+    rotation_amplitude_deg: 69.24582371207768
+    alpha_midstroke_deg: 24.66452101537056
+    flip_phase_deg: -22.359163853962006
+    flip_duration: 0.15275
+    floquet_multipliers:
+    - [0.19882100152218712, 0.0]
+    - [0.12600453075472273, 0.0]
+    - [0.08563462674031176, 0.0]
+    - [1.6494148888917482e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.8911582637704585e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19882100152218712, 0.0]
+  - [0.12600453075472273, 0.0]
+  - [0.08563462674031176, 0.0]
+  - [1.6494148888917482e-08, 0.0]
+  arclength: 8.806556156625058
+  newton_iterations: 4
+- parameter: 12.414615446458093
+  frequency_hz: 12.4146154465
+  initial_state: [0.08113392764134497, -1.1170671339877596, 85.6591624000233, 46.30001841032867]
+  metrics:
+    stroke_amplitude_deg: 69.40561073787663
+    mean_lift_N: 0.04996181064302135
+    mean_lift_gf: 5.094686834242208
+    mean_drag_N: 0.02963841781059444
+    lift_to_drag: 1.6857111254151422
+    lift_coefficient: 1.276718163414808
+    aero_power_W: 0.21798384595346543
+    damping_power_W: 0.0031326838287809404
+    input_power_W: 0.22111332829214347
+    rotation_amplitude_deg: 69.24819798742568
+    alpha_midstroke_deg: 24.72293538339941
+    flip_phase_deg: -22.27059757296798
+    flip_duration: 0.1555
+    floquet_multipliers:
+    - [0.20212158263416624, 0.0]
+    - [0.12403696481116423, 0.0]
+    - [0.08074625560251672, 0.0]
+    - [2.083561483718986e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.44789557808277e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.20212158263416624, 0.0]
+  - [0.12403696481116423, 0.0]
+  - [0.08074625560251672, 0.0]
+  - [2.083561483718986e-08, 0.0]
+  arclength: 8.886707779628225
+  newton_iterations: 4
+- parameter: 12.461232562292315
+  frequency_hz: 12.4612325623
+  initial_state: [0.0653341559876475, -1.1290395173853154, 85.5761014353334, 63.06131888435097]
+  metrics:
+    stroke_amplitude_deg: 69.1483863340346
+    mean_lift_N: 0.05000239254696415
+    mean_lift_gf: 5.098825036782606
+    mean_drag_N: 0.029710607383230652
+    lift_to_drag: 1.682981162316683
+    lift_coefficient: 1.277665754136148
+    aero_power_W: 0.21830382563448028
+    damping_power_W: 0.0031430189528455434
+    input_power_W: 0.22144744998938728
+    rotation_amplitude_deg: 69.24890242948392
+    alpha_midstroke_deg: 24.69639566376546
+    flip_phase_deg: -22.22108970770667
+    flip_duration: 0.15687500000000001
+    floquet_multipliers:
+    - [0.20621712259463607, 0.0]
+    - [0.12283560265575615, 0.0]
+    - [0.04890365254744907, 0.0]
+    - [5.869680389365406e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.733840744112598e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.20621712259463607, 0.0]
+  - [0.12283560265575615, 0.0]
+  - [0.04890365254744907, 0.0]
+  - [5.869680389365406e-08, 0.0]
+  arclength: 8.938806334580283
+  newton_iterations: 5
+- parameter: 12.516680252037252
+  frequency_hz: 12.516680252
+  initial_state: [0.04667301956111266, -1.147396708092288, 85.75557918574977, 68.6300680200452]
+  metrics:
+    stroke_amplitude_deg: 68.83036697774845
+    mean_lift_N: 0.05003126758667452
+    mean_lift_gf: 5.101769471396911
+    mean_drag_N: 0.029785797485341044
+    lift_to_drag: 1.679702133585552
+    lift_coefficient: 1.2788381728339173
+    aero_power_W: 0.21857574845593541
+    damping_power_W: 0.0031553239798879497
+    input_power_W: 0.22172888942584337
+    rotation_amplitude_deg: 69.25138405187444
+    alpha_midstroke_deg: 24.689933372642646
+    flip_phase_deg: -22.158167494141814
+    flip_duration: 0.15862500000000002
+    floquet_multipliers:
+    - [0.19374505077690268, 0.0]
+    - [0.1491088316618632, 0.0]
+    - [0.11588277125327542, 0.0]
+    - [1.0173542063117603e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.845401677897039e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.19374505077690268, 0.0]
+  - [0.1491088316618632, 0.0]
+  - [0.11588277125327542, 0.0]
+  - [1.0173542063117603e-08, 0.0]
+  arclength: 9.00653445601796
+  newton_iterations: 7
+- parameter: 12.546244126590922
+  frequency_hz: 12.5462441266
+  initial_state: [0.03669641688443196, -1.155618157850675, 86.25346929943876, 47.561283439831854]
+  metrics:
+    stroke_amplitude_deg: 68.66446244143525
+    mean_lift_N: 0.05003707142794444
+    mean_lift_gf: 5.10236129850096
+    mean_drag_N: 0.02981698432710272
+    lift_to_drag: 1.6781399110996709
+    lift_coefficient: 1.27912485526867
+    aero_power_W: 0.218697568665907
+    damping_power_W: 0.0031629105064510353
+    input_power_W: 0.22186529304777036
+    rotation_amplitude_deg: 69.25352034771342
+    alpha_midstroke_deg: 24.70541500847627
+    flip_phase_deg: -22.14382524898212
+    flip_duration: 0.15937500000000002
+    floquet_multipliers:
+    - [0.2108497653657908, 0.0]
+    - [0.12014352431354389, 0.0]
+    - [0.04001585787703742, 0.0]
+    - [7.074063937009013e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.169728913519318e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2108497653657908, 0.0]
+  - [0.12014352431354389, 0.0]
+  - [0.04001585787703742, 0.0]
+  - [7.074063937009013e-08, 0.0]
+  arclength: 9.047171328880566
+  newton_iterations: 4
+- parameter: 12.579803072783408
+  frequency_hz: 12.5798030728
+  initial_state: [0.02533178794169424, -1.160238264065065, 87.01302953504725, 7.763338158608195]
+  metrics:
+    stroke_amplitude_deg: 68.46345390266868
+    mean_lift_N: 0.05003668076058425
+    mean_lift_gf: 5.102321461516853
+    mean_drag_N: 0.02985540409078471
+    lift_to_drag: 1.675967292501955
+    lift_coefficient: 1.279781324886344
+    aero_power_W: 0.21876826153994355
+    damping_power_W: 0.0031705270574482448
+    input_power_W: 0.22194123204235303
+    rotation_amplitude_deg: 69.25108834331934
+    alpha_midstroke_deg: 24.693435732593418
+    flip_phase_deg: -22.10731481082004
+    flip_duration: 0.16025
+    floquet_multipliers:
+    - [0.2140562533744666, 0.0]
+    - [0.1182066857006826, 0.0]
+    - [0.018621112492047995, 0.0]
+    - [1.3724331661892972e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.1009423254716725e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2140562533744666, 0.0]
+  - [0.1182066857006826, 0.0]
+  - [0.018621112492047995, 0.0]
+  - [1.3724331661892972e-07, 0.0]
+  arclength: 9.099999263601953
+  newton_iterations: 3
+- parameter: 12.625616551742965
+  frequency_hz: 12.6256165517
+  initial_state: [0.009684997749912464, -1.1552263542116519, 87.99777482240425, -51.58360901952398]
+  metrics:
+    stroke_amplitude_deg: 68.18713428919436
+    mean_lift_N: 0.050021826808848265
+    mean_lift_gf: 5.100806779975656
+    mean_drag_N: 0.029898313768697667
+    lift_to_drag: 1.6730651499556843
+    lift_coefficient: 1.2804483100306945
+    aero_power_W: 0.21881178444463167
+    damping_power_W: 0.0031818362324862732
+    input_power_W: 0.2219937334269088
+    rotation_amplitude_deg: 69.25238760783861
+    alpha_midstroke_deg: 24.692121001345406
+    flip_phase_deg: -22.07037367619173
+    flip_duration: 0.16125
+    floquet_multipliers:
+    - [0.21730875561293816, 0.0]
+    - [0.11585281316440627, 0.0]
+    - [0.007358966928867144, 0.0]
+    - [2.904606876070227e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.078962776325287e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.21730875561293816, 0.0]
+  - [0.11585281316440627, 0.0]
+  - [0.007358966928867144, 0.0]
+  - [2.904606876070227e-07, 0.0]
+  arclength: 9.168675578739757
+  newton_iterations: 4
+- parameter: 12.693245245364194
+  frequency_hz: 12.6932452454
+  initial_state: [-0.013596398896600472, -1.1302339081504431, 88.24192656821845, -81.33443240000769]
+  metrics:
+    stroke_amplitude_deg: 67.77368625417141
+    mean_lift_N: 0.049964985399314564
+    mean_lift_gf: 5.095010569288652
+    mean_drag_N: 0.02993838640614138
+    lift_to_drag: 1.6689271332627684
+    lift_coefficient: 1.2808868825573472
+    aero_power_W: 0.21875585209978549
+    damping_power_W: 0.0032008143324056063
+    input_power_W: 0.2219561249437859
+    rotation_amplitude_deg: 69.25595948902499
+    alpha_midstroke_deg: 24.686913162811333
+    flip_phase_deg: -22.049835536099042
+    flip_duration: 0.16175
+    floquet_multipliers:
+    - [0.22621140307649368, 0.0]
+    - [0.11234533247910135, 0.0]
+    - [0.01320442859489579, 0.0]
+    - [1.714914446198806e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.439619115453764e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.22621140307649368, 0.0]
+  - [0.11234533247910135, 0.0]
+  - [0.01320442859489579, 0.0]
+  - [1.714914446198806e-07, 0.0]
+  arclength: 9.257954788418902
+  newton_iterations: 8
+- parameter: 12.735640575140652
+  frequency_hz: 12.7356405751
+  initial_state: [-0.02816533191794963, -1.1135364872541231, 87.87718335429985, -73.6236387712305]
+  metrics:
+    stroke_amplitude_deg: 67.50911126857955
+    mean_lift_N: 0.04990319892076226
+    mean_lift_gf: 5.0887101018963925
+    mean_drag_N: 0.029945455070757666
+    lift_to_drag: 1.6664698800818603
+    lift_coefficient: 1.2807801490659032
+    aero_power_W: 0.2186398778541644
+    damping_power_W: 0.0032148099462148104
+    input_power_W: 0.22185414743193776
+    rotation_amplitude_deg: 69.2594058645791
+    alpha_midstroke_deg: 24.682439338418263
+    flip_phase_deg: -22.065215643714854
+    flip_duration: 0.16175
+    floquet_multipliers:
+    - [0.2331203973945773, 0.0]
+    - [0.10704227004805734, 0.0]
+    - [0.0028925563506200787, 0.0]
+    - [-3.7563259169804856e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.435692312669763e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.2331203973945773, 0.0]
+  - [0.10704227004805734, 0.0]
+  - [0.0028925563506200787, 0.0]
+  - [-3.7563259169804856e-09, 0.0]
+  arclength: 9.311522314226389
+  newton_iterations: 6
+- parameter: 12.782392146935658
+  frequency_hz: 12.7823921469
+  initial_state: [-0.0442093762217875, -1.0963327263882563, 87.44233317898039, -63.428441017572936]
+  metrics:
+    stroke_amplitude_deg: 67.21744173439184
+    mean_lift_N: 0.04980256517974362
+    mean_lift_gf: 5.07844831616746
+    mean_drag_N: 0.029927587141509858
+    lift_to_drag: 1.664102252689358
+    lift_coefficient: 1.2799000348931073
+    aero_power_W: 0.2184583556588439
+    damping_power_W: 0.003233841673964247
+    input_power_W: 0.22169252066945805
+    rotation_amplitude_deg: 69.26527493423916
+    alpha_midstroke_deg: 24.678510075680578
+    flip_phase_deg: -22.13725386626165
+    flip_duration: 0.16100000000000003
+    floquet_multipliers:
+    - [0.2585687188112559, 0.0]
+    - [0.09817979844629442, 0.0]
+    - [0.0036593401630156475, 0.0]
+    - [7.566662412449711e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.4584914679844187e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.2585687188112559, 0.0]
+  - [0.09817979844629442, 0.0]
+  - [0.0036593401630156475, 0.0]
+  - [7.566662412449711e-07, 0.0]
+  arclength: 9.365089840033876
+  newton_iterations: 3
+- parameter: 12.839398604109656
+  frequency_hz: 12.8393986041
+  initial_state: [-0.0643110452675251, -1.0760586665238736, 86.80836423634904, -46.20216203417447]
+  metrics:
+    stroke_amplitude_deg: 66.87056120732457
+    mean_lift_N: 0.04955849507695246
+    mean_lift_gf: 5.053560092075526
+    mean_drag_N: 0.02980187428747829
+    lift_to_drag: 1.662932156511217
+    lift_coefficient: 1.2754733276342232
+    aero_power_W: 0.21819944966359764
+    damping_power_W: 0.003273652434864744
+    input_power_W: 0.221473382071769
+    rotation_amplitude_deg: 69.28674191372748
+    alpha_midstroke_deg: 24.7688502703949
+    flip_phase_deg: -22.48965105446992
+    flip_duration: 0.1575
+    floquet_multipliers:
+    - [0.442877667787918, 0.0]
+    - [0.09497589149011083, 0.056060007486585184]
+    - [0.09497589149011083, -0.056060007486585184]
+    - [1.271649023373926e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.264139753508022e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.442877667787918, 0.0]
+  - [0.09497589149011083, 0.056060007486585184]
+  - [0.09497589149011083, -0.056060007486585184]
+  - [1.271649023373926e-08, 0.0]
+  arclength: 9.43472762358361
+  newton_iterations: 8
+- parameter: 12.846339502468712
+  frequency_hz: 12.8463395025
+  initial_state: [-0.0677989419851114, -1.070350343446712, 86.60916185324352, -39.316252432711465]
+  metrics:
+    stroke_amplitude_deg: 66.85074916114421
+    mean_lift_N: 0.04937702544792186
+    mean_lift_gf: 5.035055339786966
+    mean_drag_N: 0.029642101198155094
+    lift_to_drag: 1.665773459102658
+    lift_coefficient: 1.2701825650664436
+    aero_power_W: 0.21826533026139627
+    damping_power_W: 0.0033012286063319103
+    input_power_W: 0.22156704101018512
+    rotation_amplitude_deg: 69.31266854261034
+    alpha_midstroke_deg: 24.754566410271924
+    flip_phase_deg: -22.92192638575685
+    flip_duration: 0.15425
+    floquet_multipliers:
+    - [1.513898639134122, 0.0]
+    - [0.13352728149487414, 0.03968241103491599]
+    - [0.13352728149487414, -0.03968241103491599]
+    - [2.6970452538705924e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.0032751752909054134
+  verification: {status: verified, energy_balance_error: 2.176056757996377e-06}
+  stable: false
+  collocation_multipliers:
+  - [1.4095077156359954, 0.0]
+  - [0.13314275288703464, 0.04106146087557241]
+  - [0.13314275288703464, -0.04106146087557241]
+  - [6.467963779740904e-10, 0.0]
+  arclength: 9.45561895864853
+  newton_iterations: 6
+- parameter: 12.831331480671489
+  frequency_hz: 12.8313314807
+  initial_state: [-0.06399772703666644, -1.0691405443791315, 86.59272574772807, -37.70278020177409]
+  metrics:
+    stroke_amplitude_deg: 66.96999991575215
+    mean_lift_N: 0.049223032177485804
+    mean_lift_gf: 5.019352396331652
+    mean_drag_N: 0.029467942981344048
+    lift_to_drag: 1.6703925417749235
+    lift_coefficient: 1.264669044358823
+    aero_power_W: 0.21848654362934875
+    damping_power_W: 0.003322012924693633
+    input_power_W: 0.22180911026175126
+    rotation_amplitude_deg: 69.33723350274919
+    alpha_midstroke_deg: 24.70965520784295
+    flip_phase_deg: -23.390262080588755
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [3.506723768274206, 0.0]
+    - [0.15486024138202412, 0.0]
+    - [0.12928523614613985, 0.0]
+    - [5.1000450323684737e-11, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.4963253683851262e-06}
+  stable: false
+  collocation_multipliers:
+  - [3.506723768274206, 0.0]
+  - [0.15486024138202412, 0.0]
+  - [0.12928523614613985, 0.0]
+  - [5.1000450323684737e-11, 0.0]
+  arclength: 9.476510293713451
+  newton_iterations: 5
+- parameter: 12.82620128851183
+  frequency_hz: 12.8262012885
+  initial_state: [-0.0625582823461021, -1.0690635618523656, 86.59598556071782, -37.613436156622505]
+  metrics:
+    stroke_amplitude_deg: 67.00639056819661
+    mean_lift_N: 0.0491836799659343
+    mean_lift_gf: 5.015339587518092
+    mean_drag_N: 0.02942183717064826
+    lift_to_drag: 1.671672631476623
+    lift_coefficient: 1.2632957634227449
+    aero_power_W: 0.21854339186264876
+    damping_power_W: 0.0033264968339891273
+    input_power_W: 0.22187045267823574
+    rotation_amplitude_deg: 69.34458600344009
+    alpha_midstroke_deg: 24.716628966306203
+    flip_phase_deg: -23.51243781918413
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [2.9722518895696624, 0.0]
+    - [0.16768581441991554, 0.0]
+    - [0.11373096181793713, 0.0]
+    - [1.8392676242416847e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5419409887365733e-06}
+  stable: false
+  collocation_multipliers:
+  - [2.9722518895696624, 0.0]
+  - [0.16768581441991554, 0.0]
+  - [0.11373096181793713, 0.0]
+  - [1.8392676242416847e-09, 0.0]
+  arclength: 9.48329997760955
+  newton_iterations: 3
+- parameter: 12.823192028038093
+  frequency_hz: 12.823192028
+  initial_state: [-0.06171248113098332, -1.068846726177755, 86.5888702133021, -37.312592480598155]
+  metrics:
+    stroke_amplitude_deg: 67.02608651880462
+    mean_lift_N: 0.049150888744973156
+    mean_lift_gf: 5.011995813552351
+    mean_drag_N: 0.029386525387528745
+    lift_to_drag: 1.6725655073815615
+    lift_coefficient: 1.26230391425208
+    aero_power_W: 0.21857240086128263
+    damping_power_W: 0.0033297708626328047
+    input_power_W: 0.22190274915377606
+    rotation_amplitude_deg: 69.34807370561633
+    alpha_midstroke_deg: 24.742900612287354
+    flip_phase_deg: -23.605263618712453
+    flip_duration: 0.15025
+    floquet_multipliers:
+    - [1.6557987945453239, 0.0]
+    - [0.18032824324537497, 0.0]
+    - [0.09756865090071466, 0.0]
+    - [9.035804006332829e-10, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6021753350349133e-06}
+  stable: false
+  collocation_multipliers:
+  - [1.6557987945453239, 0.0]
+  - [0.18032824324537497, 0.0]
+  - [0.09756865090071466, 0.0]
+  - [9.035804006332829e-10, 0.0]
+  arclength: 9.487713272142013
+  newton_iterations: 4
+- parameter: 12.822690018715686
+  frequency_hz: 12.8226900187
+  initial_state: [-0.06158275289213754, -1.0686298377146346, 86.5787615352888, -37.000611380717004]
+  metrics:
+    stroke_amplitude_deg: 67.02836737538928
+    mean_lift_N: 0.04913560861243992
+    mean_lift_gf: 5.010437673664291
+    mean_drag_N: 0.029372068613699856
+    lift_to_drag: 1.6728685084686838
+    lift_coefficient: 1.261924409844143
+    aero_power_W: 0.21857545675721438
+    damping_power_W: 0.0033311127832260385
+    input_power_W: 0.22190715704342073
+    rotation_amplitude_deg: 69.3509492897699
+    alpha_midstroke_deg: 24.770569754515527
+    flip_phase_deg: -23.64314610382509
+    flip_duration: 0.15025
+    floquet_multipliers:
+    - [1.073686909475341, 0.0]
+    - [0.18567561046844958, 0.0]
+    - [0.08520334201171335, 0.0]
+    - [1.6235343916100293e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6475170433719095e-06}
+  stable: false
+  collocation_multipliers:
+  - [1.073686909475341, 0.0]
+  - [0.18567561046844958, 0.0]
+  - [0.08520334201171335, 0.0]
+  - [1.6235343916100293e-09, 0.0]
+  arclength: 9.489147592865065
+  newton_iterations: 3
+- parameter: 12.823436908466878
+  frequency_hz: 12.8234369085
+  initial_state: [-0.061837150386459955, -1.068135910354858, 86.55316244580189, -36.27281448540754]
+  metrics:
+    stroke_amplitude_deg: 67.02028831292
+    mean_lift_N: 0.04911392231594308
+    mean_lift_gf: 5.008226286850563
+    mean_drag_N: 0.02935479407480622
+    lift_to_drag: 1.673114183352257
+    lift_coefficient: 1.2615246115323486
+    aero_power_W: 0.2185621527817166
+    damping_power_W: 0.0033327590938015484
+    input_power_W: 0.22189552010831312
+    rotation_amplitude_deg: 69.35205654792095
+    alpha_midstroke_deg: 24.743029665671273
+    flip_phase_deg: -23.68785161493557
+    flip_duration: 0.15025
+    floquet_multipliers:
+    - [0.409484943235087, 0.0]
+    - [0.20867373400011432, 0.0]
+    - [0.046531204374473945, 0.0]
+    - [2.1181666445359167e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.00036854539952709713
+  verification: {status: verified, energy_balance_error: 2.7410773984354476e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.5011151037639295, 0.0]
+  - [0.20195431752902415, 0.0]
+  - [0.05648211409882524, 0.0]
+  - [1.0654389169864947e-08, 0.0]
+  arclength: 9.491012209805032
+  newton_iterations: 3
+- parameter: 12.825232099469012
+  frequency_hz: 12.8252320995
+  initial_state: [-0.062395420683215984, -1.0676333231383033, 86.52563489857313, -35.50990412010423]
+  metrics:
+    stroke_amplitude_deg: 67.0049387554307
+    mean_lift_N: 0.0490987183995398
+    mean_lift_gf: 5.006675918844845
+    mean_drag_N: 0.029345454907180313
+    lift_to_drag: 1.673128549372946
+    lift_coefficient: 1.2613587709910763
+    aero_power_W: 0.21853817287251723
+    damping_power_W: 0.0033337173963901446
+    input_power_W: 0.2218725187356456
+    rotation_amplitude_deg: 69.35245213505821
+    alpha_midstroke_deg: 24.718544552749165
+    flip_phase_deg: -23.711687069604142
+    flip_duration: 0.15000000000000002
+    floquet_multipliers:
+    - [0.26283524188770757, 0.0]
+    - [0.245432842847648, 0.0]
+    - [0.028274341910783228, 0.0]
+    - [3.5397968268461554e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8325578210391134e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.26283524188770757, 0.0]
+  - [0.245432842847648, 0.0]
+  - [0.028274341910783228, 0.0]
+  - [3.5397968268461554e-08, 0.0]
+  arclength: 9.493436211826987
+  newton_iterations: 2
+- parameter: 12.827802169848546
+  frequency_hz: 12.8278021698
+  initial_state: [-0.06318313318733547, -1.0670736941135115, 86.4937737048869, -34.63463755350083]
+  metrics:
+    stroke_amplitude_deg: 66.983928485605
+    mean_lift_N: 0.04908517127599494
+    mean_lift_gf: 5.005294496693054
+    mean_drag_N: 0.029339242486704276
+    lift_to_drag: 1.673021084243704
+    lift_coefficient: 1.2612963692813923
+    aero_power_W: 0.21850552994081937
+    damping_power_W: 0.003334429125665978
+    input_power_W: 0.22184060998475577
+    rotation_amplitude_deg: 69.35413694220928
+    alpha_midstroke_deg: 24.79585525740989
+    flip_phase_deg: -23.727131868561983
+    flip_duration: 0.15025
+    floquet_multipliers:
+    - [0.21293037612820953, 0.05925048684923982]
+    - [0.21293037612820953, -0.05925048684923982]
+    - [0.007607499509975095, 0.0]
+    - [2.1350137869208105e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9341709368142585e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.21293037612820953, 0.05925048684923982]
+  - [0.21293037612820953, -0.05925048684923982]
+  - [0.007607499509975095, 0.0]
+  - [2.1350137869208105e-07, 0.0]
+  arclength: 9.49658741445553
+  newton_iterations: 2
+- parameter: 12.83126336273495
+  frequency_hz: 12.8312633627
+  initial_state: [-0.06423727007040189, -1.066421701613245, 86.45524289211689, -33.578795222284036]
+  metrics:
+    stroke_amplitude_deg: 66.95614564082123
+    mean_lift_N: 0.04907166884248989
+    mean_lift_gf: 5.003917631657078
+    mean_drag_N: 0.02933501988215731
+    lift_to_drag: 1.6728016220755033
+    lift_coefficient: 1.2613153187231088
+    aero_power_W: 0.21846239972927847
+    damping_power_W: 0.003335009278070512
+    input_power_W: 0.22179808645538318
+    rotation_amplitude_deg: 69.3541699720164
+    alpha_midstroke_deg: 24.796477182543953
+    flip_phase_deg: -23.737118215112368
+    flip_duration: 0.1505
+    floquet_multipliers:
+    - [0.1938770227257064, 0.06033001628606298]
+    - [0.1938770227257064, -0.06033001628606298]
+    - [-4.300025541032556e-05, 1.1392595478930458e-05]
+    - [-4.300025541032556e-05, -1.1392595478930458e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.054345711557644e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1938770227257064, 0.06033001628606298]
+  - [0.1938770227257064, -0.06033001628606298]
+  - [-4.300025541032556e-05, 1.1392595478930458e-05]
+  - [-4.300025541032556e-05, -1.1392595478930458e-05]
+  arclength: 9.500683977872635
+  newton_iterations: 2
+- parameter: 12.835839106898973
+  frequency_hz: 12.8358391069
+  initial_state: [-0.06562445723708943, -1.0656487778294395, 86.40763451314977, -32.271731289972394]
+  metrics:
+    stroke_amplitude_deg: 66.91987721258302
+    mean_lift_N: 0.04905735231019906
+    mean_lift_gf: 5.00245775164802
+    mean_drag_N: 0.02933254303953419
+    lift_to_drag: 1.6724547968473076
+    lift_coefficient: 1.261414665590039
+    aero_power_W: 0.21840581214201674
+    damping_power_W: 0.0033354956835250056
+    input_power_W: 0.22174201763222895
+    rotation_amplitude_deg: 69.35394452874438
+    alpha_midstroke_deg: 24.7264015265602
+    flip_phase_deg: -23.74215180897232
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.1835502577730451, 0.05808336554973888]
+    - [0.1835502577730451, -0.05808336554973888]
+    - [0.005214003542151005, 0.0]
+    - [4.450595554001502e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.201047301664388e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1835502577730451, 0.05808336554973888]
+  - [0.1835502577730451, -0.05808336554973888]
+  - [0.005214003542151005, 0.0]
+  - [4.450595554001502e-07, 0.0]
+  arclength: 9.506009510314872
+  newton_iterations: 2
+- parameter: 12.841839243096652
+  frequency_hz: 12.8418392431
+  initial_state: [-0.06743886914760716, -1.0647265175303937, 86.34773812367958, -30.62452498804296]
+  metrics:
+    stroke_amplitude_deg: 66.87257432520667
+    mean_lift_N: 0.04904138249820552
+    mean_lift_gf: 5.000829284027218
+    mean_drag_N: 0.029331803983501752
+    lift_to_drag: 1.6719524829018293
+    lift_coefficient: 1.2616088694045648
+    aero_power_W: 0.21833122203388158
+    damping_power_W: 0.0033359020777940125
+    input_power_W: 0.2216678742841699
+    rotation_amplitude_deg: 69.35347439190441
+    alpha_midstroke_deg: 24.776932392296462
+    flip_phase_deg: -23.741869204895618
+    flip_duration: 0.151
+    floquet_multipliers:
+    - [0.17849272957079754, 0.05467201272367376]
+    - [0.17849272957079754, -0.05467201272367376]
+    - [0.019605965354299548, 0.0]
+    - [1.3308726624239104e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.3842183795165135e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.17849272957079754, 0.05467201272367376]
+  - [0.17849272957079754, -0.05467201272367376]
+  - [0.019605965354299548, 0.0]
+  - [1.3308726624239104e-07, 0.0]
+  arclength: 9.512932702489781
+  newton_iterations: 2
+- parameter: 12.849677980175805
+  frequency_hz: 12.8496779802
+  initial_state: [-0.0698017254084304, -1.0636323154751932, 86.27176153678745, -28.52398079488933]
+  metrics:
+    stroke_amplitude_deg: 66.81109240263078
+    mean_lift_N: 0.049022963485431045
+    mean_lift_gf: 4.9989510674319
+    mean_drag_N: 0.02933306123127273
+    lift_to_drag: 1.6712528944359344
+    lift_coefficient: 1.2619161500220688
+    aero_power_W: 0.21823301830019326
+    damping_power_W: 0.0033362275921745487
+    input_power_W: 0.22157004710203468
+    rotation_amplitude_deg: 69.35084562024095
+    alpha_midstroke_deg: 24.772763148562152
+    flip_phase_deg: -23.735351910985056
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [0.17321993081061404, 0.05364249046755134]
+    - [0.17321993081061404, -0.05364249046755134]
+    - [0.03925144093141526, 0.0]
+    - [5.5764692214806984e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.616055858402048e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.17321993081061404, 0.05364249046755134]
+  - [0.17321993081061404, -0.05364249046755134]
+  - [0.03925144093141526, 0.0]
+  - [5.5764692214806984e-08, 0.0]
+  arclength: 9.521932852317162
+  newton_iterations: 2
+- parameter: 12.859899763811644
+  frequency_hz: 12.8598997638
+  initial_state: [-0.0728694144294503, -1.0623565320514043, 86.17507199407771, -25.821663053566606]
+  metrics:
+    stroke_amplitude_deg: 66.73133238214486
+    mean_lift_N: 0.04900110517808231
+    mean_lift_gf: 4.996722140392724
+    mean_drag_N: 0.029336713716750763
+    lift_to_drag: 1.6702997360642857
+    lift_coefficient: 1.2623613436540788
+    aero_power_W: 0.21810405220514914
+    damping_power_W: 0.0033364705136745836
+    input_power_W: 0.22144138903392802
+    rotation_amplitude_deg: 69.3486003484339
+    alpha_midstroke_deg: 24.72529615390189
+    flip_phase_deg: -23.7213166494083
+    flip_duration: 0.15175000000000002
+    floquet_multipliers:
+    - [0.1693864202880071, 0.05327861117205256]
+    - [0.1693864202880071, -0.05327861117205256]
+    - [0.059949430787642484, 0.0]
+    - [1.9271357400544178e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.912164334188042e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1693864202880071, 0.05327861117205256]
+  - [0.1693864202880071, -0.05327861117205256]
+  - [0.059949430787642484, 0.0]
+  - [1.9271357400544178e-08, 0.0]
+  arclength: 9.533633047092758
+  newton_iterations: 2
+- parameter: 12.8731914492972
+  frequency_hz: 12.8731914493
+  initial_state: [-0.07684142641800834, -1.0609126568853398, 86.05048982620114, -22.31301895949427]
+  metrics:
+    stroke_amplitude_deg: 66.62739205126115
+    mean_lift_N: 0.04897404155054837
+    mean_lift_gf: 4.993962418414888
+    mean_drag_N: 0.029343014741277297
+    lift_to_drag: 1.6690187420195712
+    lift_coefficient: 1.262991511459343
+    aero_power_W: 0.2179310516459856
+    damping_power_W: 0.0033366059452132643
+    input_power_W: 0.22126860787740166
+    rotation_amplitude_deg: 69.34850912698502
+    alpha_midstroke_deg: 24.741921283684423
+    flip_phase_deg: -23.697494214675675
+    flip_duration: 0.15275
+    floquet_multipliers:
+    - [0.1711140906642423, 0.049391491849357046]
+    - [0.1711140906642423, -0.049391491849357046]
+    - [0.07773586655128892, 0.0]
+    - [4.5381698230277744e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.294717682260407e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1711140906642423, 0.049391491849357046]
+  - [0.1711140906642423, -0.049391491849357046]
+  - [0.07773586655128892, 0.0]
+  - [4.5381698230277744e-08, 0.0]
+  arclength: 9.548843300301032
+  newton_iterations: 2
+- parameter: 12.890450476730232
+  frequency_hz: 12.8904504767
+  initial_state: [-0.08197720498089307, -1.0593664831500826, 85.88882501372056, -17.717080803021087]
+  metrics:
+    stroke_amplitude_deg: 66.49196042992736
+    mean_lift_N: 0.048939476381138346
+    mean_lift_gf: 4.990437752049716
+    mean_drag_N: 0.029352301309674863
+    lift_to_drag: 1.6673130963331764
+    lift_coefficient: 1.2638555054984553
+    aero_power_W: 0.21769782862894463
+    damping_power_W: 0.0033366214631534888
+    input_power_W: 0.22103550964539556
+    rotation_amplitude_deg: 69.34536743354549
+    alpha_midstroke_deg: 24.749739060327602
+    flip_phase_deg: -23.66125065543429
+    flip_duration: 0.153625
+    floquet_multipliers:
+    - [0.1700182956604135, 0.04858094724315281]
+    - [0.1700182956604135, -0.04858094724315281]
+    - [0.09345210003909492, 0.0]
+    - [3.9823456452335696e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.793588591914559e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1700182956604135, 0.04858094724315281]
+  - [0.1700182956604135, -0.04858094724315281]
+  - [0.09345210003909492, 0.0]
+  - [3.9823456452335696e-08, 0.0]
+  arclength: 9.568616629471789
+  newton_iterations: 2
+- parameter: 12.912844118926202
+  frequency_hz: 12.9128441189
+  initial_state: [-0.08859642212408965, -1.0578977902066944, 85.67914867371444, -11.656807583911512]
+  metrics:
+    stroke_amplitude_deg: 66.31592214684122
+    mean_lift_N: 0.04889431573930069
+    mean_lift_gf: 4.985832648182681
+    mean_drag_N: 0.02936496104551556
+    lift_to_drag: 1.6650563800685694
+    lift_coefficient: 1.265002841681339
+    aero_power_W: 0.21738314773872341
+    damping_power_W: 0.0033365114584948704
+    input_power_W: 0.22072086145178896
+    rotation_amplitude_deg: 69.3406990989254
+    alpha_midstroke_deg: 24.773240620001527
+    flip_phase_deg: -23.609406745197003
+    flip_duration: 0.15475
+    floquet_multipliers:
+    - [0.1667904397402955, 0.04952799745367768]
+    - [0.1667904397402955, -0.04952799745367768]
+    - [0.1082812918924524, 0.0]
+    - [8.066125435454608e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.446945806413343e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1667904397402955, 0.04952799745367768]
+  - [0.1667904397402955, -0.04952799745367768]
+  - [0.1082812918924524, 0.0]
+  - [8.066125435454608e-09, 0.0]
+  arclength: 9.594321957393772
+  newton_iterations: 2
+- parameter: 12.941877644668681
+  frequency_hz: 12.9418776447
+  initial_state: [-0.09709207218490105, -1.056890721011905, 85.4076522905008, -3.6181201090355213]
+  metrics:
+    stroke_amplitude_deg: 66.08761044879705
+    mean_lift_N: 0.048833974598823375
+    mean_lift_gf: 4.979679564257252
+    mean_drag_N: 0.029381156487858114
+    lift_to_drag: 1.6620848338289278
+    lift_coefficient: 1.2664847551168603
+    aero_power_W: 0.2169572323627845
+    damping_power_W: 0.0033362927050284777
+    input_power_W: 0.22029491398329779
+    rotation_amplitude_deg: 69.3346971158553
+    alpha_midstroke_deg: 24.75370096274866
+    flip_phase_deg: -23.538215764672927
+    flip_duration: 0.1565
+    floquet_multipliers:
+    - [0.1687588508973366, 0.04756863462026311]
+    - [0.1687588508973366, -0.04756863462026311]
+    - [0.11279522797598929, 0.0]
+    - [3.659929281090275e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.304800504455876e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1687588508973366, 0.04756863462026311]
+  - [0.1687588508973366, -0.04756863462026311]
+  - [0.11279522797598929, 0.0]
+  - [3.659929281090275e-08, 0.0]
+  arclength: 9.62773888369235
+  newton_iterations: 2
+- parameter: 12.979374325897073
+  frequency_hz: 12.9793743259
+  initial_state: [-0.10792704605116463, -1.057115174990405, 85.05357827434327, 7.118742237671363]
+  metrics:
+    stroke_amplitude_deg: 65.78861503662716
+    mean_lift_N: 0.04875257657810471
+    mean_lift_gf: 4.9713792761141375
+    mean_drag_N: 0.029401364071224723
+    lift_to_drag: 1.6581739697519382
+    lift_coefficient: 1.2685311646552626
+    aero_power_W: 0.21636501429985194
+    damping_power_W: 0.0033355650470912913
+    input_power_W: 0.219698900805361
+    rotation_amplitude_deg: 69.32664612204564
+    alpha_midstroke_deg: 24.804477138314617
+    flip_phase_deg: -23.43504091915123
+    flip_duration: 0.15875
+    floquet_multipliers:
+    - [0.1687436696623973, 0.046972134826476816]
+    - [0.1687436696623973, -0.046972134826476816]
+    - [0.11556940355717568, 0.0]
+    - [3.9224870571397276e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -7.640191080059222e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1687436696623973, 0.046972134826476816]
+  - [0.1687436696623973, -0.046972134826476816]
+  - [0.11556940355717568, 0.0]
+  - [3.9224870571397276e-08, 0.0]
+  arclength: 9.671180887880503
+  newton_iterations: 4
+- parameter: 13.027962684493355
+  frequency_hz: 13.0279626845
+  initial_state: [-0.1218088533352031, -1.0599569698383198, 84.58532797146775, 21.767538230702456]
+  metrics:
+    stroke_amplitude_deg: 65.39983653487509
+    mean_lift_N: 0.04863320204001877
+    mean_lift_gf: 4.9592064609238395
+    mean_drag_N: 0.029420309794593487
+    lift_to_drag: 1.6530486041637809
+    lift_coefficient: 1.2709811171411225
+    aero_power_W: 0.21553855742777187
+    damping_power_W: 0.0033353284458101937
+    input_power_W: 0.21887211445141866
+    rotation_amplitude_deg: 69.31386473920143
+    alpha_midstroke_deg: 24.752227148865124
+    flip_phase_deg: -23.306931693878603
+    flip_duration: 0.162
+    floquet_multipliers:
+    - [0.16558591814849777, 0.049269368426826304]
+    - [0.16558591814849777, -0.049269368426826304]
+    - [0.11296978052495439, 0.0]
+    - [-3.843703323672912e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.093411843897322e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.16558591814849777, 0.049269368426826304]
+  - [0.16558591814849777, -0.049269368426826304]
+  - [0.11296978052495439, 0.0]
+  - [-3.843703323672912e-09, 0.0]
+  arclength: 9.7276554933251
+  newton_iterations: 2
+- parameter: 13.090339918215234
+  frequency_hz: 13.0903399182
+  initial_state: [-0.1393263645989648, -1.068157765203869, 83.97231430913845, 41.80674395981108]
+  metrics:
+    stroke_amplitude_deg: 64.89628038250649
+    mean_lift_N: 0.04845939231516148
+    mean_lift_gf: 4.941482801482818
+    mean_drag_N: 0.029433364590266672
+    lift_to_drag: 1.646410221520734
+    lift_coefficient: 1.2739402992014428
+    aero_power_W: 0.21437897147565957
+    damping_power_W: 0.0033357644134911746
+    input_power_W: 0.21771283603757036
+    rotation_amplitude_deg: 69.3013217181732
+    alpha_midstroke_deg: 24.825310989275632
+    flip_phase_deg: -23.145640534390154
+    flip_duration: 0.16562500000000002
+    floquet_multipliers:
+    - [0.1698806414019654, 0.04392096374547691]
+    - [0.1698806414019654, -0.04392096374547691]
+    - [0.09748131921828206, 0.0]
+    - [6.25589419411671e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.726410509204733e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1698806414019654, 0.04392096374547691]
+  - [0.1698806414019654, -0.04392096374547691]
+  - [0.09748131921828206, 0.0]
+  - [6.25589419411671e-08, 0.0]
+  arclength: 9.801072480403077
+  newton_iterations: 2
+- parameter: 13.169809678423583
+  frequency_hz: 13.1698096784
+  initial_state: [-0.1611646712254381, -1.086724577141417, 83.17541169042856, 69.5070553729154]
+  metrics:
+    stroke_amplitude_deg: 64.24665503639845
+    mean_lift_N: 0.048198329613479036
+    mean_lift_gf: 4.914861814531878
+    mean_drag_N: 0.029427263041958255
+    lift_to_drag: 1.637880136686733
+    lift_coefficient: 1.2772753127121659
+    aero_power_W: 0.21273736682096486
+    damping_power_W: 0.003338381409769892
+    input_power_W: 0.2160725198658875
+    rotation_amplitude_deg: 69.28372526368409
+    alpha_midstroke_deg: 24.772510552711832
+    flip_phase_deg: -22.956735696299777
+    flip_duration: 0.16975
+    floquet_multipliers:
+    - [0.17156290663075216, 0.03919755059084332]
+    - [0.17156290663075216, -0.03919755059084332]
+    - [0.07058161740773933, 0.0]
+    - [1.0033790069493254e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.4941117219660268e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17156290663075216, 0.03919755059084332]
+  - [0.17156290663075216, -0.03919755059084332]
+  - [0.07058161740773933, 0.0]
+  - [1.0033790069493254e-07, 0.0]
+  arclength: 9.896514563604446
+  newton_iterations: 4
+- parameter: 13.269602274518828
+  frequency_hz: 13.2696022745
+  initial_state: [-0.18793437960056833, -1.1252316682003864, 82.15986769426245, 108.71165142435562]
+  metrics:
+    stroke_amplitude_deg: 63.42097174821266
+    mean_lift_N: 0.047794531391780457
+    mean_lift_gf: 4.873685855188108
+    mean_drag_N: 0.02936562871128306
+    lift_to_drag: 1.6275671078486569
+    lift_coefficient: 1.2802924448239508
+    aero_power_W: 0.2104159396625711
+    damping_power_W: 0.003347589584202215
+    input_power_W: 0.21376307877280792
+    rotation_amplitude_deg: 69.2638853355242
+    alpha_midstroke_deg: 24.816040170218514
+    flip_phase_deg: -22.7840654657654
+    flip_duration: 0.17200000000000001
+    floquet_multipliers:
+    - [0.17468957422116915, 0.009692298135733069]
+    - [0.17468957422116915, -0.009692298135733069]
+    - [0.020462307685931356, 0.0]
+    - [4.1390543875768786e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.1073515968356134e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.17468957422116915, 0.009692298135733069]
+  - [0.17468957422116915, -0.009692298135733069]
+  - [0.020462307685931356, 0.0]
+  - [4.1390543875768786e-07, 0.0]
+  arclength: 10.020589271766228
+  newton_iterations: 5
+- parameter: 13.321011944925349
+  frequency_hz: 13.3210119449
+  initial_state: [-0.20161943034001029, -1.1527538914990492, 82.00734066037383, 111.76543237039817]
+  metrics:
+    stroke_amplitude_deg: 63.00892243062572
+    mean_lift_N: 0.04754699037732852
+    mean_lift_gf: 4.8484436966067435
+    mean_drag_N: 0.029298771686995198
+    lift_to_drag: 1.6228322089841443
+    lift_coefficient: 1.2804336031286618
+    aero_power_W: 0.20916285238860388
+    damping_power_W: 0.003357711291838152
+    input_power_W: 0.21253456253886094
+    rotation_amplitude_deg: 69.25822726813233
+    alpha_midstroke_deg: 24.79496934268864
+    flip_phase_deg: -22.776487378614345
+    flip_duration: 0.17175
+    floquet_multipliers:
+    - [0.22067243052035546, 0.0]
+    - [0.1498699444407941, 0.0]
+    - [0.009424713099807504, 0.0]
+    - [6.11442486827917e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.586626782806311e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.22067243052035546, 0.0]
+  - [0.1498699444407941, 0.0]
+  - [0.009424713099807504, 0.0]
+  - [6.11442486827917e-07, 0.0]
+  arclength: 10.101237832071385
+  newton_iterations: 6
+- parameter: 13.356925286631846
+  frequency_hz: 13.3569252866
+  initial_state: [-0.21129495671315168, -1.1692119160094927, 82.70770621573803, 63.08097458721399]
+  metrics:
+    stroke_amplitude_deg: 62.69773430614483
+    mean_lift_N: 0.04732162694590428
+    mean_lift_gf: 4.825463022123179
+    mean_drag_N: 0.029225748441955537
+    lift_to_drag: 1.6191758797858837
+    lift_coefficient: 1.280134349486739
+    aero_power_W: 0.2081725488582246
+    damping_power_W: 0.003369351560655194
+    input_power_W: 0.21153397447175132
+    rotation_amplitude_deg: 69.25511232197452
+    alpha_midstroke_deg: 24.827590699546153
+    flip_phase_deg: -22.81455207405516
+    flip_duration: 0.170375
+    floquet_multipliers:
+    - [0.3118421276080821, 0.0]
+    - [0.12581941685836448, 0.0]
+    - [0.0007158977286463875, 0.0]
+    - [1.0804769345331188e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.7468908473243784e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3118421276080821, 0.0]
+  - [0.12581941685836448, 0.0]
+  - [0.0007158977286463875, 0.0]
+  - [1.0804769345331188e-05, 0.0]
+  arclength: 10.181886392376542
+  newton_iterations: 4
+- parameter: 13.404140024585642
+  frequency_hz: 13.4041400246
+  initial_state: [-0.22477172824402955, -1.1699795554156862, 84.29207743035003, -58.81014315263098]
+  metrics:
+    stroke_amplitude_deg: 62.32206495519241
+    mean_lift_N: 0.04696607050871264
+    mean_lift_gf: 4.789206355759881
+    mean_drag_N: 0.02905344234965541
+    lift_to_drag: 1.616540647523982
+    lift_coefficient: 1.276836284211597
+    aero_power_W: 0.20690041747039892
+    damping_power_W: 0.003395350362099193
+    input_power_W: 0.21030193584888013
+    rotation_amplitude_deg: 69.26551670903449
+    alpha_midstroke_deg: 24.354067883385564
+    flip_phase_deg: -23.06165906577616
+    flip_duration: 0.16725
+    floquet_multipliers:
+    - [0.41328382859427304, 0.0]
+    - [0.0723678184511856, 0.05314062880730312]
+    - [0.0723678184511856, -0.05314062880730312]
+    - [7.967666444580642e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9329337160500138e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.41328382859427304, 0.0]
+  - [0.0723678184511856, 0.05314062880730312]
+  - [0.0723678184511856, -0.05314062880730312]
+  - [7.967666444580642e-08, 0.0]
+  arclength: 10.286729520773248
+  newton_iterations: 8
+- parameter: 13.415643136584224
+  frequency_hz: 13.4156431366
+  initial_state: [-0.22941490548389712, -1.1557177291692142, 85.01549831900563, -115.81257766108938]
+  metrics:
+    stroke_amplitude_deg: 62.233293374669636
+    mean_lift_N: 0.046679540604904035
+    mean_lift_gf: 4.759988436918217
+    mean_drag_N: 0.028840331014716964
+    lift_to_drag: 1.6185507919823763
+    lift_coefficient: 1.2704880401526675
+    aero_power_W: 0.20656005615449952
+    damping_power_W: 0.0034285397064181453
+    input_power_W: 0.20997665188586445
+    rotation_amplitude_deg: 69.29063476506204
+    alpha_midstroke_deg: 24.45298534478784
+    flip_phase_deg: -23.561892477068888
+    flip_duration: 0.1625
+    floquet_multipliers:
+    - [0.9205189110304581, 0.0]
+    - [0.11428080861552488, 0.08504422005288961]
+    - [0.11428080861552488, -0.08504422005288961]
+    - [5.178441877806481e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.688239595182367e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.9205189110304581, 0.0]
+  - [0.11428080861552488, 0.08504422005288961]
+  - [0.11428080861552488, -0.08504422005288961]
+  - [5.178441877806481e-08, 0.0]
+  arclength: 10.349635397811271
+  newton_iterations: 5
+- parameter: 13.397578587489598
+  frequency_hz: 13.3975785875
+  initial_state: [-0.2267067695223552, -1.142648633496743, 85.38639708699674, -134.1901792261557]
+  metrics:
+    stroke_amplitude_deg: 62.412979991463864
+    mean_lift_N: 0.04642918617780612
+    mean_lift_gf: 4.734459390087963
+    mean_drag_N: 0.028539049999485474
+    lift_to_drag: 1.6268651611964373
+    lift_coefficient: 1.2597987641040334
+    aero_power_W: 0.2071215536867104
+    damping_power_W: 0.0034697024741060564
+    input_power_W: 0.2105915452179163
+    rotation_amplitude_deg: 69.33440659256985
+    alpha_midstroke_deg: 24.38862131710235
+    flip_phase_deg: -24.41879277554728
+    flip_duration: 0.15725
+    floquet_multipliers:
+    - [-3.081930188558238, 0.0]
+    - [0.1359784662836636, 0.0]
+    - [0.10291958594546084, 0.0]
+    - [-7.486202848474592e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.019892156387911364
+  verification: {status: verified, energy_balance_error: 1.3725959393809935e-06}
+  stable: false
+  collocation_multipliers:
+  - [9.877534779933312, 0.0]
+  - [0.13389201596058434, 0.05991731015934619]
+  - [0.13389201596058434, -0.05991731015934619]
+  - [1.0231249548265052e-08, 0.0]
+  arclength: 10.390524217885986
+  newton_iterations: 5
+- parameter: 13.387259902267065
+  frequency_hz: 13.3872599023
+  initial_state: [-0.2242852539729562, -1.1436331100363206, 85.46121011629596, -133.3556502816383]
+  metrics:
+    stroke_amplitude_deg: 62.497388395263634
+    mean_lift_N: 0.04639554857380876
+    mean_lift_gf: 4.731029309071778
+    mean_drag_N: 0.02847789322211715
+    lift_to_drag: 1.6291776997666383
+    lift_coefficient: 1.2574240311290883
+    aero_power_W: 0.20739977444301957
+    damping_power_W: 0.003477207500412499
+    input_power_W: 0.2108749492221072
+    rotation_amplitude_deg: 69.34557990316588
+    alpha_midstroke_deg: 24.36932266485473
+    flip_phase_deg: -24.619725227243663
+    flip_duration: 0.156125
+    floquet_multipliers:
+    - [10.464733835600027, 0.0]
+    - [0.14063819778684553, 0.05113877950276174]
+    - [0.14063819778684553, -0.05113877950276174]
+    - [5.705978879648882e-12, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.639463257121503e-06}
+  stable: false
+  collocation_multipliers:
+  - [10.464733835600027, 0.0]
+  - [0.14063819778684553, 0.05113877950276174]
+  - [0.14063819778684553, -0.05113877950276174]
+  - [5.705978879648882e-12, 0.0]
+  arclength: 10.403813084410269
+  newton_iterations: 3
+- parameter: 13.3806551383607
+  frequency_hz: 13.3806551384
+  initial_state: [-0.22272660507802722, -1.1432400988274765, 85.5167358635471, -133.7605479047282]
+  metrics:
+    stroke_amplitude_deg: 62.550818909905445
+    mean_lift_N: 0.046360573909949555
+    mean_lift_gf: 4.72746288589371
+    mean_drag_N: 0.02842484363425849
+    lift_to_drag: 1.6309878255257797
+    lift_coefficient: 1.2555691019376025
+    aero_power_W: 0.20757919360076643
+    damping_power_W: 0.0034829739863734004
+    input_power_W: 0.21105856186690486
+    rotation_amplitude_deg: 69.35243112747246
+    alpha_midstroke_deg: 24.397723142837503
+    flip_phase_deg: -24.782905642449624
+    flip_duration: 0.155375
+    floquet_multipliers:
+    - [5.551023696065046, 0.0]
+    - [0.14078954675933977, 0.027438772934917456]
+    - [0.14078954675933977, -0.027438772934917456]
+    - [2.260918509111613e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.7083979929925137e-05}
+  stable: false
+  collocation_multipliers:
+  - [5.551023696065046, 0.0]
+  - [0.14078954675933977, 0.027438772934917456]
+  - [0.14078954675933977, -0.027438772934917456]
+  - [2.260918509111613e-09, 0.0]
+  arclength: 10.412450847651051
+  newton_iterations: 4
+- parameter: 13.37877185786322
+  frequency_hz: 13.3787718579
+  initial_state: [-0.22226117730356104, -1.1428460409961136, 85.53167511688156, -134.11596054633037]
+  metrics:
+    stroke_amplitude_deg: 62.56318838330346
+    mean_lift_N: 0.04634430474462718
+    mean_lift_gf: 4.725803892728626
+    mean_drag_N: 0.02840527123733293
+    lift_to_drag: 1.631538891405376
+    lift_coefficient: 1.2549854758732617
+    aero_power_W: 0.20762200055330207
+    damping_power_W: 0.0034847562808843916
+    input_power_W: 0.21110136766027782
+    rotation_amplitude_deg: 69.35619245218193
+    alpha_midstroke_deg: 24.423938567589722
+    flip_phase_deg: -24.84025597296269
+    flip_duration: 0.15525
+    floquet_multipliers:
+    - [2.997449420786704, 0.0]
+    - [0.1769013877684915, 0.0]
+    - [0.1050646720361825, 0.0]
+    - [4.393525858157438e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.552884412060981e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.997449420786704, 0.0]
+  - [0.1769013877684915, 0.0]
+  - [0.1050646720361825, 0.0]
+  - [4.393525858157438e-09, 0.0]
+  arclength: 10.415258120704307
+  newton_iterations: 3
+- parameter: 13.382421312832452
+  frequency_hz: 13.3824213128
+  initial_state: [-0.21838151226775743, -1.1740400648215694, 83.5053580433864, 3.872524219544911]
+  metrics:
+    stroke_amplitude_deg: 62.49281967987698
+    mean_lift_N: 0.04714730067934157
+    mean_lift_gf: 4.807686690086989
+    mean_drag_N: 0.029147228317182323
+    lift_to_drag: 1.6175569136893948
+    lift_coefficient: 1.2789093615568288
+    aero_power_W: 0.2074923843581296
+    damping_power_W: 0.003381177826948221
+    input_power_W: 0.21087056111405358
+    rotation_amplitude_deg: 69.25947000324808
+    alpha_midstroke_deg: 24.858439420645524
+    flip_phase_deg: -22.908382373094128
+    flip_duration: 0.16887500000000003
+    floquet_multipliers:
+    - [0.2837261640274189, 0.0]
+    - [0.0896681801681182, 0.0]
+    - [0.02490730543200462, 0.0]
+    - [3.9850935761991883e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.01280112282209415
+  verification: {status: verified, energy_balance_error: -1.4231815993626521e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.26438917339720075, 0.0]
+  - [0.09107604605783268, 0.0]
+  - [0.019354645294224575, 0.0]
+  - [6.169010464808836e-07, 0.0]
+  arclength: 10.418907575673538
+  newton_iterations: 8
+- parameter: 13.383356723131831
+  frequency_hz: 13.3833567231
+  initial_state: [-0.21863876128723436, -1.1740559581587726, 83.53452994023407, 1.6506015498979993]
+  metrics:
+    stroke_amplitude_deg: 62.48699228105495
+    mean_lift_N: 0.04714348933784299
+    mean_lift_gf: 4.807298041415059
+    mean_drag_N: 0.029145156460348567
+    lift_to_drag: 1.6175411307872312
+    lift_coefficient: 1.2788657164690842
+    aero_power_W: 0.20747281169223658
+    damping_power_W: 0.003381407438838257
+    input_power_W: 0.21085354129018494
+    rotation_amplitude_deg: 69.25879115426994
+    alpha_midstroke_deg: 24.879257872063036
+    flip_phase_deg: -22.910380043925052
+    flip_duration: 0.16887500000000003
+    floquet_multipliers:
+    - [0.18630602458889, 0.0]
+    - [0.08323671993059041, 0.0]
+    - [-0.004623674387449681, 0.0]
+    - [-3.738427883198294e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.2147474771007864e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.18630602458889, 0.0]
+  - [0.08323671993059041, 0.0]
+  - [-0.004623674387449681, 0.0]
+  - [-3.738427883198294e-06, 0.0]
+  arclength: 10.421097248655077
+  newton_iterations: 3
+- parameter: 13.384585934135066
+  frequency_hz: 13.3845859341
+  initial_state: [-0.2189700469594562, -1.1740248698179812, 83.57005354060696, -1.0688221215658547]
+  metrics:
+    stroke_amplitude_deg: 62.4807446744402
+    mean_lift_N: 0.04714124477331296
+    mean_lift_gf: 4.807069159530824
+    mean_drag_N: 0.029143543854430912
+    lift_to_drag: 1.6175536169787301
+    lift_coefficient: 1.2788256611174835
+    aero_power_W: 0.20745044308771768
+    damping_power_W: 0.003381418343864394
+    input_power_W: 0.21083751529369646
+    rotation_amplitude_deg: 69.25789659309454
+    alpha_midstroke_deg: 24.814287422341824
+    flip_phase_deg: -22.910673872085425
+    flip_duration: 0.169
+    floquet_multipliers:
+    - [0.18027967289077762, 0.0]
+    - [0.08146396191916246, 0.0]
+    - [-0.00819470651683614, 0.0]
+    - [-2.0413129492456075e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6816205391675956e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18027967289077762, 0.0]
+  - [0.08146396191916246, 0.0]
+  - [-0.00819470651683614, 0.0]
+  - [-2.0413129492456075e-06, 0.0]
+  arclength: 10.423943823531078
+  newton_iterations: 2
+- parameter: 13.386148405434572
+  frequency_hz: 13.3861484054
+  initial_state: [-0.21940267799550583, -1.17393998095127, 83.6187691879681, -4.8614690307015636]
+  metrics:
+    stroke_amplitude_deg: 62.47092996999968
+    mean_lift_N: 0.047134619395923685
+    mean_lift_gf: 4.806393559056731
+    mean_drag_N: 0.029139951687055497
+    lift_to_drag: 1.617525653512382
+    lift_coefficient: 1.2787491632971446
+    aero_power_W: 0.20741516094880935
+    damping_power_W: 0.0033817440816790332
+    input_power_W: 0.21080854837768392
+    rotation_amplitude_deg: 69.25986807605814
+    alpha_midstroke_deg: 24.840067199791548
+    flip_phase_deg: -22.914314745288827
+    flip_duration: 0.169
+    floquet_multipliers:
+    - [0.2656505258770578, 0.0]
+    - [0.09077610169211425, 0.0]
+    - [0.020272057464960802, 0.0]
+    - [4.633314003570753e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.523185508909746e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2656505258770578, 0.0]
+  - [0.09077610169211425, 0.0]
+  - [0.020272057464960802, 0.0]
+  - [4.633314003570753e-07, 0.0]
+  arclength: 10.427644370869878
+  newton_iterations: 3
+- parameter: 13.387908821520858
+  frequency_hz: 13.3879088215
+  initial_state: [-0.2199103577096036, -1.1738060264034957, 83.68051442044336, -9.737593734972497]
+  metrics:
+    stroke_amplitude_deg: 62.456460082895006
+    mean_lift_N: 0.04712036804700873
+    mean_lift_gf: 4.8049403259021926
+    mean_drag_N: 0.02913312142752161
+    lift_to_drag: 1.617415702063935
+    lift_coefficient: 1.278618612688757
+    aero_power_W: 0.2073643546620642
+    damping_power_W: 0.0033827316544343144
+    input_power_W: 0.21076028184196516
+    rotation_amplitude_deg: 69.25861999886408
+    alpha_midstroke_deg: 24.80956789561626
+    flip_phase_deg: -22.924314491570918
+    flip_duration: 0.16875
+    floquet_multipliers:
+    - [0.3241881952835165, 0.0]
+    - [0.08991326003532694, 0.0]
+    - [0.030020475099272456, 0.0]
+    - [2.61533948978132e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.260916597430018e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3241881952835165, 0.0]
+  - [0.08991326003532694, 0.0]
+  - [0.030020475099272456, 0.0]
+  - [2.61533948978132e-07, 0.0]
+  arclength: 10.432455082410318
+  newton_iterations: 3
+- parameter: 13.38997881823589
+  frequency_hz: 13.3899788182
+  initial_state: [-0.2205220815202944, -1.1736158952444529, 83.75838094263159, -15.908310631062733]
+  metrics:
+    stroke_amplitude_deg: 62.43755913881055
+    mean_lift_N: 0.047099263811038704
+    mean_lift_gf: 4.8027882927440775
+    mean_drag_N: 0.02912303983152834
+    lift_to_drag: 1.6172509491969127
+    lift_coefficient: 1.2784244743066204
+    aero_power_W: 0.20729926848379077
+    damping_power_W: 0.0033843787632115555
+    input_power_W: 0.21069447582286557
+    rotation_amplitude_deg: 69.26063859114814
+    alpha_midstroke_deg: 24.890150953937454
+    flip_phase_deg: -22.940688578162433
+    flip_duration: 0.1685
+    floquet_multipliers:
+    - [0.35712315820038576, 0.0]
+    - [0.08225936561778621, 0.0]
+    - [0.044277813916636787, 0.0]
+    - [1.9549162771900036e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.139468332504093e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.35712315820038576, 0.0]
+  - [0.08225936561778621, 0.0]
+  - [0.044277813916636787, 0.0]
+  - [1.9549162771900036e-07, 0.0]
+  arclength: 10.438709007412891
+  newton_iterations: 2
+- parameter: 13.392580368890517
+  frequency_hz: 13.3925803689
+  initial_state: [-0.22129942886097792, -1.1733069200970085, 83.86036742407026, -23.939394774400093]
+  metrics:
+    stroke_amplitude_deg: 62.413887538434075
+    mean_lift_N: 0.04707124260833041
+    mean_lift_gf: 4.799930925273198
+    mean_drag_N: 0.02910903714248886
+    lift_to_drag: 1.617066286937506
+    lift_coefficient: 1.2781365188337468
+    aero_power_W: 0.20721952785013684
+    damping_power_W: 0.003386738650133901
+    input_power_W: 0.2106119137767439
+    rotation_amplitude_deg: 69.26172907137337
+    alpha_midstroke_deg: 24.817749889200662
+    flip_phase_deg: -22.964706648669665
+    flip_duration: 0.16824999999999998
+    floquet_multipliers:
+    - [0.3375788566581115, 0.0]
+    - [0.06251720403620051, 0.018798571688343573]
+    - [0.06251720403620051, -0.018798571688343573]
+    - [1.8449354224453377e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6813661069297213e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3375788566581115, 0.0]
+  - [0.06251720403620051, 0.018798571688343573]
+  - [0.06251720403620051, -0.018798571688343573]
+  - [1.8449354224453377e-07, 0.0]
+  arclength: 10.446839109916235
+  newton_iterations: 2
+- parameter: 13.396452646041691
+  frequency_hz: 13.396452646
+  initial_state: [-0.22242248365520292, -1.1726223109082599, 83.99692326368773, -34.76671555172814]
+  metrics:
+    stroke_amplitude_deg: 62.38468742167194
+    mean_lift_N: 0.04704197572600754
+    mean_lift_gf: 4.796946533832403
+    mean_drag_N: 0.029093472063064868
+    lift_to_drag: 1.6169254609431403
+    lift_coefficient: 1.2777988451832012
+    aero_power_W: 0.20711937304771746
+    damping_power_W: 0.003389042928076269
+    input_power_W: 0.21051643124163666
+    rotation_amplitude_deg: 69.26245112561533
+    alpha_midstroke_deg: 24.846952643941897
+    flip_phase_deg: -22.98896366359611
+    flip_duration: 0.168
+    floquet_multipliers:
+    - [0.1952895508793979, 0.0]
+    - [0.0681227878710881, 0.0]
+    - [-0.0009266013288961415, 0.0]
+    - [-1.986316211232862e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.8074300403303546e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1952895508793979, 0.0]
+  - [0.0681227878710881, 0.0]
+  - [-0.0009266013288961415, 0.0]
+  - [-1.986316211232862e-05, 0.0]
+  arclength: 10.457408243170583
+  newton_iterations: 3
+- parameter: 13.401433520935516
+  frequency_hz: 13.4014335209
+  initial_state: [-0.2239125128275088, -1.171110942493517, 84.17990588046084, -49.55196277555912]
+  metrics:
+    stroke_amplitude_deg: 62.345251053668036
+    mean_lift_N: 0.046996116155001155
+    mean_lift_gf: 4.792270159024861
+    mean_drag_N: 0.02906826709940212
+    lift_to_drag: 1.6167498390699657
+    lift_coefficient: 1.27721870671474
+    aero_power_W: 0.20697882025138042
+    damping_power_W: 0.0033927773337679963
+    input_power_W: 0.2103836435251175
+    rotation_amplitude_deg: 69.26401069762494
+    alpha_midstroke_deg: 24.344867241261657
+    flip_phase_deg: -23.032715536299726
+    flip_duration: 0.1675
+    floquet_multipliers:
+    - [0.48711330466737046, 0.0]
+    - [0.07454926452882207, 0.045949089743423356]
+    - [0.07454926452882207, -0.045949089743423356]
+    - [6.681757134942899e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.7257017547695255e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.48711330466737046, 0.0]
+  - [0.07454926452882207, 0.045949089743423356]
+  - [0.07454926452882207, -0.045949089743423356]
+  - [6.681757134942899e-08, 0.0]
+  arclength: 10.471148116401235
+  newton_iterations: 4
+- parameter: 13.40623989532869
+  frequency_hz: 13.4062398953
+  initial_state: [-0.22547306510254392, -1.1689334775450704, 84.39665751493543, -66.80753718851201]
+  metrics:
+    stroke_amplitude_deg: 62.30285794773613
+    mean_lift_N: 0.046928424329609884
+    mean_lift_gf: 4.7853675138411065
+    mean_drag_N: 0.02902779749235849
+    lift_to_drag: 1.6166718932762192
+    lift_coefficient: 1.2761996837397263
+    aero_power_W: 0.2068330458786464
+    damping_power_W: 0.0033995135686360474
+    input_power_W: 0.2102324424028241
+    rotation_amplitude_deg: 69.26838572494077
+    alpha_midstroke_deg: 24.36667812637853
+    flip_phase_deg: -23.114832769301533
+    flip_duration: 0.16662500000000002
+    floquet_multipliers:
+    - [-0.2449123924678947, 0.0]
+    - [0.1115214089122882, 0.01237474158036143]
+    - [0.1115214089122882, -0.01237474158036143]
+    - [-1.065280025502921e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.567383273933116e-07}
+  stable: true
+  collocation_multipliers:
+  - [-0.2449123924678947, 0.0]
+  - [0.1115214089122882, 0.01237474158036143]
+  - [0.1115214089122882, -0.01237474158036143]
+  - [-1.065280025502921e-07, 0.0]
+  arclength: 10.489009951601082
+  newton_iterations: 3
+- parameter: 13.41464598258737
+  frequency_hz: 13.4146459826
+  initial_state: [-0.22822853381401528, -1.1630043488343758, 84.7297278786129, -94.32462817407932]
+  metrics:
+    stroke_amplitude_deg: 62.24019377259159
+    mean_lift_N: 0.04682265614188906
+    mean_lift_gf: 4.774582160257484
+    mean_drag_N: 0.028957521255661426
+    lift_to_drag: 1.6169428221600584
+    lift_coefficient: 1.2742901134638973
+    aero_power_W: 0.20660138801159833
+    damping_power_W: 0.0034100114759969833
+    input_power_W: 0.2100181641488744
+    rotation_amplitude_deg: 69.27412380445526
+    alpha_midstroke_deg: 24.35877355344918
+    flip_phase_deg: -23.260411690519618
+    flip_duration: 0.16525
+    floquet_multipliers:
+    - [0.17498960752860027, 0.0]
+    - [-0.09066009750448656, 0.0]
+    - [0.04926821321066238, 0.0]
+    - [-5.408124729574548e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.220988673286084e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17498960752860027, 0.0]
+  - [-0.09066009750448656, 0.0]
+  - [0.04926821321066238, 0.0]
+  - [-5.408124729574548e-07, 0.0]
+  arclength: 10.512230337360883
+  newton_iterations: 5
+- parameter: 13.419356604133096
+  frequency_hz: 13.4193566041
+  initial_state: [-0.23046080538138383, -1.1531358059534296, 85.05360591127744, -120.55507727672966]
+  metrics:
+    stroke_amplitude_deg: 62.21197632659564
+    mean_lift_N: 0.046665095635942816
+    mean_lift_gf: 4.758515460013645
+    mean_drag_N: 0.02882892572680958
+    lift_to_drag: 1.6186900642137496
+    lift_coefficient: 1.2702621201070727
+    aero_power_W: 0.20647647252262682
+    damping_power_W: 0.003429346819083308
+    input_power_W: 0.2099144006671911
+    rotation_amplitude_deg: 69.29048769122274
+    alpha_midstroke_deg: 24.33790442749676
+    flip_phase_deg: -23.57444293364454
+    flip_duration: 0.1625
+    floquet_multipliers:
+    - [0.28086084690295005, 0.0]
+    - [0.07082588695490297, 0.13694576239155906]
+    - [0.07082588695490297, -0.13694576239155906]
+    - [3.77854619248893e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.088011805622298e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.28086084690295005, 0.0]
+  - [0.07082588695490297, 0.13694576239155906]
+  - [0.07082588695490297, -0.13694576239155906]
+  - [3.77854619248893e-08, 0.0]
+  arclength: 10.542416838848625
+  newton_iterations: 5
+- parameter: 13.438977830100129
+  frequency_hz: 13.4389778301
+  initial_state: [-0.23622876828526404, -1.107793099757293, 84.58778654433655, -133.1661383497435]
+  metrics:
+    stroke_amplitude_deg: 61.97563323254345
+    mean_lift_N: 0.046005163671495646
+    mean_lift_gf: 4.69122112765273
+    mean_drag_N: 0.028322231287892168
+    lift_to_drag: 1.6243481385297132
+    lift_coefficient: 1.2581856586658906
+    aero_power_W: 0.2056853847936343
+    damping_power_W: 0.0034763007522861694
+    input_power_W: 0.20916528897979852
+    rotation_amplitude_deg: 69.33930053834898
+    alpha_midstroke_deg: 24.40400445540654
+    flip_phase_deg: -24.810254293169354
+    flip_duration: 0.1595
+    floquet_multipliers:
+    - [0.16492083096312626, 0.10725632678187158]
+    - [0.16492083096312626, -0.10725632678187158]
+    - [0.12121353346079654, 0.0]
+    - [8.036471998011056e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.00021155804741147956
+  verification: {status: verified, energy_balance_error: 1.722768579641051e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1619362098583562, 0.12174179097504155]
+  - [0.1619362098583562, -0.12174179097504155]
+  - [0.17793420034693844, 0.0]
+  - [5.59811033795152e-08, 0.0]
+  arclength: 10.562038064815658
+  newton_iterations: 8
+- parameter: 13.446779164799034
+  frequency_hz: 13.4467791648
+  initial_state: [-0.23794877213243712, -1.1037446101419959, 84.46078977453483, -132.52931887177456]
+  metrics:
+    stroke_amplitude_deg: 61.88578301317315
+    mean_lift_N: 0.0459678021037741
+    mean_lift_gf: 4.687411308017937
+    mean_drag_N: 0.028328319193369943
+    lift_to_drag: 1.6226801805640685
+    lift_coefficient: 1.2593544598850095
+    aero_power_W: 0.20539577342831833
+    damping_power_W: 0.0034730315056960715
+    input_power_W: 0.20885489507329397
+    rotation_amplitude_deg: 69.3349063308777
+    alpha_midstroke_deg: 24.464094561723318
+    flip_phase_deg: -24.760021580276227
+    flip_duration: 0.16037500000000002
+    floquet_multipliers:
+    - [0.1646927105515834, 0.10402724220908866]
+    - [0.1646927105515834, -0.10402724220908866]
+    - [0.09113342617019494, 0.0]
+    - [-6.308705256127374e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -6.660059710619753e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1646927105515834, 0.10402724220908866]
+  - [0.1646927105515834, -0.10402724220908866]
+  - [0.09113342617019494, 0.0]
+  - [-6.308705256127374e-09, 0.0]
+  arclength: 10.573810800395878
+  newton_iterations: 2
+- parameter: 13.45877525679829
+  frequency_hz: 13.4587752568
+  initial_state: [-0.24071162471997606, -1.0981342332267687, 84.2742016187848, -131.6014113726711]
+  metrics:
+    stroke_amplitude_deg: 61.778931559236725
+    mean_lift_N: 0.045914486630244014
+    mean_lift_gf: 4.681974642741815
+    mean_drag_N: 0.028320996163996016
+    lift_to_drag: 1.6212172186448122
+    lift_coefficient: 1.2599996825336055
+    aero_power_W: 0.20502419279734446
+    damping_power_W: 0.003471212550538101
+    input_power_W: 0.2084940265649714
+    rotation_amplitude_deg: 69.32799986725045
+    alpha_midstroke_deg: 24.372057212846563
+    flip_phase_deg: -24.72953290450807
+    flip_duration: 0.16125
+    floquet_multipliers:
+    - [0.16495784294892032, 0.10620157068506096]
+    - [0.16495784294892032, -0.10620157068506096]
+    - [0.13160574517412468, 0.0]
+    - [8.90320536575021e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -6.6130571406649795e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.16495784294892032, 0.10620157068506096]
+  - [0.16495784294892032, -0.10620157068506096]
+  - [0.13160574517412468, 0.0]
+  - [8.90320536575021e-08, 0.0]
+  arclength: 10.589115356650163
+  newton_iterations: 4
+- parameter: 13.475980477684384
+  frequency_hz: 13.4759804777
+  initial_state: [-0.2445925153098896, -1.0899984171075419, 84.00312313087252, -130.1753524057734]
+  metrics:
+    stroke_amplitude_deg: 61.61316863724277
+    mean_lift_N: 0.04583649930529744
+    mean_lift_gf: 4.674022148776334
+    mean_drag_N: 0.028316638536494732
+    lift_to_drag: 1.6187125899927337
+    lift_coefficient: 1.2614097339748132
+    aero_power_W: 0.20445847640462209
+    damping_power_W: 0.0034673265922208936
+    input_power_W: 0.2079248841829324
+    rotation_amplitude_deg: 69.3205973502992
+    alpha_midstroke_deg: 24.430047261987482
+    flip_phase_deg: -24.664117873374348
+    flip_duration: 0.162625
+    floquet_multipliers:
+    - [0.16302784075974214, 0.10640365839043758]
+    - [0.16302784075974214, -0.10640365839043758]
+    - [0.13786163826932474, 0.0]
+    - [6.171105228265462e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.418970409407314e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.16302784075974214, 0.10640365839043758]
+  - [0.16302784075974214, -0.10640365839043758]
+  - [0.13786163826932474, 0.0]
+  - [6.171105228265462e-08, 0.0]
+  arclength: 10.609011279780734
+  newton_iterations: 2
+- parameter: 13.498281882251206
+  frequency_hz: 13.4982818823
+  initial_state: [-0.24957626042809222, -1.0796485736640673, 83.64988169513879, -128.2232998304435]
+  metrics:
+    stroke_amplitude_deg: 61.397813699698396
+    mean_lift_N: 0.045733791196289855
+    mean_lift_gf: 4.663548836380401
+    mean_drag_N: 0.02831032909250475
+    lift_to_drag: 1.615445410290127
+    lift_coefficient: 1.263243219758401
+    aero_power_W: 0.2037146976394096
+    damping_power_W: 0.003462329888925639
+    input_power_W: 0.207176734631715
+    rotation_amplitude_deg: 69.3098298280939
+    alpha_midstroke_deg: 24.490003031296624
+    flip_phase_deg: -24.577058270332497
+    flip_duration: 0.16475
+    floquet_multipliers:
+    - [0.16456516771053756, 0.10566907091446458]
+    - [0.16456516771053756, -0.10566907091446458]
+    - [0.14011976553773348, 0.0]
+    - [9.607041836018536e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.41375246975085e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.16456516771053756, 0.10566907091446458]
+  - [0.16456516771053756, -0.10566907091446458]
+  - [0.14011976553773348, 0.0]
+  - [9.607041836018536e-08, 0.0]
+  arclength: 10.634875979850476
+  newton_iterations: 2
+- parameter: 13.527189702595303
+  frequency_hz: 13.5271897026
+  initial_state: [-0.255956360268237, -1.0665467667619137, 83.19049713037737, -125.51058781826927]
+  metrics:
+    stroke_amplitude_deg: 61.11926052370086
+    mean_lift_N: 0.04559798029031476
+    mean_lift_gf: 4.649699978108198
+    mean_drag_N: 0.02830049097987247
+    lift_to_drag: 1.6112080996313598
+    lift_coefficient: 1.2655719319259
+    aero_power_W: 0.202739786467544
+    damping_power_W: 0.003456048846950772
+    input_power_W: 0.20619638603187812
+    rotation_amplitude_deg: 69.2990519911695
+    alpha_midstroke_deg: 24.454745052515374
+    flip_phase_deg: -24.46327587574164
+    flip_duration: 0.16737500000000002
+    floquet_multipliers:
+    - [0.16394845816338913, 0.10550005712973842]
+    - [0.16394845816338913, -0.10550005712973842]
+    - [0.14089970138115493, 0.0]
+    - [9.213519298610629e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6708391642463605e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.16394845816338913, 0.10550005712973842]
+  - [0.16394845816338913, -0.10550005712973842]
+  - [0.14089970138115493, 0.0]
+  - [9.213519298610629e-08, 0.0]
+  arclength: 10.66850008994114
+  newton_iterations: 2
+- parameter: 13.564577402269162
+  frequency_hz: 13.5645774023
+  initial_state: [-0.26411165405053866, -1.0500301242463235, 82.60185044835, -121.67411798628594]
+  metrics:
+    stroke_amplitude_deg: 60.76501043174574
+    mean_lift_N: 0.045421257448650575
+    mean_lift_gf: 4.631679263423348
+    mean_drag_N: 0.028278934814291782
+    lift_to_drag: 1.606186999154413
+    lift_coefficient: 1.2683877369771945
+    aero_power_W: 0.20147347518020495
+    damping_power_W: 0.00344849047771496
+    input_power_W: 0.20493276746375422
+    rotation_amplitude_deg: 69.28324219029135
+    alpha_midstroke_deg: 24.502943359795616
+    flip_phase_deg: -24.321346916400515
+    flip_duration: 0.17075
+    floquet_multipliers:
+    - [0.1641553930781942, 0.10557229135768884]
+    - [0.1641553930781942, -0.10557229135768884]
+    - [0.13734905835468084, 0.0]
+    - [1.1048488163949915e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.2709022417416664e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1641553930781942, 0.10557229135768884]
+  - [0.1641553930781942, -0.10557229135768884]
+  - [0.13734905835468084, 0.0]
+  - [1.1048488163949915e-07, 0.0]
+  arclength: 10.712211433059004
+  newton_iterations: 4
+- parameter: 13.612932045402252
+  frequency_hz: 13.6129320454
+  initial_state: [-0.2744105888253147, -1.0294989568418988, 81.8178239665115, -116.244167971988]
+  metrics:
+    stroke_amplitude_deg: 60.299083096835425
+    mean_lift_N: 0.04517652328129654
+    mean_lift_gf: 4.606723323591291
+    mean_drag_N: 0.028251786575509225
+    lift_to_drag: 1.5990678380835197
+    lift_coefficient: 1.2720395266756988
+    aero_power_W: 0.19977832026943235
+    damping_power_W: 0.0034391858831472042
+    input_power_W: 0.20322868507469405
+    rotation_amplitude_deg: 69.26225170452147
+    alpha_midstroke_deg: 24.463104777084634
+    flip_phase_deg: -24.132298669324186
+    flip_duration: 0.17525000000000002
+    floquet_multipliers:
+    - [0.16496162158980482, 0.10499065938414637]
+    - [0.16496162158980482, -0.10499065938414637]
+    - [0.12701099814297767, 0.0]
+    - [1.4979853536114394e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.500661538202189e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.16496162158980482, 0.10499065938414637]
+  - [0.16496162158980482, -0.10499065938414637]
+  - [0.12701099814297767, 0.0]
+  - [1.4979853536114394e-07, 0.0]
+  arclength: 10.769036179112227
+  newton_iterations: 2
+- parameter: 13.675034295561574
+  frequency_hz: 13.6750342956
+  initial_state: [-0.2873109489506228, -1.004390103260106, 80.79164827770956, -108.43887829930686]
+  metrics:
+    stroke_amplitude_deg: 59.70076803917914
+    mean_lift_N: 0.04484197812942565
+    mean_lift_gf: 4.5726092120577
+    mean_drag_N: 0.028202986926994345
+    lift_to_drag: 1.5899726594740706
+    lift_coefficient: 1.2763819347136929
+    aero_power_W: 0.19753888176743173
+    damping_power_W: 0.0034289862903322398
+    input_power_W: 0.20097957633397417
+    rotation_amplitude_deg: 69.23590620051345
+    alpha_midstroke_deg: 24.424433790932163
+    flip_phase_deg: -23.900256154129334
+    flip_duration: 0.18075
+    floquet_multipliers:
+    - [0.16572018230858387, 0.10435468996382724]
+    - [0.16572018230858387, -0.10435468996382724]
+    - [0.10637723776863767, 0.0]
+    - [1.8542763699388402e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.825604981249536e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.16572018230858387, 0.10435468996382724]
+  - [0.16572018230858387, -0.10435468996382724]
+  - [0.10637723776863767, 0.0]
+  - [1.8542763699388402e-07, 0.0]
+  arclength: 10.842908348981418
+  newton_iterations: 2
+- parameter: 13.754075677663858
+  frequency_hz: 13.7540756777
+  initial_state: [-0.3032070112760458, -0.97442378129768, 79.44373938492704, -97.07102931209437]
+  metrics:
+    stroke_amplitude_deg: 58.93415277480498
+    mean_lift_N: 0.04437410697272601
+    mean_lift_gf: 4.524899631650564
+    mean_drag_N: 0.028118833648724965
+    lift_to_drag: 1.5780920192875116
+    lift_coefficient: 1.2812836632674371
+    aero_power_W: 0.19457673035471967
+    damping_power_W: 0.0034197964053254404
+    input_power_W: 0.197995895863889
+    rotation_amplitude_deg: 69.20618109014727
+    alpha_midstroke_deg: 24.522871627411284
+    flip_phase_deg: -23.63069907598018
+    flip_duration: 0.18550000000000003
+    floquet_multipliers:
+    - [0.1645524321510901, 0.10263719610367286]
+    - [0.1645524321510901, -0.10263719610367286]
+    - [0.0726769108046233, 0.0]
+    - [1.092314031762918e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.186410270617591e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1645524321510901, 0.10263719610367286]
+  - [0.1645524321510901, -0.10263719610367286]
+  - [0.0726769108046233, 0.0]
+  - [1.092314031762918e-07, 0.0]
+  arclength: 10.938942169811364
+  newton_iterations: 4
+- parameter: 13.852684436832474
+  frequency_hz: 13.8526844368
+  initial_state: [-0.32248628999473505, -0.9400182529410783, 77.70098881021242, -79.9858710979937]
+  metrics:
+    stroke_amplitude_deg: 57.98999505116371
+    mean_lift_N: 0.04371011874280106
+    mean_lift_gf: 4.457191675322466
+    mean_drag_N: 0.027939668431308372
+    lift_to_drag: 1.5644465806838561
+    lift_coefficient: 1.2850514967958675
+    aero_power_W: 0.19073288749746728
+    damping_power_W: 0.0034191473633444474
+    input_power_W: 0.19415160919736424
+    rotation_amplitude_deg: 69.17396998073949
+    alpha_midstroke_deg: 24.471296511025702
+    flip_phase_deg: -23.421137361474262
+    flip_duration: 0.18575
+    floquet_multipliers:
+    - [0.175116765210316, 0.08842780249650947]
+    - [0.175116765210316, -0.08842780249650947]
+    - [0.01992203805532857, 0.0]
+    - [1.4575544459384857e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.192428119693259e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.175116765210316, 0.08842780249650947]
+  - [0.175116765210316, -0.08842780249650947]
+  - [0.01992203805532857, 0.0]
+  - [1.4575544459384857e-06, 0.0]
+  arclength: 11.063786136890295
+  newton_iterations: 3
+- parameter: 13.95986087195819
+  frequency_hz: 13.959860872
+  initial_state: [-0.3435799918646293, -0.903870259741523, 75.63039356326642, -52.893660142096806]
+  metrics:
+    stroke_amplitude_deg: 56.97857424952929
+    mean_lift_N: 0.04272305192797149
+    mean_lift_gf: 4.356538871885046
+    mean_drag_N: 0.02751880965711546
+    lift_to_drag: 1.5525036315269802
+    lift_coefficient: 1.2811190951549178
+    aero_power_W: 0.1862752652574867
+    damping_power_W: 0.0034551798624695164
+    input_power_W: 0.18973031220108633
+    rotation_amplitude_deg: 69.16441168209666
+    alpha_midstroke_deg: 24.53212173210746
+    flip_phase_deg: -23.724849661591797
+    flip_duration: 0.17800000000000002
+    floquet_multipliers:
+    - [0.371370513320478, 0.0]
+    - [0.06735060930387807, 0.06538578360798639]
+    - [0.06735060930387807, -0.06538578360798639]
+    - [4.385560194804759e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -7.005673913786446e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.371370513320478, 0.0]
+  - [0.06735060930387807, 0.06538578360798639]
+  - [0.06735060930387807, -0.06538578360798639]
+  - [4.385560194804759e-07, 0.0]
+  arclength: 11.226083294092906
+  newton_iterations: 3
+- parameter: 13.953859072379963
+  frequency_hz: 13.9538590724
+  initial_state: [-0.34547580452036897, -0.8894916848935569, 75.38455261345263, -33.509467610820636]
+  metrics:
+    stroke_amplitude_deg: 57.06657598427095
+    mean_lift_N: 0.04207827014847989
+    mean_lift_gf: 4.290789428447012
+    mean_drag_N: 0.02690625808136719
+    lift_to_drag: 1.563884135104593
+    lift_coefficient: 1.2589780336367904
+    aero_power_W: 0.18633474794864072
+    damping_power_W: 0.0035429387593473136
+    input_power_W: 0.18987996749738523
+    rotation_amplitude_deg: 69.23868022598032
+    alpha_midstroke_deg: 24.551772197502505
+    flip_phase_deg: -25.37826292950344
+    flip_duration: 0.16550000000000004
+    floquet_multipliers:
+    - [6.121539978257815, 0.0]
+    - [0.13342784479068392, 0.11164442714385982]
+    - [0.13342784479068392, -0.11164442714385982]
+    - [8.024852553582302e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.004583785446053061
+  verification: {status: verified, energy_balance_error: 1.2011743140983142e-05}
+  stable: false
+  collocation_multipliers:
+  - [5.912171711023821, 0.0]
+  - [0.13322657968767831, 0.11240961667371115]
+  - [0.13322657968767831, -0.11240961667371115]
+  - [6.126537398654272e-10, 0.0]
+  arclength: 11.331576446274601
+  newton_iterations: 7
+- parameter: 13.929636462036978
+  frequency_hz: 13.929636462
+  initial_state: [-0.34176007184577906, -0.8887577939018998, 75.69815999345533, -31.492407650390806]
+  metrics:
+    stroke_amplitude_deg: 57.2990731613045
+    mean_lift_N: 0.04200495421369663
+    mean_lift_gf: 4.283313283710199
+    mean_drag_N: 0.026730847876967237
+    lift_to_drag: 1.5714037357524449
+    lift_coefficient: 1.2509453238572776
+    aero_power_W: 0.18729477087079388
+    damping_power_W: 0.0035681036626986976
+    input_power_W: 0.1908651987662898
+    rotation_amplitude_deg: 69.26933313605669
+    alpha_midstroke_deg: 24.557167396605493
+    flip_phase_deg: -26.009257523562237
+    flip_duration: 0.16225
+    floquet_multipliers:
+    - [9.43308972625111, 0.0]
+    - [0.1410949450718607, 0.09892090108519885]
+    - [0.1410949450718607, -0.09892090108519885]
+    - [7.210322995783112e-10, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.217735245733806e-05}
+  stable: false
+  collocation_multipliers:
+  - [9.43308972625111, 0.0]
+  - [0.1410949450718607, 0.09892090108519885]
+  - [0.1410949450718607, -0.09892090108519885]
+  - [7.210322995783112e-10, 0.0]
+  arclength: 11.36322439192911
+  newton_iterations: 6
+- parameter: 13.92366224785238
+  frequency_hz: 13.9236622479
+  initial_state: [-0.34073902960486724, -0.8885715692257704, 75.7732208386132, -30.938148229730995]
+  metrics:
+    stroke_amplitude_deg: 57.353512171405015
+    mean_lift_N: 0.04198307174283928
+    mean_lift_gf: 4.281081892678874
+    mean_drag_N: 0.026684522476915384
+    lift_to_drag: 1.5733117120292701
+    lift_coefficient: 1.2489923731275578
+    aero_power_W: 0.18752858655479815
+    damping_power_W: 0.0035737266931363766
+    input_power_W: 0.19110464861714796
+    rotation_amplitude_deg: 69.2780455085138
+    alpha_midstroke_deg: 24.59731996609671
+    flip_phase_deg: -26.17242262164847
+    flip_duration: 0.16175
+    floquet_multipliers:
+    - [4.426352768355644, 0.0]
+    - [0.14499860312168814, 0.08239283208342761]
+    - [0.14499860312168814, -0.08239283208342761]
+    - [4.423830450606244e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2220368422919608e-05}
+  stable: false
+  collocation_multipliers:
+  - [4.426352768355644, 0.0]
+  - [0.14499860312168814, 0.08239283208342761]
+  - [0.14499860312168814, -0.08239283208342761]
+  - [4.423830450606244e-09, 0.0]
+  arclength: 11.371136378342737
+  newton_iterations: 4
+- parameter: 13.922023333142425
+  frequency_hz: 13.9220233331
+  initial_state: [-0.34041594940761005, -0.8884221747000289, 75.79015998001672, -30.56388131614834]
+  metrics:
+    stroke_amplitude_deg: 57.36685282436473
+    mean_lift_N: 0.041969194520174447
+    mean_lift_gf: 4.27966680978463
+    mean_drag_N: 0.02666487740449016
+    lift_to_drag: 1.573950402378642
+    lift_coefficient: 1.2482927293404864
+    aero_power_W: 0.18759029066478763
+    damping_power_W: 0.003575599699457718
+    input_power_W: 0.19116823034410974
+    rotation_amplitude_deg: 69.28117362755503
+    alpha_midstroke_deg: 24.50151377689584
+    flip_phase_deg: -26.23616441448778
+    flip_duration: 0.16150000000000003
+    floquet_multipliers:
+    - [2.118081774786058, 0.0]
+    - [0.15113344571535206, 0.05253990257540344]
+    - [0.15113344571535206, -0.05253990257540344]
+    - [1.5266138702380836e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2240422271895286e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.118081774786058, 0.0]
+  - [0.15113344571535206, 0.05253990257540344]
+  - [0.15113344571535206, -0.05253990257540344]
+  - [1.5266138702380836e-08, 0.0]
+  arclength: 11.373707773927165
+  newton_iterations: 3
+- parameter: 13.921671339763218
+  frequency_hz: 13.9216713398
+  initial_state: [-0.3402722012323771, -0.8881974890233327, 75.78660693944795, -30.050113160301553]
+  metrics:
+    stroke_amplitude_deg: 57.366721474922606
+    mean_lift_N: 0.04195100968459228
+    mean_lift_gf: 4.277812472617283
+    mean_drag_N: 0.026647262752072673
+    lift_to_drag: 1.574308403640042
+    lift_coefficient: 1.2478206673120527
+    aero_power_W: 0.18759843723606714
+    damping_power_W: 0.003576708538922206
+    input_power_W: 0.19117748979434432
+    rotation_amplitude_deg: 69.28269566451343
+    alpha_midstroke_deg: 24.558986347882772
+    flip_phase_deg: -26.286555408755763
+    flip_duration: 0.16150000000000003
+    floquet_multipliers:
+    - [0.5861316287659023, 0.0]
+    - [0.32413371600688823, 0.0]
+    - [0.07048744220676519, 0.0]
+    - [1.1485271046323702e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0011905996948129718
+  verification: {status: verified, energy_balance_error: 1.226095895227673e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.7094069640140672, 0.0]
+  - [0.2832880028101132, 0.0]
+  - [0.07878829961251388, 0.0]
+  - [5.4852687056236606e-08, 0.0]
+  arclength: 11.375379181057044
+  newton_iterations: 4
+- parameter: 13.923058603815981
+  frequency_hz: 13.9230586038
+  initial_state: [-0.3403697003145189, -0.8878622508811929, 75.75507110473391, -29.3202445288674]
+  metrics:
+    stroke_amplitude_deg: 57.34836179946677
+    mean_lift_N: 0.04192618463715039
+    mean_lift_gf: 4.275281022280839
+    mean_drag_N: 0.02663161938825052
+    lift_to_drag: 1.5743009850781966
+    lift_coefficient: 1.2476322105065807
+    aero_power_W: 0.18753422418894006
+    damping_power_W: 0.0035768644587404886
+    input_power_W: 0.19111343612736942
+    rotation_amplitude_deg: 69.28355770353998
+    alpha_midstroke_deg: 24.51614221282109
+    flip_phase_deg: -26.321068853266134
+    flip_duration: 0.16175
+    floquet_multipliers:
+    - [0.2438890126522645, 0.22115950325041162]
+    - [0.2438890126522645, -0.22115950325041162]
+    - [0.018841294088818444, 0.0]
+    - [6.272860381355663e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.228317451896818e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2438890126522645, 0.22115950325041162]
+  - [0.2438890126522645, -0.22115950325041162]
+  - [0.018841294088818444, 0.0]
+  - [6.272860381355663e-07, 0.0]
+  arclength: 11.377552010325886
+  newton_iterations: 2
+- parameter: 13.925257801526827
+  frequency_hz: 13.9252578015
+  initial_state: [-0.3406099000019416, -0.887552509341084, 75.71319712665318, -28.65537239113611]
+  metrics:
+    stroke_amplitude_deg: 57.322660609381614
+    mean_lift_N: 0.041904064649275215
+    mean_lift_gf: 4.27302541125412
+    mean_drag_N: 0.026622032117980424
+    lift_to_drag: 1.574037040582389
+    lift_coefficient: 1.2476982168953734
+    aero_power_W: 0.1874380275592435
+    damping_power_W: 0.0035763157625438775
+    input_power_W: 0.1910166928254428
+    rotation_amplitude_deg: 69.2817210117924
+    alpha_midstroke_deg: 24.601265068392305
+    flip_phase_deg: -26.334013954565634
+    flip_duration: 0.16175
+    floquet_multipliers:
+    - [0.18756450164654992, 0.20894962553218807]
+    - [0.18756450164654992, -0.20894962553218807]
+    - [9.688502641780144e-05, 9.649865401013667e-05]
+    - [9.688502641780144e-05, -9.649865401013667e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.22999912766305e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18756450164654992, 0.20894962553218807]
+  - [0.18756450164654992, -0.20894962553218807]
+  - [9.688502641780144e-05, 9.649865401013667e-05]
+  - [9.688502641780144e-05, -9.649865401013667e-05]
+  arclength: 11.38037668837538
+  newton_iterations: 2
+- parameter: 13.928268199736852
+  frequency_hz: 13.9282681997
+  initial_state: [-0.3409668987095759, -0.887207720137114, 75.658727578229, -27.911467367834497]
+  metrics:
+    stroke_amplitude_deg: 57.28872958783418
+    mean_lift_N: 0.04187966371594838
+    mean_lift_gf: 4.270537208521604
+    mean_drag_N: 0.02661406514601241
+    lift_to_drag: 1.573591388094397
+    lift_coefficient: 1.247909617903936
+    aero_power_W: 0.18730848587635143
+    damping_power_W: 0.003575302585255371
+    input_power_W: 0.19088613956564296
+    rotation_amplitude_deg: 69.2817886023756
+    alpha_midstroke_deg: 24.566304608356933
+    flip_phase_deg: -26.33760527454324
+    flip_duration: 0.162
+    floquet_multipliers:
+    - [0.1678353724118009, 0.1944946740143376]
+    - [0.1678353724118009, -0.1944946740143376]
+    - [0.006009508693355219, 0.0]
+    - [3.962354859461813e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2316787596552084e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1678353724118009, 0.1944946740143376]
+  - [0.1678353724118009, -0.1944946740143376]
+  - [0.006009508693355219, 0.0]
+  - [3.962354859461813e-06, 0.0]
+  arclength: 11.384048769839724
+  newton_iterations: 2
+- parameter: 13.932265695666791
+  frequency_hz: 13.9322656957
+  initial_state: [-0.3414591378357528, -0.8868053349663231, 75.58818653806208, -27.030130336712606]
+  metrics:
+    stroke_amplitude_deg: 57.24442377366222
+    mean_lift_N: 0.041850992672098915
+    mean_lift_gf: 4.267613575695973
+    mean_drag_N: 0.026606777449334068
+    lift_to_drag: 1.5729448164774418
+    lift_coefficient: 1.2482697966193677
+    aero_power_W: 0.1871376793127322
+    damping_power_W: 0.0035737941165072387
+    input_power_W: 0.19071382591004657
+    rotation_amplitude_deg: 69.27833522404445
+    alpha_midstroke_deg: 24.55111326245484
+    flip_phase_deg: -26.333316377848774
+    flip_duration: 0.16225
+    floquet_multipliers:
+    - [0.15914701173392376, 0.18474232582847344]
+    - [0.15914701173392376, -0.18474232582847344]
+    - [0.02611270313373421, 0.0]
+    - [1.0633133189857967e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.233513509522802e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.15914701173392376, 0.18474232582847344]
+  - [0.15914701173392376, -0.18474232582847344]
+  - [0.02611270313373421, 0.0]
+  - [1.0633133189857967e-06, 0.0]
+  arclength: 11.388822475743371
+  newton_iterations: 2
+- parameter: 13.937518832996945
+  frequency_hz: 13.937518833
+  initial_state: [-0.3421192264620377, -0.8863262163846439, 75.4968739833077, -25.953943297956997]
+  metrics:
+    stroke_amplitude_deg: 57.18688933165139
+    mean_lift_N: 0.041816168746673384
+    mean_lift_gf: 4.264062523560378
+    mean_drag_N: 0.026599723974008775
+    lift_to_drag: 1.5720527321085347
+    lift_coefficient: 1.2488001110919307
+    aero_power_W: 0.18691411059627447
+    damping_power_W: 0.0035716914957425257
+    input_power_W: 0.19048815580705733
+    rotation_amplitude_deg: 69.27626287543191
+    alpha_midstroke_deg: 24.563169504375438
+    flip_phase_deg: -26.320528929343823
+    flip_duration: 0.163
+    floquet_multipliers:
+    - [0.15463588836841213, 0.17827279312032238]
+    - [0.15463588836841213, -0.17827279312032238]
+    - [0.052083514837050246, 0.0]
+    - [5.933079549610734e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2356227768406012e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.15463588836841213, 0.17827279312032238]
+  - [0.15463588836841213, -0.17827279312032238]
+  - [0.052083514837050246, 0.0]
+  - [5.933079549610734e-07, 0.0]
+  arclength: 11.395028293418111
+  newton_iterations: 2
+- parameter: 13.944393869822314
+  frequency_hz: 13.9443938698
+  initial_state: [-0.3429934531929847, -0.88575382267661, 75.37899093257451, -24.61439308914388]
+  metrics:
+    stroke_amplitude_deg: 57.11240725188529
+    mean_lift_N: 0.04177311093246024
+    mean_lift_gf: 4.259671848435525
+    mean_drag_N: 0.026592670611426002
+    lift_to_drag: 1.57085053783623
+    lift_coefficient: 1.249537160716531
+    aero_power_W: 0.18662327992963976
+    damping_power_W: 0.0035688556132366495
+    input_power_W: 0.1901944903620783
+    rotation_amplitude_deg: 69.2729201875287
+    alpha_midstroke_deg: 24.61152598587685
+    flip_phase_deg: -26.29794232616238
+    flip_duration: 0.1635
+    floquet_multipliers:
+    - [0.1498127909490904, 0.17415671620732412]
+    - [0.1498127909490904, -0.17415671620732412]
+    - [0.07868044049074376, 0.0]
+    - [3.58174551540844e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2381111552790394e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1498127909490904, 0.17415671620732412]
+  - [0.1498127909490904, -0.17415671620732412]
+  - [0.07868044049074376, 0.0]
+  - [3.58174551540844e-07, 0.0]
+  arclength: 11.403095856395273
+  newton_iterations: 2
+- parameter: 13.953359399704416
+  frequency_hz: 13.9533593997
+  initial_state: [-0.34413820712963517, -0.8850673035774166, 75.22580553609093, -22.92680081835296]
+  metrics:
+    stroke_amplitude_deg: 57.01555112677224
+    mean_lift_N: 0.041718748119305864
+    mean_lift_gf: 4.2541283842398645
+    mean_drag_N: 0.026585152111045045
+    lift_to_drag: 1.5692499311287909
+    lift_coefficient: 1.2505458646588523
+    aero_power_W: 0.1862431990798157
+    damping_power_W: 0.0035650749540994692
+    input_power_W: 0.18981062991716033
+    rotation_amplitude_deg: 69.26718861926592
+    alpha_midstroke_deg: 24.575931754520482
+    flip_phase_deg: -26.262979837974754
+    flip_duration: 0.1645
+    floquet_multipliers:
+    - [0.1503292020804448, 0.17096882958582324]
+    - [0.1503292020804448, -0.17096882958582324]
+    - [0.10266332726244705, 0.0]
+    - [3.494791196185496e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.241175610754558e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1503292020804448, 0.17096882958582324]
+  - [0.1503292020804448, -0.17096882958582324]
+  - [0.10266332726244705, 0.0]
+  - [3.494791196185496e-07, 0.0]
+  arclength: 11.413583688265586
+  newton_iterations: 2
+- parameter: 13.965039026633502
+  frequency_hz: 13.9650390266
+  initial_state: [-0.34562963551529463, -0.8842540402195928, 75.02704850109288, -20.780107588373394]
+  metrics:
+    stroke_amplitude_deg: 56.88996292380783
+    mean_lift_N: 0.04164950322143777
+    mean_lift_gf: 4.247067369737654
+    mean_drag_N: 0.02657677005347342
+    lift_to_drag: 1.5671393904389987
+    lift_coefficient: 1.2518917803322853
+    aero_power_W: 0.18574816726487475
+    damping_power_W: 0.0035601031678922875
+    input_power_W: 0.18931062735488433
+    rotation_amplitude_deg: 69.26137151592945
+    alpha_midstroke_deg: 24.60331972201308
+    flip_phase_deg: -26.21252856190349
+    flip_duration: 0.16550000000000004
+    floquet_multipliers:
+    - [0.14925687776900526, 0.16871644686803558]
+    - [0.14925687776900526, -0.16871644686803558]
+    - [0.12391827466744788, 0.0]
+    - [3.193946283820057e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2450025390633709e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14925687776900526, 0.16871644686803558]
+  - [0.14925687776900526, -0.16871644686803558]
+  - [0.12391827466744788, 0.0]
+  - [3.193946283820057e-07, 0.0]
+  arclength: 11.42721786969699
+  newton_iterations: 2
+- parameter: 13.980249272842787
+  frequency_hz: 13.9802492728
+  initial_state: [-0.34756627382446725, -0.883320173014968, 74.77004558540627, -18.028497804073808]
+  metrics:
+    stroke_amplitude_deg: 56.72769806604623
+    mean_lift_N: 0.04156080740612761
+    mean_lift_gf: 4.238022913648148
+    mean_drag_N: 0.026567084836182076
+    lift_to_drag: 1.5643721417837073
+    lift_coefficient: 1.2536502607429565
+    aero_power_W: 0.18510568516795073
+    damping_power_W: 0.0035536446246087067
+    input_power_W: 0.18866168770092567
+    rotation_amplitude_deg: 69.25163288973258
+    alpha_midstroke_deg: 24.581125770260606
+    flip_phase_deg: -26.14273888314457
+    flip_duration: 0.167125
+    floquet_multipliers:
+    - [0.14834362958634706, 0.1675394237747034]
+    - [0.14834362958634706, -0.1675394237747034]
+    - [0.13921744953769946, 0.0]
+    - [2.8862414783325644e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2498077351961844e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14834362958634706, 0.1675394237747034]
+  - [0.14834362958634706, -0.1675394237747034]
+  - [0.13921744953769946, 0.0]
+  - [2.8862414783325644e-07, 0.0]
+  arclength: 11.444942305557818
+  newton_iterations: 2
+- parameter: 14.000020448308659
+  frequency_hz: 14.0000204483
+  initial_state: [-0.3500609134073725, -0.8822801872087319, 74.43580675259423, -14.486430013133074]
+  metrics:
+    stroke_amplitude_deg: 56.517272417514285
+    mean_lift_N: 0.041445844228193716
+    mean_lift_gf: 4.226299932004682
+    mean_drag_N: 0.026555001341920355
+    lift_to_drag: 1.5607547404927569
+    lift_coefficient: 1.255954288516143
+    aero_power_W: 0.18426788684914072
+    damping_power_W: 0.003545276887877628
+    input_power_W: 0.18781552276931232
+    rotation_amplitude_deg: 69.24134371563575
+    alpha_midstroke_deg: 24.535462561502968
+    flip_phase_deg: -26.047542434685756
+    flip_duration: 0.16925
+    floquet_multipliers:
+    - [0.14638570191702904, 0.1666109565882907]
+    - [0.14638570191702904, -0.1666109565882907]
+    - [0.15191469789223924, 0.0]
+    - [2.3160172531673912e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2560369128106414e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14638570191702904, 0.1666109565882907]
+  - [0.14638570191702904, -0.1666109565882907]
+  - [0.15191469789223924, 0.0]
+  - [2.3160172531673912e-07, 0.0]
+  arclength: 11.467984072176893
+  newton_iterations: 2
+- parameter: 14.025706879518884
+  frequency_hz: 14.0257068795
+  initial_state: [-0.3532608096963518, -0.8812116210799993, 74.00146675940084, -9.905068891043577]
+  metrics:
+    stroke_amplitude_deg: 56.244763843349254
+    mean_lift_N: 0.04129580656487856
+    mean_lift_gf: 4.211000348220703
+    mean_drag_N: 0.02653898475939117
+    lift_to_drag: 1.556043192280198
+    lift_coefficient: 1.258939360703593
+    aero_power_W: 0.18317597574699684
+    damping_power_W: 0.0035345454172103583
+    input_power_W: 0.1867128815688726
+    rotation_amplitude_deg: 69.22629951599998
+    alpha_midstroke_deg: 24.62947556584464
+    flip_phase_deg: -25.91998358604052
+    flip_duration: 0.17225
+    floquet_multipliers:
+    - [0.1471826182637384, 0.16607611964891328]
+    - [0.1471826182637384, -0.16607611964891328]
+    - [0.15915044655390387, 0.0]
+    - [2.86976688900145e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2641895114985612e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1471826182637384, 0.16607611964891328]
+  - [0.1471826182637384, -0.16607611964891328]
+  - [0.15915044655390387, 0.0]
+  - [2.86976688900145e-07, 0.0]
+  arclength: 11.497938368781691
+  newton_iterations: 2
+- parameter: 14.05908752526554
+  frequency_hz: 14.0590875253
+  initial_state: [-0.3573506988214026, -0.8803029898411138, 73.43997812811999, -3.9464860367612866]
+  metrics:
+    stroke_amplitude_deg: 55.89402144981787
+    mean_lift_N: 0.04109954876625106
+    mean_lift_gf: 4.1909876223023215
+    mean_drag_N: 0.02651684282009605
+    lift_to_drag: 1.5499412597906779
+    lift_coefficient: 1.2627129692484225
+    aero_power_W: 0.18175991271692457
+    damping_power_W: 0.003521007318003123
+    input_power_W: 0.18528328198346058
+    rotation_amplitude_deg: 69.20631206377789
+    alpha_midstroke_deg: 24.64542139692571
+    flip_phase_deg: -25.752621634667992
+    flip_duration: 0.17625000000000002
+    floquet_multipliers:
+    - [0.1467228977975944, 0.16581787153517463]
+    - [0.1467228977975944, -0.16581787153517463]
+    - [0.16268040164074074, 0.0]
+    - [3.015299476811174e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2747769294704803e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1467228977975944, 0.16581787153517463]
+  - [0.1467228977975944, -0.16581787153517463]
+  - [0.16268040164074074, 0.0]
+  - [3.015299476811174e-07, 0.0]
+  arclength: 11.536878954367928
+  newton_iterations: 2
+- parameter: 14.10235368026159
+  frequency_hz: 14.1023536803
+  initial_state: [-0.36251588051690165, -0.8798699326982216, 72.7096319360256, 3.8195757637924457]
+  metrics:
+    stroke_amplitude_deg: 55.440887860194685
+    mean_lift_N: 0.0408397336650698
+    mean_lift_gf: 4.164493855197218
+    mean_drag_N: 0.02648407245534609
+    lift_to_drag: 1.5420488572491375
+    lift_coefficient: 1.2675115171984606
+    aero_power_W: 0.17991225849977285
+    damping_power_W: 0.003504067625257886
+    input_power_W: 0.1834186903754731
+    rotation_amplitude_deg: 69.18117979124517
+    alpha_midstroke_deg: 24.642684815831977
+    flip_phase_deg: -25.533411676984148
+    flip_duration: 0.182375
+    floquet_multipliers:
+    - [0.14647439103021737, 0.16579130863802075]
+    - [0.14647439103021737, -0.16579130863802075]
+    - [0.16077976658655682, 0.0]
+    - [3.364992052801074e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2889910169531602e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14647439103021737, 0.16579130863802075]
+  - [0.14647439103021737, -0.16579130863802075]
+  - [0.16077976658655682, 0.0]
+  - [3.364992052801074e-07, 0.0]
+  arclength: 11.587501715630037
+  newton_iterations: 2
+- parameter: 14.158351041680568
+  frequency_hz: 14.1583510417
+  initial_state: [-0.36898311189037636, -0.8805765580375808, 71.76251400322785, 14.004751757406193]
+  metrics:
+    stroke_amplitude_deg: 54.85807364863237
+    mean_lift_N: 0.04049345005210163
+    mean_lift_gf: 4.129182753753996
+    mean_drag_N: 0.026433524761346968
+    lift_to_drag: 1.531897483127718
+    lift_coefficient: 1.2734763766035346
+    aero_power_W: 0.1775055924366373
+    damping_power_W: 0.00348345349020219
+    input_power_W: 0.1809914134899307
+    rotation_amplitude_deg: 69.14991533726842
+    alpha_midstroke_deg: 24.571870720516305
+    flip_phase_deg: -25.251765574248196
+    flip_duration: 0.19137500000000002
+    floquet_multipliers:
+    - [0.14653540816577398, 0.16573707110965372]
+    - [0.14653540816577398, -0.16573707110965372]
+    - [0.15222729938888865, 0.0]
+    - [4.060899922189627e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.308107962447147e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14653540816577398, 0.16573707110965372]
+  - [0.14653540816577398, -0.16573707110965372]
+  - [0.15222729938888865, 0.0]
+  - [4.060899922189627e-07, 0.0]
+  arclength: 11.653311305270776
+  newton_iterations: 2
+- parameter: 14.230670724364792
+  frequency_hz: 14.2306707244
+  initial_state: [-0.376997222636581, -0.8837097617648987, 70.54280224281723, 27.502068587463256]
+  metrics:
+    stroke_amplitude_deg: 54.11497287646682
+    mean_lift_N: 0.04002888740940682
+    mean_lift_gf: 4.08181054788402
+    mean_drag_N: 0.026352645930495373
+    lift_to_drag: 1.5189703347049965
+    lift_coefficient: 1.280561558240806
+    aero_power_W: 0.17438593561346943
+    damping_power_W: 0.003459642612760347
+    input_power_W: 0.17784794964175296
+    rotation_amplitude_deg: 69.10960554636927
+    alpha_midstroke_deg: 24.543045823202057
+    flip_phase_deg: -24.903023844991267
+    flip_duration: 0.20362500000000003
+    floquet_multipliers:
+    - [0.14494916430211258, 0.16560871100438643]
+    - [0.14494916430211258, -0.16560871100438643]
+    - [0.13362880848765332, 0.0]
+    - [3.8196306501663437e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.333394918500621e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14494916430211258, 0.16560871100438643]
+  - [0.14494916430211258, -0.16560871100438643]
+  - [0.13362880848765332, 0.0]
+  - [3.8196306501663437e-07, 0.0]
+  arclength: 11.738863771803738
+  newton_iterations: 2
+- parameter: 14.323287240263731
+  frequency_hz: 14.3232872403
+  initial_state: [-0.3867148604427537, -0.891621996907437, 68.97540201413413, 45.671981664283486]
+  metrics:
+    stroke_amplitude_deg: 53.17209912623875
+    mean_lift_N: 0.03939560574224525
+    mean_lift_gf: 4.017233789545386
+    mean_drag_N: 0.026216260507727962
+    lift_to_drag: 1.5027164431262925
+    lift_coefficient: 1.2885679926133085
+    aero_power_W: 0.17033731968388968
+    damping_power_W: 0.0034347697436399737
+    input_power_W: 0.1737744645084197
+    rotation_amplitude_deg: 69.06079498870163
+    alpha_midstroke_deg: 24.590365783900374
+    flip_phase_deg: -24.494997346933268
+    flip_duration: 0.21050000000000002
+    floquet_multipliers:
+    - [0.1439403686283957, 0.16457320775819423]
+    - [0.1439403686283957, -0.16457320775819423]
+    - [0.098628119534696, 0.0]
+    - [3.4849879223824606e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.3667605863587254e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1439403686283957, 0.16457320775819423]
+  - [0.1439403686283957, -0.16457320775819423]
+  - [0.098628119534696, 0.0]
+  - [3.4849879223824606e-07, 0.0]
+  arclength: 11.850081978296588
+  newton_iterations: 2
+- parameter: 14.439702166760286
+  frequency_hz: 14.4397021668
+  initial_state: [-0.3982156385369806, -0.9094861769080518, 67.009254486497, 71.1717808821853]
+  metrics:
+    stroke_amplitude_deg: 52.004744303185014
+    mean_lift_N: 0.03851797634001269
+    mean_lift_gf: 3.9277404965011176
+    mean_drag_N: 0.025972677325554607
+    lift_to_drag: 1.4830190918405903
+    lift_coefficient: 1.295906389941271
+    aero_power_W: 0.1651548031463018
+    damping_power_W: 0.003416792946151882
+    input_power_W: 0.16857396523655827
+    rotation_amplitude_deg: 69.00707119350538
+    alpha_midstroke_deg: 24.604353898855905
+    flip_phase_deg: -24.110676846930545
+    flip_duration: 0.20825000000000002
+    floquet_multipliers:
+    - [0.15433306294045857, 0.15790027991691086]
+    - [0.15433306294045857, -0.15790027991691086]
+    - [0.03980459232819698, 0.0]
+    - [2.6755851876690425e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.405403320296546e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.15433306294045857, 0.15790027991691086]
+  - [0.15433306294045857, -0.15790027991691086]
+  - [0.03980459232819698, 0.0]
+  - [2.6755851876690425e-06, 0.0]
+  arclength: 11.994665646737294
+  newton_iterations: 3
+- parameter: 14.573459589041734
+  frequency_hz: 14.573459589
+  initial_state: [-0.41107179327421806, -0.9522935840972174, 64.81002104546275, 111.84082630740278]
+  metrics:
+    stroke_amplitude_deg: 50.692168323179686
+    mean_lift_N: 0.037259302736403606
+    mean_lift_gf: 3.7993915084563645
+    mean_drag_N: 0.025475352246938514
+    lift_to_drag: 1.4625628087588551
+    lift_coefficient: 1.2952101402408316
+    aero_power_W: 0.15896100633253318
+    damping_power_W: 0.0034361368957664213
+    input_power_W: 0.16239001103144382
+    rotation_amplitude_deg: 68.96976904492752
+    alpha_midstroke_deg: 24.632365499273977
+    flip_phase_deg: -24.205178696790895
+    flip_duration: 0.19675000000000004
+    floquet_multipliers:
+    - [0.17305636983874442, 0.07479786099186261]
+    - [0.17305636983874442, -0.07479786099186261]
+    - [0.027657221883216735, 0.0]
+    - [2.820045621477628e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.392016978435473e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17305636983874442, 0.07479786099186261]
+  - [0.17305636983874442, -0.07479786099186261]
+  - [0.027657221883216735, 0.0]
+  - [2.820045621477628e-06, 0.0]
+  arclength: 12.182624415710212
+  newton_iterations: 5
+- parameter: 14.609204544734393
+  frequency_hz: 14.6092045447
+  initial_state: [-0.4162902973038727, -1.0076973100323834, 64.45955500484085, 152.46467527956614]
+  metrics:
+    stroke_amplitude_deg: 50.3738030342946
+    mean_lift_N: 0.036396323559410824
+    mean_lift_gf: 3.7113921226321755
+    mean_drag_N: 0.024864002914819973
+    lift_to_drag: 1.4638159303672342
+    lift_coefficient: 1.274992028590759
+    aero_power_W: 0.1569866056755641
+    damping_power_W: 0.003514320027909962
+    input_power_W: 0.1604933348897822
+    rotation_amplitude_deg: 69.0123278358981
+    alpha_midstroke_deg: 24.688567993432006
+    flip_phase_deg: -25.573923396313514
+    flip_duration: 0.18250000000000002
+    floquet_multipliers:
+    - [1.6187357914442826, 0.0]
+    - [0.09168560702943299, 0.16389778259207238]
+    - [0.09168560702943299, -0.16389778259207238]
+    - [1.51242048770471e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.007732490664658681
+  verification: {status: verified, energy_balance_error: -4.729675345754009e-05}
+  stable: false
+  collocation_multipliers:
+  - [1.64392428676148, 0.0]
+  - [0.09290665236083634, 0.16471189689160337]
+  - [0.09290665236083634, -0.16471189689160337]
+  - [1.7165566535629828e-07, 0.0]
+  arclength: 12.304797615542608
+  newton_iterations: 4
+- parameter: 14.568369262008769
+  frequency_hz: 14.568369262
+  initial_state: [-0.41437706106887545, -1.0417945364827823, 65.43199277880211, 175.7613317276551]
+  metrics:
+    stroke_amplitude_deg: 50.79310236983286
+    mean_lift_N: 0.03615699724782513
+    mean_lift_gf: 3.686987630620562
+    mean_drag_N: 0.024438941498604833
+    lift_to_drag: 1.4794829493695238
+    lift_coefficient: 1.2527764074491352
+    aero_power_W: 0.15865175661333114
+    damping_power_W: 0.003582267289975182
+    input_power_W: 0.16222763413663413
+    rotation_amplitude_deg: 69.08328703309341
+    alpha_midstroke_deg: 24.7198192507582
+    flip_phase_deg: -27.146771375579906
+    flip_duration: 0.17375000000000002
+    floquet_multipliers:
+    - [11.174644103838407, 0.0]
+    - [0.12063446173340275, 0.1601711365111477]
+    - [0.12063446173340275, -0.1601711365111477]
+    - [9.566405589909945e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.9387658620546245e-05}
+  stable: false
+  collocation_multipliers:
+  - [11.174644103838407, 0.0]
+  - [0.12063446173340275, 0.1601711365111477]
+  - [0.12063446173340275, -0.1601711365111477]
+  - [9.566405589909945e-09, 0.0]
+  arclength: 12.384210195433665
+  newton_iterations: 6
+- parameter: 14.53840661063471
+  frequency_hz: 14.5384066106
+  initial_state: [-0.4121266643624943, -1.0542837727416363, 66.06869911259693, 184.4060147888004]
+  metrics:
+    stroke_amplitude_deg: 51.087161854708
+    mean_lift_N: 0.0361176704458527
+    mean_lift_gf: 3.6829774128629755
+    mean_drag_N: 0.024251845899560462
+    lift_to_drag: 1.4892751090137553
+    lift_coefficient: 1.2421531005740762
+    aero_power_W: 0.15995994365080504
+    damping_power_W: 0.003610956297050567
+    input_power_W: 0.16356440705739853
+    rotation_amplitude_deg: 69.11883411399863
+    alpha_midstroke_deg: 24.77222027649573
+    flip_phase_deg: -27.933357114219135
+    flip_duration: 0.17049999999999998
+    floquet_multipliers:
+    - [11.279232955711652, 0.0]
+    - [0.13165390707012392, 0.14489217722461453]
+    - [0.13165390707012392, -0.14489217722461453]
+    - [9.716901357982216e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.969623082364919e-05}
+  stable: false
+  collocation_multipliers:
+  - [11.279232955711652, 0.0]
+  - [0.13165390707012392, 0.14489217722461453]
+  - [0.13165390707012392, -0.14489217722461453]
+  - [9.716901357982216e-09, 0.0]
+  arclength: 12.423916485379195
+  newton_iterations: 6
+- parameter: 14.53488879399723
+  frequency_hz: 14.534888794
+  initial_state: [-0.41179325861521243, -1.0561997140033095, 66.1491447104156, 185.68978571376388]
+  metrics:
+    stroke_amplitude_deg: 51.12053286782539
+    mean_lift_N: 0.03610847621075591
+    mean_lift_gf: 3.6820398618035632
+    mean_drag_N: 0.024225330553500214
+    lift_to_drag: 1.4905256351822516
+    lift_coefficient: 1.2408165047185198
+    aero_power_W: 0.16011816065431572
+    damping_power_W: 0.0036141909018929906
+    input_power_W: 0.16372584251512357
+    rotation_amplitude_deg: 69.12436865429001
+    alpha_midstroke_deg: 24.80673616430106
+    flip_phase_deg: -28.040063925966937
+    flip_duration: 0.17025
+    floquet_multipliers:
+    - [5.506094902502069, 0.0]
+    - [0.13935149037961686, 0.1308306130595213]
+    - [0.13935149037961686, -0.1308306130595213]
+    - [2.5889425647993685e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.9755734251581067e-05}
+  stable: false
+  collocation_multipliers:
+  - [5.506094902502069, 0.0]
+  - [0.13935149037961686, 0.1308306130595213]
+  - [0.13935149037961686, -0.1308306130595213]
+  - [2.5889425647993685e-08, 0.0]
+  arclength: 12.428879771622386
+  newton_iterations: 3
+- parameter: 14.533112875757531
+  frequency_hz: 14.5331128758
+  initial_state: [-0.41155275125970553, -1.058072272460362, 66.19898499701142, 186.89466752836273]
+  metrics:
+    stroke_amplitude_deg: 51.1357794777614
+    mean_lift_N: 0.036094743344648586
+    mean_lift_gf: 3.6806394991815337
+    mean_drag_N: 0.0242032108898129
+    lift_to_drag: 1.4913204495458416
+    lift_coefficient: 1.2399080370859732
+    aero_power_W: 0.1602011316257431
+    damping_power_W: 0.00361611595134463
+    input_power_W: 0.16381072261334895
+    rotation_amplitude_deg: 69.12724998982536
+    alpha_midstroke_deg: 24.737551064401842
+    flip_phase_deg: -28.121333756560652
+    flip_duration: 0.16975
+    floquet_multipliers:
+    - [1.7375432219204494, 0.0]
+    - [0.16692468400177604, 0.07679193476675876]
+    - [0.16692468400177604, -0.07679193476675876]
+    - [1.242389691446136e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.9832335970930324e-05}
+  stable: false
+  collocation_multipliers:
+  - [1.7375432219204494, 0.0]
+  - [0.16692468400177604, 0.07679193476675876]
+  - [0.16692468400177604, -0.07679193476675876]
+  - [1.242389691446136e-07, 0.0]
+  arclength: 12.43210590768046
+  newton_iterations: 4
+- parameter: 14.5336093753943
+  frequency_hz: 14.5336093754
+  initial_state: [-0.4114219646190636, -1.0601747659515117, 66.21148584866316, 188.17246128946837]
+  metrics:
+    stroke_amplitude_deg: 51.12698573708766
+    mean_lift_N: 0.036072224375646396
+    mean_lift_gf: 3.6783432034024255
+    mean_drag_N: 0.024184169216061393
+    lift_to_drag: 1.491563512204083
+    lift_coefficient: 1.2394760803676317
+    aero_power_W: 0.16018588424095295
+    damping_power_W: 0.0036165000731830576
+    input_power_W: 0.163795841264738
+    rotation_amplitude_deg: 69.12703913521008
+    alpha_midstroke_deg: 24.816838567608684
+    flip_phase_deg: -28.17770210599664
+    flip_duration: 0.16999999999999998
+    floquet_multipliers:
+    - [0.3054165127037135, 0.3237371853414027]
+    - [0.3054165127037135, -0.3237371853414027]
+    - [0.04530465087177089, 0.0]
+    - [1.0917327929748496e-06, 0.0]
+    stable: true
+    periodicity_residual: 0.0017272815863765847
+  verification: {status: verified, energy_balance_error: -3.994637072273449e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2856078267716844, 0.3278788634070217]
+  - [0.2856078267716844, -0.3278788634070217]
+  - [0.04044858188470777, 0.0]
+  - [1.0530595635307558e-06, 0.0]
+  arclength: 12.434202896118208
+  newton_iterations: 4
+- parameter: 14.535671754093748
+  frequency_hz: 14.5356717541
+  initial_state: [-0.41141439423094567, -1.0618452142347576, 66.19244830477639, 189.13612175812017]
+  metrics:
+    stroke_amplitude_deg: 51.1028188312101
+    mean_lift_N: 0.036049719476308965
+    mean_lift_gf: 3.6760483423298442
+    mean_drag_N: 0.024173001692634144
+    lift_to_drag: 1.4913215964939028
+    lift_coefficient: 1.2395228395219227
+    aero_power_W: 0.16010147281647014
+    damping_power_W: 0.0036156412068205123
+    input_power_W: 0.16371055641946597
+    rotation_amplitude_deg: 69.12793711668907
+    alpha_midstroke_deg: 24.77699258481196
+    flip_phase_deg: -28.19899826732493
+    flip_duration: 0.170375
+    floquet_multipliers:
+    - [0.1610748901911605, 0.3117516089560072]
+    - [0.1610748901911605, -0.3117516089560072]
+    - [0.0027521729061807396, 0.0]
+    - [2.7907739238106603e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.00560841530417e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1610748901911605, 0.3117516089560072]
+  - [0.1610748901911605, -0.3117516089560072]
+  - [0.0027521729061807396, 0.0]
+  - [2.7907739238106603e-05, 0.0]
+  arclength: 12.43692898108728
+  newton_iterations: 2
+- parameter: 14.538624784573962
+  frequency_hz: 14.5386247846
+  initial_state: [-0.4114651025050855, -1.063437192411441, 66.15712876856624, 190.0224293931531]
+  metrics:
+    stroke_amplitude_deg: 51.06966910869304
+    mean_lift_N: 0.03602553773427102
+    mean_lift_gf: 3.67358249088843
+    mean_drag_N: 0.024164707928372768
+    lift_to_drag: 1.4908327400875379
+    lift_coefficient: 1.2397961932524066
+    aero_power_W: 0.15997816417745542
+    damping_power_W: 0.003614143546524883
+    input_power_W: 0.16358573609751212
+    rotation_amplitude_deg: 69.12508519874643
+    alpha_midstroke_deg: 24.742932962837173
+    flip_phase_deg: -28.205304127119145
+    flip_duration: 0.17049999999999998
+    floquet_multipliers:
+    - [0.12967100163199302, 0.2833275272422759]
+    - [0.12967100163199302, -0.2833275272422759]
+    - [0.002706776739605807, 0.0]
+    - [3.777698245517136e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.0172368477556086e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.12967100163199302, 0.2833275272422759]
+  - [0.12967100163199302, -0.2833275272422759]
+  - [0.002706776739605807, 0.0]
+  - [3.777698245517136e-05, 0.0]
+  arclength: 12.440472891547076
+  newton_iterations: 2
+- parameter: 14.54258515229521
+  frequency_hz: 14.5425851523
+  initial_state: [-0.41156413445789547, -1.0651697196570666, 66.10573641847002, 190.96095733506937]
+  metrics:
+    stroke_amplitude_deg: 51.02598278187505
+    mean_lift_N: 0.03599717026259932
+    mean_lift_gf: 3.6706898138099473
+    mean_drag_N: 0.024157465543217585
+    lift_to_drag: 1.4901054168203431
+    lift_coefficient: 1.2402663079771608
+    aero_power_W: 0.1598116492125458
+    damping_power_W: 0.003612006694272273
+    input_power_W: 0.16341706885704493
+    rotation_amplitude_deg: 69.12421884434785
+    alpha_midstroke_deg: 24.72343426432676
+    flip_phase_deg: -28.201490574411803
+    flip_duration: 0.171
+    floquet_multipliers:
+    - [0.1187753829262201, 0.2659264616611117]
+    - [0.1187753829262201, -0.2659264616611117]
+    - [0.02173838352127817, 0.0]
+    - [5.573134181988525e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.030821149342827e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1187753829262201, 0.2659264616611117]
+  - [0.1187753829262201, -0.2659264616611117]
+  - [0.02173838352127817, 0.0]
+  - [5.573134181988525e-06, 0.0]
+  arclength: 12.44507997514481
+  newton_iterations: 2
+- parameter: 14.547804570381272
+  frequency_hz: 14.5478045704
+  initial_state: [-0.4117162786485077, -1.0671727787177883, 66.03515475873311, 192.02130196542805]
+  metrics:
+    stroke_amplitude_deg: 50.96893287297022
+    mean_lift_N: 0.03596256130582081
+    mean_lift_gf: 3.6671606823758176
+    mean_drag_N: 0.024150597799448503
+    lift_to_drag: 1.4890961128358504
+    lift_coefficient: 1.2409582995678443
+    aero_power_W: 0.15959130265712157
+    damping_power_W: 0.0036091065335396894
+    input_power_W: 0.16319380411001772
+    rotation_amplitude_deg: 69.11937298991305
+    alpha_midstroke_deg: 24.725354689475036
+    flip_phase_deg: -28.18788814479213
+    flip_duration: 0.1715
+    floquet_multipliers:
+    - [0.11419112219345912, 0.25521337255911614]
+    - [0.11419112219345912, -0.25521337255911614]
+    - [0.04797100308104053, 0.0]
+    - [2.8127415740753364e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.047384445485029e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.11419112219345912, 0.25521337255911614]
+  - [0.11419112219345912, -0.25521337255911614]
+  - [0.04797100308104053, 0.0]
+  - [2.8127415740753364e-06, 0.0]
+  arclength: 12.451069183821861
+  newton_iterations: 2
+- parameter: 14.554639164039372
+  frequency_hz: 14.554639164
+  initial_state: [-0.4119314512262404, -1.0695744012958723, 65.94065376571578, 193.2669422642806]
+  metrics:
+    stroke_amplitude_deg: 50.89483781706695
+    mean_lift_N: 0.03591951378078577
+    mean_lift_gf: 3.662771056455137
+    mean_drag_N: 0.024143734670476966
+    lift_to_drag: 1.487736436430784
+    lift_coefficient: 1.241917265970783
+    aero_power_W: 0.1593025367423251
+    damping_power_W: 0.0036052514868441456
+    input_power_W: 0.16290116125762266
+    rotation_amplitude_deg: 69.11649229495312
+    alpha_midstroke_deg: 24.756345055227598
+    flip_phase_deg: -28.163193515829846
+    flip_duration: 0.17250000000000001
+    floquet_multipliers:
+    - [0.11186221282756718, 0.24832235348964804]
+    - [0.11186221282756718, -0.24832235348964804]
+    - [0.07475625893891993, 0.0]
+    - [1.9512869689426426e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.068093496347708e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.11186221282756718, 0.24832235348964804]
+  - [0.11186221282756718, -0.24832235348964804]
+  - [0.07475625893891993, 0.0]
+  - [1.9512869689426426e-06, 0.0]
+  arclength: 12.45885515510203
+  newton_iterations: 2
+- parameter: 14.563561929895156
+  frequency_hz: 14.5635619299
+  initial_state: [-0.41222530264071433, -1.072525607410675, 65.8154972491029, 194.76871788193324]
+  metrics:
+    stroke_amplitude_deg: 50.79864500829841
+    mean_lift_N: 0.03586512017711261
+    mean_lift_gf: 3.657224452500355
+    mean_drag_N: 0.0241364877195113
+    lift_to_drag: 1.4859295434322946
+    lift_coefficient: 1.2432125665147802
+    aero_power_W: 0.1589253479581664
+    damping_power_W: 0.003600184547081687
+    input_power_W: 0.16251887825276687
+    rotation_amplitude_deg: 69.11111758480254
+    alpha_midstroke_deg: 24.82613705355592
+    flip_phase_deg: -28.124995100484384
+    flip_duration: 0.17325000000000002
+    floquet_multipliers:
+    - [0.1106411452410789, 0.24365557636956972]
+    - [0.1106411452410789, -0.24365557636956972]
+    - [0.09912563806130088, 0.0]
+    - [1.585859219982021e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.094448935877478e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1106411452410789, 0.24365557636956972]
+  - [0.1106411452410789, -0.24365557636956972]
+  - [0.09912563806130088, 0.0]
+  - [1.585859219982021e-06, 0.0]
+  arclength: 12.46897691776625
+  newton_iterations: 2
+- parameter: 14.575195772157645
+  frequency_hz: 14.5751957722
+  initial_state: [-0.41262022353303496, -1.0762264237879373, 65.65156339203746, 196.6167110496343]
+  metrics:
+    stroke_amplitude_deg: 50.67422398105574
+    mean_lift_N: 0.035795898699403014
+    mean_lift_gf: 3.6501658261896788
+    mean_drag_N: 0.024128534264184653
+    lift_to_drag: 1.4835504845620435
+    lift_coefficient: 1.244923985613843
+    aero_power_W: 0.1584350579099413
+    damping_power_W: 0.0035935833546590734
+    input_power_W: 0.16202195226458702
+    rotation_amplitude_deg: 69.103544293817
+    alpha_midstroke_deg: 24.82891567361126
+    flip_phase_deg: -28.070168999227892
+    flip_duration: 0.1745
+    floquet_multipliers:
+    - [0.10901901209156059, 0.2403193833738386]
+    - [0.10901901209156059, -0.2403193833738386]
+    - [0.11982105290430974, 0.0]
+    - [1.334947701945373e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.128452916331498e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10901901209156059, 0.2403193833738386]
+  - [0.10901901209156059, -0.2403193833738386]
+  - [0.11982105290430974, 0.0]
+  - [1.334947701945373e-06, 0.0]
+  arclength: 12.482135209229735
+  newton_iterations: 2
+- parameter: 14.590346296991266
+  frequency_hz: 14.590346297
+  initial_state: [-0.4131382375072762, -1.0809127080698062, 65.43676753289081, 198.9108421346191]
+  metrics:
+    stroke_amplitude_deg: 50.512908403136144
+    mean_lift_N: 0.03570682291202667
+    mean_lift_gf: 3.6410826237325353
+    mean_drag_N: 0.02411917720639324
+    lift_to_drag: 1.4804328773935913
+    lift_coefficient: 1.247176248748942
+    aero_power_W: 0.15779675116492126
+    damping_power_W: 0.003585012649360468
+    input_power_W: 0.16137503011725882
+    rotation_amplitude_deg: 69.09247337431617
+    alpha_midstroke_deg: 24.78125034839678
+    flip_phase_deg: -27.993835308580227
+    flip_duration: 0.17650000000000002
+    floquet_multipliers:
+    - [0.10258219131964068, 0.23607666497110275]
+    - [0.10258219131964068, -0.23607666497110275]
+    - [0.13835222740170483, 0.0]
+    - [7.328686117752639e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.172700707175661e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10258219131964068, 0.23607666497110275]
+  - [0.10258219131964068, -0.23607666497110275]
+  - [0.13835222740170483, 0.0]
+  - [7.328686117752639e-07, 0.0]
+  arclength: 12.499240988132266
+  newton_iterations: 2
+- parameter: 14.610067253958633
+  frequency_hz: 14.610067254
+  initial_state: [-0.41390569640220837, -1.087233772386185, 65.1677213682406, 201.90053346353247]
+  metrics:
+    stroke_amplitude_deg: 50.31098448644703
+    mean_lift_N: 0.03559474341032538
+    mean_lift_gf: 3.6296536952298064
+    mean_drag_N: 0.024106522108155365
+    lift_to_drag: 1.4765607104429008
+    lift_coefficient: 1.2498801652704787
+    aero_power_W: 0.15697870721456642
+    damping_power_W: 0.0035743013938429368
+    input_power_W: 0.16055613012689357
+    rotation_amplitude_deg: 69.08007413573272
+    alpha_midstroke_deg: 24.81825207684676
+    flip_phase_deg: -27.896977885057137
+    flip_duration: 0.17875000000000002
+    floquet_multipliers:
+    - [0.10824420465166937, 0.23688825653581877]
+    - [0.10824420465166937, -0.23688825653581877]
+    - [0.14993722060917583, 0.0]
+    - [1.2632124911244219e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.944191406302086e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10824420465166937, 0.23688825653581877]
+  - [0.10824420465166937, -0.23688825653581877]
+  - [0.14993722060917583, 0.0]
+  - [1.2632124911244219e-06, 0.0]
+  arclength: 12.521478500705555
+  newton_iterations: 4
+- parameter: 14.635734054276856
+  frequency_hz: 14.6357340543
+  initial_state: [-0.4147475801011826, -1.0948967333374842, 64.80137042881904, 205.46806701987006]
+  metrics:
+    stroke_amplitude_deg: 50.04012125068968
+    mean_lift_N: 0.03544524082164066
+    mean_lift_gf: 3.6144086738734083
+    mean_drag_N: 0.02408848306886612
+    lift_to_drag: 1.471460063313531
+    lift_coefficient: 1.2537321914957162
+    aero_power_W: 0.15590231312181888
+    damping_power_W: 0.0035600424073069284
+    input_power_W: 0.15946330764775168
+    rotation_amplitude_deg: 69.06406933397217
+    alpha_midstroke_deg: 24.73890601161812
+    flip_phase_deg: -27.7565230454316
+    flip_duration: 0.18225
+    floquet_multipliers:
+    - [0.20674471317887885, 0.23906847138613974]
+    - [0.20674471317887885, -0.23906847138613974]
+    - [0.020041270063238466, 0.0]
+    - [6.948561147515904e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.970769325717386e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.20674471317887885, 0.23906847138613974]
+  - [0.20674471317887885, -0.23906847138613974]
+  - [0.020041270063238466, 0.0]
+  - [6.948561147515904e-06, 0.0]
+  arclength: 12.550387267050832
+  newton_iterations: 4
+- parameter: 14.66736178935297
+  frequency_hz: 14.6673617894
+  initial_state: [-0.4157404592374516, -1.1044589963023579, 64.35205798047834, 209.96995591446583]
+  metrics:
+    stroke_amplitude_deg: 49.70523375116236
+    mean_lift_N: 0.03525815320738115
+    mean_lift_gf: 3.5953310465226296
+    mean_drag_N: 0.024073079818520613
+    lift_to_drag: 1.4646299299126364
+    lift_coefficient: 1.2585308959515813
+    aero_power_W: 0.15457610906766395
+    damping_power_W: 0.0035424633839965807
+    input_power_W: 0.15811138657686252
+    rotation_amplitude_deg: 69.04398591369792
+    alpha_midstroke_deg: 24.760040584349905
+    flip_phase_deg: -27.575050602122634
+    flip_duration: 0.187375
+    floquet_multipliers:
+    - [0.07983541619423583, 0.24692620307671678]
+    - [0.07983541619423583, -0.24692620307671678]
+    - [0.2078089926068111, 0.0]
+    - [9.555327710265619e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.544818025811108e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07983541619423583, 0.24692620307671678]
+  - [0.07983541619423583, -0.24692620307671678]
+  - [0.2078089926068111, 0.0]
+  - [9.555327710265619e-07, 0.0]
+  arclength: 12.58796866329969
+  newton_iterations: 3
+- parameter: 14.707373617861004
+  frequency_hz: 14.7073736179
+  initial_state: [-0.4169643462095202, -1.1165840482435156, 63.786106996103726, 215.3432574739717]
+  metrics:
+    stroke_amplitude_deg: 49.28871726358542
+    mean_lift_N: 0.03502135490161857
+    mean_lift_gf: 3.571184339363449
+    mean_drag_N: 0.02404825765433473
+    lift_to_drag: 1.4562948969114162
+    lift_coefficient: 1.2643876153157598
+    aero_power_W: 0.1529075802160825
+    damping_power_W: 0.00352108500913196
+    input_power_W: 0.15641789348525043
+    rotation_amplitude_deg: 69.01821984544954
+    alpha_midstroke_deg: 24.83783871365667
+    flip_phase_deg: -27.34665614658006
+    flip_duration: 0.19525
+    floquet_multipliers:
+    - [0.05910512394165367, 0.2599061774681045]
+    - [0.05910512394165367, -0.2599061774681045]
+    - [0.24473750231339383, 0.0]
+    - [8.884079203376041e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -6.88651389174397e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.05910512394165367, 0.2599061774681045]
+  - [0.05910512394165367, -0.2599061774681045]
+  - [0.24473750231339383, 0.0]
+  - [8.884079203376041e-07, 0.0]
+  arclength: 12.636824478423208
+  newton_iterations: 2
+- parameter: 14.759168277716556
+  frequency_hz: 14.7591682777
+  initial_state: [-0.4185383772345403, -1.132631910974152, 63.06923111933781, 221.96647035697248]
+  metrics:
+    stroke_amplitude_deg: 48.76494416234724
+    mean_lift_N: 0.03471554972340744
+    mean_lift_gf: 3.5400008895400004
+    mean_drag_N: 0.024007425133092435
+    lift_to_drag: 1.4460338637297117
+    lift_coefficient: 1.271444438675609
+    aero_power_W: 0.15077942086990465
+    damping_power_W: 0.0034950062516486942
+    input_power_W: 0.1542687167615308
+    rotation_amplitude_deg: 68.9844996250201
+    alpha_midstroke_deg: 24.816678289511774
+    flip_phase_deg: -27.05956968160101
+    flip_duration: 0.24400000000000002
+    floquet_multipliers:
+    - [0.11929978204171038, 0.22726620591388325]
+    - [0.11929978204171038, -0.22726620591388325]
+    - [0.14491580313769448, 0.0]
+    - [1.1155572648631665e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.701567072315876e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.11929978204171038, 0.22726620591388325]
+  - [0.11929978204171038, -0.22726620591388325]
+  - [0.14491580313769448, 0.0]
+  - [1.1155572648631665e-06, 0.0]
+  arclength: 12.70033703808378
+  newton_iterations: 3
+- parameter: 14.825057200942984
+  frequency_hz: 14.8250572009
+  initial_state: [-0.4204897247885346, -1.1531670024194962, 62.35520421455717, 219.79622941243824]
+  metrics:
+    stroke_amplitude_deg: 48.121536323673276
+    mean_lift_N: 0.03432653201329196
+    mean_lift_gf: 3.500332122925969
+    mean_drag_N: 0.023938983809020417
+    lift_to_drag: 1.433917675334131
+    lift_coefficient: 1.279589820861903
+    aero_power_W: 0.1481058801191725
+    damping_power_W: 0.0034645400634589485
+    input_power_W: 0.1515929935520013
+    rotation_amplitude_deg: 68.94671933244591
+    alpha_midstroke_deg: 24.80575096653361
+    flip_phase_deg: -26.713805629176626
+    flip_duration: 0.27037500000000003
+    floquet_multipliers:
+    - [0.3477897966634506, 0.0]
+    - [-0.009999666787364053, 0.31705433814203926]
+    - [-0.009999666787364053, -0.31705433814203926]
+    - [-2.499052418721192e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 0.0001489077353835277}
+  stable: true
+  collocation_multipliers:
+  - [0.3477897966634506, 0.0]
+  - [-0.009999666787364053, 0.31705433814203926]
+  - [-0.009999666787364053, -0.31705433814203926]
+  - [-2.499052418721192e-06, 0.0]
+  arclength: 12.782903365642525
+  newton_iterations: 5
+- parameter: 14.904585215464047
+  frequency_hz: 14.9045852155
+  initial_state: [-0.4225848885512803, -1.1759567828090807, 62.036981824448326, 183.55024726119117]
+  metrics:
+    stroke_amplitude_deg: 47.34501512499752
+    mean_lift_N: 0.03383977599385336
+    mean_lift_gf: 3.4506968224473558
+    mean_drag_N: 0.023852665688018568
+    lift_to_drag: 1.4186999657170989
+    lift_coefficient: 1.2892933498423116
+    aero_power_W: 0.1448858669344473
+    damping_power_W: 0.0034294603840569525
+    input_power_W: 0.148356522725394
+    rotation_amplitude_deg: 68.9002820451777
+    alpha_midstroke_deg: 24.757155301817384
+    flip_phase_deg: -26.288401337345576
     flip_duration: 0.266
     floquet_multipliers:
-    - [0.07245256022583427, 0.24508932354235408]
-    - [0.07245256022583427, -0.24508932354235408]
-    - [0.19755904847313913, 0.0]
-    - [1.5916922174730069e-06, 0.0]
+    - [0.24007823190717248, 0.26975834752558103]
+    - [0.24007823190717248, -0.26975834752558103]
+    - [-0.06737602091313515, 0.0]
+    - [-8.19854309326347e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00010159282610045741}
+  verification: {status: unverified, energy_balance_error: 0.00027767843390353366}
   stable: true
   collocation_multipliers:
-  - [0.07245256022583427, 0.24508932354235408]
-  - [0.07245256022583427, -0.24508932354235408]
-  - [0.19755904847313913, 0.0]
-  - [1.5916922174730069e-06, 0.0]
-  arclength: 36.88239572133533
-  newton_iterations: 5
-- parameter: 14.942350749423289
-  frequency_hz: 14.9423507494
-  initial_state: [-0.4232214949208115, -1.1848862704127718, 62.00382109173006, 155.47158709671126]
-  metrics:
-    stroke_amplitude_deg: 46.947119983289134
-    mean_lift_N: 0.033586255896698405
-    mean_lift_gf: 3.424844967108891
-    mean_drag_N: 0.023821024546591088
-    lift_to_drag: 1.4099417021718645
-    lift_coefficient: 1.2948468366365469
-    aero_power_W: 0.14332633500103192
-    damping_power_W: 0.0034128206740246664
-    input_power_W: 0.14672910049927712
-    rotation_amplitude_deg: 68.873529743579
-    alpha_midstroke_deg: 24.820121687423438
-    flip_phase_deg: -26.05088807907488
-    flip_duration: 0.26325000000000004
-    floquet_multipliers:
-    - [0.4580866684753826, 0.0]
-    - [0.010823065938886853, 0.24675398947950908]
-    - [0.010823065938886853, -0.24675398947950908]
-    - [7.961952403984402e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.85288449615949e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.4580866684753826, 0.0]
-  - [0.010823065938886853, 0.24675398947950908]
-  - [0.010823065938886853, -0.24675398947950908]
-  - [7.961952403984402e-07, 0.0]
-  arclength: 36.99626830675484
+  - [0.24007823190717248, 0.26975834752558103]
+  - [0.24007823190717248, -0.26975834752558103]
+  - [-0.06737602091313515, 0.0]
+  - [-8.19854309326347e-06, 0.0]
+  arclength: 12.890239591468893
   newton_iterations: 4
 - parameter: 15.0
   frequency_hz: 15.0
-  initial_state: [-0.42477002104533, -1.1955927445747607, 62.16651066129968, 96.05894302729203]
+  initial_state: [-0.42492441879612963, -1.1954233540617525, 62.14957582261722, 96.6727711788262]
   metrics:
-    stroke_amplitude_deg: 46.404319603553986
-    mean_lift_N: 0.033224165619738136
-    mean_lift_gf: 3.387922034511085
-    mean_drag_N: 0.023738302895953214
-    lift_to_drag: 1.3996015538837034
-    lift_coefficient: 1.300970106509396
-    aero_power_W: 0.14102842047381267
-    damping_power_W: 0.0033914020207250354
-    input_power_W: 0.14443202474885167
-    rotation_amplitude_deg: 68.84043174897403
-    alpha_midstroke_deg: 24.85690162988587
-    flip_phase_deg: -25.768325814333934
-    flip_duration: 0.26
+    stroke_amplitude_deg: 46.428087932640736
+    mean_lift_N: 0.033236640865732255
+    mean_lift_gf: 3.3891941555711944
+    mean_drag_N: 0.02372635931443423
+    lift_to_drag: 1.4008318944032987
+    lift_coefficient: 1.3001264113837654
+    aero_power_W: 0.14105582090847077
+    damping_power_W: 0.003392394626781305
+    input_power_W: 0.14449969285746941
+    rotation_amplitude_deg: 68.84499081528479
+    alpha_midstroke_deg: 24.859130348903925
+    flip_phase_deg: -25.79823318027647
+    flip_duration: 0.260125
     floquet_multipliers:
-    - [0.0957040124905219, 0.23705587315573387]
-    - [0.0957040124905219, -0.23705587315573387]
-    - [0.14570052233945224, 0.0]
-    - [2.5382904800576966e-06, 0.0]
+    - [0.10024524013933182, 0.23474430060341797]
+    - [0.10024524013933182, -0.23474430060341797]
+    - [0.1392165886208954, 0.0]
+    - [2.6662421681871846e-06, 0.0]
     stable: true
-    periodicity_residual: 0.009435291604762832
-  verification: {status: verified, energy_balance_error: 8.448440943190303e-05}
+    periodicity_residual: 0.0033739565379565088
+  verification: {status: verified, energy_balance_error: 0.00035624520162901187}
   stable: true
   collocation_multipliers:
-  - [0.05427306710961788, 0.2493477491555813]
-  - [0.05427306710961788, -0.2493477491555813]
-  - [0.23053101727884387, 0.0]
-  - [1.6347771167872644e-06, 0.0]
-  arclength: 37.147149121030175
-  newton_iterations: 5
+  - [0.2361134730526276, 0.2431639398498027]
+  - [0.2361134730526276, -0.2431639398498027]
+  - [-0.05757451956866762, 0.0]
+  - [-1.4233402717556869e-05, 0.0]
+  arclength: 13.030567630528601
+  newton_iterations: 4
