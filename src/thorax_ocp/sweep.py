@@ -31,6 +31,8 @@ PEAK_METRICS = ("stroke_amplitude", "mean_lift")
 FOLD_CONFIRMATION = 0.5     # a special point is confirmed if a CVODES multiplier is this close to its value
                             # (measured, case A on 1200 intervals: genuine folds 0.003-0.23, artifacts >= 0.8)
 
+FOLD_CHECK_TOLERANCE = 1e-7   # CVODES tolerance of that check (case A, 8-12 Hz: multipliers within 2e-3 of
+                              # those at 1e-10, in a quarter of the time)
 MIN_JUMP = np.radians(1.0)  # smaller changes of stroke amplitude at a fold (micro-folds) are not jumps
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -91,6 +93,7 @@ class SweepSolver:
         self.orbit_solver = OrbitSolver(structure, mesh, verification)
         self.newton = PeriodicNewton(self.orbit_solver.model, mesh, parameter, factor, jit=jit)
         self.tracer = ContinuationTracer(self.newton)
+        self._fold_integrator = self.orbit_solver.integrator.with_tolerance(FOLD_CHECK_TOLERANCE)
         self.build_time = time.perf_counter() - start
 
     def solve(self, p: np.ndarray, settings: ContinuationSettings, verify: str = "all",
@@ -161,7 +164,7 @@ class SweepSolver:
         """A located fold of the collocated branch is genuine if CVODES confirms it (a Floquet
         multiplier within FOLD_CONFIRMATION of +1); otherwise the continuation steps over it."""
         try:
-            mu = np.linalg.eigvals(self.orbit_solver.integrator.monodromy(fold.Z[:, 0], fold.p))
+            mu = np.linalg.eigvals(self._fold_integrator.monodromy(fold.Z[:, 0], fold.p))
         except RuntimeError:
             return True
         return bool(np.min(np.abs(mu - 1)) < FOLD_CONFIRMATION)
