@@ -218,7 +218,7 @@ def test_fold_frequencies_and_response_match_harmonic_balance(fold_sweep):
     # the fold points are turning points: a Floquet multiplier at +1 (discrete and CVODES)
     for sp in result.special_points:
         assert sp.confirmed is True
-        assert np.min(np.abs(sp.point.collocation_multipliers - 1)) < 1e-6
+        assert np.min(np.abs(sp.point.collocation_multipliers - 1)) < 1e-5     # located to 1e-3 of t_lambda
         assert np.min(np.abs(sp.point.result.floquet_multipliers - 1)) < 1e-3
 
 

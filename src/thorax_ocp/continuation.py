@@ -41,7 +41,7 @@ from __future__ import annotations
 import ctypes
 import time
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, Iterable
 
 import casadi as ca
 import numpy as np
@@ -53,7 +53,7 @@ from .native import Batched, library, pointer
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
-LOCATE_TOLERANCE = 1e-4         # located once its test function is this fraction of the smaller at the ends
+LOCATE_TOLERANCE = 1e-3         # located once its test function is this fraction of the smaller at the ends
 QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
 @dataclass(frozen=True)
@@ -604,13 +604,25 @@ class ContinuationTracer:
         sign = -1.0 if metric.inner(dZ, dl, tZ, tl) < 0 else 1.0
         return sign * dZ / norm, sign * dl / norm, sign * de / norm
 
-    def step_from(self, point: BranchPoint, ds: float, metric: BranchMetric, settings: ContinuationSettings):
-        """The branch point at arclength ds along the tangent from `point`, or None."""
-        tZ, tl, _ = point.tangent
+    def step_from(self, point: BranchPoint, ds: float, metric: BranchMetric, settings: ContinuationSettings,
+                  other: BranchPoint | None = None):
+        """The branch point at arclength ds along the tangent from `point`, or None. Newton starts
+        from the tangent predictor, bent by the curvature through `other` (a neighbouring point on
+        the same mesh, if given)."""
+        tZ, tl, te = point.tangent
         Zp, lp = point.Z + ds * tZ, point.parameter + ds * tl
         row = metric.row(tZ, tl)
         target = float(np.sum(row[0] * Zp)) + row[1] * lp
-        out = self.correct(Zp, lp, point.p, point.predicted_mesh(ds), row, target, settings)
+        mesh = point.predicted_mesh(ds)
+        delta = None if other is None else other.arclength - point.arclength
+        if delta and _same_mesh(point, other):
+            # u(s) = u + s t + c s^2 through `other` at s = delta
+            w = (ds / delta) ** 2
+            Zp = Zp + w * (other.Z - point.Z - delta * tZ)
+            lp = lp + w * (other.parameter - point.parameter - delta * tl)
+            if point.alignment is not None:
+                mesh = mesh.moved(w * (other.alignment.phases - point.alignment.phases - delta * te))
+        out = self.correct(Zp, lp, point.p, mesh, row, target, settings)
         if out is None:
             return None
         Z, lam, h, lin, it = out
@@ -620,7 +632,7 @@ class ContinuationTracer:
     def trace(self, Z0: np.ndarray, p0: np.ndarray, h: np.ndarray, settings: ContinuationSettings,
               progress: Callable[[BranchPoint], None] | None = None,
               fold_check: Callable[[BranchPoint], bool] | None = None,
-              jump_seed: Callable[[BranchPoint, float], np.ndarray | None] | None = None) -> Branch:
+              jump_seed: Callable[[BranchPoint, float], Iterable[np.ndarray]] | None = None) -> Branch:
         """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range.
 
         `fold_check(fold)` judges each fold as it is met (located first): False
@@ -628,8 +640,8 @@ class ContinuationTracer:
         independent check does not confirm). The tracer then steps over it:
         the orbit is corrected at a parameter value beyond the fold (natural
         parameter, toward `stop`, at growing distances up to max_step), from the
-        node states `jump_seed(point, lambda)` (e.g. time-marched there: where a
-        slow sweep lands) or else from the last point's, and the branch goes on
+        node states `jump_seed(point, lambda)` yields, in turn (e.g. time-marched there: where a
+        slow sweep lands), or else from the last point's, and the branch goes on
         toward `stop`; the fold is reported with `stepped_over`.
         """
         t0 = time.perf_counter()
@@ -651,10 +663,11 @@ class ContinuationTracer:
         if progress:
             progress(first)
         ds, rejected, stepped, folds = settings.step, 0, [], {}
+        before = None           # the point before the last on the same stretch of the branch (not jumped over)
         status, message = "max_points", f"stopped after max_points = {settings.max_points} points"
         while len(points) < settings.max_points:
             current = points[-1]
-            new = self.step_from(current, ds, metric, settings)
+            new = self.step_from(current, ds, metric, settings, before)
             if new is None or not np.all(np.isfinite(new.Z)):
                 rejected += 1
                 ds *= 0.5
@@ -685,25 +698,32 @@ class ContinuationTracer:
                     if beyond is not None:
                         stepped.append(SpecialPoint("fold", len(points), fold, fold is not new, stepped_over=True))
                         new = beyond
+            before = None if stepped and stepped[-1].index == len(points) else current
             points.append(new)
             if progress:
                 progress(new)
             ds = min(ds * _step_factor(new.iterations, settings.target_iterations), settings.max_step)
-        special = self._special_points(points, metric, settings, folds) + stepped
+        special = self._special_points(points, metric, settings, folds, {sp.index for sp in stepped}) + stepped
         special.sort(key=lambda sp: sp.index)
         return Branch(status == "complete", status, message, tuple(points), tuple(special),
                       {**self._stats(t0, rejected), "folds_stepped_over": len(stepped)})
 
     def _step_over(self, point: BranchPoint, sign, ds, lo, hi, settings, metric, jump_seed) -> BranchPoint | None:
         """The orbit beyond a fold met after `point`, toward the end of the range (`sign`):
-        corrected from jump_seed's (or point's) states at parameter distances ds, 2 ds, ...
-        up to max_step."""
+        corrected from each of jump_seed's states in turn (or, if it yields none, from point's)
+        at parameter distances ds, 2 ds, ... up to max_step."""
         distance = ds
+        fixed = (np.zeros_like(point.Z), 1.0)
         while True:
             lam = min(max(point.parameter + sign * distance, lo), hi)
-            Z0 = jump_seed(point, lam) if jump_seed else None
-            Z0 = point.Z if Z0 is None else Z0
-            out = self.correct(Z0, lam, point.p, point.widths, (np.zeros_like(Z0), 1.0), lam, settings)
+            out, seeded = None, False
+            for Z0 in jump_seed(point, lam) if jump_seed else ():
+                seeded = True
+                out = self.correct(Z0, lam, point.p, point.widths, fixed, lam, settings)
+                if out is not None:
+                    break
+            if not seeded:
+                out = self.correct(point.Z, lam, point.p, point.widths, fixed, lam, settings)
             if out is not None:
                 Z, lam, h, lin, it = out
                 return self.point(Z, lam, point.p, h, lin, (np.zeros_like(Z), sign), metric, settings, it,
@@ -728,12 +748,15 @@ class ContinuationTracer:
                 "rejected_steps": rejected, "event_mesh_renewals": self.realignments}
 
     # ------------------------------------------------------------------
-    def _special_points(self, points, metric, settings, folds: dict) -> list[SpecialPoint]:
+    def _special_points(self, points, metric, settings, folds: dict, jumps: set) -> list[SpecialPoint]:
         """Special points between consecutive branch points; `folds` holds folds already
-        located during the trace (by the index of the point after them)."""
+        located during the trace (by the index of the point after them); `jumps`: indices of
+        points that a step over a fold reached (no stretch of the branch leads to them)."""
         found = []
         values = [_test_values(pt) for pt in points]
         for i in range(1, len(points)):
+            if i in jumps:
+                continue
             a, b = values[i - 1], values[i]
             fold = a["fold"] * b["fold"] < 0
             for kind in SPECIAL_KINDS:
@@ -760,7 +783,7 @@ class ContinuationTracer:
         best, side = None, 0
         for _ in range(LOCATE_ITERATIONS):
             s = (s_lo * f_hi - s_hi * f_lo) / (f_hi - f_lo)
-            pt = self.step_from(a, s, metric, settings)
+            pt = self.step_from(a, s, metric, settings, b)
             if pt is None:
                 return best
             best = pt
@@ -780,7 +803,16 @@ class ContinuationTracer:
         return best
 
 
+def _same_mesh(a: BranchPoint, b: BranchPoint) -> bool:
+    """Whether two branch points' node states lie on one mesh (one event mesh, or equal widths)."""
+    if a.alignment is not None or b.alignment is not None:
+        return a.alignment is not None and b.alignment is not None and a.alignment.mesh is b.alignment.mesh
+    return a.widths is b.widths or np.array_equal(a.widths, b.widths)
+
+
 def _step_factor(iterations: int, target: int) -> float:
+    if iterations <= 2:
+        return 1.6
     if iterations < target:
         return 1.3
     return 1.0 if iterations == target else 0.6

@@ -40,9 +40,12 @@ import numpy as np
 COMPILER = os.environ.get("CC") or "gcc"
 COMPILER_FLAGS = ("-O2", "-march=native", "-shared", "-fPIC")      # -march=native: 10-15 % faster (measured)
 # batched loops: vectorized (AVX-512 where the processor has it); no errno from sqrt, and sin and
-# cos stay separate calls (GCC would merge them into a complex sincos, which it cannot vectorize)
+# cos stay separate calls (GCC would merge them into a complex sincos, which it cannot vectorize);
+# reassociation and reciprocals allowed, infinities and NaNs kept (the interval Newton kernel on
+# 600 intervals, AVX2: 0.60 ms against 0.74 ms)
 BATCHED_FLAGS = ("-O3", "-march=native", "-mprefer-vector-width=512", "-fno-math-errno", "-fno-builtin-sin",
-                 "-fno-builtin-cos", "-fopenmp-simd", "-shared", "-fPIC")
+                 "-fno-builtin-cos", "-fopenmp-simd", "-fno-trapping-math", "-fno-signed-zeros",
+                 "-fassociative-math", "-freciprocal-math", "-shared", "-fPIC")
 CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
              or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "thorax_ocp")
 # threads evaluating batched functions (environment THORAX_OCP_THREADS overrides; 1 where

@@ -17,14 +17,14 @@ from __future__ import annotations
 import dataclasses
 import time
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, Iterator
 
 import numpy as np
 
 from .collocation import Mesh
 from .continuation import (Branch, BranchPoint, ContinuationSettings, ContinuationTracer, PeriodicNewton)
 from .model import ModelStructure
-from .orbit import SEED_CYCLES, Orbit, OrbitResult, OrbitSolver, VerificationOptions
+from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
@@ -33,6 +33,9 @@ FOLD_CONFIRMATION = 0.5     # a special point is confirmed if a CVODES multiplie
 
 FOLD_CHECK_TOLERANCE = 1e-7   # CVODES tolerance of that check (case A, 8-12 Hz: multipliers within 2e-3 of
                               # those at 1e-10, in a quarter of the time)
+STEP_OVER_CYCLES = (10, 20)  # CVODES cycles at most of the seeds beyond a fold that is stepped over: Newton
+STEP_OVER_TOLERANCE = 1e-5   # tries the first, then the march goes on (it only has to reach Newton's basin;
+                             # near a fold a multiplier close to +1 makes it slow), at this tolerance
 MIN_JUMP = np.radians(1.0)  # smaller changes of stroke amplitude at a fold (micro-folds) are not jumps
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -94,6 +97,7 @@ class SweepSolver:
         self.newton = PeriodicNewton(self.orbit_solver.model, mesh, parameter, factor, jit=jit)
         self.tracer = ContinuationTracer(self.newton)
         self._fold_integrator = self.orbit_solver.integrator.with_tolerance(FOLD_CHECK_TOLERANCE)
+        self._seed_integrator = self.orbit_solver.integrator.with_tolerance(STEP_OVER_TOLERANCE)
         self.build_time = time.perf_counter() - start
 
     def solve(self, p: np.ndarray, settings: ContinuationSettings, verify: str = "all",
@@ -114,7 +118,7 @@ class SweepSolver:
                 progress("continuation", min(abs(point.parameter - settings.start), span), span)
 
         branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced,
-                                   self._genuine_fold, self._marched_seed)
+                                   self._genuine_fold, self._marched_seeds)
         t_branch = time.perf_counter()
         special_index = {sp.index for sp in branch.special_points}
         n = len(branch.points)
@@ -153,7 +157,7 @@ class SweepSolver:
         # the leg only has to reach the start: it jumps past every fold, as a slow sweep would
         leg = self.tracer.trace(at_own.orbit.Z, p, at_own.orbit.widths,
                                 dataclasses.replace(settings, start=own, stop=settings.start),
-                                fold_check=lambda fold: False, jump_seed=self._marched_seed)
+                                fold_check=lambda fold: False, jump_seed=self._marched_seeds)
         if not leg.success:
             return start
         last = leg.points[-1]
@@ -169,10 +173,16 @@ class SweepSolver:
             return True
         return bool(np.min(np.abs(mu - 1)) < FOLD_CONFIRMATION)
 
-    def _marched_seed(self, bp: BranchPoint, lam: float) -> np.ndarray | None:
-        """Node states, on bp's mesh, of CVODES cycles marched from bp's x(0) at parameter lam."""
-        seed = self.orbit_solver.simulated_seed(self.newton.parameters(bp.p, lam), bp.Z[:, 0], SEED_CYCLES)
-        return None if seed is None else self.orbit_solver.on_mesh(seed, bp.widths)
+    def _marched_seeds(self, bp: BranchPoint, lam: float) -> Iterator[np.ndarray]:
+        """Node states, on bp's mesh, of CVODES cycles marched from bp's x(0) at parameter lam: after
+        STEP_OVER_CYCLES[0] cycles, then after the next STEP_OVER_CYCLES[1], ..."""
+        p, z = self.newton.parameters(bp.p, lam), bp.Z[:, 0]
+        for cycles in STEP_OVER_CYCLES:
+            seed = self.orbit_solver.simulated_seed(p, z, cycles, self._seed_integrator)
+            if seed is None:
+                return
+            yield self.orbit_solver.on_mesh(seed, bp.widths)
+            z = seed[1][:, 0]
 
     def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
         """A branch point with its metrics; verified by CVODES if `verify`. A collocated orbit that
