@@ -25,10 +25,13 @@ For each case:
   cycle, 2000 samples) then give the largest amplitude change between
   consecutive frequencies: the jump of the up-sweep.
 
-For hardening_fold, also: no branch point reported stable may be one from
-which time-marching drifts away. From 10 evenly chosen stable points, 200
-cycles are marched from the point's scaled start state Z[:, 0]; a point is a
-violation if the marched state ends 1e-3 or more (2-norm, scaled state) away.
+For both, also: no branch point reported stable may be one from which
+time-marching drifts away. From 10 evenly chosen stable points, cycles are
+marched from the point's scaled start state Z[:, 0] (hardening_fold 200,
+case_b 50); a point is a violation if the marched state ends 1e-3 or more
+(hardening_fold; case_b: 5e-2, the shipped sweep files' periodicity tolerance,
+as the full model's collocated x(0) carries its discretization error) away
+(2-norm, scaled state).
 
 Run: python benchmarks/bench_sweep.py
 Last line: bench_sweep: points=<n> continuation_s=<x> march_s=<y> march_over_continuation=<r> folds=<k>
@@ -53,7 +56,10 @@ FREQUENCY = "model.excitation.frequency_hz"
 MARCH_FREQUENCIES = 50
 MARCH_TOL, MARCH_MAX_CYCLES = 1e-6, 400
 DENSE_SAMPLES = 2000
-STABILITY_CHECKS, STABILITY_CYCLES, STABILITY_DISTANCE = 10, 200, 1e-3
+STABILITY_CHECKS = 10
+# (cycles marched, distance): the decoupled model's collocated x(0) is exact to 1e-7; the full model's
+# is off by its discretization error (up to the shipped sweep files' periodicity tolerance, 5e-2)
+STABILITY = {"hardening_fold": (200, 1e-3), "case_b": (50, 5e-2)}
 MIN_POINTS = 100
 MAX_JUMPS_SHOWN = 4
 
@@ -141,6 +147,7 @@ def march(name: str, spec, solver: SweepSolver, start: float, stop: float) -> tu
 
 
 def stability_check(name: str, result, integ: CycleIntegrator) -> int:
+    cycles, limit = STABILITY[name]
     stable = [i for i, pt in enumerate(result.points) if pt.stable]
     if not stable:
         print(f"{name}: stability check: no point reported stable")
@@ -150,16 +157,16 @@ def stability_check(name: str, result, integ: CycleIntegrator) -> int:
     for i in picks:
         orbit = result.points[i].result.orbit
         z0 = orbit.Z[:, 0]
-        # tol = 0: march all STABILITY_CYCLES cycles (a slow drift near a fold is not cut short)
-        m = march_to_steady_state(integ, orbit.p, z0, tol=0.0, max_cycles=STABILITY_CYCLES)
+        # tol = 0: march all the cycles (a slow drift near a fold is not cut short)
+        m = march_to_steady_state(integ, orbit.p, z0, tol=0.0, max_cycles=cycles)
         distance = float(np.linalg.norm(m.initial_state - z0)) if np.all(np.isfinite(m.initial_state)) else np.inf
         worst = max(worst, distance)
-        if not distance < STABILITY_DISTANCE or "failed" in m.message or "diverged" in m.message:
+        if not distance < limit or "failed" in m.message or "diverged" in m.message:
             violations += 1
             print(f"{name}: stability check: point {i} at {result.points[i].parameter:.4g} Hz drifts "
                   f"{distance:.2e} away ({m.message})")
     print(f"{name}: stability check: {violations} violations in {len(picks)} stable points "
-          f"(of {len(stable)}) marched {STABILITY_CYCLES} cycles; largest distance {worst:.1e}")
+          f"(of {len(stable)}) marched {cycles} cycles; largest distance {worst:.1e} (limit {limit:g})")
     return violations
 
 
@@ -179,7 +186,8 @@ def main() -> None:
     settings = ContinuationSettings(start=5.0, stop=15.0, step=0.05, max_step=0.5, max_points=1500,
                                     target_iterations=6, max_iterations=10)
     solver, result = continuation("case_b", spec, settings)
-    march_s, _ = march("case_b", spec, solver, settings.start, settings.stop)
+    march_s, integ = march("case_b", spec, solver, settings.start, settings.stop)
+    stability_check("case_b", result, integ)
     cases.append((result, march_s))
 
     points = sum(len(r.points) for r, _ in cases)

@@ -17,7 +17,7 @@ import pytest
 
 from thorax_ocp import configure, native
 from thorax_ocp.collocation import Mesh, Transcription
-from thorax_ocp.continuation import ContinuationSettings, PeriodicNewton
+from thorax_ocp.continuation import BranchMetric, ContinuationSettings, PeriodicNewton
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
 from thorax_ocp.native import compiled
@@ -351,3 +351,27 @@ def test_folds_that_are_not_confirmed_are_stepped_over(monkeypatch):
     k = stepped[0].index
     assert amp[k - 1] - amp[k] > 40 * DEG                              # the jump down
     assert result.jumps == ()                                         # not a fold of the branch
+
+
+def test_predictor_bent_through_the_previous_point_is_third_order():
+    """The corrector's start: along the tangent the predictor misses the branch by O(ds^2); bent
+    by the curvature through the point at -ds it misses by O(ds^3) (branch points from Newton to
+    1e-12 as the reference)."""
+    spec = load_problem_file(FOLD_PROBLEM).with_updates("discretization.intervals", 60)
+    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
+    tracer = solver.tracer
+    settings = ContinuationSettings(16.0, 16.2, step=0.05, max_step=0.1, tolerance=1e-12, max_iterations=20)
+    p = solver.newton.parameters(configure.parameter_vector(spec), 16.0)
+    start = solver.orbit_solver.solve(p)
+    branch = tracer.trace(start.orbit.Z, p, start.orbit.widths, settings)
+    point = branch.points[1]                        # near the peak of the resonance: a curved branch
+    metric = BranchMetric(solver.newton.mesh.nodes, 0.2 / 10)
+    errors = []
+    for ds in (0.04, 0.02, 0.01):
+        before, after = (tracer.step_from(point, s, metric, settings) for s in (-ds, ds))
+        errors.append([max(float(np.abs(Z - after.Z).max()), abs(lam - after.parameter))
+                       for Z, lam, _ in (tracer.predict(point, ds), tracer.predict(point, ds, before))])
+    errors = np.array(errors)
+    tangent_order, bent_order = np.log2(errors[:-1] / errors[1:]).min(axis=0)
+    assert 1.7 < tangent_order and 2.6 < bent_order
+    assert np.all(errors[:, 1] < 0.5 * errors[:, 0])

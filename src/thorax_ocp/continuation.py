@@ -604,24 +604,29 @@ class ContinuationTracer:
         sign = -1.0 if metric.inner(dZ, dl, tZ, tl) < 0 else 1.0
         return sign * dZ / norm, sign * dl / norm, sign * de / norm
 
-    def step_from(self, point: BranchPoint, ds: float, metric: BranchMetric, settings: ContinuationSettings,
-                  other: BranchPoint | None = None):
-        """The branch point at arclength ds along the tangent from `point`, or None. Newton starts
-        from the tangent predictor, bent by the curvature through `other` (a neighbouring point on
-        the same mesh, if given)."""
+    @staticmethod
+    def predict(point: BranchPoint, ds: float, other: BranchPoint | None = None):
+        """(Z, lambda, mesh) at arclength ds from `point`: along its tangent, bent by the curvature
+        of u(s) = u + s t + c s^2 through `other` (a neighbouring point on the same mesh, if given)."""
         tZ, tl, te = point.tangent
-        Zp, lp = point.Z + ds * tZ, point.parameter + ds * tl
-        row = metric.row(tZ, tl)
-        target = float(np.sum(row[0] * Zp)) + row[1] * lp
-        mesh = point.predicted_mesh(ds)
+        Zp, lp, mesh = point.Z + ds * tZ, point.parameter + ds * tl, point.predicted_mesh(ds)
         delta = None if other is None else other.arclength - point.arclength
         if delta and _same_mesh(point, other):
-            # u(s) = u + s t + c s^2 through `other` at s = delta
             w = (ds / delta) ** 2
             Zp = Zp + w * (other.Z - point.Z - delta * tZ)
             lp = lp + w * (other.parameter - point.parameter - delta * tl)
             if point.alignment is not None:
                 mesh = mesh.moved(w * (other.alignment.phases - point.alignment.phases - delta * te))
+        return Zp, lp, mesh
+
+    def step_from(self, point: BranchPoint, ds: float, metric: BranchMetric, settings: ContinuationSettings,
+                  other: BranchPoint | None = None):
+        """The branch point at arclength ds along the tangent from `point` (the hyperplane
+        <t, u - u_point> = ds), or None; Newton starts from `predict(point, ds, other)`."""
+        tZ, tl, _ = point.tangent
+        row = metric.row(tZ, tl)
+        target = float(np.sum(row[0] * (point.Z + ds * tZ))) + row[1] * (point.parameter + ds * tl)
+        Zp, lp, mesh = self.predict(point, ds, other)
         out = self.correct(Zp, lp, point.p, mesh, row, target, settings)
         if out is None:
             return None
