@@ -82,7 +82,8 @@ MIN_TRUST_RADIUS = 1e-3
 MAX_TRUST_RADIUS = 8.0
 MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re-adapted to the last orbit)
 DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it,
-COST_CHANGE = 1e-3          # and so does one that changes the optimal cost by less than this (relative)
+COST_CHANGE = 1e-4          # and so does one that changes the optimal cost by less than this (relative; case A
+                            # stopped at 0.303736 with 1e-3, 9e-4 above where the next passes go, 0.303080)
 MARCH_TOLERANCE = 1e-6      # cycle-map change ending the march from rest (ATTRACTION x this at least)
 MARCH_INTEGRATOR_TOLERANCE = 1e-9   # its CVODES tolerance (100x below: at 1e-8 a march to 1e-7 met the noise)
 MARCH_CYCLES = 1000
