@@ -30,7 +30,7 @@ model:
 # Sweep settings (README, "Frequency response"): 600 intervals. The branch is traced on event meshes
 # (the lock's contact entries and exits pinned to interval edges, their phases unknowns), so the
 # contacts do not move across the nodes; on 600 intervals every point verifies with CVODES
-# (259 of 259 points, largest residual 3.6e-2, median 4.7e-4). On one fixed mesh the lock's lightly damped ringing made the
+# (193 of 193 points, largest residual 2.8e-2, median 4.4e-4). On one fixed mesh the lock's lightly damped ringing made the
 # collocated branch fold where the true one does not, and 1200 intervals were needed. CVODES checks
 # the ends and the special points (verify: special), every other point carries the multipliers of
 # the collocation. The periodicity tolerance is 5e-2: next to the lock's micro-folds the ringing's

@@ -31,7 +31,7 @@ model:
 # Sweep settings (README, "Frequency response"): 600 intervals. The branch is traced on event meshes
 # (the lock's contact entries and exits pinned to interval edges, their phases unknowns), so the
 # contacts do not move across the nodes; on 600 intervals every point verifies with CVODES
-# (309 of 309 points, largest residual 1.9e-2, median 3.4e-4). On one fixed mesh the lock's lightly damped ringing made the
+# (258 of 258 points, largest residual 1.8e-2, median 3.3e-4). On one fixed mesh the lock's lightly damped ringing made the
 # collocated branch fold where the true one does not, and 1200 intervals were needed. CVODES checks
 # the ends and the special points (verify: special), every other point carries the multipliers of
 # the collocation. The periodicity tolerance is 5e-2: next to the lock's micro-folds the ringing's

@@ -1,7 +1,7 @@
 format: thorax-ocp-result/1
 name: sweep_case_b
-status: {success: true, message: 'branch traced from 5 to 15: 309 points (294 unverified, 15 verified),
-    14 folds', code: complete}
+status: {success: true, message: 'branch traced from 5 to 15: 258 points (235 unverified, 23 verified),
+    11 folds', code: complete}
 problem:
   format: thorax-ocp/1
   name: sweep_case_b
@@ -41,10520 +41,8774 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.050993480006582104
+    solve_time_s: 0.058907378999720095
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.096608878011466
-  continuation: {corrector: Newton (condensed collocation), time_s: 8.511170164012583, jacobian_evaluations: 1824,
-    rejected_steps: 60, event_mesh_renewals: 56, folds_stepped_over: 2, points: 309, continuation_time_s: 8.511220239000977,
-    start_time_s: 0.1601082179986406, start: harmonic balance + CVODES cycles, verification_time_s: 7.631429358996684,
-    total_time_s: 16.3027578159963}
+    total_time_s: 0.12262696199968559
+  continuation: {corrector: Newton (condensed collocation), time_s: 4.774923011999817, jacobian_evaluations: 1491,
+    rejected_steps: 64, event_mesh_renewals: 51, folds_stepped_over: 1, points: 258, continuation_time_s: 4.774987663000047,
+    start_time_s: 0.19033733800006303, start: harmonic balance + CVODES cycles, verification_time_s: 4.816996264999943,
+    total_time_s: 9.782321266000054}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2830338049971033
-  wall_time_s: 16.594185959009337
-  date: '2026-12-16T22:07:25Z'
+  build_time_s: 0.3237245760001315
+  wall_time_s: 10.11581696500025
+  date: '2026-12-17T09:07:30Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 309
+  points: 258
   special_points:
   - kind: fold
-    parameter: 11.608394144712195
-    frequency_hz: 11.6083941447
+    parameter: 11.60741688589737
+    frequency_hz: 11.6074168859
+    between_points: [175, 176]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 69.30672991574353
+    mean_lift_gf: 4.54447747696744
+    aero_power_W: 0.17995006038800074
+    collocation_multipliers:
+    - [0.9998587943225281, 0.0]
+    - [0.1817892008026817, 0.1645710742864423]
+    - [0.1817892008026817, -0.1645710742864423]
+    - [9.79983853459002e-10, 0.0]
+    floquet_multipliers:
+    - [0.9321829402580266, 0.0]
+    - [0.17401199220717484, 0.16348660336721593]
+    - [0.17401199220717484, -0.16348660336721593]
+    - [1.1139058829017653e-09, 0.0]
+    periodicity_residual: 0.008871049533279525
+  - kind: fold
+    parameter: 11.606550688905298
+    frequency_hz: 11.6065506889
+    between_points: [176, 177]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 69.32336356782037
+    mean_lift_gf: 4.533049791652075
+    aero_power_W: 0.17992168594672972
+    collocation_multipliers:
+    - [1.0000017067874083, 0.0]
+    - [0.2117954785616346, 0.1317433343216505]
+    - [0.2117954785616346, -0.1317433343216505]
+    - [5.903687286285261e-10, 0.0]
+    floquet_multipliers:
+    - [1.1783457055451767, 0.0]
+    - [0.2143948882269809, 0.1409143668226725]
+    - [0.2143948882269809, -0.1409143668226725]
+    - [8.001277474635577e-10, 0.0]
+    periodicity_residual: 0.01052165606373439
+  - kind: fold
+    parameter: 11.935610868033836
+    frequency_hz: 11.935610868
+    between_points: [186, 187]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: true
+    stroke_amplitude_deg: 60.99041680111546
+    mean_lift_gf: 3.7625126347259936
+    aero_power_W: 0.14102535888721143
+    collocation_multipliers:
+    - [1.0001666914438874, 0.0]
+    - [0.10970790011049916, 0.12433739571989767]
+    - [0.10970790011049916, -0.12433739571989767]
+    - [9.579521195456799e-08, 0.0]
+    floquet_multipliers:
+    - [0.5670686566262377, 0.0]
+    - [0.10039904915807002, 0.15468794633039357]
+    - [0.10039904915807002, -0.15468794633039357]
+    - [2.7277389390522252e-08, 0.0]
+    periodicity_residual: 0.013961785766722908
+  - kind: fold
+    parameter: 12.146741774676078
+    frequency_hz: 12.1467417747
+    between_points: [190, 191]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 55.898137722742305
+    mean_lift_gf: 3.2885500568713755
+    aero_power_W: 0.11931655645407294
+    collocation_multipliers:
+    - [0.9999601286084203, 0.0]
+    - [0.10787948206168804, 0.24952679870108282]
+    - [0.10787948206168804, -0.24952679870108282]
+    - [1.665607101482189e-08, 0.0]
+    floquet_multipliers:
+    - [1.0700918097798091, 0.0]
+    - [0.1115821226420243, 0.2547179931657647]
+    - [0.1115821226420243, -0.2547179931657647]
+    - [2.5613987223994203e-08, 0.0]
+    periodicity_residual: 0.003852867633680631
+  - kind: fold
+    parameter: 12.135517597045212
+    frequency_hz: 12.135517597
+    between_points: [194, 195]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 56.117952872923134
+    mean_lift_gf: 3.26790043136091
+    aero_power_W: 0.11980821967271384
+    collocation_multipliers:
+    - [1.0001087734963732, 0.0]
+    - [0.23922450151135172, 0.20458607271503837]
+    - [0.23922450151135172, -0.20458607271503837]
+    - [1.667894032874495e-08, 0.0]
+    floquet_multipliers:
+    - [1.4130173976292764, 0.0]
+    - [0.22029767841111586, 0.22538998148673772]
+    - [0.22029767841111586, -0.22538998148673772]
+    - [1.6916055620836003e-08, 0.0]
+    periodicity_residual: 0.0035388541318513407
+  - kind: fold
+    parameter: 12.428737434771463
+    frequency_hz: 12.4287374348
+    between_points: [208, 209]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 49.84154080184289
+    mean_lift_gf: 2.7709791008185287
+    aero_power_W: 0.09652613904714441
+    collocation_multipliers:
+    - [0.9998775192218023, 0.0]
+    - [0.06454267699165003, 0.27763131499228294]
+    - [0.06454267699165003, -0.27763131499228294]
+    - [1.1250563279521918e-07, 0.0]
+    floquet_multipliers:
+    - [0.9806441198326934, 0.0]
+    - [0.06413460099646097, 0.27561710349658325]
+    - [0.06413460099646097, -0.27561710349658325]
+    - [1.318388931076877e-07, 0.0]
+    periodicity_residual: 0.0015018237370577011
+  - kind: fold
+    parameter: 12.411919330764382
+    frequency_hz: 12.4119193308
     between_points: [211, 212]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 69.28498059581948
-    mean_lift_gf: 4.541811827779041
-    aero_power_W: 0.17983279631983246
+    stroke_amplitude_deg: 50.15218650864913
+    mean_lift_gf: 2.743947055433373
+    aero_power_W: 0.09701377551025242
     collocation_multipliers:
-    - [0.9999996834769471, 0.0]
-    - [0.18496342483723943, 0.16579596068601915]
-    - [0.18496342483723943, -0.16579596068601915]
-    - [3.010444080867392e-10, 0.0]
+    - [1.0000139768966, 0.0]
+    - [0.24118349598731975, 0.2661241529981546]
+    - [0.24118349598731975, -0.2661241529981546]
+    - [7.941858658418165e-08, 0.0]
     floquet_multipliers:
-    - [1.0778911418789845, 0.0]
-    - [0.1918438254479194, 0.16553624839607256]
-    - [0.1918438254479194, -0.16553624839607256]
-    - [8.721537771280305e-10, 0.0]
-    periodicity_residual: 0.010086351535755026
+    - [1.3449736573921705, 0.0]
+    - [0.215028193292496, 0.27858065348357225]
+    - [0.215028193292496, -0.27858065348357225]
+    - [7.38714925793385e-08, 0.0]
+    periodicity_residual: 0.0016545236345940834
   - kind: fold
-    parameter: 11.60747430694903
-    frequency_hz: 11.6074743069
-    between_points: [212, 213]
+    parameter: 12.88592988640065
+    frequency_hz: 12.8859298864
+    between_points: [222, 223]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 69.30169915030692
-    mean_lift_gf: 4.530821619368773
-    aero_power_W: 0.17980934367092405
+    stroke_amplitude_deg: 42.00455013237127
+    mean_lift_gf: 2.1583284233169353
+    aero_power_W: 0.07148817946226158
     collocation_multipliers:
-    - [0.9999999631152026, 0.0]
-    - [0.211231090522723, 0.13216154550844983]
-    - [0.211231090522723, -0.13216154550844983]
-    - [7.172257081828579e-10, 0.0]
+    - [0.999999591778335, 0.0]
+    - [-0.0063427447683475574, 0.3146758462589853]
+    - [-0.0063427447683475574, -0.3146758462589853]
+    - [8.241871369855738e-07, 0.0]
     floquet_multipliers:
-    - [0.8368867027710092, 0.0]
-    - [0.205758321108652, 0.11839767928162684]
-    - [0.205758321108652, -0.11839767928162684]
-    - [1.3406297630352515e-09, 0.0]
-    periodicity_residual: 0.009137123047408926
+    - [-0.006139171238518154, 0.31379554525600356]
+    - [-0.006139171238518154, -0.31379554525600356]
+    - [8.268282746262649e-07, 0.0]
+    - [1.0043173271161148, 0.0]
+    periodicity_residual: 0.0006602536100193267
   - kind: fold
-    parameter: 11.764472454933244
-    frequency_hz: 11.7644724549
-    between_points: [216, 217]
+    parameter: 12.856589360567547
+    frequency_hz: 12.8565893606
+    between_points: [226, 227]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 65.32412526336104
-    mean_lift_gf: 4.161034579461937
-    aero_power_W: 0.16071451180577434
+    stroke_amplitude_deg: 42.452996776432244
+    mean_lift_gf: 2.123478331339321
+    aero_power_W: 0.07189858086525214
     collocation_multipliers:
-    - [0.9999990595387915, 0.0]
-    - [0.1631353961026421, 0.19455321132596395]
-    - [0.1631353961026421, -0.19455321132596395]
-    - [8.669138860248237e-10, 0.0]
+    - [1.0003077431667473, 0.0]
+    - [0.202971495254322, 0.37178814947414246]
+    - [0.202971495254322, -0.37178814947414246]
+    - [5.978024466745337e-07, 0.0]
     floquet_multipliers:
-    - [0.16742089859720027, 0.19606418220362426]
-    - [0.16742089859720027, -0.19606418220362426]
-    - [2.489084228977357e-09, 0.0]
-    - [1.0526617043093247, 0.0]
-    periodicity_residual: 0.009719930854489722
+    - [0.9136326510502617, 0.0]
+    - [0.2127218053772364, 0.37548879478473557]
+    - [0.2127218053772364, -0.37548879478473557]
+    - [6.14329790327109e-07, 0.0]
+    periodicity_residual: 0.00033445416889076084
   - kind: fold
-    parameter: 11.76149954048077
-    frequency_hz: 11.7614995405
-    between_points: [217, 218]
+    parameter: 13.914015626088581
+    frequency_hz: 13.9140156261
+    between_points: [240, 241]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 65.38656798605184
-    mean_lift_gf: 4.145114568101999
-    aero_power_W: 0.1608110264247601
+    stroke_amplitude_deg: 30.62511100615785
+    mean_lift_gf: 1.3818750169548926
+    aero_power_W: 0.04308266829654228
     collocation_multipliers:
-    - [1.0000004777149551, 0.0]
-    - [0.21202870663448262, 0.14033585822670094]
-    - [0.21202870663448262, -0.14033585822670094]
-    - [3.211356138758965e-08, 0.0]
+    - [1.0000083251316956, 0.0]
+    - [-0.16615164362142532, 0.33845394997070516]
+    - [-0.16615164362142532, -0.33845394997070516]
+    - [1.263095603623109e-05, 0.0]
     floquet_multipliers:
-    - [0.7860917493822984, 0.0]
-    - [0.21752623445753216, 0.12163876479930735]
-    - [0.21752623445753216, -0.12163876479930735]
-    - [3.8413634307539626e-09, 0.0]
-    periodicity_residual: 0.009470169239234136
+    - [1.0117560374073296, 0.0]
+    - [-0.16629958899951972, 0.33907288729035856]
+    - [-0.16629958899951972, -0.33907288729035856]
+    - [1.243488171923525e-05, 0.0]
+    periodicity_residual: 0.000838555155293213
   - kind: fold
-    parameter: 11.93638958667689
-    frequency_hz: 11.9363895867
-    between_points: [228, 229]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: true
-    stroke_amplitude_deg: 60.966018557281046
-    mean_lift_gf: 3.7558209869580765
-    aero_power_W: 0.14085590100826745
-    collocation_multipliers:
-    - [0.9999999218057039, 0.0]
-    - [0.10901828821897247, 0.1338417601201652]
-    - [0.10901828821897247, -0.1338417601201652]
-    - [1.2457063946293701e-07, 0.0]
-    floquet_multipliers:
-    - [0.9195947375779685, 0.0]
-    - [0.11788604807812098, 0.17971087334105226]
-    - [0.11788604807812098, -0.17971087334105226]
-    - [1.2645352003485603e-08, 0.0]
-    periodicity_residual: 0.026537774729330426
-  - kind: fold
-    parameter: 12.146748839682596
-    frequency_hz: 12.1467488397
-    between_points: [232, 233]
+    parameter: 13.843083492450429
+    frequency_hz: 13.8430834925
+    between_points: [243, 244]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 55.89810841428481
-    mean_lift_gf: 3.2885340042092164
-    aero_power_W: 0.11931615768611566
+    stroke_amplitude_deg: 31.316455948026416
+    mean_lift_gf: 1.3304025386686964
+    aero_power_W: 0.043083308968206155
     collocation_multipliers:
-    - [0.9999845149261171, 0.0]
-    - [0.10790640351351419, 0.2496367338745799]
-    - [0.10790640351351419, -0.2496367338745799]
-    - [1.769563713649639e-08, 0.0]
+    - [1.0000138360364674, 0.0]
+    - [-0.00818747534173337, 0.5481765055661694]
+    - [-0.00818747534173337, -0.5481765055661694]
+    - [8.649355487710652e-06, 0.0]
     floquet_multipliers:
-    - [1.0706814988887403, 0.0]
-    - [0.11160498759165402, 0.2547538375659363]
-    - [0.11160498759165402, -0.2547538375659363]
-    - [2.559334348228913e-08, 0.0]
-    periodicity_residual: 0.0038839446766445753
-  - kind: fold
-    parameter: 12.136272321686102
-    frequency_hz: 12.1362723217
-    between_points: [235, 236]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 56.10851969505215
-    mean_lift_gf: 3.2670243182148138
-    aero_power_W: 0.11974851976824559
-    collocation_multipliers:
-    - [1.0000012606454043, 0.0]
-    - [0.2391406249114048, 0.2046758008893136]
-    - [0.2391406249114048, -0.2046758008893136]
-    - [1.713999530802229e-08, 0.0]
-    floquet_multipliers:
-    - [0.786669256512118, 0.0]
-    - [0.256897412860621, 0.17739009005919815]
-    - [0.256897412860621, -0.17739009005919815]
-    - [3.1304518058876876e-08, 0.0]
-    periodicity_residual: 0.001846176439089397
-  - kind: fold
-    parameter: 12.429236957368175
-    frequency_hz: 12.4292369574
-    between_points: [250, 251]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 49.839029342317865
-    mean_lift_gf: 2.770579742633545
-    aero_power_W: 0.09649763751379806
-    collocation_multipliers:
-    - [0.9999997113446584, 0.0]
-    - [0.06457561672039237, 0.2790892054193061]
-    - [0.06457561672039237, -0.2790892054193061]
-    - [7.916850294418297e-08, 0.0]
-    floquet_multipliers:
-    - [0.06476197900650857, 0.2789238654418881]
-    - [0.06476197900650857, -0.2789238654418881]
-    - [1.2589852518732285e-07, 0.0]
-    - [1.0083167925177285, 0.0]
-    periodicity_residual: 0.00020124318867598625
-  - kind: fold
-    parameter: 12.412604664978458
-    frequency_hz: 12.412604665
-    between_points: [254, 255]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 50.14548217671235
-    mean_lift_gf: 2.743229700638175
-    aero_power_W: 0.09696911301510414
-    collocation_multipliers:
-    - [1.0000365938906342, 0.0]
-    - [0.23886704414204196, 0.26023745034818646]
-    - [0.23886704414204196, -0.26023745034818646]
-    - [9.312810199210693e-08, 0.0]
-    floquet_multipliers:
-    - [0.5751029080838528, 0.0]
-    - [0.31348463083513173, 0.23845944710535377]
-    - [0.31348463083513173, -0.23845944710535377]
-    - [1.392732684776371e-07, 0.0]
-    periodicity_residual: 0.0016059050039104541
-  - kind: fold
-    parameter: 12.886631805527479
-    frequency_hz: 12.8866318055
-    between_points: [268, 269]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 41.99960750725476
-    mean_lift_gf: 2.157751079882895
-    aero_power_W: 0.07145144094629369
-    collocation_multipliers:
-    - [1.0000001387006883, 0.0]
-    - [-0.0065884592878356855, 0.31468487508949594]
-    - [-0.0065884592878356855, -0.31468487508949594]
-    - [8.424257752070622e-07, 0.0]
-    floquet_multipliers:
-    - [-0.006787747779566656, 0.3171037124033807]
-    - [-0.006787747779566656, -0.3171037124033807]
-    - [7.887222233870176e-07, 0.0]
-    - [1.038298934814033, 0.0]
-    periodicity_residual: 0.0018389894429306779
-  - kind: fold
-    parameter: 12.856059661161577
-    frequency_hz: 12.8560596612
-    between_points: [270, 271]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: false
-    stroke_amplitude_deg: 42.456787658560316
-    mean_lift_gf: 2.1238785648258176
-    aero_power_W: 0.07192754605264375
-    collocation_multipliers:
-    - [1.0000297265937335, 0.0]
-    - [0.20296266164307086, 0.37477221787885895]
-    - [0.20296266164307086, -0.37477221787885895]
-    - [5.361340597469552e-07, 0.0]
-    floquet_multipliers:
-    - [1.5724162789186567, 0.0]
-    - [0.15892253388732, 0.37808300488919055]
-    - [0.15892253388732, -0.37808300488919055]
-    - [3.927235441530035e-07, 0.0]
-    periodicity_residual: 0.0026143291505696105
-  - kind: fold
-    parameter: 12.856059661161577
-    frequency_hz: 12.8560596612
-    between_points: [270, 271]
-    located: true
-    confirmed_by_cvodes: false
-    stepped_over: true
-    stroke_amplitude_deg: 42.456787658560316
-    mean_lift_gf: 2.1238785648258176
-    aero_power_W: 0.07192754605264375
-    collocation_multipliers:
-    - [1.0000297265937335, 0.0]
-    - [0.20296266164307086, 0.37477221787885895]
-    - [0.20296266164307086, -0.37477221787885895]
-    - [5.361340597469552e-07, 0.0]
-    floquet_multipliers:
-    - [1.5724162789186567, 0.0]
-    - [0.15892253388732, 0.37808300488919055]
-    - [0.15892253388732, -0.37808300488919055]
-    - [3.927235441530035e-07, 0.0]
-    periodicity_residual: 0.0026143291505696105
-  - kind: fold
-    parameter: 13.91392433354582
-    frequency_hz: 13.9139243335
-    between_points: [285, 286]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 30.625328101890826
-    mean_lift_gf: 1.3820944689165697
-    aero_power_W: 0.04309096277365862
-    collocation_multipliers:
-    - [1.0000021546720734, 0.0]
-    - [-0.16506406902606402, 0.336966036411202]
-    - [-0.16506406902606402, -0.336966036411202]
-    - [1.3053266947137008e-05, 0.0]
-    floquet_multipliers:
-    - [1.0041330854340726, 0.0]
-    - [-0.16580090156881216, 0.33843344044243046]
-    - [-0.16580090156881216, -0.33843344044243046]
-    - [1.2558990836908858e-05, 0.0]
-    periodicity_residual: 0.0005651543582649263
-  - kind: fold
-    parameter: 13.84307586468114
-    frequency_hz: 13.8430758647
-    between_points: [289, 290]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 31.316435533141878
-    mean_lift_gf: 1.330420761474093
-    aero_power_W: 0.043083421038159195
-    collocation_multipliers:
-    - [1.0000015657293078, 0.0]
-    - [-0.010666459517399612, 0.5505053761210498]
-    - [-0.010666459517399612, -0.5505053761210498]
-    - [8.92034588765699e-06, 0.0]
-    floquet_multipliers:
-    - [1.1439194913524207, 0.0]
-    - [-0.01686273775525365, 0.540493090598671]
-    - [-0.01686273775525365, -0.540493090598671]
-    - [7.935120654238363e-06, 0.0]
-    periodicity_residual: 0.0006836814102070215
+    - [1.1261146187338698, 0.0]
+    - [-0.015992599690545204, 0.5414573043044555]
+    - [-0.015992599690545204, -0.5414573043044555]
+    - [8.03386130963643e-06, 0.0]
+    periodicity_residual: 0.0006492074227099028
   peaks:
-    stroke_amplitude: {value_deg: 92.25856363142994, parameter: 9.73395989298864, frequency_hz: 9.7339598929853,
+    stroke_amplitude: {value_deg: 92.25641155056404, parameter: 9.731241479513518, frequency_hz: 9.731241479513264,
       stable: true}
-    mean_lift: {value_gf: 6.128551199087345, parameter: 10.440109639721765, frequency_hz: 10.44010963975337,
+    mean_lift: {value_gf: 6.128691186635484, parameter: 10.436007284118197, frequency_hz: 10.436007284145404,
       stable: true}
   jumps: []
   hysteresis_band: null
 orbits:
 - parameter: 5.0
   frequency_hz: 5.0
-  initial_state: [0.6875939016468015, -0.08909991777096174, 3.0024045744706855, 41.985806956683355]
+  initial_state: [0.6875939016468001, -0.0890999177709686, 3.0024045744707553, 41.9858069566838]
   metrics:
-    stroke_amplitude_deg: 39.7652167000304
-    mean_lift_N: 0.003817327173490409
-    mean_lift_gf: 0.38925904090493785
-    mean_drag_N: 0.004832714364433791
-    lift_to_drag: 0.7898929846928069
+    stroke_amplitude_deg: 39.765216700030415
+    mean_lift_N: 0.0038173271734904114
+    mean_lift_gf: 0.3892590409049381
+    mean_drag_N: 0.004832714364433802
+    lift_to_drag: 0.7898929846928058
     lift_coefficient: 1.8319990299094673
-    aero_power_W: 0.008048822804958104
-    damping_power_W: 0.00010806698157229352
-    input_power_W: 0.008156889786545605
-    rotation_amplitude_deg: 47.34218954829075
-    alpha_midstroke_deg: 43.967742881541184
-    flip_phase_deg: 4.057244829672314
+    aero_power_W: 0.008048822804958108
+    damping_power_W: 0.00010806698157229624
+    input_power_W: 0.008156889786545603
+    rotation_amplitude_deg: 47.34218954829123
+    alpha_midstroke_deg: 43.96774288154076
+    flip_phase_deg: 4.057244829672135
     flip_duration: 0.23475000000000004
     floquet_multipliers:
-    - [0.26574348034223794, 0.0]
-    - [0.15804726544143488, 0.0]
-    - [8.709908319701361e-05, 0.00010301366104960039]
-    - [8.709908319701361e-05, -0.00010301366104960039]
+    - [0.26574364886348656, 0.0]
+    - [0.15804719309806786, 0.0]
+    - [8.709928762036771e-05, 0.00010301395208856089]
+    - [8.709928762036771e-05, -0.00010301395208856089]
     stable: true
-    periodicity_residual: 2.3231885800605264e-08
-  verification: {status: verified, energy_balance_error: 1.8643641256074223e-12}
+    periodicity_residual: 1.6178791979467384e-08
+  verification: {status: verified, energy_balance_error: 1.8633921585226917e-12}
   stable: true
   collocation_multipliers:
-  - [0.2656300950998226, 0.0]
-  - [0.15804648368374785, 0.0]
-  - [8.715410175304375e-05, 0.00010294771707671023]
-  - [8.715410175304375e-05, -0.00010294771707671023]
+  - [0.265630095099885, 0.0]
+  - [0.15804648368247914, 0.0]
+  - [8.715410175146135e-05, 0.00010294771707875155]
+  - [8.715410175146135e-05, -0.00010294771707875155]
   arclength: 0.0
   newton_iterations: 1
-- parameter: 5.043439859460749
+- parameter: 5.043439859460745
   frequency_hz: 5.04343985946
-  initial_state: [0.6915391639338263, -0.10310856344673948, 3.110924768615251, 42.618255402953515]
+  initial_state: [0.691539163933825, -0.10310856344675579, 3.110924768615323, 42.618255402952364]
   metrics:
-    stroke_amplitude_deg: 40.006539958496454
-    mean_lift_N: 0.003939477915664714
-    mean_lift_gf: 0.4017149501271804
-    mean_drag_N: 0.00489426983979244
-    lift_to_drag: 0.8049163704941495
-    lift_coefficient: 1.8358431104840878
-    aero_power_W: 0.008254956462477148
-    damping_power_W: 0.00011296202818454475
-    input_power_W: 0.008367918490677403
-    rotation_amplitude_deg: 47.80116053595703
-    alpha_midstroke_deg: 43.53508685149195
-    flip_phase_deg: 3.621080716093871
+    stroke_amplitude_deg: 40.00653995849643
+    mean_lift_N: 0.003939477915664712
+    mean_lift_gf: 0.4017149501271802
+    mean_drag_N: 0.004894269839792421
+    lift_to_drag: 0.8049163704941523
+    lift_coefficient: 1.8358431104840884
+    aero_power_W: 0.008254956462477118
+    damping_power_W: 0.00011296202818454407
+    input_power_W: 0.008367918490677377
+    rotation_amplitude_deg: 47.80116053595629
+    alpha_midstroke_deg: 43.535086851492196
+    flip_phase_deg: 3.6210807160933496
     flip_duration: 0.2315
     floquet_multipliers:
-    - [0.27788741632528174, 0.0]
-    - [0.16935496495848107, 0.0]
-    - [8.391163081959443e-05, 9.704763060281702e-05]
-    - [8.391163081959443e-05, -9.704763060281702e-05]
+    - [0.27788741632548386, 0.0]
+    - [0.1693549649584776, 0.0]
+    - [8.391163081916453e-05, 9.70476306031483e-05]
+    - [8.391163081916453e-05, -9.70476306031483e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8775340278764106e-12}
+  verification: {status: unverified, energy_balance_error: 1.8780296198583863e-12}
   stable: true
   collocation_multipliers:
-  - [0.27788741632528174, 0.0]
-  - [0.16935496495848107, 0.0]
-  - [8.391163081959443e-05, 9.704763060281702e-05]
-  - [8.391163081959443e-05, -9.704763060281702e-05]
+  - [0.27788741632548386, 0.0]
+  - [0.1693549649584776, 0.0]
+  - [8.391163081916453e-05, 9.70476306031483e-05]
+  - [8.391163081916453e-05, -9.70476306031483e-05]
   arclength: 0.05
   newton_iterations: 2
-- parameter: 5.100042263135983
-  frequency_hz: 5.10004226314
-  initial_state: [0.6967594823678749, -0.12131082633960523, 3.256157870907388, 43.40701226103682]
-  metrics:
-    stroke_amplitude_deg: 40.3262928781989
-    mean_lift_N: 0.004101709561641073
-    mean_lift_gf: 0.4182579740931993
-    mean_drag_N: 0.004972674054754792
-    lift_to_drag: 0.8248498728202553
-    lift_coefficient: 1.8397267634711942
-    aero_power_W: 0.008526577586085044
-    damping_power_W: 0.00011957183483922459
-    input_power_W: 0.008646149420940802
-    rotation_amplitude_deg: 48.40404898262525
-    alpha_midstroke_deg: 42.92976558138747
-    flip_phase_deg: 3.0713272953300286
-    flip_duration: 0.22850000000000004
-    floquet_multipliers:
-    - [0.26349956436242183, 0.0]
-    - [0.20599715625743625, 0.0]
-    - [7.970881852599037e-05, 9.039764765280076e-05]
-    - [7.970881852599037e-05, -9.039764765280076e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.912233863795027e-12}
-  stable: true
-  collocation_multipliers:
-  - [0.26349956436242183, 0.0]
-  - [0.20599715625743625, 0.0]
-  - [7.970881852599037e-05, 9.039764765280076e-05]
-  - [7.970881852599037e-05, -9.039764765280076e-05]
-  arclength: 0.115
-  newton_iterations: 2
-- parameter: 5.173842106083681
-  frequency_hz: 5.17384210608
-  initial_state: [0.7037197130761531, -0.14492226025568236, 3.451317974324144, 44.38172600742672]
-  metrics:
-    stroke_amplitude_deg: 40.75312259544776
-    mean_lift_N: 0.004318402994693401
-    mean_lift_gf: 0.44035455478612995
-    mean_drag_N: 0.0050718075535313946
-    lift_to_drag: 0.8514524553847842
-    lift_coefficient: 1.8428399384371337
-    aero_power_W: 0.008885724378623304
-    damping_power_W: 0.00012860016383976818
-    input_power_W: 0.009014324542480676
-    rotation_amplitude_deg: 49.19835327327352
-    alpha_midstroke_deg: 42.15685686131786
-    flip_phase_deg: 2.3827222680188465
-    flip_duration: 0.2255
-    floquet_multipliers:
-    - [0.24118729176000075, 0.0815343172432184]
-    - [0.24118729176000075, -0.0815343172432184]
-    - [7.409279570052598e-05, 8.338168528180952e-05]
-    - [7.409279570052598e-05, -8.338168528180952e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.952834719925745e-12}
-  stable: true
-  collocation_multipliers:
-  - [0.24118729176000075, 0.0815343172432184]
-  - [0.24118729176000075, -0.0815343172432184]
-  - [7.409279570052598e-05, 8.338168528180952e-05]
-  - [7.409279570052598e-05, -8.338168528180952e-05]
-  arclength: 0.1995
-  newton_iterations: 2
-- parameter: 5.270138688391891
-  frequency_hz: 5.27013868839
-  initial_state: [0.7131053049501153, -0.17547083120718698, 3.714537808124535, 45.574813269614694]
-  metrics:
-    stroke_amplitude_deg: 41.32898203683004
-    mean_lift_N: 0.0046098632732891175
-    mean_lift_gf: 0.47007523193844153
-    mean_drag_N: 0.005195780706949807
-    lift_to_drag: 0.887232070268675
-    lift_coefficient: 1.8435168457775724
-    aero_power_W: 0.009362558874289396
-    damping_power_W: 0.00014111667046622615
-    input_power_W: 0.009503675544775492
-    rotation_amplitude_deg: 50.24849994171836
-    alpha_midstroke_deg: 41.131369613584205
-    flip_phase_deg: 1.5259438435319501
-    flip_duration: 0.22300000000000003
-    floquet_multipliers:
-    - [0.23408905741258149, 0.16038968977158055]
-    - [0.23408905741258149, -0.16038968977158055]
-    - [6.67897532426665e-05, 7.629474941111571e-05]
-    - [6.67897532426665e-05, -7.629474941111571e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0907141021510016e-12}
-  stable: true
-  collocation_multipliers:
-  - [0.23408905741258149, 0.16038968977158055]
-  - [0.23408905741258149, -0.16038968977158055]
-  - [6.67897532426665e-05, 7.629474941111571e-05]
-  - [6.67897532426665e-05, -7.629474941111571e-05]
-  arclength: 0.30935
-  newton_iterations: 2
-- parameter: 5.395895869396568
-  frequency_hz: 5.3958958694
-  initial_state: [0.7259751897529498, -0.2148494181406204, 4.070636803537569, 47.02291667192216]
-  metrics:
-    stroke_amplitude_deg: 42.117964862121944
-    mean_lift_N: 0.005005208366999909
-    mean_lift_gf: 0.5103892121162588
-    mean_drag_N: 0.005348305437912858
-    lift_to_drag: 0.9358493872693179
-    lift_coefficient: 1.8385390439035176
-    aero_power_W: 0.009998681371539841
-    damping_power_W: 0.00015880541621807228
-    input_power_W: 0.010157486787782131
-    rotation_amplitude_deg: 51.64242816994314
-    alpha_midstroke_deg: 39.761640847556976
-    flip_phase_deg: 0.46700572615718305
-    flip_duration: 0.2205
-    floquet_multipliers:
-    - [0.19662197323711678, 0.25658029949697597]
-    - [0.19662197323711678, -0.25658029949697597]
-    - [5.73101265551573e-05, 6.977620126011241e-05]
-    - [5.73101265551573e-05, -6.977620126011241e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.384257875819053e-12}
-  stable: true
-  collocation_multipliers:
-  - [0.19662197323711678, 0.25658029949697597]
-  - [0.19662197323711678, -0.25658029949697597]
-  - [5.73101265551573e-05, 6.977620126011241e-05]
-  - [5.73101265551573e-05, -6.977620126011241e-05]
-  arclength: 0.45215500000000003
-  newton_iterations: 2
-- parameter: 5.560268760310654
-  frequency_hz: 5.56026876031
-  initial_state: [0.7440621290294807, -0.26536678783532297, 4.553537553833259, 48.77212499231314]
-  metrics:
-    stroke_amplitude_deg: 43.22352145234374
-    mean_lift_N: 0.005546862894397199
-    mean_lift_gf: 0.5656226024582501
-    mean_drag_N: 0.005531207830255924
-    lift_to_drag: 1.0028303156601062
-    lift_coefficient: 1.8219151268771916
-    aero_power_W: 0.01085185187272208
-    damping_power_W: 0.00018442694034639592
-    input_power_W: 0.011036278813095164
-    rotation_amplitude_deg: 53.908980950913005
-    alpha_midstroke_deg: 37.924199075192675
-    flip_phase_deg: -0.833444922766357
-    flip_duration: 0.22175000000000003
-    floquet_multipliers:
-    - [0.10119372754219155, 0.36286263575373984]
-    - [0.10119372754219155, -0.36286263575373984]
-    - [4.456126251180287e-05, 6.40645443263696e-05]
-    - [4.456126251180287e-05, -6.40645443263696e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4182716955497276e-12}
-  stable: true
-  collocation_multipliers:
-  - [0.10119372754219155, 0.36286263575373984]
-  - [0.10119372754219155, -0.36286263575373984]
-  - [4.456126251180287e-05, 6.40645443263696e-05]
-  - [4.456126251180287e-05, -6.40645443263696e-05]
-  arclength: 0.6378015
-  newton_iterations: 2
-- parameter: 5.77525709797346
-  frequency_hz: 5.77525709797
-  initial_state: [0.7703981635888753, -0.32979226163420755, 5.209668264552559, 50.89057439526178]
-  metrics:
-    stroke_amplitude_deg: 44.82358138996169
-    mean_lift_N: 0.0062977256763295355
-    mean_lift_gf: 0.6421892977040615
-    mean_drag_N: 0.005741424991738771
-    lift_to_drag: 1.0968924414045669
-    lift_coefficient: 1.782955722408606
-    aero_power_W: 0.012002623399774951
-    damping_power_W: 0.0002227288185042839
-    input_power_W: 0.012225352218311565
-    rotation_amplitude_deg: 57.68768782951954
-    alpha_midstroke_deg: 35.48618879280275
-    flip_phase_deg: -2.420349639433034
-    flip_duration: 0.2305
-    floquet_multipliers:
-    - [-0.08492389579903797, 0.43985658284999485]
-    - [-0.08492389579903797, -0.43985658284999485]
-    - [2.7589780066587374e-05, 5.91591443210749e-05]
-    - [2.7589780066587374e-05, -5.91591443210749e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.6444835853283384e-12}
-  stable: true
-  collocation_multipliers:
-  - [-0.08492389579903797, 0.43985658284999485]
-  - [-0.08492389579903797, -0.43985658284999485]
-  - [2.7589780066587374e-05, 5.91591443210749e-05]
-  - [2.7589780066587374e-05, -5.91591443210749e-05]
-  arclength: 0.8791419500000001
-  newton_iterations: 2
-- parameter: 6.0564461389141595
-  frequency_hz: 6.05644613891
-  initial_state: [0.8107092636873829, -0.41145458407842056, 6.105151902116821, 53.486195643625756]
-  metrics:
-    stroke_amplitude_deg: 47.24919504565683
-    mean_lift_N: 0.007352916488223275
-    mean_lift_gf: 0.7497888155714005
-    mean_drag_N: 0.005966377396593604
-    lift_to_drag: 1.2323921199522665
-    lift_coefficient: 1.7035216514734324
-    aero_power_W: 0.013566327563510302
-    damping_power_W: 0.000282369476283928
-    input_power_W: 0.013848697039837782
-    rotation_amplitude_deg: 62.491737703155216
-    alpha_midstroke_deg: 32.25392081432731
-    flip_phase_deg: -4.342256679875393
-    flip_duration: 0.24125000000000002
-    floquet_multipliers:
-    - [-0.3646094589840069, 0.39455653968112125]
-    - [-0.3646094589840069, -0.39455653968112125]
-    - [5.340836818623847e-07, 5.159932984611804e-05]
-    - [5.340836818623847e-07, -5.159932984611804e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.1448618244108106e-12}
-  stable: true
-  collocation_multipliers:
-  - [-0.3646094589840069, 0.39455653968112125]
-  - [-0.3646094589840069, -0.39455653968112125]
-  - [5.340836818623847e-07, 5.159932984611804e-05]
-  - [5.340836818623847e-07, -5.159932984611804e-05]
-  arclength: 1.1928845350000001
-  newton_iterations: 3
-- parameter: 6.14805221907953
-  frequency_hz: 6.14805221908
-  initial_state: [0.8256318482622494, -0.437692922611454, 6.411480643846847, 54.29560111324585]
-  metrics:
-    stroke_amplitude_deg: 48.141761095580286
-    mean_lift_N: 0.007716698305636336
-    mean_lift_gf: 0.786884237291668
-    mean_drag_N: 0.006030724370417402
-    lift_to_drag: 1.2795640841238187
-    lift_coefficient: 1.6711870074811295
-    aero_power_W: 0.014098503713859624
-    damping_power_W: 0.0003045930197361007
-    input_power_W: 0.014403096733655266
-    rotation_amplitude_deg: 64.02164443759997
-    alpha_midstroke_deg: 31.1913968513828
-    flip_phase_deg: -4.937244465164943
-    flip_duration: 0.24425
-    floquet_multipliers:
-    - [-0.43970997887292274, 0.3321659197341386]
-    - [-0.43970997887292274, -0.3321659197341386]
-    - [-1.983498312779069e-05, 4.4026221536688464e-05]
-    - [-1.983498312779069e-05, -4.4026221536688464e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.133881631607081e-12}
-  stable: true
-  collocation_multipliers:
-  - [-0.43970997887292274, 0.3321659197341386]
-  - [-0.43970997887292274, -0.3321659197341386]
-  - [-1.983498312779069e-05, 4.4026221536688464e-05]
-  - [-1.983498312779069e-05, -4.4026221536688464e-05]
-  arclength: 1.294850875125
-  newton_iterations: 2
-- parameter: 6.206242428176944
-  frequency_hz: 6.20624242818
-  initial_state: [0.8365904968085369, -0.4577154214392429, 6.7014970634785085, 54.671632063959095]
-  metrics:
-    stroke_amplitude_deg: 48.81388938253097
-    mean_lift_N: 0.007986747450850484
-    mean_lift_gf: 0.8144215864592378
-    mean_drag_N: 0.006121909112518467
-    lift_to_drag: 1.3046171225441223
-    lift_coefficient: 1.6509663656730789
-    aero_power_W: 0.01457920554741224
-    damping_power_W: 0.00032198823233189764
-    input_power_W: 0.014901194025225004
-    rotation_amplitude_deg: 65.00425200594192
-    alpha_midstroke_deg: 30.409255063440778
-    flip_phase_deg: -5.323615691402431
-    flip_duration: 0.24450000000000002
-    floquet_multipliers:
-    - [0.04270750738657522, 0.11202027953173968]
-    - [0.04270750738657522, -0.11202027953173968]
-    - [0.11215192400054605, 0.0]
-    - [4.000939827060281e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6473905764997646e-08}
-  stable: true
-  collocation_multipliers:
-  - [0.04270750738657522, 0.11202027953173968]
-  - [0.04270750738657522, -0.11202027953173968]
-  - [0.11215192400054605, 0.0]
-  - [4.000939827060281e-07, 0.0]
-  arclength: 1.36112899620625
-  newton_iterations: 6
-- parameter: 6.211930848734277
-  frequency_hz: 6.21193084873
-  initial_state: [0.8386913436597295, -0.46269345564638814, 6.809124301123677, 54.594920436475796]
-  metrics:
-    stroke_amplitude_deg: 48.95601932488369
-    mean_lift_N: 0.008044004885529522
-    mean_lift_gf: 0.8202602199048117
-    mean_drag_N: 0.0061792504554263996
-    lift_to_drag: 1.3017768002048793
-    lift_coefficient: 1.6501350029963406
-    aero_power_W: 0.01475022327747596
-    damping_power_W: 0.0003262199969855981
-    input_power_W: 0.015076439342210722
-    rotation_amplitude_deg: 65.07726726148026
-    alpha_midstroke_deg: 30.108916866097047
-    flip_phase_deg: -5.379746800148588
-    flip_duration: 0.24300000000000002
-    floquet_multipliers:
-    - [-0.07113958006854758, 0.12453564601657377]
-    - [-0.07113958006854758, -0.12453564601657377]
-    - [0.045186976445861275, 0.0]
-    - [6.371980376606825e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.6082092377481814e-07}
-  stable: true
-  collocation_multipliers:
-  - [-0.07113958006854758, 0.12453564601657377]
-  - [-0.07113958006854758, -0.12453564601657377]
-  - [0.045186976445861275, 0.0]
-  - [6.371980376606825e-07, 0.0]
-  arclength: 1.394268056746875
-  newton_iterations: 7
-- parameter: 6.216596299775852
-  frequency_hz: 6.21659629978
-  initial_state: [0.8401361090357863, -0.46575401446788917, 6.870295595580378, 54.56867741651678]
-  metrics:
-    stroke_amplitude_deg: 49.05055619442805
-    mean_lift_N: 0.008081076272926802
-    mean_lift_gf: 0.8240404493814709
-    mean_drag_N: 0.006210821050492918
-    lift_to_drag: 1.3011284993125751
-    lift_coefficient: 1.648878188812302
-    aero_power_W: 0.014850524476141819
-    damping_power_W: 0.00032895694520600395
-    input_power_W: 0.015179499447244005
-    rotation_amplitude_deg: 65.10929928028953
-    alpha_midstroke_deg: 29.898356569786458
-    flip_phase_deg: -5.42132982591071
-    flip_duration: 0.242
-    floquet_multipliers:
-    - [-0.15166604018552748, 0.1022837538053889]
-    - [-0.15166604018552748, -0.1022837538053889]
-    - [0.018404301643455405, 0.0]
-    - [9.661095952247682e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1875158495477909e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.15166604018552748, 0.1022837538053889]
-  - [-0.15166604018552748, -0.1022837538053889]
-  - [0.018404301643455405, 0.0]
-  - [9.661095952247682e-07, 0.0]
-  arclength: 1.41415149307125
-  newton_iterations: 6
-- parameter: 6.2210391650879915
-  frequency_hz: 6.22103916509
-  initial_state: [0.8414163688074769, -0.46833362237688775, 6.919753342706046, 54.555221350539675]
-  metrics:
-    stroke_amplitude_deg: 49.13315824439573
-    mean_lift_N: 0.008113130421971721
-    mean_lift_gf: 0.8273090629289024
-    mean_drag_N: 0.006235747600077979
-    lift_to_drag: 1.3010678016971478
-    lift_coefficient: 1.6475014114490762
-    aero_power_W: 0.014932917465708092
-    damping_power_W: 0.0003313146408228874
-    input_power_W: 0.015264273115445566
-    rotation_amplitude_deg: 65.13322991013652
-    alpha_midstroke_deg: 29.718454925857383
-    flip_phase_deg: -5.459306501364162
-    flip_duration: 0.24125000000000002
-    floquet_multipliers:
-    - [-0.197008969396123, 0.08373881352872821]
-    - [-0.197008969396123, -0.08373881352872821]
-    - [0.010088539430825655, 0.0]
-    - [1.0533409566144208e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.6865946564581956e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.197008969396123, 0.08373881352872821]
-  - [-0.197008969396123, -0.08373881352872821]
-  - [0.010088539430825655, 0.0]
-  - [1.0533409566144208e-06, 0.0]
-  arclength: 1.434034929395625
-  newton_iterations: 2
-- parameter: 6.228014952898239
-  frequency_hz: 6.2280149529
-  initial_state: [0.8433263205393778, -0.47203321276828414, 6.988247984173002, 54.54565309803622]
-  metrics:
-    stroke_amplitude_deg: 49.255028162101304
-    mean_lift_N: 0.008160103373749894
-    mean_lift_gf: 0.8320989709788658
-    mean_drag_N: 0.006269468600207981
-    lift_to_drag: 1.301562204726441
-    lift_coefficient: 1.6451586870269814
-    aero_power_W: 0.015048669034676353
-    damping_power_W: 0.00033475439191467263
-    input_power_W: 0.015383502011907997
-    rotation_amplitude_deg: 65.16382747379808
-    alpha_midstroke_deg: 29.443175555261284
-    flip_phase_deg: -5.51716256515224
-    flip_duration: 0.24000000000000002
-    floquet_multipliers:
-    - [-0.24302190193765177, 0.06430604864238616]
-    - [-0.24302190193765177, -0.06430604864238616]
-    - [0.005314275198831739, 0.0]
-    - [1.5521985289226877e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.108415295248557e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.24302190193765177, 0.06430604864238616]
-  - [-0.24302190193765177, -0.06430604864238616]
-  - [0.005314275198831739, 0.0]
-  - [1.5521985289226877e-06, 0.0]
-  arclength: 1.4598833966173124
-  newton_iterations: 2
-- parameter: 6.239008157072488
-  frequency_hz: 6.23900815707
-  initial_state: [0.8461978620286403, -0.477387203745084, 7.083884500294806, 54.544641971904035]
-  metrics:
-    stroke_amplitude_deg: 49.436450494235146
-    mean_lift_N: 0.008229605103270917
-    mean_lift_gf: 0.8391861750211251
-    mean_drag_N: 0.006315155397806912
-    lift_to_drag: 1.3031516383791353
-    lift_coefficient: 1.6412165893622717
-    aero_power_W: 0.015212658579759978
-    damping_power_W: 0.0003398141279566319
-    input_power_W: 0.015552608397523262
-    rotation_amplitude_deg: 65.20327535421556
-    alpha_midstroke_deg: 29.03265098980645
-    flip_phase_deg: -5.605814729466241
-    flip_duration: 0.23850000000000002
-    floquet_multipliers:
-    - [-0.2906696245368141, 0.04389697377721865]
-    - [-0.2906696245368141, -0.04389697377721865]
-    - [0.002612231127826605, 0.0]
-    - [2.195303577206942e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.724569100124771e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.2906696245368141, 0.04389697377721865]
-  - [-0.2906696245368141, -0.04389697377721865]
-  - [0.002612231127826605, 0.0]
-  - [2.195303577206942e-06, 0.0]
-  arclength: 1.493486404005506
-  newton_iterations: 2
-- parameter: 6.2562878282620895
-  frequency_hz: 6.25628782826
-  initial_state: [0.8505247346053485, -0.48518674833063363, 7.218583630767617, 54.556584204344034]
-  metrics:
-    stroke_amplitude_deg: 49.707476438393236
-    mean_lift_N: 0.008333076518563704
-    mean_lift_gf: 0.8497373229965078
-    mean_drag_N: 0.006377087858427568
-    lift_to_drag: 1.3067212971750455
-    lift_coefficient: 1.6347113151256913
-    aero_power_W: 0.015446983982251156
-    damping_power_W: 0.00034727962360454304
-    input_power_W: 0.01579448007855605
-    rotation_amplitude_deg: 65.25341835312936
-    alpha_midstroke_deg: 28.431670866952757
-    flip_phase_deg: -5.741697454649801
-    flip_duration: 0.23650000000000002
-    floquet_multipliers:
-    - [-0.33332642796694373, 0.02737742359165644]
-    - [-0.33332642796694373, -0.02737742359165644]
-    - [0.001237992061486744, 0.0]
-    - [3.4110881583515545e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3705592034314619e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.33332642796694373, 0.02737742359165644]
-  - [-0.33332642796694373, -0.02737742359165644]
-  - [0.001237992061486744, 0.0]
-  - [3.4110881583515545e-06, 0.0]
-  arclength: 1.537170313610158
-  newton_iterations: 2
-- parameter: 6.283164441971587
-  frequency_hz: 6.28316444197
-  initial_state: [0.8569795840986456, -0.49663248743092353, 7.411456215539199, 54.56908251384755]
-  metrics:
-    stroke_amplitude_deg: 50.109844404394224
-    mean_lift_N: 0.008487535288684882
-    mean_lift_gf: 0.8654877342094275
-    mean_drag_N: 0.006461792283091559
-    lift_to_drag: 1.3134955314014107
-    lift_coefficient: 1.6243933518224551
-    aero_power_W: 0.01578650074103859
-    damping_power_W: 0.00035821168020559155
-    input_power_W: 0.016145036113061017
-    rotation_amplitude_deg: 65.3177743221684
-    alpha_midstroke_deg: 27.571121717971156
-    flip_phase_deg: -5.948990811532598
-    flip_duration: 0.234
-    floquet_multipliers:
-    - [-0.36622145498911773, 0.012188780447250623]
-    - [-0.36622145498911773, -0.012188780447250623]
-    - [0.0004885305859446543, 0.0]
-    - [5.866641675169391e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.004899924463148e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.36622145498911773, 0.012188780447250623]
-  - [-0.36622145498911773, -0.012188780447250623]
-  - [0.0004885305859446543, 0.0]
-  - [5.866641675169391e-06, 0.0]
-  arclength: 1.5939593960962055
-  newton_iterations: 2
-- parameter: 6.324299564412643
-  frequency_hz: 6.32429956441
-  initial_state: [0.8654269428228504, -0.5153869131698717, 7.733354386320013, 54.24818816549006]
-  metrics:
-    stroke_amplitude_deg: 50.65516398927712
-    mean_lift_N: 0.008722279035933532
-    mean_lift_gf: 0.8894249347058916
-    mean_drag_N: 0.00659619149343847
-    lift_to_drag: 1.322320470018188
-    lift_coefficient: 1.6123904969275156
-    aero_power_W: 0.016342807012615552
-    damping_power_W: 0.0003727246925101311
-    input_power_W: 0.016715989308838136
-    rotation_amplitude_deg: 65.3985279590204
-    alpha_midstroke_deg: 26.357278046337644
-    flip_phase_deg: -6.2869610202128925
-    flip_duration: 0.23375
-    floquet_multipliers:
-    - [-0.18035376609407772, 0.09978667057284332]
-    - [-0.18035376609407772, -0.09978667057284332]
-    - [0.0015594281120512115, 0.0]
-    - [5.595079168201339e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.737520968688812e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.18035376609407772, 0.09978667057284332]
-  - [-0.18035376609407772, -0.09978667057284332]
-  - [0.0015594281120512115, 0.0]
-  - [5.595079168201339e-06, 0.0]
-  arclength: 1.6677852033280671
-  newton_iterations: 4
-- parameter: 6.329418185290676
-  frequency_hz: 6.32941818529
-  initial_state: [0.8659555855681953, -0.5189786946908286, 7.796178986499443, 54.07573812726069]
-  metrics:
-    stroke_amplitude_deg: 50.700676793275406
-    mean_lift_N: 0.008754194463299565
-    mean_lift_gf: 0.892679402578818
-    mean_drag_N: 0.006621684831524718
-    lift_to_drag: 1.3220494007238657
-    lift_coefficient: 1.6127745683172388
-    aero_power_W: 0.01644230043106106
-    damping_power_W: 0.0003739945650879284
-    input_power_W: 0.016816767506629422
-    rotation_amplitude_deg: 65.40764498212869
-    alpha_midstroke_deg: 26.202050991417696
-    flip_phase_deg: -6.345260917918447
-    flip_duration: 0.23500000000000001
-    floquet_multipliers:
-    - [-0.08792820320880809, 0.12052118871064076]
-    - [-0.08792820320880809, -0.12052118871064076]
-    - [0.013717968882374622, 0.0]
-    - [1.0928214670379898e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8097580599200884e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.08792820320880809, 0.12052118871064076]
-  - [-0.08792820320880809, -0.12052118871064076]
-  - [0.013717968882374622, 0.0]
-  - [1.0928214670379898e-06, 0.0]
-  arclength: 1.6797818970032445
-  newton_iterations: 4
-- parameter: 6.332236136251586
-  frequency_hz: 6.33223613625
-  initial_state: [0.8661778606338523, -0.521282113531815, 7.835562648196643, 53.96808663798867]
-  metrics:
-    stroke_amplitude_deg: 50.72328605291363
-    mean_lift_N: 0.008772555575567186
-    mean_lift_gf: 0.894551714965578
-    mean_drag_N: 0.0066374532013513616
-    lift_to_drag: 1.3216749420969363
-    lift_coefficient: 1.613279939542925
-    aero_power_W: 0.016502832596899334
-    damping_power_W: 0.0003746856372685874
-    input_power_W: 0.016877999144672085
-    rotation_amplitude_deg: 65.41251497029091
-    alpha_midstroke_deg: 26.119332700848947
-    flip_phase_deg: -6.381128226981892
-    flip_duration: 0.23600000000000002
-    floquet_multipliers:
-    - [-0.07208661377378095, 0.12058626036953557]
-    - [-0.07208661377378095, -0.12058626036953557]
-    - [0.021717469704338677, 0.0]
-    - [4.660796893025124e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.849333620892449e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.07208661377378095, 0.12058626036953557]
-  - [-0.07208661377378095, -0.12058626036953557]
-  - [0.021717469704338677, 0.0]
-  - [4.660796893025124e-07, 0.0]
-  arclength: 1.68757974789211
-  newton_iterations: 4
-- parameter: 6.335687672238174
-  frequency_hz: 6.33568767224
-  initial_state: [0.8664543339713104, -0.5242795355361497, 7.885803248360564, 53.84351100925174]
-  metrics:
-    stroke_amplitude_deg: 50.75182594719191
-    mean_lift_N: 0.008795606501635196
-    mean_lift_gf: 0.8969022552691486
-    mean_drag_N: 0.006657337521460628
-    lift_to_drag: 1.3211898109839906
-    lift_coefficient: 1.6139404234231212
-    aero_power_W: 0.01657880081476715
-    damping_power_W: 0.00037561359322884984
-    input_power_W: 0.016954906001897245
-    rotation_amplitude_deg: 65.41864872300926
-    alpha_midstroke_deg: 26.021433315140747
-    flip_phase_deg: -6.426596080723821
-    flip_duration: 0.23700000000000004
-    floquet_multipliers:
-    - [-0.08820699826676028, 0.11290335992520935]
-    - [-0.08820699826676028, -0.11290335992520935]
-    - [0.02228423053382925, 0.0]
-    - [7.612963130011954e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8994197973695438e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.08820699826676028, 0.11290335992520935]
-  - [-0.08820699826676028, -0.11290335992520935]
-  - [0.02228423053382925, 0.0]
-  - [7.612963130011954e-07, 0.0]
-  arclength: 1.697716954047635
-  newton_iterations: 4
-- parameter: 6.340144288605514
-  frequency_hz: 6.34014428861
-  initial_state: [0.8668865775918898, -0.5281886460513653, 7.950121866818164, 53.70995609439401]
-  metrics:
-    stroke_amplitude_deg: 50.79264838905385
-    mean_lift_N: 0.008825748206361148
-    mean_lift_gf: 0.8999758537687332
-    mean_drag_N: 0.006682470608802202
-    lift_to_drag: 1.320731316758177
-    lift_coefficient: 1.6145968649728255
-    aero_power_W: 0.016675165631558055
-    damping_power_W: 0.0003769839676532797
-    input_power_W: 0.017052655568980495
-    rotation_amplitude_deg: 65.42704821729258
-    alpha_midstroke_deg: 25.898107485982866
-    flip_phase_deg: -6.484648940952445
-    flip_duration: 0.23825000000000002
-    floquet_multipliers:
-    - [-0.12325940263376782, 0.0956595246038738]
-    - [-0.12325940263376782, -0.0956595246038738]
-    - [0.016223965972717098, 0.0]
-    - [9.611695734799192e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.967102496813627e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.12325940263376782, 0.0956595246038738]
-  - [-0.12325940263376782, -0.0956595246038738]
-  - [0.016223965972717098, 0.0]
-  - [9.611695734799192e-07, 0.0]
-  arclength: 1.7108953220498173
-  newton_iterations: 5
-- parameter: 6.346111402422953
-  frequency_hz: 6.34611140242
-  initial_state: [0.867603637394973, -0.533286251037334, 8.032927138715793, 53.57577313378535]
-  metrics:
-    stroke_amplitude_deg: 50.8540105863417
-    mean_lift_N: 0.008866221366400745
-    mean_lift_gf: 0.904102967517016
-    mean_drag_N: 0.006714403044104144
-    lift_to_drag: 1.320477979674767
-    lift_coefficient: 1.6150476492307415
-    aero_power_W: 0.016798750718127635
-    damping_power_W: 0.0003790550554052006
-    input_power_W: 0.01717833126194317
-    rotation_amplitude_deg: 65.43842427214328
-    alpha_midstroke_deg: 25.713519915450682
-    flip_phase_deg: -6.55894916050279
-    flip_duration: 0.23925
-    floquet_multipliers:
-    - [-0.16052772252368214, 0.07167568880528025]
-    - [-0.16052772252368214, -0.07167568880528025]
-    - [0.009867089492392142, 0.0]
-    - [1.3227441453608013e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.059018960117042e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.16052772252368214, 0.07167568880528025]
-  - [-0.16052772252368214, -0.07167568880528025]
-  - [0.009867089492392142, 0.0]
-  - [1.3227441453608013e-06, 0.0]
-  arclength: 1.7280272004526547
-  newton_iterations: 5
-- parameter: 6.354262230389083
-  frequency_hz: 6.35426223039
-  initial_state: [0.8687677305415369, -0.5399603830249269, 8.140792308638087, 53.44907459293603]
-  metrics:
-    stroke_amplitude_deg: 50.94660997892342
-    mean_lift_N: 0.008921543075883935
-    mean_lift_gf: 0.9097442119259823
-    mean_drag_N: 0.006755438615690379
-    lift_to_drag: 1.320646013296975
-    lift_coefficient: 1.6150712962920446
-    aero_power_W: 0.0169596273914301
-    damping_power_W: 0.0003821659643517747
-    input_power_W: 0.01734234696414862
-    rotation_amplitude_deg: 65.45335505498757
-    alpha_midstroke_deg: 25.496786957619094
-    flip_phase_deg: -6.654367991576009
-    flip_duration: 0.24025000000000002
-    floquet_multipliers:
-    - [-0.1948357582913655, 0.04587456546487333]
-    - [-0.1948357582913655, -0.04587456546487333]
-    - [0.005435699469807801, 0.0]
-    - [1.349115477347765e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.1922344068441405e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1948357582913655, 0.04587456546487333]
-  - [-0.1948357582913655, -0.04587456546487333]
-  - [0.005435699469807801, 0.0]
-  - [1.349115477347765e-06, 0.0]
-  arclength: 1.7502986423763431
-  newton_iterations: 7
-- parameter: 6.358879467930316
-  frequency_hz: 6.35887946793
-  initial_state: [0.8694951599060431, -0.5436049575067102, 8.19975808605034, 53.39756132155723]
-  metrics:
-    stroke_amplitude_deg: 51.00225075117113
-    mean_lift_N: 0.008952885719847302
-    mean_lift_gf: 0.9129402721466864
-    mean_drag_N: 0.006777647904153278
-    lift_to_drag: 1.3209428767111169
-    lift_coefficient: 1.6148632146570627
-    aero_power_W: 0.017047706320209587
-    damping_power_W: 0.0003840227255378494
-    input_power_W: 0.017432301014732806
-    rotation_amplitude_deg: 65.46246158394655
-    alpha_midstroke_deg: 25.36356946940741
-    flip_phase_deg: -6.705690312006596
-    flip_duration: 0.24050000000000002
-    floquet_multipliers:
-    - [-0.20857624763308225, 0.03331781404965047]
-    - [-0.20857624763308225, -0.03331781404965047]
-    - [0.004175486527021654, 0.0]
-    - [2.0907876590910876e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.281087131790087e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.20857624763308225, 0.03331781404965047]
-  - [-0.20857624763308225, -0.03331781404965047]
-  - [0.004175486527021654, 0.0]
-  - [2.0907876590910876e-06, 0.0]
-  arclength: 1.7636615075305562
-  newton_iterations: 4
-- parameter: 6.365037738413915
-  frequency_hz: 6.36503773841
-  initial_state: [0.8705212080774072, -0.5483372998610028, 8.276669417059558, 53.34486519905405]
-  metrics:
-    stroke_amplitude_deg: 51.07908384053482
-    mean_lift_N: 0.008994712809420725
-    mean_lift_gf: 0.9172054482846563
-    mean_drag_N: 0.006806406860648588
-    lift_to_drag: 1.3215067793587072
-    lift_coefficient: 1.6144020800503092
-    aero_power_W: 0.01716268779667101
-    damping_power_W: 0.00038657288685326434
-    input_power_W: 0.017549853917142075
-    rotation_amplitude_deg: 65.4734031155263
-    alpha_midstroke_deg: 25.238307372860184
-    flip_phase_deg: -6.771557245776279
-    flip_duration: 0.24075000000000002
-    floquet_multipliers:
-    - [-0.22271085881364033, 0.02029127193128944]
-    - [-0.22271085881364033, -0.02029127193128944]
-    - [0.003037695580081642, 0.0]
-    - [2.2828254078538756e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.380276671255809e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.22271085881364033, 0.02029127193128944]
-  - [-0.22271085881364033, -0.02029127193128944]
-  - [0.003037695580081642, 0.0]
-  - [2.2828254078538756e-06, 0.0]
-  arclength: 1.7810332322310332
-  newton_iterations: 4
-- parameter: 6.3733661790441385
-  frequency_hz: 6.37336617904
-  initial_state: [0.8719945854217163, -0.5547312423980012, 8.382442729074503, 53.28782161402355]
-  metrics:
-    stroke_amplitude_deg: 51.1882438273663
-    mean_lift_N: 0.009052521900082253
-    mean_lift_gf: 0.9231003349851634
-    mean_drag_N: 0.006846179760628321
-    lift_to_drag: 1.3222734746379843
-    lift_coefficient: 1.6136299741033318
-    aero_power_W: 0.017321357767396007
-    damping_power_W: 0.00039026023494489684
-    input_power_W: 0.017711556408093375
-    rotation_amplitude_deg: 65.48864167198464
-    alpha_midstroke_deg: 25.102726425843
-    flip_phase_deg: -6.858181214705508
-    flip_duration: 0.24025000000000002
-    floquet_multipliers:
-    - [-0.2438594577422527, 0.0017332904613655451]
-    - [-0.2438594577422527, -0.0017332904613655451]
-    - [0.0018411262938823247, 0.0]
-    - [2.8182500920769152e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.477630430077949e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.2438594577422527, 0.0017332904613655451]
-  - [-0.2438594577422527, -0.0017332904613655451]
-  - [0.0018411262938823247, 0.0]
-  - [2.8182500920769152e-06, 0.0]
-  arclength: 1.8036164743416532
-  newton_iterations: 6
-- parameter: 6.382796936341824
-  frequency_hz: 6.38279693634
-  initial_state: [0.8737509777793231, -0.5614626378833161, 8.494103710319562, 53.25661292351753]
-  metrics:
-    stroke_amplitude_deg: 51.3144718672115
-    mean_lift_N: 0.009116699110646076
-    mean_lift_gf: 0.9296445891967263
-    mean_drag_N: 0.0068871635746975395
-    lift_to_drag: 1.3237233313492849
-    lift_coefficient: 1.6123094887215723
-    aero_power_W: 0.017489318288326613
-    damping_power_W: 0.00039437953248121584
-    input_power_W: 0.017883634169663553
-    rotation_amplitude_deg: 65.5056101375838
-    alpha_midstroke_deg: 25.04509753295548
-    flip_phase_deg: -6.949027857625357
-    flip_duration: 0.23925
-    floquet_multipliers:
-    - [-0.25919435050945916, 0.01404625014331505]
-    - [-0.25919435050945916, -0.01404625014331505]
-    - [0.0011953256860636437, 0.0]
-    - [3.498466746674406e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.5591839819470493e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.25919435050945916, 0.01404625014331505]
-  - [-0.25919435050945916, -0.01404625014331505]
-  - [0.0011953256860636437, 0.0]
-  - [3.498466746674406e-06, 0.0]
-  arclength: 1.8261997164522732
-  newton_iterations: 2
-- parameter: 6.395837257988916
-  frequency_hz: 6.39583725799
-  initial_state: [0.8763007079489161, -0.5703659481004637, 8.644427898978538, 53.241962651538145]
-  metrics:
-    stroke_amplitude_deg: 51.494638021832216
-    mean_lift_N: 0.009205631138542138
-    mean_lift_gf: 0.9387131322665884
-    mean_drag_N: 0.006941719636254933
-    lift_to_drag: 1.3261312212125853
-    lift_coefficient: 1.610079467764656
-    aero_power_W: 0.0177164634707676
-    damping_power_W: 0.0004001910347885691
-    input_power_W: 0.01811658748324409
-    rotation_amplitude_deg: 65.52899483674841
-    alpha_midstroke_deg: 25.019187803638612
-    flip_phase_deg: -7.066991444662069
-    flip_duration: 0.2375
-    floquet_multipliers:
-    - [-0.27659601594893357, 0.03244172025730432]
-    - [-0.27659601594893357, -0.03244172025730432]
-    - [0.0007036573139554481, 0.0]
-    - [5.09122865382495e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.699499816993296e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.27659601594893357, 0.03244172025730432]
-  - [-0.27659601594893357, -0.03244172025730432]
-  - [0.0007036573139554481, 0.0]
-  - [5.09122865382495e-06, 0.0]
-  arclength: 1.8555579311960793
-  newton_iterations: 2
-- parameter: 6.414015491734335
-  frequency_hz: 6.41401549173
-  initial_state: [0.8800359030750814, -0.5820898470008322, 8.84776948000901, 53.258424467743666]
-  metrics:
-    stroke_amplitude_deg: 51.754214544087084
-    mean_lift_N: 0.009329959310234538
-    mean_lift_gf: 0.9513910775070527
-    mean_drag_N: 0.007014480154164881
-    lift_to_drag: 1.3300998941018929
-    lift_coefficient: 1.6063525539666634
-    aero_power_W: 0.018025801914914524
-    damping_power_W: 0.0004084294645284102
-    input_power_W: 0.018434158673425332
-    rotation_amplitude_deg: 65.5595595181156
-    alpha_midstroke_deg: 24.990677626116213
-    flip_phase_deg: -7.218907817121621
-    flip_duration: 0.23375
-    floquet_multipliers:
-    - [-0.29470027580972236, 0.05456471167450088]
-    - [-0.29470027580972236, -0.05456471167450088]
-    - [0.00036169912409396947, 0.0]
-    - [8.115224838359086e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.944091991931571e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.29470027580972236, 0.05456471167450088]
-  - [-0.29470027580972236, -0.05456471167450088]
-  - [0.00036169912409396947, 0.0]
-  - [8.115224838359086e-06, 0.0]
-  arclength: 1.8937236103630273
-  newton_iterations: 2
-- parameter: 6.439516624092859
-  frequency_hz: 6.43951662409
-  initial_state: [0.8855490733535004, -0.5974038762981824, 9.12431909938797, 53.3232122685373]
-  metrics:
-    stroke_amplitude_deg: 52.131245356495434
-    mean_lift_N: 0.009505319811899764
-    mean_lift_gf: 0.96927287217345
-    mean_drag_N: 0.0071117136324711505
-    lift_to_drag: 1.3365723513528052
-    lift_coefficient: 1.6002084801508598
-    aero_power_W: 0.018450498711972758
-    damping_power_W: 0.00042014230227005445
-    input_power_W: 0.0188705590829283
-    rotation_amplitude_deg: 65.60112068688287
-    alpha_midstroke_deg: 24.974572774283416
-    flip_phase_deg: -7.412180360851998
-    flip_duration: 0.22725
-    floquet_multipliers:
-    - [-0.3140384849019889, 0.08154069370848364]
-    - [-0.3140384849019889, -0.08154069370848364]
-    - [0.00013476203870550264, 0.0]
-    - [1.7096200012859892e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.341753423968873e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.3140384849019889, 0.08154069370848364]
-  - [-0.3140384849019889, -0.08154069370848364]
-  - [0.00013476203870550264, 0.0]
-  - [1.7096200012859892e-05, 0.0]
-  arclength: 1.9433389932800595
-  newton_iterations: 2
-- parameter: 6.475479427882959
-  frequency_hz: 6.47547942788
-  initial_state: [0.8937434563489824, -0.6171354364829948, 9.502245025501974, 53.449761961871886]
-  metrics:
-    stroke_amplitude_deg: 52.683164150124135
-    mean_lift_N: 0.009754517496017284
-    mean_lift_gf: 0.9946839640465688
-    mean_drag_N: 0.007241609442090354
-    lift_to_drag: 1.3470096080190643
-    lift_coefficient: 1.590123315715724
-    aero_power_W: 0.019038818479044456
-    damping_power_W: 0.0004367966645230997
-    input_power_W: 0.019475519031835507
-    rotation_amplitude_deg: 65.65615290393906
-    alpha_midstroke_deg: 24.957266154088476
-    flip_phase_deg: -7.654329831365392
-    flip_duration: 0.21825
-    floquet_multipliers:
-    - [-0.3325456858024183, 0.11473053727321189]
-    - [-0.3325456858024183, -0.11473053727321189]
-    - [1.8894019810946648e-05, 3.7786981406634935e-05]
-    - [1.8894019810946648e-05, -3.7786981406634935e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.935002342782227e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.3325456858024183, 0.11473053727321189]
-  - [-0.3325456858024183, -0.11473053727321189]
-  - [1.8894019810946648e-05, 3.7786981406634935e-05]
-  - [1.8894019810946648e-05, -3.7786981406634935e-05]
-  arclength: 2.0078389910722017
-  newton_iterations: 2
-- parameter: 6.526285060831479
-  frequency_hz: 6.52628506083
-  initial_state: [0.9059571743490019, -0.642029251866763, 10.0214340407986, 53.62066400680488]
-  metrics:
-    stroke_amplitude_deg: 53.49457798876079
-    mean_lift_N: 0.010111054093291523
-    mean_lift_gf: 1.0310405789226211
-    mean_drag_N: 0.00741547762886352
-    lift_to_drag: 1.3635067893585058
-    lift_coefficient: 1.5738284606769057
-    aero_power_W: 0.019862802889827877
-    damping_power_W: 0.0004603591770535279
-    input_power_W: 0.020323045877543314
-    rotation_amplitude_deg: 65.73029571868881
-    alpha_midstroke_deg: 24.9159121058119
-    flip_phase_deg: -7.9526402100627696
-    flip_duration: 0.20825000000000002
-    floquet_multipliers:
-    - [-0.3490503918992225, 0.15517765681300894]
-    - [-0.3490503918992225, -0.15517765681300894]
-    - [-7.927757173589341e-06, 3.4845895093420434e-05]
-    - [-7.927757173589341e-06, -3.4845895093420434e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.717122265588886e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.3490503918992225, 0.15517765681300894]
-  - [-0.3490503918992225, -0.15517765681300894]
-  - [-7.927757173589341e-06, 3.4845895093420434e-05]
-  - [-7.927757173589341e-06, -3.4845895093420434e-05]
-  arclength: 2.0916889882019865
-  newton_iterations: 2
-- parameter: 6.598689496300021
-  frequency_hz: 6.5986894963
-  initial_state: [0.9240287038859949, -0.6720640086299324, 10.745841044739146, 53.61979027762019]
-  metrics:
-    stroke_amplitude_deg: 54.685118227385274
-    mean_lift_N: 0.01062809145465596
-    mean_lift_gf: 1.0837637169324856
-    mean_drag_N: 0.00765417600197038
-    lift_to_drag: 1.3885350234852214
-    lift_coefficient: 1.5485105099934044
-    aero_power_W: 0.021054255199970315
-    damping_power_W: 0.0004929122227658394
-    input_power_W: 0.021547025608630966
-    rotation_amplitude_deg: 65.82495824206656
-    alpha_midstroke_deg: 28.116100096988617
-    flip_phase_deg: -8.312807871526584
-    flip_duration: 0.19900000000000004
-    floquet_multipliers:
-    - [-0.3544015237399231, 0.17990915830399581]
-    - [-0.3544015237399231, -0.17990915830399581]
-    - [-2.5938210090226684e-05, 1.5425935492979667e-05]
-    - [-2.5938210090226684e-05, -1.5425935492979667e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.581609349000223e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.3544015237399231, 0.17990915830399581]
-  - [-0.3544015237399231, -0.17990915830399581]
-  - [-2.5938210090226684e-05, 1.5425935492979667e-05]
-  - [-2.5938210090226684e-05, -1.5425935492979667e-05]
-  arclength: 2.2006939844707065
-  newton_iterations: 3
-- parameter: 6.625273343518007
-  frequency_hz: 6.62527334352
-  initial_state: [0.9294695874914098, -0.6792674403163714, 11.010257268092248, 53.09218776160102]
-  metrics:
-    stroke_amplitude_deg: 55.05968503972577
-    mean_lift_N: 0.010817766303013822
-    mean_lift_gf: 1.1031051687389497
-    mean_drag_N: 0.007751606248907332
-    lift_to_drag: 1.395551574170669
-    lift_coefficient: 1.542322232024493
-    aero_power_W: 0.02153546171399025
-    damping_power_W: 0.0005014734017191791
-    input_power_W: 0.02203678528630105
-    rotation_amplitude_deg: 65.85408106158826
-    alpha_midstroke_deg: 28.2712847433542
-    flip_phase_deg: -8.413404077090638
-    flip_duration: 0.19912500000000002
-    floquet_multipliers:
-    - [-0.26637417336644226, 0.028269831390512503]
-    - [-0.26637417336644226, -0.028269831390512503]
-    - [0.00012763329254454308, 0.0]
-    - [1.459790017140201e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.799059229152226e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.26637417336644226, 0.028269831390512503]
-  - [-0.26637417336644226, -0.028269831390512503]
-  - [0.00012763329254454308, 0.0]
-  - [1.459790017140201e-05, 0.0]
-  arclength: 2.2361206082580405
-  newton_iterations: 4
-- parameter: 6.632268285996871
-  frequency_hz: 6.632268286
-  initial_state: [0.9301009814799986, -0.6802721178789259, 11.08490604424256, 52.68222387477502]
-  metrics:
-    stroke_amplitude_deg: 55.11777582258779
-    mean_lift_N: 0.010866689945008392
-    mean_lift_gf: 1.108093991832929
-    mean_drag_N: 0.0077845975598718024
-    lift_to_drag: 1.3959218651230245
-    lift_coefficient: 1.5427739852217384
-    aero_power_W: 0.021687280833741863
-    damping_power_W: 0.0005020933764619512
-    input_power_W: 0.022189222753685102
-    rotation_amplitude_deg: 65.86017628816735
-    alpha_midstroke_deg: 28.298975260668872
-    flip_phase_deg: -8.439192477873641
-    flip_duration: 0.200625
-    floquet_multipliers:
-    - [-0.15827031911729494, 0.03365592757280075]
-    - [-0.15827031911729494, -0.03365592757280075]
-    - [0.001843722304262695, 0.0]
-    - [2.748648603208782e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.825679312613391e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.15827031911729494, 0.03365592757280075]
-  - [-0.15827031911729494, -0.03365592757280075]
-  - [0.001843722304262695, 0.0]
-  - [2.748648603208782e-06, 0.0]
-  arclength: 2.247634260988924
-  newton_iterations: 4
-- parameter: 6.636092458896311
-  frequency_hz: 6.6360924589
-  initial_state: [0.9303083008694257, -0.6810509906534672, 11.12944357548995, 52.41586600827426]
-  metrics:
-    stroke_amplitude_deg: 55.143413507139385
-    mean_lift_N: 0.010893636754222011
-    mean_lift_gf: 1.1108418016572439
-    mean_drag_N: 0.007804349843238171
-    lift_to_drag: 1.395841674583624
-    lift_coefficient: 1.5433815752509337
-    aero_power_W: 0.02177656109854622
-    damping_power_W: 0.0005022849790500272
-    input_power_W: 0.022278693985815376
-    rotation_amplitude_deg: 65.86333178815373
-    alpha_midstroke_deg: 28.310317799404558
-    flip_phase_deg: -8.458584009716818
-    flip_duration: 0.20174999999999998
-    floquet_multipliers:
-    - [-0.1342148725266175, 0.033308561612338944]
-    - [-0.1342148725266175, -0.033308561612338944]
-    - [0.0029006879222921752, 0.0]
-    - [2.333137593672921e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.826781721034642e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.1342148725266175, 0.033308561612338944]
-  - [-0.1342148725266175, -0.033308561612338944]
-  - [0.0029006879222921752, 0.0]
-  - [2.333137593672921e-06, 0.0]
-  arclength: 2.255118135263998
-  newton_iterations: 4
-- parameter: 6.640840778188043
-  frequency_hz: 6.64084077819
-  initial_state: [0.9305806844208107, -0.6824934189056283, 11.188253606653227, 52.09567197858027]
-  metrics:
-    stroke_amplitude_deg: 55.1771601494743
-    mean_lift_N: 0.010927700833427664
-    mean_lift_gf: 1.1143153710418607
-    mean_drag_N: 0.007829345118529639
-    lift_to_drag: 1.3957362548197263
-    lift_coefficient: 1.5441039846648967
-    aero_power_W: 0.021889783282944688
-    damping_power_W: 0.0005027193768761247
-    input_power_W: 0.02239235001889131
-    rotation_amplitude_deg: 65.86636385592169
-    alpha_midstroke_deg: 28.322654527341697
-    flip_phase_deg: -8.489121459942599
-    flip_duration: 0.203
-    floquet_multipliers:
-    - [-0.15184855984154583, 0.018272562003810805]
-    - [-0.15184855984154583, -0.018272562003810805]
-    - [0.0019262697144653842, 0.0]
-    - [2.8623396683857443e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.816655213651637e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.15184855984154583, 0.018272562003810805]
-  - [-0.15184855984154583, -0.018272562003810805]
-  - [0.0019262697144653842, 0.0]
-  - [2.8623396683857443e-06, 0.0]
-  arclength: 2.264847171821595
-  newton_iterations: 4
-- parameter: 6.647007385538166
-  frequency_hz: 6.64700738554
-  initial_state: [0.9310678127126484, -0.685052320708759, 11.268256663511854, 51.731935013060486]
-  metrics:
-    stroke_amplitude_deg: 55.22925587185948
-    mean_lift_N: 0.010973029391273457
-    mean_lift_gf: 1.118937597576487
-    mean_drag_N: 0.007861417108732234
-    lift_to_drag: 1.3958080635468297
-    lift_coefficient: 1.544715154841892
-    aero_power_W: 0.022036709863315157
-    damping_power_W: 0.0005037623822858982
-    input_power_W: 0.022540319387747983
-    rotation_amplitude_deg: 65.8716255757597
-    alpha_midstroke_deg: 28.337777105929092
-    flip_phase_deg: -8.536235555718791
-    flip_duration: 0.20425000000000001
-    floquet_multipliers:
-    - [-0.1863186206022685, 0.009810316236278541]
-    - [-0.1863186206022685, -0.009810316236278541]
-    - [0.0008355075087483998, 0.0]
-    - [4.389948584888246e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.7815300414791795e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.1863186206022685, 0.009810316236278541]
-  - [-0.1863186206022685, -0.009810316236278541]
-  - [0.0008355075087483998, 0.0]
-  - [4.389948584888246e-06, 0.0]
-  arclength: 2.2774949193464704
-  newton_iterations: 5
-- parameter: 6.655174809005272
-  frequency_hz: 6.65517480901
-  initial_state: [0.9319387721037856, -0.6892132196187462, 11.377525414338699, 51.3356944821975]
-  metrics:
-    stroke_amplitude_deg: 55.311359420822
-    mean_lift_N: 0.011034481892868818
-    mean_lift_gf: 1.1252040087969712
-    mean_drag_N: 0.007902733999437602
-    lift_to_drag: 1.3962866387321256
-    lift_coefficient: 1.5449588541491732
-    aero_power_W: 0.02222893896693188
-    damping_power_W: 0.000505815953059142
-    input_power_W: 0.022734603291826378
-    rotation_amplitude_deg: 65.88036546274957
-    alpha_midstroke_deg: 28.35876431722256
-    flip_phase_deg: -8.605368446733857
-    flip_duration: 0.20550000000000002
-    floquet_multipliers:
-    - [-0.21543110628993606, 0.04321561235230884]
-    - [-0.21543110628993606, -0.04321561235230884]
-    - [0.00033735911806153567, 0.0]
-    - [7.515144585671013e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.669488035310417e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.21543110628993606, 0.04321561235230884]
-  - [-0.21543110628993606, -0.04321561235230884]
-  - [0.00033735911806153567, 0.0]
-  - [7.515144585671013e-06, 0.0]
-  arclength: 2.2939369911288088
-  newton_iterations: 5
-- parameter: 6.666104161988313
-  frequency_hz: 6.66610416199
-  initial_state: [0.9333946462658519, -0.6955706322110098, 11.5273840220743, 50.91300967471034]
-  metrics:
-    stroke_amplitude_deg: 55.43806120822583
-    mean_lift_N: 0.01111886954532641
-    mean_lift_gf: 1.1338091545355866
-    mean_drag_N: 0.007956580240058206
-    lift_to_drag: 1.3974432746052559
-    lift_coefficient: 1.544589035855427
-    aero_power_W: 0.022483610827609527
-    damping_power_W: 0.0005093807198278527
-    input_power_W: 0.022992839165117074
-    rotation_amplitude_deg: 65.89369525047469
-    alpha_midstroke_deg: 28.379165269785712
-    flip_phase_deg: -8.702908518527169
-    flip_duration: 0.20650000000000002
-    floquet_multipliers:
-    - [-0.23683610110849718, 0.07943722487272276]
-    - [-0.23683610110849718, -0.07943722487272276]
-    - [8.95140969953729e-05, 0.0]
-    - [2.1351490832687956e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.6273816474672965e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.23683610110849718, 0.07943722487272276]
-  - [-0.23683610110849718, -0.07943722487272276]
-  - [8.95140969953729e-05, 0.0]
-  - [2.1351490832687956e-05, 0.0]
-  arclength: 2.3153116844458483
-  newton_iterations: 6
-- parameter: 6.676807086782937
-  frequency_hz: 6.67680708678
-  initial_state: [0.935052137732572, -0.702282180709221, 11.67643988648873, 50.58467257405794]
-  metrics:
-    stroke_amplitude_deg: 55.5752668340149
-    mean_lift_N: 0.01120321108204245
-    mean_lift_gf: 1.1424095977772686
-    mean_drag_N: 0.008008056541389735
-    lift_to_drag: 1.3989925051276202
-    lift_coefficient: 1.543669488145903
-    aero_power_W: 0.02273081031577921
-    damping_power_W: 0.0005134716902398642
-    input_power_W: 0.023244132762030356
-    rotation_amplitude_deg: 65.90612590345675
-    alpha_midstroke_deg: 28.38990001233493
-    flip_phase_deg: -8.799756312300383
-    flip_duration: 0.20675000000000002
-    floquet_multipliers:
-    - [-0.2469225582183421, 0.10536129620761216]
-    - [-0.2469225582183421, -0.10536129620761216]
-    - [1.1016900647613413e-05, 3.851806494641339e-05]
-    - [1.1016900647613413e-05, -3.851806494641339e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.42071658447878e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.2469225582183421, 0.10536129620761216]
-  - [-0.2469225582183421, -0.10536129620761216]
-  - [1.1016900647613413e-05, 3.851806494641339e-05]
-  - [1.1016900647613413e-05, -3.851806494641339e-05]
-  arclength: 2.336686377762888
-  newton_iterations: 4
-- parameter: 6.691271403468687
-  frequency_hz: 6.69127140347
-  initial_state: [0.9375655655979871, -0.7116336995811812, 11.875378823693001, 50.24773734239018]
-  metrics:
-    stroke_amplitude_deg: 55.775000112762726
-    mean_lift_N: 0.011318151678636524
-    mean_lift_gf: 1.1541302767649018
-    mean_drag_N: 0.008073590278533408
-    lift_to_drag: 1.401873427826771
-    lift_coefficient: 1.5416707409946746
-    aero_power_W: 0.02305418779664245
-    damping_power_W: 0.0005194982898087954
-    input_power_W: 0.02357495515642378
-    rotation_amplitude_deg: 65.92475792048796
-    alpha_midstroke_deg: 28.378075768303045
-    flip_phase_deg: -8.929280926351417
-    flip_duration: 0.20625
-    floquet_multipliers:
-    - [-0.2553334826209814, 0.1339895516777602]
-    - [-0.2553334826209814, -0.1339895516777602]
-    - [-1.771531819586521e-05, 3.105504230264829e-05]
-    - [-1.771531819586521e-05, -3.105504230264829e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.3831278325332555e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.2553334826209814, 0.1339895516777602]
-  - [-0.2553334826209814, -0.1339895516777602]
-  - [-1.771531819586521e-05, 3.105504230264829e-05]
-  - [-1.771531819586521e-05, -3.105504230264829e-05]
-  arclength: 2.3644734790750395
-  newton_iterations: 6
-- parameter: 6.705275834831008
-  frequency_hz: 6.70527583483
-  initial_state: [0.9402119829799781, -0.7209764024165212, 12.074394462425948, 49.98597802469317]
-  metrics:
-    stroke_amplitude_deg: 55.98187398866296
-    mean_lift_N: 0.01143295854959287
-    mean_lift_gf: 1.1658373195324467
-    mean_drag_N: 0.008138205808837092
-    lift_to_drag: 1.4048500146282956
-    lift_coefficient: 1.5393700730757673
-    aero_power_W: 0.023375605249004085
-    damping_power_W: 0.0005259782559521763
-    input_power_W: 0.023902881027770172
-    rotation_amplitude_deg: 65.94466056255995
-    alpha_midstroke_deg: 28.35178396258305
-    flip_phase_deg: -9.050765734660875
-    flip_duration: 0.20525000000000002
-    floquet_multipliers:
-    - [-0.2589679204874129, 0.15651242760120404]
-    - [-0.2589679204874129, -0.15651242760120404]
-    - [-2.924499537826458e-05, 1.6491137414167662e-05]
-    - [-2.924499537826458e-05, -1.6491137414167662e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.428311392267905e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.2589679204874129, 0.15651242760120404]
-  - [-0.2589679204874129, -0.15651242760120404]
-  - [-2.924499537826458e-05, 1.6491137414167662e-05]
-  - [-2.924499537826458e-05, -1.6491137414167662e-05]
-  arclength: 2.392260580387191
-  newton_iterations: 2
-- parameter: 6.724391234373029
-  frequency_hz: 6.72439123437
-  initial_state: [0.9441005908577593, -0.7337643544246124, 12.348036356911061, 49.71781169262459]
-  metrics:
-    stroke_amplitude_deg: 56.28006568527886
-    mean_lift_N: 0.011592679069572311
-    mean_lift_gf: 1.182124279909277
-    mean_drag_N: 0.00822472141859095
-    lift_to_drag: 1.4094920033848828
-    lift_coefficient: 1.5356111125274459
-    aero_power_W: 0.02381470900426839
-    damping_power_W: 0.0005353817496565334
-    input_power_W: 0.02435142775752142
-    rotation_amplitude_deg: 65.97069376177816
-    alpha_midstroke_deg: 28.28650015137873
-    flip_phase_deg: -9.20874004778401
-    flip_duration: 0.20275
-    floquet_multipliers:
-    - [-0.26166229963472476, 0.18246725796845772]
-    - [-0.26166229963472476, -0.18246725796845772]
-    - [-3.059490111867741e-05, 3.424697820505523e-06]
-    - [-3.059490111867741e-05, -3.424697820505523e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.4904525919700105e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.26166229963472476, 0.18246725796845772]
-  - [-0.26166229963472476, -0.18246725796845772]
-  - [-3.059490111867741e-05, 3.424697820505523e-06]
-  - [-3.059490111867741e-05, -3.424697820505523e-06]
-  arclength: 2.428383812092988
-  newton_iterations: 2
-- parameter: 6.7505737455702155
-  frequency_hz: 6.75057374557
-  initial_state: [0.9498440366276533, -0.7510042921681557, 12.725370959308094, 49.472685980915685]
-  metrics:
-    stroke_amplitude_deg: 56.712318866504404
-    mean_lift_N: 0.011816370025872646
-    mean_lift_gf: 1.2049344093928758
-    mean_drag_N: 0.00834058067440772
-    lift_to_drag: 1.4167322980437147
-    lift_coefficient: 1.5295387042916262
-    aero_power_W: 0.02441856158832681
-    damping_power_W: 0.0005489823723993474
-    input_power_W: 0.024968934447215065
-    rotation_amplitude_deg: 66.00575973146998
-    alpha_midstroke_deg: 28.1310298062591
-    flip_phase_deg: -9.408670007720398
-    flip_duration: 0.1985
-    floquet_multipliers:
-    - [-0.26185787281941275, 0.2125851527818395]
-    - [-0.26185787281941275, -0.2125851527818395]
-    - [-1.591175939057121e-05, 2.2868034269554617e-05]
-    - [-1.591175939057121e-05, -2.2868034269554617e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.568865951601285e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.26185787281941275, 0.2125851527818395]
-  - [-0.26185787281941275, -0.2125851527818395]
-  - [-1.591175939057121e-05, 2.2868034269554617e-05]
-  - [-1.591175939057121e-05, -2.2868034269554617e-05]
-  arclength: 2.4753440133105244
-  newton_iterations: 2
-- parameter: 6.786570146429326
-  frequency_hz: 6.78657014643
-  initial_state: [0.9583684364759808, -0.7736697060421143, 13.247358561517121, 49.29055505727319]
-  metrics:
-    stroke_amplitude_deg: 57.34242399123322
-    mean_lift_N: 0.012131996737437156
-    mean_lift_gf: 1.2371193768959996
-    mean_drag_N: 0.008496012850483053
-    lift_to_drag: 1.4279635578408258
-    lift_coefficient: 1.5198197229934225
-    aero_power_W: 0.02525634299399433
-    damping_power_W: 0.0005685145895412714
-    input_power_W: 0.025826318316100393
-    rotation_amplitude_deg: 66.05254395101726
-    alpha_midstroke_deg: 27.79912061749834
-    flip_phase_deg: -9.651427836492386
-    flip_duration: 0.192
-    floquet_multipliers:
-    - [-0.25862693871728465, 0.24713014832398442]
-    - [-0.25862693871728465, -0.24713014832398442]
-    - [3.170646477847603e-05, 0.0]
-    - [1.8346041761614132e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.655984515153961e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.25862693871728465, 0.24713014832398442]
-  - [-0.25862693871728465, -0.24713014832398442]
-  - [3.170646477847603e-05, 0.0]
-  - [1.8346041761614132e-05, 0.0]
-  arclength: 2.5363922748933216
-  newton_iterations: 2
-- parameter: 6.836518432016177
-  frequency_hz: 6.83651843202
-  initial_state: [0.9710615525374093, -0.8019719355959914, 13.973305456209898, 49.17835323789038]
-  metrics:
-    stroke_amplitude_deg: 58.26549830276982
-    mean_lift_N: 0.012582774111581227
-    mean_lift_gf: 1.2830858765818325
-    mean_drag_N: 0.00870634412960182
-    lift_to_drag: 1.4452419895509796
-    lift_coefficient: 1.5045134104842202
-    aero_power_W: 0.026439578281098892
-    damping_power_W: 0.0005960765635002208
-    input_power_W: 0.027037204035001365
-    rotation_amplitude_deg: 66.11840051671366
-    alpha_midstroke_deg: 27.072577735275384
-    flip_phase_deg: -9.925078912716904
-    flip_duration: 0.18425000000000002
-    floquet_multipliers:
-    - [-0.25111549811796663, 0.28054571910595394]
-    - [-0.25111549811796663, -0.28054571910595394]
-    - [0.00021672437891761545, 0.0]
-    - [2.1071123575670584e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.729846918513725e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.25111549811796663, 0.28054571910595394]
-  - [-0.25111549811796663, -0.28054571910595394]
-  - [0.00021672437891761545, 0.0]
-  - [2.1071123575670584e-06, 0.0]
-  arclength: 2.615755014950958
-  newton_iterations: 2
-- parameter: 6.8725780771542775
-  frequency_hz: 6.87257807715
-  initial_state: [0.9799024798162748, -0.8163840550371929, 14.48004446034323, 48.879614687022375]
-  metrics:
-    stroke_amplitude_deg: 58.910732249687264
-    mean_lift_N: 0.012912044487772516
-    mean_lift_gf: 1.3166621106873924
-    mean_drag_N: 0.008860601742573753
-    lift_to_drag: 1.4572423931133522
-    lift_coefficient: 1.4944430789886987
-    aero_power_W: 0.02731920835837494
-    damping_power_W: 0.0006133678669447206
-    input_power_W: 0.027934177247624804
-    rotation_amplitude_deg: 66.16028105805239
-    alpha_midstroke_deg: 26.403620656027073
-    flip_phase_deg: -10.049124579195237
-    flip_duration: 0.18100000000000002
-    floquet_multipliers:
-    - [-0.25816479625868616, 0.22383682584437223]
-    - [-0.25816479625868616, -0.22383682584437223]
-    - [0.0007018301460009288, 0.0]
-    - [6.994627418258919e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.731410275492114e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.25816479625868616, 0.22383682584437223]
-  - [-0.25816479625868616, -0.22383682584437223]
-  - [0.0007018301460009288, 0.0]
-  - [6.994627418258919e-07, 0.0]
-  arclength: 2.6673407959884217
-  newton_iterations: 3
-- parameter: 6.885366772869037
-  frequency_hz: 6.88536677287
-  initial_state: [0.9816529183541621, -0.8158290843980399, 14.634065681722879, 48.29367035214472]
-  metrics:
-    stroke_amplitude_deg: 59.059111923547015
-    mean_lift_N: 0.013022808811414984
-    mean_lift_gf: 1.3279569283511683
-    mean_drag_N: 0.0089245678717703
-    lift_to_drag: 1.459208893755855
-    lift_coefficient: 1.4941329823918266
-    aero_power_W: 0.027651052206217885
-    damping_power_W: 0.0006153103757879273
-    input_power_W: 0.02826797288738371
-    rotation_amplitude_deg: 66.16898053242221
-    alpha_midstroke_deg: 26.16601392757909
-    flip_phase_deg: -10.046700649403114
-    flip_duration: 0.18275000000000002
-    floquet_multipliers:
-    - [-0.22041314617602953, 0.05520280368013718]
-    - [-0.22041314617602953, -0.05520280368013718]
-    - [0.0011910860669170351, 0.0]
-    - [9.349421157983211e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.696571821095984e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.22041314617602953, 0.05520280368013718]
-  - [-0.22041314617602953, -0.05520280368013718]
-  - [0.0011910860669170351, 0.0]
-  - [9.349421157983211e-07, 0.0]
-  arclength: 2.6841061748255974
-  newton_iterations: 4
-- parameter: 6.898469459036257
-  frequency_hz: 6.89846945904
-  initial_state: [0.9823953345148055, -0.8147160624225611, 14.795151852043661, 47.281236959639436]
-  metrics:
-    stroke_amplitude_deg: 59.15887071226471
-    mean_lift_N: 0.013133160864133799
-    mean_lift_gf: 1.3392097060804453
-    mean_drag_N: 0.008998544309979928
-    lift_to_drag: 1.4594761565566035
-    lift_coefficient: 1.4960172212696474
-    aero_power_W: 0.028019876189314345
-    damping_power_W: 0.0006155323930652623
-    input_power_W: 0.028637027387646258
-    rotation_amplitude_deg: 66.17613589273137
-    alpha_midstroke_deg: 25.93056791470579
-    flip_phase_deg: -10.06720481869205
-    flip_duration: 0.18575
-    floquet_multipliers:
-    - [-0.19032776240576194, 0.0691254747650889]
-    - [-0.19032776240576194, -0.0691254747650889]
-    - [9.279929549151742e-05, 0.0]
-    - [1.5103892186429012e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.652839747428607e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.19032776240576194, 0.0691254747650889]
-  - [-0.19032776240576194, -0.0691254747650889]
-  - [9.279929549151742e-05, 0.0]
-  - [1.5103892186429012e-05, 0.0]
-  arclength: 2.7059011673139257
-  newton_iterations: 7
-- parameter: 6.905744540196307
-  frequency_hz: 6.9057445402
-  initial_state: [0.9830297323529004, -0.8161674709395673, 14.897700256935071, 46.78155668602274]
-  metrics:
-    stroke_amplitude_deg: 59.230955456935654
-    mean_lift_N: 0.013196996783785843
-    mean_lift_gf: 1.3457191583044
-    mean_drag_N: 0.00903910024273826
-    lift_to_drag: 1.459990090760185
-    lift_coefficient: 1.496474041962341
-    aero_power_W: 0.028230256709845008
-    damping_power_W: 0.0006168085408636022
-    input_power_W: 0.028848691932631218
-    rotation_amplitude_deg: 66.18188442869084
-    alpha_midstroke_deg: 25.79860494577544
-    flip_phase_deg: -10.103853851240501
-    flip_duration: 0.18675
-    floquet_multipliers:
-    - [-0.19920053019667572, 0.10902072390056093]
-    - [-0.19920053019667572, -0.10902072390056093]
-    - [0.00043899543958758467, 0.0]
-    - [2.4815418551840465e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.6386678689162614e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.19920053019667572, 0.10902072390056093]
-  - [-0.19920053019667572, -0.10902072390056093]
-  - [0.00043899543958758467, 0.0]
-  - [2.4815418551840465e-06, 0.0]
-  arclength: 2.718978162806923
-  newton_iterations: 4
-- parameter: 6.915357916371277
-  frequency_hz: 6.91535791637
-  initial_state: [0.9841357754341801, -0.8195610673098592, 15.042521793490698, 46.21349930508525]
-  metrics:
-    stroke_amplitude_deg: 59.34377817752195
-    mean_lift_N: 0.013283934347687027
-    mean_lift_gf: 1.3545843226470842
-    mean_drag_N: 0.009091619279857178
-    lift_to_drag: 1.461118634511905
-    lift_coefficient: 1.496440939445839
-    aero_power_W: 0.028510563846230918
-    damping_power_W: 0.0006195028473901864
-    input_power_W: 0.02913170663537946
-    rotation_amplitude_deg: 66.18909403472445
-    alpha_midstroke_deg: 25.63644722163182
-    flip_phase_deg: -10.16630110143333
-    flip_duration: 0.18775000000000003
-    floquet_multipliers:
-    - [-0.20392835574869606, 0.14691196846552382]
-    - [-0.20392835574869606, -0.14691196846552382]
-    - [0.0005827867903373168, 0.0]
-    - [1.4951247271205609e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.629405028970031e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.20392835574869606, 0.14691196846552382]
-  - [-0.20392835574869606, -0.14691196846552382]
-  - [0.0005827867903373168, 0.0]
-  - [1.4951247271205609e-06, 0.0]
-  arclength: 2.7359782569478193
-  newton_iterations: 4
-- parameter: 6.9280771057254205
-  frequency_hz: 6.92807710573
-  initial_state: [0.9859274869006068, -0.8255907391346403, 15.244557241217386, 45.580800773115236]
-  metrics:
-    stroke_amplitude_deg: 59.5143986047185
-    mean_lift_N: 0.013402459789120443
-    mean_lift_gf: 1.366670554075086
-    mean_drag_N: 0.009159851978982888
-    lift_to_drag: 1.4631742761643027
-    lift_coefficient: 1.4956416829849348
-    aero_power_W: 0.02888470168305009
-    damping_power_W: 0.0006242260935136338
-    input_power_W: 0.02951058633599664
-    rotation_amplitude_deg: 66.20469703343146
-    alpha_midstroke_deg: 25.38553488650869
-    flip_phase_deg: -10.261148979777053
-    flip_duration: 0.18825000000000003
-    floquet_multipliers:
-    - [-0.20408193798648433, 0.1797184699787394]
-    - [-0.20408193798648433, -0.1797184699787394]
-    - [0.0005589551987248699, 0.0]
-    - [1.241690143063183e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.620218500676939e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.20408193798648433, 0.1797184699787394]
-  - [-0.20408193798648433, -0.1797184699787394]
-  - [0.0005589551987248699, 0.0]
-  - [1.241690143063183e-06, 0.0]
-  arclength: 2.758078379330984
-  newton_iterations: 4
-- parameter: 6.94496196448505
-  frequency_hz: 6.94496196449
-  initial_state: [0.9887090824824248, -0.8351411073078359, 15.524651903757526, 44.89153145999071]
-  metrics:
-    stroke_amplitude_deg: 59.76702387044503
-    mean_lift_N: 0.013564679319031268
-    mean_lift_gf: 1.3832123425462588
-    mean_drag_N: 0.009248991487748817
-    lift_to_drag: 1.4666117205318003
-    lift_coefficient: 1.493685269974326
-    aero_power_W: 0.02938677282899442
-    damping_power_W: 0.0006318218239756812
-    input_power_W: 0.03002029019688389
-    rotation_amplitude_deg: 66.22463270442326
-    alpha_midstroke_deg: 25.15707540639891
-    flip_phase_deg: -10.395651914160771
-    flip_duration: 0.18775000000000003
-    floquet_multipliers:
-    - [-0.20072046517385284, 0.2120362267004045]
-    - [-0.20072046517385284, -0.2120362267004045]
-    - [0.00040626158013205713, 0.0]
-    - [1.4097933042567394e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.64799308290441e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.20072046517385284, 0.2120362267004045]
-  - [-0.20072046517385284, -0.2120362267004045]
-  - [0.00040626158013205713, 0.0]
-  - [1.4097933042567394e-06, 0.0]
-  arclength: 2.786808538429099
-  newton_iterations: 4
-- parameter: 6.967447310452507
-  frequency_hz: 6.96744731045
-  initial_state: [0.9928544806173549, -0.8492576591574508, 15.917834315102557, 44.14098629748594]
-  metrics:
-    stroke_amplitude_deg: 60.13496846352534
-    mean_lift_N: 0.013789343648295834
-    mean_lift_gf: 1.4061217284491476
-    mean_drag_N: 0.009369584237080494
-    lift_to_drag: 1.4717135039700022
-    lift_coefficient: 1.4902344699850476
-    aero_power_W: 0.03007889921813368
-    damping_power_W: 0.0006435929174628408
-    input_power_W: 0.030721524116363075
-    rotation_amplitude_deg: 66.25202282376824
-    alpha_midstroke_deg: 25.08615410315367
-    flip_phase_deg: -10.574747264030906
-    flip_duration: 0.18600000000000003
-    floquet_multipliers:
-    - [-0.19352380108806513, 0.24192754858988819]
-    - [-0.19352380108806513, -0.24192754858988819]
-    - [0.00020024224802762182, 0.0]
-    - [2.3573948501358864e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.150947947046198e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.19352380108806513, 0.24192754858988819]
-  - [-0.19352380108806513, -0.24192754858988819]
-  - [0.00020024224802762182, 0.0]
-  - [2.3573948501358864e-06, 0.0]
-  arclength: 2.8241577452566475
-  newton_iterations: 6
-- parameter: 6.987976344622599
-  frequency_hz: 6.98797634462
-  initial_state: [0.9970638289395495, -0.8628489142280642, 16.281739277169773, 43.61815074505234]
-  metrics:
-    stroke_amplitude_deg: 60.49576058328552
-    mean_lift_N: 0.013998918059497547
-    mean_lift_gf: 1.4274923709419165
-    mean_drag_N: 0.009475394523882318
-    lift_to_drag: 1.4773968539477575
-    lift_coefficient: 1.4861214675840848
-    aero_power_W: 0.030708532112164018
-    damping_power_W: 0.0006551905816803923
-    input_power_W: 0.03136271533253002
-    rotation_amplitude_deg: 66.27823276447037
-    alpha_midstroke_deg: 25.01565286403936
-    flip_phase_deg: -10.734168227783895
-    flip_duration: 0.1835
-    floquet_multipliers:
-    - [-0.18588370157204404, 0.2640776796864779]
-    - [-0.18588370157204404, -0.2640776796864779]
-    - [4.805347208606033e-05, 0.0]
-    - [8.44014530367083e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.2119709779991734e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.18588370157204404, 0.2640776796864779]
-  - [-0.18588370157204404, -0.2640776796864779]
-  - [4.805347208606033e-05, 0.0]
-  - [8.44014530367083e-06, 0.0]
-  arclength: 2.8615069520841963
-  newton_iterations: 2
-- parameter: 7.015860784929652
-  frequency_hz: 7.01586078493
-  initial_state: [1.0032501292950555, -0.8815816222230742, 16.78784155806941, 43.08385121771386]
-  metrics:
-    stroke_amplitude_deg: 61.016046313852286
-    mean_lift_N: 0.014291717827204758
-    mean_lift_gf: 1.457349637970638
-    mean_drag_N: 0.009617837167770047
-    lift_to_drag: 1.4859596370686299
-    lift_coefficient: 1.479608959818683
-    aero_power_W: 0.031579162180909115
-    damping_power_W: 0.0006719759490463076
-    input_power_W: 0.03225007661261801
-    rotation_amplitude_deg: 66.3175280468125
-    alpha_midstroke_deg: 24.98708343933782
-    flip_phase_deg: -10.935037209931915
-    flip_duration: 0.1795
-    floquet_multipliers:
-    - [-0.17479730307674007, 0.288608447979182]
-    - [-0.17479730307674007, -0.288608447979182]
-    - [-1.7104281751096582e-05, 6.6858115646857185e-06]
-    - [-1.7104281751096582e-05, -6.6858115646857185e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.2915188083608434e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.17479730307674007, 0.288608447979182]
-  - [-0.17479730307674007, -0.288608447979182]
-  - [-1.7104281751096582e-05, 6.6858115646857185e-06]
-  - [-1.7104281751096582e-05, -6.6858115646857185e-06]
-  arclength: 2.9100609209600097
-  newton_iterations: 2
-- parameter: 7.054071884896659
-  frequency_hz: 7.0540718849
-  initial_state: [1.0123833892298106, -0.9062854017744719, 17.49575429348924, 42.60201644132435]
-  metrics:
-    stroke_amplitude_deg: 61.77069214191083
-    mean_lift_N: 0.014705938921874884
-    mean_lift_gf: 1.4995884345698973
-    mean_drag_N: 0.009811659803534056
-    lift_to_drag: 1.498822749294463
-    lift_coefficient: 1.4694696870069706
-    aero_power_W: 0.032800862104186486
-    damping_power_W: 0.0006959026964168612
-    input_power_W: 0.03349562835495487
-    rotation_amplitude_deg: 66.3665391114219
-    alpha_midstroke_deg: 24.965775835710765
-    flip_phase_deg: -11.168786542292322
-    flip_duration: 0.17350000000000002
-    floquet_multipliers:
-    - [-0.16130145800769385, 0.3122516451121439]
-    - [-0.16130145800769385, -0.3122516451121439]
-    - [8.357989249065806e-05, 0.0]
-    - [3.2042415240299066e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.392817822175444e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.16130145800769385, 0.3122516451121439]
-  - [-0.16130145800769385, -0.3122516451121439]
-  - [8.357989249065806e-05, 0.0]
-  - [3.2042415240299066e-06, 0.0]
-  arclength: 2.973181080498567
-  newton_iterations: 2
-- parameter: 7.080884475765251
-  frequency_hz: 7.08088447577
-  initial_state: [1.0188436135499424, -0.9205030006646951, 17.98780646493574, 42.34051744865072]
-  metrics:
-    stroke_amplitude_deg: 62.301814293050214
-    mean_lift_N: 0.015001981316890874
-    mean_lift_gf: 1.5297763575625594
-    mean_drag_N: 0.00994899157558171
-    lift_to_drag: 1.5078896391580994
-    lift_coefficient: 1.4624626574904163
-    aero_power_W: 0.0336748068083463
-    damping_power_W: 0.0007116737788025033
-    input_power_W: 0.03438529211402929
-    rotation_amplitude_deg: 66.40029175816922
-    alpha_midstroke_deg: 24.96545529214152
-    flip_phase_deg: -11.281820975046728
-    flip_duration: 0.17075
-    floquet_multipliers:
-    - [-0.165511725961287, 0.30373725901410986]
-    - [-0.165511725961287, -0.30373725901410986]
-    - [0.0007929101846384426, 0.0]
-    - [3.1097132089499646e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.4563414949986e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.165511725961287, 0.30373725901410986]
-  - [-0.165511725961287, -0.30373725901410986]
-  - [0.0007929101846384426, 0.0]
-  - [3.1097132089499646e-07, 0.0]
-  arclength: 3.01420918419863
-  newton_iterations: 2
-- parameter: 7.102496688367269
-  frequency_hz: 7.10249668837
-  initial_state: [1.0222814434972323, -0.9208551355292962, 18.32300449124196, 41.70110827798047]
-  metrics:
-    stroke_amplitude_deg: 62.613635370779086
-    mean_lift_N: 0.015229233685088618
-    mean_lift_gf: 1.5529496499914464
-    mean_drag_N: 0.01007073380703169
-    lift_to_drag: 1.5122268125541267
-    lift_coefficient: 1.460934356752073
-    aero_power_W: 0.03437728200544773
-    damping_power_W: 0.0007173620251117442
-    input_power_W: 0.03509341793017791
-    rotation_amplitude_deg: 66.41752409411782
-    alpha_midstroke_deg: 24.967316729512056
-    flip_phase_deg: -11.264451460099757
-    flip_duration: 0.1715
-    floquet_multipliers:
-    - [-0.21441739570853946, 0.12405502638260081]
-    - [-0.21441739570853946, -0.12405502638260081]
-    - [0.0083325454559386, 0.0]
-    - [5.3637113294054686e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.493818652838713e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.21441739570853946, 0.12405502638260081]
-  - [-0.21441739570853946, -0.12405502638260081]
-  - [0.0083325454559386, 0.0]
-  - [5.3637113294054686e-08, 0.0]
-  arclength: 3.0408774516036705
-  newton_iterations: 4
-- parameter: 7.113249610423787
-  frequency_hz: 7.11324961042
-  initial_state: [1.02283006850326, -0.9174225451697262, 18.467900592026098, 40.913574260916455]
-  metrics:
-    stroke_amplitude_deg: 62.701891765319296
-    mean_lift_N: 0.015334489794381468
-    mean_lift_gf: 1.563682786107536
-    mean_drag_N: 0.010138007696507752
-    lift_to_drag: 1.5125742900810535
-    lift_coefficient: 1.4624617508725817
-    aero_power_W: 0.03473578465100235
-    damping_power_W: 0.0007171738738683587
-    input_power_W: 0.035451716450830686
-    rotation_amplitude_deg: 66.4193416433469
-    alpha_midstroke_deg: 24.927009652506918
-    flip_phase_deg: -11.249725609957572
-    flip_duration: 0.17375000000000002
-    floquet_multipliers:
-    - [-0.1845746322651723, 0.12532903054193847]
-    - [-0.1845746322651723, -0.12532903054193847]
-    - [0.0009587246824442151, 0.0]
-    - [5.657129836773349e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.503565311831735e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1845746322651723, 0.12532903054193847]
-  - [-0.1845746322651723, -0.12532903054193847]
-  - [0.0009587246824442151, 0.0]
-  - [5.657129836773349e-07, 0.0]
-  arclength: 3.058211825416947
-  newton_iterations: 7
-- parameter: 7.119414093237555
-  frequency_hz: 7.11941409324
-  initial_state: [1.0232806953826468, -0.9171627343154491, 18.561983147476017, 40.45352776797117]
-  metrics:
-    stroke_amplitude_deg: 62.7648103299954
-    mean_lift_N: 0.01539671402122554
-    mean_lift_gf: 1.5700278914028276
-    mean_drag_N: 0.010176014328722676
-    lift_to_drag: 1.5130397347974431
-    lift_coefficient: 1.4629169268217548
-    aero_power_W: 0.034948698788078054
-    damping_power_W: 0.000718018958269041
-    input_power_W: 0.035665466434987705
-    rotation_amplitude_deg: 66.423659360623
-    alpha_midstroke_deg: 24.959326214059924
-    flip_phase_deg: -11.264593331194561
-    flip_duration: 0.17475000000000002
-    floquet_multipliers:
-    - [-0.17538014625721093, 0.15737531267147262]
-    - [-0.17538014625721093, -0.15737531267147262]
-    - [-1.724892619186561e-05, 1.3541888766984128e-05]
-    - [-1.724892619186561e-05, -1.3541888766984128e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.508467670459304e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.17538014625721093, 0.15737531267147262]
-  - [-0.17538014625721093, -0.15737531267147262]
-  - [-1.724892619186561e-05, 1.3541888766984128e-05]
-  - [-1.724892619186561e-05, -1.3541888766984128e-05]
-  arclength: 3.0686124497049128
-  newton_iterations: 4
-- parameter: 7.127524160706873
-  frequency_hz: 7.12752416071
-  initial_state: [1.0240649920937694, -0.9183065452174297, 18.695789971976577, 39.88792603289585]
-  metrics:
-    stroke_amplitude_deg: 62.862051769273215
-    mean_lift_N: 0.01548094056114504
-    mean_lift_gf: 1.5786166082347224
-    mean_drag_N: 0.010225242827743706
-    lift_to_drag: 1.5139924617869494
-    lift_coefficient: 1.4630373524698543
-    aero_power_W: 0.03523457005809201
-    damping_power_W: 0.0007200626329688217
-    input_power_W: 0.03595336871198044
-    rotation_amplitude_deg: 66.43246338550341
-    alpha_midstroke_deg: 24.920527463601147
-    flip_phase_deg: -11.300225530580981
-    flip_duration: 0.17550000000000002
-    floquet_multipliers:
-    - [-0.166828524058309, 0.18856088013607414]
-    - [-0.166828524058309, -0.18856088013607414]
-    - [0.0001906516518011156, 0.0]
-    - [2.166615506967348e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.5156068142548164e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.166828524058309, 0.18856088013607414]
-  - [-0.166828524058309, -0.18856088013607414]
-  - [0.0001906516518011156, 0.0]
-  - [2.166615506967348e-06, 0.0]
-  arclength: 3.0821332612792682
-  newton_iterations: 4
-- parameter: 7.138155513340102
-  frequency_hz: 7.13815551334
-  initial_state: [1.025337475114918, -0.9214674759876212, 18.88306812362734, 39.21199835515276]
-  metrics:
-    stroke_amplitude_deg: 63.00759927743046
-    mean_lift_N: 0.015594607871434107
-    mean_lift_gf: 1.5902074481534578
-    mean_drag_N: 0.01028889922961132
-    lift_to_drag: 1.5156731078241126
-    lift_coefficient: 1.462612074867199
-    aero_power_W: 0.03561670130519428
-    damping_power_W: 0.0007238455181229475
-    input_power_W: 0.03633926516394628
-    rotation_amplitude_deg: 66.44154098264805
-    alpha_midstroke_deg: 24.917780909613388
-    flip_phase_deg: -11.362789179919796
-    flip_duration: 0.17600000000000002
-    floquet_multipliers:
-    - [-0.1576739088991564, 0.21697766379041056]
-    - [-0.1576739088991564, -0.21697766379041056]
-    - [0.0006059630832147179, 0.0]
-    - [5.940668438350249e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.5269270447895263e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.1576739088991564, 0.21697766379041056]
-  - [-0.1576739088991564, -0.21697766379041056]
-  - [0.0006059630832147179, 0.0]
-  - [5.940668438350249e-07, 0.0]
-  arclength: 3.0997103163259303
-  newton_iterations: 4
-- parameter: 7.152074253634994
-  frequency_hz: 7.15207425363
-  initial_state: [1.0273025360779215, -0.9273957272056073, 19.142295899959734, 38.42233434332785]
-  metrics:
-    stroke_amplitude_deg: 63.220070208382445
-    mean_lift_N: 0.01574786240068413
-    mean_lift_gf: 1.6058350609723127
-    mean_drag_N: 0.010371336285696397
-    lift_to_drag: 1.5184024475614348
-    lift_coefficient: 1.4613700604111437
-    aero_power_W: 0.03612700605682892
-    damping_power_W: 0.0007300648484323691
-    input_power_W: 0.03685577162393225
-    rotation_amplitude_deg: 66.45663893615509
-    alpha_midstroke_deg: 24.94334284362457
-    flip_phase_deg: -11.458967841417737
-    flip_duration: 0.17600000000000002
-    floquet_multipliers:
-    - [-0.14764496140176692, 0.24131877845426689]
-    - [-0.14764496140176692, -0.24131877845426689]
-    - [0.0008148202832064743, 0.0]
-    - [3.6681528648028774e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.525313056250124e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.14764496140176692, 0.24131877845426689]
-  - [-0.14764496140176692, -0.24131877845426689]
-  - [0.0008148202832064743, 0.0]
-  - [3.6681528648028774e-07, 0.0]
-  arclength: 3.122560487886591
-  newton_iterations: 4
-- parameter: 7.170337301886726
-  frequency_hz: 7.17033730189
-  initial_state: [1.0302405384245081, -0.9369607739220407, 19.497773683059325, 37.51781901674218]
-  metrics:
-    stroke_amplitude_deg: 63.52496519776237
-    mean_lift_N: 0.01595458393205371
-    mean_lift_gf: 1.6269147906832313
-    mean_drag_N: 0.010478457119245955
-    lift_to_drag: 1.5226081235518598
-    lift_coefficient: 1.4589150712248378
-    aero_power_W: 0.036809414651688396
-    damping_power_W: 0.0007396249112460022
-    input_power_W: 0.03754770305293853
-    rotation_amplitude_deg: 66.48034555733844
-    alpha_midstroke_deg: 24.926068251400153
-    flip_phase_deg: -11.595404637623734
-    flip_duration: 0.175
-    floquet_multipliers:
-    - [-0.13594647819108463, 0.26559290986622724]
-    - [-0.13594647819108463, -0.26559290986622724]
-    - [0.0007387900969029895, 0.0]
-    - [3.5457922278868416e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.559498683538356e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.13594647819108463, 0.26559290986622724]
-  - [-0.13594647819108463, -0.26559290986622724]
-  - [0.0007387900969029895, 0.0]
-  - [3.5457922278868416e-07, 0.0]
-  arclength: 3.1522657109154504
-  newton_iterations: 4
-- parameter: 7.1943392710850445
-  frequency_hz: 7.19433927109
-  initial_state: [1.034634420414443, -0.9515600842090737, 19.985408138951726, 36.53063504259501]
-  metrics:
-    stroke_amplitude_deg: 63.96323275877786
-    mean_lift_N: 0.016235310712364514
-    mean_lift_gf: 1.6555409556132332
-    mean_drag_N: 0.010618463273494734
-    lift_to_drag: 1.52896989839295
-    lift_coefficient: 1.454556302145659
-    aero_power_W: 0.037724795866063546
-    damping_power_W: 0.0007539399056494181
-    input_power_W: 0.03847855071086335
-    rotation_amplitude_deg: 66.50731894158412
-    alpha_midstroke_deg: 24.905662857372977
-    flip_phase_deg: -11.78008935631398
-    flip_duration: 0.17250000000000001
-    floquet_multipliers:
-    - [-0.12131216970665655, 0.28729664349526396]
-    - [-0.12131216970665655, -0.28729664349526396]
-    - [0.00043026250045308744, 0.0]
-    - [4.675754097174354e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.809454779282828e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.12131216970665655, 0.28729664349526396]
-  - [-0.12131216970665655, -0.28729664349526396]
-  - [0.00043026250045308744, 0.0]
-  - [4.675754097174354e-07, 0.0]
-  arclength: 3.1908825008529673
-  newton_iterations: 7
-- parameter: 7.207068588006475
-  frequency_hz: 7.20706858801
-  initial_state: [1.0371422167234925, -0.9596602370769252, 20.246471867918093, 36.09920239983682]
-  metrics:
-    stroke_amplitude_deg: 64.20628874518165
-    mean_lift_N: 0.01638643710408154
-    mean_lift_gf: 1.6709515587975037
-    mean_drag_N: 0.010689287606510837
-    lift_to_drag: 1.532977473082544
-    lift_coefficient: 1.4518597356554435
-    aero_power_W: 0.03820913481973742
-    damping_power_W: 0.0007618480260802977
-    input_power_W: 0.03897329267139193
-    rotation_amplitude_deg: 66.52652100593188
-    alpha_midstroke_deg: 24.900538844722533
-    flip_phase_deg: -11.874225942704387
-    flip_duration: 0.17075
-    floquet_multipliers:
-    - [-0.11400612675462796, 0.29729626089187045]
-    - [-0.11400612675462796, -0.29729626089187045]
-    - [0.00025924811002608786, 0.0]
-    - [7.059137768383791e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.9266882931425175e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.11400612675462796, 0.29729626089187045]
-  - [-0.11400612675462796, -0.29729626089187045]
-  - [0.00025924811002608786, 0.0]
-  - [7.059137768383791e-07, 0.0]
-  arclength: 3.2140525748154776
-  newton_iterations: 5
-- parameter: 7.224559980674964
-  frequency_hz: 7.22455998067
-  initial_state: [1.0407029436048458, -0.9710287863148209, 20.61980238413954, 35.561273033498544]
-  metrics:
-    stroke_amplitude_deg: 64.55322656428015
-    mean_lift_N: 0.016600510798425297
-    mean_lift_gf: 1.6927810004869448
-    mean_drag_N: 0.01079132905045715
-    lift_to_drag: 1.5383193970646327
-    lift_coefficient: 1.4480225045450867
-    aero_power_W: 0.03890388284399469
-    damping_power_W: 0.0007734220283332349
-    input_power_W: 0.039679648148542045
-    rotation_amplitude_deg: 66.54892227799249
-    alpha_midstroke_deg: 24.923795744632514
-    flip_phase_deg: -11.996665733284615
-    flip_duration: 0.1685
-    floquet_multipliers:
-    - [-0.10449888720075495, 0.30808529182278377]
-    - [-0.10449888720075495, -0.30808529182278377]
-    - [7.429621764124111e-05, 0.0]
-    - [2.219024415249769e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.90548637263672e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10449888720075495, 0.30808529182278377]
-  - [-0.10449888720075495, -0.30808529182278377]
-  - [7.429621764124111e-05, 0.0]
-  - [2.219024415249769e-06, 0.0]
-  arclength: 3.244173670966741
-  newton_iterations: 2
-- parameter: 7.2481242803966355
-  frequency_hz: 7.2481242804
-  initial_state: [1.0457088642622479, -0.9861070597679737, 21.131228485520865, 34.97534106907804]
-  metrics:
-    stroke_amplitude_deg: 65.03587147356318
-    mean_lift_N: 0.016895016316431068
-    mean_lift_gf: 1.7228122056391395
-    mean_drag_N: 0.010929230660644988
-    lift_to_drag: 1.545855956473519
-    lift_coefficient: 1.4424939344925718
-    aero_power_W: 0.03985724976976451
-    damping_power_W: 0.0007893517189466053
-    input_power_W: 0.04064898592737409
-    rotation_amplitude_deg: 66.58107528478813
-    alpha_midstroke_deg: 24.883382098793188
-    flip_phase_deg: -12.143420113550503
-    flip_duration: 0.16550000000000004
-    floquet_multipliers:
-    - [-0.09441977381167407, 0.31805204749328153]
-    - [-0.09441977381167407, -0.31805204749328153]
-    - [-9.8049812257623e-06, 6.77795353957512e-06]
-    - [-9.8049812257623e-06, -6.77795353957512e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.86592410259462e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.09441977381167407, 0.31805204749328153]
-  - [-0.09441977381167407, -0.31805204749328153]
-  - [-9.8049812257623e-06, 6.77795353957512e-06]
-  - [-9.8049812257623e-06, -6.77795353957512e-06]
-  arclength: 3.283331095963383
-  newton_iterations: 2
-- parameter: 7.282701383241636
-  frequency_hz: 7.28270138324
-  initial_state: [1.0525618809547381, -1.001145940551545, 21.856458829112366, 34.3799873747646]
-  metrics:
-    stroke_amplitude_deg: 65.70619485939382
-    mean_lift_N: 0.017330138432948373
-    mean_lift_gf: 1.7671823133229363
-    mean_drag_N: 0.011138038707349298
-    lift_to_drag: 1.5559416597747406
-    lift_coefficient: 1.4358760876297283
-    aero_power_W: 0.04126704808706259
-    damping_power_W: 0.0008089578261202238
-    input_power_W: 0.04207843249259729
-    rotation_amplitude_deg: 66.61784057356111
-    alpha_midstroke_deg: 24.877877877529624
-    flip_phase_deg: -12.250157427216047
-    flip_duration: 0.16275000000000003
-    floquet_multipliers:
-    - [-0.13686597698722552, 0.2684468218706777]
-    - [-0.13686597698722552, -0.2684468218706777]
-    - [0.005801217581195093, 0.0]
-    - [2.366439912221808e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.766800878108959e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.13686597698722552, 0.2684468218706777]
-  - [-0.13686597698722552, -0.2684468218706777]
-  - [0.005801217581195093, 0.0]
-  - [2.366439912221808e-08, 0.0]
-  arclength: 3.334235748459018
-  newton_iterations: 3
-- parameter: 7.294954634438632
-  frequency_hz: 7.29495463444
-  initial_state: [1.0535588549685222, -0.9969811918554328, 22.05430388611792, 33.985212617215225]
-  metrics:
-    stroke_amplitude_deg: 65.84198730999933
-    mean_lift_N: 0.01747120983579607
-    mean_lift_gf: 1.7815675929900698
-    mean_drag_N: 0.011220438136366797
-    lift_to_drag: 1.5570880230754773
-    lift_coefficient: 1.4367608933013194
-    aero_power_W: 0.04174079487998784
-    damping_power_W: 0.0008096435635135341
-    input_power_W: 0.04255286364019083
-    rotation_amplitude_deg: 66.6250021795985
-    alpha_midstroke_deg: 24.887677633274993
-    flip_phase_deg: -12.197001666001997
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [-0.18550277671066523, 0.16609248171823446]
-    - [-0.18550277671066523, -0.16609248171823446]
-    - [0.013975562371291663, 0.0]
-    - [1.4704086409138092e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.699256129886607e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.18550277671066523, 0.16609248171823446]
-  - [-0.18550277671066523, -0.16609248171823446]
-  - [0.013975562371291663, 0.0]
-  - [1.4704086409138092e-08, 0.0]
-  arclength: 3.350779760520099
-  newton_iterations: 5
-- parameter: 7.309489691750207
-  frequency_hz: 7.30948969175
-  initial_state: [1.0543364940138529, -0.9931120561728121, 22.294480459678546, 33.03876444656663]
-  metrics:
-    stroke_amplitude_deg: 65.98975851456217
-    mean_lift_N: 0.017635955215680624
-    mean_lift_gf: 1.7983669464782188
-    mean_drag_N: 0.01131915228349289
-    lift_to_drag: 1.5580632519097517
-    lift_coefficient: 1.4380843641360515
-    aero_power_W: 0.04232128063819278
-    damping_power_W: 0.0008108482672359744
-    input_power_W: 0.04313455787828311
-    rotation_amplitude_deg: 66.63340062323897
-    alpha_midstroke_deg: 24.867621807518304
-    flip_phase_deg: -12.189550553607877
-    flip_duration: 0.1665
-    floquet_multipliers:
-    - [-0.13941941940437189, 0.20248756526915515]
-    - [-0.13941941940437189, -0.20248756526915515]
-    - [0.0002706058457954696, 0.0]
-    - [8.31559278988471e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.631152778267346e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.13941941940437189, 0.20248756526915515]
-  - [-0.13941941940437189, -0.20248756526915515]
-  - [0.0002706058457954696, 0.0]
-  - [8.31559278988471e-07, 0.0]
-  arclength: 3.3722869761995047
-  newton_iterations: 7
-- parameter: 7.317663686344032
-  frequency_hz: 7.31766368634
-  initial_state: [1.0550290766226373, -0.9935214995157918, 22.447296746708517, 32.46713769341442]
-  metrics:
-    stroke_amplitude_deg: 66.09585648496308
-    mean_lift_N: 0.017732488018078637
-    mean_lift_gf: 1.8082105528471635
-    mean_drag_N: 0.011373338776143433
-    lift_to_drag: 1.5591277431455812
-    lift_coefficient: 1.4380993346051876
-    aero_power_W: 0.04266334506374394
-    damping_power_W: 0.0008131988908093675
-    input_power_W: 0.043478980188595764
-    rotation_amplitude_deg: 66.63990017010853
-    alpha_midstroke_deg: 24.852883650109263
-    flip_phase_deg: -12.218772010459197
-    flip_duration: 0.16725
-    floquet_multipliers:
-    - [-0.12393854568814204, 0.22536517458707744]
-    - [-0.12393854568814204, -0.22536517458707744]
-    - [4.697617261824102e-05, 0.0]
-    - [4.376933883868578e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.6032455956658383e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.12393854568814204, 0.22536517458707744]
-  - [-0.12393854568814204, -0.22536517458707744]
-  - [4.697617261824102e-05, 0.0]
-  - [4.376933883868578e-06, 0.0]
-  arclength: 3.3851913056071483
-  newton_iterations: 4
-- parameter: 7.3283117857605475
-  frequency_hz: 7.32831178576
-  initial_state: [1.0561344162935566, -0.9957208199289052, 22.65884343533022, 31.74213657723159]
-  metrics:
-    stroke_amplitude_deg: 66.25121847304966
-    mean_lift_N: 0.0178616714752473
-    mean_lift_gf: 1.821383599419506
-    mean_drag_N: 0.011443170122748685
-    lift_to_drag: 1.5609023796420558
-    lift_coefficient: 1.4376032690140517
-    aero_power_W: 0.04312044067859243
-    damping_power_W: 0.0008173924836250946
-    input_power_W: 0.04394028046268314
-    rotation_amplitude_deg: 66.65103655211364
-    alpha_midstroke_deg: 24.8941859106305
-    flip_phase_deg: -12.274171920312991
-    flip_duration: 0.1675
-    floquet_multipliers:
-    - [-0.10984395388169385, 0.24562435133062954]
-    - [-0.10984395388169385, -0.24562435133062954]
-    - [0.0006047168648543085, 0.0]
-    - [3.0345074676314073e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.5696059284272515e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.10984395388169385, 0.24562435133062954]
-  - [-0.10984395388169385, -0.24562435133062954]
-  - [0.0006047168648543085, 0.0]
-  - [3.0345074676314073e-07, 0.0]
-  arclength: 3.401966933837085
-  newton_iterations: 4
-- parameter: 7.342161601667553
-  frequency_hz: 7.34216160167
-  initial_state: [1.0578164869418116, -1.0003930842503994, 22.94886078127447, 30.847834022800313]
-  metrics:
-    stroke_amplitude_deg: 66.47383732609804
-    mean_lift_N: 0.018034377512725446
-    mean_lift_gf: 1.8389947140690701
-    mean_drag_N: 0.0115333312208442
-    lift_to_drag: 1.56367463722293
-    lift_coefficient: 1.4363634633180236
-    aero_power_W: 0.04373013400142311
-    damping_power_W: 0.0008241334069153009
-    input_power_W: 0.04455673415405721
-    rotation_amplitude_deg: 66.66421771843977
-    alpha_midstroke_deg: 24.854074054921103
-    flip_phase_deg: -12.362179661184022
-    flip_duration: 0.167
-    floquet_multipliers:
-    - [-0.09559079798745682, 0.2642203659957189]
-    - [-0.09559079798745682, -0.2642203659957189]
-    - [0.0011103977952491998, 0.0]
-    - [1.5035833400841678e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.5361905795736384e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.09559079798745682, 0.2642203659957189]
-  - [-0.09559079798745682, -0.2642203659957189]
-  - [0.0011103977952491998, 0.0]
-  - [1.5035833400841678e-07, 0.0]
-  arclength: 3.423775250536002
-  newton_iterations: 4
-- parameter: 7.360184372022833
-  frequency_hz: 7.36018437202
-  initial_state: [1.0602987335013436, -1.0083803954792385, 23.34424379783555, 29.770895866415284]
-  metrics:
-    stroke_amplitude_deg: 66.78860463714553
-    mean_lift_N: 0.018265702701970192
-    mean_lift_gf: 1.8625833186633756
-    mean_drag_N: 0.011650218418780634
-    lift_to_drag: 1.567842082044155
-    lift_coefficient: 1.4340583693296287
-    aero_power_W: 0.0445447536924137
-    damping_power_W: 0.0008343716171711463
-    input_power_W: 0.04538162257689104
-    rotation_amplitude_deg: 66.68560287021872
-    alpha_midstroke_deg: 24.858603526798507
-    flip_phase_deg: -12.489313776205966
-    flip_duration: 0.16625
-    floquet_multipliers:
-    - [-0.0815990297902102, 0.27982653287917636]
-    - [-0.0815990297902102, -0.27982653287917636]
-    - [0.0012163026788970304, 0.0]
-    - [1.1367386737176356e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.50281625994898e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.0815990297902102, 0.27982653287917636]
-  - [-0.0815990297902102, -0.27982653287917636]
-  - [0.0012163026788970304, 0.0]
-  - [1.1367386737176356e-07, 0.0]
-  arclength: 3.4521260622445946
-  newton_iterations: 4
-- parameter: 7.383754694816264
-  frequency_hz: 7.38375469482
-  initial_state: [1.0639009597879436, -1.020748377266167, 23.883755601176578, 28.508824617118634]
-  metrics:
-    stroke_amplitude_deg: 67.23124573793262
-    mean_lift_N: 0.01857766928230984
-    mean_lift_gf: 1.8943950566513377
-    mean_drag_N: 0.011803078754887526
-    lift_to_drag: 1.5739680864721022
-    lift_coefficient: 1.430233550811489
-    aero_power_W: 0.04564119237482571
-    damping_power_W: 0.0008494124969660276
-    input_power_W: 0.04649312562331239
-    rotation_amplitude_deg: 66.71601761121808
-    alpha_midstroke_deg: 24.830461207694775
-    flip_phase_deg: -12.661115099417277
-    flip_duration: 0.164
-    floquet_multipliers:
-    - [-0.06477625899284947, 0.2958141152785608]
-    - [-0.06477625899284947, -0.2958141152785608]
-    - [0.0009068401406898699, 0.0]
-    - [1.3619120392714606e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.421772545638971e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.06477625899284947, 0.2958141152785608]
-  - [-0.06477625899284947, -0.2958141152785608]
-  - [0.0009068401406898699, 0.0]
-  - [1.3619120392714606e-07, 0.0]
-  arclength: 3.488982117465765
-  newton_iterations: 4
-- parameter: 7.414754334456605
-  frequency_hz: 7.41475433446
-  initial_state: [1.0690938792058233, -1.0386878487951106, 24.622441503035272, 27.120490756474315]
-  metrics:
-    stroke_amplitude_deg: 67.8533219476143
-    mean_lift_N: 0.019002394993641872
-    mean_lift_gf: 1.9377050260427233
-    mean_drag_N: 0.012005170641237873
-    lift_to_drag: 1.5828508866311712
-    lift_coefficient: 1.4242464647739572
-    aero_power_W: 0.04713123325528227
-    damping_power_W: 0.0008709583935355552
-    input_power_W: 0.04800478939930488
-    rotation_amplitude_deg: 66.75791161170442
-    alpha_midstroke_deg: 24.820646773360387
-    flip_phase_deg: -12.875342204350845
-    flip_duration: 0.16025
-    floquet_multipliers:
-    - [-0.04783868451785278, 0.3088700162284048]
-    - [-0.04783868451785278, -0.3088700162284048]
-    - [0.00025156997917247025, 0.0]
-    - [3.56019631831385e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.411440232447454e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.04783868451785278, 0.3088700162284048]
-  - [-0.04783868451785278, -0.3088700162284048]
-  - [0.00025156997917247025, 0.0]
-  - [3.56019631831385e-07, 0.0]
-  arclength: 3.5368949892532866
-  newton_iterations: 4
-- parameter: 7.435099710900781
-  frequency_hz: 7.4350997109
-  initial_state: [1.0725900165625362, -1.050132392722263, 25.119600691117746, 26.399362619861584]
-  metrics:
-    stroke_amplitude_deg: 68.2731767062086
-    mean_lift_N: 0.019288975933614505
-    mean_lift_gf: 1.966928149124778
-    mean_drag_N: 0.012140319455914334
-    lift_to_drag: 1.5888359448579088
-    lift_coefficient: 1.4201948275145546
-    aero_power_W: 0.04814060149996551
-    damping_power_W: 0.0008853595629874036
-    input_power_W: 0.0490265645255003
-    rotation_amplitude_deg: 66.78613793295096
-    alpha_midstroke_deg: 24.862813045024602
-    flip_phase_deg: -12.991858718610237
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [-0.042456423544438106, 0.31163719943549484]
-    - [-0.042456423544438106, -0.31163719943549484]
-    - [-6.16364264264048e-06, 6.858779773497656e-06]
-    - [-6.16364264264048e-06, -6.858779773497656e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2308889134351448e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.042456423544438106, 0.31163719943549484]
-  - [-0.042456423544438106, -0.31163719943549484]
-  - [-6.16364264264048e-06, 6.858779773497656e-06]
-  - [-6.16364264264048e-06, -6.858779773497656e-06]
-  arclength: 3.5680383559151756
-  newton_iterations: 5
-- parameter: 7.465261849881422
-  frequency_hz: 7.46526184988
-  initial_state: [1.076565821739912, -1.0555866670544702, 25.789488598098693, 26.003027698016993]
-  metrics:
-    stroke_amplitude_deg: 68.79244636850521
-    mean_lift_N: 0.019703925709463756
-    mean_lift_gf: 2.0092412505252817
-    mean_drag_N: 0.012352967842370768
-    lift_to_drag: 1.5950762570496744
-    lift_coefficient: 1.4174042597263616
-    aero_power_W: 0.04958634144082836
-    damping_power_W: 0.0008985184108831133
-    input_power_W: 0.05048503717076546
-    rotation_amplitude_deg: 66.81293662049055
-    alpha_midstroke_deg: 24.7946774285275
-    flip_phase_deg: -12.995965334101957
-    flip_duration: 0.15775
-    floquet_multipliers:
-    - [-0.14199920335152896, 0.22736572616795556]
-    - [-0.14199920335152896, -0.22736572616795556]
-    - [0.02116537419949661, 0.0]
-    - [4.995095437049858e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.5123090706799124e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.14199920335152896, 0.22736572616795556]
-  - [-0.14199920335152896, -0.22736572616795556]
-  - [0.02116537419949661, 0.0]
-  - [4.995095437049858e-09, 0.0]
-  arclength: 3.6085247325756313
-  newton_iterations: 7
-- parameter: 7.473284055877523
-  frequency_hz: 7.47328405588
-  initial_state: [1.0768142756514016, -1.0519094671677636, 25.932828572839917, 25.797910655867145]
-  metrics:
-    stroke_amplitude_deg: 68.8710524263868
-    mean_lift_N: 0.019804550145337
-    mean_lift_gf: 2.0195020873934526
-    mean_drag_N: 0.012412922921102259
-    lift_to_drag: 1.5954783793645253
-    lift_coefficient: 1.4183425579530946
-    aero_power_W: 0.04994546517763886
-    damping_power_W: 0.0008984604057245701
-    input_power_W: 0.050844099032460816
-    rotation_amplitude_deg: 66.81565659823838
-    alpha_midstroke_deg: 24.7916254038343
-    flip_phase_deg: -12.957849647141076
-    flip_duration: 0.15875
-    floquet_multipliers:
-    - [-0.13721974952687532, 0.20598949332974809]
-    - [-0.13721974952687532, -0.20598949332974809]
-    - [0.011735912786794036, 0.0]
-    - [1.0116839278377779e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.411390912274584e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.13721974952687532, 0.20598949332974809]
-  - [-0.13721974952687532, -0.20598949332974809]
-  - [0.011735912786794036, 0.0]
-  - [1.0116839278377779e-08, 0.0]
-  arclength: 3.620670645573768
-  newton_iterations: 4
-- parameter: 7.483904088799753
-  frequency_hz: 7.4839040888
-  initial_state: [1.0772549917575447, -1.0492625022480953, 26.13776904117132, 25.229298066730756]
-  metrics:
-    stroke_amplitude_deg: 68.99265941302677
-    mean_lift_N: 0.019939969467709668
-    mean_lift_gf: 2.033311015250842
-    mean_drag_N: 0.01249053137440506
-    lift_to_drag: 1.5964068196946053
-    lift_coefficient: 1.4189753873012703
-    aero_power_W: 0.05044209582644136
-    damping_power_W: 0.0009001133178081233
-    input_power_W: 0.051342382721117207
-    rotation_amplitude_deg: 66.81978340621386
-    alpha_midstroke_deg: 24.800492407891237
-    flip_phase_deg: -12.955170364593757
-    flip_duration: 0.16
-    floquet_multipliers:
-    - [-0.10016417374791281, 0.22796885112106374]
-    - [-0.10016417374791281, -0.22796885112106374]
-    - [0.0007700362832225847, 0.0]
-    - [1.4292065009320638e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.3807715677516263e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.10016417374791281, 0.22796885112106374]
-  - [-0.10016417374791281, -0.22796885112106374]
-  - [0.0007700362832225847, 0.0]
-  - [1.4292065009320638e-07, 0.0]
-  arclength: 3.6364603324713456
-  newton_iterations: 5
-- parameter: 7.497752113016662
-  frequency_hz: 7.49775211302
-  initial_state: [1.0781847311305168, -1.049512542978961, 26.432022628617876, 24.310782297080365]
-  metrics:
-    stroke_amplitude_deg: 69.18729850531176
-    mean_lift_N: 0.02012320407450321
-    mean_lift_gf: 2.051995745183443
-    mean_drag_N: 0.012589505528451983
-    lift_to_drag: 1.5984109962877613
-    lift_coefficient: 1.4187138223406468
-    aero_power_W: 0.05112243205886757
-    damping_power_W: 0.0009050034152350434
-    input_power_W: 0.05202761586475765
-    rotation_amplitude_deg: 66.83468583299369
-    alpha_midstroke_deg: 24.812135254589297
-    flip_phase_deg: -13.003499192393049
-    flip_duration: 0.16075
-    floquet_multipliers:
-    - [-0.0731906159641238, 0.2518477761816572]
-    - [-0.0731906159641238, -0.2518477761816572]
-    - [0.000281800538961362, 0.0]
-    - [3.625121449873756e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.4672097122282183e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.0731906159641238, 0.2518477761816572]
-  - [-0.0731906159641238, -0.2518477761816572]
-  - [0.000281800538961362, 0.0]
-  - [3.625121449873756e-07, 0.0]
-  arclength: 3.6569869254381966
-  newton_iterations: 4
-- parameter: 7.515530751573827
-  frequency_hz: 7.51553075157
-  initial_state: [1.0797491028371555, -1.0532488329151606, 26.837456882305133, 23.080452069278245]
-  metrics:
-    stroke_amplitude_deg: 69.47386736882578
-    mean_lift_N: 0.02036688974733243
-    mean_lift_gf: 2.076844768328882
-    mean_drag_N: 0.012715171466959042
-    lift_to_drag: 1.6017786154324958
-    lift_coefficient: 1.4173431882722844
-    aero_power_W: 0.0520318093247281
-    damping_power_W: 0.0009138411748955064
-    input_power_W: 0.052945845303383414
-    rotation_amplitude_deg: 66.85218001383197
-    alpha_midstroke_deg: 24.821568036548264
-    flip_phase_deg: -13.1031501151015
-    flip_duration: 0.16025
-    floquet_multipliers:
-    - [-0.05261813401122196, 0.2695673685943377]
-    - [-0.05261813401122196, -0.2695673685943377]
-    - [0.0013704145813506863, 0.0]
-    - [6.73985648449578e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.6793020999936965e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.05261813401122196, 0.2695673685943377]
-  - [-0.05261813401122196, -0.2695673685943377]
-  - [0.0013704145813506863, 0.0]
-  - [6.73985648449578e-08, 0.0]
-  arclength: 3.683671496295103
-  newton_iterations: 4
-- parameter: 7.538447704852238
-  frequency_hz: 7.53844770485
-  initial_state: [1.0821371611297195, -1.061159844418565, 27.389529042371965, 21.537729334178305]
-  metrics:
-    stroke_amplitude_deg: 69.88129728892841
-    mean_lift_N: 0.020691789432785906
-    mean_lift_gf: 2.109975316013716
-    mean_drag_N: 0.012876652200619851
-    lift_to_drag: 1.6069230659029412
-    lift_coefficient: 1.41457132804719
-    aero_power_W: 0.05324784002034146
-    damping_power_W: 0.0009276807283222793
-    input_power_W: 0.054175739033652776
-    rotation_amplitude_deg: 66.88100344551265
-    alpha_midstroke_deg: 25.052922283053384
-    flip_phase_deg: -13.256216966651788
-    flip_duration: 0.159
-    floquet_multipliers:
-    - [-0.03377287599294648, 0.2835894707845577]
-    - [-0.03377287599294648, -0.2835894707845577]
-    - [0.00178347458212081, 0.0]
-    - [4.3642597066878634e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.029201870201873e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.03377287599294648, 0.2835894707845577]
-  - [-0.03377287599294648, -0.2835894707845577]
-  - [0.00178347458212081, 0.0]
-  - [4.3642597066878634e-08, 0.0]
-  arclength: 3.7183614384090813
-  newton_iterations: 4
-- parameter: 7.56825383153615
-  frequency_hz: 7.56825383154
-  initial_state: [1.0856353111506025, -1.0742622715403836, 28.141777990686208, 19.696983305388923]
-  metrics:
-    stroke_amplitude_deg: 70.45377924730177
-    mean_lift_N: 0.021129205117795483
-    mean_lift_gf: 2.154579302595227
-    mean_drag_N: 0.013087332970754385
-    lift_to_drag: 1.6144775383198298
-    lift_coefficient: 1.4099241936578242
-    aero_power_W: 0.05488916089018589
-    damping_power_W: 0.0009481099599671586
-    input_power_W: 0.055837526016497545
-    rotation_amplitude_deg: 66.91771516704095
-    alpha_midstroke_deg: 25.01359114339266
-    flip_phase_deg: -13.46328802769977
-    flip_duration: 0.15625000000000003
-    floquet_multipliers:
-    - [-0.014859403315671028, 0.2949373079517594]
-    - [-0.014859403315671028, -0.2949373079517594]
-    - [0.001205492981541954, 0.0]
-    - [5.3067730949083486e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.569800324268789e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.014859403315671028, 0.2949373079517594]
-  - [-0.014859403315671028, -0.2949373079517594]
-  - [0.001205492981541954, 0.0]
-  - [5.3067730949083486e-08, 0.0]
-  arclength: 3.763458363157253
-  newton_iterations: 4
-- parameter: 7.608313703489028
-  frequency_hz: 7.60831370349
-  initial_state: [1.0905659907782215, -1.092688005007402, 29.18574138851196, 17.82793548161834]
-  metrics:
-    stroke_amplitude_deg: 71.25574262090372
-    mean_lift_N: 0.021737536603234284
-    mean_lift_gf: 2.2166118504519163
-    mean_drag_N: 0.013375715399551647
-    lift_to_drag: 1.625149455853623
-    lift_coefficient: 1.4031572166801958
-    aero_power_W: 0.05717138338991358
-    damping_power_W: 0.0009764647426101435
-    input_power_W: 0.05814815148741503
-    rotation_amplitude_deg: 66.96897875390019
-    alpha_midstroke_deg: 24.97834756721717
-    flip_phase_deg: -13.690249481484141
-    flip_duration: 0.1525
-    floquet_multipliers:
-    - [-0.00760622961641081, 0.29693241918426755]
-    - [-0.00760622961641081, -0.29693241918426755]
-    - [0.00017192847017825127, 0.0]
-    - [2.7300125023321104e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.216930952128222e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.00760622961641081, 0.29693241918426755]
-  - [-0.00760622961641081, -0.29693241918426755]
-  - [0.00017192847017825127, 0.0]
-  - [2.7300125023321104e-07, 0.0]
-  arclength: 3.8220843653298764
-  newton_iterations: 4
-- parameter: 7.640820543850882
-  frequency_hz: 7.64082054385
-  initial_state: [1.0924163205636732, -1.0907454059246262, 29.928003222356807, 17.89787541236018]
-  metrics:
-    stroke_amplitude_deg: 71.72317456750139
-    mean_lift_N: 0.02221078906107042
-    mean_lift_gf: 2.2648701708606325
-    mean_drag_N: 0.013628967832160676
-    lift_to_drag: 1.6296750667104056
-    lift_coefficient: 1.4030642263911735
-    aero_power_W: 0.058917926920086676
-    damping_power_W: 0.0009855501585773268
-    input_power_W: 0.05990378209291919
-    rotation_amplitude_deg: 66.99278531037479
-    alpha_midstroke_deg: 24.943879208747063
-    flip_phase_deg: -13.616055659142837
-    flip_duration: 0.15400000000000003
-    floquet_multipliers:
-    - [-0.09202278719133007, 0.23071607948092301]
-    - [-0.09202278719133007, -0.23071607948092301]
-    - [0.011568483165888805, 0.0]
-    - [4.339498013237326e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.0917361897622346e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.09202278719133007, 0.23071607948092301]
-  - [-0.09202278719133007, -0.23071607948092301]
-  - [0.011568483165888805, 0.0]
-  - [4.339498013237326e-09, 0.0]
-  arclength: 3.8601912667420817
-  newton_iterations: 7
-- parameter: 7.657813556306319
-  frequency_hz: 7.65781355631
-  initial_state: [1.0928126232824373, -1.087827855623574, 30.30766824499785, 17.155806908137393]
-  metrics:
-    stroke_amplitude_deg: 71.94275741220487
-    mean_lift_N: 0.022451501545991653
-    mean_lift_gf: 2.289416013214671
-    mean_drag_N: 0.013760515180220008
-    lift_to_drag: 1.6315887342840525
-    lift_coefficient: 1.403376588541686
-    aero_power_W: 0.05984460938484387
-    damping_power_W: 0.0009901316778602666
-    input_power_W: 0.06083505920496833
-    rotation_amplitude_deg: 67.00491261068956
-    alpha_midstroke_deg: 24.945260488567
-    flip_phase_deg: -13.631021149783473
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [-0.04545679074275451, 0.25002307159128545]
-    - [-0.04545679074275451, -0.25002307159128545]
-    - [-6.53549005785309e-06, 4.517820445214747e-06]
-    - [-6.53549005785309e-06, -4.517820445214747e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.229587483761624e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.04545679074275451, 0.25002307159128545]
-  - [-0.04545679074275451, -0.25002307159128545]
-  - [-6.53549005785309e-06, 4.517820445214747e-06]
-  - [-6.53549005785309e-06, -4.517820445214747e-06]
-  arclength: 3.8830554075894046
-  newton_iterations: 5
-- parameter: 7.67930678336747
-  frequency_hz: 7.67930678337
-  initial_state: [1.0937987113005434, -1.0893993310794463, 30.832704708456653, 15.738159814006297]
-  metrics:
-    stroke_amplitude_deg: 72.28031738060758
-    mean_lift_N: 0.02276918082576336
-    mean_lift_gf: 2.321810284425707
-    mean_drag_N: 0.01392288839276987
-    lift_to_drag: 1.6353776733272785
-    lift_coefficient: 1.4020898330465197
-    aero_power_W: 0.061092775998194356
-    damping_power_W: 0.0010007055949778814
-    input_power_W: 0.062092968759653804
-    rotation_amplitude_deg: 67.03004052991459
-    alpha_midstroke_deg: 24.953220757642345
-    flip_phase_deg: -13.73164388579428
-    flip_duration: 0.155
-    floquet_multipliers:
-    - [-0.017724563268212222, 0.2661503017329823]
-    - [-0.017724563268212222, -0.2661503017329823]
-    - [0.00150795725900418, 0.0]
-    - [3.258175879669776e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.259123837650573e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.017724563268212222, 0.2661503017329823]
-  - [-0.017724563268212222, -0.2661503017329823]
-  - [0.00150795725900418, 0.0]
-  - [3.258175879669776e-08, 0.0]
-  arclength: 3.9127787906909246
-  newton_iterations: 6
-- parameter: 7.699497307892166
-  frequency_hz: 7.69949730789
-  initial_state: [1.0949889894779927, -1.0936409044194777, 31.351187641277455, 14.312305954293258]
-  metrics:
-    stroke_amplitude_deg: 72.63043557245521
-    mean_lift_N: 0.0230768858069889
-    mean_lift_gf: 2.3531874602426823
-    mean_drag_N: 0.01407524003569388
-    lift_to_drag: 1.6395376383257012
-    lift_coefficient: 1.39999902067177
-    aero_power_W: 0.06231049261270521
-    damping_power_W: 0.0010129918810134072
-    input_power_W: 0.06332296873143572
-    rotation_amplitude_deg: 67.05339410597348
-    alpha_midstroke_deg: 24.95762247183466
-    flip_phase_deg: -13.85517622010437
-    flip_duration: 0.15425
-    floquet_multipliers:
-    - [-0.0013252007322238982, 0.27481814988586917]
-    - [-0.0013252007322238982, -0.27481814988586917]
-    - [0.002389304162180467, 0.0]
-    - [1.9940766892161812e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.144947926839545e-06}
-  stable: true
-  collocation_multipliers:
-  - [-0.0013252007322238982, 0.27481814988586917]
-  - [-0.0013252007322238982, -0.27481814988586917]
-  - [0.002389304162180467, 0.0]
-  - [1.9940766892161812e-08, 0.0]
-  arclength: 3.9425021737924446
-  newton_iterations: 4
-- parameter: 7.725752962152578
-  frequency_hz: 7.72575296215
-  initial_state: [1.0969831870865976, -1.1020217229038929, 32.047345439790575, 12.430428647962053]
-  metrics:
-    stroke_amplitude_deg: 73.12645859404496
-    mean_lift_N: 0.023487845038032126
-    mean_lift_gf: 2.3950936393194544
-    mean_drag_N: 0.014269671171708624
-    lift_to_drag: 1.645997637604969
-    lift_coefficient: 1.3961273230642406
-    aero_power_W: 0.06393031337358725
-    damping_power_W: 0.001031199039620249
-    input_power_W: 0.06496760767911254
-    rotation_amplitude_deg: 67.08608482318833
-    alpha_midstroke_deg: 24.913658082101822
-    flip_phase_deg: -14.038234475820618
-    flip_duration: 0.15200000000000002
-    floquet_multipliers:
-    - [0.015798308041443457, 0.28247074316283866]
-    - [0.015798308041443457, -0.28247074316283866]
-    - [0.0020052803487784826, 0.0]
-    - [1.8496696291506534e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.382007623168808e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.015798308041443457, 0.28247074316283866]
-  - [0.015798308041443457, -0.28247074316283866]
-  - [0.0020052803487784826, 0.0]
-  - [1.8496696291506534e-08, 0.0]
-  arclength: 3.9811425718244204
-  newton_iterations: 7
-- parameter: 7.741516397337664
-  frequency_hz: 7.74151639734
-  initial_state: [1.0981054545794742, -1.1074510310415835, 32.479043393132606, 11.429822996214552]
-  metrics:
-    stroke_amplitude_deg: 73.4300537354293
-    mean_lift_N: 0.023740646139515726
-    mean_lift_gf: 2.420872177503605
-    mean_drag_N: 0.014389899493346686
-    lift_to_drag: 1.6498132006059147
-    lift_coefficient: 1.39381565434653
-    aero_power_W: 0.06493875891823768
-    damping_power_W: 0.0010426306753592248
-    input_power_W: 0.06598752928426019
-    rotation_amplitude_deg: 67.10729675568686
-    alpha_midstroke_deg: 24.91130292211636
-    flip_phase_deg: -14.137465035377272
-    flip_duration: 0.1505
-    floquet_multipliers:
-    - [0.02283226938064256, 0.28454477260556205]
-    - [0.02283226938064256, -0.28454477260556205]
-    - [0.0012415052234729673, 0.0]
-    - [2.8469385220283718e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.304319664455219e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.02283226938064256, 0.28454477260556205]
-  - [0.02283226938064256, -0.28454477260556205]
-  - [0.0012415052234729673, 0.0]
-  - [2.8469385220283718e-08, 0.0]
-  arclength: 4.004326810643606
-  newton_iterations: 3
-- parameter: 7.762592092287266
-  frequency_hz: 7.76259209229
-  initial_state: [1.0995593327904594, -1.1146773823258886, 33.060775544911635, 10.345403342434677]
-  metrics:
-    stroke_amplitude_deg: 73.8366258693257
-    mean_lift_N: 0.02408293865849654
-    mean_lift_gf: 2.4557763006221838
-    mean_drag_N: 0.014552844642800334
-    lift_to_drag: 1.6548612487532455
-    lift_coefficient: 1.390800489306915
-    aero_power_W: 0.06630271968167321
-    damping_power_W: 0.001057607725263468
-    input_power_W: 0.06736651706035506
-    rotation_amplitude_deg: 67.1329755591763
-    alpha_midstroke_deg: 24.90341731584402
-    flip_phase_deg: -14.247659227747711
-    flip_duration: 0.14875
-    floquet_multipliers:
-    - [0.024183262000580335, 0.28488063892303755]
-    - [0.024183262000580335, -0.28488063892303755]
-    - [-2.077063716463695e-06, 4.787838946130594e-06]
-    - [-2.077063716463695e-06, -4.787838946130594e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.188026468442427e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.024183262000580335, 0.28488063892303755]
-  - [0.024183262000580335, -0.28488063892303755]
-  - [-2.077063716463695e-06, 4.787838946130594e-06]
-  - [-2.077063716463695e-06, -4.787838946130594e-06]
-  arclength: 4.034466321108548
-  newton_iterations: 3
-- parameter: 7.795075354488174
-  frequency_hz: 7.79507535449
-  initial_state: [1.1004634165413294, -1.1168519022958254, 33.88886332017886, 10.809674597624793]
-  metrics:
-    stroke_amplitude_deg: 74.33609348729456
-    mean_lift_N: 0.024597614323791463
-    mean_lift_gf: 2.5082586126548274
-    mean_drag_N: 0.01481979145368719
-    lift_to_drag: 1.659781407900415
-    lift_coefficient: 1.389842073648409
-    aero_power_W: 0.06830320889199065
-    damping_power_W: 0.001070096504323496
-    input_power_W: 0.06937953444732108
-    rotation_amplitude_deg: 67.15897961387195
-    alpha_midstroke_deg: 24.88255848495994
-    flip_phase_deg: -14.208734226254165
-    flip_duration: 0.14925000000000002
-    floquet_multipliers:
-    - [-0.06337679792720555, 0.24654045596314345]
-    - [-0.06337679792720555, -0.24654045596314345]
-    - [0.023404530734622047, 0.0]
-    - [9.015024056511028e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.978225432828784e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.06337679792720555, 0.24654045596314345]
-  - [-0.06337679792720555, -0.24654045596314345]
-  - [0.023404530734622047, 0.0]
-  - [9.015024056511028e-10, 0.0]
-  arclength: 4.073647684712972
-  newton_iterations: 5
-- parameter: 7.814827683269344
-  frequency_hz: 7.81482768327
-  initial_state: [1.1001487751740804, -1.112668074006661, 34.362208732524266, 10.70290803799906]
-  metrics:
-    stroke_amplitude_deg: 74.58207528538122
-    mean_lift_N: 0.024896981790709996
-    mean_lift_gf: 2.5387855986203234
-    mean_drag_N: 0.014982893768686271
-    lift_to_drag: 1.661693807290006
-    lift_coefficient: 1.3904376946114934
-    aero_power_W: 0.06949487661421958
-    damping_power_W: 0.0010748639968398337
-    input_power_W: 0.0705759906029294
-    rotation_amplitude_deg: 67.16969909197451
-    alpha_midstroke_deg: 24.916855138118013
-    flip_phase_deg: -14.193001182349295
-    flip_duration: 0.15075
-    floquet_multipliers:
-    - [-0.017540870565884152, 0.24829566117933063]
-    - [-0.017540870565884152, -0.24829566117933063]
-    - [0.00024330462578193486, 0.0]
-    - [1.1494543746763533e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.85569131457263e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.017540870565884152, 0.24829566117933063]
-  - [-0.017540870565884152, -0.24829566117933063]
-  - [0.00024330462578193486, 0.0]
-  - [1.1494543746763533e-07, 0.0]
-  arclength: 4.099115571055847
-  newton_iterations: 5
-- parameter: 7.839758869377218
-  frequency_hz: 7.83975886938
-  initial_state: [1.1001868403638873, -1.1123022809688983, 35.00993936711016, 9.38244949074384]
-  metrics:
-    stroke_amplitude_deg: 74.9634571299881
-    mean_lift_N: 0.025289254240426207
-    mean_lift_gf: 2.5787862563083426
-    mean_drag_N: 0.015182720285873317
-    lift_to_drag: 1.6656602877651947
-    lift_coefficient: 1.3891334514339158
-    aero_power_W: 0.07110867913475365
-    damping_power_W: 0.0010872417705648188
-    input_power_W: 0.07220221108345266
-    rotation_amplitude_deg: 67.19550692987318
-    alpha_midstroke_deg: 24.92414169793689
-    flip_phase_deg: -14.293056148247153
-    flip_duration: 0.1505
-    floquet_multipliers:
-    - [0.013383945508496201, 0.2595619532071425]
-    - [0.013383945508496201, -0.2595619532071425]
-    - [0.0016924627756975403, 0.0]
-    - [2.144071143241311e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.71189128394944e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.013383945508496201, 0.2595619532071425]
-  - [0.013383945508496201, -0.2595619532071425]
-  - [0.0016924627756975403, 0.0]
-  - [2.144071143241311e-08, 0.0]
-  arclength: 4.132223823301586
-  newton_iterations: 4
-- parameter: 7.8713417956760106
-  frequency_hz: 7.87134179568
-  initial_state: [1.1005127553871417, -1.1159257261525986, 35.87495871512166, 7.2735217209625755]
-  metrics:
-    stroke_amplitude_deg: 75.50201097380977
-    mean_lift_N: 0.025803611195677183
-    mean_lift_gf: 2.6312360689610808
-    mean_drag_N: 0.015434511090292861
-    lift_to_drag: 1.6718126699786235
-    lift_coefficient: 1.386048669218394
-    aero_power_W: 0.07325724296545116
-    damping_power_W: 0.0011073879942263066
-    input_power_W: 0.07437100296110795
-    rotation_amplitude_deg: 67.23359143794877
-    alpha_midstroke_deg: 24.896031067806675
-    flip_phase_deg: -14.475636590752396
-    flip_duration: 0.14925000000000002
-    floquet_multipliers:
-    - [0.03439856163223167, 0.2661230462593959]
-    - [0.03439856163223167, -0.2661230462593959]
-    - [0.0031406750489958893, 0.0]
-    - [5.439505131342367e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.567857332528798e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.03439856163223167, 0.2661230462593959]
-  - [0.03439856163223167, -0.2661230462593959]
-  - [0.0031406750489958893, 0.0]
-  - [5.439505131342367e-09, 0.0]
-  arclength: 4.175264551221045
-  newton_iterations: 4
-- parameter: 7.912437314453363
-  frequency_hz: 7.91243731445
-  initial_state: [1.100986086691981, -1.1238986703027976, 37.044725269370936, 4.565119060816497]
-  metrics:
-    stroke_amplitude_deg: 76.24624511197304
-    mean_lift_N: 0.026494831355152237
-    mean_lift_gf: 2.701720909296471
-    mean_drag_N: 0.01576514899613562
-    lift_to_drag: 1.6805950493488322
-    lift_coefficient: 1.3810717571988382
-    aero_power_W: 0.07617202230732363
-    damping_power_W: 0.0011366783426564823
-    input_power_W: 0.07731517356716673
-    rotation_amplitude_deg: 67.28553017465259
-    alpha_midstroke_deg: 24.894531850297433
-    flip_phase_deg: -14.718103292765726
-    flip_duration: 0.146
-    floquet_multipliers:
-    - [0.05082344815653063, 0.26933537273742636]
-    - [0.05082344815653063, -0.26933537273742636]
-    - [0.0012030247140070918, 0.0]
-    - [2.0660874348098372e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.372117513252188e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.05082344815653063, 0.26933537273742636]
-  - [0.05082344815653063, -0.26933537273742636]
-  - [0.0012030247140070918, 0.0]
-  - [2.0660874348098372e-08, 0.0]
-  arclength: 4.231217497516343
-  newton_iterations: 4
-- parameter: 7.9402172131047495
-  frequency_hz: 7.9402172131
-  initial_state: [1.101009777231629, -1.1295660424182843, 37.83946622612265, 3.5336400523747655]
-  metrics:
-    stroke_amplitude_deg: 76.73520675421283
-    mean_lift_N: 0.026969973567230684
-    mean_lift_gf: 2.7501719310091297
-    mean_drag_N: 0.015995696833417693
-    lift_to_drag: 1.6860768147897056
-    lift_coefficient: 1.3782848752036727
-    aero_power_W: 0.07816337043047095
-    damping_power_W: 0.0011546243411897571
-    input_power_W: 0.07932453229688816
-    rotation_amplitude_deg: 67.31570547219229
-    alpha_midstroke_deg: 24.838240896006827
-    flip_phase_deg: -14.812113432494018
-    flip_duration: 0.14450000000000002
-    floquet_multipliers:
-    - [0.03510112497073492, 0.26409817568360555]
-    - [0.03510112497073492, -0.26409817568360555]
-    - [0.003592142779598974, 0.0]
-    - [3.134060324665069e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.241492307807729e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.03510112497073492, 0.26409817568360555]
-  - [0.03510112497073492, -0.26409817568360555]
-  - [0.003592142779598974, 0.0]
-  - [3.134060324665069e-09, 0.0]
-  arclength: 4.267586912608286
-  newton_iterations: 4
-- parameter: 7.959811156895717
-  frequency_hz: 7.9598111569
-  initial_state: [1.1002365701313057, -1.1301918412289376, 38.35394314060682, 4.852498425545851]
-  metrics:
-    stroke_amplitude_deg: 76.9963947513768
-    mean_lift_N: 0.027294826836097283
-    mean_lift_gf: 2.7832977455193446
-    mean_drag_N: 0.01616876850021987
-    lift_to_drag: 1.688120331225357
-    lift_coefficient: 1.378626444909788
-    aero_power_W: 0.07947727387777688
-    damping_power_W: 0.0011600785500162556
-    input_power_W: 0.08064388629343541
-    rotation_amplitude_deg: 67.32697492991855
-    alpha_midstroke_deg: 24.872970225648782
-    flip_phase_deg: -14.74706857985856
-    flip_duration: 0.14550000000000002
-    floquet_multipliers:
-    - [-0.022093841354595353, 0.24919655698049192]
-    - [-0.022093841354595353, -0.24919655698049192]
-    - [0.024150961512184925, 0.0]
-    - [1.4360956909926486e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.102121490651802e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.022093841354595353, 0.24919655698049192]
-  - [-0.022093841354595353, -0.24919655698049192]
-  - [0.024150961512184925, 0.0]
-  - [1.4360956909926486e-10, 0.0]
-  arclength: 4.29122703241805
-  newton_iterations: 4
-- parameter: 7.984880135614732
-  frequency_hz: 7.98488013561
-  initial_state: [1.0987562691727515, -1.1268897417521093, 39.00602877303055, 5.654864539135311]
-  metrics:
-    stroke_amplitude_deg: 77.31427313853968
-    mean_lift_N: 0.02770157489981078
-    mean_lift_gf: 2.8247745050359483
-    mean_drag_N: 0.016385241837213165
-    lift_to_drag: 1.690641808953753
-    lift_coefficient: 1.3789892313878922
-    aero_power_W: 0.0811770641193041
-    damping_power_W: 0.0011677320820948907
-    input_power_W: 0.0823513573321239
-    rotation_amplitude_deg: 67.34563485774416
-    alpha_midstroke_deg: 24.84498231501922
-    flip_phase_deg: -14.736138182749922
-    flip_duration: 0.14675000000000002
-    floquet_multipliers:
-    - [0.019449846954643336, 0.2447799597767858]
-    - [0.019449846954643336, -0.2447799597767858]
-    - [3.014244931518246e-05, 0.0]
-    - [7.171678331930195e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.967240537936245e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.019449846954643336, 0.2447799597767858]
-  - [0.019449846954643336, -0.2447799597767858]
-  - [3.014244931518246e-05, 0.0]
-  - [7.171678331930195e-07, 0.0]
-  arclength: 4.321959188170742
-  newton_iterations: 5
-- parameter: 8.016272325036105
-  frequency_hz: 8.01627232504
-  initial_state: [1.097179509436875, -1.125535156714154, 39.87816156813351, 4.551448884221296]
-  metrics:
-    stroke_amplitude_deg: 77.78917419924662
-    mean_lift_N: 0.02822660746581575
-    mean_lift_gf: 2.8783129270256156
-    mean_drag_N: 0.01664786026298851
-    lift_to_drag: 1.695509634266278
-    lift_coefficient: 1.3771714407385587
-    aero_power_W: 0.08345661220648266
-    damping_power_W: 0.0011849484446837528
-    input_power_W: 0.08464820612217817
-    rotation_amplitude_deg: 67.37722612918465
-    alpha_midstroke_deg: 24.818624083259632
-    flip_phase_deg: -14.864483105419277
-    flip_duration: 0.14625
-    floquet_multipliers:
-    - [0.04683957163347179, 0.25038316490497364]
-    - [0.04683957163347179, -0.25038316490497364]
-    - [0.002653819009128603, 0.0]
-    - [9.057571937448652e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.850693258833557e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.04683957163347179, 0.25038316490497364]
-  - [0.04683957163347179, -0.25038316490497364]
-  - [0.002653819009128603, 0.0]
-  - [9.057571937448652e-09, 0.0]
-  arclength: 4.361910990649242
-  newton_iterations: 4
-- parameter: 8.056356320345008
-  frequency_hz: 8.05635632035
-  initial_state: [1.0950286520341066, -1.126793160458355, 41.04028071001288, 2.495159809831621]
-  metrics:
-    stroke_amplitude_deg: 78.44252005567698
-    mean_lift_N: 0.028916899630073684
-    mean_lift_gf: 2.948703138184159
-    mean_drag_N: 0.01698524941649004
-    lift_to_drag: 1.7024712985374157
-    lift_coefficient: 1.3736746746122162
-    aero_power_W: 0.08651787444571518
-    damping_power_W: 0.0012116371396194874
-    input_power_W: 0.08773127740002998
-    rotation_amplitude_deg: 67.42757912905721
-    alpha_midstroke_deg: 24.81225363923424
-    flip_phase_deg: -15.07519777687008
-    flip_duration: 0.14450000000000002
-    floquet_multipliers:
-    - [0.06515968496901964, 0.2523433073702233]
-    - [0.06515968496901964, -0.2523433073702233]
-    - [0.0036700348444252103, 0.0]
-    - [4.773161089869036e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.012753886230489e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.06515968496901964, 0.2523433073702233]
-  - [0.06515968496901964, -0.2523433073702233]
-  - [0.0036700348444252103, 0.0]
-  - [4.773161089869036e-09, 0.0]
-  arclength: 4.413848333871291
-  newton_iterations: 7
-- parameter: 8.079864890177502
-  frequency_hz: 8.07986489018
-  initial_state: [1.0937257718361013, -1.1284129920255808, 41.734637355380265, 1.1317668839435684]
-  metrics:
-    stroke_amplitude_deg: 78.83937166045993
-    mean_lift_N: 0.029329158912999677
-    mean_lift_gf: 2.990741885659188
-    mean_drag_N: 0.017182681049178236
-    lift_to_drag: 1.7069023645994026
-    lift_coefficient: 1.3712532623971168
-    aero_power_W: 0.08835635555163157
-    damping_power_W: 0.0012282757717330761
-    input_power_W: 0.08958637397142129
-    rotation_amplitude_deg: 67.4537881185691
-    alpha_midstroke_deg: 24.81945762702086
-    flip_phase_deg: -15.201301275024624
-    flip_duration: 0.14300000000000002
-    floquet_multipliers:
-    - [0.07201129963565546, 0.25225509285708775]
-    - [0.07201129963565546, -0.25225509285708775]
-    - [0.002210016904461373, 0.0]
-    - [7.190322054156392e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9452155270801106e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.07201129963565546, 0.25225509285708775]
-  - [0.07201129963565546, -0.25225509285708775]
-  - [0.002210016904461373, 0.0]
-  - [7.190322054156392e-09, 0.0]
-  arclength: 4.445010739804521
-  newton_iterations: 3
-- parameter: 8.111581668622788
-  frequency_hz: 8.11158166862
-  initial_state: [1.0916532577182798, -1.131260776854264, 42.67973359022593, -0.594971913112039]
-  metrics:
-    stroke_amplitude_deg: 79.36216511742505
-    mean_lift_N: 0.029891836902493526
-    mean_lift_gf: 3.0481190725164584
-    mean_drag_N: 0.017454998244702518
-    lift_to_drag: 1.7125087315070633
-    lift_coefficient: 1.3684441266971585
-    aero_power_W: 0.09085609196598209
-    damping_power_W: 0.0012492967184885477
-    input_power_W: 0.09210709312497642
-    rotation_amplitude_deg: 67.49054766604216
-    alpha_midstroke_deg: 24.79872057426173
-    flip_phase_deg: -15.318774359035237
-    flip_duration: 0.14150000000000001
-    floquet_multipliers:
-    - [0.06562636443227929, 0.2494241014989591]
-    - [0.06562636443227929, -0.2494241014989591]
-    - [0.0013026142708251994, 0.0]
-    - [7.195860251535737e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8504986401782857e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.06562636443227929, 0.2494241014989591]
-  - [0.06562636443227929, -0.2494241014989591]
-  - [0.0013026142708251994, 0.0]
-  - [7.195860251535737e-09, 0.0]
-  arclength: 4.485521867517719
-  newton_iterations: 4
-- parameter: 8.157148351589235
-  frequency_hz: 8.15714835159
-  initial_state: [1.0869426588318216, -1.1346670294106487, 43.96924325414271, 0.7572020589734716]
-  metrics:
-    stroke_amplitude_deg: 79.94116431984351
-    mean_lift_N: 0.03067909342593894
-    mean_lift_gf: 3.128396896589451
-    mean_drag_N: 0.0178682885228887
-    lift_to_drag: 1.7169575802763657
-    lift_coefficient: 1.3687919200752412
-    aero_power_W: 0.094254470576436
-    damping_power_W: 0.0012646494269495496
-    input_power_W: 0.09552077048984119
-    rotation_amplitude_deg: 67.52219807411298
-    alpha_midstroke_deg: 24.763026215277158
-    flip_phase_deg: -15.240134567425855
-    flip_duration: 0.14325000000000002
-    floquet_multipliers:
-    - [0.03964955825917384, 0.23503363354465906]
-    - [0.03964955825917384, -0.23503363354465906]
-    - [0.001518120517702158, 0.0]
-    - [7.342335696499363e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.727882268086704e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.03964955825917384, 0.23503363354465906]
-  - [0.03964955825917384, -0.23503363354465906]
-  - [0.001518120517702158, 0.0]
-  - [7.342335696499363e-09, 0.0]
-  arclength: 4.5381863335448775
-  newton_iterations: 8
-- parameter: 8.182760954606431
-  frequency_hz: 8.18276095461
-  initial_state: [1.0840293451649905, -1.1341628286783023, 44.675320260786584, 3.436438214098042]
-  metrics:
-    stroke_amplitude_deg: 80.29020746062774
-    mean_lift_N: 0.031121595123377362
-    mean_lift_gf: 3.1735195121042725
-    mean_drag_N: 0.018091594512350158
-    lift_to_drag: 1.720224002485371
-    lift_coefficient: 1.367884823280662
-    aero_power_W: 0.09625607586626386
-    damping_power_W: 0.0012774814020549833
-    input_power_W: 0.09753518323930495
-    rotation_amplitude_deg: 67.54562482695995
-    alpha_midstroke_deg: 24.818029206823955
-    flip_phase_deg: -15.30853282055751
-    flip_duration: 0.14325000000000002
-    floquet_multipliers:
-    - [0.062466443345843316, 0.23490951555193773]
-    - [0.062466443345843316, -0.23490951555193773]
-    - [0.0011496611337306422, 0.0]
-    - [-6.204110920583666e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6670609846633843e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.062466443345843316, 0.23490951555193773]
-  - [0.062466443345843316, -0.23490951555193773]
-  - [0.0011496611337306422, 0.0]
-  - [-6.204110920583666e-10, 0.0]
-  arclength: 4.569785013161172
-  newton_iterations: 4
-- parameter: 8.215599680956252
-  frequency_hz: 8.21559968096
-  initial_state: [1.080186606051987, -1.13303696355699, 45.6293522931547, 3.96507741876983]
-  metrics:
-    stroke_amplitude_deg: 80.77130081469545
-    mean_lift_N: 0.03169872150351576
-    mean_lift_gf: 3.2323700247807112
-    mean_drag_N: 0.01837447493626684
-    lift_to_drag: 1.7251497859647695
-    lift_coefficient: 1.3657198581398504
-    aero_power_W: 0.0989221848165535
-    damping_power_W: 0.001297679228104797
-    input_power_W: 0.10022146043942118
-    rotation_amplitude_deg: 67.58118335679073
-    alpha_midstroke_deg: 24.748190681691142
-    flip_phase_deg: -15.45217519583359
-    flip_duration: 0.14250000000000002
-    floquet_multipliers:
-    - [0.07813855329064243, 0.23577852051357617]
-    - [0.07813855329064243, -0.23577852051357617]
-    - [0.003829948970573262, 0.0]
-    - [3.3657597517207637e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5928671921964622e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.07813855329064243, 0.23577852051357617]
-  - [0.07813855329064243, -0.23577852051357617]
-  - [0.003829948970573262, 0.0]
-  - [3.3657597517207637e-09, 0.0]
-  arclength: 4.610863296662355
-  newton_iterations: 4
-- parameter: 8.258357079983917
-  frequency_hz: 8.25835707998
-  initial_state: [1.0748210899911326, -1.1321581349504424, 46.90750867656712, 3.270137433026825]
-  metrics:
-    stroke_amplitude_deg: 81.42001939341579
-    mean_lift_N: 0.03246311501873347
-    mean_lift_gf: 3.3103164708369794
-    mean_drag_N: 0.01874295317803229
-    lift_to_drag: 1.7320170791858946
-    lift_coefficient: 1.362238167237271
-    aero_power_W: 0.1025049555247841
-    damping_power_W: 0.0013266787101646506
-    input_power_W: 0.10383319498601191
-    rotation_amplitude_deg: 67.6278660849499
-    alpha_midstroke_deg: 24.774169568661353
-    flip_phase_deg: -15.659158528292382
-    flip_duration: 0.1405
-    floquet_multipliers:
-    - [0.0908129786122043, 0.2344084997370184]
-    - [0.0908129786122043, -0.2344084997370184]
-    - [0.003292596927787543, 0.0]
-    - [3.453024705536712e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5031330427369154e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.0908129786122043, 0.2344084997370184]
-  - [0.0908129786122043, -0.2344084997370184]
-  - [0.003292596927787543, 0.0]
-  - [3.453024705536712e-09, 0.0]
-  arclength: 4.664265065213893
-  newton_iterations: 4
-- parameter: 8.31667755798551
-  frequency_hz: 8.31667755799
-  initial_state: [1.0663638715153558, -1.1318631762515932, 48.670156647669806, 1.6904213525921636]
-  metrics:
-    stroke_amplitude_deg: 82.26342942446286
-    mean_lift_N: 0.03352077447090001
-    mean_lift_gf: 3.4181677199553375
-    mean_drag_N: 0.01926127893551212
-    lift_to_drag: 1.740319247913366
-    lift_coefficient: 1.3586677477488611
-    aero_power_W: 0.107441972470333
-    damping_power_W: 0.0013623682861162293
-    input_power_W: 0.10880585456799258
-    rotation_amplitude_deg: 67.68819016927173
-    alpha_midstroke_deg: 24.77345273349299
-    flip_phase_deg: -15.810586442640922
-    flip_duration: 0.13875
-    floquet_multipliers:
-    - [0.07016248325768958, 0.23254387163156182]
-    - [0.07016248325768958, -0.23254387163156182]
-    - [0.01389970653521664, 0.0]
-    - [8.634101417478848e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3912960376561295e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.07016248325768958, 0.23254387163156182]
-  - [0.07016248325768958, -0.23254387163156182]
-  - [0.01389970653521664, 0.0]
-  - [8.634101417478848e-10, 0.0]
-  arclength: 4.733687364330893
-  newton_iterations: 5
-- parameter: 8.355938894688151
-  frequency_hz: 8.35593889469
-  initial_state: [1.059318177243814, -1.1320528073917286, 49.83755342433346, 0.5996572420507437]
-  metrics:
-    stroke_amplitude_deg: 82.71352050852131
-    mean_lift_N: 0.03421853736787051
-    mean_lift_gf: 3.489319733840864
-    mean_drag_N: 0.0196257278147639
-    lift_to_drag: 1.7435550768277157
-    lift_coefficient: 1.359034527802935
-    aero_power_W: 0.11062698045642397
-    damping_power_W: 0.0013761830821414326
-    input_power_W: 0.11200463143657738
-    rotation_amplitude_deg: 67.7149740112122
-    alpha_midstroke_deg: 24.73395899846637
-    flip_phase_deg: -15.7525776846462
-    flip_duration: 0.14
-    floquet_multipliers:
-    - [0.06901483353984586, 0.222264400467905]
-    - [0.06901483353984586, -0.222264400467905]
-    - [0.0016610677104176956, 0.0]
-    - [3.762657263800913e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3105690301829757e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.06901483353984586, 0.222264400467905]
-  - [0.06901483353984586, -0.222264400467905]
-  - [0.0016610677104176956, 0.0]
-  - [3.762657263800913e-09, 0.0]
-  arclength: 4.778811858756943
-  newton_iterations: 6
-- parameter: 8.394320662627951
-  frequency_hz: 8.39432066263
-  initial_state: [1.0520699100006619, -1.1323408379910769, 50.99800002024909, -0.06885696678675723]
-  metrics:
-    stroke_amplitude_deg: 83.19446014920898
-    mean_lift_N: 0.03490117800882659
-    mean_lift_gf: 3.55892970676292
-    mean_drag_N: 0.019966691469144756
-    lift_to_drag: 1.7479700161020983
-    lift_coefficient: 1.3576653389552666
-    aero_power_W: 0.11389390105335422
-    damping_power_W: 0.0013965527020609629
-    input_power_W: 0.11529188702209237
-    rotation_amplitude_deg: 67.75050184434434
-    alpha_midstroke_deg: 24.6987192196073
-    flip_phase_deg: -15.849865716935556
-    flip_duration: 0.14
-    floquet_multipliers:
-    - [0.0903202613451661, 0.21908391784034928]
-    - [0.0903202613451661, -0.21908391784034928]
-    - [0.0016840900728188593, 0.0]
-    - [5.2139214213914e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2431635167113731e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.0903202613451661, 0.21908391784034928]
-  - [0.0903202613451661, -0.21908391784034928]
-  - [0.0016840900728188593, 0.0]
-  - [5.2139214213914e-09, 0.0]
-  arclength: 4.823936353182993
-  newton_iterations: 4
-- parameter: 8.443705468424815
-  frequency_hz: 8.44370546842
-  initial_state: [1.0421636884454926, -1.1326753465482688, 52.50736756895664, -0.5503989360943268]
-  metrics:
-    stroke_amplitude_deg: 83.84260124525487
-    mean_lift_N: 0.03578897762814831
-    mean_lift_gf: 3.6494600733327194
-    mean_drag_N: 0.020399308466577674
-    lift_to_drag: 1.7544211210289382
-    lift_coefficient: 1.3547720354059154
-    aero_power_W: 0.11824805059597586
-    damping_power_W: 0.0014275197014726889
-    input_power_W: 0.11967696656648671
-    rotation_amplitude_deg: 67.8012427255176
-    alpha_midstroke_deg: 24.745019138834532
-    flip_phase_deg: -16.04287203757342
-    flip_duration: 0.13875
-    floquet_multipliers:
-    - [0.10477095866648245, 0.21548888340735856]
-    - [0.10477095866648245, -0.21548888340735856]
-    - [0.004428247401040535, 0.0]
-    - [-9.229056595910731e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1666982195696565e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.10477095866648245, 0.21548888340735856]
-  - [0.10477095866648245, -0.21548888340735856]
-  - [0.004428247401040535, 0.0]
-  - [-9.229056595910731e-10, 0.0]
-  arclength: 4.882598195936858
-  newton_iterations: 4
-- parameter: 8.508571075119576
-  frequency_hz: 8.50857107512
-  initial_state: [1.02788804191504, -1.1329930542650317, 54.498328295794046, -0.5768514881987573]
-  metrics:
-    stroke_amplitude_deg: 84.68966793113984
-    mean_lift_N: 0.03696680588921914
-    mean_lift_gf: 3.7695651307244717
-    mean_drag_N: 0.02096899849952667
-    lift_to_drag: 1.7629266314294214
-    lift_coefficient: 1.3506734906867492
-    aero_power_W: 0.12411162863212223
-    damping_power_W: 0.0014700660060587359
-    input_power_W: 0.12558306203720934
-    rotation_amplitude_deg: 67.86703348568447
-    alpha_midstroke_deg: 24.70583316791156
-    flip_phase_deg: -16.287966910797408
-    flip_duration: 0.1365
-    floquet_multipliers:
-    - [0.11342410347223693, 0.2114480107450632]
-    - [0.11342410347223693, -0.2114480107450632]
-    - [0.0006388857117962479, 0.0]
-    - [8.49081316923817e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0888403310072262e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.11342410347223693, 0.2114480107450632]
-  - [0.11342410347223693, -0.2114480107450632]
-  - [0.0006388857117962479, 0.0]
-  - [8.49081316923817e-09, 0.0]
-  arclength: 4.958858591516882
-  newton_iterations: 4
-- parameter: 8.598017529578241
-  frequency_hz: 8.59801752958
-  initial_state: [1.0050753888386106, -1.133336730161556, 57.190598001779314, 0.29561288092846627]
-  metrics:
-    stroke_amplitude_deg: 85.67804093908894
-    mean_lift_N: 0.0385882879102212
-    mean_lift_gf: 3.9349102813112737
-    mean_drag_N: 0.021789231417592956
-    lift_to_drag: 1.7709797638417129
-    lift_coefficient: 1.3490634421387366
-    aero_power_W: 0.13205811601421014
-    damping_power_W: 0.0015130356179394236
-    input_power_W: 0.1335724507093459
-    rotation_amplitude_deg: 67.93963680326071
-    alpha_midstroke_deg: 24.674398185394143
-    flip_phase_deg: -16.308956621789505
-    flip_duration: 0.13675
-    floquet_multipliers:
-    - [0.09709097028631417, 0.2043808307624791]
-    - [0.09709097028631417, -0.2043808307624791]
-    - [0.002981684903706401, 0.0]
-    - [9.67338323501298e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.725637206161279e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.09709097028631417, 0.2043808307624791]
-  - [0.09709097028631417, -0.2043808307624791]
-  - [0.002981684903706401, 0.0]
-  - [9.67338323501298e-10, 0.0]
-  arclength: 5.057997105770914
-  newton_iterations: 7
-- parameter: 8.650304153588134
-  frequency_hz: 8.65030415359
-  initial_state: [0.9902596795228038, -1.1336705323135245, 58.752895303809346, 2.054847955264918]
-  metrics:
-    stroke_amplitude_deg: 86.23145426995792
-    mean_lift_N: 0.039521145913782585
-    mean_lift_gf: 4.03003532437505
-    mean_drag_N: 0.022254293239874233
-    lift_to_drag: 1.7758886111453942
-    lift_coefficient: 1.3475594154213857
-    aero_power_W: 0.13679486842107727
-    damping_power_W: 0.0015407813703392074
-    input_power_W: 0.13833692000673942
-    rotation_amplitude_deg: 67.98498746426459
-    alpha_midstroke_deg: 24.68478989056588
-    flip_phase_deg: -16.41138858129754
-    flip_duration: 0.13675
-    floquet_multipliers:
-    - [0.11456631035442136, 0.19744322673018685]
-    - [0.11456631035442136, -0.19744322673018685]
-    - [0.0010970535000316528, 0.0]
-    - [4.7156426464358335e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.182041373171493e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.11456631035442136, 0.19744322673018685]
-  - [0.11456631035442136, -0.19744322673018685]
-  - [0.0010970535000316528, 0.0]
-  - [4.7156426464358335e-09, 0.0]
-  arclength: 5.117480214323333
-  newton_iterations: 4
-- parameter: 8.71771138798202
-  frequency_hz: 8.71771138798
-  initial_state: [0.9697800191061426, -1.134792868959649, 60.77104499985089, 5.187048307912315]
-  metrics:
-    stroke_amplitude_deg: 86.94893473980625
-    mean_lift_N: 0.04072167553741695
-    mean_lift_gf: 4.152455276513075
-    mean_drag_N: 0.02284171500951812
-    lift_to_drag: 1.7827766225280486
-    lift_coefficient: 1.3446359094447728
-    aero_power_W: 0.14305563766777563
-    damping_power_W: 0.0015812999145178495
-    input_power_W: 0.14463818564636588
-    rotation_amplitude_deg: 68.0470531898583
-    alpha_midstroke_deg: 24.818763600126474
-    flip_phase_deg: -16.61458729878027
-    flip_duration: 0.13575
-    floquet_multipliers:
-    - [0.12707259274697652, 0.19119531109914936]
-    - [0.12707259274697652, -0.19119531109914936]
-    - [0.003948478226502953, 0.0]
-    - [1.2531000923820419e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.628869802446895e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.12707259274697652, 0.19119531109914936]
-  - [0.12707259274697652, -0.19119531109914936]
-  - [0.003948478226502953, 0.0]
-  - [1.2531000923820419e-09, 0.0]
-  arclength: 5.194808255441478
-  newton_iterations: 4
-- parameter: 8.805853380749832
-  frequency_hz: 8.80585338075
-  initial_state: [0.9405279840363847, -1.1372282689666104, 63.470599870463765, 4.2252555760833825]
-  metrics:
-    stroke_amplitude_deg: 87.84407759859403
-    mean_lift_N: 0.042282936381637756
-    mean_lift_gf: 4.311659576067032
-    mean_drag_N: 0.02360179189848753
-    lift_to_drag: 1.791513820793724
-    lift_coefficient: 1.3406327882450297
-    aero_power_W: 0.15136057156090338
-    damping_power_W: 0.001635904436074499
-    input_power_W: 0.15299770460614023
-    rotation_amplitude_deg: 68.12895162285915
-    alpha_midstroke_deg: 24.85441746126
-    flip_phase_deg: -16.878260432582316
-    flip_duration: 0.13387500000000002
-    floquet_multipliers:
-    - [0.13652133639415492, 0.18308897729191664]
-    - [0.13652133639415492, -0.18308897729191664]
-    - [0.0018070925315983092, 0.0]
-    - [-8.828396342860316e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.030245718513129e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.13652133639415492, 0.18308897729191664]
-  - [0.13652133639415492, -0.18308897729191664]
-  - [0.0018070925315983092, 0.0]
-  - [-8.828396342860316e-10, 0.0]
-  arclength: 5.295334708895066
-  newton_iterations: 5
-- parameter: 8.924038083643936
-  frequency_hz: 8.92403808364
-  initial_state: [0.8968494940964017, -1.136681298984945, 67.10807027338576, -6.048173331685561]
-  metrics:
-    stroke_amplitude_deg: 88.88372254035006
-    mean_lift_N: 0.044352577366506024
-    mean_lift_gf: 4.52270422279841
-    mean_drag_N: 0.024628817432485413
-    lift_to_drag: 1.8008407219749403
-    lift_coefficient: 1.33740866704669
-    aero_power_W: 0.16240412487720443
-    damping_power_W: 0.001700283190734134
-    input_power_W: 0.16410958990384142
-    rotation_amplitude_deg: 68.22279925326107
-    alpha_midstroke_deg: 24.824972516288817
-    flip_phase_deg: -17.03441451635951
-    flip_duration: 0.13325
-    floquet_multipliers:
-    - [0.12957761153414799, 0.1799171427031302]
-    - [0.12957761153414799, -0.1799171427031302]
-    - [0.013418916541419391, 0.0]
-    - [2.395124515844578e-12, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.157546067776935e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.12957761153414799, 0.1799171427031302]
-  - [0.12957761153414799, -0.1799171427031302]
-  - [0.013418916541419391, 0.0]
-  - [2.395124515844578e-12, 0.0]
-  arclength: 5.426019098384731
-  newton_iterations: 13
-- parameter: 8.994090103322423
-  frequency_hz: 8.99409010332
-  initial_state: [0.8684827851499396, -1.1346877400894488, 69.09582816499075, -3.467413346097279]
-  metrics:
-    stroke_amplitude_deg: 89.4061048674671
-    mean_lift_N: 0.04554900514766447
-    mean_lift_gf: 4.644705903408857
-    mean_drag_N: 0.025232537958119226
-    lift_to_drag: 1.8051693897485208
-    lift_coefficient: 1.3364190261357949
-    aero_power_W: 0.16885978554003123
-    damping_power_W: 0.001734535826426471
-    input_power_W: 0.17059955158517817
-    rotation_amplitude_deg: 68.27595945782568
-    alpha_midstroke_deg: 24.767492997420874
-    flip_phase_deg: -17.076989427820056
-    flip_duration: 0.1335
-    floquet_multipliers:
-    - [0.13696852007558596, 0.17008805730409984]
-    - [0.13696852007558596, -0.17008805730409984]
-    - [0.0022295785868681572, 0.0]
-    - [3.632454310519665e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.065786909681896e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.13696852007558596, 0.17008805730409984]
-  - [0.13696852007558596, -0.17008805730409984]
-  - [0.0022295785868681572, 0.0]
-  - [3.632454310519665e-09, 0.0]
-  arclength: 5.504429732078529
-  newton_iterations: 6
-- parameter: 9.063572310471534
-  frequency_hz: 9.06357231047
-  initial_state: [0.8387264921736101, -1.135160418047725, 70.98106059234492, 5.273931247429024]
-  metrics:
-    stroke_amplitude_deg: 89.89571338326185
-    mean_lift_N: 0.04670799524241586
-    mean_lift_gf: 4.762890002438739
-    mean_drag_N: 0.025810156679735654
-    lift_to_drag: 1.8096749981796019
-    lift_coefficient: 1.3348332745754143
-    aero_power_W: 0.17528561831563705
-    damping_power_W: 0.001771423724303478
-    input_power_W: 0.177062342292973
-    rotation_amplitude_deg: 68.32612256363548
-    alpha_midstroke_deg: 24.760432209491828
-    flip_phase_deg: -17.182778794848392
-    flip_duration: 0.13375
-    floquet_multipliers:
-    - [0.1464000048684752, 0.16192057322101516]
-    - [0.1464000048684752, -0.16192057322101516]
-    - [2.3245192704968514e-05, 0.0]
-    - [9.596990591749152e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9934389005734138e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1464000048684752, 0.16192057322101516]
-  - [0.1464000048684752, -0.16192057322101516]
-  - [2.3245192704968514e-05, 0.0]
-  - [9.596990591749152e-08, 0.0]
-  arclength: 5.582840365772328
-  newton_iterations: 7
-- parameter: 9.104424206017113
-  frequency_hz: 9.10442420602
-  initial_state: [0.8205023508061489, -1.1370225043925912, 72.11699819066706, 7.865461083677064]
-  metrics:
-    stroke_amplitude_deg: 90.16686053192367
-    mean_lift_N: 0.0473771434559506
-    mean_lift_gf: 4.831124130661398
-    mean_drag_N: 0.026142058463039207
-    lift_to_drag: 1.8122958267779292
-    lift_coefficient: 1.333775011497378
-    aero_power_W: 0.1790555406140906
-    damping_power_W: 0.0017937812181123044
-    input_power_W: 0.18085466791752666
-    rotation_amplitude_deg: 68.35707013681679
-    alpha_midstroke_deg: 24.765219068381697
-    flip_phase_deg: -17.25699404126731
-    flip_duration: 0.1335
-    floquet_multipliers:
-    - [0.15092190188423799, 0.15757843143993785]
-    - [0.15092190188423799, -0.15757843143993785]
-    - [0.0004773345349785679, 0.0]
-    - [4.845547615557781e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9560117995953738e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.15092190188423799, 0.15757843143993785]
-  - [0.15092190188423799, -0.15757843143993785]
-  - [0.0004773345349785679, 0.0]
-  - [4.845547615557781e-09, 0.0]
-  arclength: 5.629886745988608
-  newton_iterations: 5
-- parameter: 9.157670231975322
-  frequency_hz: 9.15767023198
-  initial_state: [0.7959258571236276, -1.1391417899903962, 73.68600525703631, 2.4405631842514217]
-  metrics:
-    stroke_amplitude_deg: 90.49860162159065
-    mean_lift_N: 0.04823491459372063
-    mean_lift_gf: 4.918592444282261
-    mean_drag_N: 0.026566896029244468
-    lift_to_drag: 1.8156021893044756
-    lift_coefficient: 1.3323561989694555
-    aero_power_W: 0.18394291106369784
-    damping_power_W: 0.001823196736816128
-    input_power_W: 0.18577151582390855
-    rotation_amplitude_deg: 68.4018635690872
-    alpha_midstroke_deg: 24.77393720400241
-    flip_phase_deg: -17.35800820689975
-    flip_duration: 0.13325
-    floquet_multipliers:
-    - [0.15594449680315747, 0.15185395730853374]
-    - [0.15594449680315747, -0.15185395730853374]
-    - [0.0012834875535745565, 0.0]
-    - [-1.8058227242588446e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9111155015333567e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.15594449680315747, 0.15185395730853374]
-  - [0.15594449680315747, -0.15185395730853374]
-  - [0.0012834875535745565, 0.0]
-  - [-1.8058227242588446e-09, 0.0]
-  arclength: 5.691047040269771
-  newton_iterations: 6
-- parameter: 9.210764171316265
-  frequency_hz: 9.21076417132
-  initial_state: [0.7704814904395917, -1.138356441687226, 75.25439651644099, -6.721923704118172]
-  metrics:
-    stroke_amplitude_deg: 90.80316346771572
-    mean_lift_N: 0.049072856214298875
-    mean_lift_gf: 5.004038709885524
-    mean_drag_N: 0.026981760831240292
-    lift_to_drag: 1.8187417982550957
-    lift_coefficient: 1.33094657612646
-    aero_power_W: 0.18877289941569506
-    damping_power_W: 0.0018525936224725046
-    input_power_W: 0.19063096565873472
-    rotation_amplitude_deg: 68.44114176430006
-    alpha_midstroke_deg: 24.742435126857707
-    flip_phase_deg: -17.459213072645827
-    flip_duration: 0.133
-    floquet_multipliers:
-    - [0.16067985950137825, 0.1469321079801934]
-    - [0.16067985950137825, -0.1469321079801934]
-    - [0.0019146571768602998, 0.0]
-    - [1.5215200922041192e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8707930782639655e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16067985950137825, 0.1469321079801934]
-  - [0.16067985950137825, -0.1469321079801934]
-  - [0.0019146571768602998, 0.0]
-  - [1.5215200922041192e-09, 0.0]
-  arclength: 5.752207334550934
-  newton_iterations: 6
-- parameter: 9.263638212272154
-  frequency_hz: 9.26363821227
-  initial_state: [0.7442589851596247, -1.1356249464146406, 76.66342237388722, -6.669039126376228]
-  metrics:
-    stroke_amplitude_deg: 91.07918555141958
-    mean_lift_N: 0.04988873203093215
-    mean_lift_gf: 5.08723488968528
-    mean_drag_N: 0.02738619766558859
-    lift_to_drag: 1.8216742842551865
-    lift_coefficient: 1.329577292746862
-    aero_power_W: 0.19352492788115117
-    damping_power_W: 0.0018817289247674573
-    input_power_W: 0.1954121948813391
-    rotation_amplitude_deg: 68.47848530977456
-    alpha_midstroke_deg: 24.781208138901505
-    flip_phase_deg: -17.558107298718685
-    flip_duration: 0.13275
-    floquet_multipliers:
-    - [0.16487439098871523, 0.14155709710226627]
-    - [0.16487439098871523, -0.14155709710226627]
-    - [0.002368129290284893, 0.0]
-    - [1.017474366160156e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8340480100725647e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16487439098871523, 0.14155709710226627]
-  - [0.16487439098871523, -0.14155709710226627]
-  - [0.002368129290284893, 0.0]
-  - [1.017474366160156e-09, 0.0]
-  arclength: 5.813367628832097
-  newton_iterations: 6
-- parameter: 9.316066845946208
-  frequency_hz: 9.31606684595
-  initial_state: [0.7174470016894873, -1.1349317082496493, 77.9221218082571, 3.205638966400963]
-  metrics:
-    stroke_amplitude_deg: 91.32506018001664
-    mean_lift_N: 0.0506781399781778
-    mean_lift_gf: 5.167732097931281
-    mean_drag_N: 0.027778121415238766
-    lift_to_drag: 1.824390469773681
-    lift_coefficient: 1.3282753453280114
-    aero_power_W: 0.19816877610851652
-    damping_power_W: 0.0019104168452697499
-    input_power_W: 0.20008479914158808
-    rotation_amplitude_deg: 68.51928370889634
-    alpha_midstroke_deg: 24.77404698046727
-    flip_phase_deg: -17.65314441902776
-    flip_duration: 0.1325
-    floquet_multipliers:
-    - [0.16887405110783035, 0.1363829389715017]
-    - [0.16887405110783035, -0.1363829389715017]
-    - [0.0026530954217107105, 0.0]
-    - [1.1278890207502777e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8019059048284546e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16887405110783035, 0.1363829389715017]
-  - [0.16887405110783035, -0.1363829389715017]
-  - [0.0026530954217107105, 0.0]
-  - [1.1278890207502777e-09, 0.0]
-  arclength: 5.87452792311326
-  newton_iterations: 6
-- parameter: 9.368505709206987
-  frequency_hz: 9.36850570921
-  initial_state: [0.6898707558793965, -1.1378334249808908, 79.21077159604349, 10.146806558722727]
-  metrics:
-    stroke_amplitude_deg: 91.54292601255929
-    mean_lift_N: 0.051446688000538185
-    mean_lift_gf: 5.246102185816582
-    mean_drag_N: 0.02816057581126237
-    lift_to_drag: 1.8269046892131697
-    lift_coefficient: 1.3270270063543148
-    aero_power_W: 0.20273333624866605
-    damping_power_W: 0.0019388150987445201
-    input_power_W: 0.20467782784803623
-    rotation_amplitude_deg: 68.55607097901834
-    alpha_midstroke_deg: 24.72527019340514
-    flip_phase_deg: -17.744663317287255
-    flip_duration: 0.1325
-    floquet_multipliers:
-    - [0.17269453983020278, 0.13090974428931104]
-    - [0.17269453983020278, -0.13090974428931104]
-    - [0.00282003451823412, 0.0]
-    - [1.0206865036803696e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7733832654699696e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.17269453983020278, 0.13090974428931104]
-  - [0.17269453983020278, -0.13090974428931104]
-  - [0.00282003451823412, 0.0]
-  - [1.0206865036803696e-09, 0.0]
-  arclength: 5.935688217394423
-  newton_iterations: 6
-- parameter: 9.420081129854795
-  frequency_hz: 9.42008112985
-  initial_state: [0.6619857429927728, -1.1406549187502748, 80.6257679539005, 2.3644453889926753]
-  metrics:
-    stroke_amplitude_deg: 91.72928556640316
-    mean_lift_N: 0.052180535765773216
-    mean_lift_gf: 5.320933832223361
-    mean_drag_N: 0.028524655084432485
-    lift_to_drag: 1.829313469744673
-    lift_coefficient: 1.325854285662773
-    aero_power_W: 0.20713383564099594
-    damping_power_W: 0.001966403697427495
-    input_power_W: 0.2091052644471087
-    rotation_amplitude_deg: 68.5871500558417
-    alpha_midstroke_deg: 24.73560286465945
-    flip_phase_deg: -17.830603858743775
-    flip_duration: 0.132
-    floquet_multipliers:
-    - [0.1762425739220042, 0.12568038350793612]
-    - [0.1762425739220042, -0.12568038350793612]
-    - [0.0029035449084907758, 0.0]
-    - [7.65036808095921e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.403147858830363e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1762425739220042, 0.12568038350793612]
-  - [0.1762425739220042, -0.12568038350793612]
-  - [0.0029035449084907758, 0.0]
-  - [7.65036808095921e-10, 0.0]
-  arclength: 5.996848511675586
-  newton_iterations: 8
-- parameter: 9.449835999033711
-  frequency_hz: 9.44983599903
-  initial_state: [0.6455403787567835, -1.1403284272452683, 81.4554788509306, -5.587828282613124]
-  metrics:
-    stroke_amplitude_deg: 91.82425031164657
-    mean_lift_N: 0.052593693994468525
-    mean_lift_gf: 5.363064246655945
-    mean_drag_N: 0.02873132987868636
-    lift_to_drag: 1.8305346190565261
-    lift_coefficient: 1.3252045578411884
-    aero_power_W: 0.20962818799701294
-    damping_power_W: 0.001982169338603037
-    input_power_W: 0.21161541386395402
-    rotation_amplitude_deg: 68.6097808366119
-    alpha_midstroke_deg: 24.776772719944702
-    flip_phase_deg: -17.878917812710142
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.17827816604393532, 0.12248726218198096]
-    - [0.17827816604393532, -0.12248726218198096]
-    - [0.002937645306609665, 0.0]
-    - [7.047135723402803e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3894896150133652e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.17827816604393532, 0.12248726218198096]
-  - [0.17827816604393532, -0.12248726218198096]
-  - [0.002937645306609665, 0.0]
-  - [7.047135723402803e-10, 0.0]
-  arclength: 6.033544688244284
-  newton_iterations: 4
-- parameter: 9.488775912355248
-  frequency_hz: 9.48877591236
-  initial_state: [0.6236377223756141, -1.1377726232968277, 82.44916742766632, -11.067131566789808]
-  metrics:
-    stroke_amplitude_deg: 91.9344874190293
-    mean_lift_N: 0.05312244784488456
-    mean_lift_gf: 5.416982134050319
-    mean_drag_N: 0.028996448028009318
-    lift_to_drag: 1.832032937053896
-    lift_coefficient: 1.3243822487940808
-    aero_power_W: 0.21283940458543632
-    damping_power_W: 0.0020026159655430168
-    input_power_W: 0.21484711110424148
-    rotation_amplitude_deg: 68.63547779741852
-    alpha_midstroke_deg: 24.73329037656057
-    flip_phase_deg: -17.94031261545451
-    flip_duration: 0.132
-    floquet_multipliers:
-    - [0.18090393097707136, 0.11830664574461708]
-    - [0.18090393097707136, -0.11830664574461708]
-    - [0.0029497088192398887, 0.0]
-    - [7.234328701322723e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.369384087122702e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.18090393097707136, 0.11830664574461708]
-  - [0.18090393097707136, -0.11830664574461708]
-  - [0.0029497088192398887, 0.0]
-  - [7.234328701322723e-10, 0.0]
-  arclength: 6.081249717783591
-  newton_iterations: 5
-- parameter: 9.54015737214852
-  frequency_hz: 9.54015737215
-  initial_state: [0.5941494332990362, -1.1347463651117633, 83.53541602709412, -2.527834072031555]
-  metrics:
-    stroke_amplitude_deg: 92.0553895493273
-    mean_lift_N: 0.053798549546292034
-    mean_lift_gf: 5.485925320705035
-    mean_drag_N: 0.02933658307427134
-    lift_to_drag: 1.8338382970535596
-    lift_coefficient: 1.3233466435535006
-    aero_power_W: 0.21697759226553034
-    damping_power_W: 0.0020292657506426216
-    input_power_W: 0.21901199604514182
-    rotation_amplitude_deg: 68.66648422932944
-    alpha_midstroke_deg: 24.71813471668851
-    flip_phase_deg: -18.018429067955868
-    flip_duration: 0.132
-    floquet_multipliers:
-    - [0.18431432258674627, 0.11260093021687578]
-    - [0.18431432258674627, -0.11260093021687578]
-    - [0.0029397942202217258, 0.0]
-    - [7.355584760693604e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3460034434808224e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.18431432258674627, 0.11260093021687578]
-  - [0.18431432258674627, -0.11260093021687578]
-  - [0.0029397942202217258, 0.0]
-  - [7.355584760693604e-10, 0.0]
-  arclength: 6.143266256184691
-  newton_iterations: 7
-- parameter: 9.569282891125544
-  frequency_hz: 9.56928289113
-  initial_state: [0.5771630496369843, -1.1351791620974856, 84.10054449300213, 6.211804992625988]
-  metrics:
-    stroke_amplitude_deg: 92.11138628766781
-    mean_lift_N: 0.054170446351525944
-    mean_lift_gf: 5.5238482408902065
-    mean_drag_N: 0.029524261051378994
-    lift_to_drag: 1.8347773804484702
-    lift_coefficient: 1.3227859123419639
-    aero_power_W: 0.21926988962109822
-    damping_power_W: 0.002044211973081188
-    input_power_W: 0.22131926738037286
-    rotation_amplitude_deg: 68.68618152402297
-    alpha_midstroke_deg: 24.769596099232306
-    flip_phase_deg: -18.061266947315847
-    flip_duration: 0.132
-    floquet_multipliers:
-    - [0.18635952653050933, 0.10870211863579453]
-    - [0.18635952653050933, -0.10870211863579453]
-    - [0.0029343462652452524, 0.0]
-    - [7.033530245680783e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.334087878832602e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.18635952653050933, 0.10870211863579453]
-  - [0.18635952653050933, -0.10870211863579453]
-  - [0.0029343462652452524, 0.0]
-  - [7.033530245680783e-10, 0.0]
-  arclength: 6.180476179225351
-  newton_iterations: 4
-- parameter: 9.6075646404207
-  frequency_hz: 9.60756464042
-  initial_state: [0.5545551795874136, -1.138276562795562, 84.8972388201599, 13.280817014445892]
-  metrics:
-    stroke_amplitude_deg: 92.1713088112965
-    mean_lift_N: 0.05464624669437886
-    mean_lift_gf: 5.572366373264964
-    mean_drag_N: 0.029765131475238186
-    lift_to_drag: 1.8359148435087358
-    lift_coefficient: 1.3220709741442769
-    aero_power_W: 0.22221973163445333
-    damping_power_W: 0.0020636531869816597
-    input_power_W: 0.22428858768054752
-    rotation_amplitude_deg: 68.70928460967899
-    alpha_midstroke_deg: 24.74170920582409
-    flip_phase_deg: -18.116064668557836
-    flip_duration: 0.132
-    floquet_multipliers:
-    - [0.18871070659373496, 0.10470663973068862]
-    - [0.18871070659373496, -0.10470663973068862]
-    - [0.002847270165509197, 0.0]
-    - [6.91998180037117e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3197163825127528e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.18871070659373496, 0.10470663973068862]
-  - [0.18871070659373496, -0.10470663973068862]
-  - [0.002847270165509197, 0.0]
-  - [6.91998180037117e-10, 0.0]
-  arclength: 6.228849079178208
-  newton_iterations: 5
-- parameter: 9.658048867823934
-  frequency_hz: 9.65804886782
-  initial_state: [0.5241996607575052, -1.142256832130045, 86.14363783376906, 3.6673167076266466]
-  metrics:
-    stroke_amplitude_deg: 92.2263235003571
-    mean_lift_N: 0.05525028160712354
-    mean_lift_gf: 5.6339607926380095
-    mean_drag_N: 0.030072239656845138
-    lift_to_drag: 1.837251971837997
-    lift_coefficient: 1.321169312139668
-    aero_power_W: 0.22599403992525963
-    damping_power_W: 0.002088957153537677
-    input_power_W: 0.22808824986639917
-    rotation_amplitude_deg: 68.73760349844393
-    alpha_midstroke_deg: 24.74630900533987
-    flip_phase_deg: -18.185931468666684
-    flip_duration: 0.132
-    floquet_multipliers:
-    - [0.1919565550611878, 0.09860886854419171]
-    - [0.1919565550611878, -0.09860886854419171]
-    - [0.0027107022144791638, 0.0]
-    - [7.517142543107546e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.302962824670089e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1919565550611878, 0.09860886854419171]
-  - [0.1919565550611878, -0.09860886854419171]
-  - [0.0027107022144791638, 0.0]
-  - [7.517142543107546e-10, 0.0]
-  arclength: 6.291733849116923
-  newton_iterations: 7
-- parameter: 9.686291794217306
-  frequency_hz: 9.68629179422
-  initial_state: [0.5069324843719053, -1.141911907073248, 86.86788350855178, -7.023833613352539]
-  metrics:
-    stroke_amplitude_deg: 92.24516323697847
-    mean_lift_N: 0.05557614673917244
-    mean_lift_gf: 5.667189788477455
-    mean_drag_N: 0.030238625867633956
-    lift_to_drag: 1.8379190569852781
-    lift_coefficient: 1.3206833439139447
-    aero_power_W: 0.22804471323588685
-    damping_power_W: 0.0021029431910159707
-    input_power_W: 0.2301529379800253
-    rotation_amplitude_deg: 68.75497261090659
-    alpha_midstroke_deg: 24.745620167373925
-    flip_phase_deg: -18.22392272337163
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.19376577946115134, 0.09498368442016461]
-    - [0.19376577946115134, -0.09498368442016461]
-    - [0.0025995234902358656, 0.0]
-    - [7.910979822413038e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.294801521478981e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.19376577946115134, 0.09498368442016461]
-  - [0.19376577946115134, -0.09498368442016461]
-  - [0.0025995234902358656, 0.0]
-  - [7.910979822413038e-10, 0.0]
-  arclength: 6.329464711080152
-  newton_iterations: 4
-- parameter: 9.723757291663217
-  frequency_hz: 9.72375729166
-  initial_state: [0.48371598127347093, -1.1385484744335235, 87.71253768341406, -14.839062010586952]
-  metrics:
-    stroke_amplitude_deg: 92.25793212498203
-    mean_lift_N: 0.05599487311981827
-    mean_lift_gf: 5.709887996392068
-    mean_drag_N: 0.030453473078924303
-    lift_to_drag: 1.838702369831512
-    lift_coefficient: 1.3200342010320043
-    aero_power_W: 0.23069876786121676
-    damping_power_W: 0.0021214270845875093
-    input_power_W: 0.23282562948540106
-    rotation_amplitude_deg: 68.77673381319924
-    alpha_midstroke_deg: 24.72443886431182
-    flip_phase_deg: -18.27487310108634
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.19616023797564835, 0.09004840474037548]
-    - [0.19616023797564835, -0.09004840474037548]
-    - [0.002437430938644919, 0.0]
-    - [7.901745312944567e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3341672516026685e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.19616023797564835, 0.09004840474037548]
-  - [0.19616023797564835, -0.09004840474037548]
-  - [0.002437430938644919, 0.0]
-  - [7.901745312944567e-10, 0.0]
-  arclength: 6.37851483163235
-  newton_iterations: 8
-- parameter: 9.74573306187267
-  frequency_hz: 9.74573306187
-  initial_state: [0.46996179406841737, -1.1361304163199857, 88.11060300416887, -12.736614529743289]
-  metrics:
-    stroke_amplitude_deg: 92.25770816390768
-    mean_lift_N: 0.05623276403923577
-    mean_lift_gf: 5.734146119137093
-    mean_drag_N: 0.03057584298109506
-    lift_to_drag: 1.839123914719352
-    lift_coefficient: 1.3196770227780767
-    aero_power_W: 0.2322137210414562
-    damping_power_W: 0.0021321057467619444
-    input_power_W: 0.23435125818401994
-    rotation_amplitude_deg: 68.7871740787211
-    alpha_midstroke_deg: 24.744679531517647
-    flip_phase_deg: -18.303333954465828
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.1975499621768411, 0.08703597030250046]
-    - [0.1975499621768411, -0.08703597030250046]
-    - [0.0022997321157922435, 0.0]
-    - [8.381473093940388e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3176303143737326e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1975499621768411, 0.08703597030250046]
-  - [0.1975499621768411, -0.08703597030250046]
-  - [0.0022997321157922435, 0.0]
-  - [8.381473093940388e-10, 0.0]
-  arclength: 6.407944903963668
-  newton_iterations: 4
-- parameter: 9.774283974712954
-  frequency_hz: 9.77428397471
-  initial_state: [0.4519618215547883, -1.1342497390394648, 88.54265501727217, -3.473092436262858]
-  metrics:
-    stroke_amplitude_deg: 92.24961663651166
-    mean_lift_N: 0.05653327635184242
-    mean_lift_gf: 5.7647898468735415
-    mean_drag_N: 0.03073092965382998
-    lift_to_drag: 1.8396214168807843
-    lift_coefficient: 1.3192213811601576
-    aero_power_W: 0.23413725047163983
-    damping_power_W: 0.002145878755593949
-    input_power_W: 0.23628855338560092
-    rotation_amplitude_deg: 68.80301872130866
-    alpha_midstroke_deg: 24.763642499482586
-    flip_phase_deg: -18.339848699815246
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.1993599208650439, 0.08300009054915918]
-    - [0.1993599208650439, -0.08300009054915918]
-    - [0.0020866526670485688, 0.0]
-    - [1.0031348934666808e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.295565438709367e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1993599208650439, 0.08300009054915918]
-  - [0.1993599208650439, -0.08300009054915918]
-  - [0.0020866526670485688, 0.0]
-  - [1.0031348934666808e-09, 0.0]
-  arclength: 6.446203997994382
-  newton_iterations: 4
-- parameter: 9.811780436160273
-  frequency_hz: 9.81178043616
-  initial_state: [0.42804371354951226, -1.135545538224482, 89.07624280139889, 11.81107370887492]
-  metrics:
-    stroke_amplitude_deg: 92.22389884034102
-    mean_lift_N: 0.056912455158198275
-    mean_lift_gf: 5.80345532451941
-    mean_drag_N: 0.030931037841230965
-    lift_to_drag: 1.839978841005269
-    lift_coefficient: 1.3186735435894779
-    aero_power_W: 0.23658456300391847
-    damping_power_W: 0.0021639636096490063
-    input_power_W: 0.23875149998033068
-    rotation_amplitude_deg: 68.82488269654888
-    alpha_midstroke_deg: 24.71611747753291
-    flip_phase_deg: -18.38691158871164
-    flip_duration: 0.1325
-    floquet_multipliers:
-    - [0.2017024102266436, 0.07736138319375227]
-    - [0.2017024102266436, -0.07736138319375227]
-    - [0.0017242182690734632, 0.0]
-    - [1.1489544082034775e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2453813959066075e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2017024102266436, 0.07736138319375227]
-  - [0.2017024102266436, -0.07736138319375227]
-  - [0.0017242182690734632, 0.0]
-  - [1.1489544082034775e-09, 0.0]
-  arclength: 6.49594082023431
-  newton_iterations: 7
-- parameter: 9.8330519570992
-  frequency_hz: 9.8330519571
-  initial_state: [0.4144155771737464, -1.13808606055531, 89.42139177263402, 17.251752705951947]
-  metrics:
-    stroke_amplitude_deg: 92.20343134425715
-    mean_lift_N: 0.05711992087323135
-    mean_lift_gf: 5.824610939845039
-    mean_drag_N: 0.031039073874830566
-    lift_to_drag: 1.8402585432663188
-    lift_coefficient: 1.318345779598542
-    aero_power_W: 0.2379310461600315
-    damping_power_W: 0.002174058837768058
-    input_power_W: 0.24010804833008365
-    rotation_amplitude_deg: 68.83574416686096
-    alpha_midstroke_deg: 24.736171477191775
-    flip_phase_deg: -18.413866014684487
-    flip_duration: 0.1325
-    floquet_multipliers:
-    - [0.20303622234041135, 0.07401007517171365]
-    - [0.20303622234041135, -0.07401007517171365]
-    - [0.0014943853784521231, 0.0]
-    - [1.3351978820318376e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2258365783915437e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.20303622234041135, 0.07401007517171365]
-  - [0.20303622234041135, -0.07401007517171365]
-  - [0.0014943853784521231, 0.0]
-  - [1.3351978820318376e-09, 0.0]
-  arclength: 6.525782913578267
-  newton_iterations: 4
-- parameter: 9.860779164874378
-  frequency_hz: 9.86077916487
-  initial_state: [0.39652273591042486, -1.1419344885272302, 89.97122403913536, 15.449731011420962]
-  metrics:
-    stroke_amplitude_deg: 92.16938611171001
-    mean_lift_N: 0.0573815823921589
-    mean_lift_gf: 5.851292989161324
-    mean_drag_N: 0.031175816449302843
-    lift_to_drag: 1.8405799407201116
-    lift_coefficient: 1.31792056947122
-    aero_power_W: 0.23963981311109395
-    damping_power_W: 0.0021871475674744584
-    input_power_W: 0.24182990039312138
-    rotation_amplitude_deg: 68.84717878310404
-    alpha_midstroke_deg: 24.756636291087183
-    flip_phase_deg: -18.449129343777148
-    flip_duration: 0.1325
-    floquet_multipliers:
-    - [0.20477502004535075, 0.069414372992913]
-    - [0.20477502004535075, -0.069414372992913]
-    - [0.00117270626877733, 0.0]
-    - [1.7850083752308414e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2156125227687446e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.20477502004535075, 0.069414372992913]
-  - [0.20477502004535075, -0.069414372992913]
-  - [0.00117270626877733, 0.0]
-  - [1.7850083752308414e-09, 0.0]
-  arclength: 6.564577634925411
-  newton_iterations: 5
-- parameter: 9.896886532101993
-  frequency_hz: 9.8968865321
-  initial_state: [0.3729698118359344, -1.1443732313026809, 90.80839459095361, -0.6379428509161059]
-  metrics:
-    stroke_amplitude_deg: 92.11247989369599
-    mean_lift_N: 0.05770702811363369
-    mean_lift_gf: 5.884479217024539
-    mean_drag_N: 0.03134670587376865
-    lift_to_drag: 1.8409279860543089
-    lift_coefficient: 1.3173681169356968
-    aero_power_W: 0.24178400346119996
-    damping_power_W: 0.0022040915480869474
-    input_power_W: 0.24399101704743534
-    rotation_amplitude_deg: 68.86652252107578
-    alpha_midstroke_deg: 24.75815047937319
-    flip_phase_deg: -18.495799378952515
-    flip_duration: 0.13275
-    floquet_multipliers:
-    - [0.20702376399510905, 0.06293102782488369]
-    - [0.20702376399510905, -0.06293102782488369]
-    - [0.0007265416333172261, 0.0]
-    - [2.8375051994970363e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1976007083318124e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.20702376399510905, 0.06293102782488369]
-  - [0.20702376399510905, -0.06293102782488369]
-  - [0.0007265416333172261, 0.0]
-  - [2.8375051994970363e-09, 0.0]
-  arclength: 6.6150107726766985
-  newton_iterations: 5
-- parameter: 9.919106106422944
-  frequency_hz: 9.91910610642
-  initial_state: [0.3583285447705085, -1.1431904605548224, 91.31129125927235, -12.320307454694012]
-  metrics:
-    stroke_amplitude_deg: 92.07048866227224
-    mean_lift_N: 0.05789843855973304
-    mean_lift_gf: 5.903997650546623
-    mean_drag_N: 0.03144767023952181
-    lift_to_drag: 1.8411042254878796
-    lift_coefficient: 1.3170232880501265
-    aero_power_W: 0.2430566337895945
-    damping_power_W: 0.002214473487196731
-    input_power_W: 0.2452740200641011
-    rotation_amplitude_deg: 68.87816523189873
-    alpha_midstroke_deg: 24.75055820432156
-    flip_phase_deg: -18.52523452663805
-    flip_duration: 0.13275
-    floquet_multipliers:
-    - [0.20839752492613256, 0.05858175486170789]
-    - [0.20839752492613256, -0.05858175486170789]
-    - [0.00045990139657217205, 0.0]
-    - [4.2855654593897175e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.187564548869633e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.20839752492613256, 0.05858175486170789]
-  - [0.20839752492613256, -0.05858175486170789]
-  - [0.00045990139657217205, 0.0]
-  - [4.2855654593897175e-09, 0.0]
-  arclength: 6.647792312215035
-  newton_iterations: 4
-- parameter: 9.948838995990199
-  frequency_hz: 9.94883899599
-  initial_state: [0.3385330188908965, -1.1390122922975414, 91.85821959669394, -20.291062439028504]
-  metrics:
-    stroke_amplitude_deg: 92.00502569003062
-    mean_lift_N: 0.058143049537452404
-    mean_lift_gf: 5.928941028531905
-    mean_drag_N: 0.031577447825214815
-    lift_to_drag: 1.8412840030417141
-    lift_coefficient: 1.3165654996061298
-    aero_power_W: 0.24470178938634773
-    damping_power_W: 0.002228406979666456
-    input_power_W: 0.24693244568210163
-    rotation_amplitude_deg: 68.89219388479195
-    alpha_midstroke_deg: 24.478285041349313
-    flip_phase_deg: -18.566281794687622
-    flip_duration: 0.133
-    floquet_multipliers:
-    - [0.21018435017889037, 0.05116909255736131]
-    - [0.21018435017889037, -0.05116909255736131]
-    - [0.00017112102583662225, 0.0]
-    - [-1.6805730937440447e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.109034178241582e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.21018435017889037, 0.05116909255736131]
-  - [0.21018435017889037, -0.05116909255736131]
-  - [0.00017112102583662225, 0.0]
-  - [-1.6805730937440447e-09, 0.0]
-  arclength: 6.690408313614872
-  newton_iterations: 7
-- parameter: 9.965935781467673
-  frequency_hz: 9.96593578147
-  initial_state: [0.32709865751848916, -1.1362435655365573, 92.082663233224, -18.378806184577293]
-  metrics:
-    stroke_amplitude_deg: 91.96338767583325
-    mean_lift_N: 0.05827813333896107
-    mean_lift_gf: 5.942715742782813
-    mean_drag_N: 0.03164916952086226
-    lift_to_drag: 1.8413795439575666
-    lift_coefficient: 1.3162916098405737
-    aero_power_W: 0.24561742448504068
-    damping_power_W: 0.0022363927888219438
-    input_power_W: 0.24785606602603227
-    rotation_amplitude_deg: 68.89928022643313
-    alpha_midstroke_deg: 24.503299274737643
-    flip_phase_deg: -18.590728381612255
-    flip_duration: 0.13275
-    floquet_multipliers:
-    - [0.2110734997118281, 0.047769071653402426]
-    - [0.2110734997118281, -0.047769071653402426]
-    - [4.849732838498945e-05, 0.0]
-    - [-1.346639677490698e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.072814741674844e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2110734997118281, 0.047769071653402426]
-  - [0.2110734997118281, -0.047769071653402426]
-  - [4.849732838498945e-05, 0.0]
-  - [-1.346639677490698e-08, 0.0]
-  arclength: 6.715977914454775
-  newton_iterations: 4
-- parameter: 9.988094850819635
-  frequency_hz: 9.98809485082
-  initial_state: [0.3122284470187012, -1.1336117717822691, 92.29432933051396, -9.704735004463972]
-  metrics:
-    stroke_amplitude_deg: 91.90490594555872
-    mean_lift_N: 0.058446742299793346
-    mean_lift_gf: 5.959909071884216
-    mean_drag_N: 0.031738970693509304
-    lift_to_drag: 1.841481970672283
-    lift_coefficient: 1.3159220826406954
-    aero_power_W: 0.24677084149744505
-    damping_power_W: 0.002246745051283485
-    input_power_W: 0.2490198094946586
-    rotation_amplitude_deg: 68.9103613773739
-    alpha_midstroke_deg: 24.500208063065575
-    flip_phase_deg: -18.623809001947834
-    flip_duration: 0.133
-    floquet_multipliers:
-    - [0.2126788463299087, 0.04222995536420967]
-    - [0.2126788463299087, -0.04222995536420967]
-    - [1.0984223071200206e-06, 5.359107947585386e-07]
-    - [1.0984223071200206e-06, -5.359107947585386e-07]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.92678351404451e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2126788463299087, 0.04222995536420967]
-  - [0.2126788463299087, -0.04222995536420967]
-  - [1.0984223071200206e-06, 5.359107947585386e-07]
-  - [1.0984223071200206e-06, -5.359107947585386e-07]
-  arclength: 6.749218395546648
-  newton_iterations: 4
-- parameter: 10.016688324447431
-  frequency_hz: 10.0166883244
-  initial_state: [0.2929362460891898, -1.1330244094942596, 92.52537018894563, 5.188010957428664]
-  metrics:
-    stroke_amplitude_deg: 91.82010578348113
-    mean_lift_N: 0.05865081275793641
-    mean_lift_gf: 5.980718467360048
-    mean_drag_N: 0.031849437703398494
-    lift_to_drag: 1.8415022991654912
-    lift_coefficient: 1.3154147491809738
-    aero_power_W: 0.24820372752742442
-    damping_power_W: 0.0022603277747068606
-    input_power_W: 0.25045997388143837
-    rotation_amplitude_deg: 68.92257512739323
-    alpha_midstroke_deg: 24.439518488101797
-    flip_phase_deg: -18.670350207419332
-    flip_duration: 0.133
-    floquet_multipliers:
-    - [0.21454326122747253, 0.03300407224280124]
-    - [0.21454326122747253, -0.03300407224280124]
-    - [0.00035776743071406494, 0.0]
-    - [5.236517523884108e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.629570038542808e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.21454326122747253, 0.03300407224280124]
-  - [0.21454326122747253, -0.03300407224280124]
-  - [0.00035776743071406494, 0.0]
-  - [5.236517523884108e-09, 0.0]
-  arclength: 6.792431020966084
-  newton_iterations: 8
-- parameter: 10.03241266942937
-  frequency_hz: 10.0324126694
-  initial_state: [0.2823664855257718, -1.1341994317895012, 92.66092361524147, 13.269064852058484]
-  metrics:
-    stroke_amplitude_deg: 91.77286086580365
-    mean_lift_N: 0.05876096916681133
-    mean_lift_gf: 5.991951294969366
-    mean_drag_N: 0.031904978741277464
-    lift_to_drag: 1.8417492029477078
-    lift_coefficient: 1.3151103774346458
-    aero_power_W: 0.2489638704917381
-    damping_power_W: 0.0022675663922120002
-    input_power_W: 0.2512326632494013
-    rotation_amplitude_deg: 68.93051010219591
-    alpha_midstroke_deg: 24.509416895719866
-    flip_phase_deg: -18.697034821507717
-    flip_duration: 0.13275
-    floquet_multipliers:
-    - [0.21558922385039253, 0.02677080436447811]
-    - [0.21558922385039253, -0.02677080436447811]
-    - [0.0006816169036213158, 0.0]
-    - [3.3084567191805323e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.881393348061584e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.21558922385039253, 0.02677080436447811]
-  - [0.21558922385039253, -0.02677080436447811]
-  - [0.0006816169036213158, 0.0]
-  - [3.3084567191805323e-09, 0.0]
-  arclength: 6.818358596217745
-  newton_iterations: 7
-- parameter: 10.04585079159005
-  frequency_hz: 10.0458507916
-  initial_state: [0.2733931972615416, -1.1360084927422727, 92.78580902956602, 19.615084157023492]
-  metrics:
-    stroke_amplitude_deg: 91.73174157420513
-    mean_lift_N: 0.058853040111355635
-    mean_lift_gf: 6.001339918458967
-    mean_drag_N: 0.03195324626749679
-    lift_to_drag: 1.8418485439215488
-    lift_coefficient: 1.3148274071377386
-    aero_power_W: 0.24959727218766734
-    damping_power_W: 0.002273628549978237
-    input_power_W: 0.2518792210797392
-    rotation_amplitude_deg: 68.93543616891904
-    alpha_midstroke_deg: 24.448379447913226
-    flip_phase_deg: -18.720944075679974
-    flip_duration: 0.133
-    floquet_multipliers:
-    - [0.21645880377987653, 0.01985986543008998]
-    - [0.21645880377987653, -0.01985986543008998]
-    - [0.0011128062738394308, 0.0]
-    - [2.044827157942799e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.3033062663773544e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.21645880377987653, 0.01985986543008998]
-  - [0.21645880377987653, -0.01985986543008998]
-  - [0.0011128062738394308, 0.0]
-  - [2.044827157942799e-09, 0.0]
-  arclength: 6.833915141368742
-  newton_iterations: 6
-- parameter: 10.058540447309861
-  frequency_hz: 10.0585404473
-  initial_state: [0.2647720618711993, -1.1383716650946236, 92.92880043349214, 23.56168138446721]
-  metrics:
-    stroke_amplitude_deg: 91.68811598083919
-    mean_lift_N: 0.05893420042225697
-    mean_lift_gf: 6.00961596694661
-    mean_drag_N: 0.031996694159715594
-    lift_to_drag: 1.8418840436477395
-    lift_coefficient: 1.3145706624909443
-    aero_power_W: 0.2501819473265048
-    damping_power_W: 0.00227969486878752
-    input_power_W: 0.2524700028726778
-    rotation_amplitude_deg: 68.9412214063987
-    alpha_midstroke_deg: 24.458765516891198
-    flip_phase_deg: -18.745447710844623
-    flip_duration: 0.133
-    floquet_multipliers:
-    - [0.2173081271742882, 0.008759261778739626]
-    - [0.2173081271742882, -0.008759261778739626]
-    - [0.0018223564317499806, 0.0]
-    - [1.1691326092267722e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.311552774728349e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2173081271742882, 0.008759261778739626]
-  - [0.2173081271742882, -0.008759261778739626]
-  - [0.0018223564317499806, 0.0]
-  - [1.1691326092267722e-09, 0.0]
-  arclength: 6.849471686519738
-  newton_iterations: 3
-- parameter: 10.074887538312622
-  frequency_hz: 10.0748875383
-  initial_state: [0.25362676618092134, -1.1417563532972328, 93.17101401365716, 23.67421467379749]
-  metrics:
-    stroke_amplitude_deg: 91.62944366630013
-    mean_lift_N: 0.05903444288701645
-    mean_lift_gf: 6.019837853601021
-    mean_drag_N: 0.03205028179555892
-    lift_to_drag: 1.8419321010524352
-    lift_coefficient: 1.3142183500805356
-    aero_power_W: 0.2509159313020337
-    damping_power_W: 0.0022876085179017822
-    input_power_W: 0.2532118007900916
-    rotation_amplitude_deg: 68.94790099810241
-    alpha_midstroke_deg: 24.48765306880238
-    flip_phase_deg: -18.779519768330903
-    flip_duration: 0.13275
-    floquet_multipliers:
-    - [0.23697043511684018, 0.0]
-    - [0.20002356494441514, 0.0]
-    - [0.0032110744184606485, 0.0]
-    - [6.471007928238896e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.262474391129902e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23697043511684018, 0.0]
-  - [0.20002356494441514, 0.0]
-  - [0.0032110744184606485, 0.0]
-  - [6.471007928238896e-10, 0.0]
-  arclength: 6.869695195216034
-  newton_iterations: 3
-- parameter: 10.09546779232111
-  frequency_hz: 10.0954677923
-  initial_state: [0.2395275012712261, -1.1453633217850616, 93.56224948650436, 15.34721688713288]
-  metrics:
-    stroke_amplitude_deg: 91.55158157576484
-    mean_lift_N: 0.05915382214280179
-    mean_lift_gf: 6.032011149862776
-    mean_drag_N: 0.032113990570583124
-    lift_to_drag: 1.8419953762142391
-    lift_coefficient: 1.3137441183568608
-    aero_power_W: 0.2518078989584525
-    damping_power_W: 0.0022976629180725006
-    input_power_W: 0.25411404089801465
-    rotation_amplitude_deg: 68.95804035922133
-    alpha_midstroke_deg: 24.47620018488
-    flip_phase_deg: -18.826141965070306
-    flip_duration: 0.1325
-    floquet_multipliers:
-    - [0.24899279477398772, 0.0]
-    - [0.19055674663629218, 0.0]
-    - [0.005404547660505926, 0.0]
-    - [3.513000358167623e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.336699325889043e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.24899279477398772, 0.0]
-  - [0.19055674663629218, 0.0]
-  - [0.005404547660505926, 0.0]
-  - [3.513000358167623e-10, 0.0]
-  arclength: 6.895985756521219
-  newton_iterations: 3
-- parameter: 10.121692746450652
-  frequency_hz: 10.1216927465
-  initial_state: [0.22123819970922573, -1.1466923422899922, 94.13196607741523, -5.199789434880337]
-  metrics:
-    stroke_amplitude_deg: 91.44159949564835
-    mean_lift_N: 0.059287987459197035
-    mean_lift_gf: 6.04569220469753
-    mean_drag_N: 0.03218876144814097
-    lift_to_drag: 1.8418847073291522
-    lift_coefficient: 1.3130623590276214
-    aero_power_W: 0.25289336869762385
-    damping_power_W: 0.002311400662003087
-    input_power_W: 0.25520235304202404
-    rotation_amplitude_deg: 68.96834456071824
-    alpha_midstroke_deg: 24.485341356026396
-    flip_phase_deg: -18.898919223669438
-    flip_duration: 0.1325
-    floquet_multipliers:
-    - [0.2617446888672227, 0.0]
-    - [0.1823358042244604, 0.0]
-    - [0.010572772604729691, 0.0]
-    - [1.581509577971793e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.468241864133429e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2617446888672227, 0.0]
-  - [0.1823358042244604, 0.0]
-  - [0.010572772604729691, 0.0]
-  - [1.581509577971793e-10, 0.0]
-  arclength: 6.930163486217959
-  newton_iterations: 6
-- parameter: 10.1487235441726
-  frequency_hz: 10.1487235442
-  initial_state: [0.202396696711238, -1.1429825710487946, 94.63866386535042, -24.018596985400684]
-  metrics:
-    stroke_amplitude_deg: 91.32427466589476
-    mean_lift_N: 0.05941671957752541
-    mean_lift_gf: 6.058819227516574
-    mean_drag_N: 0.032256165216138825
-    lift_to_drag: 1.8420267623070476
-    lift_coefficient: 1.3122782597200726
-    aero_power_W: 0.25394684660431055
-    damping_power_W: 0.0023253213139554133
-    input_power_W: 0.2562697636565747
-    rotation_amplitude_deg: 68.98185932996437
-    alpha_midstroke_deg: 24.51180390295419
-    flip_phase_deg: -18.981386217858045
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.2737817371760699, 0.0]
-    - [0.17630266274058803, 0.0]
-    - [0.0144644353179214, 0.0]
-    - [1.0502733555006547e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.381761066679513e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2737817371760699, 0.0]
-  - [0.17630266274058803, 0.0]
-  - [0.0144644353179214, 0.0]
-  - [1.0502733555006547e-09, 0.0]
-  arclength: 6.964341215914699
-  newton_iterations: 3
-- parameter: 10.186706583543918
-  frequency_hz: 10.1867065835
-  initial_state: [0.17593702783144727, -1.1340725354301893, 94.95845398754797, -22.485395799867185]
-  metrics:
-    stroke_amplitude_deg: 91.14683659806704
-    mean_lift_N: 0.05957872984800623
-    mean_lift_gf: 6.075339677464397
-    mean_drag_N: 0.03233764682453335
-    lift_to_drag: 1.8423953409870908
-    lift_coefficient: 1.3111519247124517
-    aero_power_W: 0.2553045406188815
-    damping_power_W: 0.002344196125170245
-    input_power_W: 0.2576550012327029
-    rotation_amplitude_deg: 69.00087799700344
-    alpha_midstroke_deg: 24.52265350137761
-    flip_phase_deg: -19.101098731201937
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.2866006076999784, 0.0]
-    - [0.17221601119882066, 0.0]
-    - [0.010167094824770746, 0.0]
-    - [5.3506580863672294e-11, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4313475854009966e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2866006076999784, 0.0]
-  - [0.17221601119882066, 0.0]
-  - [0.010167094824770746, 0.0]
-  - [5.3506580863672294e-11, 0.0]
-  arclength: 7.00877226452046
-  newton_iterations: 6
-- parameter: 10.223824604327236
-  frequency_hz: 10.2238246043
-  initial_state: [0.1499576282178824, -1.1299876378971565, 95.02301288715081, -1.565618527745867]
-  metrics:
-    stroke_amplitude_deg: 90.94655022783238
-    mean_lift_N: 0.05971285867705086
-    mean_lift_gf: 6.089017011624852
-    mean_drag_N: 0.03241372773903339
-    lift_to_drag: 1.842208929432797
-    lift_coefficient: 1.3103315357249439
-    aero_power_W: 0.2564668202556102
-    damping_power_W: 0.0023612818002419506
-    input_power_W: 0.25883347164083254
-    rotation_amplitude_deg: 69.0156468221987
-    alpha_midstroke_deg: 24.523340318604433
-    flip_phase_deg: -19.198058109586274
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.2964021595593328, 0.0]
-    - [0.16952536351590164, 0.0]
-    - [0.001593810010043, 0.0]
-    - [8.537253140241567e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0745326894397302e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2964021595593328, 0.0]
-  - [0.16952536351590164, 0.0]
-  - [0.001593810010043, 0.0]
-  - [8.537253140241567e-10, 0.0]
-  arclength: 7.053203313126222
-  newton_iterations: 5
-- parameter: 10.249396890747118
-  frequency_hz: 10.2493968907
-  initial_state: [0.1320794215813324, -1.1314458808565024, 95.0526444014473, 14.692605556424544]
-  metrics:
-    stroke_amplitude_deg: 90.79395781536684
-    mean_lift_N: 0.05979454773721822
-    mean_lift_gf: 6.097346977532411
-    mean_drag_N: 0.03246656990757952
-    lift_to_drag: 1.8417266716943455
-    lift_coefficient: 1.309976905247571
-    aero_power_W: 0.25716658922707236
-    damping_power_W: 0.002371782575055083
-    input_power_W: 0.25954335374969245
-    rotation_amplitude_deg: 69.02636812469756
-    alpha_midstroke_deg: 24.518169300410616
-    flip_phase_deg: -19.245782907861535
-    flip_duration: 0.13225
-    floquet_multipliers:
-    - [0.302098352784795, 0.0]
-    - [0.16760097894174586, 0.0]
-    - [-1.8289219230830578e-07, 1.32720341625337e-06]
-    - [-1.8289219230830578e-07, -1.32720341625337e-06]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9195049663305893e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.302098352784795, 0.0]
-  - [0.16760097894174586, 0.0]
-  - [-1.8289219230830578e-07, 1.32720341625337e-06]
-  - [-1.8289219230830578e-07, -1.32720341625337e-06]
-  arclength: 7.082083494719967
-  newton_iterations: 5
-- parameter: 10.279473595905147
-  frequency_hz: 10.2794735959
-  initial_state: [0.11094973315288226, -1.1380083207528509, 95.11043459850839, 32.588462973267625]
-  metrics:
-    stroke_amplitude_deg: 90.59728372522648
-    mean_lift_N: 0.05987631390791766
-    mean_lift_gf: 6.105684806525945
-    mean_drag_N: 0.032526291966769566
-    lift_to_drag: 1.8408588956002179
-    lift_coefficient: 1.3097714609547302
-    aero_power_W: 0.25788829971783733
-    damping_power_W: 0.0023834317045634003
-    input_power_W: 0.2602651672608305
-    rotation_amplitude_deg: 69.03435350404192
-    alpha_midstroke_deg: 24.49478653590182
-    flip_phase_deg: -19.28475164602384
-    flip_duration: 0.13275
-    floquet_multipliers:
-    - [0.30858242575582007, 0.0]
-    - [0.1651761445976081, 0.0]
-    - [0.001355435566570696, 0.0]
-    - [1.9847999498054455e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.5221052971974336e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30858242575582007, 0.0]
-  - [0.1651761445976081, 0.0]
-  - [0.001355435566570696, 0.0]
-  - [1.9847999498054455e-09, 0.0]
-  arclength: 7.119627730791836
-  newton_iterations: 7
-- parameter: 10.294919613188359
-  frequency_hz: 10.2949196132
-  initial_state: [0.10018810259686813, -1.1425448328157224, 95.24451331540713, 33.43432087049657]
-  metrics:
-    stroke_amplitude_deg: 90.49435430055347
-    mean_lift_N: 0.059915957726578276
-    mean_lift_gf: 6.109727350989203
-    mean_drag_N: 0.032555025445291166
-    lift_to_drag: 1.8404518782289774
-    lift_coefficient: 1.309682987104118
-    aero_power_W: 0.25822305405826834
-    damping_power_W: 0.0023889065829598762
-    input_power_W: 0.2606054320028863
-    rotation_amplitude_deg: 69.03738822006463
-    alpha_midstroke_deg: 24.521889513244815
-    flip_phase_deg: -19.29989955512566
-    flip_duration: 0.133
-    floquet_multipliers:
-    - [0.3122185189894513, 0.0]
-    - [0.16376804542805531, 0.0]
-    - [0.002527288037500466, 0.0]
-    - [1.1990240013861848e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.5051812204257525e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3122185189894513, 0.0]
-  - [0.16376804542805531, 0.0]
-  - [0.002527288037500466, 0.0]
-  - [1.1990240013861848e-09, 0.0]
-  arclength: 7.142154272434958
-  newton_iterations: 3
-- parameter: 10.314450531079315
-  frequency_hz: 10.3144505311
-  initial_state: [0.0865585907578939, -1.147561252141128, 95.52687859598774, 23.54994498289811]
-  metrics:
-    stroke_amplitude_deg: 90.35990010167131
-    mean_lift_N: 0.0599610211204136
-    mean_lift_gf: 6.114322538319772
-    mean_drag_N: 0.03258949487045375
-    lift_to_drag: 1.8398880178647812
-    lift_coefficient: 1.3095977266563703
-    aero_power_W: 0.2586093937296781
-    damping_power_W: 0.002395618352442896
-    input_power_W: 0.26099851037259264
-    rotation_amplitude_deg: 69.04400739471723
-    alpha_midstroke_deg: 24.505740054952938
-    flip_phase_deg: -19.316044669771205
-    flip_duration: 0.13325
-    floquet_multipliers:
-    - [0.31565247795212903, 0.0]
-    - [0.1624125998132494, 0.0]
-    - [0.0037146933016021354, 0.0]
-    - [8.742147089922621e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.491090665264923e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.31565247795212903, 0.0]
-  - [0.1624125998132494, 0.0]
-  - [0.0037146933016021354, 0.0]
-  - [8.742147089922621e-10, 0.0]
-  arclength: 7.171438776571016
-  newton_iterations: 3
-- parameter: 10.339217975426712
-  frequency_hz: 10.3392179754
-  initial_state: [0.06920810575893692, -1.1500710949283415, 95.9824855747836, -1.8024549943264372]
-  metrics:
-    stroke_amplitude_deg: 90.18153822248416
-    mean_lift_N: 0.06000932330037655
-    mean_lift_gf: 6.119247989922813
-    mean_drag_N: 0.03263013973465324
-    lift_to_drag: 1.839076503759087
-    lift_coefficient: 1.3095456439534077
-    aero_power_W: 0.25903656736098435
-    damping_power_W: 0.002403761677187408
-    input_power_W: 0.2614334055455725
-    rotation_amplitude_deg: 69.04792399394533
-    alpha_midstroke_deg: 24.479015552460098
-    flip_phase_deg: -19.331396703327904
-    flip_duration: 0.13362500000000002
-    floquet_multipliers:
-    - [0.32067087374693504, 0.0]
-    - [0.16051036742576733, 0.0]
-    - [0.005235930967316411, 0.0]
-    - [7.100858753213224e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.6482815326621963e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.32067087374693504, 0.0]
-  - [0.16051036742576733, 0.0]
-  - [0.005235930967316411, 0.0]
-  - [7.100858753213224e-10, 0.0]
-  arclength: 7.209508631947891
-  newton_iterations: 3
-- parameter: 10.3759059844808
-  frequency_hz: 10.3759059845
-  initial_state: [0.043548769854642, -1.143563542392569, 96.51376710213813, -35.86847403896667]
-  metrics:
-    stroke_amplitude_deg: 89.91119846116828
-    mean_lift_N: 0.06006755024972834
-    mean_lift_gf: 6.125185486351439
-    mean_drag_N: 0.032681422916157894
-    lift_to_drag: 1.8379723062801705
-    lift_coefficient: 1.3094015853511436
-    aero_power_W: 0.2595619926891536
-    damping_power_W: 0.00241517338034372
-    input_power_W: 0.26198201745385347
-    rotation_amplitude_deg: 69.05590423277405
-    alpha_midstroke_deg: 24.528454197536128
-    flip_phase_deg: -19.352870600265618
-    flip_duration: 0.13412500000000002
-    floquet_multipliers:
-    - [0.3267469432397765, 0.0]
-    - [0.15843179724466838, 0.0]
-    - [0.0058199742388469035, 0.0]
-    - [7.398889719410016e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8518005179550217e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3267469432397765, 0.0]
-  - [0.15843179724466838, 0.0]
-  - [0.0058199742388469035, 0.0]
-  - [7.398889719410016e-10, 0.0]
-  arclength: 7.258999443937828
-  newton_iterations: 7
-- parameter: 10.39677395028329
-  frequency_hz: 10.3967739503
-  initial_state: [0.02881052017641417, -1.1364783753600696, 96.57503017228346, -38.735166534522904]
-  metrics:
-    stroke_amplitude_deg: 89.74575078287899
-    mean_lift_N: 0.060086977440363336
-    mean_lift_gf: 6.1271665084777505
-    mean_drag_N: 0.032706471292533026
-    lift_to_drag: 1.8371586742860075
-    lift_coefficient: 1.3093867328519646
-    aero_power_W: 0.25978596100320656
-    damping_power_W: 0.002421620940802484
-    input_power_W: 0.2622125035007732
-    rotation_amplitude_deg: 69.05960949663606
-    alpha_midstroke_deg: 24.4837744699374
-    flip_phase_deg: -19.36203380169732
-    flip_duration: 0.1345
-    floquet_multipliers:
-    - [0.3307224211701466, 0.0]
-    - [0.15714432162074402, 0.0]
-    - [0.005817771133028255, 0.0]
-    - [9.400089058192104e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8769344323552336e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3307224211701466, 0.0]
-  - [0.15714432162074402, 0.0]
-  - [0.005817771133028255, 0.0]
-  - [9.400089058192104e-10, 0.0]
-  arclength: 7.288693931131791
-  newton_iterations: 3
-- parameter: 10.4246080909828
-  frequency_hz: 10.424608091
-  initial_state: [0.009060597962047254, -1.1285207042952994, 96.42812457613194, -24.934839992334236]
-  metrics:
-    stroke_amplitude_deg: 89.51373655745769
-    mean_lift_N: 0.060097318593519196
-    mean_lift_gf: 6.128221012631142
-    mean_drag_N: 0.03273364716366793
-    lift_to_drag: 1.8359493610056088
-    lift_coefficient: 1.309389398499395
-    aero_power_W: 0.26000473897155696
-    damping_power_W: 0.0024304007142388145
-    input_power_W: 0.2624336703552179
-    rotation_amplitude_deg: 69.06479960560289
-    alpha_midstroke_deg: 24.48687108808836
-    flip_phase_deg: -19.374643427386964
-    flip_duration: 0.135
-    floquet_multipliers:
-    - [0.3356474789711106, 0.0]
-    - [0.15555119971665166, 0.0]
-    - [0.005146886334624918, 0.0]
-    - [1.0659471628103149e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.598864565915798e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.3356474789711106, 0.0]
-  - [0.15555119971665166, 0.0]
-  - [0.005146886334624918, 0.0]
-  - [1.0659471628103149e-09, 0.0]
-  arclength: 7.3272967644839415
-  newton_iterations: 6
-- parameter: 10.453983549865278
-  frequency_hz: 10.4539835499
-  initial_state: [-0.011480369645479953, -1.124232791099374, 96.25452611829888, -7.631105889354106]
-  metrics:
-    stroke_amplitude_deg: 89.26490711801883
-    mean_lift_N: 0.06009813797574485
-    mean_lift_gf: 6.128304566365155
-    mean_drag_N: 0.03275321455765971
-    lift_to_drag: 1.8348775467502996
-    lift_coefficient: 1.3093279777891391
-    aero_power_W: 0.26015122900266885
-    damping_power_W: 0.0024389539950475793
-    input_power_W: 0.2625943049138602
-    rotation_amplitude_deg: 69.06854701511833
-    alpha_midstroke_deg: 24.529211276014422
-    flip_phase_deg: -19.38724428885324
-    flip_duration: 0.1355
-    floquet_multipliers:
-    - [0.3403392810667988, 0.0]
-    - [0.1535666932771455, 0.0]
-    - [0.004411061430498013, 0.0]
-    - [1.9881384621989815e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5696898472852324e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3403392810667988, 0.0]
-  - [0.1535666932771455, 0.0]
-  - [0.004411061430498013, 0.0]
-  - [1.9881384621989815e-10, 0.0]
-  arclength: 7.365899597836092
-  newton_iterations: 4
-- parameter: 10.4952448876026
-  frequency_hz: 10.4952448876
-  initial_state: [-0.0404174224757194, -1.1263742744884016, 95.98210167859642, 20.197545974001606]
-  metrics:
-    stroke_amplitude_deg: 88.89422248737894
-    mean_lift_N: 0.06006555470478357
-    mean_lift_gf: 6.124981997398049
-    mean_drag_N: 0.03276877138880831
-    lift_to_drag: 1.83301210753657
-    lift_coefficient: 1.3091995241738559
-    aero_power_W: 0.2601856847310799
-    damping_power_W: 0.002451557096495314
-    input_power_W: 0.26264210483283346
-    rotation_amplitude_deg: 69.07214605014383
-    alpha_midstroke_deg: 24.540900366635675
-    flip_phase_deg: -19.413844288549537
-    flip_duration: 0.136
-    floquet_multipliers:
-    - [0.34780720494861983, 0.0]
-    - [0.1514754027130827, 0.0]
-    - [0.0020879063141384943, 0.0]
-    - [3.229189117616585e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8515710804807894e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.34780720494861983, 0.0]
-  - [0.1514754027130827, 0.0]
-  - [0.0020879063141384943, 0.0]
-  - [3.229189117616585e-09, 0.0]
-  arclength: 7.416083281193889
-  newton_iterations: 5
-- parameter: 10.543349228109529
-  frequency_hz: 10.5433492281
-  initial_state: [-0.07410011085713711, -1.1428612434251701, 95.75140709916039, 48.2414486198509]
-  metrics:
-    stroke_amplitude_deg: 88.43477317841833
-    mean_lift_N: 0.059976992995817734
-    mean_lift_gf: 6.115951216349899
-    mean_drag_N: 0.03276050410551451
-    lift_to_drag: 1.8307713703868778
-    lift_coefficient: 1.3088622528972238
-    aero_power_W: 0.2599715174791641
-    damping_power_W: 0.0024670828369240576
-    input_power_W: 0.26244420440457517
-    rotation_amplitude_deg: 69.08029763482472
-    alpha_midstroke_deg: 24.5692930989694
-    flip_phase_deg: -19.46645135256059
-    flip_duration: 0.1365
-    floquet_multipliers:
-    - [0.3588564191328109, 0.0]
-    - [0.14799528199590278, 0.0]
-    - [8.735037077380972e-05, 0.0]
-    - [9.705178293857708e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1353447296500874e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3588564191328109, 0.0]
-  - [0.14799528199590278, 0.0]
-  - [8.735037077380972e-05, 0.0]
-  - [9.705178293857708e-08, 0.0]
-  arclength: 7.481322069559025
-  newton_iterations: 9
-- parameter: 10.563486880577102
-  frequency_hz: 10.5634868806
-  initial_state: [-0.08821366588491349, -1.1509189559200903, 95.94810599125086, 34.124623120156315]
-  metrics:
-    stroke_amplitude_deg: 88.23500871815943
-    mean_lift_N: 0.059921815817039356
-    mean_lift_gf: 6.11032470997123
-    mean_drag_N: 0.03274612783216042
-    lift_to_drag: 1.8298901208768057
-    lift_coefficient: 1.3085824036540457
-    aero_power_W: 0.259805737183346
-    damping_power_W: 0.002474229672127741
-    input_power_W: 0.26228419229228184
-    rotation_amplitude_deg: 69.08314773924245
-    alpha_midstroke_deg: 24.560113894017423
-    flip_phase_deg: -19.502021951562124
-    flip_duration: 0.1365
-    floquet_multipliers:
-    - [0.3621908585863771, 0.0]
-    - [0.14618777471791491, 0.0]
-    - [0.0003360407851459004, 0.0]
-    - [1.9120749851265805e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.611014667403595e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3621908585863771, 0.0]
-  - [0.14618777471791491, 0.0]
-  - [0.0003360407851459004, 0.0]
-  - [1.9120749851265805e-08, 0.0]
-  arclength: 7.520465342578106
-  newton_iterations: 3
-- parameter: 10.588631455396863
-  frequency_hz: 10.5886314554
-  initial_state: [-0.10593299681179302, -1.1545050015662148, 96.37688671167955, -6.5049890491959514]
-  metrics:
-    stroke_amplitude_deg: 87.98167068083603
-    mean_lift_N: 0.0598372865079548
-    mean_lift_gf: 6.101705119276695
-    mean_drag_N: 0.03271721470159676
-    lift_to_drag: 1.8289236126519794
-    lift_coefficient: 1.3080380809478025
-    aero_power_W: 0.25953838251294986
-    damping_power_W: 0.002483831376600924
-    input_power_W: 0.2620288583780261
-    rotation_amplitude_deg: 69.08772283597675
-    alpha_midstroke_deg: 24.565212655439712
-    flip_phase_deg: -19.56533649627132
-    flip_duration: 0.13625
-    floquet_multipliers:
-    - [0.3739961821120448, 0.0]
-    - [0.14336624099156536, 0.0]
-    - [0.004933814137003517, 0.0]
-    - [9.776685184633288e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.5357849957559783e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3739961821120448, 0.0]
-  - [0.14336624099156536, 0.0]
-  - [0.004933814137003517, 0.0]
-  - [9.776685184633288e-10, 0.0]
-  arclength: 7.571351597502912
-  newton_iterations: 4
-- parameter: 10.629454470907753
-  frequency_hz: 10.6294544709
-  initial_state: [-0.13511946224999075, -1.1386706250985255, 96.68926197778379, -56.79013428350915]
-  metrics:
-    stroke_amplitude_deg: 87.55676326426712
-    mean_lift_N: 0.059641082028892484
-    mean_lift_gf: 6.081697830440822
-    mean_drag_N: 0.03262821021031385
-    lift_to_drag: 1.8278992823835556
-    lift_coefficient: 1.3063415367432436
-    aero_power_W: 0.25895395464660004
-    damping_power_W: 0.0025035431150669143
-    input_power_W: 0.26146527808098424
-    rotation_amplitude_deg: 69.1026058228733
-    alpha_midstroke_deg: 24.606101202974372
-    flip_phase_deg: -19.759106516951856
-    flip_duration: 0.13562500000000002
-    floquet_multipliers:
-    - [0.3744004431555427, 0.0]
-    - [0.13701942140739104, 0.0]
-    - [0.01999838053171536, 0.0]
-    - [-1.443334248843608e-11, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9756606209413682e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3744004431555427, 0.0]
-  - [0.13701942140739104, 0.0]
-  - [0.01999838053171536, 0.0]
-  - [-1.443334248843608e-11, 0.0]
-  arclength: 7.637503728905159
-  newton_iterations: 5
-- parameter: 10.68814432053519
-  frequency_hz: 10.6881443205
-  initial_state: [-0.1762269283634628, -1.1137318045048665, 95.76998290422218, -24.707878941122647]
-  metrics:
-    stroke_amplitude_deg: 86.87882818708388
-    mean_lift_N: 0.059291912845329066
-    mean_lift_gf: 6.0460924826856335
-    mean_drag_N: 0.03247844031296477
-    lift_to_drag: 1.8255775915957662
-    lift_coefficient: 1.3045943845007018
-    aero_power_W: 0.2576368247094967
-    damping_power_W: 0.0025263288539036227
-    input_power_W: 0.2601704308651693
-    rotation_amplitude_deg: 69.11253143848043
-    alpha_midstroke_deg: 24.61495032434162
-    flip_phase_deg: -20.010369268273614
-    flip_duration: 0.1355
-    floquet_multipliers:
-    - [0.38082893406915913, 0.0]
-    - [0.15338972966854444, 0.0]
-    - [0.0016775121047216041, 0.0]
-    - [4.938978632130183e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7971286916539166e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.38082893406915913, 0.0]
-  - [0.15338972966854444, 0.0]
-  - [0.0016775121047216041, 0.0]
-  - [4.938978632130183e-09, 0.0]
-  arclength: 7.723501499728081
-  newton_iterations: 8
-- parameter: 10.727057227471168
-  frequency_hz: 10.7270572275
-  initial_state: [-0.2025531829269688, -1.1092778016552411, 95.12805344648542, 0.817050118219458]
-  metrics:
-    stroke_amplitude_deg: 86.38665579462175
-    mean_lift_N: 0.05906878406629081
-    mean_lift_gf: 6.023339679328905
-    mean_drag_N: 0.0324110676430998
-    lift_to_drag: 1.822488068481334
-    lift_coefficient: 1.3050167420592562
-    aero_power_W: 0.25645404186970655
-    damping_power_W: 0.002532516427797244
-    input_power_W: 0.25899424480508043
-    rotation_amplitude_deg: 69.1099154059497
-    alpha_midstroke_deg: 24.58607892153919
-    flip_phase_deg: -20.014688533525494
-    flip_duration: 0.13675
-    floquet_multipliers:
-    - [0.3830974190882579, 0.0]
-    - [0.1536151456828183, 0.0]
-    - [0.009080375578217498, 0.0]
-    - [1.3816271963865908e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.967829490737007e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3830974190882579, 0.0]
-  - [0.1536151456828183, 0.0]
-  - [0.009080375578217498, 0.0]
-  - [1.3816271963865908e-09, 0.0]
-  arclength: 7.775100162221834
-  newton_iterations: 3
-- parameter: 10.775967932542756
-  frequency_hz: 10.7759679325
-  initial_state: [-0.2350881234747056, -1.117475139861829, 94.29250657890873, 37.24427524842649]
-  metrics:
-    stroke_amplitude_deg: 85.73825031769817
-    mean_lift_N: 0.058753296862023484
-    mean_lift_gf: 5.991168937611058
-    mean_drag_N: 0.03231532071874656
-    lift_to_drag: 1.8181251355472359
-    lift_coefficient: 1.305819046770343
-    aero_power_W: 0.2546913962097107
-    damping_power_W: 0.002538556175590941
-    input_power_W: 0.2572355145168532
-    rotation_amplitude_deg: 69.10475235486939
-    alpha_midstroke_deg: 24.634164371066152
-    flip_phase_deg: -19.986783272509804
-    flip_duration: 0.13825
-    floquet_multipliers:
-    - [0.3889614857948651, 0.0]
-    - [0.15255022946303118, 0.0]
-    - [0.010679625685142392, 0.0]
-    - [7.662193649947869e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1622720183189422e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3889614857948651, 0.0]
-  - [0.15255022946303118, 0.0]
-  - [0.010679625685142392, 0.0]
-  - [7.662193649947869e-10, 0.0]
-  arclength: 7.8421784234637135
-  newton_iterations: 6
-- parameter: 10.800096121488947
-  frequency_hz: 10.8000961215
-  initial_state: [-0.2509657938055079, -1.1279019175904168, 93.86070401452949, 57.477068679648404]
-  metrics:
-    stroke_amplitude_deg: 85.40292859587895
-    mean_lift_N: 0.058575807150655065
-    mean_lift_gf: 5.973070023979143
-    mean_drag_N: 0.03226075572840683
-    lift_to_drag: 1.8156985423338
-    lift_coefficient: 1.3062613717314375
-    aero_power_W: 0.25369732490141716
-    damping_power_W: 0.0025413666096993875
-    input_power_W: 0.2562384398862721
-    rotation_amplitude_deg: 69.10066309217177
-    alpha_midstroke_deg: 24.640897503914594
-    flip_phase_deg: -19.968776766469073
-    flip_duration: 0.139125
-    floquet_multipliers:
-    - [0.39346369796604574, 0.0]
-    - [0.15122865841644886, 0.0]
-    - [0.009638913334733908, 0.0]
-    - [-2.1245899529812254e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.819949128959553e-07}
-  stable: true
-  collocation_multipliers:
-  - [0.39346369796604574, 0.0]
-  - [0.15122865841644886, 0.0]
-  - [0.009638913334733908, 0.0]
-  - [-2.1245899529812254e-10, 0.0]
-  arclength: 7.875717554084653
-  newton_iterations: 6
-- parameter: 10.818178041698976
-  frequency_hz: 10.8181780417
-  initial_state: [-0.2627895322869688, -1.138726137657002, 93.56494465161664, 71.27513607386642]
-  metrics:
-    stroke_amplitude_deg: 85.15037737019287
-    mean_lift_N: 0.05843448756836273
-    mean_lift_gf: 5.958659437051667
-    mean_drag_N: 0.03221118113361713
-    lift_to_drag: 1.8141057083863872
-    lift_coefficient: 1.3064729064789764
-    aero_power_W: 0.2529138916858284
-    damping_power_W: 0.0025438490006779715
-    input_power_W: 0.2554574042137578
-    rotation_amplitude_deg: 69.09877254925162
-    alpha_midstroke_deg: 24.604801173019716
-    flip_phase_deg: -19.96346155645537
-    flip_duration: 0.1395
-    floquet_multipliers:
-    - [0.4004987308795718, 0.0]
-    - [0.150409652612719, 0.0]
-    - [0.007602201108621316, 0.0]
-    - [3.1560942370271103e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.3171383683893399e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.4004987308795718, 0.0]
-  - [0.150409652612719, 0.0]
-  - [0.007602201108621316, 0.0]
-  - [3.1560942370271103e-09, 0.0]
-  arclength: 7.909256684705592
-  newton_iterations: 5
-- parameter: 10.834524314751569
-  frequency_hz: 10.8345243148
-  initial_state: [-0.27344223077673213, -1.1495004354102771, 93.49734672180537, 66.9821664784969]
-  metrics:
-    stroke_amplitude_deg: 84.9203212504977
-    mean_lift_N: 0.05829977588571388
-    mean_lift_gf: 5.94492266836421
-    mean_drag_N: 0.03216315623470312
-    lift_to_drag: 1.8126260824741478
-    lift_coefficient: 1.306581493325873
-    aero_power_W: 0.2521761855634872
-    damping_power_W: 0.0025464107959842905
-    input_power_W: 0.25472295827583125
-    rotation_amplitude_deg: 69.09636599000432
-    alpha_midstroke_deg: 24.6626286717846
-    flip_phase_deg: -19.965263522185758
-    flip_duration: 0.14
-    floquet_multipliers:
-    - [0.39963577670986394, 0.0]
-    - [0.1494460015243182, 0.0]
-    - [0.0040052537123048005, 0.0]
-    - [2.3275955371926202e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4208234789939991e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.39963577670986394, 0.0]
-  - [0.1494460015243182, 0.0]
-  - [0.0040052537123048005, 0.0]
-  - [2.3275955371926202e-09, 0.0]
-  arclength: 7.952857554512813
-  newton_iterations: 4
-- parameter: 10.854708305465573
-  frequency_hz: 10.8547083055
-  initial_state: [-0.28662636618445414, -1.159465372304845, 93.68819375789757, 33.06594153341969]
-  metrics:
-    stroke_amplitude_deg: 84.63188972579303
-    mean_lift_N: 0.05812133526506202
-    mean_lift_gf: 5.926726788970955
-    mean_drag_N: 0.0320964310113319
-    lift_to_drag: 1.8108348322136443
-    lift_coefficient: 1.3066033374022648
-    aero_power_W: 0.25121735829950115
-    damping_power_W: 0.0025500875071724364
-    input_power_W: 0.2537694036884106
-    rotation_amplitude_deg: 69.09327916309114
-    alpha_midstroke_deg: 24.63858953563602
-    flip_phase_deg: -19.9779248983057
-    flip_duration: 0.14025
-    floquet_multipliers:
-    - [0.3891372289855192, 0.0]
-    - [0.14879287259276094, 0.0]
-    - [0.0001186272048550228, 0.0]
-    - [1.653758509650788e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.715200132757519e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.3891372289855192, 0.0]
-  - [0.14879287259276094, 0.0]
-  - [0.0001186272048550228, 0.0]
-  - [1.653758509650788e-07, 0.0]
-  arclength: 8.009538685262202
-  newton_iterations: 3
-- parameter: 10.882046062977409
-  frequency_hz: 10.882046063
-  initial_state: [-0.3046551117254237, -1.1585744323586964, 94.0903586671774, -39.620575649573965]
-  metrics:
-    stroke_amplitude_deg: 84.23479190631261
-    mean_lift_N: 0.05785306658513871
-    mean_lift_gf: 5.899370996735756
-    mean_drag_N: 0.03198781056603158
-    lift_to_drag: 1.8085972613134673
-    lift_coefficient: 1.306275618893018
-    aero_power_W: 0.24983818151288203
-    damping_power_W: 0.0025568272032878655
-    input_power_W: 0.2523990115340517
-    rotation_amplitude_deg: 69.09121012997143
-    alpha_midstroke_deg: 24.654067726502817
-    flip_phase_deg: -20.029353613436673
-    flip_duration: 0.14025
-    floquet_multipliers:
-    - [0.41268557053149213, 0.0]
-    - [0.1435718366932296, 0.0]
-    - [0.0013965629442406287, 0.0]
-    - [1.0672865242087008e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5859086996692777e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.41268557053149213, 0.0]
-  - [0.1435718366932296, 0.0]
-  - [0.0013965629442406287, 0.0]
-  - [1.0672865242087008e-08, 0.0]
-  arclength: 8.083224155236406
-  newton_iterations: 5
-- parameter: 10.938828498939088
-  frequency_hz: 10.9388284989
-  initial_state: [-0.34292904968966315, -1.1110704174416868, 93.1658937648636, -70.0355908973366]
-  metrics:
-    stroke_amplitude_deg: 83.3821627933174
-    mean_lift_N: 0.05709951497251443
-    mean_lift_gf: 5.822530117064892
-    mean_drag_N: 0.03161004771136171
-    lift_to_drag: 1.8063723121806916
-    lift_coefficient: 1.3021381165058115
-    aero_power_W: 0.24664281805863603
-    damping_power_W: 0.0025872027559425996
-    input_power_W: 0.2492342751544778
-    rotation_amplitude_deg: 69.11041469572298
-    alpha_midstroke_deg: 24.694813443818585
-    flip_phase_deg: -20.52309805826881
-    flip_duration: 0.13825
-    floquet_multipliers:
-    - [0.41908156859428797, 0.0]
-    - [0.15917137049126437, 0.0]
-    - [0.004276895506151578, 0.0]
-    - [2.281150788810108e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7069642193209464e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.41908156859428797, 0.0]
-  - [0.15917137049126437, 0.0]
-  - [0.004276895506151578, 0.0]
-  - [2.281150788810108e-09, 0.0]
-  arclength: 8.179015266202871
-  newton_iterations: 12
-- parameter: 10.978627620030798
-  frequency_hz: 10.97862762
-  initial_state: [-0.36740383591209075, -1.088220482902049, 92.02972693214869, -49.88218566308294]
-  metrics:
-    stroke_amplitude_deg: 82.71272186387795
-    mean_lift_N: 0.056636599729188
-    mean_lift_gf: 5.775325899179434
-    mean_drag_N: 0.03143741085134423
-    lift_to_drag: 1.8015669291915075
-    lift_coefficient: 1.30307378725939
-    aero_power_W: 0.24403584407858953
-    damping_power_W: 0.002587505867121977
-    input_power_W: 0.24662470312208587
-    rotation_amplitude_deg: 69.09885922343895
-    alpha_midstroke_deg: 24.68731674826502
-    flip_phase_deg: -20.523211457192314
-    flip_duration: 0.14
-    floquet_multipliers:
-    - [0.4068258097797207, 0.0]
-    - [0.16449746395197817, 0.0]
-    - [0.01595918138768547, 0.0]
-    - [3.002170156760705e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.486783591574985e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.4068258097797207, 0.0]
-  - [0.16449746395197817, 0.0]
-  - [0.01595918138768547, 0.0]
-  - [3.002170156760705e-09, 0.0]
-  arclength: 8.23648993278275
-  newton_iterations: 6
-- parameter: 11.017732169916515
-  frequency_hz: 11.0177321699
-  initial_state: [-0.39067953160748253, -1.0742202151178692, 90.90446451150453, -27.96704302541481]
-  metrics:
-    stroke_amplitude_deg: 82.0383036151004
-    mean_lift_N: 0.056179461468584824
-    mean_lift_gf: 5.728710769588475
-    mean_drag_N: 0.03127853454763821
-    lift_to_drag: 1.7961027356643484
-    lift_coefficient: 1.304584992404362
-    aero_power_W: 0.2413017789416192
-    damping_power_W: 0.0025845713766588225
-    input_power_W: 0.24388841207396356
-    rotation_amplitude_deg: 69.08203510603711
-    alpha_midstroke_deg: 24.687257257927907
-    flip_phase_deg: -20.444895109276143
-    flip_duration: 0.14200000000000002
-    floquet_multipliers:
-    - [0.40848486912449056, 0.0]
-    - [0.16359177386384907, 0.0]
-    - [0.018543519193959707, 0.0]
-    - [-1.0842102986913306e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.453684486308178e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.40848486912449056, 0.0]
-  - [0.16359177386384907, 0.0]
-  - [0.018543519193959707, 0.0]
-  - [-1.0842102986913306e-09, 0.0]
-  arclength: 8.293964599362628
-  newton_iterations: 3
-- parameter: 11.066477375061638
-  frequency_hz: 11.0664773751
-  initial_state: [-0.4190426944373386, -1.0684073705914838, 89.45802019800253, 3.799862508839678]
-  metrics:
-    stroke_amplitude_deg: 81.1768934819836
-    mean_lift_N: 0.05555524389856934
-    mean_lift_gf: 5.6650582919314285
-    mean_drag_N: 0.03105049268055968
-    lift_to_drag: 1.7891904154342702
-    lift_coefficient: 1.3060324684907645
-    aero_power_W: 0.23765205836934916
-    damping_power_W: 0.002582975903931056
-    input_power_W: 0.2402364296673231
-    rotation_amplitude_deg: 69.06172944761971
-    alpha_midstroke_deg: 24.746816095150447
-    flip_phase_deg: -20.3715230992711
-    flip_duration: 0.14375
-    floquet_multipliers:
-    - [0.42052654177562065, 0.0]
-    - [0.15951370231427564, 0.0]
-    - [0.0064365460109185165, 0.0]
-    - [8.837273952716599e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.8084198337520945e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.42052654177562065, 0.0]
-  - [0.15951370231427564, 0.0]
-  - [0.0064365460109185165, 0.0]
-  - [8.837273952716599e-09, 0.0]
-  arclength: 8.368681665916471
-  newton_iterations: 7
-- parameter: 11.094526933958385
-  frequency_hz: 11.094526934
-  initial_state: [-0.4352083921284376, -1.0721611138966893, 88.59531197151001, 25.24653292637957]
-  metrics:
-    stroke_amplitude_deg: 80.67127656542182
-    mean_lift_N: 0.05514986142283423
-    mean_lift_gf: 5.623720783635005
-    mean_drag_N: 0.03088597154286165
-    lift_to_drag: 1.7855958115580286
-    lift_coefficient: 1.3061755806041442
-    aero_power_W: 0.23541844964485434
-    damping_power_W: 0.0025855056271719174
-    input_power_W: 0.23800555234799897
-    rotation_amplitude_deg: 69.05166858921308
-    alpha_midstroke_deg: 24.778788736977663
-    flip_phase_deg: -20.38823658698073
-    flip_duration: 0.144
-    floquet_multipliers:
-    - [0.4331393574743168, 0.0]
-    - [0.15273508431615843, 0.0]
-    - [1.1904923393114143e-05, 0.0]
-    - [3.720011717267258e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.710246702064847e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.4331393574743168, 0.0]
-  - [0.15273508431615843, 0.0]
-  - [1.1904923393114143e-05, 0.0]
-  - [3.720011717267258e-06, 0.0]
-  arclength: 8.413511905848777
-  newton_iterations: 3
-- parameter: 11.12672040535871
-  frequency_hz: 11.1267204054
-  initial_state: [-0.4541570894707237, -1.087071736267316, 87.56449220037071, 56.95939112055737]
-  metrics:
-    stroke_amplitude_deg: 80.09553821498493
-    mean_lift_N: 0.05457430216722336
-    mean_lift_gf: 5.5650300731874145
-    mean_drag_N: 0.030599415556670406
-    lift_to_drag: 1.783507991064445
-    lift_coefficient: 1.303616245519195
-    aero_power_W: 0.23273991791731882
-    damping_power_W: 0.002601136224832985
-    input_power_W: 0.2353507075128505
-    rotation_amplitude_deg: 69.05473700690463
-    alpha_midstroke_deg: 24.789249178772163
-    flip_phase_deg: -20.665671504490316
-    flip_duration: 0.14225000000000002
-    floquet_multipliers:
-    - [0.5103227667909221, 0.0]
-    - [0.11619989655627308, 0.06655682079776108]
-    - [0.11619989655627308, -0.06655682079776108]
-    - [1.0874500891297511e-11, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.1016960606203274e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.5103227667909221, 0.0]
-  - [0.11619989655627308, 0.06655682079776108]
-  - [0.11619989655627308, -0.06655682079776108]
-  - [1.0874500891297511e-11, 0.0]
-  arclength: 8.471791217760774
-  newton_iterations: 7
-- parameter: 11.1430559638164
-  frequency_hz: 11.1430559638
-  initial_state: [-0.46370051439875537, -1.1024435454920511, 87.0031154891966, 78.24399137066796]
-  metrics:
-    stroke_amplitude_deg: 79.78601764300547
-    mean_lift_N: 0.05419717748798769
-    mean_lift_gf: 5.526574058214344
-    mean_drag_N: 0.030386959582121734
-    lift_to_drag: 1.7835669719281417
-    lift_coefficient: 1.3008494572999276
-    aero_power_W: 0.2312749890588467
-    damping_power_W: 0.002614900672787888
-    input_power_W: 0.23389953420446802
-    rotation_amplitude_deg: 69.06505967638743
-    alpha_midstroke_deg: 24.80742590268609
-    flip_phase_deg: -20.99735782470022
-    flip_duration: 0.14125000000000001
-    floquet_multipliers:
-    - [0.426097407340326, 0.0]
-    - [0.17967440861616016, 0.0]
-    - [0.0014223042443164643, 0.0]
-    - [5.0596412802881895e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.123339905844938e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.426097407340326, 0.0]
-  - [0.17967440861616016, 0.0]
-  - [0.0014223042443164643, 0.0]
-  - [5.0596412802881895e-08, 0.0]
-  arclength: 8.506758804907973
-  newton_iterations: 6
-- parameter: 11.164146572403292
-  frequency_hz: 11.1641465724
-  initial_state: [-0.47448773863471316, -1.11957952038004, 86.33628866576137, 97.06683510090225]
-  metrics:
-    stroke_amplitude_deg: 79.3584107760776
-    mean_lift_N: 0.05385989307055926
-    mean_lift_gf: 5.492180619330685
-    mean_drag_N: 0.030259023950396032
-    lift_to_drag: 1.7799613483518968
-    lift_coefficient: 1.3017904300328347
-    aero_power_W: 0.2293505879794922
-    damping_power_W: 0.0026114301862013357
-    input_power_W: 0.23196369425978627
-    rotation_amplitude_deg: 69.05694902674546
-    alpha_midstroke_deg: 24.81562701523018
-    flip_phase_deg: -20.98215019625699
-    flip_duration: 0.14250000000000002
-    floquet_multipliers:
-    - [0.3981902510067319, 0.0]
-    - [0.18689698693205312, 0.0]
-    - [0.011240663157049894, 0.0]
-    - [7.928843407010801e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.225674250802549e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.3981902510067319, 0.0]
-  - [0.18689698693205312, 0.0]
-  - [0.011240663157049894, 0.0]
-  - [7.928843407010801e-09, 0.0]
-  arclength: 8.541726392055171
-  newton_iterations: 6
-- parameter: 11.178922810570885
-  frequency_hz: 11.1789228106
-  initial_state: [-0.4818407563223957, -1.132799890793413, 85.87383456734376, 110.00338850283886]
-  metrics:
-    stroke_amplitude_deg: 79.05421805946635
-    mean_lift_N: 0.053632835661068676
-    mean_lift_gf: 5.469027207157253
-    mean_drag_N: 0.030180433429063853
-    lift_to_drag: 1.7770730757438389
-    lift_coefficient: 1.3028467116348825
-    aero_power_W: 0.22797437358415476
-    damping_power_W: 0.0026072265545961887
-    input_power_W: 0.2305790751904141
-    rotation_amplitude_deg: 69.04398283287587
-    alpha_midstroke_deg: 24.81185294423257
-    flip_phase_deg: -20.928624375870598
-    flip_duration: 0.14375
-    floquet_multipliers:
-    - [0.40861334745495326, 0.0]
-    - [0.18471241728453217, 0.0]
-    - [0.028391974562361207, 0.0]
-    - [4.210537153143897e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.0950466059282306e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.40861334745495326, 0.0]
-  - [0.18471241728453217, 0.0]
-  - [0.028391974562361207, 0.0]
-  - [4.210537153143897e-09, 0.0]
-  arclength: 8.57669397920237
-  newton_iterations: 3
-- parameter: 11.196506546652612
-  frequency_hz: 11.1965065467
-  initial_state: [-0.4905117576513702, -1.1500452073507552, 85.49253031149921, 111.70410926087499]
-  metrics:
-    stroke_amplitude_deg: 78.69013928627
-    mean_lift_N: 0.05335885342820441
-    mean_lift_gf: 5.441088794665294
-    mean_drag_N: 0.030085738588140024
-    lift_to_drag: 1.7735596974587415
-    lift_coefficient: 1.3041073879534586
-    aero_power_W: 0.22631109934109667
-    damping_power_W: 0.0026024225165839528
-    input_power_W: 0.22890406490499743
-    rotation_amplitude_deg: 69.03540757075584
-    alpha_midstroke_deg: 24.42603605647699
-    flip_phase_deg: -20.859491693020804
-    flip_duration: 0.144875
-    floquet_multipliers:
-    - [0.3898810093108441, 0.0]
-    - [0.1859665533294991, 0.0]
-    - [0.005307278307861683, 0.0]
-    - [2.2157341636947247e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.131404432295974e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3898810093108441, 0.0]
-  - [0.1859665533294991, 0.0]
-  - [0.005307278307861683, 0.0]
-  - [2.2157341636947247e-08, 0.0]
-  arclength: 8.622151842493727
-  newton_iterations: 5
-- parameter: 11.212130428226118
-  frequency_hz: 11.2121304282
-  initial_state: [-0.4981694304240157, -1.163140077803012, 85.45475283823482, 85.66740662029379]
-  metrics:
-    stroke_amplitude_deg: 78.39597744560979
-    mean_lift_N: 0.0531287044537048
-    mean_lift_gf: 5.417620130595545
-    mean_drag_N: 0.029994005050067045
-    lift_to_drag: 1.771310779104708
-    lift_coefficient: 1.304601747694062
-    aero_power_W: 0.22490640076036758
-    damping_power_W: 0.0025992917513548773
-    input_power_W: 0.22752281455640438
-    rotation_amplitude_deg: 69.02652326906227
-    alpha_midstroke_deg: 24.368054263541346
-    flip_phase_deg: -20.827727466064957
-    flip_duration: 0.14575000000000002
-    floquet_multipliers:
-    - [0.41696575186066587, 0.0]
-    - [0.1833142518877595, 0.0]
-    - [0.031456515611309764, 0.0]
-    - [4.347308949620875e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.525418809234162e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.41696575186066587, 0.0]
-  - [0.1833142518877595, 0.0]
-  - [0.031456515611309764, 0.0]
-  - [4.347308949620875e-09, 0.0]
-  arclength: 8.681247064772492
-  newton_iterations: 3
-- parameter: 11.231696740098789
-  frequency_hz: 11.2316967401
-  initial_state: [-0.5077397302856387, -1.172803964905638, 85.61258540479561, 22.29890259912096]
-  metrics:
-    stroke_amplitude_deg: 77.97416821871781
-    mean_lift_N: 0.0528006033518433
-    mean_lift_gf: 5.384163129289135
-    mean_drag_N: 0.029880558395899447
-    lift_to_drag: 1.7670554429494598
-    lift_coefficient: 1.3060482373908626
-    aero_power_W: 0.2229556767569952
-    damping_power_W: 0.002594327981503242
-    input_power_W: 0.2255484913624716
-    rotation_amplitude_deg: 69.01041045490584
-    alpha_midstroke_deg: 24.416053207525277
-    flip_phase_deg: -20.74480312172543
-    flip_duration: 0.14700000000000002
-    floquet_multipliers:
-    - [0.42061300035878446, 0.0]
-    - [0.18101688456337575, 0.0]
-    - [0.018586343605200627, 0.0]
-    - [8.600932309219021e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.7097590310182195e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.42061300035878446, 0.0]
-  - [0.18101688456337575, 0.0]
-  - [0.018586343605200627, 0.0]
-  - [8.600932309219021e-09, 0.0]
-  arclength: 8.758070853734887
-  newton_iterations: 3
-- parameter: 11.259755611053174
-  frequency_hz: 11.2597556111
-  initial_state: [-0.5216337393114554, -1.164366360877896, 85.85716333132078, -84.46006694279541]
-  metrics:
-    stroke_amplitude_deg: 77.41074613134097
-    mean_lift_N: 0.052332033506386204
-    mean_lift_gf: 5.336382302456619
-    mean_drag_N: 0.02969238846870661
-    lift_to_drag: 1.7624730176738717
-    lift_coefficient: 1.3068319572950395
-    aero_power_W: 0.2202350325389332
-    damping_power_W: 0.0025909268586766627
-    input_power_W: 0.2228411396165163
-    rotation_amplitude_deg: 68.99691767002193
-    alpha_midstroke_deg: 24.473922443025305
-    flip_phase_deg: -20.703925047797792
-    flip_duration: 0.148
-    floquet_multipliers:
-    - [0.39281211281712203, 0.0]
-    - [0.1746674904420307, 0.0]
-    - [-0.00012892653479856288, 0.0]
-    - [-4.143857681559612e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.812125863547337e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.39281211281712203, 0.0]
-  - [0.1746674904420307, 0.0]
-  - [-0.00012892653479856288, 0.0]
-  - [-4.143857681559612e-07, 0.0]
-  arclength: 8.857941779386001
-  newton_iterations: 5
-- parameter: 11.299243491845308
-  frequency_hz: 11.2992434918
-  initial_state: [-0.5424065466114548, -1.1095816140303636, 84.77913966971308, -127.95569892133138]
-  metrics:
-    stroke_amplitude_deg: 76.58301756409445
-    mean_lift_N: 0.05147644268941614
-    mean_lift_gf: 5.249136319682679
-    mean_drag_N: 0.029285273268867297
-    lift_to_drag: 1.757758659678956
-    lift_coefficient: 1.3042396947693142
-    aero_power_W: 0.21608446062931694
-    damping_power_W: 0.002605210194182193
-    input_power_W: 0.218696376390927
-    rotation_amplitude_deg: 68.9887434500221
-    alpha_midstroke_deg: 24.47553646052731
-    flip_phase_deg: -20.997018303113776
-    flip_duration: 0.146
-    floquet_multipliers:
-    - [0.3934374057557022, 0.0]
-    - [0.08591399952176795, 0.0]
-    - [0.012656543068107623, 0.0]
-    - [1.7518007486644281e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.0661538789712325e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3934374057557022, 0.0]
-  - [0.08591399952176795, 0.0]
-  - [0.012656543068107623, 0.0]
-  - [1.7518007486644281e-09, 0.0]
-  arclength: 8.987773982732449
-  newton_iterations: 11
-- parameter: 11.30209432656151
-  frequency_hz: 11.3020943266
-  initial_state: [-0.5444400930836087, -1.1003593105781178, 84.60191644411273, -126.48511454445435]
-  metrics:
-    stroke_amplitude_deg: 76.51998893457971
-    mean_lift_N: 0.051346794401619975
-    mean_lift_gf: 5.23591587357762
-    mean_drag_N: 0.029196963922219085
-    lift_to_drag: 1.7586347175825607
-    lift_coefficient: 1.302441586184956
-    aero_power_W: 0.21572152090251004
-    damping_power_W: 0.0026136398088896775
-    input_power_W: 0.21833834173773595
-    rotation_amplitude_deg: 68.99755476586529
-    alpha_midstroke_deg: 24.511137145252924
-    flip_phase_deg: -21.18124184310355
-    flip_duration: 0.14475000000000002
-    floquet_multipliers:
-    - [0.6960633336687316, 0.0]
-    - [0.1726550837864168, 0.10124393712126804]
-    - [0.1726550837864168, -0.10124393712126804]
-    - [4.0085866975629637e-11, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4569252064997363e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.6960633336687316, 0.0]
-  - [0.1726550837864168, 0.10124393712126804]
-  - [0.1726550837864168, -0.10124393712126804]
-  - [4.0085866975629637e-11, 0.0]
-  arclength: 9.007248813234416
-  newton_iterations: 12
-- parameter: 11.305996027382495
-  frequency_hz: 11.3059960274
-  initial_state: [-0.5467502918857617, -1.0900698865731404, 84.39013280497227, -124.604979331285]
-  metrics:
-    stroke_amplitude_deg: 76.43462468124363
-    mean_lift_N: 0.05119712726084099
-    mean_lift_gf: 5.220654072577383
-    mean_drag_N: 0.029099816317187055
-    lift_to_drag: 1.759362557577476
-    lift_coefficient: 1.3006493616796106
-    aero_power_W: 0.21526397082351145
-    damping_power_W: 0.00262117770370469
-    input_power_W: 0.21788880266722527
-    rotation_amplitude_deg: 69.00316109946665
-    alpha_midstroke_deg: 24.497997387866196
-    flip_phase_deg: -21.380349902026694
-    flip_duration: 0.144
-    floquet_multipliers:
-    - [0.47321189893299087, 0.0]
-    - [0.18615501878128723, 0.0]
-    - [0.06261680775603061, 0.0]
-    - [1.5833665350756448e-10, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6770664505903394e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.47321189893299087, 0.0]
-  - [0.18615501878128723, 0.0]
-  - [0.06261680775603061, 0.0]
-  - [1.5833665350756448e-10, 0.0]
-  arclength: 9.018933711535595
-  newton_iterations: 4
-- parameter: 11.315015684918103
-  frequency_hz: 11.3150156849
-  initial_state: [-0.5507964564381841, -1.078200523217389, 83.99924251915193, -122.03399770854399]
-  metrics:
-    stroke_amplitude_deg: 76.2309439467777
-    mean_lift_N: 0.05100411824829114
-    mean_lift_gf: 5.200972630642588
-    mean_drag_N: 0.02901272552047091
-    lift_to_drag: 1.7579912722196147
-    lift_coefficient: 1.3006034430809488
-    aero_power_W: 0.21428573128238998
-    damping_power_W: 0.002620726182812675
-    input_power_W: 0.21691067909681477
-    rotation_amplitude_deg: 69.00124415156064
-    alpha_midstroke_deg: 24.480836131036718
-    flip_phase_deg: -21.43478930049973
-    flip_duration: 0.14450000000000002
-    floquet_multipliers:
-    - [0.39859262612444923, 0.0]
-    - [0.2170708955369954, 0.0]
-    - [0.003189597477445551, 0.0]
-    - [3.8795484825688134e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9462534669557148e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.39859262612444923, 0.0]
-  - [0.2170708955369954, 0.0]
-  - [0.003189597477445551, 0.0]
-  - [3.8795484825688134e-08, 0.0]
-  arclength: 9.03412407932713
-  newton_iterations: 3
-- parameter: 11.327222118831946
-  frequency_hz: 11.3272221188
-  initial_state: [-0.555921188795144, -1.0654427039877716, 83.48856632807158, -118.88509327686606]
-  metrics:
-    stroke_amplitude_deg: 75.94881588230218
-    mean_lift_N: 0.050776425625411944
-    mean_lift_gf: 5.17775444473005
-    mean_drag_N: 0.02892848341390572
-    lift_to_drag: 1.7552398063496157
-    lift_coefficient: 1.3016249027375906
-    aero_power_W: 0.2129596898245934
-    damping_power_W: 0.0026158382284513166
-    input_power_W: 0.2155725901954849
-    rotation_amplitude_deg: 68.99159292168306
-    alpha_midstroke_deg: 24.54488723027156
-    flip_phase_deg: -21.398344901921707
-    flip_duration: 0.14550000000000002
-    floquet_multipliers:
-    - [0.38676067775661227, 0.0]
-    - [0.22013239534743484, 0.0]
-    - [0.02602348417651163, 0.0]
-    - [7.4300160488219305e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.3628159114138485e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.38676067775661227, 0.0]
-  - [0.22013239534743484, 0.0]
-  - [0.02602348417651163, 0.0]
-  - [7.4300160488219305e-09, 0.0]
-  arclength: 9.053871557456125
-  newton_iterations: 4
-- parameter: 11.343223795842004
-  frequency_hz: 11.3432237958
-  initial_state: [-0.562496079000417, -1.0501514454758352, 82.83197756521056, -114.68778456790446]
-  metrics:
-    stroke_amplitude_deg: 75.5860747654119
-    mean_lift_N: 0.05049346211637552
-    mean_lift_gf: 5.148900196945493
-    mean_drag_N: 0.0288288919808588
-    lift_to_drag: 1.751488130376329
-    lift_coefficient: 1.303140174823363
-    aero_power_W: 0.211236603845129
-    damping_power_W: 0.002608462842117648
-    input_power_W: 0.21384233169805086
-    rotation_amplitude_deg: 68.97854502431687
-    alpha_midstroke_deg: 24.53462441754869
-    flip_phase_deg: -21.319229306234863
-    flip_duration: 0.14725000000000002
-    floquet_multipliers:
-    - [0.3852430044737215, 0.0]
-    - [0.21962280399000647, 0.0]
-    - [0.037753021854227534, 0.0]
-    - [6.7839962229996024e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2789746417634714e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3852430044737215, 0.0]
-  - [0.21962280399000647, 0.0]
-  - [0.037753021854227534, 0.0]
-  - [6.7839962229996024e-09, 0.0]
-  arclength: 9.079543279023818
-  newton_iterations: 2
-- parameter: 11.363828686686087
-  frequency_hz: 11.3638286867
-  initial_state: [-0.5707955526206143, -1.0315348219634166, 81.98258572541405, -108.90167510527006]
-  metrics:
-    stroke_amplitude_deg: 75.11789761189499
-    mean_lift_N: 0.05012648470658098
-    mean_lift_gf: 5.111478915489079
-    mean_drag_N: 0.028700012029858425
-    lift_to_drag: 1.746566679290282
-    lift_coefficient: 1.3050994767930244
-    aero_power_W: 0.20899612740086868
-    damping_power_W: 0.0025990787484164155
-    input_power_W: 0.21159275127764593
-    rotation_amplitude_deg: 68.95946850077596
-    alpha_midstroke_deg: 24.52066475816451
-    flip_phase_deg: -21.206342974797955
-    flip_duration: 0.14900000000000002
-    floquet_multipliers:
-    - [0.38820394099550903, 0.0]
-    - [0.21697343115248463, 0.0]
-    - [0.03805548105124977, 0.0]
-    - [7.811369668828327e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.1601870216905816e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.38820394099550903, 0.0]
-  - [0.21697343115248463, 0.0]
-  - [0.03805548105124977, 0.0]
-  - [7.811369668828327e-09, 0.0]
-  arclength: 9.11291651706182
-  newton_iterations: 3
-- parameter: 11.390067282034416
-  frequency_hz: 11.390067282
-  initial_state: [-0.58117896003127, -1.0089183795288037, 80.88573325790946, -100.72969116154077]
-  metrics:
-    stroke_amplitude_deg: 74.51925493139309
-    mean_lift_N: 0.04964309604028593
-    mean_lift_gf: 5.062186989469995
-    mean_drag_N: 0.028524666998204166
-    lift_to_drag: 1.7403567250552416
-    lift_coefficient: 1.3073198125115388
-    aero_power_W: 0.20609614970108492
-    damping_power_W: 0.002588609921299624
-    input_power_W: 0.208682661190221
-    rotation_amplitude_deg: 68.93650799233716
-    alpha_midstroke_deg: 24.47818405067304
-    flip_phase_deg: -21.073655684500835
-    flip_duration: 0.151
-    floquet_multipliers:
-    - [0.3974472243555388, 0.0]
-    - [0.2104203583938852, 0.0]
-    - [0.026483128542685024, 0.0]
-    - [1.2900628451268284e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.0055613396804774e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3974472243555388, 0.0]
-  - [0.2104203583938852, 0.0]
-  - [0.026483128542685024, 0.0]
-  - [1.2900628451268284e-08, 0.0]
-  arclength: 9.15630172651122
-  newton_iterations: 3
-- parameter: 11.42287561750181
-  frequency_hz: 11.4228756175
-  initial_state: [-0.5940333862876487, -0.9817995215584713, 79.48877009296616, -88.76712161827166]
-  metrics:
-    stroke_amplitude_deg: 73.77344025413957
-    mean_lift_N: 0.04899875244502928
-    mean_lift_gf: 4.9964822283888255
-    mean_drag_N: 0.028271714425905235
-    lift_to_drag: 1.7331369335045335
-    lift_coefficient: 1.3090210356305314
-    aero_power_W: 0.20239945613414603
-    damping_power_W: 0.0025804211178495906
-    input_power_W: 0.20498429306966168
-    rotation_amplitude_deg: 68.9111227732298
-    alpha_midstroke_deg: 24.506679321946265
-    flip_phase_deg: -20.980478410447375
-    flip_duration: 0.1525
-    floquet_multipliers:
-    - [0.42079348117909604, 0.0]
-    - [0.19395330535783428, 0.0]
-    - [0.004035738420765444, 0.0]
-    - [5.153391158528879e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1542224528163834e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.42079348117909604, 0.0]
-  - [0.19395330535783428, 0.0]
-  - [0.004035738420765444, 0.0]
-  - [5.153391158528879e-08, 0.0]
-  arclength: 9.212702498795442
-  newton_iterations: 7
-- parameter: 11.44106938379373
-  frequency_hz: 11.4410693838
-  initial_state: [-0.6013239515224545, -0.9662601478787181, 78.67594066459576, -80.53689481750322]
-  metrics:
-    stroke_amplitude_deg: 73.35582833990571
-    mean_lift_N: 0.04859281624889652
-    mean_lift_gf: 4.955088256325709
-    mean_drag_N: 0.02809260238660377
-    lift_to_drag: 1.7297370880836755
-    lift_coefficient: 1.3088267154454736
-    aero_power_W: 0.20027008067983737
-    damping_power_W: 0.0025812586720905264
-    input_power_W: 0.2028558698609721
-    rotation_amplitude_deg: 68.89997917597935
-    alpha_midstroke_deg: 24.574124535229334
-    flip_phase_deg: -21.02221905359116
-    flip_duration: 0.15200000000000002
-    floquet_multipliers:
-    - [0.4560625732587211, 0.0]
-    - [0.16853342075762806, 0.0]
-    - [0.005835378602158736, 0.0]
-    - [3.706686998209846e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2333635439299684e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.4560625732587211, 0.0]
-  - [0.16853342075762806, 0.0]
-  - [0.005835378602158736, 0.0]
-  - [3.706686998209846e-08, 0.0]
-  arclength: 9.246542962165975
-  newton_iterations: 3
-- parameter: 11.457533715562082
-  frequency_hz: 11.4575337156
-  initial_state: [-0.6093748951801675, -0.9448197356507481, 77.81604157294, -66.51384086859161]
-  metrics:
-    stroke_amplitude_deg: 72.97797539584738
-    mean_lift_N: 0.04801659500505154
-    mean_lift_gf: 4.896330041864606
-    mean_drag_N: 0.027749125696518974
-    lift_to_drag: 1.7303822661005512
-    lift_coefficient: 1.302980816361322
-    aero_power_W: 0.19813600104794407
-    damping_power_W: 0.0026060930403595736
-    input_power_W: 0.20074685301171416
-    rotation_amplitude_deg: 68.91684291676269
-    alpha_midstroke_deg: 24.61800914241899
-    flip_phase_deg: -21.58208626982209
-    flip_duration: 0.14825
-    floquet_multipliers:
-    - [0.9089221937653358, 0.0]
-    - [0.19805319828385232, 0.12792847211037664]
-    - [0.19805319828385232, -0.12792847211037664]
-    - [3.5820401815837554e-11, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.37060922207212e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.9089221937653358, 0.0]
-  - [0.19805319828385232, 0.12792847211037664]
-  - [0.19805319828385232, -0.12792847211037664]
-  - [3.5820401815837554e-11, 0.0]
-  arclength: 9.290535564547667
-  newton_iterations: 6
-- parameter: 11.469462513206873
-  frequency_hz: 11.4694625132
-  initial_state: [-0.6136150453909192, -0.934325573277368, 77.23764309374019, -57.62097298498932]
-  metrics:
-    stroke_amplitude_deg: 72.68126790898205
-    mean_lift_N: 0.04765812013756431
-    mean_lift_gf: 4.8597757784324225
-    mean_drag_N: 0.027555932734815894
-    lift_to_drag: 1.7295048799908723
-    lift_coefficient: 1.3011230077052265
-    aero_power_W: 0.19665541214702062
-    damping_power_W: 0.0026116316846722678
-    input_power_W: 0.19927193785883332
-    rotation_amplitude_deg: 68.92132678961804
-    alpha_midstroke_deg: 24.592758000048217
-    flip_phase_deg: -21.85578704974106
-    flip_duration: 0.14775000000000002
-    floquet_multipliers:
-    - [0.30948674887051403, 0.043190833047344855]
-    - [0.30948674887051403, -0.043190833047344855]
-    - [0.011895944726074685, 0.0]
-    - [2.5985448161410537e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.455954005877016e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30948674887051403, 0.043190833047344855]
-  - [0.30948674887051403, -0.043190833047344855]
-  - [0.011895944726074685, 0.0]
-  - [2.5985448161410537e-08, 0.0]
-  arclength: 9.312531865738514
-  newton_iterations: 5
-- parameter: 11.485990577146072
-  frequency_hz: 11.4859905771
-  initial_state: [-0.6184642614816872, -0.9273775692157311, 76.52972647527834, -50.67643890587693]
-  metrics:
-    stroke_amplitude_deg: 72.2756719756892
-    mean_lift_N: 0.047336058284144764
-    mean_lift_gf: 4.826934609081059
-    mean_drag_N: 0.027441454164632083
-    lift_to_drag: 1.7249835959915651
-    lift_coefficient: 1.303117192150592
-    aero_power_W: 0.19473465431640266
-    damping_power_W: 0.0026015044723845244
-    input_power_W: 0.19734110850701647
-    rotation_amplitude_deg: 68.90394507388227
-    alpha_midstroke_deg: 24.622420399303206
-    flip_phase_deg: -21.76663871578393
-    flip_duration: 0.149875
-    floquet_multipliers:
-    - [0.30491805408667016, 0.05095787586976974]
-    - [0.30491805408667016, -0.05095787586976974]
-    - [0.04231834895128049, 0.0]
-    - [1.0755463671409392e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.508204330427251e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30491805408667016, 0.05095787586976974]
-  - [0.30491805408667016, -0.05095787586976974]
-  - [0.04231834895128049, 0.0]
-  - [1.0755463671409392e-08, 0.0]
-  arclength: 9.341127057286615
-  newton_iterations: 2
-- parameter: 11.50752836813659
-  frequency_hz: 11.5075283681
-  initial_state: [-0.6245983999101778, -0.9199636636349627, 75.61427463428767, -41.837307472765715]
-  metrics:
-    stroke_amplitude_deg: 71.75104324426113
-    mean_lift_N: 0.046925317369493964
-    mean_lift_gf: 4.7850506920807785
-    mean_drag_N: 0.0273001068918802
-    lift_to_drag: 1.718869363967613
-    lift_coefficient: 1.3058678846758944
-    aero_power_W: 0.19223865031220294
-    damping_power_W: 0.002587854382322752
-    input_power_W: 0.19483152287674002
-    rotation_amplitude_deg: 68.87901291799602
-    alpha_midstroke_deg: 24.64411341507597
-    flip_phase_deg: -21.615539059785114
-    flip_duration: 0.15225
-    floquet_multipliers:
-    - [0.30237494055367, 0.05072397036984661]
-    - [0.30237494055367, -0.05072397036984661]
-    - [0.04968667777024692, 0.0]
-    - [1.8083137566244773e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.5756521019970872e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30237494055367, 0.05072397036984661]
-  - [0.30237494055367, -0.05072397036984661]
-  - [0.04968667777024692, 0.0]
-  - [1.8083137566244773e-09, 0.0]
-  arclength: 9.378300806299146
-  newton_iterations: 2
-- parameter: 11.534946705189608
-  frequency_hz: 11.5349467052
-  initial_state: [-0.6322229785835043, -0.912392612426022, 74.43794638247138, -30.11093546708447]
-  metrics:
-    stroke_amplitude_deg: 71.08230501937979
-    mean_lift_N: 0.046388665653038584
-    mean_lift_gf: 4.73032744648158
-    mean_drag_N: 0.027110009557481357
-    lift_to_drag: 1.711126864587808
-    lift_coefficient: 1.3090922811911063
-    aero_power_W: 0.18902535176983948
-    damping_power_W: 0.0025721180479229885
-    input_power_W: 0.19160258355894802
-    rotation_amplitude_deg: 68.85089523453604
-    alpha_midstroke_deg: 24.644384099726498
-    flip_phase_deg: -21.427332071709895
-    flip_duration: 0.15525
-    floquet_multipliers:
-    - [0.30466300959276726, 0.02724609770384857]
-    - [0.30466300959276726, -0.02724609770384857]
-    - [0.03815509798659297, 0.0]
-    - [1.2205273912087101e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.6689312276313438e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30466300959276726, 0.02724609770384857]
-  - [0.30466300959276726, -0.02724609770384857]
-  - [0.03815509798659297, 0.0]
-  - [1.2205273912087101e-08, 0.0]
-  arclength: 9.426626680015437
-  newton_iterations: 3
-- parameter: 11.568971005333076
-  frequency_hz: 11.5689710053
-  initial_state: [-0.6415681220902062, -0.9058527331335046, 72.95229978799682, -13.880505283589843]
-  metrics:
-    stroke_amplitude_deg: 70.25236547793932
-    mean_lift_N: 0.04567876621156408
-    mean_lift_gf: 4.657937849476027
-    mean_drag_N: 0.026840723021542334
-    lift_to_drag: 1.70184559390976
-    lift_coefficient: 1.3119448133443878
-    aero_power_W: 0.18496535161169717
-    damping_power_W: 0.0025580097874459726
-    input_power_W: 0.18752473459581037
-    rotation_amplitude_deg: 68.8157438709207
-    alpha_midstroke_deg: 24.635801938385427
-    flip_phase_deg: -21.26063879784179
-    flip_duration: 0.1575
-    floquet_multipliers:
-    - [0.371231095520454, 0.0]
-    - [0.24614408625012424, 0.0]
-    - [0.011062965213415021, 0.0]
-    - [5.7071333342782904e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.3227495572450884e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.371231095520454, 0.0]
-  - [0.24614408625012424, 0.0]
-  - [0.011062965213415021, 0.0]
-  - [5.7071333342782904e-08, 0.0]
-  arclength: 9.489450315846613
-  newton_iterations: 5
-- parameter: 11.606958536031028
-  frequency_hz: 11.606958536
-  initial_state: [-0.6530398777951336, -0.9049730792232473, 71.18935955057417, 13.76844285510979]
-  metrics:
-    stroke_amplitude_deg: 69.32180775903697
-    mean_lift_N: 0.04466762028459615
-    mean_lift_gf: 4.554829659934447
-    mean_drag_N: 0.026353011061355697
-    lift_to_drag: 1.694972167719277
-    lift_coefficient: 1.3089671919450012
-    aero_power_W: 0.18011855005159524
-    damping_power_W: 0.0025684239790874255
-    input_power_W: 0.1826887189947353
-    rotation_amplitude_deg: 68.80306253076593
-    alpha_midstroke_deg: 24.708240275007974
-    flip_phase_deg: -21.571886432428872
-    flip_duration: 0.1545
-    floquet_multipliers:
-    - [0.6419115897787464, 0.0]
-    - [0.12459819053371338, 0.1310004137494848]
-    - [0.12459819053371338, -0.1310004137494848]
-    - [1.7696070618065267e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.551569808065778e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.6419115897787464, 0.0]
-  - [0.12459819053371338, 0.1310004137494848]
-  - [0.12459819053371338, -0.1310004137494848]
-  - [1.7696070618065267e-09, 0.0]
-  arclength: 9.571121042427142
-  newton_iterations: 5
-- parameter: 11.607513159292525
-  frequency_hz: 11.6075131593
-  initial_state: [-0.6544748184431288, -0.9077660607844305, 71.08093680705733, 23.819534087543403]
-  metrics:
-    stroke_amplitude_deg: 69.30166343820909
-    mean_lift_N: 0.044443119869445935
-    mean_lift_gf: 4.531936988619552
-    mean_drag_N: 0.026165228405016054
-    lift_to_drag: 1.6985565415865387
-    lift_coefficient: 1.3030210212816038
-    aero_power_W: 0.1798164648293814
-    damping_power_W: 0.0025912961302310693
-    input_power_W: 0.182409612612207
-    rotation_amplitude_deg: 68.8263983369915
-    alpha_midstroke_deg: 24.73282011007777
-    flip_phase_deg: -22.114974649985022
-    flip_duration: 0.15125000000000002
-    floquet_multipliers:
-    - [0.9636620548883292, 0.0]
-    - [0.21045761886123532, 0.1300431503707331]
-    - [0.21045761886123532, -0.1300431503707331]
-    - [1.0675842958585131e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.01056862893638381
-  verification: {status: verified, energy_balance_error: 1.0151069167978597e-05}
-  stable: true
-  collocation_multipliers:
-  - [1.166475306688477, 0.0]
-  - [0.20749126514143496, 0.14078686054995712]
-  - [0.20749126514143496, -0.14078686054995712]
-  - [3.447349237923375e-09, 0.0]
-  arclength: 9.597664028565815
-  newton_iterations: 5
-- parameter: 11.655348615006439
-  frequency_hz: 11.655348615
-  initial_state: [-0.6628803222094116, -0.9199611292881724, 69.06535350803375, 49.85861154427242]
-  metrics:
-    stroke_amplitude_deg: 68.07533115661928
-    mean_lift_N: 0.04340914579554716
-    mean_lift_gf: 4.426500975924211
-    mean_drag_N: 0.02576319931180888
-    lift_to_drag: 1.6849283844825143
-    lift_coefficient: 1.3081686882636674
-    aero_power_W: 0.1741395199940077
-    damping_power_W: 0.002562657573865306
-    input_power_W: 0.1767043410972994
-    rotation_amplitude_deg: 68.77928247550463
-    alpha_midstroke_deg: 24.756906065455297
-    flip_phase_deg: -22.009671884006753
-    flip_duration: 0.15675
-    floquet_multipliers:
-    - [0.30049638901904624, 0.12765310455825513]
-    - [0.30049638901904624, -0.12765310455825513]
-    - [0.05776651269418187, 0.0]
-    - [1.3681158266014745e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.0015216937875788647
-  verification: {status: verified, energy_balance_error: 1.2243781974808864e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3011832814879195, 0.1272270085514549]
-  - [0.3011832814879195, -0.1272270085514549]
-  - [0.057060508656437386, 0.0]
-  - [1.6663100576054005e-08, 0.0]
-  arclength: 9.632169910546088
-  newton_iterations: 5
-- parameter: 11.678198605217242
-  frequency_hz: 11.6781986052
-  initial_state: [-0.6665704902639904, -0.9269242629830935, 68.11786032295761, 60.03257144197606]
-  metrics:
-    stroke_amplitude_deg: 67.49760203749275
-    mean_lift_N: 0.04295699704346574
-    mean_lift_gf: 4.380394634606694
-    mean_drag_N: 0.025607126868087752
-    lift_to_drag: 1.6775406809500302
-    lift_coefficient: 1.3116503615481367
-    aero_power_W: 0.17146075413496933
-    damping_power_W: 0.002546142895208202
-    input_power_W: 0.17400918201136775
-    rotation_amplitude_deg: 68.75292867001048
-    alpha_midstroke_deg: 24.744114549665593
-    flip_phase_deg: -21.816061402265195
-    flip_duration: 0.15975
-    floquet_multipliers:
-    - [0.3016181391787147, 0.12152811568719812]
-    - [0.3016181391787147, -0.12152811568719812]
-    - [0.04974415994382033, 0.0]
-    - [2.3018080118633817e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3131382860397413e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3016181391787147, 0.12152811568719812]
-  - [0.3016181391787147, -0.12152811568719812]
-  - [0.04974415994382033, 0.0]
-  - [2.3018080118633817e-08, 0.0]
-  arclength: 9.677027557120443
-  newton_iterations: 2
-- parameter: 11.705937330654555
-  frequency_hz: 11.7059373307
-  initial_state: [-0.6709842955431924, -0.9378691753172206, 66.96809507697297, 73.23346793372464]
-  metrics:
-    stroke_amplitude_deg: 66.80101218422601
-    mean_lift_N: 0.04238815739523863
-    mean_lift_gf: 4.322389133418509
-    mean_drag_N: 0.02539981900761873
-    lift_to_drag: 1.6688369859062464
-    lift_coefficient: 1.315160128235052
-    aero_power_W: 0.16818913923243242
-    damping_power_W: 0.0025293239808399154
-    input_power_W: 0.17072089436986926
-    rotation_amplitude_deg: 68.72110642686836
-    alpha_midstroke_deg: 24.782291341201955
-    flip_phase_deg: -21.613979138158346
-    flip_duration: 0.162625
-    floquet_multipliers:
-    - [0.3035639304814235, 0.10839579825084636]
-    - [0.3035639304814235, -0.10839579825084636]
-    - [0.030400652960161707, 0.0]
-    - [4.46593611254896e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4240533391617818e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3035639304814235, 0.10839579825084636]
-  - [0.3035639304814235, -0.10839579825084636]
-  - [0.030400652960161707, 0.0]
-  - [4.46593611254896e-08, 0.0]
-  arclength: 9.735342497667105
-  newton_iterations: 2
-- parameter: 11.736734177439546
-  frequency_hz: 11.7367341774
-  initial_state: [-0.6759687886901871, -0.9552184460655917, 65.68749750794166, 90.38082940009734]
-  metrics:
-    stroke_amplitude_deg: 66.0311934974391
-    mean_lift_N: 0.04170745478014676
-    mean_lift_gf: 4.252976784135944
-    mean_drag_N: 0.025124325643534843
-    lift_to_drag: 1.660042755849218
-    lift_coefficient: 1.3174478334996078
-    aero_power_W: 0.16448262279876066
-    damping_power_W: 0.0025176782888040226
-    input_power_W: 0.16700792831169087
-    rotation_amplitude_deg: 68.68860984898481
-    alpha_midstroke_deg: 24.812292618817537
-    flip_phase_deg: -21.492385891062955
-    flip_duration: 0.16375
-    floquet_multipliers:
-    - [0.30928586755259857, 0.05846290595131668]
-    - [0.30928586755259857, -0.05846290595131668]
-    - [0.0025804757463093225, 0.0]
-    - [6.623978780961176e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.566983258391394e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30928586755259857, 0.05846290595131668]
-  - [0.30928586755259857, -0.05846290595131668]
-  - [0.0025804757463093225, 0.0]
-  - [6.623978780961176e-07, 0.0]
-  arclength: 9.811151920377766
-  newton_iterations: 6
-- parameter: 11.763373072502246
-  frequency_hz: 11.7633730725
-  initial_state: [-0.68250862391721, -1.0033341971900411, 64.54433754245572, 128.90921169894307]
-  metrics:
-    stroke_amplitude_deg: 65.34689217412316
-    mean_lift_N: 0.040723681438983556
-    mean_lift_gf: 4.152659821547986
-    mean_drag_N: 0.024555200758685156
-    lift_to_drag: 1.6584544284200007
-    lift_coefficient: 1.3075129093120905
-    aero_power_W: 0.16071136994812837
-    damping_power_W: 0.00255222560501253
-    input_power_W: 0.16327109454535924
-    rotation_amplitude_deg: 68.70518196107759
-    alpha_midstroke_deg: 24.801237659351532
-    flip_phase_deg: -22.36053595922108
-    flip_duration: 0.15625000000000003
-    floquet_multipliers:
-    - [1.8196194324191193, 0.0]
-    - [0.21280981859270182, 0.19412492846266832]
-    - [0.21280981859270182, -0.19412492846266832]
-    - [1.2007861138100617e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.017378541491692198
-  verification: {status: verified, energy_balance_error: 4.5929698941584006e-05}
-  stable: false
-  collocation_multipliers:
-  - [1.7381444658650773, 0.0]
-  - [0.2096591981672658, 0.19610740423992915]
-  - [0.2096591981672658, -0.19610740423992915]
-  - [1.7126276976981285e-10, 0.0]
-  arclength: 9.886961343088426
-  newton_iterations: 8
-- parameter: 11.765519475051654
-  frequency_hz: 11.7655194751
-  initial_state: [-0.6830438755080274, -1.0201857001311272, 64.49007997544292, 140.73270114635]
-  metrics:
-    stroke_amplitude_deg: 65.27706728648542
-    mean_lift_N: 0.04051913557205706
-    mean_lift_gf: 4.131801947867729
-    mean_drag_N: 0.02440038946876113
-    lift_to_drag: 1.6605938042067785
-    lift_coefficient: 1.3032545791756815
-    aero_power_W: 0.1603181897833521
-    damping_power_W: 0.002565346609746377
-    input_power_W: 0.1628909974877917
-    rotation_amplitude_deg: 68.71994861482027
-    alpha_midstroke_deg: 24.789656627633573
-    flip_phase_deg: -22.808943088858285
-    flip_duration: 0.15475
-    floquet_multipliers:
-    - [0.30987712251754007, 0.19454952333537331]
-    - [0.30987712251754007, -0.19454952333537331]
-    - [8.808758138679062e-05, 0.0]
-    - [1.6589851212607348e-05, 0.0]
-    stable: true
-    periodicity_residual: 0.0004871298258024377
-  verification: {status: verified, energy_balance_error: 4.580421759515805e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.31191860133438326, 0.19350426478244537]
-  - [0.31191860133438326, -0.19350426478244537]
-  - [-3.327260752828986e-05, 1.4188650855045225e-05]
-  - [-3.327260752828986e-05, -1.4188650855045225e-05]
-  arclength: 9.909704169901625
-  newton_iterations: 7
-- parameter: 11.772903342087856
-  frequency_hz: 11.7729033421
-  initial_state: [-0.6834938444926093, -1.0265053581609955, 64.21492569626405, 144.65871918536197]
-  metrics:
-    stroke_amplitude_deg: 65.08555380660704
-    mean_lift_N: 0.040366770508680545
-    mean_lift_gf: 4.116265035326085
-    mean_drag_N: 0.02434359720617823
-    lift_to_drag: 1.6582089395742938
-    lift_coefficient: 1.3043682256637827
-    aero_power_W: 0.15948995216719514
-    damping_power_W: 0.002559577623587808
-    input_power_W: 0.16205694256171926
-    rotation_amplitude_deg: 68.71164574052776
-    alpha_midstroke_deg: 24.8317354933094
-    flip_phase_deg: -22.78579762687892
-    flip_duration: 0.155875
-    floquet_multipliers:
-    - [0.2985093548121145, 0.19570233556773578]
-    - [0.2985093548121145, -0.19570233556773578]
-    - [0.02534719555439864, 0.0]
-    - [6.841885828622744e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.574176717850632e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2985093548121145, 0.19570233556773578]
-  - [0.2985093548121145, -0.19570233556773578]
-  - [0.02534719555439864, 0.0]
-  - [6.841885828622744e-08, 0.0]
-  arclength: 9.923349865989543
-  newton_iterations: 2
-- parameter: 11.782779069354387
-  frequency_hz: 11.7827790694
-  initial_state: [-0.6840374542022388, -1.0335559987144156, 63.84056101272106, 148.87956326373256]
-  metrics:
-    stroke_amplitude_deg: 64.82881154412438
-    mean_lift_N: 0.040175103366505524
-    mean_lift_gf: 4.096720426088983
-    mean_drag_N: 0.024280587957521978
-    lift_to_drag: 1.6546182257526232
-    lift_coefficient: 1.3062851344178157
-    aero_power_W: 0.15839120179251515
-    damping_power_W: 0.0025507459995343274
-    input_power_W: 0.16094358818196072
-    rotation_amplitude_deg: 68.69826770646507
-    alpha_midstroke_deg: 24.854303784833697
-    flip_phase_deg: -22.707888442007707
-    flip_duration: 0.1575
-    floquet_multipliers:
-    - [0.2936567825198175, 0.1954849070913461]
-    - [0.2936567825198175, -0.1954849070913461]
-    - [0.0486610463330184, 0.0]
-    - [3.588804067140852e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0192328441160096e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2936567825198175, 0.1954849070913461]
-  - [0.2936567825198175, -0.1954849070913461]
-  - [0.0486610463330184, 0.0]
-  - [3.588804067140852e-08, 0.0]
-  arclength: 9.941089270903838
-  newton_iterations: 4
-- parameter: 11.795713554605431
-  frequency_hz: 11.7957135546
-  initial_state: [-0.684755959643639, -1.0424415067189694, 63.352669368647305, 153.91762674216685]
-  metrics:
-    stroke_amplitude_deg: 64.49735336638666
-    mean_lift_N: 0.039931718131658245
-    mean_lift_gf: 4.071902039091662
-    mean_drag_N: 0.024201295364101802
-    lift_to_drag: 1.649982677823504
-    lift_coefficient: 1.3088755197147184
-    aero_power_W: 0.15695994171995223
-    damping_power_W: 0.0025389761669711796
-    input_power_W: 0.15950051226380924
-    rotation_amplitude_deg: 68.68189506642703
-    alpha_midstroke_deg: 24.886672902688797
-    flip_phase_deg: -22.587936062456514
-    flip_duration: 0.15975
-    floquet_multipliers:
-    - [0.29292186018133703, 0.19344033243520392]
-    - [0.29292186018133703, -0.19344033243520392]
-    - [0.05999587342260966, 0.0]
-    - [3.738869620015656e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.996061223868312e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.29292186018133703, 0.19344033243520392]
-  - [0.29292186018133703, -0.19344033243520392]
-  - [0.05999587342260966, 0.0]
-  - [3.738869620015656e-08, 0.0]
-  arclength: 9.96415049729242
-  newton_iterations: 2
-- parameter: 11.812340634761524
-  frequency_hz: 11.8123406348
-  initial_state: [-0.6856570429910215, -1.0540131168329947, 62.72877807430206, 160.1948822834087]
-  metrics:
-    stroke_amplitude_deg: 64.07499983886636
-    mean_lift_N: 0.039620054735618485
-    mean_lift_gf: 4.040121217298311
-    mean_drag_N: 0.0240995513367722
-    lift_to_drag: 1.6440162798866877
-    lift_coefficient: 1.3121349097965676
-    aero_power_W: 0.155128856910293
-    damping_power_W: 0.0025242757575479435
-    input_power_W: 0.1576546602615762
-    rotation_amplitude_deg: 68.65948511433629
-    alpha_midstroke_deg: 24.876932382395022
-    flip_phase_deg: -22.42592713959646
-    flip_duration: 0.1625
-    floquet_multipliers:
-    - [0.2914049016615921, 0.19168878949509677]
-    - [0.2914049016615921, -0.19168878949509677]
-    - [0.06304813115159073, 0.0]
-    - [3.6443729197207986e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.68949305234499e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2914049016615921, 0.19168878949509677]
-  - [0.2914049016615921, -0.19168878949509677]
-  - [0.06304813115159073, 0.0]
-  - [3.6443729197207986e-08, 0.0]
-  arclength: 9.99413009159758
-  newton_iterations: 2
-- parameter: 11.833393670582725
-  frequency_hz: 11.8333936706
-  initial_state: [-0.6867609304582232, -1.0694709504132767, 61.942308079618165, 168.18904772364147]
-  metrics:
-    stroke_amplitude_deg: 63.543554422156255
-    mean_lift_N: 0.039220705842750364
-    mean_lift_gf: 3.9993989632290705
-    mean_drag_N: 0.023965775960731257
-    lift_to_drag: 1.6365297709122721
-    lift_coefficient: 1.3160316756901764
-    aero_power_W: 0.15281075483512047
-    damping_power_W: 0.002506834186280795
-    input_power_W: 0.15531901374290666
-    rotation_amplitude_deg: 68.63020569926339
-    alpha_midstroke_deg: 24.865376560362886
-    flip_phase_deg: -22.22256822446497
-    flip_duration: 0.16575
-    floquet_multipliers:
-    - [0.2863783588112875, 0.19044330289378228]
-    - [0.2863783588112875, -0.19044330289378228]
-    - [0.06009972626189505, 0.0]
-    - [7.420623055065425e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.172872471081461e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2863783588112875, 0.19044330289378228]
-  - [0.2863783588112875, -0.19044330289378228]
-  - [0.06009972626189505, 0.0]
-  - [7.420623055065425e-09, 0.0]
-  arclength: 10.033103564194285
-  newton_iterations: 2
-- parameter: 11.859502214732146
-  frequency_hz: 11.8595022147
-  initial_state: [-0.6879459880445484, -1.090512279748558, 60.95500571711129, 178.93908512404508]
-  metrics:
-    stroke_amplitude_deg: 62.87014426811052
-    mean_lift_N: 0.03869917704716008
-    mean_lift_gf: 3.9462178263892445
-    mean_drag_N: 0.02379045461590739
-    lift_to_drag: 1.6266682445523355
-    lift_coefficient: 1.3206643842353003
-    aero_power_W: 0.14988378058548596
-    damping_power_W: 0.002487360657131179
-    input_power_W: 0.1523546662276203
-    rotation_amplitude_deg: 68.59898354583125
-    alpha_midstroke_deg: 24.90298974974973
-    flip_phase_deg: -21.975147887554677
-    flip_duration: 0.169375
-    floquet_multipliers:
-    - [0.29598652106593604, 0.1606142047397041]
-    - [0.29598652106593604, -0.1606142047397041]
-    - [0.02247613889095857, 0.0]
-    - [1.5342170416730406e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00010813593967783937}
-  stable: true
-  collocation_multipliers:
-  - [0.29598652106593604, 0.1606142047397041]
-  - [0.29598652106593604, -0.1606142047397041]
-  - [0.02247613889095857, 0.0]
-  - [1.5342170416730406e-07, 0.0]
-  arclength: 10.083769078570002
-  newton_iterations: 4
-- parameter: 11.884976906227301
-  frequency_hz: 11.8849769062
-  initial_state: [-0.6894566940229818, -1.1150261879527537, 60.046880653799846, 189.92409400095394]
-  metrics:
-    stroke_amplitude_deg: 62.25736216743618
-    mean_lift_N: 0.03819490520384692
-    mean_lift_gf: 3.8947964089517746
-    mean_drag_N: 0.02359394935737015
-    lift_to_drag: 1.6188432307504212
-    lift_coefficient: 1.323548596228094
-    aero_power_W: 0.1470985466144832
-    damping_power_W: 0.002472863002033219
-    input_power_W: 0.14957326016085856
-    rotation_amplitude_deg: 68.5697219290257
-    alpha_midstroke_deg: 24.886876636717385
-    flip_phase_deg: -21.81006041498576
-    flip_duration: 0.1715
-    floquet_multipliers:
-    - [0.30463457894338664, 0.20583432938398738]
-    - [0.30463457894338664, -0.20583432938398738]
-    - [0.04381739506037553, 0.0]
-    - [5.621676259075361e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.23721602386805e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30463457894338664, 0.20583432938398738]
-  - [0.30463457894338664, -0.20583432938398738]
-  - [0.04381739506037553, 0.0]
-  - [5.621676259075361e-08, 0.0]
-  arclength: 10.149634247258435
-  newton_iterations: 3
-- parameter: 11.909986984098243
-  frequency_hz: 11.9099869841
-  initial_state: [-0.6907192258552964, -1.1462733312237559, 59.17849191577335, 199.61115104004756]
-  metrics:
-    stroke_amplitude_deg: 61.60066401223159
-    mean_lift_N: 0.037606600089235
-    mean_lift_gf: 3.834805982597013
-    mean_drag_N: 0.02335913304719845
-    lift_to_drag: 1.6099313280697847
-    lift_coefficient: 1.3255108349574116
-    aero_power_W: 0.14414628473709742
-    damping_power_W: 0.0024655337722695116
-    input_power_W: 0.1465763041319791
-    rotation_amplitude_deg: 68.55025717206725
-    alpha_midstroke_deg: 24.937131651356804
-    flip_phase_deg: -21.726125524321773
-    flip_duration: 0.171375
-    floquet_multipliers:
-    - [0.24905025565297395, 0.08466844802891775]
-    - [0.24905025565297395, -0.08466844802891775]
-    - [-0.003337107823356161, 0.0]
-    - [-1.96614766507614e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0002422927607442306}
-  stable: true
-  collocation_multipliers:
-  - [0.24905025565297395, 0.08466844802891775]
-  - [0.24905025565297395, -0.08466844802891775]
-  - [-0.003337107823356161, 0.0]
-  - [-1.96614766507614e-05, 0.0]
-  arclength: 10.235258966553397
-  newton_iterations: 9
-- parameter: 11.918702689069761
-  frequency_hz: 11.9187026891
-  initial_state: [-0.6913258413032497, -1.1604221611472723, 59.06505012328822, 188.96261297407665]
-  metrics:
-    stroke_amplitude_deg: 61.37209935667804
-    mean_lift_N: 0.0373749018980534
-    mean_lift_gf: 3.811179342390459
-    mean_drag_N: 0.02325446335929357
-    lift_to_drag: 1.6072141214609728
-    lift_coefficient: 1.3252344001671983
-    aero_power_W: 0.1430779563232226
-    damping_power_W: 0.0024667003035290474
-    input_power_W: 0.14549253881646756
-    rotation_amplitude_deg: 68.55354449622898
-    alpha_midstroke_deg: 24.912868303063156
-    flip_phase_deg: -21.764907360412018
-    flip_duration: 0.17075
-    floquet_multipliers:
-    - [0.3376162574793622, 0.027683506286192937]
-    - [0.3376162574793622, -0.027683506286192937]
-    - [0.00557215391199471, 0.0]
-    - [-1.8397429553955603e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0003582163780221106}
-  stable: true
-  collocation_multipliers:
-  - [0.3376162574793622, 0.027683506286192937]
-  - [0.3376162574793622, -0.027683506286192937]
-  - [0.00557215391199471, 0.0]
-  - [-1.8397429553955603e-07, 0.0]
-  arclength: 10.286633798130374
-  newton_iterations: 5
-- parameter: 11.92852097119439
-  frequency_hz: 11.9285209712
-  initial_state: [-0.6924918335831648, -1.176384538875344, 59.21306334110574, 154.59462480846193]
-  metrics:
-    stroke_amplitude_deg: 61.16443388605897
-    mean_lift_N: 0.03714561252663109
-    mean_lift_gf: 3.7877983334401746
-    mean_drag_N: 0.023126200400346728
-    lift_to_drag: 1.606213380650034
-    lift_coefficient: 1.3238810863975352
-    aero_power_W: 0.14197236040687497
-    damping_power_W: 0.002468068443485871
-    input_power_W: 0.14443684541535018
-    rotation_amplitude_deg: 68.53512578873651
-    alpha_midstroke_deg: 24.923445502755264
-    flip_phase_deg: -21.859726767258106
-    flip_duration: 0.169375
-    floquet_multipliers:
-    - [0.13354525542254098, 0.0850633223231737]
-    - [0.13354525542254098, -0.0850633223231737]
-    - [-0.1520531310005783, 0.0]
-    - [1.1850853171874311e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.4809701432882114e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.13354525542254098, 0.0850633223231737]
-  - [0.13354525542254098, -0.0850633223231737]
-  - [-0.1520531310005783, 0.0]
-  - [1.1850853171874311e-07, 0.0]
-  arclength: 10.353421079180444
-  newton_iterations: 4
-- parameter: 12.01534443655948
-  frequency_hz: 12.0153444366
-  initial_state: [-0.6944507691755505, -1.1229428063531262, 60.0512760570626, -223.44634347493627]
-  metrics:
-    stroke_amplitude_deg: 59.022869284695865
-    mean_lift_N: 0.03507938218745772
-    mean_lift_gf: 3.577101475779978
-    mean_drag_N: 0.02214207530576883
-    lift_to_drag: 1.5842861025008907
-    lift_coefficient: 1.3232790019617635
-    aero_power_W: 0.1327590832376902
-    damping_power_W: 0.002449645678150204
-    input_power_W: 0.1352356947948912
-    rotation_amplitude_deg: 68.48252640489446
-    alpha_midstroke_deg: 24.40266426316549
-    flip_phase_deg: -22.662008363723047
-    flip_duration: 0.17425000000000002
-    floquet_multipliers:
-    - [0.2717841255450838, 0.25425635318440337]
-    - [0.2717841255450838, -0.25425635318440337]
-    - [0.06193799801911062, 0.0]
-    - [1.0989609251296175e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.0004785018209593061
-  verification: {status: verified, energy_balance_error: 0.00019939912381632623}
-  stable: true
-  collocation_multipliers:
-  - [0.2820819652201232, 0.23932570163711653]
-  - [0.2820819652201232, -0.23932570163711653]
-  - [0.043292589277655905, 0.0]
-  - [1.7514208864802734e-07, 0.0]
-  arclength: 10.440244544545536
-  newton_iterations: 8
-- parameter: 12.041177190386282
-  frequency_hz: 12.0411771904
-  initial_state: [-0.6936248318099316, -1.1026489187775357, 59.09265897357803, -223.7829782175795]
-  metrics:
-    stroke_amplitude_deg: 58.39753934103304
-    mean_lift_N: 0.03462346610008502
-    mean_lift_gf: 3.530610973174838
-    mean_drag_N: 0.02199210896689455
-    lift_to_drag: 1.574358609817952
-    lift_coefficient: 1.3284833724917442
-    aero_power_W: 0.13026813304655557
-    damping_power_W: 0.0024291334469547683
-    input_power_W: 0.13271097355862693
-    rotation_amplitude_deg: 68.44918437340554
-    alpha_midstroke_deg: 24.42505908248846
-    flip_phase_deg: -22.40290473363786
-    flip_duration: 0.17875000000000002
-    floquet_multipliers:
-    - [0.2732212864817003, 0.24700653199104733]
-    - [0.2732212864817003, -0.24700653199104733]
-    - [0.04993127225086393, 0.0]
-    - [1.53699500172482e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010328509202395088}
-  stable: true
-  collocation_multipliers:
-  - [0.2732212864817003, 0.24700653199104733]
-  - [0.2732212864817003, -0.24700653199104733]
-  - [0.04993127225086393, 0.0]
-  - [1.53699500172482e-07, 0.0]
-  arclength: 10.49233862376459
-  newton_iterations: 3
-- parameter: 12.074317151661461
-  frequency_hz: 12.0743171517
-  initial_state: [-0.6927211771455238, -1.0736194739091405, 57.87198380832702, -224.4614290736773]
-  metrics:
-    stroke_amplitude_deg: 57.60754876274642
-    mean_lift_N: 0.03401754131339368
-    mean_lift_gf: 3.468823840291402
-    mean_drag_N: 0.021773559269466163
-    lift_to_drag: 1.5623325930500342
-    lift_coefficient: 1.3339253978763876
-    aero_power_W: 0.12706195468768708
-    damping_power_W: 0.002407607961652555
-    input_power_W: 0.12946970068590938
-    rotation_amplitude_deg: 68.40806829739577
-    alpha_midstroke_deg: 24.46126205321197
-    flip_phase_deg: -22.122570866665754
-    flip_duration: 0.18250000000000002
-    floquet_multipliers:
-    - [0.2738904444918355, 0.2386551244174768]
-    - [0.2738904444918355, -0.2386551244174768]
-    - [0.0318531147508486, 0.0]
-    - [2.6092368047738114e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0661689106649716e-06}
-  stable: true
-  collocation_multipliers:
-  - [0.2738904444918355, 0.2386551244174768]
-  - [0.2738904444918355, -0.2386551244174768]
-  - [0.0318531147508486, 0.0]
-  - [2.6092368047738114e-07, 0.0]
-  arclength: 10.560060926749362
-  newton_iterations: 5
-- parameter: 12.119303489025036
-  frequency_hz: 12.119303489
-  initial_state: [-0.6922680814505092, -1.0211194703913986, 56.23720316345196, -226.71019225981226]
-  metrics:
-    stroke_amplitude_deg: 56.557859703827205
-    mean_lift_N: 0.033119024390542116
-    mean_lift_gf: 3.3772006129047245
-    mean_drag_N: 0.021398694270209434
-    lift_to_drag: 1.5477123964824968
-    lift_coefficient: 1.337361607206084
-    aero_power_W: 0.12260243302676721
-    damping_power_W: 0.0023919145185991916
-    input_power_W: 0.12499734270189597
-    rotation_amplitude_deg: 68.36677841311557
-    alpha_midstroke_deg: 24.478852626037668
-    flip_phase_deg: -21.959716464345135
-    flip_duration: 0.18225
-    floquet_multipliers:
-    - [0.28497687848794495, 0.19286420205570343]
-    - [0.28497687848794495, -0.19286420205570343]
-    - [-5.4773357544559666e-05, 0.00010706318474438743]
-    - [-5.4773357544559666e-05, -0.00010706318474438743]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.396176162488999e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.28497687848794495, 0.19286420205570343]
-  - [0.28497687848794495, -0.19286420205570343]
-  - [-5.4773357544559666e-05, 0.00010706318474438743]
-  - [-5.4773357544559666e-05, -0.00010706318474438743]
-  arclength: 10.648099920629566
-  newton_iterations: 3
-- parameter: 12.146262751580661
-  frequency_hz: 12.1462627516
-  initial_state: [-0.6952467025718317, -0.9277027347020904, 55.30556298762282, -234.33574538464092]
-  metrics:
-    stroke_amplitude_deg: 55.9023726860726
-    mean_lift_N: 0.03221606702819626
-    mean_lift_gf: 3.285124586703539
-    mean_drag_N: 0.020869087832127747
-    lift_to_drag: 1.543721857291719
-    lift_coefficient: 1.3256817132806618
-    aero_power_W: 0.11928928977138162
-    damping_power_W: 0.0024255505399754167
-    input_power_W: 0.12171817735505037
-    rotation_amplitude_deg: 68.37422080980461
-    alpha_midstroke_deg: 24.560360987683648
-    flip_phase_deg: -22.838510385121193
-    flip_duration: 0.17250000000000001
-    floquet_multipliers:
-    - [1.2416679949408786, 0.0]
-    - [0.12132136901023932, 0.2656367624224388]
-    - [0.12132136901023932, -0.2656367624224388]
-    - [2.0247929805305554e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.0021010994206046296
-  verification: {status: verified, energy_balance_error: 2.7416149057227688e-05}
-  stable: false
-  collocation_multipliers:
-  - [1.190104181086821, 0.0]
-  - [0.12016904345358627, 0.26514469867113266]
-  - [0.12016904345358627, -0.26514469867113266]
-  - [1.4198188634295135e-08, 0.0]
-  arclength: 10.762550612673829
-  newton_iterations: 9
-- parameter: 12.137138275258975
-  frequency_hz: 12.1371382753
-  initial_state: [-0.6984215333248798, -0.8762057333661669, 55.73687833200636, -239.95525493924578]
-  metrics:
-    stroke_amplitude_deg: 56.090486313999044
-    mean_lift_N: 0.03206250660339048
-    mean_lift_gf: 3.2694657812189156
-    mean_drag_N: 0.020657446958165637
-    lift_to_drag: 1.5521040266167336
-    lift_coefficient: 1.3124991555158372
-    aero_power_W: 0.11969794108569498
-    damping_power_W: 0.0024633692842809555
-    input_power_W: 0.12216592034938249
-    rotation_amplitude_deg: 68.41458410938253
-    alpha_midstroke_deg: 24.5986754017518
-    flip_phase_deg: -23.85316101040761
-    flip_duration: 0.16625
-    floquet_multipliers:
-    - [2.962091499768899, 0.0]
-    - [0.20477618940541625, 0.26400221735575974]
-    - [0.20477618940541625, -0.26400221735575974]
-    - [3.225683217927957e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.7735396200280785e-05}
-  stable: false
-  collocation_multipliers:
-  - [2.962091499768899, 0.0]
-  - [0.20477618940541625, 0.26400221735575974]
-  - [0.20477618940541625, -0.26400221735575974]
-  - [3.225683217927957e-09, 0.0]
-  arclength: 10.796885820287109
-  newton_iterations: 6
-- parameter: 12.136308223732922
-  frequency_hz: 12.1363082237
-  initial_state: [-0.6986969431095456, -0.8701045031318355, 55.786960069772896, -240.55268391981414]
-  metrics:
-    stroke_amplitude_deg: 56.10795021719961
-    mean_lift_N: 0.032044248029993075
-    mean_lift_gf: 3.2676039248869975
-    mean_drag_N: 0.02063327471572148
-    lift_to_drag: 1.5530374345075253
-    lift_coefficient: 1.3111146031491845
-    aero_power_W: 0.11974823056584351
-    damping_power_W: 0.00246697473159423
-    input_power_W: 0.12221996672761368
-    rotation_amplitude_deg: 68.41965310754289
-    alpha_midstroke_deg: 24.583250108015935
-    flip_phase_deg: -23.973484937739126
-    flip_duration: 0.16575
-    floquet_multipliers:
-    - [1.325589612606495, 0.0]
-    - [0.22529689961280872, 0.22587541687071033]
-    - [0.22529689961280872, -0.22587541687071033]
-    - [1.1538023165441423e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.895787491540201e-05}
-  stable: false
-  collocation_multipliers:
-  - [1.325589612606495, 0.0]
-  - [0.22529689961280872, 0.22587541687071033]
-  - [0.22529689961280872, -0.22587541687071033]
-  - [1.1538023165441423e-08, 0.0]
-  arclength: 10.80117772123877
-  newton_iterations: 3
-- parameter: 12.136592474011708
-  frequency_hz: 12.136592474
-  initial_state: [-0.6987850070666679, -0.8651797121711694, 55.79592110457444, -240.92740027132723]
-  metrics:
-    stroke_amplitude_deg: 56.10035768500405
-    mean_lift_N: 0.032018436491220575
-    mean_lift_gf: 3.264971880430175
-    mean_drag_N: 0.02061205589892686
-    lift_to_drag: 1.5533839345393767
-    lift_coefficient: 1.3103517494963135
-    aero_power_W: 0.1197171250025021
-    damping_power_W: 0.0024686392413995075
-    input_power_W: 0.12219064878771684
-    rotation_amplitude_deg: 68.42165287356646
-    alpha_midstroke_deg: 24.569032329767136
-    flip_phase_deg: -24.05433360227225
-    flip_duration: 0.16550000000000004
-    floquet_multipliers:
-    - [0.36403959741659137, 0.3206374244401706]
-    - [0.36403959741659137, -0.3206374244401706]
-    - [0.10848623930948244, 0.0]
-    - [9.493239338344369e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.0008439437252722971
-  verification: {status: verified, energy_balance_error: 3.997477600524324e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.38560445937057575, 0.2937989327267549]
-  - [0.38560445937057575, -0.2937989327267549]
-  - [0.1416662597047667, 0.0]
-  - [5.867982185693856e-08, 0.0]
-  arclength: 10.803967456857348
-  newton_iterations: 3
-- parameter: 12.139003412807693
-  frequency_hz: 12.1390034128
-  initial_state: [-0.6985946022761521, -0.8595745765594337, 55.735145807110385, -241.13857499378733]
-  metrics:
-    stroke_amplitude_deg: 56.04330632351091
-    mean_lift_N: 0.03196373054103668
-    mean_lift_gf: 3.2593934259952873
-    mean_drag_N: 0.020583565080827423
-    lift_to_drag: 1.5528763076523282
-    lift_coefficient: 1.3102569350775255
-    aero_power_W: 0.11951887712629228
-    damping_power_W: 0.00246791617796659
-    input_power_W: 0.12199181962346727
-    rotation_amplitude_deg: 68.42115107190568
-    alpha_midstroke_deg: 24.50011673526659
-    flip_phase_deg: -24.110278759515065
-    flip_duration: 0.16575
-    floquet_multipliers:
-    - [0.27982395253537534, 0.3518794099775058]
-    - [0.27982395253537534, -0.3518794099775058]
-    - [0.004232051001247827, 0.0]
-    - [2.6002279954508173e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.1202100467978015e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.27982395253537534, 0.3518794099775058]
-  - [0.27982395253537534, -0.3518794099775058]
-  - [0.004232051001247827, 0.0]
-  - [2.6002279954508173e-06, 0.0]
-  arclength: 10.807594113161501
-  newton_iterations: 3
-- parameter: 12.142305553281929
-  frequency_hz: 12.1423055533
-  initial_state: [-0.6982454137629495, -0.8559238129547867, 55.63698244026071, -241.09544220869003]
-  metrics:
-    stroke_amplitude_deg: 55.96693715863663
-    mean_lift_N: 0.031907493689016256
-    mean_lift_gf: 3.2536588630180803
-    mean_drag_N: 0.02056165348249187
-    lift_to_drag: 1.5517961002594127
-    lift_coefficient: 1.310810367148443
-    aero_power_W: 0.11925577093937643
-    damping_power_W: 0.002465330694999591
-    input_power_W: 0.12172622165794326
-    rotation_amplitude_deg: 68.4176441755192
-    alpha_midstroke_deg: 24.531250707628743
-    flip_phase_deg: -24.116123593065335
-    flip_duration: 0.166375
-    floquet_multipliers:
-    - [0.2608353483307049, 0.347052438195556]
-    - [0.2608353483307049, -0.347052438195556]
-    - [0.0031191616365636794, 0.0]
-    - [4.123213653070998e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.206179652586916e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2608353483307049, 0.347052438195556]
-  - [0.2608353483307049, -0.347052438195556]
-  - [0.0031191616365636794, 0.0]
-  - [4.123213653070998e-06, 0.0]
-  arclength: 10.8123087663569
-  newton_iterations: 2
-- parameter: 12.146607988501634
-  frequency_hz: 12.1466079885
-  initial_state: [-0.6977579438932583, -0.8525611415411022, 55.50376855246398, -240.92715297198757]
-  metrics:
-    stroke_amplitude_deg: 55.86790613663255
-    mean_lift_N: 0.031840421256512465
-    mean_lift_gf: 3.2468193783312818
-    mean_drag_N: 0.020538800671362052
-    lift_to_drag: 1.5502570849187238
-    lift_coefficient: 1.3117665592513124
-    aero_power_W: 0.11891524533245913
-    damping_power_W: 0.0024614416956897514
-    input_power_W: 0.12138189433477313
-    rotation_amplitude_deg: 68.41168383399408
-    alpha_midstroke_deg: 24.58035856024112
-    flip_phase_deg: -24.099266295856115
-    flip_duration: 0.16725
-    floquet_multipliers:
-    - [0.2535129707640913, 0.34336768915046745]
-    - [0.2535129707640913, -0.34336768915046745]
-    - [0.01624145234452603, 0.0]
-    - [8.687602413624143e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.290019242807544e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2535129707640913, 0.34336768915046745]
-  - [0.2535129707640913, -0.34336768915046745]
-  - [0.01624145234452603, 0.0]
-  - [8.687602413624143e-07, 0.0]
-  arclength: 10.818437815510917
-  newton_iterations: 2
-- parameter: 12.152187935151753
-  frequency_hz: 12.1521879352
-  initial_state: [-0.6971111469796002, -0.8490455030798151, 55.32802168571639, -240.6423250322647]
-  metrics:
-    stroke_amplitude_deg: 55.7402865594133
-    mean_lift_N: 0.031757273652488094
-    mean_lift_gf: 3.2383406823418897
-    mean_drag_N: 0.02051256767339369
-    lift_to_drag: 1.5481861733808984
-    lift_coefficient: 1.3131321476560829
-    aero_power_W: 0.11847602075994089
-    damping_power_W: 0.0024561259990033978
-    input_power_W: 0.12093744620819712
-    rotation_amplitude_deg: 68.404735315057
-    alpha_midstroke_deg: 24.542641547531787
-    flip_phase_deg: -24.062446094955863
-    flip_duration: 0.168
-    floquet_multipliers:
-    - [0.2495531588513809, 0.34068378625801005]
-    - [0.2495531588513809, -0.34068378625801005]
-    - [0.02944228853567566, 0.0]
-    - [5.133711930633675e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.381975491450413e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2495531588513809, 0.34068378625801005]
-  - [0.2495531588513809, -0.34068378625801005]
-  - [0.02944228853567566, 0.0]
-  - [5.133711930633675e-07, 0.0]
-  arclength: 10.82640557941114
-  newton_iterations: 2
-- parameter: 12.159415492571602
-  frequency_hz: 12.1594154926
-  initial_state: [-0.6962650621008574, -0.8451069047473452, 55.09857061255885, -240.22623134873518]
-  metrics:
-    stroke_amplitude_deg: 55.57590087055513
-    mean_lift_N: 0.03165227452552769
-    mean_lift_gf: 3.227633751130885
-    mean_drag_N: 0.020480875847996318
-    lift_to_drag: 1.5454551241090744
-    lift_coefficient: 1.3149797803393533
-    aero_power_W: 0.11790958370026831
-    damping_power_W: 0.002449095860283435
-    input_power_W: 0.12036408305353787
-    rotation_amplitude_deg: 68.39588723885711
-    alpha_midstroke_deg: 24.552848735061556
-    flip_phase_deg: -24.00389477050741
-    flip_duration: 0.16925
-    floquet_multipliers:
-    - [0.2468806811001562, 0.3386098251548491]
-    - [0.2468806811001562, -0.3386098251548491]
-    - [0.04037515356725379, 0.0]
-    - [3.980259371393163e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.489290201058606e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2468806811001562, 0.3386098251548491]
-  - [0.2468806811001562, -0.3386098251548491]
-  - [0.04037515356725379, 0.0]
-  - [3.980259371393163e-07, 0.0]
-  arclength: 10.836763672481432
-  newton_iterations: 2
-- parameter: 12.168778625806796
-  frequency_hz: 12.1687786258
-  initial_state: [-0.6951674970427423, -0.8404784925103238, 54.800415824777645, -239.652854673011]
-  metrics:
-    stroke_amplitude_deg: 55.3642992465571
-    mean_lift_N: 0.03151824001489222
-    mean_lift_gf: 3.2139660347715298
-    mean_drag_N: 0.020441315882873023
-    lift_to_drag: 1.5418889955758728
-    lift_coefficient: 1.3174099336950127
-    aero_power_W: 0.11717896694415945
-    damping_power_W: 0.00243996267811589
-    input_power_W: 0.11962445613067203
-    rotation_amplitude_deg: 68.38506094374877
-    alpha_midstroke_deg: 24.627890786221908
-    flip_phase_deg: -23.919473028118688
-    flip_duration: 0.171
-    floquet_multipliers:
-    - [0.24369143281852731, 0.33791979633433455]
-    - [0.24369143281852731, -0.33791979633433455]
-    - [0.04893756631895025, 0.0]
-    - [3.326646874798371e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.619881732754706e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.24369143281852731, 0.33791979633433455]
-  - [0.24369143281852731, -0.33791979633433455]
-  - [0.04893756631895025, 0.0]
-  - [3.326646874798371e-07, 0.0]
-  arclength: 10.85022919347281
-  newton_iterations: 2
-- parameter: 12.180891766207305
-  frequency_hz: 12.1808917662
-  initial_state: [-0.6937437803773697, -0.8348910202743423, 54.41429023091058, -238.8863434959431]
-  metrics:
-    stroke_amplitude_deg: 55.09210589062266
-    mean_lift_N: 0.031346107464571844
-    mean_lift_gf: 3.196413399537237
-    mean_drag_N: 0.0203908092658022
-    lift_to_drag: 1.5372664741238582
-    lift_coefficient: 1.320563452377443
-    aero_power_W: 0.1162373042171796
-    damping_power_W: 0.0024282501624572853
-    input_power_W: 0.11867123022325853
-    rotation_amplitude_deg: 68.37072546569856
-    alpha_midstroke_deg: 24.550672379607125
-    flip_phase_deg: -23.80288514336572
-    flip_duration: 0.17375000000000002
-    floquet_multipliers:
-    - [0.23720731243349535, 0.3406191470684402]
-    - [0.23720731243349535, -0.3406191470684402]
-    - [0.057066926824219176, 0.0]
-    - [2.7494153148951267e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.7828303548960826e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23720731243349535, 0.3406191470684402]
-  - [0.23720731243349535, -0.3406191470684402]
-  - [0.057066926824219176, 0.0]
-  - [2.7494153148951267e-07, 0.0]
-  arclength: 10.8677343707616
-  newton_iterations: 2
-- parameter: 12.196587887652456
-  frequency_hz: 12.1965878877
-  initial_state: [-0.6919257567086301, -0.8279004954652471, 53.91610997762929, -237.87867205110675]
-  metrics:
-    stroke_amplitude_deg: 54.743368751532934
-    mean_lift_N: 0.031124159868886104
-    mean_lift_gf: 3.173781043362015
-    mean_drag_N: 0.02032525448572996
-    lift_to_drag: 1.531304805592367
-    lift_coefficient: 1.324556447580404
-    aero_power_W: 0.11502559145277039
-    damping_power_W: 0.0024134419302888946
-    input_power_W: 0.11744489666880209
-    rotation_amplitude_deg: 68.3512921467264
-    alpha_midstroke_deg: 24.5880417318438
-    flip_phase_deg: -23.64682857076908
-    flip_duration: 0.17687500000000003
-    floquet_multipliers:
-    - [0.23796014012768826, 0.33342674777329906]
-    - [0.23796014012768826, -0.33342674777329906]
-    - [0.06017258135905726, 0.0]
-    - [2.3590237042085466e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.9923716645968876e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23796014012768826, 0.33342674777329906]
-  - [0.23796014012768826, -0.33342674777329906]
-  - [0.06017258135905726, 0.0]
-  - [2.3590237042085466e-07, 0.0]
-  arclength: 10.890491101237027
-  newton_iterations: 2
-- parameter: 12.216864508296464
-  frequency_hz: 12.2168645083
-  initial_state: [-0.6895989978141752, -0.8190234111123224, 53.27537210950114, -236.57563018366145]
-  metrics:
-    stroke_amplitude_deg: 54.29772845795256
-    mean_lift_N: 0.030837337832626294
-    mean_lift_gf: 3.1445333353006677
-    mean_drag_N: 0.02023885525251281
-    lift_to_drag: 1.5236700617638739
-    lift_coefficient: 1.3295559335596903
-    aero_power_W: 0.11347012973073342
-    damping_power_W: 0.002395021111944839
-    input_power_W: 0.11587125301647733
-    rotation_amplitude_deg: 68.32431159074231
-    alpha_midstroke_deg: 24.54205449198039
-    flip_phase_deg: -23.44181148533435
-    flip_duration: 0.18137500000000004
-    floquet_multipliers:
-    - [0.23875639469894144, 0.33106927160698396]
-    - [0.23875639469894144, -0.33106927160698396]
-    - [0.06157935260275755, 0.0]
-    - [3.579785964394578e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.26633970049412e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23875639469894144, 0.33106927160698396]
-  - [0.23875639469894144, -0.33106927160698396]
-  - [0.06157935260275755, 0.0]
-  - [3.579785964394578e-07, 0.0]
-  arclength: 10.920074850855082
-  newton_iterations: 2
-- parameter: 12.242967251044039
-  frequency_hz: 12.242967251
-  initial_state: [-0.6866488794958163, -0.8074506861683637, 52.45610452536019, -234.92743516854472]
-  metrics:
-    stroke_amplitude_deg: 53.73148801226799
-    mean_lift_N: 0.030466054109548706
-    mean_lift_gf: 3.1066729320969655
-    mean_drag_N: 0.02012315000933209
-    lift_to_drag: 1.5139803706387969
-    lift_coefficient: 1.3356653787171404
-    aero_power_W: 0.11148081344423343
-    damping_power_W: 0.002372682909683418
-    input_power_W: 0.11385991026089008
-    rotation_amplitude_deg: 68.29438535659402
-    alpha_midstroke_deg: 24.58044449911667
-    flip_phase_deg: -23.17882512517225
-    flip_duration: 0.18725000000000003
-    floquet_multipliers:
-    - [0.23719989341557118, 0.3274079241481945]
-    - [0.23719989341557118, -0.3274079241481945]
-    - [0.060657344574958874, 0.0]
-    - [4.034152692915691e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.633156532919917e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23719989341557118, 0.3274079241481945]
-  - [0.23719989341557118, -0.3274079241481945]
-  - [0.060657344574958874, 0.0]
-  - [4.034152692915691e-07, 0.0]
-  arclength: 10.958533725358555
-  newton_iterations: 2
-- parameter: 12.276368338662135
-  frequency_hz: 12.2763683387
-  initial_state: [-0.6829749163791469, -0.7917616523863048, 51.418068264117636, -232.91014748275816]
-  metrics:
-    stroke_amplitude_deg: 53.018712557533554
-    mean_lift_N: 0.02998502903541806
-    mean_lift_gf: 3.0576220254029725
-    mean_drag_N: 0.01996542882143414
-    lift_to_drag: 1.5018474836476967
-    lift_coefficient: 1.342823301040661
-    aero_power_W: 0.10895176689014913
-    damping_power_W: 0.002346740201966958
-    input_power_W: 0.11130534215931212
-    rotation_amplitude_deg: 68.25594632541439
-    alpha_midstroke_deg: 24.65750438765082
-    flip_phase_deg: -22.854914992327203
-    flip_duration: 0.194375
-    floquet_multipliers:
-    - [0.2361759961751489, 0.32229404714473275]
-    - [0.2361759961751489, -0.32229404714473275]
-    - [0.05458911819871756, 0.0]
-    - [5.310686499453882e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.14082582510115e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.2361759961751489, 0.32229404714473275]
-  - [0.2361759961751489, -0.32229404714473275]
-  - [0.05458911819871756, 0.0]
-  - [5.310686499453882e-07, 0.0]
-  arclength: 11.00853026221307
-  newton_iterations: 2
-- parameter: 12.31853655290465
-  frequency_hz: 12.3185365529
-  initial_state: [-0.6785609240980242, -0.7691139026780178, 50.123819094960936, -230.5949330727495]
-  metrics:
-    stroke_amplitude_deg: 52.136904744686404
-    mean_lift_N: 0.029361817996659365
-    mean_lift_gf: 2.9940721853700665
-    mean_drag_N: 0.01974535539440185
-    lift_to_drag: 1.4870240322432458
-    lift_coefficient: 1.3504757541094103
-    aero_power_W: 0.10577045572066678
-    damping_power_W: 0.002319157938678239
-    input_power_W: 0.1080970505973053
-    rotation_amplitude_deg: 68.20891487993616
-    alpha_midstroke_deg: 24.65169139576305
-    flip_phase_deg: -22.490311633614006
-    flip_duration: 0.20012500000000003
-    floquet_multipliers:
-    - [0.23635712537590642, 0.31364750044296813]
-    - [0.23635712537590642, -0.31364750044296813]
-    - [0.03936313308183691, 0.0]
-    - [8.397131644153737e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.879871300090196e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.23635712537590642, 0.31364750044296813]
-  - [0.23635712537590642, -0.31364750044296813]
-  - [0.03936313308183691, 0.0]
-  - [8.397131644153737e-07, 0.0]
-  arclength: 11.073525760123939
-  newton_iterations: 2
-- parameter: 12.369470435264855
-  frequency_hz: 12.3694704353
-  initial_state: [-0.6736706998775523, -0.7330909271961357, 48.57384772184477, -228.34292164005683]
-  metrics:
-    stroke_amplitude_deg: 51.08787389295364
-    mean_lift_N: 0.028557983624042254
-    mean_lift_gf: 2.912103891139406
-    mean_drag_N: 0.01942698415667734
-    lift_to_drag: 1.4700163130686683
-    lift_coefficient: 1.3567575257351228
-    aero_power_W: 0.10187170471310192
-    damping_power_W: 0.002296628073569651
-    input_power_W: 0.10417670730069221
-    rotation_amplitude_deg: 68.15973092803932
-    alpha_midstroke_deg: 24.609827909847535
-    flip_phase_deg: -22.187662348428237
-    flip_duration: 0.20075
-    floquet_multipliers:
-    - [0.24191153086598696, 0.29601958296132064]
-    - [0.24191153086598696, -0.29601958296132064]
-    - [0.011255970009072792, 0.0]
-    - [3.904071197047744e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.038758603181195e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.24191153086598696, 0.29601958296132064]
-  - [0.24191153086598696, -0.29601958296132064]
-  - [0.011255970009072792, 0.0]
-  - [3.904071197047744e-06, 0.0]
-  arclength: 11.158019907408068
-  newton_iterations: 3
-- parameter: 12.4206577774588
-  frequency_hz: 12.4206577775
-  initial_state: [-0.6704384822760097, -0.6612360120283592, 47.01345811001745, -227.7356542237854]
-  metrics:
-    stroke_amplitude_deg: 50.0316892428984
-    mean_lift_N: 0.027552281259202113
-    mean_lift_gf: 2.809550790453632
-    mean_drag_N: 0.018935161215853997
-    lift_to_drag: 1.4550856443795783
-    lift_coefficient: 1.353600822395218
-    aero_power_W: 0.09760538298570164
-    damping_power_W: 0.002303167952378151
-    input_power_W: 0.09991203756461714
-    rotation_amplitude_deg: 68.128345912283
-    alpha_midstroke_deg: 24.648792757798322
-    flip_phase_deg: -22.45185578921702
-    flip_duration: 0.192
-    floquet_multipliers:
-    - [0.3156530206272725, 0.0]
-    - [0.1393395950626864, 0.09376670955034659]
-    - [0.1393395950626864, -0.09376670955034659]
-    - [1.1072504375408994e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.489696159082267e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.3156530206272725, 0.0]
-  - [0.1393395950626864, 0.09376670955034659]
-  - [0.1393395950626864, -0.09376670955034659]
-  - [1.1072504375408994e-06, 0.0]
-  arclength: 11.267862298877438
-  newton_iterations: 6
-- parameter: 12.42917481125398
-  frequency_hz: 12.4291748113
-  initial_state: [-0.6721068055937817, -0.6033590226723516, 46.74336651416891, -229.27759534327035]
-  metrics:
-    stroke_amplitude_deg: 49.83838244347565
-    mean_lift_N: 0.02714824096134506
-    mean_lift_gf: 2.7683501462115054
-    mean_drag_N: 0.01865216890242636
-    lift_to_drag: 1.455500489158314
-    lift_coefficient: 1.342275913700078
-    aero_power_W: 0.09646155230437026
-    damping_power_W: 0.0023323801315418852
-    input_power_W: 0.0987979869097964
-    rotation_amplitude_deg: 68.14503769374615
-    alpha_midstroke_deg: 24.74979589456924
-    flip_phase_deg: -23.216259155209514
-    flip_duration: 0.1845
-    floquet_multipliers:
-    - [1.0968249742313525, 0.0]
-    - [0.06743982582706859, 0.2882756478116397]
-    - [0.06743982582706859, -0.2882756478116397]
-    - [1.0936217802146423e-07, 0.0]
-    stable: false
-    periodicity_residual: 0.00019967644467741127
-  verification: {status: verified, energy_balance_error: 4.103802122966999e-05}
-  stable: false
-  collocation_multipliers:
-  - [1.101345691240612, 0.0]
-  - [0.06708035578053201, 0.2871684897763971]
-  - [0.06708035578053201, -0.2871684897763971]
-  - [1.0802074622475697e-07, 0.0]
-  arclength: 11.322783494612121
-  newton_iterations: 3
-- parameter: 12.423594318015136
-  frequency_hz: 12.423594318
-  initial_state: [-0.67503186712539, -0.5571628865227134, 46.91328052211761, -231.0138979187928]
-  metrics:
-    stroke_amplitude_deg: 49.93328380392082
-    mean_lift_N: 0.026986288045536853
-    mean_lift_gf: 2.7518355448126375
-    mean_drag_N: 0.018474073030919604
-    lift_to_drag: 1.460765473881724
-    lift_coefficient: 1.3303960420542622
-    aero_power_W: 0.09646542277007719
-    damping_power_W: 0.0023618403171640693
-    input_power_W: 0.09883131314614575
-    rotation_amplitude_deg: 68.17225469936156
-    alpha_midstroke_deg: 24.7803876381046
-    flip_phase_deg: -24.033451107639323
-    flip_duration: 0.179
-    floquet_multipliers:
-    - [3.1911819773488133, 0.0]
-    - [0.1215600543360201, 0.342920954024801]
-    - [0.1215600543360201, -0.342920954024801]
-    - [1.950862331347969e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.097951120514149e-05}
-  stable: false
-  collocation_multipliers:
-  - [3.1911819773488133, 0.0]
-  - [0.1215600543360201, 0.342920954024801]
-  - [0.1215600543360201, -0.342920954024801]
-  - [1.950862331347969e-08, 0.0]
-  arclength: 11.358482271839666
-  newton_iterations: 6
-- parameter: 12.417793042520428
-  frequency_hz: 12.4177930425
-  initial_state: [-0.6768977127618553, -0.5334653502753518, 47.09910584236969, -231.96777165601253]
-  metrics:
-    stroke_amplitude_deg: 50.043936898851015
-    mean_lift_N: 0.026944968362564853
-    mean_lift_gf: 2.747622109748472
-    mean_drag_N: 0.018394747939117002
-    lift_to_drag: 1.4648185695040452
-    lift_coefficient: 1.3237271562046877
-    aero_power_W: 0.09670954386624628
-    damping_power_W: 0.002377875323822091
-    input_power_W: 0.09909163382629099
-    rotation_amplitude_deg: 68.19153079600325
-    alpha_midstroke_deg: 24.77175044729472
-    flip_phase_deg: -24.503134341184516
-    flip_duration: 0.17625000000000002
-    floquet_multipliers:
-    - [5.521916593256325, 0.0]
-    - [0.1492139878405547, 0.3427662543232028]
-    - [0.1492139878405547, -0.3427662543232028]
-    - [8.652436195039782e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.253271502225633e-05}
-  stable: false
-  collocation_multipliers:
-  - [5.521916593256325, 0.0]
-  - [0.1492139878405547, 0.3427662543232028]
-  - [0.1492139878405547, -0.3427662543232028]
-  - [8.652436195039782e-09, 0.0]
-  arclength: 11.376331660453438
-  newton_iterations: 5
-- parameter: 12.413816302565923
-  frequency_hz: 12.4138163026
-  initial_state: [-0.6780953486762984, -0.5179981379725875, 47.232833890076506, -232.54373532437822]
-  metrics:
-    stroke_amplitude_deg: 50.12151036984958
-    mean_lift_N: 0.026923872580038182
-    mean_lift_gf: 2.745470938601682
-    mean_drag_N: 0.01834518907367563
-    lift_to_drag: 1.4676257885328916
-    lift_coefficient: 1.3194446286601758
-    aero_power_W: 0.09690641803234303
-    damping_power_W: 0.002387846409892304
-    input_power_W: 0.09929858699893743
-    rotation_amplitude_deg: 68.20228376865767
-    alpha_midstroke_deg: 24.751206588077636
-    flip_phase_deg: -24.816905778520013
-    flip_duration: 0.17475000000000002
-    floquet_multipliers:
-    - [3.9162420739844097, 0.0]
-    - [0.1706374447046092, 0.32573850940542876]
-    - [0.1706374447046092, -0.32573850940542876]
-    - [1.6149055612452177e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.353089840184785e-05}
-  stable: false
-  collocation_multipliers:
-  - [3.9162420739844097, 0.0]
-  - [0.1706374447046092, 0.32573850940542876]
-  - [0.1706374447046092, -0.32573850940542876]
-  - [1.6149055612452177e-08, 0.0]
-  arclength: 11.38793376305239
-  newton_iterations: 4
-- parameter: 12.413099547425585
-  frequency_hz: 12.4130995474
-  initial_state: [-0.6785838569343918, -0.5051864947432444, 47.28195943215205, -232.78821164435817]
-  metrics:
-    stroke_amplitude_deg: 50.13602172403588
-    mean_lift_N: 0.026882287950003424
-    mean_lift_gf: 2.7412304864559687
-    mean_drag_N: 0.018299371429231815
-    lift_to_drag: 1.4690279419686008
-    lift_coefficient: 1.3167962578063057
-    aero_power_W: 0.09694183537787472
-    damping_power_W: 0.002393176957589719
-    input_power_W: 0.09933942643342468
-    rotation_amplitude_deg: 68.21011365698092
-    alpha_midstroke_deg: 24.757209243729424
-    flip_phase_deg: -25.0535562867805
-    flip_duration: 0.17425000000000002
-    floquet_multipliers:
-    - [0.30462985798632786, 0.44743636260450587]
-    - [0.30462985798632786, -0.44743636260450587]
-    - [0.0861320283899196, 0.0]
-    - [4.965589226629437e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.000672681672490486
-  verification: {status: verified, energy_balance_error: 4.443450217822073e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.32565583623693317, 0.4345187678738573]
-  - [0.32565583623693317, -0.4345187678738573]
-  - [0.11649638781485488, 0.0]
-  - [3.309546983927144e-07, 0.0]
-  arclength: 11.395475129741708
-  newton_iterations: 5
-- parameter: 12.422952855391644
-  frequency_hz: 12.4229528554
-  initial_state: [-0.6770081644572288, -0.49637534545291495, 47.05256954080932, -232.15611067868664]
-  metrics:
-    stroke_amplitude_deg: 49.94354656632538
-    mean_lift_N: 0.026750214514840512
-    mean_lift_gf: 2.7277627441420376
-    mean_drag_N: 0.018246164145120203
-    lift_to_drag: 1.4660733238002055
-    lift_coefficient: 1.3183520777852409
-    aero_power_W: 0.09640088718979854
-    damping_power_W: 0.0023864325694904084
-    input_power_W: 0.09879180439596
-    rotation_amplitude_deg: 68.20142630035271
-    alpha_midstroke_deg: 24.729024327607753
-    flip_phase_deg: -25.10872042374921
-    flip_duration: 0.17575000000000002
-    floquet_multipliers:
-    - [0.1991287759951441, 0.44096887796807094]
-    - [0.1991287759951441, -0.44096887796807094]
-    - [0.00647893400804568, 0.0]
-    - [8.60628755105194e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.5394824990466044e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1991287759951441, 0.44096887796807094]
-  - [0.1991287759951441, -0.44096887796807094]
-  - [0.00647893400804568, 0.0]
-  - [8.60628755105194e-06, 0.0]
-  arclength: 11.405278906437823
-  newton_iterations: 3
-- parameter: 12.432704841797513
-  frequency_hz: 12.4327048418
-  initial_state: [-0.6753121520229179, -0.49341684346511977, 46.81189361895245, -231.4606733676119]
-  metrics:
-    stroke_amplitude_deg: 49.754050072961775
-    mean_lift_N: 0.02664100398738841
-    mean_lift_gf: 2.7166263695949597
-    mean_drag_N: 0.018214234435485924
-    lift_to_drag: 1.4626474739715116
-    lift_coefficient: 1.3209154930186824
-    aero_power_W: 0.09586630352597163
-    damping_power_W: 0.0023779014840391932
-    input_power_W: 0.0982487179144615
-    rotation_amplitude_deg: 68.19112066346536
-    alpha_midstroke_deg: 24.806125335892432
-    flip_phase_deg: -25.059014729418426
-    flip_duration: 0.17725
-    floquet_multipliers:
-    - [0.19153510920395178, 0.4346619706506627]
-    - [0.19153510920395178, -0.4346619706506627]
-    - [0.020620686977980966, 0.0]
-    - [2.974651835354994e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.593346912286786e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.19153510920395178, 0.4346619706506627]
-  - [0.19153510920395178, -0.4346619706506627]
-  - [0.020620686977980966, 0.0]
-  - [2.974651835354994e-06, 0.0]
-  arclength: 11.418023816142773
-  newton_iterations: 2
-- parameter: 12.445358643336654
-  frequency_hz: 12.4453586433
-  initial_state: [-0.673110547999163, -0.4908143495679083, 46.498204451976676, -230.5522276555741]
-  metrics:
-    stroke_amplitude_deg: 49.51042338325094
-    mean_lift_N: 0.026504021162480865
-    mean_lift_gf: 2.7026580088491854
-    mean_drag_N: 0.018176849603724198
-    lift_to_drag: 1.4581196269044632
-    lift_coefficient: 1.3243910210235887
-    aero_power_W: 0.0951758654366273
-    damping_power_W: 0.002366612796535583
-    input_power_W: 0.09754701869848668
-    rotation_amplitude_deg: 68.17899010636388
-    alpha_midstroke_deg: 24.73442401932168
-    flip_phase_deg: -24.971237637526468
-    flip_duration: 0.17975000000000002
-    floquet_multipliers:
-    - [0.1866559441950657, 0.4307315499062307]
-    - [0.1866559441950657, -0.4307315499062307]
-    - [0.03103160169172096, 0.0]
-    - [2.074603937359841e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.654642842375072e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1866559441950657, 0.4307315499062307]
-  - [0.1866559441950657, -0.4307315499062307]
-  - [0.03103160169172096, 0.0]
-  - [2.074603937359841e-06, 0.0]
-  arclength: 11.434592198759207
-  newton_iterations: 2
-- parameter: 12.461777883693578
-  frequency_hz: 12.4617778837
-  initial_state: [-0.670257686032248, -0.48824033294047037, 46.09138125821687, -229.37414656977117]
-  metrics:
-    stroke_amplitude_deg: 49.197008928179514
-    mean_lift_N: 0.026329042309892137
-    mean_lift_gf: 2.6848151315578854
-    mean_drag_N: 0.018130165600360244
-    lift_to_drag: 1.452222935535072
-    lift_coefficient: 1.3289548374492068
-    aero_power_W: 0.09428473438005115
-    damping_power_W: 0.0023520163773307788
-    input_power_W: 0.09664132133045175
-    rotation_amplitude_deg: 68.16065753763972
-    alpha_midstroke_deg: 24.753318504509586
-    flip_phase_deg: -24.84185594617367
-    flip_duration: 0.183
-    floquet_multipliers:
-    - [0.18301506946496038, 0.42728967088186165]
-    - [0.18301506946496038, -0.42728967088186165]
-    - [0.038834724034127056, 0.0]
-    - [1.7950533979190462e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.729419058946911e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.18301506946496038, 0.42728967088186165]
-  - [0.18301506946496038, -0.42728967088186165]
-  - [0.038834724034127056, 0.0]
-  - [1.7950533979190462e-06, 0.0]
-  arclength: 11.45613109616057
-  newton_iterations: 2
-- parameter: 12.483106497028018
-  frequency_hz: 12.483106497
-  initial_state: [-0.6665970372022232, -0.4854397981649333, 45.56600543927255, -227.85810356323756]
-  metrics:
-    stroke_amplitude_deg: 48.79507246787572
-    mean_lift_N: 0.02610375814096412
-    mean_lift_gf: 2.6618425395995695
-    mean_drag_N: 0.01806990424210033
-    lift_to_drag: 1.444598587309945
-    lift_coefficient: 1.3348065287493829
-    aero_power_W: 0.09313610313526659
-    damping_power_W: 0.002333430875847673
-    input_power_W: 0.09547413960765878
-    rotation_amplitude_deg: 68.13848250780418
-    alpha_midstroke_deg: 24.793218155225407
-    flip_phase_deg: -24.66194567043949
-    flip_duration: 0.1875
-    floquet_multipliers:
-    - [0.18068260343052805, 0.42388479379816674]
-    - [0.18068260343052805, -0.42388479379816674]
-    - [0.045035247333362824, 0.0]
-    - [1.7958775933073412e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.823920449505611e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.18068260343052805, 0.42388479379816674]
-  - [0.18068260343052805, -0.42388479379816674]
-  - [0.045035247333362824, 0.0]
-  - [1.7958775933073412e-06, 0.0]
-  arclength: 11.484131662782342
-  newton_iterations: 2
-- parameter: 12.510812379084141
-  frequency_hz: 12.5108123791
-  initial_state: [-0.6619204903130055, -0.4821760612002682, 44.88970944218939, -225.91895619741487]
-  metrics:
-    stroke_amplitude_deg: 48.2812426649649
-    mean_lift_N: 0.025812626768035325
-    mean_lift_gf: 2.632155401491368
-    mean_drag_N: 0.017990365265161738
-    lift_to_drag: 1.4348028173736618
-    lift_coefficient: 1.3421988790819446
-    aero_power_W: 0.0916585840093964
-    damping_power_W: 0.0023101173198388815
-    input_power_W: 0.09397334950008793
-    rotation_amplitude_deg: 68.10823487616794
-    alpha_midstroke_deg: 24.79049225694154
-    flip_phase_deg: -24.418298548255233
-    flip_duration: 0.194375
-    floquet_multipliers:
-    - [0.17687658292130484, 0.4202127698389432]
-    - [0.17687658292130484, -0.4202127698389432]
-    - [0.0503065656588697, 0.0]
-    - [1.7784586653221028e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.946264954235393e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.17687658292130484, 0.4202127698389432]
-  - [0.17687658292130484, -0.4202127698389432]
-  - [0.0503065656588697, 0.0]
-  - [1.7784586653221028e-06, 0.0]
-  arclength: 11.520532399390646
-  newton_iterations: 2
-- parameter: 12.546808539849273
-  frequency_hz: 12.5468085398
-  initial_state: [-0.6560000119016948, -0.4779937085489853, 44.02266497072906, -223.4601757430444]
-  metrics:
-    stroke_amplitude_deg: 47.62790143087556
-    mean_lift_N: 0.025435523156965407
-    mean_lift_gf: 2.593701534873316
-    mean_drag_N: 0.017883373276600396
-    lift_to_drag: 1.4223000752462438
-    lift_coefficient: 1.351337447205223
-    aero_power_W: 0.08976331114765246
-    damping_power_W: 0.0022814621116480564
-    input_power_W: 0.09204947552762466
-    rotation_amplitude_deg: 68.07142523546369
-    alpha_midstroke_deg: 24.804275406478073
-    flip_phase_deg: -24.095283496336425
-    flip_duration: 0.20525000000000002
-    floquet_multipliers:
-    - [0.1717205972224931, 0.41593169952392384]
-    - [0.1717205972224931, -0.41593169952392384]
-    - [0.054295888438135556, 0.0]
-    - [1.9085042195223336e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.10841403189983e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1717205972224931, 0.41593169952392384]
-  - [0.1717205972224931, -0.41593169952392384]
-  - [0.054295888438135556, 0.0]
-  - [1.9085042195223336e-06, 0.0]
-  arclength: 11.567853356981441
-  newton_iterations: 2
-- parameter: 12.593477694963015
-  frequency_hz: 12.593477695
-  initial_state: [-0.6485511930428886, -0.47210546756920196, 42.91700490585394, -220.38049568585234]
-  metrics:
-    stroke_amplitude_deg: 46.80154893488834
-    mean_lift_N: 0.02494570091603241
-    mean_lift_gf: 2.5437535668176605
-    mean_drag_N: 0.01773608241075797
-    lift_to_drag: 1.4064944184574484
-    lift_coefficient: 1.3623744001998594
-    aero_power_W: 0.0873397378301263
-    damping_power_W: 0.0022473327558521308
-    input_power_W: 0.089591844926092
-    rotation_amplitude_deg: 68.02503679496398
-    alpha_midstroke_deg: 24.81540362478671
-    flip_phase_deg: -23.676996782967255
-    flip_duration: 0.22362500000000002
-    floquet_multipliers:
-    - [0.16887113892912498, 0.4101385928162586]
-    - [0.16887113892912498, -0.4101385928162586]
-    - [0.054838060397588075, 0.0]
-    - [2.3106611566831925e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.32898961674993e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16887113892912498, 0.4101385928162586]
-  - [0.16887113892912498, -0.4101385928162586]
-  - [0.054838060397588075, 0.0]
-  - [2.3106611566831925e-06, 0.0]
-  arclength: 11.629370601849477
-  newton_iterations: 2
-- parameter: 12.65373170156859
-  frequency_hz: 12.6537317016
-  initial_state: [-0.6392971565904717, -0.46263777650989346, 41.51781652351528, -216.59997687741844]
-  metrics:
-    stroke_amplitude_deg: 45.766168049709336
-    mean_lift_N: 0.02430805153247797
-    mean_lift_gf: 2.478731425357076
-    mean_drag_N: 0.017528356673832353
-    lift_to_drag: 1.386784396552522
-    lift_coefficient: 1.375106623525533
-    aero_power_W: 0.08425588324067512
-    damping_power_W: 0.0022089736332450926
-    input_power_W: 0.08646973449734367
-    rotation_amplitude_deg: 67.96667539873141
-    alpha_midstroke_deg: 24.847328763073694
-    flip_phase_deg: -23.16024428949383
-    flip_duration: 0.238625
-    floquet_multipliers:
-    - [0.16546849195833496, 0.4025913320537011]
-    - [0.16546849195833496, -0.4025913320537011]
-    - [0.049279657487382375, 0.0]
-    - [3.1636107536343887e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.6408446860763534e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16546849195833496, 0.4025913320537011]
-  - [0.16546849195833496, -0.4025913320537011]
-  - [0.049279657487382375, 0.0]
-  - [3.1636107536343887e-06, 0.0]
-  arclength: 11.709343020177922
-  newton_iterations: 2
-- parameter: 12.730662539305484
-  frequency_hz: 12.7306625393
-  initial_state: [-0.6281470334520384, -0.44439704385290996, 39.76963759555947, -212.14029135749854]
-  metrics:
-    stroke_amplitude_deg: 44.49118710210058
-    mean_lift_N: 0.02347266743833766
-    mean_lift_gf: 2.393545954871201
-    mean_drag_N: 0.017223991101301375
-    lift_to_drag: 1.3627891062115192
-    lift_coefficient: 1.3881136258610431
-    aero_power_W: 0.0803578099879481
-    damping_power_W: 0.0021713571813546544
-    input_power_W: 0.08253421065690379
-    rotation_amplitude_deg: 67.89994977696175
-    alpha_midstroke_deg: 24.9127024677991
-    flip_phase_deg: -22.59877622137522
-    flip_duration: 0.23675000000000002
-    floquet_multipliers:
-    - [0.16483557297976004, 0.38932641594790196]
-    - [0.16483557297976004, -0.38932641594790196]
-    - [0.03126581163086851, 0.0]
-    - [6.7969074007800265e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.110784317066799e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.16483557297976004, 0.38932641594790196]
-  - [0.16483557297976004, -0.38932641594790196]
-  - [0.03126581163086851, 0.0]
-  - [6.7969074007800265e-06, 0.0]
-  arclength: 11.8133071640049
-  newton_iterations: 3
-- parameter: 12.824395298314672
-  frequency_hz: 12.8243952983
-  initial_state: [-0.6159522367037046, -0.40014710842856716, 37.65407225462337, -207.40108765319818]
-  metrics:
-    stroke_amplitude_deg: 42.99418771753319
-    mean_lift_N: 0.022360145680901312
-    mean_lift_gf: 2.2801003075363466
-    mean_drag_N: 0.016743051873196812
-    lift_to_drag: 1.3354880490274685
-    lift_coefficient: 1.3953845525382675
-    aero_power_W: 0.07551700063102831
-    damping_power_W: 0.00215140873843299
-    input_power_W: 0.07767377107999324
-    rotation_amplitude_deg: 67.83456041678019
-    alpha_midstroke_deg: 24.960521054870064
-    flip_phase_deg: -22.30219170467475
-    flip_duration: 0.22575000000000003
-    floquet_multipliers:
-    - [0.1777239027880882, 0.3494725542254506]
-    - [0.1777239027880882, -0.3494725542254506]
-    - [-0.0002468340840356774, 0.0005404064831857568]
-    - [-0.0002468340840356774, -0.0005404064831857568]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.902858529182415e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.1777239027880882, 0.3494725542254506]
-  - [0.1777239027880882, -0.3494725542254506]
-  - [-0.0002468340840356774, 0.0005404064831857568]
-  - [-0.0002468340840356774, -0.0005404064831857568]
-  arclength: 11.948460550979972
-  newton_iterations: 3
-- parameter: 12.87244341226734
-  frequency_hz: 12.8724434123
-  initial_state: [-0.611254131280551, -0.3431179456730537, 36.492758707111264, -205.34087090535382]
-  metrics:
-    stroke_amplitude_deg: 42.23605985509809
-    mean_lift_N: 0.021626128443501553
-    mean_lift_gf: 2.2052513797781663
-    mean_drag_N: 0.016345498657969526
-    lift_to_drag: 1.3230632418153463
-    lift_coefficient: 1.3880418907504135
-    aero_power_W: 0.07273934064604864
-    damping_power_W: 0.0021683436710722634
-    input_power_W: 0.07491338300387516
-    rotation_amplitude_deg: 67.81746174182652
-    alpha_midstroke_deg: 25.006865761887262
-    flip_phase_deg: -22.761272990977712
-    flip_duration: 0.21400000000000002
-    floquet_multipliers:
-    - [0.14831000236328262, 0.20070426206361863]
-    - [0.14831000236328262, -0.20070426206361863]
-    - [0.16181937857875642, 0.0]
-    - [6.862307667216107e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.60703431850257e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.14831000236328262, 0.20070426206361863]
-  - [0.14831000236328262, -0.20070426206361863]
-  - [0.16181937857875642, 0.0]
-  - [6.862307667216107e-06, 0.0]
-  arclength: 12.036310252513768
-  newton_iterations: 4
-- parameter: 12.886483388870115
-  frequency_hz: 12.8864833889
-  initial_state: [-0.6117927262099219, -0.2820017795906666, 36.016283403106335, -204.64402719827646]
-  metrics:
-    stroke_amplitude_deg: 42.003766136571414
-    mean_lift_N: 0.02119922413207264
-    mean_lift_gf: 2.161719255002742
-    mean_drag_N: 0.016043536473077376
-    lift_to_drag: 1.3213560593480753
-    lift_coefficient: 1.3727366774723446
-    aero_power_W: 0.07152757420566358
-    damping_power_W: 0.002200870939707194
-    input_power_W: 0.07373447445419831
-    rotation_amplitude_deg: 67.83247760514996
-    alpha_midstroke_deg: 25.140272572283624
-    flip_phase_deg: -23.673256027716146
-    flip_duration: 0.20450000000000002
-    floquet_multipliers:
-    - [0.8939000687136722, 0.0]
-    - [-0.003511539558077128, 0.29949852934880333]
-    - [-0.003511539558077128, -0.29949852934880333]
-    - [1.0254605504535629e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.177055403416848e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.8939000687136722, 0.0]
-  - [-0.003511539558077128, 0.29949852934880333]
-  - [-0.003511539558077128, -0.29949852934880333]
-  - [1.0254605504535629e-06, 0.0]
-  arclength: 12.093412558510737
-  newton_iterations: 3
-- parameter: 12.867384307811411
-  frequency_hz: 12.8673843078
-  initial_state: [-0.6192920940409635, -0.17549513282088375, 36.06913439247852, -204.16797928265026]
-  metrics:
-    stroke_amplitude_deg: 42.2759052597529
-    mean_lift_N: 0.0208853760741251
-    mean_lift_gf: 2.1297156596926676
-    mean_drag_N: 0.015666864455799064
-    lift_to_drag: 1.3330922810399635
-    lift_coefficient: 1.3390244118634822
-    aero_power_W: 0.07158736479095075
-    damping_power_W: 0.002266725762232896
-    input_power_W: 0.07385046819712149
-    rotation_amplitude_deg: 67.89306148162787
-    alpha_midstroke_deg: 26.476256347358337
-    flip_phase_deg: -25.74088789748061
-    flip_duration: 0.1915
-    floquet_multipliers:
-    - [5.8908646940377105, 0.0]
-    - [0.051721226124152114, 0.4133799230488]
-    - [0.051721226124152114, -0.4133799230488]
-    - [9.508378048370404e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.009304598557199732
-  verification: {status: verified, energy_balance_error: -4.904987267634972e-05}
-  stable: false
-  collocation_multipliers:
-  - [6.475703281049926, 0.0]
-  - [0.05501796914193924, 0.4160094739651707]
-  - [0.05501796914193924, -0.4160094739651707]
-  - [7.559660314289724e-08, 0.0]
-  arclength: 12.167645556306795
-  newton_iterations: 7
-- parameter: 12.857881909516834
-  frequency_hz: 12.8578819095
-  initial_state: [-0.6220737069243091, -0.14583223364343037, 36.17652635833042, -203.89709687619052]
-  metrics:
-    stroke_amplitude_deg: 42.425951384725444
-    mean_lift_N: 0.020848467229237742
-    mean_lift_gf: 2.125952004939275
-    mean_drag_N: 0.015578392353633081
-    lift_to_drag: 1.338293885272161
-    lift_coefficient: 1.329182629440524
-    aero_power_W: 0.07186416259003776
-    damping_power_W: 0.002284193122838525
-    input_power_W: 0.07414474048216872
-    rotation_amplitude_deg: 67.91162696912339
-    alpha_midstroke_deg: 26.974835981585073
-    flip_phase_deg: -26.36799157379958
-    flip_duration: 0.1885
-    floquet_multipliers:
-    - [5.1907664350549165, 0.0]
-    - [0.09422514512616109, 0.40652707866375853]
-    - [0.09422514512616109, -0.40652707866375853]
-    - [9.590893829033451e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.8759098542343466e-05}
-  stable: false
-  collocation_multipliers:
-  - [5.1907664350549165, 0.0]
-  - [0.09422514512616109, 0.40652707866375853]
-  - [0.09422514512616109, -0.40652707866375853]
-  - [9.590893829033451e-08, 0.0]
-  arclength: 12.189915455645613
-  newton_iterations: 5
-- parameter: 12.86511962680195
-  frequency_hz: 12.8651196268
-  initial_state: [-0.6214312493824458, -0.12595901443051472, 36.046530029545366, -202.94782625553592]
-  metrics:
-    stroke_amplitude_deg: 42.33108829425426
-    mean_lift_N: 0.020736066148741725
-    mean_lift_gf: 2.1144902845254725
-    mean_drag_N: 0.015499744890041533
-    lift_to_drag: 1.337832738270711
-    lift_coefficient: 1.3264546763307408
-    aero_power_W: 0.07165886428273409
-    damping_power_W: 0.0022851270268410616
-    input_power_W: 0.07394485837257865
-    rotation_amplitude_deg: 67.91309749951729
-    alpha_midstroke_deg: 27.56132633363543
-    flip_phase_deg: -26.741080943000327
-    flip_duration: 0.18875000000000003
-    floquet_multipliers:
-    - [0.09757080027319723, 0.5664409379682863]
-    - [0.09757080027319723, -0.5664409379682863]
-    - [-0.00042338681515000163, 0.00039157763801818814]
-    - [-0.00042338681515000163, -0.00039157763801818814]
-    stable: true
-    periodicity_residual: 2.056719443031556e-05
-  verification: {status: verified, energy_balance_error: 1.1725805182173957e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.09750492498116817, 0.5658365403948443]
-  - [0.09750492498116817, -0.5658365403948443]
-  - [-0.0004435913363770369, 0.00036778651871979427]
-  - [-0.0004435913363770369, -0.00036778651871979427]
-  arclength: 12.19715317293073
-  newton_iterations: 5
-- parameter: 12.873062135745398
-  frequency_hz: 12.8730621357
-  initial_state: [-0.6199960330525185, -0.12465071055235905, 35.925882556917614, -202.5076600300345]
-  metrics:
-    stroke_amplitude_deg: 42.215502606989126
-    mean_lift_N: 0.020678004141758646
-    mean_lift_gf: 2.1085696075376044
-    mean_drag_N: 0.01548305104738707
-    lift_to_drag: 1.3355251544719464
-    lift_coefficient: 1.328353087837769
-    aero_power_W: 0.07142195644028802
-    damping_power_W: 0.002279737482361074
-    input_power_W: 0.07370257250927525
-    rotation_amplitude_deg: 67.90772916421766
-    alpha_midstroke_deg: 27.754456186744566
-    flip_phase_deg: -26.737852664013886
-    flip_duration: 0.19000000000000003
-    floquet_multipliers:
-    - [0.08500386674988493, 0.5559369815859129]
-    - [0.08500386674988493, -0.5559369815859129]
-    - [0.0005401327644065289, 0.0002677208274246509]
-    - [0.0005401327644065289, -0.0002677208274246509]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1920705020810532e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.08500386674988493, 0.5559369815859129]
-  - [0.08500386674988493, -0.5559369815859129]
-  - [0.0005401327644065289, 0.0002677208274246509]
-  - [0.0005401327644065289, -0.0002677208274246509]
-  arclength: 12.20656220540138
-  newton_iterations: 2
-- parameter: 12.883404060083107
-  frequency_hz: 12.8834040601
-  initial_state: [-0.6181038501911127, -0.12409549787142353, 35.770323820843885, -201.97277439312182]
-  metrics:
-    stroke_amplitude_deg: 42.06534988623993
-    mean_lift_N: 0.02060603396874281
-    mean_lift_gf: 2.101230692310097
-    mean_drag_N: 0.015464963261685201
-    lift_to_drag: 1.3324334251601315
-    lift_coefficient: 1.3310571908122586
-    aero_power_W: 0.07111264942977735
-    damping_power_W: 0.002272433497961593
-    input_power_W: 0.07338597317094406
-    rotation_amplitude_deg: 67.89998040811211
-    alpha_midstroke_deg: 27.98385544257271
-    flip_phase_deg: -26.709648705987696
-    flip_duration: 0.19175000000000003
-    floquet_multipliers:
-    - [0.07908382974203154, 0.5498255348516979]
-    - [0.07908382974203154, -0.5498255348516979]
-    - [0.005751333741138854, 0.0]
-    - [6.642819612546116e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2130972264120558e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.07908382974203154, 0.5498255348516979]
-  - [0.07908382974203154, -0.5498255348516979]
-  - [0.005751333741138854, 0.0]
-  - [6.642819612546116e-05, 0.0]
-  arclength: 12.218793947613225
-  newton_iterations: 2
-- parameter: 12.896857330473626
-  frequency_hz: 12.8968573305
-  initial_state: [-0.6156410411405906, -0.12412694185927015, 35.5695104684301, -201.30441528824693]
-  metrics:
-    stroke_amplitude_deg: 41.87115340622074
-    mean_lift_N: 0.02051482769159262
-    mean_lift_gf: 2.091930240356556
-    mean_drag_N: 0.015443616471664118
-    lift_to_drag: 1.328369409408291
-    lift_coefficient: 1.3346973706230398
-    aero_power_W: 0.0707107264684949
-    damping_power_W: 0.0022628100616275816
-    input_power_W: 0.07297443975756854
-    rotation_amplitude_deg: 67.88889668990788
-    alpha_midstroke_deg: 28.265940486385826
-    flip_phase_deg: -26.656644200989042
-    flip_duration: 0.19400000000000003
-    floquet_multipliers:
-    - [0.073285653029621, 0.5451161235843504]
-    - [0.073285653029621, -0.5451161235843504]
-    - [0.010285181516426259, 0.0]
-    - [3.915008251214023e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2377312509141742e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.073285653029621, 0.5451161235843504]
-  - [0.073285653029621, -0.5451161235843504]
-  - [0.010285181516426259, 0.0]
-  - [3.915008251214023e-05, 0.0]
-  arclength: 12.234695212488624
-  newton_iterations: 2
-- parameter: 12.914361909873868
-  frequency_hz: 12.9143619099
-  initial_state: [-0.6124573437056036, -0.12474848944167043, 35.31026372815244, -200.4595021797391]
-  metrics:
-    stroke_amplitude_deg: 41.62076423584351
-    mean_lift_N: 0.020398056735431432
-    mean_lift_gf: 2.080022916636306
-    mean_drag_N: 0.015417192319019526
-    lift_to_drag: 1.3230720816959147
-    lift_coefficient: 1.3394773061712337
-    aero_power_W: 0.07018953191339596
-    damping_power_W: 0.0022502953846282336
-    input_power_W: 0.07244074576394827
-    rotation_amplitude_deg: 67.87624256798559
-    alpha_midstroke_deg: 28.534568629189938
-    flip_phase_deg: -26.574214958961903
-    flip_duration: 0.197
-    floquet_multipliers:
-    - [0.06966895239195671, 0.5401909126919081]
-    - [0.06966895239195671, -0.5401909126919081]
-    - [0.014682147841473554, 0.0]
-    - [2.9677012255734067e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2678857932665734e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.06966895239195671, 0.5401909126919081]
-  - [0.06966895239195671, -0.5401909126919081]
-  - [0.014682147841473554, 0.0]
-  - [2.9677012255734067e-05, 0.0]
-  arclength: 12.255366856826644
-  newton_iterations: 2
-- parameter: 12.937148279512849
-  frequency_hz: 12.9371482795
-  initial_state: [-0.6083629427793021, -0.12605681356526452, 34.9759741743487, -199.3865134842691]
-  metrics:
-    stroke_amplitude_deg: 41.29882265477905
-    mean_lift_N: 0.020247870422539706
-    mean_lift_gf: 2.0647081748139993
-    mean_drag_N: 0.015383543577689899
-    lift_to_drag: 1.3162032739910676
-    lift_coefficient: 1.3456727882739268
-    aero_power_W: 0.06951501824783021
-    damping_power_W: 0.0022341637902057046
-    input_power_W: 0.07175011892631462
-    rotation_amplitude_deg: 67.85769568074367
-    alpha_midstroke_deg: 28.976705514072343
-    flip_phase_deg: -26.454071478299777
-    flip_duration: 0.2015
-    floquet_multipliers:
-    - [0.0651032510284314, 0.5350122632804765]
-    - [0.0651032510284314, -0.5350122632804765]
-    - [0.019153072384790477, 0.0]
-    - [2.5127259446213545e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3057654715092764e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.0651032510284314, 0.5350122632804765]
-  - [0.0651032510284314, -0.5350122632804765]
-  - [0.019153072384790477, 0.0]
-  - [2.5127259446213545e-05, 0.0]
-  arclength: 12.28223999446607
-  newton_iterations: 2
-- parameter: 12.966826902237676
-  frequency_hz: 12.9668269022
-  initial_state: [-0.603119483618551, -0.12821760570171878, 34.54537059324074, -198.02117506426546]
-  metrics:
-    stroke_amplitude_deg: 40.886178664134704
-    mean_lift_N: 0.02005410472069101
-    mean_lift_gf: 2.044949572044583
-    mean_drag_N: 0.015339647874495146
-    lift_to_drag: 1.3073380096315297
-    lift_coefficient: 1.3536156869228646
-    aero_power_W: 0.06864344892193944
-    damping_power_W: 0.002213546675477878
-    input_power_W: 0.07085795528690643
-    rotation_amplitude_deg: 67.83445238219115
-    alpha_midstroke_deg: 29.45055153148887
-    flip_phase_deg: -26.28376829186848
-    flip_duration: 0.20825000000000002
-    floquet_multipliers:
-    - [0.05939574336430814, 0.529484665416145]
-    - [0.05939574336430814, -0.529484665416145]
-    - [0.02408234185952043, 0.0]
-    - [2.1509113255886108e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3543849596399615e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.05939574336430814, 0.529484665416145]
-  - [0.05939574336430814, -0.529484665416145]
-  - [0.02408234185952043, 0.0]
-  - [2.1509113255886108e-05, 0.0]
-  arclength: 12.31717507339732
-  newton_iterations: 2
-- parameter: 13.005502335618742
-  frequency_hz: 13.0055023356
-  initial_state: [-0.596425577302031, -0.1314987749937381, 33.99206124669773, -196.2857071526031]
-  metrics:
-    stroke_amplitude_deg: 40.358975119767045
-    mean_lift_N: 0.019803909900181438
-    mean_lift_gf: 2.0194368005569117
-    mean_drag_N: 0.015281377855059298
-    lift_to_drag: 1.2959505411107177
-    lift_coefficient: 1.363731875684205
-    aero_power_W: 0.0675201079177527
-    damping_power_W: 0.0021874538379576224
-    input_power_W: 0.06970855010977066
-    rotation_amplitude_deg: 67.80423120910159
-    alpha_midstroke_deg: 29.98782827601639
-    flip_phase_deg: -26.045497936102826
-    flip_duration: 0.22075000000000003
-    floquet_multipliers:
-    - [0.05375898836028997, 0.5232304810494446]
-    - [0.05375898836028997, -0.5232304810494446]
-    - [0.029766620658086117, 0.0]
-    - [2.0001240658478772e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4178376379614023e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.05375898836028997, 0.5232304810494446]
-  - [0.05375898836028997, -0.5232304810494446]
-  - [0.029766620658086117, 0.0]
-  - [2.0001240658478772e-05, 0.0]
-  arclength: 12.36259067600795
-  newton_iterations: 2
-- parameter: 13.055942712543798
-  frequency_hz: 13.0559427125
-  initial_state: [-0.5879367890797909, -0.1361540823034168, 33.28345981739967, -194.0858482924884]
-  metrics:
-    stroke_amplitude_deg: 39.68885400781114
-    mean_lift_N: 0.019480750799557436
-    mean_lift_gf: 1.9864837431291456
-    mean_drag_N: 0.015202563476183336
-    lift_to_drag: 1.2814122322249402
-    lift_coefficient: 1.3764634132149318
-    aero_power_W: 0.06607639096802155
-    damping_power_W: 0.0021548909942074933
-    input_power_W: 0.06823230725648527
-    rotation_amplitude_deg: 67.76571508683611
-    alpha_midstroke_deg: 30.703364931773994
-    flip_phase_deg: -25.715744207763354
-    flip_duration: 0.335
-    floquet_multipliers:
-    - [0.04622448152066385, 0.5153519944971745]
-    - [0.04622448152066385, -0.5153519944971745]
-    - [0.036197897069808534, 0.0]
-    - [1.9641607570259806e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5026521855279279e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.04622448152066385, 0.5153519944971745]
-  - [0.04622448152066385, -0.5153519944971745]
-  - [0.036197897069808534, 0.0]
-  - [1.9641607570259806e-05, 0.0]
-  arclength: 12.421630959401766
-  newton_iterations: 2
-- parameter: 13.121801911521151
-  frequency_hz: 13.1218019115
-  initial_state: [-0.5772635134101795, -0.14230442055388134, 32.3795781861356, -191.3094579827584]
-  metrics:
-    stroke_amplitude_deg: 38.84306214199943
-    mean_lift_N: 0.019063816620468323
-    mean_lift_gf: 1.9439682889129646
-    mean_drag_N: 0.015094260055944024
-    lift_to_drag: 1.262984508668321
-    lift_coefficient: 1.3922221822356435
-    aero_power_W: 0.06422836284240899
-    damping_power_W: 0.0021150872966703782
-    input_power_W: 0.06634452428860854
-    rotation_amplitude_deg: 67.71630310515275
-    alpha_midstroke_deg: 31.560845187383578
-    flip_phase_deg: -25.265525100700426
-    flip_duration: 0.33075
-    floquet_multipliers:
-    - [0.037935591940811836, 0.5065387477192003]
-    - [0.037935591940811836, -0.5065387477192003]
-    - [0.04290202907730097, 0.0]
-    - [2.023427362933391e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6190477521609334e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.037935591940811836, 0.5065387477192003]
-  - [0.037935591940811836, -0.5065387477192003]
-  - [0.04290202907730097, 0.0]
-  - [2.023427362933391e-05, 0.0]
-  arclength: 12.498383327813727
-  newton_iterations: 2
-- parameter: 13.207867505588506
-  frequency_hz: 13.2078675056
-  initial_state: [-0.5639448355861693, -0.14977351671791653, 31.23396902786637, -187.8319363635163]
-  metrics:
-    stroke_amplitude_deg: 37.78299687999648
-    mean_lift_N: 0.01852672926949441
-    mean_lift_gf: 1.889200620955618
-    mean_drag_N: 0.01494248546422041
-    lift_to_drag: 1.2398693185184237
-    lift_coefficient: 1.411409753319056
-    aero_power_W: 0.061874856545676656
-    damping_power_W: 0.002067999756265214
-    input_power_W: 0.06394399784741214
-    rotation_amplitude_deg: 67.65496124127415
-    alpha_midstroke_deg: 32.614637730282425
-    flip_phase_deg: -24.662582129785434
-    flip_duration: 0.325
-    floquet_multipliers:
-    - [0.02824018454930166, 0.4964192675898942]
-    - [0.02824018454930166, -0.4964192675898942]
-    - [0.04841192458119833, 0.0]
-    - [2.263134101793743e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.785226930911064e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.02824018454930166, 0.4964192675898942]
-  - [0.02824018454930166, -0.4964192675898942]
-  - [0.04841192458119833, 0.0]
-  - [2.263134101793743e-05, 0.0]
-  arclength: 12.598161406749275
-  newton_iterations: 2
-- parameter: 13.320464421473126
-  frequency_hz: 13.3204644215
-  initial_state: [-0.5475242820561879, -0.1571658250909896, 29.791455774226502, -183.52587461136798]
-  metrics:
-    stroke_amplitude_deg: 36.46816925038281
-    mean_lift_N: 0.017835481473702914
-    mean_lift_gf: 1.8187129625002334
-    mean_drag_N: 0.014725017341367906
-    lift_to_drag: 1.2112367041902619
-    lift_coefficient: 1.4339392473678874
-    aero_power_W: 0.058894067354334736
-    damping_power_W: 0.002015441208877311
-    input_power_W: 0.06091074897870832
-    rotation_amplitude_deg: 67.57885547208606
-    alpha_midstroke_deg: 33.866623792613304
-    flip_phase_deg: -23.887303631423574
-    flip_duration: 0.31650000000000006
-    floquet_multipliers:
-    - [0.016348022287096958, 0.48373731653833685]
-    - [0.016348022287096958, -0.48373731653833685]
-    - [0.04943152761036084, 0.0]
-    - [2.7508172920115413e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.036447617331782e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.016348022287096958, 0.48373731653833685]
-  - [0.016348022287096958, -0.48373731653833685]
-  - [0.04943152761036084, 0.0]
-  - [2.7508172920115413e-05, 0.0]
-  arclength: 12.72787290936549
-  newton_iterations: 2
-- parameter: 13.467802129414835
-  frequency_hz: 13.4678021294
-  initial_state: [-0.5276364980420885, -0.1599613084789998, 27.989176290606153, -178.3139117299053]
-  metrics:
-    stroke_amplitude_deg: 34.859477493601275
-    mean_lift_N: 0.0169432308678059
-    mean_lift_gf: 1.7277287216129769
-    mean_drag_N: 0.014404047286412909
-    lift_to_drag: 1.1762826468771843
-    lift_coefficient: 1.4583897361657534
-    aero_power_W: 0.05513694817096252
-    damping_power_W: 0.0019635025958084323
-    input_power_W: 0.057101848325576784
-    rotation_amplitude_deg: 67.48900400613647
-    alpha_midstroke_deg: 35.473315354287536
-    flip_phase_deg: -22.97834241817329
-    flip_duration: 0.305
-    floquet_multipliers:
-    - [0.006388503666501628, 0.4688946001566793]
-    - [0.006388503666501628, -0.4688946001566793]
-    - [0.040305582710249845, 0.0]
-    - [4.8731509084317424e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4474843578856942e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.006388503666501628, 0.4688946001566793]
-  - [0.006388503666501628, -0.4688946001566793]
-  - [0.040305582710249845, 0.0]
-  - [4.8731509084317424e-05, 0.0]
-  arclength: 12.896497862766568
-  newton_iterations: 2
-- parameter: 13.65966741318433
-  frequency_hz: 13.6596674132
-  initial_state: [-0.5042768003669995, -0.14383412564604806, 25.7456547082571, -172.28444577663336]
-  metrics:
-    stroke_amplitude_deg: 32.93043734068091
-    mean_lift_N: 0.01576978739264645
-    mean_lift_gf: 1.6080707879496516
-    mean_drag_N: 0.013903236575122472
-    lift_to_drag: 1.1342529710573912
-    lift_coefficient: 1.4786424221526742
-    aero_power_W: 0.05039889118764515
-    damping_power_W: 0.0019292147212929386
-    input_power_W: 0.052329784364498054
-    rotation_amplitude_deg: 67.39165648314149
-    alpha_midstroke_deg: 37.473518569499035
-    flip_phase_deg: -22.212246861347047
-    flip_duration: 0.28725
-    floquet_multipliers:
-    - [0.0018413363983451406, 0.4434767667818223]
-    - [0.0018413363983451406, -0.4434767667818223]
-    - [0.01248563979009677, 0.0]
-    - [0.00025634987933126786, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.207457436234779e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.0018413363983451406, 0.4434767667818223]
-  - [0.0018413363983451406, -0.4434767667818223]
-  - [0.01248563979009677, 0.0]
-  - [0.00025634987933126786, 0.0]
-  arclength: 13.115710302187969
-  newton_iterations: 3
-- parameter: 13.894659200720298
-  frequency_hz: 13.8946592007
-  initial_state: [-0.48135145340291197, -0.01963865874009561, 22.76379084891115, -165.2466789024034]
-  metrics:
-    stroke_amplitude_deg: 30.784918336227587
-    mean_lift_N: 0.013988273968324142
-    mean_lift_gf: 1.4264069757077231
-    mean_drag_N: 0.0128835050083561
-    lift_to_drag: 1.0857506524235059
-    lift_coefficient: 1.4504571083626845
-    aero_power_W: 0.04414802381288204
-    damping_power_W: 0.001985170749962036
-    input_power_W: 0.04613557691302494
-    rotation_amplitude_deg: 67.33177696870183
-    alpha_midstroke_deg: 40.4924319978713
-    flip_phase_deg: -23.713600824360054
-    flip_duration: 0.25125000000000003
-    floquet_multipliers:
-    - [0.30599028805378486, 0.0]
-    - [-0.06359246820459882, 0.2855520448427041]
-    - [-0.06359246820459882, -0.2855520448427041]
-    - [5.3095995292880514e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.16380273157109e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.30599028805378486, 0.0]
-  - [-0.06359246820459882, 0.2855520448427041]
-  - [-0.06359246820459882, -0.2855520448427041]
-  - [5.3095995292880514e-05, 0.0]
-  arclength: 13.40068647343579
-  newton_iterations: 4
-- parameter: 13.899240496624744
-  frequency_hz: 13.8992404966
-  initial_state: [-0.4867993266242328, 0.1417816931833214, 21.799168695817908, -160.87188511585026]
-  metrics:
-    stroke_amplitude_deg: 30.770547239224232
-    mean_lift_N: 0.013273351524537274
-    mean_lift_gf: 1.353505175012596
-    mean_drag_N: 0.01221664925761567
-    lift_to_drag: 1.0864968981787597
-    lift_coefficient: 1.376704044273929
-    aero_power_W: 0.04273695855091993
-    damping_power_W: 0.002079366046829337
-    input_power_W: 0.044819218804909265
-    rotation_amplitude_deg: 67.38804713263475
-    alpha_midstroke_deg: 41.55617166316422
-    flip_phase_deg: -27.270216726988885
+- parameter: 5.1131274228386525
+  frequency_hz: 5.11312742284
+  initial_state: [0.6979802350999714, -0.12550825940462115, 3.290304296824802, 43.5840611823005]
+  metrics:
+    stroke_amplitude_deg: 40.40113147668888
+    mean_lift_N: 0.004139704273622841
+    mean_lift_gf: 0.4221323564747228
+    mean_drag_N: 0.004990509826657683
+    lift_to_drag: 0.8295153035286865
+    lift_coefficient: 1.840439734448214
+    aero_power_W: 0.008589847408813137
+    damping_power_W: 0.00012113813056287275
+    input_power_W: 0.00871098553939277
+    rotation_amplitude_deg: 48.54420356849286
+    alpha_midstroke_deg: 42.80039528175468
+    flip_phase_deg: 2.9470028519651295
     flip_duration: 0.22775
     floquet_multipliers:
-    - [2.8390230534694427, 0.0]
-    - [-0.18604788258832733, 0.4271879927461144]
-    - [-0.18604788258832733, -0.4271879927461144]
-    - [3.5112629700822264e-06, 0.0]
-    stable: false
-    periodicity_residual: 0.001906085245917931
-  verification: {status: verified, energy_balance_error: 6.457513622879384e-05}
-  stable: false
-  collocation_multipliers:
-  - [2.767261838663284, 0.0]
-  - [-0.18722875146577722, 0.42813813548674273]
-  - [-0.18722875146577722, -0.42813813548674273]
-  - [3.830184887889556e-06, 0.0]
-  arclength: 13.493303729091332
-  newton_iterations: 4
-- parameter: 13.864992847582492
-  frequency_hz: 13.8649928476
-  initial_state: [-0.4938596777260922, 0.21898192874310224, 21.631095842751915, -158.2310814248458]
-  metrics:
-    stroke_amplitude_deg: 31.097320678058082
-    mean_lift_N: 0.013118134080073047
-    mean_lift_gf: 1.3376774005468786
-    mean_drag_N: 0.011965528426596398
-    lift_to_drag: 1.0963271835880388
-    lift_coefficient: 1.3387497187488648
-    aero_power_W: 0.04288512831038398
-    damping_power_W: 0.0021206439078816906
-    input_power_W: 0.04500375982445948
-    rotation_amplitude_deg: 67.42830618591279
-    alpha_midstroke_deg: 41.69196542648608
-    flip_phase_deg: -29.138454886003263
-    flip_duration: 0.21950000000000003
-    floquet_multipliers:
-    - [9.443982623069534, 0.0]
-    - [-0.15252031221333998, 0.4862849101427422]
-    - [-0.15252031221333998, -0.4862849101427422]
-    - [1.0265054143499891e-06, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.471612625344774e-05}
-  stable: false
-  collocation_multipliers:
-  - [9.443982623069534, 0.0]
-  - [-0.15252031221333998, 0.4862849101427422]
-  - [-0.15252031221333998, -0.4862849101427422]
-  - [1.0265054143499891e-06, 0.0]
-  arclength: 13.553504945267434
-  newton_iterations: 6
-- parameter: 13.846250902813166
-  frequency_hz: 13.8462509028
-  initial_state: [-0.49752514979342854, 0.2540286229873271, 21.582138349682566, -156.79667159817296]
-  metrics:
-    stroke_amplitude_deg: 31.280998274358048
-    mean_lift_N: 0.013068116412014517
-    mean_lift_gf: 1.3325770178414156
-    mean_drag_N: 0.011855937344568317
-    lift_to_drag: 1.1022423644977803
-    lift_coefficient: 1.3215997962992228
-    aero_power_W: 0.04304981243033221
-    damping_power_W: 0.0021377980309879078
-    input_power_W: 0.04518559344022357
-    rotation_amplitude_deg: 67.44781689963884
-    alpha_midstroke_deg: 24.45785455464761
-    flip_phase_deg: -30.01239400088219
-    flip_duration: 0.21600000000000003
-    floquet_multipliers:
-    - [6.500550223448835, 0.0]
-    - [-0.10822098918123782, 0.5012060560202259]
-    - [-0.10822098918123782, -0.5012060560202259]
-    - [1.5451236641849665e-06, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.4638588164483834e-05}
-  stable: false
-  collocation_multipliers:
-  - [6.500550223448835, 0.0]
-  - [-0.10822098918123782, 0.5012060560202259]
-  - [-0.10822098918123782, -0.5012060560202259]
-  - [1.5451236641849665e-06, 0.0]
-  arclength: 13.583605553355486
-  newton_iterations: 5
-- parameter: 13.843740532329287
-  frequency_hz: 13.8437405323
-  initial_state: [-0.4980784245504691, 0.2603858584780008, 21.569049328197003, -156.48992639053407]
-  metrics:
-    stroke_amplitude_deg: 31.30741614516463
-    mean_lift_N: 0.013056842779544754
-    mean_lift_gf: 1.3314274272605584
-    mean_drag_N: 0.011835572680517568
-    lift_to_drag: 1.1031863968050746
-    lift_coefficient: 1.3187102808741429
-    aero_power_W: 0.04307547053222185
-    damping_power_W: 0.002140341593632433
-    input_power_W: 0.04521379457967855
-    rotation_amplitude_deg: 67.45032485903117
-    alpha_midstroke_deg: 24.556724175390592
-    flip_phase_deg: -30.174600582027107
-    flip_duration: 0.21550000000000002
-    floquet_multipliers:
-    - [2.7907370637087316, 0.0]
-    - [-0.06900238755575344, 0.5076932948897322]
-    - [-0.06900238755575344, -0.5076932948897322]
-    - [3.54412272610042e-06, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.462235904963673e-05}
-  stable: false
-  collocation_multipliers:
-  - [2.7907370637087316, 0.0]
-  - [-0.06900238755575344, 0.5076932948897322]
-  - [-0.06900238755575344, -0.5076932948897322]
-  - [3.54412272610042e-06, 0.0]
-  arclength: 13.588496902169794
-  newton_iterations: 3
-- parameter: 13.843120648268457
-  frequency_hz: 13.8431206483
-  initial_state: [-0.49833278718158, 0.2652634386140398, 21.55187746459176, -156.21321621027232]
-  metrics:
-    stroke_amplitude_deg: 31.31680545561304
-    mean_lift_N: 0.013044248751456163
-    mean_lift_gf: 1.3301431937976946
-    mean_drag_N: 0.011819132579873768
-    lift_to_drag: 1.1036553370818927
-    lift_coefficient: 1.3167663710146662
-    aero_power_W: 0.043083390153614176
-    damping_power_W: 0.0021416734601711527
-    input_power_W: 0.045223045975631315
-    rotation_amplitude_deg: 67.45258272277032
-    alpha_midstroke_deg: 24.458497216615726
-    flip_phase_deg: -30.301650842065232
-    flip_duration: 0.21525
-    floquet_multipliers:
-    - [0.8190754256334952, 0.0]
-    - [-0.0006908518017184617, 0.5645225426648438]
-    - [-0.0006908518017184617, -0.5645225426648438]
-    - [1.0195201952183271e-05, 0.0]
-    stable: true
-    periodicity_residual: 0.0005638106022220818
-  verification: {status: verified, energy_balance_error: -4.461526441851749e-05}
-  stable: true
-  collocation_multipliers:
-  - [0.7158926854856029, 0.0]
-  - [0.002686420224143893, 0.5770968498266484]
-  - [0.002686420224143893, -0.5770968498266484]
-  - [1.1361722665098837e-05, 0.0]
-  arclength: 13.591676278899094
-  newton_iterations: 4
-- parameter: 13.846606757717396
-  frequency_hz: 13.8466067577
-  initial_state: [-0.49805375932991885, 0.27022342863662474, 21.511886843403023, -155.8115325971321]
-  metrics:
-    stroke_amplitude_deg: 31.291736083896378
-    mean_lift_N: 0.013018707112219806
-    mean_lift_gf: 1.32753867143416
-    mean_drag_N: 0.01179971310245233
-    lift_to_drag: 1.1033070888405019
-    lift_coefficient: 1.3156318943755698
-    aero_power_W: 0.04305253916524757
-    damping_power_W: 0.0021411535103833187
-    input_power_W: 0.04519167584004433
-    rotation_amplitude_deg: 67.45190462627006
-    alpha_midstroke_deg: 24.428610576898443
-    flip_phase_deg: -30.43835159403231
-    flip_duration: 0.21550000000000002
-    floquet_multipliers:
-    - [-0.1038674413664214, 0.6957247582696074]
-    - [-0.1038674413664214, -0.6957247582696074]
-    - [0.07153088845889624, 0.0]
-    - [7.788359664779912e-05, 0.0]
+    - [0.23661857167099531, 0.009139376340233147]
+    - [0.23661857167099531, -0.009139376340233147]
+    - [7.86667950192629e-05, 8.908784375401958e-05]
+    - [7.86667950192629e-05, -8.908784375401958e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.4628475246135455e-05}
+  verification: {status: unverified, energy_balance_error: 1.9239190776128846e-12}
   stable: true
   collocation_multipliers:
-  - [-0.1038674413664214, 0.6957247582696074]
-  - [-0.1038674413664214, -0.6957247582696074]
-  - [0.07153088845889624, 0.0]
-  - [7.788359664779912e-05, 0.0]
-  arclength: 13.595809468647184
-  newton_iterations: 3
-- parameter: 13.851412763916487
-  frequency_hz: 13.8514127639
-  initial_state: [-0.4974903104518389, 0.27197706906479074, 21.478037554494303, -155.56755834620358]
-  metrics:
-    stroke_amplitude_deg: 31.25292814638346
-    mean_lift_N: 0.012998569381802319
-    mean_lift_gf: 1.325485194414231
-    mean_drag_N: 0.011790496230777412
-    lift_to_drag: 1.102461603598278
-    lift_coefficient: 1.3159474852859114
-    aero_power_W: 0.04300729396964829
-    damping_power_W: 0.002139361000172387
-    input_power_W: 0.04514463919166415
-    rotation_amplitude_deg: 67.4502670304204
-    alpha_midstroke_deg: 24.427232587244834
-    flip_phase_deg: -30.492773348921883
-    flip_duration: 0.21600000000000003
-    floquet_multipliers:
-    - [-0.14132122983896328, 0.6863486507990184]
-    - [-0.14132122983896328, -0.6863486507990184]
-    - [0.022403554570296434, 0.0]
-    - [0.0002551978344932636, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.465155093977163e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.14132122983896328, 0.6863486507990184]
-  - [-0.14132122983896328, -0.6863486507990184]
-  - [0.022403554570296434, 0.0]
-  - [0.0002551978344932636, 0.0]
-  arclength: 13.601182615319702
+  - [0.23661857167099531, 0.009139376340233147]
+  - [0.23661857167099531, -0.009139376340233147]
+  - [7.86667950192629e-05, 8.908784375401958e-05]
+  - [7.86667950192629e-05, -8.908784375401958e-05]
+  arclength: 0.13
   newton_iterations: 2
-- parameter: 13.857800707107835
-  frequency_hz: 13.8578007071
-  initial_state: [-0.49669854996121254, 0.27301650625459895, 21.438482167194135, -155.32273477006987]
+- parameter: 5.225089119793368
+  frequency_hz: 5.22508911979
+  initial_state: [0.7086684157764054, -0.16121945460767434, 3.5902793315725057, 45.02684669173859]
   metrics:
-    stroke_amplitude_deg: 31.20038195625198
-    mean_lift_N: 0.012975607288355555
-    mean_lift_gf: 1.323143712517073
-    mean_drag_N: 0.011782661840594247
-    lift_to_drag: 1.1012458359495059
-    lift_coefficient: 1.3168363917182992
-    aero_power_W: 0.04294637359701168
-    damping_power_W: 0.002136713160296967
-    input_power_W: 0.04508107236670699
-    rotation_amplitude_deg: 67.44747531016127
-    alpha_midstroke_deg: 24.57481244058521
-    flip_phase_deg: -30.530958752097234
-    flip_duration: 0.2165
+    stroke_amplitude_deg: 41.056761798431545
+    mean_lift_N: 0.0044722885917644105
+    mean_lift_gf: 0.45604651861383966
+    mean_drag_N: 0.00513854731968533
+    lift_to_drag: 0.8703410348351683
+    lift_coefficient: 1.8436802397645284
+    aero_power_W: 0.009138349423020473
+    damping_power_W: 0.00013515436948713022
+    input_power_W: 0.009273503792526077
+    rotation_amplitude_deg: 49.75529750469717
+    alpha_midstroke_deg: 41.61587778907158
+    flip_phase_deg: 1.9213155434000995
+    flip_duration: 0.22400000000000003
     floquet_multipliers:
-    - [-0.15855958932868983, 0.6766867758793511]
-    - [-0.15855958932868983, -0.6766867758793511]
-    - [0.005322458981883964, 0.0]
-    - [0.0011177938198326325, 0.0]
+    - [0.23968361886121434, 0.12418504672885626]
+    - [0.23968361886121434, -0.12418504672885626]
+    - [7.021658462087357e-05, 7.9244655948907e-05]
+    - [7.021658462087357e-05, -7.9244655948907e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.4683733014804636e-05}
+  verification: {status: unverified, energy_balance_error: 1.9920358069760298e-12}
   stable: true
   collocation_multipliers:
-  - [-0.15855958932868983, 0.6766867758793511]
-  - [-0.15855958932868983, -0.6766867758793511]
-  - [0.005322458981883964, 0.0]
-  - [0.0011177938198326325, 0.0]
-  arclength: 13.608167705993976
+  - [0.23968361886121434, 0.12418504672885626]
+  - [0.23968361886121434, -0.12418504672885626]
+  - [7.021658462087357e-05, 7.9244655948907e-05]
+  - [7.021658462087357e-05, -7.9244655948907e-05]
+  arclength: 0.258
   newton_iterations: 2
-- parameter: 13.866167657472868
-  frequency_hz: 13.8661676575
-  initial_state: [-0.4956388235376521, 0.27358921927970187, 21.390010159930522, -155.0509396659123]
+- parameter: 5.405349090023015
+  frequency_hz: 5.40534909002
+  initial_state: [0.726974164906296, -0.21778438943501904, 4.097905140206773, 47.12749839132277]
   metrics:
-    stroke_amplitude_deg: 31.13114051978359
-    mean_lift_N: 0.01294783747196924
-    mean_lift_gf: 1.3203119793170186
-    mean_drag_N: 0.011775051409369892
-    lift_to_drag: 1.0995992307656606
-    lift_coefficient: 1.318277539926338
-    aero_power_W: 0.04286605726012951
-    damping_power_W: 0.002133089374139893
-    input_power_W: 0.04499713405071669
-    rotation_amplitude_deg: 67.44392892201918
-    alpha_midstroke_deg: 24.57360423166145
-    flip_phase_deg: -30.55996265769904
-    flip_duration: 0.2175
-    floquet_multipliers:
-    - [-0.168372079314291, 0.6689050441195099]
-    - [-0.168372079314291, -0.6689050441195099]
-    - [-0.00010511154612327826, 0.0024814271622890264]
-    - [-0.00010511154612327826, -0.0024814271622890264]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.472692750704923e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.168372079314291, 0.6689050441195099]
-  - [-0.168372079314291, -0.6689050441195099]
-  - [-0.00010511154612327826, 0.0024814271622890264]
-  - [-0.00010511154612327826, -0.0024814271622890264]
-  arclength: 13.61724832387053
-  newton_iterations: 2
-- parameter: 13.877080507786884
-  frequency_hz: 13.8770805078
-  initial_state: [-0.4942435924758498, 0.27374972886955184, 21.329330442739096, -154.73295106488175]
-  metrics:
-    stroke_amplitude_deg: 31.04074174147038
-    mean_lift_N: 0.012913318876610898
-    mean_lift_gf: 1.316792062183406
-    mean_drag_N: 0.01176702240903772
-    lift_to_drag: 1.0974160180652635
-    lift_coefficient: 1.3203529798297633
-    aero_power_W: 0.04276098303938355
-    damping_power_W: 0.002128255382287348
-    input_power_W: 0.044887228181889935
-    rotation_amplitude_deg: 67.43967299594333
-    alpha_midstroke_deg: 24.435816443148784
-    flip_phase_deg: -30.582035726667524
-    flip_duration: 0.21875
-    floquet_multipliers:
-    - [-0.17470997406070168, 0.6627308273704736]
-    - [-0.17470997406070168, -0.6627308273704736]
-    - [-0.0015896578087152824, 0.0019229922436304527]
-    - [-0.0015896578087152824, -0.0019229922436304527]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.47842262127366e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.17470997406070168, 0.6627308273704736]
-  - [-0.17470997406070168, -0.6627308273704736]
-  - [-0.0015896578087152824, 0.0019229922436304527]
-  - [-0.0015896578087152824, -0.0019229922436304527]
-  arclength: 13.629053127110051
-  newton_iterations: 2
-- parameter: 13.891293291918263
-  frequency_hz: 13.8912932919
-  initial_state: [-0.49242149857265827, 0.2734697430317278, 21.252543331389482, -154.3494469728326]
-  metrics:
-    stroke_amplitude_deg: 30.923270923016478
-    mean_lift_N: 0.012869780871761842
-    mean_lift_gf: 1.3123524212408766
-    mean_drag_N: 0.011758040784011402
-    lift_to_drag: 1.094551474022967
-    lift_coefficient: 1.323206151386286
-    aero_power_W: 0.04262404666888379
-    damping_power_W: 0.0021218829540383807
-    input_power_W: 0.044743922413007314
-    rotation_amplitude_deg: 67.43389426181562
-    alpha_midstroke_deg: 24.485738087172713
-    flip_phase_deg: -30.59746497957021
+    stroke_amplitude_deg: 42.17915035708017
+    mean_lift_N: 0.005035595182628243
+    mean_lift_gf: 0.513487804971957
+    mean_drag_N: 0.005359331715388457
+    lift_to_drag: 0.9395938617065526
+    lift_coefficient: 1.8378930363685047
+    aero_power_W: 0.01004709385064783
+    damping_power_W: 0.00016019983229359678
+    input_power_W: 0.01020729368296332
+    rotation_amplitude_deg: 51.74821923358214
+    alpha_midstroke_deg: 39.6594583437777
+    flip_phase_deg: 0.38981584857192025
     flip_duration: 0.22025
     floquet_multipliers:
-    - [-0.18028486994828985, 0.6567947961383539]
-    - [-0.18028486994828985, -0.6567947961383539]
-    - [-0.0022754026481218714, 0.0011371945416265045]
-    - [-0.0022754026481218714, -0.0011371945416265045]
+    - [0.19253454183942303, 0.263407465897884]
+    - [0.19253454183942303, -0.263407465897884]
+    - [5.6568826429663484e-05, 6.934056590440367e-05]
+    - [5.6568826429663484e-05, -6.934056590440367e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.485994536478705e-05}
+  verification: {status: unverified, energy_balance_error: 2.1449181482427613e-12}
   stable: true
   collocation_multipliers:
-  - [-0.18028486994828985, 0.6567947961383539]
-  - [-0.18028486994828985, -0.6567947961383539]
-  - [-0.0022754026481218714, 0.0011371945416265045]
-  - [-0.0022754026481218714, -0.0011371945416265045]
-  arclength: 13.644399371321429
+  - [0.19253454183942303, 0.263407465897884]
+  - [0.19253454183942303, -0.263407465897884]
+  - [5.6568826429663484e-05, 6.934056590440367e-05]
+  - [5.6568826429663484e-05, -6.934056590440367e-05]
+  arclength: 0.4628000000000001
   newton_iterations: 2
-- parameter: 13.909795135036171
-  frequency_hz: 13.909795135
-  initial_state: [-0.4900561326098533, 0.27267104610016, 21.154543168905082, -153.87763426140515]
+- parameter: 5.696283598211487
+  frequency_hz: 5.69628359821
+  initial_state: [0.7603286891756095, -0.30633979892093777, 4.965709446926943, 50.1298283353578]
   metrics:
-    stroke_amplitude_deg: 30.771231579424235
-    mean_lift_N: 0.012814333248937822
-    mean_lift_gf: 1.3066983372444028
-    mean_drag_N: 0.011747521829961395
-    lift_to_drag: 1.0908116140934154
-    lift_coefficient: 1.327019670351801
-    aero_power_W: 0.04244563900951557
-    damping_power_W: 0.002113538939105118
-    input_power_W: 0.04455717468040475
-    rotation_amplitude_deg: 67.42471240924773
-    alpha_midstroke_deg: 24.577743807670632
-    flip_phase_deg: -30.6051051154278
-    flip_duration: 0.22275
+    stroke_amplitude_deg: 44.2132773960054
+    mean_lift_N: 0.006016324000490804
+    mean_lift_gf: 0.6134943125828702
+    mean_drag_N: 0.005668085239868496
+    lift_to_drag: 1.0614385186328614
+    lift_coefficient: 1.7995137244130994
+    aero_power_W: 0.011575456572859442
+    damping_power_W: 0.00020798496270919465
+    input_power_W: 0.011783441535588773
+    rotation_amplitude_deg: 56.310810570508714
+    alpha_midstroke_deg: 36.39014948875393
+    flip_phase_deg: -1.850682868164281
+    flip_duration: 0.22725
     floquet_multipliers:
-    - [-0.18545619837721716, 0.6501394446719536]
-    - [-0.18545619837721716, -0.6501394446719536]
-    - [-0.0026074517528868087, 0.00034628271134338454]
-    - [-0.0026074517528868087, -0.00034628271134338454]
+    - [-0.010583535388496004, 0.4215414766905689]
+    - [-0.010583535388496004, -0.4215414766905689]
+    - [3.4038476103985604e-05, 6.088474028698845e-05]
+    - [3.4038476103985604e-05, -6.088474028698845e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.4959498224580794e-05}
+  verification: {status: unverified, energy_balance_error: 1.7089207939732901e-12}
   stable: true
   collocation_multipliers:
-  - [-0.18545619837721716, 0.6501394446719536]
-  - [-0.18545619837721716, -0.6501394446719536]
-  - [-0.0026074517528868087, 0.00034628271134338454]
-  - [-0.0026074517528868087, -0.00034628271134338454]
-  arclength: 13.66434948879622
+  - [-0.010583535388496004, 0.4215414766905689]
+  - [-0.010583535388496004, -0.4215414766905689]
+  - [3.4038476103985604e-05, 6.088474028698845e-05]
+  - [3.4038476103985604e-05, -6.088474028698845e-05]
+  arclength: 0.7904800000000003
   newton_iterations: 2
-- parameter: 13.933876741683378
-  frequency_hz: 13.9338767417
-  initial_state: [-0.4869960770835227, 0.2712015774547693, 21.02913169788034, -153.2911003378984]
+- parameter: 6.144501369611899
+  frequency_hz: 6.14450136961
+  initial_state: [0.825032681668593, -0.43666839800871265, 6.399186284506464, 54.264943350073985]
   metrics:
-    stroke_amplitude_deg: 30.57495243332823
-    mean_lift_N: 0.012743364537523127
-    mean_lift_gf: 1.2994615426800311
-    mean_drag_N: 0.011734747954572888
-    lift_to_drag: 1.0859512779358156
-    lift_coefficient: 1.3320519690113795
-    aero_power_W: 0.04221363950723618
-    damping_power_W: 0.002102662349693649
-    input_power_W: 0.044314303700291664
-    rotation_amplitude_deg: 67.41361038430483
-    alpha_midstroke_deg: 24.56811613928826
-    flip_phase_deg: -30.60218140346484
-    flip_duration: 0.22575000000000003
+    stroke_amplitude_deg: 48.105916852951914
+    mean_lift_N: 0.007702314410504091
+    mean_lift_gf: 0.7854174881844556
+    mean_drag_N: 0.00602815688984632
+    lift_to_drag: 1.277722951019686
+    lift_coefficient: 1.6724900028284597
+    aero_power_W: 0.014077250552358972
+    damping_power_W: 0.00030369744248985467
+    input_power_W: 0.014380947994900202
+    rotation_amplitude_deg: 63.96278659504024
+    alpha_midstroke_deg: 31.233066396886016
+    flip_phase_deg: -4.914405493711231
+    flip_duration: 0.24425
     floquet_multipliers:
-    - [-0.19085672091380104, 0.6434180837859966]
-    - [-0.19085672091380104, -0.6434180837859966]
-    - [-0.0026772396110121667, 0.00042950096506249376]
-    - [-0.0026772396110121667, -0.00042950096506249376]
+    - [-0.43798433500022377, 0.3354631057691802]
+    - [-0.43798433500022377, -0.3354631057691802]
+    - [-1.8661817977772813e-05, 4.50370358037408e-05]
+    - [-1.8661817977772813e-05, -4.50370358037408e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.509055702825839e-05}
+  verification: {status: unverified, energy_balance_error: 3.5724368366857028e-12}
   stable: true
   collocation_multipliers:
-  - [-0.19085672091380104, 0.6434180837859966]
-  - [-0.19085672091380104, -0.6434180837859966]
-  - [-0.0026772396110121667, 0.00042950096506249376]
-  - [-0.0026772396110121667, -0.00042950096506249376]
-  arclength: 13.690284641513447
-  newton_iterations: 2
-- parameter: 13.965224824596582
-  frequency_hz: 13.9652248246
-  initial_state: [-0.483057826574223, 0.26883477986117765, 20.86838178867286, -152.55790645562263]
+  - [-0.43798433500022377, 0.3354631057691802]
+  - [-0.43798433500022377, -0.3354631057691802]
+  - [-1.8661817977772813e-05, 4.50370358037408e-05]
+  - [-1.8661817977772813e-05, -4.50370358037408e-05]
+  arclength: 1.2904800000000003
+  newton_iterations: 3
+- parameter: 6.200115584556117
+  frequency_hz: 6.20011558456
+  initial_state: [0.8348948946824837, -0.4538299243938252, 6.623622872888758, 54.69888979135847]
   metrics:
-    stroke_amplitude_deg: 30.32245989251975
-    mean_lift_N: 0.01265222916919598
-    mean_lift_gf: 1.2901683214141404
-    mean_drag_N: 0.011718777404671869
-    lift_to_drag: 1.0796543642984444
-    lift_coefficient: 1.3386125635388924
-    aero_power_W: 0.0419120044049842
-    damping_power_W: 0.0020885395774902574
-    input_power_W: 0.043998552482049896
-    rotation_amplitude_deg: 67.40027009548007
-    alpha_midstroke_deg: 24.474841374552206
-    flip_phase_deg: -30.583695109865733
-    flip_duration: 0.2305
+    stroke_amplitude_deg: 48.70155213369947
+    mean_lift_N: 0.00794050377298306
+    mean_lift_gf: 0.8097060436523236
+    mean_drag_N: 0.006084901576326759
+    lift_to_drag: 1.3049518835071219
+    lift_coefficient: 1.6522488218516305
+    aero_power_W: 0.014457244811048353
+    damping_power_W: 0.00031878780077408204
+    input_power_W: 0.014776032613368342
+    rotation_amplitude_deg: 64.8858641180774
+    alpha_midstroke_deg: 30.563672805188357
+    flip_phase_deg: -5.274425304417702
+    flip_duration: 0.24525000000000002
     floquet_multipliers:
-    - [-0.1973418621507233, 0.6347204442129785]
-    - [-0.1973418621507233, -0.6347204442129785]
-    - [-0.0025836885035737975, 0.0012156595468731056]
-    - [-0.0025836885035737975, -0.0012156595468731056]
+    - [-0.2981067375456836, 0.07360434385553856]
+    - [-0.2981067375456836, -0.07360434385553856]
+    - [0.0017246474913068049, 0.0]
+    - [4.1295941652274226e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.52628623492823e-05}
+  verification: {status: unverified, energy_balance_error: 1.0462261150971745e-10}
   stable: true
   collocation_multipliers:
-  - [-0.1973418621507233, 0.6347204442129785]
-  - [-0.1973418621507233, -0.6347204442129785]
-  - [-0.0025836885035737975, 0.0012156595468731056]
-  - [-0.0025836885035737975, -0.0012156595468731056]
-  arclength: 13.724000340045844
-  newton_iterations: 2
-- parameter: 14.006040704235867
-  frequency_hz: 14.0060407042
-  initial_state: [-0.4780097428247821, 0.2652294596262888, 20.662384931935577, -151.63968309976133]
+  - [-0.2981067375456836, 0.07360434385553856]
+  - [-0.2981067375456836, -0.07360434385553856]
+  - [0.0017246474913068049, 0.0]
+  - [4.1295941652274226e-06, 0.0]
+  arclength: 1.3529800000000003
+  newton_iterations: 3
+- parameter: 6.206426758888851
+  frequency_hz: 6.20642675889
+  initial_state: [0.8366639818181686, -0.45790186943090816, 6.705664084770754, 54.66823492721799]
   metrics:
-    stroke_amplitude_deg: 29.998814149104895
-    mean_lift_N: 0.012535090856213899
-    mean_lift_gf: 1.2782235377232694
-    mean_drag_N: 0.011698337790277874
-    lift_to_drag: 1.0715275179206591
-    lift_coefficient: 1.3471039640849196
-    aero_power_W: 0.04152041037439165
-    damping_power_W: 0.002070273118882845
-    input_power_W: 0.0435887006572345
-    rotation_amplitude_deg: 67.38165503217317
-    alpha_midstroke_deg: 24.470015659849924
-    flip_phase_deg: -30.54121741952254
-    flip_duration: 0.23775000000000002
+    stroke_amplitude_deg: 48.8189592772887
+    mean_lift_N: 0.007988838879693662
+    mean_lift_gf: 0.8146348528492056
+    mean_drag_N: 0.006124124427483371
+    lift_to_drag: 1.3044867024324278
+    lift_coefficient: 1.6509576397211891
+    aero_power_W: 0.014585695740869497
+    damping_power_W: 0.00032214070202974375
+    input_power_W: 0.014907836883729948
+    rotation_amplitude_deg: 65.00783794651495
+    alpha_midstroke_deg: 30.386609528512636
+    flip_phase_deg: -5.32549666939071
+    flip_duration: 0.24450000000000002
     floquet_multipliers:
-    - [-0.20473649593533555, 0.6251356997125764]
-    - [-0.20473649593533555, -0.6251356997125764]
-    - [-0.0021616334668434186, 0.002037960501187498]
-    - [-0.0021616334668434186, -0.002037960501187498]
+    - [0.04606214019408149, 0.11104479629771953]
+    - [0.04606214019408149, -0.11104479629771953]
+    - [0.1124402425385641, 0.0]
+    - [3.9601221063007317e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.5489679896415675e-05}
+  verification: {status: unverified, energy_balance_error: 2.9570400477094234e-08}
   stable: true
   collocation_multipliers:
-  - [-0.20473649593533555, 0.6251356997125764]
-  - [-0.20473649593533555, -0.6251356997125764]
-  - [-0.0021616334668434186, 0.002037960501187498]
-  - [-0.0021616334668434186, -0.002037960501187498]
-  arclength: 13.76783074813796
-  newton_iterations: 2
-- parameter: 14.059201723128044
-  frequency_hz: 14.0592017231
-  initial_state: [-0.4715661274460908, 0.25988344184846207, 20.39898079431412, -150.49140193834367]
+  - [0.04606214019408149, 0.11104479629771953]
+  - [0.04606214019408149, -0.11104479629771953]
+  - [0.1124402425385641, 0.0]
+  - [3.9601221063007317e-07, 0.0]
+  arclength: 1.3732925000000002
+  newton_iterations: 8
+- parameter: 6.208141146784447
+  frequency_hz: 6.20814114678
+  initial_state: [0.837350688852042, -0.45961054934398, 6.743660985104533, 54.63755610340251]
   metrics:
-    stroke_amplitude_deg: 29.5856427412037
-    mean_lift_N: 0.012384670751090746
-    mean_lift_gf: 1.262884955728077
-    mean_drag_N: 0.011671629113916964
-    lift_to_drag: 1.061091869028255
-    lift_coefficient: 1.3580435416528647
-    aero_power_W: 0.04101326972701445
-    damping_power_W: 0.002046763600050342
-    input_power_W: 0.043058061739967735
-    rotation_amplitude_deg: 67.35709453204011
-    alpha_midstroke_deg: 24.570171438189128
-    flip_phase_deg: -30.461169805084015
-    flip_duration: 0.25225
+    stroke_amplitude_deg: 48.86610051982572
+    mean_lift_N: 0.008008103103360467
+    mean_lift_gf: 0.8165992569695529
+    mean_drag_N: 0.0061445051172027065
+    lift_to_drag: 1.303295049904062
+    lift_coefficient: 1.6508351004087096
+    aero_power_W: 0.01464531741740982
+    damping_power_W: 0.0003235595342761929
+    input_power_W: 0.014968876032760559
+    rotation_amplitude_deg: 65.03722839329411
+    alpha_midstroke_deg: 30.29410855525262
+    flip_phase_deg: -5.3432160307136165
+    flip_duration: 0.24400000000000002
     floquet_multipliers:
-    - [-0.21188387263290237, 0.6131653009653175]
-    - [-0.21188387263290237, -0.6131653009653175]
-    - [-0.0013477550178946922, 0.002876269492774456]
-    - [-0.0013477550178946922, -0.002876269492774456]
+    - [0.020693128160980387, 0.12349992504892303]
+    - [0.020693128160980387, -0.12349992504892303]
+    - [0.09162736512611566, 0.0]
+    - [4.3685290812549975e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.5789035023468444e-05}
+  verification: {status: unverified, energy_balance_error: -6.138907503461927e-08}
   stable: true
   collocation_multipliers:
-  - [-0.21188387263290237, 0.6131653009653175]
-  - [-0.21188387263290237, -0.6131653009653175]
-  - [-0.0013477550178946922, 0.002876269492774456]
-  - [-0.0013477550178946922, -0.002876269492774456]
-  arclength: 13.824810278657711
-  newton_iterations: 2
-- parameter: 14.12847395507737
-  frequency_hz: 14.1284739551
-  initial_state: [-0.46338770914533783, 0.25209568198070975, 20.06329163876771, -149.0607345835316]
+  - [0.020693128160980387, 0.12349992504892303]
+  - [0.020693128160980387, -0.12349992504892303]
+  - [0.09162736512611566, 0.0]
+  - [4.3685290812549975e-07, 0.0]
+  arclength: 1.3854800000000003
+  newton_iterations: 4
+- parameter: 6.210873762532787
+  frequency_hz: 6.21087376253
+  initial_state: [0.8383334880356555, -0.46189367984238655, 6.792463185712384, 54.60466769808477]
   metrics:
-    stroke_amplitude_deg: 29.060966105259613
-    mean_lift_N: 0.012191964311690616
-    mean_lift_gf: 1.2432343676679207
-    mean_drag_N: 0.011636063096349642
-    lift_to_drag: 1.047773994583732
-    lift_coefficient: 1.3720680369034695
-    aero_power_W: 0.040358470335297894
-    damping_power_W: 0.002016708575164918
-    input_power_W: 0.042373221918262885
-    rotation_amplitude_deg: 67.32612265780652
-    alpha_midstroke_deg: 24.498228517874075
-    flip_phase_deg: -30.322411975917646
-    flip_duration: 0.47175000000000006
+    stroke_amplitude_deg: 48.93222387763509
+    mean_lift_N: 0.00803457608641732
+    mean_lift_gf: 0.8192987499724492
+    mean_drag_N: 0.006170460168395314
+    lift_to_drag: 1.302103225229438
+    lift_coefficient: 1.6503658422504417
+    aero_power_W: 0.01472328436475278
+    damping_power_W: 0.00032551853737334716
+    input_power_W: 0.0150488201087175
+    rotation_amplitude_deg: 65.06771785393144
+    alpha_midstroke_deg: 30.163955259115358
+    flip_phase_deg: -5.3697991256820385
+    flip_duration: 0.24325000000000002
     floquet_multipliers:
-    - [-0.22138337111433393, 0.5988134577644182]
-    - [-0.22138337111433393, -0.5988134577644182]
-    - [0.00012237871541801023, 0.0034020570945694976]
-    - [0.00012237871541801023, -0.0034020570945694976]
+    - [-0.0524481845303085, 0.12796653857267]
+    - [-0.0524481845303085, -0.12796653857267]
+    - [0.053665425467191004, 0.0]
+    - [5.85976518331524e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.6184644719777494e-05}
+  verification: {status: unverified, energy_balance_error: 1.1433847469954764e-06}
   stable: true
   collocation_multipliers:
-  - [-0.22138337111433393, 0.5988134577644182]
-  - [-0.22138337111433393, -0.5988134577644182]
-  - [0.00012237871541801023, 0.0034020570945694976]
-  - [0.00012237871541801023, -0.0034020570945694976]
-  arclength: 13.898883668333387
+  - [-0.0524481845303085, 0.12796653857267]
+  - [-0.0524481845303085, -0.12796653857267]
+  - [0.053665425467191004, 0.0]
+  - [5.85976518331524e-07, 0.0]
+  arclength: 1.4013237500000002
   newton_iterations: 2
-- parameter: 14.218797427384663
-  frequency_hz: 14.2187974274
-  initial_state: [-0.4530879013215473, 0.24095055667576765, 19.63718507201236, -147.28774399447855]
+- parameter: 6.21671674574309
+  frequency_hz: 6.21671674574
+  initial_state: [0.8401717472684809, -0.4658272041273601, 6.871721659158006, 54.56820326138464]
   metrics:
-    stroke_amplitude_deg: 28.399314359817044
-    mean_lift_N: 0.011945948276670075
-    mean_lift_gf: 1.2181477137116217
-    mean_drag_N: 0.011587834750664147
-    lift_to_drag: 1.030904265871189
-    lift_coefficient: 1.3899262503188134
-    aero_power_W: 0.03951621617321905
-    damping_power_W: 0.0019786653483351746
-    input_power_W: 0.04149294349712793
-    rotation_amplitude_deg: 67.28636878919944
-    alpha_midstroke_deg: 24.579021807258844
-    flip_phase_deg: -30.093467729130232
-    flip_duration: 0.47125
+    stroke_amplitude_deg: 49.0528681343099
+    mean_lift_N: 0.008081976910121122
+    mean_lift_gf: 0.8241322888163768
+    mean_drag_N: 0.006211546926859608
+    lift_to_drag: 1.3011214445106274
+    lift_coefficient: 1.6488426214092766
+    aero_power_W: 0.014852885580668069
+    damping_power_W: 0.00032902329243004606
+    input_power_W: 0.015181927448472464
+    rotation_amplitude_deg: 65.11016825154837
+    alpha_midstroke_deg: 29.894574042172124
+    flip_phase_deg: -5.422376410002555
+    flip_duration: 0.242
     floquet_multipliers:
-    - [-0.2320870778058432, 0.5816863726705798]
-    - [-0.2320870778058432, -0.5816863726705798]
-    - [0.0026124658413538234, 0.0026172339988049147]
-    - [0.0026124658413538234, -0.0026172339988049147]
+    - [-0.15309335775077726, 0.10173950323937371]
+    - [-0.15309335775077726, -0.10173950323937371]
+    - [0.018071815527040267, 0.0]
+    - [9.696941396465996e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.670732570287213e-05}
+  verification: {status: unverified, energy_balance_error: 1.2235188457921802e-06}
   stable: true
   collocation_multipliers:
-  - [-0.2320870778058432, 0.5816863726705798]
-  - [-0.2320870778058432, -0.5816863726705798]
-  - [0.0026124658413538234, 0.0026172339988049147]
-  - [0.0026124658413538234, -0.0026172339988049147]
-  arclength: 13.995179074911766
-  newton_iterations: 2
-- parameter: 14.336662261053302
-  frequency_hz: 14.3366622611
-  initial_state: [-0.4402277508734562, 0.22531938840208493, 19.098878815429927, -145.101282245133]
+  - [-0.15309335775077726, 0.10173950323937371]
+  - [-0.15309335775077726, -0.10173950323937371]
+  - [0.018071815527040267, 0.0]
+  - [9.696941396465996e-07, 0.0]
+  arclength: 1.4266737500000002
+  newton_iterations: 5
+- parameter: 6.224564036882642
+  frequency_hz: 6.22456403688
+  initial_state: [0.8423934487510092, -0.4702435519640779, 6.955411521036194, 54.54914320077737]
   metrics:
-    stroke_amplitude_deg: 27.572201089951538
-    mean_lift_N: 0.011633572776869315
-    mean_lift_gf: 1.18629427754323
-    mean_drag_N: 0.011521237893297818
-    lift_to_drag: 1.0097502442542954
-    lift_coefficient: 1.4124942838145138
-    aero_power_W: 0.03843931419481591
-    damping_power_W: 0.0019312011494510787
-    input_power_W: 0.04036860204496147
-    rotation_amplitude_deg: 67.23519330446703
-    alpha_midstroke_deg: 24.553321514378172
-    flip_phase_deg: -29.729011030708843
-    flip_duration: 0.4705
+    stroke_amplitude_deg: 49.195654538279406
+    mean_lift_N: 0.008137256818136925
+    mean_lift_gf: 0.8297692706619412
+    mean_drag_N: 0.00625342577896203
+    lift_to_drag: 1.301247844903275
+    lift_coefficient: 1.646338859860629
+    aero_power_W: 0.014992997508299147
+    damping_power_W: 0.0003330837250411132
+    input_power_W: 0.015326140498674581
+    rotation_amplitude_deg: 65.14946420830924
+    alpha_midstroke_deg: 29.56819293421595
+    flip_phase_deg: -5.488749008140266
+    flip_duration: 0.24075000000000002
     floquet_multipliers:
-    - [-0.24535491330403392, 0.560643352283196]
-    - [-0.24535491330403392, -0.560643352283196]
-    - [0.011394171655302073, 0.0]
-    - [0.0015619992299234608, 0.0]
+    - [-0.22300521767728726, 0.07296465429780148]
+    - [-0.22300521767728726, -0.07296465429780148]
+    - [0.007144120402497215, 0.0]
+    - [1.416786564198394e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.739572857608109e-05}
+  verification: {status: unverified, energy_balance_error: 3.866944474779027e-06}
   stable: true
   collocation_multipliers:
-  - [-0.24535491330403392, 0.560643352283196]
-  - [-0.24535491330403392, -0.560643352283196]
-  - [0.011394171655302073, 0.0]
-  - [0.0015619992299234608, 0.0]
-  arclength: 14.120363103463658
+  - [-0.22300521767728726, 0.07296465429780148]
+  - [-0.22300521767728726, -0.07296465429780148]
+  - [0.007144120402497215, 0.0]
+  - [1.416786564198394e-06, 0.0]
+  arclength: 1.4596287500000003
   newton_iterations: 2
-- parameter: 14.490611552364266
-  frequency_hz: 14.4906115524
-  initial_state: [-0.42435674832989, 0.2039574772414219, 18.42485973137218, -142.42378289169986]
+- parameter: 6.241563035792606
+  frequency_hz: 6.24156303579
+  initial_state: [0.8468491957426788, -0.4785798762910207, 7.104806054957017, 54.54559348624226]
   metrics:
-    stroke_amplitude_deg: 26.549565822287065
-    mean_lift_N: 0.011240901846628426
-    mean_lift_gf: 1.1462529861500539
-    mean_drag_N: 0.011428032798662282
-    lift_to_drag: 0.9836252699540939
-    lift_coefficient: 1.440872163541251
-    aero_power_W: 0.03707633670888335
-    damping_power_W: 0.001873258092099143
-    input_power_W: 0.03894771367198736
-    rotation_amplitude_deg: 67.17015001336877
-    alpha_midstroke_deg: 24.610945061103497
-    flip_phase_deg: -29.16875173421913
-    flip_duration: 0.4695000000000001
+    stroke_amplitude_deg: 49.47741219543324
+    mean_lift_N: 0.00824526078494805
+    mean_lift_gf: 0.8407826102642646
+    mean_drag_N: 0.006324926450741664
+    lift_to_drag: 1.3036137019397602
+    lift_coefficient: 1.640273588450401
+    aero_power_W: 0.015248746682042286
+    damping_power_W: 0.0003409495184634807
+    input_power_W: 0.01558984224676711
+    rotation_amplitude_deg: 65.21109569111623
+    alpha_midstroke_deg: 28.936580496569235
+    flip_phase_deg: -5.626137059846219
+    flip_duration: 0.23825000000000002
     floquet_multipliers:
-    - [-0.2611525492385165, 0.5367653496564828]
-    - [-0.2611525492385165, -0.5367653496564828]
-    - [0.02304986728967444, 0.0]
-    - [0.0009822908519103897, 0.0]
+    - [-0.2987498208716527, 0.04029479315929571]
+    - [-0.2987498208716527, -0.04029479315929571]
+    - [0.002247033999240295, 0.0]
+    - [2.1761488292362263e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.829882983559598e-05}
+  verification: {status: unverified, energy_balance_error: 9.36803971658991e-06}
   stable: true
   collocation_multipliers:
-  - [-0.2611525492385165, 0.5367653496564828]
-  - [-0.2611525492385165, -0.5367653496564828]
-  - [0.02304986728967444, 0.0]
-  - [0.0009822908519103897, 0.0]
-  arclength: 14.283102340581118
+  - [-0.2987498208716527, 0.04029479315929571]
+  - [-0.2987498208716527, -0.04029479315929571]
+  - [0.002247033999240295, 0.0]
+  - [2.1761488292362263e-06, 0.0]
+  arclength: 1.5123567500000004
   newton_iterations: 2
-- parameter: 14.691917855999852
-  frequency_hz: 14.691917856
-  initial_state: [-0.405046564707998, 0.17585840049296642, 17.59033787224898, -139.1658322052832]
+- parameter: 6.278682726518769
+  frequency_hz: 6.27868272652
+  initial_state: [0.8559251196581519, -0.4947533709567802, 7.379950459522825, 54.56970620403369]
   metrics:
-    stroke_amplitude_deg: 25.302964913493938
-    mean_lift_N: 0.010754543907868046
-    mean_lift_gf: 1.0966582786036054
-    mean_drag_N: 0.011296605297885325
-    lift_to_drag: 0.9520155501831378
-    lift_coefficient: 1.4764024548202936
-    aero_power_W: 0.035376088716687126
-    damping_power_W: 0.0018048224564977586
-    input_power_W: 0.03717907175333658
-    rotation_amplitude_deg: 67.09026283528372
-    alpha_midstroke_deg: 24.55476301348582
-    flip_phase_deg: -28.33991358901564
+    stroke_amplitude_deg: 50.04410400050023
+    mean_lift_N: 0.008462096436251192
+    mean_lift_gf: 0.8628936931828088
+    mean_drag_N: 0.006448233339769022
+    lift_to_drag: 1.3123123792778733
+    lift_coefficient: 1.6261014226701271
+    aero_power_W: 0.01573088869501417
+    damping_power_W: 0.00035643727660686445
+    input_power_W: 0.016087628420620996
+    rotation_amplitude_deg: 65.30875563958551
+    alpha_midstroke_deg: 27.71190416288893
+    flip_phase_deg: -5.914578804532374
+    flip_duration: 0.23425
+    floquet_multipliers:
+    - [-0.36315139762921, 0.014832326789893263]
+    - [-0.36315139762921, -0.014832326789893263]
+    - [0.0005689949182527313, 0.0]
+    - [5.31561899448541e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.8800098563579895e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.36315139762921, 0.014832326789893263]
+  - [-0.36315139762921, -0.014832326789893263]
+  - [0.0005689949182527313, 0.0]
+  - [5.31561899448541e-06, 0.0]
+  arclength: 1.5967215500000003
+  newton_iterations: 2
+- parameter: 6.315375724489021
+  frequency_hz: 6.31537572449
+  initial_state: [0.8640095713354884, -0.5105610029196416, 7.648300066700055, 54.42778255241296]
+  metrics:
+    stroke_amplitude_deg: 50.55539465829317
+    mean_lift_N: 0.008669877393806173
+    mean_lift_gf: 0.884081454299498
+    mean_drag_N: 0.0065612072361310924
+    lift_to_drag: 1.3213844772442347
+    lift_coefficient: 1.6135860483772193
+    aero_power_W: 0.01620109396245982
+    damping_power_W: 0.00037009258291623875
+    input_power_W: 0.01657161197155492
+    rotation_amplitude_deg: 65.38270483699327
+    alpha_midstroke_deg: 26.60452888467046
+    flip_phase_deg: -6.2034376826572455
+    flip_duration: 0.23275
+    floquet_multipliers:
+    - [-0.3069798400058118, 0.046108083551548586]
+    - [-0.3069798400058118, -0.046108083551548586]
+    - [-4.707423082842681e-05, 3.3583028994945544e-05]
+    - [-4.707423082842681e-05, -3.3583028994945544e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5671985295781818e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.3069798400058118, 0.046108083551548586]
+  - [-0.3069798400058118, -0.046108083551548586]
+  - [-4.707423082842681e-05, 3.3583028994945544e-05]
+  - [-4.707423082842681e-05, -3.3583028994945544e-05]
+  arclength: 1.6642133900000002
+  newton_iterations: 3
+- parameter: 6.326848484168482
+  frequency_hz: 6.32684848417
+  initial_state: [0.8657175190507598, -0.5170771592490255, 7.763108208581124, 54.168156123634596]
+  metrics:
+    stroke_amplitude_deg: 50.67889625736396
+    mean_lift_N: 0.008737956176193731
+    mean_lift_gf: 0.891023558115537
+    mean_drag_N: 0.006608313780025289
+    lift_to_drag: 1.3222671421271845
+    lift_coefficient: 1.6124760386762844
+    aero_power_W: 0.01639045922770484
+    damping_power_W: 0.0003733734031643079
+    input_power_W: 0.01676429167264513
+    rotation_amplitude_deg: 65.40335806937405
+    alpha_midstroke_deg: 26.27938620619187
+    flip_phase_deg: -6.314787998231882
+    flip_duration: 0.23425
+    floquet_multipliers:
+    - [-0.1290044007233176, 0.11343025066235388]
+    - [-0.1290044007233176, -0.11343025066235388]
+    - [0.005654522095246269, 0.0]
+    - [2.329867035280802e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.7382115805800906e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.1290044007233176, 0.11343025066235388]
+  - [-0.1290044007233176, -0.11343025066235388]
+  - [0.005654522095246269, 0.0]
+  - [2.329867035280802e-06, 0.0]
+  arclength: 1.6861482380000001
+  newton_iterations: 4
+- parameter: 6.337804720147144
+  frequency_hz: 6.33780472015
+  initial_state: [0.8666476146758773, -0.5261430721415551, 7.9165948679142275, 53.77599830081696]
+  metrics:
+    stroke_amplitude_deg: 50.77060338344904
+    mean_lift_N: 0.008809904465192774
+    mean_lift_gf: 0.8983602417943716
+    mean_drag_N: 0.006669418921514319
+    lift_to_drag: 1.3209403351128
+    lift_coefficient: 1.6142894676345816
+    aero_power_W: 0.016625030443275547
+    damping_power_W: 0.000376242379900337
+    input_power_W: 0.017001765071779598
+    rotation_amplitude_deg: 65.42276711867994
+    alpha_midstroke_deg: 25.97428655875752
+    flip_phase_deg: -6.454409586524572
+    flip_duration: 0.2375
+    floquet_multipliers:
+    - [-0.10517010210315515, 0.10516784576642667]
+    - [-0.10517010210315515, -0.10516784576642667]
+    - [0.01948202672916644, 0.0]
+    - [8.844734560780988e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.895279411495091e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.10517010210315515, 0.10516784576642667]
+  - [-0.10517010210315515, -0.10516784576642667]
+  - [0.01948202672916644, 0.0]
+  - [8.844734560780988e-07, 0.0]
+  arclength: 1.7146635404000001
+  newton_iterations: 5
+- parameter: 6.35312935335431
+  frequency_hz: 6.35312935335
+  initial_state: [0.8685964544161792, -0.5390518426089184, 8.126104105911159, 53.46376553024984]
+  metrics:
+    stroke_amplitude_deg: 50.933298899878636
+    mean_lift_N: 0.008913860688445262
+    mean_lift_gf: 0.908960826423423
+    mean_drag_N: 0.006749889935499456
+    lift_to_drag: 1.3205934872456084
+    lift_coefficient: 1.615099958142649
+    aero_power_W: 0.016937734773179152
+    damping_power_W: 0.00038172080795901956
+    input_power_W: 0.01732000032242658
+    rotation_amplitude_deg: 65.45110620897267
+    alpha_midstroke_deg: 25.5238708259649
+    flip_phase_deg: -6.641487946632557
+    flip_duration: 0.24025000000000002
+    floquet_multipliers:
+    - [-0.19182328072975596, 0.04822229540388279]
+    - [-0.19182328072975596, -0.04822229540388279]
+    - [0.0057915484579820166, 0.0]
+    - [1.5267023252641684e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.1451574957741805e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.19182328072975596, 0.04822229540388279]
+  - [-0.19182328072975596, -0.04822229540388279]
+  - [0.0057915484579820166, 0.0]
+  - [1.5267023252641684e-06, 0.0]
+  arclength: 1.75173343352
+  newton_iterations: 8
+- parameter: 6.361281699034584
+  frequency_hz: 6.36128169903
+  initial_state: [0.8698886223868756, -0.5454742446146716, 8.230141732192811, 53.37466238781769]
+  metrics:
+    stroke_amplitude_deg: 51.03185528098574
+    mean_lift_N: 0.008969228009192778
+    mean_lift_gf: 0.9146067218869621
+    mean_drag_N: 0.006789037500413688
+    lift_to_drag: 1.3211339617208242
+    lift_coefficient: 1.6147141998086163
+    aero_power_W: 0.017093068333165456
+    damping_power_W: 0.00038500987415881013
+    input_power_W: 0.017478644714886523
+    rotation_amplitude_deg: 65.46672505463773
+    alpha_midstroke_deg: 25.306021535296637
+    flip_phase_deg: -6.731803497537342
+    flip_duration: 0.24075000000000002
+    floquet_multipliers:
+    - [-0.21730780074228262, 0.02660166576393696]
+    - [-0.21730780074228262, -0.02660166576393696]
+    - [0.0034874583546038985, 0.0]
+    - [2.100315820123956e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.241141241196536e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.21730780074228262, 0.02660166576393696]
+  - [-0.21730780074228262, -0.02660166576393696]
+  - [0.0034874583546038985, 0.0]
+  - [2.100315820123956e-06, 0.0]
+  arclength: 1.7739753693920002
+  newton_iterations: 4
+- parameter: 6.372606960774518
+  frequency_hz: 6.37260696077
+  initial_state: [0.871857142328189, -0.5541757157273283, 8.37328755842437, 53.29138925840249]
+  metrics:
+    stroke_amplitude_deg: 51.178252761667345
+    mean_lift_N: 0.009047352343493615
+    mean_lift_gf: 0.9225731869184294
+    mean_drag_N: 0.006842794362311201
+    lift_to_drag: 1.3221721806115783
+    lift_coefficient: 1.6137226627126051
+    aero_power_W: 0.017307610727510907
+    damping_power_W: 0.00038993153822988453
+    input_power_W: 0.017697488807801566
+    rotation_amplitude_deg: 65.48753210034037
+    alpha_midstroke_deg: 25.09799948401843
+    flip_phase_deg: -6.850616285816576
+    flip_duration: 0.24025000000000002
+    floquet_multipliers:
+    - [-0.24283164115098327, 0.003164758126911327]
+    - [-0.24283164115098327, -0.003164758126911327]
+    - [0.0019014446606393334, 0.0]
+    - [2.784831398502424e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.020651110776714e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.24283164115098327, 0.003164758126911327]
+  - [-0.24283164115098327, -0.003164758126911327]
+  - [0.0019014446606393334, 0.0]
+  - [2.784831398502424e-06, 0.0]
+  arclength: 1.8028898860256002
+  newton_iterations: 6
+- parameter: 6.384718927657537
+  frequency_hz: 6.38471892766
+  initial_state: [0.8741191534553597, -0.5628023463264644, 8.516512348804438, 53.25271510053282]
+  metrics:
+    stroke_amplitude_deg: 51.340670670553244
+    mean_lift_N: 0.009129801055506575
+    mean_lift_gf: 0.9309806157563056
+    mean_drag_N: 0.006895339546843273
+    lift_to_drag: 1.3240538763150904
+    lift_coefficient: 1.612008188445325
+    aero_power_W: 0.017523114732947855
+    damping_power_W: 0.0003952289388525144
+    input_power_W: 0.01791828927003581
+    rotation_amplitude_deg: 65.50892745545475
+    alpha_midstroke_deg: 25.048696374017585
+    flip_phase_deg: -6.966931701933077
+    flip_duration: 0.23900000000000002
+    floquet_multipliers:
+    - [-0.2616212296295931, 0.016942094249728618]
+    - [-0.2616212296295931, -0.016942094249728618]
+    - [0.0011324611846212824, 0.0]
+    - [3.879522588107067e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.0361025954529947e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.2616212296295931, 0.016942094249728618]
+  - [-0.2616212296295931, -0.016942094249728618]
+  - [0.0011324611846212824, 0.0]
+  - [3.879522588107067e-06, 0.0]
+  arclength: 1.8318044026592002
+  newton_iterations: 2
+- parameter: 6.4058588482412775
+  frequency_hz: 6.40585884824
+  initial_state: [0.8783370917339919, -0.5769183377629504, 8.757245704008366, 53.24697196808596]
+  metrics:
+    stroke_amplitude_deg: 51.63665962285138
+    mean_lift_N: 0.00927410123499043
+    mean_lift_gf: 0.9456951390118369
+    mean_drag_N: 0.0069822250529175045
+    lift_to_drag: 1.3282443869544525
+    lift_coefficient: 1.6081012658606284
+    aero_power_W: 0.01788778769502959
+    damping_power_W: 0.0004047159034950012
+    input_power_W: 0.018292446003629788
+    rotation_amplitude_deg: 65.54624960391622
+    alpha_midstroke_deg: 25.005617795655862
+    flip_phase_deg: -7.152364310829601
+    flip_duration: 0.23550000000000001
+    floquet_multipliers:
+    - [-0.28650630451784875, 0.045215136729783466]
+    - [-0.28650630451784875, -0.045215136729783466]
+    - [0.0004995519802565643, 0.0]
+    - [6.656746277448221e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.148561695552809e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.28650630451784875, 0.045215136729783466]
+  - [-0.28650630451784875, -0.045215136729783466]
+  - [0.0004995519802565643, 0.0]
+  - [6.656746277448221e-06, 0.0]
+  arclength: 1.8780676292729601
+  newton_iterations: 2
+- parameter: 6.443645991116881
+  frequency_hz: 6.44364599112
+  initial_state: [0.8864675620014348, -0.5997709354310133, 9.168293400205696, 53.33652232875721]
+  metrics:
+    stroke_amplitude_deg: 52.19354924749934
+    mean_lift_N: 0.009533793845734379
+    mean_lift_gf: 0.9721764155684539
+    mean_drag_N: 0.007126982680585531
+    lift_to_drag: 1.3377040850267805
+    lift_coefficient: 1.5991209812247358
+    aero_power_W: 0.01851846882726727
+    damping_power_W: 0.0004220479489446166
+    input_power_W: 0.018940449842500106
+    rotation_amplitude_deg: 65.60743475625848
+    alpha_midstroke_deg: 24.98261199158566
+    flip_phase_deg: -7.441608646791091
+    flip_duration: 0.226
+    floquet_multipliers:
+    - [-0.31577966672803615, 0.08591583968557938]
+    - [-0.31577966672803615, -0.08591583968557938]
+    - [0.00011438710836763479, 0.0]
+    - [1.9911394954438864e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.5339029608881533e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.31577966672803615, 0.08591583968557938]
+  - [-0.31577966672803615, -0.08591583968557938]
+  - [0.00011438710836763479, 0.0]
+  - [1.9911394954438864e-05, 0.0]
+  arclength: 1.952088791854976
+  newton_iterations: 2
+- parameter: 6.512534465369707
+  frequency_hz: 6.51253446537
+  initial_state: [0.9025882668133607, -0.6355958665062676, 9.88207023287626, 53.57987220201246]
+  metrics:
+    stroke_amplitude_deg: 53.271743115285055
+    mean_lift_N: 0.010013989885028069
+    mean_lift_gf: 1.0211427842360101
+    mean_drag_N: 0.007369239678058484
+    lift_to_drag: 1.35889051279526
+    lift_coefficient: 1.5784318473308965
+    aero_power_W: 0.01963971028008617
+    damping_power_W: 0.00045398811810602204
+    input_power_W: 0.020093610416137997
+    rotation_amplitude_deg: 65.71068077557715
+    alpha_midstroke_deg: 24.910807451721116
+    flip_phase_deg: -7.876026525496974
+    flip_duration: 0.21075
+    floquet_multipliers:
+    - [-0.3466711653663792, 0.14469095004591043]
+    - [-0.3466711653663792, -0.14469095004591043]
+    - [-3.7251635341847006e-06, 3.656024653669268e-05]
+    - [-3.7251635341847006e-06, -3.656024653669268e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.378608541408926e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.3466711653663792, 0.14469095004591043]
+  - [-0.3466711653663792, -0.14469095004591043]
+  - [-3.7251635341847006e-06, 3.656024653669268e-05]
+  - [-3.7251635341847006e-06, -3.656024653669268e-05]
+  arclength: 2.070522651986202
+  newton_iterations: 2
+- parameter: 6.573636820967318
+  frequency_hz: 6.57363682097
+  initial_state: [0.9177990521618491, -0.6625255124125079, 10.496610997676111, 53.68988362313032]
+  metrics:
+    stroke_amplitude_deg: 54.27442799111365
+    mean_lift_N: 0.010448206686913894
+    mean_lift_gf: 1.0654205755190502
+    mean_drag_N: 0.0075715638237770205
+    lift_to_drag: 1.3799271762199687
+    lift_coefficient: 1.557228714033902
+    aero_power_W: 0.020635996251757244
+    damping_power_W: 0.0004820266523185883
+    input_power_W: 0.021117917516253998
+    rotation_amplitude_deg: 65.79456953071734
+    alpha_midstroke_deg: 24.88899087885109
+    flip_phase_deg: -8.196913114270682
+    flip_duration: 0.2015
+    floquet_multipliers:
+    - [-0.3571364830997213, 0.18302872135388115]
+    - [-0.3571364830997213, -0.18302872135388115]
+    - [-1.8515650390209145e-05, 2.5023703751400956e-05]
+    - [-1.8515650390209145e-05, -2.5023703751400956e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.990445755509518e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.3571364830997213, 0.18302872135388115]
+  - [-0.3571364830997213, -0.18302872135388115]
+  - [-1.8515650390209145e-05, 2.5023703751400956e-05]
+  - [-1.8515650390209145e-05, -2.5023703751400956e-05]
+  arclength: 2.1652697400911824
+  newton_iterations: 2
+- parameter: 6.629871939876553
+  frequency_hz: 6.62987193988
+  initial_state: [0.9299356469292243, -0.6799094656158596, 11.058416132603522, 52.83947282964045]
+  metrics:
+    stroke_amplitude_deg: 55.10026301096981
+    mean_lift_N: 0.010849905749854068
+    mean_lift_gf: 1.106382480240864
+    mean_drag_N: 0.00777270683805648
+    lift_to_drag: 1.3958979768452227
+    lift_coefficient: 1.5424848720230095
+    aero_power_W: 0.02163318578479648
+    damping_power_W: 0.0005019557292926346
+    input_power_W: 0.022135023142495665
+    rotation_amplitude_deg: 65.85894629806724
+    alpha_midstroke_deg: 28.288827270198823
+    flip_phase_deg: -8.42932623151534
+    flip_duration: 0.20012500000000003
+    floquet_multipliers:
+    - [-0.19392508696609922, 0.021940484604035936]
+    - [-0.19392508696609922, -0.021940484604035936]
+    - [0.0009266017296460898, 0.0]
+    - [3.777568747660545e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.347705881685143e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.19392508696609922, 0.021940484604035936]
+  - [-0.19392508696609922, -0.021940484604035936]
+  - [0.0009266017296460898, 0.0]
+  - [3.777568747660545e-06, 0.0]
+  arclength: 2.241067410575167
+  newton_iterations: 6
+- parameter: 6.652753729335244
+  frequency_hz: 6.65275372934
+  initial_state: [0.9316566051076026, -0.6879060135418655, 11.3447260484959, 51.44451641773302]
+  metrics:
+    stroke_amplitude_deg: 55.28565187876837
+    mean_lift_N: 0.011016088359107069
+    mean_lift_gf: 1.12332839033789
+    mean_drag_N: 0.007890572956677184
+    lift_to_drag: 1.3961075348508123
+    lift_coefficient: 1.5449421362121052
+    aero_power_W: 0.022172075742641125
+    damping_power_W: 0.0005051366448948323
+    input_power_W: 0.022677093635365218
+    rotation_amplitude_deg: 65.87822525582722
+    alpha_midstroke_deg: 28.351983561352682
+    flip_phase_deg: -8.584330747193599
+    flip_duration: 0.20525000000000002
+    floquet_multipliers:
+    - [-0.2088601376879671, 0.03454593377243457]
+    - [-0.2088601376879671, -0.03454593377243457]
+    - [0.00042813108956368817, 0.0]
+    - [6.536303757388502e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.236657423973178e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.2088601376879671, 0.03454593377243457]
+  - [-0.2088601376879671, -0.03454593377243457]
+  - [0.00042813108956368817, 0.0]
+  - [6.536303757388502e-06, 0.0]
+  arclength: 2.278966245817159
+  newton_iterations: 9
+- parameter: 6.664573504679984
+  frequency_hz: 6.66457350468
+  initial_state: [0.9331739285715446, -0.6946399593523875, 11.50615419917137, 50.96623862746789]
+  metrics:
+    stroke_amplitude_deg: 55.41939128868681
+    mean_lift_N: 0.011106927179242155
+    mean_lift_gf: 1.1325913721038432
+    mean_drag_N: 0.007949100552670988
+    lift_to_drag: 1.3972558411668476
+    lift_coefficient: 1.5446790934226962
+    aero_power_W: 0.02244800045994755
+    damping_power_W: 0.00050883550776478
+    input_power_W: 0.022956719253502258
+    rotation_amplitude_deg: 65.89098449037982
+    alpha_midstroke_deg: 28.377173054273694
+    flip_phase_deg: -8.689064348914387
+    flip_duration: 0.20625
+    floquet_multipliers:
+    - [-0.23283134697484079, 0.07343367032858902]
+    - [-0.23283134697484079, -0.07343367032858902]
+    - [0.00012405136615291205, 0.0]
+    - [1.6042467484282425e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.084097983898779e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.23283134697484079, 0.07343367032858902]
+  - [-0.23283134697484079, -0.07343367032858902]
+  - [0.00012405136615291205, 0.0]
+  - [1.6042467484282425e-05, 0.0]
+  arclength: 2.3017055469623546
+  newton_iterations: 4
+- parameter: 6.680603314371502
+  frequency_hz: 6.68060331437
+  initial_state: [0.9356825916787818, -0.7047275721322014, 11.729540959985211, 50.483637704924924]
+  metrics:
+    stroke_amplitude_deg: 55.62645373349401
+    mean_lift_N: 0.01123350863293382
+    mean_lift_gf: 1.1454990881630138
+    mean_drag_N: 0.008026048124319335
+    lift_to_drag: 1.399631357666012
+    lift_coefficient: 1.5432414422986622
+    aero_power_W: 0.02281812499609186
+    damping_power_W: 0.0005150294890660025
+    input_power_W: 0.02333304909541153
+    rotation_amplitude_deg: 65.91230767483425
+    alpha_midstroke_deg: 28.39061777205769
+    flip_phase_deg: -8.833980098952981
+    flip_duration: 0.20675000000000002
+    floquet_multipliers:
+    - [-0.2477548472173633, 0.11140292006841229]
+    - [-0.2477548472173633, -0.11140292006841229]
+    - [4.276012059292725e-06, 3.8476504054952476e-05]
+    - [4.276012059292725e-06, -3.8476504054952476e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.5167584356880345e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.2477548472173633, 0.11140292006841229]
+  - [-0.2477548472173633, -0.11140292006841229]
+  - [4.276012059292725e-06, 3.8476504054952476e-05]
+  - [4.276012059292725e-06, -3.8476504054952476e-05]
+  arclength: 2.3312666384511087
+  newton_iterations: 4
+- parameter: 6.7025173103245175
+  frequency_hz: 6.70251731032
+  initial_state: [0.9396684314986247, -0.7191257863133044, 12.035133672270828, 50.03058595188094]
+  metrics:
+    stroke_amplitude_deg: 55.93992262511514
+    mean_lift_N: 0.011410167906671856
+    mean_lift_gf: 1.163513320723372
+    mean_drag_N: 0.00812560179701197
+    lift_to_drag: 1.404224350603511
+    lift_coefficient: 1.539873322982655
+    aero_power_W: 0.023312518723118656
+    damping_power_W: 0.0005246605711591329
+    input_power_W: 0.02383842401669444
+    rotation_amplitude_deg: 65.94153087207525
+    alpha_midstroke_deg: 28.361752910051752
+    flip_phase_deg: -9.027211137610706
+    flip_duration: 0.20550000000000002
+    floquet_multipliers:
+    - [-0.25821145213546925, 0.1520687919489503]
+    - [-0.25821145213546925, -0.1520687919489503]
+    - [-2.786425275805479e-05, 1.9716122213370994e-05]
+    - [-2.786425275805479e-05, -1.9716122213370994e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.2214962523558414e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.25821145213546925, 0.1520687919489503]
+  - [-0.25821145213546925, -0.1520687919489503]
+  - [-2.786425275805479e-05, 1.9716122213370994e-05]
+  - [-2.786425275805479e-05, -1.9716122213370994e-05]
+  arclength: 2.3696960573864887
+  newton_iterations: 7
+- parameter: 6.714484165512418
+  frequency_hz: 6.71448416551
+  initial_state: [0.9420389612833947, -0.7271424774906267, 12.206092818915593, 49.84274997228374]
+  metrics:
+    stroke_amplitude_deg: 56.12296219101748
+    mean_lift_N: 0.01150948287506686
+    mean_lift_gf: 1.1736406290697496
+    mean_drag_N: 0.008180170030173519
+    lift_to_drag: 1.4069980003609681
+    lift_coefficient: 1.5376656186370736
+    aero_power_W: 0.023587408761326742
+    damping_power_W: 0.0005304280787009212
+    input_power_W: 0.024119092325085082
+    rotation_amplitude_deg: 65.95629499755297
+    alpha_midstroke_deg: 28.329546970448803
+    flip_phase_deg: -9.128161811135255
+    flip_duration: 0.20425000000000001
+    floquet_multipliers:
+    - [-0.26098519472910997, 0.16924176472271638]
+    - [-0.26098519472910997, -0.16924176472271638]
+    - [-3.1239869477497396e-05, 6.576268822382991e-06]
+    - [-3.1239869477497396e-05, -6.576268822382991e-06]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.205357815696847e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.26098519472910997, 0.16924176472271638]
+  - [-0.26098519472910997, -0.16924176472271638]
+  - [-3.1239869477497396e-05, 6.576268822382991e-06]
+  - [-3.1239869477497396e-05, -6.576268822382991e-06]
+  arclength: 2.392753708747717
+  newton_iterations: 2
+- parameter: 6.7344375616269
+  frequency_hz: 6.73443756163
+  initial_state: [0.9462371835421935, -0.7404362339311453, 12.492734988100779, 49.60538274020524]
+  metrics:
+    stroke_amplitude_deg: 56.44224325458595
+    mean_lift_N: 0.011677863665686116
+    mean_lift_gf: 1.1908106912845993
+    mean_drag_N: 0.00826961712992284
+    lift_to_drag: 1.412140789859648
+    lift_coefficient: 1.5334329047503314
+    aero_power_W: 0.024046600129222988
+    damping_power_W: 0.000540503216393173
+    input_power_W: 0.024588374376557004
+    rotation_amplitude_deg: 65.98301165312913
+    alpha_midstroke_deg: 28.24322122803166
+    flip_phase_deg: -9.287949291006646
+    flip_duration: 0.20125000000000004
+    floquet_multipliers:
+    - [-0.2622168259041403, 0.1944152743769014]
+    - [-0.2622168259041403, -0.1944152743769014]
+    - [-2.6752402208549714e-05, 1.2168036288301204e-05]
+    - [-2.6752402208549714e-05, -1.2168036288301204e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.169235352358152e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.2622168259041403, 0.1944152743769014]
+  - [-0.2622168259041403, -0.1944152743769014]
+  - [-2.6752402208549714e-05, 1.2168036288301204e-05]
+  - [-2.6752402208549714e-05, -1.2168036288301204e-05]
+  arclength: 2.4296459509256816
+  newton_iterations: 2
+- parameter: 6.7681741944344145
+  frequency_hz: 6.76817419443
+  initial_state: [0.9539071533134253, -0.7622811443990472, 12.980573093892469, 49.36046701113389]
+  metrics:
+    stroke_amplitude_deg: 57.01468247561727
+    mean_lift_N: 0.011969555702645929
+    mean_lift_gf: 1.220555001213047
+    mean_drag_N: 0.008417408839124813
+    lift_to_drag: 1.4220000396096295
+    lift_coefficient: 1.5250150365677462
+    aero_power_W: 0.024827791644218365
+    damping_power_W: 0.0005584239856511074
+    input_power_W: 0.0253875070501104
+    rotation_amplitude_deg: 66.02892788292905
+    alpha_midstroke_deg: 27.995640744555384
+    flip_phase_deg: -9.532400902760578
+    flip_duration: 0.19525
+    floquet_multipliers:
+    - [-0.26046840684276007, 0.2300164292627108]
+    - [-0.26046840684276007, -0.2300164292627108]
+    - [1.5104346939353342e-06, 2.6348817688044047e-05]
+    - [1.5104346939353342e-06, -2.6348817688044047e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.08683360826884e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.26046840684276007, 0.2300164292627108]
+  - [-0.26046840684276007, -0.2300164292627108]
+  - [1.5104346939353342e-06, 2.6348817688044047e-05]
+  - [1.5104346939353342e-06, -2.6348817688044047e-05]
+  arclength: 2.4886735384104255
+  newton_iterations: 2
+- parameter: 6.826284299649181
+  frequency_hz: 6.82628429965
+  initial_state: [0.9683762879784646, -0.7966367386943193, 13.82576818858749, 49.1936567940126]
+  metrics:
+    stroke_amplitude_deg: 58.072177834332095
+    mean_lift_N: 0.012489444240655657
+    mean_lift_gf: 1.2735688783280383
+    mean_drag_N: 0.008663969038372915
+    lift_to_drag: 1.4415384202482289
+    lift_coefficient: 1.5078242179578092
+    aero_power_W: 0.026196395938521338
+    damping_power_W: 0.0005904755720098559
+    input_power_W: 0.02678818432797294
+    rotation_amplitude_deg: 66.10588597674341
+    alpha_midstroke_deg: 27.255256143987825
+    flip_phase_deg: -9.876269994415434
+    flip_duration: 0.18550000000000003
+    floquet_multipliers:
+    - [-0.25230871541170974, 0.27582425871510674]
+    - [-0.25230871541170974, -0.27582425871510674]
+    - [0.00017395738086192718, 0.0]
+    - [2.8478360739467956e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.900733195177861e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.25230871541170974, 0.27582425871510674]
+  - [-0.25230871541170974, -0.27582425871510674]
+  - [0.00017395738086192718, 0.0]
+  - [2.8478360739467956e-06, 0.0]
+  arclength: 2.5831176783860155
+  newton_iterations: 2
+- parameter: 6.879977264179878
+  frequency_hz: 6.87997726418
+  initial_state: [0.9811319239371549, -0.8169242455532525, 14.57402150863394, 48.624443830187175]
+  metrics:
+    stroke_amplitude_deg: 59.00945912891965
+    mean_lift_N: 0.012977479091966164
+    mean_lift_gf: 1.323334583365998
+    mean_drag_N: 0.008896366503080105
+    lift_to_drag: 1.4587392602893658
+    lift_coefficient: 1.4937765415509117
+    aero_power_W: 0.027509800455751677
+    damping_power_W: 0.0006151702063656927
+    input_power_W: 0.02812628589974827
+    rotation_amplitude_deg: 66.16566344634796
+    alpha_midstroke_deg: 26.246818833834645
+    flip_phase_deg: -10.053189811215624
+    flip_duration: 0.18150000000000002
+    floquet_multipliers:
+    - [-0.25353889777010685, 0.14093207860216647]
+    - [-0.25353889777010685, -0.14093207860216647]
+    - [0.0011668343932372538, 0.0]
+    - [5.765058034580991e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.676186666053794e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.25353889777010685, 0.14093207860216647]
+  - [-0.25353889777010685, -0.14093207860216647]
+  - [0.0011668343932372538, 0.0]
+  - [5.765058034580991e-07, 0.0]
+  arclength: 2.6586729903664876
+  newton_iterations: 4
+- parameter: 6.888037955447227
+  frequency_hz: 6.88803795545
+  initial_state: [0.9818360978154532, -0.8155107103441194, 14.666638449284076, 48.111872090912506]
+  metrics:
+    stroke_amplitude_deg: 59.080860309231454
+    mean_lift_N: 0.013045517616594646
+    mean_lift_gf: 1.330272582033074
+    mean_drag_N: 0.008939458508132006
+    lift_to_drag: 1.4593185487384341
+    lift_coefficient: 1.4944768851265282
+    aero_power_W: 0.02772561423022475
+    damping_power_W: 0.0006153957230101518
+    input_power_W: 0.02834232163799959
+    rotation_amplitude_deg: 66.17005256582178
+    alpha_midstroke_deg: 26.108153681430004
+    flip_phase_deg: -10.04698200790813
+    flip_duration: 0.18312500000000004
+    floquet_multipliers:
+    - [-0.20190204419178967, 0.0337023640946536]
+    - [-0.20190204419178967, -0.0337023640946536]
+    - [0.0008092805097643278, 0.0]
+    - [1.7361457448782704e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.628007477442718e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.20190204419178967, 0.0337023640946536]
+  - [-0.20190204419178967, -0.0337023640946536]
+  - [0.0008092805097643278, 0.0]
+  - [1.7361457448782704e-06, 0.0]
+  arclength: 2.6709507285633145
+  newton_iterations: 4
+- parameter: 6.897152139761287
+  frequency_hz: 6.89715213976
+  initial_state: [0.9823182432935766, -0.8147291239502747, 14.778879884069298, 47.393648477656214]
+  metrics:
+    stroke_amplitude_deg: 59.14858854749005
+    mean_lift_N: 0.01312218026947152
+    mean_lift_gf: 1.338089997039919
+    mean_drag_N: 0.008991196640837357
+    lift_to_drag: 1.4594475900873458
+    lift_coefficient: 1.4958573780006557
+    aero_power_W: 0.027983181134772047
+    damping_power_W: 0.000615497889330414
+    input_power_W: 0.02859998846129478
+    rotation_amplitude_deg: 66.17459351209243
+    alpha_midstroke_deg: 25.936805201085928
+    flip_phase_deg: -10.062220735528266
+    flip_duration: 0.18550000000000003
+    floquet_multipliers:
+    - [-0.18780599527885342, 0.058742741647209155]
+    - [-0.18780599527885342, -0.058742741647209155]
+    - [5.5866341091099575e-06, 3.8484367871276836e-05]
+    - [5.5866341091099575e-06, -3.8484367871276836e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.578453568577572e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.18780599527885342, 0.058742741647209155]
+  - [-0.18780599527885342, -0.058742741647209155]
+  - [5.5866341091099575e-06, 3.8484367871276836e-05]
+  - [5.5866341091099575e-06, -3.8484367871276836e-05]
+  arclength: 2.6869117882191893
+  newton_iterations: 4
+- parameter: 6.909411904811057
+  frequency_hz: 6.90941190481
+  initial_state: [0.9834181996317025, -0.8173249837204803, 14.952676459048163, 46.562236481624275]
+  metrics:
+    stroke_amplitude_deg: 59.27209436921931
+    mean_lift_N: 0.013230070221743936
+    mean_lift_gf: 1.3490917103948785
+    mean_drag_N: 0.009059415666630875
+    lift_to_drag: 1.4603668391632696
+    lift_coefficient: 1.4965526701475544
+    aero_power_W: 0.02833804211156503
+    damping_power_W: 0.000617761490114137
+    input_power_W: 0.028957114952556866
+    rotation_amplitude_deg: 66.18385972940594
+    alpha_midstroke_deg: 25.727411323462025
+    flip_phase_deg: -10.125368719833656
+    flip_duration: 0.18725000000000003
+    floquet_multipliers:
+    - [-0.2014687708519722, 0.12377524190490413]
+    - [-0.2014687708519722, -0.12377524190490413]
+    - [0.000515451150103125, 0.0]
+    - [1.984206120534278e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.528596442872476e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.2014687708519722, 0.12377524190490413]
+  - [-0.2014687708519722, -0.12377524190490413]
+  - [0.000515451150103125, 0.0]
+  - [1.984206120534278e-06, 0.0]
+  arclength: 2.7076611657718264
+  newton_iterations: 4
+- parameter: 6.925773303647703
+  frequency_hz: 6.92577330365
+  initial_state: [0.9855618822181005, -0.8243464489062243, 15.207544934991274, 45.68899557218047]
+  metrics:
+    stroke_amplitude_deg: 59.48123567415547
+    mean_lift_N: 0.013380833850058872
+    mean_lift_gf: 1.3644653220068905
+    mean_drag_N: 0.00914781018196392
+    lift_to_drag: 1.4627362815683365
+    lift_coefficient: 1.495888560951201
+    aero_power_W: 0.028817872561448438
+    damping_power_W: 0.0006232819800615686
+    input_power_W: 0.029442473637879114
+    rotation_amplitude_deg: 66.20227514283985
+    alpha_midstroke_deg: 25.452242780035824
+    flip_phase_deg: -10.241890042916436
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [-0.2041861109322744, 0.1736153225464075]
+    - [-0.2041861109322744, -0.1736153225464075]
+    - [0.000576309805056336, 0.0]
+    - [1.2723139448539115e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.480249809618533e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.2041861109322744, 0.1736153225464075]
+  - [-0.2041861109322744, -0.1736153225464075]
+  - [0.000576309805056336, 0.0]
+  - [1.2723139448539115e-06, 0.0]
+  arclength: 2.7346353565902546
+  newton_iterations: 4
+- parameter: 6.947393259005953
+  frequency_hz: 6.94739325901
+  initial_state: [0.9891005927621824, -0.8365010900400625, 15.565961485341724, 44.79845957467184]
+  metrics:
+    stroke_amplitude_deg: 59.80322795225131
+    mean_lift_N: 0.013588361224780934
+    mean_lift_gf: 1.3856272248709736
+    mean_drag_N: 0.009262080017737508
+    lift_to_drag: 1.4670960733181213
+    lift_coefficient: 1.4934360697963533
+    aero_power_W: 0.029461005384930128
+    damping_power_W: 0.0006329395280897421
+    input_power_W: 0.03009526635670866
+    rotation_amplitude_deg: 66.22606612896138
+    alpha_midstroke_deg: 25.129705598355862
+    flip_phase_deg: -10.413600143689738
+    flip_duration: 0.1875
+    floquet_multipliers:
+    - [-0.1999745861632456, 0.21422649065612281]
+    - [-0.1999745861632456, -0.21422649065612281]
+    - [0.00039197310882136923, 0.0]
+    - [1.4321405565676194e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.3908688932306704e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.1999745861632456, 0.21422649065612281]
+  - [-0.1999745861632456, -0.21422649065612281]
+  - [0.00039197310882136923, 0.0]
+  - [1.4321405565676194e-06, 0.0]
+  arclength: 2.7697018046542112
+  newton_iterations: 4
+- parameter: 6.975973432315774
+  frequency_hz: 6.97597343232
+  initial_state: [0.9946125182944346, -0.854984074046782, 16.068336716233162, 43.9188216857933]
+  metrics:
+    stroke_amplitude_deg: 60.284978485636074
+    mean_lift_N: 0.01387597650953468
+    mean_lift_gf: 1.4149558217673395
+    mean_drag_N: 0.009413010151626837
+    lift_to_drag: 1.4741274349031182
+    lift_coefficient: 1.4884980523693265
+    aero_power_W: 0.0303383843874825
+    damping_power_W: 0.0006484143571635378
+    input_power_W: 0.03098605361136808
+    rotation_amplitude_deg: 66.2633666841744
+    alpha_midstroke_deg: 25.072539447996466
+    flip_phase_deg: -10.64326064424265
+    flip_duration: 0.18500000000000003
+    floquet_multipliers:
+    - [-0.19043545378242827, 0.25211512762365473]
+    - [-0.19043545378242827, -0.25211512762365473]
+    - [0.00012597295435322123, 0.0]
+    - [3.398511804764315e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.4047375871195824e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.19043545378242827, 0.25211512762365473]
+  - [-0.19043545378242827, -0.25211512762365473]
+  - [0.00012597295435322123, 0.0]
+  - [3.398511804764315e-06, 0.0]
+  arclength: 2.815288187137355
+  newton_iterations: 6
+- parameter: 7.001560458476729
+  frequency_hz: 7.00156045848
+  initial_state: [1.0000763104262174, -0.8721059729941297, 16.527185375966905, 43.34936147544071]
+  metrics:
+    stroke_amplitude_deg: 60.748515937554515
+    mean_lift_N: 0.014140755454958309
+    mean_lift_gf: 1.4419557601177067
+    mean_drag_N: 0.00954419544921238
+    lift_to_drag: 1.4816079081998739
+    lift_coefficient: 1.4829419500822396
+    aero_power_W: 0.031129338202405685
+    damping_power_W: 0.000663362054037021
+    input_power_W: 0.031791925325298835
+    rotation_amplitude_deg: 66.29719796483138
+    alpha_midstroke_deg: 25.029557878975062
+    flip_phase_deg: -10.835549869419058
+    flip_duration: 0.18150000000000002
+    floquet_multipliers:
+    - [-0.18055851678459406, 0.27713663203922484]
+    - [-0.18055851678459406, -0.27713663203922484]
+    - [-3.0247295202696626e-06, 1.855082020230256e-05]
+    - [-3.0247295202696626e-06, -1.855082020230256e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.4375093233330903e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.18055851678459406, 0.27713663203922484]
+  - [-0.18055851678459406, -0.27713663203922484]
+  - [-3.0247295202696626e-06, 1.855082020230256e-05]
+  - [-3.0247295202696626e-06, -1.855082020230256e-05]
+  arclength: 2.860874569620499
+  newton_iterations: 2
+- parameter: 7.0449042123262355
+  frequency_hz: 7.04490421233
+  initial_state: [1.010213773161566, -0.9006712200294896, 17.325190077160187, 42.715855789708705]
+  metrics:
+    stroke_amplitude_deg: 61.590209968062446
+    mean_lift_N: 0.01460568322544607
+    mean_lift_gf: 1.4893651986607117
+    mean_drag_N: 0.009764262956862852
+    lift_to_drag: 1.495830590590599
+    lift_coefficient: 1.4718409915508688
+    aero_power_W: 0.03250321240450991
+    damping_power_W: 0.0006902576817261024
+    input_power_W: 0.03319264039970389
+    rotation_amplitude_deg: 66.35578195912795
+    alpha_midstroke_deg: 24.988632067763596
+    flip_phase_deg: -11.118097524737939
+    flip_duration: 0.17475000000000002
+    floquet_multipliers:
+    - [-0.16405155585393955, 0.3081893374525391]
+    - [-0.16405155585393955, -0.3081893374525391]
+    - [1.3895627791985142e-05, 8.995389468459198e-06]
+    - [1.3895627791985142e-05, -8.995389468459198e-06]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.4996099199377332e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.16405155585393955, 0.3081893374525391]
+  - [-0.16405155585393955, -0.3081893374525391]
+  - [1.3895627791985142e-05, 8.995389468459198e-06]
+  - [1.3895627791985142e-05, -8.995389468459198e-06]
+  arclength: 2.933812781593529
+  newton_iterations: 2
+- parameter: 7.082830747719687
+  frequency_hz: 7.08283074772
+  initial_state: [1.0193286268717152, -0.9211095837208929, 18.020892689708678, 42.33146692977164]
+  metrics:
+    stroke_amplitude_deg: 62.33997004861836
+    mean_lift_N: 0.015023405758642652
+    mean_lift_gf: 1.5319610426233885
+    mean_drag_N: 0.009958355950599011
+    lift_to_drag: 1.508623093326863
+    lift_coefficient: 1.461955191019618
+    aero_power_W: 0.033736190472240545
+    damping_power_W: 0.0007126340583405289
+    input_power_W: 0.03444794370515153
+    rotation_amplitude_deg: 66.40121062479741
+    alpha_midstroke_deg: 24.93775166559595
+    flip_phase_deg: -11.284055933279094
+    flip_duration: 0.17049999999999998
+    floquet_multipliers:
+    - [-0.16908876655227167, 0.2975564981182813]
+    - [-0.16908876655227167, -0.2975564981182813]
+    - [0.0010203919713022904, 0.0]
+    - [2.393594981150258e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.556975351224007e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.16908876655227167, 0.2975564981182813]
+  - [-0.16908876655227167, -0.2975564981182813]
+  - [0.0010203919713022904, 0.0]
+  - [2.393594981150258e-07, 0.0]
+  arclength: 2.9921633511719534
+  newton_iterations: 2
+- parameter: 7.101685274237398
+  frequency_hz: 7.10168527424
+  initial_state: [1.0221858862854873, -0.920636451107425, 18.308552069793077, 41.735399701380715]
+  metrics:
+    stroke_amplitude_deg: 62.602705527009775
+    mean_lift_N: 0.015220545854462246
+    mean_lift_gf: 1.5520637378169146
+    mean_drag_N: 0.010065445509670406
+    lift_to_drag: 1.5121581891073836
+    lift_coefficient: 1.4609446087007405
+    aero_power_W: 0.03434822191849248
+    damping_power_W: 0.0007170709006116655
+    input_power_W: 0.035064387267425806
+    rotation_amplitude_deg: 66.4160375302465
+    alpha_midstroke_deg: 24.974270896091703
+    flip_phase_deg: -11.261988151774412
+    flip_duration: 0.1715
+    floquet_multipliers:
+    - [-0.21463158175462355, 0.12635245179271276]
+    - [-0.21463158175462355, -0.12635245179271276]
+    - [0.00820667979673055, 0.0]
+    - [5.21559054866067e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.5825395762221644e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.21463158175462355, 0.12635245179271276]
+  - [-0.21463158175462355, -0.12635245179271276]
+  - [0.00820667979673055, 0.0]
+  - [5.21559054866067e-08, 0.0]
+  arclength: 3.015503579003323
+  newton_iterations: 4
+- parameter: 7.110990149811087
+  frequency_hz: 7.11099014981
+  initial_state: [1.0226536589208668, -0.9174367095634984, 18.432398384775095, 41.0619013468062]
+  metrics:
+    stroke_amplitude_deg: 62.67794376897416
+    mean_lift_N: 0.015311406892319253
+    mean_lift_gf: 1.5613289851599939
+    mean_drag_N: 0.010123666499116314
+    lift_to_drag: 1.5124369114347822
+    lift_coefficient: 1.46230523232574
+    aero_power_W: 0.034657043558979445
+    damping_power_W: 0.0007167922394162382
+    input_power_W: 0.035372919364031565
+    rotation_amplitude_deg: 66.41958158778775
+    alpha_midstroke_deg: 24.939032821086975
+    flip_phase_deg: -11.245521345343507
+    flip_duration: 0.17350000000000002
+    floquet_multipliers:
+    - [-0.18795905159199877, 0.11670712870495806]
+    - [-0.18795905159199877, -0.11670712870495806]
+    - [0.0017196151077912118, 0.0]
+    - [3.1725420318718995e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.590779558472369e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.18795905159199877, 0.11670712870495806]
+  - [-0.18795905159199877, -0.11670712870495806]
+  - [0.0017196151077912118, 0.0]
+  - [3.1725420318718995e-07, 0.0]
+  arclength: 3.030674727093713
+  newton_iterations: 4
+- parameter: 7.123466822369295
+  frequency_hz: 7.12346682237
+  initial_state: [1.023631704596947, -0.9174069798811089, 18.62607588027404, 40.14557483111258]
+  metrics:
+    stroke_amplitude_deg: 62.810157809056165
+    mean_lift_N: 0.015438104206406709
+    mean_lift_gf: 1.5742485156915673
+    mean_drag_N: 0.010200350896356777
+    lift_to_drag: 1.5134875616799301
+    lift_coefficient: 1.4630661360013115
+    aero_power_W: 0.035089629600434394
+    damping_power_W: 0.0007188139303752934
+    input_power_W: 0.03580751283128909
+    rotation_amplitude_deg: 66.42856779059001
+    alpha_midstroke_deg: 24.94374326178501
+    flip_phase_deg: -11.280817542748625
+    flip_duration: 0.17525000000000002
+    floquet_multipliers:
+    - [-0.17025015488882184, 0.17689161498994452]
+    - [-0.17025015488882184, -0.17689161498994452]
+    - [3.2153981848068915e-05, 0.0]
+    - [1.3554654474551305e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.5991738800165772e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.17025015488882184, 0.17689161498994452]
+  - [-0.17025015488882184, -0.17689161498994452]
+  - [3.2153981848068915e-05, 0.0]
+  - [1.3554654474551305e-05, 0.0]
+  arclength: 3.0503972196112206
+  newton_iterations: 4
+- parameter: 7.139855846824521
+  frequency_hz: 7.13985584682
+  initial_state: [1.0255698095630912, -0.9221102466985298, 18.91346056149986, 39.098321662604455]
+  metrics:
+    stroke_amplitude_deg: 63.032661693017815
+    mean_lift_N: 0.015612947494864237
+    mean_lift_gf: 1.592077569288619
+    mean_drag_N: 0.010298638382475947
+    lift_to_drag: 1.5160205567981744
+    lift_coefficient: 1.462471091817642
+    aero_power_W: 0.035677630129852846
+    damping_power_W: 0.0007245298017889178
+    input_power_W: 0.03640120972487754
+    rotation_amplitude_deg: 66.44387762301737
+    alpha_midstroke_deg: 24.966827448988127
+    flip_phase_deg: -11.375507915845072
+    flip_duration: 0.17625000000000002
+    floquet_multipliers:
+    - [-0.15604437049658693, 0.22156601980139892]
+    - [-0.15604437049658693, -0.22156601980139892]
+    - [0.0006604164044385458, 0.0]
+    - [5.234291281726965e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.6103713898750368e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.15604437049658693, 0.22156601980139892]
+  - [-0.15604437049658693, -0.22156601980139892]
+  - [0.0006604164044385458, 0.0]
+  - [5.234291281726965e-07, 0.0]
+  arclength: 3.07603645988398
+  newton_iterations: 4
+- parameter: 7.161076338077769
+  frequency_hz: 7.16107633808
+  initial_state: [1.0287349159093304, -0.9320171549309735, 19.31562204035214, 37.95532186174913]
+  metrics:
+    stroke_amplitude_deg: 63.368702629754736
+    mean_lift_N: 0.01584902540800145
+    mean_lift_gf: 1.6161508168438203
+    mean_drag_N: 0.010423915824921524
+    lift_to_drag: 1.5204483299941431
+    lift_coefficient: 1.4601884017136055
+    aero_power_W: 0.036460790291234065
+    damping_power_W: 0.0007346715822432882
+    input_power_W: 0.037194486851279435
+    rotation_amplitude_deg: 66.46890689405015
+    alpha_midstroke_deg: 24.938070891658914
+    flip_phase_deg: -11.527565083433224
+    flip_duration: 0.17550000000000002
+    floquet_multipliers:
+    - [-0.14264174942346128, 0.25545024836586255]
+    - [-0.14264174942346128, -0.25545024836586255]
+    - [0.0007887095441978226, 0.0]
+    - [3.3118156017968705e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.621415915258172e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.14264174942346128, 0.25545024836586255]
+  - [-0.14264174942346128, -0.25545024836586255]
+  - [0.0007887095441978226, 0.0]
+  - [3.3118156017968705e-07, 0.0]
+  arclength: 3.1093674722385676
+  newton_iterations: 4
+- parameter: 7.1886706596171335
+  frequency_hz: 7.18867065962
+  initial_state: [1.0335558456637577, -0.9480100166356911, 19.869539007000625, 36.74225337321874]
+  metrics:
+    stroke_amplitude_deg: 63.857200402142915
+    mean_lift_N: 0.0161685300092109
+    mean_lift_gf: 1.6487312190412526
+    mean_drag_N: 0.010585331379464541
+    lift_to_drag: 1.527446749619735
+    lift_coefficient: 1.45568090271263
+    aero_power_W: 0.037509009015613236
+    damping_power_W: 0.000750487256463831
+    input_power_W: 0.03825848959463705
+    rotation_amplitude_deg: 66.50262098196445
+    alpha_midstroke_deg: 24.896503980475487
+    flip_phase_deg: -11.737093066493289
+    flip_duration: 0.17325000000000002
+    floquet_multipliers:
+    - [-0.1250978999810561, 0.2832921479482164]
+    - [-0.1250978999810561, -0.2832921479482164]
+    - [0.00050554632412252, 0.0]
+    - [4.2874655092632333e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.6312524375249865e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.1250978999810561, 0.2832921479482164]
+  - [-0.1250978999810561, -0.2832921479482164]
+  - [0.00050554632412252, 0.0]
+  - [4.2874655092632333e-07, 0.0]
+  arclength: 3.1526977882995313
+  newton_iterations: 3
+- parameter: 7.224855084806703
+  frequency_hz: 7.22485508481
+  initial_state: [1.0407445280308953, -0.9712678799430138, 20.63107251153202, 35.53827799834253]
+  metrics:
+    stroke_amplitude_deg: 64.56042556327473
+    mean_lift_N: 0.016605718168115683
+    mean_lift_gf: 1.6933120044169705
+    mean_drag_N: 0.010795146891862107
+    lift_to_drag: 1.5382577314102006
+    lift_coefficient: 1.4480354163457156
+    aero_power_W: 0.03892726859619359
+    damping_power_W: 0.0007738315882662954
+    input_power_W: 0.0397011228018124
+    rotation_amplitude_deg: 66.5508669806743
+    alpha_midstroke_deg: 24.93274821348242
+    flip_phase_deg: -11.998746795702667
+    flip_duration: 0.1685
+    floquet_multipliers:
+    - [-0.10410731193280545, 0.30799490432494286]
+    - [-0.10410731193280545, -0.30799490432494286]
+    - [7.598529946480351e-05, 0.0]
+    - [2.246279864868748e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.696905004074117e-07}
+  stable: true
+  collocation_multipliers:
+  - [-0.10410731193280545, 0.30799490432494286]
+  - [-0.10410731193280545, -0.30799490432494286]
+  - [7.598529946480351e-05, 0.0]
+  - [2.246279864868748e-06, 0.0]
+  arclength: 3.209027199178784
+  newton_iterations: 5
+- parameter: 7.270289898053816
+  frequency_hz: 7.27028989805
+  initial_state: [1.0503691624768665, -0.9983058764887204, 21.61483059477657, 34.55161925125437]
+  metrics:
+    stroke_amplitude_deg: 65.48864312951092
+    mean_lift_N: 0.017177467568368247
+    mean_lift_gf: 1.751614217736765
+    mean_drag_N: 0.011062834857151867
+    lift_to_drag: 1.5527184297850574
+    lift_coefficient: 1.4375940512080079
+    aero_power_W: 0.04077768441435132
+    damping_power_W: 0.0008036948656250442
+    input_power_W: 0.041581391859381936
+    rotation_amplitude_deg: 66.60897923684387
+    alpha_midstroke_deg: 24.868718638589797
+    flip_phase_deg: -12.243132508558196
+    flip_duration: 0.163
+    floquet_multipliers:
+    - [-0.09851898752169366, 0.3122454220785963]
+    - [-0.09851898752169366, -0.3122454220785963]
+    - [0.0007053433421640148, 0.0]
+    - [1.9440957320877892e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.025248797736337e-07}
+  stable: true
+  collocation_multipliers:
+  - [-0.09851898752169366, 0.3122454220785963]
+  - [-0.09851898752169366, -0.3122454220785963]
+  - [0.0007053433421640148, 0.0]
+  - [1.9440957320877892e-07, 0.0]
+  arclength: 3.2822554333218124
+  newton_iterations: 3
+- parameter: 7.288621039163487
+  frequency_hz: 7.28862103916
+  initial_state: [1.05320103961569, -1.0001330535982207, 21.96353325503078, 34.23135377134156]
+  metrics:
+    stroke_amplitude_deg: 65.78509097302249
+    mean_lift_N: 0.01740175456765784
+    mean_lift_gf: 1.7744851266903416
+    mean_drag_N: 0.011178891593364791
+    lift_to_drag: 1.5566618946360136
+    lift_coefficient: 1.4360180884104459
+    aero_power_W: 0.04151053739594972
+    damping_power_W: 0.000810160677779383
+    input_power_W: 0.04232069867786754
+    rotation_amplitude_deg: 66.62563957428866
+    alpha_midstroke_deg: 24.854372842891
+    flip_phase_deg: -12.230234255281966
+    flip_duration: 0.16325000000000003
+    floquet_multipliers:
+    - [-0.17242510112625536, 0.21622996744579373]
+    - [-0.17242510112625536, -0.21622996744579373]
+    - [0.013175478662404391, 0.0]
+    - [1.3164556333554264e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.4275247221608368e-08}
+  stable: true
+  collocation_multipliers:
+  - [-0.17242510112625536, 0.21622996744579373]
+  - [-0.17242510112625536, -0.21622996744579373]
+  - [0.013175478662404391, 0.0]
+  - [1.3164556333554264e-08, 0.0]
+  arclength: 3.3060546094182968
+  newton_iterations: 4
+- parameter: 7.310663345377569
+  frequency_hz: 7.31066334538
+  initial_state: [1.0544202655268977, -0.9932292043840507, 22.321594100145543, 32.94961231414089]
+  metrics:
+    stroke_amplitude_deg: 66.00661038149201
+    mean_lift_N: 0.017651507698873997
+    mean_lift_gf: 1.7999528584046536
+    mean_drag_N: 0.011328798797849976
+    lift_to_drag: 1.558109382454914
+    lift_coefficient: 1.4381558261239302
+    aero_power_W: 0.042382272005457675
+    damping_power_W: 0.0008114140086057619
+    input_power_W: 0.04319366840624235
+    rotation_amplitude_deg: 66.63641594375622
+    alpha_midstroke_deg: 24.877258190523968
+    flip_phase_deg: -12.193337120439738
+    flip_duration: 0.16675
+    floquet_multipliers:
+    - [-0.13710779947628543, 0.20580667232341437]
+    - [-0.13710779947628543, -0.20580667232341437]
+    - [0.00013837214157780584, 0.0]
+    - [1.592654249694559e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.076481979047226e-07}
+  stable: true
+  collocation_multipliers:
+  - [-0.13710779947628543, 0.20580667232341437]
+  - [-0.13710779947628543, -0.20580667232341437]
+  - [0.00013837214157780584, 0.0]
+  - [1.592654249694559e-06, 0.0]
+  arclength: 3.336993538343726
+  newton_iterations: 6
+- parameter: 7.331964737378558
+  frequency_hz: 7.33196473738
+  initial_state: [1.0565415250697974, -0.9968788133728499, 22.739373538883008, 31.493164200550595]
+  metrics:
+    stroke_amplitude_deg: 66.30991457508101
+    mean_lift_N: 0.017908494306007258
+    mean_lift_gf: 1.8261581993858513
+    mean_drag_N: 0.011468785186263711
+    lift_to_drag: 1.5614988000173249
+    lift_coefficient: 1.43738785925075
+    aero_power_W: 0.04329195110403691
+    damping_power_W: 0.0008193035480388834
+    input_power_W: 0.04411123046708298
+    rotation_amplitude_deg: 66.6554311318421
+    alpha_midstroke_deg: 24.896321475407685
+    flip_phase_deg: -12.296142442534043
+    flip_duration: 0.16725
+    floquet_multipliers:
+    - [-0.10578946751918702, 0.25126241925748616]
+    - [-0.10578946751918702, -0.25126241925748616]
+    - [0.0007867495438602227, 0.0]
+    - [2.1776551534017836e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.482729128788816e-07}
+  stable: true
+  collocation_multipliers:
+  - [-0.10578946751918702, 0.25126241925748616]
+  - [-0.10578946751918702, -0.25126241925748616]
+  - [0.0007867495438602227, 0.0]
+  - [2.1776551534017836e-07, 0.0]
+  arclength: 3.3679324672691555
+  newton_iterations: 4
+- parameter: 7.3586864601387045
+  frequency_hz: 7.35868646014
+  initial_state: [1.0600612378600776, -1.0077065384249826, 23.315890633373197, 29.847523690281974]
+  metrics:
+    stroke_amplitude_deg: 66.76301636490338
+    mean_lift_N: 0.018247844611506334
+    mean_lift_gf: 1.8607623002254934
+    mean_drag_N: 0.011642206719240517
+    lift_to_drag: 1.567387098645912
+    lift_coefficient: 1.4343384732149373
+    aero_power_W: 0.044488233853882994
+    damping_power_W: 0.0008336989112993355
+    input_power_W: 0.045321905895420636
+    rotation_amplitude_deg: 66.68743082110036
+    alpha_midstroke_deg: 24.876609591228686
+    flip_phase_deg: -12.478314389427636
+    flip_duration: 0.16625
+    floquet_multipliers:
+    - [-0.08279013772396772, 0.2785675406946005]
+    - [-0.08279013772396772, -0.2785675406946005]
+    - [0.0012363452910760379, 0.0]
+    - [1.0235869558717838e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.928647783596155e-07}
+  stable: true
+  collocation_multipliers:
+  - [-0.08279013772396772, 0.2785675406946005]
+  - [-0.08279013772396772, -0.2785675406946005]
+  - [0.0012363452910760379, 0.0]
+  - [1.0235869558717838e-07, 0.0]
+  arclength: 3.408153074872214
+  newton_iterations: 4
+- parameter: 7.392991315855634
+  frequency_hz: 7.39299131586
+  initial_state: [1.065381611110603, -1.0260280512460662, 24.106029363261204, 28.051235066030586]
+  metrics:
+    stroke_amplitude_deg: 67.41404012388176
+    mean_lift_N: 0.018704264830256234
+    mean_lift_gf: 1.9073042099245139
+    mean_drag_N: 0.011864623993237691
+    lift_to_drag: 1.576473459328912
+    lift_coefficient: 1.4286048218349123
+    aero_power_W: 0.04609205895262473
+    damping_power_W: 0.0008559100199876992
+    input_power_W: 0.046947941043711285
+    rotation_amplitude_deg: 66.73235016247716
+    alpha_midstroke_deg: 24.869960042027838
+    flip_phase_deg: -12.727310952841522
+    flip_duration: 0.163
+    floquet_multipliers:
+    - [-0.05974622547104877, 0.2996703524109787]
+    - [-0.05974622547104877, -0.2996703524109787]
+    - [0.000735007993037449, 0.0]
+    - [1.4074854315870342e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.948908625401573e-07}
+  stable: true
+  collocation_multipliers:
+  - [-0.05974622547104877, 0.2996703524109787]
+  - [-0.05974622547104877, -0.2996703524109787]
+  - [0.000735007993037449, 0.0]
+  - [1.4074854315870342e-07, 0.0]
+  arclength: 3.4604398647561903
+  newton_iterations: 3
+- parameter: 7.438491362343631
+  frequency_hz: 7.43849136234
+  initial_state: [1.0731855676983781, -1.0519280566390514, 25.20315980454401, 26.31151599923055]
+  metrics:
+    stroke_amplitude_deg: 68.34396092336289
+    mean_lift_N: 0.01933746037006183
+    mean_lift_gf: 1.9718721857170216
+    mean_drag_N: 0.012162814510411053
+    lift_to_drag: 1.5898836863383443
+    lift_coefficient: 1.4195215554198701
+    aero_power_W: 0.04831070648707632
+    damping_power_W: 0.0008877158257190051
+    input_power_W: 0.049198667050861004
+    rotation_amplitude_deg: 66.79180660286744
+    alpha_midstroke_deg: 24.84520153093909
+    flip_phase_deg: -13.007074008895426
+    flip_duration: 0.1575
+    floquet_multipliers:
+    - [-0.043347472718911734, 0.31075553367963377]
+    - [-0.043347472718911734, -0.31075553367963377]
+    - [5.178274224003718e-05, 0.0]
+    - [1.586739328387772e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.974485699534514e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.043347472718911734, 0.31075553367963377]
+  - [-0.043347472718911734, -0.31075553367963377]
+  - [5.178274224003718e-05, 0.0]
+  - [1.586739328387772e-06, 0.0]
+  arclength: 3.528412691605359
+  newton_iterations: 6
+- parameter: 7.463924131679757
+  frequency_hz: 7.46392413168
+  initial_state: [1.0765291585409353, -1.056567339776668, 25.767598239818174, 25.98792867706792]
+  metrics:
+    stroke_amplitude_deg: 68.78130934300482
+    mean_lift_N: 0.01968742210238805
+    mean_lift_gf: 2.0075583509545103
+    mean_drag_N: 0.012340216133283002
+    lift_to_drag: 1.5953871382599836
+    lift_coefficient: 1.4171835853763994
+    aero_power_W: 0.049529034187637544
+    damping_power_W: 0.0008987918241587743
+    input_power_W: 0.05042806071753942
+    rotation_amplitude_deg: 66.8148677864078
+    alpha_midstroke_deg: 24.796606170315215
+    flip_phase_deg: -13.0101296401583
+    flip_duration: 0.15725
+    floquet_multipliers:
+    - [-0.13133995846951385, 0.23986235649027596]
+    - [-0.13133995846951385, -0.23986235649027596]
+    - [0.019138130556992868, 0.0]
+    - [4.698274362888348e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.654268670311194e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.13133995846951385, 0.23986235649027596]
+  - [-0.13133995846951385, -0.23986235649027596]
+  - [0.019138130556992868, 0.0]
+  - [4.698274362888348e-09, 0.0]
+  arclength: 3.5623991050299435
+  newton_iterations: 4
+- parameter: 7.479257190792824
+  frequency_hz: 7.47925719079
+  initial_state: [1.0770590383474188, -1.0503448951577303, 26.047120267590806, 25.51173277194353]
+  metrics:
+    stroke_amplitude_deg: 68.93844731173846
+    mean_lift_N: 0.019880709306333885
+    mean_lift_gf: 2.0272681605169844
+    mean_drag_N: 0.012454159930766259
+    lift_to_drag: 1.5963107441089925
+    lift_coefficient: 1.4187455609820825
+    aero_power_W: 0.05022268019841849
+    damping_power_W: 0.0008992946330067493
+    input_power_W: 0.05112219507467541
+    rotation_amplitude_deg: 66.82085457712796
+    alpha_midstroke_deg: 24.793651870390335
+    flip_phase_deg: -12.95260075731789
+    flip_duration: 0.1595
+    floquet_multipliers:
+    - [-0.11666747949605259, 0.2157842647187255]
+    - [-0.11666747949605259, -0.2157842647187255]
+    - [0.003933675381060623, 0.0]
+    - [2.9900303959049604e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.308172797496486e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.11666747949605259, 0.2157842647187255]
+  - [-0.11666747949605259, -0.2157842647187255]
+  - [0.003933675381060623, 0.0]
+  - [2.9900303959049604e-08, 0.0]
+  arclength: 3.5844902737559234
+  newton_iterations: 5
+- parameter: 7.499789708521302
+  frequency_hz: 7.49978970852
+  initial_state: [1.078349027227997, -1.0498368273925054, 26.477108026398117, 24.187147567020258]
+  metrics:
+    stroke_amplitude_deg: 69.21839394341252
+    mean_lift_N: 0.02015082375917359
+    mean_lift_gf: 2.0548121692090153
+    mean_drag_N: 0.012601356473528127
+    lift_to_drag: 1.5990995732487014
+    lift_coefficient: 1.418613757057865
+    aero_power_W: 0.05122410877566416
+    damping_power_W: 0.0009059015998609596
+    input_power_W: 0.05213022519571895
+    rotation_amplitude_deg: 66.837460155579
+    alpha_midstroke_deg: 24.811356068569314
+    flip_phase_deg: -13.012428770852285
+    flip_duration: 0.16075
+    floquet_multipliers:
+    - [-0.07112621077245046, 0.2535707411772209]
+    - [-0.07112621077245046, -0.2535707411772209]
+    - [0.00037513847872034896, 0.0]
+    - [2.7383346862228683e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.120837633482662e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.07112621077245046, 0.2535707411772209]
+  - [-0.07112621077245046, -0.2535707411772209]
+  - [0.00037513847872034896, 0.0]
+  - [2.7383346862228683e-07, 0.0]
+  arclength: 3.6132087930996972
+  newton_iterations: 4
+- parameter: 7.525281387206602
+  frequency_hz: 7.52528138721
+  initial_state: [1.0807065318549598, -1.0561971672914587, 27.067859688924788, 22.42937201235208]
+  metrics:
+    stroke_amplitude_deg: 69.64128976894828
+    mean_lift_N: 0.020503582867869623
+    mean_lift_gf: 2.0907835874503142
+    mean_drag_N: 0.01278120178989529
+    lift_to_drag: 1.6041983535601152
+    lift_coefficient: 1.4163260070660046
+    aero_power_W: 0.05254202559339325
+    damping_power_W: 0.0009193653969352487
+    input_power_W: 0.053461608896258714
+    rotation_amplitude_deg: 66.86720283797163
+    alpha_midstroke_deg: 25.036927476428243
+    flip_phase_deg: -13.164179301394787
+    flip_duration: 0.16
+    floquet_multipliers:
+    - [-0.04441973097183811, 0.27580606352689185]
+    - [-0.04441973097183811, -0.27580606352689185]
+    - [0.0016691206271065662, 0.0]
+    - [5.0757872699637186e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.075932893034345e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.04441973097183811, 0.27580606352689185]
+  - [-0.04441973097183811, -0.27580606352689185]
+  - [0.0016691206271065662, 0.0]
+  - [5.0757872699637186e-08, 0.0]
+  arclength: 3.6505428682466032
+  newton_iterations: 3
+- parameter: 7.55779872027092
+  frequency_hz: 7.55779872027
+  initial_state: [1.0843346386670403, -1.0692330781182695, 27.87244945127282, 20.324143151953162]
+  metrics:
+    stroke_amplitude_deg: 70.24572479720338
+    mean_lift_N: 0.02097356842620889
+    mean_lift_gf: 2.1387087768207174
+    mean_drag_N: 0.013010409745819676
+    lift_to_drag: 1.6120605604253029
+    lift_coefficient: 1.4117391525888159
+    aero_power_W: 0.05430409163797646
+    damping_power_W: 0.0009405568534553196
+    input_power_W: 0.05524487723146644
+    rotation_amplitude_deg: 66.90630043554067
+    alpha_midstroke_deg: 24.99493026478053
+    flip_phase_deg: -13.389050502334914
+    flip_duration: 0.1575
+    floquet_multipliers:
+    - [-0.021251253366692792, 0.291520359077281]
+    - [-0.021251253366692792, -0.291520359077281]
+    - [0.0015216102662975045, 0.0]
+    - [4.34672252075316e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.140475029041025e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.021251253366692792, 0.291520359077281]
+  - [-0.021251253366692792, -0.291520359077281]
+  - [0.0015216102662975045, 0.0]
+  - [4.34672252075316e-08, 0.0]
+  arclength: 3.699077165937581
+  newton_iterations: 4
+- parameter: 7.600632348570243
+  frequency_hz: 7.60063234857
+  initial_state: [1.089605323633744, -1.0893284726152983, 28.984103428341598, 18.07152017758533]
+  metrics:
+    stroke_amplitude_deg: 71.10093025414363
+    mean_lift_N: 0.021619309077491145
+    mean_lift_gf: 2.204555997969862
+    mean_drag_N: 0.013316340028431857
+    lift_to_drag: 1.623517350212711
+    lift_coefficient: 1.4044437971946495
+    aero_power_W: 0.0567294065924419
+    damping_power_W: 0.0009712081420354939
+    input_power_W: 0.05770086388422558
+    rotation_amplitude_deg: 66.96367152882362
+    alpha_midstroke_deg: 24.95460446957438
+    flip_phase_deg: -13.658201849731672
+    flip_duration: 0.153
+    floquet_multipliers:
+    - [-0.003846079238492797, 0.2992938579837058]
+    - [-0.003846079238492797, -0.2992938579837058]
+    - [2.3502447103704977e-05, 0.0]
+    - [2.2463553905224804e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.317955250869265e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.003846079238492797, 0.2992938579837058]
+  - [-0.003846079238492797, -0.2992938579837058]
+  - [2.3502447103704977e-05, 0.0]
+  - [2.2463553905224804e-06, 0.0]
+  arclength: 3.762171752935852
+  newton_iterations: 4
+- parameter: 7.633353232933539
+  frequency_hz: 7.63335323293
+  initial_state: [1.0923966101753517, -1.09414882284017, 29.77729110641204, 17.85886382129381]
+  metrics:
+    stroke_amplitude_deg: 71.6485941626791
+    mean_lift_N: 0.022108344858686863
+    mean_lift_gf: 2.2544237694510216
+    mean_drag_N: 0.013565609775120738
+    lift_to_drag: 1.6297346912656636
+    lift_coefficient: 1.402241238417686
+    aero_power_W: 0.05853761476234507
+    damping_power_W: 0.0009855791465888807
+    input_power_W: 0.05952343681708439
+    rotation_amplitude_deg: 66.99315513518445
+    alpha_midstroke_deg: 24.95046459133696
+    flip_phase_deg: -13.655989234747297
+    flip_duration: 0.15275
+    floquet_multipliers:
+    - [-0.10304813843466587, 0.2427867424975602]
+    - [-0.10304813843466587, -0.2427867424975602]
+    - [0.025609939618262384, 0.0]
+    - [2.2604004259793648e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.080882479741217e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.10304813843466587, 0.2427867424975602]
+  - [-0.10304813843466587, -0.2427867424975602]
+  - [0.025609939618262384, 0.0]
+  - [2.2604004259793648e-09, 0.0]
+  arclength: 3.803183234484728
+  newton_iterations: 4
+- parameter: 7.653634088180292
+  frequency_hz: 7.65363408818
+  initial_state: [1.0926889802063715, -1.0883244792868634, 30.212002107469242, 17.40043850374249]
+  metrics:
+    stroke_amplitude_deg: 71.88535316791163
+    mean_lift_N: 0.02239195224027559
+    mean_lift_gf: 2.283343673963646
+    mean_drag_N: 0.013725243479384757
+    lift_to_drag: 1.6314429885275394
+    lift_coefficient: 1.4034221231614292
+    aero_power_W: 0.059612213001868
+    damping_power_W: 0.000988726497070339
+    input_power_W: 0.060601161164940534
+    rotation_amplitude_deg: 67.00496646976055
+    alpha_midstroke_deg: 24.94283725036447
+    flip_phase_deg: -13.620161107988844
+    flip_duration: 0.155
+    floquet_multipliers:
+    - [-0.05557356112674047, 0.2441849025041404]
+    - [-0.05557356112674047, -0.2441849025041404]
+    - [0.0004901430936357059, 0.0]
+    - [1.2924073738158428e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.6577847343350823e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.05557356112674047, 0.2441849025041404]
+  - [-0.05557356112674047, -0.2441849025041404]
+  - [0.0004901430936357059, 0.0]
+  - [1.2924073738158428e-07, 0.0]
+  arclength: 3.8298406974914974
+  newton_iterations: 5
+- parameter: 7.679533954750624
+  frequency_hz: 7.67953395475
+  initial_state: [1.0938100679527964, -1.0894357479424646, 30.838450962229842, 15.722321205639567]
+  metrics:
+    stroke_amplitude_deg: 72.28405166014312
+    mean_lift_N: 0.02277260216022161
+    mean_lift_gf: 2.3221591634474166
+    mean_drag_N: 0.013924668664188613
+    lift_to_drag: 1.6354142931090392
+    lift_coefficient: 1.4020726738723805
+    aero_power_W: 0.061106290555941876
+    damping_power_W: 0.00100083088486405
+    input_power_W: 0.06210659146311576
+    rotation_amplitude_deg: 67.03028264722396
+    alpha_midstroke_deg: 24.953407149868713
+    flip_phase_deg: -13.732833887084274
+    flip_duration: 0.15525
+    floquet_multipliers:
+    - [-0.017546084160069805, 0.266259325468687]
+    - [-0.017546084160069805, -0.266259325468687]
+    - [0.0015205162809096395, 0.0]
+    - [3.283918923813718e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.53335656786826e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.017546084160069805, 0.266259325468687]
+  - [-0.017546084160069805, -0.266259325468687]
+  - [0.0015205162809096395, 0.0]
+  - [3.283918923813718e-08, 0.0]
+  arclength: 3.864495399400298
+  newton_iterations: 7
+- parameter: 7.6935599754880775
+  frequency_hz: 7.69355997549
+  initial_state: [1.094619889643679, -1.0922003360015535, 31.196676050646847, 14.733453969228567]
+  metrics:
+    stroke_amplitude_deg: 72.52489584914215
+    mean_lift_N: 0.02298555618248103
+    mean_lift_gf: 2.3438744303590964
+    mean_drag_N: 0.014030499354838622
+    lift_to_drag: 1.6382564583885695
+    lift_coefficient: 1.4006791792740383
+    aero_power_W: 0.061948335994454616
+    damping_power_W: 0.0010092019958269675
+    input_power_W: 0.06295700527954433
+    rotation_amplitude_deg: 67.04663255677988
+    alpha_midstroke_deg: 24.95669790486943
+    flip_phase_deg: -13.817223811939497
+    flip_duration: 0.1545
+    floquet_multipliers:
+    - [-0.005791324342802361, 0.27259707695113944]
+    - [-0.005791324342802361, -0.27259707695113944]
+    - [0.002229369871756297, 0.0]
+    - [2.1914609130909517e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.461500589007198e-06}
+  stable: true
+  collocation_multipliers:
+  - [-0.005791324342802361, 0.27259707695113944]
+  - [-0.005791324342802361, -0.27259707695113944]
+  - [0.002229369871756297, 0.0]
+  - [2.1914609130909517e-08, 0.0]
+  arclength: 3.8852882205455783
+  newton_iterations: 3
+- parameter: 7.711808439711285
+  frequency_hz: 7.71180843971
+  initial_state: [1.0957854041199633, -1.0970209821011434, 31.67628696040202, 13.445046277129645]
+  metrics:
+    stroke_amplitude_deg: 72.85444920211555
+    mean_lift_N: 0.023268287296859137
+    mean_lift_gf: 2.3727049804835634
+    mean_drag_N: 0.01416832798195494
+    lift_to_drag: 1.6422747501677037
+    lift_coefficient: 1.3984674546534759
+    aero_power_W: 0.06307121844614583
+    damping_power_W: 0.0010211915734464506
+    input_power_W: 0.06409187463551932
+    rotation_amplitude_deg: 67.06866351365649
+    alpha_midstroke_deg: 24.95941242775289
+    flip_phase_deg: -13.935596208794307
+    flip_duration: 0.15325
+    floquet_multipliers:
+    - [0.006686772069763144, 0.2783772498809301]
+    - [0.006686772069763144, -0.2783772498809301]
+    - [0.0024470345363193226, 0.0]
+    - [1.7597821195392027e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.353384512427162e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.006686772069763144, 0.2783772498809301]
+  - [0.006686772069763144, -0.2783772498809301]
+  - [0.0024470345363193226, 0.0]
+  - [1.7597821195392027e-08, 0.0]
+  arclength: 3.912318888034443
+  newton_iterations: 3
+- parameter: 7.735671318088049
+  frequency_hz: 7.73567131809
+  initial_state: [1.0976568627807393, -1.1052242811179327, 32.31648606333178, 11.801259868788646]
+  metrics:
+    stroke_amplitude_deg: 73.31413641620982
+    mean_lift_N: 0.02364570924502219
+    mean_lift_gf: 2.4111913084511216
+    mean_drag_N: 0.014344886019808519
+    lift_to_drag: 1.6483720548473082
+    lift_coefficient: 1.3947406294911537
+    aero_power_W: 0.06456033192471777
+    damping_power_W: 0.0010381907896503352
+    input_power_W: 0.06560461057278275
+    rotation_amplitude_deg: 67.09947391943906
+    alpha_midstroke_deg: 24.91250508192816
+    flip_phase_deg: -14.099550171284081
+    flip_duration: 0.151
+    floquet_multipliers:
+    - [0.020415268662340752, 0.28386974982552066]
+    - [0.020415268662340752, -0.28386974982552066]
+    - [0.0016210455274931967, 0.0]
+    - [2.351628209987001e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.279619772886633e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.020415268662340752, 0.28386974982552066]
+  - [0.020415268662340752, -0.28386974982552066]
+  - [0.0016210455274931967, 0.0]
+  - [2.351628209987001e-08, 0.0]
+  arclength: 3.9474587557699663
+  newton_iterations: 6
+- parameter: 7.7600298578012
+  frequency_hz: 7.7600298578
+  initial_state: [1.0993591843130635, -1.1136709142113244, 32.98847269115666, 10.44462021206739]
+  metrics:
+    stroke_amplitude_deg: 73.78524467987914
+    mean_lift_N: 0.02404026463754131
+    mean_lift_gf: 2.451424761518083
+    mean_drag_N: 0.01453242671636883
+    lift_to_drag: 1.6542498446225211
+    lift_coefficient: 1.391188526157079
+    aero_power_W: 0.06613428141013569
+    damping_power_W: 0.0010557242826606291
+    input_power_W: 0.0671961464693798
+    rotation_amplitude_deg: 67.1298923586553
+    alpha_midstroke_deg: 24.90523915354328
+    flip_phase_deg: -14.23628664225563
+    flip_duration: 0.14900000000000002
+    floquet_multipliers:
+    - [0.02614039194534714, 0.28442373419494105]
+    - [0.02614039194534714, -0.28442373419494105]
+    - [0.00011331343337813861, 0.0]
+    - [2.800242183940477e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.138584436942246e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.02614039194534714, 0.28442373419494105]
+  - [0.02614039194534714, -0.28442373419494105]
+  - [0.00011331343337813861, 0.0]
+  - [2.800242183940477e-07, 0.0]
+  arclength: 3.9825986235054898
+  newton_iterations: 3
+- parameter: 7.798109538918943
+  frequency_hz: 7.79810953892
+  initial_state: [1.1004210181901364, -1.1163209401264105, 33.96178896877086, 10.851874610946643]
+  metrics:
+    stroke_amplitude_deg: 74.37374466787445
+    mean_lift_N: 0.02464387500905727
+    mean_lift_gf: 2.512975889733729
+    mean_drag_N: 0.014844812679663597
+    lift_to_drag: 1.6601000996676594
+    lift_coefficient: 1.3899641815383101
+    aero_power_W: 0.06848555344147574
+    damping_power_W: 0.0010707550176018586
+    input_power_W: 0.06956248915587056
+    rotation_amplitude_deg: 67.15880152918517
+    alpha_midstroke_deg: 24.8856396988244
+    flip_phase_deg: -14.201942518098212
+    flip_duration: 0.14950000000000002
+    floquet_multipliers:
+    - [-0.0598797948801303, 0.24409880030920983]
+    - [-0.0598797948801303, -0.24409880030920983]
+    - [0.019260735179546667, 0.0]
+    - [1.5532378174922927e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.885100099155876e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.0598797948801303, 0.24409880030920983]
+  - [-0.0598797948801303, -0.24409880030920983]
+  - [0.019260735179546667, 0.0]
+  - [1.5532378174922927e-09, 0.0]
+  arclength: 4.02828045156167
+  newton_iterations: 6
+- parameter: 7.836521647375443
+  frequency_hz: 7.83652164738
+  initial_state: [1.1001494622156838, -1.112184530133892, 34.924908970918025, 9.6079765204666]
+  metrics:
+    stroke_amplitude_deg: 74.91091560956642
+    mean_lift_N: 0.02523818596837128
+    mean_lift_gf: 2.573578741810025
+    mean_drag_N: 0.01515699385565637
+    lift_to_drag: 1.6651181763824991
+    lift_coefficient: 1.3894208810049558
+    aero_power_W: 0.07089686380306982
+    damping_power_W: 0.001085398368106166
+    input_power_W: 0.07198848503900672
+    rotation_amplitude_deg: 67.19404150288463
+    alpha_midstroke_deg: 24.915880221805836
+    flip_phase_deg: -14.27478796416626
+    flip_duration: 0.15075
+    floquet_multipliers:
+    - [0.009686593948932856, 0.25821655873950783]
+    - [0.009686593948932856, -0.25821655873950783]
+    - [0.00130051423329504, 0.0]
+    - [2.9150598472337013e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.644254462860465e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.009686593948932856, 0.25821655873950783]
+  - [0.009686593948932856, -0.25821655873950783]
+  - [0.00130051423329504, 0.0]
+  - [2.9150598472337013e-08, 0.0]
+  arclength: 4.073962279617851
+  newton_iterations: 4
+- parameter: 7.881069856994188
+  frequency_hz: 7.88106985699
+  initial_state: [1.1006049735017853, -1.1174391418210299, 36.146687621169576, 6.642607643265164]
+  metrics:
+    stroke_amplitude_deg: 75.67252863808181
+    mean_lift_N: 0.025964530960554854
+    mean_lift_gf: 2.6476453182845163
+    mean_drag_N: 0.015512212843607714
+    lift_to_drag: 1.6738121905833918
+    lift_coefficient: 1.3849886229400035
+    aero_power_W: 0.07393398418717133
+    damping_power_W: 0.0011139451574136336
+    input_power_W: 0.07505422561822098
+    rotation_amplitude_deg: 67.24642732292531
+    alpha_midstroke_deg: 24.863546219129997
+    flip_phase_deg: -14.532106467034767
+    flip_duration: 0.1485
+    floquet_multipliers:
+    - [0.03892631720806623, 0.2674497391844568]
+    - [0.03892631720806623, -0.2674497391844568]
+    - [0.0030633695712777706, 0.0]
+    - [1.0273236647920273e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.38896622295728e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.03892631720806623, 0.2674497391844568]
+  - [0.03892631720806623, -0.2674497391844568]
+  - [0.0030633695712777706, 0.0]
+  - [1.0273236647920273e-08, 0.0]
+  arclength: 4.133348656090886
+  newton_iterations: 4
+- parameter: 7.939770969342009
+  frequency_hz: 7.93977096934
+  initial_state: [1.1009984643096495, -1.1293499821359192, 37.82602120712038, 3.4852910637516703]
+  metrics:
+    stroke_amplitude_deg: 76.72708156279029
+    mean_lift_N: 0.026961443883178168
+    mean_lift_gf: 2.7493021452971367
+    mean_drag_N: 0.015991336574803772
+    lift_to_drag: 1.6860031528358352
+    lift_coefficient: 1.3782957244073457
+    aero_power_W: 0.07813129645715583
+    damping_power_W: 0.0011544209784292649
+    input_power_W: 0.07929213697932395
+    rotation_amplitude_deg: 67.31572788164321
+    alpha_midstroke_deg: 24.83883213007197
+    flip_phase_deg: -14.815342122530257
+    flip_duration: 0.14450000000000002
+    floquet_multipliers:
+    - [0.0384526086329087, 0.26452184545139457]
+    - [0.0384526086329087, -0.26452184545139457]
+    - [0.002388557029685684, 0.0]
+    - [4.926014365138229e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.096065995211567e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.0384526086329087, 0.26452184545139457]
+  - [0.0384526086329087, -0.26452184545139457]
+  - [0.002388557029685684, 0.0]
+  - [4.926014365138229e-09, 0.0]
+  arclength: 4.210550945505831
+  newton_iterations: 5
+- parameter: 7.960672132336033
+  frequency_hz: 7.96067213234
+  initial_state: [1.100211824029433, -1.1302878308001278, 38.378130028786586, 4.791645850566133]
+  metrics:
+    stroke_amplitude_deg: 77.01058443766703
+    mean_lift_N: 0.02730904150387927
+    mean_lift_gf: 2.7847472382392837
+    mean_drag_N: 0.016175662058082137
+    lift_to_drag: 1.6882796763322812
+    lift_coefficient: 1.3785379143285998
+    aero_power_W: 0.07953963001605777
+    damping_power_W: 0.001160640884423136
+    input_power_W: 0.08070668768151759
+    rotation_amplitude_deg: 67.32984770902215
+    alpha_midstroke_deg: 24.876650036637944
+    flip_phase_deg: -14.75187936827453
+    flip_duration: 0.14525000000000002
+    floquet_multipliers:
+    - [-0.02270808021661257, 0.2498209497159189]
+    - [-0.02270808021661257, -0.2498209497159189]
+    - [0.025383161466238344, 0.0]
+    - [5.341625381231331e-11, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.95074264726488e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.02270808021661257, 0.2498209497159189]
+  - [-0.02270808021661257, -0.2498209497159189]
+  - [0.025383161466238344, 0.0]
+  - [5.341625381231331e-11, 0.0]
+  arclength: 4.235641689565688
+  newton_iterations: 4
+- parameter: 7.987420148730674
+  frequency_hz: 7.98742014873
+  initial_state: [1.0986254363176418, -1.12681061823856, 39.07528593927246, 5.616057260062218]
+  metrics:
+    stroke_amplitude_deg: 77.35099538625683
+    mean_lift_N: 0.027743519834529037
+    mean_lift_gf: 2.829051698034399
+    mean_drag_N: 0.016406583671246606
+    lift_to_drag: 1.6909991982761776
+    lift_coefficient: 1.378888844410971
+    aero_power_W: 0.0813574869697442
+    damping_power_W: 0.0011689507424537185
+    input_power_W: 0.0825328984646857
+    rotation_amplitude_deg: 67.34882810668007
+    alpha_midstroke_deg: 24.856888109177632
+    flip_phase_deg: -14.742904090653791
+    flip_duration: 0.14675000000000002
+    floquet_multipliers:
+    - [0.021464706093081896, 0.2450579210067986]
+    - [0.021464706093081896, -0.2450579210067986]
+    - [-3.7899650877071736e-06, 2.79991550212e-06]
+    - [-3.7899650877071736e-06, -2.79991550212e-06]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.828093533576304e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.021464706093081896, 0.2450579210067986]
+  - [0.021464706093081896, -0.2450579210067986]
+  - [-3.7899650877071736e-06, 2.79991550212e-06]
+  - [-3.7899650877071736e-06, -2.79991550212e-06]
+  arclength: 4.268259656843503
+  newton_iterations: 4
+- parameter: 8.020735486870178
+  frequency_hz: 8.02073548687
+  initial_state: [1.0968787664187674, -1.1256273994685269, 40.008335702174826, 4.409806357028661]
+  metrics:
+    stroke_amplitude_deg: 77.85824764302559
+    mean_lift_N: 0.02830340518923132
+    mean_lift_gf: 2.88614411539428
+    mean_drag_N: 0.016687293887788186
+    lift_to_drag: 1.6961051551889932
+    lift_coefficient: 1.3769355792582696
+    aero_power_W: 0.0837997417122734
+    damping_power_W: 0.0011877724867750802
+    input_power_W: 0.08499067641036605
+    rotation_amplitude_deg: 67.38275009063976
+    alpha_midstroke_deg: 24.85092439374563
+    flip_phase_deg: -14.882242615726483
+    flip_duration: 0.14625
+    floquet_multipliers:
+    - [0.04881573716452794, 0.249830819477528]
+    - [0.04881573716452794, -0.249830819477528]
+    - [0.0028900617015156804, 0.0]
+    - [2.5369285949953354e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.720656725092184e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.04881573716452794, 0.249830819477528]
+  - [0.04881573716452794, -0.249830819477528]
+  - [0.0028900617015156804, 0.0]
+  - [2.5369285949953354e-09, 0.0]
+  arclength: 4.310663014304661
+  newton_iterations: 7
+- parameter: 8.039776163436123
+  frequency_hz: 8.03977616344
+  initial_state: [1.0959249392620807, -1.1260184837688185, 40.555809878182856, 3.4109329403433204]
+  metrics:
+    stroke_amplitude_deg: 78.16765728658454
+    mean_lift_N: 0.028629575803141773
+    mean_lift_gf: 2.919404261714426
+    mean_drag_N: 0.01684595282422793
+    lift_to_drag: 1.6994928159816867
+    lift_coefficient: 1.3752617896746364
+    aero_power_W: 0.08523881587352089
+    damping_power_W: 0.0012002116268736076
+    input_power_W: 0.08644217189723728
+    rotation_amplitude_deg: 67.40730816581275
+    alpha_midstroke_deg: 24.830813626276104
+    flip_phase_deg: -14.984293522977385
+    flip_duration: 0.14550000000000002
+    floquet_multipliers:
+    - [0.05837428078528168, 0.2517251695960543]
+    - [0.05837428078528168, -0.2517251695960543]
+    - [0.0037140397004360066, 0.0]
+    - [4.946059517888127e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.6375726960251656e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.05837428078528168, 0.2517251695960543]
+  - [0.05837428078528168, -0.2517251695960543]
+  - [0.0037140397004360066, 0.0]
+  - [4.946059517888127e-09, 0.0]
+  arclength: 4.336105028781357
+  newton_iterations: 3
+- parameter: 8.064620969398591
+  frequency_hz: 8.0646209694
+  initial_state: [1.0946227676334925, -1.1273236821721324, 41.28283171097819, 1.9931730213778835]
+  metrics:
+    stroke_amplitude_deg: 78.58312674635016
+    mean_lift_N: 0.029061446334294482
+    mean_lift_gf: 2.9634427999668063
+    mean_drag_N: 0.017053573971148556
+    lift_to_drag: 1.7041264419681756
+    lift_coefficient: 1.3727873364948635
+    aero_power_W: 0.08715832845797766
+    damping_power_W: 0.0012174773886095116
+    input_power_W: 0.08837893123863584
+    rotation_amplitude_deg: 67.43702045325551
+    alpha_midstroke_deg: 24.84633926193487
+    flip_phase_deg: -15.122114815102645
+    flip_duration: 0.144
+    floquet_multipliers:
+    - [0.06803776414423868, 0.25251199197976254]
+    - [0.06803776414423868, -0.25251199197976254]
+    - [0.0033195203082702286, 0.0]
+    - [5.26515435442689e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.53635420214306e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.06803776414423868, 0.25251199197976254]
+  - [0.06803776414423868, -0.25251199197976254]
+  - [0.0033195203082702286, 0.0]
+  - [5.26515435442689e-09, 0.0]
+  arclength: 4.369179647601061
+  newton_iterations: 3
+- parameter: 8.097576412784353
+  frequency_hz: 8.09757641278
+  initial_state: [1.0926738778325464, -1.1299813798891978, 42.262135479065726, 0.10610510607413062]
+  metrics:
+    stroke_amplitude_deg: 79.13806986297585
+    mean_lift_N: 0.029643254758423776
+    mean_lift_gf: 3.022770748259984
+    mean_drag_N: 0.017332546804296182
+    lift_to_drag: 1.7102653806811683
+    lift_coefficient: 1.369485505417072
+    aero_power_W: 0.0897530549743377
+    damping_power_W: 0.001240565545275754
+    input_power_W: 0.0909967175291006
+    rotation_amplitude_deg: 67.47498665256524
+    alpha_midstroke_deg: 24.841349372651393
+    flip_phase_deg: -15.281359743657266
+    flip_duration: 0.14200000000000002
+    floquet_multipliers:
+    - [0.07282682627183015, 0.2511719407048278]
+    - [0.07282682627183015, -0.2511719407048278]
+    - [0.000260449581988576, 0.0]
+    - [4.901346428004459e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.403429894216299e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07282682627183015, 0.2511719407048278]
+  - [0.07282682627183015, -0.2511719407048278]
+  - [0.000260449581988576, 0.0]
+  - [4.901346428004459e-08, 0.0]
+  arclength: 4.412176652066676
+  newton_iterations: 4
+- parameter: 8.14609480099499
+  frequency_hz: 8.14609480099
+  initial_state: [1.0882244233540772, -1.134353176530266, 43.66830228777395, -0.558716448013461]
+  metrics:
+    stroke_amplitude_deg: 79.80341082541689
+    mean_lift_N: 0.030490534603781188
+    mean_lift_gf: 3.1091692477840227
+    mean_drag_N: 0.01776912400351568
+    lift_to_drag: 1.715927841898595
+    lift_coefficient: 1.3687867203429842
+    aero_power_W: 0.0934183968263214
+    damping_power_W: 0.0012604914264014498
+    input_power_W: 0.09468193106286477
+    rotation_amplitude_deg: 67.51217238167176
+    alpha_midstroke_deg: 24.812253187894306
+    flip_phase_deg: -15.238169477695287
+    flip_duration: 0.14275000000000002
+    floquet_multipliers:
+    - [0.024789968470108614, 0.23708754553294448]
+    - [0.024789968470108614, -0.23708754553294448]
+    - [0.009836957252422828, 0.0]
+    - [8.18207415017963e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.213717873893827e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.024789968470108614, 0.23708754553294448]
+  - [0.024789968470108614, -0.23708754553294448]
+  - [0.009836957252422828, 0.0]
+  - [8.18207415017963e-10, 0.0]
+  arclength: 4.468072757871975
+  newton_iterations: 6
+- parameter: 8.193211989262753
+  frequency_hz: 8.19321198926
+  initial_state: [1.08286386445916, -1.133738963815946, 44.97285064278852, 3.841170435160027]
+  metrics:
+    stroke_amplitude_deg: 80.44116295222653
+    mean_lift_N: 0.03130384945543269
+    mean_lift_gf: 3.1921042818325005
+    mean_drag_N: 0.01818078642274665
+    lift_to_drag: 1.7218094271360724
+    lift_coefficient: 1.367241564283525
+    aero_power_W: 0.09708968410040922
+    damping_power_W: 0.0012835312379003059
+    input_power_W: 0.09837622138372923
+    rotation_amplitude_deg: 67.55489221518297
+    alpha_midstroke_deg: 24.819807925881257
+    flip_phase_deg: -15.351352807865828
+    flip_duration: 0.14300000000000002
+    floquet_multipliers:
+    - [0.0684170171038933, 0.23585580023721586]
+    - [0.0684170171038933, -0.23585580023721586]
+    - [0.002239581630457561, 0.0]
+    - [6.112754070133588e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.055662615846223e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.0684170171038933, 0.23585580023721586]
+  - [0.0684170171038933, -0.23585580023721586]
+  - [0.002239581630457561, 0.0]
+  - [6.112754070133588e-09, 0.0]
+  arclength: 4.523968863677275
+  newton_iterations: 4
+- parameter: 8.251814564069086
+  frequency_hz: 8.25181456407
+  initial_state: [1.0757183894075013, -1.132219819305453, 46.70953899744423, 3.3870857468739204]
+  metrics:
+    stroke_amplitude_deg: 81.32163879712851
+    mean_lift_N: 0.03234530289433447
+    mean_lift_gf: 3.2983029775034765
+    mean_drag_N: 0.018685278455113006
+    lift_to_drag: 1.7310581146562232
+    lift_coefficient: 1.3627388266167924
+    aero_power_W: 0.10194758467817817
+    damping_power_W: 0.0013221659407780032
+    input_power_W: 0.10327270656232855
+    rotation_amplitude_deg: 67.62183893919644
+    alpha_midstroke_deg: 24.772115914738013
+    flip_phase_deg: -15.629634466663054
+    flip_duration: 0.14075000000000001
+    floquet_multipliers:
+    - [0.08942454237264119, 0.23473795398388064]
+    - [0.08942454237264119, -0.23473795398388064]
+    - [0.0036859710849314335, 0.0]
+    - [3.107190105247875e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8622696845746733e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.08942454237264119, 0.23473795398388064]
+  - [0.08942454237264119, -0.23473795398388064]
+  - [0.0036859710849314335, 0.0]
+  - [3.107190105247875e-09, 0.0]
+  arclength: 4.596633801224164
+  newton_iterations: 4
+- parameter: 8.33323934323003
+  frequency_hz: 8.33323934323
+  initial_state: [1.063513457513592, -1.131906788661182, 49.160427469195746, 1.129080513249888]
+  metrics:
+    stroke_amplitude_deg: 82.45312419505159
+    mean_lift_N: 0.033816914375935106
+    mean_lift_gf: 3.4483655862027405
+    mean_drag_N: 0.019416415485534102
+    lift_to_drag: 1.7416661896800607
+    lift_coefficient: 1.3589535294607917
+    aero_power_W: 0.10876908928257129
+    damping_power_W: 0.0013674989627786064
+    input_power_W: 0.11013947578919348
+    rotation_amplitude_deg: 67.6975681111739
+    alpha_midstroke_deg: 24.737503592256953
+    flip_phase_deg: -15.763861783043657
+    flip_duration: 0.1395
+    floquet_multipliers:
+    - [0.052098661751502254, 0.23073305370192687]
+    - [0.052098661751502254, -0.23073305370192687]
+    - [0.02007367707649423, 0.0]
+    - [9.207787202819661e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6217156227529394e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.052098661751502254, 0.23073305370192687]
+  - [0.052098661751502254, -0.23073305370192687]
+  - [0.02007367707649423, 0.0]
+  - [9.207787202819661e-10, 0.0]
+  arclength: 4.69109822003512
+  newton_iterations: 6
+- parameter: 8.374355912165457
+  frequency_hz: 8.37435591217
+  initial_state: [1.0559183322800778, -1.1321925185214574, 50.391368741384824, 0.20158263449195477]
+  metrics:
+    stroke_amplitude_deg: 82.94004068918034
+    mean_lift_N: 0.03454476711120246
+    mean_lift_gf: 3.5225859096839858
+    mean_drag_N: 0.019789217975621328
+    lift_to_drag: 1.745635787819344
+    lift_coefficient: 1.358512137751796
+    aero_power_W: 0.11217212284393817
+    damping_power_W: 0.0013852007048410504
+    input_power_W: 0.11356017463373572
+    rotation_amplitude_deg: 67.73011553802819
+    alpha_midstroke_deg: 24.759349968402613
+    flip_phase_deg: -15.788382979302748
+    flip_duration: 0.14025
+    floquet_multipliers:
+    - [0.08156561350490912, 0.22029326575104724]
+    - [0.08156561350490912, -0.22029326575104724]
+    - [0.00015113517902313193, 0.0]
+    - [5.462054669190276e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5106380521985357e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.08156561350490912, 0.22029326575104724]
+  - [0.08156561350490912, -0.22029326575104724]
+  - [0.00015113517902313193, 0.0]
+  - [5.462054669190276e-08, 0.0]
+  arclength: 4.738330429440598
+  newton_iterations: 4
+- parameter: 8.4263014768872
+  frequency_hz: 8.42630147689
+  initial_state: [1.0457882094900401, -1.1325741051122804, 51.97341101059629, -0.47588188021581945]
+  metrics:
+    stroke_amplitude_deg: 83.61375696265814
+    mean_lift_N: 0.03547475224700002
+    mean_lift_gf: 3.6174180017641113
+    mean_drag_N: 0.020245892069556196
+    lift_to_drag: 1.7521950687637768
+    lift_coefficient: 1.3558213866028461
+    aero_power_W: 0.11669460974281703
+    damping_power_W: 0.0014162258894293922
+    input_power_W: 0.1181136499666358
+    rotation_amplitude_deg: 67.78146670473113
+    alpha_midstroke_deg: 24.749977494875772
+    flip_phase_deg: -15.972914621748908
+    flip_duration: 0.139
+    floquet_multipliers:
+    - [0.10058343481273803, 0.21707844171076682]
+    - [0.10058343481273803, -0.21707844171076682]
+    - [0.003915393193587954, 0.0]
+    - [1.8289044614198309e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.382734248046886e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.10058343481273803, 0.21707844171076682]
+  - [0.10058343481273803, -0.21707844171076682]
+  - [0.003915393193587954, 0.0]
+  - [1.8289044614198309e-09, 0.0]
+  arclength: 4.79973230166772
+  newton_iterations: 4
+- parameter: 8.493991471162634
+  frequency_hz: 8.49399147116
+  initial_state: [1.0312804370673518, -1.132938487776364, 54.05086260184093, -0.676847051891015]
+  metrics:
+    stroke_amplitude_deg: 84.50388103513639
+    mean_lift_N: 0.036701200279824035
+    mean_lift_gf: 3.7424808961086646
+    mean_drag_N: 0.020838964712542395
+    lift_to_drag: 1.7611815551342913
+    lift_coefficient: 1.3514994924444341
+    aero_power_W: 0.12278336595530634
+    damping_power_W: 0.0014606568242434008
+    input_power_W: 0.12424679760257575
+    rotation_amplitude_deg: 67.8535898236403
+    alpha_midstroke_deg: 24.67025955517784
+    flip_phase_deg: -16.241270474386326
+    flip_duration: 0.137
+    floquet_multipliers:
+    - [0.11292035559295477, 0.2122914912877688]
+    - [0.11292035559295477, -0.2122914912877688]
+    - [0.002012153499183668, 0.0]
+    - [2.412424838048474e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.2333155296934225e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.11292035559295477, 0.2122914912877688]
+  - [0.11292035559295477, -0.2122914912877688]
+  - [0.002012153499183668, 0.0]
+  - [2.412424838048474e-09, 0.0]
+  arclength: 4.879554735562977
+  newton_iterations: 4
+- parameter: 8.587255513454645
+  frequency_hz: 8.58725551345
+  initial_state: [1.0080493974473348, -1.133296958969561, 56.86973460129584, 0.012637189932178437]
+  metrics:
+    stroke_amplitude_deg: 85.56778437596145
+    mean_lift_N: 0.03839588223166921
+    mean_lift_gf: 3.915290362322425
+    mean_drag_N: 0.021690251086427605
+    lift_to_drag: 1.7701907681324602
+    lift_coefficient: 1.349173733055638
+    aero_power_W: 0.13110009109290519
+    damping_power_W: 0.0015080704932218724
+    input_power_W: 0.1326108722265048
+    rotation_amplitude_deg: 67.92880683294374
+    alpha_midstroke_deg: 24.682397790719435
+    flip_phase_deg: -16.3037115469322
+    flip_duration: 0.13675
+    floquet_multipliers:
+    - [0.09233769348213813, 0.20691858273103705]
+    - [0.09233769348213813, -0.20691858273103705]
+    - [0.007395928398024935, 0.0]
+    - [2.9351540066790183e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.0440559150518656e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.09233769348213813, 0.20691858273103705]
+  - [0.09233769348213813, -0.20691858273103705]
+  - [0.007395928398024935, 0.0]
+  - [2.9351540066790183e-10, 0.0]
+  arclength: 4.9833238996268125
+  newton_iterations: 6
+- parameter: 8.679169259744135
+  frequency_hz: 8.67916925974
+  initial_state: [0.9817321399152066, -1.134016224234019, 59.61571876481334, 3.3165664496158795]
+  metrics:
+    stroke_amplitude_deg: 86.54123354714635
+    mean_lift_N: 0.040035356902253336
+    mean_lift_gf: 4.0824702525585534
+    mean_drag_N: 0.022505539245139313
+    lift_to_drag: 1.7789112478564613
+    lift_coefficient: 1.3463370491136613
+    aero_power_W: 0.1394560780448484
+    damping_power_W: 0.001557702210973405
+    input_power_W: 0.14101645302839955
+    rotation_amplitude_deg: 68.00774174418947
+    alpha_midstroke_deg: 24.86492417179243
+    flip_phase_deg: -16.495383937862897
+    flip_duration: 0.1365
+    floquet_multipliers:
+    - [0.12073567250111861, 0.19472757678502464]
+    - [0.12073567250111861, -0.19472757678502464]
+    - [0.002718436620687157, 0.0]
+    - [1.8883477086227798e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.8953622221581716e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.12073567250111861, 0.19472757678502464]
+  - [0.12073567250111861, -0.19472757678502464]
+  - [0.002718436620687157, 0.0]
+  - [1.8883477086227798e-09, 0.0]
+  arclength: 5.087093063690648
+  newton_iterations: 4
+- parameter: 8.79790462760153
+  frequency_hz: 8.7979046276
+  initial_state: [0.943328280037216, -1.136934028447002, 63.22079074848556, 5.03262668775841]
+  metrics:
+    stroke_amplitude_deg: 87.7705986602182
+    mean_lift_N: 0.04214367330376438
+    mean_lift_gf: 4.297458694229363
+    mean_drag_N: 0.02353184268129644
+    lift_to_drag: 1.7909210882690874
+    lift_coefficient: 1.340875134355551
+    aero_power_W: 0.15061667085593716
+    damping_power_W: 0.0016313167008719523
+    input_power_W: 0.15225032259247007
+    rotation_amplitude_deg: 68.1227796537971
+    alpha_midstroke_deg: 24.815194342221794
+    flip_phase_deg: -16.861228317345812
+    flip_duration: 0.134
+    floquet_multipliers:
+    - [0.13592868122664864, 0.18435692172284554]
+    - [0.13592868122664864, -0.18435692172284554]
+    - [0.0018312968211744432, 0.0]
+    - [1.6594175919922069e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.533681913569304e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13592868122664864, 0.18435692172284554]
+  - [0.13592868122664864, -0.18435692172284554]
+  - [0.0018312968211744432, 0.0]
+  - [1.6594175919922069e-09, 0.0]
+  arclength: 5.221992976973634
+  newton_iterations: 8
+- parameter: 8.869251894895411
+  frequency_hz: 8.8692518949
+  initial_state: [0.9177468671939731, -1.1377597327993798, 65.44906161119928, -1.6492229949473676]
+  metrics:
+    stroke_amplitude_deg: 88.43484666240079
+    mean_lift_N: 0.04339868256994817
+    mean_lift_gf: 4.425434023845877
+    mean_drag_N: 0.024149258615926653
+    lift_to_drag: 1.7971020667825535
+    lift_coefficient: 1.3383456266310367
+    aero_power_W: 0.15733308807642418
+    damping_power_W: 0.001672897350361238
+    input_power_W: 0.1590081933774283
+    rotation_amplitude_deg: 68.18488441346932
+    alpha_midstroke_deg: 24.79762298148483
+    flip_phase_deg: -17.005204623231307
+    flip_duration: 0.133
+    floquet_multipliers:
+    - [0.13584687057266615, 0.18044973453075713]
+    - [0.13584687057266615, -0.18044973453075713]
+    - [0.002210127452061895, 0.0]
+    - [6.911149303416968e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.3885766487778534e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13584687057266615, 0.18044973453075713]
+  - [0.13584687057266615, -0.18044973453075713]
+  - [0.002210127452061895, 0.0]
+  - [6.911149303416968e-10, 0.0]
+  arclength: 5.302932924943425
+  newton_iterations: 5
+- parameter: 8.964232425167719
+  frequency_hz: 8.96423242517
+  initial_state: [0.8807354486229825, -1.1354753260462236, 68.26915119555812, -5.86367066690926]
+  metrics:
+    stroke_amplitude_deg: 89.18637878719042
+    mean_lift_N: 0.0450431355193549
+    mean_lift_gf: 4.593121557244818
+    mean_drag_N: 0.02497906320084002
+    lift_to_drag: 1.8032355800212772
+    lift_coefficient: 1.33695844127273
+    aero_power_W: 0.16611034780335798
+    damping_power_W: 0.0017195346986261207
+    input_power_W: 0.1678319275946408
+    rotation_amplitude_deg: 68.25163750034528
+    alpha_midstroke_deg: 24.813032990168438
+    flip_phase_deg: -17.045760491743483
+    flip_duration: 0.13375
+    floquet_multipliers:
+    - [0.13248090613862978, 0.17445729865702206]
+    - [0.13248090613862978, -0.17445729865702206]
+    - [0.006223897663536882, 0.0]
+    - [2.554015738533036e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.218536118846617e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.13248090613862978, 0.17445729865702206]
+  - [0.13248090613862978, -0.17445729865702206]
+  - [0.006223897663536882, 0.0]
+  - [2.554015738533036e-10, 0.0]
+  arclength: 5.4081548573041545
+  newton_iterations: 6
+- parameter: 9.058773717091947
+  frequency_hz: 9.05877371709
+  initial_state: [0.840779808693739, -1.1349874818636914, 70.85411173785725, 4.599384753864089]
+  metrics:
+    stroke_amplitude_deg: 89.86310200142648
+    mean_lift_N: 0.04662880580142047
+    mean_lift_gf: 4.754814926750773
+    mean_drag_N: 0.025771184385208392
+    lift_to_drag: 1.8093388764927505
+    lift_coefficient: 1.3349507060830004
+    aero_power_W: 0.17485079352315838
+    damping_power_W: 0.001768980783608271
+    input_power_W: 0.17662167171715001
+    rotation_amplitude_deg: 68.32531375462956
+    alpha_midstroke_deg: 24.810525084866537
+    flip_phase_deg: -17.174625697648224
+    flip_duration: 0.1335
+    floquet_multipliers:
+    - [0.14594884605050695, 0.1624299471110339]
+    - [0.14594884605050695, -0.1624299471110339]
+    - [1.3770912366705611e-05, 0.0]
+    - [1.6057802057848458e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0742794838899554e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.14594884605050695, 0.1624299471110339]
+  - [0.14594884605050695, -0.1624299471110339]
+  - [1.3770912366705611e-05, 0.0]
+  - [1.6057802057848458e-07, 0.0]
+  arclength: 5.513376789664884
+  newton_iterations: 8
+- parameter: 9.113976063938813
+  frequency_hz: 9.11397606394
+  initial_state: [0.8161104869157001, -1.1374812104165875, 72.39352673587808, 7.651999729316101]
+  metrics:
+    stroke_amplitude_deg: 90.2284588566493
+    mean_lift_N: 0.04753215001858617
+    mean_lift_gf: 4.846930401165145
+    mean_drag_N: 0.026219152527516276
+    lift_to_drag: 1.8128789619993435
+    lift_coefficient: 1.3335127856177478
+    aero_power_W: 0.1799440968051916
+    damping_power_W: 0.0017992367216270349
+    input_power_W: 0.18174515078977352
+    rotation_amplitude_deg: 68.36834447702428
+    alpha_midstroke_deg: 24.7712840486826
+    flip_phase_deg: -17.27566011594428
+    flip_duration: 0.1335
+    floquet_multipliers:
+    - [0.15199336608434633, 0.15659785305330895]
+    - [0.15199336608434633, -0.15659785305330895]
+    - [0.0006609059936632959, 0.0]
+    - [3.3384836330892115e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.998962541674993e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.15199336608434633, 0.15659785305330895]
+  - [0.15199336608434633, -0.15659785305330895]
+  - [0.0006609059936632959, 0.0]
+  - [3.3384836330892115e-09, 0.0]
+  arclength: 5.576509949081321
+  newton_iterations: 5
+- parameter: 9.186493306591682
+  frequency_hz: 9.18649330659
+  initial_state: [0.7821664712162921, -1.1391393230830344, 74.54966336098342, -2.8643227687362467]
+  metrics:
+    stroke_amplitude_deg: 90.66745996921874
+    mean_lift_N: 0.04869193659644273
+    mean_lift_gf: 4.965195718868597
+    mean_drag_N: 0.026793394354152
+    lift_to_drag: 1.8173112354798469
+    lift_coefficient: 1.3315797888169874
+    aero_power_W: 0.186581008279307
+    damping_power_W: 0.0018393859335524912
+    input_power_W: 0.18842211329701214
+    rotation_amplitude_deg: 68.42428100976356
+    alpha_midstroke_deg: 24.756128372376587
+    flip_phase_deg: -17.414010829695055
+    flip_duration: 0.13325
+    floquet_multipliers:
+    - [0.15870820869634664, 0.14921410719829728]
+    - [0.15870820869634664, -0.14921410719829728]
+    - [0.0016776237788596721, 0.0]
+    - [1.1899819997288865e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.123579619083458e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.15870820869634664, 0.14921410719829728]
+  - [0.15870820869634664, -0.14921410719829728]
+  - [0.0016776237788596721, 0.0]
+  - [1.1899819997288865e-09, 0.0]
+  arclength: 5.65858305632269
+  newton_iterations: 6
+- parameter: 9.259354424444014
+  frequency_hz: 9.25935442444
+  initial_state: [0.7463428448391407, -1.135843656664446, 76.5591329121919, -7.191402063799437]
+  metrics:
+    stroke_amplitude_deg: 91.0577594616364
+    mean_lift_N: 0.049823246499610084
+    mean_lift_gf: 5.080557223884822
+    mean_drag_N: 0.027353942099016874
+    lift_to_drag: 1.821428382032028
+    lift_coefficient: 1.3296864950688132
+    aero_power_W: 0.1931522861112372
+    damping_power_W: 0.0018796226556231114
+    input_power_W: 0.19503353743040844
+    rotation_amplitude_deg: 68.4772035342913
+    alpha_midstroke_deg: 24.778437826089462
+    flip_phase_deg: -17.551111693010036
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.1645884583396547, 0.1420455140002353]
+    - [0.1645884583396547, -0.1420455140002353]
+    - [0.002355676749194193, 0.0]
+    - [8.344474183600911e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.350684551958951e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.1645884583396547, 0.1420455140002353]
+  - [0.1645884583396547, -0.1420455140002353]
+  - [0.002355676749194193, 0.0]
+  - [8.344474183600911e-10, 0.0]
+  arclength: 5.740656163564059
+  newton_iterations: 7
+- parameter: 9.300980347772981
+  frequency_hz: 9.30098034777
+  initial_state: [0.7251711252979061, -1.1347475155567344, 77.56827661404301, -0.08748379596594838]
+  metrics:
+    stroke_amplitude_deg: 91.25709511970021
+    mean_lift_N: 0.050452846751140916
+    mean_lift_gf: 5.144758582302918
+    mean_drag_N: 0.02766644665440123
+    lift_to_drag: 1.823611372337719
+    lift_coefficient: 1.3286405808473365
+    aero_power_W: 0.1968496428754223
+    damping_power_W: 0.0019024257296706907
+    input_power_W: 0.19875364890137842
+    rotation_amplitude_deg: 68.50901072464679
+    alpha_midstroke_deg: 24.78830295009134
+    flip_phase_deg: -17.627045891687274
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.16778008386967208, 0.1378855943305634]
+    - [0.16778008386967208, -0.1378855943305634]
+    - [0.0025971329253709364, 0.0]
+    - [7.397376754145268e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.951030303878404e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.16778008386967208, 0.1378855943305634]
+  - [0.16778008386967208, -0.1378855943305634]
+  - [0.0025971329253709364, 0.0]
+  - [7.397376754145268e-10, 0.0]
+  arclength: 5.78990002790888
+  newton_iterations: 5
+- parameter: 9.356093760828271
+  frequency_hz: 9.35609376083
+  initial_state: [0.6964548623780932, -1.1368527576039593, 78.89656533200352, 9.545708115803961]
+  metrics:
+    stroke_amplitude_deg: 91.49591089301272
+    mean_lift_N: 0.051267283448480166
+    mean_lift_gf: 5.2278080127750215
+    mean_drag_N: 0.028072414799918254
+    lift_to_drag: 1.8262512795525327
+    lift_coefficient: 1.327273354168115
+    aero_power_W: 0.20166842205469415
+    damping_power_W: 0.0019323051241835882
+    input_power_W: 0.2036068714690189
+    rotation_amplitude_deg: 68.54630580529675
+    alpha_midstroke_deg: 24.764540503447037
+    flip_phase_deg: -17.725973680722998
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.1717989724051423, 0.13221579131067174]
+    - [0.1717989724051423, -0.13221579131067174]
+    - [0.0028398695578233627, 0.0]
+    - [6.335260510058459e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.0177223866910103e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1717989724051423, 0.13221579131067174]
+  - [0.1717989724051423, -0.13221579131067174]
+  - [0.0028398695578233627, 0.0]
+  - [6.335260510058459e-10, 0.0]
+  arclength: 5.853917051557147
+  newton_iterations: 8
+- parameter: 9.38766560501793
+  frequency_hz: 9.38766560502
+  initial_state: [0.6795875235185307, -1.1391149927306903, 79.72225137593496, 9.104009795810457]
+  metrics:
+    stroke_amplitude_deg: 91.61736423054133
+    mean_lift_N: 0.05172249292461812
+    mean_lift_gf: 5.274226461086927
+    mean_drag_N: 0.028299323318985978
+    lift_to_drag: 1.827693628628836
+    lift_coefficient: 1.3265426291520608
+    aero_power_W: 0.20438649898231245
+    damping_power_W: 0.001949291057926598
+    input_power_W: 0.20634193656270775
+    rotation_amplitude_deg: 68.56929452976242
+    alpha_midstroke_deg: 24.764850836311183
+    flip_phase_deg: -17.779800987800705
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.17402836743490913, 0.12897302115579545]
+    - [0.17402836743490913, -0.12897302115579545]
+    - [0.002894323249777875, 0.0]
+    - [6.410388550466832e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9788042949891873e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17402836743490913, 0.12897302115579545]
+  - [0.17402836743490913, -0.12897302115579545]
+  - [0.002894323249777875, 0.0]
+  - [6.410388550466832e-10, 0.0]
+  arclength: 5.892327265746108
+  newton_iterations: 4
+- parameter: 9.428904874002152
+  frequency_hz: 9.428904874
+  initial_state: [0.6571155227460307, -1.1407342898387742, 80.87304746665659, 0.3465953786826135]
+  metrics:
+    stroke_amplitude_deg: 91.76036132413462
+    mean_lift_N: 0.05230457941463843
+    mean_lift_gf: 5.33358276420984
+    mean_drag_N: 0.028590057430676455
+    lift_to_drag: 1.829467448306587
+    lift_coefficient: 1.3256215233238837
+    aero_power_W: 0.20788451783016876
+    damping_power_W: 0.0019712938633309764
+    input_power_W: 0.2098619752426308
+    rotation_amplitude_deg: 68.59875942531679
+    alpha_midstroke_deg: 24.74249300015081
+    flip_phase_deg: -17.848100221647123
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.17689738519491455, 0.12463557000589515]
+    - [0.17689738519491455, -0.12463557000589515]
+    - [0.002949730091070727, 0.0]
+    - [6.477704690200029e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9369537401666793e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17689738519491455, 0.12463557000589515]
+  - [0.17689738519491455, -0.12463557000589515]
+  - [0.002949730091070727, 0.0]
+  - [6.477704690200029e-10, 0.0]
+  arclength: 5.942260544191757
+  newton_iterations: 4
+- parameter: 9.483533281124867
+  frequency_hz: 9.48353328112
+  initial_state: [0.6265913417043015, -1.1382954141550998, 82.3268209263056, -10.824553711897197]
+  metrics:
+    stroke_amplitude_deg: 91.92242106294148
+    mean_lift_N: 0.05305271354203762
+    mean_lift_gf: 5.409871214128945
+    mean_drag_N: 0.028964923900320228
+    lift_to_drag: 1.8316192966573297
+    lift_coefficient: 1.3244541221841002
+    aero_power_W: 0.21241802748936592
+    damping_power_W: 0.0020000756299438935
+    input_power_W: 0.21442428803504193
+    rotation_amplitude_deg: 68.63097208735442
+    alpha_midstroke_deg: 24.75936928584707
+    flip_phase_deg: -17.93510807131077
+    flip_duration: 0.132
+    floquet_multipliers:
+    - [0.18042214888978722, 0.11906853439477422]
+    - [0.18042214888978722, -0.11906853439477422]
+    - [0.0030416048410558966, 0.0]
+    - [5.763384550857481e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8844287131828114e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18042214888978722, 0.11906853439477422]
+  - [0.18042214888978722, -0.11906853439477422]
+  - [0.0030416048410558966, 0.0]
+  - [5.763384550857481e-10, 0.0]
+  arclength: 6.0071738061710995
+  newton_iterations: 5
+- parameter: 9.557821843769895
+  frequency_hz: 9.55782184377
+  initial_state: [0.5838692172251887, -1.1347658070666102, 83.88534364448167, 2.3930326354936393]
+  metrics:
+    stroke_amplitude_deg: 92.09258407811109
+    mean_lift_N: 0.054025577766325286
+    mean_lift_gf: 5.509075756382178
+    mean_drag_N: 0.029454805603451952
+    lift_to_drag: 1.8341855143662453
+    lift_coefficient: 1.3229542034961035
+    aero_power_W: 0.2183794348753871
+    damping_power_W: 0.002038506256772462
+    input_power_W: 0.22042416148093372
+    rotation_amplitude_deg: 68.68077570202811
+    alpha_midstroke_deg: 24.752834403347865
+    flip_phase_deg: -18.04740517680939
+    flip_duration: 0.132
+    floquet_multipliers:
+    - [0.18545750270866806, 0.11051056695836992]
+    - [0.18545750270866806, -0.11051056695836992]
+    - [0.0029548547023260517, 0.0]
+    - [5.048155977659526e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8219904444030543e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18545750270866806, 0.11051056695836992]
+  - [0.18545750270866806, -0.11051056695836992]
+  - [0.0029548547023260517, 0.0]
+  - [5.048155977659526e-10, 0.0]
+  arclength: 6.091561046744245
+  newton_iterations: 9
+- parameter: 9.598000768511694
+  frequency_hz: 9.59800076851
+  initial_state: [0.5602276271866753, -1.1372218243302608, 84.69053628868042, 12.349106023945147]
+  metrics:
+    stroke_amplitude_deg: 92.159852004018
+    mean_lift_N: 0.0545292349049066
+    mean_lift_gf: 5.560434491381521
+    mean_drag_N: 0.0297095903411568
+    lift_to_drag: 1.835408508792767
+    lift_coefficient: 1.3221991610885329
+    aero_power_W: 0.22149632404387443
+    damping_power_W: 0.0020589738234015513
+    input_power_W: 0.22356154010094512
+    rotation_amplitude_deg: 68.70443145735523
+    alpha_midstroke_deg: 24.752342313982002
+    flip_phase_deg: -18.105309454224525
+    flip_duration: 0.132
+    floquet_multipliers:
+    - [0.18778211882849416, 0.1054013036144923]
+    - [0.18778211882849416, -0.1054013036144923]
+    - [0.00298110012728468, 0.0]
+    - [-6.581492315914902e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.792176895149413e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18778211882849416, 0.1054013036144923]
+  - [0.18778211882849416, -0.1054013036144923]
+  - [0.00298110012728468, 0.0]
+  - [-6.581492315914902e-10, 0.0]
+  arclength: 6.142193391088133
+  newton_iterations: 5
+- parameter: 9.651315256498656
+  frequency_hz: 9.6513152565
+  initial_state: [0.5282686444568506, -1.1419418075599328, 85.96677705774225, 6.385515793265889]
+  metrics:
+    stroke_amplitude_deg: 92.22232501762541
+    mean_lift_N: 0.05517170377374189
+    mean_lift_gf: 5.625948083570015
+    mean_drag_N: 0.030035998626998274
+    lift_to_drag: 1.836852653340783
+    lift_coefficient: 1.3212464365975354
+    aero_power_W: 0.2255050294988934
+    damping_power_W: 0.0020857709288467953
+    input_power_W: 0.22759707509051338
+    rotation_amplitude_deg: 68.73687995851365
+    alpha_midstroke_deg: 24.743268243776562
+    flip_phase_deg: -18.179396479790597
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.19154402548817806, 0.09937867464632012]
+    - [0.19154402548817806, -0.09937867464632012]
+    - [0.0027771439984801373, 0.0]
+    - [6.426730450783005e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.7569171399496867e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19154402548817806, 0.09937867464632012]
+  - [0.19154402548817806, -0.09937867464632012]
+  - [0.0027771439984801373, 0.0]
+  - [6.426730450783005e-10, 0.0]
+  arclength: 6.208015438735187
+  newton_iterations: 5
+- parameter: 9.683431003667804
+  frequency_hz: 9.68343100367
+  initial_state: [0.5086734700923399, -1.142095080736073, 86.79461361387963, -5.591944772991989]
+  metrics:
+    stroke_amplitude_deg: 92.24533669705836
+    mean_lift_N: 0.055543926410146015
+    mean_lift_gf: 5.6639042292878825
+    mean_drag_N: 0.030226011004339932
+    lift_to_drag: 1.837620134597677
+    lift_coefficient: 1.3206927151582002
+    aero_power_W: 0.22784532983086203
+    damping_power_W: 0.002101691916060257
+    input_power_W: 0.22995331733556937
+    rotation_amplitude_deg: 68.75589528833027
+    alpha_midstroke_deg: 24.747179556601118
+    flip_phase_deg: -18.222639482787937
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.19358764727904715, 0.09530639886762593]
+    - [0.19358764727904715, -0.09530639886762593]
+    - [0.002658522050514739, 0.0]
+    - [6.402772438043778e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.737768134865869e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19358764727904715, 0.09530639886762593]
+  - [0.19358764727904715, -0.09530639886762593]
+  - [0.002658522050514739, 0.0]
+  - [6.402772438043778e-10, 0.0]
+  arclength: 6.250799769705773
+  newton_iterations: 4
+- parameter: 9.726542154680354
+  frequency_hz: 9.72654215468
+  initial_state: [0.48189383683395215, -1.1382066772252915, 87.76620496756523, -14.860992833764394]
+  metrics:
+    stroke_amplitude_deg: 92.25630605626637
+    mean_lift_N: 0.0560242045689078
+    mean_lift_gf: 5.71287897181074
+    mean_drag_N: 0.030470373385616107
+    lift_to_drag: 1.8386451606580796
+    lift_coefficient: 1.3200160161403443
+    aero_power_W: 0.23089299053198414
+    damping_power_W: 0.0021229255069370504
+    input_power_W: 0.23301856508232055
+    rotation_amplitude_deg: 68.77746933573437
+    alpha_midstroke_deg: 24.719495954073587
+    flip_phase_deg: -18.278486868311557
+    flip_duration: 0.132
+    floquet_multipliers:
+    - [0.1962874713941385, 0.08939015477658387]
+    - [0.1962874713941385, -0.08939015477658387]
+    - [0.0024297771822339312, 0.0]
+    - [4.5970709021988205e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.1368379160777484e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1962874713941385, 0.08939015477658387]
+  - [0.1962874713941385, -0.08939015477658387]
+  - [0.0024297771822339312, 0.0]
+  - [4.5970709021988205e-10, 0.0]
+  arclength: 6.306419399967534
+  newton_iterations: 6
+- parameter: 9.770264814286625
+  frequency_hz: 9.77026481429
+  initial_state: [0.454415224647529, -1.1343770948122016, 88.48305972239011, -4.940254771343585]
+  metrics:
+    stroke_amplitude_deg: 92.24923829966913
+    mean_lift_N: 0.056490355041930375
+    mean_lift_gf: 5.760413091313586
+    mean_drag_N: 0.03071061127222758
+    lift_to_drag: 1.839440919660759
+    lift_coefficient: 1.3193153870207153
+    aero_power_W: 0.23386971101950282
+    damping_power_W: 0.0021440942547165482
+    input_power_W: 0.23601643620223045
+    rotation_amplitude_deg: 68.79947730292582
+    alpha_midstroke_deg: 24.75993121581199
+    flip_phase_deg: -18.334712419690714
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.19907028740996857, 0.08347629514906728]
+    - [0.19907028740996857, -0.08347629514906728]
+    - [0.0021101530704650427, 0.0]
+    - [7.531793558522908e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.1147223699387861e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19907028740996857, 0.08347629514906728]
+  - [0.19907028740996857, -0.08347629514906728]
+  - [0.0021101530704650427, 0.0]
+  - [7.531793558522908e-10, 0.0]
+  arclength: 6.362039030229295
+  newton_iterations: 6
+- parameter: 9.813001330987753
+  frequency_hz: 9.81300133099
+  initial_state: [0.4272872245890794, -1.1356253048246487, 89.09706532529715, 12.069356150253766]
+  metrics:
+    stroke_amplitude_deg: 92.22380048372317
+    mean_lift_N: 0.05692467957972067
+    mean_lift_gf: 5.804701868601477
+    mean_drag_N: 0.03093735408190059
+    lift_to_drag: 1.8399983214150675
+    lift_coefficient: 1.3186314202779437
+    aero_power_W: 0.23666368342145117
+    damping_power_W: 0.0021645285134558197
+    input_power_W: 0.23883236682420414
+    rotation_amplitude_deg: 68.82500286810144
+    alpha_midstroke_deg: 24.73256072685596
+    flip_phase_deg: -18.38948155462404
+    flip_duration: 0.1325
+    floquet_multipliers:
+    - [0.20178184297990054, 0.07716126137072805]
+    - [0.20178184297990054, -0.07716126137072805]
+    - [0.001745961440319684, 0.0]
+    - [1.155821833344706e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.7396675971531863e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.20178184297990054, 0.07716126137072805]
+  - [0.20178184297990054, -0.07716126137072805]
+  - [0.001745961440319684, 0.0]
+  - [1.155821833344706e-09, 0.0]
+  arclength: 6.417658660491056
+  newton_iterations: 7
+- parameter: 9.836922601620353
+  frequency_hz: 9.83692260162
+  initial_state: [0.4119496916600219, -1.138568277290403, 89.49200869841735, 17.599073686159304]
+  metrics:
+    stroke_amplitude_deg: 92.20009636494866
+    mean_lift_N: 0.05715722466030792
+    mean_lift_gf: 5.828414867493784
+    mean_drag_N: 0.03105850511542782
+    lift_to_drag: 1.8403082971277962
+    lift_coefficient: 1.3182641617499324
+    aero_power_W: 0.2381737793037649
+    damping_power_W: 0.00217587129864853
+    input_power_W: 0.2403537710362816
+    rotation_amplitude_deg: 68.83629970922719
+    alpha_midstroke_deg: 24.741212593765535
+    flip_phase_deg: -18.41968764579287
+    flip_duration: 0.1325
+    floquet_multipliers:
+    - [0.2032871792496773, 0.07331329198792773]
+    - [0.2032871792496773, -0.07331329198792773]
+    - [0.0014819362600766487, 0.0]
+    - [1.3243535078799537e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.714320457886234e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2032871792496773, 0.07331329198792773]
+  - [0.2032871792496773, -0.07331329198792773]
+  - [0.0014819362600766487, 0.0]
+  - [1.3243535078799537e-09, 0.0]
+  arclength: 6.451030438648113
+  newton_iterations: 4
+- parameter: 9.868168649235482
+  frequency_hz: 9.86816864924
+  initial_state: [0.39175050936576666, -1.1427430924500261, 90.13421867579301, 13.297385742770114]
+  metrics:
+    stroke_amplitude_deg: 92.15979212969202
+    mean_lift_N: 0.05744981901135837
+    mean_lift_gf: 5.858251187852974
+    mean_drag_N: 0.031211563431337176
+    lift_to_drag: 1.840658163047268
+    lift_coefficient: 1.3177867509442347
+    aero_power_W: 0.24008709502054643
+    damping_power_W: 0.002190595231166462
+    input_power_W: 0.2422817991475204
+    rotation_amplitude_deg: 68.85124406796974
+    alpha_midstroke_deg: 24.766214812045384
+    flip_phase_deg: -18.459387014616343
+    flip_duration: 0.1325
+    floquet_multipliers:
+    - [0.20524717677190926, 0.06806695553236759]
+    - [0.20524717677190926, -0.06806695553236759]
+    - [0.001114408553567609, 0.0]
+    - [1.7602589946216013e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.695916004410611e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.20524717677190926, 0.06806695553236759]
+  - [0.20524717677190926, -0.06806695553236759]
+  - [0.001114408553567609, 0.0]
+  - [1.7602589946216013e-09, 0.0]
+  arclength: 6.494413750252286
+  newton_iterations: 3
+- parameter: 9.909164108373867
+  frequency_hz: 9.90916410837
+  initial_state: [0.3649060403220437, -1.1440000331874343, 91.09085335858325, -7.148155358439869]
+  metrics:
+    stroke_amplitude_deg: 92.09051662411913
+    mean_lift_N: 0.05781380763804152
+    mean_lift_gf: 5.895367698249812
+    mean_drag_N: 0.031402938546672116
+    lift_to_drag: 1.8410317732563999
+    lift_coefficient: 1.3171653083198422
+    aero_power_W: 0.2424921900801181
+    damping_power_W: 0.0022098164392870146
+    input_power_W: 0.24470609136823102
+    rotation_amplitude_deg: 68.87315393618968
+    alpha_midstroke_deg: 24.742565572504045
+    flip_phase_deg: -18.512543228650152
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.20782711664351544, 0.06037459774675432]
+    - [0.20782711664351544, -0.06037459774675432]
+    - [0.0006064303192248625, 0.0]
+    - [3.303427040869668e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.669287757839795e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.20782711664351544, 0.06037459774675432]
+  - [0.20782711664351544, -0.06037459774675432]
+  - [0.0006064303192248625, 0.0]
+  - [3.303427040869668e-09, 0.0]
+  arclength: 6.550812055337711
+  newton_iterations: 4
+- parameter: 9.970554235688288
+  frequency_hz: 9.97055423569
+  initial_state: [0.32400913882905424, -1.135570727586597, 92.13237436902806, -17.026581137773743]
+  metrics:
+    stroke_amplitude_deg: 91.95171294030384
+    mean_lift_N: 0.05831384047947893
+    mean_lift_gf: 5.946356857793327
+    mean_drag_N: 0.03166819763117901
+    lift_to_drag: 1.841400674538733
+    lift_coefficient: 1.3162123674546784
+    aero_power_W: 0.24586121930248012
+    damping_power_W: 0.00223854048930869
+    input_power_W: 0.2481017433513936
+    rotation_amplitude_deg: 68.90060825866412
+    alpha_midstroke_deg: 24.461192975719953
+    flip_phase_deg: -18.59743074060211
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.21162656948957848, 0.047020237465237806]
+    - [0.21162656948957848, -0.047020237465237806]
+    - [2.2529112040826612e-05, 0.0]
+    - [9.225977528452902e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.994944243413033e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.21162656948957848, 0.047020237465237806]
+  - [0.21162656948957848, -0.047020237465237806]
+  - [2.2529112040826612e-05, 0.0]
+  - [9.225977528452902e-08, 0.0]
+  arclength: 6.624129851948764
+  newton_iterations: 8
+- parameter: 10.000620847193204
+  frequency_hz: 10.0006208472
+  initial_state: [0.3039793664379651, -1.1329200279435403, 92.40408694543368, -3.7470314776858005]
+  metrics:
+    stroke_amplitude_deg: 91.87337427768155
+    mean_lift_N: 0.05854142169021363
+    mean_lift_gf: 5.969563682828859
+    mean_drag_N: 0.03178506674113986
+    lift_to_drag: 1.8417901137971389
+    lift_coefficient: 1.3156566871033066
+    aero_power_W: 0.24740849894776093
+    damping_power_W: 0.002252328002141675
+    input_power_W: 0.24966778833927813
+    rotation_amplitude_deg: 68.91449230505214
+    alpha_midstroke_deg: 24.48271247543182
+    flip_phase_deg: -18.643241791919138
+    flip_duration: 0.133
+    floquet_multipliers:
+    - [0.2135203369311817, 0.03873289642105719]
+    - [0.2135203369311817, -0.03873289642105719]
+    - [6.381268356354957e-05, 0.0]
+    - [3.376444414396292e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.788260921376982e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2135203369311817, 0.03873289642105719]
+  - [0.2135203369311817, -0.03873289642105719]
+  - [6.381268356354957e-05, 0.0]
+  - [3.376444414396292e-08, 0.0]
+  arclength: 6.668120529915396
+  newton_iterations: 7
+- parameter: 10.016841135675222
+  frequency_hz: 10.0168411357
+  initial_state: [0.29304035708054765, -1.1329869044758374, 92.53771789797575, 4.668693136096455]
+  metrics:
+    stroke_amplitude_deg: 91.82517673521626
+    mean_lift_N: 0.05865691247982976
+    mean_lift_gf: 5.981340465890978
+    mean_drag_N: 0.03184677174489081
+    lift_to_drag: 1.8418479885403174
+    lift_coefficient: 1.3153661232879517
+    aero_power_W: 0.248212875892983
+    damping_power_W: 0.0022599490116944686
+    input_power_W: 0.25047981459377977
+    rotation_amplitude_deg: 68.9220114739497
+    alpha_midstroke_deg: 24.495514468469345
+    flip_phase_deg: -18.669805831826547
+    flip_duration: 0.133
+    floquet_multipliers:
+    - [0.21457039815064308, 0.03330105448250284]
+    - [0.21457039815064308, -0.03330105448250284]
+    - [0.00027269773544550324, 0.0]
+    - [8.423553913621056e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.790519912211265e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.21457039815064308, 0.03330105448250284]
+  - [0.21457039815064308, -0.03330105448250284]
+  - [0.00027269773544550324, 0.0]
+  - [8.423553913621056e-09, 0.0]
+  arclength: 6.694514936695375
+  newton_iterations: 4
+- parameter: 10.037850385204006
+  frequency_hz: 10.0378503852
+  initial_state: [0.27857222144549026, -1.1349967617946193, 92.6985451590933, 16.66651867160799]
+  metrics:
+    stroke_amplitude_deg: 91.75191095524565
+    mean_lift_N: 0.05879438617324095
+    mean_lift_gf: 5.995358881293913
+    mean_drag_N: 0.03192614527961643
+    lift_to_drag: 1.8415748490244084
+    lift_coefficient: 1.3150333255174338
+    aero_power_W: 0.2492197968731118
+    damping_power_W: 0.0022704588643443447
+    input_power_W: 0.25148578861871196
+    rotation_amplitude_deg: 68.93029115709531
+    alpha_midstroke_deg: 24.504524557405123
+    flip_phase_deg: -18.708199058727615
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.21591368784352433, 0.024018626365867494]
+    - [0.21591368784352433, -0.024018626365867494]
+    - [0.0010761909654995517, 0.0]
+    - [1.8843566576625554e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.7762907274882217e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.21591368784352433, 0.024018626365867494]
+  - [0.21591368784352433, -0.024018626365867494]
+  - [0.0010761909654995517, 0.0]
+  - [1.8843566576625554e-09, 0.0]
+  arclength: 6.728827665509348
+  newton_iterations: 6
+- parameter: 10.066490980643259
+  frequency_hz: 10.0664909806
+  initial_state: [0.25910486574878383, -1.1403379279568318, 93.03500638488536, 24.42965216905826]
+  metrics:
+    stroke_amplitude_deg: 91.65351471720037
+    mean_lift_N: 0.058976935434555997
+    mean_lift_gf: 6.013973725436922
+    mean_drag_N: 0.032023614770887665
+    lift_to_drag: 1.8416701504969175
+    lift_coefficient: 1.3144386110766706
+    aero_power_W: 0.2505393606154963
+    damping_power_W: 0.0022842483465875547
+    input_power_W: 0.25281915825529766
+    rotation_amplitude_deg: 68.9443848497125
+    alpha_midstroke_deg: 24.455901004744998
+    flip_phase_deg: -18.765214865561454
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.23099702526575377, 0.0]
+    - [0.20417039342241536, 0.0]
+    - [0.002962816782715248, 0.0]
+    - [2.978915189241754e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.760430980356904e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.23099702526575377, 0.0]
+  - [0.20417039342241536, 0.0]
+  - [0.002962816782715248, 0.0]
+  - [2.978915189241754e-10, 0.0]
+  arclength: 6.763140394323321
+  newton_iterations: 4
+- parameter: 10.1021775129073
+  frequency_hz: 10.1021775129
+  initial_state: [0.23470197970522735, -1.1462528218591954, 93.71064681466046, 10.083319100421315]
+  metrics:
+    stroke_amplitude_deg: 91.52010862302382
+    mean_lift_N: 0.05918413830358108
+    mean_lift_gf: 6.035102537928965
+    mean_drag_N: 0.0321331033837988
+    lift_to_drag: 1.8418432106193996
+    lift_coefficient: 1.3135749417470794
+    aero_power_W: 0.25209181300383887
+    damping_power_W: 0.0023017195572338648
+    input_power_W: 0.25438893347769964
+    rotation_amplitude_deg: 68.96153207145795
+    alpha_midstroke_deg: 24.44461450404182
+    flip_phase_deg: -18.8478763094412
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.25282732742188946, 0.0]
+    - [0.1879759105022107, 0.0]
+    - [0.007419795462410903, 0.0]
+    - [2.489286685926247e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.8078944355879965e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.25282732742188946, 0.0]
+  - [0.1879759105022107, 0.0]
+  - [0.007419795462410903, 0.0]
+  - [2.489286685926247e-10, 0.0]
+  arclength: 6.8077469417814855
+  newton_iterations: 6
+- parameter: 10.137594776794424
+  frequency_hz: 10.1375947768
+  initial_state: [0.21014822229490615, -1.1449968952783467, 94.45325708514576, -17.840734477579964]
+  metrics:
+    stroke_amplitude_deg: 91.37306321055576
+    mean_lift_N: 0.05936400195287026
+    mean_lift_gf: 6.05344352585952
+    mean_drag_N: 0.03222774440636409
+    lift_to_drag: 1.8420154139346938
+    lift_coefficient: 1.312591289269315
+    aero_power_W: 0.25352207102578517
+    damping_power_W: 0.0023197527338549608
+    input_power_W: 0.2558372523694719
+    rotation_amplitude_deg: 68.9788090102883
+    alpha_midstroke_deg: 24.45290215329315
+    flip_phase_deg: -18.948849524889834
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.26853635236663576, 0.0]
+    - [0.1787431572979035, 0.0]
+    - [0.01366171692510444, 0.0]
+    - [9.390647221877818e-11, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.7868352344613517e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.26853635236663576, 0.0]
+  - [0.1787431572979035, 0.0]
+  - [0.01366171692510444, 0.0]
+  - [9.390647221877818e-11, 0.0]
+  arclength: 6.8523534892396505
+  newton_iterations: 3
+- parameter: 10.190666058776864
+  frequency_hz: 10.1906660588
+  initial_state: [0.17312259773116756, -1.1332815904869684, 94.96508002070892, -20.369813409983593]
+  metrics:
+    stroke_amplitude_deg: 91.12558386461026
+    mean_lift_N: 0.059593127081359706
+    mean_lift_gf: 6.076807786691654
+    mean_drag_N: 0.032346600706156706
+    lift_to_drag: 1.8423304390688886
+    lift_coefficient: 1.3110611784353252
+    aero_power_W: 0.25543255719893565
+    damping_power_W: 0.002346140576050458
+    input_power_W: 0.2577860506061142
+    rotation_amplitude_deg: 69.00260721812961
+    alpha_midstroke_deg: 24.480071587169938
+    flip_phase_deg: -19.11330815598273
+    flip_duration: 0.132
+    floquet_multipliers:
+    - [0.28832111239700375, 0.0]
+    - [0.17151052103515851, 0.0]
+    - [0.009140378061580532, 0.0]
+    - [3.179088346782813e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8522998474149155e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.28832111239700375, 0.0]
+  - [0.17151052103515851, 0.0]
+  - [0.009140378061580532, 0.0]
+  - [3.179088346782813e-09, 0.0]
+  arclength: 6.910342000935264
+  newton_iterations: 7
+- parameter: 10.21937466120337
+  frequency_hz: 10.2193746612
+  initial_state: [0.15301642227128248, -1.1300942202266377, 95.01399932764866, -4.128176261935187]
+  metrics:
+    stroke_amplitude_deg: 90.97039741484642
+    mean_lift_N: 0.05969662025984746
+    mean_lift_gf: 6.087361153895312
+    mean_drag_N: 0.03240553426713395
+    lift_to_drag: 1.8421736166341327
+    lift_coefficient: 1.3104289783589427
+    aero_power_W: 0.25633073973875503
+    damping_power_W: 0.0023593668260030605
+    input_power_W: 0.25869724780065867
+    rotation_amplitude_deg: 69.01550549687892
+    alpha_midstroke_deg: 24.48546728456371
+    flip_phase_deg: -19.188597728143137
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.29562043004516275, 0.0]
+    - [0.16968603225012371, 0.0]
+    - [0.002301358234817103, 0.0]
+    - [1.3507561117966574e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.7604607166445243e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.29562043004516275, 0.0]
+  - [0.16968603225012371, 0.0]
+  - [0.002301358234817103, 0.0]
+  - [1.3507561117966574e-09, 0.0]
+  arclength: 6.945135107952633
+  newton_iterations: 3
+- parameter: 10.255729275379675
+  frequency_hz: 10.2557292754
+  initial_state: [0.12766546352073938, -1.132317703525588, 95.06573121014168, 18.496464020361568]
+  metrics:
+    stroke_amplitude_deg: 90.7564479348596
+    mean_lift_N: 0.059815254017282764
+    mean_lift_gf: 6.099458430481639
+    mean_drag_N: 0.032477351618240814
+    lift_to_drag: 1.8417528227174684
+    lift_coefficient: 1.3098948857255688
+    aero_power_W: 0.257330234122414
+    damping_power_W: 0.0023741961680095996
+    input_power_W: 0.2597139023788776
+    rotation_amplitude_deg: 69.02851431672062
+    alpha_midstroke_deg: 24.528295866802765
+    flip_phase_deg: -19.25552540603508
+    flip_duration: 0.13225
+    floquet_multipliers:
+    - [0.3032202281680972, 0.0]
+    - [0.16718970462978452, 0.0]
+    - [4.561340412111789e-05, 0.0]
+    - [3.347615982658123e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.647124149773212e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3032202281680972, 0.0]
+  - [0.16718970462978452, 0.0]
+  - [4.561340412111789e-05, 0.0]
+  - [3.347615982658123e-08, 0.0]
+  arclength: 6.990366147075212
+  newton_iterations: 6
+- parameter: 10.29286061828452
+  frequency_hz: 10.2928606183
+  initial_state: [0.10178958911811524, -1.1416246789668434, 95.22696455357118, 33.819482060238286]
+  metrics:
+    stroke_amplitude_deg: 90.51628575471251
+    mean_lift_N: 0.05991700778035927
+    mean_lift_gf: 6.109834426675702
+    mean_drag_N: 0.0325498529858321
+    lift_to_drag: 1.8407766021689624
+    lift_coefficient: 1.3095951403089665
+    aero_power_W: 0.25819287234872895
+    damping_power_W: 0.0023879358494755306
+    input_power_W: 0.26058928696081146
+    rotation_amplitude_deg: 69.03889518335478
+    alpha_midstroke_deg: 24.519980001273492
+    flip_phase_deg: -19.30067074027036
+    flip_duration: 0.13275
+    floquet_multipliers:
+    - [0.3106898831856953, 0.0]
+    - [0.1641530048421847, 0.0]
+    - [0.0018872804032230052, 0.0]
+    - [1.349238357445674e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.253688095111001e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3106898831856953, 0.0]
+  - [0.1641530048421847, 0.0]
+  - [0.0018872804032230052, 0.0]
+  - [1.349238357445674e-09, 0.0]
+  arclength: 7.0355971861977915
+  newton_iterations: 7
+- parameter: 10.311235154395588
+  frequency_hz: 10.3112351544
+  initial_state: [0.08897021545248683, -1.1466138226934854, 95.47193448568574, 26.639215928970692]
+  metrics:
+    stroke_amplitude_deg: 90.3904245473401
+    mean_lift_N: 0.05996000932512351
+    mean_lift_gf: 6.114219363913621
+    mean_drag_N: 0.03258243750538181
+    lift_to_drag: 1.8402554847291461
+    lift_coefficient: 1.3095076136202857
+    aero_power_W: 0.25856216815001165
+    damping_power_W: 0.002394302128086792
+    input_power_W: 0.26096482734932247
+    rotation_amplitude_deg: 69.04252911690936
+    alpha_midstroke_deg: 24.47388526061579
+    flip_phase_deg: -19.316780965975127
+    flip_duration: 0.133
+    floquet_multipliers:
+    - [0.31423118584811316, 0.0]
+    - [0.16291835385527936, 0.0]
+    - [0.003048337135787972, 0.0]
+    - [9.876705026071214e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.202374553272869e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.31423118584811316, 0.0]
+  - [0.16291835385527936, 0.0]
+  - [0.003048337135787972, 0.0]
+  - [9.876705026071214e-10, 0.0]
+  arclength: 7.062735809671339
+  newton_iterations: 3
+- parameter: 10.334350205900131
+  frequency_hz: 10.3343502059
+  initial_state: [0.07279414281739088, -1.14997981447374, 95.88625689474584, 4.959529724272478]
+  metrics:
+    stroke_amplitude_deg: 90.22551023979976
+    mean_lift_N: 0.06000659263121407
+    mean_lift_gf: 6.118969539161086
+    mean_drag_N: 0.03262082024444291
+    lift_to_drag: 1.839518202839686
+    lift_coefficient: 1.309442689022646
+    aero_power_W: 0.2589727922350501
+    damping_power_W: 0.002401985364005807
+    input_power_W: 0.2613827135711647
+    rotation_amplitude_deg: 69.04860996686233
+    alpha_midstroke_deg: 24.478548585654476
+    flip_phase_deg: -19.33257152402873
+    flip_duration: 0.1335
+    floquet_multipliers:
+    - [0.3176815978972527, 0.0]
+    - [0.16137215377879133, 0.0]
+    - [0.0041579571417953145, 0.0]
+    - [4.123164523022031e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.0361503254690283e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3176815978972527, 0.0]
+  - [0.16137215377879133, 0.0]
+  - [0.0041579571417953145, 0.0]
+  - [4.123164523022031e-10, 0.0]
+  arclength: 7.09801602018695
+  newton_iterations: 3
+- parameter: 10.366370012883998
+  frequency_hz: 10.3663700129
+  initial_state: [0.05028997301598549, -1.1463696311864975, 96.41586072274772, -29.120605377352117]
+  metrics:
+    stroke_amplitude_deg: 89.98719287627286
+    mean_lift_N: 0.06005691799558034
+    mean_lift_gf: 6.1241012981579175
+    mean_drag_N: 0.0326679238283017
+    lift_to_drag: 1.8384063312756447
+    lift_coefficient: 1.3093651909184136
+    aero_power_W: 0.2594480212070743
+    damping_power_W: 0.0024122685331569235
+    input_power_W: 0.26186896521614506
+    rotation_amplitude_deg: 69.05446685592895
+    alpha_midstroke_deg: 24.49547926494153
+    flip_phase_deg: -19.35122960778248
+    flip_duration: 0.13425
+    floquet_multipliers:
+    - [0.3231459790017834, 0.0]
+    - [0.1589622744789147, 0.0]
+    - [0.0052644613998734675, 0.0]
+    - [1.2906687584394208e-11, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.3129072422522095e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3231459790017834, 0.0]
+  - [0.1589622744789147, 0.0]
+  - [0.0052644613998734675, 0.0]
+  - [1.2906687584394208e-11, 0.0]
+  arclength: 7.143880293857245
+  newton_iterations: 3
+- parameter: 10.416463217311382
+  frequency_hz: 10.4164632173
+  initial_state: [0.014884203528450726, -1.1304744024218292, 96.47718615323801, -29.431118098937937]
+  metrics:
+    stroke_amplitude_deg: 89.58368364031446
+    mean_lift_N: 0.06009726583939156
+    mean_lift_gf: 6.128215633207217
+    mean_drag_N: 0.03272623184960849
+    lift_to_drag: 1.836363749898402
+    lift_coefficient: 1.3093895873695567
+    aero_power_W: 0.25994919061846883
+    damping_power_W: 0.0024276634848941965
+    input_power_W: 0.2623816984106619
+    rotation_amplitude_deg: 69.06329353902494
+    alpha_midstroke_deg: 24.489270491592794
+    flip_phase_deg: -19.37030622918986
+    flip_duration: 0.13475
+    floquet_multipliers:
+    - [0.33388847320040843, 0.0]
+    - [0.15615014440965164, 0.0]
+    - [0.005018995675126003, 0.0]
+    - [1.7375227671922375e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.846282468712104e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.33388847320040843, 0.0]
+  - [0.15615014440965164, 0.0]
+  - [0.005018995675126003, 0.0]
+  - [1.7375227671922375e-09, 0.0]
+  arclength: 7.203503849628629
+  newton_iterations: 7
+- parameter: 10.443718042367468
+  frequency_hz: 10.4437180424
+  initial_state: [-0.004281612187496539, -1.125271357766147, 96.32147464755346, -14.059964817530252]
+  metrics:
+    stroke_amplitude_deg: 89.35512805139997
+    mean_lift_N: 0.06010125636991648
+    mean_lift_gf: 6.128622554074682
+    mean_drag_N: 0.03274651417179473
+    lift_to_drag: 1.8353482161372454
+    lift_coefficient: 1.3093232570932622
+    aero_power_W: 0.2601140961633162
+    damping_power_W: 0.0024359394480855732
+    input_power_W: 0.26255722147671834
+    rotation_amplitude_deg: 69.06705711747846
+    alpha_midstroke_deg: 24.545397068509878
+    flip_phase_deg: -19.384387813567933
+    flip_duration: 0.13525
+    floquet_multipliers:
+    - [0.33875114183879823, 0.0]
+    - [0.15423391035092435, 0.0]
+    - [0.004852802474945269, 0.0]
+    - [5.889781201611753e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.7368758993330435e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.33875114183879823, 0.0]
+  - [0.15423391035092435, 0.0]
+  - [0.004852802474945269, 0.0]
+  - [5.889781201611753e-10, 0.0]
+  arclength: 7.239277983091459
+  newton_iterations: 5
+- parameter: 10.482255795111959
+  frequency_hz: 10.4822557951
+  initial_state: [-0.03133979483045935, -1.1246043953351266, 96.07205269408819, 10.91920718645915]
+  metrics:
+    stroke_amplitude_deg: 89.01356585724608
+    mean_lift_N: 0.06007989285129519
+    mean_lift_gf: 6.126444081444244
+    mean_drag_N: 0.0327656294259934
+    lift_to_drag: 1.833625475957835
+    lift_coefficient: 1.3092416583719206
+    aero_power_W: 0.26019497093273813
+    damping_power_W: 0.002447603157288811
+    input_power_W: 0.2626500471153327
+    rotation_amplitude_deg: 69.07143816888727
+    alpha_midstroke_deg: 24.555049554307708
+    flip_phase_deg: -19.405950449206536
+    flip_duration: 0.13575
+    floquet_multipliers:
+    - [0.34606023779491646, 0.0]
+    - [0.1520097825145427, 0.0]
+    - [0.0031376834942839723, 0.0]
+    - [9.382320602451813e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8452404207864765e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.34606023779491646, 0.0]
+  - [0.1520097825145427, 0.0]
+  - [0.0031376834942839723, 0.0]
+  - [9.382320602451813e-10, 0.0]
+  arclength: 7.285784356593139
+  newton_iterations: 2
+- parameter: 10.51230288261887
+  frequency_hz: 10.5123028826
+  initial_state: [-0.05239162576586054, -1.1305222200893192, 95.85668386227887, 33.185870617523435]
+  metrics:
+    stroke_amplitude_deg: 88.73228970872643
+    mean_lift_N: 0.060039531556727935
+    mean_lift_gf: 6.122328374799543
+    mean_drag_N: 0.03277095031628228
+    lift_to_drag: 1.8320961393328052
+    lift_coefficient: 1.309154064847142
+    aero_power_W: 0.2601353493065082
+    damping_power_W: 0.0024569386938977193
+    input_power_W: 0.2625940388926856
+    rotation_amplitude_deg: 69.07653292658492
+    alpha_midstroke_deg: 24.503384787394133
+    flip_phase_deg: -19.426840020390497
+    flip_duration: 0.13625
+    floquet_multipliers:
+    - [0.35265215150947504, 0.0]
+    - [0.15005489906372335, 0.0]
+    - [0.0013178374256106666, 0.0]
+    - [5.593722144707115e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.66767717600214e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.35265215150947504, 0.0]
+  - [0.15005489906372335, 0.0]
+  - [0.0013178374256106666, 0.0]
+  - [5.593722144707115e-09, 0.0]
+  arclength: 7.322989455394482
+  newton_iterations: 5
+- parameter: 10.546084196077448
+  frequency_hz: 10.5460841961
+  initial_state: [-0.07613071652995528, -1.1442502766263214, 95.76060016974175, 47.62152913762993]
+  metrics:
+    stroke_amplitude_deg: 88.40246804812104
+    mean_lift_N: 0.059964995055910776
+    mean_lift_gf: 6.114727766965353
+    mean_drag_N: 0.03276030780895318
+    lift_to_drag: 1.8304161061491229
+    lift_coefficient: 1.3088778701776471
+    aero_power_W: 0.25994171778833225
+    damping_power_W: 0.002468408543857954
+    input_power_W: 0.26240370986431133
+    rotation_amplitude_deg: 69.0813585085927
+    alpha_midstroke_deg: 24.585080147820573
+    flip_phase_deg: -19.469943350832498
+    flip_duration: 0.1365
+    floquet_multipliers:
+    - [0.36455226572681393, 0.0]
+    - [0.14721932084414008, 0.0]
+    - [6.929068447781612e-06, 0.0]
+    - [1.0232698105334893e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.445265687055868e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.36455226572681393, 0.0]
+  - [0.14721932084414008, 0.0]
+  - [6.929068447781612e-06, 0.0]
+  - [1.0232698105334893e-06, 0.0]
+  arclength: 7.371356083836228
+  newton_iterations: 8
+- parameter: 10.56089753472276
+  frequency_hz: 10.5608975347
+  initial_state: [-0.08650867335137907, -1.1501948834147815, 95.91209995296552, 36.69394058870461]
+  metrics:
+    stroke_amplitude_deg: 88.25628002960812
+    mean_lift_N: 0.05992462543810995
+    mean_lift_gf: 6.11061121158703
+    mean_drag_N: 0.032749458689735805
+    lift_to_drag: 1.8297897991483831
+    lift_coefficient: 1.3086545065384687
+    aero_power_W: 0.2598209269219343
+    damping_power_W: 0.0024736672392656825
+    input_power_W: 0.26228877407911233
+    rotation_amplitude_deg: 69.08492375624104
+    alpha_midstroke_deg: 24.570093984042217
+    flip_phase_deg: -19.497304624802357
+    flip_duration: 0.1365
+    floquet_multipliers:
+    - [0.36311897096999823, 0.0]
+    - [0.14622576909336743, 0.0]
+    - [0.00033388088115842747, 0.0]
+    - [1.8257994776329855e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.2189596592918558e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.36311897096999823, 0.0]
+  - [0.14622576909336743, 0.0]
+  - [0.00033388088115842747, 0.0]
+  - [1.8257994776329855e-08, 0.0]
+  arclength: 7.400376060901276
+  newton_iterations: 3
+- parameter: 10.57913065285833
+  frequency_hz: 10.5791306529
+  initial_state: [-0.09935186250692854, -1.1543755525605708, 96.21055740583832, 9.838859684184964]
+  metrics:
+    stroke_amplitude_deg: 88.07290204057591
+    mean_lift_N: 0.05986488846028682
+    mean_lift_gf: 6.104519735106975
+    mean_drag_N: 0.03272970961275987
+    lift_to_drag: 1.8290687320045191
+    lift_coefficient: 1.3082784080864502
+    aero_power_W: 0.25963801537447434
+    damping_power_W: 0.002480691089177252
+    input_power_W: 0.26211263814118574
+    rotation_amplitude_deg: 69.08871536309078
+    alpha_midstroke_deg: 24.592683584642927
+    flip_phase_deg: -19.542045692799984
+    flip_duration: 0.13625
+    floquet_multipliers:
+    - [0.3648654829248743, 0.0]
+    - [0.14422813526520403, 0.0]
+    - [0.0023966868675031087, 0.0]
+    - [2.5376231370376393e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.315158288012407e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3648654829248743, 0.0]
+  - [0.14422813526520403, 0.0]
+  - [0.0023966868675031087, 0.0]
+  - [2.5376231370376393e-09, 0.0]
+  arclength: 7.438102031085838
+  newton_iterations: 3
+- parameter: 10.60387597302547
+  frequency_hz: 10.603875973
+  initial_state: [-0.11692288652004182, -1.1512683817398508, 96.61386682412524, -34.2313680854054]
+  metrics:
+    stroke_amplitude_deg: 87.82014466752531
+    mean_lift_N: 0.05976536733649818
+    mean_lift_gf: 6.09437140476087
+    mean_drag_N: 0.03268952867663102
+    lift_to_drag: 1.8282725311736614
+    lift_coefficient: 1.3075087054658727
+    aero_power_W: 0.25933356755712184
+    damping_power_W: 0.002491343514687095
+    input_power_W: 0.2618206484788356
+    rotation_amplitude_deg: 69.09432620651104
+    alpha_midstroke_deg: 24.532592868616984
+    flip_phase_deg: -19.629670860342173
+    flip_duration: 0.136
+    floquet_multipliers:
+    - [0.3807338479321938, 0.0]
+    - [0.14026996706595257, 0.0]
+    - [0.016581167045504042, 0.0]
+    - [2.1548464111736457e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.628058366698445e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3807338479321938, 0.0]
+  - [0.14026996706595257, 0.0]
+  - [0.016581167045504042, 0.0]
+  - [2.1548464111736457e-10, 0.0]
+  arclength: 7.4871457923257685
+  newton_iterations: 4
+- parameter: 10.646425845085572
+  frequency_hz: 10.6464258451
+  initial_state: [-0.14731052570572584, -1.1289831796800174, 96.44265608255608, -49.46890634585977]
+  metrics:
+    stroke_amplitude_deg: 87.37142819550911
+    mean_lift_N: 0.059528602283697295
+    mean_lift_gf: 6.070228088460105
+    mean_drag_N: 0.03257081522920147
+    lift_to_drag: 1.8276669424696108
+    lift_coefficient: 1.3052440436833945
+    aero_power_W: 0.2586452712406533
+    damping_power_W: 0.0025136925720071726
+    input_power_W: 0.26116212240154074
+    rotation_amplitude_deg: 69.10923949827466
+    alpha_midstroke_deg: 24.580125348692004
+    flip_phase_deg: -19.8917359505142
+    flip_duration: 0.135125
+    floquet_multipliers:
+    - [0.38950752402107547, 0.0]
+    - [0.14533607384552827, 0.0]
+    - [0.02333586098066142, 0.0]
+    - [4.217650219440193e-11, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.209436058812401e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.38950752402107547, 0.0]
+  - [0.14533607384552827, 0.0]
+  - [0.02333586098066142, 0.0]
+  - [4.217650219440193e-11, 0.0]
+  arclength: 7.5509026819376786
+  newton_iterations: 8
+- parameter: 10.671394959152698
+  frequency_hz: 10.6713949592
+  initial_state: [-0.16488434551167822, -1.11822987124671, 96.02407164758034, -34.52849489029008]
+  metrics:
+    stroke_amplitude_deg: 87.07473244471585
+    mean_lift_N: 0.059377222992299736
+    mean_lift_gf: 6.054791696685386
+    mean_drag_N: 0.03251035104080153
+    lift_to_drag: 1.8264097769285672
+    lift_coefficient: 1.3046852973700054
+    aero_power_W: 0.2580583950064228
+    damping_power_W: 0.0025228750168420984
+    input_power_W: 0.2605757939188937
+    rotation_amplitude_deg: 69.11562595637194
+    alpha_midstroke_deg: 24.57396585982851
+    flip_phase_deg: -19.986988789781943
+    flip_duration: 0.1355
+    floquet_multipliers:
+    - [0.3812438199765688, 0.0]
+    - [0.1524099151253043, 0.0]
+    - [7.849821245251357e-05, 0.0]
+    - [6.81624905638328e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.1015399354102062e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3812438199765688, 0.0]
+  - [0.1524099151253043, 0.0]
+  - [7.849821245251357e-05, 0.0]
+  - [6.81624905638328e-08, 0.0]
+  arclength: 7.589156815704825
+  newton_iterations: 5
+- parameter: 10.709159319860234
+  frequency_hz: 10.7091593199
+  initial_state: [-0.19063235484420113, -1.1100726418766105, 95.40878869537462, -10.853761870067105]
+  metrics:
+    stroke_amplitude_deg: 86.60757890290151
+    mean_lift_N: 0.05916671652990766
+    mean_lift_gf: 6.033326011421603
+    mean_drag_N: 0.03244334162234622
+    lift_to_drag: 1.823693663206228
+    lift_coefficient: 1.3048707146319327
+    aero_power_W: 0.25700033721913995
+    damping_power_W: 0.0025301827880785804
+    input_power_W: 0.25952515857942143
+    rotation_amplitude_deg: 69.11361496075152
+    alpha_midstroke_deg: 24.594087213481274
+    flip_phase_deg: -20.01591709233747
+    flip_duration: 0.13625
+    floquet_multipliers:
+    - [0.3817337305901093, 0.0]
+    - [0.15370914420180032, 0.0]
+    - [0.0065028887143918565, 0.0]
+    - [1.8266488308245755e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.065860522519615e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3817337305901093, 0.0]
+  - [0.15370914420180032, 0.0]
+  - [0.0065028887143918565, 0.0]
+  - [1.8266488308245755e-09, 0.0]
+  arclength: 7.638887189602114
+  newton_iterations: 5
+- parameter: 10.757229435084277
+  frequency_hz: 10.7572294351
+  initial_state: [-0.22281209262564036, -1.1124791428293974, 94.60004926877954, 23.138322594202997]
+  metrics:
+    stroke_amplitude_deg: 85.98204544049867
+    mean_lift_N: 0.05887284380019954
+    mean_lift_gf: 6.003359332718057
+    mean_drag_N: 0.03235583571035527
+    lift_to_drag: 1.819543291269639
+    lift_coefficient: 1.3056031155585317
+    aero_power_W: 0.25537734776279625
+    damping_power_W: 0.002536476729161138
+    input_power_W: 0.25790896533581004
+    rotation_amplitude_deg: 69.10730432150348
+    alpha_midstroke_deg: 24.612854052203446
+    flip_phase_deg: -19.9958816518485
+    flip_duration: 0.13775
+    floquet_multipliers:
+    - [0.3867437123456714, 0.0]
+    - [0.15307839794348016, 0.0]
+    - [0.010937360417739964, 0.0]
+    - [1.4205004911649726e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.8840586410099982e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3867437123456714, 0.0]
+  - [0.15307839794348016, 0.0]
+  - [0.010937360417739964, 0.0]
+  - [1.4205004911649726e-09, 0.0]
+  arclength: 7.703536675668591
+  newton_iterations: 3
+- parameter: 10.787455781563375
+  frequency_hz: 10.7874557816
+  initial_state: [-0.2426910675055776, -1.1219999868345432, 94.08995270149688, 46.54576885991188]
+  metrics:
+    stroke_amplitude_deg: 85.58104010458064
+    mean_lift_N: 0.058670162784226015
+    mean_lift_gf: 5.982691620912953
+    mean_drag_N: 0.032287697167120495
+    lift_to_drag: 1.817105830761184
+    lift_coefficient: 1.3059804825177934
+    aero_power_W: 0.25422899370725077
+    damping_power_W: 0.0025400357244025834
+    input_power_W: 0.2567756707412426
+    rotation_amplitude_deg: 69.10248983800922
+    alpha_midstroke_deg: 24.618404966513708
+    flip_phase_deg: -19.982195673502257
+    flip_duration: 0.13875
+    floquet_multipliers:
+    - [0.38916406836704565, 0.0]
+    - [0.1526083398786922, 0.0]
+    - [0.008829840246370154, 0.0]
+    - [2.6754091000135667e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5864247847358117e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.38916406836704565, 0.0]
+  - [0.1526083398786922, 0.0]
+  - [0.008829840246370154, 0.0]
+  - [2.6754091000135667e-09, 0.0]
+  arclength: 7.745558841611801
+  newton_iterations: 5
+- parameter: 10.818030641737423
+  frequency_hz: 10.8180306417
+  initial_state: [-0.26269367110608216, -1.1386292191559846, 93.5667255536864, 71.21172985015667]
+  metrics:
+    stroke_amplitude_deg: 85.15249376950362
+    mean_lift_N: 0.05843569325476639
+    mean_lift_gf: 5.958782382849025
+    mean_drag_N: 0.03221148296119262
+    lift_to_drag: 1.8141261402080704
+    lift_coefficient: 1.3064705214671535
+    aero_power_W: 0.25292050623113965
+    damping_power_W: 0.002543829640996664
+    input_power_W: 0.25546410313445345
+    rotation_amplitude_deg: 69.09839162970509
+    alpha_midstroke_deg: 24.599880997449944
+    flip_phase_deg: -19.963549652764517
+    flip_duration: 0.1395
+    floquet_multipliers:
+    - [0.4012031801816933, 0.0]
+    - [0.1503292834493071, 0.0]
+    - [0.00788795611095781, 0.0]
+    - [3.070916058925964e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.110386939465288e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.4012031801816933, 0.0]
+  - [0.1503292834493071, 0.0]
+  - [0.00788795611095781, 0.0]
+  - [3.070916058925964e-09, 0.0]
+  arclength: 7.800187657337974
+  newton_iterations: 7
+- parameter: 10.830203337628063
+  frequency_hz: 10.8302033376
+  initial_state: [-0.2706262249703556, -1.1467356498210286, 93.49305029271238, 70.19781794563647]
+  metrics:
+    stroke_amplitude_deg: 84.98172693265553
+    mean_lift_N: 0.05833634598249063
+    mean_lift_gf: 5.948651780423552
+    mean_drag_N: 0.0321761657347685
+    lift_to_drag: 1.8130297582180308
+    lift_coefficient: 1.3065543138345082
+    aero_power_W: 0.2523750904720616
+    damping_power_W: 0.002545704792190009
+    input_power_W: 0.25492155628860214
+    rotation_amplitude_deg: 69.09785536994313
+    alpha_midstroke_deg: 24.601594240043777
+    flip_phase_deg: -19.964496201042348
+    flip_duration: 0.13975
+    floquet_multipliers:
+    - [0.4041790351740072, 0.0]
+    - [0.14972919564496281, 0.0]
+    - [0.0061160730259233465, 0.0]
+    - [1.1648150011810803e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9853275714529125e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.4041790351740072, 0.0]
+  - [0.14972919564496281, 0.0]
+  - [0.0061160730259233465, 0.0]
+  - [1.1648150011810803e-09, 0.0]
+  arclength: 7.832964946773678
+  newton_iterations: 3
+- parameter: 10.84592786694103
+  frequency_hz: 10.8459278669
+  initial_state: [-0.28086584388500857, -1.155860511269342, 93.57974833502081, 51.192782766925646]
+  metrics:
+    stroke_amplitude_deg: 84.76150105499806
+    mean_lift_N: 0.05820314240293709
+    mean_lift_gf: 5.935068795453809
+    mean_drag_N: 0.032126209097578476
+    lift_to_drag: 1.8117027821786846
+    lift_coefficient: 1.3065568236377936
+    aero_power_W: 0.2516507682598684
+    damping_power_W: 0.002548374795798231
+    input_power_W: 0.2542057501113403
+    rotation_amplitude_deg: 69.09538262626523
+    alpha_midstroke_deg: 24.653193988777847
+    flip_phase_deg: -19.973500319615596
+    flip_duration: 0.14025
+    floquet_multipliers:
+    - [0.407669384169853, 0.0]
+    - [0.1485052932346331, 0.0]
+    - [0.003267734745009014, 0.0]
+    - [6.037046973382493e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5990976485700195e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.407669384169853, 0.0]
+  - [0.1485052932346331, 0.0]
+  - [0.003267734745009014, 0.0]
+  - [6.037046973382493e-09, 0.0]
+  arclength: 7.875575423040092
+  newton_iterations: 5
+- parameter: 10.865130658615865
+  frequency_hz: 10.8651306586
+  initial_state: [-0.2934855234421087, -1.1614237827671707, 93.84875823640816, 6.418897478932967]
+  metrics:
+    stroke_amplitude_deg: 84.47931041353273
+    mean_lift_N: 0.058021292760313134
+    mean_lift_gf: 5.916525292563019
+    mean_drag_N: 0.0320575909793767
+    lift_to_drag: 1.8099080744289053
+    lift_coefficient: 1.306559960955096
+    aero_power_W: 0.25069511049178805
+    damping_power_W: 0.0025523792753463226
+    input_power_W: 0.25324871576178754
+    rotation_amplitude_deg: 69.09414062601171
+    alpha_midstroke_deg: 24.613840644735088
+    flip_phase_deg: -19.99097650666205
+    flip_duration: 0.14025
+    floquet_multipliers:
+    - [0.39762135646140584, 0.0]
+    - [0.1469572590428434, 0.0]
+    - [2.0430800573259314e-06, 3.947632027991221e-06]
+    - [2.0430800573259314e-06, -3.947632027991221e-06]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.841069576487734e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.39762135646140584, 0.0]
+  - [0.1469572590428434, 0.0]
+  - [2.0430800573259314e-06, 3.947632027991221e-06]
+  - [2.0430800573259314e-06, -3.947632027991221e-06]
+  arclength: 7.930969042186431
+  newton_iterations: 4
+- parameter: 10.892803619403075
+  frequency_hz: 10.8928036194
+  initial_state: [-0.3119126017010304, -1.1526040151032593, 94.16797511985429, -65.06992780901885]
+  metrics:
+    stroke_amplitude_deg: 84.07210870289514
+    mean_lift_N: 0.0577266045116529
+    mean_lift_gf: 5.886475454069728
+    mean_drag_N: 0.031931561027387645
+    lift_to_drag: 1.807822813990863
+    lift_coefficient: 1.3058862675412832
+    aero_power_W: 0.24925493013928257
+    damping_power_W: 0.0025613229845332488
+    input_power_W: 0.2518131038653505
+    rotation_amplitude_deg: 69.09513956830062
+    alpha_midstroke_deg: 24.67473957305764
+    flip_phase_deg: -20.07973848827736
+    flip_duration: 0.14
+    floquet_multipliers:
+    - [0.41594953539903456, 0.0]
+    - [0.13835008197837137, 0.0]
+    - [0.009182898357687517, 0.0]
+    - [1.2445316804170958e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.2506332740363669e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.41594953539903456, 0.0]
+  - [0.13835008197837137, 0.0]
+  - [0.009182898357687517, 0.0]
+  - [1.2445316804170958e-09, 0.0]
+  arclength: 8.002980747076672
+  newton_iterations: 6
+- parameter: 10.923247508080758
+  frequency_hz: 10.9232475081
+  initial_state: [-0.3326174315558273, -1.1247974125078934, 93.64096382261546, -78.50406382166457]
+  metrics:
+    stroke_amplitude_deg: 83.6292897431234
+    mean_lift_N: 0.05732535295439154
+    mean_lift_gf: 5.8455591822275235
+    mean_drag_N: 0.03172478288577976
+    lift_to_drag: 1.806958085758466
+    lift_coefficient: 1.3032836382341875
+    aero_power_W: 0.24759254022740093
+    damping_power_W: 0.002579327642434607
+    input_power_W: 0.2501769991794043
+    rotation_amplitude_deg: 69.10587609759776
+    alpha_midstroke_deg: 24.668697352893158
+    flip_phase_deg: -20.367548917025545
+    flip_duration: 0.1385
+    floquet_multipliers:
+    - [0.41215646301552133, 0.0]
+    - [0.1240484484055601, 0.0]
+    - [0.038850191105860105, 0.0]
+    - [-2.310449224350915e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.0510716754829474e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.41215646301552133, 0.0]
+  - [0.1240484484055601, 0.0]
+  - [0.038850191105860105, 0.0]
+  - [-2.310449224350915e-09, 0.0]
+  arclength: 8.074992451966912
+  newton_iterations: 10
+- parameter: 10.945551835321268
+  frequency_hz: 10.9455518353
+  initial_state: [-0.34716965847898756, -1.1063483482529493, 92.96748161181544, -66.62469430335531]
+  metrics:
+    stroke_amplitude_deg: 83.26829118430776
+    mean_lift_N: 0.057014257562712445
+    mean_lift_gf: 5.813836280759734
+    mean_drag_N: 0.031575607796164175
+    lift_to_drag: 1.8056424418103703
+    lift_coefficient: 1.302151201389596
+    aero_power_W: 0.24620772567897814
+    damping_power_W: 0.0025881780065834608
+    input_power_W: 0.24879659430257114
+    rotation_amplitude_deg: 69.1094178847394
+    alpha_midstroke_deg: 24.718291203836138
+    flip_phase_deg: -20.543191139769977
+    flip_duration: 0.1385
+    floquet_multipliers:
+    - [0.4119338191536684, 0.0]
+    - [0.1623220486382712, 0.0]
+    - [0.0002107884726982648, 0.0]
+    - [8.525259396031067e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.7758298359344536e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.4119338191536684, 0.0]
+  - [0.1623220486382712, 0.0]
+  - [0.0002107884726982648, 0.0]
+  - [8.525259396031067e-08, 0.0]
+  arclength: 8.118199474901056
+  newton_iterations: 8
+- parameter: 10.963511199923015
+  frequency_hz: 10.9635111999
+  initial_state: [-0.3582363570371359, -1.0957334452627416, 92.45904222849994, -57.69218778991236]
+  metrics:
+    stroke_amplitude_deg: 82.96926246715836
+    mean_lift_N: 0.05680849545421502
+    mean_lift_gf: 5.792854384954599
+    mean_drag_N: 0.03149879780652665
+    lift_to_drag: 1.8035131309819106
+    lift_coefficient: 1.302543002676693
+    aero_power_W: 0.24504725934094698
+    damping_power_W: 0.0025883683078283953
+    input_power_W: 0.2476370695592822
+    rotation_amplitude_deg: 69.10528751824032
+    alpha_midstroke_deg: 24.71862965854517
+    flip_phase_deg: -20.544505556172563
+    flip_duration: 0.13925
+    floquet_multipliers:
+    - [0.4067291479544909, 0.0]
+    - [0.16423491547310126, 0.0]
+    - [0.009615803314460224, 0.0]
+    - [2.473982479032924e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.822676343973035e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.4067291479544909, 0.0]
+  - [0.16423491547310126, 0.0]
+  - [0.009615803314460224, 0.0]
+  - [2.473982479032924e-09, 0.0]
+  arclength: 8.144123688661542
+  newton_iterations: 3
+- parameter: 10.986674849590267
+  frequency_hz: 10.9866748496
+  initial_state: [-0.3722360689080392, -1.0848224256290098, 91.80874624400617, -45.616760190727504]
+  metrics:
+    stroke_amplitude_deg: 82.58146636788948
+    mean_lift_N: 0.056547998299681906
+    mean_lift_gf: 5.766291067763396
+    mean_drag_N: 0.031405847448004794
+    lift_to_drag: 1.8005563579617523
+    lift_coefficient: 1.303263053336721
+    aero_power_W: 0.24350866851368255
+    damping_power_W: 0.002587265207911177
+    input_power_W: 0.24610187052751578
+    rotation_amplitude_deg: 69.09534115712108
+    alpha_midstroke_deg: 24.71307713459674
+    flip_phase_deg: -20.515145667125196
+    flip_duration: 0.1405
+    floquet_multipliers:
+    - [0.4072056998239239, 0.0]
+    - [0.16452153968232197, 0.0]
+    - [0.017530221336355425, 0.0]
+    - [2.547390542654962e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.412336773112092e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.4072056998239239, 0.0]
+  - [0.16452153968232197, 0.0]
+  - [0.017530221336355425, 0.0]
+  - [2.547390542654962e-09, 0.0]
+  arclength: 8.177825166550175
+  newton_iterations: 5
+- parameter: 11.016436793452854
+  frequency_hz: 11.0164367935
+  initial_state: [-0.3899038493655172, -1.0746698313473442, 90.95106213640732, -28.772324934450022]
+  metrics:
+    stroke_amplitude_deg: 82.0671044296763
+    mean_lift_N: 0.05619862637331789
+    mean_lift_gf: 5.730665045996124
+    mean_drag_N: 0.03128457396073469
+    lift_to_drag: 1.7963686014664244
+    lift_coefficient: 1.3044209238799682
+    aero_power_W: 0.24141738767871052
+    damping_power_W: 0.0025849492595428564
+    input_power_W: 0.2440084641066816
+    rotation_amplitude_deg: 69.08138648369565
+    alpha_midstroke_deg: 24.707824334756584
+    flip_phase_deg: -20.45412283870474
+    flip_duration: 0.14175
+    floquet_multipliers:
+    - [0.410060288805173, 0.0]
+    - [0.1637962125547461, 0.0]
+    - [0.018674413191513466, 0.0]
+    - [2.9203244019756777e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5110474960974015e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.410060288805173, 0.0]
+  - [0.1637962125547461, 0.0]
+  - [0.018674413191513466, 0.0]
+  - [2.9203244019756777e-09, 0.0]
+  arclength: 8.221637087805398
+  newton_iterations: 3
+- parameter: 11.053884460382708
+  frequency_hz: 11.0538844604
+  initial_state: [-0.4117535845214025, -1.0686364361362963, 89.84440839707513, -5.028033089424305]
+  metrics:
+    stroke_amplitude_deg: 81.40650466767488
+    mean_lift_N: 0.055727481040900244
+    mean_lift_gf: 5.682621592582609
+    mean_drag_N: 0.031114326728446728
+    lift_to_drag: 1.791055340109628
+    lift_coefficient: 1.3056715056010473
+    aero_power_W: 0.2386382556522151
+    damping_power_W: 0.0025830321860393014
+    input_power_W: 0.2412276967313836
+    rotation_amplitude_deg: 69.0678000371005
+    alpha_midstroke_deg: 24.754374942879156
+    flip_phase_deg: -20.38760471081515
+    flip_duration: 0.14350000000000002
+    floquet_multipliers:
+    - [0.4167999279717546, 0.0]
+    - [0.16127699471609827, 0.0]
+    - [0.010802041784405528, 0.0]
+    - [5.4339034568467045e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6567816283293832e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.4167999279717546, 0.0]
+  - [0.16127699471609827, 0.0]
+  - [0.010802041784405528, 0.0]
+  - [5.4339034568467045e-09, 0.0]
+  arclength: 8.278592585437188
+  newton_iterations: 3
+- parameter: 11.099833169523398
+  frequency_hz: 11.0998331695
+  initial_state: [-0.4382757085595187, -1.0736204123730266, 88.4289569849015, 29.70317327833061]
+  metrics:
+    stroke_amplitude_deg: 80.5752102220525
+    mean_lift_N: 0.05506730849426168
+    mean_lift_gf: 5.615302727665582
+    mean_drag_N: 0.03084973875343527
+    lift_to_drag: 1.7850170121174742
+    lift_coefficient: 1.3060825407088874
+    aero_power_W: 0.2349840326989613
+    damping_power_W: 0.002586557745579392
+    input_power_W: 0.2375730613011326
+    rotation_amplitude_deg: 69.05185764889515
+    alpha_midstroke_deg: 24.75614917623226
+    flip_phase_deg: -20.402555571656592
+    flip_duration: 0.144
+    floquet_multipliers:
+    - [0.4367985890965398, 0.0]
+    - [0.15052357399926342, 0.0]
+    - [0.0008803878380300664, 0.0]
+    - [4.535052278244665e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0400407261589008e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.4367985890965398, 0.0]
+  - [0.15052357399926342, 0.0]
+  - [0.0008803878380300664, 0.0]
+  - [4.535052278244665e-08, 0.0]
+  arclength: 8.352634732358515
+  newton_iterations: 6
+- parameter: 11.120702321836395
+  frequency_hz: 11.1207023218
+  initial_state: [-0.45050874215950526, -1.0827388193195564, 87.7585754359067, 49.69324247944331]
+  metrics:
+    stroke_amplitude_deg: 80.19767673513898
+    mean_lift_N: 0.05470291056458081
+    mean_lift_gf: 5.578144479978465
+    mean_drag_N: 0.03067504492911028
+    lift_to_drag: 1.7833033559037546
+    lift_coefficient: 1.3047731150372093
+    aero_power_W: 0.2332396279896514
+    damping_power_W: 0.0025953146590292106
+    input_power_W: 0.23583752172638694
+    rotation_amplitude_deg: 69.05413176213281
+    alpha_midstroke_deg: 24.793765367772615
+    flip_phase_deg: -20.549185277991285
+    flip_duration: 0.14300000000000002
+    floquet_multipliers:
+    - [0.472853583211864, 0.0]
+    - [0.10814044686646797, 0.0]
+    - [0.07025142486817666, 0.0]
+    - [1.5203636107412452e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0935824322870308e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.472853583211864, 0.0]
+  - [0.10814044686646797, 0.0]
+  - [0.07025142486817666, 0.0]
+  - [1.5203636107412452e-10, 0.0]
+  arclength: 8.389655805819178
+  newton_iterations: 4
+- parameter: 11.131100974486394
+  frequency_hz: 11.1311009745
+  initial_state: [-0.45699314604846475, -1.0914992816546332, 87.39724462288238, 63.756568214198865]
+  metrics:
+    stroke_amplitude_deg: 80.01192183191455
+    mean_lift_N: 0.05445306116415027
+    mean_lift_gf: 5.55266693153628
+    mean_drag_N: 0.030527238499652033
+    lift_to_drag: 1.7837532590696323
+    lift_coefficient: 1.3024144970254852
+    aero_power_W: 0.2323338986644854
+    damping_power_W: 0.0026075918501821654
+    input_power_W: 0.2349441402847199
+    rotation_amplitude_deg: 69.06334097517652
+    alpha_midstroke_deg: 24.76301886787433
+    flip_phase_deg: -20.79742382265794
+    flip_duration: 0.14150000000000001
+    floquet_multipliers:
+    - [0.5376911713722647, 0.0]
+    - [0.1378501692895306, 0.07269684414040638]
+    - [0.1378501692895306, -0.07269684414040638]
+    - [1.0921871866142289e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.1278298105835946e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.5376911713722647, 0.0]
+  - [0.1378501692895306, 0.07269684414040638]
+  - [0.1378501692895306, -0.07269684414040638]
+  - [1.0921871866142289e-10, 0.0]
+  arclength: 8.41371950356861
+  newton_iterations: 4
+- parameter: 11.147958361304928
+  frequency_hz: 11.1479583613
+  initial_state: [-0.46626600945375823, -1.1064888665813966, 86.83586299074419, 83.0656155259072]
+  metrics:
+    stroke_amplitude_deg: 79.68031275081137
+    mean_lift_N: 0.054108377920266786
+    mean_lift_gf: 5.5175190223233
+    mean_drag_N: 0.030352186433631134
+    lift_to_drag: 1.7826846852888687
+    lift_coefficient: 1.3010211296587932
+    aero_power_W: 0.23080910511690883
+    damping_power_W: 0.002614630478340136
+    input_power_W: 0.23342272869908617
+    rotation_amplitude_deg: 69.06442842405583
+    alpha_midstroke_deg: 24.788287025161704
+    flip_phase_deg: -21.00605805917505
+    flip_duration: 0.14150000000000001
+    floquet_multipliers:
+    - [0.4162991317458661, 0.0]
+    - [0.1829606645088622, 0.0]
+    - [0.002480124030369253, 0.0]
+    - [2.12395073370486e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.313616623385673e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.4162991317458661, 0.0]
+  - [0.1829606645088622, 0.0]
+  - [0.002480124030369253, 0.0]
+  - [2.12395073370486e-08, 0.0]
+  arclength: 8.44500231064287
+  newton_iterations: 6
+- parameter: 11.167024928635028
+  frequency_hz: 11.1670249286
+  initial_state: [-0.47593992474801783, -1.1221125710612418, 86.2434324972357, 99.84978418922168]
+  metrics:
+    stroke_amplitude_deg: 79.29811699171137
+    mean_lift_N: 0.05381410233691283
+    mean_lift_gf: 5.487511263980343
+    mean_drag_N: 0.030242830819910485
+    lift_to_drag: 1.7794003034095638
+    lift_coefficient: 1.3019909057900614
+    aero_power_W: 0.2290792112932183
+    damping_power_W: 0.002610645633350848
+    input_power_W: 0.23168991388792876
+    rotation_amplitude_deg: 69.05427214459205
+    alpha_midstroke_deg: 24.777376544886945
+    flip_phase_deg: -20.97311234450899
+    flip_duration: 0.14275000000000002
+    floquet_multipliers:
+    - [0.4292765485130241, 0.0]
+    - [0.18119069657171724, 0.0]
+    - [0.03907935272408208, 0.0]
+    - [2.555914152944464e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.458517018031108e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.4292765485130241, 0.0]
+  - [0.18119069657171724, 0.0]
+  - [0.03907935272408208, 0.0]
+  - [2.555914152944464e-09, 0.0]
+  arclength: 8.476285117717131
+  newton_iterations: 5
+- parameter: 11.184753684403534
+  frequency_hz: 11.1847536844
+  initial_state: [-0.4847336602367056, -1.1384290364141776, 85.70967307514866, 114.03519477696966]
+  metrics:
+    stroke_amplitude_deg: 78.93847257064742
+    mean_lift_N: 0.05354500256259161
+    mean_lift_gf: 5.460070723701938
+    mean_drag_N: 0.030148333092099976
+    lift_to_drag: 1.7760518433645165
+    lift_coefficient: 1.3031704656747074
+    aero_power_W: 0.22744119507930008
+    damping_power_W: 0.0026058273134184832
+    input_power_W: 0.23004619742255136
+    rotation_amplitude_deg: 69.04159254774154
+    alpha_midstroke_deg: 24.78334439219785
+    flip_phase_deg: -20.911037926990538
+    flip_duration: 0.144125
+    floquet_multipliers:
+    - [0.4435921219645645, 0.0]
+    - [0.17783029589540664, 0.0]
+    - [0.06599764109358944, 0.0]
+    - [2.022390348740094e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.5861065144418107e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.4435921219645645, 0.0]
+  - [0.17783029589540664, 0.0]
+  - [0.06599764109358944, 0.0]
+  - [2.022390348740094e-09, 0.0]
+  arclength: 8.51695276691367
+  newton_iterations: 7
+- parameter: 11.19181420448498
+  frequency_hz: 11.1918142045
+  initial_state: [-0.4882179945539238, -1.145116352190112, 85.57534494653336, 114.03866310600498]
+  metrics:
+    stroke_amplitude_deg: 78.81074061384685
+    mean_lift_N: 0.053445581711321744
+    mean_lift_gf: 5.449932618307143
+    mean_drag_N: 0.03010741569818339
+    lift_to_drag: 1.7751633765945085
+    lift_coefficient: 1.303324557505472
+    aero_power_W: 0.22682960507980882
+    damping_power_W: 0.0026044950573412815
+    input_power_W: 0.229450012808315
+    rotation_amplitude_deg: 69.04065688400078
+    alpha_midstroke_deg: 24.399238842282593
+    flip_phase_deg: -20.900804450627803
+    flip_duration: 0.144375
+    floquet_multipliers:
+    - [0.38074118587889116, 0.0]
+    - [0.19035990202860478, 0.0]
+    - [-0.010858665396608543, 0.0]
+    - [-1.4388364449215992e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.935136315814094e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.38074118587889116, 0.0]
+  - [0.19035990202860478, 0.0]
+  - [-0.010858665396608543, 0.0]
+  - [-1.4388364449215992e-08, 0.0]
+  arclength: 8.541353356431593
+  newton_iterations: 4
+- parameter: 11.200153215761935
+  frequency_hz: 11.2001532158
+  initial_state: [-0.4922919996308818, -1.1532480756859302, 85.46739194394041, 107.70974439978586]
+  metrics:
+    stroke_amplitude_deg: 78.62615782115982
+    mean_lift_N: 0.053308567949993925
+    mean_lift_gf: 5.435961102924437
+    mean_drag_N: 0.030064065587617077
+    lift_to_drag: 1.7731656350547245
+    lift_coefficient: 1.3041500192839193
+    aero_power_W: 0.22600016699473027
+    damping_power_W: 0.002601707801540305
+    input_power_W: 0.2286033537792212
+    rotation_amplitude_deg: 69.0321625208865
+    alpha_midstroke_deg: 24.440693745172357
+    flip_phase_deg: -20.854824569010244
+    flip_duration: 0.14500000000000002
+    floquet_multipliers:
+    - [0.3865318140033991, 0.0]
+    - [0.18728448217163224, 0.0]
+    - [-0.0015157823887146826, 0.0]
+    - [-8.603755672412858e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.469646775380791e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.3865318140033991, 0.0]
+  - [0.18728448217163224, 0.0]
+  - [-0.0015157823887146826, 0.0]
+  - [-8.603755672412858e-08, 0.0]
+  arclength: 8.573074122804893
+  newton_iterations: 4
+- parameter: 11.210846122324494
+  frequency_hz: 11.2108461223
+  initial_state: [-0.49752235780596255, -1.1622183031612965, 85.44880033217132, 88.38945952236719]
+  metrics:
+    stroke_amplitude_deg: 78.41177508695792
+    mean_lift_N: 0.053143272738360926
+    mean_lift_gf: 5.419105682201458
+    mean_drag_N: 0.030003268642613105
+    lift_to_drag: 1.7712494385655864
+    lift_coefficient: 1.30473259802433
+    aero_power_W: 0.22499658145381196
+    damping_power_W: 0.002599066420747999
+    input_power_W: 0.2276033239282724
+    rotation_amplitude_deg: 69.02520556296116
+    alpha_midstroke_deg: 24.401226554886946
+    flip_phase_deg: -20.819956185309962
+    flip_duration: 0.145875
+    floquet_multipliers:
+    - [0.38095540760185664, 0.0]
+    - [0.18802583564808237, 0.0]
+    - [-0.011189498465263653, 0.0]
+    - [-3.415493709240752e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.3725578255871e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.38095540760185664, 0.0]
+  - [0.18802583564808237, 0.0]
+  - [-0.011189498465263653, 0.0]
+  - [-3.415493709240752e-09, 0.0]
+  arclength: 8.614311119090184
+  newton_iterations: 5
+- parameter: 11.224848948351818
+  frequency_hz: 11.2248489484
+  initial_state: [-0.5043638053536134, -1.1706996971094128, 85.53794361370072, 47.78831149874839]
+  metrics:
+    stroke_amplitude_deg: 78.12201712940106
+    mean_lift_N: 0.052917821323516745
+    mean_lift_gf: 5.396116035905916
+    mean_drag_N: 0.02992208481771893
+    lift_to_drag: 1.7685205307679783
+    lift_coefficient: 1.305589411115759
+    aero_power_W: 0.22364720319032547
+    damping_power_W: 0.0025958407204539975
+    input_power_W: 0.22624520787636146
+    rotation_amplitude_deg: 69.01611915885631
+    alpha_midstroke_deg: 24.40305309343829
+    flip_phase_deg: -20.769593984398618
+    flip_duration: 0.146625
+    floquet_multipliers:
+    - [0.41760775913156994, 0.0]
+    - [0.181400604887565, 0.0]
+    - [0.0233089479344834, 0.0]
+    - [6.386219178689586e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.564691346646801e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.41760775913156994, 0.0]
+  - [0.181400604887565, 0.0]
+  - [0.0233089479344834, 0.0]
+  - [6.386219178689586e-09, 0.0]
+  arclength: 8.66791921426106
+  newton_iterations: 5
+- parameter: 11.242445070278007
+  frequency_hz: 11.2424450703
+  initial_state: [-0.5130295507029876, -1.172884698666808, 85.73247557076535, -20.0241737516318]
+  metrics:
+    stroke_amplitude_deg: 77.74840274405527
+    mean_lift_N: 0.05261787185815694
+    mean_lift_gf: 5.36552970261577
+    mean_drag_N: 0.029812232625894112
+    lift_to_drag: 1.7649758915558191
+    lift_coefficient: 1.3065960776500096
+    aero_power_W: 0.22189080219333515
+    damping_power_W: 0.0025924345956389325
+    input_power_W: 0.22447680968447273
+    rotation_amplitude_deg: 69.00458152144947
+    alpha_midstroke_deg: 24.408581413522228
+    flip_phase_deg: -20.71358488321937
+    flip_duration: 0.14750000000000002
+    floquet_multipliers:
+    - [0.4459737018107084, 0.0]
+    - [0.17593265437986913, 0.0]
+    - [0.022394879425743783, 0.0]
+    - [3.0821488912682436e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.863148540996368e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.4459737018107084, 0.0]
+  - [0.17593265437986913, 0.0]
+  - [0.022394879425743783, 0.0]
+  - [3.0821488912682436e-09, 0.0]
+  arclength: 8.7376097379832
+  newton_iterations: 3
+- parameter: 11.267959670109034
+  frequency_hz: 11.2679596701
+  initial_state: [-0.5257819177715164, -1.1563767472543296, 85.82314050301271, -109.64888926602605]
+  metrics:
+    stroke_amplitude_deg: 77.2212129243778
+    mean_lift_N: 0.052164840533545656
+    mean_lift_gf: 5.319333363946471
+    mean_drag_N: 0.029628873253705484
+    lift_to_drag: 1.7606083122658656
+    lift_coefficient: 1.3071536794342202
+    aero_power_W: 0.21934109618680867
+    damping_power_W: 0.0025909167552948687
+    input_power_W: 0.2219272468516112
+    rotation_amplitude_deg: 68.99072642881663
+    alpha_midstroke_deg: 24.49018429084569
+    flip_phase_deg: -20.69574782417978
+    flip_duration: 0.148
+    floquet_multipliers:
+    - [0.427959381475776, 0.0]
+    - [0.16773891663495089, 0.0]
+    - [0.0005098753146639607, 0.0]
+    - [2.1279510849806894e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.1475914111292672e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.427959381475776, 0.0]
+  - [0.16773891663495089, 0.0]
+  - [0.0005098753146639607, 0.0]
+  - [2.1279510849806894e-07, 0.0]
+  arclength: 8.828207418821982
+  newton_iterations: 5
+- parameter: 11.30108900115566
+  frequency_hz: 11.3010890012
+  initial_state: [-0.5434608020794575, -1.105899345911733, 84.68402926153006, -127.37858054924189]
+  metrics:
+    stroke_amplitude_deg: 76.54270582348472
+    mean_lift_N: 0.05143072822387856
+    mean_lift_gf: 5.24447474151505
+    mean_drag_N: 0.029261755927460734
+    lift_to_drag: 1.7576090905608754
+    lift_coefficient: 1.3040283495471272
+    aero_power_W: 0.21587125093323645
+    damping_power_W: 0.002606228444825186
+    input_power_W: 0.21848736155269638
+    rotation_amplitude_deg: 68.99095601993699
+    alpha_midstroke_deg: 24.488972368051254
+    flip_phase_deg: -21.021525575096934
+    flip_duration: 0.145875
+    floquet_multipliers:
+    - [0.6349903438520591, 0.0]
+    - [0.1426549563941617, 0.09739263149807902]
+    - [0.1426549563941617, -0.09739263149807902]
+    - [3.662380168438111e-11, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.522996005131857e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.6349903438520591, 0.0]
+  - [0.1426549563941617, 0.09739263149807902]
+  - [0.1426549563941617, -0.09739263149807902]
+  - [3.662380168438111e-11, 0.0]
+  arclength: 8.9459844039124
+  newton_iterations: 10
+- parameter: 11.308164461546708
+  frequency_hz: 11.3081644615
+  initial_state: [-0.5477879153110726, -1.0867015041023864, 84.29068479441547, -123.90251782389602]
+  metrics:
+    stroke_amplitude_deg: 76.38493854694825
+    mean_lift_N: 0.051143691058589714
+    mean_lift_gf: 5.215205096397823
+    mean_drag_N: 0.029072461137743366
+    lift_to_drag: 1.7591799612793133
+    lift_coefficient: 1.3004837799180609
+    aero_power_W: 0.21502159770517112
+    damping_power_W: 0.0026217683845078223
+    input_power_W: 0.21764540662870047
+    rotation_amplitude_deg: 69.00474432088569
+    alpha_midstroke_deg: 24.43990493543483
+    flip_phase_deg: -21.407776246018667
+    flip_duration: 0.144
+    floquet_multipliers:
+    - [0.44091795100539277, 0.0]
+    - [0.20215651232274176, 0.0]
+    - [0.02075618188775803, 0.0]
+    - [1.0339666265232412e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.375520729460713e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.44091795100539277, 0.0]
+  - [0.20215651232274176, 0.0]
+  - [0.02075618188775803, 0.0]
+  - [1.0339666265232412e-08, 0.0]
+  arclength: 8.981317499439525
+  newton_iterations: 9
+- parameter: 11.321221488606605
+  frequency_hz: 11.3212214886
+  initial_state: [-0.5534570406201555, -1.0714670916829108, 83.74020157556562, -120.41574279821418]
+  metrics:
+    stroke_amplitude_deg: 76.09058496427235
+    mean_lift_N: 0.050886934889970495
+    mean_lift_gf: 5.189023253605512
+    mean_drag_N: 0.02896646712992838
+    lift_to_drag: 1.7567532368278946
+    lift_coefficient: 1.300979471854662
+    aero_power_W: 0.21361794072122653
+    damping_power_W: 0.00261870969069691
+    input_power_W: 0.21623974344056965
+    rotation_amplitude_deg: 68.99602911618999
+    alpha_midstroke_deg: 24.47821937392434
+    flip_phase_deg: -21.42624319001974
+    flip_duration: 0.14475000000000002
+    floquet_multipliers:
+    - [0.38934478595723376, 0.0]
+    - [0.21952373965000818, 0.0]
+    - [0.01448954438872635, 0.0]
+    - [5.967488483405165e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.4303701054192178e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.38934478595723376, 0.0]
+  - [0.21952373965000818, 0.0]
+  - [0.01448954438872635, 0.0]
+  - [5.967488483405165e-09, 0.0]
+  arclength: 9.0025173567558
+  newton_iterations: 3
+- parameter: 11.338406358713309
+  frequency_hz: 11.3384063587
+  initial_state: [-0.5605491079153473, -1.0548217703115077, 83.04388638096843, -115.99117695232304]
+  metrics:
+    stroke_amplitude_deg: 75.70559581774573
+    mean_lift_N: 0.05058602907441483
+    mean_lift_gf: 5.158339399735366
+    mean_drag_N: 0.028858891911535053
+    lift_to_drag: 1.7528749624026738
+    lift_coefficient: 1.3025162840114657
+    aero_power_W: 0.21178735411856514
+    damping_power_W: 0.0026109228043427694
+    input_power_W: 0.21440743357955702
+    rotation_amplitude_deg: 68.98244987767015
+    alpha_midstroke_deg: 24.511580853950246
+    flip_phase_deg: -21.352032627354628
+    flip_duration: 0.14650000000000002
+    floquet_multipliers:
+    - [0.3851392847569551, 0.0]
+    - [0.22019364747374454, 0.0]
+    - [0.035117933976606786, 0.0]
+    - [8.146634907433645e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.270680589865809e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3851392847569551, 0.0]
+  - [0.22019364747374454, 0.0]
+  - [0.035117933976606786, 0.0]
+  - [8.146634907433645e-09, 0.0]
+  arclength: 9.030077171266957
+  newton_iterations: 5
+- parameter: 11.360636208960997
+  frequency_hz: 11.360636209
+  initial_state: [-0.5695392165529332, -1.0345126930041624, 82.12807515362523, -109.84679059349548]
+  metrics:
+    stroke_amplitude_deg: 75.20035909719658
+    mean_lift_N: 0.05019112453148698
+    mean_lift_gf: 5.11807034323515
+    mean_drag_N: 0.028720365196724756
+    lift_to_drag: 1.7475796072819691
+    lift_coefficient: 1.304651032518489
+    aero_power_W: 0.2093737668360622
+    damping_power_W: 0.0026006760016325414
+    input_power_W: 0.2119842079526996
+    rotation_amplitude_deg: 68.96225145302613
+    alpha_midstroke_deg: 24.46888239846887
+    flip_phase_deg: -21.231523187365006
+    flip_duration: 0.14875
+    floquet_multipliers:
+    - [0.38697458438814847, 0.0]
+    - [0.21779937204863734, 0.0]
+    - [0.03854815156831243, 0.0]
+    - [7.1806436177264165e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.606529467054821e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.38697458438814847, 0.0]
+  - [0.21779937204863734, 0.0]
+  - [0.03854815156831243, 0.0]
+  - [7.1806436177264165e-09, 0.0]
+  arclength: 9.065904930131461
+  newton_iterations: 3
+- parameter: 11.388982269610482
+  frequency_hz: 11.3889822696
+  initial_state: [-0.5807628114965206, -1.0100345210404869, 80.94663038871055, -101.12208879622003]
+  metrics:
+    stroke_amplitude_deg: 74.55480360374104
+    mean_lift_N: 0.04967209006622942
+    mean_lift_gf: 5.065143557303403
+    mean_drag_N: 0.028533008969169993
+    lift_to_drag: 1.7408640679957823
+    lift_coefficient: 1.3070852408394869
+    aero_power_W: 0.20625043013122246
+    damping_power_W: 0.0025890889355343586
+    input_power_W: 0.2088500679176602
+    rotation_amplitude_deg: 68.9378022632387
+    alpha_midstroke_deg: 24.509332397393777
+    flip_phase_deg: -21.08599849418301
+    flip_duration: 0.151
+    floquet_multipliers:
+    - [0.3960993060700986, 0.0]
+    - [0.21137905466034593, 0.0]
+    - [0.027883772329227455, 0.0]
+    - [1.3330107715426009e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.0509205041468335e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3960993060700986, 0.0]
+  - [0.21137905466034593, 0.0]
+  - [0.027883772329227455, 0.0]
+  - [1.3330107715426009e-08, 0.0]
+  arclength: 9.112481016655318
+  newton_iterations: 3
+- parameter: 11.424366940410339
+  frequency_hz: 11.4243669404
+  initial_state: [-0.5946145046734873, -0.9806066073426659, 79.42605750379846, -88.16737595658584]
+  metrics:
+    stroke_amplitude_deg: 73.74050620969777
+    mean_lift_N: 0.0489682342138549
+    mean_lift_gf: 4.993370234876833
+    mean_drag_N: 0.028260442746932565
+    lift_to_drag: 1.73274830307356
+    lift_coefficient: 1.3090327077796726
+    aero_power_W: 0.20223332986626114
+    damping_power_W: 0.002580248065286463
+    input_power_W: 0.20481827329023822
+    rotation_amplitude_deg: 68.90822243716794
+    alpha_midstroke_deg: 24.57555832691249
+    flip_phase_deg: -20.98003673231215
+    flip_duration: 0.1525
+    floquet_multipliers:
+    - [0.4233398689293969, 0.0]
+    - [0.19261558046744415, 0.0]
+    - [0.0030774708518911003, 0.0]
+    - [9.816448162989198e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.2924510665926655e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.4233398689293969, 0.0]
+  - [0.19261558046744415, 0.0]
+  - [0.0030774708518911003, 0.0]
+  - [9.816448162989198e-08, 0.0]
+  arclength: 9.17302992913633
+  newton_iterations: 6
+- parameter: 11.455141089497898
+  frequency_hz: 11.4551410895
+  initial_state: [-0.6075710664451163, -0.9515107166637352, 77.994650069914, -71.32660493252568]
+  metrics:
+    stroke_amplitude_deg: 73.0343326573434
+    mean_lift_N: 0.04819047916652425
+    mean_lift_gf: 4.914061291727985
+    mean_drag_N: 0.027878907341095185
+    lift_to_drag: 1.7285641283182065
+    lift_coefficient: 1.306227431290807
+    aero_power_W: 0.1985314285622114
+    damping_power_W: 0.002592423287683874
+    input_power_W: 0.20112882188416747
+    rotation_amplitude_deg: 68.90467302400161
+    alpha_midstroke_deg: 24.564162018171814
+    flip_phase_deg: -21.27178466125146
+    flip_duration: 0.15025
+    floquet_multipliers:
+    - [0.5945792572995403, 0.0]
+    - [0.12281202053068943, 0.10721333285863618]
+    - [0.12281202053068943, -0.10721333285863618]
+    - [1.3880268407507964e-10, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.471070145811594e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.5945792572995403, 0.0]
+  - [0.12281202053068943, 0.10721333285863618]
+  - [0.12281202053068943, -0.10721333285863618]
+  - [1.3880268407507964e-10, 0.0]
+  arclength: 9.233578841617343
+  newton_iterations: 6
+- parameter: 11.460909143315972
+  frequency_hz: 11.4609091433
+  initial_state: [-0.6109606049992318, -0.9392073410768929, 77.61965008879106, -61.95206901796595]
+  metrics:
+    stroke_amplitude_deg: 72.89446889711421
+    mean_lift_N: 0.047849612280104536
+    mean_lift_gf: 4.879302542673037
+    mean_drag_N: 0.027637993192255614
+    lift_to_drag: 1.731298359734468
+    lift_coefficient: 1.3006597557821242
+    aero_power_W: 0.19767282623379046
+    damping_power_W: 0.002614643400213861
+    input_power_W: 0.20029265135886562
+    rotation_amplitude_deg: 68.92665604290441
+    alpha_midstroke_deg: 24.547996130801966
+    flip_phase_deg: -21.835610721928774
+    flip_duration: 0.14725000000000002
+    floquet_multipliers:
+    - [0.40745309110432965, 0.0]
+    - [0.25471825077577265, 0.0]
+    - [0.026793254542521443, 0.0]
+    - [3.452273581410578e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.5870768728402316e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.40745309110432965, 0.0]
+  - [0.25471825077577265, 0.0]
+  - [0.026793254542521443, 0.0]
+  - [3.452273581410578e-09, 0.0]
+  arclength: 9.26385329785785
+  newton_iterations: 6
+- parameter: 11.478602185891967
+  frequency_hz: 11.4786021859
+  initial_state: [-0.6163183106064125, -0.9303406884905294, 76.84895866707029, -53.73789555941115]
+  metrics:
+    stroke_amplitude_deg: 72.45895396480381
+    mean_lift_N: 0.04747929904940629
+    mean_lift_gf: 4.841541102150713
+    mean_drag_N: 0.0274927830986314
+    lift_to_drag: 1.7269731798004044
+    lift_coefficient: 1.3021311847851422
+    aero_power_W: 0.19560169670698577
+    damping_power_W: 0.0026062327769645574
+    input_power_W: 0.19821319836648002
+    rotation_amplitude_deg: 68.91126110597286
+    alpha_midstroke_deg: 24.600006268252976
+    flip_phase_deg: -21.814048161561015
+    flip_duration: 0.14900000000000002
+    floquet_multipliers:
+    - [0.30564188016804356, 0.05125837444876659]
+    - [0.30564188016804356, -0.05125837444876659]
+    - [0.03304258897453345, 0.0]
+    - [1.0607253864487904e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6581895520165965e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.30564188016804356, 0.05125837444876659]
+  - [0.30564188016804356, -0.05125837444876659]
+  - [0.03304258897453345, 0.0]
+  - [1.0607253864487904e-08, 0.0]
+  arclength: 9.294127754098357
+  newton_iterations: 3
+- parameter: 11.501421439858056
+  frequency_hz: 11.5014214399
+  initial_state: [-0.6228766140846311, -0.9219408220944336, 75.87563433870346, -44.366915794871524]
+  metrics:
+    stroke_amplitude_deg: 71.90060030931909
+    mean_lift_N: 0.04704245653957352
+    mean_lift_gf: 4.796995563171269
+    mean_drag_N: 0.027341865784113285
+    lift_to_drag: 1.7205283981353996
+    lift_coefficient: 1.3050720720132736
+    aero_power_W: 0.19295129488747464
+    damping_power_W: 0.0025916705662935224
+    input_power_W: 0.19554832603575198
+    rotation_amplitude_deg: 68.88703673224066
+    alpha_midstroke_deg: 24.585325949537385
+    flip_phase_deg: -21.659781371853153
+    flip_duration: 0.15175000000000002
+    floquet_multipliers:
+    - [0.3042566464557056, 0.0483338690310797]
+    - [0.3042566464557056, -0.0483338690310797]
+    - [0.04893024652157434, 0.0]
+    - [1.1807307377318461e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.741308040055544e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3042566464557056, 0.0483338690310797]
+  - [0.3042566464557056, -0.0483338690310797]
+  - [0.04893024652157434, 0.0]
+  - [1.1807307377318461e-08, 0.0]
+  arclength: 9.333484547211015
+  newton_iterations: 3
+- parameter: 11.530638054237315
+  frequency_hz: 11.5306380542
+  initial_state: [-0.6310362119434522, -0.9134714892840669, 74.626194745899, -32.019915649201224]
+  metrics:
+    stroke_amplitude_deg: 71.18881085203742
+    mean_lift_N: 0.04647524514846759
+    mean_lift_gf: 4.7391560980016205
+    mean_drag_N: 0.027142730267786044
+    lift_to_drag: 1.7122538775557912
+    lift_coefficient: 1.308591526233608
+    aero_power_W: 0.18953906608170792
+    damping_power_W: 0.0025744131517789967
+    input_power_W: 0.19211895750879834
+    rotation_amplitude_deg: 68.8552952955469
+    alpha_midstroke_deg: 24.650261911282815
+    flip_phase_deg: -21.45586588592231
+    flip_duration: 0.15475
+    floquet_multipliers:
+    - [0.30478615508624696, 0.030964432186799923]
+    - [0.30478615508624696, -0.030964432186799923]
+    - [0.04052890167402598, 0.0]
+    - [1.509178077457787e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8515016854449738e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.30478615508624696, 0.030964432186799923]
+  - [0.30478615508624696, -0.030964432186799923]
+  - [0.04052890167402598, 0.0]
+  - [1.509178077457787e-08, 0.0]
+  arclength: 9.38464837825747
+  newton_iterations: 2
+- parameter: 11.575053482416246
+  frequency_hz: 11.5750534824
+  initial_state: [-0.6432245397675067, -0.9052016625819413, 72.68197340949368, -10.693687869602448]
+  metrics:
+    stroke_amplitude_deg: 70.10157411356433
+    mean_lift_N: 0.04554346705747666
+    mean_lift_gf: 4.6441411753735125
+    mean_drag_N: 0.026784970464385147
+    lift_to_drag: 1.7003366540214744
+    lift_coefficient: 1.3123120212735602
+    aero_power_W: 0.1842176721853502
+    damping_power_W: 0.0025564507563459347
+    input_power_W: 0.18677648840822603
+    rotation_amplitude_deg: 68.81059022542166
+    alpha_midstroke_deg: 24.64416857133566
+    flip_phase_deg: -21.243592927681078
+    flip_duration: 0.15775
+    floquet_multipliers:
+    - [0.3835737471071602, 0.0]
+    - [0.2355579149026512, 0.0]
+    - [0.005737347032637519, 0.0]
+    - [8.564400950436091e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.0004253316936868706
+  verification: {status: verified, energy_balance_error: 1.2664691097070418e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3865197069975329, 0.0]
+  - [0.23382243011318993, 0.0]
+  - [0.005186366518778121, 0.0]
+  - [1.2993484040338754e-07, 0.0]
+  arclength: 9.4665105079318
+  newton_iterations: 6
+- parameter: 11.60666174110628
+  frequency_hz: 11.6066617411
+  initial_state: [-0.6541751847840979, -0.9074744101552327, 71.12367021123758, 22.568439451213592]
+  metrics:
+    stroke_amplitude_deg: 69.32200867373412
+    mean_lift_N: 0.04447581337920179
+    mean_lift_gf: 4.535270798815272
+    mean_drag_N: 0.02618452128592585
+    lift_to_drag: 1.6985536185115397
+    lift_coefficient: 1.3034054668888173
+    aero_power_W: 0.17993101044517013
+    damping_power_W: 0.0025901725027543667
+    input_power_W: 0.18252359782565375
+    rotation_amplitude_deg: 68.82722174910403
+    alpha_midstroke_deg: 24.6633259411495
+    flip_phase_deg: -22.079549804937436
+    flip_duration: 0.15125000000000002
+    floquet_multipliers:
+    - [1.3268560184937794, 0.0]
+    - [0.21426614057242693, 0.1511443800253331]
+    - [0.21426614057242693, -0.1511443800253331]
+    - [6.731722749268654e-10, 0.0]
+    stable: false
+    periodicity_residual: 0.012665908126195675
+  verification: {status: verified, energy_balance_error: 1.3230495990792822e-05}
+  stable: false
+  collocation_multipliers:
+  - [1.2247527702618428, 0.0]
+  - [0.21502083694838658, 0.1465404022828764]
+  - [0.21502083694838658, -0.1465404022828764]
+  - [9.481313613955807e-12, 0.0]
+  arclength: 9.548372637606128
+  newton_iterations: 8
+- parameter: 11.697020685214499
+  frequency_hz: 11.6970206852
+  initial_state: [-0.6695158468910588, -0.9339370511397808, 67.34186803997868, 68.62893546768278]
+  metrics:
+    stroke_amplitude_deg: 67.02383042271559
+    mean_lift_N: 0.04257814389074741
+    mean_lift_gf: 4.341762364390227
+    mean_drag_N: 0.025472316228782266
+    lift_to_drag: 1.6715458267841594
+    lift_coefficient: 1.3142872421853637
+    aero_power_W: 0.16925179124635617
+    damping_power_W: 0.002533851791175431
+    input_power_W: 0.1717878261631033
+    rotation_amplitude_deg: 68.72815841693901
+    alpha_midstroke_deg: 24.769467215841196
+    flip_phase_deg: -21.66392068694749
+    flip_duration: 0.162
+    floquet_multipliers:
+    - [0.3019536553354627, 0.11447214337130548]
+    - [0.3019536553354627, -0.11447214337130548]
+    - [0.03788852560547667, 0.0]
+    - [2.653255957968037e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.0007239742480563521
+  verification: {status: verified, energy_balance_error: 1.270826705519483e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.29824357085359565, 0.11747542748049661]
+  - [0.29824357085359565, -0.11747542748049661]
+  - [0.039140934158206915, 0.0]
+  - [4.4852608367590235e-09, 0.0]
+  arclength: 9.597489915410726
+  newton_iterations: 6
+- parameter: 11.71877087883601
+  frequency_hz: 11.7187708788
+  initial_state: [-0.6729891410241767, -0.9441544131369142, 66.43659228663888, 79.7525623980335]
+  metrics:
+    stroke_amplitude_deg: 66.47822004209276
+    mean_lift_N: 0.04211488113870709
+    mean_lift_gf: 4.294522710477797
+    mean_drag_N: 0.02529517942124228
+    lift_to_drag: 1.664937039479547
+    lift_coefficient: 1.3165133239024056
+    aero_power_W: 0.16666011209814702
+    damping_power_W: 0.002523050812477162
+    input_power_W: 0.16918526510965537
+    rotation_amplitude_deg: 68.70555407218491
+    alpha_midstroke_deg: 24.79425712514784
+    flip_phase_deg: -21.53685854242022
+    flip_duration: 0.1635
+    floquet_multipliers:
+    - [0.3047343120038852, 0.09669404886599263]
+    - [0.3047343120038852, -0.09669404886599263]
+    - [0.017787624957678452, 0.0]
+    - [7.031266809664507e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.2425426232168457e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.3047343120038852, 0.09669404886599263]
+  - [0.3047343120038852, -0.09669404886599263]
+  - [0.017787624957678452, 0.0]
+  - [7.031266809664507e-08, 0.0]
+  arclength: 9.646607193215324
+  newton_iterations: 4
+- parameter: 11.742490528238202
+  frequency_hz: 11.7424905282
+  initial_state: [-0.6769261615728612, -0.9595757488125992, 65.43722619719466, 94.38721769119391]
+  metrics:
+    stroke_amplitude_deg: 65.88100438844961
+    mean_lift_N: 0.04156088768769158
+    mean_lift_gf: 4.238031100089387
+    mean_drag_N: 0.025063532146900554
+    lift_to_drag: 1.658221492649078
+    lift_coefficient: 1.317517904721335
+    aero_power_W: 0.16375295287728703
+    damping_power_W: 0.0025173139384012107
+    input_power_W: 0.1662702481135255
+    rotation_amplitude_deg: 68.68520775422284
+    alpha_midstroke_deg: 24.75912075833658
+    flip_phase_deg: -21.497513123958925
+    flip_duration: 0.16375
+    floquet_multipliers:
+    - [0.3202361778693158, 0.0]
+    - [0.3014054334575499, 0.0]
+    - [-2.4305975527058038e-05, 2.7323709685841756e-05]
+    - [-2.4305975527058038e-05, -2.7323709685841756e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.1248051258056198e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.3202361778693158, 0.0]
+  - [0.3014054334575499, 0.0]
+  - [-2.4305975527058038e-05, 2.7323709685841756e-05]
+  - [-2.4305975527058038e-05, -2.7323709685841756e-05]
+  arclength: 9.710459654361301
+  newton_iterations: 4
+- parameter: 11.759490842095529
+  frequency_hz: 11.7594908421
+  initial_state: [-0.6802615756752409, -0.9786240290417135, 64.71265155300826, 110.21256799050501]
+  metrics:
+    stroke_amplitude_deg: 65.45088968807596
+    mean_lift_N: 0.041073118796847184
+    mean_lift_gf: 4.188292515471357
+    mean_drag_N: 0.024819314166591395
+    lift_to_drag: 1.6548853252413636
+    lift_coefficient: 1.3154129322217187
+    aero_power_W: 0.1615327537254664
+    damping_power_W: 0.0025241629730790712
+    input_power_W: 0.1640569457415588
+    rotation_amplitude_deg: 68.6805175558653
+    alpha_midstroke_deg: 24.821258117284554
+    flip_phase_deg: -21.68974274099157
+    flip_duration: 0.16125
+    floquet_multipliers:
+    - [0.5276448478363345, 0.0]
+    - [0.10089372244019125, 0.07463997135142966]
+    - [0.10089372244019125, -0.07463997135142966]
+    - [1.6209006047595058e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.7703007442528277e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.5276448478363345, 0.0]
+  - [0.10089372244019125, 0.07463997135142966]
+  - [0.10089372244019125, -0.07463997135142966]
+  - [1.6209006047595058e-08, 0.0]
+  arclength: 9.751963754106187
+  newton_iterations: 4
+- parameter: 11.763910890499258
+  frequency_hz: 11.7639108905
+  initial_state: [-0.6828359901562454, -1.0184955074924094, 64.53865044570922, 139.73604442019965]
+  metrics:
+    stroke_amplitude_deg: 65.30979765683266
+    mean_lift_N: 0.040548686646389845
+    mean_lift_gf: 4.134815318828534
+    mean_drag_N: 0.024416550055888928
+    lift_to_drag: 1.6607049953238613
+    lift_coefficient: 1.303254504226277
+    aero_power_W: 0.1604793609556748
+    damping_power_W: 0.0025661820330547705
+    input_power_W: 0.16304554111003441
+    rotation_amplitude_deg: 68.71999373223511
+    alpha_midstroke_deg: 24.81642925692906
+    flip_phase_deg: -22.803279815010402
+    flip_duration: 0.15475
+    floquet_multipliers:
+    - [0.31783690761892774, 0.19075072444160593]
+    - [0.31783690761892774, -0.19075072444160593]
+    - [0.002512395741544227, 0.0]
+    - [4.5126190829076054e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.152251786844807e-08}
+  stable: true
+  collocation_multipliers:
+  - [0.31783690761892774, 0.19075072444160593]
+  - [0.31783690761892774, -0.19075072444160593]
+  - [0.002512395741544227, 0.0]
+  - [4.5126190829076054e-07, 0.0]
+  arclength: 9.805919083774539
+  newton_iterations: 7
+- parameter: 11.782214045822865
+  frequency_hz: 11.7822140458
+  initial_state: [-0.6840064874401446, -1.033163078947419, 63.862031683502764, 148.65058829625804]
+  metrics:
+    stroke_amplitude_deg: 64.84345756924542
+    mean_lift_N: 0.04018585894439657
+    mean_lift_gf: 4.097817189804528
+    mean_drag_N: 0.02428364496520549
+    lift_to_drag: 1.6548528444546264
+    lift_coefficient: 1.306169931360907
+    aero_power_W: 0.15845432329652603
+    damping_power_W: 0.0025512669921969626
+    input_power_W: 0.16100716011179617
+    rotation_amplitude_deg: 68.69954400817606
+    alpha_midstroke_deg: 24.83388821408966
+    flip_phase_deg: -22.71284307390999
+    flip_duration: 0.1575
+    floquet_multipliers:
+    - [0.2942569281154971, 0.19522704789801693]
+    - [0.2942569281154971, -0.19522704789801693]
+    - [0.047771948047084574, 0.0]
+    - [3.869715807240933e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.750020260461567e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.2942569281154971, 0.19522704789801693]
+  - [0.2942569281154971, -0.19522704789801693]
+  - [0.047771948047084574, 0.0]
+  - [3.869715807240933e-08, 0.0]
+  arclength: 9.83829228157555
+  newton_iterations: 5
+- parameter: 11.805756437790073
+  frequency_hz: 11.8057564378
+  initial_state: [-0.6853058940653853, -1.0493856921968239, 62.97595264028591, 157.7168373063819]
+  metrics:
+    stroke_amplitude_deg: 64.2421876747689
+    mean_lift_N: 0.039743823760871155
+    mean_lift_gf: 4.052742145469773
+    mean_drag_N: 0.024139695855261635
+    lift_to_drag: 1.6464094659340271
+    lift_coefficient: 1.3108528349497959
+    aero_power_W: 0.15585465639906732
+    damping_power_W: 0.002530026400285305
+    input_power_W: 0.15838616745647893
+    rotation_amplitude_deg: 68.66860283959458
+    alpha_midstroke_deg: 24.8148398411259
+    flip_phase_deg: -22.490550426161338
+    flip_duration: 0.16150000000000003
+    floquet_multipliers:
+    - [0.29233796342199214, 0.19214745192817329]
+    - [0.29233796342199214, -0.19214745192817329]
+    - [0.06276548635149176, 0.0]
+    - [3.863480107681924e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.373653963313838e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.29233796342199214, 0.19214745192817329]
+  - [0.29233796342199214, -0.19214745192817329]
+  - [0.06276548635149176, 0.0]
+  - [3.863480107681924e-08, 0.0]
+  arclength: 9.880377438716863
+  newton_iterations: 2
+- parameter: 11.842070694065926
+  frequency_hz: 11.8420706941
+  initial_state: [-0.6872180714114753, -1.0762371137497055, 61.62151851852436, 171.56693333180363]
+  metrics:
+    stroke_amplitude_deg: 63.326770156082944
+    mean_lift_N: 0.03905441480370443
+    mean_lift_gf: 3.982441996370262
+    mean_drag_N: 0.023908135726413825
+    lift_to_drag: 1.6335198716710029
+    lift_coefficient: 1.3175063903668967
+    aero_power_W: 0.15185876262471182
+    damping_power_W: 0.0025001611930249652
+    input_power_W: 0.15436022976586117
+    rotation_amplitude_deg: 68.6205779175793
+    alpha_midstroke_deg: 24.84146963159652
+    flip_phase_deg: -22.142744284618583
+    flip_duration: 0.16725
+    floquet_multipliers:
+    - [0.29186407214488397, 0.18582675750204128]
+    - [0.29186407214488397, -0.18582675750204128]
+    - [0.054230833353858685, 0.0]
+    - [5.361872429593958e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.460392462262382e-06}
+  stable: true
+  collocation_multipliers:
+  - [0.29186407214488397, 0.18582675750204128]
+  - [0.29186407214488397, -0.18582675750204128]
+  - [0.054230833353858685, 0.0]
+  - [5.361872429593958e-08, 0.0]
+  arclength: 9.947713690142965
+  newton_iterations: 2
+- parameter: 11.89376302483469
+  frequency_hz: 11.8937630248
+  initial_state: [-0.6902707819255952, -1.1245784979082791, 59.77671009281456, 193.31577984360482]
+  metrics:
+    stroke_amplitude_deg: 62.08255369841334
+    mean_lift_N: 0.03804388016315149
+    mean_lift_gf: 3.879396140695496
+    mean_drag_N: 0.02352020808260794
+    lift_to_drag: 1.6174976016170157
+    lift_coefficient: 1.3237917433182425
+    aero_power_W: 0.14622169396453955
+    damping_power_W: 0.0024688383072744564
+    input_power_W: 0.14873271151767808
+    rotation_amplitude_deg: 68.56305508921815
+    alpha_midstroke_deg: 24.878572825390638
+    flip_phase_deg: -21.786366950556985
+    flip_duration: 0.17187500000000003
+    floquet_multipliers:
+    - [0.30647319917538757, 0.18668789685061724]
+    - [0.30647319917538757, -0.18668789685061724]
+    - [0.028775903416604333, 0.0]
+    - [1.271983681097233e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 0.0002835909157688521}
+  stable: true
+  collocation_multipliers:
+  - [0.30647319917538757, 0.18668789685061724]
+  - [0.30647319917538757, -0.18668789685061724]
+  - [0.028775903416604333, 0.0]
+  - [1.271983681097233e-07, 0.0]
+  arclength: 10.055451692424729
+  newton_iterations: 5
+- parameter: 11.933220144057278
+  frequency_hz: 11.9332201441
+  initial_state: [-0.6932007942276712, -1.185740933843559, 59.474873769683775, 118.71751133786604]
+  metrics:
+    stroke_amplitude_deg: 61.04915326831928
+    mean_lift_N: 0.036990174065085646
+    mean_lift_gf: 3.7719480215043513
+    mean_drag_N: 0.023037057088523216
+    lift_to_drag: 1.6056813994489645
+    lift_coefficient: 1.322282808094753
+    aero_power_W: 0.14135987635372846
+    damping_power_W: 0.002473111420878716
+    input_power_W: 0.1438302580330911
+    rotation_amplitude_deg: 68.53682681205747
+    alpha_midstroke_deg: 24.935183592074274
+    flip_phase_deg: -21.98501738479195
+    flip_duration: 0.168
+    floquet_multipliers:
+    - [0.6004340656666985, 0.0]
+    - [0.10376365564869927, 0.10395768485158931]
+    - [0.10376365564869927, -0.10395768485158931]
+    - [3.927253789696163e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.01833861485178372
+  verification: {status: verified, energy_balance_error: -1.897890995540611e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.21784345104291558, 0.0]
+  - [0.1344752370623677, 0.10551262170348981]
+  - [0.1344752370623677, -0.10551262170348981]
+  - [3.482654032987315e-07, 0.0]
+  arclength: 10.195511095391021
+  newton_iterations: 10
+- parameter: 12.017255785837053
+  frequency_hz: 12.0172557858
+  initial_state: [-0.6944426411601242, -1.121282755514504, 59.98167800317741, -223.5055436306152]
+  metrics:
+    stroke_amplitude_deg: 58.979994621729865
+    mean_lift_N: 0.035046836286335224
+    mean_lift_gf: 3.573782717475919
+    mean_drag_N: 0.02212962443261849
+    lift_to_drag: 1.5837067815157813
+    lift_coefficient: 1.323552959441226
+    aero_power_W: 0.13257758773290243
+    damping_power_W: 0.0024482140438746125
+    input_power_W: 0.13505540164539226
+    rotation_amplitude_deg: 68.4805704538698
+    alpha_midstroke_deg: 24.48357586315668
+    flip_phase_deg: -22.64758137199044
+    flip_duration: 0.1745
+    floquet_multipliers:
+    - [0.27174515870325894, 0.25397579685052013]
+    - [0.27174515870325894, -0.25397579685052013]
+    - [0.06144640202412608, 0.0]
+    - [1.1185419719624969e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0008713924774429228
+  verification: {status: verified, energy_balance_error: 0.00021916834317323627}
+  stable: true
+  collocation_multipliers:
+  - [0.26658796901526766, 0.2634182332249433]
+  - [0.26658796901526766, -0.2634182332249433]
+  - [0.07172223624298317, 0.0]
+  - [9.641939804124811e-08, 0.0]
+  arclength: 10.279546737170795
+  newton_iterations: 8
+- parameter: 12.042079129112112
+  frequency_hz: 12.0420791291
+  initial_state: [-0.6936274182163167, -1.1017425145736546, 59.0595999986151, -223.82312357506163]
+  metrics:
+    stroke_amplitude_deg: 58.377374053505434
+    mean_lift_N: 0.034607189509741294
+    mean_lift_gf: 3.5289512228682876
+    mean_drag_N: 0.02198528314267387
+    lift_to_drag: 1.5741070644920672
+    lift_coefficient: 1.3285773308978386
+    aero_power_W: 0.1301802376823437
+    damping_power_W: 0.002428586148517624
+    input_power_W: 0.1326240059642941
+    rotation_amplitude_deg: 68.44749339839181
+    alpha_midstroke_deg: 24.467058517816515
+    flip_phase_deg: -22.397924663553642
+    flip_duration: 0.178875
+    floquet_multipliers:
+    - [0.26962734531915733, 0.2547777578631913]
+    - [0.26962734531915733, -0.2547777578631913]
+    - [0.05772855747516029, 0.0]
+    - [1.4869679390347977e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 0.00011447500263908512}
+  stable: true
+  collocation_multipliers:
+  - [0.26962734531915733, 0.2547777578631913]
+  - [0.26962734531915733, -0.2547777578631913]
+  - [0.05772855747516029, 0.0]
+  - [1.4869679390347977e-07, 0.0]
+  arclength: 10.329968122238661
+  newton_iterations: 3
+- parameter: 12.074216878214147
+  frequency_hz: 12.0742168782
+  initial_state: [-0.6927226510656795, -1.073715719354961, 57.87559135430719, -224.45821904411585]
+  metrics:
+    stroke_amplitude_deg: 57.609853423602004
+    mean_lift_N: 0.034019387581338004
+    mean_lift_gf: 3.469012107227035
+    mean_drag_N: 0.021774321650245912
+    lift_to_drag: 1.5623626824192616
+    lift_coefficient: 1.3339132206871365
+    aero_power_W: 0.12707154698550738
+    damping_power_W: 0.002407663719560428
+    input_power_W: 0.12947933379576415
+    rotation_amplitude_deg: 68.40830916524764
+    alpha_midstroke_deg: 24.456964643682767
+    flip_phase_deg: -22.123255787944963
+    flip_duration: 0.18250000000000002
+    floquet_multipliers:
+    - [0.27401529026553373, 0.2381840123233233]
+    - [0.27401529026553373, -0.2381840123233233]
+    - [0.031795868402771724, 0.0]
+    - [2.695680229798226e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.506590182139378e-07}
+  stable: true
+  collocation_multipliers:
+  - [0.27401529026553373, 0.2381840123233233]
+  - [0.27401529026553373, -0.2381840123233233]
+  - [0.031795868402771724, 0.0]
+  - [2.695680229798226e-07, 0.0]
+  arclength: 10.395515922826885
+  newton_iterations: 4
+- parameter: 12.117964787832125
+  frequency_hz: 12.1179647878
+  initial_state: [-0.6922576313215025, -1.0231451400937928, 56.28553106699083, -226.596828566036]
+  metrics:
+    stroke_amplitude_deg: 56.58913966144361
+    mean_lift_N: 0.033148639851015925
+    mean_lift_gf: 3.3802205494247195
+    mean_drag_N: 0.021412385812352074
+    lift_to_drag: 1.5481058552519453
+    lift_coefficient: 1.3373735491427663
+    aero_power_W: 0.12274017931865581
+    damping_power_W: 0.0023919870631567484
+    input_power_W: 0.12513504255614752
+    rotation_amplitude_deg: 68.36710122353578
+    alpha_midstroke_deg: 24.522972770899074
+    flip_phase_deg: -21.957257296875177
+    flip_duration: 0.18225
+    floquet_multipliers:
+    - [0.28508017849856127, 0.19642506030251314]
+    - [0.28508017849856127, -0.19642506030251314]
+    - [8.02558688483837e-05, 8.176520490750186e-05]
+    - [8.02558688483837e-05, -8.176520490750186e-05]
+    stable: true
+    periodicity_residual: 0.00012399204842659047
+  verification: {status: verified, energy_balance_error: 2.2984563525960205e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.28677374231033737, 0.19699101240188768]
+  - [0.28677374231033737, -0.19699101240188768]
+  - [0.00010204796485714703, 6.323526424336372e-05]
+  - [0.00010204796485714703, -6.323526424336372e-05]
+  arclength: 10.480728063591577
+  newton_iterations: 3
+- parameter: 12.146695441073105
+  frequency_hz: 12.1466954411
+  initial_state: [-0.69512804503034, -0.9298316667350807, 55.29039627122063, -234.0929910322636]
+  metrics:
+    stroke_amplitude_deg: 55.89770843867294
+    mean_lift_N: 0.032228165162856016
+    mean_lift_gf: 3.2863582531094733
+    mean_drag_N: 0.020879518498379563
+    lift_to_drag: 1.5435300945928043
+    lift_coefficient: 1.3263063804161097
+    aero_power_W: 0.1192839391924795
+    damping_power_W: 0.002423382591583539
+    input_power_W: 0.12171535123165379
+    rotation_amplitude_deg: 68.3727020950011
+    alpha_midstroke_deg: 24.505074498171606
+    flip_phase_deg: -22.789475215420907
+    flip_duration: 0.172625
+    floquet_multipliers:
+    - [1.1906363535899347, 0.0]
+    - [0.11880371192674966, 0.26347263232739776]
+    - [0.11880371192674966, -0.26347263232739776]
+    - [2.1532985586671348e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.004620929106711589
+  verification: {status: verified, energy_balance_error: 6.596906232045909e-05}
+  stable: false
+  collocation_multipliers:
+  - [1.0898443679910939, 0.0]
+  - [0.1145343580023573, 0.2595435349017356]
+  - [0.1145343580023573, -0.2595435349017356]
+  - [2.238789305538182e-08, 0.0]
+  arclength: 10.591503846585677
+  newton_iterations: 4
+- parameter: 12.145269656609775
+  frequency_hz: 12.1452696566
+  initial_state: [-0.6953823811734698, -0.9247623878566918, 55.33740679546797, -234.7035361568349]
+  metrics:
+    stroke_amplitude_deg: 55.91498812487869
+    mean_lift_N: 0.03220595862483291
+    mean_lift_gf: 3.284093816423846
+    mean_drag_N: 0.02085914565257171
+    lift_to_drag: 1.5439730447858613
+    lift_coefficient: 1.3248844546273233
+    aero_power_W: 0.11933086390431728
+    damping_power_W: 0.002428580451079091
+    input_power_W: 0.12175462140450524
+    rotation_amplitude_deg: 68.37690489780053
+    alpha_midstroke_deg: 24.4975390267052
+    flip_phase_deg: -22.903950836541245
+    flip_duration: 0.17175
+    floquet_multipliers:
+    - [1.5328789459185677, 0.0]
+    - [0.12215962847451968, 0.2593396496609039]
+    - [0.12215962847451968, -0.2593396496609039]
+    - [2.5207006732014668e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.961205608047042e-05}
+  stable: false
+  collocation_multipliers:
+  - [1.5328789459185677, 0.0]
+  - [0.12215962847451968, 0.2593396496609039]
+  - [0.12215962847451968, -0.2593396496609039]
+  - [2.5207006732014668e-08, 0.0]
+  arclength: 10.609504911322219
+  newton_iterations: 10
+- parameter: 12.14361018200958
+  frequency_hz: 12.143610182
+  initial_state: [-0.6962101618693161, -0.9108666721253484, 55.41748844454808, -236.19580819990423]
+  metrics:
+    stroke_amplitude_deg: 55.946131483324955
+    mean_lift_N: 0.03215096020890967
+    mean_lift_gf: 3.2784855387833427
+    mean_drag_N: 0.020798457464480554
+    lift_to_drag: 1.5458338804123732
+    lift_coefficient: 1.321510933142305
+    aero_power_W: 0.11935302137962392
+    damping_power_W: 0.002438490958579198
+    input_power_W: 0.12178681303776831
+    rotation_amplitude_deg: 68.38795578729493
+    alpha_midstroke_deg: 24.519643557224253
+    flip_phase_deg: -23.158741249571783
+    flip_duration: 0.16999999999999998
+    floquet_multipliers:
+    - [2.0844617912701375, 0.0]
+    - [0.15355471776078905, 0.2838696019415821]
+    - [0.15355471776078905, -0.2838696019415821]
+    - [9.908251631050136e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.858628301037681e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.0844617912701375, 0.0]
+  - [0.15355471776078905, 0.2838696019415821]
+  - [0.15355471776078905, -0.2838696019415821]
+  - [9.908251631050136e-09, 0.0]
+  arclength: 10.620305550164144
+  newton_iterations: 4
+- parameter: 12.140167322251694
+  frequency_hz: 12.1401673223
+  initial_state: [-0.6973471407911399, -0.8932038167463191, 55.57755023136764, -238.15669212575457]
+  metrics:
+    stroke_amplitude_deg: 56.01886887852428
+    mean_lift_N: 0.03210287986204266
+    mean_lift_gf: 3.273582707860754
+    mean_drag_N: 0.020727070547261892
+    lift_to_drag: 1.5488382590700231
+    lift_coefficient: 1.3168567947975063
+    aero_power_W: 0.11952223011494693
+    damping_power_W: 0.0024518238653261416
+    input_power_W: 0.1219695094158798
+    rotation_amplitude_deg: 68.40045799264792
+    alpha_midstroke_deg: 24.571944482563744
+    flip_phase_deg: -23.513119712312477
+    flip_duration: 0.16775000000000004
+    floquet_multipliers:
+    - [3.3924013218778106, 0.0]
+    - [0.1775155318033425, 0.28381483012366054]
+    - [0.1775155318033425, -0.28381483012366054]
+    - [5.942131245420022e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.00937390111455172
+  verification: {status: verified, energy_balance_error: -3.725983989796559e-05}
+  stable: false
+  collocation_multipliers:
+  - [3.5489613506413527, 0.0]
+  - [0.1858841555516207, 0.2856362334327714]
+  - [0.1858841555516207, -0.2856362334327714]
+  - [3.049501859152654e-09, 0.0]
+  arclength: 10.634346380658645
+  newton_iterations: 3
+- parameter: 12.1355338109085
+  frequency_hz: 12.1355338109
+  initial_state: [-0.6986746745341648, -0.8688733748262909, 55.815036414847356, -240.70979192978555]
+  metrics:
+    stroke_amplitude_deg: 56.117416282023214
+    mean_lift_N: 0.03204308693754408
+    mean_lift_gf: 3.2674855264074973
+    mean_drag_N: 0.02063214560166361
+    lift_to_drag: 1.5530661500837988
+    lift_coefficient: 1.3107921003831695
+    aero_power_W: 0.1198054382313819
+    damping_power_W: 0.002468349177503883
+    input_power_W: 0.1222694602479237
+    rotation_amplitude_deg: 68.42215217459822
+    alpha_midstroke_deg: 24.604740362065794
+    flip_phase_deg: -24.011687806458685
+    flip_duration: 0.16550000000000004
+    floquet_multipliers:
+    - [1.1590520718013502, 0.0]
+    - [0.22879295184587525, 0.2115957813263936]
+    - [0.22879295184587525, -0.2115957813263936]
+    - [2.1151404792023046e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.0030052539291356485
+  verification: {status: verified, energy_balance_error: -3.539036610861813e-05}
+  stable: false
+  collocation_multipliers:
+  - [0.7952575472481814, 0.0]
+  - [0.25749133492043935, 0.1832941568703567]
+  - [0.25749133492043935, -0.1832941568703567]
+  - [2.2799162418142357e-08, 0.0]
+  arclength: 10.652599460301497
+  newton_iterations: 4
+- parameter: 12.136704831089794
+  frequency_hz: 12.1367048311
+  initial_state: [-0.6986563997502252, -0.8632994554889997, 55.796434661297376, -241.04669034449708]
+  metrics:
+    stroke_amplitude_deg: 56.08920360245816
+    mean_lift_N: 0.032003634637248424
+    mean_lift_gf: 3.2634625113824214
+    mean_drag_N: 0.02060643323601071
+    lift_to_drag: 1.5530894779655786
+    lift_coefficient: 1.3102426976238497
+    aero_power_W: 0.11970447711775148
+    damping_power_W: 0.0024691589369374213
+    input_power_W: 0.12216936870790214
+    rotation_amplitude_deg: 68.42294299406214
+    alpha_midstroke_deg: 24.503863784977852
+    flip_phase_deg: -24.088498094623937
+    flip_duration: 0.16550000000000004
+    floquet_multipliers:
+    - [0.31397581027698324, 0.35050061389092396]
+    - [0.31397581027698324, -0.35050061389092396]
+    - [0.04037562510176527, 0.0]
+    - [2.475035668031069e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.4929760478364096e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.31397581027698324, 0.35050061389092396]
+  - [0.31397581027698324, -0.35050061389092396]
+  - [0.04037562510176527, 0.0]
+  - [2.475035668031069e-07, 0.0]
+  arclength: 10.65556558574346
+  newton_iterations: 3
+- parameter: 12.13935481671067
+  frequency_hz: 12.1393548167
+  initial_state: [-0.698404019545295, -0.8591174472392961, 55.722306760280716, -241.11785802577]
+  metrics:
+    stroke_amplitude_deg: 56.027367880278184
+    mean_lift_N: 0.031952742893339256
+    mean_lift_gf: 3.2582729977453315
+    mean_drag_N: 0.020583592589942818
+    lift_to_drag: 1.5523404261776648
+    lift_coefficient: 1.3104759793668632
+    aero_power_W: 0.119490899887484
+    damping_power_W: 0.0024675711946237893
+    input_power_W: 0.1219542563027864
+    rotation_amplitude_deg: 68.42130525012342
+    alpha_midstroke_deg: 24.529965481941694
+    flip_phase_deg: -24.115147220132613
+    flip_duration: 0.16599999999999998
+    floquet_multipliers:
+    - [0.2697237774230785, 0.3503011330690756]
+    - [0.2697237774230785, -0.3503011330690756]
+    - [-4.363896126713057e-05, 0.00010303955101108377]
+    - [-4.363896126713057e-05, -0.00010303955101108377]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.456032982499153e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2697237774230785, 0.3503011330690756]
+  - [0.2697237774230785, -0.3503011330690756]
+  - [-4.363896126713057e-05, 0.00010303955101108377]
+  - [-4.363896126713057e-05, -0.00010303955101108377]
+  arclength: 10.659421548818013
+  newton_iterations: 3
+- parameter: 12.142873696153641
+  frequency_hz: 12.1428736962
+  initial_state: [-0.6980207612269703, -0.8557403619988759, 55.615740749127404, -241.0312468034888]
+  metrics:
+    stroke_amplitude_deg: 55.94616919696513
+    mean_lift_N: 0.031895138573537145
+    mean_lift_gf: 3.252398991861354
+    mean_drag_N: 0.0205623963170046
+    lift_to_drag: 1.551139180561394
+    lift_coefficient: 1.3111530821002435
+    aero_power_W: 0.1192114320209461
+    damping_power_W: 0.0024646186727126877
+    input_power_W: 0.12167188433797879
+    rotation_amplitude_deg: 68.417565789858
+    alpha_midstroke_deg: 24.560054925633874
+    flip_phase_deg: -24.112302036384268
+    flip_duration: 0.1665
+    floquet_multipliers:
+    - [0.2574292580321718, 0.3462013290944838]
+    - [0.2574292580321718, -0.3462013290944838]
+    - [0.007113077990049632, 0.0]
+    - [1.914099144015226e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.4242550796869176e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.2574292580321718, 0.3462013290944838]
+  - [0.2574292580321718, -0.3462013290944838]
+  - [0.007113077990049632, 0.0]
+  - [1.914099144015226e-06, 0.0]
+  arclength: 10.664434300814932
+  newton_iterations: 2
+- parameter: 12.148492005597024
+  frequency_hz: 12.1484920056
+  initial_state: [-0.6973756338926052, -0.8517759446695705, 55.4403923112589, -240.77882965993876]
+  metrics:
+    stroke_amplitude_deg: 55.81693179486713
+    mean_lift_N: 0.03180940745130426
+    mean_lift_gf: 3.2436568503315875
+    mean_drag_N: 0.020534289443300022
+    lift_to_drag: 1.5490873224095472
+    lift_coefficient: 1.3124763478240657
+    aero_power_W: 0.11876737388630922
+    damping_power_W: 0.002459385089937421
+    input_power_W: 0.12122265597556844
+    rotation_amplitude_deg: 68.41084414475235
+    alpha_midstroke_deg: 24.533635785657587
+    flip_phase_deg: -24.082674525575992
+    flip_duration: 0.1675
+    floquet_multipliers:
+    - [0.24554988809647565, 0.348354252495699]
+    - [0.24554988809647565, -0.348354252495699]
+    - [0.024198105518923086, 0.0]
+    - [4.925853131489849e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.384681390762275e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.24554988809647565, 0.348354252495699]
+  - [0.24554988809647565, -0.348354252495699]
+  - [0.024198105518923086, 0.0]
+  - [4.925853131489849e-07, 0.0]
+  arclength: 10.672454704010002
+  newton_iterations: 3
+- parameter: 12.155750982743006
+  frequency_hz: 12.1557509827
+  initial_state: [-0.6965173750601786, -0.8476119417267983, 55.210160926341935, -240.3757454634781]
+  metrics:
+    stroke_amplitude_deg: 55.6504134303193
+    mean_lift_N: 0.03170257648101116
+    mean_lift_gf: 3.232763123085983
+    mean_drag_N: 0.02050152194514057
+    lift_to_drag: 1.5463523423208854
+    lift_coefficient: 1.3143370500331182
+    aero_power_W: 0.11819513432423168
+    damping_power_W: 0.0024523318398987208
+    input_power_W: 0.12064343577472515
+    rotation_amplitude_deg: 68.40206999519137
+    alpha_midstroke_deg: 24.549010036913902
+    flip_phase_deg: -24.02723855709834
+    flip_duration: 0.169
+    floquet_multipliers:
+    - [0.24628930905946472, 0.3403109790635948]
+    - [0.24628930905946472, -0.3403109790635948]
+    - [0.03711613513208401, 0.0]
+    - [4.0505772380333494e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.340744881280408e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.24628930905946472, 0.3403109790635948]
+  - [0.24628930905946472, -0.3403109790635948]
+  - [0.03711613513208401, 0.0]
+  - [4.0505772380333494e-07, 0.0]
+  arclength: 10.682881228163593
+  newton_iterations: 3
+- parameter: 12.16518708686824
+  frequency_hz: 12.1651870869
+  initial_state: [-0.6954166101640893, -0.8428039290123845, 54.910160402840916, -239.8098065690497]
+  metrics:
+    stroke_amplitude_deg: 55.436818472939756
+    mean_lift_N: 0.03156703804708587
+    mean_lift_gf: 3.2189420492304577
+    mean_drag_N: 0.020461350714110264
+    lift_to_drag: 1.5427641355718056
+    lift_coefficient: 1.3167769756171124
+    aero_power_W: 0.11745795867022144
+    damping_power_W: 0.0024431218497564466
+    input_power_W: 0.11989713847683406
+    rotation_amplitude_deg: 68.3904608735069
+    alpha_midstroke_deg: 24.509014661963015
+    flip_phase_deg: -23.944478295868933
+    flip_duration: 0.17075
+    floquet_multipliers:
+    - [0.24476852399262725, 0.3376715637614236]
+    - [0.24476852399262725, -0.3376715637614236]
+    - [0.046839827509642815, 0.0]
+    - [3.5785927706821567e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.287854233972937e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.24476852399262725, 0.3376715637614236]
+  - [0.24476852399262725, -0.3376715637614236]
+  - [0.046839827509642815, 0.0]
+  - [3.5785927706821567e-07, 0.0]
+  arclength: 10.69643570956326
+  newton_iterations: 2
+- parameter: 12.180196437380221
+  frequency_hz: 12.1801964374
+  initial_state: [-0.6936528822095941, -0.8358216256598603, 54.4314951905095, -238.86385800915798]
+  metrics:
+    stroke_amplitude_deg: 55.09905659491333
+    mean_lift_N: 0.03135350759267655
+    mean_lift_gf: 3.197168002597885
+    mean_drag_N: 0.020398721491853088
+    lift_to_drag: 1.5370329755812697
+    lift_coefficient: 1.3206927500470556
+    aero_power_W: 0.11628986447668839
+    damping_power_W: 0.0024285756663321345
+    input_power_W: 0.11871463268346373
+    rotation_amplitude_deg: 68.3717214879707
+    alpha_midstroke_deg: 24.52801533062048
+    flip_phase_deg: -23.800755300561185
+    flip_duration: 0.17375000000000002
+    floquet_multipliers:
+    - [0.24238488568771588, 0.3352435766493021]
+    - [0.24238488568771588, -0.3352435766493021]
+    - [0.05528416389880279, 0.0]
+    - [3.2766927831652684e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.2072369435248405e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.24238488568771588, 0.3352435766493021]
+  - [0.24238488568771588, -0.3352435766493021]
+  - [0.05528416389880279, 0.0]
+  - [3.2766927831652684e-07, 0.0]
+  arclength: 10.71812287980273
+  newton_iterations: 2
+- parameter: 12.204079110939935
+  frequency_hz: 12.2040791109
+  initial_state: [-0.6908871589974718, -0.8252566452358304, 53.67358236134921, -237.3271494660711]
+  metrics:
+    stroke_amplitude_deg: 54.569239505635366
+    mean_lift_N: 0.03101570880400559
+    mean_lift_gf: 3.1627221124446767
+    mean_drag_N: 0.02029861573441785
+    lift_to_drag: 1.5279716217996133
+    lift_coefficient: 1.3267480273347723
+    aero_power_W: 0.11444757051985922
+    damping_power_W: 0.0024062021922760346
+    input_power_W: 0.11685017510202006
+    rotation_amplitude_deg: 68.34178987911274
+    alpha_midstroke_deg: 24.595901883950976
+    flip_phase_deg: -23.561506765445237
+    flip_duration: 0.17875000000000002
+    floquet_multipliers:
+    - [0.23996225154811923, 0.33219146741838607]
+    - [0.23996225154811923, -0.33219146741838607]
+    - [0.06083602055723835, 0.0]
+    - [3.4473503727836975e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.078823041606495e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.23996225154811923, 0.33219146741838607]
+  - [0.23996225154811923, -0.33219146741838607]
+  - [0.06083602055723835, 0.0]
+  - [3.4473503727836975e-07, 0.0]
+  arclength: 10.752822352185879
+  newton_iterations: 2
+- parameter: 12.24187840250297
+  frequency_hz: 12.2418784025
+  initial_state: [-0.6866186952210634, -0.8085158347359624, 52.48587828680077, -234.93764687284545]
+  metrics:
+    stroke_amplitude_deg: 53.74694559784079
+    mean_lift_N: 0.030479118372536185
+    mean_lift_gf: 3.1080051161748594
+    mean_drag_N: 0.020133050329662998
+    lift_to_drag: 1.5138847752061606
+    lift_coefficient: 1.335707214628039
+    aero_power_W: 0.11156262623714883
+    damping_power_W: 0.002373322815615877
+    input_power_W: 0.11393268701471862
+    rotation_amplitude_deg: 68.29418354479454
+    alpha_midstroke_deg: 24.54399665391774
+    flip_phase_deg: -23.180205361007744
+    flip_duration: 0.187
+    floquet_multipliers:
+    - [0.23710185285754068, 0.3275111868940215]
+    - [0.23710185285754068, -0.3275111868940215]
+    - [0.06087418859230492, 0.0]
+    - [4.098298425020944e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.863127458463436e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.23710185285754068, 0.3275111868940215]
+  - [0.23710185285754068, -0.3275111868940215]
+  - [0.06087418859230492, 0.0]
+  - [4.098298425020944e-07, 0.0]
+  arclength: 10.808341507998916
+  newton_iterations: 2
+- parameter: 12.30070413677028
+  frequency_hz: 12.3007041368
+  initial_state: [-0.68024166806282, -0.7797407460490078, 50.66411534098958, -231.4821976876547]
+  metrics:
+    stroke_amplitude_deg: 52.49912470576766
+    mean_lift_N: 0.029624904193363746
+    mean_lift_gf: 3.0208995113890826
+    mean_drag_N: 0.019846236137913587
+    lift_to_drag: 1.4927215411273536
+    lift_coefficient: 1.3477379417058846
+    aero_power_W: 0.10711255332805865
+    damping_power_W: 0.00232987540696854
+    input_power_W: 0.10943972736227332
+    rotation_amplitude_deg: 68.22714945293761
+    alpha_midstroke_deg: 24.585456559574443
+    flip_phase_deg: -22.626746718961805
+    flip_duration: 0.1985
+    floquet_multipliers:
+    - [0.23597428631967643, 0.31785211410331043]
+    - [0.23597428631967643, -0.31785211410331043]
+    - [0.046510450384209874, 0.0]
+    - [7.011397809878296e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.468365756178884e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.23597428631967643, 0.31785211410331043]
+  - [0.23597428631967643, -0.31785211410331043]
+  - [0.046510450384209874, 0.0]
+  - [7.011397809878296e-07, 0.0]
+  arclength: 10.897172157299776
+  newton_iterations: 2
+- parameter: 12.385922969432794
+  frequency_hz: 12.3859229694
+  initial_state: [-0.6721771964630815, -0.7174181960545252, 48.06923594284933, -227.81094521024826]
+  metrics:
+    stroke_amplitude_deg: 50.742803861512165
+    mean_lift_N: 0.028268896405844828
+    mean_lift_gf: 2.8826251988033453
+    mean_drag_N: 0.01930483193864311
+    lift_to_drag: 1.4643430461188351
+    lift_coefficient: 1.3577373147885843
+    aero_power_W: 0.1005653364613673
+    damping_power_W: 0.002293592619356248
+    input_power_W: 0.10285729100401163
+    rotation_amplitude_deg: 68.1459087862052
+    alpha_midstroke_deg: 24.701519794913022
+    flip_phase_deg: -22.153390236611557
+    flip_duration: 0.19925
+    floquet_multipliers:
+    - [0.24798073250262936, 0.27654778793843104]
+    - [0.24798073250262936, -0.27654778793843104]
+    - [0.0017237677147029058, 0.0]
+    - [3.167732283181142e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.5925722872215886e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.24798073250262936, 0.27654778793843104]
+  - [0.24798073250262936, -0.27654778793843104]
+  - [0.0017237677147029058, 0.0]
+  - [3.167732283181142e-05, 0.0]
+  arclength: 11.039301196181153
+  newton_iterations: 3
+- parameter: 12.423635599733618
+  frequency_hz: 12.4236355997
+  initial_state: [-0.6704970389450483, -0.6502999250767756, 46.915172359006334, -227.949628851533]
+  metrics:
+    stroke_amplitude_deg: 49.961487860328
+    mean_lift_N: 0.02745292805564781
+    mean_lift_gf: 2.7994195832060704
+    mean_drag_N: 0.018878046226141806
+    lift_to_drag: 1.454225067932705
+    lift_coefficient: 1.3518643255266927
+    aero_power_W: 0.09727997650226505
+    damping_power_W: 0.002308127186362224
+    input_power_W: 0.09958465989067991
+    rotation_amplitude_deg: 68.13145791941194
+    alpha_midstroke_deg: 24.748880914347804
+    flip_phase_deg: -22.572226558606754
+    flip_duration: 0.19050000000000003
+    floquet_multipliers:
+    - [0.48206088368842614, 0.0]
+    - [0.09233313599396405, 0.1570280424831282]
+    - [0.09233313599396405, -0.1570280424831282]
+    - [5.564724502887546e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.458161077365472e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.48206088368842614, 0.0]
+  - [0.09233313599396405, 0.1570280424831282]
+  - [0.09233313599396405, -0.1570280424831282]
+  - [5.564724502887546e-07, 0.0]
+  arclength: 11.131685071454049
+  newton_iterations: 6
+- parameter: 12.428219706511474
+  frequency_hz: 12.4282197065
+  initial_state: [-0.6712333104122197, -0.6221456335539426, 46.76875756729257, -228.68359441157347]
+  metrics:
+    stroke_amplitude_deg: 49.857190915222965
+    mean_lift_N: 0.027249599984480045
+    mean_lift_gf: 2.7786858901337403
+    mean_drag_N: 0.01873807056652225
+    lift_to_drag: 1.4542372379130986
+    lift_coefficient: 1.3464779541997578
+    aero_power_W: 0.09668680012127119
+    damping_power_W: 0.002322191505107544
+    input_power_W: 0.09900566664167273
+    rotation_amplitude_deg: 68.13895066408887
+    alpha_midstroke_deg: 24.687734464060394
+    flip_phase_deg: -22.936686348386573
+    flip_duration: 0.18675
+    floquet_multipliers:
+    - [0.7723823246816514, 0.0]
+    - [0.06222219757015247, 0.24329730110529987]
+    - [0.06222219757015247, -0.24329730110529987]
+    - [2.057685248363217e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0011874024227463914
+  verification: {status: verified, energy_balance_error: -3.358378180547732e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.7733176760855393, 0.0]
+  - [0.06219546051953999, 0.24597835577512808]
+  - [0.06219546051953999, -0.24597835577512808]
+  - [1.919638551874728e-07, 0.0]
+  arclength: 11.154781040272272
+  newton_iterations: 4
+- parameter: 12.425985113268627
+  frequency_hz: 12.4259851133
+  initial_state: [-0.6738248476272919, -0.574115056205712, 46.83347892798342, -230.38337534942826]
+  metrics:
+    stroke_amplitude_deg: 49.884209473227685
+    mean_lift_N: 0.027034892044606105
+    mean_lift_gf: 2.7567917733992857
+    mean_drag_N: 0.018539024371195773
+    lift_to_drag: 1.458269405298934
+    lift_coefficient: 1.3349019405961537
+    aero_power_W: 0.09642235419233776
+    damping_power_W: 0.0023513351738950394
+    input_power_W: 0.09877060443018773
+    rotation_amplitude_deg: 68.16318439802234
+    alpha_midstroke_deg: 24.734688669065505
+    flip_phase_deg: -23.72627407521831
+    flip_duration: 0.18100000000000002
+    floquet_multipliers:
+    - [2.05359806395646, 0.0]
+    - [0.09762376832971761, 0.32936203892479354]
+    - [0.09762376832971761, -0.32936203892479354]
+    - [4.5568148483555534e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.0025168687213936673
+  verification: {status: verified, energy_balance_error: -3.123334177070738e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.0910073979276076, 0.0]
+  - [0.09999952098224416, 0.33276736856262024]
+  - [0.09999952098224416, -0.33276736856262024]
+  - [3.604160866231201e-08, 0.0]
+  arclength: 11.184805799735964
+  newton_iterations: 4
+- parameter: 12.420625318836754
+  frequency_hz: 12.4206253188
+  initial_state: [-0.6757785232755014, -0.547582489945166, 47.00221985927958, -231.44650391614704]
+  metrics:
+    stroke_amplitude_deg: 49.983664648461314
+    mean_lift_N: 0.026971838859875932
+    mean_lift_gf: 2.750362137924361
+    mean_drag_N: 0.018445282793917685
+    lift_to_drag: 1.4622621491479584
+    lift_coefficient: 1.3276390481769873
+    aero_power_W: 0.09659701810746256
+    damping_power_W: 0.0023690804126652257
+    input_power_W: 0.09896313473461286
+    rotation_amplitude_deg: 68.18185177752353
+    alpha_midstroke_deg: 24.6906350493527
+    flip_phase_deg: -24.231962416028974
+    flip_duration: 0.17800000000000002
+    floquet_multipliers:
+    - [4.2335384802045, 0.0]
+    - [0.13341835442206346, 0.3434764145754703]
+    - [0.13341835442206346, -0.3434764145754703]
+    - [1.362951456002882e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.994837949372066e-05}
+  stable: false
+  collocation_multipliers:
+  - [4.2335384802045, 0.0]
+  - [0.13341835442206346, 0.3434764145754703]
+  - [0.13341835442206346, -0.3434764145754703]
+  - [1.362951456002882e-08, 0.0]
+  arclength: 11.204321893387363
+  newton_iterations: 5
+- parameter: 12.412070692357169
+  frequency_hz: 12.4120706924
+  initial_state: [-0.67841263367038, -0.5127113037776452, 47.290561726168136, -232.74295387931642]
+  metrics:
+    stroke_amplitude_deg: 50.14898222908154
+    mean_lift_N: 0.026917677013109587
+    mean_lift_gf: 2.7448391665971137
+    mean_drag_N: 0.018331376138059033
+    lift_to_drag: 1.4683936879798098
+    lift_coefficient: 1.318066800292796
+    aero_power_W: 0.09700582426950823
+    damping_power_W: 0.002391476257589273
+    input_power_W: 0.09939449503261673
+    rotation_amplitude_deg: 68.20648804555503
+    alpha_midstroke_deg: 24.71433458538744
+    flip_phase_deg: -24.93504534663849
+    flip_duration: 0.17425000000000002
+    floquet_multipliers:
+    - [2.39035310053875, 0.0]
+    - [0.18532436466345537, 0.3055986754787466]
+    - [0.18532436466345537, -0.3055986754787466]
+    - [3.99969933660745e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.002656564725015714
+  verification: {status: verified, energy_balance_error: -2.822585375427233e-05}
+  stable: false
+  collocation_multipliers:
+  - [1.8464834976298845, 0.0]
+  - [0.19733541495807128, 0.29738565130394534]
+  - [0.19733541495807128, -0.29738565130394534]
+  - [4.0332220393371634e-08, 0.0]
+  arclength: 11.22969281513418
+  newton_iterations: 4
+- parameter: 12.412705513580155
+  frequency_hz: 12.4127055136
+  initial_state: [-0.6785086279928925, -0.5050690420403737, 47.2933016392847, -232.80389876199465]
+  metrics:
+    stroke_amplitude_deg: 50.13712892249726
+    mean_lift_N: 0.026882611962576717
+    mean_lift_gf: 2.741263526543388
+    mean_drag_N: 0.01830206624465943
+    lift_to_drag: 1.4688293443600173
+    lift_coefficient: 1.3168375708609155
+    aero_power_W: 0.09697065729818363
+    damping_power_W: 0.0023935445701087914
+    input_power_W: 0.09936143698017062
+    rotation_amplitude_deg: 68.21082335063741
+    alpha_midstroke_deg: 24.7640415712652
+    flip_phase_deg: -25.065244444598292
+    flip_duration: 0.17425000000000002
+    floquet_multipliers:
+    - [0.31399844680242617, 0.44269342749954327]
+    - [0.31399844680242617, -0.44269342749954327]
+    - [0.09776570553932591, 0.0]
+    - [4.3419547118700083e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0004990785243162454
+  verification: {status: verified, energy_balance_error: -2.782657141273896e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.297650649487592, 0.4499861424152769]
+  - [0.297650649487592, -0.4499861424152769]
+  - [0.07952720134841133, 0.0]
+  - [4.930106532317768e-07, 0.0]
+  arclength: 11.233815589918038
+  newton_iterations: 4
+- parameter: 12.416924467373406
+  frequency_hz: 12.4169244674
+  initial_state: [-0.6778705412192627, -0.4998937166420086, 47.19857546880569, -232.5517205716208]
+  metrics:
+    stroke_amplitude_deg: 50.054705221502935
+    mean_lift_N: 0.02682087190487337
+    mean_lift_gf: 2.7349677927603584
+    mean_drag_N: 0.018274240469714438
+    lift_to_drag: 1.4676873684202145
+    lift_coefficient: 1.3172480621464966
+    aero_power_W: 0.09673917879491555
+    damping_power_W: 0.0023911252295379937
+    input_power_W: 0.09912757520460644
+    rotation_amplitude_deg: 68.20737627589823
+    alpha_midstroke_deg: 24.747110521438263
+    flip_phase_deg: -25.114080222101062
+    flip_duration: 0.17475000000000002
+    floquet_multipliers:
+    - [0.21315676935839364, 0.4492264756297599]
+    - [0.21315676935839364, -0.4492264756297599]
+    - [-0.0001753133571322465, 0.00014193553809621577]
+    - [-0.0001753133571322465, -0.00014193553809621577]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.7528362733254628e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.21315676935839364, 0.4492264756297599]
+  - [0.21315676935839364, -0.4492264756297599]
+  - [-0.0001753133571322465, 0.00014193553809621577]
+  - [-0.0001753133571322465, -0.00014193553809621577]
+  arclength: 11.239175197137053
+  newton_iterations: 3
+- parameter: 12.422255089734678
+  frequency_hz: 12.4222550897
+  initial_state: [-0.6769645988887674, -0.497136396241433, 47.06946721507046, -232.18356317492615]
+  metrics:
+    stroke_amplitude_deg: 49.95046093912903
+    mean_lift_N: 0.026756881091207767
+    mean_lift_gf: 2.728442545742712
+    mean_drag_N: 0.018252753833532434
+    lift_to_drag: 1.465909272388929
+    lift_coefficient: 1.3184636868950121
+    aero_power_W: 0.09644616427775164
+    damping_power_W: 0.0023867915327155124
+    input_power_W: 0.09883025312231941
+    rotation_amplitude_deg: 68.20300250426871
+    alpha_midstroke_deg: 24.712869572314986
+    flip_phase_deg: -25.10767233101784
+    flip_duration: 0.17575000000000002
+    floquet_multipliers:
+    - [0.19672915493802812, 0.4438415029901334]
+    - [0.19672915493802812, -0.4438415029901334]
+    - [0.006433814975753368, 0.0]
+    - [8.329303015311254e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.734676945932741e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19672915493802812, 0.4438415029901334]
+  - [0.19672915493802812, -0.4438415029901334]
+  - [0.006433814975753368, 0.0]
+  - [8.329303015311254e-06, 0.0]
+  arclength: 11.246142686521774
+  newton_iterations: 3
+- parameter: 12.429180995490343
+  frequency_hz: 12.4291809955
+  initial_state: [-0.6757588788578628, -0.4949035202977871, 46.89868560965408, -231.69031463701532]
+  metrics:
+    stroke_amplitude_deg: 49.81554705116636
+    mean_lift_N: 0.026678739340411668
+    mean_lift_gf: 2.720474304722986
+    mean_drag_N: 0.01822958421034903
+    lift_to_drag: 1.4634858937301494
+    lift_coefficient: 1.3202708739920648
+    aero_power_W: 0.09606592663451763
+    damping_power_W: 0.002380758316121327
+    input_power_W: 0.09844400922930115
+    rotation_amplitude_deg: 68.19625565746472
+    alpha_midstroke_deg: 24.81582682328586
+    flip_phase_deg: -25.07478722077201
+    flip_duration: 0.17700000000000002
+    floquet_multipliers:
+    - [0.19125147430866568, 0.4375555327076563]
+    - [0.19125147430866568, -0.4375555327076563]
+    - [0.017256017859157785, 0.0]
+    - [3.412147737038917e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.718013375072003e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.19125147430866568, 0.4375555327076563]
+  - [0.19125147430866568, -0.4375555327076563]
+  - [0.017256017859157785, 0.0]
+  - [3.412147737038917e-06, 0.0]
+  arclength: 11.25520042272191
+  newton_iterations: 2
+- parameter: 12.440249077917445
+  frequency_hz: 12.4402490779
+  initial_state: [-0.6738243066532257, -0.4924151779933619, 46.624071655056085, -230.8945230198008]
+  metrics:
+    stroke_amplitude_deg: 49.601513623881544
+    mean_lift_N: 0.026557982592887545
+    mean_lift_gf: 2.708160543395303
+    mean_drag_N: 0.01819618307140697
+    lift_to_drag: 1.4595359086389992
+    lift_coefficient: 1.3233040521929833
+    aero_power_W: 0.09546054526823922
+    damping_power_W: 0.002370891107376934
+    input_power_W: 0.09782879808066625
+    rotation_amplitude_deg: 68.18428063513934
+    alpha_midstroke_deg: 24.809413193369537
+    flip_phase_deg: -25.00212519636395
+    flip_duration: 0.179
+    floquet_multipliers:
+    - [0.18497038610635935, 0.43435295349740893]
+    - [0.18497038610635935, -0.43435295349740893]
+    - [0.028125659071679337, 0.0]
+    - [2.212441079377086e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.6968489868688938e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18497038610635935, 0.43435295349740893]
+  - [0.18497038610635935, -0.43435295349740893]
+  - [0.028125659071679337, 0.0]
+  - [2.212441079377086e-06, 0.0]
+  arclength: 11.269692800642128
+  newton_iterations: 2
+- parameter: 12.457933786648281
+  frequency_hz: 12.4579337866
+  initial_state: [-0.6707475089250771, -0.4894772079469904, 46.1854132724236, -229.62393709681209]
+  metrics:
+    stroke_amplitude_deg: 49.263027506617085
+    mean_lift_N: 0.02636891991006931
+    mean_lift_gf: 2.688881515101417
+    mean_drag_N: 0.018145605901793586
+    lift_to_drag: 1.4531848676082455
+    lift_coefficient: 1.3282220297146006
+    aero_power_W: 0.09449894641727995
+    damping_power_W: 0.0023551267052045093
+    input_power_W: 0.09685148904109195
+    rotation_amplitude_deg: 68.16561819554313
+    alpha_midstroke_deg: 24.757963324941315
+    flip_phase_deg: -24.865944313135326
+    flip_duration: 0.18225
+    floquet_multipliers:
+    - [0.18359945170392372, 0.42773845957981843]
+    - [0.18359945170392372, -0.42773845957981843]
+    - [0.037633092564412905, 0.0]
+    - [1.8225721546686928e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.668086384724282e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.18359945170392372, 0.42773845957981843]
+  - [0.18359945170392372, -0.42773845957981843]
+  - [0.037633092564412905, 0.0]
+  - [1.8225721546686928e-06, 0.0]
+  arclength: 11.292880605314476
+  newton_iterations: 2
+- parameter: 12.486203033532496
+  frequency_hz: 12.4862030335
+  initial_state: [-0.665904685317917, -0.48573668890115684, 45.489228627950475, -227.61616078870574]
+  metrics:
+    stroke_amplitude_deg: 48.73051606732667
+    mean_lift_N: 0.02607031074355393
+    mean_lift_gf: 2.658431854257461
+    mean_drag_N: 0.018065692694513316
+    lift_to_drag: 1.4430839262239679
+    lift_coefficient: 1.335967743690755
+    aero_power_W: 0.09297641931075294
+    damping_power_W: 0.002330507324800668
+    input_power_W: 0.09530442359648972
+    rotation_amplitude_deg: 68.13457060229936
+    alpha_midstroke_deg: 24.77422668410593
+    flip_phase_deg: -24.627619576164168
+    flip_duration: 0.1885
+    floquet_multipliers:
+    - [0.17996996986750746, 0.42318802560745333]
+    - [0.17996996986750746, -0.42318802560745333]
+    - [0.04595452213250177, 0.0]
+    - [1.7651315381273475e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.6263618932207934e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17996996986750746, 0.42318802560745333]
+  - [0.17996996986750746, -0.42318802560745333]
+  - [0.04595452213250177, 0.0]
+  - [1.7651315381273475e-06, 0.0]
+  arclength: 11.329981092790234
+  newton_iterations: 2
+- parameter: 12.531375655467722
+  frequency_hz: 12.5313756555
+  initial_state: [-0.6583542379307566, -0.4804864925397597, 44.39176578215601, -224.48221492702913]
+  metrics:
+    stroke_amplitude_deg: 47.89936373360678
+    mean_lift_N: 0.025596071478497903
+    mean_lift_gf: 2.6100729075166242
+    mean_drag_N: 0.017934198173163822
+    lift_to_drag: 1.427221403006412
+    lift_coefficient: 1.3478106947574895
+    aero_power_W: 0.0905780631282531
+    damping_power_W: 0.0022932661705291637
+    input_power_W: 0.09286895045952406
+    rotation_amplitude_deg: 68.08781617308289
+    alpha_midstroke_deg: 24.8139389623806
+    flip_phase_deg: -24.225998333201545
+    flip_duration: 0.2005
+    floquet_multipliers:
+    - [0.17445425500327907, 0.4173457592737314]
+    - [0.17445425500327907, -0.4173457592737314]
+    - [0.0529212715831322, 0.0]
+    - [1.869528446276152e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.5615011760470132e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.17445425500327907, 0.4173457592737314]
+  - [0.17445425500327907, -0.4173457592737314]
+  - [0.0529212715831322, 0.0]
+  - [1.869528446276152e-06, 0.0]
+  arclength: 11.389341872751446
+  newton_iterations: 2
+- parameter: 12.603430597863849
+  frequency_hz: 12.6034305979
+  initial_state: [-0.6468300420743491, -0.47141478992920016, 42.682434440328926, -219.71656627097528]
+  metrics:
+    stroke_amplitude_deg: 46.62125914847617
+    mean_lift_N: 0.024839695351004838
+    mean_lift_gf: 2.5329440074852103
+    mean_drag_N: 0.017707385418079535
+    lift_to_drag: 1.402787298323732
+    lift_coefficient: 1.3649391486264575
+    aero_power_W: 0.08683175446046189
+    damping_power_W: 0.00224033697225346
+    input_power_W: 0.08906990936148276
+    rotation_amplitude_deg: 68.0142668152111
+    alpha_midstroke_deg: 24.782077712425693
+    flip_phase_deg: -23.580321469993674
+    flip_duration: 0.22825
+    floquet_multipliers:
+    - [0.16349609630182788, 0.4101335528689567]
+    - [0.16349609630182788, -0.4101335528689567]
+    - [0.055350560565850714, 0.0]
+    - [2.0200434492561594e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.4498410835123454e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.16349609630182788, 0.4101335528689567]
+  - [0.16349609630182788, -0.4101335528689567]
+  - [0.055350560565850714, 0.0]
+  - [2.0200434492561594e-06, 0.0]
+  arclength: 11.484319120689385
+  newton_iterations: 3
+- parameter: 12.69597654256334
+  frequency_hz: 12.6959765426
+  initial_state: [-0.6329508613186874, -0.4543043827270809, 40.552864053271726, -214.07980762602523]
+  metrics:
+    stroke_amplitude_deg: 45.05457643984266
+    mean_lift_N: 0.02385232130571415
+    mean_lift_gf: 2.432259875259559
+    mean_drag_N: 0.017371543098323807
+    lift_to_drag: 1.3730686543336315
+    lift_coefficient: 1.383035019696549
+    aero_power_W: 0.0821185253681614
+    damping_power_W: 0.0021864799561093105
+    input_power_W: 0.08430309178194341
+    rotation_amplitude_deg: 67.93008514684303
+    alpha_midstroke_deg: 24.864513097236365
+    flip_phase_deg: -22.825292147711334
+    flip_duration: 0.23900000000000002
+    floquet_multipliers:
+    - [0.1646123412408103, 0.3957331405216233]
+    - [0.1646123412408103, -0.3957331405216233]
+    - [0.04076483621342515, 0.0]
+    - [4.591058596389351e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.2698364755737237e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1646123412408103, 0.3957331405216233]
+  - [0.1646123412408103, -0.3957331405216233]
+  - [0.04076483621342515, 0.0]
+  - [4.591058596389351e-06, 0.0]
+  arclength: 11.607789543008707
+  newton_iterations: 2
+- parameter: 12.83434227628171
+  frequency_hz: 12.8343422763
+  initial_state: [-0.6147121559189664, -0.39232407038853095, 37.422507211746925, -206.94753002240498]
+  metrics:
+    stroke_amplitude_deg: 42.831976431351286
+    mean_lift_N: 0.02222325555530404
+    mean_lift_gf: 2.266141399489534
+    mean_drag_N: 0.016679009856716918
+    lift_to_drag: 1.3324085629911875
+    lift_coefficient: 1.3952010275264406
+    aero_power_W: 0.07497692578887774
+    damping_power_W: 0.0021525119435474005
+    input_power_W: 0.07712804883130456
+    rotation_amplitude_deg: 67.82831151759808
+    alpha_midstroke_deg: 24.918328748574847
+    flip_phase_deg: -22.328034956730452
+    flip_duration: 0.22375
+    floquet_multipliers:
+    - [0.1804275702979723, 0.3388958261670688]
+    - [0.1804275702979723, -0.3388958261670688]
+    - [-0.0005607349457879871, 0.0002270799161233313]
+    - [-0.0005607349457879871, -0.0002270799161233313]
+    stable: true
+    periodicity_residual: 0.00022234072471435584
+  verification: {status: verified, energy_balance_error: -1.800773054199162e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1807805670174467, 0.3385794785504645]
+  - [0.1807805670174467, -0.3385794785504645]
+  - [-0.0005658670428250126, 0.0002504352416069649]
+  - [-0.0005658670428250126, -0.0002504352416069649]
+  arclength: 11.805342218719622
+  newton_iterations: 3
+- parameter: 12.885900745124264
+  frequency_hz: 12.8859007451
+  initial_state: [-0.6122491233760603, -0.27129450078298956, 35.99291008864015, -204.61159992350994]
+  metrics:
+    stroke_amplitude_deg: 42.00422534590678
+    mean_lift_N: 0.021149765095262705
+    mean_lift_gf: 2.156675836831406
+    mean_drag_N: 0.01600218044798545
+    lift_to_drag: 1.321680202520482
+    lift_coefficient: 1.3696279061944765
+    aero_power_W: 0.07145934882040643
+    damping_power_W: 0.002207853371350335
+    input_power_W: 0.07366636629300234
+    rotation_amplitude_deg: 67.83730266566178
+    alpha_midstroke_deg: 25.177124538810478
+    flip_phase_deg: -23.867873997074124
+    flip_duration: 0.202875
+    floquet_multipliers:
+    - [1.0595391655044615, 0.0]
+    - [-0.006796880044435821, 0.3198550862257383]
+    - [-0.006796880044435821, -0.3198550862257383]
+    - [7.605698407466163e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.0006488033439121513
+  verification: {status: verified, energy_balance_error: -1.1347088182658136e-05}
+  stable: false
+  collocation_multipliers:
+  - [1.0554572724494016, 0.0]
+  - [-0.006879310130257055, 0.3206828318264745]
+  - [-0.006879310130257055, -0.3206828318264745]
+  - [7.398016108950706e-07, 0.0]
+  arclength: 11.933751457931717
+  newton_iterations: 4
+- parameter: 12.878460450870746
+  frequency_hz: 12.8784604509
+  initial_state: [-0.6159963145775429, -0.2130322185991833, 35.961920478533294, -204.34490749825378]
+  metrics:
+    stroke_amplitude_deg: 42.111379289576085
+    mean_lift_N: 0.02095188922351564
+    mean_lift_gf: 2.1364981133736434
+    mean_drag_N: 0.015784999802643335
+    lift_to_drag: 1.3273290773185227
+    lift_coefficient: 1.3514778450390068
+    aero_power_W: 0.07133468995436648
+    damping_power_W: 0.0022430728991730767
+    input_power_W: 0.07358053034582555
+    rotation_amplitude_deg: 67.86651955879378
+    alpha_midstroke_deg: 25.758732123732788
+    flip_phase_deg: -24.966031419173117
+    flip_duration: 0.19575
+    floquet_multipliers:
+    - [2.9203813239829226, 0.0]
+    - [0.020652040968549897, 0.39771332269385096]
+    - [0.020652040968549897, -0.39771332269385096]
+    - [1.796520483681302e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.761174692528842e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.9203813239829226, 0.0]
+  - [0.020652040968549897, 0.39771332269385096]
+  - [0.020652040968549897, -0.39771332269385096]
+  - [1.796520483681302e-07, 0.0]
+  arclength: 11.975484460675647
+  newton_iterations: 6
+- parameter: 12.861081095392464
+  frequency_hz: 12.8610810954
+  initial_state: [-0.621310766063508, -0.15397328240742472, 36.133708574349846, -203.96508564664418]
+  metrics:
+    stroke_amplitude_deg: 42.37983056340269
+    mean_lift_N: 0.020855170207569253
+    mean_lift_gf: 2.126635518507263
+    mean_drag_N: 0.015601078213721194
+    lift_to_drag: 1.336777492034305
+    lift_coefficient: 1.331842668508718
+    aero_power_W: 0.07175216058305108
+    damping_power_W: 0.00227903402128866
+    input_power_W: 0.07403417911156654
+    rotation_amplitude_deg: 67.9062252539462
+    alpha_midstroke_deg: 26.798860930311452
+    flip_phase_deg: -26.185926576940084
+    flip_duration: 0.18950000000000003
+    floquet_multipliers:
+    - [7.853831399470719, 0.0]
+    - [0.07364766354431046, 0.4078300911383369]
+    - [0.07364766354431046, -0.4078300911383369]
+    - [5.9124650593633296e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.0312559180356075e-05}
+  stable: false
+  collocation_multipliers:
+  - [7.853831399470719, 0.0]
+  - [0.07364766354431046, 0.4078300911383369]
+  - [0.07364766354431046, -0.4078300911383369]
+  - [5.9124650593633296e-08, 0.0]
+  arclength: 12.017217463419577
+  newton_iterations: 6
+- parameter: 12.857032551021874
+  frequency_hz: 12.857032551
+  initial_state: [-0.622539610180428, -0.1395502228481207, 36.17978262758896, -203.76881689259324]
+  metrics:
+    stroke_amplitude_deg: 42.444951307479876
+    mean_lift_N: 0.020834827929504376
+    mean_lift_gf: 2.1245611834320974
+    mean_drag_N: 0.01555762928244642
+    lift_to_drag: 1.3392032649223868
+    lift_coefficient: 1.3272994760197183
+    aero_power_W: 0.07188100906698668
+    damping_power_W: 0.002286806678654396
+    input_power_W: 0.07417085466454493
+    rotation_amplitude_deg: 67.91522084942052
+    alpha_midstroke_deg: 27.05585055647655
+    flip_phase_deg: -26.492435351059783
+    flip_duration: 0.18825000000000003
+    floquet_multipliers:
+    - [2.429587478730852, 0.0]
+    - [0.12769548046001467, 0.3873329340561194]
+    - [0.12769548046001467, -0.3873329340561194]
+    - [2.564994466986238e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.0008465372085854324
+  verification: {status: verified, energy_balance_error: 4.0971873893053e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.7261652177880453, 0.0]
+  - [0.11969038884717613, 0.38352850138421773]
+  - [0.11969038884717613, -0.38352850138421773]
+  - [1.960664835904601e-07, 0.0]
+  arclength: 12.02765071410556
+  newton_iterations: 3
+- parameter: 12.856643029395995
+  frequency_hz: 12.8566430294
+  initial_state: [-0.622780381229584, -0.1341140233765923, 36.18064481082907, -203.62723394605868]
+  metrics:
+    stroke_amplitude_deg: 42.452701593232874
+    mean_lift_N: 0.020819810054003015
+    mean_lift_gf: 2.123029786318775
+    mean_drag_N: 0.015539620515834606
+    lift_to_drag: 1.3397888341473967
+    lift_coefficient: 1.3259388536758008
+    aero_power_W: 0.07189839261403272
+    damping_power_W: 0.0022888158692555777
+    input_power_W: 0.07419026865436883
+    rotation_amplitude_deg: 67.91797711937195
+    alpha_midstroke_deg: 27.231614402410603
+    flip_phase_deg: -26.604701102475666
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [0.28396333789386596, 0.4186341094185613]
+    - [0.28396333789386596, -0.4186341094185613]
+    - [0.4671915246741538, 0.0]
+    - [8.772333655876057e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.00025468967496668844
+  verification: {status: verified, energy_balance_error: 4.1247607483219286e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.53910546805121, 0.0]
+  - [0.27442337615337997, 0.39727916758045123]
+  - [0.27442337615337997, -0.39727916758045123]
+  - [8.699134287482866e-07, 0.0]
+  arclength: 12.031041520578505
+  newton_iterations: 3
+- parameter: 12.860265770217861
+  frequency_hz: 12.8602657702
+  initial_state: [-0.6222908426284761, -0.12792199049672814, 36.12020193701219, -203.25394403345578]
+  metrics:
+    stroke_amplitude_deg: 42.401884823799804
+    mean_lift_N: 0.020775399526065712
+    mean_lift_gf: 2.118501172782317
+    mean_drag_N: 0.015513085737397661
+    lift_to_drag: 1.3392177338375757
+    lift_coefficient: 1.3255366613025996
+    aero_power_W: 0.07179718097869554
+    damping_power_W: 0.002288062799056382
+    input_power_W: 0.07408833015336372
+    rotation_amplitude_deg: 67.91689561273493
+    alpha_midstroke_deg: 27.4200109133462
+    flip_phase_deg: -26.71756904660235
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [0.1256065922033397, 0.5795536699210243]
+    - [0.1256065922033397, -0.5795536699210243]
+    - [0.014577502874547952, 0.0]
+    - [2.2178053525967994e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.165805337229724e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.1256065922033397, 0.5795536699210243]
+  - [0.1256065922033397, -0.5795536699210243]
+  - [0.014577502874547952, 0.0]
+  - [2.2178053525967994e-05, 0.0]
+  arclength: 12.035449568993332
+  newton_iterations: 3
+- parameter: 12.865051100038956
+  frequency_hz: 12.8650511
+  initial_state: [-0.6214605015125327, -0.1259205661335716, 36.04628676213685, -202.95033888092067]
+  metrics:
+    stroke_amplitude_deg: 42.33253448445346
+    mean_lift_N: 0.020736567580623408
+    mean_lift_gf: 2.114541416347418
+    mean_drag_N: 0.015498995996810067
+    lift_to_drag: 1.3379297333124878
+    lift_coefficient: 1.326410251558586
+    aero_power_W: 0.07165594021865082
+    damping_power_W: 0.002285167161280909
+    input_power_W: 0.07394420398031203
+    rotation_amplitude_deg: 67.91311241874918
+    alpha_midstroke_deg: 27.558485068842387
+    flip_phase_deg: -26.740635123596554
+    flip_duration: 0.18875000000000003
+    floquet_multipliers:
+    - [0.0973289050238223, 0.5659907640603781]
+    - [0.0973289050238223, -0.5659907640603781]
+    - [-0.0004025771144603124, 0.00043288157902576855]
+    - [-0.0004025771144603124, -0.00043288157902576855]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.187752675139332e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.0973289050238223, 0.5659907640603781]
+  - [0.0973289050238223, -0.5659907640603781]
+  - [-0.0004025771144603124, 0.00043288157902576855]
+  - [-0.0004025771144603124, -0.00043288157902576855]
+  arclength: 12.041180031932608
+  newton_iterations: 3
+- parameter: 12.871339372960083
+  frequency_hz: 12.871339373
+  initial_state: [-0.6203281082608373, -0.12476399950948511, 35.95066040990915, -202.5980905122713]
+  metrics:
+    stroke_amplitude_deg: 42.24105875047089
+    mean_lift_N: 0.020690228255919513
+    mean_lift_gf: 2.109816120277517
+    mean_drag_N: 0.015485393608621993
+    lift_to_drag: 1.3361125185994343
+    lift_coefficient: 1.3278859639211078
+    aero_power_W: 0.07146854146465531
+    damping_power_W: 0.002280933803680633
+    input_power_W: 0.07375257951463658
+    rotation_amplitude_deg: 67.90975407932333
+    alpha_midstroke_deg: 27.71360991290746
+    flip_phase_deg: -26.740616927314377
+    flip_duration: 0.18975
+    floquet_multipliers:
+    - [0.08727002439932813, 0.5577308225500485]
+    - [0.08727002439932813, -0.5577308225500485]
+    - [0.00011479790242398819, 0.0005843132093197893]
+    - [0.00011479790242398819, -0.0005843132093197893]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.209000310317442e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.08727002439932813, 0.5577308225500485]
+  - [0.08727002439932813, -0.5577308225500485]
+  - [0.00011479790242398819, 0.0005843132093197893]
+  - [0.00011479790242398819, -0.0005843132093197893]
+  arclength: 12.048629633753666
+  newton_iterations: 2
+- parameter: 12.881426459932916
+  frequency_hz: 12.8814264599
+  initial_state: [-0.6184835991424733, -0.12406727189968936, 35.79869419074996, -202.07091354505312]
+  metrics:
+    stroke_amplitude_deg: 42.094466976835555
+    mean_lift_N: 0.020619534734629675
+    mean_lift_gf: 2.1026073872963424
+    mean_drag_N: 0.015467266365389504
+    lift_to_drag: 1.3331078839354058
+    lift_coefficient: 1.3304957342781316
+    aero_power_W: 0.07116695078685689
+    damping_power_W: 0.0022738443882089664
+    input_power_W: 0.07344390718834391
+    rotation_amplitude_deg: 67.90215572719859
+    alpha_midstroke_deg: 27.9404843070037
+    flip_phase_deg: -26.716451889648372
+    flip_duration: 0.1915
+    floquet_multipliers:
+    - [0.07987082118065467, 0.5509488802203879]
+    - [0.07987082118065467, -0.5509488802203879]
+    - [0.004847654534777781, 0.0]
+    - [7.750151531752523e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.2372654140986794e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07987082118065467, 0.5509488802203879]
+  - [0.07987082118065467, -0.5509488802203879]
+  - [0.004847654534777781, 0.0]
+  - [7.750151531752523e-05, 0.0]
+  arclength: 12.060548996667361
+  newton_iterations: 2
+- parameter: 12.897580837889036
+  frequency_hz: 12.8975808379
+  initial_state: [-0.615526033461129, -0.12405867530768384, 35.55749192412615, -201.26673868789246]
+  metrics:
+    stroke_amplitude_deg: 41.86117947360384
+    mean_lift_N: 0.020509846120262982
+    mean_lift_gf: 2.0914222614514624
+    mean_drag_N: 0.015441479702509179
+    lift_to_drag: 1.3282306174925849
+    lift_coefficient: 1.3348594317262579
+    aero_power_W: 0.07068429848501173
+    damping_power_W: 0.0022622967462122647
+    input_power_W: 0.07294971538710915
+    rotation_amplitude_deg: 67.88850814086214
+    alpha_midstroke_deg: 28.280271038032538
+    flip_phase_deg: -26.653871575778663
+    flip_duration: 0.19400000000000003
+    floquet_multipliers:
+    - [0.07420276578539774, 0.5446364021229441]
+    - [0.07420276578539774, -0.5446364021229441]
+    - [0.010503546985891692, 0.0]
+    - [3.877454557698937e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.277132362470446e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.07420276578539774, 0.5446364021229441]
+  - [0.07420276578539774, -0.5446364021229441]
+  - [0.010503546985891692, 0.0]
+  - [3.877454557698937e-05, 0.0]
+  arclength: 12.079619977329271
+  newton_iterations: 2
+- parameter: 12.923461446608588
+  frequency_hz: 12.9234614466
+  initial_state: [-0.610834600887818, -0.12512772512319373, 35.175182944585856, -200.02580875371265]
+  metrics:
+    stroke_amplitude_deg: 41.49213624926997
+    mean_lift_N: 0.0203377712326088
+    mean_lift_gf: 2.0738755061727296
+    mean_drag_N: 0.015402688152750883
+    lift_to_drag: 1.3204040120085483
+    lift_coefficient: 1.3419200296074507
+    aero_power_W: 0.06991484292925372
+    damping_power_W: 0.0022438352170805454
+    input_power_W: 0.07216180716067426
+    rotation_amplitude_deg: 67.86804853832237
+    alpha_midstroke_deg: 28.712758584171
+    flip_phase_deg: -26.52819752450946
+    flip_duration: 0.1985
+    floquet_multipliers:
+    - [0.06704431725903874, 0.5375903092638149]
+    - [0.06704431725903874, -0.5375903092638149]
+    - [0.016524865572330318, 0.0]
+    - [2.5659330969243314e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.336108619102593e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.06704431725903874, 0.5375903092638149]
+  - [0.06704431725903874, -0.5375903092638149]
+  - [0.016524865572330318, 0.0]
+  - [2.5659330969243314e-05, 0.0]
+  arclength: 12.110133546388328
+  newton_iterations: 2
+- parameter: 12.964971852471509
+  frequency_hz: 12.9649718525
+  initial_state: [-0.6034732375507672, -0.12794552983437948, 34.57087789276175, -198.10374077423873]
+  metrics:
+    stroke_amplitude_deg: 40.91259395493594
+    mean_lift_N: 0.020066047321631156
+    mean_lift_gf: 2.046167378424962
+    mean_drag_N: 0.015341393298920883
+    lift_to_drag: 1.3079677269627528
+    lift_coefficient: 1.3530604988414443
+    aero_power_W: 0.0686929400114204
+    damping_power_W: 0.0022148411547986135
+    input_power_W: 0.07091092028709746
+    rotation_amplitude_deg: 67.83607340662309
+    alpha_midstroke_deg: 29.416090880457595
+    flip_phase_deg: -26.295728233253634
+    flip_duration: 0.20775000000000002
+    floquet_multipliers:
+    - [0.05951145833678034, 0.5300090024902421]
+    - [0.05951145833678034, -0.5300090024902421]
+    - [0.02376534392768784, 0.0]
+    - [2.1524916934490226e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.4268511334163905e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.05951145833678034, 0.5300090024902421]
+  - [0.05951145833678034, -0.5300090024902421]
+  - [0.02376534392768784, 0.0]
+  - [2.1524916934490226e-05, 0.0]
+  arclength: 12.158955256882818
+  newton_iterations: 2
+- parameter: 13.031637111072895
+  frequency_hz: 13.0316371111
+  initial_state: [-0.59202221323601, -0.1337410605933745, 33.62170059793317, -195.13502962227705]
+  metrics:
+    stroke_amplitude_deg: 40.01024875559242
+    mean_lift_N: 0.019635873764886555
+    mean_lift_gf: 2.0023018834042774
+    mean_drag_N: 0.015239921427725907
+    lift_to_drag: 1.2884498032360663
+    lift_coefficient: 1.3703210969253894
+    aero_power_W: 0.06676427653880762
+    damping_power_W: 0.0021703915618592555
+    input_power_W: 0.06893781988157918
+    rotation_amplitude_deg: 67.7838001208455
+    alpha_midstroke_deg: 30.364826104991312
+    flip_phase_deg: -25.878063318260608
+    flip_duration: 0.33675000000000005
+    floquet_multipliers:
+    - [0.04982461043269064, 0.5188733520891137]
+    - [0.04982461043269064, -0.5188733520891137]
+    - [0.03318673397878345, 0.0]
+    - [1.9954162457659568e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.571918458865818e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.04982461043269064, 0.5188733520891137]
+  - [0.04982461043269064, -0.5188733520891137]
+  - [0.03318673397878345, 0.0]
+  - [1.9954162457659568e-05, 0.0]
+  arclength: 12.237069993674003
+  newton_iterations: 2
+- parameter: 13.138973229204478
+  frequency_hz: 13.1389732292
+  initial_state: [-0.574571834006578, -0.14375864537301372, 32.14680701550379, -190.60065310515205]
+  metrics:
+    stroke_amplitude_deg: 38.628150923329926
+    mean_lift_N: 0.018955894130011842
+    mean_lift_gf: 1.9329632575866216
+    mean_drag_N: 0.015063948254724235
+    lift_to_drag: 1.258361606763157
+    lift_coefficient: 1.3961309377098308
+    aero_power_W: 0.06374898092489872
+    damping_power_W: 0.0021052496231613927
+    input_power_W: 0.06585740299704926
+    rotation_amplitude_deg: 67.70380286786835
+    alpha_midstroke_deg: 31.76105455226329
+    flip_phase_deg: -25.147011747071915
+    flip_duration: 0.3295
+    floquet_multipliers:
+    - [0.035065720175159784, 0.504126800450605]
+    - [0.035065720175159784, -0.504126800450605]
+    - [0.04429301537928968, 0.0]
+    - [1.955914494797203e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.817148634427099e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.035065720175159784, 0.504126800450605]
+  - [0.035065720175159784, -0.504126800450605]
+  - [0.04429301537928968, 0.0]
+  - [1.955914494797203e-05, 0.0]
+  arclength: 12.3620535725399
+  newton_iterations: 2
+- parameter: 13.312355821382683
+  frequency_hz: 13.3123558214
+  initial_state: [-0.5486960628757156, -0.1566151616624491, 29.891932847109555, -183.82452736695657]
+  metrics:
+    stroke_amplitude_deg: 36.56125187296349
+    mean_lift_N: 0.017884738613143183
+    mean_lift_gf: 1.823735792869449
+    mean_drag_N: 0.014740461509581915
+    lift_to_drag: 1.2133092713221603
+    lift_coefficient: 1.4323304296027601
+    aero_power_W: 0.05910105360089044
+    damping_power_W: 0.0020188836437235124
+    input_power_W: 0.061123164371724895
+    rotation_amplitude_deg: 67.58384639969698
+    alpha_midstroke_deg: 33.81114594544645
+    flip_phase_deg: -23.943496234501872
+    flip_duration: 0.31725000000000003
+    floquet_multipliers:
+    - [0.017066546388207447, 0.4846418248086966]
+    - [0.017066546388207447, -0.4846418248086966]
+    - [0.04960041252810107, 0.0]
+    - [2.6885196228384583e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.279712109330601e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.017066546388207447, 0.4846418248086966]
+  - [0.017066546388207447, -0.4846418248086966]
+  - [0.04960041252810107, 0.0]
+  - [2.6885196228384583e-05, 0.0]
+  arclength: 12.562027298725333
+  newton_iterations: 3
+- parameter: 13.53993955359922
+  frequency_hz: 13.5399395536
+  initial_state: [-0.5185316300625065, -0.15715732918985, 27.134817401642902, -175.94307183641803]
+  metrics:
+    stroke_amplitude_deg: 34.11410371195587
+    mean_lift_N: 0.01650675138104339
+    mean_lift_gf: 1.6832202006845753
+    mean_drag_N: 0.014228157961193201
+    lift_to_drag: 1.160146761517898
+    lift_coefficient: 1.4678199946141717
+    aero_power_W: 0.053339436764448106
+    damping_power_W: 0.001945721637209872
+    input_power_W: 0.055288540795898386
+    rotation_amplitude_deg: 67.44868153524627
+    alpha_midstroke_deg: 36.209029861837465
+    flip_phase_deg: -22.6158920499795
+    flip_duration: 0.29875
+    floquet_multipliers:
+    - [0.0030957345584411086, 0.46054343259413116]
+    - [0.0030957345584411086, -0.46054343259413116]
+    - [0.03164392851291578, 0.0]
+    - [7.380673304556929e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.117712986664584e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.0030957345584411086, 0.46054343259413116]
+  - [0.0030957345584411086, -0.46054343259413116]
+  - [0.03164392851291578, 0.0]
+  - [7.380673304556929e-05, 0.0]
+  arclength: 12.821993142766397
+  newton_iterations: 3
+- parameter: 13.83176610223171
+  frequency_hz: 13.8317661022
+  initial_state: [-0.48625053699616466, -0.08419226736769661, 23.69456343344118, -167.4400415911235]
+  metrics:
+    stroke_amplitude_deg: 31.3380266111817
+    mean_lift_N: 0.014589630026866602
+    mean_lift_gf: 1.487728227974548
+    mean_drag_N: 0.013278905845844537
+    lift_to_drag: 1.0987072426176017
+    lift_coefficient: 1.473188389413852
+    aero_power_W: 0.04603918117412222
+    damping_power_W: 0.0019470707140714508
+    input_power_W: 0.04799016416255149
+    rotation_amplitude_deg: 67.3324354401253
+    alpha_midstroke_deg: 39.466892138551096
+    flip_phase_deg: -22.58789531602737
+    flip_duration: 0.26525
+    floquet_multipliers:
+    - [0.016409569648178454, 0.37734699099301283]
+    - [0.016409569648178454, -0.37734699099301283]
+    - [0.005063760555565369, 0.0]
+    - [0.0014762391070382464, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.15224208144722e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.016409569648178454, 0.37734699099301283]
+  - [0.016409569648178454, -0.37734699099301283]
+  - [0.005063760555565369, 0.0]
+  - [0.0014762391070382464, 0.0]
+  arclength: 13.15994874001978
+  newton_iterations: 4
+- parameter: 13.906298570928099
+  frequency_hz: 13.9062985709
+  initial_state: [-0.4809993518871261, 0.0072867470590294945, 22.510635145456895, -164.52746824189055]
+  metrics:
+    stroke_amplitude_deg: 30.68626184453983
+    mean_lift_N: 0.01381382457288211
+    mean_lift_gf: 1.4086180880200792
+    mean_drag_N: 0.012749796893246382
+    lift_to_drag: 1.0834544807689719
+    lift_coefficient: 1.4391810616564475
+    aero_power_W: 0.043674339941309
+    damping_power_W: 0.0020013935857070716
+    input_power_W: 0.045680067042093826
+    rotation_amplitude_deg: 67.33711930697785
+    alpha_midstroke_deg: 40.76695482452011
+    flip_phase_deg: -24.2566746341061
+    flip_duration: 0.246625
+    floquet_multipliers:
+    - [0.5145113208957861, 0.0]
+    - [-0.11088608627017016, 0.29469798406435177]
+    - [-0.11088608627017016, -0.29469798406435177]
+    - [3.02939825284971e-05, 0.0]
+    stable: true
+    periodicity_residual: 0.0004022443034648259
+  verification: {status: verified, energy_balance_error: 9.486665318942896e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.5094006554367261, 0.0]
+  - [-0.11105544853144743, 0.2948938111656609]
+  - [-0.11105544853144743, -0.2948938111656609]
+  - [3.181532440177345e-05, 0.0]
+  arclength: 13.26978430912713
+  newton_iterations: 3
+- parameter: 13.904900046380224
+  frequency_hz: 13.9049000464
+  initial_state: [-0.48544838893987224, 0.12339733929709382, 21.858213607223885, -161.42326221724574]
+  metrics:
+    stroke_amplitude_deg: 30.717057253719968
+    mean_lift_N: 0.013323604176102814
+    mean_lift_gf: 1.358629519367247
+    mean_drag_N: 0.012280378709270257
+    lift_to_drag: 1.0849505940761455
+    lift_coefficient: 1.3856046624974208
+    aero_power_W: 0.04275957928356311
+    damping_power_W: 0.0020690772717759567
+    input_power_W: 0.044833429721955496
+    rotation_amplitude_deg: 67.3798012727288
+    alpha_midstroke_deg: 41.49145073563725
+    flip_phase_deg: -26.836747673982103
+    flip_duration: 0.23
+    floquet_multipliers:
+    - [2.2244479463540854, 0.0]
+    - [-0.18798710431815074, 0.40852699254614083]
+    - [-0.18798710431815074, -0.40852699254614083]
+    - [4.639374773033417e-06, 0.0]
+    stable: false
+    periodicity_residual: 0.00235996730917854
+  verification: {status: verified, energy_balance_error: 0.00010646445400300983}
+  stable: false
+  collocation_multipliers:
+  - [2.17123373945852, 0.0]
+  - [-0.18813186834561096, 0.4073538382776254]
+  - [-0.18813186834561096, -0.4073538382776254]
+  - [5.005673029602132e-06, 0.0]
+  arclength: 13.341177429046908
+  newton_iterations: 3
+- parameter: 13.851320697135401
+  frequency_hz: 13.8513206971
+  initial_state: [-0.4965222179688737, 0.24419466671659956, 21.596097744903854, -157.22510861627921]
+  metrics:
+    stroke_amplitude_deg: 31.23065983662732
+    mean_lift_N: 0.013082077539838895
+    mean_lift_gf: 1.334000656680813
+    mean_drag_N: 0.011886880783240092
+    lift_to_drag: 1.1005475514050727
+    lift_coefficient: 1.3263086467496503
+    aero_power_W: 0.043000889572157995
+    damping_power_W: 0.002133228307861117
+    input_power_W: 0.04513204001636998
+    rotation_amplitude_deg: 67.44188133987731
+    alpha_midstroke_deg: 24.553982457213497
+    flip_phase_deg: -29.76455256708163
+    flip_duration: 0.217
+    floquet_multipliers:
+    - [10.575554034862565, 0.0]
+    - [-0.13026310742087116, 0.49955254742733907]
+    - [-0.13026310742087116, -0.49955254742733907]
+    - [8.958163787343979e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.603965715660562e-05}
+  stable: false
+  collocation_multipliers:
+  - [10.575554034862565, 0.0]
+  - [-0.13026310742087116, 0.49955254742733907]
+  - [-0.13026310742087116, -0.49955254742733907]
+  - [8.958163787343979e-07, 0.0]
+  arclength: 13.433988484942619
+  newton_iterations: 8
+- parameter: 13.843460404930825
+  frequency_hz: 13.8434604049
+  initial_state: [-0.4981584097232112, 0.2615226552385851, 21.565675767362524, -156.42983437150673]
+  metrics:
+    stroke_amplitude_deg: 31.310848800336974
+    mean_lift_N: 0.013054242875822903
+    mean_lift_gf: 1.331162310862823
+    mean_drag_N: 0.011832010769480704
+    lift_to_drag: 1.1032987655399034
+    lift_coefficient: 1.3182119731682287
+    aero_power_W: 0.04307835512937376
+    damping_power_W: 0.0021407112974419153
+    input_power_W: 0.04521699198058987
+    rotation_amplitude_deg: 67.45089222008906
+    alpha_midstroke_deg: 24.447520232698842
+    flip_phase_deg: -30.203758927116095
+    flip_duration: 0.21525
+    floquet_multipliers:
+    - [2.50130147226258, 0.0]
+    - [-0.06284541398909133, 0.5099450611934168]
+    - [-0.06284541398909133, -0.5099450611934168]
+    - [3.9899632512430516e-06, 0.0]
+    stable: false
+    periodicity_residual: 0.001079146615427612
+  verification: {status: verified, energy_balance_error: -4.587758130162602e-05}
+  stable: false
+  collocation_multipliers:
+  - [2.224246492729261, 0.0]
+  - [-0.05575785757051693, 0.5116070067786058]
+  - [-0.05575785757051693, -0.5116070067786058]
+  - [4.58271769716654e-06, 0.0]
+  arclength: 13.447910143326975
+  newton_iterations: 5
+- parameter: 13.843100357334105
+  frequency_hz: 13.8431003573
+  initial_state: [-0.4983260533547401, 0.26496830479080435, 21.553193332095386, -156.2317907705642]
+  metrics:
+    stroke_amplitude_deg: 31.31676873331067
+    mean_lift_N: 0.013045135925891333
+    mean_lift_gf: 1.330233660413223
+    mean_drag_N: 0.011820344660378701
+    lift_to_drag: 1.1036172210458532
+    lift_coefficient: 1.3168628766161792
+    aero_power_W: 0.04308343007959866
+    damping_power_W: 0.0021416158348688775
+    input_power_W: 0.045222972475148754
+    rotation_amplitude_deg: 67.45204747311335
+    alpha_midstroke_deg: 24.444461518973664
+    flip_phase_deg: -30.293777885991453
+    flip_duration: 0.21525
+    floquet_multipliers:
+    - [0.9217670956897346, 0.0]
+    - [-0.005610358625244984, 0.5551374196071385]
+    - [-0.005610358625244984, -0.5551374196071385]
+    - [9.359365426010726e-06, 0.0]
+    stable: true
+    periodicity_residual: 0.0005843789075827758
+  verification: {status: verified, energy_balance_error: -4.584924885074781e-05}
+  stable: true
+  collocation_multipliers:
+  - [0.8176612876651502, 0.0]
+  - [0.0016115350248402799, 0.5630931718891546]
+  - [0.0016115350248402799, -0.5630931718891546]
+  - [9.96089059381537e-06, 0.0]
+  arclength: 13.450172412814434
+  newton_iterations: 3
+- parameter: 13.84484086700687
+  frequency_hz: 13.844840867
+  initial_state: [-0.49823479038411267, 0.26892716234255876, 21.527118022297934, -155.94077999016204]
+  metrics:
+    stroke_amplitude_deg: 31.305397243344103
+    mean_lift_N: 0.013028056428538154
+    mean_lift_gf: 1.328492036377168
+    mean_drag_N: 0.011805537220754805
+    lift_to_drag: 1.1035547290159817
+    lift_coefficient: 1.3157634779810026
+    aero_power_W: 0.04306916712192233
+    damping_power_W: 0.002141671155641048
+    input_power_W: 0.045208766502054396
+    rotation_amplitude_deg: 67.45301712488252
+    alpha_midstroke_deg: 24.498322769821666
+    flip_phase_deg: -30.401254864517345
+    flip_duration: 0.21550000000000002
+    floquet_multipliers:
+    - [-0.060967490181052464, 0.6926351865834709]
+    - [-0.060967490181052464, -0.6926351865834709]
+    - [0.13621461206773547, 0.0]
+    - [3.7918031203365106e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.582685326949434e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.060967490181052464, 0.6926351865834709]
+  - [-0.060967490181052464, -0.6926351865834709]
+  - [0.13621461206773547, 0.0]
+  - [3.7918031203365106e-05, 0.0]
+  arclength: 13.453113363148129
+  newton_iterations: 3
+- parameter: 13.848119666757693
+  frequency_hz: 13.8481196668
+  initial_state: [-0.4978761719888909, 0.270955800798844, 21.500641277282767, -155.7231342202006]
+  metrics:
+    stroke_amplitude_deg: 31.279515540407974
+    mean_lift_N: 0.013011914116843395
+    mean_lift_gf: 1.3268459786821591
+    mean_drag_N: 0.011796389504186568
+    lift_to_drag: 1.1030420886174905
+    lift_coefficient: 1.315685558148294
+    aero_power_W: 0.043039092184893026
+    damping_power_W: 0.0021406216547721164
+    input_power_W: 0.04517764348558407
+    rotation_amplitude_deg: 67.45220318350893
+    alpha_midstroke_deg: 24.48622733384894
+    flip_phase_deg: -30.460521037418196
+    flip_duration: 0.21575
+    floquet_multipliers:
+    - [-0.1191905463851538, 0.6944061225341424]
+    - [-0.1191905463851538, -0.6944061225341424]
+    - [0.04680578684887808, 0.0]
+    - [0.0001110674341629326, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.58269604463347e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.1191905463851538, 0.6944061225341424]
+  - [-0.1191905463851538, -0.6944061225341424]
+  - [0.04680578684887808, 0.0]
+  - [0.0001110674341629326, 0.0]
+  arclength: 13.456936598581933
+  newton_iterations: 3
+- parameter: 13.852601412262128
+  frequency_hz: 13.8526014123
+  initial_state: [-0.4973373306537855, 0.27223319210466634, 21.47074541971741, -155.51756409515738]
+  metrics:
+    stroke_amplitude_deg: 31.242968258769327
+    mean_lift_N: 0.012994221676826748
+    mean_lift_gf: 1.3250418518889475
+    mean_drag_N: 0.011789007070358376
+    lift_to_drag: 1.102232070883959
+    lift_coefficient: 1.3161203094338119
+    aero_power_W: 0.04299695387242537
+    damping_power_W: 0.0021388766247884623
+    input_power_W: 0.0451337616182574
+    rotation_amplitude_deg: 67.45035417255004
+    alpha_midstroke_deg: 24.457105568373834
+    flip_phase_deg: -30.50205993146074
+    flip_duration: 0.21600000000000003
+    floquet_multipliers:
+    - [-0.14439574732315846, 0.6858329692238446]
+    - [-0.14439574732315846, -0.6858329692238446]
+    - [0.01756694995028361, 0.0]
+    - [0.000299327621537852, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.583883288823529e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.14439574732315846, 0.6858329692238446]
+  - [-0.14439574732315846, -0.6858329692238446]
+  - [0.01756694995028361, 0.0]
+  - [0.000299327621537852, 0.0]
+  arclength: 13.461906804645878
+  newton_iterations: 2
+- parameter: 13.859892272049006
+  frequency_hz: 13.859892272
+  initial_state: [-0.49642627647252374, 0.27319886906022245, 21.426683500979294, -155.25181683670556]
+  metrics:
+    stroke_amplitude_deg: 31.18279310403202
+    mean_lift_N: 0.012968685379475441
+    mean_lift_gf: 1.3224378742460923
+    mean_drag_N: 0.01178079886579096
+    lift_to_drag: 1.1008324246273198
+    lift_coefficient: 1.3172214364230292
+    aero_power_W: 0.04292749892628276
+    damping_power_W: 0.0021358110795898348
+    input_power_W: 0.045061243191790404
+    rotation_amplitude_deg: 67.44741945454581
+    alpha_midstroke_deg: 24.45797764715368
+    flip_phase_deg: -30.540011061165846
+    flip_duration: 0.21675000000000003
+    floquet_multipliers:
+    - [-0.16148551619387766, 0.6748450571532629]
+    - [-0.16148551619387766, -0.6748450571532629]
+    - [0.0020002392048254092, 0.0013391137036403565]
+    - [0.0020002392048254092, -0.0013391137036403565]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.586677898331375e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.16148551619387766, 0.6748450571532629]
+  - [-0.16148551619387766, -0.6748450571532629]
+  - [0.0020002392048254092, 0.0013391137036403565]
+  - [0.0020002392048254092, -0.0013391137036403565]
+  arclength: 13.46985913434819
+  newton_iterations: 2
+- parameter: 13.871634915533509
+  frequency_hz: 13.8716349155
+  initial_state: [-0.4949310551266419, 0.27370244642926655, 21.359973432066106, -154.88897240476473]
+  metrics:
+    stroke_amplitude_deg: 31.085506231365276
+    mean_lift_N: 0.012930583851744422
+    mean_lift_gf: 1.3185525996894374
+    mean_drag_N: 0.011771095621058344
+    lift_to_drag: 1.098502999891681
+    lift_coefficient: 1.3193484680181011
+    aero_power_W: 0.04281465546457396
+    damping_power_W: 0.0021306690913439146
+    input_power_W: 0.0449432607712408
+    rotation_amplitude_deg: 67.44252318572956
+    alpha_midstroke_deg: 24.50629743335315
+    flip_phase_deg: -30.57272014018993
+    flip_duration: 0.21825
+    floquet_multipliers:
+    - [-0.1721794983157184, 0.6654887105859105]
+    - [-0.1721794983157184, -0.6654887105859105]
+    - [-0.0010591537325705062, 0.0022539878564511564]
+    - [-0.0010591537325705062, -0.0022539878564511564]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.591978066706653e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.1721794983157184, 0.6654887105859105]
+  - [-0.1721794983157184, -0.6654887105859105]
+  - [-0.0010591537325705062, 0.0022539878564511564]
+  - [-0.0010591537325705062, -0.0022539878564511564]
+  arclength: 13.48258286187189
+  newton_iterations: 2
+- parameter: 13.890481033788378
+  frequency_hz: 13.8904810338
+  initial_state: [-0.49251662602159857, 0.27347390463823085, 21.257390400202933, -154.37146850514836]
+  metrics:
+    stroke_amplitude_deg: 30.929691035875596
+    mean_lift_N: 0.012872427115710919
+    mean_lift_gf: 1.3126222630267135
+    mean_drag_N: 0.01175878295063573
+    lift_to_drag: 1.094707434413098
+    lift_coefficient: 1.3230835733784099
+    aero_power_W: 0.0426329421931723
+    damping_power_W: 0.0021222401761474934
+    input_power_W: 0.044753123117763645
+    rotation_amplitude_deg: 67.43412556433442
+    alpha_midstroke_deg: 24.47349765638386
+    flip_phase_deg: -30.59693876136693
+    flip_duration: 0.22025
+    floquet_multipliers:
+    - [-0.18044678548528165, 0.6564917071645541]
+    - [-0.18044678548528165, -0.6564917071645541]
+    - [-0.0022932391287373796, 0.0011832093335269272]
+    - [-0.0022932391287373796, -0.0011832093335269272]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.6013583247082305e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.18044678548528165, 0.6564917071645541]
+  - [-0.18044678548528165, -0.6564917071645541]
+  - [-0.0022932391287373796, 0.0011832093335269272]
+  - [-0.0022932391287373796, -0.0011832093335269272]
+  arclength: 13.502940825909809
+  newton_iterations: 2
+- parameter: 13.92069520551911
+  frequency_hz: 13.9206952055
+  initial_state: [-0.48866106562013145, 0.27203594683264787, 21.09791233115302, -153.6096609695934]
+  metrics:
+    stroke_amplitude_deg: 30.681944711913328
+    mean_lift_N: 0.012782218736388906
+    mean_lift_gf: 1.3034235683326014
+    mean_drag_N: 0.011741914991639383
+    lift_to_drag: 1.0885974515647792
+    lift_coefficient: 1.3293250874126947
+    aero_power_W: 0.042341426288432286
+    damping_power_W: 0.002108607160784504
+    input_power_W: 0.04444798111860806
+    rotation_amplitude_deg: 67.41925821072508
+    alpha_midstroke_deg: 24.559815423067885
+    flip_phase_deg: -30.605277149156215
+    flip_duration: 0.22400000000000003
+    floquet_multipliers:
+    - [-0.18846591903880805, 0.6469135791115084]
+    - [-0.18846591903880805, -0.6469135791115084]
+    - [-0.0026746461352636724, 3.179052540824433e-05]
+    - [-0.0026746461352636724, -3.179052540824433e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.617376441137863e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.18846591903880805, 0.6469135791115084]
+  - [-0.18846591903880805, -0.6469135791115084]
+  - [-0.0026746461352636724, 3.179052540824433e-05]
+  - [-0.0026746461352636724, -3.179052540824433e-05]
+  arclength: 13.53551356837048
+  newton_iterations: 2
+- parameter: 13.969135085149173
+  frequency_hz: 13.9691350851
+  initial_state: [-0.4825659855444398, 0.26850072552883636, 20.848748969283097, -152.46872151957135]
+  metrics:
+    stroke_amplitude_deg: 30.291085271101004
+    mean_lift_N: 0.012641041549915254
+    mean_lift_gf: 1.2890275017376223
+    mean_drag_N: 0.011717086490219642
+    lift_to_drag: 1.078855358835735
+    lift_coefficient: 1.339450684975665
+    aero_power_W: 0.04187503701157609
+    damping_power_W: 0.0020867750263568073
+    input_power_W: 0.04395977041505396
+    rotation_amplitude_deg: 67.39800128145463
+    alpha_midstroke_deg: 24.51930951125595
+    flip_phase_deg: -30.58046151816383
+    flip_duration: 0.23125
+    floquet_multipliers:
+    - [-0.19811741684321982, 0.6340633046151913]
+    - [-0.19811741684321982, -0.6340633046151913]
+    - [-0.0025258830997465414, 0.0013068017750954921]
+    - [-0.0025258830997465414, -0.0013068017750954921]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.644298320176434e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.19811741684321982, 0.6340633046151913]
+  - [-0.19811741684321982, -0.6340633046151913]
+  - [-0.0025258830997465414, 0.0013068017750954921]
+  - [-0.0025258830997465414, -0.0013068017750954921]
+  arclength: 13.587629956307552
+  newton_iterations: 2
+- parameter: 14.046846311720378
+  frequency_hz: 14.0468463117
+  initial_state: [-0.47304675774194893, 0.26116405301585083, 20.460119045730384, -150.75488739425077]
+  metrics:
+    stroke_amplitude_deg: 29.680683916187867
+    mean_lift_N: 0.012419542052002635
+    mean_lift_gf: 1.2664408388188255
+    mean_drag_N: 0.011678168523257235
+    lift_to_drag: 1.063483715555992
+    lift_coefficient: 1.3555410816512035
+    aero_power_W: 0.04113148983706955
+    damping_power_W: 0.0020521875310021993
+    input_power_W: 0.043181652426176546
+    rotation_amplitude_deg: 67.36285645455368
+    alpha_midstroke_deg: 24.59476870289534
+    flip_phase_deg: -30.481985307118467
+    flip_duration: 0.24775
+    floquet_multipliers:
+    - [-0.21004616947820148, 0.616248234888731]
+    - [-0.21004616947820148, -0.616248234888731]
+    - [-0.0015224891562227048, 0.0026684400389180387]
+    - [-0.0015224891562227048, -0.0026684400389180387]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.689357126079297e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.21004616947820148, 0.616248234888731]
+  - [-0.21004616947820148, -0.616248234888731]
+  - [-0.0015224891562227048, 0.0026684400389180387]
+  - [-0.0015224891562227048, -0.0026684400389180387]
+  arclength: 13.67101617700687
+  newton_iterations: 2
+- parameter: 14.171676104338486
+  frequency_hz: 14.1716761043
+  initial_state: [-0.4584078386136377, 0.246867974716064, 19.85817642442464, -148.2013701778281]
+  metrics:
+    stroke_amplitude_deg: 28.741279688406493
+    mean_lift_N: 0.012073608612690228
+    mean_lift_gf: 1.2311654451510177
+    mean_drag_N: 0.011613623585120803
+    lift_to_drag: 1.0396073649363624
+    lift_coefficient: 1.380686335777537
+    aero_power_W: 0.03995442143433907
+    damping_power_W: 0.001998332945204716
+    input_power_W: 0.041950755520889574
+    rotation_amplitude_deg: 67.30706150176592
+    alpha_midstroke_deg: 24.59982338924204
+    flip_phase_deg: -30.219004564484674
+    flip_duration: 0.47150000000000003
+    floquet_multipliers:
+    - [-0.22674924368887042, 0.5900769740117445]
+    - [-0.22674924368887042, -0.5900769740117445]
+    - [0.0012301970389095053, 0.003380450028763667]
+    - [0.0012301970389095053, -0.003380450028763667]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.764773910246608e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.22674924368887042, 0.5900769740117445]
+  - [-0.22674924368887042, -0.5900769740117445]
+  - [0.0012301970389095053, 0.003380450028763667]
+  - [0.0012301970389095053, -0.003380450028763667]
+  arclength: 13.804434130125776
+  newton_iterations: 2
+- parameter: 14.372610242425473
+  frequency_hz: 14.3726102424
+  initial_state: [-0.4364290950869863, 0.22038507539484342, 18.938748300787253, -144.45978416663976]
+  metrics:
+    stroke_amplitude_deg: 27.327665967004265
+    mean_lift_N: 0.011540292376742518
+    mean_lift_gf: 1.1767823239069934
+    mean_drag_N: 0.011500473280113555
+    lift_to_drag: 1.003462387647804
+    lift_coefficient: 1.4192307260965715
+    aero_power_W: 0.03811675849156706
+    damping_power_W: 0.0019172418975447188
+    input_power_W: 0.040032042799662104
+    rotation_amplitude_deg: 67.21977011931409
+    alpha_midstroke_deg: 24.554117156163116
+    flip_phase_deg: -29.60560062820671
+    flip_duration: 0.47025
+    floquet_multipliers:
+    - [-0.24896350300624917, 0.5549609500661038]
+    - [-0.24896350300624917, -0.5549609500661038]
+    - [0.01420864260415582, 0.0]
+    - [0.0013229546530406327, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.890056346786121e-05}
+  stable: true
+  collocation_multipliers:
+  - [-0.24896350300624917, 0.5549609500661038]
+  - [-0.24896350300624917, -0.5549609500661038]
+  - [0.01420864260415582, 0.0]
+  - [0.0013229546530406327, 0.0]
+  arclength: 14.017902855116027
+  newton_iterations: 2
+- parameter: 14.697019592304573
+  frequency_hz: 14.6970195923
+  initial_state: [-0.40457960045151264, 0.17516632360623038, 17.56969203302634, -139.08600686558808]
+  metrics:
+    stroke_amplitude_deg: 25.272719176765616
+    mean_lift_N: 0.01074242774011574
+    mean_lift_gf: 1.0954227733339865
+    mean_drag_N: 0.011293545616591998
+    lift_to_drag: 0.9512006330707533
+    lift_coefficient: 1.4772449795028721
+    aero_power_W: 0.03533401982290814
+    damping_power_W: 0.0018031964876870457
+    input_power_W: 0.03713532514485754
+    rotation_amplitude_deg: 67.08754197106062
+    alpha_midstroke_deg: 24.58893134283328
+    flip_phase_deg: -28.318038084752835
     flip_duration: 0.468
     floquet_multipliers:
-    - [-0.2797458185166517, 0.509322351434956]
-    - [-0.2797458185166517, -0.509322351434956]
-    - [0.0373091188890613, 0.0]
-    - [0.0008296213759137414, 0.0]
+    - [-0.2804287696479757, 0.5085352194983692]
+    - [-0.2804287696479757, -0.5085352194983692]
+    - [0.03756357676487561, 0.0]
+    - [0.0008224933361714374, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.94746038983125e-05}
+  verification: {status: unverified, energy_balance_error: -5.092632770193498e-05}
   stable: true
   collocation_multipliers:
-  - [-0.2797458185166517, 0.509322351434956]
-  - [-0.2797458185166517, -0.509322351434956]
-  - [0.0373091188890613, 0.0]
-  - [0.0008296213759137414, 0.0]
-  arclength: 14.494663348833816
-  newton_iterations: 2
-- parameter: 14.955473692621107
-  frequency_hz: 14.9554736926
-  initial_state: [-0.3820071972225386, 0.14095015577513526, 16.57108842318254, -135.23510210878376]
-  metrics:
-    stroke_amplitude_deg: 23.8119169936625
-    mean_lift_N: 0.010163270282535988
-    mean_lift_gf: 1.0363651483978715
-    mean_drag_N: 0.011111541707059533
-    lift_to_drag: 0.9146588790715624
-    lift_coefficient: 1.5203969165481446
-    aero_power_W: 0.033292938300154805
-    damping_power_W: 0.0017279916110551786
-    input_power_W: 0.03501914451436679
-    rotation_amplitude_deg: 66.99192601386721
-    alpha_midstroke_deg: 24.640921811044773
-    flip_phase_deg: -27.168638549019484
-    flip_duration: 0.4665
-    floquet_multipliers:
-    - [-0.3035546390219629, 0.47721603455119704]
-    - [-0.3035546390219629, -0.47721603455119704]
-    - [0.051987747625675616, 0.0]
-    - [0.0008140193101358788, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.098345113666795e-05}
-  stable: true
-  collocation_multipliers:
-  - [-0.3035546390219629, 0.47721603455119704]
-  - [-0.3035546390219629, -0.47721603455119704]
-  - [0.051987747625675616, 0.0]
-  - [0.0008140193101358788, 0.0]
-  arclength: 14.769692659562324
+  - [-0.2804287696479757, 0.5085352194983692]
+  - [-0.2804287696479757, -0.5085352194983692]
+  - [0.03756357676487561, 0.0]
+  - [0.0008224933361714374, 0.0]
+  arclength: 14.359452815100429
   newton_iterations: 2
 - parameter: 15.0
   frequency_hz: 15.0
-  initial_state: [-0.37834460085810456, 0.13538202313966036, 16.40673334060081, -134.60451900121507]
+  initial_state: [-0.3783446461631822, 0.13538512047287582, 16.40664466969632, -134.60415594618874]
   metrics:
-    stroke_amplitude_deg: 23.574548044510365
-    mean_lift_N: 0.010068402060289477
-    mean_lift_gf: 1.0266912819657557
-    mean_drag_N: 0.011079170493600866
-    lift_to_drag: 0.9087685820978032
-    lift_coefficient: 1.527579606882307
-    aero_power_W: 0.03295701948335524
-    damping_power_W: 0.0017164171230122582
-    input_power_W: 0.03467166023881542
-    rotation_amplitude_deg: 66.97547844862484
-    alpha_midstroke_deg: 24.56227062248752
-    flip_phase_deg: -26.96657585581697
+    stroke_amplitude_deg: 23.574583781156186
+    mean_lift_N: 0.010068258460705101
+    mean_lift_gf: 1.026676638883319
+    mean_drag_N: 0.011079459049979845
+    lift_to_drag: 0.9087319530030139
+    lift_coefficient: 1.5275531886921159
+    aero_power_W: 0.03295695577378981
+    damping_power_W: 0.0017164145758171215
+    input_power_W: 0.03467154186386457
+    rotation_amplitude_deg: 66.97531452732578
+    alpha_midstroke_deg: 24.562444154915564
+    flip_phase_deg: -26.966640243284125
     flip_duration: 0.46599999999999997
     floquet_multipliers:
-    - [-0.30738480017676234, 0.4720831790668343]
-    - [-0.30738480017676234, -0.4720831790668343]
-    - [0.05390525028612521, 0.0]
-    - [0.0008321435248970334, 0.0]
+    - [-0.30740715367518734, 0.47208194184633534]
+    - [-0.30740715367518734, -0.47208194184633534]
+    - [0.05390397746217538, 0.0]
+    - [0.0008321456041046134, 0.0]
     stable: true
-    periodicity_residual: 0.0001425601125725956
-  verification: {status: verified, energy_balance_error: -5.123399167636458e-05}
+    periodicity_residual: 0.0001363160718782742
+  verification: {status: verified, energy_balance_error: -5.273736453785835e-05}
   stable: true
   collocation_multipliers:
-  - [-0.30724820368430783, 0.47198873510012335]
-  - [-0.30724820368430783, -0.47198873510012335]
-  - [0.053948860735321694, 0.0]
-  - [0.0008239327714577877, 0.0]
-  arclength: 14.815991797280233
+  - [-0.30764787492163315, 0.47207343298087745]
+  - [-0.30764787492163315, -0.47207343298087745]
+  - [0.05388884788375933, 0.0]
+  - [0.000818374986921536, 0.0]
+  arclength: 14.676877727620898
   newton_iterations: 2

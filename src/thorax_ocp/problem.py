@@ -325,7 +325,8 @@ class SweepStudy(_Spec):
     target_newton_iterations: Int = Field(6, ge=1, description="the step grows below, shrinks above")
     verify: Literal["all", "special", "none"] = Field("all", description=(
         "CVODES verification (periodicity residual, Floquet multipliers): every branch point, "
-        "only the ends and special points, or none (multipliers of the collocation monodromy)"))
+        "only the ends, the special points and the branch points either side of them, or none "
+        "(multipliers of the collocation monodromy)"))
     samples: Int = Field(0, ge=0, description="time samples written per orbit (0: none)")
 
     @field_validator("parameter")

@@ -120,7 +120,9 @@ class SweepSolver:
         branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced,
                                    self._genuine_fold, self._marched_seeds)
         t_branch = time.perf_counter()
-        special_index = {sp.index for sp in branch.special_points}
+        # verify="special": the ends, and the branch points either side of each special point (where the
+        # collocation's multipliers pass through the unit circle, they are least reliable)
+        special_index = {i for sp in branch.special_points for i in (sp.index - 1, sp.index)}
         n = len(branch.points)
         total = n + len(branch.special_points)      # the special points are verified last
         points = []
