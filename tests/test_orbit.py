@@ -180,6 +180,24 @@ def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
         ["event mesh (Newton)", "Newton"] + ["warm mesh (Newton)", "warm mesh"] * 2)
 
 
+def test_ipopt_alone_solves_the_same_collocation_equations():
+    """solver: ipopt (no condensed Newton): case A's cold and warm solves are IPOPT's, and they end
+    on the orbits Newton finds (the same equations on the same meshes)."""
+    default = OrbitSolver(ModelStructure(), Mesh(300, 3, "radau"))
+    alone = OrbitSolver(ModelStructure(), Mesh(300, 3, "radau"), newton=False)
+    cold_newton, cold_ipopt = default.solve(params()), alone.solve(params())
+    near = params(omega_e=2 * np.pi * 10.05)
+    pairs = [(cold_newton, cold_ipopt),
+             (default.solve(near, warm=cold_newton.orbit), alone.solve(near, warm=cold_ipopt.orbit))]
+    for a, b in pairs:
+        assert a.success and b.success, (a.solver["attempts"], b.solver["attempts"])
+        assert b.solver["method"] == "ipopt" and not any("Newton" in t for t in b.solver["attempts"])
+        assert b.metrics["mean_lift"] == pytest.approx(a.metrics["mean_lift"], rel=2e-3)
+        assert b.metrics["aero_power"] == pytest.approx(a.metrics["aero_power"], rel=2e-3)
+    assert cold_newton.solver["method"] == "newton"
+    np.testing.assert_allclose(cold_ipopt.orbit.Z, cold_newton.orbit.Z, atol=1e-7)      # same seed and mesh
+
+
 def test_compiled_integrator_matches_the_virtual_machine():
     """The CVODES cycle map, its quadratures and the monodromy with the compiled right-hand sides
     (and the approximate Newton matrix of the variational equations) against CasADi's virtual

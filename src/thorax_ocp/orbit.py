@@ -145,12 +145,15 @@ class OrbitSolver:
     """Periodic-orbit solver of one model structure on one mesh (build once, solve many)."""
 
     def __init__(self, structure: ModelStructure, mesh: Mesh,
-                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None):
+                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
+                 newton: bool = True):
         """The NLP is an MX graph whose constraint Jacobian comes from compiled interval
         Jacobians (instant build; CasADi's SX expansion took 15 s on 300 x 3 and made IPOPT
-        no faster, measured on case A)."""
+        no faster, measured on case A). `newton`: False solves every orbit with IPOPT alone (no
+        condensed Newton first)."""
         build_start = time.perf_counter()
         self.structure, self.mesh, self.verification = structure, mesh, verification
+        self.use_newton = newton
         self.model = ThoraxModel(structure)
         self.transcription = tr = Transcription(self.model, mesh)
         self.nlp_parameters = Layout.of(p=PARAM_LAYOUT.size, h=mesh.intervals)
@@ -194,6 +197,7 @@ class OrbitSolver:
             # solved for; then on the previous mesh itself
             aligned = align(self.mesh, Z_warm, h, warm.p) if self.structure.kind == "full" else None
             tries = ([("event mesh (Newton)", aligned[0], aligned[1])] if aligned else []) + [("Newton", h, Z_warm)]
+            tries = tries if self.use_newton else []
             for label, mesh, Z0 in tries:
                 stats, h_new = self._newton_solve(p, mesh, Z0)
                 attempts.append((label, stats))
@@ -215,7 +219,8 @@ class OrbitSolver:
                          f"(tolerance {integrator.tol:g})")
                 meshes = [("warm mesh", h_warm)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h_warm)]
-                stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False, newton=True)
+                stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False,
+                                                       newton=self.use_newton)
                 if stats.success:
                     result = self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
                     if result.success or integrator is integrators[-1]:
@@ -234,7 +239,8 @@ class OrbitSolver:
                 variants = mesh_variants(self.mesh.intervals)
                 if self.structure.kind == "full":
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
-            stats, h, name = self._solve_on_meshes(p, seed, variants, attempts, newton=self.structure.kind == "full")
+            stats, h, name = self._solve_on_meshes(p, seed, variants, attempts,
+                                                   newton=self.use_newton and self.structure.kind == "full")
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
 
     @staticmethod

@@ -296,6 +296,9 @@ class OrbitStudy(_Spec):
 
     kind: Literal["orbit"] = "orbit"
     samples: Int = Field(201, ge=11, description="time samples of the orbit written to the result")
+    solver: Literal["auto", "ipopt"] = Field("auto", description=(
+        "auto: Newton's method on the square collocation equations first (condensed; full model), "
+        "IPOPT where it fails; ipopt: IPOPT alone (the same equations, slower)"))
 
 
 class SweepStudy(_Spec):
