@@ -27,7 +27,7 @@ problem:
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201}
+  study: {kind: orbit, samples: 201, solver: auto}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -40,15 +40,15 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.05980220699984784
+    solve_time_s: 0.06088400500038915
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.07644889199991667
+    total_time_s: 0.07649477799986926
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.13218199799985086
-  wall_time_s: 0.22911660399995526
-  date: '2026-12-17T09:01:21Z'
+  build_time_s: 0.13912891499967373
+  wall_time_s: 0.23614896099979887
+  date: '2026-12-17T09:17:52Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]

@@ -26,7 +26,7 @@ problem:
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201}
+  study: {kind: orbit, samples: 201, solver: auto}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -39,15 +39,15 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.030300476999855164
+    solve_time_s: 0.054496829000072466
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.1770091250000405
+    total_time_s: 0.26574643999992986
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.18113092500016137
-  wall_time_s: 0.5199442440002713
-  date: '2026-12-17T09:01:22Z'
+  build_time_s: 0.19118630999992092
+  wall_time_s: 0.6108184150002671
+  date: '2026-12-17T09:17:53Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673378, -1.1287640957099, 52.24125407089946, -8.326220687405044]

@@ -26,7 +26,7 @@ problem:
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201}
+  study: {kind: orbit, samples: 201, solver: auto}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -39,15 +39,15 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.03547421899975234
+    solve_time_s: 0.05814488900023207
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.33646864299998924
+    total_time_s: 0.4827302129997406
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.17939531999991232
-  wall_time_s: 0.7241358910000599
-  date: '2026-12-17T09:01:23Z'
+  build_time_s: 0.2101152830000501
+  wall_time_s: 0.8889095329996053
+  date: '2026-12-17T09:17:54Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.30412836300550017, -1.132922091275324, 92.38977436899367, -3.3352933076071616]

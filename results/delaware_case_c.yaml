@@ -26,7 +26,7 @@ problem:
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201}
+  study: {kind: orbit, samples: 201, solver: auto}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -39,16 +39,16 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 25
-    solve_time_s: 1.0402709849995517
+    solve_time_s: 0.7966827960003684
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'adapted: Maximum_Iterations_Exceeded (15 it)',
       'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 1.4339632000001075
+    total_time_s: 1.145814564000375
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2066165840001304
-  wall_time_s: 1.863109416000043
-  date: '2026-12-17T09:01:25Z'
+  build_time_s: 0.19129146700015554
+  wall_time_s: 1.4872084630001154
+  date: '2026-12-17T09:17:56Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355637, -1.1237656218480574, 52.13970712654471, 0.22605876368184127]

@@ -40,19 +40,19 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.02051866500005417
+    solve_time_s: 0.013714115999846399
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.030549765000159823
-  continuation: {corrector: Newton (condensed collocation), time_s: 0.10344905100009782, jacobian_evaluations: 192,
-    rejected_steps: 1, event_mesh_renewals: 0, folds_stepped_over: 0, points: 84, continuation_time_s: 0.10348375600005966,
-    start_time_s: 0.047793418999845017, start: harmonic balance, verification_time_s: 0.7036578919996828,
-    total_time_s: 0.8549350669995874}
+    total_time_s: 0.02122991899977933
+  continuation: {corrector: Newton (condensed collocation), time_s: 0.14718518099971334, jacobian_evaluations: 192,
+    rejected_steps: 1, event_mesh_renewals: 0, folds_stepped_over: 0, points: 84, continuation_time_s: 0.1472401340001852,
+    start_time_s: 0.038628192999567545, start: harmonic balance, verification_time_s: 0.7776305809998121,
+    total_time_s: 0.9634989079995648}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10352777800017066
-  wall_time_s: 0.9638714660000005
-  date: '2026-12-17T09:07:32Z'
+  build_time_s: 0.09068787199976214
+  wall_time_s: 1.0592938160002632
+  date: '2026-12-17T09:17:58Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,19 +41,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.056114300999979605
+    solve_time_s: 0.05708594299994729
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.10870590799959245
-  continuation: {corrector: Newton (condensed collocation), time_s: 3.390974315999756, jacobian_evaluations: 1102,
-    rejected_steps: 61, event_mesh_renewals: 41, folds_stepped_over: 1, points: 193, continuation_time_s: 3.3910386460001973,
-    start_time_s: 0.17037126900004296, start: harmonic balance + CVODES cycles, verification_time_s: 4.972835543999736,
-    total_time_s: 8.534245458999976}
+    total_time_s: 0.1011660799999845
+  continuation: {corrector: Newton (condensed collocation), time_s: 2.9519681510000737, jacobian_evaluations: 1102,
+    rejected_steps: 61, event_mesh_renewals: 41, folds_stepped_over: 1, points: 193, continuation_time_s: 2.952050825999777,
+    start_time_s: 0.16369007000002966, start: harmonic balance + CVODES cycles, verification_time_s: 4.931330397000238,
+    total_time_s: 8.047071293000045}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.31702576599991517
-  wall_time_s: 8.8586258549999
-  date: '2026-12-17T09:07:18Z'
+  build_time_s: 0.32089123300011124
+  wall_time_s: 8.376593030000095
+  date: '2026-12-17T09:18:07Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

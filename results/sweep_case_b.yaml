@@ -41,19 +41,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.058907378999720095
+    solve_time_s: 0.049646693999875424
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.12262696199968559
-  continuation: {corrector: Newton (condensed collocation), time_s: 4.774923011999817, jacobian_evaluations: 1491,
-    rejected_steps: 64, event_mesh_renewals: 51, folds_stepped_over: 1, points: 258, continuation_time_s: 4.774987663000047,
-    start_time_s: 0.19033733800006303, start: harmonic balance + CVODES cycles, verification_time_s: 4.816996264999943,
-    total_time_s: 9.782321266000054}
+    total_time_s: 0.1041170640000928
+  continuation: {corrector: Newton (condensed collocation), time_s: 3.216324503999658, jacobian_evaluations: 1491,
+    rejected_steps: 64, event_mesh_renewals: 51, folds_stepped_over: 1, points: 258, continuation_time_s: 3.216373454999939,
+    start_time_s: 0.16579869499992128, start: harmonic balance + CVODES cycles, verification_time_s: 5.0796946989999014,
+    total_time_s: 8.461866848999762}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.3237245760001315
-  wall_time_s: 10.11581696500025
-  date: '2026-12-17T09:07:30Z'
+  build_time_s: 0.2869781720000901
+  wall_time_s: 8.758808945000055
+  date: '2026-12-17T09:18:17Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
