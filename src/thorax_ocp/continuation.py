@@ -9,7 +9,9 @@ equation closes the system, the pseudo-arclength condition
 
 with `t` the unit tangent of the branch at the previous point and W the
 weights of `BranchMetric`. Turning points (folds) are passed in either
-direction: lambda is an unknown like the states.
+direction: lambda is an unknown like the states. Newton starts from the
+tangent predictor, bent by the curvature through the point before (where it
+lies on the same mesh): u_prev + ds t + c ds^2, an O(ds^3) error.
 
 Newton's method solves it by condensation, as in AUTO: on every interval the
 d stage states are eliminated (a batch of small dense solves), which leaves
