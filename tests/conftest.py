@@ -34,7 +34,7 @@ def case_a_params():
     return params()
 
 
-#: the longest tests (the shipped 1200-interval sweeps), started first so that parallel workers
+#: the longest tests (the shipped 600-interval sweeps), started first so that parallel workers
 #: share the rest of the suite around them
 SLOW_FIRST = ("test_shipped_sweep_problem_solves",)
 
