@@ -40,19 +40,29 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.013714115999846399
+    solve_time_s: 0.018828947000656626
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.02122991899977933
-  continuation: {corrector: Newton (condensed collocation), time_s: 0.14718518099971334, jacobian_evaluations: 192,
-    rejected_steps: 1, event_mesh_renewals: 0, folds_stepped_over: 0, points: 84, continuation_time_s: 0.1472401340001852,
-    start_time_s: 0.038628192999567545, start: harmonic balance, verification_time_s: 0.7776305809998121,
-    total_time_s: 0.9634989079995648}
+    total_time_s: 0.027980045999356662
+  continuation:
+    corrector: Newton (condensed collocation)
+    time_s: 0.11043335699923773
+    jacobian_evaluations: 192
+    rejected_steps: 1
+    event_mesh_renewals: 0
+    folds_stepped_over: 0
+    points: 84
+    continuation_time_s: 0.11048835000019608
+    start_time_s: 0.04443647400057671
+    start: harmonic balance
+    verification_time_s: 0.5592525429992747
+    total_time_s: 0.7141773670000475
+    retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.09068787199976214
-  wall_time_s: 1.0592938160002632
-  date: '2026-12-17T09:17:58Z'
+  build_time_s: 0.11521924099997705
+  wall_time_s: 0.8342531039997994
+  date: '2026-12-17T09:34:53Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,19 +41,29 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.05708594299994729
+    solve_time_s: 0.02878560700082744
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.1011660799999845
-  continuation: {corrector: Newton (condensed collocation), time_s: 2.9519681510000737, jacobian_evaluations: 1102,
-    rejected_steps: 61, event_mesh_renewals: 41, folds_stepped_over: 1, points: 193, continuation_time_s: 2.952050825999777,
-    start_time_s: 0.16369007000002966, start: harmonic balance + CVODES cycles, verification_time_s: 4.931330397000238,
-    total_time_s: 8.047071293000045}
+    total_time_s: 0.06125239699940721
+  continuation:
+    corrector: Newton (condensed collocation)
+    time_s: 2.093306195999503
+    jacobian_evaluations: 1102
+    rejected_steps: 61
+    event_mesh_renewals: 41
+    folds_stepped_over: 1
+    points: 193
+    continuation_time_s: 2.0933529840003757
+    start_time_s: 0.10526008600027126
+    start: harmonic balance + CVODES cycles
+    verification_time_s: 4.212076139999226
+    total_time_s: 6.410689209999873
+    retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.32089123300011124
-  wall_time_s: 8.376593030000095
-  date: '2026-12-17T09:18:07Z'
+  build_time_s: 0.22028363099980197
+  wall_time_s: 6.639046480999241
+  date: '2026-12-17T09:34:39Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

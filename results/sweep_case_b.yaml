@@ -41,19 +41,29 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.049646693999875424
+    solve_time_s: 0.04973881700061611
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.1041170640000928
-  continuation: {corrector: Newton (condensed collocation), time_s: 3.216324503999658, jacobian_evaluations: 1491,
-    rejected_steps: 64, event_mesh_renewals: 51, folds_stepped_over: 1, points: 258, continuation_time_s: 3.216373454999939,
-    start_time_s: 0.16579869499992128, start: harmonic balance + CVODES cycles, verification_time_s: 5.0796946989999014,
-    total_time_s: 8.461866848999762}
+    total_time_s: 0.10784330000024056
+  continuation:
+    corrector: Newton (condensed collocation)
+    time_s: 4.30688020999969
+    jacobian_evaluations: 1491
+    rejected_steps: 64
+    event_mesh_renewals: 51
+    folds_stepped_over: 1
+    points: 258
+    continuation_time_s: 4.30693895100012
+    start_time_s: 0.17395559899978252
+    start: harmonic balance + CVODES cycles
+    verification_time_s: 4.788472708999507
+    total_time_s: 9.26936725899941
+    retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2869781720000901
-  wall_time_s: 8.758808945000055
-  date: '2026-12-17T09:18:17Z'
+  build_time_s: 0.2878537540000252
+  wall_time_s: 9.565084818999821
+  date: '2026-12-17T09:34:51Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

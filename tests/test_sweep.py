@@ -375,3 +375,22 @@ def test_predictor_bent_through_the_previous_point_is_third_order():
     tangent_order, bent_order = np.log2(errors[:-1] / errors[1:]).min(axis=0)
     assert 1.7 < tangent_order and 2.6 < bent_order
     assert np.all(errors[:, 1] < 0.5 * errors[:, 0])
+
+
+def test_a_fold_met_twice_is_reported_as_a_retraced_branch():
+    """A branch that turns at the same fold twice, the same way, has retraced nearly coincident
+    strands; a pair of folds close together (an S-shape: one turns each way) has not."""
+    from types import SimpleNamespace as N
+    from thorax_ocp.sweep import retraced_folds
+
+    def fold(lam, amp_deg, index):
+        return N(kind="fold", index=index, point=N(parameter=lam, result=N(metrics={"stroke_amplitude": amp_deg * DEG})))
+
+    lams = [6.8, 6.837, 6.836, 6.834, 6.836, 7.0, 12.0, 6.9, 6.836, 6.8371, 6.83]
+    points = [N(parameter=lam) for lam in lams]
+    # an S: turning up-to-down at 6.8370 (after point 0 at 6.8), down-to-up at 6.8350
+    s_pair = (fold(6.8370, 60.0, 1), fold(6.8350, 60.1, 3))
+    assert retraced_folds(points, s_pair) == []
+    # ...and the first one met again, from below, later on
+    again = s_pair + (fold(6.83700004, 60.0, 9),)
+    assert retraced_folds(points, again) == [pytest.approx(6.83700004)]

@@ -36,6 +36,8 @@ FOLD_CHECK_TOLERANCE = 1e-7   # CVODES tolerance of that check (case A, 8-12 Hz:
 STEP_OVER_CYCLES = (10, 20)  # CVODES cycles at most of the seeds beyond a fold that is stepped over: Newton
 STEP_OVER_TOLERANCE = 1e-5   # tries the first, then the march goes on (it only has to reach Newton's basin;
                              # near a fold a multiplier close to +1 makes it slow), at this tolerance
+RETRACE_TOLERANCE = 1e-5     # relative: two folds this close in the parameter (and within 0.01 deg of stroke
+                             # amplitude, turned the same way) are one fold met twice
 MIN_JUMP = np.radians(1.0)  # smaller changes of stroke amplitude at a fold (micro-folds) are not jumps
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -216,8 +218,31 @@ class SweepSolver:
         if branch.success and failed:
             message += ("; some orbits failed verification (see each point's status): refine the mesh "
                         "(discretization.intervals)")
+        again = retraced_folds(points, special)
+        if again:
+            message += ("; the branch retraced itself (the fold at " + ", ".join(f"{f:.6g}" for f in again)
+                        + " met more than once: nearly coincident strands); lower study.max_step or refine "
+                        "the mesh (discretization.intervals)")
+        stats = {**stats, "retraced_folds": again}
         return SweepResult(success, status, message, tuple(points), special, peaks(points),
                            tuple(jumps(points, special)), start, stats)
+
+
+def retraced_folds(points: list[SweepPoint], special: tuple) -> list[float]:
+    """Parameters of folds that the branch met more than once: the same turning point (within
+    RETRACE_TOLERANCE in the parameter and in the stroke amplitude), turned in the same direction."""
+    folds = []
+    for sp in special:
+        if sp.kind == "fold" and 0 < sp.index:
+            turn = np.sign(sp.point.parameter - points[sp.index - 1].parameter)
+            folds.append((sp.point.parameter, sp.point.result.metrics["stroke_amplitude"], turn))
+    again = []
+    for i, (lam, amp, turn) in enumerate(folds):
+        tol = RETRACE_TOLERANCE * max(abs(lam), 1.0)
+        if any(abs(lam - l2) <= tol and abs(amp - a2) <= np.radians(0.01) and turn == t2
+               for l2, a2, t2 in folds[:i]) and not any(abs(lam - f) <= tol for f in again):
+            again.append(float(lam))
+    return again
 
 
 def confirmed(kind: str, result: OrbitResult) -> bool | None:
