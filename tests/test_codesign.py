@@ -23,7 +23,7 @@ from thorax_ocp.codesign import (DESIGN_VARIABLES, CodesignSolver, CustomTerm, D
 from thorax_ocp.collocation import Mesh
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.orbit import OrbitSolver, reference_steady_state
+from thorax_ocp.orbit import OrbitSolver, adapted_widths, reference_steady_state
 from thorax_ocp.problem import DESIGN_BOUNDS, parse_problem
 from thorax_ocp.studies import codesign_solver
 
@@ -329,16 +329,21 @@ def test_reduced_space_gradient_matches_finite_differences():
 
 
 def test_optimum_missing_the_tolerance_is_verified_on_a_finer_mesh():
-    """Case A's 300-interval orbit misses a periodicity tolerance of 3e-3 (the lock's ringing, about
-    6e-3 by CVODES); the optimum's verification re-solves it on 600 intervals, where CVODES confirms it,
-    and an orbit solver on the first mesh starts from that orbit again."""
+    """Case A's 300-interval orbit on the mesh adapted to its seed misses a periodicity tolerance of
+    3e-3 (the lock's ringing, about 6e-3 by CVODES; the cold start goes on to other meshes, and finds
+    one where it verifies); the optimum's verification re-solves it on 600 intervals, where CVODES
+    confirms it, and an orbit solver on the first mesh starts from that orbit again."""
     data = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml").to_dict()
     data["verification"] = {**data.get("verification", {}), "periodicity_tolerance": 3e-3}
     data["study"] = {"kind": "codesign", "variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}
     spec = parse_problem(data)
     solver = codesign_solver(spec)
-    coarse = solver.orbit_solver.solve(configure.parameter_vector(spec))
+    p = configure.parameter_vector(spec)
+    seed, _ = solver.orbit_solver._seed(p)
+    adapted = adapted_widths(solver.orbit_solver.model, seed, p, 300)
+    coarse = solver.orbit_solver.solve(p, widths=adapted)
     assert coarse.status == "not_periodic" and coarse.periodicity_residual > 3e-3
+    assert solver.orbit_solver.solve(p).success          # on another mesh variant
     point = solver._verify(coarse.orbit, 0.0, verify=False)
     assert point.orbit.success and point.orbit.periodicity_residual < 3e-3
     assert point.orbit.orbit.widths.size == 600 and "600 intervals" in point.orbit.solver["start"]

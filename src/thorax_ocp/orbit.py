@@ -19,9 +19,11 @@ Without a previous orbit it starts robustly from the problem alone:
    then, if Newton does not converge, by IPOPT. The stiff
    lock (K_r3 >> K_r1, eps_theta small) makes the discrete equations
    piecewise nearly non-smooth: whether Newton or IPOPT converges depends on
-   where the nodes fall relative to the contact events. If neither does, the
-   same NLP is solved on uniform and perturbed meshes (the interval widths
-   are NLP parameters: no rebuild).
+   where the nodes fall relative to the contact events. If neither does, or
+   the orbit fails verification (IPOPT is tried after a Newton orbit that
+   does: from one seed the equations can have several solutions, e.g. case A
+   at 10.3 Hz), the same NLP is solved on uniform and perturbed meshes (the
+   interval widths are NLP parameters: no rebuild).
 
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
 method on the same collocation equations, condensed as in `continuation`
@@ -182,7 +184,9 @@ class OrbitSolver:
         kept if its orbit verifies, then at SEED_TOLERANCE); with `fallbacks`, then
         IPOPT from the orbit itself (a short budget), then from the seed on the
         perturbed meshes. For the decoupled model IPOPT starts from the orbit
-        itself. Without `warm`: the robust start of the module docstring.
+        itself. Without `warm`: the robust start of the module docstring. On the
+        meshes tried from a seed, an orbit that converges but does not verify is
+        followed by IPOPT on the same mesh (after Newton) and by the next mesh.
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
@@ -219,18 +223,17 @@ class OrbitSolver:
                          f"(tolerance {integrator.tol:g})")
                 meshes = [("warm mesh", h_warm)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h_warm)]
-                stats, h, name = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False,
-                                                       newton=self.use_newton)
-                if stats.success:
-                    result = self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
-                    if result.success or integrator is integrators[-1]:
-                        return result
+                stats, h, name, result = self._solve_on_meshes(
+                    p, seed, meshes, attempts, last_is_final=False, newton=self.use_newton,
+                    verify=lambda st, h_, nm: self._result(p, h_, st, self._info(st, attempts, start, nm, t0)))
+                if result is not None and (result.success or integrator is integrators[-1]):
+                    return result
             if seed is None or (fallbacks and not stats.success):     # quick budget if a fallback follows
                 stats = self._solve_nlp(p, h, self.interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
                 start = "warm start"
             if fallbacks and not stats.success and seed is not None:
-                stats, h, name = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
+                stats, h, name, _ = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
         else:
             seed, start = self._seed(p)
             if widths is not None:
@@ -239,8 +242,11 @@ class OrbitSolver:
                 variants = mesh_variants(self.mesh.intervals)
                 if self.structure.kind == "full":
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
-            stats, h, name = self._solve_on_meshes(p, seed, variants, attempts,
-                                                   newton=self.use_newton and self.structure.kind == "full")
+            stats, h, name, result = self._solve_on_meshes(
+                p, seed, variants, attempts, newton=self.use_newton and self.structure.kind == "full",
+                verify=lambda st, h_, nm: self._result(p, h_, st, self._info(st, attempts, start, nm, t0)))
+            if result is not None:
+                return result
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
 
     @staticmethod
@@ -252,24 +258,37 @@ class OrbitSolver:
                 "attempts": [f"{name}: {a.status} ({a.iterations} it)" for name, a in attempts],
                 "total_time_s": time.perf_counter() - t0}
 
-    def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True, newton: bool = False):
+    def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True, newton: bool = False,
+                         verify=None):
         """IPOPT from a sampled seed on each mesh in turn, until one converges; with `newton`,
-        the condensed Newton from the seed first on each mesh.
+        the condensed Newton from the seed first on each mesh. Returns (stats, widths, mesh name,
+        result).
 
-        Every try but a final last one gets the quick budget."""
+        With `verify` ((stats, widths, name) -> OrbitResult), a converged orbit counts only if it
+        verifies: one that does not is followed by IPOPT on the same mesh (after Newton: the same
+        equations can have several solutions near a seed, e.g. case A at 10.3 Hz) and then by the next
+        mesh; if none verifies, the first converged orbit's result is returned. Without `verify`,
+        result is None. Every try but a final last one gets the quick budget."""
+        first = None
         for i, (name, h) in enumerate(meshes):
             final = last_is_final and i == len(meshes) - 1
             Z0 = self.on_mesh(seed, h)
-            if newton:
-                stats, _ = self._newton_solve(p, h, Z0)
-                attempts.append((f"{name} (Newton)", stats))
-                if stats.success:
-                    break
-            stats = self._solve_nlp(p, h, Z0, None if final else self.quick_nlp)
-            attempts.append((name, stats))
-            if stats.success:
-                break
-        return stats, h, name
+            for solver in (("Newton", "IPOPT") if newton else ("IPOPT",)):
+                if solver == "Newton":
+                    stats, _ = self._newton_solve(p, h, Z0)
+                    attempts.append((f"{name} (Newton)", stats))
+                else:
+                    stats = self._solve_nlp(p, h, Z0, None if final else self.quick_nlp)
+                    attempts.append((name, stats))
+                if not stats.success:
+                    continue
+                if verify is None:
+                    return stats, h, name, None
+                result = verify(stats, h, name)
+                if result.success:
+                    return stats, h, name, result
+                first = first or (stats, h, name, result)
+        return first or (stats, h, name, None)
 
     @property
     def quick_nlp(self) -> NLPSolver:
