@@ -58,12 +58,12 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 140, solve_time_s: 3.569301722000546, constraint_violation: 1.3575512242125498e-13, passes: 9,
-    wall_time_s: 4.614235431999987, method: reduced, orbit_solves: 271, newton_iterations: 1339}
+    iterations: 140, solve_time_s: 3.4303515700003118, constraint_violation: 1.3575512242125498e-13, passes: 9,
+    wall_time_s: 4.315883913000107, method: reduced, orbit_solves: 271, newton_iterations: 1339}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.39142039499984094
-  wall_time_s: 8.165655965000042
-  date: '2026-12-17T09:17:45Z'
+  build_time_s: 0.28365504999965196
+  wall_time_s: 7.730695385999752
+  date: '2026-12-17T09:44:36Z'
 codesign:
   objective: {kind: eq5, aggregate: weighted, value: 0.30307968327967594, initial_value: 0.4711634023838163}
   variables:
@@ -385,8 +385,8 @@ codesign:
   sensitivities:
   - {constraint: delta_Jy lower bound, point: null, bound: 0.5, value: 0.5000001156833166, d_cost_d_bound: 0.05155462200107793,
     unit: cost per unit (scaling factor)}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 140, solve_time_s: 3.569301722000546, constraint_violation: 1.3575512242125498e-13,
-    passes: 9, wall_time_s: 4.614235431999987, method: reduced, orbit_solves: 271, newton_iterations: 1339}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 140, solve_time_s: 3.4303515700003118, constraint_violation: 1.3575512242125498e-13,
+    passes: 9, wall_time_s: 4.315883913000107, method: reduced, orbit_solves: 271, newton_iterations: 1339}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}

@@ -39,15 +39,15 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.054496829000072466
+    solve_time_s: 0.029943548000119335
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.26574643999992986
+    total_time_s: 0.17544192700006533
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.19118630999992092
-  wall_time_s: 0.6108184150002671
-  date: '2026-12-17T09:17:53Z'
+  build_time_s: 0.11359404399991035
+  wall_time_s: 0.43414523000046756
+  date: '2026-12-17T09:44:43Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673378, -1.1287640957099, 52.24125407089946, -8.326220687405044]

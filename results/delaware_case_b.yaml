@@ -39,15 +39,15 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.05814488900023207
+    solve_time_s: 0.05598185300004843
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.4827302129997406
+    total_time_s: 0.49650942100015527
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2101152830000501
-  wall_time_s: 0.8889095329996053
-  date: '2026-12-17T09:17:54Z'
+  build_time_s: 0.15472506000060093
+  wall_time_s: 0.8685387760006051
+  date: '2026-12-17T09:44:44Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.30412836300550017, -1.132922091275324, 92.38977436899367, -3.3352933076071616]

@@ -39,16 +39,16 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 25
-    solve_time_s: 0.7966827960003684
+    solve_time_s: 0.9277710739997929
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'adapted: Maximum_Iterations_Exceeded (15 it)',
       'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 1.145814564000375
+    total_time_s: 1.2417736099996546
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.19129146700015554
-  wall_time_s: 1.4872084630001154
-  date: '2026-12-17T09:17:56Z'
+  build_time_s: 0.12814778499978274
+  wall_time_s: 1.6145006020005894
+  date: '2026-12-17T09:44:46Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355637, -1.1237656218480574, 52.13970712654471, 0.22605876368184127]

@@ -40,29 +40,29 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.018828947000656626
+    solve_time_s: 0.021555739999712387
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.027980045999356662
+    total_time_s: 0.03136955100035266
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.11043335699923773
+    time_s: 0.11359439499938162
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
-    continuation_time_s: 0.11048835000019608
-    start_time_s: 0.04443647400057671
+    continuation_time_s: 0.11364244499964116
+    start_time_s: 0.04916912900080206
     start: harmonic balance
-    verification_time_s: 0.5592525429992747
-    total_time_s: 0.7141773670000475
+    verification_time_s: 0.7210335130002932
+    total_time_s: 0.8838450870007364
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11521924099997705
-  wall_time_s: 0.8342531039997994
-  date: '2026-12-17T09:34:53Z'
+  build_time_s: 0.11935989500034339
+  wall_time_s: 1.0080885699999271
+  date: '2026-12-17T09:44:48Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

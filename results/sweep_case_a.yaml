@@ -41,29 +41,29 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.02878560700082744
+    solve_time_s: 0.051752141999713785
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.06125239699940721
+    total_time_s: 0.09182050500021433
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 2.093306195999503
+    time_s: 3.3627378279998084
     jacobian_evaluations: 1102
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 193
-    continuation_time_s: 2.0933529840003757
-    start_time_s: 0.10526008600027126
+    continuation_time_s: 3.362818880999839
+    start_time_s: 0.15556935299991892
     start: harmonic balance + CVODES cycles
-    verification_time_s: 4.212076139999226
-    total_time_s: 6.410689209999873
+    verification_time_s: 5.098708823000379
+    total_time_s: 8.617097057000137
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.22028363099980197
-  wall_time_s: 6.639046480999241
-  date: '2026-12-17T09:34:39Z'
+  build_time_s: 0.29134516999965854
+  wall_time_s: 8.916548167000656
+  date: '2026-12-17T09:44:58Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,29 +41,29 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.04973881700061611
+    solve_time_s: 0.048226160999547574
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.10784330000024056
+    total_time_s: 0.09969388900026388
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 4.30688020999969
+    time_s: 4.231070988000283
     jacobian_evaluations: 1491
     rejected_steps: 64
     event_mesh_renewals: 51
     folds_stepped_over: 1
     points: 258
-    continuation_time_s: 4.30693895100012
-    start_time_s: 0.17395559899978252
+    continuation_time_s: 4.231120030000056
+    start_time_s: 0.1547363609997774
     start: harmonic balance + CVODES cycles
-    verification_time_s: 4.788472708999507
-    total_time_s: 9.26936725899941
+    verification_time_s: 5.22065767300046
+    total_time_s: 9.606514064000294
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2878537540000252
-  wall_time_s: 9.565084818999821
-  date: '2026-12-17T09:34:51Z'
+  build_time_s: 0.2827104390007662
+  wall_time_s: 9.899430331000076
+  date: '2026-12-17T09:45:08Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
