@@ -223,9 +223,8 @@ class OrbitSolver:
                          f"(tolerance {integrator.tol:g})")
                 meshes = [("warm mesh", h_warm)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h_warm)]
-                stats, h, name, result = self._solve_on_meshes(
-                    p, seed, meshes, attempts, last_is_final=False, newton=self.use_newton,
-                    verify=lambda st, h_, nm: self._result(p, h_, st, self._info(st, attempts, start, nm, t0)))
+                stats, h, name, result = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False,
+                                                               newton=self.use_newton, report=(start, t0))
                 if result is not None and (result.success or integrator is integrators[-1]):
                     return result
             if seed is None or (fallbacks and not stats.success):     # quick budget if a fallback follows
@@ -244,7 +243,7 @@ class OrbitSolver:
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
             stats, h, name, result = self._solve_on_meshes(
                 p, seed, variants, attempts, newton=self.use_newton and self.structure.kind == "full",
-                verify=lambda st, h_, nm: self._result(p, h_, st, self._info(st, attempts, start, nm, t0)))
+                report=(start, t0))
             if result is not None:
                 return result
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
@@ -259,15 +258,15 @@ class OrbitSolver:
                 "total_time_s": time.perf_counter() - t0}
 
     def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True, newton: bool = False,
-                         verify=None):
+                         report: tuple[str, float] | None = None):
         """IPOPT from a sampled seed on each mesh in turn, until one converges; with `newton`,
         the condensed Newton from the seed first on each mesh. Returns (stats, widths, mesh name,
         result).
 
-        With `verify` ((stats, widths, name) -> OrbitResult), a converged orbit counts only if it
-        verifies: one that does not is followed by IPOPT on the same mesh (after Newton: the same
+        With `report` = (start label, start time), a converged orbit is verified (its OrbitResult is
+        the result) and counts only if it verifies: one that does not is followed by IPOPT on the same mesh (after Newton: the same
         equations can have several solutions near a seed, e.g. case A at 10.3 Hz) and then by the next
-        mesh; if none verifies, the first converged orbit's result is returned. Without `verify`,
+        mesh; if none verifies, the first converged orbit's result is returned. Without `report`,
         result is None. Every try but a final last one gets the quick budget."""
         first = None
         for i, (name, h) in enumerate(meshes):
@@ -282,9 +281,9 @@ class OrbitSolver:
                     attempts.append((name, stats))
                 if not stats.success:
                     continue
-                if verify is None:
+                if report is None:
                     return stats, h, name, None
-                result = verify(stats, h, name)
+                result = self._result(p, h, stats, self._info(stats, attempts, report[0], name, report[1]))
                 if result.success:
                     return stats, h, name, result
                 first = first or (stats, h, name, result)

@@ -47,7 +47,7 @@ def verification_options(spec: ProblemSpec) -> VerificationOptions:
 
 def build_solver(spec: ProblemSpec) -> OrbitSolver:
     """The orbit solver of a problem (study `orbit`'s `solver: ipopt`: IPOPT alone)."""
-    ipopt_only = getattr(spec.study, "kind", None) == "orbit" and spec.study.solver == "ipopt"
+    ipopt_only = spec.study.kind == "orbit" and spec.study.solver == "ipopt"
     return OrbitSolver(configure.model_structure(spec), configure.mesh(spec), verification_options(spec),
                        newton=not ipopt_only)
 
