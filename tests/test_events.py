@@ -45,7 +45,7 @@ def test_event_mesh_widths_and_their_derivatives():
     mesh, h = EventMesh.pinned(base, edges, phases, [1, -1, 1])
     at = np.concatenate([[0.0], np.cumsum(h)])
     assert np.allclose(at[edges], phases) and at[-1] == pytest.approx(TWO_PI)
-    lo, hi, coef = mesh.coupling()
+    lo, hi, coef = mesh.coupling
     step = 1e-6
     for i in range(phases.size):
         dp = np.zeros_like(phases)
@@ -78,7 +78,7 @@ def test_event_mesh_newton_step_matches_dense_jacobian_solve(jit):
     f = ca.Function("f", [u, P, tr.h], [tr.g, ca.jacobian(tr.g, u), ca.jacobian(tr.g, tr.h)])
     lam0 = float(p[i]) / (2 * np.pi)
     g, J_u, J_h = (np.asarray(v) for v in f(np.append(tr.layout.pack({"Z": Z}), lam0), p, h))
-    lo, hi, coef = event_mesh.coupling()
+    lo, hi, coef = event_mesh.coupling
     H = np.zeros((mesh.intervals, 3))             # dh/de
     for k in range(mesh.intervals):
         if lo[k] >= 0:

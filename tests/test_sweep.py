@@ -66,7 +66,7 @@ def test_batched_simd_loop_matches_the_virtual_machine(tmp_path, monkeypatch):
     fallback (the scalar function mapped) gives the same."""
     monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
     monkeypatch.setattr(native, "THREADS", 2)
-    monkeypatch.setattr(native, "MIN_POINTS_PER_THREAD", 16)
+    monkeypatch.setattr(native, "MIN_WORK_PER_THREAD", 16)
     x, q = ca.SX.sym("x", 2, 2), ca.SX.sym("q", 3)
     y = ca.vertcat(ca.sin(x[0, 0] * q[0]) * ca.cos(x[1, 0]), ca.atan2(x[0, 1], x[1, 1]) ** 3,
                    ca.sqrt(x[0, 0] ** 2 + q[1]), ca.if_else(x[1, 1] > q[2], x[0, 1] / x[1, 0], -x[0, 0]))

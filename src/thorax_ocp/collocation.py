@@ -90,6 +90,15 @@ class Mesh:
         return (starts[:, None] + widths[:, None] * self.roots[None, :]).ravel()
 
     @cached_property
+    def distinct_nodes(self) -> np.ndarray:
+        """Indices of the nodes at distinct phases (Radau: an interval's end node is the next start)."""
+        d, N = self.degree, self.intervals
+        nodes = np.arange(self.nodes)
+        if self.roots[-1] == 1.0:
+            return nodes[(nodes % (d + 1) != d) | (nodes == self.nodes - 1)]
+        return nodes
+
+    @cached_property
     def collocation_columns(self) -> np.ndarray:
         """Node indices of the collocation points (every node but the intervals' starts)."""
         d = self.degree

@@ -51,7 +51,7 @@ import numpy as np
 from .collocation import Mesh, interval_symbols
 from .events import Alignment, align, consistent
 from .model import PARAM_LAYOUT, ThoraxModel
-from .native import Batched, library, pointer
+from .native import VECTOR_FLAGS, Batched, library, pointer
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
@@ -66,7 +66,7 @@ class Linearization:
                             # vec(M), vec(forcing per unit (lambda, h_k, t_k, Newton residual)) and
                             # vec(stages per unit (start, lambda, h_k, t_k, Newton residual))
     G: np.ndarray           # (N+1) x nx x (nx+ne+2): interval starts per unit (dz0, dlambda, de, residual)
-    coupling: tuple         # EventMesh.coupling(): (lo, hi, coef) per interval
+    coupling: tuple         # EventMesh.coupling: (lo, hi, coef) per interval
     events: tuple           # (node interval, residual, d target / d lambda) per event (empty arrays: none)
 
     @property
@@ -95,70 +95,89 @@ class Linearization:
 # coef = (dh/de_lo, dh/de_hi, dt/de_lo, dt/de_hi)
 _CONDENSED_C = r"""
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 void chain(long N, long nx, long ne, const double* col, const long* lo, const long* hi, const double* coef,
            double* G) {
   long w = nx + ne + 2, a = nx * nx, R = w - 1;
-  double Mk[nx * nx], f[4 * nx];
-  memset(G, 0, sizeof(double) * (N + 1) * nx * w);
+  double out[nx * w];                                  /* G_{k+1}, built apart from G_k (no aliasing) */
+  memset(G, 0, sizeof(double) * nx * w);
   for (long r = 0; r < nx; ++r) G[r * w + r] = 1.0;
   for (long k = 0; k < N; ++k) {
     const double* g = G + k * nx * w;
-    double* next = G + (k + 1) * nx * w;
     const double* cf = coef + 4 * k;
     long last = hi[k] >= 0 ? nx + 1 + hi[k] : R - 1;     /* later events' columns are still zero */
-    for (long j = 0; j < nx; ++j)
-      for (long r = 0; r < nx; ++r) Mk[r * nx + j] = col[(j * nx + r) * N + k];
-    for (long i = 0; i < 4 * nx; ++i) f[i] = col[(a + i) * N + k];
+    memset(out, 0, sizeof out);
     for (long r = 0; r < nx; ++r) {
-      double* out = next + r * w;
-      for (long c = 0; c <= last; ++c) out[c] = 0.0;
-      out[R] = f[3 * nx + r];
+      double* o = out + r * w;
       for (long j = 0; j < nx; ++j) {
-        double m = Mk[r * nx + j];
+        double m = col[(j * nx + r) * N + k];
         const double* in = g + j * w;
-        for (long c = 0; c <= last; ++c) out[c] += m * in[c];
-        out[R] += m * in[R];
+        for (long c = 0; c <= last; ++c) o[c] += m * in[c];
+        o[R] += m * in[R];
       }
-      out[nx] += f[r];
-      if (lo[k] >= 0) out[nx + 1 + lo[k]] += f[nx + r] * cf[0] + f[2 * nx + r] * cf[2];
-      if (hi[k] >= 0) out[nx + 1 + hi[k]] += f[nx + r] * cf[1] + f[2 * nx + r] * cf[3];
+      o[nx] += col[(a + r) * N + k];
+      o[R] += col[(a + 3 * nx + r) * N + k];
+      double fh = col[(a + nx + r) * N + k], ft = col[(a + 2 * nx + r) * N + k];
+      if (lo[k] >= 0) o[nx + 1 + lo[k]] += fh * cf[0] + ft * cf[2];
+      if (hi[k] >= 0) o[nx + 1 + hi[k]] += fh * cf[1] + ft * cf[3];
     }
+    memcpy(G + (k + 1) * nx * w, out, sizeof out);
   }
 }
-/* m right-hand sides (flag_i, r_i); event q holds z[ecomp] at the start of interval enode[q]
+/* rowZ: nx x nodes (row-major); m right-hand sides (flag_i, r_i); event q holds z[ecomp] at the start of interval enode[q]
    (residual eres[q], target slope edl[q] per unit lambda); dZ: m x nodes x nx, de: m x ne;
-   returns 1 if the cycle system is singular */
+   returns 1 if the cycle system is singular (2 if out of memory). The arclength row
+   sum_k e_k^T G_k is accumulated by the adjoint recursion y_k = e_k + M_k^T y_{k+1} (y_N = 0),
+   the interval starts G_k v rebuilt by the chain's own recursion (G is read only at the end
+   and at the events); the stage terms are loops over the intervals, in SIMD. */
 int step(long N, long nx, long d, long ne, const double* col, const double* G, const long* lo,
          const long* hi, const double* coef, const long* enode, const long* ecomp, const double* eres,
          const double* edl, const double* rowZ, double row_lam, long m, const double* flag,
          const double* rhs, double* dZ, double* dlam, double* de) {
-  long w = nx + ne + 2, R = w - 1, n1 = nx + 1 + ne, ns = nx * d, b = nx * nx + 4 * nx;
-  double row[w], A[n1 * n1], B[n1 * m], e[nx], start[nx], v[n1];
-  memset(row, 0, sizeof row);
-  for (long k = 0; k < N; ++k) {
-    const double* rz = rowZ + nx * k * (d + 1);
-    const double* g = G + k * nx * w;
-    const double* cf = coef + 4 * k;
-    for (long x = 0; x < nx; ++x) {
-      double acc = rz[x];
-      for (long s = 0; s < ns; ++s) acc += col[(b + x * ns + s) * N + k] * rz[nx + s];
-      e[x] = acc;
+  long w = nx + ne + 2, R = w - 1, n1 = nx + 1 + ne, ns = nx * d, a = nx * nx, b = a + 4 * nx;
+  double row[w], A[n1 * n1], B[n1 * m], y[nx], yk[nx], start[nx], v[n1];
+  double* work = malloc(sizeof(double) * (ns + 2 * nx + 6) * N);
+  if (!work) return 2;
+  double *W = work, *E = W + ns * N, *S = E + nx * N, *X = S + 4 * N, *DH = X + nx * N, *DT = DH + N;
+  for (long x = 0; x < nx; ++x)            /* the row's weights per interval: start E, stages W */
+    for (long k = 0; k < N; ++k) {
+      const double* rz = rowZ + x * N * (d + 1) + k * (d + 1);
+      E[x * N + k] = rz[0];
+      for (long j = 0; j < d; ++j) W[(j * nx + x) * N + k] = rz[1 + j];
     }
-    for (long c = 0; c < w; ++c)
-      for (long x = 0; x < nx; ++x) row[c] += e[x] * g[x * w + c];
-    double sl = 0.0, sh = 0.0, st = 0.0, sr = 0.0;
+  for (long x = 0; x < nx + 4; ++x) {      /* e_k, then the stages' own (lambda, h, t, residual) terms */
+    double* out = x < nx ? E + x * N : S + (x - nx) * N;
+    if (x >= nx) memset(out, 0, sizeof(double) * N);
     for (long s = 0; s < ns; ++s) {
-      sl += rz[nx + s] * col[(b + nx * ns + s) * N + k];
-      sh += rz[nx + s] * col[(b + (nx + 1) * ns + s) * N + k];
-      st += rz[nx + s] * col[(b + (nx + 2) * ns + s) * N + k];
-      sr += rz[nx + s] * col[(b + (nx + 3) * ns + s) * N + k];
+      const double* cs = col + (b + x * ns + s) * N;
+      const double* ws = W + s * N;
+      for (long k = 0; k < N; ++k) out[k] += cs[k] * ws[k];
     }
-    row[nx] += sl;
-    row[R] += sr;
-    if (lo[k] >= 0) row[nx + 1 + lo[k]] += sh * cf[0] + st * cf[2];
-    if (hi[k] >= 0) row[nx + 1 + hi[k]] += sh * cf[1] + st * cf[3];
   }
+  memset(row, 0, sizeof row);
+  memset(y, 0, sizeof y);
+  for (long k = N - 1; k >= 0; --k) {
+    const double* cf = coef + 4 * k;
+    double fl = S[k], fh = S[N + k], ft = S[2 * N + k], fr = S[3 * N + k];
+    for (long x = 0; x < nx; ++x) {                     /* y_{k+1}^T (forcing of interval k) */
+      fl += y[x] * col[(a + x) * N + k];
+      fh += y[x] * col[(a + nx + x) * N + k];
+      ft += y[x] * col[(a + 2 * nx + x) * N + k];
+      fr += y[x] * col[(a + 3 * nx + x) * N + k];
+    }
+    row[nx] += fl;
+    row[R] += fr;
+    if (lo[k] >= 0) row[nx + 1 + lo[k]] += fh * cf[0] + ft * cf[2];
+    if (hi[k] >= 0) row[nx + 1 + hi[k]] += fh * cf[1] + ft * cf[3];
+    for (long j = 0; j < nx; ++j) {
+      double acc = E[j * N + k];
+      for (long r = 0; r < nx; ++r) acc += col[(j * nx + r) * N + k] * y[r];
+      yk[j] = acc;
+    }
+    memcpy(y, yk, sizeof y);
+  }
+  for (long x = 0; x < nx; ++x) row[x] = y[x];           /* G_0 = [I | 0] */
   row[nx] += row_lam;
   const double* gN = G + N * nx * w;
   for (long r = 0; r < nx; ++r) {
@@ -177,7 +196,7 @@ int step(long N, long nx, long d, long ne, const double* col, const double* G, c
   for (long c = 0; c < n1; ++c) {          /* Gaussian elimination, partial pivoting */
     long p = c;
     for (long r = c + 1; r < n1; ++r) if (fabs(A[r * n1 + c]) > fabs(A[p * n1 + c])) p = r;
-    if (!(fabs(A[p * n1 + c]) > 0.0) || !isfinite(A[p * n1 + c])) return 1;
+    if (!(fabs(A[p * n1 + c]) > 0.0) || !isfinite(A[p * n1 + c])) { free(work); return 1; }
     if (p != c) {
       for (long j = 0; j < n1; ++j) { double t = A[c * n1 + j]; A[c * n1 + j] = A[p * n1 + j]; A[p * n1 + j] = t; }
       for (long i = 0; i < m; ++i) { double t = B[c * m + i]; B[c * m + i] = B[p * m + i]; B[p * m + i] = t; }
@@ -201,26 +220,35 @@ int step(long N, long nx, long d, long ne, const double* col, const double* G, c
     double* out = dZ + i * N * (d + 1) * nx;
     dlam[i] = dl;
     for (long q = 0; q < ne; ++q) de[i * ne + q] = v[nx + 1 + q];
-    for (long k = 0; k < N; ++k) {
-      const double* g = G + k * nx * w;
+    for (long x = 0; x < nx; ++x) start[x] = v[x];      /* G_0 v */
+    for (long k = 0; k < N; ++k) {                      /* G_{k+1} v = M_k G_k v + forcing_k */
       const double* cf = coef + 4 * k;
       double dh = 0.0, dt = 0.0;
       if (lo[k] >= 0) { dh += cf[0] * v[nx + 1 + lo[k]]; dt += cf[2] * v[nx + 1 + lo[k]]; }
       if (hi[k] >= 0) { dh += cf[1] * v[nx + 1 + hi[k]]; dt += cf[3] * v[nx + 1 + hi[k]]; }
-      for (long x = 0; x < nx; ++x) {
-        double acc = g[x * w + R] * f;
-        for (long c = 0; c < n1; ++c) acc += g[x * w + c] * v[c];
-        start[x] = acc;
-        out[k * (d + 1) * nx + x] = acc;
-      }
-      for (long s = 0; s < ns; ++s) {
-        double acc = col[(b + nx * ns + s) * N + k] * dl + col[(b + (nx + 1) * ns + s) * N + k] * dh
-                   + col[(b + (nx + 2) * ns + s) * N + k] * dt + col[(b + (nx + 3) * ns + s) * N + k] * f;
-        for (long c = 0; c < nx; ++c) acc += col[(b + c * ns + s) * N + k] * start[c];
-        out[(k * (d + 1) + 1) * nx + s] = acc;
+      DH[k] = dh;
+      DT[k] = dt;
+      for (long x = 0; x < nx; ++x) X[x * N + k] = out[k * (d + 1) * nx + x] = start[x];
+      for (long r = 0; r < nx; ++r) {
+        double acc = col[(a + r) * N + k] * dl + col[(a + nx + r) * N + k] * dh
+                   + col[(a + 2 * nx + r) * N + k] * dt + col[(a + 3 * nx + r) * N + k] * f;
+        for (long j = 0; j < nx; ++j) acc += col[(j * nx + r) * N + k] * X[j * N + k];
+        start[r] = acc;
       }
     }
+    for (long s = 0; s < ns; ++s) {                     /* the stages, interval by interval */
+      const double *cl = col + (b + nx * ns + s) * N, *ch = col + (b + (nx + 1) * ns + s) * N,
+                   *ct = col + (b + (nx + 2) * ns + s) * N, *cr = col + (b + (nx + 3) * ns + s) * N;
+      double* acc = W + s * N;
+      for (long k = 0; k < N; ++k) acc[k] = cl[k] * dl + ch[k] * DH[k] + ct[k] * DT[k] + cr[k] * f;
+      for (long c = 0; c < nx; ++c) {
+        const double *cs = col + (b + c * ns + s) * N, *xs = X + c * N;
+        for (long k = 0; k < N; ++k) acc[k] += cs[k] * xs[k];
+      }
+      for (long k = 0; k < N; ++k) out[(k * (d + 1) + 1) * nx + s] = acc[k];
+    }
   }
+  free(work);
   return 0;
 }
 """
@@ -261,7 +289,7 @@ class PeriodicNewton:
         self._interval = Batched("interval_newton_events", [Zk, z_next, hk, tk, pk, dp], [column], shared=(4, 5),
                                  jit=jit)
         # the chain G_{k+1} = M_k G_k + [0 | forcing_k] and the condensed step
-        self._c = library("condensed_events", _CONDENSED_C, jit)
+        self._c = library("condensed_events", _CONDENSED_C, jit, VECTOR_FLAGS)
         self._dp = np.zeros(PARAM_LAYOUT.size)
         self._dp[self.index] = self.factor
         self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])
@@ -285,7 +313,7 @@ class PeriodicNewton:
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
         dp = self._dp if dp is None else dp
         if isinstance(h, Alignment):
-            coupling = h.mesh.coupling()
+            coupling = h.mesh.coupling
             events = (h.mesh.edges.astype(np.int64), h.mesh.residuals(Z, p, d),
                       h.mesh.signs * -float(dp[PARAM_LAYOUT.index("alpha_star")]))
             h = h.widths
@@ -362,14 +390,17 @@ class PeriodicNewton:
         if self._c is None:
             return _step(lin, nx, N, d, row_Z, row_lam, flags, values)
         dZ, dlam, de = np.empty((len(rhs), N * (d + 1), nx)), np.empty(len(rhs)), np.empty((len(rhs), ne))
-        row = np.asfortranarray(row_Z, dtype=float)        # referenced until the call returns
+        row = np.ascontiguousarray(row_Z, dtype=float)     # referenced until the call returns
         components = np.ones(ne, dtype=np.int64)             # theta_r
         residuals, slopes = np.ascontiguousarray(residuals, dtype=float), np.ascontiguousarray(slopes, dtype=float)
-        if self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), pointer(lin.columns),
+        code = self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), pointer(lin.columns),
                         pointer(lin.G), pointer(lo), pointer(hi), pointer(coef), pointer(nodes), pointer(components),
                         pointer(residuals), pointer(slopes), pointer(row), ctypes.c_double(row_lam),
                         ctypes.c_long(len(rhs)), pointer(flags), pointer(values), pointer(dZ), pointer(dlam),
-                        pointer(de)):
+                        pointer(de))
+        if code == 2:
+            raise MemoryError("the condensed Newton step's work space")
+        if code:
             raise np.linalg.LinAlgError("singular cycle system")
         return [(dZ[i].T, float(dlam[i]), de[i]) for i in range(len(rhs))]
 

@@ -22,6 +22,7 @@ tau = 0, are left to the mesh.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -88,6 +89,7 @@ class EventMesh:
         lo, hi = self._bounds(phases)
         return (self.rho_hi - self.rho_lo) * (hi - lo)
 
+    @cached_property
     def coupling(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Per interval k: the events at its segment's ends (lo, hi; -1 where the end is tau = 0
         or 2 pi) and (dh_k/de_lo, dh_k/de_hi, dt_k/de_lo, dt_k/de_hi), t_k its start phase."""
@@ -110,7 +112,7 @@ class Alignment:
     mesh: EventMesh
     phases: np.ndarray
 
-    @property
+    @cached_property
     def widths(self) -> np.ndarray:
         return self.mesh.widths(self.phases)
 
@@ -122,48 +124,55 @@ def contacts(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray) -> li
     """The lock contacts of an orbit from its node states: (entry phase, exit phase, stop sign,
     entry rate, exit rate), in phase order, each at least MIN_CONTACT long and not running over
     tau = 0; the rates are d theta_r / d tau there."""
-    tau = mesh.node_phases(widths)
-    keep = np.append(np.diff(tau) > 0, True)          # Radau: an interval's end node is the next start
-    tau, theta, rate = tau[keep], Z[1, keep], Z[3, keep]
+    return list(zip(*(column.tolist() for column in _contacts(mesh, Z, widths, p))))
+
+
+def _contacts(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, ...]:
+    """`contacts` as arrays: (entry phases, exit phases, signs, entry rates, exit rates)."""
+    nodes = mesh.distinct_nodes
+    theta = Z[1, nodes]
     limit = stop_angle(p)
-    found = []
-    for sign in (1.0, -1.0):
-        a = sign * theta - limit
-        inside = a > CONTACT_TOLERANCE
-        change = np.flatnonzero(np.diff(inside.astype(np.int8)))
-        i0 = change[~inside[change]] + 1                 # first node inside
-        exits = change[inside[change]]                   # last node inside
-        later = np.searchsorted(exits, i0)
-        ok = later < exits.size
-        i0, i1 = i0[ok], exits[later[ok]]
-        w_in = -a[i0 - 1] / (a[i0] - a[i0 - 1])
-        w_out = a[i1] / (a[i1] - a[i1 + 1])
-        t_in = tau[i0 - 1] + (tau[i0] - tau[i0 - 1]) * w_in
-        t_out = tau[i1] + (tau[i1 + 1] - tau[i1]) * w_out
-        r_in = rate[i0 - 1] + w_in * (rate[i0] - rate[i0 - 1])
-        r_out = rate[i1] + w_out * (rate[i1 + 1] - rate[i1])
-        long = t_out - t_in >= MIN_CONTACT
-        found += zip(t_in[long].tolist(), t_out[long].tolist(), [sign] * int(long.sum()), r_in[long].tolist(),
-                     r_out[long].tolist())
-    return sorted(found)
+    inside = np.abs(theta) - limit > CONTACT_TOLERANCE      # a run of contact nodes lies on one stop
+    change = np.flatnonzero(inside[1:] != inside[:-1])
+    i0 = change[~inside[change]] + 1                 # first node inside
+    exits = change[inside[change]]                   # last node inside
+    later = np.searchsorted(exits, i0)
+    ok = later < exits.size
+    i0, i1 = i0[ok], exits[later[ok]]
+    sign = np.sign(theta[i0])
+    at = nodes[np.stack([i0 - 1, i0, i1, i1 + 1])]    # the nodes either side of each entry and exit
+    d = mesh.degree
+    k, j = at // (d + 1), at % (d + 1)
+    starts = np.concatenate([[0.0], np.cumsum(widths)])
+    tau = starts[k] + widths[k] * mesh.roots[j]
+    a = sign * Z[1, at] - limit
+    rate = Z[3, at]
+    w_in = -a[0] / (a[1] - a[0])
+    w_out = a[2] / (a[2] - a[3])
+    t_in = tau[0] + (tau[1] - tau[0]) * w_in
+    t_out = tau[2] + (tau[3] - tau[2]) * w_out
+    long = t_out - t_in >= MIN_CONTACT
+    return (t_in[long], t_out[long], sign[long], (rate[0] + w_in * (rate[1] - rate[0]))[long],
+            (rate[2] + w_out * (rate[3] - rate[2]))[long])
 
 
-def _events(mesh: Mesh, found: list[tuple], widths: np.ndarray, min_rate: float) -> list[tuple]:
-    """(edge, phase, sign) of the events to pin of the contacts `found`: each contact's entry and
-    exit crossed at a pitch rate of at least `min_rate`, on the nearest edge of the mesh `widths`,
-    at least MIN_SEGMENT_INTERVALS apart and EDGE_MARGIN from tau = 0."""
+def _events(mesh: Mesh, found: tuple[np.ndarray, ...], widths: np.ndarray, min_rate: float) -> list[tuple]:
+    """(edge, phase, sign) of the events to pin of the contacts `found` (`_contacts`): each
+    contact's entry and exit crossed at a pitch rate of at least `min_rate`, on the nearest edge
+    of the mesh `widths`, at least MIN_SEGMENT_INTERVALS apart and EDGE_MARGIN from tau = 0."""
     N = mesh.intervals
+    t_in, t_out, sign, r_in, r_out = found
+    phases = np.stack([t_in, t_out], axis=1).ravel()            # in phase order
+    rates = np.stack([r_in, r_out], axis=1).ravel()
     at = np.concatenate([[0.0], np.cumsum(widths)])
-    phases = np.array([t for contact in found for t in contact[:2]])
     right = np.clip(np.searchsorted(at, phases), 1, N)
-    nearest = np.where(at[right] - phases < phases - at[right - 1], right, right - 1).tolist()
+    nearest = np.where(at[right] - phases < phases - at[right - 1], right, right - 1)
+    ok = ((np.abs(rates) >= min_rate) & (nearest >= MIN_SEGMENT_INTERVALS) & (nearest <= N - MIN_SEGMENT_INTERVALS)
+          & (phases >= EDGE_MARGIN) & (phases <= TWO_PI - EDGE_MARGIN))
     out: list[tuple] = []
-    for n, (t_in, t_out, sign, r_in, r_out) in enumerate(found):
-        for j, t, r in ((nearest[2 * n], t_in, r_in), (nearest[2 * n + 1], t_out, r_out)):
-            if (abs(r) >= min_rate and MIN_SEGMENT_INTERVALS <= j <= N - MIN_SEGMENT_INTERVALS
-                    and EDGE_MARGIN <= t <= TWO_PI - EDGE_MARGIN
-                    and (not out or j - out[-1][0] >= MIN_SEGMENT_INTERVALS)):
-                out.append((j, t, sign))
+    for j, t, s in zip(nearest[ok].tolist(), phases[ok].tolist(), np.repeat(sign, 2)[ok].tolist()):
+        if not out or j - out[-1][0] >= MIN_SEGMENT_INTERVALS:
+            out.append((j, t, s))
     return out
 
 
@@ -173,7 +182,7 @@ def align(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray,
     of the mesh `base` (default `widths`; a fixed base keeps a branch's meshes from drifting), and
     its node states interpolated onto it; None if the orbit has no contact to pin."""
     base = widths if base is None else base
-    events = _events(mesh, contacts(mesh, Z, widths, p), base, PIN_RATE)
+    events = _events(mesh, _contacts(mesh, Z, widths, p), base, PIN_RATE)
     if not events:
         return None
     edges, phases, signs = (np.array(v) for v in zip(*events))
@@ -189,7 +198,7 @@ def consistent(alignment: Alignment, mesh: Mesh, Z: np.ndarray, p: np.ndarray) -
     if np.any(change < MIN_SEGMENT_CHANGE) or np.any(change > 1 / MIN_SEGMENT_CHANGE):
         return False
     pinned = set(zip(alignment.mesh.edges.tolist(), alignment.mesh.signs.tolist()))
-    found = contacts(mesh, Z, alignment.widths, p)
+    found = _contacts(mesh, Z, alignment.widths, p)
     held = {(j, sign) for j, _, sign in _events(mesh, found, alignment.widths, UNPIN_RATE)}
     new = {(j, sign) for j, _, sign in _events(mesh, found, alignment.widths, PIN_RATE)}
     return pinned <= held and new <= pinned

@@ -4,9 +4,9 @@
   with its Jacobian (e.g. the right-hand side of the CVODES integrators).
 * `Batched`: a function evaluated at many points at once (e.g. every collocation
   interval), SIMD across the points. Its SX instructions are written as the body
-  of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
-  functions taken from glibc's vector math library (libmvec); large batches are
-  split over THREADS threads.
+  of one C loop that the compiler vectorizes and OpenMP splits over THREADS
+  threads (`#pragma omp parallel for simd`; large batches only), the elementary
+  functions taken from glibc's vector math library (libmvec).
 * `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
@@ -39,19 +39,23 @@ import numpy as np
 
 COMPILER = os.environ.get("CC") or "gcc"
 COMPILER_FLAGS = ("-O2", "-march=native", "-shared", "-fPIC")      # -march=native: 10-15 % faster (measured)
+VECTOR_FLAGS = ("-O3", "-march=native", "-shared", "-fPIC")         # hand-written loops over the intervals, vectorized
 # batched loops: vectorized (AVX-512 where the processor has it); no errno from sqrt, and sin and
 # cos stay separate calls (GCC would merge them into a complex sincos, which it cannot vectorize);
 # reassociation and reciprocals allowed, infinities and NaNs kept (the interval Newton kernel on
 # 600 intervals, AVX2: 0.60 ms against 0.74 ms)
 BATCHED_FLAGS = ("-O3", "-march=native", "-mprefer-vector-width=512", "-fno-math-errno", "-fno-builtin-sin",
-                 "-fno-builtin-cos", "-fopenmp-simd", "-fno-trapping-math", "-fno-signed-zeros",
+                 "-fno-builtin-cos", "-fopenmp", "-fno-trapping-math", "-fno-signed-zeros",
                  "-fassociative-math", "-freciprocal-math", "-shared", "-fPIC")
+SERIAL_BATCHED_FLAGS = tuple("-fopenmp-simd" if f == "-fopenmp" else f for f in BATCHED_FLAGS)   # no OpenMP runtime
 CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
              or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "thorax_ocp")
 # threads evaluating batched functions (environment THORAX_OCP_THREADS overrides; 1 where
 # processes already share the cores, e.g. parallel test workers)
 THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
-MIN_POINTS_PER_THREAD = 400     # below, the thread hand-off costs more than it saves (measured)
+MIN_WORK_PER_THREAD = 400_000   # SX instructions x points: below, starting a thread costs more than it saves
+                                # (measured: the full model's interval kernel on 100 intervals, 1.2e6, 2 threads
+                                # 147 us against 200 us; the decoupled model's, 1.9e5, 51 us against 36 us)
 LOG = logging.getLogger(__name__)
 
 
@@ -87,13 +91,14 @@ def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bo
         return function
 
 
-def library(name: str, source: str, jit: bool | None = None) -> ctypes.CDLL | None:
-    """The hand-written C `source` as a loaded shared library (ctypes), compiled once per machine;
-    None if jit is False, or if no compiler works and jit is None."""
+def library(name: str, source: str, jit: bool | None = None,
+            flags: tuple[str, ...] = COMPILER_FLAGS) -> ctypes.CDLL | None:
+    """The hand-written C `source` as a loaded shared library (ctypes), compiled once per machine
+    with `flags`; None if jit is False, or if no compiler works and jit is None."""
     if jit is False:
         return None
     try:
-        return ctypes.CDLL(str(_shared_library(name, source, COMPILER_FLAGS)))
+        return ctypes.CDLL(str(_shared_library(name, source, flags)))
     except (OSError, subprocess.SubprocessError):
         if jit:
             raise
@@ -212,7 +217,7 @@ def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
         body.append(f"w{o[0]} = {expression};")
     arity = {c_name: a for c_name, a, _ in _MATH.values()}
     n_in, n_out = function.n_in(), function.n_out()
-    parameters = ", ".join(["long n", "long s"]
+    parameters = ", ".join(["long n", "long s", "int threads"]
                            + [f"const double* restrict a{j}" if j in shared else f"const double* restrict a{j}_"
                               for j in range(n_in)]
                            + [f"double* restrict r{j}_" for j in range(n_out)])
@@ -221,7 +226,7 @@ def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
         *(f"#pragma omp declare simd notinbranch\nextern double {f}({', '.join(['double'] * arity[f])});"
           for f in sorted(vector_math)),
         f"void {name}({parameters}) {{",
-        "  #pragma omp simd",
+        "  #pragma omp parallel for simd num_threads(threads) schedule(static)",
         "  for (long i = 0; i < n; ++i) {",
         *(f"    const double* a{j} = a{j}_ + i;" for j in range(n_in) if j not in shared),
         *(f"    double* r{j} = r{j}_ + i;" for j in range(n_out)),
@@ -251,17 +256,23 @@ class Batched:
         # Newton kernel, against 3 ms without) runs only where code is generated or evaluated
         plain = ca.Function(name, inputs, outputs)
         self.sizes_out = [plain.nnz_out(j) for j in range(plain.n_out())]
+        self._work = plain.n_instructions()
         self._native, self._scalar, self._mapped = None, None, {}
-        if jit is not False:
+        identity = "\0".join([_generator_identity(), str(sorted(self.shared)), plain.serialize()])
+        for flags in ((BATCHED_FLAGS, SERIAL_BATCHED_FLAGS) if jit is not False else ()):
             try:
                 self._library = ctypes.CDLL(str(_shared_library(
                     name, lambda: batched_source(ca.Function(name, inputs, outputs, {"cse": True}), self.shared),
-                    BATCHED_FLAGS, identity="\0".join([_generator_identity(), str(sorted(self.shared)),
-                                                        plain.serialize()]))))
+                    flags, identity=identity)))
                 self._native = getattr(self._library, name)
                 self._native.restype = None
-            except (OSError, NotImplementedError, subprocess.SubprocessError):
+                break
+            except NotImplementedError:
                 if jit:
+                    raise
+                break
+            except (OSError, subprocess.SubprocessError):
+                if jit and flags is SERIAL_BATCHED_FLAGS:
                     raise
         if self._native is None:
             self._scalar = compiled(ca.Function(name + "_scalar", inputs, outputs, {"cse": True}), jit)
@@ -279,21 +290,11 @@ class Batched:
             out = self._mapped[n](*[np.reshape(x, (-1, 1)) if j in self.shared else x
                                     for j, x in enumerate(inputs)])
             return [np.asarray(y) for y in (out if isinstance(out, tuple) else (out,))]
-        args = [np.ascontiguousarray(x, dtype=float).reshape(-1) for x in inputs]
+        args = [np.ascontiguousarray(x, dtype=float) for x in inputs]
         results = [np.empty((size, n)) for size in self.sizes_out]
-        chunks = min(THREADS, max(1, n // MIN_POINTS_PER_THREAD))
-        bounds = [int(b) for b in np.linspace(0, n, chunks + 1)]
-
-        def run(lo: int, hi: int) -> None:       # points lo..hi-1 (ctypes releases the GIL)
-            pointers = [ctypes.c_void_p(a.ctypes.data + (0 if j in self.shared else 8 * lo))
-                        for j, a in enumerate(args)]
-            pointers += [ctypes.c_void_p(r.ctypes.data + 8 * lo) for r in results]
-            self._native(ctypes.c_long(hi - lo), ctypes.c_long(n), *pointers)
-
-        if chunks == 1:
-            run(0, n)
-        else:
-            list(_pool().map(run, bounds[:-1], bounds[1:]))
+        threads = min(THREADS, max(1, n * self._work // MIN_WORK_PER_THREAD))
+        self._native(ctypes.c_long(n), ctypes.c_long(n), ctypes.c_int(threads),
+                     *[pointer(a) for a in args], *[pointer(r) for r in results])
         return results
 
 
@@ -339,5 +340,5 @@ def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "pointer", "Batched", "InPlace", "batched_source", "concurrently", "CACHE",
+__all__ = ["compiled", "library", "VECTOR_FLAGS", "pointer", "Batched", "InPlace", "batched_source", "concurrently", "CACHE",
            "THREADS"]
