@@ -92,7 +92,7 @@ class Mesh:
     @cached_property
     def distinct_nodes(self) -> np.ndarray:
         """Indices of the nodes at distinct phases (Radau: an interval's end node is the next start)."""
-        d, N = self.degree, self.intervals
+        d = self.degree
         nodes = np.arange(self.nodes)
         if self.roots[-1] == 1.0:
             return nodes[(nodes % (d + 1) != d) | (nodes == self.nodes - 1)]

@@ -57,6 +57,10 @@ SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
 LOCATE_TOLERANCE = 1e-3         # located once its test function is this fraction of the smaller at the ends
 QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
+STALL_SIZE, STALL_CONTRACTION = 0.03, 0.7   # the tracer's corrector has stalled once two corrections in a row
+                                # below STALL_SIZE shrink by less than STALL_CONTRACTION (it creeps: e.g. on a grazing
+                                # contact; measured on cases A and B: no converging corrector does this, the stalled
+                                # ones failed after up to 10 iterations; the branches are unchanged)
 UNIT_CIRCLE_TOLERANCE = 0.05    # |mu| of a Neimark-Sacker pair at its located point, within this of 1
 @dataclass(frozen=True)
 class Linearization:
@@ -333,17 +337,18 @@ class PeriodicNewton:
             G = _chain(cols, nx, ne, lo, hi, coef)
         return Linearization(cols, G, coupling, events)
 
-    def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0):
+    def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0,
+                stall: bool = False):
         """Newton on g(Z, lambda) = 0 and <row, u> = target from (Z, lam); row = (row_Z, row_lam);
         h: widths or an `Alignment` (its event phases solved for too).
 
         Returns (status, Z, lam, h, linearization, iterations), h the mesh of Z; status
         is `converged` (no correction larger than `tolerance`, or, once Newton contracts
         quadratically, a next correction |du_k|^3 / |du_k-1|^2 predicted below it), `diverged`
-        (a correction larger than `max_step`, not finite, or a singular system) or
-        `max_iterations`."""
+        (a correction larger than `max_step`, not finite, or a singular system), `stalled`
+        (with `stall`: see STALL_SIZE) or `max_iterations`."""
         row_Z, row_lam = row
-        lin, previous = None, None
+        lin, previous, creeping = None, None, 0
         for it in range(1, max_iterations + 1):
             lin = self.linearize(Z, self.parameters(p, lam), h)
             arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
@@ -362,6 +367,9 @@ class PeriodicNewton:
             if size < tolerance or (previous is not None and size < QUADRATIC_CONTRACTION * previous
                                     and size ** 3 < tolerance * previous ** 2):
                 return "converged", Z, lam, h, lin, it
+            creeping = creeping + 1 if previous is not None and STALL_CONTRACTION * previous < size < STALL_SIZE else 0
+            if stall and creeping == 2:
+                return "stalled", Z, lam, h, lin, it
             previous = size
         return "max_iterations", Z, lam, h, lin, max_iterations
 
@@ -599,7 +607,7 @@ class ContinuationTracer:
         """Newton on g = 0 and <row, u> = target from (Z, lam). Returns
         (Z, lam, mesh, linearization, iterations) or None if it does not converge."""
         status, Z, lam, h, lin, it = self.newton.correct(Z, lam, p, h, row, target, settings.max_iterations,
-                                                         settings.tolerance)
+                                                         settings.tolerance, stall=True)
         self.evaluations += it
         return (Z, lam, h, lin, it) if status == "converged" else None
 
