@@ -73,6 +73,8 @@ class Linearization:
     G: np.ndarray           # (N+1) x nx x (nx+ne+2): interval starts per unit (dz0, dlambda, de, residual)
     coupling: tuple         # EventMesh.coupling: (lo, hi, coef) per interval
     events: tuple           # (node interval, residual, d target / d lambda) per event (empty arrays: none)
+    addresses: tuple = field(default=(), repr=False)    # for the C step: of columns, G, coupling, events and
+                                                        # the events' components (arrays this object holds)
 
     @property
     def monodromy(self) -> np.ndarray:
@@ -131,7 +133,7 @@ void chain(long N, long nx, long ne, const double* col, const long* lo, const lo
   }
 }
 /* rowZ: nx x nodes (row-major); m right-hand sides (flag_i, r_i); event q holds z[ecomp] at the start of interval enode[q]
-   (residual eres[q], target slope edl[q] per unit lambda); dZ: m x nodes x nx, de: m x ne;
+   (residual eres[q], target slope edl[q] per unit lambda); dZ: m x nx x nodes, de: m x ne;
    returns 1 if the cycle system is singular (2 if out of memory). The arclength row
    sum_k e_k^T G_k is accumulated by the adjoint recursion y_k = e_k + M_k^T y_{k+1} (y_N = 0),
    the interval starts G_k v rebuilt by the chain's own recursion (G is read only at the end
@@ -233,7 +235,7 @@ int step(long N, long nx, long d, long ne, const double* col, const double* G, c
       if (hi[k] >= 0) { dh += cf[1] * v[nx + 1 + hi[k]]; dt += cf[3] * v[nx + 1 + hi[k]]; }
       DH[k] = dh;
       DT[k] = dt;
-      for (long x = 0; x < nx; ++x) X[x * N + k] = out[k * (d + 1) * nx + x] = start[x];
+      for (long x = 0; x < nx; ++x) X[x * N + k] = out[x * N * (d + 1) + k * (d + 1)] = start[x];
       for (long r = 0; r < nx; ++r) {
         double acc = col[(a + r) * N + k] * dl + col[(a + nx + r) * N + k] * dh
                    + col[(a + 2 * nx + r) * N + k] * dt + col[(a + 3 * nx + r) * N + k] * f;
@@ -250,7 +252,8 @@ int step(long N, long nx, long d, long ne, const double* col, const double* G, c
         const double *cs = col + (b + c * ns + s) * N, *xs = X + c * N;
         for (long k = 0; k < N; ++k) acc[k] += cs[k] * xs[k];
       }
-      for (long k = 0; k < N; ++k) out[(k * (d + 1) + 1) * nx + s] = acc[k];
+      double* o = out + (s % nx) * N * (d + 1) + 1 + s / nx;      /* stage s / nx, component s % nx */
+      for (long k = 0; k < N; ++k) o[k * (d + 1)] = acc[k];
     }
   }
   free(work);
@@ -299,6 +302,7 @@ class PeriodicNewton:
         self._dp[self.index] = self.factor
         self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])
         self._no_events = (np.full(N, -1, dtype=np.int64), np.full(N, -1, dtype=np.int64), np.zeros((N, 4)))
+        self._components: dict[int, np.ndarray] = {}
 
     def parameters(self, p: np.ndarray, lam: float) -> np.ndarray:
         """The model parameter vector p with the continuation parameter set to lambda."""
@@ -329,14 +333,14 @@ class PeriodicNewton:
         (cols,) = self._interval(Z.reshape(nx, N, d + 1).transpose(2, 0, 1).reshape((d + 1) * nx, N),
                                  Z[:, self._next], h[None, :], starts[None, :], p, dp)
         cols = np.ascontiguousarray(cols, dtype=float)
-        lo, hi, coef = coupling
-        if self._c is not None:
-            G = np.empty((N + 1, nx, nx + ne + 2))
-            self._c.chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), pointer(cols), pointer(lo),
-                          pointer(hi), pointer(coef), pointer(G))
-        else:
-            G = _chain(cols, nx, ne, lo, hi, coef)
-        return Linearization(cols, G, coupling, events)
+        if self._c is None:
+            return Linearization(cols, _chain(cols, nx, ne, *coupling), coupling, events)
+        events = tuple(np.ascontiguousarray(e) for e in events)
+        components = self._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
+        G = np.empty((N + 1, nx, nx + ne + 2))
+        addresses = tuple(pointer(a) for a in (cols, G, *coupling, events[0], components, *events[1:]))
+        self._c.chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), addresses[0], *addresses[2:5], addresses[1])
+        return Linearization(cols, G, coupling, events, addresses)
 
     def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0,
                 stall: bool = False):
@@ -352,7 +356,7 @@ class PeriodicNewton:
         lin, previous, creeping = None, None, 0
         for it in range(1, max_iterations + 1):
             lin = self.linearize(Z, self.parameters(p, lam), h)
-            arc = float(np.sum(row_Z * Z)) + row_lam * lam - target
+            arc = float(np.vdot(row_Z, Z)) + row_lam * lam - target
             try:
                 ((dZ, dlam, de),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
             except np.linalg.LinAlgError:           # a singular cycle map (or a non-finite one)
@@ -393,25 +397,19 @@ class PeriodicNewton:
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
         flags = np.array([1.0 if newton else 0.0 for newton, _ in rhs])
         values = np.array([r for _, r in rhs], dtype=float)
-        lo, hi, coef = lin.coupling
-        nodes, residuals, slopes = lin.events
-        ne = nodes.size
         if self._c is None:
             return _step(lin, nx, N, d, row_Z, row_lam, flags, values)
-        dZ, dlam, de = np.empty((len(rhs), N * (d + 1), nx)), np.empty(len(rhs)), np.empty((len(rhs), ne))
+        ne = lin.events[0].size
+        dZ, dlam, de = np.empty((len(rhs), nx, N * (d + 1))), np.empty(len(rhs)), np.empty((len(rhs), ne))
         row = np.ascontiguousarray(row_Z, dtype=float)     # referenced until the call returns
-        components = np.ones(ne, dtype=np.int64)             # theta_r
-        residuals, slopes = np.ascontiguousarray(residuals, dtype=float), np.ascontiguousarray(slopes, dtype=float)
-        code = self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), pointer(lin.columns),
-                        pointer(lin.G), pointer(lo), pointer(hi), pointer(coef), pointer(nodes), pointer(components),
-                        pointer(residuals), pointer(slopes), pointer(row), ctypes.c_double(row_lam),
-                        ctypes.c_long(len(rhs)), pointer(flags), pointer(values), pointer(dZ), pointer(dlam),
-                        pointer(de))
+        code = self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), *lin.addresses,
+                            pointer(row), ctypes.c_double(row_lam), ctypes.c_long(len(rhs)), pointer(flags),
+                            pointer(values), pointer(dZ), pointer(dlam), pointer(de))
         if code == 2:
             raise MemoryError("the condensed Newton step's work space")
         if code:
             raise np.linalg.LinAlgError("singular cycle system")
-        return [(dZ[i].T, float(dlam[i]), de[i]) for i in range(len(rhs))]
+        return [(dZ[i], float(dlam[i]), de[i]) for i in range(len(rhs))]
 
 
 def _chain(cols: np.ndarray, nx: int, ne: int, lo, hi, coef) -> np.ndarray:
