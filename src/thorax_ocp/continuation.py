@@ -55,8 +55,7 @@ from .native import VECTOR_FLAGS, Batched, library, pointer
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
-LOCATE_TOLERANCE = 3e-2         # located once its test function is this fraction of the smaller at the ends (case B: its
-                                # fold frequencies within 1e-7 Hz of those located to 1e-3, 38 fewer evaluations)
+LOCATE_TOLERANCE = 1e-3         # located once its test function is this fraction of the smaller at the ends
 QUADRATIC_CONTRACTION = 0.1    # Newton's convergence test trusts the quadratic model below this contraction
 STALL_SIZE, STALL_CONTRACTION = 0.03, 0.7   # the tracer's corrector has stalled once two corrections in a row
                                 # below STALL_SIZE shrink by less than STALL_CONTRACTION (it creeps: e.g. on a grazing
