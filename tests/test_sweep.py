@@ -62,8 +62,8 @@ def test_compiled_binaries_are_cached_by_their_code(tmp_path, monkeypatch):
 
 def test_batched_simd_loop_matches_the_virtual_machine(tmp_path, monkeypatch):
     """A batched function (one SIMD loop over the points, libmvec's sin, cos and atan2) agrees with
-    CasADi's virtual machine point by point, also when the points are split over threads; its
-    fallback (the scalar function mapped) gives the same."""
+    CasADi's virtual machine point by point, also when the points are split over threads (to the
+    last bit the same as on one thread); its fallback (the scalar function mapped) gives the same."""
     monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
     monkeypatch.setattr(native, "THREADS", 2)
     monkeypatch.setattr(native, "MIN_WORK_PER_THREAD", 16)
@@ -77,7 +77,10 @@ def test_batched_simd_loop_matches_the_virtual_machine(tmp_path, monkeypatch):
                           for i in range(points.shape[1])])
     fast = native.Batched("batched_test", [x, q], [y], shared=(1,), jit=True)
     assert fast.native
-    np.testing.assert_allclose(fast(points, shared)[0], expected, rtol=1e-14, atol=1e-15)
+    threaded = fast(points, shared)[0]
+    np.testing.assert_allclose(threaded, expected, rtol=1e-14, atol=1e-15)
+    monkeypatch.setattr(native, "THREADS", 1)
+    np.testing.assert_array_equal(fast(points, shared)[0], threaded)
     slow = native.Batched("batched_test", [x, q], [y], shared=(1,), jit=False)
     assert not slow.native
     np.testing.assert_allclose(slow(points, shared)[0], expected, rtol=1e-15, atol=1e-15)

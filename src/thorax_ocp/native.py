@@ -223,16 +223,30 @@ def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
                            + [f"double* restrict r{j}_" for j in range(n_out)])
     return "\n".join([
         "#include <math.h>",
+        "#ifdef _OPENMP",
+        "#include <omp.h>",
+        "#endif",
         *(f"#pragma omp declare simd notinbranch\nextern double {f}({', '.join(['double'] * arity[f])});"
           for f in sorted(vector_math)),
         f"void {name}({parameters}) {{",
-        "  #pragma omp parallel for simd num_threads(threads) schedule(static)",
-        "  for (long i = 0; i < n; ++i) {",
-        *(f"    const double* a{j} = a{j}_ + i;" for j in range(n_in) if j not in shared),
-        *(f"    double* r{j} = r{j}_ + i;" for j in range(n_out)),
-        f"    double {', '.join(f'w{j}' for j in range(function.sz_w()))};",
-        *("    " + line for line in body),
-        "  }", "}", ""])
+        "  #pragma omp parallel num_threads(threads)",
+        "  {",
+        "#ifdef _OPENMP",
+        "    long t = omp_get_thread_num(), T = omp_get_num_threads();",
+        "#else",
+        "    long t = 0, T = 1;",
+        "#endif",
+        # each thread's points start at a multiple of 64: the same points fall in the vector loop's
+        # remainder as on one thread, so the results do not depend on the number of threads
+        "    long per = ((n + T - 1) / T + 63) / 64 * 64, lo = t * per < n ? t * per : n;",
+        "    long hi = lo + per < n ? lo + per : n;",
+        "    #pragma omp simd",
+        "    for (long i = lo; i < hi; ++i) {",
+        *(f"      const double* a{j} = a{j}_ + i;" for j in range(n_in) if j not in shared),
+        *(f"      double* r{j} = r{j}_ + i;" for j in range(n_out)),
+        f"      double {', '.join(f'w{j}' for j in range(function.sz_w()))};",
+        *("      " + line for line in body),
+        "    }", "  }", "}", ""])
 
 
 @functools.lru_cache(maxsize=1)
