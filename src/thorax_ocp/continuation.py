@@ -49,7 +49,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import Mesh, interval_symbols
-from .events import Alignment, align, consistent
+from .events import Alignment, align, consistent, stop_angle
 from .model import PARAM_LAYOUT, ThoraxModel
 from .native import VECTOR_FLAGS, Batched, library, pointer
 
@@ -95,7 +95,8 @@ class Linearization:
         return self.columns[nx * nx + 4 * nx:].reshape(nx + 4, -1, N).transpose(2, 1, 0)
 
 
-# the chain of interval maps and the condensed Newton step, in C (numpy when no compiler works);
+# the chain of interval maps and the condensed Newton step, in C (numpy when no compiler works; the
+# names are the library's own: a plain `step` would bind to glibc's regexp `step`);
 # `columns` as in Linearization (row-major rows x N), G row-major (N+1) x nx x w, w = nx + ne + 2;
 # per interval the events at its segment's ends (lo, hi; -1: none) and
 # coef = (dh/de_lo, dh/de_hi, dt/de_lo, dt/de_hi)
@@ -103,7 +104,7 @@ _CONDENSED_C = r"""
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-void chain(long N, long nx, long ne, const double* col, const long* lo, const long* hi, const double* coef,
+void condensed_chain(long N, long nx, long ne, const double* col, const long* lo, const long* hi, const double* coef,
            double* G) {
   long w = nx + ne + 2, a = nx * nx, R = w - 1;
   double out[nx * w];                                  /* G_{k+1}, built apart from G_k (no aliasing) */
@@ -137,7 +138,7 @@ void chain(long N, long nx, long ne, const double* col, const long* lo, const lo
    sum_k e_k^T G_k is accumulated by the adjoint recursion y_k = e_k + M_k^T y_{k+1} (y_N = 0),
    the interval starts G_k v rebuilt by the chain's own recursion (G is read only at the end
    and at the events); the stage terms are loops over the intervals, in SIMD. */
-int step(long N, long nx, long d, long ne, const double* col, const double* G, const long* lo,
+int condensed_step(long N, long nx, long d, long ne, const double* col, const double* G, const long* lo,
          const long* hi, const double* coef, const long* enode, const long* ecomp, const double* eres,
          const double* edl, const double* rowZ, double row_lam, long m, const double* flag,
          const double* rhs, double* dZ, double* dlam, double* de) {
@@ -258,6 +259,31 @@ int step(long N, long nx, long d, long ne, const double* col, const double* G, c
   free(work);
   return 0;
 }
+typedef void (*kernel_t)(long, long, int, const double*, const double*, const double*, const double*,
+                         const double*, const double*, double*);
+/* One Newton iteration (PeriodicNewton.correct): the interval kernel at Z (nx x nodes, row-major) on
+   the widths h, the chain, the events' residuals z[ecomp](event) - esign * stop, and the step with
+   one right-hand side rhs (flag 1); `in`: work space for the kernel's inputs, (d + 3) nx N + 2 N */
+int condensed_iterate(long N, long nx, long d, long ne, void* kernel, int threads, const double* Z, const double* h,
+            const double* p, const double* dp, const long* lo, const long* hi, const double* coef,
+            const long* enode, const long* ecomp, const double* esign, double stop, const double* edl,
+            const double* rowZ, double row_lam, double rhs, double* in, double* col, double* G, double* eres,
+            double* dZ, double* dlam, double* de) {
+  long Nn = N * (d + 1), ni = (d + 1) * nx;
+  double *zk = in, *zn = zk + ni * N, *hk = zn + nx * N, *tk = hk + N, t = 0.0, flag = 1.0;
+  for (long x = 0; x < nx; ++x)
+    for (long k = 0; k < N; ++k) {
+      const double* z = Z + x * Nn + k * (d + 1);
+      for (long j = 0; j <= d; ++j) zk[(j * nx + x) * N + k] = z[j];
+      zn[x * N + k] = Z[x * Nn + ((k + 1) % N) * (d + 1)];
+    }
+  for (long k = 0; k < N; ++k) { hk[k] = h[k]; tk[k] = t; t += h[k]; }
+  ((kernel_t)kernel)(N, N, threads, zk, zn, hk, tk, p, dp, col);
+  condensed_chain(N, nx, ne, col, lo, hi, coef, G);
+  for (long q = 0; q < ne; ++q) eres[q] = Z[ecomp[q] * Nn + enode[q] * (d + 1)] - esign[q] * stop;
+  return condensed_step(N, nx, d, ne, col, G, lo, hi, coef, enode, ecomp, eres, edl, rowZ, row_lam, 1, &flag, &rhs,
+              dZ, dlam, de);
+}
 """
 
 
@@ -338,7 +364,7 @@ class PeriodicNewton:
         components = self._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
         G = np.empty((N + 1, nx, nx + ne + 2))
         addresses = tuple(pointer(a) for a in (cols, G, *coupling, events[0], components, *events[1:]))
-        self._c.chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), addresses[0], *addresses[2:5], addresses[1])
+        self._c.condensed_chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), addresses[0], *addresses[2:5], addresses[1])
         return Linearization(cols, G, coupling, events, addresses)
 
     def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0,
@@ -353,11 +379,16 @@ class PeriodicNewton:
         (with `stall`: see STALL_SIZE) or `max_iterations`."""
         row_Z, row_lam = row
         lin, previous, creeping = None, None, 0
+        iterate = self._iteration(h, row_Z, row_lam)
         for it in range(1, max_iterations + 1):
-            lin = self.linearize(Z, self.parameters(p, lam), h)
+            q = self.parameters(p, lam)
             arc = float(np.vdot(row_Z, Z)) + row_lam * lam - target
             try:
-                ((dZ, dlam, de),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
+                if iterate is None:
+                    lin = self.linearize(Z, q, h)
+                    ((dZ, dlam, de),) = self.solve(lin, row_Z, row_lam, [(True, -arc)])
+                else:
+                    lin, (dZ, dlam, de) = iterate(Z, q, h, -arc)
             except np.linalg.LinAlgError:           # a singular cycle map (or a non-finite one)
                 return "diverged", Z, lam, h, lin, it
             size = max(float(np.abs(dZ).max()), abs(dlam), float(np.abs(de).max(initial=0.0)))
@@ -376,6 +407,13 @@ class PeriodicNewton:
                 return "stalled", Z, lam, h, lin, it
             previous = size
         return "max_iterations", Z, lam, h, lin, max_iterations
+
+    def _iteration(self, h, row_Z: np.ndarray, row_lam: float) -> "_Iteration | None":
+        """`linearize` then `solve` of one Newton step as one C call, with the work space of one
+        corrector on the mesh h; None without the compiled kernels."""
+        if self._c is None or self._interval.address is None:
+            return None
+        return _Iteration(self, h, row_Z, row_lam)
 
     def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, directions):
         """dZ/dt of the orbit Z(p + t dp) at t = 0 for each direction dp of the model parameters
@@ -401,7 +439,7 @@ class PeriodicNewton:
         ne = lin.events[0].size
         dZ, dlam, de = np.empty((len(rhs), nx, N * (d + 1))), np.empty(len(rhs)), np.empty((len(rhs), ne))
         row = np.ascontiguousarray(row_Z, dtype=float)     # referenced until the call returns
-        code = self._c.step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), *lin.addresses,
+        code = self._c.condensed_step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), *lin.addresses,
                             pointer(row), ctypes.c_double(row_lam), ctypes.c_long(len(rhs)), pointer(flags),
                             pointer(values), pointer(dZ), pointer(dlam), pointer(de))
         if code == 2:
@@ -409,6 +447,47 @@ class PeriodicNewton:
         if code:
             raise np.linalg.LinAlgError("singular cycle system")
         return [(dZ[i], float(dlam[i]), de[i]) for i in range(len(rhs))]
+
+
+class _Iteration:
+    """One Newton step of `PeriodicNewton.correct` as one C call (`condensed_iterate`: the interval kernel, the
+    chain and the condensed step), on the work space of one corrector: `iteration(Z, p, mesh, rhs)`
+    returns (linearization, (dZ, dlambda, d event phases)), arrays that the next call overwrites.
+    It holds every array whose address it passes."""
+
+    def __init__(self, newton: PeriodicNewton, h, row_Z: np.ndarray, row_lam: float):
+        nx, N, d = newton.model.nx, newton.mesh.intervals, newton.mesh.degree
+        if isinstance(h, Alignment):
+            coupling, nodes, signs = h.mesh.coupling, h.mesh.edges.astype(np.int64), h.mesh.signs.astype(float)
+        else:
+            coupling, nodes, signs = newton._no_events, np.zeros(0, dtype=np.int64), np.zeros(0)
+        ne = nodes.size
+        self.newton, self.signs, self.dp = newton, signs, newton._dp
+        self.slopes = signs * -float(self.dp[PARAM_LAYOUT.index("alpha_star")])
+        components = newton._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
+        self.work = np.empty(((d + 3) * nx + 2) * N)
+        cols, G, residuals = np.empty((newton._interval.sizes_out[0], N)), np.empty((N + 1, nx, nx + ne + 2)), np.empty(ne)
+        self.dZ, self.dlam, self.de = np.empty((nx, N * (d + 1))), np.empty(1), np.empty(ne)
+        self.row = np.ascontiguousarray(row_Z, dtype=float)
+        addresses = tuple(pointer(a) for a in (cols, G, *coupling, nodes, components, residuals, self.slopes))
+        self.lin = Linearization(cols, G, coupling, (nodes, residuals, self.slopes), addresses)
+        self.head = (ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne),
+                     ctypes.c_void_p(newton._interval.address), ctypes.c_int(newton._interval.threads(N)))
+        self.events = (*addresses[2:7], pointer(signs))
+        self.arclength = (pointer(self.row), ctypes.c_double(row_lam))
+        self.buffers = tuple(pointer(a) for a in (self.work, cols, G, residuals, self.dZ, self.dlam, self.de))
+
+    def __call__(self, Z: np.ndarray, p: np.ndarray, mesh, rhs: float):
+        Z = np.ascontiguousarray(Z, dtype=float)
+        widths = np.ascontiguousarray(mesh.widths if isinstance(mesh, Alignment) else mesh, dtype=float)
+        code = self.newton._c.condensed_iterate(*self.head, pointer(Z), pointer(widths), pointer(p), pointer(self.dp),
+                                      *self.events, ctypes.c_double(stop_angle(p)), self.lin.addresses[-1],
+                                      *self.arclength, ctypes.c_double(rhs), *self.buffers)
+        if code == 2:
+            raise MemoryError("the condensed Newton step's work space")
+        if code:
+            raise np.linalg.LinAlgError("singular cycle system")
+        return self.lin, (self.dZ, float(self.dlam[0]), self.de)
 
 
 def _chain(cols: np.ndarray, nx: int, ne: int, lo, hi, coef) -> np.ndarray:

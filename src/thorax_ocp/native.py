@@ -306,10 +306,19 @@ class Batched:
             return [np.asarray(y) for y in (out if isinstance(out, tuple) else (out,))]
         args = [np.ascontiguousarray(x, dtype=float) for x in inputs]
         results = [np.empty((size, n)) for size in self.sizes_out]
-        threads = min(THREADS, max(1, n * self._work // MIN_WORK_PER_THREAD))
-        self._native(ctypes.c_long(n), ctypes.c_long(n), ctypes.c_int(threads),
+        self._native(ctypes.c_long(n), ctypes.c_long(n), ctypes.c_int(self.threads(n)),
                      *[pointer(a) for a in args], *[pointer(r) for r in results])
         return results
+
+    def threads(self, n: int) -> int:
+        """Threads evaluating n points."""
+        return min(THREADS, max(1, n * self._work // MIN_WORK_PER_THREAD))
+
+    @property
+    def address(self) -> int | None:
+        """The SIMD loop's C function `name(n, stride, threads, inputs..., outputs...)`, for C callers
+        (None without it)."""
+        return None if self._native is None else ctypes.cast(self._native, ctypes.c_void_p).value
 
 
 class InPlace:
