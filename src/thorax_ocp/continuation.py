@@ -51,7 +51,7 @@ import numpy as np
 from .collocation import Mesh, interval_symbols
 from .events import Alignment, align, consistent, stop_angle
 from .model import PARAM_LAYOUT, ThoraxModel
-from .native import VECTOR_FLAGS, Batched, library, pointer
+from .native import PARALLEL_FLAGS, VECTOR_FLAGS, Batched, library, pointer
 
 SPECIAL_KINDS = ("fold", "period_doubling", "neimark_sacker", "branch_point")
 LOCATE_ITERATIONS = 12          # secant iterations locating a special point
@@ -138,15 +138,13 @@ void condensed_chain(long N, long nx, long ne, const double* col, const long* lo
    sum_k e_k^T G_k is accumulated by the adjoint recursion y_k = e_k + M_k^T y_{k+1} (y_N = 0),
    the interval starts G_k v rebuilt by the chain's own recursion (G is read only at the end
    and at the events); the stage terms are loops over the intervals, in SIMD. */
-int condensed_step(long N, long nx, long d, long ne, const double* col, const double* G, const long* lo,
-         const long* hi, const double* coef, const long* enode, const long* ecomp, const double* eres,
-         const double* edl, const double* rowZ, double row_lam, long m, const double* flag,
-         const double* rhs, double* dZ, double* dlam, double* de) {
-  long w = nx + ne + 2, R = w - 1, n1 = nx + 1 + ne, ns = nx * d, a = nx * nx, b = a + 4 * nx;
-  double row[w], A[n1 * n1], B[n1 * m], y[nx], yk[nx], start[nx], v[n1];
-  double* work = malloc(sizeof(double) * (ns + 2 * nx + 6) * N);
-  if (!work) return 2;
-  double *W = work, *E = W + ns * N, *S = E + nx * N, *X = S + 4 * N, *DH = X + nx * N, *DT = DH + N;
+#define STEP_WORK(N, nx, d) ((nx * d + 2 * nx + 6) * N)      /* doubles of work space of a step */
+/* the arclength row (w = nx + ne + 2 entries): needs the columns, not G */
+static void step_row(long N, long nx, long d, long ne, const double* col, const long* lo, const long* hi,
+                     const double* coef, const double* rowZ, double row_lam, double* work, double* row) {
+  long w = nx + ne + 2, R = w - 1, ns = nx * d, a = nx * nx, b = a + 4 * nx;
+  double y[nx], yk[nx];
+  double *W = work, *E = W + ns * N, *S = E + nx * N;
   for (long x = 0; x < nx; ++x)            /* the row's weights per interval: start E, stages W */
     for (long k = 0; k < N; ++k) {
       const double* rz = rowZ + x * N * (d + 1) + k * (d + 1);
@@ -162,7 +160,7 @@ int condensed_step(long N, long nx, long d, long ne, const double* col, const do
       for (long k = 0; k < N; ++k) out[k] += cs[k] * ws[k];
     }
   }
-  memset(row, 0, sizeof row);
+  memset(row, 0, sizeof(double) * w);
   memset(y, 0, sizeof y);
   for (long k = N - 1; k >= 0; --k) {
     const double* cf = coef + 4 * k;
@@ -186,6 +184,15 @@ int condensed_step(long N, long nx, long d, long ne, const double* col, const do
   }
   for (long x = 0; x < nx; ++x) row[x] = y[x];           /* G_0 = [I | 0] */
   row[nx] += row_lam;
+}
+/* the rest of the step, from the row: the cycle system at G's end and events, and the corrections */
+static int step_solve(long N, long nx, long d, long ne, const double* col, const double* G, const long* lo,
+                      const long* hi, const double* coef, const long* enode, const long* ecomp, const double* eres,
+                      const double* edl, const double* row, long m, const double* flag, const double* rhs,
+                      double* work, double* dZ, double* dlam, double* de) {
+  long w = nx + ne + 2, R = w - 1, n1 = nx + 1 + ne, ns = nx * d, a = nx * nx, b = a + 4 * nx;
+  double A[n1 * n1], B[n1 * m], start[nx], v[n1];
+  double *W = work, *X = W + (ns + nx + 4) * N, *DH = X + nx * N, *DT = DH + N;
   const double* gN = G + N * nx * w;
   for (long r = 0; r < nx; ++r) {
     for (long c = 0; c < n1; ++c) A[r * n1 + c] = gN[r * w + c] - (r == c);
@@ -203,7 +210,7 @@ int condensed_step(long N, long nx, long d, long ne, const double* col, const do
   for (long c = 0; c < n1; ++c) {          /* Gaussian elimination, partial pivoting */
     long p = c;
     for (long r = c + 1; r < n1; ++r) if (fabs(A[r * n1 + c]) > fabs(A[p * n1 + c])) p = r;
-    if (!(fabs(A[p * n1 + c]) > 0.0) || !isfinite(A[p * n1 + c])) { free(work); return 1; }
+    if (!(fabs(A[p * n1 + c]) > 0.0) || !isfinite(A[p * n1 + c])) return 1;
     if (p != c) {
       for (long j = 0; j < n1; ++j) { double t = A[c * n1 + j]; A[c * n1 + j] = A[p * n1 + j]; A[p * n1 + j] = t; }
       for (long i = 0; i < m; ++i) { double t = B[c * m + i]; B[c * m + i] = B[p * m + i]; B[p * m + i] = t; }
@@ -256,8 +263,20 @@ int condensed_step(long N, long nx, long d, long ne, const double* col, const do
       for (long k = 0; k < N; ++k) o[k * (d + 1)] = acc[k];
     }
   }
-  free(work);
   return 0;
+}
+int condensed_step(long N, long nx, long d, long ne, const double* col, const double* G, const long* lo,
+                   const long* hi, const double* coef, const long* enode, const long* ecomp, const double* eres,
+                   const double* edl, const double* rowZ, double row_lam, long m, const double* flag,
+                   const double* rhs, double* dZ, double* dlam, double* de) {
+  double row[nx + ne + 2];
+  double* work = malloc(sizeof(double) * STEP_WORK(N, nx, d));
+  if (!work) return 2;
+  step_row(N, nx, d, ne, col, lo, hi, coef, rowZ, row_lam, work, row);
+  int code = step_solve(N, nx, d, ne, col, G, lo, hi, coef, enode, ecomp, eres, edl, row, m, flag, rhs, work,
+                        dZ, dlam, de);
+  free(work);
+  return code;
 }
 typedef void (*kernel_t)(long, long, int, const double*, const double*, const double*, const double*,
                          const double*, const double*, double*);
@@ -279,10 +298,21 @@ int condensed_iterate(long N, long nx, long d, long ne, void* kernel, int thread
     }
   for (long k = 0; k < N; ++k) { hk[k] = h[k]; tk[k] = t; t += h[k]; }
   ((kernel_t)kernel)(N, N, threads, zk, zn, hk, tk, p, dp, col);
-  condensed_chain(N, nx, ne, col, lo, hi, coef, G);
+  double row[nx + ne + 2];
+  double* work = malloc(sizeof(double) * STEP_WORK(N, nx, d));
+  if (!work) return 2;
+  #pragma omp parallel sections num_threads(threads > 1 ? 2 : 1)      /* the row needs no G */
+  {
+    #pragma omp section
+    condensed_chain(N, nx, ne, col, lo, hi, coef, G);
+    #pragma omp section
+    step_row(N, nx, d, ne, col, lo, hi, coef, rowZ, row_lam, work, row);
+  }
   for (long q = 0; q < ne; ++q) eres[q] = Z[ecomp[q] * Nn + enode[q] * (d + 1)] - esign[q] * stop;
-  return condensed_step(N, nx, d, ne, col, G, lo, hi, coef, enode, ecomp, eres, edl, rowZ, row_lam, 1, &flag, &rhs,
-              dZ, dlam, de);
+  int code = step_solve(N, nx, d, ne, col, G, lo, hi, coef, enode, ecomp, eres, edl, row, 1, &flag, &rhs, work,
+                        dZ, dlam, de);
+  free(work);
+  return code;
 }
 """
 
@@ -322,7 +352,8 @@ class PeriodicNewton:
         self._interval = Batched("interval_newton_events", [Zk, z_next, hk, tk, pk, dp], [column], shared=(4, 5),
                                  jit=jit)
         # the chain G_{k+1} = M_k G_k + [0 | forcing_k] and the condensed step
-        self._c = library("condensed_events", _CONDENSED_C, jit, VECTOR_FLAGS)
+        self._c = (library("condensed_events", _CONDENSED_C, None if jit is not False else False, PARALLEL_FLAGS)
+                   or library("condensed_events", _CONDENSED_C, jit, VECTOR_FLAGS))
         self._dp = np.zeros(PARAM_LAYOUT.size)
         self._dp[self.index] = self.factor
         self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])

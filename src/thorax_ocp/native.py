@@ -40,6 +40,7 @@ import numpy as np
 COMPILER = os.environ.get("CC") or "gcc"
 COMPILER_FLAGS = ("-O2", "-march=native", "-shared", "-fPIC")      # -march=native: 10-15 % faster (measured)
 VECTOR_FLAGS = ("-O3", "-march=native", "-shared", "-fPIC")         # hand-written loops over the intervals, vectorized
+PARALLEL_FLAGS = VECTOR_FLAGS + ("-fopenmp",)                       # ... and OpenMP
 # batched loops: vectorized (AVX-512 where the processor has it); no errno from sqrt, and sin and
 # cos stay separate calls (GCC would merge them into a complex sincos, which it cannot vectorize);
 # reassociation and reciprocals allowed, infinities and NaNs kept (the interval Newton kernel on
@@ -363,5 +364,5 @@ def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "VECTOR_FLAGS", "pointer", "Batched", "InPlace", "batched_source", "concurrently", "CACHE",
+__all__ = ["compiled", "library", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer", "Batched", "InPlace", "batched_source", "concurrently", "CACHE",
            "THREADS"]
