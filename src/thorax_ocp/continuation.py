@@ -30,7 +30,10 @@ contact appears or fades, or a segment has shrunk or grown by half.
 The interval linearization runs as one SIMD loop over the intervals
 (`native.Batched`; for second-order models the stage velocities are eliminated
 first, `_stage_solve`), the chain and the condensed step as a small C file
-(`native.library`); both are cached on disk, compiled once per machine.
+(`native.library`): the step's arclength row by the adjoint recursion
+y_k = e_k + M_k^T y_{k+1}, its corrections rebuilt by the chain's recursion,
+and a whole Newton iteration (loop, chain, step) one call; both are cached on
+disk, compiled once per machine.
 
 Special points are located by the secant method along the arclength on their
 test functions: folds (the tangent's lambda component), period doubling
@@ -132,13 +135,14 @@ void condensed_chain(long N, long nx, long ne, const double* col, const long* lo
     memcpy(G + (k + 1) * nx * w, out, sizeof out);
   }
 }
-/* rowZ: nx x nodes (row-major); m right-hand sides (flag_i, r_i); event q holds z[ecomp] at the start of interval enode[q]
-   (residual eres[q], target slope edl[q] per unit lambda); dZ: m x nx x nodes, de: m x ne;
+/* rowZ: nx x nodes (row-major); m right-hand sides (flag_i, r_i); event q holds z[ecomp] at the start
+   of interval enode[q] (residual eres[q], target slope edl[q] per unit lambda); dZ: m x nx x nodes,
+   de: m x ne;
    returns 1 if the cycle system is singular (2 if out of memory). The arclength row
    sum_k e_k^T G_k is accumulated by the adjoint recursion y_k = e_k + M_k^T y_{k+1} (y_N = 0),
    the interval starts G_k v rebuilt by the chain's own recursion (G is read only at the end
    and at the events); the stage terms are loops over the intervals, in SIMD. */
-#define STEP_WORK(N, nx, d) ((nx * d + 2 * nx + 6) * N)      /* doubles of work space of a step */
+#define STEP_WORK(N, nx, d) (((nx) * (d) + 2 * (nx) + 6) * (N))      /* doubles of work space of a step */
 /* the arclength row (w = nx + ne + 2 entries): needs the columns, not G */
 static void step_row(long N, long nx, long d, long ne, const double* col, const long* lo, const long* hi,
                      const double* coef, const double* rowZ, double row_lam, double* work, double* row) {
@@ -377,14 +381,10 @@ class PeriodicNewton:
         parameter, dp = factor e_parameter)."""
         nx, N, d = self.model.nx, self.mesh.intervals, self.mesh.degree
         dp = self._dp if dp is None else dp
-        if isinstance(h, Alignment):
-            coupling = h.mesh.coupling
-            events = (h.mesh.edges.astype(np.int64), h.mesh.residuals(Z, p, d),
-                      h.mesh.signs * -float(dp[PARAM_LAYOUT.index("alpha_star")]))
-            h = h.widths
-        else:
-            coupling, events = self._no_events, (np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0))
-        ne = events[0].size
+        coupling, nodes, _, slopes = self._mesh_events(h, dp)
+        events = (nodes, h.mesh.residuals(Z, p, d) if isinstance(h, Alignment) else np.zeros(0), slopes)
+        h = h.widths if isinstance(h, Alignment) else h
+        ne = nodes.size
         starts = np.concatenate([[0.0], np.cumsum(h)[:-1]])
         (cols,) = self._interval(Z.reshape(nx, N, d + 1).transpose(2, 0, 1).reshape((d + 1) * nx, N),
                                  Z[:, self._next], h[None, :], starts[None, :], p, dp)
@@ -395,7 +395,8 @@ class PeriodicNewton:
         components = self._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
         G = np.empty((N + 1, nx, nx + ne + 2))
         addresses = tuple(pointer(a) for a in (cols, G, *coupling, events[0], components, *events[1:]))
-        self._c.condensed_chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), addresses[0], *addresses[2:5], addresses[1])
+        self._c.condensed_chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), addresses[0], *addresses[2:5],
+                                addresses[1])
         return Linearization(cols, G, coupling, events, addresses)
 
     def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0,
@@ -470,55 +471,61 @@ class PeriodicNewton:
         ne = lin.events[0].size
         dZ, dlam, de = np.empty((len(rhs), nx, N * (d + 1))), np.empty(len(rhs)), np.empty((len(rhs), ne))
         row = np.ascontiguousarray(row_Z, dtype=float)     # referenced until the call returns
-        code = self._c.condensed_step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne), *lin.addresses,
-                            pointer(row), ctypes.c_double(row_lam), ctypes.c_long(len(rhs)), pointer(flags),
-                            pointer(values), pointer(dZ), pointer(dlam), pointer(de))
-        if code == 2:
-            raise MemoryError("the condensed Newton step's work space")
-        if code:
-            raise np.linalg.LinAlgError("singular cycle system")
+        _checked(self._c.condensed_step(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne),
+                                        *lin.addresses, pointer(row), ctypes.c_double(row_lam), ctypes.c_long(len(rhs)),
+                                        pointer(flags), pointer(values), pointer(dZ), pointer(dlam), pointer(de)))
         return [(dZ[i], float(dlam[i]), de[i]) for i in range(len(rhs))]
+
+    def _mesh_events(self, h, dp: np.ndarray) -> tuple:
+        """(coupling, event nodes, stop signs, target slopes d(s theta_r*)/d lambda) of the mesh h."""
+        if not isinstance(h, Alignment):
+            return self._no_events, np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0)
+        signs = h.mesh.signs.astype(float)
+        return (h.mesh.coupling, h.mesh.edges.astype(np.int64), signs,
+                signs * -float(dp[PARAM_LAYOUT.index("alpha_star")]))
 
 
 class _Iteration:
-    """One Newton step of `PeriodicNewton.correct` as one C call (`condensed_iterate`: the interval kernel, the
-    chain and the condensed step), on the work space of one corrector: `iteration(Z, p, mesh, rhs)`
+    """One Newton step of `PeriodicNewton.correct` as one C call (`condensed_iterate`: the interval
+    kernel, the chain and the condensed step), on the work space of one corrector: `iteration(Z, p, mesh, rhs)`
     returns (linearization, (dZ, dlambda, d event phases)), arrays that the next call overwrites.
     It holds every array whose address it passes."""
 
     def __init__(self, newton: PeriodicNewton, h, row_Z: np.ndarray, row_lam: float):
         nx, N, d = newton.model.nx, newton.mesh.intervals, newton.mesh.degree
-        if isinstance(h, Alignment):
-            coupling, nodes, signs = h.mesh.coupling, h.mesh.edges.astype(np.int64), h.mesh.signs.astype(float)
-        else:
-            coupling, nodes, signs = newton._no_events, np.zeros(0, dtype=np.int64), np.zeros(0)
+        self.newton, self.dp = newton, newton._dp
+        coupling, nodes, self.signs, slopes = newton._mesh_events(h, self.dp)
         ne = nodes.size
-        self.newton, self.signs, self.dp = newton, signs, newton._dp
-        self.slopes = signs * -float(self.dp[PARAM_LAYOUT.index("alpha_star")])
         components = newton._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
         self.work = np.empty(((d + 3) * nx + 2) * N)
-        cols, G, residuals = np.empty((newton._interval.sizes_out[0], N)), np.empty((N + 1, nx, nx + ne + 2)), np.empty(ne)
+        cols, G = np.empty((newton._interval.sizes_out[0], N)), np.empty((N + 1, nx, nx + ne + 2))
+        residuals = np.empty(ne)
         self.dZ, self.dlam, self.de = np.empty((nx, N * (d + 1))), np.empty(1), np.empty(ne)
         self.row = np.ascontiguousarray(row_Z, dtype=float)
-        addresses = tuple(pointer(a) for a in (cols, G, *coupling, nodes, components, residuals, self.slopes))
-        self.lin = Linearization(cols, G, coupling, (nodes, residuals, self.slopes), addresses)
+        addresses = tuple(pointer(a) for a in (cols, G, *coupling, nodes, components, residuals, slopes))
+        self.lin = Linearization(cols, G, coupling, (nodes, residuals, slopes), addresses)
         self.head = (ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne),
                      ctypes.c_void_p(newton._interval.address), ctypes.c_int(newton._interval.threads(N)))
-        self.events = (*addresses[2:7], pointer(signs))
+        self.events = (*addresses[2:7], pointer(self.signs))
         self.arclength = (pointer(self.row), ctypes.c_double(row_lam))
         self.buffers = tuple(pointer(a) for a in (self.work, cols, G, residuals, self.dZ, self.dlam, self.de))
 
     def __call__(self, Z: np.ndarray, p: np.ndarray, mesh, rhs: float):
         Z = np.ascontiguousarray(Z, dtype=float)
         widths = np.ascontiguousarray(mesh.widths if isinstance(mesh, Alignment) else mesh, dtype=float)
-        code = self.newton._c.condensed_iterate(*self.head, pointer(Z), pointer(widths), pointer(p), pointer(self.dp),
-                                      *self.events, ctypes.c_double(stop_angle(p)), self.lin.addresses[-1],
-                                      *self.arclength, ctypes.c_double(rhs), *self.buffers)
-        if code == 2:
-            raise MemoryError("the condensed Newton step's work space")
-        if code:
-            raise np.linalg.LinAlgError("singular cycle system")
+        _checked(self.newton._c.condensed_iterate(
+            *self.head, pointer(Z), pointer(widths), pointer(p), pointer(self.dp), *self.events,
+            ctypes.c_double(stop_angle(p)), self.lin.addresses[-1], *self.arclength, ctypes.c_double(rhs),
+            *self.buffers))
         return self.lin, (self.dZ, float(self.dlam[0]), self.de)
+
+
+def _checked(code: int) -> None:
+    """Raises for a nonzero return code of the C step: 1 a singular cycle system, 2 no memory."""
+    if code == 2:
+        raise MemoryError("the condensed Newton step's work space")
+    if code:
+        raise np.linalg.LinAlgError("singular cycle system")
 
 
 def _chain(cols: np.ndarray, nx: int, ne: int, lo, hi, coef) -> np.ndarray:

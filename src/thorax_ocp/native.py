@@ -4,9 +4,10 @@
   with its Jacobian (e.g. the right-hand side of the CVODES integrators).
 * `Batched`: a function evaluated at many points at once (e.g. every collocation
   interval), SIMD across the points. Its SX instructions are written as the body
-  of one C loop that the compiler vectorizes and OpenMP splits over THREADS
-  threads (`#pragma omp parallel for simd`; large batches only), the elementary
-  functions taken from glibc's vector math library (libmvec).
+  of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
+  functions taken from glibc's vector math library (libmvec); OpenMP splits large
+  batches over THREADS threads, each thread's points starting at a multiple of 64
+  (the results do not depend on the number of threads).
 * `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
@@ -364,5 +365,5 @@ def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer", "Batched", "InPlace", "batched_source", "concurrently", "CACHE",
-           "THREADS"]
+__all__ = ["compiled", "library", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer", "Batched", "InPlace", "batched_source",
+           "concurrently", "CACHE", "THREADS"]
