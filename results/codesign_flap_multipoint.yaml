@@ -54,12 +54,12 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 2.0353304629998092, constraint_violation: 4.047109869453891e-15, passes: 2,
-    wall_time_s: 2.143630911999935, method: full}
+    iterations: 40, solve_time_s: 2.678217422000671, constraint_violation: 4.047109869453891e-15, passes: 2,
+    wall_time_s: 2.7719914500012237, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 1.7378231780003262
-  wall_time_s: 4.018541175999417
-  date: '2026-12-17T09:44:42Z'
+  build_time_s: 1.155712723999386
+  wall_time_s: 4.128210450999177
+  date: '2026-12-17T11:17:15Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315664, initial_value: -0.2477143715098205}
   variables:
@@ -919,8 +919,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846635,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 2.0353304629998092, constraint_violation: 4.047109869453891e-15,
-    passes: 2, wall_time_s: 2.143630911999935, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 2.678217422000671, constraint_violation: 4.047109869453891e-15,
+    passes: 2, wall_time_s: 2.7719914500012237, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811758, K_f2: 7.728176596993164e-15}

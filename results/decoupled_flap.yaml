@@ -40,15 +40,15 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.05785486500008119
+    solve_time_s: 0.056831918000170845
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.07393691200013564
+    total_time_s: 0.07259867200082226
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.12781822600027226
-  wall_time_s: 0.22567014200012636
-  date: '2026-12-17T09:44:42Z'
+  build_time_s: 0.12213712300035695
+  wall_time_s: 0.2170458390010026
+  date: '2026-12-17T11:17:16Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]
