@@ -147,7 +147,8 @@ def _echo_codesign(codesign: dict) -> None:
         click.echo(f"  active: {sens['constraint']}: d cost / d bound = {sens['d_cost_d_bound']:.4g} {sens['unit']}")
     for pat in codesign.get("patterns", []):
         click.echo(f"  pattern {pat['pattern']}: C_L {pat['lift_coefficient']:.3f}, L/D {pat['lift_to_drag']:.3f}, "
-                   f"flip phase {pat['flip_phase_deg']:.1f} deg")
+                   f"flip phase {pat['flip_phase_deg']:.1f} deg" + ("" if pat["success"] else
+                   f" (orbit {pat['status']}: residual {pat['periodicity_residual']:.1e})"))
 
 
 def _echo_sweep(sweep: dict) -> None:

@@ -278,7 +278,9 @@ def _at_bound(value: float, v) -> str | None:
 
 def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray) -> list[dict]:
     """The paper's Fig. 8 comparison at the first operating point: the optimum, then K_r1 = K_r2 = 0
-    with everything else optimal, then also the original inertias (delta_Jy = delta_Jyz of the problem)."""
+    with everything else optimal, then also the original inertias (delta_Jy = delta_Jyz of the problem).
+    A pattern's orbit is solved warm from the optimum's, and cold (from the problem alone) if that
+    one does not verify (without the spring the wing rings on its lock: several orbits coexist)."""
     optimum = result.points[0].orbit
     optimal, original = PARAM_LAYOUT.unpack(optimum.orbit.p), PARAM_LAYOUT.unpack(p)
     out = []
@@ -288,11 +290,15 @@ def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray
             param, factor = DESIGN_VARIABLES[key][:2]
             q[param] = original[param] if value is None else factor * value
         orbit = optimum if not overrides else solver.orbit_solver.solve(PARAM_LAYOUT.pack(q), warm=optimum.orbit)
+        if not orbit.success:
+            cold = solver.orbit_solver.solve(PARAM_LAYOUT.pack(q))
+            orbit = cold if cold.success else orbit
         design = {key: float(q[DESIGN_VARIABLES[key][0]]) for key in ("K_r1", "K_r2", "delta_Jy", "delta_Jyz")}
         m = orbit.metrics
         samples = solver.orbit_solver.samples(orbit, 201)
         out.append({"pattern": name, "design": design,
-                    "success": orbit.success, "stable": orbit.stable,
+                    "success": orbit.success, "status": orbit.status,
+                    "periodicity_residual": float(orbit.periodicity_residual), "stable": orbit.stable,
                     "lift_coefficient": m["lift_coefficient"], "lift_to_drag": m["lift_to_drag"],
                     "flip_phase_deg": float(np.degrees(m["flip_phase"])),
                     "mean_lift_gf": m["mean_lift"] / GRAM_FORCE, "stroke_amplitude_deg": float(np.degrees(
