@@ -363,6 +363,7 @@ class PeriodicNewton:
         self._next = np.array([((k + 1) % N) * (d + 1) for k in range(N)])
         self._no_events = (np.full(N, -1, dtype=np.int64), np.full(N, -1, dtype=np.int64), np.zeros((N, 4)))
         self._components: dict[int, np.ndarray] = {}
+        self._workspaces: dict[int, list] = {}
 
     def parameters(self, p: np.ndarray, lam: float) -> np.ndarray:
         """The model parameter vector p with the continuation parameter set to lambda."""
@@ -402,7 +403,8 @@ class PeriodicNewton:
     def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0,
                 stall: bool = False):
         """Newton on g(Z, lambda) = 0 and <row, u> = target from (Z, lam); row = (row_Z, row_lam);
-        h: widths or an `Alignment` (its event phases solved for too).
+        h: widths or an `Alignment` (its event phases solved for too). The linearization returned
+        holds work space of the compiled path: valid until the corrector after the next one.
 
         Returns (status, Z, lam, h, linearization, iterations), h the mesh of Z; status
         is `converged` (no correction larger than `tolerance`, or, once Newton contracts
@@ -439,6 +441,12 @@ class PeriodicNewton:
                 return "stalled", Z, lam, h, lin, it
             previous = size
         return "max_iterations", Z, lam, h, lin, max_iterations
+
+    def _workspace(self, ne: int) -> "_Workspace":
+        """The next of the two work spaces for meshes with ne events (in turn: see `_Iteration`)."""
+        ring = self._workspaces.setdefault(ne, [_Workspace(self, ne), _Workspace(self, ne)])
+        ring.reverse()
+        return ring[0]
 
     def _iteration(self, h, row_Z: np.ndarray, row_lam: float) -> "_Iteration | None":
         """`linearize` then `solve` of one Newton step as one C call, with the work space of one
@@ -485,11 +493,27 @@ class PeriodicNewton:
                 signs * -float(dp[PARAM_LAYOUT.index("alpha_star")]))
 
 
+class _Workspace:
+    """The arrays one corrector's C calls write (`_Iteration`), with their addresses: the kernel's
+    inputs, its columns, the chain's G, the events' residuals and the corrections."""
+
+    def __init__(self, newton: PeriodicNewton, ne: int):
+        nx, N, d = newton.model.nx, newton.mesh.intervals, newton.mesh.degree
+        self.work = np.empty(((d + 3) * nx + 2) * N)
+        self.cols, self.G = np.empty((newton._interval.sizes_out[0], N)), np.empty((N + 1, nx, nx + ne + 2))
+        self.residuals = np.empty(ne)
+        self.dZ, self.dlam, self.de = np.empty((nx, N * (d + 1))), np.empty(1), np.empty(ne)
+        self.addresses = {name: pointer(getattr(self, name))
+                          for name in ("work", "cols", "G", "residuals", "dZ", "dlam", "de")}
+
+
 class _Iteration:
     """One Newton step of `PeriodicNewton.correct` as one C call (`condensed_iterate`: the interval
-    kernel, the chain and the condensed step), on the work space of one corrector: `iteration(Z, p, mesh, rhs)`
-    returns (linearization, (dZ, dlambda, d event phases)), arrays that the next call overwrites.
-    It holds every array whose address it passes."""
+    kernel, the chain and the condensed step): `iteration(Z, p, mesh, rhs)` returns (linearization,
+    (dZ, dlambda, d event phases)), arrays that the next call overwrites. Its work space is one of
+    two that consecutive correctors take in turn (`PeriodicNewton._workspace`): a corrector's
+    linearization stays valid through the next corrector. It holds every array whose address it
+    passes."""
 
     def __init__(self, newton: PeriodicNewton, h, row_Z: np.ndarray, row_lam: float):
         nx, N, d = newton.model.nx, newton.mesh.intervals, newton.mesh.degree
@@ -497,18 +521,17 @@ class _Iteration:
         coupling, nodes, self.signs, slopes = newton._mesh_events(h, self.dp)
         ne = nodes.size
         components = newton._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
-        self.work = np.empty(((d + 3) * nx + 2) * N)
-        cols, G = np.empty((newton._interval.sizes_out[0], N)), np.empty((N + 1, nx, nx + ne + 2))
-        residuals = np.empty(ne)
-        self.dZ, self.dlam, self.de = np.empty((nx, N * (d + 1))), np.empty(1), np.empty(ne)
+        self.space = ws = newton._workspace(ne)
         self.row = np.ascontiguousarray(row_Z, dtype=float)
-        addresses = tuple(pointer(a) for a in (cols, G, *coupling, nodes, components, residuals, slopes))
-        self.lin = Linearization(cols, G, coupling, (nodes, residuals, slopes), addresses)
+        a = ws.addresses
+        addresses = (a["cols"], a["G"], *(pointer(x) for x in (*coupling, nodes, components)), a["residuals"],
+                     pointer(slopes))
+        self.lin = Linearization(ws.cols, ws.G, coupling, (nodes, ws.residuals, slopes), addresses)
         self.head = (ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne),
                      ctypes.c_void_p(newton._interval.address), ctypes.c_int(newton._interval.threads(N)))
         self.events = (*addresses[2:7], pointer(self.signs))
         self.arclength = (pointer(self.row), ctypes.c_double(row_lam))
-        self.buffers = tuple(pointer(a) for a in (self.work, cols, G, residuals, self.dZ, self.dlam, self.de))
+        self.buffers = tuple(a[name] for name in ("work", "cols", "G", "residuals", "dZ", "dlam", "de"))
 
     def __call__(self, Z: np.ndarray, p: np.ndarray, mesh, rhs: float):
         Z = np.ascontiguousarray(Z, dtype=float)
@@ -517,7 +540,8 @@ class _Iteration:
             *self.head, pointer(Z), pointer(widths), pointer(p), pointer(self.dp), *self.events,
             ctypes.c_double(stop_angle(p)), self.lin.addresses[-1], *self.arclength, ctypes.c_double(rhs),
             *self.buffers))
-        return self.lin, (self.dZ, float(self.dlam[0]), self.de)
+        ws = self.space
+        return self.lin, (ws.dZ, float(ws.dlam[0]), ws.de)
 
 
 def _checked(code: int) -> None:
