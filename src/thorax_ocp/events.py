@@ -156,24 +156,30 @@ def _contacts(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray) -> t
             (rate[2] + w_out * (rate[3] - rate[2]))[long])
 
 
-def _events(mesh: Mesh, found: tuple[np.ndarray, ...], widths: np.ndarray, min_rate: float) -> list[tuple]:
-    """(edge, phase, sign) of the events to pin of the contacts `found` (`_contacts`): each
-    contact's entry and exit crossed at a pitch rate of at least `min_rate`, on the nearest edge
-    of the mesh `widths`, at least MIN_SEGMENT_INTERVALS apart and EDGE_MARGIN from tau = 0."""
+def _events(mesh: Mesh, found: tuple[np.ndarray, ...], widths: np.ndarray, *min_rates: float) -> list[list[tuple]]:
+    """(edge, phase, sign) of the events to pin of the contacts `found` (`_contacts`), for each of
+    `min_rates`: each contact's entry and exit crossed at a pitch rate of at least that, on the
+    nearest edge of the mesh `widths`, at least MIN_SEGMENT_INTERVALS apart and EDGE_MARGIN from
+    tau = 0."""
     N = mesh.intervals
     t_in, t_out, sign, r_in, r_out = found
     phases = np.stack([t_in, t_out], axis=1).ravel()            # in phase order
-    rates = np.stack([r_in, r_out], axis=1).ravel()
+    rates = np.abs(np.stack([r_in, r_out], axis=1).ravel())
     at = np.concatenate([[0.0], np.cumsum(widths)])
     right = np.clip(np.searchsorted(at, phases), 1, N)
     nearest = np.where(at[right] - phases < phases - at[right - 1], right, right - 1)
-    ok = ((np.abs(rates) >= min_rate) & (nearest >= MIN_SEGMENT_INTERVALS) & (nearest <= N - MIN_SEGMENT_INTERVALS)
+    ok = ((nearest >= MIN_SEGMENT_INTERVALS) & (nearest <= N - MIN_SEGMENT_INTERVALS)
           & (phases >= EDGE_MARGIN) & (phases <= TWO_PI - EDGE_MARGIN))
-    out: list[tuple] = []
-    for j, t, s in zip(nearest[ok].tolist(), phases[ok].tolist(), np.repeat(sign, 2)[ok].tolist()):
-        if not out or j - out[-1][0] >= MIN_SEGMENT_INTERVALS:
-            out.append((j, t, s))
-    return out
+    candidates = list(zip(nearest[ok].tolist(), phases[ok].tolist(), np.repeat(sign, 2)[ok].tolist(),
+                          rates[ok].tolist()))
+    lists = []
+    for min_rate in min_rates:
+        out: list[tuple] = []
+        for j, t, s, r in candidates:
+            if r >= min_rate and (not out or j - out[-1][0] >= MIN_SEGMENT_INTERVALS):
+                out.append((j, t, s))
+        lists.append(out)
+    return lists
 
 
 def align(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray,
@@ -182,7 +188,7 @@ def align(mesh: Mesh, Z: np.ndarray, widths: np.ndarray, p: np.ndarray,
     of the mesh `base` (default `widths`; a fixed base keeps a branch's meshes from drifting), and
     its node states interpolated onto it; None if the orbit has no contact to pin."""
     base = widths if base is None else base
-    events = _events(mesh, _contacts(mesh, Z, widths, p), base, PIN_RATE)
+    (events,) = _events(mesh, _contacts(mesh, Z, widths, p), base, PIN_RATE)
     if not events:
         return None
     edges, phases, signs = (np.array(v) for v in zip(*events))
@@ -198,9 +204,9 @@ def consistent(alignment: Alignment, mesh: Mesh, Z: np.ndarray, p: np.ndarray) -
     if np.any(change < MIN_SEGMENT_CHANGE) or np.any(change > 1 / MIN_SEGMENT_CHANGE):
         return False
     pinned = set(zip(alignment.mesh.edges.tolist(), alignment.mesh.signs.tolist()))
-    found = _contacts(mesh, Z, alignment.widths, p)
-    held = {(j, sign) for j, _, sign in _events(mesh, found, alignment.widths, UNPIN_RATE)}
-    new = {(j, sign) for j, _, sign in _events(mesh, found, alignment.widths, PIN_RATE)}
+    held, new = ({(j, sign) for j, _, sign in events}
+                 for events in _events(mesh, _contacts(mesh, Z, alignment.widths, p), alignment.widths,
+                                       UNPIN_RATE, PIN_RATE))
     return pinned <= held and new <= pinned
 
 
