@@ -6,7 +6,7 @@
   interval), SIMD across the points. Its SX instructions are written as the body
   of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
   functions taken from glibc's vector math library (libmvec); OpenMP splits large
-  batches over THREADS threads, each thread's points starting at a multiple of 64
+  batches over THREADS threads, each thread's points starting at a multiple of 16
   (the results do not depend on the number of threads).
 * `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
@@ -238,9 +238,10 @@ def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
         "#else",
         "    long t = 0, T = 1;",
         "#endif",
-        # each thread's points start at a multiple of 64: the same points fall in the vector loop's
-        # remainder as on one thread, so the results do not depend on the number of threads
-        "    long per = ((n + T - 1) / T + 63) / 64 * 64, lo = t * per < n ? t * per : n;",
+        # each thread's points start at a multiple of 16 (twice an AVX-512 vector): the same points
+        # fall in the vector loop's remainder as on one thread, so the results do not depend on the
+        # number of threads
+        "    long per = ((n + T - 1) / T + 15) / 16 * 16, lo = t * per < n ? t * per : n;",
         "    long hi = lo + per < n ? lo + per : n;",
         "    #pragma omp simd",
         "    for (long i = lo; i < hi; ++i) {",
