@@ -33,9 +33,10 @@ FOLD_CONFIRMATION = 0.5     # a special point is confirmed if a CVODES multiplie
 
 FOLD_CHECK_TOLERANCE = 1e-7   # CVODES tolerance of that check (case A, 8-12 Hz: multipliers within 2e-3 of
                               # those at 1e-10, in a quarter of the time)
-STEP_OVER_CYCLES = (10, 20)  # CVODES cycles at most of the seeds beyond a fold that is stepped over: Newton
+STEP_OVER_CYCLES = (5, 25)  # CVODES cycles at most of the seeds beyond a fold that is stepped over: Newton
 STEP_OVER_TOLERANCE = 1e-5   # tries the first, then the march goes on (it only has to reach Newton's basin;
-                             # near a fold a multiplier close to +1 makes it slow), at this tolerance
+                             # near a fold a multiplier close to +1 makes it slow), at this tolerance (cases A
+                             # and B: 5 cycles land where 10 did, the same branches; 0.16 -> 0.10 s a step-over)
 RETRACE_TOLERANCE = 1e-5     # relative: two folds this close in the parameter (and within 0.01 deg of stroke
                              # amplitude, turned the same way) are one fold met twice
 MIN_JUMP = np.radians(1.0)  # smaller changes of stroke amplitude at a fold (micro-folds) are not jumps
