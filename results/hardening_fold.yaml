@@ -40,29 +40,29 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.017925783000464435
+    solve_time_s: 0.02795763500034809
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.027070490999903996
+    total_time_s: 0.039320792000580695
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.0745184520001203
+    time_s: 0.07707850200131361
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
-    continuation_time_s: 0.07457520900061354
-    start_time_s: 0.0440036619984312
+    continuation_time_s: 0.07712555099897145
+    start_time_s: 0.05880688000070222
     start: harmonic balance
-    verification_time_s: 1.0458317619995796
-    total_time_s: 1.1644106329986244
+    verification_time_s: 0.9571790070003772
+    total_time_s: 1.0931114380000508
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11555813700033468
-  wall_time_s: 1.2853337910000846
-  date: '2026-12-17T11:17:22Z'
+  build_time_s: 0.11790583999936644
+  wall_time_s: 1.216594575000272
+  date: '2026-12-17T11:43:33Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
