@@ -5,9 +5,9 @@
 * `Batched`: a function evaluated at many points at once (e.g. every collocation
   interval), SIMD across the points. Its SX instructions are written as the body
   of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
-  functions taken from glibc's vector math library (libmvec); OpenMP splits large
-  batches over THREADS threads, each thread's points starting at a multiple of 16
-  (the results do not depend on the number of threads).
+  functions taken from glibc's vector math library (libmvec); OpenMP hands large
+  batches to THREADS threads in blocks of BLOCK points (the results do not depend on
+  the number of threads).
 * `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
@@ -55,6 +55,7 @@ CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
 # threads evaluating batched functions (environment THORAX_OCP_THREADS overrides; 1 where
 # processes already share the cores, e.g. parallel test workers)
 THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
+BLOCK = 64                      # points of a batched loop that one thread takes at a time
 MIN_WORK_PER_THREAD = 400_000   # SX instructions x points: below, starting a thread costs more than it saves
                                 # (measured: the full model's interval kernel on 100 intervals, 1.2e6, 2 threads
                                 # 147 us against 200 us; the decoupled model's, 1.9e5, 51 us against 36 us)
@@ -225,24 +226,16 @@ def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
                            + [f"double* restrict r{j}_" for j in range(n_out)])
     return "\n".join([
         "#include <math.h>",
-        "#ifdef _OPENMP",
-        "#include <omp.h>",
-        "#endif",
         *(f"#pragma omp declare simd notinbranch\nextern double {f}({', '.join(['double'] * arity[f])});"
           for f in sorted(vector_math)),
         f"void {name}({parameters}) {{",
-        "  #pragma omp parallel num_threads(threads)",
-        "  {",
-        "#ifdef _OPENMP",
-        "    long t = omp_get_thread_num(), T = omp_get_num_threads();",
-        "#else",
-        "    long t = 0, T = 1;",
-        "#endif",
-        # each thread's points start at a multiple of 16 (twice an AVX-512 vector): the same points
-        # fall in the vector loop's remainder as on one thread, so the results do not depend on the
-        # number of threads
-        "    long per = ((n + T - 1) / T + 15) / 16 * 16, lo = t * per < n ? t * per : n;",
-        "    long hi = lo + per < n ? lo + per : n;",
+        # blocks of BLOCK points, handed to the threads as they come free (a core slowed by another
+        # process does not hold the others up); the same blocks on any number of threads, so the
+        # same points fall in a vector loop's remainder and the results do not depend on it
+        f"  long blocks = (n + {BLOCK - 1}) / {BLOCK};",
+        "  #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)",
+        "  for (long b = 0; b < blocks; ++b) {",
+        f"    long lo = b * {BLOCK}, hi = lo + {BLOCK} < n ? lo + {BLOCK} : n;",
         "    #pragma omp simd",
         "    for (long i = lo; i < hi; ++i) {",
         *(f"      const double* a{j} = a{j}_ + i;" for j in range(n_in) if j not in shared),
@@ -255,7 +248,7 @@ def batched_source(function: ca.Function, shared: frozenset[int]) -> str:
 @functools.lru_cache(maxsize=1)
 def _generator_identity() -> str:
     """The code generator of the batched loops (its binaries are identified by their functions)."""
-    return inspect.getsource(batched_source) + repr((_UNARY, _BINARY, _MATH))
+    return inspect.getsource(batched_source) + repr((_UNARY, _BINARY, _MATH, BLOCK))
 
 
 class Batched:
