@@ -35,9 +35,12 @@ in 3-5 iterations, where on the previous mesh itself it diverges beyond
 +-0.02 Hz), then on the previous mesh. Its orbit is kept if it verifies; if
 Newton does not converge within NEWTON_MAX_ITER iterations, or its orbit
 fails verification, a seed is re-simulated from the previous x(0) on a mesh
-adapted to it, and Newton, then IPOPT, solve from that seed (from the same
-seed both take the same steps: measured on case A at 9-12 Hz, 4-6 iterations
-each, the same orbit to 1e-12, and both fail at 10.5 Hz). The seed is
+adapted to it, and Newton, then IPOPT, solve from that seed (from one seed
+the collocation equations can have several solutions: IPOPT is tried on the
+same mesh after a Newton orbit that does not verify; e.g. case A, 10.3 Hz
+warm from 10 Hz, Newton's orbit failed verification and IPOPT's verified;
+measured in session 10 on case A at 9-12 Hz, both took 4-6 iterations to
+the same orbit to 1e-12). The seed is
 re-simulated quickly first (CVODES at 1e-5: it only has to put Newton in its
 basin), and at the cold seed's tolerance if that orbit does not verify.
 
