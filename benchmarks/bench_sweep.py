@@ -14,10 +14,12 @@ Measures, in one run on this machine, for two cases:
 
 For each case:
 
-* continuation: pseudo-arclength path following after the start orbit
+* continuation (on both cores: the interval kernel on OpenMP threads, see native.THREADS):
+  pseudo-arclength path following after the start orbit
   (stats["continuation_time_s"]; the start orbit's IPOPT solve, the solver
   build and the CVODES verification are reported separately, verify="none");
-* march: the naive baseline, CVODES time-marching (tol 1e-8) to the steady
+* march: the naive baseline (one integration after another, on one core), CVODES
+  time-marching (tol 1e-8) to the steady
   state (cycle-map change < 1e-6, at most 400 cycles) at 50 equally spaced
   frequencies over the same range, an up-sweep where each frequency starts
   from the previous frequency's steady state (the first from rest). Only the

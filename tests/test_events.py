@@ -60,7 +60,7 @@ def test_event_mesh_widths_and_their_derivatives():
 @pytest.mark.parametrize("jit", [False, True], ids=["virtual_machine", "simd"])
 def test_event_mesh_newton_step_matches_dense_jacobian_solve(jit):
     """The condensed Newton step and tangent with three events' phases unknown (each held by
-    z_theta_r = s theta_r* at its edge) against a dense solve: the transcription's Jacobian in
+    z_theta_r = s theta_r* at its edge), and the compiled one-call iteration, against a dense solve: the transcription's Jacobian in
     (Z, lambda) and, through the widths, in the phases, plus the event rows and one arclength row."""
     model, mesh, p, Z, base, rng = random_orbit_point("delaware_case_b", Mesh(12, 3), seed=2)
     event_mesh, h = EventMesh.pinned(base, [3, 6, 10], [1.4, 3.0, 5.1], [1, -1, 1])
@@ -96,3 +96,9 @@ def test_event_mesh_newton_step_matches_dense_jacobian_solve(jit):
     tangent_ref = np.linalg.solve(A, np.concatenate([np.zeros(g.size + 3), [1.0]]))
     assert np.allclose(np.concatenate([dZ.ravel(order="F"), [dlam], de]), newton_ref, rtol=1e-7, atol=1e-9)
     assert np.allclose(np.concatenate([tZ.ravel(order="F"), [tlam], te]), tangent_ref, rtol=1e-7, atol=1e-9)
+    # the compiled corrector's one-call iteration (kernel, chain, event residuals, step) takes the same step
+    iterate = newton._iteration(alignment, row_Z, row_lam)
+    assert (iterate is None) == (not jit)
+    if iterate is not None:
+        _, (dZ, dlam, de) = iterate(Z, p, alignment, 0.3)
+        assert np.allclose(np.concatenate([dZ.ravel(order="F"), [dlam], de]), newton_ref, rtol=1e-7, atol=1e-9)

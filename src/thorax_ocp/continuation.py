@@ -392,13 +392,18 @@ class PeriodicNewton:
         cols = np.ascontiguousarray(cols, dtype=float)
         if self._c is None:
             return Linearization(cols, _chain(cols, nx, ne, *coupling), coupling, events)
-        events = tuple(np.ascontiguousarray(e) for e in events)
-        components = self._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
         G = np.empty((N + 1, nx, nx + ne + 2))
-        addresses = tuple(pointer(a) for a in (cols, G, *coupling, events[0], components, *events[1:]))
-        self._c.condensed_chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), addresses[0], *addresses[2:5],
-                                addresses[1])
-        return Linearization(cols, G, coupling, events, addresses)
+        lin = self._linearization(cols, G, coupling, events)
+        self._c.condensed_chain(ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(ne), lin.addresses[0],
+                                *lin.addresses[2:5], lin.addresses[1])
+        return lin
+
+    def _linearization(self, cols, G, coupling, events) -> Linearization:
+        """The Linearization of these arrays, with the addresses the C step reads (`addresses`)."""
+        components = self._components.setdefault(events[0].size, np.ones(events[0].size, dtype=np.int64))  # theta_r
+        nodes, residuals, slopes = events
+        return Linearization(cols, G, coupling, events,
+                             tuple(pointer(a) for a in (cols, G, *coupling, nodes, components, residuals, slopes)))
 
     def correct(self, Z, lam, p, h, row, target, max_iterations: int, tolerance: float, max_step: float = 1.0,
                 stall: bool = False):
@@ -494,8 +499,8 @@ class PeriodicNewton:
 
 
 class _Workspace:
-    """The arrays one corrector's C calls write (`_Iteration`), with their addresses: the kernel's
-    inputs, its columns, the chain's G, the events' residuals and the corrections."""
+    """The arrays one corrector's C calls write (`_Iteration`): the kernel's inputs, its columns, the
+    chain's G, the events' residuals and the corrections."""
 
     def __init__(self, newton: PeriodicNewton, ne: int):
         nx, N, d = newton.model.nx, newton.mesh.intervals, newton.mesh.degree
@@ -503,8 +508,6 @@ class _Workspace:
         self.cols, self.G = np.empty((newton._interval.sizes_out[0], N)), np.empty((N + 1, nx, nx + ne + 2))
         self.residuals = np.empty(ne)
         self.dZ, self.dlam, self.de = np.empty((nx, N * (d + 1))), np.empty(1), np.empty(ne)
-        self.addresses = {name: pointer(getattr(self, name))
-                          for name in ("work", "cols", "G", "residuals", "dZ", "dlam", "de")}
 
 
 class _Iteration:
@@ -520,18 +523,14 @@ class _Iteration:
         self.newton, self.dp = newton, newton._dp
         coupling, nodes, self.signs, slopes = newton._mesh_events(h, self.dp)
         ne = nodes.size
-        components = newton._components.setdefault(ne, np.ones(ne, dtype=np.int64))      # theta_r
         self.space = ws = newton._workspace(ne)
         self.row = np.ascontiguousarray(row_Z, dtype=float)
-        a = ws.addresses
-        addresses = (a["cols"], a["G"], *(pointer(x) for x in (*coupling, nodes, components)), a["residuals"],
-                     pointer(slopes))
-        self.lin = Linearization(ws.cols, ws.G, coupling, (nodes, ws.residuals, slopes), addresses)
+        self.lin = newton._linearization(ws.cols, ws.G, coupling, (nodes, ws.residuals, slopes))
         self.head = (ctypes.c_long(N), ctypes.c_long(nx), ctypes.c_long(d), ctypes.c_long(ne),
                      ctypes.c_void_p(newton._interval.address), ctypes.c_int(newton._interval.threads(N)))
-        self.events = (*addresses[2:7], pointer(self.signs))
+        self.events = (*self.lin.addresses[2:7], pointer(self.signs))
         self.arclength = (pointer(self.row), ctypes.c_double(row_lam))
-        self.buffers = tuple(a[name] for name in ("work", "cols", "G", "residuals", "dZ", "dlam", "de"))
+        self.buffers = tuple(pointer(a) for a in (ws.work, ws.cols, ws.G, ws.residuals, ws.dZ, ws.dlam, ws.de))
 
     def __call__(self, Z: np.ndarray, p: np.ndarray, mesh, rhs: float):
         Z = np.ascontiguousarray(Z, dtype=float)
