@@ -6,7 +6,7 @@ description: >
   jointly with the periodic orbit at 10 Hz for eq. (5), w1 = w2 = 1, L_ref = 1 gf. With
   `patterns: true` it also solves the paper's Fig. 8 comparison: (1) the optimal rotational design,
   (2) K_r1 = K_r2 = 0 with everything else optimal, (3) K_r1 = K_r2 = 0 with the original inertias.
-# Model values: problems/delaware_case_a.yaml (MODEL.md §8 reference estimates); the design
+# Model values: problems/delaware_case_a.yaml (docs/model.md §8 reference estimates); the design
 # variables start from them. Bounds: eqs. (6)-(7) (delta in [0.5, 2]) and positivity (defaults).
 model:
   type: full

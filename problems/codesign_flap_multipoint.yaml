@@ -4,7 +4,7 @@ description: >
   Multi-point co-design of the flap spring (K_f1, K_f2) of the decoupled model (eq. 4): one spring
   that must work at 9, 10 and 11 Hz. Maximises the worst mean lift of the three operating points
   with the stroke amplitude at most 90 deg and the aero power within the paper's 1.5 W motor.
-# Model values: those of problems/decoupled_flap.yaml (MODEL.md §8 reference estimates, case B
+# Model values: those of problems/decoupled_flap.yaml (docs/model.md §8 reference estimates, case B
 # wing with its 0.05 g pterostigma); the design variables start from them.
 model:
   type: decoupled

@@ -1,10 +1,10 @@
 format: thorax-ocp/1
 name: decoupled_flap
 description: >
-  The decoupled flapping model, eq. (4) of the paper (MODEL.md §5): the case B
+  The decoupled flapping model, eq. (4) of the paper (docs/model.md §5): the case B
   wing held at alpha* = 25 deg with an instantaneous flip, a hardening flap
   spring and quadratic aerodynamic damping C_a, driven at 10 Hz.
-# Values: MODEL.md §8 (see delaware_case_b.yaml); J = sin^2(theta_r*) Jx + cos^2(theta_r*) Jz
+# Values: docs/model.md §8 (see delaware_case_b.yaml); J = sin^2(theta_r*) Jx + cos^2(theta_r*) Jz
 # with the pterostigma included. The rotational spring does not enter eq. (4) and is omitted.
 model:
   type: decoupled

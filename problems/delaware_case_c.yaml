@@ -3,7 +3,7 @@ name: delaware_case_c
 description: >
   Case C of the paper (Section VI.B): the same wing with the rotational spring
   cut (K_r1 = K_r2 = 0) and no pterostigma; the lock still acts at alpha*, 10 Hz.
-# Every value is the reference estimate of MODEL.md §8 (the paper gives no parameter table):
+# Every value is the reference estimate of docs/model.md §8 (the paper gives no parameter table):
 #   geometry: span 0.13 m, rectangular chord 0.020 m, 10 blade elements (sized so that
 #     L ~ C_L 1/2 rho S_2 (pi f Theta_f)^2 and P_a ~ 4/(3 pi) C_a w^3 Theta_f^3 match the paper near 10 Hz, 90 deg);
 #   inertia: Jz = m R^2/3 of a 0.27 g wing, Jy = m c^2/3 of a 0.1 g membrane, Jx = Jz + Jy (flat plate),
@@ -11,7 +11,7 @@ description: >
 #   flap spring K1, K2: resonance near 10 Hz with the pterostigma; rotational spring K1, K2 and
 #     lock K3 >> K1 (holds theta_r within a few degrees of theta_r*); damping ~10 % of critical
 #     for the pitch mode; alpha* = 25 deg, the tuned case of Section IV.B;
-#   drive amplitude Theta_e = 30 deg (Section V); aero and smoothing: MODEL.md defaults.
+#   drive amplitude Theta_e = 30 deg (Section V); aero and smoothing: docs/model.md defaults.
 model:
   type: full
   air_density: 1.2

@@ -1,4 +1,4 @@
-"""Shared fixtures: reference parameters of MODEL.md §8 and paths of the shipped problems."""
+"""Shared fixtures: reference parameters of docs/model.md §8 and paths of the shipped problems."""
 import os
 from pathlib import Path
 

@@ -1,4 +1,4 @@
-"""The command line `thorax-ocp` (FORMATS.md "Command line"), run as a real subprocess.
+"""The command line `thorax-ocp` (docs/problem-files.md "Command line"), run as a real subprocess.
 
 Every test works in pytest's ``tmp_path`` (also the working directory, so a
 default ``results/`` would land there too). Solves use ``decoupled_flap.yaml``

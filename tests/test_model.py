@@ -1,13 +1,13 @@
 """The symbolic thorax model (model.py) against independent references.
 
 Every numerical check compares `thorax_ocp.model` with a reference built here
-from MODEL.md alone: a kinetic energy and Lagrange's equations for M and C, a
+from docs/model.md alone: a kinetic energy and Lagrange's equations for M and C, a
 NumPy blade-element model with rigid-body point velocities and virtual power
 for the aerodynamic forces, the energy balance for the whole right-hand side,
 and NumPy re-implementations of the derived quantities. Nothing is compared
 with earlier output of the code itself.
 
-Conventions (MODEL.md §1): wing frame F_w = (x_w normal, y_w span, z_w toward
+Conventions (docs/model.md §1): wing frame F_w = (x_w normal, y_w span, z_w toward
 the leading edge); a wing point at span r, distance zeta behind the leading
 edge sits at s = (0, r, -zeta); omega = (dth_f sin th_r, dth_r, dth_f cos th_r).
 """
@@ -26,7 +26,7 @@ from thorax_ocp.model import (OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, Thorax
 
 DEG = np.pi / 180
 
-#: Reference parameters, MODEL.md §8 case A (angles in rad).
+#: Reference parameters, docs/model.md §8 case A (angles in rad).
 CASE_A = dict(
     rho=1.2, span=0.13, chord=0.02,
     Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8,
@@ -75,7 +75,7 @@ def random_states(seed, n, rate=120.0):
 # Independent references
 # ==========================================================================
 def c1_reference(law: str, alpha):
-    """C_1(alpha) of MODEL.md §3, in NumPy."""
+    """C_1(alpha) of docs/model.md §3, in NumPy."""
     alpha = np.asarray(alpha, dtype=float)
     if law == "dickinson1999":
         c_l = 0.225 + 1.58 * np.sin(2.13 * alpha - np.radians(7.2))
@@ -110,7 +110,7 @@ def wing_tensor(Jx, Jy, Jz, Jyz):
 
 
 def omega_wing(theta_r, dtheta_f, dtheta_r, lib=ca):
-    """Angular velocity of the wing in F_w (MODEL.md §1)."""
+    """Angular velocity of the wing in F_w (docs/model.md §1)."""
     if lib is ca:
         return ca.vertcat(dtheta_f * ca.sin(theta_r), dtheta_r, dtheta_f * ca.cos(theta_r))
     return np.array([dtheta_f * np.sin(theta_r), dtheta_r, dtheta_f * np.cos(theta_r)])
@@ -151,7 +151,7 @@ def lagrangian() -> Lagrangian:
 
 
 def elements_reference(pd, n=10, shape="rectangular"):
-    """Midpoints, widths and chords of n equal-width elements (MODEL.md §3, §8)."""
+    """Midpoints, widths and chords of n equal-width elements (docs/model.md §3, §8)."""
     R = pd["span"]
     dr = np.full(n, R / n)
     r = (np.arange(n) + 0.5) * R / n
@@ -199,7 +199,7 @@ def aero_reference(pd, theta_r, dtheta_f, dtheta_r, law="dickinson1999", n=10):
 
 
 def lock_reference_smoothed(form, theta_r, pd):
-    """τ_lock of MODEL.md §4 (smoothed) in NumPy."""
+    """τ_lock of docs/model.md §4 (smoothed) in NumPy."""
     ts, e, K = np.pi / 2 - pd["alpha_star"], pd["eps_theta"], pd["K_r3"]
     if form == "stop":
         plus = lambda x: 0.5 * (x + np.sqrt(x * x + e * e))
@@ -209,7 +209,7 @@ def lock_reference_smoothed(form, theta_r, pd):
 
 
 def generalized_spring_forces(pd, theta_f, theta_r, tau, form="stop"):
-    """G = (G_f, G_r) of MODEL.md §2 with the smoothed lock of §4."""
+    """G = (G_f, G_r) of docs/model.md §2 with the smoothed lock of §4."""
     u = pd["Theta_e"] * np.cos(tau) - theta_f
     G_f = -pd["K_f1"] * u - pd["K_f2"] * u ** 3
     G_r = pd["K_r1"] * theta_r + pd["K_r2"] * theta_r ** 3 + lock_reference_smoothed(form, theta_r, pd)
@@ -226,7 +226,7 @@ def generalized_spring_forces(pd, theta_f, theta_r, tau, form="stop"):
     ("sine", (1.163, 2.404, 3.400)),
 ])
 def test_normal_coefficient_check_values(law, values):
-    """C_1 at 20°, 45°, 90° equals the printed check values of MODEL.md §3 (±0.002)."""
+    """C_1 at 20°, 45°, 90° equals the printed check values of docs/model.md §3 (±0.002)."""
     for angle, expected in zip((20, 45, 90), values):
         assert float(normal_coefficient(law, angle * DEG)) == pytest.approx(expected, abs=2e-3)
 

@@ -15,7 +15,7 @@ from thorax_ocp.problem import (MISSING, EllipticChord, OrbitStudy, ProblemError
 
 
 def case_a() -> dict:
-    """Case A of MODEL.md §8 (no pterostigma)."""
+    """Case A of docs/model.md §8 (no pterostigma)."""
     return {
         "format": "thorax-ocp/1",
         "name": "delaware_case_a",

@@ -1,4 +1,4 @@
-"""Command line `thorax-ocp` (FORMATS.md): solve, validate, schema, compare.
+"""Command line `thorax-ocp` (docs/problem-files.md): solve, validate, schema, compare.
 
 Exit status: 0 success; 1 the study ran but did not succeed (the result file
 says why); 2 invalid input (the message names the key path, the value given

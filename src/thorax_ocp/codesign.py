@@ -1,6 +1,6 @@
 """Study `codesign`: design variables and periodic orbits solved together in one NLP.
 
-The paper (eqs. 5-7, MODEL.md §7) wraps time-marched simulations in an
+The paper (eqs. 5-7, docs/model.md §7) wraps time-marched simulations in an
 optimiser. Here the design vector and the collocated periodic orbit of every
 operating point are the unknowns of one NLP:
 

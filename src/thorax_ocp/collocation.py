@@ -8,7 +8,7 @@ collocation points (Radau IIA or Gauss-Legendre). The NLP constraints are
 * collocation: the polynomial's derivative equals `rhs(z, tau, p)` at the d points;
 * continuity: the polynomial's end value equals the next interval's start;
   the last interval continues into the first, which is the periodicity
-  condition x(T) = x(0) of MODEL.md §6.
+  condition x(T) = x(0) of docs/model.md §6.
 
 Cycle means use the scheme's quadrature, exact for the collocation
 polynomials. All decision variables live in one `Layout` (`Z`, the states at

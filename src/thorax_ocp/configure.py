@@ -1,6 +1,6 @@
 """From a validated problem to the numerical objects: model structure, parameter vector, mesh.
 
-Maps the FORMATS.md problem keys onto `model.PARAMETERS` (SI, radians), and
+Maps the docs/problem-files.md problem keys onto `model.PARAMETERS` (SI, radians), and
 resolves the problem key paths of scalar parameters (`problem.KEY_PATHS`, e.g.
 `model.flap_spring.K2`) for the studies that vary one (continuation), and turns
 a codesign study into the objects of module `codesign`.
@@ -36,7 +36,7 @@ def model_structure(spec: ProblemSpec) -> ModelStructure:
 
 
 def parameter_vector(spec: ProblemSpec) -> np.ndarray:
-    """The model parameter vector p of a problem (MODEL.md units: SI, rad)."""
+    """The model parameter vector p of a problem (docs/model.md units: SI, rad)."""
     m = spec.model
     chord = m.wing.chord
     rs = m.rotation_spring

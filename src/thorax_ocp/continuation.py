@@ -1,7 +1,7 @@
 """Pseudo-arclength continuation of collocated periodic orbits in one scalar parameter.
 
 The unknowns are the node states Z of the collocation equations g(Z, lambda) = 0
-of `collocation` (MODEL.md §6: x(T) = x(0)) and the continuation parameter
+of `collocation` (docs/model.md §6: x(T) = x(0)) and the continuation parameter
 lambda, a scalar model parameter in file units (p[i] = factor * lambda). One
 equation closes the system, the pseudo-arclength condition
 

@@ -1,7 +1,7 @@
-"""Event-aligned meshes: interval edges pinned to the lock's contact events (MODEL.md §2, §4).
+"""Event-aligned meshes: interval edges pinned to the lock's contact events (docs/model.md §2, §4).
 
 The stiff lock makes the pitch motion a sequence of contacts (theta_r beyond
-+-theta_r*, where the smoothed stop of MODEL.md §4 switches on); case A at
++-theta_r*, where the smoothed stop of docs/model.md §4 switches on); case A at
 10 Hz has 14 per cycle, the wing ringing against the lock. On a fixed mesh
 these events move across the nodes as a parameter changes, the discrete orbit
 depends on the parameter in a rough, node-by-node way, and Newton's method on

@@ -1,6 +1,6 @@
 """Files: reading problem files, writing YAML results whole or not at all.
 
-- :func:`load_problem_file` reads a problem file (FORMATS.md) into a validated
+- :func:`load_problem_file` reads a problem file (docs/problem-files.md) into a validated
   :class:`~thorax_ocp.problem.ProblemSpec`; every failure (missing file, YAML
   syntax, duplicate keys, invalid content) is a :class:`ProblemError`.
 - :func:`to_builtin` / :func:`dump_yaml` turn results (numpy, dataclasses,

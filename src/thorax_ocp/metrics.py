@@ -1,4 +1,4 @@
-"""Cycle metrics of a periodic orbit from its samples (MODEL.md §6).
+"""Cycle metrics of a periodic orbit from its samples (docs/model.md §6).
 
 Shape metrics (stroke and rotation amplitude, angle of attack at mid-stroke,
 flip phase and duration) are read off a dense uniform sampling of one cycle;
@@ -96,7 +96,7 @@ def orbit_metrics(phase: np.ndarray, x: np.ndarray, means: dict[str, float], *, 
 
 
 def result_metrics(m: dict[str, float]) -> dict[str, float]:
-    """The `metrics` block of a result file (FORMATS.md): units in the key names."""
+    """The `metrics` block of a result file (docs/problem-files.md): units in the key names."""
     deg = 180 / np.pi
     return {
         "stroke_amplitude_deg": m["stroke_amplitude"] * deg,

@@ -1,6 +1,6 @@
 """Symbolic thorax model: equations of motion, aerodynamics and outputs.
 
-Implements MODEL.md §1-5 (the paper's eqs. 1, 2 and 4) as CasADi SX
+Implements docs/model.md §1-5 (the paper's eqs. 1, 2 and 4) as CasADi SX
 expressions, shared by the collocation NLP and the CVODES integrator:
 
 * the full 2-DOF model `M(q) q̈ + C(q, q̇) + G(q, t) = Q(q, q̇)` (§2), with both
@@ -29,7 +29,7 @@ import numpy as np
 from .layout import Layout
 from .native import Batched
 
-#: Scalar physical parameters, SI units, angles in rad (MODEL.md §2-8).
+#: Scalar physical parameters, SI units, angles in rad (docs/model.md §2-8).
 PARAMETERS: tuple[tuple[str, str], ...] = (
     ("rho", "air density, kg/m^3"),
     ("span", "wing span R, m"),
@@ -64,7 +64,7 @@ NormalCoefficient = Literal["dickinson1999", "whitney2010", "khan2005", "sine"]
 
 
 # --------------------------------------------------------------------------
-# Smoothing (MODEL.md §4)
+# Smoothing (docs/model.md §4)
 # --------------------------------------------------------------------------
 def abs_eps(x, eps):
     return ca.sqrt(x * x + eps * eps)
@@ -83,7 +83,7 @@ def step_eps(x, eps):
 
 
 # --------------------------------------------------------------------------
-# Normal-force coefficient C_1(alpha) (MODEL.md §3)
+# Normal-force coefficient C_1(alpha) (docs/model.md §3)
 # --------------------------------------------------------------------------
 def normal_coefficient(name: NormalCoefficient, alpha):
     """C_1(alpha), alpha in rad; works on floats and CasADi expressions."""
@@ -131,7 +131,7 @@ class ModelStructure:
         return len(self.state_names)
 
 
-#: Outputs evaluated along an orbit, in this order (MODEL.md §3, §6).
+#: Outputs evaluated along an orbit, in this order (docs/model.md §3, §6).
 OUTPUT_NAMES = ("lift", "drag", "aero_power", "damping_power", "input_power",
                 "theta_e", "flap_torque", "theta_r", "dtheta_r")
 
@@ -209,7 +209,7 @@ def blade_elements(structure: ModelStructure, span, chord):
 
 
 def inertias(p_named: dict) -> dict[str, object]:
-    """Inertias with the pterostigma point mass and the design scalings (MODEL.md §7, FORMATS.md).
+    """Inertias with the pterostigma point mass and the design scalings (docs/model.md §7, docs/problem-files.md).
 
     The pterostigma at (0, r, -zeta) in F_w adds m(r^2+zeta^2) to J_x, m r^2 to
     J_z, m zeta^2 to J_y and m r zeta to J_yz. J_y and J_yz are then scaled by
@@ -245,7 +245,7 @@ def derived_quantities(structure: ModelStructure, p) -> dict[str, object]:
 
 
 # --------------------------------------------------------------------------
-# Equations (MODEL.md §2-3, §5)
+# Equations (docs/model.md §2-3, §5)
 # --------------------------------------------------------------------------
 def mass_matrix(theta_r, J):
     """M(q) of eq. (1)."""
@@ -271,19 +271,19 @@ def lock_arguments(theta_r, alpha_star):
 
 
 def lock_switches(structure: ModelStructure, x, eps):
-    """Smoothed switch values (MODEL.md §4): plus_eps(x) for `stop`, step_eps(x) for `paper`."""
+    """Smoothed switch values (docs/model.md §4): plus_eps(x) for `stop`, step_eps(x) for `paper`."""
     return plus_eps(x, eps) if structure.lock_form == "stop" else step_eps(x, eps)
 
 
 def lock_torque(structure: ModelStructure, theta_r, switches, K_r3):
-    """tau_lock of MODEL.md §2 from the two switch values."""
+    """tau_lock of docs/model.md §2 from the two switch values."""
     if structure.lock_form == "stop":
         return K_r3 * (switches[0] - switches[1])
     return K_r3 * theta_r * (switches[0] + switches[1])
 
 
 def blade_forces(structure: ModelStructure, q: dict, theta_r, dtheta_f, dtheta_r):
-    """Element normal forces dF_i (MODEL.md §3, smoothed) and element geometry."""
+    """Element normal forces dF_i (docs/model.md §3, smoothed) and element geometry."""
     r, dr, c = blade_elements(structure, q["span"], q["chord"])
     eps_v = q["eps_V"]
     v_x = -(q["v_point"] * c * dtheta_r + r * dtheta_f * ca.cos(theta_r))
@@ -345,7 +345,7 @@ def _decoupled_model(structure: ModelStructure, z, tau, p) -> dict:
     """Eq. (4): the wing held at -theta_r* sign(dtheta_f), flipping instantly.
 
     |dtheta_f| and sign(dtheta_f) are smoothed through the tip speed R dtheta_f
-    with eps_V (MODEL.md §4).
+    with eps_V (docs/model.md §4).
     """
     q = PARAM_LAYOUT.unpack(p)
     w = q["omega_e"]

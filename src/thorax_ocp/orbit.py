@@ -39,12 +39,12 @@ adapted to it, and Newton, then IPOPT, solve from that seed (from one seed
 the collocation equations can have several solutions: IPOPT is tried on the
 same mesh after a Newton orbit that does not verify; e.g. case A, 10.3 Hz
 warm from 10 Hz, Newton's orbit failed verification and IPOPT's verified;
-measured in session 10 on case A at 9-12 Hz, both took 4-6 iterations to
+measured on case A at 9-12 Hz, both took 4-6 iterations to
 the same orbit to 1e-12). The seed is
 re-simulated quickly first (CVODES at 1e-5: it only has to put Newton in its
 basin), and at the cold seed's tolerance if that orbit does not verify.
 
-Every orbit is then verified (MODEL.md §6): one cycle is re-integrated from
+Every orbit is then verified (docs/model.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
 matrix gives the Floquet multipliers (`stable`; the two integrations run on
 two threads), and the energy balance
@@ -395,7 +395,7 @@ class OrbitSolver:
 
     def result_of(self, orbit: Orbit, info: dict, converged: bool = True, solver_message: str = "",
                   multipliers: np.ndarray | None = None) -> OrbitResult:
-        """Metrics and verification of a collocated orbit (MODEL.md §6).
+        """Metrics and verification of a collocated orbit (docs/model.md §6).
 
         With `multipliers` (e.g. of the collocation monodromy) the CVODES
         verification is skipped: the result has status `unverified`, no

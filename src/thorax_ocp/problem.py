@@ -1,4 +1,4 @@
-"""Validated problem specification (the problem file of FORMATS.md).
+"""Validated problem specification (the problem file of docs/problem-files.md).
 
 A problem file (YAML, read by :mod:`thorax_ocp.io`) is parsed into a frozen
 :class:`ProblemSpec` by :func:`parse_problem`. Everything the user can write is
@@ -188,7 +188,7 @@ Chord = Annotated[
 
 
 class InertiaSpec(_Spec):
-    """Wing inertia in the wing frame at the base B (MODEL.md §1-2)."""
+    """Wing inertia in the wing frame at the base B (docs/model.md §1-2)."""
 
     Jx: Num = Field(gt=0, description="moment of inertia about the wing normal x_w (kg m^2)")
     Jy: Num = Field(gt=0, description="moment of inertia about the leading edge y_w (kg m^2)")
@@ -197,7 +197,7 @@ class InertiaSpec(_Spec):
 
 
 class PterostigmaSpec(_Spec):
-    """Optional point mass on the wing (added to the inertias, FORMATS.md)."""
+    """Optional point mass on the wing (added to the inertias, docs/problem-files.md)."""
 
     mass: Num = Field(ge=0, description="point mass (kg)")
     span_position: Num = Field(ge=0, description="span position r of the mass (m)")
@@ -386,7 +386,7 @@ class ObjectiveSpec(_Spec):
         "min_power: mean aero power (W), with constraints.min_lift_gf"))
     w1: NonNegNum = Field(1.0, description="weight of (L_ref/L)^2 (eq5)")
     w2: NonNegNum = Field(1.0, description="weight of (D/L)^2 (eq5)")
-    L_ref_gf: Num = Field(1.0, gt=0, description="reference lift L_ref, gf (MODEL.md §7)")
+    L_ref_gf: Num = Field(1.0, gt=0, description="reference lift L_ref, gf (docs/model.md §7)")
     aggregate: Literal["weighted", "worst"] = Field("weighted", description=(
         "weighted mean over the operating points, or the worst point (epigraph)"))
 

@@ -1,6 +1,6 @@
 """CVODES time integration of the thorax model (independent of the NLP).
 
-Used to verify every collocated orbit (MODEL.md §6): the cycle map
+Used to verify every collocated orbit (docs/model.md §6): the cycle map
 `z(2 pi) = Phi(z(0))` re-integrated at tight tolerance gives the
 `periodicity_residual`, and its Jacobian (the variational equations,
 integrated with the state) the monodromy matrix and the Floquet multipliers.

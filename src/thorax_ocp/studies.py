@@ -1,4 +1,4 @@
-"""Run the study of a problem and assemble its result document (FORMATS.md).
+"""Run the study of a problem and assemble its result document (docs/problem-files.md).
 
 `run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
 `sweep` or `codesign`) and returns a `StudyOutcome`: the result document (plain data,
@@ -72,7 +72,7 @@ def orbit_block(result: OrbitResult, samples: dict | None) -> dict:
 
 
 def complex_pairs(values) -> list[list[float]]:
-    """Complex numbers as [re, im] pairs (FORMATS.md floquet_multipliers)."""
+    """Complex numbers as [re, im] pairs (docs/problem-files.md floquet_multipliers)."""
     return [[float(z.real), float(z.imag)] for z in values]
 
 
@@ -350,7 +350,7 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
                         "drive_frequency_hz": _tidy(q["omega_e"] / (2 * np.pi))},
         "inertia": {"Jy_kg_m2": float(derived["Jy"]), "Jyz_kg_m2": float(derived["Jyz"]),
                     "delta_Jy": float(q["delta_Jy"]), "delta_Jyz": float(q["delta_Jyz"]),
-                    "note": "J_y, J_yz of wing plus pterostigma after scaling (MODEL.md §7)"},
+                    "note": "J_y, J_yz of wing plus pterostigma after scaling (docs/model.md §7)"},
     }
     if solver.model.nx == 4:
         theta_r = np.concatenate([s["theta_r"] for s in dense])

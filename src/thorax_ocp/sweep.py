@@ -4,7 +4,7 @@ The orbit at the start of the range is computed and verified by `orbit`; the
 branch is then traced by pseudo-arclength continuation (`continuation`) from
 its mesh (for the full model on event meshes made from it), through folds in
 either direction. Every branch point gets
-the metrics of MODEL.md §6 and, by default, the CVODES verification of
+the metrics of docs/model.md §6 and, by default, the CVODES verification of
 `orbit` (periodicity residual, Floquet multipliers, `stable`). On top of the
 special points located by the continuation (folds, period doubling,
 Neimark-Sacker, branch points) the study reports the peaks of the stroke
