@@ -15,7 +15,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from thorax_ocp import configure, native
+from thorax_ocp import build, configure, native
 from thorax_ocp.collocation import Mesh, Transcription
 from thorax_ocp.continuation import BranchMetric, ContinuationSettings, PeriodicNewton
 from thorax_ocp.io import load_problem_file
@@ -40,31 +40,31 @@ def fold_sweep():
 def test_compiled_binaries_are_cached_by_their_code(tmp_path, monkeypatch):
     """A compiled function agrees with CasADi's virtual machine; the same code compiles once,
     different code gets its own binary."""
-    monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
+    monkeypatch.setattr(build, "CACHE", tmp_path / "cache")
     x = ca.SX.sym("x", 2)
     expression = [ca.vertcat(ca.sin(x[0]) * x[1], ca.atan2(x[1], x[0]))]
     fast = compiled(ca.Function("cached", [x], expression), True)
     reference = ca.Function("reference", [x], expression)
     point = [0.3, -1.7]
     np.testing.assert_allclose(np.asarray(fast(point)), np.asarray(reference(point)), rtol=1e-15)
-    binaries = sorted((tmp_path / "cache").iterdir())
+    binaries = sorted((tmp_path / "cache").glob("*.so"))
     assert len(binaries) == 1 and binaries[0].suffix == ".so"
     compiled(ca.Function("cached", [x], expression), True)
-    assert sorted((tmp_path / "cache").iterdir()) == binaries
+    assert sorted((tmp_path / "cache").glob("*.so")) == binaries
     compiled(ca.Function("cached", [x], [2 * expression[0]]), True)
-    assert len(list((tmp_path / "cache").iterdir())) == 2
+    assert len(list((tmp_path / "cache").glob("*.so"))) == 2
     # with its Jacobian compiled too, the compiled function has derivatives
     differentiable = compiled(ca.Function("cached", [x], expression), True, jacobian=True)
     np.testing.assert_allclose(np.asarray(differentiable.jacobian()(point, 0)),
                                np.asarray(reference.jacobian()(point, 0)), rtol=1e-15)
-    assert len(list((tmp_path / "cache").iterdir())) == 3
+    assert len(list((tmp_path / "cache").glob("*.so"))) == 3
 
 
 def test_batched_simd_loop_matches_the_virtual_machine(tmp_path, monkeypatch):
     """A batched function (one SIMD loop over the points, libmvec's sin, cos and atan2) agrees with
     CasADi's virtual machine point by point, also when the points are split over threads (to the
     last bit the same as on one thread); its fallback (the scalar function mapped) gives the same."""
-    monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
+    monkeypatch.setattr(build, "CACHE", tmp_path / "cache")
     monkeypatch.setattr(native, "THREADS", 2)
     monkeypatch.setattr(native, "MIN_WORK_PER_THREAD", 16)
     x, q = ca.SX.sym("x", 2, 2), ca.SX.sym("q", 3)

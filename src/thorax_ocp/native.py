@@ -15,31 +15,31 @@ It knows nothing of the model or the NLP: `model` (outputs along an orbit),
 `simulate` (the CVODES right-hand sides), `collocation` (interval Jacobians),
 `continuation` (the Newton kernels), `orbit` and `codesign` use it.
 
-Binaries are cached in CACHE, named by a hash of the serialized CasADi function
-(or the C code), the CasADi version, the compiler, its flags and the processor,
-so each is compiled once per machine.
-Without a working compiler the functions fall back to CasADi's virtual machine.
+Binaries are kept in the kernel cache of module `build` (once per machine); what happens
+where one is missing (compile now, compile in the background, or not at all) is its build
+policy. Where a kernel is not compiled, the function runs on CasADi's virtual machine (and
+the hand-written C on its numpy twin): the same arithmetic as the compiled CasADi code, which
+is built without floating-point contraction for that reason. `kernels()` says which ran.
 """
 from __future__ import annotations
 
 import ctypes
 import functools
-import hashlib
 import inspect
-import logging
 import math
 import os
-import platform
 import subprocess
-import tempfile
 from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import casadi as ca
 import numpy as np
 
-COMPILER = os.environ.get("CC") or "gcc"
-COMPILER_FLAGS = ("-O2", "-march=native", "-shared", "-fPIC")      # -march=native: 10-15 % faster (measured)
+from . import build
+from .build import Job, NotBuilt
+
+# CasADi's C code: -march=native is 10-15 % faster (measured); no contraction into fused
+# multiply-adds, so that it computes exactly what CasADi's virtual machine computes
+COMPILER_FLAGS = ("-O2", "-march=native", "-ffp-contract=off", "-shared", "-fPIC")
 VECTOR_FLAGS = ("-O3", "-march=native", "-shared", "-fPIC")         # hand-written loops over the intervals, vectorized
 PARALLEL_FLAGS = VECTOR_FLAGS + ("-fopenmp",)                       # ... and OpenMP
 # batched loops: vectorized (AVX-512 where the processor has it); no errno from sqrt, and sin and
@@ -50,8 +50,6 @@ BATCHED_FLAGS = ("-O3", "-march=native", "-mprefer-vector-width=512", "-fno-math
                  "-fno-builtin-cos", "-fopenmp", "-fno-trapping-math", "-fno-signed-zeros",
                  "-fassociative-math", "-freciprocal-math", "-shared", "-fPIC")
 SERIAL_BATCHED_FLAGS = tuple("-fopenmp-simd" if f == "-fopenmp" else f for f in BATCHED_FLAGS)   # no OpenMP runtime
-CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
-             or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "thorax_ocp")
 # threads evaluating batched functions (environment THORAX_OCP_THREADS overrides; 1 where
 # processes already share the cores, e.g. parallel test workers)
 THREADS = max(1, int(os.environ.get("THORAX_OCP_THREADS") or min(os.cpu_count() or 1, 4)))
@@ -59,7 +57,14 @@ BLOCK = 64                      # points of a batched loop that one thread takes
 MIN_WORK_PER_THREAD = 400_000   # SX instructions x points: below, starting a thread costs more than it saves
                                 # (measured: the full model's interval kernel on 100 intervals, 1.2e6, 2 threads
                                 # 147 us against 200 us; the decoupled model's, 1.9e5, 51 us against 36 us)
-LOG = logging.getLogger(__name__)
+#: name -> how each kernel built in this process runs: compiled | virtual machine | numpy
+_KERNELS: dict[str, str] = {}
+
+
+def kernels() -> dict[str, str]:
+    """How the kernels built so far in this process run (name -> compiled, virtual machine or
+    numpy), for a result's provenance."""
+    return dict(sorted(_KERNELS.items()))
 
 
 def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bool = False) -> ca.Function:
@@ -73,84 +78,47 @@ def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bo
     subexpressions itself, and CasADi's takes longer than the rest of the build.
     """
     if jit is False:
-        return function
+        return _ran(function.name(), function, "virtual machine")
     parts = [function] + ([] if jacobian is False else [function.jacobian() if jacobian is True else jacobian])
-
-    def source() -> str:
-        with tempfile.TemporaryDirectory() as scratch:
-            generator = ca.CodeGenerator(function.name() + ".c", {"with_header": False})
-            for part in parts:
-                generator.add(part)
-            generator.generate(scratch + os.sep)
-            return Path(scratch, function.name() + ".c").read_text()
-
-    try:        # identified by the serialized functions: generating the C code takes longer
-        binary = _shared_library(function.name(), source, COMPILER_FLAGS,
-                                 identity="\0".join(part.serialize() for part in parts))
-        return ca.external(function.name(), str(binary))
+    job = Job("casadi", function.name(), (COMPILER_FLAGS,), functions=tuple(part.serialize() for part in parts))
+    try:
+        return _ran(function.name(), ca.external(function.name(), str(_load(job, jit))), "compiled")
     except (OSError, RuntimeError, subprocess.SubprocessError):
         if jit:
             raise
-        return function
+        return _ran(function.name(), function, "virtual machine")
 
 
 def library(name: str, source: str, jit: bool | None = None,
             flags: tuple[str, ...] = COMPILER_FLAGS) -> ctypes.CDLL | None:
     """The hand-written C `source` as a loaded shared library (ctypes), compiled once per machine
     with `flags`; None if jit is False, or if no compiler works and jit is None."""
-    if jit is False:
-        return None
-    try:
-        return ctypes.CDLL(str(_shared_library(name, source, flags)))
-    except (OSError, subprocess.SubprocessError):
-        if jit:
-            raise
-        return None
+    if jit is not False:
+        try:
+            return _ran(name, ctypes.CDLL(str(_load(Job("c", name, (flags,), source=source), jit))), "compiled")
+        except (OSError, subprocess.SubprocessError):
+            if jit:
+                raise
+    return _ran(name, None, "numpy")
+
+
+def _load(job: Job, jit: bool | None):
+    """The library of a job (jit True: compiled now whatever the build policy)."""
+    if jit:
+        with build.building("wait"):
+            return build.load(job)
+    return build.load(job)
+
+
+def _ran(name: str, kernel, how: str):
+    _KERNELS[name] = how
+    return kernel
 
 
 def pointer(array: np.ndarray) -> ctypes.c_void_p:
     """The address of a contiguous float64 array, for a C function (the caller keeps the array
     referenced until the call returns)."""
     return ctypes.c_void_p(array.ctypes.data)
-
-
-@functools.lru_cache(maxsize=1)
-def _processor() -> str:
-    """The processor's identity (-march=native binaries run only where they were compiled)."""
-    try:
-        info = Path("/proc/cpuinfo").read_text().splitlines()
-        return "\n".join(sorted({line for line in info if line.startswith(("model name", "flags"))}))
-    except OSError:
-        return platform.processor() + platform.machine()
-
-
-def _shared_library(name: str, source, flags: tuple[str, ...], identity: str | None = None) -> Path:
-    """The shared library of C `source` (a string, or a function returning it) in CACHE,
-    compiled there first if it is not yet; named by a hash of `identity` (default: the source)."""
-    key = hashlib.sha256("\0".join([ca.__version__, COMPILER, *flags, _processor(), identity or source])
-                         .encode()).hexdigest()[:24]
-    try:
-        CACHE.mkdir(parents=True, exist_ok=True)
-        directory = CACHE if os.access(CACHE, os.W_OK) else None
-    except OSError:
-        directory = None
-    directory = directory or Path(tempfile.mkdtemp(prefix="thorax_ocp_"))    # no cache: a scratch directory
-    binary = directory / f"{name}_{key}.so"
-    if binary.exists():
-        return binary
-    LOG.info("compiling %s with %s: once per machine, kept in %s", name, COMPILER, directory)
-    with tempfile.TemporaryDirectory() as scratch:
-        path = Path(scratch, name + ".c")
-        path.write_text(source if isinstance(source, str) else source())
-        handle, partial = tempfile.mkstemp(suffix=".so", dir=directory)
-        os.close(handle)
-        try:
-            subprocess.run([COMPILER, *flags, "-o", partial, str(path), "-lm"], check=True, capture_output=True)
-            os.replace(partial, binary)     # whole or not at all: parallel processes may race here
-        finally:
-            if os.path.exists(partial):
-                os.remove(partial)
-    return binary
 
 
 # --------------------------------------------------------------------------
@@ -268,24 +236,26 @@ class Batched:
         self.sizes_out = [plain.nnz_out(j) for j in range(plain.n_out())]
         self._work = plain.n_instructions()
         self._native, self._scalar, self._mapped = None, None, {}
-        identity = "\0".join([_generator_identity(), str(sorted(self.shared)), plain.serialize()])
-        for flags in ((BATCHED_FLAGS, SERIAL_BATCHED_FLAGS) if jit is not False else ()):
+        job = Job("batched", name, (BATCHED_FLAGS, SERIAL_BATCHED_FLAGS), functions=(plain.serialize(),),
+                  shared=tuple(sorted(self.shared)), generator=_generator_identity())
+        fallback = jit
+        if jit is not False:
             try:
-                self._library = ctypes.CDLL(str(_shared_library(
-                    name, lambda: batched_source(ca.Function(name, inputs, outputs, {"cse": True}), self.shared),
-                    flags, identity=identity)))
+                self._library = ctypes.CDLL(str(_load(job, jit)))
                 self._native = getattr(self._library, name)
                 self._native.restype = None
-                break
+                _ran(name, self, "compiled")
             except NotImplementedError:
                 if jit:
                     raise
-                break
+            except NotBuilt:
+                fallback = False            # not waited for: the virtual machine, no scalar build either
             except (OSError, subprocess.SubprocessError):
-                if jit and flags is SERIAL_BATCHED_FLAGS:
+                if jit:
                     raise
-        if self._native is None:
-            self._scalar = compiled(ca.Function(name + "_scalar", inputs, outputs, {"cse": True}), jit)
+        if self._native is None:     # CasADi's code mapped over the points, or the virtual machine
+            self._scalar = compiled(ca.Function(name + "_scalar", inputs, outputs, {"cse": True}), fallback)
+            _ran(name, self, _KERNELS.pop(name + "_scalar"))
 
     @property
     def native(self) -> bool:
@@ -360,4 +330,4 @@ def _pool() -> ThreadPoolExecutor:
 
 
 __all__ = ["compiled", "library", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer", "Batched", "InPlace", "batched_source",
-           "concurrently", "CACHE", "THREADS"]
+           "concurrently", "kernels", "THREADS"]

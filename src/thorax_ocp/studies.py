@@ -14,7 +14,7 @@ from importlib import metadata
 import casadi as ca
 import numpy as np
 
-from . import configure
+from . import build, configure, native
 from .codesign import DESIGN_VARIABLES, CodesignResult, CodesignSolver
 from .continuation import ContinuationSettings
 from .metrics import GRAM_FORCE, result_metrics
@@ -86,6 +86,7 @@ def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> di
         "solver": dict(result.solver),
         "integrator": {"name": "cvodes", "tolerance": solver.verification.integrator_tolerance},
         "build_time_s": solver.build_time,
+        "kernels": native.kernels(),
         "wall_time_s": wall_time,
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
@@ -99,11 +100,17 @@ def _versions() -> dict:
 def run_problem(spec: ProblemSpec, progress=None) -> StudyOutcome:
     """Run the problem's study and return its result document.
 
-    `progress(phase, done, total)` is called as a sweep advances."""
-    if spec.study.kind == "sweep":
-        return run_sweep(spec, progress)
-    if spec.study.kind == "codesign":
-        return run_codesign(spec, progress)
+    An orbit does not wait for kernels that are not compiled yet (they run on the virtual
+    machine and are compiled in the background); sweeps and co-designs, which evaluate them
+    many times, wait (environment THORAX_OCP_BUILD overrides). `progress(phase, done, total)`
+    is called as a sweep advances."""
+    run = {"sweep": run_sweep, "codesign": run_codesign}.get(spec.study.kind)
+    with build.building(build.study_policy("background" if run is None else "wait")):
+        return run_orbit(spec) if run is None else run(spec, progress)
+
+
+def run_orbit(spec: ProblemSpec) -> StudyOutcome:
+    """Study `orbit`: the periodic orbit of the problem, verified."""
     start = time.perf_counter()
     solver = build_solver(spec)
     result = solver.solve(configure.parameter_vector(spec))
@@ -179,7 +186,8 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
                        "start_orbit": result.start.solver if result.start else {},
                        "continuation": {"corrector": "Newton (condensed collocation)", **result.stats},
                        "integrator": {"name": "cvodes", "tolerance": orbit_solver.verification.integrator_tolerance},
-                       "build_time_s": solver.build_time, "wall_time_s": time.perf_counter() - start,
+                       "build_time_s": solver.build_time, "kernels": native.kernels(),
+                       "wall_time_s": time.perf_counter() - start,
                        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
         "sweep": {"parameter": st.parameter, "key_path": key, "points": len(result.points),
                   "special_points": [special_entry(sp) for sp in result.special_points],
@@ -256,7 +264,8 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
                                 "scheme": solver.mesh.scheme, "widths": "adapted to each pass's orbit"},
                        "solver": {"nlp": NLP_METHODS[solver.method], **result.kkt},
                        "integrator": {"name": "cvodes", "tolerance": orbit_solver.verification.integrator_tolerance},
-                       "build_time_s": solver.build_time, "wall_time_s": time.perf_counter() - start,
+                       "build_time_s": solver.build_time, "kernels": native.kernels(),
+                       "wall_time_s": time.perf_counter() - start,
                        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
         "codesign": codesign,
     }

@@ -1,0 +1,127 @@
+"""The kernel cache and its build policies (module `build`), and the first solve on a fresh cache."""
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+import yaml
+
+from thorax_ocp import build, native
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _function(name="kernel_test"):
+    x = ca.SX.sym("x", 3)
+    y = x[0] * x[1] + x[2] * x[0] - ca.sin(x[1]) * x[2] * x[2] + x[0] * x[0] * x[1]
+    return ca.Function(name, [x], [ca.vertcat(y, y * x[1] + x[2])])
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    monkeypatch.setattr(build, "CACHE", tmp_path / "cache")
+    build._builder.cache_clear()
+    yield tmp_path / "cache"
+    build._builder().stop()
+    build._builder.cache_clear()
+
+
+def _survivors(cache: Path) -> list[int]:
+    found = []
+    for proc in Path("/proc").iterdir():
+        try:
+            if proc.name.isdigit() and f"THORAX_OCP_CACHE={cache}".encode() in (proc / "environ").read_bytes():
+                found.append(int(proc.name))
+        except OSError:
+            continue
+    return found
+
+
+def test_compiled_code_computes_what_the_virtual_machine_computes(cache):
+    """CasADi's C code is built without fused multiply-adds: bit for bit the virtual machine's result."""
+    f = _function()
+    fast = native.compiled(f, True)
+    assert native.kernels()["kernel_test"] == "compiled"
+    points = np.random.default_rng(3).normal(size=(3, 200))
+    np.testing.assert_array_equal(np.asarray(fast(points)), np.asarray(f(points)))
+
+
+def test_background_policy_runs_on_the_virtual_machine_and_builds_meanwhile(cache):
+    f = _function("kernel_background")
+    with build.building("background"):
+        first = native.compiled(f, None)
+        assert not first.is_a("external") and native.kernels()["kernel_background"] == "virtual machine"
+        deadline = time.monotonic() + 60
+        while not list(cache.glob("kernel_background_*.so")) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert len(list(cache.glob("kernel_background_*.so"))) == 1
+        second = native.compiled(f, None)
+    assert native.kernels()["kernel_background"] == "compiled"
+    points = np.random.default_rng(4).normal(size=(3, 50))
+    np.testing.assert_array_equal(np.asarray(second(points)), np.asarray(first(points)))
+
+
+def test_builder_is_stopped_with_its_partial_files(cache):
+    """A build still running when the process ends is stopped: no builder, compiler or partial file
+    is left, and the kernel is simply not in the cache."""
+    big = ca.SX.sym("x", 40)
+    y = big
+    for _ in range(60):
+        y = ca.sin(y) * ca.cos(y[::-1]) + y
+    with build.building("background"):
+        native.compiled(ca.Function("kernel_slow", [big], [y]), None)
+    time.sleep(1.0)
+    build._builder().stop()
+    assert _survivors(cache) == []
+    assert not list(cache.glob("build-*")) and not list(cache.glob("kernel_slow_*.so"))
+
+
+def test_never_policy_uses_no_compiler(cache):
+    x = ca.SX.sym("x", 2)
+    with build.building("never"):
+        assert not native.compiled(_function("kernel_never"), None).is_a("external")
+        assert not native.Batched("batched_never", [x], [2 * x]).native
+    assert not list(cache.glob("*.so"))
+
+
+def test_several_processes_build_the_same_kernel_at_once(cache):
+    """Four processes compiling the same new kernel at the same moment: all load it, one binary."""
+    script = ("import sys, casadi as ca; sys.path.insert(0, %r); from test_build import _function; "
+              "from thorax_ocp import native; f = native.compiled(_function('kernel_race'), True); "
+              "print(float(f([1, 2, 3])[0]))" % str(Path(__file__).parent))
+    env = {**os.environ, "THORAX_OCP_CACHE": str(cache), "THORAX_OCP_BUILD": "wait"}
+    runs = [subprocess.Popen([sys.executable, "-c", script], env=env, stdout=subprocess.PIPE, text=True)
+            for _ in range(4)]
+    outputs = [run.communicate()[0] for run in runs]
+    assert [run.returncode for run in runs] == [0] * 4
+    assert len(set(outputs)) == 1
+    assert len(list(cache.glob("kernel_race_*.so"))) == 1
+    assert not list(cache.glob("build-*"))
+
+
+def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
+    """The real command on an empty cache: the verified orbit on the virtual machine, no process left
+    behind; then, with every kernel compiled, the same orbit to 1e-10."""
+    cache, out = tmp_path / "cache", tmp_path / "out"
+    env = {**os.environ, "THORAX_OCP_CACHE": str(cache)}
+    env.pop("THORAX_OCP_BUILD", None)
+    problem = ROOT / "problems" / "delaware_case_a.yaml"
+    command = [str(Path(sys.executable).with_name("thorax-ocp")), "solve", str(problem), "--no-plot"]
+    done = subprocess.run([*command, "--out", str(out)], env=env, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert _survivors(cache) == []
+    first = yaml.safe_load((out / "delaware_case_a.yaml").read_text())
+    assert "virtual machine" in first["provenance"]["kernels"].values()
+    assert first["status"]["code"] == "verified"
+    done = subprocess.run([*command, "--out", str(tmp_path / "compiled")], env={**env, "THORAX_OCP_BUILD": "wait"},
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    full = yaml.safe_load((tmp_path / "compiled" / "delaware_case_a.yaml").read_text())
+    assert set(full["provenance"]["kernels"].values()) == {"compiled"}
+    for key, value in full["orbit"]["metrics"].items():
+        if isinstance(value, float) and key != "periodicity_residual":
+            assert first["orbit"]["metrics"][key] == pytest.approx(value, rel=1e-10), key
