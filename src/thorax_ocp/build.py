@@ -116,7 +116,8 @@ def load(job: Job) -> Path:
     if _policy == "background":
         _builder().submit(job)
         raise NotBuilt(f"{job.name}: compiling in the background")
-    LOG.info("compiling %s with %s: once per machine, kept in %s", job.name, COMPILER, CACHE)
+    LOG.info("compiling %s with %s (once per machine, kept in %s; this study waits for it: faster overall)",
+             job.name, COMPILER, CACHE)
     return build(job)
 
 
