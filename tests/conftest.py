@@ -4,6 +4,9 @@ from pathlib import Path
 
 if "PYTEST_XDIST_WORKER" in os.environ:         # parallel workers share the cores: one thread each
     os.environ.setdefault("THORAX_OCP_THREADS", "1")
+# every study waits for its compiled kernels (the first-solve path is tested in test_build.py),
+# so that the workers do not each run a background builder
+os.environ.setdefault("THORAX_OCP_BUILD", "wait")
 
 import numpy as np
 import pytest
