@@ -32,7 +32,7 @@ CASE_A = dict(
     Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8,
     m_pt=0.0, r_pt=0.0, zeta_pt=0.0, delta_Jy=1.0, delta_Jyz=1.0,
     K_f1=0.008, K_f2=0.001, K_r1=1e-4, K_r2=5e-5, K_r3=0.2, mu_r=2e-7,
-    alpha_star=25 * DEG, v_point=0.75, p_cp=0.5,
+    alpha_star=25 * DEG, v_point=0.75, p_cp=0.5, kappa=1.0,
     Theta_e=30 * DEG, omega_e=2 * np.pi * 10, eps_theta=1e-3, eps_V=1e-3,
 )
 #: Case B: the pterostigma of §8 (0.05 g at r = R, zeta = 0); a variant with zeta > 0
@@ -184,7 +184,8 @@ def aero_reference(pd, theta_r, dtheta_f, dtheta_r, law="dickinson1999", n=10):
         u = np.cross(w, s_v)
         v_x, v_z = u[0], u[2]
         alpha = np.arctan2(abs(v_x), abs(v_z))
-        dF[i] = -np.sign(v_x) * c1_reference(law, alpha) * pd["rho"] / 2 * (v_x ** 2 + v_z ** 2) * c[i] * dr[i]
+        dF[i] = (-np.sign(v_x) * pd["kappa"] * c1_reference(law, alpha) * pd["rho"] / 2 * (v_x ** 2 + v_z ** 2)
+                 * c[i] * dr[i])
         F = np.array([dF[i], 0.0, 0.0])
         Q += [F @ np.cross(w_f, s_p), F @ np.cross(w_r, s_p)]
         power += F @ np.cross(w, s_p)
@@ -393,6 +394,38 @@ def test_aero_virtual_power_default_smoothing():
     _aero_comparison(CASE_A, "dickinson1999", rtol=1e-3, min_speed=0.05, seed=5)
 
 
+def test_aero_force_scale_against_reference():
+    """kappa = 2.5 (aero.force_scale): dF_i, Q_f, Q_r, aero power, lift and drag against the
+    unsmoothed reference with kappa on every element force (docs/model.md §3)."""
+    _aero_comparison({**CASE_B_OFFSET, "eps_V": 1e-12, "kappa": 2.5}, "dickinson1999", rtol=1e-9,
+                     min_speed=1e-6, seed=7)
+
+
+def test_force_scale_doubles_aerodynamic_forces():
+    """At fixed states, kappa = 2 doubles the aerodynamic generalized forces Q = M q̈ + C (springs
+    and damping off), the aero power, lift and drag, in the full and in the decoupled model."""
+    quiet = {**CASE_A, "K_f1": 0.0, "K_f2": 0.0, "K_r1": 0.0, "K_r2": 0.0, "K_r3": 0.0, "mu_r": 0.0}
+    full, dec = model(), model(kind="decoupled")
+    lag = lagrangian()
+    w = quiet["omega_e"]
+    p1, p2 = params(quiet), params(quiet, kappa=2.0)
+    for theta_f, theta_r, dtf, dtr, tau in random_states(8, 10, rate=150.0):
+        z = scaled_state(theta_f, theta_r, dtf, dtr, w)
+        M, C = lag(theta_r, dtf, dtr, quiet)
+        Q1, Q2 = (M @ (rhs(full, z, tau, p)[2:] * w ** 2) + C for p in (p1, p2))
+        scale = np.abs(Q1).sum()
+        np.testing.assert_allclose(Q2, 2 * Q1, rtol=1e-9, atol=1e-12 * scale)
+        y1, y2 = out(full, z, tau, p1), out(full, z, tau, p2)
+        for key in ("lift", "drag", "aero_power"):
+            assert y2[key] == pytest.approx(2 * y1[key], rel=1e-12, abs=1e-18), key
+        zd = np.array([theta_f, dtf / w])
+        d1, d2 = out(dec, zd, tau, p1), out(dec, zd, tau, p2)
+        for key in ("lift", "drag", "aero_power"):
+            assert d2[key] == pytest.approx(2 * d1[key], rel=1e-12, abs=1e-18), key
+        # eq. (4) without springs: J dθ̈_f = -C_a θ̇_f |θ̇_f|, so the acceleration doubles too
+        assert rhs(dec, zd, tau, p2)[1] == pytest.approx(2 * rhs(dec, zd, tau, p1)[1], rel=1e-12)
+
+
 def test_aero_power_absorbed_by_air():
     """Aero power ≥ 0 (quasi-steady forces oppose the section velocity) at random states."""
     m = model()
@@ -417,17 +450,18 @@ def _locked_state(pd, theta_f, dtf):
     ({**CASE_A, "eps_V": 1e-12}, 1e-10),
     (CASE_A, 1e-4),                      # default eps_V: slow inner sections are smoothed
     (CASE_B_OFFSET, 1e-4),
-], ids=["case_a_sharp", "case_a", "case_b_offset"])
+    ({**CASE_A, "eps_V": 1e-12, "kappa": 1.7}, 1e-10),
+], ids=["case_a_sharp", "case_a", "case_b_offset", "case_a_kappa"])
 def test_locked_full_flap_torque_is_quadratic_damping(pd, rtol):
     """At θ_r = −θ_r* sign θ̇_f, θ̇_r = 0: Q_f = −aero_power/θ̇_f = −C_a θ̇_f|θ̇_f|.
 
-    C_a is recomputed here as C_1(α*) (ρ/2) sin α* Σ r_i³ c_i dr_i and also read from
+    C_a is recomputed here as κ C_1(α*) (ρ/2) sin α* Σ r_i³ c_i dr_i and also read from
     derived_quantities.
     """
     m = model()
     p = params(pd)
     r, dr, c = elements_reference(pd)
-    C_a = c1_reference("dickinson1999", pd["alpha_star"]) * pd["rho"] / 2 * np.sin(pd["alpha_star"]) \
+    C_a = pd["kappa"] * c1_reference("dickinson1999", pd["alpha_star"]) * pd["rho"] / 2 * np.sin(pd["alpha_star"]) \
         * np.sum(r ** 3 * c * dr)
     assert m.derived_values(p)["C_a"] == pytest.approx(C_a, rel=1e-12)
     for dtf in LOCKED_RATES:
@@ -646,15 +680,16 @@ def test_input_power_definition():
 # ==========================================================================
 # 8. Derived quantities and chord shapes
 # ==========================================================================
+@pytest.mark.parametrize("kappa", [1.0, 0.6])
 @pytest.mark.parametrize("shape", ["rectangular", "elliptic"])
 @pytest.mark.parametrize("n", [1, 10, 37])
-def test_derived_S2_and_Ca(shape, n):
-    """S_2 = 2 Σ c_i r_i² dr_i and C_a = C_1(α*) (ρ/2) sin α* Σ r_i³ c_i dr_i (NumPy)."""
-    pd = {**CASE_A, "span": 0.11, "chord": 0.025, "alpha_star": 31 * DEG}
+def test_derived_S2_and_Ca(shape, n, kappa):
+    """S_2 = 2 Σ c_i r_i² dr_i and C_a = κ C_1(α*) (ρ/2) sin α* Σ r_i³ c_i dr_i (NumPy)."""
+    pd = {**CASE_A, "span": 0.11, "chord": 0.025, "alpha_star": 31 * DEG, "kappa": kappa}
     r, dr, c = elements_reference(pd, n, shape)
     d = model(elements=n, chord_shape=shape).derived_values(params(pd))
     assert d["S_2"] == pytest.approx(2 * np.sum(c * r ** 2 * dr), rel=1e-12)
-    C_a = c1_reference("dickinson1999", pd["alpha_star"]) * pd["rho"] / 2 * np.sin(pd["alpha_star"]) \
+    C_a = kappa * c1_reference("dickinson1999", pd["alpha_star"]) * pd["rho"] / 2 * np.sin(pd["alpha_star"]) \
         * np.sum(r ** 3 * c * dr)
     assert d["C_a"] == pytest.approx(C_a, rel=1e-12)
 

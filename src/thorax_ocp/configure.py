@@ -53,6 +53,7 @@ def parameter_vector(spec: ProblemSpec) -> np.ndarray:
         "mu_r": rs.damping if rs else 0.0,
         "alpha_star": m.alpha_star_deg * DEG,
         "v_point": m.aero.velocity_point, "p_cp": m.aero.pressure_center,
+        "kappa": m.aero.force_scale,
         "Theta_e": m.excitation.amplitude_deg * DEG, "omega_e": 2 * np.pi * m.excitation.frequency_hz,
         "eps_theta": m.smoothing.eps_angle, "eps_V": m.smoothing.eps_velocity,
     }

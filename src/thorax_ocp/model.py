@@ -5,7 +5,8 @@ expressions, shared by the collocation NLP and the CVODES integrator:
 
 * the full 2-DOF model `M(q) q̈ + C(q, q̇) + G(q, t) = Q(q, q̇)` (§2), with both
   lock forms (`stop`, `paper`) and the smoothing of §4;
-* quasi-steady blade-element aerodynamics with the four C_1 laws (§3);
+* quasi-steady blade-element aerodynamics with the four C_1 laws and the
+  empirical force factor kappa (`aero.force_scale`, §3);
 * the decoupled flapping model, eq. (4) (§5);
 * the outputs lift, drag and the powers of §6.
 
@@ -52,6 +53,7 @@ PARAMETERS: tuple[tuple[str, str], ...] = (
     ("alpha_star", "lock angle of attack alpha*, rad"),
     ("v_point", "chord fraction of the velocity point v"),
     ("p_cp", "chord fraction of the centre of pressure p"),
+    ("kappa", "empirical factor on the quasi-steady blade-element force (aero.force_scale)"),
     ("Theta_e", "excitation amplitude, rad"),
     ("omega_e", "excitation frequency, rad/s"),
     ("eps_theta", "smoothing width for angles, rad"),
@@ -228,7 +230,8 @@ DERIVED_NAMES = ("Jx", "Jy", "Jz", "Jyz", "J_flap", "C_a", "S_2", "theta_r_star"
 
 
 def derived_quantities(structure: ModelStructure, p) -> dict[str, object]:
-    """Effective inertias, decoupled J and C_a (eq. 4 with sin alpha*), S_2 (§6)."""
+    """Effective inertias, decoupled J and C_a = kappa C_1(alpha*) (rho/2) sin alpha* sum r_i^3 c_i dr_i
+    (eq. 4 with sin alpha*, docs/model.md §5), S_2 (§6)."""
     q = PARAM_LAYOUT.unpack(p)
     J = inertias(q)
     r, dr, c = blade_elements(structure, q["span"], q["chord"])
@@ -238,7 +241,7 @@ def derived_quantities(structure: ModelStructure, p) -> dict[str, object]:
     return {
         **J,
         "J_flap": ca.sin(theta_r_star) ** 2 * J["Jx"] + ca.cos(theta_r_star) ** 2 * J["Jz"],
-        "C_a": c1_star * q["rho"] / 2 * ca.sin(alpha_star) * ca.sum1(r ** 3 * c * dr),
+        "C_a": q["kappa"] * c1_star * q["rho"] / 2 * ca.sin(alpha_star) * ca.sum1(r ** 3 * c * dr),
         "S_2": 2 * ca.sum1(c * r ** 2 * dr),
         "theta_r_star": theta_r_star,
     }
@@ -283,14 +286,15 @@ def lock_torque(structure: ModelStructure, theta_r, switches, K_r3):
 
 
 def blade_forces(structure: ModelStructure, q: dict, theta_r, dtheta_f, dtheta_r):
-    """Element normal forces dF_i (docs/model.md §3, smoothed) and element geometry."""
+    """Element normal forces dF_i = -sign(V_x) kappa C_1(alpha) (rho/2)(V_x^2 + V_z^2) c_i dr_i
+    (docs/model.md §3, smoothed as in §4) and element geometry."""
     r, dr, c = blade_elements(structure, q["span"], q["chord"])
     eps_v = q["eps_V"]
     v_x = -(q["v_point"] * c * dtheta_r + r * dtheta_f * ca.cos(theta_r))
     v_z = r * dtheta_f * ca.sin(theta_r)
     alpha = ca.atan2(abs_eps(v_x, eps_v), abs_eps(v_z, eps_v))
     c1 = normal_coefficient(structure.normal_coefficient, alpha)
-    dF = -sign_eps(v_x, eps_v) * c1 * (q["rho"] / 2) * (v_x ** 2 + v_z ** 2) * c * dr
+    dF = -sign_eps(v_x, eps_v) * q["kappa"] * c1 * (q["rho"] / 2) * (v_x ** 2 + v_z ** 2) * c * dr
     return dF, r, c
 
 
@@ -362,7 +366,7 @@ def _decoupled_model(structure: ModelStructure, z, tau, p) -> dict:
 
     r, dr, c = blade_elements(structure, q["span"], q["chord"])
     alpha_star = q["alpha_star"]
-    force = (normal_coefficient(structure.normal_coefficient, alpha_star) * q["rho"] / 2
+    force = (q["kappa"] * normal_coefficient(structure.normal_coefficient, alpha_star) * q["rho"] / 2
              * dtheta_f ** 2 * ca.sum1(r ** 2 * c * dr))          # sum |dF_i|
     return {
         "dz": ca.vertcat(z[1], ddtheta_f / w ** 2),

@@ -71,6 +71,7 @@ KEY_PATHS: dict[str, tuple[str, float]] = {
     "model.alpha_star_deg": ("alpha_star", _DEG),
     "model.aero.velocity_point": ("v_point", 1.0),
     "model.aero.pressure_center": ("p_cp", 1.0),
+    "model.aero.force_scale": ("kappa", 1.0),
     "model.excitation.amplitude_deg": ("Theta_e", _DEG),
     "model.excitation.frequency_hz": ("omega_e", 2 * math.pi),
     "model.smoothing.eps_angle": ("eps_theta", 1.0),
@@ -237,6 +238,8 @@ class AeroSpec(_Spec):
     normal_coefficient: Literal["dickinson1999", "whitney2010", "khan2005", "sine"] = "dickinson1999"
     velocity_point: Num = Field(0.75, ge=0, le=1, description="chord fraction v where velocity is taken (1)")
     pressure_center: Num = Field(0.5, ge=0, le=1, description="chord fraction p of the centre of pressure (1)")
+    force_scale: Num = Field(1.0, gt=0, description=(
+        "empirical factor kappa on the quasi-steady blade-element force, docs/model.md §3 (1)"))
 
 
 class ExcitationSpec(_Spec):
