@@ -24,7 +24,8 @@ from thorax_ocp.collocation import Mesh
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
 from thorax_ocp.orbit import OrbitSolver, adapted_widths, reference_steady_state
-from thorax_ocp.problem import DESIGN_BOUNDS, parse_problem
+from thorax_ocp.catalog import design
+from thorax_ocp.problem import parse_problem
 from thorax_ocp.studies import codesign_solver
 
 from conftest import CODESIGN_PROBLEMS, ROOT
@@ -48,7 +49,7 @@ def test_structured_derivatives_match_casadi_ad():
     spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
     p0 = configure.parameter_vector(spec)
     q0 = PARAM_LAYOUT.unpack(p0)
-    variables = [DesignVariable(n, DESIGN_BOUNDS[n][0], DESIGN_BOUNDS[n][1] or np.inf, q0[DESIGN_VARIABLES[n][0]])
+    variables = [DesignVariable(n, design(n).lower, design(n).upper, q0[DESIGN_VARIABLES[n][0]])
                  for n in ("K_r1", "delta_Jy", "K_f1")]
     custom = [CustomTerm(lambda o: o.outputs["flap_torque"] ** 2, upper=1e-3, name="torque"),
               CustomTerm(lambda o: o.states[1, :] ** 4, weight=0.1)]
@@ -303,7 +304,7 @@ def test_reduced_space_gradient_matches_finite_differences():
     p0 = configure.parameter_vector(spec)
     q0 = PARAM_LAYOUT.unpack(p0)
     names = ("K_r1", "delta_Jy", "mu_r", "K_f1")
-    variables = [DesignVariable(n, DESIGN_BOUNDS[n][0], DESIGN_BOUNDS[n][1] or np.inf, q0[DESIGN_VARIABLES[n][0]])
+    variables = [DesignVariable(n, design(n).lower, design(n).upper, q0[DESIGN_VARIABLES[n][0]])
                  for n in names]
     solver = CodesignSolver(configure.model_structure(spec), configure.mesh(spec), variables, [OperatingPoint({})],
                             Objective("eq5"), Requirements(min_lift_N=0.01))

@@ -57,7 +57,7 @@ from .solver import EvaluationError, NLPSolver, SolveStats, callback_nlp
 
 DEG = np.pi / 180
 #: design variables: name -> (model parameter, factor file units -> SI/rad, typical scale used when the
-#: initial value is zero); their default bounds are the problem schema's (`problem.DESIGN_BOUNDS`)
+#: initial value is zero); their default bounds are the catalog's (`catalog.DESIGN`)
 DESIGN_VARIABLES: dict[str, tuple[str, float, float]] = {
     "K_r1": ("K_r1", 1.0, 1e-4),
     "K_r2": ("K_r2", 1.0, 5e-5),

@@ -1,19 +1,21 @@
 """From a validated problem to the numerical objects: model structure, parameter vector, mesh.
 
-Maps the docs/problem-files.md problem keys onto `model.PARAMETERS` (SI, radians), and
-resolves the problem key paths of scalar parameters (`problem.KEY_PATHS`, e.g.
-`model.flap_spring.K2`) for the studies that vary one (continuation), and turns
-a codesign study into the objects of module `codesign`.
+Maps the docs/problem-files.md problem keys onto `model.PARAMETERS` (SI, radians)
+through the catalog of scalars (`catalog`), resolves the problem key paths of
+scalar parameters (e.g. `model.flap_spring.K2`) for the studies that vary one
+(continuation), and turns a codesign study into the objects of the package
+`codesign`.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .codesign import DESIGN_VARIABLES, DesignVariable, Objective, OperatingPoint, Requirements
+from . import catalog
+from .codesign import DesignVariable, Objective, OperatingPoint, Requirements
 from .collocation import Mesh
 from .metrics import GRAM_FORCE
 from .model import PARAM_LAYOUT, ModelStructure
-from .problem import DESIGN_BOUNDS, FREQUENCY_KEY, KEY_PATHS, EllipticChord, ProblemSpec, TableChord
+from .problem import EllipticChord, ProblemSpec, TableChord
 
 DEG = np.pi / 180
 
@@ -35,28 +37,28 @@ def model_structure(spec: ProblemSpec) -> ModelStructure:
         lock_form=m.rotation_spring.lock_form if m.rotation_spring else "stop", **kwargs)
 
 
+def resolve(spec: ProblemSpec, path: str):
+    """The value (file units) of the dotted key `path` of a problem; None where an optional
+    section on the way is absent (e.g. model.wing.pterostigma.mass without a pterostigma)."""
+    node = spec
+    for key in catalog.canonical_key_path(path).split("."):
+        if node is None:
+            return None
+        if key not in type(node).model_fields:
+            raise KeyError(f"no key {key!r} in {path!r}")
+        node = getattr(node, key)
+    return node
+
+
 def parameter_vector(spec: ProblemSpec) -> np.ndarray:
-    """The model parameter vector p of a problem (docs/model.md units: SI, rad)."""
-    m = spec.model
-    chord = m.wing.chord
-    rs = m.rotation_spring
-    pt = m.wing.pterostigma
-    values = {
-        "rho": m.air_density, "span": m.wing.span,
-        "chord": chord.root if isinstance(chord, EllipticChord) else (0.0 if isinstance(chord, TableChord) else chord),
-        "Jx": m.wing.inertia.Jx, "Jy": m.wing.inertia.Jy, "Jz": m.wing.inertia.Jz, "Jyz": m.wing.inertia.Jyz,
-        "m_pt": pt.mass if pt else 0.0, "r_pt": pt.span_position if pt else 0.0,
-        "zeta_pt": pt.chord_position if pt else 0.0,
-        "delta_Jy": 1.0, "delta_Jyz": 1.0,
-        "K_f1": m.flap_spring.K1, "K_f2": m.flap_spring.K2,
-        "K_r1": rs.K1 if rs else 0.0, "K_r2": rs.K2 if rs else 0.0, "K_r3": rs.K3 if rs else 0.0,
-        "mu_r": rs.damping if rs else 0.0,
-        "alpha_star": m.alpha_star_deg * DEG,
-        "v_point": m.aero.velocity_point, "p_cp": m.aero.pressure_center,
-        "kappa": m.aero.force_scale,
-        "Theta_e": m.excitation.amplitude_deg * DEG, "omega_e": 2 * np.pi * m.excitation.frequency_hz,
-        "eps_theta": m.smoothing.eps_angle, "eps_V": m.smoothing.eps_velocity,
-    }
+    """The model parameter vector p of a problem (docs/model.md units: SI, rad): every scalar of the
+    catalog from its key path (its `absent` value where the file has none), and the chord."""
+    chord = spec.model.wing.chord
+    values = {"chord": chord.root if isinstance(chord, EllipticChord) else
+              (0.0 if isinstance(chord, TableChord) else chord)}
+    for s in catalog.SCALARS:
+        value = None if s.key_path is None else resolve(spec, s.key_path)
+        values[s.parameter] = s.absent if value is None else s.to_si(value)
     return PARAM_LAYOUT.pack(values)
 
 
@@ -65,14 +67,10 @@ def mesh(spec: ProblemSpec) -> Mesh:
     return Mesh(intervals=d.intervals, degree=d.degree, scheme=d.scheme)
 
 
-def canonical_key_path(path: str) -> str:
-    """The key path of a parameter named by a key path or by the alias `frequency_hz`."""
-    return FREQUENCY_KEY if path == "frequency_hz" else path
-
-
 def key_path_parameter(path: str) -> tuple[str, float]:
     """(model parameter name, factor from file units to SI/rad) of a key path or alias."""
-    return KEY_PATHS[canonical_key_path(path)]
+    s = catalog.key_path(path)
+    return s.parameter, s.factor
 
 
 # -- co-design ---------------------------------------------------------------
@@ -81,11 +79,10 @@ def design_variables(spec: ProblemSpec, p: np.ndarray) -> list:
     q = PARAM_LAYOUT.unpack(p)
     out = []
     for name, v in spec.study.variables.items():
-        param, factor = DESIGN_VARIABLES[name][:2]
-        lo, hi = DESIGN_BOUNDS[name]
-        out.append(DesignVariable(name, lo if v.lower is None else v.lower,
-                                  (np.inf if hi is None else hi) if v.upper is None else v.upper,
-                                  q[param] / factor if v.initial is None else v.initial))
+        s = catalog.design(name)
+        out.append(DesignVariable(name, s.lower if v.lower is None else v.lower,
+                                  s.upper if v.upper is None else v.upper,
+                                  s.from_si(q[s.parameter]) if v.initial is None else v.initial))
     return out
 
 

@@ -14,7 +14,6 @@ expected in plain words.
 
 from __future__ import annotations
 
-import math
 import re
 from typing import Annotated, Any, Literal, Optional, Union, get_args, get_origin
 
@@ -33,13 +32,14 @@ from pydantic import (
 )
 from pydantic_core import PydanticCustomError
 
+from .catalog import DESIGN, DESIGN_NAMES, KEY_PATHS, ROTATIONAL_DESIGN
+
 __all__ = [
     "MISSING", "ProblemError", "parse_problem", "problem_json_schema",
     "ProblemSpec", "ModelSpec", "WingSpec", "EllipticChord", "TableChord", "InertiaSpec",
     "PterostigmaSpec", "FlapSpringSpec", "RotationSpringSpec", "AeroSpec", "ExcitationSpec",
     "SmoothingSpec", "DiscretizationSpec", "VerificationSpec", "OrbitStudy", "SweepStudy",
     "CodesignStudy", "DesignVariableSpec", "OperatingPointSpec", "ObjectiveSpec", "RequirementsSpec",
-    "KEY_PATHS", "FREQUENCY_KEY", "DESIGN_BOUNDS", "ROTATIONAL_VARIABLES",
 ]
 
 # Strict finite scalars: a float field takes ints and floats, never bools, strings, inf or nan.
@@ -49,35 +49,8 @@ NonNegNum = Annotated[float, Strict(), AllowInfNan(False), at.Ge(0)]
 PosNum = Annotated[float, Strict(), AllowInfNan(False), at.Gt(0)]
 
 
-_DEG = math.pi / 180
-#: key path of every scalar model parameter -> (model parameter name, factor from file units to SI/rad);
-#: a sweep may continue in any of them
-KEY_PATHS: dict[str, tuple[str, float]] = {
-    "model.air_density": ("rho", 1.0),
-    "model.wing.span": ("span", 1.0),
-    "model.wing.inertia.Jx": ("Jx", 1.0),
-    "model.wing.inertia.Jy": ("Jy", 1.0),
-    "model.wing.inertia.Jz": ("Jz", 1.0),
-    "model.wing.inertia.Jyz": ("Jyz", 1.0),
-    "model.wing.pterostigma.mass": ("m_pt", 1.0),
-    "model.wing.pterostigma.span_position": ("r_pt", 1.0),
-    "model.wing.pterostigma.chord_position": ("zeta_pt", 1.0),
-    "model.flap_spring.K1": ("K_f1", 1.0),
-    "model.flap_spring.K2": ("K_f2", 1.0),
-    "model.rotation_spring.K1": ("K_r1", 1.0),
-    "model.rotation_spring.K2": ("K_r2", 1.0),
-    "model.rotation_spring.K3": ("K_r3", 1.0),
-    "model.rotation_spring.damping": ("mu_r", 1.0),
-    "model.alpha_star_deg": ("alpha_star", _DEG),
-    "model.aero.velocity_point": ("v_point", 1.0),
-    "model.aero.pressure_center": ("p_cp", 1.0),
-    "model.aero.force_scale": ("kappa", 1.0),
-    "model.excitation.amplitude_deg": ("Theta_e", _DEG),
-    "model.excitation.frequency_hz": ("omega_e", 2 * math.pi),
-    "model.smoothing.eps_angle": ("eps_theta", 1.0),
-    "model.smoothing.eps_velocity": ("eps_V", 1.0),
-}
-FREQUENCY_KEY = "model.excitation.frequency_hz"
+#: co-design variable names (the catalog's)
+DesignName = Literal[DESIGN_NAMES]
 
 
 class _Missing:
@@ -352,19 +325,6 @@ class SweepStudy(_Spec):
         return self
 
 
-#: co-design variables (paper symbols, file units) -> (default lower, default upper): eqs. (6)-(7) and positivity
-DESIGN_BOUNDS: dict[str, tuple[float, Optional[float]]] = {
-    "K_r1": (0.0, None), "K_r2": (0.0, None), "delta_Jy": (0.5, 2.0), "delta_Jyz": (0.5, 2.0),
-    "mu_r": (0.0, None), "K_f1": (0.0, None), "K_f2": (0.0, None),
-    "frequency_hz": (0.0, None), "pterostigma_mass": (0.0, None), "alpha_star_deg": (0.0, 90.0),
-    "amplitude_deg": (0.0, 90.0),
-}
-#: design variables that act only through the rotational dynamics (no effect in the decoupled model)
-ROTATIONAL_VARIABLES = ("K_r1", "K_r2", "delta_Jy", "delta_Jyz", "mu_r")
-DesignName = Literal["K_r1", "K_r2", "delta_Jy", "delta_Jyz", "mu_r", "K_f1", "K_f2",
-                     "frequency_hz", "pterostigma_mass", "alpha_star_deg", "amplitude_deg"]
-
-
 class DesignVariableSpec(_Spec):
     """Bounds and starting value of one design variable (file units); omitted: the defaults."""
 
@@ -421,8 +381,7 @@ class CodesignStudy(_Spec):
 
     kind: Literal["codesign"]
     variables: dict[DesignName, DesignVariableSpec] = Field(description=(
-        "design variables: K_r1, K_r2, delta_Jy, delta_Jyz, mu_r, K_f1, K_f2, frequency_hz, "
-        "pterostigma_mass, alpha_star_deg, amplitude_deg; each {lower, upper, initial} (all optional)"))
+        "design variables: " + ", ".join(DESIGN_NAMES) + "; each {lower, upper, initial} (all optional)"))
     objective: ObjectiveSpec = ObjectiveSpec()
     constraints: RequirementsSpec = RequirementsSpec()
     operating_points: list[OperatingPointSpec] = Field(default_factory=list, description=(
@@ -449,14 +408,13 @@ class CodesignStudy(_Spec):
         if not self.variables:
             raise _problem(("variables",), {}, "at least one design variable")
         for name, v in self.variables.items():
-            lo, hi = DESIGN_BOUNDS[name]
-            lower = lo if v.lower is None else v.lower
-            upper = hi if v.upper is None else v.upper
-            if upper is not None and lower > upper:
+            lower = DESIGN[name].lower if v.lower is None else v.lower
+            upper = DESIGN[name].upper if v.upper is None else v.upper
+            if lower > upper:
                 raise _problem(("variables", name, "upper"), upper, f"a value >= lower ({lower:g})")
-            if v.initial is not None and not (lower <= v.initial <= (math.inf if upper is None else upper)):
+            if v.initial is not None and not (lower <= v.initial <= upper):
                 raise _problem(("variables", name, "initial"), v.initial,
-                               f"a value within the bounds [{lower:g}, {'inf' if upper is None else f'{upper:g}'}]")
+                               f"a value within the bounds [{lower:g}, {upper:g}]")
         if self.objective.kind == "min_power" and self.constraints.min_lift_gf is None:
             raise _problem(("constraints", "min_lift_gf"), MISSING,
                            "a required lift, gf (objective min_power minimises power for a required lift)")
@@ -523,10 +481,10 @@ class ProblemSpec(_Spec):
         if self.study.kind != "codesign":
             return self
         for name in self.study.variables:
-            if self.model.type == "decoupled" and name in ROTATIONAL_VARIABLES:
-                raise _problem(("study", "variables", name), {}, "a variable of the decoupled model: K_f1, K_f2, "
-                               "frequency_hz, alpha_star_deg, amplitude_deg, pterostigma_mass "
-                               f"({name} acts on the wing rotation, which eq. 4 does not model)")
+            if self.model.type == "decoupled" and name in ROTATIONAL_DESIGN:
+                raise _problem(("study", "variables", name), {}, "a variable of the decoupled model: "
+                               + ", ".join(n for n in DESIGN_NAMES if n not in ROTATIONAL_DESIGN)
+                               + f" ({name} acts on the wing rotation, which eq. 4 does not model)")
             if name == "pterostigma_mass" and self.model.wing.pterostigma is None:
                 raise _problem(("model", "wing", "pterostigma"), None,
                                "a pterostigma {mass, span_position, chord_position} (its mass is a design variable)")

@@ -14,7 +14,7 @@ from importlib import metadata
 import casadi as ca
 import numpy as np
 
-from . import configure
+from . import catalog, configure
 from .codesign import DESIGN_VARIABLES, CodesignResult, CodesignSolver
 from .continuation import ContinuationSettings
 from .metrics import GRAM_FORCE, result_metrics
@@ -132,7 +132,7 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
     """Study `sweep`: the branch, its special points, peaks and jumps (module `sweep`)."""
     start = time.perf_counter()
     st = spec.study
-    key = configure.canonical_key_path(st.parameter)
+    key = catalog.canonical_key_path(st.parameter)
     name, factor = configure.key_path_parameter(key)
     solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), name, factor,
                          verification_options(spec))
