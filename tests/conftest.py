@@ -1,4 +1,5 @@
-"""Shared fixtures: reference parameters of docs/model.md §8 and paths of the shipped problems."""
+"""Shared fixtures: reference parameters of docs/model.md §8, paths of the shipped problems and the
+small co-design problem of the decoupled flap."""
 import os
 from pathlib import Path
 
@@ -7,7 +8,9 @@ if "PYTEST_XDIST_WORKER" in os.environ:         # parallel workers share the cor
 
 import numpy as np
 import pytest
+import yaml
 
+from thorax_ocp.api import Problem
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
 
@@ -18,6 +21,7 @@ ORBIT_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "orb
 SWEEP_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "sweep"]
 CODESIGN_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "codesign"]
 DEG = np.pi / 180
+FLAP = ROOT / "problems" / "decoupled_flap.yaml"
 
 CASE_A = dict(rho=1.2, span=0.13, chord=0.02, Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8,
               m_pt=0.0, r_pt=0.0, zeta_pt=0.0, delta_Jy=1.0, delta_Jyz=1.0, K_f1=0.008, K_f2=0.001,
@@ -32,6 +36,19 @@ def params(**changes) -> np.ndarray:
 @pytest.fixture
 def case_a_params():
     return params()
+
+
+def flap_problem(tmp_path, study: dict, **model) -> Problem:
+    """The decoupled flap problem with a linear spring as a codesign study (60 intervals)."""
+    data = yaml.safe_load(FLAP.read_text())
+    data["name"] = "flap_codesign"
+    data["model"]["flap_spring"]["K2"] = 0.0            # linear spring: a smooth, known optimum
+    data["model"].update(model)
+    data["discretization"] = {"intervals": 60, "degree": 3, "scheme": "radau"}
+    data["study"] = {"kind": "codesign", **study}
+    path = tmp_path / "flap_codesign.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return Problem.from_yaml(path)
 
 
 #: the longest tests (the shipped 600-interval sweeps), started first so that parallel workers

@@ -1,6 +1,5 @@
-"""Co-design (study codesign) against independent references.
+"""Co-design (study codesign, the driver `codesign.driver`) against independent references.
 
-- the structured Hessian and Jacobian against CasADi's own AD of the same NLP;
 - a known optimum (decoupled linear flap spring, max lift over K_f1) against a brute-force scan of orbits;
 - several starts reach the same optimum;
 - an active bound: the multiplier sensitivity against a finite difference of the optimal cost;
@@ -11,70 +10,19 @@
 """
 from __future__ import annotations
 
-import casadi as ca
 import numpy as np
 import pytest
 import yaml
 
 from thorax_ocp import configure
 from thorax_ocp.api import Problem
-from thorax_ocp.codesign import (DESIGN_VARIABLES, CodesignSolver, CustomTerm, DesignVariable, Objective,
-                                 OperatingPoint, Requirements)
-from thorax_ocp.collocation import Mesh
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
 from thorax_ocp.orbit import OrbitSolver, adapted_widths, reference_steady_state
-from thorax_ocp.catalog import design
 from thorax_ocp.problem import parse_problem
 from thorax_ocp.studies import codesign_solver
 
-from conftest import CODESIGN_PROBLEMS, ROOT
-
-FLAP = ROOT / "problems" / "decoupled_flap.yaml"
-
-
-def flap_problem(tmp_path, study: dict, **model) -> Problem:
-    data = yaml.safe_load(FLAP.read_text())
-    data["name"] = "flap_codesign"
-    data["model"]["flap_spring"]["K2"] = 0.0            # linear spring: a smooth, known optimum
-    data["model"].update(model)
-    data["discretization"] = {"intervals": 60, "degree": 3, "scheme": "radau"}
-    data["study"] = {"kind": "codesign", **study}
-    path = tmp_path / "flap_codesign.yaml"
-    path.write_text(yaml.safe_dump(data, sort_keys=False))
-    return Problem.from_yaml(path)
-
-
-def test_structured_derivatives_match_casadi_ad():
-    spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
-    p0 = configure.parameter_vector(spec)
-    q0 = PARAM_LAYOUT.unpack(p0)
-    variables = [DesignVariable(n, design(n).lower, design(n).upper, q0[DESIGN_VARIABLES[n][0]])
-                 for n in ("K_r1", "delta_Jy", "K_f1")]
-    custom = [CustomTerm(lambda o: o.outputs["flap_torque"] ** 2, upper=1e-3, name="torque"),
-              CustomTerm(lambda o: o.states[1, :] ** 4, weight=0.1)]
-    solver = CodesignSolver(configure.model_structure(spec), Mesh(6, 2), variables,
-                            [OperatingPoint({}), OperatingPoint({"omega_e": 60.0})],
-                            Objective("eq5", aggregate="worst"), Requirements(min_lift_N=0.01, max_stroke_amplitude=1.0),
-                            custom, method="full")
-    rng = np.random.default_rng(0)
-    x = 0.3 * rng.normal(size=solver.layout.size)
-    x[solver.layout.slice("s")] = 1 + 0.1 * rng.normal(size=3)
-    for j in range(2):
-        x[solver.layout.slice(f"M{j}")] = [0.03, 0.02, 0.1, 0.1, 0.01]
-    P = rng.uniform(0.5, 1.5, solver.parameter_layout.size)
-    for j in range(2):
-        P[solver.parameter_layout.slice(f"P{j}")] = p0
-    lam = rng.normal(size=solver.ng)
-    nlp = solver.nlp._solver
-    w, Pm = ca.MX.sym("w", solver.layout.size), ca.MX.sym("P", solver.parameter_layout.size)
-    f, g = solver._f_g(w, Pm)
-    H_ref = ca.Function("h", [w, Pm], [ca.triu(ca.hessian(0.7 * f + ca.dot(ca.DM(lam), g), w)[0])])(x, P)
-    J_ref = ca.Function("j", [w, Pm], [ca.jacobian(g, w)])(x, P)
-    H = nlp.get_function("nlp_hess_l")(x, P, 0.7, lam)
-    J = nlp.get_function("nlp_jac_g")(x, P)[1]
-    assert float(ca.mmax(ca.fabs(H - H_ref))) <= 1e-12 * float(ca.mmax(ca.fabs(H_ref)))
-    assert float(ca.mmax(ca.fabs(J - J_ref))) <= 1e-12 * float(ca.mmax(ca.fabs(J_ref)))
+from conftest import CODESIGN_PROBLEMS, ROOT, flap_problem
 
 
 @pytest.fixture(scope="module")
@@ -148,32 +96,6 @@ def test_active_bound_and_its_sensitivity(tmp_path):
     fd = (optimum(upper + step).codesign.cost - optimum(upper - step).codesign.cost) / (2 * step)
     assert sens[0]["d_cost_d_bound"] == pytest.approx(fd, rel=1e-3)
     assert fd < 0                       # raising the bound lowers the cost (more lift)
-
-
-def test_stability_margin_binds_when_tight(tmp_path):
-    """constraints.max_floquet_modulus below the free optimum's max |mu| binds (the reduced space
-    differentiates the monodromy's eigenvalue); its sensitivity against finite differences of the
-    optimal cost; a loose margin leaves the optimum alone."""
-    def optimum(rho_max=None):
-        study = {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}
-        if rho_max is not None:
-            study["constraints"] = {"max_floquet_modulus": rho_max}
-        return flap_problem(tmp_path, study).solve()
-
-    free = optimum()
-    rho = float(np.max(np.abs(free.codesign.points[0].orbit.floquet_multipliers)))    # CVODES monodromy
-    bound = 0.97 * rho
-    tight = optimum(bound)
-    assert tight.success, tight.document["status"]["message"]
-    assert tight.document["codesign"]["kkt"]["method"] == "reduced"             # auto, with the margin
-    assert float(np.max(np.abs(tight.codesign.points[0].orbit.floquet_multipliers))) == pytest.approx(bound, rel=1e-3)
-    assert tight.codesign.cost > free.codesign.cost                             # the margin costs lift
-    (sens,) = [s for s in tight.document["codesign"]["sensitivities"] if s["constraint"].startswith("max_floquet")]
-    step = 1e-3
-    fd = (optimum(bound + step).codesign.cost - optimum(bound - step).codesign.cost) / (2 * step)
-    assert sens["d_cost_d_bound"] == pytest.approx(fd, rel=1e-2)
-    loose = optimum(rho / 0.97)
-    assert loose.codesign.design["K_f1"] == pytest.approx(free.codesign.design["K_f1"], rel=1e-6)
 
 
 def test_custom_constraint_binds_when_tight(tmp_path):
@@ -293,40 +215,6 @@ def test_shipped_spec_solves_to_its_codesign_metrics(path):
     m = outcome.document["orbit"]["metrics"]
     for key in ("mean_lift_gf", "mean_drag_N", "aero_power_W", "stroke_amplitude_deg"):
         assert m[key] == pytest.approx(committed[key], rel=5e-3), key
-
-
-def test_reduced_space_gradient_matches_finite_differences():
-    """The reduced-space gradient (implicit-function theorem on the collocation equations) against
-    central differences of the reduced objective, each evaluation its own Newton-solved orbit.
-    The step is small (1e-5 of the scaled design): at 1e-3 the differences still see the
-    cost's ripples (README, smoothing continuation)."""
-    spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
-    p0 = configure.parameter_vector(spec)
-    q0 = PARAM_LAYOUT.unpack(p0)
-    names = ("K_r1", "delta_Jy", "mu_r", "K_f1")
-    variables = [DesignVariable(n, design(n).lower, design(n).upper, q0[DESIGN_VARIABLES[n][0]])
-                 for n in names]
-    solver = CodesignSolver(configure.model_structure(spec), configure.mesh(spec), variables, [OperatingPoint({})],
-                            Objective("eq5"), Requirements(min_lift_N=0.01))
-    start = solver.orbit_solver.solve(p0)
-    assert start.success
-    orbit = start.orbit
-    w = solver._guess([orbit], [v.initial for v in variables], [{k: start.metrics[k] for k in
-                                                                  ("mean_lift", "mean_drag", "aero_power",
-                                                                   "input_power", "damping_power")}])
-    reduced = solver.reduced
-    reduced.start(solver._parameters([orbit]), [orbit.Z], [p0])
-    u0 = w[solver.layout.slice("s")]
-    f0, g0, df, dg = reduced._evaluate(u0, True)
-    assert g0[0] == pytest.approx(start.metrics["mean_lift"], rel=2e-3)      # the lift requirement row
-    step = 1e-5
-    for i in range(len(names)):
-        e = np.zeros(len(names))
-        e[i] = step
-        fp, gp = reduced._evaluate(u0 + e, False)
-        fm, gm = reduced._evaluate(u0 - e, False)
-        assert df[i] == pytest.approx((fp - fm) / (2 * step), rel=5e-3, abs=1e-5), names[i]
-        assert dg[0, i] == pytest.approx((gp[0] - gm[0]) / (2 * step), rel=5e-3, abs=1e-7), names[i]
 
 
 def test_optimum_missing_the_tolerance_is_verified_on_a_finer_mesh():

@@ -15,7 +15,8 @@ import casadi as ca
 import numpy as np
 
 from . import catalog, configure
-from .codesign import DESIGN_VARIABLES, CodesignResult, CodesignSolver
+from .codesign import CodesignResult, CodesignSolver
+from .codesign.sensitivities import mechanism_data, tidy
 from .continuation import ContinuationSettings
 from .metrics import GRAM_FORCE, result_metrics
 from .model import PARAM_LAYOUT
@@ -193,10 +194,13 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
 # ---------------------------------------------------------------------------
 # Study codesign
 # ---------------------------------------------------------------------------
-#: the paper's Fig. 8 rotational patterns: name -> design overrides (None: the problem's own value)
+#: the paper's Fig. 8 rotational patterns: name -> overrides of design variables of the catalog
+#: (file units; None: the problem's own value)
 PATTERNS = {"optimal": {}, "no rotational stiffness": {"K_r1": 0.0, "K_r2": 0.0},
             "no rotational stiffness, original inertias": {"K_r1": 0.0, "K_r2": 0.0, "delta_Jy": None,
                                                            "delta_Jyz": None}}
+#: the design values each pattern reports: the variables any pattern overrides
+PATTERN_VARIABLES = tuple(dict.fromkeys(name for o in PATTERNS.values() for name in o))
 
 
 NLP_METHODS = {"reduced": "ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients",
@@ -214,7 +218,7 @@ def codesign_solver(spec: ProblemSpec, custom=()) -> CodesignSolver:
 
 
 def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
-    """Study `codesign` (module `codesign`): the optimum, its verification, sensitivities,
+    """Study `codesign` (package `codesign`): the optimum, its verification, sensitivities,
     the Fig. 8 patterns if asked, and the mechanism spec (a problem file)."""
     start = time.perf_counter()
     st = spec.study
@@ -287,13 +291,13 @@ def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray
     for name, overrides in PATTERNS.items():
         q = dict(optimal)
         for key, value in overrides.items():
-            param, factor = DESIGN_VARIABLES[key][:2]
-            q[param] = original[param] if value is None else factor * value
+            param = catalog.design(key).parameter
+            q[param] = original[param] if value is None else catalog.design(key).to_si(value)
         orbit = optimum if not overrides else solver.orbit_solver.solve(PARAM_LAYOUT.pack(q), warm=optimum.orbit)
         if not orbit.success:
             cold = solver.orbit_solver.solve(PARAM_LAYOUT.pack(q))
             orbit = cold if cold.success else orbit
-        design = {key: float(q[DESIGN_VARIABLES[key][0]]) for key in ("K_r1", "K_r2", "delta_Jy", "delta_Jyz")}
+        design = {key: float(q[catalog.design(key).parameter]) for key in PATTERN_VARIABLES}
         m = orbit.metrics
         samples = solver.orbit_solver.samples(orbit, 201)
         out.append({"pattern": name, "design": design,
@@ -308,11 +312,6 @@ def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray
     return out
 
 
-def _tidy(x: float) -> float:
-    """A float free of unit-conversion round-off (12 significant digits)."""
-    return float(f"{float(x):.12g}")
-
-
 def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignResult, dense: list[dict]) -> dict:
     """The tuned mechanism as a problem file (study orbit at the first operating point) plus the
     builder's data in `mechanism`: stiffness laws, deflection ranges, peak torques and energies
@@ -323,8 +322,8 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
     data = spec.to_dict()
     m = data["model"]
     m["flap_spring"].update(K1=float(q["K_f1"]), K2=float(q["K_f2"]))
-    m["excitation"].update(frequency_hz=_tidy(q["omega_e"] / (2 * np.pi)), amplitude_deg=_tidy(np.degrees(q["Theta_e"])))
-    m["alpha_star_deg"] = _tidy(np.degrees(q["alpha_star"]))
+    m["excitation"].update(frequency_hz=tidy(q["omega_e"] / (2 * np.pi)), amplitude_deg=tidy(np.degrees(q["Theta_e"])))
+    m["alpha_star_deg"] = tidy(np.degrees(q["alpha_star"]))
     if m["wing"].get("pterostigma"):
         m["wing"]["pterostigma"]["mass"] = float(q["m_pt"])
     mass, r, zeta = q["m_pt"], q["r_pt"], q["zeta_pt"]
@@ -333,41 +332,12 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
     m["wing"]["inertia"]["Jyz"] = float(q["delta_Jyz"] * (q["Jyz"] + mass * r * zeta) - mass * r * zeta)
     if m.get("rotation_spring"):
         m["rotation_spring"].update(K1=float(q["K_r1"]), K2=float(q["K_r2"]), damping=float(q["mu_r"]))
-    derived = solver.model.derived_values(p)
-    deflection = np.concatenate([s["theta_e"] - s["theta_f"] for s in dense])
-    flap_torque = q["K_f1"] * deflection + q["K_f2"] * deflection ** 3
-    flap_energy = 0.5 * q["K_f1"] * deflection ** 2 + 0.25 * q["K_f2"] * deflection ** 4
     mechanism = {
         "source": {"study": "codesign", "problem": spec.name, "objective": spec.study.objective.kind,
                    "cost": result.cost, "success": result.success,
                    "operating_points": [op.label for op in solver.points]},
-        "drive": {"frequency_hz": _tidy(q["omega_e"] / (2 * np.pi)), "amplitude_deg": _tidy(np.degrees(q["Theta_e"]))},
-        "flap_spring": {"law": "tau = K1 d + K2 d^3, d = theta_e - theta_f (N m, rad)",
-                        "K1_N_m_per_rad": float(q["K_f1"]), "K2_N_m_per_rad3": float(q["K_f2"]),
-                        "deflection_range_deg": [float(np.degrees(deflection.min())), float(np.degrees(deflection.max()))],
-                        "peak_torque_N_m": float(np.max(np.abs(flap_torque))),
-                        "peak_energy_J": float(np.max(flap_energy)),
-                        "drive_frequency_hz": _tidy(q["omega_e"] / (2 * np.pi))},
-        "inertia": {"Jy_kg_m2": float(derived["Jy"]), "Jyz_kg_m2": float(derived["Jyz"]),
-                    "delta_Jy": float(q["delta_Jy"]), "delta_Jyz": float(q["delta_Jyz"]),
-                    "note": "J_y, J_yz of wing plus pterostigma after scaling (docs/model.md §7)"},
+        **mechanism_data(solver.model, p, dense),
     }
-    if solver.model.nx == 4:
-        theta_r = np.concatenate([s["theta_r"] for s in dense])
-        theta_star = derived["theta_r_star"]
-        lock = np.maximum(np.abs(theta_r) - theta_star, 0)
-        spring_torque = q["K_r1"] * theta_r + q["K_r2"] * theta_r ** 3
-        energy = 0.5 * q["K_r1"] * theta_r ** 2 + 0.25 * q["K_r2"] * theta_r ** 4 + 0.5 * q["K_r3"] * lock ** 2
-        mechanism["rotation_spring"] = {
-            "law": "tau = K1 theta_r + K2 theta_r^3, plus the lock K3 (|theta_r| - theta_r*) beyond theta_r*",
-            "K1_N_m_per_rad": float(q["K_r1"]), "K2_N_m_per_rad3": float(q["K_r2"]),
-            "K3_N_m_per_rad": float(q["K_r3"]), "lock_angle_deg": float(np.degrees(theta_star)),
-            "damping_N_m_s_per_rad": float(q["mu_r"]),
-            "deflection_range_deg": [float(np.degrees(theta_r.min())), float(np.degrees(theta_r.max()))],
-            "peak_spring_torque_N_m": float(np.max(np.abs(spring_torque))),
-            "peak_lock_torque_N_m": float(q["K_r3"] * lock.max()),
-            "peak_energy_J": float(np.max(energy)),
-            "drive_frequency_hz": _tidy(q["omega_e"] / (2 * np.pi))}
     tuned = {"format": data["format"], "name": f"{spec.name}_tuned",
              "description": f"Mechanism tuned by the codesign study {spec.name}: its optimum, as an orbit problem.",
              "model": m, "discretization": data["discretization"], "verification": data["verification"],
