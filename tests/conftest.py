@@ -1,4 +1,5 @@
-"""Shared fixtures: reference parameters of docs/model.md §8 and paths of the shipped problems."""
+"""Shared fixtures: reference parameters of docs/model.md §8, paths of the shipped problems and the
+small co-design problem of the decoupled flap."""
 import os
 from pathlib import Path
 
@@ -10,7 +11,9 @@ os.environ.setdefault("THORAX_OCP_BUILD", "wait")
 
 import numpy as np
 import pytest
+import yaml
 
+from thorax_ocp.api import Problem
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
 
@@ -21,10 +24,11 @@ ORBIT_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "orb
 SWEEP_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "sweep"]
 CODESIGN_PROBLEMS = [p for p in PROBLEMS if load_problem_file(p).study.kind == "codesign"]
 DEG = np.pi / 180
+FLAP = ROOT / "problems" / "decoupled_flap.yaml"
 
 CASE_A = dict(rho=1.2, span=0.13, chord=0.02, Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8,
               m_pt=0.0, r_pt=0.0, zeta_pt=0.0, delta_Jy=1.0, delta_Jyz=1.0, K_f1=0.008, K_f2=0.001,
-              K_r1=1e-4, K_r2=5e-5, K_r3=0.2, mu_r=2e-7, alpha_star=25 * DEG, v_point=0.75, p_cp=0.5,
+              K_r1=1e-4, K_r2=5e-5, K_r3=0.2, mu_r=2e-7, alpha_star=25 * DEG, v_point=0.75, p_cp=0.5, kappa=1.0,
               Theta_e=30 * DEG, omega_e=2 * np.pi * 10, eps_theta=1e-3, eps_V=1e-3)
 
 
@@ -35,6 +39,19 @@ def params(**changes) -> np.ndarray:
 @pytest.fixture
 def case_a_params():
     return params()
+
+
+def flap_problem(tmp_path, study: dict, **model) -> Problem:
+    """The decoupled flap problem with a linear spring as a codesign study (60 intervals)."""
+    data = yaml.safe_load(FLAP.read_text())
+    data["name"] = "flap_codesign"
+    data["model"]["flap_spring"]["K2"] = 0.0            # linear spring: a smooth, known optimum
+    data["model"].update(model)
+    data["discretization"] = {"intervals": 60, "degree": 3, "scheme": "radau"}
+    data["study"] = {"kind": "codesign", **study}
+    path = tmp_path / "flap_codesign.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return Problem.from_yaml(path)
 
 
 #: the longest tests (the shipped 600-interval sweeps), started first so that parallel workers
