@@ -8,12 +8,13 @@
   functions taken from glibc's vector math library (libmvec); OpenMP hands large
   batches to THREADS threads in blocks of BLOCK points (the results do not depend on
   the number of threads).
-* `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
+* `library`: hand-written C (e.g. the condensed Newton step of `newton`, shipped as
+  csrc/condensed.c and loaded by `packaged_library`), its functions typed for ctypes.
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
 It knows nothing of the model or the NLP: `model` (outputs along an orbit),
 `simulate` (the CVODES right-hand sides), `collocation` (interval Jacobians),
-`continuation` (the Newton kernels), `orbit` and `codesign` use it.
+`newton` (the Newton kernels), `orbit` and `codesign` use it.
 
 Binaries are cached in CACHE, named by a hash of the serialized CasADi function
 (or the C code), the CasADi version, the compiler, its flags and the processor,
@@ -33,6 +34,7 @@ import platform
 import subprocess
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
+from importlib import resources
 from pathlib import Path
 
 import casadi as ca
@@ -94,18 +96,35 @@ def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bo
         return function
 
 
-def library(name: str, source: str, jit: bool | None = None,
-            flags: tuple[str, ...] = COMPILER_FLAGS) -> ctypes.CDLL | None:
+def library(name: str, source: str, jit: bool | None = None, flags: tuple[str, ...] = COMPILER_FLAGS,
+            signatures: dict[str, tuple] | None = None) -> ctypes.CDLL | None:
     """The hand-written C `source` as a loaded shared library (ctypes), compiled once per machine
-    with `flags`; None if jit is False, or if no compiler works and jit is None."""
+    with `flags`; None if jit is False, or if no compiler works and jit is None. `signatures`:
+    (restype, *argtypes) of each function used, by name."""
     if jit is False:
         return None
     try:
-        return ctypes.CDLL(str(_shared_library(name, source, flags)))
+        lib = ctypes.CDLL(str(_shared_library(name, source, flags)))
     except (OSError, subprocess.SubprocessError):
         if jit:
             raise
         return None
+    for function, (restype, *argtypes) in (signatures or {}).items():
+        getattr(lib, function).restype = restype
+        getattr(lib, function).argtypes = argtypes
+    return lib
+
+
+def packaged_source(filename: str) -> str:
+    """The text of a C file shipped with the package (csrc/)."""
+    return resources.files(__package__).joinpath("csrc", filename).read_text()
+
+
+def packaged_library(filename: str, signatures: dict[str, tuple], jit: bool | None = None,
+                     flags: tuple[str, ...] = COMPILER_FLAGS) -> ctypes.CDLL | None:
+    """`library` of the packaged C file `filename` (csrc/), named by its stem; cached by a hash of
+    its text and the flags like any other source."""
+    return library(Path(filename).stem, packaged_source(filename), jit, flags, signatures)
 
 
 def pointer(array: np.ndarray) -> ctypes.c_void_p:
@@ -276,6 +295,8 @@ class Batched:
                     flags, identity=identity)))
                 self._native = getattr(self._library, name)
                 self._native.restype = None
+                self._native.argtypes = ([ctypes.c_long, ctypes.c_long, ctypes.c_int]
+                                         + [ctypes.c_void_p] * (len(inputs) + len(outputs)))
                 break
             except NotImplementedError:
                 if jit:
@@ -359,5 +380,5 @@ def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer", "Batched", "InPlace", "batched_source",
+__all__ = ["compiled", "library", "packaged_library", "packaged_source", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer", "Batched", "InPlace", "batched_source",
            "concurrently", "CACHE", "THREADS"]
