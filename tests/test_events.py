@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from thorax_ocp.collocation import TWO_PI, Mesh, Transcription
-from thorax_ocp.continuation import PeriodicNewton
+from thorax_ocp.newton import PeriodicNewton
 from thorax_ocp.events import Alignment, EventMesh, contacts, stop_angle
 
 from test_sweep import random_orbit_point

@@ -12,7 +12,7 @@ by the event condition z_theta_r(e_i) = s_i theta_r*(p) (s_i = +-1: which
 stop), and the intervals between consecutive events keep fixed fractions of
 their segment. The orbit then moves smoothly with the parameters: on case A,
 Newton from the 10 Hz orbit converges in 4-6 iterations at 10.05-10.3 Hz
-(on the fixed mesh it diverges beyond 10.02 Hz). `continuation.PeriodicNewton`
+(on the fixed mesh it diverges beyond 10.02 Hz). `newton.PeriodicNewton`
 solves for the phases with the node states.
 
 Events are found from the node states (no dense sampling): a contact is a run

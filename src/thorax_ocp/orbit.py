@@ -26,7 +26,7 @@ Without a previous orbit it starts robustly from the problem alone:
    interval widths are NLP parameters: no rebuild).
 
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
-method on the same collocation equations, condensed as in `continuation`
+method on the same collocation equations, condensed (`newton`)
 (the system is square: Newton is IPOPT's step without its barrier and
 filter, at a fraction of the cost), for the full model on the event mesh of
 the previous orbit (`events`: the lock's contacts pinned to interval edges
@@ -60,12 +60,12 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, Transcription
-from .continuation import PeriodicNewton
 from .events import Alignment, align
 from .layout import Layout
 from .metrics import orbit_metrics
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
 from .native import concurrently
+from .newton import PeriodicNewton
 from .simulate import CycleIntegrator, MarchResult, march_to_steady_state
 from .solver import NLPSolver, SolveStats
 
@@ -318,13 +318,13 @@ class OrbitSolver:
         (widths, or an event mesh whose events move); returns its statistics and the final widths."""
         start, lam = time.perf_counter(), self.newton.value(p)
         row = (np.zeros(np.shape(Z0)), 1.0)           # holds the parameter: d lambda = 0
-        status, Z, _, h_new, _, iterations = self.newton.correct(
-            np.asarray(Z0, dtype=float), lam, p, h, row, lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
-        ok = status == "converged"
-        x = self.transcription.layout.pack({"Z": Z if ok else Z0})
-        status = "Newton_" + status.capitalize()
-        widths = (h_new if ok else h).widths if isinstance(h, Alignment) else h
-        return SolveStats(ok, status, f"Newton: {status}", iterations, time.perf_counter() - start,
+        result = self.newton.correct(np.asarray(Z0, dtype=float), lam, p, h, row, lam, NEWTON_MAX_ITER,
+                                     NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+        ok = result.status == "converged"
+        x = self.transcription.layout.pack({"Z": result.Z if ok else Z0})
+        status = "Newton_" + result.status.capitalize()
+        widths = (result.h if ok else h).widths if isinstance(h, Alignment) else h
+        return SolveStats(ok, status, f"Newton: {status}", result.iterations, time.perf_counter() - start,
                           x, np.zeros(self.nlp.ng), np.zeros(self.nlp.nx)), widths
 
     # ------------------------------------------------------------------

@@ -22,8 +22,9 @@ from typing import Callable, Iterator
 import numpy as np
 
 from .collocation import Mesh
-from .continuation import (Branch, BranchPoint, ContinuationSettings, ContinuationTracer, PeriodicNewton)
+from .continuation import Branch, BranchPoint, ContinuationSettings, ContinuationTracer
 from .model import ModelStructure
+from .newton import PeriodicNewton
 from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
