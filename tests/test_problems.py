@@ -78,7 +78,8 @@ def test_result_document_has_every_metric(solved):
     assert doc["provenance"]["mesh"]["intervals"] == spec.discretization.intervals
 
 
-@pytest.mark.parametrize("name", ["delaware_case_a", "delaware_case_b", "delaware_case_c"])
+@pytest.mark.parametrize("name", ["delaware_case_a", pytest.param("delaware_case_b", marks=pytest.mark.slow),
+                                  pytest.param("delaware_case_c", marks=pytest.mark.slow)])
 def test_fine_mesh_initial_state_matches_cvodes_within_1e4(name):
     """On a fine adapted mesh (2400 x 3) x(0) agrees with the CVODES steady state within 1e-4 (scaled)."""
     spec = load_problem_file(next(p for p in PROBLEMS if p.stem == name))

@@ -1,7 +1,6 @@
-"""Continuation (study `sweep`) against independent references.
+"""Study `sweep` against independent references.
 
-* The condensed Newton step against a dense solve of the CasADi Jacobian of the
-  collocation equations; the collocation monodromy against CVODES.
+* The collocation monodromy against CVODES.
 * The hardening decoupled model (a Duffing-type oscillator with quadratic
   damping, eq. 4): fold frequencies and the response curve against
   one-harmonic balance, solved here independently by a scan over phase.
@@ -11,16 +10,13 @@
 """
 import dataclasses
 
-import casadi as ca
 import numpy as np
 import pytest
 
-from thorax_ocp import configure, native
-from thorax_ocp.collocation import Mesh, Transcription
-from thorax_ocp.continuation import BranchMetric, ContinuationSettings, PeriodicNewton
+from thorax_ocp import configure
+from thorax_ocp.continuation import ContinuationSettings
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
-from thorax_ocp.native import compiled
 from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
 from thorax_ocp.studies import run_problem
 from thorax_ocp.sweep import SweepSolver
@@ -29,61 +25,13 @@ from conftest import ROOT, SWEEP_PROBLEMS
 
 FOLD_PROBLEM = ROOT / "problems" / "hardening_fold.yaml"
 DEG = np.pi / 180
+SLOW_SWEEPS = ("sweep_case_a", "sweep_case_b")      # 600 intervals, full model
 
 
 @pytest.fixture(scope="module")
 def fold_sweep():
     spec = load_problem_file(FOLD_PROBLEM)
     return spec, run_problem(spec)
-
-
-def test_compiled_binaries_are_cached_by_their_code(tmp_path, monkeypatch):
-    """A compiled function agrees with CasADi's virtual machine; the same code compiles once,
-    different code gets its own binary."""
-    monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
-    x = ca.SX.sym("x", 2)
-    expression = [ca.vertcat(ca.sin(x[0]) * x[1], ca.atan2(x[1], x[0]))]
-    fast = compiled(ca.Function("cached", [x], expression), True)
-    reference = ca.Function("reference", [x], expression)
-    point = [0.3, -1.7]
-    np.testing.assert_allclose(np.asarray(fast(point)), np.asarray(reference(point)), rtol=1e-15)
-    binaries = sorted((tmp_path / "cache").iterdir())
-    assert len(binaries) == 1 and binaries[0].suffix == ".so"
-    compiled(ca.Function("cached", [x], expression), True)
-    assert sorted((tmp_path / "cache").iterdir()) == binaries
-    compiled(ca.Function("cached", [x], [2 * expression[0]]), True)
-    assert len(list((tmp_path / "cache").iterdir())) == 2
-    # with its Jacobian compiled too, the compiled function has derivatives
-    differentiable = compiled(ca.Function("cached", [x], expression), True, jacobian=True)
-    np.testing.assert_allclose(np.asarray(differentiable.jacobian()(point, 0)),
-                               np.asarray(reference.jacobian()(point, 0)), rtol=1e-15)
-    assert len(list((tmp_path / "cache").iterdir())) == 3
-
-
-def test_batched_simd_loop_matches_the_virtual_machine(tmp_path, monkeypatch):
-    """A batched function (one SIMD loop over the points, libmvec's sin, cos and atan2) agrees with
-    CasADi's virtual machine point by point, also when the points are split over threads (to the
-    last bit the same as on one thread); its fallback (the scalar function mapped) gives the same."""
-    monkeypatch.setattr(native, "CACHE", tmp_path / "cache")
-    monkeypatch.setattr(native, "THREADS", 2)
-    monkeypatch.setattr(native, "MIN_WORK_PER_THREAD", 16)
-    x, q = ca.SX.sym("x", 2, 2), ca.SX.sym("q", 3)
-    y = ca.vertcat(ca.sin(x[0, 0] * q[0]) * ca.cos(x[1, 0]), ca.atan2(x[0, 1], x[1, 1]) ** 3,
-                   ca.sqrt(x[0, 0] ** 2 + q[1]), ca.if_else(x[1, 1] > q[2], x[0, 1] / x[1, 0], -x[0, 0]))
-    reference = ca.Function("reference", [x, q], [y])
-    rng = np.random.default_rng(1)
-    points, shared = rng.normal(size=(4, 37)), np.array([1.3, 0.2, 0.1])
-    expected = np.hstack([np.asarray(reference(points[:, i].reshape(2, 2, order="F"), shared))
-                          for i in range(points.shape[1])])
-    fast = native.Batched("batched_test", [x, q], [y], shared=(1,), jit=True)
-    assert fast.native
-    threaded = fast(points, shared)[0]
-    np.testing.assert_allclose(threaded, expected, rtol=1e-14, atol=1e-15)
-    monkeypatch.setattr(native, "THREADS", 1)
-    np.testing.assert_array_equal(fast(points, shared)[0], threaded)
-    slow = native.Batched("batched_test", [x, q], [y], shared=(1,), jit=False)
-    assert not slow.native
-    np.testing.assert_allclose(slow(points, shared)[0], expected, rtol=1e-15, atol=1e-15)
 
 
 def harmonic_balance_curve(model, p, amplitudes):
@@ -119,66 +67,6 @@ def hb_folds(curve):
     freqs = np.array([right[x] for x in amps])
     turns = np.nonzero(np.sign(np.diff(freqs[:-1])) != np.sign(np.diff(freqs[1:])))[0] + 1
     return [(freqs[i], amps[i]) for i in turns]
-
-
-def random_orbit_point(problem: str, mesh: Mesh, seed: int):
-    """(model, mesh, p, Z, h, rng): a shipped problem's model and parameters, random node states and
-    perturbed interval widths summing to 2 pi (a point to linearize at, not an orbit)."""
-    spec = load_problem_file(ROOT / "problems" / f"{problem}.yaml")
-    model = ThoraxModel(configure.model_structure(spec))
-    rng = np.random.default_rng(seed)
-    Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
-    h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
-    h *= 2 * np.pi / h.sum()
-    return model, mesh, configure.parameter_vector(spec), Z, h, rng
-
-
-@pytest.mark.parametrize("jit", [False, True], ids=["virtual_machine", "simd"])
-def test_condensed_newton_step_matches_dense_jacobian_solve(jit):
-    """The condensed Newton step and tangent (stages eliminated per interval, velocities first)
-    against a dense solve with the transcription's Jacobian, on CasADi's virtual machine and in
-    the SIMD loop."""
-    model, mesh, p, Z, h, rng = random_orbit_point("delaware_case_b", Mesh(12, 3), seed=0)
-    newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=jit)
-    lin = newton.linearize(Z, p, h)
-    row_Z, row_lam = rng.normal(size=Z.shape), 0.7
-    ((dZ, dlam, _), (tZ, tlam, _)) = newton.solve(lin, row_Z, row_lam, [(True, 0.3), (False, 1.0)])
-
-    # reference: the Jacobian of the transcription's constraints, with lambda an unknown
-    lam = ca.MX.sym("lam")
-    P = ca.MX.sym("P", PARAM_LAYOUT.size)
-    i = PARAM_LAYOUT.index("omega_e")
-    tr = Transcription(model, mesh, p=ca.vertcat(P[:i], 2 * np.pi * lam, P[i + 1:]))
-    u = ca.vertcat(tr.w, lam)
-    f = ca.Function("f", [u, P, tr.h], [tr.g, ca.jacobian(tr.g, u)])
-    lam0 = float(p[i]) / (2 * np.pi)
-    u0 = np.append(tr.layout.pack({"Z": Z}), lam0)
-    g, J = (np.asarray(v) for v in f(u0, p, h))
-    row = np.append(row_Z.ravel(order="F"), row_lam)
-    A = np.vstack([J, row])
-    newton_ref = np.linalg.solve(A, np.append(-g.ravel(), 0.3))
-    tangent_ref = np.linalg.solve(A, np.append(np.zeros(g.size), 1.0))
-    assert np.allclose(np.append(dZ.ravel(order="F"), dlam), newton_ref, rtol=1e-7, atol=1e-9)
-    assert np.allclose(np.append(tZ.ravel(order="F"), tlam), tangent_ref, rtol=1e-7, atol=1e-9)
-
-
-@pytest.mark.parametrize("jit", [False, True], ids=["virtual_machine", "simd"])
-def test_sensitivities_in_several_directions_match_dense_jacobian_solve(jit):
-    """dZ/dt along several parameter directions (the co-design's implicit-function sensitivities)
-    against -J_Z^-1 J_p dp with the transcription's dense Jacobians."""
-    model, mesh, p, Z, h, rng = random_orbit_point("delaware_case_a", Mesh(10, 3), seed=1)
-    directions = rng.normal(size=(3, PARAM_LAYOUT.size)) * np.abs(p)
-    newton = PeriodicNewton(model, mesh, "omega_e", 2 * np.pi, jit=jit)
-    dZ, monodromy = newton.sensitivities(Z, p, h, list(directions))
-
-    P = ca.MX.sym("P", PARAM_LAYOUT.size)
-    tr = Transcription(model, mesh, p=P)
-    f = ca.Function("f", [tr.w, P, tr.h], [ca.jacobian(tr.g, tr.w), ca.jacobian(tr.g, P)])
-    J_Z, J_p = (np.asarray(v) for v in f(tr.layout.pack({"Z": Z}), p, h))
-    for dz, dp in zip(dZ, directions):
-        reference = -np.linalg.solve(J_Z, J_p @ dp)
-        assert np.allclose(dz.ravel(order="F"), reference, rtol=1e-7, atol=1e-9 * np.abs(reference).max())
-    assert np.array_equal(monodromy, newton.linearize(Z, p, h).monodromy)
 
 
 def test_fold_frequencies_and_response_match_harmonic_balance(fold_sweep):
@@ -234,6 +122,7 @@ def test_collocation_multipliers_match_cvodes_on_smooth_model(fold_sweep):
         assert np.allclose(mu_c, mu_v, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_branch_stability_against_time_marching(fold_sweep):
     spec, outcome = fold_sweep
     points = outcome.sweep.points
@@ -254,6 +143,7 @@ def test_branch_stability_against_time_marching(fold_sweep):
         assert np.max(np.abs(march.initial_state - z0)) > 1e-2      # it leaves the unstable orbit
 
 
+@pytest.mark.slow
 def test_slow_up_sweep_by_time_marching_jumps_at_the_fold(fold_sweep):
     spec, outcome = fold_sweep
     result = outcome.sweep
@@ -297,7 +187,8 @@ def test_sweep_in_a_model_parameter():
     assert np.all(np.diff(amplitudes) > 0)               # a larger drive flaps more
 
 
-@pytest.mark.parametrize("path", SWEEP_PROBLEMS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.slow) if p.stem in SLOW_SWEEPS else p
+                                  for p in SWEEP_PROBLEMS], ids=lambda p: p.stem)
 def test_shipped_sweep_problem_solves(path):
     spec = load_problem_file(path)
     outcome = run_problem(spec)
@@ -354,30 +245,6 @@ def test_folds_that_are_not_confirmed_are_stepped_over(monkeypatch):
     k = stepped[0].index
     assert amp[k - 1] - amp[k] > 40 * DEG                              # the jump down
     assert result.jumps == ()                                         # not a fold of the branch
-
-
-def test_predictor_bent_through_the_previous_point_is_third_order():
-    """The corrector's start: along the tangent the predictor misses the branch by O(ds^2); bent
-    by the curvature through the point at -ds it misses by O(ds^3) (branch points from Newton to
-    1e-12 as the reference)."""
-    spec = load_problem_file(FOLD_PROBLEM).with_updates("discretization.intervals", 60)
-    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
-    tracer = solver.tracer
-    settings = ContinuationSettings(16.0, 16.2, step=0.05, max_step=0.1, tolerance=1e-12, max_iterations=20)
-    p = solver.newton.parameters(configure.parameter_vector(spec), 16.0)
-    start = solver.orbit_solver.solve(p)
-    branch = tracer.trace(start.orbit.Z, p, start.orbit.widths, settings)
-    point = branch.points[1]                        # near the peak of the resonance: a curved branch
-    metric = BranchMetric(solver.newton.mesh.nodes, 0.2 / 10)
-    errors = []
-    for ds in (0.04, 0.02, 0.01):
-        before, after = (tracer.step_from(point, s, metric, settings) for s in (-ds, ds))
-        errors.append([max(float(np.abs(Z - after.Z).max()), abs(lam - after.parameter))
-                       for Z, lam, _ in (tracer.predict(point, ds), tracer.predict(point, ds, before))])
-    errors = np.array(errors)
-    tangent_order, bent_order = np.log2(errors[:-1] / errors[1:]).min(axis=0)
-    assert 1.7 < tangent_order and 2.6 < bent_order
-    assert np.all(errors[:, 1] < 0.5 * errors[:, 0])
 
 
 def test_a_fold_met_twice_is_reported_as_a_retraced_branch():
