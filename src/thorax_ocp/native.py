@@ -8,12 +8,13 @@
   functions taken from glibc's vector math library (libmvec); OpenMP hands large
   batches to THREADS threads in blocks of BLOCK points (the results do not depend on
   the number of threads).
-* `library`: hand-written C (e.g. the condensed Newton step of `continuation`).
+* `library`: hand-written C (e.g. the condensed Newton step of `newton`, shipped as
+  csrc/condensed.c and loaded by `packaged_library`), its functions typed for ctypes.
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
 It knows nothing of the model or the NLP: `model` (outputs along an orbit),
 `simulate` (the CVODES right-hand sides), `collocation` (interval Jacobians),
-`continuation` (the Newton kernels), `orbit` and `codesign` use it.
+`newton` (the Newton kernels), `orbit` and `codesign` use it.
 
 Binaries are kept in the kernel cache of module `build` (once per machine); what happens
 where one is missing (compile now, compile in the background, or not at all) is its build
@@ -30,6 +31,8 @@ import math
 import os
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
+from importlib import resources
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -89,17 +92,36 @@ def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bo
         return _ran(function.name(), function, "virtual machine")
 
 
-def library(name: str, source: str, jit: bool | None = None,
-            flags: tuple[str, ...] = COMPILER_FLAGS) -> ctypes.CDLL | None:
+def library(name: str, source: str, jit: bool | None = None, flags: tuple[str, ...] = COMPILER_FLAGS,
+            signatures: dict[str, tuple] | None = None) -> ctypes.CDLL | None:
     """The hand-written C `source` as a loaded shared library (ctypes), compiled once per machine
-    with `flags`; None if jit is False, or if no compiler works and jit is None."""
+    with `flags`; None if jit is False, or if no compiler works and jit is None. `signatures`:
+    (restype, *argtypes) of each function used, by name."""
+    lib = None
     if jit is not False:
         try:
-            return _ran(name, ctypes.CDLL(str(_load(Job("c", name, (flags,), source=source), jit))), "compiled")
+            lib = ctypes.CDLL(str(_load(Job("c", name, (flags,), source=source), jit)))
         except (OSError, subprocess.SubprocessError):
             if jit:
                 raise
-    return _ran(name, None, "numpy")
+    if lib is None:
+        return _ran(name, None, "numpy")
+    for function, (restype, *argtypes) in (signatures or {}).items():
+        getattr(lib, function).restype = restype
+        getattr(lib, function).argtypes = argtypes
+    return _ran(name, lib, "compiled")
+
+
+def packaged_source(filename: str) -> str:
+    """The text of a C file shipped with the package (csrc/)."""
+    return resources.files(__package__).joinpath("csrc", filename).read_text()
+
+
+def packaged_library(filename: str, signatures: dict[str, tuple], jit: bool | None = None,
+                     flags: tuple[str, ...] = COMPILER_FLAGS) -> ctypes.CDLL | None:
+    """`library` of the packaged C file `filename` (csrc/), named by its stem; cached by a hash of
+    its text and the flags like any other source."""
+    return library(Path(filename).stem, packaged_source(filename), jit, flags, signatures)
 
 
 def _load(job: Job, jit: bool | None):
@@ -244,6 +266,8 @@ class Batched:
                 self._library = ctypes.CDLL(str(_load(job, jit)))
                 self._native = getattr(self._library, name)
                 self._native.restype = None
+                self._native.argtypes = ([ctypes.c_long, ctypes.c_long, ctypes.c_int]
+                                         + [ctypes.c_void_p] * (len(inputs) + len(outputs)))
                 _ran(name, self, "compiled")
             except NotImplementedError:
                 if jit:
@@ -329,5 +353,5 @@ def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer", "Batched", "InPlace", "batched_source",
-           "concurrently", "kernels", "THREADS"]
+__all__ = ["compiled", "library", "packaged_library", "packaged_source", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer",
+           "Batched", "InPlace", "batched_source", "concurrently", "kernels", "THREADS"]
