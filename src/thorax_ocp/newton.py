@@ -105,11 +105,6 @@ class NewtonResult:
     linearization: Linearization | None = field(repr=False)
     iterations: int
 
-    def __iter__(self):
-        """(status, Z, lam, h, linearization, iterations), for callers that unpack it (codesign)."""
-        return iter((self.status, self.Z, self.lam, self.h, self.linearization, self.iterations))
-
-
 
 class PeriodicNewton:
     """Newton steps of the periodic collocation equations with one free model parameter.

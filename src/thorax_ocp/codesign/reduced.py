@@ -1,7 +1,7 @@
 """The co-design NLP in the reduced space: IPOPT on the design, the orbits eliminated.
 
 At every design iterate, Newton's method solves the collocation equations of
-each operating point's periodic orbit (docs/model.md §6; `PeriodicNewton` of the continuation)
+each operating point's periodic orbit (docs/model.md §6; `newton.PeriodicNewton`)
 and the outputs and cycle means follow from it; the implicit-function theorem
 gives the exact gradient of the objective (eq. 5 and the others of §7) and of
 the requirements. The stability margin (max |Floquet multiplier| of §6, of the
@@ -33,8 +33,8 @@ MIN_HOMOTOPY_STEP = 1.0 / 64   # reduced space: smallest step of the parameters 
 # reduced space: IPOPT also stops when the scaled cost has changed by less than 1e-5 (relative) for 5
 # iterations with a scaled optimality error below 1e-1. On case A the cost is rough (ripples of 1e-4 to
 # 1e-3 relative over steps of 1e-3 in the scaled design, as the lock's contacts shift), so the gradient
-# IPOPT sees is noisy at 5e-2: with 1e-2 it crept along the ripples (281 iterations, 101 now, the
-# same cost within 1e-4); a change tolerance of 1e-4 stopped 0.9 % above the optimum in one run
+# IPOPT sees is noisy at 5e-2: with an error bound of 1e-2 it creeps along the ripples (about 3x the
+# iterations, the same cost within 1e-4); a change tolerance of 1e-4 can stop 1 % above the optimum
 REDUCED_IPOPT = {"acceptable_tol": 1e-1, "acceptable_obj_change_tol": 1e-5, "acceptable_iter": 5}
 FLOQUET_STEP = 1e-6            # reduced space: forward-difference step of the monodromy (scaled design)
 WARM_START = {"warm_start_init_point": "yes", "mu_init": 1e-4, "warm_start_bound_push": 1e-6,
@@ -203,33 +203,33 @@ class ReducedSpace:
         if self.tangents[j] is not None:
             s0, Z0, dZ = self.tangents[j]
             guess = Z0 + np.tensordot(s - s0, dZ, axes=1)
-            status, Z, _, _, _, iterations = newton.correct(
+            result = newton.correct(
                 guess, newton.value(p), p, h, (np.zeros_like(guess), 1.0), newton.value(p), NEWTON_MAX_ITER,
                 NEWTON_TOLERANCE, NEWTON_MAX_STEP)
-            self.newton_iterations += iterations
-            if status == "converged":
-                self.last[j] = (Z, p)
+            self.newton_iterations += result.iterations
+            if result.status == "converged":
+                self.last[j] = (result.Z, p)
                 self.orbit_solves += 1
-                return Z
+                return result.Z
             # a trial step too long for the prediction: IPOPT shortens it (measured on the benchmark: a
             # homotopy from the last orbit here cost 53 Newton iterations on average, 79 % of them all)
-            raise EvaluationError(f"no orbit at point {j} near the predicted one (Newton: {status})")
+            raise EvaluationError(f"no orbit at point {j} near the predicted one (Newton: {result.status})")
         Z, q = self.last[j]
         t, step = 0.0, 1.0
         while t < 1.0:
             trial = min(1.0, t + step)
             target = q + trial * (p - q)
             lam = newton.value(target)
-            status, Z_new, _, _, _, iterations = newton.correct(
+            result = newton.correct(
                 Z, lam, target, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
-            self.newton_iterations += iterations
-            if status == "converged":
-                Z, t, step = Z_new, trial, min(2 * step, 1.0)
+            self.newton_iterations += result.iterations
+            if result.status == "converged":
+                Z, t, step = result.Z, trial, min(2 * step, 1.0)
                 self.last[j] = (Z, target)
             else:
                 step /= 2
                 if step < MIN_HOMOTOPY_STEP:
-                    raise EvaluationError(f"no orbit at point {j} near this design (Newton: {status})")
+                    raise EvaluationError(f"no orbit at point {j} near this design (Newton: {result.status})")
         self.orbit_solves += 1
         return Z
 
