@@ -15,6 +15,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from invalid_inputs import CORPUS
+
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
 FLAP = ROOT / "problems" / "decoupled_flap.yaml"
@@ -157,6 +159,32 @@ def test_invalid_input_exits_2_and_writes_nothing(case, command, tmp_path):
     assert "valid (" not in proc.stdout
     assert not (tmp_path / "out").exists()
     assert tree(tmp_path) == before   # no results/ either, nothing else written
+
+
+@pytest.mark.parametrize("command", ["validate", "solve"])
+@pytest.mark.parametrize("case", list(CORPUS))
+def test_corpus_of_bad_files_exits_2_without_traceback(case, command, tmp_path):
+    make, _ = CORPUS[case]
+    bad = make(tmp_path)
+    before = tree(tmp_path)
+    args = [command, bad] + (["--out", tmp_path / "out"] if command == "solve" else [])
+    proc = run(tmp_path, *args)
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    assert proc.stderr.strip() and "Traceback" not in proc.stderr, proc.stderr
+    assert "valid (" not in proc.stdout
+    assert not (tmp_path / "out").exists()
+    assert tree(tmp_path) == before
+
+
+def test_solve_into_a_path_below_a_file_exits_2_before_solving(tmp_path):
+    write_problem(tmp_path, flap_data())
+    (tmp_path / "a_file").write_text("")
+    before = tree(tmp_path)
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--out", "a_file/out")
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    assert proc.stderr.strip() and "Traceback" not in proc.stderr
+    assert "solving" not in proc.stderr
+    assert tree(tmp_path) == before
 
 
 def test_solve_one_valid_one_invalid_writes_nothing(tmp_path):
@@ -380,3 +408,4 @@ def test_solve_codesign_writes_result_spec_and_figure_and_the_spec_solves(tmp_pa
     again = load_result(tmp_path / "again" / "flap_design_tuned.yaml")
     assert again["orbit"]["metrics"]["mean_lift_gf"] == pytest.approx(
         result["orbit"]["metrics"]["mean_lift_gf"], rel=1e-4)
+

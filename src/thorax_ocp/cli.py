@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import sys
 from pathlib import Path
 
 import click
-import yaml
 
 from .io import atomic_write_bytes, load_problem_file, load_yaml_file
 from .problem import ProblemError, problem_json_schema
@@ -40,7 +40,12 @@ def _load(path: str, frequency: float | None = None):
         click.echo(f"{path}: invalid problem file:", err=True)
         for line in str(err).splitlines():
             click.echo(f"  {line}", err=True)
-        click.echo("Fix the keys above; `thorax-ocp schema` prints every key with its units.", err=True)
+        if all(issue[0] == "<file>" for issue in err.issues):
+            click.echo("Give a problem file: UTF-8 YAML text, a mapping of keys (format, name, model, ...).",
+                       err=True)
+        else:
+            click.echo("Fix the keys above; `thorax-ocp schema` prints every key with its units.",
+                       err=True)
         sys.exit(EXIT_INVALID)
 
 
@@ -65,6 +70,7 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         click.echo(f"--frequency: got {frequency:g}; expected a number > 0 (Hz)", err=True)
         sys.exit(EXIT_INVALID)
     specs = [_load(path, frequency) for path in problems]
+    _check_out_dir(out_dir)
     from .api import Problem                    # heavy imports only when solving
 
     _log_to_stderr()
@@ -81,7 +87,12 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
                    err=True)
         with _ProgressBars(spec) as progress:
             outcome = Problem(spec).solve(progress)
-        written = Problem(spec).write(outcome, out_dir, plot)
+        try:
+            written = Problem(spec).write(outcome, out_dir, plot)
+        except OSError as err:
+            click.echo(f"--out {out_dir}: cannot write the result files ({err}); give a writable directory",
+                       err=True)
+            sys.exit(EXIT_INVALID)
         result_path = written[0]
         if outcome.spec_document is not None:
             click.echo(f"  wrote {written[1]} (the tuned mechanism; solve it as a problem file)")
@@ -101,6 +112,16 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         click.echo(f"  wrote {result_path}")
         failed += not outcome.success
     sys.exit(EXIT_FAILED if failed else EXIT_OK)
+
+
+def _check_out_dir(out_dir: str) -> None:
+    """Exit 2 unless `out_dir` is, or can be made as, a writable directory (checked before solving)."""
+    path = Path(out_dir).absolute()
+    existing = next(p for p in (path, *path.parents) if p.exists())
+    if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
+        what = "is not a directory" if not existing.is_dir() else "is not writable"
+        click.echo(f"--out {out_dir}: {existing} {what}; give a writable directory", err=True)
+        sys.exit(EXIT_INVALID)
 
 
 class _ProgressBars:
@@ -178,11 +199,12 @@ def compare(results: tuple[str, ...], out_path: str, title: str) -> None:
     for path in results:
         try:
             doc = load_yaml_file(path)
-        except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
+        except ProblemError as err:
             doc = err
         if not isinstance(doc, dict) or "sweep" not in doc or "orbits" not in doc:
-            click.echo(f"{path}: not a sweep result file (no `sweep` and `orbits`); run "
-                       "`thorax-ocp solve` on a problem with study kind sweep first", err=True)
+            why = f" ({str(doc).splitlines()[0]})" if isinstance(doc, ProblemError) else ""
+            click.echo(f"{path}: not a sweep result file{why}; run `thorax-ocp solve` on a problem with "
+                       "study kind sweep first", err=True)
             sys.exit(EXIT_INVALID)
         documents.append(doc)
     from .plots import frequency_response

@@ -498,7 +498,7 @@ class ProblemSpec(_Spec):
     """The whole problem file, defaults filled in."""
 
     format: Literal["thorax-ocp/1"]
-    name: str = Field(strict=True, description="names the result files (letters, digits, _, -, .)")
+    name: str = Field(strict=True, max_length=200, description="names the result files (letters, digits, _, -, .)")
     description: str = Field("", strict=True)
     model: ModelSpec
     discretization: DiscretizationSpec = DiscretizationSpec()
