@@ -7,9 +7,11 @@ on a coarse 40x3 Radau mesh, which takes about a second.
 from __future__ import annotations
 
 import json
+import os
 import random
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pytest
@@ -368,7 +370,7 @@ def test_solve_sweep_writes_branch_and_figure(tmp_path):
     proc = run(tmp_path, "solve", problem.name, "--out", "out")
     assert proc.returncode == 0, proc.stderr
     assert "2 folds" in proc.stdout and "jump down" in proc.stdout and "jump up" in proc.stdout
-    assert "continuation" in proc.stderr                   # the progress bar
+    assert "\r" not in proc.stderr and "continuation:" not in proc.stderr   # no progress bar off a terminal
     doc = load_result(tmp_path / "out" / "hardening_fold.yaml")
     assert doc["status"]["success"] is True and doc["status"]["code"] == "complete"
     sweep = doc["sweep"]
@@ -409,3 +411,47 @@ def test_solve_codesign_writes_result_spec_and_figure_and_the_spec_solves(tmp_pa
     assert again["orbit"]["metrics"]["mean_lift_gf"] == pytest.approx(
         result["orbit"]["metrics"]["mean_lift_gf"], rel=1e-4)
 
+
+SHORT_SWEEP = {"kind": "sweep", "start": 10, "stop": 10.5, "step": 0.1, "max_step": 0.25, "verify": "special"}
+
+
+def test_short_sweep_captured_stderr_has_no_progress_bar(tmp_path):
+    write_problem(tmp_path, flap_data(study=SHORT_SWEEP))
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--no-plot", "--out", "out")
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    assert "\r" not in proc.stderr, repr(proc.stderr)
+    assert "%|" not in proc.stderr and "continuation:" not in proc.stderr, proc.stderr
+    assert load_result(tmp_path / "out" / "decoupled_flap.yaml")["sweep"]["points"] >= 3
+
+
+@pytest.mark.skipif(not hasattr(os, "openpty"), reason="needs a pseudo-terminal")
+def test_short_sweep_on_a_terminal_shows_the_progress_bar(tmp_path):
+    write_problem(tmp_path, flap_data(study=SHORT_SWEEP))
+    import fcntl
+    import struct
+    import termios
+    master, slave = os.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))   # tqdm needs a width
+    chunks: list[bytes] = []
+
+    def drain():                        # read while the command runs: a full pty would block it
+        while True:
+            try:
+                data = os.read(master, 4096)
+            except OSError:             # EIO: the terminal closed
+                return
+            if not data:
+                return
+            chunks.append(data)
+
+    reader = threading.Thread(target=drain, daemon=True)
+    reader.start()
+    try:
+        proc = subprocess.run([*CMD, "solve", "decoupled_flap.yaml", "--no-plot", "--out", "out"], cwd=tmp_path,
+                              stdout=subprocess.PIPE, stderr=slave, timeout=120)
+    finally:
+        os.close(slave)
+    reader.join(timeout=10)
+    os.close(master)
+    assert proc.returncode == 0
+    assert b"continuation:" in b"".join(chunks)

@@ -125,7 +125,8 @@ def _check_out_dir(out_dir: str) -> None:
 
 
 class _ProgressBars:
-    """tqdm bars for the phases of a sweep (continuation, verification) or a co-design; nothing for an orbit."""
+    """tqdm bars for the phases of a sweep (continuation, verification) or a co-design, on a terminal
+    only (disable=None: tqdm stays silent when stderr is not a TTY); nothing for an orbit."""
 
     def __init__(self, spec):
         self.enabled = spec.study.kind in ("sweep", "codesign")
@@ -141,7 +142,7 @@ class _ProgressBars:
                 bar.close()
             unit = {"verification": "points", "codesign": "passes"}.get(phase, "of range")
             self.bars[phase] = tqdm(total=total, desc=phase, unit=unit, file=sys.stderr, leave=False,
-                                    bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.4g}/{total:.4g} [{elapsed}]")
+                                    disable=None, bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.4g}/{total:.4g} [{elapsed}]")
         bar = self.bars[phase]
         bar.n = done
         bar.refresh()
