@@ -18,6 +18,7 @@ import pytest
 import yaml
 
 from invalid_inputs import CORPUS
+from thorax_ocp.reference import RESULT_KEYS, documented_keys
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
@@ -283,6 +284,13 @@ def test_solve_result_file(solved):
     assert prov["mesh"]["scheme"] == "radau"
 
 
+def test_solve_result_has_exactly_the_documented_keys(solved):
+    proc, out = solved
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    doc = load_result(out / "decoupled_flap.yaml")
+    assert check_documented_keys("orbit", doc) > 40
+
+
 def test_solve_stdout_amplitude_matches_result(solved):
     proc, out = solved
     doc = load_result(out / "decoupled_flap.yaml")
@@ -350,6 +358,49 @@ def test_schema_prints_json(tmp_path):
     assert isinstance(schema, dict)
     assert "model" in proc.stdout and "discretization" in proc.stdout
     assert {"model", "discretization"} <= set(schema.get("properties", {}))
+
+
+REGENERATE = "docs/problem-files.md is out of date: regenerate it with `thorax-ocp schema --markdown > docs/problem-files.md`"
+
+
+def test_schema_markdown_is_the_committed_reference(tmp_path):
+    proc = run(tmp_path, "schema", "--markdown")
+    assert proc.returncode == 0, proc.stderr
+    committed = (ROOT / "docs" / "problem-files.md").read_text(encoding="utf-8")
+    assert proc.stdout == committed, REGENERATE
+
+
+def check_documented_keys(kind: str, node, prefix: str = "") -> int:
+    """Assert that `node` (a result document, or a part of it at key path `prefix`) has every required key
+    of RESULT_KEYS[kind] and no undocumented one, down to where the table stops; returns the keys checked."""
+    required, optional = documented_keys(kind, prefix)
+    if not required | optional:
+        return 0
+    if required == {"<name>"}:
+        return sum(check_documented_keys(kind, v, f"{prefix}.<name>") for v in node.values())
+    assert isinstance(node, dict), (prefix, node)
+    assert required <= set(node), f"{kind}: {prefix or '(top level)'} lacks {sorted(required - set(node))}"
+    assert set(node) <= required | optional, \
+        f"{kind}: {prefix or '(top level)'} has undocumented {sorted(set(node) - required - optional)}"
+    checked = len(node)
+    for key, value in node.items():
+        sub = f"{prefix}.{key}" if prefix else key
+        if isinstance(value, dict):
+            checked += check_documented_keys(kind, value, sub)
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            checked += sum(check_documented_keys(kind, item, sub + "[]") for item in value)
+    return checked
+
+
+COMMITTED_RESULTS = sorted((ROOT / "results").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", COMMITTED_RESULTS, ids=lambda p: p.name)
+def test_committed_results_have_exactly_the_documented_keys(path):
+    doc = load_result(path)
+    kind = "spec" if path.name.endswith(".spec.yaml") else doc["problem"]["study"]["kind"]
+    assert kind in RESULT_KEYS
+    assert check_documented_keys(kind, doc) > 20
 
 
 @pytest.mark.parametrize("args", [["--help"], ["solve", "--help"], ["validate", "--help"]],

@@ -44,7 +44,7 @@ def _load(path: str, frequency: float | None = None):
             click.echo("Give a problem file: UTF-8 YAML text, a mapping of keys (format, name, model, ...).",
                        err=True)
         else:
-            click.echo("Fix the keys above; `thorax-ocp schema` prints every key with its units.",
+            click.echo("Fix the keys above; `thorax-ocp schema --markdown` lists every key with its units.",
                        err=True)
         sys.exit(EXIT_INVALID)
 
@@ -222,8 +222,14 @@ def validate(problem: str) -> None:
 
 
 @main.command()
-def schema() -> None:
+@click.option("--markdown", is_flag=True, help="Print the reference docs/problem-files.md instead: every key "
+              "of problem and result files, and the command line.")
+def schema(markdown: bool) -> None:
     """Print the JSON schema of problem files (every key, its type, units and default)."""
+    if markdown:
+        from .reference import markdown as reference
+        click.echo(reference(main), nl=False)
+        return
     click.echo(json.dumps(problem_json_schema(), indent=2))
 
 

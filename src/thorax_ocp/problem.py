@@ -135,7 +135,7 @@ class _Spec(BaseModel):
 class EllipticChord(_Spec):
     """Elliptic planform: c(r) = root * sqrt(1 - (r/span)^2)."""
 
-    shape: Literal["elliptic"]
+    shape: Literal["elliptic"] = Field(description="the planform form: elliptic")
     root: Num = Field(gt=0, description="root chord at r = 0 (m)")
 
 
@@ -205,11 +205,13 @@ class PterostigmaSpec(_Spec):
 
 
 class WingSpec(_Spec):
+    """Wing geometry and inertia (docs/model.md §1, §3)."""
+
     span: Num = Field(gt=0, description="wing span R (m)")
     chord: Chord = Field(description="chord (m): number, {shape: elliptic, root} or {r, c} table")
     elements: Int = Field(10, ge=1, le=200, description="number of blade elements of equal width")
     inertia: InertiaSpec
-    pterostigma: Optional[PterostigmaSpec] = None
+    pterostigma: Optional[PterostigmaSpec] = Field(None, description="optional point mass (null: none)")
 
     @model_validator(mode="after")
     def _check_pterostigma(self) -> "WingSpec":
@@ -221,40 +223,56 @@ class WingSpec(_Spec):
 
 
 class FlapSpringSpec(_Spec):
+    """Flap spring between drive and wing: G_f = -K1 d - K2 d^3, d = theta_e - theta_f."""
+
     K1: Num = Field(gt=0, description="linear flap stiffness K_f1 (N m/rad)")
     K2: Num = Field(0.0, ge=0, description="cubic flap stiffness K_f2 (N m/rad^3)")
 
 
 class RotationSpringSpec(_Spec):
+    """Rotation spring and lock of the wing pitch theta_r (full model only)."""
+
     K1: Num = Field(0.0, ge=0, description="linear rotation stiffness K_r1 (N m/rad)")
     K2: Num = Field(0.0, ge=0, description="cubic rotation stiffness K_r2 (N m/rad^3)")
     K3: Num = Field(ge=0, description="lock stiffness K_r3 (N m/rad)")
-    lock_form: Literal["stop", "paper"] = "stop"
+    lock_form: Literal["stop", "paper"] = Field("stop", description=(
+        "stop: a one-sided stiff spring beyond theta_r*; paper: K3 theta_r where |theta_r| >= theta_r* "
+        "(docs/model.md §2)"))
     damping: Num = Field(0.0, ge=0, description="rotational damping mu_r (N m s/rad)")
 
 
 class AeroSpec(_Spec):
-    normal_coefficient: Literal["dickinson1999", "whitney2010", "khan2005", "sine"] = "dickinson1999"
+    """Quasi-steady blade-element aerodynamics (docs/model.md §3)."""
+
+    normal_coefficient: Literal["dickinson1999", "whitney2010", "khan2005", "sine"] = Field(
+        "dickinson1999", description="normal-force coefficient C_1(alpha) (docs/model.md §3)")
     velocity_point: Num = Field(0.75, ge=0, le=1, description="chord fraction v where velocity is taken (1)")
     pressure_center: Num = Field(0.5, ge=0, le=1, description="chord fraction p of the centre of pressure (1)")
 
 
 class ExcitationSpec(_Spec):
+    """Drive theta_e(t) = Theta_e cos(omega_e t)."""
+
     amplitude_deg: Num = Field(30.0, gt=0, lt=180, description="drive amplitude Theta_e (deg)")
     frequency_hz: Num = Field(gt=0, description="drive frequency f = omega_e / 2 pi (Hz)")
 
 
 class SmoothingSpec(_Spec):
+    """Widths of the smooth approximations of sign, abs and max (docs/model.md)."""
+
     eps_angle: Num = Field(1e-3, gt=0, description="smoothing width for angle arguments eps_theta (rad)")
     eps_velocity: Num = Field(1e-3, gt=0, description="smoothing width for velocity arguments eps_V (m/s)")
 
 
 class ModelSpec(_Spec):
-    type: Literal["full", "decoupled"] = "full"
+    """The mechanism: wing, springs, aerodynamics and drive, SI units."""
+
+    type: Literal["full", "decoupled"] = Field("full", description=(
+        "full: flap and wing rotation (eq. 1); decoupled: flap only, the wing held at alpha* (eq. 4)"))
     air_density: Num = Field(1.2, gt=0, description="air density rho (kg/m^3)")
     wing: WingSpec
     flap_spring: FlapSpringSpec
-    rotation_spring: Optional[RotationSpringSpec] = None  # required for type: full
+    rotation_spring: Optional[RotationSpringSpec] = Field(None, description="required for type: full")
     alpha_star_deg: Num = Field(gt=0, lt=90, description="locked angle of attack alpha* (deg)")
     aero: AeroSpec = AeroSpec()
     excitation: ExcitationSpec
@@ -270,9 +288,11 @@ class ModelSpec(_Spec):
 
 
 class DiscretizationSpec(_Spec):
+    """Collocation mesh of one period."""
+
     intervals: Int = Field(300, ge=4, description="number of collocation intervals per period")
     degree: Int = Field(3, ge=1, le=9, description="collocation polynomial degree")
-    scheme: Literal["radau", "legendre"] = "radau"
+    scheme: Literal["radau", "legendre"] = Field("radau", description="collocation points")
 
 
 class VerificationSpec(_Spec):
@@ -294,7 +314,7 @@ class VerificationSpec(_Spec):
 class OrbitStudy(_Spec):
     """Study `orbit`: the periodic steady state at the file's drive frequency."""
 
-    kind: Literal["orbit"] = "orbit"
+    kind: Literal["orbit"] = Field("orbit", description="the study kind (omitted: orbit)")
     samples: Int = Field(201, ge=11, description="time samples of the orbit written to the result")
     solver: Literal["auto", "ipopt"] = Field("auto", description=(
         "auto: Newton's method on the square collocation equations first (condensed; full model), "
@@ -311,7 +331,7 @@ class SweepStudy(_Spec):
     change of the scaled state by one (rms over the collocation nodes).
     """
 
-    kind: Literal["sweep"]
+    kind: Literal["sweep"] = Field(description="the study kind")
     parameter: str = Field("frequency_hz", strict=True, description=(
         "continuation parameter: frequency_hz (= model.excitation.frequency_hz) or the key path "
         "of any scalar model parameter, e.g. model.flap_spring.K2"))
@@ -416,7 +436,7 @@ class CodesignStudy(_Spec):
     mechanism spec `<name>.spec.yaml` (a problem file) is written beside it.
     """
 
-    kind: Literal["codesign"]
+    kind: Literal["codesign"] = Field(description="the study kind")
     variables: dict[DesignName, DesignVariableSpec] = Field(description=(
         "design variables: K_r1, K_r2, delta_Jy, delta_Jyz, mu_r, K_f1, K_f2, frequency_hz, "
         "pterostigma_mass, alpha_star_deg, amplitude_deg; each {lower, upper, initial} (all optional)"))
@@ -497,9 +517,9 @@ _NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 class ProblemSpec(_Spec):
     """The whole problem file, defaults filled in."""
 
-    format: Literal["thorax-ocp/1"]
+    format: Literal["thorax-ocp/1"] = Field(description="the format of problem files")
     name: str = Field(strict=True, max_length=200, description="names the result files (letters, digits, _, -, .)")
-    description: str = Field("", strict=True)
+    description: str = Field("", strict=True, description="free text, copied into the result")
     model: ModelSpec
     discretization: DiscretizationSpec = DiscretizationSpec()
     verification: VerificationSpec = VerificationSpec()

@@ -1,0 +1,486 @@
+"""The reference of problem files, result files and the command line (docs/problem-files.md).
+
+:func:`markdown` renders it: the problem-file keys are read from the pydantic
+models of :mod:`thorax_ocp.problem` (key path, type and allowed values, unit,
+default, description); the result-file keys, which no model declares, are
+declared once here in :data:`RESULT_KEYS` (tests compare them with real result
+files); the command line is read from the click group passed in. The output
+depends on nothing but these, so it can be regenerated and compared.
+"""
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+from typing import Annotated, Any, Literal, Union, get_args, get_origin
+
+import annotated_types as at
+from pydantic import BaseModel
+
+from .problem import STUDY_KINDS, ProblemSpec
+
+__all__ = ["Key", "RESULT_KEYS", "problem_rows", "documented_keys", "markdown"]
+
+COMMAND = "thorax-ocp schema --markdown"
+
+
+# ---------------------------------------------------------------------------
+# Result files: every key, declared once
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Key:
+    path: str            # dotted; `[]` an item of a list, `<name>` any key of a mapping
+    unit: str
+    meaning: str
+    optional: bool = False
+
+
+def _orbit_block(prefix: str) -> list[Key]:
+    """The keys of one orbit (the `orbit` mapping of a result; an item of `orbits` and `operating_points`)."""
+    m = f"{prefix}.metrics"
+    return [
+        Key(f"{prefix}.frequency_hz", "Hz", "drive frequency omega_e / 2 pi of the orbit"),
+        Key(f"{prefix}.initial_state", "rad, rad/s", "x(0) = [theta_f, theta_r, dtheta_f, dtheta_r] at t = 0, "
+            "where theta_e = +Theta_e"),
+        Key(m, "", "cycle metrics (docs/model.md §6)"),
+        Key(f"{m}.stroke_amplitude_deg", "deg", "stroke amplitude Theta_f: half the peak-to-peak theta_f"),
+        Key(f"{m}.mean_lift_N", "N", "cycle-mean lift"),
+        Key(f"{m}.mean_lift_gf", "gf", "cycle-mean lift in gram-force"),
+        Key(f"{m}.mean_drag_N", "N", "cycle mean of |drag|"),
+        Key(f"{m}.lift_to_drag", "1", "mean lift / mean |drag|"),
+        Key(f"{m}.lift_coefficient", "1", "mean lift / (rho/2 S_2 U^2), U the mean stroke velocity"),
+        Key(f"{m}.aero_power_W", "W", "cycle-mean aerodynamic power"),
+        Key(f"{m}.damping_power_W", "W", "cycle-mean power dissipated by the rotational damping"),
+        Key(f"{m}.input_power_W", "W", "cycle-mean power delivered by the drive"),
+        Key(f"{m}.rotation_amplitude_deg", "deg", "max |theta_r| over the cycle"),
+        Key(f"{m}.alpha_midstroke_deg", "deg", "angle of attack at mid-stroke (largest |dtheta_f|)"),
+        Key(f"{m}.flip_phase_deg", "deg", "mean lead of the wing flip (theta_r = 0) over the stroke reversal"),
+        Key(f"{m}.flip_duration", "1", "flip duration as a fraction of the period"),
+        Key(f"{m}.floquet_multipliers", "1", "Floquet multipliers as [re, im] pairs (CVODES monodromy)"),
+        Key(f"{m}.stable", "", "true if every multiplier has modulus < 1"),
+        Key(f"{m}.periodicity_residual", "1", "||x(T) - x(0)|| in the scaled state after re-integrating one "
+            "period by CVODES"),
+        Key(f"{prefix}.verification", "", "the CVODES check of the orbit"),
+        Key(f"{prefix}.verification.status", "", "verified | not_periodic | energy_mismatch | unverified | ..."),
+        Key(f"{prefix}.verification.energy_balance_error", "1", "|P_in - P_aero - P_damp| / P_in"),
+        Key(f"{prefix}.samples", "s, rad, rad/s, N", "time samples of one period: t, theta_f, theta_r, dtheta_f, "
+            "dtheta_r, lift_N, drag_N (lists of equal length)", optional=True),
+    ]
+
+
+def _common(status: list[Key], mesh: list[Key], solver: list[Key]) -> list[Key]:
+    """The keys every result file has, with a study kind's own `status`, `provenance.mesh` and
+    solver keys in their places."""
+    return [
+        Key("format", "", "thorax-ocp-result/1"),
+        Key("name", "", "the problem's name"),
+        Key("status", "", "the outcome; with success false the file says why"),
+        Key("status.success", "", "true if the study succeeded (exit status 0)"),
+        Key("status.message", "", "what happened, in words"),
+        Key("status.code", "", "the outcome as a word (e.g. verified, complete, not_periodic)"),
+        *status,
+        Key("problem", "", "the validated problem, defaults filled in (the keys of a problem file)"),
+        Key("provenance", "", "versions, mesh, solver statistics, times"),
+        *(Key(f"provenance.{name}", "", f"{what} version") for name, what in
+          (("thorax_ocp", "package"), ("casadi", "CasADi"), ("numpy", "NumPy"), ("python", "Python"))),
+        Key("provenance.mesh", "", "the collocation mesh"),
+        Key("provenance.mesh.intervals", "", "collocation intervals per period"),
+        Key("provenance.mesh.degree", "", "collocation degree"),
+        Key("provenance.mesh.scheme", "", "radau | legendre"),
+        *mesh,
+        *solver,
+        Key("provenance.integrator", "", "the verification integrator: name (cvodes) and tolerance"),
+        Key("provenance.integrator.name", "", "cvodes"),
+        Key("provenance.integrator.tolerance", "1", "relative and absolute tolerance"),
+        Key("provenance.build_time_s", "s", "time to build the solver (code generation, compilation)"),
+        Key("provenance.wall_time_s", "s", "wall time of the study"),
+        Key("provenance.date", "", "UTC time the study ended (ISO 8601)"),
+    ]
+
+
+#: study kind -> keys of its result file; "spec" is the codesign study's `<name>.spec.yaml`
+RESULT_KEYS: dict[str, list[Key]] = {
+    "orbit": [
+        *_common([Key("status.stable", "", "whether the orbit is stable")],
+                 [Key("provenance.mesh.widths", "1", "interval widths (fractions of the period)"),
+                  Key("provenance.mesh.smallest_interval", "1", "smallest interval width"),
+                  Key("provenance.mesh.largest_interval", "1", "largest interval width")],
+                 [Key("provenance.solver", "", "orbit solver statistics: method (newton | ipopt), status, "
+                      "iterations, start, attempts, times (the keys vary with the method)")]),
+        Key("orbit", "", "the periodic orbit"),
+        *_orbit_block("orbit"),
+    ],
+    "sweep": [
+        *_common([], [], [
+            Key("provenance.start_orbit", "", "solver statistics of the orbit at the start of the range"),
+            Key("provenance.continuation", "", "continuation statistics: corrector, steps, Jacobian "
+                "evaluations, rejected steps, folds stepped over, times")]),
+        Key("sweep", "", "the branch summary"),
+        Key("sweep.parameter", "", "the continuation parameter as given (study.parameter)"),
+        Key("sweep.key_path", "", "its key path in the problem file"),
+        Key("sweep.points", "", "number of branch points (the length of `orbits`)"),
+        Key("sweep.special_points", "", "folds, period doublings, Neimark-Sacker and branch points, in branch order"),
+        Key("sweep.special_points[].kind", "", "fold | period_doubling | neimark_sacker | branch_point"),
+        Key("sweep.special_points[].parameter", "parameter units", "located parameter value"),
+        Key("sweep.special_points[].frequency_hz", "Hz", "drive frequency there"),
+        Key("sweep.special_points[].between_points", "", "indices of the branch points either side"),
+        Key("sweep.special_points[].located", "", "true if located by bisection, false: the nearer point"),
+        Key("sweep.special_points[].confirmed_by_cvodes", "", "a CVODES multiplier confirms it (null: not verified)"),
+        Key("sweep.special_points[].stepped_over", "", "a fold CVODES does not confirm: the branch jumps past it"),
+        Key("sweep.special_points[].stroke_amplitude_deg", "deg", "stroke amplitude there"),
+        Key("sweep.special_points[].mean_lift_gf", "gf", "mean lift there"),
+        Key("sweep.special_points[].aero_power_W", "W", "mean aerodynamic power there"),
+        Key("sweep.special_points[].collocation_multipliers", "1", "multipliers of the collocation monodromy, [re, im]"),
+        Key("sweep.special_points[].floquet_multipliers", "1", "CVODES Floquet multipliers, [re, im]", optional=True),
+        Key("sweep.special_points[].periodicity_residual", "1", "CVODES periodicity residual", optional=True),
+        Key("sweep.peaks", "", "branch maxima, refined by a parabola"),
+        Key("sweep.peaks.stroke_amplitude", "", "largest stroke amplitude: value_deg, parameter, frequency_hz, stable"),
+        Key("sweep.peaks.stroke_amplitude.value_deg", "deg", "the peak value"),
+        Key("sweep.peaks.stroke_amplitude.parameter", "parameter units", "where"),
+        Key("sweep.peaks.stroke_amplitude.frequency_hz", "Hz", "drive frequency there"),
+        Key("sweep.peaks.stroke_amplitude.stable", "", "whether the nearest branch point is stable"),
+        Key("sweep.peaks.mean_lift", "", "largest mean lift: value_gf, parameter, frequency_hz, stable"),
+        Key("sweep.peaks.mean_lift.value_gf", "gf", "the peak value"),
+        Key("sweep.peaks.mean_lift.parameter", "parameter units", "where"),
+        Key("sweep.peaks.mean_lift.frequency_hz", "Hz", "drive frequency there"),
+        Key("sweep.peaks.mean_lift.stable", "", "whether the nearest branch point is stable"),
+        Key("sweep.jumps", "", "jumps off the branch where a stable part ends at a fold (hysteresis)"),
+        Key("sweep.jumps[].direction", "", "up | down: to a larger or smaller stroke amplitude"),
+        Key("sweep.jumps[].parameter", "parameter units", "the fold"),
+        Key("sweep.jumps[].sweep", "", "increasing | decreasing: the sweep direction that jumps"),
+        Key("sweep.jumps[].from_stroke_amplitude_deg", "deg", "stroke amplitude before the jump"),
+        Key("sweep.jumps[].to_stroke_amplitude_deg", "deg", "stroke amplitude after the jump"),
+        Key("sweep.hysteresis_band", "parameter units", "[lowest, highest] jump if it jumps both ways, else null"),
+        Key("orbits", "", "every branch point, in branch order: an orbit plus the keys below"),
+        Key("orbits[].parameter", "parameter units", "the parameter value"),
+        *_orbit_block("orbits[]"),
+        Key("orbits[].stable", "", "stability (CVODES multipliers, or the collocation's where not verified)"),
+        Key("orbits[].collocation_multipliers", "1", "multipliers of the collocation monodromy, [re, im]"),
+        Key("orbits[].arclength", "1", "arclength along the branch"),
+        Key("orbits[].newton_iterations", "", "corrector iterations of the point"),
+    ],
+    "codesign": [
+        *_common([Key("status.stable", "", "whether the orbit of every operating point is stable")],
+                 [Key("provenance.mesh.widths", "", "adapted to each pass's orbit")],
+                 [Key("provenance.solver", "", "the NLP: method (nlp) and the keys of codesign.kkt")]),
+        Key("codesign", "", "the optimum"),
+        Key("codesign.objective", "", "objective kind, aggregate, value at the optimum and at the start"),
+        Key("codesign.objective.kind", "", "study.objective.kind"),
+        Key("codesign.objective.aggregate", "", "weighted | worst"),
+        Key("codesign.objective.value", "1", "optimal cost"),
+        Key("codesign.objective.initial_value", "1", "cost of the starting design"),
+        Key("codesign.variables", "", "every design variable"),
+        Key("codesign.variables.<name>", "", "one design variable (its name as in study.variables)"),
+        Key("codesign.variables.<name>.value", "variable units", "optimal value"),
+        Key("codesign.variables.<name>.initial", "variable units", "starting value"),
+        Key("codesign.variables.<name>.lower", "variable units", "lower bound"),
+        Key("codesign.variables.<name>.upper", "variable units", "upper bound (null: none)"),
+        Key("codesign.variables.<name>.at_bound", "", "lower | upper | null"),
+        Key("codesign.operating_points", "", "every operating point: an orbit plus the keys below"),
+        Key("codesign.operating_points[].label", "", "the drive condition"),
+        Key("codesign.operating_points[].weight", "1", "weight in the objective"),
+        Key("codesign.operating_points[].cost", "1", "the point's cost"),
+        Key("codesign.operating_points[].attracting", "", "a march from the orbit's neighbourhood returns to it"),
+        Key("codesign.operating_points[].march_distance", "1", "scaled distance the march ended from the orbit"),
+        Key("codesign.operating_points[].march_cycles", "", "cycles marched"),
+        Key("codesign.operating_points[].verified_on", "", "the mesh of the verified orbit: intervals, note"),
+        Key("codesign.operating_points[].verified_on.intervals", "", "collocation intervals"),
+        Key("codesign.operating_points[].verified_on.note", "", "how the orbit was obtained"),
+        *_orbit_block("codesign.operating_points[]"),
+        Key("codesign.sensitivities", "", "d optimal cost / d bound of every active bound and requirement"),
+        Key("codesign.sensitivities[].constraint", "", "which bound or requirement"),
+        Key("codesign.sensitivities[].point", "", "operating point index (null: a design bound)"),
+        Key("codesign.sensitivities[].bound", "constraint units", "the bound"),
+        Key("codesign.sensitivities[].value", "constraint units", "the constrained value at the optimum"),
+        Key("codesign.sensitivities[].d_cost_d_bound", "cost per unit", "sensitivity of the optimal cost"),
+        Key("codesign.sensitivities[].unit", "", "the unit of d_cost_d_bound"),
+        Key("codesign.kkt", "", "IPOPT statistics: ipopt_status, iterations, solve_time_s, constraint_violation, "
+            "passes, wall_time_s, method (reduced: also orbit_solves, newton_iterations)"),
+        Key("codesign.starts", "", "every start: initial, design, cost, status, iterations"),
+        Key("codesign.starts[].initial", "variable units", "starting design"),
+        Key("codesign.starts[].design", "variable units", "design reached"),
+        Key("codesign.starts[].cost", "1", "cost reached"),
+        Key("codesign.starts[].status", "", "IPOPT status"),
+        Key("codesign.starts[].iterations", "", "IPOPT iterations"),
+        Key("codesign.patterns", "", "the Fig. 8 patterns (study.patterns: true)", optional=True),
+        Key("codesign.patterns[].pattern", "", "optimal | no rotational stiffness | no rotational stiffness, "
+            "original inertias"),
+        Key("codesign.patterns[].design", "", "K_r1, K_r2, delta_Jy, delta_Jyz of the pattern"),
+        Key("codesign.patterns[].success", "", "whether its orbit verified"),
+        Key("codesign.patterns[].status", "", "the orbit's verification status"),
+        Key("codesign.patterns[].periodicity_residual", "1", "CVODES periodicity residual"),
+        Key("codesign.patterns[].stable", "", "stability"),
+        Key("codesign.patterns[].lift_coefficient", "1", "lift coefficient"),
+        Key("codesign.patterns[].lift_to_drag", "1", "mean lift / mean |drag|"),
+        Key("codesign.patterns[].flip_phase_deg", "deg", "flip phase"),
+        Key("codesign.patterns[].mean_lift_gf", "gf", "mean lift"),
+        Key("codesign.patterns[].stroke_amplitude_deg", "deg", "stroke amplitude"),
+        Key("codesign.patterns[].samples", "1, deg", "t_over_T and theta_r_deg over one period"),
+        Key("orbit", "", "the orbit at the first operating point (absent if the study found none)", optional=True),
+        *_orbit_block("orbit"),
+    ],
+    "spec": [
+        Key("format", "", "thorax-ocp/1: a problem file"),
+        Key("name", "", "<name>_tuned"),
+        Key("description", "", "which study tuned it"),
+        Key("model", "", "the model with the optimal design values"),
+        Key("discretization", "", "the study's"),
+        Key("verification", "", "the study's"),
+        Key("study", "", "kind orbit (at the first operating point)"),
+        Key("mechanism", "", "what a builder needs; not used by any study"),
+        Key("mechanism.source", "", "study, problem, objective, cost, success, operating_points"),
+        Key("mechanism.drive", "", "frequency_hz (Hz), amplitude_deg (deg)"),
+        Key("mechanism.flap_spring", "", "the flap spring to build"),
+        Key("mechanism.flap_spring.law", "", "tau = K1 d + K2 d^3, d = theta_e - theta_f"),
+        Key("mechanism.flap_spring.K1_N_m_per_rad", "N m/rad", "linear stiffness"),
+        Key("mechanism.flap_spring.K2_N_m_per_rad3", "N m/rad^3", "cubic stiffness"),
+        Key("mechanism.flap_spring.deflection_range_deg", "deg", "[min, max] deflection over the cycles"),
+        Key("mechanism.flap_spring.peak_torque_N_m", "N m", "largest |torque|"),
+        Key("mechanism.flap_spring.peak_energy_J", "J", "largest stored energy"),
+        Key("mechanism.flap_spring.drive_frequency_hz", "Hz", "drive frequency"),
+        Key("mechanism.inertia", "", "wing plus pterostigma inertias after scaling"),
+        Key("mechanism.inertia.Jy_kg_m2", "kg m^2", "J_y"),
+        Key("mechanism.inertia.Jyz_kg_m2", "kg m^2", "J_yz"),
+        Key("mechanism.inertia.delta_Jy", "1", "scaling of J_y"),
+        Key("mechanism.inertia.delta_Jyz", "1", "scaling of J_yz"),
+        Key("mechanism.inertia.note", "", "what the values are"),
+        Key("mechanism.rotation_spring", "", "the rotation spring and lock to build (full model)", optional=True),
+        Key("mechanism.rotation_spring.law", "", "tau = K1 theta_r + K2 theta_r^3, plus the lock"),
+        Key("mechanism.rotation_spring.K1_N_m_per_rad", "N m/rad", "linear stiffness"),
+        Key("mechanism.rotation_spring.K2_N_m_per_rad3", "N m/rad^3", "cubic stiffness"),
+        Key("mechanism.rotation_spring.K3_N_m_per_rad", "N m/rad", "lock stiffness"),
+        Key("mechanism.rotation_spring.lock_angle_deg", "deg", "theta_r* where the lock engages"),
+        Key("mechanism.rotation_spring.damping_N_m_s_per_rad", "N m s/rad", "rotational damping"),
+        Key("mechanism.rotation_spring.deflection_range_deg", "deg", "[min, max] theta_r over the cycles"),
+        Key("mechanism.rotation_spring.peak_spring_torque_N_m", "N m", "largest |spring torque|"),
+        Key("mechanism.rotation_spring.peak_lock_torque_N_m", "N m", "largest lock torque"),
+        Key("mechanism.rotation_spring.peak_energy_J", "J", "largest stored energy"),
+        Key("mechanism.rotation_spring.drive_frequency_hz", "Hz", "drive frequency"),
+    ],
+}
+
+
+def documented_keys(kind: str, prefix: str = "") -> tuple[set[str], set[str]]:
+    """(required, optional) keys directly below `prefix` in the result file of `kind`."""
+    required, optional = set(), set()
+    head = f"{prefix}." if prefix else ""
+    for key in RESULT_KEYS[kind]:
+        if key.path.startswith(head) and "." not in key.path[len(head):]:
+            (optional if key.optional else required).add(key.path[len(head):])
+    return required, optional
+
+
+# ---------------------------------------------------------------------------
+# Problem files: read off the pydantic models
+# ---------------------------------------------------------------------------
+
+_UNIT_ATOM = r"(?:kg|m|N|s|rad|deg|Hz|W|gf|J)(?:\^\d)?"
+_UNIT = re.compile(rf"^(?:1|{_UNIT_ATOM}(?:/{_UNIT_ATOM})?(?: {_UNIT_ATOM}(?:/{_UNIT_ATOM})?)*)$")
+_SUFFIX_UNITS = {"_deg": "deg", "_hz": "Hz", "_gf": "gf", "_W": "W"}
+
+
+def _split_unit(name: str, description: str) -> tuple[str, str]:
+    """(unit, description without it): a trailing ``(unit)`` or ``, unit``, else the key's suffix."""
+    m = re.search(r"\s*\(([^()]*)\)$", description) or re.search(r",\s*([^,]*)$", description)
+    if m and _UNIT.match(m.group(1)):
+        return m.group(1), description[:m.start()]
+    return next((u for suffix, u in _SUFFIX_UNITS.items() if name.endswith(suffix)), ""), description
+
+
+def _unwrap(annotation: Any, metadata: list) -> tuple[Any, list]:
+    while get_origin(annotation) is Annotated:
+        annotation, *extra = get_args(annotation)
+        metadata = [*metadata, *extra]
+    return annotation, metadata
+
+
+def _is_model(a: Any) -> bool:
+    return isinstance(a, type) and issubclass(a, BaseModel)
+
+
+def _type(annotation: Any, metadata: list = ()) -> str:
+    annotation, metadata = _unwrap(annotation, list(metadata))
+    origin, args = get_origin(annotation), get_args(annotation)
+    if origin is Union:
+        members = [a for a in args if a is not type(None)]
+        text = " \\| ".join(_type(a) for a in members)
+        return text + (" \\| null" if len(members) < len(args) else "")
+    if origin is Literal:
+        return args[0] if len(args) == 1 else "one of: " + ", ".join(str(a) for a in args)
+    if origin is list:
+        text = f"list of {_type(args[0])}"
+    elif origin is dict:
+        key = _type(args[0]).replace("one of: ", "")
+        text = f"mapping {{{key}}} of {_type(args[1])}"
+    elif _is_model(annotation):
+        text = "mapping"
+    else:
+        text = {float: "number", int: "integer", str: "string", bool: "true/false"}.get(annotation, "any value")
+    for m in metadata:
+        for attr, op in (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<=")):
+            if isinstance(m, getattr(at, attr.capitalize())):
+                text += f"{' and' if text[-1].isdigit() else ''} {op} {getattr(m, attr):g}"
+        if isinstance(m, at.MinLen):
+            text += f", at least {m.min_length} items"
+        if isinstance(m, at.MaxLen):
+            text += f", at most {m.max_length} characters"
+    return text
+
+
+def _submodels(annotation: Any) -> list[tuple[str, type[BaseModel]]]:
+    """(path suffix, model) of every model a field holds: itself, in a list (`[]`) or mapping (`.<name>`)."""
+    annotation, _ = _unwrap(annotation, [])
+    origin, args = get_origin(annotation), get_args(annotation)
+    if _is_model(annotation):
+        return [("", annotation)]
+    if origin is Union:
+        return [s for a in args for s in _submodels(a)]
+    if origin is list:
+        return [("[]" + suffix, m) for suffix, m in _submodels(args[0])]
+    if origin is dict:
+        return [(".<name>" + suffix, m) for suffix, m in _submodels(args[1])]
+    return []
+
+
+def _value(v: Any) -> str:
+    if isinstance(v, BaseModel):
+        return "(the defaults below)"
+    if isinstance(v, float):
+        return f"{v:g}"
+    if isinstance(v, str) and v:
+        return v
+    return json.dumps(v)
+
+
+def _default(field) -> str:
+    if field.is_required():
+        return "required"
+    value = field.default_factory() if field.default_factory is not None else field.default
+    return _value(value)
+
+
+def _doc(model: type[BaseModel]) -> str:
+    """The first paragraph of a model's docstring, on one line."""
+    return " ".join((model.__doc__ or "").strip().split("\n\n")[0].split())
+
+
+def problem_rows(model: type[BaseModel], prefix: str = "") -> list[tuple[str, str, str, str, str]]:
+    """(key path, type, unit, default, description) of every key of `model`, nested keys after their parent."""
+    rows = []
+    for name, field in model.model_fields.items():
+        path = f"{prefix}.{name}" if prefix else name
+        subs = _submodels(field.annotation)
+        if name == "study" and model is ProblemSpec:      # one section per study kind
+            rows.append((path, "mapping", "", f"kind: {field.default.kind}", "the study: kind "
+                         + " | ".join(STUDY_KINDS) + ", each with its own keys (sections below)"))
+            continue
+        description = field.description or " ".join(_doc(m) for _, m in subs if _doc(m))
+        unit, description = _split_unit(name, description)
+        rows.append((path, _type(field.annotation, field.metadata), unit, _default(field), description))
+        for suffix, sub in subs:
+            rows += problem_rows(sub, path + suffix)
+    return rows
+
+
+# ---------------------------------------------------------------------------
+# Markdown
+# ---------------------------------------------------------------------------
+
+def _cell(text: str) -> str:
+    return str(text).replace("|", "\\|").replace("\\\\|", "\\|").replace("\n", " ") or " "
+
+
+def _table(header: tuple[str, ...], rows) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows:
+        cells = [f"`{row[0]}`", *(_cell(c) for c in row[1:])]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
+def _problem_section() -> list[str]:
+    out = ["## Problem file", "",
+           "A YAML mapping; unknown keys are errors. Units are SI, angles in degrees only under keys "
+           "ending in `_deg`. Nested keys are written as dotted paths (`model.wing.span`); `[]` is an "
+           "item of a list, `<name>` any key of a mapping. Limits of the file itself: UTF-8, at most "
+           "1 MiB, nested at most 50 levels, plain YAML values only (no tags such as `!!python/object`), "
+           "each key once.", ""]
+    header = ("key", "type", "unit", "default", "description")
+    rows = problem_rows(ProblemSpec)
+    sections = {"": [r for r in rows if "." not in r[0]]}
+    for r in rows:
+        if "." in r[0]:
+            sections.setdefault(r[0].split(".")[0], []).append(r)
+    out += ["### Top level", "", *_table(header, sections.pop(""))]
+    for name, section in sections.items():
+        out += [f"### `{name}`", "", *_table(header, section)]
+    for kind, cls in STUDY_KINDS.items():
+        out += [f"### `study` of kind `{kind}`", "", _doc(cls), "", *_table(header, problem_rows(cls, "study"))]
+    return out
+
+
+_RESULT_INTRO = {
+    "orbit": "`<name>.yaml` of study kind `orbit`.",
+    "sweep": "`<name>.yaml` of study kind `sweep`: the branch in `orbits` (no `orbit` block).",
+    "codesign": "`<name>.yaml` of study kind `codesign`; the tuned mechanism is written beside it as "
+                "`<name>.spec.yaml`.",
+    "spec": "`<name>.spec.yaml`, written by a codesign study: a problem file (study kind `orbit`) plus "
+            "`mechanism`.",
+}
+
+
+def _result_section() -> list[str]:
+    out = ["## Result files", "",
+           "Written whole or not at all. Keys marked *(optional)* appear only where the study produces "
+           "them (e.g. `samples` when study.samples > 0).", ""]
+    for kind, keys in RESULT_KEYS.items():
+        title = "`<name>.spec.yaml` (codesign)" if kind == "spec" else f"Study kind `{kind}`"
+        rows = [(k.path, k.unit, k.meaning + (" *(optional)*" if k.optional else "")) for k in keys]
+        out += [f"### {title}", "", _RESULT_INTRO[kind], "", *_table(("key", "unit", "meaning"), rows)]
+    return out
+
+
+EXIT_STATUS = [("0", "success"),
+               ("1", "the study ran but did not succeed; the result file says why"),
+               ("2", "invalid input: the message names the key path, the value given and what was expected; "
+                     "nothing is written")]
+
+
+def _cli_section(group) -> list[str]:
+    out = ["## Command line", "", "`thorax-ocp --version` prints the version; `-h` or `--help` after any "
+           "command prints its usage.", ""]
+    for name in sorted(group.commands):
+        cmd = group.commands[name]
+        args = " ".join(p.human_readable_name + ("..." if p.nargs == -1 else "")
+                        for p in cmd.params if p.param_type_name == "argument")
+        out += [f"### `thorax-ocp {name}`", "", "```", f"thorax-ocp {name} [OPTIONS] {args}".rstrip(), "```", "",
+                " ".join((cmd.help or "").split()), ""]
+        options = []
+        for p in cmd.params:
+            if p.param_type_name != "option":
+                continue
+            flags = " / ".join(", ".join(o) for o in (p.opts, p.secondary_opts) if o)
+            default = p.default
+            if p.is_flag and not p.secondary_opts:
+                default = False              # click's own sentinel for an unset flag
+            default = (str(default).lower() if isinstance(default, bool) else
+                       str(default) if isinstance(default, (str, int, float)) else "")
+            options.append((flags, "required" if p.required else default, p.help or ""))
+        if options:
+            out += _table(("option", "default", "meaning"), options)
+    out += ["### Exit status", "", *_table(("status", "meaning"), EXIT_STATUS)]
+    return out
+
+
+def markdown(group=None) -> str:
+    """docs/problem-files.md: problem keys, result keys and (given the click group) the command line."""
+    lines = ["# Problem files and result files", "",
+             f"Generated by `{COMMAND}` from the package's own declarations; do not edit by hand, "
+             "regenerate. The model and every metric are defined in docs/model.md.", ""]
+    lines += _problem_section() + _result_section()
+    if group is not None:
+        lines += _cli_section(group)
+    while lines and lines[-1] == "":
+        lines.pop()
+    return "\n".join(lines) + "\n"
