@@ -7,13 +7,18 @@ on a coarse 40x3 Radau mesh, which takes about a second.
 from __future__ import annotations
 
 import json
+import os
 import random
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pytest
 import yaml
+
+from invalid_inputs import CORPUS
+from thorax_ocp.reference import RESULT_KEYS, documented_keys
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
@@ -159,6 +164,32 @@ def test_invalid_input_exits_2_and_writes_nothing(case, command, tmp_path):
     assert tree(tmp_path) == before   # no results/ either, nothing else written
 
 
+@pytest.mark.parametrize("command", ["validate", "solve"])
+@pytest.mark.parametrize("case", list(CORPUS))
+def test_corpus_of_bad_files_exits_2_without_traceback(case, command, tmp_path):
+    make, _ = CORPUS[case]
+    bad = make(tmp_path)
+    before = tree(tmp_path)
+    args = [command, bad] + (["--out", tmp_path / "out"] if command == "solve" else [])
+    proc = run(tmp_path, *args)
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    assert proc.stderr.strip() and "Traceback" not in proc.stderr, proc.stderr
+    assert "valid (" not in proc.stdout
+    assert not (tmp_path / "out").exists()
+    assert tree(tmp_path) == before
+
+
+def test_solve_into_a_path_below_a_file_exits_2_before_solving(tmp_path):
+    write_problem(tmp_path, flap_data())
+    (tmp_path / "a_file").write_text("")
+    before = tree(tmp_path)
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--out", "a_file/out")
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    assert proc.stderr.strip() and "Traceback" not in proc.stderr
+    assert "solving" not in proc.stderr
+    assert tree(tmp_path) == before
+
+
 def test_solve_one_valid_one_invalid_writes_nothing(tmp_path):
     good = write_problem(tmp_path, flap_data(), "a.yaml")
     bad = write_problem(tmp_path, flap_data(spam=1), "bad.yaml")
@@ -253,6 +284,13 @@ def test_solve_result_file(solved):
     assert prov["mesh"]["scheme"] == "radau"
 
 
+def test_solve_result_has_exactly_the_documented_keys(solved):
+    proc, out = solved
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    doc = load_result(out / "decoupled_flap.yaml")
+    assert check_documented_keys("orbit", doc) > 40
+
+
 def test_solve_stdout_amplitude_matches_result(solved):
     proc, out = solved
     doc = load_result(out / "decoupled_flap.yaml")
@@ -322,6 +360,49 @@ def test_schema_prints_json(tmp_path):
     assert {"model", "discretization"} <= set(schema.get("properties", {}))
 
 
+REGENERATE = "docs/problem-files.md is out of date: regenerate it with `thorax-ocp schema --markdown > docs/problem-files.md`"
+
+
+def test_schema_markdown_is_the_committed_reference(tmp_path):
+    proc = run(tmp_path, "schema", "--markdown")
+    assert proc.returncode == 0, proc.stderr
+    committed = (ROOT / "docs" / "problem-files.md").read_text(encoding="utf-8")
+    assert proc.stdout == committed, REGENERATE
+
+
+def check_documented_keys(kind: str, node, prefix: str = "") -> int:
+    """Assert that `node` (a result document, or a part of it at key path `prefix`) has every required key
+    of RESULT_KEYS[kind] and no undocumented one, down to where the table stops; returns the keys checked."""
+    required, optional = documented_keys(kind, prefix)
+    if not required | optional:
+        return 0
+    if required == {"<name>"}:
+        return sum(check_documented_keys(kind, v, f"{prefix}.<name>") for v in node.values())
+    assert isinstance(node, dict), (prefix, node)
+    assert required <= set(node), f"{kind}: {prefix or '(top level)'} lacks {sorted(required - set(node))}"
+    assert set(node) <= required | optional, \
+        f"{kind}: {prefix or '(top level)'} has undocumented {sorted(set(node) - required - optional)}"
+    checked = len(node)
+    for key, value in node.items():
+        sub = f"{prefix}.{key}" if prefix else key
+        if isinstance(value, dict):
+            checked += check_documented_keys(kind, value, sub)
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            checked += sum(check_documented_keys(kind, item, sub + "[]") for item in value)
+    return checked
+
+
+COMMITTED_RESULTS = sorted((ROOT / "results").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", COMMITTED_RESULTS, ids=lambda p: p.name)
+def test_committed_results_have_exactly_the_documented_keys(path):
+    doc = load_result(path)
+    kind = "spec" if path.name.endswith(".spec.yaml") else doc["problem"]["study"]["kind"]
+    assert kind in RESULT_KEYS
+    assert check_documented_keys(kind, doc) > 20
+
+
 @pytest.mark.parametrize("args", [["--help"], ["solve", "--help"], ["validate", "--help"]],
                          ids=" ".join)
 def test_help(args, tmp_path):
@@ -340,7 +421,7 @@ def test_solve_sweep_writes_branch_and_figure(tmp_path):
     proc = run(tmp_path, "solve", problem.name, "--out", "out")
     assert proc.returncode == 0, proc.stderr
     assert "2 folds" in proc.stdout and "jump down" in proc.stdout and "jump up" in proc.stdout
-    assert "continuation" in proc.stderr                   # the progress bar
+    assert "\r" not in proc.stderr and "continuation:" not in proc.stderr   # no progress bar off a terminal
     doc = load_result(tmp_path / "out" / "hardening_fold.yaml")
     assert doc["status"]["success"] is True and doc["status"]["code"] == "complete"
     sweep = doc["sweep"]
@@ -380,3 +461,48 @@ def test_solve_codesign_writes_result_spec_and_figure_and_the_spec_solves(tmp_pa
     again = load_result(tmp_path / "again" / "flap_design_tuned.yaml")
     assert again["orbit"]["metrics"]["mean_lift_gf"] == pytest.approx(
         result["orbit"]["metrics"]["mean_lift_gf"], rel=1e-4)
+
+
+SHORT_SWEEP = {"kind": "sweep", "start": 10, "stop": 10.5, "step": 0.1, "max_step": 0.25, "verify": "special"}
+
+
+def test_short_sweep_captured_stderr_has_no_progress_bar(tmp_path):
+    write_problem(tmp_path, flap_data(study=SHORT_SWEEP))
+    proc = run(tmp_path, "solve", "decoupled_flap.yaml", "--no-plot", "--out", "out")
+    assert proc.returncode == 0, (proc.stdout, proc.stderr)
+    assert "\r" not in proc.stderr, repr(proc.stderr)
+    assert "%|" not in proc.stderr and "continuation:" not in proc.stderr, proc.stderr
+    assert load_result(tmp_path / "out" / "decoupled_flap.yaml")["sweep"]["points"] >= 3
+
+
+@pytest.mark.skipif(not hasattr(os, "openpty"), reason="needs a pseudo-terminal")
+def test_short_sweep_on_a_terminal_shows_the_progress_bar(tmp_path):
+    write_problem(tmp_path, flap_data(study=SHORT_SWEEP))
+    import fcntl
+    import struct
+    import termios
+    master, slave = os.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))   # tqdm needs a width
+    chunks: list[bytes] = []
+
+    def drain():                        # read while the command runs: a full pty would block it
+        while True:
+            try:
+                data = os.read(master, 4096)
+            except OSError:             # EIO: the terminal closed
+                return
+            if not data:
+                return
+            chunks.append(data)
+
+    reader = threading.Thread(target=drain, daemon=True)
+    reader.start()
+    try:
+        proc = subprocess.run([*CMD, "solve", "decoupled_flap.yaml", "--no-plot", "--out", "out"], cwd=tmp_path,
+                              stdout=subprocess.PIPE, stderr=slave, timeout=120)
+    finally:
+        os.close(slave)
+    reader.join(timeout=10)
+    os.close(master)
+    assert proc.returncode == 0
+    assert b"continuation:" in b"".join(chunks)
