@@ -21,7 +21,8 @@ from pydantic import BaseModel
 from thorax_ocp import catalog, configure
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT, PARAMETER_NAMES
-from thorax_ocp.problem import DesignName, ProblemError, ProblemSpec, parse_problem
+from thorax_ocp.problem import ProblemError, ProblemSpec, parse_problem
+from thorax_ocp.spec_base import DesignName
 
 from conftest import ROOT
 

@@ -17,22 +17,12 @@ from __future__ import annotations
 import re
 from typing import Annotated, Any, Literal, Optional, Union, get_args, get_origin
 
-import annotated_types as at
-from pydantic import (
-    AllowInfNan,
-    BaseModel,
-    ConfigDict,
-    Discriminator,
-    Field,
-    Strict,
-    Tag,
-    ValidationError,
-    field_validator,
-    model_validator,
-)
-from pydantic_core import PydanticCustomError
+from pydantic import BaseModel, Discriminator, Field, Tag, ValidationError, field_validator, model_validator
 
-from .catalog import DESIGN, DESIGN_NAMES, KEY_PATHS, ROTATIONAL_DESIGN
+from .catalog import DESIGN_NAMES, ROTATIONAL_DESIGN
+from .spec_base import MISSING, Int, NonNegNum, Num, PosNum, ProblemError, _problem, _Spec
+from .study_spec import (PLANNED_STUDY_KINDS, STUDY_KINDS, CodesignStudy, DesignVariableSpec, ObjectiveSpec,
+                         OperatingPointSpec, OrbitStudy, RequirementsSpec, SweepStudy)
 
 __all__ = [
     "MISSING", "ProblemError", "parse_problem", "problem_json_schema",
@@ -42,69 +32,9 @@ __all__ = [
     "CodesignStudy", "DesignVariableSpec", "OperatingPointSpec", "ObjectiveSpec", "RequirementsSpec",
 ]
 
-# Strict finite scalars: a float field takes ints and floats, never bools, strings, inf or nan.
-Num = Annotated[float, Strict(), AllowInfNan(False)]
-Int = Annotated[int, Strict()]
-NonNegNum = Annotated[float, Strict(), AllowInfNan(False), at.Ge(0)]
-PosNum = Annotated[float, Strict(), AllowInfNan(False), at.Gt(0)]
-
-
-#: co-design variable names (the catalog's)
-DesignName = Literal[DESIGN_NAMES]
-
-
-class _Missing:
-    def __repr__(self) -> str:
-        return "<missing>"
-
-
-MISSING: Any = _Missing()  # the "value" of an issue about an absent required key
-
-
 # ---------------------------------------------------------------------------
-# Error type
+# Specification models (the studies: module study_spec)
 # ---------------------------------------------------------------------------
-
-def _short(value: object, limit: int = 60) -> str:
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-class ProblemError(ValueError):
-    """Invalid problem input. `issues` is a list of (path, value, expected).
-
-    `path` is dotted with list indices as ``[i]`` (``model.wing.chord.r[2]``),
-    or ``<file>`` / ``(top level)`` for the file as a whole; `value` is what
-    was given (:data:`MISSING` for an absent required key); `expected` says in
-    plain words what is allowed. ``str(err)`` has one line per issue.
-    """
-
-    def __init__(self, issues: list[tuple[str, object, str]]):
-        self.issues = list(issues)
-        super().__init__("\n".join(self._line(*issue) for issue in self.issues))
-
-    @staticmethod
-    def _line(path: str, value: object, expected: str) -> str:
-        got = "got nothing (required key missing)" if value is MISSING else f"got {_short(value)}"
-        if expected.startswith("unknown key"):
-            return f"{path}: {got}; {expected}"
-        return f"{path}: {got}; expected {expected}"
-
-
-def _problem(sub: tuple, value: object, expected: str) -> PydanticCustomError:
-    """An error for `sub` (a loc below the model being validated)."""
-    return PydanticCustomError(
-        "problem", "{expected}", {"sub": sub, "value": value, "expected": expected}
-    )
-
-
-# ---------------------------------------------------------------------------
-# Specification models
-# ---------------------------------------------------------------------------
-
-class _Spec(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
 
 class EllipticChord(_Spec):
     """Elliptic planform: c(r) = root * sqrt(1 - (r/span)^2)."""
@@ -153,7 +83,7 @@ def _chord_tag(v: Any) -> Optional[str]:
 
 Chord = Annotated[
     Union[
-        Annotated[float, Strict(), AllowInfNan(False), at.Gt(0), Tag("rect")],
+        Annotated[PosNum, Tag("rect")],
         Annotated[EllipticChord, Tag("elliptic")],
         Annotated[TableChord, Tag("table")],
     ],
@@ -285,180 +215,6 @@ class VerificationSpec(_Spec):
     periodicity_tolerance: Num = Field(1e-2, gt=0, description="max scaled periodicity residual (1)")
     energy_tolerance: Num = Field(1e-3, gt=0, description="max relative energy-balance error (1)")
     integrator_tolerance: Num = Field(1e-10, gt=0, description="CVODES rel/abs tolerance (1)")
-
-
-class OrbitStudy(_Spec):
-    """Study `orbit`: the periodic steady state at the file's drive frequency."""
-
-    kind: Literal["orbit"] = Field("orbit", description="the study kind (omitted: orbit)")
-    samples: Int = Field(201, ge=11, description="time samples of the orbit written to the result")
-    solver: Literal["auto", "ipopt"] = Field("auto", description=(
-        "auto: Newton's method on the square collocation equations first (condensed; full model), "
-        "IPOPT where it fails; ipopt: IPOPT alone (the same equations, slower)"))
-
-
-class SweepStudy(_Spec):
-    """Study `sweep`: the branch of periodic orbits over a parameter range, by
-    pseudo-arclength continuation (through folds), with stability and special points.
-
-    The branch starts from the orbit at `start` (the problem's own value of the
-    parameter is replaced) and ends at `stop`. Steps are arclength steps in a
-    norm where a change of the parameter by one `scale` weighs as much as a
-    change of the scaled state by one (rms over the collocation nodes).
-    """
-
-    kind: Literal["sweep"] = Field(description="the study kind")
-    parameter: str = Field("frequency_hz", strict=True, description=(
-        "continuation parameter: frequency_hz (= model.excitation.frequency_hz) or the key path "
-        "of any scalar model parameter, e.g. model.flap_spring.K2"))
-    start: Num = Field(description="first parameter value (file units of the parameter)")
-    stop: Num = Field(description="last parameter value")
-    step: Num = Field(0.05, gt=0, description="initial arclength step (parameter units)")
-    min_step: Num = Field(1e-5, gt=0, description="the sweep stops if the corrector fails below this step")
-    max_step: Num = Field(0.5, gt=0, description="largest arclength step")
-    scale: Optional[Num] = Field(None, gt=0, description=(
-        "parameter change that weighs as much as a unit state change (default |stop - start| / 10)"))
-    max_points: Int = Field(2000, ge=3, description="the sweep stops after this many branch points")
-    newton_tolerance: Num = Field(1e-9, gt=0, description="largest Newton correction at convergence")
-    max_newton_iterations: Int = Field(10, ge=2, description="Newton iterations per step before the step is halved")
-    target_newton_iterations: Int = Field(6, ge=1, description="the step grows below, shrinks above")
-    verify: Literal["all", "special", "none"] = Field("all", description=(
-        "CVODES verification (periodicity residual, Floquet multipliers): every branch point, "
-        "only the ends, the special points and the branch points either side of them, or none "
-        "(multipliers of the collocation monodromy)"))
-    samples: Int = Field(0, ge=0, description="time samples written per orbit (0: none)")
-
-    @field_validator("parameter")
-    @classmethod
-    def _known_parameter(cls, v: str) -> str:
-        if v != "frequency_hz" and v not in KEY_PATHS:
-            raise ValueError("frequency_hz or the key path of a scalar model parameter: " + ", ".join(KEY_PATHS))
-        return v
-
-    @model_validator(mode="after")
-    def _range(self) -> "SweepStudy":
-        if self.start == self.stop:
-            raise _problem(("stop",), self.stop, f"a value different from start ({self.start:g})")
-        if not self.min_step <= self.step <= self.max_step:
-            raise _problem(("step",), self.step,
-                           f"a step between min_step ({self.min_step:g}) and max_step ({self.max_step:g})")
-        return self
-
-
-class DesignVariableSpec(_Spec):
-    """Bounds and starting value of one design variable (file units); omitted: the defaults."""
-
-    lower: Optional[Num] = Field(None, description="lower bound (default: eqs. 6-7, or 0)")
-    upper: Optional[Num] = Field(None, description="upper bound (default: eqs. 6-7, or none)")
-    initial: Optional[Num] = Field(None, description="starting value (default: the model's value)")
-
-
-class OperatingPointSpec(_Spec):
-    """One drive condition of a multi-point design; omitted keys keep the model's excitation."""
-
-    frequency_hz: Optional[Num] = Field(None, gt=0, description="drive frequency, Hz")
-    amplitude_deg: Optional[Num] = Field(None, gt=0, description="drive amplitude Theta_e, deg")
-    weight: Num = Field(1.0, gt=0, description="weight in the weighted objective")
-
-
-class ObjectiveSpec(_Spec):
-    """Objective per operating point, aggregated over the points."""
-
-    kind: Literal["eq5", "max_lift", "max_lift_to_drag", "min_power"] = Field("eq5", description=(
-        "eq5: w1 (L_ref/L)^2 + w2 (D/L)^2 (paper eq. 5); max_lift: -L/L_ref; max_lift_to_drag: -L/D; "
-        "min_power: mean aero power (W), with constraints.min_lift_gf"))
-    w1: NonNegNum = Field(1.0, description="weight of (L_ref/L)^2 (eq5)")
-    w2: NonNegNum = Field(1.0, description="weight of (D/L)^2 (eq5)")
-    L_ref_gf: Num = Field(1.0, gt=0, description="reference lift L_ref, gf (docs/model.md §7)")
-    aggregate: Literal["weighted", "worst"] = Field("weighted", description=(
-        "weighted mean over the operating points, or the worst point (epigraph)"))
-
-
-class RequirementsSpec(_Spec):
-    """Constraints every operating point must meet (omitted: none)."""
-
-    min_lift_gf: Optional[NonNegNum] = Field(None, description="mean lift >= this weight, gf")
-    max_aero_power_W: Optional[Num] = Field(None, gt=0, description=(
-        "mean aero power <= the actuator's power, W (the paper's motor: 1.5 W)"))
-    max_stroke_amplitude_deg: Optional[Num] = Field(None, gt=0, description="stroke amplitude Theta_f <= this, deg")
-    max_rotation_amplitude_deg: Optional[Num] = Field(None, gt=0, description="max |theta_r| <= this, deg")
-    max_floquet_modulus: Optional[Num] = Field(None, gt=0, description=(
-        "largest |Floquet multiplier| <= this at every operating point: a stability margin kept at "
-        "every iterate (< 1: stable; method reduced)"))
-    stable: bool = Field(True, strict=True, description=(
-        "the optimum counts as a success only if it is stable and the attracting steady state"))
-
-
-class CodesignStudy(_Spec):
-    """Study `codesign`: design variables and periodic orbits in one NLP (eqs. 5-7).
-
-    Any subset of the design variables, with bounds; an objective; requirements;
-    one or several operating points (each its own periodic orbit in the NLP).
-    The result holds the optimum, its verification at every operating point and
-    the sensitivity of the optimal cost to every active bound and requirement; a
-    mechanism spec `<name>.spec.yaml` (a problem file) is written beside it.
-    """
-
-    kind: Literal["codesign"] = Field(description="the study kind")
-    variables: dict[DesignName, DesignVariableSpec] = Field(description=(
-        "design variables: " + ", ".join(DESIGN_NAMES) + "; each {lower, upper, initial} (all optional)"))
-    objective: ObjectiveSpec = ObjectiveSpec()
-    constraints: RequirementsSpec = RequirementsSpec()
-    operating_points: list[OperatingPointSpec] = Field(default_factory=list, description=(
-        "drive conditions the one design must serve (default: the model's excitation)"))
-    starts: list[dict[DesignName, Num]] = Field(default_factory=list, description=(
-        "further starting designs (values of some variables); every start is solved and reported"))
-    method: Literal["auto", "reduced", "full"] = Field("auto", description=(
-        "reduced: IPOPT on the design, each iterate's orbits solved by Newton on the collocation "
-        "equations, exact gradients by the implicit-function theorem; full: IPOPT on design and orbits "
-        "together (full space, exact Hessian, trust-region passes); auto: reduced for the full model "
-        "(its stiff lock) and with constraints.max_floquet_modulus, full otherwise"))
-    smoothing_schedule: list[PosNum] = Field(default_factory=lambda: [1e-2], description=(
-        "wider eps_angle values (rad) the design passes through, one NLP solve each, before the "
-        "model's own (only those above it are used; [] for none)"))
-    max_passes: Int = Field(20, ge=1, description=(
-        "NLP solves at the model's smoothing, each on meshes re-adapted to the last orbits"))
-    max_iterations: Int = Field(150, ge=1, description="IPOPT iterations per pass")
-    patterns: bool = Field(False, strict=True, description=(
-        "also solve the paper's Fig. 8 patterns: K_r1 = K_r2 = 0 with the optimal and with the original inertias"))
-    samples: Int = Field(201, ge=11, description="time samples of each orbit written to the result")
-
-    @model_validator(mode="after")
-    def _consistent(self) -> "CodesignStudy":
-        if not self.variables:
-            raise _problem(("variables",), {}, "at least one design variable")
-        for name, v in self.variables.items():
-            lower = DESIGN[name].lower if v.lower is None else v.lower
-            upper = DESIGN[name].upper if v.upper is None else v.upper
-            if lower > upper:
-                raise _problem(("variables", name, "upper"), upper, f"a value >= lower ({lower:g})")
-            if v.initial is not None and not (lower <= v.initial <= upper):
-                raise _problem(("variables", name, "initial"), v.initial,
-                               f"a value within the bounds [{lower:g}, {upper:g}]")
-        if self.objective.kind == "min_power" and self.constraints.min_lift_gf is None:
-            raise _problem(("constraints", "min_lift_gf"), MISSING,
-                           "a required lift, gf (objective min_power minimises power for a required lift)")
-        for key, name in (("frequency_hz", "frequency_hz"), ("amplitude_deg", "amplitude_deg")):
-            for i, pt in enumerate(self.operating_points):
-                if getattr(pt, key) is not None and name in self.variables:
-                    raise _problem(("operating_points", i, key), getattr(pt, key),
-                                   f"no {key} here: {name} is a design variable")
-        for i, start in enumerate(self.starts):
-            for name in start:
-                if name not in self.variables:
-                    raise _problem(("starts", i, name), start[name], "a value of one of the design variables: "
-                                   + ", ".join(self.variables))
-        if self.constraints.max_floquet_modulus is not None and self.method == "full":
-            raise _problem(("method",), self.method, "reduced or auto: constraints.max_floquet_modulus "
-                           "needs the orbit's monodromy at every iterate (the reduced space)")
-        if self.patterns and not {"K_r1", "K_r2"} & set(self.variables):
-            raise _problem(("patterns",), True, "false, or design variables including K_r1 or K_r2")
-        return self
-
-
-# Studies form a union tagged by `kind` (missing kind = orbit); add members here.
-STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy}
-PLANNED_STUDY_KINDS: tuple[str, ...] = ()
 
 
 def _study_tag(v: Any) -> Optional[str]:
