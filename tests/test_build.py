@@ -80,6 +80,23 @@ def test_builder_is_stopped_with_its_partial_files(cache):
     assert not list(cache.glob("build-*")) and not list(cache.glob("kernel_slow_*.so"))
 
 
+def test_builder_ends_with_a_process_that_is_killed(tmp_path):
+    """A process killed outright (no exit handlers) takes its builder and compiler with it."""
+    cache = tmp_path / "cache"
+    script = ("import os, signal, time, casadi as ca; from thorax_ocp import build, native\n"
+              "x = ca.SX.sym('x', 40); y = x\n"
+              "for _ in range(60): y = ca.sin(y) * ca.cos(y[::-1]) + y\n"
+              "with build.building('background'): native.compiled(ca.Function('kernel_orphan', [x], [y]), None)\n"
+              "time.sleep(1.0); os.kill(os.getpid(), signal.SIGKILL)\n")
+    run = subprocess.run([sys.executable, "-c", script], env={**os.environ, "THORAX_OCP_CACHE": str(cache)})
+    assert run.returncode == -9
+    deadline = time.monotonic() + 10
+    while _survivors(cache) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert _survivors(cache) == []
+    assert not list(cache.glob("build-*"))
+
+
 def test_never_policy_uses_no_compiler(cache):
     x = ca.SX.sym("x", 2)
     with build.building("never"):
@@ -103,6 +120,7 @@ def test_several_processes_build_the_same_kernel_at_once(cache):
     assert not list(cache.glob("build-*"))
 
 
+@pytest.mark.slow
 def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
     """The real command on an empty cache: the verified orbit on the virtual machine, no process left
     behind; then, with every kernel compiled, the same orbit to 1e-10."""

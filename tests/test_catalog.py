@@ -131,8 +131,9 @@ def test_design_bounds_of_a_study_are_the_catalogs():
     for name in catalog.ROTATIONAL_DESIGN:
         decoupled = {**data, "model": {**data["model"], "type": "decoupled"},
                      "study": {"kind": "codesign", "variables": {name: {}}}}
-        with pytest.raises(ProblemError, match="wing rotation"):
+        with pytest.raises(ProblemError) as err:
             parse_problem(decoupled)
+        assert [issue[0] for issue in err.value.issues] == [f"study.variables.{name}"]
 
 
 def test_sweep_accepts_exactly_the_catalog_key_paths():
@@ -148,7 +149,8 @@ def test_sweep_accepts_exactly_the_catalog_key_paths():
                  "model.flap_spring", "delta_Jy", "K_r1"):
         with pytest.raises(ProblemError) as err:
             sweep(path)
-        assert "model.aero.force_scale" in str(err.value)          # the message lists the key paths
+        path_given, _, expected = err.value.issues[0]
+        assert path_given == "study.parameter" and "model.aero.force_scale" in expected   # lists the key paths
 
 
 def test_force_scale_sweep_validates_and_resolves():
@@ -158,8 +160,9 @@ def test_force_scale_sweep_validates_and_resolves():
     assert configure.key_path_parameter(spec.study.parameter) == ("kappa", 1.0)
     assert spec.model.aero.force_scale == 1.0
     bad = {**data, "model": {**data["model"], "aero": {**data["model"]["aero"], "force_scale": 0.0}}}
-    with pytest.raises(ProblemError, match="model.aero.force_scale"):
+    with pytest.raises(ProblemError) as err:
         parse_problem(bad)
+    assert [(issue[0], issue[1]) for issue in err.value.issues] == [("model.aero.force_scale", 0.0)]
 
 
 def test_parameter_vector_of_a_problem_file():

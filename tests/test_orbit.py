@@ -139,7 +139,7 @@ def test_failure_is_a_result_not_an_exception():
     result = solver.solve(params())
     assert not result.success
     assert result.status == "not_converged"
-    assert "IPOPT" in result.message and "intervals" in result.message
+    assert result.solver["method"] == "ipopt" and result.solver["status"] == "Maximum_Iterations_Exceeded"
 
 
 def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():

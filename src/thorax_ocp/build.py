@@ -240,7 +240,8 @@ def _builder() -> _Builder:
 
 
 def _serve() -> None:
-    """The builder process: read jobs (JSON lines) from stdin, build them smallest first."""
+    """The builder process: read jobs (JSON lines) from stdin, build them smallest first, until
+    stdin closes."""
     jobs: list[Job] = []
     ready = threading.Condition()
 
@@ -252,18 +253,17 @@ def _serve() -> None:
             with ready:
                 jobs.append(job)
                 ready.notify()
-        with ready:
-            jobs.append(None)
-            ready.notify()
+        # the process that started this one is gone: so is this one, with its compiler
+        for scratch in CACHE.glob(f"build-{os.getpid()}-*"):
+            shutil.rmtree(scratch, ignore_errors=True)
+        os.killpg(os.getpgid(0), signal.SIGKILL)
 
     threading.Thread(target=read, daemon=True).start()
     while True:
         with ready:
             while not jobs:
                 ready.wait()
-            if None in jobs and len(jobs) == 1:
-                return
-            job = min((j for j in jobs if j is not None), key=lambda j: j.size)
+            job = min(jobs, key=lambda j: j.size)
             jobs.remove(job)
         with contextlib.suppress(Exception):        # a kernel that does not build stays on the VM
             build(job, partial_tag=f"-{os.getpid()}")
