@@ -41,20 +41,34 @@ def _survivors(cache: Path) -> list[int]:
     return found
 
 
-def test_compiled_code_computes_what_the_virtual_machine_computes(cache):
-    """CasADi's C code is built without fused multiply-adds: bit for bit the virtual machine's result."""
+def test_compiled_code_agrees_with_the_virtual_machine(cache):
     f = _function()
     fast = native.compiled(f, True)
     assert native.kernels()["kernel_test"] == "compiled"
     points = np.random.default_rng(3).normal(size=(3, 200))
-    np.testing.assert_array_equal(np.asarray(fast(points)), np.asarray(f(points)))
+    np.testing.assert_allclose(np.asarray(fast(points)), np.asarray(f(points)), rtol=1e-14, atol=1e-14)
+
+
+def test_kernel_needed_soon_is_compiled_under_the_background_policy(cache):
+    """`compiled_soon` starts the compiler at once, also where the policy does not wait, and runs
+    the tasks of `while_waiting` while it waits; with `never`, the virtual machine."""
+    done = []
+    with build.building("background"):
+        pending = native.compiled_soon(_function("kernel_soon"), None)
+        build.while_waiting(lambda: done.append(True))
+        f = pending()
+    assert f.is_a("External") and native.kernels()["kernel_soon"] == "compiled" and done == [True]
+    with build.building("never"):
+        pending = native.compiled_soon(_function("kernel_soon_never"), None)
+    assert not pending().is_a("External")
+    assert not list(cache.glob("kernel_soon_never_*.so"))
 
 
 def test_background_policy_runs_on_the_virtual_machine_and_builds_meanwhile(cache):
     f = _function("kernel_background")
     with build.building("background"):
         first = native.compiled(f, None)
-        assert not first.is_a("external") and native.kernels()["kernel_background"] == "virtual machine"
+        assert not first.is_a("External") and native.kernels()["kernel_background"] == "virtual machine"
         deadline = time.monotonic() + 60
         while not list(cache.glob("kernel_background_*.so")) and time.monotonic() < deadline:
             time.sleep(0.1)
@@ -62,7 +76,7 @@ def test_background_policy_runs_on_the_virtual_machine_and_builds_meanwhile(cach
         second = native.compiled(f, None)
     assert native.kernels()["kernel_background"] == "compiled"
     points = np.random.default_rng(4).normal(size=(3, 50))
-    np.testing.assert_array_equal(np.asarray(second(points)), np.asarray(first(points)))
+    np.testing.assert_allclose(np.asarray(second(points)), np.asarray(first(points)), rtol=1e-14, atol=1e-14)
 
 
 def test_builder_is_stopped_with_its_partial_files(cache):
@@ -100,7 +114,7 @@ def test_builder_ends_with_a_process_that_is_killed(tmp_path):
 def test_never_policy_uses_no_compiler(cache):
     x = ca.SX.sym("x", 2)
     with build.building("never"):
-        assert not native.compiled(_function("kernel_never"), None).is_a("external")
+        assert not native.compiled(_function("kernel_never"), None).is_a("External")
         assert not native.Batched("batched_never", [x], [2 * x]).native
     assert not list(cache.glob("*.so"))
 
@@ -122,8 +136,8 @@ def test_several_processes_build_the_same_kernel_at_once(cache):
 
 @pytest.mark.slow
 def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
-    """The real command on an empty cache: the verified orbit on the virtual machine, no process left
-    behind; then, with every kernel compiled, the same orbit to 1e-10."""
+    """The real command on an empty cache: the verified orbit, mostly on the virtual machine, no process
+    left behind; then, with every kernel compiled, the same orbit to 1e-12."""
     cache, out = tmp_path / "cache", tmp_path / "out"
     env = {**os.environ, "THORAX_OCP_CACHE": str(cache)}
     env.pop("THORAX_OCP_BUILD", None)
@@ -142,4 +156,4 @@ def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
     assert set(full["provenance"]["kernels"].values()) == {"compiled"}
     for key, value in full["orbit"]["metrics"].items():
         if isinstance(value, float) and key != "periodicity_residual":
-            assert first["orbit"]["metrics"][key] == pytest.approx(value, rel=1e-10), key
+            assert first["orbit"]["metrics"][key] == pytest.approx(value, rel=1e-12), key

@@ -38,6 +38,7 @@ import tempfile
 import threading
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Callable
 
 import casadi as ca
 
@@ -47,6 +48,7 @@ CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
 POLICIES = ("wait", "background", "never")
 LOG = logging.getLogger(__name__)
 _policy = os.environ.get("THORAX_OCP_BUILD") or "wait"
+_IDLE: list = []            # tasks for the time spent waiting for a compiler
 if _policy not in POLICIES:
     raise ValueError(f"THORAX_OCP_BUILD={_policy!r}: expected one of {', '.join(POLICIES)}")
 
@@ -121,9 +123,53 @@ def load(job: Job) -> Path:
     return build(job)
 
 
-def build(job: Job, partial_tag: str = "") -> Path:
-    """Compile `job` into the cache (under its lock; a binary another process finished meanwhile
-    is taken as it is) and return the library."""
+def soon(job: Job) -> Callable[[], Path]:
+    """`load` for a kernel needed a little later, compiled also where the policy is `background`
+    (a kernel whose every bit matters): the compiler starts now and the returned function waits
+    for it, doing the tasks of `while_waiting` first. Raises NotBuilt only with `never`."""
+    for flags in job.flags:
+        if job.binary(flags).exists():
+            return functools.partial(job.binary, flags)
+    if _policy != "background" or not _writable():
+        return functools.partial(_load_as, _policy, job)
+    LOG.info("compiling %s with %s (once per machine, kept in %s)", job.name, COMPILER, CACHE)
+    text, outcome = source(job), {}
+
+    def run():
+        try:
+            outcome["path"] = build(job, text=text)
+        except (OSError, subprocess.SubprocessError) as exc:
+            outcome["error"] = exc
+        finally:
+            _builder().release()
+
+    _builder().hold()
+    worker = threading.Thread(target=run, daemon=True)    # a compiler and a rename: no CasADi here
+    worker.start()
+
+    def wait() -> Path:
+        while _IDLE and worker.is_alive():
+            _IDLE.pop(0)()
+        worker.join()
+        if "error" in outcome:
+            raise outcome["error"]
+        return outcome["path"]
+    return wait
+
+
+def _load_as(mode: str, job: Job) -> Path:
+    with building(mode):
+        return load(job)
+
+
+def while_waiting(task: Callable[[], object]) -> None:
+    """A task for the time this process waits for a compiler (e.g. imports it will need)."""
+    _IDLE.append(task)
+
+
+def build(job: Job, partial_tag: str = "", text: str | None = None) -> Path:
+    """Compile `job` (its C source `text`, generated if not given) into the cache, under its lock
+    (a binary another process finished meanwhile is taken as it is), and return the library."""
     error: Exception | None = None
     for flags in job.flags:
         binary = job.binary(flags)
@@ -131,7 +177,7 @@ def build(job: Job, partial_tag: str = "") -> Path:
             if binary.exists():
                 return binary
             try:
-                _compile(source(job), flags, binary, partial_tag)
+                _compile(source(job) if text is None else text, flags, binary, partial_tag)
                 return binary
             except (OSError, subprocess.SubprocessError) as exc:
                 error = exc
@@ -198,29 +244,47 @@ def _processor() -> str:
 # The background builder
 # --------------------------------------------------------------------------
 class _Builder:
-    """One child process that compiles the submitted jobs, smallest first; stopped at exit."""
+    """One child process that compiles the submitted jobs, smallest first; stopped at exit. While a
+    kernel this process waits for compiles (`soon`), jobs are held back: the cores go to that one."""
 
     def __init__(self):
         self._process: subprocess.Popen | None = None
         self._submitted: set[str] = set()
+        self._held: list[Job] = []
+        self._holds = 0
         self._lock = threading.Lock()
         atexit.register(self.stop)
 
     def submit(self, job: Job) -> None:
         with self._lock:
-            if job.name in self._submitted:
-                return
-            self._submitted.add(job.name)
-            if self._process is None:
-                self._process = subprocess.Popen(
-                    [sys.executable, "-m", "thorax_ocp.build"], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
-                    stderr=subprocess.DEVNULL, start_new_session=True, text=True,
-                    env={**os.environ, "THORAX_OCP_CACHE": str(CACHE)})
-            try:
-                self._process.stdin.write(json.dumps(asdict(job)) + "\n")
-                self._process.stdin.flush()
-            except OSError:
-                pass
+            if job.name not in self._submitted:
+                self._submitted.add(job.name)
+                self._held.append(job)
+            self._send()
+
+    def hold(self) -> None:
+        with self._lock:
+            self._holds += 1
+
+    def release(self) -> None:
+        with self._lock:
+            self._holds -= 1
+            self._send()
+
+    def _send(self) -> None:
+        if self._holds or not self._held:
+            return
+        if self._process is None:
+            self._process = subprocess.Popen(
+                [sys.executable, "-m", "thorax_ocp.build"], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL, start_new_session=True, text=True, preexec_fn=_idle_priority,
+                env={**os.environ, "THORAX_OCP_CACHE": str(CACHE)})
+        jobs, self._held = self._held, []
+        try:
+            self._process.stdin.write("".join(json.dumps(asdict(job)) + "\n" for job in jobs))
+            self._process.stdin.flush()
+        except OSError:
+            pass
 
     def stop(self) -> None:
         """Stop the builder and its compiler; remove its partial files."""
@@ -232,6 +296,14 @@ class _Builder:
         process.wait()
         for scratch in CACHE.glob(f"build-{process.pid}-*"):
             shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _idle_priority() -> None:
+    """The builder runs only on cores the solving process leaves idle (Linux SCHED_IDLE, else nice 19)."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+    except (AttributeError, OSError):
+        os.nice(19)
 
 
 @functools.lru_cache(maxsize=1)

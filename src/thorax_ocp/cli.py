@@ -6,6 +6,7 @@ and what was expected; nothing is written).
 """
 from __future__ import annotations
 
+import importlib
 import json
 import logging
 import os
@@ -72,6 +73,10 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
     specs = [_load(path, frequency) for path in problems]
     _check_out_dir(out_dir)
     from .api import Problem                    # heavy imports only when solving
+    from .build import while_waiting
+
+    if plot:
+        while_waiting(lambda: importlib.import_module("thorax_ocp.plots"))
 
     _log_to_stderr()
 

@@ -19,8 +19,9 @@ It knows nothing of the model or the NLP: `model` (outputs along an orbit),
 Binaries are kept in the kernel cache of module `build` (once per machine); what happens
 where one is missing (compile now, compile in the background, or not at all) is its build
 policy. Where a kernel is not compiled, the function runs on CasADi's virtual machine (and
-the hand-written C on its numpy twin): the same arithmetic as the compiled CasADi code, which
-is built without floating-point contraction for that reason. `kernels()` says which ran.
+the hand-written C on its numpy twin): the same operations, equal to round-off (the compiler
+may fuse multiply-adds). `compiled_soon` compiles whatever the policy (but `never`), for a
+function whose every bit matters. `kernels()` says which ran.
 """
 from __future__ import annotations
 
@@ -33,6 +34,7 @@ import subprocess
 from concurrent.futures import ThreadPoolExecutor
 from importlib import resources
 from pathlib import Path
+from typing import Callable
 
 import casadi as ca
 import numpy as np
@@ -40,9 +42,7 @@ import numpy as np
 from . import build
 from .build import Job, NotBuilt
 
-# CasADi's C code: -march=native is 10-15 % faster (measured); no contraction into fused
-# multiply-adds, so that it computes exactly what CasADi's virtual machine computes
-COMPILER_FLAGS = ("-O2", "-march=native", "-ffp-contract=off", "-shared", "-fPIC")
+COMPILER_FLAGS = ("-O2", "-march=native", "-shared", "-fPIC")      # -march=native: 10-15 % faster (measured)
 VECTOR_FLAGS = ("-O3", "-march=native", "-shared", "-fPIC")         # hand-written loops over the intervals, vectorized
 PARALLEL_FLAGS = VECTOR_FLAGS + ("-fopenmp",)                       # ... and OpenMP
 # batched loops: vectorized (AVX-512 where the processor has it); no errno from sqrt, and sin and
@@ -80,16 +80,35 @@ def compiled(function: ca.Function, jit: bool | None, jacobian: ca.Function | bo
     Build `function` without CasADi's "cse" option: the compiler eliminates common
     subexpressions itself, and CasADi's takes longer than the rest of the build.
     """
+    return compiled_soon(function, jit, jacobian, soon=False)()
+
+
+def compiled_soon(function: ca.Function, jit: bool | None, jacobian: ca.Function | bool = False,
+                  soon: bool = True) -> Callable[[], ca.Function]:
+    """`compiled`, as a function returning it, for a kernel needed a little later whose every bit
+    matters: compiled also where the build policy does not wait (`background`), the compiler
+    starting now. E.g. the right-hand side of the seed integration, whose round-off decides an
+    orbit's adapted mesh: so an orbit is the same whether or not the other kernels are compiled."""
+    name = function.name()
     if jit is False:
-        return _ran(function.name(), function, "virtual machine")
+        return functools.partial(_ran, name, function, "virtual machine")
     parts = [function] + ([] if jacobian is False else [function.jacobian() if jacobian is True else jacobian])
-    job = Job("casadi", function.name(), (COMPILER_FLAGS,), functions=tuple(part.serialize() for part in parts))
+    job = Job("casadi", name, (COMPILER_FLAGS,), functions=tuple(part.serialize() for part in parts))
+
+    def external(path) -> ca.Function:
+        try:
+            return _ran(name, ca.external(name, str(path())), "compiled")
+        except (OSError, RuntimeError, subprocess.SubprocessError):
+            if jit:
+                raise
+            return _ran(name, function, "virtual machine")
     try:
-        return _ran(function.name(), ca.external(function.name(), str(_load(job, jit))), "compiled")
-    except (OSError, RuntimeError, subprocess.SubprocessError):
+        path = build.soon(job) if soon and not jit else functools.partial(_load, job, jit)
+    except (OSError, subprocess.SubprocessError):
         if jit:
             raise
-        return _ran(function.name(), function, "virtual machine")
+        return functools.partial(_ran, name, function, "virtual machine")
+    return functools.partial(external, path)
 
 
 def library(name: str, source: str, jit: bool | None = None, flags: tuple[str, ...] = COMPILER_FLAGS,
@@ -353,5 +372,5 @@ def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
 
 
-__all__ = ["compiled", "library", "packaged_library", "packaged_source", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer",
+__all__ = ["compiled", "compiled_soon", "library", "packaged_library", "packaged_source", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer",
            "Batched", "InPlace", "batched_source", "concurrently", "kernels", "THREADS"]

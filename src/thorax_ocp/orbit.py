@@ -160,6 +160,8 @@ class OrbitSolver:
         self.structure, self.mesh, self.verification = structure, mesh, verification
         self.use_newton = newton
         self.model = ThoraxModel(structure)
+        # first: the compiler of its right-hand side runs while the rest is built
+        self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self.transcription = tr = Transcription(self.model, mesh)
         self.nlp_parameters = Layout.of(p=PARAM_LAYOUT.size, h=mesh.intervals)
         P = ca.vertcat(tr.p, tr.h)
@@ -169,7 +171,6 @@ class OrbitSolver:
         self._nlp_args = (tr.w, P, tr.g, ipopt, options)
         self._quick = None
         self._newton = None
-        self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
         self._seed_integrator = self.integrator.with_tolerance(SEED_TOLERANCE)
         self._reseed_integrator = self.integrator.with_tolerance(WARM_RESEED_TOLERANCE)
         self.build_time = time.perf_counter() - build_start

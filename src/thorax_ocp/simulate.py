@@ -19,7 +19,7 @@ import casadi as ca
 import numpy as np
 
 from .model import PARAM_LAYOUT, ThoraxModel
-from .native import compiled
+from .native import compiled, compiled_soon
 
 TWO_PI = 2 * np.pi
 #: outputs integrated over a cycle (cycle means); drag enters as |D| (eq. 3)
@@ -47,16 +47,23 @@ class CycleIntegrator:
                           ex["damping_power"], ex["input_power"]) / TWO_PI
         # shared by the copies of `with_tolerance`; the quadratures and the variational
         # equations compiled on first use
-        self._functions = {"ode": compiled(_dae("cycle_ode", tau, z, p, ex["dz"]), jit, jacobian=True),
+        # compiled whatever the build policy (the seeds of orbits are integrated with it, and their
+        # round-off decides the adapted meshes), the compiler running while the rest is built
+        self._functions = {"ode": compiled_soon(_dae("cycle_ode", tau, z, p, ex["dz"]), jit, jacobian=True),
                            "symbols": (tau, z, p, ex["dz"], quad)}
         self._configure(tol, max_steps, variational_tol)
 
     def _configure(self, tol: float, max_steps: int, variational_tol: float | None) -> None:
         self.tol, self._max_steps, self._variational_tol = tol, max_steps, variational_tol
         self._opts = {"abstol": tol, "reltol": tol, "max_num_steps": max_steps}
-        self._cycle = ca.integrator("cycle", "cvodes", self._functions["ode"], 0.0, TWO_PI, self._opts)
-        self._cycle_means = self._variational = None
+        self._cycle = self._cycle_means = self._variational = None
         self._dense: dict[int, ca.Function] = {}
+
+    def _ode(self) -> ca.Function:
+        """The right-hand side (waiting for its compiler the first time)."""
+        if not isinstance(self._functions["ode"], ca.Function):
+            self._functions["ode"] = self._functions["ode"]()
+        return self._functions["ode"]
 
     def with_tolerance(self, tol: float, variational_tol: float | None = None) -> CycleIntegrator:
         """This integrator at another tolerance (the compiled model shared, nothing rebuilt)."""
@@ -83,6 +90,8 @@ class CycleIntegrator:
     def cycle(self, z0, p, means: bool = False) -> tuple[np.ndarray, dict[str, float]]:
         """z(2 pi) from z(0), and with `means` the cycle means of QUADRATURES (else {})."""
         if not means:
+            if self._cycle is None:
+                self._cycle = ca.integrator("cycle", "cvodes", self._ode(), 0.0, TWO_PI, self._opts)
             return np.asarray(self._cycle(x0=z0, p=p)["xf"]).ravel(), {}
         if self._cycle_means is None:
             if "quadratures" not in self._functions:
@@ -105,7 +114,7 @@ class CycleIntegrator:
         """Phases, states (nx x n) and outputs (ny x n) on a uniform grid over [0, 2 pi)."""
         if samples not in self._dense:
             grid = np.linspace(0.0, TWO_PI, samples + 1)[1:]
-            self._dense[samples] = ca.integrator("dense", "cvodes", self._functions["ode"], 0.0, grid, self._opts)
+            self._dense[samples] = ca.integrator("dense", "cvodes", self._ode(), 0.0, grid, self._opts)
         phases = np.linspace(0.0, TWO_PI, samples + 1)[:-1]
         zs = np.asarray(self._dense[samples](x0=z0, p=p)["xf"])
         zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), zs[:, :-1]])
