@@ -32,7 +32,8 @@ def test_modules_are_small():
 
 
 def test_no_file_points_outside_the_repository():
-    offenders = [p.relative_to(ROOT).as_posix() for p in text_files() if OUTSIDE.search(p.read_text(errors="replace"))]
+    offenders = [p.relative_to(ROOT).as_posix() for p in text_files()
+                 if p.name != "test_house.py" and OUTSIDE.search(p.read_text(errors="replace"))]
     assert offenders == []
 
 
