@@ -16,7 +16,7 @@ model:
   flap_spring: {K1: 0.006975088648164062, K2: 2.3639991126265843e-07}
   rotation_spring: {K1: 0.00011571541594260994, K2: 8.246366230046155e-09, K3: 0.2, lock_form: stop, damping: 5.096342842023112e-07}
   alpha_star_deg: 25.0
-  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
   excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
   smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
 discretization: {intervals: 300, degree: 3, scheme: radau}
@@ -40,7 +40,8 @@ mechanism:
     peak_energy_J: 0.005145094669615115
     drive_frequency_hz: 10.0
   inertia: {Jy_kg_m2: 8.000199990943846e-09, Jyz_kg_m2: 3.601793471477228e-08, delta_Jy: 0.5000124994339904,
-    delta_Jyz: 0.5002490932607261, note: 'J_y, J_yz of wing plus pterostigma after scaling (MODEL.md §7)'}
+    delta_Jyz: 0.5002490932607261, note: 'J_y, J_yz of wing plus pterostigma after scaling (docs/model.md
+      §7)'}
   rotation_spring:
     law: tau = K1 theta_r + K2 theta_r^3, plus the lock K3 (|theta_r| - theta_r*) beyond theta_r*
     K1_N_m_per_rad: 0.00011571541594260994

@@ -24,7 +24,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: stop, damping: 2.0e-07}
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
@@ -58,12 +58,15 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 145, solve_time_s: 1.605412401002468, constraint_violation: 1.3751499938763345e-13, passes: 4,
-    wall_time_s: 2.2692349950011703, method: reduced, orbit_solves: 290, newton_iterations: 1368}
+    iterations: 145, solve_time_s: 1.6544698669999889, constraint_violation: 1.3751499938763345e-13, passes: 4,
+    wall_time_s: 2.310796784000104, method: reduced, orbit_solves: 290, newton_iterations: 1368}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.28386467400014226
-  wall_time_s: 7.7267386370003805
-  date: '2026-12-17T11:21:06Z'
+  build_time_s: 0.23579843099969366
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 7.162338307000027
+  date: '2026-12-17T15:43:24Z'
 codesign:
   objective: {kind: eq5, aggregate: weighted, value: 0.3032200171037345, initial_value: 0.4711634023838149}
   variables:
@@ -385,8 +388,8 @@ codesign:
   sensitivities:
   - {constraint: delta_Jy lower bound, point: null, bound: 0.5, value: 0.5000124994339904, d_cost_d_bound: 0.05171396387664261,
     unit: cost per unit (scaling factor)}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 145, solve_time_s: 1.605412401002468, constraint_violation: 1.3751499938763345e-13,
-    passes: 4, wall_time_s: 2.2692349950011703, method: reduced, orbit_solves: 290, newton_iterations: 1368}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 145, solve_time_s: 1.6544698669999889, constraint_violation: 1.3751499938763345e-13,
+    passes: 4, wall_time_s: 2.310796784000104, method: reduced, orbit_solves: 290, newton_iterations: 1368}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}

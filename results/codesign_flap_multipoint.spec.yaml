@@ -17,7 +17,7 @@ model:
   flap_spring: {K1: 0.007212480163811758, K2: 7.728176596993164e-15}
   rotation_spring: null
   alpha_star_deg: 25.0
-  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
   excitation: {amplitude_deg: 30.0, frequency_hz: 9.0}
   smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
 discretization: {intervals: 100, degree: 3, scheme: radau}
@@ -41,4 +41,4 @@ mechanism:
     peak_energy_J: 0.01089571340395444
     drive_frequency_hz: 9.0
   inertia: {Jy_kg_m2: 1.6e-08, Jyz_kg_m2: 7.2e-08, delta_Jy: 1.0, delta_Jyz: 1.0, note: 'J_y, J_yz of
-      wing plus pterostigma after scaling (MODEL.md §7)'}
+      wing plus pterostigma after scaling (docs/model.md §7)'}

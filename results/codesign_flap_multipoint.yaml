@@ -22,7 +22,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: null
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 100, degree: 3, scheme: radau}
@@ -54,12 +54,15 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 2.678217422000671, constraint_violation: 4.047109869453891e-15, passes: 2,
-    wall_time_s: 2.7719914500012237, method: full}
+    iterations: 40, solve_time_s: 2.7065725769998608, constraint_violation: 4.047109869453891e-15, passes: 2,
+    wall_time_s: 2.817319098000098, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 1.155712723999386
-  wall_time_s: 4.128210450999177
-  date: '2026-12-17T11:17:15Z'
+  build_time_s: 1.343343533999814
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 4.358354942999995
+  date: '2026-12-17T15:43:30Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315664, initial_value: -0.2477143715098205}
   variables:
@@ -626,7 +629,7 @@ codesign:
         0.0030933698691831455, 0.003767417021086995, 0.0045005521893514405, 0.005289617144012329, 0.006131104392191176,
         0.007021179932233411, 0.007955716919702803, 0.008930321339983812, 0.009940371142765837, 0.010981043276749522,
         0.012047356809971967, 0.013134199799404991, 0.01423637480603428, 0.015348624196255527, 0.016465676454208062,
-        0.017582268713406783, 0.01869319235516819]
+        0.017582268713406783, 0.018693192355168194]
   - label: 11 Hz
     weight: 1.0
     cost: -2.1251519159415664
@@ -919,8 +922,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846635,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 2.678217422000671, constraint_violation: 4.047109869453891e-15,
-    passes: 2, wall_time_s: 2.7719914500012237, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 2.7065725769998608, constraint_violation: 4.047109869453891e-15,
+    passes: 2, wall_time_s: 2.817319098000098, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811758, K_f2: 7.728176596993164e-15}

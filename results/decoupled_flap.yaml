@@ -5,9 +5,9 @@ status: {success: true, message: 'periodic orbit verified (residual 2.6e-08, sta
 problem:
   format: thorax-ocp/1
   name: decoupled_flap
-  description: 'The decoupled flapping model, eq. (4) of the paper (MODEL.md §5): the case B wing held
-    at alpha* = 25 deg with an instantaneous flip, a hardening flap spring and quadratic aerodynamic damping
-    C_a, driven at 10 Hz.
+  description: 'The decoupled flapping model, eq. (4) of the paper (docs/model.md §5): the case B wing
+    held at alpha* = 25 deg with an instantaneous flip, a hardening flap spring and quadratic aerodynamic
+    damping C_a, driven at 10 Hz.
 
     '
   model:
@@ -22,7 +22,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: null
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
@@ -40,15 +40,18 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.056831918000170845
+    solve_time_s: 0.056656308000128774
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.07259867200082226
+    total_time_s: 0.07235924499991597
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.12213712300035695
-  wall_time_s: 0.2170458390010026
-  date: '2026-12-17T11:17:16Z'
+  build_time_s: 0.1258728269999665
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 0.22023388300021907
+  date: '2026-12-17T15:43:31Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]

@@ -21,7 +21,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: stop, damping: 2.0e-07}
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
@@ -39,15 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.0516023510008381
+    solve_time_s: 0.04741982099994857
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.27633362199958356
+    total_time_s: 0.2662108219997208
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.20315542300158995
-  wall_time_s: 0.6718258719993173
-  date: '2026-12-17T11:17:17Z'
+  build_time_s: 0.18077016100005494
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 0.6380549790001169
+  date: '2026-12-17T15:43:32Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]

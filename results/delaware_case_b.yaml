@@ -6,7 +6,7 @@ problem:
   format: thorax-ocp/1
   name: delaware_case_b
   description: 'Case B of the paper (Section VI.B): case A plus the pterostigma, a 0.05 g point mass at
-    the tip of the leading edge (MODEL.md §8), driven at 10 Hz.
+    the tip of the leading edge (docs/model.md §8), driven at 10 Hz.
 
     '
   model:
@@ -21,7 +21,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: stop, damping: 2.0e-07}
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
@@ -39,15 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.060716983000020264
+    solve_time_s: 0.03539911100006066
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.5116139640012989
+    total_time_s: 0.33087538700010555
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2094647440007975
-  wall_time_s: 0.9188194279995514
-  date: '2026-12-17T11:17:19Z'
+  build_time_s: 0.19088985200005482
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 0.7164673590000348
+  date: '2026-12-17T15:43:33Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041283630055022, -1.1329220912753248, 92.38977436899347, -3.3352933076084073]

@@ -21,7 +21,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: {K1: 0.0, K2: 0.0, K3: 0.2, lock_form: stop, damping: 2.0e-07}
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau}
@@ -39,16 +39,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 25
-    solve_time_s: 0.9455408439989696
+    solve_time_s: 0.7353617319995465
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'adapted: Maximum_Iterations_Exceeded (15 it)',
       'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 1.2965049379999982
+    total_time_s: 0.9724966750000021
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1895500919999904
-  wall_time_s: 1.6826871310004208
-  date: '2026-12-17T11:17:21Z'
+  build_time_s: 0.11425975000020117
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 1.3141957110001385
+  date: '2026-12-17T15:43:35Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355656, -1.1237656218480552, 52.13970712654471, 0.22605876368120859]

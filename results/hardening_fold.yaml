@@ -21,7 +21,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.01}
     rotation_spring: null
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 12.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 100, degree: 3, scheme: radau}
@@ -40,29 +40,32 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.02795763500034809
+    solve_time_s: 0.020768032000432868
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.039320792000580695
+    total_time_s: 0.03088437599990357
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.07707850200131361
+    time_s: 0.06689988100015398
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
-    continuation_time_s: 0.07712555099897145
-    start_time_s: 0.05880688000070222
+    continuation_time_s: 0.06695236899986412
+    start_time_s: 0.048883862999900884
     start: harmonic balance
-    verification_time_s: 0.9571790070003772
-    total_time_s: 1.0931114380000508
+    verification_time_s: 0.9676686330003577
+    total_time_s: 1.0835048650001227
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11790583999936644
-  wall_time_s: 1.216594575000272
-  date: '2026-12-17T11:43:33Z'
+  build_time_s: 0.10922019200006616
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 1.1973312430000078
+  date: '2026-12-17T15:43:36Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -22,7 +22,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: stop, damping: 2.0e-07}
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 600, degree: 3, scheme: radau}
@@ -41,29 +41,32 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.0483273999998346
+    solve_time_s: 0.031229412000357115
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.09181902300042566
+    total_time_s: 0.06759845899978245
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 2.18786873299905
+    time_s: 1.898625587999959
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 193
-    continuation_time_s: 2.1879284549995646
-    start_time_s: 0.1524591209999926
+    continuation_time_s: 1.8986952790000942
+    start_time_s: 0.11121124000010241
     start: harmonic balance + CVODES cycles
-    verification_time_s: 4.993460789000892
-    total_time_s: 7.333848365000449
+    verification_time_s: 5.227154417999827
+    total_time_s: 7.237060937000024
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.310054563000449
-  wall_time_s: 7.652107183001135
-  date: '2026-12-17T11:43:21Z'
+  build_time_s: 0.2614750439997806
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 7.505525760000182
+  date: '2026-12-17T15:43:45Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

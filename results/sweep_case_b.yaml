@@ -6,8 +6,8 @@ problem:
   format: thorax-ocp/1
   name: sweep_case_b
   description: 'Frequency response 5-15 Hz of delaware_case_b (study sweep). Case B of the paper (Section
-    VI.B): case A plus the pterostigma, a 0.05 g point mass at the tip of the leading edge (MODEL.md §8),
-    driven at 10 Hz.
+    VI.B): case A plus the pterostigma, a 0.05 g point mass at the tip of the leading edge (docs/model.md
+    §8), driven at 10 Hz.
 
     '
   model:
@@ -22,7 +22,7 @@ problem:
     flap_spring: {K1: 0.008, K2: 0.001}
     rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: stop, damping: 2.0e-07}
     alpha_star_deg: 25.0
-    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
+    aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 600, degree: 3, scheme: radau}
@@ -41,29 +41,32 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.04649409199919319
+    solve_time_s: 0.042113604999940435
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.10109298299903458
+    total_time_s: 0.0921902609998142
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 2.290079701999275
+    time_s: 2.183921669999563
     jacobian_evaluations: 1462
     rejected_steps: 64
     event_mesh_renewals: 51
     folds_stepped_over: 1
     points: 258
-    continuation_time_s: 2.290148901998691
-    start_time_s: 0.15944507000131125
+    continuation_time_s: 2.1839765639997495
+    start_time_s: 0.14887748599994666
     start: harmonic balance + CVODES cycles
-    verification_time_s: 5.022056600000724
-    total_time_s: 7.471650572000726
+    verification_time_s: 5.199049146000107
+    total_time_s: 7.531903195999803
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.30158603400013817
-  wall_time_s: 7.783310906999759
-  date: '2026-12-17T11:43:30Z'
+  build_time_s: 0.2378058389999751
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 7.780284180000308
+  date: '2026-12-17T15:43:53Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
