@@ -10,9 +10,12 @@ THORAX_OCP_BUILD, or the `building` context):
 * `wait`: compiled on the spot (sweeps and co-designs, where the compiled kernels
   repay their build time);
 * `background`: not waited for. The caller falls back to CasADi's virtual machine,
-  and one builder process (`python -m thorax_ocp.build`) compiles the missing
-  kernels, smallest first, while this process runs. It is stopped, with its
-  compiler and partial files, when this process exits: what it finished is kept.
+  and one builder process (`python -m thorax_ocp.build`, at idle priority) compiles
+  the missing kernels, smallest first, while this process runs. It is stopped, with
+  its compiler and partial files, when this process exits: what it finished is kept.
+  A kernel needed with all its bits (`soon`) is compiled anyway, its compiler started
+  at once and waited for only where the kernel is first used; meanwhile the builder
+  holds back.
 * `never`: the virtual machine only.
 
 Libraries are written through a temporary file and a rename, under a lock file per
@@ -47,10 +50,18 @@ CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
              or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "thorax_ocp")
 POLICIES = ("wait", "background", "never")
 LOG = logging.getLogger(__name__)
-_policy = os.environ.get("THORAX_OCP_BUILD") or "wait"
 _IDLE: list = []            # tasks for the time spent waiting for a compiler
-if _policy not in POLICIES:
-    raise ValueError(f"THORAX_OCP_BUILD={_policy!r}: expected one of {', '.join(POLICIES)}")
+
+
+def _environment_policy() -> str | None:
+    value = os.environ.get("THORAX_OCP_BUILD") or None
+    if value is not None and value not in POLICIES:
+        LOG.warning("THORAX_OCP_BUILD=%s is not a build policy (%s): ignored", value, ", ".join(POLICIES))
+        return None
+    return value
+
+
+_policy = _environment_policy() or "wait"
 
 
 class NotBuilt(OSError):
@@ -90,7 +101,7 @@ def policy() -> str:
 
 def study_policy(default: str) -> str:
     """The policy a study asks for, unless the environment (THORAX_OCP_BUILD) sets one."""
-    return os.environ.get("THORAX_OCP_BUILD") or default
+    return _environment_policy() or default
 
 
 @contextlib.contextmanager
