@@ -25,6 +25,8 @@ from pathlib import Path
 
 import yaml
 
+from thorax_ocp import build
+
 ROOT = Path(__file__).resolve().parents[1]
 BASE = ROOT / "problems" / "delaware_case_a.yaml"
 COMMAND = [str(Path(sys.executable).with_name("thorax-ocp"))]
@@ -56,18 +58,6 @@ def solve(problem: Path, out: Path, env: dict) -> tuple[float, dict]:
     return wall, result
 
 
-def survivors(cache: Path) -> list[int]:
-    """Processes still running with this kernel cache (a builder or its compiler)."""
-    found = []
-    for proc in Path("/proc").iterdir():
-        try:
-            if proc.name.isdigit() and f"THORAX_OCP_CACHE={cache}".encode() in (proc / "environ").read_bytes():
-                found.append(int(proc.name))
-        except OSError:
-            continue
-    return found
-
-
 def main() -> None:
     base = yaml.safe_load(BASE.read_text())
     with tempfile.TemporaryDirectory() as scratch:
@@ -84,7 +74,7 @@ def main() -> None:
         first, cached = {}, {}
         for name, path in problems.items():
             first[name] = solve(path, scratch / "first", env)
-            left = survivors(cache)
+            left = build.processes(cache)
             if left:
                 raise SystemExit(f"{name}: processes {left} still running after the command exited")
         for name, path in problems.items():

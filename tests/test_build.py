@@ -30,17 +30,6 @@ def cache(tmp_path, monkeypatch):
     build._builder.cache_clear()
 
 
-def _survivors(cache: Path) -> list[int]:
-    found = []
-    for proc in Path("/proc").iterdir():
-        try:
-            if proc.name.isdigit() and f"THORAX_OCP_CACHE={cache}".encode() in (proc / "environ").read_bytes():
-                found.append(int(proc.name))
-        except OSError:
-            continue
-    return found
-
-
 def test_compiled_code_agrees_with_the_virtual_machine(cache):
     f = _function()
     fast = native.compiled(f, True)
@@ -90,7 +79,7 @@ def test_builder_is_stopped_with_its_partial_files(cache):
         native.compiled(ca.Function("kernel_slow", [big], [y]), None)
     time.sleep(1.0)
     build._builder().stop()
-    assert _survivors(cache) == []
+    assert build.processes(cache) == []
     assert not list(cache.glob("build-*")) and not list(cache.glob("kernel_slow_*.so"))
 
 
@@ -105,9 +94,9 @@ def test_builder_ends_with_a_process_that_is_killed(tmp_path):
     run = subprocess.run([sys.executable, "-c", script], env={**os.environ, "THORAX_OCP_CACHE": str(cache)})
     assert run.returncode == -9
     deadline = time.monotonic() + 10
-    while _survivors(cache) and time.monotonic() < deadline:
+    while build.processes(cache) and time.monotonic() < deadline:
         time.sleep(0.1)
-    assert _survivors(cache) == []
+    assert build.processes(cache) == []
     assert not list(cache.glob("build-*"))
 
 
@@ -145,7 +134,7 @@ def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
     command = [str(Path(sys.executable).with_name("thorax-ocp")), "solve", str(problem), "--no-plot"]
     done = subprocess.run([*command, "--out", str(out)], env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    assert _survivors(cache) == []
+    assert build.processes(cache) == []
     first = yaml.safe_load((out / "delaware_case_a.yaml").read_text())
     assert "virtual machine" in first["provenance"]["kernels"].values()
     assert first["status"]["code"] == "verified"

@@ -309,6 +309,18 @@ class _Builder:
             shutil.rmtree(scratch, ignore_errors=True)
 
 
+def processes(cache: Path | None = None) -> list[int]:
+    """The processes running with `cache` (default CACHE) as their kernel cache, e.g. a builder
+    and its compiler still at work (Linux: from /proc; elsewhere none are found)."""
+    entry = f"THORAX_OCP_CACHE={cache or CACHE}".encode()
+    found = []
+    for proc in Path("/proc").glob("[0-9]*"):
+        with contextlib.suppress(OSError):
+            if entry in (proc / "environ").read_bytes().split(b"\0"):
+                found.append(int(proc.name))
+    return found
+
+
 def _idle_priority() -> None:
     """The builder runs only on cores the solving process leaves idle (Linux SCHED_IDLE, else nice 19)."""
     try:
