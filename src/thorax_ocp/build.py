@@ -288,8 +288,9 @@ class _Builder:
         if self._process is None:
             self._process = subprocess.Popen(
                 [sys.executable, "-m", "thorax_ocp.build"], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
-                stderr=subprocess.DEVNULL, start_new_session=True, text=True, preexec_fn=_idle_priority,
+                stderr=subprocess.DEVNULL, start_new_session=True, text=True,
                 env={**os.environ, "THORAX_OCP_CACHE": str(CACHE)})
+            _idle_priority(self._process.pid)
         jobs, self._held = self._held, []
         try:
             self._process.stdin.write("".join(json.dumps(asdict(job)) + "\n" for job in jobs))
@@ -321,12 +322,13 @@ def processes(cache: Path | None = None) -> list[int]:
     return found
 
 
-def _idle_priority() -> None:
-    """The builder runs only on cores the solving process leaves idle (Linux SCHED_IDLE, else nice 19)."""
+def _idle_priority(pid: int) -> None:
+    """Process `pid` runs only on cores the others leave idle (Linux SCHED_IDLE, else nice 19)."""
     try:
-        os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+        os.sched_setscheduler(pid, os.SCHED_IDLE, os.sched_param(0))
     except (AttributeError, OSError):
-        os.nice(19)
+        with contextlib.suppress(AttributeError, OSError):
+            os.setpriority(os.PRIO_PROCESS, pid, 19)
 
 
 @functools.lru_cache(maxsize=1)
