@@ -7,8 +7,9 @@ exit with the verified result and the figure written. Then every kernel is compi
 (THORAX_OCP_BUILD=wait, untimed) and each structure is solved again from the full cache.
 
 Checks, per structure: the first run succeeds and writes its files, no builder or
-compiler outlives the command, and the metrics of the first run (virtual machine)
-agree with those of the compiled kernels (largest relative difference printed).
+compiler outlives the command, and the metrics and Floquet multipliers of the first
+run (mostly on the virtual machine) agree with those of the compiled kernels (largest
+relative differences printed).
 
 Run: python benchmarks/bench_first_solve.py
 Last line: bench_first_solve: structures=<n> first_s_max=<x> first_s_median=<y> cached_s_median=<z>
@@ -89,11 +90,13 @@ def main() -> None:
             metrics, reference = vm["orbit"]["metrics"], full["orbit"]["metrics"]
             difference = max(abs(metrics[k] - reference[k]) / max(abs(reference[k]), 1e-300)
                              for k, v in reference.items() if isinstance(v, float) and k != "periodicity_residual")
+            multipliers = max(abs(complex(*a) - complex(*b)) / abs(complex(*b)) for a, b in
+                              zip(metrics["floquet_multipliers"], reference["floquet_multipliers"]))
             print(f"{name}: first {wall:.2f} s ({compiled}/{len(kernels)} kernels compiled, "
                   f"{vm['status']['code']}), cached {wall_c:.2f} s "
                   f"({sum(h == 'compiled' for h in full['provenance']['kernels'].values())}/"
                   f"{len(full['provenance']['kernels'])} compiled), "
-                  f"metrics differ by {difference:.1e} (relative)")
+                  f"metrics differ by {difference:.1e}, Floquet multipliers by {multipliers:.1e} (relative)")
     firsts = [wall for wall, _ in first.values()]
     cacheds = [wall for wall, _ in cached.values()]
     print(f"bench_first_solve: structures={len(problems)} first_s_max={max(firsts):.3f} "

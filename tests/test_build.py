@@ -146,3 +146,7 @@ def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
     for key, value in full["orbit"]["metrics"].items():
         if isinstance(value, float) and key != "periodicity_residual":
             assert first["orbit"]["metrics"][key] == pytest.approx(value, rel=1e-12), key
+    # the multipliers to the accuracy of the variational equations at their tolerance (1e-8): a change
+    # of 1e-15 in x(0) moves them by up to 1e-3 of their modulus
+    np.testing.assert_allclose(first["orbit"]["metrics"]["floquet_multipliers"],
+                               full["orbit"]["metrics"]["floquet_multipliers"], rtol=0, atol=1e-3 * 0.2)

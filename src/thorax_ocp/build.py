@@ -33,6 +33,7 @@ import json
 import logging
 import os
 import platform
+import queue
 import shutil
 import signal
 import subprocess
@@ -51,6 +52,7 @@ CACHE = Path(os.environ.get("THORAX_OCP_CACHE")
 POLICIES = ("wait", "background", "never")
 LOG = logging.getLogger(__name__)
 _IDLE: list = []            # tasks for the time spent waiting for a compiler
+_URGENT: queue.SimpleQueue = queue.SimpleQueue()     # kernels of `soon`, in the order asked
 
 
 def _environment_policy() -> str | None:
@@ -144,28 +146,38 @@ def soon(job: Job) -> Callable[[], Path]:
     if _policy != "background" or not _writable():
         return functools.partial(_load_as, _policy, job)
     LOG.info("compiling %s with %s (once per machine, kept in %s)", job.name, COMPILER, CACHE)
-    text, outcome = source(job), {}
-
-    def run():
-        try:
-            outcome["path"] = build(job, text=text)
-        except (OSError, subprocess.SubprocessError) as exc:
-            outcome["error"] = exc
-        finally:
-            _builder().release()
-
+    outcome: dict = {"done": threading.Event()}
     _builder().hold()
-    worker = threading.Thread(target=run, daemon=True)    # a compiler and a rename: no CasADi here
-    worker.start()
+    _URGENT.put((job, source(job), outcome))
+    _urgent_worker()
 
     def wait() -> Path:
-        while _IDLE and worker.is_alive():
+        while _IDLE and not outcome["done"].is_set():
             _IDLE.pop(0)()
-        worker.join()
+        outcome["done"].wait()
         if "error" in outcome:
             raise outcome["error"]
         return outcome["path"]
     return wait
+
+
+@functools.lru_cache(maxsize=1)
+def _urgent_worker() -> threading.Thread:
+    """The thread compiling the kernels of `soon`, one after the other in the order asked (a
+    compiler and a rename: no CasADi in it)."""
+    def run():
+        while True:
+            job, text, outcome = _URGENT.get()
+            try:
+                outcome["path"] = build(job, text=text)
+            except (OSError, subprocess.SubprocessError) as exc:
+                outcome["error"] = exc
+            finally:
+                outcome["done"].set()
+                _builder().release()
+    worker = threading.Thread(target=run, daemon=True, name="thorax_ocp-compile")
+    worker.start()
+    return worker
 
 
 def _load_as(mode: str, job: Job) -> Path:

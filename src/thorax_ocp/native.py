@@ -90,8 +90,9 @@ def compiled_soon(function: ca.Function, jit: bool | None, jacobian: ca.Function
     starting now. E.g. the right-hand side of the seed integration, whose round-off decides an
     orbit's adapted mesh: so an orbit is the same whether or not the other kernels are compiled."""
     name = function.name()
+    virtual = functools.partial(_virtual, function, jacobian)
     if jit is False:
-        return functools.partial(_ran, name, function, "virtual machine")
+        return virtual
     parts = [function] + ([] if jacobian is False else [function.jacobian() if jacobian is True else jacobian])
     job = Job("casadi", name, (COMPILER_FLAGS,), functions=tuple(part.serialize() for part in parts))
 
@@ -101,14 +102,26 @@ def compiled_soon(function: ca.Function, jit: bool | None, jacobian: ca.Function
         except (OSError, RuntimeError, subprocess.SubprocessError):
             if jit:
                 raise
-            return _ran(name, function, "virtual machine")
+            return virtual()
     try:
         path = build.soon(job) if soon and not jit else functools.partial(_load, job, jit)
     except (OSError, subprocess.SubprocessError):
         if jit:
             raise
-        return functools.partial(_ran, name, function, "virtual machine")
+        return virtual
     return functools.partial(external, path)
+
+
+def _virtual(function: ca.Function, jacobian: ca.Function | bool) -> ca.Function:
+    """`function` on CasADi's virtual machine; with a `jacobian` Function (e.g. an approximate Newton
+    matrix), one whose derivative is that function, as the compiled library's is."""
+    if isinstance(jacobian, ca.Function):
+        names = (function.name_in(), function.name_out())
+        inner = ca.Function(function.name(), function.sx_in(), function.call(function.sx_in()), *names,
+                            {"custom_jacobian": jacobian, "jac_penalty": 0})
+        symbols = [ca.MX.sym(n, function.sparsity_in(i)) for i, n in enumerate(names[0])]
+        function = ca.Function(function.name(), symbols, inner.call(symbols), *names)
+    return _ran(function.name(), function, "virtual machine")
 
 
 def library(name: str, source: str, jit: bool | None = None, flags: tuple[str, ...] = COMPILER_FLAGS,

@@ -45,10 +45,10 @@ class CycleIntegrator:
         ex = model.expressions(z, tau, p)
         quad = ca.vertcat(ex["lift"], ca.fabs(ex["drag"]), ex["aero_power"],
                           ex["damping_power"], ex["input_power"]) / TWO_PI
-        # shared by the copies of `with_tolerance`; the quadratures and the variational
-        # equations compiled on first use
-        # compiled whatever the build policy (the seeds of orbits are integrated with it, and their
-        # round-off decides the adapted meshes), the compiler running while the rest is built
+        # shared by the copies of `with_tolerance`; the quadratures and the variational equations
+        # compiled on first use. The right-hand side is compiled whatever the build policy (the seeds
+        # of orbits are integrated with it, and their round-off decides the adapted meshes), its
+        # compiler running while the rest is built
         self._functions = {"ode": compiled_soon(_dae("cycle_ode", tau, z, p, ex["dz"]), jit, jacobian=True),
                            "symbols": (tau, z, p, ex["dz"], quad)}
         self._configure(tol, max_steps, variational_tol)
