@@ -9,7 +9,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 MAX_MODULE_LINES = 600
 #: what would point outside the repository: the contract files and the paths around it
-OUTSIDE = re.compile(r"\.\./shared|shared/spec|\bMODEL\.md|\bFORMATS\.md")
+OUTSIDE = re.compile("|".join([r"\.\./" + "shared", "shared" + "/spec", r"\bMODEL\.md", r"\bFORMATS\.md"]))
 
 
 def tracked(*patterns: str) -> list[Path]:
