@@ -149,26 +149,22 @@ INVALID = {
 def test_invalid_input_exits_2_and_writes_nothing(case, command, tmp_path):
     make, expected = INVALID[case]
     bad = make(tmp_path)
-    before = tree(tmp_path)
-    args = [command, bad.name if bad.parent == tmp_path else bad]
-    if command == "solve":
-        args += ["--out", tmp_path / "out"]
-    proc = run(tmp_path, *args)
-    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    proc = _refused(command, bad.name if bad.parent == tmp_path else bad, tmp_path)
     for text in expected:
         text = text.format(path=bad.name)
         assert text in proc.stderr, f"{text!r} not in stderr:\n{proc.stderr}"
-    assert "Traceback" not in proc.stderr
-    assert "valid (" not in proc.stdout
-    assert not (tmp_path / "out").exists()
-    assert tree(tmp_path) == before   # no results/ either, nothing else written
 
 
 @pytest.mark.parametrize("command", ["validate", "solve"])
 @pytest.mark.parametrize("case", list(CORPUS))
 def test_corpus_of_bad_files_exits_2_without_traceback(case, command, tmp_path):
     make, _ = CORPUS[case]
-    bad = make(tmp_path)
+    _refused(command, make(tmp_path), tmp_path)
+
+
+def _refused(command: str, bad, tmp_path):
+    """Run `command` on the bad file: exit 2 with a message and no traceback, nothing written
+    (no --out directory, no results/, nothing else)."""
     before = tree(tmp_path)
     args = [command, bad] + (["--out", tmp_path / "out"] if command == "solve" else [])
     proc = run(tmp_path, *args)
@@ -177,6 +173,7 @@ def test_corpus_of_bad_files_exits_2_without_traceback(case, command, tmp_path):
     assert "valid (" not in proc.stdout
     assert not (tmp_path / "out").exists()
     assert tree(tmp_path) == before
+    return proc
 
 
 def test_solve_into_a_path_below_a_file_exits_2_before_solving(tmp_path):
