@@ -230,15 +230,15 @@ def test_optimum_missing_the_tolerance_is_verified_on_a_finer_mesh():
     p = configure.parameter_vector(spec)
     seed, _ = solver.orbit_solver._seed(p)
     adapted = adapted_widths(solver.orbit_solver.model, seed, p, 300)
-    coarse = solver.orbit_solver.solve(p, widths=adapted)
+    coarse = solver.orbit_solver.solve_on_mesh(p, widths=adapted)
     assert coarse.status == "not_periodic" and coarse.periodicity_residual > 3e-3
-    assert solver.orbit_solver.solve(p).success          # on another mesh variant
+    assert solver.orbit_solver.solve(p).success          # the solve refines its own mesh
     point = solver._verify(coarse.orbit, 0.0, verify=False)
     assert point.orbit.success and point.orbit.periodicity_residual < 3e-3
     assert point.orbit.orbit.widths.size == 600 and "600 intervals" in point.orbit.solver["start"]
     assert point.orbit.metrics["mean_lift"] == pytest.approx(coarse.metrics["mean_lift"], rel=5e-3)
     samples = solver.orbit_solver.samples(point.orbit, 50)
     assert np.all(np.isfinite(samples["theta_f"]))
-    again = solver.orbit_solver.solve(point.orbit.orbit.p, warm=point.orbit.orbit)
+    again = solver.orbit_solver.solve_on_mesh(point.orbit.orbit.p, warm=point.orbit.orbit)
     assert again.orbit.widths.size == 300 and again.metrics["mean_lift"] == pytest.approx(
         coarse.metrics["mean_lift"], rel=1e-3)

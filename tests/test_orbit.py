@@ -68,7 +68,7 @@ def test_convergence_order_under_mesh_refinement(scheme, order):
     errors = []
     for n in (6, 12, 24):
         solver = OrbitSolver(DECOUPLED, Mesh(n, 2, scheme))
-        result = solver.solve(p, widths=solver.mesh.uniform())
+        result = solver.solve_on_mesh(p, widths=solver.mesh.uniform())     # this mesh, not a finer one
         assert result.orbit.Z.shape[1] == n * 3
         errors.append(abs(result.orbit.Z[0, 0] - linear_exact_x0(solver, p)[0]))
     observed = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
@@ -135,11 +135,20 @@ def test_warm_start_reuses_the_built_solver():
 
 
 def test_failure_is_a_result_not_an_exception():
+    """Without fallbacks, IPOPT's failure is the result; with them, shooting on the cycle map finds the
+    orbit (the one IPOPT finds with its full budget, to the collocation's accuracy)."""
     solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"), ipopt={"max_iter": 1})
-    result = solver.solve(params())
+    result = solver.solve(params(), fallbacks=False)
     assert not result.success
     assert result.status == "not_converged"
     assert result.solver["method"] == "ipopt" and result.solver["status"] == "Maximum_Iterations_Exceeded"
+    shot = solver.solve(params())
+    assert shot.success and shot.solver["method"] == "shooting" and shot.periodicity_residual < 1e-6
+    assert shot.solver["meshes"] == ["60 intervals: not_converged", "shooting: verified"]
+    full = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau")).solve(params())
+    assert full.solver["method"] == "ipopt"
+    for key in ("stroke_amplitude", "mean_lift", "aero_power"):
+        assert shot.metrics[key] == pytest.approx(full.metrics[key], rel=1e-6)
 
 
 def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():

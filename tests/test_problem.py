@@ -71,7 +71,8 @@ def test_to_dict_round_trip():
     spec = parse_problem(case_a())
     d = spec.to_dict()
     assert d["model"]["aero"]["pressure_center"] == 0.5  # defaults filled in
-    assert d["study"] == {"kind": "orbit", "samples": 201, "solver": "auto"}
+    assert d["study"] == {"kind": "orbit", "samples": 201, "solver": "auto", "startup": True}
+    assert d["discretization"] == {"intervals": 300, "degree": 3, "scheme": "radau", "max_intervals": 2400}
     assert parse_problem(d) == spec
     # plain types only: survives a YAML round trip unchanged
     assert parse_problem(yaml.safe_load(dump_yaml(d))) == spec

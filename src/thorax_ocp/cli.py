@@ -169,7 +169,7 @@ def _echo_codesign(codesign: dict) -> None:
         click.echo(f"  {pt['label']}: mean lift {m['mean_lift_gf']:.3f} gf, L/D {m['lift_to_drag']:.3f}, "
                    f"aero power {m['aero_power_W']:.4f} W, stroke {m['stroke_amplitude_deg']:.2f} deg, "
                    f"{'stable' if m['stable'] else 'unstable'}, "
-                   f"{'attracting' if pt['attracting'] else 'NOT the attracting steady state'}")
+                   f"{_startup_words(pt['startup'])}")
     for sens in codesign["sensitivities"]:
         click.echo(f"  active: {sens['constraint']}: d cost / d bound = {sens['d_cost_d_bound']:.4g} {sens['unit']}")
     for pat in codesign.get("patterns", []):
@@ -240,3 +240,12 @@ def schema(markdown: bool) -> None:
 
 if __name__ == "__main__":
     main()
+
+
+def _startup_words(startup: dict | None) -> str:
+    """What a `startup` block says, in words."""
+    if startup is None:
+        return "start-up not marched"
+    if startup["attracting"]:
+        return f"start-up from rest reaches it in {startup['cycles']} cycles"
+    return "start-up from rest does NOT reach it"

@@ -6,8 +6,7 @@ any parameter vector, warm-started from a previous orbit when one is given.
 
 Without a previous orbit it starts robustly from the problem alone:
 
-1. harmonic balance of the decoupled model (eq. 4 with c_eq = 8/(3 pi) C_a omega Theta)
-   gives the flap motion, the wing held at -theta_r* sign(dtheta_f);
+1. harmonic balance of the decoupled model (`seeds`, eq. 4) gives the flap motion, the wing held at -theta_r* sign(dtheta_f);
 2. for the full model, up to SEED_CYCLES CVODES cycles from that state give a
    dynamically consistent seed (a simulated guess, not a march to the steady
    state: it stops once the cycle map moves the state by < SEED_CHANGE);
@@ -44,6 +43,12 @@ the same orbit to 1e-12). The seed is
 re-simulated quickly first (CVODES at 1e-5: it only has to put Newton in its
 basin), and at the cold seed's tolerance if that orbit does not verify.
 
+A solve refines its own mesh: an orbit that converges but misses x(0) by more
+than the periodicity tolerance is re-solved on a mesh twice as fine, adapted to it
+and warm-started, up to `max_intervals` (default MAX_INTERVALS). Where the
+collocation does not converge at all (the paper's lock form: `shooting`), the orbit
+is found by shooting on the CVODES cycle map and sampled on the mesh.
+
 Every orbit is then verified (docs/model.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
 matrix gives the Floquet multipliers (`stable`; the two integrations run on
@@ -54,7 +59,7 @@ residual below `periodicity_tolerance`.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import casadi as ca
 import numpy as np
@@ -66,6 +71,8 @@ from .metrics import orbit_metrics
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
 from .native import concurrently
 from .newton import PeriodicNewton
+from .seeds import adapted_widths, harmonic_balance, mesh_variants
+from .shooting import shoot
 from .simulate import CycleIntegrator, MarchResult, march_to_steady_state
 from .solver import NLPSolver, SolveStats
 
@@ -73,8 +80,6 @@ SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics and seeds
 SEED_CYCLES = 30            # CVODES cycles at most for the simulated seed (full model)
 SEED_TOLERANCE = 1e-7       # CVODES tolerance of the seed (the verification uses its own)
 SEED_CHANGE = 1e-4          # a seed need not be converged: stop when the cycle map moves it less
-MONITOR_SCALE = 5.0         # pitch acceleration (scaled) at which the mesh is twice as dense
-MONITOR_SMOOTHING = 41      # samples of the moving average over the monitor
 QUICK_MAX_ITER = 15         # IPOPT iterations of a try that has a fallback
 WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct re-solve failed,
 WARM_RESEED_TOLERANCE = 1e-5    # first at this CVODES tolerance, then at SEED_TOLERANCE (case A, 9-11 Hz
@@ -83,33 +88,8 @@ WARM_RESEED_TOLERANCE = 1e-5    # first at this CVODES tolerance, then at SEED_T
 NEWTON_MAX_ITER = 12        # condensed Newton iterations of a warm re-solve
 NEWTON_TOLERANCE = 1e-9     # Newton has converged when no scaled node state moves by more
 NEWTON_MAX_STEP = 5.0       # a larger correction of a scaled node state counts as divergence
-
-
-def adapted_widths(model: ThoraxModel, seed, p: np.ndarray, intervals: int) -> np.ndarray:
-    """Interval widths equidistributing 1 + |pitch acceleration| / MONITOR_SCALE along a seed cycle.
-
-    The lock's contacts and ringing get intervals several times narrower than
-    the free flight (dz4/dtau is O(100) in contact, O(1) in flight).
-    """
-    phases, zs = seed
-    dz = model.along("rhs", zs, phases, p)
-    monitor = 1 + np.abs(dz[-1]) / MONITOR_SCALE
-    k = MONITOR_SMOOTHING
-    monitor = np.convolve(np.concatenate([monitor[-k:], monitor, monitor[:k]]), np.ones(2 * k + 1) / (2 * k + 1),
-                          "valid")
-    cumulative = np.concatenate([[0.0], np.cumsum(monitor)]) * (phases[1] - phases[0])
-    edges = np.interp(np.linspace(0, cumulative[-1], intervals + 1), cumulative, np.append(phases, TWO_PI))
-    return np.diff(edges)
-
-
-def mesh_variants(intervals: int) -> list[tuple[str, np.ndarray]]:
-    """Uniform widths, then deterministic perturbations tried when IPOPT fails."""
-    k = np.arange(intervals)
-    shapes = [("uniform", np.ones(intervals)),
-              ("graded sin(2k)", 1 + 0.3 * np.sin(4 * np.pi * k / intervals + 1)),
-              ("jittered", 1 + 0.2 * np.random.default_rng(1).uniform(-1, 1, intervals)),
-              ("graded sin(k)", 1 + 0.3 * np.sin(2 * np.pi * k / intervals))]
-    return [(name, TWO_PI * w / w.sum()) for name, w in shapes]
+MAX_INTERVALS = 2400        # default cap of the self-refining mesh (discretization.max_intervals)
+STATE_SEED_CYCLES = 2       # CVODES cycles from a given state (`solve(state=...)`) for the seed
 
 
 @dataclass(frozen=True)
@@ -151,14 +131,17 @@ class OrbitSolver:
 
     def __init__(self, structure: ModelStructure, mesh: Mesh,
                  verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
-                 newton: bool = True):
+                 newton: bool = True, max_intervals: int | None = None):
         """The NLP is an MX graph whose constraint Jacobian comes from compiled interval
         Jacobians (instant build; CasADi's SX expansion took 15 s on 300 x 3 and made IPOPT
         no faster, measured on case A). `newton`: False solves every orbit with IPOPT alone (no
-        condensed Newton first)."""
+        condensed Newton first). `max_intervals`: the cap of the self-refining mesh (`solve`)."""
         build_start = time.perf_counter()
         self.structure, self.mesh, self.verification = structure, mesh, verification
         self.use_newton = newton
+        self.max_intervals = max(mesh.intervals, MAX_INTERVALS if max_intervals is None else max_intervals)
+        self._ipopt = ipopt
+        self._finer: OrbitSolver | None = None
         self.model = ThoraxModel(structure)
         # first: the compiler of its right-hand side runs while the rest is built
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
@@ -177,8 +160,88 @@ class OrbitSolver:
 
     # ------------------------------------------------------------------
     def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None,
-              fallbacks: bool = True) -> OrbitResult:
-        """The verified periodic orbit at parameters p.
+              fallbacks: bool = True, state: np.ndarray | None = None) -> OrbitResult:
+        """The verified periodic orbit at parameters p, on this mesh or a finer one.
+
+        First on this mesh (`solve_on_mesh`). An orbit that converges but misses x(0) by more
+        than the periodicity tolerance is re-solved on a mesh twice as fine, adapted to it and
+        warm-started from it, and so on up to `max_intervals`. Where the collocation does not
+        converge (with `fallbacks`), the orbit is found by shooting on the CVODES cycle map
+        (`shooting.shoot`) from `state`, the warm orbit's x(0), or rest, and sampled on this mesh.
+        `state` (scaled x(0)): start from CVODES cycles from it instead of the problem alone.
+        """
+        p = np.asarray(p, dtype=float)
+        t0 = time.perf_counter()
+        result = self.solve_on_mesh(p, warm, widths, fallbacks, state)
+        tried = [f"{self.mesh.intervals} intervals: {result.status}"]
+        result, finer = self.refined(result, fallbacks)
+        tried += finer
+        if fallbacks and result.status in ("not_converged", "verification_failed"):
+            z0 = state if state is not None else (warm.Z[:, 0] if warm is not None else np.zeros(self.model.nx))
+            shot = self.shooting(p, z0, t0)
+            tried.append(f"shooting: {shot.status}")
+            result = shot if shot.success else result
+        if len(tried) > 1:
+            result = replace(result, solver={**result.solver, "meshes": tried,
+                                             "total_time_s": time.perf_counter() - t0})
+        return result
+
+    def refined(self, result: OrbitResult, fallbacks: bool = True) -> tuple[OrbitResult, list[str]]:
+        """A converged orbit that misses x(0) (`not_periodic`) re-solved on meshes twice, four times, ...
+        as fine (adapted to it, warm-started) up to `max_intervals`, until one verifies; the last
+        converged result, and what each mesh gave."""
+        solver, tried = self, []
+        while result.status == "not_periodic" and 2 * solver.mesh.intervals <= self.max_intervals:
+            solver = solver.finer
+            fine = solver.solve_on_mesh(result.orbit.p, result.orbit, fallbacks=fallbacks)
+            tried.append(f"{solver.mesh.intervals} intervals: {fine.status}")
+            if fine.status == "not_converged":
+                break
+            result = fine
+        if result.status == "not_periodic":
+            result = replace(result, message=result.message.replace(
+                "refine the mesh (discretization.intervals)",
+                f"meshes up to discretization.max_intervals ({self.max_intervals}) missed it: raise it"))
+        return result, tried
+
+    @property
+    def finer(self) -> OrbitSolver:
+        """The solver of this model on a mesh twice as fine (built on first use)."""
+        if self._finer is None:
+            self._finer = OrbitSolver(self.structure, replace(self.mesh, intervals=2 * self.mesh.intervals),
+                                      self.verification, self._ipopt, self.use_newton, self.max_intervals)
+        return self._finer
+
+    def shooting(self, p: np.ndarray, z0: np.ndarray, t0: float | None = None) -> OrbitResult:
+        """The orbit by shooting from z0 (`shooting.shoot`), sampled by CVODES at the nodes of this
+        mesh adapted to it, with its cycle means from CVODES's quadratures."""
+        t0 = time.perf_counter() if t0 is None else t0
+        start = time.perf_counter()
+        shot = shoot(self.integrator, p, z0, self._seed_integrator)
+        info = {"method": "shooting", "status": shot.message, "iterations": shot.iterations,
+                "solve_time_s": 0.0, "start": f"{shot.cycles} CVODES cycles, then Newton on the cycle map",
+                "mesh": "adapted (sampled by CVODES)", "attempts": [], "total_time_s": 0.0}
+        z = shot.state
+        if shot.success:
+            try:
+                phases, zs, _ = self.integrator.dense(z, p, SHAPE_SAMPLES)
+                h = adapted_widths(self.model, (phases, zs), p, self.mesh.intervals)
+                Z = self.integrator.states_at(z, p, self.mesh.node_phases(h))
+                means = self.integrator.cycle(z, p, means=True)[1]
+            except RuntimeError:
+                shot = replace(shot, success=False, message="CVODES failed sampling the shooting orbit")
+        if not shot.success:
+            h = self.mesh.uniform()
+            Z = np.repeat(np.asarray(z, dtype=float)[:, None], self.mesh.nodes, axis=1)
+            means = None
+        info["solve_time_s"] = time.perf_counter() - start
+        info["total_time_s"] = time.perf_counter() - t0
+        return self.result_of(Orbit(Z, h, p), info, converged=shot.success, means=means,
+                              solver_message=f"{shot.message} (shooting)")
+
+    def solve_on_mesh(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None,
+                      fallbacks: bool = True, state: np.ndarray | None = None) -> OrbitResult:
+        """The verified periodic orbit at parameters p on this solver's mesh (its widths chosen here).
 
         With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
         Newton from the orbit itself, on its event mesh (full model) and then on
@@ -188,7 +251,8 @@ class OrbitSolver:
         kept if its orbit verifies, then at SEED_TOLERANCE); with `fallbacks`, then
         IPOPT from the orbit itself (a short budget), then from the seed on the
         perturbed meshes. For the decoupled model IPOPT starts from the orbit
-        itself. Without `warm`: the robust start of the module docstring. On the
+        itself. Without `warm`: the robust start of the module docstring (or, with `state`,
+        from STATE_SEED_CYCLES CVODES cycles from that state). On the
         meshes tried from a seed, an orbit that converges but does not verify is
         followed by IPOPT on the same mesh (after Newton) and by the next mesh.
         """
@@ -238,16 +302,22 @@ class OrbitSolver:
             if fallbacks and not stats.success and seed is not None:
                 stats, h, name, _ = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
         else:
-            seed, start = self._seed(p)
+            seed = None if state is None else self.simulated_seed(p, state, STATE_SEED_CYCLES)
+            start = f"{STATE_SEED_CYCLES} CVODES cycles from the given state"
+            if seed is None:
+                seed, start = self._seed(p)
             if widths is not None:
                 variants = [("given", widths)]
             else:
                 variants = mesh_variants(self.mesh.intervals)
                 if self.structure.kind == "full":
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
+            # the full model: IPOPT (quick) on the adapted mesh, Newton alone on the others; its last
+            # resort is shooting (`solve`), not a long IPOPT run
+            full = self.structure.kind == "full"
             stats, h, name, result = self._solve_on_meshes(
-                p, seed, variants, attempts, newton=self.use_newton and self.structure.kind == "full",
-                report=(start, t0))
+                p, seed, variants, attempts, last_is_final=not full, newton=self.use_newton and full,
+                report=(start, t0), ipopt_meshes=1 if full and self.use_newton else None)
             if result is not None:
                 return result
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
@@ -262,7 +332,7 @@ class OrbitSolver:
                 "total_time_s": time.perf_counter() - t0}
 
     def _solve_on_meshes(self, p, seed, meshes, attempts, last_is_final: bool = True, newton: bool = False,
-                         report: tuple[str, float] | None = None):
+                         report: tuple[str, float] | None = None, ipopt_meshes: int | None = None):
         """IPOPT from a sampled seed on each mesh in turn, until one converges; with `newton`,
         the condensed Newton from the seed first on each mesh. Returns (stats, widths, mesh name,
         result).
@@ -271,12 +341,14 @@ class OrbitSolver:
         the result) and counts only if it verifies: one that does not is followed by IPOPT on the same mesh (after Newton: the same
         equations can have several solutions near a seed, e.g. case A at 10.3 Hz) and then by the next
         mesh; if none verifies, the first converged orbit's result is returned. Without `report`,
-        result is None. Every try but a final last one gets the quick budget."""
+        result is None. Every try but a final last one gets the quick budget. `ipopt_meshes`: IPOPT
+        only on the first that many meshes (after them Newton alone; all if None)."""
         first = None
         for i, (name, h) in enumerate(meshes):
             final = last_is_final and i == len(meshes) - 1
             Z0 = self.on_mesh(seed, h)
-            for solver in (("Newton", "IPOPT") if newton else ("IPOPT",)):
+            ipopt = ipopt_meshes is None or i < ipopt_meshes
+            for solver in (("Newton", "IPOPT") if newton and ipopt else ("Newton",) if newton else ("IPOPT",)):
                 if solver == "Newton":
                     stats, _ = self._newton_solve(p, h, Z0)
                     attempts.append((f"{name} (Newton)", stats))
@@ -395,12 +467,14 @@ class OrbitSolver:
         return self.result_of(Orbit(Z, h, p), info, converged=stats.success, solver_message=solver_message)
 
     def result_of(self, orbit: Orbit, info: dict, converged: bool = True, solver_message: str = "",
-                  multipliers: np.ndarray | None = None) -> OrbitResult:
+                  multipliers: np.ndarray | None = None, means: dict | None = None) -> OrbitResult:
         """Metrics and verification of a collocated orbit (docs/model.md §6).
 
         With `multipliers` (e.g. of the collocation monodromy) the CVODES
         verification is skipped: the result has status `unverified`, no
         periodicity residual, and stability from the given multipliers.
+        `means`: the cycle means (as `simulate.QUADRATURES`) where they are known better than
+        by the mesh's quadrature (a sampled orbit).
         """
         info = dict(info)
         Z, p = orbit.Z, orbit.p
@@ -412,9 +486,10 @@ class OrbitSolver:
         y_nodes = self.model.along("outputs", Z[:, self.mesh.collocation_columns],
                                    self.mesh.collocation_phases(orbit.widths), p)
         weights = self.mesh.quadrature(orbit.widths)
-        means = {name: float(y_nodes[OUTPUT_NAMES.index(name)] @ weights)
-                 for name in ("lift", "aero_power", "damping_power", "input_power")}
-        means["abs_drag"] = float(np.abs(y_nodes[OUTPUT_NAMES.index("drag")]) @ weights)
+        if means is None:
+            means = {name: float(y_nodes[OUTPUT_NAMES.index(name)] @ weights)
+                     for name in ("lift", "aero_power", "damping_power", "input_power")}
+            means["abs_drag"] = float(np.abs(y_nodes[OUTPUT_NAMES.index("drag")]) @ weights)
 
         dense_phase = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
         x_dense, _ = self.sample(orbit, dense_phase)
@@ -445,8 +520,8 @@ class OrbitSolver:
         stable = bool(np.all(np.abs(multipliers) < 1))
         if not converged:
             status, success = "not_converged", False
-            message = (f"{solver_message}; try a finer mesh (discretization.intervals), or solve a nearby "
-                       "problem and continue from it")
+            message = (f"{solver_message}; collocation and shooting on the cycle map failed: solve a nearby "
+                       "problem and continue from it (study sweep), or try discretization.intervals")
         elif not np.isfinite(residual):
             status, success = "verification_failed", False
             message = f"CVODES could not re-integrate the orbit: {info.get('verification_error')}"
@@ -479,30 +554,6 @@ class OrbitSolver:
         return {"t": phases / omega, "theta_f": x[0], "theta_r": x[1], "dtheta_f": x[2], "dtheta_r": x[3],
                 "lift_N": y[OUTPUT_NAMES.index("lift")], "drag_N": y[OUTPUT_NAMES.index("drag")],
                 "theta_e": y[OUTPUT_NAMES.index("theta_e")]}
-
-
-def harmonic_balance(model: ThoraxModel, p: np.ndarray, iterations: int = 200) -> tuple[complex, complex]:
-    """Complex amplitudes of theta_f and dtheta_f/omega_e of the decoupled model, eq. (4).
-
-    One-harmonic balance theta_f = Re(A e^{i tau}) with the equivalent linear
-    spring k = K_f1 + 3/4 K_f2 |Theta_e - A|^2 and damping c = 8/(3 pi) C_a omega |A|;
-    solved by damped fixed-point iteration from the undamped linear response.
-    """
-    q = PARAM_LAYOUT.unpack(p)
-    d = model.derived_values(p)          # J and C_a of eq. (4), for either model kind
-    omega, theta_e = float(q["omega_e"]), float(q["Theta_e"])
-    J, C_a = d["J_flap"], d["C_a"]
-    A = complex(theta_e)
-    for _ in range(iterations):
-        U = theta_e - A
-        k = float(q["K_f1"]) + 0.75 * float(q["K_f2"]) * abs(U) ** 2
-        c = 8 / (3 * np.pi) * C_a * omega * abs(A)
-        A_new = k * theta_e / (k - J * omega ** 2 + 1j * omega * c)
-        if abs(A_new - A) < 1e-12:
-            A = A_new
-            break
-        A = 0.5 * A + 0.5 * A_new
-    return A, 1j * A
 
 
 def reference_steady_state(solver: OrbitSolver, p: np.ndarray, z0=None, tol: float = 1e-8,

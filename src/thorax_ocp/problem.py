@@ -199,6 +199,15 @@ class DiscretizationSpec(_Spec):
     intervals: Int = Field(300, ge=4, description="number of collocation intervals per period")
     degree: Int = Field(3, ge=1, le=9, description="collocation polynomial degree")
     scheme: Literal["radau", "legendre"] = Field("radau", description="collocation points")
+    max_intervals: Int = Field(2400, ge=4, description=(
+        "cap of the self-refining mesh: an orbit whose CVODES re-integration misses x(0) by more than "
+        "verification.periodicity_tolerance is re-solved on a mesh twice as fine, up to this many intervals"))
+
+    @model_validator(mode="after")
+    def _cap(self) -> "DiscretizationSpec":
+        if self.max_intervals < self.intervals:
+            raise _problem(("max_intervals",), self.max_intervals, f"a value >= intervals ({self.intervals})")
+        return self
 
 
 class VerificationSpec(_Spec):

@@ -66,6 +66,10 @@ def _orbit_block(prefix: str) -> list[Key]:
         Key(f"{prefix}.verification.energy_balance_error", "1", "|P_in - P_aero - P_damp| / P_in"),
         Key(f"{prefix}.samples", "s, rad, rad/s, N", "time samples of one period: t, theta_f, theta_r, dtheta_f, "
             "dtheta_r, lift_N, drag_N (lists of equal length)", optional=True),
+        Key(f"{prefix}.startup", "", "the march from rest (theta = dtheta = 0 at t = 0), the mechanism's start-up; "
+            "null where it was not marched (study.startup false)"),
+        Key(f"{prefix}.startup.attracting", "", "whether start-up ends on this orbit"),
+        Key(f"{prefix}.startup.cycles", "", "drive cycles start-up took to reach this orbit (or marched in all)"),
     ]
 
 
@@ -85,7 +89,7 @@ def _common(status: list[Key], mesh: list[Key], solver: list[Key]) -> list[Key]:
         *(Key(f"provenance.{name}", "", f"{what} version") for name, what in
           (("thorax_ocp", "package"), ("casadi", "CasADi"), ("numpy", "NumPy"), ("python", "Python"))),
         Key("provenance.mesh", "", "the collocation mesh"),
-        Key("provenance.mesh.intervals", "", "collocation intervals per period"),
+        Key("provenance.mesh.intervals", "", "collocation intervals per period (of the mesh the orbit verified on)"),
         Key("provenance.mesh.degree", "", "collocation degree"),
         Key("provenance.mesh.scheme", "", "radau | legendre"),
         *mesh,
@@ -108,10 +112,14 @@ RESULT_KEYS: dict[str, list[Key]] = {
                  [Key("provenance.mesh.widths", "1", "interval widths (fractions of the period)"),
                   Key("provenance.mesh.smallest_interval", "1", "smallest interval width"),
                   Key("provenance.mesh.largest_interval", "1", "largest interval width")],
-                 [Key("provenance.solver", "", "orbit solver statistics: method (newton | ipopt), status, "
-                      "iterations, start, attempts, times (the keys vary with the method)")]),
-        Key("orbit", "", "the periodic orbit"),
+                 [Key("provenance.solver", "", "orbit solver statistics: method (newton | ipopt | shooting), "
+                      "status, iterations, start, attempts, meshes (where it refined), times (the keys vary "
+                      "with the method)")]),
+        Key("orbit", "", "the periodic orbit (with study.startup: the one start-up reaches, where it reaches one)"),
         *_orbit_block("orbit"),
+        Key("coexisting_orbits", "", "other periodic orbits solved at the same parameters, each an orbit block "
+            "(empty: none found)"),
+        *_orbit_block("coexisting_orbits[]"),
     ],
     "sweep": [
         *_common([], [], [
@@ -183,9 +191,6 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.operating_points[].label", "", "the drive condition"),
         Key("codesign.operating_points[].weight", "1", "weight in the objective"),
         Key("codesign.operating_points[].cost", "1", "the point's cost"),
-        Key("codesign.operating_points[].attracting", "", "a march from the orbit's neighbourhood returns to it"),
-        Key("codesign.operating_points[].march_distance", "1", "scaled distance the march ended from the orbit"),
-        Key("codesign.operating_points[].march_cycles", "", "cycles marched"),
         Key("codesign.operating_points[].verified_on", "", "the mesh of the verified orbit: intervals, note"),
         Key("codesign.operating_points[].verified_on.intervals", "", "collocation intervals"),
         Key("codesign.operating_points[].verified_on.note", "", "how the orbit was obtained"),

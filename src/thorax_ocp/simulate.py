@@ -110,6 +110,16 @@ class CycleIntegrator:
         xf = np.asarray(self.variational(x0=x0, p=p)["xf"]).ravel()
         return xf[nx:].reshape(nx, nx, order="F")
 
+    def states_at(self, z0, p, phases) -> np.ndarray:
+        """States (nx x n) at the given phases in [0, 2 pi] of the cycle from z0 (CVODES output at each)."""
+        grid, inverse = np.unique(np.asarray(phases, dtype=float), return_inverse=True)
+        later = grid[grid > 0]
+        function = ca.integrator("states_at", "cvodes", self._ode(), 0.0, later.tolist(), self._opts)
+        xs = np.asarray(function(x0=z0, p=p)["xf"]).reshape(self.model.nx, -1)
+        if later.size < grid.size:
+            xs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), xs])
+        return xs[:, inverse]
+
     def dense(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Phases, states (nx x n) and outputs (ny x n) on a uniform grid over [0, 2 pi)."""
         if samples not in self._dense:

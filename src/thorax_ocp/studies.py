@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import platform
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from importlib import metadata
 
 import casadi as ca
@@ -21,6 +21,7 @@ from .continuation import ContinuationSettings
 from .metrics import GRAM_FORCE, result_metrics
 from .model import PARAM_LAYOUT
 from .orbit import OrbitResult, OrbitSolver, VerificationOptions
+from .startup import Startup, reached_orbit, startup_of
 from .problem import ProblemSpec, parse_problem
 from .sweep import SweepResult, SweepSolver
 
@@ -50,11 +51,12 @@ def build_solver(spec: ProblemSpec) -> OrbitSolver:
     """The orbit solver of a problem (study `orbit`'s `solver: ipopt`: IPOPT alone)."""
     ipopt_only = spec.study.kind == "orbit" and spec.study.solver == "ipopt"
     return OrbitSolver(configure.model_structure(spec), configure.mesh(spec), verification_options(spec),
-                       newton=not ipopt_only)
+                       newton=not ipopt_only, max_intervals=spec.discretization.max_intervals)
 
 
-def orbit_block(result: OrbitResult, samples: dict | None) -> dict:
-    """The `orbit` mapping of a result file (without `samples` if None)."""
+def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | None = None) -> dict:
+    """The `orbit` mapping of a result file (without `samples` if None; `startup: null` without a
+    start-up march)."""
     metrics = result_metrics(result.metrics)
     metrics["floquet_multipliers"] = complex_pairs(result.floquet_multipliers)
     metrics["stable"] = result.stable
@@ -69,6 +71,7 @@ def orbit_block(result: OrbitResult, samples: dict | None) -> dict:
         },
         **({} if samples is None else {"samples": {k: np.asarray(v, dtype=float).tolist()
                                                    for k, v in samples.items() if k != "theta_e"}}),
+        "startup": None if startup is None else startup.block(),
     }
 
 
@@ -80,7 +83,8 @@ def complex_pairs(values) -> list[list[float]]:
 def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> dict:
     return {
         **_versions(),
-        "mesh": {"intervals": solver.mesh.intervals, "degree": solver.mesh.degree,
+        # the mesh the orbit verified on (finer than the problem's where it refined itself)
+        "mesh": {"intervals": int(result.orbit.widths.size), "degree": solver.mesh.degree,
                  "scheme": solver.mesh.scheme, "widths": result.solver["mesh"],
                  "smallest_interval": float(result.orbit.widths.min()),
                  "largest_interval": float(result.orbit.widths.max())},
@@ -114,7 +118,11 @@ def run_orbit(spec: ProblemSpec) -> StudyOutcome:
     """Study `orbit`: the periodic orbit of the problem, verified."""
     start = time.perf_counter()
     solver = build_solver(spec)
-    result = solver.solve(configure.parameter_vector(spec))
+    p = configure.parameter_vector(spec)
+    result = solver.solve(p)
+    startup, coexisting = None, []
+    if spec.study.startup:
+        result, startup, coexisting = reached_orbit(solver, p, result)
     samples = solver.samples(result, spec.study.samples)
     document = {
         "format": RESULT_FORMAT,
@@ -123,7 +131,9 @@ def run_orbit(spec: ProblemSpec) -> StudyOutcome:
                    "stable": result.stable},
         "problem": spec.to_dict(),
         "provenance": provenance(solver, result, time.perf_counter() - start),
-        "orbit": orbit_block(result, samples),
+        "orbit": orbit_block(result, samples, startup),
+        "coexisting_orbits": [orbit_block(other, solver.samples(other, spec.study.samples),
+                                          replace(startup, attracting=False)) for other in coexisting],
     }
     return StudyOutcome(result.success, document, result, solver.samples(result, PLOT_SAMPLES))
 
@@ -143,13 +153,14 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
     key = catalog.canonical_key_path(st.parameter)
     name, factor = configure.key_path_parameter(key)
     solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), name, factor,
-                         verification_options(spec))
+                         verification_options(spec), max_intervals=spec.discretization.max_intervals)
     result = solver.solve(configure.parameter_vector(spec), continuation_settings(spec), st.verify, progress)
     orbit_solver = solver.orbit_solver
 
     def orbit_entry(pt) -> dict:
         samples = orbit_solver.samples(pt.result, st.samples) if st.samples else None
-        block = orbit_block(pt.result, samples)
+        verified = st.startup and pt.result.status == "verified"
+        block = orbit_block(pt.result, samples, startup_of(orbit_solver, pt.result) if verified else None)
         return {"parameter": pt.parameter, **block, "stable": pt.stable,
                 "collocation_multipliers": complex_pairs(pt.collocation_multipliers),
                 "arclength": pt.arclength, "newton_iterations": pt.newton_iterations}
@@ -222,7 +233,8 @@ def codesign_solver(spec: ProblemSpec, custom=()) -> CodesignSolver:
                           configure.design_variables(spec, p), configure.operating_points(spec),
                           configure.objective(spec), configure.requirements(spec), list(custom),
                           verification_options(spec), ipopt={"max_iter": st.max_iterations},
-                          method=st.method, smoothing_schedule=st.smoothing_schedule)
+                          method=st.method, smoothing_schedule=st.smoothing_schedule,
+                          max_intervals=spec.discretization.max_intervals)
 
 
 def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
@@ -236,9 +248,8 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
     orbit_solver = solver.orbit_solver
     points = []
     for op, pt in zip(solver.points, result.points):
-        block = orbit_block(pt.orbit, orbit_solver.samples(pt.orbit, st.samples))
-        points.append({"label": op.label, "weight": op.weight, "cost": pt.cost, "attracting": pt.attracting,
-                       "march_distance": pt.march_distance, "march_cycles": pt.march_cycles,
+        block = orbit_block(pt.orbit, orbit_solver.samples(pt.orbit, st.samples), pt.startup)
+        points.append({"label": op.label, "weight": op.weight, "cost": pt.cost,
                        # the mesh of the verified orbit: finer than the study's where its residual missed
                        "verified_on": {"intervals": int(pt.orbit.orbit.widths.size), "note": pt.orbit.solver["start"]},
                        **block})
@@ -275,8 +286,7 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
     }
     if points:
         document["orbit"] = {k: v for k, v in points[0].items()
-                             if k not in ("label", "weight", "cost", "attracting", "march_distance", "march_cycles",
-                                          "verified_on")}
+                             if k not in ("label", "weight", "cost", "verified_on")}
     mechanism = mechanism_spec(spec, solver, result, dense) if result.points else None
     return StudyOutcome(result.success, document, result.points[0].orbit if result.points else None,
                         dense[0] if dense else {}, codesign=result, spec_document=mechanism)

@@ -19,6 +19,10 @@ class OrbitStudy(_Spec):
     solver: Literal["auto", "ipopt"] = Field("auto", description=(
         "auto: Newton's method on the square collocation equations first (condensed; full model), "
         "IPOPT where it fails; ipopt: IPOPT alone (the same equations, slower)"))
+    startup: bool = Field(True, strict=True, description=(
+        "march from rest (the mechanism's start-up) and report the orbit it reaches as `orbit`, any "
+        "other solved orbit under `coexisting_orbits`; false: the orbit solved from the problem, "
+        "`startup: null`"))
 
 
 class SweepStudy(_Spec):
@@ -51,6 +55,9 @@ class SweepStudy(_Spec):
         "only the ends, the special points and the branch points either side of them, or none "
         "(multipliers of the collocation monodromy)"))
     samples: Int = Field(0, ge=0, description="time samples written per orbit (0: none)")
+    startup: bool = Field(False, strict=True, description=(
+        "march from rest at every CVODES-verified branch point and say whether it ends there "
+        "(`startup` of each orbit; false: `startup: null`)"))
 
     @field_validator("parameter")
     @classmethod

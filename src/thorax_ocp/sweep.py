@@ -95,9 +95,10 @@ class SweepSolver:
     """Orbit solver plus continuation for one model structure, mesh and parameter."""
 
     def __init__(self, structure: ModelStructure, mesh: Mesh, parameter: str, factor: float,
-                 verification: VerificationOptions = VerificationOptions(), jit: bool | None = None):
+                 verification: VerificationOptions = VerificationOptions(), jit: bool | None = None,
+                 max_intervals: int | None = None):
         start = time.perf_counter()
-        self.orbit_solver = OrbitSolver(structure, mesh, verification)
+        self.orbit_solver = OrbitSolver(structure, mesh, verification, max_intervals=max_intervals)
         self.newton = PeriodicNewton(self.orbit_solver.model, mesh, parameter, factor, jit=jit)
         self.tracer = ContinuationTracer(self.newton)
         self._fold_integrator = self.orbit_solver.integrator.with_tolerance(FOLD_CHECK_TOLERANCE)

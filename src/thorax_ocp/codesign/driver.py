@@ -28,9 +28,9 @@ import numpy as np
 
 from ..collocation import Mesh
 from ..model import PARAM_LAYOUT, ModelStructure
-from ..orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
-from ..simulate import march_to_steady_state
+from ..orbit import Orbit, OrbitSolver, VerificationOptions
 from ..solver import SolveStats
+from ..startup import startup_of
 from . import sensitivities as _sensitivities
 from .nlp import CodesignNLP
 from .reduced import ReducedSpace
@@ -44,15 +44,11 @@ MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re
 DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it,
 COST_CHANGE = 1e-4          # and so does one that changes the optimal cost by less than this (relative; case A
                             # stopped at 0.303736 with 1e-3, 9e-4 above where the next passes go, 0.303080)
-MARCH_TOLERANCE = 1e-6      # cycle-map change ending the march from rest (ATTRACTION x this at least)
-MARCH_INTEGRATOR_TOLERANCE = 1e-9   # its CVODES tolerance (100x below: at 1e-8 a march to 1e-7 met the noise)
-MARCH_CYCLES = 1000
 EPS_THETA = PARAM_LAYOUT.index("eps_theta")
 #: eps_theta (rad) the design passes through before the model's own: the stiff lock's smoothing at
 #: 1e-3 leaves the cost of a 300-interval orbit rough at the 1e-3 scale of the scaled design
 SMOOTHING_SCHEDULE = (1e-2,)
-REFINEMENT = 2              # an optimum whose orbit misses the periodicity tolerance is verified on a finer mesh
-ATTRACTION = 10.0           # the march ends within this many periodicity residuals of x(0)
+
 
 @dataclass
 class _Run:
@@ -79,12 +75,11 @@ class CodesignSolver(CodesignNLP):
                  points: list[OperatingPoint], objective: Objective = Objective(),
                  requirements: Requirements = Requirements(), custom: list[CustomTerm] = (),
                  verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
-                 method: Literal["auto", "reduced", "full"] = "auto", smoothing_schedule=SMOOTHING_SCHEDULE):
+                 method: Literal["auto", "reduced", "full"] = "auto", smoothing_schedule=SMOOTHING_SCHEDULE,
+                 max_intervals: int | None = None):
         build_start = time.perf_counter()
         self.trust_radius = TRUST_RADIUS
-        self.orbit_solver = OrbitSolver(structure, mesh, verification)
-        self._fine_solver = None                # the verification's finer mesh (`_refined`), built on first use
-        self._march_integrator = None           # the march from rest of the verification (`_verify`)
+        self.orbit_solver = OrbitSolver(structure, mesh, verification, max_intervals=max_intervals)
         stability = requirements.max_floquet_modulus is not None
         if stability and method == "full":
             raise ValueError("max_floquet_modulus needs method 'reduced' (or 'auto'): the full space has no "
@@ -266,34 +261,16 @@ class CodesignSolver(CodesignNLP):
         return run
 
     def _verify(self, orb: Orbit, cost: float, verify: bool) -> PointResult:
-        """Verification of the orbit (module `orbit`) and CVODES time-marching from rest: the orbit is
-        the attracting steady state if the march ends on it (within ATTRACTION x its residual)."""
+        """Verification of the orbit (module `orbit`; where its residual misses the tolerance, re-solved
+        on finer meshes, `OrbitSolver.refined`) and its start-up from rest (module `startup`)."""
         result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
         if result.status == "not_periodic":
-            result = self._refined(orb, result)
-        if not verify:
-            return PointResult(result, cost, True, float("nan"), 0)
-        if self._march_integrator is None:
-            self._march_integrator = self.orbit_solver.integrator.with_tolerance(MARCH_INTEGRATOR_TOLERANCE)
-        march = march_to_steady_state(self._march_integrator, orb.p, np.zeros(self.model.nx), tol=MARCH_TOLERANCE,
-                                      max_cycles=MARCH_CYCLES)
-        distance = float(np.linalg.norm(march.initial_state - result.orbit.Z[:, 0])) if march.success else float("inf")
-        threshold = ATTRACTION * max(result.periodicity_residual, MARCH_TOLERANCE)
-        return PointResult(result, cost, bool(march.success and distance < threshold), distance, march.cycles)
-
-    def _refined(self, orb: Orbit, coarse: OrbitResult) -> OrbitResult:
-        """The optimum's orbit re-solved on a mesh REFINEMENT times finer (adapted to it, warm-started
-        from it), where the optimisation mesh's CVODES residual misses the tolerance (the lock's ringing:
-        see the README's *Accuracy*); `coarse` if that orbit does not verify either."""
-        if self._fine_solver is None:
-            mesh = replace(self.mesh, intervals=REFINEMENT * self.mesh.intervals)
-            self._fine_solver = OrbitSolver(self.orbit_solver.structure, mesh, self.orbit_solver.verification)
-        result = self._fine_solver.solve(orb.p, warm=orb)
-        if not result.success:
-            return coarse
-        return replace(result, solver={**result.solver, "start": (
-            f"codesign optimum, re-solved on {self._fine_solver.mesh.intervals} intervals: on "
-            f"{self.mesh.intervals} its residual {coarse.periodicity_residual:.1e} missed the tolerance")})
+            fine, _ = self.orbit_solver.refined(result)
+            if fine.success:
+                result = replace(fine, solver={**fine.solver, "start": (
+                    f"codesign optimum, re-solved on {fine.orbit.widths.size} intervals: on "
+                    f"{self.mesh.intervals} its residual {result.periodicity_residual:.1e} missed the tolerance")})
+        return PointResult(result, cost, startup_of(self.orbit_solver, result) if verify else None)
 
     def sensitivities(self, stats: SolveStats, orbits: list[Orbit], floquet=(np.zeros(0), np.zeros(0))) -> list[dict]:
         """d(optimal cost)/d(bound) of every active design bound and requirement (`sensitivities`)."""

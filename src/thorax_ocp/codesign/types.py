@@ -14,6 +14,7 @@ import numpy as np
 
 from ..metrics import GRAM_FORCE
 from ..orbit import OrbitResult
+from ..startup import Startup
 
 OBJECTIVES = ("eq5", "max_lift", "max_lift_to_drag", "min_power")
 #: lifted cycle means of every operating point
@@ -106,9 +107,12 @@ class PointResult:
 
     orbit: OrbitResult
     cost: float
-    attracting: bool              # CVODES from rest reaches this orbit
-    march_distance: float         # scaled-state distance of the marched steady state from x(0)
-    march_cycles: int
+    startup: Startup | None       # the march from rest (None: not verified)
+
+    @property
+    def attracting(self) -> bool:
+        """Start-up from rest reaches this orbit (True where it was not marched)."""
+        return self.startup is None or self.startup.attracting
 
 
 @dataclass(frozen=True)

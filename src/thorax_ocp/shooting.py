@@ -1,0 +1,70 @@
+"""Periodic orbits by shooting on the CVODES cycle map `z(2 pi) = Phi(z(0))` (docs/model.md §6).
+
+`shoot` is the fallback of `orbit.OrbitSolver` where the collocation equations do
+not converge on any mesh up to the cap. The paper's lock form jumps by K_r3 theta_r*
+within eps_theta of the stop (docs/model.md §4): each contact is a stiff impact that
+lasts about 1e-3 of the cycle, and Newton's method and IPOPT on the collocation
+equations stall even from the exact orbit (their steps carry nodes deep into the
+saturated switch, where the wall's stiffness vanishes from the Jacobian). CVODES's error
+control resolves each impact in time. From a seed state the map is iterated until it
+moves the state by less than SHOOT_MARCH_CHANGE (stable orbits attract; the lock's
+orbits have multipliers of 0.1-0.5), then Newton's method `z <- z - (M - I)^-1 (Phi(z) -
+z)` (M the monodromy from the variational equations) converges to the fixed point.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .native import concurrently
+from .simulate import CycleIntegrator
+
+SHOOT_MARCH_CYCLES = 60         # cycles marched at most before Newton's method takes over
+SHOOT_MARCH_CHANGE = 1e-4       # ... or once the cycle map moves the state by less
+SHOOT_MAX_ITER = 8              # Newton iterations on the cycle map
+SHOOT_TOLERANCE = 1e-6          # converged when the cycle map misses the state by less (CVODES's own
+                                # round-off at 1e-10 is 1e-8-1e-7 on the paper lock)
+
+
+@dataclass(frozen=True)
+class Shot:
+    """Outcome of `shoot`: the fixed point z (scaled state at tau = 0) if `success`."""
+
+    success: bool
+    message: str
+    state: np.ndarray
+    residual: float             # ||Phi(z) - z||
+    cycles: int                 # cycles marched
+    iterations: int             # Newton iterations
+
+
+def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
+          march: CycleIntegrator | None = None) -> Shot:
+    """The periodic orbit through the fixed point of the cycle map near the orbit reached from z0;
+    `march`: the integrator of the march (default `integrator`, that of Newton's method)."""
+    z = np.asarray(z0, dtype=float)
+    cycles = 0
+    try:
+        for cycles in range(1, SHOOT_MARCH_CYCLES + 1):
+            z_next, _ = (march or integrator).cycle(z, p)
+            change = float(np.linalg.norm(z_next - z))
+            z = z_next
+            if change < SHOOT_MARCH_CHANGE or not np.all(np.isfinite(z)):
+                break
+        residual = np.inf
+        for iteration in range(SHOOT_MAX_ITER + 1):
+            (z_next, _), monodromy = concurrently(lambda: integrator.cycle(z, p), lambda: integrator.monodromy(z, p))
+            r = z_next - z
+            residual = float(np.linalg.norm(r))
+            if residual < SHOOT_TOLERANCE or iteration == SHOOT_MAX_ITER:
+                break
+            z = z - np.linalg.solve(monodromy - np.eye(z.size), r)
+    except (RuntimeError, np.linalg.LinAlgError) as err:
+        return Shot(False, f"shooting failed: {err}", z, np.inf, cycles, 0)
+    if residual < SHOOT_TOLERANCE:
+        return Shot(True, "cycle map converged", z, residual, cycles, iteration)
+    return Shot(False, f"Newton's method on the cycle map stalled at {residual:.1e}", z, residual, cycles, iteration)
+
+
+__all__ = ["Shot", "shoot"]
