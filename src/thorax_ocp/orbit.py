@@ -165,19 +165,23 @@ class OrbitSolver:
 
         First on this mesh (`solve_on_mesh`). An orbit that converges but misses x(0) by more
         than the periodicity tolerance is re-solved on a mesh twice as fine, adapted to it and
-        warm-started from it, and so on up to `max_intervals`. Where the collocation does not
-        converge (with `fallbacks`), the orbit is found by shooting on the CVODES cycle map
-        (`shooting.shoot`) from `state`, the warm orbit's x(0), or rest, and sampled on this mesh.
+        warm-started from it, and so on up to `max_intervals`. Where that does not verify an orbit
+        (with `fallbacks`), the orbit is found by shooting on the CVODES cycle map (`shooting.shoot`)
+        from the last orbit's x(0) (if it converged), or `state`, the warm orbit's x(0), or rest,
+        and sampled on this mesh.
         `state` (scaled x(0)): start from CVODES cycles from it instead of the problem alone.
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
         result = self.solve_on_mesh(p, warm, widths, fallbacks, state)
         tried = [f"{self.mesh.intervals} intervals: {result.status}"]
-        result, finer = self.refined(result, fallbacks)
+        result, finer = self.refined(result)
         tried += finer
-        if fallbacks and result.status in ("not_converged", "verification_failed"):
-            z0 = state if state is not None else (warm.Z[:, 0] if warm is not None else np.zeros(self.model.nx))
+        if fallbacks and not result.success:
+            if result.status == "not_periodic":      # past the cap, or a finer mesh did not converge
+                z0 = result.orbit.Z[:, 0]
+            else:
+                z0 = state if state is not None else (warm.Z[:, 0] if warm is not None else np.zeros(self.model.nx))
             shot = self.shooting(p, z0, t0)
             tried.append(f"shooting: {shot.status}")
             result = shot if shot.success else result
@@ -186,14 +190,14 @@ class OrbitSolver:
                                              "total_time_s": time.perf_counter() - t0})
         return result
 
-    def refined(self, result: OrbitResult, fallbacks: bool = True) -> tuple[OrbitResult, list[str]]:
+    def refined(self, result: OrbitResult) -> tuple[OrbitResult, list[str]]:
         """A converged orbit that misses x(0) (`not_periodic`) re-solved on meshes twice, four times, ...
-        as fine (adapted to it, warm-started) up to `max_intervals`, until one verifies; the last
-        converged result, and what each mesh gave."""
+        as fine (adapted to it, warm-started; without the slow fallbacks of a cold solve) up to
+        `max_intervals`, until one verifies; the last converged result, and what each mesh gave."""
         solver, tried = self, []
         while result.status == "not_periodic" and 2 * solver.mesh.intervals <= self.max_intervals:
             solver = solver.finer
-            fine = solver.solve_on_mesh(result.orbit.p, result.orbit, fallbacks=fallbacks)
+            fine = solver.solve_on_mesh(result.orbit.p, result.orbit, fallbacks=False)
             tried.append(f"{solver.mesh.intervals} intervals: {fine.status}")
             if fine.status == "not_converged":
                 break

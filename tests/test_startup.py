@@ -1,0 +1,145 @@
+"""Which orbit the mechanism runs, on any wing: start-up from rest, coexisting orbits, self-refining
+meshes and the shooting fallback (modules `startup`, `shooting`, `orbit`).
+
+The reference is CVODES time-marching from rest until the cycle map changes the state by less than
+1e-8 (`orbit.reference_steady_state`), independent of the collocation and of the study's own start-up
+march (which stops within the orbit's accuracy). Both wings are full models with the paper's lock form,
+from a random draw around docs/model.md §8."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import yaml
+
+from thorax_ocp import configure, startup
+from thorax_ocp.api import Problem
+from thorax_ocp.orbit import OrbitSolver, reference_steady_state
+from thorax_ocp.seeds import adapted_widths
+from thorax_ocp.studies import build_solver
+
+from conftest import ROOT
+
+GRAM = 9.80665e-3
+#: collocation does not converge on its lock's impacts on any mesh: the orbit comes from shooting
+PAPER_LOCK = {"wing": {"span": 0.1369, "chord": 0.01884, "elements": 13},
+              "flap_spring": {"K1": 0.01198, "K2": 0.002943},
+              "rotation_spring": {"K1": 2.151e-4, "K2": 6.505e-5, "K3": 0.3065, "lock_form": "paper",
+                                  "damping": 2.167e-7},
+              "alpha_star_deg": 17.70, "excitation": {"amplitude_deg": 30.82, "frequency_hz": 13.93}}
+#: two stable period-1 orbits, about 4 deg of stroke apart; the problem's own solve finds the one
+#: start-up from rest does not reach
+COEXISTING = {"wing": {"span": 0.1374, "chord": 0.01584, "elements": 9},
+              "flap_spring": {"K1": 0.01083, "K2": 0.002361},
+              "rotation_spring": {"K1": 9.463e-5, "K2": 8.765e-5, "K3": 0.1176, "lock_form": "paper",
+                                  "damping": 2.008e-7},
+              "alpha_star_deg": 18.01, "excitation": {"amplitude_deg": 26.76, "frequency_hz": 14.52}}
+
+
+def problem(tmp_path, name: str, model: dict, **sections) -> Problem:
+    data = yaml.safe_load((ROOT / "problems" / "delaware_case_a.yaml").read_text())
+    data["name"] = name
+    for key, value in model.items():
+        data["model"][key] = {**data["model"][key], **value} if isinstance(value, dict) else value
+    data.update(sections)
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return Problem.from_yaml(path)
+
+
+def marched(prob: Problem, z0=None):
+    """CVODES from rest (or z0) to a cycle-map change of 1e-8."""
+    march = reference_steady_state(build_solver(prob.spec), configure.parameter_vector(prob.spec), z0=z0,
+                                   max_cycles=600)
+    assert march.success, march.message
+    return march
+
+
+def assert_matches(metrics: dict, march, stroke_deg: float):
+    """Stroke within 0.2 deg, mean lift and aero power within 0.5 %."""
+    assert metrics["mean_lift_gf"] == pytest.approx(march.means["lift"] / GRAM, rel=5e-3)
+    assert metrics["aero_power_W"] == pytest.approx(march.means["aero_power"], rel=5e-3)
+    assert metrics["stroke_amplitude_deg"] == pytest.approx(stroke_deg, abs=0.2)
+
+
+def stroke_of(prob: Problem, march) -> float:
+    """Stroke amplitude (deg) of the marched cycle, from dense CVODES output."""
+    solver = build_solver(prob.spec)
+    _, zs, _ = solver.integrator.dense(march.initial_state, configure.parameter_vector(prob.spec), 4000)
+    return float(np.degrees(zs[0].max() - zs[0].min()) / 2)
+
+
+def scaled(initial_state, frequency_hz: float) -> np.ndarray:
+    omega = 2 * np.pi * frequency_hz
+    x = np.asarray(initial_state, dtype=float)
+    return np.array([x[0], x[1], x[2] / omega, x[3] / omega])
+
+
+def test_paper_lock_orbit_from_the_problem_alone(tmp_path):
+    prob = problem(tmp_path, "paper_lock", PAPER_LOCK)
+    outcome = prob.solve()
+    doc = outcome.document
+    assert doc["status"]["success"] and doc["orbit"]["metrics"]["stable"]
+    assert doc["provenance"]["solver"]["method"] == "shooting"
+    assert doc["orbit"]["metrics"]["periodicity_residual"] < 1e-6
+    assert doc["orbit"]["startup"]["attracting"] and doc["coexisting_orbits"] == []
+    march = marched(prob)
+    assert_matches(doc["orbit"]["metrics"], march, stroke_of(prob, march))
+
+
+def test_coexisting_orbits_report_the_one_start_up_reaches(tmp_path):
+    prob = problem(tmp_path, "coexisting", COEXISTING)
+    doc = prob.solve().document
+    assert doc["status"]["success"]
+    orbit, (other,) = doc["orbit"], doc["coexisting_orbits"]
+    assert orbit["startup"]["attracting"] and not other["startup"]["attracting"]
+    assert orbit["metrics"]["stable"] and other["metrics"]["stable"]
+    march = marched(prob)
+    assert_matches(orbit["metrics"], march, stroke_of(prob, march))
+    gap = other["metrics"]["stroke_amplitude_deg"] - orbit["metrics"]["stroke_amplitude_deg"]
+    assert abs(gap) > 2
+    # the other orbit is a steady state too: a march from its x(0) stays on it
+    stay = marched(prob, z0=scaled(other["initial_state"], other["frequency_hz"]))
+    assert_matches(other["metrics"], stay, stroke_of(prob, stay))
+    # without start-up, the orbit solved from the problem alone, and nothing said about start-up
+    off = problem(tmp_path, "coexisting_off", COEXISTING, study={"kind": "orbit", "startup": False}).solve()
+    assert off.document["orbit"]["startup"] is None and off.document["coexisting_orbits"] == []
+    assert off.document["orbit"]["metrics"]["stroke_amplitude_deg"] == pytest.approx(
+        other["metrics"]["stroke_amplitude_deg"], abs=0.05)
+
+
+def test_start_up_that_settles_on_no_period_one_orbit_says_so(tmp_path, monkeypatch):
+    """Start-up cut to 2 cycles has not settled: the result keeps the solved orbit and says so."""
+    monkeypatch.setattr(startup, "STARTUP_CYCLES", 2)
+    doc = problem(tmp_path, "case_a", {}).solve().document
+    assert doc["status"]["success"]
+    assert doc["orbit"]["startup"] == {"attracting": False, "cycles": 2}
+    assert doc["orbit"]["metrics"]["floquet_multipliers"] and doc["coexisting_orbits"] == []
+
+
+def test_mesh_refines_itself_up_to_the_cap(tmp_path):
+    """Case A at a periodicity tolerance of 3e-3 on the 300 intervals adapted to its seed: the lock's
+    ringing leaves a residual of about 6e-3 there; the solve goes on to 600 intervals, where it
+    verifies. Capped at 300, the solve fails (without fallbacks), or finds the orbit by shooting."""
+    prob = problem(tmp_path, "refined", {}, verification={"periodicity_tolerance": 3e-3})
+    spec, p = prob.spec, configure.parameter_vector(prob.spec)
+
+    def solver(cap: int) -> OrbitSolver:
+        return OrbitSolver(configure.model_structure(spec), configure.mesh(spec),
+                           build_solver(spec).verification, max_intervals=cap)
+
+    fine = solver(2400)
+    adapted = adapted_widths(fine.model, fine._seed(p)[0], p, 300)
+    coarse = fine.solve_on_mesh(p, widths=adapted)
+    assert coarse.status == "not_periodic" and coarse.periodicity_residual > 3e-3
+    result = fine.solve(p, widths=adapted)
+    assert result.success and result.orbit.widths.size == 600 and result.periodicity_residual < 3e-3
+    assert result.solver["meshes"] == ["300 intervals: not_periodic", "600 intervals: verified"]
+    march = marched(prob)
+    assert result.metrics["mean_lift"] == pytest.approx(march.means["lift"], rel=5e-3)
+    assert result.metrics["aero_power"] == pytest.approx(march.means["aero_power"], rel=5e-3)
+    failed = solver(300).solve(p, widths=adapted, fallbacks=False)
+    assert failed.status == "not_periodic" and failed.orbit.widths.size == 300
+    shot = solver(300).solve(p, widths=adapted)
+    assert shot.success and shot.solver["method"] == "shooting"
+    assert shot.solver["meshes"] == ["300 intervals: not_periodic", "shooting: verified"]
+    assert shot.metrics["mean_lift"] == pytest.approx(march.means["lift"], rel=1e-5)
