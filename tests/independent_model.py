@@ -289,6 +289,7 @@ class March:
     damping_power_W: float = math.nan
     input_power_W: float = math.nan
     rotation_amplitude_deg: float = math.nan
+    energy_balance_error: float = math.nan     # (P_in - P_a - P_damp)/|P_in|, a check of the integration
     max_multiplier: float = math.nan      # largest |eigenvalue| of the cycle map's Jacobian
     stable: bool | None = None
     initial_state: list = field(default_factory=list)   # x at t = 0 of the last cycle
@@ -326,17 +327,26 @@ def _extremum(samples: np.ndarray, k: int) -> float:
     return b - 0.25 * (a - c) * s
 
 
-def march_from_rest(design: Design | Mapping, tol: float = 1e-10, change_tol: float = 1e-8,
-                    max_cycles: int = 3000, max_period: int = 8, max_steps: int = 10 ** 7,
-                    multipliers: bool = True) -> March:
-    """March from x = 0 at t = 0 (theta_e = +Theta_e) with IDAS, one drive cycle at a time.
+def march_from_rest(design: Design | Mapping, **options) -> March:
+    """`march` from x = 0 at t = 0 (theta_e = +Theta_e): the steady state start-up reaches."""
+    return march(design, np.zeros(4), **options)
+
+
+def march(design: Design | Mapping, x0, tol: float = 1e-10, change_tol: float = 1e-8,
+          max_cycles: int = 3000, max_period: int = 8, max_steps: int = 10 ** 7,
+          multipliers: bool = True, split_factor: float = 100.0) -> March:
+    """March from x(0) = x0 (rad, rad/s) at t = 0 with IDAS, one drive cycle at a time.
 
     `design`: a Design or a problem file's `model` mapping. Each cycle is integrated at IDAS
     rel/abs tolerance `tol`. The march has converged when one cycle changes the scaled state
     ``z = (theta_f, theta_r, dtheta_f/omega_e, dtheta_r/omega_e)`` (docs/model.md §1, the norm of
     the package's periodicity residual) by ``||z_k+1 - z_k||_2 < change_tol``. It stops without
-    convergence when ``||z_k - z_k-n||_2 < change_tol`` for some 2 <= n <= max_period (a period-n
-    orbit), or after `max_cycles` (quasi-periodic, chaotic, or too slow). Then one more cycle is
+    convergence when ``||z_k - z_k-n||_2 < change_tol`` for some 2 <= n <= max_period while each of
+    the last n cycles still changes z by more than ``split_factor * change_tol`` (a period-n orbit;
+    the second condition keeps a fixed point approached through a multiplier mu, where the ratio
+    ``||z_k - z_k-1|| / ||z_k - z_k-n||`` tends to ``|mu - 1| / |mu^n - 1|``, e.g. 1/|1 + mu| for n = 2,
+    from passing for one unless mu^n is within about 1/split_factor of 1), or after `max_cycles`
+    (quasi-periodic, chaotic, or too slow). Then one more cycle is
     integrated with SAMPLES uniform outputs and quadratures: the §6 cycle means (the lift, |drag|
     and powers integrated over the cycle, divided by T) and the stroke amplitude
     ``(max theta_f - min theta_f)/2`` of the samples (each extreme refined by a parabola through
@@ -347,7 +357,7 @@ def march_from_rest(design: Design | Mapping, tol: float = 1e-10, change_tol: fl
     d = design if isinstance(design, Design) else Design.from_model(design)
     cycle, dense = _integrators(d, tol, max_steps)
     w = d.omega_e
-    x = np.zeros(4)
+    x = np.array(x0, dtype=float).ravel()
     history = [_scaled(x, w)]
     period, change, message = None, math.inf, ""
     k = 0
@@ -365,7 +375,9 @@ def march_from_rest(design: Design | Mapping, tol: float = 1e-10, change_tol: fl
                 period = 1
                 break
             found = next((n for n in range(2, max_period + 1) if len(history) > n
-                          and np.linalg.norm(z - history[-1 - n]) < change_tol), None)
+                          and np.linalg.norm(z - history[-1 - n]) < change_tol
+                          and min(np.linalg.norm(history[-1 - j] - history[-2 - j]) for j in range(n))
+                          > split_factor * change_tol), None)
             if found:
                 period = found
                 break
@@ -417,5 +429,7 @@ def _cycle_metrics(d: Design, dense: ca.Function, x0: np.ndarray, result: March)
     result.mean_lift_N, result.mean_drag_N, result.aero_power_W, result.damping_power_W, result.input_power_W = (
         float(v) for v in means)
     result.mean_lift_gf = result.mean_lift_N / GF
+    result.energy_balance_error = float((result.input_power_W - result.aero_power_W - result.damping_power_W)
+                                        / abs(result.input_power_W))
     result.rotation_amplitude_deg = float(np.max(np.abs(xs[1])) / DEG)
 
