@@ -21,6 +21,9 @@ Classification (`classify`):
                   reaches none (orbit.startup.attracting false).
   honest_failure  status.success false: the tool says it failed (also: no result file at all).
   wrong           status.success true but disagreeing.
+Each wrong design with an orbit is then diagnosed by marching the independent model from the
+tool's x(0): it stays there (a second stable steady state that start-up from rest does not
+reach), returns to the start-up steady state (the tool's metrics are inaccurate), or neither.
 
 Run: python benchmarks/bench_robustness.py [--designs 30] [--seed 1] [--only stop|paper]
                                            [--report PATH] [--keep DIR] [--jobs 2]
@@ -139,6 +142,37 @@ def reference(job: tuple[dict, int]) -> dict:
         return independent_model.march_from_rest(problem["model"], max_cycles=max_cycles).as_dict()
     except Exception as error:          # reported, never fatal for the benchmark
         return {"converged": False, "period": None, "failed": True, "message": f"reference failed: {error!r}"}
+
+
+def from_tool_state(job: tuple[dict, list, int]) -> dict:
+    """The independent march from the tool's x(0) (a worker process): is its orbit an attractor?"""
+    problem, x0, max_cycles = job
+    try:
+        return independent_model.march(problem["model"], x0, max_cycles=max_cycles).as_dict()
+    except Exception as error:
+        return {"converged": False, "period": None, "failed": True, "message": f"march failed: {error!r}"}
+
+
+def agrees(metrics: dict, ref: dict) -> bool:
+    return (abs(metrics["stroke_amplitude_deg"] - ref["stroke_amplitude_deg"]) <= TOLERANCES["stroke_amplitude_deg"]
+            and _relative(metrics["mean_lift_N"], ref["mean_lift_N"]) <= TOLERANCES["mean_lift_rel"]
+            and _relative(metrics["aero_power_W"], ref["aero_power_W"]) <= TOLERANCES["aero_power_rel"])
+
+
+def diagnosis(item: dict, march: dict) -> str:
+    """Where the independent model goes from the tool's x(0), for a wrong design."""
+    metrics = item["tool"]["result"]["orbit"]["metrics"]
+    ref = item["reference"]
+    if not march.get("converged"):
+        return f"from the tool's x(0) the reference reaches no period-1 steady state: {march['message']}"
+    found = (f"(from the tool's x(0) the reference settles at {march['stroke_amplitude_deg']:.2f} deg, "
+             f"{march['mean_lift_gf']:.3f} gf, {march['aero_power_W']:.4f} W, |mu| {march['max_multiplier']:.2f}, "
+             f"after {march['cycles']} cycles)")
+    if agrees(metrics, march) and not (ref.get("converged") and agrees(march, ref)):
+        return "the tool's orbit is a second stable steady state of the model; start-up from rest reaches another " + found
+    if ref.get("converged") and agrees(march, ref):
+        return "the tool's orbit is the start-up steady state, its metrics inaccurate " + found
+    return "the tool's orbit is not a steady state of the model " + found
 
 
 def solve(problem_path: Path, out: Path, env: dict, timeout: float) -> dict:
@@ -278,6 +312,16 @@ def main(argv: list[str] | None = None) -> None:
                     "class": kind, "reasons": reasons}
             print(line(item), flush=True)
             items.append(item)
+    suspects = [item for item in items if item["class"] == "wrong"
+                and ((item["tool"]["result"] or {}).get("orbit") or {}).get("initial_state")]
+    if suspects:
+        jobs = [(item["problem"], item["tool"]["result"]["orbit"]["initial_state"], args.max_cycles)
+                for item in suspects]
+        with ProcessPoolExecutor(max_workers=max(1, args.jobs), mp_context=multiprocessing.get_context("spawn")) as pool:
+            for item, march in zip(suspects, pool.map(from_tool_state, jobs)):
+                item["from_tool_state"] = march
+                item["diagnosis"] = diagnosis(item, march)
+                print(f"{item['index']:3d} {item['lock_form']:5s} wrong: {item['diagnosis']}", flush=True)
     total_s = time.perf_counter() - started
 
     count = {k: sum(item["class"] == k for item in items) for k in ("right", "honest_failure", "wrong")}
