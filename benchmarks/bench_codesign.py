@@ -208,8 +208,9 @@ def report(solver: CodesignSolver, result, ocp_s: float, objective: MarchObjecti
         rho = np.max(np.abs(orbit.floquet_multipliers)) if len(orbit.floquet_multipliers) else float("nan")
         print(f"ocp optimum: lift {lift:.4g} gf (collocation), periodicity residual "
               f"{orbit.periodicity_residual:.1e} (verified {orbit.success}), max |Floquet multiplier| {rho:.4g}, stable {orbit.stable}, "
-              f"attracting {pt.attracting} (march from rest {pt.march_cycles} cycles, distance "
-              f"{pt.march_distance:.1e})")
+              f"attracting {pt.attracting} (start-up from rest: "
+              f"{pt.startup.cycles if pt.startup else 0} cycles, distance "
+              f"{pt.startup.distance if pt.startup else float('nan'):.1e})")
     else:
         stable = False
         print("ocp optimum: none (no verified point)")
