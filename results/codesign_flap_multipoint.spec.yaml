@@ -20,7 +20,7 @@ model:
   aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
   excitation: {amplitude_deg: 30.0, frequency_hz: 9.0}
   smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-discretization: {intervals: 100, degree: 3, scheme: radau}
+discretization: {intervals: 100, degree: 3, scheme: radau, max_intervals: 2400}
 verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
 study: {kind: orbit, samples: 201}
 mechanism:

@@ -25,7 +25,7 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 100, degree: 3, scheme: radau}
+  discretization: {intervals: 100, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study:
     kind: codesign
@@ -54,15 +54,15 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 2.7065725769998608, constraint_violation: 4.047109869453891e-15, passes: 2,
-    wall_time_s: 2.817319098000098, method: full}
+    iterations: 40, solve_time_s: 1.9771444070011057, constraint_violation: 4.047109869453891e-15, passes: 2,
+    wall_time_s: 2.0960393369987287, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 1.343343533999814
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 4.358354942999995
-  date: '2026-12-17T15:43:30Z'
+  build_time_s: 0.9653160180005216
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 3.182426781000686
+  date: '2026-12-17T17:35:13Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315664, initial_value: -0.2477143715098205}
   variables:
@@ -72,9 +72,6 @@ codesign:
   - label: 9 Hz
     weight: 1.0
     cost: -4.953201753809772
-    attracting: true
-    march_distance: 2.195655695969798e-06
-    march_cycles: 13
     verified_on: {intervals: 100, note: codesign optimum}
     frequency_hz: 9.0
     initial_state: [-0.224383265539548, -1.1344640094764702, 88.14607580561199, 0.0]
@@ -354,12 +351,10 @@ codesign:
         0.03674011322521735, 0.03786351209592678, 0.03891588594729251, 0.03989343553999749, 0.04079279671026701,
         0.04161106150015165, 0.042345757025439405, 0.04299485846339614, 0.04355676447100065, 0.04403030302339033,
         0.044414704697098045, 0.044709602460587465]
+    startup: {attracting: true, cycles: 9}
   - label: 10 Hz
     weight: 1.0
     cost: -3.6616302524556024
-    attracting: true
-    march_distance: 6.017101870227093e-07
-    march_cycles: 14
     verified_on: {intervals: 100, note: codesign optimum}
     frequency_hz: 10.0
     initial_state: [-0.8313922246524343, -1.1344640034642908, 56.99599203113644, 0.0]
@@ -630,12 +625,10 @@ codesign:
         0.007021179932233411, 0.007955716919702803, 0.008930321339983812, 0.009940371142765837, 0.010981043276749522,
         0.012047356809971967, 0.013134199799404991, 0.01423637480603428, 0.015348624196255527, 0.016465676454208062,
         0.017582268713406783, 0.018693192355168194]
+    startup: {attracting: true, cycles: 10}
   - label: 11 Hz
     weight: 1.0
     cost: -2.1251519159415664
-    attracting: true
-    march_distance: 3.91530527037983e-07
-    march_cycles: 19
     verified_on: {intervals: 100, note: codesign optimum}
     frequency_hz: 11.0
     initial_state: [-0.764728177240865, -1.1344639583514582, 24.604036674140467, 0.0]
@@ -917,13 +910,14 @@ codesign:
         4.5776765384689225e-05, 0.00012532498029217652, 0.00024432546892437897, 0.0004027165195340218,
         0.0006002157365560815, 0.0008363207746743272, 0.0011103117953092068, 0.0014212551390212936, 0.001768009166757814,
         0.0021492305848215825, 0.002563383589068063, 0.0030087484503382635, 0.003483433747081569]
+    startup: {attracting: true, cycles: 13}
   sensitivities:
   - {constraint: K_f2 lower bound, point: null, bound: 0.0, value: 7.728176596993164e-15, d_cost_d_bound: 1293.9662900312637,
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846635,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 2.7065725769998608, constraint_violation: 4.047109869453891e-15,
-    passes: 2, wall_time_s: 2.817319098000098, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 1.9771444070011057, constraint_violation: 4.047109869453891e-15,
+    passes: 2, wall_time_s: 2.0960393369987287, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811758, K_f2: 7.728176596993164e-15}
@@ -1206,3 +1200,4 @@ orbit:
       0.034297664242083636, 0.035549939959043216, 0.03674011322521735, 0.03786351209592678, 0.03891588594729251,
       0.03989343553999749, 0.04079279671026701, 0.04161106150015165, 0.042345757025439405, 0.04299485846339614,
       0.04355676447100065, 0.04403030302339033, 0.044414704697098045, 0.044709602460587465]
+  startup: {attracting: true, cycles: 9}

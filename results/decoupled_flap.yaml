@@ -25,9 +25,9 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 300, degree: 3, scheme: radau}
+  discretization: {intervals: 300, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201, solver: auto}
+  study: {kind: orbit, samples: 201, solver: auto, startup: true}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -40,18 +40,18 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.056656308000128774
+    solve_time_s: 0.045045253998978296
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.07235924499991597
+    total_time_s: 0.05626615799883439
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1258728269999665
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 0.22023388300021907
-  date: '2026-12-17T15:43:31Z'
+  build_time_s: 0.0629973319992132
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 0.16431248099979712
+  date: '2026-12-17T17:35:14Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]
@@ -319,3 +319,5 @@ orbit:
       0.0606049748094919, 0.06076376799105925, 0.06081062357955115, 0.06074913159846198, 0.06058310090694537,
       0.06031650457828199, 0.0599534304580302, 0.05949803637446374, 0.0589545108678632, 0.058327038502713195,
       0.0576197706773786, 0.05683680070726976, 0.05598214413376936, 0.05505972285345931]
+  startup: {attracting: true, cycles: 9}
+coexisting_orbits: []

@@ -24,9 +24,9 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 300, degree: 3, scheme: radau}
+  discretization: {intervals: 300, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201, solver: auto}
+  study: {kind: orbit, samples: 201, solver: auto, startup: true}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.04741982099994857
+    solve_time_s: 0.09531080499982636
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.2662108219997208
+    total_time_s: 0.24623031500050274
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.18077016100005494
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 0.6380549790001169
-  date: '2026-12-17T15:43:32Z'
+  build_time_s: 0.14119753399972979
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 0.7076760760010075
+  date: '2026-12-17T17:35:15Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]
@@ -349,3 +349,5 @@ orbit:
       0.0254004316190736, 0.02328406664381213, 0.021044212208473266, 0.01880471221485527, 0.017637007659391874,
       0.020974411847674554, 0.020859741731718836, 0.019394800852835625, 0.017869230316378153, 0.01636083638935387,
       0.014923485721403213]
+  startup: {attracting: true, cycles: 4}
+coexisting_orbits: []

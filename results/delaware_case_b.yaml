@@ -24,9 +24,9 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 300, degree: 3, scheme: radau}
+  discretization: {intervals: 300, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201, solver: auto}
+  study: {kind: orbit, samples: 201, solver: auto, startup: true}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.03539911100006066
+    solve_time_s: 0.13131857500047772
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.33087538700010555
+    total_time_s: 0.4203752089997579
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.19088985200005482
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 0.7164673590000348
-  date: '2026-12-17T15:43:33Z'
+  build_time_s: 0.14280253099968832
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 1.0365119729995058
+  date: '2026-12-17T17:35:17Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041283630055022, -1.1329220912753248, 92.38977436899347, -3.3352933076084073]
@@ -349,3 +349,5 @@ orbit:
       0.05568980673295457, 0.0609523771802621, 0.05278580576338012, 0.043284066615580485, 0.04724898451609145,
       0.05855200333288302, 0.05261378405722549, 0.044066684376327915, 0.047352316447329734, 0.05450805298391987,
       0.0486146921085797]
+  startup: {attracting: true, cycles: 6}
+coexisting_orbits: []

@@ -24,9 +24,9 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 300, degree: 3, scheme: radau}
+  discretization: {intervals: 300, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
-  study: {kind: orbit, samples: 201, solver: auto}
+  study: {kind: orbit, samples: 201, solver: auto, startup: true}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -39,19 +39,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 25
-    solve_time_s: 0.7353617319995465
+    solve_time_s: 0.7829453600006673
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'adapted: Maximum_Iterations_Exceeded (15 it)',
       'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.9724966750000021
+    total_time_s: 1.045072083001287
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11425975000020117
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 1.3141957110001385
-  date: '2026-12-17T15:43:35Z'
+  build_time_s: 0.1263464740004565
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 1.5628985060011473
+  date: '2026-12-17T17:35:18Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355656, -1.1237656218480552, 52.13970712654471, 0.22605876368120859]
@@ -350,3 +350,5 @@ orbit:
       0.024835049624026957, 0.021106994990383154, 0.01743699800152028, 0.021147884912014976, 0.026328047831135494,
       0.023847700339914138, 0.021043657880352885, 0.018152115841065325, 0.015344718685779288, 0.017217694048663978,
       0.020399949315780066, 0.01847696199708857, 0.016374247611118706]
+  startup: {attracting: true, cycles: 4}
+coexisting_orbits: []

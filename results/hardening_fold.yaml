@@ -24,11 +24,11 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 12.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 100, degree: 3, scheme: radau}
+  discretization: {intervals: 100, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: sweep, parameter: frequency_hz, start: 12.0, stop: 24.0, step: 0.05, min_step: 1.0e-05,
     max_step: 0.2, scale: null, max_points: 2000, newton_tolerance: 1.0e-09, max_newton_iterations: 10,
-    target_newton_iterations: 6, verify: all, samples: 0}
+    target_newton_iterations: 6, verify: all, samples: 0, startup: false}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -40,32 +40,32 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.020768032000432868
+    solve_time_s: 0.0115529949998745
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.03088437599990357
+    total_time_s: 0.017266132999793626
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.06689988100015398
+    time_s: 0.03927087099873461
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
-    continuation_time_s: 0.06695236899986412
-    start_time_s: 0.048883862999900884
+    continuation_time_s: 0.039305775999309844
+    start_time_s: 0.03974018000008073
     start: harmonic balance
-    verification_time_s: 0.9676686330003577
-    total_time_s: 1.0835048650001227
+    verification_time_s: 1.5315091850006866
+    total_time_s: 1.6105551410000771
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10922019200006616
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 1.1973312430000078
-  date: '2026-12-17T15:43:36Z'
+  build_time_s: 0.09004527399883955
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 1.70601049600009
+  date: '2026-12-17T17:35:20Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -140,6 +140,7 @@ orbits:
     stable: true
     periodicity_residual: 2.3035932028952738e-08
   verification: {status: verified, energy_balance_error: 8.632847830723402e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.10161457927055918, 0.20406672274863644]
@@ -169,6 +170,7 @@ orbits:
     stable: true
     periodicity_residual: 1.6826323237264693e-08
   verification: {status: verified, energy_balance_error: 8.701833957207777e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.0992242754433601, 0.20437328878111996]
@@ -198,6 +200,7 @@ orbits:
     stable: true
     periodicity_residual: 2.5395191292935123e-07
   verification: {status: verified, energy_balance_error: 8.810115609953009e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.09540929837178933, 0.20481748578606032]
@@ -227,6 +230,7 @@ orbits:
     stable: true
     periodicity_residual: 3.3804098518793316e-07
   verification: {status: verified, energy_balance_error: 8.909445853738006e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.08933191995868581, 0.20542173993699106]
@@ -256,6 +260,7 @@ orbits:
     stable: true
     periodicity_residual: 2.153524138057176e-07
   verification: {status: verified, energy_balance_error: 8.997004573798631e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07997567284394509, 0.20617271718558092]
@@ -285,6 +290,7 @@ orbits:
     stable: true
     periodicity_residual: 2.7572251747426826e-07
   verification: {status: verified, energy_balance_error: 9.243520714677226e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07073364069883553, 0.20666680363695236]
@@ -314,6 +320,7 @@ orbits:
     stable: true
     periodicity_residual: 3.364842191246897e-07
   verification: {status: verified, energy_balance_error: 9.33338732395673e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.061605618988152894, 0.2069293566264505]
@@ -343,6 +350,7 @@ orbits:
     stable: true
     periodicity_residual: 9.879986317992461e-09
   verification: {status: verified, energy_balance_error: 9.47850319078873e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.05253551397225592, 0.20691026990751396]
@@ -372,6 +380,7 @@ orbits:
     stable: true
     periodicity_residual: 1.967719057218568e-07
   verification: {status: verified, energy_balance_error: 9.671948964401845e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.04354459164376448, 0.20665903407268937]
@@ -401,6 +410,7 @@ orbits:
     stable: true
     periodicity_residual: 2.9833046173088904e-07
   verification: {status: verified, energy_balance_error: 9.70739306923312e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.034644527151980735, 0.20620743432421618]
@@ -430,6 +440,7 @@ orbits:
     stable: true
     periodicity_residual: 3.010113321160615e-07
   verification: {status: verified, energy_balance_error: 9.923530894463296e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.025787493400951458, 0.2055179356996184]
@@ -459,6 +470,7 @@ orbits:
     stable: true
     periodicity_residual: 4.4093382805288215e-07
   verification: {status: verified, energy_balance_error: 9.986604626473694e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.016965549428502733, 0.20459733087462884]
@@ -488,6 +500,7 @@ orbits:
     stable: true
     periodicity_residual: 1.4277046409966497e-08
   verification: {status: verified, energy_balance_error: 1.0095580905262553e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.008152079027771587, 0.2034091851532112]
@@ -517,6 +530,7 @@ orbits:
     stable: true
     periodicity_residual: 2.9615884637651067e-07
   verification: {status: verified, energy_balance_error: 1.0257061413175699e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.0006538451936447462, 0.2019752074503553]
@@ -546,6 +560,7 @@ orbits:
     stable: true
     periodicity_residual: 3.1230720494815803e-07
   verification: {status: verified, energy_balance_error: 1.026211138714314e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.009444878458645755, 0.20031808213215493]
@@ -575,6 +590,7 @@ orbits:
     stable: true
     periodicity_residual: 3.4182237765636495e-07
   verification: {status: verified, energy_balance_error: 1.0459359048791961e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.01826391718107344, 0.19838280562613111]
@@ -604,6 +620,7 @@ orbits:
     stable: true
     periodicity_residual: 7.652148612948109e-08
   verification: {status: verified, energy_balance_error: 1.0457425852312807e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.027103124940039806, 0.19620230177872672]
@@ -633,6 +650,7 @@ orbits:
     stable: true
     periodicity_residual: 4.949593052137508e-08
   verification: {status: verified, energy_balance_error: 1.059099747927798e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.036021053090713684, 0.19365306362771076]
@@ -662,6 +680,7 @@ orbits:
     stable: true
     periodicity_residual: 6.772277822979101e-07
   verification: {status: verified, energy_balance_error: 1.0669074075246799e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.045001756593535495, 0.19079012441608564]
@@ -691,6 +710,7 @@ orbits:
     stable: true
     periodicity_residual: 4.855637013080103e-08
   verification: {status: verified, energy_balance_error: 1.0698199221883033e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.05406055941923827, 0.1875758816980648]
@@ -720,6 +740,7 @@ orbits:
     stable: true
     periodicity_residual: 2.7974313786720296e-07
   verification: {status: verified, energy_balance_error: 1.0841911681088527e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.06322994838043507, 0.1839506916506005]
@@ -749,6 +770,7 @@ orbits:
     stable: true
     periodicity_residual: 3.5594686773352833e-07
   verification: {status: verified, energy_balance_error: 1.0804560767519273e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.07251308489280966, 0.17990966822500518]
@@ -778,6 +800,7 @@ orbits:
     stable: true
     periodicity_residual: 2.6151307694661295e-07
   verification: {status: verified, energy_balance_error: 1.0971978686379618e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.08194981262689, 0.17534187667777384]
@@ -807,6 +830,7 @@ orbits:
     stable: true
     periodicity_residual: 4.6453389627204124e-07
   verification: {status: verified, energy_balance_error: 1.0911722806435041e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.09154979825983944, 0.17022667094428803]
@@ -836,6 +860,7 @@ orbits:
     stable: true
     periodicity_residual: 4.908676066242066e-07
   verification: {status: verified, energy_balance_error: 1.1067790683180903e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.10135171436235822, 0.1644057557146545]
@@ -865,6 +890,7 @@ orbits:
     stable: true
     periodicity_residual: 2.7220693278044797e-07
   verification: {status: verified, energy_balance_error: 1.1012280708153284e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11137512754433587, 0.157817624608634]
@@ -894,6 +920,7 @@ orbits:
     stable: true
     periodicity_residual: 4.5014914172326333e-07
   verification: {status: verified, energy_balance_error: 1.1142819964469836e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.12165795635237783, 0.15022337416188222]
@@ -923,6 +950,7 @@ orbits:
     stable: true
     periodicity_residual: 1.0679903686162762e-07
   verification: {status: verified, energy_balance_error: 1.1094080811658925e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.13223287364881767, 0.1414606898784987]
@@ -952,6 +980,7 @@ orbits:
     stable: true
     periodicity_residual: 4.5831786298585086e-07
   verification: {status: verified, energy_balance_error: 1.120893535852745e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.14313974377651198, 0.13111164938134273]
@@ -981,6 +1010,7 @@ orbits:
     stable: true
     periodicity_residual: 2.563499007993104e-07
   verification: {status: verified, energy_balance_error: 1.1148224047218672e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.15442774387586883, 0.11872149830892283]
@@ -1010,6 +1040,7 @@ orbits:
     stable: true
     periodicity_residual: 5.912743317577554e-07
   verification: {status: verified, energy_balance_error: 1.1269655452803526e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16614466532946365, 0.10328276077887881]
@@ -1039,6 +1070,7 @@ orbits:
     stable: true
     periodicity_residual: 5.902955052545241e-07
   verification: {status: verified, energy_balance_error: 1.1180652943737295e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17836071538619852, 0.08296091227402218]
@@ -1068,6 +1100,7 @@ orbits:
     stable: true
     periodicity_residual: 2.498888196208088e-07
   verification: {status: verified, energy_balance_error: 1.1311865921453742e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1911425723230055, 0.051657443305944066]
@@ -1097,6 +1130,7 @@ orbits:
     stable: true
     periodicity_residual: 3.2292366835430536e-07
   verification: {status: verified, energy_balance_error: 1.121725010024622e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.24959472974749627, 0.0]
@@ -1126,6 +1160,7 @@ orbits:
     stable: true
     periodicity_residual: 9.94163434508085e-07
   verification: {status: verified, energy_balance_error: 1.1299278019310654e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3042307124131627, 0.0]
@@ -1155,6 +1190,7 @@ orbits:
     stable: true
     periodicity_residual: 1.1737028787526446e-07
   verification: {status: verified, energy_balance_error: 1.1291928539685594e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.34901696430977713, 0.0]
@@ -1184,6 +1220,7 @@ orbits:
     stable: true
     periodicity_residual: 6.400737313934578e-07
   verification: {status: verified, energy_balance_error: 1.1216543619844831e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.39161611462581025, 0.0]
@@ -1213,6 +1250,7 @@ orbits:
     stable: true
     periodicity_residual: 6.886031252359297e-07
   verification: {status: verified, energy_balance_error: 1.1310430194717712e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4343559149175926, 0.0]
@@ -1242,6 +1280,7 @@ orbits:
     stable: true
     periodicity_residual: 3.53678514804587e-07
   verification: {status: verified, energy_balance_error: 1.128712920230002e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.47864444650428545, 0.0]
@@ -1271,6 +1310,7 @@ orbits:
     stable: true
     periodicity_residual: 2.537676319594974e-07
   verification: {status: verified, energy_balance_error: 1.1196191960160995e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.5256764634654034, 0.0]
@@ -1300,6 +1340,7 @@ orbits:
     stable: true
     periodicity_residual: 6.000938525255307e-07
   verification: {status: verified, energy_balance_error: 1.1162381391954592e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.5768737471557224, 0.0]
@@ -1329,6 +1370,7 @@ orbits:
     stable: true
     periodicity_residual: 3.928631645569113e-07
   verification: {status: verified, energy_balance_error: 1.1157885905160144e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.6340235026877248, 0.0]
@@ -1358,6 +1400,7 @@ orbits:
     stable: true
     periodicity_residual: 2.2883141048570944e-07
   verification: {status: verified, energy_balance_error: 1.1109545659334784e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.6997020906118965, 0.0]
@@ -1387,6 +1430,7 @@ orbits:
     stable: true
     periodicity_residual: 6.013708292354481e-07
   verification: {status: verified, energy_balance_error: 1.0968676828083599e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.7780502166553241, 0.0]
@@ -1416,6 +1460,7 @@ orbits:
     stable: true
     periodicity_residual: 5.913773884712268e-07
   verification: {status: verified, energy_balance_error: 1.1069308909176893e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.87603499497519, 0.0]
@@ -1445,6 +1490,7 @@ orbits:
     stable: false
     periodicity_residual: 5.215472790090655e-07
   verification: {status: verified, energy_balance_error: 1.0885012888250833e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.0000844780861478, 0.0]
@@ -1474,6 +1520,7 @@ orbits:
     stable: false
     periodicity_residual: 1.0201019451761563e-06
   verification: {status: verified, energy_balance_error: 1.0860152662684185e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.1346640068384344, 0.0]
@@ -1503,6 +1550,7 @@ orbits:
     stable: false
     periodicity_residual: 1.8263154802648356e-07
   verification: {status: verified, energy_balance_error: 1.0708744380624667e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.2501688847013477, 0.0]
@@ -1532,6 +1580,7 @@ orbits:
     stable: false
     periodicity_residual: 5.986359484242972e-08
   verification: {status: verified, energy_balance_error: 1.0676343820610602e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.3436779818117202, 0.0]
@@ -1561,6 +1610,7 @@ orbits:
     stable: false
     periodicity_residual: 6.387897522648504e-08
   verification: {status: verified, energy_balance_error: 1.0445781535871221e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.4174386715707785, 0.0]
@@ -1590,6 +1640,7 @@ orbits:
     stable: false
     periodicity_residual: 3.3098031548096798e-09
   verification: {status: verified, energy_balance_error: 1.0515833529359012e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.4711705944206335, 0.0]
@@ -1619,6 +1670,7 @@ orbits:
     stable: false
     periodicity_residual: 3.382156760948173e-07
   verification: {status: verified, energy_balance_error: 1.0447468664303785e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.5007036197938086, 0.0]
@@ -1648,6 +1700,7 @@ orbits:
     stable: false
     periodicity_residual: 2.9722300623068194e-08
   verification: {status: verified, energy_balance_error: 1.0423021651096161e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.4951044001605611, 0.0]
@@ -1677,6 +1730,7 @@ orbits:
     stable: false
     periodicity_residual: 5.169611397605342e-07
   verification: {status: verified, energy_balance_error: 1.0427869914612108e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.4229605888000796, 0.0]
@@ -1706,6 +1760,7 @@ orbits:
     stable: false
     periodicity_residual: 7.223846225130895e-08
   verification: {status: verified, energy_balance_error: 1.043134313182602e-08}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.108065358606966, 0.0]
@@ -1735,6 +1790,7 @@ orbits:
     stable: true
     periodicity_residual: 1.9651545028443584e-07
   verification: {status: verified, energy_balance_error: 1.0639966340192883e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.5198918604537563, 0.359294077356521]
@@ -1764,6 +1820,7 @@ orbits:
     stable: true
     periodicity_residual: 9.65787554167855e-08
   verification: {status: verified, energy_balance_error: 1.0694725067648853e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.39446608537732025, 0.5301405411399199]
@@ -1793,6 +1850,7 @@ orbits:
     stable: true
     periodicity_residual: 2.0709149333883746e-08
   verification: {status: verified, energy_balance_error: 1.0986960466856201e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2668272597465516, 0.6318932502209231]
@@ -1822,6 +1880,7 @@ orbits:
     stable: true
     periodicity_residual: 3.4527510162889133e-08
   verification: {status: verified, energy_balance_error: 4.501944557257303e-09}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.14171350932677912, 0.6935840529759603]
@@ -1851,6 +1910,7 @@ orbits:
     stable: true
     periodicity_residual: 9.43056494547751e-08
   verification: {status: verified, energy_balance_error: 1.135650700440765e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.03443420539317105, 0.7245682068448949]
@@ -1880,6 +1940,7 @@ orbits:
     stable: true
     periodicity_residual: 6.744431487442593e-08
   verification: {status: verified, energy_balance_error: 1.1692482082732343e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.06007867810015413, 0.7376022732267528]
@@ -1909,6 +1970,7 @@ orbits:
     stable: true
     periodicity_residual: 3.780063178721518e-08
   verification: {status: verified, energy_balance_error: 1.1919811202175273e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1444877618993427, 0.7386866385647964]
@@ -1938,6 +2000,7 @@ orbits:
     stable: true
     periodicity_residual: 4.2077929972581436e-08
   verification: {status: verified, energy_balance_error: 1.2157950854643912e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.22049871511016816, 0.7313075394467962]
@@ -1967,6 +2030,7 @@ orbits:
     stable: true
     periodicity_residual: 2.0388567113627338e-08
   verification: {status: verified, energy_balance_error: 1.2406245817975466e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.289313063952266, 0.7176847616792478]
@@ -1996,6 +2060,7 @@ orbits:
     stable: true
     periodicity_residual: 6.377036844751386e-09
   verification: {status: verified, energy_balance_error: 1.266202189213483e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.35182680053022575, 0.6993256696872865]
@@ -2025,6 +2090,7 @@ orbits:
     stable: true
     periodicity_residual: 2.8272590668467828e-09
   verification: {status: verified, energy_balance_error: 1.2923638583366957e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.40874040725765926, 0.6773165006513748]
@@ -2054,6 +2120,7 @@ orbits:
     stable: true
     periodicity_residual: 3.5880361187766293e-09
   verification: {status: verified, energy_balance_error: 1.3188700093237023e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.4606197113054082, 0.6524676299391087]
@@ -2083,6 +2150,7 @@ orbits:
     stable: true
     periodicity_residual: 8.479594450130704e-09
   verification: {status: verified, energy_balance_error: 1.34561628419067e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.5079398173038665, 0.6254102527196556]
@@ -2112,6 +2180,7 @@ orbits:
     stable: true
     periodicity_residual: 1.576488370768264e-08
   verification: {status: verified, energy_balance_error: 1.3726106655483437e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.5511032668867197, 0.5966377938484068]
@@ -2141,6 +2210,7 @@ orbits:
     stable: true
     periodicity_residual: 2.6186151373098428e-08
   verification: {status: verified, energy_balance_error: 1.3998343457156383e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.5904525743588858, 0.5665394432192438]
@@ -2170,6 +2240,7 @@ orbits:
     stable: true
     periodicity_residual: 2.4772072818042492e-08
   verification: {status: verified, energy_balance_error: 1.4272388586842177e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.6262976555139232, 0.5354428927608174]
@@ -2199,6 +2270,7 @@ orbits:
     stable: true
     periodicity_residual: 2.054894100006056e-08
   verification: {status: verified, energy_balance_error: 1.4548554548177549e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.6589106669143777, 0.5036132121390673]
@@ -2228,6 +2300,7 @@ orbits:
     stable: true
     periodicity_residual: 1.665661216203416e-08
   verification: {status: verified, energy_balance_error: 1.4827098349931797e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.6885337657652528, 0.47126858122514115]
@@ -2257,6 +2330,7 @@ orbits:
     stable: true
     periodicity_residual: 1.0238037275510023e-08
   verification: {status: verified, energy_balance_error: 1.5108105587559593e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.7153850717176828, 0.4385909225348478]
@@ -2286,6 +2360,7 @@ orbits:
     stable: true
     periodicity_residual: 8.369983481032434e-09
   verification: {status: verified, energy_balance_error: 1.539172356332011e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.7396622540695796, 0.4057327116134224]
@@ -2315,6 +2390,7 @@ orbits:
     stable: true
     periodicity_residual: 6.450946198755548e-09
   verification: {status: verified, energy_balance_error: 1.567806190595837e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.7615453661724771, 0.3728222324436317]
@@ -2344,6 +2420,7 @@ orbits:
     stable: true
     periodicity_residual: 6.6210755668952735e-09
   verification: {status: verified, energy_balance_error: 1.5967192456060477e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.7811991237842444, 0.33996769887106576]
@@ -2373,6 +2450,7 @@ orbits:
     stable: true
     periodicity_residual: 1.0107539069368121e-08
   verification: {status: verified, energy_balance_error: 1.6259125605973634e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.7987747647763672, 0.3072605328790617]
@@ -2402,6 +2480,7 @@ orbits:
     stable: true
     periodicity_residual: 1.2754605347236967e-08
   verification: {status: verified, energy_balance_error: 1.655392729693066e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.8144115881685419, 0.27477800503850114]
@@ -2431,6 +2510,7 @@ orbits:
     stable: true
     periodicity_residual: 1.4215105051778865e-08
   verification: {status: verified, energy_balance_error: 1.6851599001602727e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.8282382436410789, 0.2425853849343157]
@@ -2460,6 +2540,7 @@ orbits:
     stable: true
     periodicity_residual: 1.2091020187403345e-08
   verification: {status: verified, energy_balance_error: 1.7152210524512316e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.840373824073473, 0.21073770982545637]
@@ -2489,6 +2570,7 @@ orbits:
     stable: true
     periodicity_residual: 1.6168206653573086e-08
   verification: {status: verified, energy_balance_error: 1.7455670555656818e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.8509288005048057, 0.1792812521454547]
@@ -2518,6 +2600,7 @@ orbits:
     stable: true
     periodicity_residual: 2.0893937243520015e-08
   verification: {status: verified, energy_balance_error: 1.7762096325338044e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.8600058294914058, 0.14825474666828772]
@@ -2547,6 +2630,7 @@ orbits:
     stable: true
     periodicity_residual: 1.3740582679417443e-08
   verification: {status: verified, energy_balance_error: 1.7938844320948826e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.8645751709173431, 0.13069485333897257]

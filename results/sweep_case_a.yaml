@@ -25,11 +25,11 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 600, degree: 3, scheme: radau}
+  discretization: {intervals: 600, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.05, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: sweep, parameter: frequency_hz, start: 5.0, stop: 15.0, step: 0.05, min_step: 1.0e-05,
     max_step: 0.5, scale: null, max_points: 1500, newton_tolerance: 1.0e-09, max_newton_iterations: 10,
-    target_newton_iterations: 6, verify: special, samples: 0}
+    target_newton_iterations: 6, verify: special, samples: 0, startup: false}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -41,32 +41,32 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.031229412000357115
+    solve_time_s: 0.1235991079993255
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.06759845899978245
+    total_time_s: 0.2022193379998498
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.898625587999959
+    time_s: 23.108120760998645
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 193
-    continuation_time_s: 1.8986952790000942
-    start_time_s: 0.11121124000010241
+    continuation_time_s: 23.10817287699865
+    start_time_s: 0.3414410430013959
     start: harmonic balance + CVODES cycles
-    verification_time_s: 5.227154417999827
-    total_time_s: 7.237060937000024
+    verification_time_s: 7.204156268000588
+    total_time_s: 30.653770188000635
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2614750439997806
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 7.505525760000182
-  date: '2026-12-17T15:43:45Z'
+  build_time_s: 0.4095568800003093
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 31.06854361800106
+  date: '2026-12-17T17:35:52Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -294,6 +294,7 @@ orbits:
     stable: true
     periodicity_residual: 1.671868483188488e-08
   verification: {status: verified, energy_balance_error: 1.5904627706910995e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.05461585106894795, 0.0]
@@ -327,6 +328,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7298262210801057e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.030131371163733347, 0.00973127734916607]
@@ -360,6 +362,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7067857361473018e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.01648136113785372, 0.03144120880898498]
@@ -393,6 +396,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.943249417227398e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.013665554059063665, 0.0448662459286717]
@@ -426,6 +430,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.1342228650398674e-10}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.06830400420082344, 0.0264371805545847]
@@ -459,6 +464,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9325015899475093e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.09316054442796526, 0.09080980132216933]
@@ -492,6 +498,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.024211482944801e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.09708970131946906, 0.2019872709160276]
@@ -525,6 +532,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.4054611483957624e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4700266448328703, 0.0]
@@ -558,6 +566,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.9329962067057973e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.35401062511087067, 0.19562623674008375]
@@ -591,6 +600,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8643460357124002e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.29014378252301587, 0.26594830744271364]
@@ -624,6 +634,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.4314740727926274e-11}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17884742925035885, 0.16356950668459583]
@@ -657,6 +668,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.5032834511018244e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.6056052531364355, 0.0]
@@ -690,6 +702,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.0787333146928947e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.36161534175180393, 0.0]
@@ -723,6 +736,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.867023500302606e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2614422722112953, 0.0]
@@ -756,6 +770,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.640346707949335e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20510389977047824, 0.0]
@@ -789,6 +804,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.097682253001613e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17208105247941444, 0.0]
@@ -822,6 +838,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.140049172855893e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11861418250527955, 0.0]
@@ -855,6 +872,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.317681308108401e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.030384768811180334, 0.04441570716621282]
@@ -888,6 +906,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.881501210771892e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07579803861921955, 0.13420747627753635]
@@ -921,6 +940,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.2210892489212827e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.11994064789279371, 0.18560481039964108]
@@ -954,6 +974,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.2651515521020071e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.020772732511285006, 0.15530374707075428]
@@ -987,6 +1008,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.2738047167292057e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4886102231240487, 0.0]
@@ -1020,6 +1042,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.2702536708827573e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3798876362766601, 0.0]
@@ -1053,6 +1076,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.2758516408384405e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11780938869432163, 0.0]
@@ -1086,6 +1110,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.2458865675338332e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.037073684473630436, 0.07225638864391007]
@@ -1119,6 +1144,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.8943238342296936e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.01217043743265488, 0.0936249937732849]
@@ -1152,6 +1178,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.90936429410811e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.011703331729975293, 0.10548257372956493]
@@ -1185,6 +1212,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.9131879298965826e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.04107978678649066, 0.11092757892919815]
@@ -1218,6 +1246,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.8833736477652915e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07764946249238963, 0.10928138867382076]
@@ -1251,6 +1280,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.79861799719225e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.12278859099740908, 0.09373767482955765]
@@ -1284,6 +1314,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.657026916653467e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1779039853090653, 0.051791417771168226]
@@ -1317,6 +1348,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.456893210426597e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.22467190727398478, 0.03711489062730045]
@@ -1350,6 +1382,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.383784839578897e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.19581637555485143, 0.0013770601562663307]
@@ -1383,6 +1416,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.3125340640930946e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07260571277947206, 0.0933248847066502]
@@ -1416,6 +1450,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.211525969895224e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.0291013018055157, 0.06830738002792461]
@@ -1449,6 +1484,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.1099136932978255e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.03882237015777315, 0.06770393275099294]
@@ -1482,6 +1518,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.083602708650693e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.08756164176253714, 0.04986649314315691]
@@ -1515,6 +1552,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.077911998819853e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.12081866873029831, 0.026185837651618776]
@@ -1548,6 +1586,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0906287824460378e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.13076897967451684, 0.0155394303920058]
@@ -1581,6 +1620,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0993655231704117e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.14416870474327514, 0.0007259553902535503]
@@ -1614,6 +1654,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.091493134556423e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1544338570462765, 0.025297234803769567]
@@ -1647,6 +1688,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0412980127423352e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1616076482069351, 0.06374545436757993]
@@ -1680,6 +1722,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9123799900405823e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.15369846112224783, 0.12326649116654857]
@@ -1713,6 +1756,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7786580196242178e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.13304988154598982, 0.16315652256943383]
@@ -1746,6 +1790,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6263670760531848e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1856311146237638, -0.0012499424171242529]
@@ -1779,6 +1824,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.555937637608857e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.16296427052756546, 0.022395681241251405]
@@ -1812,6 +1858,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4892391243946954e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.13745642479435416, 0.01033100132246888]
@@ -1845,6 +1892,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4181527657642425e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.12538096683269975, 0.04473805421925352]
@@ -1878,6 +1926,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.962985062719482e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.11998888323498513, 0.07219468071547994]
@@ -1911,6 +1960,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.534825905463241e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.11672797658988504, 0.08960621787475385]
@@ -1944,6 +1994,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.449076341150357e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.11179788505255374, 0.10764959555147127]
@@ -1977,6 +2028,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.310765745413213e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.10103385480202876, 0.1316801307076203]
@@ -2010,6 +2062,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.085941604872511e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07898866217461864, 0.16313582303514473]
@@ -2043,6 +2096,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.535356909913055e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1679950957494843, 0.12557398576189405]
@@ -2076,6 +2130,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.383551917592499e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.11030102082204916, 0.10429382453370759]
@@ -2109,6 +2164,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.329498441837484e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.09209731249148428, 0.11103844180511743]
@@ -2142,6 +2198,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.297382857849766e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.0777218204457121, 0.12091564063773853]
@@ -2175,6 +2232,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.27669688579659e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.06712681362470684, 0.1299994279364399]
@@ -2208,6 +2266,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.195758805670688e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.055463669116884794, 0.14100277145865683]
@@ -2241,6 +2300,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.468467518497232e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.043454491305564, 0.15090098728124246]
@@ -2274,6 +2334,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.3847352921842144e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.029183272756048827, 0.16089865608644277]
@@ -2307,6 +2368,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.245846275293945e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.005239767861766078, 0.1723472374958574]
@@ -2340,6 +2402,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.9248705339231227e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07943221104892431, 0.19559511997031606]
@@ -2373,6 +2436,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8580281456003297e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.0577824514655588, 0.1476558157365045]
@@ -2406,6 +2470,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8051821471711522e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.029238079405481586, 0.14129420621276506]
@@ -2439,6 +2504,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.7062170218015843e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.008503933868380619, 0.14476673661780604]
@@ -2472,6 +2538,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.608777903470529e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.00809473115808425, 0.1498895914986271]
@@ -2505,6 +2572,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.6862778304732504e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.02419106701169327, 0.15299767124980393]
@@ -2538,6 +2606,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.5837252273659775e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.038123906067953114, 0.15436871041177028]
@@ -2571,6 +2640,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.419083236026357e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.059622510826306666, 0.15398475690359048]
@@ -2604,6 +2674,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.2787203433436765e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.07897191801162194, 0.14881008177463045]
@@ -2637,6 +2708,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.1618362923255596e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.01492794879838686, 0.20802638000877563]
@@ -2670,6 +2742,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.117672916346133e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.0012045691238541656, 0.1693350739038252]
@@ -2703,6 +2776,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.0682824137172434e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.014231412604398901, 0.14679745815848547]
@@ -2736,6 +2810,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.014115287002358e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.029783625582741505, 0.13840362872694148]
@@ -2769,6 +2844,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.947354891154249e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.04277896270040915, 0.13535102826131068]
@@ -2802,6 +2878,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.862656682239022e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.054154694538122564, 0.13339048568143547]
@@ -2835,6 +2912,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.776495972240595e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.06586909420181168, 0.13018125843639877]
@@ -2868,6 +2946,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.671540124918043e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.07825852529322773, 0.12684302287875193]
@@ -2901,6 +2980,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8396069706295075e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.09209490612969401, 0.1212297285000229]
@@ -2934,6 +3014,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.8345638644866803e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.10477578679540377, 0.11426331474187257]
@@ -2967,6 +3048,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.631040652019271e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.09365352114322292, 0.1684411786543285]
@@ -3000,6 +3082,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.5073435158584713e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.08376753338229283, 0.11188627033153126]
@@ -3033,6 +3116,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.1666939789034703e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.09909617569491605, 0.09734562978200163]
@@ -3066,6 +3150,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.435328370870937e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.10519109794398834, 0.09163730594856964]
@@ -3099,6 +3184,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.0681590826701534e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11172367728847948, 0.08503803699136758]
@@ -3132,6 +3218,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.9036429786342586e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11739343059829767, 0.07375719807655497]
@@ -3165,6 +3252,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.0144381385950351e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.12591252762904978, 0.0654725467524382]
@@ -3198,6 +3286,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.0834799664785053e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.12962071812303316, 0.05873365779757673]
@@ -3231,6 +3320,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.0433302509368032e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1338817842207402, 0.05006989505777262]
@@ -3264,6 +3354,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.4360566893042094e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.13731675580935865, 0.0389751803608946]
@@ -3297,6 +3388,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.071234953484332e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.13946985565723719, 0.0339195526606169]
@@ -3330,6 +3422,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4940530390384274e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.14183561983053167, 0.023412804412796674]
@@ -3363,6 +3456,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.2437623974722778e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.14308487115138274, 0.013754792663664365]
@@ -3396,6 +3490,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.2455563469560841e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.156697288189502, 0.0]
@@ -3429,6 +3524,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.443698402320983e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17348346756676086, 0.0]
@@ -3462,6 +3558,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6714153880284013e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.18213110589815917, 0.0]
@@ -3495,6 +3592,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.8628055139773036e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1865046714658558, 0.0]
@@ -3528,6 +3626,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9025480710747953e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.19873519804223705, 0.0]
@@ -3561,6 +3660,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.166866435628969e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20564518872114357, 0.0]
@@ -3594,6 +3694,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.887993654332863e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21917810980870778, 0.0]
@@ -3627,6 +3728,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.2270573325533206e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23729418854621037, 0.0]
@@ -3660,6 +3762,7 @@ orbits:
     stable: true
     periodicity_residual: 0.004323365754516459
   verification: {status: verified, energy_balance_error: 1.638692484800233e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.620181364836367, 0.0]
@@ -3693,6 +3796,7 @@ orbits:
     stable: false
     periodicity_residual: 0.0036578884054964227
   verification: {status: verified, energy_balance_error: 1.334896189435876e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.3234699275541262, 0.0]
@@ -3726,6 +3830,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.484157251137216e-06}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.981346178637957, 0.0]
@@ -3759,6 +3864,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.81025820430139e-06}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.4775794993574554, 0.0]
@@ -3792,6 +3898,7 @@ orbits:
     stable: false
     periodicity_residual: 0.002436461433878125
   verification: {status: verified, energy_balance_error: 6.371979860802372e-06}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.243311431455154, 0.0]
@@ -3825,6 +3932,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0015525804778742343
   verification: {status: verified, energy_balance_error: 2.1774345825143064e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38746313271922767, 0.0]
@@ -3858,6 +3966,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.185598621079163e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3254240871491445, 0.0]
@@ -3891,6 +4000,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.1983499550899605e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2690585774316052, 0.0]
@@ -3924,6 +4034,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.2185731856139322e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.22994736724388032, 0.0]
@@ -3957,6 +4068,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.2513305994034096e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2078904439722702, 0.0]
@@ -3990,6 +4102,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.3055947553587713e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2007684274771015, 0.0]
@@ -4023,6 +4136,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.3971428737285906e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.19789088790312725, 0.0]
@@ -4056,6 +4170,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.0067264056233378e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1957199461136039, 0.0]
@@ -4089,6 +4204,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.0149498470935702e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1953861932735551, 0.0]
@@ -4122,6 +4238,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.045862268735763e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1976492002842369, 0.0]
@@ -4155,6 +4272,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.3879470684792849e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20094980785861166, 0.0]
@@ -4188,6 +4306,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.268601654244879e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.200462346360966, 0.0]
@@ -4221,6 +4340,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.5586722573355987e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20534664997420427, 0.0]
@@ -4254,6 +4374,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.5609199601596484e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21106646347340613, 0.0]
@@ -4287,6 +4408,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.604358293994108e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21402547986613646, 0.0]
@@ -4320,6 +4442,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.630000451397239e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21388761751530724, 0.0]
@@ -4353,6 +4476,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.749608044512024e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.22150842360099945, 0.0]
@@ -4386,6 +4510,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.6777154310067052e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.22485006904950464, 0.0]
@@ -4419,6 +4544,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.4261080691024964e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.22881966571142265, 0.0]
@@ -4452,6 +4578,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.5817300184186672e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.24160909025468588, 0.0]
@@ -4485,6 +4612,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.4825143510026899e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2609600994023148, 0.0]
@@ -4518,6 +4646,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.3251878175218663e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.29926355623998446, 0.0]
@@ -4551,6 +4680,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.027393303431773e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.39927792748621305, 0.0]
@@ -4584,6 +4714,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0011092226512668655
   verification: {status: verified, energy_balance_error: -2.1858673869499416e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.6431411294331568, 0.0]
@@ -4617,6 +4748,7 @@ orbits:
     stable: false
     periodicity_residual: 0.002059901554200494
   verification: {status: verified, energy_balance_error: 1.0822403921342176e-07}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.018882856123959, 0.0]
@@ -4650,6 +4782,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.1625360753940296e-07}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.2279565736026496, 0.0]
@@ -4683,6 +4816,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.562545600395103e-07}
+  startup: null
   stable: false
   collocation_multipliers:
   - [3.494927715856229, 0.0]
@@ -4716,6 +4850,7 @@ orbits:
     stable: false
     periodicity_residual: 0.00337330075420813
   verification: {status: verified, energy_balance_error: 6.558094483901112e-07}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.5052861852862913, 0.0]
@@ -4749,6 +4884,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0015581856056088958
   verification: {status: verified, energy_balance_error: 7.171782787326366e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.8030134020170103, 0.0]
@@ -4782,6 +4918,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.069190045779116e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3829636238185292, 0.0]
@@ -4815,6 +4952,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.155027425567044e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.22237653994927822, 0.055402632415914525]
@@ -4848,6 +4986,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.0382661181990877e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1958100089444315, 0.06016831526990722]
@@ -4881,6 +5020,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.2192021794054131e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.18254442039315483, 0.05677527432902214]
@@ -4914,6 +5054,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4938139879349764e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17581230035388773, 0.05285929439770471]
@@ -4947,6 +5088,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9201877251001173e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16881032301419735, 0.05239516790213501]
@@ -4980,6 +5122,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.599704034523203e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17007138364513624, 0.0486009153081136]
@@ -5013,6 +5156,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.702607597971071e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16897355560953503, 0.047688992932670426]
@@ -5046,6 +5190,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7791268264725476e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16802350030071972, 0.04748489598980988]
@@ -5079,6 +5224,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7411953422631714e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16964375746241717, 0.04482699584265943]
@@ -5112,6 +5258,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.335849156772228e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17300989565699681, 0.033895501059894646]
@@ -5145,6 +5292,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9192524274793123e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17362645476880728, 0.01672139801258753]
@@ -5178,6 +5326,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.700808802741151e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.19314497472256353, 0.0]
@@ -5211,6 +5360,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 0.00010260693630628019}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23572015623629122, 0.0]
@@ -5244,6 +5394,7 @@ orbits:
     stable: true
     periodicity_residual: 0.028257759268454818
   verification: {status: verified, energy_balance_error: 8.372468991127817e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4111868071174123, 0.0]
@@ -5277,6 +5428,7 @@ orbits:
     stable: true
     periodicity_residual: 4.868640860067728e-05
   verification: {status: verified, energy_balance_error: -9.269276289102486e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16314722476987073, 0.10590645479460209]
@@ -5310,6 +5462,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.475609390202885e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16435126184932627, 0.1052621373329455]
@@ -5343,6 +5496,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.682108108372587e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.167804035356231, 0.10178306105395826]
@@ -5376,6 +5530,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.142033347804156e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17742734632193585, 0.0788938059362057]
@@ -5409,6 +5564,7 @@ orbits:
     stable: true
     periodicity_residual: 0.00123501544164918
   verification: {status: verified, energy_balance_error: 5.457719926627753e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3750938681783198, 0.0]
@@ -5442,6 +5598,7 @@ orbits:
     stable: false
     periodicity_residual: 0.008263464464407866
   verification: {status: verified, energy_balance_error: 5.602868967419223e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.6382415084583855, 0.0]
@@ -5475,6 +5632,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3691696315016646e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [6.695296740966255, 0.0]
@@ -5508,6 +5666,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3847217963738692e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [10.5456007849744, 0.0]
@@ -5541,6 +5700,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3896372984239443e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [6.962165910779264, 0.0]
@@ -5574,6 +5734,7 @@ orbits:
     stable: false
     periodicity_residual: 0.001402374886579994
   verification: {status: verified, energy_balance_error: 1.3939538671128976e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.1565832965027516, 0.0]
@@ -5607,6 +5768,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0005012827988066222
   verification: {status: verified, energy_balance_error: 1.3964401820723339e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.6496983079460705, 0.0]
@@ -5640,6 +5802,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3989027835117916e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23724396864404013, 0.22062492984524418]
@@ -5673,6 +5836,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.40110101755155e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1796029248803722, 0.2040106781371716]
@@ -5706,6 +5870,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4032150210424896e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16327964845225276, 0.18909774236285048]
@@ -5739,6 +5904,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4059846925204723e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.15527321362890667, 0.17933212092766587]
@@ -5772,6 +5938,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4098132249644527e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.15129353777881394, 0.17291673339652455]
@@ -5805,6 +5972,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4152839395711764e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1447908350540148, 0.16851240828588132]
@@ -5838,6 +6006,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.423553264821822e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1463942955823696, 0.1670455217199035]
@@ -5871,6 +6040,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4368455223684781e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.14708619068133727, 0.1660250578838643]
@@ -5904,6 +6074,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4584707265517272e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.14639272809731432, 0.16580820170432747]
@@ -5937,6 +6108,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.494733254871522e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.14663294860784637, 0.16573295231701715]
@@ -5970,6 +6142,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.551194134219341e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.15054217444604676, 0.16249806799915303]
@@ -6003,6 +6176,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.1958966153362245e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17912691471268125, 0.07436135724599414]
@@ -6036,6 +6210,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0007559098125144192
   verification: {status: verified, energy_balance_error: -2.38304659679259e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.6418490330355321, 0.0]
@@ -6069,6 +6244,7 @@ orbits:
     stable: false
     periodicity_residual: 0.01338365087993948
   verification: {status: verified, energy_balance_error: -3.9910047917654866e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [11.964456621487377, 0.0]
@@ -6102,6 +6278,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.01299953511904e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [14.935028084749323, 0.0]
@@ -6135,6 +6312,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.0238676179036886e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [3.830915277755757, 0.0]
@@ -6168,6 +6346,7 @@ orbits:
     stable: false
     periodicity_residual: 0.004174281589388058
   verification: {status: verified, energy_balance_error: -4.028262036860433e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.8613658581821952, 0.0]
@@ -6201,6 +6380,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0015875005924668143
   verification: {status: verified, energy_balance_error: -4.041008364928617e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.25733974676626137, 0.3330633059415632]
@@ -6234,6 +6414,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.052338494118648e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.15197670877745284, 0.30575778548907073]
@@ -6267,6 +6448,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.064604177634169e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.12623034016333373, 0.278714678292716]
@@ -6300,6 +6482,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.082334573288118e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11637139414088157, 0.26042242299266066]
@@ -6333,6 +6516,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.108919850810656e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11227276135126324, 0.2491436994075179]
@@ -6366,6 +6550,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.149983353515696e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11043854237492826, 0.2423073990983706]
@@ -6399,6 +6584,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.214928188814763e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.10908056380840339, 0.2382933266179486]
@@ -6432,6 +6618,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -0.00011334488729000492}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.13418607386961806, 0.22727441643211235]
@@ -6465,6 +6652,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.353429117721179e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.0903322103169538, 0.24100047133940386]
@@ -6498,6 +6686,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 0.00020054016675033392}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.06306277153210291, 0.2575056048664914]
@@ -6531,6 +6720,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.899777783225308e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3528836728979072, 0.0]
@@ -6564,6 +6754,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.422251558423264e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.03315416883522197, 0.2799943216271894]
@@ -6597,6 +6788,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -0.00029744128720341867}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.024709707496124104, 0.2860817046557789]
@@ -6630,6 +6822,7 @@ orbits:
     stable: true
     periodicity_residual: 0.004064987316123202
   verification: {status: verified, energy_balance_error: 0.00037290420586996714}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.22826790820177673, 0.24104879974856563]

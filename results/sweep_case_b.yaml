@@ -25,11 +25,11 @@ problem:
     aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
     excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
-  discretization: {intervals: 600, degree: 3, scheme: radau}
+  discretization: {intervals: 600, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.05, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: sweep, parameter: frequency_hz, start: 5.0, stop: 15.0, step: 0.05, min_step: 1.0e-05,
     max_step: 0.5, scale: null, max_points: 1500, newton_tolerance: 1.0e-09, max_newton_iterations: 10,
-    target_newton_iterations: 6, verify: special, samples: 0}
+    target_newton_iterations: 6, verify: special, samples: 0, startup: false}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -41,32 +41,32 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.042113604999940435
+    solve_time_s: 0.05933680700036348
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.0921902609998142
+    total_time_s: 0.10778241899970453
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 2.183921669999563
+    time_s: 31.25001998099833
     jacobian_evaluations: 1462
     rejected_steps: 64
     event_mesh_renewals: 51
     folds_stepped_over: 1
     points: 258
-    continuation_time_s: 2.1839765639997495
-    start_time_s: 0.14887748599994666
+    continuation_time_s: 31.250060718000896
+    start_time_s: 0.18084400899897446
     start: harmonic balance + CVODES cycles
-    verification_time_s: 5.199049146000107
-    total_time_s: 7.531903195999803
+    verification_time_s: 12.202517263000118
+    total_time_s: 43.63342198999999
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2378058389999751
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 7.780284180000308
-  date: '2026-12-17T15:43:53Z'
+  build_time_s: 0.17557422000027145
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 43.81903561099898
+  date: '2026-12-17T17:36:37Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -336,6 +336,7 @@ orbits:
     stable: true
     periodicity_residual: 1.7084182521527445e-08
   verification: {status: verified, energy_balance_error: 1.8625580944602404e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2656300950999427, 0.0]
@@ -369,6 +370,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.8742430379830642e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.27788741632463554, 0.0]
@@ -402,6 +404,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.916630167599322e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23661857167120465, 0.009139376330801497]
@@ -435,6 +438,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.992132261003809e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23968361886075112, 0.12418504672933764]
@@ -468,6 +472,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.1383485416015925e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1925345418367687, 0.2634074658985375]
@@ -501,6 +506,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7064066028285633e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.010583535386376491, 0.42154147669081443]
@@ -534,6 +540,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.5668993262519525e-12}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.4379843350027428, 0.3354631057650081]
@@ -567,6 +574,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.0462031484938272e-10}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.29810673754605665, 0.0736043438533569]
@@ -600,6 +608,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.9570398193466663e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.04606214019301609, 0.11104479629815255]
@@ -633,6 +642,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.138907098575729e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.020693128159058244, 0.12349992505140497]
@@ -666,6 +676,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.1433847489226862e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.05244818452866995, 0.12796653857267423]
@@ -699,6 +710,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.2235188479702926e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.15309335774273117, 0.10173950323970497]
@@ -732,6 +744,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.866944467234359e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.22300521767265863, 0.072964654290283]
@@ -765,6 +778,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.368039697499847e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.29874982086220464, 0.04029479316671661]
@@ -798,6 +812,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.8800098565267574e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.3631513976321593, 0.014832326791465036]
@@ -831,6 +846,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5671985295466647e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.3069798400042517, 0.04610808355197104]
@@ -864,6 +880,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.73821158033267e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.12900440072066527, 0.11343025066683264]
@@ -897,6 +914,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.895279410697591e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.105170102101106, 0.10516784576692394]
@@ -930,6 +948,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.145157495729054e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.19182328072835092, 0.04822229540429563]
@@ -963,6 +982,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.241141241148094e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.21730780074219097, 0.02660166576336198]
@@ -996,6 +1016,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.020651104034702e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.24283164113712452, 0.00316475814637166]
@@ -1029,6 +1050,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.0361025899740155e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.26162122962836065, 0.016942094247902783]
@@ -1062,6 +1084,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.1485616838261327e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.28650630451641523, 0.04521513674500873]
@@ -1095,6 +1118,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.533902959145109e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.3157796667368434, 0.08591583968165104]
@@ -1128,6 +1152,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.3786085212963105e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.34667116537302456, 0.14469095004817703]
@@ -1161,6 +1186,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.990445752898997e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.35713648309141344, 0.18302872134890158]
@@ -1194,6 +1220,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.347705871183894e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1939250869692771, 0.02194048460555927]
@@ -1227,6 +1254,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.236657431838481e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.20886013768939188, 0.03454593377300434]
@@ -1260,6 +1288,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.084097978212949e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.23283134696590882, 0.07343367032544505]
@@ -1293,6 +1322,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.516758439298931e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.24775484722250984, 0.11140292007158678]
@@ -1326,6 +1356,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.221496250019511e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.25821145214053076, 0.15206879194578973]
@@ -1359,6 +1390,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.2053578145510095e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.26098519473234855, 0.16924176471930494]
@@ -1392,6 +1424,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.169235354061291e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.2622168259133407, 0.1944152743871734]
@@ -1425,6 +1458,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.086833608466067e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.26046840685842515, 0.23001642928816157]
@@ -1458,6 +1492,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.900733194519828e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.2523087154176923, 0.27582425871309985]
@@ -1491,6 +1526,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.676186666607299e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.25353889777388705, 0.1409320786118567]
@@ -1524,6 +1560,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.62800747792874e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.2019020441967942, 0.03370236410388123]
@@ -1557,6 +1594,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.5784535685333684e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.18780599527935873, 0.058742741647678544]
@@ -1590,6 +1628,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.5285964418161004e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.20146877084671272, 0.12377524189813449]
@@ -1623,6 +1662,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.480249812200276e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.2041861109358131, 0.17361532254721512]
@@ -1656,6 +1696,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.3908688927081656e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1999745861694328, 0.21422649065943367]
@@ -1689,6 +1730,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.404737587532305e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.19043545378028326, 0.2521151276168141]
@@ -1722,6 +1764,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.437509323808343e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.18055851678355314, 0.27713663204271854]
@@ -1755,6 +1798,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.499609920383094e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.16405155585452108, 0.30818933746789096]
@@ -1788,6 +1832,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.556975351632084e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1690887665512138, 0.2975564981248312]
@@ -1821,6 +1866,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.5825395759641232e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.2146315817574653, 0.1263524517893124]
@@ -1854,6 +1900,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.5907795586693762e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.18795905159671072, 0.11670712871007206]
@@ -1887,6 +1934,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.599173878890408e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.17025015488846598, 0.1768916149819009]
@@ -1920,6 +1968,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.6103713900176256e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.15604437050457104, 0.22156601981369795]
@@ -1953,6 +2002,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.621415915617172e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.14264174942462676, 0.2554502483658714]
@@ -1986,6 +2036,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.6312524377751766e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.12509789998046572, 0.28329214795293833]
@@ -2019,6 +2070,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.696905034687976e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.10410731193768671, 0.30799490433124316]
@@ -2052,6 +2104,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.025248810304345e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.09851898752116514, 0.31224542208106726]
@@ -2085,6 +2138,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.427523845744503e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.17242510112234408, 0.21622996745123416]
@@ -2118,6 +2172,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.07648205816568e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.13710779947598292, 0.20580667231985994]
@@ -2151,6 +2206,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.48272898021009e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.10578946751935159, 0.25126241926048465]
@@ -2184,6 +2240,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.928647766372283e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.08279013772587406, 0.2785675406961179]
@@ -2217,6 +2274,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.948908521179845e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.05974622546533488, 0.2996703524139285]
@@ -2250,6 +2308,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.974485705579449e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.04334747272260622, 0.31075553367569175]
@@ -2283,6 +2342,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.654268682691136e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.13133995847069346, 0.23986235648490578]
@@ -2316,6 +2376,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.3081727938830145e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.11666747949545378, 0.2157842647208916]
@@ -2349,6 +2410,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.1208376382644945e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.07112621077334338, 0.25357074117745754]
@@ -2382,6 +2444,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.075932893150208e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.04441973097568966, 0.2758060635225323]
@@ -2415,6 +2478,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.140475022299867e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.02125125336793036, 0.29152035907857143]
@@ -2448,6 +2512,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.3179552444845146e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.0038460792395611405, 0.29929385798520797]
@@ -2481,6 +2546,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.080882476182295e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.10304813844075336, 0.24278674249453114]
@@ -2514,6 +2580,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.6577847432914045e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.055573561128004906, 0.24418490250120437]
@@ -2547,6 +2614,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.533356566378048e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.01754608416244911, 0.2662593254644632]
@@ -2580,6 +2648,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.461500587092753e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.005791324347555593, 0.27259707694919905]
@@ -2613,6 +2682,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.353384511768228e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.0066867720675590075, 0.2783772498815636]
@@ -2646,6 +2716,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.27961977327086e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.020415268673128546, 0.2838697498303284]
@@ -2679,6 +2750,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.13858443594471e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.026140391946787696, 0.28442373418881045]
@@ -2712,6 +2784,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.885100099011892e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.05987979487645167, 0.24409880031509051]
@@ -2745,6 +2818,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.64425446355756e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.00968659394813539, 0.25821655873592964]
@@ -2778,6 +2852,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.38896622352917e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.038926317215638336, 0.26744973919566617]
@@ -2811,6 +2886,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.096065994645806e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.03845260863011766, 0.2645218454497275]
@@ -2844,6 +2920,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.950742647911476e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.02270808021461693, 0.24982094971771288]
@@ -2877,6 +2954,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.828093534801387e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.021464706095352615, 0.24505792100435936]
@@ -2910,6 +2988,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.7206567246072944e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.04881573716790271, 0.24983081947809316]
@@ -2943,6 +3022,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.637572697043767e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.05837428078138488, 0.2517251695915687]
@@ -2976,6 +3056,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.536354202104229e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.06803776414644891, 0.25251199198110763]
@@ -3009,6 +3090,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.40342989468445e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.07282682627724729, 0.2511719407069712]
@@ -3042,6 +3124,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.213717874324969e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.024789968474496382, 0.2370875455381503]
@@ -3075,6 +3158,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.0556626150280195e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.06841701710091523, 0.23585580023236688]
@@ -3108,6 +3192,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8622696839540262e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.08942454236806123, 0.2347379539824132]
@@ -3141,6 +3226,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.621715622898154e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.05209866175398351, 0.2307330537091363]
@@ -3174,6 +3260,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5106380528997557e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.08156561350333597, 0.22029326575270475]
@@ -3207,6 +3294,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.3827342476333186e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.10058343481448749, 0.217078441711558]
@@ -3240,6 +3328,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.2333155294467103e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.11292035558577032, 0.21229149128927358]
@@ -3273,6 +3362,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0440559150053245e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.09233769348581072, 0.2069185827287014]
@@ -3306,6 +3396,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.895362221553342e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.12073567250120411, 0.19472757678261574]
@@ -3339,6 +3430,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.53368191324243e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1359286812297845, 0.18435692172465437]
@@ -3372,6 +3464,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3885766486174813e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1358468705735083, 0.1804497345312264]
@@ -3405,6 +3498,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.218536119003221e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.13248090613488428, 0.1744572986564926]
@@ -3438,6 +3532,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.0742794834726767e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1459488460507053, 0.16242994711197808]
@@ -3471,6 +3566,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.998962539451301e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.15199336608554925, 0.1565978530513454]
@@ -3504,6 +3600,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.12357962532696e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1587082086913163, 0.14921410719269182]
@@ -3537,6 +3634,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.350684555142401e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16458845833947566, 0.14204551399762647]
@@ -3570,6 +3668,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.951030299125261e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16778008386241072, 0.13788559432718384]
@@ -3603,6 +3702,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.017722386878515e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17179897240332986, 0.1322157913114487]
@@ -3636,6 +3736,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.9788042956762394e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17402836743687303, 0.12897302115456752]
@@ -3669,6 +3770,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.9369537403361252e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17689738519394943, 0.12463557000280175]
@@ -3702,6 +3804,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8844287133087645e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.18042214889064923, 0.1190685343984654]
@@ -3735,6 +3838,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8219904448793012e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.18545750271026548, 0.11051056695657975]
@@ -3768,6 +3872,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.792176894550897e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.18778211883189577, 0.10540130361473272]
@@ -3801,6 +3906,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.75691713993324e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1915440254811393, 0.09937867464678785]
@@ -3834,6 +3940,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.7377681354738593e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.19358764728236116, 0.09530639886921675]
@@ -3867,6 +3974,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.1368379165307284e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.19628747139613678, 0.08939015477832754]
@@ -3900,6 +4008,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.1147223702588448e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.199070287405448, 0.08347629514738968]
@@ -3933,6 +4042,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7396675978135793e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20178184298241542, 0.07716126136853421]
@@ -3966,6 +4076,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7143204576752486e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20328717924540585, 0.07331329199222415]
@@ -3999,6 +4110,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.695916004912849e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20524717676836202, 0.06806695552356141]
@@ -4032,6 +4144,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6692877578422372e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.20782711664843917, 0.060374597750111364]
@@ -4065,6 +4178,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.994944248010038e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21162656948639602, 0.04702023747358215]
@@ -4098,6 +4212,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.7882609220741757e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21352033692929834, 0.0387328964210084]
@@ -4131,6 +4246,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.790519912328614e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21457039815090892, 0.033301054490953]
@@ -4164,6 +4280,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.776290727482501e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21591368784684709, 0.02401862637507848]
@@ -4197,6 +4314,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.7604309805510625e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2309970252641832, 0.0]
@@ -4230,6 +4348,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.807894435975297e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2528273274231564, 0.0]
@@ -4263,6 +4382,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.7868352345393136e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.26853635235264384, 0.0]
@@ -4296,6 +4416,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8522998473516685e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.28832111238853003, 0.0]
@@ -4329,6 +4450,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.760460716173115e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.29562043003812694, 0.0]
@@ -4362,6 +4484,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.6471241497346396e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.30322022817540933, 0.0]
@@ -4395,6 +4518,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.2536880946436765e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.31068988318793966, 0.0]
@@ -4428,6 +4552,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.2023745534252695e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.31423118585402865, 0.0]
@@ -4461,6 +4586,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.036150325001803e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3176815978984462, 0.0]
@@ -4494,6 +4620,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.312907242043042e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.32314597899834907, 0.0]
@@ -4527,6 +4654,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.8462824685236794e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3338884731990416, 0.0]
@@ -4560,6 +4688,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.7368758996571257e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.33875114183221045, 0.0]
@@ -4593,6 +4722,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8452404205108818e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3460602377887439, 0.0]
@@ -4626,6 +4756,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.667677185017849e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.35265215150990564, 0.0]
@@ -4659,6 +4790,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.4452656873497198e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3645522657317979, 0.0]
@@ -4692,6 +4824,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.2189596593312072e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3631189709728945, 0.0]
@@ -4725,6 +4858,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.315158288094972e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3648654829327608, 0.0]
@@ -4758,6 +4892,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.6280583676069702e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38073384793318255, 0.0]
@@ -4791,6 +4926,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.2094360591081611e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38950752400310495, 0.0]
@@ -4824,6 +4960,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.101539934868477e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3812438199651078, 0.0]
@@ -4857,6 +4994,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.0658605220909926e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3817337305945214, 0.0]
@@ -4890,6 +5028,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.8840586413313324e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38674371234906735, 0.0]
@@ -4923,6 +5062,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.58642478575343e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38916406835890505, 0.0]
@@ -4956,6 +5096,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -9.110386973163021e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4012031801828712, 0.0]
@@ -4989,6 +5130,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.9853275679228498e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4041790351646174, 0.0]
@@ -5022,6 +5164,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.59909764830934e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4076693841665241, 0.0]
@@ -5055,6 +5198,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.841069568317506e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3976213564576419, 0.0]
@@ -5088,6 +5232,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.2506332740814955e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.41594953540402724, 0.0]
@@ -5121,6 +5266,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0510716745910475e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4121564630353328, 0.0]
@@ -5154,6 +5300,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.775829837691486e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.41193381914725663, 0.0]
@@ -5187,6 +5334,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.822676342598233e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.40672914794732296, 0.0]
@@ -5220,6 +5368,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.4123367726050635e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4072056998160818, 0.0]
@@ -5253,6 +5402,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5110474959555482e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.410060288810773, 0.0]
@@ -5286,6 +5436,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.6567816285008718e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4167999279692983, 0.0]
@@ -5319,6 +5470,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.0400407255480848e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.436798589078941, 0.0]
@@ -5352,6 +5504,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.093582432630897e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4728535832212187, 0.0]
@@ -5385,6 +5538,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.1278298102793734e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.5376911713959929, 0.0]
@@ -5418,6 +5572,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.313616620942608e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.41629913174031424, 0.0]
@@ -5451,6 +5606,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.458516942596993e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4292765485065465, 0.0]
@@ -5484,6 +5640,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.586106520214276e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.44359212197395215, 0.0]
@@ -5517,6 +5674,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.935136315928093e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38074118588220085, 0.0]
@@ -5550,6 +5708,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.469646777150772e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3865318139996744, 0.0]
@@ -5583,6 +5742,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.372557825881852e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3809554075980472, 0.0]
@@ -5616,6 +5776,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.56469134422778e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.4176077591221562, 0.0]
@@ -5649,6 +5810,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.863148541521282e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.44597370180801715, 0.0]
@@ -5682,6 +5844,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.1475914113117564e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.42795938148535, 0.0]
@@ -5715,6 +5878,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.522996005037566e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.6349903437976427, 0.0]
@@ -5748,6 +5912,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.375520728467957e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.440917951017355, 0.0]
@@ -5781,6 +5946,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4303701056241229e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3893447859623078, 0.0]
@@ -5814,6 +5980,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.270680589879563e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38513928476908077, 0.0]
@@ -5847,6 +6014,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.6065294666499467e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38697458439037724, 0.0]
@@ -5880,6 +6048,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.0509205042157556e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3960993060730904, 0.0]
@@ -5913,6 +6082,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.292451066871209e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.42333986893963066, 0.0]
@@ -5946,6 +6116,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.4710701459188443e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.5945792573082413, 0.0]
@@ -5979,6 +6150,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.587076872842896e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.40745309104732336, 0.0]
@@ -6012,6 +6184,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.6581895510260996e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.30564188016187266, 0.05125837445628551]
@@ -6045,6 +6218,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.7413080407842965e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.304256646460833, 0.048333869026382405]
@@ -6078,6 +6252,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.851501685507284e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.30478615508081613, 0.03096443217316278]
@@ -6111,6 +6286,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0004252717309205328
   verification: {status: verified, energy_balance_error: 1.2664691101590179e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.38651970699940497, 0.0]
@@ -6144,6 +6320,7 @@ orbits:
     stable: false
     periodicity_residual: 0.012664901774203447
   verification: {status: verified, energy_balance_error: 1.3230495989666622e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.2247527701850027, 0.0]
@@ -6177,6 +6354,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0007240210994737455
   verification: {status: verified, energy_balance_error: 1.2708267061077148e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2982435708380428, 0.11747542750756747]
@@ -6210,6 +6388,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.2425426229076883e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3047343119907524, 0.09669404888160286]
@@ -6243,6 +6422,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.1248051304704792e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.32023617803961013, 0.0]
@@ -6276,6 +6456,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7703008120533624e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.5276448478267941, 0.0]
@@ -6309,6 +6490,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.1522527372153494e-08}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3178369076205905, 0.19075072442874058]
@@ -6342,6 +6524,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.750020263075004e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2942569281208872, 0.19522704789502096]
@@ -6375,6 +6558,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.373653961157994e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.29233796342229634, 0.1921474519156197]
@@ -6408,6 +6592,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.460392453804496e-06}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2918640721519896, 0.18582675750545521]
@@ -6441,6 +6626,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 0.0002835909158392239}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3064731990906153, 0.18668789671693567]
@@ -6474,6 +6660,7 @@ orbits:
     stable: true
     periodicity_residual: 0.01833966895835122
   verification: {status: verified, energy_balance_error: -1.8978909817127585e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.21784345158795715, 0.0]
@@ -6507,6 +6694,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0008712829514229
   verification: {status: verified, energy_balance_error: 0.00021916834326729678}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2665879689668861, 0.26341823323670566]
@@ -6540,6 +6728,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 0.00011447500271664745}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.26962734535158184, 0.2547777578159826]
@@ -6573,6 +6762,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.506590203146012e-07}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2740152902646244, 0.23818401233303438]
@@ -6606,6 +6796,7 @@ orbits:
     stable: true
     periodicity_residual: 0.00012399067818426201
   verification: {status: verified, energy_balance_error: 2.2984563530462354e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.286773742321467, 0.19699101233744304]
@@ -6639,6 +6830,7 @@ orbits:
     stable: false
     periodicity_residual: 0.0046208872648016664
   verification: {status: verified, energy_balance_error: 6.596906232963087e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.08984436817018, 0.0]
@@ -6672,6 +6864,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.9612056070184865e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.532878946847554, 0.0]
@@ -6705,6 +6898,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.8586283003058806e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.0844617911092147, 0.0]
@@ -6738,6 +6932,7 @@ orbits:
     stable: false
     periodicity_residual: 0.00937358184649071
   verification: {status: verified, energy_balance_error: -3.725983989214819e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [3.54896135100541, 0.0]
@@ -6771,6 +6966,7 @@ orbits:
     stable: false
     periodicity_residual: 0.0030049242013403077
   verification: {status: verified, energy_balance_error: -3.5390366105584066e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [0.7952575471114995, 0.0]
@@ -6804,6 +7000,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.492976047221967e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.3139758101793545, 0.3505006138880889]
@@ -6837,6 +7034,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.456032981797858e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.26972377742150244, 0.35030113308050165]
@@ -6870,6 +7068,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.4242550813068796e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2574292580431098, 0.3462013291011645]
@@ -6903,6 +7102,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.384681391635094e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.24554988809002704, 0.3483542525061058]
@@ -6936,6 +7136,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.340744881966901e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2462893090448251, 0.34031097904799945]
@@ -6969,6 +7170,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.2878542334248066e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.24476852398419813, 0.3376715637584678]
@@ -7002,6 +7204,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.2072369423994685e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2423848856713684, 0.33524357663870413]
@@ -7035,6 +7238,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.0788230414292176e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23996225153619244, 0.33219146742477174]
@@ -7068,6 +7272,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.863127456954193e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23710185285899005, 0.3275111869030453]
@@ -7101,6 +7306,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.468365755680222e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.23597428632435652, 0.3178521141003106]
@@ -7134,6 +7340,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.592572286821596e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.24798073250321206, 0.27654778793489304]
@@ -7167,6 +7374,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.4581610768791553e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.48206088367840283, 0.0]
@@ -7200,6 +7408,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0011873672366246083
   verification: {status: verified, energy_balance_error: -3.358378181611174e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.7733176761337744, 0.0]
@@ -7233,6 +7442,7 @@ orbits:
     stable: false
     periodicity_residual: 0.002516601273814656
   verification: {status: verified, energy_balance_error: -3.1233341760422714e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.091007397898967, 0.0]
@@ -7266,6 +7476,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.994837949088107e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [4.233538480342238, 0.0]
@@ -7299,6 +7510,7 @@ orbits:
     stable: false
     periodicity_residual: 0.00265639152179271
   verification: {status: verified, energy_balance_error: -2.8225853741930614e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.8464834971087134, 0.0]
@@ -7332,6 +7544,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0004991224100801146
   verification: {status: verified, energy_balance_error: -2.7826571410165767e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.2976506494629235, 0.44998614242901547]
@@ -7365,6 +7578,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.7528362733896537e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.21315676935069777, 0.4492264756279757]
@@ -7398,6 +7612,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.734676946480261e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.19672915492515725, 0.44384150300420466]
@@ -7431,6 +7646,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.718013375254243e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.19125147430507186, 0.4375555327056603]
@@ -7464,6 +7680,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.696848986370477e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.18497038611225747, 0.43435295349618425]
@@ -7497,6 +7714,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.668086384419649e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.18359945168653813, 0.4277384595704484]
@@ -7530,6 +7748,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.6263618936738527e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17996996986431885, 0.42318802561292995]
@@ -7563,6 +7782,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.5615011770382257e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.17445425499536021, 0.4173457592679977]
@@ -7596,6 +7816,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.4498410825645897e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1634960962954779, 0.41013355286445213]
@@ -7629,6 +7850,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.2698364745234353e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.16461234123027058, 0.39573314051907654]
@@ -7662,6 +7884,7 @@ orbits:
     stable: true
     periodicity_residual: 0.00022234662368926422
   verification: {status: verified, energy_balance_error: -1.8007730532927946e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1807805670154521, 0.33857947855486265]
@@ -7695,6 +7918,7 @@ orbits:
     stable: false
     periodicity_residual: 0.0006487562310949815
   verification: {status: verified, energy_balance_error: -1.1347088176078208e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [1.0554572724586213, 0.0]
@@ -7728,6 +7952,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.761174692275071e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.920381323889176, 0.0]
@@ -7761,6 +7986,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.0312559174541824e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [7.853831400228028, 0.0]
@@ -7794,6 +8020,7 @@ orbits:
     stable: false
     periodicity_residual: 0.0008466142738877576
   verification: {status: verified, energy_balance_error: 4.097187389257807e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.7261652170729613, 0.0]
@@ -7827,6 +8054,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0002547162747920099
   verification: {status: verified, energy_balance_error: 4.124760747392495e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.5391054674329794, 0.0]
@@ -7860,6 +8088,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.165805336172745e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.1256065921825921, 0.5795536699270276]
@@ -7893,6 +8122,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.187752673637002e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.09732890500910579, 0.5659907640538191]
@@ -7926,6 +8156,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.209000311097322e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.08727002438754332, 0.557730822544286]
@@ -7959,6 +8190,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.2372654143344865e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.07987082118927187, 0.5509488802389626]
@@ -7992,6 +8224,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.27713236336716e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.07420276578144959, 0.5446364021254197]
@@ -8025,6 +8258,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.336108618205504e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.06704431723373876, 0.5375903092347882]
@@ -8058,6 +8292,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.4268511349082696e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.059511458343401685, 0.5300090024946834]
@@ -8091,6 +8326,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.571918459490726e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.04982461043547527, 0.5188733520946214]
@@ -8124,6 +8360,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.817148633850531e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.03506572017432604, 0.5041268004639727]
@@ -8157,6 +8394,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.279712109433824e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.01706654639268678, 0.4846418248129657]
@@ -8190,6 +8428,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.117712987807507e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.003095734554680013, 0.4605434325788675]
@@ -8223,6 +8462,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.15224208144275e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.016409569639262357, 0.37734699097312735]
@@ -8256,6 +8496,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0004022615699370021
   verification: {status: verified, energy_balance_error: 9.486665320207901e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.509400655489699, 0.0]
@@ -8289,6 +8530,7 @@ orbits:
     stable: false
     periodicity_residual: 0.002359789856066384
   verification: {status: verified, energy_balance_error: 0.00010646445401773303}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.171233739383493, 0.0]
@@ -8322,6 +8564,7 @@ orbits:
     stable: false
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.60396571711916e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [10.575554033949627, 0.0]
@@ -8355,6 +8598,7 @@ orbits:
     stable: false
     periodicity_residual: 0.0010792503945217249
   verification: {status: verified, energy_balance_error: -4.58775813075603e-05}
+  startup: null
   stable: false
   collocation_multipliers:
   - [2.224246493762973, 0.0]
@@ -8388,6 +8632,7 @@ orbits:
     stable: true
     periodicity_residual: 0.0005843778944274852
   verification: {status: verified, energy_balance_error: -4.5849248852004705e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [0.817661288215273, 0.0]
@@ -8421,6 +8666,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.582685325317359e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.06096749004106124, 0.6926351866127886]
@@ -8454,6 +8700,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.5826960440532496e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.11919054635338369, 0.6944061225360412]
@@ -8487,6 +8734,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.583883289686e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.14439574734927224, 0.6858329691982991]
@@ -8520,6 +8768,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.5866778974648394e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.16148551618491916, 0.674845057151738]
@@ -8553,6 +8802,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.591978066457391e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.17217949833195156, 0.6654887105651237]
@@ -8586,6 +8836,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.6013583245034796e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1804467854880973, 0.6564917071621841]
@@ -8619,6 +8870,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.617376439941388e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1884659190606262, 0.6469135791020694]
@@ -8652,6 +8904,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.644298320438563e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.1981174168380661, 0.6340633046166146]
@@ -8685,6 +8938,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.689357125452409e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.2100461694908225, 0.6162482348639012]
@@ -8718,6 +8972,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.764773910932725e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.22674924367251126, 0.5900769740310102]
@@ -8751,6 +9006,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.890056345415353e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.24896350300762238, 0.5549609500652044]
@@ -8784,6 +9040,7 @@ orbits:
     stable: true
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.0926327704677013e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.28042876963848107, 0.5085352195095044]
@@ -8817,6 +9074,7 @@ orbits:
     stable: true
     periodicity_residual: 0.00013628862787855688
   verification: {status: verified, energy_balance_error: -5.273736452340382e-05}
+  startup: null
   stable: true
   collocation_multipliers:
   - [-0.30764787492150747, 0.4720734329637496]
