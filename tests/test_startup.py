@@ -13,13 +13,15 @@ import yaml
 
 from thorax_ocp import configure, startup
 from thorax_ocp.api import Problem
-from thorax_ocp.orbit import OrbitSolver, reference_steady_state
+from thorax_ocp.io import load_problem_file
+from thorax_ocp.orbit import OrbitSolver, VerificationOptions, reference_steady_state
 from thorax_ocp.seeds import adapted_widths
 from thorax_ocp.studies import build_solver
 
 from conftest import ROOT
 
 GRAM = 9.80665e-3
+CASE_A = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
 #: collocation does not converge on its lock's impacts on any mesh: the orbit comes from shooting
 PAPER_LOCK = {"wing": {"span": 0.1369, "chord": 0.01884, "elements": 13},
               "flap_spring": {"K1": 0.01198, "K2": 0.002943},
@@ -143,3 +145,14 @@ def test_mesh_refines_itself_up_to_the_cap(tmp_path):
     assert shot.success and shot.solver["method"] == "shooting"
     assert shot.solver["meshes"] == ["300 intervals: not_periodic", "shooting: verified"]
     assert shot.metrics["mean_lift"] == pytest.approx(march.means["lift"], rel=1e-5)
+
+
+def test_energy_balance_beyond_its_tolerance_refines_the_mesh():
+    """Case A on 300 intervals verifies with an energy balance error of about 1.3e-4; with an
+    energy_tolerance of 5e-5 the solve goes on to 600 intervals, where the error is about 1e-5."""
+    solver = OrbitSolver(configure.model_structure(CASE_A), configure.mesh(CASE_A),
+                         VerificationOptions(energy_tolerance=5e-5))
+    result = solver.solve(configure.parameter_vector(CASE_A))
+    assert result.success and result.orbit.widths.size == 600
+    assert abs(result.energy_balance_error) < 5e-5
+    assert result.solver["meshes"] == ["300 intervals: verified", "600 intervals: verified"]

@@ -191,15 +191,16 @@ class OrbitSolver:
         return result
 
     def refined(self, result: OrbitResult) -> tuple[OrbitResult, list[str]]:
-        """A converged orbit that misses x(0) (`not_periodic`) re-solved on meshes twice, four times, ...
-        as fine (adapted to it, warm-started; without the slow fallbacks of a cold solve) up to
-        `max_intervals`, until one verifies; the last converged result, and what each mesh gave."""
+        """An orbit that converges but misses x(0) (`not_periodic`), or verifies with an energy balance
+        error above the energy tolerance (an under-resolved mesh too), re-solved on meshes twice, four
+        times, ... as fine (adapted to it, warm-started; without the slow fallbacks of a cold solve) up
+        to `max_intervals`, until one verifies within both; the best result, and what each mesh gave."""
         solver, tried = self, []
-        while result.status == "not_periodic" and 2 * solver.mesh.intervals <= self.max_intervals:
+        while self._coarse(result) and 2 * solver.mesh.intervals <= self.max_intervals:
             solver = solver.finer
             fine = solver.solve_on_mesh(result.orbit.p, result.orbit, fallbacks=False)
             tried.append(f"{solver.mesh.intervals} intervals: {fine.status}")
-            if fine.status == "not_converged":
+            if fine.status == "not_converged" or (result.success and not fine.success):
                 break
             result = fine
         if result.status == "not_periodic":
@@ -207,6 +208,11 @@ class OrbitSolver:
                 "refine the mesh (discretization.intervals)",
                 f"meshes up to discretization.max_intervals ({self.max_intervals}) missed it: raise it"))
         return result, tried
+
+    def _coarse(self, result: OrbitResult) -> bool:
+        """Whether an orbit calls for a finer mesh (`refined`)."""
+        return result.status == "not_periodic" or (
+            result.success and abs(result.energy_balance_error) > self.verification.energy_tolerance)
 
     @property
     def finer(self) -> OrbitSolver:
