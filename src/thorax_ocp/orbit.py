@@ -142,6 +142,7 @@ class OrbitSolver:
         self.max_intervals = max(mesh.intervals, MAX_INTERVALS if max_intervals is None else max_intervals)
         self._ipopt = ipopt
         self._finer: OrbitSolver | None = None
+        self._last_seed = None
         self.model = ThoraxModel(structure)
         # first: the compiler of its right-hand side runs while the rest is built
         self.integrator = CycleIntegrator(self.model, tol=verification.integrator_tolerance)
@@ -173,18 +174,25 @@ class OrbitSolver:
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
-        result = self.solve_on_mesh(p, warm, widths, fallbacks, state)
+        # a cold start: the condensed Newton first, IPOPT last (full model)
+        result = self.solve_on_mesh(p, warm, widths, fallbacks, state, ipopt=warm is not None)
         tried = [f"{self.mesh.intervals} intervals: {result.status}"]
         result, finer = self.refined(result)
         tried += finer
         if fallbacks and not result.success:
             if result.status == "not_periodic":      # past the cap, or a finer mesh did not converge
                 z0 = result.orbit.Z[:, 0]
-            else:
-                z0 = state if state is not None else (warm.Z[:, 0] if warm is not None else np.zeros(self.model.nx))
+            elif state is not None or warm is not None:
+                z0 = state if state is not None else warm.Z[:, 0]
+            else:                                    # the cold seed's state
+                z0 = self._seed(p)[0][1][:, 0]
             shot = self.shooting(p, z0, t0)
             tried.append(f"shooting: {shot.status}")
             result = shot if shot.success else result
+        if fallbacks and not result.success and warm is None and self.structure.kind == "full":
+            last = self.solve_on_mesh(p, None, widths, fallbacks, state, ipopt=True)
+            tried.append(f"{self.mesh.intervals} intervals, IPOPT: {last.status}")
+            result = last if last.success else result
         if len(tried) > 1:
             result = replace(result, solver={**result.solver, "meshes": tried,
                                              "total_time_s": time.perf_counter() - t0})
@@ -198,7 +206,7 @@ class OrbitSolver:
         solver, tried = self, []
         while self._coarse(result) and 2 * solver.mesh.intervals <= self.max_intervals:
             solver = solver.finer
-            fine = solver.solve_on_mesh(result.orbit.p, result.orbit, fallbacks=False)
+            fine = solver.solve_on_mesh(result.orbit.p, result.orbit, fallbacks=False, ipopt=False)
             tried.append(f"{solver.mesh.intervals} intervals: {fine.status}")
             if fine.status == "not_converged" or (result.success and not fine.success):
                 break
@@ -250,7 +258,7 @@ class OrbitSolver:
                               solver_message=f"{shot.message} (shooting)")
 
     def solve_on_mesh(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None,
-                      fallbacks: bool = True, state: np.ndarray | None = None) -> OrbitResult:
+                      fallbacks: bool = True, state: np.ndarray | None = None, ipopt: bool = True) -> OrbitResult:
         """The verified periodic orbit at parameters p on this solver's mesh (its widths chosen here).
 
         With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
@@ -265,8 +273,11 @@ class OrbitSolver:
         from STATE_SEED_CYCLES CVODES cycles from that state). On the
         meshes tried from a seed, an orbit that converges but does not verify is
         followed by IPOPT on the same mesh (after Newton) and by the next mesh.
+        `ipopt` False: the full model by the condensed Newton alone (IPOPT runs 10-100 times
+        longer, on the virtual machine until its kernels are compiled).
         """
         p = np.asarray(p, dtype=float)
+        ipopt = ipopt or self.structure.kind != "full" or not self.use_newton
         t0 = time.perf_counter()
         attempts: list[tuple[str, SolveStats]] = []
         if warm is not None:
@@ -302,14 +313,15 @@ class OrbitSolver:
                 meshes = [("warm mesh", h_warm)] if widths is not None else [
                     ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)), ("warm mesh", h_warm)]
                 stats, h, name, result = self._solve_on_meshes(p, seed, meshes, attempts, last_is_final=False,
-                                                               newton=self.use_newton, report=(start, t0))
+                                                               newton=self.use_newton, report=(start, t0),
+                                                               ipopt_meshes=None if ipopt else 0)
                 if result is not None and (result.success or integrator is integrators[-1]):
                     return result
-            if seed is None or (fallbacks and not stats.success):     # quick budget if a fallback follows
+            if ipopt and (seed is None or (fallbacks and not stats.success)):   # quick budget if a fallback follows
                 stats = self._solve_nlp(p, h, self.interpolate(warm, h), self.quick_nlp if seed else None)
                 attempts.append(("warm", stats))
                 start = "warm start"
-            if fallbacks and not stats.success and seed is not None:
+            if ipopt and fallbacks and not stats.success and seed is not None:
                 stats, h, name, _ = self._solve_on_meshes(p, seed, mesh_variants(self.mesh.intervals), attempts)
         else:
             seed = None if state is None else self.simulated_seed(p, state, STATE_SEED_CYCLES)
@@ -322,12 +334,11 @@ class OrbitSolver:
                 variants = mesh_variants(self.mesh.intervals)
                 if self.structure.kind == "full":
                     variants.insert(0, ("adapted", adapted_widths(self.model, seed, p, self.mesh.intervals)))
-            # the full model: IPOPT (quick) on the adapted mesh, Newton alone on the others; its last
-            # resort is shooting (`solve`), not a long IPOPT run
+            # the full model: with `ipopt`, IPOPT (quick) on the adapted mesh, Newton alone on the others
             full = self.structure.kind == "full"
             stats, h, name, result = self._solve_on_meshes(
                 p, seed, variants, attempts, last_is_final=not full, newton=self.use_newton and full,
-                report=(start, t0), ipopt_meshes=1 if full and self.use_newton else None)
+                report=(start, t0), ipopt_meshes=(1 if ipopt else 0) if full and self.use_newton else None)
             if result is not None:
                 return result
         return self._result(p, h, stats, self._info(stats, attempts, start, name, t0))
@@ -431,7 +442,14 @@ class OrbitSolver:
         return self.mesh.interpolate(orbit.Z, orbit.widths, self.mesh.node_phases(h))
 
     def _seed(self, p) -> tuple[tuple[np.ndarray, np.ndarray], str]:
-        """A seed cycle (phases, scaled states) from the problem alone (module docstring)."""
+        """A seed cycle (phases, scaled states) from the problem alone (module docstring); the last
+        one is kept (a solve's fallbacks start from it again)."""
+        key = np.asarray(p, dtype=float).tobytes()
+        if self._last_seed is None or self._last_seed[0] != key:
+            self._last_seed = (key, self._new_seed(p))
+        return self._last_seed[1]
+
+    def _new_seed(self, p) -> tuple[tuple[np.ndarray, np.ndarray], str]:
         phases = np.linspace(0, TWO_PI, SHAPE_SAMPLES, endpoint=False)
         theta, dtheta = harmonic_balance(self.model, p)
         flap = np.real(theta * np.exp(1j * phases)), np.real(dtheta * np.exp(1j * phases))
