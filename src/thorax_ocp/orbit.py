@@ -6,23 +6,22 @@ any parameter vector, warm-started from a previous orbit when one is given.
 
 Without a previous orbit it starts robustly from the problem alone:
 
-1. harmonic balance of the decoupled model (`seeds`, eq. 4) gives the flap motion, the wing held at -theta_r* sign(dtheta_f);
+1. harmonic balance of the decoupled model (`seeds`, eq. 4) gives the flap
+   motion, the wing held at -theta_r* sign(dtheta_f);
 2. for the full model, up to SEED_CYCLES CVODES cycles from that state give a
    dynamically consistent seed (a simulated guess, not a march to the steady
    state: it stops once the cycle map moves the state by < SEED_CHANGE);
-3. The collocation equations are solved from the seed, for the full model
-   first on a mesh adapted to the seed (intervals equidistribute the pitch
-   acceleration, so the lock's contacts and ringing are resolved), and there
-   first by the condensed Newton of the warm re-solves (below: on case A it
-   takes IPOPT's 4 steps, to the same orbit, in 20 ms against IPOPT's 0.3 s),
-   then, if Newton does not converge, by IPOPT. The stiff
-   lock (K_r3 >> K_r1, eps_theta small) makes the discrete equations
-   piecewise nearly non-smooth: whether Newton or IPOPT converges depends on
-   where the nodes fall relative to the contact events. If neither does, or
-   the orbit fails verification (IPOPT is tried after a Newton orbit that
-   does: from one seed the equations can have several solutions, e.g. case A
-   at 10.3 Hz), the same NLP is solved on uniform and perturbed meshes (the
-   interval widths are NLP parameters: no rebuild).
+3. the collocation equations are solved from the seed: the full model's by the
+   condensed Newton of the warm re-solves (below; on case A it takes IPOPT's 4
+   steps, to the same orbit, in 20 ms against IPOPT's 0.3 s), first on a mesh
+   adapted to the seed (intervals equidistribute the pitch acceleration, so the
+   lock's contacts and ringing are resolved), then on uniform and perturbed
+   meshes (the interval widths are NLP parameters: no rebuild); the decoupled
+   model's by IPOPT. The stiff lock (K_r3 >> K_r1, eps_theta small) makes the
+   discrete equations piecewise nearly non-smooth: whether Newton converges
+   depends on where the nodes fall relative to the contact events;
+4. then the mesh refinement and the shooting below, and IPOPT on the meshes
+   of step 3 last.
 
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
 method on the same collocation equations, condensed (`newton`)
@@ -44,16 +43,17 @@ re-simulated quickly first (CVODES at 1e-5: it only has to put Newton in its
 basin), and at the cold seed's tolerance if that orbit does not verify.
 
 A solve refines its own mesh: an orbit that converges but misses x(0) by more
-than the periodicity tolerance is re-solved on a mesh twice as fine, adapted to it
-and warm-started, up to `max_intervals` (default MAX_INTERVALS). Where the
-collocation does not converge at all (the paper's lock form: `shooting`), the orbit
-is found by shooting on the CVODES cycle map and sampled on the mesh.
+than the periodicity tolerance, or the energy balance by more than its
+tolerance, is re-solved on a mesh twice as fine, adapted to it and
+warm-started, up to `max_intervals` (default MAX_INTERVALS). Where no mesh
+verifies an orbit (the paper's lock form: `shooting`), the orbit is found by
+shooting on the CVODES cycle map and sampled on the mesh.
 
 Every orbit is then verified (docs/model.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
 matrix gives the Floquet multipliers (`stable`; the two integrations run on
 two threads), and the energy balance
-P_in = P_aero + P_damp is checked. `success` requires IPOPT convergence and a
+P_in = P_aero + P_damp is checked. `success` requires a converged solve and a
 residual below `periodicity_tolerance`.
 """
 from __future__ import annotations
@@ -164,12 +164,13 @@ class OrbitSolver:
               fallbacks: bool = True, state: np.ndarray | None = None) -> OrbitResult:
         """The verified periodic orbit at parameters p, on this mesh or a finer one.
 
-        First on this mesh (`solve_on_mesh`). An orbit that converges but misses x(0) by more
-        than the periodicity tolerance is re-solved on a mesh twice as fine, adapted to it and
-        warm-started from it, and so on up to `max_intervals`. Where that does not verify an orbit
-        (with `fallbacks`), the orbit is found by shooting on the CVODES cycle map (`shooting.shoot`)
-        from the last orbit's x(0) (if it converged), or `state`, the warm orbit's x(0), or rest,
-        and sampled on this mesh.
+        First on this mesh (`solve_on_mesh`; a cold start of the full model by the condensed
+        Newton alone). An orbit that converges but misses x(0) by more than the periodicity
+        tolerance is re-solved on finer meshes (`refined`) up to `max_intervals`. Where that does
+        not verify an orbit (with `fallbacks`), the orbit is found by shooting on the CVODES cycle
+        map (`shooting.shoot`) from the last orbit's x(0) (if it converged), or `state`, the warm
+        orbit's x(0), or the cold seed's state, and sampled on this mesh; a cold start then tries
+        IPOPT last.
         `state` (scaled x(0)): start from CVODES cycles from it instead of the problem alone.
         """
         p = np.asarray(p, dtype=float)
