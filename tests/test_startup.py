@@ -83,6 +83,7 @@ def test_paper_lock_orbit_from_the_problem_alone(tmp_path):
     assert doc["status"]["success"] and doc["orbit"]["metrics"]["stable"]
     assert doc["provenance"]["solver"]["method"] == "shooting"
     assert doc["orbit"]["metrics"]["periodicity_residual"] < 1e-6
+    assert doc["orbit"]["verification"]["intervals"] == 300
     assert doc["orbit"]["startup"]["attracting"] and doc["coexisting_orbits"] == []
     march = marched(prob)
     assert_matches(doc["orbit"]["metrics"], march, stroke_of(prob, march))
@@ -156,3 +157,32 @@ def test_energy_balance_beyond_its_tolerance_refines_the_mesh():
     assert result.success and result.orbit.widths.size == 600
     assert abs(result.energy_balance_error) < 5e-5
     assert result.solver["meshes"] == ["300 intervals: verified", "600 intervals: verified"]
+
+
+def test_sweep_start_up_reaches_one_stable_branch_inside_the_hysteresis_band(tmp_path):
+    """The decoupled hardening spring across its hysteresis band, with `study.startup: true`: outside
+    the band start-up from rest reaches every stable point; inside it two stable branches coexist and
+    start-up reaches one of them at each frequency (the upper one up to about 18.7 Hz, the lower one
+    above: the rest state crosses the basin boundary), the other's points are stable but not reached;
+    unstable points are never reached."""
+    data = yaml.safe_load((ROOT / "problems" / "hardening_fold.yaml").read_text())
+    data["study"].update(start=17.0, stop=21.0, startup=True)
+    path = tmp_path / "fold.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    doc = Problem.from_yaml(path).solve().document
+    band = doc["sweep"]["hysteresis_band"]
+    assert doc["status"]["success"] and band is not None
+    points = doc["orbits"]
+    assert len(points) > 20 and all(o["startup"] is not None for o in points)   # verify: all
+    assert not any(o["startup"]["attracting"] for o in points if not o["metrics"]["stable"])
+    stable = [(o["parameter"], o["metrics"]["stroke_amplitude_deg"], o["startup"]["attracting"])
+              for o in points if o["metrics"]["stable"]]
+    inside = lambda f: band[0] - 0.05 < f < band[1] + 0.05        # noqa: E731
+    assert all(reached for f, _, reached in stable if not inside(f))
+    missed = [(f, a) for f, a, reached in stable if not reached]
+    reached = [(f, a) for f, a, reached in stable if reached]
+    assert missed and all(inside(f) for f, _ in missed)
+    for f, a in missed:          # at its frequency start-up reaches the other stable branch
+        assert any(abs(f - g) < 0.25 and abs(a - b) > 20 for g, b in reached), (f, a)
+    for f, a in reached:         # and only one: no two reached orbits of different branches side by side
+        assert all(abs(a - b) < 10 for g, b in reached if abs(f - g) < 0.1), (f, a)

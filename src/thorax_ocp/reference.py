@@ -64,6 +64,8 @@ def _orbit_block(prefix: str) -> list[Key]:
         Key(f"{prefix}.verification", "", "the CVODES check of the orbit"),
         Key(f"{prefix}.verification.status", "", "verified | not_periodic | energy_mismatch | unverified | ..."),
         Key(f"{prefix}.verification.energy_balance_error", "1", "|P_in - P_aero - P_damp| / P_in"),
+        Key(f"{prefix}.verification.intervals", "", "collocation intervals of the mesh the orbit was solved and "
+            "verified on (finer than discretization.intervals where the mesh refined itself)"),
         Key(f"{prefix}.samples", "s, rad, rad/s, N", "time samples of one period: t, theta_f, theta_r, dtheta_f, "
             "dtheta_r, lift_N, drag_N (lists of equal length)", optional=True),
         Key(f"{prefix}.startup", "", "the march from rest (theta = dtheta = 0 at t = 0), the mechanism's start-up; "

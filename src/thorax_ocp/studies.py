@@ -68,6 +68,7 @@ def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | No
         "verification": {
             "status": result.status,
             "energy_balance_error": result.energy_balance_error,
+            "intervals": int(result.orbit.widths.size),     # the mesh it verified on (it refines itself)
         },
         **({} if samples is None else {"samples": {k: np.asarray(v, dtype=float).tolist()
                                                    for k, v in samples.items() if k != "theta_e"}}),
