@@ -205,7 +205,7 @@ class OrbitSolver:
         times, ... as fine (adapted to it, warm-started; without the slow fallbacks of a cold solve) up
         to `max_intervals`, until one verifies within both; the best result, and what each mesh gave."""
         solver, tried = self, []
-        while self._coarse(result) and 2 * solver.mesh.intervals <= self.max_intervals:
+        while self.needs_finer_mesh(result) and 2 * solver.mesh.intervals <= self.max_intervals:
             solver = solver.finer
             fine = solver.solve_on_mesh(result.orbit.p, result.orbit, fallbacks=False, ipopt=False)
             tried.append(f"{solver.mesh.intervals} intervals: {fine.status}")
@@ -218,7 +218,7 @@ class OrbitSolver:
                 f"meshes up to discretization.max_intervals ({self.max_intervals}) missed it: raise it"))
         return result, tried
 
-    def _coarse(self, result: OrbitResult) -> bool:
+    def needs_finer_mesh(self, result: OrbitResult) -> bool:
         """Whether an orbit calls for a finer mesh (`refined`)."""
         return result.status == "not_periodic" or (
             result.success and abs(result.energy_balance_error) > self.verification.energy_tolerance)

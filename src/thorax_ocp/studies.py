@@ -21,8 +21,8 @@ from .continuation import ContinuationSettings
 from .metrics import GRAM_FORCE, result_metrics
 from .model import PARAM_LAYOUT
 from .orbit import OrbitResult, OrbitSolver, VerificationOptions
-from .startup import Startup, reached_orbit, startup_of
 from .problem import ProblemSpec, parse_problem
+from .startup import Startup, reached_orbit, startup_of
 from .sweep import SweepResult, SweepSolver
 
 RESULT_FORMAT = "thorax-ocp-result/1"

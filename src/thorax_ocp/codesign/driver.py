@@ -264,12 +264,13 @@ class CodesignSolver(CodesignNLP):
         """Verification of the orbit (module `orbit`; where its residual misses the tolerance, re-solved
         on finer meshes, `OrbitSolver.refined`) and its start-up from rest (module `startup`)."""
         result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
-        if result.status == "not_periodic":
+        if self.orbit_solver.needs_finer_mesh(result):
             fine, _ = self.orbit_solver.refined(result)
-            if fine.success:
+            if fine.success and fine.orbit.widths.size > self.mesh.intervals:
                 result = replace(fine, solver={**fine.solver, "start": (
-                    f"codesign optimum, re-solved on {fine.orbit.widths.size} intervals: on "
-                    f"{self.mesh.intervals} its residual {result.periodicity_residual:.1e} missed the tolerance")})
+                    f"codesign optimum, re-solved on {fine.orbit.widths.size} intervals: on {self.mesh.intervals} "
+                    f"its residual {result.periodicity_residual:.1e} or energy balance error "
+                    f"{result.energy_balance_error:.1e} missed its tolerance")})
         return PointResult(result, cost, startup_of(self.orbit_solver, result) if verify else None)
 
     def sensitivities(self, stats: SolveStats, orbits: list[Orbit], floquet=(np.zeros(0), np.zeros(0))) -> list[dict]:
