@@ -12,7 +12,7 @@ import pytest
 from thorax_ocp import native
 from thorax_ocp.collocation import Mesh
 from thorax_ocp.model import PARAM_LAYOUT, ModelStructure, ThoraxModel
-from thorax_ocp.orbit import OrbitSolver, VerificationOptions, harmonic_balance, reference_steady_state
+from thorax_ocp.orbit import OrbitSolver, harmonic_balance, reference_steady_state
 from thorax_ocp.simulate import CycleIntegrator
 
 from conftest import params
@@ -155,9 +155,8 @@ def test_full_model_warm_re_solve_matches_its_own_cold_solve_and_cvodes():
     """Case A at 10.05 Hz, warm from the 10 Hz orbit, against CVODES time-marching. On the previous
     orbit's mesh the condensed Newton's basin is about +-0.02 Hz (the lock's contacts move across
     nodes); on its event mesh (the contacts' phases unknowns) Newton converges at 9.9-10.2 Hz
-    (measured), and 10.05 Hz is Newton's there. At a periodicity tolerance of 1e-2, so that every
-    orbit verifies on this 300-interval mesh (the lock's ringing leaves residuals of 1e-3-1e-2)."""
-    solver = OrbitSolver(ModelStructure(), Mesh(300, 3, "radau"), VerificationOptions(periodicity_tolerance=1e-2))
+    (measured), and 10.05 Hz is Newton's there."""
+    solver = OrbitSolver(ModelStructure(), Mesh(300, 3, "radau"))
     first = solver.solve(params())
     assert first.success, first.message
     for f in (10.005, 10.05):

@@ -56,7 +56,7 @@ def test_valid_parse_fills_defaults():
     assert m.smoothing.eps_angle == 1e-3 and m.smoothing.eps_velocity == 1e-3
     assert isinstance(m.alpha_star_deg, float) and m.alpha_star_deg == 25.0  # int accepted
     assert spec.discretization.intervals == 300 and spec.discretization.scheme == "radau"  # README: why 300
-    assert spec.verification.periodicity_tolerance == 3e-3
+    assert spec.verification.periodicity_tolerance == 1e-2
     assert isinstance(spec.study, OrbitStudy) and spec.study.samples == 201
     assert spec.description == ""
 

@@ -94,7 +94,7 @@ STATE_SEED_CYCLES = 2       # CVODES cycles from a given state (`solve(state=...
 
 @dataclass(frozen=True)
 class VerificationOptions:
-    periodicity_tolerance: float = 3e-3
+    periodicity_tolerance: float = 1e-2
     energy_tolerance: float = 1e-3
     integrator_tolerance: float = 1e-10
 

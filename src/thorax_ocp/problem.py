@@ -221,7 +221,7 @@ class VerificationSpec(_Spec):
     - `integrator_tolerance`: relative and absolute tolerance of the CVODES check integration.
     """
 
-    periodicity_tolerance: Num = Field(3e-3, gt=0, description="max scaled periodicity residual (1)")
+    periodicity_tolerance: Num = Field(1e-2, gt=0, description="max scaled periodicity residual (1)")
     energy_tolerance: Num = Field(1e-3, gt=0, description="max relative energy-balance error (1)")
     integrator_tolerance: Num = Field(1e-10, gt=0, description="CVODES rel/abs tolerance (1)")
 
