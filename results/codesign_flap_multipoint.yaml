@@ -54,15 +54,15 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 1.9771444070011057, constraint_violation: 4.047109869453891e-15, passes: 2,
-    wall_time_s: 2.0960393369987287, method: full}
+    iterations: 40, solve_time_s: 1.6667511659998127, constraint_violation: 4.047109869453891e-15, passes: 2,
+    wall_time_s: 1.7432242949998908, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.9653160180005216
+  build_time_s: 0.9583464860006643
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 3.182426781000686
-  date: '2026-12-17T17:35:13Z'
+  wall_time_s: 2.7681632049989275
+  date: '2026-12-17T18:29:24Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315664, initial_value: -0.2477143715098205}
   variables:
@@ -94,7 +94,7 @@ codesign:
       - [0.15299272939499453, 0.0]
       stable: true
       periodicity_residual: 6.719659551315168e-07
-    verification: {status: verified, energy_balance_error: 1.1047308627374919e-09}
+    verification: {status: verified, energy_balance_error: 1.1047308627374919e-09, intervals: 100}
     samples:
       t: [0.0, 0.0005555555555555556, 0.0011111111111111111, 0.0016666666666666668, 0.0022222222222222222,
         0.002777777777777778, 0.0033333333333333335, 0.0038888888888888896, 0.0044444444444444444, 0.005,
@@ -377,7 +377,7 @@ codesign:
       - [0.2223986750098992, -0.22388776499556606]
       stable: true
       periodicity_residual: 4.6657067030398363e-07
-    verification: {status: verified, energy_balance_error: 1.3068851962559712e-09}
+    verification: {status: verified, energy_balance_error: 1.3068851962559712e-09, intervals: 100}
     samples:
       t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,
         0.005, 0.0055000000000000005, 0.006, 0.006500000000000001, 0.007000000000000001, 0.007500000000000001,
@@ -651,7 +651,7 @@ codesign:
       - [0.12263887825230857, -0.43297009731073105]
       stable: true
       periodicity_residual: 2.674213770573807e-07
-    verification: {status: verified, energy_balance_error: 1.7366746417947008e-09}
+    verification: {status: verified, energy_balance_error: 1.7366746417947008e-09, intervals: 100}
     samples:
       t: [0.0, 0.00045454545454545465, 0.0009090909090909093, 0.001363636363636364, 0.0018181818181818186,
         0.002272727272727273, 0.002727272727272728, 0.003181818181818183, 0.0036363636363636372, 0.004090909090909091,
@@ -916,8 +916,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846635,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 1.9771444070011057, constraint_violation: 4.047109869453891e-15,
-    passes: 2, wall_time_s: 2.0960393369987287, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 1.6667511659998127, constraint_violation: 4.047109869453891e-15,
+    passes: 2, wall_time_s: 1.7432242949998908, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811758, K_f2: 7.728176596993164e-15}
@@ -946,7 +946,7 @@ orbit:
     - [0.15299272939499453, 0.0]
     stable: true
     periodicity_residual: 6.719659551315168e-07
-  verification: {status: verified, energy_balance_error: 1.1047308627374919e-09}
+  verification: {status: verified, energy_balance_error: 1.1047308627374919e-09, intervals: 100}
   samples:
     t: [0.0, 0.0005555555555555556, 0.0011111111111111111, 0.0016666666666666668, 0.0022222222222222222,
       0.002777777777777778, 0.0033333333333333335, 0.0038888888888888896, 0.0044444444444444444, 0.005,

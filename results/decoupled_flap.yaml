@@ -40,18 +40,18 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.045045253998978296
+    solve_time_s: 0.03011477499967441
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.05626615799883439
+    total_time_s: 0.038470651999887195
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.0629973319992132
+  build_time_s: 0.05872041399925365
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.16431248099979712
-  date: '2026-12-17T17:35:14Z'
+  wall_time_s: 0.1228396269998484
+  date: '2026-12-17T18:29:24Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]
@@ -74,7 +74,7 @@ orbit:
     - [0.2000741654186654, -0.03544439329662534]
     stable: true
     periodicity_residual: 2.6025654811671164e-08
-  verification: {status: verified, energy_balance_error: 9.843768461073356e-12}
+  verification: {status: verified, energy_balance_error: 9.843768461073356e-12, intervals: 300}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,
       0.005, 0.0055000000000000005, 0.006, 0.006500000000000001, 0.007000000000000001, 0.007500000000000001,

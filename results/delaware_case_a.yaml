@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.09531080499982636
+    solve_time_s: 0.027623079000477446
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.24623031500050274
+    total_time_s: 0.1578466329992807
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14119753399972979
+  build_time_s: 0.10033922099864867
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.7076760760010075
-  date: '2026-12-17T17:35:15Z'
+  wall_time_s: 0.49702445799994166
+  date: '2026-12-17T18:29:25Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]
@@ -75,7 +75,7 @@ orbit:
     - [8.483689242481787e-08, 0.0]
     stable: true
     periodicity_residual: 0.005770673930697341
-  verification: {status: verified, energy_balance_error: 0.0001257130557060877}
+  verification: {status: verified, energy_balance_error: 0.0001257130557060877, intervals: 300}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,
       0.005, 0.0055000000000000005, 0.006, 0.006500000000000001, 0.007000000000000001, 0.007500000000000001,

@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.13131857500047772
+    solve_time_s: 0.028372361999572604
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.4203752089997579
+    total_time_s: 0.2805417990002752
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14280253099968832
+  build_time_s: 0.09842048800055636
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 1.0365119729995058
-  date: '2026-12-17T17:35:17Z'
+  wall_time_s: 0.7296955510009866
+  date: '2026-12-17T18:29:26Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041283630055022, -1.1329220912753248, 92.38977436899347, -3.3352933076084073]
@@ -75,7 +75,7 @@ orbit:
     - [2.4950758656731933e-08, 0.0]
     stable: true
     periodicity_residual: 0.008271782766360465
-  verification: {status: verified, energy_balance_error: -5.562341352350585e-06}
+  verification: {status: verified, energy_balance_error: -5.562341352350585e-06, intervals: 300}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,
       0.005, 0.0055000000000000005, 0.006, 0.006500000000000001, 0.007000000000000001, 0.007500000000000001,

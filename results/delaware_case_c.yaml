@@ -38,20 +38,19 @@ provenance:
   solver:
     method: newton
     status: Newton_Converged
-    iterations: 25
-    solve_time_s: 0.7829453600006673
+    iterations: 10
+    solve_time_s: 0.029897628000981058
     start: harmonic balance + CVODES cycles
     mesh: uniform
-    attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'adapted: Maximum_Iterations_Exceeded (15 it)',
-      'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 1.045072083001287
+    attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'uniform (Newton): Newton_Converged (5 it)']
+    total_time_s: 0.23226996199991845
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1263464740004565
+  build_time_s: 0.09633087499969406
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 1.5628985060011473
-  date: '2026-12-17T17:35:18Z'
+  wall_time_s: 0.6155062830002862
+  date: '2026-12-17T18:29:27Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355656, -1.1237656218480552, 52.13970712654471, 0.22605876368120859]
@@ -76,7 +75,7 @@ orbit:
     - [9.89942640875832e-08, 0.0]
     stable: true
     periodicity_residual: 0.002488293343377629
-  verification: {status: verified, energy_balance_error: 0.0005655566136233491}
+  verification: {status: verified, energy_balance_error: 0.0005655566136233491, intervals: 300}
   samples:
     t: [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.0025, 0.003, 0.0035000000000000005, 0.004, 0.0045000000000000005,
       0.005, 0.0055000000000000005, 0.006, 0.006500000000000001, 0.007000000000000001, 0.007500000000000001,

@@ -40,32 +40,32 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.0115529949998745
+    solve_time_s: 0.011211905999516603
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.017266132999793626
+    total_time_s: 0.016666810999595327
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.03927087099873461
+    time_s: 0.037149297999349074
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
-    continuation_time_s: 0.039305775999309844
-    start_time_s: 0.03974018000008073
+    continuation_time_s: 0.03717950400096015
+    start_time_s: 0.02862589699907403
     start: harmonic balance
-    verification_time_s: 1.5315091850006866
-    total_time_s: 1.6105551410000771
+    verification_time_s: 0.5306389260003925
+    total_time_s: 0.5964443270004267
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.09004527399883955
+  build_time_s: 0.07577712499914924
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 1.70601049600009
-  date: '2026-12-17T17:35:20Z'
+  wall_time_s: 0.675141480000093
+  date: '2026-12-17T18:29:28Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -139,7 +139,7 @@ orbits:
     - [-0.10161959193398362, -0.2040713310280259]
     stable: true
     periodicity_residual: 2.3035932028952738e-08
-  verification: {status: verified, energy_balance_error: 8.632847830723402e-09}
+  verification: {status: verified, energy_balance_error: 8.632847830723402e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -169,7 +169,7 @@ orbits:
     - [-0.0992225832561238, -0.20437181654318853]
     stable: true
     periodicity_residual: 1.6826323237264693e-08
-  verification: {status: verified, energy_balance_error: 8.701833957207777e-09}
+  verification: {status: verified, energy_balance_error: 8.701833957207777e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -199,7 +199,7 @@ orbits:
     - [-0.0954060224072719, -0.20481540107066978]
     stable: true
     periodicity_residual: 2.5395191292935123e-07
-  verification: {status: verified, energy_balance_error: 8.810115609953009e-09}
+  verification: {status: verified, energy_balance_error: 8.810115609953009e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -229,7 +229,7 @@ orbits:
     - [-0.08934533422258548, -0.20543332416315013]
     stable: true
     periodicity_residual: 3.3804098518793316e-07
-  verification: {status: verified, energy_balance_error: 8.909445853738006e-09}
+  verification: {status: verified, energy_balance_error: 8.909445853738006e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -259,7 +259,7 @@ orbits:
     - [-0.07998101546148806, -0.20617910582884647]
     stable: true
     periodicity_residual: 2.153524138057176e-07
-  verification: {status: verified, energy_balance_error: 8.997004573798631e-09}
+  verification: {status: verified, energy_balance_error: 8.997004573798631e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -289,7 +289,7 @@ orbits:
     - [-0.07073354311485731, -0.2066678405185497]
     stable: true
     periodicity_residual: 2.7572251747426826e-07
-  verification: {status: verified, energy_balance_error: 9.243520714677226e-09}
+  verification: {status: verified, energy_balance_error: 9.243520714677226e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -319,7 +319,7 @@ orbits:
     - [-0.06158946742772118, -0.20690916833763418]
     stable: true
     periodicity_residual: 3.364842191246897e-07
-  verification: {status: verified, energy_balance_error: 9.33338732395673e-09}
+  verification: {status: verified, energy_balance_error: 9.33338732395673e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -349,7 +349,7 @@ orbits:
     - [-0.05253554964159525, -0.20691035779858702]
     stable: true
     periodicity_residual: 9.879986317992461e-09
-  verification: {status: verified, energy_balance_error: 9.47850319078873e-09}
+  verification: {status: verified, energy_balance_error: 9.47850319078873e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -379,7 +379,7 @@ orbits:
     - [-0.04355874723064243, -0.20667643600920504]
     stable: true
     periodicity_residual: 1.967719057218568e-07
-  verification: {status: verified, energy_balance_error: 9.671948964401845e-09}
+  verification: {status: verified, energy_balance_error: 9.671948964401845e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -409,7 +409,7 @@ orbits:
     - [-0.03464541124780355, -0.2062099940284305]
     stable: true
     periodicity_residual: 2.9833046173088904e-07
-  verification: {status: verified, energy_balance_error: 9.70739306923312e-09}
+  verification: {status: verified, energy_balance_error: 9.70739306923312e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -439,7 +439,7 @@ orbits:
     - [-0.02578235904453869, -0.20551165966652887]
     stable: true
     periodicity_residual: 3.010113321160615e-07
-  verification: {status: verified, energy_balance_error: 9.923530894463296e-09}
+  verification: {status: verified, energy_balance_error: 9.923530894463296e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -469,7 +469,7 @@ orbits:
     - [-0.01695569013208841, -0.20457946608206373]
     stable: true
     periodicity_residual: 4.4093382805288215e-07
-  verification: {status: verified, energy_balance_error: 9.986604626473694e-09}
+  verification: {status: verified, energy_balance_error: 9.986604626473694e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -499,7 +499,7 @@ orbits:
     - [-0.008152162090327545, -0.2034092079759174]
     stable: true
     periodicity_residual: 1.4277046409966497e-08
-  verification: {status: verified, energy_balance_error: 1.0095580905262553e-08}
+  verification: {status: verified, energy_balance_error: 1.0095580905262553e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -529,7 +529,7 @@ orbits:
     - [0.00064230435888794, -0.2019943251096519]
     stable: true
     periodicity_residual: 2.9615884637651067e-07
-  verification: {status: verified, energy_balance_error: 1.0257061413175699e-08}
+  verification: {status: verified, energy_balance_error: 1.0257061413175699e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -559,7 +559,7 @@ orbits:
     - [0.009442135844439765, -0.20032491040575148]
     stable: true
     periodicity_residual: 3.1230720494815803e-07
-  verification: {status: verified, energy_balance_error: 1.026211138714314e-08}
+  verification: {status: verified, energy_balance_error: 1.026211138714314e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -589,7 +589,7 @@ orbits:
     - [0.018262050441189174, -0.19838867107301617]
     stable: true
     periodicity_residual: 3.4182237765636495e-07
-  verification: {status: verified, energy_balance_error: 1.0459359048791961e-08}
+  verification: {status: verified, energy_balance_error: 1.0459359048791961e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -619,7 +619,7 @@ orbits:
     - [0.027117181922371662, -0.19616952913762828]
     stable: true
     periodicity_residual: 7.652148612948109e-08
-  verification: {status: verified, energy_balance_error: 1.0457425852312807e-08}
+  verification: {status: verified, energy_balance_error: 1.0457425852312807e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -649,7 +649,7 @@ orbits:
     - [0.0360237404527997, -0.19364631847326125]
     stable: true
     periodicity_residual: 4.949593052137508e-08
-  verification: {status: verified, energy_balance_error: 1.059099747927798e-08}
+  verification: {status: verified, energy_balance_error: 1.059099747927798e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -679,7 +679,7 @@ orbits:
     - [0.04499828129880865, -0.19079475532728388]
     stable: true
     periodicity_residual: 6.772277822979101e-07
-  verification: {status: verified, energy_balance_error: 1.0669074075246799e-08}
+  verification: {status: verified, energy_balance_error: 1.0669074075246799e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -709,7 +709,7 @@ orbits:
     - [0.05405818165075485, -0.1875833912601279]
     stable: true
     periodicity_residual: 4.855637013080103e-08
-  verification: {status: verified, energy_balance_error: 1.0698199221883033e-08}
+  verification: {status: verified, energy_balance_error: 1.0698199221883033e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -739,7 +739,7 @@ orbits:
     - [0.06322259207870286, -0.18397405065786138]
     stable: true
     periodicity_residual: 2.7974313786720296e-07
-  verification: {status: verified, energy_balance_error: 1.0841911681088527e-08}
+  verification: {status: verified, energy_balance_error: 1.0841911681088527e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -769,7 +769,7 @@ orbits:
     - [0.07251149575411824, -0.17991915944691061]
     stable: true
     periodicity_residual: 3.5594686773352833e-07
-  verification: {status: verified, energy_balance_error: 1.0804560767519273e-08}
+  verification: {status: verified, energy_balance_error: 1.0804560767519273e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -799,7 +799,7 @@ orbits:
     - [0.08194683754059379, -0.17535944702395104]
     stable: true
     periodicity_residual: 2.6151307694661295e-07
-  verification: {status: verified, energy_balance_error: 1.0971978686379618e-08}
+  verification: {status: verified, energy_balance_error: 1.0971978686379618e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -829,7 +829,7 @@ orbits:
     - [0.09155183079787098, -0.17022027382097013]
     stable: true
     periodicity_residual: 4.6453389627204124e-07
-  verification: {status: verified, energy_balance_error: 1.0911722806435041e-08}
+  verification: {status: verified, energy_balance_error: 1.0911722806435041e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -859,7 +859,7 @@ orbits:
     - [0.10135282586590912, -0.16440571115489827]
     stable: true
     periodicity_residual: 4.908676066242066e-07
-  verification: {status: verified, energy_balance_error: 1.1067790683180903e-08}
+  verification: {status: verified, energy_balance_error: 1.1067790683180903e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -889,7 +889,7 @@ orbits:
     - [0.11137819200580672, -0.15779068220625164]
     stable: true
     periodicity_residual: 2.7220693278044797e-07
-  verification: {status: verified, energy_balance_error: 1.1012280708153284e-08}
+  verification: {status: verified, energy_balance_error: 1.1012280708153284e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -919,7 +919,7 @@ orbits:
     - [0.1216599654247219, -0.15020678585257982]
     stable: true
     periodicity_residual: 4.5014914172326333e-07
-  verification: {status: verified, energy_balance_error: 1.1142819964469836e-08}
+  verification: {status: verified, energy_balance_error: 1.1142819964469836e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -949,7 +949,7 @@ orbits:
     - [0.1322339361126459, -0.14142083174925113]
     stable: true
     periodicity_residual: 1.0679903686162762e-07
-  verification: {status: verified, energy_balance_error: 1.1094080811658925e-08}
+  verification: {status: verified, energy_balance_error: 1.1094080811658925e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -979,7 +979,7 @@ orbits:
     - [0.14314059395252385, -0.13109139195533176]
     stable: true
     periodicity_residual: 4.5831786298585086e-07
-  verification: {status: verified, energy_balance_error: 1.120893535852745e-08}
+  verification: {status: verified, energy_balance_error: 1.120893535852745e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1009,7 +1009,7 @@ orbits:
     - [0.1544266601435233, -0.1186857888248186]
     stable: true
     periodicity_residual: 2.563499007993104e-07
-  verification: {status: verified, energy_balance_error: 1.1148224047218672e-08}
+  verification: {status: verified, energy_balance_error: 1.1148224047218672e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1039,7 +1039,7 @@ orbits:
     - [0.1661458303162136, -0.1032790088541218]
     stable: true
     periodicity_residual: 5.912743317577554e-07
-  verification: {status: verified, energy_balance_error: 1.1269655452803526e-08}
+  verification: {status: verified, energy_balance_error: 1.1269655452803526e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1069,7 +1069,7 @@ orbits:
     - [0.17836118311534713, -0.08294943130199016]
     stable: true
     periodicity_residual: 5.902955052545241e-07
-  verification: {status: verified, energy_balance_error: 1.1180652943737295e-08}
+  verification: {status: verified, energy_balance_error: 1.1180652943737295e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1099,7 +1099,7 @@ orbits:
     - [0.19114701704057926, -0.05170597243227642]
     stable: true
     periodicity_residual: 2.498888196208088e-07
-  verification: {status: verified, energy_balance_error: 1.1311865921453742e-08}
+  verification: {status: verified, energy_balance_error: 1.1311865921453742e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1129,7 +1129,7 @@ orbits:
     - [0.1596165821921125, 0.0]
     stable: true
     periodicity_residual: 3.2292366835430536e-07
-  verification: {status: verified, energy_balance_error: 1.121725010024622e-08}
+  verification: {status: verified, energy_balance_error: 1.121725010024622e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1159,7 +1159,7 @@ orbits:
     - [0.13340396598531754, 0.0]
     stable: true
     periodicity_residual: 9.94163434508085e-07
-  verification: {status: verified, energy_balance_error: 1.1299278019310654e-08}
+  verification: {status: verified, energy_balance_error: 1.1299278019310654e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1189,7 +1189,7 @@ orbits:
     - [0.11882887865976773, 0.0]
     stable: true
     periodicity_residual: 1.1737028787526446e-07
-  verification: {status: verified, energy_balance_error: 1.1291928539685594e-08}
+  verification: {status: verified, energy_balance_error: 1.1291928539685594e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1219,7 +1219,7 @@ orbits:
     - [0.10861239619689346, 0.0]
     stable: true
     periodicity_residual: 6.400737313934578e-07
-  verification: {status: verified, energy_balance_error: 1.1216543619844831e-08}
+  verification: {status: verified, energy_balance_error: 1.1216543619844831e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1249,7 +1249,7 @@ orbits:
     - [0.10084206481277587, 0.0]
     stable: true
     periodicity_residual: 6.886031252359297e-07
-  verification: {status: verified, energy_balance_error: 1.1310430194717712e-08}
+  verification: {status: verified, energy_balance_error: 1.1310430194717712e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1279,7 +1279,7 @@ orbits:
     - [0.09469259651313298, 0.0]
     stable: true
     periodicity_residual: 3.53678514804587e-07
-  verification: {status: verified, energy_balance_error: 1.128712920230002e-08}
+  verification: {status: verified, energy_balance_error: 1.128712920230002e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1309,7 +1309,7 @@ orbits:
     - [0.08973291324694566, 0.0]
     stable: true
     periodicity_residual: 2.537676319594974e-07
-  verification: {status: verified, energy_balance_error: 1.1196191960160995e-08}
+  verification: {status: verified, energy_balance_error: 1.1196191960160995e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1339,7 +1339,7 @@ orbits:
     - [0.08572185995024062, 0.0]
     stable: true
     periodicity_residual: 6.000938525255307e-07
-  verification: {status: verified, energy_balance_error: 1.1162381391954592e-08}
+  verification: {status: verified, energy_balance_error: 1.1162381391954592e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1369,7 +1369,7 @@ orbits:
     - [0.08253379559730417, 0.0]
     stable: true
     periodicity_residual: 3.928631645569113e-07
-  verification: {status: verified, energy_balance_error: 1.1157885905160144e-08}
+  verification: {status: verified, energy_balance_error: 1.1157885905160144e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1399,7 +1399,7 @@ orbits:
     - [0.6996426741592834, 0.0]
     stable: true
     periodicity_residual: 2.2883141048570944e-07
-  verification: {status: verified, energy_balance_error: 1.1109545659334784e-08}
+  verification: {status: verified, energy_balance_error: 1.1109545659334784e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1429,7 +1429,7 @@ orbits:
     - [0.7780743280189956, 0.0]
     stable: true
     periodicity_residual: 6.013708292354481e-07
-  verification: {status: verified, energy_balance_error: 1.0968676828083599e-08}
+  verification: {status: verified, energy_balance_error: 1.0968676828083599e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1459,7 +1459,7 @@ orbits:
     - [0.8760154391736259, 0.0]
     stable: true
     periodicity_residual: 5.913773884712268e-07
-  verification: {status: verified, energy_balance_error: 1.1069308909176893e-08}
+  verification: {status: verified, energy_balance_error: 1.1069308909176893e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1489,7 +1489,7 @@ orbits:
     - [1.0001064182187052, 0.0]
     stable: false
     periodicity_residual: 5.215472790090655e-07
-  verification: {status: verified, energy_balance_error: 1.0885012888250833e-08}
+  verification: {status: verified, energy_balance_error: 1.0885012888250833e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1519,7 +1519,7 @@ orbits:
     - [1.1346775779998766, 0.0]
     stable: false
     periodicity_residual: 1.0201019451761563e-06
-  verification: {status: verified, energy_balance_error: 1.0860152662684185e-08}
+  verification: {status: verified, energy_balance_error: 1.0860152662684185e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1549,7 +1549,7 @@ orbits:
     - [1.250202231174135, 0.0]
     stable: false
     periodicity_residual: 1.8263154802648356e-07
-  verification: {status: verified, energy_balance_error: 1.0708744380624667e-08}
+  verification: {status: verified, energy_balance_error: 1.0708744380624667e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1579,7 +1579,7 @@ orbits:
     - [1.3436597198215094, 0.0]
     stable: false
     periodicity_residual: 5.986359484242972e-08
-  verification: {status: verified, energy_balance_error: 1.0676343820610602e-08}
+  verification: {status: verified, energy_balance_error: 1.0676343820610602e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1609,7 +1609,7 @@ orbits:
     - [1.4174229843355277, 0.0]
     stable: false
     periodicity_residual: 6.387897522648504e-08
-  verification: {status: verified, energy_balance_error: 1.0445781535871221e-08}
+  verification: {status: verified, energy_balance_error: 1.0445781535871221e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1639,7 +1639,7 @@ orbits:
     - [1.4711762210888635, 0.0]
     stable: false
     periodicity_residual: 3.3098031548096798e-09
-  verification: {status: verified, energy_balance_error: 1.0515833529359012e-08}
+  verification: {status: verified, energy_balance_error: 1.0515833529359012e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1669,7 +1669,7 @@ orbits:
     - [1.5007333643394432, 0.0]
     stable: false
     periodicity_residual: 3.382156760948173e-07
-  verification: {status: verified, energy_balance_error: 1.0447468664303785e-08}
+  verification: {status: verified, energy_balance_error: 1.0447468664303785e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1699,7 +1699,7 @@ orbits:
     - [1.495005110241706, 0.0]
     stable: false
     periodicity_residual: 2.9722300623068194e-08
-  verification: {status: verified, energy_balance_error: 1.0423021651096161e-08}
+  verification: {status: verified, energy_balance_error: 1.0423021651096161e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1729,7 +1729,7 @@ orbits:
     - [1.4229616352974974, 0.0]
     stable: false
     periodicity_residual: 5.169611397605342e-07
-  verification: {status: verified, energy_balance_error: 1.0427869914612108e-08}
+  verification: {status: verified, energy_balance_error: 1.0427869914612108e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1759,7 +1759,7 @@ orbits:
     - [1.1079941456674178, 0.0]
     stable: false
     periodicity_residual: 7.223846225130895e-08
-  verification: {status: verified, energy_balance_error: 1.043134313182602e-08}
+  verification: {status: verified, energy_balance_error: 1.043134313182602e-08, intervals: 100}
   startup: null
   stable: false
   collocation_multipliers:
@@ -1789,7 +1789,7 @@ orbits:
     - [0.5199010718795652, -0.35929842233625053]
     stable: true
     periodicity_residual: 1.9651545028443584e-07
-  verification: {status: verified, energy_balance_error: 1.0639966340192883e-08}
+  verification: {status: verified, energy_balance_error: 1.0639966340192883e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1819,7 +1819,7 @@ orbits:
     - [0.39447491256651956, -0.5301387749718856]
     stable: true
     periodicity_residual: 9.65787554167855e-08
-  verification: {status: verified, energy_balance_error: 1.0694725067648853e-08}
+  verification: {status: verified, energy_balance_error: 1.0694725067648853e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1849,7 +1849,7 @@ orbits:
     - [0.26682534839271677, -0.6318881818888069]
     stable: true
     periodicity_residual: 2.0709149333883746e-08
-  verification: {status: verified, energy_balance_error: 1.0986960466856201e-08}
+  verification: {status: verified, energy_balance_error: 1.0986960466856201e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1879,7 +1879,7 @@ orbits:
     - [0.14176710052939717, -0.6935705255860435]
     stable: true
     periodicity_residual: 3.4527510162889133e-08
-  verification: {status: verified, energy_balance_error: 4.501944557257303e-09}
+  verification: {status: verified, energy_balance_error: 4.501944557257303e-09, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1909,7 +1909,7 @@ orbits:
     - [0.03444166786611019, -0.7245734898964162]
     stable: true
     periodicity_residual: 9.43056494547751e-08
-  verification: {status: verified, energy_balance_error: 1.135650700440765e-08}
+  verification: {status: verified, energy_balance_error: 1.135650700440765e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1939,7 +1939,7 @@ orbits:
     - [-0.06007754768775686, -0.7375875521768451]
     stable: true
     periodicity_residual: 6.744431487442593e-08
-  verification: {status: verified, energy_balance_error: 1.1692482082732343e-08}
+  verification: {status: verified, energy_balance_error: 1.1692482082732343e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1969,7 +1969,7 @@ orbits:
     - [-0.14448612441779213, -0.738678016510102]
     stable: true
     periodicity_residual: 3.780063178721518e-08
-  verification: {status: verified, energy_balance_error: 1.1919811202175273e-08}
+  verification: {status: verified, energy_balance_error: 1.1919811202175273e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1999,7 +1999,7 @@ orbits:
     - [-0.22049890883867151, -0.731309910114963]
     stable: true
     periodicity_residual: 4.2077929972581436e-08
-  verification: {status: verified, energy_balance_error: 1.2157950854643912e-08}
+  verification: {status: verified, energy_balance_error: 1.2157950854643912e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2029,7 +2029,7 @@ orbits:
     - [-0.2893122335120486, -0.7176912079195624]
     stable: true
     periodicity_residual: 2.0388567113627338e-08
-  verification: {status: verified, energy_balance_error: 1.2406245817975466e-08}
+  verification: {status: verified, energy_balance_error: 1.2406245817975466e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2059,7 +2059,7 @@ orbits:
     - [-0.3518281180416492, -0.6993293118125752]
     stable: true
     periodicity_residual: 6.377036844751386e-09
-  verification: {status: verified, energy_balance_error: 1.266202189213483e-08}
+  verification: {status: verified, energy_balance_error: 1.266202189213483e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2089,7 +2089,7 @@ orbits:
     - [-0.4087402563582762, -0.6773165183444182]
     stable: true
     periodicity_residual: 2.8272590668467828e-09
-  verification: {status: verified, energy_balance_error: 1.2923638583366957e-08}
+  verification: {status: verified, energy_balance_error: 1.2923638583366957e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2119,7 +2119,7 @@ orbits:
     - [-0.46061892714748776, -0.6524666502626657]
     stable: true
     periodicity_residual: 3.5880361187766293e-09
-  verification: {status: verified, energy_balance_error: 1.3188700093237023e-08}
+  verification: {status: verified, energy_balance_error: 1.3188700093237023e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2149,7 +2149,7 @@ orbits:
     - [-0.5079373307569861, -0.6254070149708573]
     stable: true
     periodicity_residual: 8.479594450130704e-09
-  verification: {status: verified, energy_balance_error: 1.34561628419067e-08}
+  verification: {status: verified, energy_balance_error: 1.34561628419067e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2179,7 +2179,7 @@ orbits:
     - [-0.5510981529739721, -0.5966315912552421]
     stable: true
     periodicity_residual: 1.576488370768264e-08
-  verification: {status: verified, energy_balance_error: 1.3726106655483437e-08}
+  verification: {status: verified, energy_balance_error: 1.3726106655483437e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2209,7 +2209,7 @@ orbits:
     - [-0.5904497224059311, -0.5665366511815334]
     stable: true
     periodicity_residual: 2.6186151373098428e-08
-  verification: {status: verified, energy_balance_error: 1.3998343457156383e-08}
+  verification: {status: verified, energy_balance_error: 1.3998343457156383e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2239,7 +2239,7 @@ orbits:
     - [-0.6262979461331262, -0.5354432091881632]
     stable: true
     periodicity_residual: 2.4772072818042492e-08
-  verification: {status: verified, energy_balance_error: 1.4272388586842177e-08}
+  verification: {status: verified, energy_balance_error: 1.4272388586842177e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2269,7 +2269,7 @@ orbits:
     - [-0.6589133548312498, -0.5036155169292446]
     stable: true
     periodicity_residual: 2.054894100006056e-08
-  verification: {status: verified, energy_balance_error: 1.4548554548177549e-08}
+  verification: {status: verified, energy_balance_error: 1.4548554548177549e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2299,7 +2299,7 @@ orbits:
     - [-0.6885382267772397, -0.47127222282186937]
     stable: true
     periodicity_residual: 1.665661216203416e-08
-  verification: {status: verified, energy_balance_error: 1.4827098349931797e-08}
+  verification: {status: verified, energy_balance_error: 1.4827098349931797e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2329,7 +2329,7 @@ orbits:
     - [-0.7153905982464479, -0.4385949500485499]
     stable: true
     periodicity_residual: 1.0238037275510023e-08
-  verification: {status: verified, energy_balance_error: 1.5108105587559593e-08}
+  verification: {status: verified, energy_balance_error: 1.5108105587559593e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2359,7 +2359,7 @@ orbits:
     - [-0.7396682767190799, -0.4057366686780559]
     stable: true
     periodicity_residual: 8.369983481032434e-09
-  verification: {status: verified, energy_balance_error: 1.539172356332011e-08}
+  verification: {status: verified, energy_balance_error: 1.539172356332011e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2389,7 +2389,7 @@ orbits:
     - [-0.761551903357875, -0.37282581763922884]
     stable: true
     periodicity_residual: 6.450946198755548e-09
-  verification: {status: verified, energy_balance_error: 1.567806190595837e-08}
+  verification: {status: verified, energy_balance_error: 1.567806190595837e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2419,7 +2419,7 @@ orbits:
     - [-0.7812058293811404, -0.33997097809156956]
     stable: true
     periodicity_residual: 6.6210755668952735e-09
-  verification: {status: verified, energy_balance_error: 1.5967192456060477e-08}
+  verification: {status: verified, energy_balance_error: 1.5967192456060477e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2449,7 +2449,7 @@ orbits:
     - [-0.798781032236956, -0.3072633126204342]
     stable: true
     periodicity_residual: 1.0107539069368121e-08
-  verification: {status: verified, energy_balance_error: 1.6259125605973634e-08}
+  verification: {status: verified, energy_balance_error: 1.6259125605973634e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2479,7 +2479,7 @@ orbits:
     - [-0.8144175226151182, -0.2747803102000329]
     stable: true
     periodicity_residual: 1.2754605347236967e-08
-  verification: {status: verified, energy_balance_error: 1.655392729693066e-08}
+  verification: {status: verified, energy_balance_error: 1.655392729693066e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2509,7 +2509,7 @@ orbits:
     - [-0.8282433111406005, -0.24258717956344636]
     stable: true
     periodicity_residual: 1.4215105051778865e-08
-  verification: {status: verified, energy_balance_error: 1.6851599001602727e-08}
+  verification: {status: verified, energy_balance_error: 1.6851599001602727e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2539,7 +2539,7 @@ orbits:
     - [-0.8403783966054558, -0.2107393477989511]
     stable: true
     periodicity_residual: 1.2091020187403345e-08
-  verification: {status: verified, energy_balance_error: 1.7152210524512316e-08}
+  verification: {status: verified, energy_balance_error: 1.7152210524512316e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2569,7 +2569,7 @@ orbits:
     - [-0.8509322875421037, -0.17928230126286687]
     stable: true
     periodicity_residual: 1.6168206653573086e-08
-  verification: {status: verified, energy_balance_error: 1.7455670555656818e-08}
+  verification: {status: verified, energy_balance_error: 1.7455670555656818e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2599,7 +2599,7 @@ orbits:
     - [-0.8600085308884857, -0.14825557526352406]
     stable: true
     periodicity_residual: 2.0893937243520015e-08
-  verification: {status: verified, energy_balance_error: 1.7762096325338044e-08}
+  verification: {status: verified, energy_balance_error: 1.7762096325338044e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2629,7 +2629,7 @@ orbits:
     - [-0.8645772500775073, -0.13069533388320412]
     stable: true
     periodicity_residual: 1.3740582679417443e-08
-  verification: {status: verified, energy_balance_error: 1.7938844320948826e-08}
+  verification: {status: verified, energy_balance_error: 1.7938844320948826e-08, intervals: 100}
   startup: null
   stable: true
   collocation_multipliers:

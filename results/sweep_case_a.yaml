@@ -41,32 +41,32 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.1235991079993255
+    solve_time_s: 0.027677400001266506
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.2022193379998498
+    total_time_s: 0.05087294800068776
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 23.108120760998645
+    time_s: 1.0068114339992462
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 193
-    continuation_time_s: 23.10817287699865
-    start_time_s: 0.3414410430013959
+    continuation_time_s: 1.0068434849999903
+    start_time_s: 0.08319658800064644
     start: harmonic balance + CVODES cycles
-    verification_time_s: 7.204156268000588
-    total_time_s: 30.653770188000635
+    verification_time_s: 2.975271408999106
+    total_time_s: 4.065311481999743
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.4095568800003093
+  build_time_s: 0.15382156600026065
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 31.06854361800106
-  date: '2026-12-17T17:35:52Z'
+  wall_time_s: 4.224203511999804
+  date: '2026-12-17T18:29:32Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -293,7 +293,7 @@ orbits:
     - [-0.0004409621792074444, -0.0012466010725462793]
     stable: true
     periodicity_residual: 1.671868483188488e-08
-  verification: {status: verified, energy_balance_error: 1.5904627706910995e-12}
+  verification: {status: verified, energy_balance_error: 1.5904627706910995e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -327,7 +327,7 @@ orbits:
     - [-0.0002547583526572986, -0.0012475291440618174]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7298262210801057e-12}
+  verification: {status: unverified, energy_balance_error: 1.7298262210801057e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -361,7 +361,7 @@ orbits:
     - [5.687343109873509e-06, -0.001119364218383339]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7067857361473018e-12}
+  verification: {status: unverified, energy_balance_error: 1.7067857361473018e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -395,7 +395,7 @@ orbits:
     - [0.0001836906403708278, -0.0008127225956157535]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.943249417227398e-12}
+  verification: {status: unverified, energy_balance_error: 3.943249417227398e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -429,7 +429,7 @@ orbits:
     - [0.00019212725808461775, -0.0005000051028156144]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1342228650398674e-10}
+  verification: {status: unverified, energy_balance_error: 2.1342228650398674e-10, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -463,7 +463,7 @@ orbits:
     - [0.0001365967346212077, -0.00029490115072837144]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9325015899475093e-12}
+  verification: {status: unverified, energy_balance_error: 1.9325015899475093e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -497,7 +497,7 @@ orbits:
     - [0.00010496702294345069, -0.00019139777682049524]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.024211482944801e-12}
+  verification: {status: unverified, energy_balance_error: 2.024211482944801e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -531,7 +531,7 @@ orbits:
     - [0.00011030138597497771, -0.0001220002493732566]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4054611483957624e-12}
+  verification: {status: unverified, energy_balance_error: 2.4054611483957624e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -565,7 +565,7 @@ orbits:
     - [0.00012762486692018864, -7.678640532273813e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9329962067057973e-12}
+  verification: {status: unverified, energy_balance_error: 2.9329962067057973e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -599,7 +599,7 @@ orbits:
     - [0.00015217539837084364, -3.300917405549966e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8643460357124002e-12}
+  verification: {status: unverified, energy_balance_error: 2.8643460357124002e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -633,7 +633,7 @@ orbits:
     - [0.00021242759421146376, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4314740727926274e-11}
+  verification: {status: unverified, energy_balance_error: 2.4314740727926274e-11, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -667,7 +667,7 @@ orbits:
     - [1.3550549475471454e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5032834511018244e-07}
+  verification: {status: unverified, energy_balance_error: -1.5032834511018244e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -701,7 +701,7 @@ orbits:
     - [1.4691578485989841e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.0787333146928947e-07}
+  verification: {status: unverified, energy_balance_error: -4.0787333146928947e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -735,7 +735,7 @@ orbits:
     - [1.6384906226823493e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.867023500302606e-07}
+  verification: {status: unverified, energy_balance_error: -4.867023500302606e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -769,7 +769,7 @@ orbits:
     - [1.909271130219202e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.640346707949335e-07}
+  verification: {status: unverified, energy_balance_error: -6.640346707949335e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -803,7 +803,7 @@ orbits:
     - [2.300583397867802e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.097682253001613e-06}
+  verification: {status: unverified, energy_balance_error: -1.097682253001613e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -837,7 +837,7 @@ orbits:
     - [2.7722780811178443e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.140049172855893e-06}
+  verification: {status: unverified, energy_balance_error: -2.140049172855893e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -871,7 +871,7 @@ orbits:
     - [4.167711412399107e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.317681308108401e-06}
+  verification: {status: unverified, energy_balance_error: -4.317681308108401e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -905,7 +905,7 @@ orbits:
     - [7.358352776205165e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.881501210771892e-06}
+  verification: {status: unverified, energy_balance_error: -7.881501210771892e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -939,7 +939,7 @@ orbits:
     - [4.5569582715853594e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2210892489212827e-05}
+  verification: {status: unverified, energy_balance_error: -1.2210892489212827e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -973,7 +973,7 @@ orbits:
     - [1.25194236589565e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2651515521020071e-05}
+  verification: {status: unverified, energy_balance_error: -1.2651515521020071e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1007,7 +1007,7 @@ orbits:
     - [5.922987293167385e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2738047167292057e-05}
+  verification: {status: unverified, energy_balance_error: -1.2738047167292057e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1041,7 +1041,7 @@ orbits:
     - [2.2030783743714463e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2702536708827573e-05}
+  verification: {status: unverified, energy_balance_error: -1.2702536708827573e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1075,7 +1075,7 @@ orbits:
     - [-3.399746364156787e-05, -0.0006362889426598297]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2758516408384405e-05}
+  verification: {status: unverified, energy_balance_error: -1.2758516408384405e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1109,7 +1109,7 @@ orbits:
     - [-0.00041105914376237014, -0.00013833106048451974]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2458865675338332e-05}
+  verification: {status: unverified, energy_balance_error: -1.2458865675338332e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1143,7 +1143,7 @@ orbits:
     - [-0.0003705379979480846, -0.0001126342072557561]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.8943238342296936e-05}
+  verification: {status: unverified, energy_balance_error: 5.8943238342296936e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1177,7 +1177,7 @@ orbits:
     - [-0.0002549642563513503, -0.00022073454701093697]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.90936429410811e-05}
+  verification: {status: unverified, energy_balance_error: 5.90936429410811e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1211,7 +1211,7 @@ orbits:
     - [-0.000117695279838191, -0.000278488344812472]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.9131879298965826e-05}
+  verification: {status: unverified, energy_balance_error: 5.9131879298965826e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1245,7 +1245,7 @@ orbits:
     - [-3.062256613973879e-05, -0.00025516294389083086]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.8833736477652915e-05}
+  verification: {status: unverified, energy_balance_error: 5.8833736477652915e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1279,7 +1279,7 @@ orbits:
     - [7.013811773460585e-06, -0.0002127534048477252]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.79861799719225e-05}
+  verification: {status: unverified, energy_balance_error: 5.79861799719225e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1313,7 +1313,7 @@ orbits:
     - [7.124506098319877e-05, -0.00014601553283679966]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.657026916653467e-05}
+  verification: {status: unverified, energy_balance_error: 5.657026916653467e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1347,7 +1347,7 @@ orbits:
     - [1.9737309160062105e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.456893210426597e-05}
+  verification: {status: unverified, energy_balance_error: 5.456893210426597e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1381,7 +1381,7 @@ orbits:
     - [7.522542031033609e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.383784839578897e-05}
+  verification: {status: unverified, energy_balance_error: 5.383784839578897e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1415,7 +1415,7 @@ orbits:
     - [4.127049707592737e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.3125340640930946e-05}
+  verification: {status: unverified, energy_balance_error: 5.3125340640930946e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1449,7 +1449,7 @@ orbits:
     - [1.2070801930895452e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.211525969895224e-05}
+  verification: {status: unverified, energy_balance_error: 5.211525969895224e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1483,7 +1483,7 @@ orbits:
     - [-0.00018395384027506973, -0.00024204577135335294]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.1099136932978255e-05}
+  verification: {status: unverified, energy_balance_error: 5.1099136932978255e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1517,7 +1517,7 @@ orbits:
     - [-1.8285881356422254e-05, -0.00022942039814052156]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.083602708650693e-05}
+  verification: {status: unverified, energy_balance_error: 5.083602708650693e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1551,7 +1551,7 @@ orbits:
     - [5.041821179260563e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.077911998819853e-05}
+  verification: {status: unverified, energy_balance_error: 2.077911998819853e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1585,7 +1585,7 @@ orbits:
     - [3.3597632237251495e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0906287824460378e-05}
+  verification: {status: unverified, energy_balance_error: 2.0906287824460378e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1619,7 +1619,7 @@ orbits:
     - [2.1018028188233185e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0993655231704117e-05}
+  verification: {status: unverified, energy_balance_error: 2.0993655231704117e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1653,7 +1653,7 @@ orbits:
     - [1.9202985766603528e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.091493134556423e-05}
+  verification: {status: unverified, energy_balance_error: 2.091493134556423e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1687,7 +1687,7 @@ orbits:
     - [2.5320127017350503e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0412980127423352e-05}
+  verification: {status: unverified, energy_balance_error: 2.0412980127423352e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1721,7 +1721,7 @@ orbits:
     - [-5.8474516823911544e-05, -7.457845137833972e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9123799900405823e-05}
+  verification: {status: unverified, energy_balance_error: 1.9123799900405823e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1755,7 +1755,7 @@ orbits:
     - [2.2771176715379244e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7786580196242178e-05}
+  verification: {status: unverified, energy_balance_error: 1.7786580196242178e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1789,7 +1789,7 @@ orbits:
     - [6.352325198297757e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6263670760531848e-05}
+  verification: {status: unverified, energy_balance_error: 1.6263670760531848e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1823,7 +1823,7 @@ orbits:
     - [1.4798164308389947e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.555937637608857e-05}
+  verification: {status: unverified, energy_balance_error: 1.555937637608857e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1857,7 +1857,7 @@ orbits:
     - [7.427137596499103e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4892391243946954e-05}
+  verification: {status: unverified, energy_balance_error: 1.4892391243946954e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1891,7 +1891,7 @@ orbits:
     - [1.0263259254181043e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4181527657642425e-05}
+  verification: {status: unverified, energy_balance_error: 1.4181527657642425e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1925,7 +1925,7 @@ orbits:
     - [2.3357260901034806e-05, -0.00010556610946320005]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.962985062719482e-06}
+  verification: {status: unverified, energy_balance_error: -8.962985062719482e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1959,7 +1959,7 @@ orbits:
     - [7.3918970089048765e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.534825905463241e-05}
+  verification: {status: unverified, energy_balance_error: 8.534825905463241e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1993,7 +1993,7 @@ orbits:
     - [2.901506059776121e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.449076341150357e-05}
+  verification: {status: unverified, energy_balance_error: 8.449076341150357e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2027,7 +2027,7 @@ orbits:
     - [1.6741666394404876e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.310765745413213e-05}
+  verification: {status: unverified, energy_balance_error: 8.310765745413213e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2061,7 +2061,7 @@ orbits:
     - [1.5836898230630766e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.085941604872511e-05}
+  verification: {status: unverified, energy_balance_error: 8.085941604872511e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2095,7 +2095,7 @@ orbits:
     - [1.4971812429979917e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.535356909913055e-05}
+  verification: {status: unverified, energy_balance_error: 7.535356909913055e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2129,7 +2129,7 @@ orbits:
     - [2.2381271251383142e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.383551917592499e-05}
+  verification: {status: unverified, energy_balance_error: 7.383551917592499e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2163,7 +2163,7 @@ orbits:
     - [8.281198458950235e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.329498441837484e-05}
+  verification: {status: unverified, energy_balance_error: 7.329498441837484e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2197,7 +2197,7 @@ orbits:
     - [2.7110896417968144e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.297382857849766e-05}
+  verification: {status: unverified, energy_balance_error: 7.297382857849766e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2231,7 +2231,7 @@ orbits:
     - [1.326081040874907e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.27669688579659e-05}
+  verification: {status: unverified, energy_balance_error: 7.27669688579659e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2265,7 +2265,7 @@ orbits:
     - [1.3137306841536246e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.195758805670688e-05}
+  verification: {status: unverified, energy_balance_error: 3.195758805670688e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2299,7 +2299,7 @@ orbits:
     - [5.525062057508307e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.468467518497232e-05}
+  verification: {status: unverified, energy_balance_error: 3.468467518497232e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2333,7 +2333,7 @@ orbits:
     - [3.5003005621073567e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.3847352921842144e-05}
+  verification: {status: unverified, energy_balance_error: 3.3847352921842144e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2367,7 +2367,7 @@ orbits:
     - [2.733357055200627e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.245846275293945e-05}
+  verification: {status: unverified, energy_balance_error: 3.245846275293945e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2401,7 +2401,7 @@ orbits:
     - [7.0271170789008815e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9248705339231227e-05}
+  verification: {status: unverified, energy_balance_error: 2.9248705339231227e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2435,7 +2435,7 @@ orbits:
     - [6.131217502854983e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8580281456003297e-05}
+  verification: {status: unverified, energy_balance_error: 2.8580281456003297e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2469,7 +2469,7 @@ orbits:
     - [6.771959533151488e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8051821471711522e-05}
+  verification: {status: unverified, energy_balance_error: 2.8051821471711522e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2503,7 +2503,7 @@ orbits:
     - [2.547815254466328e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7062170218015843e-05}
+  verification: {status: unverified, energy_balance_error: 2.7062170218015843e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2537,7 +2537,7 @@ orbits:
     - [3.0372087812889457e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.608777903470529e-05}
+  verification: {status: unverified, energy_balance_error: 2.608777903470529e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2571,7 +2571,7 @@ orbits:
     - [1.1913093928059034e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.6862778304732504e-05}
+  verification: {status: unverified, energy_balance_error: 4.6862778304732504e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2605,7 +2605,7 @@ orbits:
     - [8.415359604368938e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.5837252273659775e-05}
+  verification: {status: unverified, energy_balance_error: 4.5837252273659775e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2639,7 +2639,7 @@ orbits:
     - [8.187290447969914e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.419083236026357e-05}
+  verification: {status: unverified, energy_balance_error: 4.419083236026357e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2673,7 +2673,7 @@ orbits:
     - [3.56970620337799e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.2787203433436765e-05}
+  verification: {status: unverified, energy_balance_error: 4.2787203433436765e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2707,7 +2707,7 @@ orbits:
     - [3.831896796261242e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.1618362923255596e-05}
+  verification: {status: unverified, energy_balance_error: 4.1618362923255596e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2741,7 +2741,7 @@ orbits:
     - [1.3352230286246336e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.117672916346133e-05}
+  verification: {status: unverified, energy_balance_error: 4.117672916346133e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2775,7 +2775,7 @@ orbits:
     - [5.776448521553142e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.0682824137172434e-05}
+  verification: {status: unverified, energy_balance_error: 4.0682824137172434e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2809,7 +2809,7 @@ orbits:
     - [5.914507394517441e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.014115287002358e-05}
+  verification: {status: unverified, energy_balance_error: 4.014115287002358e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2843,7 +2843,7 @@ orbits:
     - [1.5452000511665226e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.947354891154249e-05}
+  verification: {status: unverified, energy_balance_error: 3.947354891154249e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2877,7 +2877,7 @@ orbits:
     - [1.6453847502900192e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.862656682239022e-05}
+  verification: {status: unverified, energy_balance_error: 3.862656682239022e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2911,7 +2911,7 @@ orbits:
     - [3.809260037579658e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.776495972240595e-05}
+  verification: {status: unverified, energy_balance_error: 3.776495972240595e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2945,7 +2945,7 @@ orbits:
     - [3.912995630788921e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.671540124918043e-05}
+  verification: {status: unverified, energy_balance_error: 3.671540124918043e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2979,7 +2979,7 @@ orbits:
     - [2.999184175649106e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8396069706295075e-05}
+  verification: {status: unverified, energy_balance_error: 2.8396069706295075e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3013,7 +3013,7 @@ orbits:
     - [3.1372566737443136e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8345638644866803e-05}
+  verification: {status: unverified, energy_balance_error: 1.8345638644866803e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3047,7 +3047,7 @@ orbits:
     - [3.901354006875276e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.631040652019271e-05}
+  verification: {status: unverified, energy_balance_error: 1.631040652019271e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3081,7 +3081,7 @@ orbits:
     - [1.1327433286750289e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5073435158584713e-05}
+  verification: {status: unverified, energy_balance_error: 1.5073435158584713e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3115,7 +3115,7 @@ orbits:
     - [2.6827452621913337e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1666939789034703e-06}
+  verification: {status: unverified, energy_balance_error: 1.1666939789034703e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3149,7 +3149,7 @@ orbits:
     - [8.978845590267976e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.435328370870937e-07}
+  verification: {status: unverified, energy_balance_error: 7.435328370870937e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3183,7 +3183,7 @@ orbits:
     - [4.95722840772308e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.0681590826701534e-05}
+  verification: {status: unverified, energy_balance_error: 4.0681590826701534e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3217,7 +3217,7 @@ orbits:
     - [2.2114556453475127e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.9036429786342586e-05}
+  verification: {status: unverified, energy_balance_error: 3.9036429786342586e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3251,7 +3251,7 @@ orbits:
     - [2.7255961157630658e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.0144381385950351e-05}
+  verification: {status: unverified, energy_balance_error: -1.0144381385950351e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3285,7 +3285,7 @@ orbits:
     - [2.567156817600593e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.0834799664785053e-05}
+  verification: {status: unverified, energy_balance_error: -1.0834799664785053e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3319,7 +3319,7 @@ orbits:
     - [2.9507440558439226e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.0433302509368032e-05}
+  verification: {status: unverified, energy_balance_error: -2.0433302509368032e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3353,7 +3353,7 @@ orbits:
     - [2.243442344474007e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.4360566893042094e-05}
+  verification: {status: unverified, energy_balance_error: -3.4360566893042094e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3387,7 +3387,7 @@ orbits:
     - [3.466702702557535e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.071234953484332e-05}
+  verification: {status: unverified, energy_balance_error: -3.071234953484332e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3421,7 +3421,7 @@ orbits:
     - [4.0896527055475077e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4940530390384274e-05}
+  verification: {status: unverified, energy_balance_error: 1.4940530390384274e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3455,7 +3455,7 @@ orbits:
     - [3.520249555913961e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2437623974722778e-05}
+  verification: {status: unverified, energy_balance_error: 1.2437623974722778e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3489,7 +3489,7 @@ orbits:
     - [4.77157488617787e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2455563469560841e-05}
+  verification: {status: unverified, energy_balance_error: 1.2455563469560841e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3523,7 +3523,7 @@ orbits:
     - [8.865709073451787e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.443698402320983e-06}
+  verification: {status: unverified, energy_balance_error: 8.443698402320983e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3557,7 +3557,7 @@ orbits:
     - [1.535730212758743e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6714153880284013e-05}
+  verification: {status: unverified, energy_balance_error: 1.6714153880284013e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3591,7 +3591,7 @@ orbits:
     - [1.612522290650519e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8628055139773036e-05}
+  verification: {status: unverified, energy_balance_error: 1.8628055139773036e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3625,7 +3625,7 @@ orbits:
     - [4.904853015200336e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9025480710747953e-05}
+  verification: {status: unverified, energy_balance_error: 1.9025480710747953e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3659,7 +3659,7 @@ orbits:
     - [9.908046618053384e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.166866435628969e-05}
+  verification: {status: unverified, energy_balance_error: 2.166866435628969e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3693,7 +3693,7 @@ orbits:
     - [5.362619318287189e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.887993654332863e-05}
+  verification: {status: unverified, energy_balance_error: 1.887993654332863e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3727,7 +3727,7 @@ orbits:
     - [1.2167856640188212e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2270573325533206e-05}
+  verification: {status: unverified, energy_balance_error: 2.2270573325533206e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3761,7 +3761,7 @@ orbits:
     - [1.7800159152216676e-09, 0.0]
     stable: true
     periodicity_residual: 0.004323365754516459
-  verification: {status: verified, energy_balance_error: 1.638692484800233e-05}
+  verification: {status: verified, energy_balance_error: 1.638692484800233e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3795,7 +3795,7 @@ orbits:
     - [1.2693430627865619e-09, 0.0]
     stable: false
     periodicity_residual: 0.0036578884054964227
-  verification: {status: verified, energy_balance_error: 1.334896189435876e-05}
+  verification: {status: verified, energy_balance_error: 1.334896189435876e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -3829,7 +3829,7 @@ orbits:
     - [2.109686311269156e-10, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.484157251137216e-06}
+  verification: {status: unverified, energy_balance_error: 9.484157251137216e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -3863,7 +3863,7 @@ orbits:
     - [2.0633394494184803e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.81025820430139e-06}
+  verification: {status: unverified, energy_balance_error: 7.81025820430139e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -3897,7 +3897,7 @@ orbits:
     - [1.0666269196283155e-09, 0.0]
     stable: false
     periodicity_residual: 0.002436461433878125
-  verification: {status: verified, energy_balance_error: 6.371979860802372e-06}
+  verification: {status: verified, energy_balance_error: 6.371979860802372e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -3931,7 +3931,7 @@ orbits:
     - [7.787599417754642e-09, 0.0]
     stable: true
     periodicity_residual: 0.0015525804778742343
-  verification: {status: verified, energy_balance_error: 2.1774345825143064e-05}
+  verification: {status: verified, energy_balance_error: 2.1774345825143064e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3965,7 +3965,7 @@ orbits:
     - [3.00065495797159e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.185598621079163e-05}
+  verification: {status: unverified, energy_balance_error: 2.185598621079163e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3999,7 +3999,7 @@ orbits:
     - [3.5595650442769444e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1983499550899605e-05}
+  verification: {status: unverified, energy_balance_error: 2.1983499550899605e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4033,7 +4033,7 @@ orbits:
     - [9.462724527940425e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2185731856139322e-05}
+  verification: {status: unverified, energy_balance_error: 2.2185731856139322e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4067,7 +4067,7 @@ orbits:
     - [4.35860466303334e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2513305994034096e-05}
+  verification: {status: unverified, energy_balance_error: 2.2513305994034096e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4101,7 +4101,7 @@ orbits:
     - [1.761845511246002e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3055947553587713e-05}
+  verification: {status: unverified, energy_balance_error: 2.3055947553587713e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4135,7 +4135,7 @@ orbits:
     - [4.490228627733964e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3971428737285906e-05}
+  verification: {status: unverified, energy_balance_error: 2.3971428737285906e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4169,7 +4169,7 @@ orbits:
     - [2.232923142912041e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0067264056233378e-05}
+  verification: {status: unverified, energy_balance_error: 1.0067264056233378e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4203,7 +4203,7 @@ orbits:
     - [1.5706047050478373e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0149498470935702e-05}
+  verification: {status: unverified, energy_balance_error: 1.0149498470935702e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4237,7 +4237,7 @@ orbits:
     - [1.7810685998325706e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.045862268735763e-05}
+  verification: {status: unverified, energy_balance_error: 1.045862268735763e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4271,7 +4271,7 @@ orbits:
     - [2.029811325154528e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.3879470684792849e-05}
+  verification: {status: unverified, energy_balance_error: -1.3879470684792849e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4305,7 +4305,7 @@ orbits:
     - [-8.789818077106315e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.268601654244879e-06}
+  verification: {status: unverified, energy_balance_error: -4.268601654244879e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4339,7 +4339,7 @@ orbits:
     - [2.6745078933080368e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.5586722573355987e-06}
+  verification: {status: unverified, energy_balance_error: -3.5586722573355987e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4373,7 +4373,7 @@ orbits:
     - [1.328173509388318e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5609199601596484e-05}
+  verification: {status: unverified, energy_balance_error: 1.5609199601596484e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4407,7 +4407,7 @@ orbits:
     - [-4.686103638485562e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.604358293994108e-06}
+  verification: {status: unverified, energy_balance_error: 9.604358293994108e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4441,7 +4441,7 @@ orbits:
     - [4.0460277382162894e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.630000451397239e-05}
+  verification: {status: unverified, energy_balance_error: 2.630000451397239e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4475,7 +4475,7 @@ orbits:
     - [3.298729322349903e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.749608044512024e-06}
+  verification: {status: unverified, energy_balance_error: -8.749608044512024e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4509,7 +4509,7 @@ orbits:
     - [1.5848377338305403e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.6777154310067052e-06}
+  verification: {status: unverified, energy_balance_error: 3.6777154310067052e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4543,7 +4543,7 @@ orbits:
     - [1.4296390597668538e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.4261080691024964e-05}
+  verification: {status: unverified, energy_balance_error: -1.4261080691024964e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4577,7 +4577,7 @@ orbits:
     - [-1.3836300859375317e-05, -8.918691399613258e-06]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5817300184186672e-05}
+  verification: {status: unverified, energy_balance_error: -1.5817300184186672e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4611,7 +4611,7 @@ orbits:
     - [5.389915785392855e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.4825143510026899e-05}
+  verification: {status: unverified, energy_balance_error: -1.4825143510026899e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4645,7 +4645,7 @@ orbits:
     - [5.650267686525345e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.3251878175218663e-05}
+  verification: {status: unverified, energy_balance_error: -1.3251878175218663e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4679,7 +4679,7 @@ orbits:
     - [1.3942356245857078e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.027393303431773e-07}
+  verification: {status: unverified, energy_balance_error: -7.027393303431773e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4713,7 +4713,7 @@ orbits:
     - [7.431313464361444e-09, 0.0]
     stable: true
     periodicity_residual: 0.0011092226512668655
-  verification: {status: verified, energy_balance_error: -2.1858673869499416e-07}
+  verification: {status: verified, energy_balance_error: -2.1858673869499416e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4747,7 +4747,7 @@ orbits:
     - [3.884920125829003e-09, 0.0]
     stable: false
     periodicity_residual: 0.002059901554200494
-  verification: {status: verified, energy_balance_error: 1.0822403921342176e-07}
+  verification: {status: verified, energy_balance_error: 1.0822403921342176e-07, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -4781,7 +4781,7 @@ orbits:
     - [3.3207808376834896e-10, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.1625360753940296e-07}
+  verification: {status: unverified, energy_balance_error: 4.1625360753940296e-07, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -4815,7 +4815,7 @@ orbits:
     - [1.1587233419236085e-10, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.562545600395103e-07}
+  verification: {status: unverified, energy_balance_error: 5.562545600395103e-07, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -4849,7 +4849,7 @@ orbits:
     - [4.552854765072942e-09, 0.0]
     stable: false
     periodicity_residual: 0.00337330075420813
-  verification: {status: verified, energy_balance_error: 6.558094483901112e-07}
+  verification: {status: verified, energy_balance_error: 6.558094483901112e-07, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -4883,7 +4883,7 @@ orbits:
     - [1.0396055835260012e-08, 0.0]
     stable: true
     periodicity_residual: 0.0015581856056088958
-  verification: {status: verified, energy_balance_error: 7.171782787326366e-07}
+  verification: {status: verified, energy_balance_error: 7.171782787326366e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4917,7 +4917,7 @@ orbits:
     - [1.511319003832737e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.069190045779116e-07}
+  verification: {status: unverified, energy_balance_error: 8.069190045779116e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4951,7 +4951,7 @@ orbits:
     - [9.647080160708623e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.155027425567044e-07}
+  verification: {status: unverified, energy_balance_error: 9.155027425567044e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4985,7 +4985,7 @@ orbits:
     - [2.4766704906715975e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0382661181990877e-06}
+  verification: {status: unverified, energy_balance_error: 1.0382661181990877e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5019,7 +5019,7 @@ orbits:
     - [2.926295275859558e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2192021794054131e-06}
+  verification: {status: unverified, energy_balance_error: 1.2192021794054131e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5053,7 +5053,7 @@ orbits:
     - [8.417612280855197e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4938139879349764e-06}
+  verification: {status: unverified, energy_balance_error: 1.4938139879349764e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5087,7 +5087,7 @@ orbits:
     - [1.5834130937618512e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9201877251001173e-06}
+  verification: {status: unverified, energy_balance_error: 1.9201877251001173e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5121,7 +5121,7 @@ orbits:
     - [3.947397462863207e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.599704034523203e-06}
+  verification: {status: unverified, energy_balance_error: 2.599704034523203e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5155,7 +5155,7 @@ orbits:
     - [3.647518100703105e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.702607597971071e-06}
+  verification: {status: unverified, energy_balance_error: 3.702607597971071e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5189,7 +5189,7 @@ orbits:
     - [3.141870935111431e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7791268264725476e-05}
+  verification: {status: unverified, energy_balance_error: 1.7791268264725476e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5223,7 +5223,7 @@ orbits:
     - [5.8537450160808564e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7411953422631714e-05}
+  verification: {status: unverified, energy_balance_error: 1.7411953422631714e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5257,7 +5257,7 @@ orbits:
     - [1.39106449310601e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.335849156772228e-06}
+  verification: {status: unverified, energy_balance_error: 6.335849156772228e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5291,7 +5291,7 @@ orbits:
     - [4.014527698489013e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9192524274793123e-05}
+  verification: {status: unverified, energy_balance_error: 1.9192524274793123e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5325,7 +5325,7 @@ orbits:
     - [-7.512210013514096e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.700808802741151e-05}
+  verification: {status: unverified, energy_balance_error: 3.700808802741151e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5359,7 +5359,7 @@ orbits:
     - [-5.6935053774069015e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00010260693630628019}
+  verification: {status: unverified, energy_balance_error: 0.00010260693630628019, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5393,7 +5393,7 @@ orbits:
     - [1.9256057832200646e-07, 0.0]
     stable: true
     periodicity_residual: 0.028257759268454818
-  verification: {status: verified, energy_balance_error: 8.372468991127817e-05}
+  verification: {status: verified, energy_balance_error: 8.372468991127817e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5427,7 +5427,7 @@ orbits:
     - [8.731931713406229e-08, 0.0]
     stable: true
     periodicity_residual: 4.868640860067728e-05
-  verification: {status: verified, energy_balance_error: -9.269276289102486e-06}
+  verification: {status: verified, energy_balance_error: -9.269276289102486e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5461,7 +5461,7 @@ orbits:
     - [1.2337928973716518e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.475609390202885e-06}
+  verification: {status: unverified, energy_balance_error: -8.475609390202885e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5495,7 +5495,7 @@ orbits:
     - [2.991203980058643e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.682108108372587e-05}
+  verification: {status: unverified, energy_balance_error: 4.682108108372587e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5529,7 +5529,7 @@ orbits:
     - [3.985808892348493e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.142033347804156e-05}
+  verification: {status: unverified, energy_balance_error: 5.142033347804156e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5563,7 +5563,7 @@ orbits:
     - [3.4509112427698425e-07, 0.0]
     stable: true
     periodicity_residual: 0.00123501544164918
-  verification: {status: verified, energy_balance_error: 5.457719926627753e-05}
+  verification: {status: verified, energy_balance_error: 5.457719926627753e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5597,7 +5597,7 @@ orbits:
     - [2.880136009632465e-08, 0.0]
     stable: false
     periodicity_residual: 0.008263464464407866
-  verification: {status: verified, energy_balance_error: 5.602868967419223e-05}
+  verification: {status: verified, energy_balance_error: 5.602868967419223e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -5631,7 +5631,7 @@ orbits:
     - [8.23841863044954e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3691696315016646e-05}
+  verification: {status: unverified, energy_balance_error: 1.3691696315016646e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -5665,7 +5665,7 @@ orbits:
     - [3.640350205974291e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3847217963738692e-05}
+  verification: {status: unverified, energy_balance_error: 1.3847217963738692e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -5699,7 +5699,7 @@ orbits:
     - [1.0922084079404388e-08, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3896372984239443e-05}
+  verification: {status: unverified, energy_balance_error: 1.3896372984239443e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -5733,7 +5733,7 @@ orbits:
     - [3.180254922637594e-08, 0.0]
     stable: false
     periodicity_residual: 0.001402374886579994
-  verification: {status: verified, energy_balance_error: 1.3939538671128976e-05}
+  verification: {status: verified, energy_balance_error: 1.3939538671128976e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -5767,7 +5767,7 @@ orbits:
     - [1.1809311522566972e-07, 0.0]
     stable: true
     periodicity_residual: 0.0005012827988066222
-  verification: {status: verified, energy_balance_error: 1.3964401820723339e-05}
+  verification: {status: verified, energy_balance_error: 1.3964401820723339e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5801,7 +5801,7 @@ orbits:
     - [7.41989156701438e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3989027835117916e-05}
+  verification: {status: unverified, energy_balance_error: 1.3989027835117916e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5835,7 +5835,7 @@ orbits:
     - [-8.223610307278664e-05, -0.00011569768132489188]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.40110101755155e-05}
+  verification: {status: unverified, energy_balance_error: 1.40110101755155e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5869,7 +5869,7 @@ orbits:
     - [1.7783883506310096e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4032150210424896e-05}
+  verification: {status: unverified, energy_balance_error: 1.4032150210424896e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5903,7 +5903,7 @@ orbits:
     - [6.389558461417562e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4059846925204723e-05}
+  verification: {status: unverified, energy_balance_error: 1.4059846925204723e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5937,7 +5937,7 @@ orbits:
     - [3.879488574126899e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4098132249644527e-05}
+  verification: {status: unverified, energy_balance_error: 1.4098132249644527e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5971,7 +5971,7 @@ orbits:
     - [1.5120553452378298e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4152839395711764e-05}
+  verification: {status: unverified, energy_balance_error: 1.4152839395711764e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6005,7 +6005,7 @@ orbits:
     - [2.247952446003138e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.423553264821822e-05}
+  verification: {status: unverified, energy_balance_error: 1.423553264821822e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6039,7 +6039,7 @@ orbits:
     - [2.9155342819733314e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4368455223684781e-05}
+  verification: {status: unverified, energy_balance_error: 1.4368455223684781e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6073,7 +6073,7 @@ orbits:
     - [3.2809851737553756e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4584707265517272e-05}
+  verification: {status: unverified, energy_balance_error: 1.4584707265517272e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6107,7 +6107,7 @@ orbits:
     - [4.817548305864006e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.494733254871522e-05}
+  verification: {status: unverified, energy_balance_error: 1.494733254871522e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6141,7 +6141,7 @@ orbits:
     - [1.304808209216753e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.551194134219341e-05}
+  verification: {status: unverified, energy_balance_error: 1.551194134219341e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6175,7 +6175,7 @@ orbits:
     - [1.0434910825550765e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.1958966153362245e-05}
+  verification: {status: unverified, energy_balance_error: -2.1958966153362245e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6209,7 +6209,7 @@ orbits:
     - [4.954927864625476e-07, 0.0]
     stable: true
     periodicity_residual: 0.0007559098125144192
-  verification: {status: verified, energy_balance_error: -2.38304659679259e-05}
+  verification: {status: verified, energy_balance_error: -2.38304659679259e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6243,7 +6243,7 @@ orbits:
     - [2.075138239449011e-08, 0.0]
     stable: false
     periodicity_residual: 0.01338365087993948
-  verification: {status: verified, energy_balance_error: -3.9910047917654866e-05}
+  verification: {status: verified, energy_balance_error: -3.9910047917654866e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6277,7 +6277,7 @@ orbits:
     - [1.4699129323286896e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.01299953511904e-05}
+  verification: {status: unverified, energy_balance_error: -4.01299953511904e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6311,7 +6311,7 @@ orbits:
     - [4.2719222528454166e-08, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.0238676179036886e-05}
+  verification: {status: unverified, energy_balance_error: -4.0238676179036886e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6345,7 +6345,7 @@ orbits:
     - [1.3400205559732475e-07, 0.0]
     stable: false
     periodicity_residual: 0.004174281589388058
-  verification: {status: verified, energy_balance_error: -4.028262036860433e-05}
+  verification: {status: verified, energy_balance_error: -4.028262036860433e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6379,7 +6379,7 @@ orbits:
     - [1.434270523140027e-06, 0.0]
     stable: true
     periodicity_residual: 0.0015875005924668143
-  verification: {status: verified, energy_balance_error: -4.041008364928617e-05}
+  verification: {status: verified, energy_balance_error: -4.041008364928617e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6413,7 +6413,7 @@ orbits:
     - [0.0001829228732910553, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.052338494118648e-05}
+  verification: {status: unverified, energy_balance_error: -4.052338494118648e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6447,7 +6447,7 @@ orbits:
     - [1.8422687310821603e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.064604177634169e-05}
+  verification: {status: unverified, energy_balance_error: -4.064604177634169e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6481,7 +6481,7 @@ orbits:
     - [3.860065433446653e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.082334573288118e-05}
+  verification: {status: unverified, energy_balance_error: -4.082334573288118e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6515,7 +6515,7 @@ orbits:
     - [2.0622890756093682e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.108919850810656e-05}
+  verification: {status: unverified, energy_balance_error: -4.108919850810656e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6549,7 +6549,7 @@ orbits:
     - [1.515857245418435e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.149983353515696e-05}
+  verification: {status: unverified, energy_balance_error: -4.149983353515696e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6583,7 +6583,7 @@ orbits:
     - [1.2986019189885276e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.214928188814763e-05}
+  verification: {status: unverified, energy_balance_error: -4.214928188814763e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6617,7 +6617,7 @@ orbits:
     - [1.1859912224947607e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00011334488729000492}
+  verification: {status: unverified, energy_balance_error: -0.00011334488729000492, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6651,7 +6651,7 @@ orbits:
     - [1.1061424695864683e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.353429117721179e-05}
+  verification: {status: unverified, energy_balance_error: -1.353429117721179e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6685,7 +6685,7 @@ orbits:
     - [9.938662633476198e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00020054016675033392}
+  verification: {status: unverified, energy_balance_error: 0.00020054016675033392, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6719,7 +6719,7 @@ orbits:
     - [-2.7667910803275364e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.899777783225308e-05}
+  verification: {status: unverified, energy_balance_error: -1.899777783225308e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6753,7 +6753,7 @@ orbits:
     - [-3.818573110615574e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.422251558423264e-05}
+  verification: {status: unverified, energy_balance_error: -7.422251558423264e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6787,7 +6787,7 @@ orbits:
     - [-5.054032338796815e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00029744128720341867}
+  verification: {status: unverified, energy_balance_error: -0.00029744128720341867, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6821,7 +6821,7 @@ orbits:
     - [2.6521665209106586e-06, 0.0]
     stable: true
     periodicity_residual: 0.004064987316123202
-  verification: {status: verified, energy_balance_error: 0.00037290420586996714}
+  verification: {status: verified, energy_balance_error: 0.00037290420586996714, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:

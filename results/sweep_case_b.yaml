@@ -41,32 +41,32 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.05933680700036348
+    solve_time_s: 0.02784758900088491
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.10778241899970453
+    total_time_s: 0.06080908500007354
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 31.25001998099833
+    time_s: 1.2440839850005432
     jacobian_evaluations: 1462
     rejected_steps: 64
     event_mesh_renewals: 51
     folds_stepped_over: 1
     points: 258
-    continuation_time_s: 31.250060718000896
-    start_time_s: 0.18084400899897446
+    continuation_time_s: 1.2441191609996167
+    start_time_s: 0.09604338700046355
     start: harmonic balance + CVODES cycles
-    verification_time_s: 12.202517263000118
-    total_time_s: 43.63342198999999
+    verification_time_s: 3.243462319000173
+    total_time_s: 4.583624867000253
     retraced_folds: []
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.17557422000027145
+  build_time_s: 0.15312600200013549
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 43.81903561099898
-  date: '2026-12-17T17:36:37Z'
+  wall_time_s: 4.742486008999549
+  date: '2026-12-17T18:29:38Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -335,7 +335,7 @@ orbits:
     - [8.709884051649099e-05, -0.00010301449851481432]
     stable: true
     periodicity_residual: 1.7084182521527445e-08
-  verification: {status: verified, energy_balance_error: 1.8625580944602404e-12}
+  verification: {status: verified, energy_balance_error: 1.8625580944602404e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -369,7 +369,7 @@ orbits:
     - [8.391163081866605e-05, -9.704763060363788e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8742430379830642e-12}
+  verification: {status: unverified, energy_balance_error: 1.8742430379830642e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -403,7 +403,7 @@ orbits:
     - [7.866679501985138e-05, -8.908784375357247e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.916630167599322e-12}
+  verification: {status: unverified, energy_balance_error: 1.916630167599322e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -437,7 +437,7 @@ orbits:
     - [7.021658462058464e-05, -7.924465594921499e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.992132261003809e-12}
+  verification: {status: unverified, energy_balance_error: 1.992132261003809e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -471,7 +471,7 @@ orbits:
     - [5.656882642935536e-05, -6.93405659050271e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1383485416015925e-12}
+  verification: {status: unverified, energy_balance_error: 2.1383485416015925e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -505,7 +505,7 @@ orbits:
     - [3.4038476104184684e-05, -6.088474028674198e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7064066028285633e-12}
+  verification: {status: unverified, energy_balance_error: 1.7064066028285633e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -539,7 +539,7 @@ orbits:
     - [-1.866181797794984e-05, -4.5037035803592786e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.5668993262519525e-12}
+  verification: {status: unverified, energy_balance_error: 3.5668993262519525e-12, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -573,7 +573,7 @@ orbits:
     - [4.12959416531078e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0462031484938272e-10}
+  verification: {status: unverified, energy_balance_error: 1.0462031484938272e-10, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -607,7 +607,7 @@ orbits:
     - [3.960122106217776e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9570398193466663e-08}
+  verification: {status: unverified, energy_balance_error: 2.9570398193466663e-08, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -641,7 +641,7 @@ orbits:
     - [4.368529081496662e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.138907098575729e-08}
+  verification: {status: unverified, energy_balance_error: -6.138907098575729e-08, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -675,7 +675,7 @@ orbits:
     - [5.859765183307357e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1433847489226862e-06}
+  verification: {status: unverified, energy_balance_error: 1.1433847489226862e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -709,7 +709,7 @@ orbits:
     - [9.696941400633637e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2235188479702926e-06}
+  verification: {status: unverified, energy_balance_error: 1.2235188479702926e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -743,7 +743,7 @@ orbits:
     - [1.4167865646423744e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.866944467234359e-06}
+  verification: {status: unverified, energy_balance_error: 3.866944467234359e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -777,7 +777,7 @@ orbits:
     - [2.1761488306841126e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.368039697499847e-06}
+  verification: {status: unverified, energy_balance_error: 9.368039697499847e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -811,7 +811,7 @@ orbits:
     - [5.315618993722961e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8800098565267574e-05}
+  verification: {status: unverified, energy_balance_error: 1.8800098565267574e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -845,7 +845,7 @@ orbits:
     - [-4.707423082199046e-05, -3.358302899660912e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.5671985295466647e-05}
+  verification: {status: unverified, energy_balance_error: 2.5671985295466647e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -879,7 +879,7 @@ orbits:
     - [2.329867034300331e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.73821158033267e-05}
+  verification: {status: unverified, energy_balance_error: 2.73821158033267e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -913,7 +913,7 @@ orbits:
     - [8.84473456680782e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.895279410697591e-05}
+  verification: {status: unverified, energy_balance_error: 2.895279410697591e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -947,7 +947,7 @@ orbits:
     - [1.5267023242589622e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.145157495729054e-05}
+  verification: {status: unverified, energy_balance_error: 3.145157495729054e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -981,7 +981,7 @@ orbits:
     - [2.1003158193326154e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.241141241148094e-05}
+  verification: {status: unverified, energy_balance_error: 3.241141241148094e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1015,7 +1015,7 @@ orbits:
     - [2.784831398142635e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.020651104034702e-06}
+  verification: {status: unverified, energy_balance_error: -3.020651104034702e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1049,7 +1049,7 @@ orbits:
     - [3.879522588502561e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.0361025899740155e-06}
+  verification: {status: unverified, energy_balance_error: -3.0361025899740155e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1083,7 +1083,7 @@ orbits:
     - [6.656746276873317e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.1485616838261327e-06}
+  verification: {status: unverified, energy_balance_error: -3.1485616838261327e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1117,7 +1117,7 @@ orbits:
     - [1.9911394954115263e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.533902959145109e-06}
+  verification: {status: unverified, energy_balance_error: -3.533902959145109e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1151,7 +1151,7 @@ orbits:
     - [-3.7251635344849547e-06, -3.656024653559344e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.3786085212963105e-06}
+  verification: {status: unverified, energy_balance_error: -4.3786085212963105e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1185,7 +1185,7 @@ orbits:
     - [-1.8515650391045126e-05, -2.5023703752752096e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.990445752898997e-06}
+  verification: {status: unverified, energy_balance_error: -4.990445752898997e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1219,7 +1219,7 @@ orbits:
     - [3.7775687479361403e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.347705871183894e-06}
+  verification: {status: unverified, energy_balance_error: -5.347705871183894e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1253,7 +1253,7 @@ orbits:
     - [6.536303757324707e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.236657431838481e-06}
+  verification: {status: unverified, energy_balance_error: -5.236657431838481e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1287,7 +1287,7 @@ orbits:
     - [1.6042467484354097e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.084097978212949e-06}
+  verification: {status: unverified, energy_balance_error: -5.084097978212949e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1321,7 +1321,7 @@ orbits:
     - [4.276012058423026e-06, -3.847650405467099e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.516758439298931e-06}
+  verification: {status: unverified, energy_balance_error: -4.516758439298931e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1355,7 +1355,7 @@ orbits:
     - [-2.7864252751392992e-05, -1.971612221686926e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.221496250019511e-05}
+  verification: {status: unverified, energy_balance_error: 5.221496250019511e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1389,7 +1389,7 @@ orbits:
     - [-3.1239869478297375e-05, -6.576268825648857e-06]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.2053578145510095e-05}
+  verification: {status: unverified, energy_balance_error: 5.2053578145510095e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1423,7 +1423,7 @@ orbits:
     - [-2.6752402209559587e-05, -1.2168036289708812e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.169235354061291e-05}
+  verification: {status: unverified, energy_balance_error: 5.169235354061291e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1457,7 +1457,7 @@ orbits:
     - [1.5104346968710347e-06, -2.6348817681703074e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.086833608466067e-05}
+  verification: {status: unverified, energy_balance_error: 5.086833608466067e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1491,7 +1491,7 @@ orbits:
     - [2.8478360742397047e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.900733194519828e-05}
+  verification: {status: unverified, energy_balance_error: 4.900733194519828e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1525,7 +1525,7 @@ orbits:
     - [5.765058034879547e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.676186666607299e-05}
+  verification: {status: unverified, energy_balance_error: 4.676186666607299e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1559,7 +1559,7 @@ orbits:
     - [1.7361457441926766e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.62800747792874e-05}
+  verification: {status: unverified, energy_balance_error: 4.62800747792874e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1593,7 +1593,7 @@ orbits:
     - [5.586634108460983e-06, -3.848436787095062e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.5784535685333684e-05}
+  verification: {status: unverified, energy_balance_error: 4.5784535685333684e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1627,7 +1627,7 @@ orbits:
     - [1.984206120526143e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.5285964418161004e-05}
+  verification: {status: unverified, energy_balance_error: 4.5285964418161004e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1661,7 +1661,7 @@ orbits:
     - [1.2723139447650311e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.480249812200276e-05}
+  verification: {status: unverified, energy_balance_error: 4.480249812200276e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1695,7 +1695,7 @@ orbits:
     - [1.432140556692973e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.3908688927081656e-05}
+  verification: {status: unverified, energy_balance_error: 4.3908688927081656e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1729,7 +1729,7 @@ orbits:
     - [3.3985118048351603e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.404737587532305e-05}
+  verification: {status: unverified, energy_balance_error: -2.404737587532305e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1763,7 +1763,7 @@ orbits:
     - [-3.0247295196948208e-06, -1.8550820203360644e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.437509323808343e-05}
+  verification: {status: unverified, energy_balance_error: -2.437509323808343e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1797,7 +1797,7 @@ orbits:
     - [1.389562779077711e-05, -8.995389471659633e-06]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.499609920383094e-05}
+  verification: {status: unverified, energy_balance_error: -2.499609920383094e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1831,7 +1831,7 @@ orbits:
     - [2.393594981486881e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.556975351632084e-05}
+  verification: {status: unverified, energy_balance_error: -2.556975351632084e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1865,7 +1865,7 @@ orbits:
     - [5.215590546968076e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.5825395759641232e-05}
+  verification: {status: unverified, energy_balance_error: -2.5825395759641232e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1899,7 +1899,7 @@ orbits:
     - [3.172542031962947e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.5907795586693762e-05}
+  verification: {status: unverified, energy_balance_error: -2.5907795586693762e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1933,7 +1933,7 @@ orbits:
     - [1.3554654484152217e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.599173878890408e-05}
+  verification: {status: unverified, energy_balance_error: -2.599173878890408e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -1967,7 +1967,7 @@ orbits:
     - [5.234291280972679e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.6103713900176256e-05}
+  verification: {status: unverified, energy_balance_error: -2.6103713900176256e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2001,7 +2001,7 @@ orbits:
     - [3.311815602280061e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.621415915617172e-05}
+  verification: {status: unverified, energy_balance_error: -2.621415915617172e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2035,7 +2035,7 @@ orbits:
     - [4.287465509139218e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.6312524377751766e-05}
+  verification: {status: unverified, energy_balance_error: -2.6312524377751766e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2069,7 +2069,7 @@ orbits:
     - [2.2462798645808946e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.696905034687976e-07}
+  verification: {status: unverified, energy_balance_error: 5.696905034687976e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2103,7 +2103,7 @@ orbits:
     - [1.9440957324130777e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.025248810304345e-07}
+  verification: {status: unverified, energy_balance_error: 3.025248810304345e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2137,7 +2137,7 @@ orbits:
     - [1.3164556330012834e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.427523845744503e-08}
+  verification: {status: unverified, energy_balance_error: 1.427523845744503e-08, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2171,7 +2171,7 @@ orbits:
     - [1.5926542493219839e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.07648205816568e-07}
+  verification: {status: unverified, energy_balance_error: -4.07648205816568e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2205,7 +2205,7 @@ orbits:
     - [2.177655153580847e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.48272898021009e-07}
+  verification: {status: unverified, energy_balance_error: -5.48272898021009e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2239,7 +2239,7 @@ orbits:
     - [1.0235869556801503e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.928647766372283e-07}
+  verification: {status: unverified, energy_balance_error: -5.928647766372283e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2273,7 +2273,7 @@ orbits:
     - [1.4074854316997801e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.948908521179845e-07}
+  verification: {status: unverified, energy_balance_error: -5.948908521179845e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2307,7 +2307,7 @@ orbits:
     - [1.5867393283977048e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.974485705579449e-06}
+  verification: {status: unverified, energy_balance_error: 4.974485705579449e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2341,7 +2341,7 @@ orbits:
     - [4.698274358062226e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.654268682691136e-06}
+  verification: {status: unverified, energy_balance_error: 4.654268682691136e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2375,7 +2375,7 @@ orbits:
     - [2.99003039577484e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.3081727938830145e-06}
+  verification: {status: unverified, energy_balance_error: 4.3081727938830145e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2409,7 +2409,7 @@ orbits:
     - [2.738334686681292e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.1208376382644945e-06}
+  verification: {status: unverified, energy_balance_error: 4.1208376382644945e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2443,7 +2443,7 @@ orbits:
     - [5.075787271137268e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.075932893150208e-06}
+  verification: {status: unverified, energy_balance_error: 4.075932893150208e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2477,7 +2477,7 @@ orbits:
     - [4.3467225208353e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.140475022299867e-06}
+  verification: {status: unverified, energy_balance_error: 4.140475022299867e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2511,7 +2511,7 @@ orbits:
     - [2.246355390525724e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.3179552444845146e-06}
+  verification: {status: unverified, energy_balance_error: 4.3179552444845146e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2545,7 +2545,7 @@ orbits:
     - [2.260400417083536e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.080882476182295e-06}
+  verification: {status: unverified, energy_balance_error: 4.080882476182295e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2579,7 +2579,7 @@ orbits:
     - [1.292407374190401e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.6577847432914045e-06}
+  verification: {status: unverified, energy_balance_error: 3.6577847432914045e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2613,7 +2613,7 @@ orbits:
     - [3.2839189227011975e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.533356566378048e-06}
+  verification: {status: unverified, energy_balance_error: -8.533356566378048e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2647,7 +2647,7 @@ orbits:
     - [2.1914609121224314e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.461500587092753e-06}
+  verification: {status: unverified, energy_balance_error: -8.461500587092753e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2681,7 +2681,7 @@ orbits:
     - [1.75978211972792e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -8.353384511768228e-06}
+  verification: {status: unverified, energy_balance_error: -8.353384511768228e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2715,7 +2715,7 @@ orbits:
     - [2.3516282081162132e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.27961977327086e-05}
+  verification: {status: unverified, energy_balance_error: 9.27961977327086e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2749,7 +2749,7 @@ orbits:
     - [2.800242184063916e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.13858443594471e-05}
+  verification: {status: unverified, energy_balance_error: 9.13858443594471e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2783,7 +2783,7 @@ orbits:
     - [1.5532378053314566e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.885100099011892e-05}
+  verification: {status: unverified, energy_balance_error: 8.885100099011892e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2817,7 +2817,7 @@ orbits:
     - [2.915059848047944e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.64425446355756e-05}
+  verification: {status: unverified, energy_balance_error: 8.64425446355756e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2851,7 +2851,7 @@ orbits:
     - [1.0273236639548681e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.38896622352917e-05}
+  verification: {status: unverified, energy_balance_error: 8.38896622352917e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2885,7 +2885,7 @@ orbits:
     - [4.926014347796531e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.096065994645806e-05}
+  verification: {status: unverified, energy_balance_error: 8.096065994645806e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2919,7 +2919,7 @@ orbits:
     - [5.341626218606911e-11, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.950742647911476e-05}
+  verification: {status: unverified, energy_balance_error: 7.950742647911476e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2953,7 +2953,7 @@ orbits:
     - [-3.7899650882955295e-06, -2.799915501376405e-06]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.828093534801387e-05}
+  verification: {status: unverified, energy_balance_error: 7.828093534801387e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -2987,7 +2987,7 @@ orbits:
     - [2.5369286179615684e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.7206567246072944e-05}
+  verification: {status: unverified, energy_balance_error: 3.7206567246072944e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3021,7 +3021,7 @@ orbits:
     - [4.9460595291774114e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.637572697043767e-05}
+  verification: {status: unverified, energy_balance_error: 3.637572697043767e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3055,7 +3055,7 @@ orbits:
     - [5.265154366376489e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.536354202104229e-05}
+  verification: {status: unverified, energy_balance_error: 3.536354202104229e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3089,7 +3089,7 @@ orbits:
     - [4.9013464285780346e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.40342989468445e-05}
+  verification: {status: unverified, energy_balance_error: 3.40342989468445e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3123,7 +3123,7 @@ orbits:
     - [8.182074595634353e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.213717874324969e-05}
+  verification: {status: unverified, energy_balance_error: 3.213717874324969e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3157,7 +3157,7 @@ orbits:
     - [6.1127540910130475e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.0556626150280195e-05}
+  verification: {status: unverified, energy_balance_error: 3.0556626150280195e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3191,7 +3191,7 @@ orbits:
     - [3.1071900997900412e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8622696839540262e-05}
+  verification: {status: unverified, energy_balance_error: 2.8622696839540262e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3225,7 +3225,7 @@ orbits:
     - [9.207787182346776e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.621715622898154e-05}
+  verification: {status: unverified, energy_balance_error: 2.621715622898154e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3259,7 +3259,7 @@ orbits:
     - [5.4620546590293467e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.5106380528997557e-05}
+  verification: {status: unverified, energy_balance_error: 2.5106380528997557e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3293,7 +3293,7 @@ orbits:
     - [1.828904429235651e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3827342476333186e-05}
+  verification: {status: unverified, energy_balance_error: 2.3827342476333186e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3327,7 +3327,7 @@ orbits:
     - [2.4124248478515255e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2333155294467103e-05}
+  verification: {status: unverified, energy_balance_error: 2.2333155294467103e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3361,7 +3361,7 @@ orbits:
     - [2.935153941427781e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0440559150053245e-05}
+  verification: {status: unverified, energy_balance_error: 2.0440559150053245e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3395,7 +3395,7 @@ orbits:
     - [1.8883477404640817e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.895362221553342e-05}
+  verification: {status: unverified, energy_balance_error: 1.895362221553342e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3429,7 +3429,7 @@ orbits:
     - [1.6594176224856188e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.53368191324243e-05}
+  verification: {status: unverified, energy_balance_error: 1.53368191324243e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3463,7 +3463,7 @@ orbits:
     - [6.911148737786137e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3885766486174813e-05}
+  verification: {status: unverified, energy_balance_error: 1.3885766486174813e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3497,7 +3497,7 @@ orbits:
     - [2.554015908573511e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.218536119003221e-05}
+  verification: {status: unverified, energy_balance_error: 1.218536119003221e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3531,7 +3531,7 @@ orbits:
     - [1.6057802054400293e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0742794834726767e-05}
+  verification: {status: unverified, energy_balance_error: 1.0742794834726767e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3565,7 +3565,7 @@ orbits:
     - [3.3384836517653546e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.998962539451301e-06}
+  verification: {status: unverified, energy_balance_error: 9.998962539451301e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3599,7 +3599,7 @@ orbits:
     - [1.1899819843887138e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.12357962532696e-06}
+  verification: {status: unverified, energy_balance_error: 9.12357962532696e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3633,7 +3633,7 @@ orbits:
     - [8.344474133779486e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.350684555142401e-06}
+  verification: {status: unverified, energy_balance_error: 8.350684555142401e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3667,7 +3667,7 @@ orbits:
     - [7.397376753932527e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.951030299125261e-06}
+  verification: {status: unverified, energy_balance_error: 7.951030299125261e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3701,7 +3701,7 @@ orbits:
     - [6.335260521396713e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.017722386878515e-05}
+  verification: {status: unverified, energy_balance_error: 3.017722386878515e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3735,7 +3735,7 @@ orbits:
     - [6.410388686760977e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9788042956762394e-05}
+  verification: {status: unverified, energy_balance_error: 2.9788042956762394e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3769,7 +3769,7 @@ orbits:
     - [6.477704748538857e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9369537403361252e-05}
+  verification: {status: unverified, energy_balance_error: 2.9369537403361252e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3803,7 +3803,7 @@ orbits:
     - [5.763384572999008e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8844287133087645e-05}
+  verification: {status: unverified, energy_balance_error: 2.8844287133087645e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3837,7 +3837,7 @@ orbits:
     - [5.048155705509903e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8219904448793012e-05}
+  verification: {status: unverified, energy_balance_error: 2.8219904448793012e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3871,7 +3871,7 @@ orbits:
     - [-6.58149240454884e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.792176894550897e-05}
+  verification: {status: unverified, energy_balance_error: 2.792176894550897e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3905,7 +3905,7 @@ orbits:
     - [6.426731121512865e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.75691713993324e-05}
+  verification: {status: unverified, energy_balance_error: 2.75691713993324e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3939,7 +3939,7 @@ orbits:
     - [6.402772502615634e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7377681354738593e-05}
+  verification: {status: unverified, energy_balance_error: 2.7377681354738593e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -3973,7 +3973,7 @@ orbits:
     - [4.597070455069917e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1368379165307284e-05}
+  verification: {status: unverified, energy_balance_error: 1.1368379165307284e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4007,7 +4007,7 @@ orbits:
     - [7.531793808698959e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1147223702588448e-05}
+  verification: {status: unverified, energy_balance_error: 1.1147223702588448e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4041,7 +4041,7 @@ orbits:
     - [1.1558219185368907e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7396675978135793e-05}
+  verification: {status: unverified, energy_balance_error: 1.7396675978135793e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4075,7 +4075,7 @@ orbits:
     - [1.3243535453626296e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7143204576752486e-05}
+  verification: {status: unverified, energy_balance_error: 1.7143204576752486e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4109,7 +4109,7 @@ orbits:
     - [1.760258711613554e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.695916004912849e-05}
+  verification: {status: unverified, energy_balance_error: 1.695916004912849e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4143,7 +4143,7 @@ orbits:
     - [3.3034269565406576e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6692877578422372e-05}
+  verification: {status: unverified, energy_balance_error: 1.6692877578422372e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4177,7 +4177,7 @@ orbits:
     - [9.225977522762992e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.994944248010038e-06}
+  verification: {status: unverified, energy_balance_error: 7.994944248010038e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4211,7 +4211,7 @@ orbits:
     - [3.376444383911772e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7882609220741757e-05}
+  verification: {status: unverified, energy_balance_error: 2.7882609220741757e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4245,7 +4245,7 @@ orbits:
     - [8.423553838297092e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.790519912328614e-05}
+  verification: {status: unverified, energy_balance_error: 2.790519912328614e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4279,7 +4279,7 @@ orbits:
     - [1.8843566701812036e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.776290727482501e-05}
+  verification: {status: unverified, energy_balance_error: -1.776290727482501e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4313,7 +4313,7 @@ orbits:
     - [2.978915061676718e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.7604309805510625e-05}
+  verification: {status: unverified, energy_balance_error: -1.7604309805510625e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4347,7 +4347,7 @@ orbits:
     - [2.4892878580344374e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.807894435975297e-05}
+  verification: {status: unverified, energy_balance_error: -1.807894435975297e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4381,7 +4381,7 @@ orbits:
     - [9.390643178143538e-11, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.7868352345393136e-05}
+  verification: {status: unverified, energy_balance_error: -1.7868352345393136e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4415,7 +4415,7 @@ orbits:
     - [3.1790884620468743e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8522998473516685e-05}
+  verification: {status: unverified, energy_balance_error: 2.8522998473516685e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4449,7 +4449,7 @@ orbits:
     - [1.3507563983670848e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.760460716173115e-05}
+  verification: {status: unverified, energy_balance_error: 2.760460716173115e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4483,7 +4483,7 @@ orbits:
     - [3.347615955444793e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.6471241497346396e-05}
+  verification: {status: unverified, energy_balance_error: 3.6471241497346396e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4517,7 +4517,7 @@ orbits:
     - [1.3492384156807517e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.2536880946436765e-05}
+  verification: {status: unverified, energy_balance_error: 3.2536880946436765e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4551,7 +4551,7 @@ orbits:
     - [9.876699404488399e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.2023745534252695e-05}
+  verification: {status: unverified, energy_balance_error: 3.2023745534252695e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4585,7 +4585,7 @@ orbits:
     - [4.123163496182103e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.036150325001803e-05}
+  verification: {status: unverified, energy_balance_error: 3.036150325001803e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4619,7 +4619,7 @@ orbits:
     - [1.2907053009150508e-11, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.312907242043042e-05}
+  verification: {status: unverified, energy_balance_error: 3.312907242043042e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4653,7 +4653,7 @@ orbits:
     - [1.7375229281396181e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8462824685236794e-05}
+  verification: {status: unverified, energy_balance_error: 1.8462824685236794e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4687,7 +4687,7 @@ orbits:
     - [5.889781558925567e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7368758996571257e-05}
+  verification: {status: unverified, energy_balance_error: 2.7368758996571257e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4721,7 +4721,7 @@ orbits:
     - [9.382320706452713e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8452404205108818e-05}
+  verification: {status: unverified, energy_balance_error: 2.8452404205108818e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4755,7 +4755,7 @@ orbits:
     - [5.593722192189627e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.667677185017849e-06}
+  verification: {status: unverified, energy_balance_error: 6.667677185017849e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4789,7 +4789,7 @@ orbits:
     - [1.0232698097031043e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.4452656873497198e-05}
+  verification: {status: unverified, energy_balance_error: -2.4452656873497198e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4823,7 +4823,7 @@ orbits:
     - [1.825799470930801e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.2189596593312072e-05}
+  verification: {status: unverified, energy_balance_error: -2.2189596593312072e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4857,7 +4857,7 @@ orbits:
     - [2.537623126436689e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.315158288094972e-05}
+  verification: {status: unverified, energy_balance_error: -2.315158288094972e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4891,7 +4891,7 @@ orbits:
     - [2.1548435973875147e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.6280583676069702e-05}
+  verification: {status: unverified, energy_balance_error: -1.6280583676069702e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4925,7 +4925,7 @@ orbits:
     - [4.2175690069284625e-11, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2094360591081611e-05}
+  verification: {status: unverified, energy_balance_error: 1.2094360591081611e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4959,7 +4959,7 @@ orbits:
     - [6.816249044921432e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.101539934868477e-05}
+  verification: {status: unverified, energy_balance_error: -2.101539934868477e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -4993,7 +4993,7 @@ orbits:
     - [1.8266488896290741e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.0658605220909926e-05}
+  verification: {status: unverified, energy_balance_error: -2.0658605220909926e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5027,7 +5027,7 @@ orbits:
     - [1.4205004325733474e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.8840586413313324e-05}
+  verification: {status: unverified, energy_balance_error: -1.8840586413313324e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5061,7 +5061,7 @@ orbits:
     - [2.6754093111058176e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.58642478575343e-05}
+  verification: {status: unverified, energy_balance_error: 2.58642478575343e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5095,7 +5095,7 @@ orbits:
     - [3.0709160111299765e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.110386973163021e-07}
+  verification: {status: unverified, energy_balance_error: -9.110386973163021e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5129,7 +5129,7 @@ orbits:
     - [1.164815162041218e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9853275679228498e-06}
+  verification: {status: unverified, energy_balance_error: 2.9853275679228498e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5163,7 +5163,7 @@ orbits:
     - [6.037046485406379e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.59909764830934e-05}
+  verification: {status: unverified, energy_balance_error: 2.59909764830934e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5197,7 +5197,7 @@ orbits:
     - [2.043080055695484e-06, -3.947632010618788e-06]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.841069568317506e-06}
+  verification: {status: unverified, energy_balance_error: 4.841069568317506e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5231,7 +5231,7 @@ orbits:
     - [1.244530258753359e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.2506332740814955e-05}
+  verification: {status: unverified, energy_balance_error: -1.2506332740814955e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5265,7 +5265,7 @@ orbits:
     - [-2.3104517484111004e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0510716745910475e-05}
+  verification: {status: unverified, energy_balance_error: 2.0510716745910475e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5299,7 +5299,7 @@ orbits:
     - [8.525259401797469e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.775829837691486e-06}
+  verification: {status: unverified, energy_balance_error: 2.775829837691486e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5333,7 +5333,7 @@ orbits:
     - [2.4739820849451052e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.822676342598233e-06}
+  verification: {status: unverified, energy_balance_error: 5.822676342598233e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5367,7 +5367,7 @@ orbits:
     - [2.547390390038e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4123367726050635e-05}
+  verification: {status: unverified, energy_balance_error: 2.4123367726050635e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5401,7 +5401,7 @@ orbits:
     - [2.9203244313373933e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.5110474959555482e-05}
+  verification: {status: unverified, energy_balance_error: 2.5110474959555482e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5435,7 +5435,7 @@ orbits:
     - [5.4339031770554894e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.6567816285008718e-05}
+  verification: {status: unverified, energy_balance_error: 2.6567816285008718e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5469,7 +5469,7 @@ orbits:
     - [4.535052297559699e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0400407255480848e-05}
+  verification: {status: unverified, energy_balance_error: 1.0400407255480848e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5503,7 +5503,7 @@ orbits:
     - [1.520381195179169e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.093582432630897e-05}
+  verification: {status: unverified, energy_balance_error: 1.093582432630897e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5537,7 +5537,7 @@ orbits:
     - [1.0921716681195746e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1278298102793734e-05}
+  verification: {status: unverified, energy_balance_error: 1.1278298102793734e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5571,7 +5571,7 @@ orbits:
     - [2.1239507163567057e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.313616620942608e-06}
+  verification: {status: unverified, energy_balance_error: -4.313616620942608e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5605,7 +5605,7 @@ orbits:
     - [2.555914768215612e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.458516942596993e-07}
+  verification: {status: unverified, energy_balance_error: 2.458516942596993e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5639,7 +5639,7 @@ orbits:
     - [2.022390380533675e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.586106520214276e-06}
+  verification: {status: unverified, energy_balance_error: -3.586106520214276e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5673,7 +5673,7 @@ orbits:
     - [-1.43883641679058e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.935136315928093e-05}
+  verification: {status: unverified, energy_balance_error: 6.935136315928093e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5707,7 +5707,7 @@ orbits:
     - [-8.6037534976966e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.469646777150772e-06}
+  verification: {status: unverified, energy_balance_error: 6.469646777150772e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5741,7 +5741,7 @@ orbits:
     - [-3.415492181221768e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.372557825881852e-05}
+  verification: {status: unverified, energy_balance_error: 3.372557825881852e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5775,7 +5775,7 @@ orbits:
     - [6.386218936529112e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.56469134422778e-06}
+  verification: {status: unverified, energy_balance_error: 9.56469134422778e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5809,7 +5809,7 @@ orbits:
     - [3.082149926612031e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.863148541521282e-05}
+  verification: {status: unverified, energy_balance_error: -2.863148541521282e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5843,7 +5843,7 @@ orbits:
     - [2.1279511050290572e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.1475914113117564e-05}
+  verification: {status: unverified, energy_balance_error: -2.1475914113117564e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5877,7 +5877,7 @@ orbits:
     - [3.66238244255702e-11, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.522996005037566e-05}
+  verification: {status: unverified, energy_balance_error: 4.522996005037566e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5911,7 +5911,7 @@ orbits:
     - [1.0339666356901693e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.375520728467957e-06}
+  verification: {status: unverified, energy_balance_error: 9.375520728467957e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5945,7 +5945,7 @@ orbits:
     - [5.967488581139828e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4303701056241229e-05}
+  verification: {status: unverified, energy_balance_error: 1.4303701056241229e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -5979,7 +5979,7 @@ orbits:
     - [8.146635083191979e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.270680589879563e-05}
+  verification: {status: unverified, energy_balance_error: 4.270680589879563e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6013,7 +6013,7 @@ orbits:
     - [7.180643877333679e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.6065294666499467e-05}
+  verification: {status: unverified, energy_balance_error: 4.6065294666499467e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6047,7 +6047,7 @@ orbits:
     - [1.3330107721191397e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.0509205042157556e-05}
+  verification: {status: unverified, energy_balance_error: 5.0509205042157556e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6081,7 +6081,7 @@ orbits:
     - [9.816448162396062e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.292451066871209e-05}
+  verification: {status: unverified, energy_balance_error: 2.292451066871209e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6115,7 +6115,7 @@ orbits:
     - [1.3880322268871855e-10, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4710701459188443e-05}
+  verification: {status: unverified, energy_balance_error: 2.4710701459188443e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6149,7 +6149,7 @@ orbits:
     - [3.452273448731304e-09, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.587076872842896e-05}
+  verification: {status: unverified, energy_balance_error: 2.587076872842896e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6183,7 +6183,7 @@ orbits:
     - [1.0607253843742426e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.6581895510260996e-05}
+  verification: {status: unverified, energy_balance_error: 2.6581895510260996e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6217,7 +6217,7 @@ orbits:
     - [1.1807307319214689e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7413080407842965e-05}
+  verification: {status: unverified, energy_balance_error: 2.7413080407842965e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6251,7 +6251,7 @@ orbits:
     - [1.5091780593858597e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.851501685507284e-05}
+  verification: {status: unverified, energy_balance_error: 2.851501685507284e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6285,7 +6285,7 @@ orbits:
     - [8.557374021397315e-08, 0.0]
     stable: true
     periodicity_residual: 0.0004252717309205328
-  verification: {status: verified, energy_balance_error: 1.2664691101590179e-05}
+  verification: {status: verified, energy_balance_error: 1.2664691101590179e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6319,7 +6319,7 @@ orbits:
     - [6.731049806436378e-10, 0.0]
     stable: false
     periodicity_residual: 0.012664901774203447
-  verification: {status: verified, energy_balance_error: 1.3230495989666622e-05}
+  verification: {status: verified, energy_balance_error: 1.3230495989666622e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6353,7 +6353,7 @@ orbits:
     - [2.651005369652474e-08, 0.0]
     stable: true
     periodicity_residual: 0.0007240210994737455
-  verification: {status: verified, energy_balance_error: 1.2708267061077148e-05}
+  verification: {status: verified, energy_balance_error: 1.2708267061077148e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6387,7 +6387,7 @@ orbits:
     - [7.031266803025102e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2425426229076883e-05}
+  verification: {status: unverified, energy_balance_error: 1.2425426229076883e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6421,7 +6421,7 @@ orbits:
     - [-2.430597542208055e-05, -2.7323709950931667e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.1248051304704792e-07}
+  verification: {status: unverified, energy_balance_error: -1.1248051304704792e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6455,7 +6455,7 @@ orbits:
     - [1.6209006316783495e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7703008120533624e-07}
+  verification: {status: unverified, energy_balance_error: 1.7703008120533624e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6489,7 +6489,7 @@ orbits:
     - [4.5126190389510265e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.1522527372153494e-08}
+  verification: {status: unverified, energy_balance_error: -1.1522527372153494e-08, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6523,7 +6523,7 @@ orbits:
     - [3.86971581126913e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.750020263075004e-06}
+  verification: {status: unverified, energy_balance_error: 9.750020263075004e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6557,7 +6557,7 @@ orbits:
     - [3.86348012104405e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.373653961157994e-06}
+  verification: {status: unverified, energy_balance_error: 9.373653961157994e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6591,7 +6591,7 @@ orbits:
     - [5.3618724204620307e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.460392453804496e-06}
+  verification: {status: unverified, energy_balance_error: 8.460392453804496e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6625,7 +6625,7 @@ orbits:
     - [1.2719836862337565e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002835909158392239}
+  verification: {status: unverified, energy_balance_error: 0.0002835909158392239, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6659,7 +6659,7 @@ orbits:
     - [3.925707910603616e-08, 0.0]
     stable: true
     periodicity_residual: 0.01833966895835122
-  verification: {status: verified, energy_balance_error: -1.8978909817127585e-05}
+  verification: {status: verified, energy_balance_error: -1.8978909817127585e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6693,7 +6693,7 @@ orbits:
     - [1.1182870618770457e-07, 0.0]
     stable: true
     periodicity_residual: 0.0008712829514229
-  verification: {status: verified, energy_balance_error: 0.00021916834326729678}
+  verification: {status: verified, energy_balance_error: 0.00021916834326729678, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6727,7 +6727,7 @@ orbits:
     - [1.4869679410819712e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00011447500271664745}
+  verification: {status: unverified, energy_balance_error: 0.00011447500271664745, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6761,7 +6761,7 @@ orbits:
     - [2.695680229979505e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.506590203146012e-07}
+  verification: {status: unverified, energy_balance_error: 9.506590203146012e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6795,7 +6795,7 @@ orbits:
     - [8.042762141160652e-05, -8.160384616013036e-05]
     stable: true
     periodicity_residual: 0.00012399067818426201
-  verification: {status: verified, energy_balance_error: 2.2984563530462354e-05}
+  verification: {status: verified, energy_balance_error: 2.2984563530462354e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -6829,7 +6829,7 @@ orbits:
     - [2.1524753525027582e-08, 0.0]
     stable: false
     periodicity_residual: 0.0046208872648016664
-  verification: {status: verified, energy_balance_error: 6.596906232963087e-05}
+  verification: {status: verified, energy_balance_error: 6.596906232963087e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6863,7 +6863,7 @@ orbits:
     - [2.5207007555233886e-08, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.9612056070184865e-05}
+  verification: {status: unverified, energy_balance_error: -3.9612056070184865e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6897,7 +6897,7 @@ orbits:
     - [9.908252485899596e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.8586283003058806e-05}
+  verification: {status: unverified, energy_balance_error: -3.8586283003058806e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6931,7 +6931,7 @@ orbits:
     - [5.944959269668841e-09, 0.0]
     stable: false
     periodicity_residual: 0.00937358184649071
-  verification: {status: verified, energy_balance_error: -3.725983989214819e-05}
+  verification: {status: verified, energy_balance_error: -3.725983989214819e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6965,7 +6965,7 @@ orbits:
     - [2.115470273756974e-08, 0.0]
     stable: false
     periodicity_residual: 0.0030049242013403077
-  verification: {status: verified, energy_balance_error: -3.5390366105584066e-05}
+  verification: {status: verified, energy_balance_error: -3.5390366105584066e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -6999,7 +6999,7 @@ orbits:
     - [2.475035670447793e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.492976047221967e-05}
+  verification: {status: unverified, energy_balance_error: -3.492976047221967e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7033,7 +7033,7 @@ orbits:
     - [-4.363896154985596e-05, -0.00010303955089068535]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.456032981797858e-05}
+  verification: {status: unverified, energy_balance_error: -3.456032981797858e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7067,7 +7067,7 @@ orbits:
     - [1.9140991432128577e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.4242550813068796e-05}
+  verification: {status: unverified, energy_balance_error: -3.4242550813068796e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7101,7 +7101,7 @@ orbits:
     - [4.925853130718212e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.384681391635094e-05}
+  verification: {status: unverified, energy_balance_error: -3.384681391635094e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7135,7 +7135,7 @@ orbits:
     - [4.0505772405156033e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.340744881966901e-05}
+  verification: {status: unverified, energy_balance_error: -3.340744881966901e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7169,7 +7169,7 @@ orbits:
     - [3.578592771759813e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.2878542334248066e-05}
+  verification: {status: unverified, energy_balance_error: -3.2878542334248066e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7203,7 +7203,7 @@ orbits:
     - [3.276692784025661e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.2072369423994685e-05}
+  verification: {status: unverified, energy_balance_error: -3.2072369423994685e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7237,7 +7237,7 @@ orbits:
     - [3.4473503715077594e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.0788230414292176e-05}
+  verification: {status: unverified, energy_balance_error: -3.0788230414292176e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7271,7 +7271,7 @@ orbits:
     - [4.098298424962315e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.863127456954193e-05}
+  verification: {status: unverified, energy_balance_error: -2.863127456954193e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7305,7 +7305,7 @@ orbits:
     - [7.011397812697494e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.468365755680222e-05}
+  verification: {status: unverified, energy_balance_error: -2.468365755680222e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7339,7 +7339,7 @@ orbits:
     - [3.167732283284721e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.592572286821596e-05}
+  verification: {status: unverified, energy_balance_error: -1.592572286821596e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7373,7 +7373,7 @@ orbits:
     - [5.564724504705947e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.4581610768791553e-05}
+  verification: {status: unverified, energy_balance_error: -3.4581610768791553e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7407,7 +7407,7 @@ orbits:
     - [2.0577222107448493e-07, 0.0]
     stable: true
     periodicity_residual: 0.0011873672366246083
-  verification: {status: verified, energy_balance_error: -3.358378181611174e-05}
+  verification: {status: verified, energy_balance_error: -3.358378181611174e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7441,7 +7441,7 @@ orbits:
     - [4.558225568613974e-08, 0.0]
     stable: false
     periodicity_residual: 0.002516601273814656
-  verification: {status: verified, energy_balance_error: -3.1233341760422714e-05}
+  verification: {status: verified, energy_balance_error: -3.1233341760422714e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -7475,7 +7475,7 @@ orbits:
     - [1.362951469870645e-08, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.994837949088107e-05}
+  verification: {status: unverified, energy_balance_error: -2.994837949088107e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -7509,7 +7509,7 @@ orbits:
     - [3.9974883556826216e-08, 0.0]
     stable: false
     periodicity_residual: 0.00265639152179271
-  verification: {status: verified, energy_balance_error: -2.8225853741930614e-05}
+  verification: {status: verified, energy_balance_error: -2.8225853741930614e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -7543,7 +7543,7 @@ orbits:
     - [4.343515714125665e-07, 0.0]
     stable: true
     periodicity_residual: 0.0004991224100801146
-  verification: {status: verified, energy_balance_error: -2.7826571410165767e-05}
+  verification: {status: verified, energy_balance_error: -2.7826571410165767e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7577,7 +7577,7 @@ orbits:
     - [-0.0001753133573138561, -0.00014193553788696743]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.7528362733896537e-05}
+  verification: {status: unverified, energy_balance_error: -2.7528362733896537e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7611,7 +7611,7 @@ orbits:
     - [8.329303014790918e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.734676946480261e-05}
+  verification: {status: unverified, energy_balance_error: -2.734676946480261e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7645,7 +7645,7 @@ orbits:
     - [3.412147737284799e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.718013375254243e-05}
+  verification: {status: unverified, energy_balance_error: -2.718013375254243e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7679,7 +7679,7 @@ orbits:
     - [2.212441079628505e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.696848986370477e-05}
+  verification: {status: unverified, energy_balance_error: -2.696848986370477e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7713,7 +7713,7 @@ orbits:
     - [1.822572155056689e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.668086384419649e-05}
+  verification: {status: unverified, energy_balance_error: -2.668086384419649e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7747,7 +7747,7 @@ orbits:
     - [1.7651315384183683e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.6263618936738527e-05}
+  verification: {status: unverified, energy_balance_error: -2.6263618936738527e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7781,7 +7781,7 @@ orbits:
     - [1.8695284462580332e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.5615011770382257e-05}
+  verification: {status: unverified, energy_balance_error: -2.5615011770382257e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7815,7 +7815,7 @@ orbits:
     - [2.020043449006805e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.4498410825645897e-05}
+  verification: {status: unverified, energy_balance_error: -2.4498410825645897e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7849,7 +7849,7 @@ orbits:
     - [4.591058596973338e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.2698364745234353e-05}
+  verification: {status: unverified, energy_balance_error: -2.2698364745234353e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7883,7 +7883,7 @@ orbits:
     - [-0.0005607666182984414, -0.00022699950472429141]
     stable: true
     periodicity_residual: 0.00022234662368926422
-  verification: {status: verified, energy_balance_error: -1.8007730532927946e-05}
+  verification: {status: verified, energy_balance_error: -1.8007730532927946e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -7917,7 +7917,7 @@ orbits:
     - [7.604701361939405e-07, 0.0]
     stable: false
     periodicity_residual: 0.0006487562310949815
-  verification: {status: verified, energy_balance_error: -1.1347088176078208e-05}
+  verification: {status: verified, energy_balance_error: -1.1347088176078208e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -7951,7 +7951,7 @@ orbits:
     - [1.796520493174281e-07, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.761174692275071e-05}
+  verification: {status: unverified, energy_balance_error: 3.761174692275071e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -7985,7 +7985,7 @@ orbits:
     - [5.912464888024555e-08, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.0312559174541824e-05}
+  verification: {status: unverified, energy_balance_error: 4.0312559174541824e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -8019,7 +8019,7 @@ orbits:
     - [2.563495569511527e-07, 0.0]
     stable: false
     periodicity_residual: 0.0008466142738877576
-  verification: {status: verified, energy_balance_error: 4.097187389257807e-05}
+  verification: {status: verified, energy_balance_error: 4.097187389257807e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -8053,7 +8053,7 @@ orbits:
     - [8.772102691660502e-07, 0.0]
     stable: true
     periodicity_residual: 0.0002547162747920099
-  verification: {status: verified, energy_balance_error: 4.124760747392495e-05}
+  verification: {status: verified, energy_balance_error: 4.124760747392495e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8087,7 +8087,7 @@ orbits:
     - [2.2178053530751195e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.165805336172745e-05}
+  verification: {status: unverified, energy_balance_error: 4.165805336172745e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8121,7 +8121,7 @@ orbits:
     - [-0.00040257711454324586, -0.0004328815789108847]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.187752673637002e-05}
+  verification: {status: unverified, energy_balance_error: 4.187752673637002e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8155,7 +8155,7 @@ orbits:
     - [0.00011479790252045069, -0.0005843132092932141]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.209000311097322e-05}
+  verification: {status: unverified, energy_balance_error: 4.209000311097322e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8189,7 +8189,7 @@ orbits:
     - [7.750151531771758e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.2372654143344865e-05}
+  verification: {status: unverified, energy_balance_error: 4.2372654143344865e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8223,7 +8223,7 @@ orbits:
     - [3.877454557516587e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.27713236336716e-05}
+  verification: {status: unverified, energy_balance_error: 4.27713236336716e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8257,7 +8257,7 @@ orbits:
     - [2.5659330971942184e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.336108618205504e-05}
+  verification: {status: unverified, energy_balance_error: 4.336108618205504e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8291,7 +8291,7 @@ orbits:
     - [2.1524916932662474e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.4268511349082696e-05}
+  verification: {status: unverified, energy_balance_error: 4.4268511349082696e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8325,7 +8325,7 @@ orbits:
     - [1.9954162457007735e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.571918459490726e-05}
+  verification: {status: unverified, energy_balance_error: 4.571918459490726e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8359,7 +8359,7 @@ orbits:
     - [1.9559144950255392e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.817148633850531e-05}
+  verification: {status: unverified, energy_balance_error: 4.817148633850531e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8393,7 +8393,7 @@ orbits:
     - [2.6885196229525502e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.279712109433824e-05}
+  verification: {status: unverified, energy_balance_error: 5.279712109433824e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8427,7 +8427,7 @@ orbits:
     - [7.380673305879706e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.117712987807507e-05}
+  verification: {status: unverified, energy_balance_error: 6.117712987807507e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8461,7 +8461,7 @@ orbits:
     - [0.001476239106292819, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.15224208144275e-05}
+  verification: {status: unverified, energy_balance_error: 8.15224208144275e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8495,7 +8495,7 @@ orbits:
     - [3.0293275801987398e-05, 0.0]
     stable: true
     periodicity_residual: 0.0004022615699370021
-  verification: {status: verified, energy_balance_error: 9.486665320207901e-05}
+  verification: {status: verified, energy_balance_error: 9.486665320207901e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8529,7 +8529,7 @@ orbits:
     - [4.639460434928596e-06, 0.0]
     stable: false
     periodicity_residual: 0.002359789856066384
-  verification: {status: verified, energy_balance_error: 0.00010646445401773303}
+  verification: {status: verified, energy_balance_error: 0.00010646445401773303, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -8563,7 +8563,7 @@ orbits:
     - [8.958163803834429e-07, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.60396571711916e-05}
+  verification: {status: unverified, energy_balance_error: -4.60396571711916e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -8597,7 +8597,7 @@ orbits:
     - [3.989612992286399e-06, 0.0]
     stable: false
     periodicity_residual: 0.0010792503945217249
-  verification: {status: verified, energy_balance_error: -4.58775813075603e-05}
+  verification: {status: verified, energy_balance_error: -4.58775813075603e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -8631,7 +8631,7 @@ orbits:
     - [9.360328693376201e-06, 0.0]
     stable: true
     periodicity_residual: 0.0005843778944274852
-  verification: {status: verified, energy_balance_error: -4.5849248852004705e-05}
+  verification: {status: verified, energy_balance_error: -4.5849248852004705e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8665,7 +8665,7 @@ orbits:
     - [3.7918031178019115e-05, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.582685325317359e-05}
+  verification: {status: unverified, energy_balance_error: -4.582685325317359e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8699,7 +8699,7 @@ orbits:
     - [0.00011106743412388789, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.5826960440532496e-05}
+  verification: {status: unverified, energy_balance_error: -4.5826960440532496e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8733,7 +8733,7 @@ orbits:
     - [0.00029932762149246004, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.583883289686e-05}
+  verification: {status: unverified, energy_balance_error: -4.583883289686e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8767,7 +8767,7 @@ orbits:
     - [0.002000239205250218, -0.0013391137034177297]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.5866778974648394e-05}
+  verification: {status: unverified, energy_balance_error: -4.5866778974648394e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8801,7 +8801,7 @@ orbits:
     - [-0.0010591537324188783, -0.002253987856505931]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.591978066457391e-05}
+  verification: {status: unverified, energy_balance_error: -4.591978066457391e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8835,7 +8835,7 @@ orbits:
     - [-0.0022932391286717814, -0.001183209333470424]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.6013583245034796e-05}
+  verification: {status: unverified, energy_balance_error: -4.6013583245034796e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8869,7 +8869,7 @@ orbits:
     - [-0.0026746461353195994, -3.1790525463003715e-05]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.617376439941388e-05}
+  verification: {status: unverified, energy_balance_error: -4.617376439941388e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8903,7 +8903,7 @@ orbits:
     - [-0.002525883099719004, -0.0013068017751721645]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.644298320438563e-05}
+  verification: {status: unverified, energy_balance_error: -4.644298320438563e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8937,7 +8937,7 @@ orbits:
     - [-0.0015224891564546922, -0.0026684400390410397]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.689357125452409e-05}
+  verification: {status: unverified, energy_balance_error: -4.689357125452409e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -8971,7 +8971,7 @@ orbits:
     - [0.0012301970398255588, -0.0033804500283597084]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.764773910932725e-05}
+  verification: {status: unverified, energy_balance_error: -4.764773910932725e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -9005,7 +9005,7 @@ orbits:
     - [0.0013229546528737938, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.890056345415353e-05}
+  verification: {status: unverified, energy_balance_error: -4.890056345415353e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -9039,7 +9039,7 @@ orbits:
     - [0.0008224933361434129, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.0926327704677013e-05}
+  verification: {status: unverified, energy_balance_error: -5.0926327704677013e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
@@ -9073,7 +9073,7 @@ orbits:
     - [0.000832146670711463, 0.0]
     stable: true
     periodicity_residual: 0.00013628862787855688
-  verification: {status: verified, energy_balance_error: -5.273736452340382e-05}
+  verification: {status: verified, energy_balance_error: -5.273736452340382e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
