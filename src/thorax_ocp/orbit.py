@@ -24,23 +24,17 @@ Without a previous orbit it starts robustly from the problem alone:
    of step 3 last.
 
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
-method on the same collocation equations, condensed (`newton`)
-(the system is square: Newton is IPOPT's step without its barrier and
-filter, at a fraction of the cost), for the full model on the event mesh of
-the previous orbit (`events`: the lock's contacts pinned to interval edges
-whose phases are unknowns; case A from 10 Hz: Newton converges at 9.9-10.2 Hz
-in 3-5 iterations, where on the previous mesh itself it diverges beyond
-+-0.02 Hz), then on the previous mesh. Its orbit is kept if it verifies; if
-Newton does not converge within NEWTON_MAX_ITER iterations, or its orbit
-fails verification, a seed is re-simulated from the previous x(0) on a mesh
-adapted to it, and Newton, then IPOPT, solve from that seed (from one seed
-the collocation equations can have several solutions: IPOPT is tried on the
-same mesh after a Newton orbit that does not verify; e.g. case A, 10.3 Hz
-warm from 10 Hz, Newton's orbit failed verification and IPOPT's verified;
-measured on case A at 9-12 Hz, both took 4-6 iterations to
-the same orbit to 1e-12). The seed is
-re-simulated quickly first (CVODES at 1e-5: it only has to put Newton in its
-basin), and at the cold seed's tolerance if that orbit does not verify.
+method on the same collocation equations, condensed (`newton`: IPOPT's step
+without its barrier and filter, at a fraction of the cost), for the full model
+on the event mesh of the previous orbit (`events`: the lock's contacts pinned to
+interval edges whose phases are unknowns; case A from 10 Hz: Newton converges at
+9.9-10.2 Hz in 3-5 iterations, where on the previous mesh itself it diverges
+beyond +-0.02 Hz), then on the previous mesh. Its orbit is kept if it verifies;
+otherwise a seed is re-simulated from the previous x(0) (CVODES at 1e-5 first:
+it only has to reach Newton's basin; then at the cold seed's tolerance) and
+Newton, then IPOPT, solve from it on a mesh adapted to it (from one seed the
+equations can have several solutions: case A, 10.3 Hz warm from 10 Hz, Newton's
+orbit failed verification and IPOPT's verified).
 
 A solve refines its own mesh: an orbit that converges but misses x(0) by more
 than the periodicity tolerance, or the energy balance by more than its
@@ -256,7 +250,8 @@ class OrbitSolver:
         info["solve_time_s"] = time.perf_counter() - start
         info["total_time_s"] = time.perf_counter() - t0
         return self.result_of(Orbit(Z, h, p), info, converged=shot.success, means=means,
-                              solver_message=f"{shot.message} (shooting)")
+                              solver_message=f"{shot.message} (shooting)",
+                              checked=(shot.residual, shot.monodromy) if shot.success else None)
 
     def solve_on_mesh(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None,
                       fallbacks: bool = True, state: np.ndarray | None = None, ipopt: bool = True) -> OrbitResult:
@@ -496,14 +491,17 @@ class OrbitSolver:
         return self.result_of(Orbit(Z, h, p), info, converged=stats.success, solver_message=solver_message)
 
     def result_of(self, orbit: Orbit, info: dict, converged: bool = True, solver_message: str = "",
-                  multipliers: np.ndarray | None = None, means: dict | None = None) -> OrbitResult:
+                  multipliers: np.ndarray | None = None, means: dict | None = None,
+                  checked: tuple[float, np.ndarray] | None = None) -> OrbitResult:
         """Metrics and verification of a collocated orbit (docs/model.md §6).
 
         With `multipliers` (e.g. of the collocation monodromy) the CVODES
         verification is skipped: the result has status `unverified`, no
         periodicity residual, and stability from the given multipliers.
         `means`: the cycle means (as `simulate.QUADRATURES`) where they are known better than
-        by the mesh's quadrature (a sampled orbit).
+        by the mesh's quadrature (a sampled orbit). `checked`: (periodicity residual, monodromy) of
+        that same CVODES check, where it was done already (shooting). An orbit that did not converge
+        is not re-integrated.
         """
         info = dict(info)
         Z, p = orbit.Z, orbit.p
@@ -537,15 +535,20 @@ class OrbitSolver:
                                "not verified by CVODES (collocation multipliers)" if converged else solver_message,
                                frequency, initial_state, metrics, np.asarray(multipliers), stable, float("nan"),
                                float(energy), orbit, info)
-        try:
-            self.integrator.variational             # built here, not in a thread
-            (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
-                                              lambda: self.integrator.monodromy(z0, p))
-            residual = float(np.linalg.norm(zf - z0))
-            multipliers = np.linalg.eigvals(monodromy)
-        except RuntimeError as err:
-            residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
-            info["verification_error"] = str(err)
+        if not converged:
+            residual, multipliers = float("nan"), np.full(self.model.nx, np.nan + 0j)
+        elif checked is not None:
+            residual, multipliers = float(checked[0]), np.linalg.eigvals(checked[1])
+        else:
+            try:
+                self.integrator.variational             # built here, not in a thread
+                (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
+                                                  lambda: self.integrator.monodromy(z0, p))
+                residual = float(np.linalg.norm(zf - z0))
+                multipliers = np.linalg.eigvals(monodromy)
+            except RuntimeError as err:
+                residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
+                info["verification_error"] = str(err)
         stable = bool(np.all(np.abs(multipliers) < 1))
         if not converged:
             status, success = "not_converged", False

@@ -37,6 +37,7 @@ class Shot:
     residual: float             # ||Phi(z) - z||
     cycles: int                 # cycles marched
     iterations: int             # Newton iterations
+    monodromy: np.ndarray | None = None     # dPhi/dz at z (the CVODES check of the orbit, done here)
 
 
 def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
@@ -52,7 +53,7 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
             z = z_next
             if change < SHOOT_MARCH_CHANGE or not np.all(np.isfinite(z)):
                 break
-        residual = np.inf
+        residual, monodromy = np.inf, None
         for iteration in range(SHOOT_MAX_ITER + 1):
             (z_next, _), monodromy = concurrently(lambda: integrator.cycle(z, p), lambda: integrator.monodromy(z, p))
             r = z_next - z
@@ -63,7 +64,7 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     except (RuntimeError, np.linalg.LinAlgError) as err:
         return Shot(False, f"shooting failed: {err}", z, np.inf, cycles, 0)
     if residual < SHOOT_TOLERANCE:
-        return Shot(True, "cycle map converged", z, residual, cycles, iteration)
+        return Shot(True, "cycle map converged", z, residual, cycles, iteration, monodromy)
     return Shot(False, f"Newton's method on the cycle map stalled at {residual:.1e}", z, residual, cycles, iteration)
 
 
