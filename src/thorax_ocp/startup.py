@@ -68,9 +68,10 @@ def march_from_rest(integrator: CycleIntegrator, p: np.ndarray, target: np.ndarr
     return Startup(False, False, max_cycles, z, change, distance)
 
 
-def startup_of(solver: OrbitSolver, result: OrbitResult) -> Startup:
-    """The start-up march compared with a solved orbit (with nothing, if it failed)."""
-    integrator = solver.integrator.with_tolerance(STARTUP_TOLERANCE)
+def startup_of(solver: OrbitSolver, result: OrbitResult, integrator: CycleIntegrator | None = None) -> Startup:
+    """The start-up march compared with a solved orbit (with nothing, if it failed); `integrator`:
+    the solver's at STARTUP_TOLERANCE (made here if None)."""
+    integrator = integrator or solver.integrator.with_tolerance(STARTUP_TOLERANCE)
     ok = result.status == "verified"
     return march_from_rest(integrator, result.orbit.p, result.orbit.Z[:, 0] if ok else None,
                            result.periodicity_residual if ok else 0.0)
@@ -84,7 +85,7 @@ def reached_orbit(solver: OrbitSolver, p: np.ndarray,
     is solved from the march's last state; `result` is a coexisting orbit if it is distinct: stable
     and a march from its own x(0) does not end on the reached one, or unstable and apart from it."""
     integrator = solver.integrator.with_tolerance(STARTUP_TOLERANCE)
-    march = startup_of(solver, result)
+    march = startup_of(solver, result, integrator)
     if march.attracting:
         return result, march, []
     if not march.periodic:
