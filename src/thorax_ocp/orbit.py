@@ -508,12 +508,12 @@ class OrbitSolver:
         q = PARAM_LAYOUT.unpack(p)
         omega = float(q["omega_e"])
         frequency = float(f"{omega / TWO_PI:.12g}")      # Hz, free of the 2 pi round trip
-        # outputs at the collocation points (one SIMD loop, 0.8 ms on 1200 x 3; the transcription's MX
-        # graph took 15 ms) and the scheme's quadrature
-        y_nodes = self.model.along("outputs", Z[:, self.mesh.collocation_columns],
-                                   self.mesh.collocation_phases(orbit.widths), p)
-        weights = self.mesh.quadrature(orbit.widths)
         if means is None:
+            # outputs at the collocation points (one SIMD loop, 0.8 ms on 1200 x 3; the transcription's
+            # MX graph took 15 ms) and the scheme's quadrature
+            y_nodes = self.model.along("outputs", Z[:, self.mesh.collocation_columns],
+                                       self.mesh.collocation_phases(orbit.widths), p)
+            weights = self.mesh.quadrature(orbit.widths)
             means = {name: float(y_nodes[OUTPUT_NAMES.index(name)] @ weights)
                      for name in ("lift", "aero_power", "damping_power", "input_power")}
             means["abs_drag"] = float(np.abs(y_nodes[OUTPUT_NAMES.index("drag")]) @ weights)
