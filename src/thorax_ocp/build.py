@@ -40,6 +40,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable
@@ -318,6 +319,9 @@ class _Builder:
         with contextlib.suppress(OSError):
             os.killpg(process.pid, signal.SIGKILL)
         process.wait()
+        deadline = time.monotonic() + 5.0        # its compiler dies a moment after it
+        while _group_members(process.pid) and time.monotonic() < deadline:
+            time.sleep(0.01)
         for scratch in CACHE.glob(f"build-{process.pid}-*"):
             shutil.rmtree(scratch, ignore_errors=True)
 
@@ -332,6 +336,17 @@ def processes(cache: Path | None = None) -> list[int]:
             if entry in (proc / "environ").read_bytes().split(b"\0"):
                 found.append(int(proc.name))
     return found
+
+
+def _group_members(group: int) -> list[int]:
+    """The live (not zombie) processes of process group `group` (Linux: from /proc)."""
+    members = []
+    for proc in Path("/proc").glob("[0-9]*"):
+        with contextlib.suppress(OSError, ValueError, IndexError):
+            fields = (proc / "stat").read_text().rsplit(")", 1)[1].split()
+            if fields[0] != "Z" and int(fields[2]) == group:
+                members.append(int(proc.name))
+    return members
 
 
 def _idle_priority(pid: int) -> None:
