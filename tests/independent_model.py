@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Mapping
 
 import casadi as ca
@@ -433,3 +433,19 @@ def _cycle_metrics(d: Design, dense: ca.Function, x0: np.ndarray, result: March)
                                         / abs(result.input_power_W))
     result.rotation_amplitude_deg = float(np.max(np.abs(xs[1])) / DEG)
 
+
+
+def march_sweep(design: Design | Mapping, frequencies, **options) -> list[March]:
+    """A slow bench sweep: at each of `frequencies` in turn (Hz, in the order given), `march` from
+    the previous frequency's last state (the first from rest), as a drive whose frequency is
+    stepped and held until the stroke settles. Options as `march` (default tol 1e-8, change_tol
+    1e-6, 600 cycles, no multipliers)."""
+    d = design if isinstance(design, Design) else Design.from_model(design)
+    options = {"tol": 1e-8, "change_tol": 1e-6, "max_cycles": 600, "multipliers": False, **options}
+    x, out = np.zeros(4), []
+    for f in frequencies:
+        result = march(replace(d, frequency_hz=float(f)), x, **options)
+        out.append(result)
+        if result.initial_state:
+            x = np.asarray(result.initial_state)
+    return out

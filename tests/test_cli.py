@@ -423,7 +423,9 @@ def test_solve_sweep_writes_branch_and_figure(tmp_path):
     assert doc["status"]["success"] is True and doc["status"]["code"] == "complete"
     sweep = doc["sweep"]
     assert [sp["kind"] for sp in sweep["special_points"]].count("fold") == 2
-    assert len(sweep["hysteresis_band"]) == 2 and sweep["hysteresis_band"][0] < sweep["hysteresis_band"][1]
+    (band,) = sweep["hysteresis_band"]
+    assert band[0] < band[1] and sweep["gaps"] == []
+    assert {(j["sweep"], j["direction"]) for j in sweep["jumps"]} == {("increasing", "down"), ("decreasing", "up")}
     assert len(doc["orbits"]) == sweep["points"]
     first = doc["orbits"][0]
     assert first["parameter"] == 12.0 and first["frequency_hz"] == 12.0

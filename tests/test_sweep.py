@@ -228,23 +228,26 @@ def test_sweep_starts_from_the_problem_frequency_when_the_cold_start_fails(monke
 
 
 def test_folds_that_are_not_confirmed_are_stepped_over(monkeypatch):
-    """A fold judged not genuine is stepped over: the branch jumps past it, as a slow
-    up-sweep does, and the fold is reported as stepped over."""
+    """A fold judged not genuine is stepped over: the first piece of the branch jumps past it, as a
+    slow up-sweep does, and the fold is reported as stepped over; the bench sweep up still marches
+    across it and lands on the lower branch."""
     spec = load_problem_file(FOLD_PROBLEM).with_updates("discretization.intervals", 60)
     solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
     monkeypatch.setattr(solver, "_genuine_fold", lambda fold: False)
     result = solver.solve(configure.parameter_vector(spec), ContinuationSettings(17.0, 22.0, step=0.05, max_step=0.2),
                           verify="special")
     assert result.success, result.message
-    lam = np.array([pt.parameter for pt in result.points])
+    first = result.pieces[0]
+    lam = np.array([pt.parameter for pt in first.points])
     assert np.all(np.diff(lam) > 0)                                   # never turns back
-    stepped = [sp for sp in result.special_points if sp.stepped_over]
+    stepped = [sp for sp in first.special if sp.stepped_over]
     assert len(stepped) == 1 and stepped[0].kind == "fold"
     assert stepped[0].point.parameter == pytest.approx(19.85, abs=0.05)
-    amp = np.array([pt.result.metrics["stroke_amplitude"] for pt in result.points])
+    amp = np.array([pt.result.metrics["stroke_amplitude"] for pt in first.points])
     k = stepped[0].index
-    assert amp[k - 1] - amp[k] > 40 * DEG                              # the jump down
-    assert result.jumps == ()                                         # not a fold of the branch
+    assert amp[k - 1] - amp[k] > 40 * DEG                              # the step down
+    up = [j for j in result.jumps if j.sweep == "increasing"]
+    assert len(up) == 1 and up[0].direction == "down" and up[0].parameter == pytest.approx(19.85, abs=0.05)
 
 
 def test_a_fold_met_twice_is_reported_as_a_retraced_branch():

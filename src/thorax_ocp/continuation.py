@@ -101,7 +101,7 @@ class Branch:
     """Outcome of a continuation; a failure is a result with `success=False`."""
 
     success: bool
-    status: str                     # complete | left_range | step_too_small | max_points | start_failed
+    status: str                     # complete | stopped | left_range | step_too_small | max_points | start_failed
     message: str
     points: tuple
     special_points: tuple
@@ -193,8 +193,10 @@ class ContinuationTracer:
     def trace(self, Z0: np.ndarray, p0: np.ndarray, h: np.ndarray, settings: ContinuationSettings,
               progress: Callable[[BranchPoint], None] | None = None,
               fold_check: Callable[[BranchPoint], bool] | None = None,
-              jump_seed: Callable[[BranchPoint, float], Iterable[np.ndarray]] | None = None) -> Branch:
-        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range.
+              jump_seed: Callable[[BranchPoint, float], Iterable[np.ndarray]] | None = None,
+              until: Callable[[list], str | None] | None = None) -> Branch:
+        """The branch from the converged orbit Z0 at p0 (lambda = settings.start) to the end of the range,
+        or until `until(points)` gives a reason to stop after a new point (status `stopped`).
 
         `fold_check(fold)` judges each fold as it is met (located first): False
         marks it as not genuine (e.g. a discretization artifact that an
@@ -263,11 +265,15 @@ class ContinuationTracer:
             points.append(new)
             if progress:
                 progress(new)
+            reason = until(points) if until else None
+            if reason:
+                status, message = "stopped", reason
+                break
             ds = min(ds * _step_factor(new.iterations, settings.target_iterations), settings.max_step)
         special = special_points(points, folds, {sp.index for sp in stepped},
                                  lambda a, b, kind: self._locate(a, b, kind, metric, settings)) + stepped
         special.sort(key=lambda sp: sp.index)
-        return Branch(status == "complete", status, message, tuple(points), tuple(special),
+        return Branch(status in ("complete", "stopped"), status, message, tuple(points), tuple(special),
                       {**self._stats(t0, rejected), "folds_stepped_over": len(stepped)})
 
     def _step_over(self, point: BranchPoint, sign, ds, lo, hi, settings, metric, jump_seed) -> BranchPoint | None:

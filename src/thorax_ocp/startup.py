@@ -43,10 +43,10 @@ class Startup:
 
 def march_from_rest(integrator: CycleIntegrator, p: np.ndarray, target: np.ndarray | None = None,
                     residual: float = 0.0, z0: np.ndarray | None = None,
-                    max_cycles: int | None = None) -> Startup:
+                    max_cycles: int | None = None, settle: float = STARTUP_CHANGE) -> Startup:
     """Cycles from rest (or z0) until the state is within max(ATTRACTION x residual, MATCH)
     of `target` (an orbit's scaled x(0)) and a cycle moves it by no more, or until it settles
-    elsewhere, or for `max_cycles` (default STARTUP_CYCLES)."""
+    elsewhere (a cycle moves it by less than `settle`), or for `max_cycles` (default STARTUP_CYCLES)."""
     max_cycles = STARTUP_CYCLES if max_cycles is None else max_cycles
     z = np.zeros(integrator.model.nx) if z0 is None else np.asarray(z0, dtype=float)
     threshold = max(ATTRACTION * residual, MATCH)
@@ -63,7 +63,7 @@ def march_from_rest(integrator: CycleIntegrator, p: np.ndarray, target: np.ndarr
             distance = float(np.linalg.norm(z - target))
             if distance < threshold and change < threshold:
                 return Startup(True, True, n, z, change, distance)
-        if change < STARTUP_CHANGE:
+        if change < settle:
             return Startup(False, True, n, z, change, distance)
     return Startup(False, False, max_cycles, z, change, distance)
 

@@ -155,14 +155,15 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
     name, factor = configure.key_path_parameter(key)
     solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), name, factor,
                          verification_options(spec), max_intervals=spec.discretization.max_intervals)
-    result = solver.solve(configure.parameter_vector(spec), continuation_settings(spec), st.verify, progress)
+    result = solver.solve(configure.parameter_vector(spec), continuation_settings(spec), st.verify, progress,
+                          np.radians(st.min_jump_deg))
     orbit_solver = solver.orbit_solver
 
     def orbit_entry(pt) -> dict:
         samples = orbit_solver.samples(pt.result, st.samples) if st.samples else None
         verified = st.startup and pt.result.status == "verified"
         block = orbit_block(pt.result, samples, startup_of(orbit_solver, pt.result) if verified else None)
-        return {"parameter": pt.parameter, **block, "stable": pt.stable,
+        return {"parameter": pt.parameter, "piece": pt.piece, **block, "stable": pt.stable,
                 "collocation_multipliers": complex_pairs(pt.collocation_multipliers),
                 "arclength": pt.arclength, "newton_iterations": pt.newton_iterations}
 
@@ -182,12 +183,24 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
     peaks = {name: {PEAK_UNITS[name][0]: v["value"] * PEAK_UNITS[name][1], "parameter": v["parameter"],
                     "frequency_hz": v["frequency_hz"], "stable": v["stable"]}
              for name, v in result.peaks.items()}
-    jumps = [{"direction": j.direction, "parameter": j.parameter, "sweep": j.sweep,
+    jumps = [{"direction": j.direction, "parameter": j.parameter, "sweep": j.sweep, "at": j.at,
               "from_stroke_amplitude_deg": float(np.degrees(j.from_amplitude)),
-              "to_stroke_amplitude_deg": float(np.degrees(j.to_amplitude))} for j in result.jumps]
-    # the band between the sweeps' jumps: from the lowest to the highest jump, if it jumps both ways
-    both_ways = {j["direction"] for j in jumps} == {"up", "down"}
-    band = [min(j["parameter"] for j in jumps), max(j["parameter"] for j in jumps)] if both_ways else None
+              "to_stroke_amplitude_deg": float(np.degrees(j.to_amplitude)),
+              "landing_parameter": j.landing, "landing_cycles": j.cycles} for j in result.jumps]
+
+    def spans(items, amplitude=False) -> list[dict]:
+        return [{"from": s.lower, "to": s.upper, "reason": s.reason, "sweep": s.sweep,
+                 **({"span_deg": float(np.degrees(s.amplitude_span))} if amplitude else {})} for s in items]
+
+    offsets = np.cumsum([0] + [len(pc.points) for pc in result.pieces])
+    pieces = [{"method": pc.method, "status": pc.status, "message": pc.message,
+               "points": [int(offsets[k]), int(offsets[k + 1]) - 1],
+               "from": min(pt.parameter for pt in pc.points), "to": max(pt.parameter for pt in pc.points)}
+              for k, pc in enumerate(result.pieces)]
+    walks = {w.sweep: [{"from": st.lower, "to": st.upper, "piece": st.piece, "method": st.method,
+                        "points": [int(offsets[st.piece]) + min(st.first, st.last),
+                                   int(offsets[st.piece]) + max(st.first, st.last)]} for st in w.stretches]
+             for w in result.walks}
     document = {
         "format": RESULT_FORMAT,
         "name": spec.name,
@@ -205,7 +218,10 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
         "sweep": {"parameter": st.parameter, "key_path": key, "points": len(result.points),
                   "special_points": [special_entry(sp) for sp in result.special_points],
                   "peaks": peaks, "jumps": jumps,
-                  "hysteresis_band": band},
+                  "hysteresis_band": [list(b) for b in result.hysteresis_bands],
+                  "micro_folds": spans(result.micro_folds, amplitude=True),
+                  "unstable_stretches": spans(result.unstable_stretches), "gaps": spans(result.gaps),
+                  "pieces": pieces, "walks": walks},
         "orbits": [orbit_entry(pt) for pt in result.points],
     }
     return StudyOutcome(result.success, document, result.start, sweep=result)

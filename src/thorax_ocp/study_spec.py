@@ -27,7 +27,8 @@ class OrbitStudy(_Spec):
 
 class SweepStudy(_Spec):
     """Study `sweep`: the branch of periodic orbits over a parameter range, by
-    pseudo-arclength continuation (through folds), with stability and special points.
+    pseudo-arclength continuation (through folds), with stability and special points,
+    and the bench sweeps up and down it: their jumps, hysteresis bands and micro-folds.
 
     The branch starts from the orbit at `start` (the problem's own value of the
     parameter is replaced) and ends at `stop`. Steps are arclength steps in a
@@ -55,6 +56,9 @@ class SweepStudy(_Spec):
         "only the ends, the special points and the branch points either side of them, or none "
         "(multipliers of the collocation monodromy)"))
     samples: Int = Field(0, ge=0, description="time samples written per orbit (0: none)")
+    min_jump_deg: Num = Field(5.0, gt=0, description=(
+        "a change of stroke amplitude (deg) at the end of a stable stretch of this or more is a jump; "
+        "smaller ones are micro-folds"))
     startup: bool = Field(False, strict=True, description=(
         "march from rest at every CVODES-verified branch point and say whether it ends there "
         "(`startup` of each orbit; false: `startup: null`)"))

@@ -26,6 +26,8 @@ from .continuation import Branch, BranchPoint, ContinuationSettings, Continuatio
 from .model import ModelStructure
 from .newton import PeriodicNewton
 from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
+from .startup import march_from_rest, reached_orbit
+from .walks import MATCH_AMPLITUDE, MATCH_STATE, MIN_JUMP, Jump, Piece, Span, Walk, Walker, hysteresis_bands
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
@@ -40,7 +42,16 @@ STEP_OVER_TOLERANCE = 1e-5   # tries the first, then the march goes on (it only 
                              # and B: 5 cycles land where 10 did, the same branches; 0.16 -> 0.10 s a step-over)
 RETRACE_TOLERANCE = 1e-5     # relative: two folds this close in the parameter (and within 0.01 deg of stroke
                              # amplitude, turned the same way) are one fold met twice
-MIN_JUMP = np.radians(1.0)  # smaller changes of stroke amplitude at a fold (micro-folds) are not jumps
+RETRACE_STOP = (1e-4, np.radians(0.5))   # a piece stops at a fold this close (relative parameter, stroke
+                             # amplitude) to one it met, turned the same way: it jumped strands and retraces
+LANDING_CYCLES = 300         # CVODES cycles at most of a landing march (walks.Walker): near a fold the
+                             # bottleneck of the vanished orbit slows it (case B, K_f2 = 0.01: 50 cycles);
+LANDING_TOLERANCE = 1e-7     # its CVODES tolerance; it has settled once a cycle moves the state by less than
+LANDING_CHANGE = 1e-5        # this (Newton on the collocation equations or shooting then finds the orbit)
+DENSE_POINTS = 60            # a piece stops (`dense`) where this many points span less than
+DENSE_FRACTION = 0.002       # this fraction of the range: contacts change faster than continuation follows;
+ORBIT_SPACING = 0.005        # the walk goes on orbit by orbit, at this fraction of the range,
+ORBIT_WINDOW = 0.05          # over this fraction of the range, before continuation takes over again
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
 
@@ -51,6 +62,7 @@ class SweepPoint:
     collocation_multipliers: np.ndarray = field(repr=False)
     arclength: float = 0.0
     newton_iterations: int = 0
+    piece: int = 0                   # the piece of the branch it belongs to (`walks.Piece`)
 
     @property
     def stable(self) -> bool:
@@ -61,19 +73,10 @@ class SweepPoint:
 class SpecialSweepPoint:
     kind: str                        # fold | period_doubling | neimark_sacker | branch_point
     point: SweepPoint
-    index: int                       # between branch points index - 1 and index
+    index: int                       # between points index - 1 and index (of all pieces' points in order)
     located: bool
     confirmed: bool | None = None    # by the CVODES multipliers (None: not verified)
     stepped_over: bool = False       # a fold CVODES does not confirm: the branch jumps past it
-
-
-@dataclass(frozen=True)
-class Jump:
-    direction: str                   # "up" or "down": to a larger or smaller stroke amplitude
-    parameter: float                 # the fold where the stable part of the branch ends
-    sweep: str                       # "increasing" or "decreasing": the sweep direction that jumps
-    from_amplitude: float            # rad
-    to_amplitude: float              # rad
 
 
 @dataclass(frozen=True)
@@ -86,9 +89,15 @@ class SweepResult:
     points: tuple = ()
     special_points: tuple = ()
     peaks: dict = field(default_factory=dict)
-    jumps: tuple = ()
+    jumps: tuple = ()                # walks.Jump, of both walks
     start: OrbitResult | None = None
     stats: dict = field(default_factory=dict)
+    pieces: tuple = ()               # walks.Piece
+    walks: tuple = ()                # walks.Walk: the increasing and the decreasing bench sweep
+    micro_folds: tuple = ()          # walks.Span
+    gaps: tuple = ()                 # walks.Span: stretches no walk could cover
+    unstable_stretches: tuple = ()   # walks.Span: no stable period-1 orbit
+    hysteresis_bands: tuple = ()     # [low, high] pairs
 
 
 class SweepSolver:
@@ -103,52 +112,192 @@ class SweepSolver:
         self.tracer = ContinuationTracer(self.newton)
         self._fold_integrator = self.orbit_solver.integrator.with_tolerance(FOLD_CHECK_TOLERANCE)
         self._seed_integrator = self.orbit_solver.integrator.with_tolerance(STEP_OVER_TOLERANCE)
+        self._landing_integrator = self.orbit_solver.integrator.with_tolerance(LANDING_TOLERANCE)
         self.build_time = time.perf_counter() - start
 
     def solve(self, p: np.ndarray, settings: ContinuationSettings, verify: str = "all",
-              progress: Progress | None = None) -> SweepResult:
-        """The branch from settings.start to settings.stop; p gives all other parameters."""
+              progress: Progress | None = None, min_jump: float = MIN_JUMP) -> SweepResult:
+        """The frequency response from settings.start to settings.stop; p gives all other parameters.
+
+        The branch is traced from the start (the first piece), then walked as bench sweeps
+        in both directions (`walks`), which trace further pieces where they need them; a change
+        of stroke amplitude of min_jump (rad) or more at the end of a stable stretch is a jump."""
         t0 = time.perf_counter()
         p0 = self.newton.parameters(p, settings.start)
         start = self._start(p, p0, settings)
+        if start.success:           # the bench sweep starts where start-up from rest goes
+            reached, _, _ = reached_orbit(self.orbit_solver, p0, start)
+            start = reached if reached.orbit.Z.shape == start.orbit.Z.shape else start
         t_start = time.perf_counter()
         if not start.success:
             return SweepResult(False, "start_failed", f"no verified orbit at the start of the range "
                                f"({settings.start:g}): {start.message}", start=start,
                                stats={"total_time_s": t_start - t0})
+        self._settings, self._verify, self._traced, self._min_jump = settings, verify, 0, min_jump
         span = abs(settings.stop - settings.start)
 
         def advanced(point: BranchPoint) -> None:
             if progress:
                 progress("continuation", min(abs(point.parameter - settings.start), span), span)
 
+        self._advanced = advanced
         branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced,
-                                   self._genuine_fold, self._marched_seeds)
+                                   self._genuine_fold, self._marched_seeds, self._until(settings, []))
         t_branch = time.perf_counter()
-        # verify="special": the ends, and the branch points either side of each special point (where the
-        # collocation's multipliers pass through the unit circle, they are least reliable)
+        pieces = [self._piece(branch, 0, progress)]
+        t_verify = time.perf_counter()
+        lo, hi = sorted((settings.start, settings.stop))
+        walker = Walker(pieces, lo, hi, lambda pt, sign: self._extend(pt, sign, pieces), self._land, min_jump)
+        sign = 1 if settings.stop >= settings.start else -1
+        walks = [walker.walk(sign, 0, 0)]
+        origin = self._origin(walks[0], pieces, p, settings.stop)
+        if origin is None:
+            walks.append(Walk("decreasing" if sign > 0 else "increasing",
+                              gaps=[Span(lo, hi, "no verified orbit at the end of the range", "decreasing")]))
+        else:
+            walks.append(walker.walk(-sign, *origin))
+        t_walk = time.perf_counter()
+        stats = {**branch.stats, "points": sum(len(pc.points) for pc in pieces), "pieces": len(pieces),
+                 "continuation_time_s": t_branch - t_start, "start_time_s": t_start - t0,
+                 "start": start.solver.get("start"), "verification_time_s": t_verify - t_branch,
+                 "walk_time_s": t_walk - t_verify, "total_time_s": t_walk - t0}
+        return self._summary(branch, pieces, walks, start, stats)
+
+    def _piece(self, branch: Branch, k: int, progress: Progress | None = None) -> Piece:
+        """A traced branch as piece k: its points verified as `verify` asks (the ends and either
+        side of each special point for `special`), its special points verified."""
         special_index = {i for sp in branch.special_points for i in (sp.index - 1, sp.index)}
         n = len(branch.points)
-        total = n + len(branch.special_points)      # the special points are verified last
+        total = n + len(branch.special_points)
         points = []
         for i, bp in enumerate(branch.points):
-            check = verify == "all" or (verify == "special" and (i in (0, n - 1) or i in special_index))
-            points.append(self._point(bp, check))
+            check = self._verify == "all" or (self._verify == "special" and (i in (0, n - 1) or i in special_index))
+            points.append(self._point(bp, check, k))
             if progress:
                 progress("verification", i + 1, total)
         special = []
         for i, sp in enumerate(branch.special_points):
-            pt = self._point(sp.point, verify != "none")
+            pt = self._point(sp.point, self._verify != "none", k)
             special.append(SpecialSweepPoint(sp.kind, pt, sp.index, sp.located, confirmed(sp.kind, pt.result),
                                              sp.stepped_over))
             if progress:
                 progress("verification", n + i + 1, total)
-        special = tuple(special)
-        t_verify = time.perf_counter()
-        stats = {**branch.stats, "points": n, "continuation_time_s": t_branch - t_start,
-                 "start_time_s": t_start - t0, "start": start.solver.get("start"),
-                 "verification_time_s": t_verify - t_branch, "total_time_s": t_verify - t0}
-        return self._summary(branch, points, special, start, stats)
+        breaks = frozenset(sp.index for sp in special if sp.stepped_over)
+        folds = {sp.index: sp.point.parameter for sp in special if sp.kind == "fold" and not sp.stepped_over
+                 and sp.confirmed is not False}
+        return Piece(tuple(points), breaks, "continuation", branch.status, branch.message, folds, tuple(special))
+
+    def _until(self, settings: ContinuationSettings, pieces: list):
+        """When a piece stops (`ContinuationTracer.trace`'s `until`): where it meets one of `pieces`
+        (after its first points), where it retraces a fold it met, where DENSE_POINTS points span
+        less than DENSE_FRACTION of the range, or at the sweep's budget of points."""
+        span = abs(settings.stop - settings.start)
+        folds: list[tuple[float, float, float]] = []
+
+        def until(points) -> str | None:
+            new, n = points[-1], len(points)
+            if self._traced + n >= settings.max_points:
+                return f"the sweep's budget of max_points = {settings.max_points} points is spent"
+            if n >= 2 and new.tangent[1] * points[-2].tangent[1] < 0:
+                turn = float(np.sign(points[-2].tangent[1]))      # the turning point: the pair's extreme
+                tip = max(points[-2:], key=lambda pt: turn * pt.parameter)
+                fold = (tip.parameter, _amplitude(tip.Z), turn)
+                tol = RETRACE_STOP[0] * max(abs(fold[0]), 1.0)
+                if any(abs(fold[0] - f[0]) <= tol and abs(fold[1] - f[1]) <= RETRACE_STOP[1] and fold[2] == f[2]
+                       for f in folds):
+                    return f"the branch retraced the fold at {fold[0]:.6g}"
+                folds.append(fold)
+            if n > DENSE_POINTS:
+                window = [pt.parameter for pt in points[-DENSE_POINTS:]]
+                if max(window) - min(window) < DENSE_FRACTION * span:
+                    return (f"dense: {DENSE_POINTS} points within {max(window) - min(window):.3g} at "
+                            f"{new.parameter:.6g} (contacts change faster than continuation follows)")
+            if n >= 4 and pieces and _meets(new, pieces):
+                return f"met a traced piece at {new.parameter:.6g}"
+            return None
+        return until
+
+    def _extend(self, point: SweepPoint, sign: int, pieces: list) -> Piece | None:
+        """A new piece from `point` toward the end of the range in direction `sign`: traced by
+        continuation, or orbit by orbit where the piece it came from stopped `dense`."""
+        settings = self._settings
+        end = max(settings.start, settings.stop) if sign > 0 else min(settings.start, settings.stop)
+        k = len(pieces)
+        self._traced += sum(len(pc.points) for pc in pieces[-1:])
+        if 0 <= point.piece < k and pieces[point.piece].status == "stopped" and \
+                pieces[point.piece].message.startswith("dense"):
+            return self._orbit_by_orbit(point, sign, end, k)
+        leg = dataclasses.replace(settings, start=point.parameter, stop=end)
+        orbit = point.result.orbit
+        branch = self.tracer.trace(orbit.Z, orbit.p, orbit.widths, leg, self._advanced, self._genuine_fold,
+                                   self._marched_seeds, self._until(leg, pieces))
+        if not branch.points:
+            return None
+        return self._piece(branch, k)
+
+    def _orbit_by_orbit(self, point: SweepPoint, sign: int, end: float, k: int) -> Piece:
+        """Orbits solved one by one, each warm from the last, ORBIT_SPACING of the range apart over
+        ORBIT_WINDOW of it (or to the end): where the lock's contacts change faster than
+        continuation can follow. The first orbit that is not stable, or not found, ends it."""
+        settings = self._settings
+        span = abs(settings.stop - settings.start)
+        step = ORBIT_SPACING * span
+        stop_at = point.parameter + sign * ORBIT_WINDOW * span
+        points, last, breaks = [dataclasses.replace(point, piece=k)], point, set()
+        lam = point.parameter
+        while sign * (end - lam) > 1e-12 * max(1.0, abs(end)):
+            lam = min(lam + step, end) if sign > 0 else max(lam - step, end)
+            p = self.newton.parameters(last.result.orbit.p, lam)
+            result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False)
+            if not result.success:
+                result = self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
+            new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers), piece=k)
+            points.append(new)
+            if abs(_point_amplitude(new) - _point_amplitude(last)) >= self._min_jump:
+                breaks.add(len(points) - 1)         # another orbit: the walk marches across
+            if not (result.success and result.stable) or breaks or sign * (lam - stop_at) >= 0:
+                break
+            last = new
+        return Piece(tuple(points), frozenset(breaks), "orbit_by_orbit", "complete",
+                     f"{len(points) - 1} orbits solved one by one, {step:.3g} apart")
+
+    def _land(self, point: SweepPoint, lam: float):
+        """Where CVODES marched from `point`'s orbit at parameter lam settles: (the verified orbit
+        there as a SweepPoint, or None; the cycles marched; whether it settled on a period-1 state)."""
+        p = self.newton.parameters(point.result.orbit.p, lam)
+        march = march_from_rest(self._landing_integrator, p, z0=point.result.orbit.Z[:, 0],
+                                max_cycles=LANDING_CYCLES, settle=LANDING_CHANGE)
+        if not march.periodic:
+            return None, march.cycles, False
+        result = self.orbit_solver.solve_on_mesh(p, state=march.state, fallbacks=False, ipopt=False)
+        if not result.success:
+            result = self.orbit_solver.shooting(p, march.state)
+        if not result.success:
+            return None, march.cycles, True
+        info = {**result.solver, "start": f"landing: {march.cycles} CVODES cycles from the orbit at "
+                                          f"{point.parameter:.6g}, then {result.solver.get('start')}"}
+        result = dataclasses.replace(result, solver=info)
+        return SweepPoint(lam, result, np.asarray(result.floquet_multipliers), piece=-1), march.cycles, True
+
+    def _origin(self, walk: Walk, pieces: list, p, stop: float) -> tuple[int, int] | None:
+        """Where the walk back starts: the first walk's last orbit if it reached the end of the range
+        stable, else the orbit start-up reaches there (traced as a new piece)."""
+        if walk.stretches and not walk.gaps and not walk.unstable:
+            last = walk.stretches[-1]
+            pt = pieces[last.piece].points[last.last]
+            if abs(pt.parameter - stop) <= 1e-9 * max(1.0, abs(stop)) and pt.stable:
+                return last.piece, last.last
+        q = self.newton.parameters(p, stop)
+        result, _, _ = reached_orbit(self.orbit_solver, q, self.orbit_solver.solve(q))
+        if not (result.success and result.stable) or result.orbit.Z.shape != pieces[0].points[0].result.orbit.Z.shape:
+            return None
+        end = SweepPoint(stop, result, np.asarray(result.floquet_multipliers), piece=-1)
+        sign = -1 if stop >= self._settings.start else 1
+        piece = self._extend(end, sign, pieces)
+        if piece is None:
+            return None
+        pieces.append(piece)
+        return len(pieces) - 1, 0
 
     def _start(self, p, p0, settings: ContinuationSettings) -> OrbitResult:
         """The verified orbit at the start of the range: solved there from the problem alone,
@@ -191,7 +340,7 @@ class SweepSolver:
             yield self.orbit_solver.on_mesh(seed, bp.widths)
             z = seed[1][:, 0]
 
-    def _point(self, bp: BranchPoint, verify: bool) -> SweepPoint:
+    def _point(self, bp: BranchPoint, verify: bool, piece: int = 0) -> SweepPoint:
         """A branch point with its metrics; verified by CVODES if `verify`. A collocated orbit that
         misses x(0) is re-solved once on a mesh adapted to it (a warm solve without its last
         fallbacks: unpinned contacts, e.g. short ones, still move across the branch's nodes) and
@@ -206,29 +355,66 @@ class SweepSolver:
                 result = dataclasses.replace(adapted, solver={**adapted.solver, "start": (
                     f"continuation, re-solved on a mesh adapted to the point ({adapted.solver['start']}; on "
                     f"the branch's mesh the cycle missed x(0) by {result.periodicity_residual:.2e})")})
-        return SweepPoint(bp.parameter, result, bp.multipliers, bp.arclength, bp.iterations)
+        return SweepPoint(bp.parameter, result, bp.multipliers, bp.arclength, bp.iterations, piece)
 
-    def _summary(self, branch: Branch, points, special, start, stats) -> SweepResult:
+    def _summary(self, branch: Branch, pieces: list, walks: list, start, stats) -> SweepResult:
+        points, special, offset = [], [], 0
+        for piece in pieces:
+            points += piece.points
+            special += [dataclasses.replace(sp, index=sp.index + offset) for sp in piece.special]
+            offset += len(piece.points)
         counts: dict[str, int] = {}
         for pt in points:
             counts[pt.result.status] = counts.get(pt.result.status, 0) + 1
-        failed = sum(v for k, v in counts.items() if k not in ("verified", "unverified"))
+        jumps = [j for w in walks for j in w.jumps]
+        gaps = [g for w in walks for g in w.gaps]
+        micro = [m for w in walks for m in w.micro_folds]
+        unstable = [u for w in walks for u in w.unstable]
+        bands = hysteresis_bands(jumps)
         folds = sum(sp.kind == "fold" for sp in special)
-        message = (f"{branch.message}: {len(points)} points ("
-                   + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())) + f"), {folds} folds")
-        success = branch.success and failed == 0
-        status = branch.status if not branch.success else ("complete" if success else "not_verified")
-        if branch.success and failed:
-            message += ("; some orbits failed verification (see each point's status): refine the mesh "
-                        "(discretization.intervals)")
-        again = retraced_folds(points, special)
-        if again:
-            message += ("; the branch retraced itself (the fold at " + ", ".join(f"{f:.6g}" for f in again)
-                        + " met more than once: nearly coincident strands); lower study.max_step or refine "
-                        "the mesh (discretization.intervals)")
-        stats = {**stats, "retraced_folds": again}
-        return SweepResult(success, status, message, tuple(points), special, peaks(points),
-                           tuple(jumps(points, special)), start, stats)
+        message = (f"{len(points)} points on {len(pieces)} pieces ("
+                   + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())) + f"), {folds} folds, "
+                   f"{len(jumps)} jumps, {len(bands)} hysteresis bands, {len(micro)} micro-folds")
+        if unstable:
+            message += f", {len(unstable)} stretches without a stable period-1 orbit"
+        if gaps:
+            message += "; not covered: " + "; ".join(f"{g.lower:.6g}-{g.upper:.6g} sweeping {g.sweep} ({g.reason})"
+                                                     for g in gaps)
+        failed = sum(v for k, v in counts.items() if k not in ("verified", "unverified"))
+        if failed:
+            message += "; some orbits failed verification (see each point's status)"
+        success = not gaps
+        stats = {**stats, "retraced_folds": retraced_folds(points, special), "first_piece": branch.message}
+        return SweepResult(success, "complete" if success else "gaps", message, tuple(points), tuple(special),
+                           peaks(points), tuple(jumps), start, stats, tuple(pieces), tuple(walks), tuple(micro),
+                           tuple(gaps), tuple(unstable), tuple(tuple(b) for b in bands))
+
+
+def _amplitude(Z: np.ndarray) -> float:
+    """The stroke amplitude of node states (theta_f's half range)."""
+    return float(np.ptp(Z[0]) / 2)
+
+
+def _point_amplitude(point: SweepPoint) -> float:
+    return float(point.result.metrics["stroke_amplitude"])
+
+
+def _meets(new: BranchPoint, pieces: list) -> bool:
+    """Whether a new branch point lies on one of the traced pieces (between two connected points
+    of one, within walks.MATCH_STATE in x(0) and MATCH_AMPLITUDE / 4 in stroke amplitude)."""
+    z, amp = new.Z[:, 0], _amplitude(new.Z)
+    for piece in pieces:
+        pts = piece.points
+        for a in range(len(pts) - 1):
+            la, lb = pts[a].parameter, pts[a + 1].parameter
+            if (a + 1) in piece.breaks or la == lb or not min(la, lb) <= new.parameter <= max(la, lb):
+                continue
+            w = (new.parameter - la) / (lb - la)
+            zi = (1 - w) * pts[a].result.orbit.Z[:, 0] + w * pts[a + 1].result.orbit.Z[:, 0]
+            ai = (1 - w) * _amplitude(pts[a].result.orbit.Z) + w * _amplitude(pts[a + 1].result.orbit.Z)
+            if np.linalg.norm(z - zi) < MATCH_STATE and abs(ai - amp) < MATCH_AMPLITUDE / 4:
+                return True
+    return False
 
 
 def retraced_folds(points: list[SweepPoint], special: tuple) -> list[float]:
@@ -287,44 +473,4 @@ def peaks(points: list[SweepPoint]) -> dict[str, dict]:
     return out
 
 
-def jumps(points: list[SweepPoint], special: tuple) -> list[Jump]:
-    """Jumps off the branch at folds where a stable part ends (hysteresis band edges), if the
-    stroke amplitude changes by at least MIN_JUMP."""
-    lam = np.array([pt.parameter for pt in points])
-    amp = np.array([pt.result.metrics["stroke_amplitude"] for pt in points])
-    stable = np.array([pt.stable for pt in points])
-    out = []
-    for sp in special:
-        if sp.kind != "fold" or sp.confirmed is False or sp.stepped_over:     # only at genuine folds
-            continue
-        i = sp.index
-        # the stable side of the fold: the neighbour before (i - 1) or after (i)
-        side = i - 1 if stable[i - 1] and not stable[i] else (i if stable[i] and not stable[i - 1] else None)
-        if side is None:
-            continue
-        fold_lam = sp.point.parameter
-        sweep = 1.0 if fold_lam > lam[side] else -1.0
-        from_amp = sp.point.result.metrics["stroke_amplitude"]
-        target = _stable_amplitude_at(lam, amp, stable, fold_lam + sweep * 1e-9, from_amp, exclude=(i - 1, i))
-        if target is None or abs(target - from_amp) < MIN_JUMP:
-            continue
-        out.append(Jump("up" if target > from_amp else "down", float(fold_lam),
-                        "increasing" if sweep > 0 else "decreasing", float(from_amp), float(target)))
-    return out
-
-
-def _stable_amplitude_at(lam, amp, stable, at, near, exclude) -> float | None:
-    """Stroke amplitude, at parameter `at`, of the stable branch segment closest in
-    amplitude to `near`; None if no stable segment crosses `at`."""
-    candidates = []
-    for k in range(1, lam.size):
-        lo, hi = sorted((lam[k - 1], lam[k]))
-        if k in exclude or not (stable[k - 1] and stable[k]) or not lo <= at <= hi or hi == lo:
-            continue
-        w = (at - lam[k - 1]) / (lam[k] - lam[k - 1])
-        candidates.append(amp[k - 1] + w * (amp[k] - amp[k - 1]))
-    return min(candidates, key=lambda a: abs(a - near)) if candidates else None
-
-
-__all__ = ["SweepSolver", "SweepResult", "SweepPoint", "SpecialSweepPoint", "Jump", "peaks", "jumps",
-           "PEAK_METRICS"]
+__all__ = ["SweepSolver", "SweepResult", "SweepPoint", "SpecialSweepPoint", "Jump", "peaks", "PEAK_METRICS"]

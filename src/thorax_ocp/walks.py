@@ -1,0 +1,307 @@
+"""The bench sweeps of a frequency response: walks up and down the stable orbits of the traced branch.
+
+A slow bench sweep steps the drive and lets the mechanism settle at each step. It
+follows a stable periodic orbit until that orbit ends at a fold or loses
+stability, and then jumps to wherever the motion settles. `Walker.walk` does the
+same over the pieces of the branch that `sweep` traced, in increasing or in
+decreasing parameter:
+
+* along a piece, while the orbits are stable and the parameter moves the walk's way;
+* at a fold, past an S-shaped micro-fold of the lock's ringing (the piece turns
+  twice within MIN_JUMP of stroke amplitude and goes on stable: the smoothed form
+  of a grazing bifurcation, where a contact appears or vanishes), as the motion does;
+* at any other end of a stable stretch, physically: CVODES marches from the last
+  stable orbit at PROBE of the range past it, and the orbit it settles on is the
+  landing (a jump where the stroke amplitude changes by MIN_JUMP or more). Where no
+  period-1 state is reached, the stretch is unstable and the march probes further on;
+* the landing orbit is looked up on the traced pieces; where none holds it, or where
+  a piece ends short of the range, a new piece is traced from it (`extend`).
+
+A stretch the walk cannot cover is a gap; the sweep succeeds only without gaps.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+MIN_JUMP = np.radians(5.0)      # default (study.min_jump_deg): a change of stroke amplitude at the end of a
+                                # stable stretch smaller than this is a micro-fold, not a jump (the stop lock's
+                                # grazing micro-folds of cases A and B: 0.3-3.1 deg; the jumps of hardening
+                                # springs: tens of degrees)
+MATCH_AMPLITUDE = np.radians(1.0)   # an orbit is on a traced piece within this of stroke amplitude
+PROBE = 0.005                   # a landing is marched this fraction of the range past the stretch's end
+MATCH_STATE = 5e-2              # ... and within this (scaled x(0), 2-norm; the shipped sweeps' periodicity
+                                # tolerance)
+MICRO_FOLD_POINTS = 60          # points looked ahead along a piece for the far end of a micro-fold
+MAX_MOVES = 400                 # moves of one walk at most (stretches, landings, extensions)
+MAX_IDLE = 3                    # piece ends met in a row without getting further: a gap
+
+
+@dataclass(frozen=True)
+class Piece:
+    """A traced stretch of the branch: points in order (`sweep.SweepPoint`), broken where the
+    tracer stepped over a fold (`breaks`: i, with points i - 1 and i not connected)."""
+
+    points: tuple
+    breaks: frozenset = frozenset()
+    method: str = "continuation"        # continuation | orbit_by_orbit
+    status: str = "complete"
+    message: str = ""
+    folds: dict = field(default_factory=dict)      # index i -> parameter of the fold between i - 1 and i
+    special: tuple = ()                            # sweep.SpecialSweepPoint, indices of this piece
+
+
+@dataclass(frozen=True)
+class Stretch:
+    """Part of a walk along one piece: points first..last (indices of the piece)."""
+
+    piece: int
+    first: int
+    last: int
+    lower: float
+    upper: float
+    method: str
+
+
+@dataclass(frozen=True)
+class Jump:
+    direction: str                  # up | down: to a larger or a smaller stroke amplitude
+    parameter: float                # where the stable stretch ends (the fold)
+    sweep: str                      # increasing | decreasing
+    from_amplitude: float           # rad
+    to_amplitude: float             # rad
+    at: str = "fold"                # fold | loss_of_stability
+    landing: float = np.nan         # parameter of the marched landing orbit
+    cycles: int = 0                 # CVODES cycles of the landing march
+
+
+@dataclass(frozen=True)
+class Span:
+    """A stretch of the parameter with what happens there (micro-fold, gap, unstable stretch)."""
+
+    lower: float
+    upper: float
+    reason: str
+    sweep: str
+    amplitude_span: float = 0.0     # rad (micro-folds)
+
+
+@dataclass
+class Walk:
+    sweep: str                      # increasing | decreasing
+    stretches: list = field(default_factory=list)
+    jumps: list = field(default_factory=list)
+    micro_folds: list = field(default_factory=list)
+    gaps: list = field(default_factory=list)
+    unstable: list = field(default_factory=list)
+    reached: float = np.nan         # how far it got
+
+
+def amplitude(point) -> float:
+    return float(point.result.metrics["stroke_amplitude"])
+
+
+def state(point) -> np.ndarray:
+    return point.result.orbit.Z[:, 0]
+
+
+class Walker:
+    """Walks over `pieces` (a list, extended as the walks need) on the range [lo, hi].
+
+    `extend(point, sign)`: a new Piece traced from a point toward the end of the range in the
+    direction `sign` (None if it cannot start). `land(point, lam)`: (orbit point or None, cycles,
+    periodic) of CVODES marched from the point's orbit at parameter lam."""
+
+    def __init__(self, pieces: list, lo: float, hi: float, extend: Callable, land: Callable,
+                 min_jump: float = MIN_JUMP):
+        self.pieces, self.lo, self.hi = pieces, lo, hi
+        self.extend, self.land = extend, land
+        self.min_jump = min_jump
+        self.probe = PROBE * (hi - lo)
+
+    def walk(self, sign: int, piece: int, index: int) -> Walk:
+        """The bench sweep from point `index` of piece `piece`, in increasing (`sign` 1) or
+        decreasing (-1) parameter, to the end of the range."""
+        name = "increasing" if sign > 0 else "decreasing"
+        out = Walk(name)
+        end = self.hi if sign > 0 else self.lo
+        k, i = piece, index
+        out.reached = progress = self.pieces[k].points[i].parameter
+        idle = 0
+        for _ in range(MAX_MOVES):
+            points = self.pieces[k].points
+            s = self._orientation(k, i, sign)
+            j = i
+            while s and self._connected(k, j, j + s) and (points[j + s].parameter - points[j].parameter) * sign > 0 \
+                    and points[j + s].stable:
+                j += s
+            lam = points[j].parameter
+            if points[i].stable:
+                a, b = sorted((points[i].parameter, lam))
+                out.stretches.append(Stretch(k, i, j, a, b, self.pieces[k].method))
+            out.reached = lam if sign * (lam - out.reached) > 0 else out.reached
+            if abs(lam - end) <= 1e-9 * max(1.0, abs(end)) or sign * (lam - end) > 0:
+                return out
+            nxt = j + s if s else None
+            if nxt is None or not 0 <= nxt < len(points):      # the piece ends here
+                found = self.find(lam, points[j], sign, exclude=(k, j))
+                if found is None:
+                    new = self.extend(points[j], sign)
+                    if new is None or len(new.points) < 2:
+                        out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from here"))
+                        return out
+                    self.pieces.append(new)
+                    found = (len(self.pieces) - 1, 0)
+                idle = idle + 1 if sign * (lam - progress) <= 0 else 0
+                progress = lam if sign * (lam - progress) > 0 else progress
+                if idle > MAX_IDLE:
+                    out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from here"))
+                    return out
+                k, i = found
+                continue
+            broken = not self._connected(k, j, nxt)             # the tracer stepped over a fold here
+            turned = broken or (points[nxt].parameter - lam) * sign <= 0 or max(j, nxt) in self.pieces[k].folds \
+                or (self._connected(k, nxt, nxt + s) and (points[nxt + s].parameter - points[nxt].parameter) * sign <= 0)
+            if turned and not broken and points[j].stable:
+                far = self._micro_fold(k, j, s, sign)
+                if far is not None:
+                    m, lower, upper, span = far
+                    out.micro_folds.append(Span(lower, upper, "micro_fold", name, span))
+                    k, i = k, m
+                    continue
+            edge = lam if broken else max(lam, points[nxt].parameter) if sign > 0 else min(lam, points[nxt].parameter)
+            fold = self.pieces[k].folds.get(max(j, nxt)) if turned and not broken else None
+            at_lam = fold if fold is not None else edge
+            moved = self._landing(out, points[j], at_lam, sign, end, "fold" if turned else "loss_of_stability")
+            if moved is None:
+                return out
+            k, i = moved
+        out.gaps.append(self._gap(out.reached, end, sign, f"the walk made {MAX_MOVES} moves without reaching the end"))
+        return out
+
+    # ------------------------------------------------------------------
+    def _landing(self, out: Walk, point, at_lam: float, sign: int, end: float, kind: str):
+        """March from `point` past at_lam; record the jump, micro-fold or unstable stretch; the
+        position (piece, index) to go on from, or None (a gap, or the end of the range: done)."""
+        lam = at_lam + sign * self.probe
+        unstable_from = None
+        while True:
+            if sign * (lam - end) > 0:
+                lam = end
+            landed, cycles, periodic = self.land(point, lam)
+            if landed is not None and landed.stable:
+                break
+            if unstable_from is None:
+                unstable_from = at_lam
+            if lam == end:
+                why = "no stable period-1 orbit" if periodic else "no period-1 steady state within the march"
+                out.unstable.append(self._gap(unstable_from, end, sign, why))
+                out.reached = end
+                return None
+            lam += sign * self.probe * 4
+        if unstable_from is not None:
+            out.unstable.append(self._gap(unstable_from, lam, sign, "no period-1 steady state within the march"))
+        a0, a1 = amplitude(point), amplitude(landed)
+        if abs(a1 - a0) >= self.min_jump:
+            out.jumps.append(Jump("up" if a1 > a0 else "down", float(at_lam), out.sweep, a0, a1,
+                                  kind if unstable_from is None else "loss_of_stability", float(lam), cycles))
+        else:
+            a, b = sorted((point.parameter, lam))
+            out.micro_folds.append(Span(a, b, "micro_fold" if kind == "fold" else kind, out.sweep, abs(a1 - a0)))
+        found = self.find(lam, landed, sign)
+        if found is None:
+            new = self.extend(landed, sign)
+            if new is None or len(new.points) < 2:
+                out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from the landing orbit"))
+                return None
+            self.pieces.append(new)
+            found = (len(self.pieces) - 1, 0)
+        return found
+
+    def find(self, lam: float, point, sign: int, exclude=None) -> tuple[int, int] | None:
+        """The position (piece, index) of a traced stable orbit at parameter lam matching `point`
+        (MATCH_STATE, MATCH_AMPLITUDE), from which the piece goes on in the direction `sign`."""
+        z, amp = state(point), amplitude(point)
+        best = None
+        for k, piece in enumerate(self.pieces):
+            pts = piece.points
+            for a in range(len(pts) - 1):
+                b = a + 1
+                la, lb = pts[a].parameter, pts[b].parameter
+                if not self._connected(k, a, b) or not (pts[a].stable and pts[b].stable) or la == lb:
+                    continue
+                if not min(la, lb) <= lam <= max(la, lb) or exclude in ((k, a), (k, b)):
+                    continue
+                ahead = lb if (lb - la) * sign > 0 else la
+                if sign * (ahead - lam) <= 1e-12 * max(1.0, abs(lam)):
+                    continue            # the pair ends here: nothing to go on along
+                w = (lam - la) / (lb - la)
+                zi = (1 - w) * state(pts[a]) + w * state(pts[b])
+                ai = (1 - w) * amplitude(pts[a]) + w * amplitude(pts[b])
+                d = float(np.linalg.norm(z - zi))
+                if d < MATCH_STATE and abs(ai - amp) < MATCH_AMPLITUDE and (best is None or d < best[0]):
+                    best = (d, k, a if (lb - la) * sign > 0 else b)
+        return None if best is None else best[1:]
+
+    def _micro_fold(self, k: int, j: int, s: int, sign: int):
+        """Where the piece, turned back at the fold after point j, turns again and goes on stable
+        past it within min_jump of stroke amplitude: (index, lower, upper, amplitude span) or None;
+        lower and upper bound its folds."""
+        piece = self.pieces[k]
+        pts = piece.points
+        a0, lam0 = amplitude(pts[j]), pts[j].parameter
+        lams, amps = [lam0], [a0]
+        m = j
+        for _ in range(MICRO_FOLD_POINTS):
+            if not self._connected(k, m, m + s):
+                return None
+            m += s
+            lams.append(pts[m].parameter)
+            amps.append(amplitude(pts[m]))
+            if abs(amps[-1] - a0) >= self.min_jump:
+                return None
+            nxt = m + s
+            if sign * (pts[m].parameter - max(lams[:-1], key=lambda v: sign * v)) > 0 and pts[m].stable \
+                    and self._connected(k, m, nxt) and (pts[nxt].parameter - pts[m].parameter) * sign > 0:
+                inside = [piece.folds[n] for n in range(min(j, m) + 1, max(j, m) + 1) if n in piece.folds]
+                inside = inside if len(inside) >= 2 else lams[1:-1] or lams
+                return m, min(inside), max(inside), max(amps) - min(amps)
+        return None
+
+    def _orientation(self, k: int, i: int, sign: int) -> int:
+        """The index direction (+1, -1) along piece k from point i in which the parameter moves the
+        walk's way (0: neither)."""
+        pts = self.pieces[k].points
+        for s in (1, -1):
+            if self._connected(k, i, i + s) and (pts[i + s].parameter - pts[i].parameter) * sign > 0:
+                return s
+        return 0
+
+    def _connected(self, k: int, a: int, b: int) -> bool:
+        n = len(self.pieces[k].points)
+        return 0 <= a < n and 0 <= b < n and abs(a - b) == 1 and max(a, b) not in self.pieces[k].breaks
+
+    def _gap(self, a: float, b: float, sign: int, reason: str) -> Span:
+        lo, hi = sorted((a, b))
+        return Span(float(lo), float(hi), reason, "increasing" if sign > 0 else "decreasing")
+
+
+def hysteresis_bands(jumps: list[Jump]) -> list[list[float]]:
+    """[low, high] of each hysteresis band: an increasing sweep's jump and the decreasing sweep's
+    jump below it in the other direction (the first not yet paired), as a bench sweep up and down shows."""
+    up = sorted((j for j in jumps if j.sweep == "increasing"), key=lambda j: j.parameter)
+    down = sorted((j for j in jumps if j.sweep == "decreasing"), key=lambda j: -j.parameter)
+    bands, used = [], set()
+    for ju in up:
+        for n, jd in enumerate(down):
+            if n not in used and jd.parameter < ju.parameter and jd.direction != ju.direction:
+                used.add(n)
+                bands.append([float(jd.parameter), float(ju.parameter)])
+                break
+    return sorted(bands)
+
+
+__all__ = ["Walker", "Walk", "Piece", "Stretch", "Jump", "Span", "hysteresis_bands", "MIN_JUMP", "MATCH_STATE",
+           "MATCH_AMPLITUDE"]
