@@ -15,9 +15,10 @@ Measures, in one run on this machine, for two cases:
 For each case:
 
 * continuation (on both cores: the interval kernel on OpenMP threads, see native.THREADS):
-  pseudo-arclength path following after the start orbit
-  (stats["continuation_time_s"]; the start orbit's IPOPT solve, the solver
-  build and the CVODES verification are reported separately, verify="none");
+  pseudo-arclength path following of the first piece after the start orbit
+  (stats["continuation_time_s"]; the start orbit's solve, the solver build, the
+  CVODES verification and the bench sweeps up and down the branch (walk_time_s:
+  landing marches, further pieces) are reported separately, verify="none");
 * march: the naive baseline (one integration after another, on one core), CVODES
   time-marching (tol 1e-8) to the steady
   state (cycle-map change < 1e-6, at most 400 cycles) at 50 equally spaced
@@ -91,7 +92,8 @@ def continuation(name: str, spec, settings: ContinuationSettings) -> tuple[Sweep
           f"({1e3 * st['continuation_time_s'] / max(st['points'], 1):.1f} ms/point, "
           f"{st['jacobian_evaluations']} Jacobian evaluations, {st['rejected_steps']} rejected steps"
           + f", {st.get('event_mesh_renewals', 0)} event meshes renewed); "
-          f"start orbit {st['start_time_s']:.2f} s; reached {lam.min():.4g}..{lam.max():.4g} Hz "
+          f"start orbit {st['start_time_s']:.2f} s; bench sweeps up and down {st.get('walk_time_s', 0.0):.2f} s "
+          f"({len(result.pieces)} pieces); reached {lam.min():.4g}..{lam.max():.4g} Hz "
           f"(last {lam[-1]:.4g}); {stable} stable")
     print(f"{name}: special points {kinds or 'none'}; folds at "
           + (", ".join(f"{f:.4g}" for f in folds[:12]) + (" ..." if len(folds) > 12 else "") if folds else "-")
@@ -196,6 +198,10 @@ def main() -> None:
     continuation_s = sum(r.stats.get("continuation_time_s", 0.0) for r, _ in cases)
     march_s = sum(m for _, m in cases)
     folds = sum(sp.kind == "fold" for r, _ in cases for sp in r.special_points)
+    walks_s = sum(r.stats.get("walk_time_s", 0.0) for r, _ in cases)
+    print(f"totals: the bench sweeps up and down (walks, landing marches, their pieces) {walks_s:.2f} s more; "
+          f"continuation and walks {continuation_s + walks_s:.2f} s, march/that "
+          f"{march_s / max(continuation_s + walks_s, 1e-9):.1f}")
     print(f"totals: {points} points, continuation {continuation_s:.2f} s, march {march_s:.2f} s, "
           f"{folds} folds; statuses " + ", ".join(r.status for r, _ in cases))
     print(f"bench_sweep: points={points} continuation_s={continuation_s:.3f} march_s={march_s:.3f} "

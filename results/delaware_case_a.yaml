@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.027623079000477446
+    solve_time_s: 0.05417768700135639
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.1578466329992807
+    total_time_s: 0.2907011940005759
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10033922099864867
+  build_time_s: 0.20139208899854566
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.49702445799994166
-  date: '2026-12-17T18:29:25Z'
+  wall_time_s: 0.9184313590012607
+  date: '2026-12-17T21:10:17Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]

@@ -1,6 +1,7 @@
 format: thorax-ocp-result/1
 name: hardening_fold
-status: {success: true, message: 'branch traced from 12 to 24: 84 points (84 verified), 2 folds', code: complete}
+status: {success: true, message: '84 points on 1 pieces (84 verified), 2 folds, 2 jumps, 1 hysteresis
+    bands, 0 micro-folds', code: complete}
 problem:
   format: thorax-ocp/1
   name: hardening_fold
@@ -28,7 +29,7 @@ problem:
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: sweep, parameter: frequency_hz, start: 12.0, stop: 24.0, step: 0.05, min_step: 1.0e-05,
     max_step: 0.2, scale: null, max_points: 2000, newton_tolerance: 1.0e-09, max_newton_iterations: 10,
-    target_newton_iterations: 6, verify: all, samples: 0, startup: false}
+    target_newton_iterations: 6, verify: all, samples: 0, min_jump_deg: 5.0, startup: false}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -40,32 +41,34 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.011211905999516603
+    solve_time_s: 0.026861130998440785
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.016666810999595327
+    total_time_s: 0.049783697999373544
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.037149297999349074
+    time_s: 0.10687934900124674
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
-    continuation_time_s: 0.03717950400096015
-    start_time_s: 0.02862589699907403
+    pieces: 1
+    continuation_time_s: 0.10694217599666445
+    start_time_s: 0.11009994900086895
     start: harmonic balance
-    verification_time_s: 0.5306389260003925
-    total_time_s: 0.5964443270004267
+    verification_time_s: 0.8597134210031072
+    walk_time_s: 0.2365024579994497
+    total_time_s: 1.3132580040000903
     retraced_folds: []
+    first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.07577712499914924
+  build_time_s: 0.13767930599715328
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
-    variational_ode: compiled}
-  wall_time_s: 0.675141480000093
-  date: '2026-12-17T18:29:28Z'
+    orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 1.4698266740015242
+  date: '2026-12-17T21:17:07Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -111,13 +114,48 @@ sweep:
     mean_lift: {value_gf: 22.563708174042418, parameter: 18.652579874839688, frequency_hz: 18.652579874880313,
       stable: true}
   jumps:
-  - {direction: down, parameter: 19.850609463139435, sweep: increasing, from_stroke_amplitude_deg: 76.24173339166347,
-    to_stroke_amplitude_deg: 16.434142829912954}
-  - {direction: up, parameter: 18.552229383251042, sweep: decreasing, from_stroke_amplitude_deg: 32.224291372716124,
-    to_stroke_amplitude_deg: 95.2259888361271}
-  hysteresis_band: [18.552229383251042, 19.850609463139435]
+  - {direction: down, parameter: 19.850609463139435, sweep: increasing, at: fold, from_stroke_amplitude_deg: 80.85459100177576,
+    to_stroke_amplitude_deg: 16.173280412962377, landing_parameter: 19.910609463139433, landing_cycles: 71}
+  - {direction: up, parameter: 18.552229383251042, sweep: decreasing, at: fold, from_stroke_amplitude_deg: 27.697843646734636,
+    to_stroke_amplitude_deg: 95.49905439974106, landing_parameter: 18.492229383251043, landing_cycles: 29}
+  hysteresis_band:
+  - [18.552229383251042, 19.850609463139435]
+  micro_folds: []
+  unstable_stretches: []
+  gaps: []
+  pieces:
+  - method: continuation
+    status: complete
+    message: branch traced from 12 to 24
+    points: [0, 83]
+    from: 12.0
+    to: 24.0
+  walks:
+    increasing:
+    - from: 12.0
+      to: 19.804473399794965
+      piece: 0
+      method: continuation
+      points: [0, 44]
+    - from: 19.889513432610592
+      to: 24.0
+      piece: 0
+      method: continuation
+      points: [62, 83]
+    decreasing:
+    - from: 18.617736743593905
+      to: 24.0
+      piece: 0
+      method: continuation
+      points: [55, 83]
+    - from: 12.0
+      to: 18.540146584706992
+      piece: 0
+      method: continuation
+      points: [0, 36]
 orbits:
 - parameter: 12.0
+  piece: 0
   frequency_hz: 12.0
   initial_state: [1.1314437116128386, -1.134464007689319, 74.13498930682447, 0.0]
   metrics:
@@ -148,6 +186,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 1
 - parameter: 12.04866412797202
+  piece: 0
   frequency_hz: 12.048664128
   initial_state: [1.128174765695743, -1.134464007817954, 74.92831473669314, 0.0]
   metrics:
@@ -178,6 +217,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 2
 - parameter: 12.1265125875149
+  piece: 0
   frequency_hz: 12.1265125875
   initial_state: [1.122765802192389, -1.1344640080155604, 76.19820934896856, 0.0]
   metrics:
@@ -208,6 +248,7 @@ orbits:
   arclength: 0.13
   newton_iterations: 2
 - parameter: 12.251033893283845
+  piece: 0
   frequency_hz: 12.2510338933
   initial_state: [1.1136565422312916, -1.134464008312085, 78.23105901936616, 0.0]
   metrics:
@@ -238,6 +279,7 @@ orbits:
   arclength: 0.258
   newton_iterations: 2
 - parameter: 12.445506217628669
+  piece: 0
   frequency_hz: 12.4455062176
   initial_state: [1.0983168807337975, -1.1344640087318731, 81.40878092605377, 0.0]
   metrics:
@@ -268,6 +310,7 @@ orbits:
   arclength: 0.458
   newton_iterations: 2
 - parameter: 12.639859431133383
+  piece: 0
   frequency_hz: 12.6398594311
   initial_state: [1.0816461940541262, -1.1344640091052123, 84.58621115212499, 0.0]
   metrics:
@@ -298,6 +341,7 @@ orbits:
   arclength: 0.658
   newton_iterations: 2
 - parameter: 12.834088311385836
+  piece: 0
   frequency_hz: 12.8340883114
   initial_state: [1.0636646408469315, -1.1344640094385383, 87.76160405314128, 0.0]
   metrics:
@@ -328,6 +372,7 @@ orbits:
   arclength: 0.8580000000000001
   newton_iterations: 2
 - parameter: 13.028186981411658
+  piece: 0
   frequency_hz: 13.0281869814
   initial_state: [1.0443917618897787, -1.1344640097372618, 90.93366156908391, 0.0]
   metrics:
@@ -358,6 +403,7 @@ orbits:
   arclength: 1.058
   newton_iterations: 2
 - parameter: 13.22215005386368
+  piece: 0
   frequency_hz: 13.2221500539
   initial_state: [1.0238438322928536, -1.1344640100059293, 94.10124002857272, 0.0]
   metrics:
@@ -388,6 +434,7 @@ orbits:
   arclength: 1.258
   newton_iterations: 2
 - parameter: 13.415971038144656
+  piece: 0
   frequency_hz: 13.4159710381
   initial_state: [1.0020361285743598, -1.1344640102484014, 97.26364438243446, 0.0]
   metrics:
@@ -418,6 +465,7 @@ orbits:
   arclength: 1.458
   newton_iterations: 2
 - parameter: 13.609643813355875
+  piece: 0
   frequency_hz: 13.6096438134
   initial_state: [0.9789814282517623, -1.1344640104679482, 100.42029023112396, 0.0]
   metrics:
@@ -448,6 +496,7 @@ orbits:
   arclength: 1.658
   newton_iterations: 2
 - parameter: 13.80316143325901
+  piece: 0
   frequency_hz: 13.8031614333
   initial_state: [0.9546902233920669, -1.1344640106673634, 103.57087502552102, 0.0]
   metrics:
@@ -478,6 +527,7 @@ orbits:
   arclength: 1.8579999999999999
   newton_iterations: 2
 - parameter: 13.996515901798459
+  piece: 0
   frequency_hz: 13.9965159018
   initial_state: [0.9291715118936021, -1.1344640108490465, 106.71542732463072, 0.0]
   metrics:
@@ -508,6 +558,7 @@ orbits:
   arclength: 2.058
   newton_iterations: 2
 - parameter: 14.189699646421166
+  piece: 0
   frequency_hz: 14.1896996464
   initial_state: [0.9024307205418363, -1.134464011015043, 109.85386712961729, 0.0]
   metrics:
@@ -538,6 +589,7 @@ orbits:
   arclength: 2.258
   newton_iterations: 2
 - parameter: 14.382703359330653
+  piece: 0
   frequency_hz: 14.3827033593
   initial_state: [0.8744713041493035, -1.1344640111671285, 112.9864528565545, 0.0]
   metrics:
@@ -568,6 +620,7 @@ orbits:
   arclength: 2.458
   newton_iterations: 2
 - parameter: 14.575517934807337
+  piece: 0
   frequency_hz: 14.5755179348
   initial_state: [0.8452939304895449, -1.1344640113068252, 116.11328401896337, 0.0]
   metrics:
@@ -598,6 +651,7 @@ orbits:
   arclength: 2.6580000000000004
   newton_iterations: 2
 - parameter: 14.768132726966572
+  piece: 0
   frequency_hz: 14.768132727
   initial_state: [0.814896143635697, -1.1344640114354574, 119.23456696712645, 0.0]
   metrics:
@@ -628,6 +682,7 @@ orbits:
   arclength: 2.8580000000000005
   newton_iterations: 2
 - parameter: 14.960536012038734
+  piece: 0
   frequency_hz: 14.960536012
   initial_state: [0.7832730692769517, -1.1344640115541753, 122.35049971884484, 0.0]
   metrics:
@@ -658,6 +713,7 @@ orbits:
   arclength: 3.0580000000000007
   newton_iterations: 2
 - parameter: 15.152715274771504
+  piece: 0
   frequency_hz: 15.1527152748
   initial_state: [0.7504160950858676, -1.134464011663974, 125.46100373050675, 0.0]
   metrics:
@@ -688,6 +744,7 @@ orbits:
   arclength: 3.258000000000001
   newton_iterations: 2
 - parameter: 15.34465562681882
+  piece: 0
   frequency_hz: 15.3446556268
   initial_state: [0.716313430288789, -1.134464011765728, 128.5660540367573, 0.0]
   metrics:
@@ -718,6 +775,7 @@ orbits:
   arclength: 3.458000000000001
   newton_iterations: 2
 - parameter: 15.536341961715861
+  piece: 0
   frequency_hz: 15.5363419617
   initial_state: [0.6809500260583138, -1.1344640118601892, 131.66498904069675, 0.0]
   metrics:
@@ -748,6 +806,7 @@ orbits:
   arclength: 3.6580000000000013
   newton_iterations: 2
 - parameter: 15.727755788164146
+  piece: 0
   frequency_hz: 15.7277557882
   initial_state: [0.6443064067710484, -1.1344640119480216, 134.75708780288826, 0.0]
   metrics:
@@ -778,6 +837,7 @@ orbits:
   arclength: 3.8580000000000014
   newton_iterations: 2
 - parameter: 15.918877613314972
+  piece: 0
   frequency_hz: 15.9188776133
   initial_state: [0.6063600194952222, -1.1344640120297964, 137.84086887561529, 0.0]
   metrics:
@@ -808,6 +868,7 @@ orbits:
   arclength: 4.058000000000002
   newton_iterations: 2
 - parameter: 16.109684236539838
+  piece: 0
   frequency_hz: 16.1096842365
   initial_state: [0.5670829047385448, -1.1344640121060159, 140.91439212140227, 0.0]
   metrics:
@@ -838,6 +899,7 @@ orbits:
   arclength: 4.258000000000002
   newton_iterations: 2
 - parameter: 16.300149942746728
+  piece: 0
   frequency_hz: 16.3001499427
   initial_state: [0.5264433777046464, -1.1344640121771128, 143.97482969633302, 0.0]
   metrics:
@@ -868,6 +930,7 @@ orbits:
   arclength: 4.458000000000002
   newton_iterations: 2
 - parameter: 16.490244814260766
+  piece: 0
   frequency_hz: 16.4902448143
   initial_state: [0.48440378172187504, -1.1344640122434595, 147.0183570823086, 0.0]
   metrics:
@@ -898,6 +961,7 @@ orbits:
   arclength: 4.658000000000002
   newton_iterations: 2
 - parameter: 16.679934322181822
+  piece: 0
   frequency_hz: 16.6799343222
   initial_state: [0.44092128644775447, -1.1344640123053749, 150.039990740291, 0.0]
   metrics:
@@ -928,6 +992,7 @@ orbits:
   arclength: 4.858000000000002
   newton_iterations: 2
 - parameter: 16.86917855545891
+  piece: 0
   frequency_hz: 16.8691785555
   initial_state: [0.3959465906580121, -1.134464012363125, 153.03305901465023, 0.0]
   metrics:
@@ -958,6 +1023,7 @@ orbits:
   arclength: 5.0580000000000025
   newton_iterations: 2
 - parameter: 17.057930155570148
+  piece: 0
   frequency_hz: 17.0579301556
   initial_state: [0.3494231927329139, -1.1344640124169305, 155.98917704148485, 0.0]
   metrics:
@@ -988,6 +1054,7 @@ orbits:
   arclength: 5.258000000000003
   newton_iterations: 2
 - parameter: 17.246133729936098
+  piece: 0
   frequency_hz: 17.2461337299
   initial_state: [0.3012870209368773, -1.13446401246696, 158.89734833936825, 0.0]
   metrics:
@@ -1018,6 +1085,7 @@ orbits:
   arclength: 5.458000000000003
   newton_iterations: 2
 - parameter: 17.433722388109654
+  piece: 0
   frequency_hz: 17.4337223881
   initial_state: [0.2514645127121908, -1.1344640125133378, 161.74380729344983, 0.0]
   metrics:
@@ -1048,6 +1116,7 @@ orbits:
   arclength: 5.658000000000003
   newton_iterations: 2
 - parameter: 17.620615680512127
+  piece: 0
   frequency_hz: 17.6206156805
   initial_state: [0.19987185428712873, -1.1344640125561334, 164.5108259773731, 0.0]
   metrics:
@@ -1078,6 +1147,7 @@ orbits:
   arclength: 5.858000000000003
   newton_iterations: 2
 - parameter: 17.806715043901338
+  piece: 0
   frequency_hz: 17.8067150439
   initial_state: [0.14641333473247814, -1.1344640125953604, 167.17597338106472, 0.0]
   metrics:
@@ -1108,6 +1178,7 @@ orbits:
   arclength: 6.058000000000003
   newton_iterations: 2
 - parameter: 17.9918972156537
+  piece: 0
   frequency_hz: 17.9918972157
   initial_state: [0.0909774665999302, -1.1344640126309653, 169.71061524315616, 0.0]
   metrics:
@@ -1138,6 +1209,7 @@ orbits:
   arclength: 6.258000000000004
   newton_iterations: 2
 - parameter: 18.17600789073719
+  piece: 0
   frequency_hz: 18.1760078907
   initial_state: [0.033437749984189996, -1.1344640126628078, 172.07786691753066, 0.0]
   metrics:
@@ -1168,6 +1240,7 @@ orbits:
   arclength: 6.458000000000004
   newton_iterations: 2
 - parameter: 18.35884523644352
+  piece: 0
   frequency_hz: 18.3588452364
   initial_state: [-0.026357688913649497, -1.1344640126906422, 174.230368936146, 0.0]
   metrics:
@@ -1198,6 +1271,7 @@ orbits:
   arclength: 6.658000000000004
   newton_iterations: 2
 - parameter: 18.540146584706992
+  piece: 0
   frequency_hz: 18.5401465847
   initial_state: [-0.08858176373754033, -1.1344640127140646, 176.1056549792694, 0.0]
   metrics:
@@ -1228,6 +1302,7 @@ orbits:
   arclength: 6.858000000000004
   newton_iterations: 2
 - parameter: 18.719554949252824
+  piece: 0
   frequency_hz: 18.7195549493
   initial_state: [-0.1534403469146856, -1.134464012732452, 177.6209977257341, 0.0]
   metrics:
@@ -1258,6 +1333,7 @@ orbits:
   arclength: 7.058000000000004
   newton_iterations: 2
 - parameter: 18.896566611116018
+  piece: 0
   frequency_hz: 18.8965666111
   initial_state: [-0.22118485648297434, -1.1344640127448444, 178.66464800934156, 0.0]
   metrics:
@@ -1288,6 +1364,7 @@ orbits:
   arclength: 7.2580000000000044
   newton_iterations: 2
 - parameter: 19.070452055128076
+  piece: 0
   frequency_hz: 19.0704520551
   initial_state: [-0.29211004606662533, -1.1344640127497287, 179.08105281871352, 0.0]
   metrics:
@@ -1318,6 +1395,7 @@ orbits:
   arclength: 7.458000000000005
   newton_iterations: 2
 - parameter: 19.240088038521705
+  piece: 0
   frequency_hz: 19.2400880385
   initial_state: [-0.3665758836711875, -1.134464012744643, 178.6475199108012, 0.0]
   metrics:
@@ -1348,6 +1426,7 @@ orbits:
   arclength: 7.658000000000005
   newton_iterations: 2
 - parameter: 19.40363901190421
+  piece: 0
   frequency_hz: 19.4036390119
   initial_state: [-0.44500027394955793, -1.1344640127253516, 177.03121640760563, 0.0]
   metrics:
@@ -1378,6 +1457,7 @@ orbits:
   arclength: 7.858000000000005
   newton_iterations: 2
 - parameter: 19.557836341322382
+  piece: 0
   frequency_hz: 19.5578363413
   initial_state: [-0.5278220170193058, -1.1344640126839896, 173.7085572020844, 0.0]
   metrics:
@@ -1408,6 +1488,7 @@ orbits:
   arclength: 8.058000000000005
   newton_iterations: 2
 - parameter: 19.6962254025917
+  piece: 0
   frequency_hz: 19.6962254026
   initial_state: [-0.6152341269677516, -1.1344640126043728, 167.80679288349918, 0.0]
   metrics:
@@ -1438,6 +1519,7 @@ orbits:
   arclength: 8.258000000000004
   newton_iterations: 2
 - parameter: 19.804473399794965
+  piece: 0
   frequency_hz: 19.8044733998
   initial_state: [-0.705920576253469, -1.1344640124490273, 157.83631957675053, 0.0]
   metrics:
@@ -1468,6 +1550,7 @@ orbits:
   arclength: 8.458000000000004
   newton_iterations: 3
 - parameter: 19.85060944272471
+  piece: 0
   frequency_hz: 19.8506094427
   initial_state: [-0.7915056487360269, -1.1344640121293619, 141.89772947039037, 0.0]
   metrics:
@@ -1498,6 +1581,7 @@ orbits:
   arclength: 8.658000000000003
   newton_iterations: 3
 - parameter: 19.801226249425383
+  piece: 0
   frequency_hz: 19.8012262494
   initial_state: [-0.8489872360850156, -1.13446401152822, 121.64841726527789, 0.0]
   metrics:
@@ -1528,6 +1612,7 @@ orbits:
   arclength: 8.858000000000002
   newton_iterations: 2
 - parameter: 19.684204349269198
+  piece: 0
   frequency_hz: 19.6842043493
   initial_state: [-0.8703106429355327, -1.1344640106047654, 102.55014336653181, 0.0]
   metrics:
@@ -1558,6 +1643,7 @@ orbits:
   arclength: 9.058000000000002
   newton_iterations: 3
 - parameter: 19.536631918782458
+  piece: 0
   frequency_hz: 19.5366319188
   initial_state: [-0.8678643604464292, -1.1344640092550882, 85.97069668629982, 0.0]
   metrics:
@@ -1588,6 +1674,7 @@ orbits:
   arclength: 9.258000000000001
   newton_iterations: 3
 - parameter: 19.374734280737346
+  piece: 0
   frequency_hz: 19.3747342807
   initial_state: [-0.8502103769328236, -1.1344640072450378, 71.57709133646021, 0.0]
   metrics:
@@ -1618,6 +1705,7 @@ orbits:
   arclength: 9.458
   newton_iterations: 2
 - parameter: 19.205644643538008
+  piece: 0
   frequency_hz: 19.2056446435
   initial_state: [-0.8214352620688598, -1.134464004130886, 58.92864517291068, 0.0]
   metrics:
@@ -1648,6 +1736,7 @@ orbits:
   arclength: 9.658
   newton_iterations: 2
 - parameter: 19.033285572651522
+  piece: 0
   frequency_hz: 19.0332855727
   initial_state: [-0.7830632186831439, -1.134463999012212, 47.647435370820865, 0.0]
   metrics:
@@ -1678,6 +1767,7 @@ orbits:
   arclength: 9.857999999999999
   newton_iterations: 2
 - parameter: 18.860841136889793
+  piece: 0
   frequency_hz: 18.8608411369
   initial_state: [-0.7345058391876284, -1.134463989771967, 37.377582352149126, 0.0]
   metrics:
@@ -1708,6 +1798,7 @@ orbits:
   arclength: 10.057999999999998
   newton_iterations: 2
 - parameter: 18.693389125629007
+  piece: 0
   frequency_hz: 18.6933891256
   initial_state: [-0.6714382059138709, -1.1344639698780705, 27.64486779671178, 0.0]
   metrics:
@@ -1738,6 +1829,7 @@ orbits:
   arclength: 10.257999999999997
   newton_iterations: 3
 - parameter: 18.556394034000554
+  piece: 0
   frequency_hz: 18.556394034
   initial_state: [-0.5691455130339343, -1.134463895640559, 16.8542541175305, 0.0]
   metrics:
@@ -1768,6 +1860,7 @@ orbits:
   arclength: 10.457999999999997
   newton_iterations: 4
 - parameter: 18.617736743593905
+  piece: 0
   frequency_hz: 18.6177367436
   initial_state: [-0.4763604916247814, -1.1344637033467262, 10.397798066801215, 0.0]
   metrics:
@@ -1798,6 +1891,7 @@ orbits:
   arclength: 10.557999999999996
   newton_iterations: 4
 - parameter: 18.736439054166638
+  piece: 0
   frequency_hz: 18.7364390542
   initial_state: [-0.4317367025087119, -1.1344635000426295, 8.082754528516288, 0.0]
   metrics:
@@ -1828,6 +1922,7 @@ orbits:
   arclength: 10.687999999999997
   newton_iterations: 4
 - parameter: 18.8991538989766
+  piece: 0
   frequency_hz: 18.899153899
   initial_state: [-0.39389860230574497, -1.134463204739165, 6.4409092439146685, 0.0]
   metrics:
@@ -1858,6 +1953,7 @@ orbits:
   arclength: 10.856999999999998
   newton_iterations: 3
 - parameter: 19.095318537229886
+  piece: 0
   frequency_hz: 19.0953185372
   initial_state: [-0.3615794483053846, -1.1344627924355035, 5.242213094060414, 0.0]
   metrics:
@@ -1888,6 +1984,7 @@ orbits:
   arclength: 11.056999999999997
   newton_iterations: 2
 - parameter: 19.293013434454785
+  piece: 0
   frequency_hz: 19.2930134345
   initial_state: [-0.33644964011249673, -1.1344623006831487, 4.426326989421015, 0.0]
   metrics:
@@ -1918,6 +2015,7 @@ orbits:
   arclength: 11.256999999999996
   newton_iterations: 2
 - parameter: 19.491465394470474
+  piece: 0
   frequency_hz: 19.4914653945
   initial_state: [-0.3157808031239006, -1.1344617196385345, 3.8249407469322483, 0.0]
   metrics:
@@ -1948,6 +2046,7 @@ orbits:
   arclength: 11.456999999999995
   newton_iterations: 2
 - parameter: 19.690352093099033
+  piece: 0
   frequency_hz: 19.6903520931
   initial_state: [-0.29819989927329543, -1.1344610398550128, 3.3594637710372846, 0.0]
   metrics:
@@ -1978,6 +2077,7 @@ orbits:
   arclength: 11.656999999999995
   newton_iterations: 2
 - parameter: 19.889513432610592
+  piece: 0
   frequency_hz: 19.8895134326
   initial_state: [-0.28290440647660886, -1.1344602517488993, 2.986921434341351, 0.0]
   metrics:
@@ -2008,6 +2108,7 @@ orbits:
   arclength: 11.856999999999994
   newton_iterations: 2
 - parameter: 20.088860084094343
+  piece: 0
   frequency_hz: 20.0888600841
   initial_state: [-0.26937874674164375, -1.1344593453879461, 2.6813360806001905, 0.0]
   metrics:
@@ -2038,6 +2139,7 @@ orbits:
   arclength: 12.056999999999993
   newton_iterations: 2
 - parameter: 20.288337964859007
+  piece: 0
   frequency_hz: 20.2883379649
   initial_state: [-0.2572694996388347, -1.1344583104295747, 2.4258822966141858, 0.0]
   metrics:
@@ -2068,6 +2170,7 @@ orbits:
   arclength: 12.256999999999993
   newton_iterations: 2
 - parameter: 20.487912273252533
+  piece: 0
   frequency_hz: 20.4879122733
   initial_state: [-0.24632247878141575, -1.1344571360811422, 2.209087631613569, 0.0]
   metrics:
@@ -2098,6 +2201,7 @@ orbits:
   arclength: 12.456999999999992
   newton_iterations: 2
 - parameter: 20.687559534305276
+  piece: 0
   frequency_hz: 20.6875595343
   initial_state: [-0.23634799782550653, -1.1344558110762006, 2.0228128799088974, 0.0]
   metrics:
@@ -2128,6 +2232,7 @@ orbits:
   arclength: 12.656999999999991
   newton_iterations: 2
 - parameter: 20.887263307243785
+  piece: 0
   frequency_hz: 20.8872633072
   initial_state: [-0.22720029425494306, -1.134454323653245, 1.8610975404867751, 0.0]
   metrics:
@@ -2158,6 +2263,7 @@ orbits:
   arclength: 12.85699999999999
   newton_iterations: 2
 - parameter: 21.087011719983984
+  piece: 0
   frequency_hz: 21.08701172
   initial_state: [-0.2187646640344113, -1.1344526615390207, 1.7194622271060889, 0.0]
   metrics:
@@ -2188,6 +2294,7 @@ orbits:
   arclength: 13.05699999999999
   newton_iterations: 2
 - parameter: 21.28679597904625
+  piece: 0
   frequency_hz: 21.286795979
   initial_state: [-0.21094905454294596, -1.1344508119397707, 1.5944676668382654, 0.0]
   metrics:
@@ -2218,6 +2325,7 @@ orbits:
   arclength: 13.256999999999989
   newton_iterations: 2
 - parameter: 21.486609429706846
+  piece: 0
   frequency_hz: 21.4866094297
   initial_state: [-0.20367835397395212, -1.1344487615291328, 1.483424442336759, 0.0]
   metrics:
@@ -2248,6 +2356,7 @@ orbits:
   arclength: 13.456999999999988
   newton_iterations: 2
 - parameter: 21.68644694208187
+  piece: 0
   frequency_hz: 21.6864469421
   initial_state: [-0.1968903921828802, -1.134446496425725, 1.3841957885281992, 0.0]
   metrics:
@@ -2278,6 +2387,7 @@ orbits:
   arclength: 13.656999999999988
   newton_iterations: 2
 - parameter: 21.886304498594225
+  piece: 0
   frequency_hz: 21.8863044986
   initial_state: [-0.19053308335612457, -1.1344440021868771, 1.2950610957916964, 0.0]
   metrics:
@@ -2308,6 +2418,7 @@ orbits:
   arclength: 13.856999999999987
   newton_iterations: 2
 - parameter: 22.08617890872081
+  piece: 0
   frequency_hz: 22.0861789087
   initial_state: [-0.1845623219838133, -1.1344412637968755, 1.2146182015379559, 0.0]
   metrics:
@@ -2338,6 +2449,7 @@ orbits:
   arclength: 14.056999999999986
   newton_iterations: 2
 - parameter: 22.286067607465544
+  piece: 0
   frequency_hz: 22.2860676075
   initial_state: [-0.17894040753811907, -1.1344382656550465, 1.1417122940715112, 0.0]
   metrics:
@@ -2368,6 +2480,7 @@ orbits:
   arclength: 14.256999999999985
   newton_iterations: 2
 - parameter: 22.485968510123882
+  piece: 0
   frequency_hz: 22.4859685101
   initial_state: [-0.17363484466027504, -1.1344349915638203, 1.075383257497928, 0.0]
   metrics:
@@ -2398,6 +2511,7 @@ orbits:
   arclength: 14.456999999999985
   newton_iterations: 2
 - parameter: 22.685879905751243
+  piece: 0
   frequency_hz: 22.6858799058
   initial_state: [-0.16861741530816235, -1.1344314247167502, 1.0148260522601769, 0.0]
   metrics:
@@ -2428,6 +2542,7 @@ orbits:
   arclength: 14.656999999999984
   newton_iterations: 2
 - parameter: 22.885800377780015
+  piece: 0
   frequency_hz: 22.8858003778
   initial_state: [-0.16386345139427586, -1.134427547686467, 0.9593604795175267, 0.0]
   metrics:
@@ -2458,6 +2573,7 @@ orbits:
   arclength: 14.856999999999983
   newton_iterations: 2
 - parameter: 23.085728744023697
+  piece: 0
   frequency_hz: 23.085728744
   initial_state: [-0.1593512575886534, -1.13442334241256, 0.9084078115052744, 0.0]
   metrics:
@@ -2488,6 +2604,7 @@ orbits:
   arclength: 15.056999999999983
   newton_iterations: 2
 - parameter: 23.28566401075015
+  piece: 0
   frequency_hz: 23.2856640108
   initial_state: [-0.15506164820985627, -1.1344187901893714, 0.8614725198249131, 0.0]
   metrics:
@@ -2518,6 +2635,7 @@ orbits:
   arclength: 15.256999999999982
   newton_iterations: 2
 - parameter: 23.48560533711468
+  piece: 0
   frequency_hz: 23.4856053371
   initial_state: [-0.15097757192049405, -1.1344138716537058, 0.8181278395038011, 0.0]
   metrics:
@@ -2548,6 +2666,7 @@ orbits:
   arclength: 15.456999999999981
   newton_iterations: 2
 - parameter: 23.685552007323246
+  piece: 0
   frequency_hz: 23.6855520073
   initial_state: [-0.1470838047963678, -1.1344085667724504, 0.7780042542351866, 0.0]
   metrics:
@@ -2578,6 +2697,7 @@ orbits:
   arclength: 15.65699999999998
   newton_iterations: 2
 - parameter: 23.885503408633852
+  piece: 0
   frequency_hz: 23.8855034086
   initial_state: [-0.14336669721164433, -1.1344028548301044, 0.7407802309843103, 0.0]
   metrics:
@@ -2608,6 +2728,7 @@ orbits:
   arclength: 15.85699999999998
   newton_iterations: 2
 - parameter: 24.0
+  piece: 0
   frequency_hz: 24.0
   initial_state: [-0.14131298132610898, -1.1343993925842326, 0.7206608139011079, 0.0]
   metrics:

@@ -1,7 +1,7 @@
 format: thorax-ocp-result/1
 name: sweep_case_a
-status: {success: true, message: 'branch traced from 5 to 15: 193 points (173 unverified, 20 verified),
-    9 folds', code: complete}
+status: {success: true, message: '212 points on 4 pieces (182 unverified, 30 verified), 11 folds, 0 jumps,
+    0 hysteresis bands, 11 micro-folds', code: complete}
 problem:
   format: thorax-ocp/1
   name: sweep_case_a
@@ -29,7 +29,7 @@ problem:
   verification: {periodicity_tolerance: 0.05, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: sweep, parameter: frequency_hz, start: 5.0, stop: 15.0, step: 0.05, min_step: 1.0e-05,
     max_step: 0.5, scale: null, max_points: 1500, newton_tolerance: 1.0e-09, max_newton_iterations: 10,
-    target_newton_iterations: 6, verify: special, samples: 0, startup: false}
+    target_newton_iterations: 6, verify: special, samples: 0, min_jump_deg: 5.0, startup: false}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -41,36 +41,38 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.027677400001266506
+    solve_time_s: 0.027695524997398024
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.05087294800068776
+    total_time_s: 0.05137279400150874
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.0068114339992462
+    time_s: 1.2061567199998535
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
-    points: 193
-    continuation_time_s: 1.0068434849999903
-    start_time_s: 0.08319658800064644
+    points: 212
+    pieces: 4
+    continuation_time_s: 1.20621776400003
+    start_time_s: 0.12642261700239033
     start: harmonic balance + CVODES cycles
-    verification_time_s: 2.975271408999106
-    total_time_s: 4.065311481999743
+    verification_time_s: 4.457336961997498
+    walk_time_s: 2.5760235040033876
+    total_time_s: 8.366000847003306
     retraced_folds: []
+    first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15382156600026065
+  build_time_s: 0.16863801200088346
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
-    variational_ode: compiled}
-  wall_time_s: 4.224203511999804
-  date: '2026-12-17T18:29:32Z'
+    model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 8.538278403997538
+  date: '2026-12-17T21:17:28Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 193
+  points: 212
   special_points:
   - kind: fold
     parameter: 12.114428183706062
@@ -261,15 +263,180 @@ sweep:
     - [0.15042270534818358, 0.0]
     - [2.468872177732994e-07, 0.0]
     periodicity_residual: 0.0031397551967095555
+  - kind: fold
+    parameter: 13.380516524515299
+    frequency_hz: 13.3805165245
+    between_points: [200, 201]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 62.55125290971028
+    mean_lift_gf: 4.723422500164888
+    aero_power_W: 0.20758174973411683
+    collocation_multipliers:
+    - [0.9999363597133708, 0.0]
+    - [0.21282718331294254, 0.0]
+    - [0.07202181685254438, 0.0]
+    - [1.3445041421890027e-07, 0.0]
+    floquet_multipliers:
+    - [0.8975843041257241, 0.0]
+    - [0.21612014926561776, 0.0]
+    - [0.07784621009478501, 0.0]
+    - [2.169997245858845e-08, 0.0]
+    periodicity_residual: 0.0005408414900440208
+  - kind: fold
+    parameter: 13.41893634572193
+    frequency_hz: 13.4189363457
+    between_points: [203, 204]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 62.215497539889505
+    mean_lift_gf: 4.758320048531502
+    aero_power_W: 0.20649074945661414
+    collocation_multipliers:
+    - [1.000004556410962, 0.0]
+    - [0.11839357679348608, 0.08532510291838313]
+    - [0.11839357679348608, -0.08532510291838313]
+    - [7.363066723643427e-09, 0.0]
+    floquet_multipliers:
+    - [1.244349409416427, 0.0]
+    - [0.11819042049603562, 0.08048065520278821]
+    - [0.11819042049603562, -0.08048065520278821]
+    - [1.1784049227069102e-08, 0.0]
+    periodicity_residual: 0.005407797668909395
   peaks:
     stroke_amplitude: {value_deg: 72.32486528624268, parameter: 11.308220312385759, frequency_hz: 11.30822031241177,
       stable: true}
     mean_lift: {value_gf: 5.102446923750236, parameter: 12.55949823776422, frequency_hz: 12.559498237772683,
       stable: true}
   jumps: []
-  hysteresis_band: null
+  hysteresis_band: []
+  micro_folds:
+  - {from: 12.098751373221448, to: 12.115375775205761, reason: micro_fold, sweep: increasing, span_deg: 0.09644873749501698}
+  - {from: 12.822989548736956, to: 12.847539022783739, reason: micro_fold, sweep: increasing, span_deg: 0.19757374535443673}
+  - {from: 13.398218925026201, to: 13.448218925026202, reason: micro_fold, sweep: increasing, span_deg: 0.4934622597748007}
+  - {from: 13.921352898608832, to: 13.989565939480588, reason: micro_fold, sweep: increasing, span_deg: 0.7398598333576474}
+  - {from: 14.5331642197784, to: 14.62615731386289, reason: micro_fold, sweep: increasing, span_deg: 1.0100845848526867}
+  - {from: 14.376174971952027, to: 14.609738912991178, reason: micro_fold, sweep: decreasing, span_deg: 2.2823170394042034}
+  - {from: 13.886332844206592, to: 13.975015673621852, reason: micro_fold, sweep: decreasing, span_deg: 0.8156746687040074}
+  - {from: 13.496836827916038, to: 13.546836827916039, reason: micro_fold, sweep: decreasing, span_deg: 0.4834190675668037}
+  - {from: 13.330516524515298, to: 13.38255330026753, reason: micro_fold, sweep: decreasing, span_deg: 0.39808041179996784}
+  - {from: 12.814555434588526, to: 12.847327838713817, reason: micro_fold, sweep: decreasing, span_deg: 0.18885246849983012}
+  - {from: 12.069539762135454, to: 12.114022813941904, reason: micro_fold, sweep: decreasing, span_deg: 0.11751606848763964}
+  unstable_stretches: []
+  gaps: []
+  pieces:
+  - method: continuation
+    status: complete
+    message: branch traced from 5 to 15
+    points: [0, 192]
+    from: 5.0
+    to: 15.0
+  - method: continuation
+    status: stopped
+    message: met a traced piece at 13.6659
+    points: [193, 196]
+    from: 13.448218925026202
+    to: 13.665880142553373
+  - method: continuation
+    status: stopped
+    message: met a traced piece at 13.3915
+    points: [197, 207]
+    from: 13.38255330026753
+    to: 13.448218925026202
+  - method: continuation
+    status: stopped
+    message: met a traced piece at 13.2301
+    points: [208, 211]
+    from: 13.230108397609387
+    to: 13.330516524515298
+  walks:
+    increasing:
+    - from: 5.0
+      to: 12.11356623506933
+      piece: 0
+      method: continuation
+      points: [0, 102]
+    - from: 12.110856746623801
+      to: 12.845272641502394
+      piece: 0
+      method: continuation
+      points: [109, 130]
+    - from: 12.83733305942813
+      to: 13.398218925026201
+      piece: 0
+      method: continuation
+      points: [139, 150]
+    - from: 13.448218925026202
+      to: 13.665880142553373
+      piece: 1
+      method: continuation
+      points: [193, 196]
+    - from: 13.622683525333663
+      to: 13.961465480167028
+      piece: 0
+      method: continuation
+      points: [152, 155]
+    - from: 13.962949233305112
+      to: 14.609738912991178
+      piece: 0
+      method: continuation
+      points: [167, 174]
+    - from: 14.59004301699488
+      to: 15.0
+      piece: 0
+      method: continuation
+      points: [185, 192]
+    decreasing:
+    - from: 14.533826484315673
+      to: 15.0
+      piece: 0
+      method: continuation
+      points: [179, 192]
+    - from: 13.921352898608832
+      to: 14.572186652509188
+      piece: 0
+      method: continuation
+      points: [161, 173]
+    - from: 13.546836827916039
+      to: 13.961465480167028
+      piece: 0
+      method: continuation
+      points: [151, 155]
+    - from: 13.448218925026202
+      to: 13.497573722106544
+      piece: 1
+      method: continuation
+      points: [193, 194]
+    - from: 13.38255330026753
+      to: 13.448218925026202
+      piece: 2
+      method: continuation
+      points: [197, 200]
+    - from: 13.230108397609387
+      to: 13.330516524515298
+      piece: 3
+      method: continuation
+      points: [208, 211]
+    - from: 12.822989548736956
+      to: 13.257828096870789
+      piece: 0
+      method: continuation
+      points: [135, 147]
+    - from: 12.106385043589574
+      to: 12.836673634009573
+      piece: 0
+      method: continuation
+      points: [107, 129]
+    - from: 5.0
+      to: 12.11356623506933
+      piece: 0
+      method: continuation
+      points: [0, 102]
 orbits:
 - parameter: 5.0
+  piece: 0
   frequency_hz: 5.0
   initial_state: [0.5899598028059391, 0.10220760768081678, 1.4582748878255791, 36.31082007757572]
   metrics:
@@ -304,6 +471,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 1
 - parameter: 5.036853758376266
+  piece: 0
   frequency_hz: 5.03685375838
   initial_state: [0.5930065367106083, 0.09285823527365217, 1.3404349754040512, 38.12923640436235]
   metrics:
@@ -338,6 +506,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 2
 - parameter: 5.095765721984053
+  piece: 0
   frequency_hz: 5.09576572198
   initial_state: [0.5981498557562194, 0.07385823843845989, 1.2061588891516601, 40.873655460153074]
   metrics:
@@ -372,6 +541,7 @@ orbits:
   arclength: 0.13
   newton_iterations: 2
 - parameter: 5.19104630975587
+  piece: 0
   frequency_hz: 5.19104630976
   initial_state: [0.6066257846161429, 0.03553360235613382, 1.136525417615214, 44.6706568082602]
   metrics:
@@ -406,6 +576,7 @@ orbits:
   arclength: 0.258
   newton_iterations: 2
 - parameter: 5.349474751638862
+  piece: 0
   frequency_hz: 5.34947475164
   initial_state: [0.6196052285042971, -0.03602980238884347, 1.3505360559708535, 49.026005902828]
   metrics:
@@ -440,6 +611,7 @@ orbits:
   arclength: 0.4628000000000001
   newton_iterations: 2
 - parameter: 5.622108037989799
+  piece: 0
   frequency_hz: 5.62210803799
   initial_state: [0.6375863431327157, -0.14903291526919815, 2.1678329967122982, 52.64348865050098]
   metrics:
@@ -474,6 +646,7 @@ orbits:
   arclength: 0.7904800000000003
   newton_iterations: 3
 - parameter: 6.000436734829422
+  piece: 0
   frequency_hz: 6.00043673483
   initial_state: [0.6587888717319146, -0.271932395779427, 3.4249287312378454, 54.7926532524756]
   metrics:
@@ -508,6 +681,7 @@ orbits:
   arclength: 1.2164640000000004
   newton_iterations: 3
 - parameter: 6.4612985872095425
+  piece: 0
   frequency_hz: 6.46129858721
   initial_state: [0.6867466420497469, -0.39187741754022587, 4.838611637594486, 56.6984951061128]
   metrics:
@@ -542,6 +716,7 @@ orbits:
   arclength: 1.7164640000000004
   newton_iterations: 3
 - parameter: 6.695024527475541
+  piece: 0
   frequency_hz: 6.69502452748
   initial_state: [0.7034150243147729, -0.4467985443902685, 5.526614094852557, 57.68930304810653]
   metrics:
@@ -576,6 +751,7 @@ orbits:
   arclength: 1.9664640000000004
   newton_iterations: 2
 - parameter: 6.788888967236798
+  piece: 0
   frequency_hz: 6.78888896724
   initial_state: [0.7107938777037764, -0.46875994764250395, 5.812618525059319, 58.09180644383772]
   metrics:
@@ -610,6 +786,7 @@ orbits:
   arclength: 2.0664640000000003
   newton_iterations: 2
 - parameter: 6.82618882708906
+  piece: 0
   frequency_hz: 6.82618882709
   initial_state: [0.7139873865563537, -0.47859339670693457, 5.950233864634091, 58.23806123349653]
   metrics:
@@ -644,6 +821,7 @@ orbits:
   arclength: 2.1064640000000003
   newton_iterations: 2
 - parameter: 6.835926911229496
+  piece: 0
   frequency_hz: 6.83592691123
   initial_state: [0.7173345253431219, -0.49556480280557075, 6.271471371302468, 58.1841202658801]
   metrics:
@@ -678,6 +856,7 @@ orbits:
   arclength: 2.1384640000000004
   newton_iterations: 8
 - parameter: 6.837953389420652
+  piece: 0
   frequency_hz: 6.83795338942
   initial_state: [0.7181782342311036, -0.499065272458197, 6.337917170915251, 58.191149933350566]
   metrics:
@@ -712,6 +891,7 @@ orbits:
   arclength: 2.1576640000000005
   newton_iterations: 8
 - parameter: 6.839538416878828
+  piece: 0
   frequency_hz: 6.83953841688
   initial_state: [0.7186726312763166, -0.5009582989261786, 6.373295527671302, 58.19916858999647]
   metrics:
@@ -746,6 +926,7 @@ orbits:
   arclength: 2.1691840000000004
   newton_iterations: 2
 - parameter: 6.842871933681227
+  piece: 0
   frequency_hz: 6.84287193368
   initial_state: [0.7195513981415205, -0.5041210704598954, 6.431711444615446, 58.21807664214292]
   metrics:
@@ -780,6 +961,7 @@ orbits:
   arclength: 2.1876160000000002
   newton_iterations: 2
 - parameter: 6.850223639616785
+  piece: 0
   frequency_hz: 6.85022363962
   initial_state: [0.7211741334091861, -0.5094978542191011, 6.529580768248259, 58.26218097834459]
   metrics:
@@ -814,6 +996,7 @@ orbits:
   arclength: 2.2171072
   newton_iterations: 2
 - parameter: 6.86691343896604
+  piece: 0
   frequency_hz: 6.86691343897
   initial_state: [0.7242742086092279, -0.5187520156669763, 6.6956114919707375, 58.36139090238318]
   metrics:
@@ -848,6 +1031,7 @@ orbits:
   arclength: 2.26429312
   newton_iterations: 2
 - parameter: 6.9044004191355715
+  piece: 0
   frequency_hz: 6.90440041914
   initial_state: [0.7302805960561167, -0.534673608941147, 6.98000918437299, 58.5613874351969]
   metrics:
@@ -882,6 +1066,7 @@ orbits:
   arclength: 2.339790592
   newton_iterations: 2
 - parameter: 6.983463718930367
+  piece: 0
   frequency_hz: 6.98346371893
   initial_state: [0.741652074083866, -0.561327728820529, 7.467466671578285, 58.87768183293249]
   metrics:
@@ -916,6 +1101,7 @@ orbits:
   arclength: 2.4605865472
   newton_iterations: 2
 - parameter: 7.136593621514679
+  piece: 0
   frequency_hz: 7.13659362151
   initial_state: [0.7619944402842432, -0.6031935080295366, 8.313716103732737, 58.997869370750315]
   metrics:
@@ -950,6 +1136,7 @@ orbits:
   arclength: 2.6538600755200004
   newton_iterations: 3
 - parameter: 7.163804149881628
+  piece: 0
   frequency_hz: 7.16380414988
   initial_state: [0.764708734431319, -0.6082013594745774, 8.463643995438941, 58.70219317944133]
   metrics:
@@ -984,6 +1171,7 @@ orbits:
   arclength: 2.6852670238720004
   newton_iterations: 3
 - parameter: 7.17935042597697
+  piece: 0
   frequency_hz: 7.17935042598
   initial_state: [0.7650441520005007, -0.6091746855747008, 8.560234358200752, 58.13079571071196]
   metrics:
@@ -1018,6 +1206,7 @@ orbits:
   arclength: 2.7056815403008003
   newton_iterations: 5
 - parameter: 7.19461436854317
+  piece: 0
   frequency_hz: 7.19461436854
   initial_state: [0.7645202985478189, -0.6106070719156067, 8.683216025774238, 57.26580606626903]
   metrics:
@@ -1052,6 +1241,7 @@ orbits:
   arclength: 2.7322204116582403
   newton_iterations: 5
 - parameter: 7.21596940000212
+  piece: 0
   frequency_hz: 7.2159694
   initial_state: [0.7644984597058959, -0.6161653475192809, 8.879051584573828, 56.2652318440227]
   metrics:
@@ -1086,6 +1276,7 @@ orbits:
   arclength: 2.766720944422912
   newton_iterations: 8
 - parameter: 7.227121460308164
+  piece: 0
   frequency_hz: 7.22712146031
   initial_state: [0.7647668180294349, -0.6200252077657454, 8.986142287752024, 55.83129381332839]
   metrics:
@@ -1120,6 +1311,7 @@ orbits:
   arclength: 2.7874212640817153
   newton_iterations: 4
 - parameter: 7.241963237872361
+  piece: 0
   frequency_hz: 7.24196323787
   initial_state: [0.7653202413627385, -0.6255620964120745, 9.125739986644712, 55.33766173644901]
   metrics:
@@ -1154,6 +1346,7 @@ orbits:
   arclength: 2.8143316796381597
   newton_iterations: 6
 - parameter: 7.258335477746831
+  piece: 0
   frequency_hz: 7.25833547775
   initial_state: [0.7661043705281156, -0.6324082115476718, 9.289093098787443, 54.8292540620405]
   metrics:
@@ -1188,6 +1381,7 @@ orbits:
   arclength: 2.841242095194604
   newton_iterations: 2
 - parameter: 7.285737858001869
+  piece: 0
   frequency_hz: 7.285737858
   initial_state: [0.7677459303793784, -0.6446921882536807, 9.56731364346359, 54.09004349034336]
   metrics:
@@ -1222,6 +1416,7 @@ orbits:
   arclength: 2.884298760084915
   newton_iterations: 2
 - parameter: 7.331982783901586
+  piece: 0
   frequency_hz: 7.3319827839
   initial_state: [0.7711705089489634, -0.6666555549853084, 10.045383167126467, 53.06918753565779]
   metrics:
@@ -1256,6 +1451,7 @@ orbits:
   arclength: 2.953189423909412
   newton_iterations: 2
 - parameter: 7.410483700324246
+  piece: 0
   frequency_hz: 7.41048370032
   initial_state: [0.7782392760427932, -0.7050272539830613, 10.872165516762825, 51.76640042288719]
   metrics:
@@ -1290,6 +1486,7 @@ orbits:
   arclength: 3.0634144860286074
   newton_iterations: 2
 - parameter: 7.54436273418859
+  piece: 0
   frequency_hz: 7.54436273419
   initial_state: [0.7927993589267666, -0.7689272031656162, 12.312204684521443, 50.33550131956022]
   metrics:
@@ -1324,6 +1521,7 @@ orbits:
   arclength: 3.23977458541932
   newton_iterations: 2
 - parameter: 7.7735942370849065
+  piece: 0
   frequency_hz: 7.77359423708
   initial_state: [0.8234041032859465, -0.8640695350716195, 14.851719030070841, 49.27461751863322]
   metrics:
@@ -1358,6 +1556,7 @@ orbits:
   arclength: 3.5219507444444598
   newton_iterations: 3
 - parameter: 7.813841262327198
+  piece: 0
   frequency_hz: 7.81384126233
   initial_state: [0.8287011688906719, -0.8730498126745755, 15.261150789686159, 49.12324511112196]
   metrics:
@@ -1392,6 +1591,7 @@ orbits:
   arclength: 3.567804370286045
   newton_iterations: 3
 - parameter: 7.82696085271549
+  piece: 0
   frequency_hz: 7.82696085272
   initial_state: [0.8294128706537867, -0.8691305809191019, 15.337866813249487, 48.90889828764232]
   metrics:
@@ -1426,6 +1626,7 @@ orbits:
   arclength: 3.58270679868456
   newton_iterations: 4
 - parameter: 7.8392036004722945
+  piece: 0
   frequency_hz: 7.83920360047
   initial_state: [0.8289129838807818, -0.8601809038806226, 15.366399872688008, 48.384983675779615]
   metrics:
@@ -1460,6 +1661,7 @@ orbits:
   arclength: 3.60207995560263
   newton_iterations: 5
 - parameter: 7.856496893400638
+  piece: 0
   frequency_hz: 7.8564968934
   initial_state: [0.8284460035939079, -0.852816173881574, 15.455446367659665, 47.50034359885567]
   metrics:
@@ -1494,6 +1696,7 @@ orbits:
   arclength: 3.627265059596121
   newton_iterations: 5
 - parameter: 7.881533154044232
+  piece: 0
   frequency_hz: 7.88153315404
   initial_state: [0.8286369663073769, -0.8502199461862736, 15.657281047054736, 46.28196233545198]
   metrics:
@@ -1528,6 +1731,7 @@ orbits:
   arclength: 3.660005694787659
   newton_iterations: 5
 - parameter: 7.915581298705371
+  piece: 0
   frequency_hz: 7.91558129871
   initial_state: [0.8297350877976896, -0.85379005859118, 16.001918530544284, 44.740072347914975]
   metrics:
@@ -1562,6 +1766,7 @@ orbits:
   arclength: 3.702568520536658
   newton_iterations: 7
 - parameter: 7.933779323398703
+  piece: 0
   frequency_hz: 7.9337793234
   initial_state: [0.830564604128268, -0.8575479991021114, 16.2036709897881, 43.96941475139097]
   metrics:
@@ -1596,6 +1801,7 @@ orbits:
   arclength: 3.728106215986058
   newton_iterations: 2
 - parameter: 7.9636754610637075
+  piece: 0
   frequency_hz: 7.96367546106
   initial_state: [0.8321879925686324, -0.8655158293573453, 16.554439984105958, 42.766736341593976]
   metrics:
@@ -1630,6 +1836,7 @@ orbits:
   arclength: 3.7689665287050973
   newton_iterations: 2
 - parameter: 8.012853518010104
+  piece: 0
   frequency_hz: 8.01285351801
   initial_state: [0.8353986069072689, -0.8818946850644068, 17.171944384947327, 40.932248568245456]
   metrics:
@@ -1664,6 +1871,7 @@ orbits:
   arclength: 3.8343430290555602
   newton_iterations: 2
 - parameter: 8.093585724160766
+  piece: 0
   frequency_hz: 8.09358572416
   initial_state: [0.8417664515854542, -0.91401848149562, 18.269121114218066, 38.244894816404724]
   metrics:
@@ -1698,6 +1906,7 @@ orbits:
   arclength: 3.938945429616301
   newton_iterations: 2
 - parameter: 8.225779226141634
+  piece: 0
   frequency_hz: 8.22577922614
   initial_state: [0.8545745561457849, -0.97336559971741, 20.237168001681283, 34.67172391788272]
   metrics:
@@ -1732,6 +1941,7 @@ orbits:
   arclength: 4.106309270513486
   newton_iterations: 2
 - parameter: 8.333734212332072
+  piece: 0
   frequency_hz: 8.33373421233
   initial_state: [0.8670309809101361, -1.0226661890727216, 21.976259535522974, 32.70398769769716]
   metrics:
@@ -1766,6 +1976,7 @@ orbits:
   arclength: 4.240200343231234
   newton_iterations: 2
 - parameter: 8.383735574123353
+  piece: 0
   frequency_hz: 8.38373557412
   initial_state: [0.8716085487265611, -1.026861336362149, 22.652075416962855, 33.09900593230101]
   metrics:
@@ -1800,6 +2011,7 @@ orbits:
   arclength: 4.293756772318334
   newton_iterations: 5
 - parameter: 8.394219286620176
+  piece: 0
   frequency_hz: 8.39421928662
   initial_state: [0.8710818981562496, -1.0162191402887837, 22.68581080213555, 33.284634862471634]
   metrics:
@@ -1834,6 +2046,7 @@ orbits:
   arclength: 4.311162611771641
   newton_iterations: 4
 - parameter: 8.410853459683686
+  piece: 0
   frequency_hz: 8.41085345968
   initial_state: [0.8707011239700231, -1.0068826896515275, 22.807510411757008, 32.93297431030233]
   metrics:
@@ -1868,6 +2081,7 @@ orbits:
   arclength: 4.33379020306094
   newton_iterations: 4
 - parameter: 8.434385821436457
+  piece: 0
   frequency_hz: 8.43438582144
   initial_state: [0.8707424636583213, -1.0012743584345585, 23.0513214332254, 32.03458504914258]
   metrics:
@@ -1902,6 +2116,7 @@ orbits:
   arclength: 4.36320607173703
   newton_iterations: 4
 - parameter: 8.465715466609398
+  piece: 0
   frequency_hz: 8.46571546661
   initial_state: [0.8713269619947938, -1.0000007838662768, 23.440488385424832, 30.58840502189329]
   metrics:
@@ -1936,6 +2151,7 @@ orbits:
   arclength: 4.401446701015946
   newton_iterations: 6
 - parameter: 8.493964641105512
+  piece: 0
   frequency_hz: 8.49396464111
   initial_state: [0.8721618528950472, -1.0023050705505943, 23.820197826459975, 29.250359077302654]
   metrics:
@@ -1970,6 +2186,7 @@ orbits:
   arclength: 4.439687330294862
   newton_iterations: 4
 - parameter: 8.531696982036625
+  piece: 0
   frequency_hz: 8.53169698204
   initial_state: [0.8735097880256121, -1.0085723068642107, 24.376351183382873, 27.43353431132726]
   metrics:
@@ -2004,6 +2221,7 @@ orbits:
   arclength: 4.489400148357452
   newton_iterations: 2
 - parameter: 8.593479742636402
+  piece: 0
   frequency_hz: 8.59347974264
   initial_state: [0.8761831759032522, -1.0234893399450145, 25.35629618470444, 24.489636326900516]
   metrics:
@@ -2038,6 +2256,7 @@ orbits:
   arclength: 4.568940657257598
   newton_iterations: 2
 - parameter: 8.694174811910724
+  piece: 0
   frequency_hz: 8.69417481191
   initial_state: [0.8814123888158605, -1.0551434687571157, 27.099033018791904, 19.90736066096334]
   metrics:
@@ -2072,6 +2291,7 @@ orbits:
   arclength: 4.696205471497831
   newton_iterations: 2
 - parameter: 8.869748690320913
+  piece: 0
   frequency_hz: 8.86974869032
   initial_state: [0.890627628983151, -1.1014446505273565, 30.28141171397732, 17.492577504274912]
   metrics:
@@ -2106,6 +2326,7 @@ orbits:
   arclength: 4.899829174282203
   newton_iterations: 8
 - parameter: 8.895756423604407
+  piece: 0
   frequency_hz: 8.8957564236
   initial_state: [0.8896262842959999, -1.0890923821809229, 30.576865495950056, 18.35315169997334]
   metrics:
@@ -2140,6 +2361,7 @@ orbits:
   arclength: 4.930372729699859
   newton_iterations: 7
 - parameter: 8.910527851265924
+  piece: 0
   frequency_hz: 8.91052785127
   initial_state: [0.889293341791966, -1.0856723659435947, 30.78357480968091, 18.129670654625386]
   metrics:
@@ -2174,6 +2396,7 @@ orbits:
   arclength: 4.948698862950453
   newton_iterations: 3
 - parameter: 8.930107736973653
+  piece: 0
   frequency_hz: 8.93010773697
   initial_state: [0.8889660415335634, -1.0830043821967874, 31.078070184761742, 17.567046503055302]
   metrics:
@@ -2208,6 +2431,7 @@ orbits:
   arclength: 4.972522836176224
   newton_iterations: 3
 - parameter: 8.955825379603555
+  piece: 0
   frequency_hz: 8.9558253796
   initial_state: [0.8886492676578515, -1.0815641920274541, 31.48898007690967, 16.58811203433014]
   metrics:
@@ -2242,6 +2466,7 @@ orbits:
   arclength: 5.003494001369727
   newton_iterations: 3
 - parameter: 8.989489491947236
+  piece: 0
   frequency_hz: 8.98948949195
   initial_state: [0.8882834058622765, -1.0819261838158687, 32.05963099065879, 15.122199811031603]
   metrics:
@@ -2276,6 +2501,7 @@ orbits:
   arclength: 5.043756516121281
   newton_iterations: 5
 - parameter: 9.030662663650794
+  piece: 0
   frequency_hz: 9.03066266365
   initial_state: [0.8879991875050446, -1.0846674836199597, 32.789095427789725, 13.103517690400958]
   metrics:
@@ -2310,6 +2536,7 @@ orbits:
   arclength: 5.096097785298301
   newton_iterations: 4
 - parameter: 9.084969100067749
+  piece: 0
   frequency_hz: 9.08496910007
   initial_state: [0.8876254510086626, -1.0908696565175264, 33.796901091758194, 10.365517038214072]
   metrics:
@@ -2344,6 +2571,7 @@ orbits:
   arclength: 5.164141435228427
   newton_iterations: 2
 - parameter: 9.173157527781147
+  piece: 0
   frequency_hz: 9.17315752778
   initial_state: [0.8869211545297913, -1.1047473346538719, 35.52583026170679, 5.819169420477851]
   metrics:
@@ -2378,6 +2606,7 @@ orbits:
   arclength: 5.273011275116629
   newton_iterations: 2
 - parameter: 9.328843068027235
+  piece: 0
   frequency_hz: 9.32884306803
   initial_state: [0.8838810646224203, -1.1330769302703603, 38.64206484677472, 5.482568233965785]
   metrics:
@@ -2412,6 +2641,7 @@ orbits:
   arclength: 5.447203018937752
   newton_iterations: 9
 - parameter: 9.351125709848832
+  piece: 0
   frequency_hz: 9.35112570985
   initial_state: [0.882210093125241, -1.12886914117849, 38.975845503596474, 8.283630749199812]
   metrics:
@@ -2446,6 +2676,7 @@ orbits:
   arclength: 5.47333178051092
   newton_iterations: 5
 - parameter: 9.38093192298763
+  piece: 0
   frequency_hz: 9.38093192299
   initial_state: [0.8801325472837304, -1.1247455372271697, 39.490630330432595, 9.072236205430151]
   metrics:
@@ -2480,6 +2711,7 @@ orbits:
   arclength: 5.507299170556039
   newton_iterations: 3
 - parameter: 9.41973860779968
+  piece: 0
   frequency_hz: 9.4197386078
   initial_state: [0.8774458788655191, -1.1212762529515907, 40.20246299718585, 8.870481635769373]
   metrics:
@@ -2514,6 +2746,7 @@ orbits:
   arclength: 5.5514567776146935
   newton_iterations: 4
 - parameter: 9.470116952203664
+  piece: 0
   frequency_hz: 9.4701169522
   initial_state: [0.8738383504236028, -1.1188381070769269, 41.1678621021118, 7.842142471096224]
   metrics:
@@ -2548,6 +2781,7 @@ orbits:
   arclength: 5.608861666790944
   newton_iterations: 4
 - parameter: 9.535541390488167
+  piece: 0
   frequency_hz: 9.53554139049
   initial_state: [0.8688807137859982, -1.1177412301640075, 42.4707061365704, 5.911793327965949]
   metrics:
@@ -2582,6 +2816,7 @@ orbits:
   arclength: 5.683488022720071
   newton_iterations: 6
 - parameter: 9.598495695149651
+  piece: 0
   frequency_hz: 9.59849569515
   initial_state: [0.8636137064995733, -1.1181002690444448, 43.76087769297292, 3.9769087278254998]
   metrics:
@@ -2616,6 +2851,7 @@ orbits:
   arclength: 5.758114378649197
   newton_iterations: 2
 - parameter: 9.70077855945331
+  piece: 0
   frequency_hz: 9.70077855945
   initial_state: [0.8539507335919174, -1.120019114118376, 45.91834144438763, 0.8305525049961385]
   metrics:
@@ -2650,6 +2886,7 @@ orbits:
   arclength: 5.8775165481358
   newton_iterations: 2
 - parameter: 9.784743625759067
+  piece: 0
   frequency_hz: 9.78474362576
   initial_state: [0.844903439607303, -1.122193189300197, 47.733864991566755, -1.7892203034655292]
   metrics:
@@ -2684,6 +2921,7 @@ orbits:
   arclength: 5.9730382837250815
   newton_iterations: 3
 - parameter: 9.817150231561467
+  piece: 0
   frequency_hz: 9.81715023156
   initial_state: [0.8408578190497152, -1.1242425172246209, 48.41706747951936, -3.972280327421233]
   metrics:
@@ -2718,6 +2956,7 @@ orbits:
   arclength: 6.004082847791598
   newton_iterations: 7
 - parameter: 9.833010890442512
+  piece: 0
   frequency_hz: 9.83301089044
   initial_state: [0.8386627473936326, -1.1249693782185257, 48.741730247246586, -4.645490790855219]
   metrics:
@@ -2752,6 +2991,7 @@ orbits:
   arclength: 6.0227095862315085
   newton_iterations: 4
 - parameter: 9.854654079967741
+  piece: 0
   frequency_hz: 9.85465407997
   initial_state: [0.8356424410987389, -1.125722175742616, 49.188969780628526, -5.338316831682501]
   metrics:
@@ -2786,6 +3026,7 @@ orbits:
   arclength: 6.046924346203391
   newton_iterations: 4
 - parameter: 9.88321530233579
+  piece: 0
   frequency_hz: 9.88321530234
   initial_state: [0.8315758437189303, -1.1265049484513994, 49.78285363361605, -6.0769040640700265]
   metrics:
@@ -2820,6 +3061,7 @@ orbits:
   arclength: 6.0784035341668385
   newton_iterations: 4
 - parameter: 9.920578996630447
+  piece: 0
   frequency_hz: 9.92057899663
   initial_state: [0.8260946277689661, -1.1272879807778236, 50.56312814661291, -6.86173995213958]
   metrics:
@@ -2854,6 +3096,7 @@ orbits:
   arclength: 6.119326478519321
   newton_iterations: 3
 - parameter: 9.969330800443474
+  piece: 0
   frequency_hz: 9.96933080044
   initial_state: [0.8186349845041399, -1.1279803008871716, 51.58394010440851, -7.646638000187146]
   metrics:
@@ -2888,6 +3131,7 @@ orbits:
   arclength: 6.172526306177548
   newton_iterations: 3
 - parameter: 10.03292241615199
+  piece: 0
   frequency_hz: 10.0329224162
   initial_state: [0.8083404151332177, -1.1284015133870853, 52.91660674711175, -8.295732040915842]
   metrics:
@@ -2922,6 +3166,7 @@ orbits:
   arclength: 6.241686082133243
   newton_iterations: 3
 - parameter: 10.115926238215636
+  piece: 0
   frequency_hz: 10.1159262382
   initial_state: [0.7939009943123785, -1.1282720727712787, 54.651570711123874, -8.481366132106391]
   metrics:
@@ -2956,6 +3201,7 @@ orbits:
   arclength: 6.3315937908756466
   newton_iterations: 4
 - parameter: 10.224434943877348
+  piece: 0
   frequency_hz: 10.2244349439
   initial_state: [0.7732790582751738, -1.1273258805904922, 56.89770699326525, -7.413734119131762]
   metrics:
@@ -2990,6 +3236,7 @@ orbits:
   arclength: 6.4484738122407705
   newton_iterations: 6
 - parameter: 10.333866605880255
+  piece: 0
   frequency_hz: 10.3338666059
   initial_state: [0.7504894738483364, -1.126191903321635, 59.12723252566215, -4.645491970312456]
   metrics:
@@ -3024,6 +3271,7 @@ orbits:
   arclength: 6.5653538336058945
   newton_iterations: 5
 - parameter: 10.483936852656495
+  piece: 0
   frequency_hz: 10.4839368527
   initial_state: [0.7167862283029788, -1.1261088117296545, 62.09059204761329, -1.586922389699302]
   metrics:
@@ -3058,6 +3306,7 @@ orbits:
   arclength: 6.7172978613805565
   newton_iterations: 8
 - parameter: 10.573821687660194
+  piece: 0
   frequency_hz: 10.5738216877
   initial_state: [0.6947808217442838, -1.1264946995587692, 63.742276281863724, 2.9638546591378945]
   metrics:
@@ -3092,6 +3341,7 @@ orbits:
   arclength: 6.808464278045354
   newton_iterations: 4
 - parameter: 10.68964152961895
+  piece: 0
   frequency_hz: 10.6896415296
   initial_state: [0.6645862823469801, -1.1297000854200365, 65.81137751642572, 12.547224606187651]
   metrics:
@@ -3126,6 +3376,7 @@ orbits:
   arclength: 6.92698061970959
   newton_iterations: 8
 - parameter: 10.758685072224937
+  piece: 0
   frequency_hz: 10.7586850722
   initial_state: [0.6457385690652868, -1.134105209712413, 67.00729656637853, 19.963914276215963]
   metrics:
@@ -3160,6 +3411,7 @@ orbits:
   arclength: 6.998090424708131
   newton_iterations: 4
 - parameter: 10.848333243058184
+  piece: 0
   frequency_hz: 10.8483332431
   initial_state: [0.6204355446368034, -1.1413790791000438, 68.82444770654863, 14.959220064830449]
   metrics:
@@ -3194,6 +3446,7 @@ orbits:
   arclength: 7.090533171206236
   newton_iterations: 5
 - parameter: 10.964494911380601
+  piece: 0
   frequency_hz: 10.9644949114
   initial_state: [0.5858613486635581, -1.1398224664738368, 71.57114905751894, -20.948736789469855]
   metrics:
@@ -3228,6 +3481,7 @@ orbits:
   arclength: 7.210708741653771
   newton_iterations: 4
 - parameter: 11.119613652148635
+  piece: 0
   frequency_hz: 11.1196136521
   initial_state: [0.5371042180722008, -1.1260503717259067, 73.89404317709224, -11.380163707681403]
   metrics:
@@ -3262,6 +3516,7 @@ orbits:
   arclength: 7.366936983235567
   newton_iterations: 7
 - parameter: 11.211855588892394
+  piece: 0
   frequency_hz: 11.2118555889
   initial_state: [0.5072408374176307, -1.1242970060226145, 75.08395370732559, 3.2399308820756807]
   metrics:
@@ -3296,6 +3551,7 @@ orbits:
   arclength: 7.460673928184645
   newton_iterations: 3
 - parameter: 11.331225632674627
+  piece: 0
   frequency_hz: 11.3312256327
   initial_state: [0.467695851560216, -1.1327075331247918, 76.5264555725278, 26.985223036446452]
   metrics:
@@ -3330,6 +3586,7 @@ orbits:
   arclength: 7.582531956618445
   newton_iterations: 6
 - parameter: 11.449919224609026
+  piece: 0
   frequency_hz: 11.4499192246
   initial_state: [0.4274310185576143, -1.1470863701504173, 78.76125025653582, 4.4395333646868105]
   metrics:
@@ -3364,6 +3621,7 @@ orbits:
   arclength: 7.704389985052246
   newton_iterations: 8
 - parameter: 11.516142233095822
+  piece: 0
   frequency_hz: 11.5161422331
   initial_state: [0.40434275211460635, -1.1425061587378047, 80.24620592566986, -30.640426043997397]
   metrics:
@@ -3398,6 +3656,7 @@ orbits:
   arclength: 7.777504802112526
   newton_iterations: 4
 - parameter: 11.605862283612943
+  piece: 0
   frequency_hz: 11.6058622836
   initial_state: [0.37270118434716143, -1.1279226390570243, 81.19288462837318, -28.96078172293052]
   metrics:
@@ -3432,6 +3691,7 @@ orbits:
   arclength: 7.872554064290891
   newton_iterations: 7
 - parameter: 11.659847705431735
+  piece: 0
   frequency_hz: 11.6598477054
   initial_state: [0.35347781725091937, -1.1216784294727176, 81.57266914760746, -18.614792173128503]
   metrics:
@@ -3466,6 +3726,7 @@ orbits:
   arclength: 7.92958362159791
   newton_iterations: 6
 - parameter: 11.714942374939058
+  piece: 0
   frequency_hz: 11.7149423749
   initial_state: [0.3338210699588247, -1.1182214346053814, 81.93412632157347, -6.612300198143338]
   metrics:
@@ -3500,6 +3761,7 @@ orbits:
   arclength: 7.986613178904929
   newton_iterations: 2
 - parameter: 11.802380340106026
+  piece: 0
   frequency_hz: 11.8023803401
   initial_state: [0.302565427824819, -1.1199824693763094, 82.45998783820467, 15.539393612939788]
   metrics:
@@ -3534,6 +3796,7 @@ orbits:
   arclength: 8.077860470596159
   newton_iterations: 5
 - parameter: 11.85881593115385
+  piece: 0
   frequency_hz: 11.8588159312
   initial_state: [0.28233197188280135, -1.126765268759991, 82.77478139584044, 31.891087094195328]
   metrics:
@@ -3568,6 +3831,7 @@ orbits:
   arclength: 8.137171210195458
   newton_iterations: 6
 - parameter: 11.911642119693951
+  piece: 0
   frequency_hz: 11.9116421197
   initial_state: [0.26335293497641704, -1.1374969606275398, 83.08143834219055, 47.200535224124444]
   metrics:
@@ -3602,6 +3866,7 @@ orbits:
   arclength: 8.196481949794757
   newton_iterations: 7
 - parameter: 11.939260809612716
+  piece: 0
   frequency_hz: 11.9392608096
   initial_state: [0.2534007302681475, -1.1442152575517293, 83.44544276173212, 44.53028116828991]
   metrics:
@@ -3636,6 +3901,7 @@ orbits:
   arclength: 8.232068393554338
   newton_iterations: 4
 - parameter: 11.975250983182283
+  piece: 0
   frequency_hz: 11.9752509832
   initial_state: [0.24033765543505037, -1.1508851231943056, 84.20860813251349, 23.181406989113654]
   metrics:
@@ -3670,6 +3936,7 @@ orbits:
   arclength: 8.27833077044179
   newton_iterations: 5
 - parameter: 12.021339166023598
+  piece: 0
   frequency_hz: 12.021339166
   initial_state: [0.22334940260719036, -1.1513300628043315, 85.36682990457578, -20.65362309926318]
   metrics:
@@ -3704,6 +3971,7 @@ orbits:
   arclength: 8.338471860395481
   newton_iterations: 6
 - parameter: 12.069539762135454
+  piece: 0
   frequency_hz: 12.0695397621
   initial_state: [0.20522564889298103, -1.1404864562764125, 86.20979537081719, -53.13488219175262]
   metrics:
@@ -3738,6 +4006,7 @@ orbits:
   arclength: 8.398612950349172
   newton_iterations: 6
 - parameter: 12.11356623506933
+  piece: 0
   frequency_hz: 12.1135662351
   initial_state: [0.18784096861509247, -1.124534116407895, 86.21868478172362, -46.1740829921447]
   metrics:
@@ -3772,6 +4041,7 @@ orbits:
   arclength: 8.458754040302862
   newton_iterations: 10
 - parameter: 12.114022813941904
+  piece: 0
   frequency_hz: 12.1140228139
   initial_state: [0.1873732768621208, -1.1233484857837475, 86.19162692609733, -45.11418197678962]
   metrics:
@@ -3806,6 +4076,7 @@ orbits:
   arclength: 8.463264622049389
   newton_iterations: 4
 - parameter: 12.11107974882226
+  piece: 0
   frequency_hz: 12.1110797488
   initial_state: [0.18811273514197496, -1.1227851015037311, 86.15867826503205, -44.59354721406062]
   metrics:
@@ -3840,6 +4111,7 @@ orbits:
   arclength: 8.469128378319873
   newton_iterations: 3
 - parameter: 12.105795602540857
+  piece: 0
   frequency_hz: 12.1057956025
   initial_state: [0.18966956070936397, -1.12252400245709, 86.11701509094328, -44.34458814121822]
   metrics:
@@ -3874,6 +4146,7 @@ orbits:
   arclength: 8.476751261471502
   newton_iterations: 3
 - parameter: 12.098751373221448
+  piece: 0
   frequency_hz: 12.0987513732
   initial_state: [0.19179058144994593, -1.122139176946674, 86.0547855021307, -43.97374578517866]
   metrics:
@@ -3908,6 +4181,7 @@ orbits:
   arclength: 8.486661009568621
   newton_iterations: 4
 - parameter: 12.106385043589574
+  piece: 0
   frequency_hz: 12.1063850436
   initial_state: [0.18884547225911597, -1.1195045085092377, 86.02059906324652, -41.304398891753834]
   metrics:
@@ -3942,6 +4216,7 @@ orbits:
   arclength: 8.489881677700184
   newton_iterations: 9
 - parameter: 12.10807940226226
+  piece: 0
   frequency_hz: 12.1080794023
   initial_state: [0.18821488766139094, -1.119031924403604, 86.01547499559305, -40.813901180133804]
   metrics:
@@ -3976,6 +4251,7 @@ orbits:
   arclength: 8.491814078579123
   newton_iterations: 2
 - parameter: 12.110856746623801
+  piece: 0
   frequency_hz: 12.1108567466
   initial_state: [0.18719282398458606, -1.1183262406737264, 86.00920125286056, -40.06549242444423]
   metrics:
@@ -4010,6 +4286,7 @@ orbits:
   arclength: 8.494905919985424
   newton_iterations: 2
 - parameter: 12.115375775205761
+  piece: 0
   frequency_hz: 12.1153757752
   initial_state: [0.18554688230852867, -1.117281556787299, 86.00187720535057, -38.91983407677535]
   metrics:
@@ -4044,6 +4321,7 @@ orbits:
   arclength: 8.499852866235505
   newton_iterations: 2
 - parameter: 12.122679045821354
+  piece: 0
   frequency_hz: 12.1226790458
   initial_state: [0.18290904151231743, -1.1157484530785677, 85.99349661064697, -37.14770742399855]
   metrics:
@@ -4078,6 +4356,7 @@ orbits:
   arclength: 8.507767980235636
   newton_iterations: 2
 - parameter: 12.134426992562918
+  piece: 0
   frequency_hz: 12.1344269926
   initial_state: [0.178693189576882, -1.1135354014046173, 85.98378652413689, -34.36414387860995]
   metrics:
@@ -4112,6 +4391,7 @@ orbits:
   arclength: 8.520432162635846
   newton_iterations: 2
 - parameter: 12.153255929540778
+  piece: 0
   frequency_hz: 12.1532559295
   initial_state: [0.17197144494070846, -1.1104549997478175, 85.97127483856882, -29.903215310922032]
   metrics:
@@ -4146,6 +4426,7 @@ orbits:
   arclength: 8.54069485447618
   newton_iterations: 2
 - parameter: 12.183348152478471
+  piece: 0
   frequency_hz: 12.1833481525
   initial_state: [0.1613432443869451, -1.1064782756621403, 85.9493480616333, -22.6103196132451]
   metrics:
@@ -4180,6 +4461,7 @@ orbits:
   arclength: 8.573115161420718
   newton_iterations: 5
 - parameter: 12.22237035070027
+  piece: 0
   frequency_hz: 12.2223703507
   initial_state: [0.14758934885840752, -1.1031068031938966, 85.92027243404083, -12.626363376015629]
   metrics:
@@ -4214,6 +4496,7 @@ orbits:
   arclength: 8.615261560448616
   newton_iterations: 2
 - parameter: 12.28437659349684
+  piece: 0
   frequency_hz: 12.2843765935
   initial_state: [0.12594160442619332, -1.1018238917565002, 85.85985588734468, 4.528382861127267]
   metrics:
@@ -4248,6 +4531,7 @@ orbits:
   arclength: 8.682695798893253
   newton_iterations: 2
 - parameter: 12.382256226789341
+  piece: 0
   frequency_hz: 12.3822562268
   initial_state: [0.09217302993232906, -1.1108482726730777, 85.7146934461004, 35.23474158990651]
   metrics:
@@ -4282,6 +4566,7 @@ orbits:
   arclength: 8.790590580404672
   newton_iterations: 5
 - parameter: 12.445293296149094
+  piece: 0
   frequency_hz: 12.4452932961
   initial_state: [0.07072005894109887, -1.124627782740916, 85.60575004206254, 57.27103877619697]
   metrics:
@@ -4316,6 +4601,7 @@ orbits:
   arclength: 8.860722188387093
   newton_iterations: 6
 - parameter: 12.502976203690734
+  piece: 0
   frequency_hz: 12.5029762037
   initial_state: [0.051294198868375045, -1.1427515962466739, 85.61889826266516, 72.40571579669312]
   metrics:
@@ -4350,6 +4636,7 @@ orbits:
   arclength: 8.930853796369515
   newton_iterations: 7
 - parameter: 12.530578117046227
+  piece: 0
   frequency_hz: 12.530578117
   initial_state: [0.041997509327162987, -1.15157404871168, 85.96185933942263, 60.80137217200741]
   metrics:
@@ -4384,6 +4671,7 @@ orbits:
   arclength: 8.972932761158969
   newton_iterations: 3
 - parameter: 12.566456615086352
+  piece: 0
   frequency_hz: 12.5664566151
   initial_state: [0.029876402462118482, -1.1592102298283258, 86.7012296344919, 24.966311896510817]
   metrics:
@@ -4418,6 +4706,7 @@ orbits:
   arclength: 9.027635415385259
   newton_iterations: 4
 - parameter: 12.615889350328565
+  piece: 0
   frequency_hz: 12.6158893503
   initial_state: [0.013016672087097439, -1.1573759613106245, 87.81772988346181, -39.91653917791439]
   metrics:
@@ -4452,6 +4741,7 @@ orbits:
   arclength: 9.098748865879434
   newton_iterations: 5
 - parameter: 12.646535382453342
+  piece: 0
   frequency_hz: 12.6465353825
   initial_state: [0.002491734451170645, -1.1488206078052872, 88.28325246017663, -71.42563013412418]
   metrics:
@@ -4486,6 +4776,7 @@ orbits:
   arclength: 9.144972608700648
   newton_iterations: 4
 - parameter: 12.692659080692408
+  piece: 0
   frequency_hz: 12.6926590807
   initial_state: [-0.013403050749197934, -1.1304210279912845, 88.24645689740515, -81.41028934682792]
   metrics:
@@ -4520,6 +4811,7 @@ orbits:
   arclength: 9.205063474368227
   newton_iterations: 8
 - parameter: 12.720939553774052
+  piece: 0
   frequency_hz: 12.7209395538
   initial_state: [-0.02311780629140713, -1.1190997735948751, 88.00436315676609, -76.43172698818059]
   metrics:
@@ -4554,6 +4846,7 @@ orbits:
   arclength: 9.241117993768775
   newton_iterations: 3
 - parameter: 12.75986389415127
+  piece: 0
   frequency_hz: 12.7598638942
   initial_state: [-0.036479881552453734, -1.1043263737707856, 87.65261043176238, -68.57761528685474]
   metrics:
@@ -4588,6 +4881,7 @@ orbits:
   arclength: 9.287988868989487
   newton_iterations: 8
 - parameter: 12.784105112607206
+  piece: 0
   frequency_hz: 12.7841051126
   initial_state: [-0.04481173664353987, -1.0955778588154708, 87.42120506526466, -62.97657840543218]
   metrics:
@@ -4622,6 +4916,7 @@ orbits:
   arclength: 9.316111394121913
   newton_iterations: 3
 - parameter: 12.814555434588526
+  piece: 0
   frequency_hz: 12.8145554346
   initial_state: [-0.055384462769640756, -1.0849370253542197, 87.10686054973009, -54.79239356944485]
   metrics:
@@ -4656,6 +4951,7 @@ orbits:
   arclength: 9.352670676794068
   newton_iterations: 2
 - parameter: 12.836673634009573
+  piece: 0
   frequency_hz: 12.836673634
   initial_state: [-0.06323248002598907, -1.0772623809076671, 86.85257983614696, -47.483669511187806]
   metrics:
@@ -4690,6 +4986,7 @@ orbits:
   arclength: 9.381918102931792
   newton_iterations: 6
 - parameter: 12.845272641502394
+  piece: 0
   frequency_hz: 12.8452726415
   initial_state: [-0.06660817672222916, -1.073438550155957, 86.71560188274226, -43.20568716004014]
   metrics:
@@ -4724,6 +5021,7 @@ orbits:
   arclength: 9.396541816000653
   newton_iterations: 4
 - parameter: 12.847327838713817
+  piece: 0
   frequency_hz: 12.8473278387
   initial_state: [-0.06781228837605777, -1.071233390302832, 86.63728233144148, -40.47219766408228]
   metrics:
@@ -4758,6 +5056,7 @@ orbits:
   arclength: 9.406047229495414
   newton_iterations: 3
 - parameter: 12.84232200440156
+  piece: 0
   frequency_hz: 12.8423220044
   initial_state: [-0.06693781980795795, -1.069545627905129, 86.58865322322195, -38.2291133887698]
   metrics:
@@ -4792,6 +5091,7 @@ orbits:
   arclength: 9.418404267038602
   newton_iterations: 3
 - parameter: 12.830751779297916
+  piece: 0
   frequency_hz: 12.8307517793
   initial_state: [-0.06383426746257735, -1.0691093243923364, 86.59322867089418, -37.654144460348554]
   metrics:
@@ -4826,6 +5126,7 @@ orbits:
   arclength: 9.434468415844746
   newton_iterations: 5
 - parameter: 12.823234193550155
+  piece: 0
   frequency_hz: 12.8232341936
   initial_state: [-0.06172350102488607, -1.0687793749596535, 86.5867025409724, -37.20759123128201]
   metrics:
@@ -4860,6 +5161,7 @@ orbits:
   arclength: 9.44491011256874
   newton_iterations: 4
 - parameter: 12.822989548736956
+  piece: 0
   frequency_hz: 12.8229895487
   initial_state: [-0.06167804185018342, -1.068439810597533, 86.57014688400994, -36.714425476686245]
   metrics:
@@ -4894,6 +5196,7 @@ orbits:
   arclength: 9.44660688828639
   newton_iterations: 3
 - parameter: 12.82436181508832
+  piece: 0
   frequency_hz: 12.8243618151
   initial_state: [-0.06211414808765262, -1.0679003037208727, 86.54150141656328, -35.90842919208582]
   metrics:
@@ -4928,6 +5231,7 @@ orbits:
   arclength: 9.448812696719333
   newton_iterations: 2
 - parameter: 12.827166989721036
+  piece: 0
   frequency_hz: 12.8271669897
   initial_state: [-0.06297707459103909, -1.0672332790599626, 86.50409651748964, -34.87728439228451]
   metrics:
@@ -4962,6 +5266,7 @@ orbits:
   arclength: 9.452341990212043
   newton_iterations: 3
 - parameter: 12.831023044639823
+  piece: 0
   frequency_hz: 12.8310230446
   initial_state: [-0.0641530867746692, -1.066487914119984, 86.46032709671954, -33.67778592246592]
   metrics:
@@ -4996,6 +5301,7 @@ orbits:
   arclength: 9.456930071752566
   newton_iterations: 2
 - parameter: 12.83733305942813
+  piece: 0
   frequency_hz: 12.8373330594
   initial_state: [-0.06606720819988418, -1.065428886400692, 86.39468114131661, -31.878033194834664]
   metrics:
@@ -5030,6 +5336,7 @@ orbits:
   arclength: 9.464271002217403
   newton_iterations: 2
 - parameter: 12.847539022783739
+  piece: 0
   frequency_hz: 12.8475390228
   initial_state: [-0.0691494781485994, -1.063934941546054, 86.2943219608285, -29.111416148046033]
   metrics:
@@ -5064,6 +5371,7 @@ orbits:
   arclength: 9.476016490961142
   newton_iterations: 2
 - parameter: 12.863955799228945
+  piece: 0
   frequency_hz: 12.8639557992
   initial_state: [-0.07407454497403365, -1.0619045639951685, 86.13909278644346, -24.76905353471258]
   metrics:
@@ -5098,6 +5406,7 @@ orbits:
   arclength: 9.494809272951123
   newton_iterations: 2
 - parameter: 12.89021072438734
+  piece: 0
   frequency_hz: 12.8902107244
   initial_state: [-0.08189562183813485, -1.059397004683057, 85.89333920048666, -17.79898543474583]
   metrics:
@@ -5132,6 +5441,7 @@ orbits:
   arclength: 9.524877724135095
   newton_iterations: 2
 - parameter: 12.93205770409989
+  piece: 0
   frequency_hz: 12.9320577041
   initial_state: [-0.09422581381610703, -1.0571227378587966, 85.50055531442788, -6.367248177530924]
   metrics:
@@ -5166,6 +5476,7 @@ orbits:
   arclength: 9.57298724602945
   newton_iterations: 2
 - parameter: 12.998448634243807
+  piece: 0
   frequency_hz: 12.9984486342
   initial_state: [-0.11342732154489164, -1.0579762730696152, 84.8761063388511, 12.792991740123654]
   metrics:
@@ -5200,6 +5511,7 @@ orbits:
   arclength: 9.649962481060419
   newton_iterations: 4
 - parameter: 13.083940727852859
+  piece: 0
   frequency_hz: 13.0839407279
   initial_state: [-0.13755673917068342, -1.0671650544551565, 84.04277551981062, 39.67093468842541]
   metrics:
@@ -5234,6 +5546,7 @@ orbits:
   arclength: 9.750030286600676
   newton_iterations: 2
 - parameter: 13.21633925408167
+  piece: 0
   frequency_hz: 13.2163392541
   initial_state: [-0.1737657287493073, -1.1024883156611116, 82.70457729821568, 87.08430186175632]
   metrics:
@@ -5268,6 +5581,7 @@ orbits:
   arclength: 9.91013877546509
   newton_iterations: 4
 - parameter: 13.257828096870789
+  piece: 0
   frequency_hz: 13.2578280969
   initial_state: [-0.18485196603392565, -1.119844739914697, 82.28654038836484, 103.64289567703727]
   metrics:
@@ -5302,6 +5616,7 @@ orbits:
   arclength: 9.962174034346024
   newton_iterations: 4
 - parameter: 13.302408897806245
+  piece: 0
   frequency_hz: 13.3024088978
   initial_state: [-0.1966649993607423, -1.1425738849253684, 81.91017531203481, 118.99166392370704]
   metrics:
@@ -5336,6 +5651,7 @@ orbits:
   arclength: 10.029819870891238
   newton_iterations: 5
 - parameter: 13.352705759699646
+  piece: 0
   frequency_hz: 13.3527057597
   initial_state: [-0.21012217575754086, -1.167466798686187, 82.59032522629302, 71.96997308466196]
   metrics:
@@ -5370,6 +5686,7 @@ orbits:
   arclength: 10.117759458400018
   newton_iterations: 4
 - parameter: 13.398218925026201
+  piece: 0
   frequency_hz: 13.398218925
   initial_state: [-0.2229169309348641, -1.1722899780962885, 84.04685813294536, -38.9062521319763]
   metrics:
@@ -5404,6 +5721,7 @@ orbits:
   arclength: 10.23208092216143
   newton_iterations: 5
 - parameter: 13.546836827916039
+  piece: 0
   frequency_hz: 13.5468368279
   initial_state: [-0.2602395886315517, -1.0577583535653345, 82.87672511608437, -123.54219251384343]
   metrics:
@@ -5438,6 +5756,7 @@ orbits:
   arclength: 10.380698825051265
   newton_iterations: 9
 - parameter: 13.622683525333663
+  piece: 0
   frequency_hz: 13.6226835253
   initial_state: [-0.276422280060629, -1.025421057968694, 81.647112043104, -115.09790037733065]
   metrics:
@@ -5472,6 +5791,7 @@ orbits:
   arclength: 10.469869566785167
   newton_iterations: 2
 - parameter: 13.741239485255331
+  piece: 0
   frequency_hz: 13.7412394853
   initial_state: [-0.3006655485642462, -0.9792281621821989, 79.67189557473806, -99.03815476271338]
   metrics:
@@ -5506,6 +5826,7 @@ orbits:
   arclength: 10.61254275355941
   newton_iterations: 4
 - parameter: 13.886332844206592
+  piece: 0
   frequency_hz: 13.8863328442
   initial_state: [-0.3289877579937938, -0.9290475979430993, 77.09180457834306, -73.10591601944803]
   metrics:
@@ -5540,6 +5861,7 @@ orbits:
   arclength: 10.798017896365925
   newton_iterations: 3
 - parameter: 13.961465480167028
+  piece: 0
   frequency_hz: 13.9614654802
   initial_state: [-0.3438893276228034, -0.903579740363151, 75.60995950072312, -52.48466010237195]
   metrics:
@@ -5574,6 +5896,7 @@ orbits:
   arclength: 10.918576739190161
   newton_iterations: 3
 - parameter: 13.975015673621852
+  piece: 0
   frequency_hz: 13.9750156736
   initial_state: [-0.3480977355748054, -0.8921539421616355, 75.16412471248331, -38.29874067607524]
   metrics:
@@ -5608,6 +5931,7 @@ orbits:
   arclength: 10.996939987025915
   newton_iterations: 3
 - parameter: 13.951380305170884
+  piece: 0
   frequency_hz: 13.9513803052
   initial_state: [-0.3451186510627034, -0.8893642571369271, 75.41589868062644, -33.21516451553456]
   metrics:
@@ -5642,6 +5966,7 @@ orbits:
   arclength: 11.047876098119154
   newton_iterations: 6
 - parameter: 13.931936851546345
+  piece: 0
   frequency_hz: 13.9319368515
   initial_state: [-0.34213360938892223, -0.8888028144820612, 75.66796362143904, -31.661713742351534]
   metrics:
@@ -5676,6 +6001,7 @@ orbits:
   arclength: 11.073344153665774
   newton_iterations: 5
 - parameter: 13.925471116803552
+  piece: 0
   frequency_hz: 13.9254711168
   initial_state: [-0.34106073606986, -0.8886562627480757, 75.74864319390271, -31.23898699198765]
   metrics:
@@ -5710,6 +6036,7 @@ orbits:
   arclength: 11.081621271718426
   newton_iterations: 3
 - parameter: 13.921705214044868
+  piece: 0
   frequency_hz: 13.921705214
   initial_state: [-0.34036067813986853, -0.8884232373106331, 75.79126074744522, -30.62742382741338]
   metrics:
@@ -5744,6 +6071,7 @@ orbits:
   arclength: 11.08700139845265
   newton_iterations: 4
 - parameter: 13.921352898608832
+  piece: 0
   frequency_hz: 13.9213528986
   initial_state: [-0.3402095165101792, -0.888182778286736, 75.78697596002294, -30.07960391491343]
   metrics:
@@ -5778,6 +6106,7 @@ orbits:
   arclength: 11.088749939641271
   newton_iterations: 4
 - parameter: 13.922850441164698
+  piece: 0
   frequency_hz: 13.9228504412
   initial_state: [-0.34032157656243084, -0.887839629294752, 75.75361011582031, -29.335402882007784]
   metrics:
@@ -5812,6 +6141,7 @@ orbits:
   arclength: 11.09102304318648
   newton_iterations: 2
 - parameter: 13.925731085700505
+  piece: 0
   frequency_hz: 13.9257310857
   initial_state: [-0.34064333342380204, -0.8874524030367295, 75.6994244817396, -28.506107268715983]
   metrics:
@@ -5846,6 +6176,7 @@ orbits:
   arclength: 11.094660008858815
   newton_iterations: 3
 - parameter: 13.929648464982572
+  piece: 0
   frequency_hz: 13.929648465
   initial_state: [-0.3411166162266617, -0.8870269578423347, 75.62928814233841, -27.586321102509487]
   metrics:
@@ -5880,6 +6211,7 @@ orbits:
   arclength: 11.099388064232851
   newton_iterations: 2
 - parameter: 13.936034392120488
+  piece: 0
   frequency_hz: 13.9360343921
   initial_state: [-0.34191444559451273, -0.8864239419039205, 75.51777330908493, -26.248363990775687]
   metrics:
@@ -5914,6 +6246,7 @@ orbits:
   arclength: 11.106952952831309
   newton_iterations: 2
 - parameter: 13.946348195375997
+  piece: 0
   frequency_hz: 13.9463481954
   initial_state: [-0.3432252561149325, -0.8855646368440098, 75.34037819233515, -24.24359504995834]
   metrics:
@@ -5948,6 +6281,7 @@ orbits:
   arclength: 11.11905677458884
   newton_iterations: 2
 - parameter: 13.962949233305112
+  piece: 0
   frequency_hz: 13.9629492333
   initial_state: [-0.3453549848836059, -0.8843650280777183, 75.05947060211459, -21.16138621949822]
   metrics:
@@ -5982,6 +6316,7 @@ orbits:
   arclength: 11.13842288940089
   newton_iterations: 2
 - parameter: 13.989565939480588
+  piece: 0
   frequency_hz: 13.9895659395
   initial_state: [-0.34874222768154883, -0.8827981816815818, 74.61158969766481, -16.357886958822213]
   metrics:
@@ -6016,6 +6351,7 @@ orbits:
   arclength: 11.169408673100168
   newton_iterations: 2
 - parameter: 14.032100523066685
+  piece: 0
   frequency_hz: 14.0321005231
   initial_state: [-0.3540490126903966, -0.8809953687323478, 73.89390811889483, -8.766509036462734]
   metrics:
@@ -6050,6 +6386,7 @@ orbits:
   arclength: 11.218985927019014
   newton_iterations: 2
 - parameter: 14.099986035748222
+  piece: 0
   frequency_hz: 14.0999860357
   initial_state: [-0.3622363890638292, -0.8798706896909321, 72.74981394209405, 3.391374652766964]
   metrics:
@@ -6084,6 +6421,7 @@ orbits:
   arclength: 11.298309533289169
   newton_iterations: 2
 - parameter: 14.207713225865392
+  piece: 0
   frequency_hz: 14.2077132259
   initial_state: [-0.3744848524749, -0.8824109860918965, 70.92650334872583, 23.16188173740894]
   metrics:
@@ -6118,6 +6456,7 @@ orbits:
   arclength: 11.425227303321417
   newton_iterations: 2
 - parameter: 14.376174971952027
+  piece: 0
   frequency_hz: 14.376174972
   initial_state: [-0.39202086946602777, -0.8984378235165672, 68.07930748505852, 56.75424816779478]
   metrics:
@@ -6152,6 +6491,7 @@ orbits:
   arclength: 11.628295735373014
   newton_iterations: 3
 - parameter: 14.572186652509188
+  piece: 0
   frequency_hz: 14.5721866525
   initial_state: [-0.4109661504297949, -0.9515884857993445, 64.83194688197091, 111.26537262885397]
   metrics:
@@ -6186,6 +6526,7 @@ orbits:
   arclength: 11.89228469704009
   newton_iterations: 5
 - parameter: 14.609738912991178
+  piece: 0
   frequency_hz: 14.609738913
   initial_state: [-0.41535432886688434, -0.9850919505935017, 64.32112448417328, 136.62138447687823]
   metrics:
@@ -6220,6 +6561,7 @@ orbits:
   arclength: 11.97808110958189
   newton_iterations: 3
 - parameter: 14.566939782214723
+  piece: 0
   frequency_hz: 14.5669397822
   initial_state: [-0.41426922910177133, -1.0422722834153741, 65.45877655702486, 176.11037652697414]
   metrics:
@@ -6254,6 +6596,7 @@ orbits:
   arclength: 12.089616445886229
   newton_iterations: 7
 - parameter: 14.541833115955365
+  piece: 0
   frequency_hz: 14.541833116
   initial_state: [-0.41241698423145723, -1.052793520633951, 65.99465279570205, 183.38599811702386]
   metrics:
@@ -6288,6 +6631,7 @@ orbits:
   arclength: 12.123077046777532
   newton_iterations: 5
 - parameter: 14.534032558074063
+  piece: 0
   frequency_hz: 14.5340325581
   initial_state: [-0.4116954877225756, -1.0568832917347895, 66.17145259680251, 186.13562225247742]
   metrics:
@@ -6322,6 +6666,7 @@ orbits:
   arclength: 12.133951742067204
   newton_iterations: 4
 - parameter: 14.5331642197784
+  piece: 0
   frequency_hz: 14.5331642198
   initial_state: [-0.41156329396458075, -1.0579859089017987, 66.19769867106403, 186.8397684151013]
   metrics:
@@ -6356,6 +6701,7 @@ orbits:
   arclength: 12.135718880051776
   newton_iterations: 3
 - parameter: 14.533826484315673
+  piece: 0
   frequency_hz: 14.5338264843
   initial_state: [-0.4114171921103635, -1.0604084386501935, 66.21057644728515, 188.3093935911748]
   metrics:
@@ -6390,6 +6736,7 @@ orbits:
   arclength: 12.13801615943172
   newton_iterations: 4
 - parameter: 14.536147237883712
+  piece: 0
   frequency_hz: 14.5361472379
   initial_state: [-0.41142066667430577, -1.0621320950875128, 66.18752204264247, 189.297552895246]
   metrics:
@@ -6424,6 +6771,7 @@ orbits:
   arclength: 12.141002622625646
   newton_iterations: 3
 - parameter: 14.539411999989753
+  piece: 0
   frequency_hz: 14.539412
   initial_state: [-0.41148362427485297, -1.0638043161916846, 66.14763677495064, 190.22292586418482]
   metrics:
@@ -6458,6 +6806,7 @@ orbits:
   arclength: 12.14488502477775
   newton_iterations: 2
 - parameter: 14.544784637750983
+  piece: 0
   frequency_hz: 14.5447846378
   initial_state: [-0.4116268870371743, -1.0660395059770016, 66.07675185316982, 191.42387163275936]
   metrics:
@@ -6492,6 +6841,7 @@ orbits:
   arclength: 12.151096868221117
   newton_iterations: 2
 - parameter: 14.553493223906218
+  piece: 0
   frequency_hz: 14.5534932239
   initial_state: [-0.41189549032296047, -1.0691835158148961, 65.95708070531924, 193.06556977091788]
   metrics:
@@ -6526,6 +6876,7 @@ orbits:
   arclength: 12.161035817730504
   newton_iterations: 2
 - parameter: 14.5675190081667
+  piece: 0
   frequency_hz: 14.5675190082
   initial_state: [-0.4123589116541908, -1.07379689200941, 65.76014426988611, 195.40742835171295]
   metrics:
@@ -6560,6 +6911,7 @@ orbits:
   arclength: 12.176938136945523
   newton_iterations: 2
 - parameter: 14.59004301699488
+  piece: 0
   frequency_hz: 14.590043017
   initial_state: [-0.413125850788734, -1.080811902743834, 65.44104811820256, 198.86209381624977]
   metrics:
@@ -6594,6 +6946,7 @@ orbits:
   arclength: 12.202381847689555
   newton_iterations: 2
 - parameter: 14.62615731386289
+  piece: 0
   frequency_hz: 14.6261573139
   initial_state: [-0.414306739152905, -1.0918413439686487, 64.92552284182491, 204.45486698043413]
   metrics:
@@ -6628,6 +6981,7 @@ orbits:
   arclength: 12.243091784880006
   newton_iterations: 4
 - parameter: 14.670024905640975
+  piece: 0
   frequency_hz: 14.6700249056
   initial_state: [-0.41583090971824027, -1.1052466260480456, 64.31410715843857, 210.2659392785614]
   metrics:
@@ -6662,6 +7016,7 @@ orbits:
   arclength: 12.296014703227591
   newton_iterations: 2
 - parameter: 14.739723934006495
+  piece: 0
   frequency_hz: 14.739723934
   initial_state: [-0.4181607135263247, -1.1266325991791961, 63.35418835303078, 218.81382640884905]
   metrics:
@@ -6696,6 +7051,7 @@ orbits:
   arclength: 12.380691372583728
   newton_iterations: 3
 - parameter: 14.828011069636592
+  piece: 0
   frequency_hz: 14.8280110696
   initial_state: [-0.42044152085482256, -1.1540237021972897, 62.32614467066898, 219.38236432604438]
   metrics:
@@ -6730,6 +7086,7 @@ orbits:
   arclength: 12.490771042746706
   newton_iterations: 7
 - parameter: 14.876392837558216
+  piece: 0
   frequency_hz: 14.8763928376
   initial_state: [-0.4216157439614137, -1.1682794196127768, 62.08442351260296, 200.8434018761531]
   metrics:
@@ -6764,6 +7121,7 @@ orbits:
   arclength: 12.556818844844493
   newton_iterations: 4
 - parameter: 14.9358852150449
+  piece: 0
   frequency_hz: 14.935885215
   initial_state: [-0.4229367940463519, -1.18357536424378, 62.00205071672717, 161.0657011685344]
   metrics:
@@ -6798,6 +7156,7 @@ orbits:
   arclength: 12.642680987571616
   newton_iterations: 4
 - parameter: 15.0
+  piece: 0
   frequency_hz: 15.0
   initial_state: [-0.42494364780256255, -1.1954334033508076, 62.152337773108975, 96.56657421015159]
   metrics:
@@ -6831,3 +7190,668 @@ orbits:
   - [-1.7579329389876505e-05, 0.0]
   arclength: 12.74042449275421
   newton_iterations: 4
+- parameter: 13.448218925026202
+  piece: 1
+  frequency_hz: 13.448218925
+  initial_state: [-0.23832467231600313, -1.1031840723716135, 84.44298139567621, -132.4339823476733]
+  metrics:
+    stroke_amplitude_deg: 61.88248881579132
+    mean_lift_N: 0.04596336568079735
+    mean_lift_gf: 4.686958918774234
+    mean_drag_N: 0.028321742842797593
+    lift_to_drag: 1.6229003255880539
+    lift_coefficient: 1.2590973469178013
+    aero_power_W: 0.20537632560601188
+    damping_power_W: 0.003473745314331056
+    input_power_W: 0.20884878872625917
+    rotation_amplitude_deg: 69.33385464881937
+    alpha_midstroke_deg: 24.498436669938414
+    flip_phase_deg: -24.770441574278152
+    flip_duration: 0.16025
+    floquet_multipliers:
+    - [0.16451273984434495, 0.10692753141884931]
+    - [0.16451273984434495, -0.10692753141884931]
+    - [0.12808319149852246, 0.0]
+    - [7.790090893909267e-08, 0.0]
+    stable: true
+    periodicity_residual: 3.9137731981899296e-05
+  verification: {status: verified, energy_balance_error: -6.139341729403679e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.16651101401111373, 0.10542639176223718]
+  - [0.16651101401111373, -0.10542639176223718]
+  - [0.11737256073572387, 0.0]
+  - [9.744818441051831e-08, 0.0]
+  arclength: 0.0
+  newton_iterations: 3
+- parameter: 13.497573722106544
+  piece: 1
+  frequency_hz: 13.4975737221
+  initial_state: [-0.24943297619793148, -1.079955588555245, 83.66782302774534, -128.27579714182917]
+  metrics:
+    stroke_amplitude_deg: 61.40889281312892
+    mean_lift_N: 0.04573968545946962
+    mean_lift_gf: 4.664149883953197
+    mean_drag_N: 0.028308295071948188
+    lift_to_drag: 1.6157697008321383
+    lift_coefficient: 1.2630827209737348
+    aero_power_W: 0.2037542420793756
+    damping_power_W: 0.0034627662559168952
+    input_power_W: 0.20721903088693222
+    rotation_amplitude_deg: 69.31137842290536
+    alpha_midstroke_deg: 24.464039764626943
+    flip_phase_deg: -24.584225158043097
+    flip_duration: 0.1645
+    floquet_multipliers:
+    - [0.16445340834443667, 0.10580018377188331]
+    - [0.16445340834443667, -0.10580018377188331]
+    - [0.14139993994206837, 0.0]
+    - [9.265733264127605e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.760453135394917e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.16445340834443667, 0.10580018377188331]
+  - [0.16445340834443667, -0.10580018377188331]
+  - [0.14139993994206837, 0.0]
+  - [9.265733264127605e-08, 0.0]
+  arclength: 0.05
+  newton_iterations: 4
+- parameter: 13.562320068704999
+  piece: 1
+  frequency_hz: 13.5623200687
+  initial_state: [-0.26360785596533215, -1.0510035354645533, 82.63339024305682, -121.9244906739861]
+  metrics:
+    stroke_amplitude_deg: 60.783453127227084
+    mean_lift_N: 0.045430273305796985
+    mean_lift_gf: 4.632598624993957
+    mean_drag_N: 0.02828400867248526
+    lift_to_drag: 1.606217627488979
+    lift_coefficient: 1.268291856935276
+    aero_power_W: 0.20154636204362955
+    damping_power_W: 0.003448862984604126
+    input_power_W: 0.20499753156561487
+    rotation_amplitude_deg: 69.28488944338805
+    alpha_midstroke_deg: 24.442044997726466
+    flip_phase_deg: -24.32644259757881
+    flip_duration: 0.17075
+    floquet_multipliers:
+    - [0.1643437660753646, 0.10548618456158751]
+    - [0.1643437660753646, -0.10548618456158751]
+    - [0.1379758991519055, 0.0]
+    - [1.1393547495480902e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.1251537340856346e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1643437660753646, 0.10548618456158751]
+  - [0.1643437660753646, -0.10548618456158751]
+  - [0.1379758991519055, 0.0]
+  - [1.1393547495480902e-07, 0.0]
+  arclength: 0.115
+  newton_iterations: 2
+- parameter: 13.665880142553373
+  piece: 1
+  frequency_hz: 13.6658801426
+  initial_state: [-0.28539781695680666, -1.00799138450248, 80.93828975087656, -109.66087351518564]
+  metrics:
+    stroke_amplitude_deg: 59.78320214285946
+    mean_lift_N: 0.044889597846037944
+    mean_lift_gf: 4.577465071766397
+    mean_drag_N: 0.028216280320768634
+    lift_to_drag: 1.5909112517923523
+    lift_coefficient: 1.27592375904464
+    aero_power_W: 0.19786226777829324
+    damping_power_W: 0.0034301390405502372
+    input_power_W: 0.20129206219057671
+    rotation_amplitude_deg: 69.24121808642663
+    alpha_midstroke_deg: 24.43391732115772
+    flip_phase_deg: -23.92616121879459
+    flip_duration: 0.18
+    floquet_multipliers:
+    - [0.16470962414380186, 0.10479298388360438]
+    - [0.16470962414380186, -0.10479298388360438]
+    - [0.11052081250028042, 0.0]
+    - [1.4065318067927932e-07, 0.0]
+    stable: true
+    periodicity_residual: 5.726674015315469e-05
+  verification: {status: verified, energy_balance_error: -1.712080759745997e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.16511359087625938, 0.10474308819822722]
+  - [0.16511359087625938, -0.10474308819822722]
+  - [0.11016777479296337, 0.0]
+  - [1.53964705668735e-07, 0.0]
+  arclength: 0.21900000000000003
+  newton_iterations: 4
+- parameter: 13.448218925026202
+  piece: 2
+  frequency_hz: 13.448218925
+  initial_state: [-0.23832467231685361, -1.1031840723684179, 84.44298139566999, -132.43398234725066]
+  metrics:
+    stroke_amplitude_deg: 61.88248881579222
+    mean_lift_N: 0.04596336568082874
+    mean_lift_gf: 4.686958918777436
+    mean_drag_N: 0.028321742842827905
+    lift_to_drag: 1.6229003255874253
+    lift_coefficient: 1.2590973469186244
+    aero_power_W: 0.20537632560592756
+    damping_power_W: 0.0034737453143301677
+    input_power_W: 0.20884878872617496
+    rotation_amplitude_deg: 69.3338546488207
+    alpha_midstroke_deg: 24.49843667013449
+    flip_phase_deg: -24.770441574200333
+    flip_duration: 0.16025
+    floquet_multipliers:
+    - [0.16453242251287278, 0.10688077049579275]
+    - [0.16453242251287278, -0.10688077049579275]
+    - [0.12800871717542833, 0.0]
+    - [7.7947949746482e-08, 0.0]
+    stable: true
+    periodicity_residual: 3.910360388783731e-05
+  verification: {status: verified, energy_balance_error: -6.139341724621828e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.16651072361244074, 0.10542669460124282]
+  - [0.16651072361244074, -0.10542669460124282]
+  - [0.11737419956618782, 0.0]
+  - [9.744598084690959e-08, 0.0]
+  arclength: 0.0
+  newton_iterations: 2
+- parameter: 13.413786720037626
+  piece: 2
+  frequency_hz: 13.41378672
+  initial_state: [-0.23043351755398261, -1.1202453412503124, 84.98719284757009, -134.99504227746553]
+  metrics:
+    stroke_amplitude_deg: 62.217299038565194
+    mean_lift_N: 0.04612002315502681
+    mean_lift_gf: 4.70293353540983
+    mean_drag_N: 0.028331286724344647
+    lift_to_drag: 1.6278831104199925
+    lift_coefficient: 1.2562526385178066
+    aero_power_W: 0.20649515709288777
+    damping_power_W: 0.00348165178420907
+    input_power_W: 0.20997619966330305
+    rotation_amplitude_deg: 69.34861470041044
+    alpha_midstroke_deg: 24.36835850392331
+    flip_phase_deg: -24.89076614073001
+    flip_duration: 0.1575
+    floquet_multipliers:
+    - [0.17042925616089738, 0.10634394476056873]
+    - [0.17042925616089738, -0.10634394476056873]
+    - [0.07327195589435662, 0.0]
+    - [1.352953118556206e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.9013468895949685e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.17042925616089738, 0.10634394476056873]
+  - [0.17042925616089738, -0.10634394476056873]
+  - [0.07327195589435662, 0.0]
+  - [1.352953118556206e-07, 0.0]
+  arclength: 0.05
+  newton_iterations: 2
+- parameter: 13.389169892363945
+  piece: 2
+  frequency_hz: 13.3891698924
+  initial_state: [-0.22472832318617952, -1.1335649284912588, 85.3875128503266, -136.65957822104855]
+  metrics:
+    stroke_amplitude_deg: 62.45994025794158
+    mean_lift_N: 0.046243990436657466
+    mean_lift_gf: 4.715574680105588
+    mean_drag_N: 0.028349179964780608
+    lift_to_drag: 1.6312285044614463
+    lift_coefficient: 1.2544617980109796
+    aero_power_W: 0.2072916616154751
+    damping_power_W: 0.0034866168673730416
+    input_power_W: 0.21077801230485105
+    rotation_amplitude_deg: 69.3577109512103
+    alpha_midstroke_deg: 24.470340447446095
+    flip_phase_deg: -24.943294548164197
+    flip_duration: 0.15575
+    floquet_multipliers:
+    - [0.18223530392312465, 0.12318861703781586]
+    - [0.18223530392312465, -0.12318861703781586]
+    - [0.007355804487330148, 0.0]
+    - [9.555217518522736e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.262835692331076e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.18223530392312465, 0.12318861703781586]
+  - [0.18223530392312465, -0.12318861703781586]
+  - [0.007355804487330148, 0.0]
+  - [9.555217518522736e-07, 0.0]
+  arclength: 0.09000000000000001
+  newton_iterations: 4
+- parameter: 13.38255330026753
+  piece: 2
+  frequency_hz: 13.3825533003
+  initial_state: [-0.22317213352099644, -1.137866751910728, 85.4909755650287, -136.62238396006407]
+  metrics:
+    stroke_amplitude_deg: 62.52315088255407
+    mean_lift_N: 0.046285924556955994
+    mean_lift_gf: 4.719850770340126
+    mean_drag_N: 0.02836296402488294
+    lift_to_drag: 1.6319142285816521
+    lift_coefficient: 1.2543012007368892
+    aero_power_W: 0.20749505329808163
+    damping_power_W: 0.003487047570059939
+    input_power_W: 0.21098053038696643
+    rotation_amplitude_deg: 69.3573374119693
+    alpha_midstroke_deg: 24.372122486550676
+    flip_phase_deg: -24.930956872725723
+    flip_duration: 0.15525
+    floquet_multipliers:
+    - [0.2236839749392702, 0.13591110705745052]
+    - [0.2236839749392702, -0.13591110705745052]
+    - [0.008416873566854624, 0.0]
+    - [5.758097586219759e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0012861466859013602
+  verification: {status: verified, energy_balance_error: -7.4437255999665245e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.2115304022161114, 0.12522203309908556]
+  - [0.2115304022161114, -0.12522203309908556]
+  - [0.00577183786403456, 0.0]
+  - [1.1725620371561019e-06, 0.0]
+  arclength: 0.10300000000000001
+  newton_iterations: 6
+- parameter: 13.382810888075396
+  piece: 2
+  frequency_hz: 13.3828108881
+  initial_state: [-0.22332469302450045, -1.1417753099789278, 85.50991143556621, -134.83433044738044]
+  metrics:
+    stroke_amplitude_deg: 62.5384158208208
+    mean_lift_N: 0.04635947736874757
+    mean_lift_gf: 4.727351069809524
+    mean_drag_N: 0.028423974188307877
+    lift_to_drag: 1.6309991369122976
+    lift_coefficient: 1.2556328489032411
+    aero_power_W: 0.20753576069080934
+    damping_power_W: 0.0034829549794899222
+    input_power_W: 0.21102231938975582
+    rotation_amplitude_deg: 69.35355574862054
+    alpha_midstroke_deg: 24.437699677638744
+    flip_phase_deg: -24.77362749910091
+    flip_duration: 0.1555
+    floquet_multipliers:
+    - [3.992836311112833, 0.0]
+    - [0.14317745425530262, 0.038458073750232476]
+    - [0.14317745425530262, -0.038458073750232476]
+    - [3.6939207546576347e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.0012020521345476166
+  verification: {status: verified, energy_balance_error: 1.7077432695194984e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.9732513352663585, 0.0]
+  - [0.14539609880633794, 0.03955834506001974]
+  - [0.14539609880633794, -0.03955834506001974]
+  - [1.8570707220807891e-09, 0.0]
+  arclength: 0.116
+  newton_iterations: 5
+- parameter: 13.396862576852802
+  piece: 2
+  frequency_hz: 13.3968625769
+  initial_state: [-0.22647663263752102, -1.1433867365082337, 85.3928597265333, -133.6842254379958]
+  metrics:
+    stroke_amplitude_deg: 62.42000682606787
+    mean_lift_N: 0.04643591763772842
+    mean_lift_gf: 4.735145807969941
+    mean_drag_N: 0.028542272928038123
+    lift_to_drag: 1.6269173010434188
+    lift_coefficient: 1.259832404634661
+    aero_power_W: 0.20714732459827198
+    damping_power_W: 0.003469382458430214
+    input_power_W: 0.2106171541227552
+    rotation_amplitude_deg: 69.33492535042885
+    alpha_midstroke_deg: 24.346956075015747
+    flip_phase_deg: -24.4149859786152
+    flip_duration: 0.15725
+    floquet_multipliers:
+    - [3.489461368078772, 0.0]
+    - [0.14761455958993336, 0.07075723144924607]
+    - [0.14761455958993336, -0.07075723144924607]
+    - [7.054702289360293e-10, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.1226478672290414e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.489461368078772, 0.0]
+  - [0.14761455958993336, 0.07075723144924607]
+  - [0.14761455958993336, -0.07075723144924607]
+  - [7.054702289360293e-10, 0.0]
+  arclength: 0.13290000000000002
+  newton_iterations: 5
+- parameter: 13.412330489923779
+  piece: 2
+  frequency_hz: 13.4123304899
+  initial_state: [-0.2296583616988302, -1.146209850671622, 85.23393393876887, -130.8418270177052]
+  metrics:
+    stroke_amplitude_deg: 62.28120228612144
+    mean_lift_N: 0.04653605459681662
+    mean_lift_gf: 4.745356936039995
+    mean_drag_N: 0.02868735974669778
+    lift_to_drag: 1.6221797686409052
+    lift_coefficient: 1.2652596656319166
+    aero_power_W: 0.2066915433609652
+    damping_power_W: 0.0034499797292123265
+    input_power_W: 0.21014390569729743
+    rotation_amplitude_deg: 69.31118563074364
+    alpha_midstroke_deg: 24.45826296173361
+    flip_phase_deg: -23.973023684036125
+    flip_duration: 0.15975
+    floquet_multipliers:
+    - [3.020695425635659, 0.0]
+    - [0.13258956046538337, 0.07290087784061097]
+    - [0.13258956046538337, -0.07290087784061097]
+    - [4.497198396176953e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.004546811772606168
+  verification: {status: verified, energy_balance_error: 1.1337978667494424e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.0646058931872777, 0.0]
+  - [0.13311980658906702, 0.07361516486625229]
+  - [0.13311980658906702, -0.07361516486625229]
+  - [6.470295256675316e-10, 0.0]
+  arclength: 0.15487000000000004
+  newton_iterations: 4
+- parameter: 13.418861261681126
+  piece: 2
+  frequency_hz: 13.4188612617
+  initial_state: [-0.23031425114034518, -1.1534710986115533, 85.04760341542227, -119.92905802401079]
+  metrics:
+    stroke_amplitude_deg: 62.2152048446545
+    mean_lift_N: 0.046671884788351235
+    mean_lift_gf: 4.75920776089197
+    mean_drag_N: 0.02883417778032679
+    lift_to_drag: 1.6186306800187276
+    lift_coefficient: 1.2704088621267215
+    aero_power_W: 0.20649151679546107
+    damping_power_W: 0.003428725053298995
+    input_power_W: 0.20992457278967389
+    rotation_amplitude_deg: 69.28992752132889
+    alpha_midstroke_deg: 24.43660355935729
+    flip_phase_deg: -23.562752257701632
+    flip_duration: 0.16275000000000003
+    floquet_multipliers:
+    - [1.185024487885887, 0.0]
+    - [0.11703220855786718, 0.0807453584969187]
+    - [0.11703220855786718, -0.0807453584969187]
+    - [1.2479964541474252e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.005665315310857425
+  verification: {status: verified, energy_balance_error: 2.0630938323536543e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [0.818959406161818, 0.0]
+  - [0.1165480267689259, 0.08930290787849039]
+  - [0.1165480267689259, -0.08930290787849039]
+  - [1.0001719863779956e-08, 0.0]
+  arclength: 0.18343100000000004
+  newton_iterations: 3
+- parameter: 13.414053031281284
+  piece: 2
+  frequency_hz: 13.4140530313
+  initial_state: [-0.22833232925896904, -1.1615708621735814, 84.80749171313772, -99.76507354326755]
+  metrics:
+    stroke_amplitude_deg: 62.24162246690374
+    mean_lift_N: 0.04678418584959154
+    mean_lift_gf: 4.770659282180106
+    mean_drag_N: 0.028926342583513502
+    lift_to_drag: 1.6173557273796542
+    lift_coefficient: 1.2732972451439473
+    aero_power_W: 0.20660532974989618
+    damping_power_W: 0.0034153551126286943
+    input_power_W: 0.21001295800640338
+    rotation_amplitude_deg: 69.27996930302284
+    alpha_midstroke_deg: 24.324861691200915
+    flip_phase_deg: -23.341812433138383
+    flip_duration: 0.16437500000000002
+    floquet_multipliers:
+    - [0.32453665122693176, 0.0]
+    - [0.07422304596660423, 0.09101030121484983]
+    - [0.07422304596660423, -0.09101030121484983]
+    - [8.538552725517214e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.679228269932951e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.32453665122693176, 0.0]
+  - [0.07422304596660423, 0.09101030121484983]
+  - [0.07422304596660423, -0.09101030121484983]
+  - [8.538552725517214e-08, 0.0]
+  arclength: 0.22056030000000004
+  newton_iterations: 5
+- parameter: 13.405478082917938
+  piece: 2
+  frequency_hz: 13.4054780829
+  initial_state: [-0.22517656568471203, -1.1694170254546528, 84.34026263504197, -62.756955744137315]
+  metrics:
+    stroke_amplitude_deg: 62.31099927183295
+    mean_lift_N: 0.046952576533162683
+    mean_lift_gf: 4.787830353195299
+    mean_drag_N: 0.02904388711741894
+    lift_to_drag: 1.6166078715063965
+    lift_coefficient: 1.276667946086256
+    aero_power_W: 0.20686150324938313
+    damping_power_W: 0.003396700405337425
+    input_power_W: 0.21026417784515208
+    rotation_amplitude_deg: 69.26665381770916
+    alpha_midstroke_deg: 24.422296767417976
+    flip_phase_deg: -23.07641107029804
+    flip_duration: 0.16687500000000002
+    floquet_multipliers:
+    - [0.4741292579506915, 0.0]
+    - [0.07807478010649507, 0.06192034881404193]
+    - [0.07807478010649507, -0.06192034881404193]
+    - [4.4428892958925886e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.841278287512698e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.4741292579506915, 0.0]
+  - [0.07807478010649507, 0.06192034881404193]
+  - [0.07807478010649507, -0.06192034881404193]
+  - [4.4428892958925886e-08, 0.0]
+  arclength: 0.26882839000000003
+  newton_iterations: 6
+- parameter: 13.391542298294201
+  piece: 2
+  frequency_hz: 13.3915422983
+  initial_state: [-0.22098753727403642, -1.173333002235509, 83.8155107672951, -20.561178543975522]
+  metrics:
+    stroke_amplitude_deg: 62.42761963986369
+    mean_lift_N: 0.04709249771575942
+    mean_lift_gf: 4.802098343038593
+    mean_drag_N: 0.029119022861352033
+    lift_to_drag: 1.617241689049344
+    lift_coefficient: 1.2783493367941936
+    aero_power_W: 0.2072633241180828
+    damping_power_W: 0.00338474835564277
+    input_power_W: 0.21066387494137723
+    rotation_amplitude_deg: 69.26034272962971
+    alpha_midstroke_deg: 24.821464946536402
+    flip_phase_deg: -22.944023234116674
+    flip_duration: 0.168625
+    floquet_multipliers:
+    - [0.3084644920222375, 0.0]
+    - [0.08094008619765447, 0.0]
+    - [2.7149741764227365e-07, 0.0]
+    - [0.038142995844545065, 0.0]
+    stable: true
+    periodicity_residual: 0.0003114786486947822
+  verification: {status: verified, energy_balance_error: 7.501270759432452e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.3451669450175615, 0.0]
+  - [0.08516226927647733, 0.0]
+  - [0.03996133330386502, 0.0]
+  - [2.1964892960678785e-07, 0.0]
+  arclength: 0.31709648
+  newton_iterations: 4
+- parameter: 13.330516524515298
+  piece: 3
+  frequency_hz: 13.3305165245
+  initial_state: [-0.2041475238960607, -1.1577993534611004, 82.12444653178459, 103.6293115451519]
+  metrics:
+    stroke_amplitude_deg: 62.92134460896493
+    mean_lift_N: 0.04748822091247613
+    mean_lift_gf: 4.842450878992941
+    mean_drag_N: 0.0292821798027007
+    lift_to_drag: 1.6217447345943925
+    lift_coefficient: 1.2805853407630559
+    aero_power_W: 0.20888998712163537
+    damping_power_W: 0.0033603613719032427
+    input_power_W: 0.21225105204133723
+    rotation_amplitude_deg: 69.25778627152648
+    alpha_midstroke_deg: 24.816786490995085
+    flip_phase_deg: -22.774605246263732
+    flip_duration: 0.1715
+    floquet_multipliers:
+    - [0.22423861810246876, 0.0]
+    - [0.1376611110713983, 0.0]
+    - [0.0026725800772520927, 0.0]
+    - [2.672349408335034e-06, 0.0]
+    stable: true
+    periodicity_residual: 0.00047574304649297905
+  verification: {status: verified, energy_balance_error: 3.314696402482308e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.23254799444426652, 0.0]
+  - [0.13693686776888864, 0.0]
+  - [0.0025099938340424144, 0.0]
+  - [3.146748825479895e-06, 0.0]
+  arclength: 0.0
+  newton_iterations: 3
+- parameter: 13.311769041630843
+  piece: 3
+  frequency_hz: 13.3117690416
+  initial_state: [-0.19915092100621593, -1.1477989140906717, 81.92868590353666, 117.00076347850684]
+  metrics:
+    stroke_amplitude_deg: 63.07764940751684
+    mean_lift_N: 0.04759019389730667
+    mean_lift_gf: 4.852849229584687
+    mean_drag_N: 0.02931276409575766
+    lift_to_drag: 1.6235314329907988
+    lift_coefficient: 1.2805823019978522
+    aero_power_W: 0.20937921889327926
+    damping_power_W: 0.00335571572481455
+    input_power_W: 0.21273723829564886
+    rotation_amplitude_deg: 69.25925693956106
+    alpha_midstroke_deg: 24.78464785826407
+    flip_phase_deg: -22.769943432128695
+    flip_duration: 0.17200000000000001
+    floquet_multipliers:
+    - [0.21384212403974742, 0.0]
+    - [0.1498111206767273, 0.0]
+    - [0.010732644934377185, 0.0]
+    - [7.847314672341431e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0828746173005501e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.21384212403974742, 0.0]
+  - [0.1498111206767273, 0.0]
+  - [0.010732644934377185, 0.0]
+  - [7.847314672341431e-07, 0.0]
+  arclength: 0.05
+  newton_iterations: 5
+- parameter: 13.286332208470176
+  piece: 3
+  frequency_hz: 13.2863322085
+  initial_state: [-0.19242700613638075, -1.1339258897244309, 81.99382647572834, 115.71444031262266]
+  metrics:
+    stroke_amplitude_deg: 63.28605792817472
+    mean_lift_N: 0.04771636304695057
+    mean_lift_gf: 4.865714902331639
+    mean_drag_N: 0.029346210129088387
+    lift_to_drag: 1.6259804191769698
+    lift_coefficient: 1.2804233990412157
+    aero_power_W: 0.21001425282949396
+    damping_power_W: 0.003350717744517417
+    input_power_W: 0.21336578783042157
+    rotation_amplitude_deg: 69.26348242313595
+    alpha_midstroke_deg: 24.78229629032764
+    flip_phase_deg: -22.777179305256226
+    flip_duration: 0.17200000000000001
+    floquet_multipliers:
+    - [0.18980151591005498, 0.0]
+    - [0.16442234972113945, 0.0]
+    - [0.01971359350955303, 0.0]
+    - [4.107860267138298e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.830306716466367e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.18980151591005498, 0.0]
+  - [0.16442234972113945, 0.0]
+  - [0.01971359350955303, 0.0]
+  - [4.107860267138298e-07, 0.0]
+  arclength: 0.115
+  newton_iterations: 5
+- parameter: 13.230108397609387
+  piece: 3
+  frequency_hz: 13.2301083976
+  initial_state: [-0.1774329879248499, -1.1077530492336616, 82.56863135822657, 92.35213444479805]
+  metrics:
+    stroke_amplitude_deg: 63.753124652310404
+    mean_lift_N: 0.04796941172718614
+    mean_lift_gf: 4.891518686522527
+    mean_drag_N: 0.029397977503102073
+    lift_to_drag: 1.6317248940721998
+    lift_coefficient: 1.2792257956455213
+    aero_power_W: 0.21138128548442287
+    damping_power_W: 0.003342966822453174
+    input_power_W: 0.2147278076634919
+    rotation_amplitude_deg: 69.27180305731824
+    alpha_midstroke_deg: 24.783758296054334
+    flip_phase_deg: -22.843454942328048
+    flip_duration: 0.1715
+    floquet_multipliers:
+    - [0.1728808437772672, 0.0323366534163787]
+    - [0.1728808437772672, -0.0323366534163787]
+    - [0.045884104696137476, 0.0]
+    - [1.2541953651093406e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.000797227512075877
+  verification: {status: verified, energy_balance_error: 1.6557504379804904e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.17359703262489368, 0.03103814747820868]
+  - [0.17359703262489368, -0.03103814747820868]
+  - [0.04543875707150304, 0.0]
+  - [1.6233499481444953e-07, 0.0]
+  arclength: 0.1995
+  newton_iterations: 5

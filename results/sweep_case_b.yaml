@@ -1,7 +1,7 @@
 format: thorax-ocp-result/1
 name: sweep_case_b
-status: {success: true, message: 'branch traced from 5 to 15: 258 points (235 unverified, 23 verified),
-    11 folds', code: complete}
+status: {success: true, message: '273 points on 3 pieces (242 unverified, 31 verified), 13 folds, 0 jumps,
+    0 hysteresis bands, 13 micro-folds', code: complete}
 problem:
   format: thorax-ocp/1
   name: sweep_case_b
@@ -29,7 +29,7 @@ problem:
   verification: {periodicity_tolerance: 0.05, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
   study: {kind: sweep, parameter: frequency_hz, start: 5.0, stop: 15.0, step: 0.05, min_step: 1.0e-05,
     max_step: 0.5, scale: null, max_points: 1500, newton_tolerance: 1.0e-09, max_newton_iterations: 10,
-    target_newton_iterations: 6, verify: special, samples: 0, startup: false}
+    target_newton_iterations: 6, verify: special, samples: 0, min_jump_deg: 5.0, startup: false}
   mechanism: null
 provenance:
   thorax_ocp: 0.1.0
@@ -41,36 +41,38 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.02784758900088491
+    solve_time_s: 0.030082033001235686
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.06080908500007354
+    total_time_s: 0.0652828429992951
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.2440839850005432
+    time_s: 1.4790119149984093
     jacobian_evaluations: 1462
     rejected_steps: 64
     event_mesh_renewals: 51
     folds_stepped_over: 1
-    points: 258
-    continuation_time_s: 1.2441191609996167
-    start_time_s: 0.09604338700046355
+    points: 273
+    pieces: 3
+    continuation_time_s: 1.4790561280024122
+    start_time_s: 0.1766809729997476
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.243462319000173
-    total_time_s: 4.583624867000253
+    verification_time_s: 3.9047436129985726
+    walk_time_s: 3.10456387999875
+    total_time_s: 8.665044593999482
     retraced_folds: []
+    first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15312600200013549
+  build_time_s: 0.1589646470019943
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
-    variational_ode: compiled}
-  wall_time_s: 4.742486008999549
-  date: '2026-12-17T18:29:38Z'
+    model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 8.830326791001426
+  date: '2026-12-17T21:17:38Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 258
+  points: 273
   special_points:
   - kind: fold
     parameter: 11.60741688589738
@@ -303,15 +305,181 @@ sweep:
     - [-0.015960576703521856, -0.5413994608841246]
     - [8.033593602914638e-06, 0.0]
     periodicity_residual: 0.0006491870557791552
+  - kind: fold
+    parameter: 11.93115500198794
+    frequency_hz: 11.931155002
+    between_points: [265, 266]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 61.071192858465345
+    mean_lift_gf: 3.7289926342715978
+    aero_power_W: 0.14093478248044264
+    collocation_multipliers:
+    - [0.9998068823040971, 0.0]
+    - [0.22960673406181986, 0.1774746011437849]
+    - [0.22960673406181986, -0.1774746011437849]
+    - [-8.525910072320437e-09, 0.0]
+    floquet_multipliers:
+    - [1.2954099867445765, 0.0]
+    - [0.21803857850951752, 0.1726505531311699]
+    - [0.21803857850951752, -0.1726505531311699]
+    - [6.112126561090302e-09, 0.0]
+    periodicity_residual: 0.009495962083422163
+  - kind: fold
+    parameter: 11.937190787048696
+    frequency_hz: 11.937190787
+    between_points: [267, 268]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 60.94298327347414
+    mean_lift_gf: 3.7449311991505
+    aero_power_W: 0.1406287754559949
+    collocation_multipliers:
+    - [1.0000023906784385, 0.0]
+    - [0.1472628388812372, 0.23651365274741287]
+    - [0.1472628388812372, -0.23651365274741287]
+    - [-1.323689796277468e-09, 0.0]
+    floquet_multipliers:
+    - [1.1843536419093692, 0.0]
+    - [0.14882036782229208, 0.22645645323176042]
+    - [0.14882036782229208, -0.22645645323176042]
+    - [6.459444925332917e-09, 0.0]
+    periodicity_residual: 0.0033678245555355977
   peaks:
     stroke_amplitude: {value_deg: 92.25641155056383, parameter: 9.731241479513951, frequency_hz: 9.731241479513615,
       stable: true}
     mean_lift: {value_gf: 6.128691186635472, parameter: 10.436007284117984, frequency_hz: 10.436007284145234,
       stable: true}
   jumps: []
-  hysteresis_band: null
+  hysteresis_band: []
+  micro_folds:
+  - {from: 11.575053482416111, to: 11.69702068520757, reason: micro_fold, sweep: increasing, span_deg: 3.07774369067963}
+  - {from: 11.933220144056914, to: 11.983220144056915, reason: micro_fold, sweep: increasing, span_deg: 1.26975663375501}
+  - {from: 12.117964787832657, to: 12.148492005597523, reason: micro_fold, sweep: increasing, span_deg: 0.7722078665781988}
+  - {from: 12.412070692357027, to: 12.429180995490835, reason: micro_fold, sweep: increasing, span_deg: 0.33343517792763916}
+  - {from: 12.834342276282188, to: 12.89758083788948, reason: micro_fold, sweep: increasing, span_deg: 0.9707969577461525}
+  - {from: 13.843100357334, to: 13.92069520551789, reason: micro_fold, sweep: increasing, span_deg: 0.6348240213866628}
+  - {from: 13.831766102232121, to: 13.906298570928332, reason: micro_fold, sweep: decreasing, span_deg: 0.6517647666401379}
+  - {from: 12.834342276282188, to: 12.885900745124315, reason: micro_fold, sweep: decreasing, span_deg: 0.82775108543695}
+  - {from: 12.385922969433238, to: 12.428219706511618, reason: micro_fold, sweep: decreasing, span_deg: 0.8856129462831119}
+  - {from: 12.117964787832657, to: 12.146695441073025, reason: micro_fold, sweep: decreasing, span_deg: 0.6914312227566147}
+  - {from: 11.967255785836688, to: 12.017255785836689, reason: micro_fold, sweep: decreasing, span_deg: 1.1907595779283506}
+  - {from: 11.920966877732113, to: 11.93714277565927, reason: micro_fold, sweep: decreasing, span_deg: 0.42069548583402705}
+  - {from: 11.575053482416111, to: 11.69702068520757, reason: micro_fold, sweep: decreasing, span_deg: 3.07774369067963}
+  unstable_stretches: []
+  gaps: []
+  pieces:
+  - method: continuation
+    status: complete
+    message: branch traced from 5 to 15
+    points: [0, 257]
+    from: 5.0
+    to: 15.0
+  - method: continuation
+    status: stopped
+    message: met a traced piece at 12.1024
+    points: [258, 261]
+    from: 11.983220144056915
+    to: 12.102360479495196
+  - method: continuation
+    status: stopped
+    message: met a traced piece at 11.8794
+    points: [262, 272]
+    from: 11.879377645982254
+    to: 11.967255785836688
+  walks:
+    increasing:
+    - from: 5.0
+      to: 11.575053482416111
+      piece: 0
+      method: continuation
+      points: [0, 175]
+    - from: 11.69702068520757
+      to: 11.933220144056914
+      piece: 0
+      method: continuation
+      points: [177, 186]
+    - from: 11.983220144056915
+      to: 12.102360479495196
+      piece: 1
+      method: continuation
+      points: [258, 261]
+    - from: 12.074216878214935
+      to: 12.117964787832657
+      piece: 0
+      method: continuation
+      points: [189, 190]
+    - from: 12.142873696154245
+      to: 12.428219706511618
+      piece: 0
+      method: continuation
+      points: [198, 208]
+    - from: 12.422255089735174
+      to: 12.834342276282188
+      piece: 0
+      method: continuation
+      points: [214, 222]
+    - from: 12.881426459933367
+      to: 13.906298570928332
+      piece: 0
+      method: continuation
+      points: [231, 240]
+    - from: 13.890481033787154
+      to: 15.0
+      piece: 0
+      method: continuation
+      points: [250, 257]
+    decreasing:
+    - from: 13.843100357334
+      to: 15.0
+      piece: 0
+      method: continuation
+      points: [244, 257]
+    - from: 12.856643029396086
+      to: 13.831766102232121
+      piece: 0
+      method: continuation
+      points: [227, 239]
+    - from: 12.412705513580844
+      to: 12.834342276282188
+      piece: 0
+      method: continuation
+      points: [212, 222]
+    - from: 12.136704831090418
+      to: 12.423635599733837
+      piece: 0
+      method: continuation
+      points: [196, 207]
+    - from: 12.017255785836689
+      to: 12.117964787832657
+      piece: 0
+      method: continuation
+      points: [187, 190]
+    - from: 11.933375735407115
+      to: 11.967255785836688
+      piece: 2
+      method: continuation
+      points: [262, 265]
+    - from: 11.879377645982254
+      to: 11.934051808963298
+      piece: 2
+      method: continuation
+      points: [269, 272]
+    - from: 11.69702068520757
+      to: 11.893763024832644
+      piece: 0
+      method: continuation
+      points: [177, 185]
+    - from: 5.0
+      to: 11.575053482416111
+      piece: 0
+      method: continuation
+      points: [0, 175]
 orbits:
 - parameter: 5.0
+  piece: 0
   frequency_hz: 5.0
   initial_state: [0.6875939016468003, -0.08909991777096797, 3.002404574470742, 41.985806956683824]
   metrics:
@@ -346,6 +514,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 1
 - parameter: 5.04343985946075
+  piece: 0
   frequency_hz: 5.04343985946
   initial_state: [0.6915391639338233, -0.10310856344674009, 3.1109247686153574, 42.61825540295271]
   metrics:
@@ -380,6 +549,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 2
 - parameter: 5.113127422838652
+  piece: 0
   frequency_hz: 5.11312742284
   initial_state: [0.697980235099976, -0.1255082594046203, 3.2903042968247136, 43.58406118230099]
   metrics:
@@ -414,6 +584,7 @@ orbits:
   arclength: 0.13
   newton_iterations: 2
 - parameter: 5.22508911979337
+  piece: 0
   frequency_hz: 5.22508911979
   initial_state: [0.7086684157764092, -0.1612194546076876, 3.5902793315725043, 45.02684669173914]
   metrics:
@@ -448,6 +619,7 @@ orbits:
   arclength: 0.258
   newton_iterations: 2
 - parameter: 5.405349090023015
+  piece: 0
   frequency_hz: 5.40534909002
   initial_state: [0.7269741649062919, -0.2177843894349949, 4.097905140206522, 47.12749839132336]
   metrics:
@@ -482,6 +654,7 @@ orbits:
   arclength: 0.4628000000000001
   newton_iterations: 2
 - parameter: 5.696283598211497
+  piece: 0
   frequency_hz: 5.69628359821
   initial_state: [0.7603286891756094, -0.30633979892094393, 4.96570944692706, 50.12982833535743]
   metrics:
@@ -516,6 +689,7 @@ orbits:
   arclength: 0.7904800000000003
   newton_iterations: 2
 - parameter: 6.144501369611917
+  piece: 0
   frequency_hz: 6.14450136961
   initial_state: [0.8250326816685956, -0.43666839800870383, 6.399186284506271, 54.26494335007495]
   metrics:
@@ -550,6 +724,7 @@ orbits:
   arclength: 1.2904800000000003
   newton_iterations: 3
 - parameter: 6.200115584556113
+  piece: 0
   frequency_hz: 6.20011558456
   initial_state: [0.8348948946824848, -0.4538299243938397, 6.623622872888993, 54.698889791356926]
   metrics:
@@ -584,6 +759,7 @@ orbits:
   arclength: 1.3529800000000003
   newton_iterations: 3
 - parameter: 6.20642675888886
+  piece: 0
   frequency_hz: 6.20642675889
   initial_state: [0.8366639818181711, -0.45790186943092964, 6.705664084770875, 54.66823492721747]
   metrics:
@@ -618,6 +794,7 @@ orbits:
   arclength: 1.3732925000000002
   newton_iterations: 8
 - parameter: 6.208141146784433
+  piece: 0
   frequency_hz: 6.20814114678
   initial_state: [0.8373506888520369, -0.4596105493439813, 6.743660985104704, 54.63755610340125]
   metrics:
@@ -652,6 +829,7 @@ orbits:
   arclength: 1.3854800000000003
   newton_iterations: 4
 - parameter: 6.210873762532795
+  piece: 0
   frequency_hz: 6.21087376253
   initial_state: [0.8383334880356541, -0.46189367984238533, 6.792463185712526, 54.6046676980841]
   metrics:
@@ -686,6 +864,7 @@ orbits:
   arclength: 1.4013237500000002
   newton_iterations: 2
 - parameter: 6.216716745743108
+  piece: 0
   frequency_hz: 6.21671674574
   initial_state: [0.8401717472684831, -0.46582720412733813, 6.871721659157797, 54.568203261385875]
   metrics:
@@ -720,6 +899,7 @@ orbits:
   arclength: 1.4266737500000002
   newton_iterations: 5
 - parameter: 6.224564036882672
+  piece: 0
   frequency_hz: 6.22456403688
   initial_state: [0.8423934487510177, -0.4702435519640743, 6.955411521036337, 54.54914320077717]
   metrics:
@@ -754,6 +934,7 @@ orbits:
   arclength: 1.4596287500000003
   newton_iterations: 2
 - parameter: 6.241563035792631
+  piece: 0
   frequency_hz: 6.24156303579
   initial_state: [0.8468491957426842, -0.47857987629100956, 7.1048060549569065, 54.545593486243575]
   metrics:
@@ -788,6 +969,7 @@ orbits:
   arclength: 1.5123567500000004
   newton_iterations: 2
 - parameter: 6.2786827265187934
+  piece: 0
   frequency_hz: 6.27868272652
   initial_state: [0.8559251196581577, -0.4947533709568001, 7.379950459523235, 54.56970620403085]
   metrics:
@@ -822,6 +1004,7 @@ orbits:
   arclength: 1.5967215500000003
   newton_iterations: 2
 - parameter: 6.315375724489067
+  piece: 0
   frequency_hz: 6.31537572449
   initial_state: [0.8640095713354945, -0.5105610029196472, 7.6483000667004575, 54.42778255241108]
   metrics:
@@ -856,6 +1039,7 @@ orbits:
   arclength: 1.6642133900000002
   newton_iterations: 3
 - parameter: 6.326848484168511
+  piece: 0
   frequency_hz: 6.32684848417
   initial_state: [0.8657175190507636, -0.5170771592490453, 7.763108208581181, 54.168156123633636]
   metrics:
@@ -890,6 +1074,7 @@ orbits:
   arclength: 1.6861482380000001
   newton_iterations: 4
 - parameter: 6.3378047201471555
+  piece: 0
   frequency_hz: 6.33780472015
   initial_state: [0.8666476146758808, -0.5261430721415545, 7.91659486791436, 53.77599830081724]
   metrics:
@@ -924,6 +1109,7 @@ orbits:
   arclength: 1.7146635404000001
   newton_iterations: 5
 - parameter: 6.353129353354335
+  piece: 0
   frequency_hz: 6.35312935335
   initial_state: [0.8685964544161876, -0.5390518426089494, 8.126104105911452, 53.46376553025107]
   metrics:
@@ -958,6 +1144,7 @@ orbits:
   arclength: 1.75173343352
   newton_iterations: 8
 - parameter: 6.361281699034595
+  piece: 0
   frequency_hz: 6.36128169903
   initial_state: [0.8698886223868763, -0.5454742446146863, 8.230141732193085, 53.374662387816784]
   metrics:
@@ -992,6 +1179,7 @@ orbits:
   arclength: 1.7739753693920002
   newton_iterations: 4
 - parameter: 6.372606960774515
+  piece: 0
   frequency_hz: 6.37260696077
   initial_state: [0.8718571423281859, -0.5541757157273167, 8.373287558424382, 53.291389258402766]
   metrics:
@@ -1026,6 +1214,7 @@ orbits:
   arclength: 1.8028898860256002
   newton_iterations: 6
 - parameter: 6.384718927657529
+  piece: 0
   frequency_hz: 6.38471892766
   initial_state: [0.8741191534553583, -0.5628023463264598, 8.516512348804454, 53.25271510053283]
   metrics:
@@ -1060,6 +1249,7 @@ orbits:
   arclength: 1.8318044026592002
   newton_iterations: 2
 - parameter: 6.405858848241264
+  piece: 0
   frequency_hz: 6.40585884824
   initial_state: [0.8783370917339911, -0.5769183377629639, 8.75724570400833, 53.24697196808479]
   metrics:
@@ -1094,6 +1284,7 @@ orbits:
   arclength: 1.8780676292729601
   newton_iterations: 2
 - parameter: 6.443645991116872
+  piece: 0
   frequency_hz: 6.44364599112
   initial_state: [0.8864675620014317, -0.5997709354310264, 9.16829340020583, 53.33652232875705]
   metrics:
@@ -1128,6 +1319,7 @@ orbits:
   arclength: 1.952088791854976
   newton_iterations: 2
 - parameter: 6.512534465369674
+  piece: 0
   frequency_hz: 6.51253446537
   initial_state: [0.9025882668133507, -0.6355958665062712, 9.882070232876083, 53.57987220200951]
   metrics:
@@ -1162,6 +1354,7 @@ orbits:
   arclength: 2.070522651986202
   newton_iterations: 2
 - parameter: 6.57363682096728
+  piece: 0
   frequency_hz: 6.57363682097
   initial_state: [0.9177990521618404, -0.6625255124124964, 10.496610997675722, 53.68988362312995]
   metrics:
@@ -1196,6 +1389,7 @@ orbits:
   arclength: 2.1652697400911824
   newton_iterations: 2
 - parameter: 6.62987193987648
+  piece: 0
   frequency_hz: 6.62987193988
   initial_state: [0.9299356469292193, -0.679909465615866, 11.058416132602842, 52.83947282964393]
   metrics:
@@ -1230,6 +1424,7 @@ orbits:
   arclength: 2.241067410575167
   newton_iterations: 6
 - parameter: 6.652753729335157
+  piece: 0
   frequency_hz: 6.65275372934
   initial_state: [0.9316566051075926, -0.6879060135418066, 11.344726048494664, 51.44451641773862]
   metrics:
@@ -1264,6 +1459,7 @@ orbits:
   arclength: 2.278966245817159
   newton_iterations: 9
 - parameter: 6.6645735046799
+  piece: 0
   frequency_hz: 6.66457350468
   initial_state: [0.9331739285715285, -0.6946399593523354, 11.50615419917018, 50.96623862746883]
   metrics:
@@ -1298,6 +1494,7 @@ orbits:
   arclength: 2.3017055469623546
   newton_iterations: 4
 - parameter: 6.680603314371403
+  piece: 0
   frequency_hz: 6.68060331437
   initial_state: [0.9356825916787682, -0.7047275721321349, 11.72954095998369, 50.483637704927766]
   metrics:
@@ -1332,6 +1529,7 @@ orbits:
   arclength: 2.3312666384511087
   newton_iterations: 4
 - parameter: 6.702517310324443
+  piece: 0
   frequency_hz: 6.70251731032
   initial_state: [0.9396684314986142, -0.7191257863132525, 12.035133672269586, 50.030585951882756]
   metrics:
@@ -1366,6 +1564,7 @@ orbits:
   arclength: 2.3696960573864887
   newton_iterations: 7
 - parameter: 6.714484165512344
+  piece: 0
   frequency_hz: 6.71448416551
   initial_state: [0.9420389612833813, -0.7271424774905897, 12.206092818914337, 49.84274997228566]
   metrics:
@@ -1400,6 +1599,7 @@ orbits:
   arclength: 2.392753708747717
   newton_iterations: 2
 - parameter: 6.734437561626839
+  piece: 0
   frequency_hz: 6.73443756163
   initial_state: [0.9462371835421733, -0.7404362339311087, 12.492734988100326, 49.60538274020448]
   metrics:
@@ -1434,6 +1634,7 @@ orbits:
   arclength: 2.4296459509256816
   newton_iterations: 2
 - parameter: 6.768174194434339
+  piece: 0
   frequency_hz: 6.76817419443
   initial_state: [0.9539071533134125, -0.7622811443990233, 12.980573093891497, 49.360467011134446]
   metrics:
@@ -1468,6 +1669,7 @@ orbits:
   arclength: 2.4886735384104255
   newton_iterations: 2
 - parameter: 6.826284299649102
+  piece: 0
   frequency_hz: 6.82628429965
   initial_state: [0.9683762879784452, -0.7966367386942901, 13.825768188586169, 49.193656794012625]
   metrics:
@@ -1502,6 +1704,7 @@ orbits:
   arclength: 2.5831176783860155
   newton_iterations: 2
 - parameter: 6.879977264179699
+  piece: 0
   frequency_hz: 6.87997726418
   initial_state: [0.9811319239371294, -0.8169242455532755, 14.574021508631933, 48.62444383019586]
   metrics:
@@ -1536,6 +1739,7 @@ orbits:
   arclength: 2.6586729903664876
   newton_iterations: 4
 - parameter: 6.888037955447095
+  piece: 0
   frequency_hz: 6.88803795545
   initial_state: [0.9818360978154465, -0.8155107103441553, 14.666638449282626, 48.111872090923704]
   metrics:
@@ -1570,6 +1774,7 @@ orbits:
   arclength: 2.6709507285633145
   newton_iterations: 4
 - parameter: 6.8971521397611655
+  piece: 0
   frequency_hz: 6.89715213976
   initial_state: [0.9823182432935684, -0.8147291239502513, 14.778879884067585, 47.393648477665245]
   metrics:
@@ -1604,6 +1809,7 @@ orbits:
   arclength: 2.6869117882191893
   newton_iterations: 4
 - parameter: 6.909411904810923
+  piece: 0
   frequency_hz: 6.90941190481
   initial_state: [0.9834181996316887, -0.8173249837204308, 14.95267645904605, 46.56223648163226]
   metrics:
@@ -1638,6 +1844,7 @@ orbits:
   arclength: 2.7076611657718264
   newton_iterations: 4
 - parameter: 6.925773303647602
+  piece: 0
   frequency_hz: 6.92577330365
   initial_state: [0.9855618822180804, -0.8243464489061734, 15.20754493498978, 45.68899557218513]
   metrics:
@@ -1672,6 +1879,7 @@ orbits:
   arclength: 2.7346353565902546
   newton_iterations: 4
 - parameter: 6.947393259005826
+  piece: 0
   frequency_hz: 6.94739325901
   initial_state: [0.9891005927621597, -0.8365010900399843, 15.565961485339626, 44.79845957467627]
   metrics:
@@ -1706,6 +1914,7 @@ orbits:
   arclength: 2.7697018046542112
   newton_iterations: 4
 - parameter: 6.975973432315701
+  piece: 0
   frequency_hz: 6.97597343232
   initial_state: [0.994612518294419, -0.8549840740467418, 16.068336716231617, 43.918821685794924]
   metrics:
@@ -1740,6 +1949,7 @@ orbits:
   arclength: 2.815288187137355
   newton_iterations: 6
 - parameter: 7.001560458476659
+  piece: 0
   frequency_hz: 7.00156045848
   initial_state: [1.0000763104262085, -0.8721059729940939, 16.527185375965484, 43.34936147544444]
   metrics:
@@ -1774,6 +1984,7 @@ orbits:
   arclength: 2.860874569620499
   newton_iterations: 2
 - parameter: 7.044904212326173
+  piece: 0
   frequency_hz: 7.04490421233
   initial_state: [1.0102137731615488, -0.9006712200294477, 17.32519007715887, 42.71585578970973]
   metrics:
@@ -1808,6 +2019,7 @@ orbits:
   arclength: 2.933812781593529
   newton_iterations: 2
 - parameter: 7.082830747719621
+  piece: 0
   frequency_hz: 7.08283074772
   initial_state: [1.0193286268717028, -0.9211095837208629, 18.020892689707498, 42.33146692977431]
   metrics:
@@ -1842,6 +2054,7 @@ orbits:
   arclength: 2.9921633511719534
   newton_iterations: 2
 - parameter: 7.10168527423732
+  piece: 0
   frequency_hz: 7.10168527424
   initial_state: [1.0221858862854818, -0.9206364511074814, 18.30855206979252, 41.73539970138601]
   metrics:
@@ -1876,6 +2089,7 @@ orbits:
   arclength: 3.015503579003323
   newton_iterations: 4
 - parameter: 7.110990149810995
+  piece: 0
   frequency_hz: 7.11099014981
   initial_state: [1.0226536589208641, -0.9174367095635032, 18.43239838477368, 41.061901346812014]
   metrics:
@@ -1910,6 +2124,7 @@ orbits:
   arclength: 3.030674727093713
   newton_iterations: 4
 - parameter: 7.1234668223692115
+  piece: 0
   frequency_hz: 7.12346682237
   initial_state: [1.02363170459694, -0.9174069798810746, 18.62607588027242, 40.14557483111918]
   metrics:
@@ -1944,6 +2159,7 @@ orbits:
   arclength: 3.0503972196112206
   newton_iterations: 4
 - parameter: 7.139855846824439
+  piece: 0
   frequency_hz: 7.13985584682
   initial_state: [1.0255698095630787, -0.9221102466984835, 18.913460561498397, 39.09832166260865]
   metrics:
@@ -1978,6 +2194,7 @@ orbits:
   arclength: 3.07603645988398
   newton_iterations: 4
 - parameter: 7.1610763380777165
+  piece: 0
   frequency_hz: 7.16107633808
   initial_state: [1.0287349159093206, -0.9320171549309437, 19.315622040351084, 37.95532186175117]
   metrics:
@@ -2012,6 +2229,7 @@ orbits:
   arclength: 3.1093674722385676
   newton_iterations: 4
 - parameter: 7.188670659617055
+  piece: 0
   frequency_hz: 7.18867065962
   initial_state: [1.0335558456637446, -0.9480100166356393, 19.869539006998792, 36.74225337322354]
   metrics:
@@ -2046,6 +2264,7 @@ orbits:
   arclength: 3.1526977882995313
   newton_iterations: 3
 - parameter: 7.224855084806644
+  piece: 0
   frequency_hz: 7.22485508481
   initial_state: [1.0407445280308867, -0.9712678799430026, 20.631072511530974, 35.53827799834377]
   metrics:
@@ -2080,6 +2299,7 @@ orbits:
   arclength: 3.209027199178784
   newton_iterations: 5
 - parameter: 7.270289898053738
+  piece: 0
   frequency_hz: 7.27028989805
   initial_state: [1.0503691624768494, -0.9983058764886942, 21.614830594775015, 34.551619251252156]
   metrics:
@@ -2114,6 +2334,7 @@ orbits:
   arclength: 3.2822554333218124
   newton_iterations: 3
 - parameter: 7.288621039163411
+  piece: 0
   frequency_hz: 7.28862103916
   initial_state: [1.0532010396156815, -1.0001330535982271, 21.963533255029237, 34.23135377134448]
   metrics:
@@ -2148,6 +2369,7 @@ orbits:
   arclength: 3.3060546094182968
   newton_iterations: 4
 - parameter: 7.310663345377517
+  piece: 0
   frequency_hz: 7.31066334538
   initial_state: [1.0544202655268946, -0.9932292043840613, 22.321594100144672, 32.94961231414477]
   metrics:
@@ -2182,6 +2404,7 @@ orbits:
   arclength: 3.336993538343726
   newton_iterations: 6
 - parameter: 7.331964737378504
+  piece: 0
   frequency_hz: 7.33196473738
   initial_state: [1.0565415250697854, -0.9968788133728251, 22.73937353888183, 31.493164200555523]
   metrics:
@@ -2216,6 +2439,7 @@ orbits:
   arclength: 3.3679324672691555
   newton_iterations: 4
 - parameter: 7.358686460138684
+  piece: 0
   frequency_hz: 7.35868646014
   initial_state: [1.0600612378600711, -1.0077065384249548, 23.315890633372454, 29.847523690285325]
   metrics:
@@ -2250,6 +2474,7 @@ orbits:
   arclength: 3.408153074872214
   newton_iterations: 4
 - parameter: 7.392991315855598
+  piece: 0
   frequency_hz: 7.39299131586
   initial_state: [1.0653816111105918, -1.0260280512460414, 24.106029363260227, 28.051235066032646]
   metrics:
@@ -2284,6 +2509,7 @@ orbits:
   arclength: 3.4604398647561903
   newton_iterations: 3
 - parameter: 7.438491362343609
+  piece: 0
   frequency_hz: 7.43849136234
   initial_state: [1.0731855676983717, -1.0519280566390423, 25.2031598045434, 26.311515999230906]
   metrics:
@@ -2318,6 +2544,7 @@ orbits:
   arclength: 3.528412691605359
   newton_iterations: 6
 - parameter: 7.463924131679684
+  piece: 0
   frequency_hz: 7.46392413168
   initial_state: [1.0765291585409233, -1.0565673397767141, 25.767598239817175, 25.98792867706718]
   metrics:
@@ -2352,6 +2579,7 @@ orbits:
   arclength: 3.5623991050299435
   newton_iterations: 4
 - parameter: 7.479257190792735
+  piece: 0
   frequency_hz: 7.47925719079
   initial_state: [1.0770590383474146, -1.0503448951577452, 26.047120267589115, 25.51173277194865]
   metrics:
@@ -2386,6 +2614,7 @@ orbits:
   arclength: 3.5844902737559234
   newton_iterations: 5
 - parameter: 7.49978970852121
+  piece: 0
   frequency_hz: 7.49978970852
   initial_state: [1.078349027227989, -1.0498368273924952, 26.477108026395864, 24.187147567026354]
   metrics:
@@ -2420,6 +2649,7 @@ orbits:
   arclength: 3.6132087930996972
   newton_iterations: 4
 - parameter: 7.525281387206542
+  piece: 0
   frequency_hz: 7.52528138721
   initial_state: [1.0807065318549545, -1.056197167291433, 27.06785968892319, 22.429372012355863]
   metrics:
@@ -2454,6 +2684,7 @@ orbits:
   arclength: 3.6505428682466032
   newton_iterations: 3
 - parameter: 7.557798720270883
+  piece: 0
   frequency_hz: 7.55779872027
   initial_state: [1.0843346386670396, -1.0692330781182682, 27.87244945127193, 20.324143151955578]
   metrics:
@@ -2488,6 +2719,7 @@ orbits:
   arclength: 3.699077165937581
   newton_iterations: 4
 - parameter: 7.600632348570218
+  piece: 0
   frequency_hz: 7.60063234857
   initial_state: [1.0896053236337429, -1.089328472615292, 28.984103428341072, 18.071520177585317]
   metrics:
@@ -2522,6 +2754,7 @@ orbits:
   arclength: 3.762171752935852
   newton_iterations: 4
 - parameter: 7.63335323293349
+  piece: 0
   frequency_hz: 7.63335323293
   initial_state: [1.0923966101753515, -1.0941488228401572, 29.777291106410676, 17.858863821296563]
   metrics:
@@ -2556,6 +2789,7 @@ orbits:
   arclength: 3.803183234484728
   newton_iterations: 4
 - parameter: 7.653634088180225
+  piece: 0
   frequency_hz: 7.65363408818
   initial_state: [1.0926889802063688, -1.0883244792868734, 30.21200210746776, 17.400438503745885]
   metrics:
@@ -2590,6 +2824,7 @@ orbits:
   arclength: 3.8298406974914974
   newton_iterations: 5
 - parameter: 7.679533954750542
+  piece: 0
   frequency_hz: 7.67953395475
   initial_state: [1.093810067952795, -1.089435747942447, 30.83845096222764, 15.72232120564644]
   metrics:
@@ -2624,6 +2859,7 @@ orbits:
   arclength: 3.864495399400298
   newton_iterations: 7
 - parameter: 7.693559975488009
+  piece: 0
   frequency_hz: 7.69355997549
   initial_state: [1.0946198896436716, -1.0922003360015275, 31.19667605064501, 14.733453969234889]
   metrics:
@@ -2658,6 +2894,7 @@ orbits:
   arclength: 3.8852882205455783
   newton_iterations: 3
 - parameter: 7.711808439711188
+  piece: 0
   frequency_hz: 7.71180843971
   initial_state: [1.0957854041199537, -1.0970209821011134, 31.676286960399608, 13.445046277136413]
   metrics:
@@ -2692,6 +2929,7 @@ orbits:
   arclength: 3.912318888034443
   newton_iterations: 3
 - parameter: 7.735671318087954
+  piece: 0
   frequency_hz: 7.73567131809
   initial_state: [1.0976568627807355, -1.1052242811179362, 32.316486063329506, 11.801259868792258]
   metrics:
@@ -2726,6 +2964,7 @@ orbits:
   arclength: 3.9474587557699663
   newton_iterations: 6
 - parameter: 7.76002985780114
+  piece: 0
   frequency_hz: 7.7600298578
   initial_state: [1.0993591843130732, -1.113670914211336, 32.988472691154925, 10.444620212074543]
   metrics:
@@ -2760,6 +2999,7 @@ orbits:
   arclength: 3.9825986235054898
   newton_iterations: 3
 - parameter: 7.798109538918897
+  piece: 0
   frequency_hz: 7.79810953892
   initial_state: [1.100421018190139, -1.11632094012644, 33.96178896876989, 10.851874610940769]
   metrics:
@@ -2794,6 +3034,7 @@ orbits:
   arclength: 4.02828045156167
   newton_iterations: 6
 - parameter: 7.836521647375472
+  piece: 0
   frequency_hz: 7.83652164738
   initial_state: [1.1001494622156829, -1.1121845301338944, 34.92490897091876, 9.607976520464579]
   metrics:
@@ -2828,6 +3069,7 @@ orbits:
   arclength: 4.073962279617851
   newton_iterations: 4
 - parameter: 7.881069856994209
+  piece: 0
   frequency_hz: 7.88106985699
   initial_state: [1.1006049735017813, -1.1174391418210339, 36.1466876211702, 6.642607643265194]
   metrics:
@@ -2862,6 +3104,7 @@ orbits:
   arclength: 4.133348656090886
   newton_iterations: 4
 - parameter: 7.93977096934212
+  piece: 0
   frequency_hz: 7.93977096934
   initial_state: [1.1009984643096504, -1.1293499821359523, 37.82602120712368, 3.4852910637556986]
   metrics:
@@ -2896,6 +3139,7 @@ orbits:
   arclength: 4.210550945505831
   newton_iterations: 5
 - parameter: 7.960672132336142
+  piece: 0
   frequency_hz: 7.96067213234
   initial_state: [1.1002118240294223, -1.1302878308001003, 38.37813002878893, 4.791645850587084]
   metrics:
@@ -2930,6 +3174,7 @@ orbits:
   arclength: 4.235641689565688
   newton_iterations: 4
 - parameter: 7.987420148730823
+  piece: 0
   frequency_hz: 7.98742014873
   initial_state: [1.0986254363176267, -1.1268106182385607, 39.075285939276895, 5.616057260060718]
   metrics:
@@ -2964,6 +3209,7 @@ orbits:
   arclength: 4.268259656843503
   newton_iterations: 4
 - parameter: 8.020735486870299
+  piece: 0
   frequency_hz: 8.02073548687
   initial_state: [1.0968787664187614, -1.1256273994685293, 40.008335702178194, 4.409806357026993]
   metrics:
@@ -2998,6 +3244,7 @@ orbits:
   arclength: 4.310663014304661
   newton_iterations: 7
 - parameter: 8.039776163436233
+  piece: 0
   frequency_hz: 8.03977616344
   initial_state: [1.0959249392620696, -1.1260184837688267, 40.55580987818591, 3.4109329403370725]
   metrics:
@@ -3032,6 +3279,7 @@ orbits:
   arclength: 4.336105028781357
   newton_iterations: 3
 - parameter: 8.064620969398703
+  piece: 0
   frequency_hz: 8.0646209694
   initial_state: [1.0946227676334852, -1.1273236821721333, 41.282831710981135, 1.9931730213760919]
   metrics:
@@ -3066,6 +3314,7 @@ orbits:
   arclength: 4.369179647601061
   newton_iterations: 3
 - parameter: 8.09757641278446
+  piece: 0
   frequency_hz: 8.09757641278
   initial_state: [1.0926738778325398, -1.1299813798892069, 42.26213547906914, 0.10610510606720706]
   metrics:
@@ -3100,6 +3349,7 @@ orbits:
   arclength: 4.412176652066676
   newton_iterations: 4
 - parameter: 8.146094800995137
+  piece: 0
   frequency_hz: 8.146094801
   initial_state: [1.0882244233540588, -1.1343531765302783, 43.66830228777741, -0.5587164479832227]
   metrics:
@@ -3134,6 +3384,7 @@ orbits:
   arclength: 4.468072757871975
   newton_iterations: 6
 - parameter: 8.193211989262933
+  piece: 0
   frequency_hz: 8.19321198926
   initial_state: [1.0828638644591504, -1.1337389638159365, 44.972850642793404, 3.8411704351665374]
   metrics:
@@ -3168,6 +3419,7 @@ orbits:
   arclength: 4.523968863677275
   newton_iterations: 4
 - parameter: 8.251814564069257
+  piece: 0
   frequency_hz: 8.25181456407
   initial_state: [1.075718389407482, -1.1322198193054518, 46.709538997449364, 3.3870857468731277]
   metrics:
@@ -3202,6 +3454,7 @@ orbits:
   arclength: 4.596633801224164
   newton_iterations: 4
 - parameter: 8.333239343230167
+  piece: 0
   frequency_hz: 8.33323934323
   initial_state: [1.0635134575135667, -1.131906788661183, 49.16042746920002, 1.1290805132465471]
   metrics:
@@ -3236,6 +3489,7 @@ orbits:
   arclength: 4.69109822003512
   newton_iterations: 6
 - parameter: 8.374355912165626
+  piece: 0
   frequency_hz: 8.37435591217
   initial_state: [1.0559183322800378, -1.1321925185214576, 50.391368741389925, 0.2015826344948825]
   metrics:
@@ -3270,6 +3524,7 @@ orbits:
   arclength: 4.738330429440598
   newton_iterations: 4
 - parameter: 8.426301476887375
+  piece: 0
   frequency_hz: 8.42630147689
   initial_state: [1.0457882094900113, -1.1325741051122833, 51.97341101060176, -0.4758818802238067]
   metrics:
@@ -3304,6 +3559,7 @@ orbits:
   arclength: 4.79973230166772
   newton_iterations: 4
 - parameter: 8.493991471162815
+  piece: 0
   frequency_hz: 8.49399147116
   initial_state: [1.0312804370673108, -1.1329384877763633, 54.05086260184614, -0.6768470518831878]
   metrics:
@@ -3338,6 +3594,7 @@ orbits:
   arclength: 4.879554735562977
   newton_iterations: 4
 - parameter: 8.587255513454842
+  piece: 0
   frequency_hz: 8.58725551345
   initial_state: [1.0080493974472817, -1.1332969589695616, 56.8697346013015, 0.012637189939485703]
   metrics:
@@ -3372,6 +3629,7 @@ orbits:
   arclength: 4.9833238996268125
   newton_iterations: 6
 - parameter: 8.679169259744308
+  piece: 0
   frequency_hz: 8.67916925974
   initial_state: [0.9817321399151585, -1.1340162242340215, 59.6157187648184, 3.3165664496236076]
   metrics:
@@ -3406,6 +3664,7 @@ orbits:
   arclength: 5.087093063690648
   newton_iterations: 4
 - parameter: 8.797904627601696
+  piece: 0
   frequency_hz: 8.7979046276
   initial_state: [0.9433282800371592, -1.1369340284470053, 63.22079074849053, 5.032626687747666]
   metrics:
@@ -3440,6 +3699,7 @@ orbits:
   arclength: 5.221992976973634
   newton_iterations: 8
 - parameter: 8.869251894895584
+  piece: 0
   frequency_hz: 8.8692518949
   initial_state: [0.9177468671939117, -1.1377597327993778, 65.44906161120461, -1.6492229949750619]
   metrics:
@@ -3474,6 +3734,7 @@ orbits:
   arclength: 5.302932924943425
   newton_iterations: 5
 - parameter: 8.964232425167898
+  piece: 0
   frequency_hz: 8.96423242517
   initial_state: [0.8807354486229071, -1.1354753260462176, 68.2691511955631, -5.863670666898896]
   metrics:
@@ -3508,6 +3769,7 @@ orbits:
   arclength: 5.4081548573041545
   newton_iterations: 6
 - parameter: 9.058773717092137
+  piece: 0
   frequency_hz: 9.05877371709
   initial_state: [0.8407798086936639, -1.134987481863695, 70.85411173786223, 4.599384753886468]
   metrics:
@@ -3542,6 +3804,7 @@ orbits:
   arclength: 5.513376789664884
   newton_iterations: 8
 - parameter: 9.113976063938994
+  piece: 0
   frequency_hz: 9.11397606394
   initial_state: [0.8161104869156169, -1.1374812104165957, 72.39352673588337, 7.65199972931266]
   metrics:
@@ -3576,6 +3839,7 @@ orbits:
   arclength: 5.576509949081321
   newton_iterations: 5
 - parameter: 9.186493306591874
+  piece: 0
   frequency_hz: 9.18649330659
   initial_state: [0.7821664712161931, -1.139139323083032, 74.54966336098917, -2.864322768764784]
   metrics:
@@ -3610,6 +3874,7 @@ orbits:
   arclength: 5.65858305632269
   newton_iterations: 6
 - parameter: 9.259354424444215
+  piece: 0
   frequency_hz: 9.25935442444
   initial_state: [0.7463428448390416, -1.1358436566644354, 76.55913291219692, -7.191402063778749]
   metrics:
@@ -3644,6 +3909,7 @@ orbits:
   arclength: 5.740656163564059
   newton_iterations: 7
 - parameter: 9.30098034777318
+  piece: 0
   frequency_hz: 9.30098034777
   initial_state: [0.7251711252978056, -1.1347475155567335, 77.56827661404797, -0.08748379592222527]
   metrics:
@@ -3678,6 +3944,7 @@ orbits:
   arclength: 5.78990002790888
   newton_iterations: 5
 - parameter: 9.356093760828475
+  piece: 0
   frequency_hz: 9.35609376083
   initial_state: [0.6964548623780095, -1.1368527576039669, 78.89656533200854, 9.545708115810385]
   metrics:
@@ -3712,6 +3979,7 @@ orbits:
   arclength: 5.853917051557147
   newton_iterations: 8
 - parameter: 9.387665605018116
+  piece: 0
   frequency_hz: 9.38766560502
   initial_state: [0.6795875235184383, -1.1391149927307003, 79.7222513759398, 9.104009795792336]
   metrics:
@@ -3746,6 +4014,7 @@ orbits:
   arclength: 5.892327265746108
   newton_iterations: 4
 - parameter: 9.428904874002347
+  piece: 0
   frequency_hz: 9.428904874
   initial_state: [0.6571155227459324, -1.1407342898387758, 80.87304746666179, 0.34659537863318923]
   metrics:
@@ -3780,6 +4049,7 @@ orbits:
   arclength: 5.942260544191757
   newton_iterations: 4
 - parameter: 9.483533281125105
+  piece: 0
   frequency_hz: 9.48353328113
   initial_state: [0.6265913417042214, -1.1382954141550978, 82.3268209263106, -10.824553711901963]
   metrics:
@@ -3814,6 +4084,7 @@ orbits:
   arclength: 6.0071738061710995
   newton_iterations: 5
 - parameter: 9.557821843769979
+  piece: 0
   frequency_hz: 9.55782184377
   initial_state: [0.5838692172251467, -1.134765807066611, 83.88534364448343, 2.3930326354978826]
   metrics:
@@ -3848,6 +4119,7 @@ orbits:
   arclength: 6.091561046744245
   newton_iterations: 9
 - parameter: 9.59800076851176
+  piece: 0
   frequency_hz: 9.59800076851
   initial_state: [0.5602276271866343, -1.137221824330268, 84.69053628868194, 12.349106023953105]
   metrics:
@@ -3882,6 +4154,7 @@ orbits:
   arclength: 6.142193391088133
   newton_iterations: 5
 - parameter: 9.651315256498727
+  piece: 0
   frequency_hz: 9.6513152565
   initial_state: [0.5282686444568121, -1.1419418075599352, 85.96677705774401, 6.385515793242183]
   metrics:
@@ -3916,6 +4189,7 @@ orbits:
   arclength: 6.208015438735187
   newton_iterations: 5
 - parameter: 9.683431003667854
+  piece: 0
   frequency_hz: 9.68343100367
   initial_state: [0.5086734700922946, -1.1420950807360675, 86.79461361388104, -5.591944773027515]
   metrics:
@@ -3950,6 +4224,7 @@ orbits:
   arclength: 6.250799769705773
   newton_iterations: 4
 - parameter: 9.726542154680434
+  piece: 0
   frequency_hz: 9.72654215468
   initial_state: [0.4818938368338963, -1.1382066772252823, 87.76620496756654, -14.860992833761655]
   metrics:
@@ -3984,6 +4259,7 @@ orbits:
   arclength: 6.306419399967534
   newton_iterations: 6
 - parameter: 9.77026481428673
+  piece: 0
   frequency_hz: 9.77026481429
   initial_state: [0.45441522464746187, -1.1343770948122003, 88.48305972239172, -4.94025477131346]
   metrics:
@@ -4018,6 +4294,7 @@ orbits:
   arclength: 6.362039030229295
   newton_iterations: 6
 - parameter: 9.813001330987822
+  piece: 0
   frequency_hz: 9.81300133099
   initial_state: [0.42728722458902685, -1.1356253048246612, 89.09706532529769, 12.069356150303923]
   metrics:
@@ -4052,6 +4329,7 @@ orbits:
   arclength: 6.417658660491056
   newton_iterations: 7
 - parameter: 9.836922601620468
+  piece: 0
   frequency_hz: 9.83692260162
   initial_state: [0.41194969165994527, -1.138568277290417, 89.4920086984199, 17.599073686168065]
   metrics:
@@ -4086,6 +4364,7 @@ orbits:
   arclength: 6.451030438648113
   newton_iterations: 4
 - parameter: 9.868168649235562
+  piece: 0
   frequency_hz: 9.86816864924
   initial_state: [0.3917505093657094, -1.1427430924500386, 90.13421867579461, 13.297385742732077]
   metrics:
@@ -4120,6 +4399,7 @@ orbits:
   arclength: 6.494413750252286
   newton_iterations: 3
 - parameter: 9.909164108373966
+  piece: 0
   frequency_hz: 9.90916410837
   initial_state: [0.3649060403219797, -1.1440000331874287, 91.0908533585855, -7.148155358502432]
   metrics:
@@ -4154,6 +4434,7 @@ orbits:
   arclength: 6.550812055337711
   newton_iterations: 4
 - parameter: 9.97055423568843
+  piece: 0
   frequency_hz: 9.97055423569
   initial_state: [0.3240091388289607, -1.1355707275865805, 92.13237436902969, -17.026581137734947]
   metrics:
@@ -4188,6 +4469,7 @@ orbits:
   arclength: 6.624129851948764
   newton_iterations: 8
 - parameter: 10.000620847193314
+  piece: 0
   frequency_hz: 10.0006208472
   initial_state: [0.3039793664378863, -1.1329200279435374, 92.40408694543454, -3.7470314776385347]
   metrics:
@@ -4222,6 +4504,7 @@ orbits:
   arclength: 6.668120529915396
   newton_iterations: 7
 - parameter: 10.016841135675302
+  piece: 0
   frequency_hz: 10.0168411357
   initial_state: [0.2930403570804921, -1.1329869044758398, 92.53771789797618, 4.668693136149052]
   metrics:
@@ -4256,6 +4539,7 @@ orbits:
   arclength: 6.694514936695375
   newton_iterations: 4
 - parameter: 10.037850385204084
+  piece: 0
   frequency_hz: 10.0378503852
   initial_state: [0.278572221445432, -1.1349967617946302, 92.69854515909405, 16.66651867164196]
   metrics:
@@ -4290,6 +4574,7 @@ orbits:
   arclength: 6.728827665509348
   newton_iterations: 6
 - parameter: 10.066490980643335
+  piece: 0
   frequency_hz: 10.0664909806
   initial_state: [0.25910486574872865, -1.1403379279568484, 93.03500638488642, 24.42965216905293]
   metrics:
@@ -4324,6 +4609,7 @@ orbits:
   arclength: 6.763140394323321
   newton_iterations: 4
 - parameter: 10.102177512907367
+  piece: 0
   frequency_hz: 10.1021775129
   initial_state: [0.2347019797051823, -1.1462528218591999, 93.71064681466203, 10.083319100380795]
   metrics:
@@ -4358,6 +4644,7 @@ orbits:
   arclength: 6.8077469417814855
   newton_iterations: 6
 - parameter: 10.137594776794492
+  piece: 0
   frequency_hz: 10.1375947768
   initial_state: [0.21014822229485736, -1.144996895278337, 94.45325708514699, -17.84073447761726]
   metrics:
@@ -4392,6 +4679,7 @@ orbits:
   arclength: 6.8523534892396505
   newton_iterations: 3
 - parameter: 10.190666058776845
+  piece: 0
   frequency_hz: 10.1906660588
   initial_state: [0.17312259773118194, -1.1332815904869729, 94.96508002070907, -20.369813409995427]
   metrics:
@@ -4426,6 +4714,7 @@ orbits:
   arclength: 6.910342000935264
   newton_iterations: 7
 - parameter: 10.219374661203354
+  piece: 0
   frequency_hz: 10.2193746612
   initial_state: [0.1530164222713032, -1.1300942202266384, 95.01399932764905, -4.128176261950977]
   metrics:
@@ -4460,6 +4749,7 @@ orbits:
   arclength: 6.945135107952633
   newton_iterations: 3
 - parameter: 10.255729275379661
+  piece: 0
   frequency_hz: 10.2557292754
   initial_state: [0.12766546352074665, -1.1323177035255865, 95.06573121014164, 18.496464020356456]
   metrics:
@@ -4494,6 +4784,7 @@ orbits:
   arclength: 6.990366147075212
   newton_iterations: 6
 - parameter: 10.29286061828452
+  piece: 0
   frequency_hz: 10.2928606183
   initial_state: [0.10178958911811854, -1.1416246789668394, 95.22696455357149, 33.81948206023826]
   metrics:
@@ -4528,6 +4819,7 @@ orbits:
   arclength: 7.0355971861977915
   newton_iterations: 7
 - parameter: 10.311235154395577
+  piece: 0
   frequency_hz: 10.3112351544
   initial_state: [0.08897021545249048, -1.1466138226934834, 95.4719344856855, 26.639215928976338]
   metrics:
@@ -4562,6 +4854,7 @@ orbits:
   arclength: 7.062735809671339
   newton_iterations: 3
 - parameter: 10.33435020590012
+  piece: 0
   frequency_hz: 10.3343502059
   initial_state: [0.07279414281740323, -1.1499798144737405, 95.8862568947458, 4.9595297242880605]
   metrics:
@@ -4596,6 +4889,7 @@ orbits:
   arclength: 7.09801602018695
   newton_iterations: 3
 - parameter: 10.366370012883994
+  piece: 0
   frequency_hz: 10.3663700129
   initial_state: [0.050289973015996255, -1.1463696311865028, 96.4158607227476, -29.12060537733638]
   metrics:
@@ -4630,6 +4924,7 @@ orbits:
   arclength: 7.143880293857245
   newton_iterations: 3
 - parameter: 10.416463217311346
+  piece: 0
   frequency_hz: 10.4164632173
   initial_state: [0.014884203528473732, -1.130474402421836, 96.4771861532381, -29.43111809895352]
   metrics:
@@ -4664,6 +4959,7 @@ orbits:
   arclength: 7.203503849628629
   newton_iterations: 7
 - parameter: 10.443718042367436
+  piece: 0
   frequency_hz: 10.4437180424
   initial_state: [-0.0042816121874709795, -1.1252713577661502, 96.3214746475536, -14.059964817553007]
   metrics:
@@ -4698,6 +4994,7 @@ orbits:
   arclength: 7.239277983091459
   newton_iterations: 5
 - parameter: 10.482255795111943
+  piece: 0
   frequency_hz: 10.4822557951
   initial_state: [-0.03133979483044608, -1.1246043953351235, 96.07205269408892, 10.919207186432477]
   metrics:
@@ -4732,6 +5029,7 @@ orbits:
   arclength: 7.285784356593139
   newton_iterations: 2
 - parameter: 10.512302882618856
+  piece: 0
   frequency_hz: 10.5123028826
   initial_state: [-0.05239162576585458, -1.1305222200893144, 95.85668386227864, 33.18587061750729]
   metrics:
@@ -4766,6 +5064,7 @@ orbits:
   arclength: 7.322989455394482
   newton_iterations: 5
 - parameter: 10.546084196077423
+  piece: 0
   frequency_hz: 10.5460841961
   initial_state: [-0.07613071652994105, -1.1442502766263116, 95.76060016974179, 47.621529137634255]
   metrics:
@@ -4800,6 +5099,7 @@ orbits:
   arclength: 7.371356083836228
   newton_iterations: 8
 - parameter: 10.560897534722743
+  piece: 0
   frequency_hz: 10.5608975347
   initial_state: [-0.08650867335136558, -1.150194883414776, 95.91209995296505, 36.69394058872807]
   metrics:
@@ -4834,6 +5134,7 @@ orbits:
   arclength: 7.400376060901276
   newton_iterations: 3
 - parameter: 10.57913065285831
+  piece: 0
   frequency_hz: 10.5791306529
   initial_state: [-0.09935186250691024, -1.1543755525605692, 96.21055740583809, 9.838859684212505]
   metrics:
@@ -4868,6 +5169,7 @@ orbits:
   arclength: 7.438102031085838
   newton_iterations: 3
 - parameter: 10.603875973025467
+  piece: 0
   frequency_hz: 10.603875973
   initial_state: [-0.11692288652003373, -1.1512683817398575, 96.61386682412557, -34.23136808537323]
   metrics:
@@ -4902,6 +5204,7 @@ orbits:
   arclength: 7.4871457923257685
   newton_iterations: 4
 - parameter: 10.646425845085547
+  piece: 0
   frequency_hz: 10.6464258451
   initial_state: [-0.14731052570572017, -1.1289831796800192, 96.44265608255571, -49.4689063458614]
   metrics:
@@ -4936,6 +5239,7 @@ orbits:
   arclength: 7.5509026819376786
   newton_iterations: 8
 - parameter: 10.671394959152682
+  piece: 0
   frequency_hz: 10.6713949592
   initial_state: [-0.16488434551166442, -1.1182298712467142, 96.02407164758033, -34.52849489029849]
   metrics:
@@ -4970,6 +5274,7 @@ orbits:
   arclength: 7.589156815704825
   newton_iterations: 5
 - parameter: 10.709159319860223
+  piece: 0
   frequency_hz: 10.7091593199
   initial_state: [-0.19063235484419205, -1.1100726418766107, 95.40878869537443, -10.853761870069986]
   metrics:
@@ -5004,6 +5309,7 @@ orbits:
   arclength: 7.638887189602114
   newton_iterations: 5
 - parameter: 10.757229435084263
+  piece: 0
   frequency_hz: 10.7572294351
   initial_state: [-0.22281209262563254, -1.1124791428293928, 94.60004926878003, 23.138322594194054]
   metrics:
@@ -5038,6 +5344,7 @@ orbits:
   arclength: 7.703536675668591
   newton_iterations: 3
 - parameter: 10.78745578156337
+  piece: 0
   frequency_hz: 10.7874557816
   initial_state: [-0.24269106750557823, -1.1219999868345534, 94.08995270149592, 46.545768859932785]
   metrics:
@@ -5072,6 +5379,7 @@ orbits:
   arclength: 7.745558841611801
   newton_iterations: 5
 - parameter: 10.81803064173745
+  piece: 0
   frequency_hz: 10.8180306417
   initial_state: [-0.2626936711060965, -1.1386292191559957, 93.56672555368633, 71.21172985016389]
   metrics:
@@ -5106,6 +5414,7 @@ orbits:
   arclength: 7.800187657337974
   newton_iterations: 7
 - parameter: 10.830203337628067
+  piece: 0
   frequency_hz: 10.8302033376
   initial_state: [-0.2706262249703652, -1.1467356498210381, 93.49305029271251, 70.19781794563056]
   metrics:
@@ -5140,6 +5449,7 @@ orbits:
   arclength: 7.832964946773678
   newton_iterations: 3
 - parameter: 10.845927866941052
+  piece: 0
   frequency_hz: 10.8459278669
   initial_state: [-0.280865843885018, -1.1558605112693452, 93.57974833502098, 51.192782766912586]
   metrics:
@@ -5174,6 +5484,7 @@ orbits:
   arclength: 7.875575423040092
   newton_iterations: 5
 - parameter: 10.86513065861589
+  piece: 0
   frequency_hz: 10.8651306586
   initial_state: [-0.29348552344211953, -1.1614237827671712, 93.84875823640884, 6.418897478906184]
   metrics:
@@ -5208,6 +5519,7 @@ orbits:
   arclength: 7.930969042186431
   newton_iterations: 4
 - parameter: 10.89280361940308
+  piece: 0
   frequency_hz: 10.8928036194
   initial_state: [-0.3119126017010336, -1.1526040151032477, 94.16797511985443, -65.06992780905247]
   metrics:
@@ -5242,6 +5554,7 @@ orbits:
   arclength: 8.002980747076672
   newton_iterations: 6
 - parameter: 10.923247508080776
+  piece: 0
   frequency_hz: 10.9232475081
   initial_state: [-0.3326174315558292, -1.1247974125079254, 93.64096382261671, -78.5040638216816]
   metrics:
@@ -5276,6 +5589,7 @@ orbits:
   arclength: 8.074992451966912
   newton_iterations: 10
 - parameter: 10.945551835321236
+  piece: 0
   frequency_hz: 10.9455518353
   initial_state: [-0.34716965847896675, -1.1063483482529715, 92.96748161181632, -66.62469430337164]
   metrics:
@@ -5310,6 +5624,7 @@ orbits:
   arclength: 8.118199474901056
   newton_iterations: 8
 - parameter: 10.963511199922982
+  piece: 0
   frequency_hz: 10.9635111999
   initial_state: [-0.35823635703711826, -1.0957334452627534, 92.45904222850073, -57.692187789924624]
   metrics:
@@ -5344,6 +5659,7 @@ orbits:
   arclength: 8.144123688661542
   newton_iterations: 3
 - parameter: 10.986674849590237
+  piece: 0
   frequency_hz: 10.9866748496
   initial_state: [-0.3722360689080173, -1.084822425629024, 91.80874624400774, -45.616760190744614]
   metrics:
@@ -5378,6 +5694,7 @@ orbits:
   arclength: 8.177825166550175
   newton_iterations: 5
 - parameter: 11.016436793452812
+  piece: 0
   frequency_hz: 11.0164367935
   initial_state: [-0.38990384936549893, -1.074669831347351, 90.95106213640828, -28.772324934467367]
   metrics:
@@ -5412,6 +5729,7 @@ orbits:
   arclength: 8.221637087805398
   newton_iterations: 3
 - parameter: 11.053884460382674
+  piece: 0
   frequency_hz: 11.0538844604
   initial_state: [-0.41175358452137933, -1.0686364361362986, 89.84440839707602, -5.0280330894489875]
   metrics:
@@ -5446,6 +5764,7 @@ orbits:
   arclength: 8.278592585437188
   newton_iterations: 3
 - parameter: 11.099833169523377
+  piece: 0
   frequency_hz: 11.0998331695
   initial_state: [-0.43827570855950415, -1.0736204123730173, 88.42895698490244, 29.70317327830633]
   metrics:
@@ -5480,6 +5799,7 @@ orbits:
   arclength: 8.352634732358515
   newton_iterations: 6
 - parameter: 11.12070232183638
+  piece: 0
   frequency_hz: 11.1207023218
   initial_state: [-0.45050874215949355, -1.0827388193195457, 87.75857543590723, 49.693242479424455]
   metrics:
@@ -5514,6 +5834,7 @@ orbits:
   arclength: 8.389655805819178
   newton_iterations: 4
 - parameter: 11.131100974486365
+  piece: 0
   frequency_hz: 11.1311009745
   initial_state: [-0.45699314604844155, -1.0914992816546114, 87.39724462288356, 63.756568214167146]
   metrics:
@@ -5548,6 +5869,7 @@ orbits:
   arclength: 8.41371950356861
   newton_iterations: 4
 - parameter: 11.147958361305005
+  piece: 0
   frequency_hz: 11.1479583613
   initial_state: [-0.46626600945378993, -1.1064888665814496, 86.8358629907423, 83.06561552596952]
   metrics:
@@ -5582,6 +5904,7 @@ orbits:
   arclength: 8.44500231064287
   newton_iterations: 6
 - parameter: 11.167024928635094
+  piece: 0
   frequency_hz: 11.1670249286
   initial_state: [-0.4759399247480587, -1.122112571061304, 86.2434324972337, 99.84978418930082]
   metrics:
@@ -5616,6 +5939,7 @@ orbits:
   arclength: 8.476285117717131
   newton_iterations: 5
 - parameter: 11.184753684403551
+  piece: 0
   frequency_hz: 11.1847536844
   initial_state: [-0.4847336602367147, -1.1384290364141818, 85.70967307514847, 114.0351947769725]
   metrics:
@@ -5650,6 +5974,7 @@ orbits:
   arclength: 8.51695276691367
   newton_iterations: 7
 - parameter: 11.191814204484977
+  piece: 0
   frequency_hz: 11.1918142045
   initial_state: [-0.4882179945539274, -1.145116352190119, 85.57534494653346, 114.03866310600408]
   metrics:
@@ -5684,6 +6009,7 @@ orbits:
   arclength: 8.541353356431593
   newton_iterations: 4
 - parameter: 11.200153215761931
+  piece: 0
   frequency_hz: 11.2001532158
   initial_state: [-0.49229199963088566, -1.1532480756859367, 85.46739194394075, 107.709744399773]
   metrics:
@@ -5718,6 +6044,7 @@ orbits:
   arclength: 8.573074122804893
   newton_iterations: 4
 - parameter: 11.210846122324476
+  piece: 0
   frequency_hz: 11.2108461223
   initial_state: [-0.49752235780596105, -1.1622183031613005, 85.44880033217169, 88.38945952235576]
   metrics:
@@ -5752,6 +6079,7 @@ orbits:
   arclength: 8.614311119090184
   newton_iterations: 5
 - parameter: 11.224848948351834
+  piece: 0
   frequency_hz: 11.2248489484
   initial_state: [-0.504363805353616, -1.1706996971094137, 85.53794361370046, 47.78831149874521]
   metrics:
@@ -5786,6 +6114,7 @@ orbits:
   arclength: 8.66791921426106
   newton_iterations: 5
 - parameter: 11.242445070278006
+  piece: 0
   frequency_hz: 11.2424450703
   initial_state: [-0.5130295507029913, -1.1728846986668082, 85.73247557076573, -20.0241737516533]
   metrics:
@@ -5820,6 +6149,7 @@ orbits:
   arclength: 8.7376097379832
   newton_iterations: 3
 - parameter: 11.267959670108997
+  piece: 0
   frequency_hz: 11.2679596701
   initial_state: [-0.5257819177714983, -1.1563767472543618, 85.823140503013, -109.64888926595916]
   metrics:
@@ -5854,6 +6184,7 @@ orbits:
   arclength: 8.828207418821982
   newton_iterations: 5
 - parameter: 11.301089001155642
+  piece: 0
   frequency_hz: 11.3010890012
   initial_state: [-0.5434608020794484, -1.1058993459117659, 84.6840292615301, -127.37858054924851]
   metrics:
@@ -5888,6 +6219,7 @@ orbits:
   arclength: 8.9459844039124
   newton_iterations: 10
 - parameter: 11.308164461546648
+  piece: 0
   frequency_hz: 11.3081644615
   initial_state: [-0.5477879153110434, -1.0867015041025132, 84.2906847944193, -123.90251782392279]
   metrics:
@@ -5922,6 +6254,7 @@ orbits:
   arclength: 8.981317499439525
   newton_iterations: 9
 - parameter: 11.321221488606525
+  piece: 0
   frequency_hz: 11.3212214886
   initial_state: [-0.5534570406201159, -1.0714670916830136, 83.74020157556937, -120.41574279823897]
   metrics:
@@ -5956,6 +6289,7 @@ orbits:
   arclength: 9.0025173567558
   newton_iterations: 3
 - parameter: 11.338406358713222
+  piece: 0
   frequency_hz: 11.3384063587
   initial_state: [-0.5605491079153025, -1.0548217703116005, 83.04388638097207, -115.99117695235039]
   metrics:
@@ -5990,6 +6324,7 @@ orbits:
   arclength: 9.030077171266957
   newton_iterations: 5
 - parameter: 11.360636208960905
+  piece: 0
   frequency_hz: 11.360636209
   initial_state: [-0.569539216552898, -1.034512693004239, 82.12807515362898, -109.84679059352065]
   metrics:
@@ -6024,6 +6359,7 @@ orbits:
   arclength: 9.065904930131461
   newton_iterations: 3
 - parameter: 11.388982269610391
+  piece: 0
   frequency_hz: 11.3889822696
   initial_state: [-0.5807628114964791, -1.0100345210405772, 80.94663038871414, -101.1220887962534]
   metrics:
@@ -6058,6 +6394,7 @@ orbits:
   arclength: 9.112481016655318
   newton_iterations: 3
 - parameter: 11.424366940410263
+  piece: 0
   frequency_hz: 11.4243669404
   initial_state: [-0.5946145046734523, -0.9806066073427328, 79.42605750380206, -88.16737595661628]
   metrics:
@@ -6092,6 +6429,7 @@ orbits:
   arclength: 9.17302992913633
   newton_iterations: 6
 - parameter: 11.455141089497822
+  piece: 0
   frequency_hz: 11.4551410895
   initial_state: [-0.6075710664450801, -0.9515107166638332, 77.99465006991815, -71.32660493259115]
   metrics:
@@ -6126,6 +6464,7 @@ orbits:
   arclength: 9.233578841617343
   newton_iterations: 6
 - parameter: 11.460909143315847
+  piece: 0
   frequency_hz: 11.4609091433
   initial_state: [-0.6109606049991914, -0.939207341076968, 77.6196500887958, -61.95206901803793]
   metrics:
@@ -6160,6 +6499,7 @@ orbits:
   arclength: 9.26385329785785
   newton_iterations: 6
 - parameter: 11.478602185891821
+  piece: 0
   frequency_hz: 11.4786021859
   initial_state: [-0.6163183106063695, -0.9303406884905863, 76.84895866707663, -53.73789555947425]
   metrics:
@@ -6194,6 +6534,7 @@ orbits:
   arclength: 9.294127754098357
   newton_iterations: 3
 - parameter: 11.501421439857914
+  piece: 0
   frequency_hz: 11.5014214399
   initial_state: [-0.6228766140845798, -0.9219408220944855, 75.87563433870945, -44.366915794938194]
   metrics:
@@ -6228,6 +6569,7 @@ orbits:
   arclength: 9.333484547211015
   newton_iterations: 3
 - parameter: 11.530638054237173
+  piece: 0
   frequency_hz: 11.5306380542
   initial_state: [-0.6310362119434156, -0.9134714892840992, 74.62619474590431, -32.01991564926304]
   metrics:
@@ -6262,6 +6604,7 @@ orbits:
   arclength: 9.38464837825747
   newton_iterations: 2
 - parameter: 11.575053482416111
+  piece: 0
   frequency_hz: 11.5750534824
   initial_state: [-0.6432245397674666, -0.9052016625819561, 72.68197340949921, -10.693687869677952]
   metrics:
@@ -6296,6 +6639,7 @@ orbits:
   arclength: 9.4665105079318
   newton_iterations: 6
 - parameter: 11.60666174110626
+  piece: 0
   frequency_hz: 11.6066617411
   initial_state: [-0.6541751847841086, -0.9074744101552954, 71.12367021123725, 22.56843945139835]
   metrics:
@@ -6330,6 +6674,7 @@ orbits:
   arclength: 9.548372637606128
   newton_iterations: 8
 - parameter: 11.69702068520757
+  piece: 0
   frequency_hz: 11.6970206852
   initial_state: [-0.6695158468899408, -0.933937051136905, 67.34186804026349, 68.62893546433183]
   metrics:
@@ -6364,6 +6709,7 @@ orbits:
   arclength: 9.597489915410726
   newton_iterations: 6
 - parameter: 11.718770878829915
+  piece: 0
   frequency_hz: 11.7187708788
   initial_state: [-0.6729891410231984, -0.9441544131336432, 66.4365922868932, 79.75256239470262]
   metrics:
@@ -6398,6 +6744,7 @@ orbits:
   arclength: 9.646607193215324
   newton_iterations: 4
 - parameter: 11.742490528233551
+  piece: 0
   frequency_hz: 11.7424905282
   initial_state: [-0.6769261615720573, -0.9595757488088271, 65.43722619739297, 94.38721768786438]
   metrics:
@@ -6432,6 +6779,7 @@ orbits:
   arclength: 9.710459654361301
   newton_iterations: 4
 - parameter: 11.759490842092314
+  piece: 0
   frequency_hz: 11.7594908421
   initial_state: [-0.6802615756744584, -0.9786240290361299, 64.71265155313965, 110.21256798614989]
   metrics:
@@ -6466,6 +6814,7 @@ orbits:
   arclength: 9.751963754106187
   newton_iterations: 4
 - parameter: 11.763910890495572
+  piece: 0
   frequency_hz: 11.7639108905
   initial_state: [-0.6828359901560256, -1.018495507488127, 64.53865044584563, 139.7360444174039]
   metrics:
@@ -6500,6 +6849,7 @@ orbits:
   arclength: 9.805919083774539
   newton_iterations: 7
 - parameter: 11.782214045820119
+  piece: 0
   frequency_hz: 11.7822140458
   initial_state: [-0.6840064874399736, -1.0331630789454984, 63.862031683603256, 148.6505882951657]
   metrics:
@@ -6534,6 +6884,7 @@ orbits:
   arclength: 9.83829228157555
   newton_iterations: 5
 - parameter: 11.805756437787414
+  piece: 0
   frequency_hz: 11.8057564378
   initial_state: [-0.6853058940652392, -1.049385692194974, 62.97595264038489, 157.71683730538334]
   metrics:
@@ -6568,6 +6919,7 @@ orbits:
   arclength: 9.880377438716863
   newton_iterations: 2
 - parameter: 11.842070694063436
+  piece: 0
   frequency_hz: 11.8420706941
   initial_state: [-0.6872180714113478, -1.0762371137477185, 61.62151851861715, 171.56693333081392]
   metrics:
@@ -6602,6 +6954,7 @@ orbits:
   arclength: 9.947713690142965
   newton_iterations: 2
 - parameter: 11.893763024832644
+  piece: 0
   frequency_hz: 11.8937630248
   initial_state: [-0.6902707819255529, -1.1245784979058475, 59.776710092899066, 193.31577984223966]
   metrics:
@@ -6636,6 +6989,7 @@ orbits:
   arclength: 10.055451692424729
   newton_iterations: 5
 - parameter: 11.933220144056914
+  piece: 0
   frequency_hz: 11.9332201441
   initial_state: [-0.6932007942275172, -1.185740933846142, 59.47487376979532, 118.71751132439731]
   metrics:
@@ -6670,6 +7024,7 @@ orbits:
   arclength: 10.195511095391021
   newton_iterations: 10
 - parameter: 12.017255785836689
+  piece: 0
   frequency_hz: 12.0172557858
   initial_state: [-0.6944426411600277, -1.1212827555153377, 59.98167800317979, -223.50554363048883]
   metrics:
@@ -6704,6 +7059,7 @@ orbits:
   arclength: 10.279546737170795
   newton_iterations: 9
 - parameter: 12.04207912911188
+  piece: 0
   frequency_hz: 12.0420791291
   initial_state: [-0.693627418216315, -1.1017425145739772, 59.05959999861945, -223.8231235750239]
   metrics:
@@ -6738,6 +7094,7 @@ orbits:
   arclength: 10.329968122238661
   newton_iterations: 3
 - parameter: 12.074216878214935
+  piece: 0
   frequency_hz: 12.0742168782
   initial_state: [-0.6927226510656536, -1.0737157193542304, 57.87559135427759, -224.45821904413344]
   metrics:
@@ -6772,6 +7129,7 @@ orbits:
   arclength: 10.395515922826885
   newton_iterations: 4
 - parameter: 12.117964787832657
+  piece: 0
   frequency_hz: 12.1179647878
   initial_state: [-0.69225763132149, -1.0231451400929987, 56.2855310669708, -226.59682856607685]
   metrics:
@@ -6806,6 +7164,7 @@ orbits:
   arclength: 10.480728063591577
   newton_iterations: 3
 - parameter: 12.146695441073025
+  piece: 0
   frequency_hz: 12.1466954411
   initial_state: [-0.6951280450304157, -0.9298316667335402, 55.290396271224836, -234.0929910324208]
   metrics:
@@ -6840,6 +7199,7 @@ orbits:
   arclength: 10.591503846585677
   newton_iterations: 4
 - parameter: 12.145269656609536
+  piece: 0
   frequency_hz: 12.1452696566
   initial_state: [-0.695382381173494, -0.9247623878559761, 55.33740679547481, -234.70353615691957]
   metrics:
@@ -6874,6 +7234,7 @@ orbits:
   arclength: 10.609504911322219
   newton_iterations: 10
 - parameter: 12.143610182009345
+  piece: 0
   frequency_hz: 12.143610182
   initial_state: [-0.6962101618693576, -0.9108666721245957, 55.41748844455703, -236.19580819999567]
   metrics:
@@ -6908,6 +7269,7 @@ orbits:
   arclength: 10.620305550164144
   newton_iterations: 4
 - parameter: 12.140167322251495
+  piece: 0
   frequency_hz: 12.1401673223
   initial_state: [-0.6973471407911942, -0.8932038167454487, 55.57755023137684, -238.15669212585163]
   metrics:
@@ -6942,6 +7304,7 @@ orbits:
   arclength: 10.634346380658645
   newton_iterations: 3
 - parameter: 12.135533810908553
+  piece: 0
   frequency_hz: 12.1355338109
   initial_state: [-0.6986746745341921, -0.8688733748248688, 55.81503641485057, -240.7097919298959]
   metrics:
@@ -6976,6 +7339,7 @@ orbits:
   arclength: 10.652599460301497
   newton_iterations: 4
 - parameter: 12.136704831090418
+  piece: 0
   frequency_hz: 12.1367048311
   initial_state: [-0.6986563997501708, -0.8632994554875287, 55.796434661282014, -241.04669034455253]
   metrics:
@@ -7010,6 +7374,7 @@ orbits:
   arclength: 10.65556558574346
   newton_iterations: 3
 - parameter: 12.139354816711268
+  piece: 0
   frequency_hz: 12.1393548167
   initial_state: [-0.6984040195452205, -0.8591174472386025, 55.7223067602629, -241.11785802576355]
   metrics:
@@ -7044,6 +7409,7 @@ orbits:
   arclength: 10.659421548818013
   newton_iterations: 3
 - parameter: 12.142873696154245
+  piece: 0
   frequency_hz: 12.1428736962
   initial_state: [-0.6980207612269014, -0.8557403619983924, 55.61574074910887, -241.0312468034661]
   metrics:
@@ -7078,6 +7444,7 @@ orbits:
   arclength: 10.664434300814932
   newton_iterations: 2
 - parameter: 12.148492005597523
+  piece: 0
   frequency_hz: 12.1484920056
   initial_state: [-0.6973756338924922, -0.8517759446693917, 55.44039231124188, -240.7788296598962]
   metrics:
@@ -7112,6 +7479,7 @@ orbits:
   arclength: 10.672454704010002
   newton_iterations: 3
 - parameter: 12.155750982743587
+  piece: 0
   frequency_hz: 12.1557509827
   initial_state: [-0.6965173750600966, -0.847611941726525, 55.21016092632272, -240.37574546343788]
   metrics:
@@ -7146,6 +7514,7 @@ orbits:
   arclength: 10.682881228163593
   newton_iterations: 3
 - parameter: 12.165187086868842
+  piece: 0
   frequency_hz: 12.1651870869
   initial_state: [-0.6954166101640136, -0.8428039290121042, 54.91016040282158, -239.8098065690112]
   metrics:
@@ -7180,6 +7549,7 @@ orbits:
   arclength: 10.69643570956326
   newton_iterations: 2
 - parameter: 12.180196437380822
+  piece: 0
   frequency_hz: 12.1801964374
   initial_state: [-0.6936528822095128, -0.8358216256596386, 54.431495190490104, -238.86385800911495]
   metrics:
@@ -7214,6 +7584,7 @@ orbits:
   arclength: 10.71812287980273
   newton_iterations: 2
 - parameter: 12.20407911094054
+  piece: 0
   frequency_hz: 12.2040791109
   initial_state: [-0.6908871589973972, -0.8252566452355721, 53.67358236133007, -237.32714946603124]
   metrics:
@@ -7248,6 +7619,7 @@ orbits:
   arclength: 10.752822352185879
   newton_iterations: 2
 - parameter: 12.241878402503575
+  piece: 0
   frequency_hz: 12.2418784025
   initial_state: [-0.6866186952209893, -0.8085158347356981, 52.48587828678165, -234.93764687280574]
   metrics:
@@ -7282,6 +7654,7 @@ orbits:
   arclength: 10.808341507998916
   newton_iterations: 2
 - parameter: 12.300704136770879
+  piece: 0
   frequency_hz: 12.3007041368
   initial_state: [-0.680241668062758, -0.7797407460486905, 50.66411534097082, -231.4821976876212]
   metrics:
@@ -7316,6 +7689,7 @@ orbits:
   arclength: 10.897172157299776
   newton_iterations: 2
 - parameter: 12.385922969433238
+  piece: 0
   frequency_hz: 12.3859229694
   initial_state: [-0.672177196463043, -0.7174181960540477, 48.06923594283578, -227.81094521023695]
   metrics:
@@ -7350,6 +7724,7 @@ orbits:
   arclength: 11.039301196181153
   newton_iterations: 3
 - parameter: 12.423635599733837
+  piece: 0
   frequency_hz: 12.4236355997
   initial_state: [-0.6704970389450524, -0.6502999250756845, 46.915172358998575, -227.94962885155894]
   metrics:
@@ -7384,6 +7759,7 @@ orbits:
   arclength: 11.131685071454049
   newton_iterations: 6
 - parameter: 12.428219706511618
+  piece: 0
   frequency_hz: 12.4282197065
   initial_state: [-0.6712333104122788, -0.622145633552434, 46.76875756728797, -228.68359441161743]
   metrics:
@@ -7418,6 +7794,7 @@ orbits:
   arclength: 11.154781040272272
   newton_iterations: 4
 - parameter: 12.42598511326845
+  piece: 0
   frequency_hz: 12.4259851133
   initial_state: [-0.6738248476273657, -0.574115056204614, 46.83347892798896, -230.38337534947146]
   metrics:
@@ -7452,6 +7829,7 @@ orbits:
   arclength: 11.184805799735964
   newton_iterations: 4
 - parameter: 12.420625318836457
+  piece: 0
   frequency_hz: 12.4206253188
   initial_state: [-0.6757785232755832, -0.5475824899441735, 47.002219859288985, -231.44650391619103]
   metrics:
@@ -7486,6 +7864,7 @@ orbits:
   arclength: 11.204321893387363
   newton_iterations: 5
 - parameter: 12.412070692357027
+  piece: 0
   frequency_hz: 12.4120706924
   initial_state: [-0.6784126336704437, -0.512711303776269, 47.29056172617498, -232.74295387934734]
   metrics:
@@ -7520,6 +7899,7 @@ orbits:
   arclength: 11.22969281513418
   newton_iterations: 4
 - parameter: 12.412705513580844
+  piece: 0
   frequency_hz: 12.4127055136
   initial_state: [-0.6785086279928166, -0.50506904203856, 47.29330163927157, -232.80389876196654]
   metrics:
@@ -7554,6 +7934,7 @@ orbits:
   arclength: 11.233815589918038
   newton_iterations: 4
 - parameter: 12.416924467373903
+  piece: 0
   frequency_hz: 12.4169244674
   initial_state: [-0.6778705412191828, -0.49989371664166715, 47.19857546879407, -232.55172057158796]
   metrics:
@@ -7588,6 +7969,7 @@ orbits:
   arclength: 11.239175197137053
   newton_iterations: 3
 - parameter: 12.422255089735174
+  piece: 0
   frequency_hz: 12.4222550897
   initial_state: [-0.6769645988886868, -0.49713639624122696, 47.06946721505842, -232.1835631748916]
   metrics:
@@ -7622,6 +8004,7 @@ orbits:
   arclength: 11.246142686521774
   newton_iterations: 3
 - parameter: 12.429180995490835
+  piece: 0
   frequency_hz: 12.4291809955
   initial_state: [-0.6757588788577764, -0.494903520297644, 46.8986856096422, -231.6903146369807]
   metrics:
@@ -7656,6 +8039,7 @@ orbits:
   arclength: 11.25520042272191
   newton_iterations: 2
 - parameter: 12.440249077917938
+  piece: 0
   frequency_hz: 12.4402490779
   initial_state: [-0.6738243066531413, -0.4924151779932881, 46.62407165504391, -230.8945230197651]
   metrics:
@@ -7690,6 +8074,7 @@ orbits:
   arclength: 11.269692800642128
   newton_iterations: 2
 - parameter: 12.457933786648773
+  piece: 0
   frequency_hz: 12.4579337866
   initial_state: [-0.6707475089249975, -0.4894772079469, 46.185413272411516, -229.62393709677775]
   metrics:
@@ -7724,6 +8109,7 @@ orbits:
   arclength: 11.292880605314476
   newton_iterations: 2
 - parameter: 12.486203033532997
+  piece: 0
   frequency_hz: 12.4862030335
   initial_state: [-0.6659046853178402, -0.48573668890107247, 45.48922862793871, -227.61616078867323]
   metrics:
@@ -7758,6 +8144,7 @@ orbits:
   arclength: 11.329981092790234
   newton_iterations: 2
 - parameter: 12.531375655468223
+  piece: 0
   frequency_hz: 12.5313756555
   initial_state: [-0.6583542379306853, -0.4804864925396627, 44.391765782144134, -224.48221492699724]
   metrics:
@@ -7792,6 +8179,7 @@ orbits:
   arclength: 11.389341872751446
   newton_iterations: 2
 - parameter: 12.603430597864337
+  piece: 0
   frequency_hz: 12.6034305979
   initial_state: [-0.6468300420742733, -0.4714147899291157, 42.682434440317316, -219.71656627094404]
   metrics:
@@ -7826,6 +8214,7 @@ orbits:
   arclength: 11.484319120689385
   newton_iterations: 3
 - parameter: 12.695976542563834
+  piece: 0
   frequency_hz: 12.6959765426
   initial_state: [-0.6329508613186164, -0.45430438272694806, 40.55286405326011, -214.07980762599522]
   metrics:
@@ -7860,6 +8249,7 @@ orbits:
   arclength: 11.607789543008707
   newton_iterations: 2
 - parameter: 12.834342276282188
+  piece: 0
   frequency_hz: 12.8343422763
   initial_state: [-0.6147121559189092, -0.3923240703881172, 37.422507211735905, -206.94753002238474]
   metrics:
@@ -7894,6 +8284,7 @@ orbits:
   arclength: 11.805342218719622
   newton_iterations: 3
 - parameter: 12.885900745124315
+  piece: 0
   frequency_hz: 12.8859007451
   initial_state: [-0.6122491233761331, -0.2712945007815276, 35.99291008863522, -204.61159992349988]
   metrics:
@@ -7928,6 +8319,7 @@ orbits:
   arclength: 11.933751457931717
   newton_iterations: 4
 - parameter: 12.878460450870405
+  piece: 0
   frequency_hz: 12.8784604509
   initial_state: [-0.6159963145776526, -0.2130322185978275, 35.96192047853574, -204.34490749824846]
   metrics:
@@ -7962,6 +8354,7 @@ orbits:
   arclength: 11.975484460675647
   newton_iterations: 6
 - parameter: 12.861081095391931
+  piece: 0
   frequency_hz: 12.8610810954
   initial_state: [-0.6213107660636384, -0.15397328240615876, 36.13370857435702, -203.96508564663668]
   metrics:
@@ -7996,6 +8389,7 @@ orbits:
   arclength: 12.017217463419577
   newton_iterations: 6
 - parameter: 12.857032551021529
+  piece: 0
   frequency_hz: 12.857032551
   initial_state: [-0.6225396101805367, -0.13955022284651003, 36.179782627593326, -203.76881689256393]
   metrics:
@@ -8030,6 +8424,7 @@ orbits:
   arclength: 12.02765071410556
   newton_iterations: 3
 - parameter: 12.856643029396086
+  piece: 0
   frequency_hz: 12.8566430294
   initial_state: [-0.6227803812296032, -0.13411402337470324, 36.18064481082561, -203.6272339459945]
   metrics:
@@ -8064,6 +8459,7 @@ orbits:
   arclength: 12.031041520578505
   newton_iterations: 3
 - parameter: 12.860265770218309
+  piece: 0
   frequency_hz: 12.8602657702
   initial_state: [-0.6222908426284057, -0.12792199049640343, 36.12020193700491, -203.253944033423]
   metrics:
@@ -8098,6 +8494,7 @@ orbits:
   arclength: 12.035449568993332
   newton_iterations: 3
 - parameter: 12.865051100039409
+  piece: 0
   frequency_hz: 12.8650511
   initial_state: [-0.621460501512455, -0.1259205661334174, 36.046286762128936, -202.95033888089216]
   metrics:
@@ -8132,6 +8529,7 @@ orbits:
   arclength: 12.041180031932608
   newton_iterations: 3
 - parameter: 12.871339372960533
+  piece: 0
   frequency_hz: 12.871339373
   initial_state: [-0.6203281082607555, -0.12476399950943061, 35.950660409902206, -202.59809051224636]
   metrics:
@@ -8166,6 +8564,7 @@ orbits:
   arclength: 12.048629633753666
   newton_iterations: 2
 - parameter: 12.881426459933367
+  piece: 0
   frequency_hz: 12.8814264599
   initial_state: [-0.6184835991423906, -0.12406727189967606, 35.79869419074319, -202.0709135450306]
   metrics:
@@ -8200,6 +8599,7 @@ orbits:
   arclength: 12.060548996667361
   newton_iterations: 2
 - parameter: 12.89758083788948
+  piece: 0
   frequency_hz: 12.8975808379
   initial_state: [-0.6155260334610435, -0.12405867530768207, 35.55749192411939, -201.2667386878702]
   metrics:
@@ -8234,6 +8634,7 @@ orbits:
   arclength: 12.079619977329271
   newton_iterations: 2
 - parameter: 12.923461446609016
+  piece: 0
   frequency_hz: 12.9234614466
   initial_state: [-0.6108346008877173, -0.12512772512330636, 35.175182944579504, -200.02580875369196]
   metrics:
@@ -8268,6 +8669,7 @@ orbits:
   arclength: 12.110133546388328
   newton_iterations: 2
 - parameter: 12.96497185247195
+  piece: 0
   frequency_hz: 12.9649718525
   initial_state: [-0.6034732375506819, -0.127945529834435, 34.57087789275518, -198.10374077421758]
   metrics:
@@ -8302,6 +8704,7 @@ orbits:
   arclength: 12.158955256882818
   newton_iterations: 2
 - parameter: 13.03163711107334
+  piece: 0
   frequency_hz: 13.0316371111
   initial_state: [-0.5920222132359357, -0.13374106059342142, 33.621700597926825, -195.13502962225775]
   metrics:
@@ -8336,6 +8739,7 @@ orbits:
   arclength: 12.237069993674003
   newton_iterations: 2
 - parameter: 13.138973229204922
+  piece: 0
   frequency_hz: 13.1389732292
   initial_state: [-0.5745718340065045, -0.1437586453730684, 32.14680701549749, -190.60065310513303]
   metrics:
@@ -8370,6 +8774,7 @@ orbits:
   arclength: 12.3620535725399
   newton_iterations: 2
 - parameter: 13.31235582138313
+  piece: 0
   frequency_hz: 13.3123558214
   initial_state: [-0.5486960628756475, -0.15661516166248193, 29.891932847103845, -183.82452736693915]
   metrics:
@@ -8404,6 +8809,7 @@ orbits:
   arclength: 12.562027298725333
   newton_iterations: 3
 - parameter: 13.53993955359969
+  piece: 0
   frequency_hz: 13.5399395536
   initial_state: [-0.518531630062445, -0.15715732918985847, 27.134817401637733, -175.94307183640453]
   metrics:
@@ -8438,6 +8844,7 @@ orbits:
   arclength: 12.821993142766397
   newton_iterations: 3
 - parameter: 13.831766102232121
+  piece: 0
   frequency_hz: 13.8317661022
   initial_state: [-0.4862505369961267, -0.08419226736743328, 23.69456343343592, -167.44004159111262]
   metrics:
@@ -8472,6 +8879,7 @@ orbits:
   arclength: 13.15994874001978
   newton_iterations: 4
 - parameter: 13.906298570928332
+  piece: 0
   frequency_hz: 13.9062985709
   initial_state: [-0.4809993518871263, 0.007286747059812723, 22.51063514545035, -164.52746824187042]
   metrics:
@@ -8506,6 +8914,7 @@ orbits:
   arclength: 13.26978430912713
   newton_iterations: 3
 - parameter: 13.904900046380705
+  piece: 0
   frequency_hz: 13.9049000464
   initial_state: [-0.4854483889397409, 0.12339733929522416, 21.858213607230677, -161.42326221730093]
   metrics:
@@ -8540,6 +8949,7 @@ orbits:
   arclength: 13.341177429046908
   newton_iterations: 3
 - parameter: 13.851320697136204
+  piece: 0
   frequency_hz: 13.8513206971
   initial_state: [-0.49652221796871787, 0.24419466671510975, 21.596097744905602, -157.22510861634242]
   metrics:
@@ -8574,6 +8984,7 @@ orbits:
   arclength: 13.433988484942619
   newton_iterations: 8
 - parameter: 13.843460404931319
+  piece: 0
   frequency_hz: 13.8434604049
   initial_state: [-0.498158409723083, 0.26152265523664703, 21.56567576736783, -156.42983437161024]
   metrics:
@@ -8608,6 +9019,7 @@ orbits:
   arclength: 13.447910143326975
   newton_iterations: 5
 - parameter: 13.843100357334
+  piece: 0
   frequency_hz: 13.8431003573
   initial_state: [-0.49832605335467955, 0.2649683047886984, 21.55319333210455, -156.23179077069491]
   metrics:
@@ -8642,6 +9054,7 @@ orbits:
   arclength: 13.450172412814434
   newton_iterations: 3
 - parameter: 13.844840867005743
+  piece: 0
   frequency_hz: 13.844840867
   initial_state: [-0.4982347903842027, 0.26892716234150454, 21.527118022309, -155.94077999025643]
   metrics:
@@ -8676,6 +9089,7 @@ orbits:
   arclength: 13.453113363148129
   newton_iterations: 3
 - parameter: 13.848119666756498
+  piece: 0
   frequency_hz: 13.8481196668
   initial_state: [-0.4978761719890195, 0.27095580079836157, 21.50064127729204, -155.7231342202627]
   metrics:
@@ -8710,6 +9124,7 @@ orbits:
   arclength: 13.456936598581933
   newton_iterations: 3
 - parameter: 13.852601412260915
+  piece: 0
   frequency_hz: 13.8526014123
   initial_state: [-0.49733733065393004, 0.27223319210439306, 21.47074541972602, -155.5175640952089]
   metrics:
@@ -8744,6 +9159,7 @@ orbits:
   arclength: 13.461906804645878
   newton_iterations: 2
 - parameter: 13.859892272047789
+  piece: 0
   frequency_hz: 13.859892272
   initial_state: [-0.49642627647267523, 0.2731988690601128, 21.426683500986737, -155.2518168367472]
   metrics:
@@ -8778,6 +9194,7 @@ orbits:
   arclength: 13.46985913434819
   newton_iterations: 2
 - parameter: 13.871634915532288
+  piece: 0
   frequency_hz: 13.8716349155
   initial_state: [-0.4949310551267956, 0.2737024464292466, 21.359973432072895, -154.88897240480043]
   metrics:
@@ -8812,6 +9229,7 @@ orbits:
   arclength: 13.48258286187189
   newton_iterations: 2
 - parameter: 13.890481033787154
+  piece: 0
   frequency_hz: 13.8904810338
   initial_state: [-0.4925166260217568, 0.27347390463828125, 21.257390400209292, -154.3714685051794]
   metrics:
@@ -8846,6 +9264,7 @@ orbits:
   arclength: 13.502940825909809
   newton_iterations: 2
 - parameter: 13.92069520551789
+  piece: 0
   frequency_hz: 13.9206952055
   initial_state: [-0.48866106562028927, 0.27203594683272847, 21.097912331159158, -153.60966096962267]
   metrics:
@@ -8880,6 +9299,7 @@ orbits:
   arclength: 13.53551356837048
   newton_iterations: 2
 - parameter: 13.969135085147949
+  piece: 0
   frequency_hz: 13.9691350851
   initial_state: [-0.4825659855445933, 0.268500725528951, 20.848748969289108, -152.46872151959838]
   metrics:
@@ -8914,6 +9334,7 @@ orbits:
   arclength: 13.587629956307552
   newton_iterations: 2
 - parameter: 14.04684631171915
+  piece: 0
   frequency_hz: 14.0468463117
   initial_state: [-0.4730467577421044, 0.2611640530160157, 20.46011904573539, -150.75488739427365]
   metrics:
@@ -8948,6 +9369,7 @@ orbits:
   arclength: 13.67101617700687
   newton_iterations: 2
 - parameter: 14.17167610433725
+  piece: 0
   frequency_hz: 14.1716761043
   initial_state: [-0.45840783861377865, 0.2468679747162034, 19.858176424430468, -148.20137017785336]
   metrics:
@@ -8982,6 +9404,7 @@ orbits:
   arclength: 13.804434130125776
   newton_iterations: 2
 - parameter: 14.372610242424237
+  piece: 0
   frequency_hz: 14.3726102424
   initial_state: [-0.43642909508711997, 0.22038507539504001, 18.93874830079262, -144.4597841666609]
   metrics:
@@ -9016,6 +9439,7 @@ orbits:
   arclength: 14.017902855116027
   newton_iterations: 2
 - parameter: 14.697019592303318
+  piece: 0
   frequency_hz: 14.6970195923
   initial_state: [-0.4045796004516303, 0.1751663236064214, 17.569692033031103, -139.08600686560737]
   metrics:
@@ -9050,6 +9474,7 @@ orbits:
   arclength: 14.359452815100429
   newton_iterations: 2
 - parameter: 15.0
+  piece: 0
   frequency_hz: 15.0
   initial_state: [-0.3783446461631756, 0.13538512047285003, 16.40664466969647, -134.604155946189]
   metrics:
@@ -9083,3 +9508,528 @@ orbits:
   - [0.0008183749870919121, 0.0]
   arclength: 14.676877727622575
   newton_iterations: 2
+- parameter: 11.983220144056915
+  piece: 1
+  frequency_hz: 11.9832201441
+  initial_state: [-0.6951817860193404, -1.1472526601831112, 61.17904000425259, -218.12629326177426]
+  metrics:
+    stroke_amplitude_deg: 59.779914944531654
+    mean_lift_N: 0.035618499567640335
+    mean_lift_gf: 3.6320761491070175
+    mean_drag_N: 0.022324849688385818
+    lift_to_drag: 1.5954642501432093
+    lift_coefficient: 1.3168324823416058
+    aero_power_W: 0.13583069782720605
+    damping_power_W: 0.0024778837581147716
+    input_power_W: 0.13830930816074544
+    rotation_amplitude_deg: 68.52305608941552
+    alpha_midstroke_deg: 24.39865957567406
+    flip_phase_deg: -22.97412001118174
+    flip_duration: 0.1685
+    floquet_multipliers:
+    - [0.27492011132871036, 0.2561298884685724]
+    - [0.27492011132871036, -0.2561298884685724]
+    - [0.06176681318525643, 0.0]
+    - [9.339465477592507e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.0021887187632090373
+  verification: {status: verified, energy_balance_error: 5.253264832809893e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.27905005850543685, 0.2524299568144425]
+  - [0.27905005850543685, -0.2524299568144425]
+  - [0.05696440394659234, 0.0]
+  - [1.2450649057641497e-07, 0.0]
+  arclength: 0.0
+  newton_iterations: 3
+- parameter: 12.012779927637613
+  piece: 1
+  frequency_hz: 12.0127799276
+  initial_state: [-0.6943751353095997, -1.1247875857696152, 60.13810320349872, -223.39582459145635]
+  metrics:
+    stroke_amplitude_deg: 59.06677632746303
+    mean_lift_N: 0.03511172718458709
+    mean_lift_gf: 3.580399747578132
+    mean_drag_N: 0.02216027429097526
+    lift_to_drag: 1.5844446112693782
+    lift_coefficient: 1.3230954759373603
+    aero_power_W: 0.13298042432797286
+    damping_power_W: 0.0024518789297975456
+    input_power_W: 0.1354335376501359
+    rotation_amplitude_deg: 68.48517219656414
+    alpha_midstroke_deg: 24.4183023255846
+    flip_phase_deg: -22.675669220839385
+    flip_duration: 0.17400000000000002
+    floquet_multipliers:
+    - [0.274768727988862, 0.25043834541555937]
+    - [0.274768727988862, -0.25043834541555937]
+    - [0.05553566247528033, 0.0]
+    - [1.0588404182259172e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.114377331678335e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.274768727988862, 0.25043834541555937]
+  - [0.274768727988862, -0.25043834541555937]
+  - [0.05553566247528033, 0.0]
+  - [1.0588404182259172e-07, 0.0]
+  arclength: 0.05
+  newton_iterations: 6
+- parameter: 12.051552035600455
+  piece: 1
+  frequency_hz: 12.0515520356
+  initial_state: [-0.6932787240960165, -1.0938111903997079, 58.7051314544814, -223.97415597170135]
+  metrics:
+    stroke_amplitude_deg: 58.142382065763286
+    mean_lift_N: 0.03443118659501418
+    mean_lift_gf: 3.5110039203004266
+    mean_drag_N: 0.021927020517790385
+    lift_to_drag: 1.5702628894371946
+    lift_coefficient: 1.3304328490476585
+    aero_power_W: 0.1292538381161448
+    damping_power_W: 0.0024219910946493006
+    input_power_W: 0.1316753588576091
+    rotation_amplitude_deg: 68.4378775216686
+    alpha_midstroke_deg: 24.48419893167613
+    flip_phase_deg: -22.30577862937201
+    flip_duration: 0.18
+    floquet_multipliers:
+    - [0.27063218929859767, 0.2494491658992498]
+    - [0.27063218929859767, -0.2494491658992498]
+    - [0.049627339570598866, 0.0]
+    - [1.4048881196554952e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.5720668551210057e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.27063218929859767, 0.2494491658992498]
+  - [0.27063218929859767, -0.2494491658992498]
+  - [0.049627339570598866, 0.0]
+  - [1.4048881196554952e-07, 0.0]
+  arclength: 0.1
+  newton_iterations: 3
+- parameter: 12.102360479495196
+  piece: 1
+  frequency_hz: 12.1023604795
+  initial_state: [-0.692254989344808, -1.0440611596608877, 56.84991011561817, -225.52738541344573]
+  metrics:
+    stroke_amplitude_deg: 56.95120413406757
+    mean_lift_N: 0.03347601213804148
+    mean_lift_gf: 3.4136032323006815
+    mean_drag_N: 0.021558734551382203
+    lift_to_drag: 1.5527818693743887
+    lift_coefficient: 1.3369042278826786
+    aero_power_W: 0.1243141098927304
+    damping_power_W: 0.0023951064744167196
+    input_power_W: 0.12670778899241303
+    rotation_amplitude_deg: 68.38162098912235
+    alpha_midstroke_deg: 24.426036251629643
+    flip_phase_deg: -21.970296185379247
+    flip_duration: 0.18325000000000002
+    floquet_multipliers:
+    - [0.2795525092564367, 0.2196341663948719]
+    - [0.2795525092564367, -0.2196341663948719]
+    - [0.009737221377787146, 0.0]
+    - [1.1679122038470395e-06, 0.0]
+    stable: true
+    periodicity_residual: 0.00022672969527735406
+  verification: {status: verified, energy_balance_error: -1.1265090689666571e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.27982050496651484, 0.2197053417599044]
+  - [0.27982050496651484, -0.2197053417599044]
+  - [0.009578610432245832, 0.0]
+  - [1.1840614394926013e-06, 0.0]
+  arclength: 0.165
+  newton_iterations: 5
+- parameter: 11.967255785836688
+  piece: 2
+  frequency_hz: 11.9672557858
+  initial_state: [-0.6956799491227618, -1.158436355542611, 61.63040349232015, -205.7409723422931]
+  metrics:
+    stroke_amplitude_deg: 60.17010289932571
+    mean_lift_N: 0.035887568219718176
+    mean_lift_gf: 3.659513515799807
+    mean_drag_N: 0.02240852062329507
+    lift_to_drag: 1.6015143892368686
+    lift_coefficient: 1.313124627416954
+    aero_power_W: 0.13737084024251822
+    damping_power_W: 0.0024931950422901884
+    input_power_W: 0.1398644021637087
+    rotation_amplitude_deg: 68.54489366250982
+    alpha_midstroke_deg: 25.074520913300464
+    flip_phase_deg: -23.139749188108294
+    flip_duration: 0.16525
+    floquet_multipliers:
+    - [0.2744036354919476, 0.2607460829566978]
+    - [0.2744036354919476, -0.2607460829566978]
+    - [0.06052766433792356, 0.0]
+    - [8.712326703830629e-08, 0.0]
+    stable: true
+    periodicity_residual: 2.849667806935694e-05
+  verification: {status: verified, energy_balance_error: 2.6231041968235247e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.27766808583883473, 0.25755936933086276]
+  - [0.27766808583883473, -0.25755936933086276]
+  - [0.056180827440841054, 0.0]
+  - [1.0778645957021441e-07, 0.0]
+  arclength: 0.0
+  newton_iterations: 3
+- parameter: 11.953232812833305
+  piece: 2
+  frequency_hz: 11.9532328128
+  initial_state: [-0.6960780071228994, -1.1680708122193206, 61.95352870287296, -187.96306447566636]
+  metrics:
+    stroke_amplitude_deg: 60.5145624903944
+    mean_lift_N: 0.03612562538266453
+    mean_lift_gf: 3.683788590666999
+    mean_drag_N: 0.02248290445089995
+    lift_to_drag: 1.6068042036810097
+    lift_coefficient: 1.3098977405400214
+    aero_power_W: 0.13873087505339943
+    damping_power_W: 0.002506815224752033
+    input_power_W: 0.14123745930408574
+    rotation_amplitude_deg: 68.56206829255923
+    alpha_midstroke_deg: 25.024732466642554
+    flip_phase_deg: -23.27487113661714
+    flip_duration: 0.16275000000000003
+    floquet_multipliers:
+    - [0.2675864460199981, 0.2762096978712798]
+    - [0.2675864460199981, -0.2762096978712798]
+    - [0.06070819976270731, 0.0]
+    - [7.295188430370988e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.635359817853919e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.2675864460199981, 0.2762096978712798]
+  - [0.2675864460199981, -0.2762096978712798]
+  - [0.06070819976270731, 0.0]
+  - [7.295188430370988e-08, 0.0]
+  arclength: 0.05
+  newton_iterations: 2
+- parameter: 11.943042180107035
+  piece: 2
+  frequency_hz: 11.9430421801
+  initial_state: [-0.6963734067308428, -1.1750258681952603, 62.13775137134124, -169.88048668489026]
+  metrics:
+    stroke_amplitude_deg: 60.76857678382204
+    mean_lift_N: 0.03630323048826492
+    mean_lift_gf: 3.701899271235837
+    mean_drag_N: 0.022539970549801915
+    lift_to_drag: 1.6106157019173195
+    lift_coefficient: 1.3075845532417045
+    aero_power_W: 0.13972930015351806
+    damping_power_W: 0.0025166827586698905
+    input_power_W: 0.1422459589118911
+    rotation_amplitude_deg: 68.57598206361038
+    alpha_midstroke_deg: 25.005485196565434
+    flip_phase_deg: -23.35929382663433
+    flip_duration: 0.16100000000000003
+    floquet_multipliers:
+    - [0.2726549570351832, 0.28006095489042143]
+    - [0.2726549570351832, -0.28006095489042143]
+    - [0.033549007627003434, 0.0]
+    - [1.1299863402055189e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.687239274710441e-07, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.2726549570351832, 0.28006095489042143]
+  - [0.2726549570351832, -0.28006095489042143]
+  - [0.033549007627003434, 0.0]
+  - [1.1299863402055189e-07, 0.0]
+  arclength: 0.09000000000000001
+  newton_iterations: 3
+- parameter: 11.933375735407115
+  piece: 2
+  frequency_hz: 11.9333757354
+  initial_state: [-0.6965723496929609, -1.1829200717623098, 62.19257056830107, -141.41075155484887]
+  metrics:
+    stroke_amplitude_deg: 61.01083616806888
+    mean_lift_N: 0.03648784690799221
+    mean_lift_gf: 3.720724906873622
+    mean_drag_N: 0.022608553064818
+    lift_to_drag: 1.6138957147493125
+    lift_coefficient: 1.3059309776571517
+    aero_power_W: 0.14068518167147123
+    damping_power_W: 0.002524735548227895
+    input_power_W: 0.1432099313353329
+    rotation_amplitude_deg: 68.58740918066755
+    alpha_midstroke_deg: 24.959058199558818
+    flip_phase_deg: -23.3806587321571
+    flip_duration: 0.1595
+    floquet_multipliers:
+    - [0.3117208984352143, 0.2667979556924625]
+    - [0.3117208984352143, -0.2667979556924625]
+    - [0.008974158920026185, 0.0]
+    - [4.1868339251970856e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0004833260742037063
+  verification: {status: verified, energy_balance_error: 9.856602579107506e-08, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.2980882050314671, 0.2521969836359542]
+  - [0.2980882050314671, -0.2521969836359542]
+  - [0.006783656508171578, 0.0]
+  - [2.8990221190921877e-07, 0.0]
+  arclength: 0.14200000000000002
+  newton_iterations: 5
+- parameter: 11.931722889116429
+  piece: 2
+  frequency_hz: 11.9317228891
+  initial_state: [-0.696301539965808, -1.1906323180062366, 61.788581739420614, -97.45796309755445]
+  metrics:
+    stroke_amplitude_deg: 61.05965785226019
+    mean_lift_N: 0.03659272312452481
+    mean_lift_gf: 3.73141930470903
+    mean_drag_N: 0.0226852186915035
+    lift_to_drag: 1.6130645960327554
+    lift_coefficient: 1.307953339653935
+    aero_power_W: 0.14090556495739484
+    damping_power_W: 0.002519735290728437
+    input_power_W: 0.14342405810747869
+    rotation_amplitude_deg: 68.58219030434223
+    alpha_midstroke_deg: 24.937198563238695
+    flip_phase_deg: -23.149571262917036
+    flip_duration: 0.16
+    floquet_multipliers:
+    - [2.4284270712442995, 0.0]
+    - [0.21435323018719343, 0.21179832015699587]
+    - [0.21435323018719343, -0.21179832015699587]
+    - [2.74148598984972e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.006220392325402533
+  verification: {status: verified, energy_balance_error: -8.660615666454773e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.574980902080056, 0.0]
+  - [0.21184083407403492, 0.20925223447379884]
+  - [0.21184083407403492, -0.20925223447379884]
+  - [1.6943436078700506e-08, 0.0]
+  arclength: 0.20960000000000004
+  newton_iterations: 5
+- parameter: 11.935489965974783
+  piece: 2
+  frequency_hz: 11.935489966
+  initial_state: [-0.695479863697453, -1.195878320788881, 61.002313482871116, -34.899937315183266]
+  metrics:
+    stroke_amplitude_deg: 60.9753467796115
+    mean_lift_N: 0.036656333271127876
+    mean_lift_gf: 3.737905734489135
+    mean_drag_N: 0.022777120745037942
+    lift_to_drag: 1.6093488585080955
+    lift_coefficient: 1.3130235927409308
+    aero_power_W: 0.140665024506455
+    damping_power_W: 0.0025036002483829083
+    input_power_W: 0.1431662533562272
+    rotation_amplitude_deg: 68.56388034922136
+    alpha_midstroke_deg: 24.95591908367433
+    flip_phase_deg: -22.72599348709473
+    flip_duration: 0.1625
+    floquet_multipliers:
+    - [2.239614975087675, 0.0]
+    - [0.18414974501745335, 0.23268979990053648]
+    - [0.18414974501745335, -0.23268979990053648]
+    - [2.9442681654597588e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.010619526381927893
+  verification: {status: verified, energy_balance_error: -1.6563949639645702e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.030089010842808, 0.0]
+  - [0.18719463550324758, 0.2374049500431542]
+  - [0.18719463550324758, -0.2374049500431542]
+  - [5.388372911801409e-09, 0.0]
+  arclength: 0.2974800000000001
+  newton_iterations: 6
+- parameter: 11.93714277565927
+  piece: 2
+  frequency_hz: 11.9371427757
+  initial_state: [-0.6945769140020441, -1.1957905835842484, 60.27941033559078, 30.157668004340707]
+  metrics:
+    stroke_amplitude_deg: 60.94477447566215
+    mean_lift_N: 0.03675647807489877
+    mean_lift_gf: 3.7481176624942023
+    mean_drag_N: 0.02287592972551074
+    lift_to_drag: 1.6067752662270482
+    lift_coefficient: 1.317567086738815
+    aero_power_W: 0.14067840672725718
+    damping_power_W: 0.002488570185821029
+    input_power_W: 0.14316771098813524
+    rotation_amplitude_deg: 68.54840525992948
+    alpha_midstroke_deg: 24.917075054417563
+    flip_phase_deg: -22.3598004049059
+    flip_duration: 0.165
+    floquet_multipliers:
+    - [1.1043590290923124, 0.0]
+    - [0.13673017407647292, 0.21211444122359432]
+    - [0.13673017407647292, -0.21211444122359432]
+    - [7.879590310040163e-09, 0.0]
+    stable: false
+    periodicity_residual: 0.012892143421573516
+  verification: {status: verified, energy_balance_error: 5.127378596551994e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [0.971578289553015, 0.0]
+  - [0.13583152301400242, 0.21603412068187053]
+  - [0.13583152301400242, -0.21603412068187053]
+  - [6.536724836715452e-09, 0.0]
+  arclength: 0.3853600000000001
+  newton_iterations: 3
+- parameter: 11.934051808963298
+  piece: 2
+  frequency_hz: 11.934051809
+  initial_state: [-0.6933693078877561, -1.1873852279996848, 59.544471246826106, 110.14158114019519]
+  metrics:
+    stroke_amplitude_deg: 61.03120957400604
+    mean_lift_N: 0.036963107498318166
+    mean_lift_gf: 3.769187999808106
+    mean_drag_N: 0.02302022126460145
+    lift_to_drag: 1.605679939973336
+    lift_coefficient: 1.3219080706391746
+    aero_power_W: 0.14125383803347782
+    damping_power_W: 0.002474175556960148
+    input_power_W: 0.14372860395807707
+    rotation_amplitude_deg: 68.53628181126004
+    alpha_midstroke_deg: 24.914829245220208
+    flip_phase_deg: -22.01361910929442
+    flip_duration: 0.16775000000000004
+    floquet_multipliers:
+    - [0.6487507470716696, 0.0]
+    - [0.10594435497632027, 0.11322619955816425]
+    - [0.10594435497632027, -0.11322619955816425]
+    - [8.483245088794897e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.10751668660413e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6487507470716696, 0.0]
+  - [0.10594435497632027, 0.11322619955816425]
+  - [0.10594435497632027, -0.11322619955816425]
+  - [8.483245088794897e-08, 0.0]
+  arclength: 0.49960400000000016
+  newton_iterations: 4
+- parameter: 11.920966877732113
+  piece: 2
+  frequency_hz: 11.9209668777
+  initial_state: [-0.6917958350161483, -1.1627048416117405, 59.08529945297356, 184.7312455337291]
+  metrics:
+    stroke_amplitude_deg: 61.36546996149618
+    mean_lift_N: 0.037372422728741625
+    mean_lift_gf: 3.810926537476266
+    mean_drag_N: 0.023238613506679807
+    lift_to_drag: 1.608203635642855
+    lift_coefficient: 1.3249293844756818
+    aero_power_W: 0.14295068078015874
+    damping_power_W: 0.0024645258042607114
+    input_power_W: 0.1454194575070617
+    rotation_amplitude_deg: 68.53924751110925
+    alpha_midstroke_deg: 24.937345984579657
+    flip_phase_deg: -21.765357934818205
+    flip_duration: 0.17075
+    floquet_multipliers:
+    - [0.25226332951671937, 0.09430031326041724]
+    - [0.25226332951671937, -0.09430031326041724]
+    - [0.0043740279288940155, 0.0]
+    - [1.2312187876882988e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9232144825203636e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.25226332951671937, 0.09430031326041724]
+  - [0.25226332951671937, -0.09430031326041724]
+  - [0.0043740279288940155, 0.0]
+  - [1.2312187876882988e-06, 0.0]
+  arclength: 0.6481212000000002
+  newton_iterations: 4
+- parameter: 11.906307923515891
+  piece: 2
+  frequency_hz: 11.9063079235
+  initial_state: [-0.6907678273657089, -1.140849041694672, 59.30578859180778, 200.03160130591456]
+  metrics:
+    stroke_amplitude_deg: 61.732872146120776
+    mean_lift_N: 0.0377303920834607
+    mean_lift_gf: 3.8474292529518945
+    mean_drag_N: 0.023399693075775458
+    lift_to_drag: 1.6124310674194742
+    lift_coefficient: 1.3250025154929779
+    aero_power_W: 0.14468065999081617
+    damping_power_W: 0.0024653169551323304
+    input_power_W: 0.14715388967075457
+    rotation_amplitude_deg: 68.54838600503707
+    alpha_midstroke_deg: 24.877301325344224
+    flip_phase_deg: -21.737427194176668
+    flip_duration: 0.17175
+    floquet_multipliers:
+    - [0.33412931197822426, 0.18230850793996037]
+    - [0.33412931197822426, -0.18230850793996037]
+    - [0.014792725184538075, 0.0]
+    - [-3.1357759779896933e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.3771767934767606e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.33412931197822426, 0.18230850793996037]
+  - [0.33412931197822426, -0.18230850793996037]
+  - [0.014792725184538075, 0.0]
+  - [-3.1357759779896933e-06, 0.0]
+  arclength: 0.7446573800000003
+  newton_iterations: 5
+- parameter: 11.879377645982254
+  piece: 2
+  frequency_hz: 11.879377646
+  initial_state: [-0.6892202117738553, -1.1088239665898594, 60.261520454069405, 186.91358354913393]
+  metrics:
+    stroke_amplitude_deg: 62.4075003469118
+    mean_lift_N: 0.038322835956086744
+    mean_lift_gf: 3.9078417151715157
+    mean_drag_N: 0.02364014782649404
+    lift_to_drag: 1.621091214714719
+    lift_coefficient: 1.3228459074881227
+    aero_power_W: 0.14775496698078677
+    damping_power_W: 0.00247541830214008
+    input_power_W: 0.15024612359232922
+    rotation_amplitude_deg: 68.575488029848
+    alpha_midstroke_deg: 24.890700856085857
+    flip_phase_deg: -21.84558264434005
+    flip_duration: 0.17125
+    floquet_multipliers:
+    - [0.2940069451956341, 0.17176162374894569]
+    - [0.2940069451956341, -0.17176162374894569]
+    - [0.028722873673929002, 0.0]
+    - [1.0581636093756472e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0036014680224239646
+  verification: {status: verified, energy_balance_error: 0.0001047501860685177, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.29491025563900897, 0.17775623360970946]
+  - [0.29491025563900897, -0.17775623360970946]
+  - [0.033474246667198226, 0.0]
+  - [1.4266444117637005e-07, 0.0]
+  arclength: 0.8701544140000003
+  newton_iterations: 8

@@ -170,8 +170,8 @@ def test_sweep_start_up_reaches_one_stable_branch_inside_the_hysteresis_band(tmp
     path = tmp_path / "fold.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     doc = Problem.from_yaml(path).solve().document
-    band = doc["sweep"]["hysteresis_band"]
-    assert doc["status"]["success"] and band is not None
+    (band,) = doc["sweep"]["hysteresis_band"]
+    assert doc["status"]["success"]
     points = doc["orbits"]
     assert len(points) > 20 and all(o["startup"] is not None for o in points)   # verify: all
     assert not any(o["startup"]["attracting"] for o in points if not o["metrics"]["stable"])

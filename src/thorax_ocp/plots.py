@@ -5,9 +5,11 @@
   with the lift below.
 - `frequency_response` draws sweeps like the paper's Fig. 12: stroke
   amplitude, mean lift and aero power against the swept parameter, solid
-  where the orbit is stable and dashed where it is not, special points marked
-  (those CVODES does not confirm as small grey crosses);
-  several result documents overlay in one figure.
+  where the orbit is stable and dashed where it is not (dots where orbits were
+  solved one by one), special points marked (those CVODES does not confirm as
+  small grey crosses), the bench sweeps' jumps as arrows and their hysteresis
+  bands shaded, stretches without a stable period-1 orbit as bars along the
+  axis; several result documents overlay in one figure.
 """
 from __future__ import annotations
 
@@ -55,10 +57,11 @@ SPECIAL_MARKERS = {"fold": ("o", "fold"), "period_doubling": ("s", "period doubl
                    "neimark_sacker": ("D", "Neimark-Sacker"), "branch_point": ("^", "branch point")}
 
 
-def _runs(values: np.ndarray) -> list[slice]:
-    """Maximal runs of equal values, each extended by one point so that the segments join."""
-    edges = [0] + [i for i in range(1, values.size) if values[i] != values[i - 1]] + [values.size]
-    return [slice(a, min(b + 1, values.size)) for a, b in zip(edges[:-1], edges[1:])]
+def _runs(values: np.ndarray, cuts=()) -> list[slice]:
+    """Maximal runs of equal values, each extended by one point so that the segments join, and
+    cut before each index of `cuts` (a new piece: not joined)."""
+    edges = sorted({0, values.size, *[i for i in range(1, values.size) if values[i] != values[i - 1]], *cuts})
+    return [slice(a, b if b in cuts else min(b + 1, values.size)) for a, b in zip(edges[:-1], edges[1:])]
 
 
 def frequency_response(documents: list[dict], title: str = "") -> bytes:
@@ -67,22 +70,39 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
     seen_kinds = set()
     for n, doc in enumerate(documents):
         color = f"C{n}"
-        orbits = doc["orbits"]
+        orbits, sweep = doc["orbits"], doc["sweep"]
         x = np.array([o["parameter"] for o in orbits])
         stable = np.array([bool(o["stable"]) for o in orbits])
+        pieces = sweep.get("pieces", [])
+        cuts = {pc["points"][0] for pc in pieces} | {sp["between_points"][1] for sp in sweep["special_points"]
+                                                     if sp.get("stepped_over")}
+        one_by_one = [pc["points"] for pc in pieces if pc["method"] == "orbit_by_orbit"]
         for ax, (key, label) in zip(axes, RESPONSE_ROWS):
             y = np.array([o["metrics"][key] for o in orbits])
-            for k, run in enumerate(_runs(stable)):
+            for low, high in sweep.get("hysteresis_band") or []:
+                ax.axvspan(low, high, color=color, alpha=0.08, lw=0)
+            for k, run in enumerate(_runs(stable, cuts - {0})):
                 ax.plot(x[run], y[run], color=color, lw=1.8, ls="-" if stable[run.start] else "--",
                         label=doc["name"] if k == 0 and ax is axes[0] else None)
-            for sp in doc["sweep"]["special_points"]:
+            for first, last in one_by_one:
+                ax.plot(x[first:last + 1], y[first:last + 1], ".", color=color, ms=3)
+            if key == "stroke_amplitude_deg":
+                for jump in sweep.get("jumps", []):
+                    ax.annotate("", (jump["parameter"], jump["to_stroke_amplitude_deg"]),
+                                (jump["parameter"], jump["from_stroke_amplitude_deg"]),
+                                arrowprops={"arrowstyle": "->", "color": color, "lw": 1.0, "ls": ":"})
+            size = 6 if len(sweep["special_points"]) <= 20 else 3.5       # many micro-folds: small marks
+            for sp in sweep["special_points"]:
                 if sp.get("stepped_over") or sp.get("confirmed_by_cvodes") is False:
-                    ax.plot(sp["parameter"], sp[key], "x", color="0.45", ms=4, mew=1.0)
+                    ax.plot(sp["parameter"], sp[key], "x", color="0.45", ms=size * 2 / 3, mew=1.0)
                     seen_kinds.add("artifact")
                     continue
                 marker, _ = SPECIAL_MARKERS[sp["kind"]]
-                ax.plot(sp["parameter"], sp[key], marker, color=color, mfc="white", mew=1.5, ms=6)
+                ax.plot(sp["parameter"], sp[key], marker, color=color, mfc="white", mew=1.2, ms=size)
                 seen_kinds.add(sp["kind"])
+            for stretch in sweep.get("unstable_stretches", []):      # no stable period-1 orbit: a bar below
+                ax.axvspan(stretch["from"], stretch["to"], ymin=0.0, ymax=0.025, color=color, alpha=0.7, lw=0)
+                seen_kinds.add("no_period_1")
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
     parameter = documents[0]["sweep"]["parameter"] if documents else ""
@@ -91,6 +111,8 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
                plt.Line2D([], [], color="0.3", ls="--", label="unstable")]
     handles += [plt.Line2D([], [], color="0.3", ls="", marker=SPECIAL_MARKERS[k][0], mfc="white",
                            label=SPECIAL_MARKERS[k][1]) for k in SPECIAL_MARKERS if k in seen_kinds]
+    if "no_period_1" in seen_kinds:
+        handles.append(plt.Line2D([], [], color="0.3", lw=4, alpha=0.7, label="no stable period-1 orbit"))
     if "artifact" in seen_kinds:
         handles.append(plt.Line2D([], [], color="0.45", ls="", marker="x", label="not confirmed by CVODES"))
     first = axes[0].legend(loc="upper left", frameon=False, fontsize=8)

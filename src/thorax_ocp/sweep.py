@@ -27,7 +27,7 @@ from .model import ModelStructure
 from .newton import PeriodicNewton
 from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
 from .startup import march_from_rest, reached_orbit
-from .walks import MATCH_AMPLITUDE, MATCH_STATE, MIN_JUMP, Jump, Piece, Span, Walk, Walker, hysteresis_bands
+from .walks import MATCH_AMPLITUDE, MATCH_STATE, MIN_JUMP, Jump, Piece, Walk, Walker, hysteresis_bands
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
@@ -44,13 +44,13 @@ RETRACE_TOLERANCE = 1e-5     # relative: two folds this close in the parameter (
                              # amplitude, turned the same way) are one fold met twice
 RETRACE_STOP = (1e-4, np.radians(0.5))   # a piece stops at a fold this close (relative parameter, stroke
                              # amplitude) to one it met, turned the same way: it jumped strands and retraces
-LANDING_CYCLES = 300         # CVODES cycles at most of a landing march (walks.Walker): near a fold the
+LANDING_CYCLES = 200         # CVODES cycles at most of a landing march (walks.Walker): near a fold the
                              # bottleneck of the vanished orbit slows it (case B, K_f2 = 0.01: 50 cycles);
 LANDING_TOLERANCE = 1e-7     # its CVODES tolerance; it has settled once a cycle moves the state by less than
 LANDING_CHANGE = 1e-5        # this (Newton on the collocation equations or shooting then finds the orbit)
-DENSE_POINTS = 60            # a piece stops (`dense`) where this many points span less than
-DENSE_FRACTION = 0.002       # this fraction of the range: contacts change faster than continuation follows;
-ORBIT_SPACING = 0.005        # the walk goes on orbit by orbit, at this fraction of the range,
+DENSE_POINTS = 30            # a piece stops (`dense`) where this many points span less than
+DENSE_FRACTION = 0.005       # this fraction of the range: contacts change faster than continuation follows;
+ORBIT_SPACING = 0.01         # the walk goes on orbit by orbit, at this fraction of the range,
 ORBIT_WINDOW = 0.05          # over this fraction of the range, before continuation takes over again
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -144,18 +144,18 @@ class SweepSolver:
         branch = self.tracer.trace(start.orbit.Z, p0, start.orbit.widths, settings, advanced,
                                    self._genuine_fold, self._marched_seeds, self._until(settings, []))
         t_branch = time.perf_counter()
-        pieces = [self._piece(branch, 0, progress)]
+        pieces = [self._piece(branch, 0, progress) if branch.points else Piece(
+            (SweepPoint(settings.start, start, np.asarray(start.floquet_multipliers)),), status=branch.status,
+            message=branch.message)]
         t_verify = time.perf_counter()
         lo, hi = sorted((settings.start, settings.stop))
-        walker = Walker(pieces, lo, hi, lambda pt, sign: self._extend(pt, sign, pieces), self._land, min_jump)
+        walker = Walker(pieces, lo, hi, lambda pt, sign: self._extend(pt, sign, pieces), self._land, min_jump,
+                        self._checked)
         sign = 1 if settings.stop >= settings.start else -1
-        walks = [walker.walk(sign, 0, 0)]
-        origin = self._origin(walks[0], pieces, p, settings.stop)
-        if origin is None:
-            walks.append(Walk("decreasing" if sign > 0 else "increasing",
-                              gaps=[Span(lo, hi, "no verified orbit at the end of the range", "decreasing")]))
-        else:
-            walks.append(walker.walk(-sign, *origin))
+        first = pieces[0].points[0]
+        walks = [walker.walk(sign, 0, 0) if first.stable and first.result.success else walker.begin(sign, first)]
+        origin = self._origin(walks[0], pieces)
+        walks.append(walker.walk(-sign, *origin) if origin else walker.begin(-sign, self._at_rest(p, settings.stop)))
         t_walk = time.perf_counter()
         stats = {**branch.stats, "points": sum(len(pc.points) for pc in pieces), "pieces": len(pieces),
                  "continuation_time_s": t_branch - t_start, "start_time_s": t_start - t0,
@@ -185,7 +185,9 @@ class SweepSolver:
         breaks = frozenset(sp.index for sp in special if sp.stepped_over)
         folds = {sp.index: sp.point.parameter for sp in special if sp.kind == "fold" and not sp.stepped_over
                  and sp.confirmed is not False}
-        return Piece(tuple(points), breaks, "continuation", branch.status, branch.message, folds, tuple(special))
+        changes = {sp.index: sp.point.parameter for sp in special if sp.kind != "fold" and sp.confirmed is not False}
+        return Piece(tuple(points), breaks, "continuation", branch.status, branch.message, folds, tuple(special),
+                     changes)
 
     def _until(self, settings: ContinuationSettings, pieces: list):
         """When a piece stops (`ContinuationTracer.trace`'s `until`): where it meets one of `pieces`
@@ -219,26 +221,30 @@ class SweepSolver:
 
     def _extend(self, point: SweepPoint, sign: int, pieces: list) -> Piece | None:
         """A new piece from `point` toward the end of the range in direction `sign`: traced by
-        continuation, or orbit by orbit where the piece it came from stopped `dense`."""
+        continuation, or orbit by orbit where continuation cannot follow (the piece it came from
+        stopped `dense`, or the corrector failed on it, or it fails from this point)."""
         settings = self._settings
         end = max(settings.start, settings.stop) if sign > 0 else min(settings.start, settings.stop)
         k = len(pieces)
         self._traced += sum(len(pc.points) for pc in pieces[-1:])
-        if 0 <= point.piece < k and pieces[point.piece].status == "stopped" and \
-                pieces[point.piece].message.startswith("dense"):
+        source = pieces[point.piece] if 0 <= point.piece < k else None
+        if source is not None and source.method == "continuation" and (
+                source.status in ("start_failed", "step_too_small") or source.message.startswith("dense")):
             return self._orbit_by_orbit(point, sign, end, k)
         leg = dataclasses.replace(settings, start=point.parameter, stop=end)
         orbit = point.result.orbit
         branch = self.tracer.trace(orbit.Z, orbit.p, orbit.widths, leg, self._advanced, self._genuine_fold,
                                    self._marched_seeds, self._until(leg, pieces))
-        if not branch.points:
-            return None
+        if len(branch.points) < 2:
+            return self._orbit_by_orbit(point, sign, end, k)
         return self._piece(branch, k)
 
     def _orbit_by_orbit(self, point: SweepPoint, sign: int, end: float, k: int) -> Piece:
-        """Orbits solved one by one, each warm from the last, ORBIT_SPACING of the range apart over
-        ORBIT_WINDOW of it (or to the end): where the lock's contacts change faster than
-        continuation can follow. The first orbit that is not stable, or not found, ends it."""
+        """Orbits solved one by one ORBIT_SPACING of the range apart, each from the last (Newton on
+        the collocation equations, else shooting), over ORBIT_WINDOW of it or to the end: where the
+        lock's contacts change faster than continuation can follow. It ends at the first orbit that
+        is not found or not stable, and breaks (the walk marches across) where the stroke amplitude
+        changes by min_jump or more from one orbit to the next."""
         settings = self._settings
         span = abs(settings.stop - settings.start)
         step = ORBIT_SPACING * span
@@ -249,11 +255,13 @@ class SweepSolver:
             lam = min(lam + step, end) if sign > 0 else max(lam - step, end)
             p = self.newton.parameters(last.result.orbit.p, lam)
             result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False)
-            if not result.success:
-                result = self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
-            new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers), piece=k)
+            if not (result.success and result.stable):     # shooting marches to the orbit that attracts first
+                shot = self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
+                result = shot if shot.success or not result.success else result
+            new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
+                             point.arclength + abs(lam - point.parameter), piece=k)
             points.append(new)
-            if abs(_point_amplitude(new) - _point_amplitude(last)) >= self._min_jump:
+            if result.success and abs(_point_amplitude(new) - _point_amplitude(last)) >= self._min_jump:
                 breaks.add(len(points) - 1)         # another orbit: the walk marches across
             if not (result.success and result.stable) or breaks or sign * (lam - stop_at) >= 0:
                 break
@@ -279,25 +287,30 @@ class SweepSolver:
         result = dataclasses.replace(result, solver=info)
         return SweepPoint(lam, result, np.asarray(result.floquet_multipliers), piece=-1), march.cycles, True
 
-    def _origin(self, walk: Walk, pieces: list, p, stop: float) -> tuple[int, int] | None:
-        """Where the walk back starts: the first walk's last orbit if it reached the end of the range
-        stable, else the orbit start-up reaches there (traced as a new piece)."""
-        if walk.stretches and not walk.gaps and not walk.unstable:
+    def _checked(self, point: SweepPoint) -> SweepPoint:
+        """A branch point verified by CVODES (its stability from the Floquet multipliers)."""
+        result = self.orbit_solver.result_of(point.result.orbit, {**point.result.solver, "start": "continuation"})
+        return dataclasses.replace(point, result=result)
+
+    def _origin(self, walk: Walk, pieces: list) -> tuple[int, int] | None:
+        """Where the walk back starts: the first walk's last orbit, if it reached the end of the range
+        on a stable one (a bench sweep up, then down)."""
+        stop = self._settings.stop
+        if walk.stretches and not walk.gaps:
             last = walk.stretches[-1]
             pt = pieces[last.piece].points[last.last]
             if abs(pt.parameter - stop) <= 1e-9 * max(1.0, abs(stop)) and pt.stable:
                 return last.piece, last.last
-        q = self.newton.parameters(p, stop)
-        result, _, _ = reached_orbit(self.orbit_solver, q, self.orbit_solver.solve(q))
-        if not (result.success and result.stable) or result.orbit.Z.shape != pieces[0].points[0].result.orbit.Z.shape:
-            return None
-        end = SweepPoint(stop, result, np.asarray(result.floquet_multipliers), piece=-1)
-        sign = -1 if stop >= self._settings.start else 1
-        piece = self._extend(end, sign, pieces)
-        if piece is None:
-            return None
-        pieces.append(piece)
-        return len(pieces) - 1, 0
+        return None
+
+    def _at_rest(self, p, lam: float) -> SweepPoint:
+        """A stand-in orbit at rest at parameter lam: where a walk marches from to begin."""
+        q = self.newton.parameters(p, lam)
+        Z = np.zeros((self.orbit_solver.model.nx, self.orbit_solver.mesh.nodes))
+        orbit = Orbit(Z, self.orbit_solver.mesh.uniform(), q)
+        rest = OrbitResult(False, "not_converged", "at rest", lam, np.zeros(4), {"stroke_amplitude": 0.0},
+                           np.zeros(0), False, np.nan, np.nan, orbit)
+        return SweepPoint(lam, rest, np.zeros(0), piece=-1)
 
     def _start(self, p, p0, settings: ContinuationSettings) -> OrbitResult:
         """The verified orbit at the start of the range: solved there from the problem alone,
@@ -454,14 +467,18 @@ def peaks(points: list[SweepPoint]) -> dict[str, dict]:
     through the largest point and its neighbours (in arclength)."""
     out = {}
     for name in PEAK_METRICS:
-        values = np.array([pt.result.metrics[name] for pt in points])
-        i = int(np.argmax(values))
+        values = np.array([pt.result.metrics[name] if pt.result.success or pt.result.status == "unverified"
+                           else np.nan for pt in points])
+        if not np.any(np.isfinite(values)):
+            continue
+        i = int(np.nanargmax(values))
         s = np.array([pt.arclength for pt in points])
         lam = np.array([pt.parameter for pt in points])
         freq = np.array([pt.result.frequency_hz for pt in points])
         value, at_lam, at_f = values[i], lam[i], freq[i]
-        if 0 < i < len(points) - 1:
-            window = slice(i - 1, i + 2)
+        window = slice(i - 1, i + 2)
+        if 0 < i < len(points) - 1 and len({pt.piece for pt in points[window]}) == 1 \
+                and np.all(np.isfinite(values[window])) and np.unique(s[window]).size == 3:
             a = np.polyfit(s[window], values[window], 2)
             if a[0] < 0:
                 s_star = -a[1] / (2 * a[0])

@@ -21,7 +21,7 @@ A stretch the walk cannot cover is a gap; the sweep succeeds only without gaps.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 import numpy as np
@@ -51,6 +51,8 @@ class Piece:
     message: str = ""
     folds: dict = field(default_factory=dict)      # index i -> parameter of the fold between i - 1 and i
     special: tuple = ()                            # sweep.SpecialSweepPoint, indices of this piece
+    changes: dict = field(default_factory=dict)    # index i -> parameter of another special point (a change
+                                                   # of stability) between i - 1 and i
 
 
 @dataclass(frozen=True)
@@ -112,20 +114,52 @@ class Walker:
 
     `extend(point, sign)`: a new Piece traced from a point toward the end of the range in the
     direction `sign` (None if it cannot start). `land(point, lam)`: (orbit point or None, cycles,
-    periodic) of CVODES marched from the point's orbit at parameter lam."""
+    periodic) of CVODES marched from the point's orbit at parameter lam. `check(point)`: the point
+    verified by CVODES, for a point whose instability comes from the collocation's multipliers
+    alone (checked before the walk marches away from it)."""
 
     def __init__(self, pieces: list, lo: float, hi: float, extend: Callable, land: Callable,
-                 min_jump: float = MIN_JUMP):
+                 min_jump: float = MIN_JUMP, check: Callable | None = None):
         self.pieces, self.lo, self.hi = pieces, lo, hi
-        self.extend, self.land = extend, land
+        self.extend, self.land, self.check = extend, land, check
         self.min_jump = min_jump
         self.probe = PROBE * (hi - lo)
 
-    def walk(self, sign: int, piece: int, index: int) -> Walk:
-        """The bench sweep from point `index` of piece `piece`, in increasing (`sign` 1) or
-        decreasing (-1) parameter, to the end of the range."""
+    def begin(self, sign: int, point) -> Walk:
+        """The bench sweep from a point that is not a stable orbit (e.g. the state at rest) at one
+        end of the range: marched there, then PROBE x 4 further in at a time until it settles on a
+        stable period-1 orbit (the stretch before is unstable), then walked from there."""
         name = "increasing" if sign > 0 else "decreasing"
         out = Walk(name)
+        end = self.hi if sign > 0 else self.lo
+        lam = point.parameter
+        while True:
+            landed, _, periodic = self.land(point, lam)
+            if landed is not None and landed.stable:
+                break
+            if sign * (lam - end) >= 0:
+                why = "no stable period-1 orbit" if periodic else "no period-1 steady state within the march"
+                out.unstable.append(self._gap(point.parameter, end, sign, why))
+                out.reached = end
+                return out
+            lam = min(lam + 4 * self.probe, end) if sign > 0 else max(lam - 4 * self.probe, end)
+        if lam != point.parameter:
+            out.unstable.append(self._gap(point.parameter, lam, sign, "no period-1 steady state within the march"))
+        found = self.find(lam, landed, sign)
+        if found is None:
+            new = self.extend(landed, sign)
+            if new is None or len(new.points) < 2:
+                out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from its first orbit"))
+                return out
+            self.pieces.append(new)
+            found = (len(self.pieces) - 1, 0)
+        return self.walk(sign, *found, out=out)
+
+    def walk(self, sign: int, piece: int, index: int, out: Walk | None = None) -> Walk:
+        """The bench sweep from point `index` of piece `piece`, in increasing (`sign` 1) or
+        decreasing (-1) parameter, to the end of the range (continuing `out`, if given)."""
+        name = "increasing" if sign > 0 else "decreasing"
+        out = out or Walk(name)
         end = self.hi if sign > 0 else self.lo
         k, i = piece, index
         out.reached = progress = self.pieces[k].points[i].parameter
@@ -135,8 +169,9 @@ class Walker:
             s = self._orientation(k, i, sign)
             j = i
             while s and self._connected(k, j, j + s) and (points[j + s].parameter - points[j].parameter) * sign > 0 \
-                    and points[j + s].stable:
+                    and self._stable(k, j + s):
                 j += s
+                points = self.pieces[k].points
             lam = points[j].parameter
             if points[i].stable:
                 a, b = sorted((points[i].parameter, lam))
@@ -169,11 +204,17 @@ class Walker:
                 if far is not None:
                     m, lower, upper, span = far
                     out.micro_folds.append(Span(lower, upper, "micro_fold", name, span))
-                    k, i = k, m
+                    before = m - s          # from the point before on the strand that goes on: no hole
+                    on_strand = self._connected(k, before - s, before) and sign * (
+                        points[before].parameter - points[before - s].parameter) > 0
+                    i = before if on_strand and self._stable(k, before) else m
                     continue
-            edge = lam if broken else max(lam, points[nxt].parameter) if sign > 0 else min(lam, points[nxt].parameter)
-            fold = self.pieces[k].folds.get(max(j, nxt)) if turned and not broken else None
-            at_lam = fold if fold is not None else edge
+            if turned:      # beyond the fold: the far one of the two points, or the located fold
+                edge = lam if broken else max(lam, points[nxt].parameter) if sign > 0 else min(lam, points[nxt].parameter)
+                located = None if broken else self.pieces[k].folds.get(max(j, nxt))
+            else:           # stability is lost between j and nxt: where located, else at j
+                edge, located = lam, self.pieces[k].changes.get(max(j, nxt))
+            at_lam = located if located is not None else edge
             moved = self._landing(out, points[j], at_lam, sign, end, "fold" if turned else "loss_of_stability")
             if moved is None:
                 return out
@@ -218,7 +259,18 @@ class Walker:
                 return None
             self.pieces.append(new)
             found = (len(self.pieces) - 1, 0)
-        return found
+        return self._rewound(*found, sign, at_lam)
+
+    def _rewound(self, k: int, i: int, sign: int, back_to: float) -> tuple[int, int]:
+        """Point i of piece k moved back along its stable stretch toward parameter back_to (not past
+        it): the landing branch between the end of the last stretch and the landing is covered too."""
+        s = self._orientation(k, i, sign)
+        pts = self.pieces[k].points
+        while s and self._connected(k, i, i - s) and (pts[i].parameter - pts[i - s].parameter) * sign > 0 \
+                and sign * (pts[i - s].parameter - back_to) >= 0 and self._stable(k, i - s):
+            i -= s
+            pts = self.pieces[k].points
+        return k, i
 
     def find(self, lam: float, point, sign: int, exclude=None) -> tuple[int, int] | None:
         """The position (piece, index) of a traced stable orbit at parameter lam matching `point`
@@ -248,9 +300,9 @@ class Walker:
     def _micro_fold(self, k: int, j: int, s: int, sign: int):
         """Where the piece, turned back at the fold after point j, turns again and goes on stable
         past it within min_jump of stroke amplitude: (index, lower, upper, amplitude span) or None;
-        lower and upper bound its folds."""
-        piece = self.pieces[k]
-        pts = piece.points
+        lower and upper: the parameters the S spans, from the last stable point before it to the
+        first after."""
+        pts = self.pieces[k].points
         a0, lam0 = amplitude(pts[j]), pts[j].parameter
         lams, amps = [lam0], [a0]
         m = j
@@ -265,10 +317,19 @@ class Walker:
             nxt = m + s
             if sign * (pts[m].parameter - max(lams[:-1], key=lambda v: sign * v)) > 0 and pts[m].stable \
                     and self._connected(k, m, nxt) and (pts[nxt].parameter - pts[m].parameter) * sign > 0:
-                inside = [piece.folds[n] for n in range(min(j, m) + 1, max(j, m) + 1) if n in piece.folds]
-                inside = inside if len(inside) >= 2 else lams[1:-1] or lams
-                return m, min(inside), max(inside), max(amps) - min(amps)
+                return m, min(lams), max(lams), max(amps) - min(amps)
         return None
+
+    def _stable(self, k: int, i: int) -> bool:
+        """Whether point i of piece k is stable, by CVODES where the collocation says it is not."""
+        pt = self.pieces[k].points[i]
+        if pt.stable or self.check is None or pt.result.status != "unverified":
+            return pt.stable
+        checked = self.check(pt)
+        points = list(self.pieces[k].points)
+        points[i] = checked
+        self.pieces[k] = replace(self.pieces[k], points=tuple(points))
+        return checked.stable
 
     def _orientation(self, k: int, i: int, sign: int) -> int:
         """The index direction (+1, -1) along piece k from point i in which the parameter moves the

@@ -1,0 +1,109 @@
+"""The bench sweeps over traced pieces (`walks.Walker`), on synthetic branches with known answers.
+
+A branch point is a stand-in with a parameter, a stroke amplitude (also its x(0), so that
+matching is by amplitude) and a stability flag. The landing march is a stand-in too: it
+returns the stable orbit of a known response curve.
+"""
+from types import SimpleNamespace as N
+
+import numpy as np
+import pytest
+
+from thorax_ocp.walks import MIN_JUMP, Piece, Walker, hysteresis_bands
+
+DEG = np.pi / 180
+
+
+def point(lam, amp, stable=True):
+    return N(parameter=float(lam), stable=stable,
+             result=N(metrics={"stroke_amplitude": float(amp)}, orbit=N(Z=np.array([[amp], [0.0], [0.0], [0.0]]))))
+
+
+def hysteresis_piece():
+    """Upper stable 0 -> 2 (100 -> 80 deg), fold at 2, unstable back to 1 (80 -> 40), fold at 1,
+    lower stable 1 -> 3 (40 -> 20)."""
+    upper = [point(lam, (100 - 10 * lam) * DEG) for lam in np.linspace(0, 2, 21)]
+    middle = [point(lam, (40 + 40 * (lam - 1)) * DEG, False) for lam in np.linspace(2, 1, 11)[1:-1]]
+    lower = [point(lam, (50 - 10 * lam) * DEG) for lam in np.linspace(1, 3, 21)]
+    return Piece(tuple(upper + middle + lower), folds={21: 2.0, 30: 1.0})
+
+
+def upper_at(lam):
+    return (100 - 10 * lam) * DEG
+
+
+def lower_at(lam):
+    return (50 - 10 * lam) * DEG
+
+
+def landing(pt, lam):
+    """Where a march from pt at lam settles: the other stable branch where this one has ended."""
+    on_upper = pt.result.metrics["stroke_amplitude"] > 60 * DEG
+    amp = lower_at(lam) if on_upper and lam > 2 else upper_at(lam) if not on_upper and lam < 1 else None
+    return (point(lam, amp), 40, True) if amp is not None else (None, 0, False)
+
+
+def no_extension(pt, sign):
+    return None
+
+
+def holes(walk, lo, hi):
+    """Stretches of [lo, hi] that neither a stretch nor a micro-fold of the walk covers (wider than 1e-9)."""
+    spans = sorted([(s.lower, s.upper) for s in walk.stretches] + [(m.lower, m.upper) for m in walk.micro_folds])
+    out, reached = [], lo
+    for a, b in spans:
+        if a > reached + 1e-9:
+            out.append((reached, a))
+        reached = max(reached, b)
+    return out + ([(reached, hi)] if reached < hi - 1e-9 else [])
+
+
+def test_walks_up_and_down_jump_once_each_at_the_folds_and_give_the_band():
+    pieces = [hysteresis_piece()]
+    walker = Walker(pieces, 0.0, 3.0, no_extension, landing)
+    up = walker.walk(1, 0, 0)
+    assert up.gaps == [] and up.unstable == [] and up.micro_folds == []
+    (jump,) = up.jumps
+    assert jump.direction == "down" and jump.parameter == pytest.approx(2.0) and jump.sweep == "increasing"
+    assert jump.from_amplitude == pytest.approx(80 * DEG) and jump.to_amplitude == pytest.approx(lower_at(jump.landing))
+    assert up.stretches[-1].upper == pytest.approx(3.0)
+    down = walker.walk(-1, 0, len(pieces[0].points) - 1)
+    (back,) = down.jumps
+    assert back.direction == "up" and back.parameter == pytest.approx(1.0) and back.sweep == "decreasing"
+    assert down.stretches[-1].lower == pytest.approx(0.0) and down.gaps == []
+    assert hysteresis_bands(up.jumps + down.jumps) == [[pytest.approx(1.0), pytest.approx(2.0)]]
+    assert holes(up, 0.0, 3.0) == [] and holes(down, 0.0, 3.0) == []     # the landing branch back to the fold
+
+
+def test_a_micro_fold_is_passed_without_a_jump_or_a_march():
+    """An S of the branch within MIN_JUMP of stroke amplitude: the walk goes on past it."""
+    first = [point(lam, (60 + lam) * DEG) for lam in np.linspace(0, 1, 11)]
+    back = [point(1.0 - 0.002 * i, (61.1 + 0.1 * i) * DEG, False) for i in range(1, 4)]
+    on = [point(lam, (62 + lam - 1) * DEG) for lam in np.linspace(1.01, 2, 12)]
+
+    def no_march(pt, lam):
+        raise AssertionError("a micro-fold needs no march")
+
+    walker = Walker([Piece(tuple(first + back + on))], 0.0, 2.0, no_extension, no_march)
+    up = walker.walk(1, 0, 0)
+    assert up.jumps == [] and up.gaps == []
+    (micro,) = up.micro_folds
+    assert micro.reason == "micro_fold" and micro.amplitude_span < MIN_JUMP
+    assert up.stretches[-1].upper == pytest.approx(2.0) and holes(up, 0.0, 2.0) == []
+
+
+def test_a_piece_that_ends_short_of_the_range_is_a_gap_when_it_cannot_be_extended():
+    walker = Walker([Piece(tuple(point(lam, 50 * DEG) for lam in np.linspace(0, 1, 5)))], 0.0, 2.0,
+                    no_extension, landing)
+    up = walker.walk(1, 0, 0)
+    (gap,) = up.gaps
+    assert (gap.lower, gap.upper) == (pytest.approx(1.0), pytest.approx(2.0))
+
+
+def test_a_piece_end_is_joined_to_the_piece_that_goes_on():
+    """Two pieces of one branch, overlapping: the walk moves from the first onto the second."""
+    a = Piece(tuple(point(lam, (50 + lam) * DEG) for lam in np.linspace(0, 1.2, 13)))
+    b = Piece(tuple(point(lam, (50 + lam) * DEG) for lam in np.linspace(1.0, 2.0, 11)))
+    walker = Walker([a, b], 0.0, 2.0, no_extension, landing)
+    up = walker.walk(1, 0, 0)
+    assert up.gaps == [] and [s.piece for s in up.stretches] == [0, 1]
