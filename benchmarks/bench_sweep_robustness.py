@@ -26,9 +26,9 @@ summed.
 
 Classification (`classify`):
   right           status.success, and for each sweep direction exactly one jump of more than
-                  MIN_JUMP_DEG, in the march's direction, its parameter inside the march's jump step;
-                  a hysteresis band [low, high] with low inside the down march's jump step and high
-                  inside the up march's; and at every marched frequency (but those of period != 1 and
+                  MIN_JUMP_DEG, in the march's direction, its parameter within the march's jump step
+                  (at most WITHIN = half a step outside it); a hysteresis band [low, high] with low
+                  within the down march's jump step and high within the up march's; and at every marched frequency (but those of period != 1 and
                   the two ends of the jump step, and those inside one of the walk's micro-folds) a
                   stretch of that direction's walk covering it whose interpolated stroke amplitude is
                   within AMPLITUDE_TOL_DEG of the march's.
@@ -74,6 +74,8 @@ AMPLITUDE_TOL_DEG = 1.5
 MAX_REDRAWS = 6
 REDRAW_STRIDE = 1000                 # redraw r of slot i is design index i + r * REDRAW_STRIDE
 SLACK = 1e-9                         # Hz, on the ends of a march step
+WITHIN = STEP / 2                    # "within that step": a jump or band edge at most this far outside the
+                                     # march's jump step (the study places a jump at its last stable orbit)
 
 
 def hardening_design(seed: int, index: int, lock_form: str) -> dict:
@@ -184,7 +186,7 @@ def classify(doc: dict | None, draft: dict) -> tuple[str, list[str]]:
         big = [j for j in doc["sweep"]["jumps"] if j["sweep"] == walk
                and abs(j["to_stroke_amplitude_deg"] - j["from_stroke_amplitude_deg"]) > MIN_JUMP_DEG]
         if len(big) != 1 or big[0]["direction"] != direction or not (
-                jump[0] - SLACK <= big[0]["parameter"] <= jump[1] + SLACK):
+                jump[0] - WITHIN <= big[0]["parameter"] <= jump[1] + WITHIN):
             reasons.append(f"{walk} sweep jumps " + (", ".join(
                 f"{j['direction']} at {j['parameter']:.3f} Hz ({j['from_stroke_amplitude_deg']:.1f} -> "
                 f"{j['to_stroke_amplitude_deg']:.1f} deg)" for j in big) or "nowhere")
@@ -192,7 +194,8 @@ def classify(doc: dict | None, draft: dict) -> tuple[str, list[str]]:
         reasons += coverage(doc, walk, march, jump)
     low, high = draft["down_jump"], draft["up_jump"]
     bands = doc["sweep"]["hysteresis_band"] or []
-    if not any(low[0] - SLACK <= b[0] <= low[1] + SLACK and high[0] - SLACK <= b[1] <= high[1] + SLACK for b in bands):
+    if not any(low[0] - WITHIN <= b[0] <= low[1] + WITHIN and high[0] - WITHIN <= b[1] <= high[1] + WITHIN
+               for b in bands):
         reasons.append(f"no hysteresis band from {low[0]:g}-{low[1]:g} to {high[0]:g}-{high[1]:g} Hz; the sweep's: "
                        + (", ".join(f"{b[0]:.3f}-{b[1]:.3f}" for b in bands) or "none"))
     return ("right" if not reasons else "wrong_success"), reasons

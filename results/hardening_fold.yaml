@@ -41,34 +41,34 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.026861130998440785
+    solve_time_s: 0.01568211699850508
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.049783697999373544
+    total_time_s: 0.03105573700304376
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.10687934900124674
+    time_s: 0.07384188000287395
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
     pieces: 1
-    continuation_time_s: 0.10694217599666445
-    start_time_s: 0.11009994900086895
+    continuation_time_s: 0.07388854800228728
+    start_time_s: 0.07229268999799388
     start: harmonic balance
-    verification_time_s: 0.8597134210031072
-    walk_time_s: 0.2365024579994497
-    total_time_s: 1.3132580040000903
+    verification_time_s: 0.6960940259996278
+    walk_time_s: 0.17289829999936046
+    total_time_s: 1.0151735639992694
     retraced_folds: []
     first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.13767930599715328
+  build_time_s: 0.08929281499877106
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 1.4698266740015242
-  date: '2026-12-17T21:17:07Z'
+  wall_time_s: 1.116489363997971
+  date: '2026-12-17T21:57:54Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,34 +41,34 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.027695524997398024
+    solve_time_s: 0.07862604999900213
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.05137279400150874
+    total_time_s: 0.12262861199997133
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.2061567199998535
+    time_s: 4.300321986000199
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 212
     pieces: 4
-    continuation_time_s: 1.20621776400003
-    start_time_s: 0.12642261700239033
+    continuation_time_s: 4.300387299001159
+    start_time_s: 0.2988688289988204
     start: harmonic balance + CVODES cycles
-    verification_time_s: 4.457336961997498
-    walk_time_s: 2.5760235040033876
-    total_time_s: 8.366000847003306
+    verification_time_s: 8.082958414997847
+    walk_time_s: 7.079649328999949
+    total_time_s: 19.761863871997775
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.16863801200088346
+  build_time_s: 0.3369852579999133
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 8.538278403997538
-  date: '2026-12-17T21:17:28Z'
+  wall_time_s: 20.10369253099998
+  date: '2026-12-17T21:58:27Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

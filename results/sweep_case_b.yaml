@@ -41,34 +41,34 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.030082033001235686
+    solve_time_s: 0.031974247001926415
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.0652828429992951
+    total_time_s: 0.1081158939996385
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.4790119149984093
+    time_s: 23.543160492001334
     jacobian_evaluations: 1462
     rejected_steps: 64
     event_mesh_renewals: 51
     folds_stepped_over: 1
     points: 273
     pieces: 3
-    continuation_time_s: 1.4790561280024122
-    start_time_s: 0.1766809729997476
+    continuation_time_s: 23.543223900000157
+    start_time_s: 0.3223300140016363
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.9047436129985726
-    walk_time_s: 3.10456387999875
-    total_time_s: 8.665044593999482
+    verification_time_s: 8.2817144369983
+    walk_time_s: 4.782510892000573
+    total_time_s: 36.92977924300067
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1589646470019943
+  build_time_s: 0.33515621300102794
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 8.830326791001426
-  date: '2026-12-17T21:17:38Z'
+  wall_time_s: 37.269026818001294
+  date: '2026-12-17T21:59:06Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

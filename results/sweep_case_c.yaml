@@ -42,34 +42,34 @@ provenance:
     method: shooting
     status: cycle map converged
     iterations: 5
-    solve_time_s: 1.3237686169995868
+    solve_time_s: 2.539700172997982
     start: 60 CVODES cycles, then Newton on the cycle map
     mesh: adapted (sampled by CVODES)
     attempts: []
-    total_time_s: 1.7455754369984788
+    total_time_s: 3.5709515839989763
     meshes: ['600 intervals: not_converged', 'shooting: verified']
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.0011085459991591051
+    time_s: 0.0012843149997934233
     jacobian_evaluations: 1
     rejected_steps: 0
     event_mesh_renewals: 0
     points: 1395
     pieces: 21
-    continuation_time_s: 0.0011388530001568142
-    start_time_s: 15.213477274999605
+    continuation_time_s: 0.0013551880001614336
+    start_time_s: 26.544275516000198
     start: 60 CVODES cycles, then Newton on the cycle map
-    verification_time_s: 1.7221998859895393e-05
-    walk_time_s: 272.20606528600183
-    total_time_s: 287.42069863600045
+    verification_time_s: 2.3783999495208263e-05
+    walk_time_s: 496.1821631599996
+    total_time_s: 522.7278176479995
     retraced_folds: [8.929055112548262, 13.531466130829706, 14.37923348819939, 14.381189471637164]
     first_piece: Newton did not converge on the starting orbit
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.17069526400155155
+  build_time_s: 0.2893266899991431
   kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
     model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 287.60187134100124
-  date: '2026-12-17T21:22:26Z'
+  wall_time_s: 523.0270379059984
+  date: '2026-12-17T22:07:51Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

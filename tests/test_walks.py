@@ -107,3 +107,18 @@ def test_a_piece_end_is_joined_to_the_piece_that_goes_on():
     walker = Walker([a, b], 0.0, 2.0, no_extension, landing)
     up = walker.walk(1, 0, 0)
     assert up.gaps == [] and [s.piece for s in up.stretches] == [0, 1]
+
+
+def test_a_break_right_after_the_start_of_a_piece_is_marched_across():
+    """Orbit by orbit, the next orbit was another one (a jump): the walk marches, it does not
+    extend the piece again and again."""
+    broken = Piece((point(2.0, 80 * DEG), point(2.1, lower_at(2.1))), breaks=frozenset({1}), method="orbit_by_orbit")
+    lower = Piece(tuple(point(lam, lower_at(lam)) for lam in np.linspace(1.9, 3.0, 12)))
+
+    def extend(pt, sign):
+        raise AssertionError("nothing to extend")
+
+    up = Walker([broken, lower], 0.0, 3.0, extend, landing).walk(1, 0, 0)
+    (jump,) = up.jumps
+    assert jump.direction == "down" and jump.parameter == pytest.approx(2.0) and up.gaps == []
+    assert up.stretches[-1].upper == pytest.approx(3.0)

@@ -27,7 +27,7 @@ from .model import ModelStructure
 from .newton import PeriodicNewton
 from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
 from .startup import march_from_rest, reached_orbit
-from .walks import MATCH_AMPLITUDE, MATCH_STATE, MIN_JUMP, Jump, Piece, Walk, Walker, hysteresis_bands
+from .walks import MATCH_AMPLITUDE, MATCH_STATE, MIN_JUMP, PROBE, Jump, Piece, Walk, Walker, hysteresis_bands
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
@@ -244,15 +244,15 @@ class SweepSolver:
         the collocation equations, else shooting), over ORBIT_WINDOW of it or to the end: where the
         lock's contacts change faster than continuation can follow. It ends at the first orbit that
         is not found or not stable, and breaks (the walk marches across) where the stroke amplitude
-        changes by min_jump or more from one orbit to the next."""
+        changes by min_jump or more from one orbit to the next; the step is halved down to PROBE of
+        the range first, to place that end closer."""
         settings = self._settings
         span = abs(settings.stop - settings.start)
-        step = ORBIT_SPACING * span
+        spacing, step = ORBIT_SPACING * span, ORBIT_SPACING * span
         stop_at = point.parameter + sign * ORBIT_WINDOW * span
         points, last, breaks = [dataclasses.replace(point, piece=k)], point, set()
-        lam = point.parameter
-        while sign * (end - lam) > 1e-12 * max(1.0, abs(end)):
-            lam = min(lam + step, end) if sign > 0 else max(lam - step, end)
+        while sign * (end - last.parameter) > 1e-12 * max(1.0, abs(end)):
+            lam = min(last.parameter + step, end) if sign > 0 else max(last.parameter - step, end)
             p = self.newton.parameters(last.result.orbit.p, lam)
             result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False)
             if not (result.success and result.stable):     # shooting marches to the orbit that attracts first
@@ -260,12 +260,17 @@ class SweepSolver:
                 result = shot if shot.success or not result.success else result
             new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
                              point.arclength + abs(lam - point.parameter), piece=k)
+            jumped = result.success and abs(_point_amplitude(new) - _point_amplitude(last)) >= self._min_jump
+            ended = jumped or not (result.success and result.stable)
+            if ended and step > PROBE * span:       # closer to where the orbit ends: halve the step
+                step /= 2
+                continue
             points.append(new)
-            if result.success and abs(_point_amplitude(new) - _point_amplitude(last)) >= self._min_jump:
+            if jumped:
                 breaks.add(len(points) - 1)         # another orbit: the walk marches across
-            if not (result.success and result.stable) or breaks or sign * (lam - stop_at) >= 0:
+            if ended or sign * (lam - stop_at) >= 0:
                 break
-            last = new
+            last, step = new, spacing
         return Piece(tuple(points), frozenset(breaks), "orbit_by_orbit", "complete",
                      f"{len(points) - 1} orbits solved one by one, {step:.3g} apart")
 

@@ -179,6 +179,9 @@ class Walker:
             out.reached = lam if sign * (lam - out.reached) > 0 else out.reached
             if abs(lam - end) <= 1e-9 * max(1.0, abs(end)) or sign * (lam - end) > 0:
                 return out
+            if not s:       # no way on along the piece but, maybe, across a step-over or a break
+                s = next((t for t in (1, -1) if 0 <= i + t < len(points) and max(i, i + t) in self.pieces[k].breaks
+                          and (points[i + t].parameter - lam) * sign > 0), 0)
             nxt = j + s if s else None
             if nxt is None or not 0 <= nxt < len(points):      # the piece ends here
                 found = self.find(lam, points[j], sign, exclude=(k, j))
