@@ -145,15 +145,8 @@ class Walker:
             lam = min(lam + 4 * self.probe, end) if sign > 0 else max(lam - 4 * self.probe, end)
         if lam != point.parameter:
             out.unstable.append(self._gap(point.parameter, lam, sign, "no period-1 steady state within the march"))
-        found = self.find(lam, landed, sign)
-        if found is None:
-            new = self.extend(landed, sign)
-            if new is None or len(new.points) < 2:
-                out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from its first orbit"))
-                return out
-            self.pieces.append(new)
-            found = (len(self.pieces) - 1, 0)
-        return self.walk(sign, *found, out=out)
+        found = self._go_on(out, landed, sign, end, "the branch could not be continued from its first orbit")
+        return out if found is None else self.walk(sign, *found, out=out)
 
     def walk(self, sign: int, piece: int, index: int, out: Walk | None = None) -> Walk:
         """The bench sweep from point `index` of piece `piece`, in increasing (`sign` 1) or
@@ -184,14 +177,9 @@ class Walker:
                           and (points[i + t].parameter - lam) * sign > 0), 0)
             nxt = j + s if s else None
             if nxt is None or not 0 <= nxt < len(points):      # the piece ends here
-                found = self.find(lam, points[j], sign, exclude=(k, j))
+                found = self._go_on(out, points[j], sign, end, "the branch could not be continued from here", (k, j))
                 if found is None:
-                    new = self.extend(points[j], sign)
-                    if new is None or len(new.points) < 2:
-                        out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from here"))
-                        return out
-                    self.pieces.append(new)
-                    found = (len(self.pieces) - 1, 0)
+                    return out
                 idle = idle + 1 if sign * (lam - progress) <= 0 else 0
                 progress = lam if sign * (lam - progress) > 0 else progress
                 if idle > MAX_IDLE:
@@ -254,15 +242,21 @@ class Walker:
         else:
             a, b = sorted((point.parameter, lam))
             out.micro_folds.append(Span(a, b, "micro_fold" if kind == "fold" else kind, out.sweep, abs(a1 - a0)))
-        found = self.find(lam, landed, sign)
+        found = self._go_on(out, landed, sign, end, "the branch could not be continued from the landing orbit")
+        return None if found is None else self._rewound(*found, sign, at_lam)
+
+    def _go_on(self, out: Walk, point, sign: int, end: float, why: str, exclude=None) -> tuple[int, int] | None:
+        """Where the walk goes on from `point`: a traced piece that holds it, else a new piece traced
+        from it; None (a gap from there, `why`) if none can be traced."""
+        found = self.find(point.parameter, point, sign, exclude)
         if found is None:
-            new = self.extend(landed, sign)
+            new = self.extend(point, sign)
             if new is None or len(new.points) < 2:
-                out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from the landing orbit"))
+                out.gaps.append(self._gap(point.parameter, end, sign, why))
                 return None
             self.pieces.append(new)
             found = (len(self.pieces) - 1, 0)
-        return self._rewound(*found, sign, at_lam)
+        return found
 
     def _rewound(self, k: int, i: int, sign: int, back_to: float) -> tuple[int, int]:
         """Point i of piece k moved back along its stable stretch toward parameter back_to (not past
