@@ -40,12 +40,14 @@ its two march sweeps (continuation_s * 10 <= march_s).
 
 Run: python benchmarks/bench_sweep_robustness.py [--designs 4] [--seed 1] [--only stop|paper]
                                                  [--report PATH] [--keep DIR] [--jobs 2]
+                                                 [--march-cache DIR]
 Last line: bench_sweep_robustness: sweeps=<m> right=<s> wrong_success=<w>
            continuation_s_median=<x> march_s_median=<y>
 """
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import multiprocessing
@@ -98,9 +100,20 @@ def frequencies(problem: dict) -> np.ndarray:
     return np.round(np.arange(study["start"], study["stop"] + STEP / 2, STEP), 9)
 
 
-def march_job(job: tuple[dict, list]) -> dict:
-    """One march sweep of the independent model (a worker process), timed."""
-    model, fs = job
+def march_job(job: tuple[dict, list, str | None]) -> dict:
+    """One march sweep of the independent model (a worker process), timed; with a cache directory,
+    a sweep of the same model and frequencies is read from it, with its recorded wall time."""
+    model, fs, cache = job
+    if cache:
+        key = hashlib.sha256(json.dumps([model, fs], sort_keys=True).encode()).hexdigest()[:20]
+        path = Path(cache) / f"{key}.json"
+        if path.exists():
+            return json.loads(path.read_text())
+        done = march_job((model, fs, None))
+        if not done.get("failed"):
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(done))
+        return done
     start = time.perf_counter()
     try:
         marches = independent_model.march_sweep(model, fs)
@@ -236,7 +249,8 @@ def report_of(item: dict) -> dict:
     return {**item, "tool": {**item["tool"], "result": keep}}
 
 
-def draw(pool: ProcessPoolExecutor, seed: int, slots: list[tuple[str, int]]) -> tuple[dict, list[dict]]:
+def draw(pool: ProcessPoolExecutor, seed: int, slots: list[tuple[str, int]],
+         cache: Path | None = None) -> tuple[dict, list[dict]]:
     """Draw every slot's design, redrawing in rounds until its marches qualify: (kept, redraws)."""
     kept, redraws, attempt = {}, [], {slot: 0 for slot in slots}
     pending = list(slots)
@@ -246,7 +260,7 @@ def draw(pool: ProcessPoolExecutor, seed: int, slots: list[tuple[str, int]]) -> 
             problem = hardening_design(seed, i + REDRAW_STRIDE * attempt[form, i], form)
             drafts.append({"slot": [form, i], "lock_form": form, "index": i + REDRAW_STRIDE * attempt[form, i],
                            "problem": problem})
-        jobs = [(d["problem"]["model"], [float(f) for f in fs]) for d in drafts
+        jobs = [(d["problem"]["model"], [float(f) for f in fs], cache and str(cache)) for d in drafts
                 for fs in (frequencies(d["problem"]), frequencies(d["problem"])[::-1])]
         marches = list(pool.map(march_job, jobs))
         pending = []
@@ -278,13 +292,14 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--report", type=Path, help="JSON report of every design")
     parser.add_argument("--keep", type=Path, help="directory for the problem and result files of the failing designs")
     parser.add_argument("--jobs", type=int, default=2, help="march sweeps at a time")
+    parser.add_argument("--march-cache", type=Path, help="directory that keeps the march sweeps for later runs")
     parser.add_argument("--timeout", type=float, default=900.0, help="seconds per sweep solve")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     forms = (args.only,) if args.only else LOCK_FORMS
     slots = [(form, i) for form in forms for i in range(args.designs)]
     with ProcessPoolExecutor(max_workers=max(1, args.jobs), mp_context=multiprocessing.get_context("spawn")) as pool:
-        kept, redraws = draw(pool, args.seed, slots)
+        kept, redraws = draw(pool, args.seed, slots, args.march_cache)
     draw_s = time.perf_counter() - started
     print(f"designs: {len(kept)} of {len(slots)} slots kept after {len(redraws)} redraws in {draw_s:.0f} s", flush=True)
 
