@@ -71,7 +71,7 @@ def test_walks_up_and_down_jump_once_each_at_the_folds_and_give_the_band():
     (back,) = down.jumps
     assert back.direction == "up" and back.parameter == pytest.approx(1.0) and back.sweep == "decreasing"
     assert down.stretches[-1].lower == pytest.approx(0.0) and down.gaps == []
-    assert hysteresis_bands(up.jumps + down.jumps) == [[pytest.approx(1.0), pytest.approx(2.0)]]
+    assert hysteresis_bands([up, down], pieces) == [[pytest.approx(1.0), pytest.approx(2.0)]]
     assert holes(up, 0.0, 3.0) == [] and holes(down, 0.0, 3.0) == []     # the landing branch back to the fold
 
 
@@ -122,3 +122,39 @@ def test_a_break_right_after_the_start_of_a_piece_is_marched_across():
     (jump,) = up.jumps
     assert jump.direction == "down" and jump.parameter == pytest.approx(2.0) and up.gaps == []
     assert up.stretches[-1].upper == pytest.approx(3.0)
+
+
+def test_the_band_spans_a_smaller_jump_of_the_increasing_walk_onto_a_middle_branch():
+    """Upper 0 -> 1.5 (fold), a middle branch 1.3 -> 2 (fold), the lower one 1 (fold) -> 3: the walk
+    up drops twice (at 1.5 by 13 deg, at 2 by 40 deg), the walk down rises at 1; the two walks are
+    on different orbits from 1 to 2, and that is the band."""
+    def upper(lam):
+        return (100 - 10 * lam) * DEG
+
+    def middle(lam):
+        return (78 - 4 * lam) * DEG
+
+    def lower(lam):
+        return (50 - 10 * lam) * DEG
+
+    top = [point(lam, upper(lam)) for lam in np.linspace(0, 1.5, 16)] + \
+        [point(lam, (85 - 30 * (1.5 - lam)) * DEG, False) for lam in np.linspace(1.5, 1.3, 5)[1:]]
+    mid = [point(lam, middle(lam)) for lam in np.linspace(1.3, 2, 15)] + \
+        [point(lam, (70 - 60 * (2 - lam)) * DEG, False) for lam in np.linspace(2, 1.8, 5)[1:]]
+    low = [point(lam, (40 + 30 * (lam - 1)) * DEG, False) for lam in np.linspace(1.2, 1, 5)[:-1]] + \
+        [point(lam, lower(lam)) for lam in np.linspace(1, 3, 21)]
+    pieces = [Piece(tuple(top), folds={16: 1.5}), Piece(tuple(mid), folds={15: 2.0}), Piece(tuple(low), folds={4: 1.0})]
+
+    def land(pt, lam):
+        amp = pt.result.metrics["stroke_amplitude"]
+        to = middle if amp > 80 * DEG and lam > 1.5 else lower if 60 * DEG < amp <= 80 * DEG and lam > 2 \
+            else upper if amp < 50 * DEG and lam < 1 else None
+        return (point(lam, to(lam)), 30, True) if to else (None, 0, False)
+
+    walker = Walker(pieces, 0.0, 3.0, no_extension, land)
+    up = walker.walk(1, 0, 0)
+    down = walker.walk(-1, 2, len(low) - 1)
+    assert [(j.direction, round(j.parameter, 6)) for j in up.jumps] == [("down", 1.5), ("down", 2.0)]
+    assert [(j.direction, round(j.parameter, 6)) for j in down.jumps] == [("up", 1.0)]
+    assert up.gaps == [] and down.gaps == []
+    assert hysteresis_bands([up, down], pieces) == [[pytest.approx(1.0), pytest.approx(2.0)]]

@@ -46,9 +46,8 @@ shooting on the CVODES cycle map and sampled on the mesh.
 Every orbit is then verified (docs/model.md §6): one cycle is re-integrated from
 x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
 matrix gives the Floquet multipliers (`stable`; the two integrations run on
-two threads), and the energy balance
-P_in = P_aero + P_damp is checked. `success` requires a converged solve and a
-residual below `periodicity_tolerance`.
+two threads), and the energy balance P_in = P_aero + P_damp is checked.
+`success` requires a converged solve and a residual below `periodicity_tolerance`.
 """
 from __future__ import annotations
 
@@ -155,7 +154,7 @@ class OrbitSolver:
 
     # ------------------------------------------------------------------
     def solve(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None,
-              fallbacks: bool = True, state: np.ndarray | None = None) -> OrbitResult:
+              fallbacks: bool = True, state: np.ndarray | None = None, ipopt: bool | None = None) -> OrbitResult:
         """The verified periodic orbit at parameters p, on this mesh or a finer one.
 
         First on this mesh (`solve_on_mesh`; a cold start of the full model by the condensed
@@ -166,11 +165,12 @@ class OrbitSolver:
         orbit's x(0), or the cold seed's state, and sampled on this mesh; a cold start then tries
         IPOPT last.
         `state` (scaled x(0)): start from CVODES cycles from it instead of the problem alone.
+        `ipopt`: whether the first solve may use IPOPT (default: a warm start may).
         """
         p = np.asarray(p, dtype=float)
         t0 = time.perf_counter()
         # a cold start: the condensed Newton first, IPOPT last (full model)
-        result = self.solve_on_mesh(p, warm, widths, fallbacks, state, ipopt=warm is not None)
+        result = self.solve_on_mesh(p, warm, widths, fallbacks, state, warm is not None if ipopt is None else ipopt)
         tried = [f"{self.mesh.intervals} intervals: {result.status}"]
         result, finer = self.refined(result)
         tried += finer
@@ -254,7 +254,8 @@ class OrbitSolver:
                               checked=(shot.residual, shot.monodromy) if shot.success else None)
 
     def solve_on_mesh(self, p: np.ndarray, warm: Orbit | None = None, widths: np.ndarray | None = None,
-                      fallbacks: bool = True, state: np.ndarray | None = None, ipopt: bool = True) -> OrbitResult:
+                      fallbacks: bool = True, state: np.ndarray | None = None, ipopt: bool = True,
+                      reseed: bool = True) -> OrbitResult:
         """The verified periodic orbit at parameters p on this solver's mesh (its widths chosen here).
 
         With `warm` (a previous orbit), on its mesh (or on `widths`): condensed
@@ -270,7 +271,7 @@ class OrbitSolver:
         meshes tried from a seed, an orbit that converges but does not verify is
         followed by IPOPT on the same mesh (after Newton) and by the next mesh.
         `ipopt` False: the full model by the condensed Newton alone (IPOPT runs 10-100 times
-        longer, on the virtual machine until its kernels are compiled).
+        longer). `reseed` False: a warm start without the re-simulated seeds.
         """
         p = np.asarray(p, dtype=float)
         ipopt = ipopt or self.structure.kind != "full" or not self.use_newton
@@ -295,11 +296,12 @@ class OrbitSolver:
                         stats, attempts, "warm start (Newton)", "event mesh" if mesh is not h else name, t0))
                     if result.success:
                         return result
-            h_warm = h
+            h_warm, start = h, "warm start (Newton)"
             # the stiff lock: a seed re-simulated from the previous x(0) places the contact events
             # where they now are, which the previous orbit does not; first a quick one, kept if its
             # orbit verifies, then one at the cold seed's tolerance
-            integrators = (self._reseed_integrator, self._seed_integrator) if self.structure.kind == "full" else ()
+            reseeding = self.structure.kind == "full" and reseed
+            integrators = (self._reseed_integrator, self._seed_integrator) if reseeding else ()
             for integrator in integrators:
                 seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES, integrator)
                 if seed is None:
@@ -484,7 +486,6 @@ class OrbitSolver:
         tau = self.mesh.node_phases(h)
         return np.array([np.interp(tau, phases, row, period=TWO_PI) for row in zs])
 
-    # ------------------------------------------------------------------
     def _result(self, p, h, stats: SolveStats, info: dict) -> OrbitResult:
         Z = self.transcription.layout.unpack(stats.x)["Z"]
         solver_message = f"{stats.message} after {stats.iterations} iterations ({info['start']})"
@@ -567,7 +568,6 @@ class OrbitSolver:
             message = f"periodic orbit verified (residual {residual:.1e}, {'stable' if stable else 'unstable'})"
         if success and abs(energy) > tol.energy_tolerance:
             message += f"; energy balance error {energy:.1e} exceeds energy_tolerance {tol.energy_tolerance:g}"
-
         return OrbitResult(success, status, message, frequency, initial_state, metrics, multipliers,
                            stable, residual, float(energy), orbit, info)
 
@@ -596,5 +596,5 @@ def reference_steady_state(solver: OrbitSolver, p: np.ndarray, z0=None, tol: flo
     return march_to_steady_state(solver.integrator, p, z0, tol=tol, max_cycles=max_cycles)
 
 
-__all__ = ["OrbitSolver", "OrbitResult", "Orbit", "VerificationOptions", "harmonic_balance",
-           "reference_steady_state", "mesh_variants"]
+__all__ = ["OrbitSolver", "OrbitResult", "Orbit", "VerificationOptions", "harmonic_balance", "reference_steady_state",
+           "mesh_variants"]

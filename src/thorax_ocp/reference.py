@@ -167,8 +167,8 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("sweep.jumps[].to_stroke_amplitude_deg", "deg", "stroke amplitude of the landing orbit"),
         Key("sweep.jumps[].landing_parameter", "parameter units", "where the landing was marched"),
         Key("sweep.jumps[].landing_cycles", "", "CVODES cycles of the landing march"),
-        Key("sweep.hysteresis_band", "parameter units", "[low, high] of each band: between a decreasing sweep's "
-            "jump and the increasing sweep's jump above it"),
+        Key("sweep.hysteresis_band", "parameter units", "[low, high] of each band: a stretch between two jumps "
+            "where the increasing and the decreasing sweep are on different orbits"),
         Key("sweep.micro_folds", "", "changes of stroke amplitude below min_jump_deg where a stable stretch "
             "ends (the lock's grazing micro-folds): from, to, reason, sweep, span_deg"),
         Key("sweep.micro_folds[].from", "parameter units", "lower end"),

@@ -50,7 +50,12 @@ LANDING_TOLERANCE = 1e-7     # its CVODES tolerance; it has settled once a cycle
 LANDING_CHANGE = 1e-5        # this (Newton on the collocation equations or shooting then finds the orbit)
 DENSE_POINTS = 30            # a piece stops (`dense`) where this many points span less than
 DENSE_FRACTION = 0.005       # this fraction of the range: contacts change faster than continuation follows;
-ORBIT_SPACING = 0.01         # the walk goes on orbit by orbit, at this fraction of the range,
+UNSTABLE_POINTS = 20         # a piece stops where this many points in a row are unstable: the walks go
+                             # on only along stable orbits, and march from where these end
+ORBIT_SPACING = 0.01         # the walk goes on orbit by orbit, first at this fraction of the range,
+ORBIT_MAX_SPACING = 0.03     # doubling up to this one where the stroke amplitude is within
+ORBIT_SMOOTH = np.radians(1.0)   # this of the secant's prediction (a linear read between orbits is then
+                             # within about a quarter of it),
 ORBIT_WINDOW = 0.05          # over this fraction of the range, before continuation takes over again
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -192,7 +197,8 @@ class SweepSolver:
     def _until(self, settings: ContinuationSettings, pieces: list):
         """When a piece stops (`ContinuationTracer.trace`'s `until`): where it meets one of `pieces`
         (after its first points), where it retraces a fold it met, where DENSE_POINTS points span
-        less than DENSE_FRACTION of the range, or at the sweep's budget of points."""
+        less than DENSE_FRACTION of the range, where UNSTABLE_POINTS points in a row are unstable
+        (by their collocation multipliers), or at the sweep's budget of points."""
         span = abs(settings.stop - settings.start)
         folds: list[tuple[float, float, float]] = []
 
@@ -216,6 +222,8 @@ class SweepSolver:
                             f"{new.parameter:.6g} (contacts change faster than continuation follows)")
             if n >= 4 and pieces and _meets(new, pieces):
                 return f"met a traced piece at {new.parameter:.6g}"
+            if n > UNSTABLE_POINTS and all(np.max(np.abs(pt.multipliers)) >= 1 for pt in points[-UNSTABLE_POINTS:]):
+                return f"unstable for {UNSTABLE_POINTS} points at {new.parameter:.6g}"
             return None
         return until
 
@@ -240,27 +248,35 @@ class SweepSolver:
         return self._piece(branch, k)
 
     def _orbit_by_orbit(self, point: SweepPoint, sign: int, end: float, k: int) -> Piece:
-        """Orbits solved one by one ORBIT_SPACING of the range apart, each from the last (Newton on
-        the collocation equations, else shooting), over ORBIT_WINDOW of it or to the end: where the
-        lock's contacts change faster than continuation can follow. It ends at the first orbit that
-        is not found or not stable, and breaks (the walk marches across) where the stroke amplitude
-        changes by min_jump or more from one orbit to the next; the step is halved down to PROBE of
-        the range first, to place that end closer."""
+        """Orbits solved one by one, each from the last (Newton on the collocation equations, else
+        shooting from x(0) extrapolated along the piece), where the lock's contacts change faster
+        than continuation can follow. The spacing starts at ORBIT_SPACING of the range; it doubles
+        after each orbit whose stroke amplitude is within ORBIT_SMOOTH of the secant through the
+        two before, up to ORBIT_MAX_SPACING of the range (and max_step), stays where it is within
+        twice that, and goes back to ORBIT_SPACING beyond. Continuation takes over again after ORBIT_WINDOW of
+        the range, at an orbit Newton found (it cannot start from one only shooting finds). The piece
+        ends at the first orbit that is not found or not stable, and breaks (the walk marches across)
+        where the stroke amplitude changes by min_jump or more from one orbit to the next; the step
+        is halved down to PROBE of the range first, to place that end closer."""
         settings = self._settings
         span = abs(settings.stop - settings.start)
-        spacing, step = ORBIT_SPACING * span, ORBIT_SPACING * span
+        spacing, widest = ORBIT_SPACING * span, min(ORBIT_MAX_SPACING * span, settings.max_step)
+        step = spacing
         stop_at = point.parameter + sign * ORBIT_WINDOW * span
         points, last, breaks = [dataclasses.replace(point, piece=k)], point, set()
         while sign * (end - last.parameter) > 1e-12 * max(1.0, abs(end)):
             lam = min(last.parameter + step, end) if sign > 0 else max(last.parameter - step, end)
             p = self.newton.parameters(last.result.orbit.p, lam)
-            result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False)
+            shot_last = last.result.solver.get("method") == "shooting"
+            result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False,
+                                                     reseed=not shot_last)
             if not (result.success and result.stable):     # shooting marches to the orbit that attracts first
-                shot = self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
+                shot = self.orbit_solver.shooting(p, _extrapolated(points, lam))
                 result = shot if shot.success or not result.success else result
             new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
                              point.arclength + abs(lam - point.parameter), piece=k)
-            jumped = result.success and abs(_point_amplitude(new) - _point_amplitude(last)) >= self._min_jump
+            change = abs(_point_amplitude(new) - _point_amplitude(last)) if result.success else np.inf
+            jumped = result.success and change >= self._min_jump
             ended = jumped or not (result.success and result.stable)
             if ended and step > PROBE * span:       # closer to where the orbit ends: halve the step
                 step /= 2
@@ -268,11 +284,15 @@ class SweepSolver:
             points.append(new)
             if jumped:
                 breaks.add(len(points) - 1)         # another orbit: the walk marches across
-            if ended or sign * (lam - stop_at) >= 0:
+            newton = result.solver.get("method") != "shooting"
+            if ended or (newton and sign * (lam - stop_at) >= 0):
                 break
-            last, step = new, spacing
+            bend = change if len(points) < 3 else abs(
+                _point_amplitude(new) - _extrapolated_amplitude(points[:-1], lam))
+            step = min(2 * step, widest) if bend < ORBIT_SMOOTH else step if bend < 2 * ORBIT_SMOOTH else spacing
+            last = new
         return Piece(tuple(points), frozenset(breaks), "orbit_by_orbit", "complete",
-                     f"{len(points) - 1} orbits solved one by one, {step:.3g} apart")
+                     f"{len(points) - 1} orbits solved one by one, {spacing:.3g}-{widest:.3g} apart")
 
     def _land(self, point: SweepPoint, lam: float):
         """Where CVODES marched from `point`'s orbit at parameter lam settles: (the verified orbit
@@ -360,15 +380,15 @@ class SweepSolver:
 
     def _point(self, bp: BranchPoint, verify: bool, piece: int = 0) -> SweepPoint:
         """A branch point with its metrics; verified by CVODES if `verify`. A collocated orbit that
-        misses x(0) is re-solved once on a mesh adapted to it (a warm solve without its last
-        fallbacks: unpinned contacts, e.g. short ones, still move across the branch's nodes) and
-        kept if that one verifies."""
+        misses x(0) is re-solved once on a mesh adapted to it (a warm solve by the condensed Newton,
+        without its last fallbacks: unpinned contacts, e.g. short ones, still move across the
+        branch's nodes) and kept if that one verifies."""
         orbit = Orbit(bp.Z, bp.widths, bp.p)
         result = self.orbit_solver.result_of(orbit, {"start": "continuation"},
                                              multipliers=None if verify else bp.multipliers)
         if result.status == "not_periodic":
             adapted = self.orbit_solver.solve(bp.p, warm=orbit, widths=self.orbit_solver.widths_for(orbit),
-                                              fallbacks=False)
+                                              fallbacks=False, ipopt=False)
             if adapted.success:
                 result = dataclasses.replace(adapted, solver={**adapted.solver, "start": (
                     f"continuation, re-solved on a mesh adapted to the point ({adapted.solver['start']}; on "
@@ -388,7 +408,7 @@ class SweepSolver:
         gaps = [g for w in walks for g in w.gaps]
         micro = [m for w in walks for m in w.micro_folds]
         unstable = [u for w in walks for u in w.unstable]
-        bands = hysteresis_bands(jumps)
+        bands = hysteresis_bands(walks, pieces, self._min_jump)
         folds = sum(sp.kind == "fold" for sp in special)
         message = (f"{len(points)} points on {len(pieces)} pieces ("
                    + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())) + f"), {folds} folds, "
@@ -415,6 +435,22 @@ def _amplitude(Z: np.ndarray) -> float:
 
 def _point_amplitude(point: SweepPoint) -> float:
     return float(point.result.metrics["stroke_amplitude"])
+
+
+def _extrapolated_amplitude(points: list, lam: float) -> float:
+    """The stroke amplitude at lam by the secant through the last two orbits."""
+    a, b = points[-2], points[-1]
+    return _point_amplitude(b) + (_point_amplitude(b) - _point_amplitude(a)) * (lam - b.parameter) / (
+        b.parameter - a.parameter)
+
+
+def _extrapolated(points: list, lam: float) -> np.ndarray:
+    """x(0) at lam by the secant through the last two orbits (the last one's where there is one)."""
+    z = points[-1].result.orbit.Z[:, 0]
+    if len(points) < 2 or not points[-2].result.success or points[-2].parameter == points[-1].parameter:
+        return z
+    a, b = points[-2], points[-1]
+    return z + (z - a.result.orbit.Z[:, 0]) * (lam - b.parameter) / (b.parameter - a.parameter)
 
 
 def _meets(new: BranchPoint, pieces: list) -> bool:

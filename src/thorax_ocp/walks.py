@@ -34,6 +34,8 @@ MATCH_AMPLITUDE = np.radians(1.0)   # an orbit is on a traced piece within this 
 PROBE = 0.005                   # a landing is marched this fraction of the range past the stretch's end
 MATCH_STATE = 5e-2              # ... and within this (scaled x(0), 2-norm; the shipped sweeps' periodicity
                                 # tolerance)
+BOW = 0.25                      # ... plus this share of the difference between the two orbits read between
+BAND_READS = 5                  # points at which two walks are compared between two jumps (hysteresis_bands)
 MICRO_FOLD_POINTS = 60          # points looked ahead along a piece for the far end of a micro-fold
 MAX_MOVES = 400                 # moves of one walk at most (stretches, landings, extensions)
 MAX_IDLE = 3                    # piece ends met in a row without getting further: a gap
@@ -156,7 +158,7 @@ class Walker:
         end = self.hi if sign > 0 else self.lo
         k, i = piece, index
         out.reached = progress = self.pieces[k].points[i].parameter
-        idle = 0
+        idle, resumed = 0, set()
         for _ in range(MAX_MOVES):
             points = self.pieces[k].points
             s = self._orientation(k, i, sign)
@@ -194,12 +196,15 @@ class Walker:
                 far = self._micro_fold(k, j, s, sign)
                 if far is not None:
                     m, lower, upper, span = far
-                    out.micro_folds.append(Span(lower, upper, "micro_fold", name, span))
                     before = m - s          # from the point before on the strand that goes on: no hole
                     on_strand = self._connected(k, before - s, before) and sign * (
                         points[before].parameter - points[before - s].parameter) > 0
-                    i = before if on_strand and self._stable(k, before) else m
-                    continue
+                    resume = before if before != j and on_strand and self._stable(k, before) else m
+                    if (k, resume) not in resumed:      # else it goes round: march across instead
+                        resumed.add((k, resume))
+                        out.micro_folds.append(Span(lower, upper, "micro_fold", name, span))
+                        i = resume
+                        continue
             if turned:      # beyond the fold: the far one of the two points, or the located fold
                 edge = lam if broken else max(lam, points[nxt].parameter) if sign > 0 else min(lam, points[nxt].parameter)
                 located = None if broken else self.pieces[k].folds.get(max(j, nxt))
@@ -287,10 +292,13 @@ class Walker:
                 if sign * (ahead - lam) <= 1e-12 * max(1.0, abs(lam)):
                     continue            # the pair ends here: nothing to go on along
                 w = (lam - la) / (lb - la)
-                zi = (1 - w) * state(pts[a]) + w * state(pts[b])
-                ai = (1 - w) * amplitude(pts[a]) + w * amplitude(pts[b])
+                za, zb, aa, ab = state(pts[a]), state(pts[b]), amplitude(pts[a]), amplitude(pts[b])
+                zi, ai = (1 - w) * za + w * zb, (1 - w) * aa + w * ab
                 d = float(np.linalg.norm(z - zi))
-                if d < MATCH_STATE and abs(ai - amp) < MATCH_AMPLITUDE and (best is None or d < best[0]):
+                # the linear read between two orbits far apart is off by a share of their difference
+                near = (d < MATCH_STATE + BOW * np.linalg.norm(zb - za)
+                        and abs(ai - amp) < MATCH_AMPLITUDE + BOW * abs(ab - aa))
+                if near and (best is None or d < best[0]):
                     best = (d, k, a if (lb - la) * sign > 0 else b)
         return None if best is None else best[1:]
 
@@ -346,19 +354,37 @@ class Walker:
         return Span(float(lo), float(hi), reason, "increasing" if sign > 0 else "decreasing")
 
 
-def hysteresis_bands(jumps: list[Jump]) -> list[list[float]]:
-    """[low, high] of each hysteresis band: an increasing sweep's jump and the decreasing sweep's
-    jump below it in the other direction (the first not yet paired), as a bench sweep up and down shows."""
-    up = sorted((j for j in jumps if j.sweep == "increasing"), key=lambda j: j.parameter)
-    down = sorted((j for j in jumps if j.sweep == "decreasing"), key=lambda j: -j.parameter)
-    bands, used = [], set()
-    for ju in up:
-        for n, jd in enumerate(down):
-            if n not in used and jd.parameter < ju.parameter and jd.direction != ju.direction:
-                used.add(n)
-                bands.append([float(jd.parameter), float(ju.parameter)])
-                break
-    return sorted(bands)
+def walk_amplitude(walk: Walk, pieces, lam: float) -> float:
+    """The stroke amplitude of the walk's orbit at parameter lam (linear between the orbits of the
+    stretch that holds it; NaN where none does: a micro-fold, an unstable stretch, a gap)."""
+    for st in reversed(walk.stretches):
+        if st.lower <= lam <= st.upper and st.first != st.last:
+            pts = pieces[st.piece].points[min(st.first, st.last):max(st.first, st.last) + 1]
+            lams, amps = zip(*sorted((pt.parameter, amplitude(pt)) for pt in pts))
+            return float(np.interp(lam, lams, amps))
+    return np.nan
+
+
+def hysteresis_bands(walks, pieces, min_jump: float = MIN_JUMP) -> list[list[float]]:
+    """[low, high] of each hysteresis band: a stretch between two jumps where the increasing and
+    the decreasing walk are on different orbits (their stroke amplitudes min_jump / 2 or more apart),
+    as a bench sweep up and down shows. Between two jumps the walks are read at BAND_READS points."""
+    by_name = {w.sweep: w for w in walks}
+    if set(by_name) != {"increasing", "decreasing"}:
+        return []
+    up, down = by_name["increasing"], by_name["decreasing"]
+    cuts = sorted({float(j.parameter) for w in walks for j in w.jumps})
+    bands: list[list[float]] = []
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        reads = [(walk_amplitude(up, pieces, lam), walk_amplitude(down, pieces, lam))
+                 for lam in np.linspace(a, b, BAND_READS + 2)[1:-1]]
+        apart = [abs(u - d) >= min_jump / 2 for u, d in reads if np.isfinite(u) and np.isfinite(d)]
+        if apart and all(apart):
+            if bands and bands[-1][1] == a:
+                bands[-1][1] = b
+            else:
+                bands.append([a, b])
+    return bands
 
 
 __all__ = ["Walker", "Walk", "Piece", "Stretch", "Jump", "Span", "hysteresis_bands", "MIN_JUMP", "MATCH_STATE",
