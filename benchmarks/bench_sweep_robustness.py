@@ -159,12 +159,13 @@ def rejection(draft: dict) -> str | None:
 
 def covering_amplitudes(doc: dict, walk: str, f: float) -> list[float]:
     """Stroke amplitudes (deg) at f of the stretches of the sweep's walk `walk` that cover f
-    (linear between their orbits; as walk_amplitudes of tests/test_hysteresis.py)."""
+    (linear between their orbits, from where the stretch begins; as walk_amplitudes of
+    tests/test_hysteresis.py)."""
     orbits, found = doc["orbits"], []
     for stretch in doc["sweep"]["walks"][walk]:
         points = orbits[stretch["points"][0]:stretch["points"][1] + 1]
         lam, amp = zip(*sorted((o["parameter"], o["metrics"]["stroke_amplitude_deg"]) for o in points))
-        if len(lam) > 1 and lam[0] <= f <= lam[-1]:
+        if len(lam) > 1 and stretch["from"] <= f <= stretch["to"]:
             found.append(float(np.interp(f, lam, amp)))
     return found
 

@@ -44,7 +44,7 @@ def marched_jump(frequencies, amplitudes):
 
 def walk_amplitudes(doc, sweep, f):
     """Stroke amplitudes (deg) at frequency f of every stretch of the study's bench sweep `sweep`
-    that covers f (linear between its points)."""
+    that covers f (linear between its points; a stretch can begin between two of them)."""
     orbits = doc["orbits"]
     out = []
     for stretch in doc["sweep"]["walks"][sweep]:
@@ -52,7 +52,7 @@ def walk_amplitudes(doc, sweep, f):
         lam = np.array([orbits[i]["parameter"] for i in range(first, last + 1)])
         amp = np.array([orbits[i]["metrics"]["stroke_amplitude_deg"] for i in range(first, last + 1)])
         order = np.argsort(lam)
-        if lam.size > 1 and lam[order[0]] <= f <= lam[order[-1]]:
+        if lam.size > 1 and stretch["from"] <= f <= stretch["to"]:
             out.append(float(np.interp(f, lam[order], amp[order])))
     return out
 

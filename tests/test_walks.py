@@ -158,3 +158,21 @@ def test_the_band_spans_a_smaller_jump_of_the_increasing_walk_onto_a_middle_bran
     assert [(j.direction, round(j.parameter, 6)) for j in down.jumps] == [("up", 1.0)]
     assert up.gaps == [] and down.gaps == []
     assert hysteresis_bands([up, down], pieces) == [[pytest.approx(1.0), pytest.approx(2.0)]]
+
+
+
+def test_a_landing_at_a_fold_point_goes_on_along_the_stable_strand():
+    """A walk down lands on a piece at its fold point, whose neighbours are both below it (the
+    stable strand and the unstable one back, next in index): it goes on down the stable strand."""
+    strand = [point(lam, (50 + 10 * lam) * DEG) for lam in np.linspace(0, 1, 11)]
+    tip = [point(lam, (60 - 20 * (1 - lam)) * DEG, False) for lam in np.linspace(1, 0.5, 6)[1:]]
+    first = [point(lam, (20 + lam) * DEG) for lam in np.linspace(2, 1, 11)] + \
+        [point(lam, (21 + 5 * (lam - 1)) * DEG, False) for lam in (1.1, 1.2)]
+    pieces = [Piece(tuple(first), folds={11: 1.0}), Piece(tuple(strand + tip), folds={11: 1.0})]
+
+    def land(pt, lam):
+        return point(lam, (50 + 10 * lam) * DEG), 20, True
+
+    walk = Walker(pieces, 0.0, 2.0, no_extension, land).walk(-1, 0, 0)
+    assert walk.gaps == [] and [j.direction for j in walk.jumps] == ["up"]
+    assert walk.stretches[-1].lower == pytest.approx(0.0) and walk.stretches[-1].piece == 1

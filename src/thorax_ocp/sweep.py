@@ -380,15 +380,15 @@ class SweepSolver:
 
     def _point(self, bp: BranchPoint, verify: bool, piece: int = 0) -> SweepPoint:
         """A branch point with its metrics; verified by CVODES if `verify`. A collocated orbit that
-        misses x(0) is re-solved once on a mesh adapted to it (a warm solve by the condensed Newton,
-        without its last fallbacks: unpinned contacts, e.g. short ones, still move across the
-        branch's nodes) and kept if that one verifies."""
+        misses x(0) is re-solved on a mesh adapted to it (unpinned contacts, e.g. short ones, still
+        move across the branch's nodes): by the condensed Newton, on finer meshes up to the cap, then
+        by shooting from its x(0) (the paper's lock form); the re-solved orbit is kept if it verifies."""
         orbit = Orbit(bp.Z, bp.widths, bp.p)
         result = self.orbit_solver.result_of(orbit, {"start": "continuation"},
                                              multipliers=None if verify else bp.multipliers)
         if result.status == "not_periodic":
             adapted = self.orbit_solver.solve(bp.p, warm=orbit, widths=self.orbit_solver.widths_for(orbit),
-                                              fallbacks=False, ipopt=False)
+                                              ipopt=False)
             if adapted.success:
                 result = dataclasses.replace(adapted, solver={**adapted.solver, "start": (
                     f"continuation, re-solved on a mesh adapted to the point ({adapted.solver['start']}; on "

@@ -158,7 +158,7 @@ class Walker:
         end = self.hi if sign > 0 else self.lo
         k, i = piece, index
         out.reached = progress = self.pieces[k].points[i].parameter
-        idle, resumed = 0, set()
+        idle, resumed, entry = 0, set(), None
         for _ in range(MAX_MOVES):
             points = self.pieces[k].points
             s = self._orientation(k, i, sign)
@@ -168,9 +168,12 @@ class Walker:
                 j += s
                 points = self.pieces[k].points
             lam = points[j].parameter
-            if points[i].stable:
-                a, b = sorted((points[i].parameter, lam))
+            # from where the walk joined the piece (it can lie between two of its orbits)
+            first = points[i].parameter if entry is None else min(points[i].parameter, entry, key=lambda v: -sign * v)
+            if points[i].stable and sign * (lam - first) >= 0:
+                a, b = sorted((first, lam))
                 out.stretches.append(Stretch(k, i, j, a, b, self.pieces[k].method))
+            entry = None
             out.reached = lam if sign * (lam - out.reached) > 0 else out.reached
             if abs(lam - end) <= 1e-9 * max(1.0, abs(end)) or sign * (lam - end) > 0:
                 return out
@@ -187,7 +190,7 @@ class Walker:
                 if idle > MAX_IDLE:
                     out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from here"))
                     return out
-                k, i = found
+                (k, i), entry = found, lam
                 continue
             broken = not self._connected(k, j, nxt)             # the tracer stepped over a fold here
             turned = broken or (points[nxt].parameter - lam) * sign <= 0 or max(j, nxt) in self.pieces[k].folds \
@@ -214,7 +217,7 @@ class Walker:
             moved = self._landing(out, points[j], at_lam, sign, end, "fold" if turned else "loss_of_stability")
             if moved is None:
                 return out
-            k, i = moved
+            (k, i), entry = moved, at_lam
         out.gaps.append(self._gap(out.reached, end, sign, f"the walk made {MAX_MOVES} moves without reaching the end"))
         return out
 
@@ -338,12 +341,11 @@ class Walker:
 
     def _orientation(self, k: int, i: int, sign: int) -> int:
         """The index direction (+1, -1) along piece k from point i in which the parameter moves the
-        walk's way (0: neither)."""
+        walk's way, to a stable point if one does (at a fold both neighbours can; 0: neither)."""
         pts = self.pieces[k].points
-        for s in (1, -1):
-            if self._connected(k, i, i + s) and (pts[i + s].parameter - pts[i].parameter) * sign > 0:
-                return s
-        return 0
+        ways = [s for s in (1, -1)
+                if self._connected(k, i, i + s) and (pts[i + s].parameter - pts[i].parameter) * sign > 0]
+        return next((s for s in ways if pts[i + s].stable), ways[0] if ways else 0)
 
     def _connected(self, k: int, a: int, b: int) -> bool:
         n = len(self.pieces[k].points)
