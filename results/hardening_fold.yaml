@@ -41,34 +41,34 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.01568211699850508
+    solve_time_s: 0.011595914998906665
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.03105573700304376
+    total_time_s: 0.016555853999307146
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.07384188000287395
+    time_s: 0.03711783900143928
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
     pieces: 1
-    continuation_time_s: 0.07388854800228728
-    start_time_s: 0.07229268999799388
+    continuation_time_s: 0.037149599000258604
+    start_time_s: 0.04296513900044374
     start: harmonic balance
-    verification_time_s: 0.6960940259996278
-    walk_time_s: 0.17289829999936046
-    total_time_s: 1.0151735639992694
+    verification_time_s: 0.6394578359977459
+    walk_time_s: 0.13703932800126495
+    total_time_s: 0.8566119019997132
     retraced_folds: []
     first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.08929281499877106
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 1.116489363997971
-  date: '2026-12-17T21:57:54Z'
+  build_time_s: 0.05296129799899063
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 0.9122646100004204
+  date: '2026-12-17T23:50:05Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

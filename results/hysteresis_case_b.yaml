@@ -41,34 +41,34 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.032503508002264425
+    solve_time_s: 0.026344183999754023
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.30380999200133374
+    total_time_s: 0.21485712399953627
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.5670476170016627
+    time_s: 0.9707885060015542
     jacobian_evaluations: 425
     rejected_steps: 4
     event_mesh_renewals: 22
     folds_stepped_over: 0
     points: 107
     pieces: 3
-    continuation_time_s: 0.5670919600015623
-    start_time_s: 0.7743532889980997
+    continuation_time_s: 0.9708327789994655
+    start_time_s: 0.6664610840016394
     start: harmonic balance + CVODES cycles
-    verification_time_s: 2.2856189449994417
-    walk_time_s: 6.852046697000333
-    total_time_s: 10.479110890999436
+    verification_time_s: 1.8005689419987903
+    walk_time_s: 6.363131766000151
+    total_time_s: 9.800994571000047
     retraced_folds: [19.437550605595746, 18.707190807095657]
     first_piece: the branch retraced the fold at 19.4373
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.28254064199791173
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 10.769813588001853
-  date: '2026-12-17T21:58:06Z'
+  build_time_s: 0.14721430300050997
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 9.951600463999057
+  date: '2026-12-17T23:50:15Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

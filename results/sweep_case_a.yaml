@@ -1,6 +1,6 @@
 format: thorax-ocp-result/1
 name: sweep_case_a
-status: {success: true, message: '212 points on 4 pieces (182 unverified, 30 verified), 11 folds, 0 jumps,
+status: {success: true, message: '208 points on 3 pieces (180 unverified, 28 verified), 11 folds, 0 jumps,
     0 hysteresis bands, 11 micro-folds', code: complete}
 problem:
   format: thorax-ocp/1
@@ -41,38 +41,38 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.07862604999900213
+    solve_time_s: 0.0671879910005373
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.12262861199997133
+    total_time_s: 0.10605590599880088
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 4.300321986000199
+    time_s: 2.6687159150023945
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
-    points: 212
-    pieces: 4
-    continuation_time_s: 4.300387299001159
-    start_time_s: 0.2988688289988204
+    points: 208
+    pieces: 3
+    continuation_time_s: 2.6687635439993755
+    start_time_s: 0.19229597500088857
     start: harmonic balance + CVODES cycles
-    verification_time_s: 8.082958414997847
-    walk_time_s: 7.079649328999949
-    total_time_s: 19.761863871997775
+    verification_time_s: 4.8148387010005536
+    walk_time_s: 2.79586010300045
+    total_time_s: 10.471758323001268
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.3369852579999133
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 20.10369253099998
-  date: '2026-12-17T21:58:27Z'
+  build_time_s: 0.15762330500001553
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 10.633234762000939
+  date: '2026-12-17T23:50:26Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 212
+  points: 208
   special_points:
   - kind: fold
     parameter: 12.114428183706062
@@ -345,12 +345,6 @@ sweep:
     points: [197, 207]
     from: 13.38255330026753
     to: 13.448218925026202
-  - method: continuation
-    status: stopped
-    message: met a traced piece at 13.2301
-    points: [208, 211]
-    from: 13.230108397609387
-    to: 13.330516524515298
   walks:
     increasing:
     - from: 5.0
@@ -373,7 +367,7 @@ sweep:
       piece: 1
       method: continuation
       points: [193, 196]
-    - from: 13.622683525333663
+    - from: 13.665880142553373
       to: 13.961465480167028
       piece: 0
       method: continuation
@@ -414,16 +408,11 @@ sweep:
       piece: 2
       method: continuation
       points: [197, 200]
-    - from: 13.230108397609387
-      to: 13.330516524515298
-      piece: 3
-      method: continuation
-      points: [208, 211]
     - from: 12.822989548736956
-      to: 13.257828096870789
+      to: 13.352705759699646
       piece: 0
       method: continuation
-      points: [135, 147]
+      points: [135, 149]
     - from: 12.106385043589574
       to: 12.836673634009573
       piece: 0
@@ -7715,143 +7704,3 @@ orbits:
   - [2.1964892960678785e-07, 0.0]
   arclength: 0.31709648
   newton_iterations: 4
-- parameter: 13.330516524515298
-  piece: 3
-  frequency_hz: 13.3305165245
-  initial_state: [-0.2041475238960607, -1.1577993534611004, 82.12444653178459, 103.6293115451519]
-  metrics:
-    stroke_amplitude_deg: 62.92134460896493
-    mean_lift_N: 0.04748822091247613
-    mean_lift_gf: 4.842450878992941
-    mean_drag_N: 0.0292821798027007
-    lift_to_drag: 1.6217447345943925
-    lift_coefficient: 1.2805853407630559
-    aero_power_W: 0.20888998712163537
-    damping_power_W: 0.0033603613719032427
-    input_power_W: 0.21225105204133723
-    rotation_amplitude_deg: 69.25778627152648
-    alpha_midstroke_deg: 24.816786490995085
-    flip_phase_deg: -22.774605246263732
-    flip_duration: 0.1715
-    floquet_multipliers:
-    - [0.22423861810246876, 0.0]
-    - [0.1376611110713983, 0.0]
-    - [0.0026725800772520927, 0.0]
-    - [2.672349408335034e-06, 0.0]
-    stable: true
-    periodicity_residual: 0.00047574304649297905
-  verification: {status: verified, energy_balance_error: 3.314696402482308e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.23254799444426652, 0.0]
-  - [0.13693686776888864, 0.0]
-  - [0.0025099938340424144, 0.0]
-  - [3.146748825479895e-06, 0.0]
-  arclength: 0.0
-  newton_iterations: 3
-- parameter: 13.311769041630843
-  piece: 3
-  frequency_hz: 13.3117690416
-  initial_state: [-0.19915092100621593, -1.1477989140906717, 81.92868590353666, 117.00076347850684]
-  metrics:
-    stroke_amplitude_deg: 63.07764940751684
-    mean_lift_N: 0.04759019389730667
-    mean_lift_gf: 4.852849229584687
-    mean_drag_N: 0.02931276409575766
-    lift_to_drag: 1.6235314329907988
-    lift_coefficient: 1.2805823019978522
-    aero_power_W: 0.20937921889327926
-    damping_power_W: 0.00335571572481455
-    input_power_W: 0.21273723829564886
-    rotation_amplitude_deg: 69.25925693956106
-    alpha_midstroke_deg: 24.78464785826407
-    flip_phase_deg: -22.769943432128695
-    flip_duration: 0.17200000000000001
-    floquet_multipliers:
-    - [0.21384212403974742, 0.0]
-    - [0.1498111206767273, 0.0]
-    - [0.010732644934377185, 0.0]
-    - [7.847314672341431e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0828746173005501e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.21384212403974742, 0.0]
-  - [0.1498111206767273, 0.0]
-  - [0.010732644934377185, 0.0]
-  - [7.847314672341431e-07, 0.0]
-  arclength: 0.05
-  newton_iterations: 5
-- parameter: 13.286332208470176
-  piece: 3
-  frequency_hz: 13.2863322085
-  initial_state: [-0.19242700613638075, -1.1339258897244309, 81.99382647572834, 115.71444031262266]
-  metrics:
-    stroke_amplitude_deg: 63.28605792817472
-    mean_lift_N: 0.04771636304695057
-    mean_lift_gf: 4.865714902331639
-    mean_drag_N: 0.029346210129088387
-    lift_to_drag: 1.6259804191769698
-    lift_coefficient: 1.2804233990412157
-    aero_power_W: 0.21001425282949396
-    damping_power_W: 0.003350717744517417
-    input_power_W: 0.21336578783042157
-    rotation_amplitude_deg: 69.26348242313595
-    alpha_midstroke_deg: 24.78229629032764
-    flip_phase_deg: -22.777179305256226
-    flip_duration: 0.17200000000000001
-    floquet_multipliers:
-    - [0.18980151591005498, 0.0]
-    - [0.16442234972113945, 0.0]
-    - [0.01971359350955303, 0.0]
-    - [4.107860267138298e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.830306716466367e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18980151591005498, 0.0]
-  - [0.16442234972113945, 0.0]
-  - [0.01971359350955303, 0.0]
-  - [4.107860267138298e-07, 0.0]
-  arclength: 0.115
-  newton_iterations: 5
-- parameter: 13.230108397609387
-  piece: 3
-  frequency_hz: 13.2301083976
-  initial_state: [-0.1774329879248499, -1.1077530492336616, 82.56863135822657, 92.35213444479805]
-  metrics:
-    stroke_amplitude_deg: 63.753124652310404
-    mean_lift_N: 0.04796941172718614
-    mean_lift_gf: 4.891518686522527
-    mean_drag_N: 0.029397977503102073
-    lift_to_drag: 1.6317248940721998
-    lift_coefficient: 1.2792257956455213
-    aero_power_W: 0.21138128548442287
-    damping_power_W: 0.003342966822453174
-    input_power_W: 0.2147278076634919
-    rotation_amplitude_deg: 69.27180305731824
-    alpha_midstroke_deg: 24.783758296054334
-    flip_phase_deg: -22.843454942328048
-    flip_duration: 0.1715
-    floquet_multipliers:
-    - [0.1728808437772672, 0.0323366534163787]
-    - [0.1728808437772672, -0.0323366534163787]
-    - [0.045884104696137476, 0.0]
-    - [1.2541953651093406e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.000797227512075877
-  verification: {status: verified, energy_balance_error: 1.6557504379804904e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.17359703262489368, 0.03103814747820868]
-  - [0.17359703262489368, -0.03103814747820868]
-  - [0.04543875707150304, 0.0]
-  - [1.6233499481444953e-07, 0.0]
-  arclength: 0.1995
-  newton_iterations: 5

@@ -41,34 +41,34 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.031974247001926415
+    solve_time_s: 0.026507520000450313
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.1081158939996385
+    total_time_s: 0.05986727100025746
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 23.543160492001334
+    time_s: 3.3610439490003046
     jacobian_evaluations: 1462
     rejected_steps: 64
     event_mesh_renewals: 51
     folds_stepped_over: 1
     points: 273
     pieces: 3
-    continuation_time_s: 23.543223900000157
-    start_time_s: 0.3223300140016363
+    continuation_time_s: 3.3610877510000137
+    start_time_s: 0.15848965799887083
     start: harmonic balance + CVODES cycles
-    verification_time_s: 8.2817144369983
-    walk_time_s: 4.782510892000573
-    total_time_s: 36.92977924300067
+    verification_time_s: 4.934855991999939
+    walk_time_s: 3.5862574269995093
+    total_time_s: 12.040690827998333
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.33515621300102794
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 37.269026818001294
-  date: '2026-12-17T21:59:06Z'
+  build_time_s: 0.14684254600069835
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 12.19502816000022
+  date: '2026-12-17T23:50:39Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -406,7 +406,7 @@ sweep:
       piece: 1
       method: continuation
       points: [258, 261]
-    - from: 12.074216878214935
+    - from: 12.102360479495196
       to: 12.117964787832657
       piece: 0
       method: continuation
@@ -468,7 +468,7 @@ sweep:
       method: continuation
       points: [269, 272]
     - from: 11.69702068520757
-      to: 11.893763024832644
+      to: 11.879377645982254
       piece: 0
       method: continuation
       points: [177, 185]
