@@ -225,22 +225,21 @@ class OrbitSolver:
                                       self.verification, self._ipopt, self.use_newton, self.max_intervals)
         return self._finer
 
-    def shooting(self, p: np.ndarray, z0: np.ndarray, t0: float | None = None) -> OrbitResult:
-        """The orbit by shooting from z0 (`shooting.shoot`), sampled by CVODES at the nodes of this
-        mesh adapted to it, with its cycle means from CVODES's quadratures."""
+    def shooting(self, p: np.ndarray, z0: np.ndarray, t0: float | None = None, settle: bool = True) -> OrbitResult:
+        """The orbit by shooting from z0 (`shooting.shoot`, `settle`), sampled by CVODES at the nodes
+        of this mesh adapted to it, with its cycle means from CVODES's quadratures."""
         t0 = time.perf_counter() if t0 is None else t0
         start = time.perf_counter()
-        shot = shoot(self.integrator, p, z0, self._seed_integrator)
+        shot = shoot(self.integrator, p, z0, self._seed_integrator, settle, SHAPE_SAMPLES)
         info = {"method": "shooting", "status": shot.message, "iterations": shot.iterations,
                 "solve_time_s": 0.0, "start": f"{shot.cycles} CVODES cycles, then Newton on the cycle map",
                 "mesh": "adapted (sampled by CVODES)", "attempts": [], "total_time_s": 0.0}
         z = shot.state
         if shot.success:
             try:
-                phases, zs, _ = self.integrator.dense(z, p, SHAPE_SAMPLES)
+                phases, zs, means = shot.dense or self.integrator.dense_means(z, p, SHAPE_SAMPLES)[:3]
                 h = adapted_widths(self.model, (phases, zs), p, self.mesh.intervals)
                 Z = self.integrator.states_at(z, p, self.mesh.node_phases(h))
-                means = self.integrator.cycle(z, p, means=True)[1]
             except RuntimeError:
                 shot = replace(shot, success=False, message="CVODES failed sampling the shooting orbit")
         if not shot.success:

@@ -23,6 +23,8 @@ from .simulate import CycleIntegrator
 SHOOT_MARCH_CYCLES = 60         # cycles marched at most before Newton's method takes over
 SHOOT_MARCH_CHANGE = 1e-4       # ... or once the cycle map moves the state by less
 SHOOT_MAX_ITER = 8              # Newton iterations on the cycle map
+SHOOT_DENSE_BELOW = 5e-3        # the dense output and the means are integrated with the cycle map once
+                                # the last miss is below this (the next iterate converges)
 SHOOT_TOLERANCE = 1e-6          # converged when the cycle map misses the state by less (CVODES's own
                                 # round-off at 1e-10 is 1e-8-1e-7 on the paper lock)
 
@@ -38,33 +40,44 @@ class Shot:
     cycles: int                 # cycles marched
     iterations: int             # Newton iterations
     monodromy: np.ndarray | None = None     # dPhi/dz at z (the CVODES check of the orbit, done here)
+    dense: tuple | None = None      # (phases, states, cycle means) of `CycleIntegrator.dense_means` at z
 
 
 def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
-          march: CycleIntegrator | None = None) -> Shot:
+          march: CycleIntegrator | None = None, settle: bool = True, samples: int | None = None) -> Shot:
     """The periodic orbit through the fixed point of the cycle map near the orbit reached from z0;
-    `march`: the integrator of the march (default `integrator`, that of Newton's method)."""
+    `march`: the integrator of the march (default `integrator`, that of Newton's method). Without
+    `settle`, Newton's method starts from z0 itself (extrapolated along a branch of orbits), with
+    no march, and stops where the miss grows. With `samples`, the cycle map is integrated with the
+    dense output and the means (`Shot.dense`, which the orbit needs) where it should converge."""
     z = np.asarray(z0, dtype=float)
     cycles = 0
     try:
-        for cycles in range(1, SHOOT_MARCH_CYCLES + 1):
+        for cycles in range(1, SHOOT_MARCH_CYCLES + 1 if settle else 1):
             z_next, _ = (march or integrator).cycle(z, p)
             change = float(np.linalg.norm(z_next - z))
             z = z_next
             if change < SHOOT_MARCH_CHANGE or not np.all(np.isfinite(z)):
                 break
-        residual, monodromy = np.inf, None
+        residual, monodromy, last, dense = np.inf, None, np.inf, None
         for iteration in range(SHOOT_MAX_ITER + 1):
-            (z_next, _), monodromy = concurrently(lambda: integrator.cycle(z, p), lambda: integrator.monodromy(z, p))
+            if samples and last < SHOOT_DENSE_BELOW:
+                (*dense, z_next), monodromy = concurrently(lambda: integrator.dense_means(z, p, samples),
+                                                           lambda: integrator.monodromy(z, p))
+            else:
+                (z_next, _), monodromy = concurrently(lambda: integrator.cycle(z, p),
+                                                      lambda: integrator.monodromy(z, p))
             r = z_next - z
             residual = float(np.linalg.norm(r))
-            if residual < SHOOT_TOLERANCE or iteration == SHOOT_MAX_ITER:
+            if residual < SHOOT_TOLERANCE or iteration == SHOOT_MAX_ITER or not (settle or residual < last):
                 break
+            last = residual
             z = z - np.linalg.solve(monodromy - np.eye(z.size), r)
     except (RuntimeError, np.linalg.LinAlgError) as err:
         return Shot(False, f"shooting failed: {err}", z, np.inf, cycles, 0)
     if residual < SHOOT_TOLERANCE:
-        return Shot(True, "cycle map converged", z, residual, cycles, iteration, monodromy)
+        return Shot(True, "cycle map converged", z, residual, cycles, iteration, monodromy,
+                    tuple(dense) if dense else None)
     return Shot(False, f"Newton's method on the cycle map stalled at {residual:.1e}", z, residual, cycles, iteration)
 
 

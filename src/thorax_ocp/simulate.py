@@ -94,14 +94,18 @@ class CycleIntegrator:
                 self._cycle = ca.integrator("cycle", "cvodes", self._ode(), 0.0, TWO_PI, self._opts)
             return np.asarray(self._cycle(x0=z0, p=p)["xf"]).ravel(), {}
         if self._cycle_means is None:
-            if "quadratures" not in self._functions:
-                tau, z, p_sym, dz, quad = self._functions["symbols"]
-                self._functions["quadratures"] = compiled(_dae("cycle_ode_quadratures", tau, z, p_sym, dz, quad),
-                                                          self._jit, jacobian=True)
-            self._cycle_means = ca.integrator("cycle_means", "cvodes", self._functions["quadratures"], 0.0, TWO_PI,
-                                              {**self._opts, "quad_err_con": True})
+            self._cycle_means = self._with_quadratures("cycle_means", TWO_PI)
         out = self._cycle_means(x0=z0, p=p)
         return np.asarray(out["xf"]).ravel(), dict(zip(QUADRATURES, np.asarray(out["qf"]).ravel()))
+
+    def _with_quadratures(self, name: str, grid) -> ca.Function:
+        """An integrator of the state and QUADRATURES from 0 to each phase of the grid."""
+        if "quadratures" not in self._functions:
+            tau, z, p_sym, dz, quad = self._functions["symbols"]
+            self._functions["quadratures"] = compiled(_dae("cycle_ode_quadratures", tau, z, p_sym, dz, quad),
+                                                      self._jit, jacobian=True)
+        return ca.integrator(name, "cvodes", self._functions["quadratures"], 0.0, grid,
+                             {**self._opts, "quad_err_con": True})
 
     def monodromy(self, z0, p) -> np.ndarray:
         """dz(2 pi)/dz(0), from the variational equations."""
@@ -130,6 +134,18 @@ class CycleIntegrator:
         zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), zs[:, :-1]])
         ys = self.model.along("outputs", zs, phases, p)
         return phases, zs, ys
+
+    def dense_means(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, dict[str, float], np.ndarray]:
+        """Phases and states (nx x n) on a uniform grid over [0, 2 pi), the cycle means of
+        QUADRATURES, and z(2 pi), from one integration."""
+        key = -samples
+        if key not in self._dense:
+            self._dense[key] = self._with_quadratures("dense_means", np.linspace(0.0, TWO_PI, samples + 1)[1:])
+        out = self._dense[key](x0=z0, p=p)
+        xs = np.asarray(out["xf"])
+        zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), xs[:, :-1]])
+        means = dict(zip(QUADRATURES, np.asarray(out["qf"])[:, -1]))
+        return np.linspace(0.0, TWO_PI, samples + 1)[:-1], zs, means, xs[:, -1]
 
 
 def _dae(name: str, tau, x, p, ode, quad=None) -> ca.Function:

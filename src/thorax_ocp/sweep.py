@@ -270,8 +270,10 @@ class SweepSolver:
             shot_last = last.result.solver.get("method") == "shooting"
             result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False,
                                                      reseed=not shot_last)
-            if not (result.success and result.stable):     # shooting marches to the orbit that attracts first
-                shot = self.orbit_solver.shooting(p, _extrapolated(points, lam))
+            if not (result.success and result.stable):
+                # shooting: Newton's method from x(0) extrapolated along the piece (no march: where it
+                # fails, the step is halved, and the walk marches across where the piece ends)
+                shot = self.orbit_solver.shooting(p, _extrapolated(points, lam), settle=False)
                 result = shot if shot.success or not result.success else result
             new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
                              point.arclength + abs(lam - point.parameter), piece=k)

@@ -157,8 +157,8 @@ class Walker:
         out = out or Walk(name)
         end = self.hi if sign > 0 else self.lo
         k, i = piece, index
-        out.reached = progress = self.pieces[k].points[i].parameter
-        idle, resumed, entry = 0, set(), None
+        out.reached = self.pieces[k].points[i].parameter
+        idle, resumed, entry, progress = 0, set(), None, None     # progress: the last piece end met
         for _ in range(MAX_MOVES):
             points = self.pieces[k].points
             s = self._orientation(k, i, sign)
@@ -182,11 +182,16 @@ class Walker:
                           and (points[i + t].parameter - lam) * sign > 0), 0)
             nxt = j + s if s else None
             if nxt is None or not 0 <= nxt < len(points):      # the piece ends here
-                found = self._go_on(out, points[j], sign, end, "the branch could not be continued from here", (k, j))
+                stuck = progress is not None and sign * (lam - progress) <= 0
+                if stuck:       # the piece the walk went on along from here made no way: march across
+                    found = self._landing(out, points[j], lam, sign, end, "fold")
+                else:
+                    found = self._go_on(out, points[j], sign, end, "the branch could not be continued from here",
+                                        (k, j))
                 if found is None:
                     return out
-                idle = idle + 1 if sign * (lam - progress) <= 0 else 0
-                progress = lam if sign * (lam - progress) > 0 else progress
+                idle = idle + 1 if stuck else 0
+                progress = lam if not stuck else progress
                 if idle > MAX_IDLE:
                     out.gaps.append(self._gap(lam, end, sign, "the branch could not be continued from here"))
                     return out
