@@ -27,7 +27,8 @@ from .model import ModelStructure
 from .newton import PeriodicNewton
 from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
 from .startup import march_from_rest, reached_orbit
-from .walks import MATCH_AMPLITUDE, MATCH_STATE, MIN_JUMP, PROBE, Jump, Piece, Walk, Walker, hysteresis_bands
+from .walks import (MATCH_AMPLITUDE, MIN_JUMP, PROBE, Jump, Piece, Walk, Walker, amplitude, distance_between,
+                    hysteresis_bands)
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
@@ -271,13 +272,15 @@ class SweepSolver:
             result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False,
                                                      reseed=not shot_last)
             if not (result.success and result.stable):
-                # shooting: Newton's method from x(0) extrapolated along the piece (no march: where it
-                # fails, the step is halved, and the walk marches across where the piece ends)
-                shot = self.orbit_solver.shooting(p, _extrapolated(points, lam), settle=False)
+                # shooting: Newton's method from x(0) extrapolated along the piece, else from where
+                # a march from there settles (the orbit that attracts first)
+                z0 = _extrapolated(points, lam)
+                shot = self.orbit_solver.shooting(p, z0, settle=False)
+                shot = shot if shot.success else self.orbit_solver.shooting(p, z0)
                 result = shot if shot.success or not result.success else result
             new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
                              point.arclength + abs(lam - point.parameter), piece=k)
-            change = abs(_point_amplitude(new) - _point_amplitude(last)) if result.success else np.inf
+            change = abs(amplitude(new) - amplitude(last)) if result.success else np.inf
             jumped = result.success and change >= self._min_jump
             ended = jumped or not (result.success and result.stable)
             if ended and step > PROBE * span:       # closer to where the orbit ends: halve the step
@@ -290,7 +293,7 @@ class SweepSolver:
             if ended or (newton and sign * (lam - stop_at) >= 0):
                 break
             bend = change if len(points) < 3 else abs(
-                _point_amplitude(new) - _extrapolated_amplitude(points[:-1], lam))
+                amplitude(new) - _extrapolated_amplitude(points[:-1], lam))
             step = min(2 * step, widest) if bend < ORBIT_SMOOTH else step if bend < 2 * ORBIT_SMOOTH else spacing
             last = new
         return Piece(tuple(points), frozenset(breaks), "orbit_by_orbit", "complete",
@@ -435,14 +438,10 @@ def _amplitude(Z: np.ndarray) -> float:
     return float(np.ptp(Z[0]) / 2)
 
 
-def _point_amplitude(point: SweepPoint) -> float:
-    return float(point.result.metrics["stroke_amplitude"])
-
-
 def _extrapolated_amplitude(points: list, lam: float) -> float:
     """The stroke amplitude at lam by the secant through the last two orbits."""
     a, b = points[-2], points[-1]
-    return _point_amplitude(b) + (_point_amplitude(b) - _point_amplitude(a)) * (lam - b.parameter) / (
+    return amplitude(b) + (amplitude(b) - amplitude(a)) * (lam - b.parameter) / (
         b.parameter - a.parameter)
 
 
@@ -465,10 +464,7 @@ def _meets(new: BranchPoint, pieces: list) -> bool:
             la, lb = pts[a].parameter, pts[a + 1].parameter
             if (a + 1) in piece.breaks or la == lb or not min(la, lb) <= new.parameter <= max(la, lb):
                 continue
-            w = (new.parameter - la) / (lb - la)
-            zi = (1 - w) * pts[a].result.orbit.Z[:, 0] + w * pts[a + 1].result.orbit.Z[:, 0]
-            ai = (1 - w) * _amplitude(pts[a].result.orbit.Z) + w * _amplitude(pts[a + 1].result.orbit.Z)
-            if np.linalg.norm(z - zi) < MATCH_STATE and abs(ai - amp) < MATCH_AMPLITUDE / 4:
+            if distance_between(z, amp, pts[a], pts[a + 1], new.parameter, MATCH_AMPLITUDE / 4, bow=0.0) is not None:
                 return True
     return False
 

@@ -111,6 +111,21 @@ def state(point) -> np.ndarray:
     return point.result.orbit.Z[:, 0]
 
 
+def distance_between(z: np.ndarray, amp: float, a, b, lam: float, amplitude_tolerance: float = MATCH_AMPLITUDE,
+                     bow: float = BOW) -> float | None:
+    """How far (scaled x(0), 2-norm) an orbit (x(0) z, stroke amplitude amp) at parameter lam is from
+    the linear read between sweep points a and b; None where it is not on the segment: beyond
+    MATCH_STATE or amplitude_tolerance, each plus `bow` times the two points' own difference (the
+    linear read between two orbits far apart is off by a share of their difference)."""
+    w = (lam - a.parameter) / (b.parameter - a.parameter)
+    za, zb, aa, ab = state(a), state(b), amplitude(a), amplitude(b)
+    d = float(np.linalg.norm(z - ((1 - w) * za + w * zb)))
+    if d < MATCH_STATE + bow * np.linalg.norm(zb - za) and \
+            abs((1 - w) * aa + w * ab - amp) < amplitude_tolerance + bow * abs(ab - aa):
+        return d
+    return None
+
+
 class Walker:
     """Walks over `pieces` (a list, extended as the walks need) on the range [lo, hi].
 
@@ -299,14 +314,8 @@ class Walker:
                 ahead = lb if (lb - la) * sign > 0 else la
                 if sign * (ahead - lam) <= 1e-12 * max(1.0, abs(lam)):
                     continue            # the pair ends here: nothing to go on along
-                w = (lam - la) / (lb - la)
-                za, zb, aa, ab = state(pts[a]), state(pts[b]), amplitude(pts[a]), amplitude(pts[b])
-                zi, ai = (1 - w) * za + w * zb, (1 - w) * aa + w * ab
-                d = float(np.linalg.norm(z - zi))
-                # the linear read between two orbits far apart is off by a share of their difference
-                near = (d < MATCH_STATE + BOW * np.linalg.norm(zb - za)
-                        and abs(ai - amp) < MATCH_AMPLITUDE + BOW * abs(ab - aa))
-                if near and (best is None or d < best[0]):
+                d = distance_between(z, amp, pts[a], pts[b], lam)
+                if d is not None and (best is None or d < best[0]):
                     best = (d, k, a if (lb - la) * sign > 0 else b)
         return None if best is None else best[1:]
 
