@@ -14,9 +14,10 @@ from thorax_ocp.walks import MIN_JUMP, Piece, Walker, hysteresis_bands
 DEG = np.pi / 180
 
 
-def point(lam, amp, stable=True):
+def point(lam, amp, stable=True, status="verified"):
     return N(parameter=float(lam), stable=stable,
-             result=N(metrics={"stroke_amplitude": float(amp)}, orbit=N(Z=np.array([[amp], [0.0], [0.0], [0.0]]))))
+             result=N(metrics={"stroke_amplitude": float(amp)}, orbit=N(Z=np.array([[amp], [0.0], [0.0], [0.0]])),
+                      status=status))
 
 
 def hysteresis_piece():
@@ -107,6 +108,28 @@ def test_a_piece_end_is_joined_to_the_piece_that_goes_on():
     walker = Walker([a, b], 0.0, 2.0, no_extension, landing)
     up = walker.walk(1, 0, 0)
     assert up.gaps == [] and [s.piece for s in up.stretches] == [0, 1]
+
+
+def test_orbits_that_cvodes_finds_not_periodic_are_marched_across_not_walked():
+    """A stretch of collocated orbits, 'stable' but missing x(0) by CVODES (a stiff lock the mesh does
+    not resolve, 2 deg off): the walk does not report them; it marches from the last verified orbit
+    to the true one and goes on along the piece traced from there."""
+    def true(lam):
+        return (50 + lam) * DEG
+
+    off = Piece(tuple(point(lam, true(lam) + (2 * DEG if 1 < lam < 2 else 0),
+                            status="not_periodic" if 1 < lam < 2 else "verified") for lam in np.linspace(0, 3, 31)))
+    good = Piece(tuple(point(lam, true(lam)) for lam in np.linspace(1.0, 3.0, 21)))
+
+    def march(pt, lam):
+        return point(lam, true(lam)), 10, True
+
+    up = Walker([off], 0.0, 3.0, lambda pt, sign: good, march).walk(1, 0, 0)
+    assert up.gaps == [] and up.jumps == []
+    covered = [(pt.parameter, s.piece) for s in up.stretches
+               for pt in ([off, good][s.piece].points[min(s.first, s.last):max(s.first, s.last) + 1])]
+    assert not [lam for lam, k in covered if k == 0 and 1 < lam < 2]
+    assert up.stretches[-1].upper == pytest.approx(3.0)
 
 
 def test_a_break_right_after_the_start_of_a_piece_is_marched_across():

@@ -51,6 +51,8 @@ LANDING_TOLERANCE = 1e-7     # its CVODES tolerance; it has settled once a cycle
 LANDING_CHANGE = 1e-5        # this (Newton on the collocation equations or shooting then finds the orbit)
 DENSE_POINTS = 30            # a piece stops (`dense`) where this many points span less than
 DENSE_FRACTION = 0.005       # this fraction of the range: contacts change faster than continuation follows;
+DENSE_FOLDS = 4              # ... or where this many folds lie within ORBIT_MAX_SPACING of the range (the
+                             # lock's micro-folds: a bench sweep's steps go over them)
 UNSTABLE_POINTS = 20         # a piece stops where this many points in a row are unstable: the walks go
                              # on only along stable orbits, and march from where these end
 ORBIT_SPACING = 0.01         # the walk goes on orbit by orbit, first at this fraction of the range,
@@ -198,7 +200,8 @@ class SweepSolver:
     def _until(self, settings: ContinuationSettings, pieces: list):
         """When a piece stops (`ContinuationTracer.trace`'s `until`): where it meets one of `pieces`
         (after its first points), where it retraces a fold it met, where DENSE_POINTS points span
-        less than DENSE_FRACTION of the range, where UNSTABLE_POINTS points in a row are unstable
+        less than DENSE_FRACTION of the range or DENSE_FOLDS folds less than ORBIT_MAX_SPACING of it
+        (the walk goes on orbit by orbit), where UNSTABLE_POINTS points in a row are unstable
         (by their collocation multipliers), or at the sweep's budget of points."""
         span = abs(settings.stop - settings.start)
         folds: list[tuple[float, float, float]] = []
@@ -216,6 +219,10 @@ class SweepSolver:
                        for f in folds):
                     return f"the branch retraced the fold at {fold[0]:.6g}"
                 folds.append(fold)
+                near = [f[0] for f in folds[-DENSE_FOLDS:]]
+                if len(near) == DENSE_FOLDS and max(near) - min(near) < ORBIT_MAX_SPACING * span:
+                    return (f"dense: {DENSE_FOLDS} folds within {max(near) - min(near):.3g} at {fold[0]:.6g} "
+                            "(contacts change faster than continuation follows)")
             if n > DENSE_POINTS:
                 window = [pt.parameter for pt in points[-DENSE_POINTS:]]
                 if max(window) - min(window) < DENSE_FRACTION * span:

@@ -111,6 +111,11 @@ def state(point) -> np.ndarray:
     return point.result.orbit.Z[:, 0]
 
 
+def holds(point) -> bool:
+    """Whether a walk may stay on this orbit: stable, and not one that CVODES finds not periodic."""
+    return point.stable and point.result.status in ("verified", "unverified")
+
+
 def distance_between(z: np.ndarray, amp: float, a, b, lam: float, amplitude_tolerance: float = MATCH_AMPLITUDE,
                      bow: float = BOW) -> float | None:
     """How far (scaled x(0), 2-norm) an orbit (x(0) z, stroke amplitude amp) at parameter lam is from
@@ -185,7 +190,7 @@ class Walker:
             lam = points[j].parameter
             # from where the walk joined the piece (it can lie between two of its orbits)
             first = points[i].parameter if entry is None else min(points[i].parameter, entry, key=lambda v: -sign * v)
-            if points[i].stable and sign * (lam - first) >= 0:
+            if holds(points[i]) and sign * (lam - first) >= 0:
                 a, b = sorted((first, lam))
                 out.stretches.append(Stretch(k, i, j, a, b, self.pieces[k].method))
             entry = None
@@ -215,7 +220,7 @@ class Walker:
             broken = not self._connected(k, j, nxt)             # the tracer stepped over a fold here
             turned = broken or (points[nxt].parameter - lam) * sign <= 0 or max(j, nxt) in self.pieces[k].folds \
                 or (self._connected(k, nxt, nxt + s) and (points[nxt + s].parameter - points[nxt].parameter) * sign <= 0)
-            if turned and not broken and points[j].stable:
+            if turned and not broken and holds(points[j]):
                 far = self._micro_fold(k, j, s, sign)
                 if far is not None:
                     m, lower, upper, span = far
@@ -307,7 +312,7 @@ class Walker:
             for a in range(len(pts) - 1):
                 b = a + 1
                 la, lb = pts[a].parameter, pts[b].parameter
-                if not self._connected(k, a, b) or not (pts[a].stable and pts[b].stable) or la == lb:
+                if not self._connected(k, a, b) or not (holds(pts[a]) and holds(pts[b])) or la == lb:
                     continue
                 if not min(la, lb) <= lam <= max(la, lb) or exclude in ((k, a), (k, b)):
                     continue
@@ -337,16 +342,18 @@ class Walker:
             if abs(amps[-1] - a0) >= self.min_jump:
                 return None
             nxt = m + s
-            if sign * (pts[m].parameter - max(lams[:-1], key=lambda v: sign * v)) > 0 and pts[m].stable \
+            if sign * (pts[m].parameter - max(lams[:-1], key=lambda v: sign * v)) > 0 and holds(pts[m]) \
                     and self._connected(k, m, nxt) and (pts[nxt].parameter - pts[m].parameter) * sign > 0:
                 return m, min(lams), max(lams), max(amps) - min(amps)
         return None
 
     def _stable(self, k: int, i: int) -> bool:
-        """Whether point i of piece k is stable, by CVODES where the collocation says it is not."""
+        """Whether point i of piece k is stable, by CVODES where the collocation says it is not; never
+        an orbit that CVODES does not confirm periodic (`not_periodic`: the walk marches from the last
+        one it does)."""
         pt = self.pieces[k].points[i]
         if pt.stable or self.check is None or pt.result.status != "unverified":
-            return pt.stable
+            return holds(pt)
         checked = self.check(pt)
         points = list(self.pieces[k].points)
         points[i] = checked
@@ -359,7 +366,7 @@ class Walker:
         pts = self.pieces[k].points
         ways = [s for s in (1, -1)
                 if self._connected(k, i, i + s) and (pts[i + s].parameter - pts[i].parameter) * sign > 0]
-        return next((s for s in ways if pts[i + s].stable), ways[0] if ways else 0)
+        return next((s for s in ways if holds(pts[i + s])), ways[0] if ways else 0)
 
     def _connected(self, k: int, a: int, b: int) -> bool:
         n = len(self.pieces[k].points)
