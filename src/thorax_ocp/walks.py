@@ -358,7 +358,7 @@ class Walker:
         points = list(self.pieces[k].points)
         points[i] = checked
         self.pieces[k] = replace(self.pieces[k], points=tuple(points))
-        return checked.stable
+        return holds(checked)
 
     def _orientation(self, k: int, i: int, sign: int) -> int:
         """The index direction (+1, -1) along piece k from point i in which the parameter moves the
