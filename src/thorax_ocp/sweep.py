@@ -239,14 +239,16 @@ class SweepSolver:
         """A new piece from `point` toward the end of the range in direction `sign`: traced by
         continuation, or orbit by orbit where continuation cannot follow (the piece it came from
         stopped `dense`, or the corrector failed on it, or it fails from this point, or the pieces
-        traced so far hold DENSE_FOLDS folds within ORBIT_MAX_SPACING of the range around it)."""
+        traced so far hold DENSE_FOLDS folds, stepped over or not, within ORBIT_MAX_SPACING of the range
+        around it)."""
         settings = self._settings
         end = max(settings.start, settings.stop) if sign > 0 else min(settings.start, settings.stop)
         k = len(pieces)
         self._traced += sum(len(pc.points) for pc in pieces[-1:])
         source = pieces[point.piece] if 0 <= point.piece < k else None
         window = ORBIT_MAX_SPACING * abs(settings.stop - settings.start) / 2
-        folds = sum(abs(lam - point.parameter) < window for pc in pieces for lam in pc.folds.values())
+        folds = sum(sp.kind == "fold" and abs(sp.point.parameter - point.parameter) < window
+                    for pc in pieces for sp in pc.special)      # stepped over or not
         if folds >= DENSE_FOLDS or source is not None and source.method == "continuation" and (
                 source.status in ("start_failed", "step_too_small") or source.message.startswith("dense")):
             return self._orbit_by_orbit(point, sign, end, k)
