@@ -59,6 +59,7 @@ ORBIT_SPACING = 0.01         # the walk goes on orbit by orbit, first at this fr
 ORBIT_MAX_SPACING = 0.03     # doubling up to this one where the stroke amplitude is within
 ORBIT_SMOOTH = np.radians(1.0)   # this of the secant's prediction (a linear read between orbits is then
                              # within about a quarter of it),
+ORBIT_STEEP = np.radians(3.0)    # nor by more than this from one orbit to the next, above ORBIT_SPACING,
 ORBIT_WINDOW = 0.05          # over this fraction of the range, before continuation takes over again
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
@@ -266,7 +267,8 @@ class SweepSolver:
         than continuation can follow. The spacing starts at ORBIT_SPACING of the range; it doubles
         after each orbit whose stroke amplitude is within ORBIT_SMOOTH of the secant through the
         two before, up to ORBIT_MAX_SPACING of the range (and max_step), stays where it is within
-        twice that, and goes back to ORBIT_SPACING beyond. Continuation takes over again after ORBIT_WINDOW of
+        twice that, and goes back to ORBIT_SPACING beyond; a step above ORBIT_SPACING over which the
+        stroke amplitude changes by ORBIT_STEEP or more is halved. Continuation takes over again after ORBIT_WINDOW of
         the range, at an orbit Newton found (it cannot start from one only shooting finds). The piece
         ends at the first orbit that is not found or not stable, and breaks (the walk marches across)
         where the stroke amplitude changes by min_jump or more from one orbit to the next; the step
@@ -297,6 +299,9 @@ class SweepSolver:
             ended = jumped or not (result.success and result.stable)
             if ended and step > PROBE * span:       # closer to where the orbit ends: halve the step
                 step /= 2
+                continue
+            if change >= ORBIT_STEEP and step > spacing:     # a steep response: no wide step
+                step = max(step / 2, spacing)
                 continue
             points.append(new)
             if jumped:
