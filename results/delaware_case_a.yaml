@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.05417768700135639
+    solve_time_s: 0.029891897000197787
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.2907011940005759
+    total_time_s: 0.16744438600289868
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.20139208899854566
+  build_time_s: 0.1021237730019493
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.9184313590012607
-  date: '2026-12-17T21:10:17Z'
+  wall_time_s: 0.5248168940015603
+  date: '2026-12-18T01:24:27Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]

@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 10
-    solve_time_s: 0.05333877500379458
+    solve_time_s: 0.02979704999597743
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.4007439369997883
+    total_time_s: 0.2450071549974382
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.17930658900149865
+  build_time_s: 0.09848634100490017
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 1.070817255997099
-  date: '2026-12-17T21:10:20Z'
+  wall_time_s: 0.6330266529985238
+  date: '2026-12-18T01:24:29Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355656, -1.1237656218480552, 52.13970712654471, 0.22605876368120859]

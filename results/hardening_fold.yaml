@@ -41,34 +41,35 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.011595914998906665
+    solve_time_s: 0.010977947997162119
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.016555853999307146
+    total_time_s: 0.01613717999862274
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.03711783900143928
+    time_s: 0.038006233000487555
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
     pieces: 1
-    continuation_time_s: 0.037149599000258604
-    start_time_s: 0.04296513900044374
+    continuation_time_s: 0.03804443400440505
+    start_time_s: 0.04309861899673706
     start: harmonic balance
-    verification_time_s: 0.6394578359977459
-    walk_time_s: 0.13703932800126495
-    total_time_s: 0.8566119019997132
+    verification_time_s: 0.6120679550003842
+    walk_time_s: 0.14583909700013464
+    total_time_s: 0.839050105001661
     retraced_folds: []
     first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.05296129799899063
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 0.9122646100004204
-  date: '2026-12-17T23:50:05Z'
+  build_time_s: 0.054489850997924805
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 0.8962226590010687
+  date: '2026-12-18T01:24:30Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,34 +41,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.0671879910005373
+    solve_time_s: 0.028774575002898928
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.10605590599880088
+    total_time_s: 0.05249678799737012
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 2.6687159150023945
+    time_s: 1.1660736779958825
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 208
     pieces: 3
-    continuation_time_s: 2.6687635439993755
-    start_time_s: 0.19229597500088857
+    continuation_time_s: 1.166129662997264
+    start_time_s: 0.11927724600536749
     start: harmonic balance + CVODES cycles
-    verification_time_s: 4.8148387010005536
-    walk_time_s: 2.79586010300045
-    total_time_s: 10.471758323001268
+    verification_time_s: 3.2047301159982453
+    walk_time_s: 2.0079964630058385
+    total_time_s: 6.498133488006715
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15762330500001553
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 10.633234762000939
-  date: '2026-12-17T23:50:26Z'
+  build_time_s: 0.1848420559981605
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 6.686370130999421
+  date: '2026-12-18T01:24:45Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

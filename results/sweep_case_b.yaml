@@ -1,6 +1,6 @@
 format: thorax-ocp-result/1
 name: sweep_case_b
-status: {success: true, message: '273 points on 3 pieces (242 unverified, 31 verified), 13 folds, 0 jumps,
+status: {success: true, message: '290 points on 6 pieces (254 unverified, 36 verified), 13 folds, 0 jumps,
     0 hysteresis bands, 13 micro-folds', code: complete}
 problem:
   format: thorax-ocp/1
@@ -41,38 +41,39 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.026507520000450313
+    solve_time_s: 0.02721079699404072
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.05986727100025746
+    total_time_s: 0.06053293799777748
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 3.3610439490003046
-    jacobian_evaluations: 1462
-    rejected_steps: 64
-    event_mesh_renewals: 51
+    time_s: 1.1284774730011122
+    jacobian_evaluations: 1259
+    rejected_steps: 49
+    event_mesh_renewals: 49
     folds_stepped_over: 1
-    points: 273
-    pieces: 3
-    continuation_time_s: 3.3610877510000137
-    start_time_s: 0.15848965799887083
+    points: 290
+    pieces: 6
+    continuation_time_s: 1.1285288600047352
+    start_time_s: 0.1864873069935129
     start: harmonic balance + CVODES cycles
-    verification_time_s: 4.934855991999939
-    walk_time_s: 3.5862574269995093
-    total_time_s: 12.040690827998333
+    verification_time_s: 2.3484778179990826
+    walk_time_s: 4.246996265996131
+    total_time_s: 7.910490250993462
     retraced_folds: []
-    first_piece: branch traced from 5 to 15
+    first_piece: 'dense: 4 folds within 0.293 at 12.4121 (contacts change faster than continuation follows)'
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14684254600069835
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 12.19502816000022
-  date: '2026-12-17T23:50:39Z'
+  build_time_s: 0.15676031899783993
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 8.070854006997251
+  date: '2026-12-18T01:24:54Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 273
+  points: 290
   special_points:
   - kind: fold
     parameter: 11.60741688589738
@@ -222,93 +223,93 @@ sweep:
     - [7.392379300404007e-08, 0.0]
     periodicity_residual: 0.0016545453962188302
   - kind: fold
-    parameter: 12.885929886400703
-    frequency_hz: 12.8859298864
-    between_points: [222, 223]
+    parameter: 12.88620799060319
+    frequency_hz: 12.8862079906
+    between_points: [223, 224]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 42.00455013237208
-    mean_lift_gf: 2.1583284233188422
-    aero_power_W: 0.07148817946229519
+    stroke_amplitude_deg: 42.00261928904345
+    mean_lift_gf: 2.158196705807638
+    aero_power_W: 0.07147731800606918
     collocation_multipliers:
-    - [0.9999995916472885, 0.0]
-    - [-0.0063427447637655395, 0.31467584626366035]
-    - [-0.0063427447637655395, -0.31467584626366035]
-    - [8.241871377942364e-07, 0.0]
+    - [0.9999651861022008, 0.0]
+    - [-0.006639303324332279, 0.31508769173843576]
+    - [-0.006639303324332279, -0.31508769173843576]
+    - [8.872525149600579e-07, 0.0]
     floquet_multipliers:
-    - [-0.006124684329192956, 0.31378196687563814]
-    - [-0.006124684329192956, -0.31378196687563814]
-    - [8.267565534373191e-07, 0.0]
-    - [1.0045344737732935, 0.0]
-    periodicity_residual: 0.0006602091409402652
+    - [-0.0062608612311408594, 0.3143853038427087]
+    - [-0.0062608612311408594, -0.3143853038427087]
+    - [8.187814924510313e-07, 0.0]
+    - [1.0122726297611426, 0.0]
+    periodicity_residual: 0.0002366735940524396
   - kind: fold
-    parameter: 12.85658936056748
-    frequency_hz: 12.8565893606
-    between_points: [226, 227]
+    parameter: 12.856648527407591
+    frequency_hz: 12.8566485274
+    between_points: [229, 230]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 42.452996776432926
-    mean_lift_gf: 2.123478331339227
-    aero_power_W: 0.07189858086525547
+    stroke_amplitude_deg: 42.45167800403133
+    mean_lift_gf: 2.1233688255535728
+    aero_power_W: 0.07189416998987914
     collocation_multipliers:
-    - [1.0003077431545195, 0.0]
-    - [0.20297149524660196, 0.3717881494563305]
-    - [0.20297149524660196, -0.3717881494563305]
-    - [5.978024468467023e-07, 0.0]
+    - [1.0000476705399792, 0.0]
+    - [0.20203751878399884, 0.37659825271319375]
+    - [0.20203751878399884, -0.37659825271319375]
+    - [5.409064288844668e-07, 0.0]
     floquet_multipliers:
-    - [0.9137529501661834, 0.0]
-    - [0.21270272954073904, 0.37546233540271134]
-    - [0.21270272954073904, -0.37546233540271134]
-    - [6.143465437858292e-07, 0.0]
-    periodicity_residual: 0.00033448395675420625
+    - [0.8252381047774581, 0.0]
+    - [0.22449684591894006, 0.37769518675039015]
+    - [0.22449684591894006, -0.37769518675039015]
+    - [6.567283105680621e-07, 0.0]
+    periodicity_residual: 0.0007782587906559092
   - kind: fold
-    parameter: 13.914015626088593
-    frequency_hz: 13.9140156261
-    between_points: [240, 241]
+    parameter: 13.91381700801368
+    frequency_hz: 13.913817008
+    between_points: [249, 250]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 30.625111006158836
-    mean_lift_gf: 1.381875016951846
-    aero_power_W: 0.043082668296484834
+    stroke_amplitude_deg: 30.62606939102399
+    mean_lift_gf: 1.3820015293946188
+    aero_power_W: 0.04309044730192631
     collocation_multipliers:
-    - [1.000008325250215, 0.0]
-    - [-0.166151643630703, 0.3384539499625835]
-    - [-0.166151643630703, -0.3384539499625835]
-    - [1.2630956037194394e-05, 0.0]
+    - [0.9999222818233542, 0.0]
+    - [-0.16541483523357137, 0.33785964342847774]
+    - [-0.16541483523357137, -0.33785964342847774]
+    - [1.2733129644135938e-05, 0.0]
     floquet_multipliers:
-    - [1.0118448750616789, 0.0]
-    - [-0.1662868305472367, 0.33906460901159546]
-    - [-0.1662868305472367, -0.33906460901159546]
-    - [1.2434650103132105e-05, 0.0]
-    periodicity_residual: 0.0008385149693788389
+    - [1.0051793924355859, 0.0]
+    - [-0.16588319182110295, 0.3385912263537417]
+    - [-0.16588319182110295, -0.3385912263537417]
+    - [1.2534961766479688e-05, 0.0]
+    periodicity_residual: 0.0002691600924375228
   - kind: fold
-    parameter: 13.843083492450438
-    frequency_hz: 13.8430834925
-    between_points: [243, 244]
+    parameter: 13.843146244522258
+    frequency_hz: 13.8431462445
+    between_points: [255, 256]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 31.316455948026118
-    mean_lift_gf: 1.330402538668746
-    aero_power_W: 0.04308330896820534
+    stroke_amplitude_deg: 31.31617509104269
+    mean_lift_gf: 1.3303825529768047
+    aero_power_W: 0.043080626943708934
     collocation_multipliers:
-    - [1.0000138361145068, 0.0]
-    - [-0.008187475326022153, 0.5481765055562898]
-    - [-0.008187475326022153, -0.5481765055562898]
-    - [8.649355487158995e-06, 0.0]
+    - [1.0000005712894802, 0.0]
+    - [-0.011231120967831167, 0.551110307155788]
+    - [-0.011231120967831167, -0.551110307155788]
+    - [8.745576090115111e-06, 0.0]
     floquet_multipliers:
-    - [1.1264181622806637, 0.0]
-    - [-0.015960576703521856, 0.5413994608841246]
-    - [-0.015960576703521856, -0.5413994608841246]
-    - [8.033593602914638e-06, 0.0]
-    periodicity_residual: 0.0006491870557791552
+    - [-0.013926040973582528, 0.5439567654776385]
+    - [-0.013926040973582528, -0.5439567654776385]
+    - [1.0828914999821135, 0.0]
+    - [8.283200962619154e-06, 0.0]
+    periodicity_residual: 0.00037704018025962784
   - kind: fold
     parameter: 11.93115500198794
     frequency_hz: 11.931155002
-    between_points: [265, 266]
+    between_points: [282, 283]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
@@ -329,7 +330,7 @@ sweep:
   - kind: fold
     parameter: 11.937190787048696
     frequency_hz: 11.937190787
-    between_points: [267, 268]
+    between_points: [284, 285]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
@@ -358,12 +359,12 @@ sweep:
   - {from: 11.575053482416111, to: 11.69702068520757, reason: micro_fold, sweep: increasing, span_deg: 3.07774369067963}
   - {from: 11.933220144056914, to: 11.983220144056915, reason: micro_fold, sweep: increasing, span_deg: 1.26975663375501}
   - {from: 12.117964787832657, to: 12.148492005597523, reason: micro_fold, sweep: increasing, span_deg: 0.7722078665781988}
-  - {from: 12.412070692357027, to: 12.429180995490835, reason: micro_fold, sweep: increasing, span_deg: 0.33343517792763916}
-  - {from: 12.834342276282188, to: 12.89758083788948, reason: micro_fold, sweep: increasing, span_deg: 0.9707969577461525}
-  - {from: 13.843100357334, to: 13.92069520551789, reason: micro_fold, sweep: increasing, span_deg: 0.6348240213866628}
-  - {from: 13.831766102232121, to: 13.906298570928332, reason: micro_fold, sweep: decreasing, span_deg: 0.6517647666401379}
-  - {from: 12.834342276282188, to: 12.885900745124315, reason: micro_fold, sweep: decreasing, span_deg: 0.82775108543695}
-  - {from: 12.385922969433238, to: 12.428219706511618, reason: micro_fold, sweep: decreasing, span_deg: 0.8856129462831119}
+  - {from: 12.428219706511618, to: 12.478737434771455, reason: micro_fold, sweep: increasing, span_deg: 0.9830492030385364}
+  - {from: 12.85679200628436, to: 12.88940430527337, reason: micro_fold, sweep: increasing, span_deg: 0.4718078940157137}
+  - {from: 13.84315707145213, to: 13.922150651628796, reason: micro_fold, sweep: increasing, span_deg: 0.6887875251884256}
+  - {from: 13.749502897501126, to: 13.913436531828735, reason: micro_fold, sweep: decreasing, span_deg: 1.4561589744073562}
+  - {from: 12.812607581551317, to: 12.885697727850133, reason: micro_fold, sweep: decreasing, span_deg: 1.1704619243661154}
+  - {from: 12.362851678703835, to: 12.412851678703836, reason: micro_fold, sweep: decreasing, span_deg: 1.0808996899927275}
   - {from: 12.117964787832657, to: 12.146695441073025, reason: micro_fold, sweep: decreasing, span_deg: 0.6914312227566147}
   - {from: 11.967255785836688, to: 12.017255785836689, reason: micro_fold, sweep: decreasing, span_deg: 1.1907595779283506}
   - {from: 11.920966877732113, to: 11.93714277565927, reason: micro_fold, sweep: decreasing, span_deg: 0.42069548583402705}
@@ -372,21 +373,39 @@ sweep:
   gaps: []
   pieces:
   - method: continuation
-    status: complete
-    message: branch traced from 5 to 15
-    points: [0, 257]
+    status: stopped
+    message: 'dense: 4 folds within 0.293 at 12.4121 (contacts change faster than continuation follows)'
+    points: [0, 212]
     from: 5.0
-    to: 15.0
+    to: 12.428219706511618
   - method: continuation
     status: stopped
     message: met a traced piece at 12.1024
-    points: [258, 261]
+    points: [213, 216]
     from: 11.983220144056915
     to: 12.102360479495196
   - method: continuation
+    status: complete
+    message: branch traced from 12.4787 to 15
+    points: [217, 271]
+    from: 12.478737434771455
+    to: 15.0
+  - method: continuation
+    status: stopped
+    message: met a traced piece at 12.4154
+    points: [272, 275]
+    from: 12.415403511951517
+    to: 12.478737434771455
+  - method: continuation
+    status: left_range
+    message: the branch turned back and left the range at 12.4154
+    points: [276, 278]
+    from: 12.412851678703836
+    to: 12.415403511951517
+  - method: continuation
     status: stopped
     message: met a traced piece at 11.8794
-    points: [262, 272]
+    points: [279, 289]
     from: 11.879377645982254
     to: 11.967255785836688
   walks:
@@ -405,7 +424,7 @@ sweep:
       to: 12.102360479495196
       piece: 1
       method: continuation
-      points: [258, 261]
+      points: [213, 216]
     - from: 12.102360479495196
       to: 12.117964787832657
       piece: 0
@@ -416,42 +435,52 @@ sweep:
       piece: 0
       method: continuation
       points: [198, 208]
-    - from: 12.422255089735174
-      to: 12.834342276282188
-      piece: 0
+    - from: 12.478737434771455
+      to: 12.880065697179308
+      piece: 2
       method: continuation
-      points: [214, 222]
-    - from: 12.881426459933367
-      to: 13.906298570928332
-      piece: 0
+      points: [217, 223]
+    - from: 12.876963852814507
+      to: 13.913436531828735
+      piece: 2
       method: continuation
-      points: [231, 240]
-    - from: 13.890481033787154
+      points: [238, 249]
+    - from: 13.892487714008281
       to: 15.0
-      piece: 0
+      piece: 2
       method: continuation
-      points: [250, 257]
+      points: [264, 271]
     decreasing:
-    - from: 13.843100357334
+    - from: 13.84315707145213
       to: 15.0
-      piece: 0
+      piece: 2
       method: continuation
-      points: [244, 257]
-    - from: 12.856643029396086
-      to: 13.831766102232121
-      piece: 0
+      points: [256, 271]
+    - from: 12.856796042236283
+      to: 13.858166697485176
+      piece: 2
       method: continuation
-      points: [227, 239]
-    - from: 12.412705513580844
-      to: 12.834342276282188
-      piece: 0
+      points: [230, 247]
+    - from: 12.478737434771455
+      to: 12.864406846032931
+      piece: 2
       method: continuation
-      points: [212, 222]
+      points: [217, 222]
+    - from: 12.415403511951517
+      to: 12.478737434771455
+      piece: 3
+      method: continuation
+      points: [272, 275]
+    - from: 12.412851678703836
+      to: 12.415403511951517
+      piece: 4
+      method: continuation
+      points: [276, 277]
     - from: 12.136704831090418
-      to: 12.423635599733837
+      to: 12.385922969433238
       piece: 0
       method: continuation
-      points: [196, 207]
+      points: [196, 206]
     - from: 12.017255785836689
       to: 12.117964787832657
       piece: 0
@@ -459,14 +488,14 @@ sweep:
       points: [187, 190]
     - from: 11.933375735407115
       to: 11.967255785836688
-      piece: 2
+      piece: 5
       method: continuation
-      points: [262, 265]
+      points: [279, 282]
     - from: 11.879377645982254
       to: 11.934051808963298
-      piece: 2
+      piece: 5
       method: continuation
-      points: [269, 272]
+      points: [286, 289]
     - from: 11.69702068520757
       to: 11.879377645982254
       piece: 0
@@ -7933,1581 +7962,6 @@ orbits:
   - [4.930106538154672e-07, 0.0]
   arclength: 11.233815589918038
   newton_iterations: 4
-- parameter: 12.416924467373903
-  piece: 0
-  frequency_hz: 12.4169244674
-  initial_state: [-0.6778705412191828, -0.49989371664166715, 47.19857546879407, -232.55172057158796]
-  metrics:
-    stroke_amplitude_deg: 50.05470522149328
-    mean_lift_N: 0.026820871904867247
-    mean_lift_gf: 2.734967792759734
-    mean_drag_N: 0.01827424046971217
-    lift_to_drag: 1.4676873684200618
-    lift_coefficient: 1.3172480621467046
-    aero_power_W: 0.09673917879488884
-    damping_power_W: 0.0023911252295376125
-    input_power_W: 0.0991275752045793
-    rotation_amplitude_deg: 68.20737627589718
-    alpha_midstroke_deg: 24.74711052145611
-    flip_phase_deg: -25.114080222102068
-    flip_duration: 0.17475000000000002
-    floquet_multipliers:
-    - [0.21315676935069777, 0.4492264756279757]
-    - [0.21315676935069777, -0.4492264756279757]
-    - [-0.0001753133573138561, 0.00014193553788696743]
-    - [-0.0001753133573138561, -0.00014193553788696743]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.7528362733896537e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.21315676935069777, 0.4492264756279757]
-  - [0.21315676935069777, -0.4492264756279757]
-  - [-0.0001753133573138561, 0.00014193553788696743]
-  - [-0.0001753133573138561, -0.00014193553788696743]
-  arclength: 11.239175197137053
-  newton_iterations: 3
-- parameter: 12.422255089735174
-  piece: 0
-  frequency_hz: 12.4222550897
-  initial_state: [-0.6769645988886868, -0.49713639624122696, 47.06946721505842, -232.1835631748916]
-  metrics:
-    stroke_amplitude_deg: 49.95046093911949
-    mean_lift_N: 0.02675688109120221
-    mean_lift_gf: 2.728442545742145
-    mean_drag_N: 0.01825275383353064
-    lift_to_drag: 1.4659092723887686
-    lift_coefficient: 1.3184636868952417
-    aero_power_W: 0.0964461642777252
-    damping_power_W: 0.002386791532715095
-    input_power_W: 0.09883025312229202
-    rotation_amplitude_deg: 68.20300250426789
-    alpha_midstroke_deg: 24.712869572330636
-    flip_phase_deg: -25.107672331016236
-    flip_duration: 0.17575000000000002
-    floquet_multipliers:
-    - [0.19672915492515725, 0.44384150300420466]
-    - [0.19672915492515725, -0.44384150300420466]
-    - [0.006433814976251375, 0.0]
-    - [8.329303014790918e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.734676946480261e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.19672915492515725, 0.44384150300420466]
-  - [0.19672915492515725, -0.44384150300420466]
-  - [0.006433814976251375, 0.0]
-  - [8.329303014790918e-06, 0.0]
-  arclength: 11.246142686521774
-  newton_iterations: 3
-- parameter: 12.429180995490835
-  piece: 0
-  frequency_hz: 12.4291809955
-  initial_state: [-0.6757588788577764, -0.494903520297644, 46.8986856096422, -231.6903146369807]
-  metrics:
-    stroke_amplitude_deg: 49.81554705115685
-    mean_lift_N: 0.026678739340406307
-    mean_lift_gf: 2.720474304722439
-    mean_drag_N: 0.01822958421034751
-    lift_to_drag: 1.4634858937299773
-    lift_coefficient: 1.3202708739923041
-    aero_power_W: 0.09606592663449147
-    damping_power_W: 0.0023807583161208953
-    input_power_W: 0.09844400922927438
-    rotation_amplitude_deg: 68.19625565746405
-    alpha_midstroke_deg: 24.815826823299954
-    flip_phase_deg: -25.07478722076921
-    flip_duration: 0.17700000000000002
-    floquet_multipliers:
-    - [0.19125147430507186, 0.4375555327056603]
-    - [0.19125147430507186, -0.4375555327056603]
-    - [0.017256017859612373, 0.0]
-    - [3.412147737284799e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.718013375254243e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.19125147430507186, 0.4375555327056603]
-  - [0.19125147430507186, -0.4375555327056603]
-  - [0.017256017859612373, 0.0]
-  - [3.412147737284799e-06, 0.0]
-  arclength: 11.25520042272191
-  newton_iterations: 2
-- parameter: 12.440249077917938
-  piece: 0
-  frequency_hz: 12.4402490779
-  initial_state: [-0.6738243066531413, -0.4924151779932881, 46.62407165504391, -230.8945230197651]
-  metrics:
-    stroke_amplitude_deg: 49.601513623872094
-    mean_lift_N: 0.02655798259288217
-    mean_lift_gf: 2.708160543394755
-    mean_drag_N: 0.01819618307140542
-    lift_to_drag: 1.459535908638828
-    lift_coefficient: 1.3233040521932198
-    aero_power_W: 0.09546054526821213
-    damping_power_W: 0.0023708911073764874
-    input_power_W: 0.0978287980806392
-    rotation_amplitude_deg: 68.18428063513853
-    alpha_midstroke_deg: 24.80941319338371
-    flip_phase_deg: -25.00212519636059
-    flip_duration: 0.179
-    floquet_multipliers:
-    - [0.18497038611225747, 0.43435295349618425]
-    - [0.18497038611225747, -0.43435295349618425]
-    - [0.028125659071047814, 0.0]
-    - [2.212441079628505e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.696848986370477e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18497038611225747, 0.43435295349618425]
-  - [0.18497038611225747, -0.43435295349618425]
-  - [0.028125659071047814, 0.0]
-  - [2.212441079628505e-06, 0.0]
-  arclength: 11.269692800642128
-  newton_iterations: 2
-- parameter: 12.457933786648773
-  piece: 0
-  frequency_hz: 12.4579337866
-  initial_state: [-0.6707475089249975, -0.4894772079469, 46.185413272411516, -229.62393709677775]
-  metrics:
-    stroke_amplitude_deg: 49.26302750660772
-    mean_lift_N: 0.02636891991006391
-    mean_lift_gf: 2.6888815151008663
-    mean_drag_N: 0.01814560590179211
-    lift_to_drag: 1.4531848676080663
-    lift_coefficient: 1.3282220297148342
-    aero_power_W: 0.09449894641725277
-    damping_power_W: 0.0023551267052040747
-    input_power_W: 0.09685148904106464
-    rotation_amplitude_deg: 68.16561819554255
-    alpha_midstroke_deg: 24.75796332495508
-    flip_phase_deg: -24.865944313131408
-    flip_duration: 0.18225
-    floquet_multipliers:
-    - [0.18359945168653813, 0.4277384595704484]
-    - [0.18359945168653813, -0.4277384595704484]
-    - [0.037633092567264555, 0.0]
-    - [1.822572155056689e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.668086384419649e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18359945168653813, 0.4277384595704484]
-  - [0.18359945168653813, -0.4277384595704484]
-  - [0.037633092567264555, 0.0]
-  - [1.822572155056689e-06, 0.0]
-  arclength: 11.292880605314476
-  newton_iterations: 2
-- parameter: 12.486203033532997
-  piece: 0
-  frequency_hz: 12.4862030335
-  initial_state: [-0.6659046853178402, -0.48573668890107247, 45.48922862793871, -227.61616078867323]
-  metrics:
-    stroke_amplitude_deg: 48.73051606731772
-    mean_lift_N: 0.026070310743548722
-    mean_lift_gf: 2.65843185425693
-    mean_drag_N: 0.01806569269451197
-    lift_to_drag: 1.4430839262237871
-    lift_coefficient: 1.3359677436909785
-    aero_power_W: 0.09297641931072688
-    damping_power_W: 0.0023305073248002526
-    input_power_W: 0.09530442359646281
-    rotation_amplitude_deg: 68.1345706022984
-    alpha_midstroke_deg: 24.77422668411822
-    flip_phase_deg: -24.627619576160008
-    flip_duration: 0.1885
-    floquet_multipliers:
-    - [0.17996996986431885, 0.42318802561292995]
-    - [0.17996996986431885, -0.42318802561292995]
-    - [0.045954522133449596, 0.0]
-    - [1.7651315384183683e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.6263618936738527e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.17996996986431885, 0.42318802561292995]
-  - [0.17996996986431885, -0.42318802561292995]
-  - [0.045954522133449596, 0.0]
-  - [1.7651315384183683e-06, 0.0]
-  arclength: 11.329981092790234
-  newton_iterations: 2
-- parameter: 12.531375655468223
-  piece: 0
-  frequency_hz: 12.5313756555
-  initial_state: [-0.6583542379306853, -0.4804864925396627, 44.391765782144134, -224.48221492699724]
-  metrics:
-    stroke_amplitude_deg: 47.89936373359813
-    mean_lift_N: 0.025596071478492733
-    mean_lift_gf: 2.610072907516097
-    mean_drag_N: 0.01793419817316236
-    lift_to_drag: 1.42722140300624
-    lift_coefficient: 1.3478106947577044
-    aero_power_W: 0.0905780631282274
-    damping_power_W: 0.002293266170528779
-    input_power_W: 0.09286895045949706
-    rotation_amplitude_deg: 68.08781617308212
-    alpha_midstroke_deg: 24.813938962393948
-    flip_phase_deg: -24.225998333197374
-    flip_duration: 0.2005
-    floquet_multipliers:
-    - [0.17445425499536021, 0.4173457592679977]
-    - [0.17445425499536021, -0.4173457592679977]
-    - [0.052921271585144286, 0.0]
-    - [1.8695284462580332e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.5615011770382257e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.17445425499536021, 0.4173457592679977]
-  - [0.17445425499536021, -0.4173457592679977]
-  - [0.052921271585144286, 0.0]
-  - [1.8695284462580332e-06, 0.0]
-  arclength: 11.389341872751446
-  newton_iterations: 2
-- parameter: 12.603430597864337
-  piece: 0
-  frequency_hz: 12.6034305979
-  initial_state: [-0.6468300420742733, -0.4714147899291157, 42.682434440317316, -219.71656627094404]
-  metrics:
-    stroke_amplitude_deg: 46.62125914846734
-    mean_lift_N: 0.024839695350999145
-    mean_lift_gf: 2.53294400748463
-    mean_drag_N: 0.0177073854180775
-    lift_to_drag: 1.4027872983235719
-    lift_coefficient: 1.3649391486266615
-    aero_power_W: 0.08683175446043503
-    damping_power_W: 0.0022403369722531286
-    input_power_W: 0.08906990936145642
-    rotation_amplitude_deg: 68.01426681521086
-    alpha_midstroke_deg: 24.782077712439825
-    flip_phase_deg: -23.58032146998926
-    flip_duration: 0.22825
-    floquet_multipliers:
-    - [0.1634960962954779, 0.41013355286445213]
-    - [0.1634960962954779, -0.41013355286445213]
-    - [0.055350560567538946, 0.0]
-    - [2.020043449006805e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.4498410825645897e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.1634960962954779, 0.41013355286445213]
-  - [0.1634960962954779, -0.41013355286445213]
-  - [0.055350560567538946, 0.0]
-  - [2.020043449006805e-06, 0.0]
-  arclength: 11.484319120689385
-  newton_iterations: 3
-- parameter: 12.695976542563834
-  piece: 0
-  frequency_hz: 12.6959765426
-  initial_state: [-0.6329508613186164, -0.45430438272694806, 40.55286405326011, -214.07980762599522]
-  metrics:
-    stroke_amplitude_deg: 45.0545764398344
-    mean_lift_N: 0.02385232130570856
-    mean_lift_gf: 2.4322598752589886
-    mean_drag_N: 0.01737154309832155
-    lift_to_drag: 1.373068654333488
-    lift_coefficient: 1.3830350196967316
-    aero_power_W: 0.08211852536813502
-    damping_power_W: 0.002186479956109063
-    input_power_W: 0.08430309178191767
-    rotation_amplitude_deg: 67.9300851468425
-    alpha_midstroke_deg: 24.864513097250637
-    flip_phase_deg: -22.825292147707962
-    flip_duration: 0.23900000000000002
-    floquet_multipliers:
-    - [0.16461234123027058, 0.39573314051907654]
-    - [0.16461234123027058, -0.39573314051907654]
-    - [0.040764836214191975, 0.0]
-    - [4.591058596973338e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.2698364745234353e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.16461234123027058, 0.39573314051907654]
-  - [0.16461234123027058, -0.39573314051907654]
-  - [0.040764836214191975, 0.0]
-  - [4.591058596973338e-06, 0.0]
-  arclength: 11.607789543008707
-  newton_iterations: 2
-- parameter: 12.834342276282188
-  piece: 0
-  frequency_hz: 12.8343422763
-  initial_state: [-0.6147121559189092, -0.3923240703881172, 37.422507211735905, -206.94753002238474]
-  metrics:
-    stroke_amplitude_deg: 42.83197643134363
-    mean_lift_N: 0.022223255555297347
-    mean_lift_gf: 2.2661413994888515
-    mean_drag_N: 0.016679009856713466
-    lift_to_drag: 1.332408562991062
-    lift_coefficient: 1.3952010275265194
-    aero_power_W: 0.0749769257888512
-    damping_power_W: 0.002152511943547478
-    input_power_W: 0.0771280488312788
-    rotation_amplitude_deg: 67.8283115175971
-    alpha_midstroke_deg: 24.918328748594707
-    flip_phase_deg: -22.328034956732537
-    flip_duration: 0.22375
-    floquet_multipliers:
-    - [0.18042579759725602, 0.33889294706148443]
-    - [0.18042579759725602, -0.33889294706148443]
-    - [-0.0005607666182984414, 0.00022699950472429141]
-    - [-0.0005607666182984414, -0.00022699950472429141]
-    stable: true
-    periodicity_residual: 0.00022234662368926422
-  verification: {status: verified, energy_balance_error: -1.8007730532927946e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.1807805670154521, 0.33857947855486265]
-  - [0.1807805670154521, -0.33857947855486265]
-  - [-0.0005658670430211527, 0.00025043524145002075]
-  - [-0.0005658670430211527, -0.00025043524145002075]
-  arclength: 11.805342218719622
-  newton_iterations: 3
-- parameter: 12.885900745124315
-  piece: 0
-  frequency_hz: 12.8859007451
-  initial_state: [-0.6122491233761331, -0.2712945007815276, 35.99291008863522, -204.61159992349988]
-  metrics:
-    stroke_amplitude_deg: 42.004225345906676
-    mean_lift_N: 0.021149765095255475
-    mean_lift_gf: 2.156675836830668
-    mean_drag_N: 0.016002180447979505
-    lift_to_drag: 1.321680202520521
-    lift_coefficient: 1.3696279061940149
-    aero_power_W: 0.07145934882039316
-    damping_power_W: 0.0022078533713511548
-    input_power_W: 0.07366636629299038
-    rotation_amplitude_deg: 67.83730266566094
-    alpha_midstroke_deg: 25.177124538838594
-    flip_phase_deg: -23.867873997099558
-    flip_duration: 0.202875
-    floquet_multipliers:
-    - [1.0598090894574177, 0.0]
-    - [-0.0067830984455150185, 0.319842695070345]
-    - [-0.0067830984455150185, -0.319842695070345]
-    - [7.604701361939405e-07, 0.0]
-    stable: false
-    periodicity_residual: 0.0006487562310949815
-  verification: {status: verified, energy_balance_error: -1.1347088176078208e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.0554572724586213, 0.0]
-  - [-0.006879310123355329, 0.3206828318293419]
-  - [-0.006879310123355329, -0.3206828318293419]
-  - [7.39801611362187e-07, 0.0]
-  arclength: 11.933751457931717
-  newton_iterations: 4
-- parameter: 12.878460450870405
-  piece: 0
-  frequency_hz: 12.8784604509
-  initial_state: [-0.6159963145776526, -0.2130322185978275, 35.96192047853574, -204.34490749824846]
-  metrics:
-    stroke_amplitude_deg: 42.11137928958103
-    mean_lift_N: 0.020951889223512786
-    mean_lift_gf: 2.1364981133733525
-    mean_drag_N: 0.015784999802639255
-    lift_to_drag: 1.327329077318685
-    lift_coefficient: 1.3514778450385052
-    aero_power_W: 0.0713346899543723
-    damping_power_W: 0.0022430728991739155
-    input_power_W: 0.07358053034583202
-    rotation_amplitude_deg: 67.86651955879302
-    alpha_midstroke_deg: 25.758732123750256
-    flip_phase_deg: -24.966031419199886
-    flip_duration: 0.19575
-    floquet_multipliers:
-    - [2.920381323889176, 0.0]
-    - [0.02065204098198006, 0.39771332270475196]
-    - [0.02065204098198006, -0.39771332270475196]
-    - [1.796520493174281e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.761174692275071e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.920381323889176, 0.0]
-  - [0.02065204098198006, 0.39771332270475196]
-  - [0.02065204098198006, -0.39771332270475196]
-  - [1.796520493174281e-07, 0.0]
-  arclength: 11.975484460675647
-  newton_iterations: 6
-- parameter: 12.861081095391931
-  piece: 0
-  frequency_hz: 12.8610810954
-  initial_state: [-0.6213107660636384, -0.15397328240615876, 36.13370857435702, -203.96508564663668]
-  metrics:
-    stroke_amplitude_deg: 42.37983056341019
-    mean_lift_N: 0.020855170207568274
-    mean_lift_gf: 2.1266355185071633
-    mean_drag_N: 0.015601078213717487
-    lift_to_drag: 1.3367774920345599
-    lift_coefficient: 1.3318426685081846
-    aero_power_W: 0.07175216058306742
-    damping_power_W: 0.0022790340212894924
-    input_power_W: 0.07403417911158329
-    rotation_amplitude_deg: 67.90622525394713
-    alpha_midstroke_deg: 26.79886093032542
-    flip_phase_deg: -26.18592657696951
-    flip_duration: 0.18950000000000003
-    floquet_multipliers:
-    - [7.853831400228028, 0.0]
-    - [0.07364766355318542, 0.4078300911140667]
-    - [0.07364766355318542, -0.4078300911140667]
-    - [5.912464888024555e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.0312559174541824e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [7.853831400228028, 0.0]
-  - [0.07364766355318542, 0.4078300911140667]
-  - [0.07364766355318542, -0.4078300911140667]
-  - [5.912464888024555e-08, 0.0]
-  arclength: 12.017217463419577
-  newton_iterations: 6
-- parameter: 12.857032551021529
-  piece: 0
-  frequency_hz: 12.857032551
-  initial_state: [-0.6225396101805367, -0.13955022284651003, 36.179782627593326, -203.76881689256393]
-  metrics:
-    stroke_amplitude_deg: 42.44495130748518
-    mean_lift_N: 0.02083482792950141
-    mean_lift_gf: 2.1245611834317946
-    mean_drag_N: 0.01555762928244153
-    lift_to_drag: 1.339203264922617
-    lift_coefficient: 1.3272994760191976
-    aero_power_W: 0.07188100906699892
-    damping_power_W: 0.002286806678655166
-    input_power_W: 0.0741708546645579
-    rotation_amplitude_deg: 67.9152208494221
-    alpha_midstroke_deg: 27.055850556499042
-    flip_phase_deg: -26.492435351094578
-    flip_duration: 0.18825000000000003
-    floquet_multipliers:
-    - [2.4336716827812674, 0.0]
-    - [0.1276034748551868, 0.3871524181301964]
-    - [0.1276034748551868, -0.3871524181301964]
-    - [2.563495569511527e-07, 0.0]
-    stable: false
-    periodicity_residual: 0.0008466142738877576
-  verification: {status: verified, energy_balance_error: 4.097187389257807e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.7261652170729613, 0.0]
-  - [0.1196903888567573, 0.38352850137773914]
-  - [0.1196903888567573, -0.38352850137773914]
-  - [1.9606648429249317e-07, 0.0]
-  arclength: 12.02765071410556
-  newton_iterations: 3
-- parameter: 12.856643029396086
-  piece: 0
-  frequency_hz: 12.8566430294
-  initial_state: [-0.6227803812296032, -0.13411402337470324, 36.18064481082561, -203.6272339459945]
-  metrics:
-    stroke_amplitude_deg: 42.45270159323156
-    mean_lift_N: 0.02081981005399649
-    mean_lift_gf: 2.1230297863181096
-    mean_drag_N: 0.015539620515828374
-    lift_to_drag: 1.3397888341475142
-    lift_coefficient: 1.3259388536754673
-    aero_power_W: 0.07189839261403283
-    damping_power_W: 0.002288815869256073
-    input_power_W: 0.07419026865436874
-    rotation_amplitude_deg: 67.91797711937286
-    alpha_midstroke_deg: 27.23161440244723
-    flip_phase_deg: -26.604701102513616
-    flip_duration: 0.188
-    floquet_multipliers:
-    - [0.28391109218837113, 0.41879422290372936]
-    - [0.28391109218837113, -0.41879422290372936]
-    - [0.466999713160123, 0.0]
-    - [8.772102691660502e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.0002547162747920099
-  verification: {status: verified, energy_balance_error: 4.124760747392495e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5391054674329794, 0.0]
-  - [0.27442337630085156, 0.39727916765005333]
-  - [0.27442337630085156, -0.39727916765005333]
-  - [8.699134292799151e-07, 0.0]
-  arclength: 12.031041520578505
-  newton_iterations: 3
-- parameter: 12.860265770218309
-  piece: 0
-  frequency_hz: 12.8602657702
-  initial_state: [-0.6222908426284057, -0.12792199049640343, 36.12020193700491, -203.253944033423]
-  metrics:
-    stroke_amplitude_deg: 42.40188482379381
-    mean_lift_N: 0.020775399526061937
-    mean_lift_gf: 2.1185011727819325
-    mean_drag_N: 0.015513085737396268
-    lift_to_drag: 1.3392177338374525
-    lift_coefficient: 1.3255366613027337
-    aero_power_W: 0.07179718097868304
-    damping_power_W: 0.0022880627990561524
-    input_power_W: 0.0740883301533502
-    rotation_amplitude_deg: 67.91689561273522
-    alpha_midstroke_deg: 27.42001091335994
-    flip_phase_deg: -26.717569046606727
-    flip_duration: 0.188
-    floquet_multipliers:
-    - [0.1256065921825921, 0.5795536699270276]
-    - [0.1256065921825921, -0.5795536699270276]
-    - [0.014577502869887514, 0.0]
-    - [2.2178053530751195e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.165805336172745e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.1256065921825921, 0.5795536699270276]
-  - [0.1256065921825921, -0.5795536699270276]
-  - [0.014577502869887514, 0.0]
-  - [2.2178053530751195e-05, 0.0]
-  arclength: 12.035449568993332
-  newton_iterations: 3
-- parameter: 12.865051100039409
-  piece: 0
-  frequency_hz: 12.8650511
-  initial_state: [-0.621460501512455, -0.1259205661334174, 36.046286762128936, -202.95033888089216]
-  metrics:
-    stroke_amplitude_deg: 42.332534484447265
-    mean_lift_N: 0.020736567580619928
-    mean_lift_gf: 2.114541416347063
-    mean_drag_N: 0.015498995996809185
-    lift_to_drag: 1.3379297333123392
-    lift_coefficient: 1.3264102515587517
-    aero_power_W: 0.07165594021863697
-    damping_power_W: 0.002285167161280619
-    input_power_W: 0.07394420398029677
-    rotation_amplitude_deg: 67.91311241874853
-    alpha_midstroke_deg: 27.55848506885264
-    flip_phase_deg: -26.74063512359723
-    flip_duration: 0.18875000000000003
-    floquet_multipliers:
-    - [0.09732890500910579, 0.5659907640538191]
-    - [0.09732890500910579, -0.5659907640538191]
-    - [-0.00040257711454324586, 0.0004328815789108847]
-    - [-0.00040257711454324586, -0.0004328815789108847]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.187752673637002e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.09732890500910579, 0.5659907640538191]
-  - [0.09732890500910579, -0.5659907640538191]
-  - [-0.00040257711454324586, 0.0004328815789108847]
-  - [-0.00040257711454324586, -0.0004328815789108847]
-  arclength: 12.041180031932608
-  newton_iterations: 3
-- parameter: 12.871339372960533
-  piece: 0
-  frequency_hz: 12.871339373
-  initial_state: [-0.6203281082607555, -0.12476399950943061, 35.950660409902206, -202.59809051224636]
-  metrics:
-    stroke_amplitude_deg: 42.241058750464504
-    mean_lift_N: 0.02069022825591627
-    mean_lift_gf: 2.1098161202771863
-    mean_drag_N: 0.015485393608621332
-    lift_to_drag: 1.3361125185992817
-    lift_coefficient: 1.3278859639213014
-    aero_power_W: 0.07146854146464188
-    damping_power_W: 0.002280933803680322
-    input_power_W: 0.07375257951462341
-    rotation_amplitude_deg: 67.90975407932282
-    alpha_midstroke_deg: 27.713609912917182
-    flip_phase_deg: -26.740616927313905
-    flip_duration: 0.18975
-    floquet_multipliers:
-    - [0.08727002438754332, 0.557730822544286]
-    - [0.08727002438754332, -0.557730822544286]
-    - [0.00011479790252045069, 0.0005843132092932141]
-    - [0.00011479790252045069, -0.0005843132092932141]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.209000311097322e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.08727002438754332, 0.557730822544286]
-  - [0.08727002438754332, -0.557730822544286]
-  - [0.00011479790252045069, 0.0005843132092932141]
-  - [0.00011479790252045069, -0.0005843132092932141]
-  arclength: 12.048629633753666
-  newton_iterations: 2
-- parameter: 12.881426459933367
-  piece: 0
-  frequency_hz: 12.8814264599
-  initial_state: [-0.6184835991423906, -0.12406727189967606, 35.79869419074319, -202.0709135450306]
-  metrics:
-    stroke_amplitude_deg: 42.09446697682928
-    mean_lift_N: 0.02061953473462655
-    mean_lift_gf: 2.1026073872960236
-    mean_drag_N: 0.015467266365388909
-    lift_to_drag: 1.3331078839352548
-    lift_coefficient: 1.3304957342783263
-    aero_power_W: 0.07116695078684332
-    damping_power_W: 0.002273844388208655
-    input_power_W: 0.0734439071883302
-    rotation_amplitude_deg: 67.9021557271981
-    alpha_midstroke_deg: 27.94048430701276
-    flip_phase_deg: -26.71645188964713
-    flip_duration: 0.1915
-    floquet_multipliers:
-    - [0.07987082118927187, 0.5509488802389626]
-    - [0.07987082118927187, -0.5509488802389626]
-    - [0.004847654534487254, 0.0]
-    - [7.750151531771758e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.2372654143344865e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.07987082118927187, 0.5509488802389626]
-  - [0.07987082118927187, -0.5509488802389626]
-  - [0.004847654534487254, 0.0]
-  - [7.750151531771758e-05, 0.0]
-  arclength: 12.060548996667361
-  newton_iterations: 2
-- parameter: 12.89758083788948
-  piece: 0
-  frequency_hz: 12.8975808379
-  initial_state: [-0.6155260334610435, -0.12405867530768207, 35.55749192411939, -201.2667386878702]
-  metrics:
-    stroke_amplitude_deg: 41.861179473597474
-    mean_lift_N: 0.0205098461202598
-    mean_lift_gf: 2.0914222614511377
-    mean_drag_N: 0.015441479702508469
-    lift_to_drag: 1.3282306174924399
-    lift_coefficient: 1.3348594317264564
-    aero_power_W: 0.07068429848499753
-    damping_power_W: 0.0022622967462119442
-    input_power_W: 0.07294971538709528
-    rotation_amplitude_deg: 67.88850814086204
-    alpha_midstroke_deg: 28.28027103804142
-    flip_phase_deg: -26.653871575776968
-    flip_duration: 0.19400000000000003
-    floquet_multipliers:
-    - [0.07420276578144959, 0.5446364021254197]
-    - [0.07420276578144959, -0.5446364021254197]
-    - [0.010503546986880772, 0.0]
-    - [3.877454557516587e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.27713236336716e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.07420276578144959, 0.5446364021254197]
-  - [0.07420276578144959, -0.5446364021254197]
-  - [0.010503546986880772, 0.0]
-  - [3.877454557516587e-05, 0.0]
-  arclength: 12.079619977329271
-  newton_iterations: 2
-- parameter: 12.923461446609016
-  piece: 0
-  frequency_hz: 12.9234614466
-  initial_state: [-0.6108346008877173, -0.12512772512330636, 35.175182944579504, -200.02580875369196]
-  metrics:
-    stroke_amplitude_deg: 41.49213624926316
-    mean_lift_N: 0.020337771232606053
-    mean_lift_gf: 2.0738755061724494
-    mean_drag_N: 0.01540268815275058
-    lift_to_drag: 1.3204040120083957
-    lift_coefficient: 1.3419200296077098
-    aero_power_W: 0.0699148429292417
-    damping_power_W: 0.002243835217080208
-    input_power_W: 0.07216180716066126
-    rotation_amplitude_deg: 67.86804853832216
-    alpha_midstroke_deg: 28.71275858417844
-    flip_phase_deg: -26.528197524506506
-    flip_duration: 0.1985
-    floquet_multipliers:
-    - [0.06704431723373876, 0.5375903092347882]
-    - [0.06704431723373876, -0.5375903092347882]
-    - [0.01652486557467895, 0.0]
-    - [2.5659330971942184e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.336108618205504e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.06704431723373876, 0.5375903092347882]
-  - [0.06704431723373876, -0.5375903092347882]
-  - [0.01652486557467895, 0.0]
-  - [2.5659330971942184e-05, 0.0]
-  arclength: 12.110133546388328
-  newton_iterations: 2
-- parameter: 12.96497185247195
-  piece: 0
-  frequency_hz: 12.9649718525
-  initial_state: [-0.6034732375506819, -0.127945529834435, 34.57087789275518, -198.10374077421758]
-  metrics:
-    stroke_amplitude_deg: 40.91259395492971
-    mean_lift_N: 0.02006604732162804
-    mean_lift_gf: 2.0461673784246446
-    mean_drag_N: 0.015341393298920196
-    lift_to_drag: 1.3079677269626084
-    lift_coefficient: 1.3530604988416468
-    aero_power_W: 0.06869294001140631
-    damping_power_W: 0.0022148411547982918
-    input_power_W: 0.07091092028708411
-    rotation_amplitude_deg: 67.83607340662267
-    alpha_midstroke_deg: 29.416090880466335
-    flip_phase_deg: -26.2957282332511
-    flip_duration: 0.20775000000000002
-    floquet_multipliers:
-    - [0.059511458343401685, 0.5300090024946834]
-    - [0.059511458343401685, -0.5300090024946834]
-    - [0.023765343927613165, 0.0]
-    - [2.1524916932662474e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.4268511349082696e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.059511458343401685, 0.5300090024946834]
-  - [0.059511458343401685, -0.5300090024946834]
-  - [0.023765343927613165, 0.0]
-  - [2.1524916932662474e-05, 0.0]
-  arclength: 12.158955256882818
-  newton_iterations: 2
-- parameter: 13.03163711107334
-  piece: 0
-  frequency_hz: 13.0316371111
-  initial_state: [-0.5920222132359357, -0.13374106059342142, 33.621700597926825, -195.13502962225775]
-  metrics:
-    stroke_amplitude_deg: 40.010248755586446
-    mean_lift_N: 0.0196358737648837
-    mean_lift_gf: 2.002301883403986
-    mean_drag_N: 0.015239921427725461
-    lift_to_drag: 1.2884498032359166
-    lift_coefficient: 1.3703210969255997
-    aero_power_W: 0.06676427653879466
-    damping_power_W: 0.002170391561858964
-    input_power_W: 0.06893781988156636
-    rotation_amplitude_deg: 67.78380012084497
-    alpha_midstroke_deg: 30.364826104999008
-    flip_phase_deg: -25.878063318257517
-    flip_duration: 0.33675000000000005
-    floquet_multipliers:
-    - [0.04982461043547527, 0.5188733520946214]
-    - [0.04982461043547527, -0.5188733520946214]
-    - [0.03318673397746535, 0.0]
-    - [1.9954162457007735e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.571918459490726e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.04982461043547527, 0.5188733520946214]
-  - [0.04982461043547527, -0.5188733520946214]
-  - [0.03318673397746535, 0.0]
-  - [1.9954162457007735e-05, 0.0]
-  arclength: 12.237069993674003
-  newton_iterations: 2
-- parameter: 13.138973229204922
-  piece: 0
-  frequency_hz: 13.1389732292
-  initial_state: [-0.5745718340065045, -0.1437586453730684, 32.14680701549749, -190.60065310513303]
-  metrics:
-    stroke_amplitude_deg: 38.62815092332412
-    mean_lift_N: 0.018955894130009115
-    mean_lift_gf: 1.9329632575863436
-    mean_drag_N: 0.015063948254723696
-    lift_to_drag: 1.258361606763021
-    lift_coefficient: 1.3961309377100495
-    aero_power_W: 0.06374898092488639
-    damping_power_W: 0.002105249623161121
-    input_power_W: 0.06585740299703627
-    rotation_amplitude_deg: 67.70380286786808
-    alpha_midstroke_deg: 31.761054552270146
-    flip_phase_deg: -25.147011747068557
-    flip_duration: 0.3295
-    floquet_multipliers:
-    - [0.03506572017432604, 0.5041268004639727]
-    - [0.03506572017432604, -0.5041268004639727]
-    - [0.044293015378297815, 0.0]
-    - [1.9559144950255392e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.817148633850531e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.03506572017432604, 0.5041268004639727]
-  - [0.03506572017432604, -0.5041268004639727]
-  - [0.044293015378297815, 0.0]
-  - [1.9559144950255392e-05, 0.0]
-  arclength: 12.3620535725399
-  newton_iterations: 2
-- parameter: 13.31235582138313
-  piece: 0
-  frequency_hz: 13.3123558214
-  initial_state: [-0.5486960628756475, -0.15661516166248193, 29.891932847103845, -183.82452736693915]
-  metrics:
-    stroke_amplitude_deg: 36.561251872958145
-    mean_lift_N: 0.017884738613140407
-    mean_lift_gf: 1.823735792869166
-    mean_drag_N: 0.014740461509581146
-    lift_to_drag: 1.2133092713220353
-    lift_coefficient: 1.4323304296029558
-    aero_power_W: 0.059101053600878396
-    damping_power_W: 0.002018883643723318
-    input_power_W: 0.06112316437171272
-    rotation_amplitude_deg: 67.58384639969684
-    alpha_midstroke_deg: 33.81114594545326
-    flip_phase_deg: -23.943496234498944
-    flip_duration: 0.31725000000000003
-    floquet_multipliers:
-    - [0.01706654639268678, 0.4846418248129657]
-    - [0.01706654639268678, -0.4846418248129657]
-    - [0.049600412528482615, 0.0]
-    - [2.6885196229525502e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.279712109433824e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.01706654639268678, 0.4846418248129657]
-  - [0.01706654639268678, -0.4846418248129657]
-  - [0.049600412528482615, 0.0]
-  - [2.6885196229525502e-05, 0.0]
-  arclength: 12.562027298725333
-  newton_iterations: 3
-- parameter: 13.53993955359969
-  piece: 0
-  frequency_hz: 13.5399395536
-  initial_state: [-0.518531630062445, -0.15715732918985847, 27.134817401637733, -175.94307183640453]
-  metrics:
-    stroke_amplitude_deg: 34.11410371195101
-    mean_lift_N: 0.016506751381040633
-    mean_lift_gf: 1.6832202006842942
-    mean_drag_N: 0.014228157961192223
-    lift_to_drag: 1.160146761517784
-    lift_coefficient: 1.4678199946143442
-    aero_power_W: 0.053339436764436414
-    damping_power_W: 0.001945721637209768
-    input_power_W: 0.05528854079588722
-    rotation_amplitude_deg: 67.44868153524621
-    alpha_midstroke_deg: 36.20902986184297
-    flip_phase_deg: -22.615892049977223
-    flip_duration: 0.29875
-    floquet_multipliers:
-    - [0.003095734554680013, 0.4605434325788675]
-    - [0.003095734554680013, -0.4605434325788675]
-    - [0.03164392851483279, 0.0]
-    - [7.380673305879706e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.117712987807507e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.003095734554680013, 0.4605434325788675]
-  - [0.003095734554680013, -0.4605434325788675]
-  - [0.03164392851483279, 0.0]
-  - [7.380673305879706e-05, 0.0]
-  arclength: 12.821993142766397
-  newton_iterations: 3
-- parameter: 13.831766102232121
-  piece: 0
-  frequency_hz: 13.8317661022
-  initial_state: [-0.4862505369961267, -0.08419226736743328, 23.69456343343592, -167.44004159111262]
-  metrics:
-    stroke_amplitude_deg: 31.338026611177998
-    mean_lift_N: 0.014589630026863412
-    mean_lift_gf: 1.4877282279742228
-    mean_drag_N: 0.013278905845842745
-    lift_to_drag: 1.0987072426175095
-    lift_coefficient: 1.4731883894138782
-    aero_power_W: 0.046039181174111155
-    damping_power_W: 0.0019470707140715926
-    input_power_W: 0.04799016416254056
-    rotation_amplitude_deg: 67.33243544012566
-    alpha_midstroke_deg: 39.46689213855707
-    flip_phase_deg: -22.587895316031165
-    flip_duration: 0.26525
-    floquet_multipliers:
-    - [0.016409569639262357, 0.37734699097312735]
-    - [0.016409569639262357, -0.37734699097312735]
-    - [0.005063760557887518, 0.0]
-    - [0.001476239106292819, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.15224208144275e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.016409569639262357, 0.37734699097312735]
-  - [0.016409569639262357, -0.37734699097312735]
-  - [0.005063760557887518, 0.0]
-  - [0.001476239106292819, 0.0]
-  arclength: 13.15994874001978
-  newton_iterations: 4
-- parameter: 13.906298570928332
-  piece: 0
-  frequency_hz: 13.9062985709
-  initial_state: [-0.4809993518871263, 0.007286747059812723, 22.51063514545035, -164.52746824187042]
-  metrics:
-    stroke_amplitude_deg: 30.68626184453786
-    mean_lift_N: 0.013813824572877546
-    mean_lift_gf: 1.4086180880196137
-    mean_drag_N: 0.012749796893242783
-    lift_to_drag: 1.08345448076892
-    lift_coefficient: 1.4391810616561567
-    aero_power_W: 0.043674339941296804
-    damping_power_W: 0.0020013935857075287
-    input_power_W: 0.04568006704208266
-    rotation_amplitude_deg: 67.33711930697791
-    alpha_midstroke_deg: 40.76695482452648
-    flip_phase_deg: -24.256674634122486
-    flip_duration: 0.246625
-    floquet_multipliers:
-    - [0.5145991625656923, 0.0]
-    - [-0.11085409393319537, 0.2946892697385947]
-    - [-0.11085409393319537, -0.2946892697385947]
-    - [3.0293275801987398e-05, 0.0]
-    stable: true
-    periodicity_residual: 0.0004022615699370021
-  verification: {status: verified, energy_balance_error: 9.486665320207901e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.509400655489699, 0.0]
-  - [-0.11105544852897935, 0.29489381115310825]
-  - [-0.11105544852897935, -0.29489381115310825]
-  - [3.181532439585397e-05, 0.0]
-  arclength: 13.26978430912713
-  newton_iterations: 3
-- parameter: 13.904900046380705
-  piece: 0
-  frequency_hz: 13.9049000464
-  initial_state: [-0.4854483889397409, 0.12339733929522416, 21.858213607230677, -161.42326221730093]
-  metrics:
-    stroke_amplitude_deg: 30.71705725371524
-    mean_lift_N: 0.013323604176108379
-    mean_lift_gf: 1.3586295193678146
-    mean_drag_N: 0.012280378709277083
-    lift_to_drag: 1.0849505940759956
-    lift_coefficient: 1.385604662498426
-    aero_power_W: 0.0427595792835673
-    damping_power_W: 0.0020690772717749076
-    input_power_W: 0.0448334297219593
-    rotation_amplitude_deg: 67.37980127272826
-    alpha_midstroke_deg: 41.49145073563085
-    flip_phase_deg: -26.836747673938618
-    flip_duration: 0.23
-    floquet_multipliers:
-    - [2.224216433355342, 0.0]
-    - [-0.18799871134320847, 0.40854322666211346]
-    - [-0.18799871134320847, -0.40854322666211346]
-    - [4.639460434928596e-06, 0.0]
-    stable: false
-    periodicity_residual: 0.002359789856066384
-  verification: {status: verified, energy_balance_error: 0.00010646445401773303, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.171233739383493, 0.0]
-  - [-0.18813186837391135, 0.4073538382647028]
-  - [-0.18813186837391135, -0.4073538382647028]
-  - [5.005673027523921e-06, 0.0]
-  arclength: 13.341177429046908
-  newton_iterations: 3
-- parameter: 13.851320697136204
-  piece: 0
-  frequency_hz: 13.8513206971
-  initial_state: [-0.49652221796871787, 0.24419466671510975, 21.596097744905602, -157.22510861634242]
-  metrics:
-    stroke_amplitude_deg: 31.230659836619452
-    mean_lift_N: 0.013082077539840893
-    mean_lift_gf: 1.3340006566810167
-    mean_drag_N: 0.011886880783244822
-    lift_to_drag: 1.1005475514048029
-    lift_coefficient: 1.3263086467505212
-    aero_power_W: 0.04300088957215064
-    damping_power_W: 0.0021332283078604147
-    input_power_W: 0.045132040016361265
-    rotation_amplitude_deg: 67.44188133987798
-    alpha_midstroke_deg: 24.55398245715809
-    flip_phase_deg: -29.76455256704442
-    flip_duration: 0.217
-    floquet_multipliers:
-    - [10.575554033949627, 0.0]
-    - [-0.13026310745270445, 0.49955254744883976]
-    - [-0.13026310745270445, -0.49955254744883976]
-    - [8.958163803834429e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.60396571711916e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [10.575554033949627, 0.0]
-  - [-0.13026310745270445, 0.49955254744883976]
-  - [-0.13026310745270445, -0.49955254744883976]
-  - [8.958163803834429e-07, 0.0]
-  arclength: 13.433988484942619
-  newton_iterations: 8
-- parameter: 13.843460404931319
-  piece: 0
-  frequency_hz: 13.8434604049
-  initial_state: [-0.498158409723083, 0.26152265523664703, 21.56567576736783, -156.42983437161024]
-  metrics:
-    stroke_amplitude_deg: 31.31084880033139
-    mean_lift_N: 0.01305424287582712
-    mean_lift_gf: 1.3311623108632529
-    mean_drag_N: 0.011832010769487126
-    lift_to_drag: 1.1032987655396609
-    lift_coefficient: 1.3182119731691249
-    aero_power_W: 0.04307835512936778
-    damping_power_W: 0.0021407112974412812
-    input_power_W: 0.04521699198058299
-    rotation_amplitude_deg: 67.4508922200867
-    alpha_midstroke_deg: 24.447520232617
-    flip_phase_deg: -30.2037589270655
-    flip_duration: 0.21525
-    floquet_multipliers:
-    - [2.5008437427357406, 0.0]
-    - [-0.06286511584398312, 0.5100070601892341]
-    - [-0.06286511584398312, -0.5100070601892341]
-    - [3.989612992286399e-06, 0.0]
-    stable: false
-    periodicity_residual: 0.0010792503945217249
-  verification: {status: verified, energy_balance_error: -4.58775813075603e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.224246493762973, 0.0]
-  - [-0.05575785763471656, 0.5116070067617526]
-  - [-0.05575785763471656, -0.5116070067617526]
-  - [4.582717694625724e-06, 0.0]
-  arclength: 13.447910143326975
-  newton_iterations: 5
-- parameter: 13.843100357334
-  piece: 0
-  frequency_hz: 13.8431003573
-  initial_state: [-0.49832605335467955, 0.2649683047886984, 21.55319333210455, -156.23179077069491]
-  metrics:
-    stroke_amplitude_deg: 31.316768733309978
-    mean_lift_N: 0.013045135925897958
-    mean_lift_gf: 1.3302336604138985
-    mean_drag_N: 0.011820344660386162
-    lift_to_drag: 1.1036172210457171
-    lift_coefficient: 1.3168628766169062
-    aero_power_W: 0.04308343007959849
-    damping_power_W: 0.0021416158348684833
-    input_power_W: 0.045222972475148136
-    rotation_amplitude_deg: 67.45204747311084
-    alpha_midstroke_deg: 24.4444615188727
-    flip_phase_deg: -30.29377788593521
-    flip_duration: 0.21525
-    floquet_multipliers:
-    - [0.9213339577816289, 0.0]
-    - [-0.005667171703767366, 0.5552298145143675]
-    - [-0.005667171703767366, -0.5552298145143675]
-    - [9.360328693376201e-06, 0.0]
-    stable: true
-    periodicity_residual: 0.0005843778944274852
-  verification: {status: verified, energy_balance_error: -4.5849248852004705e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.817661288215273, 0.0]
-  - [0.0016115349299441611, 0.5630931718656397]
-  - [0.0016115349299441611, -0.5630931718656397]
-  - [9.960890587076947e-06, 0.0]
-  arclength: 13.450172412814434
-  newton_iterations: 3
-- parameter: 13.844840867005743
-  piece: 0
-  frequency_hz: 13.844840867
-  initial_state: [-0.4982347903842027, 0.26892716234150454, 21.527118022309, -155.94077999025643]
-  metrics:
-    stroke_amplitude_deg: 31.30539724335219
-    mean_lift_N: 0.013028056428545001
-    mean_lift_gf: 1.328492036377866
-    mean_drag_N: 0.011805537220759242
-    lift_to_drag: 1.103554729016147
-    lift_coefficient: 1.3157634779810148
-    aero_power_W: 0.04306916712193404
-    damping_power_W: 0.002141671155641331
-    input_power_W: 0.04520876650206712
-    rotation_amplitude_deg: 67.4530171248832
-    alpha_midstroke_deg: 24.498322769755728
-    flip_phase_deg: -30.401254864488873
-    flip_duration: 0.21550000000000002
-    floquet_multipliers:
-    - [-0.06096749004106124, 0.6926351866127886]
-    - [-0.06096749004106124, -0.6926351866127886]
-    - [0.13621461211723, 0.0]
-    - [3.7918031178019115e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.582685325317359e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.06096749004106124, 0.6926351866127886]
-  - [-0.06096749004106124, -0.6926351866127886]
-  - [0.13621461211723, 0.0]
-  - [3.7918031178019115e-05, 0.0]
-  arclength: 13.453113363148129
-  newton_iterations: 3
-- parameter: 13.848119666756498
-  piece: 0
-  frequency_hz: 13.8481196668
-  initial_state: [-0.4978761719890195, 0.27095580079836157, 21.50064127729204, -155.7231342202627]
-  metrics:
-    stroke_amplitude_deg: 31.27951554041721
-    mean_lift_N: 0.01301191411684877
-    mean_lift_gf: 1.3268459786827072
-    mean_drag_N: 0.01179638950418899
-    lift_to_drag: 1.1030420886177197
-    lift_coefficient: 1.3156855581480607
-    aero_power_W: 0.04303909218490586
-    damping_power_W: 0.0021406216547725557
-    input_power_W: 0.04517764348559761
-    rotation_amplitude_deg: 67.45220318350944
-    alpha_midstroke_deg: 24.48622733380809
-    flip_phase_deg: -30.460521037404774
-    flip_duration: 0.21575
-    floquet_multipliers:
-    - [-0.11919054635338369, 0.6944061225360412]
-    - [-0.11919054635338369, -0.6944061225360412]
-    - [0.046805786863523824, 0.0]
-    - [0.00011106743412388789, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.5826960440532496e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.11919054635338369, 0.6944061225360412]
-  - [-0.11919054635338369, -0.6944061225360412]
-  - [0.046805786863523824, 0.0]
-  - [0.00011106743412388789, 0.0]
-  arclength: 13.456936598581933
-  newton_iterations: 3
-- parameter: 13.852601412260915
-  piece: 0
-  frequency_hz: 13.8526014123
-  initial_state: [-0.49733733065393004, 0.27223319210439306, 21.47074541972602, -155.5175640952089]
-  metrics:
-    stroke_amplitude_deg: 31.242968258778927
-    mean_lift_N: 0.012994221676831678
-    mean_lift_gf: 1.3250418518894502
-    mean_drag_N: 0.011789007070360107
-    lift_to_drag: 1.1022320708842153
-    lift_coefficient: 1.3161203094335028
-    aero_power_W: 0.04299695387243865
-    damping_power_W: 0.0021388766247889632
-    input_power_W: 0.04513376161827078
-    rotation_amplitude_deg: 67.45035417255013
-    alpha_midstroke_deg: 24.45710556834368
-    flip_phase_deg: -30.5020599314527
-    flip_duration: 0.21600000000000003
-    floquet_multipliers:
-    - [-0.14439574734927224, 0.6858329691982991]
-    - [-0.14439574734927224, -0.6858329691982991]
-    - [0.017566949955219423, 0.0]
-    - [0.00029932762149246004, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.583883289686e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.14439574734927224, 0.6858329691982991]
-  - [-0.14439574734927224, -0.6858329691982991]
-  - [0.017566949955219423, 0.0]
-  - [0.00029932762149246004, 0.0]
-  arclength: 13.461906804645878
-  newton_iterations: 2
-- parameter: 13.859892272047789
-  piece: 0
-  frequency_hz: 13.859892272
-  initial_state: [-0.49642627647267523, 0.2731988690601128, 21.426683500986737, -155.2518168367472]
-  metrics:
-    stroke_amplitude_deg: 31.182793104041956
-    mean_lift_N: 0.012968685379479618
-    mean_lift_gf: 1.3224378742465184
-    mean_drag_N: 0.01178079886579213
-    lift_to_drag: 1.1008324246275651
-    lift_coefficient: 1.3172214364226142
-    aero_power_W: 0.04292749892629476
-    damping_power_W: 0.0021358110795903678
-    input_power_W: 0.045061243191803324
-    rotation_amplitude_deg: 67.44741945454604
-    alpha_midstroke_deg: 24.457977647130015
-    flip_phase_deg: -30.540011061161508
-    flip_duration: 0.21675000000000003
-    floquet_multipliers:
-    - [-0.16148551618491916, 0.674845057151738]
-    - [-0.16148551618491916, -0.674845057151738]
-    - [0.002000239205250218, 0.0013391137034177297]
-    - [0.002000239205250218, -0.0013391137034177297]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.5866778974648394e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.16148551618491916, 0.674845057151738]
-  - [-0.16148551618491916, -0.674845057151738]
-  - [0.002000239205250218, 0.0013391137034177297]
-  - [0.002000239205250218, -0.0013391137034177297]
-  arclength: 13.46985913434819
-  newton_iterations: 2
-- parameter: 13.871634915532288
-  piece: 0
-  frequency_hz: 13.8716349155
-  initial_state: [-0.4949310551267956, 0.2737024464292466, 21.359973432072895, -154.88897240480043]
-  metrics:
-    stroke_amplitude_deg: 31.0855062313754
-    mean_lift_N: 0.012930583851748275
-    mean_lift_gf: 1.3185525996898304
-    mean_drag_N: 0.011771095621059277
-    lift_to_drag: 1.0985029998919214
-    lift_coefficient: 1.3193484680176346
-    aero_power_W: 0.04281465546458573
-    damping_power_W: 0.0021306690913444623
-    input_power_W: 0.04494326077125323
-    rotation_amplitude_deg: 67.44252318573032
-    alpha_midstroke_deg: 24.50629743333334
-    flip_phase_deg: -30.572720140187513
-    flip_duration: 0.21825
-    floquet_multipliers:
-    - [-0.17217949833195156, 0.6654887105651237]
-    - [-0.17217949833195156, -0.6654887105651237]
-    - [-0.0010591537324188783, 0.002253987856505931]
-    - [-0.0010591537324188783, -0.002253987856505931]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.591978066457391e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.17217949833195156, 0.6654887105651237]
-  - [-0.17217949833195156, -0.6654887105651237]
-  - [-0.0010591537324188783, 0.002253987856505931]
-  - [-0.0010591537324188783, -0.002253987856505931]
-  arclength: 13.48258286187189
-  newton_iterations: 2
-- parameter: 13.890481033787154
-  piece: 0
-  frequency_hz: 13.8904810338
-  initial_state: [-0.4925166260217568, 0.27347390463828125, 21.257390400209292, -154.3714685051794]
-  metrics:
-    stroke_amplitude_deg: 30.92969103588566
-    mean_lift_N: 0.012872427115714527
-    mean_lift_gf: 1.3126222630270814
-    mean_drag_N: 0.01175878295063646
-    lift_to_drag: 1.094707434413337
-    lift_coefficient: 1.3230835733779203
-    aero_power_W: 0.042632942193183816
-    damping_power_W: 0.0021222401761480407
-    input_power_W: 0.0447531231177758
-    rotation_amplitude_deg: 67.43412556433493
-    alpha_midstroke_deg: 24.47349765636742
-    flip_phase_deg: -30.596938761366214
-    flip_duration: 0.22025
-    floquet_multipliers:
-    - [-0.1804467854880973, 0.6564917071621841]
-    - [-0.1804467854880973, -0.6564917071621841]
-    - [-0.0022932391286717814, 0.001183209333470424]
-    - [-0.0022932391286717814, -0.001183209333470424]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.6013583245034796e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.1804467854880973, 0.6564917071621841]
-  - [-0.1804467854880973, -0.6564917071621841]
-  - [-0.0022932391286717814, 0.001183209333470424]
-  - [-0.0022932391286717814, -0.001183209333470424]
-  arclength: 13.502940825909809
-  newton_iterations: 2
-- parameter: 13.92069520551789
-  piece: 0
-  frequency_hz: 13.9206952055
-  initial_state: [-0.48866106562028927, 0.27203594683272847, 21.097912331159158, -153.60966096962267]
-  metrics:
-    stroke_amplitude_deg: 30.681944711923315
-    mean_lift_N: 0.012782218736392391
-    mean_lift_gf: 1.303423568332957
-    mean_drag_N: 0.011741914991639955
-    lift_to_drag: 1.0885974515650227
-    lift_coefficient: 1.3293250874121916
-    aero_power_W: 0.04234142628844311
-    damping_power_W: 0.002108607160785055
-    input_power_W: 0.044447981118619966
-    rotation_amplitude_deg: 67.41925821072616
-    alpha_midstroke_deg: 24.559815423052136
-    flip_phase_deg: -30.605277149156215
-    flip_duration: 0.22400000000000003
-    floquet_multipliers:
-    - [-0.1884659190606262, 0.6469135791020694]
-    - [-0.1884659190606262, -0.6469135791020694]
-    - [-0.0026746461353195994, 3.1790525463003715e-05]
-    - [-0.0026746461353195994, -3.1790525463003715e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.617376439941388e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.1884659190606262, 0.6469135791020694]
-  - [-0.1884659190606262, -0.6469135791020694]
-  - [-0.0026746461353195994, 3.1790525463003715e-05]
-  - [-0.0026746461353195994, -3.1790525463003715e-05]
-  arclength: 13.53551356837048
-  newton_iterations: 2
-- parameter: 13.969135085147949
-  piece: 0
-  frequency_hz: 13.9691350851
-  initial_state: [-0.4825659855445933, 0.268500725528951, 20.848748969289108, -152.46872151959838]
-  metrics:
-    stroke_amplitude_deg: 30.291085271110813
-    mean_lift_N: 0.01264104154991871
-    mean_lift_gf: 1.2890275017379746
-    mean_drag_N: 0.011717086490220298
-    lift_to_drag: 1.0788553588359695
-    lift_coefficient: 1.3394506849751637
-    aero_power_W: 0.04187503701158774
-    damping_power_W: 0.0020867750263573602
-    input_power_W: 0.043959770415066046
-    rotation_amplitude_deg: 67.39800128145546
-    alpha_midstroke_deg: 24.51930951124272
-    flip_phase_deg: -30.580461518165038
-    flip_duration: 0.23125
-    floquet_multipliers:
-    - [-0.1981174168380661, 0.6340633046166146]
-    - [-0.1981174168380661, -0.6340633046166146]
-    - [-0.002525883099719004, 0.0013068017751721645]
-    - [-0.002525883099719004, -0.0013068017751721645]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.644298320438563e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.1981174168380661, 0.6340633046166146]
-  - [-0.1981174168380661, -0.6340633046166146]
-  - [-0.002525883099719004, 0.0013068017751721645]
-  - [-0.002525883099719004, -0.0013068017751721645]
-  arclength: 13.587629956307552
-  newton_iterations: 2
-- parameter: 14.04684631171915
-  piece: 0
-  frequency_hz: 14.0468463117
-  initial_state: [-0.4730467577421044, 0.2611640530160157, 20.46011904573539, -150.75488739427365]
-  metrics:
-    stroke_amplitude_deg: 29.68068391619757
-    mean_lift_N: 0.012419542052005869
-    mean_lift_gf: 1.2664408388191553
-    mean_drag_N: 0.011678168523257659
-    lift_to_drag: 1.0634837155562302
-    lift_coefficient: 1.35554108165067
-    aero_power_W: 0.04113148983707978
-    damping_power_W: 0.002052187531002734
-    input_power_W: 0.04318165242618758
-    rotation_amplitude_deg: 67.36285645455416
-    alpha_midstroke_deg: 24.594768702883904
-    flip_phase_deg: -30.481985307120606
-    flip_duration: 0.24775
-    floquet_multipliers:
-    - [-0.2100461694908225, 0.6162482348639012]
-    - [-0.2100461694908225, -0.6162482348639012]
-    - [-0.0015224891564546922, 0.0026684400390410397]
-    - [-0.0015224891564546922, -0.0026684400390410397]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.689357125452409e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.2100461694908225, 0.6162482348639012]
-  - [-0.2100461694908225, -0.6162482348639012]
-  - [-0.0015224891564546922, 0.0026684400390410397]
-  - [-0.0015224891564546922, -0.0026684400390410397]
-  arclength: 13.67101617700687
-  newton_iterations: 2
-- parameter: 14.17167610433725
-  piece: 0
-  frequency_hz: 14.1716761043
-  initial_state: [-0.45840783861377865, 0.2468679747162034, 19.858176424430468, -148.20137017785336]
-  metrics:
-    stroke_amplitude_deg: 28.741279688415553
-    mean_lift_N: 0.012073608612693605
-    mean_lift_gf: 1.231165445151362
-    mean_drag_N: 0.011613623585121541
-    lift_to_drag: 1.0396073649365871
-    lift_coefficient: 1.3806863357770531
-    aero_power_W: 0.03995442143435072
-    damping_power_W: 0.0019983329452052403
-    input_power_W: 0.04195075552090146
-    rotation_amplitude_deg: 67.30706150176654
-    alpha_midstroke_deg: 24.599823389230806
-    flip_phase_deg: -30.219004564487424
-    flip_duration: 0.47150000000000003
-    floquet_multipliers:
-    - [-0.22674924367251126, 0.5900769740310102]
-    - [-0.22674924367251126, -0.5900769740310102]
-    - [0.0012301970398255588, 0.0033804500283597084]
-    - [0.0012301970398255588, -0.0033804500283597084]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.764773910932725e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.22674924367251126, 0.5900769740310102]
-  - [-0.22674924367251126, -0.5900769740310102]
-  - [0.0012301970398255588, 0.0033804500283597084]
-  - [0.0012301970398255588, -0.0033804500283597084]
-  arclength: 13.804434130125776
-  newton_iterations: 2
-- parameter: 14.372610242424237
-  piece: 0
-  frequency_hz: 14.3726102424
-  initial_state: [-0.43642909508711997, 0.22038507539504001, 18.93874830079262, -144.4597841666609]
-  metrics:
-    stroke_amplitude_deg: 27.327665967012756
-    mean_lift_N: 0.011540292376745627
-    mean_lift_gf: 1.1767823239073105
-    mean_drag_N: 0.011500473280114165
-    lift_to_drag: 1.0034623876480209
-    lift_coefficient: 1.4192307260960717
-    aero_power_W: 0.038116758491577765
-    damping_power_W: 0.0019172418975452045
-    input_power_W: 0.040032042799673845
-    rotation_amplitude_deg: 67.21977011931455
-    alpha_midstroke_deg: 24.554117156154263
-    flip_phase_deg: -29.605600628211516
-    flip_duration: 0.47025
-    floquet_multipliers:
-    - [-0.24896350300762238, 0.5549609500652044]
-    - [-0.24896350300762238, -0.5549609500652044]
-    - [0.014208642605989993, 0.0]
-    - [0.0013229546528737938, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.890056345415353e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.24896350300762238, 0.5549609500652044]
-  - [-0.24896350300762238, -0.5549609500652044]
-  - [0.014208642605989993, 0.0]
-  - [0.0013229546528737938, 0.0]
-  arclength: 14.017902855116027
-  newton_iterations: 2
-- parameter: 14.697019592303318
-  piece: 0
-  frequency_hz: 14.6970195923
-  initial_state: [-0.4045796004516303, 0.1751663236064214, 17.569692033031103, -139.08600686560737]
-  metrics:
-    stroke_amplitude_deg: 25.272719176773162
-    mean_lift_N: 0.01074242774011859
-    mean_lift_gf: 1.0954227733342772
-    mean_drag_N: 0.011293545616592739
-    lift_to_drag: 0.9512006330709433
-    lift_coefficient: 1.477244979502382
-    aero_power_W: 0.03533401982291809
-    damping_power_W: 0.0018031964876874533
-    input_power_W: 0.037135325144867795
-    rotation_amplitude_deg: 67.08754197106134
-    alpha_midstroke_deg: 24.588931342825546
-    flip_phase_deg: -28.3180380847585
-    flip_duration: 0.468
-    floquet_multipliers:
-    - [-0.28042876963848107, 0.5085352195095044]
-    - [-0.28042876963848107, -0.5085352195095044]
-    - [0.03756357676438032, 0.0]
-    - [0.0008224933361434129, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.0926327704677013e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.28042876963848107, 0.5085352195095044]
-  - [-0.28042876963848107, -0.5085352195095044]
-  - [0.03756357676438032, 0.0]
-  - [0.0008224933361434129, 0.0]
-  arclength: 14.359452815100429
-  newton_iterations: 2
-- parameter: 15.0
-  piece: 0
-  frequency_hz: 15.0
-  initial_state: [-0.3783446461631756, 0.13538512047285003, 16.40664466969647, -134.604155946189]
-  metrics:
-    stroke_amplitude_deg: 23.574583781156125
-    mean_lift_N: 0.01006825846070522
-    mean_lift_gf: 1.0266766388833313
-    mean_drag_N: 0.011079459049979784
-    lift_to_drag: 0.9087319530030297
-    lift_coefficient: 1.527553188692141
-    aero_power_W: 0.03295695577379012
-    damping_power_W: 0.00171641457581712
-    input_power_W: 0.034671541863865375
-    rotation_amplitude_deg: 66.97531452732596
-    alpha_midstroke_deg: 24.562444154915017
-    flip_phase_deg: -26.96664024328415
-    flip_duration: 0.46599999999999997
-    floquet_multipliers:
-    - [-0.3074262776551697, 0.4720801808591337]
-    - [-0.3074262776551697, -0.4720801808591337]
-    - [0.053903210214031674, 0.0]
-    - [0.000832146670711463, 0.0]
-    stable: true
-    periodicity_residual: 0.00013628862787855688
-  verification: {status: verified, energy_balance_error: -5.273736452340382e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.30764787492150747, 0.4720734329637496]
-  - [-0.30764787492150747, -0.4720734329637496]
-  - [0.053888847885062596, 0.0]
-  - [0.0008183749870919121, 0.0]
-  arclength: 14.676877727622575
-  newton_iterations: 2
 - parameter: 11.983220144056915
   piece: 1
   frequency_hz: 11.9832201441
@@ -9648,8 +8102,2178 @@ orbits:
   - [1.1840614394926013e-06, 0.0]
   arclength: 0.165
   newton_iterations: 5
-- parameter: 11.967255785836688
+- parameter: 12.478737434771455
   piece: 2
+  frequency_hz: 12.4787374348
+  initial_state: [-0.6672659554087872, -0.4863077384895714, 45.67352991844101, -228.15798550358954]
+  metrics:
+    stroke_amplitude_deg: 48.87386208130349
+    mean_lift_N: 0.026149840103511932
+    mean_lift_gf: 2.666541592033154
+    mean_drag_N: 0.01808417384260626
+    lift_to_drag: 1.446006897030761
+    lift_coefficient: 1.3337885881720648
+    aero_power_W: 0.09337557530817327
+    damping_power_W: 0.0023371071103635366
+    input_power_W: 0.09571294271538229
+    rotation_amplitude_deg: 68.1438328785308
+    alpha_midstroke_deg: 24.78340032091356
+    flip_phase_deg: -24.695879375866227
+    flip_duration: 0.18675
+    floquet_multipliers:
+    - [0.18028269045165124, 0.42468682703677735]
+    - [0.18028269045165124, -0.42468682703677735]
+    - [1.7295139854148468e-06, 0.0]
+    - [0.04426765722898681, 0.0]
+    stable: true
+    periodicity_residual: 6.36644699647582e-05
+  verification: {status: verified, energy_balance_error: 2.7195574402177188e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.18098067764387293, 0.4245036053682283]
+  - [0.18098067764387293, -0.4245036053682283]
+  - [0.044201767247055206, 0.0]
+  - [1.774315173973257e-06, 0.0]
+  arclength: 0.0
+  newton_iterations: 3
+- parameter: 12.527731128393
+  piece: 2
+  frequency_hz: 12.5277311284
+  initial_state: [-0.6590545362950662, -0.4805227220811728, 44.481404967624115, -224.74831189858452]
+  metrics:
+    stroke_amplitude_deg: 47.96967693119094
+    mean_lift_N: 0.025635474487572606
+    mean_lift_gf: 2.6140908962359832
+    mean_drag_N: 0.017942650180765813
+    lift_to_drag: 1.428745153547794
+    lift_coefficient: 1.346714376589591
+    aero_power_W: 0.09077029299929495
+    damping_power_W: 0.0022963381706561517
+    input_power_W: 0.09306690389805006
+    rotation_amplitude_deg: 68.09264387174207
+    alpha_midstroke_deg: 24.81939074216175
+    flip_phase_deg: -24.26319688618838
+    flip_duration: 0.19925
+    floquet_multipliers:
+    - [0.17396975061414938, 0.417937812821269]
+    - [0.17396975061414938, -0.417937812821269]
+    - [0.05264285746699776, 0.0]
+    - [1.7627143668165579e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.930452046085337e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.17396975061414938, 0.417937812821269]
+  - [0.17396975061414938, -0.417937812821269]
+  - [0.05264285746699776, 0.0]
+  - [1.7627143668165579e-06, 0.0]
+  arclength: 0.05
+  newton_iterations: 2
+- parameter: 12.606133426426323
+  piece: 2
+  frequency_hz: 12.6061334264
+  initial_state: [-0.6465045664868198, -0.47067803495584715, 42.62114086867006, -219.55917679832146]
+  metrics:
+    stroke_amplitude_deg: 46.57867226768456
+    mean_lift_N: 0.024812770765635213
+    mean_lift_gf: 2.5301984638622987
+    mean_drag_N: 0.01769641965614923
+    lift_to_drag: 1.4021350786068842
+    lift_coefficient: 1.3653683328625559
+    aero_power_W: 0.08669468714888655
+    damping_power_W: 0.0022386474412303486
+    input_power_W: 0.08893362755431893
+    rotation_amplitude_deg: 68.01355964041625
+    alpha_midstroke_deg: 24.850462292182613
+    flip_phase_deg: -23.56098841611656
+    flip_duration: 0.22925
+    floquet_multipliers:
+    - [0.16474574702216196, 0.41016705803636694]
+    - [0.16474574702216196, -0.41016705803636694]
+    - [0.05475173219817636, 0.0]
+    - [2.2824261963364623e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.2941892744613344e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.16474574702216196, 0.41016705803636694]
+  - [0.16474574702216196, -0.41016705803636694]
+  - [0.05475173219817636, 0.0]
+  - [2.2824261963364623e-06, 0.0]
+  arclength: 0.13
+  newton_iterations: 2
+- parameter: 12.731495967988812
+  piece: 2
+  frequency_hz: 12.731495968
+  initial_state: [-0.6279770682125865, -0.4444527958886525, 39.75201501817721, -212.0894472041063]
+  metrics:
+    stroke_amplitude_deg: 44.475544078835426
+    mean_lift_N: 0.023463656134684378
+    mean_lift_gf: 2.392627057627669
+    mean_drag_N: 0.017222560316617116
+    lift_to_drag: 1.3623790948228276
+    lift_coefficient: 1.3883751877273147
+    aero_power_W: 0.0803225168455353
+    damping_power_W: 0.0021710202987532236
+    input_power_W: 0.08249386892815572
+    rotation_amplitude_deg: 67.89961720608927
+    alpha_midstroke_deg: 24.844236827217454
+    flip_phase_deg: -22.589248075307555
+    flip_duration: 0.23675000000000002
+    floquet_multipliers:
+    - [0.1647764444004171, 0.38911183944010125]
+    - [0.1647764444004171, -0.38911183944010125]
+    - [0.03113121059870252, 0.0]
+    - [6.6861341506409674e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.021921525795337e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1647764444004171, 0.38911183944010125]
+  - [0.1647764444004171, -0.38911183944010125]
+  - [0.03113121059870252, 0.0]
+  - [6.6861341506409674e-06, 0.0]
+  arclength: 0.258
+  newton_iterations: 3
+- parameter: 12.812607581551317
+  piece: 2
+  frequency_hz: 12.8126075816
+  initial_state: [-0.6172986409886574, -0.4085836383838087, 37.924329785167, -207.94299363165698]
+  metrics:
+    stroke_amplitude_deg: 43.17750925094983
+    mean_lift_N: 0.02251180799067161
+    mean_lift_gf: 2.295565559153392
+    mean_drag_N: 0.016817266917002385
+    lift_to_drag: 1.3386127544846185
+    lift_coefficient: 1.3955092685389296
+    aero_power_W: 0.0761508431295976
+    damping_power_W: 0.0021515936181140754
+    input_power_W: 0.07830280711142908
+    rotation_amplitude_deg: 67.84062143277602
+    alpha_midstroke_deg: 24.884757255790625
+    flip_phase_deg: -22.289498053390304
+    flip_duration: 0.22775
+    floquet_multipliers:
+    - [0.17467677945729557, 0.35842988738395326]
+    - [0.17467677945729557, -0.35842988738395326]
+    - [0.002154425082037569, 0.0]
+    - [0.0001474285317566921, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.729890677707988e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.17467677945729557, 0.35842988738395326]
+  - [0.17467677945729557, -0.35842988738395326]
+  - [0.002154425082037569, 0.0]
+  - [0.0001474285317566921, 0.0]
+  arclength: 0.34120000000000006
+  newton_iterations: 3
+- parameter: 12.864406846032931
+  piece: 2
+  frequency_hz: 12.864406846
+  initial_state: [-0.6117668521832286, -0.35787117111597205, 36.70199754412067, -205.67076801622505]
+  metrics:
+    stroke_amplitude_deg: 42.36062609016356
+    mean_lift_N: 0.021771718384275003
+    mean_lift_gf: 2.2200974220834846
+    mean_drag_N: 0.016434350939726474
+    lift_to_drag: 1.3247689832183516
+    lift_coefficient: 1.3909163287175734
+    aero_power_W: 0.07325324041929801
+    damping_power_W: 0.00216236464360529
+    input_power_W: 0.07541602248900868
+    rotation_amplitude_deg: 67.81906802209011
+    alpha_midstroke_deg: 24.975981167227978
+    flip_phase_deg: -22.594673058235063
+    flip_duration: 0.21675000000000003
+    floquet_multipliers:
+    - [0.1839581775668117, 0.26516442575835064]
+    - [0.1839581775668117, -0.26516442575835064]
+    - [0.04443124330304798, 0.0]
+    - [1.4059781643024264e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.53497906151842e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1839581775668117, 0.26516442575835064]
+  - [0.1839581775668117, -0.26516442575835064]
+  - [0.04443124330304798, 0.0]
+  - [1.4059781643024264e-05, 0.0]
+  arclength: 0.3952800000000001
+  newton_iterations: 3
+- parameter: 12.880065697179308
+  piece: 2
+  frequency_hz: 12.8800656972
+  initial_state: [-0.6109602806893423, -0.3222635445118257, 36.27258008911623, -205.02019099256643]
+  metrics:
+    stroke_amplitude_deg: 42.109559547574335
+    mean_lift_N: 0.021450069983586662
+    mean_lift_gf: 2.1872984131774524
+    mean_drag_N: 0.01623273034107106
+    lift_to_drag: 1.3214086313819313
+    lift_coefficient: 1.3833871281686176
+    aero_power_W: 0.07219044527450955
+    damping_power_W: 0.0021790615558350906
+    input_power_W: 0.07436995639013612
+    rotation_amplitude_deg: 67.82104725803053
+    alpha_midstroke_deg: 24.99835423425275
+    flip_phase_deg: -23.044342084115414
+    flip_duration: 0.21025
+    floquet_multipliers:
+    - [0.4560390893584043, 0.0]
+    - [0.046592589930911484, 0.22533889984109318]
+    - [0.046592589930911484, -0.22533889984109318]
+    - [2.977877749216198e-06, 0.0]
+    stable: true
+    periodicity_residual: 3.168533916138415e-05
+  verification: {status: verified, energy_balance_error: 6.044911323114805e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.4549954802169355, 0.0]
+  - [0.04675458915926026, 0.22504914871694007]
+  - [0.04675458915926026, -0.22504914871694007]
+  - [3.1357340194918667e-06, 0.0]
+  arclength: 0.41285600000000006
+  newton_iterations: 3
+- parameter: 12.885697727850133
+  piece: 2
+  frequency_hz: 12.8856977279
+  initial_state: [-0.6128024260585927, -0.2603164892006809, 35.96354488089423, -204.54780726788377]
+  metrics:
+    stroke_amplitude_deg: 42.00704732658372
+    mean_lift_N: 0.021101054338625552
+    mean_lift_gf: 2.151708722002473
+    mean_drag_N: 0.01595594179468414
+    lift_to_drag: 1.3224574650714478
+    lift_coefficient: 1.3663329317191941
+    aero_power_W: 0.07137630858005732
+    damping_power_W: 0.002214305320316424
+    input_power_W: 0.07359112236367787
+    rotation_amplitude_deg: 67.84228499910037
+    alpha_midstroke_deg: 25.12027690462743
+    flip_phase_deg: -24.063786446120005
+    flip_duration: 0.2015
+    floquet_multipliers:
+    - [1.2684409519633801, 0.0]
+    - [-0.006704323694362326, 0.3386209882193761]
+    - [-0.006704323694362326, -0.3386209882193761]
+    - [5.824070148884907e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.00030986414363875966
+  verification: {status: verified, energy_balance_error: 6.909302206541088e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.260993521562647, 0.0]
+  - [-0.006739344371079474, 0.33849331045625103]
+  - [-0.006739344371079474, -0.33849331045625103]
+  - [6.000265054877346e-07, 0.0]
+  arclength: 0.42428040000000006
+  newton_iterations: 5
+- parameter: 12.873045930877957
+  piece: 2
+  frequency_hz: 12.8730459309
+  initial_state: [-0.6177879169436856, -0.19159345662910823, 36.0039214082113, -204.23110122462953]
+  metrics:
+    stroke_amplitude_deg: 42.19343377716586
+    mean_lift_N: 0.020906005293673043
+    mean_lift_gf: 2.1318192546560795
+    mean_drag_N: 0.015714608340617265
+    lift_to_drag: 1.33035484184723
+    lift_coefficient: 1.3444084968121546
+    aero_power_W: 0.0714307165866141
+    damping_power_W: 0.0022562041194015155
+    input_power_W: 0.07368890346197696
+    rotation_amplitude_deg: 67.88084167660739
+    alpha_midstroke_deg: 26.123214907058284
+    flip_phase_deg: -25.397278856495447
+    flip_duration: 0.19325
+    floquet_multipliers:
+    - [4.577803248849612, 0.0]
+    - [0.03913434823238428, 0.40909382046560117]
+    - [0.03913434823238428, -0.40909382046560117]
+    - [1.1779410918907108e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6907117193953918e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [4.577803248849612, 0.0]
+  - [0.03913434823238428, 0.40909382046560117]
+  - [0.03913434823238428, -0.40909382046560117]
+  - [1.1779410918907108e-07, 0.0]
+  arclength: 0.43913212000000007
+  newton_iterations: 5
+- parameter: 12.86451010602865
+  piece: 2
+  frequency_hz: 12.864510106
+  initial_state: [-0.6203167274244836, -0.16429307567236956, 36.09330915414446, -204.0534579929548]
+  metrics:
+    stroke_amplitude_deg: 42.32517592019438
+    mean_lift_N: 0.020866241950386926
+    mean_lift_gf: 2.1277645220729737
+    mean_drag_N: 0.015631061048291834
+    lift_to_drag: 1.3349216592476423
+    lift_coefficient: 1.335281282610111
+    aero_power_W: 0.0716492830942545
+    damping_power_W: 0.0022729077762182782
+    input_power_W: 0.07392423154765275
+    rotation_amplitude_deg: 67.89956789131406
+    alpha_midstroke_deg: 26.605893530875345
+    flip_phase_deg: -25.96634363338096
+    flip_duration: 0.19050000000000003
+    floquet_multipliers:
+    - [7.732683310666199, 0.0]
+    - [0.0639633395334146, 0.414783979318401]
+    - [0.0639633395334146, -0.414783979318401]
+    - [5.718100717760345e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.7604983335601665e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [7.732683310666199, 0.0]
+  - [0.0639633395334146, 0.414783979318401]
+  - [0.0639633395334146, -0.414783979318401]
+  - [5.718100717760345e-08, 0.0]
+  arclength: 0.4487857380000001
+  newton_iterations: 9
+- parameter: 12.859347082133867
+  piece: 2
+  frequency_hz: 12.8593470821
+  initial_state: [-0.6218075468208699, -0.14848227184875895, 36.15272965013856, -203.90180515994408]
+  metrics:
+    stroke_amplitude_deg: 42.40652007572874
+    mean_lift_N: 0.020847617818600353
+    mean_lift_gf: 2.125865389159433
+    mean_drag_N: 0.015584128987655394
+    lift_to_drag: 1.3377467444676767
+    lift_coefficient: 1.3300436706115253
+    aero_power_W: 0.07180320385093829
+    damping_power_W: 0.002282193471905913
+    input_power_W: 0.07408746878772808
+    rotation_amplitude_deg: 67.91018486951475
+    alpha_midstroke_deg: 26.950862250953247
+    flip_phase_deg: -26.302328063818223
+    flip_duration: 0.189
+    floquet_multipliers:
+    - [6.366545400489261, 0.0]
+    - [0.08518705166367183, 0.40925814069348954]
+    - [0.08518705166367183, -0.40925814069348954]
+    - [8.574558972728476e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.79597200143915e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [6.366545400489261, 0.0]
+  - [0.08518705166367183, 0.40925814069348954]
+  - [0.08518705166367183, -0.40925814069348954]
+  - [8.574558972728476e-08, 0.0]
+  arclength: 0.4545779088000001
+  newton_iterations: 2
+- parameter: 12.857356254649101
+  piece: 2
+  frequency_hz: 12.8573562546
+  initial_state: [-0.6224233158359006, -0.14105467900514243, 36.17512700311404, -203.7934846195477]
+  metrics:
+    stroke_amplitude_deg: 42.438812732728415
+    mean_lift_N: 0.020836648368973476
+    mean_lift_gf: 2.124746816596236
+    mean_drag_N: 0.01556169746840939
+    lift_to_drag: 1.3389701484219416
+    lift_coefficient: 1.3277326272395333
+    aero_power_W: 0.07186753792899257
+    damping_power_W: 0.0022861044778986137
+    input_power_W: 0.07415572880310235
+    rotation_amplitude_deg: 67.91336865224864
+    alpha_midstroke_deg: 27.04020185484588
+    flip_phase_deg: -26.45983777165376
+    flip_duration: 0.18825000000000003
+    floquet_multipliers:
+    - [3.3690476633939257, 0.0]
+    - [0.10944551277959788, 0.3904213807128109]
+    - [0.10944551277959788, -0.3904213807128109]
+    - [2.170722754953295e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8135334179051616e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.3690476633939257, 0.0]
+  - [0.10944551277959788, 0.3904213807128109]
+  - [0.10944551277959788, -0.3904213807128109]
+  - [2.170722754953295e-07, 0.0]
+  arclength: 0.4568947771200001
+  newton_iterations: 3
+- parameter: 12.85679200628436
+  piece: 2
+  frequency_hz: 12.8567920063
+  initial_state: [-0.6226362655343018, -0.1377334317859541, 36.18038966630426, -203.72534441925154]
+  metrics:
+    stroke_amplitude_deg: 42.4485268782545
+    mean_lift_N: 0.020829672984220764
+    mean_lift_gf: 2.124035525303826
+    mean_drag_N: 0.015551225441848053
+    lift_to_drag: 1.3394232539493967
+    lift_coefficient: 1.326797181882081
+    aero_power_W: 0.07188747903708163
+    damping_power_W: 0.0022875866105158404
+    input_power_W: 0.07417715891902414
+    rotation_amplitude_deg: 67.91635329399719
+    alpha_midstroke_deg: 27.173815033162015
+    flip_phase_deg: -26.529297873798416
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [1.6149260051589986, 0.0]
+    - [0.15591333819332626, 0.3785785646428137]
+    - [0.15591333819332626, -0.3785785646428137]
+    - [3.8461849810007336e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.0011250281597545095
+  verification: {status: verified, energy_balance_error: 2.821989217668227e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.8563156232051514, 0.0]
+  - [0.14572945771637463, 0.3841080825199923]
+  - [0.14572945771637463, -0.3841080825199923]
+  - [3.0747945875748075e-07, 0.0]
+  arclength: 0.4576477593240001
+  newton_iterations: 3
+- parameter: 12.856796042236283
+  piece: 2
+  frequency_hz: 12.8567960422
+  initial_state: [-0.6227758146909762, -0.13338550109775069, 36.1762138869001, -203.59576281985872]
+  metrics:
+    stroke_amplitude_deg: 42.45038986402503
+    mean_lift_N: 0.02081560975399505
+    mean_lift_gf: 2.1226014749170257
+    mean_drag_N: 0.015536433526400342
+    lift_to_drag: 1.339793313479831
+    lift_coefficient: 1.3257841825718033
+    aero_power_W: 0.07189199772303505
+    damping_power_W: 0.0022889570382154173
+    input_power_W: 0.07418305742387184
+    rotation_amplitude_deg: 67.91825342984546
+    alpha_midstroke_deg: 27.251150398113786
+    flip_phase_deg: -26.617693056709708
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [0.2884769010148329, 0.49755018608968904]
+    - [0.2884769010148329, -0.49755018608968904]
+    - [0.2687175532805049, 0.0]
+    - [1.1831839211060483e-06, 0.0]
+    stable: true
+    periodicity_residual: 0.0005164226281940734
+  verification: {status: verified, energy_balance_error: 2.8344243205801853e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.29294258094040426, 0.4701545427943043]
+  - [0.29294258094040426, -0.4701545427943043]
+  - [0.3275024320070467, 0.0]
+  - [1.0333195596324291e-06, 0.0]
+  arclength: 0.4581371977566001
+  newton_iterations: 7
+- parameter: 12.85704686858287
+  piece: 2
+  frequency_hz: 12.8570468686
+  initial_state: [-0.6227650583486108, -0.13224946918143213, 36.171374251887876, -203.54871667399493]
+  metrics:
+    stroke_amplitude_deg: 42.44720161529727
+    mean_lift_N: 0.020810264943587196
+    mean_lift_gf: 2.1220564559342074
+    mean_drag_N: 0.015532199845310589
+    lift_to_drag: 1.3398143953105353
+    lift_coefficient: 1.3255911568683054
+    aero_power_W: 0.07188581075565284
+    damping_power_W: 0.0022891267754404664
+    input_power_W: 0.0741770427816748
+    rotation_amplitude_deg: 67.91735722244978
+    alpha_midstroke_deg: 27.27675568038048
+    flip_phase_deg: -26.63991354712494
+    flip_duration: 0.18775000000000003
+    floquet_multipliers:
+    - [0.26077615939713017, 0.5422461457923953]
+    - [0.26077615939713017, -0.5422461457923953]
+    - [0.18543132559999367, 0.0]
+    - [1.5881085228838722e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8381430460856347e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.26077615939713017, 0.5422461457923953]
+  - [0.26077615939713017, -0.5422461457923953]
+  - [0.18543132559999367, 0.0]
+  - [1.5881085228838722e-06, 0.0]
+  arclength: 0.45843086081616014
+  newton_iterations: 2
+- parameter: 12.857486973192499
+  piece: 2
+  frequency_hz: 12.8574869732
+  initial_state: [-0.6227195001070274, -0.131073107359137, 36.16366632843175, -203.49061604096542]
+  metrics:
+    stroke_amplitude_deg: 42.441219576941975
+    mean_lift_N: 0.020803506426356477
+    mean_lift_gf: 2.121367278974622
+    mean_drag_N: 0.015527536093864475
+    lift_to_drag: 1.3397815532740407
+    lift_coefficient: 1.3254434895531344
+    aero_power_W: 0.07187403486231475
+    damping_power_W: 0.0022891680139226016
+    input_power_W: 0.07416531090703163
+    rotation_amplitude_deg: 67.91838753834372
+    alpha_midstroke_deg: 27.30723428921043
+    flip_phase_deg: -26.662301500533747
+    flip_duration: 0.18775000000000003
+    floquet_multipliers:
+    - [0.21487901848691587, 0.5748897810019253]
+    - [0.21487901848691587, -0.5748897810019253]
+    - [0.10900763915601361, 0.0]
+    - [2.5771781617840573e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8423406691016132e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.21487901848691587, 0.5748897810019253]
+  - [0.21487901848691587, -0.5748897810019253]
+  - [0.10900763915601361, 0.0]
+  - [2.5771781617840573e-06, 0.0]
+  arclength: 0.4589007217114561
+  newton_iterations: 2
+- parameter: 12.858214936823272
+  piece: 2
+  frequency_hz: 12.8582149368
+  initial_state: [-0.6226211321423253, -0.12985590323927454, 36.151573412801945, -203.41646750497634]
+  metrics:
+    stroke_amplitude_deg: 42.43102032717844
+    mean_lift_N: 0.020794671776269348
+    mean_lift_gf: 2.120466395381639
+    mean_drag_N: 0.015522300159814524
+    lift_to_drag: 1.3396643256586673
+    lift_coefficient: 1.3253675348734573
+    aero_power_W: 0.0718536859573284
+    damping_power_W: 0.002289008394097042
+    input_power_W: 0.07414480539928628
+    rotation_amplitude_deg: 67.91875893000929
+    alpha_midstroke_deg: 27.34463121407102
+    flip_phase_deg: -26.684449131394544
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [0.17194856896299138, 0.5851463307355453]
+    - [0.17194856896299138, -0.5851463307355453]
+    - [0.059372118691127095, 0.0]
+    - [4.8465236334247e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8471959019528262e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.17194856896299138, 0.5851463307355453]
+  - [0.17194856896299138, -0.5851463307355453]
+  - [0.059372118691127095, 0.0]
+  - [4.8465236334247e-06, 0.0]
+  arclength: 0.45965249914392975
+  newton_iterations: 2
+- parameter: 12.859394206021657
+  piece: 2
+  frequency_hz: 12.859394206
+  initial_state: [-0.6224395016419333, -0.12860116414309994, 36.13262865564278, -203.3181342537612]
+  metrics:
+    stroke_amplitude_deg: 42.41421277137714
+    mean_lift_N: 0.020782666274309435
+    mean_lift_gf: 2.1192421748822925
+    mean_drag_N: 0.015516257315780302
+    lift_to_drag: 1.3394123242061153
+    lift_coefficient: 1.3254092398103916
+    aero_power_W: 0.07181983935555432
+    damping_power_W: 0.0022885271481733523
+    input_power_W: 0.07411048088051968
+    rotation_amplitude_deg: 67.91703962717104
+    alpha_midstroke_deg: 27.39238111599562
+    flip_phase_deg: -26.705694781351692
+    flip_duration: 0.188
+    floquet_multipliers:
+    - [0.13956817036915697, 0.5833947083744078]
+    - [0.13956817036915697, -0.5833947083744078]
+    - [0.02676339329559091, 0.0]
+    - [1.105518563828562e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8530064396901433e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.13956817036915697, 0.5833947083744078]
+  - [0.13956817036915697, -0.5833947083744078]
+  - [0.02676339329559091, 0.0]
+  - [1.105518563828562e-05, 0.0]
+  arclength: 0.4608553430358875
+  newton_iterations: 2
+- parameter: 12.861289664715919
+  piece: 2
+  frequency_hz: 12.8612896647
+  initial_state: [-0.6221241015738647, -0.12733650130303026, 36.10288452493245, -203.18313223168244]
+  metrics:
+    stroke_amplitude_deg: 42.38688051378576
+    mean_lift_N: 0.020765767170562437
+    mean_lift_gf: 2.1175189458747314
+    mean_drag_N: 0.01550908349448836
+    lift_to_drag: 1.3389422513549691
+    lift_coefficient: 1.325649160275103
+    aero_power_W: 0.07176447508922182
+    damping_power_W: 0.0022875224780455833
+    input_power_W: 0.07405411566294598
+    rotation_amplitude_deg: 67.91725845872244
+    alpha_midstroke_deg: 27.455735408614487
+    flip_phase_deg: -26.724499239248278
+    flip_duration: 0.1885
+    floquet_multipliers:
+    - [0.11649656957136315, 0.5765279133626088]
+    - [0.11649656957136315, -0.5765279133626088]
+    - [0.0077599363049395504, 0.0]
+    - [3.967685902527216e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8601998141711183e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.11649656957136315, 0.5765279133626088]
+  - [0.11649656957136315, -0.5765279133626088]
+  - [0.0077599363049395504, 0.0]
+  - [3.967685902527216e-05, 0.0]
+  arclength: 0.4627798932630199
+  newton_iterations: 2
+- parameter: 12.864326819663535
+  piece: 2
+  frequency_hz: 12.8643268197
+  initial_state: [-0.6215942106537751, -0.12612075214375124, 36.05602440117423, -202.99201896070406]
+  metrics:
+    stroke_amplitude_deg: 42.34278732149342
+    mean_lift_N: 0.020741279567041124
+    mean_lift_gf: 2.115021905241966
+    mean_drag_N: 0.015500316213463467
+    lift_to_drag: 1.3381197700357488
+    lift_coefficient: 1.3262185569662168
+    aero_power_W: 0.07167475682112469
+    damping_power_W: 0.002285667991526584
+    input_power_W: 0.07396254710732109
+    rotation_amplitude_deg: 67.91443606747481
+    alpha_midstroke_deg: 27.542741812185174
+    flip_phase_deg: -26.738040334349858
+    flip_duration: 0.18875000000000003
+    floquet_multipliers:
+    - [0.10056574371854188, 0.5683346965455836]
+    - [0.10056574371854188, -0.5683346965455836]
+    - [-9.760795393761694e-05, 0.0005587384008562124]
+    - [-9.760795393761694e-05, -0.0005587384008562124]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8694180403690904e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.10056574371854188, 0.5683346965455836]
+  - [0.10056574371854188, -0.5683346965455836]
+  - [-9.760795393761694e-05, 0.0005587384008562124]
+  - [-9.760795393761694e-05, -0.0005587384008562124]
+  arclength: 0.46585917362643176
+  newton_iterations: 2
+- parameter: 12.869187533992628
+  piece: 2
+  frequency_hz: 12.869187534
+  initial_state: [-0.6207219969697921, -0.12504635876044043, 35.98193111960595, -202.7138066448392]
+  metrics:
+    stroke_amplitude_deg: 42.27202108974001
+    mean_lift_N: 0.02070487168202102
+    mean_lift_gf: 2.111309334178442
+    mean_drag_N: 0.015489196282496119
+    lift_to_drag: 1.3367298925263786
+    lift_coefficient: 1.3273236420926795
+    aero_power_W: 0.07153012225273786
+    damping_power_W: 0.0022824458053985835
+    input_power_W: 0.07381469517139702
+    rotation_amplitude_deg: 67.9120358490925
+    alpha_midstroke_deg: 27.66615593848628
+    flip_phase_deg: -26.741810201371347
+    flip_duration: 0.18950000000000003
+    floquet_multipliers:
+    - [0.0893937455467236, 0.5606303583868367]
+    - [0.0893937455467236, -0.5606303583868367]
+    - [-0.0003343577140178871, 0.000471848972589765]
+    - [-0.0003343577140178871, -0.000471848972589765]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8816934834434177e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.0893937455467236, 0.5606303583868367]
+  - [0.0893937455467236, -0.5606303583868367]
+  - [-0.0003343577140178871, 0.000471848972589765]
+  - [-0.0003343577140178871, -0.000471848972589765]
+  arclength: 0.47078602220789073
+  newton_iterations: 2
+- parameter: 12.876963852814507
+  piece: 2
+  frequency_hz: 12.8769638528
+  initial_state: [-0.6193045398856394, -0.12424976677346836, 35.86445259440608, -202.29874043823838]
+  metrics:
+    stroke_amplitude_deg: 42.15887000504113
+    mean_lift_N: 0.020649549497982166
+    mean_lift_gf: 2.1056680413782654
+    mean_drag_N: 0.015474407039283045
+    lift_to_drag: 1.334432359544479
+    lift_coefficient: 1.329285524902679
+    aero_power_W: 0.07129779814766109
+    damping_power_W: 0.002277042443857962
+    input_power_W: 0.07357697338889775
+    rotation_amplitude_deg: 67.90600389131484
+    alpha_midstroke_deg: 27.84625731613849
+    flip_phase_deg: -26.72867210683208
+    flip_duration: 0.19050000000000003
+    floquet_multipliers:
+    - [0.08220730235263927, 0.5538283712763874]
+    - [0.08220730235263927, -0.5538283712763874]
+    - [0.002757559608730532, 0.0]
+    - [0.00012793256581320703, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8987294264317956e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.08220730235263927, 0.5538283712763874]
+  - [0.08220730235263927, -0.5538283712763874]
+  - [0.002757559608730532, 0.0]
+  - [0.00012793256581320703, 0.0]
+  arclength: 0.4786689799382251
+  newton_iterations: 2
+- parameter: 12.88940430527337
+  piece: 2
+  frequency_hz: 12.8894043053
+  initial_state: [-0.6170243484639796, -0.12393438147001895, 35.678031949555994, -201.66781103246734]
+  metrics:
+    stroke_amplitude_deg: 41.97858197000931
+    mean_lift_N: 0.02056410267724655
+    mean_lift_gf: 2.096954890533113
+    mean_drag_N: 0.015453705914007744
+    lift_to_drag: 1.330690695919519
+    lift_coefficient: 1.3326040031463144
+    aero_power_W: 0.07092587184745726
+    damping_power_W: 0.002268191277343538
+    input_power_W: 0.07319620287699774
+    rotation_amplitude_deg: 67.896494767342
+    alpha_midstroke_deg: 28.114941876472503
+    flip_phase_deg: -26.687276249400536
+    flip_duration: 0.1925
+    floquet_multipliers:
+    - [0.07646490655797225, 0.5478679954806823]
+    - [0.07646490655797225, -0.5478679954806823]
+    - [0.007911636585514187, 0.0]
+    - [4.7012563327300825e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9233103806481863e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.07646490655797225, 0.5478679954806823]
+  - [0.07646490655797225, -0.5478679954806823]
+  - [0.007911636585514187, 0.0]
+  - [4.7012563327300825e-05, 0.0]
+  arclength: 0.4912817123067601
+  newton_iterations: 2
+- parameter: 12.909308574994819
+  piece: 2
+  frequency_hz: 12.909308575
+  initial_state: [-0.6133943302194619, -0.12441006528578714, 35.382418415436064, -200.69715387716084]
+  metrics:
+    stroke_amplitude_deg: 41.692821555615616
+    mean_lift_N: 0.020430596487590366
+    mean_lift_gf: 2.083341047920581
+    mean_drag_N: 0.015423182505724251
+    lift_to_drag: 1.324668010639674
+    lift_coefficient: 1.3380276240538866
+    aero_power_W: 0.0703324524782057
+    damping_power_W: 0.0022539489791792247
+    input_power_W: 0.07258855003559452
+    rotation_amplitude_deg: 67.87951542653624
+    alpha_midstroke_deg: 28.437905822983762
+    flip_phase_deg: -26.599043064520725
+    flip_duration: 0.196
+    floquet_multipliers:
+    - [0.07038952327293842, 0.5417779843596671]
+    - [0.07038952327293842, -0.5417779843596671]
+    - [0.01347648931797829, 0.0]
+    - [2.97992110968358e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.9599409390819902e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.07038952327293842, 0.5417779843596671]
+  - [0.07038952327293842, -0.5417779843596671]
+  - [0.01347648931797829, 0.0]
+  - [2.97992110968358e-05, 0.0]
+  arclength: 0.5114620840964161
+  newton_iterations: 2
+- parameter: 12.941159599345834
+  piece: 2
+  frequency_hz: 12.9411595993
+  initial_state: [-0.6076690397815058, -0.12619841772825152, 34.91489647017627, -199.19549403414004]
+  metrics:
+    stroke_amplitude_deg: 41.24266751944093
+    mean_lift_N: 0.02022050732910076
+    mean_lift_gf: 2.0619179158123067
+    mean_drag_N: 0.01537602619048789
+    lift_to_drag: 1.3150671752633865
+    lift_coefficient: 1.3466810167861663
+    aero_power_W: 0.0693893844570661
+    damping_power_W: 0.002231403336527798
+    input_power_W: 0.0716229479061407
+    rotation_amplitude_deg: 67.85468361801948
+    alpha_midstroke_deg: 28.97523163644801
+    flip_phase_deg: -26.43196639346983
+    flip_duration: 0.20225
+    floquet_multipliers:
+    - [0.06304311155322168, 0.5346205545153078]
+    - [0.06304311155322168, -0.5346205545153078]
+    - [0.019763170361746976, 0.0]
+    - [2.2748700166690024e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.015950348236943e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.06304311155322168, 0.5346205545153078]
+  - [0.06304311155322168, -0.5346205545153078]
+  - [0.019763170361746976, 0.0]
+  - [2.2748700166690024e-05, 0.0]
+  arclength: 0.5437506789598657
+  newton_iterations: 2
+- parameter: 12.992138064739361
+  piece: 2
+  frequency_hz: 12.9921380647
+  initial_state: [-0.5987380813621965, -0.13019613461418733, 34.179664825270365, -196.8757506114649]
+  metrics:
+    stroke_amplitude_deg: 40.539755046561815
+    mean_lift_N: 0.019888989846313456
+    mean_lift_gf: 2.0281125406039227
+    mean_drag_N: 0.015300066138537998
+    lift_to_drag: 1.2999283575785872
+    lift_coefficient: 1.360196968520381
+    aero_power_W: 0.06789932962829735
+    damping_power_W: 0.002196425373946849
+    input_power_W: 0.07009793035550434
+    rotation_amplitude_deg: 67.81538701975636
+    alpha_midstroke_deg: 29.833084531784017
+    flip_phase_deg: -26.12987433568372
+    flip_duration: 0.21550000000000002
+    floquet_multipliers:
+    - [0.05503279236771674, 0.5250664910112165]
+    - [0.05503279236771674, -0.5250664910112165]
+    - [0.027812946707158715, 0.0]
+    - [2.0589763731930537e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.103305973661171e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.05503279236771674, 0.5250664910112165]
+  - [0.05503279236771674, -0.5250664910112165]
+  - [0.027812946707158715, 0.0]
+  - [2.0589763731930537e-05, 0.0]
+  arclength: 0.5954124307413852
+  newton_iterations: 2
+- parameter: 13.073752014472918
+  piece: 2
+  frequency_hz: 13.0737520145
+  initial_state: [-0.5850293569286035, -0.13766656671513744, 33.03404258038305, -193.32029710138568]
+  metrics:
+    stroke_amplitude_deg: 39.45715387583526
+    mean_lift_N: 0.01936629848015222
+    mean_lift_gf: 1.974812854558103
+    mean_drag_N: 0.015172285381477272
+    lift_to_drag: 1.27642593012356
+    lift_coefficient: 1.380725021985118
+    aero_power_W: 0.06556529802562108
+    damping_power_W: 0.0021438951889639745
+    input_power_W: 0.06771138853479283
+    rotation_amplitude_deg: 67.75271035572315
+    alpha_midstroke_deg: 30.929911131878253
+    flip_phase_deg: -25.596602510655533
+    flip_duration: 0.334
+    floquet_multipliers:
+    - [0.04379530103290402, 0.5128276100244821]
+    - [0.04379530103290402, -0.5128276100244821]
+    - [0.03818821765785343, 0.0]
+    - [1.9553663675927915e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.242172779616174e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.04379530103290402, 0.5128276100244821]
+  - [0.04379530103290402, -0.5128276100244821]
+  - [0.03818821765785343, 0.0]
+  - [1.9553663675927915e-05, 0.0]
+  arclength: 0.6780712335918162
+  newton_iterations: 2
+- parameter: 13.204460549194387
+  piece: 2
+  frequency_hz: 13.2044605492
+  initial_state: [-0.5644756696801162, -0.14934093018131997, 31.276088434043313, -187.9623889194145]
+  metrics:
+    stroke_amplitude_deg: 37.824012920061854
+    mean_lift_N: 0.018546658287047157
+    mean_lift_gf: 1.8912328151863438
+    mean_drag_N: 0.014947151745925254
+    lift_to_drag: 1.2408155481597465
+    lift_coefficient: 1.410592948062252
+    aero_power_W: 0.06195989233269352
+    damping_power_W: 0.002069842441952259
+    input_power_W: 0.06403195682969838
+    rotation_amplitude_deg: 67.65728924403324
+    alpha_midstroke_deg: 32.56727647913637
+    flip_phase_deg: -24.68778287767349
+    flip_duration: 0.32475000000000004
+    floquet_multipliers:
+    - [0.02778100131387791, 0.496639406509346]
+    - [0.02778100131387791, -0.496639406509346]
+    - [0.048152601129601, 0.0]
+    - [2.2010373607762357e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.470228246358291e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.02778100131387791, 0.496639406509346]
+  - [0.02778100131387791, -0.496639406509346]
+  - [0.048152601129601, 0.0]
+  - [2.2010373607762357e-05, 0.0]
+  arclength: 0.8103253181525059
+  newton_iterations: 2
+- parameter: 13.41389626522549
+  piece: 2
+  frequency_hz: 13.4138962652
+  initial_state: [-0.5347207917530122, -0.15990431619217874, 28.636272133394456, -180.16071063215446]
+  metrics:
+    stroke_amplitude_deg: 35.433924249334375
+    mean_lift_N: 0.01726760511249782
+    mean_lift_gf: 1.7608056892514587
+    mean_drag_N: 0.014525165299179214
+    lift_to_drag: 1.1888061000912378
+    lift_coefficient: 1.450094441466784
+    aero_power_W: 0.05648887577679413
+    damping_power_W: 0.001980281983201709
+    input_power_W: 0.058471422581372515
+    rotation_amplitude_deg: 67.52105510317169
+    alpha_midstroke_deg: 34.86673182945734
+    flip_phase_deg: -23.29214417240168
+    flip_duration: 0.30925
+    floquet_multipliers:
+    - [0.0091551870555181, 0.47469897964529567]
+    - [0.0091551870555181, -0.47469897964529567]
+    - [0.04493982658571107, 0.0]
+    - [3.818254705248401e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.873381690900531e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.0091551870555181, 0.47469897964529567]
+  - [0.0091551870555181, -0.47469897964529567]
+  - [0.04493982658571107, 0.0]
+  - [3.818254705248401e-05, 0.0]
+  arclength: 1.0219318534496094
+  newton_iterations: 2
+- parameter: 13.749502897501126
+  piece: 2
+  frequency_hz: 13.7495028975
+  initial_state: [-0.49441626607866285, -0.12187459220953908, 24.699377752833477, -169.73518594468746]
+  metrics:
+    stroke_amplitude_deg: 32.083831063451456
+    mean_lift_N: 0.01518533848643143
+    mean_lift_gf: 1.5484735854171843
+    mean_drag_N: 0.013612418558155884
+    lift_to_drag: 1.115550364658243
+    lift_coefficient: 1.48043932419657
+    aero_power_W: 0.04816921803744779
+    damping_power_W: 0.0019304088263224636
+    input_power_W: 0.05010199356478607
+    rotation_amplitude_deg: 67.35576738895325
+    alpha_midstroke_deg: 38.48024559487533
+    flip_phase_deg: -22.190557187966196
+    flip_duration: 0.277
+    floquet_multipliers:
+    - [0.008015885769822137, 0.4224757936933552]
+    - [0.008015885769822137, -0.4224757936933552]
+    - [-0.001084463965863966, 0.0018942262331167164]
+    - [-0.001084463965863966, -0.0018942262331167164]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.7237661566458925e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.008015885769822137, 0.4224757936933552]
+  - [0.008015885769822137, -0.4224757936933552]
+  - [-0.001084463965863966, 0.0018942262331167164]
+  - [-0.001084463965863966, -0.0018942262331167164]
+  arclength: 1.3605023099249751
+  newton_iterations: 3
+- parameter: 13.858166697485176
+  piece: 2
+  frequency_hz: 13.8581666975
+  initial_state: [-0.48393108615395664, -0.06405232529270394, 23.338426025918853, -166.63700719673616]
+  metrics:
+    stroke_amplitude_deg: 31.10305413201166
+    mean_lift_N: 0.01436552940946652
+    mean_lift_gf: 1.4648763246844254
+    mean_drag_N: 0.013140263496356136
+    lift_to_drag: 1.0932451555062161
+    lift_coefficient: 1.4669542582938444
+    aero_power_W: 0.04529905992998846
+    damping_power_W: 0.00195856875412869
+    input_power_W: 0.04726005255370208
+    rotation_amplitude_deg: 67.32981662615015
+    alpha_midstroke_deg: 39.87492706480728
+    flip_phase_deg: -22.902441040137578
+    flip_duration: 0.26025
+    floquet_multipliers:
+    - [0.012062948699460403, 0.34301763730907986]
+    - [0.012062948699460403, -0.34301763730907986]
+    - [0.04276537600522423, 0.0]
+    - [0.00023187692680518943, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.128791556420373e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.012062948699460403, 0.34301763730907986]
+  - [0.012062948699460403, -0.34301763730907986]
+  - [0.04276537600522423, 0.0]
+  - [0.00023187692680518943, 0.0]
+  arclength: 1.470537708279469
+  newton_iterations: 3
+- parameter: 13.892898828401178
+  piece: 2
+  frequency_hz: 13.8928988284
+  initial_state: [-0.48145116413043104, -0.022381450157223842, 22.794417522066944, -165.3265538540421]
+  metrics:
+    stroke_amplitude_deg: 30.7998619841394
+    mean_lift_N: 0.014008809106724713
+    mean_lift_gf: 1.4285009770640038
+    mean_drag_N: 0.012898003759089227
+    lift_to_drag: 1.0861222688706926
+    lift_coefficient: 1.4515449912665754
+    aero_power_W: 0.04420726516650899
+    damping_power_W: 0.0019835288281817914
+    input_power_W: 0.046193247072490985
+    rotation_amplitude_deg: 67.33136903472598
+    alpha_midstroke_deg: 40.45983893684473
+    flip_phase_deg: -23.660770273525294
+    flip_duration: 0.25175000000000003
+    floquet_multipliers:
+    - [-0.05790751317359287, 0.28624467830617145]
+    - [-0.05790751317359287, -0.28624467830617145]
+    - [0.28387468762024, 0.0]
+    - [5.840644015767274e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.310468424864178e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.05790751317359287, 0.28624467830617145]
+  - [-0.05790751317359287, -0.28624467830617145]
+  - [0.28387468762024, 0.0]
+  - [5.840644015767274e-05, 0.0]
+  arclength: 1.5062992127446795
+  newton_iterations: 3
+- parameter: 13.913436531828735
+  piece: 2
+  frequency_hz: 13.9134365318
+  initial_state: [-0.48161028706210196, 0.04716510201429248, 22.224835249804936, -163.51294684018782]
+  metrics:
+    stroke_amplitude_deg: 30.627672089044104
+    mean_lift_N: 0.013605812729467055
+    mean_lift_gf: 1.3874067830979033
+    mean_drag_N: 0.012573575329569308
+    lift_to_drag: 1.0820957741009618
+    lift_coefficient: 1.4214783850216852
+    aero_power_W: 0.04319587966627884
+    damping_power_W: 0.0020254538002783466
+    input_power_W: 0.04522382907581464
+    rotation_amplitude_deg: 67.34910674376601
+    alpha_midstroke_deg: 41.10183700521568
+    flip_phase_deg: -25.110889565328716
+    flip_duration: 0.24025000000000002
+    floquet_multipliers:
+    - [0.8716925848847492, 0.0]
+    - [-0.1564227123442557, 0.3268054829009688]
+    - [-0.1564227123442557, -0.3268054829009688]
+    - [1.5164715201376362e-05, 0.0]
+    stable: true
+    periodicity_residual: 0.00018018962528846866
+  verification: {status: verified, energy_balance_error: 5.518350189392177e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.865391250495273, 0.0]
+  - [-0.15639502281536521, 0.32690458247281695]
+  - [-0.15639502281536521, -0.32690458247281695]
+  - [1.5560018399417847e-05, 0.0]
+  arclength: 1.5295441906470664
+  newton_iterations: 5
+- parameter: 13.906941917634953
+  piece: 2
+  frequency_hz: 13.9069419176
+  initial_state: [-0.48485739138182177, 0.11443183402077742, 21.894039763458697, -161.69188481111757]
+  metrics:
+    stroke_amplitude_deg: 30.696254104178454
+    mean_lift_N: 0.013350916931370256
+    mean_lift_gf: 1.361414645303978
+    mean_drag_N: 0.012313174436090863
+    lift_to_drag: 1.0842790379252396
+    lift_coefficient: 1.389919412701147
+    aero_power_W: 0.04278999920279764
+    damping_power_W: 0.002064237096906886
+    input_power_W: 0.044856787091385214
+    rotation_amplitude_deg: 67.37587420560511
+    alpha_midstroke_deg: 41.46816327700779
+    flip_phase_deg: -26.63083424376836
+    flip_duration: 0.23125
+    floquet_multipliers:
+    - [1.9604655514624953, 0.0]
+    - [-0.18760044897211964, 0.3983436123994692]
+    - [-0.18760044897211964, -0.3983436123994692]
+    - [5.374167839691601e-06, 0.0]
+    stable: false
+    periodicity_residual: 0.0009226206112714707
+  verification: {status: verified, energy_balance_error: 5.686523369338167e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.9363600604247375, 0.0]
+  - [-0.1878870621560335, 0.3981551631493574]
+  - [-0.1878870621560335, -0.3981551631493574]
+  - [5.527770114656269e-06, 0.0]
+  arclength: 1.537098808465342
+  newton_iterations: 4
+- parameter: 13.898285782876632
+  piece: 2
+  frequency_hz: 13.8982857829
+  initial_state: [-0.4870142401052928, 0.1445208252866561, 21.791219547804513, -160.7875859631025]
+  metrics:
+    stroke_amplitude_deg: 30.779543587717054
+    mean_lift_N: 0.013266463710510667
+    mean_lift_gf: 1.352802813449105
+    mean_drag_N: 0.012207317953527934
+    lift_to_drag: 1.086763182626585
+    lift_coefficient: 1.375374341596986
+    aero_power_W: 0.04273608124814118
+    damping_power_W: 0.0020808866640626192
+    input_power_W: 0.04481955719629412
+    rotation_amplitude_deg: 67.38948023548032
+    alpha_midstroke_deg: 41.57106581257749
+    flip_phase_deg: -27.335290451486955
+    flip_duration: 0.2275
+    floquet_multipliers:
+    - [2.8815967853764537, 0.0]
+    - [-0.18602059122939857, 0.42959305028689976]
+    - [-0.18602059122939857, -0.42959305028689976]
+    - [3.463783987253329e-06, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.777130012641584e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.8815967853764537, 0.0]
+  - [-0.18602059122939857, 0.42959305028689976]
+  - [-0.18602059122939857, -0.42959305028689976]
+  - [3.463783987253329e-06, 0.0]
+  arclength: 1.5469198116291005
+  newton_iterations: 5
+- parameter: 13.886466559561017
+  piece: 2
+  frequency_hz: 13.8864665596
+  initial_state: [-0.4895976989987976, 0.17528799226552766, 21.709083562764118, -159.7888480435464]
+  metrics:
+    stroke_amplitude_deg: 30.8925822939594
+    mean_lift_N: 0.013195434560394726
+    mean_lift_gf: 1.3455598558523783
+    mean_drag_N: 0.012103898469352024
+    lift_to_drag: 1.090180539254072
+    lift_coefficient: 1.360330196454264
+    aero_power_W: 0.04274884095089579
+    damping_power_W: 0.0020974977329254276
+    input_power_W: 0.04484898295526226
+    rotation_amplitude_deg: 67.40525263174895
+    alpha_midstroke_deg: 41.63974010968735
+    flip_phase_deg: -28.069305282366244
+    flip_duration: 0.22412500000000002
+    floquet_multipliers:
+    - [4.566145085964559, 0.0]
+    - [-0.17620665415625764, 0.45691377701595054]
+    - [-0.17620665415625764, -0.45691377701595054]
+    - [2.0140371555417092e-06, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.895945162640211e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [4.566145085964559, 0.0]
+  - [-0.17620665415625764, 0.45691377701595054]
+  - [-0.17620665415625764, -0.45691377701595054]
+  - [2.0140371555417092e-06, 0.0]
+  arclength: 1.5596871157419865
+  newton_iterations: 3
+- parameter: 13.870779168517913
+  piece: 2
+  frequency_hz: 13.8707791685
+  initial_state: [-0.4927248899811633, 0.20787914672692154, 21.648649690785735, -158.6475077200269]
+  metrics:
+    stroke_amplitude_deg: 31.04150147576216
+    mean_lift_N: 0.013135721599319446
+    mean_lift_gf: 1.33947082839904
+    mean_drag_N: 0.01200043151101623
+    lift_to_drag: 1.094604105465794
+    lift_coefficient: 1.3442478534173203
+    aero_power_W: 0.04284229525608012
+    damping_power_W: 0.0021149065521267945
+    input_power_W: 0.04495583489163112
+    rotation_amplitude_deg: 67.42237517957402
+    alpha_midstroke_deg: 41.68632927811076
+    flip_phase_deg: -28.865405499788466
+    flip_duration: 0.2205
+    floquet_multipliers:
+    - [7.970678189552888, 0.0]
+    - [-0.15823054517798818, 0.47638032456778506]
+    - [-0.15823054517798818, -0.47638032456778506]
+    - [1.1991625169450466e-06, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.040576554932869e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [7.970678189552888, 0.0]
+  - [-0.15823054517798818, 0.47638032456778506]
+  - [-0.15823054517798818, -0.47638032456778506]
+  - [1.1991625169450466e-06, 0.0]
+  arclength: 1.5762846110887383
+  newton_iterations: 6
+- parameter: 13.854904708514656
+  piece: 2
+  frequency_hz: 13.8549047085
+  initial_state: [-0.49583133937274093, 0.23769792261130795, 21.604090708410602, -157.49279167607392]
+  metrics:
+    stroke_amplitude_deg: 31.195664069743195
+    mean_lift_N: 0.013090905791222506
+    mean_lift_gf: 1.3349008877876243
+    mean_drag_N: 0.011906785065230649
+    lift_to_drag: 1.0994492400345448
+    lift_coefficient: 1.329495012265626
+    aero_power_W: 0.04296680727543596
+    damping_power_W: 0.0021300263329953003
+    input_power_W: 0.04509547397279858
+    rotation_amplitude_deg: 67.43884199090526
+    alpha_midstroke_deg: 24.467249397225636
+    flip_phase_deg: -29.60176036411396
+    flip_duration: 0.2175
+    floquet_multipliers:
+    - [11.277577682889426, 0.0]
+    - [-0.13789670571797302, 0.4964964227555782]
+    - [-0.13789670571797302, -0.4964964227555782]
+    - [8.570910721172415e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.0150157275209486e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [11.277577682889426, 0.0]
+  - [-0.13789670571797302, 0.4964964227555782]
+  - [-0.13789670571797302, -0.4964964227555782]
+  - [8.570910721172415e-07, 0.0]
+  arclength: 1.59288210643549
+  newton_iterations: 5
+- parameter: 13.844621302719816
+  piece: 2
+  frequency_hz: 13.8446213027
+  initial_state: [-0.49788958598924254, 0.25805164971079286, 21.5732972919775, -156.6049158387647]
+  metrics:
+    stroke_amplitude_deg: 31.298399490077134
+    mean_lift_N: 0.013060993597679623
+    mean_lift_gf: 1.3318506929154832
+    mean_drag_N: 0.01184299441859233
+    lift_to_drag: 1.1028455419328034
+    lift_coefficient: 1.3197217279556108
+    aero_power_W: 0.04306405491546573
+    damping_power_W: 0.0021394131252528603
+    input_power_W: 0.04520212011152731
+    rotation_amplitude_deg: 67.44951775990846
+    alpha_midstroke_deg: 24.461428075080025
+    flip_phase_deg: -30.11374288893063
+    flip_duration: 0.21550000000000002
+    floquet_multipliers:
+    - [4.39771160855208, 0.0]
+    - [-0.09122422223880608, 0.5023450180543527]
+    - [-0.09122422223880608, -0.5023450180543527]
+    - [2.2830893286893176e-06, 0.0]
+    stable: false
+    periodicity_residual: 0.0009394144608735393
+  verification: {status: verified, energy_balance_error: -2.9820043572212874e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [4.09185322071566, 0.0]
+  - [-0.08874063565785387, 0.5050070778527721]
+  - [-0.08874063565785387, -0.5050070778527721]
+  - [2.4317196932607795e-06, 0.0]
+  arclength: 1.6036704784108788
+  newton_iterations: 4
+- parameter: 13.84315707145213
+  piece: 2
+  frequency_hz: 13.8431570715
+  initial_state: [-0.49832238303707255, 0.2648503748355649, 21.552763544909315, -156.2377706437961]
+  metrics:
+    stroke_amplitude_deg: 31.316459614232528
+    mean_lift_N: 0.013045269662435884
+    mean_lift_gf: 1.3302472977454975
+    mean_drag_N: 0.011820447506950126
+    lift_to_drag: 1.1036189327659205
+    lift_coefficient: 1.3168915838513535
+    aero_power_W: 0.043080713269696605
+    damping_power_W: 0.0021415516807280445
+    input_power_W: 0.04522092142047328
+    rotation_amplitude_deg: 67.45182267688357
+    alpha_midstroke_deg: 24.439606069915474
+    flip_phase_deg: -30.289866205247826
+    flip_duration: 0.21525
+    floquet_multipliers:
+    - [0.9238351500820057, 0.0]
+    - [-0.0057038799921200235, 0.5549243830905054]
+    - [-0.0057038799921200235, -0.5549243830905054]
+    - [9.346943110033444e-06, 0.0]
+    stable: true
+    periodicity_residual: 0.0003414179826790885
+  verification: {status: verified, energy_balance_error: -2.9710362132575132e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.8517264926816153, 0.0]
+  - [-0.0040737709810537495, 0.5632506983441192]
+  - [-0.0040737709810537495, -0.5632506983441192]
+  - [9.857528523803052e-06, 0.0]
+  arclength: 1.6054235888568795
+  newton_iterations: 8
+- parameter: 13.844673825310759
+  piece: 2
+  frequency_hz: 13.8446738253
+  initial_state: [-0.4982612302265978, 0.26868987746849443, 21.528270152108988, -155.96090533328385]
+  metrics:
+    stroke_amplitude_deg: 31.307011191700884
+    mean_lift_N: 0.01302916263431292
+    mean_lift_gf: 1.3286048379735098
+    mean_drag_N: 0.011806205951307703
+    lift_to_drag: 1.1035859181221346
+    lift_coefficient: 1.3157712795910603
+    aero_power_W: 0.04306803986850749
+    damping_power_W: 0.002141683609664517
+    input_power_W: 0.04520838277389068
+    rotation_amplitude_deg: 67.45284402085879
+    alpha_midstroke_deg: 24.48439542945333
+    flip_phase_deg: -30.393560066090156
+    flip_duration: 0.21550000000000002
+    floquet_multipliers:
+    - [-0.058952306008188404, 0.6891174012519761]
+    - [-0.058952306008188404, -0.6891174012519761]
+    - [0.15424881492656206, 0.0]
+    - [3.6762483516477593e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.9656099136169887e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.058952306008188404, 0.6891174012519761]
+  - [-0.058952306008188404, -0.6891174012519761]
+  - [0.15424881492656206, 0.0]
+  - [3.6762483516477593e-05, 0.0]
+  arclength: 1.60647545512448
+  newton_iterations: 3
+- parameter: 13.84602131403183
+  piece: 2
+  frequency_hz: 13.846021314
+  initial_state: [-0.4981267464558105, 0.26984403824058395, 21.51598513399731, -155.85202557106768]
+  metrics:
+    stroke_amplitude_deg: 31.296692088765184
+    mean_lift_N: 0.013021554367661557
+    mean_lift_gf: 1.3278290106878043
+    mean_drag_N: 0.011801346296942752
+    lift_to_drag: 1.1033956669024203
+    lift_coefficient: 1.3156141439272797
+    aero_power_W: 0.043055688849189186
+    damping_power_W: 0.002141319846062908
+    input_power_W: 0.045195668961718505
+    rotation_amplitude_deg: 67.45168394852931
+    alpha_midstroke_deg: 24.559416454910544
+    flip_phase_deg: -30.42626186622651
+    flip_duration: 0.21550000000000002
+    floquet_multipliers:
+    - [-0.09377939174948081, 0.6958769579285984]
+    - [-0.09377939174948081, -0.6958769579285984]
+    - [0.08871398866827293, 0.0]
+    - [6.253661301291957e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.964296279637008e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.09377939174948081, 0.6958769579285984]
+  - [-0.09377939174948081, -0.6958769579285984]
+  - [0.08871398866827293, 0.0]
+  - [6.253661301291957e-05, 0.0]
+  arclength: 1.6078428812723604
+  newton_iterations: 4
+- parameter: 13.847781789137391
+  piece: 2
+  frequency_hz: 13.8477817891
+  initial_state: [-0.49793156787305626, 0.2708041883981556, 21.502238657822044, -155.74319809634588]
+  metrics:
+    stroke_amplitude_deg: 31.282739541452138
+    mean_lift_N: 0.013013232208624517
+    mean_lift_gf: 1.3269803866380994
+    mean_drag_N: 0.011796880494639811
+    lift_to_drag: 1.1031079118363014
+    lift_coefficient: 1.315611830757878
+    aero_power_W: 0.04303926406604414
+    damping_power_W: 0.0021407292809436347
+    input_power_W: 0.04517865450574099
+    rotation_amplitude_deg: 67.45202091318676
+    alpha_midstroke_deg: 24.47352454007431
+    flip_phase_deg: -30.454577454572643
+    flip_duration: 0.21575
+    floquet_multipliers:
+    - [-0.11759769870425028, 0.6938416005108903]
+    - [-0.11759769870425028, -0.6938416005108903]
+    - [0.05241610968850052, 0.0]
+    - [0.00010534689515292272, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.9634376265417086e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.11759769870425028, 0.6938416005108903]
+  - [-0.11759769870425028, -0.6938416005108903]
+  - [0.05241610968850052, 0.0]
+  - [0.00010534689515292272, 0.0]
+  arclength: 1.6096205352646051
+  newton_iterations: 2
+- parameter: 13.850604935743952
+  piece: 2
+  frequency_hz: 13.8506049357
+  initial_state: [-0.4975991754514091, 0.2717826574658722, 21.482564076322316, -155.60307659374334]
+  metrics:
+    stroke_amplitude_deg: 31.25991210693013
+    mean_lift_N: 0.013001551944204968
+    mean_lift_gf: 1.325789331138051
+    mean_drag_N: 0.01179164946429936
+    lift_to_drag: 1.10260672042268
+    lift_coefficient: 1.3158148320104432
+    aero_power_W: 0.04301262589763709
+    damping_power_W: 0.0021396654693054866
+    input_power_W: 0.04515095356986199
+    rotation_amplitude_deg: 67.45007518861433
+    alpha_midstroke_deg: 24.563212511153434
+    flip_phase_deg: -30.485171036871918
+    flip_duration: 0.21600000000000003
+    floquet_multipliers:
+    - [-0.13783699056249304, 0.68805653412725]
+    - [-0.13783699056249304, -0.68805653412725]
+    - [0.027036373130823677, 0.0]
+    - [0.00020886301736013795, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.96294313809685e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.13783699056249304, 0.68805653412725]
+  - [-0.13783699056249304, -0.68805653412725]
+  - [0.027036373130823677, 0.0]
+  - [0.00020886301736013795, 0.0]
+  arclength: 1.6124647816521966
+  newton_iterations: 2
+- parameter: 13.855126892230345
+  piece: 2
+  frequency_hz: 13.8551268922
+  initial_state: [-0.49704473358463147, 0.2726975797061672, 21.45380854490048, -155.41875062094797]
+  metrics:
+    stroke_amplitude_deg: 31.222841487704127
+    mean_lift_N: 0.01298476642186545
+    mean_lift_gf: 1.32407768421076
+    mean_drag_N: 0.011785498841208079
+    lift_to_drag: 1.1017578972952866
+    lift_coefficient: 1.316378708050146
+    aero_power_W: 0.04296959152143647
+    damping_power_W: 0.0021378274985064867
+    input_power_W: 0.04510608244438105
+    rotation_amplitude_deg: 67.44921360660926
+    alpha_midstroke_deg: 24.518148670424267
+    flip_phase_deg: -30.516948028123576
+    flip_duration: 0.2165
+    floquet_multipliers:
+    - [-0.15301563504385765, 0.6803589116844203]
+    - [-0.15301563504385765, -0.6803589116844203]
+    - [0.0105811707176966, 0.0]
+    - [0.0005430632773524243, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.9631825454029146e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.15301563504385765, 0.6803589116844203]
+  - [-0.15301563504385765, -0.6803589116844203]
+  - [0.0105811707176966, 0.0]
+  - [0.0005430632773524243, 0.0]
+  arclength: 1.617015575872343
+  newton_iterations: 2
+- parameter: 13.86236562060761
+  piece: 2
+  frequency_hz: 13.8623656206
+  initial_state: [-0.4961340061003978, 0.2734237184538266, 21.410940060972916, -155.16928692754405]
+  metrics:
+    stroke_amplitude_deg: 31.16301635151332
+    mean_lift_N: 0.012960074434391535
+    mean_lift_gf: 1.3215598022149802
+    mean_drag_N: 0.011778148111632785
+    lift_to_drag: 1.1003490796308981
+    lift_coefficient: 1.31754784043789
+    aero_power_W: 0.042900315959397084
+    damping_power_W: 0.0021347374932795347
+    input_power_W: 0.04503371831866374
+    rotation_amplitude_deg: 67.4463093695241
+    alpha_midstroke_deg: 24.506754249074955
+    flip_phase_deg: -30.548272462444352
+    flip_duration: 0.21725000000000003
+    floquet_multipliers:
+    - [-0.1640531458570444, 0.6724623509336244]
+    - [-0.1640531458570444, -0.6724623509336244]
+    - [0.00103865076256142, 0.0021713604963344004]
+    - [0.00103865076256142, -0.0021713604963344004]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.9647430030749433e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.1640531458570444, 0.6724623509336244]
+  - [-0.1640531458570444, -0.6724623509336244]
+  - [0.00103865076256142, 0.0021713604963344004]
+  - [0.00103865076256142, -0.0021713604963344004]
+  arclength: 1.624296846624577
+  newton_iterations: 2
+- parameter: 13.87395016646669
+  piece: 2
+  frequency_hz: 13.8739501665
+  initial_state: [-0.4946551578161472, 0.2737696812534358, 21.345951331288532, -154.8206677223735]
+  metrics:
+    stroke_amplitude_deg: 31.066970020711498
+    mean_lift_N: 0.01292296753710224
+    mean_lift_gf: 1.31777595173706
+    mean_drag_N: 0.011769065666282465
+    lift_to_drag: 1.0980453252228528
+    lift_coefficient: 1.3197047121356695
+    aero_power_W: 0.042789169366820444
+    damping_power_W: 0.002129637954548466
+    input_power_W: 0.044917473919447046
+    rotation_amplitude_deg: 67.44072360460767
+    alpha_midstroke_deg: 24.545313943080647
+    flip_phase_deg: -30.576689793561375
+    flip_duration: 0.21850000000000003
+    floquet_multipliers:
+    - [-0.17270392434697812, 0.6647995626340554]
+    - [-0.17270392434697812, -0.6647995626340554]
+    - [-0.0012468873433012049, 0.0020962667957538155]
+    - [-0.0012468873433012049, -0.0020962667957538155]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.968559461414962e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.17270392434697812, 0.6647995626340554]
+  - [-0.17270392434697812, -0.6647995626340554]
+  - [-0.0012468873433012049, 0.0020962667957538155]
+  - [-0.0012468873433012049, -0.0020962667957538155]
+  arclength: 1.6359468798281518
+  newton_iterations: 2
+- parameter: 13.892487714008281
+  piece: 2
+  frequency_hz: 13.892487714
+  initial_state: [-0.49227805326689617, 0.27345355277434935, 21.245572772870215, -154.31727652402495]
+  metrics:
+    stroke_amplitude_deg: 30.913712667813645
+    mean_lift_N: 0.012866052301114811
+    mean_lift_gf: 1.3119722128468754
+    mean_drag_N: 0.011757219295631147
+    lift_to_drag: 1.094310821088086
+    lift_coefficient: 1.3234133427012296
+    aero_power_W: 0.04261063322273241
+    damping_power_W: 0.00212133460573619
+    input_power_W: 0.04473063660680547
+    rotation_amplitude_deg: 67.43304490612499
+    alpha_midstroke_deg: 24.50349594717816
+    flip_phase_deg: -30.598167170125855
+    flip_duration: 0.2205
+    floquet_multipliers:
+    - [-0.1804590377487919, 0.6564193920408313]
+    - [-0.1804590377487919, -0.6564193920408313]
+    - [-0.0023053393507530737, 0.0010738455135146706]
+    - [-0.0023053393507530737, -0.0010738455135146706]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.976084768994703e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.1804590377487919, 0.6564193920408313]
+  - [-0.1804590377487919, -0.6564193920408313]
+  - [-0.0023053393507530737, 0.0010738455135146706]
+  - [-0.0023053393507530737, -0.0010738455135146706]
+  arclength: 1.6545869329538712
+  newton_iterations: 2
+- parameter: 13.922150651628796
+  piece: 2
+  frequency_hz: 13.9221506516
+  initial_state: [-0.48848815418160774, 0.2719849637810709, 21.089413516607785, -153.57255589421482]
+  metrics:
+    stroke_amplitude_deg: 30.670475559305817
+    mean_lift_N: 0.01277772429430555
+    mean_lift_gf: 1.3029652627865325
+    mean_drag_N: 0.01174079327815028
+    lift_to_drag: 1.088318650332172
+    lift_coefficient: 1.3295736711855626
+    aero_power_W: 0.042324943186721906
+    damping_power_W: 0.0021079465272683885
+    input_power_W: 0.04443156131154894
+    rotation_amplitude_deg: 67.41899295915671
+    alpha_midstroke_deg: 24.579594848543156
+    flip_phase_deg: -30.60497924631771
+    flip_duration: 0.22450000000000003
+    floquet_multipliers:
+    - [-0.18823231370149227, 0.6468511956409327]
+    - [-0.18823231370149227, -0.6468511956409327]
+    - [-0.0026589500159259786, 6.389547007559948e-05]
+    - [-0.0026589500159259786, -6.389547007559948e-05]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.9897721397605977e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.18823231370149227, 0.6468511956409327]
+  - [-0.18823231370149227, -0.6468511956409327]
+  - [-0.0026589500159259786, 6.389547007559948e-05]
+  - [-0.0026589500159259786, -6.389547007559948e-05]
+  arclength: 1.6844110179550222
+  newton_iterations: 2
+- parameter: 13.969617326482679
+  piece: 2
+  frequency_hz: 13.9696173265
+  initial_state: [-0.4825147155878417, 0.2684908277127476, 20.845560058999254, -152.4563070574046]
+  metrics:
+    stroke_amplitude_deg: 30.28752413231844
+    mean_lift_N: 0.012639523778085398
+    mean_lift_gf: 1.2888727320833717
+    mean_drag_N: 0.011716509342533321
+    lift_to_drag: 1.0787789612560923
+    lift_coefficient: 1.339512334360916
+    aero_power_W: 0.041868274527165024
+    damping_power_W: 0.0020865547168489687
+    input_power_W: 0.04395350460671104
+    rotation_amplitude_deg: 67.39753503430245
+    alpha_midstroke_deg: 24.525425552687583
+    flip_phase_deg: -30.5799683868367
+    flip_duration: 0.23125
+    floquet_multipliers:
+    - [-0.1977838437542904, 0.6339807150973883]
+    - [-0.1977838437542904, -0.6339807150973883]
+    - [-0.0025300635092643108, 0.0013286114071419423]
+    - [-0.0025300635092643108, -0.0013286114071419423]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.01372396764552e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.1977838437542904, 0.6339807150973883]
+  - [-0.1977838437542904, -0.6339807150973883]
+  - [-0.0025300635092643108, 0.0013286114071419423]
+  - [-0.0025300635092643108, -0.0013286114071419423]
+  arclength: 1.732129553956864
+  newton_iterations: 2
+- parameter: 14.045577969520055
+  piece: 2
+  frequency_hz: 14.0455779695
+  initial_state: [-0.4732064724585751, 0.26132470585871753, 20.465684977889516, -150.7805819081454]
+  metrics:
+    stroke_amplitude_deg: 29.6907313608664
+    mean_lift_N: 0.012423048331716759
+    mean_lift_gf: 1.2667983798459983
+    mean_drag_N: 0.011678496956437192
+    lift_to_drag: 1.0637540411284836
+    lift_coefficient: 1.3552509645318476
+    aero_power_W: 0.041141632146974576
+    damping_power_W: 0.0020527426602264605
+    input_power_W: 0.0431930551351452
+    rotation_amplitude_deg: 67.36325163316046
+    alpha_midstroke_deg: 24.582688454709352
+    flip_phase_deg: -30.48402454643855
+    flip_duration: 0.24750000000000003
+    floquet_multipliers:
+    - [-0.21006735746069743, 0.6161095001617374]
+    - [-0.21006735746069743, -0.6161095001617374]
+    - [-0.0015948661921179382, 0.002701265139214004]
+    - [-0.0015948661921179382, -0.002701265139214004]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.055287595900728e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.21006735746069743, 0.6161095001617374]
+  - [-0.21006735746069743, -0.6161095001617374]
+  - [-0.0015948661921179382, 0.002701265139214004]
+  - [-0.0015948661921179382, -0.002701265139214004]
+  arclength: 1.8084792115598107
+  newton_iterations: 2
+- parameter: 14.16714942870886
+  piece: 2
+  frequency_hz: 14.1671494287
+  initial_state: [-0.45893513773994027, 0.2474671252003156, 19.878690544537562, -148.28874124916803]
+  metrics:
+    stroke_amplitude_deg: 28.774834154154448
+    mean_lift_N: 0.012085778428413931
+    mean_lift_gf: 1.232406420991259
+    mean_drag_N: 0.011615719298051337
+    lift_to_drag: 1.0404675008323807
+    lift_coefficient: 1.379737891249082
+    aero_power_W: 0.039994394169277095
+    damping_power_W: 0.002000244398850323
+    input_power_W: 0.04199332523580196
+    rotation_amplitude_deg: 67.3086496930452
+    alpha_midstroke_deg: 24.56058790882558
+    flip_phase_deg: -30.230483622628288
+    flip_duration: 0.47150000000000003
+    floquet_multipliers:
+    - [-0.22685013580010363, 0.5903568882628695]
+    - [-0.22685013580010363, -0.5903568882628695]
+    - [0.001033814742483625, 0.0033967259075235253]
+    - [0.001033814742483625, -0.0033967259075235253]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.127478755454374e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.22685013580010363, 0.5903568882628695]
+  - [-0.22685013580010363, -0.5903568882628695]
+  - [0.001033814742483625, 0.0033967259075235253]
+  - [0.001033814742483625, -0.0033967259075235253]
+  arclength: 1.9306386637245254
+  newton_iterations: 2
+- parameter: 14.361748347171957
+  piece: 2
+  frequency_hz: 14.3617483472
+  initial_state: [-0.43757874834886845, 0.22192049910770736, 18.986193156112627, -144.65091525854527]
+  metrics:
+    stroke_amplitude_deg: 27.401460588882745
+    mean_lift_N: 0.011568218573852002
+    mean_lift_gf: 1.1796300035029295
+    mean_drag_N: 0.011506640489799914
+    lift_to_drag: 1.0053515258521089
+    lift_coefficient: 1.4171538671195438
+    aero_power_W: 0.03821195328302439
+    damping_power_W: 0.00192143430934859
+    input_power_W: 0.0401320821344438
+    rotation_amplitude_deg: 67.22411070983014
+    alpha_midstroke_deg: 24.61055621099396
+    flip_phase_deg: -29.643627847218934
+    flip_duration: 0.47025
+    floquet_multipliers:
+    - [-0.24844779180144066, 0.5563992298989521]
+    - [-0.24844779180144066, -0.5563992298989521]
+    - [0.01325908148657593, 0.0]
+    - [0.0013913709242708845, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.252903561799828e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.24844779180144066, 0.5563992298989521]
+  - [-0.24844779180144066, -0.5563992298989521]
+  - [0.01325908148657593, 0.0]
+  - [0.0013913709242708845, 0.0]
+  arclength: 2.126093787188069
+  newton_iterations: 2
+- parameter: 14.673310013442526
+  piece: 2
+  frequency_hz: 14.6733100134
+  initial_state: [-0.40677134074807464, 0.17845799799459378, 17.66477135461758, -139.45556828184365]
+  metrics:
+    stroke_amplitude_deg: 25.414313120330213
+    mean_lift_N: 0.010798037043808294
+    mean_lift_gf: 1.1010933441907576
+    mean_drag_N: 0.011309396865327634
+    lift_to_drag: 0.954784518784811
+    lift_coefficient: 1.4731414341466904
+    aero_power_W: 0.0355277145681291
+    damping_power_W: 0.001810793456868802
+    input_power_W: 0.03733721323688998
+    rotation_amplitude_deg: 67.09728100843425
+    alpha_midstroke_deg: 24.559835694981956
+    flip_phase_deg: -28.420085384494232
+    flip_duration: 0.46825
+    floquet_multipliers:
+    - [-0.27806790346688565, 0.5115546298697318]
+    - [-0.27806790346688565, -0.5115546298697318]
+    - [0.03599191053840549, 0.0]
+    - [0.0008284688778385557, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.4678220351029065e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.27806790346688565, 0.5115546298697318]
+  - [-0.27806790346688565, -0.5115546298697318]
+  - [0.03599191053840549, 0.0]
+  - [0.0008284688778385557, 0.0]
+  arclength: 2.4388219847297385
+  newton_iterations: 2
+- parameter: 15.0
+  piece: 2
+  frequency_hz: 15.0
+  initial_state: [-0.3783497585249409, 0.1354159234996934, 16.40617179317847, -134.60338220227285]
+  metrics:
+    stroke_amplitude_deg: 23.574753824330486
+    mean_lift_N: 0.010068180440113194
+    mean_lift_gf: 1.0266686829970677
+    mean_drag_N: 0.011079372381474628
+    lift_to_drag: 0.9087320195995752
+    lift_coefficient: 1.5275193153966102
+    aero_power_W: 0.03295549111145635
+    damping_power_W: 0.0017164207903423827
+    input_power_W: 0.03467062828535876
+    rotation_amplitude_deg: 66.97523621310485
+    alpha_midstroke_deg: 24.563517905366556
+    flip_phase_deg: -26.96703845397527
+    flip_duration: 0.46575
+    floquet_multipliers:
+    - [-0.30735873819967174, 0.47208203224836814]
+    - [-0.30735873819967174, -0.47208203224836814]
+    - [0.05390934056547841, 0.0]
+    - [0.0008321158424174416, 0.0]
+    stable: true
+    periodicity_residual: 8.902367248041772e-05
+  verification: {status: verified, energy_balance_error: -3.702316639335007e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.30764924299187213, 0.4719665799113964]
+  - [-0.30764924299187213, -0.4719665799113964]
+  - [0.05385429981714917, 0.0]
+  - [0.0008175429602520214, 0.0]
+  arclength: 2.7666183866911003
+  newton_iterations: 2
+- parameter: 12.478737434771455
+  piece: 3
+  frequency_hz: 12.4787374348
+  initial_state: [-0.667265955408788, -0.4863077384895683, 45.67352991844084, -228.1579855035891]
+  metrics:
+    stroke_amplitude_deg: 48.873862081303386
+    mean_lift_N: 0.02614984010351187
+    mean_lift_gf: 2.666541592033148
+    mean_drag_N: 0.018084173842606247
+    lift_to_drag: 1.4460068970307587
+    lift_coefficient: 1.3337885881720677
+    aero_power_W: 0.09337557530817239
+    damping_power_W: 0.0023371071103635223
+    input_power_W: 0.09571294271538287
+    rotation_amplitude_deg: 68.14383287853077
+    alpha_midstroke_deg: 24.783400320912772
+    flip_phase_deg: -24.695879375865708
+    flip_duration: 0.18675
+    floquet_multipliers:
+    - [0.1802413198615729, 0.4247222886448082]
+    - [0.1802413198615729, -0.4247222886448082]
+    - [1.728939039714965e-06, 0.0]
+    - [0.044279850455138416, 0.0]
+    stable: true
+    periodicity_residual: 6.365676489728946e-05
+  verification: {status: verified, energy_balance_error: 2.719557455591581e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1809806775886617, 0.4245036054083333]
+  - [0.1809806775886617, -0.4245036054083333]
+  - [0.044201767175280966, 0.0]
+  - [1.7743151787903225e-06, 0.0]
+  arclength: 0.0
+  newton_iterations: 2
+- parameter: 12.435976238619386
+  piece: 3
+  frequency_hz: 12.4359762386
+  initial_state: [-0.6746664004697628, -0.4929462222734546, 46.73100883007923, -231.2163397246009]
+  metrics:
+    stroke_amplitude_deg: 49.687797314355755
+    mean_lift_N: 0.02660519608054465
+    mean_lift_gf: 2.7129749792788207
+    mean_drag_N: 0.01820603595043151
+    lift_to_drag: 1.461339313674928
+    lift_coefficient: 1.3219644571761546
+    aero_power_W: 0.09569224195415725
+    damping_power_W: 0.002374911996173855
+    input_power_W: 0.0980674027732906
+    rotation_amplitude_deg: 68.18984431156157
+    alpha_midstroke_deg: 24.79313984142881
+    flip_phase_deg: -25.035219012428307
+    flip_duration: 0.17800000000000002
+    floquet_multipliers:
+    - [0.18877432478895279, 0.43316667752720406]
+    - [0.18877432478895279, -0.43316667752720406]
+    - [0.024245720886318736, 0.0]
+    - [2.50975969354807e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.537264702173342e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.18877432478895279, 0.43316667752720406]
+  - [0.18877432478895279, -0.43316667752720406]
+  - [0.024245720886318736, 0.0]
+  - [2.50975969354807e-06, 0.0]
+  arclength: 0.05
+  newton_iterations: 2
+- parameter: 12.418825136376308
+  piece: 3
+  frequency_hz: 12.4188251364
+  initial_state: [-0.6776421284975879, -0.49852500955938595, 47.15342478457564, -232.43515316975626]
+  metrics:
+    stroke_amplitude_deg: 50.021242029299
+    mean_lift_N: 0.02679868243560416
+    mean_lift_gf: 2.73270509660324
+    mean_drag_N: 0.018263508642573773
+    lift_to_drag: 1.4673348347279875
+    lift_coefficient: 1.3175164528566539
+    aero_power_W: 0.09663251072771276
+    damping_power_W: 0.0023898014028855045
+    input_power_W: 0.09902255540781561
+    rotation_amplitude_deg: 68.20683537027149
+    alpha_midstroke_deg: 24.810361218447735
+    flip_phase_deg: -25.116113413656187
+    flip_duration: 0.175
+    floquet_multipliers:
+    - [0.20698895817049462, 0.4461242695402676]
+    - [0.20698895817049462, -0.4461242695402676]
+    - [0.00013960648604863953, 0.0001856882726765612]
+    - [0.00013960648604863953, -0.0001856882726765612]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.456785894390302e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.20698895817049462, 0.4461242695402676]
+  - [0.20698895817049462, -0.4461242695402676]
+  - [0.00013960648604863953, 0.0001856882726765612]
+  - [0.00013960648604863953, -0.0001856882726765612]
+  arclength: 0.07
+  newton_iterations: 2
+- parameter: 12.415403511951517
+  piece: 3
+  frequency_hz: 12.415403512
+  initial_state: [-0.6782040082750412, -0.5010739750587306, 47.234363895075376, -232.66175196995022]
+  metrics:
+    stroke_amplitude_deg: 50.088200560064024
+    mean_lift_N: 0.026842616715785986
+    mean_lift_gf: 2.737185146383932
+    mean_drag_N: 0.018280074000625222
+    lift_to_drag: 1.46840853679629
+    lift_coefficient: 1.316876002700221
+    aero_power_W: 0.09682045405408307
+    damping_power_W: 0.00239232994190187
+    input_power_W: 0.09921302573489
+    rotation_amplitude_deg: 68.21032358108216
+    alpha_midstroke_deg: 24.787582039490307
+    flip_phase_deg: -25.10624574399777
+    flip_duration: 0.1745
+    floquet_multipliers:
+    - [0.2268966482937561, 0.45494137329670575]
+    - [0.2268966482937561, -0.45494137329670575]
+    - [8.863213125086904e-06, 0.0]
+    - [0.005563777833590561, 0.0]
+    stable: true
+    periodicity_residual: 2.5343406560635538e-05
+  verification: {status: verified, energy_balance_error: 2.4365641837240115e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.22732828768348254, 0.45504535599721524]
+  - [0.22732828768348254, -0.45504535599721524]
+  - [0.0060164095501868894, 0.0]
+  - [8.090152912961738e-06, 0.0]
+  arclength: 0.07400000000000001
+  newton_iterations: 2
+- parameter: 12.415403511951517
+  piece: 4
+  frequency_hz: 12.415403512
+  initial_state: [-0.6782040082726258, -0.5010739750619432, 47.23436389506316, -232.66175196948808]
+  metrics:
+    stroke_amplitude_deg: 50.0882005599051
+    mean_lift_N: 0.02684261671567307
+    mean_lift_gf: 2.7371851463724175
+    mean_drag_N: 0.018280074000628112
+    lift_to_drag: 1.4684085367898807
+    lift_coefficient: 1.3168760027030382
+    aero_power_W: 0.09682045405378321
+    damping_power_W: 0.00239232994189833
+    input_power_W: 0.0992130257346666
+    rotation_amplitude_deg: 68.21032358110988
+    alpha_midstroke_deg: 24.787582039583977
+    flip_phase_deg: -25.106245743981894
+    flip_duration: 0.1745
+    floquet_multipliers:
+    - [0.22689939531908682, 0.45491764952871294]
+    - [0.22689939531908682, -0.45491764952871294]
+    - [8.863698417979681e-06, 0.0]
+    - [0.005564095736480774, 0.0]
+    stable: true
+    periodicity_residual: 2.5358281237332457e-05
+  verification: {status: verified, energy_balance_error: 2.4365649900033656e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.2273260737794672, 0.4550430816703255]
+  - [0.2273260737794672, -0.4550430816703255]
+  - [0.006015272401107592, 0.0]
+  - [8.091884501673551e-06, 0.0]
+  arclength: 0.0
+  newton_iterations: 2
+- parameter: 12.412851678703836
+  piece: 4
+  frequency_hz: 12.4128516787
+  initial_state: [-0.6785604369491114, -0.505326835270277, 47.288828345177016, -232.79921739986005]
+  metrics:
+    stroke_amplitude_deg: 50.138067696269445
+    mean_lift_N: 0.026884161899749938
+    mean_lift_gf: 2.7414215761498513
+    mean_drag_N: 0.018300990827161363
+    lift_to_drag: 1.4690003483226648
+    lift_coefficient: 1.3168331666349464
+    aero_power_W: 0.0969603988235441
+    damping_power_W: 0.0023934089820339993
+    input_power_W: 0.099354047703767
+    rotation_amplitude_deg: 68.21138830790298
+    alpha_midstroke_deg: 24.754410086099288
+    flip_phase_deg: -25.056665703501128
+    flip_duration: 0.17425000000000002
+    floquet_multipliers:
+    - [0.31725512987367704, 0.4405293649062842]
+    - [0.31725512987367704, -0.4405293649062842]
+    - [0.1057377214623333, 0.0]
+    - [3.8053213962612756e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.4145789170322578e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.31725512987367704, 0.4405293649062842]
+  - [0.31725512987367704, -0.4405293649062842]
+  - [0.1057377214623333, 0.0]
+  - [3.8053213962612756e-07, 0.0]
+  arclength: 0.003125
+  newton_iterations: 3
+- parameter: 12.415403511951517
+  piece: 4
+  frequency_hz: 12.415403512
+  initial_state: [-0.6782040082726294, -0.5010739750619491, 47.23436389506327, -232.66175196948936]
+  metrics:
+    stroke_amplitude_deg: 50.08820055990513
+    mean_lift_N: 0.026842616715673156
+    mean_lift_gf: 2.7371851463724264
+    mean_drag_N: 0.018280074000628165
+    lift_to_drag: 1.4684085367898814
+    lift_coefficient: 1.3168760027030404
+    aero_power_W: 0.09682045405378387
+    damping_power_W: 0.0023923299418983327
+    input_power_W: 0.09921302573466666
+    rotation_amplitude_deg: 68.21032358110989
+    alpha_midstroke_deg: 24.78758203958403
+    flip_phase_deg: -25.106245743982072
+    flip_duration: 0.1745
+    floquet_multipliers:
+    - [0.22689269427589434, 0.45492722090824766]
+    - [0.22689269427589434, -0.45492722090824766]
+    - [8.86560175538492e-06, 0.0]
+    - [0.005562634691978986, 0.0]
+    stable: true
+    periodicity_residual: 2.5358243238860626e-05
+  verification: {status: verified, energy_balance_error: 2.4365649839623533e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.22732609635506765, 0.45504313430558624]
+  - [0.22732609635506765, -0.45504313430558624]
+  - [0.006015277520955127, 0.0]
+  - [8.091873123726532e-06, 0.0]
+  arclength: -0.000914329788372443
+  newton_iterations: 3
+- parameter: 11.967255785836688
+  piece: 5
   frequency_hz: 11.9672557858
   initial_state: [-0.6956799491227618, -1.158436355542611, 61.63040349232015, -205.7409723422931]
   metrics:
@@ -9684,7 +10308,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 3
 - parameter: 11.953232812833305
-  piece: 2
+  piece: 5
   frequency_hz: 11.9532328128
   initial_state: [-0.6960780071228994, -1.1680708122193206, 61.95352870287296, -187.96306447566636]
   metrics:
@@ -9719,7 +10343,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 2
 - parameter: 11.943042180107035
-  piece: 2
+  piece: 5
   frequency_hz: 11.9430421801
   initial_state: [-0.6963734067308428, -1.1750258681952603, 62.13775137134124, -169.88048668489026]
   metrics:
@@ -9754,7 +10378,7 @@ orbits:
   arclength: 0.09000000000000001
   newton_iterations: 3
 - parameter: 11.933375735407115
-  piece: 2
+  piece: 5
   frequency_hz: 11.9333757354
   initial_state: [-0.6965723496929609, -1.1829200717623098, 62.19257056830107, -141.41075155484887]
   metrics:
@@ -9789,7 +10413,7 @@ orbits:
   arclength: 0.14200000000000002
   newton_iterations: 5
 - parameter: 11.931722889116429
-  piece: 2
+  piece: 5
   frequency_hz: 11.9317228891
   initial_state: [-0.696301539965808, -1.1906323180062366, 61.788581739420614, -97.45796309755445]
   metrics:
@@ -9824,7 +10448,7 @@ orbits:
   arclength: 0.20960000000000004
   newton_iterations: 5
 - parameter: 11.935489965974783
-  piece: 2
+  piece: 5
   frequency_hz: 11.935489966
   initial_state: [-0.695479863697453, -1.195878320788881, 61.002313482871116, -34.899937315183266]
   metrics:
@@ -9859,7 +10483,7 @@ orbits:
   arclength: 0.2974800000000001
   newton_iterations: 6
 - parameter: 11.93714277565927
-  piece: 2
+  piece: 5
   frequency_hz: 11.9371427757
   initial_state: [-0.6945769140020441, -1.1957905835842484, 60.27941033559078, 30.157668004340707]
   metrics:
@@ -9894,7 +10518,7 @@ orbits:
   arclength: 0.3853600000000001
   newton_iterations: 3
 - parameter: 11.934051808963298
-  piece: 2
+  piece: 5
   frequency_hz: 11.934051809
   initial_state: [-0.6933693078877561, -1.1873852279996848, 59.544471246826106, 110.14158114019519]
   metrics:
@@ -9929,7 +10553,7 @@ orbits:
   arclength: 0.49960400000000016
   newton_iterations: 4
 - parameter: 11.920966877732113
-  piece: 2
+  piece: 5
   frequency_hz: 11.9209668777
   initial_state: [-0.6917958350161483, -1.1627048416117405, 59.08529945297356, 184.7312455337291]
   metrics:
@@ -9964,7 +10588,7 @@ orbits:
   arclength: 0.6481212000000002
   newton_iterations: 4
 - parameter: 11.906307923515891
-  piece: 2
+  piece: 5
   frequency_hz: 11.9063079235
   initial_state: [-0.6907678273657089, -1.140849041694672, 59.30578859180778, 200.03160130591456]
   metrics:
@@ -9999,7 +10623,7 @@ orbits:
   arclength: 0.7446573800000003
   newton_iterations: 5
 - parameter: 11.879377645982254
-  piece: 2
+  piece: 5
   frequency_hz: 11.879377646
   initial_state: [-0.6892202117738553, -1.1088239665898594, 60.261520454069405, 186.91358354913393]
   metrics:

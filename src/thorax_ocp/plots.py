@@ -77,8 +77,10 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
         cuts = {pc["points"][0] for pc in pieces} | {sp["between_points"][1] for sp in sweep["special_points"]
                                                      if sp.get("stepped_over")}
         one_by_one = [pc["points"] for pc in pieces if pc["method"] == "orbit_by_orbit"]
+        found = np.array([o["verification"]["status"] not in ("not_converged", "verification_failed")
+                          for o in orbits])
         for ax, (key, label) in zip(axes, RESPONSE_ROWS):
-            y = np.array([o["metrics"][key] for o in orbits])
+            y = np.where(found, [o["metrics"][key] for o in orbits], np.nan)      # no orbit: a break
             for low, high in sweep.get("hysteresis_band") or []:
                 ax.axvspan(low, high, color=color, alpha=0.08, lw=0)
             for k, run in enumerate(_runs(stable, cuts - {0})):
