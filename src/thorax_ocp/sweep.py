@@ -268,8 +268,8 @@ class SweepSolver:
         after each orbit whose stroke amplitude is within ORBIT_SMOOTH of the secant through the
         two before, up to ORBIT_MAX_SPACING of the range (and max_step), stays where it is within
         twice that, and goes back to ORBIT_SPACING beyond; a step above ORBIT_SPACING over which the
-        stroke amplitude changes by ORBIT_STEEP or more is halved. Continuation takes over again after ORBIT_WINDOW of
-        the range, at an orbit Newton found (it cannot start from one only shooting finds). The piece
+        stroke amplitude changes by ORBIT_STEEP or more is halved. Continuation takes over again after
+        ORBIT_WINDOW of the range, at an orbit Newton found (it cannot start from one only shooting finds). The piece
         ends at the first orbit that is not found or not stable, and breaks (the walk marches across)
         where the stroke amplitude changes by min_jump or more from one orbit to the next; the step
         is halved down to PROBE of the range first, to place that end closer."""
