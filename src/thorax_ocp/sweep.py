@@ -287,10 +287,9 @@ class SweepSolver:
                                                      reseed=not shot_last)
             if not (result.success and result.stable):
                 # shooting: Newton's method from x(0) extrapolated along the piece, else from where
-                # a march from there settles (the orbit that attracts first)
-                z0 = _extrapolated(points, lam)
-                shot = self.orbit_solver.shooting(p, z0, settle=False)
-                shot = shot if shot.success else self.orbit_solver.shooting(p, z0)
+                # a march from the last orbit settles (as a bench sweep's next step)
+                shot = self.orbit_solver.shooting(p, _extrapolated(points, lam), settle=False)
+                shot = shot if shot.success else self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
                 result = shot if shot.success or not result.success else result
             new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
                              point.arclength + abs(lam - point.parameter), piece=k)
