@@ -271,8 +271,7 @@ class SweepSolver:
         stroke amplitude changes by ORBIT_STEEP or more is halved. Continuation takes over again after
         ORBIT_WINDOW of the range, at an orbit Newton found (it cannot start from one only shooting finds). The piece
         ends at the first orbit that is not found or not stable, and breaks (the walk marches across)
-        where the stroke amplitude changes by min_jump or more from one orbit to the next, or where
-        only the march from the last orbit found the next (it can be another attractor); the step
+        where the stroke amplitude changes by min_jump or more from one orbit to the next; the step
         is halved down to PROBE of the range first, to place that end closer."""
         settings = self._settings
         span = abs(settings.stop - settings.start)
@@ -286,15 +285,12 @@ class SweepSolver:
             shot_last = last.result.solver.get("method") == "shooting"
             result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False,
                                                      reseed=not shot_last)
-            marched = False
             if not (result.success and result.stable):
                 # shooting: Newton's method from x(0) extrapolated along the piece, else from where
                 # a march from the last orbit settles (as a bench sweep's next step)
                 shot = self.orbit_solver.shooting(p, _extrapolated(points, lam), settle=False)
-                if not shot.success:
-                    shot, marched = self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0]), True
+                shot = shot if shot.success else self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
                 result = shot if shot.success or not result.success else result
-                marched = marched and result is shot
             new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
                              point.arclength + abs(lam - point.parameter), piece=k)
             change = abs(amplitude(new) - amplitude(last)) if result.success else np.inf
@@ -307,8 +303,8 @@ class SweepSolver:
                 step = max(step / 2, spacing)
                 continue
             points.append(new)
-            if jumped or marched:       # another orbit, or one not continued from the last: the walk marches across
-                breaks.add(len(points) - 1)
+            if jumped:
+                breaks.add(len(points) - 1)         # another orbit: the walk marches across
             newton = result.solver.get("method") != "shooting"
             if ended or (newton and sign * (lam - stop_at) >= 0):
                 break
