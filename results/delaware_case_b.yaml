@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.02891146100591868
+    solve_time_s: 0.02787571200315142
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.28917564699804643
+    total_time_s: 0.2959840070034261
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10107446800247999
+  build_time_s: 0.09990125199692557
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.7749248699983582
-  date: '2026-12-18T01:24:28Z'
+  wall_time_s: 0.7483903800020926
+  date: '2026-12-18T02:22:14Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041283630055022, -1.1329220912753248, 92.38977436899347, -3.3352933076084073]

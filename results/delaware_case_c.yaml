@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 10
-    solve_time_s: 0.02979704999597743
+    solve_time_s: 0.0314430229991558
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.2450071549974382
+    total_time_s: 0.24997336500382517
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.09848634100490017
+  build_time_s: 0.10812398999405559
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.6330266529985238
-  date: '2026-12-18T01:24:29Z'
+  wall_time_s: 0.7028085909987567
+  date: '2026-12-18T02:22:15Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355656, -1.1237656218480552, 52.13970712654471, 0.22605876368120859]

@@ -41,35 +41,35 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.010977947997162119
+    solve_time_s: 0.014345214003697038
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.01613717999862274
+    total_time_s: 0.020709481999801937
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.038006233000487555
+    time_s: 0.08009399900038261
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
     pieces: 1
-    continuation_time_s: 0.03804443400440505
-    start_time_s: 0.04309861899673706
+    continuation_time_s: 0.08015326999884564
+    start_time_s: 0.06292874400241999
     start: harmonic balance
-    verification_time_s: 0.6120679550003842
-    walk_time_s: 0.14583909700013464
-    total_time_s: 0.839050105001661
+    verification_time_s: 0.6623819149972405
+    walk_time_s: 0.13969380900380202
+    total_time_s: 0.9451577380023082
     retraced_folds: []
     first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.054489850997924805
+  build_time_s: 0.08726706100424053
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.8962226590010687
-  date: '2026-12-18T01:24:30Z'
+  wall_time_s: 1.0352269369977876
+  date: '2026-12-18T02:22:16Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,35 +41,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.02772553999966476
+    solve_time_s: 0.030576239005313255
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.22340871799679007
+    total_time_s: 0.23376570300024468
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.4203659419945325
+    time_s: 0.4361991319965455
     jacobian_evaluations: 425
     rejected_steps: 4
     event_mesh_renewals: 22
     folds_stepped_over: 0
     points: 107
     pieces: 3
-    continuation_time_s: 0.4204093730004388
-    start_time_s: 0.6301494849976734
+    continuation_time_s: 0.4362429449975025
+    start_time_s: 0.6607746450026752
     start: harmonic balance + CVODES cycles
-    verification_time_s: 1.4660239630029537
-    walk_time_s: 4.788295895996271
-    total_time_s: 7.304878716997337
+    verification_time_s: 1.3104207510041306
+    walk_time_s: 6.1893958279979415
+    total_time_s: 8.59683416900225
     retraced_folds: [19.437550605595746, 18.707190807095657]
     first_piece: the branch retraced the fold at 19.4373
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.26352197700180113
+  build_time_s: 0.16175413000019034
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 7.5725328019980225
-  date: '2026-12-18T01:24:38Z'
+  wall_time_s: 8.76180613500037
+  date: '2026-12-18T02:22:25Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,35 +41,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.028774575002898928
+    solve_time_s: 0.028605378000065684
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.05249678799737012
+    total_time_s: 0.052889343998685945
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.1660736779958825
+    time_s: 1.0517633950003074
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 208
     pieces: 3
-    continuation_time_s: 1.166129662997264
-    start_time_s: 0.11927724600536749
+    continuation_time_s: 1.0518100120025338
+    start_time_s: 0.11779397800273728
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.2047301159982453
-    walk_time_s: 2.0079964630058385
-    total_time_s: 6.498133488006715
+    verification_time_s: 3.8973885499945027
+    walk_time_s: 2.1013862090039765
+    total_time_s: 7.16837874900375
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1848420559981605
+  build_time_s: 0.15853312800027197
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 6.686370130999421
-  date: '2026-12-18T01:24:45Z'
+  wall_time_s: 7.330458830001589
+  date: '2026-12-18T02:22:33Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

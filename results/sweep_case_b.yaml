@@ -41,35 +41,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.02721079699404072
+    solve_time_s: 0.03192540600139182
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.06053293799777748
+    total_time_s: 0.06714491000457201
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.1284774730011122
+    time_s: 1.2459754869996686
     jacobian_evaluations: 1259
     rejected_steps: 49
     event_mesh_renewals: 49
     folds_stepped_over: 1
     points: 290
     pieces: 6
-    continuation_time_s: 1.1285288600047352
-    start_time_s: 0.1864873069935129
+    continuation_time_s: 1.2460265929985326
+    start_time_s: 0.1791772279975703
     start: harmonic balance + CVODES cycles
-    verification_time_s: 2.3484778179990826
-    walk_time_s: 4.246996265996131
-    total_time_s: 7.910490250993462
+    verification_time_s: 3.0483881320033106
+    walk_time_s: 4.952588107997144
+    total_time_s: 9.426180060996558
     retraced_folds: []
     first_piece: 'dense: 4 folds within 0.293 at 12.4121 (contacts change faster than continuation follows)'
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15676031899783993
+  build_time_s: 0.1592433580008219
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 8.070854006997251
-  date: '2026-12-18T01:24:54Z'
+  wall_time_s: 9.589273147998028
+  date: '2026-12-18T02:22:43Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

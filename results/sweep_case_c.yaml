@@ -1,8 +1,8 @@
 format: thorax-ocp-result/1
 name: sweep_case_c
-status: {success: true, message: '801 points on 26 pieces (3 not_converged, 588 unverified, 210 verified),
-    38 folds, 0 jumps, 0 hysteresis bands, 25 micro-folds, 17 stretches without a stable period-1 orbit;
-    some orbits failed verification (see each point''s status)', code: complete}
+status: {success: true, message: '762 points on 22 pieces (2 not_converged, 1 not_periodic, 564 unverified,
+    195 verified), 36 folds, 0 jumps, 0 hysteresis bands, 24 micro-folds, 16 stretches without a stable
+    period-1 orbit; some orbits failed verification (see each point''s status)', code: complete}
 problem:
   format: thorax-ocp/1
   name: sweep_case_c
@@ -42,39 +42,39 @@ provenance:
     method: shooting
     status: cycle map converged
     iterations: 5
-    solve_time_s: 1.0591597150050802
+    solve_time_s: 1.3118003850031528
     start: 60 CVODES cycles, then Newton on the cycle map
     mesh: adapted (sampled by CVODES)
     attempts: []
-    total_time_s: 1.4495142249943456
+    total_time_s: 1.8419475390037405
     meshes: ['600 intervals: not_converged', 'shooting: verified']
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.0009577340024407022
+    time_s: 0.0011075039947172627
     jacobian_evaluations: 1
     rejected_steps: 0
     event_mesh_renewals: 0
-    points: 801
-    pieces: 26
-    continuation_time_s: 0.0009864370003924705
-    start_time_s: 12.420019992998277
+    points: 762
+    pieces: 22
+    continuation_time_s: 0.0011379209972801618
+    start_time_s: 13.361016597998969
     start: 60 CVODES cycles, then Newton on the cycle map
-    verification_time_s: 1.5819998225197196e-05
-    walk_time_s: 198.9523668280017
-    total_time_s: 211.37338907799858
+    verification_time_s: 1.511799928266555e-05
+    walk_time_s: 216.58047313099814
+    total_time_s: 229.94264276799368
     retraced_folds: []
     first_piece: Newton did not converge on the starting orbit
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15553942199767334
+  build_time_s: 0.2451843570015626
   kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
     model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
     reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 211.53433819099882
-  date: '2026-12-18T01:28:26Z'
+  wall_time_s: 230.19295721100207
+  date: '2026-12-18T02:26:34Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
-  points: 801
+  points: 762
   special_points:
   - kind: branch_point
     parameter: 6.51649108255198
@@ -1106,576 +1106,450 @@ sweep:
     - [2.2995518804085652e-08, 0.0]
     periodicity_residual: 0.00831764345815211
   - kind: period_doubling
-    parameter: 13.00102266424949
-    frequency_hz: 13.0010226642
+    parameter: 13.001022659272799
+    frequency_hz: 13.0010226593
     between_points: [460, 461]
     located: false
     confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 65.34590788600732
-    mean_lift_gf: 4.475181832084502
-    aero_power_W: 0.2163591611081082
+    stroke_amplitude_deg: 65.3458855715425
+    mean_lift_gf: 4.475180317580626
+    aero_power_W: 0.2163591245455035
     collocation_multipliers:
-    - [-1.2891069875238064, 0.0]
-    - [0.17207927708720977, 0.0]
-    - [0.06478240975297683, 0.0]
-    - [-1.9223605456673602e-08, 0.0]
+    - [-1.2890968910326661, 0.0]
+    - [0.1720792217890448, 0.0]
+    - [0.06478260365980996, 0.0]
+    - [-1.9223522674069753e-08, 0.0]
     floquet_multipliers:
-    - [-1.71916621329944, 0.0]
-    - [0.17991795296420737, 0.0]
-    - [0.1085557380526812, 0.0]
-    - [-9.774847269685777e-09, 0.0]
-    periodicity_residual: 3.905571439378682e-07
+    - [-1.7175871381489993, 0.0]
+    - [0.17991182064344607, 0.0]
+    - [0.10855619252091704, 0.0]
+    - [-9.785297223053145e-09, 0.0]
+    periodicity_residual: 3.6020192524425387e-07
   - kind: period_doubling
-    parameter: 13.00147310846585
-    frequency_hz: 13.0014731085
+    parameter: 13.001473129468812
+    frequency_hz: 13.0014731295
     between_points: [461, 462]
     located: true
     confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 65.72610339825488
-    mean_lift_gf: 4.618789419015447
-    aero_power_W: 0.21757508294838296
+    stroke_amplitude_deg: 65.7261033204556
+    mean_lift_gf: 4.618789430710273
+    aero_power_W: 0.21757508281866836
     collocation_multipliers:
-    - [-1.0000194239453166, 0.0]
-    - [0.17299156947288147, 0.0]
-    - [0.06420407673470571, 0.0]
-    - [-2.426071355639208e-08, 0.0]
+    - [-1.000019404591833, 0.0]
+    - [0.17299154824925886, 0.0]
+    - [0.06420404752134583, 0.0]
+    - [-2.4260365064389586e-08, 0.0]
     floquet_multipliers:
-    - [-40.66301564106435, 0.0]
-    - [0.17518390853877241, 0.0]
-    - [0.0830340753113671, 0.0]
-    - [-4.710668643528732e-10, 0.0]
-    periodicity_residual: 0.9717368344999915
+    - [-40.675391870987006, 0.0]
+    - [0.17518184886592714, 0.0]
+    - [0.08303256086572826, 0.0]
+    - [-4.7091946829701e-10, 0.0]
+    periodicity_residual: 0.9717348449777783
   - kind: fold
-    parameter: 13.002747639239633
-    frequency_hz: 13.0027476392
+    parameter: 13.00274765133422
+    frequency_hz: 13.0027476513
     between_points: [463, 464]
     located: true
     confirmed_by_cvodes: false
     stepped_over: true
-    stroke_amplitude_deg: 65.33366349398013
-    mean_lift_gf: 4.475035415317357
-    aero_power_W: 0.2163330711218081
+    stroke_amplitude_deg: 65.33366340611748
+    mean_lift_gf: 4.475035414319859
+    aero_power_W: 0.2163330709268707
     collocation_multipliers:
-    - [1.0000219800065597, 0.0]
-    - [0.16292946600387143, 0.0]
-    - [0.06666842588225012, 0.0]
-    - [2.1868349090630173e-08, 0.0]
+    - [1.0000219841435962, 0.0]
+    - [0.16292947551399548, 0.0]
+    - [0.06666843497372316, 0.0]
+    - [2.1868067660373778e-08, 0.0]
     floquet_multipliers:
-    - [-1.6789180891811624, 0.0]
-    - [0.17993011985863006, 0.0]
-    - [0.10856168876407722, 0.0]
-    - [-1.0037353791848965e-08, 0.0]
-    periodicity_residual: 0.0007012773251383274
+    - [-1.6799069476307402, 0.0]
+    - [0.17988740861442498, 0.0]
+    - [0.10855099880570465, 0.0]
+    - [-1.003487539412172e-08, 0.0]
+    periodicity_residual: 0.0007010002458908787
   - kind: period_doubling
-    parameter: 13.163202127013758
-    frequency_hz: 13.163202127
-    between_points: [471, 472]
+    parameter: 13.021818959486813
+    frequency_hz: 13.0218189595
+    between_points: [465, 466]
     located: true
     confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 64.1770949265554
-    mean_lift_gf: 4.4625381969556965
-    aero_power_W: 0.21350005825095839
+    stroke_amplitude_deg: 65.18891173800603
+    mean_lift_gf: 4.476788515240713
+    aero_power_W: 0.2160129013785911
     collocation_multipliers:
-    - [-1.0000184988949368, 0.0]
-    - [0.14738354182221702, 0.02204653231631553]
-    - [0.14738354182221702, -0.02204653231631553]
-    - [-4.231187873352274e-09, 0.0]
+    - [-0.946201493703756, 0.0]
+    - [0.15810777351044622, 0.0]
+    - [0.1273162536305377, 0.0]
+    - [-2.908195836704949e-08, 0.0]
     floquet_multipliers:
-    - [0.7726349689021775, 0.0]
-    - [0.15164784899174694, 0.020210696814790336]
-    - [0.15164784899174694, -0.020210696814790336]
-    - [2.382176948317886e-08, 0.0]
-    periodicity_residual: 0.007636198084993326
+    - [1.097486816745389, 0.0]
+    - [0.17116334305288763, 0.0]
+    - [0.1255956230059096, 0.0]
+    - [1.4483483215861206e-08, 0.0]
+    periodicity_residual: 0.012286341132419694
   - kind: fold
-    parameter: 13.189603052328149
-    frequency_hz: 13.1896030523
-    between_points: [474, 475]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 63.99068792560465
-    mean_lift_gf: 4.451894201768969
-    aero_power_W: 0.21295583701910087
-    collocation_multipliers:
-    - [0.9999983190766739, 0.0]
-    - [0.15631015408735677, 0.01848075565107141]
-    - [0.15631015408735677, -0.01848075565107141]
-    - [2.440552992430891e-08, 0.0]
-    floquet_multipliers:
-    - [0.642921894333579, 0.0]
-    - [0.15345787733600594, 0.023788356194393505]
-    - [0.15345787733600594, -0.023788356194393505]
-    - [2.9099142645692366e-08, 0.0]
-    periodicity_residual: 0.016620974472144515
-  - kind: fold
-    parameter: 13.03141074435388
-    frequency_hz: 13.0314107444
-    between_points: [490, 491]
+    parameter: 13.044381973070198
+    frequency_hz: 13.0443819731
+    between_points: [472, 473]
     located: true
     confirmed_by_cvodes: false
     stepped_over: true
-    stroke_amplitude_deg: 65.1336602670861
-    mean_lift_gf: 4.467633883168495
-    aero_power_W: 0.21587353701539894
+    stroke_amplitude_deg: 65.02880511871655
+    mean_lift_gf: 4.468474856979543
+    aero_power_W: 0.21564803227959162
     collocation_multipliers:
-    - [1.0000058478702654, 0.0]
-    - [0.15127572313683402, 0.03476188345288608]
-    - [0.15127572313683402, -0.03476188345288608]
-    - [1.721767522787902e-08, 0.0]
+    - [0.9998435541805468, 0.0]
+    - [0.18749939258080933, 0.0]
+    - [0.05832822084215336, 0.0]
+    - [2.7992199843144766e-08, 0.0]
     floquet_multipliers:
-    - [-1.2009348715358994, 0.0]
-    - [0.17924999465428107, 0.0]
-    - [0.1129296314776587, 0.0]
-    - [-1.4189949971937607e-08, 0.0]
-    periodicity_residual: 0.004460975108524142
+    - [-0.3895848135875886, 0.0]
+    - [0.1822032665822141, 0.0]
+    - [0.10410533165564613, 0.0]
+    - [-4.780867617338881e-08, 0.0]
+    periodicity_residual: 0.009262055507656557
+  - kind: period_doubling
+    parameter: 13.213453846055101
+    frequency_hz: 13.2134538461
+    between_points: [484, 485]
+    located: true
+    confirmed_by_cvodes: false
+    stepped_over: false
+    stroke_amplitude_deg: 63.80436777827573
+    mean_lift_gf: 4.464957250332302
+    aero_power_W: 0.21247431352769086
+    collocation_multipliers:
+    - [-1.091405902572625, 0.0]
+    - [0.14540818986692908, 0.03794496613883961]
+    - [0.14540818986692908, -0.03794496613883961]
+    - [-7.420338689171385e-09, 0.0]
+    floquet_multipliers:
+    - [0.7521771366243843, 0.0]
+    - [0.15114243887496054, 0.02847566149741973]
+    - [0.15114243887496054, -0.02847566149741973]
+    - [2.6137826737302082e-08, 0.0]
+    periodicity_residual: 0.0015433527246659048
+  - kind: period_doubling
+    parameter: 13.223454236865457
+    frequency_hz: 13.2234542369
+    between_points: [485, 486]
+    located: true
+    confirmed_by_cvodes: false
+    stepped_over: false
+    stroke_amplitude_deg: 63.73201966851111
+    mean_lift_gf: 4.462612699943269
+    aero_power_W: 0.21225766221492098
+    collocation_multipliers:
+    - [-1.0000473626130448, 0.0]
+    - [0.1471002396765449, 0.03734685258271848]
+    - [0.1471002396765449, -0.03734685258271848]
+    - [-2.9662627797175816e-08, 0.0]
+    floquet_multipliers:
+    - [0.7124522881826008, 0.0]
+    - [0.15150086287806255, 0.029623542644931947]
+    - [0.15150086287806255, -0.029623542644931947]
+    - [2.788364129524378e-08, 0.0]
+    periodicity_residual: 0.005272780246582331
   - kind: fold
-    parameter: 13.529065091782874
-    frequency_hz: 13.5290650918
-    between_points: [501, 502]
+    parameter: 13.53097014709136
+    frequency_hz: 13.5309701471
+    between_points: [495, 496]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 61.169243131101496
-    mean_lift_gf: 4.314542234659112
-    aero_power_W: 0.2035409457715695
+    stroke_amplitude_deg: 61.154308341167365
+    mean_lift_gf: 4.313143263153086
+    aero_power_W: 0.2034766386583787
     collocation_multipliers:
-    - [1.0001259965125078, 0.0]
-    - [0.12334415641097056, 0.020498184185198273]
-    - [0.12334415641097056, -0.020498184185198273]
-    - [7.258911031930731e-08, 0.0]
+    - [1.0000029463457467, 0.0]
+    - [0.12328685715150944, 0.02444805513576345]
+    - [0.12328685715150944, -0.02444805513576345]
+    - [-1.464655318653401e-07, 0.0]
     floquet_multipliers:
-    - [0.9818101866003535, 0.0]
-    - [0.12285303651394129, 0.019747293313551895]
-    - [0.12285303651394129, -0.019747293313551895]
-    - [6.141158398170537e-08, 0.0]
-    periodicity_residual: 0.002922145893972382
+    - [1.0587629221859123, 0.0]
+    - [0.1240028329592433, 0.023224103992692136]
+    - [0.1240028329592433, -0.023224103992692136]
+    - [5.5859912415105546e-08, 0.0]
+    periodicity_residual: 0.005293932064781357
   - kind: fold
-    parameter: 13.297262603250442
-    frequency_hz: 13.2972626033
-    between_points: [517, 518]
+    parameter: 13.29537742314179
+    frequency_hz: 13.2953774231
+    between_points: [509, 510]
     located: true
     confirmed_by_cvodes: false
     stepped_over: true
-    stroke_amplitude_deg: 62.62293174407794
-    mean_lift_gf: 4.169122962756609
-    aero_power_W: 0.20862115225967898
+    stroke_amplitude_deg: 62.631692851880246
+    mean_lift_gf: 4.169486372017066
+    aero_power_W: 0.20865143100001257
     collocation_multipliers:
-    - [1.0000006737740246, 0.0]
-    - [0.21764544157731971, 0.0]
-    - [0.04969461707172566, 0.0]
-    - [4.545722848458828e-08, 0.0]
+    - [1.0000000000293718, 0.0]
+    - [0.217827073820205, 0.0]
+    - [0.04904494698240556, 0.0]
+    - [6.336914174432234e-08, 0.0]
     floquet_multipliers:
-    - [0.2440205835472694, 0.11183423319235077]
-    - [0.2440205835472694, -0.11183423319235077]
-    - [0.00023946505196747106, 0.0]
-    - [4.886607066291501e-05, 0.0]
-    periodicity_residual: 0.003936763482805345
-  - kind: branch_point
-    parameter: 13.31261082461982
-    frequency_hz: 13.3126108246
-    between_points: [531, 532]
-    located: false
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 62.4832527519157
-    mean_lift_gf: 4.1644339516215005
-    aero_power_W: 0.2081836351664758
-    collocation_multipliers:
-    - [1.0046342108483954, 0.0]
-    - [0.14637016355493243, 0.056975613765044245]
-    - [0.14637016355493243, -0.056975613765044245]
-    - [4.340018042453577e-08, 0.0]
-    floquet_multipliers:
-    - [1.0009593617232633, 0.0]
-    - [0.1461376147607369, 0.057085609536414644]
-    - [0.1461376147607369, -0.057085609536414644]
-    - [3.537870747795379e-08, 0.0]
-    periodicity_residual: 0.00024300763317685193
-  - kind: branch_point
-    parameter: 13.313384291271698
-    frequency_hz: 13.3133842913
-    between_points: [532, 533]
+    - [0.391987688862986, 0.0]
+    - [0.2816080863053729, 0.0]
+    - [0.02502520047284215, 0.0]
+    - [3.041770811425851e-07, 0.0]
+    periodicity_residual: 0.0018958459137517242
+  - kind: period_doubling
+    parameter: 13.332507885943881
+    frequency_hz: 13.3325078859
+    between_points: [525, 526]
     located: true
-    confirmed_by_cvodes: true
+    confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 62.47705615091472
-    mean_lift_gf: 4.164335757126371
-    aero_power_W: 0.20816382549125792
+    stroke_amplitude_deg: 62.3322060855363
+    mean_lift_gf: 4.163947382846783
+    aero_power_W: 0.20768899217829187
     collocation_multipliers:
-    - [1.0598557652013114, 0.0]
-    - [0.14627794842837158, 0.05625797367588238]
-    - [0.14627794842837158, -0.05625797367588238]
-    - [4.446093739159919e-08, 0.0]
+    - [-0.9999995778914172, 0.0]
+    - [0.14972273630706812, 0.0]
+    - [0.11922752634163183, 0.0]
+    - [-4.528221056623073e-08, 0.0]
     floquet_multipliers:
-    - [1.058246212447025, 0.0]
-    - [0.1458917249268078, 0.056371294288940464]
-    - [0.1458917249268078, -0.056371294288940464]
-    - [3.372318479214832e-08, 0.0]
-    periodicity_residual: 0.00025865694322340955
-  - kind: branch_point
-    parameter: 13.316739213561743
-    frequency_hz: 13.3167392136
+    - [0.2335198381025601, 0.0]
+    - [0.09537340851822537, 0.14502791367147064]
+    - [0.09537340851822537, -0.14502791367147064]
+    - [1.2795908848188775e-07, 0.0]
+    periodicity_residual: 0.01094497747547729
+  - kind: period_doubling
+    parameter: 13.639098870574
+    frequency_hz: 13.6390988706
     between_points: [533, 534]
-    located: false
-    confirmed_by_cvodes: true
+    located: true
+    confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 62.45048397584446
-    mean_lift_gf: 4.164017160107243
-    aero_power_W: 0.2080787077555741
+    stroke_amplitude_deg: 59.845874232766214
+    mean_lift_gf: 4.104212621157443
+    aero_power_W: 0.19863449100331057
     collocation_multipliers:
-    - [1.2075032519519744, 0.0]
-    - [0.14580893623045615, 0.054993876419507745]
-    - [0.14580893623045615, -0.054993876419507745]
-    - [4.1421513993575185e-08, 0.0]
+    - [-0.9998520302675196, 0.0]
+    - [0.15098500996108863, 0.07886293840191727]
+    - [0.15098500996108863, -0.07886293840191727]
+    - [-3.1084372859318004e-08, 0.0]
     floquet_multipliers:
-    - [1.2093733557222435, 0.0]
-    - [0.14535954158560171, 0.05510638586075103]
-    - [0.14535954158560171, -0.05510638586075103]
-    - [3.005899763095567e-08, 0.0]
-    periodicity_residual: 0.0002858246921759029
-  - kind: branch_point
-    parameter: 13.752491164753629
-    frequency_hz: 13.7524911648
-    between_points: [546, 547]
-    located: false
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 58.897155109340524
-    mean_lift_gf: 4.098487147321698
-    aero_power_W: 0.1948421744840182
-    collocation_multipliers:
-    - [0.9388780227569371, 0.0]
-    - [0.14650060271536525, 0.08789929105159801]
-    - [0.14650060271536525, -0.08789929105159801]
-    - [1.048455665701203e-07, 0.0]
-    floquet_multipliers:
-    - [0.945912018265392, 0.0]
-    - [0.1458685393435496, 0.0878870327490447]
-    - [0.1458685393435496, -0.0878870327490447]
-    - [6.910802577710458e-08, 0.0]
-    periodicity_residual: 0.0023162963813506015
+    - [-0.24415340972303806, 0.0]
+    - [0.14955374245329106, 0.07996975549819325]
+    - [0.14955374245329106, -0.07996975549819325]
+    - [-2.208728279237459e-07, 0.0]
+    periodicity_residual: 0.014139987966916342
   - kind: fold
-    parameter: 14.101053211117724
-    frequency_hz: 14.1010532111
-    between_points: [552, 553]
+    parameter: 14.100093591760178
+    frequency_hz: 14.1000935918
+    between_points: [540, 541]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 55.667966639622314
-    mean_lift_gf: 3.868764433354815
-    aero_power_W: 0.18064697130239998
+    stroke_amplitude_deg: 55.666365254219826
+    mean_lift_gf: 3.8637837471831484
+    aero_power_W: 0.1806544447963754
     collocation_multipliers:
-    - [0.9999998019565968, 0.0]
-    - [0.12368057535992863, 0.07261791701245501]
-    - [0.12368057535992863, -0.07261791701245501]
-    - [3.1924919008407986e-07, 0.0]
+    - [1.2017843798561274, 0.0]
+    - [0.12519310050152627, 0.07632223090157998]
+    - [0.12519310050152627, -0.07632223090157998]
+    - [1.7922141272505382e-07, 0.0]
     floquet_multipliers:
-    - [1.0314585875619446, 0.0]
-    - [0.12419660237718849, 0.07360928999201798]
-    - [0.12419660237718849, -0.07360928999201798]
-    - [2.0392409247570388e-07, 0.0]
-    periodicity_residual: 0.007687270129681532
+    - [1.2093363561063095, 0.0]
+    - [0.1248642417479204, 0.07660116616224567]
+    - [0.1248642417479204, -0.07660116616224567]
+    - [1.7009369371103197e-07, 0.0]
+    periodicity_residual: 0.0035555358959035058
   - kind: fold
-    parameter: 13.81387412125567
-    frequency_hz: 13.8138741213
-    between_points: [569, 570]
+    parameter: 13.811622957709954
+    frequency_hz: 13.8116229577
+    between_points: [558, 559]
     located: true
     confirmed_by_cvodes: false
     stepped_over: true
-    stroke_amplitude_deg: 57.725729596570616
-    mean_lift_gf: 3.7297710967834554
-    aero_power_W: 0.19036536385547143
+    stroke_amplitude_deg: 57.74387922883398
+    mean_lift_gf: 3.731147376579736
+    aero_power_W: 0.19044954731811703
     collocation_multipliers:
-    - [1.0000017397316543, 0.0]
-    - [0.2499237505036462, 0.0]
-    - [0.05384368945518435, 0.0]
-    - [2.063544583097472e-07, 0.0]
+    - [1.0000024940094026, 0.0]
+    - [0.25014828688853796, 0.0]
+    - [0.05371402564723056, 0.0]
+    - [2.1305249059771687e-07, 0.0]
     floquet_multipliers:
-    - [0.2512753033143117, 0.18965124106753176]
-    - [0.2512753033143117, -0.18965124106753176]
-    - [0.006213241042267845, 0.0]
-    - [5.987594001105623e-06, 0.0]
-    periodicity_residual: 0.004487985887038123
+    - [5.320830748927152, 0.0]
+    - [0.16042595934834813, 0.0]
+    - [0.11179855491727826, 0.0]
+    - [3.809407402608586e-08, 0.0]
+    periodicity_residual: 0.026755195578811654
   - kind: branch_point
-    parameter: 13.823266429131472
-    frequency_hz: 13.8232664291
-    between_points: [581, 582]
-    located: true
+    parameter: 13.826415089722204
+    frequency_hz: 13.8264150897
+    between_points: [572, 573]
+    located: false
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 57.632475226167685
-    mean_lift_gf: 3.72533469009483
-    aero_power_W: 0.18999487500155351
+    stroke_amplitude_deg: 57.60645010964986
+    mean_lift_gf: 3.725088879953425
+    aero_power_W: 0.18988905045717455
     collocation_multipliers:
-    - [1.0041317042788358, 0.0]
-    - [0.1374699662584702, 0.10799954443322314]
-    - [0.1374699662584702, -0.10799954443322314]
-    - [1.5334786922579016e-07, 0.0]
+    - [1.3648858202836567, 0.0]
+    - [0.135409648193219, 0.10380104378895975]
+    - [0.135409648193219, -0.10380104378895975]
+    - [6.42906752806182e-08, 0.0]
     floquet_multipliers:
-    - [1.041088555032422, 0.0]
-    - [0.13695335294010302, 0.10754670951259268]
-    - [0.13695335294010302, -0.10754670951259268]
-    - [1.1943757934094312e-07, 0.0]
-    periodicity_residual: 0.0005307612184153702
+    - [1.322654443361204, 0.0]
+    - [0.1363531261110475, 0.10467844079564506]
+    - [0.1363531261110475, -0.10467844079564506]
+    - [9.704496003868494e-08, 0.0]
+    periodicity_residual: 0.0005263607173059636
   - kind: fold
-    parameter: 14.382661911215292
-    frequency_hz: 14.3826619112
-    between_points: [612, 613]
-    located: true
+    parameter: 14.339861950718973
+    frequency_hz: 14.3398619507
+    between_points: [587, 588]
+    located: false
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 52.711480112457494
-    mean_lift_gf: 3.5817312359376436
-    aero_power_W: 0.16790658490237598
+    stroke_amplitude_deg: 53.074904237425514
+    mean_lift_gf: 3.5772911010612365
+    aero_power_W: 0.16958474354180328
     collocation_multipliers:
-    - [0.9999800540703754, 0.0]
-    - [0.1283519530958755, 0.1466526640035241]
-    - [0.1283519530958755, -0.1466526640035241]
-    - [2.2971546191388737e-07, 0.0]
+    - [0.5152525808801476, 0.0]
+    - [0.1451979551041369, 0.15086903489730516]
+    - [0.1451979551041369, -0.15086903489730516]
+    - [4.7217690645410986e-07, 0.0]
     floquet_multipliers:
-    - [0.7806075163606532, 0.0]
-    - [0.1369355043317505, 0.1446068205820884]
-    - [0.1369355043317505, -0.1446068205820884]
-    - [3.447617471785142e-07, 0.0]
-    periodicity_residual: 0.01837714888103651
-  - kind: fold
-    parameter: 14.381862226692592
-    frequency_hz: 14.3818622267
-    between_points: [619, 620]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 52.717921827097776
-    mean_lift_gf: 3.5826255151257165
-    aero_power_W: 0.1679418288309897
-    collocation_multipliers:
-    - [0.999986596184103, 0.0]
-    - [0.12899966957085368, 0.1457917248138101]
-    - [0.12899966957085368, -0.1457917248138101]
-    - [1.3765385998148475e-08, 0.0]
-    floquet_multipliers:
-    - [0.9022380383776634, 0.0]
-    - [0.1317436720635749, 0.14551197117200687]
-    - [0.1317436720635749, -0.14551197117200687]
-    - [3.0637424616944355e-07, 0.0]
-    periodicity_residual: 0.006063460489783684
-  - kind: fold
-    parameter: 14.389833071090235
-    frequency_hz: 14.3898330711
-    between_points: [632, 633]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 52.65010345158868
-    mean_lift_gf: 3.5807384197721173
-    aero_power_W: 0.16761817137404408
-    collocation_multipliers:
-    - [0.9998948177559769, 0.0]
-    - [0.12897284906277526, 0.14685855013372942]
-    - [0.12897284906277526, -0.14685855013372942]
-    - [6.883438834653248e-07, 0.0]
-    floquet_multipliers:
-    - [0.7014183425661895, 0.0]
-    - [0.14206557425351116, 0.14265281699050716]
-    - [0.14206557425351116, -0.14265281699050716]
-    - [3.8002405333129197e-07, 0.0]
-    periodicity_residual: 0.03310517341466374
-  - kind: branch_point
-    parameter: 14.381810235516232
-    frequency_hz: 14.3818102355
-    between_points: [642, 643]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 52.71829374667619
-    mean_lift_gf: 3.5825788016698077
-    aero_power_W: 0.16794290692948588
-    collocation_multipliers:
-    - [1.0486738772322801, 0.0]
-    - [0.12687572695404253, 0.1468845263159874]
-    - [0.12687572695404253, -0.1468845263159874]
-    - [1.6290443897020336e-07, 0.0]
-    floquet_multipliers:
-    - [0.9059456478603761, 0.0]
-    - [0.13157848605141165, 0.14557605001321522]
-    - [0.13157848605141165, -0.14557605001321522]
-    - [3.0531668583557564e-07, 0.0]
-    periodicity_residual: 0.0054487954042449285
-  - kind: fold
-    parameter: 14.380521296654022
-    frequency_hz: 14.3805212967
-    between_points: [659, 660]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 52.72922583363311
-    mean_lift_gf: 3.5824028183839363
-    aero_power_W: 0.16799350284627454
-    collocation_multipliers:
-    - [0.9999964562549684, 0.0]
-    - [0.12729424536113587, 0.14663530972028577]
-    - [0.12729424536113587, -0.14663530972028577]
-    - [1.1635393915772325e-07, 0.0]
-    floquet_multipliers:
-    - [0.8392854622787707, 0.0]
-    - [0.13421356730889394, 0.14506639134769406]
-    - [0.13421356730889394, -0.14506639134769406]
-    - [3.243366214922306e-07, 0.0]
-    periodicity_residual: 0.011851200781886884
+    - [0.6265359428350801, 0.0]
+    - [0.1365563167227532, 0.14916796030241977]
+    - [0.1365563167227532, -0.14916796030241977]
+    - [3.894535039735515e-07, 0.0]
+    periodicity_residual: 0.006321304036727682
   - kind: period_doubling
-    parameter: 13.639057913091868
-    frequency_hz: 13.6390579131
-    between_points: [670, 671]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 59.84871203764882
-    mean_lift_gf: 4.105414928381002
-    aero_power_W: 0.19865109268535322
-    collocation_multipliers:
-    - [-1.000127317052134, 0.0]
-    - [0.15164661267481205, 0.07857831737392572]
-    - [0.15164661267481205, -0.07857831737392572]
-    - [-3.600114899022479e-08, 0.0]
-    floquet_multipliers:
-    - [-0.8749553453610852, 0.0]
-    - [0.15072813625035364, 0.078819463673676]
-    - [0.15072813625035364, -0.078819463673676]
-    - [-6.115329313068155e-08, 0.0]
-    periodicity_residual: 0.0013318851609028682
-  - kind: period_doubling
-    parameter: 13.004517550698138
-    frequency_hz: 13.0045175507
-    between_points: [684, 685]
-    located: true
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 65.32337701727216
-    mean_lift_gf: 4.475055931638461
-    aero_power_W: 0.21630896684142367
-    collocation_multipliers:
-    - [-1.000004825403255, 0.0]
-    - [0.18704049748643992, 0.0]
-    - [0.10859590181160005, 0.0]
-    - [-5.345194050268278e-09, 0.0]
-    floquet_multipliers:
-    - [-1.4086405567567026, 0.0]
-    - [0.1802216884498259, 0.0]
-    - [0.10797639386416585, 0.0]
-    - [-1.2047624426989169e-08, 0.0]
-    periodicity_residual: 0.001431706699405252
-  - kind: period_doubling
-    parameter: 12.898696901171283
-    frequency_hz: 12.8986969012
-    between_points: [691, 692]
+    parameter: 14.254402575826976
+    frequency_hz: 14.2544025758
+    between_points: [597, 598]
     located: true
     confirmed_by_cvodes: false
     stepped_over: false
-    stroke_amplitude_deg: 66.03715292124079
-    mean_lift_gf: 4.47191281933894
-    aero_power_W: 0.21765963108288466
+    stroke_amplitude_deg: 53.83923333121924
+    mean_lift_gf: 3.588289063648554
+    aero_power_W: 0.17306388449807994
     collocation_multipliers:
-    - [-1.0000305415128448, 0.0]
-    - [0.1858945665236514, 0.0]
-    - [0.09244911690380839, 0.0]
-    - [-1.3205545732885917e-08, 0.0]
+    - [-0.9995514890561941, 0.0]
+    - [0.14445873010382793, 0.16379832525241153]
+    - [0.14445873010382793, -0.16379832525241153]
+    - [-8.959095783821968e-08, 0.0]
     floquet_multipliers:
-    - [-2.310274723640507, 0.0]
-    - [0.18212798535699792, 0.0]
-    - [0.09583990250004662, 0.0]
-    - [-6.9887461569000056e-09, 0.0]
-    periodicity_residual: 0.03683241578662405
+    - [-1.544139460299005, 0.0]
+    - [0.1432452591642911, 0.15719297246205624]
+    - [0.1432452591642911, -0.15719297246205624]
+    - [-1.2102141708174444e-07, 0.0]
+    periodicity_residual: 0.009882942389097236
+  - kind: period_doubling
+    parameter: 13.833717762495047
+    frequency_hz: 13.8337177625
+    between_points: [605, 606]
+    located: true
+    confirmed_by_cvodes: false
+    stepped_over: false
+    stroke_amplitude_deg: 57.545774746657365
+    mean_lift_gf: 3.7254944413808473
+    aero_power_W: 0.18962925665896063
+    collocation_multipliers:
+    - [-1.0001661176767602, 0.0]
+    - [0.12758246192840744, 0.05720208732099281]
+    - [0.12758246192840744, -0.05720208732099281]
+    - [-2.3303673521566434e-07, 0.0]
+    floquet_multipliers:
+    - [-1.9492840001943914, 0.0]
+    - [0.13082193205053733, 0.07301139457993244]
+    - [0.13082193205053733, -0.07301139457993244]
+    - [-8.784898807179147e-08, 0.0]
+    periodicity_residual: 0.012503337655533407
   - kind: fold
-    parameter: 12.87711717315176
-    frequency_hz: 12.8771171732
-    between_points: [693, 694]
+    parameter: 13.812164411813717
+    frequency_hz: 13.8121644118
+    between_points: [611, 612]
     located: true
     confirmed_by_cvodes: false
     stepped_over: true
-    stroke_amplitude_deg: 66.17895342783294
-    mean_lift_gf: 4.471460716262714
-    aero_power_W: 0.21789346310297514
+    stroke_amplitude_deg: 57.73821787283687
+    mean_lift_gf: 3.730784387326008
+    aero_power_W: 0.1904232785047497
     collocation_multipliers:
-    - [0.9997928902506356, 0.0]
-    - [0.17391273851541744, 0.0]
-    - [0.08492789222013908, 0.0]
-    - [1.7192887147531323e-08, 0.0]
+    - [0.9999988192052993, 0.0]
+    - [0.24967725023934062, 0.0]
+    - [0.053349657765148356, 0.0]
+    - [2.502133856814595e-07, 0.0]
     floquet_multipliers:
-    - [-1.6626839705048573, 0.0]
-    - [0.1845401721645465, 0.0]
-    - [0.09366005599846541, 0.0]
-    - [-9.496653387580172e-09, 0.0]
-    periodicity_residual: 0.0017079610574404836
-  - kind: branch_point
-    parameter: 12.272860146874578
-    frequency_hz: 12.2728601469
-    between_points: [701, 702]
-    located: false
-    confirmed_by_cvodes: true
-    stepped_over: false
-    stroke_amplitude_deg: 69.94778490435066
-    mean_lift_gf: 4.590710088417861
-    aero_power_W: 0.2182126960848462
-    collocation_multipliers:
-    - [0.6836839431218882, 0.0]
-    - [0.19156240320724233, 0.0]
-    - [0.09454453365173233, 0.0]
-    - [9.944956775893472e-09, 0.0]
-    floquet_multipliers:
-    - [0.6278277371820842, 0.0]
-    - [0.1914570416141566, 0.0]
-    - [0.0955628533643579, 0.0]
-    - [7.584629027863892e-09, 0.0]
-    periodicity_residual: 0.0013287011488696157
+    - [3.6044890919116734, 0.0]
+    - [0.1783168526680311, 0.0]
+    - [0.09660441607713893, 0.0]
+    - [5.88051687427601e-08, 0.0]
+    periodicity_residual: 0.013315815179183527
   - kind: fold
-    parameter: 12.245160101577559
-    frequency_hz: 12.2451601016
-    between_points: [708, 709]
+    parameter: 14.384134919479472
+    frequency_hz: 14.3841349195
+    between_points: [643, 644]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 70.0705806932428
-    mean_lift_gf: 4.582337152427912
-    aero_power_W: 0.21782954556259543
+    stroke_amplitude_deg: 52.70025680589414
+    mean_lift_gf: 3.5826690410543827
+    aero_power_W: 0.16785517852291656
     collocation_multipliers:
-    - [1.0001005472008744, 0.0]
-    - [0.19142751763099647, 0.0]
-    - [0.09763697141951075, 0.0]
-    - [6.634691490991773e-09, 0.0]
+    - [0.9999995427030817, 0.0]
+    - [0.12903313690151452, 0.1463920101281686]
+    - [0.12903313690151452, -0.1463920101281686]
+    - [2.3796325060376554e-07, 0.0]
     floquet_multipliers:
-    - [1.1395506888256803, 0.0]
-    - [0.18806026792564073, 0.0]
-    - [0.0930409074380063, 0.0]
-    - [4.250577143583021e-09, 0.0]
-    periodicity_residual: 0.006064882479372712
-  - kind: branch_point
-    parameter: 12.317542651443267
-    frequency_hz: 12.3175426514
-    between_points: [713, 714]
-    located: false
+    - [0.9103516417962938, 0.0]
+    - [0.13170029605814287, 0.14536637087907808]
+    - [0.13170029605814287, -0.14536637087907808]
+    - [3.05117378190057e-07, 0.0]
+    periodicity_residual: 0.007325976847276876
+  - kind: fold
+    parameter: 14.380131506092177
+    frequency_hz: 14.3801315061
+    between_points: [653, 654]
+    located: true
     confirmed_by_cvodes: true
     stepped_over: false
-    stroke_amplitude_deg: 69.7487174747936
-    mean_lift_gf: 4.605511136218483
-    aero_power_W: 0.21877355360204914
+    stroke_amplitude_deg: 52.7345578446384
+    mean_lift_gf: 3.5849338698263282
+    aero_power_W: 0.1680248243141881
     collocation_multipliers:
-    - [-0.25702664868628144, 0.0]
-    - [0.1793544479903689, 0.0]
-    - [0.1060120900480172, 0.0]
-    - [-2.9473971543016048e-08, 0.0]
+    - [1.0000006738183704, 0.0]
+    - [0.12880252838549222, 0.14596677500799293]
+    - [0.12880252838549222, -0.14596677500799293]
+    - [1.1950290097006865e-07, 0.0]
     floquet_multipliers:
-    - [0.5280904473129677, 0.0]
-    - [0.19334403176364337, 0.0]
-    - [0.09709302396939264, 0.0]
-    - [9.199296119344833e-09, 0.0]
-    periodicity_residual: 0.0014256420331794984
+    - [1.0977462082464569, 0.0]
+    - [0.12629201473738613, 0.14670878566125028]
+    - [0.12629201473738613, -0.14670878566125028]
+    - [2.5768453613098184e-07, 0.0]
+    periodicity_residual: 0.01333084087957605
+  - kind: fold
+    parameter: 14.387868588956477
+    frequency_hz: 14.387868589
+    between_points: [668, 669]
+    located: true
+    confirmed_by_cvodes: true
+    stepped_over: false
+    stroke_amplitude_deg: 52.66836704779165
+    mean_lift_gf: 3.58164513353081
+    aero_power_W: 0.16770269719793138
+    collocation_multipliers:
+    - [0.9999999908945079, 0.0]
+    - [0.1279335778507743, 0.1466703897206182]
+    - [0.1279335778507743, -0.1466703897206182]
+    - [1.5902524439256925e-07, 0.0]
+    floquet_multipliers:
+    - [0.8146878797118884, 0.0]
+    - [0.1357877414584518, 0.14415550402213004]
+    - [0.1357877414584518, -0.14415550402213004]
+    - [3.367699953250607e-07, 0.0]
+    periodicity_residual: 0.019943784161364678
   - kind: fold
     parameter: 9.281879906142843
     frequency_hz: 9.28187990614
-    between_points: [742, 743]
+    between_points: [703, 704]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
@@ -1696,7 +1570,7 @@ sweep:
   - kind: fold
     parameter: 8.097399786584525
     frequency_hz: 8.09739978658
-    between_points: [752, 753]
+    between_points: [713, 714]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
@@ -1717,7 +1591,7 @@ sweep:
   - kind: fold
     parameter: 5.7178765314373905
     frequency_hz: 5.71787653144
-    between_points: [787, 788]
+    between_points: [748, 749]
     located: true
     confirmed_by_cvodes: true
     stepped_over: false
@@ -1736,9 +1610,9 @@ sweep:
     - [0.14776358598010608, -0.03639486717192672]
     periodicity_residual: 0.00040496273858014147
   peaks:
-    stroke_amplitude: {value_deg: 72.59630570939798, parameter: 11.240770212924142, frequency_hz: 11.240770212924014,
+    stroke_amplitude: {value_deg: 72.59630550381449, parameter: 11.240770098687033, frequency_hz: 11.240770098686905,
       stable: true}
-    mean_lift: {value_gf: 4.7408753639874535, parameter: 12.252868348693653, frequency_hz: 12.252868348693521,
+    mean_lift: {value_gf: 4.740875371172845, parameter: 12.2528684065091, frequency_hz: 12.252868406508968,
       stable: true}
   jumps: []
   hysteresis_band: []
@@ -1753,16 +1627,15 @@ sweep:
   - {from: 9.815897224168827, to: 9.913208680513799, reason: loss_of_stability, sweep: increasing, span_deg: 0.6012916986261673}
   - {from: 10.077746460212904, to: 10.127746460212904, reason: micro_fold, sweep: increasing, span_deg: 0.35383197430070157}
   - {from: 10.382874925800126, to: 10.432874925800126, reason: loss_of_stability, sweep: increasing, span_deg: 0.18662924911024567}
-  - {from: 12.946093377601715, to: 13.196093377601715, reason: loss_of_stability, sweep: increasing, span_deg: 2.192930594905501}
-  - {from: 13.527781268124677, to: 13.779065091782874, reason: micro_fold, sweep: increasing, span_deg: 2.5267537926096777}
-  - {from: 14.098502172792426, to: 14.351053211117724, reason: micro_fold, sweep: increasing, span_deg: 2.732568728374168}
-  - {from: 14.381182969617859, to: 14.381881797762421, reason: micro_fold, sweep: increasing, span_deg: 0.00574655676514667}
-  - {from: 14.381829141698006, to: 14.383157063404617, reason: micro_fold, sweep: increasing, span_deg: 0.01101777010150968}
-  - {from: 14.389812746145793, to: 14.439812746145794, reason: micro_fold, sweep: increasing, span_deg: 0.4573519210666003}
-  - {from: 14.039812746145794, to: 14.289812746145794, reason: loss_of_stability, sweep: decreasing, span_deg: 2.8044871214342817}
-  - {from: 13.702491164753628, to: 13.752491164753629, reason: loss_of_stability, sweep: decreasing, span_deg: 0.40600391420096327}
-  - {from: 13.389057913091868, to: 13.667333141059313, reason: loss_of_stability, sweep: decreasing, span_deg: 2.833813236288474}
-  - {from: 12.79753987146639, to: 13.04753987146639, reason: loss_of_stability, sweep: decreasing, span_deg: 2.106726966646572}
+  - {from: 12.946093377310147, to: 13.196093377310147, reason: loss_of_stability, sweep: increasing, span_deg: 2.1676707676691387}
+  - {from: 13.53094135859838, to: 13.78097014709136, reason: micro_fold, sweep: increasing, span_deg: 2.504703670221984}
+  - {from: 14.098940326955697, to: 14.350093591760178, reason: micro_fold, sweep: increasing, span_deg: 2.71414044861669}
+  - {from: 14.377382101515211, to: 14.378232460732402, reason: micro_fold, sweep: increasing, span_deg: 0.007545472372761922}
+  - {from: 14.380367269718183, to: 14.381270032901377, reason: micro_fold, sweep: increasing, span_deg: 0.007572812199080955}
+  - {from: 14.380132269828678, to: 14.384286393062261, reason: micro_fold, sweep: increasing, span_deg: 0.03563018540148673}
+  - {from: 14.38786813241749, to: 14.437868588956478, reason: micro_fold, sweep: increasing, span_deg: 0.45888363719468606}
+  - {from: 13.38614537414483, to: 13.63614537414483, reason: loss_of_stability, sweep: decreasing, span_deg: 2.574848455026045}
+  - {from: 12.708181048229271, to: 13.15818104822927, reason: micro_fold, sweep: decreasing, span_deg: 3.4533205939857234}
   - {from: 9.031879906142843, to: 9.284514607755119, reason: micro_fold, sweep: decreasing, span_deg: 2.2004924144648}
   - {from: 8.602140845106714, to: 8.926610449673612, reason: micro_fold, sweep: decreasing, span_deg: 2.7900591020040615}
   - {from: 8.32749320832279, to: 8.377493208322791, reason: micro_fold, sweep: decreasing, span_deg: 0.42077115117944275}
@@ -1778,19 +1651,17 @@ sweep:
     sweep: increasing}
   - {from: 9.22223828217469, to: 9.47223828217469, reason: no period-1 steady state within the march,
     sweep: increasing}
-  - {from: 12.946093377601715, to: 13.196093377601715, reason: no period-1 steady state within the march,
+  - {from: 12.946093377310147, to: 13.196093377310147, reason: no period-1 steady state within the march,
     sweep: increasing}
-  - {from: 13.529065091782874, to: 13.779065091782874, reason: no period-1 steady state within the march,
+  - {from: 13.53097014709136, to: 13.78097014709136, reason: no period-1 steady state within the march,
     sweep: increasing}
-  - {from: 14.101053211117724, to: 14.351053211117724, reason: no period-1 steady state within the march,
+  - {from: 14.100093591760178, to: 14.350093591760178, reason: no period-1 steady state within the march,
     sweep: increasing}
-  - {from: 14.739812746145793, to: 15.0, reason: no period-1 steady state within the march, sweep: increasing}
+  - {from: 14.737868588956477, to: 15.0, reason: no period-1 steady state within the march, sweep: increasing}
   - {from: 14.600000000000001, to: 15.0, reason: no period-1 steady state within the march, sweep: decreasing}
-  - {from: 14.039812746145794, to: 14.289812746145794, reason: no period-1 steady state within the march,
+  - {from: 13.38614537414483, to: 13.63614537414483, reason: no period-1 steady state within the march,
     sweep: decreasing}
-  - {from: 13.389057913091868, to: 13.639057913091868, reason: no period-1 steady state within the march,
-    sweep: decreasing}
-  - {from: 12.79753987146639, to: 13.04753987146639, reason: no period-1 steady state within the march,
+  - {from: 12.708181048229271, to: 13.15818104822927, reason: no period-1 steady state within the march,
     sweep: decreasing}
   - {from: 9.031879906142843, to: 9.281879906142843, reason: no period-1 steady state within the march,
     sweep: decreasing}
@@ -1863,98 +1734,75 @@ sweep:
     to: 12.83287492580013
   - method: continuation
     status: stopped
-    message: unstable for 20 points at 13.0327
-    points: [458, 494]
+    message: the branch retraced the fold at 13.8122
+    points: [458, 612]
     from: 12.83287492580013
-    to: 13.189585776837577
+    to: 14.369524338239087
   - method: continuation
-    status: stopped
-    message: unstable for 20 points at 14.257
-    points: [495, 601]
-    from: 13.196093377601715
-    to: 14.256983212714987
-  - method: continuation
-    status: stopped
-    message: the branch retraced the fold at 14.3805
-    points: [602, 660]
-    from: 14.351053211117724
-    to: 14.389812746145793
+    status: step_too_small
+    message: the corrector failed with steps down to min_step = 1e-05 at 14.3761; refine the mesh or lower
+      min_step
+    points: [613, 681]
+    from: 14.350093591760178
+    to: 14.38786813241749
   - method: orbit_by_orbit
     status: complete
     message: 3 orbits solved one by one, 0.1-0.3 apart
-    points: [661, 664]
-    from: 14.439812746145794
-    to: 14.777312746145792
+    points: [682, 685]
+    from: 14.437868588956478
+    to: 14.775368588956477
   - method: orbit_by_orbit
     status: complete
-    message: 3 orbits solved one by one, 0.1-0.3 apart
-    points: [665, 668]
-    from: 14.239812746145793
-    to: 14.439812746145794
-  - method: continuation
-    status: stopped
-    message: met a traced piece at 13.4261
-    points: [669, 677]
-    from: 13.426127185205145
-    to: 13.702491164753628
-  - method: continuation
-    status: stopped
-    message: met a traced piece at 13.0475
-    points: [678, 682]
-    from: 13.04753987146639
-    to: 13.196093377601715
-  - method: continuation
-    status: stopped
-    message: met a traced piece at 12.5455
-    points: [683, 731]
-    from: 12.245245529986374
-    to: 13.04753987146639
+    message: 6 orbits solved one by one, 0.1-0.3 apart
+    points: [686, 692]
+    from: 13.887868588956477
+    to: 14.437868588956478
   - method: orbit_by_orbit
     status: complete
     message: 4 orbits solved one by one, 0.1-0.3 apart
-    points: [732, 736]
+    points: [693, 697]
     from: 9.532874925800126
     to: 10.432874925800126
   - method: continuation
     status: stopped
     message: met a traced piece at 9.325
-    points: [737, 748]
+    points: [698, 709]
     from: 9.28212838276837
     to: 9.47223828217469
   - method: continuation
     status: stopped
     message: met a traced piece at 8.13065
-    points: [749, 765]
+    points: [710, 726]
     from: 8.09740249427028
     to: 8.15119905592716
   - method: continuation
     status: stopped
     message: met a traced piece at 7.69225
-    points: [766, 769]
+    points: [727, 730]
     from: 7.692251608848125
     to: 7.765056732696124
   - method: continuation
     status: stopped
     message: met a traced piece at 7.45925
-    points: [770, 773]
+    points: [731, 734]
     from: 7.459254467665299
     to: 7.692251608848125
   - method: orbit_by_orbit
     status: complete
     message: 2 orbits solved one by one, 0.1-0.3 apart
-    points: [774, 776]
+    points: [735, 737]
     from: 7.220728030524956
     to: 7.320728030524956
   - method: continuation
     status: stopped
     message: met a traced piece at 6.41283
-    points: [777, 780]
+    points: [738, 741]
     from: 6.412827284969855
     to: 6.5664910825519796
   - method: continuation
     status: left_range
     message: the branch turned back and left the range at 5.8
-    points: [781, 800]
+    points: [742, 761]
     from: 5.717877008989423
     to: 5.800000000000001
   walks:
@@ -2025,76 +1873,66 @@ sweep:
       method: orbit_by_orbit
       points: [448, 457]
     - from: 12.83287492580013
-      to: 12.946093377601715
+      to: 12.946093377310147
       piece: 10
       method: continuation
       points: [458, 460]
-    - from: 13.196093377601715
-      to: 13.527781268124677
+    - from: 13.15818104822927
+      to: 13.53094135859838
+      piece: 10
+      method: continuation
+      points: [473, 495]
+    - from: 13.63614537414483
+      to: 14.098940326955697
+      piece: 10
+      method: continuation
+      points: [533, 540]
+    - from: 14.350093591760178
+      to: 14.377418196536805
       piece: 11
       method: continuation
-      points: [495, 501]
-    - from: 13.752491164753629
-      to: 14.098502172792426
+      points: [613, 618]
+    - from: 14.378232460732402
+      to: 14.381003094392689
       piece: 11
       method: continuation
-      points: [547, 552]
-    - from: 14.351053211117724
-      to: 14.381871071700816
-      piece: 12
+      points: [622, 627]
+    - from: 14.380966936390678
+      to: 14.384118345911578
+      piece: 11
       method: continuation
-      points: [602, 607]
-    - from: 14.381527442282485
-      to: 14.382675422376735
-      piece: 12
+      points: [636, 643]
+    - from: 14.382929118734367
+      to: 14.38786813241749
+      piece: 11
       method: continuation
-      points: [609, 613]
-    - from: 14.382630072624742
-      to: 14.389812746145793
+      points: [663, 668]
+    - from: 14.437868588956478
+      to: 14.737868588956477
       piece: 12
-      method: continuation
-      points: [622, 633]
-    - from: 14.439812746145794
-      to: 14.739812746145793
-      piece: 13
       method: orbit_by_orbit
-      points: [661, 663]
+      points: [682, 684]
     decreasing:
-    - from: 14.439812746145794
-      to: 14.739812746145793
+    - from: 14.437868588956478
+      to: 14.737868588956477
+      piece: 12
+      method: orbit_by_orbit
+      points: [682, 684]
+    - from: 13.887868588956477
+      to: 14.437868588956478
       piece: 13
       method: orbit_by_orbit
-      points: [661, 663]
-    - from: 14.289812746145794
-      to: 14.439812746145794
-      piece: 14
-      method: orbit_by_orbit
-      points: [665, 667]
-    - from: 13.752491164753629
-      to: 14.098502172792426
-      piece: 11
+      points: [686, 692]
+    - from: 13.63614537414483
+      to: 13.887868588956477
+      piece: 10
       method: continuation
-      points: [547, 552]
-    - from: 13.667333141059313
-      to: 13.702491164753628
-      piece: 15
+      points: [533, 536]
+    - from: 13.15818104822927
+      to: 13.53094135859838
+      piece: 10
       method: continuation
-      points: [669, 670]
-    - from: 13.196093377601715
-      to: 13.527781268124677
-      piece: 11
-      method: continuation
-      points: [495, 501]
-    - from: 13.04753987146639
-      to: 13.196093377601715
-      piece: 16
-      method: continuation
-      points: [678, 682]
-    - from: 13.04753987146639
-      to: 13.04753987146639
-      piece: 17
-      method: continuation
-      points: [683, 683]
+      points: [473, 495]
     - from: 10.432874925800126
       to: 12.83287492580013
       piece: 9
@@ -2102,9 +1940,9 @@ sweep:
       points: [448, 457]
     - from: 9.532874925800126
       to: 10.432874925800126
-      piece: 18
+      piece: 14
       method: orbit_by_orbit
-      points: [732, 736]
+      points: [693, 697]
     - from: 9.47223828217469
       to: 9.532874925800126
       piece: 7
@@ -2112,9 +1950,9 @@ sweep:
       points: [436, 438]
     - from: 9.284514607755119
       to: 9.47223828217469
-      piece: 19
+      piece: 15
       method: continuation
-      points: [737, 742]
+      points: [698, 703]
     - from: 8.724511343778964
       to: 9.094034215451961
       piece: 3
@@ -2132,9 +1970,9 @@ sweep:
       points: [426, 429]
     - from: 8.098817257190587
       to: 8.15119905592716
-      piece: 20
+      piece: 16
       method: continuation
-      points: [749, 751]
+      points: [710, 712]
     - from: 7.765056732696124
       to: 7.892065557065357
       piece: 4
@@ -2142,14 +1980,14 @@ sweep:
       points: [416, 419]
     - from: 7.692251608848125
       to: 7.765056732696124
-      piece: 21
+      piece: 17
       method: continuation
-      points: [766, 769]
+      points: [727, 730]
     - from: 7.459254467665299
       to: 7.692251608848125
-      piece: 22
+      piece: 18
       method: continuation
-      points: [770, 773]
+      points: [731, 734]
     - from: 7.320728030524956
       to: 7.459254467665299
       piece: 3
@@ -2157,9 +1995,9 @@ sweep:
       points: [51, 54]
     - from: 7.270728030524956
       to: 7.320728030524956
-      piece: 23
+      piece: 19
       method: orbit_by_orbit
-      points: [774, 775]
+      points: [735, 736]
     - from: 6.5664910825519796
       to: 6.870728030524956
       piece: 2
@@ -2167,9 +2005,9 @@ sweep:
       points: [33, 39]
     - from: 6.412827284969855
       to: 6.5664910825519796
-      piece: 24
+      piece: 20
       method: continuation
-      points: [777, 780]
+      points: [738, 741]
     - from: 5.800000000000001
       to: 6.412827284969855
       piece: 1
@@ -2177,9 +2015,9 @@ sweep:
       points: [1, 6]
     - from: 5.718048023358791
       to: 5.800000000000001
-      piece: 25
+      piece: 21
       method: continuation
-      points: [781, 787]
+      points: [742, 748]
 orbits:
 - parameter: 5.0
   piece: 0
@@ -17969,7474 +17807,8209 @@ orbits:
 - parameter: 11.032874925800126
   piece: 9
   frequency_hz: 11.0328749258
-  initial_state: [0.5509182354962817, -1.1484302389346346, 72.46052419766856, 1.178389648430183]
+  initial_state: [0.5509182343031805, -1.1484302415898373, 72.46052980831733, 1.1780656784191343]
   metrics:
-    stroke_amplitude_deg: 72.49904163710376
-    mean_lift_N: 0.039627987260965
-    mean_lift_gf: 4.0409301097688815
-    mean_drag_N: 0.02282638197036388
-    lift_to_drag: 1.7360608138606946
-    lift_coefficient: 1.1750941517256743
-    aero_power_W: 0.17501173495671354
-    damping_power_W: 0.0027307457084132106
-    input_power_W: 0.1777424797594642
-    rotation_amplitude_deg: 69.43708791569865
-    alpha_midstroke_deg: 24.477454018574097
-    flip_phase_deg: -32.12280029020484
+    stroke_amplitude_deg: 72.49904164314357
+    mean_lift_N: 0.03962798727955198
+    mean_lift_gf: 4.040930111664226
+    mean_drag_N: 0.02282638145977086
+    lift_to_drag: 1.7360608535081312
+    lift_coefficient: 1.1750941520810452
+    aero_power_W: 0.17501173587139351
+    damping_power_W: 0.002730745720508373
+    input_power_W: 0.17774248006034424
+    rotation_amplitude_deg: 69.4370883731279
+    alpha_midstroke_deg: 24.47745934003526
+    flip_phase_deg: -32.12279947632787
     flip_duration: 0.14875
     floquet_multipliers:
-    - [0.9121658957411567, 0.0]
-    - [0.10992105065195616, 0.04974048886341567]
-    - [0.10992105065195616, -0.04974048886341567]
-    - [2.648941842444099e-09, 0.0]
+    - [0.9113259144440747, 0.0]
+    - [0.10991520672675037, 0.04975528432299306]
+    - [0.10991520672675037, -0.04975528432299306]
+    - [2.6512522902365377e-09, 0.0]
     stable: true
-    periodicity_residual: 3.750481449819126e-07
-  verification: {status: verified, energy_balance_error: -5.095363589669709e-09, intervals: 600}
+    periodicity_residual: 9.580873776383906e-07
+  verification: {status: verified, energy_balance_error: -8.61672262748009e-09, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.9121658957411567, 0.0]
-  - [0.10992105065195616, 0.04974048886341567]
-  - [0.10992105065195616, -0.04974048886341567]
-  - [2.648941842444099e-09, 0.0]
+  - [0.9113259144440747, 0.0]
+  - [0.10991520672675037, 0.04975528432299306]
+  - [0.10991520672675037, -0.04975528432299306]
+  - [2.6512522902365377e-09, 0.0]
   arclength: 0.5999999999999996
   newton_iterations: 0
 - parameter: 11.332874925800127
   piece: 9
   frequency_hz: 11.3328749258
-  initial_state: [0.4517965695904609, -1.1157447914198573, 76.92398394530596, -4.465260087451711]
+  initial_state: [0.4517965650238631, -1.1157448093339961, 76.92398730831306, -4.465392810138055]
   metrics:
-    stroke_amplitude_deg: 72.57721478901378
-    mean_lift_N: 0.04191668233731791
-    mean_lift_gf: 4.274312057360864
-    mean_drag_N: 0.024077464254786997
-    lift_to_drag: 1.7409093372024915
-    lift_coefficient: 1.1754893141364764
-    aero_power_W: 0.1898275012149128
-    damping_power_W: 0.002884862809491062
-    input_power_W: 0.19271236324271332
-    rotation_amplitude_deg: 69.56470268008553
-    alpha_midstroke_deg: 24.51073290449012
-    flip_phase_deg: -31.97952498274699
+    stroke_amplitude_deg: 72.57721455663015
+    mean_lift_N: 0.04191668253038788
+    mean_lift_gf: 4.2743120770485215
+    mean_drag_N: 0.024077463259678085
+    lift_to_drag: 1.740909417172061
+    lift_coefficient: 1.1754893270783833
+    aero_power_W: 0.1898275012263345
+    damping_power_W: 0.002884862802964666
+    input_power_W: 0.1927123630475735
+    rotation_amplitude_deg: 69.56470284235432
+    alpha_midstroke_deg: 24.51075553448229
+    flip_phase_deg: -31.979524885966836
     flip_duration: 0.15025
     floquet_multipliers:
-    - [0.8802837588599908, 0.0]
-    - [0.11940840856079066, 0.02366823577241491]
-    - [0.11940840856079066, -0.02366823577241491]
-    - [2.7184964037995187e-09, 0.0]
+    - [0.8802481777404707, 0.0]
+    - [0.11941855193479842, 0.023626001229550293]
+    - [0.11941855193479842, -0.023626001229550293]
+    - [2.7185910541519654e-09, 0.0]
     stable: true
-    periodicity_residual: 5.218258003714517e-07
-  verification: {status: verified, energy_balance_error: -4.056255245885419e-09, intervals: 600}
+    periodicity_residual: 2.205853872761613e-07
+  verification: {status: verified, energy_balance_error: -5.094253635514072e-09, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.8802837588599908, 0.0]
-  - [0.11940840856079066, 0.02366823577241491]
-  - [0.11940840856079066, -0.02366823577241491]
-  - [2.7184964037995187e-09, 0.0]
+  - [0.8802481777404707, 0.0]
+  - [0.11941855193479842, 0.023626001229550293]
+  - [0.11941855193479842, -0.023626001229550293]
+  - [2.7185910541519654e-09, 0.0]
   arclength: 0.9000000000000004
   newton_iterations: 0
 - parameter: 11.632874925800127
   piece: 9
   frequency_hz: 11.6328749258
-  initial_state: [0.3487278568546231, -1.1538588624490838, 80.82335176677387, 14.74738027226873]
+  initial_state: [0.34872785067855416, -1.1538588565467647, 80.82335018548875, 14.747465533185789]
   metrics:
-    stroke_amplitude_deg: 72.25031273121336
-    mean_lift_N: 0.043892385045630894
-    mean_lift_gf: 4.475777665729979
-    mean_drag_N: 0.025117162347565163
-    lift_to_drag: 1.7475057268913894
-    lift_coefficient: 1.1788218353311777
-    aero_power_W: 0.20227263929497366
-    damping_power_W: 0.003020594601586575
-    input_power_W: 0.20529323316807063
-    rotation_amplitude_deg: 69.65999214799264
-    alpha_midstroke_deg: 24.518213536821598
-    flip_phase_deg: -31.616864961785154
+    stroke_amplitude_deg: 72.25031269658099
+    mean_lift_N: 0.04389238510277107
+    mean_lift_gf: 4.475777671556655
+    mean_drag_N: 0.02511715897297183
+    lift_to_drag: 1.7475059639508974
+    lift_coefficient: 1.1788218379959063
+    aero_power_W: 0.20227263918129434
+    damping_power_W: 0.003020594594690659
+    input_power_W: 0.20529323298756347
+    rotation_amplitude_deg: 69.65999223779376
+    alpha_midstroke_deg: 24.518219590695345
+    flip_phase_deg: -31.61686604136705
     flip_duration: 0.15375000000000003
     floquet_multipliers:
-    - [0.7307804768229345, 0.0]
-    - [0.15777432303141004, 0.0]
-    - [0.09804089910125201, 0.0]
-    - [3.4523131101341547e-09, 0.0]
+    - [0.7312310868694776, 0.0]
+    - [0.15779510791327936, 0.0]
+    - [0.09802679512787935, 0.0]
+    - [3.450582680879148e-09, 0.0]
     stable: true
-    periodicity_residual: 8.482590824936684e-08
-  verification: {status: verified, energy_balance_error: -3.548531980496926e-09, intervals: 600}
+    periodicity_residual: 2.669355419816486e-07
+  verification: {status: verified, energy_balance_error: -3.840465291930857e-09, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.7307804768229345, 0.0]
-  - [0.15777432303141004, 0.0]
-  - [0.09804089910125201, 0.0]
-  - [3.4523131101341547e-09, 0.0]
+  - [0.7312310868694776, 0.0]
+  - [0.15779510791327936, 0.0]
+  - [0.09802679512787935, 0.0]
+  - [3.450582680879148e-09, 0.0]
   arclength: 1.200000000000001
   newton_iterations: 0
 - parameter: 11.932874925800128
   piece: 9
   frequency_hz: 11.9328749258
-  initial_state: [0.241246544095632, -1.1035364858427799, 83.97898256272181, -20.996788581265115]
+  initial_state: [0.24124654300813617, -1.1035364812841655, 83.97898221332474, -20.996784108989015]
   metrics:
-    stroke_amplitude_deg: 71.53372267061728
-    mean_lift_N: 0.04547790481547503
-    mean_lift_gf: 4.6374556872606885
-    mean_drag_N: 0.025924219218286613
-    lift_to_drag: 1.7542632405837508
-    lift_coefficient: 1.1841349211356638
-    aero_power_W: 0.211886395727352
-    damping_power_W: 0.0031388618154292356
-    input_power_W: 0.215025255571332
-    rotation_amplitude_deg: 69.72552003491376
-    alpha_midstroke_deg: 24.41580160956914
-    flip_phase_deg: -31.098586781921767
+    stroke_amplitude_deg: 71.53372261947418
+    mean_lift_N: 0.04547790472696015
+    mean_lift_gf: 4.637455678234683
+    mean_drag_N: 0.025924218559684097
+    lift_to_drag: 1.7542632817362858
+    lift_coefficient: 1.1841349205241465
+    aero_power_W: 0.21188639507980428
+    damping_power_W: 0.003138861810350371
+    input_power_W: 0.21502525577606646
+    rotation_amplitude_deg: 69.72552017034866
+    alpha_midstroke_deg: 24.415802766382562
+    flip_phase_deg: -31.098586677626468
     flip_duration: 0.1585
     floquet_multipliers:
-    - [0.4129685116132287, 0.0]
-    - [0.1806492913220128, 0.0]
-    - [0.09288005092376288, 0.0]
-    - [6.768066247215897e-09, 0.0]
+    - [0.413055850127934, 0.0]
+    - [0.18070435523558304, 0.0]
+    - [0.09285849321983988, 0.0]
+    - [6.766244526946316e-09, 0.0]
     stable: true
-    periodicity_residual: 1.4065449366995637e-07
-  verification: {status: verified, energy_balance_error: -9.16845424387355e-09, intervals: 600}
+    periodicity_residual: 1.558423141455779e-07
+  verification: {status: verified, energy_balance_error: -5.181196911207689e-09, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.4129685116132287, 0.0]
-  - [0.1806492913220128, 0.0]
-  - [0.09288005092376288, 0.0]
-  - [6.768066247215897e-09, 0.0]
+  - [0.413055850127934, 0.0]
+  - [0.18070435523558304, 0.0]
+  - [0.09285849321983988, 0.0]
+  - [6.766244526946316e-09, 0.0]
   arclength: 1.5000000000000018
   newton_iterations: 0
 - parameter: 12.232874925800129
   piece: 9
   frequency_hz: 12.2328749258
-  initial_state: [0.13482701826441493, -1.1414579394961593, 84.56338123293534, 80.02791818055816]
+  initial_state: [0.13482701679387704, -1.141457956103021, 84.5633812900772, 80.02791701695233]
   metrics:
-    stroke_amplitude_deg: 70.43052544236514
-    mean_lift_N: 0.04648814610974573
-    mean_lift_gf: 4.740471629939452
-    mean_drag_N: 0.02646045705889253
-    lift_to_drag: 1.7568912738838167
-    lift_coefficient: 1.1881625811710206
-    aero_power_W: 0.21829270541635742
-    damping_power_W: 0.0032491996703452085
-    input_power_W: 0.22154190390581027
-    rotation_amplitude_deg: 69.7692335587219
-    alpha_midstroke_deg: 24.35338512689697
-    flip_phase_deg: -30.675660075530963
+    stroke_amplitude_deg: 70.43052545324247
+    mean_lift_N: 0.04648814615812213
+    mean_lift_gf: 4.740471634872472
+    mean_drag_N: 0.02646045717575725
+    lift_to_drag: 1.756891267952619
+    lift_coefficient: 1.1881625820404431
+    aero_power_W: 0.21829270527571845
+    damping_power_W: 0.0032491996591639902
+    input_power_W: 0.2215419037533906
+    rotation_amplitude_deg: 69.76923357689492
+    alpha_midstroke_deg: 24.353385322726787
+    flip_phase_deg: -30.675660132507293
     flip_duration: 0.16150000000000003
     floquet_multipliers:
-    - [0.2075469889003667, 0.0]
-    - [0.10253610335292358, 0.0]
-    - [0.019987316334464465, 0.0]
-    - [1.4744321966201854e-07, 0.0]
+    - [0.20749295867357367, 0.0]
+    - [0.10254191737039416, 0.0]
+    - [0.01998406264016021, 0.0]
+    - [1.4748474408426696e-07, 0.0]
     stable: true
-    periodicity_residual: 5.726384030982956e-08
-  verification: {status: verified, energy_balance_error: -5.330334079650344e-09, intervals: 600}
+    periodicity_residual: 1.4585164862306125e-08
+  verification: {status: verified, energy_balance_error: -5.333039978901214e-09, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.2075469889003667, 0.0]
-  - [0.10253610335292358, 0.0]
-  - [0.019987316334464465, 0.0]
-  - [1.4744321966201854e-07, 0.0]
+  - [0.20749295867357367, 0.0]
+  - [0.10254191737039416, 0.0]
+  - [0.01998406264016021, 0.0]
+  - [1.4748474408426696e-07, 0.0]
   arclength: 1.8000000000000025
   newton_iterations: 0
 - parameter: 12.53287492580013
   piece: 9
   frequency_hz: 12.5328749258
-  initial_state: [0.02632756331961541, -1.0686237498992388, 86.52007578883637, -40.87228026169865]
+  initial_state: [0.026327559688851487, -1.0686237565712513, 86.5200760331553, -40.87228367008793]
   metrics:
-    stroke_amplitude_deg: 68.67002385221802
-    mean_lift_N: 0.04571553967307185
-    mean_lift_gf: 4.661687698966706
-    mean_drag_N: 0.026493347107600092
-    lift_to_drag: 1.7255479078352287
-    lift_coefficient: 1.1709561031480644
-    aero_power_W: 0.2203741781450936
-    damping_power_W: 0.0033901608431843202
-    input_power_W: 0.2237643375444287
-    rotation_amplitude_deg: 69.84767110741839
-    alpha_midstroke_deg: 24.52920541943758
-    flip_phase_deg: -32.27488762731414
+    stroke_amplitude_deg: 68.67002370705421
+    mean_lift_N: 0.0457155402231109
+    mean_lift_gf: 4.6616877550550795
+    mean_drag_N: 0.026493346027517108
+    lift_to_drag: 1.7255479989439162
+    lift_coefficient: 1.170956122187389
+    aero_power_W: 0.22037417863465675
+    damping_power_W: 0.003390160822331764
+    input_power_W: 0.22376433714877264
+    rotation_amplitude_deg: 69.84767148151856
+    alpha_midstroke_deg: 24.529211305642665
+    flip_phase_deg: -32.27488726599296
     flip_duration: 0.1625
     floquet_multipliers:
-    - [0.858613322898434, 0.0]
-    - [0.19476049221976077, 0.0]
-    - [0.09570258251352558, 0.0]
-    - [7.3298752299265815e-09, 0.0]
+    - [0.8580884797182714, 0.0]
+    - [0.19479857885799406, 0.0]
+    - [0.09569115369901815, 0.0]
+    - [7.3334502433872334e-09, 0.0]
     stable: true
-    periodicity_residual: 5.358479682043594e-07
-  verification: {status: verified, energy_balance_error: -6.452543955929681e-09, intervals: 600}
+    periodicity_residual: 8.543062876051264e-08
+  verification: {status: verified, energy_balance_error: -1.0315387610261115e-08, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.858613322898434, 0.0]
-  - [0.19476049221976077, 0.0]
-  - [0.09570258251352558, 0.0]
-  - [7.3298752299265815e-09, 0.0]
+  - [0.8580884797182714, 0.0]
+  - [0.19479857885799406, 0.0]
+  - [0.09569115369901815, 0.0]
+  - [7.3334502433872334e-09, 0.0]
   arclength: 2.100000000000003
   newton_iterations: 0
 - parameter: 12.83287492580013
   piece: 9
   frequency_hz: 12.8328749258
-  initial_state: [-0.07090079031509511, -1.073107161357905, 84.89222244221136, 55.08611433619677]
+  initial_state: [-0.07090079063539291, -1.0731071616468935, 84.89222239772954, 55.08611511220294]
   metrics:
-    stroke_amplitude_deg: 66.88442147839766
-    mean_lift_N: 0.045919999305952273
-    mean_lift_gf: 4.682536779221475
-    mean_drag_N: 0.026513659528465867
-    lift_to_drag: 1.7319374285790754
-    lift_coefficient: 1.18254199102159
-    aero_power_W: 0.21961700254343353
-    damping_power_W: 0.003448277178830096
-    input_power_W: 0.22306571732136324
-    rotation_amplitude_deg: 69.8243863859761
-    alpha_midstroke_deg: 24.528367017034128
-    flip_phase_deg: -31.3201004108524
+    stroke_amplitude_deg: 66.88442145634885
+    mean_lift_N: 0.045919999295794635
+    mean_lift_gf: 4.682536778185684
+    mean_drag_N: 0.026513659538213722
+    lift_to_drag: 1.7319374275592119
+    lift_coefficient: 1.1825419915396709
+    aero_power_W: 0.2196170024522382
+    damping_power_W: 0.0034482771791909264
+    input_power_W: 0.22306571722389412
+    rotation_amplitude_deg: 69.82438638358742
+    alpha_midstroke_deg: 24.528367026291097
+    flip_phase_deg: -31.320100391063473
     flip_duration: 0.171
     floquet_multipliers:
-    - [0.20402676173168846, 0.0]
-    - [0.14404722981244467, 0.0]
-    - [0.11149187447529789, 0.0]
-    - [5.462698832687259e-08, 0.0]
+    - [0.20401464449393908, 0.0]
+    - [0.1439421421225672, 0.0]
+    - [0.11148952498453481, 0.0]
+    - [5.4671569588029337e-08, 0.0]
     stable: true
-    periodicity_residual: 6.146377155311472e-05
-  verification: {status: verified, energy_balance_error: 1.961749680188057e-06, intervals: 600}
+    periodicity_residual: 6.147515861378133e-05
+  verification: {status: verified, energy_balance_error: 1.961719938163118e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.20402676173168846, 0.0]
-  - [0.14404722981244467, 0.0]
-  - [0.11149187447529789, 0.0]
-  - [5.462698832687259e-08, 0.0]
+  - [0.20401464449393908, 0.0]
+  - [0.1439421421225672, 0.0]
+  - [0.11148952498453481, 0.0]
+  - [5.4671569588029337e-08, 0.0]
   arclength: 2.400000000000004
   newton_iterations: 0
 - parameter: 12.83287492580013
   piece: 10
   frequency_hz: 12.8328749258
-  initial_state: [-0.07090079031509139, -1.0731071613578906, 84.89222244221213, 55.086114336161494]
+  initial_state: [-0.07090079063539231, -1.073107161646899, 84.89222239772924, 55.08611511221079]
   metrics:
-    stroke_amplitude_deg: 66.88442147839774
-    mean_lift_N: 0.045919999305952426
-    mean_lift_gf: 4.68253677922149
-    mean_drag_N: 0.02651365952846592
-    lift_to_drag: 1.7319374285790778
-    lift_coefficient: 1.1825419910215909
-    aero_power_W: 0.21961700254343428
-    damping_power_W: 0.003448277178830096
-    input_power_W: 0.22306571732136354
-    rotation_amplitude_deg: 69.82438638597627
-    alpha_midstroke_deg: 24.528367017036558
-    flip_phase_deg: -31.320100410852525
+    stroke_amplitude_deg: 66.88442145634859
+    mean_lift_N: 0.045919999295794295
+    mean_lift_gf: 4.682536778185649
+    mean_drag_N: 0.026513659538213642
+    lift_to_drag: 1.7319374275592043
+    lift_coefficient: 1.182541991539671
+    aero_power_W: 0.21961700245223764
+    damping_power_W: 0.0034482771791909455
+    input_power_W: 0.22306571722389312
+    rotation_amplitude_deg: 69.82438638358752
+    alpha_midstroke_deg: 24.52836702629238
+    flip_phase_deg: -31.32010039106378
     flip_duration: 0.171
     floquet_multipliers:
-    - [0.20405319690973117, 0.0]
-    - [0.14400404435290834, 0.0]
-    - [0.11148596984523995, 0.0]
-    - [5.464139655334528e-08, 0.0]
+    - [0.2040213643946353, 0.0]
+    - [0.14405600559330994, 0.0]
+    - [0.11148932083111751, 0.0]
+    - [5.463017544302222e-08, 0.0]
     stable: true
-    periodicity_residual: 6.127363371367471e-05
-  verification: {status: verified, energy_balance_error: 1.96174967819721e-06, intervals: 600}
+    periodicity_residual: 6.122498586215367e-05
+  verification: {status: verified, energy_balance_error: 1.961719936086738e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.20465869646955717, 0.0]
-  - [0.14161907882671396, 0.0]
-  - [0.11183405568476776, 0.0]
-  - [8.307547504027232e-08, 0.0]
+  - [0.20465868062981452, 0.0]
+  - [0.14161906123255244, 0.0]
+  - [0.1118340577854001, 0.0]
+  - [8.30750947910151e-08, 0.0]
   arclength: 0.0
   newton_iterations: 2
-- parameter: 12.882270385824908
+- parameter: 12.882270385726708
   piece: 10
-  frequency_hz: 12.8822703858
-  initial_state: [-0.08624277591757491, -1.087357927762738, 84.55796809334342, 76.4820597672164]
+  frequency_hz: 12.8822703857
+  initial_state: [-0.08624277621043487, -1.087357928308486, 84.55796804572645, 76.48206073730263]
   metrics:
-    stroke_amplitude_deg: 66.55400283983016
-    mean_lift_N: 0.04584846116401901
-    mean_lift_gf: 4.675241918903907
-    mean_drag_N: 0.026482787810622035
-    lift_to_drag: 1.731255088847918
-    lift_coefficient: 1.1833253067892509
-    aero_power_W: 0.21914014696761272
-    damping_power_W: 0.0034601495859510143
-    input_power_W: 0.22260083923822033
-    rotation_amplitude_deg: 69.82259626025404
-    alpha_midstroke_deg: 24.507648742566648
-    flip_phase_deg: -31.24611025500442
+    stroke_amplitude_deg: 66.5540028181362
+    mean_lift_N: 0.0458484611527043
+    mean_lift_gf: 4.675241917750129
+    mean_drag_N: 0.026482787800110562
+    lift_to_drag: 1.731255089107835
+    lift_coefficient: 1.1833253072870298
+    aero_power_W: 0.2191401468758668
+    damping_power_W: 0.003460149586443367
+    input_power_W: 0.22260083913992768
+    rotation_amplitude_deg: 69.82259626442882
+    alpha_midstroke_deg: 24.507648739319418
+    flip_phase_deg: -31.24611023889561
     flip_duration: 0.171
     floquet_multipliers:
-    - [0.2119711895156573, 0.0]
-    - [0.1171977539152868, 0.0]
-    - [0.04637782874644256, 0.0]
-    - [2.595086774820931e-07, 0.0]
+    - [0.21197118838747903, 0.0]
+    - [0.11719775083495404, 0.0]
+    - [0.04637782809733254, 0.0]
+    - [2.5950809926811373e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.4379272712984604e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 2.437895650355524e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.2119711895156573, 0.0]
-  - [0.1171977539152868, 0.0]
-  - [0.04637782874644256, 0.0]
-  - [2.595086774820931e-07, 0.0]
+  - [0.21197118838747903, 0.0]
+  - [0.11719775083495404, 0.0]
+  - [0.04637782809733254, 0.0]
+  - [2.5950809926811373e-07, 0.0]
   arclength: 0.05
   newton_iterations: 3
-- parameter: 12.946093377601715
+- parameter: 12.946093377310147
   piece: 10
-  frequency_hz: 12.9460933776
-  initial_state: [-0.1058858275995091, -1.1173201785447957, 84.07440683609451, 110.59035903913366]
+  frequency_hz: 12.9460933773
+  initial_state: [-0.10588582747301188, -1.1173201775704218, 84.0744068508788, 110.59035822456806]
   metrics:
-    stroke_amplitude_deg: 66.09735107110929
-    mean_lift_N: 0.04562322471573439
-    mean_lift_gf: 4.652274193096969
-    mean_drag_N: 0.02640111453983848
-    lift_to_drag: 1.7280794962989283
-    lift_coefficient: 1.1820966034247424
-    aero_power_W: 0.21832574029145388
-    damping_power_W: 0.0034819516837915447
-    input_power_W: 0.22180834287275084
-    rotation_amplitude_deg: 69.82303391995777
-    alpha_midstroke_deg: 24.389180913039898
-    flip_phase_deg: -31.330367891908026
+    stroke_amplitude_deg: 66.09735107928537
+    mean_lift_N: 0.045623224795176234
+    mean_lift_gf: 4.652274201197782
+    mean_drag_N: 0.026401114585643152
+    lift_to_drag: 1.7280794963098265
+    lift_coefficient: 1.1820966052454192
+    aero_power_W: 0.21832574030611843
+    damping_power_W: 0.0034819516787645013
+    input_power_W: 0.221808342884063
+    rotation_amplitude_deg: 69.82303392156543
+    alpha_midstroke_deg: 24.389180457800823
+    flip_phase_deg: -31.33036775844027
     flip_duration: 0.16875
     floquet_multipliers:
-    - [0.2682690605977698, 0.0]
-    - [0.13417644727409458, 0.0]
-    - [0.010344556446129995, 0.0]
-    - [5.971893233979836e-07, 0.0]
+    - [0.2682377125167711, 0.0]
+    - [0.1341835400603062, 0.0]
+    - [0.010346180886918776, 0.0]
+    - [5.97135422978193e-07, 0.0]
     stable: true
-    periodicity_residual: 0.006551536402112734
-  verification: {status: verified, energy_balance_error: 2.9345041623841266e-06, intervals: 600}
+    periodicity_residual: 0.006551370457909242
+  verification: {status: verified, energy_balance_error: 2.9345117123089863e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.29433679091251896, 0.0]
-  - [0.13692949903992208, 0.0]
-  - [0.019766512453378446, 0.0]
-  - [2.520534954041579e-07, 0.0]
+  - [0.2943387487805841, 0.0]
+  - [0.13692964919966483, 0.0]
+  - [0.019767214556541454, 0.0]
+  - [2.520385832335345e-07, 0.0]
   arclength: 0.115
   newton_iterations: 6
-- parameter: 13.00102266424949
+- parameter: 13.001022659272799
   piece: 10
-  frequency_hz: 13.0010226642
-  initial_state: [-0.12165928247289572, -1.1756927858926707, 85.00938803402882, 51.96244250341331]
+  frequency_hz: 13.0010226593
+  initial_state: [-0.12165914686882956, -1.1756916080785498, 85.00915381938253, 51.97549420132237]
   metrics:
-    stroke_amplitude_deg: 65.34590788600732
-    mean_lift_N: 0.04388654191361148
-    mean_lift_gf: 4.475181832084502
-    mean_drag_N: 0.02606089366351515
-    lift_to_drag: 1.683999884280713
-    lift_coefficient: 1.1535916648555686
-    aero_power_W: 0.2163591611081082
-    damping_power_W: 0.003552986739696884
-    input_power_W: 0.21991214654544158
-    rotation_amplitude_deg: 69.9330491289636
-    alpha_midstroke_deg: 24.5301647159895
-    flip_phase_deg: -33.79238879491599
+    stroke_amplitude_deg: 65.3458855715425
+    mean_lift_N: 0.043886527061402045
+    mean_lift_gf: 4.475180317580626
+    mean_drag_N: 0.026060897864211768
+    lift_to_drag: 1.6839990429366363
+    lift_coefficient: 1.153592063185522
+    aero_power_W: 0.2163591245455035
+    damping_power_W: 0.0035529862434164573
+    input_power_W: 0.21991205840899494
+    rotation_amplitude_deg: 69.93305940075642
+    alpha_midstroke_deg: 24.53043906171377
+    flip_phase_deg: -33.792385164118706
     flip_duration: 0.16662500000000002
     floquet_multipliers:
-    - [-1.71916621329944, 0.0]
-    - [0.17991795296420737, 0.0]
-    - [0.1085557380526812, 0.0]
-    - [-9.774847269685777e-09, 0.0]
+    - [-1.7175871381489993, 0.0]
+    - [0.17991182064344607, 0.0]
+    - [0.10855619252091704, 0.0]
+    - [-9.785297223053145e-09, 0.0]
     stable: false
-    periodicity_residual: 3.905571439378682e-07
-  verification: {status: verified, energy_balance_error: -5.922199079033558e-09, intervals: 600}
+    periodicity_residual: 3.6020192524425387e-07
+  verification: {status: verified, energy_balance_error: -2.3818577927524071e-07, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [-1.2891069875238064, 0.0]
-  - [0.17207927708720977, 0.0]
-  - [0.06478240975297683, 0.0]
-  - [-1.9223605456673602e-08, 0.0]
+  - [-1.2890968910326661, 0.0]
+  - [0.1720792217890448, 0.0]
+  - [0.06478260365980996, 0.0]
+  - [-1.9223522674069753e-08, 0.0]
   arclength: 0.18
   newton_iterations: 8
-- parameter: 13.00214327609607
+- parameter: 13.002143271972725
   piece: 10
-  frequency_hz: 13.0021432761
-  initial_state: [-0.12198474534367454, -1.1758236099497117, 85.02482514265503, 50.81304563909633]
+  frequency_hz: 13.002143272
+  initial_state: [-0.12198474415208697, -1.1758236094685623, 85.02482508325363, 50.81304996939274]
   metrics:
-    stroke_amplitude_deg: 65.33791255072416
-    mean_lift_N: 0.043885622113937185
-    mean_lift_gf: 4.475088038620445
-    mean_drag_N: 0.026060095495968806
-    lift_to_drag: 1.6840161664306172
-    lift_coefficient: 1.1536509418325325
-    aero_power_W: 0.21634211280268134
-    damping_power_W: 0.003553079864793381
-    input_power_W: 0.21989493099622595
-    rotation_amplitude_deg: 69.93339207776103
-    alpha_midstroke_deg: 24.579282808721455
-    flip_phase_deg: -33.78779026666428
+    stroke_amplitude_deg: 65.33791258024755
+    mean_lift_N: 0.04388562211737703
+    mean_lift_gf: 4.4750880389712115
+    mean_drag_N: 0.026060095499177
+    lift_to_drag: 1.6840161663552988
+    lift_coefficient: 1.1536509416079552
+    aero_power_W: 0.21634211286687416
+    damping_power_W: 0.00355307986445354
+    input_power_W: 0.2198949310601664
+    rotation_amplitude_deg: 69.93339207913033
+    alpha_midstroke_deg: 24.579282627638175
+    flip_phase_deg: -33.787790283571795
     flip_duration: 0.16675
     floquet_multipliers:
-    - [-1.6951518839688355, 0.0]
-    - [0.17991729909084742, 0.0]
-    - [0.1084661898973062, 0.0]
-    - [-9.93893577476257e-09, 0.0]
+    - [-1.6966132960886275, 0.0]
+    - [0.17991158538941113, 0.0]
+    - [0.10844895994017625, 0.0]
+    - [-9.933895220802586e-09, 0.0]
     stable: false
-    periodicity_residual: 0.0009488690493643057
-  verification: {status: verified, energy_balance_error: -1.189983086854931e-06, intervals: 1200}
+    periodicity_residual: 0.000949996794109352
+  verification: {status: verified, energy_balance_error: -1.1899826887755342e-06, intervals: 1200}
   startup: null
   stable: false
   collocation_multipliers:
-  - [-0.38870530066463505, 0.0]
-  - [0.17736515802736438, 0.0]
-  - [0.06203611055815774, 0.0]
-  - [-5.973767163407162e-08, 0.0]
+  - [-0.38872364643015694, 0.0]
+  - [0.17736489170273012, 0.0]
+  - [0.06203623982759966, 0.0]
+  - [-5.97343619540303e-08, 0.0]
   arclength: 0.18121874999999998
   newton_iterations: 3
-- parameter: 13.00273570295843
+- parameter: 13.002735708829107
   piece: 10
-  frequency_hz: 13.002735703
-  initial_state: [-0.12215576358105511, -1.17589269251841, 85.0335019569189, 50.18543890457383]
+  frequency_hz: 13.0027357088
+  initial_state: [-0.12215576529848679, -1.175892693212131, 85.03350204146004, 50.18543250964993]
   metrics:
-    stroke_amplitude_deg: 65.33373533396814
-    mean_lift_N: 0.043885117974354876
-    mean_lift_gf: 4.475036630689877
-    mean_drag_N: 0.026059637175078455
-    lift_to_drag: 1.6840264382622876
-    lift_coefficient: 1.153680078764895
-    aero_power_W: 0.21633318981403432
-    damping_power_W: 0.003553130208195938
-    input_power_W: 0.21988604520710114
-    rotation_amplitude_deg: 69.93294900575884
-    alpha_midstroke_deg: 24.60515163918013
-    flip_phase_deg: -33.78546603980382
+    stroke_amplitude_deg: 65.3337352880367
+    mean_lift_N: 0.04388511796984045
+    mean_lift_gf: 4.475036630229533
+    mean_drag_N: 0.026059637169897863
+    lift_to_drag: 1.6840264384238337
+    lift_coefficient: 1.1536800792391342
+    aero_power_W: 0.21633318970302692
+    damping_power_W: 0.0035531302086061712
+    input_power_W: 0.2198860450976426
+    rotation_amplitude_deg: 69.9329490012172
+    alpha_midstroke_deg: 24.605151902509956
+    flip_phase_deg: -33.78546600963621
     flip_duration: 0.16687500000000002
     floquet_multipliers:
-    - [-1.6787051591570838, 0.0]
-    - [0.17991065419515595, 0.0]
-    - [0.1085718518727667, 0.0]
-    - [-1.003713263726038e-08, 0.0]
+    - [-1.6783555710751752, 0.0]
+    - [0.17991784352502582, 0.0]
+    - [0.10856544958335783, 0.0]
+    - [-1.0039733138258573e-08, 0.0]
     stable: false
-    periodicity_residual: 0.0007050868724316427
-  verification: {status: verified, energy_balance_error: -1.2498070482672298e-06, intervals: 1200}
+    periodicity_residual: 0.0007033232593313599
+  verification: {status: verified, energy_balance_error: -1.2498018707011043e-06, intervals: 1200}
   startup: null
   stable: false
   collocation_multipliers:
-  - [0.82616875934448, 0.0]
-  - [0.1612976046645353, 0.0]
-  - [0.06689473268869851, 0.0]
-  - [2.6809731876679008e-08, 0.0]
+  - [0.826123416411906, 0.0]
+  - [0.16129708206325266, 0.0]
+  - [0.06689481027956778, 0.0]
+  - [2.68110449392545e-08, 0.0]
   arclength: 0.1820109375
   newton_iterations: 4
-- parameter: 13.13455570295843
+- parameter: 13.019213208829107
   piece: 10
-  frequency_hz: 13.134555703
-  initial_state: [-0.16162046369098257, -1.1246661519446328, 87.36736949932173, -148.08013716089783]
+  frequency_hz: 13.0192132088
+  initial_state: [-0.12690815496274852, -1.1774545109300574, 85.27141652065187, 32.341256675746145]
   metrics:
-    stroke_amplitude_deg: 64.38395435110142
-    mean_lift_N: 0.04385145243978268
-    mean_lift_gf: 4.471603701547693
-    mean_drag_N: 0.025924336505401505
-    lift_to_drag: 1.691516866039983
-    lift_coefficient: 1.16335024810189
-    aero_power_W: 0.21407176536680217
-    damping_power_W: 0.0035544110453224046
-    input_power_W: 0.21762626866163542
-    rotation_amplitude_deg: 69.86993530978184
-    alpha_midstroke_deg: 24.464726124486877
-    flip_phase_deg: -33.154663640200205
-    flip_duration: 0.17412500000000003
+    stroke_amplitude_deg: 65.21475285184394
+    mean_lift_N: 0.04386495397074165
+    mean_lift_gf: 4.472980474549582
+    mean_drag_N: 0.026046423041621018
+    lift_to_drag: 1.6841066391591437
+    lift_coefficient: 1.1544338833795913
+    aero_power_W: 0.21607209118571125
+    damping_power_W: 0.0035546224846635783
+    input_power_W: 0.21962539276166557
+    rotation_amplitude_deg: 69.93321073342696
+    alpha_midstroke_deg: 24.53496812253119
+    flip_phase_deg: -33.726721037567835
+    flip_duration: 0.16775000000000004
     floquet_multipliers:
-    - [0.9745769316238937, 0.0]
-    - [0.1496355638027214, 0.01608024477576738]
-    - [0.1496355638027214, -0.01608024477576738]
-    - [1.8508470853373724e-08, 0.0]
-    stable: true
-    periodicity_residual: 8.331743301197441e-05
-  verification: {status: verified, energy_balance_error: 4.2388959484647203e-07, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-1.7377206111945522, 0.0]
-  - [0.1447202457890676, 0.024131105041667773]
-  - [0.1447202457890676, -0.024131105041667773]
-  - [-1.3876927451246882e-08, 0.0]
-  arclength: 0.3138309375
-  newton_iterations: 9
-- parameter: 13.135159731559614
-  piece: 10
-  frequency_hz: 13.1351597316
-  initial_state: [-0.16178448104322432, -1.1246505681422738, 87.36359113319187, -148.0740615781399]
-  metrics:
-    stroke_amplitude_deg: 64.37954987455144
-    mean_lift_N: 0.04385025105470151
-    mean_lift_gf: 4.471481194363163
-    mean_drag_N: 0.02592366014173574
-    lift_to_drag: 1.691514655529097
-    lift_coefficient: 1.1633705525855453
-    aero_power_W: 0.21405998840369164
-    damping_power_W: 0.0035544728443342474
-    input_power_W: 0.2176148290816682
-    rotation_amplitude_deg: 69.8700482041958
-    alpha_midstroke_deg: 24.50331409656523
-    flip_phase_deg: -33.15273414426006
-    flip_duration: 0.17400000000000002
-    floquet_multipliers:
-    - [-1.731443852439788, 0.0]
-    - [0.14473577706083657, 0.024169611376793715]
-    - [0.14473577706083657, -0.024169611376793715]
-    - [-1.2105117452485807e-08, 0.0]
+    - [-1.1214289572636524, 0.0]
+    - [0.17976874249441552, 0.0]
+    - [0.11159209090682545, 0.0]
+    - [-1.50329671488203e-08, 0.0]
     stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.690296768249545e-06, intervals: 600}
+    periodicity_residual: 0.0073220735012612895
+  verification: {status: verified, energy_balance_error: -6.014371528937819e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [-1.731443852439788, 0.0]
-  - [0.14473577706083657, 0.024169611376793715]
-  - [0.14473577706083657, -0.024169611376793715]
-  - [-1.2105117452485807e-08, 0.0]
-  arclength: 0.31444884375000004
-  newton_iterations: 2
-- parameter: 13.136125940036672
-  piece: 10
-  frequency_hz: 13.13612594
-  initial_state: [-0.16204696029916676, -1.1246244691187002, 87.35749631572678, -148.0641014706135]
-  metrics:
-    stroke_amplitude_deg: 64.37248386405957
-    mean_lift_N: 0.04384827518917237
-    mean_lift_gf: 4.47127971215169
-    mean_drag_N: 0.025922559574305476
-    lift_to_drag: 1.691510248572634
-    lift_coefficient: 1.1634023714408284
-    aero_power_W: 0.214041040298761
-    damping_power_W: 0.0035545742331835315
-    input_power_W: 0.21759644298197847
-    rotation_amplitude_deg: 69.86826911247948
-    alpha_midstroke_deg: 24.565499704683134
-    flip_phase_deg: -33.14966794135183
-    flip_duration: 0.17412500000000003
-    floquet_multipliers:
-    - [-1.7239188196792052, 0.0]
-    - [0.1443496866508306, 0.024646755649974938]
-    - [0.1443496866508306, -0.024646755649974938]
-    - [-4.631871800737321e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.8072774654913433e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.7239188196792052, 0.0]
-  - [0.1443496866508306, 0.024646755649974938]
-  - [0.1443496866508306, -0.024646755649974938]
-  - [-4.631871800737321e-09, 0.0]
-  arclength: 0.31543749375
-  newton_iterations: 2
-- parameter: 13.137671408268751
-  piece: 10
-  frequency_hz: 13.1376714083
-  initial_state: [-0.1624665170234364, -1.1245794845856674, 87.34772802904968, -148.0474862131621]
-  metrics:
-    stroke_amplitude_deg: 64.36122239236421
-    mean_lift_N: 0.04384499359164125
-    mean_lift_gf: 4.470945082330995
-    mean_drag_N: 0.02592080738364398
-    lift_to_drag: 1.691497990116906
-    lift_coefficient: 1.163448659474381
-    aero_power_W: 0.21401079312893875
-    damping_power_W: 0.003554743180104197
-    input_power_W: 0.21756715597639542
-    rotation_amplitude_deg: 69.87143801700915
-    alpha_midstroke_deg: 24.504260301269955
-    flip_phase_deg: -33.14502936395191
-    flip_duration: 0.17412500000000003
-    floquet_multipliers:
-    - [-1.701122145209801, 0.0]
-    - [0.14501046611405116, 0.024064782834107443]
-    - [0.14501046611405116, -0.024064782834107443]
-    - [-1.3959022180888764e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.444447877262915e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.701122145209801, 0.0]
-  - [0.14501046611405116, 0.024064782834107443]
-  - [0.14501046611405116, -0.024064782834107443]
-  - [-1.3959022180888764e-08, 0.0]
-  arclength: 0.31701933375
-  newton_iterations: 2
-- parameter: 13.14014288886111
-  piece: 10
-  frequency_hz: 13.1401428889
-  initial_state: [-0.16313816224281422, -1.1244971089935336, 87.33185931271345, -148.01927193606227]
-  metrics:
-    stroke_amplitude_deg: 64.3432526444719
-    mean_lift_N: 0.0438393815375766
-    mean_lift_gf: 4.470372812079211
-    mean_drag_N: 0.025917918811579916
-    lift_to_drag: 1.6914699770565498
-    lift_coefficient: 1.1635117982548704
-    aero_power_W: 0.21396236360830748
-    damping_power_W: 0.0035550331977494613
-    input_power_W: 0.21752045619552735
-    rotation_amplitude_deg: 69.87278374054641
-    alpha_midstroke_deg: 24.504439132864565
-    flip_phase_deg: -33.13819062444997
-    flip_duration: 0.17425000000000002
-    floquet_multipliers:
-    - [-1.7048402384342842, 0.0]
-    - [0.14454363930110653, 0.024873010563796587]
-    - [0.14454363930110653, -0.024873010563796587]
-    - [-9.863954541857164e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4064835666110356e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.7048402384342842, 0.0]
-  - [0.14454363930110653, 0.024873010563796587]
-  - [0.14454363930110653, -0.024873010563796587]
-  - [-9.863954541857164e-09, 0.0]
-  arclength: 0.31955027775
-  newton_iterations: 2
-- parameter: 13.144093348370575
-  piece: 10
-  frequency_hz: 13.1440933484
-  initial_state: [-0.16421153636426175, -1.1243441703998187, 87.30601985075053, -147.969668967327]
-  metrics:
-    stroke_amplitude_deg: 64.31450630759585
-    mean_lift_N: 0.04382948797817736
-    mean_lift_gf: 4.469363949786865
-    mean_drag_N: 0.02591321275521843
-    lift_to_drag: 1.691395366224936
-    lift_coefficient: 1.163589566251595
-    aero_power_W: 0.21388430291762947
-    damping_power_W: 0.0035555472140710335
-    input_power_W: 0.2174455549774781
-    rotation_amplitude_deg: 69.8731761965834
-    alpha_midstroke_deg: 24.60527804453381
-    flip_phase_deg: -33.12857101859455
-    flip_duration: 0.174375
-    floquet_multipliers:
-    - [-1.5989699486852096, 0.0]
-    - [0.14399588707591396, 0.02541624697818672]
-    - [0.14399588707591396, -0.02541624697818672]
-    - [1.810848321602465e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.623574337124599e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.5989699486852096, 0.0]
-  - [0.14399588707591396, 0.02541624697818672]
-  - [0.14399588707591396, -0.02541624697818672]
-  - [1.810848321602465e-09, 0.0]
-  arclength: 0.32359978815
-  newton_iterations: 2
-- parameter: 13.150404620289548
-  piece: 10
-  frequency_hz: 13.1504046203
-  initial_state: [-0.16593011453052753, -1.1240153522103227, 87.26316773189667, -147.87595730712695]
-  metrics:
-    stroke_amplitude_deg: 64.26889871955672
-    mean_lift_N: 0.04381114414969218
-    mean_lift_gf: 4.467493399855423
-    mean_drag_N: 0.025905445064108187
-    lift_to_drag: 1.6911944203727352
-    lift_coefficient: 1.1636361873310426
-    aero_power_W: 0.213759009489811
-    damping_power_W: 0.003556512496927541
-    input_power_W: 0.2173267741531109
-    rotation_amplitude_deg: 69.87835589614903
-    alpha_midstroke_deg: 24.55046833383969
-    flip_phase_deg: -33.117491992797376
-    flip_duration: 0.174375
-    floquet_multipliers:
-    - [-1.4257739710450261, 0.0]
-    - [0.14609115302915476, 0.023820700304589593]
-    - [0.14609115302915476, -0.023820700304589593]
-    - [-1.9139922167845418e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.177533424596594e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.4257739710450261, 0.0]
-  - [0.14609115302915476, 0.023820700304589593]
-  - [0.14609115302915476, -0.023820700304589593]
-  - [-1.9139922167845418e-08, 0.0]
-  arclength: 0.33007900479
-  newton_iterations: 2
-- parameter: 13.160472757073377
-  piece: 10
-  frequency_hz: 13.1604727571
-  initial_state: [-0.1686880892960175, -1.1232206981218884, 87.18937822198241, -147.68125270917966]
-  metrics:
-    stroke_amplitude_deg: 64.19664904135765
-    mean_lift_N: 0.04377434622456223
-    mean_lift_gf: 4.4637410557695265
-    mean_drag_N: 0.025892128966425836
-    lift_to_drag: 1.6906429858017529
-    lift_coefficient: 1.1634950509198962
-    aero_power_W: 0.21355616467597002
-    damping_power_W: 0.003558478966102226
-    input_power_W: 0.2171385038669786
-    rotation_amplitude_deg: 69.8833763049103
-    alpha_midstroke_deg: 24.62036465967855
-    flip_phase_deg: -33.1121056354558
-    flip_duration: 0.17425000000000002
-    floquet_multipliers:
-    - [0.7926979842154666, 0.0]
-    - [0.15140511972687726, 0.019866096567420107]
-    - [0.15140511972687726, -0.019866096567420107]
-    - [2.318647443977273e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.006628603464905652
-  verification: {status: verified, energy_balance_error: 0.00010988481766908972, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-1.1026119554479052, 0.0]
-  - [0.14692217987668887, 0.023121465696735774]
-  - [0.14692217987668887, -0.023121465696735774]
-  - [-1.0736050816035463e-08, 0.0]
-  arclength: 0.340445751414
-  newton_iterations: 2
-- parameter: 13.176511308279617
-  piece: 10
-  frequency_hz: 13.1765113083
-  initial_state: [-0.17314142982773634, -1.1207237410438813, 87.05289627470678, -147.16022958025587]
-  metrics:
-    stroke_amplitude_deg: 64.08333770992998
-    mean_lift_N: 0.04369448344645465
-    mean_lift_gf: 4.455597318804551
-    mean_drag_N: 0.025867835274029242
-    lift_to_drag: 1.689143408545012
-    lift_coefficient: 1.1626474828175184
-    aero_power_W: 0.2132254705224847
-    damping_power_W: 0.003562836132977465
-    input_power_W: 0.21684372376090072
-    rotation_amplitude_deg: 69.89319425056436
-    alpha_midstroke_deg: 24.53250613252594
-    flip_phase_deg: -33.139930859137785
-    flip_duration: 0.17350000000000002
-    floquet_multipliers:
-    - [0.6817684169498557, 0.0]
-    - [0.15294374897606852, 0.021842179507230226]
-    - [0.15294374897606852, -0.021842179507230226]
-    - [2.710303968435136e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.013068230306321146
-  verification: {status: verified, energy_balance_error: 0.00025556241369321096, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.35402112086881316, 0.0]
-  - [0.14917357671589138, 0.017529179755849576]
-  - [0.14917357671589138, -0.017529179755849576]
-  - [-6.695785749567215e-08, 0.0]
-  arclength: 0.35703254601240003
-  newton_iterations: 3
-- parameter: 13.18705901277268
-  piece: 10
-  frequency_hz: 13.1870590128
-  initial_state: [-0.176153291502656, -1.116801121623938, 86.93877077669492, -146.42628166754793]
-  metrics:
-    stroke_amplitude_deg: 64.00960617141631
-    mean_lift_N: 0.043643600712231743
-    mean_lift_gf: 4.450408723899777
-    mean_drag_N: 0.02585004644747555
-    lift_to_drag: 1.688337419466953
-    lift_coefficient: 1.162109189264254
-    aero_power_W: 0.21300569091879643
-    damping_power_W: 0.003565522199550277
-    input_power_W: 0.21664988368106597
-    rotation_amplitude_deg: 69.89917245916621
-    alpha_midstroke_deg: 24.543402958661183
-    flip_phase_deg: -33.15866406795569
-    flip_duration: 0.17287500000000003
-    floquet_multipliers:
-    - [0.37094457596877217, 0.0]
-    - [0.16222973921577413, 0.021116122630610915]
-    - [0.16222973921577413, -0.021116122630610915]
-    - [6.509576030491474e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00036312303234410566, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.37094457596877217, 0.0]
-  - [0.16222973921577413, 0.021116122630610915]
-  - [0.16222973921577413, -0.021116122630610915]
-  - [6.509576030491474e-08, 0.0]
-  arclength: 0.36781396250136006
+  - [-11.444433488130903, 0.0]
+  - [0.17882131728349276, 0.0]
+  - [0.08467440203782471, 0.0]
+  - [-1.9896822149148307e-09, 0.0]
+  arclength: 0.1984884375
   newton_iterations: 4
-- parameter: 13.188758028493874
+- parameter: 13.020255592254097
   piece: 10
-  frequency_hz: 13.1887580285
-  initial_state: [-0.17665258065655337, -1.1154624517549032, 86.91539723485361, -146.1849842890603]
+  frequency_hz: 13.0202555923
+  initial_state: [-0.1272692502066038, -1.1776003823597452, 85.29414891877705, 30.119201498689307]
   metrics:
-    stroke_amplitude_deg: 63.997320002937755
-    mean_lift_N: 0.043645282191179
-    mean_lift_gf: 4.450580187034206
-    mean_drag_N: 0.02584802986523275
-    lift_to_drag: 1.6885341907579845
-    lift_coefficient: 1.16230070449189
-    aero_power_W: 0.21297131203474623
-    damping_power_W: 0.0035653350067828154
-    input_power_W: 0.21661571908927127
-    rotation_amplitude_deg: 69.89805786040945
-    alpha_midstroke_deg: 24.548600169309996
-    flip_phase_deg: -33.14629060761936
-    flip_duration: 0.17325000000000002
+    stroke_amplitude_deg: 65.20352249059864
+    mean_lift_N: 0.04386413045894979
+    mean_lift_gf: 4.472896499717007
+    mean_drag_N: 0.026046131718997615
+    lift_to_drag: 1.6840938582429121
+    lift_coefficient: 1.1546250085045033
+    aero_power_W: 0.2160427639412095
+    damping_power_W: 0.003554566287658888
+    input_power_W: 0.21958991102073436
+    rotation_amplitude_deg: 69.93124509314936
+    alpha_midstroke_deg: 24.573129064868958
+    flip_phase_deg: -33.712435483062336
+    flip_duration: 0.16775000000000004
     floquet_multipliers:
-    - [0.6324157277290472, 0.0]
-    - [0.15369707715120773, 0.023546298120460364]
-    - [0.15369707715120773, -0.023546298120460364]
-    - [2.9485900547828857e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.01707985283632288
-  verification: {status: verified, energy_balance_error: 0.0003650337476646241, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.6218647015128255, 0.0]
-  - [0.15858257040999368, 0.0190138513328021]
-  - [0.15858257040999368, -0.0190138513328021]
-  - [3.42529436505472e-08, 0.0]
-  arclength: 0.36956594268081605
-  newton_iterations: 3
-- parameter: 13.189585776837577
-  piece: 10
-  frequency_hz: 13.1895857768
-  initial_state: [-0.17691418315055596, -1.1138746924206944, 86.89766669898941, -145.90539698425127]
-  metrics:
-    stroke_amplitude_deg: 63.990705597580046
-    mean_lift_N: 0.04365984486753424
-    mean_lift_gf: 4.452065166752585
-    mean_drag_N: 0.02584834193596796
-    lift_to_drag: 1.6890771940300582
-    lift_coefficient: 1.162782931813125
-    aero_power_W: 0.2129561305006068
-    damping_power_W: 0.003564390549006207
-    input_power_W: 0.21659505449306046
-    rotation_amplitude_deg: 69.89393895972589
-    alpha_midstroke_deg: 24.575202512304394
-    flip_phase_deg: -33.11872929638221
-    flip_duration: 0.173375
-    floquet_multipliers:
-    - [0.6442727785451945, 0.0]
-    - [0.1534290993988347, 0.023793322605530746]
-    - [0.1534290993988347, -0.023793322605530746]
-    - [2.9044992340061236e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.016539668203721606
-  verification: {status: verified, energy_balance_error: 0.0003441142440758921, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [1.1079148441584805, 0.0]
-  - [0.1557055494874206, 0.018768023959709036]
-  - [0.1557055494874206, -0.018768023959709036]
-  - [2.2059220875087496e-08, 0.0]
-  arclength: 0.37070472979746244
-  newton_iterations: 6
-- parameter: 13.189201096906507
-  piece: 10
-  frequency_hz: 13.1892010969
-  initial_state: [-0.17683575699290682, -1.1126868874773967, 86.89233667928953, -145.70130200136006]
-  metrics:
-    stroke_amplitude_deg: 63.992716790245545
-    mean_lift_N: 0.0436787710466423
-    mean_lift_gf: 4.453995099921206
-    mean_drag_N: 0.025850449255365147
-    lift_to_drag: 1.6896716422666025
-    lift_coefficient: 1.1632817232632113
-    aero_power_W: 0.21296686941010584
-    damping_power_W: 0.0035632344132562645
-    input_power_W: 0.21659766435043104
-    rotation_amplitude_deg: 69.89159436405103
-    alpha_midstroke_deg: 24.53218156012555
-    flip_phase_deg: -33.09122715580611
-    flip_duration: 0.17400000000000002
-    floquet_multipliers:
-    - [1.2729513660806857, 0.0]
-    - [0.15439108975533306, 0.021121891524400475]
-    - [0.15439108975533306, -0.021121891524400475]
-    - [1.8768448420849286e-08, 0.0]
+    - [-1.2441005345494012, 0.0]
+    - [0.1807013753380829, 0.0]
+    - [0.10397072700274569, 0.0]
+    - [-1.4508101677565941e-08, 0.0]
     stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0003119171541925282, intervals: 600}
+    periodicity_residual: 0.02916459634374806
+  verification: {status: verified, energy_balance_error: -3.378665303675067e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [1.2729513660806857, 0.0]
-  - [0.15439108975533306, 0.021121891524400475]
-  - [0.15439108975533306, -0.021121891524400475]
-  - [1.8768448420849286e-08, 0.0]
-  arclength: 0.37184351691410883
-  newton_iterations: 3
-- parameter: 13.188116677944993
-  piece: 10
-  frequency_hz: 13.1881166779
-  initial_state: [-0.1765618589582794, -1.1118194171449558, 86.89429574212159, -145.55656876016278]
-  metrics:
-    stroke_amplitude_deg: 63.99982245266173
-    mean_lift_N: 0.04369739857614483
-    mean_lift_gf: 4.455894579305352
-    mean_drag_N: 0.025853209349195095
-    lift_to_drag: 1.690211763883206
-    lift_coefficient: 1.1637107716001156
-    aero_power_W: 0.21299169770531007
-    damping_power_W: 0.003562132082085507
-    input_power_W: 0.21661436267769393
-    rotation_amplitude_deg: 69.8870312373679
-    alpha_midstroke_deg: 24.633116529954897
-    flip_phase_deg: -33.06845620283255
-    flip_duration: 0.174375
-    floquet_multipliers:
-    - [1.5507113435242432, 0.0]
-    - [0.15252994865153924, 0.022768278742036834]
-    - [0.15252994865153924, -0.022768278742036834]
-    - [1.230122846946546e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002794500306908401, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.5507113435242432, 0.0]
-  - [0.15252994865153924, 0.022768278742036834]
-  - [0.15252994865153924, -0.022768278742036834]
-  - [1.230122846946546e-08, 0.0]
-  arclength: 0.37332394016574916
-  newton_iterations: 3
-- parameter: 13.18650391302806
-  piece: 10
-  frequency_hz: 13.186503913
-  initial_state: [-0.1761409441374079, -1.1111030290078874, 86.90117480061902, -145.44106238795686]
-  metrics:
-    stroke_amplitude_deg: 64.01099627596946
-    mean_lift_N: 0.04371603249036347
-    mean_lift_gf: 4.457794709749351
-    mean_drag_N: 0.025856630689403696
-    lift_to_drag: 1.6907087785524482
-    lift_coefficient: 1.1640852916795055
-    aero_power_W: 0.2130281878293755
-    damping_power_W: 0.0035610558893104664
-    input_power_W: 0.2166427454136579
-    rotation_amplitude_deg: 69.884074827799
-    alpha_midstroke_deg: 24.553958863531665
-    flip_phase_deg: -33.04936290171817
-    flip_duration: 0.17475000000000002
-    floquet_multipliers:
-    - [1.8024930555548693, 0.0]
-    - [0.1522796827139141, 0.02227016197539407]
-    - [0.1522796827139141, -0.02227016197539407]
-    - [1.212673982993867e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002469581654802048, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.8024930555548693, 0.0]
-  - [0.1522796827139141, 0.02227016197539407]
-  - [0.1522796827139141, -0.02227016197539407]
-  - [1.212673982993867e-08, 0.0]
-  arclength: 0.37524849039288155
-  newton_iterations: 3
-- parameter: 13.18427747054256
-  piece: 10
-  frequency_hz: 13.1842774705
-  initial_state: [-0.17555799959561527, -1.110453340936755, 86.91213892403033, -145.3409382206863]
-  metrics:
-    stroke_amplitude_deg: 64.02636310591136
-    mean_lift_N: 0.0437353493096071
-    mean_lift_gf: 4.4597644771259395
-    mean_drag_N: 0.02586069527466682
-    lift_to_drag: 1.691190002631148
-    lift_coefficient: 1.1644338861258556
-    aero_power_W: 0.21307597278586407
-    damping_power_W: 0.003559959291235755
-    input_power_W: 0.216682102490246
-    rotation_amplitude_deg: 69.87830598378011
-    alpha_midstroke_deg: 24.603034227004173
-    flip_phase_deg: -33.03266333546136
-    flip_duration: 0.17512500000000003
-    floquet_multipliers:
-    - [2.058826195265158, 0.0]
-    - [0.15071497270914652, 0.024361384393691052]
-    - [0.15071497270914652, -0.024361384393691052]
-    - [1.114751948638872e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002130790342882653, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.058826195265158, 0.0]
-  - [0.15071497270914652, 0.024361384393691052]
-  - [0.15071497270914652, -0.024361384393691052]
-  - [1.114751948638872e-08, 0.0]
-  arclength: 0.3777504056881537
-  newton_iterations: 3
-- parameter: 13.181287209459027
-  piece: 10
-  frequency_hz: 13.1812872095
-  initial_state: [-0.17476978326240025, -1.1098450500959616, 86.92834417498261, -145.25324809792988]
-  metrics:
-    stroke_amplitude_deg: 64.04735817912596
-    mean_lift_N: 0.04375580632253846
-    mean_lift_gf: 4.461850511901461
-    mean_drag_N: 0.025865491088896058
-    lift_to_drag: 1.6916673328241054
-    lift_coefficient: 1.1647431767906478
-    aero_power_W: 0.21313959304120106
-    damping_power_W: 0.00355882641432372
-    input_power_W: 0.2167369116868127
-    rotation_amplitude_deg: 69.87486468307293
-    alpha_midstroke_deg: 24.60752827578258
-    flip_phase_deg: -33.01918550840991
-    flip_duration: 0.175375
-    floquet_multipliers:
-    - [2.3297737408947485, 0.0]
-    - [0.15013736934109106, 0.024535995487187965]
-    - [0.15013736934109106, -0.024535995487187965]
-    - [8.838285359081767e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00017759887316073504, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.3297737408947485, 0.0]
-  - [0.15013736934109106, 0.024535995487187965]
-  - [0.15013736934109106, -0.024535995487187965]
-  - [8.838285359081767e-09, 0.0]
-  arclength: 0.3810028955720075
+  - [-15.440588153608287, 0.0]
+  - [0.17498664195411892, 0.0]
+  - [0.08633195856845273, 0.0]
+  - [-1.4805811047078215e-09, 0.0]
+  arclength: 0.199827234375
   newton_iterations: 2
-- parameter: 13.176391162572365
+- parameter: 13.021918489819525
   piece: 10
-  frequency_hz: 13.1763911626
-  initial_state: [-0.17347140108783018, -1.109166865386463, 86.95692564158696, -145.16388134483518]
+  frequency_hz: 13.0219184898
+  initial_state: [-0.1277011157691222, -1.1776819723929952, 85.32429355305217, 28.528208591207846]
   metrics:
-    stroke_amplitude_deg: 64.08257931165286
-    mean_lift_N: 0.0437817286389779
-    mean_lift_gf: 4.4644938525365845
-    mean_drag_N: 0.025873130935986914
-    lift_to_drag: 1.6921697164250784
-    lift_coefficient: 1.1650177720078507
-    aero_power_W: 0.21324432302169113
-    damping_power_W: 0.0035574422162014526
-    input_power_W: 0.21683078134581765
-    rotation_amplitude_deg: 69.87110224609653
-    alpha_midstroke_deg: 24.474348623712213
-    flip_phase_deg: -33.0099540463486
-    flip_duration: 0.175625
+    stroke_amplitude_deg: 65.19629482531914
+    mean_lift_N: 0.043863917890414036
+    mean_lift_gf: 4.472874823758779
+    mean_drag_N: 0.02604397107891958
+    lift_to_drag: 1.6842254108444399
+    lift_coefficient: 1.1545804935758375
+    aero_power_W: 0.21603097169383792
+    damping_power_W: 0.003554883458292123
+    input_power_W: 0.21958563199102915
+    rotation_amplitude_deg: 69.93447747233124
+    alpha_midstroke_deg: 24.63504577247052
+    flip_phase_deg: -33.71438084654612
+    flip_duration: 0.16775000000000004
     floquet_multipliers:
-    - [2.6754297676929863, 0.0]
-    - [0.14905879032779334, 0.02529331625934255]
-    - [0.14905879032779334, -0.02529331625934255]
-    - [4.212679128253103e-09, 0.0]
+    - [-1.148357204826941, 0.0]
+    - [0.17977953629120258, 0.0]
+    - [0.11038467517242341, 0.0]
+    - [-1.490620153759253e-08, 0.0]
     stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00013381913649422464, intervals: 600}
+    periodicity_residual: 0.0006945808917853808
+  verification: {status: verified, energy_balance_error: -1.0162827998737571e-06, intervals: 1200}
   startup: null
   stable: false
   collocation_multipliers:
-  - [2.6754297676929863, 0.0]
-  - [0.14905879032779334, 0.02529331625934255]
-  - [0.14905879032779334, -0.02529331625934255]
-  - [4.212679128253103e-09, 0.0]
-  arclength: 0.38620687938617354
+  - [-0.9464936869706813, 0.0]
+  - [0.15815707520152172, 0.0]
+  - [0.12733648595446503, 0.0]
+  - [-2.978009471851679e-08, 0.0]
+  arclength: 0.201969309375
+  newton_iterations: 11
+- parameter: 13.023174589651541
+  piece: 10
+  frequency_hz: 13.0231745897
+  initial_state: [-0.12807070856174174, -1.1784309942666233, 85.64230728780687, 8.584673278005386]
+  metrics:
+    stroke_amplitude_deg: 65.15663807745221
+    mean_lift_N: 0.043866087677073354
+    mean_lift_gf: 4.473096080422301
+    mean_drag_N: 0.026041896872750103
+    lift_to_drag: 1.684442876470118
+    lift_coefficient: 1.1558205520822085
+    aero_power_W: 0.21592831509227364
+    damping_power_W: 0.0035517898160191655
+    input_power_W: 0.2194423437636113
+    rotation_amplitude_deg: 69.92078069834119
+    alpha_midstroke_deg: 24.625135604539434
+    flip_phase_deg: -33.68314402496059
+    flip_duration: 0.16837500000000002
+    floquet_multipliers:
+    - [-0.945329421741621, 0.0]
+    - [0.1583630592100575, 0.0]
+    - [0.12777135326435307, 0.0]
+    - [-3.0355326959210584e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -0.00017207774959872028, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.945329421741621, 0.0]
+  - [0.1583630592100575, 0.0]
+  - [0.12777135326435307, 0.0]
+  - [-3.0355326959210584e-08, 0.0]
+  arclength: 0.20325455437499998
   newton_iterations: 2
-- parameter: 13.168415277838427
+- parameter: 13.025183442070198
   piece: 10
-  frequency_hz: 13.1684152778
-  initial_state: [-0.17135277568392498, -1.1084731415806441, 87.00395676979583, -145.0888058204354]
+  frequency_hz: 13.0251834421
+  initial_state: [-0.12864000882383655, -1.17843205917656, 85.6373292651712, 8.319085632339632]
   metrics:
-    stroke_amplitude_deg: 64.14011238935372
-    mean_lift_N: 0.04381202055544494
-    mean_lift_gf: 4.467582768370947
-    mean_drag_N: 0.02588421269161635
-    lift_to_drag: 1.6926155366369415
-    lift_coefficient: 1.1651434359756672
-    aero_power_W: 0.2134098541555514
-    damping_power_W: 0.0035558832163523598
-    input_power_W: 0.2169840958270162
-    rotation_amplitude_deg: 69.86473963275152
-    alpha_midstroke_deg: 24.47218798481484
-    flip_phase_deg: -33.01317037668897
-    flip_duration: 0.17575000000000002
-    floquet_multipliers:
-    - [3.08512071112917, 0.0]
-    - [0.14806007263847043, 0.025521422817917482]
-    - [0.14806007263847043, -0.025521422817917482]
-    - [7.622948085799147e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.460737660276325e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.08512071112917, 0.0]
-  - [0.14806007263847043, 0.025521422817917482]
-  - [0.14806007263847043, -0.025521422817917482]
-  - [7.622948085799147e-09, 0.0]
-  arclength: 0.3945332534888392
-  newton_iterations: 2
-- parameter: 13.155485524043357
-  piece: 10
-  frequency_hz: 13.155485524
-  initial_state: [-0.1679129626258706, -1.1078827835351446, 87.07950757545849, -145.06154041017373]
-  metrics:
-    stroke_amplitude_deg: 64.23383804271258
-    mean_lift_N: 0.04384330709122864
-    mean_lift_gf: 4.4707731071496015
-    mean_drag_N: 0.025900159750347748
-    lift_to_drag: 1.692781338564523
-    lift_coefficient: 1.1648617098072869
-    aero_power_W: 0.2136703190238906
-    damping_power_W: 0.0035543737531457376
-    input_power_W: 0.21723330896523366
-    rotation_amplitude_deg: 69.85432665757553
-    alpha_midstroke_deg: 24.527772237285113
-    flip_phase_deg: -33.04565655104571
-    flip_duration: 0.17525000000000002
-    floquet_multipliers:
-    - [3.529642521264062, 0.0]
-    - [0.1469637359372049, 0.025322279257650866]
-    - [0.1469637359372049, -0.025322279257650866]
-    - [3.923142437923946e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.9663292145906746e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.529642521264062, 0.0]
-  - [0.1469637359372049, 0.025322279257650866]
-  - [0.1469637359372049, -0.025322279257650866]
-  - [3.923142437923946e-09, 0.0]
-  arclength: 0.4078554520531043
-  newton_iterations: 3
-- parameter: 13.1385339097263
-  piece: 10
-  frequency_hz: 13.1385339097
-  initial_state: [-0.16338633036672834, -1.1076242275171413, 87.17630524931334, -145.11575330303853]
-  metrics:
-    stroke_amplitude_deg: 64.35730939038882
-    mean_lift_N: 0.04386479422886931
-    mean_lift_gf: 4.472964185411869
-    mean_drag_N: 0.02591948580731953
-    lift_to_drag: 1.6923481644254732
-    lift_coefficient: 1.1639627898815714
-    aero_power_W: 0.21400123660849793
-    damping_power_W: 0.0035534457377869367
-    input_power_W: 0.21755903610607
-    rotation_amplitude_deg: 69.847535900227
-    alpha_midstroke_deg: 24.603954204278715
-    flip_phase_deg: -33.11744524594971
-    flip_duration: 0.17412500000000003
-    floquet_multipliers:
-    - [3.8666132463048384, 0.0]
-    - [0.14679057205403534, 0.02348100999574578]
-    - [0.14679057205403534, -0.02348100999574578]
-    - [7.385007910651024e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.001185454327852e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.8666132463048384, 0.0]
-  - [0.14679057205403534, 0.02348100999574578]
-  - [0.14679057205403534, -0.02348100999574578]
-  - [7.385007910651024e-09, 0.0]
-  arclength: 0.425174310186649
-  newton_iterations: 3
-- parameter: 13.116377221180757
-  piece: 10
-  frequency_hz: 13.1163772212
-  initial_state: [-0.15742797182806004, -1.1078184430832325, 87.2992835595854, -145.27917668053925]
-  metrics:
-    stroke_amplitude_deg: 64.51987651198037
-    mean_lift_N: 0.04387234237942133
-    mean_lift_gf: 4.473733882561459
-    mean_drag_N: 0.025943002767450877
-    lift_to_drag: 1.6911050263798035
-    lift_coefficient: 1.1622205278025262
-    aero_power_W: 0.2144211658803811
-    damping_power_W: 0.0035532555764356336
-    input_power_W: 0.2179826623690301
-    rotation_amplitude_deg: 69.86431740072386
-    alpha_midstroke_deg: 24.43194494611835
-    flip_phase_deg: -33.24121500888732
-    flip_duration: 0.17275
-    floquet_multipliers:
-    - [4.049834561828153, 0.0]
-    - [0.14593784577155175, 0.021859327589965744]
-    - [0.14593784577155175, -0.021859327589965744]
-    - [5.3846032352490536e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.780535627839339e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [4.049834561828153, 0.0]
-  - [0.14593784577155175, 0.021859327589965744]
-  - [0.14593784577155175, -0.021859327589965744]
-  - [5.3846032352490536e-09, 0.0]
-  arclength: 0.447688825760257
-  newton_iterations: 2
-- parameter: 13.080790177882564
-  piece: 10
-  frequency_hz: 13.0807901779
-  initial_state: [-0.1477628793464491, -1.1089254650738607, 87.48614840325898, -145.67058173407702]
-  metrics:
-    stroke_amplitude_deg: 64.77992346210353
-    mean_lift_N: 0.04385419910865718
-    mean_lift_gf: 4.4718837838259935
-    mean_drag_N: 0.025977848717089618
-    lift_to_drag: 1.6881382129155114
-    lift_coefficient: 1.1587104807965993
-    aero_power_W: 0.21505798743004606
-    damping_power_W: 0.0035542009061466217
-    input_power_W: 0.2186390829935466
-    rotation_amplitude_deg: 69.89345724099051
-    alpha_midstroke_deg: 24.521245486338234
-    flip_phase_deg: -33.47522478536197
-    flip_duration: 0.17049999999999998
-    floquet_multipliers:
-    - [3.918320444031276, 0.0]
-    - [0.14420371983520425, 0.01784470022562219]
-    - [0.14420371983520425, -0.01784470022562219]
-    - [-1.569967410880283e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00012300937684916338, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.918320444031276, 0.0]
-  - [0.14420371983520425, 0.01784470022562219]
-  - [0.14420371983520425, -0.01784470022562219]
-  - [-1.569967410880283e-09, 0.0]
-  arclength: 0.4837120506780298
-  newton_iterations: 3
-- parameter: 13.034474067256962
-  piece: 10
-  frequency_hz: 13.0344740673
-  initial_state: [-0.1350367174564845, -1.1107210504329434, 87.70904709107658, -146.22827446824388]
-  metrics:
-    stroke_amplitude_deg: 65.11431123398617
-    mean_lift_N: 0.04380672346541673
-    mean_lift_gf: 4.467042615512609
-    mean_drag_N: 0.026022658525109075
-    lift_to_drag: 1.683406921054893
-    lift_coefficient: 1.1537545204148922
-    aero_power_W: 0.21582643274287192
-    damping_power_W: 0.0035564099965086768
-    input_power_W: 0.21943377535996175
-    rotation_amplitude_deg: 69.9301973640333
-    alpha_midstroke_deg: 24.570353321545905
-    flip_phase_deg: -33.78090481175889
-    flip_duration: 0.168
-    floquet_multipliers:
-    - [2.221225056526897, 0.0]
-    - [0.14671826222297768, 0.014698964585396315]
-    - [0.14671826222297768, -0.014698964585396315]
-    - [8.594451604906861e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00023210930267052022, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.221225056526897, 0.0]
-  - [0.14671826222297768, 0.014698964585396315]
-  - [0.14671826222297768, -0.014698964585396315]
-  - [8.594451604906861e-09, 0.0]
-  arclength: 0.5305422430711345
-  newton_iterations: 4
-- parameter: 13.032633384939757
-  piece: 10
-  frequency_hz: 13.0326333849
-  initial_state: [-0.13454888568847356, -1.1104697234762002, 87.71520190171984, -146.19401577059648]
-  metrics:
-    stroke_amplitude_deg: 65.12677097278164
-    mean_lift_N: 0.04380708043574742
-    mean_lift_gf: 4.467079016355985
-    mean_drag_N: 0.02602524802114703
-    lift_to_drag: 1.6832531394187529
-    lift_coefficient: 1.153648304517278
-    aero_power_W: 0.21585509938100642
-    damping_power_W: 0.003556505840842345
-    input_power_W: 0.219459698321221
-    rotation_amplitude_deg: 69.93176393260325
-    alpha_midstroke_deg: 24.584286646108627
-    flip_phase_deg: -33.78463110973112
-    flip_duration: 0.16787500000000002
-    floquet_multipliers:
-    - [1.8810120487727557, 0.0]
-    - [0.1475302189118207, 0.018806609376442057]
-    - [0.1475302189118207, -0.018806609376442057]
-    - [1.0490492191744137e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.0002191431945825822, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.8810120487727557, 0.0]
-  - [0.1475302189118207, 0.018806609376442057]
-  - [0.1475302189118207, -0.018806609376442057]
-  - [1.0490492191744137e-08, 0.0]
-  arclength: 0.5324447196371044
-  newton_iterations: 3
-- parameter: 13.031521816961975
-  piece: 10
-  frequency_hz: 13.031521817
-  initial_state: [-0.13427587456246304, -1.1099834296062272, 87.71682200573163, -146.11513569283457]
-  metrics:
-    stroke_amplitude_deg: 65.13354728998493
-    mean_lift_N: 0.04381020201536197
-    mean_lift_gf: 4.46739732889029
-    mean_drag_N: 0.02602774908639353
-    lift_to_drag: 1.6832113245729932
-    lift_coefficient: 1.15368725120022
-    aero_power_W: 0.21587218017206106
-    damping_power_W: 0.0035565594740204457
-    input_power_W: 0.2194709312725934
-    rotation_amplitude_deg: 69.93199353627652
-    alpha_midstroke_deg: 24.611736402419304
-    flip_phase_deg: -33.777956318272516
-    flip_duration: 0.16787500000000002
-    floquet_multipliers:
-    - [1.3239266774767038, 0.0]
-    - [0.1489165037383552, 0.028053482980218942]
-    - [0.1489165037383552, -0.028053482980218942]
-    - [1.4883693532093494e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00019224243624087927, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.3239266774767038, 0.0]
-  - [0.1489165037383552, 0.028053482980218942]
-  - [0.1489165037383552, -0.028053482980218942]
-  - [1.4883693532093494e-08, 0.0]
-  arclength: 0.5336813294049848
-  newton_iterations: 4
-- parameter: 13.031421045681052
-  piece: 10
-  frequency_hz: 13.0314210457
-  initial_state: [-0.13426035437165626, -1.1097999644906626, 87.71608773343053, -146.08370131869242]
-  metrics:
-    stroke_amplitude_deg: 65.13380050193857
-    mean_lift_N: 0.043811753518470886
-    mean_lift_gf: 4.467555538177756
-    mean_drag_N: 0.026028369360210035
-    lift_to_drag: 1.6832308206539661
-    lift_coefficient: 1.153736981105263
-    aero_power_W: 0.2158734861773902
-    damping_power_W: 0.003556561631495364
-    input_power_W: 0.21946987740176185
-    rotation_amplitude_deg: 69.9316440782338
-    alpha_midstroke_deg: 24.622159985799904
-    flip_phase_deg: -33.77345437869041
-    flip_duration: 0.16787500000000002
-    floquet_multipliers:
-    - [-1.156875824251882, 0.0]
-    - [0.17934089809200088, 0.0]
-    - [0.11270768267942001, 0.0]
-    - [-1.4754012501766059e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.003959241543662462
-  verification: {status: verified, energy_balance_error: 0.00018148090912443703, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1054512822345883, 0.0]
-  - [0.15043430151613638, 0.03219796060340006]
-  - [0.15043430151613638, -0.03219796060340006]
-  - [1.7502818240949132e-08, 0.0]
-  arclength: 0.5338822784922653
-  newton_iterations: 2
-- parameter: 13.0317425642207
-  piece: 10
-  frequency_hz: 13.0317425642
-  initial_state: [-0.1343714947399892, -1.109803501352304, 87.72410034492535, -146.09615393207824]
-  metrics:
-    stroke_amplitude_deg: 65.122738754186
-    mean_lift_N: 0.04384927374653572
-    mean_lift_gf: 4.47138153666499
-    mean_drag_N: 0.02603631588965462
-    lift_to_drag: 1.684158155569121
-    lift_coefficient: 1.1550603564956277
-    aero_power_W: 0.2158612622087529
-    damping_power_W: 0.003555523506357108
-    input_power_W: 0.21941639143178018
-    rotation_amplitude_deg: 69.93225621628606
-    alpha_midstroke_deg: 24.45792400423799
-    flip_phase_deg: -33.67858624942467
-    flip_duration: 0.16824999999999998
-    floquet_multipliers:
-    - [-1.0693662733624663, 0.0]
-    - [0.17948608179355396, 0.0]
-    - [0.11218938371814766, 0.0]
-    - [-1.6028531973338365e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.002765679737590551
-  verification: {status: verified, energy_balance_error: -1.7969638788318054e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-2.314919210143194, 0.0]
-  - [0.17442083669696784, 0.0]
-  - [0.10995795819871379, 0.0]
-  - [-8.307133078882402e-09, 0.0]
-  arclength: 0.5342037970319142
-  newton_iterations: 16
-- parameter: 13.031928227320934
-  piece: 10
-  frequency_hz: 13.0319282273
-  initial_state: [-0.13442713675682483, -1.1097352210655773, 87.72291501566771, -146.08335849369797]
-  metrics:
-    stroke_amplitude_deg: 65.12118836920207
-    mean_lift_N: 0.043850184719011275
-    mean_lift_gf: 4.471474430005279
-    mean_drag_N: 0.02603633719477747
-    lift_to_drag: 1.684191765952663
-    lift_coefficient: 1.1551064395940294
-    aero_power_W: 0.21585816343040973
-    damping_power_W: 0.003555510811843924
-    input_power_W: 0.21941213913028373
-    rotation_amplitude_deg: 69.93242213056824
-    alpha_midstroke_deg: 24.46174256895221
-    flip_phase_deg: -33.675277818465055
-    flip_duration: 0.16824999999999998
-    floquet_multipliers:
-    - [-2.4379266112261897, 0.0]
-    - [0.1739921345309805, 0.0]
-    - [0.1106548774798156, 0.0]
-    - [-7.742124185088283e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.99647693150534e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-2.4379266112261897, 0.0]
-  - [0.1739921345309805, 0.0]
-  - [0.1106548774798156, 0.0]
-  - [-7.742124185088283e-09, 0.0]
-  arclength: 0.5343967081557036
-  newton_iterations: 2
-- parameter: 13.03222564069916
-  piece: 10
-  frequency_hz: 13.0322256407
-  initial_state: [-0.13451611653188275, -1.1096279993236675, 87.72103105884904, -146.06322620423148]
-  metrics:
-    stroke_amplitude_deg: 65.11870692347843
-    mean_lift_N: 0.04385162996267048
-    mean_lift_gf: 4.471621803844379
-    mean_drag_N: 0.026036367149630275
-    lift_to_drag: 1.6842453369418393
-    lift_coefficient: 1.1551798216540963
-    aero_power_W: 0.21585319865762945
-    damping_power_W: 0.0035554904416373557
-    input_power_W: 0.2194053425452311
-    rotation_amplitude_deg: 69.93265918322683
-    alpha_midstroke_deg: 24.467741319666004
-    flip_phase_deg: -33.67001967004783
-    flip_duration: 0.16824999999999998
-    floquet_multipliers:
-    - [-2.6347495956410647, 0.0]
-    - [0.17329722317016738, 0.0]
-    - [0.11168236870949855, 0.0]
-    - [-6.863194739278406e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5252837496422297e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-2.6347495956410647, 0.0]
-  - [0.17329722317016738, 0.0]
-  - [0.11168236870949855, 0.0]
-  - [-6.863194739278406e-09, 0.0]
-  arclength: 0.5347053659537666
-  newton_iterations: 2
-- parameter: 13.032702285822383
-  piece: 10
-  frequency_hz: 13.0327022858
-  initial_state: [-0.1346583344973415, -1.1094611394730298, 87.71804668010009, -146.03180309541688]
-  metrics:
-    stroke_amplitude_deg: 65.11473533455164
-    mean_lift_N: 0.043853915043720396
-    mean_lift_gf: 4.471854817263836
-    mean_drag_N: 0.026036407487558397
-    lift_to_drag: 1.684330492395165
-    lift_coefficient: 1.1552964364240863
-    aero_power_W: 0.2158452430095509
-    damping_power_W: 0.0035554576365005555
-    input_power_W: 0.21939448673821743
-    rotation_amplitude_deg: 69.93297261822406
-    alpha_midstroke_deg: 24.477082379835345
-    flip_phase_deg: -33.66168810135377
-    flip_duration: 0.168125
-    floquet_multipliers:
-    - [-0.8758552261854445, 0.0]
-    - [0.1799342106603241, 0.0]
-    - [0.11101566530756782, 0.0]
-    - [-1.9773472949852182e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.000782620413833804
-  verification: {status: verified, energy_balance_error: -2.8322989909251962e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-2.944651093046517, 0.0]
-  - [0.17211998079350935, 0.0]
-  - [0.11316619171821662, 0.0]
-  - [-5.476077769885983e-09, 0.0]
-  arclength: 0.5351992184306673
-  newton_iterations: 2
-- parameter: 13.196093377601715
-  piece: 11
-  frequency_hz: 13.1960933776
-  initial_state: [-0.17984445717363437, -1.0783700721822573, 86.52963277191893, -138.68447167655165]
-  metrics:
-    stroke_amplitude_deg: 63.93071426140338
-    mean_lift_N: 0.04381212479459069
-    mean_lift_gf: 4.467593397805642
-    mean_drag_N: 0.025850994327724273
-    lift_to_drag: 1.6947945691823445
-    lift_coefficient: 1.1678767536879358
-    aero_power_W: 0.2128413514839906
-    damping_power_W: 0.0035548808497923652
-    input_power_W: 0.2163937859446941
-    rotation_amplitude_deg: 69.83025383180225
-    alpha_midstroke_deg: 24.598195241844643
-    flip_phase_deg: -32.82640106996869
-    flip_duration: 0.17775000000000002
-    floquet_multipliers:
-    - [0.8105779097595808, 0.0]
-    - [0.1506809877842186, 0.02627170472383151]
-    - [0.1506809877842186, -0.02627170472383151]
-    - [2.3815352922767812e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.0001874941694211028
-  verification: {status: verified, energy_balance_error: -1.1305264974171407e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8091047554707455, 0.0]
-  - [0.1510146944026301, 0.02586258384868385]
-  - [0.1510146944026301, -0.02586258384868385]
-  - [3.154336176518214e-08, 0.0]
-  arclength: 0.0
-  newton_iterations: 4
-- parameter: 13.245824685357269
-  piece: 11
-  frequency_hz: 13.2458246854
-  initial_state: [-0.19370809192855912, -1.0554530833697284, 85.95586182204883, -132.59113655151828]
-  metrics:
-    stroke_amplitude_deg: 63.55380613087156
-    mean_lift_N: 0.043740914207952813
-    mean_lift_gf: 4.46033193883261
-    mean_drag_N: 0.025786154788006284
-    lift_to_drag: 1.6962945645660084
-    lift_coefficient: 1.1710064627581998
-    aero_power_W: 0.21174043509215196
-    damping_power_W: 0.0035564021198777585
-    input_power_W: 0.21529630265804833
-    rotation_amplitude_deg: 69.81923036659416
-    alpha_midstroke_deg: 24.512728866280987
-    flip_phase_deg: -32.591123795456745
-    flip_duration: 0.18025000000000002
-    floquet_multipliers:
-    - [0.6306194486722105, 0.0]
-    - [0.15271054208436335, 0.03184825577643521]
-    - [0.15271054208436335, -0.03184825577643521]
-    - [4.963233900724934e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.48287580782043e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.6306194486722105, 0.0]
-  - [0.15271054208436335, 0.03184825577643521]
-  - [0.15271054208436335, -0.03184825577643521]
-  - [4.963233900724934e-08, 0.0]
-  arclength: 0.05
-  newton_iterations: 3
-- parameter: 13.310417253319303
-  piece: 11
-  frequency_hz: 13.3104172533
-  initial_state: [-0.21129592570503525, -1.026164197075461, 85.16530782894353, -123.20813763857186]
-  metrics:
-    stroke_amplitude_deg: 63.05466991791733
-    mean_lift_N: 0.04361745045464472
-    mean_lift_gf: 4.447742139736273
-    mean_drag_N: 0.025693925064701792
-    lift_to_drag: 1.697578332030173
-    lift_coefficient: 1.1747758082327076
-    aero_power_W: 0.210190137980976
-    damping_power_W: 0.0035587979695926157
-    input_power_W: 0.21375589259946642
-    rotation_amplitude_deg: 69.80176326391785
-    alpha_midstroke_deg: 24.523939634654347
-    flip_phase_deg: -32.30403020381846
-    flip_duration: 0.18250000000000002
-    floquet_multipliers:
-    - [0.43007616443972574, 0.0]
-    - [0.15508189594311172, 0.03871201798479349]
-    - [0.15508189594311172, -0.03871201798479349]
-    - [8.247019182306311e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.254482865110758e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.43007616443972574, 0.0]
-  - [0.15508189594311172, 0.03871201798479349]
-  - [0.15508189594311172, -0.03871201798479349]
-  - [8.247019182306311e-08, 0.0]
-  arclength: 0.115
-  newton_iterations: 4
-- parameter: 13.394255265069036
-  piece: 11
-  frequency_hz: 13.3942552651
-  initial_state: [-0.23341608828519295, -0.9903282263190453, 84.0474989005133, -108.69170517116353]
-  metrics:
-    stroke_amplitude_deg: 62.38104301612299
-    mean_lift_N: 0.043370179974158034
-    mean_lift_gf: 4.422527567941962
-    mean_drag_N: 0.02554959666824513
-    lift_to_drag: 1.697489809225114
-    lift_coefficient: 1.1785863011012467
-    aero_power_W: 0.20795036704157027
-    damping_power_W: 0.0035645404412756273
-    input_power_W: 0.21152275389751277
-    rotation_amplitude_deg: 69.78064372870126
-    alpha_midstroke_deg: 24.529275549430068
-    flip_phase_deg: -32.005273649101674
-    flip_duration: 0.18325000000000002
-    floquet_multipliers:
-    - [0.1835945140968239, 0.0]
-    - [0.15853037786975813, 0.04665378404352055]
-    - [0.15853037786975813, -0.04665378404352055]
-    - [3.864419771103936e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.709489651722634e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.1835945140968239, 0.0]
-  - [0.15853037786975813, 0.04665378404352055]
-  - [0.15853037786975813, -0.04665378404352055]
-  - [3.864419771103936e-08, 0.0]
-  arclength: 0.1995
-  newton_iterations: 3
-- parameter: 13.502545198055579
-  piece: 11
-  frequency_hz: 13.5025451981
-  initial_state: [-0.2608491233409458, -0.9448512990056868, 82.3643302714702, -82.62129282425587]
-  metrics:
-    stroke_amplitude_deg: 61.4512999910532
-    mean_lift_N: 0.04278340093344936
-    mean_lift_gf: 4.362692757817334
-    mean_drag_N: 0.025285648415552576
-    lift_to_drag: 1.692003314699826
-    lift_coefficient: 1.1789474482009357
-    aero_power_W: 0.20461358476839994
-    damping_power_W: 0.0035845935562449664
-    input_power_W: 0.20819478678009862
-    rotation_amplitude_deg: 69.76031216763927
-    alpha_midstroke_deg: 24.571669441525486
-    flip_phase_deg: -31.96265030196839
-    flip_duration: 0.17925000000000002
-    floquet_multipliers:
-    - [0.20203542024240767, 0.024309040812088827]
-    - [0.20203542024240767, -0.024309040812088827]
-    - [0.008366338096161828, 0.0]
-    - [3.144181831774884e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.6290247218693702e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.20203542024240767, 0.024309040812088827]
-  - [0.20203542024240767, -0.024309040812088827]
-  - [0.008366338096161828, 0.0]
-  - [3.144181831774884e-06, 0.0]
-  arclength: 0.30935
-  newton_iterations: 7
-- parameter: 13.518318166393383
-  piece: 11
-  frequency_hz: 13.5183181664
-  initial_state: [-0.2647837385232153, -0.9369085503242547, 82.05360384227092, -76.57139609525379]
-  metrics:
-    stroke_amplitude_deg: 61.30098723571526
-    mean_lift_N: 0.04260913851381424
-    mean_lift_gf: 4.344922936355864
-    mean_drag_N: 0.02521917756895073
-    lift_to_drag: 1.6895530553015983
-    lift_coefficient: 1.177158816491306
-    aero_power_W: 0.2040460462305809
-    damping_power_W: 0.0035924434443971253
-    input_power_W: 0.20763519719093795
-    rotation_amplitude_deg: 69.76106957142832
-    alpha_midstroke_deg: 24.50095141210228
-    flip_phase_deg: -32.099060812107524
-    flip_duration: 0.17750000000000002
-    floquet_multipliers:
-    - [0.35696450478277897, 0.0]
-    - [0.1615939596242527, 0.0]
-    - [0.04738411707461288, 0.0]
-    - [5.059152165200992e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.585706125267635e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.35696450478277897, 0.0]
-  - [0.1615939596242527, 0.0]
-  - [0.04738411707461288, 0.0]
-  - [5.059152165200992e-07, 0.0]
-  arclength: 0.3258275
-  newton_iterations: 3
-- parameter: 13.527781268124677
-  piece: 11
-  frequency_hz: 13.5277812681
-  initial_state: [-0.2671877786024571, -0.9300091347464029, 81.80233355716146, -70.72435816269108]
-  metrics:
-    stroke_amplitude_deg: 61.19576989440098
-    mean_lift_N: 0.04241271043241832
-    mean_lift_gf: 4.324892846427508
-    mean_drag_N: 0.025153122159131416
-    lift_to_drag: 1.6861807518006708
-    lift_coefficient: 1.1741204374091265
-    aero_power_W: 0.20364366101996836
-    damping_power_W: 0.003602297311808085
-    input_power_W: 0.20724275218012422
-    rotation_amplitude_deg: 69.76474405151785
-    alpha_midstroke_deg: 24.524453725359464
-    flip_phase_deg: -32.33455077445785
-    flip_duration: 0.17525000000000002
-    floquet_multipliers:
-    - [0.6804238239922074, 0.0]
-    - [0.13562359485593312, 0.0]
-    - [0.09951710540923916, 0.0]
-    - [9.964545023140243e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.002219293541709096
-  verification: {status: verified, energy_balance_error: -1.547051280924334e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.6952083975114725, 0.0]
-  - [0.13307720160917158, 0.0]
-  - [0.10208447407887968, 0.0]
-  - [1.632456252186375e-07, 0.0]
-  arclength: 0.336537875
-  newton_iterations: 4
-- parameter: 13.528788181152482
-  piece: 11
-  frequency_hz: 13.5287881812
-  initial_state: [-0.2675221805735274, -0.9260828113388838, 81.68591693793184, -67.0878678502673]
-  metrics:
-    stroke_amplitude_deg: 61.1636802662965
-    mean_lift_N: 0.0422643162092464
-    mean_lift_gf: 4.309760846899441
-    mean_drag_N: 0.025111209946627147
-    lift_to_drag: 1.6830856139181458
-    lift_coefficient: 1.1710660889852607
-    aero_power_W: 0.20351908009136765
-    damping_power_W: 0.003610392020332174
-    input_power_W: 0.20712631129516446
-    rotation_amplitude_deg: 69.77107421202021
-    alpha_midstroke_deg: 24.537649639727192
-    flip_phase_deg: -32.5732520067918
-    flip_duration: 0.17375000000000002
-    floquet_multipliers:
-    - [1.1620619687428622, 0.0]
-    - [0.12482880005580985, 0.02462496496395845]
-    - [0.12482880005580985, -0.02462496496395845]
-    - [5.002198380559904e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.003271004005998574
-  verification: {status: verified, energy_balance_error: -1.5260333250797434e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1804056784535728, 0.0]
-  - [0.1251876420845379, 0.025472018423903214]
-  - [0.1251876420845379, -0.025472018423903214]
-  - [3.669076335838492e-08, 0.0]
-  arclength: 0.340018746875
-  newton_iterations: 4
-- parameter: 13.525068086588957
-  piece: 11
-  frequency_hz: 13.5250680866
-  initial_state: [-0.2667060450515384, -0.9235367531236094, 81.6396708584039, -64.58525813934442]
-  metrics:
-    stroke_amplitude_deg: 61.17102739402449
-    mean_lift_N: 0.04213625450473441
-    mean_lift_gf: 4.296702187264194
-    mean_drag_N: 0.025082228630985623
-    lift_to_drag: 1.67992466397826
-    lift_coefficient: 1.167879486109539
-    aero_power_W: 0.20354517879750073
-    damping_power_W: 0.0036177567957828855
-    input_power_W: 0.2071597984240002
-    rotation_amplitude_deg: 69.77879460822592
-    alpha_midstroke_deg: 24.54533539699831
-    flip_phase_deg: -32.82352449009137
-    flip_duration: 0.17200000000000001
-    floquet_multipliers:
-    - [1.8633618973481814, 0.0]
-    - [0.12909700200491003, 0.031696972459783784]
-    - [0.12909700200491003, -0.031696972459783784]
-    - [4.4136284044305915e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5143716624920686e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.8633618973481814, 0.0]
-  - [0.12909700200491003, 0.031696972459783784]
-  - [0.12909700200491003, -0.031696972459783784]
-  - [4.4136284044305915e-08, 0.0]
-  arclength: 0.3445438803125
-  newton_iterations: 3
-- parameter: 13.519634113356226
-  piece: 11
-  frequency_hz: 13.5196341134
-  initial_state: [-0.26545257732711597, -0.9221680381846616, 81.63839370168908, -63.18916573889659]
-  metrics:
-    stroke_amplitude_deg: 61.19723602762099
-    mean_lift_N: 0.04204399143501769
-    mean_lift_gf: 4.287293972459269
-    mean_drag_N: 0.02506628649833666
-    lift_to_drag: 1.6773123309592601
-    lift_coefficient: 1.1652604816034804
-    aero_power_W: 0.20364367145727225
-    damping_power_W: 0.0036232243839033266
-    input_power_W: 0.2072637662529898
-    rotation_amplitude_deg: 69.78445873004937
-    alpha_midstroke_deg: 24.560315343297148
-    flip_phase_deg: -33.0294905305371
-    flip_duration: 0.17075
-    floquet_multipliers:
-    - [2.588438124670696, 0.0]
-    - [0.13166788454839554, 0.032205500542834276]
-    - [0.13166788454839554, -0.032205500542834276]
-    - [2.4987779131559808e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5099543168298261e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.588438124670696, 0.0]
-  - [0.13166788454839554, 0.032205500542834276]
-  - [0.13166788454839554, -0.032205500542834276]
-  - [2.4987779131559808e-08, 0.0]
-  arclength: 0.35042655378125
-  newton_iterations: 3
-- parameter: 13.512293631619482
-  piece: 11
-  frequency_hz: 13.5122936316
-  initial_state: [-0.2637301984539417, -0.9212380563047837, 81.66246501228875, -62.221605420330214]
-  metrics:
-    stroke_amplitude_deg: 61.23857014852842
-    mean_lift_N: 0.04195702495121335
-    mean_lift_gf: 4.2784258591071715
-    mean_drag_N: 0.025055618726648292
-    lift_to_drag: 1.674555532192438
-    lift_coefficient: 1.1625429990541205
-    aero_power_W: 0.20379914483389427
-    damping_power_W: 0.0036284581735949385
-    input_power_W: 0.2074244728306696
-    rotation_amplitude_deg: 69.79113519727439
-    alpha_midstroke_deg: 24.517342472071807
-    flip_phase_deg: -33.24341174671882
-    flip_duration: 0.16975
-    floquet_multipliers:
-    - [3.51281441727547, 0.0]
-    - [0.13304298719703822, 0.03255135514280092]
-    - [0.13304298719703822, -0.03255135514280092]
-    - [8.914134599319256e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5090682294664202e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.51281441727547, 0.0]
-  - [0.13304298719703822, 0.03255135514280092]
-  - [0.13304298719703822, -0.03255135514280092]
-  - [8.914134599319256e-09, 0.0]
-  arclength: 0.358074029290625
-  newton_iterations: 3
-- parameter: 13.502592839468283
-  piece: 11
-  frequency_hz: 13.5025928395
-  initial_state: [-0.2614266158626764, -0.9206521354154946, 81.71219235039308, -61.607079442148645]
-  metrics:
-    stroke_amplitude_deg: 61.297283403303545
-    mean_lift_N: 0.04186862360026041
-    mean_lift_gf: 4.269411430025586
-    mean_drag_N: 0.02504932015861372
-    lift_to_drag: 1.6714475017743358
-    lift_coefficient: 1.1595365847199297
-    aero_power_W: 0.20401947662912467
-    damping_power_W: 0.003633807599205135
-    input_power_W: 0.20765014558617448
-    rotation_amplitude_deg: 69.79927995567606
-    alpha_midstroke_deg: 24.579942512725793
-    flip_phase_deg: -33.479967405509605
+    stroke_amplitude_deg: 65.14272070868215
+    mean_lift_N: 0.043861993846406086
+    mean_lift_gf: 4.472678625871841
+    mean_drag_N: 0.02604020710521478
+    lift_to_drag: 1.6843949692559217
+    lift_coefficient: 1.1558499477874418
+    aero_power_W: 0.2158971200627715
+    damping_power_W: 0.0035521478359952538
+    input_power_W: 0.21941225106756454
+    rotation_amplitude_deg: 69.92277085323126
+    alpha_midstroke_deg: 24.595405831006673
+    flip_phase_deg: -33.67769047715113
     flip_duration: 0.1685
     floquet_multipliers:
-    - [4.782804035245056, 0.0]
-    - [0.13435424582630906, 0.03206880721343722]
-    - [0.13435424582630906, -0.03206880721343722]
-    - [1.9004770455021315e-08, 0.0]
-    stable: false
+    - [-0.9468402575882013, 0.0]
+    - [0.15428051668575687, 0.0]
+    - [0.1301866174163925, 0.0]
+    - [-2.999321215847808e-10, 0.0]
+    stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5115049144178425e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: -0.00016870904437703106, intervals: 600}
   startup: null
-  stable: false
+  stable: true
   collocation_multipliers:
-  - [4.782804035245056, 0.0]
-  - [0.13435424582630906, 0.03206880721343722]
-  - [0.13435424582630906, -0.03206880721343722]
-  - [1.9004770455021315e-08, 0.0]
-  arclength: 0.3680157474528125
+  - [-0.9468402575882013, 0.0]
+  - [0.15428051668575687, 0.0]
+  - [0.1301866174163925, 0.0]
+  - [-2.999321215847808e-10, 0.0]
+  arclength: 0.20531094637499997
+  newton_iterations: 2
+- parameter: 13.02839549995707
+  piece: 10
+  frequency_hz: 13.0283955
+  initial_state: [-0.12954931450665325, -1.1784349127718823, 85.63130950062825, 7.789903711678763]
+  metrics:
+    stroke_amplitude_deg: 65.1207241983048
+    mean_lift_N: 0.04385500920700676
+    mean_lift_gf: 4.47196639086811
+    mean_drag_N: 0.026037609184399988
+    lift_to_drag: 1.6842947790030498
+    lift_coefficient: 1.1558765863403544
+    aero_power_W: 0.21584801975282167
+    damping_power_W: 0.003552761752966481
+    input_power_W: 0.21936527051306337
+    rotation_amplitude_deg: 69.92393268914954
+    alpha_midstroke_deg: 24.647021219054007
+    flip_phase_deg: -33.669982367465586
+    flip_duration: 0.168625
+    floquet_multipliers:
+    - [-0.934897748190652, 0.0]
+    - [0.15712222786563101, 0.0]
+    - [0.13128779212985728, 0.0]
+    - [-2.748781125071904e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -0.00016188065066873863, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.934897748190652, 0.0]
+  - [0.15712222786563101, 0.0]
+  - [0.13128779212985728, 0.0]
+  - [-2.748781125071904e-08, 0.0]
+  arclength: 0.20860117357499997
+  newton_iterations: 2
+- parameter: 13.033526950163173
+  piece: 10
+  frequency_hz: 13.0335269502
+  initial_state: [-0.13100934716127308, -1.1784441464957458, 85.62776515586911, 6.543716829727369]
+  metrics:
+    stroke_amplitude_deg: 65.08633021710551
+    mean_lift_N: 0.04384259345674186
+    mean_lift_gf: 4.47070033668397
+    mean_drag_N: 0.0260335971669715
+    lift_to_drag: 1.6840774317720644
+    lift_coefficient: 1.155860249528067
+    aero_power_W: 0.21577087336030057
+    damping_power_W: 0.0035538726072914424
+    input_power_W: 0.2192928650037464
+    rotation_amplitude_deg: 69.9270342649941
+    alpha_midstroke_deg: 24.502855838096586
+    flip_phase_deg: -33.66039484065943
+    flip_duration: 0.16875
+    floquet_multipliers:
+    - [-0.9032319963258821, 0.0]
+    - [0.15412040894510454, 0.0]
+    - [0.13821610364081482, 0.0]
+    - [-2.975783367759521e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -0.0001453807621377525, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.9032319963258821, 0.0]
+  - [0.15412040894510454, 0.0]
+  - [0.13821610364081482, 0.0]
+  - [-2.975783367759521e-08, 0.0]
+  arclength: 0.21386553709499997
+  newton_iterations: 2
+- parameter: 13.041705947639986
+  piece: 10
+  frequency_hz: 13.0417059476
+  initial_state: [-0.13336490996029754, -1.1784694048833857, 85.6481141357968, 2.987746531964126]
+  metrics:
+    stroke_amplitude_deg: 65.0357675413007
+    mean_lift_N: 0.04382154210866214
+    mean_lift_gf: 4.468553696589777
+    mean_drag_N: 0.026026302093157996
+    lift_to_drag: 1.6837406233051564
+    lift_coefficient: 1.1556514798952708
+    aero_power_W: 0.215658087054178
+    damping_power_W: 0.003556099498624661
+    input_power_W: 0.21919378608022166
+    rotation_amplitude_deg: 69.93334808765046
+    alpha_midstroke_deg: 24.558917116372797
+    flip_phase_deg: -33.65207309159901
+    flip_duration: 0.16875
+    floquet_multipliers:
+    - [-0.5943261709013146, 0.0]
+    - [0.15545162898843246, 0.028838580518128393]
+    - [0.15545162898843246, -0.028838580518128393]
+    - [-3.458297401368505e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -9.307048774423016e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.5943261709013146, 0.0]
+  - [0.15545162898843246, 0.028838580518128393]
+  - [0.15545162898843246, -0.028838580518128393]
+  - [-3.458297401368505e-08, 0.0]
+  arclength: 0.22228851872699998
   newton_iterations: 3
-- parameter: 13.489872197843317
-  piece: 11
-  frequency_hz: 13.4898721978
-  initial_state: [-0.25837348281555994, -0.9204331795626142, 81.79198265023466, -61.387385978410265]
+- parameter: 13.04430233656463
+  piece: 10
+  frequency_hz: 13.0443023366
+  initial_state: [-0.13414998023731645, -1.1784763967256613, 85.6857629416676, 0.1462655902446422]
   metrics:
-    stroke_amplitude_deg: 61.377538665580516
-    mean_lift_N: 0.04177519860852099
-    mean_lift_gf: 4.259884732148184
-    mean_drag_N: 0.025048136737771447
-    lift_to_drag: 1.6677966527356862
-    lift_coefficient: 1.1561028902171597
-    aero_power_W: 0.20431909394310438
-    damping_power_W: 0.0036394314194105014
-    input_power_W: 0.20795536910935883
-    rotation_amplitude_deg: 69.80601994525915
-    alpha_midstroke_deg: 24.58884585912775
-    flip_phase_deg: -33.74989233242182
-    flip_duration: 0.1675
+    stroke_amplitude_deg: 65.02695145511616
+    mean_lift_N: 0.043819221407645215
+    mean_lift_gf: 4.468317050944534
+    mean_drag_N: 0.0260234858615746
+    lift_to_drag: 1.6838336585932632
+    lift_coefficient: 1.1554435351132066
+    aero_power_W: 0.2156424699336799
+    damping_power_W: 0.003557182124398227
+    input_power_W: 0.21919081343164618
+    rotation_amplitude_deg: 69.93409358479357
+    alpha_midstroke_deg: 24.53755497648887
+    flip_phase_deg: -33.651379634561984
+    flip_duration: 0.168625
     floquet_multipliers:
-    - [6.635000824418601, 0.0]
-    - [0.13524467486481484, 0.03093076546944882]
-    - [0.13524467486481484, -0.03093076546944882]
-    - [1.4157135999752252e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5177550690660763e-05, intervals: 600}
+    - [-0.3979119839202372, 0.0]
+    - [0.1816477700460894, 0.0]
+    - [0.10711926633064454, 0.0]
+    - [-4.5628172253121356e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.0020500585841475173
+  verification: {status: verified, energy_balance_error: -4.032389083082837e-05, intervals: 600}
   startup: null
-  stable: false
+  stable: true
   collocation_multipliers:
-  - [6.635000824418601, 0.0]
-  - [0.13524467486481484, 0.03093076546944882]
-  - [0.13524467486481484, -0.03093076546944882]
-  - [1.4157135999752252e-08, 0.0]
-  arclength: 0.3809399810636563
-  newton_iterations: 2
-- parameter: 13.469406003100541
-  piece: 11
-  frequency_hz: 13.4694060031
-  initial_state: [-0.25340179293015014, -0.9207857115957832, 81.93695610680867, -61.798801049459065]
-  metrics:
-    stroke_amplitude_deg: 61.51022248216232
-    mean_lift_N: 0.041652660112672296
-    mean_lift_gf: 4.2473892830551
-    mean_drag_N: 0.02505590784864351
-    lift_to_drag: 1.6623887812920461
-    lift_coefficient: 1.1512345905362713
-    aero_power_W: 0.2048094079297365
-    damping_power_W: 0.003646636006549271
-    input_power_W: 0.20845285157208385
-    rotation_amplitude_deg: 69.8202485420877
-    alpha_midstroke_deg: 24.663241829210765
-    flip_phase_deg: -34.13172908781901
-    flip_duration: 0.16575
-    floquet_multipliers:
-    - [10.243941688578245, 0.0]
-    - [0.13602795105169044, 0.02820615942516803]
-    - [0.13602795105169044, -0.02820615942516803]
-    - [9.647364782892438e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.5314562395559047e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [10.243941688578245, 0.0]
-  - [0.13602795105169044, 0.02820615942516803]
-  - [0.13602795105169044, -0.02820615942516803]
-  - [9.647364782892438e-09, 0.0]
-  arclength: 0.4016187548410063
-  newton_iterations: 2
-- parameter: 13.436533199757958
-  piece: 11
-  frequency_hz: 13.4365331998
-  initial_state: [-0.24529005562840284, -0.9220004817107206, 82.18453802711966, -62.98329313362119]
-  metrics:
-    stroke_amplitude_deg: 61.72945577100725
-    mean_lift_N: 0.041469725833321924
-    mean_lift_gf: 4.228735177998799
-    mean_drag_N: 0.02507763463404169
-    lift_to_drag: 1.6536538010259052
-    lift_coefficient: 1.1436269471218279
-    aero_power_W: 0.2055966715458882
-    damping_power_W: 0.003656351899653039
-    input_power_W: 0.20926492252042764
-    rotation_amplitude_deg: 69.83808067835571
-    alpha_midstroke_deg: 24.62112181655281
-    flip_phase_deg: -34.71777573106336
-    flip_duration: 0.1635
-    floquet_multipliers:
-    - [19.1330274771088, 0.0]
-    - [0.13706000681209407, 0.021689090806343347]
-    - [0.13706000681209407, -0.021689090806343347]
-    - [1.7524345785631242e-10, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.6861296881862894e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [19.1330274771088, 0.0]
-  - [0.13706000681209407, 0.021689090806343347]
-  - [0.13706000681209407, -0.021689090806343347]
-  - [1.7524345785631242e-10, 0.0]
-  arclength: 0.4347047928847663
+  - [0.5869910497635165, 0.0]
+  - [0.1935740108534544, 0.0]
+  - [0.029892939151326237, 0.0]
+  - [7.896905618464229e-08, 0.0]
+  arclength: 0.2250259877574
   newton_iterations: 5
-- parameter: 13.393665201314406
-  piece: 11
-  frequency_hz: 13.3936652013
-  initial_state: [-0.23449305231773498, -0.9252874489815336, 82.52268331317711, -66.43348927187519]
+- parameter: 13.15818104822927
+  piece: 10
+  frequency_hz: 13.1581810482
+  initial_state: [-0.16896275902646943, -1.09955482546397, 86.98249544568279, -143.44521561976558]
   metrics:
-    stroke_amplitude_deg: 62.01267517642186
-    mean_lift_N: 0.04129397159974047
-    mean_lift_gf: 4.210813233850548
-    mean_drag_N: 0.025124625885699706
-    lift_to_drag: 1.6435656310904094
-    lift_coefficient: 1.1356366885562394
-    aero_power_W: 0.2065943519395506
-    damping_power_W: 0.003664870092203814
-    input_power_W: 0.21027116308160262
-    rotation_amplitude_deg: 69.85991546909682
-    alpha_midstroke_deg: 24.597455527950192
-    flip_phase_deg: -35.33720412749671
-    flip_duration: 0.16150000000000003
+    stroke_amplitude_deg: 64.21581061680415
+    mean_lift_N: 0.04384826146376917
+    mean_lift_gf: 4.471278312550073
+    mean_drag_N: 0.02589725981648763
+    lift_to_drag: 1.6931622022748885
+    lift_coefficient: 1.1651700052309173
+    aero_power_W: 0.2136261661644877
+    damping_power_W: 0.0035540952432471773
+    input_power_W: 0.21718733346354915
+    rotation_amplitude_deg: 69.84608669625024
+    alpha_midstroke_deg: 24.482603824845373
+    flip_phase_deg: -33.02550299534141
+    flip_duration: 0.17550000000000002
     floquet_multipliers:
-    - [35.66797910090504, 0.0]
-    - [0.13728017220460853, 0.008597516544808427]
-    - [0.13728017220460853, -0.008597516544808427]
-    - [-1.4547267941223642e-11, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.678881342166348e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [35.66797910090504, 0.0]
-  - [0.13728017220460853, 0.008597516544808427]
-  - [0.13728017220460853, -0.008597516544808427]
-  - [-1.4547267941223642e-11, 0.0]
-  arclength: 0.47771664234165434
-  newton_iterations: 4
-- parameter: 13.337922107405767
-  piece: 11
-  frequency_hz: 13.3379221074
-  initial_state: [-0.22009691166981898, -0.9309220557259396, 82.95761022385395, -71.84596506778765]
-  metrics:
-    stroke_amplitude_deg: 62.377672240674194
-    mean_lift_N: 0.04108432850391973
-    mean_lift_gf: 4.189435587475818
-    mean_drag_N: 0.02519695310077897
-    lift_to_drag: 1.6305276411634706
-    lift_coefficient: 1.1260406853714495
-    aero_power_W: 0.20782821504650884
-    damping_power_W: 0.003672946664479236
-    input_power_W: 0.21151313629990634
-    rotation_amplitude_deg: 69.88435178645139
-    alpha_midstroke_deg: 24.616112974898726
-    flip_phase_deg: -36.073179687286284
-    flip_duration: 0.15925000000000003
-    floquet_multipliers:
-    - [56.32766072006349, 0.0]
-    - [0.1577739400852194, 0.0]
-    - [0.11235775079654084, 0.0]
-    - [7.088220492474611e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.6613925393694746e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [56.32766072006349, 0.0]
-  - [0.1577739400852194, 0.0]
-  - [0.11235775079654084, 0.0]
-  - [7.088220492474611e-08, 0.0]
-  arclength: 0.5336320466356088
-  newton_iterations: 4
-- parameter: 13.301687474414882
-  piece: 11
-  frequency_hz: 13.3016874744
-  initial_state: [-0.21047287398495687, -0.9347802226970842, 83.21430284472454, -75.26129399626883]
-  metrics:
-    stroke_amplitude_deg: 62.6043628727572
-    mean_lift_N: 0.04093060685017219
-    mean_lift_gf: 4.173760341214604
-    mean_drag_N: 0.025245669213771724
-    lift_to_drag: 1.6212922106990217
-    lift_coefficient: 1.119793842607547
-    aero_power_W: 0.208562093339804
-    damping_power_W: 0.003676819150701333
-    input_power_W: 0.2122509083980532
-    rotation_amplitude_deg: 69.89928631973956
-    alpha_midstroke_deg: 24.5988922181843
-    flip_phase_deg: -36.55500614485715
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [9.921673553085466, 0.0]
-    - [0.17946302161641398, 0.0]
-    - [0.09156229203725894, 0.0]
-    - [3.55191619296518e-10, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.651757930460899e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [9.921673553085466, 0.0]
-  - [0.17946302161641398, 0.0]
-  - [0.09156229203725894, 0.0]
-  - [3.55191619296518e-10, 0.0]
-  arclength: 0.5699770594266792
-  newton_iterations: 4
-- parameter: 13.29874609396016
-  piece: 11
-  frequency_hz: 13.298746094
-  initial_state: [-0.20965887564276153, -0.9349048278325139, 83.2277112578117, -75.37073070675793]
-  metrics:
-    stroke_amplitude_deg: 62.61973779263728
-    mean_lift_N: 0.040909494257198836
-    mean_lift_gf: 4.17160745587931
-    mean_drag_N: 0.025249423096754577
-    lift_to_drag: 1.620215008494872
-    lift_coefficient: 1.119161607816163
-    aero_power_W: 0.20861100785769793
-    damping_power_W: 0.003677070565956863
-    input_power_W: 0.21230007896487102
-    rotation_amplitude_deg: 69.90054312980274
-    alpha_midstroke_deg: 24.581597921579167
-    flip_phase_deg: -36.60657968064376
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [4.505750102871956, 0.0]
-    - [0.18844963194983125, 0.0]
-    - [0.08059012907811476, 0.0]
-    - [3.089193983535617e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.6526315368043367e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [4.505750102871956, 0.0]
-  - [0.18844963194983125, 0.0]
-  - [0.08059012907811476, 0.0]
-  - [3.089193983535617e-09, 0.0]
-  arclength: 0.5729300917159537
-  newton_iterations: 3
-- parameter: 13.29779309422587
-  piece: 11
-  frequency_hz: 13.2977930942
-  initial_state: [-0.20938474323016565, -0.9348585877920106, 83.22909285073268, -75.33331115424592]
-  metrics:
-    stroke_amplitude_deg: 62.62353016846628
-    mean_lift_N: 0.040899059253883735
-    mean_lift_gf: 4.1705433816730215
-    mean_drag_N: 0.025250460427527523
-    lift_to_drag: 1.6197351874541044
-    lift_coefficient: 1.1189009839717192
-    aero_power_W: 0.20862300037570483
-    damping_power_W: 0.003677143028576074
-    input_power_W: 0.21231214674224275
-    rotation_amplitude_deg: 69.90107134935262
-    alpha_midstroke_deg: 24.585817566113032
-    flip_phase_deg: -36.62870943304395
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [2.63747032841586, 0.0]
-    - [0.19569487700535848, 0.0]
-    - [0.07152397625553066, 0.0]
-    - [8.19873758731192e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.653627522505289e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.63747032841586, 0.0]
-  - [0.19569487700535848, 0.0]
-  - [0.07152397625553066, 0.0]
-  - [8.19873758731192e-09, 0.0]
-  arclength: 0.5738898272099678
-  newton_iterations: 3
-- parameter: 13.29748608532968
-  piece: 11
-  frequency_hz: 13.2974860853
-  initial_state: [-0.2092911921250931, -0.9348015488562272, 83.22811160865278, -75.28573341980425]
-  metrics:
-    stroke_amplitude_deg: 62.624171877357995
-    mean_lift_N: 0.0408939616935952
-    mean_lift_gf: 4.170023575185736
-    mean_drag_N: 0.025250716902047336
-    lift_to_drag: 1.619516857768086
-    lift_coefficient: 1.1187902579889135
-    aero_power_W: 0.20862504066612975
-    damping_power_W: 0.003677161326416395
-    input_power_W: 0.2123142068622195
-    rotation_amplitude_deg: 69.90125774259407
-    alpha_midstroke_deg: 24.591961541042824
-    flip_phase_deg: -36.63849519492971
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [1.9356605183854951, 0.0]
-    - [0.20153362445860423, 0.0]
-    - [0.06528419901089887, 0.0]
-    - [1.5167525559089273e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.654294100603734e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.9356605183854951, 0.0]
-  - [0.20153362445860423, 0.0]
-  - [0.06528419901089887, 0.0]
-  - [1.5167525559089273e-08, 0.0]
-  arclength: 0.5742017412455225
-  newton_iterations: 3
-- parameter: 13.297292850571244
-  piece: 11
-  frequency_hz: 13.2972928506
-  initial_state: [-0.2092250029243373, -0.9347059597188359, 83.22547474059115, -75.20540908437326]
-  metrics:
-    stroke_amplitude_deg: 62.623755235438246
-    mean_lift_N: 0.040888292521932004
-    mean_lift_gf: 4.1694454805598244
-    mean_drag_N: 0.025250764587734332
-    lift_to_drag: 1.6192892844834357
-    lift_coefficient: 1.1186825561978344
-    aero_power_W: 0.20862374273857134
-    damping_power_W: 0.0036771664728816543
-    input_power_W: 0.21231291594040225
-    rotation_amplitude_deg: 69.9013401439403
-    alpha_midstroke_deg: 24.602616180879274
-    flip_phase_deg: -36.64841630327319
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [1.2944234873567098, 0.0]
-    - [0.2103972095414965, 0.0]
-    - [0.05618662114193629, 0.0]
-    - [2.974554526719166e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.6552042046368784e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2944234873567098, 0.0]
-  - [0.2103972095414965, 0.0]
-  - [0.05618662114193629, 0.0]
-  - [2.974554526719166e-08, 0.0]
-  arclength: 0.574404485368633
-  newton_iterations: 3
-- parameter: 13.297267960780701
-  piece: 11
-  frequency_hz: 13.2972679608
-  initial_state: [-0.20921319742942268, -0.934666656107146, 83.22422187361136, -75.17226459503706]
-  metrics:
-    stroke_amplitude_deg: 62.6233304692563
-    mean_lift_N: 0.04088644876373667
-    mean_lift_gf: 4.169257469547365
-    mean_drag_N: 0.025250717937445717
-    lift_to_drag: 1.6192192580435047
-    lift_coefficient: 1.1186514748273733
-    aero_power_W: 0.2086224072414195
-    damping_power_W: 0.0036771643619596533
-    input_power_W: 0.21231157897695907
-    rotation_amplitude_deg: 69.90132288073946
-    alpha_midstroke_deg: 24.607060573099808
-    flip_phase_deg: -36.65139546447614
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [0.25613969706855977, 0.10828274880685906]
-    - [0.25613969706855977, -0.10828274880685906]
-    - [0.0033894827388870133, 0.0]
-    - [3.2163278440356557e-06, 0.0]
+    - [0.9367820887061364, 0.0]
+    - [0.1497602752486047, 0.020706669101063932]
+    - [0.1497602752486047, -0.020706669101063932]
+    - [1.9807771034763603e-08, 0.0]
     stable: true
-    periodicity_residual: 0.004233363895395053
-  verification: {status: verified, energy_balance_error: 5.6555434412809534e-05, intervals: 600}
+    periodicity_residual: 0.000384387770702612
+  verification: {status: verified, energy_balance_error: 3.2562008573376646e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [1.117318846130337, 0.0]
-  - [0.21433879479167445, 0.0]
-  - [0.05254673102262261, 0.0]
-  - [3.790064875820322e-08, 0.0]
-  arclength: 0.5744374312886384
-  newton_iterations: 3
-- parameter: 13.297289375628704
-  piece: 11
-  frequency_hz: 13.2972893756
-  initial_state: [-0.20912192102451208, -0.9341187797807586, 83.19640748123923, -74.80866763322231]
+  - [-0.48255363985053534, 0.0]
+  - [0.14132853517401167, 0.03540457975767637]
+  - [0.14132853517401167, -0.03540457975767637]
+  - [-2.2929011470438992e-08, 0.0]
+  arclength: 0.33890469942204005
+  newton_iterations: 11
+- parameter: 13.158312005311169
+  piece: 10
+  frequency_hz: 13.1583120053
+  initial_state: [-0.1689978053651078, -1.099551456367967, 86.9816767555176, -143.44375663325988]
   metrics:
-    stroke_amplitude_deg: 62.60895052694889
-    mean_lift_N: 0.040866896750607125
-    mean_lift_gf: 4.1672637190689095
-    mean_drag_N: 0.02524960636197114
-    lift_to_drag: 1.618516192480428
-    lift_coefficient: 1.1186266036523773
-    aero_power_W: 0.20858302917426952
-    damping_power_W: 0.0036766922244397065
-    input_power_W: 0.21225853110059006
-    rotation_amplitude_deg: 69.90079589046162
-    alpha_midstroke_deg: 24.662987323258115
-    flip_phase_deg: -36.67297085325623
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.21485217086749
+    mean_lift_N: 0.04384810690328086
+    mean_lift_gf: 4.471262551766491
+    mean_drag_N: 0.025897105771810657
+    lift_to_drag: 1.6931663055185922
+    lift_coefficient: 1.1651774869894425
+    aero_power_W: 0.21362355788889986
+    damping_power_W: 0.003554100986994531
+    input_power_W: 0.21718476530111816
+    rotation_amplitude_deg: 69.84610463580199
+    alpha_midstroke_deg: 24.490285107374902
+    flip_phase_deg: -33.02492371572618
+    flip_duration: 0.17550000000000002
     floquet_multipliers:
-    - [0.16920297145933333, 0.09205098297167218]
-    - [0.16920297145933333, -0.09205098297167218]
-    - [0.033876268941795136, 0.0]
-    - [6.726896704473749e-07, 0.0]
+    - [-0.4812379756724679, 0.0]
+    - [0.1414598706373088, 0.03531513265520693]
+    - [0.1414598706373088, -0.03531513265520693]
+    - [-2.734947874315603e-08, 0.0]
     stable: true
-    periodicity_residual: 0.00011361637224263696
-  verification: {status: verified, energy_balance_error: -5.607775164507537e-06, intervals: 600}
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.2720643245460706e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16792945082005156, 0.09022250065957436]
-  - [0.16792945082005156, -0.09022250065957436]
-  - [0.0415559426379477, 0.0]
-  - [5.595537932901507e-07, 0.0]
-  arclength: 0.574458846136642
-  newton_iterations: 9
-- parameter: 13.29730212659484
-  piece: 11
-  frequency_hz: 13.2973021266
-  initial_state: [-0.2091250313228625, -0.9341147798175929, 83.19623226308208, -74.8052473922851]
+  - [-0.4812379756724679, 0.0]
+  - [0.1414598706373088, 0.03531513265520693]
+  - [0.1414598706373088, -0.03531513265520693]
+  - [-2.734947874315603e-08, 0.0]
+  arclength: 0.33903815103727203
+  newton_iterations: 2
+- parameter: 13.158521535108708
+  piece: 10
+  frequency_hz: 13.1585215351
+  initial_state: [-0.16905389542873475, -1.0995459068693554, 86.980362679361, -143.44139823299005]
   metrics:
-    stroke_amplitude_deg: 62.608836023845306
-    mean_lift_N: 0.040866844466257254
-    mean_lift_gf: 4.167258387548985
-    mean_drag_N: 0.02524958319049118
-    lift_to_drag: 1.6185156070872262
-    lift_coefficient: 1.1186271187919656
-    aero_power_W: 0.2085826678463762
-    damping_power_W: 0.0036766908602230528
-    input_power_W: 0.21225816845378742
-    rotation_amplitude_deg: 69.90077342188992
-    alpha_midstroke_deg: 24.663459875430114
-    flip_phase_deg: -36.67296792277482
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.21331844699135
+    mean_lift_N: 0.043847857527660836
+    mean_lift_gf: 4.471237122530205
+    mean_drag_N: 0.02589685863135768
+    lift_to_drag: 1.6931728342744576
+    lift_coefficient: 1.1651894121020312
+    aero_power_W: 0.21361938235400538
+    damping_power_W: 0.0035541102718027852
+    input_power_W: 0.21718065553111388
+    rotation_amplitude_deg: 69.8460434284781
+    alpha_midstroke_deg: 24.502588223712667
+    flip_phase_deg: -33.02400047206384
+    flip_duration: 0.17550000000000002
     floquet_multipliers:
-    - [0.16780467524358467, 0.09010648998855755]
-    - [0.16780467524358467, -0.09010648998855755]
-    - [0.042171830117098706, 0.0]
-    - [5.526856241726935e-07, 0.0]
+    - [-0.4791324814749376, 0.0]
+    - [0.14161646461373195, 0.03520181285425021]
+    - [0.14161646461373195, -0.03520181285425021]
+    - [-3.406162888023228e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.607571291567373e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 3.298132279873713e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16780467524358467, 0.09010648998855755]
-  - [0.16780467524358467, -0.09010648998855755]
-  - [0.042171830117098706, 0.0]
-  - [5.526856241726935e-07, 0.0]
-  arclength: 0.5744716950454442
+  - [-0.4791324814749376, 0.0]
+  - [0.14161646461373195, 0.03520181285425021]
+  - [0.14161646461373195, -0.03520181285425021]
+  - [-3.406162888023228e-08, 0.0]
+  arclength: 0.3392516736216432
   newton_iterations: 2
-- parameter: 13.297322528543056
-  piece: 11
-  frequency_hz: 13.2973225285
-  initial_state: [-0.20913000879905258, -0.9341083883087026, 83.19595218219538, -74.79978172580257]
+- parameter: 13.158856779322173
+  piece: 10
+  frequency_hz: 13.1588567793
+  initial_state: [-0.16914365370432824, -1.0995366859824074, 86.97825417390848, -143.43756627313016]
   metrics:
-    stroke_amplitude_deg: 62.608652919091384
-    mean_lift_N: 0.040866761152724036
-    mean_lift_gf: 4.167249891932927
-    mean_drag_N: 0.0252495461357997
-    lift_to_drag: 1.6185146827166805
-    lift_coefficient: 1.1186279487461148
-    aero_power_W: 0.20858209003015224
-    damping_power_W: 0.003676688678015298
-    input_power_W: 0.2122575885277166
-    rotation_amplitude_deg: 69.90073723691822
-    alpha_midstroke_deg: 24.66421506535698
-    flip_phase_deg: -36.67296271517996
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.21086533859446
+    mean_lift_N: 0.043847453924621
+    mean_lift_gf: 4.471195966473872
+    mean_drag_N: 0.025896462076804936
+    lift_to_drag: 1.69318317670484
+    lift_coefficient: 1.165208343930732
+    aero_power_W: 0.21361270286463466
+    damping_power_W: 0.003554125358676617
+    input_power_W: 0.21717408468019406
+    rotation_amplitude_deg: 69.84571504007029
+    alpha_midstroke_deg: 24.522303279799463
+    flip_phase_deg: -33.02253555999258
+    flip_duration: 0.175625
     floquet_multipliers:
-    - [0.16759577286127883, 0.08991128456688575]
-    - [0.16759577286127883, -0.08991128456688575]
-    - [0.043223096488582254, 0.0]
-    - [5.413899646484546e-07, 0.0]
+    - [-0.4757672692357298, 0.0]
+    - [0.14171709705828792, 0.03511921070398926]
+    - [0.14171709705828792, -0.03511921070398926]
+    - [-4.1652022011150555e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.607245701806694e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 3.3413088368572164e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16759577286127883, 0.08991128456688575]
-  - [0.16759577286127883, -0.08991128456688575]
-  - [0.043223096488582254, 0.0]
-  - [5.413899646484546e-07, 0.0]
-  arclength: 0.5744922532995276
-  newton_iterations: 1
-- parameter: 13.297355172675507
-  piece: 11
-  frequency_hz: 13.2973551727
-  initial_state: [-0.20913797528315048, -0.9340981832412604, 83.19550473135855, -74.79105366145825]
+  - [-0.4757672692357298, 0.0]
+  - [0.14171709705828792, 0.03511921070398926]
+  - [0.14171709705828792, -0.03511921070398926]
+  - [-4.1652022011150555e-08, 0.0]
+  arclength: 0.33959330975663715
+  newton_iterations: 2
+- parameter: 13.159393159531346
+  piece: 10
+  frequency_hz: 13.1593931595
+  initial_state: [-0.16928714290303612, -1.0995213682753813, 86.97489024222045, -143.43129491557957]
   metrics:
-    stroke_amplitude_deg: 62.60836020464867
-    mean_lift_N: 0.04086662871585504
-    mean_lift_gf: 4.167236387130675
-    mean_drag_N: 0.025249486898647276
-    lift_to_drag: 1.6185132347400073
-    lift_coefficient: 1.1186292911448232
-    aero_power_W: 0.20858116630289059
-    damping_power_W: 0.0036766851878157997
-    input_power_W: 0.21225666142570265
-    rotation_amplitude_deg: 69.90067874140553
-    alpha_midstroke_deg: 24.665421106070102
-    flip_phase_deg: -36.672953069439515
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.20695011929531
+    mean_lift_N: 0.043846800776075924
+    mean_lift_gf: 4.4711293638577825
+    mean_drag_N: 0.025895824794179713
+    lift_to_drag: 1.6931996228956119
+    lift_coefficient: 1.1652380971131564
+    aero_power_W: 0.21360205836944035
+    damping_power_W: 0.0035541499495417538
+    input_power_W: 0.21716361964581488
+    rotation_amplitude_deg: 69.84459958415916
+    alpha_midstroke_deg: 24.553906215345116
+    flip_phase_deg: -33.02022314985733
+    flip_duration: 0.175375
     floquet_multipliers:
-    - [0.16726840991003378, 0.08960286116701485]
-    - [0.16726840991003378, -0.08960286116701485]
-    - [0.04492319930514238, 0.0]
-    - [5.241755681076751e-07, 0.0]
+    - [-0.4705007978164357, 0.0]
+    - [0.1413139576199408, 0.03537118919372889]
+    - [0.1413139576199408, -0.03537118919372889]
+    - [-3.698596238498828e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.606726289479974e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 3.412784721888069e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16726840991003378, 0.08960286116701485]
-  - [0.16726840991003378, -0.08960286116701485]
-  - [0.04492319930514238, 0.0]
-  - [5.241755681076751e-07, 0.0]
-  arclength: 0.574525146506061
+  - [-0.4705007978164357, 0.0]
+  - [0.1413139576199408, 0.03537118919372889]
+  - [0.1413139576199408, -0.03537118919372889]
+  - [-3.698596238498828e-08, 0.0]
+  arclength: 0.3401399275726274
   newton_iterations: 2
-- parameter: 13.297407405825581
-  piece: 11
-  frequency_hz: 13.2974074058
-  initial_state: [-0.20915072797617149, -0.9340819087425076, 83.19479051378116, -74.7771314233921]
+- parameter: 13.160251351078745
+  piece: 10
+  frequency_hz: 13.1602513511
+  initial_state: [-0.16951631040673565, -1.0994962608072167, 86.96956516269466, -143.42098285707888]
   metrics:
-    stroke_amplitude_deg: 62.60789249765336
-    mean_lift_N: 0.040866418988026294
-    mean_lift_gf: 4.167215000843947
-    mean_drag_N: 0.025249392246199858
-    lift_to_drag: 1.61851099581127
-    lift_coefficient: 1.1186314753907551
-    aero_power_W: 0.20857969029656406
-    damping_power_W: 0.0036766796068009398
-    input_power_W: 0.21225518002225224
-    rotation_amplitude_deg: 69.90058362418951
-    alpha_midstroke_deg: 24.66734508707489
-    flip_phase_deg: -36.672934338849714
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.20072320587083
+    mean_lift_N: 0.04384573889862777
+    mean_lift_gf: 4.471021082492775
+    mean_drag_N: 0.025894825541804976
+    lift_to_drag: 1.6932239542545897
+    lift_coefficient: 1.1652839257094991
+    aero_power_W: 0.21358516541328537
+    damping_power_W: 0.0035541907414009056
+    input_power_W: 0.21714702043751152
+    rotation_amplitude_deg: 69.84611631029485
+    alpha_midstroke_deg: 24.604605245092653
+    flip_phase_deg: -33.016585805762375
+    flip_duration: 0.175625
     floquet_multipliers:
-    - [0.16676148427759807, 0.08911821370297891]
-    - [0.16676148427759807, -0.08911821370297891]
-    - [0.04768829164524883, 0.0]
-    - [4.98664594218821e-07, 0.0]
+    - [-0.46218271241405184, 0.0]
+    - [0.14126832872494083, 0.03536640959808165]
+    - [0.14126832872494083, -0.03536640959808165]
+    - [-3.5434387128142035e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.605899053369617e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 3.529536260642141e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16676148427759807, 0.08911821370297891]
-  - [0.16676148427759807, -0.08911821370297891]
-  - [0.04768829164524883, 0.0]
-  - [4.98664594218821e-07, 0.0]
-  arclength: 0.5745777756365146
+  - [-0.46218271241405184, 0.0]
+  - [0.14126832872494083, 0.03536640959808165]
+  - [0.14126832872494083, -0.03536640959808165]
+  - [-3.5434387128142035e-08, 0.0]
+  arclength: 0.3410145160782118
   newton_iterations: 2
-- parameter: 13.29749098514527
-  piece: 11
-  frequency_hz: 13.2974909851
-  initial_state: [-0.20917114803646417, -0.9340560027232647, 83.19365200760751, -74.75496170796313]
+- parameter: 13.161624308177574
+  piece: 10
+  frequency_hz: 13.1616243082
+  initial_state: [-0.16988355963004945, -1.0994507854856723, 86.96087778138438, -143.40360374610475]
   metrics:
-    stroke_amplitude_deg: 62.60714577176968
-    mean_lift_N: 0.04086608880043275
-    mean_lift_gf: 4.167181331079701
-    mean_drag_N: 0.025249241105921073
-    lift_to_drag: 1.6185076069810846
-    lift_coefficient: 1.1186350592146195
-    aero_power_W: 0.2085773336500522
-    damping_power_W: 0.0036766706858936404
-    input_power_W: 0.2122528147470043
-    rotation_amplitude_deg: 69.90042757614204
-    alpha_midstroke_deg: 24.6704093318071
-    flip_phase_deg: -36.67289619196445
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.19073837267594
+    mean_lift_N: 0.043843950719122914
+    mean_lift_gf: 4.470838738929493
+    mean_drag_N: 0.02589319951292692
+    lift_to_drag: 1.6932612247178749
+    lift_coefficient: 1.1653557667404073
+    aero_power_W: 0.21355794042657436
+    damping_power_W: 0.003554259862407964
+    input_power_W: 0.2171203174191961
+    rotation_amplitude_deg: 69.84702786227056
+    alpha_midstroke_deg: 24.524793059832273
+    flip_phase_deg: -33.01084452863668
+    flip_duration: 0.175625
     floquet_multipliers:
-    - [0.16599074217501464, 0.08835994962410182]
-    - [0.16599074217501464, -0.08835994962410182]
-    - [0.052221448369635944, 0.0]
-    - [4.6248123485495723e-07, 0.0]
+    - [-0.4480673739496302, 0.0]
+    - [0.14199099189913666, 0.035016524417143625]
+    - [0.14199099189913666, -0.035016524417143625]
+    - [-6.181909592149164e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.604584999096038e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 3.7385401376807925e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16599074217501464, 0.08835994962410182]
-  - [0.16599074217501464, -0.08835994962410182]
-  - [0.052221448369635944, 0.0]
-  - [4.6248123485495723e-07, 0.0]
-  arclength: 0.5746619822452402
+  - [-0.4480673739496302, 0.0]
+  - [0.14199099189913666, 0.035016524417143625]
+  - [0.14199099189913666, -0.035016524417143625]
+  - [-6.181909592149164e-08, 0.0]
+  arclength: 0.34241385768714694
   newton_iterations: 2
-- parameter: 13.297624727407285
-  piece: 11
-  frequency_hz: 13.2976247274
-  initial_state: [-0.20920385944447692, -0.934014878582187, 83.19184085672482, -74.71974844370101]
+- parameter: 13.163820592646676
+  piece: 10
+  frequency_hz: 13.1638205926
+  initial_state: [-0.17047266633165042, -1.0993658895487008, 86.94655052909515, -143.37365411842768]
   metrics:
-    stroke_amplitude_deg: 62.605955157955236
-    mean_lift_N: 0.040865573488349134
-    mean_lift_gf: 4.1671287838710604
-    mean_drag_N: 0.025248999899828595
-    lift_to_drag: 1.6185026595301524
-    lift_coefficient: 1.1186409987691008
-    aero_power_W: 0.2085735760470242
-    damping_power_W: 0.003676656439435715
-    input_power_W: 0.21224904335993877
-    rotation_amplitude_deg: 69.9001681816649
-    alpha_midstroke_deg: 24.675277623671107
-    flip_phase_deg: -36.67281527926888
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.174674521123
+    mean_lift_N: 0.0438408529572458
+    mean_lift_gf: 4.47052285512849
+    mean_drag_N: 0.02589052345272561
+    lift_to_drag: 1.6933165927408271
+    lift_coefficient: 1.165467875638327
+    aero_power_W: 0.21351373745976068
+    damping_power_W: 0.0035543811351038982
+    input_power_W: 0.21707706678272692
+    rotation_amplitude_deg: 69.84833086340477
+    alpha_midstroke_deg: 24.494537547684295
+    flip_phase_deg: -33.001875844777985
+    flip_duration: 0.175875
     floquet_multipliers:
-    - [0.16485217706126215, 0.08717884667159793]
-    - [0.16485217706126215, -0.08717884667159793]
-    - [0.05972872813393579, 0.0]
-    - [4.1440386493075876e-07, 0.0]
+    - [-0.4233453989004138, 0.0]
+    - [0.14171169832648117, 0.03542389785309767]
+    - [0.14171169832648117, -0.03542389785309767]
+    - [-4.9644360111218166e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.602505916258294e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 4.122124918565939e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16485217706126215, 0.08717884667159793]
-  - [0.16485217706126215, -0.08717884667159793]
-  - [0.05972872813393579, 0.0]
-  - [4.1440386493075876e-07, 0.0]
-  arclength: 0.5747967128192012
+  - [-0.4233453989004138, 0.0]
+  - [0.14171169832648117, 0.03542389785309767]
+  - [0.14171169832648117, -0.03542389785309767]
+  - [-4.9644360111218166e-08, 0.0]
+  arclength: 0.34465280426144307
   newton_iterations: 2
-- parameter: 13.29783875147991
-  piece: 11
-  frequency_hz: 13.2978387515
-  initial_state: [-0.20925629356766884, -0.9339498563817902, 83.18896818559728, -74.66402152673162]
+- parameter: 13.167333936795169
+  piece: 10
+  frequency_hz: 13.1673339368
+  initial_state: [-0.17141616638607077, -1.0992020292540166, 86.92320330722647, -143.31999773293796]
   metrics:
-    stroke_amplitude_deg: 62.60406070698359
-    mean_lift_N: 0.04086477942091219
-    mean_lift_gf: 4.1670478115270955
-    mean_drag_N: 0.025248615058715708
-    lift_to_drag: 1.6184958789177568
-    lift_coefficient: 1.118650954480368
-    aero_power_W: 0.2085675975459914
-    damping_power_W: 0.0036766337269570435
-    input_power_W: 0.21224304287415846
-    rotation_amplitude_deg: 69.89972888748613
-    alpha_midstroke_deg: 24.682985070887987
-    flip_phase_deg: -36.67263885145195
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.14903561799781
+    mean_lift_N: 0.043835402905706
+    mean_lift_gf: 4.46996710453682
+    mean_drag_N: 0.025886208737420185
+    lift_to_drag: 1.6933882960751643
+    lift_coefficient: 1.1656323996888747
+    aero_power_W: 0.21344292236053783
+    damping_power_W: 0.0035546009331432
+    input_power_W: 0.21700803219779488
+    rotation_amplitude_deg: 69.84937535384104
+    alpha_midstroke_deg: 24.543463332741265
+    flip_phase_deg: -32.98831037384511
+    flip_duration: 0.175875
     floquet_multipliers:
-    - [0.16324541844358983, 0.08540454140762666]
-    - [0.16324541844358983, -0.08540454140762666]
-    - [0.07232756680364151, 0.0]
-    - [3.550960075620435e-07, 0.0]
+    - [-0.3764661334780329, 0.0]
+    - [0.14237438111507467, 0.03494760149527]
+    - [0.14237438111507467, -0.03494760149527]
+    - [-8.846368520746608e-08, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.599235545730578e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 4.842633706882179e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16324541844358983, 0.08540454140762666]
-  - [0.16324541844358983, -0.08540454140762666]
-  - [0.07232756680364151, 0.0]
-  - [3.550960075620435e-07, 0.0]
-  arclength: 0.5750122817375388
+  - [-0.3764661334780329, 0.0]
+  - [0.14237438111507467, 0.03494760149527]
+  - [0.14237438111507467, -0.03494760149527]
+  - [-8.846368520746608e-08, 0.0]
+  arclength: 0.34823511878031693
   newton_iterations: 2
-- parameter: 13.29818127121133
-  piece: 11
-  frequency_hz: 13.2981812712
-  initial_state: [-0.20934040410333626, -0.9338476085960651, 83.18442932593797, -74.57626560445726]
+- parameter: 13.172953700230892
+  piece: 10
+  frequency_hz: 13.1729537002
+  initial_state: [-0.1729274360686748, -1.0988558665527355, 86.88456416023821, -143.2167048803749]
   metrics:
-    stroke_amplitude_deg: 62.60105328635353
-    mean_lift_N: 0.040863578619222005
-    mean_lift_gf: 4.16692536383189
-    mean_drag_N: 0.02524800194409869
-    lift_to_drag: 1.6184876217016135
-    lift_coefficient: 1.118667935933781
-    aero_power_W: 0.20855810739136968
-    damping_power_W: 0.0036765975666248883
-    input_power_W: 0.21223351769582538
-    rotation_amplitude_deg: 69.8996466987833
-    alpha_midstroke_deg: 24.69513064983799
-    flip_phase_deg: -36.67224907270737
-    flip_duration: 0.15825000000000003
+    stroke_amplitude_deg: 64.10815389333159
+    mean_lift_N: 0.04382537624634021
+    mean_lift_gf: 4.468944669825089
+    mean_drag_N: 0.025879268764831685
+    lift_to_drag: 1.6934549675490125
+    lift_coefficient: 1.1658571810194722
+    aero_power_W: 0.2133290838935065
+    damping_power_W: 0.0035550201361114254
+    input_power_W: 0.21689773953268301
+    rotation_amplitude_deg: 69.85176487712974
+    alpha_midstroke_deg: 24.559856756918467
+    flip_phase_deg: -32.968690017492676
+    flip_duration: 0.17625000000000002
     floquet_multipliers:
-    - [0.16111466285832643, 0.08289381425736975]
-    - [0.16111466285832643, -0.08289381425736975]
-    - [0.09380741886204415, 0.0]
-    - [2.879582412509551e-07, 0.0]
+    - [-0.28215841571129774, 0.0]
+    - [0.14184630079860772, 0.0359868787468926]
+    - [0.14184630079860772, -0.0359868787468926]
+    - [-1.1347934467048321e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.594131323258485e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 6.286604505180253e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16111466285832643, 0.08289381425736975]
-  - [0.16111466285832643, -0.08289381425736975]
-  - [0.09380741886204415, 0.0]
-  - [2.879582412509551e-07, 0.0]
-  arclength: 0.575357192006879
+  - [-0.28215841571129774, 0.0]
+  - [0.14184630079860772, 0.0359868787468926]
+  - [0.14184630079860772, -0.0359868787468926]
+  - [-1.1347934467048321e-07, 0.0]
+  arclength: 0.3539668220105151
   newton_iterations: 2
-- parameter: 13.298729472187443
-  piece: 11
-  frequency_hz: 13.2987294722
-  initial_state: [-0.20947543847088854, -0.9336879364570655, 83.17729106297189, -74.43891922243093]
+- parameter: 13.181943898974293
+  piece: 10
+  frequency_hz: 13.181943899
+  initial_state: [-0.17535547416055924, -1.0980129008364568, 86.8181784716903, -142.9927814220473]
   metrics:
-    stroke_amplitude_deg: 62.596290793542885
-    mean_lift_N: 0.0408618098929961
-    mean_lift_gf: 4.166745003951003
-    mean_drag_N: 0.025247027456983616
-    lift_to_drag: 1.6184800354266362
-    lift_coefficient: 1.118697501723814
-    aero_power_W: 0.20854307844579456
-    damping_power_W: 0.0036765400638128125
-    input_power_W: 0.21221843300596685
-    rotation_amplitude_deg: 69.90036377135453
-    alpha_midstroke_deg: 24.714159571496605
-    flip_phase_deg: -36.67139072345297
-    flip_duration: 0.15825000000000003
-    floquet_multipliers:
-    - [0.15850687779977046, 0.07950529020272463]
-    - [0.15850687779977046, -0.07950529020272463]
-    - [0.13078214659816575, 0.0]
-    - [2.2062472831248363e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.5862425508059065e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.15850687779977046, 0.07950529020272463]
-  - [0.15850687779977046, -0.07950529020272463]
-  - [0.13078214659816575, 0.0]
-  - [2.2062472831248363e-07, 0.0]
-  arclength: 0.5759090484378232
-  newton_iterations: 2
-- parameter: 13.299606922499214
-  piece: 11
-  frequency_hz: 13.2996069225
-  initial_state: [-0.2096924088555421, -0.9334405734039753, 83.1661213754746, -74.22541116771679]
-  metrics:
-    stroke_amplitude_deg: 62.58878965462261
-    mean_lift_N: 0.04085929084979145
-    mean_lift_gf: 4.166488133031305
-    mean_drag_N: 0.025245481103972154
-    lift_to_drag: 1.6184793896980876
-    lift_coefficient: 1.118749048167864
-    aero_power_W: 0.208519339726552
-    damping_power_W: 0.0036764487910446913
-    input_power_W: 0.21219460570530735
-    rotation_amplitude_deg: 69.90105154667062
-    alpha_midstroke_deg: 24.58581529674363
-    flip_phase_deg: -36.669523695804585
-    flip_duration: 0.1585
-    floquet_multipliers:
-    - [0.1940697239447568, 0.0]
-    - [0.15561689689158326, 0.07523873762788463]
-    - [0.15561689689158326, -0.07523873762788463]
-    - [1.6140492784898214e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.574186419216768e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.1940697239447568, 0.0]
-  - [0.15561689689158326, 0.07523873762788463]
-  - [0.15561689689158326, -0.07523873762788463]
-  - [1.6140492784898214e-07, 0.0]
-  arclength: 0.576792018727334
-  newton_iterations: 2
-- parameter: 13.301011426340281
-  piece: 11
-  frequency_hz: 13.3010114263
-  initial_state: [-0.21004123263716978, -0.9330604680504422, 83.14872249893175, -73.89559661017245]
-  metrics:
-    stroke_amplitude_deg: 62.57697855155147
-    mean_lift_N: 0.04085584428366219
-    mean_lift_gf: 4.166136681095195
-    mean_drag_N: 0.02524302860739688
-    lift_to_drag: 1.6185000983475628
-    lift_coefficient: 1.1188406779515718
-    aero_power_W: 0.2084819239614931
-    damping_power_W: 0.0036763041655455513
-    input_power_W: 0.21215704938994068
-    rotation_amplitude_deg: 69.90111054727394
-    alpha_midstroke_deg: 24.631370014750477
-    flip_phase_deg: -36.66560663011288
-    flip_duration: 0.1585
-    floquet_multipliers:
-    - [0.2995294775121239, 0.0]
-    - [0.15274079057160408, 0.0703318241217548]
-    - [0.15274079057160408, -0.0703318241217548]
-    - [1.1520976311454904e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.55596479757071e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.2995294775121239, 0.0]
-  - [0.15274079057160408, 0.0703318241217548]
-  - [0.15274079057160408, -0.0703318241217548]
-  - [1.1520976311454904e-07, 0.0]
-  arclength: 0.5782047711905512
-  newton_iterations: 2
-- parameter: 13.30325958227413
-  piece: 11
-  frequency_hz: 13.3032595823
-  initial_state: [-0.21060206230158413, -0.9324809649362146, 83.12170930394183, -73.38912390277889]
-  metrics:
-    stroke_amplitude_deg: 62.55838587217977
-    mean_lift_N: 0.04085133965914847
-    mean_lift_gf: 4.165677337230193
-    mean_drag_N: 0.02523913947206376
-    lift_to_drag: 1.618571017619886
-    lift_coefficient: 1.1190040912102721
-    aero_power_W: 0.2084229949910854
-    damping_power_W: 0.003676075413720561
-    input_power_W: 0.21209789778021484
-    rotation_amplitude_deg: 69.89888550702176
-    alpha_midstroke_deg: 24.70178899951343
-    flip_phase_deg: -36.65779626443401
-    flip_duration: 0.1585
-    floquet_multipliers:
-    - [0.46660049669245496, 0.0]
-    - [0.15018311476318363, 0.06517071870757246]
-    - [0.15018311476318363, -0.06517071870757246]
-    - [8.314847239344465e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.528695019598187e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.46660049669245496, 0.0]
-  - [0.15018311476318363, 0.06517071870757246]
-  - [0.15018311476318363, -0.06517071870757246]
-  - [8.314847239344465e-08, 0.0]
-  arclength: 0.5804651751316989
-  newton_iterations: 2
-- parameter: 13.306858072913402
-  piece: 11
-  frequency_hz: 13.3068580729
-  initial_state: [-0.21150306311520647, -0.9316053542549116, 83.07979323003204, -72.61364355975049]
-  metrics:
-    stroke_amplitude_deg: 62.529157330761585
-    mean_lift_N: 0.04084569336404864
-    mean_lift_gf: 4.165101575364537
-    mean_drag_N: 0.025232938482329884
-    lift_to_drag: 1.6187450142856747
-    lift_coefficient: 1.119290047696099
-    aero_power_W: 0.20833009005017455
-    damping_power_W: 0.0036757129678142244
-    input_power_W: 0.21200463949195378
-    rotation_amplitude_deg: 69.89933819333662
-    alpha_midstroke_deg: 24.652671155399965
-    flip_phase_deg: -36.64281901699715
-    flip_duration: 0.159
-    floquet_multipliers:
-    - [0.7012398634675812, 0.0]
-    - [0.14768559497699763, 0.06072742953998042]
-    - [0.14768559497699763, -0.06072742953998042]
-    - [4.822927072074508e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.00023796201770791346
-  verification: {status: verified, energy_balance_error: -5.48821024761149e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7100324191290692, 0.0]
-  - [0.14805084470260146, 0.06041610193683643]
-  - [0.14805084470260146, -0.06041610193683643]
-  - [6.193310390839727e-08, 0.0]
-  arclength: 0.5840818214375353
-  newton_iterations: 2
-- parameter: 13.31261082461982
-  piece: 11
-  frequency_hz: 13.3126108246
-  initial_state: [-0.21297273181754411, -0.9299376803513157, 83.01027893808376, -71.11561284302806]
-  metrics:
-    stroke_amplitude_deg: 62.4832527519157
-    mean_lift_N: 0.04083914621166899
-    mean_lift_gf: 4.1644339516215005
-    mean_drag_N: 0.025223088627101122
-    lift_to_drag: 1.619117579747513
-    lift_coefficient: 1.1197871846894236
-    aero_power_W: 0.2081836351664758
-    damping_power_W: 0.003675137524383339
-    input_power_W: 0.21185762727301652
-    rotation_amplitude_deg: 69.89828949680705
-    alpha_midstroke_deg: 24.696152841754564
-    flip_phase_deg: -36.61485238086892
-    flip_duration: 0.15937500000000002
-    floquet_multipliers:
-    - [1.0009593617232633, 0.0]
-    - [0.1461376147607369, 0.057085609536414644]
-    - [0.1461376147607369, -0.057085609536414644]
-    - [3.537870747795379e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.00024300763317685193
-  verification: {status: verified, energy_balance_error: -5.406545222727421e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.0046342108483954, 0.0]
-  - [0.14637016355493243, 0.056975613765044245]
-  - [0.14637016355493243, -0.056975613765044245]
-  - [4.340018042453577e-08, 0.0]
-  arclength: 0.5898684555268734
-  newton_iterations: 5
-- parameter: 13.314699439104384
-  piece: 11
-  frequency_hz: 13.3146994391
-  initial_state: [-0.21338442344511502, -0.9312721721674938, 83.01204355916559, -72.27069228639589]
-  metrics:
-    stroke_amplitude_deg: 62.46797398738883
-    mean_lift_N: 0.040840904763304486
-    mean_lift_gf: 4.1646132739829085
-    mean_drag_N: 0.025219703691190774
-    lift_to_drag: 1.6194046235987374
-    lift_coefficient: 1.120031790379185
-    aero_power_W: 0.20813462478747047
-    damping_power_W: 0.00367494738459598
-    input_power_W: 0.21180840783748006
-    rotation_amplitude_deg: 69.90008485967888
-    alpha_midstroke_deg: 24.709729474026677
-    flip_phase_deg: -36.5980982456753
-    flip_duration: 0.1595
-    floquet_multipliers:
-    - [0.7114736853279539, 0.0]
-    - [0.14814376236014024, 0.06581189774545032]
-    - [0.14814376236014024, -0.06581189774545032]
-    - [4.6764545361869236e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.000370064662902213
-  verification: {status: verified, energy_balance_error: -5.497112216998854e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7221653701556965, 0.0]
-  - [0.1484646877784518, 0.06533261363401845]
-  - [0.1484646877784518, -0.06533261363401845]
-  - [6.032458949288816e-08, 0.0]
-  arclength: 0.5917491116059083
-  newton_iterations: 6
-- parameter: 13.316739213561743
-  piece: 11
-  frequency_hz: 13.3167392136
-  initial_state: [-0.21398874699143527, -0.9292928972391584, 82.96754767759515, -70.51121141824352]
-  metrics:
-    stroke_amplitude_deg: 62.45048397584446
-    mean_lift_N: 0.040835058883165694
-    mean_lift_gf: 4.164017160107243
-    mean_drag_N: 0.025216008516309976
-    lift_to_drag: 1.6194101004032084
-    lift_coefficient: 1.120155590625403
-    aero_power_W: 0.2080787077555741
-    damping_power_W: 0.003674722572372341
-    input_power_W: 0.21175229086910868
-    rotation_amplitude_deg: 69.8948647433938
-    alpha_midstroke_deg: 24.62244604906055
-    flip_phase_deg: -36.59369815326834
-    flip_duration: 0.1595
-    floquet_multipliers:
-    - [1.2093733557222435, 0.0]
-    - [0.14535954158560171, 0.05510638586075103]
-    - [0.14535954158560171, -0.05510638586075103]
-    - [3.005899763095567e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.0002858246921759029
-  verification: {status: verified, energy_balance_error: -5.381093319394857e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2075032519519744, 0.0]
-  - [0.14580893623045615, 0.054993876419507745]
-  - [0.14580893623045615, -0.054993876419507745]
-  - [4.1421513993575185e-08, 0.0]
-  arclength: 0.5936297676849431
-  newton_iterations: 6
-- parameter: 13.317675347299591
-  piece: 11
-  frequency_hz: 13.3176753473
-  initial_state: [-0.21422365620690412, -0.9290915672612559, 82.95717668127998, -70.32388777247621]
-  metrics:
-    stroke_amplitude_deg: 62.44310591462703
-    mean_lift_N: 0.04083425575422183
-    mean_lift_gf: 4.163935263746726
-    mean_drag_N: 0.025214404865051592
-    lift_to_drag: 1.619481243867077
-    lift_coefficient: 1.1202407718366445
-    aero_power_W: 0.2080549815246264
-    damping_power_W: 0.0036746287358023354
-    input_power_W: 0.2117284728833534
-    rotation_amplitude_deg: 69.89377723253757
-    alpha_midstroke_deg: 24.64799710146561
-    flip_phase_deg: -36.58867203724216
-    flip_duration: 0.1595
-    floquet_multipliers:
-    - [1.2448067625758208, 0.0]
-    - [0.14569559929322187, 0.05471975441557983]
-    - [0.14569559929322187, -0.05471975441557983]
-    - [4.062202369300812e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.371866428038207e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2448067625758208, 0.0]
-  - [0.14569559929322187, 0.05471975441557983]
-  - [0.14569559929322187, -0.05471975441557983]
-  - [4.062202369300812e-08, 0.0]
-  arclength: 0.5945700957244606
-  newton_iterations: 3
-- parameter: 13.318892318123034
-  piece: 11
-  frequency_hz: 13.3188923181
-  initial_state: [-0.21452910512907666, -0.9288301978869656, 82.94370067010848, -70.07975026379282]
-  metrics:
-    stroke_amplitude_deg: 62.433518351193186
-    mean_lift_N: 0.04083324846987551
-    mean_lift_gf: 4.1638325493288235
-    mean_drag_N: 0.02521231915821904
-    lift_to_drag: 1.6195752645215962
-    lift_coefficient: 1.1203524489576127
-    aero_power_W: 0.2080241415721565
-    damping_power_W: 0.0036745066399980282
-    input_power_W: 0.2116975135464862
-    rotation_amplitude_deg: 69.89469887784824
-    alpha_midstroke_deg: 24.673142859196428
-    flip_phase_deg: -36.582070050890025
-    flip_duration: 0.1595
-    floquet_multipliers:
-    - [1.291536975486111, 0.0]
-    - [0.1455548730601627, 0.054406877684229166]
-    - [0.1455548730601627, -0.054406877684229166]
-    - [3.964654174785921e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.359844097072805e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.291536975486111, 0.0]
-  - [0.1455548730601627, 0.054406877684229166]
-  - [0.1455548730601627, -0.054406877684229166]
-  - [3.964654174785921e-08, 0.0]
-  arclength: 0.5957925221758333
-  newton_iterations: 2
-- parameter: 13.320839530370876
-  piece: 11
-  frequency_hz: 13.3208395304
-  initial_state: [-0.2150176372879832, -0.9284168821635163, 82.92220024545006, -69.69132612642856]
-  metrics:
-    stroke_amplitude_deg: 62.41817548840938
-    mean_lift_N: 0.040831724146299535
-    mean_lift_gf: 4.163677111582399
-    mean_drag_N: 0.02520898235075311
-    lift_to_drag: 1.6197291734420094
-    lift_coefficient: 1.1205337887611835
-    aero_power_W: 0.20797476159757852
-    damping_power_W: 0.0036743104288019194
-    input_power_W: 0.21164794166281478
-    rotation_amplitude_deg: 69.89494162940709
-    alpha_midstroke_deg: 24.576842535062887
-    flip_phase_deg: -36.57136788866588
-    flip_duration: 0.16
-    floquet_multipliers:
-    - [1.3628443176870952, 0.0]
-    - [0.14534308434807328, 0.05398876765543177]
-    - [0.14534308434807328, -0.05398876765543177]
-    - [3.823043119897525e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.340772779455016e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.3628443176870952, 0.0]
-  - [0.14534308434807328, 0.05398876765543177]
-  - [0.14534308434807328, -0.05398876765543177]
-  - [3.823043119897525e-08, 0.0]
-  arclength: 0.5977484044980296
-  newton_iterations: 2
-- parameter: 13.323955044778542
-  piece: 11
-  frequency_hz: 13.3239550448
-  initial_state: [-0.21579948406696536, -0.9277574398586069, 82.88780793786866, -69.06582060964955]
-  metrics:
-    stroke_amplitude_deg: 62.39369992934809
-    mean_lift_N: 0.040829427888509365
-    mean_lift_gf: 4.163442958452618
-    mean_drag_N: 0.02520362706441295
-    lift_to_drag: 1.6199822265327737
-    lift_coefficient: 1.1208256686233466
-    aero_power_W: 0.20789580657724785
-    damping_power_W: 0.003673996919845805
-    input_power_W: 0.21156868004569318
-    rotation_amplitude_deg: 69.89243292144177
-    alpha_midstroke_deg: 24.655507738669613
-    flip_phase_deg: -36.55397083384031
-    flip_duration: 0.16
-    floquet_multipliers:
-    - [1.4588172444982765, 0.0]
-    - [0.14512069269490002, 0.05342601482004336]
-    - [0.14512069269490002, -0.05342601482004336]
-    - [3.697076795705927e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.310102611744004e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.4588172444982765, 0.0]
-  - [0.14512069269490002, 0.05342601482004336]
-  - [0.14512069269490002, -0.05342601482004336]
-  - [3.697076795705927e-08, 0.0]
-  arclength: 0.6008778162135436
-  newton_iterations: 2
-- parameter: 13.328940005951882
-  piece: 11
-  frequency_hz: 13.328940006
-  initial_state: [-0.21704947397571644, -0.9267205130830947, 82.83293309197785, -68.06760067716488]
-  metrics:
-    stroke_amplitude_deg: 62.35462800668205
-    mean_lift_N: 0.040826070167263244
-    mean_lift_gf: 4.163100566173285
-    mean_drag_N: 0.025195030821458582
-    lift_to_drag: 1.6204016758928401
-    lift_coefficient: 1.1212992639969817
-    aero_power_W: 0.20776936946076244
-    damping_power_W: 0.00367349428978714
-    input_power_W: 0.2114417512751671
-    rotation_amplitude_deg: 69.8922217331144
-    alpha_midstroke_deg: 24.633296221354254
-    flip_phase_deg: -36.525430279963686
-    flip_duration: 0.16037500000000002
-    floquet_multipliers:
-    - [1.5930378063617028, 0.0]
-    - [0.1448164695137642, 0.052858294633406515]
-    - [0.1448164695137642, -0.052858294633406515]
-    - [3.537407588719727e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.261379910890511e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.5930378063617028, 0.0]
-  - [0.1448164695137642, 0.052858294633406515]
-  - [0.1448164695137642, -0.052858294633406515]
-  - [3.537407588719727e-08, 0.0]
-  arclength: 0.6058848749583661
-  newton_iterations: 2
-- parameter: 13.336916274078693
-  piece: 11
-  frequency_hz: 13.3369162741
-  initial_state: [-0.21904553672675445, -0.9251105629709429, 82.74538381184098, -66.47750080845896]
-  metrics:
-    stroke_amplitude_deg: 62.29228989586045
-    mean_lift_N: 0.04082122059781747
-    mean_lift_gf: 4.162606047714303
-    mean_drag_N: 0.025181175180929678
-    lift_to_drag: 1.6211006954406313
-    lift_coefficient: 1.1220678422028905
-    aero_power_W: 0.20756647493860994
-    damping_power_W: 0.003672684601146996
-    input_power_W: 0.21123806441286155
-    rotation_amplitude_deg: 69.88938380666565
-    alpha_midstroke_deg: 24.689741314583596
-    flip_phase_deg: -36.47849249687891
-    flip_duration: 0.160875
-    floquet_multipliers:
-    - [1.7629074629820212, 0.0]
-    - [0.14448111658214827, 0.05239378347246247]
-    - [0.14448111658214827, -0.05239378347246247]
-    - [3.276662090187505e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.184325554331362e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.7629074629820212, 0.0]
-  - [0.14448111658214827, 0.05239378347246247]
-  - [0.14448111658214827, -0.05239378347246247]
-  - [3.276662090187505e-08, 0.0]
-  arclength: 0.613896168950082
-  newton_iterations: 2
-- parameter: 13.349679098440193
-  piece: 11
-  frequency_hz: 13.3496790984
-  initial_state: [-0.2222249309897298, -0.9226612544839424, 82.60607803906137, -63.95605879200424]
-  metrics:
-    stroke_amplitude_deg: 62.19282988518151
-    mean_lift_N: 0.040814316099101744
-    mean_lift_gf: 4.161901984786012
-    mean_drag_N: 0.02515958488660992
-    lift_to_drag: 1.622217388841871
-    lift_coefficient: 1.12331822639571
-    aero_power_W: 0.2072402939842538
-    damping_power_W: 0.0036713758601306453
-    input_power_W: 0.21091060193332795
-    rotation_amplitude_deg: 69.88517881115384
-    alpha_midstroke_deg: 24.713964442755184
-    flip_phase_deg: -36.40116814164365
-    flip_duration: 0.16175
-    floquet_multipliers:
-    - [1.946176880230289, 0.0]
-    - [0.14402027798121936, 0.05253186572075795]
-    - [0.14402027798121936, -0.05253186572075795]
-    - [3.0501474393951154e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.063335113170167e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.946176880230289, 0.0]
-  - [0.14402027798121936, 0.05253186572075795]
-  - [0.14402027798121936, -0.05253186572075795]
-  - [3.0501474393951154e-08, 0.0]
-  arclength: 0.6267142393368276
-  newton_iterations: 2
-- parameter: 13.37009939534357
-  piece: 11
-  frequency_hz: 13.3700993953
-  initial_state: [-0.22727787147440132, -0.9189693778635512, 82.38167240136775, -59.902322256795586]
-  metrics:
-    stroke_amplitude_deg: 62.03346899520549
-    mean_lift_N: 0.04080346719860544
-    mean_lift_gf: 4.160795704813105
-    mean_drag_N: 0.02512413462697419
-    lift_to_drag: 1.6240745324934434
-    lift_coefficient: 1.12535159563843
-    aero_power_W: 0.2067104237241198
-    damping_power_W: 0.003669240704547901
-    input_power_W: 0.210378640013559
-    rotation_amplitude_deg: 69.87636281748031
-    alpha_midstroke_deg: 24.619211768858605
-    flip_phase_deg: -36.27363732898547
-    flip_duration: 0.163
-    floquet_multipliers:
-    - [2.105265249165244, 0.0]
-    - [0.1436612858368486, 0.05347116183766903]
-    - [0.1436612858368486, -0.05347116183766903]
-    - [2.720816213289986e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.869387446550693e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.105265249165244, 0.0]
-  - [0.1436612858368486, 0.05347116183766903]
-  - [0.1436612858368486, -0.05347116183766903]
-  - [2.720816213289986e-08, 0.0]
-  arclength: 0.6472231519556204
-  newton_iterations: 2
-- parameter: 13.402771550082756
-  piece: 11
-  frequency_hz: 13.4027715501
-  initial_state: [-0.23525526918319795, -0.913654656847618, 82.02094281449725, -53.36928819587636]
-  metrics:
-    stroke_amplitude_deg: 61.77858465567144
-    mean_lift_N: 0.04078444003050666
-    mean_lift_gf: 4.158855473633367
-    mean_drag_N: 0.025066109089417848
-    lift_to_drag: 1.6270750232920919
-    lift_coefficient: 1.1286049115396035
-    aero_power_W: 0.20584687401981433
-    damping_power_W: 0.003665739142398575
-    input_power_W: 0.20951165801617636
-    rotation_amplitude_deg: 69.86660586276084
-    alpha_midstroke_deg: 24.67858680187156
-    flip_phase_deg: -36.06561185704328
-    flip_duration: 0.16525
-    floquet_multipliers:
-    - [2.1760740387638586, 0.0]
-    - [0.14374001623865384, 0.05594034220255337]
-    - [0.14374001623865384, -0.05594034220255337]
-    - [3.122376215943909e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.5589159361997235e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.1760740387638586, 0.0]
-  - [0.14374001623865384, 0.05594034220255337]
-  - [0.14374001623865384, -0.05594034220255337]
-  - [3.122376215943909e-08, 0.0]
-  arclength: 0.6800374121456889
-  newton_iterations: 2
-- parameter: 13.455041269646644
-  piece: 11
-  frequency_hz: 13.4550412696
-  initial_state: [-0.24774832495616306, -0.9065160661628323, 81.42866383887856, -42.74074303497819]
-  metrics:
-    stroke_amplitude_deg: 61.36549610657507
-    mean_lift_N: 0.040744801570988635
-    mean_lift_gf: 4.154813475650567
-    mean_drag_N: 0.02496978988121635
-    lift_to_drag: 1.6317638940822292
-    lift_coefficient: 1.1338776911442372
-    aero_power_W: 0.20440226860965863
-    damping_power_W: 0.0036598629190006306
-    input_power_W: 0.20806128887213052
-    rotation_amplitude_deg: 69.84680922464264
-    alpha_midstroke_deg: 24.610819539290606
-    flip_phase_deg: -35.72430512185409
-    flip_duration: 0.16912500000000003
-    floquet_multipliers:
-    - [2.2172679519840437, 0.0]
-    - [0.13892352374576336, 0.05990787774596241]
-    - [0.13892352374576336, -0.05990787774596241]
-    - [5.376025449193781e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.050039934425926e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.2172679519840437, 0.0]
-  - [0.13892352374576336, 0.05990787774596241]
-  - [0.13892352374576336, -0.05990787774596241]
-  - [5.376025449193781e-08, 0.0]
-  arclength: 0.7325402284497986
-  newton_iterations: 3
-- parameter: 13.522978511398174
-  piece: 11
-  frequency_hz: 13.5229785114
-  initial_state: [-0.2634653195579401, -0.8996513913032747, 80.63352683898019, -28.469475377894753]
-  metrics:
-    stroke_amplitude_deg: 60.82046544389039
-    mean_lift_N: 0.04067133180143598
-    mean_lift_gf: 4.147321644132908
-    mean_drag_N: 0.024839090872158402
-    lift_to_drag: 1.6373921256121169
-    lift_coefficient: 1.140661465986568
-    aero_power_W: 0.2024206441581783
-    damping_power_W: 0.003651876971128292
-    input_power_W: 0.20607182881103073
-    rotation_amplitude_deg: 69.82318079456721
-    alpha_midstroke_deg: 24.627696875083306
-    flip_phase_deg: -35.27690688077906
-    flip_duration: 0.174875
-    floquet_multipliers:
-    - [1.877186471538348, 0.0]
-    - [0.14404331244157692, 0.067023413357586]
-    - [0.14404331244157692, -0.067023413357586]
-    - [3.8761492888623135e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.3595968932091875e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.877186471538348, 0.0]
-  - [0.14404331244157692, 0.067023413357586]
-  - [0.14404331244157692, -0.067023413357586]
-  - [3.8761492888623135e-08, 0.0]
-  arclength: 0.8007938896451412
-  newton_iterations: 3
-- parameter: 13.611264782965149
-  piece: 11
-  frequency_hz: 13.611264783
-  initial_state: [-0.28300063864379416, -0.8947555974247504, 79.55266143304341, -9.065695363222716]
-  metrics:
-    stroke_amplitude_deg: 60.095285539262875
-    mean_lift_N: 0.04053265539920798
-    mean_lift_gf: 4.1331805865619735
-    mean_drag_N: 0.024659118039706725
-    lift_to_drag: 1.6437187791526562
-    lift_coefficient: 1.1493170686556082
-    aero_power_W: 0.19966160655944626
-    damping_power_W: 0.0036411320911992353
-    input_power_W: 0.20330225071655347
-    rotation_amplitude_deg: 69.78899576783432
-    alpha_midstroke_deg: 24.611931888513507
-    flip_phase_deg: -34.696080677958626
-    flip_duration: 0.184
-    floquet_multipliers:
-    - [1.5309859173711835, 0.0]
-    - [0.14422443473675656, 0.07515336814167313]
-    - [0.14422443473675656, -0.07515336814167313]
-    - [3.628858241622731e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.0024424373139370547
-  verification: {status: verified, energy_balance_error: -2.4000427457195255e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.5206647154709314, 0.0]
-  - [0.14479985779783172, 0.07517883201793299]
-  - [0.14479985779783172, -0.07517883201793299]
-  - [5.68914538136478e-08, 0.0]
-  arclength: 0.8895236491990866
-  newton_iterations: 2
-- parameter: 13.752491164753629
-  piece: 11
-  frequency_hz: 13.7524911648
-  initial_state: [-0.31199772494031686, -0.8959445215135667, 77.73339618446437, 20.774548332276197]
-  metrics:
-    stroke_amplitude_deg: 58.897155109340524
-    mean_lift_N: 0.04019242898328233
-    mean_lift_gf: 4.098487147321698
-    mean_drag_N: 0.024351807303952436
-    lift_to_drag: 1.6504905973347972
-    lift_coefficient: 1.1622657487362642
-    aero_power_W: 0.1948421744840182
-    damping_power_W: 0.0036245900937564995
-    input_power_W: 0.1984665890711845
-    rotation_amplitude_deg: 69.73750166590852
-    alpha_midstroke_deg: 24.700249360817132
-    flip_phase_deg: -33.80361964848371
-    flip_duration: 0.19900000000000004
-    floquet_multipliers:
-    - [0.945912018265392, 0.0]
-    - [0.1458685393435496, 0.0878870327490447]
-    - [0.1458685393435496, -0.0878870327490447]
-    - [6.910802577710458e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.0023162963813506015
-  verification: {status: verified, energy_balance_error: -8.843130272599654e-07, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9388780227569371, 0.0]
-  - [0.14650060271536525, 0.08789929105159801]
-  - [0.14650060271536525, -0.08789929105159801]
-  - [1.048455665701203e-07, 0.0]
-  arclength: 1.031491264485399
-  newton_iterations: 4
-- parameter: 13.936645087497379
-  piece: 11
-  frequency_hz: 13.9366450875
-  initial_state: [-0.3461416107400039, -0.9203697491301194, 75.20339950255563, 73.65692252721878]
-  metrics:
-    stroke_amplitude_deg: 57.271207704488624
-    mean_lift_N: 0.03947365809580547
-    mean_lift_gf: 4.0251929145840295
-    mean_drag_N: 0.023905591813972817
-    lift_to_drag: 1.651231159762927
-    lift_coefficient: 1.175522057829278
-    aero_power_W: 0.18786806010833956
-    damping_power_W: 0.003609989505539717
-    input_power_W: 0.1914896362037423
-    rotation_amplitude_deg: 69.65640629743297
-    alpha_midstroke_deg: 24.60631423637268
-    flip_phase_deg: -32.84832009857301
-    flip_duration: 0.20125000000000004
-    floquet_multipliers:
-    - [0.2748802009576159, 0.0]
-    - [0.15190822577864357, 0.1043633853678821]
-    - [0.15190822577864357, -0.1043633853678821]
-    - [4.120160823850582e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.0507660324153655e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.2748802009576159, 0.0]
-  - [0.15190822577864357, 0.1043633853678821]
-  - [0.15190822577864357, -0.1043633853678821]
-  - [4.120160823850582e-07, 0.0]
-  arclength: 1.2160491643576055
-  newton_iterations: 9
-- parameter: 14.046000060863415
-  piece: 11
-  frequency_hz: 14.0460000609
-  initial_state: [-0.3642000763890983, -0.953628680349993, 73.65590978664225, 113.21889664368426]
-  metrics:
-    stroke_amplitude_deg: 56.250433403225294
-    mean_lift_N: 0.038774511902101384
-    mean_lift_gf: 3.953899843687843
-    mean_drag_N: 0.023567691943275085
-    lift_to_drag: 1.6452401022309477
-    lift_coefficient: 1.1784246891727461
-    aero_power_W: 0.18329252407515131
-    damping_power_W: 0.0036146382892159098
-    input_power_W: 0.18691814776137106
-    rotation_amplitude_deg: 69.62061501101923
-    alpha_midstroke_deg: 24.712456243333584
-    flip_phase_deg: -32.6263860413191
-    flip_duration: 0.1955
-    floquet_multipliers:
-    - [0.1700065256996237, 0.11401711601706982]
-    - [0.1700065256996237, -0.11401711601706982]
-    - [0.0064137457857951375, 0.0]
-    - [1.9238385997854795e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.877116339638087e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.1700065256996237, 0.11401711601706982]
-  - [0.1700065256996237, -0.11401711601706982]
-  - [0.0064137457857951375, 0.0]
-  - [1.9238385997854795e-05, 0.0]
-  arclength: 1.3267839042809293
-  newton_iterations: 4
-- parameter: 14.080950613120397
-  piece: 11
-  frequency_hz: 14.0809506131
-  initial_state: [-0.36958288550958623, -0.9731202641835922, 73.1804153808619, 132.00751382538076]
-  metrics:
-    stroke_amplitude_deg: 55.90589186274264
-    mean_lift_N: 0.03842055149937364
-    mean_lift_gf: 3.9178059275464747
-    mean_drag_N: 0.023412960346857106
-    lift_to_drag: 1.6409950271209985
-    lift_coefficient: 1.1762430081835549
-    aero_power_W: 0.18172151159311742
-    damping_power_W: 0.003623991544558885
-    input_power_W: 0.18535619791633468
-    rotation_amplitude_deg: 69.61451353559481
-    alpha_midstroke_deg: 24.659147084336634
-    flip_phase_deg: -32.78258919698952
-    flip_duration: 0.1915
-    floquet_multipliers:
-    - [0.2103215144632324, 0.09654770436592802]
-    - [0.2103215144632324, -0.09654770436592802]
-    - [0.02375134411819781, 0.0]
-    - [4.2501671336754915e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.7698521973346594e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.2103215144632324, 0.09654770436592802]
-  - [0.2103215144632324, -0.09654770436592802]
-  - [0.02375134411819781, 0.0]
-  - [4.2501671336754915e-06, 0.0]
-  arclength: 1.3627726947560095
-  newton_iterations: 3
-- parameter: 14.091918525944346
-  piece: 11
-  frequency_hz: 14.0919185259
-  initial_state: [-0.3712025027897958, -0.9826551455471775, 73.04155237435984, 140.57253322623777]
-  metrics:
-    stroke_amplitude_deg: 55.7903520087879
-    mean_lift_N: 0.038255722919334885
-    mean_lift_gf: 3.9009980900037102
-    mean_drag_N: 0.023344720739026742
-    lift_to_drag: 1.6387312295143692
-    lift_coefficient: 1.174222868057455
-    aero_power_W: 0.181194406491534
-    damping_power_W: 0.003630152849115928
-    input_power_W: 0.18483511868711838
-    rotation_amplitude_deg: 69.61522269858888
-    alpha_midstroke_deg: 24.73256053041614
-    flip_phase_deg: -32.93089376393782
-    flip_duration: 0.18950000000000003
-    floquet_multipliers:
-    - [0.33171392151712026, 0.0]
-    - [0.1892067766616612, 0.0]
-    - [0.07130507988386839, 0.0]
-    - [1.372816938382157e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.712846424125126e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.33171392151712026, 0.0]
-  - [0.1892067766616612, 0.0]
-  - [0.07130507988386839, 0.0]
-  - [1.372816938382157e-06, 0.0]
-  arclength: 1.3744690516604106
-  newton_iterations: 3
-- parameter: 14.098502172792426
-  piece: 11
-  frequency_hz: 14.0985021728
-  initial_state: [-0.3721228197869815, -0.9916805584811604, 72.96732396129751, 148.41073997344523]
-  metrics:
-    stroke_amplitude_deg: 55.71295701187843
-    mean_lift_N: 0.03810224315107056
-    mean_lift_gf: 3.8853475091973873
-    mean_drag_N: 0.023284751990649492
-    lift_to_drag: 1.6363602741558665
-    lift_coefficient: 1.1716684749943633
-    aero_power_W: 0.1808440365921688
-    damping_power_W: 0.0036370447317122523
-    input_power_W: 0.1844915140737481
-    rotation_amplitude_deg: 69.61747808344431
-    alpha_midstroke_deg: 24.719876359022496
-    flip_phase_deg: -33.120544902658175
-    flip_duration: 0.18775000000000003
-    floquet_multipliers:
-    - [0.5999466465710801, 0.0]
-    - [0.12215607266151972, 0.05220847614508328]
-    - [0.12215607266151972, -0.05220847614508328]
-    - [4.000620367237425e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.004609830776263443
-  verification: {status: verified, energy_balance_error: 5.654867064977246e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5847325561707423, 0.0]
-  - [0.12203313104108121, 0.04952875240147674]
-  - [0.12203313104108121, -0.04952875240147674]
-  - [6.174192383416899e-07, 0.0]
-  arclength: 1.3820716836482712
-  newton_iterations: 3
-- parameter: 14.101017945424823
-  piece: 11
-  frequency_hz: 14.1010179454
-  initial_state: [-0.37237721319302236, -1.001760901172227, 72.95951007331992, 156.89446223308636]
-  metrics:
-    stroke_amplitude_deg: 55.668037724469734
-    mean_lift_N: 0.03793234891636378
-    mean_lift_gf: 3.8680231186351897
-    mean_drag_N: 0.023222146294683693
-    lift_to_drag: 1.6334557725634402
-    lift_coefficient: 1.1679104693597322
-    aero_power_W: 0.18064697661913934
-    damping_power_W: 0.003646083361894336
-    input_power_W: 0.18430486368780444
-    rotation_amplitude_deg: 69.62179867048013
-    alpha_midstroke_deg: 24.71124016987739
-    flip_phase_deg: -33.40047317670223
-    flip_duration: 0.18525
-    floquet_multipliers:
-    - [1.0510155462488107, 0.0]
-    - [0.12426618544073767, 0.073977475261367]
-    - [0.12426618544073767, -0.073977475261367]
-    - [1.9955462726581084e-07, 0.0]
-    stable: false
-    periodicity_residual: 0.0061170049980146714
-  verification: {status: verified, energy_balance_error: 6.40444670562692e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.0262035052181315, 0.0]
-  - [0.12447710207965788, 0.07302775644861617]
-  - [0.12447710207965788, -0.07302775644861617]
-  - [1.7595432961791624e-07, 0.0]
-  arclength: 1.3870133944403806
-  newton_iterations: 9
-- parameter: 14.099406152116371
-  piece: 11
-  frequency_hz: 14.0994061521
-  initial_state: [-0.37201996613809324, -1.008352995815138, 73.00104934548744, 162.36202955794658]
-  metrics:
-    stroke_amplitude_deg: 55.66484669695345
-    mean_lift_N: 0.037819149174083334
-    mean_lift_gf: 3.85647995738436
-    mean_drag_N: 0.023187901052178682
-    lift_to_drag: 1.6309863100148918
-    lift_coefficient: 1.1648249068981362
-    aero_power_W: 0.1806431833187967
-    damping_power_W: 0.0036529984217471135
-    input_power_W: 0.18430789117369845
-    rotation_amplitude_deg: 69.62922402478122
-    alpha_midstroke_deg: 24.760235563579187
-    flip_phase_deg: -33.63189060955396
-    flip_duration: 0.184
-    floquet_multipliers:
-    - [1.4919423454374368, 0.0]
-    - [0.12581826046799421, 0.07997443189130893]
-    - [0.12581826046799421, -0.07997443189130893]
-    - [1.9633133415040646e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.353191434218535e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.4919423454374368, 0.0]
-  - [0.12581826046799421, 0.07997443189130893]
-  - [0.12581826046799421, -0.07997443189130893]
-  - [1.9633133415040646e-07, 0.0]
-  arclength: 1.3899784209156463
-  newton_iterations: 2
-- parameter: 14.0953567070688
-  piece: 11
-  frequency_hz: 14.0953567071
-  initial_state: [-0.37127841054293076, -1.014074448334548, 73.0752246061522, 167.06674620367568]
-  metrics:
-    stroke_amplitude_deg: 55.68354389397953
-    mean_lift_N: 0.037718051331164494
-    mean_lift_gf: 3.846170846432216
-    mean_drag_N: 0.02316276111096688
-    lift_to_drag: 1.6283918463117129
-    lift_coefficient: 1.161598229938289
-    aero_power_W: 0.18074247897347848
-    damping_power_W: 0.0036598092293741846
-    input_power_W: 0.18441391254802497
-    rotation_amplitude_deg: 69.63570431046509
-    alpha_midstroke_deg: 24.740417800914386
-    flip_phase_deg: -33.87427142688939
-    flip_duration: 0.18250000000000002
-    floquet_multipliers:
-    - [2.0879169404587223, 0.0]
-    - [0.1272011554089424, 0.0834980118902176]
-    - [0.1272011554089424, -0.0834980118902176]
-    - [1.419278730138006e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.303399245587655e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.0879169404587223, 0.0]
-  - [0.1272011554089424, 0.0834980118902176]
-  - [0.1272011554089424, -0.0834980118902176]
-  - [1.419278730138006e-07, 0.0]
-  arclength: 1.3947224632760713
-  newton_iterations: 4
-- parameter: 14.089613762772947
-  piece: 11
-  frequency_hz: 14.0896137628
-  initial_state: [-0.3702699037121869, -1.0187459518630855, 73.16966918376535, 170.8975598228663]
-  metrics:
-    stroke_amplitude_deg: 55.718078891400225
-    mean_lift_N: 0.03763158880290522
-    mean_lift_gf: 3.837354122244112
-    mean_drag_N: 0.0231462377759914
-    lift_to_drag: 1.625818811985888
-    lift_coefficient: 1.1584430326619632
-    aero_power_W: 0.18091577166907738
-    damping_power_W: 0.0036661408930752488
-    input_power_W: 0.1845934640694662
-    rotation_amplitude_deg: 69.64070064626617
-    alpha_midstroke_deg: 24.652439327516735
-    flip_phase_deg: -34.11172875015394
-    flip_duration: 0.18100000000000002
-    floquet_multipliers:
-    - [2.822290889438582, 0.0]
-    - [0.12867099683824113, 0.08461602817888156]
-    - [0.12867099683824113, -0.08461602817888156]
-    - [9.242520929999277e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.257809490600272e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.822290889438582, 0.0]
-  - [0.12867099683824113, 0.08461602817888156]
-  - [0.12867099683824113, -0.08461602817888156]
-  - [9.242520929999277e-08, 0.0]
-  arclength: 1.4008897183446238
-  newton_iterations: 3
-- parameter: 14.081907712875456
-  piece: 11
-  frequency_hz: 14.0819077129
-  initial_state: [-0.3689365026762313, -1.0228871369872856, 73.28847871041903, 174.30702074608718]
-  metrics:
-    stroke_amplitude_deg: 55.7688947689418
-    mean_lift_N: 0.03754937299883103
-    mean_lift_gf: 3.828970443406365
-    mean_drag_N: 0.023135818960188466
-    lift_to_drag: 1.6229973558941244
-    lift_coefficient: 1.1550697163980275
-    aero_power_W: 0.18116633667079843
-    damping_power_W: 0.0036726154874243797
-    input_power_W: 0.1848504351783194
-    rotation_amplitude_deg: 69.65021205087032
-    alpha_midstroke_deg: 24.665790472870416
-    flip_phase_deg: -34.36615947656951
-    flip_duration: 0.17975000000000002
-    floquet_multipliers:
-    - [3.763088148432743, 0.0]
-    - [0.12965415695991644, 0.08535302934585612]
-    - [0.12965415695991644, -0.08535302934585612]
-    - [2.416083211226302e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.212060082795845e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.763088148432743, 0.0]
-  - [0.12965415695991644, 0.08535302934585612]
-  - [0.12965415695991644, -0.08535302934585612]
-  - [2.416083211226302e-08, 0.0]
-  arclength: 1.4089071499337422
-  newton_iterations: 3
-- parameter: 14.071740458016583
-  piece: 11
-  frequency_hz: 14.071740458
-  initial_state: [-0.3671853759563524, -1.0266923348923507, 73.43906929597998, 177.4651555433834]
-  metrics:
-    stroke_amplitude_deg: 55.83959508404147
-    mean_lift_N: 0.0374662748260805
-    mean_lift_gf: 3.82049678800411
-    mean_drag_N: 0.023132035495195342
-    lift_to_drag: 1.6196704710168055
-    lift_coefficient: 1.1512587188250707
-    aero_power_W: 0.18151160970761285
-    damping_power_W: 0.003679579429533623
-    input_power_W: 0.18520260428942395
-    rotation_amplitude_deg: 69.65893806057021
-    alpha_midstroke_deg: 24.787803125458215
-    flip_phase_deg: -34.65291728325312
-    flip_duration: 0.17825000000000002
-    floquet_multipliers:
-    - [5.041671801082201, 0.0]
-    - [0.13045828737949489, 0.08580616191761545]
-    - [0.13045828737949489, -0.08580616191761545]
-    - [3.038827116217949e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.163602461896365e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [5.041671801082201, 0.0]
-  - [0.13045828737949489, 0.08580616191761545]
-  - [0.13045828737949489, -0.08580616191761545]
-  - [3.038827116217949e-08, 0.0]
-  arclength: 1.4193298109995962
-  newton_iterations: 2
-- parameter: 14.0553223581865
-  piece: 11
-  frequency_hz: 14.0553223582
-  initial_state: [-0.36435078684412436, -1.0306941734636859, 73.67211819629624, 180.86092784410604]
-  metrics:
-    stroke_amplitude_deg: 55.957811912978514
-    mean_lift_N: 0.037362838731946076
-    mean_lift_gf: 3.809949241784511
-    mean_drag_N: 0.02313894108050917
-    lift_to_drag: 1.614716879305175
-    lift_coefficient: 1.1459069857904034
-    aero_power_W: 0.1820845373749212
-    damping_power_W: 0.0036888185057631947
-    input_power_W: 0.18578469063129707
-    rotation_amplitude_deg: 69.67040398989195
-    alpha_midstroke_deg: 24.738992257683577
-    flip_phase_deg: -35.05459756298537
+    stroke_amplitude_deg: 64.04282429463755
+    mean_lift_N: 0.043805934557140276
+    mean_lift_gf: 4.466962169256604
+    mean_drag_N: 0.025867695164388995
+    lift_to_drag: 1.6934610632587834
+    lift_coefficient: 1.1661264631398698
+    aero_power_W: 0.21314425995459524
+    damping_power_W: 0.0035558619729259343
+    input_power_W: 0.2167204679255525
+    rotation_amplitude_deg: 69.8544626654823
+    alpha_midstroke_deg: 24.62094257297053
+    flip_phase_deg: -32.942496285328254
     flip_duration: 0.17650000000000002
     floquet_multipliers:
-    - [7.398669927093003, 0.0]
-    - [0.1315215753736374, 0.08531577413794798]
-    - [0.1315215753736374, -0.08531577413794798]
-    - [4.0644730264827224e-08, 0.0]
-    stable: false
+    - [0.1390312817077364, 0.04041781042880279]
+    - [0.1390312817077364, -0.04041781042880279]
+    - [-0.07192152240741756, 0.0]
+    - [-4.0992953731621686e-07, 0.0]
+    stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.1010143377079625e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 9.388129430539951e-05, intervals: 600}
   startup: null
-  stable: false
+  stable: true
   collocation_multipliers:
-  - [7.398669927093003, 0.0]
-  - [0.1315215753736374, 0.08531577413794798]
-  - [0.1315215753736374, -0.08531577413794798]
-  - [4.0644730264827224e-08, 0.0]
-  arclength: 1.4360060687049625
+  - [0.1390312817077364, 0.04041781042880279]
+  - [0.1390312817077364, -0.04041781042880279]
+  - [-0.07192152240741756, 0.0]
+  - [-4.0992953731621686e-07, 0.0]
+  arclength: 0.3631375471788322
   newton_iterations: 2
-- parameter: 14.028895609192343
-  piece: 11
-  frequency_hz: 14.0288956092
-  initial_state: [-0.35973732217576854, -1.0340549070749285, 74.02839295156369, 183.91610045027878]
+- parameter: 13.196380615457617
+  piece: 10
+  frequency_hz: 13.1963806155
+  initial_state: [-0.17931084005858963, -1.0950649462838509, 86.69210715976419, -142.3042217354063]
   metrics:
-    stroke_amplitude_deg: 56.152681560286524
-    mean_lift_N: 0.03723632395454877
-    mean_lift_gf: 3.797048324815178
-    mean_drag_N: 0.02316758822308174
-    lift_to_drag: 1.607259400331124
-    lift_coefficient: 1.1383908660036033
-    aero_power_W: 0.18302150484073454
-    damping_power_W: 0.0037008753991582084
-    input_power_W: 0.1867336277810015
-    rotation_amplitude_deg: 69.69033577319951
-    alpha_midstroke_deg: 24.747511944116837
-    flip_phase_deg: -35.61632376203949
+    stroke_amplitude_deg: 63.93781278147094
+    mean_lift_N: 0.04376973770782876
+    mean_lift_gf: 4.463271117846436
+    mean_drag_N: 0.02584779434755395
+    lift_to_drag: 1.6933645137876459
+    lift_coefficient: 1.166437028108658
+    aero_power_W: 0.2128404461313141
+    damping_power_W: 0.0035574351712367373
+    input_power_W: 0.21643203102726324
+    rotation_amplitude_deg: 69.86034017645318
+    alpha_midstroke_deg: 24.624094009942553
+    flip_phase_deg: -32.90789480378593
+    flip_duration: 0.17700000000000002
+    floquet_multipliers:
+    - [0.7602221221185537, 0.0]
+    - [0.15131766360047208, 0.02586939114068806]
+    - [0.15131766360047208, -0.02586939114068806]
+    - [2.529774191200897e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.00889037436883871
+  verification: {status: verified, energy_balance_error: 0.00015778498473785485, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5172206199191957, 0.0]
+  - [0.15371353851309602, 0.023193302598273267]
+  - [0.15371353851309602, -0.023193302598273267]
+  - [2.5488996602503472e-08, 0.0]
+  arclength: 0.3778107074481395
+  newton_iterations: 4
+- parameter: 13.21522383314169
+  piece: 10
+  frequency_hz: 13.2152238331
+  initial_state: [-0.18510924451193, -1.0722353482483005, 86.34351804211106, -137.09699208616198]
+  metrics:
+    stroke_amplitude_deg: 63.79158588737867
+    mean_lift_N: 0.043782679634076865
+    mean_lift_gf: 4.4645908270486725
+    mean_drag_N: 0.025827421925705567
+    lift_to_drag: 1.6952013158735273
+    lift_coefficient: 1.1687969361338189
+    aero_power_W: 0.2124364484973484
+    damping_power_W: 0.0035557973939672155
+    input_power_W: 0.2160039737191683
+    rotation_amplitude_deg: 69.83188007203792
+    alpha_midstroke_deg: 24.594349511362182
+    flip_phase_deg: -32.753046429266085
+    flip_duration: 0.178875
+    floquet_multipliers:
+    - [0.7460468660232358, 0.0]
+    - [0.15119471162542564, 0.028692754261951302]
+    - [0.15119471162542564, -0.028692754261951302]
+    - [2.6405330214859297e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.002152901205978039
+  verification: {status: verified, energy_balance_error: 5.429450047023664e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-1.0757885789887511, 0.0]
+  - [0.14680070191436004, 0.037390494967280745]
+  - [0.14680070191436004, -0.037390494967280745]
+  - [-2.3833762565580036e-08, 0.0]
+  arclength: 0.39688581579823895
+  newton_iterations: 8
+- parameter: 13.229555931027962
+  piece: 10
+  frequency_hz: 13.229555931
+  initial_state: [-0.18912144829995914, -1.065306247885924, 86.16937906488685, -135.30441714838486]
+  metrics:
+    stroke_amplitude_deg: 63.67776680803588
+    mean_lift_N: 0.043759530453257235
+    mean_lift_gf: 4.4622302675487795
+    mean_drag_N: 0.02580869468080642
+    lift_to_drag: 1.695534431107847
+    lift_coefficient: 1.1698200014898748
+    aero_power_W: 0.21210522554932834
+    damping_power_W: 0.003556312629079425
+    input_power_W: 0.21566426784117565
+    rotation_amplitude_deg: 69.82831406204164
+    alpha_midstroke_deg: 24.536400208946084
+    flip_phase_deg: -32.680277630945234
+    flip_duration: 0.1795
+    floquet_multipliers:
+    - [0.6967508289067412, 0.0]
+    - [0.15161732710826864, 0.030415044646031134]
+    - [0.15161732710826864, -0.030415044646031134]
+    - [2.8702188869326274e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.002868016386995893
+  verification: {status: verified, energy_balance_error: 1.2657000601943523e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6898345537388701, 0.0]
+  - [0.1519620537662757, 0.03011025576720071]
+  - [0.1519620537662757, -0.03011025576720071]
+  - [3.959675515534197e-08, 0.0]
+  arclength: 0.40833088080829866
+  newton_iterations: 11
+- parameter: 13.236341734739273
+  piece: 10
+  frequency_hz: 13.2363417347
+  initial_state: [-0.1910121757176498, -1.061970526391324, 86.08802893671847, -134.40066218758818]
+  metrics:
+    stroke_amplitude_deg: 63.62620223468503
+    mean_lift_N: 0.04374913925401099
+    mean_lift_gf: 4.461170660114411
+    mean_drag_N: 0.02579962499933576
+    lift_to_drag: 1.6957277191097686
+    lift_coefficient: 1.1702378440432124
+    aero_power_W: 0.21195272983475066
+    damping_power_W: 0.0035565267627754855
+    input_power_W: 0.21551226388381653
+    rotation_amplitude_deg: 69.82631772883101
+    alpha_midstroke_deg: 24.569938684496925
+    flip_phase_deg: -32.64865566767675
+    flip_duration: 0.17975000000000002
+    floquet_multipliers:
+    - [0.6685332992872208, 0.0]
+    - [0.15121275842373405, 0.031465623460889346]
+    - [0.15121275842373405, -0.031465623460889346]
+    - [5.232258020663339e-09, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.3954130666091839e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6685332992872208, 0.0]
+  - [0.15121275842373405, 0.031465623460889346]
+  - [0.15121275842373405, -0.031465623460889346]
+  - [5.232258020663339e-09, 0.0]
+  arclength: 0.41519791981433446
+  newton_iterations: 2
+- parameter: 13.247197201305381
+  piece: 10
+  frequency_hz: 13.2471972013
+  initial_state: [-0.1940260093461968, -1.0566836704547036, 85.95686669264605, -132.92390986711268]
+  metrics:
+    stroke_amplitude_deg: 63.543440248491066
+    mean_lift_N: 0.0437315698840643
+    mean_lift_gf: 4.459379082975766
+    mean_drag_N: 0.025784898108226716
+    lift_to_drag: 1.69601484173062
+    lift_coefficient: 1.1708956394637378
+    aero_power_W: 0.21170569378638748
+    damping_power_W: 0.003556883989138317
+    input_power_W: 0.2152660326512411
+    rotation_amplitude_deg: 69.82067842569866
+    alpha_midstroke_deg: 24.561976590772982
+    flip_phase_deg: -32.5986593030933
+    flip_duration: 0.18025000000000002
+    floquet_multipliers:
+    - [0.6269633955796428, 0.0]
+    - [0.15262843076330712, 0.03197382899909628]
+    - [0.15262843076330712, -0.03197382899909628]
+    - [4.286660349821217e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.6049330555135166e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6269633955796428, 0.0]
+  - [0.15262843076330712, 0.03197382899909628]
+  - [0.15262843076330712, -0.03197382899909628]
+  - [4.286660349821217e-08, 0.0]
+  arclength: 0.42618518222399177
+  newton_iterations: 2
+- parameter: 13.26456177383721
+  piece: 10
+  frequency_hz: 13.2645617738
+  initial_state: [-0.19881614193408545, -1.0483797743283592, 85.74442004377799, -130.49277662142666]
+  metrics:
+    stroke_amplitude_deg: 63.409924633118315
+    mean_lift_N: 0.04370093724168702
+    mean_lift_gf: 4.45625542276792
+    mean_drag_N: 0.025760578864798843
+    lift_to_drag: 1.6964268338474027
+    lift_coefficient: 1.171933679060232
+    aero_power_W: 0.21130054358434994
+    damping_power_W: 0.0035574943976297603
+    input_power_W: 0.21486221492170066
+    rotation_amplitude_deg: 69.81820953529905
+    alpha_midstroke_deg: 24.58936282515815
+    flip_phase_deg: -32.51992374602458
+    flip_duration: 0.181125
+    floquet_multipliers:
+    - [0.5704904416165628, 0.0]
+    - [0.1531380060479178, 0.034117220534253936]
+    - [0.1531380060479178, -0.034117220534253936]
+    - [4.556469723160481e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.944008499810454e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5704904416165628, 0.0]
+  - [0.1531380060479178, 0.034117220534253936]
+  - [0.1531380060479178, -0.034117220534253936]
+  - [4.556469723160481e-08, 0.0]
+  arclength: 0.44376480207944347
+  newton_iterations: 2
+- parameter: 13.292331860531526
+  piece: 10
+  frequency_hz: 13.2923318605
+  initial_state: [-0.20639823006308594, -1.0354066570568607, 85.39842952644199, -126.39312350399112]
+  metrics:
+    stroke_amplitude_deg: 63.19470248943114
+    mean_lift_N: 0.04364545830014855
+    mean_lift_gf: 4.450598145151356
+    mean_drag_N: 0.0257201050014952
+    lift_to_drag: 1.6969393514377678
+    lift_coefficient: 1.1735130707345929
+    aero_power_W: 0.21063276227028463
+    damping_power_W: 0.0035586049942001345
+    input_power_W: 0.21419671858610081
+    rotation_amplitude_deg: 69.80973527611474
+    alpha_midstroke_deg: 24.457202365761127
+    flip_phase_deg: -32.39888649509694
+    flip_duration: 0.182125
+    floquet_multipliers:
+    - [0.48290446126336883, 0.0]
+    - [0.15389021607346032, 0.037278165368310856]
+    - [0.15389021607346032, -0.037278165368310856]
+    - [4.623872678654719e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.4983210066778955e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.48290446126336883, 0.0]
+  - [0.15389021607346032, 0.037278165368310856]
+  - [0.15389021607346032, -0.037278165368310856]
+  - [4.623872678654719e-08, 0.0]
+  arclength: 0.47189219384816616
+  newton_iterations: 2
+- parameter: 13.336720671189036
+  piece: 10
+  frequency_hz: 13.3367206712
+  initial_state: [-0.21832612977146243, -1.0153809144385577, 84.82573820716432, -119.27563902434548]
+  metrics:
+    stroke_amplitude_deg: 62.84481133857103
+    mean_lift_N: 0.04353807792191734
+    mean_lift_gf: 4.43964839388755
+    mean_drag_N: 0.025650108710092875
+    lift_to_drag: 1.697383758252294
+    lift_coefficient: 1.1758308739442063
+    aero_power_W: 0.20950773724130883
+    damping_power_W: 0.003560851250379473
+    input_power_W: 0.213075871732523
+    rotation_amplitude_deg: 69.79791210874899
+    alpha_midstroke_deg: 24.540966254206015
+    flip_phase_deg: -32.219642993734304
+    flip_duration: 0.18312500000000004
+    floquet_multipliers:
+    - [0.3463331167269541, 0.0]
+    - [0.15607585699504287, 0.041317667202784465]
+    - [0.15607585699504287, -0.041317667202784465]
+    - [8.015844589776177e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.4181443330303156e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.3463331167269541, 0.0]
+  - [0.15607585699504287, 0.041317667202784465]
+  - [0.15607585699504287, -0.041317667202784465]
+  - [8.015844589776177e-08, 0.0]
+  arclength: 0.5168960206781225
+  newton_iterations: 2
+- parameter: 13.407576625277718
+  piece: 10
+  frequency_hz: 13.4075766253
+  initial_state: [-0.23688734585499113, -0.984847491290477, 83.85229890160386, -106.15463726060811]
+  metrics:
+    stroke_amplitude_deg: 62.27105874734181
+    mean_lift_N: 0.04330745413752095
+    mean_lift_gf: 4.4161313126828174
+    mean_drag_N: 0.025521437115661898
+    lift_to_drag: 1.696904995641652
+    lift_coefficient: 1.1786969247282364
+    aero_power_W: 0.20756537747152623
+    damping_power_W: 0.003566453878213911
+    input_power_W: 0.2111423933870911
+    rotation_amplitude_deg: 69.77991703866454
+    alpha_midstroke_deg: 24.61052689139503
+    flip_phase_deg: -31.99184252386789
+    flip_duration: 0.18312500000000004
+    floquet_multipliers:
+    - [0.15859699339160327, 0.047669219284562164]
+    - [0.15859699339160327, -0.047669219284562164]
+    - [0.14907803862442442, 0.0]
+    - [-1.1588822804146669e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 5.002329083003323e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.15859699339160327, 0.047669219284562164]
+  - [0.15859699339160327, -0.047669219284562164]
+  - [0.14907803862442442, 0.0]
+  - [-1.1588822804146669e-07, 0.0]
+  arclength: 0.5889021436060525
+  newton_iterations: 2
+- parameter: 13.519659347435832
+  piece: 10
+  frequency_hz: 13.5196593474
+  initial_state: [-0.26512216858405696, -0.936705326627286, 82.03751234420155, -76.40582536461845]
+  metrics:
+    stroke_amplitude_deg: 61.29205323992086
+    mean_lift_N: 0.04260763421489447
+    mean_lift_gf: 4.344769540556099
+    mean_drag_N: 0.025215887191150085
+    lift_to_drag: 1.6897138653859576
+    lift_coefficient: 1.1772268362057212
+    aero_power_W: 0.20400497039508883
+    damping_power_W: 0.003592229132561404
+    input_power_W: 0.20760124444672928
+    rotation_amplitude_deg: 69.7608253330564
+    alpha_midstroke_deg: 24.55455359943104
+    flip_phase_deg: -32.0925329445186
+    flip_duration: 0.177625
+    floquet_multipliers:
+    - [0.35048987210520754, 0.0]
+    - [0.16074961375959898, 0.0]
+    - [0.04548604389184244, 0.0]
+    - [5.197206254622349e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.948407915293782e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.35048987210520754, 0.0]
+  - [0.16074961375959898, 0.0]
+  - [0.04548604389184244, 0.0]
+  - [5.197206254622349e-07, 0.0]
+  arclength: 0.7041119402907406
+  newton_iterations: 7
+- parameter: 13.527318150314358
+  piece: 10
+  frequency_hz: 13.5273181503
+  initial_state: [-0.26705189322251827, -0.9317353001407594, 81.85205697871136, -72.24261940613165]
+  metrics:
+    stroke_amplitude_deg: 61.21131883150463
+    mean_lift_N: 0.042474173252388794
+    mean_lift_gf: 4.331160309829431
+    mean_drag_N: 0.025169521408095575
+    lift_to_drag: 1.6875240718215372
+    lift_coefficient: 1.1753051068407643
+    aero_power_W: 0.20369663466050617
+    damping_power_W: 0.0035987780661587442
+    input_power_W: 0.20729965057115685
+    rotation_amplitude_deg: 69.7616920925108
+    alpha_midstroke_deg: 24.49839099463831
+    flip_phase_deg: -32.24062166829122
+    flip_duration: 0.17600000000000002
+    floquet_multipliers:
+    - [0.5426830447688038, 0.0]
+    - [0.1452712703040394, 0.0]
+    - [0.08160806193372333, 0.0]
+    - [2.1102521697055975e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.0443085553981845e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5426830447688038, 0.0]
+  - [0.1452712703040394, 0.0]
+  - [0.08160806193372333, 0.0]
+  - [2.1102521697055975e-07, 0.0]
+  arclength: 0.7127526750420923
+  newton_iterations: 3
+- parameter: 13.53094135859838
+  piece: 10
+  frequency_hz: 13.5309413586
+  initial_state: [-0.2680233065905452, -0.926985447377188, 81.69580884152414, -67.94040593518379]
+  metrics:
+    stroke_amplitude_deg: 61.157137548169096
+    mean_lift_N: 0.04231379632343934
+    mean_lift_gf: 4.314806414365695
+    mean_drag_N: 0.02512086493732374
+    lift_to_drag: 1.6844084162313582
+    lift_coefficient: 1.1723147746981961
+    aero_power_W: 0.20348765445956857
+    damping_power_W: 0.0036072760769373757
+    input_power_W: 0.2070993600968255
+    rotation_amplitude_deg: 69.7689570938929
+    alpha_midstroke_deg: 24.59778254550372
+    flip_phase_deg: -32.47393737023749
     flip_duration: 0.17425000000000002
     floquet_multipliers:
-    - [12.232370958038342, 0.0]
-    - [0.13246124108697202, 0.08342470646973582]
-    - [0.13246124108697202, -0.08342470646973582]
-    - [2.6235866144237192e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.023307768615908e-05, intervals: 600}
+    - [0.9985524268409811, 0.0]
+    - [0.12327491919232679, 0.02133342494471297]
+    - [0.12327491919232679, -0.02133342494471297]
+    - [6.005271354646585e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.005002410906313126
+  verification: {status: verified, energy_balance_error: 2.1388575597181107e-05, intervals: 600}
   startup: null
-  stable: false
+  stable: true
   collocation_multipliers:
-  - [12.232370958038342, 0.0]
-  - [0.13246124108697202, 0.08342470646973582]
-  - [0.13246124108697202, -0.08342470646973582]
-  - [2.6235866144237192e-08, 0.0]
-  arclength: 1.4626880810335485
-  newton_iterations: 3
-- parameter: 13.9944236453076
-  piece: 11
-  frequency_hz: 13.9944236453
-  initial_state: [-0.3536010167549749, -1.0351109335654811, 74.46495020547697, 185.32778880403046]
-  metrics:
-    stroke_amplitude_deg: 56.409375414332885
-    mean_lift_N: 0.03710800071134038
-    mean_lift_gf: 3.7839629956550276
-    mean_drag_N: 0.023223056644831125
-    lift_to_drag: 1.5978947680687716
-    lift_coefficient: 1.1297114003055853
-    aero_power_W: 0.18424467687114257
-    damping_power_W: 0.0037136836532706313
-    input_power_W: 0.18796954086532458
-    rotation_amplitude_deg: 69.71218062340485
-    alpha_midstroke_deg: 24.57841800260284
-    flip_phase_deg: -36.261230372221064
-    flip_duration: 0.17200000000000001
-    floquet_multipliers:
-    - [21.258069633518858, 0.0]
-    - [0.132229799770384, 0.08034547630908663]
-    - [0.132229799770384, -0.08034547630908663]
-    - [6.67200456117854e-11, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.947953514122008e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [21.258069633518858, 0.0]
-  - [0.132229799770384, 0.08034547630908663]
-  - [0.132229799770384, -0.08034547630908663]
-  - [6.67200456117854e-11, 0.0]
-  arclength: 1.4973746970607102
-  newton_iterations: 2
-- parameter: 13.939152508184549
-  piece: 11
-  frequency_hz: 13.9391525082
-  initial_state: [-0.34344679311915105, -1.0319552498114561, 75.10822689308941, 183.87114601508173]
-  metrics:
-    stroke_amplitude_deg: 56.81904365431257
-    mean_lift_N: 0.03694347737805686
-    mean_lift_gf: 3.76718628461879
-    mean_drag_N: 0.023338849461144576
-    lift_to_drag: 1.5829176772214841
-    lift_coefficient: 1.1173513659536694
-    aero_power_W: 0.18618077693393617
-    damping_power_W: 0.0037302920867781776
-    input_power_W: 0.1899133811434822
-    rotation_amplitude_deg: 69.74420912565405
-    alpha_midstroke_deg: 24.719391412064113
-    flip_phase_deg: -37.17090522299275
-    flip_duration: 0.169
-    floquet_multipliers:
-    - [45.15848439895073, 0.0]
-    - [0.13369566202382255, 0.07526981936413964]
-    - [0.13369566202382255, -0.07526981936413964]
-    - [1.4877387306789744e-10, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2174617469926808e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [45.15848439895073, 0.0]
-  - [0.13369566202382255, 0.07526981936413964]
-  - [0.13369566202382255, -0.07526981936413964]
-  - [1.4877387306789744e-10, 0.0]
-  arclength: 1.5528732827041691
+  - [0.9496050820034827, 0.0]
+  - [0.12343809125375965, 0.019667795884547968]
+  - [0.12343809125375965, -0.019667795884547968]
+  - [-7.818829040149075e-08, 0.0]
+  arclength: 0.7183691526304709
   newton_iterations: 4
-- parameter: 13.867222189336413
-  piece: 11
-  frequency_hz: 13.8672221893
-  initial_state: [-0.3296458811394913, -1.0234491341136824, 75.88298885457299, 178.24884286011059]
+- parameter: 13.514318724342955
+  piece: 10
+  frequency_hz: 13.5143187243
+  initial_state: [-0.2642446783315005, -0.9206826092436848, 81.63209203447961, -61.62520682082853]
   metrics:
-    stroke_amplitude_deg: 57.352081739741685
-    mean_lift_N: 0.03675555235791965
-    mean_lift_gf: 3.7480232656329786
-    mean_drag_N: 0.023510696713409912
-    lift_to_drag: 1.5633544512083815
-    lift_coefficient: 1.1024482282239962
-    aero_power_W: 0.18864287463577836
-    damping_power_W: 0.003747578380224392
-    input_power_W: 0.19239288430968568
-    rotation_amplitude_deg: 69.78081664901285
-    alpha_midstroke_deg: 24.695875232725374
-    flip_phase_deg: -38.2464116334388
-    flip_duration: 0.16599999999999998
+    stroke_amplitude_deg: 61.223466895022376
+    mean_lift_N: 0.04194812411772009
+    mean_lift_gf: 4.277518226684962
+    mean_drag_N: 0.025049075134227387
+    lift_to_drag: 1.6746376420262166
+    lift_coefficient: 1.1625214199536045
+    aero_power_W: 0.2037342269406451
+    damping_power_W: 0.003628578213500521
+    input_power_W: 0.20736747382689252
+    rotation_amplitude_deg: 69.7902960019461
+    alpha_midstroke_deg: 24.592459686753752
+    flip_phase_deg: -33.24313503211799
+    flip_duration: 0.16975
     floquet_multipliers:
-    - [95.57057344337028, 0.0]
-    - [0.13427400879966073, 0.0667374637991368]
-    - [0.13427400879966073, -0.0667374637991368]
-    - [1.746040216443785e-13, 0.0]
+    - [3.78830867837002, 0.0]
+    - [0.13347965100065162, 0.033886400620191943]
+    - [0.13347965100065162, -0.033886400620191943]
+    - [1.370111342677837e-08, 0.0]
     stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2637128923187638e-05, intervals: 600}
+    periodicity_residual: 0.01842442622164245
+  verification: {status: verified, energy_balance_error: 2.251400694976767e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [95.57057344337028, 0.0]
-  - [0.13427400879966073, 0.0667374637991368]
-  - [0.13427400879966073, -0.0667374637991368]
-  - [1.746040216443785e-13, 0.0]
-  arclength: 1.6250214440406656
-  newton_iterations: 6
-- parameter: 13.831255665395036
-  piece: 11
-  frequency_hz: 13.8312556654
-  initial_state: [-0.3224499248900642, -1.0181366683577442, 76.2412887122926, 174.47489406201836]
-  metrics:
-    stroke_amplitude_deg: 57.61256422533621
-    mean_lift_N: 0.03665961132274517
-    mean_lift_gf: 3.7382400027272484
-    mean_drag_N: 0.02360231224864525
-    lift_to_drag: 1.5532211817445725
-    lift_coefficient: 1.095324490947327
-    aero_power_W: 0.1898294814671654
-    damping_power_W: 0.0037547709469808793
-    input_power_W: 0.19358674837949216
-    rotation_amplitude_deg: 69.80096172071784
-    alpha_midstroke_deg: 24.57200034393735
-    flip_phase_deg: -38.757220355718836
-    flip_duration: 0.1645
-    floquet_multipliers:
-    - [56.81369447531774, 0.0]
-    - [0.13478491295481504, 0.058330249751146375]
-    - [0.13478491295481504, -0.058330249751146375]
-    - [5.7346667263182856e-11, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2893265508953384e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [56.81369447531774, 0.0]
-  - [0.13478491295481504, 0.058330249751146375]
-  - [0.13478491295481504, -0.058330249751146375]
-  - [5.7346667263182856e-11, 0.0]
-  arclength: 1.6610955247089139
-  newton_iterations: 3
-- parameter: 13.819568078210802
-  piece: 11
-  frequency_hz: 13.8195680782
-  initial_state: [-0.3200237558685965, -1.0167633311934745, 76.35511474958152, 173.50974495132107]
-  metrics:
-    stroke_amplitude_deg: 57.6939987861046
-    mean_lift_N: 0.036619324825456497
-    mean_lift_gf: 3.7341319232823134
-    mean_drag_N: 0.023632929005313757
-    lift_to_drag: 1.5495042877344067
-    lift_coefficient: 1.0928805135120174
-    aero_power_W: 0.19020355929599284
-    damping_power_W: 0.003756825408535724
-    input_power_W: 0.1939629000441298
-    rotation_amplitude_deg: 69.80568860319171
-    alpha_midstroke_deg: 24.77837659468601
-    flip_phase_deg: -38.934994283349546
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [18.65212832751792, 0.0]
-    - [0.1348162561136193, 0.04657025356097569]
-    - [0.1348162561136193, -0.04657025356097569]
-    - [5.970120896075003e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2968148035900968e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [18.65212832751792, 0.0]
-  - [0.1348162561136193, 0.04657025356097569]
-  - [0.1348162561136193, -0.04657025356097569]
-  - [5.970120896075003e-09, 0.0]
-  arclength: 1.6728196009260945
-  newton_iterations: 3
-- parameter: 13.815772215605094
-  piece: 11
-  frequency_hz: 13.8157722156
-  initial_state: [-0.3191948028410864, -1.0166332747417306, 76.39189275523272, 173.45143623579173]
-  metrics:
-    stroke_amplitude_deg: 57.718299427914324
-    mean_lift_N: 0.03660002625154447
-    mean_lift_gf: 3.732164016411768
-    mean_drag_N: 0.023642998783165933
-    lift_to_drag: 1.548028090142443
-    lift_coefficient: 1.091984781298514
-    aero_power_W: 0.190319400415946
-    damping_power_W: 0.0037573710987206565
-    input_power_W: 0.1940792918287924
-    rotation_amplitude_deg: 69.80744725048807
-    alpha_midstroke_deg: 24.774644201878957
-    flip_phase_deg: -39.00288008018989
-    flip_duration: 0.164
-    floquet_multipliers:
-    - [7.204333984817946, 0.0]
-    - [0.1359744114675232, 0.022312969933309366]
-    - [0.1359744114675232, -0.022312969933309366]
-    - [1.0526641165328574e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2986002277759769e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [7.204333984817946, 0.0]
-  - [0.1359744114675232, 0.022312969933309366]
-  - [0.1359744114675232, -0.022312969933309366]
-  - [1.0526641165328574e-08, 0.0]
-  arclength: 1.6766299256966781
-  newton_iterations: 3
-- parameter: 13.814541895174383
-  piece: 11
-  frequency_hz: 13.8145418952
-  initial_state: [-0.3189047231999525, -1.016782384366491, 76.40381466903148, 173.58809884656858]
-  metrics:
-    stroke_amplitude_deg: 57.72493205230752
-    mean_lift_N: 0.03659011326035712
-    mean_lift_gf: 3.7311531726284834
-    mean_drag_N: 0.02364624239233369
-    lift_to_drag: 1.547396523018809
-    lift_coefficient: 1.091632579325579
-    aero_power_W: 0.19035373252613055
-    damping_power_W: 0.0037574871024946424
-    input_power_W: 0.19411374076172974
-    rotation_amplitude_deg: 69.80840323162157
-    alpha_midstroke_deg: 24.792779048193907
-    flip_phase_deg: -39.030933648055075
-    flip_duration: 0.164
-    floquet_multipliers:
-    - [3.7004387427992236, 0.0]
-    - [0.17527780482551858, 0.0]
-    - [0.10028826786690688, 0.0]
-    - [3.2335331662758555e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2987916747430926e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.7004387427992236, 0.0]
-  - [0.17527780482551858, 0.0]
-  - [0.10028826786690688, 0.0]
-  - [3.2335331662758555e-08, 0.0]
-  arclength: 1.6778682812471177
-  newton_iterations: 3
-- parameter: 13.814145229465021
-  piece: 11
-  frequency_hz: 13.8141452295
-  initial_state: [-0.31880042674643244, -1.0169276942070258, 76.40768077165903, 173.7112319357429]
-  metrics:
-    stroke_amplitude_deg: 57.72643959037021
-    mean_lift_N: 0.03658508320556504
-    mean_lift_gf: 3.7306402497861186
-    mean_drag_N: 0.023647308428340025
-    lift_to_drag: 1.5471140538649968
-    lift_coefficient: 1.0914881846793172
-    aero_power_W: 0.19036322109358678
-    damping_power_W: 0.003757493623061227
-    input_power_W: 0.19412323570861725
-    rotation_amplitude_deg: 69.80885922427139
-    alpha_midstroke_deg: 24.808456472120938
-    flip_phase_deg: -39.04305659925005
-    flip_duration: 0.164
-    floquet_multipliers:
-    - [2.4417278442349684, 0.0]
-    - [0.19508066960396322, 0.0]
-    - [0.08421429181782335, 0.0]
-    - [5.5706329188317935e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2986554443354058e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.4417278442349684, 0.0]
-  - [0.19508066960396322, 0.0]
-  - [0.08421429181782335, 0.0]
-  - [5.5706329188317935e-08, 0.0]
-  arclength: 1.6782707468010107
-  newton_iterations: 3
-- parameter: 13.813896142199747
-  piece: 11
-  frequency_hz: 13.8138961422
-  initial_state: [-0.31871742495898425, -1.0171769043589807, 76.4101548267799, 173.91695253603567]
-  metrics:
-    stroke_amplitude_deg: 57.72636739974842
-    mean_lift_N: 0.036578947812707874
-    mean_lift_gf: 3.7300146138291743
-    mean_drag_N: 0.023648014950708722
-    lift_to_drag: 1.5468083849300687
-    lift_coefficient: 1.091347225902021
-    aero_power_W: 0.19036663496935494
-    damping_power_W: 0.0037574488510960704
-    input_power_W: 0.19412660406399557
-    rotation_amplitude_deg: 69.80931500468483
-    alpha_midstroke_deg: 24.517934346233133
-    flip_phase_deg: -39.05567091353799
-    flip_duration: 0.164
-    floquet_multipliers:
-    - [0.28629894360052865, 0.18327083796623023]
-    - [0.28629894360052865, -0.18327083796623023]
-    - [0.012994297613277623, 0.0]
-    - [2.4550344928104762e-06, 0.0]
-    stable: true
-    periodicity_residual: 0.005692489359616599
-  verification: {status: verified, energy_balance_error: 1.2982473766085896e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [1.330817134407517, 0.0]
-  - [0.22894369748395862, 0.0]
-  - [0.06310899211124148, 0.0]
-  - [1.3514550333288576e-07, 0.0]
-  arclength: 1.6785323494110411
+  - [3.4822951418648374, 0.0]
+  - [0.13284948673947167, 0.03313474569418538]
+  - [0.13284948673947167, -0.03313474569418538]
+  - [-5.9282121653164e-09, 0.0]
+  arclength: 0.725670573495363
   newton_iterations: 4
-- parameter: 13.813938652623877
-  piece: 11
-  frequency_hz: 13.8139386526
-  initial_state: [-0.3186196657272888, -1.0178113413713124, 76.40702985754095, 174.44805055694187]
+- parameter: 13.509720307287537
+  piece: 10
+  frequency_hz: 13.5097203073
+  initial_state: [-0.2631569224728914, -0.9203335831759772, 81.65378001036616, -61.25481936614151]
   metrics:
-    stroke_amplitude_deg: 57.719713482066425
-    mean_lift_N: 0.03656649602932971
-    mean_lift_gf: 3.728744885290054
-    mean_drag_N: 0.02364746546558037
-    lift_to_drag: 1.5463177684963065
-    lift_coefficient: 1.0912205553421817
-    aero_power_W: 0.1903479005307527
-    damping_power_W: 0.003756959129080714
-    input_power_W: 0.19410779775928025
-    rotation_amplitude_deg: 69.80942130962903
-    alpha_midstroke_deg: 24.582484020534704
-    flip_phase_deg: -39.0758175125441
-    flip_duration: 0.16425
+    stroke_amplitude_deg: 61.250875516595826
+    mean_lift_N: 0.04190347554705985
+    mean_lift_gf: 4.272965339546109
+    mean_drag_N: 0.025045284870780633
+    lift_to_drag: 1.673108362043309
+    lift_coefficient: 1.1610349660352484
+    aero_power_W: 0.203837404621659
+    damping_power_W: 0.0036312821764910397
+    input_power_W: 0.20747336285241433
+    rotation_amplitude_deg: 69.79516030448603
+    alpha_midstroke_deg: 24.630511164106704
+    flip_phase_deg: -33.36023782960607
+    flip_duration: 0.16912500000000003
     floquet_multipliers:
-    - [0.17190228719357167, 0.16530267605412186]
-    - [0.17190228719357167, -0.16530267605412186]
-    - [0.006470174011528499, 0.0]
-    - [1.0025874496915794e-05, 0.0]
-    stable: true
-    periodicity_residual: 0.0003552354415331192
-  verification: {status: verified, energy_balance_error: 1.5136431821621545e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.19858086913455786, 0.18040983836699034]
-  - [0.19858086913455786, -0.18040983836699034]
-  - [-0.00013693430904231858, 0.0001782387625652384]
-  - [-0.00013693430904231858, -0.0001782387625652384]
-  arclength: 1.678574859835171
-  newton_iterations: 11
-- parameter: 13.813963755227695
-  piece: 11
-  frequency_hz: 13.8139637552
-  initial_state: [-0.3186231348832576, -1.0178306919359015, 76.40679559777142, 174.46343172917065]
-  metrics:
-    stroke_amplitude_deg: 57.71943527848665
-    mean_lift_N: 0.03656627878688539
-    mean_lift_gf: 3.7287227327257924
-    mean_drag_N: 0.02364740185406175
-    lift_to_drag: 1.5463127413553321
-    lift_coefficient: 1.0912206256265762
-    aero_power_W: 0.19034684387408776
-    damping_power_W: 0.0037569499002512376
-    input_power_W: 0.19410673172897086
-    rotation_amplitude_deg: 69.80940643288295
-    alpha_midstroke_deg: 24.584358040408556
-    flip_phase_deg: -39.07595082597387
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [0.196261620803865, 0.17948938400695852]
-    - [0.196261620803865, -0.17948938400695852]
-    - [-0.00020003515314839343, 0.00010669013682537314]
-    - [-0.00020003515314839343, -0.00010669013682537314]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5135768892152282e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.196261620803865, 0.17948938400695852]
-  - [0.196261620803865, -0.17948938400695852]
-  - [-0.00020003515314839343, 0.00010669013682537314]
-  - [-0.00020003515314839343, -0.00010669013682537314]
-  arclength: 1.6786003660896491
-  newton_iterations: 2
-- parameter: 13.81400393724567
-  piece: 11
-  frequency_hz: 13.8140039372
-  initial_state: [-0.3186287320914692, -1.0178612646311953, 76.40642051258706, 174.48772467614364]
-  metrics:
-    stroke_amplitude_deg: 57.718992552127176
-    mean_lift_N: 0.03656593865744696
-    mean_lift_gf: 3.728688049175504
-    mean_drag_N: 0.02364729999721686
-    lift_to_drag: 1.5463050184059295
-    lift_coefficient: 1.0912208671595967
-    aero_power_W: 0.1903451589749162
-    damping_power_W: 0.0037569352521460617
-    input_power_W: 0.19410503195171566
-    rotation_amplitude_deg: 69.80938125807481
-    alpha_midstroke_deg: 24.587317444928747
-    flip_phase_deg: -39.076151488911925
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [0.19280182369586607, 0.17799748579181587]
-    - [0.19280182369586607, -0.17799748579181587]
-    - [-0.00022734205475498378, 3.323019527240622e-05]
-    - [-0.00022734205475498378, -3.323019527240622e-05]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5134716621571818e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.19280182369586607, 0.17799748579181587]
-  - [0.19280182369586607, -0.17799748579181587]
-  - [-0.00022734205475498378, 3.323019527240622e-05]
-  - [-0.00022734205475498378, -3.323019527240622e-05]
-  arclength: 1.6786411760968138
-  newton_iterations: 2
-- parameter: 13.814068269810036
-  piece: 11
-  frequency_hz: 13.8140682698
-  initial_state: [-0.318637797526139, -1.0179092627064783, 76.40581974356525, 174.52584363560325]
-  metrics:
-    stroke_amplitude_deg: 57.71828986836715
-    mean_lift_N: 0.03656541208925472
-    mean_lift_gf: 3.728634354163218
-    mean_drag_N: 0.023647136846026196
-    lift_to_drag: 1.5462934192559294
-    lift_coefficient: 1.0912215588668583
-    aero_power_W: 0.19034247675584948
-    damping_power_W: 0.003756912094418713
-    input_power_W: 0.19410232621104362
-    rotation_amplitude_deg: 69.80933763218368
-    alpha_midstroke_deg: 24.591960166719637
-    flip_phase_deg: -39.07644266540404
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [0.18785833159619342, 0.17560019396930934]
-    - [0.18785833159619342, -0.17560019396930934]
-    - [-8.499400071511912e-05, 0.00021851700629094045]
-    - [-8.499400071511912e-05, -0.00021851700629094045]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5133052925059021e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18785833159619342, 0.17560019396930934]
-  - [0.18785833159619342, -0.17560019396930934]
-  - [-8.499400071511912e-05, 0.00021851700629094045]
-  - [-8.499400071511912e-05, -0.00021851700629094045]
-  arclength: 1.6787064721082774
-  newton_iterations: 2
-- parameter: 13.814171293016987
-  piece: 11
-  frequency_hz: 13.814171293
-  initial_state: [-0.3186525516572135, -1.0179839704739029, 76.40485708284479, 174.58512771631055]
-  metrics:
-    stroke_amplitude_deg: 57.71717850059018
-    mean_lift_N: 0.03656460969473811
-    mean_lift_gf: 3.728552532693439
-    mean_drag_N: 0.02364687539635764
-    lift_to_drag: 1.546276583348099
-    lift_coefficient: 1.091223359908261
-    aero_power_W: 0.19033821621912617
-    damping_power_W: 0.0037568756785043363
-    input_power_W: 0.19409802868549614
-    rotation_amplitude_deg: 69.80925984758407
-    alpha_midstroke_deg: 24.59917841482353
-    flip_phase_deg: -39.07684058019953
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [0.18120744541999634, 0.17182210449804752]
-    - [0.18120744541999634, -0.17182210449804752]
-    - [0.0011587836848745768, 0.0]
-    - [5.03602223504599e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5130436334281292e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18120744541999634, 0.17182210449804752]
-  - [0.18120744541999634, -0.17182210449804752]
-  - [0.0011587836848745768, 0.0]
-  - [5.03602223504599e-05, 0.0]
-  arclength: 1.6788109457266192
-  newton_iterations: 2
-- parameter: 13.814336317980592
-  piece: 11
-  frequency_hz: 13.814336318
-  initial_state: [-0.3186766953168784, -1.0180989932964128, 76.40331374360218, 174.67629765146913]
-  metrics:
-    stroke_amplitude_deg: 57.71542822291365
-    mean_lift_N: 0.036563412376751786
-    mean_lift_gf: 3.728430440237164
-    mean_drag_N: 0.023646456150728672
-    lift_to_drag: 1.5462533642964116
-    lift_coefficient: 1.0912277392934175
-    aero_power_W: 0.19033146630210426
-    damping_power_W: 0.003756818793260433
-    input_power_W: 0.19409122098663356
-    rotation_amplitude_deg: 69.80911686377834
-    alpha_midstroke_deg: 24.610273898249297
-    flip_phase_deg: -39.07733056892575
-    flip_duration: 0.16425
-    floquet_multipliers:
-    - [0.17300194993134357, 0.16611955503497233]
-    - [0.17300194993134357, -0.16611955503497233]
-    - [0.0056394108340264305, 0.0]
-    - [1.1255811738950877e-05, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5126347569670192e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.17300194993134357, 0.16611955503497233]
-  - [0.17300194993134357, -0.16611955503497233]
-  - [0.0056394108340264305, 0.0]
-  - [1.1255811738950877e-05, 0.0]
-  arclength: 1.6789781035159659
-  newton_iterations: 2
-- parameter: 13.814600713891389
-  piece: 11
-  frequency_hz: 13.8146007139
-  initial_state: [-0.318716406781056, -1.018273924232047, 76.40083815477449, 174.81472459317263]
-  metrics:
-    stroke_amplitude_deg: 57.71268413509541
-    mean_lift_N: 0.03656167110578778
-    mean_lift_gf: 3.7282528800138457
-    mean_drag_N: 0.023645783251884902
-    lift_to_drag: 1.5462237269248968
-    lift_coefficient: 1.0912377676850362
-    aero_power_W: 0.1903208014253216
-    damping_power_W: 0.003756730587150904
-    input_power_W: 0.1940804665096577
-    rotation_amplitude_deg: 69.80884637205462
-    alpha_midstroke_deg: 24.627109920377425
-    flip_phase_deg: -39.07781839235715
-    flip_duration: 0.1645
-    floquet_multipliers:
-    - [0.164002395623497, 0.1581511102468199]
-    - [0.164002395623497, -0.1581511102468199]
-    - [0.01787849556164613, 0.0]
-    - [3.969135571285298e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5120002739001504e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.164002395623497, 0.1581511102468199]
-  - [0.164002395623497, -0.1581511102468199]
-  - [0.01787849556164613, 0.0]
-  - [3.969135571285298e-06, 0.0]
-  arclength: 1.6792455559789208
-  newton_iterations: 2
-- parameter: 13.815024359203454
-  piece: 11
-  frequency_hz: 13.8150243592
-  initial_state: [-0.31878195831780526, -1.0185368139991808, 76.39686555204474, 175.02229088407015]
-  metrics:
-    stroke_amplitude_deg: 57.70839882379486
-    mean_lift_N: 0.03655921025146661
-    mean_lift_gf: 3.728001942708939
-    mean_drag_N: 0.02364470203846276
-    lift_to_drag: 1.5461903555390912
-    lift_coefficient: 1.0912594500042774
-    aero_power_W: 0.19030398922992664
-    damping_power_W: 0.003756594763976065
-    input_power_W: 0.1940635163359631
-    rotation_amplitude_deg: 69.80832220775963
-    alpha_midstroke_deg: 24.652333887731672
-    flip_phase_deg: -39.07804572727634
-    flip_duration: 0.1645
-    floquet_multipliers:
-    - [0.1554663745945995, 0.1482017958557587]
-    - [0.1554663745945995, -0.1482017958557587]
-    - [0.04803250301324157, 0.0]
-    - [1.6945593331182998e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5110218117085231e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.1554663745945995, 0.1482017958557587]
-  - [0.1554663745945995, -0.1482017958557587]
-  - [0.04803250301324157, 0.0]
-  - [1.6945593331182998e-06, 0.0]
-  arclength: 1.6796734799196484
-  newton_iterations: 2
-- parameter: 13.81570314131065
-  piece: 11
-  frequency_hz: 13.8157031413
-  initial_state: [-0.31889028250901386, -1.0189282590411797, 76.39048977966758, 175.3304549310795]
-  metrics:
-    stroke_amplitude_deg: 57.70172312790803
-    mean_lift_N: 0.03655583058464748
-    mean_lift_gf: 3.727657312603945
-    mean_drag_N: 0.023642962908926105
-    lift_to_drag: 1.5461611442467003
-    lift_coefficient: 1.091303821774603
-    aero_power_W: 0.19027752136336018
-    damping_power_W: 0.0037563866793721146
-    input_power_W: 0.19403683706544173
-    rotation_amplitude_deg: 69.80728701874115
-    alpha_midstroke_deg: 24.689744061207648
-    flip_phase_deg: -39.07745856562612
-    flip_duration: 0.1645
-    floquet_multipliers:
-    - [0.14853213449906133, 0.13732536047974514]
-    - [0.14853213449906133, -0.13732536047974514]
-    - [0.1145016376199886, 0.0]
-    - [8.300765246714473e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5095188901901346e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.14853213449906133, 0.13732536047974514]
-  - [0.14853213449906133, -0.13732536047974514]
-  - [0.1145016376199886, 0.0]
-  - [8.300765246714473e-07, 0.0]
-  arclength: 1.6803581582248128
-  newton_iterations: 2
-- parameter: 13.816790532214567
-  piece: 11
-  frequency_hz: 13.8167905322
-  initial_state: [-0.31906900981623165, -1.0195084499941316, 76.38025931851624, 175.7855119404449]
-  metrics:
-    stroke_amplitude_deg: 57.691328471292096
-    mean_lift_N: 0.036551305345316414
-    mean_lift_gf: 3.727195866612596
-    mean_drag_N: 0.023640163272245312
-    lift_to_drag: 1.546152830011517
-    lift_coefficient: 1.0913901655609444
-    aero_power_W: 0.19023585611990337
-    damping_power_W: 0.003756068556854651
-    input_power_W: 0.1939948485902034
-    rotation_amplitude_deg: 69.80638381517518
-    alpha_midstroke_deg: 24.744941223057868
-    flip_phase_deg: -39.07501091267499
-    flip_duration: 0.16475
-    floquet_multipliers:
-    - [0.24407855974943676, 0.0]
-    - [0.1436042671908429, 0.1268783159438293]
-    - [0.1436042671908429, -0.1268783159438293]
-    - [4.5764946750135197e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5072119010558208e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.24407855974943676, 0.0]
-  - [0.1436042671908429, 0.1268783159438293]
-  - [0.1436042671908429, -0.1268783159438293]
-  - [4.5764946750135197e-07, 0.0]
-  arclength: 1.6814536435130758
-  newton_iterations: 2
-- parameter: 13.81853210130164
-  piece: 11
-  frequency_hz: 13.8185321013
-  initial_state: [-0.3193628171484692, -1.0203691294631845, 76.36385137621514, 176.4574337310104]
-  metrics:
-    stroke_amplitude_deg: 57.67515241305018
-    mean_lift_N: 0.03654536247665947
-    mean_lift_gf: 3.726589862660487
-    mean_drag_N: 0.023635654924357548
-    lift_to_drag: 1.546196312038636
-    lift_coefficient: 1.0915497127778246
-    aero_power_W: 0.19017019463223994
-    damping_power_W: 0.0037555815899285123
-    input_power_W: 0.19392869225066456
-    rotation_amplitude_deg: 69.80719962832713
-    alpha_midstroke_deg: 24.510747627694098
-    flip_phase_deg: -39.06886818467845
-    flip_duration: 0.16475
-    floquet_multipliers:
-    - [0.4663715324410493, 0.0]
-    - [0.14041298867494117, 0.11783754525453652]
-    - [0.14041298867494117, -0.11783754525453652]
-    - [2.8112096973860425e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5036601661476413e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.4663715324410493, 0.0]
-  - [0.14041298867494117, 0.11783754525453652]
-  - [0.14041298867494117, -0.11783754525453652]
-  - [2.8112096973860425e-07, 0.0]
-  arclength: 1.6832064199742967
-  newton_iterations: 2
-- parameter: 13.821320755193549
-  piece: 11
-  frequency_hz: 13.8213207552
-  initial_state: [-0.31984311812179084, -1.0216527737928698, 76.33755755118568, 177.45373683268076]
-  metrics:
-    stroke_amplitude_deg: 57.649863839810536
-    mean_lift_N: 0.03653765378010089
-    mean_lift_gf: 3.7258037943743165
-    mean_drag_N: 0.023628409814728125
-    lift_to_drag: 1.546344170707846
-    lift_coefficient: 1.09183638737308
-    aero_power_W: 0.19006655011489293
-    damping_power_W: 0.0037548326959061986
-    input_power_W: 0.19382428660852563
-    rotation_amplitude_deg: 69.80590087379406
-    alpha_midstroke_deg: 24.6308354440858
-    flip_phase_deg: -39.05595132049677
-    flip_duration: 0.16525
-    floquet_multipliers:
-    - [0.845380290970168, 0.0]
-    - [0.13760305706979736, 0.11003295511154813]
-    - [0.13760305706979736, -0.11003295511154813]
-    - [1.4306509391163153e-07, 0.0]
-    stable: true
-    periodicity_residual: 9.245753811926624e-05
-  verification: {status: verified, energy_balance_error: 1.4981598938465861e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7982652510059213, 0.0]
-  - [0.138185389307254, 0.11083169945757974]
-  - [0.138185389307254, -0.11083169945757974]
-  - [1.8305338206243996e-07, 0.0]
-  arclength: 1.68601086231225
-  newton_iterations: 2
-- parameter: 13.825784988736764
-  piece: 11
-  frequency_hz: 13.8257849887
-  initial_state: [-0.32062418309841545, -1.0235955735266644, 76.29554222523787, 178.95103533067024]
-  metrics:
-    stroke_amplitude_deg: 57.61019848299094
-    mean_lift_N: 0.03652767798814404
-    mean_lift_gf: 3.7247865466947467
-    mean_drag_N: 0.023616774190512353
-    lift_to_drag: 1.5466836280637526
-    lift_coefficient: 1.0923361246031291
-    aero_power_W: 0.1899025232911717
-    damping_power_W: 0.0037536742563494324
-    input_power_W: 0.19365908218219255
-    rotation_amplitude_deg: 69.80390307464498
-    alpha_midstroke_deg: 24.81048189706895
-    flip_phase_deg: -39.03120070883782
-    flip_duration: 0.16550000000000004
-    floquet_multipliers:
-    - [1.274907154744152, 0.0]
-    - [0.1364565393623665, 0.10508828874314556]
-    - [0.1364565393623665, -0.10508828874314556]
-    - [1.002170159302143e-07, 0.0]
+    - [4.051148272595199, 0.0]
+    - [0.1332097776119643, 0.03371991482025585]
+    - [0.1332097776119643, -0.03371991482025585]
+    - [8.389611214686854e-09, 0.0]
     stable: false
-    periodicity_residual: 0.0009905303144980347
-  verification: {status: verified, energy_balance_error: 1.4895426741283241e-05, intervals: 600}
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.2538094529334057e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [1.2425985310020105, 0.0]
-  - [0.13688366234024635, 0.10548649888193021]
-  - [0.13688366234024635, -0.10548649888193021]
-  - [1.2992271263985552e-07, 0.0]
-  arclength: 1.6904979700529754
-  newton_iterations: 3
-- parameter: 13.83159072631514
-  piece: 11
-  frequency_hz: 13.8315907263
-  initial_state: [-0.32164945631376773, -1.026006312236397, 76.24081309764965, 180.7924272898461]
+  - [4.051148272595199, 0.0]
+  - [0.1332097776119643, 0.03371991482025585]
+  - [0.1332097776119643, -0.03371991482025585]
+  - [8.389611214686854e-09, 0.0]
+  arclength: 0.7304164970575429
+  newton_iterations: 4
+- parameter: 13.503702502266346
+  piece: 10
+  frequency_hz: 13.5037025023
+  initial_state: [-0.26172540685001106, -0.9200452519791462, 81.68678575552326, -60.94903922670386]
   metrics:
-    stroke_amplitude_deg: 57.55938849759742
-    mean_lift_N: 0.036516861036708155
-    mean_lift_gf: 3.72368352461933
-    mean_drag_N: 0.02360157064579083
-    lift_to_drag: 1.547221648285542
-    lift_coefficient: 1.0930232690288901
-    aero_power_W: 0.18969080783046535
-    damping_power_W: 0.0037522054081290802
-    input_power_W: 0.1934458733099428
-    rotation_amplitude_deg: 69.79948383401013
-    alpha_midstroke_deg: 24.71545894979073
-    flip_phase_deg: -38.99520674402892
-    flip_duration: 0.16599999999999998
+    stroke_amplitude_deg: 61.28779383435052
+    mean_lift_N: 0.04185197387298084
+    mean_lift_gf: 4.2677136303407215
+    mean_drag_N: 0.02504241142874393
+    lift_to_drag: 1.6712437614910651
+    lift_coefficient: 1.1592438933914893
+    aero_power_W: 0.2039760206054396
+    damping_power_W: 0.0036344019537030772
+    input_power_W: 0.20761510056794413
+    rotation_amplitude_deg: 69.79769695384296
+    alpha_midstroke_deg: 24.65813908465652
+    flip_phase_deg: -33.50117160820343
+    flip_duration: 0.16837500000000002
     floquet_multipliers:
-    - [1.6822439142061758, 0.0]
-    - [0.1359150806754293, 0.10218834238662089]
-    - [0.1359150806754293, -0.10218834238662089]
-    - [8.943135722771209e-08, 0.0]
+    - [4.8719001418262575, 0.0]
+    - [0.13430701608311924, 0.032312624107570506]
+    - [0.13430701608311924, -0.032312624107570506]
+    - [9.183255549498826e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4784866171825372e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 2.2532122127261406e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [1.6822439142061758, 0.0]
-  - [0.1359150806754293, 0.10218834238662089]
-  - [0.1359150806754293, -0.10218834238662089]
-  - [8.943135722771209e-08, 0.0]
-  arclength: 1.6963312101159185
+  - [4.8719001418262575, 0.0]
+  - [0.13430701608311924, 0.032312624107570506]
+  - [0.13430701608311924, -0.032312624107570506]
+  - [9.183255549498826e-09, 0.0]
+  arclength: 0.7365861976883767
   newton_iterations: 2
-- parameter: 13.840882273130758
-  piece: 11
-  frequency_hz: 13.8408822731
-  initial_state: [-0.32329860681548994, -1.029763332148285, 76.15382430476673, 183.62896052624964]
+- parameter: 13.494018628894596
+  piece: 10
+  frequency_hz: 13.4940186289
+  initial_state: [-0.2594055051040919, -0.9198527344885914, 81.74692955690942, -60.7510168940136]
   metrics:
-    stroke_amplitude_deg: 57.47925123795946
-    mean_lift_N: 0.036501966345510485
-    mean_lift_gf: 3.722164688809174
-    mean_drag_N: 0.02357724022580629
-    lift_to_drag: 1.5481865560141994
-    lift_coefficient: 1.0941555761073636
-    aero_power_W: 0.18935460464621226
-    damping_power_W: 0.0037499073858461847
-    input_power_W: 0.19310733281906173
-    rotation_amplitude_deg: 69.79596457115869
-    alpha_midstroke_deg: 24.738903299370282
-    flip_phase_deg: -38.933269051352696
-    flip_duration: 0.1665
-    floquet_multipliers:
-    - [2.1578909428035344, 0.0]
-    - [0.1352527129050876, 0.10007074137180655]
-    - [0.1352527129050876, -0.10007074137180655]
-    - [7.01789449881368e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.460735313415597e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.1578909428035344, 0.0]
-  - [0.1352527129050876, 0.10007074137180655]
-  - [0.1352527129050876, -0.10007074137180655]
-  - [7.01789449881368e-08, 0.0]
-  arclength: 1.7056643942166274
-  newton_iterations: 2
-- parameter: 13.855751309569852
-  piece: 11
-  frequency_hz: 13.8557513096
-  initial_state: [-0.32593301800748053, -1.0356454624974305, 76.01323596487275, 188.00461909673422]
-  metrics:
-    stroke_amplitude_deg: 57.35144587169162
-    mean_lift_N: 0.03648080089448438
-    mean_lift_gf: 3.720006413452543
-    mean_drag_N: 0.023537673471545322
-    lift_to_drag: 1.5498898367583356
-    lift_coefficient: 1.0960441117584094
-    aero_power_W: 0.18881442551283928
-    damping_power_W: 0.003746257508252474
-    input_power_W: 0.1925634405045495
-    rotation_amplitude_deg: 69.79040200342716
-    alpha_midstroke_deg: 24.629015470497553
-    flip_phase_deg: -38.82749205294174
+    stroke_amplitude_deg: 61.34870386738251
+    mean_lift_N: 0.0417802309579145
+    mean_lift_gf: 4.260397888974778
+    mean_drag_N: 0.02504123921793676
+    lift_to_drag: 1.6684570038366069
+    lift_coefficient: 1.156618177497068
+    aero_power_W: 0.20420357516671767
+    damping_power_W: 0.003638729231452544
+    input_power_W: 0.20784697282170828
+    rotation_amplitude_deg: 69.80650537143914
+    alpha_midstroke_deg: 24.66613135664086
+    flip_phase_deg: -33.707682201933245
     flip_duration: 0.1675
     floquet_multipliers:
-    - [2.5954095903624887, 0.0]
-    - [0.13516261953001263, 0.09936814039576719]
-    - [0.13516261953001263, -0.09936814039576719]
-    - [8.060134682077758e-08, 0.0]
+    - [6.280532684418706, 0.0]
+    - [0.13496171834446224, 0.031123769095704672]
+    - [0.13496171834446224, -0.031123769095704672]
+    - [-3.205747917599964e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4319870119216987e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 2.2460868564443918e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [2.5954095903624887, 0.0]
-  - [0.13516261953001263, 0.09936814039576719]
-  - [0.13516261953001263, -0.09936814039576719]
-  - [8.060134682077758e-08, 0.0]
-  arclength: 1.7205974887777615
+  - [6.280532684418706, 0.0]
+  - [0.13496171834446224, 0.031123769095704672]
+  - [0.13496171834446224, -0.031123769095704672]
+  - [-3.205747917599964e-09, 0.0]
+  arclength: 0.7464577186977108
   newton_iterations: 2
-- parameter: 13.879544663109426
-  piece: 11
-  frequency_hz: 13.8795446631
-  initial_state: [-0.3301132131672616, -1.0450346770903285, 75.78858487803966, 194.82903463970183]
+- parameter: 13.47845254106281
+  piece: 10
+  frequency_hz: 13.4784525411
+  initial_state: [-0.2556412304536688, -0.9199814234697918, 81.85436724859454, -60.91495402011883]
   metrics:
-    stroke_amplitude_deg: 57.14825649488163
-    mean_lift_N: 0.036448907688612704
-    mean_lift_gf: 3.716754211541424
-    mean_drag_N: 0.02347446279693713
-    lift_to_drag: 1.5527046562858273
-    lift_coefficient: 1.0991087894803073
-    aero_power_W: 0.1879484334316656
-    damping_power_W: 0.00374045719970282
-    input_power_W: 0.19169154388431883
-    rotation_amplitude_deg: 69.78004705596214
-    alpha_midstroke_deg: 24.49287046504571
-    flip_phase_deg: -38.651506709877985
-    flip_duration: 0.1695
+    stroke_amplitude_deg: 61.44899163254972
+    mean_lift_N: 0.041682302178390425
+    mean_lift_gf: 4.250411932554993
+    mean_drag_N: 0.025045391885539517
+    lift_to_drag: 1.6642703124344633
+    lift_coefficient: 1.152801890833328
+    aero_power_W: 0.20457573541713014
+    damping_power_W: 0.00364454368057014
+    input_power_W: 0.20822491042079647
+    rotation_amplitude_deg: 69.81613847546295
+    alpha_midstroke_deg: 24.620029391412757
+    flip_phase_deg: -34.00721675702455
+    flip_duration: 0.16625
     floquet_multipliers:
-    - [2.909481043885364, 0.0]
-    - [0.13462495318636153, 0.10017185571082159]
-    - [0.13462495318636153, -0.10017185571082159]
-    - [8.513438996098624e-08, 0.0]
+    - [8.842378741064373, 0.0]
+    - [0.13591434871543473, 0.029081969009241267]
+    - [0.13591434871543473, -0.029081969009241267]
+    - [8.830252808478573e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3841262356484179e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 2.2241926226898577e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [2.909481043885364, 0.0]
-  - [0.13462495318636153, 0.10017185571082159]
-  - [0.13462495318636153, -0.10017185571082159]
-  - [8.513438996098624e-08, 0.0]
-  arclength: 1.7444904400755763
+  - [8.842378741064373, 0.0]
+  - [0.13591434871543473, 0.029081969009241267]
+  - [0.13591434871543473, -0.029081969009241267]
+  - [8.830252808478573e-09, 0.0]
+  arclength: 0.7622521523126454
   newton_iterations: 2
-- parameter: 13.917616642399802
-  piece: 11
-  frequency_hz: 13.9176166424
-  initial_state: [-0.3366744549830604, -1.0602617730837498, 75.4280261498918, 205.5276442861967]
+- parameter: 13.453461651493333
+  piece: 10
+  frequency_hz: 13.4534616515
+  initial_state: [-0.2495179812926879, -0.9208863237277557, 82.04101939316924, -61.93947520005226]
   metrics:
-    stroke_amplitude_deg: 56.823407840165
-    mean_lift_N: 0.03639664837836974
-    mean_lift_gf: 3.7114252449480447
-    mean_drag_N: 0.02337305148884678
-    lift_to_drag: 1.557205673197511
-    lift_coefficient: 1.1040523662633852
-    aero_power_W: 0.1865497258153836
-    damping_power_W: 0.0037311832823309554
-    input_power_W: 0.19028338608627485
-    rotation_amplitude_deg: 69.76270024825551
-    alpha_midstroke_deg: 24.49254679887336
-    flip_phase_deg: -38.36209993995019
-    flip_duration: 0.17275
+    stroke_amplitude_deg: 61.61289163414897
+    mean_lift_N: 0.041550944438503004
+    mean_lift_gf: 4.2370171708486595
+    mean_drag_N: 0.025061325707632146
+    lift_to_drag: 1.6579707284139853
+    lift_coefficient: 1.1473137464204706
+    aero_power_W: 0.20517603822536604
+    damping_power_W: 0.003652027654567832
+    input_power_W: 0.20883260235665072
+    rotation_amplitude_deg: 69.8308770053179
+    alpha_midstroke_deg: 24.608761717581807
+    flip_phase_deg: -34.436612098131214
+    flip_duration: 0.1645
     floquet_multipliers:
-    - [3.049543924676833, 0.0]
-    - [0.13326382406187298, 0.1024923600703621]
-    - [0.13326382406187298, -0.1024923600703621]
-    - [3.9342819564164735e-08, 0.0]
+    - [14.037678176796874, 0.0]
+    - [0.1362143468077033, 0.02628794714837145]
+    - [0.1362143468077033, -0.02628794714837145]
+    - [6.0809933338353245e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3017366419867961e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 2.1723029190139972e-05, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [3.049543924676833, 0.0]
-  - [0.13326382406187298, 0.1024923600703621]
-  - [0.13326382406187298, -0.1024923600703621]
-  - [3.9342819564164735e-08, 0.0]
-  arclength: 1.78271916215208
+  - [14.037678176796874, 0.0]
+  - [0.1362143468077033, 0.02628794714837145]
+  - [0.1362143468077033, -0.02628794714837145]
+  - [6.0809933338353245e-09, 0.0]
+  arclength: 0.7875232460965408
   newton_iterations: 2
-- parameter: 13.97853226951196
-  piece: 11
-  frequency_hz: 13.9785322695
-  initial_state: [-0.34679647559270316, -1.0853292701381037, 74.8414023732955, 222.29078851763504]
+- parameter: 13.413392170189036
+  piece: 10
+  frequency_hz: 13.4133921702
+  initial_state: [-0.23950238751772224, -0.9236991501490988, 82.36313314088154, -64.9486175797907]
   metrics:
-    stroke_amplitude_deg: 56.29879964384783
-    mean_lift_N: 0.03630202476793662
-    mean_lift_gf: 3.7017763219791284
-    mean_drag_N: 0.023207277772209375
-    lift_to_drag: 1.5642517456919551
-    lift_coefficient: 1.1120440804105136
-    aero_power_W: 0.18425957741775614
-    damping_power_W: 0.003716179114298714
-    input_power_W: 0.18797792781185255
-    rotation_amplitude_deg: 69.7340028037518
-    alpha_midstroke_deg: 24.563179873649517
-    flip_phase_deg: -37.88738039050767
-    flip_duration: 0.1785
+    stroke_amplitude_deg: 61.87985534737141
+    mean_lift_N: 0.04138258480730105
+    mean_lift_gf: 4.219849266293898
+    mean_drag_N: 0.02510192764147583
+    lift_to_drag: 1.6485819494963705
+    lift_coefficient: 1.1396050382959475
+    aero_power_W: 0.20613546640909927
+    damping_power_W: 0.003660938767425848
+    input_power_W: 0.20979793699385438
+    rotation_amplitude_deg: 69.85036956932383
+    alpha_midstroke_deg: 24.644767571876315
+    flip_phase_deg: -35.03532556569172
+    flip_duration: 0.16237500000000002
     floquet_multipliers:
-    - [2.8985506650736106, 0.0]
-    - [0.13314852377036784, 0.10805611086728907]
-    - [0.13314852377036784, -0.10805611086728907]
-    - [8.839507765274721e-08, 0.0]
+    - [27.098632566753675, 0.0]
+    - [0.13690527726154617, 0.01617292309954173]
+    - [0.13690527726154617, -0.01617292309954173]
+    - [2.671464904607886e-10, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1550716740864525e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 7.301393670536077e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [2.8985506650736106, 0.0]
-  - [0.13314852377036784, 0.10805611086728907]
-  - [0.13314852377036784, -0.10805611086728907]
-  - [8.839507765274721e-08, 0.0]
-  arclength: 1.8438851174744857
-  newton_iterations: 2
-- parameter: 14.0759908168695
-  piece: 11
-  frequency_hz: 14.0759908169
-  initial_state: [-0.3619923506455336, -1.127104577198929, 73.89240969912039, 248.24148920405167]
+  - [27.098632566753675, 0.0]
+  - [0.13690527726154617, 0.01617292309954173]
+  - [0.13690527726154617, -0.01617292309954173]
+  - [2.671464904607886e-10, 0.0]
+  arclength: 0.8279569961507734
+  newton_iterations: 4
+- parameter: 13.361139763451865
+  piece: 10
+  frequency_hz: 13.3611397635
+  initial_state: [-0.22615997656595327, -0.9284703188519011, 82.77366168260264, -69.71455051394827]
   metrics:
-    stroke_amplitude_deg: 55.45230330771276
-    mean_lift_N: 0.03611439566165895
-    mean_lift_gf: 3.6826434778093384
-    mean_drag_N: 0.022942599433348615
-    lift_to_drag: 1.5741196095314396
-    lift_coefficient: 1.1245940805094745
-    aero_power_W: 0.18050342997743152
-    damping_power_W: 0.003691987851802354
-    input_power_W: 0.1841925360273959
-    rotation_amplitude_deg: 69.6874432335966
-    alpha_midstroke_deg: 24.520215204285602
-    flip_phase_deg: -37.121608680564876
-    flip_duration: 0.19125
+    stroke_amplitude_deg: 62.22372652371686
+    mean_lift_N: 0.04118110559852087
+    mean_lift_gf: 4.199304104716786
+    mean_drag_N: 0.02516538648770705
+    lift_to_drag: 1.6364185631974013
+    lift_coefficient: 1.1303463212158618
+    aero_power_W: 0.20731928854419
+    damping_power_W: 0.003669641154640389
+    input_power_W: 0.21099038148703855
+    rotation_amplitude_deg: 69.87546926030724
+    alpha_midstroke_deg: 24.59885785809988
+    flip_phase_deg: -35.749056601639445
+    flip_duration: 0.16012500000000002
     floquet_multipliers:
-    - [4.740312505307941, 0.0]
-    - [0.1178871589074596, 0.12269390143335783]
-    - [0.1178871589074596, -0.12269390143335783]
-    - [6.279663198386448e-08, 0.0]
+    - [50.43145468985194, 0.0]
+    - [0.1534470643690964, 0.0]
+    - [0.12121842246957375, 0.0]
+    - [-3.1999218608063135e-10, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.564559509367889e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 6.880826499970565e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [4.740312505307941, 0.0]
-  - [0.1178871589074596, 0.12269390143335783]
-  - [0.1178871589074596, -0.12269390143335783]
-  - [6.279663198386448e-08, 0.0]
-  arclength: 1.9417506459903349
+  - [50.43145468985194, 0.0]
+  - [0.1534470643690964, 0.0]
+  - [0.12121842246957375, 0.0]
+  - [-3.1999218608063135e-10, 0.0]
+  arclength: 0.8805208712212759
   newton_iterations: 5
-- parameter: 14.083899451849344
-  piece: 11
-  frequency_hz: 14.0838994518
-  initial_state: [-0.36310701936582535, -1.1286762795059202, 73.78737597659583, 249.2204496255692]
+- parameter: 13.327180843817297
+  piece: 10
+  frequency_hz: 13.3271808438
+  initial_state: [-0.21729490915346358, -0.9321899781741746, 83.03378949211378, -73.13663298923485]
   metrics:
-    stroke_amplitude_deg: 55.37794996079728
-    mean_lift_N: 0.036097305744008705
-    mean_lift_gf: 3.680900791198697
-    mean_drag_N: 0.022921520374435615
-    lift_to_drag: 1.5748216154225114
-    lift_coefficient: 1.125816937730099
-    aero_power_W: 0.18018235411617303
-    damping_power_W: 0.003689839009893026
-    input_power_W: 0.1838586696685554
-    rotation_amplitude_deg: 69.6836659680919
-    alpha_midstroke_deg: 24.529323688463904
-    flip_phase_deg: -37.049183812509476
-    flip_duration: 0.193
+    stroke_amplitude_deg: 62.44404512237207
+    mean_lift_N: 0.04105392001742041
+    mean_lift_gf: 4.18633478480627
+    mean_drag_N: 0.025210974142517533
+    lift_to_drag: 1.6284146651907527
+    lift_coefficient: 1.1246271490914033
+    aero_power_W: 0.20804949552383797
+    damping_power_W: 0.0036739479950158318
+    input_power_W: 0.21172483046369073
+    rotation_amplitude_deg: 69.88983352280822
+    alpha_midstroke_deg: 24.585852460109443
+    flip_phase_deg: -36.18659260248367
+    flip_duration: 0.15875
     floquet_multipliers:
-    - [3.584470703191717, 0.0]
-    - [0.12191386512655915, 0.12182266251542274]
-    - [0.12191386512655915, -0.12182266251542274]
-    - [7.080239725741698e-08, 0.0]
+    - [51.50045668554281, 0.0]
+    - [0.16190103508725204, 0.0]
+    - [0.11050198286253722, 0.0]
+    - [-2.311373780074018e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.355354814124065e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 6.550695229672563e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [3.584470703191717, 0.0]
-  - [0.12191386512655915, 0.12182266251542274]
-  - [0.12191386512655915, -0.12182266251542274]
-  - [7.080239725741698e-08, 0.0]
-  arclength: 1.9497022201822476
+  - [51.50045668554281, 0.0]
+  - [0.16190103508725204, 0.0]
+  - [0.11050198286253722, 0.0]
+  - [-2.311373780074018e-09, 0.0]
+  arclength: 0.9146873900171024
   newton_iterations: 3
-- parameter: 14.093989080049674
-  piece: 11
-  frequency_hz: 14.09398908
-  initial_state: [-0.36485171374680936, -1.1415366943487397, 73.82411469124305, 255.6418955258439]
+- parameter: 13.305104476522953
+  piece: 10
+  frequency_hz: 13.3051044765
+  initial_state: [-0.21142965650943726, -0.9346304415360461, 83.19081597650799, -75.27554766667933]
   metrics:
-    stroke_amplitude_deg: 55.30838898575858
-    mean_lift_N: 0.036077115206023115
-    mean_lift_gf: 3.678841929305432
-    mean_drag_N: 0.02288935841053147
-    lift_to_drag: 1.5761523131825275
-    lift_coefficient: 1.1264048088448733
-    aero_power_W: 0.17982166672359431
-    damping_power_W: 0.0036878257310106266
-    input_power_W: 0.18353703481577846
-    rotation_amplitude_deg: 69.68075861892741
-    alpha_midstroke_deg: 24.47473325354834
-    flip_phase_deg: -37.00438583739759
-    flip_duration: 0.194375
+    stroke_amplitude_deg: 62.58232519613709
+    mean_lift_N: 0.04096237638934157
+    mean_lift_gf: 4.176999932631588
+    mean_drag_N: 0.025240758323373438
+    lift_to_drag: 1.6228663126737204
+    lift_coefficient: 1.1208764556503645
+    aero_power_W: 0.20849506990858505
+    damping_power_W: 0.003676259499252689
+    input_power_W: 0.2121726757577446
+    rotation_amplitude_deg: 69.89862333984732
+    alpha_midstroke_deg: 24.596159031723552
+    flip_phase_deg: -36.47573539444447
+    flip_duration: 0.158
     floquet_multipliers:
-    - [8.075555867213978, 0.0]
-    - [0.11128005936345406, 0.12570651762405763]
-    - [0.11128005936345406, -0.12570651762405763]
-    - [-3.824418143349336e-07, 0.0]
+    - [20.06124924120896, 0.0]
+    - [0.1735917825037597, 0.0]
+    - [0.09896449597430798, 0.0]
+    - [6.759953135229826e-10, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 0.00015006432462616776, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 6.3455386140153315e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [8.075555867213978, 0.0]
-  - [0.11128005936345406, 0.12570651762405763]
-  - [0.11128005936345406, -0.12570651762405763]
-  - [-3.824418143349336e-07, 0.0]
-  arclength: 1.9600392666317341
-  newton_iterations: 9
-- parameter: 14.10016164332495
-  piece: 11
-  frequency_hz: 14.1001616433
-  initial_state: [-0.3656889914778941, -1.1421917655200664, 73.74175156619535, 255.6356032771307]
+  - [20.06124924120896, 0.0]
+  - [0.1735917825037597, 0.0]
+  - [0.09896449597430798, 0.0]
+  - [6.759953135229826e-10, 0.0]
+  arclength: 0.9368956272343897
+  newton_iterations: 3
+- parameter: 13.29792635439507
+  piece: 10
+  frequency_hz: 13.2979263544
+  initial_state: [-0.2094768276929831, -0.9352036023451098, 83.23237895781482, -75.76714628904332]
   metrics:
-    stroke_amplitude_deg: 55.248681757300766
-    mean_lift_N: 0.03606342983347107
-    mean_lift_gf: 3.6774464096782356
-    mean_drag_N: 0.022873156511134394
-    lift_to_drag: 1.5766704440603028
-    lift_coefficient: 1.12742478043065
-    aero_power_W: 0.1795668212708293
-    damping_power_W: 0.0036861033946757457
-    input_power_W: 0.18326879726533996
-    rotation_amplitude_deg: 69.67645418679409
-    alpha_midstroke_deg: 24.51311371250474
-    flip_phase_deg: -36.944665368321374
-    flip_duration: 0.19587500000000002
+    stroke_amplitude_deg: 62.62339948944653
+    mean_lift_N: 0.04092187310440308
+    mean_lift_gf: 4.172869746998525
+    mean_drag_N: 0.025250175931292765
+    lift_to_drag: 1.6206569497081502
+    lift_coefficient: 1.1195073512034845
+    aero_power_W: 0.20862532422544755
+    damping_power_W: 0.0036769038880505407
+    input_power_W: 0.21230356915799628
+    rotation_amplitude_deg: 69.89995741416425
+    alpha_midstroke_deg: 24.68205036328865
+    flip_phase_deg: -36.584641381643934
+    flip_duration: 0.15775
     floquet_multipliers:
-    - [7.987396838912413, 0.0]
-    - [0.11064386304080288, 0.12626257211971922]
-    - [0.11064386304080288, -0.12626257211971922]
-    - [-3.2974881375499375e-07, 0.0]
+    - [6.415311809606778, 0.0]
+    - [0.18273278583286898, 0.0]
+    - [0.08600008925450783, 0.0]
+    - [2.9450079960449928e-09, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.660830469650641e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 6.316636613825234e-06, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [7.987396838912413, 0.0]
-  - [0.11064386304080288, 0.12626257211971922]
-  - [0.11064386304080288, -0.12626257211971922]
-  - [-3.2974881375499375e-07, 0.0]
-  arclength: 1.9662414945014262
+  - [6.415311809606778, 0.0]
+  - [0.18273278583286898, 0.0]
+  - [0.08600008925450783, 0.0]
+  - [2.9450079960449928e-09, 0.0]
+  arclength: 0.9441133043300081
+  newton_iterations: 3
+- parameter: 13.295597571700966
+  piece: 10
+  frequency_hz: 13.2955975717
+  initial_state: [-0.20881059761300858, -0.9351266362763097, 83.23669887796746, -75.70645449774725]
+  metrics:
+    stroke_amplitude_deg: 62.63297797722366
+    mean_lift_N: 0.04089745360608581
+    mean_lift_gf: 4.170379651163834
+    mean_drag_N: 0.02525266232533821
+    lift_to_drag: 1.6195303718550818
+    lift_coefficient: 1.118888973190818
+    aero_power_W: 0.20865550687929563
+    damping_power_W: 0.003677087759785219
+    input_power_W: 0.21233394242525727
+    rotation_amplitude_deg: 69.90185459829405
+    alpha_midstroke_deg: 24.68997673806892
+    flip_phase_deg: -36.63693459775645
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [1.9201853196375245, 0.0]
+    - [0.20139265545101925, 0.0]
+    - [0.06475157476915945, 0.0]
+    - [2.1871331724207304e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.347483407652097e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.9201853196375245, 0.0]
+  - [0.20139265545101925, 0.0]
+  - [0.06475157476915945, 0.0]
+  - [2.1871331724207304e-08, 0.0]
+  arclength: 0.946459049386084
+  newton_iterations: 4
+- parameter: 13.295418843402459
+  piece: 10
+  frequency_hz: 13.2954188434
+  initial_state: [-0.20874966625308625, -0.9350448296159336, 83.23440820554211, -75.63826053252909]
+  metrics:
+    stroke_amplitude_deg: 62.63262678675478
+    mean_lift_N: 0.040892370360391284
+    mean_lift_gf: 4.169861304358908
+    mean_drag_N: 0.025252715175066463
+    lift_to_drag: 1.6193256874320905
+    lift_coefficient: 1.1187925286521752
+    aero_power_W: 0.2086543899782547
+    damping_power_W: 0.003677093158479817
+    input_power_W: 0.21233283388679783
+    rotation_amplitude_deg: 69.90236903881957
+    alpha_midstroke_deg: 24.69967179669077
+    flip_phase_deg: -36.64584965809273
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [1.3499214044038617, 0.0]
+    - [0.2093317323151642, 0.0]
+    - [0.05653797005973641, 0.0]
+    - [3.930235252409979e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.361475230138295e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.3499214044038617, 0.0]
+  - [0.2093317323151642, 0.0]
+  - [0.05653797005973641, 0.0]
+  - [3.930235252409979e-08, 0.0]
+  arclength: 0.9466496411718902
+  newton_iterations: 3
+- parameter: 13.295377984301307
+  piece: 10
+  frequency_hz: 13.2953779843
+  initial_state: [-0.20872936908539244, -0.9349766057573143, 83.23217008238078, -75.58113122257672]
+  metrics:
+    stroke_amplitude_deg: 62.6318301429004
+    mean_lift_N: 0.040889110129171916
+    mean_lift_gf: 4.169528853295663
+    mean_drag_N: 0.025252632454558742
+    lift_to_drag: 1.619201887278504
+    lift_coefficient: 1.1187386654923424
+    aero_power_W: 0.20865186554430443
+    damping_power_W: 0.0036770888033239935
+    input_power_W: 0.21233030737592729
+    rotation_amplitude_deg: 69.90268307886
+    alpha_midstroke_deg: 24.707863554321726
+    flip_phase_deg: -36.65109586352145
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.4138291725674286, 0.0]
+    - [0.27353034996981773, 0.0]
+    - [0.02603222817861462, 0.0]
+    - [2.8514458306360214e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.00196003043225511
+  verification: {status: verified, energy_balance_error: 6.372280601795663e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [1.0379358938263559, 0.0]
+  - [0.21668390592598558, 0.0]
+  - [0.04996888156997469, 0.0]
+  - [5.975921142630752e-08, 0.0]
+  arclength: 0.9467115835022772
+  newton_iterations: 3
+- parameter: 13.295539034360313
+  piece: 10
+  frequency_hz: 13.2955390344
+  initial_state: [-0.2087471096808883, -0.9348568765096058, 83.22839372801917, -75.45102616576857]
+  metrics:
+    stroke_amplitude_deg: 62.629595323011735
+    mean_lift_N: 0.04088370736026759
+    mean_lift_gf: 4.168977924190992
+    mean_drag_N: 0.02525245696308103
+    lift_to_drag: 1.618999189664569
+    lift_coefficient: 1.1186435741746619
+    aero_power_W: 0.20864752220376473
+    damping_power_W: 0.00367713230424947
+    input_power_W: 0.21232484390345982
+    rotation_amplitude_deg: 69.90356121118633
+    alpha_midstroke_deg: 24.569606335069928
+    flip_phase_deg: -36.660017725079435
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.28323556771032676, 0.08936760312647285]
+    - [0.28323556771032676, -0.08936760312647285]
+    - [0.01575599095061362, 0.0]
+    - [6.050004620792299e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.001243076106577049
+  verification: {status: verified, energy_balance_error: 8.9200793528935e-07, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6155108420585709, 0.0]
+  - [0.2474934800388063, 0.0]
+  - [0.04340106947377147, 0.0]
+  - [1.30611353817811e-07, 0.0]
+  arclength: 0.9468726335612835
+  newton_iterations: 6
+- parameter: 13.295556368027226
+  piece: 10
+  frequency_hz: 13.295556368
+  initial_state: [-0.20874954567764162, -0.9348446730658253, 83.22794932214858, -75.43889217871623]
+  metrics:
+    stroke_amplitude_deg: 62.62932827322583
+    mean_lift_N: 0.04088324041671442
+    mean_lift_gf: 4.168930309199821
+    mean_drag_N: 0.025252416146477295
+    lift_to_drag: 1.618983315480393
+    lift_coefficient: 1.1186374207251684
+    aero_power_W: 0.20864685160777227
+    damping_power_W: 0.0036771335186399864
+    input_power_W: 0.21232407336760034
+    rotation_amplitude_deg: 69.90362565900367
+    alpha_midstroke_deg: 24.57142275161101
+    flip_phase_deg: -36.66072047851301
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.5888203030263814, 0.0]
+    - [0.25081593997567897, 0.0]
+    - [0.04118910711305912, 0.0]
+    - [1.418304484636546e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.1559671818609647e-07, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5888203030263814, 0.0]
+  - [0.25081593997567897, 0.0]
+  - [0.04118910711305912, 0.0]
+  - [1.418304484636546e-07, 0.0]
+  arclength: 0.9469531585907865
   newton_iterations: 2
-- parameter: 14.11003736320409
-  piece: 11
-  frequency_hz: 14.1100373632
-  initial_state: [-0.36701927029783604, -1.143245202684856, 73.6104110392857, 255.57786300309377]
+- parameter: 13.29558700050511
+  piece: 10
+  frequency_hz: 13.2955870005
+  initial_state: [-0.2087543678956362, -0.9348248988793598, 83.2272201002162, -75.41952100292976]
   metrics:
-    stroke_amplitude_deg: 55.15334270785936
-    mean_lift_N: 0.03604084673379928
-    mean_lift_gf: 3.6751435743907734
-    mean_drag_N: 0.02284718996147456
-    lift_to_drag: 1.5774739385706582
-    lift_coefficient: 1.1290353791612662
-    aero_power_W: 0.17915868886889116
-    damping_power_W: 0.0036833718588010385
-    input_power_W: 0.18283989961930328
-    rotation_amplitude_deg: 69.66950840950612
-    alpha_midstroke_deg: 24.57491900211219
-    flip_phase_deg: -36.84998241220102
+    stroke_amplitude_deg: 62.6288855077178
+    mean_lift_N: 0.040882521303504664
+    mean_lift_gf: 4.168856980059925
+    mean_drag_N: 0.02525234467431442
+    lift_to_drag: 1.61895942063109
+    lift_coefficient: 1.1186284065249685
+    aero_power_W: 0.20864572263802625
+    damping_power_W: 0.0036771353689541353
+    input_power_W: 0.21232278218063477
+    rotation_amplitude_deg: 69.90372397968281
+    alpha_midstroke_deg: 24.57432816515286
+    flip_phase_deg: -36.66177313167776
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.5230473110466731, 0.0]
+    - [0.25917089776889246, 0.0]
+    - [0.03799196922568162, 0.0]
+    - [1.6630727836249226e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.5712769412928107e-07, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5230473110466731, 0.0]
+  - [0.25917089776889246, 0.0]
+  - [0.03799196922568162, 0.0]
+  - [1.6630727836249226e-07, 0.0]
+  arclength: 0.9470819986379915
+  newton_iterations: 2
+- parameter: 13.295643842457588
+  piece: 10
+  frequency_hz: 13.2956438425
+  initial_state: [-0.20876461480744446, -0.934792814344758, 83.22602579872988, -75.38873712930138]
+  metrics:
+    stroke_amplitude_deg: 62.62814885578681
+    mean_lift_N: 0.04088144874949548
+    mean_lift_gf: 4.168747609988679
+    mean_drag_N: 0.025252218295911667
+    lift_to_drag: 1.618925049294152
+    lift_coefficient: 1.1186158093084648
+    aero_power_W: 0.2086438214563774
+    damping_power_W: 0.0036771387439660055
+    input_power_W: 0.21232061746317676
+    rotation_amplitude_deg: 69.90387048602311
+    alpha_midstroke_deg: 24.57895620044258
+    flip_phase_deg: -36.6632712264026
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.44311231319804034, 0.0]
+    - [0.27751111756015495, 0.0]
+    - [0.03337629729671396, 0.0]
+    - [2.0839957871511743e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.6142434527742455e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.44311231319804034, 0.0]
+  - [0.27751111756015495, 0.0]
+  - [0.03337629729671396, 0.0]
+  - [2.0839957871511743e-07, 0.0]
+  arclength: 0.9472881427135195
+  newton_iterations: 2
+- parameter: 13.295754080347526
+  piece: 10
+  frequency_hz: 13.2957540803
+  initial_state: [-0.20878618773053123, -0.9347418487598838, 83.22417447628033, -75.33917093378834]
+  metrics:
+    stroke_amplitude_deg: 62.626942759954986
+    mean_lift_N: 0.04087991648161951
+    mean_lift_gf: 4.168591362149104
+    mean_drag_N: 0.025252025228436854
+    lift_to_drag: 1.61887674797599
+    lift_coefficient: 1.1185984177917019
+    aero_power_W: 0.20864077170926285
+    damping_power_W: 0.0036771444522208144
+    input_power_W: 0.21231714155348017
+    rotation_amplitude_deg: 69.90406674616592
+    alpha_midstroke_deg: 24.58608964476141
+    flip_phase_deg: -36.66528699526016
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.3097253316482107, 0.0762324195934041]
+    - [0.3097253316482107, -0.0762324195934041]
+    - [0.02741712863885498, 0.0]
+    - [3.100013166473859e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.6483535800593163e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.3097253316482107, 0.0762324195934041]
+  - [0.3097253316482107, -0.0762324195934041]
+  - [0.02741712863885498, 0.0]
+  - [3.100013166473859e-07, 0.0]
+  arclength: 0.9476179732343641
+  newton_iterations: 2
+- parameter: 13.295953933210209
+  piece: 10
+  frequency_hz: 13.2959539332
+  initial_state: [-0.20882888353324186, -0.9346548124681755, 83.2208930938841, -75.26026741804942]
+  metrics:
+    stroke_amplitude_deg: 62.624893501915
+    mean_lift_N: 0.040877771696440905
+    mean_lift_gf: 4.168372654927106
+    mean_drag_N: 0.025251658933555222
+    lift_to_drag: 1.618815294630849
+    lift_coefficient: 1.1185793068057708
+    aero_power_W: 0.20863539378435045
+    damping_power_W: 0.003677153041599482
+    input_power_W: 0.21231111485090884
+    rotation_amplitude_deg: 69.90437717536766
+    alpha_midstroke_deg: 24.59713514365295
+    flip_phase_deg: -36.66786726083652
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.25691563179305943, 0.11147961378388442]
+    - [0.25691563179305943, -0.11147961378388442]
+    - [0.017108911956815326, 0.0]
+    - [6.43530859742202e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -6.744701247021068e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.25691563179305943, 0.11147961378388442]
+  - [0.25691563179305943, -0.11147961378388442]
+  - [0.017108911956815326, 0.0]
+  - [6.43530859742202e-07, 0.0]
+  arclength: 0.9481457020677158
+  newton_iterations: 2
+- parameter: 13.296342109310343
+  piece: 10
+  frequency_hz: 13.2963421093
+  initial_state: [-0.20891933377147592, -0.9345174846563026, 83.21603209183364, -75.13981934109925]
+  metrics:
+    stroke_amplitude_deg: 62.621683777926435
+    mean_lift_N: 0.04087531132027745
+    mean_lift_gf: 4.1681217663807155
+    mean_drag_N: 0.025251027520715754
+    lift_to_drag: 1.618758337130782
+    lift_coefficient: 1.1185613305762998
+    aero_power_W: 0.2086266793954769
+    damping_power_W: 0.0036771694880054166
+    input_power_W: 0.21230208741370707
+    rotation_amplitude_deg: 69.90482055919102
+    alpha_midstroke_deg: 24.61331928299755
+    flip_phase_deg: -36.67061707228819
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.19495765573508134, 0.09647348925167301]
+    - [0.19495765573508134, -0.09647348925167301]
+    - [0.004759907258782211, 0.0]
+    - [3.541951814485552e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.29699696652312e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.19495765573508134, 0.09647348925167301]
+  - [0.19495765573508134, -0.09647348925167301]
+  - [0.004759907258782211, 0.0]
+  - [3.541951814485552e-06, 0.0]
+  arclength: 0.9489900682010782
+  newton_iterations: 3
+- parameter: 13.296969841473095
+  piece: 10
+  frequency_hz: 13.2969698415
+  initial_state: [-0.20908137638360547, -0.9343510696123569, 83.21164864332547, -74.99819101509456]
+  metrics:
+    stroke_amplitude_deg: 62.61858213147137
+    mean_lift_N: 0.04087442673766847
+    mean_lift_gf: 4.168031564057907
+    mean_drag_N: 0.025249882917341666
+    lift_to_drag: 1.6187966839876253
+    lift_coefficient: 1.1185423168537454
+    aero_power_W: 0.2086167071739859
+    damping_power_W: 0.003677208626811757
+    input_power_W: 0.2122953773357538
+    rotation_amplitude_deg: 69.9053831824702
+    alpha_midstroke_deg: 24.62963605981844
+    flip_phase_deg: -36.67205902849928
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.23164761847954557, 0.0]
+    - [0.10638573715617403, 0.0]
+    - [-0.0014819885143406272, 0.0]
+    - [-2.3742992824220674e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.884440794163808e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.23164761847954557, 0.0]
+  - [0.10638573715617403, 0.0]
+  - [-0.0014819885143406272, 0.0]
+  - [-2.3742992824220674e-05, 0.0]
+  arclength: 0.9500877441744495
+  newton_iterations: 3
+- parameter: 13.29793197503292
+  piece: 10
+  frequency_hz: 13.297931975
+  initial_state: [-0.20938090397862974, -0.9337586503477536, 83.18294047039123, -74.57261487702745]
+  metrics:
+    stroke_amplitude_deg: 62.60431384451526
+    mean_lift_N: 0.040863383254892194
+    mean_lift_gf: 4.166905442214436
+    mean_drag_N: 0.025245130434140766
+    lift_to_drag: 1.6186639780490009
+    lift_coefficient: 1.118588005495578
+    aero_power_W: 0.2085617699459171
+    damping_power_W: 0.003677298641049994
+    input_power_W: 0.2122384893798892
+    rotation_amplitude_deg: 69.90042936841105
+    alpha_midstroke_deg: 24.69494632830097
+    flip_phase_deg: -36.66910701225891
+    flip_duration: 0.158
+    floquet_multipliers:
+    - [0.22807313999931308, 0.11124513532202096]
+    - [0.22807313999931308, -0.11124513532202096]
+    - [0.002007814985455813, 0.0]
+    - [5.4388963142473765e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.7290388260078703e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.22807313999931308, 0.11124513532202096]
+  - [0.22807313999931308, -0.11124513532202096]
+  - [0.002007814985455813, 0.0]
+  - [5.4388963142473765e-06, 0.0]
+  arclength: 0.9515147229398322
+  newton_iterations: 7
+- parameter: 13.298766815768628
+  piece: 10
+  frequency_hz: 13.2987668158
+  initial_state: [-0.20957662395326904, -0.9334635897159282, 83.1698819852623, -74.31832517273824]
+  metrics:
+    stroke_amplitude_deg: 62.59608373451171
+    mean_lift_N: 0.04085772748152654
+    mean_lift_gf: 4.1663287138346465
+    mean_drag_N: 0.025243498631947737
+    lift_to_drag: 1.6185445637799865
+    lift_coefficient: 1.118586853312708
+    aero_power_W: 0.20853576182106004
+    damping_power_W: 0.003677204377658281
+    input_power_W: 0.21221239943704767
+    rotation_amplitude_deg: 69.90180179562228
+    alpha_midstroke_deg: 24.57622944880887
+    flip_phase_deg: -36.672314245778416
+    flip_duration: 0.15825000000000003
+    floquet_multipliers:
+    - [0.18360012671101972, 0.10244225656001592]
+    - [0.18360012671101972, -0.10244225656001592]
+    - [-7.433141563895781e-05, 0.0001101021645483185]
+    - [-7.433141563895781e-05, -0.0001101021645483185]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.670728346467698e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.18360012671101972, 0.10244225656001592]
+  - [0.18360012671101972, -0.10244225656001592]
+  - [-7.433141563895781e-05, 0.0001101021645483185]
+  - [-7.433141563895781e-05, -0.0001101021645483185]
+  arclength: 0.9523709101990617
+  newton_iterations: 2
+- parameter: 13.300111234800976
+  piece: 10
+  frequency_hz: 13.3001112348
+  initial_state: [-0.2099005341483953, -0.9330613737591861, 83.15129572119115, -73.9693346562522]
+  metrics:
+    stroke_amplitude_deg: 62.58384452692086
+    mean_lift_N: 0.04085161437119281
+    mean_lift_gf: 4.165705350062744
+    mean_drag_N: 0.025241011002113307
+    lift_to_drag: 1.6184618899683734
+    lift_coefficient: 1.118630797036424
+    aero_power_W: 0.20849698794225288
+    damping_power_W: 0.003677060079297049
+    input_power_W: 0.2121734980704469
+    rotation_amplitude_deg: 69.90239728635409
+    alpha_midstroke_deg: 24.630802040474872
+    flip_phase_deg: -36.67284444982709
+    flip_duration: 0.15837500000000002
+    floquet_multipliers:
+    - [0.1623942839675766, 0.08623847452666797]
+    - [0.1623942839675766, -0.08623847452666797]
+    - [0.05359318195803606, 0.0]
+    - [4.6749443371369154e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.5919877272404536e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1623942839675766, 0.08623847452666797]
+  - [0.1623942839675766, -0.08623847452666797]
+  - [0.05359318195803606, 0.0]
+  - [4.6749443371369154e-07, 0.0]
+  arclength: 0.953740809813829
+  newton_iterations: 2
+- parameter: 13.302270703565126
+  piece: 10
+  frequency_hz: 13.3022707036
+  initial_state: [-0.21042854463543656, -0.9325013327334027, 83.12409123054125, -73.47870282498651]
+  metrics:
+    stroke_amplitude_deg: 62.56520385976916
+    mean_lift_N: 0.04084488337027182
+    mean_lift_gf: 4.165018978985874
+    mean_drag_N: 0.025237175236606027
+    lift_to_drag: 1.6184411681314919
+    lift_coefficient: 1.1187497218837639
+    aero_power_W: 0.2084379225926731
+    damping_power_W: 0.0036768353994716344
+    input_power_W: 0.2121142313552208
+    rotation_amplitude_deg: 69.90038880211188
+    alpha_midstroke_deg: 24.711183909364042
+    flip_phase_deg: -36.66901971308463
+    flip_duration: 0.15837500000000002
+    floquet_multipliers:
+    - [0.19100421937744955, 0.0]
+    - [0.15150942542067986, 0.08000751613454224]
+    - [0.15150942542067986, -0.08000751613454224]
+    - [1.5216036573852962e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.482798634306675e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.19100421937744955, 0.0]
+  - [0.15150942542067986, 0.08000751613454224]
+  - [0.15150942542067986, -0.08000751613454224]
+  - [1.5216036573852962e-07, 0.0]
+  arclength: 0.9559326491974568
+  newton_iterations: 2
+- parameter: 13.30573670509806
+  piece: 10
+  frequency_hz: 13.3057367051
+  initial_state: [-0.2112815867428766, -0.931740618049685, 83.08390262147745, -72.8025275549067]
+  metrics:
+    stroke_amplitude_deg: 62.536458266666095
+    mean_lift_N: 0.04083758073647306
+    mean_lift_gf: 4.164274317577671
+    mean_drag_N: 0.025231178473506588
+    lift_to_drag: 1.6185363985020997
+    lift_coefficient: 1.1189950454785884
+    aero_power_W: 0.2083466676476056
+    damping_power_W: 0.0036764834851137295
+    input_power_W: 0.21202265626626826
+    rotation_amplitude_deg: 69.90110306564604
+    alpha_midstroke_deg: 24.677759616852168
+    flip_phase_deg: -36.65751688791136
+    flip_duration: 0.15875
+    floquet_multipliers:
+    - [0.41380777144984504, 0.0]
+    - [0.1508718834936193, 0.06876941310807712]
+    - [0.1508718834936193, -0.06876941310807712]
+    - [8.82156579190245e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.334026277079643e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.41380777144984504, 0.0]
+  - [0.1508718834936193, 0.06876941310807712]
+  - [0.1508718834936193, -0.06876941310807712]
+  - [8.82156579190245e-08, 0.0]
+  arclength: 0.9594395922112612
+  newton_iterations: 3
+- parameter: 13.310259102452191
+  piece: 10
+  frequency_hz: 13.3102591025
+  initial_state: [-0.2123894489473276, -0.9310443674567908, 83.03684000464408, -72.16818421785236]
+  metrics:
+    stroke_amplitude_deg: 62.500112345556445
+    mean_lift_N: 0.04083165044616359
+    mean_lift_gf: 4.163669596260047
+    mean_drag_N: 0.025223456506656767
+    lift_to_drag: 1.6187967908120617
+    lift_coefficient: 1.119373163206688
+    aero_power_W: 0.20823085431203212
+    damping_power_W: 0.0036760333164434396
+    input_power_W: 0.21190642242652752
+    rotation_amplitude_deg: 69.90065963083822
+    alpha_midstroke_deg: 24.695118684410087
+    flip_phase_deg: -36.63677053742582
+    flip_duration: 0.15912500000000002
+    floquet_multipliers:
+    - [0.6045058215671515, 0.0]
+    - [0.14909928928186822, 0.0652837488072797]
+    - [0.14909928928186822, -0.0652837488072797]
+    - [6.556782433354915e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.195317832792701e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6045058215671515, 0.0]
+  - [0.14909928928186822, 0.0652837488072797]
+  - [0.14909928928186822, -0.0652837488072797]
+  - [6.556782433354915e-08, 0.0]
+  arclength: 0.9639986181292068
+  newton_iterations: 2
+- parameter: 13.317502745920466
+  piece: 10
+  frequency_hz: 13.3175027459
+  initial_state: [-0.21414048324032536, -0.9306977820267072, 82.97523239322959, -71.81539394673887]
+  metrics:
+    stroke_amplitude_deg: 62.44466135625021
+    mean_lift_N: 0.04082995348487549
+    mean_lift_gf: 4.16349655436622
+    mean_drag_N: 0.025211428707718978
+    lift_to_drag: 1.6195017727168548
+    lift_coefficient: 1.120095975609311
+    aero_power_W: 0.20805324267642905
+    damping_power_W: 0.003675340420028965
+    input_power_W: 0.21172813427925033
+    rotation_amplitude_deg: 69.90095345301427
+    alpha_midstroke_deg: 24.70321975562965
+    flip_phase_deg: -36.59114701674396
+    flip_duration: 0.1595
+    floquet_multipliers:
+    - [0.3309401745846268, 0.0]
+    - [0.14804178064389809, 0.10100352503349609]
+    - [0.14804178064389809, -0.10100352503349609]
+    - [9.845787111643563e-08, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.119780676358623e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.3309401745846268, 0.0]
+  - [0.14804178064389809, 0.10100352503349609]
+  - [0.14804178064389809, -0.10100352503349609]
+  - [9.845787111643563e-08, 0.0]
+  arclength: 0.9712930595979199
+  newton_iterations: 3
+- parameter: 13.326921209905485
+  piece: 10
+  frequency_hz: 13.3269212099
+  initial_state: [-0.21643997570888301, -0.9301838039738995, 82.89596125470052, -71.30531971148217]
+  metrics:
+    stroke_amplitude_deg: 62.374084792139975
+    mean_lift_N: 0.04083259783291591
+    mean_lift_gf: 4.163766202823177
+    mean_drag_N: 0.025195976949343824
+    lift_to_drag: 1.620599904302552
+    lift_coefficient: 1.1211185785837217
+    aero_power_W: 0.20782524293980476
+    damping_power_W: 0.0036744541523451844
+    input_power_W: 0.21149927135051888
+    rotation_amplitude_deg: 69.90104599370557
+    alpha_midstroke_deg: 24.613982515140997
+    flip_phase_deg: -36.52318522982956
+    flip_duration: 0.16012500000000002
+    floquet_multipliers:
+    - [0.4283051902005175, 0.0]
+    - [0.1502438859954169, 0.09250489719005495]
+    - [0.1502438859954169, -0.09250489719005495]
+    - [6.694045704948028e-08, 0.0]
+    stable: true
+    periodicity_residual: 0.007543598088164057
+  verification: {status: verified, energy_balance_error: -2.0129697295910594e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.4648189953141916, 0.0]
+  - [0.1705763986791465, 0.0]
+  - [0.08598654996176575, 0.0]
+  - [-1.413271615458164e-07, 0.0]
+  arclength: 0.980775833507247
+  newton_iterations: 4
+- parameter: 13.339169965997426
+  piece: 10
+  frequency_hz: 13.339169966
+  initial_state: [-0.21944209446649254, -0.9291992601043596, 82.78805595342001, -70.35247594282336]
+  metrics:
+    stroke_amplitude_deg: 62.28241925902981
+    mean_lift_N: 0.04083628574070276
+    mean_lift_gf: 4.164142264759399
+    mean_drag_N: 0.025175892785578417
+    lift_to_drag: 1.6220392296909978
+    lift_coefficient: 1.1224583762480547
+    aero_power_W: 0.20752644649812318
+    damping_power_W: 0.0036732886261123966
+    input_power_W: 0.21119935242627505
+    rotation_amplitude_deg: 69.89762932557294
+    alpha_midstroke_deg: 24.59629697482784
+    flip_phase_deg: -36.43319277719522
+    flip_duration: 0.160875
+    floquet_multipliers:
+    - [0.18847478087242725, 0.0]
+    - [-0.15161156384127977, 0.0]
+    - [0.021019102429934013, 0.0]
+    - [-1.5145706244232253e-06, 0.0]
+    stable: true
+    periodicity_residual: 0.014955909087582807
+  verification: {status: verified, energy_balance_error: -1.8120224145343236e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-1.674362761574709, 0.0]
+  - [0.13680060568667404, 0.01944996519404304]
+  - [0.13680060568667404, -0.01944996519404304]
+  - [-2.1132489604133227e-08, 0.0]
+  arclength: 0.9931034395893721
+  newton_iterations: 3
+- parameter: 13.35509256009759
+  piece: 10
+  frequency_hz: 13.3550925601
+  initial_state: [-0.22333671653061668, -0.9277237070376061, 82.64211483689482, -68.91791625666028]
+  metrics:
+    stroke_amplitude_deg: 62.16242731290997
+    mean_lift_N: 0.040839595142881935
+    mean_lift_gf: 4.1644797298651355
+    mean_drag_N: 0.02514929430013708
+    lift_to_drag: 1.6238863268087538
+    lift_coefficient: 1.1242017727318216
+    aero_power_W: 0.20713033866624916
+    damping_power_W: 0.0036717488647532216
+    input_power_W: 0.2108017702781182
+    rotation_amplitude_deg: 69.89638476498972
+    alpha_midstroke_deg: 24.688724522543172
+    flip_phase_deg: -36.31558700580758
+    flip_duration: 0.161875
+    floquet_multipliers:
+    - [-3.159541648922483, 0.0]
+    - [0.13897517159190048, 0.0315428967685872]
+    - [0.13897517159190048, -0.0315428967685872]
+    - [-1.0260966391868018e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.504982068094436e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-3.159541648922483, 0.0]
+  - [0.13897517159190048, 0.0315428967685872]
+  - [0.13897517159190048, -0.0315428967685872]
+  - [-1.0260966391868018e-08, 0.0]
+  arclength: 1.0091293274961348
+  newton_iterations: 3
+- parameter: 13.375789354298837
+  piece: 10
+  frequency_hz: 13.3757893543
+  initial_state: [-0.22836399735540547, -0.9256930906281682, 82.44664347830062, -66.88713712608043]
+  metrics:
+    stroke_amplitude_deg: 62.00582942747719
+    mean_lift_N: 0.04084067186917804
+    mean_lift_gf: 4.164589525391244
+    mean_drag_N: 0.02511438341852068
+    lift_to_drag: 1.6261865238172624
+    lift_coefficient: 1.1264231441828467
+    aero_power_W: 0.20660607304543266
+    damping_power_W: 0.003669732543455277
+    input_power_W: 0.2102755807937949
+    rotation_amplitude_deg: 69.89316439489724
+    alpha_midstroke_deg: 24.61943231667273
+    flip_phase_deg: -36.16383077893224
+    flip_duration: 0.16337500000000002
+    floquet_multipliers:
+    - [-4.882515171324645, 0.0]
+    - [0.13974875856941654, 0.037592215865716816]
+    - [0.13974875856941654, -0.037592215865716816]
+    - [-5.626143699518179e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.069049920960353e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-4.882515171324645, 0.0]
+  - [0.13974875856941654, 0.037592215865716816]
+  - [0.13974875856941654, -0.037592215865716816]
+  - [-5.626143699518179e-09, 0.0]
+  arclength: 1.0299629817749263
+  newton_iterations: 3
+- parameter: 13.402691057130443
+  piece: 10
+  frequency_hz: 13.4026910571
+  initial_state: [-0.2348245833957306, -0.9230646995074904, 82.1843405676032, -64.14769488609852]
+  metrics:
+    stroke_amplitude_deg: 61.800389947933866
+    mean_lift_N: 0.04083623939350427
+    mean_lift_gf: 4.164137538660426
+    mean_drag_N: 0.02506841119626703
+    lift_to_drag: 1.6289919242901698
+    lift_coefficient: 1.129254598416389
+    aero_power_W: 0.20590562538583357
+    damping_power_W: 0.003667079649435651
+    input_power_W: 0.209572605778352
+    rotation_amplitude_deg: 69.88906972199878
+    alpha_midstroke_deg: 24.605318750301407
+    flip_phase_deg: -35.968570382890334
+    flip_duration: 0.16550000000000004
+    floquet_multipliers:
+    - [-6.517251094743322, 0.0]
+    - [0.14022371938324296, 0.042979726838915086]
+    - [0.14022371938324296, -0.042979726838915086]
+    - [-1.421340779463272e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.7361589488952754e-07, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-6.517251094743322, 0.0]
+  - [0.14022371938324296, 0.042979726838915086]
+  - [0.14022371938324296, -0.042979726838915086]
+  - [-1.421340779463272e-09, 0.0]
+  arclength: 1.0570467323373551
+  newton_iterations: 3
+- parameter: 13.437656064010254
+  piece: 10
+  frequency_hz: 13.437656064
+  initial_state: [-0.24308264982921904, -0.9198005395410747, 81.83119217338988, -60.537069018404786]
+  metrics:
+    stroke_amplitude_deg: 61.530082187454546
+    mean_lift_N: 0.04081951407369352
+    mean_lift_gf: 4.1624320306825995
+    mean_drag_N: 0.025007352179326092
+    lift_to_drag: 1.6323005243009914
+    lift_coefficient: 1.132813377311277
+    aero_power_W: 0.20496320055782152
+    damping_power_W: 0.003663624195817433
+    input_power_W: 0.20862689261123676
+    rotation_amplitude_deg: 69.88575035874771
+    alpha_midstroke_deg: 24.728769313966147
+    flip_phase_deg: -35.71998129762246
+    flip_duration: 0.1685
+    floquet_multipliers:
+    - [-7.64110283403468, 0.0]
+    - [0.1407605406031353, 0.04809800454358069]
+    - [0.1407605406031353, -0.04809800454358069]
+    - [1.3745797416171405e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.2525815324385487e-07, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-7.64110283403468, 0.0]
+  - [0.1407605406031353, 0.04809800454358069]
+  - [0.1407605406031353, -0.04809800454358069]
+  - [1.3745797416171405e-09, 0.0]
+  arclength: 1.0922556080685129
+  newton_iterations: 3
+- parameter: 13.48309309976285
+  piece: 10
+  frequency_hz: 13.4830930998
+  initial_state: [-0.2535772735614938, -0.9158942180461228, 81.34785623373376, -55.91805216766407]
+  metrics:
+    stroke_amplitude_deg: 61.170791790204646
+    mean_lift_N: 0.04077524418119222
+    mean_lift_gf: 4.157917757969564
+    mean_drag_N: 0.024925497419707704
+    lift_to_drag: 1.6358848730117093
+    lift_coefficient: 1.137213144924978
+    aero_power_W: 0.20367420455286822
+    damping_power_W: 0.003659240046100193
+    input_power_W: 0.20733373236953567
+    rotation_amplitude_deg: 69.87896415335737
+    alpha_midstroke_deg: 24.73820107388385
+    flip_phase_deg: -35.408736400515956
+    flip_duration: 0.173625
+    floquet_multipliers:
+    - [-7.777723360576868, 0.0]
+    - [0.14156489098862907, 0.05384977201755507]
+    - [0.14156489098862907, -0.05384977201755507]
+    - [-1.0717640601556366e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.3879582640504883e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-7.777723360576868, 0.0]
+  - [0.14156489098862907, 0.05384977201755507]
+  - [0.14156489098862907, -0.05384977201755507]
+  - [-1.0717640601556366e-09, 0.0]
+  arclength: 1.1380271465190177
+  newton_iterations: 3
+- parameter: 13.542109784002085
+  piece: 10
+  frequency_hz: 13.542109784
+  initial_state: [-0.26678203762554736, -0.9113778694977474, 80.68071673694195, -50.03113870636908]
+  metrics:
+    stroke_amplitude_deg: 60.69084586465333
+    mean_lift_N: 0.04066845213019898
+    mean_lift_gf: 4.147027999388066
+    mean_drag_N: 0.02481577120632036
+    lift_to_drag: 1.6388147598588867
+    lift_coefficient: 1.1422237155757677
+    aero_power_W: 0.20189587483370772
+    damping_power_W: 0.00365433050626863
+    input_power_W: 0.20555078466325036
+    rotation_amplitude_deg: 69.8704714641745
+    alpha_midstroke_deg: 24.599674881570884
+    flip_phase_deg: -35.04412080324693
+    flip_duration: 0.18050000000000002
+    floquet_multipliers:
+    - [-4.274756227703948, 0.0]
+    - [0.14161006427880407, 0.060239702502284914]
+    - [0.14161006427880407, -0.060239702502284914]
+    - [-1.2539708616365605e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.05914429172145853
+  verification: {status: not_periodic, energy_balance_error: 2.8183948553641874e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-6.58649384633312, 0.0]
+  - [0.14306567304864537, 0.061116501376634734]
+  - [0.14306567304864537, -0.061116501376634734]
+  - [4.793333856016098e-10, 0.0]
+  arclength: 1.1975301465046742
+  newton_iterations: 2
+- parameter: 13.63614537414483
+  piece: 10
+  frequency_hz: 13.6361453741
+  initial_state: [-0.286731151885325, -0.9049212603384257, 79.4811813472374, -40.39175107656659]
+  metrics:
+    stroke_amplitude_deg: 59.87354093185382
+    mean_lift_N: 0.04027015181870711
+    mean_lift_gf: 4.1064126708618245
+    mean_drag_N: 0.024625526959082013
+    lift_to_drag: 1.635301120078378
+    lift_coefficient: 1.1461532932706104
+    aero_power_W: 0.19874308182086803
+    damping_power_W: 0.0036530951769338867
+    input_power_W: 0.2023972794553742
+    rotation_amplitude_deg: 69.86899166866621
+    alpha_midstroke_deg: 24.60430690118124
+    flip_phase_deg: -34.72457811977053
+    flip_duration: 0.18050000000000002
+    floquet_multipliers:
+    - [-0.3706244244800072, 0.0]
+    - [0.14926530590638687, 0.07857846678953691]
+    - [0.14926530590638687, -0.07857846678953691]
+    - [-1.4607932415066075e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.016263721021283307
+  verification: {status: verified, energy_balance_error: 5.44699797965488e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-1.3081985700646028, 0.0]
+  - [0.15039423694017037, 0.07631781542013413]
+  - [0.15039423694017037, -0.07631781542013413]
+  - [-2.359674158097169e-08, 0.0]
+  arclength: 1.2927349464817244
+  newton_iterations: 4
+- parameter: 13.76179841814156
+  piece: 10
+  frequency_hz: 13.7617984181
+  initial_state: [-0.31373880813097493, -0.8956732076732723, 77.60746381482926, 19.979432530383573]
+  metrics:
+    stroke_amplitude_deg: 58.814944054897445
+    mean_lift_N: 0.04014253793022184
+    mean_lift_gf: 4.093399675752866
+    mean_drag_N: 0.024325826088717285
+    lift_to_drag: 1.6502024549472796
+    lift_coefficient: 1.1624964544131302
+    aero_power_W: 0.19449254115906542
+    damping_power_W: 0.003624703002623288
+    input_power_W: 0.19812065102511914
+    rotation_amplitude_deg: 69.7418073663533
+    alpha_midstroke_deg: 24.60670215332371
+    flip_phase_deg: -33.781405719509806
     flip_duration: 0.19875
     floquet_multipliers:
-    - [7.24276484000214, 0.0]
-    - [0.11148611605571118, 0.1271883799281233]
-    - [0.11148611605571118, -0.1271883799281233]
-    - [-3.702099679810091e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.1819676085069735e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [7.24276484000214, 0.0]
-  - [0.11148611605571118, 0.1271883799281233]
-  - [0.11148611605571118, -0.1271883799281233]
-  - [-3.702099679810091e-07, 0.0]
-  arclength: 1.9761650590929332
-  newton_iterations: 2
-- parameter: 14.125834312803052
-  piece: 11
-  frequency_hz: 14.1258343128
-  initial_state: [-0.3691286235675654, -1.145165380043882, 73.40749489524964, 255.38188515222478]
-  metrics:
-    stroke_amplitude_deg: 55.00188376576816
-    mean_lift_N: 0.0360028134600495
-    mean_lift_gf: 3.6712652598032456
-    mean_drag_N: 0.02280572916269245
-    lift_to_drag: 1.5786740780446504
-    lift_coefficient: 1.1315289444257441
-    aero_power_W: 0.17850743950855255
-    damping_power_W: 0.003679094637635339
-    input_power_W: 0.18215692897497884
-    rotation_amplitude_deg: 69.66278596230966
-    alpha_midstroke_deg: 24.617342956954065
-    flip_phase_deg: -36.7016332526044
-    flip_duration: 0.20700000000000002
-    floquet_multipliers:
-    - [5.420551091911878, 0.0]
-    - [0.11322468154262913, 0.1280694339789349]
-    - [0.11322468154262913, -0.1280694339789349]
-    - [-3.114219230729815e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00016252563861083398, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [5.420551091911878, 0.0]
-  - [0.11322468154262913, 0.1280694339789349]
-  - [0.11322468154262913, -0.1280694339789349]
-  - [-3.114219230729815e-07, 0.0]
-  arclength: 1.9920427624393446
-  newton_iterations: 3
-- parameter: 14.146347256520125
-  piece: 11
-  frequency_hz: 14.1463472565
-  initial_state: [-0.37185304633010874, -1.1486156046458724, 73.17027785957096, 254.86735036495799]
-  metrics:
-    stroke_amplitude_deg: 54.80843236174832
-    mean_lift_N: 0.035950708936771616
-    mean_lift_gf: 3.6659520770876513
-    mean_drag_N: 0.02275180878364283
-    lift_to_drag: 1.580125311294722
-    lift_coefficient: 1.1345839605954358
-    aero_power_W: 0.17766732206045088
-    damping_power_W: 0.0036737901941640526
-    input_power_W: 0.18128107282439893
-    rotation_amplitude_deg: 69.6529102798911
-    alpha_midstroke_deg: 24.571591566212234
-    flip_phase_deg: -36.51771345486617
-    flip_duration: 0.22762500000000002
-    floquet_multipliers:
-    - [3.675890764359873, 0.0]
-    - [0.11767351450369296, 0.12754648269584978]
-    - [0.11767351450369296, -0.12754648269584978]
-    - [-7.161672962989856e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0003311952498988585, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [3.675890764359873, 0.0]
-  - [0.11767351450369296, 0.12754648269584978]
-  - [0.11767351450369296, -0.12754648269584978]
-  - [-7.161672962989856e-07, 0.0]
-  arclength: 2.0126837767896792
-  newton_iterations: 3
-- parameter: 14.172287939961942
-  piece: 11
-  frequency_hz: 14.17228794
-  initial_state: [-0.37570355453171916, -1.16687409471988, 73.3924679964479, 243.64300220253807]
-  metrics:
-    stroke_amplitude_deg: 54.594027718034184
-    mean_lift_N: 0.03588122271367073
-    mean_lift_gf: 3.658866454260194
-    mean_drag_N: 0.02267770773472775
-    lift_to_drag: 1.5822244088066995
-    lift_coefficient: 1.1371286416876398
-    aero_power_W: 0.1766486627986871
-    damping_power_W: 0.003667869996532426
-    input_power_W: 0.18029156499991697
-    rotation_amplitude_deg: 69.6407209200231
-    alpha_midstroke_deg: 24.476405637410167
-    flip_phase_deg: -36.34911880245363
-    flip_duration: 0.24387500000000004
-    floquet_multipliers:
-    - [6.353118931323786, 0.0]
-    - [0.10984718750180733, 0.13251099499037533]
-    - [0.10984718750180733, -0.13251099499037533]
-    - [-1.0737172513334826e-06, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00013848565407132508, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [6.353118931323786, 0.0]
-  - [0.10984718750180733, 0.13251099499037533]
-  - [0.10984718750180733, -0.13251099499037533]
-  - [-1.0737172513334826e-06, 0.0]
-  arclength: 2.0395170954451145
-  newton_iterations: 5
-- parameter: 14.206959992564446
-  piece: 11
-  frequency_hz: 14.2069599926
-  initial_state: [-0.3800600920169963, -1.17166793224987, 73.04247348896301, 237.23655167472975]
-  metrics:
-    stroke_amplitude_deg: 54.26604292647
-    mean_lift_N: 0.03578108215599628
-    mean_lift_gf: 3.6486549592364645
-    mean_drag_N: 0.02258643550448767
-    lift_to_drag: 1.5841845495667957
-    lift_coefficient: 1.1421086461446581
-    aero_power_W: 0.17521870052558441
-    damping_power_W: 0.0036596007666166875
-    input_power_W: 0.17879500928768743
-    rotation_amplitude_deg: 69.63130162696837
-    alpha_midstroke_deg: 24.493742025920557
-    flip_phase_deg: -36.04668626602583
-    flip_duration: 0.243125
-    floquet_multipliers:
-    - [4.008275952171433, 0.0]
-    - [0.11289894568807254, 0.13304649876010788]
-    - [0.11289894568807254, -0.13304649876010788]
-    - [-1.9696758923430786e-06, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0004658519544001807, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [4.008275952171433, 0.0]
-  - [0.11289894568807254, 0.13304649876010788]
-  - [0.11289894568807254, -0.13304649876010788]
-  - [-1.9696758923430786e-06, 0.0]
-  arclength: 2.0744004096971804
-  newton_iterations: 5
-- parameter: 14.251499259103815
-  piece: 11
-  frequency_hz: 14.2514992591
-  initial_state: [-0.3859147535720512, -1.1876680192022055, 73.25505595049667, 202.32403183795645]
-  metrics:
-    stroke_amplitude_deg: 53.870575983792044
-    mean_lift_N: 0.0356410329566327
-    mean_lift_gf: 3.6343739153159027
-    mean_drag_N: 0.022463717661114154
-    lift_to_drag: 1.5866043855389598
-    lift_coefficient: 1.1471983304994209
-    aero_power_W: 0.17337913265063856
-    damping_power_W: 0.0036486537877451755
-    input_power_W: 0.17696601688681737
-    rotation_amplitude_deg: 69.60500877198969
-    alpha_midstroke_deg: 24.459856009168746
-    flip_phase_deg: -35.7185003603081
-    flip_duration: 0.2415
-    floquet_multipliers:
-    - [1.9767570558972865, 0.0]
-    - [0.12276817290685994, 0.1341251204061657]
-    - [0.12276817290685994, -0.1341251204061657]
-    - [-7.818394631219179e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.0003490475327015495, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.9767570558972865, 0.0]
-  - [0.12276817290685994, 0.1341251204061657]
-  - [0.12276817290685994, -0.1341251204061657]
-  - [-7.818394631219179e-07, 0.0]
-  arclength: 2.1197487182248658
-  newton_iterations: 4
-- parameter: 14.255117021512484
-  piece: 11
-  frequency_hz: 14.2551170215
-  initial_state: [-0.3863700624266679, -1.1886418473208373, 73.26025227681166, 199.61394378424097]
-  metrics:
-    stroke_amplitude_deg: 53.83798816140036
-    mean_lift_N: 0.0356291155424671
-    mean_lift_gf: 3.6331586772717595
-    mean_drag_N: 0.022454019080473276
-    lift_to_drag: 1.5867589412289804
-    lift_coefficient: 1.1476207545544028
-    aero_power_W: 0.17323250987824126
-    damping_power_W: 0.0036479241883414283
-    input_power_W: 0.176815044746473
-    rotation_amplitude_deg: 69.60365577240891
-    alpha_midstroke_deg: 24.59214437664653
-    flip_phase_deg: -35.69152936383487
-    flip_duration: 0.2415
-    floquet_multipliers:
-    - [1.7412864223740634, 0.0]
-    - [0.12620818365421146, 0.13238083876326853]
-    - [0.12620818365421146, -0.13238083876326853]
-    - [-1.313243691908935e-06, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00036981762611576507, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.7412864223740634, 0.0]
-  - [0.12620818365421146, 0.13238083876326853]
-  - [0.12620818365421146, -0.13238083876326853]
-  - [-1.313243691908935e-06, 0.0]
-  arclength: 2.1234332682927404
-  newton_iterations: 3
-- parameter: 14.256276782638675
-  piece: 11
-  frequency_hz: 14.2562767826
-  initial_state: [-0.38652052311051766, -1.1890643482477024, 73.26920392173, 198.44552899386844]
-  metrics:
-    stroke_amplitude_deg: 53.82772755553611
-    mean_lift_N: 0.035625365066023
-    mean_lift_gf: 3.6327762351081154
-    mean_drag_N: 0.022450868571092183
-    lift_to_drag: 1.586814557005351
-    lift_coefficient: 1.1477507001182954
-    aero_power_W: 0.1731864508959118
-    damping_power_W: 0.00364771650263583
-    input_power_W: 0.17676740664846038
-    rotation_amplitude_deg: 69.60348771727996
-    alpha_midstroke_deg: 24.62778835623991
-    flip_phase_deg: -35.68327002606987
-    flip_duration: 0.2415
-    floquet_multipliers:
-    - [1.5533446073828014, 0.0]
-    - [0.12981247050440425, 0.13065260528806782]
-    - [0.12981247050440425, -0.13065260528806782]
-    - [-1.5970926823113785e-06, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -0.00037767567762094477, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.5533446073828014, 0.0]
-  - [0.12981247050440425, 0.13065260528806782]
-  - [0.12981247050440425, -0.13065260528806782]
-  - [-1.5970926823113785e-06, 0.0]
-  arclength: 2.1246307470647996
-  newton_iterations: 3
-- parameter: 14.256983212714987
-  piece: 11
-  frequency_hz: 14.2569832127
-  initial_state: [-0.3873630687205779, -1.202164899598338, 74.36142052468976, 147.77543220785267]
-  metrics:
-    stroke_amplitude_deg: 53.85107384655823
-    mean_lift_N: 0.035623969096935194
-    mean_lift_gf: 3.6326338858769502
-    mean_drag_N: 0.02244388164879845
-    lift_to_drag: 1.5872463442099085
-    lift_coefficient: 1.1465971661522218
-    aero_power_W: 0.1732061618755605
-    damping_power_W: 0.003648125403656647
-    input_power_W: 0.17685505053476508
-    rotation_amplitude_deg: 69.59947020836765
-    alpha_midstroke_deg: 24.5622495253535
-    flip_phase_deg: -35.737809028587506
-    flip_duration: 0.241375
-    floquet_multipliers:
-    - [1.1244714991791325, 0.0]
-    - [0.14273308004082153, 0.1277601223528715]
-    - [0.14273308004082153, -0.1277601223528715]
-    - [2.0427456879530037e-07, 0.0]
-    stable: false
-    periodicity_residual: 0.03185421221549257
-  verification: {status: verified, energy_balance_error: 4.3157124753513455e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.0436488512524151, 0.0]
-  - [0.1468019796351153, 0.12243554740669843]
-  - [0.1468019796351153, -0.12243554740669843]
-  - [-1.9180478217175096e-06, 0.0]
-  arclength: 2.125409108266638
-  newton_iterations: 5
-- parameter: 14.351053211117724
-  piece: 12
-  frequency_hz: 14.3510532111
-  initial_state: [-0.3956797565415779, -1.1422817360819764, 69.68455512345518, 247.09422035016215]
-  metrics:
-    stroke_amplitude_deg: 52.979581913058645
-    mean_lift_N: 0.03507876770863537
-    mean_lift_gf: 3.5770388163782094
-    mean_drag_N: 0.02222273871871007
-    lift_to_drag: 1.5785078586691648
-    lift_coefficient: 1.1512570340852761
-    aero_power_W: 0.16914266520847976
-    damping_power_W: 0.0036390817215725055
-    input_power_W: 0.17278248298602752
-    rotation_amplitude_deg: 69.62171397613885
-    alpha_midstroke_deg: 24.667138472974077
-    flip_phase_deg: -35.323800519604816
-    flip_duration: 0.20925000000000002
-    floquet_multipliers:
-    - [0.6172125182839545, 0.0]
-    - [0.13902423400745487, 0.14889917382577506]
-    - [0.13902423400745487, -0.14889917382577506]
-    - [3.974414160554399e-07, 0.0]
+    - [0.8993593135263394, 0.0]
+    - [0.1461841391205726, 0.08868762832293697]
+    - [0.1461841391205726, -0.08868762832293697]
+    - [7.346718005807846e-08, 0.0]
     stable: true
-    periodicity_residual: 0.0006825925672972304
-  verification: {status: verified, energy_balance_error: 4.260015034740837e-06, intervals: 600}
+    periodicity_residual: 0.007061978986377214
+  verification: {status: verified, energy_balance_error: 1.719590266236023e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.6505009099758079, 0.0]
-  - [0.13811600670849766, 0.15024633177767863]
-  - [0.13811600670849766, -0.15024633177767863]
-  - [9.63676381342029e-07, 0.0]
-  arclength: 0.0
-  newton_iterations: 6
-- parameter: 14.369547899998695
-  piece: 12
-  frequency_hz: 14.3695479
-  initial_state: [-0.39855997542038984, -1.1773059276988092, 70.68655817677562, 219.75446288361525]
+  - [0.8865511128064384, 0.0]
+  - [0.14666698234667733, 0.08875980301811089]
+  - [0.14666698234667733, -0.08875980301811089]
+  - [9.788047183846835e-08, 0.0]
+  arclength: 1.4165011864518897
+  newton_iterations: 7
+- parameter: 13.835011240416494
+  piece: 10
+  frequency_hz: 13.8350112404
+  initial_state: [-0.3278912053143749, -0.903256271665362, 76.59821835361414, 43.746743095983724]
   metrics:
-    stroke_amplitude_deg: 52.82291408545623
-    mean_lift_N: 0.03510818811637549
-    mean_lift_gf: 3.5800388630547118
-    mean_drag_N: 0.022156903844514086
-    lift_to_drag: 1.584525905006717
-    lift_coefficient: 1.1560857989904947
-    aero_power_W: 0.16841967730793966
-    damping_power_W: 0.003629180935131626
-    input_power_W: 0.17205077709438915
-    rotation_amplitude_deg: 69.59136717081908
-    alpha_midstroke_deg: 24.494131425207428
-    flip_phase_deg: -35.0646133330384
+    stroke_amplitude_deg: 58.17440584165666
+    mean_lift_N: 0.03989886237062205
+    mean_lift_gf: 4.068551683869828
+    mean_drag_N: 0.024153776908062665
+    lift_to_drag: 1.6518684644016723
+    lift_coefficient: 1.1685576387284649
+    aero_power_W: 0.19179162235678654
+    damping_power_W: 0.0036171932887177245
+    input_power_W: 0.1954130993100157
+    rotation_amplitude_deg: 69.70255275639748
+    alpha_midstroke_deg: 24.597330514951075
+    flip_phase_deg: -33.3556266448883
+    flip_duration: 0.202
+    floquet_multipliers:
+    - [0.6195664452846501, 0.0]
+    - [0.14814636612951, 0.09521831594709952]
+    - [0.14814636612951, -0.09521831594709952]
+    - [1.5318182583867565e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.192107144581165e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6195664452846501, 0.0]
+  - [0.14814636612951, 0.09521831594709952]
+  - [0.14814636612951, -0.09521831594709952]
+  - [1.5318182583867565e-07, 0.0]
+  arclength: 1.4907609304339888
+  newton_iterations: 4
+- parameter: 13.929842168025317
+  piece: 10
+  frequency_hz: 13.929842168
+  initial_state: [-0.3449420933995318, -0.9186579692274452, 75.29314105034861, 71.24785586207004]
+  metrics:
+    stroke_amplitude_deg: 57.329551904245015
+    mean_lift_N: 0.039506512390606686
+    mean_lift_gf: 4.028543120291505
+    mean_drag_N: 0.023921069089908806
+    lift_to_drag: 1.6515362353630199
+    lift_coefficient: 1.1752541065635416
+    aero_power_W: 0.18813286334963014
+    damping_power_W: 0.003610287943449387
+    input_power_W: 0.19174737401294922
+    rotation_amplitude_deg: 69.66086803337808
+    alpha_midstroke_deg: 24.678914497409703
+    flip_phase_deg: -32.870902424940155
+    flip_duration: 0.20137500000000003
+    floquet_multipliers:
+    - [0.29296000264636596, 0.0]
+    - [0.15144934958304557, 0.10368027528152719]
+    - [0.15144934958304557, -0.10368027528152719]
+    - [3.336257481041655e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.2022308735291493e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.29296000264636596, 0.0]
+  - [0.15144934958304557, 0.10368027528152719]
+  - [0.15144934958304557, -0.10368027528152719]
+  - [3.336257481041655e-07, 0.0]
+  arclength: 1.5872985976107177
+  newton_iterations: 6
+- parameter: 14.02463501578277
+  piece: 10
+  frequency_hz: 14.0246350158
+  initial_state: [-0.3607828322306556, -0.9447128317574314, 73.95018484690453, 103.88338617495708]
+  metrics:
+    stroke_amplitude_deg: 56.45156102509401
+    mean_lift_N: 0.038938490330894755
+    mean_lift_gf: 3.9706209899297678
+    mean_drag_N: 0.02364113401748343
+    lift_to_drag: 1.6470652508504207
+    lift_coefficient: 1.1785733966866878
+    aero_power_W: 0.18421238338381687
+    damping_power_W: 0.0036121511145594406
+    input_power_W: 0.1878286985855887
+    rotation_amplitude_deg: 69.62840674973285
+    alpha_midstroke_deg: 24.67751898038617
+    flip_phase_deg: -32.61989530294609
+    flip_duration: 0.197
+    floquet_multipliers:
+    - [0.1625410604494293, 0.11215363557332816]
+    - [0.1625410604494293, -0.11215363557332816]
+    - [0.035881473239381054, 0.0]
+    - [2.7413207002757122e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.2169600512310763e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1625410604494293, 0.11215363557332816]
+  - [0.1625410604494293, -0.11215363557332816]
+  - [0.035881473239381054, 0.0]
+  - [2.7413207002757122e-06, 0.0]
+  arclength: 1.6838362647874465
+  newton_iterations: 3
+- parameter: 14.084970735452611
+  piece: 10
+  frequency_hz: 14.0849707355
+  initial_state: [-0.3701551728157241, -0.9763577244772204, 73.12212399100692, 135.00385913375308]
+  metrics:
+    stroke_amplitude_deg: 55.860043818774365
+    mean_lift_N: 0.038354148600288136
+    mean_lift_gf: 3.9110347162678525
+    mean_drag_N: 0.02338352059343
+    lift_to_drag: 1.6402213023074201
+    lift_coefficient: 1.1754670930861477
+    aero_power_W: 0.18151988463102
+    damping_power_W: 0.003626638123075628
+    input_power_W: 0.1851506760932308
+    rotation_amplitude_deg: 69.61671841477144
+    alpha_midstroke_deg: 24.64588061669192
+    flip_phase_deg: -32.84165014911167
+    flip_duration: 0.19075
+    floquet_multipliers:
+    - [0.2274698290865222, 0.07579047604877598]
+    - [0.2274698290865222, -0.07579047604877598]
+    - [0.04125694562774477, 0.0]
+    - [1.9276092042919667e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.2432211552240754e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.2274698290865222, 0.07579047604877598]
+  - [0.2274698290865222, -0.07579047604877598]
+  - [0.04125694562774477, 0.0]
+  - [1.9276092042919667e-06, 0.0]
+  arclength: 1.7465857484523204
+  newton_iterations: 4
+- parameter: 14.094001153999939
+  piece: 10
+  frequency_hz: 14.094001154
+  initial_state: [-0.37146792581385163, -0.985530954535997, 73.01307792238637, 143.13085831382747]
+  metrics:
+    stroke_amplitude_deg: 55.76243498122183
+    mean_lift_N: 0.03819725058192909
+    mean_lift_gf: 3.89503557095737
+    mean_drag_N: 0.023320169145487644
+    lift_to_drag: 1.6379491222223874
+    lift_coefficient: 1.1732555295992328
+    aero_power_W: 0.18107551187966536
+    damping_power_W: 0.0036329695612522897
+    input_power_W: 0.18471263977638663
+    rotation_amplitude_deg: 69.61667047947624
+    alpha_midstroke_deg: 24.6354935603267
+    flip_phase_deg: -33.00410716130342
+    flip_duration: 0.18875000000000003
+    floquet_multipliers:
+    - [0.41506067518754963, 0.0]
+    - [0.13983569154822642, 0.0]
+    - [0.11057370819449948, 0.0]
+    - [1.6079910520483437e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.251245758825712e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.41506067518754963, 0.0]
+  - [0.13983569154822642, 0.0]
+  - [0.11057370819449948, 0.0]
+  - [1.6079910520483437e-07, 0.0]
+  arclength: 1.7567825395478625
+  newton_iterations: 3
+- parameter: 14.098940326955697
+  piece: 10
+  frequency_hz: 14.098940327
+  initial_state: [-0.37213299649533016, -0.994189121872145, 72.9632661855558, 150.58621058684167]
+  metrics:
+    stroke_amplitude_deg: 55.70019829482136
+    mean_lift_N: 0.03805042852134763
+    mean_lift_gf: 3.8800638873975952
+    mean_drag_N: 0.0232647689666248
+    lift_to_drag: 1.6355386368089044
+    lift_coefficient: 1.170538481999117
+    aero_power_W: 0.18079559652313618
+    damping_power_W: 0.0036399809012976577
+    input_power_W: 0.18443974350935624
+    rotation_amplitude_deg: 69.62085061148814
+    alpha_midstroke_deg: 24.725910538457438
+    flip_phase_deg: -33.20585598970283
+    flip_duration: 0.187
+    floquet_multipliers:
+    - [0.6973685035710142, 0.0]
+    - [0.12234057820366556, 0.06008829290043257]
+    - [0.12234057820366556, -0.06008829290043257]
+    - [3.294773251247647e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.000132839238827558
+  verification: {status: verified, energy_balance_error: 2.258778310541171e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.7021352031071834, 0.0]
+  - [0.12279061316060011, 0.060185581369242465]
+  - [0.12279061316060011, -0.060185581369242465]
+  - [3.7307988466604176e-07, 0.0]
+  arclength: 1.7634104537599649
+  newton_iterations: 3
+- parameter: 14.099963908670725
+  piece: 10
+  frequency_hz: 14.0999639087
+  initial_state: [-0.3721738268237245, -1.002577786666858, 72.97110270379098, 157.64471579369328]
+  metrics:
+    stroke_amplitude_deg: 55.671117383807655
+    mean_lift_N: 0.03790804950941497
+    mean_lift_gf: 3.865545268712044
+    mean_drag_N: 0.023216447338254013
+    lift_to_drag: 1.6328100917901176
+    lift_coefficient: 1.1672076678104073
+    aero_power_W: 0.18067187296058748
+    damping_power_W: 0.003647856011267948
+    input_power_W: 0.18432390508730478
+    rotation_amplitude_deg: 69.62605653438794
+    alpha_midstroke_deg: 24.756623789339862
+    flip_phase_deg: -33.45477084901242
+    flip_duration: 0.18500000000000003
+    floquet_multipliers:
+    - [1.1175582258177348, 0.0]
+    - [0.12441684708489292, 0.07496168433357332]
+    - [0.12441684708489292, -0.07496168433357332]
+    - [1.8613147135262744e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.00032050575765151846
+  verification: {status: verified, energy_balance_error: 2.2656396344124534e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1229041131423905, 0.0]
+  - [0.12476964290246847, 0.07495855756436756]
+  - [0.12476964290246847, -0.07495855756436756]
+  - [2.478995450932758e-07, 0.0]
+  arclength: 1.7677185979978314
+  newton_iterations: 3
+- parameter: 14.09623363971826
+  piece: 10
+  frequency_hz: 14.0962336397
+  initial_state: [-0.3714298028579469, -1.0125033370180065, 73.05242577201777, 165.86588138685602]
+  metrics:
+    stroke_amplitude_deg: 55.67726758639153
+    mean_lift_N: 0.03774184043417801
+    mean_lift_gf: 3.848596659835725
+    mean_drag_N: 0.023170028115847563
+    lift_to_drag: 1.6289078392772338
+    lift_coefficient: 1.162448279677898
+    aero_power_W: 0.18071823734752263
+    damping_power_W: 0.003658297997579269
+    input_power_W: 0.18438017942198287
+    rotation_amplitude_deg: 69.63429312477643
+    alpha_midstroke_deg: 24.678911409072484
+    flip_phase_deg: -33.8122806465204
+    flip_duration: 0.18250000000000002
+    floquet_multipliers:
+    - [1.939115615278074, 0.0]
+    - [0.12552623570005655, 0.08351211486123301]
+    - [0.12552623570005655, -0.08351211486123301]
+    - [-5.2877360539634586e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.976392957420675e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.939115615278074, 0.0]
+  - [0.12552623570005655, 0.08351211486123301]
+  - [0.12552623570005655, -0.08351211486123301]
+  - [-5.2877360539634586e-08, 0.0]
+  arclength: 1.7733191855070578
+  newton_iterations: 5
+- parameter: 14.089736372877496
+  piece: 10
+  frequency_hz: 14.0897363729
+  initial_state: [-0.3702863113619905, -1.0181625957792304, 73.16048017242565, 170.50794867947732]
+  metrics:
+    stroke_amplitude_deg: 55.71551571688972
+    mean_lift_N: 0.037637787705651723
+    mean_lift_gf: 3.83798623440744
+    mean_drag_N: 0.023149305508502898
+    lift_to_drag: 1.62587113863209
+    lift_coefficient: 1.1587202991822918
+    aero_power_W: 0.1809106070065724
+    damping_power_W: 0.0036658268698034754
+    input_power_W: 0.18458015976222203
+    rotation_amplitude_deg: 69.64244163785114
+    alpha_midstroke_deg: 24.77799281526868
+    flip_phase_deg: -34.092462197639804
+    flip_duration: 0.18100000000000002
+    floquet_multipliers:
+    - [2.765596722031413, 0.0]
+    - [0.128940745182823, 0.0848458835638381]
+    - [0.128940745182823, -0.0848458835638381]
+    - [8.263777839750832e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.018573313048986e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.765596722031413, 0.0]
+  - [0.128940745182823, 0.0848458835638381]
+  - [0.128940745182823, -0.0848458835638381]
+  - [8.263777839750832e-08, 0.0]
+  arclength: 1.780599949269052
+  newton_iterations: 3
+- parameter: 14.080814069489834
+  piece: 10
+  frequency_hz: 14.0808140695
+  initial_state: [-0.3687438025621154, -1.0229506027459687, 73.29844059931635, 174.44827448239442]
+  metrics:
+    stroke_amplitude_deg: 55.77462417108716
+    mean_lift_N: 0.03754261494435761
+    mean_lift_gf: 3.8282813136348914
+    mean_drag_N: 0.023137659996673433
+    lift_to_drag: 1.6225761356055546
+    lift_coefficient: 1.1548039413413325
+    aero_power_W: 0.1812017365033223
+    damping_power_W: 0.0036733151502684577
+    input_power_W: 0.18487884834648144
+    rotation_amplitude_deg: 69.65205746149253
+    alpha_midstroke_deg: 24.673480790785216
+    flip_phase_deg: -34.387231794710594
+    flip_duration: 0.1795
+    floquet_multipliers:
+    - [3.8674851891494284, 0.0]
+    - [0.1288853991217908, 0.08569555410832067]
+    - [0.1288853991217908, -0.08569555410832067]
+    - [-2.936368536208278e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.0536112836247224e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.8674851891494284, 0.0]
+  - [0.1288853991217908, 0.08569555410832067]
+  - [0.1288853991217908, -0.08569555410832067]
+  - [-2.936368536208278e-08, 0.0]
+  arclength: 1.7900649421596448
+  newton_iterations: 3
+- parameter: 14.068938344090785
+  piece: 10
+  frequency_hz: 14.0689383441
+  initial_state: [-0.36669869441539005, -1.0270987720625657, 73.47246053534872, 177.90801216371392]
+  metrics:
+    stroke_amplitude_deg: 55.8576561169783
+    mean_lift_N: 0.037449595443283835
+    mean_lift_gf: 3.818795964298087
+    mean_drag_N: 0.023134955379309926
+    lift_to_drag: 1.6187450906767598
+    lift_coefficient: 1.1504602900054817
+    aero_power_W: 0.18160654148023045
+    damping_power_W: 0.003681187060613697
+    input_power_W: 0.1852915889198252
+    rotation_amplitude_deg: 69.66123614118236
+    alpha_midstroke_deg: 24.66101269834916
+    flip_phase_deg: -34.714206949884904
+    flip_duration: 0.17800000000000002
+    floquet_multipliers:
+    - [5.365473198949412, 0.0]
+    - [0.1307264911612151, 0.0860017134675374]
+    - [0.1307264911612151, -0.0860017134675374]
+    - [5.0650308573506394e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.0834075650998186e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [5.365473198949412, 0.0]
+  - [0.1307264911612151, 0.0860017134675374]
+  - [0.1307264911612151, -0.0860017134675374]
+  - [5.0650308573506394e-08, 0.0]
+  arclength: 1.8023694329174154
+  newton_iterations: 3
+- parameter: 14.053310784036242
+  piece: 10
+  frequency_hz: 14.053310784
+  initial_state: [-0.36399926470123, -1.0306600117316, 73.69281374720303, 180.94645221466524]
+  metrics:
+    stroke_amplitude_deg: 55.970603850922075
+    mean_lift_N: 0.03735443652952599
+    mean_lift_gf: 3.8090924555812626
+    mean_drag_N: 0.0231424664739068
+    lift_to_drag: 1.614107838144358
+    lift_coefficient: 1.1454535295256796
+    aero_power_W: 0.18215308536927638
+    damping_power_W: 0.003689754512524696
+    input_power_W: 0.18584675743587892
+    rotation_amplitude_deg: 69.67296553019632
+    alpha_midstroke_deg: 24.738683779296437
+    flip_phase_deg: -35.08968025023982
+    flip_duration: 0.17650000000000002
+    floquet_multipliers:
+    - [7.65577709386392, 0.0]
+    - [0.13096750130021884, 0.08546431909818207]
+    - [0.13096750130021884, -0.08546431909818207]
+    - [4.124582920382596e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.107948576500628e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [7.65577709386392, 0.0]
+  - [0.13096750130021884, 0.08546431909818207]
+  - [0.13096750130021884, -0.08546431909818207]
+  - [4.124582920382596e-08, 0.0]
+  arclength: 1.818365270902517
+  newton_iterations: 2
+- parameter: 14.028106463380196
+  piece: 10
+  frequency_hz: 14.0281064634
+  initial_state: [-0.3595965167827644, -1.0337434357718915, 74.03144334272775, 183.7647703482543]
+  metrics:
+    stroke_amplitude_deg: 56.156473143851144
+    mean_lift_N: 0.03723527089956415
+    mean_lift_gf: 3.7969409430910814
+    mean_drag_N: 0.02317054735221646
+    lift_to_drag: 1.607008687949803
+    lift_coefficient: 1.1383330194773271
+    aero_power_W: 0.18304615761644225
+    damping_power_W: 0.0037011386918870564
+    input_power_W: 0.1867512703708714
+    rotation_amplitude_deg: 69.69140058707008
+    alpha_midstroke_deg: 24.741386117513276
+    flip_phase_deg: -35.62188623710072
+    flip_duration: 0.17425000000000002
+    floquet_multipliers:
+    - [12.320598874098987, 0.0]
+    - [0.13253207397975347, 0.08334816748352065]
+    - [0.13253207397975347, -0.08334816748352065]
+    - [2.0347378446427985e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.1279975949786735e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [12.320598874098987, 0.0]
+  - [0.13253207397975347, 0.08334816748352065]
+  - [0.13253207397975347, -0.08334816748352065]
+  - [2.0347378446427985e-08, 0.0]
+  arclength: 1.8439586116786797
+  newton_iterations: 3
+- parameter: 13.995178033975973
+  piece: 10
+  frequency_hz: 13.995178034
+  initial_state: [-0.3537333839755502, -1.0347506766148309, 74.44772727591679, 185.10918136229117]
+  metrics:
+    stroke_amplitude_deg: 56.40120120106551
+    mean_lift_N: 0.037112946293548006
+    mean_lift_gf: 3.784467304691001
+    mean_drag_N: 0.023223444896925786
+    lift_to_drag: 1.5980810107315668
+    lift_coefficient: 1.1300676490149588
+    aero_power_W: 0.18421210037232372
+    damping_power_W: 0.0037133625464602633
+    input_power_W: 0.18792947287194514
+    rotation_amplitude_deg: 69.71308242876574
+    alpha_midstroke_deg: 24.54593739845343
+    flip_phase_deg: -36.236830351289676
+    flip_duration: 0.17225
+    floquet_multipliers:
+    - [20.88047552765062, 0.0]
+    - [0.13250008210429082, 0.08024849168816575]
+    - [0.13250008210429082, -0.08024849168816575]
+    - [-1.0804715837138224e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.1337542748779926e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [20.88047552765062, 0.0]
+  - [0.13250008210429082, 0.08024849168816575]
+  - [0.13250008210429082, -0.08024849168816575]
+  - [-1.0804715837138224e-08, 0.0]
+  arclength: 1.8772299546876912
+  newton_iterations: 2
+- parameter: 13.942326916640074
+  piece: 10
+  frequency_hz: 13.9423269166
+  initial_state: [-0.34402989252605065, -1.0310073700223144, 75.06701360047029, 183.0506955993376]
+  metrics:
+    stroke_amplitude_deg: 56.797594778135036
+    mean_lift_N: 0.03697150666639594
+    mean_lift_gf: 3.7700444765945496
+    mean_drag_N: 0.023334500343931138
+    lift_to_drag: 1.5844138987964886
+    lift_coefficient: 1.1185343020591518
+    aero_power_W: 0.18608377544044385
+    damping_power_W: 0.003728891404534831
+    input_power_W: 0.18981144224921348
+    rotation_amplitude_deg: 69.74217008863044
+    alpha_midstroke_deg: 24.622211120120834
+    flip_phase_deg: -37.08888968540753
+    flip_duration: 0.16925
+    floquet_multipliers:
+    - [41.873084887700365, 0.0]
+    - [0.13350840319187102, 0.07565329353680796]
+    - [0.13350840319187102, -0.07565329353680796]
+    - [2.892924321380537e-10, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -6.451643540001934e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [41.873084887700365, 0.0]
+  - [0.13350840319187102, 0.07565329353680796]
+  - [0.13350840319187102, -0.07565329353680796]
+  - [2.892924321380537e-10, 0.0]
+  arclength: 1.9304641035021095
+  newton_iterations: 4
+- parameter: 13.873420897023948
+  piece: 10
+  frequency_hz: 13.873420897
+  initial_state: [-0.3308531811123607, -1.0231458737151358, 75.81310772835612, 177.8933910254759]
+  metrics:
+    stroke_amplitude_deg: 57.3081137143457
+    mean_lift_N: 0.036790920313769945
+    mean_lift_gf: 3.751629793433022
+    mean_drag_N: 0.023497438548831684
+    lift_to_drag: 1.565741739777812
+    lift_coefficient: 1.1042155796082294
+    aero_power_W: 0.1884446581148672
+    damping_power_W: 0.0037457262049175395
+    input_power_W: 0.19218925680969046
+    rotation_amplitude_deg: 69.77899270645217
+    alpha_midstroke_deg: 24.65092031889546
+    flip_phase_deg: -38.125177187709134
+    flip_duration: 0.16599999999999998
+    floquet_multipliers:
+    - [92.13796977925175, 0.0]
+    - [0.1342177517193452, 0.06757926530855837]
+    - [0.1342177517193452, -0.06757926530855837]
+    - [6.07624343634383e-11, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.866665561779532e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [92.13796977925175, 0.0]
+  - [0.1342177517193452, 0.06757926530855837]
+  - [0.1342177517193452, -0.06757926530855837]
+  - [6.07624343634383e-11, 0.0]
+  arclength: 1.9996684969608531
+  newton_iterations: 6
+- parameter: 13.838966196951036
+  piece: 10
+  frequency_hz: 13.838966197
+  initial_state: [-0.3240117968443707, -1.018066384007482, 76.15931653744263, 174.28944893340608]
+  metrics:
+    stroke_amplitude_deg: 57.55888409421523
+    mean_lift_N: 0.03670170178304315
+    mean_lift_gf: 3.7425320352050035
+    mean_drag_N: 0.0235835707749936
+    lift_to_drag: 1.5562402374605255
+    lift_coefficient: 1.0974045209065415
+    aero_power_W: 0.18958718905994693
+    damping_power_W: 0.003752839121783725
+    input_power_W: 0.19333895429343256
+    rotation_amplitude_deg: 69.79732272161435
+    alpha_midstroke_deg: 24.54583642142741
+    flip_phase_deg: -38.61348466569466
+    flip_duration: 0.16475
+    floquet_multipliers:
+    - [81.50100344543733, 0.0]
+    - [0.13439752161344015, 0.06196688727246426]
+    - [0.13439752161344015, -0.06196688727246426]
+    - [6.70982213783543e-11, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.55443315606979e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [81.50100344543733, 0.0]
+  - [0.13439752161344015, 0.06196688727246426]
+  - [0.13439752161344015, -0.06196688727246426]
+  - [6.70982213783543e-11, 0.0]
+  arclength: 2.034270693690225
+  newton_iterations: 2
+- parameter: 13.825184504216203
+  piece: 10
+  frequency_hz: 13.8251845042
+  initial_state: [-0.32120327210300625, -1.0161503080918282, 76.29535753962557, 172.90928005033487]
+  metrics:
+    stroke_amplitude_deg: 57.657705788495115
+    mean_lift_N: 0.036661205449318265
+    mean_lift_gf: 3.7384025583984606
+    mean_drag_N: 0.023619533287481318
+    lift_to_drag: 1.552156217614563
+    lift_coefficient: 1.0946183509921514
+    aero_power_W: 0.1900372375273642
+    damping_power_W: 0.0037554316401376534
+    input_power_W: 0.19379161720545277
+    rotation_amplitude_deg: 69.8023004569068
+    alpha_midstroke_deg: 24.701695838997935
+    flip_phase_deg: -38.8133180416648
+    flip_duration: 0.16437500000000002
+    floquet_multipliers:
+    - [44.755437924914474, 0.0]
+    - [0.13457283296225236, 0.056409541868047364]
+    - [0.13457283296225236, -0.056409541868047364]
+    - [8.171702399559235e-11, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.42831554978209e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [44.755437924914474, 0.0]
+  - [0.13457283296225236, 0.056409541868047364]
+  - [0.13457283296225236, -0.056409541868047364]
+  - [8.171702399559235e-11, 0.0]
+  arclength: 2.048111572381974
+  newton_iterations: 3
+- parameter: 13.816227141803765
+  piece: 10
+  frequency_hz: 13.8162271418
+  initial_state: [-0.31932455294515955, -1.015216404895931, 76.38248445918408, 172.25909094437688]
+  metrics:
+    stroke_amplitude_deg: 57.71935683835887
+    mean_lift_N: 0.03662792534328727
+    mean_lift_gf: 3.735008932029518
+    mean_drag_N: 0.023643099911917726
+    lift_to_drag: 1.5492014786446981
+    lift_coefficient: 1.0927051656388662
+    aero_power_W: 0.19032168931832452
+    damping_power_W: 0.003756947713405206
+    input_power_W: 0.19407759959781068
+    rotation_amplitude_deg: 69.80805681425672
+    alpha_midstroke_deg: 24.629295133125925
+    flip_phase_deg: -38.95334370394008
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [15.270116598872722, 0.0]
+    - [0.13530071593990667, 0.04284133090606517]
+    - [0.13530071593990667, -0.04284133090606517]
+    - [3.1444586234994515e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.345459348210829e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [15.270116598872722, 0.0]
+  - [0.13530071593990667, 0.04284133090606517]
+  - [0.13530071593990667, -0.04284133090606517]
+  - [3.1444586234994515e-09, 0.0]
+  arclength: 2.0571081435316105
+  newton_iterations: 3
+- parameter: 13.813318228934653
+  piece: 10
+  frequency_hz: 13.8133182289
+  initial_state: [-0.3186818921983863, -1.015169125815815, 76.41056593544602, 172.2563499725436]
+  metrics:
+    stroke_amplitude_deg: 57.737618043933004
+    mean_lift_N: 0.03661202861789622
+    mean_lift_gf: 3.7333879171680664
+    mean_drag_N: 0.02365081678551876
+    lift_to_drag: 1.5480238568468183
+    lift_coefficient: 1.0919999128891063
+    aero_power_W: 0.19040936623816745
+    damping_power_W: 0.0037573460593444785
+    input_power_W: 0.19416567967118378
+    rotation_amplitude_deg: 69.80948227027136
+    alpha_midstroke_deg: 24.63167590777345
+    flip_phase_deg: -39.007100216664966
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [6.657466608911157, 0.0]
+    - [0.13639776872067422, 0.015468664697990043]
+    - [0.13639776872067422, -0.015468664697990043]
+    - [1.4566289567489414e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.318274217662318e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [6.657466608911157, 0.0]
+  - [0.13639776872067422, 0.015468664697990043]
+  - [0.13639776872067422, -0.015468664697990043]
+  - [1.4566289567489414e-08, 0.0]
+  arclength: 2.0600320291552423
+  newton_iterations: 3
+- parameter: 13.81237540132965
+  piece: 10
+  frequency_hz: 13.8123754013
+  initial_state: [-0.31845849574084373, -1.0152832744727764, 76.41965988085312, 172.36118105993697]
+  metrics:
+    stroke_amplitude_deg: 57.7426727149481
+    mean_lift_N: 0.03660438948907518
+    mean_lift_gf: 3.7326089428168823
+    mean_drag_N: 0.023653396088520073
+    lift_to_drag: 1.547532090194893
+    lift_coefficient: 1.0917299586896971
+    aero_power_W: 0.19043563005651276
+    damping_power_W: 0.0037574307774543743
+    input_power_W: 0.19419202979566172
+    rotation_amplitude_deg: 69.8097921988901
+    alpha_midstroke_deg: 24.64557357229337
+    flip_phase_deg: -39.02870354999307
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [3.951774122457073, 0.0]
+    - [0.17263656251572376, 0.0]
+    - [0.10264557041782718, 0.0]
+    - [3.06069745753399e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.309374985684711e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.951774122457073, 0.0]
+  - [0.17263656251572376, 0.0]
+  - [0.10264557041782718, 0.0]
+  - [3.06069745753399e-08, 0.0]
+  arclength: 2.060982291982923
+  newton_iterations: 3
+- parameter: 13.811768596077828
+  piece: 10
+  frequency_hz: 13.8117685961
+  initial_state: [-0.31829535175471185, -1.0155266353019168, 76.42552707103965, 172.5673415697169]
+  metrics:
+    stroke_amplitude_deg: 57.744809323570806
+    mean_lift_N: 0.03659622519602901
+    mean_lift_gf: 3.731776416618214
+    mean_drag_N: 0.023655119740523915
+    lift_to_drag: 1.5470741893280509
+    lift_coefficient: 1.0915015889056092
+    aero_power_W: 0.19044975184657184
+    damping_power_W: 0.003757429814835561
+    input_power_W: 0.19420615168003033
+    rotation_amplitude_deg: 69.80969277965143
+    alpha_midstroke_deg: 24.67173451920058
+    flip_phase_deg: -39.04807074557749
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [1.9801596547533968, 0.0]
+    - [0.20675438419547412, 0.0]
+    - [0.07638544392299766, 0.0]
+    - [8.308792895948021e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.303546608388466e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.9801596547533968, 0.0]
+  - [0.20675438419547412, 0.0]
+  - [0.07638544392299766, 0.0]
+  - [8.308792895948021e-08, 0.0]
+  arclength: 2.061599962820915
+  newton_iterations: 3
+- parameter: 13.811675319510995
+  piece: 10
+  frequency_hz: 13.8116753195
+  initial_state: [-0.31826291740675655, -1.0156289449581664, 76.4264371099662, 172.651985296325]
+  metrics:
+    stroke_amplitude_deg: 57.74471301774063
+    mean_lift_N: 0.03659373154215023
+    mean_lift_gf: 3.7315221346892398
+    mean_drag_N: 0.023655404649868483
+    lift_to_drag: 1.5469501403077321
+    lift_coefficient: 1.0914455968291275
+    aero_power_W: 0.19045086507051046
+    damping_power_W: 0.003757408677121652
+    input_power_W: 0.19420724394153213
+    rotation_amplitude_deg: 69.80953821863667
+    alpha_midstroke_deg: 24.68232932072267
+    flip_phase_deg: -39.05313404772967
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [1.5371836887815047, 0.0]
+    - [0.2206419733874155, 0.0]
+    - [0.06775123182330799, 0.0]
+    - [1.1785101254526326e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.30261425411048e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.5371836887815047, 0.0]
+  - [0.2206419733874155, 0.0]
+  - [0.06775123182330799, 0.0]
+  - [1.1785101254526326e-07, 0.0]
+  arclength: 2.0617003343320888
+  newton_iterations: 3
+- parameter: 13.811625577763648
+  piece: 10
+  frequency_hz: 13.8116255778
+  initial_state: [-0.31823655914003385, -1.0157636368243856, 76.42693296539119, 172.76248659567264]
+  metrics:
+    stroke_amplitude_deg: 57.74413761280334
+    mean_lift_N: 0.03659087260497061
+    mean_lift_gf: 3.7312306042298453
+    mean_drag_N: 0.023655580724351997
+    lift_to_drag: 1.546817769191458
+    lift_coefficient: 1.0913899375334282
+    aero_power_W: 0.19045015307345836
+    damping_power_W: 0.0037573716199583713
+    input_power_W: 0.19420649499640658
+    rotation_amplitude_deg: 69.80926850344937
+    alpha_midstroke_deg: 24.69609312822269
+    flip_phase_deg: -39.0584091901702
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [5.855953911206651, 0.0]
+    - [0.15435270184524422, 0.0]
+    - [0.11734849631927304, 0.0]
+    - [3.425365103802427e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.028927140911076395
+  verification: {status: verified, energy_balance_error: -5.302072982554762e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1088686478879322, 0.0]
+  - [0.24207586188199232, 0.0]
+  - [0.056996577310672404, 0.0]
+  - [1.8487817644312174e-07, 0.0]
+  arclength: 2.0617655758143516
+  newton_iterations: 3
+- parameter: 13.81166798472712
+  piece: 10
+  frequency_hz: 13.8116679847
+  initial_state: [-0.3182104275130885, -1.0160445689614985, 76.42599698407832, 173.00002881281108]
+  metrics:
+    stroke_amplitude_deg: 57.741616640049095
+    mean_lift_N: 0.036585425046531624
+    mean_lift_gf: 3.730675107863707
+    mean_drag_N: 0.023655681117328204
+    lift_to_drag: 1.5465809191912108
+    lift_coefficient: 1.091316039660036
+    aero_power_W: 0.19044439392544113
+    damping_power_W: 0.0037573023172018244
+    input_power_W: 0.19419900868998013
+    rotation_amplitude_deg: 69.8087186602449
+    alpha_midstroke_deg: 24.72302993794416
+    flip_phase_deg: -39.066880395036335
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [2.878384582801837, 0.0]
+    - [0.19011843956388258, 0.0]
+    - [0.08681808247876421, 0.0]
+    - [7.678692692709493e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.016257135931941398
+  verification: {status: verified, energy_balance_error: -1.383916777407407e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [0.5645841460288481, 0.0]
+  - [0.34141419764929626, 0.0]
+  - [0.03292384932080559, 0.0]
+  - [5.980477092047684e-07, 0.0]
+  arclength: 2.0618079827778226
+  newton_iterations: 6
+- parameter: 13.811674637536488
+  piece: 10
+  frequency_hz: 13.8116746375
+  initial_state: [-0.3182100837898268, -1.0160585470924142, 76.42590967837145, 173.01165067577548]
+  metrics:
+    stroke_amplitude_deg: 57.741463641562284
+    mean_lift_N: 0.03658518484149397
+    mean_lift_gf: 3.730650613766574
+    mean_drag_N: 0.023655674412114778
+    lift_to_drag: 1.5465712033455112
+    lift_coefficient: 1.091313606519907
+    aero_power_W: 0.1904439756217461
+    damping_power_W: 0.0037572977896902574
+    input_power_W: 0.19419850735508232
+    rotation_amplitude_deg: 69.8086845847691
+    alpha_midstroke_deg: 24.724497684420392
+    flip_phase_deg: -39.06721340428301
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.5308172146073644, 0.0]
+    - [0.3568417251045185, 0.0]
+    - [0.03192984897404833, 0.0]
+    - [6.274029779308306e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.4243448066103225e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5308172146073644, 0.0]
+  - [0.3568417251045185, 0.0]
+  - [0.03192984897404833, 0.0]
+  - [6.274029779308306e-07, 0.0]
+  arclength: 2.0618503897412936
+  newton_iterations: 2
+- parameter: 13.811685982711746
+  piece: 10
+  frequency_hz: 13.8116859827
+  initial_state: [-0.3182096716654113, -1.016080910309021, 76.4257630216508, 173.0302136782296]
+  metrics:
+    stroke_amplitude_deg: 57.741214003027366
+    mean_lift_N: 0.03658480502833209
+    mean_lift_gf: 3.7306118836026667
+    mean_drag_N: 0.023655661962119916
+    lift_to_drag: 1.5465559613979842
+    lift_coefficient: 1.0913099203752212
+    aero_power_W: 0.19044328499683152
+    damping_power_W: 0.003757290330660714
+    input_power_W: 0.19419768354197214
+    rotation_amplitude_deg: 69.80867482115642
+    alpha_midstroke_deg: 24.726838004592803
+    flip_phase_deg: -39.067732710044105
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.44916820761143267, 0.0]
+    - [0.4102217504387851, 0.0]
+    - [0.030333004406199304, 0.0]
+    - [6.786662290451179e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.489093725193588e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.44916820761143267, 0.0]
+  - [0.4102217504387851, 0.0]
+  - [0.030333004406199304, 0.0]
+  - [6.786662290451179e-07, 0.0]
+  arclength: 2.061918240882847
+  newton_iterations: 2
+- parameter: 13.811705849546557
+  piece: 10
+  frequency_hz: 13.8117058495
+  initial_state: [-0.31820934402061035, -1.0161166753741868, 76.42551071662052, 173.0598281192218]
+  metrics:
+    stroke_amplitude_deg: 57.74080233412458
+    mean_lift_N: 0.03658420833445782
+    mean_lift_gf: 3.730551037760889
+    mean_drag_N: 0.02365563784130132
+    lift_to_drag: 1.5465323141946312
+    lift_coefficient: 1.0913045427712453
+    aero_power_W: 0.19044212692193582
+    damping_power_W: 0.0037572778385000344
+    input_power_W: 0.19419631103183296
+    rotation_amplitude_deg: 69.80880352906965
+    alpha_midstroke_deg: 24.730561652987053
+    flip_phase_deg: -39.06853031318043
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.4083955299096306, 0.09835656696359255]
+    - [0.4083955299096306, -0.09835656696359255]
+    - [0.027764446039900872, 0.0]
+    - [7.73664527131332e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.5930933942337456e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.4083955299096306, 0.09835656696359255]
+  - [0.4083955299096306, -0.09835656696359255]
+  - [0.027764446039900872, 0.0]
+  - [7.73664527131332e-07, 0.0]
+  arclength: 2.0620268027093323
+  newton_iterations: 2
+- parameter: 13.811741731580895
+  piece: 10
+  frequency_hz: 13.8117417316
+  initial_state: [-0.3182095878580791, -1.0161738121354784, 76.42506186098744, 173.1069736197895]
+  metrics:
+    stroke_amplitude_deg: 57.740112476501984
+    mean_lift_N: 0.036583279565471846
+    mean_lift_gf: 3.730456329681578
+    mean_drag_N: 0.02365558912901961
+    lift_to_drag: 1.5464962367220494
+    lift_coefficient: 1.0912972438819288
+    aero_power_W: 0.19044014250075553
+    damping_power_W: 0.003757256376751138
+    input_power_W: 0.19419397827008722
+    rotation_amplitude_deg: 69.80900091927518
+    alpha_midstroke_deg: 24.736465397888857
+    flip_phase_deg: -39.069726001688615
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.377447828598882, 0.1504955394835505]
+    - [0.377447828598882, -0.1504955394835505]
+    - [0.02361980273680005, 0.0]
+    - [9.70342477949708e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.761438459584016e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.377447828598882, 0.1504955394835505]
+  - [0.377447828598882, -0.1504955394835505]
+  - [0.02361980273680005, 0.0]
+  - [9.70342477949708e-07, 0.0]
+  arclength: 2.062200501631709
+  newton_iterations: 2
+- parameter: 13.811808481469905
+  piece: 10
+  frequency_hz: 13.8118084815
+  initial_state: [-0.3182116024323916, -1.0162648050119305, 76.42422096879922, 173.18174260491745]
+  metrics:
+    stroke_amplitude_deg: 57.738925469875554
+    mean_lift_N: 0.036581849372301106
+    mean_lift_gf: 3.7303104905651887
+    mean_drag_N: 0.023655486001772977
+    lift_to_drag: 1.5464425194882616
+    lift_coefficient: 1.0912889013014275
+    aero_power_W: 0.1904366311750116
+    damping_power_W: 0.0037572178919861752
+    input_power_W: 0.19418988920143654
+    rotation_amplitude_deg: 69.80929589417502
+    alpha_midstroke_deg: 24.74577022581328
+    flip_phase_deg: -39.07145048085279
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.33627264532312884, 0.19329454291278308]
+    - [0.33627264532312884, -0.19329454291278308]
+    - [0.016893091709835564, 0.0]
+    - [1.4787999967076654e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.0391718526294983e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.33627264532312884, 0.19329454291278308]
+  - [0.33627264532312884, -0.19329454291278308]
+  - [0.016893091709835564, 0.0]
+  - [1.4787999967076654e-06, 0.0]
+  arclength: 2.062478419907512
+  newton_iterations: 2
+- parameter: 13.811931503889639
+  piece: 10
+  frequency_hz: 13.8119315039
+  initial_state: [-0.31821644187799597, -1.0164080233582435, 76.42235429310394, 173.30001043766012]
+  metrics:
+    stroke_amplitude_deg: 57.73671506028675
+    mean_lift_N: 0.03657958060483393
+    mean_lift_gf: 3.730079140668213
+    mean_drag_N: 0.023655204589903975
+    lift_to_drag: 1.546365006728628
+    lift_coefficient: 1.0912853352559195
+    aero_power_W: 0.19042980362070286
+    damping_power_W: 0.003757141229872196
+    input_power_W: 0.19418205064783367
+    rotation_amplitude_deg: 69.80973502509386
+    alpha_midstroke_deg: 24.760240648762363
+    flip_phase_deg: -39.07380940230641
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.31781389698850515, 0.23389414397105607]
+    - [0.31781389698850515, -0.23389414397105607]
+    - [0.0058619603553557, 0.0]
+    - [3.696537803014923e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.5204197427393327e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.31781389698850515, 0.23389414397105607]
+  - [0.31781389698850515, -0.23389414397105607]
+  - [0.0058619603553557, 0.0]
+  - [3.696537803014923e-06, 0.0]
+  arclength: 2.0629230891487964
+  newton_iterations: 2
+- parameter: 13.81218407215488
+  piece: 10
+  frequency_hz: 13.8121840722
+  initial_state: [-0.31822969759074415, -1.0166262919622895, 76.41790961807875, 173.4809669871294]
+  metrics:
+    stroke_amplitude_deg: 57.73223262685593
+    mean_lift_N: 0.03657617523903321
+    mean_lift_gf: 3.7297318899964016
+    mean_drag_N: 0.02365451722849539
+    lift_to_drag: 1.5462659789552484
+    lift_coefficient: 1.0913132794335187
+    aero_power_W: 0.19041532914083714
+    damping_power_W: 0.003756965055401889
+    input_power_W: 0.19416569014840557
+    rotation_amplitude_deg: 69.81028661351087
+    alpha_midstroke_deg: 24.78227377714886
+    flip_phase_deg: -39.07630499414729
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.1788704396002165, 0.2229187776294868]
+    - [0.1788704396002165, -0.2229187776294868]
+    - [0.001670261613182575, 0.0]
+    - [2.743704856593427e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.401243457799152e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1788704396002165, 0.2229187776294868]
+  - [0.1788704396002165, -0.2229187776294868]
+  - [0.001670261613182575, 0.0]
+  - [2.743704856593427e-05, 0.0]
+  arclength: 2.063634559934852
+  newton_iterations: 3
+- parameter: 13.81265785335012
+  piece: 10
+  frequency_hz: 13.8126578534
+  initial_state: [-0.31828454603775874, -1.0168995551453737, 76.41314611661468, 173.69241630063738]
+  metrics:
+    stroke_amplitude_deg: 57.72687390450655
+    mean_lift_N: 0.03657326783222897
+    mean_lift_gf: 3.729435417010801
+    mean_drag_N: 0.023653920021168617
+    lift_to_drag: 1.5461821042558035
+    lift_coefficient: 1.0913542641959546
+    aero_power_W: 0.190397931116336
+    damping_power_W: 0.0037567443488423333
+    input_power_W: 0.19414595197861229
+    rotation_amplitude_deg: 69.81055104851356
+    alpha_midstroke_deg: 24.80943925297883
+    flip_phase_deg: -39.076956925661506
+    flip_duration: 0.1645
+    floquet_multipliers:
+    - [0.13548887218124722, 0.1860916703437723]
+    - [0.13548887218124722, -0.1860916703437723]
+    - [0.06855931257371549, 0.0]
+    - [1.042752444653839e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.4932621448618086e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.13548887218124722, 0.1860916703437723]
+  - [0.13548887218124722, -0.1860916703437723]
+  - [0.06855931257371549, 0.0]
+  - [1.042752444653839e-06, 0.0]
+  arclength: 2.064559471956724
+  newton_iterations: 2
+- parameter: 13.81358275953592
+  piece: 10
+  frequency_hz: 13.8135827595
+  initial_state: [-0.31853333938502576, -1.0175575992408543, 76.41126025708994, 174.21083896629193]
+  metrics:
+    stroke_amplitude_deg: 57.7235742544827
+    mean_lift_N: 0.036569640294692056
+    mean_lift_gf: 3.729065511126843
+    mean_drag_N: 0.023649894659892017
+    lift_to_drag: 1.5462918892704713
+    lift_coefficient: 1.0912246355850876
+    aero_power_W: 0.19036695441201262
+    damping_power_W: 0.0037568597466803287
+    input_power_W: 0.19412674117473655
+    rotation_amplitude_deg: 69.81026171439548
+    alpha_midstroke_deg: 24.556736343849746
+    flip_phase_deg: -39.07698806557456
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.17843257966223425, 0.1697309462205239]
+    - [0.17843257966223425, -0.1697309462205239]
+    - [0.0023981064778458606, 0.0]
+    - [2.4281102801349773e-05, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.507786112250988e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.17843257966223425, 0.1697309462205239]
+  - [0.17843257966223425, -0.1697309462205239]
+  - [0.0023981064778458606, 0.0]
+  - [2.4281102801349773e-05, 0.0]
+  arclength: 2.0660393311917193
+  newton_iterations: 8
+- parameter: 13.814457009710805
+  piece: 10
+  frequency_hz: 13.8144570097
+  initial_state: [-0.31866682565958837, -1.0181156257776334, 76.4030548895023, 174.65248085719742]
+  metrics:
+    stroke_amplitude_deg: 57.71462672042067
+    mean_lift_N: 0.036564247854495704
+    mean_lift_gf: 3.7285156352572697
+    mean_drag_N: 0.02364765659711038
+    lift_to_drag: 1.5462102007589058
+    lift_coefficient: 1.091263915186086
+    aero_power_W: 0.19033199828087904
+    damping_power_W: 0.0037565742165615043
+    input_power_W: 0.19409150114323687
+    rotation_amplitude_deg: 69.80973744087444
+    alpha_midstroke_deg: 24.6104722522078
+    flip_phase_deg: -39.077987425106585
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.15416870313485254, 0.1466390105229074]
+    - [0.15416870313485254, -0.1466390105229074]
+    - [0.05473469966135055, 0.0]
+    - [1.467500854294133e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5088995546261943e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.15416870313485254, 0.1466390105229074]
+  - [0.15416870313485254, -0.1466390105229074]
+  - [0.05473469966135055, 0.0]
+  - [1.467500854294133e-06, 0.0]
+  arclength: 2.0669272467327167
+  newton_iterations: 2
+- parameter: 13.815860905384394
+  piece: 10
+  frequency_hz: 13.8158609054
+  initial_state: [-0.3188944868369481, -1.0188912716510552, 76.38986891024378, 175.26261641543846]
+  metrics:
+    stroke_amplitude_deg: 57.70104459620941
+    mean_lift_N: 0.03655788262860825
+    mean_lift_gf: 3.727866562853599
+    mean_drag_N: 0.023644040322756188
+    lift_to_drag: 1.546177477688665
+    lift_coefficient: 1.0913658242509832
+    aero_power_W: 0.19027783566135514
+    damping_power_W: 0.003756154663586487
+    input_power_W: 0.19403692098873526
+    rotation_amplitude_deg: 69.80798541692093
+    alpha_midstroke_deg: 24.684637187363048
+    flip_phase_deg: -39.07575486456283
+    flip_duration: 0.16475
+    floquet_multipliers:
+    - [0.20833136898839705, 0.0]
+    - [0.1440447136138755, 0.12903733262307024]
+    - [0.1440447136138755, -0.12903733262307024]
+    - [4.74416156358904e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.510363996036451e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.20833136898839705, 0.0]
+  - [0.1440447136138755, 0.12903733262307024]
+  - [0.1440447136138755, -0.12903733262307024]
+  - [4.74416156358904e-07, 0.0]
+  arclength: 2.068347911598312
+  newton_iterations: 2
+- parameter: 13.81811192947953
+  piece: 10
+  frequency_hz: 13.8181119295
+  initial_state: [-0.31927391596031296, -1.0200026815717402, 76.36871827260168, 176.1309829051099]
+  metrics:
+    stroke_amplitude_deg: 57.68015365180552
+    mean_lift_N: 0.03655017105107108
+    mean_lift_gf: 3.72708020078937
+    mean_drag_N: 0.023638205705980547
+    lift_to_drag: 1.5462328869497806
+    lift_coefficient: 1.091570412006088
+    aero_power_W: 0.19019317099492924
+    damping_power_W: 0.003755525550873011
+    input_power_W: 0.19395162978427155
+    rotation_amplitude_deg: 69.80757834944794
+    alpha_midstroke_deg: 24.790495637949586
+    flip_phase_deg: -39.06796564577566
+    flip_duration: 0.16475
+    floquet_multipliers:
+    - [0.49417547399966166, 0.0]
+    - [0.1394282354173273, 0.11692385075700298]
+    - [0.1394282354173273, -0.11692385075700298]
+    - [2.2060203807943357e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5123556695851308e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.49417547399966166, 0.0]
+  - [0.1394282354173273, 0.11692385075700298]
+  - [0.1394282354173273, -0.11692385075700298]
+  - [2.2060203807943357e-07, 0.0]
+  arclength: 2.070620975383265
+  newton_iterations: 2
+- parameter: 13.821720064318894
+  piece: 10
+  frequency_hz: 13.8217200643
+  initial_state: [-0.31989552729109805, -1.0215658621754273, 76.33417121325505, 177.33874149173906]
+  metrics:
+    stroke_amplitude_deg: 57.64772252842366
+    mean_lift_N: 0.03654064146894246
+    mean_lift_gf: 3.7261084538494247
+    mean_drag_N: 0.02362882068620834
+    lift_to_drag: 1.5464437245600873
+    lift_coefficient: 1.0919436919637646
+    aero_power_W: 0.19006003136140526
+    damping_power_W: 0.003754568521047333
+    input_power_W: 0.19381753642745034
+    rotation_amplitude_deg: 69.80639698637269
+    alpha_midstroke_deg: 24.636115079533777
+    flip_phase_deg: -39.05069366327176
+    flip_duration: 0.16512500000000002
+    floquet_multipliers:
+    - [0.8659692118453005, 0.0]
+    - [0.13752449976866202, 0.10974134604704891]
+    - [0.13752449976866202, -0.10974134604704891]
+    - [1.4013407708077948e-07, 0.0]
+    stable: true
+    periodicity_residual: 7.373334537670406e-05
+  verification: {status: verified, energy_balance_error: 1.5151079989330492e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.917886023351637, 0.0]
+  - [0.1367888237292197, 0.10864165611953562]
+  - [0.1367888237292197, -0.10864165611953562]
+  - [1.0852716506356473e-07, 0.0]
+  arclength: 2.07425787743919
+  newton_iterations: 3
+- parameter: 13.826415089722204
+  piece: 10
+  frequency_hz: 13.8264150897
+  initial_state: [-0.32072502296904454, -1.023704421906657, 76.29166566436315, 178.9901075807952]
+  metrics:
+    stroke_amplitude_deg: 57.60645010964986
+    mean_lift_N: 0.03653064286459526
+    mean_lift_gf: 3.725088879953425
+    mean_drag_N: 0.02361658707010683
+    lift_to_drag: 1.5468214249651107
+    lift_coefficient: 1.0924673778687977
+    aero_power_W: 0.18988905045717455
+    damping_power_W: 0.003753369460289271
+    input_power_W: 0.19364536030047738
+    rotation_amplitude_deg: 69.80440063232436
+    alpha_midstroke_deg: 24.5032664443641
+    flip_phase_deg: -39.024094545251074
+    flip_duration: 0.16550000000000004
+    floquet_multipliers:
+    - [1.322654443361204, 0.0]
+    - [0.1363531261110475, 0.10467844079564506]
+    - [0.1363531261110475, -0.10467844079564506]
+    - [9.704496003868494e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.0005263607173059636
+  verification: {status: verified, energy_balance_error: 1.5184371104973185e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.3648858202836567, 0.0]
+  - [0.135409648193219, 0.10380104378895975]
+  - [0.135409648193219, -0.10380104378895975]
+  - [6.42906752806182e-08, 0.0]
+  arclength: 2.0789858501118923
+  newton_iterations: 4
+- parameter: 13.83251762625518
+  piece: 10
+  frequency_hz: 13.8325176263
+  initial_state: [-0.32180568845378615, -1.0262049714126258, 76.23443362217178, 180.89592356139153]
+  metrics:
+    stroke_amplitude_deg: 57.55346367855169
+    mean_lift_N: 0.036519648646504324
+    mean_lift_gf: 3.723967781709791
+    mean_drag_N: 0.02360067655694267
+    lift_to_drag: 1.547398378957117
+    lift_coefficient: 1.0931852575609329
+    aero_power_W: 0.18966796847065026
+    damping_power_W: 0.0037518440719845714
+    input_power_W: 0.19342275732880915
+    rotation_amplitude_deg: 69.80006464840879
+    alpha_midstroke_deg: 24.731278051111428
+    flip_phase_deg: -38.985891814407125
+    flip_duration: 0.16599999999999998
+    floquet_multipliers:
+    - [1.7852607442450894, 0.0]
+    - [0.1352371247829676, 0.10128596255247933]
+    - [0.1352371247829676, -0.10128596255247933]
+    - [6.11064569649436e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5224610666204305e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.7852607442450894, 0.0]
+  - [0.1352371247829676, 0.10128596255247933]
+  - [0.1352371247829676, -0.10128596255247933]
+  - [6.11064569649436e-08, 0.0]
+  arclength: 2.085132214586405
+  newton_iterations: 3
+- parameter: 13.84045290701713
+  piece: 10
+  frequency_hz: 13.840452907
+  initial_state: [-0.3232167779535107, -1.029419717886512, 76.16138934824431, 183.31957377064813]
+  metrics:
+    stroke_amplitude_deg: 57.48570380291446
+    mean_lift_N: 0.036507140293842076
+    mean_lift_gf: 3.722692284709057
+    mean_drag_N: 0.023580229020846635
+    lift_to_drag: 1.5482097422195142
+    lift_coefficient: 1.0941328977819722
+    aero_power_W: 0.1893837194805441
+    damping_power_W: 0.0037499011685139887
+    input_power_W: 0.19313657060229106
+    rotation_amplitude_deg: 69.79629856636632
+    alpha_midstroke_deg: 24.705915135279483
+    flip_phase_deg: -38.933420924924356
+    flip_duration: 0.16662500000000002
+    floquet_multipliers:
+    - [2.170775259912914, 0.0]
+    - [0.1346609596263507, 0.0997433343256428]
+    - [0.1346609596263507, -0.0997433343256428]
+    - [4.041037663611104e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5273923647703207e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.170775259912914, 0.0]
+  - [0.1346609596263507, 0.0997433343256428]
+  - [0.1346609596263507, -0.0997433343256428]
+  - [4.041037663611104e-08, 0.0]
+  arclength: 2.0931224884032713
+  newton_iterations: 2
+- parameter: 13.85315226350062
+  piece: 10
+  frequency_hz: 13.8531522635
+  initial_state: [-0.32546887020719656, -1.0344446895905903, 76.04142284950974, 187.06614631809094]
+  metrics:
+    stroke_amplitude_deg: 57.37660215916263
+    mean_lift_N: 0.03648898844100927
+    mean_lift_gf: 3.720841310846137
+    mean_drag_N: 0.02354672722688827
+    lift_to_drag: 1.549641616408674
+    lift_coefficient: 1.0957400309809169
+    aero_power_W: 0.18892279303710677
+    damping_power_W: 0.0037467845872364734
+    input_power_W: 0.1926725364056675
+    rotation_amplitude_deg: 69.79270324658991
+    alpha_midstroke_deg: 24.522230074386524
+    flip_phase_deg: -38.84347004532727
+    flip_duration: 0.1675
+    floquet_multipliers:
+    - [2.5474069511166366, 0.0]
+    - [0.13516944175829432, 0.09936545097330736]
+    - [0.13516944175829432, -0.09936545097330736]
+    - [8.206268468386962e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5356528644198034e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.5474069511166366, 0.0]
+  - [0.13516944175829432, 0.09936545097330736]
+  - [0.13516944175829432, -0.09936545097330736]
+  - [8.206268468386962e-08, 0.0]
+  arclength: 2.105906926510258
+  newton_iterations: 2
+- parameter: 13.873475143868255
+  piece: 10
+  frequency_hz: 13.8734751439
+  initial_state: [-0.329048848852634, -1.0424577079758033, 75.84968550076859, 192.92214740929194]
+  metrics:
+    stroke_amplitude_deg: 57.203021852833416
+    mean_lift_N: 0.03646168137545953
+    mean_lift_gf: 3.7180567650991447
+    mean_drag_N: 0.023492950216269477
+    lift_to_drag: 1.5520265032617686
+    lift_coefficient: 1.0983501113170522
+    aero_power_W: 0.18818414629466249
+    damping_power_W: 0.003741831644557427
+    input_power_W: 0.19192895134789795
+    rotation_amplitude_deg: 69.78339502368277
+    alpha_midstroke_deg: 24.585718783182532
+    flip_phase_deg: -38.694117722616916
+    flip_duration: 0.169
+    floquet_multipliers:
+    - [2.8693133581811603, 0.0]
+    - [0.13465630909082715, 0.09973466565552544]
+    - [0.13465630909082715, -0.09973466565552544]
+    - [6.844066229668766e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5492236357008503e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.8693133581811603, 0.0]
+  - [0.13465630909082715, 0.09973466565552544]
+  - [0.13465630909082715, -0.09973466565552544]
+  - [6.844066229668766e-08, 0.0]
+  arclength: 2.1263620274814365
+  newton_iterations: 2
+- parameter: 13.90599656362625
+  piece: 10
+  frequency_hz: 13.9059965636
+  initial_state: [-0.33468665518235446, -1.0553690684011428, 75.53997984292968, 202.08837121464455]
+  metrics:
+    stroke_amplitude_deg: 56.92476129376566
+    mean_lift_N: 0.03641764451479126
+    mean_lift_gf: 3.713566255019936
+    mean_drag_N: 0.02340549356420159
+    lift_to_drag: 1.5559443091809688
+    lift_coefficient: 1.1025993997763874
+    aero_power_W: 0.18698879572617075
+    damping_power_W: 0.0037338950885436777
+    input_power_W: 0.1907256918966247
+    rotation_amplitude_deg: 69.76747419798008
+    alpha_midstroke_deg: 24.718816983533447
+    flip_phase_deg: -38.44704442029067
+    flip_duration: 0.17175
+    floquet_multipliers:
+    - [3.061124291097731, 0.0]
+    - [0.13279798233865686, 0.10125261725862544]
+    - [0.13279798233865686, -0.10125261725862544]
+    - [1.1585034189182643e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.5735068938142786e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.061124291097731, 0.0]
+  - [0.13279798233865686, 0.10125261725862544]
+  - [0.13279798233865686, -0.10125261725862544]
+  - [1.1585034189182643e-08, 0.0]
+  arclength: 2.159090189035322
+  newton_iterations: 2
+- parameter: 13.958036248487977
+  piece: 10
+  frequency_hz: 13.9580362485
+  initial_state: [-0.34342314688079295, -1.0762387130112028, 75.03891799119926, 216.25054774297712]
+  metrics:
+    stroke_amplitude_deg: 56.47795483960294
+    mean_lift_N: 0.036343749259268615
+    mean_lift_gf: 3.7060310360080777
+    mean_drag_N: 0.023265012179605915
+    lift_to_drag: 1.5621633454861248
+    lift_coefficient: 1.1095215233559863
+    aero_power_W: 0.185050016764713
+    damping_power_W: 0.0037209732484566774
+    input_power_W: 0.18877181956788322
+    rotation_amplitude_deg: 69.74438228664691
+    alpha_midstroke_deg: 24.49552896598937
+    flip_phase_deg: -38.038628842403604
+    flip_duration: 0.17650000000000002
+    floquet_multipliers:
+    - [2.977943391073252, 0.0]
+    - [0.1331585039835612, 0.10608713600569139]
+    - [0.1331585039835612, -0.10608713600569139]
+    - [6.69608731643119e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.394483855919948e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.977943391073252, 0.0]
+  - [0.1331585039835612, 0.10608713600569139]
+  - [0.1331585039835612, -0.10608713600569139]
+  - [6.69608731643119e-08, 0.0]
+  arclength: 2.2114552475215388
+  newton_iterations: 4
+- parameter: 14.025721966468973
+  piece: 10
+  frequency_hz: 14.0257219665
+  initial_state: [-0.3543056406683384, -1.105489991744486, 74.38770829819342, 235.06859102353795]
+  metrics:
+    stroke_amplitude_deg: 55.89124173466024
+    mean_lift_N: 0.0362206257579048
+    mean_lift_gf: 3.6934759329541484
+    mean_drag_N: 0.02307993116472593
+    lift_to_drag: 1.5693558832299452
+    lift_coefficient: 1.1182284880398012
+    aero_power_W: 0.18246368579596992
+    damping_power_W: 0.003704413834576806
+    input_power_W: 0.18616565978253688
+    rotation_amplitude_deg: 69.71276049824111
+    alpha_midstroke_deg: 24.47378334148396
+    flip_phase_deg: -37.513059795874426
+    flip_duration: 0.183875
+    floquet_multipliers:
+    - [3.270261829859601, 0.0]
+    - [0.12743867035451784, 0.11458206273029427]
+    - [0.12743867035451784, -0.11458206273029427]
+    - [7.782008745895451e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.3105789825532487e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.270261829859601, 0.0]
+  - [0.12743867035451784, 0.11458206273029427]
+  - [0.12743867035451784, -0.11458206273029427]
+  - [7.782008745895451e-08, 0.0]
+  arclength: 2.2795298235536205
+  newton_iterations: 5
+- parameter: 14.06764068730578
+  piece: 10
+  frequency_hz: 14.0676406873
+  initial_state: [-0.36074834277074125, -1.1241641873949613, 73.98263189828084, 246.46762867330023]
+  metrics:
+    stroke_amplitude_deg: 55.52597705261942
+    mean_lift_N: 0.03613521594042261
+    mean_lift_gf: 3.684766555390741
+    mean_drag_N: 0.02296463849179886
+    lift_to_drag: 1.5735155575528539
+    lift_coefficient: 1.123591054049266
+    aero_power_W: 0.18083303216192453
+    damping_power_W: 0.0036940257566161223
+    input_power_W: 0.18452514105186044
+    rotation_amplitude_deg: 69.69223821194545
+    alpha_midstroke_deg: 24.53379565392883
+    flip_phase_deg: -37.1852166843195
+    flip_duration: 0.19000000000000003
+    floquet_multipliers:
+    - [2.2708617332299585, 0.0]
+    - [0.1348695922304875, 0.11504465268508035]
+    - [0.1348695922304875, -0.11504465268508035]
+    - [1.1123090996645235e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.038810575780181e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.2708617332299585, 0.0]
+  - [0.1348695922304875, 0.11504465268508035]
+  - [0.1348695922304875, -0.11504465268508035]
+  - [1.1123090996645235e-07, 0.0]
+  arclength: 2.323778297974474
+  newton_iterations: 6
+- parameter: 14.10683774125378
+  piece: 10
+  frequency_hz: 14.1068377413
+  initial_state: [-0.36683461406804685, -1.149251082489673, 73.80180236124768, 256.1068506214252]
+  metrics:
+    stroke_amplitude_deg: 55.20276347284888
+    mean_lift_N: 0.03603997194470062
+    mean_lift_gf: 3.67505437072809
+    mean_drag_N: 0.02285270577872533
+    lift_to_drag: 1.5770549139197312
+    lift_coefficient: 1.1274986610435958
+    aero_power_W: 0.17932289694788658
+    damping_power_W: 0.0036852613734063965
+    input_power_W: 0.18305183997245555
+    rotation_amplitude_deg: 69.67768711157954
+    alpha_midstroke_deg: 24.673488546984128
+    flip_phase_deg: -36.929399335647176
+    flip_duration: 0.19687500000000002
+    floquet_multipliers:
+    - [10.763085152533685, 0.0]
+    - [0.10817914792279124, 0.12794390608713804]
+    - [0.10817914792279124, -0.12794390608713804]
+    - [-4.0015374743212865e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 0.00023862994859350618, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [10.763085152533685, 0.0]
+  - [0.10817914792279124, 0.12794390608713804]
+  - [0.10817914792279124, -0.12794390608713804]
+  - [-4.0015374743212865e-08, 0.0]
+  arclength: 2.368026772395327
+  newton_iterations: 6
+- parameter: 14.150745666958516
+  piece: 10
+  frequency_hz: 14.150745667
+  initial_state: [-0.3725614731882893, -1.1519914750637705, 73.19662348099833, 254.03674393255196]
+  metrics:
+    stroke_amplitude_deg: 54.77664875494797
+    mean_lift_N: 0.03593215437387462
+    mean_lift_gf: 3.6640600382265727
+    mean_drag_N: 0.022738147582041034
+    lift_to_drag: 1.5802586487851997
+    lift_coefficient: 1.1346090940105884
+    aero_power_W: 0.17749165802572892
+    damping_power_W: 0.0036730650613473813
+    input_power_W: 0.18112928991544766
+    rotation_amplitude_deg: 69.65390272307539
+    alpha_midstroke_deg: 24.480974304470898
+    flip_phase_deg: -36.5087396718278
+    flip_duration: 0.24425
+    floquet_multipliers:
+    - [8.236686358209612, 0.0]
+    - [0.10868215864858774, 0.13239017154093746]
+    - [0.10868215864858774, -0.13239017154093746]
+    - [-3.432206185300257e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -0.00019562364344925272, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [8.236686358209612, 0.0]
+  - [0.10868215864858774, 0.13239017154093746]
+  - [0.10868215864858774, -0.13239017154093746]
+  - [-3.432206185300257e-08, 0.0]
+  arclength: 2.4122752468161806
+  newton_iterations: 2
+- parameter: 14.22097439165296
+  piece: 10
+  frequency_hz: 14.2209743917
+  initial_state: [-0.3812353968056429, -1.156021814544803, 72.20765734145834, 249.93837138847178]
+  metrics:
+    stroke_amplitude_deg: 54.107936228860986
+    mean_lift_N: 0.03572188465955206
+    mean_lift_gf: 3.6426184945472775
+    mean_drag_N: 0.02255524539334757
+    lift_to_drag: 1.5837506547407305
+    lift_coefficient: 1.1446330651969054
+    aero_power_W: 0.17455105555989509
+    damping_power_W: 0.0036552298910962886
+    input_power_W: 0.17808213089790556
+    rotation_amplitude_deg: 69.62767145206698
+    alpha_midstroke_deg: 24.670601189043012
+    flip_phase_deg: -35.894822967853734
+    flip_duration: 0.24225000000000002
+    floquet_multipliers:
+    - [4.782919962034651, 0.0]
+    - [0.10620529534601689, 0.13710110072993134]
+    - [0.10620529534601689, -0.13710110072993134]
+    - [-1.5538741630626483e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -0.0006971758056791844, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [4.782919962034651, 0.0]
+  - [0.10620529534601689, 0.13710110072993134]
+  - [0.10620529534601689, -0.13710110072993134]
+  - [-1.5538741630626483e-08, 0.0]
+  arclength: 2.4830728058895457
+  newton_iterations: 3
+- parameter: 14.312018158907488
+  piece: 10
+  frequency_hz: 14.3120181589
+  initial_state: [-0.39163260213919415, -1.1555001504128573, 70.69944725901011, 246.79126134301987]
+  metrics:
+    stroke_amplitude_deg: 53.286126142333835
+    mean_lift_N: 0.03535297334893931
+    mean_lift_gf: 3.605000010089002
+    mean_drag_N: 0.02231930613025646
+    lift_to_drag: 1.5839638178094693
+    lift_coefficient: 1.153210167466766
+    aero_power_W: 0.17074398982586192
+    damping_power_W: 0.003637900017970508
+    input_power_W: 0.174264619859428
+    rotation_amplitude_deg: 69.60630494946665
+    alpha_midstroke_deg: 24.501968146507885
+    flip_phase_deg: -35.305172741767194
+    flip_duration: 0.23800000000000002
+    floquet_multipliers:
+    - [3.6683823888105813, 0.0]
+    - [0.10696348129854089, 0.1443168393408666]
+    - [0.10696348129854089, -0.1443168393408666]
+    - [-8.271823085200205e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -0.0006729420148450869, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [3.6683823888105813, 0.0]
+  - [0.10696348129854089, 0.1443168393408666]
+  - [0.10696348129854089, -0.1443168393408666]
+  - [-8.271823085200205e-09, 0.0]
+  arclength: 2.5751096326849203
+  newton_iterations: 4
+- parameter: 14.36661816994719
+  piece: 10
+  frequency_hz: 14.3666181699
+  initial_state: [-0.3976018537426441, -1.1474034185078188, 69.52966755100105, 246.95510764420567]
+  metrics:
+    stroke_amplitude_deg: 52.88093960810707
+    mean_lift_N: 0.03496139313002355
+    mean_lift_gf: 3.565069940298017
+    mean_drag_N: 0.022171797326555026
+    lift_to_drag: 1.5768407321742248
+    lift_coefficient: 1.149195391606376
+    aero_power_W: 0.1685334134054864
+    damping_power_W: 0.003640604768262825
+    input_power_W: 0.17227882625152904
+    rotation_amplitude_deg: 69.62632558518274
+    alpha_midstroke_deg: 24.68667613463021
+    flip_phase_deg: -35.40059073036205
+    flip_duration: 0.20600000000000002
+    floquet_multipliers:
+    - [2.6107590681142883, 0.0]
+    - [0.11248534845451871, 0.1480145426308646]
+    - [0.11248534845451871, -0.1480145426308646]
+    - [5.781035602902643e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 0.0006083630824533845, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [2.6107590681142883, 0.0]
+  - [0.11248534845451871, 0.1480145426308646]
+  - [0.11248534845451871, -0.1480145426308646]
+  - [5.781035602902643e-07, 0.0]
+  arclength: 2.634933570101914
+  newton_iterations: 4
+- parameter: 14.369524338239087
+  piece: 10
+  frequency_hz: 14.3695243382
+  initial_state: [-0.39792914322941636, -1.1459936030520643, 69.4411160350553, 246.90384405705151]
+  metrics:
+    stroke_amplitude_deg: 52.870518162519495
+    mean_lift_N: 0.03491515925705168
+    mean_lift_gf: 3.5603553973121995
+    mean_drag_N: 0.022162288988950406
+    lift_to_drag: 1.5754310971425178
+    lift_coefficient: 1.1476637924222914
+    aero_power_W: 0.16842868794987487
+    damping_power_W: 0.0036427616653423147
+    input_power_W: 0.17221382036618424
+    rotation_amplitude_deg: 69.63176905732506
+    alpha_midstroke_deg: 24.65989160774504
+    flip_phase_deg: -35.470935739855236
+    flip_duration: 0.203875
+    floquet_multipliers:
+    - [-1.1378305631374515, 0.0]
+    - [0.09094663378929674, 0.14989129543727517]
+    - [0.09094663378929674, -0.14989129543727517]
+    - [-3.0572354640635793e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.02222908825828213
+  verification: {status: verified, energy_balance_error: 0.0008267092075672552, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.6936983592984658, 0.0]
+  - [0.11329887215555275, 0.14535766197694885]
+  - [0.11329887215555275, -0.14535766197694885]
+  - [-2.8249589492307705e-07, 0.0]
+  arclength: 2.6397942650170445
+  newton_iterations: 3
+- parameter: 14.339861950718973
+  piece: 10
+  frequency_hz: 14.3398619507
+  initial_state: [-0.39415456875165594, -1.1281774056738687, 69.66339962684594, 240.2839046044977]
+  metrics:
+    stroke_amplitude_deg: 53.074904237425514
+    mean_lift_N: 0.035081241776222176
+    mean_lift_gf: 3.5772911010612365
+    mean_drag_N: 0.022258793690513857
+    lift_to_drag: 1.5760621291518115
+    lift_coefficient: 1.1489976742072687
+    aero_power_W: 0.16958474354180328
+    damping_power_W: 0.003643668443337841
+    input_power_W: 0.17322935081923502
+    rotation_amplitude_deg: 69.63334797362145
+    alpha_midstroke_deg: 24.69378471249205
+    flip_phase_deg: -35.449376805265324
+    flip_duration: 0.20600000000000002
+    floquet_multipliers:
+    - [0.6265359428350801, 0.0]
+    - [0.1365563167227532, 0.14916796030241977]
+    - [0.1365563167227532, -0.14916796030241977]
+    - [3.894535039735515e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.006321304036727682
+  verification: {status: verified, energy_balance_error: 5.419601756039392e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5152525808801476, 0.0]
+  - [0.1451979551041369, 0.15086903489730516]
+  - [0.1451979551041369, -0.15086903489730516]
+  - [4.7217690645410986e-07, 0.0]
+  arclength: 2.6461131684067145
+  newton_iterations: 12
+- parameter: 14.337552481802229
+  piece: 10
+  frequency_hz: 14.3375524818
+  initial_state: [-0.3938078203568325, -1.1241349647337928, 69.65244400415138, 237.72890200971784]
+  metrics:
+    stroke_amplitude_deg: 53.09518366930782
+    mean_lift_N: 0.035072509763044706
+    mean_lift_gf: 3.5764006835203364
+    mean_drag_N: 0.022267078807064935
+    lift_to_drag: 1.575083560216118
+    lift_coefficient: 1.1482041699261478
+    aero_power_W: 0.16967429305343923
+    damping_power_W: 0.003645219485607405
+    input_power_W: 0.17332305472831885
+    rotation_amplitude_deg: 69.63699298084795
+    alpha_midstroke_deg: 24.712747985656428
+    flip_phase_deg: -35.49067114371526
+    flip_duration: 0.20475000000000002
+    floquet_multipliers:
+    - [0.5205933777188533, 0.0]
+    - [0.14131877289240846, 0.15160809889716068]
+    - [0.14131877289240846, -0.15160809889716068]
+    - [1.1148662700684889e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.0436919241772113e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5205933777188533, 0.0]
+  - [0.14131877289240846, 0.15160809889716068]
+  - [0.14131877289240846, -0.15160809889716068]
+  - [1.1148662700684889e-07, 0.0]
+  arclength: 2.6499045104405163
+  newton_iterations: 3
+- parameter: 14.334278938653346
+  piece: 10
+  frequency_hz: 14.3342789387
+  initial_state: [-0.39332950287645413, -1.1192378797227247, 69.64620533758925, 234.66172907125429]
+  metrics:
+    stroke_amplitude_deg: 53.12288900701183
+    mean_lift_N: 0.03506431442449955
+    mean_lift_gf: 3.575564991561803
+    mean_drag_N: 0.022278195050912525
+    lift_to_drag: 1.573929770538718
+    lift_coefficient: 1.1472626353966486
+    aero_power_W: 0.16980005172029425
+    damping_power_W: 0.00364712279717043
+    input_power_W: 0.17345218160739556
+    rotation_amplitude_deg: 69.64092052583175
+    alpha_midstroke_deg: 24.75253908953521
+    flip_phase_deg: -35.54076018536585
+    flip_duration: 0.20350000000000004
+    floquet_multipliers:
+    - [0.3177281300470086, 0.0]
+    - [0.15873535720295773, 0.17024853535733372]
+    - [0.15873535720295773, -0.17024853535733372]
+    - [6.293131610988416e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.8867264075216325e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.3177281300470086, 0.0]
+  - [0.15873535720295773, 0.17024853535733372]
+  - [0.15873535720295773, -0.17024853535733372]
+  - [6.293131610988416e-07, 0.0]
+  arclength: 2.654833255084459
+  newton_iterations: 4
+- parameter: 14.32956287262765
+  piece: 10
+  frequency_hz: 14.3295628726
+  initial_state: [-0.3926607719163733, -1.1131762889543269, 69.64964437018533, 230.91524335797274]
+  metrics:
+    stroke_amplitude_deg: 53.162197444948745
+    mean_lift_N: 0.03505808190316304
+    mean_lift_gf: 3.5749294512563456
+    mean_drag_N: 0.022294196940891457
+    lift_to_drag: 1.5725205081893032
+    lift_coefficient: 1.1461170931801419
+    aero_power_W: 0.16998335797737685
+    damping_power_W: 0.003649487514670182
+    input_power_W: 0.17363638565340905
+    rotation_amplitude_deg: 69.64680272223758
+    alpha_midstroke_deg: 24.804028340121363
+    flip_phase_deg: -35.60234895366786
+    flip_duration: 0.202
+    floquet_multipliers:
+    - [0.46047571782397767, 0.0]
+    - [0.14128329564294217, 0.15345359795595181]
+    - [0.14128329564294217, -0.15345359795595181]
+    - [2.812774137711836e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.0388361279817147e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.46047571782397767, 0.0]
+  - [0.14128329564294217, 0.15345359795595181]
+  - [0.14128329564294217, -0.15345359795595181]
+  - [2.812774137711836e-07, 0.0]
+  arclength: 2.6612406231215844
+  newton_iterations: 4
+- parameter: 14.323311513097954
+  piece: 10
+  frequency_hz: 14.3233115131
+  initial_state: [-0.39178324085212607, -1.105702977527466, 69.66236736381944, 226.2769662190929]
+  metrics:
+    stroke_amplitude_deg: 53.21460931814193
+    mean_lift_N: 0.035050899785314255
+    mean_lift_gf: 3.574197079054953
+    mean_drag_N: 0.022315983041083724
+    lift_to_drag: 1.5706634890690474
+    lift_coefficient: 1.1446246949280903
+    aero_power_W: 0.1702290593710924
+    damping_power_W: 0.0036525497714620064
+    input_power_W: 0.17388214341766853
+    rotation_amplitude_deg: 69.65525422050008
+    alpha_midstroke_deg: 24.627718386791077
+    flip_phase_deg: -35.68218433859981
+    flip_duration: 0.2005
+    floquet_multipliers:
+    - [0.47715637805453937, 0.0]
+    - [0.14042157961049642, 0.15542190240204024]
+    - [0.14042157961049642, -0.15542190240204024]
+    - [6.775450800078957e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.072627836447644e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.47715637805453937, 0.0]
+  - [0.14042157961049642, 0.15542190240204024]
+  - [0.14042157961049642, -0.15542190240204024]
+  - [6.775450800078957e-07, 0.0]
+  arclength: 2.6695702015698473
+  newton_iterations: 3
+- parameter: 14.315153357379616
+  piece: 10
+  frequency_hz: 14.3151533574
+  initial_state: [-0.3906365177036299, -1.096050572424876, 69.68141903075106, 220.081853628136]
+  metrics:
+    stroke_amplitude_deg: 53.285046981076746
+    mean_lift_N: 0.03503305964941281
+    mean_lift_gf: 3.572377891472909
+    mean_drag_N: 0.022343117541650113
+    lift_to_drag: 1.5679575414714262
+    lift_coefficient: 1.1423203765239114
+    aero_power_W: 0.17054913133392682
+    damping_power_W: 0.003657120959707413
+    input_power_W: 0.17420992032113383
+    rotation_amplitude_deg: 69.66506355982659
+    alpha_midstroke_deg: 24.69782108807756
+    flip_phase_deg: -35.803424631397256
+    flip_duration: 0.198375
+    floquet_multipliers:
+    - [0.1423297305358483, 0.19091127233060917]
+    - [0.1423297305358483, -0.19091127233060917]
+    - [0.2295271457235334, 0.0]
+    - [9.400355195826728e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.1055215987895606e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.1423297305358483, 0.19091127233060917]
+  - [0.1423297305358483, -0.19091127233060917]
+  - [0.2295271457235334, 0.0]
+  - [9.400355195826728e-07, 0.0]
+  arclength: 2.680398653552589
+  newton_iterations: 3
+- parameter: 14.30371749880594
+  piece: 10
+  frequency_hz: 14.3037174988
+  initial_state: [-0.38904859018917476, -1.084343782268879, 69.72938173109604, 212.5420587810354]
+  metrics:
+    stroke_amplitude_deg: 53.38247688808431
+    mean_lift_N: 0.03501626959678343
+    mean_lift_gf: 3.5706657825846166
+    mean_drag_N: 0.022380510732569213
+    lift_to_drag: 1.564587601024942
+    lift_coefficient: 1.1394287118474724
+    aero_power_W: 0.1709971044501453
+    damping_power_W: 0.0036629527895422733
+    input_power_W: 0.17466461303517133
+    rotation_amplitude_deg: 69.67658270378726
+    alpha_midstroke_deg: 24.811129194336758
+    flip_phase_deg: -35.95688283277453
+    flip_duration: 0.19575
+    floquet_multipliers:
+    - [0.12305904613053625, 0.19652014772964282]
+    - [0.12305904613053625, -0.19652014772964282]
+    - [0.19354705509565798, 0.0]
+    - [1.1754540947821224e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.608310524153353e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.12305904613053625, 0.19652014772964282]
+  - [0.12305904613053625, -0.19652014772964282]
+  - [0.19354705509565798, 0.0]
+  - [1.1754540947821224e-06, 0.0]
+  arclength: 2.6944756411301536
+  newton_iterations: 5
+- parameter: 14.288165140488799
+  piece: 10
+  frequency_hz: 14.2881651405
+  initial_state: [-0.38689018098609773, -1.0703532555889925, 69.81954742364881, 203.3808478911086]
+  metrics:
+    stroke_amplitude_deg: 53.51395976043421
+    mean_lift_N: 0.03500258363167439
+    mean_lift_gf: 3.569270202533423
+    mean_drag_N: 0.02243049745616319
+    lift_to_drag: 1.5604907425740924
+    lift_coefficient: 1.1358620127517545
+    aero_power_W: 0.1716097760736422
+    damping_power_W: 0.0036702777821837266
+    input_power_W: 0.17527972376822593
+    rotation_amplitude_deg: 69.69355713599386
+    alpha_midstroke_deg: 24.62861473976333
+    flip_phase_deg: -36.14514533890161
+    flip_duration: 0.19325
+    floquet_multipliers:
+    - [0.11649303850865916, 0.18962635283224952]
+    - [0.11649303850865916, -0.18962635283224952]
+    - [0.19652114358347525, 0.0]
+    - [9.786199606889775e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.8832047021737677e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.11649303850865916, 0.18962635283224952]
+  - [0.11649303850865916, -0.18962635283224952]
+  - [0.19652114358347525, 0.0]
+  - [9.786199606889775e-07, 0.0]
+  arclength: 2.7127757249809874
+  newton_iterations: 6
+- parameter: 14.27027353177874
+  piece: 10
+  frequency_hz: 14.2702735318
+  initial_state: [-0.3844951326730493, -1.0561468436610875, 69.95508916018274, 193.84762207511815]
+  metrics:
+    stroke_amplitude_deg: 53.67249260835933
+    mean_lift_N: 0.03500933539340897
+    mean_lift_gf: 3.569958690624114
+    mean_drag_N: 0.022486405524545516
+    lift_to_drag: 1.5569111459452147
+    lift_coefficient: 1.1322134567414297
+    aero_power_W: 0.1723331340231258
+    damping_power_W: 0.003677913184393016
+    input_power_W: 0.17601085700546948
+    rotation_amplitude_deg: 69.7079704336738
+    alpha_midstroke_deg: 24.821513478534563
+    flip_phase_deg: -36.32882298294011
+    flip_duration: 0.19075
+    floquet_multipliers:
+    - [0.11733341668803837, 0.17331924248126476]
+    - [0.11733341668803837, -0.17331924248126476]
+    - [0.10365183175068324, 0.0]
+    - [2.460345928842093e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0806268009775706e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.11733341668803837, 0.17331924248126476]
+  - [0.11733341668803837, -0.17331924248126476]
+  - [0.10365183175068324, 0.0]
+  - [2.460345928842093e-06, 0.0]
+  arclength: 2.731075808831821
+  newton_iterations: 3
+- parameter: 14.258408791239662
+  piece: 10
+  frequency_hz: 14.2584087912
+  initial_state: [-0.3831767179558406, -1.0489027096241141, 70.09393159842688, 188.94187982059884]
+  metrics:
+    stroke_amplitude_deg: 53.79314602968732
+    mean_lift_N: 0.035114622789575625
+    mean_lift_gf: 3.580695017113451
+    mean_drag_N: 0.022523431986898546
+    lift_to_drag: 1.5590262980349148
+    lift_coefficient: 1.1324122700783856
+    aero_power_W: 0.17286458961270684
+    damping_power_W: 0.003678873999066809
+    input_power_W: 0.17654330531412227
+    rotation_amplitude_deg: 69.71257591231927
+    alpha_midstroke_deg: 24.826905289554883
+    flip_phase_deg: -36.29220035268618
+    flip_duration: 0.191
+    floquet_multipliers:
+    - [-0.5274072538903257, 0.0]
+    - [0.15610232649342753, 0.17726886764997865]
+    - [0.15610232649342753, -0.17726886764997865]
+    - [-2.916961391657778e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0028833456932110054
+  verification: {status: verified, energy_balance_error: -8.966505475948443e-07, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [-0.29933175856201366, 0.0]
+  - [0.1640699210414316, 0.18224706376387728]
+  - [0.1640699210414316, -0.18224706376387728]
+  - [-3.731436918499622e-07, 0.0]
+  arclength: 2.7429708633348633
+  newton_iterations: 4
+- parameter: 14.244138610958515
+  piece: 10
+  frequency_hz: 14.244138611
+  initial_state: [-0.3818997205808987, -1.0473819117456886, 70.35709208229135, 188.18577530550743]
+  metrics:
+    stroke_amplitude_deg: 53.950409787305375
+    mean_lift_N: 0.03534444728365737
+    mean_lift_gf: 3.6041305933889114
+    mean_drag_N: 0.02255666893461177
+    lift_to_drag: 1.56691785414395
+    lift_coefficient: 1.1354601263177042
+    aero_power_W: 0.17355480879856933
+    damping_power_W: 0.003674932451430445
+    input_power_W: 0.17722951867849965
+    rotation_amplitude_deg: 69.70906809296208
+    alpha_midstroke_deg: 24.552802683603932
+    flip_phase_deg: -36.10858175342345
+    flip_duration: 0.19387500000000002
+    floquet_multipliers:
+    - [-3.4885549474350066, 0.0]
+    - [0.13672687970225433, 0.1397872148835361]
+    - [0.13672687970225433, -0.1397872148835361]
+    - [-6.140862523462461e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.02392215887897556
+  verification: {status: verified, energy_balance_error: -1.2558376380136883e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-2.8665042014269724, 0.0]
+  - [0.13708813364480243, 0.14325143555313455]
+  - [0.13708813364480243, -0.14325143555313455]
+  - [2.1406755820506065e-08, 0.0]
+  arclength: 2.7584344341888176
+  newton_iterations: 5
+- parameter: 14.224755872332974
+  piece: 10
+  frequency_hz: 14.2247558723
+  initial_state: [-0.3798576552196502, -1.0470703272066693, 70.70218561739463, 188.39784145777216]
+  metrics:
+    stroke_amplitude_deg: 54.14556730758995
+    mean_lift_N: 0.035541603300477044
+    mean_lift_gf: 3.6242349120726285
+    mean_drag_N: 0.02259978594863045
+    lift_to_drag: 1.5726522092405424
+    lift_coefficient: 1.136669288952914
+    aero_power_W: 0.1744342666791922
+    damping_power_W: 0.0036738191554702027
+    input_power_W: 0.1781078054901887
+    rotation_amplitude_deg: 69.70906623655884
+    alpha_midstroke_deg: 24.72327076133302
+    flip_phase_deg: -36.05188676855688
+    flip_duration: 0.19637500000000002
+    floquet_multipliers:
+    - [-4.809529908273976, 0.0]
+    - [0.13432046786892216, 0.1322105273502307]
+    - [0.13432046786892216, -0.1322105273502307]
+    - [-5.674578527783089e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.5740156526829977e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-4.809529908273976, 0.0]
+  - [0.13432046786892216, 0.1322105273502307]
+  - [0.13432046786892216, -0.1322105273502307]
+  - [-5.674578527783089e-08, 0.0]
+  arclength: 2.7785370762989583
+  newton_iterations: 5
+- parameter: 14.199155375060931
+  piece: 10
+  frequency_hz: 14.1991553751
+  initial_state: [-0.37690662244974943, -1.0465298974383686, 71.13099736230006, 188.59062309782158]
+  metrics:
+    stroke_amplitude_deg: 54.38980640625407
+    mean_lift_N: 0.03572356800411706
+    mean_lift_gf: 3.6427901479217732
+    mean_drag_N: 0.022658474240624144
+    lift_to_drag: 1.5766095997791698
+    lift_coefficient: 1.136337531651771
+    aero_power_W: 0.17554497062640326
+    damping_power_W: 0.003675405482286498
+    input_power_W: 0.1792200503403003
+    rotation_amplitude_deg: 69.71063405303771
+    alpha_midstroke_deg: 24.596444174401615
+    flip_phase_deg: -36.09847993456934
+    flip_duration: 0.19875
+    floquet_multipliers:
+    - [-6.439523773265209, 0.0]
+    - [0.12938789970031533, 0.12415061063980769]
+    - [0.12938789970031533, -0.12415061063980769]
+    - [-1.3442818258303489e-10, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.8177005799810343e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-6.439523773265209, 0.0]
+  - [0.12938789970031533, 0.12415061063980769]
+  - [0.12938789970031533, -0.12415061063980769]
+  - [-1.3442818258303489e-10, 0.0]
+  arclength: 2.8046705110421413
+  newton_iterations: 3
+- parameter: 14.16564973877015
+  piece: 10
+  frequency_hz: 14.1656497388
+  initial_state: [-0.3727895263238618, -1.0455574554721665, 71.66814756623369, 188.64330242516016]
+  metrics:
+    stroke_amplitude_deg: 54.69953726347619
+    mean_lift_N: 0.035901912939324855
+    mean_lift_gf: 3.660976270115162
+    mean_drag_N: 0.022738306980345662
+    lift_to_drag: 1.578917593572707
+    lift_coefficient: 1.1344617495653393
+    aero_power_W: 0.17695697552564524
+    damping_power_W: 0.003679772405106188
+    input_power_W: 0.1806363877042458
+    rotation_amplitude_deg: 69.71574914725942
+    alpha_midstroke_deg: 24.59281876144219
+    flip_phase_deg: -36.24807707731137
+    flip_duration: 0.20087500000000003
+    floquet_multipliers:
+    - [-7.637369125914363, 0.0]
+    - [0.13175749027672667, 0.12012670905729722]
+    - [0.13175749027672667, -0.12012670905729722]
+    - [-5.264859527209768e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.9942078680524335e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-7.637369125914363, 0.0]
+  - [0.13175749027672667, 0.12012670905729722]
+  - [0.13175749027672667, -0.12012670905729722]
+  - [-5.264859527209768e-08, 0.0]
+  arclength: 2.8386439762082794
+  newton_iterations: 3
+- parameter: 14.121929673236716
+  piece: 10
+  frequency_hz: 14.1219296732
+  initial_state: [-0.3670956366006467, -1.0438961779752522, 72.34162907851855, 188.39088345521975]
+  metrics:
+    stroke_amplitude_deg: 55.09449228745801
+    mean_lift_N: 0.03607817163848861
+    mean_lift_gf: 3.67894965543673
+    mean_drag_N: 0.022846235842055463
+    lift_to_drag: 1.5791735622406442
+    lift_coefficient: 1.1307136426766466
+    aero_power_W: 0.1787541294777324
+    damping_power_W: 0.0036874736493876887
+    input_power_W: 0.1824412212474562
+    rotation_amplitude_deg: 69.72469018905893
+    alpha_midstroke_deg: 24.589989334756375
+    flip_phase_deg: -36.51968519743411
+    flip_duration: 0.203
+    floquet_multipliers:
+    - [-9.290723800724873, 0.0]
+    - [0.13149375034191918, 0.11447392937126662]
+    - [0.13149375034191918, -0.11447392937126662]
+    - [-2.2528398371365922e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.093165465905568e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-9.290723800724873, 0.0]
+  - [0.13149375034191918, 0.11447392937126662]
+  - [0.13149375034191918, -0.11447392937126662]
+  - [-2.2528398371365922e-08, 0.0]
+  arclength: 2.8828094809242586
+  newton_iterations: 2
+- parameter: 14.051798782617102
+  piece: 10
+  frequency_hz: 14.0517987826
+  initial_state: [-0.357276111072735, -1.0397349191267895, 73.35827203052044, 186.82571663177916]
+  metrics:
+    stroke_amplitude_deg: 55.7109444118731
+    mean_lift_N: 0.036278066068519486
+    mean_lift_gf: 3.699333214555377
+    mean_drag_N: 0.02302441923925295
+    lift_to_drag: 1.5756343598309392
+    lift_coefficient: 1.1230828949104945
+    aero_power_W: 0.18154249868526587
+    damping_power_W: 0.0037021074049170986
+    input_power_W: 0.18524422838047533
+    rotation_amplitude_deg: 69.74391976341734
+    alpha_midstroke_deg: 24.674438619382627
+    flip_phase_deg: -37.046888352269775
+    flip_duration: 0.20550000000000002
+    floquet_multipliers:
+    - [-12.094601572491067, 0.0]
+    - [0.13162269446415542, 0.10634564460641295]
+    - [0.13162269446415542, -0.10634564460641295]
+    - [2.1264857318172442e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.0389823258760388e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-12.094601572491067, 0.0]
+  - [0.13162269446415542, 0.10634564460641295]
+  - [0.13162269446415542, -0.10634564460641295]
+  - [2.1264857318172442e-09, 0.0]
+  arclength: 2.9534742884698253
+  newton_iterations: 3
+- parameter: 13.960486516563575
+  piece: 10
+  frequency_hz: 13.9604865166
+  initial_state: [-0.3433157812369171, -1.0319047045041567, 74.5881622314853, 182.72472248656487]
+  metrics:
+    stroke_amplitude_deg: 56.493115018545076
+    mean_lift_N: 0.036438822660490235
+    mean_lift_gf: 3.715725824872942
+    mean_drag_N: 0.02326301390348144
+    lift_to_drag: 1.5663844251512467
+    lift_coefficient: 1.1114367582181508
+    aero_power_W: 0.18503618820618226
+    damping_power_W: 0.0037228471050521485
+    input_power_W: 0.18875870901390912
+    rotation_amplitude_deg: 69.7709171354113
+    alpha_midstroke_deg: 24.802966117119684
+    flip_phase_deg: -37.817867448062856
+    flip_duration: 0.1785
+    floquet_multipliers:
+    - [-15.17563547752821, 0.0]
+    - [0.13104859785721423, 0.09584899974107876]
+    - [0.13104859785721423, -0.09584899974107876]
+    - [1.990035297822165e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.7286477905496418e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-15.17563547752821, 0.0]
+  - [0.13104859785721423, 0.09584899974107876]
+  - [0.13104859785721423, -0.09584899974107876]
+  - [1.990035297822165e-09, 0.0]
+  arclength: 3.0453385382790623
+  newton_iterations: 3
+- parameter: 13.84168875288469
+  piece: 10
+  frequency_hz: 13.8416887529
+  initial_state: [-0.32327974085555405, -1.0192403323419439, 76.05068996886828, 174.98895868952098]
+  metrics:
+    stroke_amplitude_deg: 57.48048266239599
+    mean_lift_N: 0.0365323264152735
+    mean_lift_gf: 3.7252605543456228
+    mean_drag_N: 0.023576211383398066
+    lift_to_drag: 1.5495418590027952
+    lift_coefficient: 1.0948911095204648
+    aero_power_W: 0.18934857870435187
+    damping_power_W: 0.003749931875678683
+    input_power_W: 0.19309829251295366
+    rotation_amplitude_deg: 69.80473664987672
+    alpha_midstroke_deg: 24.522149576499416
+    flip_phase_deg: -38.87216379797026
+    flip_duration: 0.16662500000000002
+    floquet_multipliers:
+    - [-4.261604687004452, 0.0]
+    - [0.13268800521053947, 0.08028962187900947]
+    - [0.13268800521053947, -0.08028962187900947]
+    - [-3.8088592699392974e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.026391139842216905
+  verification: {status: verified, energy_balance_error: -1.1293060858310823e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [-2.76436317877316, 0.0]
+  - [0.13166707216129991, 0.07571262534096086]
+  - [0.13166707216129991, -0.07571262534096086]
+  - [-5.718072680601313e-08, 0.0]
+  arclength: 3.16476206303107
+  newton_iterations: 5
+- parameter: 13.822487138561419
+  piece: 10
+  frequency_hz: 13.8224871386
+  initial_state: [-0.32013418619121575, -1.0239642259716342, 76.34896710191637, 179.30268647944274]
+  metrics:
+    stroke_amplitude_deg: 57.63988242361723
+    mean_lift_N: 0.03654382756365977
+    mean_lift_gf: 3.726433345093357
+    mean_drag_N: 0.023626624827229763
+    lift_to_drag: 1.546722302947939
+    lift_coefficient: 1.09221476346731
+    aero_power_W: 0.1900284712936559
+    damping_power_W: 0.00375432283303855
+    input_power_W: 0.19378254200128253
+    rotation_amplitude_deg: 69.80830125268213
+    alpha_midstroke_deg: 24.539805485969588
+    flip_phase_deg: -39.034340465744854
+    flip_duration: 0.16512500000000002
+    floquet_multipliers:
+    - [0.6133823109215109, 0.0]
+    - [0.13665402879646782, 0.12155812325561392]
+    - [0.13665402879646782, -0.12155812325561392]
+    - [1.8320831606124082e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0030682777909886126
+  verification: {status: verified, energy_balance_error: -1.301073921954231e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.33446702554734603, 0.0]
+  - [0.11918961687612793, 0.1534225009431386]
+  - [0.11918961687612793, -0.1534225009431386]
+  - [3.629150663322069e-07, 0.0]
+  arclength: 3.1841683858032717
+  newton_iterations: 7
+- parameter: 13.816780982201907
+  piece: 10
+  frequency_hz: 13.8167809822
+  initial_state: [-0.31905499683972927, -1.0196347473435265, 76.38259504518435, 175.8523928609644]
+  metrics:
+    stroke_amplitude_deg: 57.68985413585174
+    mean_lift_N: 0.03655480142527934
+    mean_lift_gf: 3.727552367554602
+    mean_drag_N: 0.023641500022619867
+    lift_to_drag: 1.5462132855488948
+    lift_coefficient: 1.0915518540949545
+    aero_power_W: 0.19023589243482406
+    damping_power_W: 0.0037557653163870397
+    input_power_W: 0.1939914374090648
+    rotation_amplitude_deg: 69.80763844750301
+    alpha_midstroke_deg: 24.756391085534748
+    flip_phase_deg: -39.068832221691366
+    flip_duration: 0.16475
+    floquet_multipliers:
+    - [0.308759968911827, 0.0]
+    - [0.13806381339142376, 0.12929656257743516]
+    - [0.13806381339142376, -0.12929656257743516]
+    - [3.758066708577535e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.1358343916587535e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.308759968911827, 0.0]
+  - [0.13806381339142376, 0.12929656257743516]
+  - [0.13806381339142376, -0.12929656257743516]
+  - [3.758066708577535e-07, 0.0]
+  arclength: 3.1899902826349322
+  newton_iterations: 5
+- parameter: 13.813052493795391
+  piece: 10
+  frequency_hz: 13.8130524938
+  initial_state: [-0.3184377887073262, -1.017158327938785, 76.41360517636986, 173.8832475147008]
+  metrics:
+    stroke_amplitude_deg: 57.72605226347355
+    mean_lift_N: 0.036572019265221425
+    mean_lift_gf: 3.7293080986087426
+    mean_drag_N: 0.023651056199364633
+    lift_to_drag: 1.5463165347433365
+    lift_coefficient: 1.0912857143504204
+    aero_power_W: 0.19038010474987188
+    damping_power_W: 0.0037568843116851354
+    input_power_W: 0.19413678423116823
+    rotation_amplitude_deg: 69.81010360429504
+    alpha_midstroke_deg: 24.51757041436975
+    flip_phase_deg: -39.07435224635169
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.18283889316521218, 0.17522421571992217]
+    - [0.18283889316521218, -0.17522421571992217]
+    - [-0.006318699108512509, 0.0]
+    - [-8.73436126035729e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0550828355261772e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.18283889316521218, 0.17522421571992217]
+  - [0.18283889316521218, -0.17522421571992217]
+  - [-0.006318699108512509, 0.0]
+  - [-8.73436126035729e-06, 0.0]
+  arclength: 3.1937745155755115
+  newton_iterations: 4
+- parameter: 13.81245504168327
+  piece: 10
+  frequency_hz: 13.8124550417
+  initial_state: [-0.3183587337717233, -1.0166005308161536, 76.4186721858573, 173.43562618494724]
+  metrics:
+    stroke_amplitude_deg: 57.732978742070365
+    mean_lift_N: 0.036578090605577436
+    mean_lift_gf: 3.7299272030282955
+    mean_drag_N: 0.023652535380932694
+    lift_to_drag: 1.5464765200209605
+    lift_coefficient: 1.0912994001424063
+    aero_power_W: 0.1904060025703488
+    damping_power_W: 0.003757119508789205
+    input_power_W: 0.19416292015312445
+    rotation_amplitude_deg: 69.80946092321479
+    alpha_midstroke_deg: 24.79193360693153
+    flip_phase_deg: -39.0696371032096
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.2795152231911862, 0.18450656855679182]
+    - [0.2795152231911862, -0.18450656855679182]
+    - [0.013321360290154207, 0.0]
+    - [2.3177693265150824e-06, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.039982368343716e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.2795152231911862, 0.18450656855679182]
+  - [0.2795152231911862, -0.18450656855679182]
+  - [0.013321360290154207, 0.0]
+  - [2.3177693265150824e-06, 0.0]
+  arclength: 3.1943894534283555
+  newton_iterations: 3
+- parameter: 13.812267189555534
+  piece: 10
+  frequency_hz: 13.8122671896
+  initial_state: [-0.318342210669663, -1.0163434005248257, 76.42020064996022, 173.22800539616676]
+  metrics:
+    stroke_amplitude_deg: 57.735655397171094
+    mean_lift_N: 0.03658145469755934
+    mean_lift_gf: 3.7302702449418854
+    mean_drag_N: 0.023652979989590033
+    lift_to_drag: 1.5465896776498897
+    lift_coefficient: 1.0913282580730344
+    aero_power_W: 0.19041539324407508
+    damping_power_W: 0.0037572176097859533
+    input_power_W: 0.1941724101110728
+    rotation_amplitude_deg: 69.80892276891564
+    alpha_midstroke_deg: 24.770695106122183
+    flip_phase_deg: -39.06570929575098
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [0.38265225001615844, 0.1007087239980225]
+    - [0.38265225001615844, -0.1007087239980225]
+    - [0.03037610209427751, 0.0]
+    - [7.131994976018817e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0338378563304077e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.38265225001615844, 0.1007087239980225]
+  - [0.38265225001615844, -0.1007087239980225]
+  - [0.03037610209427751, 0.0]
+  - [7.131994976018817e-07, 0.0]
+  arclength: 3.1945893082305297
+  newton_iterations: 3
+- parameter: 13.812164570441698
+  piece: 10
+  frequency_hz: 13.8121645704
+  initial_state: [-0.3183503297178075, -1.0160314322221482, 76.42087366694257, 172.9743865818663]
+  metrics:
+    stroke_amplitude_deg: 57.738147725921934
+    mean_lift_N: 0.0365862959338495
+    mean_lift_gf: 3.730763913655479
+    mean_drag_N: 0.023653183724595538
+    lift_to_drag: 1.5467810320944488
+    lift_coefficient: 1.0913946758369555
+    aero_power_W: 0.19042310068992888
+    damping_power_W: 0.0037573211285943835
+    input_power_W: 0.19418022230103385
+    rotation_amplitude_deg: 69.80830628547841
+    alpha_midstroke_deg: 24.744347601839696
+    flip_phase_deg: -39.05851815708801
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [3.5134467515467067, 0.0]
+    - [0.1795142110911173, 0.0]
+    - [0.09560236036048912, 0.0]
+    - [6.056782487021044e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.012988107039452997
+  verification: {status: verified, energy_balance_error: -1.0274861520132627e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [0.9739215015469931, 0.0]
+  - [0.2519196225894524, 0.0]
+  - [0.052513571064973855, 0.0]
+  - [2.589400636112401e-07, 0.0]
+  arclength: 3.194719213851943
+  newton_iterations: 4
+- parameter: 13.812249009095616
+  piece: 10
+  frequency_hz: 13.8122490091
+  initial_state: [-0.3183625271807652, -1.0161401890620887, 76.42068109802103, 173.06184300527627]
+  metrics:
+    stroke_amplitude_deg: 57.73737000279743
+    mean_lift_N: 0.0365850928675128
+    mean_lift_gf: 3.730641235030596
+    mean_drag_N: 0.02365303705428205
+    lift_to_drag: 1.546739760460891
+    lift_coefficient: 1.0913748449927947
+    aero_power_W: 0.19042057443794022
+    damping_power_W: 0.0037573276738627533
+    input_power_W: 0.19417736938118413
+    rotation_amplitude_deg: 69.80869332134064
+    alpha_midstroke_deg: 24.75288281303934
+    flip_phase_deg: -39.059976778245876
+    flip_duration: 0.16425
+    floquet_multipliers:
+    - [2.8827754157567345, 0.0]
+    - [0.18854741101416517, 0.0]
+    - [0.08845700744470293, 0.0]
+    - [7.603231271544124e-08, 0.0]
+    stable: false
+    periodicity_residual: 0.010134153939557522
+  verification: {status: verified, energy_balance_error: -2.743525780288811e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [0.10271868023830975, 0.13076475868436227]
+  - [0.10271868023830975, -0.13076475868436227]
+  - [0.10089979104520934, 0.0]
+  - [1.2730406989096297e-06, 0.0]
+  arclength: 3.1948036525058616
+  newton_iterations: 6
+- parameter: 14.350093591760178
+  piece: 11
+  frequency_hz: 14.3500935918
+  initial_state: [-0.3955642659538495, -1.1418728635780426, 69.68990059344452, 247.04134732156402]
+  metrics:
+    stroke_amplitude_deg: 52.986996924126096
+    mean_lift_N: 0.03508080660963474
+    mean_lift_gf: 3.577246726418781
+    mean_drag_N: 0.02222398697468507
+    lift_to_drag: 1.5785109417853165
+    lift_coefficient: 1.151155683413745
+    aero_power_W: 0.1691776372271715
+    damping_power_W: 0.00363933817916845
+    input_power_W: 0.17281742398511948
+    rotation_amplitude_deg: 69.6226430693906
+    alpha_midstroke_deg: 24.64529768931926
+    flip_phase_deg: -35.33118375993283
+    flip_duration: 0.209125
+    floquet_multipliers:
+    - [0.6989737544571881, 0.0]
+    - [0.13465511508104905, 0.14789357939457368]
+    - [0.13465511508104905, -0.14789357939457368]
+    - [3.6332385772225103e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.00013704006695947993
+  verification: {status: verified, energy_balance_error: 2.595680280345604e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5972494811498694, 0.0]
+  - [0.1417717822679725, 0.15110645209273882]
+  - [0.1417717822679725, -0.15110645209273882]
+  - [1.1336032160287285e-06, 0.0]
+  arclength: 0.0
+  newton_iterations: 5
+- parameter: 14.359647704532136
+  piece: 11
+  frequency_hz: 14.3596477045
+  initial_state: [-0.3969947715256598, -1.1586959790665134, 70.00630465418728, 243.18105374811248]
+  metrics:
+    stroke_amplitude_deg: 52.906820666333644
+    mean_lift_N: 0.03509475250275913
+    mean_lift_gf: 3.5786688117511214
+    mean_drag_N: 0.022191012360989668
+    lift_to_drag: 1.5814849693136752
+    lift_coefficient: 1.1535697428538578
+    aero_power_W: 0.16880606543408674
+    damping_power_W: 0.003634344997154414
+    input_power_W: 0.17244240384039533
+    rotation_amplitude_deg: 69.60805218819428
+    alpha_midstroke_deg: 24.523856786451248
+    flip_phase_deg: -35.20098168999092
+    flip_duration: 0.21575
+    floquet_multipliers:
+    - [0.6153940935011416, 0.0]
+    - [0.14247595106094013, 0.1485754016578848]
+    - [0.14247595106094013, -0.1485754016578848]
+    - [5.743263157853538e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.1559854825602151e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6153940935011416, 0.0]
+  - [0.14247595106094013, 0.1485754016578848]
+  - [0.14247595106094013, -0.1485754016578848]
+  - [5.743263157853538e-07, 0.0]
+  arclength: 0.0125
+  newton_iterations: 6
+- parameter: 14.368591285783404
+  piece: 11
+  frequency_hz: 14.3685912858
+  initial_state: [-0.3984594226459091, -1.1771784662643598, 70.69579786914616, 220.02925418837756]
+  metrics:
+    stroke_amplitude_deg: 52.83179039524482
+    mean_lift_N: 0.03511127212064451
+    mean_lift_gf: 3.580353343970113
+    mean_drag_N: 0.02215884303271084
+    lift_to_drag: 1.584526415427616
+    lift_coefficient: 1.1559527854790774
+    aero_power_W: 0.16846081807069524
+    damping_power_W: 0.0036294220686980856
+    input_power_W: 0.17209212958134004
+    rotation_amplitude_deg: 69.59151315634602
+    alpha_midstroke_deg: 24.45890949231908
+    flip_phase_deg: -35.07292438391877
     flip_duration: 0.23575000000000002
     floquet_multipliers:
-    - [0.8604576230922829, 0.0]
-    - [0.1317234761638626, 0.14719020028259855]
-    - [0.1317234761638626, -0.14719020028259855]
-    - [6.673522946773175e-07, 0.0]
+    - [0.8016925283522374, 0.0]
+    - [0.1343361725337834, 0.14667272354170888]
+    - [0.1343361725337834, -0.14667272354170888]
+    - [5.232837694562661e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.115281982602755e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 1.0979246705316221e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.8604576230922829, 0.0]
-  - [0.1317234761638626, 0.14719020028259855]
-  - [0.1317234761638626, -0.14719020028259855]
-  - [6.673522946773175e-07, 0.0]
+  - [0.8016925283522374, 0.0]
+  - [0.1343361725337834, 0.14667272354170888]
+  - [0.1343361725337834, -0.14667272354170888]
+  - [5.232837694562661e-07, 0.0]
   arclength: 0.025
   newton_iterations: 8
-- parameter: 14.37853958954004
-  piece: 12
-  frequency_hz: 14.3785395895
-  initial_state: [-0.40026072326305184, -1.197142632151176, 71.9258448779512, 162.15518202099244]
+- parameter: 14.37323588417774
+  piece: 11
+  frequency_hz: 14.3732358842
+  initial_state: [-0.3993036641026877, -1.1876855614193296, 71.2684203004183, 195.37234583219384]
   metrics:
-    stroke_amplitude_deg: 52.746495341406884
-    mean_lift_N: 0.03512394773570893
-    mean_lift_gf: 3.5816458969891785
-    mean_drag_N: 0.022124420628084458
-    lift_to_drag: 1.5875646339467544
-    lift_coefficient: 1.1585082224757492
-    aero_power_W: 0.1680700171170189
-    damping_power_W: 0.0036242199115305994
-    input_power_W: 0.1716947173649153
-    rotation_amplitude_deg: 69.57410657064763
-    alpha_midstroke_deg: 24.613614328097967
-    flip_phase_deg: -34.934546314016664
-    flip_duration: 0.23625000000000002
+    stroke_amplitude_deg: 52.79212262396766
+    mean_lift_N: 0.0351203595371548
+    mean_lift_gf: 3.5812800025650753
+    mean_drag_N: 0.02214200101799748
+    lift_to_drag: 1.5861420794176748
+    lift_coefficient: 1.1572419546659256
+    aero_power_W: 0.16827945245888393
+    damping_power_W: 0.003626802346689361
+    input_power_W: 0.17190738696041985
+    rotation_amplitude_deg: 69.58330542810698
+    alpha_midstroke_deg: 24.523907268583777
+    flip_phase_deg: -35.00411375137007
+    flip_duration: 0.236125
     floquet_multipliers:
-    - [0.7016165727928134, 0.0]
-    - [0.1425865097919361, 0.14480719112851548]
-    - [0.1425865097919361, -0.14480719112851548]
-    - [6.864274551998615e-07, 0.0]
+    - [0.5175538235323959, 0.0]
+    - [0.15783016904790884, 0.14692359185809253]
+    - [0.15783016904790884, -0.14692359185809253]
+    - [1.1958263377419312e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.7976187803045296e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 6.585841752239147e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.7016165727928134, 0.0]
-  - [0.1425865097919361, 0.14480719112851548]
-  - [0.1425865097919361, -0.14480719112851548]
-  - [6.864274551998615e-07, 0.0]
-  arclength: 0.04
-  newton_iterations: 3
-- parameter: 14.380093019831563
-  piece: 12
-  frequency_hz: 14.3800930198
-  initial_state: [-0.4005959336910199, -1.2004110954094518, 72.21264311363157, 146.97309450696358]
+  - [0.5175538235323959, 0.0]
+  - [0.15783016904790884, 0.14692359185809253]
+  - [0.15783016904790884, -0.14692359185809253]
+  - [1.1958263377419312e-06, 0.0]
+  arclength: 0.0325
+  newton_iterations: 4
+- parameter: 14.37676252541061
+  piece: 11
+  frequency_hz: 14.3767625254
+  initial_state: [-0.3999834653868169, -1.1951193861515306, 71.77751772663014, 170.483710867092]
   metrics:
-    stroke_amplitude_deg: 52.73354652240227
-    mean_lift_N: 0.03512620146566328
-    mean_lift_gf: 3.5818757134865913
-    mean_drag_N: 0.022118757454035732
-    lift_to_drag: 1.5880729981626633
-    lift_coefficient: 1.1589011876915114
-    aero_power_W: 0.1680106067390764
-    damping_power_W: 0.0036233905350658946
-    input_power_W: 0.17163432232851045
-    rotation_amplitude_deg: 69.5703338315731
-    alpha_midstroke_deg: 24.57415677683064
-    flip_phase_deg: -34.91309947643342
-    flip_duration: 0.23625000000000002
+    stroke_amplitude_deg: 52.76216400416547
+    mean_lift_N: 0.03512494593261677
+    mean_lift_gf: 3.581747684746246
+    mean_drag_N: 0.02212882216482341
+    lift_to_drag: 1.5872939676135298
+    lift_coefficient: 1.1581394043097462
+    aero_power_W: 0.16814090212489072
+    damping_power_W: 0.0036249596438614534
+    input_power_W: 0.17176735361973225
+    rotation_amplitude_deg: 69.57516311530061
+    alpha_midstroke_deg: 24.4820014466706
+    flip_phase_deg: -34.95570279739241
+    flip_duration: 0.236125
     floquet_multipliers:
-    - [0.5770704022520128, 0.0]
-    - [0.1578826841418558, 0.13954248636739844]
-    - [0.1578826841418558, -0.13954248636739844]
-    - [7.274560483852654e-07, 0.0]
+    - [0.5864901458448366, 0.0]
+    - [0.15087028188415183, 0.14555134564039107]
+    - [0.15087028188415183, -0.14555134564039107]
+    - [1.0209873226601265e-06, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.893877423537479e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 8.685299905015573e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.5770704022520128, 0.0]
-  - [0.1578826841418558, 0.13954248636739844]
-  - [0.1578826841418558, -0.13954248636739844]
-  - [7.274560483852654e-07, 0.0]
-  arclength: 0.0424375
-  newton_iterations: 7
-- parameter: 14.381456123202835
-  piece: 12
-  frequency_hz: 14.3814561232
-  initial_state: [-0.4007789669189996, -1.2011084746111929, 72.26151164927799, 143.324551011463]
+  - [0.5864901458448366, 0.0]
+  - [0.15087028188415183, 0.14555134564039107]
+  - [0.15087028188415183, -0.14555134564039107]
+  - [1.0209873226601265e-06, 0.0]
+  arclength: 0.037375
+  newton_iterations: 8
+- parameter: 14.377418196536805
+  piece: 11
+  frequency_hz: 14.3774181965
+  initial_state: [-0.4000763434399856, -1.1956188955511617, 71.80963696272569, 168.4675926080933]
   metrics:
-    stroke_amplitude_deg: 52.72227697511868
-    mean_lift_N: 0.03512149770824439
-    mean_lift_gf: 3.5813960637163955
-    mean_drag_N: 0.02211472565242035
-    lift_to_drag: 1.5881498265116625
-    lift_coefficient: 1.159021682830129
-    aero_power_W: 0.16795491385399708
-    damping_power_W: 0.0036230963003047096
-    input_power_W: 0.1715805274028618
-    rotation_amplitude_deg: 69.5695487696635
-    alpha_midstroke_deg: 24.583183997602056
-    flip_phase_deg: -34.90504141525168
+    stroke_amplitude_deg: 52.756838476139215
+    mean_lift_N: 0.03512305371284261
+    mean_lift_gf: 3.581554732028023
+    mean_drag_N: 0.02212682888965687
+    lift_to_drag: 1.5873514405519173
+    lift_coefficient: 1.1582051842006171
+    aero_power_W: 0.16811453030913226
+    damping_power_W: 0.0036247877605938743
+    input_power_W: 0.17174195822872002
+    rotation_amplitude_deg: 69.57440087269474
+    alpha_midstroke_deg: 24.47230045581775
+    flip_phase_deg: -34.95134616241049
     flip_duration: 0.23625000000000002
     floquet_multipliers:
-    - [0.732032908939859, 0.0]
-    - [0.14016590752421268, 0.14510163417063218]
-    - [0.14016590752421268, -0.14510163417063218]
-    - [6.320324150000632e-07, 0.0]
+    - [0.8858532894349522, 0.0]
+    - [0.13327258307546147, 0.145700976951211]
+    - [0.13327258307546147, -0.145700976951211]
+    - [5.809038830562855e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4670945462891703e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 1.537282456256432e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.732032908939859, 0.0]
-  - [0.14016590752421268, 0.14510163417063218]
-  - [0.14016590752421268, -0.14510163417063218]
-  - [6.320324150000632e-07, 0.0]
-  arclength: 0.0439
+  - [0.8858532894349522, 0.0]
+  - [0.13327258307546147, 0.145700976951211]
+  - [0.13327258307546147, -0.145700976951211]
+  - [5.809038830562855e-07, 0.0]
+  arclength: 0.03810625
   newton_iterations: 5
-- parameter: 14.381871071700816
-  piece: 12
-  frequency_hz: 14.3818710717
-  initial_state: [-0.4008395331818099, -1.201397419587343, 72.28523353709842, 141.7631478942214]
+- parameter: 14.377382101515211
+  piece: 11
+  frequency_hz: 14.3773821015
+  initial_state: [-0.4001552490953877, -1.1973696340219326, 71.96500745415962, 161.23835178573674]
   metrics:
-    stroke_amplitude_deg: 52.7188393724724
-    mean_lift_N: 0.03512032930415026
-    mean_lift_gf: 3.581276919656586
-    mean_drag_N: 0.022113456647618716
-    lift_to_drag: 1.5881881274283813
-    lift_coefficient: 1.1590673899504955
-    aero_power_W: 0.16793793800697665
-    damping_power_W: 0.0036229829511225135
-    input_power_W: 0.1715641766991364
-    rotation_amplitude_deg: 69.56913820097269
-    alpha_midstroke_deg: 24.57357607772654
-    flip_phase_deg: -34.90215481975196
+    stroke_amplitude_deg: 52.75681000759315
+    mean_lift_N: 0.03512874153688707
+    mean_lift_gf: 3.5821347286674925
+    mean_drag_N: 0.02212630017070455
+    lift_to_drag: 1.5876464327912303
+    lift_coefficient: 1.1583998104180024
+    aero_power_W: 0.16811777895817323
+    damping_power_W: 0.003624430903606121
+    input_power_W: 0.17174296029645097
+    rotation_amplitude_deg: 69.57372038333554
+    alpha_midstroke_deg: 24.523110408366385
+    flip_phase_deg: -34.94230425787439
     flip_duration: 0.23625000000000002
     floquet_multipliers:
-    - [0.8730049139307067, 0.0]
-    - [0.13263996499163394, 0.14673267798359524]
-    - [0.13263996499163394, -0.14673267798359524]
-    - [7.715764260063295e-07, 0.0]
+    - [0.7856768578359916, 0.0]
+    - [0.1374070614885452, 0.1457362851957963]
+    - [0.1374070614885452, -0.1457362851957963]
+    - [7.699225628600785e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8976811475894322e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 4.369522164564308e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.8730049139307067, 0.0]
-  - [0.13263996499163394, 0.14673267798359524]
-  - [0.13263996499163394, -0.14673267798359524]
-  - [7.715764260063295e-07, 0.0]
-  arclength: 0.0443753125
+  - [0.7856768578359916, 0.0]
+  - [0.1374070614885452, 0.1457362851957963]
+  - [0.1374070614885452, -0.1457362851957963]
+  - [7.699225628600785e-07, 0.0]
+  arclength: 0.039056875000000005
   newton_iterations: 3
-- parameter: 14.381182969617859
-  piece: 12
-  frequency_hz: 14.3811829696
-  initial_state: [-0.40088012581203136, -1.2032593213767298, 72.49927536428416, 131.4600368429173]
+- parameter: 14.377928803193903
+  piece: 11
+  frequency_hz: 14.3779288032
+  initial_state: [-0.4002332389248717, -1.1977678366161817, 71.99287332254397, 159.4621680804206]
   metrics:
-    stroke_amplitude_deg: 52.72370925289329
-    mean_lift_N: 0.035129444499271696
-    mean_lift_gf: 3.5822064108815646
-    mean_drag_N: 0.02211426153960746
-    lift_to_drag: 1.5885425084782308
-    lift_coefficient: 1.1592649814729161
-    aero_power_W: 0.16796633466752217
-    damping_power_W: 0.003622693924044374
-    input_power_W: 0.17158885272110358
-    rotation_amplitude_deg: 69.56616448319342
-    alpha_midstroke_deg: 24.519207941188046
-    flip_phase_deg: -34.89439355744809
-    flip_duration: 0.236375
+    stroke_amplitude_deg: 52.75240622600219
+    mean_lift_N: 0.03512711610299984
+    mean_lift_gf: 3.5819689805386994
+    mean_drag_N: 0.022124670666924875
+    lift_to_drag: 1.5876898974823106
+    lift_coefficient: 1.1584515142003984
+    aero_power_W: 0.16809622910187239
+    damping_power_W: 0.0036242929837057587
+    input_power_W: 0.17172197329604594
+    rotation_amplitude_deg: 69.57314543357958
+    alpha_midstroke_deg: 24.514652468662913
+    flip_phase_deg: -34.93871412703717
+    flip_duration: 0.23625000000000002
     floquet_multipliers:
-    - [0.7439098892843379, 0.0]
-    - [0.13917262674520503, 0.14540243013912185]
-    - [0.13917262674520503, -0.14540243013912185]
-    - [8.231118167694109e-07, 0.0]
+    - [0.6959528235767873, 0.0]
+    - [0.14709971416870427, 0.14174239061059365]
+    - [0.14709971416870427, -0.14174239061059365]
+    - [8.03821051127929e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.02495272960251e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 8.450930535790587e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.7439098892843379, 0.0]
-  - [0.13917262674520503, 0.14540243013912185]
-  - [0.13917262674520503, -0.14540243013912185]
-  - [8.231118167694109e-07, 0.0]
-  arclength: 0.04499321875
-  newton_iterations: 9
-- parameter: 14.381527442282485
-  piece: 12
-  frequency_hz: 14.3815274423
-  initial_state: [-0.4009264257502437, -1.2034141570906969, 72.51165270403203, 130.5010363160511]
+  - [0.6959528235767873, 0.0]
+  - [0.14709971416870427, 0.14174239061059365]
+  - [0.14709971416870427, -0.14174239061059365]
+  - [8.03821051127929e-07, 0.0]
+  arclength: 0.039674781250000006
+  newton_iterations: 5
+- parameter: 14.37786276427039
+  piece: 11
+  frequency_hz: 14.3778627643
+  initial_state: [-0.40037751180130504, -1.200645324632448, 72.27098469493099, 145.97878366023718]
   metrics:
-    stroke_amplitude_deg: 52.72084316985694
-    mean_lift_N: 0.03512823186877698
-    mean_lift_gf: 3.582082756983983
-    mean_drag_N: 0.022113214358455438
-    lift_to_drag: 1.5885628972499415
-    lift_coefficient: 1.1592954691792865
-    aero_power_W: 0.16795207701224274
-    damping_power_W: 0.003622614935323458
-    input_power_W: 0.1715751878180913
-    rotation_amplitude_deg: 69.56600043354756
-    alpha_midstroke_deg: 24.52173134732161
-    flip_phase_deg: -34.892348978015335
-    flip_duration: 0.236375
+    stroke_amplitude_deg: 52.75233920379969
+    mean_lift_N: 0.035136161495551294
+    mean_lift_gf: 3.5828913538824465
+    mean_drag_N: 0.02212340849437917
+    lift_to_drag: 1.5881893382061012
+    lift_coefficient: 1.1587634096970034
+    aero_power_W: 0.16810136791546335
+    damping_power_W: 0.003623748113424351
+    input_power_W: 0.1717233890929933
+    rotation_amplitude_deg: 69.57033752639948
+    alpha_midstroke_deg: 24.682941027186686
+    flip_phase_deg: -34.92442800999319
+    flip_duration: 0.23625000000000002
     floquet_multipliers:
-    - [0.627860261181452, 0.0]
-    - [0.15099030170162395, 0.14236095173334679]
-    - [0.15099030170162395, -0.14236095173334679]
-    - [1.1593433319010686e-06, 0.0]
+    - [0.8235393579754693, 0.0]
+    - [0.13552965802870093, 0.14506324658458533]
+    - [0.13552965802870093, -0.14506324658458533]
+    - [3.2892978598774315e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8901062642860735e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: -1.005649785685209e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.627860261181452, 0.0]
-  - [0.15099030170162395, 0.14236095173334679]
-  - [0.15099030170162395, -0.14236095173334679]
-  - [1.1593433319010686e-06, 0.0]
-  arclength: 0.0453639625
+  - [0.8235393579754693, 0.0]
+  - [0.13552965802870093, 0.14506324658458533]
+  - [0.13552965802870093, -0.14506324658458533]
+  - [3.2892978598774315e-07, 0.0]
+  arclength: 0.04047805937500001
   newton_iterations: 6
-- parameter: 14.381881797762421
-  piece: 12
-  frequency_hz: 14.3818817978
-  initial_state: [-0.4009719870887483, -1.2035360217683986, 72.5204608758503, 129.72794510569815]
+- parameter: 14.378232460732402
+  piece: 11
+  frequency_hz: 14.3782324607
+  initial_state: [-0.40042850755356296, -1.2008549792707104, 72.28641813518382, 144.88237073658686]
   metrics:
-    stroke_amplitude_deg: 52.71796269612815
-    mean_lift_N: 0.03512682495435437
-    mean_lift_gf: 3.5819392916392823
-    mean_drag_N: 0.022112231675083152
-    lift_to_drag: 1.588569868048937
-    lift_coefficient: 1.1593185920070834
-    aero_power_W: 0.1679379072201868
-    damping_power_W: 0.0036225451533070103
-    input_power_W: 0.17156142306873373
-    rotation_amplitude_deg: 69.56597561735374
-    alpha_midstroke_deg: 24.530048364957505
-    flip_phase_deg: -34.890478732042915
+    stroke_amplitude_deg: 52.749293003766454
+    mean_lift_N: 0.0351349577907849
+    mean_lift_gf: 3.582768610155853
+    mean_drag_N: 0.022122320844007986
+    lift_to_drag: 1.588213010675211
+    lift_coefficient: 1.1587979528971175
+    aero_power_W: 0.16808629991763802
+    damping_power_W: 0.003623662715619066
+    input_power_W: 0.1717088476942352
+    rotation_amplitude_deg: 69.57008990671191
+    alpha_midstroke_deg: 24.682443476728565
+    flip_phase_deg: -34.922147281667804
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.6726561663751817, 0.0]
+    - [0.14486178685184842, 0.14414152059687008]
+    - [0.14486178685184842, -0.14414152059687008]
+    - [6.037566027790799e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -6.493194945155593e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6726561663751817, 0.0]
+  - [0.14486178685184842, 0.14414152059687008]
+  - [0.14486178685184842, -0.14414152059687008]
+  - [6.037566027790799e-07, 0.0]
+  arclength: 0.04087969843750001
+  newton_iterations: 5
+- parameter: 14.378734430903133
+  piece: 11
+  frequency_hz: 14.3787344309
+  initial_state: [-0.40049221432395127, -1.201038675381811, 72.29732770183786, 143.89076747869925]
+  metrics:
+    stroke_amplitude_deg: 52.7451745138103
+    mean_lift_N: 0.035133008639004225
+    mean_lift_gf: 3.5825698519886227
+    mean_drag_N: 0.022120871705293192
+    lift_to_drag: 1.5882289408422103
+    lift_coefficient: 1.1588337132324038
+    aero_power_W: 0.16806574294553273
+    damping_power_W: 0.003623564268295417
+    input_power_W: 0.17168913500581007
+    rotation_amplitude_deg: 69.56963673001466
+    alpha_midstroke_deg: 24.696007354796578
+    flip_phase_deg: -34.91953694962668
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [0.5507783044394235, 0.0]
+    - [0.15611858891971495, 0.1437562154111849]
+    - [0.15611858891971495, -0.1437562154111849]
+    - [8.290837191640357e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0030222242616922e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5507783044394235, 0.0]
+  - [0.15611858891971495, 0.1437562154111849]
+  - [0.15611858891971495, -0.1437562154111849]
+  - [8.290837191640357e-07, 0.0]
+  arclength: 0.041401829218750005
+  newton_iterations: 3
+- parameter: 14.379393178650497
+  piece: 11
+  frequency_hz: 14.3793931787
+  initial_state: [-0.4005737988468975, -1.201243285887599, 72.30803902076465, 142.76379961926784]
+  metrics:
+    stroke_amplitude_deg: 52.73976452277894
+    mean_lift_N: 0.035130347515473115
+    mean_lift_gf: 3.5822984929076815
+    mean_drag_N: 0.022118965963345213
+    lift_to_drag: 1.588245471044619
+    lift_coefficient: 1.1588774882401611
+    aero_power_W: 0.1680386273821648
+    damping_power_W: 0.0036234407844770366
+    input_power_W: 0.1716632245521102
+    rotation_amplitude_deg: 69.5689115902395
+    alpha_midstroke_deg: 24.718898086972352
+    flip_phase_deg: -34.91628099841698
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [0.49178182303574103, 0.0]
+    - [0.16326981204278843, 0.14402844737050013]
+    - [0.16326981204278843, -0.14402844737050013]
+    - [8.256920024094505e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.736361101096589e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.49178182303574103, 0.0]
+  - [0.16326981204278843, 0.14402844737050013]
+  - [0.16326981204278843, -0.14402844737050013]
+  - [8.256920024094505e-07, 0.0]
+  arclength: 0.04208059923437501
+  newton_iterations: 2
+- parameter: 14.380445184414642
+  piece: 11
+  frequency_hz: 14.3804451844
+  initial_state: [-0.40070479451134083, -1.2015769407464731, 72.32629763257954, 140.90211930545624]
+  metrics:
+    stroke_amplitude_deg: 52.73114514373188
+    mean_lift_N: 0.03512611728027309
+    mean_lift_gf: 3.5818671289658637
+    mean_drag_N: 0.022115914197600776
+    lift_to_drag: 1.5882733567524743
+    lift_coefficient: 1.158947199873865
+    aero_power_W: 0.1679954771742442
+    damping_power_W: 0.003623243448571467
+    input_power_W: 0.1716219449646809
+    rotation_amplitude_deg: 69.56763586585488
+    alpha_midstroke_deg: 24.466573302939146
+    flip_phase_deg: -34.91106853177131
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.3946712134388341, 0.0]
+    - [0.18615738268768425, 0.1406374756772133]
+    - [0.18615738268768425, -0.1406374756772133]
+    - [5.475959477989957e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.878746838511475e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.3946712134388341, 0.0]
+  - [0.18615738268768425, 0.1406374756772133]
+  - [0.18615738268768425, -0.1406374756772133]
+  - [5.475959477989957e-07, 0.0]
+  arclength: 0.04316663125937501
+  newton_iterations: 4
+- parameter: 14.380785242220691
+  piece: 11
+  frequency_hz: 14.3807852422
+  initial_state: [-0.4007481159097648, -1.2016960028199866, 72.33370996946084, 140.23120831160244]
+  metrics:
+    stroke_amplitude_deg: 52.72840692291983
+    mean_lift_N: 0.03512475086189246
+    mean_lift_gf: 3.5817277930682203
+    mean_drag_N: 0.022114971437875042
+    lift_to_drag: 1.5882792777085082
+    lift_coefficient: 1.158967671224683
+    aero_power_W: 0.16798193258324715
+    damping_power_W: 0.0036231800446387867
+    input_power_W: 0.17160882811817493
+    rotation_amplitude_deg: 69.56775595010761
+    alpha_midstroke_deg: 24.476110028294332
+    flip_phase_deg: -34.90936537327552
+    flip_duration: 0.236125
+    floquet_multipliers:
+    - [0.4579055086914181, 0.0]
+    - [0.17675838002633534, 0.13739623548710353]
+    - [0.17675838002633534, -0.13739623548710353]
+    - [2.85943466881549e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.1650927459525935e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.4579055086914181, 0.0]
+  - [0.17675838002633534, 0.13739623548710353]
+  - [0.17675838002633534, -0.13739623548710353]
+  - [2.85943466881549e-07, 0.0]
+  arclength: 0.04351959166750001
+  newton_iterations: 4
+- parameter: 14.381003094392689
+  piece: 11
+  frequency_hz: 14.3810030944
+  initial_state: [-0.400776945975692, -1.2017875405837362, 72.34023092550525, 139.7160066436109]
+  metrics:
+    stroke_amplitude_deg: 52.72667887327616
+    mean_lift_N: 0.03512391871033643
+    mean_lift_gf: 3.5816429372248866
+    mean_drag_N: 0.022114384143294606
+    lift_to_drag: 1.5882838284233431
+    lift_coefficient: 1.1589810658740571
+    aero_power_W: 0.16797347671593704
+    damping_power_W: 0.0036231376379617037
+    input_power_W: 0.1716005522424714
+    rotation_amplitude_deg: 69.56774507504677
+    alpha_midstroke_deg: 24.479937944768675
+    flip_phase_deg: -34.90821926486568
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.6943469263102289, 0.0]
+    - [0.14434760646856923, 0.14215445584261352]
+    - [0.14434760646856923, -0.14215445584261352]
+    - [-7.998726395823187e-11, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.2947994754022616e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6943469263102289, 0.0]
+  - [0.14434760646856923, 0.14215445584261352]
+  - [0.14434760646856923, -0.14215445584261352]
+  - [-7.998726395823187e-11, 0.0]
+  arclength: 0.04374901593278126
+  newton_iterations: 4
+- parameter: 14.380367269718183
+  piece: 11
+  frequency_hz: 14.3803672697
+  initial_state: [-0.40086478881329096, -1.2041523413826982, 72.61804080972435, 126.08544931228087]
+  metrics:
+    stroke_amplitude_deg: 52.732176185430376
+    mean_lift_N: 0.03513451464152903
+    mean_lift_gf: 3.5827234215077555
+    mean_drag_N: 0.022115735930326924
+    lift_to_drag: 1.5886658600110015
+    lift_coefficient: 1.15919149183599
+    aero_power_W: 0.16800481151233207
+    damping_power_W: 0.003622770004440646
+    input_power_W: 0.17162796036070613
+    rotation_amplitude_deg: 69.56633784960982
+    alpha_midstroke_deg: 24.64198952441203
+    flip_phase_deg: -34.899465632643356
     flip_duration: 0.23650000000000002
     floquet_multipliers:
-    - [0.7385925088879393, 0.0]
-    - [0.1406579223737618, 0.1447144278234358]
-    - [0.1406579223737618, -0.1447144278234358]
-    - [8.031214889025744e-07, 0.0]
+    - [0.8985024392408316, 0.0]
+    - [0.13181492257723393, 0.14516513145650234]
+    - [0.13181492257723393, -0.14516513145650234]
+    - [1.4346535494412329e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.658004127896294e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 2.2073555650009435e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.7385925088879393, 0.0]
-  - [0.1406579223737618, 0.1447144278234358]
-  - [0.1406579223737618, -0.1447144278234358]
-  - [8.031214889025744e-07, 0.0]
-  arclength: 0.04573470625
-  newton_iterations: 3
-- parameter: 14.382330537926274
-  piece: 12
-  frequency_hz: 14.3823305379
-  initial_state: [-0.40103235382814534, -1.2037319807974523, 72.5364994108752, 128.4910298436048]
-  metrics:
-    stroke_amplitude_deg: 52.71429002066957
-    mean_lift_N: 0.03512519591359819
-    mean_lift_gf: 3.5817731757122147
-    mean_drag_N: 0.022110936793377594
-    lift_to_drag: 1.588589223597187
-    lift_coefficient: 1.1593540192698362
-    aero_power_W: 0.16791990108255822
-    damping_power_W: 0.003622448370603729
-    input_power_W: 0.17154390522913507
-    rotation_amplitude_deg: 69.56577008268242
-    alpha_midstroke_deg: 24.533823895549638
-    flip_phase_deg: -34.887876014691116
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.8234318972981896, 0.0]
-    - [0.13526214757408717, 0.1455592184412504]
-    - [0.13526214757408717, -0.1455592184412504]
-    - [4.93277419818389e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.069258223082196e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8234318972981896, 0.0]
-  - [0.13526214757408717, 0.1455592184412504]
-  - [0.13526214757408717, -0.1455592184412504]
-  - [4.93277419818389e-07, 0.0]
-  arclength: 0.046216673125
-  newton_iterations: 4
-- parameter: 14.382549350034223
-  piece: 12
-  frequency_hz: 14.38254935
-  initial_state: [-0.40107280098061715, -1.2039996196864817, 72.56425815098821, 126.8345878656961]
-  metrics:
-    stroke_amplitude_deg: 52.712375269763726
-    mean_lift_N: 0.03512497466839227
-    mean_lift_gf: 3.5817506149798626
-    mean_drag_N: 0.02211014197882325
-    lift_to_drag: 1.588636323639822
-    lift_coefficient: 1.1593956654451594
-    aero_power_W: 0.16791068991572142
-    damping_power_W: 0.0036223647651292394
-    input_power_W: 0.1715349008094689
-    rotation_amplitude_deg: 69.56495034498808
-    alpha_midstroke_deg: 24.507898160946166
-    flip_phase_deg: -34.88562966429125
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.7823128126712227, 0.0]
-    - [0.13684626447450327, 0.14462980831266373]
-    - [0.13684626447450327, -0.14462980831266373]
-    - [3.4410256203210667e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.018159777211604673
-  verification: {status: verified, energy_balance_error: 1.0762408171924875e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8871227628904317, 0.0]
-  - [0.13356347102399266, 0.14510472716972406]
-  - [0.13356347102399266, -0.14510472716972406]
-  - [4.0062593413649854e-07, 0.0]
-  arclength: 0.04652995159375
-  newton_iterations: 4
-- parameter: 14.382675422376735
-  piece: 12
-  frequency_hz: 14.3826754224
-  initial_state: [-0.40109815005190497, -1.2041763148110316, 72.58362567256941, 125.721046042496]
-  metrics:
-    stroke_amplitude_deg: 52.711369783445406
-    mean_lift_N: 0.035124901482268586
-    mean_lift_gf: 3.581743152072174
-    mean_drag_N: 0.02210982137524775
-    lift_to_drag: 1.588656049550513
-    lift_coefficient: 1.1594171555768253
-    aero_power_W: 0.16790621522102295
-    damping_power_W: 0.0036223169137801006
-    input_power_W: 0.17153017988793406
-    rotation_amplitude_deg: 69.5642995459756
-    alpha_midstroke_deg: 24.489067482535706
-    flip_phase_deg: -34.88428812853711
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.7816465296030822, 0.0]
-    - [0.13689540993088212, 0.14460776476066664]
-    - [0.13689540993088212, -0.14460776476066664]
-    - [3.443952537534761e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.01832849298260324
-  verification: {status: verified, energy_balance_error: 9.60619951598527e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [1.0207390416469868, 0.0]
-  - [0.12769924701843227, 0.14661270475141533]
-  - [0.12769924701843227, -0.14661270475141533]
-  - [2.0898959071934473e-07, 0.0]
-  arclength: 0.046733582598437504
-  newton_iterations: 6
-- parameter: 14.382513547348838
-  piece: 12
-  frequency_hz: 14.3825135473
-  initial_state: [-0.40109357836804516, -1.2043621388800827, 72.60851827665891, 124.57086315326127]
-  metrics:
-    stroke_amplitude_deg: 52.71265962602351
-    mean_lift_N: 0.035126300758108145
-    mean_lift_gf: 3.581885838498177
-    mean_drag_N: 0.022110178693247478
-    lift_to_drag: 1.5886936621111902
-    lift_coefficient: 1.1594326999734839
-    aero_power_W: 0.16791309692707002
-    damping_power_W: 0.003622301506511509
-    input_power_W: 0.17153649571929494
-    rotation_amplitude_deg: 69.56391532707786
-    alpha_midstroke_deg: 24.446237597561428
-    flip_phase_deg: -34.88389795344141
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [1.1329013976967737, 0.0]
-    - [0.12456288276377843, 0.14765913800294805]
-    - [0.12456288276377843, -0.14765913800294805]
-    - [2.291592128762857e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.39680616544151e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1329013976967737, 0.0]
-  - [0.12456288276377843, 0.14765913800294805]
-  - [0.12456288276377843, -0.14765913800294805]
-  - [2.291592128762857e-07, 0.0]
-  arclength: 0.04693721360312501
-  newton_iterations: 3
-- parameter: 14.382296645792158
-  piece: 12
-  frequency_hz: 14.3822966458
-  initial_state: [-0.401081583357421, -1.2045210456939617, 72.63135107022016, 123.57885459302315]
-  metrics:
-    stroke_amplitude_deg: 52.71442641944939
-    mean_lift_N: 0.03512788417128624
-    mean_lift_gf: 3.5820473017071315
-    mean_drag_N: 0.022110707289117106
-    lift_to_drag: 1.5887272945165436
-    lift_coefficient: 1.1594422131560613
-    aero_power_W: 0.16792227901686677
-    damping_power_W: 0.0036222977489273984
-    input_power_W: 0.17154507710416536
-    rotation_amplitude_deg: 69.56463243786253
-    alpha_midstroke_deg: 24.69018581412051
-    flip_phase_deg: -34.88387710077294
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [1.1523331952185287, 0.0]
-    - [0.12414011692860805, 0.1478804837779744]
-    - [0.12414011692860805, -0.1478804837779744]
-    - [3.369988874243684e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9166582897228746e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1523331952185287, 0.0]
-  - [0.12414011692860805, 0.1478804837779744]
-  - [0.12414011692860805, -0.1478804837779744]
-  - [3.369988874243684e-07, 0.0]
-  arclength: 0.04720193390921876
-  newton_iterations: 3
-- parameter: 14.382020298571165
-  piece: 12
-  frequency_hz: 14.3820202986
-  initial_state: [-0.4010671581097349, -1.2047326602375028, 72.66182464546702, 122.22979273311816]
-  metrics:
-    stroke_amplitude_deg: 52.71663836700795
-    mean_lift_N: 0.03512990946215641
-    mean_lift_gf: 3.5822538239007624
-    mean_drag_N: 0.022111305963451088
-    lift_to_drag: 1.5887758742167668
-    lift_coefficient: 1.1594563145573034
-    aero_power_W: 0.16793359899557478
-    damping_power_W: 0.0036222866290122023
-    input_power_W: 0.17155582869050023
-    rotation_amplitude_deg: 69.56498718376749
-    alpha_midstroke_deg: 24.63342393062383
-    flip_phase_deg: -34.883796342718156
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [1.1086652161107546, 0.0]
-    - [0.12446772006795633, 0.14799859170875576]
-    - [0.12446772006795633, -0.14799859170875576]
-    - [4.7681453646625795e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.318691482637682e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1086652161107546, 0.0]
-  - [0.12446772006795633, 0.14799859170875576]
-  - [0.12446772006795633, -0.14799859170875576]
-  - [4.7681453646625795e-07, 0.0]
-  arclength: 0.047546070307140635
-  newton_iterations: 3
-- parameter: 14.381940189438494
-  piece: 12
-  frequency_hz: 14.3819401894
-  initial_state: [-0.40110061849834827, -1.205307848570488, 72.73661406405877, 118.3641364415036]
-  metrics:
-    stroke_amplitude_deg: 52.717291479673044
-    mean_lift_N: 0.035132055713939764
-    mean_lift_gf: 3.582472680674824
-    mean_drag_N: 0.02211116810917053
-    lift_to_drag: 1.5888828460115982
-    lift_coefficient: 1.1595113378431448
-    aero_power_W: 0.16793775939730754
-    damping_power_W: 0.0036221706604740935
-    input_power_W: 0.1715593017312227
-    rotation_amplitude_deg: 69.56365617623317
-    alpha_midstroke_deg: 24.529776699911558
-    flip_phase_deg: -34.88120354259089
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [1.139668259416554, 0.0]
-    - [0.12200834619963383, 0.14834702818682868]
-    - [0.12200834619963383, -0.14834702818682868]
-    - [-1.5775720569034318e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.662445303764077e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.139668259416554, 0.0]
-  - [0.12200834619963383, 0.14834702818682868]
-  - [0.12200834619963383, -0.14834702818682868]
-  - [-1.5775720569034318e-09, 0.0]
-  arclength: 0.04799344762443907
-  newton_iterations: 4
-- parameter: 14.381829141698006
-  piece: 12
-  frequency_hz: 14.3818291417
-  initial_state: [-0.4010957806145103, -1.2054042627528745, 72.7504593193082, 117.72453762932747]
-  metrics:
-    stroke_amplitude_deg: 52.718143763425715
-    mean_lift_N: 0.03513289502665627
-    mean_lift_gf: 3.5825582667533022
-    mean_drag_N: 0.02211135909604681
-    lift_to_drag: 1.588907080476004
-    lift_coefficient: 1.159519453053153
-    aero_power_W: 0.16794209077771996
-    damping_power_W: 0.0036221655031924587
-    input_power_W: 0.17156345292109532
-    rotation_amplitude_deg: 69.56306577850795
-    alpha_midstroke_deg: 24.504987652503836
-    flip_phase_deg: -34.88111003732412
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [1.056678108577743, 0.0]
-    - [0.12636465323046972, 0.14707567349494047]
-    - [0.12636465323046972, -0.14707567349494047]
-    - [1.6824364232696497e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -4.682581304026221e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.056678108577743, 0.0]
-  - [0.12636465323046972, 0.14707567349494047]
-  - [0.12636465323046972, -0.14707567349494047]
-  - [1.6824364232696497e-07, 0.0]
-  arclength: 0.04813884525256106
-  newton_iterations: 4
-- parameter: 14.381864356650528
-  piece: 12
-  frequency_hz: 14.3818643567
-  initial_state: [-0.40111764301154174, -1.2056471742725832, 72.78154509524015, 116.05485744238091]
-  metrics:
-    stroke_amplitude_deg: 52.7179040426105
-    mean_lift_N: 0.03513348827184563
-    mean_lift_gf: 3.582618760927088
-    mean_drag_N: 0.02211133001128835
-    lift_to_drag: 1.58893600040835
-    lift_coefficient: 1.1595438993583451
-    aero_power_W: 0.16794168590133346
-    damping_power_W: 0.0036221217103364904
-    input_power_W: 0.17156243331356946
-    rotation_amplitude_deg: 69.5617722607513
-    alpha_midstroke_deg: 24.46649992541146
-    flip_phase_deg: -34.879821305786194
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.902967234727936, 0.0]
-    - [0.1317173777566495, 0.1455158284037954]
-    - [0.1317173777566495, -0.1455158284037954]
-    - [3.06177750987315e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.005955749696275414
-  verification: {status: verified, energy_balance_error: -8.010483845118708e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [1.0150883143005573, 0.0]
-  - [0.12833501898236405, 0.1460820310134398]
-  - [0.12833501898236405, -0.1460820310134398]
-  - [1.3719399391122817e-08, 0.0]
-  arclength: 0.048327862169119655
-  newton_iterations: 3
-- parameter: 14.38194125293402
-  piece: 12
-  frequency_hz: 14.3819412529
-  initial_state: [-0.40114533688048426, -1.2059093485527028, 72.8144784906283, 114.23297630528052]
-  metrics:
-    stroke_amplitude_deg: 52.71726952060905
-    mean_lift_N: 0.03513393370460136
-    mean_lift_gf: 3.5826641824273695
-    mean_drag_N: 0.022111115708433226
-    lift_to_drag: 1.58897154570998
-    lift_coefficient: 1.1595741142733573
-    aero_power_W: 0.1679393424164554
-    damping_power_W: 0.0036220718197782662
-    input_power_W: 0.1715595390007908
-    rotation_amplitude_deg: 69.5623296635772
-    alpha_midstroke_deg: 24.42777758498994
-    flip_phase_deg: -34.87825263873339
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.88390652058372, 0.0]
-    - [0.13254102597821643, 0.14529346193345916]
-    - [0.13254102597821643, -0.14529346193345916]
-    - [3.1160615882759614e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.008569021969794173
-  verification: {status: verified, energy_balance_error: -1.0930522743197724e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9290709717221657, 0.0]
-  - [0.1309667956952908, 0.145315820821597]
-  - [0.1309667956952908, -0.145315820821597]
-  - [-3.817865836215885e-08, 0.0]
-  arclength: 0.04857358416064582
-  newton_iterations: 3
-- parameter: 14.3822316543087
-  piece: 12
-  frequency_hz: 14.3822316543
-  initial_state: [-0.4011893110534699, -1.206085788131959, 72.83318273415739, 112.95608583957014]
-  metrics:
-    stroke_amplitude_deg: 52.71484690762224
-    mean_lift_N: 0.03513310688685437
-    mean_lift_gf: 3.582579870481191
-    mean_drag_N: 0.0221102745082309
-    lift_to_drag: 1.5889946040143244
-    lift_coefficient: 1.159606576325111
-    aero_power_W: 0.16792769267708108
-    damping_power_W: 0.003622002304524293
-    input_power_W: 0.17154803342060837
-    rotation_amplitude_deg: 69.5622356557494
-    alpha_midstroke_deg: 24.70605101565932
-    flip_phase_deg: -34.87622702040638
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.7607569948940069, 0.0]
-    - [0.13873349553858183, 0.14383196749452218]
-    - [0.13873349553858183, -0.14383196749452218]
-    - [1.4024931836008524e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.68568956383271e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7607569948940069, 0.0]
-  - [0.13873349553858183, 0.14383196749452218]
-  - [0.13873349553858183, -0.14383196749452218]
-  - [1.4024931836008524e-07, 0.0]
-  arclength: 0.04889302274962984
-  newton_iterations: 3
-- parameter: 14.382630072624742
-  piece: 12
-  frequency_hz: 14.3826300726
-  initial_state: [-0.40124043715553437, -1.2062044519089248, 72.84284098685944, 112.0563841667189]
-  metrics:
-    stroke_amplitude_deg: 52.7115264446771
-    mean_lift_N: 0.03513157070611516
-    mean_lift_gf: 3.5824232236406073
-    mean_drag_N: 0.022109135963612046
-    lift_to_drag: 1.5890069500651618
-    lift_coefficient: 1.1596377159273192
-    aero_power_W: 0.1679113493287632
-    damping_power_W: 0.00362192430209028
-    input_power_W: 0.17153219774339631
-    rotation_amplitude_deg: 69.56183796974769
-    alpha_midstroke_deg: 24.428576181590664
-    flip_phase_deg: -34.874032230538695
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.6301519451299356, 0.0]
-    - [0.1476760578526124, 0.14287964451167173]
-    - [0.1476760578526124, -0.14287964451167173]
-    - [2.7774161465835956e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.272218693158754e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.6301519451299356, 0.0]
-  - [0.1476760578526124, 0.14287964451167173]
-  - [0.1476760578526124, -0.14287964451167173]
-  - [2.7774161465835956e-07, 0.0]
-  arclength: 0.04930829291530906
-  newton_iterations: 3
-- parameter: 14.383157063404617
-  piece: 12
-  frequency_hz: 14.3831570634
-  initial_state: [-0.40130486900426626, -1.2063188215585479, 72.85010364820897, 111.15851480023942]
-  metrics:
-    stroke_amplitude_deg: 52.707125993324205
-    mean_lift_N: 0.03512939415360067
-    mean_lift_gf: 3.5822012770518645
-    mean_drag_N: 0.02210763181965563
-    lift_to_drag: 1.5890166092945126
-    lift_coefficient: 1.159674516507568
-    aero_power_W: 0.1678895637904476
-    damping_power_W: 0.003621827062540791
-    input_power_W: 0.17151119150664915
-    rotation_amplitude_deg: 69.5611620340241
-    alpha_midstroke_deg: 24.447904302005448
-    flip_phase_deg: -34.871323769860304
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.5835820438865537, 0.0]
-    - [0.1489720173249013, 0.1437210306979759]
-    - [0.1489720173249013, -0.1437210306979759]
-    - [2.723869951898631e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.1622934776504705e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5835820438865537, 0.0]
-  - [0.1489720173249013, 0.1437210306979759]
-  - [0.1489720173249013, -0.1437210306979759]
-  - [2.723869951898631e-07, 0.0]
-  arclength: 0.04984814413069205
-  newton_iterations: 3
-- parameter: 14.383842816074498
-  piece: 12
-  frequency_hz: 14.3838428161
-  initial_state: [-0.4013881407060945, -1.206461491650453, 72.85870912996803, 110.0218888466184]
-  metrics:
-    stroke_amplitude_deg: 52.701344671728535
-    mean_lift_N: 0.03512654817018383
-    mean_lift_gf: 3.5819110675086634
-    mean_drag_N: 0.02210560307022905
-    lift_to_drag: 1.589033696958527
-    lift_coefficient: 1.159724403401061
-    aero_power_W: 0.16786074016402505
-    damping_power_W: 0.003621698211583081
-    input_power_W: 0.17148357473487955
-    rotation_amplitude_deg: 69.56069778050473
-    alpha_midstroke_deg: 24.473828123639713
-    flip_phase_deg: -34.867779330245035
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.5216567877433426, 0.0]
-    - [0.15688671956150885, 0.1435967089629253]
-    - [0.15688671956150885, -0.1435967089629253]
-    - [5.676221322293174e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.626636242975045e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5216567877433426, 0.0]
-  - [0.15688671956150885, 0.1435967089629253]
-  - [0.15688671956150885, -0.1435967089629253]
-  - [5.676221322293174e-07, 0.0]
-  arclength: 0.050549950710689934
-  newton_iterations: 2
-- parameter: 14.384944418692422
-  piece: 12
-  frequency_hz: 14.3849444187
-  initial_state: [-0.4015204678579818, -1.2066651326866047, 72.87008960201248, 108.34773884157327]
-  metrics:
-    stroke_amplitude_deg: 52.69219144625569
-    mean_lift_N: 0.035121862243921324
-    mean_lift_gf: 3.5814332360103935
-    mean_drag_N: 0.022102507778725064
-    lift_to_drag: 1.5890442204810866
-    lift_coefficient: 1.1597949350661818
-    aero_power_W: 0.16781533840748133
-    damping_power_W: 0.003621500163131191
-    input_power_W: 0.1714398167410044
-    rotation_amplitude_deg: 69.56136511378665
-    alpha_midstroke_deg: 24.519606135845226
-    flip_phase_deg: -34.86231404596284
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.5350383491260443, 0.0]
-    - [0.15944146977985998, 0.14154029128388568]
-    - [0.15944146977985998, -0.14154029128388568]
-    - [8.979268874718833e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.7371521088155173e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5350383491260443, 0.0]
-  - [0.15944146977985998, 0.14154029128388568]
-  - [0.15944146977985998, -0.14154029128388568]
-  - [8.979268874718833e-07, 0.0]
-  arclength: 0.051672841238686554
-  newton_iterations: 3
-- parameter: 14.385341008430327
-  piece: 12
-  frequency_hz: 14.3853410084
-  initial_state: [-0.40195519201125834, -1.210550824858448, 73.52258872110545, 71.50586507488963]
-  metrics:
-    stroke_amplitude_deg: 52.68822432602326
-    mean_lift_N: 0.035133063813630745
-    mean_lift_gf: 3.582575478234743
-    mean_drag_N: 0.022099964589235778
-    lift_to_drag: 1.589733941507897
-    lift_coefficient: 1.160275569653301
-    aero_power_W: 0.16780305076849508
-    damping_power_W: 0.0036205837088025936
-    input_power_W: 0.17142335402344042
-    rotation_amplitude_deg: 69.55524710089402
-    alpha_midstroke_deg: 24.573839911408314
-    flip_phase_deg: -34.839048466636996
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.7840087763093698, 0.0]
-    - [0.13836434231292322, 0.143512677684645]
-    - [0.13836434231292322, -0.143512677684645]
-    - [2.0788651011870292e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.636030626382582e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7840087763093698, 0.0]
-  - [0.13836434231292322, 0.143512677684645]
-  - [0.13836434231292322, -0.143512677684645]
-  - [2.0788651011870292e-07, 0.0]
-  arclength: 0.05313259892508215
+  - [0.8985024392408316, 0.0]
+  - [0.13181492257723393, 0.14516513145650234]
+  - [0.13181492257723393, -0.14516513145650234]
+  - [1.4346535494412329e-07, 0.0]
+  arclength: 0.04389814170521407
   newton_iterations: 10
-- parameter: 14.385773708477341
-  piece: 12
-  frequency_hz: 14.3857737085
-  initial_state: [-0.40200727924820634, -1.2106017612022957, 73.52732992916945, 70.80621789782091]
+- parameter: 14.380432852097318
+  piece: 11
+  frequency_hz: 14.3804328521
+  initial_state: [-0.4008762845354173, -1.2042185377546397, 72.6249119780497, 125.66692217700755]
   metrics:
-    stroke_amplitude_deg: 52.68460774935415
-    mean_lift_N: 0.03513123614991972
-    mean_lift_gf: 3.5823891084029427
-    mean_drag_N: 0.02209885689132827
-    lift_to_drag: 1.5897309224037481
-    lift_coefficient: 1.1603047007802427
-    aero_power_W: 0.16778564241263394
-    damping_power_W: 0.0036205081464303563
-    input_power_W: 0.17140613391624704
-    rotation_amplitude_deg: 69.55517696951333
-    alpha_midstroke_deg: 24.59067015926624
-    flip_phase_deg: -34.83673990811495
-    flip_duration: 0.236375
+    stroke_amplitude_deg: 52.7316422170286
+    mean_lift_N: 0.03513440600277191
+    mean_lift_gf: 3.582712343437556
+    mean_drag_N: 0.022115546931270467
+    lift_to_drag: 1.5886745243950224
+    lift_coefficient: 1.159200810644032
+    aero_power_W: 0.1680022383121514
+    damping_power_W: 0.003622749426364346
+    input_power_W: 0.17162542591169955
+    rotation_amplitude_deg: 69.56628099060771
+    alpha_midstroke_deg: 24.636551295589296
+    flip_phase_deg: -34.89891304389568
+    flip_duration: 0.23650000000000002
     floquet_multipliers:
-    - [0.31148541185195255, 0.0]
-    - [0.22702308655481057, 0.11929264216221883]
-    - [0.22702308655481057, -0.11929264216221883]
-    - [1.2496125300178578e-06, 0.0]
+    - [0.8858677897076881, 0.0]
+    - [0.1323520161011793, 0.14509647654512436]
+    - [0.1323520161011793, -0.14509647654512436]
+    - [1.5722105344483728e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -9.70958090990678e-08, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 2.553078493396179e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.31148541185195255, 0.0]
-  - [0.22702308655481057, 0.11929264216221883]
-  - [0.22702308655481057, -0.11929264216221883]
-  - [1.2496125300178578e-06, 0.0]
-  arclength: 0.05357052623100084
-  newton_iterations: 5
-- parameter: 14.38632898415931
-  piece: 12
-  frequency_hz: 14.3863289842
-  initial_state: [-0.40207688418154264, -1.2106910876283903, 73.53822832717314, 69.61894154997735]
-  metrics:
-    stroke_amplitude_deg: 52.679905362737806
-    mean_lift_N: 0.035129013640008463
-    mean_lift_gf: 3.582162475463942
-    mean_drag_N: 0.022097348743973316
-    lift_to_drag: 1.589738843651518
-    lift_coefficient: 1.1603488597143559
-    aero_power_W: 0.1677629613024433
-    damping_power_W: 0.003620405854646422
-    input_power_W: 0.1713837744600992
-    rotation_amplitude_deg: 69.55494836113647
-    alpha_midstroke_deg: 24.606086471146064
-    flip_phase_deg: -34.83359823233943
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.7735531469175814, 0.0]
-    - [0.13899242102081683, 0.14317961970925805]
-    - [0.13899242102081683, -0.14317961970925805]
-    - [-4.665314666726601e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.376555252969691e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7735531469175814, 0.0]
-  - [0.13899242102081683, 0.14317961970925805]
-  - [0.13899242102081683, -0.14317961970925805]
-  - [-4.665314666726601e-09, 0.0]
-  arclength: 0.054139831728695124
-  newton_iterations: 3
-- parameter: 14.387041250119198
-  piece: 12
-  frequency_hz: 14.3870412501
-  initial_state: [-0.4021671004051109, -1.2108134888398034, 73.55397907034401, 67.98192204766109]
-  metrics:
-    stroke_amplitude_deg: 52.673822896458425
-    mean_lift_N: 0.035126208210039575
-    mean_lift_gf: 3.5818764012215767
-    mean_drag_N: 0.022095346369623826
-    lift_to_drag: 1.5897559432845225
-    lift_coefficient: 1.1604092617225998
-    aero_power_W: 0.167733575592358
-    damping_power_W: 0.003620272759402446
-    input_power_W: 0.17135487334317312
-    rotation_amplitude_deg: 69.55456719248261
-    alpha_midstroke_deg: 24.6234373639727
-    flip_phase_deg: -34.82947484360417
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.7380762080004462, 0.0]
-    - [0.14126673508001453, 0.14258365755154445]
-    - [0.14126673508001453, -0.14258365755154445]
-    - [-1.407766650836742e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.981688134593483e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7380762080004462, 0.0]
-  - [0.14126673508001453, 0.14258365755154445]
-  - [0.14126673508001453, -0.14258365755154445]
-  - [-1.407766650836742e-08, 0.0]
-  arclength: 0.054879928875697696
-  newton_iterations: 3
-- parameter: 14.3879783357322
-  piece: 12
-  frequency_hz: 14.3879783357
-  initial_state: [-0.40228206642529307, -1.2109414432060983, 73.56854252123715, 66.17844922321255]
-  metrics:
-    stroke_amplitude_deg: 52.66582702574525
-    mean_lift_N: 0.03512239136330911
-    mean_lift_gf: 3.5814871911722257
-    mean_drag_N: 0.02209269594153565
-    lift_to_drag: 1.589773898860248
-    lift_coefficient: 1.1604843331677037
-    aero_power_W: 0.16769477121164192
-    damping_power_W: 0.0036201004035609605
-    input_power_W: 0.17131686204166524
-    rotation_amplitude_deg: 69.55396194761651
-    alpha_midstroke_deg: 24.653878354516834
-    flip_phase_deg: -34.82422940837864
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.655614281123877, 0.0]
-    - [0.1472940073519074, 0.14154983152870185]
-    - [0.1472940073519074, -0.14154983152870185]
-    - [3.434005929670894e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.1618392017230388e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.655614281123877, 0.0]
-  - [0.1472940073519074, 0.14154983152870185]
-  - [0.1472940073519074, -0.14154983152870185]
-  - [3.434005929670894e-07, 0.0]
-  arclength: 0.05584205516680104
-  newton_iterations: 2
-- parameter: 14.38947821402057
-  piece: 12
-  frequency_hz: 14.389478214
-  initial_state: [-0.40246605089447396, -1.211130885823303, 73.59154412410375, 63.30342104180763]
-  metrics:
-    stroke_amplitude_deg: 52.653081764856296
-    mean_lift_N: 0.035116210867176784
-    mean_lift_gf: 3.580856955961188
-    mean_drag_N: 0.022088448542492953
-    lift_to_drag: 1.5897997905838201
-    lift_coefficient: 1.1605999210527043
-    aero_power_W: 0.16763248755048438
-    damping_power_W: 0.003619812613472394
-    input_power_W: 0.1712561595794229
-    rotation_amplitude_deg: 69.55258373758227
-    alpha_midstroke_deg: 24.703258224036922
-    flip_phase_deg: -34.815886345801445
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.6572796620312611, 0.0]
-    - [0.14966310386968487, 0.1398120579958286]
-    - [0.14966310386968487, -0.1398120579958286]
-    - [1.153864869765848e-06, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2535922069003453e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.6572796620312611, 0.0]
-  - [0.14966310386968487, 0.1398120579958286]
-  - [0.14966310386968487, -0.1398120579958286]
-  - [1.153864869765848e-06, 0.0]
-  arclength: 0.05738145723256639
-  newton_iterations: 2
-- parameter: 14.389753416000117
-  piece: 12
-  frequency_hz: 14.389753416
-  initial_state: [-0.4025092408099072, -1.2112249729974094, 73.61105964887038, 61.888990557737195]
-  metrics:
-    stroke_amplitude_deg: 52.65073944539403
-    mean_lift_N: 0.035115317948299446
-    mean_lift_gf: 3.5807659035755783
-    mean_drag_N: 0.02208764001902513
-    lift_to_drag: 1.5898175594157167
-    lift_coefficient: 1.1606292797529851
-    aero_power_W: 0.16762113808397286
-    damping_power_W: 0.0036197384977995667
-    input_power_W: 0.17124506251402105
-    rotation_amplitude_deg: 69.55249958308258
-    alpha_midstroke_deg: 24.693488159418617
-    flip_phase_deg: -34.813921394996676
-    flip_duration: 0.236125
-    floquet_multipliers:
-    - [0.6955478625382717, 0.0]
-    - [0.1425049382746153, 0.142534856753977]
-    - [0.1425049382746153, -0.142534856753977]
-    - [3.8232127319208485e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.033837935655772804
-  verification: {status: verified, energy_balance_error: 2.4444104765255067e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9430031898366483, 0.0]
-  - [0.13127809282171324, 0.14609482545369543]
-  - [0.13127809282171324, -0.14609482545369543]
-  - [7.824867115730499e-07, 0.0]
-  arclength: 0.05768933764571946
+  - [0.8858677897076881, 0.0]
+  - [0.1323520161011793, 0.14509647654512436]
+  - [0.1323520161011793, -0.14509647654512436]
+  - [1.5722105344483728e-07, 0.0]
+  arclength: 0.043987617168673755
   newton_iterations: 4
-- parameter: 14.389812746145793
-  piece: 12
-  frequency_hz: 14.3898127461
-  initial_state: [-0.4025223105132256, -1.2112673213945035, 73.62121325530113, 61.247270923518364]
+- parameter: 14.38052337912189
+  piece: 11
+  frequency_hz: 14.3805233791
+  initial_state: [-0.4008913478983804, -1.2042977819307288, 72.6329958319166, 125.16145635869478]
   metrics:
-    stroke_amplitude_deg: 52.6502710710832
-    mean_lift_N: 0.03511521079361023
-    mean_lift_gf: 3.580754976838189
-    mean_drag_N: 0.022087511974419237
-    lift_to_drag: 1.5898219244557326
-    lift_coefficient: 1.160636817101774
-    aero_power_W: 0.16761903093292121
-    damping_power_W: 0.0036197167067242185
-    input_power_W: 0.1712428607068282
-    rotation_amplitude_deg: 69.5525447685528
-    alpha_midstroke_deg: 24.684281032933242
-    flip_phase_deg: -34.81336361965818
-    flip_duration: 0.236125
+    stroke_amplitude_deg: 52.730903765560456
+    mean_lift_N: 0.03513421784435821
+    mean_lift_gf: 3.5826931566190505
+    mean_drag_N: 0.022115284602239122
+    lift_to_drag: 1.5886848610033693
+    lift_coefficient: 1.159212475087744
+    aero_power_W: 0.16799865286225435
+    damping_power_W: 0.0036227228692966356
+    input_power_W: 0.17162191590605178
+    rotation_amplitude_deg: 69.56619988699865
+    alpha_midstroke_deg: 24.63091560377588
+    flip_phase_deg: -34.8982047885845
+    flip_duration: 0.23650000000000002
     floquet_multipliers:
-    - [0.705133579645282, 0.0]
-    - [0.14182405034905754, 0.1427128546922857]
-    - [0.14182405034905754, -0.1427128546922857]
-    - [3.7847027186874436e-07, 0.0]
+    - [0.8653187143112551, 0.0]
+    - [0.13320703775948586, 0.14500369302210503]
+    - [0.13320703775948586, -0.14500369302210503]
+    - [1.7841927935259045e-07, 0.0]
     stable: true
-    periodicity_residual: 0.0326196038693963
-  verification: {status: verified, energy_balance_error: 2.4018911888025115e-05, intervals: 600}
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 3.1474680721175937e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [1.0819207439011735, 0.0]
-  - [0.1255559038768889, 0.14833827431020616]
-  - [0.1255559038768889, -0.14833827431020616]
-  - [5.3890713320146e-07, 0.0]
-  arclength: 0.05778939877999421
-  newton_iterations: 4
-- parameter: 14.389697884297242
-  piece: 12
-  frequency_hz: 14.3896978843
-  initial_state: [-0.40251596920146104, -1.2113039341283753, 73.63205109399632, 60.73219299092427]
-  metrics:
-    stroke_amplitude_deg: 52.65121382687617
-    mean_lift_N: 0.03511589732922095
-    mean_lift_gf: 3.580824983987493
-    mean_drag_N: 0.022087789867357085
-    lift_to_drag: 1.589833004574067
-    lift_coefficient: 1.1606364729266172
-    aero_power_W: 0.167623717544644
-    damping_power_W: 0.0036197224505304707
-    input_power_W: 0.17124740765464097
-    rotation_amplitude_deg: 69.55274078444224
-    alpha_midstroke_deg: 24.66485105033934
-    flip_phase_deg: -34.813622591472
-    flip_duration: 0.236125
-    floquet_multipliers:
-    - [1.1796748073119407, 0.0]
-    - [0.12191045811398606, 0.14942059310835315]
-    - [0.12191045811398606, -0.14942059310835315]
-    - [3.0381615491849495e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.3169165132704976e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1796748073119407, 0.0]
-  - [0.12191045811398606, 0.14942059310835315]
-  - [0.12191045811398606, -0.14942059310835315]
-  - [3.0381615491849495e-07, 0.0]
-  arclength: 0.057919478254551376
-  newton_iterations: 3
-- parameter: 14.3895348760051
-  piece: 12
-  frequency_hz: 14.389534876
-  initial_state: [-0.4025029081321645, -1.211330401573078, 73.64082971225801, 60.37978164273536]
-  metrics:
-    stroke_amplitude_deg: 52.652532105501486
-    mean_lift_N: 0.035116752727803624
-    mean_lift_gf: 3.580912210367824
-    mean_drag_N: 0.022088182083680748
-    lift_to_drag: 1.5898435006902936
-    lift_coefficient: 1.160632921500534
-    aero_power_W: 0.16763017997791757
-    damping_power_W: 0.0036197386932733467
-    input_power_W: 0.1712537424968706
-    rotation_amplitude_deg: 69.55288970739754
-    alpha_midstroke_deg: 24.645271830872595
-    flip_phase_deg: -34.814160345114196
-    flip_duration: 0.236125
-    floquet_multipliers:
-    - [1.2889710085530197, 0.0]
-    - [0.1177894206162064, 0.15062256770489027]
-    - [0.1177894206162064, -0.15062256770489027]
-    - [-5.3917976692558014e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2328421113129817e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2889710085530197, 0.0]
-  - [0.1177894206162064, 0.15062256770489027]
-  - [0.1177894206162064, -0.15062256770489027]
-  - [-5.3917976692558014e-09, 0.0]
-  arclength: 0.0580885815714757
-  newton_iterations: 3
-- parameter: 14.389320832872063
-  piece: 12
-  frequency_hz: 14.3893208329
-  initial_state: [-0.40248465407573875, -1.2113581319116549, 73.65058739115085, 60.020283779208725]
-  metrics:
-    stroke_amplitude_deg: 52.654269782155005
-    mean_lift_N: 0.035117845744418216
-    mean_lift_gf: 3.5810236670441196
-    mean_drag_N: 0.022088698778926885
-    lift_to_drag: 1.5898557943993257
-    lift_coefficient: 1.1606269679776966
-    aero_power_W: 0.1676386817806619
-    damping_power_W: 0.0036197625834970184
-    input_power_W: 0.17126208379178484
-    rotation_amplitude_deg: 69.5529768767418
-    alpha_midstroke_deg: 24.621818738167477
-    flip_phase_deg: -34.81492770257719
-    flip_duration: 0.236125
-    floquet_multipliers:
-    - [1.2704289648654465, 0.0]
-    - [0.11966995297402255, 0.15009515152366518]
-    - [0.11966995297402255, -0.15009515152366518]
-    - [1.594465100201532e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1250632628877796e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2704289648654465, 0.0]
-  - [0.11966995297402255, 0.15009515152366518]
-  - [0.11966995297402255, -0.15009515152366518]
-  - [1.594465100201532e-07, 0.0]
-  arclength: 0.05830841588347732
-  newton_iterations: 3
-- parameter: 14.389046003674117
-  piece: 12
-  frequency_hz: 14.3890460037
-  initial_state: [-0.4024625729485471, -1.2114008475746614, 73.66528912689883, 59.443151258032614]
-  metrics:
-    stroke_amplitude_deg: 52.65656082772001
-    mean_lift_N: 0.035119288381575374
-    mean_lift_gf: 3.5811707750939794
-    mean_drag_N: 0.022089421909111243
-    lift_to_drag: 1.5898690570571108
-    lift_coefficient: 1.160617982599668
-    aero_power_W: 0.16765001255369325
-    damping_power_W: 0.0036197931927134685
-    input_power_W: 0.17127307633131025
-    rotation_amplitude_deg: 69.55290255468617
-    alpha_midstroke_deg: 24.589510707588897
-    flip_phase_deg: -34.81592085800056
-    flip_duration: 0.236125
-    floquet_multipliers:
-    - [1.2531977929773432, 0.0]
-    - [0.12134496924091417, 0.14938812503219456]
-    - [0.12134496924091417, -0.14938812503219456]
-    - [2.694937675198444e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9095732812162188e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2531977929773432, 0.0]
-  - [0.12134496924091417, 0.14938812503219456]
-  - [0.12134496924091417, -0.14938812503219456]
-  - [2.694937675198444e-07, 0.0]
-  arclength: 0.05859420048907943
+  - [0.8653187143112551, 0.0]
+  - [0.13320703775948586, 0.14500369302210503]
+  - [0.13320703775948586, -0.14500369302210503]
+  - [1.7841927935259045e-07, 0.0]
+  arclength: 0.044103935271171346
   newton_iterations: 2
-- parameter: 14.388602454195379
-  piece: 12
-  frequency_hz: 14.3886024542
-  initial_state: [-0.40242587082443654, -1.2114614223787494, 73.68685173676332, 58.631569757819136]
+- parameter: 14.380678352239805
+  piece: 11
+  frequency_hz: 14.3806783522
+  initial_state: [-0.400915523602681, -1.204409281096976, 72.64402778117093, 124.44073930844658]
   metrics:
-    stroke_amplitude_deg: 52.66022315775906
-    mean_lift_N: 0.03512152904290143
-    mean_lift_gf: 3.581399258962177
-    mean_drag_N: 0.022090554742204546
-    lift_to_drag: 1.5898889571931343
-    lift_coefficient: 1.1606021445383372
-    aero_power_W: 0.1676681438946037
-    damping_power_W: 0.003619847821805825
-    input_power_W: 0.17129063096541383
-    rotation_amplitude_deg: 69.55237851197457
-    alpha_midstroke_deg: 24.5398673506699
-    flip_phase_deg: -34.81757349270021
-    flip_duration: 0.23625000000000002
+    stroke_amplitude_deg: 52.72963480620169
+    mean_lift_N: 0.03513381919910673
+    mean_lift_gf: 3.582652506116434
+    mean_drag_N: 0.02211483082656842
+    lift_to_drag: 1.5886994331829793
+    lift_coefficient: 1.159230130852379
+    aero_power_W: 0.16799243070323933
+    damping_power_W: 0.0036226808881835056
+    input_power_W: 0.17161587453849364
+    rotation_amplitude_deg: 69.56606552067858
+    alpha_midstroke_deg: 24.62499658960225
+    flip_phase_deg: -34.89709893889023
+    flip_duration: 0.23650000000000002
     floquet_multipliers:
-    - [1.2063077086016638, 0.0]
-    - [0.11847339050424388, 0.1476080996596419]
-    - [0.11847339050424388, -0.1476080996596419]
-    - [-2.9652835979479346e-07, 0.0]
-    stable: false
+    - [0.8340719023749921, 0.0]
+    - [0.134343209620496, 0.14495711060621183]
+    - [0.134343209620496, -0.14495711060621183]
+    - [2.0034669115143938e-07, 0.0]
+    stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5408017294600097e-05, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 4.445667237138004e-06, intervals: 600}
   startup: null
-  stable: false
+  stable: true
   collocation_multipliers:
-  - [1.2063077086016638, 0.0]
-  - [0.11847339050424388, 0.1476080996596419]
-  - [0.11847339050424388, -0.1476080996596419]
-  - [-2.9652835979479346e-07, 0.0]
-  arclength: 0.0590514558580428
-  newton_iterations: 4
-- parameter: 14.38802750988863
-  piece: 12
-  frequency_hz: 14.3880275099
-  initial_state: [-0.40237917168948123, -1.211542204669577, 73.71579040909955, 57.527243118738504]
-  metrics:
-    stroke_amplitude_deg: 52.66500954857102
-    mean_lift_N: 0.03512442165752336
-    mean_lift_gf: 3.5816942235649645
-    mean_drag_N: 0.022092046068128823
-    lift_to_drag: 1.5899125662333171
-    lift_coefficient: 1.1605795122446871
-    aero_power_W: 0.16769192607917116
-    damping_power_W: 0.0036199220274078098
-    input_power_W: 0.17131352605588057
-    rotation_amplitude_deg: 69.55091448479972
-    alpha_midstroke_deg: 24.474807697183074
-    flip_phase_deg: -34.81974555665101
-    flip_duration: 0.236125
-    floquet_multipliers:
-    - [1.2872156659475305, 0.0]
-    - [0.12074812725554693, 0.1494356538236391]
-    - [0.12074812725554693, -0.1494356538236391]
-    - [1.449711240306597e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.794610736421458e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2872156659475305, 0.0]
-  - [0.12074812725554693, 0.1494356538236391]
-  - [0.12074812725554693, -0.1494356538236391]
-  - [1.449711240306597e-07, 0.0]
-  arclength: 0.05964588783769518
-  newton_iterations: 3
-- parameter: 14.387272112519598
-  piece: 12
-  frequency_hz: 14.3872721125
-  initial_state: [-0.40231440536531327, -1.21162937657196, 73.74891032391147, 56.355680624583094]
-  metrics:
-    stroke_amplitude_deg: 52.67132154865371
-    mean_lift_N: 0.03512818725500137
-    mean_lift_gf: 3.5820782076449524
-    mean_drag_N: 0.022093968290505844
-    lift_to_drag: 1.5899446759908928
-    lift_coefficient: 1.1605476183576073
-    aero_power_W: 0.16772297141154166
-    damping_power_W: 0.003620022852730071
-    input_power_W: 0.17134367877493523
-    rotation_amplitude_deg: 69.55200256202772
-    alpha_midstroke_deg: 24.681769979682915
-    flip_phase_deg: -34.822790739542334
-    flip_duration: 0.236125
-    floquet_multipliers:
-    - [1.2537138065591353, 0.0]
-    - [0.12149647744981129, 0.1491645870271566]
-    - [0.12149647744981129, -0.1491645870271566]
-    - [1.469342453933825e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.994957201742173e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.2537138065591353, 0.0]
-  - [0.12149647744981129, 0.1491645870271566]
-  - [0.12149647744981129, -0.1491645870271566]
-  - [1.469342453933825e-07, 0.0]
-  arclength: 0.06041864941124327
+  - [0.8340719023749921, 0.0]
+  - [0.134343209620496, 0.14495711060621183]
+  - [0.134343209620496, -0.14495711060621183]
+  - [2.0034669115143938e-07, 0.0]
+  arclength: 0.0442900442351675
   newton_iterations: 2
-- parameter: 14.386684787648708
-  piece: 12
-  frequency_hz: 14.3866847876
-  initial_state: [-0.4022703513909123, -1.2117311231897194, 73.78474976114708, 54.868674615145075]
+- parameter: 14.380934506938452
+  piece: 11
+  frequency_hz: 14.3809345069
+  initial_state: [-0.4009540789617973, -1.2045713995830958, 72.65969426956926, 123.37535115353626]
   metrics:
-    stroke_amplitude_deg: 52.676329756096195
-    mean_lift_N: 0.035131269227622074
-    mean_lift_gf: 3.582392481389881
-    mean_drag_N: 0.022095547311036873
-    lift_to_drag: 1.5899705371893535
-    lift_coefficient: 1.1605235008880244
-    aero_power_W: 0.16774773612275112
-    damping_power_W: 0.003620094501495633
-    input_power_W: 0.17136760193769537
-    rotation_amplitude_deg: 69.5523982615123
-    alpha_midstroke_deg: 24.608996921966693
-    flip_phase_deg: -34.82505825344783
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [1.1374617185433185, 0.0]
-    - [0.12463505562806558, 0.1482205124112128]
-    - [0.12463505562806558, -0.1482205124112128]
-    - [3.1776846450465467e-07, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.3344794978540705e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1374617185433185, 0.0]
-  - [0.12463505562806558, 0.1482205124112128]
-  - [0.12463505562806558, -0.1482205124112128]
-  - [3.1776846450465467e-07, 0.0]
-  arclength: 0.06103685867008175
-  newton_iterations: 3
-- parameter: 14.381897393106001
-  piece: 12
-  frequency_hz: 14.3818973931
-  initial_state: [-0.4010979584687861, -1.2053342886392178, 72.74055632630674, 118.19090518577572]
-  metrics:
-    stroke_amplitude_deg: 52.71761710276046
-    mean_lift_N: 0.03513234524297044
-    mean_lift_gf: 3.5825022044194945
-    mean_drag_N: 0.02211124176308464
-    lift_to_drag: 1.5888906475449474
-    lift_coefficient: 1.1595134702008645
-    aero_power_W: 0.16793938346780332
-    damping_power_W: 0.0036221704953510363
-    input_power_W: 0.17156088229363214
-    rotation_amplitude_deg: 69.56349009318332
-    alpha_midstroke_deg: 24.522030529412895
-    flip_phase_deg: -34.88121745023667
+    stroke_amplitude_deg: 52.72750380122658
+    mean_lift_N: 0.03513307837695182
+    mean_lift_gf: 3.582576963280205
+    mean_drag_N: 0.022114040944649384
+    lift_to_drag: 1.5887226791742224
+    lift_coefficient: 1.1592580903830578
+    aero_power_W: 0.1679818492919035
+    damping_power_W: 0.0036226128221286684
+    input_power_W: 0.17160572161986046
+    rotation_amplitude_deg: 69.56584558200706
+    alpha_midstroke_deg: 24.618434763567734
+    flip_phase_deg: -34.89534282225009
     flip_duration: 0.236375
     floquet_multipliers:
-    - [0.9026998991977155, 0.0]
-    - [0.13167389385704406, 0.14556176763457745]
-    - [0.13167389385704406, -0.14556176763457745]
-    - [3.0631963451979813e-07, 0.0]
+    - [0.8343721954713936, 0.0]
+    - [0.1327473855858701, 0.14551625477388944]
+    - [0.1327473855858701, -0.14551625477388944]
+    - [1.5585176037459237e-07, 0.0]
     stable: true
-    periodicity_residual: 0.005685495404420589
-  verification: {status: verified, energy_balance_error: -3.915050524535997e-06, intervals: 600}
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 7.339532833811804e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [1.143668484523791, 0.0]
-  - [0.12187999625276379, 0.14834050487378456]
-  - [0.12187999625276379, -0.14834050487378456]
-  - [-3.5880356397844184e-08, 0.0]
-  arclength: 0.06184053070657177
-  newton_iterations: 9
-- parameter: 14.385266403417795
-  piece: 12
-  frequency_hz: 14.3852664034
-  initial_state: [-0.401945475361426, -1.210535660021841, 73.52051962162534, 71.70087813446133]
+  - [0.8343721954713936, 0.0]
+  - [0.1327473855858701, 0.14551625477388944]
+  - [0.1327473855858701, -0.14551625477388944]
+  - [1.5585176037459237e-07, 0.0]
+  arclength: 0.04458781857756134
+  newton_iterations: 3
+- parameter: 14.381266072417686
+  piece: 11
+  frequency_hz: 14.3812660724
+  initial_state: [-0.4010043562260641, -1.2047814936394046, 72.68056217764541, 121.96653289246166]
   metrics:
-    stroke_amplitude_deg: 52.68886131133409
-    mean_lift_N: 0.03513335061977259
-    mean_lift_gf: 3.582604724322025
-    mean_drag_N: 0.022100173363115948
-    lift_to_drag: 1.589731901307541
-    lift_coefficient: 1.1602690216694636
-    aero_power_W: 0.16780613452640822
-    damping_power_W: 0.0036205984836494747
-    input_power_W: 0.17142638036960461
-    rotation_amplitude_deg: 69.5552788275709
-    alpha_midstroke_deg: 24.57253885544061
-    flip_phase_deg: -34.83949139342682
+    stroke_amplitude_deg: 52.72478528787231
+    mean_lift_N: 0.035132143362653155
+    mean_lift_gf: 3.5824816183562334
+    mean_drag_N: 0.022113035088654413
+    lift_to_drag: 1.5887526620295775
+    lift_coefficient: 1.1592933243524273
+    aero_power_W: 0.16796830891170203
+    damping_power_W: 0.003622521979330377
+    input_power_W: 0.17159276539848156
+    rotation_amplitude_deg: 69.56554632771106
+    alpha_midstroke_deg: 24.60952992753808
+    flip_phase_deg: -34.893092356163315
     flip_duration: 0.236375
     floquet_multipliers:
-    - [0.8964116384193301, 0.0]
-    - [0.13225093104627736, 0.14520563275631548]
-    - [0.13225093104627736, -0.14520563275631548]
-    - [3.096923531144944e-07, 0.0]
+    - [0.871374664998805, 0.0]
+    - [0.1325681701762072, 0.14567051972988312]
+    - [0.1325681701762072, -0.14567051972988312]
+    - [1.8732352182411602e-07, 0.0]
     stable: true
-    periodicity_residual: 0.009399533439457139
-  verification: {status: verified, energy_balance_error: -2.0570956017307127e-06, intervals: 600}
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.1273828734342085e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.788846613799034, 0.0]
-  - [0.13792875902364946, 0.14371692352855747]
-  - [0.13792875902364946, -0.14371692352855747]
-  - [2.2133740799339086e-07, 0.0]
-  arclength: 0.06232273392846578
+  - [0.871374664998805, 0.0]
+  - [0.1325681701762072, 0.14567051972988312]
+  - [0.1325681701762072, -0.14567051972988312]
+  - [1.8732352182411602e-07, 0.0]
+  arclength: 0.04497492522267333
+  newton_iterations: 2
+- parameter: 14.380552145687844
+  piece: 11
+  frequency_hz: 14.3805521457
+  initial_state: [-0.4010704719154219, -1.20661869080348, 72.93333472888362, 109.16142430219442]
+  metrics:
+    stroke_amplitude_deg: 52.73065921030837
+    mean_lift_N: 0.03514113595227344
+    mean_lift_gf: 3.583398607299479
+    mean_drag_N: 0.022114330085542675
+    lift_to_drag: 1.589066266820675
+    lift_coefficient: 1.1594468458667793
+    aero_power_W: 0.16800039907124312
+    damping_power_W: 0.003622269268362919
+    input_power_W: 0.17162175338886038
+    rotation_amplitude_deg: 69.5623628735896
+    alpha_midstroke_deg: 24.52701780001568
+    flip_phase_deg: -34.88717885822667
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.5360447061437766, 0.0]
+    - [0.15758049915229255, 0.13782791704295713]
+    - [0.15758049915229255, -0.13782791704295713]
+    - [3.3454543527564474e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -5.331204976020259e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5360447061437766, 0.0]
+  - [0.15758049915229255, 0.13782791704295713]
+  - [0.15758049915229255, -0.13782791704295713]
+  - [3.3454543527564474e-07, 0.0]
+  arclength: 0.045594295854852515
   newton_iterations: 7
-- parameter: 14.385639481336304
-  piece: 12
-  frequency_hz: 14.3856394813
-  initial_state: [-0.40181572892192724, -1.209084065957534, 73.2358752856822, 87.52055728873647]
+- parameter: 14.380734163522868
+  piece: 11
+  frequency_hz: 14.3807341635
+  initial_state: [-0.40109257094981754, -1.2066538990460975, 72.93546886128652, 108.87269553290493]
   metrics:
-    stroke_amplitude_deg: 52.686150027847205
-    mean_lift_N: 0.03512666377244083
-    mean_lift_gf: 3.581922855658235
-    mean_drag_N: 0.022099823159557257
-    lift_to_drag: 1.589454518202785
-    lift_coefficient: 1.1601074131269324
-    aero_power_W: 0.16779030767388048
-    damping_power_W: 0.003620888435811001
-    input_power_W: 0.17141239970667432
-    rotation_amplitude_deg: 69.55786926765774
-    alpha_midstroke_deg: 24.660964289807094
-    flip_phase_deg: -34.846287172046175
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.8086142362812814, 0.0]
-    - [0.13558587745663936, 0.1455746369532684]
-    - [0.13558587745663936, -0.1455746369532684]
-    - [6.780487419847142e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.021644787092208e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8086142362812814, 0.0]
-  - [0.13558587745663936, 0.1455746369532684]
-  - [0.13558587745663936, -0.1455746369532684]
-  - [6.780487419847142e-07, 0.0]
-  arclength: 0.06261205586160219
-  newton_iterations: 5
-- parameter: 14.385291514753922
-  piece: 12
-  frequency_hz: 14.3852915148
-  initial_state: [-0.4017681638017403, -1.208975617915681, 73.22234074923935, 88.6334318737155]
-  metrics:
-    stroke_amplitude_deg: 52.689123687402635
-    mean_lift_N: 0.03512791836936527
-    mean_lift_gf: 3.582050788940695
-    mean_drag_N: 0.022100868115246163
-    lift_to_drag: 1.5894361337386773
-    lift_coefficient: 1.1600740192270236
-    aero_power_W: 0.1678049584268025
-    damping_power_W: 0.003620968762466391
-    input_power_W: 0.17142653237882968
-    rotation_amplitude_deg: 69.55811481363284
-    alpha_midstroke_deg: 24.659742364642785
-    flip_phase_deg: -34.848462098036805
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.782348256471478, 0.0]
-    - [0.13804120155613336, 0.14474910957168485]
-    - [0.13804120155613336, -0.14474910957168485]
-    - [6.630165603008391e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.530314429203463e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.782348256471478, 0.0]
-  - [0.13804120155613336, 0.14474910957168485]
-  - [0.13804120155613336, -0.14474910957168485]
-  - [6.630165603008391e-07, 0.0]
-  arclength: 0.06298817437467952
-  newton_iterations: 5
-- parameter: 14.384847404997885
-  piece: 12
-  frequency_hz: 14.384847405
-  initial_state: [-0.40170545410254876, -1.2088148746927598, 73.20168406524323, 90.22980598636074]
-  metrics:
-    stroke_amplitude_deg: 52.692873994845776
-    mean_lift_N: 0.0351294533446596
-    mean_lift_gf: 3.5822073128601097
-    mean_drag_N: 0.02210214299628718
-    lift_to_drag: 1.589413902107176
-    lift_coefficient: 1.160031202549115
-    aero_power_W: 0.1678231869803882
-    damping_power_W: 0.003621069682213453
-    input_power_W: 0.17144435155007104
-    rotation_amplitude_deg: 69.55841268473458
-    alpha_midstroke_deg: 24.662198746585908
-    flip_phase_deg: -34.85130478876572
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.9038374677228322, 0.0]
-    - [0.13246866784358652, 0.14548960651876364]
-    - [0.13246866784358652, -0.14548960651876364]
-    - [2.1810167470343943e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.534592917631934e-07, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9038374677228322, 0.0]
-  - [0.13246866784358652, 0.14548960651876364]
-  - [0.13246866784358652, -0.14548960651876364]
-  - [2.1810167470343943e-07, 0.0]
-  arclength: 0.06347712844168005
-  newton_iterations: 3
-- parameter: 14.384511397064799
-  piece: 12
-  frequency_hz: 14.3845113971
-  initial_state: [-0.4016240642009799, -1.2083359748988638, 73.12853998715453, 94.60662805552047]
-  metrics:
-    stroke_amplitude_deg: 52.695662025886904
-    mean_lift_N: 0.035129434095954586
-    mean_lift_gf: 3.582205350038452
-    mean_drag_N: 0.02210292386960348
-    lift_to_drag: 1.5893568788998773
-    lift_coefficient: 1.1599620092066345
-    aero_power_W: 0.1678352423801281
-    damping_power_W: 0.0036211956468675172
-    input_power_W: 0.17145738844850514
-    rotation_amplitude_deg: 69.55783351713966
-    alpha_midstroke_deg: 24.450085804699555
-    flip_phase_deg: -34.855256479324744
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.9568661801195676, 0.0]
-    - [0.130053809080757, 0.1460046392169791]
-    - [0.130053809080757, -0.1460046392169791]
-    - [1.46519975161155e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.543193665375225e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9568661801195676, 0.0]
-  - [0.130053809080757, 0.1460046392169791]
-  - [0.130053809080757, -0.1460046392169791]
-  - [1.46519975161155e-07, 0.0]
-  arclength: 0.06411276872878073
-  newton_iterations: 3
-- parameter: 14.384023783209516
-  piece: 12
-  frequency_hz: 14.3840237832
-  initial_state: [-0.40152030684863155, -1.207767783725222, 73.04653389610907, 99.62510799987453]
-  metrics:
-    stroke_amplitude_deg: 52.69984741495569
-    mean_lift_N: 0.035129921432085986
-    mean_lift_gf: 3.582255044493888
-    mean_drag_N: 0.022104515724048982
-    lift_to_drag: 1.5892644684301223
-    lift_coefficient: 1.1598724933497417
-    aero_power_W: 0.16785523263206711
-    damping_power_W: 0.00362139509370258
-    input_power_W: 0.17147705841526936
-    rotation_amplitude_deg: 69.55985981847769
-    alpha_midstroke_deg: 24.52848913151284
-    flip_phase_deg: -34.860393011357196
+    stroke_amplitude_deg: 52.729140758489955
+    mean_lift_N: 0.035140348471059436
+    mean_lift_gf: 3.583318306563346
+    mean_drag_N: 0.022113817822941185
+    lift_to_drag: 1.5890674668850868
+    lift_coefficient: 1.1594582896054413
+    aero_power_W: 0.16799296626862567
+    damping_power_W: 0.003622236866839388
+    input_power_W: 0.17161450498460865
+    rotation_amplitude_deg: 69.56241094708665
+    alpha_midstroke_deg: 24.53408267898963
+    flip_phase_deg: -34.886240035305455
     flip_duration: 0.23650000000000002
     floquet_multipliers:
-    - [0.996879371627954, 0.0]
-    - [0.12829219536641284, 0.1469875495653331]
-    - [0.12829219536641284, -0.1469875495653331]
-    - [4.975443007314903e-07, 0.0]
+    - [0.6349566723865685, 0.0]
+    - [0.145488470003887, 0.14174225813176572]
+    - [0.145488470003887, -0.14174225813176572]
+    - [1.38752472349276e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.511645019156657e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: -4.068134313447713e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.996879371627954, 0.0]
-  - [0.12829219536641284, 0.1469875495653331]
-  - [0.12829219536641284, -0.1469875495653331]
-  - [4.975443007314903e-07, 0.0]
-  arclength: 0.06493910110201162
-  newton_iterations: 3
-- parameter: 14.385445121323235
-  piece: 12
-  frequency_hz: 14.3854451213
-  initial_state: [-0.401581970603207, -1.2067703713568552, 72.87749694061058, 107.47425909253734]
-  metrics:
-    stroke_amplitude_deg: 52.688080745223395
-    mean_lift_N: 0.03511975623184381
-    mean_lift_gf: 3.5812184825443767
-    mean_drag_N: 0.022101144765392974
-    lift_to_drag: 1.5890469296792262
-    lift_coefficient: 1.1598256174354769
-    aero_power_W: 0.1677951164401665
-    damping_power_W: 0.0036214094184653122
-    input_power_W: 0.1714201670668945
-    rotation_amplitude_deg: 69.5614708944593
-    alpha_midstroke_deg: 24.537840483337646
-    flip_phase_deg: -34.85979700438782
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.6784656143140534, 0.0]
-    - [0.14513976246008306, 0.14319986974720855]
-    - [0.14513976246008306, -0.14319986974720855]
-    - [6.906953717866402e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.1241422902478247e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.6784656143140534, 0.0]
-  - [0.14513976246008306, 0.14319986974720855]
-  - [0.14513976246008306, -0.14319986974720855]
-  - [6.906953717866402e-07, 0.0]
-  arclength: 0.06601333318721178
-  newton_iterations: 3
-- parameter: 14.38510353945414
-  piece: 12
-  frequency_hz: 14.3851035395
-  initial_state: [-0.40153998500699795, -1.2066989453650074, 72.87243094351902, 108.06911537820159]
-  metrics:
-    stroke_amplitude_deg: 52.6908760672671
-    mean_lift_N: 0.035121201444953135
-    mean_lift_gf: 3.581365853268255
-    mean_drag_N: 0.022102064749472846
-    lift_to_drag: 1.58904617478287
-    lift_coefficient: 1.1598053614006099
-    aero_power_W: 0.16780883800970833
-    damping_power_W: 0.0036214708063421214
-    input_power_W: 0.17143353074960813
-    rotation_amplitude_deg: 69.5614047083866
-    alpha_midstroke_deg: 24.52536674770497
-    flip_phase_deg: -34.861506154250776
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.5997982024999857, 0.0]
-    - [0.15156182837601262, 0.14269298864850502]
-    - [0.15156182837601262, -0.14269298864850502]
-    - [7.779740766506382e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8794068719132046e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5997982024999857, 0.0]
-  - [0.15156182837601262, 0.14269298864850502]
-  - [0.15156182837601262, -0.14269298864850502]
-  - [7.779740766506382e-07, 0.0]
-  arclength: 0.06636245861490184
+  - [0.6349566723865685, 0.0]
+  - [0.145488470003887, 0.14174225813176572]
+  - [0.145488470003887, -0.14174225813176572]
+  - [1.38752472349276e-07, 0.0]
+  arclength: 0.045780107044506274
   newton_iterations: 4
-- parameter: 14.384660861671637
-  piece: 12
-  frequency_hz: 14.3846608617
-  initial_state: [-0.4014857935128753, -1.2066049804065417, 72.86605425500477, 108.8399017233867]
+- parameter: 14.380966936390678
+  piece: 11
+  frequency_hz: 14.3809669364
+  initial_state: [-0.40112205592092554, -1.2067162302125285, 72.94043416375871, 108.37503377735864]
   metrics:
-    stroke_amplitude_deg: 52.694552296566904
-    mean_lift_N: 0.03512303113564435
-    mean_lift_gf: 3.581552429794512
-    mean_drag_N: 0.02210331400979231
-    lift_to_drag: 1.5890391422790258
-    lift_coefficient: 1.1597753322530537
-    aero_power_W: 0.16782705571878473
-    damping_power_W: 0.0036215531749896734
-    input_power_W: 0.17145109662491081
-    rotation_amplitude_deg: 69.56127651997308
-    alpha_midstroke_deg: 24.509263446699734
-    flip_phase_deg: -34.86376463825855
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.5158969414784254, 0.0]
-    - [0.16049228907805055, 0.14242906229142419]
-    - [0.16049228907805055, -0.14242906229142419]
-    - [8.36357003194258e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.4509858410850473e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5158969414784254, 0.0]
-  - [0.16049228907805055, 0.14242906229142419]
-  - [0.16049228907805055, -0.14242906229142419]
-  - [8.36357003194258e-07, 0.0]
-  arclength: 0.0668163216708989
-  newton_iterations: 4
-- parameter: 14.384079859833689
-  piece: 12
-  frequency_hz: 14.3840798598
-  initial_state: [-0.4014167023219824, -1.2065075313017868, 72.86133735939542, 109.64906840507314]
-  metrics:
-    stroke_amplitude_deg: 52.69935797426099
-    mean_lift_N: 0.035125556332836344
-    mean_lift_gf: 3.581809928246276
-    mean_drag_N: 0.022104917781643814
-    lift_to_drag: 1.5890380900672259
-    lift_coefficient: 1.159740871631405
-    aero_power_W: 0.1678508430494545
-    damping_power_W: 0.0036216544487607232
-    input_power_W: 0.17147408051513824
-    rotation_amplitude_deg: 69.56086541525946
-    alpha_midstroke_deg: 24.483332286306037
-    flip_phase_deg: -34.86657923986783
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.49796188755573856, 0.0]
-    - [0.16137691411538646, 0.14307893605264008]
-    - [0.16137691411538646, -0.14307893605264008]
-    - [7.212815489199189e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 9.231814617486573e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.49796188755573856, 0.0]
-  - [0.16137691411538646, 0.14307893605264008]
-  - [0.16137691411538646, -0.14307893605264008]
-  - [7.212815489199189e-07, 0.0]
-  arclength: 0.06740634364369509
-  newton_iterations: 2
-- parameter: 14.383156789309451
-  piece: 12
-  frequency_hz: 14.3831567893
-  initial_state: [-0.40130483553964386, -1.2063187622239493, 72.85009993091366, 111.15898275643026]
-  metrics:
-    stroke_amplitude_deg: 52.707128302404975
-    mean_lift_N: 0.0351293952847881
-    mean_lift_gf: 3.5822013924008806
-    mean_drag_N: 0.022107632625574903
-    lift_to_drag: 1.5890166025352326
-    lift_coefficient: 1.1596744964397734
-    aero_power_W: 0.1678895752722755
-    damping_power_W: 0.0036218271140788395
-    input_power_W: 0.1715112025261556
-    rotation_amplitude_deg: 69.5611624068188
-    alpha_midstroke_deg: 24.447894289970254
-    flip_phase_deg: -34.87132519430162
-    flip_duration: 0.23625000000000002
-    floquet_multipliers:
-    - [0.5835101711260836, 0.0]
-    - [0.14898357839392992, 0.14371838659696162]
-    - [0.14898357839392992, -0.14371838659696162]
-    - [2.7257653200818725e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.1652894726175252e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.5835101711260836, 0.0]
-  - [0.14898357839392992, 0.14371838659696162]
-  - [0.14898357839392992, -0.14371838659696162]
-  - [2.7257653200818725e-07, 0.0]
-  arclength: 0.06835037880016899
-  newton_iterations: 3
-- parameter: 14.381982823449185
-  piece: 12
-  frequency_hz: 14.3819828234
-  initial_state: [-0.40115293144887704, -1.2059520836094564, 72.81942279745925, 113.92946910644368]
-  metrics:
-    stroke_amplitude_deg: 52.716921716123835
-    mean_lift_N: 0.03513387127204031
-    mean_lift_gf: 3.582657816077897
-    mean_drag_N: 0.02211099245182954
-    lift_to_drag: 1.58897757975279
-    lift_coefficient: 1.1595806510658704
-    aero_power_W: 0.1679377231379412
-    damping_power_W: 0.003622059360936363
-    input_power_W: 0.17155789686689268
-    rotation_amplitude_deg: 69.56235610375474
-    alpha_midstroke_deg: 24.71037970289528
-    flip_phase_deg: -34.87787868713546
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.8961741425864426, 0.0]
-    - [0.1322285618515321, 0.1450235520079816]
-    - [0.1322285618515321, -0.1450235520079816]
-    - [-5.051713485664533e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.0991228146956033e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8961741425864426, 0.0]
-  - [0.1322285618515321, 0.1450235520079816]
-  - [0.1322285618515321, -0.1450235520079816]
-  - [-5.051713485664533e-09, 0.0]
-  arclength: 0.06957762450358507
-  newton_iterations: 4
-- parameter: 14.381877419899887
-  piece: 12
-  frequency_hz: 14.3818774199
-  initial_state: [-0.4009713913017297, -1.203533964073758, 72.52029034691283, 129.74080770582853]
-  metrics:
-    stroke_amplitude_deg: 52.71799894366288
-    mean_lift_N: 0.035126840004217515
-    mean_lift_gf: 3.5819408262982275
-    mean_drag_N: 0.02211224479228469
-    lift_to_drag: 1.588569606305816
-    lift_coefficient: 1.159318200276229
-    aero_power_W: 0.16793808640854246
-    damping_power_W: 0.0036225461572847242
-    input_power_W: 0.17156159582012442
-    rotation_amplitude_deg: 69.56597815077025
-    alpha_midstroke_deg: 24.530032885949208
-    flip_phase_deg: -34.890505113246924
+    stroke_amplitude_deg: 52.727162112659954
+    mean_lift_N: 0.035139423425005395
+    mean_lift_gf: 3.58322397811744
+    mean_drag_N: 0.022113109322096605
+    lift_to_drag: 1.5890765479051017
+    lift_coefficient: 1.1594772510066567
+    aero_power_W: 0.16798320471057732
+    damping_power_W: 0.0036221908074547957
+    input_power_W: 0.1716050748924381
+    rotation_amplitude_deg: 69.56238756797933
+    alpha_midstroke_deg: 24.540056026666665
+    flip_phase_deg: -34.88493088337182
     flip_duration: 0.23650000000000002
     floquet_multipliers:
-    - [0.736878942739791, 0.0]
-    - [0.14079433367638616, 0.14468226276415083]
-    - [0.14079433367638616, -0.14468226276415083]
-    - [8.091595590470257e-07, 0.0]
+    - [0.697184760463655, 0.0]
+    - [0.14159592655183537, 0.14363269048554553]
+    - [0.14159592655183537, -0.14363269048554553]
+    - [2.575996778740393e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.614626587209174e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: -1.8683922618312173e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.736878942739791, 0.0]
-  - [0.14079433367638616, 0.14468226276415083]
-  - [0.14079433367638616, -0.14468226276415083]
-  - [8.091595590470257e-07, 0.0]
-  arclength: 0.07117304391802595
-  newton_iterations: 5
-- parameter: 14.381383067040039
-  piece: 12
-  frequency_hz: 14.381383067
-  initial_state: [-0.400907197075211, -1.2033524892235419, 72.50679482765848, 130.88505630808473]
-  metrics:
-    stroke_amplitude_deg: 52.722037976337354
-    mean_lift_N: 0.03512875147624286
-    mean_lift_gf: 3.5821357421997173
-    mean_drag_N: 0.022113642176236896
-    lift_to_drag: 1.588555661536021
-    lift_coefficient: 1.159283348052096
-    aero_power_W: 0.16795800673528774
-    damping_power_W: 0.0036226470470193052
-    input_power_W: 0.17158088701780028
-    rotation_amplitude_deg: 69.56605619019601
-    alpha_midstroke_deg: 24.520185099294242
-    flip_phase_deg: -34.89318552423615
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.7218523388612397, 0.0]
-    - [0.14131236623696647, 0.14494173596371435]
-    - [0.14131236623696647, -0.14494173596371435]
-    - [9.018411672048396e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3593325998292152e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7218523388612397, 0.0]
-  - [0.14131236623696647, 0.14494173596371435]
-  - [0.14131236623696647, -0.14494173596371435]
-  - [9.018411672048396e-07, 0.0]
-  arclength: 0.07169155522771924
+  - [0.697184760463655, 0.0]
+  - [0.14159592655183537, 0.14363269048554553]
+  - [0.14159592655183537, -0.14363269048554553]
+  - [2.575996778740393e-07, 0.0]
+  arclength: 0.046021661591056154
   newton_iterations: 3
-- parameter: 14.380760402322036
-  piece: 12
-  frequency_hz: 14.3807604023
-  initial_state: [-0.40082276840374786, -1.2030597559644256, 72.48313406496653, 132.68083377127724]
+- parameter: 14.381270032901377
+  piece: 11
+  frequency_hz: 14.3812700329
+  initial_state: [-0.4011601335614918, -1.2067934629977075, 72.94644615784134, 107.75379397213761]
   metrics:
-    stroke_amplitude_deg: 52.72721443512721
-    mean_lift_N: 0.03513091012318379
-    mean_lift_gf: 3.5823558629280936
-    mean_drag_N: 0.022115545335639464
-    lift_to_drag: 1.5885165656109737
-    lift_coefficient: 1.1592273379708604
-    aero_power_W: 0.16798373628299518
-    damping_power_W: 0.0036227921684925555
-    input_power_W: 0.17160556363429222
-    rotation_amplitude_deg: 69.56639664718433
-    alpha_midstroke_deg: 24.517376509967345
-    flip_phase_deg: -34.896935785749214
+    stroke_amplitude_deg: 52.7246033732313
+    mean_lift_N: 0.03513822311182804
+    mean_lift_gf: 3.5831015802366806
+    mean_drag_N: 0.022112213051833345
+    lift_to_drag: 1.5890866748371302
+    lift_coefficient: 1.1595013069442393
+    aero_power_W: 0.16797060093769903
+    damping_power_W: 0.0036221321191288332
+    input_power_W: 0.17159287805404366
+    rotation_amplitude_deg: 69.5623619761124
+    alpha_midstroke_deg: 24.548556182938512
+    flip_phase_deg: -34.883259405829826
     flip_duration: 0.236375
     floquet_multipliers:
-    - [0.7385544188481141, 0.0]
-    - [0.14134423225276438, 0.1442830729711823]
-    - [0.14134423225276438, -0.1442830729711823]
-    - [8.943803067906155e-07, 0.0]
+    - [0.6705435251549214, 0.0]
+    - [0.14506338951838466, 0.1428541388848306]
+    - [0.14506338951838466, -0.1428541388848306]
+    - [3.520616814838114e-07, 0.0]
     stable: true
     periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.622295542646271e-06, intervals: 600}
+  verification: {status: unverified, energy_balance_error: 8.450071905464132e-07, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.7385544188481141, 0.0]
-  - [0.14134423225276438, 0.1442830729711823]
-  - [0.14134423225276438, -0.1442830729711823]
-  - [8.943803067906155e-07, 0.0]
-  arclength: 0.07236561993032051
-  newton_iterations: 4
-- parameter: 14.380571717163008
-  piece: 12
-  frequency_hz: 14.3805717172
-  initial_state: [-0.4007944791882573, -1.2029271110858277, 72.47111006731717, 133.47162142565568]
-  metrics:
-    stroke_amplitude_deg: 52.72878546774619
-    mean_lift_N: 0.03513142975547644
-    mean_lift_gf: 3.5824088506754537
-    mean_drag_N: 0.022116136185256166
-    lift_to_drag: 1.588497622785348
-    lift_coefficient: 1.1592058259596256
-    aero_power_W: 0.1679914510363327
-    damping_power_W: 0.0036228441212153655
-    input_power_W: 0.1716130283865771
-    rotation_amplitude_deg: 69.56667273987529
-    alpha_midstroke_deg: 24.52316641044617
-    flip_phase_deg: -34.89828668476295
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.8691459569463066, 0.0]
-    - [0.13349911294020383, 0.14560512633050637]
-    - [0.13349911294020383, -0.14560512633050637]
-    - [4.938697251506871e-07, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -7.381554785620427e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8691459569463066, 0.0]
-  - [0.13349911294020383, 0.14560512633050637]
-  - [0.13349911294020383, -0.14560512633050637]
-  - [4.938697251506871e-07, 0.0]
-  arclength: 0.07258469095866592
-  newton_iterations: 3
-- parameter: 14.380527281889309
-  piece: 12
-  frequency_hz: 14.3805272819
-  initial_state: [-0.400785647873354, -1.2028606790122376, 72.46437447661008, 133.85827871743237]
-  metrics:
-    stroke_amplitude_deg: 52.72916559569844
-    mean_lift_N: 0.03513144242346242
-    mean_lift_gf: 3.5824101424505224
-    mean_drag_N: 0.022116295438674504
-    lift_to_drag: 1.5884867572364076
-    lift_coefficient: 1.1591966941480698
-    aero_power_W: 0.16799325493032072
-    damping_power_W: 0.00362286303024716
-    input_power_W: 0.1716148131575306
-    rotation_amplitude_deg: 69.56687001185476
-    alpha_midstroke_deg: 24.52992390810685
-    flip_phase_deg: -34.898783494471985
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.8399795717529036, 0.0]
-    - [0.1341867895932644, 0.14508066001321634]
-    - [0.1341867895932644, -0.14508066001321634]
-    - [3.241162460542064e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.011895399751736773
-  verification: {status: verified, energy_balance_error: -7.60309097604175e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9575593990801646, 0.0]
-  - [0.1292761673666209, 0.14636135310692175]
-  - [0.1292761673666209, -0.14636135310692175]
-  - [2.5545540693164185e-07, 0.0]
-  arclength: 0.07265588904287817
-  newton_iterations: 3
-- parameter: 14.380524864832317
-  piece: 12
-  frequency_hz: 14.3805248648
-  initial_state: [-0.40078194432708014, -1.2028047791493204, 72.45822249065068, 134.17745413197443]
-  metrics:
-    stroke_amplitude_deg: 52.72920782774556
-    mean_lift_N: 0.03513128143166226
-    mean_lift_gf: 3.582393725855645
-    mean_drag_N: 0.02211634018176844
-    lift_to_drag: 1.5884762642881873
-    lift_coefficient: 1.15918991489515
-    aero_power_W: 0.16799337388446367
-    damping_power_W: 0.003622874152192446
-    input_power_W: 0.1716149802358812
-    rotation_amplitude_deg: 69.56706798302564
-    alpha_midstroke_deg: 24.53833695791806
-    flip_phase_deg: -34.899082434010275
-    flip_duration: 0.236375
-    floquet_multipliers:
-    - [0.8393762064639185, 0.0]
-    - [0.13421615931205155, 0.1450705909609789]
-    - [0.13421615931205155, -0.1450705909609789]
-    - [3.2430535888109497e-07, 0.0]
-    stable: true
-    periodicity_residual: 0.011825073743096493
-  verification: {status: verified, energy_balance_error: -7.387471496777658e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [1.0366967033721983, 0.0]
-  - [0.12547447488123306, 0.146884705604177]
-  - [0.12547447488123306, -0.146884705604177]
-  - [-1.7763448252715733e-08, 0.0]
-  arclength: 0.07270216779761614
+  - [0.6705435251549214, 0.0]
+  - [0.14506338951838466, 0.1428541388848306]
+  - [0.14506338951838466, -0.1428541388848306]
+  - [3.520616814838114e-07, 0.0]
+  arclength: 0.046335682501571
   newton_iterations: 2
-- parameter: 14.439812746145794
-  piece: 13
-  frequency_hz: 14.4398127461
-  initial_state: [-0.40988505560388266, -1.2008912553330373, 76.17434738434517, -149.50513860612912]
+- parameter: 14.381756304756848
+  piece: 11
+  frequency_hz: 14.3817563048
+  initial_state: [-0.40122080241148295, -1.206911620668216, 72.95542813496682, 106.79438104202636]
   metrics:
-    stroke_amplitude_deg: 52.1929191500166
-    mean_lift_N: 0.03491593149973129
-    mean_lift_gf: 3.5604341441502743
-    mean_drag_N: 0.02195218782499888
-    lift_to_drag: 1.590544495067114
-    lift_coefficient: 1.1662452983597948
-    aero_power_W: 0.16548452215046738
-    damping_power_W: 0.0036087012661385038
-    input_power_W: 0.16909266777559118
-    rotation_amplitude_deg: 69.50845250665657
-    alpha_midstroke_deg: 24.751150332599398
-    flip_phase_deg: -34.45304574598238
-    flip_duration: 0.23375
+    stroke_amplitude_deg: 52.7205126383534
+    mean_lift_N: 0.035136282950561974
+    mean_lift_gf: 3.5829037388468
+    mean_drag_N: 0.02211082426255058
+    lift_to_drag: 1.589098738850401
+    lift_coefficient: 1.1595388040308272
+    aero_power_W: 0.16795048583857428
+    damping_power_W: 0.0036220400179202508
+    input_power_W: 0.17157337651887114
+    rotation_amplitude_deg: 69.56230696182317
+    alpha_midstroke_deg: 24.563156985310687
+    flip_phase_deg: -34.88061580656393
+    flip_duration: 0.236375
     floquet_multipliers:
-    - [0.7605226967746878, 0.0]
-    - [0.13032495402297128, 0.15019418911712484]
-    - [0.13032495402297128, -0.15019418911712484]
-    - [3.944918308004464e-07, 0.0]
+    - [0.6556654884138514, 0.0]
+    - [0.1470366513816953, 0.1423175736535706]
+    - [0.1470366513816953, -0.1423175736535706]
+    - [3.4384959222779675e-07, 0.0]
     stable: true
-    periodicity_residual: 0.004184126798966742
-  verification: {status: verified, energy_balance_error: -3.2860148344698185e-06, intervals: 600}
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.9580091845997265e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.7605226967746878, 0.0]
-  - [0.13032495402297128, 0.15019418911712484]
-  - [0.13032495402297128, -0.15019418911712484]
-  - [3.944918308004464e-07, 0.0]
+  - [0.6556654884138514, 0.0]
+  - [0.1470366513816953, 0.1423175736535706]
+  - [0.1470366513816953, -0.1423175736535706]
+  - [3.4384959222779675e-07, 0.0]
+  arclength: 0.04683811595839476
+  newton_iterations: 2
+- parameter: 14.382541658485327
+  piece: 11
+  frequency_hz: 14.3825416585
+  initial_state: [-0.4013166615248758, -1.2070715857079193, 72.96616523578369, 105.46058251555004]
+  metrics:
+    stroke_amplitude_deg: 52.71398007742423
+    mean_lift_N: 0.03513304585845699
+    mean_lift_gf: 3.5825736473165644
+    mean_drag_N: 0.02210868228446623
+    lift_to_drag: 1.5891062798953786
+    lift_coefficient: 1.1595927096650833
+    aero_power_W: 0.16791851347661044
+    damping_power_W: 0.0036219003328598516
+    input_power_W: 0.17154221036434172
+    rotation_amplitude_deg: 69.56219229328086
+    alpha_midstroke_deg: 24.592074885021
+    flip_phase_deg: -34.87655022433225
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [0.6136722353377106, 0.0]
+    - [0.1520920957655644, 0.14065790171240458]
+    - [0.1520920957655644, -0.14065790171240458]
+    - [4.0185957868991805e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0472960955904728e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6136722353377106, 0.0]
+  - [0.1520920957655644, 0.14065790171240458]
+  - [0.1520920957655644, -0.14065790171240458]
+  - [4.0185957868991805e-07, 0.0]
+  arclength: 0.04764200948931277
+  newton_iterations: 4
+- parameter: 14.383539505775422
+  piece: 11
+  frequency_hz: 14.3835395058
+  initial_state: [-0.40144604944491596, -1.2073655320356322, 72.99314312173428, 103.01834137180865]
+  metrics:
+    stroke_amplitude_deg: 52.70559782158702
+    mean_lift_N: 0.035129238569868965
+    mean_lift_gf: 3.582185411926495
+    mean_drag_N: 0.02210582245691107
+    lift_to_drag: 1.5891396322549542
+    lift_coefficient: 1.1596749580563324
+    aero_power_W: 0.1678774561673911
+    damping_power_W: 0.003621702238345397
+    input_power_W: 0.17150225809760133
+    rotation_amplitude_deg: 69.56169100608257
+    alpha_midstroke_deg: 24.61119191949542
+    flip_phase_deg: -34.870852209789795
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [0.8455364405590806, 0.0]
+    - [0.13396170443520056, 0.14535780091297754]
+    - [0.13396170443520056, -0.14535780091297754]
+    - [2.395050285275378e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.8073767069960808e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.8455364405590806, 0.0]
+  - [0.13396170443520056, 0.14535780091297754]
+  - [0.13396170443520056, -0.14535780091297754]
+  - [2.395050285275378e-07, 0.0]
+  arclength: 0.048687071079506185
+  newton_iterations: 4
+- parameter: 14.383667530508525
+  piece: 11
+  frequency_hz: 14.3836675305
+  initial_state: [-0.40165951524312776, -1.2094322382550207, 73.32806418960955, 84.26634618014407]
+  metrics:
+    stroke_amplitude_deg: 52.70417522784393
+    mean_lift_N: 0.03513536914914841
+    mean_lift_gf: 3.5828105570351148
+    mean_drag_N: 0.022104143366359047
+    lift_to_drag: 1.589537697381296
+    lift_coefficient: 1.1599193060566582
+    aero_power_W: 0.16787383118704602
+    damping_power_W: 0.0036212379861044544
+    input_power_W: 0.1714966891342856
+    rotation_amplitude_deg: 69.55657202129298
+    alpha_midstroke_deg: 24.47978709457802
+    flip_phase_deg: -34.85921167054117
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [0.8698826105700987, 0.0]
+    - [0.13372572758065362, 0.14517101303922675]
+    - [0.13372572758065362, -0.14517101303922675]
+    - [3.025676861612064e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 9.446019881169772e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.8698826105700987, 0.0]
+  - [0.13372572758065362, 0.14517101303922675]
+  - [0.13372572758065362, -0.14517101303922675]
+  - [3.025676861612064e-07, 0.0]
+  arclength: 0.05004565114675762
+  newton_iterations: 10
+- parameter: 14.38403993564493
+  piece: 11
+  frequency_hz: 14.3840399356
+  initial_state: [-0.40171226770131296, -1.2095561132699602, 73.34518511146794, 82.93605215705438]
+  metrics:
+    stroke_amplitude_deg: 52.70106271473757
+    mean_lift_N: 0.03513404445994807
+    mean_lift_gf: 3.5826754763296407
+    mean_drag_N: 0.022103137807802962
+    lift_to_drag: 1.58955007951608
+    lift_coefficient: 1.1599525172563712
+    aero_power_W: 0.16785889924865185
+    damping_power_W: 0.0036211580200915887
+    input_power_W: 0.17148189111182205
+    rotation_amplitude_deg: 69.5562710185738
+    alpha_midstroke_deg: 24.478246518379756
+    flip_phase_deg: -34.85686342455168
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.7876501889607141, 0.0]
+    - [0.14070533281949946, 0.14158489570687324]
+    - [0.14070533281949946, -0.14158489570687324]
+    - [4.656161356016993e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0694091759283705e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.7876501889607141, 0.0]
+  - [0.14070533281949946, 0.14158489570687324]
+  - [0.14070533281949946, -0.14158489570687324]
+  - [4.656161356016993e-07, 0.0]
+  arclength: 0.050453225166933055
+  newton_iterations: 6
+- parameter: 14.384118345911578
+  piece: 11
+  frequency_hz: 14.3841183459
+  initial_state: [-0.40172713239773994, -1.2096164416271367, 73.35508388880541, 82.29887449978709]
+  metrics:
+    stroke_amplitude_deg: 52.700399921121864
+    mean_lift_N: 0.035133887813898715
+    mean_lift_gf: 3.582659502878018
+    mean_drag_N: 0.022102900007093817
+    lift_to_drag: 1.5895600940429837
+    lift_coefficient: 1.1599638757986488
+    aero_power_W: 0.16785578155517075
+    damping_power_W: 0.003621134238878175
+    input_power_W: 0.17147876220580405
+    rotation_amplitude_deg: 69.55592983232859
+    alpha_midstroke_deg: 24.470120568599384
+    flip_phase_deg: -34.85618183502611
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.9139159346897112, 0.0]
+    - [0.13155723849862982, 0.14542353447972725]
+    - [0.13155723849862982, -0.14542353447972725]
+    - [3.0418547896471127e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.007072787848294023
+  verification: {status: verified, energy_balance_error: 1.0767582710354716e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.963056320681056, 0.0]
+  - [0.1302758625520388, 0.14603845686604977]
+  - [0.1302758625520388, -0.14603845686604977]
+  - [2.3847593680024494e-07, 0.0]
+  arclength: 0.050555118671976915
+  newton_iterations: 4
+- parameter: 14.384102488708992
+  piece: 11
+  frequency_hz: 14.3841024887
+  initial_state: [-0.4017379086860298, -1.2097285114643912, 73.37610412237244, 81.1256571225081]
+  metrics:
+    stroke_amplitude_deg: 52.700530872249985
+    mean_lift_N: 0.03513436278611926
+    mean_lift_gf: 3.5827079365654186
+    mean_drag_N: 0.022102874446851717
+    lift_to_drag: 1.5895834214053421
+    lift_coefficient: 1.1599763501312377
+    aero_power_W: 0.16785665943652406
+    damping_power_W: 0.00362111430786291
+    input_power_W: 0.1714794561060337
+    rotation_amplitude_deg: 69.556162911089
+    alpha_midstroke_deg: 24.443416231262802
+    flip_phase_deg: -34.855664081195286
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.911725707977159, 0.0]
+    - [0.13167775955493508, 0.1453560743736909]
+    - [0.13167775955493508, -0.1453560743736909]
+    - [3.047166866858302e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0073216348820713565
+  verification: {status: verified, energy_balance_error: 9.810864140502821e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [1.0546603955029632, 0.0]
+  - [0.12743530486980037, 0.1468374524832126]
+  - [0.12743530486980037, -0.1468374524832126]
+  - [2.5386217062802126e-07, 0.0]
+  arclength: 0.05068758022853393
+  newton_iterations: 3
+- parameter: 14.383967233842615
+  piece: 11
+  frequency_hz: 14.3839672338
+  initial_state: [-0.40173287618137427, -1.2098097910206564, 73.39347098576131, 80.27852191038218]
+  metrics:
+    stroke_amplitude_deg: 52.70168240441267
+    mean_lift_N: 0.03513528690290023
+    mean_lift_gf: 3.582802170251842
+    mean_drag_N: 0.022103183705083473
+    lift_to_drag: 1.5896029898543316
+    lift_coefficient: 1.1599779831215542
+    aero_power_W: 0.1678624690851123
+    damping_power_W: 0.003621118448264556
+    input_power_W: 0.17148500370144162
+    rotation_amplitude_deg: 69.55665688741568
+    alpha_midstroke_deg: 24.701424712287242
+    flip_phase_deg: -34.855880801067556
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.1200191336031042, 0.0]
+    - [0.1254453571694802, 0.1474984296129427]
+    - [0.1254453571694802, -0.1474984296129427]
+    - [2.793314435415277e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 8.258261855018852e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1200191336031042, 0.0]
+  - [0.1254453571694802, 0.1474984296129427]
+  - [0.1254453571694802, -0.1474984296129427]
+  - [2.793314435415277e-07, 0.0]
+  arclength: 0.05085978025205805
+  newton_iterations: 3
+- parameter: 14.383773406031914
+  piece: 11
+  frequency_hz: 14.383773406
+  initial_state: [-0.40172163868091876, -1.209888241496897, 73.41142753734722, 79.45501209010949]
+  metrics:
+    stroke_amplitude_deg: 52.7033266635695
+    mean_lift_N: 0.03513646188472148
+    mean_lift_gf: 3.5829219850531504
+    mean_drag_N: 0.02210367792613967
+    lift_to_drag: 1.5896206053187791
+    lift_coefficient: 1.1599756562553858
+    aero_power_W: 0.16787066478755597
+    damping_power_W: 0.0036211312187869435
+    input_power_W: 0.17149289842629342
+    rotation_amplitude_deg: 69.55704301844531
+    alpha_midstroke_deg: 24.669191616881264
+    flip_phase_deg: -34.856375626539155
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.1439718578667972, 0.0]
+    - [0.12477754873378265, 0.14789243290582954]
+    - [0.12477754873378265, -0.14789243290582954]
+    - [3.813448505464526e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 6.428370857494127e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1439718578667972, 0.0]
+  - [0.12477754873378265, 0.14789243290582954]
+  - [0.12477754873378265, -0.14789243290582954]
+  - [3.813448505464526e-07, 0.0]
+  arclength: 0.051083640282639405
+  newton_iterations: 3
+- parameter: 14.383514569374363
+  piece: 11
+  frequency_hz: 14.3835145694
+  initial_state: [-0.40170538950018597, -1.2099795643458358, 73.43318124202827, 78.47949622189435]
+  metrics:
+    stroke_amplitude_deg: 52.705524567203675
+    mean_lift_N: 0.03513798759342144
+    mean_lift_gf: 3.5830775640429136
+    mean_drag_N: 0.022104373091007767
+    lift_to_drag: 1.5896396359558302
+    lift_coefficient: 1.1599710244155412
+    aero_power_W: 0.16788152587375016
+    damping_power_W: 0.0036211491214565438
+    input_power_W: 0.17150343849321464
+    rotation_amplitude_deg: 69.55723781154602
+    alpha_midstroke_deg: 24.629049796560327
+    flip_phase_deg: -34.85711112466386
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.1516726099952643, 0.0]
+    - [0.12442047287447203, 0.1481626807300137]
+    - [0.12442047287447203, -0.1481626807300137]
+    - [4.93372846347304e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.4517941718763916e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1516726099952643, 0.0]
+  - [0.12442047287447203, 0.1481626807300137]
+  - [0.12442047287447203, -0.1481626807300137]
+  - [4.93372846347304e-07, 0.0]
+  arclength: 0.05137465832239517
+  newton_iterations: 2
+- parameter: 14.383081683912803
+  piece: 11
+  frequency_hz: 14.3830816839
+  initial_state: [-0.40167443485911947, -1.2100980497782126, 73.46298886560064, 77.20389162864963]
+  metrics:
+    stroke_amplitude_deg: 52.709120270095845
+    mean_lift_N: 0.0351403828506163
+    mean_lift_gf: 3.5833218123024984
+    mean_drag_N: 0.02210543824819351
+    lift_to_drag: 1.589671394707048
+    lift_coefficient: 1.1599616487476299
+    aero_power_W: 0.16789907968436085
+    damping_power_W: 0.003621184474116222
+    input_power_W: 0.17152066471637045
+    rotation_amplitude_deg: 69.55694561334681
+    alpha_midstroke_deg: 24.569718586834515
+    flip_phase_deg: -34.85848148313077
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.1956110831049473, 0.0]
+    - [0.12218822714933028, 0.1487487267617225]
+    - [0.12218822714933028, -0.1487487267617225]
+    - [3.8022881222397583e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.3353331450782237e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1956110831049473, 0.0]
+  - [0.12218822714933028, 0.1487487267617225]
+  - [0.12218822714933028, -0.1487487267617225]
+  - [3.8022881222397583e-07, 0.0]
+  arclength: 0.05184028718600439
+  newton_iterations: 3
+- parameter: 14.382512208793264
+  piece: 11
+  frequency_hz: 14.3825122088
+  initial_state: [-0.40163167842496145, -1.210234433005524, 73.4988350373852, 75.7195777683705]
+  metrics:
+    stroke_amplitude_deg: 52.71389062899072
+    mean_lift_N: 0.035143410241901374
+    mean_lift_gf: 3.5836305203001406
+    mean_drag_N: 0.022106841294210054
+    lift_to_drag: 1.5897074473097925
+    lift_coefficient: 1.159943480676623
+    aero_power_W: 0.16792237514309644
+    damping_power_W: 0.003621238317895607
+    input_power_W: 0.17154349407678643
+    rotation_amplitude_deg: 69.55560623571125
+    alpha_midstroke_deg: 24.496476887342812
+    flip_phase_deg: -34.860470609537764
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.2602212324932731, 0.0]
+    - [0.12066066532089822, 0.14919759054291792]
+    - [0.12066066532089822, -0.14919759054291792]
+    - [2.2662603701443377e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -6.959413194693744e-07, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.2602212324932731, 0.0]
+  - [0.12066066532089822, 0.14919759054291792]
+  - [0.12066066532089822, -0.14919759054291792]
+  - [2.2662603701443377e-07, 0.0]
+  arclength: 0.05244560470869638
+  newton_iterations: 3
+- parameter: 14.381771369853162
+  piece: 11
+  frequency_hz: 14.3817713699
+  initial_state: [-0.40157744792822647, -1.2104162884259897, 73.54749668931154, 73.70097019143387]
+  metrics:
+    stroke_amplitude_deg: 52.72028771798899
+    mean_lift_N: 0.0351473909149185
+    mean_lift_gf: 3.5840364359815537
+    mean_drag_N: 0.022108860316211412
+    lift_to_drag: 1.5897423210524577
+    lift_coefficient: 1.1599128469322317
+    aero_power_W: 0.16795402577221663
+    damping_power_W: 0.00362132077828863
+    input_power_W: 0.17157406199606023
+    rotation_amplitude_deg: 69.55603657912441
+    alpha_midstroke_deg: 24.686856861351664
+    flip_phase_deg: -34.86327292982672
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.238010894482674, 0.0]
+    - [0.12264850844158484, 0.14819747355237517]
+    - [0.12264850844158484, -0.14819747355237517]
+    - [1.6581070287539845e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -7.486880185048676e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.238010894482674, 0.0]
+  - [0.12264850844158484, 0.14819747355237517]
+  - [0.12264850844158484, -0.14819747355237517]
+  - [1.6581070287539845e-07, 0.0]
+  arclength: 0.05323251748819596
+  newton_iterations: 3
+- parameter: 14.380800617212584
+  piece: 11
+  frequency_hz: 14.3808006172
+  initial_state: [-0.4015038383515103, -1.2106290783254186, 73.60657119374278, 71.32901089837632]
+  metrics:
+    stroke_amplitude_deg: 52.72875335576077
+    mean_lift_N: 0.03515249573478548
+    mean_lift_gf: 3.5845569827398225
+    mean_drag_N: 0.022111678015837598
+    lift_to_drag: 1.5897706049087426
+    lift_coefficient: 1.1598654131131947
+    aero_power_W: 0.16799615118116562
+    damping_power_W: 0.0036214520641267072
+    input_power_W: 0.17161441998005705
+    rotation_amplitude_deg: 69.55620280082151
+    alpha_midstroke_deg: 24.567646896862723
+    flip_phase_deg: -34.8672169270026
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.2192482794070523, 0.0]
+    - [0.12339475807361378, 0.14763414129432817]
+    - [0.12339475807361378, -0.14763414129432817]
+    - [-3.050731174099924e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.854893799509459e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.2192482794070523, 0.0]
+  - [0.12339475807361378, 0.14763414129432817]
+  - [0.12339475807361378, -0.14763414129432817]
+  - [-3.050731174099924e-08, 0.0]
+  arclength: 0.05425550410154542
+  newton_iterations: 4
+- parameter: 14.380175737312898
+  piece: 11
+  frequency_hz: 14.3801757373
+  initial_state: [-0.4014584045262666, -1.2107803568536974, 73.64775909001959, 69.60265472113115]
+  metrics:
+    stroke_amplitude_deg: 52.734173171720784
+    mean_lift_N: 0.03515584058106365
+    mean_lift_gf: 3.5848980621377993
+    mean_drag_N: 0.02211337118713513
+    lift_to_drag: 1.5898001387285636
+    lift_coefficient: 1.1598381469371193
+    aero_power_W: 0.16802290588460805
+    damping_power_W: 0.003621536096131866
+    input_power_W: 0.17164021769887863
+    rotation_amplitude_deg: 69.5546429730282
+    alpha_midstroke_deg: 24.487680438988836
+    flip_phase_deg: -34.86974452890385
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.0660453530775693, 0.0]
+    - [0.12721279669711177, 0.14634407328872095]
+    - [0.12721279669711177, -0.14634407328872095]
+    - [6.772573227201142e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.4611259050589247e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.0660453530775693, 0.0]
+  - [0.12721279669711177, 0.14634407328872095]
+  - [0.12721279669711177, -0.14634407328872095]
+  - [6.772573227201142e-08, 0.0]
+  arclength: 0.05492044540022257
+  newton_iterations: 4
+- parameter: 14.38014059628834
+  piece: 11
+  frequency_hz: 14.3801405963
+  initial_state: [-0.4014582576555837, -1.2108066249410385, 73.65392711567483, 69.2828416294139]
+  metrics:
+    stroke_amplitude_deg: 52.734479776751144
+    mean_lift_N: 0.035156089425525595
+    mean_lift_gf: 3.584923437211035
+    mean_drag_N: 0.022113453538448822
+    lift_to_drag: 1.5898054713344276
+    lift_coefficient: 1.1598385383110457
+    aero_power_W: 0.1680244319931923
+    damping_power_W: 0.0036215377678115177
+    input_power_W: 0.17164168168754246
+    rotation_amplitude_deg: 69.55435864889841
+    alpha_midstroke_deg: 24.47865329682376
+    flip_phase_deg: -34.869808620374286
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.0979262410211423, 0.0]
+    - [0.12626621168995172, 0.14672106568073828]
+    - [0.12626621168995172, -0.14672106568073828]
+    - [2.576451386872806e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.013498608379449524
+  verification: {status: verified, energy_balance_error: -2.4982704778982305e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.031857699546948, 0.0]
+  - [0.12789388296915652, 0.1462100500135209]
+  - [0.12789388296915652, -0.1462100500135209]
+  - [8.854562694869463e-08, 0.0]
+  arclength: 0.05497447188074009
+  newton_iterations: 3
+- parameter: 14.380132269828678
+  piece: 11
+  frequency_hz: 14.3801322698
+  initial_state: [-0.40146036706022475, -1.2108287178484238, 73.65882163656589, 69.00810693934878]
+  metrics:
+    stroke_amplitude_deg: 52.73455127108597
+    mean_lift_N: 0.03515620228197994
+    mean_lift_gf: 3.584934945366658
+    mean_drag_N: 0.022113458858318565
+    lift_to_drag: 1.589810192391273
+    lift_coefficient: 1.1598404598435956
+    aero_power_W: 0.16802479494529912
+    damping_power_W: 0.0036215352617273134
+    input_power_W: 0.1716420280558813
+    rotation_amplitude_deg: 69.55414210889242
+    alpha_midstroke_deg: 24.472447939155636
+    flip_phase_deg: -34.86975027769914
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.0969373905913529, 0.0]
+    - [0.1263019488527125, 0.14670687459232248]
+    - [0.1263019488527125, -0.14670687459232248]
+    - [2.5784603596268737e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.013286353402832816
+  verification: {status: verified, energy_balance_error: -2.506467206116298e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [0.9859927824306921, 0.0]
+  - [0.12937133612995277, 0.1457610113015392]
+  - [0.12937133612995277, -0.1457610113015392]
+  - [1.3743297958099121e-07, 0.0]
+  arclength: 0.055009589093076475
+  newton_iterations: 3
+- parameter: 14.380165720720859
+  piece: 11
+  frequency_hz: 14.3801657207
+  initial_state: [-0.4014671150182635, -1.2108524437974881, 73.66352182300797, 68.70227864433065]
+  metrics:
+    stroke_amplitude_deg: 52.73426661363031
+    mean_lift_N: 0.035156128500054486
+    mean_lift_gf: 3.5849274217040974
+    mean_drag_N: 0.022113347925434294
+    lift_to_drag: 1.5898148312322562
+    lift_coefficient: 1.159845151208106
+    aero_power_W: 0.16802343051706997
+    damping_power_W: 0.0036215252991837615
+    input_power_W: 0.17164068272958402
+    rotation_amplitude_deg: 69.55397615286675
+    alpha_midstroke_deg: 24.468569397480568
+    flip_phase_deg: -34.869470929528156
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.9286668847623785, 0.0]
+    - [0.1317860710507045, 0.1450917314126381]
+    - [0.1317860710507045, -0.1450917314126381]
+    - [2.3500615043576007e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.4895535264470525e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.9286668847623785, 0.0]
+  - [0.1317860710507045, 0.1450917314126381]
+  - [0.1317860710507045, -0.1450917314126381]
+  - [2.3500615043576007e-07, 0.0]
+  arclength: 0.05505524146911378
+  newton_iterations: 2
+- parameter: 14.380228966610069
+  piece: 11
+  frequency_hz: 14.3802289666
+  initial_state: [-0.4014768949450767, -1.2108753858549373, 73.6676566368701, 68.39836408275573]
+  metrics:
+    stroke_amplitude_deg: 52.733725784158096
+    mean_lift_N: 0.035155923895778964
+    mean_lift_gf: 3.584906557874398
+    mean_drag_N: 0.02211315853196819
+    lift_to_drag: 1.5898191949809126
+    lift_coefficient: 1.159851989054293
+    aero_power_W: 0.16802081084011522
+    damping_power_W: 0.0036215101542832772
+    input_power_W: 0.1716381204812021
+    rotation_amplitude_deg: 69.55387243945799
+    alpha_midstroke_deg: 24.466848462880968
+    flip_phase_deg: -34.86904104177883
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.8760418469164126, 0.0]
+    - [0.13411490502278195, 0.14446730609765854]
+    - [0.13411490502278195, -0.14446730609765854]
+    - [3.127777284321976e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.4473078501499017e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.8760418469164126, 0.0]
+  - [0.13411490502278195, 0.14446730609765854]
+  - [0.13411490502278195, -0.14446730609765854]
+  - [3.127777284321976e-07, 0.0]
+  arclength: 0.055128285270773465
+  newton_iterations: 3
+- parameter: 14.380316977528997
+  piece: 11
+  frequency_hz: 14.3803169775
+  initial_state: [-0.4014890762683631, -1.2108967846322547, 73.67112617289337, 68.10725339609978]
+  metrics:
+    stroke_amplitude_deg: 52.73297105464611
+    mean_lift_N: 0.03515560287058828
+    mean_lift_gf: 3.5848738224152266
+    mean_drag_N: 0.022112901015533863
+    lift_to_drag: 1.5898231917147454
+    lift_coefficient: 1.1598604007471396
+    aero_power_W: 0.16801714454347755
+    damping_power_W: 0.0036214908906840614
+    input_power_W: 0.17163454201684802
+    rotation_amplitude_deg: 69.55381820279463
+    alpha_midstroke_deg: 24.467140550911655
+    flip_phase_deg: -34.86848905793011
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.8333709226079774, 0.0]
+    - [0.13601708102589466, 0.1440129159054912]
+    - [0.13601708102589466, -0.1440129159054912]
+    - [3.6336009324524517e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.3849612470102302e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.8333709226079774, 0.0]
+  - [0.13601708102589466, 0.1440129159054912]
+  - [0.13601708102589466, -0.1440129159054912]
+  - [3.6336009324524517e-07, 0.0]
+  arclength: 0.055223242212931054
+  newton_iterations: 3
+- parameter: 14.380434549051897
+  piece: 11
+  frequency_hz: 14.3804345491
+  initial_state: [-0.40150447010914125, -1.2109189060458776, 73.67435452929993, 67.79921907134441]
+  metrics:
+    stroke_amplitude_deg: 52.731959878379456
+    mean_lift_N: 0.03515515016685684
+    mean_lift_gf: 3.5848276594817636
+    mean_drag_N: 0.022112558378387197
+    lift_to_drag: 1.5898273535466372
+    lift_coefficient: 1.1598709813736532
+    aero_power_W: 0.16801222399932803
+    damping_power_W: 0.0036214662337368067
+    input_power_W: 0.17162974615378812
+    rotation_amplitude_deg: 69.55381255573607
+    alpha_midstroke_deg: 24.469173642520406
+    flip_phase_deg: -34.867778658919825
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.7959434617197739, 0.0]
+    - [0.137564119441008, 0.14369050361012936]
+    - [0.137564119441008, -0.14369050361012936]
+    - [3.836216178611691e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.2980161452765132e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.7959434617197739, 0.0]
+  - [0.137564119441008, 0.14369050361012936]
+  - [0.137564119441008, -0.14369050361012936]
+  - [3.836216178611691e-07, 0.0]
+  arclength: 0.05534668623773592
+  newton_iterations: 2
+- parameter: 14.3806264499945
+  piece: 11
+  frequency_hz: 14.38062645
+  initial_state: [-0.4015283972202641, -1.2109460709697326, 73.67768794421887, 67.40857896720726]
+  metrics:
+    stroke_amplitude_deg: 52.73030990433596
+    mean_lift_N: 0.03515437513631851
+    mean_lift_gf: 3.584748628361215
+    mean_drag_N: 0.022112004372093895
+    lift_to_drag: 1.589832135737298
+    lift_coefficient: 1.1598870403683756
+    aero_power_W: 0.1680041935695583
+    damping_power_W: 0.0036214278031000743
+    input_power_W: 0.1716219121122549
+    rotation_amplitude_deg: 69.5538837718066
+    alpha_midstroke_deg: 24.474768484255623
+    flip_phase_deg: -34.866659190949
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.6920926902325003, 0.0]
+    - [0.14473719804030016, 0.14100826413214118]
+    - [0.14473719804030016, -0.14100826413214118]
+    - [4.607143295962647e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.1612976792112614e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6920926902325003, 0.0]
+  - [0.14473719804030016, 0.14100826413214118]
+  - [0.14473719804030016, -0.14100826413214118]
+  - [4.607143295962647e-07, 0.0]
+  arclength: 0.055544196677423704
+  newton_iterations: 2
+- parameter: 14.380934899769272
+  piece: 11
+  frequency_hz: 14.3809348998
+  initial_state: [-0.4015662100135728, -1.210985213239064, 73.68202695245706, 66.83583510317182]
+  metrics:
+    stroke_amplitude_deg: 52.72764074854984
+    mean_lift_N: 0.03515311662005305
+    mean_lift_gf: 3.584620295417196
+    mean_drag_N: 0.022111101825720774
+    lift_to_drag: 1.5898401127691035
+    lift_coefficient: 1.1599131876728197
+    aero_power_W: 0.16799115485010932
+    damping_power_W: 0.0036213661935991727
+    input_power_W: 0.17160923475073764
+    rotation_amplitude_deg: 69.55402018381258
+    alpha_midstroke_deg: 24.484863691796836
+    flip_phase_deg: -34.86486608447189
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.7341790570549037, 0.0]
+    - [0.13891369832742678, 0.1439313489137885]
+    - [0.13891369832742678, -0.1439313489137885]
+    - [3.1172644104880864e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.9149860877987487e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.7341790570549037, 0.0]
+  - [0.13891369832742678, 0.1439313489137885]
+  - [0.13891369832742678, -0.1439313489137885]
+  - [3.1172644104880864e-07, 0.0]
+  arclength: 0.055860213380924166
+  newton_iterations: 2
+- parameter: 14.381432233663952
+  piece: 11
+  frequency_hz: 14.3814322337
+  initial_state: [-0.4016254941940754, -1.211036042351802, 73.68642080887915, 66.06456611606878]
+  metrics:
+    stroke_amplitude_deg: 52.723348851985484
+    mean_lift_N: 0.035151056352612106
+    mean_lift_gf: 3.5844102066059365
+    mean_drag_N: 0.022109664682028976
+    lift_to_drag: 1.5898502694698642
+    lift_coefficient: 1.1599538165852592
+    aero_power_W: 0.16797018968662408
+    damping_power_W: 0.0036212694064444743
+    input_power_W: 0.17158884732182034
+    rotation_amplitude_deg: 69.55429179284359
+    alpha_midstroke_deg: 24.504330234468863
+    flip_phase_deg: -34.862043674419525
+    flip_duration: 0.23662500000000003
+    floquet_multipliers:
+    - [0.6113359151750485, 0.0]
+    - [0.15104422134158624, 0.14110493632751048]
+    - [0.15104422134158624, -0.14110493632751048]
+    - [6.24149754975199e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.5221101423461373e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6113359151750485, 0.0]
+  - [0.15104422134158624, 0.14110493632751048]
+  - [0.15104422134158624, -0.14110493632751048]
+  - [6.24149754975199e-07, 0.0]
+  arclength: 0.0563658401065249
+  newton_iterations: 3
+- parameter: 14.382081755645158
+  piece: 11
+  frequency_hz: 14.3820817556
+  initial_state: [-0.4017012149425425, -1.2110896659426549, 73.68949572601692, 65.21513433776947]
+  metrics:
+    stroke_amplitude_deg: 52.717768062855285
+    mean_lift_N: 0.03514832212750073
+    mean_lift_gf: 3.584131393238336
+    mean_drag_N: 0.022107826982296096
+    lift_to_drag: 1.5898587480193072
+    lift_coefficient: 1.1600043896175154
+    aero_power_W: 0.16794295490383385
+    damping_power_W: 0.0036211466670851766
+    input_power_W: 0.17156231859134205
+    rotation_amplitude_deg: 69.55460888181489
+    alpha_midstroke_deg: 24.53309242359896
+    flip_phase_deg: -34.858440285466536
+    flip_duration: 0.23662500000000003
+    floquet_multipliers:
+    - [0.5141737238930812, 0.0]
+    - [0.16357145353275349, 0.1384468786401715]
+    - [0.16357145353275349, -0.1384468786401715]
+    - [7.603107169773611e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.0392605973226726e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5141737238930812, 0.0]
+  - [0.16357145353275349, 0.1384468786401715]
+  - [0.16357145353275349, -0.1384468786401715]
+  - [7.603107169773611e-07, 0.0]
+  arclength: 0.05702315484980586
+  newton_iterations: 3
+- parameter: 14.382929118734367
+  piece: 11
+  frequency_hz: 14.3829291187
+  initial_state: [-0.40179821573713714, -1.2111455917309852, 73.69059578372756, 64.28103667452666]
+  metrics:
+    stroke_amplitude_deg: 52.71051878368804
+    mean_lift_N: 0.035144659322903254
+    mean_lift_gf: 3.5837578911150345
+    mean_drag_N: 0.02210546714633101
+    lift_to_drag: 1.589862774229426
+    lift_coefficient: 1.160065863705604
+    aero_power_W: 0.16790765540031954
+    damping_power_W: 0.0036209919733707044
+    input_power_W: 0.1715278266526953
+    rotation_amplitude_deg: 69.55482140399683
+    alpha_midstroke_deg: 24.574284847757504
+    flip_phase_deg: -34.85383897159814
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [0.6016522389622534, 0.0]
+    - [0.1492130529818243, 0.14255132894620204]
+    - [0.1492130529818243, -0.14255132894620204]
+    - [4.147066896314793e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -4.784768809562543e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.6016522389622534, 0.0]
+  - [0.1492130529818243, 0.14255132894620204]
+  - [0.1492130529818243, -0.14255132894620204]
+  - [4.147066896314793e-07, 0.0]
+  arclength: 0.0578776640160711
+  newton_iterations: 2
+- parameter: 14.384286393062261
+  piece: 11
+  frequency_hz: 14.3842863931
+  initial_state: [-0.4019529007222835, -1.2112297782956578, 73.69143133273374, 62.837787852952715]
+  metrics:
+    stroke_amplitude_deg: 52.69892108568448
+    mean_lift_N: 0.035138790644837124
+    mean_lift_gf: 3.5831594524977564
+    mean_drag_N: 0.02210168415882731
+    lift_to_drag: 1.5898693688825907
+    lift_coefficient: 1.1601637489415348
+    aero_power_W: 0.1678511876367012
+    damping_power_W: 0.0036207474244429293
+    input_power_W: 0.17147264354961597
+    rotation_amplitude_deg: 69.55442655515998
+    alpha_midstroke_deg: 24.641740147268223
+    flip_phase_deg: -34.846540239540666
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [0.47696929025022805, 0.0]
+    - [0.16867669462385276, 0.13826825811951668]
+    - [0.16867669462385276, -0.13826825811951668]
+    - [6.835831192613644e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.131787188741476e-06, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.47696929025022805, 0.0]
+  - [0.16867669462385276, 0.13826825811951668]
+  - [0.16867669462385276, -0.13826825811951668]
+  - [6.835831192613644e-07, 0.0]
+  arclength: 0.059244878682095485
+  newton_iterations: 3
+- parameter: 14.386045653471665
+  piece: 11
+  frequency_hz: 14.3860456535
+  initial_state: [-0.40215581590322363, -1.211355961579522, 73.69693175561483, 60.695484178558985]
+  metrics:
+    stroke_amplitude_deg: 52.68385496128191
+    mean_lift_N: 0.03513130332278151
+    mean_lift_gf: 3.582395958128567
+    mean_drag_N: 0.02209673718779282
+    lift_to_drag: 1.5898864626126585
+    lift_coefficient: 1.1602962100246141
+    aero_power_W: 0.1677777033826294
+    damping_power_W: 0.0036204276618264546
+    input_power_W: 0.17140098165899112
+    rotation_amplitude_deg: 69.55258481433503
+    alpha_midstroke_deg: 24.438027573282987
+    flip_phase_deg: -34.8370294000596
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.5548794194761145, 0.0]
+    - [0.15765086189489735, 0.13953142675836833]
+    - [0.15765086189489735, -0.13953142675836833]
+    - [4.462222934902066e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.663126142962035e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.5548794194761145, 0.0]
+  - [0.15765086189489735, 0.13953142675836833]
+  - [0.15765086189489735, -0.13953142675836833]
+  - [4.462222934902066e-07, 0.0]
+  arclength: 0.06102225774792719
+  newton_iterations: 2
+- parameter: 14.387448490149444
+  piece: 11
+  frequency_hz: 14.3874484901
+  initial_state: [-0.4023205386856071, -1.211469559163636, 73.7058720450315, 58.736565901186765]
+  metrics:
+    stroke_amplitude_deg: 52.67193921596109
+    mean_lift_N: 0.035125362771190216
+    mean_lift_gf: 3.5817901904513993
+    mean_drag_N: 0.022092903378936195
+    lift_to_drag: 1.5898934679938637
+    lift_coefficient: 1.1603986365770755
+    aero_power_W: 0.1677198722045241
+    damping_power_W: 0.003620175485776545
+    input_power_W: 0.17134430479063145
+    rotation_amplitude_deg: 69.55229639481449
+    alpha_midstroke_deg: 24.498745457399554
+    flip_phase_deg: -34.82946831361383
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [0.7333278733740732, 0.0]
+    - [0.1411975563091066, 0.14273376948002592]
+    - [0.1411975563091066, -0.14273376948002592]
+    - [2.3786478338356828e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.4845298103119585e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.7333278733740732, 0.0]
+  - [0.1411975563091066, 0.14273376948002592]
+  - [0.1411975563091066, -0.14273376948002592]
+  - [2.3786478338356828e-07, 0.0]
+  arclength: 0.06244416100059255
+  newton_iterations: 2
+- parameter: 14.387719660412035
+  piece: 11
+  frequency_hz: 14.3877196604
+  initial_state: [-0.40235601349709377, -1.2115140881279416, 73.71342520256053, 58.01546338257716]
+  metrics:
+    stroke_amplitude_deg: 52.66962791228301
+    mean_lift_N: 0.035124320644727154
+    mean_lift_gf: 3.5816839231263637
+    mean_drag_N: 0.02209213008231216
+    lift_to_drag: 1.5899019476102527
+    lift_coefficient: 1.1604223088437877
+    aero_power_W: 0.16770868497318814
+    damping_power_W: 0.0036201210131626854
+    input_power_W: 0.1713333313943237
+    rotation_amplitude_deg: 69.55224916312808
+    alpha_midstroke_deg: 24.5034709013875
+    flip_phase_deg: -34.82785778873607
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [0.844500637671081, 0.0]
+    - [0.13427937074829804, 0.14468434653151482]
+    - [0.13427937074829804, -0.14468434653151482]
+    - [1.6456295622770246e-07, 0.0]
+    stable: true
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 2.6412887300087856e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.844500637671081, 0.0]
+  - [0.13427937074829804, 0.14468434653151482]
+  - [0.13427937074829804, -0.14468434653151482]
+  - [1.6456295622770246e-07, 0.0]
+  arclength: 0.06272854165112562
+  newton_iterations: 3
+- parameter: 14.38786813241749
+  piece: 11
+  frequency_hz: 14.3878681324
+  initial_state: [-0.4023818448660418, -1.2115770946596767, 73.72771882352522, 57.02826603260231]
+  metrics:
+    stroke_amplitude_deg: 52.668370418346086
+    mean_lift_N: 0.03512392529426298
+    mean_lift_gf: 3.5816436085985512
+    mean_drag_N: 0.02209168237693146
+    lift_to_drag: 1.5899162723315283
+    lift_coefficient: 1.1604407091145061
+    aero_power_W: 0.16770270298962195
+    damping_power_W: 0.0036200816916070445
+    input_power_W: 0.17132738531085778
+    rotation_amplitude_deg: 69.5518534379436
+    alpha_midstroke_deg: 24.49389081503097
+    flip_phase_deg: -34.82673157033321
+    flip_duration: 0.236125
+    floquet_multipliers:
+    - [0.8147473876411986, 0.0]
+    - [0.135786528391555, 0.14415369099076475]
+    - [0.135786528391555, -0.14415369099076475]
+    - [3.367314879346982e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.019927250052465584
+  verification: {status: verified, energy_balance_error: 2.6852856129461113e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.9916561287107308, 0.0]
+  - [0.12819935048920122, 0.14657333597889485]
+  - [0.12819935048920122, -0.14657333597889485]
+  - [1.567083404099215e-07, 0.0]
+  arclength: 0.06291338907397212
+  newton_iterations: 4
+- parameter: 14.387359172008363
+  piece: 11
+  frequency_hz: 14.387359172
+  initial_state: [-0.4023552939835855, -1.2117331620696716, 73.77716110164829, 54.66764614693911]
+  metrics:
+    stroke_amplitude_deg: 52.67272429978386
+    mean_lift_N: 0.035126927717047396
+    mean_lift_gf: 3.5819497705176992
+    mean_drag_N: 0.022093009923529715
+    lift_to_drag: 1.5899566350910008
+    lift_coefficient: 1.1604301513611355
+    aero_power_W: 0.1677243939577054
+    damping_power_W: 0.0036201232659888987
+    input_power_W: 0.17134824670411167
+    rotation_amplitude_deg: 69.55203306120974
+    alpha_midstroke_deg: 24.69485209370726
+    flip_phase_deg: -34.82821094348603
+    flip_duration: 0.236125
+    floquet_multipliers:
+    - [0.8427257623516675, 0.0]
+    - [0.1345603538304863, 0.14446642251737396]
+    - [0.1345603538304863, -0.14446642251737396]
+    - [3.2726521059287487e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.016806823192504976
+  verification: {status: verified, energy_balance_error: 2.1765500897259298e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [1.1855230434658348, 0.0]
+  - [0.12309844087998795, 0.14879521245822622]
+  - [0.12309844087998795, -0.14879521245822622]
+  - [3.4955647772360404e-07, 0.0]
+  arclength: 0.06315369072367256
+  newton_iterations: 3
+- parameter: 14.387063330958313
+  piece: 11
+  frequency_hz: 14.387063331
+  initial_state: [-0.40233318936400336, -1.2117828643903177, 73.79523770386463, 53.91040607073867]
+  metrics:
+    stroke_amplitude_deg: 52.67522428282669
+    mean_lift_N: 0.03512848166710808
+    mean_lift_gf: 3.582108229324803
+    mean_drag_N: 0.022093759342684472
+    lift_to_drag: 1.589973038189156
+    lift_coefficient: 1.1604190574957285
+    aero_power_W: 0.16773662140992274
+    damping_power_W: 0.003620155640490167
+    input_power_W: 0.17136018982537432
+    rotation_amplitude_deg: 69.55246523552631
+    alpha_midstroke_deg: 24.657974994272724
+    flip_phase_deg: -34.82932308591464
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [1.2004612847279168, 0.0]
+    - [0.12193497723214985, 0.14912144981958583]
+    - [0.12193497723214985, -0.14912144981958583]
+    - [3.3559147706985694e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.991579820782417e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.2004612847279168, 0.0]
+  - [0.12193497723214985, 0.14912144981958583]
+  - [0.12193497723214985, -0.14912144981958583]
+  - [3.3559147706985694e-07, 0.0]
+  arclength: 0.06346608286828315
+  newton_iterations: 5
+- parameter: 14.386676645446252
+  piece: 11
+  frequency_hz: 14.3866766454
+  initial_state: [-0.4023037252604267, -1.211843139221199, 73.81770518832212, 52.97829585036878]
+  metrics:
+    stroke_amplitude_deg: 52.67844176287683
+    mean_lift_N: 0.035130439227938993
+    mean_lift_gf: 3.5823078449765204
+    mean_drag_N: 0.02209466090153254
+    lift_to_drag: 1.5899967591492774
+    lift_coefficient: 1.1604043438636684
+    aero_power_W: 0.16775226961470788
+    damping_power_W: 0.0036201982021744896
+    input_power_W: 0.1713755577393783
+    rotation_amplitude_deg: 69.55261275095802
+    alpha_midstroke_deg: 24.610960103752785
+    flip_phase_deg: -34.83078115510848
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.1779065828666677, 0.0]
+    - [0.1231505126886803, 0.1488203008441645]
+    - [0.1231505126886803, -0.1488203008441645]
+    - [4.7502154529243216e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.8030123645896847e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1779065828666677, 0.0]
+  - [0.1231505126886803, 0.1488203008441645]
+  - [0.1231505126886803, -0.1488203008441645]
+  - [4.7502154529243216e-07, 0.0]
+  arclength: 0.0638721926562769
+  newton_iterations: 3
+- parameter: 14.386184042874406
+  piece: 11
+  frequency_hz: 14.3861840429
+  initial_state: [-0.4022691301642718, -1.2119325315945453, 73.85104312094002, 51.52914316801892]
+  metrics:
+    stroke_amplitude_deg: 52.68264629302939
+    mean_lift_N: 0.035133000263590015
+    mean_lift_gf: 3.5825689979340565
+    mean_drag_N: 0.022095888426448943
+    lift_to_drag: 1.5900243332843567
+    lift_coefficient: 1.1603831736461618
+    aero_power_W: 0.16777281105081604
+    damping_power_W: 0.003620249850006509
+    input_power_W: 0.17139563093622381
+    rotation_amplitude_deg: 69.55205441407219
+    alpha_midstroke_deg: 24.546435985157423
+    flip_phase_deg: -34.83266701943168
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.288208517456157, 0.0]
+    - [0.1186318341371303, 0.15022585497650076]
+    - [0.1186318341371303, -0.15022585497650076]
+    - [9.923186816989577e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.49947544591815e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.288208517456157, 0.0]
+  - [0.1186318341371303, 0.15022585497650076]
+  - [0.1186318341371303, -0.15022585497650076]
+  - [9.923186816989577e-08, 0.0]
+  arclength: 0.06440013538066879
+  newton_iterations: 3
+- parameter: 14.385521676967047
+  piece: 11
+  frequency_hz: 14.385521677
+  initial_state: [-0.4022166592597716, -1.212021036450862, 73.88654578010053, 50.121297985083665]
+  metrics:
+    stroke_amplitude_deg: 52.6882889834176
+    mean_lift_N: 0.03513632326388569
+    mean_lift_gf: 3.582907849661779
+    mean_drag_N: 0.022097562611551318
+    lift_to_drag: 1.590054246323007
+    lift_coefficient: 1.1603512192128418
+    aero_power_W: 0.1678003205169224
+    damping_power_W: 0.003620333636390579
+    input_power_W: 0.17142253839267851
+    rotation_amplitude_deg: 69.55037188735186
+    alpha_midstroke_deg: 24.47122766738637
+    flip_phase_deg: -34.83546246122497
+    flip_duration: 0.23625000000000002
+    floquet_multipliers:
+    - [1.2267528666982057, 0.0]
+    - [0.12284897063661182, 0.14873735039390423]
+    - [0.12284897063661182, -0.14873735039390423]
+    - [3.3328459614399806e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 1.0991783129603284e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.2267528666982057, 0.0]
+  - [0.12284897063661182, 0.14873735039390423]
+  - [0.12284897063661182, -0.14873735039390423]
+  - [3.3328459614399806e-07, 0.0]
+  arclength: 0.06508646092237823
+  newton_iterations: 3
+- parameter: 14.384654009756305
+  piece: 11
+  frequency_hz: 14.3846540098
+  initial_state: [-0.40214471637875043, -1.212119278949697, 73.92820236284118, 48.57495189240989]
+  metrics:
+    stroke_amplitude_deg: 52.69578613491803
+    mean_lift_N: 0.03514063895524076
+    mean_lift_gf: 3.583347927706277
+    mean_drag_N: 0.02209990960032897
+    lift_to_drag: 1.5900806650683166
+    lift_coefficient: 1.1603035168825153
+    aero_power_W: 0.16783697307817072
+    damping_power_W: 0.003620457245494343
+    input_power_W: 0.17145824877402216
+    rotation_amplitude_deg: 69.55182459046546
+    alpha_midstroke_deg: 24.66550125629944
+    flip_phase_deg: -34.83940935893201
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.253429849658527, 0.0]
+    - [0.12245220207872985, 0.14856520860489816]
+    - [0.12245220207872985, -0.14856520860489816]
+    - [1.454345000897094e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: 4.773467377326462e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.253429849658527, 0.0]
+  - [0.12245220207872985, 0.14856520860489816]
+  - [0.12245220207872985, -0.14856520860489816]
+  - [1.454345000897094e-07, 0.0]
+  arclength: 0.0659786841266005
+  newton_iterations: 2
+- parameter: 14.383270117953849
+  piece: 11
+  frequency_hz: 14.383270118
+  initial_state: [-0.4020325868745901, -1.2122820992965564, 73.99766228735886, 45.9409592673033]
+  metrics:
+    stroke_amplitude_deg: 52.707842168730345
+    mean_lift_N: 0.03514742301261366
+    mean_lift_gf: 3.5840397090355682
+    mean_drag_N: 0.02210376670872552
+    lift_to_drag: 1.590110114523563
+    lift_coefficient: 1.1602199067953278
+    aero_power_W: 0.16789631878634168
+    damping_power_W: 0.003620673993778401
+    input_power_W: 0.17151561084601016
+    rotation_amplitude_deg: 69.55107596261881
+    alpha_midstroke_deg: 24.517025865520484
+    flip_phase_deg: -34.84593145147148
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.2081576795020297, 0.0]
+    - [0.12374682349318847, 0.14787176235111157]
+    - [0.12374682349318847, -0.14787176235111157]
+    - [-2.3736773029577356e-09, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -8.05719143054192e-06, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.2081576795020297, 0.0]
+  - [0.12374682349318847, 0.14787176235111157]
+  - [0.12374682349318847, -0.14787176235111157]
+  - [-2.3736773029577356e-09, 0.0]
+  arclength: 0.06740624125335615
+  newton_iterations: 3
+- parameter: 14.381993683083966
+  piece: 11
+  frequency_hz: 14.3819936831
+  initial_state: [-0.40214478882416066, -1.2131629556884784, 74.3851290226894, 24.054252463991908]
+  metrics:
+    stroke_amplitude_deg: 52.719119309483624
+    mean_lift_N: 0.03515691204712139
+    mean_lift_gf: 3.5850073212688724
+    mean_drag_N: 0.022106318326060005
+    lift_to_drag: 1.5903558217415474
+    lift_coefficient: 1.1602426158116184
+    aero_power_W: 0.16795057964129784
+    damping_power_W: 0.003620647185005357
+    input_power_W: 0.17156929205233828
+    rotation_amplitude_deg: 69.54868666290646
+    alpha_midstroke_deg: 24.58552098149553
+    flip_phase_deg: -34.84750906219426
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.178349175271331, 0.0]
+    - [0.12715367748861583, 0.1447159163522983]
+    - [0.12715367748861583, -0.1447159163522983]
+    - [2.713365089514368e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.127692456945472e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.178349175271331, 0.0]
+  - [0.12715367748861583, 0.1447159163522983]
+  - [0.12715367748861583, -0.1447159163522983]
+  - [2.713365089514368e-07, 0.0]
+  arclength: 0.06926206551813849
+  newton_iterations: 9
+- parameter: 14.380885333927674
+  piece: 11
+  frequency_hz: 14.3808853339
+  initial_state: [-0.4020438212141437, -1.2132051611233974, 74.42147176221678, 23.069363516602447]
+  metrics:
+    stroke_amplitude_deg: 52.72902189069753
+    mean_lift_N: 0.035161890126583786
+    mean_lift_gf: 3.5855149441026026
+    mean_drag_N: 0.022109550986190687
+    lift_to_drag: 1.5903484493441502
+    lift_coefficient: 1.1601498976950602
+    aero_power_W: 0.16799839435177802
+    damping_power_W: 0.0036208505710253126
+    input_power_W: 0.17161612751464242
+    rotation_amplitude_deg: 69.54742429330177
+    alpha_midstroke_deg: 24.494294581114602
+    flip_phase_deg: -34.8538689472329
+    flip_duration: 0.236375
+    floquet_multipliers:
+    - [1.3839040967342637, 0.0]
+    - [0.12061128060704204, 0.14914064420008788]
+    - [0.12061128060704204, -0.14914064420008788]
+    - [1.68964698473438e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -1.816500701920436e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.3839040967342637, 0.0]
+  - [0.12061128060704204, 0.14914064420008788]
+  - [0.12061128060704204, -0.14914064420008788]
+  - [1.68964698473438e-08, 0.0]
+  arclength: 0.07037556007700789
+  newton_iterations: 6
+- parameter: 14.379776267739022
+  piece: 11
+  frequency_hz: 14.3797762677
+  initial_state: [-0.40193832817971986, -1.2132379572269645, 74.45144638361114, 22.446110459964103]
+  metrics:
+    stroke_amplitude_deg: 52.73883764459341
+    mean_lift_N: 0.03516681193253101
+    mean_lift_gf: 3.586016828634754
+    mean_drag_N: 0.02211262912115022
+    lift_to_drag: 1.5903496476995025
+    lift_coefficient: 1.160059338474152
+    aero_power_W: 0.16804542684479373
+    damping_power_W: 0.0036210548839647637
+    input_power_W: 0.171662553202773
+    rotation_amplitude_deg: 69.54817612303974
+    alpha_midstroke_deg: 24.410331349854903
+    flip_phase_deg: -34.86031101251378
+    flip_duration: 0.23650000000000002
+    floquet_multipliers:
+    - [1.3912697715632978, 0.0]
+    - [0.12010331774130141, 0.14936180122880563]
+    - [0.12010331774130141, -0.14936180122880563]
+    - [-5.713242268371008e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.288516576394809e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.3912697715632978, 0.0]
+  - [0.12010331774130141, 0.14936180122880563]
+  - [0.12010331774130141, -0.14936180122880563]
+  - [-5.713242268371008e-08, 0.0]
+  arclength: 0.07148905463587729
+  newton_iterations: 2
+- parameter: 14.378001830915396
+  piece: 11
+  frequency_hz: 14.3780018309
+  initial_state: [-0.4017696715399633, -1.2132898307336466, 74.49952303448123, 21.43474097426711]
+  metrics:
+    stroke_amplitude_deg: 52.75456257041865
+    mean_lift_N: 0.0351746346208916
+    mean_lift_gf: 3.5868145208497904
+    mean_drag_N: 0.022117490594486963
+    lift_to_drag: 1.5903537732105684
+    lift_coefficient: 1.1599120073333526
+    aero_power_W: 0.16812054961142825
+    damping_power_W: 0.0036213848072919872
+    input_power_W: 0.17173689901686226
+    rotation_amplitude_deg: 69.54884943413204
+    alpha_midstroke_deg: 24.561857038393963
+    flip_phase_deg: -34.87079381932744
+    flip_duration: 0.23675000000000002
+    floquet_multipliers:
+    - [1.305636718047409, 0.0]
+    - [0.12105939474373167, 0.1487753031022009]
+    - [0.12105939474373167, -0.1487753031022009]
+    - [-6.944514983671366e-08, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -2.9320442413963676e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.305636718047409, 0.0]
+  - [0.12105939474373167, 0.1487753031022009]
+  - [0.12105939474373167, -0.1487753031022009]
+  - [-6.944514983671366e-08, 0.0]
+  arclength: 0.07327064593006834
+  newton_iterations: 3
+- parameter: 14.376847629382821
+  piece: 11
+  frequency_hz: 14.3768476294
+  initial_state: [-0.4016588207066915, -1.213320925534419, 74.52888622908694, 20.86483876969923]
+  metrics:
+    stroke_amplitude_deg: 52.7646942618014
+    mean_lift_N: 0.03517963213238709
+    mean_lift_gf: 3.5873241251994403
+    mean_drag_N: 0.022120482834488128
+    lift_to_drag: 1.5903645682425336
+    lift_coefficient: 1.159817541761361
+    aero_power_W: 0.16816852896085568
+    damping_power_W: 0.0036215985708104178
+    input_power_W: 0.17178470965039566
+    rotation_amplitude_deg: 69.5473424364005
+    alpha_midstroke_deg: 24.476688039113814
+    flip_phase_deg: -34.87761471614056
+    flip_duration: 0.23662500000000003
+    floquet_multipliers:
+    - [1.1900141904310995, 0.0]
+    - [0.12411030687248473, 0.14755666749379176]
+    - [0.12411030687248473, -0.14755666749379176]
+    - [1.2442695190847768e-07, 0.0]
+    stable: false
+    periodicity_residual: .nan
+  verification: {status: unverified, energy_balance_error: -3.153878643487294e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.1900141904310995, 0.0]
+  - [0.12411030687248473, 0.14755666749379176]
+  - [0.12411030687248473, -0.14755666749379176]
+  - [1.2442695190847768e-07, 0.0]
+  arclength: 0.07442868027129251
+  newton_iterations: 3
+- parameter: 14.37610633214984
+  piece: 11
+  frequency_hz: 14.3761063321
+  initial_state: [-0.40159511634717726, -1.2133557947218954, 74.55888861713784, 19.825857058160175]
+  metrics:
+    stroke_amplitude_deg: 52.77127397434801
+    mean_lift_N: 0.03518294089836297
+    mean_lift_gf: 3.5876615254304958
+    mean_drag_N: 0.02212240187665303
+    lift_to_drag: 1.5903761759021942
+    lift_coefficient: 1.1597569924002773
+    aero_power_W: 0.16819951058639077
+    damping_power_W: 0.003621730270921009
+    input_power_W: 0.171815722888097
+    rotation_amplitude_deg: 69.54850296747657
+    alpha_midstroke_deg: 24.41058660584545
+    flip_phase_deg: -34.881993305268175
+    flip_duration: 0.236875
+    floquet_multipliers:
+    - [1.171691922581722, 0.0]
+    - [0.12518600368720656, 0.1468927109768636]
+    - [0.12518600368720656, -0.1468927109768636]
+    - [2.40845613727665e-07, 0.0]
+    stable: false
+    periodicity_residual: 0.018969191988595435
+  verification: {status: verified, energy_balance_error: -3.211562435633171e-05, intervals: 600}
+  startup: null
+  stable: false
+  collocation_multipliers:
+  - [1.028238980885356, 0.0]
+  - [0.12893779729111532, 0.14593111913939116]
+  - [0.12893779729111532, -0.14593111913939116]
+  - [4.093825251173744e-07, 0.0]
+  arclength: 0.07518140259308823
+  newton_iterations: 4
+- parameter: 14.437868588956478
+  piece: 12
+  frequency_hz: 14.437868589
+  initial_state: [-0.40966575548473405, -1.201271474810231, 76.17372176419704, -147.47342297543656]
+  metrics:
+    stroke_amplitude_deg: 52.2094867811514
+    mean_lift_N: 0.03492279986459549
+    mean_lift_gf: 3.561134522451142
+    mean_drag_N: 0.021956916501367257
+    lift_to_drag: 1.5905147638750117
+    lift_coefficient: 1.1660484843499264
+    aero_power_W: 0.165566552936062
+    damping_power_W: 0.003609163130537747
+    input_power_W: 0.1691711706180516
+    rotation_amplitude_deg: 69.51014857729035
+    alpha_midstroke_deg: 24.839498459182934
+    flip_phase_deg: -34.465937322720144
+    flip_duration: 0.234
+    floquet_multipliers:
+    - [0.7726200242861417, 0.0]
+    - [0.13007669729490262, 0.15016899883863868]
+    - [0.13007669729490262, -0.15016899883863868]
+    - [3.876006932483138e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.0033655985028524615
+  verification: {status: verified, energy_balance_error: -2.686893122250343e-05, intervals: 600}
+  startup: null
+  stable: true
+  collocation_multipliers:
+  - [0.7726200242861417, 0.0]
+  - [0.13007669729490262, 0.15016899883863868]
+  - [0.13007669729490262, -0.15016899883863868]
+  - [3.876006932483138e-07, 0.0]
   arclength: 0.0
   newton_iterations: 0
-- parameter: 14.539812746145794
-  piece: 13
-  frequency_hz: 14.5398127461
-  initial_state: [-0.4212369911828122, -1.1573713371845407, 76.54425464528168, -268.5585929048305]
+- parameter: 14.537868588956478
+  piece: 12
+  frequency_hz: 14.537868589
+  initial_state: [-0.42102093146206643, -1.1584947071533191, 76.55092377165776, -267.23861490718065]
   metrics:
-    stroke_amplitude_deg: 51.271900782227966
-    mean_lift_N: 0.034412049140968334
-    mean_lift_gf: 3.50905244308386
-    mean_drag_N: 0.021686236656994075
-    lift_to_drag: 1.586815162319555
-    lift_coefficient: 1.1747532154752052
-    aero_power_W: 0.16113546915152346
-    damping_power_W: 0.0035924732511772002
-    input_power_W: 0.16472730554048182
-    rotation_amplitude_deg: 69.46103892409127
-    alpha_midstroke_deg: 24.84520801014658
-    flip_phase_deg: -33.875841318333684
-    flip_duration: 0.22825
+    stroke_amplitude_deg: 51.28980907078294
+    mean_lift_N: 0.03442263086682011
+    mean_lift_gf: 3.510131478825094
+    mean_drag_N: 0.02169165402638725
+    lift_to_drag: 1.5869066888558154
+    lift_coefficient: 1.1746080918900998
+    aero_power_W: 0.1612214032754732
+    damping_power_W: 0.003592753112339125
+    input_power_W: 0.16481250078637982
+    rotation_amplitude_deg: 69.46110315539111
+    alpha_midstroke_deg: 24.798834133882437
+    flip_phase_deg: -33.88559056601003
+    flip_duration: 0.22850000000000004
     floquet_multipliers:
-    - [0.42266877586099605, 0.0]
-    - [0.1303064204838275, 0.16023399541746158]
-    - [0.1303064204838275, -0.16023399541746158]
-    - [8.01220395747876e-07, 0.0]
+    - [0.42234627198299823, 0.0]
+    - [0.13082223465982692, 0.15959605000128552]
+    - [0.13082223465982692, -0.15959605000128552]
+    - [8.00031115596209e-07, 0.0]
     stable: true
-    periodicity_residual: 0.0006341019193666992
-  verification: {status: verified, energy_balance_error: -3.866160602566675e-06, intervals: 600}
+    periodicity_residual: 0.0012698945495191781
+  verification: {status: verified, energy_balance_error: -1.0045363213443013e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.42266877586099605, 0.0]
-  - [0.1303064204838275, 0.16023399541746158]
-  - [0.1303064204838275, -0.16023399541746158]
-  - [8.01220395747876e-07, 0.0]
+  - [0.42234627198299823, 0.0]
+  - [0.13082223465982692, 0.15959605000128552]
+  - [0.13082223465982692, -0.15959605000128552]
+  - [8.00031115596209e-07, 0.0]
   arclength: 0.09999999999999964
   newton_iterations: 0
-- parameter: 14.739812746145793
-  piece: 13
-  frequency_hz: 14.7398127461
-  initial_state: [-0.4422864973339199, -1.0048322985110334, 73.89668630578274, -290.4893294852538]
+- parameter: 14.737868588956477
+  piece: 12
+  frequency_hz: 14.737868589
+  initial_state: [-0.4420521653066001, -1.0071833195573507, 73.91814008477421, -290.34122403310215]
   metrics:
-    stroke_amplitude_deg: 49.3961835065816
-    mean_lift_N: 0.03294979650082983
-    mean_lift_gf: 3.359944170621959
-    mean_drag_N: 0.02105279424845996
-    lift_to_drag: 1.5651032405468055
-    lift_coefficient: 1.1792193162640345
-    aero_power_W: 0.15216123205040313
-    damping_power_W: 0.003591181511445434
-    input_power_W: 0.15575895964619774
-    rotation_amplitude_deg: 69.38199357005865
-    alpha_midstroke_deg: 24.89504291993162
-    flip_phase_deg: -33.544337484883854
+    stroke_amplitude_deg: 49.41273640710857
+    mean_lift_N: 0.03296898123617654
+    mean_lift_gf: 3.3619004691894316
+    mean_drag_N: 0.02106290719656176
+    lift_to_drag: 1.5652626168128534
+    lift_coefficient: 1.1794266278506347
+    aero_power_W: 0.15224753941643987
+    damping_power_W: 0.0035907945975125776
+    input_power_W: 0.1558408143887896
+    rotation_amplitude_deg: 69.38210236826319
+    alpha_midstroke_deg: 24.82264016108216
+    flip_phase_deg: -33.5320196238684
     flip_duration: 0.21125
     floquet_multipliers:
-    - [0.16331739152984331, 0.18134442523958277]
-    - [0.16331739152984331, -0.18134442523958277]
-    - [4.8368563114251804e-05, 0.0]
-    - [0.008013971114154961, 0.0]
+    - [0.16137561699467276, 0.1816537899566069]
+    - [0.16137561699467276, -0.1816537899566069]
+    - [6.837582049294622e-05, 0.0]
+    - [0.005684449037575271, 0.0]
     stable: true
-    periodicity_residual: 0.00014914232781659438
-  verification: {status: verified, energy_balance_error: 4.2027016385050756e-05, intervals: 600}
+    periodicity_residual: 0.00010258084770027121
+  verification: {status: verified, energy_balance_error: 1.591607979518308e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.16331739152984331, 0.18134442523958277]
-  - [0.16331739152984331, -0.18134442523958277]
-  - [4.8368563114251804e-05, 0.0]
-  - [0.008013971114154961, 0.0]
+  - [0.16137561699467276, 0.1816537899566069]
+  - [0.16137561699467276, -0.1816537899566069]
+  - [6.837582049294622e-05, 0.0]
+  - [0.005684449037575271, 0.0]
   arclength: 0.29999999999999893
   newton_iterations: 0
-- parameter: 14.777312746145792
-  piece: 13
-  frequency_hz: 14.7773127461
-  initial_state: [-0.4469774636444374, -0.9361822096004333, 73.58260289484423, -294.85374757654006]
+- parameter: 14.775368588956477
+  piece: 12
+  frequency_hz: 14.775368589
+  initial_state: [-0.44725766385155513, -0.922411800830999, 73.69797923945904, -295.86414733087264]
   metrics:
-    stroke_amplitude_deg: 1.2722218725854067e-14
-    mean_lift_N: -0.02537498466344195
-    mean_lift_gf: -2.5875283265378033
-    mean_drag_N: 0.018681207208375225
-    lift_to_drag: -1.358316107754843
-    lift_coefficient: -1.362077171626213e+31
-    aero_power_W: 0.06538061147339479
-    damping_power_W: 0.017387746491986017
-    input_power_W: -1.2936251763078625e-15
-    rotation_amplitude_deg: 53.639289465336674
-    alpha_midstroke_deg: 36.360710534663326
+    stroke_amplitude_deg: 1.4312496066585827e-14
+    mean_lift_N: -0.023917898089615933
+    mean_lift_gf: -2.4389468462335184
+    mean_drag_N: 0.018121597588142566
+    lift_to_drag: -1.3198559328602484
+    lift_coefficient: -1.0146778365254383e+31
+    aero_power_W: 0.06703024031361322
+    damping_power_W: 0.017507118735164858
+    input_power_W: -1.2951659553003647e-15
+    rotation_amplitude_deg: 52.85030316067815
+    alpha_midstroke_deg: 37.14969683932185
     flip_phase_deg: .nan
     flip_duration: .nan
     floquet_multipliers:
@@ -25446,7 +26019,7 @@ orbits:
     - [.nan, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: not_converged, energy_balance_error: -63981715477748.65, intervals: 600}
+  verification: {status: not_converged, energy_balance_error: -65271449348106.234, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -25456,2353 +26029,253 @@ orbits:
   - [.nan, 0.0]
   arclength: 0.3374999999999986
   newton_iterations: 0
-- parameter: 14.439812746145794
-  piece: 14
-  frequency_hz: 14.4398127461
-  initial_state: [-0.40988505560388266, -1.2008912553330373, 76.17434738434517, -149.50513860612912]
+- parameter: 14.437868588956478
+  piece: 13
+  frequency_hz: 14.437868589
+  initial_state: [-0.40966575548473405, -1.201271474810231, 76.17372176419704, -147.47342297543656]
   metrics:
-    stroke_amplitude_deg: 52.1929191500166
-    mean_lift_N: 0.03491593149973129
-    mean_lift_gf: 3.5604341441502743
-    mean_drag_N: 0.02195218782499888
-    lift_to_drag: 1.590544495067114
-    lift_coefficient: 1.1662452983597948
-    aero_power_W: 0.16548452215046738
-    damping_power_W: 0.0036087012661385038
-    input_power_W: 0.16909266777559118
-    rotation_amplitude_deg: 69.50845250665657
-    alpha_midstroke_deg: 24.751150332599398
-    flip_phase_deg: -34.45304574598238
-    flip_duration: 0.23375
+    stroke_amplitude_deg: 52.2094867811514
+    mean_lift_N: 0.03492279986459549
+    mean_lift_gf: 3.561134522451142
+    mean_drag_N: 0.021956916501367257
+    lift_to_drag: 1.5905147638750117
+    lift_coefficient: 1.1660484843499264
+    aero_power_W: 0.165566552936062
+    damping_power_W: 0.003609163130537747
+    input_power_W: 0.1691711706180516
+    rotation_amplitude_deg: 69.51014857729035
+    alpha_midstroke_deg: 24.839498459182934
+    flip_phase_deg: -34.465937322720144
+    flip_duration: 0.234
     floquet_multipliers:
-    - [0.7605226967746878, 0.0]
-    - [0.13032495402297128, 0.15019418911712484]
-    - [0.13032495402297128, -0.15019418911712484]
-    - [3.944918308004464e-07, 0.0]
+    - [0.7726200242861417, 0.0]
+    - [0.13007669729490262, 0.15016899883863868]
+    - [0.13007669729490262, -0.15016899883863868]
+    - [3.876006932483138e-07, 0.0]
     stable: true
-    periodicity_residual: 0.004184126798966742
-  verification: {status: verified, energy_balance_error: -3.2860148344698185e-06, intervals: 600}
+    periodicity_residual: 0.0033655985028524615
+  verification: {status: verified, energy_balance_error: -2.686893122250343e-05, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.7605226967746878, 0.0]
-  - [0.13032495402297128, 0.15019418911712484]
-  - [0.13032495402297128, -0.15019418911712484]
-  - [3.944918308004464e-07, 0.0]
+  - [0.7726200242861417, 0.0]
+  - [0.13007669729490262, 0.15016899883863868]
+  - [0.13007669729490262, -0.15016899883863868]
+  - [3.876006932483138e-07, 0.0]
   arclength: 0.0
   newton_iterations: 0
-- parameter: 14.339812746145794
-  piece: 14
-  frequency_hz: 14.3398127461
-  initial_state: [-0.4064693574173866, -1.0868974704362038, 80.86658403770514, -300.42480163580655]
+- parameter: 14.337868588956479
+  piece: 13
+  frequency_hz: 14.337868589
+  initial_state: [-0.40641531383355556, -1.083835001356326, 80.91955657203785, -300.9125385201592]
   metrics:
-    stroke_amplitude_deg: 53.074126372731826
-    mean_lift_N: 0.03506365635882467
-    mean_lift_gf: 3.5754978875380146
-    mean_drag_N: 0.022260986335983803
-    lift_to_drag: 1.575116925620945
-    lift_coefficient: 1.1484632528703247
-    aero_power_W: 0.16958008535744715
-    damping_power_W: 0.003644829951581205
-    input_power_W: 0.17322491293226205
-    rotation_amplitude_deg: 69.63514769936671
-    alpha_midstroke_deg: 24.75328801408689
-    flip_phase_deg: -35.47489656273534
-    flip_duration: 0.20475000000000002
+    stroke_amplitude_deg: 53.09058123317191
+    mean_lift_N: 0.035060331076874326
+    mean_lift_gf: 3.5751588031462656
+    mean_drag_N: 0.022267704350522097
+    lift_to_drag: 1.5744923915361886
+    lift_coefficient: 1.1479538601205583
+    aero_power_W: 0.16965591436433278
+    damping_power_W: 0.0036458651077317748
+    input_power_W: 0.17330177866430366
+    rotation_amplitude_deg: 69.63939356035158
+    alpha_midstroke_deg: 24.629096709851673
+    flip_phase_deg: -35.50212496893795
+    flip_duration: 0.20412500000000003
     floquet_multipliers:
-    - [0.5926408293213971, 0.0]
-    - [0.13739217416299793, 0.1502455945810385]
-    - [0.13739217416299793, -0.1502455945810385]
-    - [4.0721176040016476e-07, 0.0]
+    - [0.574352949172824, 0.0]
+    - [0.13783573118615874, 0.15084764773560613]
+    - [0.13783573118615874, -0.15084764773560613]
+    - [4.158907809113119e-07, 0.0]
     stable: true
-    periodicity_residual: 4.766201391469571e-07
-  verification: {status: verified, energy_balance_error: -1.3720695582580567e-08, intervals: 600}
+    periodicity_residual: 1.8075464081101734e-07
+  verification: {status: verified, energy_balance_error: -4.661007526040516e-09, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.5926408293213971, 0.0]
-  - [0.13739217416299793, 0.1502455945810385]
-  - [0.13739217416299793, -0.1502455945810385]
-  - [4.0721176040016476e-07, 0.0]
+  - [0.574352949172824, 0.0]
+  - [0.13783573118615874, 0.15084764773560613]
+  - [0.13783573118615874, -0.15084764773560613]
+  - [4.158907809113119e-07, 0.0]
   arclength: 0.09999999999999964
   newton_iterations: 0
-- parameter: 14.289812746145794
-  piece: 14
-  frequency_hz: 14.2898127461
-  initial_state: [-0.40386828095732863, -1.027921610293379, 82.11001941868997, -309.885880098385]
+- parameter: 14.287868588956478
+  piece: 13
+  frequency_hz: 14.287868589
+  initial_state: [-0.403705784412052, -1.0267165888402456, 82.151915722198, -310.109612485648]
   metrics:
-    stroke_amplitude_deg: 53.50081643484434
-    mean_lift_N: 0.03499500128440374
-    mean_lift_gf: 3.568497018288992
-    mean_drag_N: 0.022426145877743928
-    lift_to_drag: 1.5604554378259596
-    lift_coefficient: 1.135912007164354
-    aero_power_W: 0.17154660754535467
-    damping_power_W: 0.0036701719295620925
-    input_power_W: 0.1752165203049068
-    rotation_amplitude_deg: 69.69308075560647
-    alpha_midstroke_deg: 24.69829881118951
-    flip_phase_deg: -36.14050940908165
-    flip_duration: 0.19325
+    stroke_amplitude_deg: 53.51762050738829
+    mean_lift_N: 0.03499445639128367
+    mean_lift_gf: 3.568441454654104
+    mean_drag_N: 0.022431185825081974
+    lift_to_drag: 1.5600805353836342
+    lift_coefficient: 1.1354900605182492
+    aero_power_W: 0.1716238845400004
+    damping_power_W: 0.0036710488638224377
+    input_power_W: 0.1752951175229211
+    rotation_amplitude_deg: 69.69355539543213
+    alpha_midstroke_deg: 24.761325198775264
+    flip_phase_deg: -36.16306617402676
+    flip_duration: 0.19287500000000002
     floquet_multipliers:
-    - [0.11559314976783701, 0.18936545248816417]
-    - [0.11559314976783701, -0.18936545248816417]
-    - [0.1939591076726155, 0.0]
-    - [9.671692863219858e-07, 0.0]
+    - [0.1133863055989344, 0.18888473218028337]
+    - [0.1133863055989344, -0.18888473218028337]
+    - [0.18685053012146594, 0.0]
+    - [1.0148810414596782e-06, 0.0]
     stable: true
-    periodicity_residual: 0.0004608038509010773
-  verification: {status: verified, energy_balance_error: -1.4791414045930846e-06, intervals: 600}
+    periodicity_residual: 0.0009808069360716625
+  verification: {status: verified, energy_balance_error: 1.0503378579496208e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.11559314976783701, 0.18936545248816417]
-  - [0.11559314976783701, -0.18936545248816417]
-  - [0.1939591076726155, 0.0]
-  - [9.671692863219858e-07, 0.0]
+  - [0.1133863055989344, 0.18888473218028337]
+  - [0.1133863055989344, -0.18888473218028337]
+  - [0.18685053012146594, 0.0]
+  - [1.0148810414596782e-06, 0.0]
   arclength: 0.15000000000000036
   newton_iterations: 0
-- parameter: 14.239812746145793
-  piece: 14
-  frequency_hz: 14.2398127461
-  initial_state: [-0.3763384132782318, -0.7815397511747721, 67.47366215718104, -2.1612176666886738]
+- parameter: 14.237868588956477
+  piece: 13
+  frequency_hz: 14.237868589
+  initial_state: [-0.3849952465895384, -1.198911863402156, 74.35100631759461, 164.16313585142737]
   metrics:
-    stroke_amplitude_deg: 1.2722218725854067e-14
-    mean_lift_N: 0.06918436570369421
-    mean_lift_gf: 7.054841939265112
-    mean_drag_N: 0.06972031990006236
-    lift_to_drag: 0.9923127978021846
-    lift_coefficient: 3.999320987994257e+31
-    aero_power_W: 0.4559707258688393
-    damping_power_W: 9.341723605614485e-07
-    input_power_W: -1.074470460908943e-15
-    rotation_amplitude_deg: 44.77892926401899
-    alpha_midstroke_deg: 45.22107073598103
-    flip_phase_deg: .nan
-    flip_duration: .nan
+    stroke_amplitude_deg: 54.027052252873034
+    mean_lift_N: 0.03567591920456088
+    mean_lift_gf: 3.6379313225781367
+    mean_drag_N: 0.022492304706097112
+    lift_to_drag: 1.5861388893104411
+    lift_coefficient: 1.1438662250584128
+    aero_power_W: 0.17399107119776827
+    damping_power_W: 0.0036531271844096203
+    input_power_W: 0.17766206651509603
+    rotation_amplitude_deg: 69.60836654710057
+    alpha_midstroke_deg: 24.505560080966315
+    flip_phase_deg: -35.90632082927243
+    flip_duration: 0.24162500000000003
     floquet_multipliers:
-    - [.nan, 0.0]
-    - [.nan, 0.0]
-    - [.nan, 0.0]
-    - [.nan, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: not_converged, energy_balance_error: -424368725460794.8, intervals: 600}
+    - [0.9022484432059681, 0.0]
+    - [0.15803968154603415, 0.11811851834064534]
+    - [0.15803968154603415, -0.11811851834064534]
+    - [2.3185380228075985e-07, 0.0]
+    stable: true
+    periodicity_residual: 0.04633716328737133
+  verification: {status: verified, energy_balance_error: 0.00010057370866289596, intervals: 600}
   startup: null
-  stable: false
+  stable: true
   collocation_multipliers:
-  - [.nan, 0.0]
-  - [.nan, 0.0]
-  - [.nan, 0.0]
-  - [.nan, 0.0]
+  - [0.9022484432059681, 0.0]
+  - [0.15803968154603415, 0.11811851834064534]
+  - [0.15803968154603415, -0.11811851834064534]
+  - [2.3185380228075985e-07, 0.0]
   arclength: 0.20000000000000107
   newton_iterations: 0
-- parameter: 13.702491164753628
-  piece: 15
-  frequency_hz: 13.7024911648
-  initial_state: [-0.30077062255860154, -0.8961867128494135, 78.51048271020463, -19.005768288813066]
+- parameter: 14.187868588956476
+  piece: 13
+  frequency_hz: 14.187868589
+  initial_state: [-0.3783873286344584, -1.1857684765533731, 74.15622417367689, 209.64463232872237]
   metrics:
-    stroke_amplitude_deg: 59.30350168511141
-    mean_lift_N: 0.04014342252373034
-    mean_lift_gf: 4.093489879187117
-    mean_drag_N: 0.024471762406675483
-    lift_to_drag: 1.6403976900650152
-    lift_coefficient: 1.153366228022113
-    aero_power_W: 0.1964915771143421
-    damping_power_W: 0.0036409938122576855
-    input_power_W: 0.2001327628684867
-    rotation_amplitude_deg: 69.82456250035943
-    alpha_midstroke_deg: 24.537496213161763
-    flip_phase_deg: -34.325515240592246
-    flip_duration: 0.18537500000000004
+    stroke_amplitude_deg: 54.48322194950409
+    mean_lift_N: 0.03582996940626613
+    mean_lift_gf: 3.6536400714072723
+    mean_drag_N: 0.02262858605979924
+    lift_to_drag: 1.583394088856474
+    lift_coefficient: 1.13762500487247
+    aero_power_W: 0.1760512799636934
+    damping_power_W: 0.0036648885362569796
+    input_power_W: 0.17976331491144684
+    rotation_amplitude_deg: 69.63195020864573
+    alpha_midstroke_deg: 24.524400996793045
+    flip_phase_deg: -36.297491221926244
+    flip_duration: 0.24325000000000002
     floquet_multipliers:
-    - [0.669865371438567, 0.0]
-    - [0.1521644664363116, 0.08562732279797206]
-    - [0.1521644664363116, -0.08562732279797206]
-    - [8.574925883881387e-08, 0.0]
+    - [0.9612317667443444, 0.0]
+    - [0.16280982489364199, 0.11042512529982124]
+    - [0.16280982489364199, -0.11042512529982124]
+    - [1.9992328600973396e-07, 0.0]
     stable: true
-    periodicity_residual: 0.0013813118120759096
-  verification: {status: verified, energy_balance_error: 9.5907278829567e-07, intervals: 600}
+    periodicity_residual: 0.03280196576153335
+  verification: {status: verified, energy_balance_error: 0.0002622693708094969, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.657804136694448, 0.0]
-  - [0.15316394238856998, 0.08561242479792262]
-  - [0.15316394238856998, -0.08561242479792262]
-  - [1.1362058132006603e-07, 0.0]
-  arclength: 0.0
-  newton_iterations: 3
-- parameter: 13.667333141059313
-  piece: 15
-  frequency_hz: 13.6673331411
-  initial_state: [-0.2931421314640156, -0.9014908977603101, 79.02888550119836, -33.807161129427605]
+  - [0.9612317667443444, 0.0]
+  - [0.16280982489364199, 0.11042512529982124]
+  - [0.16280982489364199, -0.11042512529982124]
+  - [1.9992328600973396e-07, 0.0]
+  arclength: 0.2500000000000018
+  newton_iterations: 0
+- parameter: 14.087868588956477
+  piece: 13
+  frequency_hz: 14.087868589
+  initial_state: [-0.37057638854679975, -0.9790140821651317, 73.08665623317822, 137.39992757164634]
   metrics:
-    stroke_amplitude_deg: 59.59073293102197
-    mean_lift_N: 0.04011541506363018
-    mean_lift_gf: 4.090633913072271
-    mean_drag_N: 0.02455488336491782
-    lift_to_drag: 1.6337041584544474
-    lift_coefficient: 1.1473577308815575
-    aero_power_W: 0.1976362127470348
-    damping_power_W: 0.0036519466334083636
-    input_power_W: 0.2012882972788951
-    rotation_amplitude_deg: 69.8607092715373
-    alpha_midstroke_deg: 24.54136073656986
-    flip_phase_deg: -34.663080205163105
-    flip_duration: 0.18050000000000002
+    stroke_amplitude_deg: 55.82940327863624
+    mean_lift_N: 0.038313563864224985
+    mean_lift_gf: 3.90689622493155
+    mean_drag_N: 0.02336859651381029
+    lift_to_drag: 1.6395320892113725
+    lift_coefficient: 1.1750289494905368
+    aero_power_W: 0.18138505997445942
+    damping_power_W: 0.0036282057668785574
+    input_power_W: 0.18501326591180503
+    rotation_amplitude_deg: 69.61630260008161
+    alpha_midstroke_deg: 24.64441513375727
+    flip_phase_deg: -32.874593331248114
+    flip_duration: 0.19025
     floquet_multipliers:
-    - [0.3466106904598046, 0.0]
-    - [0.16263890032931694, 0.08777196319619618]
-    - [0.16263890032931694, -0.08777196319619618]
-    - [1.3946472675885115e-07, 0.0]
+    - [0.24039194654531165, 0.047522975569369415]
+    - [0.24039194654531165, -0.047522975569369415]
+    - [0.053821106538511417, 0.0]
+    - [1.2426809782631863e-06, 0.0]
     stable: true
-    periodicity_residual: 0.0005615381426093288
-  verification: {status: verified, energy_balance_error: 6.850793305236183e-07, intervals: 600}
+    periodicity_residual: 9.675641910771331e-08
+  verification: {status: verified, energy_balance_error: 9.213774752615064e-10, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.33353392034189133, 0.0]
-  - [0.16448256618649174, 0.08756440886574558]
-  - [0.16448256618649174, -0.08756440886574558]
-  - [1.8562195506143023e-07, 0.0]
-  arclength: 0.05
-  newton_iterations: 3
-- parameter: 13.635442847081542
-  piece: 15
-  frequency_hz: 13.6354428471
-  initial_state: [-0.286522822782646, -0.9054462200003772, 79.50800739567218, -41.104145338102946]
+  - [0.24039194654531165, 0.047522975569369415]
+  - [0.24039194654531165, -0.047522975569369415]
+  - [0.053821106538511417, 0.0]
+  - [1.2426809782631863e-06, 0.0]
+  arclength: 0.3500000000000014
+  newton_iterations: 0
+- parameter: 13.887868588956477
+  piece: 13
+  frequency_hz: 13.887868589
+  initial_state: [-0.3375329556764766, -0.9110552165629983, 75.87742560473545, 59.084630737337235]
   metrics:
-    stroke_amplitude_deg: 59.88275336650874
-    mean_lift_N: 0.04028711539076391
-    mean_lift_gf: 4.108142473807458
-    mean_drag_N: 0.024631692619412948
-    lift_to_drag: 1.6355804699760046
-    lift_coefficient: 1.1464014521554804
-    aero_power_W: 0.19878475073541146
-    damping_power_W: 0.0036526020053532656
-    input_power_W: 0.20243746858778833
-    rotation_amplitude_deg: 69.86776635432882
-    alpha_midstroke_deg: 24.517655448731475
-    flip_phase_deg: -34.70731434434164
-    flip_duration: 0.18075
+    stroke_amplitude_deg: 57.70565449323327
+    mean_lift_N: 0.03970472992664738
+    mean_lift_gf: 4.048755683811228
+    mean_drag_N: 0.02403147554953991
+    lift_to_drag: 1.6521969216912082
+    lift_coefficient: 1.172861899203138
+    aero_power_W: 0.1897838617894023
+    damping_power_W: 0.0036122627212001185
+    input_power_W: 0.1933949045560479
+    rotation_amplitude_deg: 69.67821087329963
+    alpha_midstroke_deg: 24.665309498241758
+    flip_phase_deg: -33.04971056201789
+    flip_duration: 0.2025
     floquet_multipliers:
-    - [-1.2034793019946322, 0.0]
-    - [0.14992852093199358, 0.07737722944305812]
-    - [0.14992852093199358, -0.07737722944305812]
-    - [-4.478442771810645e-08, 0.0]
-    stable: false
-    periodicity_residual: 0.001781734983496281
-  verification: {status: verified, energy_balance_error: 5.722607796168673e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.3562487548635604, 0.0]
-  - [0.15058788627024922, 0.07743454092697391]
-  - [0.15058788627024922, -0.07743454092697391]
-  - [-1.61539280307724e-08, 0.0]
-  arclength: 0.0825
-  newton_iterations: 7
-- parameter: 13.619703144251423
-  piece: 15
-  frequency_hz: 13.6197031443
-  initial_state: [-0.28328750028609406, -0.9065971343045842, 79.72867100677108, -42.89839399860696]
-  metrics:
-    stroke_amplitude_deg: 60.02779876800863
-    mean_lift_N: 0.040390317622188296
-    mean_lift_gf: 4.118666172667353
-    mean_drag_N: 0.0246667861141918
-    lift_to_drag: 1.6374373797707724
-    lift_coefficient: 1.1464357488871542
-    aero_power_W: 0.19935315376363769
-    damping_power_W: 0.003651591224725432
-    input_power_W: 0.2030048585309421
-    rotation_amplitude_deg: 69.86804385520212
-    alpha_midstroke_deg: 24.732953450030664
-    flip_phase_deg: -34.71304194410635
-    flip_duration: 0.18137500000000004
-    floquet_multipliers:
-    - [-2.86985648362481, 0.0]
-    - [0.14785293742994363, 0.07280575180122392]
-    - [0.14785293742994363, -0.07280575180122392]
-    - [-6.570309407267253e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.593096628811904e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-2.86985648362481, 0.0]
-  - [0.14785293742994363, 0.07280575180122392]
-  - [0.14785293742994363, -0.07280575180122392]
-  - [-6.570309407267253e-09, 0.0]
-  arclength: 0.10200000000000001
-  newton_iterations: 6
-- parameter: 13.603284047198366
-  piece: 15
-  frequency_hz: 13.6032840472
-  initial_state: [-0.27986862046061795, -0.907697051727279, 79.9450281629673, -44.596598574738394]
-  metrics:
-    stroke_amplitude_deg: 60.17339546671632
-    mean_lift_N: 0.040475343904580866
-    mean_lift_gf: 4.1273364405358475
-    mean_drag_N: 0.024700080093975816
-    lift_to_drag: 1.6386725771975343
-    lift_coefficient: 1.1460578715084004
-    aero_power_W: 0.1999198296492374
-    damping_power_W: 0.0036512861991021177
-    input_power_W: 0.20357122877620787
-    rotation_amplitude_deg: 69.8676789235526
-    alpha_midstroke_deg: 24.739573126560586
-    flip_phase_deg: -34.74916197470465
-    flip_duration: 0.181875
-    floquet_multipliers:
-    - [-4.085832508113407, 0.0]
-    - [0.14567459444387498, 0.06957740779500486]
-    - [0.14567459444387498, -0.06957740779500486]
-    - [-1.8627728343859223e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.547339327993364e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-4.085832508113407, 0.0]
-  - [0.14567459444387498, 0.06957740779500486]
-  - [0.14567459444387498, -0.06957740779500486]
-  - [-1.8627728343859223e-09, 0.0]
-  arclength: 0.12150000000000001
-  newton_iterations: 3
-- parameter: 13.581253232370859
-  piece: 15
-  frequency_hz: 13.5812532324
-  initial_state: [-0.27520213866995985, -0.9091686552098164, 80.22358999097644, -46.79193784179946]
-  metrics:
-    stroke_amplitude_deg: 60.36373934287463
-    mean_lift_N: 0.040565518429032305
-    mean_lift_gf: 4.136531682993918
-    mean_drag_N: 0.024744025338014442
-    lift_to_drag: 1.6394065991644122
-    lift_coefficient: 1.1450847675964695
-    aero_power_W: 0.20065495124449925
-    damping_power_W: 0.003651684507216845
-    input_power_W: 0.2043067490244468
-    rotation_amplitude_deg: 69.86844575060232
-    alpha_midstroke_deg: 24.736208703270187
-    flip_phase_deg: -34.82922557212116
-    flip_duration: 0.18200000000000002
-    floquet_multipliers:
-    - [-5.267513725556698, 0.0]
-    - [0.14368885269387488, 0.06629031568395992]
-    - [0.14368885269387488, -0.06629031568395992]
-    - [-1.1853921706976547e-10, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.544248108849514e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-5.267513725556698, 0.0]
-  - [0.14368885269387488, 0.06629031568395992]
-  - [0.14368885269387488, -0.06629031568395992]
-  - [-1.1853921706976547e-10, 0.0]
-  arclength: 0.14685
-  newton_iterations: 3
-- parameter: 13.551925849187722
-  piece: 15
-  frequency_hz: 13.5519258492
-  initial_state: [-0.2688677334011035, -0.9111993996208404, 80.58115906089441, -49.647450503099]
-  metrics:
-    stroke_amplitude_deg: 60.611976562310375
-    mean_lift_N: 0.04065722101284063
-    mean_lift_gf: 4.14588274414205
-    mean_drag_N: 0.02480116899998993
-    lift_to_drag: 1.6393267999930625
-    lift_coefficient: 1.143224005120559
-    aero_power_W: 0.2016025871907762
-    damping_power_W: 0.0036531440870999823
-    input_power_W: 0.20525584599178429
-    rotation_amplitude_deg: 69.87063962193423
-    alpha_midstroke_deg: 24.658371487309818
-    flip_phase_deg: -34.97147838134148
-    flip_duration: 0.18125
-    floquet_multipliers:
-    - [-6.35347403337744, 0.0]
-    - [0.14329100274546713, 0.0623986790159168]
-    - [0.14329100274546713, -0.0623986790159168]
-    - [1.0678611462977336e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.588825377868912e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-6.35347403337744, 0.0]
-  - [0.14329100274546713, 0.0623986790159168]
-  - [0.14329100274546713, -0.0623986790159168]
-  - [1.0678611462977336e-09, 0.0]
-  arclength: 0.17980500000000002
-  newton_iterations: 2
-- parameter: 13.504010661480471
-  piece: 15
-  frequency_hz: 13.5040106615
-  initial_state: [-0.25824671180173964, -0.9147690621408316, 81.13365249643627, -54.368410510037286]
-  metrics:
-    stroke_amplitude_deg: 61.00559926294508
-    mean_lift_N: 0.04075881287192181
-    mean_lift_gf: 4.1562422307232145
-    mean_drag_N: 0.024890497544601858
-    lift_to_drag: 1.6375250353627986
-    lift_coefficient: 1.1393814854740612
-    aero_power_W: 0.2030739210926192
-    damping_power_W: 0.003656803734163466
-    input_power_W: 0.20673084383020227
-    rotation_amplitude_deg: 69.87580976000469
-    alpha_midstroke_deg: 24.47245250468732
-    flip_phase_deg: -35.25446916859551
-    flip_duration: 0.176625
-    floquet_multipliers:
-    - [-7.580007567506196, 0.0]
-    - [0.14188273945328667, 0.05650251894447845]
-    - [0.14188273945328667, -0.05650251894447845]
-    - [7.6738913671939e-10, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 5.756442405323403e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-7.580007567506196, 0.0]
-  - [0.14188273945328667, 0.05650251894447845]
-  - [0.14188273945328667, -0.05650251894447845]
-  - [7.6738913671939e-10, 0.0]
-  arclength: 0.23253300000000005
-  newton_iterations: 2
-- parameter: 13.426127185205145
-  piece: 15
-  frequency_hz: 13.4261271852
-  initial_state: [-0.2403108020544063, -0.9214406764768555, 81.96562288129942, -62.24900549663113]
-  metrics:
-    stroke_amplitude_deg: 61.622635910049524
-    mean_lift_N: 0.04084075277902561
-    mean_lift_gf: 4.164597775899579
-    mean_drag_N: 0.025030859019568925
-    lift_to_drag: 1.6316161082245173
-    lift_coefficient: 1.131942204915867
-    aero_power_W: 0.20529290704270095
-    damping_power_W: 0.0036642048141475817
-    input_power_W: 0.20895724190969076
-    rotation_amplitude_deg: 69.88710531820082
-    alpha_midstroke_deg: 24.611189003885382
-    flip_phase_deg: -35.78302669467189
-    flip_duration: 0.167625
-    floquet_multipliers:
-    - [-7.1867972037352885, 0.0]
-    - [0.14014307707435744, 0.04602424529851621]
-    - [0.14014307707435744, -0.04602424529851621]
-    - [-6.680455499738472e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.0075652370458050575
-  verification: {status: verified, energy_balance_error: 6.22389734063813e-07, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-7.839172095645996, 0.0]
-  - [0.13774401852578672, 0.04595018358189137]
-  - [0.13774401852578672, -0.04595018358189137]
-  - [2.293701620650661e-09, 0.0]
-  arclength: 0.31689780000000006
-  newton_iterations: 3
-- parameter: 13.196093377601715
-  piece: 16
-  frequency_hz: 13.1960933776
-  initial_state: [-0.1798444571736405, -1.0783700721821106, 86.52963277191722, -138.68447167651584]
-  metrics:
-    stroke_amplitude_deg: 63.93071426140312
-    mean_lift_N: 0.04381212479459026
-    mean_lift_gf: 4.467593397805597
-    mean_drag_N: 0.025850994327724086
-    lift_to_drag: 1.6947945691823403
-    lift_coefficient: 1.167876753687934
-    aero_power_W: 0.21284135148398872
-    damping_power_W: 0.003554880849792368
-    input_power_W: 0.2163937859446943
-    rotation_amplitude_deg: 69.83025383180204
-    alpha_midstroke_deg: 24.59819524183654
-    flip_phase_deg: -32.826401069968576
-    flip_duration: 0.17775000000000002
-    floquet_multipliers:
-    - [0.8110857276152419, 0.0]
-    - [0.15067740860411544, 0.0262798748677079]
-    - [0.15067740860411544, -0.0262798748677079]
-    - [2.3802770215182554e-08, 0.0]
+    - [0.4381786067298062, 0.0]
+    - [0.14908216539865637, 0.09987795734188301]
+    - [0.14908216539865637, -0.09987795734188301]
+    - [1.747307419822918e-07, 0.0]
     stable: true
-    periodicity_residual: 0.0001874365015963168
-  verification: {status: verified, energy_balance_error: -1.1305264964563607e-05, intervals: 600}
+    periodicity_residual: 0.0004899996468024215
+  verification: {status: verified, energy_balance_error: -6.3081008121808015e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.8091058164588505, 0.0]
-  - [0.15101468744691127, 0.025862602397912573]
-  - [0.15101468744691127, -0.025862602397912573]
-  - [3.154323573939854e-08, 0.0]
-  arclength: 0.0
-  newton_iterations: 2
-- parameter: 13.14970142749706
-  piece: 16
-  frequency_hz: 13.1497014275
-  initial_state: [-0.16686486032316847, -1.0956163940397492, 86.98833590421202, -142.7197913272816]
-  metrics:
-    stroke_amplitude_deg: 64.27396980037139
-    mean_lift_N: 0.04385713812405394
-    mean_lift_gf: 4.4721834799910205
-    mean_drag_N: 0.025905971865654978
-    lift_to_drag: 1.692935449458966
-    lift_coefficient: 1.1647985651264898
-    aero_power_W: 0.2137855312012577
-    damping_power_W: 0.0035537150240305955
-    input_power_W: 0.21733550632920198
-    rotation_amplitude_deg: 69.84832601744645
-    alpha_midstroke_deg: 24.507199982456925
-    flip_phase_deg: -33.05580381660108
-    flip_duration: 0.175
-    floquet_multipliers:
-    - [0.9407337554492314, 0.0]
-    - [0.15018247436808038, 0.01816446255811064]
-    - [0.15018247436808038, -0.01816446255811064]
-    - [3.042531551237351e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.7207938773950445e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9407337554492314, 0.0]
-  - [0.15018247436808038, 0.01816446255811064]
-  - [0.15018247436808038, -0.01816446255811064]
-  - [3.042531551237351e-08, 0.0]
-  arclength: 0.05
-  newton_iterations: 4
-- parameter: 13.111025609652998
-  piece: 16
-  frequency_hz: 13.1110256097
-  initial_state: [-0.15732308695575076, -1.0769501645512949, 86.9878764799665, -138.83185218097893]
-  metrics:
-    stroke_amplitude_deg: 64.54641164704576
-    mean_lift_N: 0.043797900568490915
-    mean_lift_gf: 4.466142930408541
-    mean_drag_N: 0.025950036427199653
-    lift_to_drag: 1.6877779995169462
-    lift_coefficient: 1.1602413153496733
-    aero_power_W: 0.2144792472857077
-    damping_power_W: 0.0035577260602542007
-    input_power_W: 0.21803472163632173
-    rotation_amplitude_deg: 69.9063030367192
-    alpha_midstroke_deg: 24.486123785423352
-    flip_phase_deg: -33.34216242228778
-    flip_duration: 0.17187500000000003
-    floquet_multipliers:
-    - [0.8025483881521278, 0.0]
-    - [0.15193301132238077, 0.004592053483358122]
-    - [0.15193301132238077, -0.004592053483358122]
-    - [3.0302689972601095e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.0327298437887366e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8025483881521278, 0.0]
-  - [0.15193301132238077, 0.004592053483358122]
-  - [0.15193301132238077, -0.004592053483358122]
-  - [3.0302689972601095e-08, 0.0]
-  arclength: 0.115
-  newton_iterations: 3
-- parameter: 13.07155006840709
-  piece: 16
-  frequency_hz: 13.0715500684
-  initial_state: [-0.1464480171849842, -1.0824521533218676, 87.23851528652038, -140.3125245617829]
-  metrics:
-    stroke_amplitude_deg: 64.82932140681933
-    mean_lift_N: 0.04377665432050351
-    mean_lift_gf: 4.46397641605477
-    mean_drag_N: 0.025994127174200722
-    lift_to_drag: 1.684097874382642
-    lift_coefficient: 1.1565329363463894
-    aero_power_W: 0.21517135336253929
-    damping_power_W: 0.0035595621028759817
-    input_power_W: 0.21872826443846258
-    rotation_amplitude_deg: 69.9313814376321
-    alpha_midstroke_deg: 24.622090202485104
-    flip_phase_deg: -33.56757205492565
-    flip_duration: 0.169375
-    floquet_multipliers:
-    - [0.3742777868726936, 0.0]
-    - [0.1545290669813656, 0.016474620248589818]
-    - [0.1545290669813656, -0.016474620248589818]
-    - [5.500572327055339e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.21201846478151e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.3742777868726936, 0.0]
-  - [0.1545290669813656, 0.016474620248589818]
-  - [0.1545290669813656, -0.016474620248589818]
-  - [5.500572327055339e-08, 0.0]
-  arclength: 0.15725
-  newton_iterations: 4
-- parameter: 13.04753987146639
-  piece: 16
-  frequency_hz: 13.0475398715
-  initial_state: [-0.13924111114023388, -1.0982251411615929, 87.52831857876001, -143.80786317861833]
-  metrics:
-    stroke_amplitude_deg: 65.00759631886886
-    mean_lift_N: 0.04382017782186119
-    mean_lift_gf: 4.468414578052769
-    mean_drag_N: 0.026019121707135644
-    lift_to_drag: 1.6841528440156255
-    lift_coefficient: 1.155583215294067
-    aero_power_W: 0.2155986325093077
-    damping_power_W: 0.0035574468340490908
-    input_power_W: 0.21915226440914742
-    rotation_amplitude_deg: 69.93428612508418
-    alpha_midstroke_deg: 24.64722010859553
-    flip_phase_deg: -33.63434058678517
-    flip_duration: 0.16875
-    floquet_multipliers:
-    - [-0.3325511989882053, 0.0]
-    - [0.18179326900374065, 0.0]
-    - [0.10732276051493397, 0.0]
-    - [-5.473918062677676e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.00023506672013500233
-  verification: {status: verified, energy_balance_error: -1.7407687844997212e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.28789860709272336, 0.0]
-  - [0.18287184090315586, 0.0]
-  - [0.10664042693837095, 0.0]
-  - [-7.339020886972812e-08, 0.0]
-  arclength: 0.1847125
-  newton_iterations: 4
-- parameter: 13.04753987146639
-  piece: 17
-  frequency_hz: 13.0475398715
-  initial_state: [-0.13924111114009735, -1.0982251411639958, 87.52831857878999, -143.80786317908414]
-  metrics:
-    stroke_amplitude_deg: 65.00759631887091
-    mean_lift_N: 0.04382017782187137
-    mean_lift_gf: 4.468414578053808
-    mean_drag_N: 0.026019121707136522
-    lift_to_drag: 1.6841528440159599
-    lift_coefficient: 1.1555832152942624
-    aero_power_W: 0.2155986325093174
-    damping_power_W: 0.0035574468340484936
-    input_power_W: 0.21915226440915497
-    rotation_amplitude_deg: 69.93428612508568
-    alpha_midstroke_deg: 24.64722010845327
-    flip_phase_deg: -33.63434058677766
-    flip_duration: 0.16875
-    floquet_multipliers:
-    - [-0.3318762581899395, 0.0]
-    - [0.18180902487531517, 0.0]
-    - [0.10737658356829119, 0.0]
-    - [-5.4807575851001625e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.00023501023347682933
-  verification: {status: verified, energy_balance_error: -1.7407687852150345e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.2878627616066427, 0.0]
-  - [0.1828722188532049, 0.0]
-  - [0.10663912652824646, 0.0]
-  - [-7.340712401226435e-08, 0.0]
-  arclength: 0.0
-  newton_iterations: 2
-- parameter: 13.006054740491237
-  piece: 17
-  frequency_hz: 13.0060547405
-  initial_state: [-0.12637548406680213, -1.129892636807566, 88.05486735784164, -149.57190759939166]
-  metrics:
-    stroke_amplitude_deg: 65.31327827374632
-    mean_lift_N: 0.04387673838850995
-    mean_lift_gf: 4.474182150735466
-    mean_drag_N: 0.026057472512633722
-    lift_to_drag: 1.6838447538316206
-    lift_coefficient: 1.153593464015112
-    aero_power_W: 0.21628474991050453
-    damping_power_W: 0.003553500249833153
-    input_power_W: 0.21985107312757116
-    rotation_amplitude_deg: 69.93211974922613
-    alpha_midstroke_deg: 24.601545802323034
-    flip_phase_deg: -33.78866766311576
-    flip_duration: 0.167
-    floquet_multipliers:
-    - [-1.775615417162577, 0.0]
-    - [0.17958625323898847, 0.0]
-    - [0.10960512239712317, 0.0]
-    - [-9.458849730120168e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.001790055645109126
-  verification: {status: verified, energy_balance_error: 5.832569771461171e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-0.8801373557760144, 0.0]
-  - [0.18580357273883358, 0.0]
-  - [0.10718543583806761, 0.0]
-  - [-1.0148346483308642e-08, 0.0]
-  arclength: 0.05
-  newton_iterations: 8
-- parameter: 12.988224270182894
-  piece: 17
-  frequency_hz: 12.9882242702
-  initial_state: [-0.12075081385530206, -1.1452770815929547, 88.18945482881612, -146.91524558333555]
-  metrics:
-    stroke_amplitude_deg: 65.43057853073263
-    mean_lift_N: 0.04391281395279156
-    mean_lift_gf: 4.477860834514494
-    mean_drag_N: 0.026074894735691315
-    lift_to_drag: 1.6841032110738958
-    lift_coefficient: 1.1535668312622025
-    aero_power_W: 0.2165390860753816
-    damping_power_W: 0.003551097569904436
-    input_power_W: 0.22007309785671705
-    rotation_amplitude_deg: 69.92979992229581
-    alpha_midstroke_deg: 24.543353337848075
-    flip_phase_deg: -33.80177690008673
-    flip_duration: 0.16612500000000002
-    floquet_multipliers:
-    - [0.41161779243496854, 0.0]
-    - [0.11241073951051431, 0.030762253309824218]
-    - [0.11241073951051431, -0.030762253309824218]
-    - [5.762270246064306e-08, 0.0]
-    stable: true
-    periodicity_residual: 0.021100181843434374
-  verification: {status: verified, energy_balance_error: -7.76368794522802e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-6.640341945005095, 0.0]
-  - [0.1738022422828023, 0.0]
-  - [0.11105563849679076, 0.0]
-  - [-8.115343438786871e-10, 0.0]
-  arclength: 0.08
-  newton_iterations: 7
-- parameter: 12.976471916936116
-  piece: 17
-  frequency_hz: 12.9764719169
-  initial_state: [-0.11718553699981538, -1.150019789516274, 88.14863501520897, -141.30294931133042]
-  metrics:
-    stroke_amplitude_deg: 65.51608945402116
-    mean_lift_N: 0.0438733111694351
-    mean_lift_gf: 4.47383267164986
-    mean_drag_N: 0.026076853023629703
-    lift_to_drag: 1.6824618802613578
-    lift_coefficient: 1.1516056493333962
-    aero_power_W: 0.21670224111698422
-    damping_power_W: 0.003551724031267115
-    input_power_W: 0.22026735931320188
-    rotation_amplitude_deg: 69.9324904669254
-    alpha_midstroke_deg: 24.58968758074896
-    flip_phase_deg: -33.94302021523275
-    flip_duration: 0.164875
-    floquet_multipliers:
-    - [-1.9557390293810653, 0.0]
-    - [0.17870354252969387, 0.0]
-    - [0.10326315607228523, 0.0]
-    - [-1.874553673077807e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 6.0808669029799644e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.9557390293810653, 0.0]
-  - [0.17870354252969387, 0.0]
-  - [0.10326315607228523, 0.0]
-  - [-1.874553673077807e-08, 0.0]
-  arclength: 0.098
-  newton_iterations: 3
-- parameter: 12.966302568549857
-  piece: 17
-  frequency_hz: 12.9663025685
-  initial_state: [-0.11394024303260736, -1.158274075787307, 88.00894618608115, -127.77852992495657]
-  metrics:
-    stroke_amplitude_deg: 65.58400271418357
-    mean_lift_N: 0.043896423652792685
-    mean_lift_gf: 4.476189489050051
-    mean_drag_N: 0.026086563666659134
-    lift_to_drag: 1.682721580876368
-    lift_coefficient: 1.1516315881557964
-    aero_power_W: 0.21684408885982934
-    damping_power_W: 0.003550330320996051
-    input_power_W: 0.22039198812442273
-    rotation_amplitude_deg: 69.93119712436176
-    alpha_midstroke_deg: 24.565630422314417
-    flip_phase_deg: -33.94627135966878
-    flip_duration: 0.16462500000000002
-    floquet_multipliers:
-    - [-2.7709323338529175, 0.0]
-    - [0.1792277562577236, 0.0]
-    - [0.10534745258039731, 0.0]
-    - [-3.985471141779738e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.1030602443145283e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-2.7709323338529175, 0.0]
-  - [0.1792277562577236, 0.0]
-  - [0.10534745258039731, 0.0]
-  - [-3.985471141779738e-09, 0.0]
-  arclength: 0.12140000000000001
-  newton_iterations: 5
-- parameter: 12.951977974965558
-  piece: 17
-  frequency_hz: 12.951977975
-  initial_state: [-0.10943664261786218, -1.1665780501846166, 87.71965728879572, -104.79479934740003]
-  metrics:
-    stroke_amplitude_deg: 65.68165745949705
-    mean_lift_N: 0.04389912219823729
-    mean_lift_gf: 4.476464664104184
-    mean_drag_N: 0.02609625068119359
-    lift_to_drag: 1.6822003564624495
-    lift_coefficient: 1.150821603101127
-    aero_power_W: 0.2170382899819469
-    damping_power_W: 0.0035494181599216175
-    input_power_W: 0.2205797993896136
-    rotation_amplitude_deg: 69.92938430761656
-    alpha_midstroke_deg: 24.460658821404504
-    flip_phase_deg: -34.00965058430557
-    flip_duration: 0.1635
-    floquet_multipliers:
-    - [-3.926137168923717, 0.0]
-    - [0.17824831701712798, 0.0]
-    - [0.10489539795699719, 0.0]
-    - [-3.6449195664755197e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.585438139303047e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-3.926137168923717, 0.0]
-  - [0.17824831701712798, 0.0]
-  - [0.10489539795699719, 0.0]
-  - [-3.6449195664755197e-09, 0.0]
-  arclength: 0.15182
-  newton_iterations: 7
-- parameter: 12.942334841786447
-  piece: 17
-  frequency_hz: 12.9423348418
-  initial_state: [-0.10644882132136885, -1.1701510329649198, 87.49337561572128, -88.35927472160552]
-  metrics:
-    stroke_amplitude_deg: 65.74800392579988
-    mean_lift_N: 0.04388463108616943
-    mean_lift_gf: 4.474986981912216
-    mean_drag_N: 0.026100747545487454
-    lift_to_drag: 1.681355333202195
-    lift_coefficient: 1.1498325929592226
-    aero_power_W: 0.21715306742352397
-    damping_power_W: 0.003548914839314727
-    input_power_W: 0.22071011060118503
-    rotation_amplitude_deg: 69.9311589071892
-    alpha_midstroke_deg: 24.623021018234827
-    flip_phase_deg: -34.08168709499374
-    flip_duration: 0.163
-    floquet_multipliers:
-    - [-1.6500455120441089, 0.0]
-    - [0.18342225343463503, 0.0]
-    - [0.10083796949492345, 0.0]
-    - [-2.819563928179136e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.682811958271803e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.6500455120441089, 0.0]
-  - [0.18342225343463503, 0.0]
-  - [0.10083796949492345, 0.0]
-  - [-2.819563928179136e-08, 0.0]
-  arclength: 0.170072
-  newton_iterations: 4
-- parameter: 12.931618702051482
-  piece: 17
-  frequency_hz: 12.9316187021
-  initial_state: [-0.10308364994207841, -1.1744505360625945, 87.16531697147724, -64.60007311095042]
-  metrics:
-    stroke_amplitude_deg: 65.81956907994586
-    mean_lift_N: 0.0438869981823655
-    mean_lift_gf: 4.475228358549097
-    mean_drag_N: 0.02610796691542983
-    lift_to_drag: 1.6809810708174389
-    lift_coefficient: 1.1492978577960895
-    aero_power_W: 0.21729156524341356
-    damping_power_W: 0.0035482398959192306
-    input_power_W: 0.22083835981369812
-    rotation_amplitude_deg: 69.92906051767217
-    alpha_midstroke_deg: 24.49536724743469
-    flip_phase_deg: -34.1237476837005
-    flip_duration: 0.16225
-    floquet_multipliers:
-    - [-2.3346476103619644, 0.0]
-    - [0.18141244403854478, 0.0]
-    - [0.100689109166796, 0.0]
-    - [-1.9395269427220266e-08, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -6.544721831335621e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-2.3346476103619644, 0.0]
-  - [0.18141244403854478, 0.0]
-  - [0.100689109166796, 0.0]
-  - [-1.9395269427220266e-08, 0.0]
-  arclength: 0.19379960000000002
-  newton_iterations: 4
-- parameter: 12.91783956668128
-  piece: 17
-  frequency_hz: 12.9178395667
-  initial_state: [-0.09877232642374688, -1.1777498948167124, 86.67554732617675, -30.46314359280183]
-  metrics:
-    stroke_amplitude_deg: 65.91331817378023
-    mean_lift_N: 0.043889912408609316
-    mean_lift_gf: 4.475525526924007
-    mean_drag_N: 0.026115032322346212
-    lift_to_drag: 1.680637874265751
-    lift_coefficient: 1.1485533207944265
-    aero_power_W: 0.21745949982793703
-    damping_power_W: 0.0035470905657427275
-    input_power_W: 0.22100683498862111
-    rotation_amplitude_deg: 69.93067037228012
-    alpha_midstroke_deg: 24.56466403574686
-    flip_phase_deg: -34.18060253603627
-    flip_duration: 0.16125
-    floquet_multipliers:
-    - [-2.411466805993522, 0.0]
-    - [0.1825206467577376, 0.0]
-    - [0.09966023348904235, 0.0]
-    - [-6.5931988197877166e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.0031835169609719417
-  verification: {status: verified, energy_balance_error: 1.1067302120984918e-06, intervals: 1200}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [-1.1257310166137602, 0.0]
-  - [0.19123272114722437, 0.0]
-  - [0.0979988439843551, 0.0]
-  - [-1.6017564033087266e-08, 0.0]
-  arclength: 0.22464548
-  newton_iterations: 5
-- parameter: 12.896409146935419
-  piece: 17
-  frequency_hz: 12.8964091469
-  initial_state: [-0.09214402054828387, -1.1782964280907455, 85.91808516807184, 19.604258954261997]
-  metrics:
-    stroke_amplitude_deg: 66.0537664292289
-    mean_lift_N: 0.043874752645661555
-    mean_lift_gf: 4.473979661317734
-    mean_drag_N: 0.026126272772924085
-    lift_to_drag: 1.679334554415702
-    lift_coefficient: 1.1470820227099519
-    aero_power_W: 0.21769525667845913
-    damping_power_W: 0.0035457458295287785
-    input_power_W: 0.22124117633995355
-    rotation_amplitude_deg: 69.92865437415409
-    alpha_midstroke_deg: 24.55019043155299
-    flip_phase_deg: -34.29148856898549
-    flip_duration: 0.15987500000000002
-    floquet_multipliers:
-    - [-1.841105926732772, 0.0]
-    - [0.18418313755077026, 0.0]
-    - [0.09656362299916386, 0.0]
-    - [-8.565321406138397e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.0059319794254518434
-  verification: {status: verified, energy_balance_error: 7.85712535616433e-07, intervals: 1200}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [0.7666280678028937, 0.0]
-  - [0.1522659995811819, 0.0]
-  - [0.09972676970109777, 0.0]
-  - [2.3814050230372424e-08, 0.0]
-  arclength: 0.264745124
-  newton_iterations: 7
-- parameter: 12.878687536753919
-  piece: 17
-  frequency_hz: 12.8786875368
-  initial_state: [-0.08668681784778126, -1.175230564387497, 85.30623075121257, 57.25679254285166]
-  metrics:
-    stroke_amplitude_deg: 66.16690356967027
-    mean_lift_N: 0.043857330309367976
-    mean_lift_gf: 4.472203077439082
-    mean_drag_N: 0.02613497174337937
-    lift_to_drag: 1.6781089621984426
-    lift_coefficient: 1.1458556942801064
-    aero_power_W: 0.21787258780096486
-    damping_power_W: 0.0035445881331189325
-    input_power_W: 0.22141516259857155
-    rotation_amplitude_deg: 69.93033900472786
-    alpha_midstroke_deg: 24.537773157880647
-    flip_phase_deg: -34.384891964109414
-    flip_duration: 0.15887500000000002
-    floquet_multipliers:
-    - [-3.120693546287893, 0.0]
-    - [0.1820534058129908, 0.0]
-    - [0.09597527902870853, 0.0]
-    - [-5.007388551118985e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.03592268077797353
-  verification: {status: verified, energy_balance_error: -9.093033596290093e-06, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [0.1924754529982367, 0.0]
-  - [0.023333889445200737, 0.07799300441052509]
-  - [0.023333889445200737, -0.07799300441052509]
-  - [2.1806489880601547e-07, 0.0]
-  arclength: 0.2888049104
-  newton_iterations: 9
-- parameter: 12.416739637873919
-  piece: 17
-  frequency_hz: 12.4167396379
-  initial_state: [0.06569020124350006, -1.0919420921457679, 86.90589086434751, -65.88370865431034]
-  metrics:
-    stroke_amplitude_deg: 69.27190195939379
-    mean_lift_N: 0.045448851722348284
-    mean_lift_gf: 4.634493096250838
-    mean_drag_N: 0.026413920706948677
-    lift_to_drag: 1.7206401210401192
-    lift_coefficient: 1.1654834557865799
-    aero_power_W: 0.2197265274731029
-    damping_power_W: 0.0033667739297199573
-    input_power_W: 0.2230978567344693
-    rotation_amplitude_deg: 69.85650896631786
-    alpha_midstroke_deg: 24.46683811146648
-    flip_phase_deg: -32.70282473755874
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [1.0817213372833345, 0.0]
-    - [0.19285278669989872, 0.0]
-    - [0.09227580714824224, 0.0]
-    - [5.3094102809338325e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.0012343121727511747
-  verification: {status: verified, energy_balance_error: 2.041853612189323e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.0676893933905396, 0.0]
-  - [0.19336370442481834, 0.0]
-  - [0.09259853009848242, 0.0]
-  - [1.0040509254589283e-08, 0.0]
-  arclength: 0.75075280928
-  newton_iterations: 10
-- parameter: 12.412822275816088
-  piece: 17
-  frequency_hz: 12.4128222758
-  initial_state: [0.06705320012846355, -1.0932363994221035, 86.92524854508359, -66.89802755927545]
-  metrics:
-    stroke_amplitude_deg: 69.2913058680972
-    mean_lift_N: 0.0454388030365004
-    mean_lift_gf: 4.6334684154630175
-    mean_drag_N: 0.026410593095685476
-    lift_to_drag: 1.7204764342805856
-    lift_coefficient: 1.1653084261982922
-    aero_power_W: 0.21969563325495473
-    damping_power_W: 0.003365929972891353
-    input_power_W: 0.22306607495601682
-    rotation_amplitude_deg: 69.85628004074576
-    alpha_midstroke_deg: 24.48172385283772
-    flip_phase_deg: -32.71662336953624
-    flip_duration: 0.158
-    floquet_multipliers:
-    - [1.0783430737869475, 0.0]
-    - [0.19323403933499023, 0.0]
-    - [0.09245208839059404, 0.0]
-    - [9.415507627862196e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.0225971930673622e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.0783430737869475, 0.0]
-  - [0.19323403933499023, 0.0]
-  - [0.09245208839059404, 0.0]
-  - [9.415507627862196e-09, 0.0]
-  arclength: 0.755083570832
-  newton_iterations: 2
-- parameter: 12.406418403315035
-  piece: 17
-  frequency_hz: 12.4064184033
-  initial_state: [0.06927318051601197, -1.0952296892231872, 86.95233162846799, -68.41344462947971]
-  metrics:
-    stroke_amplitude_deg: 69.32283333599501
-    mean_lift_N: 0.0454220272487068
-    mean_lift_gf: 4.631757761183157
-    mean_drag_N: 0.026405042007679503
-    lift_to_drag: 1.7202028020063933
-    lift_coefficient: 1.1650206628992892
-    aero_power_W: 0.2196436028068077
-    damping_power_W: 0.003364553914569953
-    input_power_W: 0.22301260613071833
-    rotation_amplitude_deg: 69.85454739537991
-    alpha_midstroke_deg: 24.41683152362942
-    flip_phase_deg: -32.73926366997401
-    flip_duration: 0.15762500000000002
-    floquet_multipliers:
-    - [1.091840953825984, 0.0]
-    - [0.19256125146067382, 0.0]
-    - [0.0919060402444289, 0.0]
-    - [2.8295532369726335e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9951380407925974e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.091840953825984, 0.0]
-  - [0.19256125146067382, 0.0]
-  - [0.0919060402444289, 0.0]
-  - [2.8295532369726335e-09, 0.0]
-  arclength: 0.7620127893152
-  newton_iterations: 2
-- parameter: 12.396144272194018
-  piece: 17
-  frequency_hz: 12.3961442722
-  initial_state: [0.07284026757657212, -1.0984956355707982, 86.99450790303788, -70.78297688423802]
-  metrics:
-    stroke_amplitude_deg: 69.37314965933521
-    mean_lift_N: 0.04539463807589264
-    mean_lift_gf: 4.628964842825291
-    mean_drag_N: 0.02639596672030276
-    lift_to_drag: 1.7197566036093248
-    lift_coefficient: 1.164557829311354
-    aero_power_W: 0.21955705149308932
-    damping_power_W: 0.0033623325763795097
-    input_power_W: 0.2229237388394232
-    rotation_amplitude_deg: 69.8534720557925
-    alpha_midstroke_deg: 24.383707484801274
-    flip_phase_deg: -32.775515698669416
-    flip_duration: 0.15725
-    floquet_multipliers:
-    - [1.1045447657430907, 0.0]
-    - [0.19248487855273896, 0.0]
-    - [0.09181090287818892, 0.0]
-    - [4.1860665734396755e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9534796863928948e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1045447657430907, 0.0]
-  - [0.19248487855273896, 0.0]
-  - [0.09181090287818892, 0.0]
-  - [4.1860665734396755e-09, 0.0]
-  arclength: 0.77309953888832
-  newton_iterations: 2
-- parameter: 12.379533550963371
-  piece: 17
-  frequency_hz: 12.379533551
-  initial_state: [0.07860988000770426, -1.1037581221896382, 87.05487383407176, -74.33892516845141]
-  metrics:
-    stroke_amplitude_deg: 69.45375481504226
-    mean_lift_N: 0.045348963799454516
-    mean_lift_gf: 4.6243073628052915
-    mean_drag_N: 0.026380859296590824
-    lift_to_drag: 1.7190101084127658
-    lift_coefficient: 1.1638041934726522
-    aero_power_W: 0.219408878568797
-    damping_power_W: 0.0033587122384376314
-    input_power_W: 0.22277181497921286
-    rotation_amplitude_deg: 69.85170175694333
-    alpha_midstroke_deg: 24.489394099080144
-    flip_phase_deg: -32.834167553449575
-    flip_duration: 0.1565
-    floquet_multipliers:
-    - [1.1253431729751457, 0.0]
-    - [0.1925236420594458, 0.0]
-    - [0.09168656981819867, 0.0]
-    - [8.035824233308151e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.896187800334501e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1253431729751457, 0.0]
-  - [0.1925236420594458, 0.0]
-  - [0.09168656981819867, 0.0]
-  - [8.035824233308151e-09, 0.0]
-  arclength: 0.7908383382053119
-  newton_iterations: 2
-- parameter: 12.352750530456735
-  piece: 17
-  frequency_hz: 12.3527505305
-  initial_state: [0.08792987107865342, -1.1124103552219906, 87.13866886927943, -79.5904897443876]
-  metrics:
-    stroke_amplitude_deg: 69.58137284527056
-    mean_lift_N: 0.04527210718685294
-    mean_lift_gf: 4.616470169410853
-    mean_drag_N: 0.02635477808180484
-    lift_to_drag: 1.7177950444632466
-    lift_coefficient: 1.1625990200494825
-    aero_power_W: 0.2191470028624932
-    damping_power_W: 0.0033527765971831706
-    input_power_W: 0.22250384818701438
-    rotation_amplitude_deg: 69.85256533171125
-    alpha_midstroke_deg: 24.449852536126237
-    flip_phase_deg: -32.92783867669703
-    flip_duration: 0.15575
-    floquet_multipliers:
-    - [1.157951465510152, 0.0]
-    - [0.19214104515687225, 0.0]
-    - [0.09122844512403634, 0.0]
-    - [9.422570028987834e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8286098740164588e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.157951465510152, 0.0]
-  - [0.19214104515687225, 0.0]
-  - [0.09122844512403634, 0.0]
-  - [9.422570028987834e-09, 0.0]
-  arclength: 0.8192204171124992
-  newton_iterations: 2
-- parameter: 12.309636291847784
-  piece: 17
-  frequency_hz: 12.3096362918
-  initial_state: [0.1030108584666312, -1.1270838625712538, 87.25017420533926, -87.15722512402083]
-  metrics:
-    stroke_amplitude_deg: 69.78176098114389
-    mean_lift_N: 0.04514065801256032
-    mean_lift_gf: 4.603066083989979
-    mean_drag_N: 0.02630838796784491
-    lift_to_drag: 1.715827593379454
-    lift_coefficient: 1.1606630651055792
-    aero_power_W: 0.21867000592705418
-    damping_power_W: 0.0033429243369698085
-    input_power_W: 0.2220169483272541
-    rotation_amplitude_deg: 69.8514592957275
-    alpha_midstroke_deg: 24.423618959979148
-    flip_phase_deg: -33.076779875345814
-    flip_duration: 0.15425
-    floquet_multipliers:
-    - [1.1840836563211348, 0.0]
-    - [0.19106798431162095, 0.0]
-    - [0.0905045560980979, 0.0]
-    - [7.2537299274718e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.8098002248860764e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.1840836563211348, 0.0]
-  - [0.19106798431162095, 0.0]
-  - [0.0905045560980979, 0.0]
-  - [7.2537299274718e-09, 0.0]
-  arclength: 0.8646317433639987
-  newton_iterations: 2
-- parameter: 12.292277451752431
-  piece: 17
-  frequency_hz: 12.2922774518
-  initial_state: [0.10909507730191827, -1.1329807005982342, 87.28144396460348, -89.77048420325038]
-  metrics:
-    stroke_amplitude_deg: 69.86065548397735
-    mean_lift_N: 0.04508499257693197
-    mean_lift_gf: 4.597389789268708
-    mean_drag_N: 0.026288349157039995
-    lift_to_drag: 1.715018022151393
-    lift_coefficient: 1.1598839870927162
-    aero_power_W: 0.21845853537843524
-    damping_power_W: 0.0033388638719412094
-    input_power_W: 0.2218016321559648
-    rotation_amplitude_deg: 69.85127360886088
-    alpha_midstroke_deg: 24.41028180998541
-    flip_phase_deg: -33.136279552727984
-    flip_duration: 0.153625
-    floquet_multipliers:
-    - [1.1982696658980077, 0.0]
-    - [0.19034466054582577, 0.0]
-    - [0.09004198158897901, 0.0]
-    - [4.342355621466789e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.000541268624384208
-  verification: {status: verified, energy_balance_error: 1.9084194950253954e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.249174701996144, 0.0]
-  - [0.1902959451293233, 0.0]
-  - [0.09033045106286883, 0.0]
-  - [7.961382324286632e-09, 0.0]
-  arclength: 0.8827962738645986
-  newton_iterations: 3
-- parameter: 12.272860146874578
-  piece: 17
-  frequency_hz: 12.2728601469
-  initial_state: [0.11534308954207387, -1.1310141856421265, 87.13284389353055, -88.85159898257592]
-  metrics:
-    stroke_amplitude_deg: 69.94778490435066
-    mean_lift_N: 0.04501948708858302
-    mean_lift_gf: 4.590710088417861
-    mean_drag_N: 0.026265374278766625
-    lift_to_drag: 1.7140241981998916
-    lift_coefficient: 1.1589737817722165
-    aero_power_W: 0.2182126960848462
-    damping_power_W: 0.0033348504569276913
-    input_power_W: 0.2215483644830867
-    rotation_amplitude_deg: 69.87047083654558
-    alpha_midstroke_deg: 24.41517676363873
-    flip_phase_deg: -33.19594598838324
-    flip_duration: 0.153125
-    floquet_multipliers:
-    - [0.6278277371820842, 0.0]
-    - [0.1914570416141566, 0.0]
-    - [0.0955628533643579, 0.0]
-    - [7.584629027863892e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.0013287011488696157
-  verification: {status: verified, energy_balance_error: 3.691931171449077e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.6836839431218882, 0.0]
-  - [0.19156240320724233, 0.0]
-  - [0.09454453365173233, 0.0]
-  - [9.944956775893472e-09, 0.0]
-  arclength: 0.9064101635153783
-  newton_iterations: 10
-- parameter: 12.262870490408769
-  piece: 17
-  frequency_hz: 12.2628704904
-  initial_state: [0.11906247915758716, -1.1377165499674218, 87.19617841751199, -90.84767847021531]
-  metrics:
-    stroke_amplitude_deg: 69.99158950390226
-    mean_lift_N: 0.04498255376754768
-    mean_lift_gf: 4.586943937791975
-    mean_drag_N: 0.026251201482306454
-    lift_to_drag: 1.7135426657658441
-    lift_coefficient: 1.1584590395718926
-    aero_power_W: 0.21807464202592758
-    damping_power_W: 0.0033324062758078167
-    input_power_W: 0.2214124352829786
-    rotation_amplitude_deg: 69.8646570175025
-    alpha_midstroke_deg: 24.514414558798954
-    flip_phase_deg: -33.24117093264666
-    flip_duration: 0.15275
-    floquet_multipliers:
-    - [-0.7571261533047235, 0.0]
-    - [0.1768947388970858, 0.0]
-    - [0.09027579924270765, 0.0]
-    - [-1.4145818924240753e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.433007539221247e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.7571261533047235, 0.0]
-  - [0.1768947388970858, 0.0]
-  - [0.09027579924270765, 0.0]
-  - [-1.4145818924240753e-08, 0.0]
-  arclength: 0.9205784973058462
-  newton_iterations: 8
-- parameter: 12.256888711417915
-  piece: 17
-  frequency_hz: 12.2568887114
-  initial_state: [0.12105227617098306, -1.1379541260756987, 87.16753831180615, -90.85405966596622]
-  metrics:
-    stroke_amplitude_deg: 70.01901648620607
-    mean_lift_N: 0.044971823663470134
-    mean_lift_gf: 4.585849771682494
-    mean_drag_N: 0.02624494683361781
-    lift_to_drag: 1.7135421896097958
-    lift_coefficient: 1.1584053967305832
-    aero_power_W: 0.21799516232215432
-    damping_power_W: 0.003330720373035988
-    input_power_W: 0.2213295413492628
-    rotation_amplitude_deg: 69.86904903966202
-    alpha_midstroke_deg: 24.49498145953807
-    flip_phase_deg: -33.241789833687825
-    flip_duration: 0.152625
-    floquet_multipliers:
-    - [-0.5573969953083162, 0.0]
-    - [0.18373413443167294, 0.0]
-    - [0.09232823354194937, 0.0]
-    - [-1.3697829088579567e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.6530346786012835e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.5573969953083162, 0.0]
-  - [0.18373413443167294, 0.0]
-  - [0.09232823354194937, 0.0]
-  - [-1.3697829088579567e-08, 0.0]
-  arclength: 0.9290794975801269
-  newton_iterations: 3
-- parameter: 12.25365842844318
-  piece: 17
-  frequency_hz: 12.2536584284
-  initial_state: [0.12218310978292238, -1.1386935388358663, 87.16527828339171, -90.91212532722493]
-  metrics:
-    stroke_amplitude_deg: 70.03550711690967
-    mean_lift_N: 0.04498205182743703
-    mean_lift_gf: 4.586892754145098
-    mean_drag_N: 0.026243437960370382
-    lift_to_drag: 1.7140304519310086
-    lift_coefficient: 1.1587339645728183
-    aero_power_W: 0.21795649040087992
-    damping_power_W: 0.003329190707890443
-    input_power_W: 0.22128436052870337
-    rotation_amplitude_deg: 69.8696494953284
-    alpha_midstroke_deg: 24.432329814757697
-    flip_phase_deg: -33.213469280753166
-    flip_duration: 0.152625
-    floquet_multipliers:
-    - [0.2730464500132115, 0.0]
-    - [0.10781822084580171, 0.0]
-    - [-0.033640315269542274, 0.0]
-    - [-9.556015572626784e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -5.967796656894191e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.2730464500132115, 0.0]
-  - [0.10781822084580171, 0.0]
-  - [-0.033640315269542274, 0.0]
-  - [-9.556015572626784e-08, 0.0]
-  arclength: 0.9346051477584093
-  newton_iterations: 3
-- parameter: 12.252324330333503
-  piece: 17
-  frequency_hz: 12.2523243303
-  initial_state: [0.12270892594345108, -1.139799662877192, 87.17609341706044, -90.84832222448782]
-  metrics:
-    stroke_amplitude_deg: 70.04344666747149
-    mean_lift_N: 0.045000935795584056
-    mean_lift_gf: 4.588818382993587
-    mean_drag_N: 0.026244440148850145
-    lift_to_drag: 1.714684540434203
-    lift_coefficient: 1.1592100301587163
-    aero_power_W: 0.21794341730090208
-    damping_power_W: 0.00332797382900649
-    input_power_W: 0.22126431020140772
-    rotation_amplitude_deg: 69.86988655076924
-    alpha_midstroke_deg: 24.51009966854048
-    flip_phase_deg: -33.17593196419986
-    flip_duration: 0.15275
-    floquet_multipliers:
-    - [0.22301317268849968, 0.0]
-    - [-0.15210323985922783, 0.0]
-    - [0.07697421353977686, 0.0]
-    - [-2.399936816985539e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -3.200212675243546e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.22301317268849968, 0.0]
-  - [-0.15210323985922783, 0.0]
-  - [0.07697421353977686, 0.0]
-  - [-2.399936816985539e-08, 0.0]
-  arclength: 0.9381968203742929
-  newton_iterations: 3
-- parameter: 12.248266305727002
-  piece: 17
-  frequency_hz: 12.2482663057
-  initial_state: [0.12413481585098443, -1.1412675674377808, 87.14970968220356, -89.94160812078971]
-  metrics:
-    stroke_amplitude_deg: 70.06003101589461
-    mean_lift_N: 0.04497610638811689
-    mean_lift_gf: 4.586286488058296
-    mean_drag_N: 0.026237846227348503
-    lift_to_drag: 1.714169143244575
-    lift_coefficient: 1.1587894577765474
-    aero_power_W: 0.21788237732309418
-    damping_power_W: 0.003327335153758635
-    input_power_W: 0.22120624261017507
-    rotation_amplitude_deg: 69.86698789881643
-    alpha_midstroke_deg: 24.550495123576773
-    flip_phase_deg: -33.209136835512645
-    flip_duration: 0.152625
-    floquet_multipliers:
-    - [-0.8514953860185982, 0.0]
-    - [0.174345089038789, 0.0]
-    - [0.0659846120627869, 0.0]
-    - [-6.462692216554946e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -1.56861155308977e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.8514953860185982, 0.0]
-  - [0.174345089038789, 0.0]
-  - [0.0659846120627869, 0.0]
-  - [-6.462692216554946e-09, 0.0]
-  arclength: 0.9428659947749416
-  newton_iterations: 3
-- parameter: 12.245245529986374
-  piece: 17
-  frequency_hz: 12.24524553
-  initial_state: [0.1252011430542292, -1.1426120072154768, 87.11720142813225, -88.68215009469546]
-  metrics:
-    stroke_amplitude_deg: 70.07063064158265
-    mean_lift_N: 0.044941171459204565
-    mean_lift_gf: 4.582724116717183
-    mean_drag_N: 0.026230946477519883
-    lift_to_drag: 1.713288214655902
-    lift_coefficient: 1.1581102684239335
-    aero_power_W: 0.21783196022593587
-    damping_power_W: 0.003327423563492559
-    input_power_W: 0.22116264037107627
-    rotation_amplitude_deg: 69.86740333230546
-    alpha_midstroke_deg: 24.425270581740556
-    flip_phase_deg: -33.26380170778094
-    flip_duration: 0.152375
-    floquet_multipliers:
-    - [1.003998091760649, 0.0]
-    - [0.1887116837743065, 0.0]
-    - [0.09395858914012196, 0.0]
-    - [4.7582308073194916e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.0053225943734801105
-  verification: {status: verified, energy_balance_error: 1.4724827133458115e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [0.7858500514431348, 0.0]
-  - [0.19575526782753397, 0.0]
-  - [0.10171541378752309, 0.0]
-  - [7.847915925992655e-09, 0.0]
-  arclength: 0.9489359214957849
-  newton_iterations: 3
-- parameter: 12.249285193325369
-  piece: 17
-  frequency_hz: 12.2492851933
-  initial_state: [0.12392827784760264, -1.1437030259120444, 87.12911944404041, -87.61802567719297]
-  metrics:
-    stroke_amplitude_deg: 70.05094829124347
-    mean_lift_N: 0.04493802097932404
-    mean_lift_gf: 4.5824028571759
-    mean_drag_N: 0.02623403729579232
-    lift_to_drag: 1.7129662686929112
-    lift_coefficient: 1.157915810280702
-    aero_power_W: 0.21788386377765306
-    damping_power_W: 0.0033288784371602797
-    input_power_W: 0.2212196281877817
-    rotation_amplitude_deg: 69.86208406954123
-    alpha_midstroke_deg: 24.496720679304865
-    flip_phase_deg: -33.2834568234542
-    flip_duration: 0.15225
-    floquet_multipliers:
-    - [1.777280848850244, 0.0]
-    - [0.18623078537032126, 0.0]
-    - [0.09028540356299772, 0.0]
-    - [2.8538194410763675e-09, 0.0]
-    stable: false
-    periodicity_residual: 0.009280320418580523
-  verification: {status: verified, energy_balance_error: 3.1127314627432006e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.6844165049427828, 0.0]
-  - [0.18663465863797205, 0.0]
-  - [0.0910207210314184, 0.0]
-  - [4.660723574753724e-09, 0.0]
-  arclength: 0.9568268262328812
-  newton_iterations: 3
-- parameter: 12.257004139718083
-  piece: 17
-  frequency_hz: 12.2570041397
-  initial_state: [0.12135778759950648, -1.1436402391613225, 87.17351683264795, -87.72227988201548]
-  metrics:
-    stroke_amplitude_deg: 70.01613966061583
-    mean_lift_N: 0.044962835881858225
-    mean_lift_gf: 4.584933273019658
-    mean_drag_N: 0.02624355008166114
-    lift_to_drag: 1.7132909130795542
-    lift_coefficient: 1.158247245845505
-    aero_power_W: 0.2179885242564616
-    damping_power_W: 0.003330706735102646
-    input_power_W: 0.22132579936700222
-    rotation_amplitude_deg: 69.85621112187978
-    alpha_midstroke_deg: 24.499832446332213
-    flip_phase_deg: -33.26136520014848
-    flip_duration: 0.152375
-    floquet_multipliers:
-    - [1.939066497961951, 0.0]
-    - [0.18558005107380468, 0.0]
-    - [0.08986700328290562, 0.0]
-    - [1.862770049753847e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.9677405240476345e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [1.939066497961951, 0.0]
-  - [0.18558005107380468, 0.0]
-  - [0.08986700328290562, 0.0]
-  - [1.862770049753847e-09, 0.0]
-  arclength: 0.9670850023911063
-  newton_iterations: 4
-- parameter: 12.267618398588747
-  piece: 17
-  frequency_hz: 12.2676183986
-  initial_state: [0.1178151186135294, -1.143164903811381, 87.23832130774979, -88.2506788003345]
-  metrics:
-    stroke_amplitude_deg: 69.96892260530363
-    mean_lift_N: 0.045000979781026386
-    mean_lift_gf: 4.588822868260454
-    mean_drag_N: 0.026257267099751465
-    lift_to_drag: 1.7138485741896703
-    lift_coefficient: 1.158787097968425
-    aero_power_W: 0.21813190364152502
-    damping_power_W: 0.0033331048501901443
-    input_power_W: 0.22147002992191614
-    rotation_amplitude_deg: 69.85456085639113
-    alpha_midstroke_deg: 24.38989107726646
-    flip_phase_deg: -33.22174518404725
-    flip_duration: 0.152875
-    floquet_multipliers:
-    - [2.148527811381824, 0.0]
-    - [0.18595024692410786, 0.0]
-    - [0.08979503062557524, 0.0]
-    - [2.8504081211733083e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.2673181571113116e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.148527811381824, 0.0]
-  - [0.18595024692410786, 0.0]
-  - [0.08979503062557524, 0.0]
-  - [2.8504081211733083e-09, 0.0]
-  arclength: 0.980420631396799
-  newton_iterations: 3
-- parameter: 12.281357269391044
-  piece: 17
-  frequency_hz: 12.2813572694
-  initial_state: [0.11321150546034837, -1.1425847257699382, 87.31929970355537, -88.8866651431596]
-  metrics:
-    stroke_amplitude_deg: 69.90714310867571
-    mean_lift_N: 0.04505017549067635
-    mean_lift_gf: 4.593839434534357
-    mean_drag_N: 0.02627452397610242
-    lift_to_drag: 1.7145953065277617
-    lift_coefficient: 1.1595065843535848
-    aero_power_W: 0.21831084933357342
-    damping_power_W: 0.003336267004310387
-    input_power_W: 0.22164991426569527
-    rotation_amplitude_deg: 69.86038351539024
-    alpha_midstroke_deg: 24.504420815408725
-    flip_phase_deg: -33.16634464487509
-    flip_duration: 0.153375
-    floquet_multipliers:
-    - [2.1786542551179893, 0.0]
-    - [0.18623964928188771, 0.0]
-    - [0.09049379023968733, 0.0]
-    - [3.62772477949355e-09, 0.0]
-    stable: false
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.2623184722343815e-05, intervals: 600}
-  startup: null
-  stable: false
-  collocation_multipliers:
-  - [2.1786542551179893, 0.0]
-  - [0.18623964928188771, 0.0]
-  - [0.09049379023968733, 0.0]
-  - [3.62772477949355e-09, 0.0]
-  arclength: 0.9977569491041995
-  newton_iterations: 3
-- parameter: 12.298038667997238
-  piece: 17
-  frequency_hz: 12.298038668
-  initial_state: [0.10766033091338229, -1.1426572609412502, 87.41069801859977, -88.90273068005696]
-  metrics:
-    stroke_amplitude_deg: 69.8341807368621
-    mean_lift_N: 0.04510572872419472
-    mean_lift_gf: 4.59950428782456
-    mean_drag_N: 0.026295652710740792
-    lift_to_drag: 1.7153302570721403
-    lift_coefficient: 1.1602096708793228
-    aero_power_W: 0.21852757432354494
-    damping_power_W: 0.003340575058505772
-    input_power_W: 0.22187115685996436
-    rotation_amplitude_deg: 69.87362756119775
-    alpha_midstroke_deg: 24.531619439228955
-    flip_phase_deg: -33.10179738255644
-    flip_duration: 0.154125
-    floquet_multipliers:
-    - [0.9539518976826493, 0.0]
-    - [0.18760860423731493, 0.0]
-    - [0.097222075356113, 0.0]
-    - [5.138933180306751e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.009851736994995327
-  verification: {status: verified, energy_balance_error: 1.355506482326002e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [1.3782575439977367, 0.0]
-  - [0.1873522063862012, 0.0]
-  - [0.09418017599976729, 0.0]
-  - [6.016201045404541e-09, 0.0]
-  arclength: 1.0202941621238202
-  newton_iterations: 4
-- parameter: 12.317542651443267
-  piece: 17
-  frequency_hz: 12.3175426514
-  initial_state: [0.10093156964483174, -1.13833216200748, 87.50296955279363, -91.17170876746417]
-  metrics:
-    stroke_amplitude_deg: 69.7487174747936
-    mean_lift_N: 0.04516463578399699
-    mean_lift_gf: 4.605511136218483
-    mean_drag_N: 0.026318394491315074
-    lift_to_drag: 1.7160862832609745
-    lift_coefficient: 1.1608884261694745
-    aero_power_W: 0.21877355360204914
-    damping_power_W: 0.0033458480450088875
-    input_power_W: 0.2221232420109808
-    rotation_amplitude_deg: 69.88001881233404
-    alpha_midstroke_deg: 24.554535680060102
-    flip_phase_deg: -33.03838832856769
-    flip_duration: 0.15475
-    floquet_multipliers:
-    - [0.5280904473129677, 0.0]
-    - [0.19334403176364337, 0.0]
-    - [0.09709302396939264, 0.0]
-    - [9.199296119344833e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.0014256420331794984
-  verification: {status: verified, energy_balance_error: 1.728933851315997e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.25702664868628144, 0.0]
-  - [0.1793544479903689, 0.0]
-  - [0.1060120900480172, 0.0]
-  - [-2.9473971543016048e-08, 0.0]
-  arclength: 1.0349433505865737
-  newton_iterations: 7
-- parameter: 12.324936189362246
-  piece: 17
-  frequency_hz: 12.3249361894
-  initial_state: [0.09835226095450497, -1.1362853620339362, 87.51145725083451, -90.90193929067289]
-  metrics:
-    stroke_amplitude_deg: 69.71952142986103
-    mean_lift_N: 0.04518694713077012
-    mean_lift_gf: 4.607786260422277
-    mean_drag_N: 0.026326260332278157
-    lift_to_drag: 1.7164210396934811
-    lift_coefficient: 1.1610406317001905
-    aero_power_W: 0.21887185558435962
-    damping_power_W: 0.0033480923371297846
-    input_power_W: 0.22222944983216744
-    rotation_amplitude_deg: 69.88443236781295
-    alpha_midstroke_deg: 24.519889284367576
-    flip_phase_deg: -33.01685414014497
-    flip_duration: 0.155
-    floquet_multipliers:
-    - [-0.21645037016862562, 0.0]
-    - [0.18806253777295467, 0.0]
-    - [0.05823852490558405, 0.0]
-    - [-2.4658231071843388e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 4.275720740528677e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [-0.21645037016862562, 0.0]
-  - [0.18806253777295467, 0.0]
-  - [0.05823852490558405, 0.0]
-  - [-2.4658231071843388e-08, 0.0]
-  arclength: 1.0437328636642258
-  newton_iterations: 6
-- parameter: 12.331914676099984
-  piece: 17
-  frequency_hz: 12.3319146761
-  initial_state: [0.0960295632321454, -1.135159514033574, 87.52869159950073, -90.69966964705779]
-  metrics:
-    stroke_amplitude_deg: 69.68524765339359
-    mean_lift_N: 0.04521650616944338
-    mean_lift_gf: 4.610800443519793
-    mean_drag_N: 0.026336831388070428
-    lift_to_drag: 1.7168544500734708
-    lift_coefficient: 1.1616274201305727
-    aero_power_W: 0.21894410972777217
-    damping_power_W: 0.003348974238307066
-    input_power_W: 0.22229731679971584
-    rotation_amplitude_deg: 69.884530267594
-    alpha_midstroke_deg: 24.448521515511793
-    flip_phase_deg: -32.974275285449814
-    flip_duration: 0.1555
-    floquet_multipliers:
-    - [0.18826352956825104, 0.0]
-    - [0.07835118252721573, 0.08860195485901068]
-    - [0.07835118252721573, -0.08860195485901068]
-    - [4.480714186310392e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9041316816332574e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18826352956825104, 0.0]
-  - [0.07835118252721573, 0.08860195485901068]
-  - [0.07835118252721573, -0.08860195485901068]
-  - [4.480714186310392e-08, 0.0]
-  arclength: 1.0525223767418779
-  newton_iterations: 10
-- parameter: 12.336469984474485
-  piece: 17
-  frequency_hz: 12.3364699845
-  initial_state: [0.094447754092664, -1.1337619180759875, 87.52488586897778, -90.28302908888907]
-  metrics:
-    stroke_amplitude_deg: 69.66224762871431
-    mean_lift_N: 0.045228702111437875
-    mean_lift_gf: 4.612044083498225
-    mean_drag_N: 0.026341815088274958
-    lift_to_drag: 1.7169926202833945
-    lift_coefficient: 1.161849614618933
-    aero_power_W: 0.21898922216999453
-    damping_power_W: 0.0033499487465610336
-    input_power_W: 0.22234149587969848
-    rotation_amplitude_deg: 69.88440894458647
-    alpha_midstroke_deg: 24.450964238681774
-    flip_phase_deg: -32.95917370636455
-    flip_duration: 0.15575
-    floquet_multipliers:
-    - [0.21873862128269267, 0.0]
-    - [0.2122102062498999, 0.0]
-    - [0.12860013042379537, 0.0]
-    - [2.167254620682759e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.0456721691642929e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.21873862128269267, 0.0]
-  - [0.2122102062498999, 0.0]
-  - [0.12860013042379537, 0.0]
-  - [2.167254620682759e-08, 0.0]
-  arclength: 1.057796084588469
-  newton_iterations: 3
-- parameter: 12.342545613773778
-  piece: 17
-  frequency_hz: 12.3425456138
-  initial_state: [0.0923364480731273, -1.132024481662413, 87.51893173721393, -89.57255466811499]
-  metrics:
-    stroke_amplitude_deg: 69.63437767993119
-    mean_lift_N: 0.04524507043947513
-    mean_lift_gf: 4.613713188446119
-    mean_drag_N: 0.026348223024332283
-    lift_to_drag: 1.7171962753500234
-    lift_coefficient: 1.1620557412377295
-    aero_power_W: 0.2190562314476054
-    damping_power_W: 0.003351511368704679
-    input_power_W: 0.2224109957602341
-    rotation_amplitude_deg: 69.88759492139994
-    alpha_midstroke_deg: 24.526777983394904
-    flip_phase_deg: -32.94068274102319
-    flip_duration: 0.155875
-    floquet_multipliers:
-    - [0.18265646485352593, 0.0]
-    - [0.10894063695541825, 0.050860924133466]
-    - [0.10894063695541825, -0.050860924133466]
-    - [4.9947249939716113e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.462582330029502e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18265646485352593, 0.0]
-  - [0.10894063695541825, 0.050860924133466]
-  - [0.10894063695541825, -0.050860924133466]
-  - [4.9947249939716113e-08, 0.0]
-  arclength: 1.0646519047890377
-  newton_iterations: 3
-- parameter: 12.350429671852611
-  piece: 17
-  frequency_hz: 12.3504296719
-  initial_state: [0.0895978905376466, -1.1297164423319814, 87.50766260368684, -88.55654027920357]
-  metrics:
-    stroke_amplitude_deg: 69.59690926524173
-    mean_lift_N: 0.04526574309215036
-    mean_lift_gf: 4.615821212355938
-    mean_drag_N: 0.026356425260917447
-    lift_to_drag: 1.7174462258837713
-    lift_coefficient: 1.162353384719928
-    aero_power_W: 0.21913790099755368
-    damping_power_W: 0.0033534386451542467
-    input_power_W: 0.2224947072541947
-    rotation_amplitude_deg: 69.88747920244973
-    alpha_midstroke_deg: 24.496680759436313
-    flip_phase_deg: -32.91638846992037
-    flip_duration: 0.156125
-    floquet_multipliers:
-    - [0.21404989050464673, 0.0]
-    - [0.20307759707446701, 0.0]
-    - [0.14087196140825844, 0.0]
-    - [2.2033359980866202e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.5135692567003937e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.21404989050464673, 0.0]
-  - [0.20307759707446701, 0.0]
-  - [0.14087196140825844, 0.0]
-  - [2.2033359980866202e-08, 0.0]
-  arclength: 1.073564471049777
-  newton_iterations: 5
-- parameter: 12.360683400820884
-  piece: 17
-  frequency_hz: 12.3606834008
-  initial_state: [0.08603580564407265, -1.1265796935558077, 87.48742626853058, -87.10580106799678]
-  metrics:
-    stroke_amplitude_deg: 69.54651675412319
-    mean_lift_N: 0.0452917934137737
-    mean_lift_gf: 4.618477605887199
-    mean_drag_N: 0.02636681284739868
-    lift_to_drag: 1.717757609761399
-    lift_coefficient: 1.1627767969941043
-    aero_power_W: 0.21923713534003603
-    damping_power_W: 0.0033558143347696594
-    input_power_W: 0.22259483808237437
-    rotation_amplitude_deg: 69.88941793127258
-    alpha_midstroke_deg: 24.544991989714575
-    flip_phase_deg: -32.884434652618694
-    flip_duration: 0.15662500000000001
-    floquet_multipliers:
-    - [0.20224448377010118, 0.035907928474692305]
-    - [0.20224448377010118, -0.035907928474692305]
-    - [0.1053869725018119, 0.0]
-    - [3.223322093694637e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.48360898642854e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.20224448377010118, 0.035907928474692305]
-  - [0.20224448377010118, -0.035907928474692305]
-  - [0.1053869725018119, 0.0]
-  - [3.223322093694637e-08, 0.0]
-  arclength: 1.085150807188738
-  newton_iterations: 5
-- parameter: 12.36739846525741
-  piece: 17
-  frequency_hz: 12.3673984653
-  initial_state: [0.08371128210804588, -1.124708188328473, 87.4775028705042, -86.21117034256179]
-  metrics:
-    stroke_amplitude_deg: 69.5149819608489
-    mean_lift_N: 0.04530822151732862
-    mean_lift_gf: 4.620152806241542
-    mean_drag_N: 0.026373429017314896
-    lift_to_drag: 1.7179495881093998
-    lift_coefficient: 1.16299018736798
-    aero_power_W: 0.21930459605339486
-    damping_power_W: 0.0033575340401732793
-    input_power_W: 0.22266505017445629
-    rotation_amplitude_deg: 69.89059681948406
-    alpha_midstroke_deg: 24.476513300254393
-    flip_phase_deg: -32.86504568599635
-    flip_duration: 0.15687500000000001
-    floquet_multipliers:
-    - [0.34506937168675866, 0.0]
-    - [0.1940613033645754, 0.0]
-    - [0.10801940747388598, 0.0]
-    - [-5.980514573807089e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.3114230930522858e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.34506937168675866, 0.0]
-  - [0.1940613033645754, 0.0]
-  - [0.10801940747388598, 0.0]
-  - [-5.980514573807089e-09, 0.0]
-  arclength: 1.0926819256790625
-  newton_iterations: 5
-- parameter: 12.375799117227283
-  piece: 17
-  frequency_hz: 12.3757991172
-  initial_state: [0.08077171685392054, -1.1214490483427149, 87.44240168450618, -84.59019364034965]
-  metrics:
-    stroke_amplitude_deg: 69.47122182587677
-    mean_lift_N: 0.04533049999879164
-    mean_lift_gf: 4.622424579116379
-    mean_drag_N: 0.026381421982394387
-    lift_to_drag: 1.718273564974735
-    lift_coefficient: 1.1634472668298146
-    aero_power_W: 0.21937516192265052
-    damping_power_W: 0.0033591278947638576
-    input_power_W: 0.22273363241445823
-    rotation_amplitude_deg: 69.8875509414816
-    alpha_midstroke_deg: 24.54320835889313
-    flip_phase_deg: -32.83633576127457
-    flip_duration: 0.15712500000000001
-    floquet_multipliers:
-    - [0.4363111484178797, 0.0]
-    - [0.19827444078140447, 0.0]
-    - [0.09590647327397112, 0.0]
-    - [1.7911857802838787e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: -2.951520832409944e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.4363111484178797, 0.0]
-  - [0.19827444078140447, 0.0]
-  - [0.09590647327397112, 0.0]
-  - [1.7911857802838787e-08, 0.0]
-  arclength: 1.1024723797164846
-  newton_iterations: 3
-- parameter: 12.38649588486099
-  piece: 17
-  frequency_hz: 12.3864958849
-  initial_state: [0.07709853038030476, -1.1193658951542407, 87.44317032586794, -83.53114566998315]
-  metrics:
-    stroke_amplitude_deg: 69.42418364568229
-    mean_lift_N: 0.04535242612434979
-    mean_lift_gf: 4.624660421688323
-    mean_drag_N: 0.02639123820130904
-    lift_to_drag: 1.7184652640549563
-    lift_coefficient: 1.1635756040393905
-    aero_power_W: 0.21948629040252388
-    damping_power_W: 0.00336245720666096
-    input_power_W: 0.22285501849976727
-    rotation_amplitude_deg: 69.89235791660862
-    alpha_midstroke_deg: 24.398761165549825
-    flip_phase_deg: -32.81161179223399
-    flip_duration: 0.15737500000000001
-    floquet_multipliers:
-    - [0.18521103900304253, 0.0]
-    - [0.09076180791742282, 0.022884243732289453]
-    - [0.09076180791742282, -0.022884243732289453]
-    - [7.968114792833473e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.813887981814358e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.18521103900304253, 0.0]
-  - [0.09076180791742282, 0.022884243732289453]
-  - [0.09076180791742282, -0.022884243732289453]
-  - [7.968114792833473e-08, 0.0]
-  arclength: 1.1151999699651332
-  newton_iterations: 6
-- parameter: 12.398140099916503
-  piece: 17
-  frequency_hz: 12.3981400999
-  initial_state: [0.0730704477931545, -1.1160403315393916, 87.41626141920642, -81.75858252950724]
-  metrics:
-    stroke_amplitude_deg: 69.36697772017627
-    mean_lift_N: 0.04537761904767241
-    mean_lift_gf: 4.627229384924761
-    mean_drag_N: 0.026401709414531297
-    lift_to_drag: 1.7187379171250525
-    lift_coefficient: 1.1639535544237787
-    aero_power_W: 0.21958671316751083
-    damping_power_W: 0.003365337059738207
-    input_power_W: 0.22295939909263038
-    rotation_amplitude_deg: 69.89687565430312
-    alpha_midstroke_deg: 24.519858389192517
-    flip_phase_deg: -32.779465163388686
-    flip_duration: 0.15787500000000002
-    floquet_multipliers:
-    - [0.35901022925601456, 0.0]
-    - [0.19066927186686333, 0.0]
-    - [0.11558119709145184, 0.0]
-    - [1.2012280533858334e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.2960554303838055e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.35901022925601456, 0.0]
-  - [0.19066927186686333, 0.0]
-  - [0.11558119709145184, 0.0]
-  - [1.2012280533858334e-08, 0.0]
-  arclength: 1.1279275602137817
-  newton_iterations: 5
-- parameter: 12.41139032539764
-  piece: 17
-  frequency_hz: 12.4113903254
-  initial_state: [0.06832437671707729, -1.1089237180472833, 87.30138252312155, -77.66583449063651]
-  metrics:
-    stroke_amplitude_deg: 69.29479744757882
-    mean_lift_N: 0.045408443037585
-    mean_lift_gf: 4.630372557151015
-    mean_drag_N: 0.026410754305841055
-    lift_to_drag: 1.719316400877743
-    lift_coefficient: 1.1646811727331765
-    aero_power_W: 0.21967818282033713
-    damping_power_W: 0.0033675397249130897
-    input_power_W: 0.2230459214207067
-    rotation_amplitude_deg: 69.88794860986633
-    alpha_midstroke_deg: 24.521856848912893
-    flip_phase_deg: -32.74092805936922
-    flip_duration: 0.15837500000000002
-    floquet_multipliers:
-    - [0.7848635915488196, 0.0]
-    - [0.1941742492525706, 0.0]
-    - [0.09408910423800328, 0.0]
-    - [1.152050504473333e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 8.916345800547503e-07, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.7848635915488196, 0.0]
-  - [0.1941742492525706, 0.0]
-  - [0.09408910423800328, 0.0]
-  - [1.152050504473333e-08, 0.0]
-  arclength: 1.144473427537025
-  newton_iterations: 8
-- parameter: 12.420674876154663
-  piece: 17
-  frequency_hz: 12.4206748762
-  initial_state: [0.06509763547728512, -1.1057340648931884, 87.26109869646307, -75.69364601126432]
-  metrics:
-    stroke_amplitude_deg: 69.24839665715056
-    mean_lift_N: 0.0454314155075076
-    mean_lift_gf: 4.632715097154238
-    mean_drag_N: 0.026418199129041586
-    lift_to_drag: 1.719701456015022
-    lift_coefficient: 1.165088745293788
-    aero_power_W: 0.21974967452802327
-    damping_power_W: 0.0033695158992347466
-    input_power_W: 0.2231196166632778
-    rotation_amplitude_deg: 69.88807094814406
-    alpha_midstroke_deg: 24.449893094428546
-    flip_phase_deg: -32.7104733710665
-    flip_duration: 0.15862500000000002
-    floquet_multipliers:
-    - [0.8151309065887575, 0.0]
-    - [0.1940581315974713, 0.0]
-    - [0.09383115529904958, 0.0]
-    - [8.321483572770232e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 1.9103475801205594e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8151309065887575, 0.0]
-  - [0.1940581315974713, 0.0]
-  - [0.09383115529904958, 0.0]
-  - [8.321483572770232e-09, 0.0]
-  arclength: 1.154400947930971
-  newton_iterations: 2
-- parameter: 12.435260364662517
-  piece: 17
-  frequency_hz: 12.4352603647
-  initial_state: [0.06002285235162153, -1.1004589064981114, 87.18600754639328, -72.21273456343506]
-  metrics:
-    stroke_amplitude_deg: 69.17513319674865
-    mean_lift_N: 0.045468930059799406
-    mean_lift_gf: 4.636540516873693
-    mean_drag_N: 0.026429339891673745
-    lift_to_drag: 1.7203959783393554
-    lift_coefficient: 1.1657825017261816
-    aero_power_W: 0.21985595121264523
-    damping_power_W: 0.003372447172523975
-    input_power_W: 0.2232292331515656
-    rotation_amplitude_deg: 69.88541860365886
-    alpha_midstroke_deg: 24.472276788612856
-    flip_phase_deg: -32.659961882884225
-    flip_duration: 0.15912500000000002
-    floquet_multipliers:
-    - [0.8575665794309029, 0.0]
-    - [0.19398644493024864, 0.0]
-    - [0.09363874257123196, 0.0]
-    - [5.67668975946234e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 3.7395030418000136e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8575665794309029, 0.0]
-  - [0.19398644493024864, 0.0]
-  - [0.09363874257123196, 0.0]
-  - [5.67668975946234e-09, 0.0]
-  arclength: 1.1702849805612843
-  newton_iterations: 2
-- parameter: 12.457738985762443
-  piece: 17
-  frequency_hz: 12.4577389858
-  initial_state: [0.05220145526101126, -1.0921086326618321, 87.04881038316226, -66.03990943820604]
-  metrics:
-    stroke_amplitude_deg: 69.06144060680533
-    mean_lift_N: 0.04552847176112098
-    mean_lift_gf: 4.642612080692283
-    mean_drag_N: 0.026445516587317478
-    lift_to_drag: 1.7215950995245504
-    lift_coefficient: 1.166933002534247
-    aero_power_W: 0.2200058154817375
-    damping_power_W: 0.0033766806708795207
-    input_power_W: 0.2233840604835704
-    rotation_amplitude_deg: 69.8788823822499
-    alpha_midstroke_deg: 24.41034612631151
-    flip_phase_deg: -32.57687774357501
-    flip_duration: 0.16
-    floquet_multipliers:
-    - [0.8924230753124225, 0.0]
-    - [0.19467959420930964, 0.0]
-    - [0.09412600290015755, 0.0]
-    - [1.1451065761553766e-08, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 7.002876346637138e-06, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8924230753124225, 0.0]
-  - [0.19467959420930964, 0.0]
-  - [0.09412600290015755, 0.0]
-  - [1.1451065761553766e-08, 0.0]
-  arclength: 1.1956994327697859
-  newton_iterations: 2
-- parameter: 12.493266738057947
-  piece: 17
-  frequency_hz: 12.4932667381
-  initial_state: [0.03975926865642486, -1.0767974357888408, 86.71515860108461, -51.58661406024336]
-  metrics:
-    stroke_amplitude_deg: 68.88160020959413
-    mean_lift_N: 0.04563283621043526
-    mean_lift_gf: 4.653254292794712
-    mean_drag_N: 0.026469794388170483
-    lift_to_drag: 1.723958846874491
-    lift_coefficient: 1.169045872317498
-    aero_power_W: 0.2202103181196189
-    damping_power_W: 0.00338236334504564
-    input_power_W: 0.2235989736609786
-    rotation_amplitude_deg: 69.85407303268147
-    alpha_midstroke_deg: 24.44597088103124
-    flip_phase_deg: -32.42430388575472
-    flip_duration: 0.16112500000000002
-    floquet_multipliers:
-    - [0.9290579236644331, 0.0]
-    - [0.19414101866974168, 0.0]
-    - [0.0944380020865589, 0.0]
-    - [6.122083646617232e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.8140542020669777e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.9290579236644331, 0.0]
-  - [0.19414101866974168, 0.0]
-  - [0.0944380020865589, 0.0]
-  - [6.122083646617232e-09, 0.0]
-  arclength: 1.2363625563033882
-  newton_iterations: 7
-- parameter: 12.516017517468823
-  piece: 17
-  frequency_hz: 12.5160175175
-  initial_state: [0.03207364332911414, -1.072297062424565, 86.62138592855807, -46.06628031990311]
-  metrics:
-    stroke_amplitude_deg: 68.7617583838374
-    mean_lift_N: 0.04568014058626112
-    mean_lift_gf: 4.658077996692154
-    mean_drag_N: 0.02648335219045965
-    lift_to_drag: 1.7248624818242198
-    lift_coefficient: 1.1700750812131777
-    aero_power_W: 0.2203125356404742
-    damping_power_W: 0.0033868744742412017
-    input_power_W: 0.22370591930593306
-    rotation_amplitude_deg: 69.85277100861713
-    alpha_midstroke_deg: 24.479585723750844
-    flip_phase_deg: -32.34240864251607
-    flip_duration: 0.161875
-    floquet_multipliers:
-    - [0.881700247509503, 0.0]
-    - [0.1947685650269399, 0.0]
-    - [0.09526225286726288, 0.0]
-    - [9.074515965224132e-09, 0.0]
-    stable: true
-    periodicity_residual: .nan
-  verification: {status: unverified, energy_balance_error: 2.909708977682924e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.881700247509503, 0.0]
-  - [0.1947685650269399, 0.0]
-  - [0.09526225286726288, 0.0]
-  - [9.074515965224132e-09, 0.0]
-  arclength: 1.2607604304235496
-  newton_iterations: 3
-- parameter: 12.5454635775635
-  piece: 17
-  frequency_hz: 12.5454635776
-  initial_state: [0.022172206313056792, -1.0672172715489117, 86.4919467071911, -38.57272431797549]
-  metrics:
-    stroke_amplitude_deg: 68.6035677474197
-    mean_lift_N: 0.04573639131115127
-    mean_lift_gf: 4.66381397430838
-    mean_drag_N: 0.02649921884477329
-    lift_to_drag: 1.7259524357704727
-    lift_coefficient: 1.1714065133261058
-    aero_power_W: 0.22041416668813796
-    damping_power_W: 0.003392621028245418
-    input_power_W: 0.2238135897728874
-    rotation_amplitude_deg: 69.84962493242413
-    alpha_midstroke_deg: 24.38290849161168
-    flip_phase_deg: -32.23635744223163
-    flip_duration: 0.163125
-    floquet_multipliers:
-    - [0.8268706432522986, 0.0]
-    - [0.19499054987756984, 0.0]
-    - [0.09614408963728281, 0.0]
-    - [7.686222156212888e-09, 0.0]
-    stable: true
-    periodicity_residual: 0.0016683160588550907
-  verification: {status: verified, energy_balance_error: 3.0391615231794598e-05, intervals: 600}
-  startup: null
-  stable: true
-  collocation_multipliers:
-  - [0.8158999326159827, 0.0]
-  - [0.19557690536150305, 0.0]
-  - [0.0964535555539093, 0.0]
-  - [1.4187021889248676e-08, 0.0]
-  arclength: 1.2924776667797595
-  newton_iterations: 2
+  - [0.4381786067298062, 0.0]
+  - [0.14908216539865637, 0.09987795734188301]
+  - [0.14908216539865637, -0.09987795734188301]
+  - [1.747307419822918e-07, 0.0]
+  arclength: 0.5500000000000007
+  newton_iterations: 0
 - parameter: 10.432874925800126
-  piece: 18
+  piece: 14
   frequency_hz: 10.4328749258
   initial_state: [0.7214157877836608, -1.1436141267220423, 61.43840346184151, -8.528376253057928]
   metrics:
@@ -27837,7 +26310,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 0
 - parameter: 10.332874925800127
-  piece: 18
+  piece: 14
   frequency_hz: 10.3328749258
   initial_state: [0.7452325983646055, -1.1398325578049127, 58.78087172834708, 22.797737799503246]
   metrics:
@@ -27872,7 +26345,7 @@ orbits:
   arclength: 0.09999999999999964
   newton_iterations: 0
 - parameter: 10.132874925800127
-  piece: 18
+  piece: 14
   frequency_hz: 10.1328749258
   initial_state: [0.787904364101927, -1.1258142774081814, 54.7962110631109, 9.104718936103044]
   metrics:
@@ -27907,77 +26380,77 @@ orbits:
   arclength: 0.29999999999999893
   newton_iterations: 0
 - parameter: 9.832874925800127
-  piece: 18
+  piece: 14
   frequency_hz: 9.8328749258
-  initial_state: [0.8352238827146071, -1.1232337485233868, 48.55109306615448, 5.5445363303776976]
+  initial_state: [0.8352238785753124, -1.123233738874483, 48.55109469686109, 5.544485429982436]
   metrics:
-    stroke_amplitude_deg: 67.9320874260026
-    mean_lift_N: 0.027476521816139514
-    mean_lift_gf: 2.801825477215921
-    mean_drag_N: 0.016298821201468156
-    lift_to_drag: 1.6857981001512243
-    lift_coefficient: 1.1683242124227131
-    aero_power_W: 0.10514111489056914
-    damping_power_W: 0.0020563800241172416
-    input_power_W: 0.107197494524649
-    rotation_amplitude_deg: 68.78487617193151
-    alpha_midstroke_deg: 24.692635732500765
-    flip_phase_deg: -33.318391895175665
+    stroke_amplitude_deg: 67.93208752619763
+    mean_lift_N: 0.027476521893650588
+    mean_lift_gf: 2.801825485119851
+    mean_drag_N: 0.01629882240490764
+    lift_to_drag: 1.685797980434298
+    lift_coefficient: 1.1683242122721555
+    aero_power_W: 0.10514111608573871
+    damping_power_W: 0.0020563800487054377
+    input_power_W: 0.10719749543012928
+    rotation_amplitude_deg: 68.78487672095761
+    alpha_midstroke_deg: 24.692642960994604
+    flip_phase_deg: -33.318390861946014
     flip_duration: 0.15150000000000002
     floquet_multipliers:
-    - [0.4015632891695939, 0.0]
-    - [0.04891135891015697, 0.12333107859220453]
-    - [0.04891135891015697, -0.12333107859220453]
-    - [1.5348918217794304e-08, 0.0]
+    - [0.40150576169143265, 0.0]
+    - [0.04888355497682435, 0.12333791342112019]
+    - [0.04888355497682435, -0.12333791342112019]
+    - [1.5351940840082673e-08, 0.0]
     stable: true
-    periodicity_residual: 5.111249794651689e-08
-  verification: {status: verified, energy_balance_error: -3.638493494951494e-09, intervals: 600}
+    periodicity_residual: 2.445134669993059e-07
+  verification: {status: verified, energy_balance_error: -6.570254894365066e-09, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.4015632891695939, 0.0]
-  - [0.04891135891015697, 0.12333107859220453]
-  - [0.04891135891015697, -0.12333107859220453]
-  - [1.5348918217794304e-08, 0.0]
+  - [0.40150576169143265, 0.0]
+  - [0.04888355497682435, 0.12333791342112019]
+  - [0.04888355497682435, -0.12333791342112019]
+  - [1.5351940840082673e-08, 0.0]
   arclength: 0.5999999999999996
   newton_iterations: 0
 - parameter: 9.532874925800126
-  piece: 18
+  piece: 14
   frequency_hz: 9.5328749258
-  initial_state: [0.8716131620467517, -1.1206416679342055, 42.35447800231768, 1.0093485014385888]
+  initial_state: [0.8716131616184384, -1.1206416679888431, 42.35447799989816, 1.0093492724170257]
   metrics:
-    stroke_amplitude_deg: 65.87695127746643
-    mean_lift_N: 0.02461534228284298
-    mean_lift_gf: 2.5100663613816114
-    mean_drag_N: 0.014549594836447972
-    lift_to_drag: 1.6918232129172046
-    lift_coefficient: 1.1841417017291307
-    aero_power_W: 0.08806049373297832
-    damping_power_W: 0.0018558681482291324
-    input_power_W: 0.08991585279676562
-    rotation_amplitude_deg: 68.50997735111002
-    alpha_midstroke_deg: 24.62475905824346
-    flip_phase_deg: -32.263491607435896
+    stroke_amplitude_deg: 65.87695128051236
+    mean_lift_N: 0.02461534227280978
+    mean_lift_gf: 2.51006636035851
+    mean_drag_N: 0.014549594849438944
+    lift_to_drag: 1.6918232107170317
+    lift_coefficient: 1.1841417011369737
+    aero_power_W: 0.08806049377331228
+    damping_power_W: 0.0018558681498617997
+    input_power_W: 0.08991585283475342
+    rotation_amplitude_deg: 68.50997734472489
+    alpha_midstroke_deg: 24.624759356472254
+    flip_phase_deg: -32.263491647955796
     flip_duration: 0.159625
     floquet_multipliers:
-    - [0.510799256962067, 0.0]
-    - [0.0201834077360682, 0.1316382909743544]
-    - [0.0201834077360682, -0.1316382909743544]
-    - [1.819023151622292e-08, 0.0]
+    - [0.5109555875268528, 0.0]
+    - [0.02016952921978489, 0.1316374929545096]
+    - [0.02016952921978489, -0.1316374929545096]
+    - [1.818606180518075e-08, 0.0]
     stable: true
-    periodicity_residual: 0.001924110835283154
-  verification: {status: verified, energy_balance_error: -5.661787393456882e-06, intervals: 600}
+    periodicity_residual: 0.0019238724471520208
+  verification: {status: verified, energy_balance_error: -5.661831641530559e-06, intervals: 600}
   startup: null
   stable: true
   collocation_multipliers:
-  - [0.510799256962067, 0.0]
-  - [0.0201834077360682, 0.1316382909743544]
-  - [0.0201834077360682, -0.1316382909743544]
-  - [1.819023151622292e-08, 0.0]
+  - [0.5109555875268528, 0.0]
+  - [0.02016952921978489, 0.1316374929545096]
+  - [0.02016952921978489, -0.1316374929545096]
+  - [1.818606180518075e-08, 0.0]
   arclength: 0.9000000000000004
   newton_iterations: 0
 - parameter: 9.47223828217469
-  piece: 19
+  piece: 15
   frequency_hz: 9.47223828217
   initial_state: [0.8771873391395456, -1.1202649897776453, 41.14488583313748, -0.11226796217015625]
   metrics:
@@ -28012,7 +26485,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 2
 - parameter: 9.422997059846214
-  piece: 19
+  piece: 15
   frequency_hz: 9.42299705985
   initial_state: [0.8811747634955265, -1.1199526318875623, 40.15959998770291, -0.3741751126796444]
   metrics:
@@ -28047,7 +26520,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 3
 - parameter: 9.359297407315136
-  piece: 19
+  piece: 15
   frequency_hz: 9.35929740732
   initial_state: [0.8856164765010025, -1.119433509759186, 38.886901854294344, -0.002114184853113425]
   metrics:
@@ -28082,7 +26555,7 @@ orbits:
   arclength: 0.115
   newton_iterations: 2
 - parameter: 9.309113325698673
-  piece: 19
+  piece: 15
   frequency_hz: 9.3091133257
   initial_state: [0.8884671418276554, -1.1189474886315602, 37.87743102067089, 1.2803968208989176]
   metrics:
@@ -28117,7 +26590,7 @@ orbits:
   arclength: 0.167
   newton_iterations: 3
 - parameter: 9.29353574410505
-  piece: 19
+  piece: 15
   frequency_hz: 9.29353574411
   initial_state: [0.8891541180571745, -1.1188586892742247, 37.55704484818032, 2.194950548373726]
   metrics:
@@ -28152,7 +26625,7 @@ orbits:
   arclength: 0.1839
   newton_iterations: 3
 - parameter: 9.284514607755119
-  piece: 19
+  piece: 15
   frequency_hz: 9.28451460776
   initial_state: [0.8894076430927206, -1.1189486843929977, 37.36278994573049, 3.2584193544639546]
   metrics:
@@ -28187,7 +26660,7 @@ orbits:
   arclength: 0.194885
   newton_iterations: 3
 - parameter: 9.28212838276837
-  piece: 19
+  piece: 15
   frequency_hz: 9.28212838277
   initial_state: [0.889194866617507, -1.119366692438867, 37.290838881324305, 4.715227379004879]
   metrics:
@@ -28222,7 +26695,7 @@ orbits:
   arclength: 0.20202525000000002
   newton_iterations: 4
 - parameter: 9.288943651861688
-  piece: 19
+  piece: 15
   frequency_hz: 9.28894365186
   initial_state: [0.8884641750398652, -1.1201089500759192, 37.395998785858794, 6.25689789887897]
   metrics:
@@ -28257,7 +26730,7 @@ orbits:
   arclength: 0.21130757500000003
   newton_iterations: 6
 - parameter: 9.297406578379912
-  piece: 19
+  piece: 15
   frequency_hz: 9.29740657838
   initial_state: [0.8876769291786099, -1.1209714053196425, 37.53903770572209, 7.554243768841325]
   metrics:
@@ -28292,7 +26765,7 @@ orbits:
   arclength: 0.22058990000000003
   newton_iterations: 5
 - parameter: 9.30894817994205
-  piece: 19
+  piece: 15
   frequency_hz: 9.30894817994
   initial_state: [0.8867195096992339, -1.1219483317349745, 37.744376294419475, 8.76922085697783]
   metrics:
@@ -28327,7 +26800,7 @@ orbits:
   arclength: 0.23265692250000003
   newton_iterations: 7
 - parameter: 9.315894663002796
-  piece: 19
+  piece: 15
   frequency_hz: 9.315894663
   initial_state: [0.8861385900292897, -1.1225868264508734, 37.868642460371845, 9.485320936553263]
   metrics:
@@ -28362,7 +26835,7 @@ orbits:
   arclength: 0.23989713600000004
   newton_iterations: 3
 - parameter: 9.325000832173453
-  piece: 19
+  piece: 15
   frequency_hz: 9.32500083217
   initial_state: [0.8853871937382126, -1.1233970283344166, 38.03360468540104, 10.32830967183478]
   metrics:
@@ -28397,7 +26870,7 @@ orbits:
   arclength: 0.24930941355000005
   newton_iterations: 4
 - parameter: 8.15119905592716
-  piece: 20
+  piece: 16
   frequency_hz: 8.15119905593
   initial_state: [0.8638937983559863, -1.106464052050139, 19.418377786537075, 10.025125597048165]
   metrics:
@@ -28432,7 +26905,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 2
 - parameter: 8.102302648750372
-  piece: 20
+  piece: 16
   frequency_hz: 8.10230264875
   initial_state: [0.8603661609371525, -1.1179709295208362, 18.864473355788586, 10.762139029496018]
   metrics:
@@ -28467,7 +26940,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 4
 - parameter: 8.098817257190587
-  piece: 20
+  piece: 16
   frequency_hz: 8.09881725719
   initial_state: [0.8600292603339252, -1.1206974661325337, 18.82860078250222, 10.725993235615531]
   metrics:
@@ -28502,7 +26975,7 @@ orbits:
   arclength: 0.0540625
   newton_iterations: 3
 - parameter: 8.09740249427028
-  piece: 20
+  piece: 16
   frequency_hz: 8.09740249427
   initial_state: [0.8598028590077181, -1.1237848418488285, 18.817256572758087, 10.59854542891378]
   metrics:
@@ -28537,7 +27010,7 @@ orbits:
   arclength: 0.056703125
   newton_iterations: 3
 - parameter: 8.099866749136407
-  piece: 20
+  piece: 16
   frequency_hz: 8.09986674914
   initial_state: [0.859743640846327, -1.1282697746717782, 18.853494820496977, 10.215464332647654]
   metrics:
@@ -28572,7 +27045,7 @@ orbits:
   arclength: 0.0601359375
   newton_iterations: 3
 - parameter: 8.103784536912752
-  piece: 20
+  piece: 16
   frequency_hz: 8.10378453691
   initial_state: [0.8598543688099903, -1.1308329976128122, 18.9045181327176, 9.83285800471235]
   metrics:
@@ -28607,7 +27080,7 @@ orbits:
   arclength: 0.06459859375
   newton_iterations: 4
 - parameter: 8.109174042898799
-  piece: 20
+  piece: 16
   frequency_hz: 8.1091740429
   initial_state: [0.8600563495063239, -1.1331312232256128, 18.97551082758046, 9.240799916754208]
   metrics:
@@ -28642,7 +27115,7 @@ orbits:
   arclength: 0.070400046875
   newton_iterations: 3
 - parameter: 8.112747952489793
-  piece: 20
+  piece: 16
   frequency_hz: 8.11274795249
   initial_state: [0.8602187862229556, -1.133903489174046, 19.02289489254797, 8.885296598037444]
   metrics:
@@ -28677,7 +27150,7 @@ orbits:
   arclength: 0.07417099140625
   newton_iterations: 6
 - parameter: 8.11639988918998
-  piece: 20
+  piece: 16
   frequency_hz: 8.11639988919
   initial_state: [0.8603937674835275, -1.1345384400193412, 19.07468122178312, 8.319632607408568]
   metrics:
@@ -28712,7 +27185,7 @@ orbits:
   arclength: 0.0779419359375
   newton_iterations: 4
 - parameter: 8.117576298065398
-  piece: 20
+  piece: 16
   frequency_hz: 8.11757629807
   initial_state: [0.8604473367234984, -1.1347809041858619, 19.0935937830449, 8.020800178850964]
   metrics:
@@ -28747,7 +27220,7 @@ orbits:
   arclength: 0.07916749291015625
   newton_iterations: 3
 - parameter: 8.118299889236805
-  piece: 20
+  piece: 16
   frequency_hz: 8.11829988924
   initial_state: [0.8604717113590375, -1.135070233051017, 19.10981156145829, 7.59374462313839]
   metrics:
@@ -28782,7 +27255,7 @@ orbits:
   arclength: 0.0799641049423828
   newton_iterations: 4
 - parameter: 8.118940756523555
-  piece: 20
+  piece: 16
   frequency_hz: 8.11894075652
   initial_state: [0.8604599194065905, -1.1357263183233062, 19.14613555871097, 6.062154208973387]
   metrics:
@@ -28817,7 +27290,7 @@ orbits:
   arclength: 0.08099970058427734
   newton_iterations: 4
 - parameter: 8.12017094167144
-  piece: 20
+  piece: 16
   frequency_hz: 8.12017094167
   initial_state: [0.8605029487677078, -1.1359333437325323, 19.176477474517185, 5.207961459924501]
   metrics:
@@ -28852,7 +27325,7 @@ orbits:
   arclength: 0.08234597491874024
   newton_iterations: 5
 - parameter: 8.12185781159659
-  piece: 20
+  piece: 16
   frequency_hz: 8.1218578116
   initial_state: [0.8605780522734668, -1.1360674506849904, 19.20970599472347, 4.466946584639114]
   metrics:
@@ -28887,7 +27360,7 @@ orbits:
   arclength: 0.084096131553542
   newton_iterations: 3
 - parameter: 8.124075246512259
-  piece: 20
+  piece: 16
   frequency_hz: 8.12407524651
   initial_state: [0.860683703673557, -1.1361877311799813, 19.25107173562906, 3.605508483669016]
   metrics:
@@ -28922,7 +27395,7 @@ orbits:
   arclength: 0.08637133517878429
   newton_iterations: 3
 - parameter: 8.126949053673505
-  piece: 20
+  piece: 16
   frequency_hz: 8.12694905367
   initial_state: [0.8608137805592865, -1.1363256143262241, 19.313177127689915, 2.032023385206303]
   metrics:
@@ -28957,7 +27430,7 @@ orbits:
   arclength: 0.08932909989159926
   newton_iterations: 3
 - parameter: 8.13065004511061
-  piece: 20
+  piece: 16
   frequency_hz: 8.13065004511
   initial_state: [0.8609642335831226, -1.1363174803441844, 19.407038773899142, -0.7563029182484222]
   metrics:
@@ -28992,7 +27465,7 @@ orbits:
   arclength: 0.09317419401825873
   newton_iterations: 4
 - parameter: 7.765056732696124
-  piece: 21
+  piece: 17
   frequency_hz: 7.7650567327
   initial_state: [0.8297307453302677, -1.0671615719211949, 15.112867251910473, 9.526393170736718]
   metrics:
@@ -29027,7 +27500,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 2
 - parameter: 7.740867540968625
-  piece: 21
+  piece: 17
   frequency_hz: 7.74086754097
   initial_state: [0.8282670306503712, -1.0657929688250378, 14.968757521703646, 8.356707063557332]
   metrics:
@@ -29062,7 +27535,7 @@ orbits:
   arclength: 0.025
   newton_iterations: 3
 - parameter: 7.711896827420973
-  piece: 21
+  piece: 17
   frequency_hz: 7.71189682742
   initial_state: [0.8270028521261626, -1.0711904390410865, 14.922720488157347, 5.081081437217102]
   metrics:
@@ -29097,7 +27570,7 @@ orbits:
   arclength: 0.0575
   newton_iterations: 10
 - parameter: 7.692251608848125
-  piece: 21
+  piece: 17
   frequency_hz: 7.69225160885
   initial_state: [0.8254322987962269, -1.0692653041885751, 14.730100928617711, 5.674047253957012]
   metrics:
@@ -29132,7 +27605,7 @@ orbits:
   arclength: 0.077
   newton_iterations: 5
 - parameter: 7.692251608848125
-  piece: 22
+  piece: 18
   frequency_hz: 7.69225160885
   initial_state: [0.8254322987962189, -1.0692653041883946, 14.730100928612552, 5.674047254026031]
   metrics:
@@ -29167,7 +27640,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 2
 - parameter: 7.642462573829335
-  piece: 22
+  piece: 18
   frequency_hz: 7.64246257383
   initial_state: [0.8215880900053969, -1.066426054880768, 14.290088117449743, 6.574816157061748]
   metrics:
@@ -29202,7 +27675,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 2
 - parameter: 7.562803656006845
-  piece: 22
+  piece: 18
   frequency_hz: 7.56280365601
   initial_state: [0.8153787183212571, -1.062641654961239, 13.61865792850472, 7.955436750310515]
   metrics:
@@ -29237,7 +27710,7 @@ orbits:
   arclength: 0.13
   newton_iterations: 3
 - parameter: 7.459254467665299
-  piece: 22
+  piece: 18
   frequency_hz: 7.45925446767
   initial_state: [0.8072102602433701, -1.0596054921895375, 12.801743755726676, 9.691835238599559]
   metrics:
@@ -29272,7 +27745,7 @@ orbits:
   arclength: 0.23400000000000004
   newton_iterations: 2
 - parameter: 7.320728030524956
-  piece: 23
+  piece: 19
   frequency_hz: 7.32072803052
   initial_state: [0.7960854245368209, -1.0624828454508375, 11.806686953195271, 11.91318190521177]
   metrics:
@@ -29307,7 +27780,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 3
 - parameter: 7.270728030524956
-  piece: 23
+  piece: 19
   frequency_hz: 7.27072803052
   initial_state: [0.7919026342609902, -1.0700915171452536, 11.481056416404698, 12.624936075760411]
   metrics:
@@ -29342,21 +27815,21 @@ orbits:
   arclength: 0.04999999999999982
   newton_iterations: 0
 - parameter: 7.220728030524956
-  piece: 23
+  piece: 19
   frequency_hz: 7.22072803052
-  initial_state: [0.7885715319465556, -1.0541644035241722, 11.128078343897698, 14.066574897405898]
+  initial_state: [0.7848242981116412, -1.1694126174124082, 11.354528946478851, 10.568306234448036]
   metrics:
-    stroke_amplitude_deg: 2.5444437451708134e-14
-    mean_lift_N: 0.002732960810042024
-    mean_lift_gf: 0.2786844447433144
-    mean_drag_N: 0.001552590110842663
-    lift_to_drag: 1.7602590606214275
-    lift_coefficient: 1.5360250310827473e+30
-    aero_power_W: 0.002027881703642311
-    damping_power_W: 3.957370586886597e-05
-    input_power_W: 9.794138289010574e-16
-    rotation_amplitude_deg: 60.39917123486095
-    alpha_midstroke_deg: 29.60082876513905
+    stroke_amplitude_deg: 2.8624992133171654e-14
+    mean_lift_N: 0.0022563515415460135
+    mean_lift_gf: 0.23008382490922114
+    mean_drag_N: 0.0009576525166977268
+    lift_to_drag: 2.3561276164412854
+    lift_coefficient: 1.0019974311156784e+30
+    aero_power_W: 0.0012679845953643446
+    damping_power_W: 2.233781933301465e-05
+    input_power_W: 9.673975445849347e-16
+    rotation_amplitude_deg: 67.00240748707787
+    alpha_midstroke_deg: 22.997592512922154
     flip_phase_deg: .nan
     flip_duration: .nan
     floquet_multipliers:
@@ -29366,7 +27839,7 @@ orbits:
     - [.nan, 0.0]
     stable: false
     periodicity_residual: .nan
-  verification: {status: not_converged, energy_balance_error: -2110910984205.6938, intervals: 600}
+  verification: {status: not_converged, energy_balance_error: -1333807824837.936, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
@@ -29377,7 +27850,7 @@ orbits:
   arclength: 0.09999999999999964
   newton_iterations: 0
 - parameter: 6.5664910825519796
-  piece: 24
+  piece: 20
   frequency_hz: 6.56649108255
   initial_state: [0.7290621901600293, -0.9975675815903475, 7.447001439989008, 12.841928953424743]
   metrics:
@@ -29412,7 +27885,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 2
 - parameter: 6.5168879367579615
-  piece: 24
+  piece: 20
   frequency_hz: 6.51688793676
   initial_state: [0.7276104298890161, -1.003161793928397, 7.4576383169677545, 11.126642545720093]
   metrics:
@@ -29447,7 +27920,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 4
 - parameter: 6.4517969937359805
-  piece: 24
+  piece: 20
   frequency_hz: 6.45179699374
   initial_state: [0.7249431472395417, -1.009325565157468, 7.372414162665384, 10.055345127057672]
   metrics:
@@ -29482,7 +27955,7 @@ orbits:
   arclength: 0.115
   newton_iterations: 7
 - parameter: 6.412827284969855
-  piece: 24
+  piece: 20
   frequency_hz: 6.41282728497
   initial_state: [0.7223682486108425, -1.007168846459893, 7.230141853557756, 10.344846935522412]
   metrics:
@@ -29517,7 +27990,7 @@ orbits:
   arclength: 0.154
   newton_iterations: 3
 - parameter: 5.800000000000001
-  piece: 25
+  piece: 21
   frequency_hz: 5.8
   initial_state: [0.6850117309171617, -1.0016516035928187, 5.48188379475156, 13.96761371748826]
   metrics:
@@ -29552,7 +28025,7 @@ orbits:
   arclength: 0.0
   newton_iterations: 3
 - parameter: 5.750025382540331
-  piece: 25
+  piece: 21
   frequency_hz: 5.75002538254
   initial_state: [0.6821050005601528, -1.0090615263039406, 5.393953902098521, 14.125798987026753]
   metrics:
@@ -29587,7 +28060,7 @@ orbits:
   arclength: 0.05
   newton_iterations: 3
 - parameter: 5.7337921649872525
-  piece: 25
+  piece: 21
   frequency_hz: 5.73379216499
   initial_state: [0.6811022925002634, -1.0134684874188182, 5.37170904989, 14.15800984809974]
   metrics:
@@ -29622,7 +28095,7 @@ orbits:
   arclength: 0.06625
   newton_iterations: 3
 - parameter: 5.723252967197127
-  piece: 25
+  piece: 21
   frequency_hz: 5.7232529672
   initial_state: [0.6803826227380112, -1.0182754487633532, 5.362549164185711, 14.161007265210426]
   metrics:
@@ -29657,7 +28130,7 @@ orbits:
   arclength: 0.0768125
   newton_iterations: 3
 - parameter: 5.719841101634114
-  piece: 25
+  piece: 21
   frequency_hz: 5.71984110163
   initial_state: [0.6801030362587658, -1.02108624605597, 5.362854382361627, 14.15037684980802]
   metrics:
@@ -29692,7 +28165,7 @@ orbits:
   arclength: 0.08024531250000001
   newton_iterations: 3
 - parameter: 5.7187425053074366
-  piece: 25
+  piece: 21
   frequency_hz: 5.71874250531
   initial_state: [0.6799911153719904, -1.0225745594320277, 5.364432402239878, 14.14148722534479]
   metrics:
@@ -29727,7 +28200,7 @@ orbits:
   arclength: 0.0813609765625
   newton_iterations: 3
 - parameter: 5.718048023358791
-  piece: 25
+  piece: 21
   frequency_hz: 5.71804802336
   initial_state: [0.6798924100813726, -1.0242499988984015, 5.3672807397890345, 14.128982504097003]
   metrics:
@@ -29762,7 +28235,7 @@ orbits:
   arclength: 0.08208615820312501
   newton_iterations: 3
 - parameter: 5.717877008989423
-  piece: 25
+  piece: 21
   frequency_hz: 5.71787700899
   initial_state: [0.6798291323357674, -1.0256860343991305, 5.370536076358688, 14.11627533915258]
   metrics:
@@ -29797,7 +28270,7 @@ orbits:
   arclength: 0.08232184223632813
   newton_iterations: 5
 - parameter: 5.718300182505852
-  piece: 25
+  piece: 21
   frequency_hz: 5.71830018251
   initial_state: [0.6797699617474615, -1.0277978912476127, 5.376657402124055, 14.094361073238916]
   metrics:
@@ -29832,7 +28305,7 @@ orbits:
   arclength: 0.08262823147949219
   newton_iterations: 3
 - parameter: 5.718684973984144
-  piece: 25
+  piece: 21
   frequency_hz: 5.71868497398
   initial_state: [0.6797569822755466, -1.0286498916456195, 5.379555887631207, 14.08446784245567]
   metrics:
@@ -29867,7 +28340,7 @@ orbits:
   arclength: 0.08302653749560547
   newton_iterations: 5
 - parameter: 5.719192226322226
-  piece: 25
+  piece: 21
   frequency_hz: 5.71919222632
   initial_state: [0.6797498838333126, -1.0295127473161787, 5.3827232465249235, 14.073850871790928]
   metrics:
@@ -29902,7 +28375,7 @@ orbits:
   arclength: 0.08354433531655274
   newton_iterations: 2
 - parameter: 5.720010210560548
-  piece: 25
+  piece: 21
   frequency_hz: 5.72001021056
   initial_state: [0.6797494942162644, -1.030611830734865, 5.387100411257227, 14.059463293946468]
   metrics:
@@ -29937,7 +28410,7 @@ orbits:
   arclength: 0.08437281183006837
   newton_iterations: 2
 - parameter: 5.721325299778137
-  piece: 25
+  piece: 21
   frequency_hz: 5.72132529978
   initial_state: [0.6797626134410681, -1.0320155755410714, 5.393220829998033, 14.039713354731237]
   metrics:
@@ -29972,7 +28445,7 @@ orbits:
   arclength: 0.08569837425169337
   newton_iterations: 2
 - parameter: 5.723435591967184
-  piece: 25
+  piece: 21
   frequency_hz: 5.72343559197
   initial_state: [0.6798007980141051, -1.0338196715022898, 5.401904212874603, 14.012112757956995]
   metrics:
@@ -30007,7 +28480,7 @@ orbits:
   arclength: 0.08781927412629337
   newton_iterations: 2
 - parameter: 5.7268183436064595
-  piece: 25
+  piece: 21
   frequency_hz: 5.72681834361
   initial_state: [0.6798837357085677, -1.036138340019647, 5.414390949927486, 13.973028840414326]
   metrics:
@@ -30042,7 +28515,7 @@ orbits:
   arclength: 0.09121271392565337
   newton_iterations: 2
 - parameter: 5.732236832444387
-  piece: 25
+  piece: 21
   frequency_hz: 5.73223683244
   initial_state: [0.680043933592132, -1.0391409029287053, 5.43257380912548, 13.916508356328125]
   metrics:
@@ -30077,7 +28550,7 @@ orbits:
   arclength: 0.09664221760462938
   newton_iterations: 2
 - parameter: 5.740912631755714
-  piece: 25
+  piece: 21
   frequency_hz: 5.74091263176
   initial_state: [0.6803360123315362, -1.0430349883031738, 5.459418553497181, 13.833384595248372]
   metrics:
@@ -30112,7 +28585,7 @@ orbits:
   arclength: 0.10532942349099098
   newton_iterations: 2
 - parameter: 5.754800024554496
-  piece: 25
+  piece: 21
   frequency_hz: 5.75480002455
   initial_state: [0.6808503990995434, -1.0481114393959166, 5.499573346608327, 13.708375908662184]
   metrics:
@@ -30147,7 +28620,7 @@ orbits:
   arclength: 0.11922895290916954
   newton_iterations: 3
 - parameter: 5.7728582034442075
-  piece: 25
+  piece: 21
   frequency_hz: 5.77285820344
   initial_state: [0.6815664697640115, -1.0536069994036124, 5.549263542183805, 13.55128470391824]
   metrics:
@@ -30182,7 +28655,7 @@ orbits:
   arclength: 0.13729834115280168
   newton_iterations: 2
 - parameter: 5.800000000000001
-  piece: 25
+  piece: 21
   frequency_hz: 5.8
   initial_state: [0.6827032776129283, -1.060594152970603, 5.621410664788226, 13.317103842388779]
   metrics:
