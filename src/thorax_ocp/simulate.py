@@ -58,6 +58,7 @@ class CycleIntegrator:
         self._opts = {"abstol": tol, "reltol": tol, "max_num_steps": max_steps}
         self._cycle = self._cycle_means = self._variational = None
         self._dense: dict[int, ca.Function] = {}
+        self._dense_means: dict[int, ca.Function] = {}
 
     def _ode(self) -> ca.Function:
         """The right-hand side (waiting for its compiler the first time)."""
@@ -138,10 +139,10 @@ class CycleIntegrator:
     def dense_means(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, dict[str, float], np.ndarray]:
         """Phases and states (nx x n) on a uniform grid over [0, 2 pi), the cycle means of
         QUADRATURES, and z(2 pi), from one integration."""
-        key = -samples
-        if key not in self._dense:
-            self._dense[key] = self._with_quadratures("dense_means", np.linspace(0.0, TWO_PI, samples + 1)[1:])
-        out = self._dense[key](x0=z0, p=p)
+        if samples not in self._dense_means:
+            self._dense_means[samples] = self._with_quadratures("dense_means",
+                                                                np.linspace(0.0, TWO_PI, samples + 1)[1:])
+        out = self._dense_means[samples](x0=z0, p=p)
         xs = np.asarray(out["xf"])
         zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), xs[:, :-1]])
         means = dict(zip(QUADRATURES, np.asarray(out["qf"])[:, -1]))
