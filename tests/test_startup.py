@@ -16,6 +16,7 @@ from thorax_ocp.api import Problem
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.orbit import OrbitSolver, VerificationOptions, reference_steady_state
 from thorax_ocp.seeds import adapted_widths
+from thorax_ocp.shooting import SHOOT_TOLERANCE
 from thorax_ocp.studies import build_solver
 
 from conftest import ROOT
@@ -82,7 +83,7 @@ def test_paper_lock_orbit_from_the_problem_alone(tmp_path):
     doc = outcome.document
     assert doc["status"]["success"] and doc["orbit"]["metrics"]["stable"]
     assert doc["provenance"]["solver"]["method"] == "shooting"
-    assert doc["orbit"]["metrics"]["periodicity_residual"] < 1e-6
+    assert doc["orbit"]["metrics"]["periodicity_residual"] < SHOOT_TOLERANCE
     assert doc["orbit"]["verification"]["intervals"] == 300
     assert doc["orbit"]["startup"]["attracting"] and doc["coexisting_orbits"] == []
     march = marched(prob)

@@ -9,7 +9,7 @@ from types import SimpleNamespace as N
 import numpy as np
 import pytest
 
-from thorax_ocp.walks import MIN_JUMP, Piece, Walker, hysteresis_bands
+from thorax_ocp.walks import MIN_JUMP, Piece, Walker, hysteresis_bands, walk_amplitude
 
 DEG = np.pi / 180
 
@@ -199,3 +199,66 @@ def test_a_landing_at_a_fold_point_goes_on_along_the_stable_strand():
     walk = Walker(pieces, 0.0, 2.0, no_extension, land).walk(-1, 0, 0)
     assert walk.gaps == [] and [j.direction for j in walk.jumps] == ["up"]
     assert walk.stretches[-1].lower == pytest.approx(0.0) and walk.stretches[-1].piece == 1
+
+
+def test_a_walk_against_an_orbit_by_orbit_piece_does_not_take_a_step_that_crossed_orbits():
+    """Traced up orbit by orbit, the lower orbit (10 deg) ends at 1.1 and the next one (at 1.2) is the
+    upper one (11 deg), which exists from 0.5 on: a bench sweep down stays on it to 0.5. The walk
+    down asks `reverse` about the steps it takes against the tracing, marches across the one that
+    does not lead back, and goes on along the upper orbits (a piece traced from the landing)."""
+    def lower(lam):
+        return (10 + 0.2 * lam) * DEG
+
+    def upper(lam):
+        return (11 - 0.1 * lam) * DEG
+
+    traced = Piece(tuple(point(lam, lower(lam) if lam < 1.1 else upper(lam)) for lam in np.linspace(0, 2, 11)),
+                   method="orbit_by_orbit")
+    asked = []
+
+    def reverse(points, a, b):
+        asked.append((points[a].parameter, points[b].parameter))
+        return not (points[b].parameter < 1.1 <= points[a].parameter)
+
+    def land(pt, lam):
+        on_upper = pt.result.metrics["stroke_amplitude"] > 10.7 * DEG
+        return point(lam, upper(lam) if on_upper and lam >= 0.5 else lower(lam)), 20, True
+
+    def extend(pt, sign):       # the upper orbits, traced down from the landing to where they end
+        return Piece(tuple(point(lam, upper(lam)) for lam in np.linspace(pt.parameter, 0.5, 8)),
+                     method="orbit_by_orbit")
+
+    walker = Walker([traced], 0.0, 2.0, extend, land, reverse=reverse)
+    up = walker.walk(1, 0, 0)
+    assert asked == [] and up.stretches[-1].upper == pytest.approx(2.0)
+    down = walker.walk(-1, 0, 10)
+    assert (pytest.approx(1.2), pytest.approx(1.0)) in asked and down.gaps == [] and down.jumps == []
+    reads = [(lam, np.degrees(w)) for lam in (0.6, 0.8, 1.0)
+             for w in [walk_amplitude(down, walker.pieces, lam)]]
+    assert all(abs(amp - np.degrees(upper(lam))) < 0.05 for lam, amp in reads), reads
+
+
+def test_a_landing_that_matches_an_orbit_by_orbit_piece_in_amplitude_alone_is_confirmed_there():
+    """Between two orbits of an orbit-by-orbit piece far apart, x(0) is no linear read (the lock's
+    ringing): a landing that matches in stroke amplitude is confirmed by `confirm`, and the walk goes
+    on along the piece instead of tracing a new one."""
+    def ringing(lam, amp):
+        pt = point(lam, amp)
+        pt.result.orbit.Z[1, 0] = np.sin(40 * lam)
+        return pt
+
+    lower = Piece(tuple([point(lam, (40 + 40 * (lam - 1)) * DEG, False) for lam in (1.4, 1.3, 1.2, 1.1)]
+                        + [point(lam, lower_at(lam)) for lam in np.linspace(1.0, 3.0, 21)]), folds={4: 1.0})
+    upper = Piece(tuple(ringing(lam, upper_at(lam)) for lam in np.linspace(0.0, 2.0, 5)), method="orbit_by_orbit")
+    confirmed = []
+
+    def confirm(pt, target):
+        confirmed.append(target.parameter)
+        return abs(pt.result.metrics["stroke_amplitude"] - upper_at(pt.parameter)) < 1e-9
+
+    def extend(pt, sign):
+        raise AssertionError("the upper orbits are traced")
+
+    down = Walker([upper, lower], 0.0, 3.0, extend, landing, confirm=confirm).walk(-1, 1, 24)
+    assert down.gaps == [] and [j.direction for j in down.jumps] == ["up"] and confirmed
+    assert down.stretches[-1].piece == 0 and down.stretches[-1].lower == pytest.approx(0.0)

@@ -65,7 +65,7 @@ from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
 from .native import concurrently
 from .newton import PeriodicNewton
 from .seeds import adapted_widths, harmonic_balance, mesh_variants
-from .shooting import shoot
+from .shooting import SHOOT_COARSE, shoot
 from .simulate import CycleIntegrator, MarchResult, march_to_steady_state
 from .solver import NLPSolver, SolveStats
 
@@ -149,6 +149,7 @@ class OrbitSolver:
         self._quick = None
         self._newton = None
         self._seed_integrator = self.integrator.with_tolerance(SEED_TOLERANCE)
+        self._shooting_integrators = tuple((self.integrator.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE)
         self._reseed_integrator = self.integrator.with_tolerance(WARM_RESEED_TOLERANCE)
         self.build_time = time.perf_counter() - build_start
 
@@ -230,7 +231,7 @@ class OrbitSolver:
         of this mesh adapted to it, with its cycle means from CVODES's quadratures."""
         t0 = time.perf_counter() if t0 is None else t0
         start = time.perf_counter()
-        shot = shoot(self.integrator, p, z0, self._seed_integrator, settle, SHAPE_SAMPLES)
+        shot = shoot(self.integrator, p, z0, self._seed_integrator, settle, SHAPE_SAMPLES, self._shooting_integrators)
         info = {"method": "shooting", "status": shot.message, "iterations": shot.iterations,
                 "solve_time_s": 0.0, "start": f"{shot.cycles} CVODES cycles, then Newton on the cycle map",
                 "mesh": "adapted (sampled by CVODES)", "attempts": [], "total_time_s": 0.0}

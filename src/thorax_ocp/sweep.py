@@ -27,8 +27,8 @@ from .model import ModelStructure
 from .newton import PeriodicNewton
 from .orbit import Orbit, OrbitResult, OrbitSolver, VerificationOptions
 from .startup import march_from_rest, reached_orbit
-from .walks import (MATCH_AMPLITUDE, MIN_JUMP, PROBE, Jump, Piece, Walk, Walker, amplitude, distance_between,
-                    hysteresis_bands)
+from .walks import (MATCH_AMPLITUDE, MATCH_STATE, MIN_JUMP, PROBE, Jump, Piece, Walk, Walker, amplitude,
+                    distance_between, hysteresis_bands, state)
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
 PEAK_METRICS = ("stroke_amplitude", "mean_lift")
@@ -61,6 +61,10 @@ ORBIT_SMOOTH = np.radians(1.0)   # this of the secant's prediction (a linear rea
                              # within about a quarter of it),
 ORBIT_STEEP = np.radians(3.0)    # nor by more than this from one orbit to the next, above ORBIT_SPACING,
 ORBIT_WINDOW = 0.05          # over this fraction of the range, before continuation takes over again
+NEAR_BOUNDARY = 0.8          # a walk against the direction an orbit-by-orbit piece was traced in checks a step
+MULTIPLIER_CHANGE = 0.2      # where an orbit has a Floquet multiplier of this modulus or more, or the two
+                             # orbits' leading ones differ by this (paper 2003: the step from 0.964 to 0.729
+                             # crossed from one coexisting orbit to another, 1 deg apart)
 Progress = Callable[[str, float, float], None]      # (phase, done, total)
 
 
@@ -159,7 +163,7 @@ class SweepSolver:
         t_verify = time.perf_counter()
         lo, hi = sorted((settings.start, settings.stop))
         walker = Walker(pieces, lo, hi, lambda pt, sign: self._extend(pt, sign, pieces), self._land, min_jump,
-                        self._checked)
+                        self._checked, self._reverses, lambda pt, target: self._leads_to([pt], target))
         sign = 1 if settings.stop >= settings.start else -1
         first = pieces[0].points[0]
         walks = [walker.walk(sign, 0, 0) if first.stable and first.result.success else walker.begin(sign, first)]
@@ -281,16 +285,7 @@ class SweepSolver:
         points, last, breaks = [dataclasses.replace(point, piece=k)], point, set()
         while sign * (end - last.parameter) > 1e-12 * max(1.0, abs(end)):
             lam = min(last.parameter + step, end) if sign > 0 else max(last.parameter - step, end)
-            p = self.newton.parameters(last.result.orbit.p, lam)
-            shot_last = last.result.solver.get("method") == "shooting"
-            result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False,
-                                                     reseed=not shot_last)
-            if not (result.success and result.stable):
-                # shooting: Newton's method from x(0) extrapolated along the piece, else from where
-                # a march from the last orbit settles (as a bench sweep's next step)
-                shot = self.orbit_solver.shooting(p, _extrapolated(points, lam), settle=False)
-                shot = shot if shot.success else self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
-                result = shot if shot.success or not result.success else result
+            result = self._next_orbit(points, lam)
             new = SweepPoint(lam, result, np.asarray(result.floquet_multipliers),
                              point.arclength + abs(lam - point.parameter), piece=k)
             change = abs(amplitude(new) - amplitude(last)) if result.success else np.inf
@@ -314,6 +309,39 @@ class SweepSolver:
             last = new
         return Piece(tuple(points), frozenset(breaks), "orbit_by_orbit", "complete",
                      f"{len(points) - 1} orbits solved one by one, {spacing:.3g}-{widest:.3g} apart")
+
+    def _next_orbit(self, points: list, lam: float) -> OrbitResult:
+        """The orbit at lam continued from the last of `points`: Newton on the collocation equations
+        from it, else (not found, or not stable) shooting from x(0) extrapolated along `points`, else
+        from where a march from the last orbit settles (as a bench sweep's next step)."""
+        last = points[-1]
+        p = self.newton.parameters(last.result.orbit.p, lam)
+        result = self.orbit_solver.solve_on_mesh(p, warm=last.result.orbit, fallbacks=False, ipopt=False,
+                                                 reseed=last.result.solver.get("method") != "shooting")
+        if not (result.success and result.stable):
+            shot = self.orbit_solver.shooting(p, _extrapolated(points, lam), settle=False)
+            shot = shot if shot.success else self.orbit_solver.shooting(p, last.result.orbit.Z[:, 0])
+            result = shot if shot.success or not result.success else result
+        return result
+
+    def _reverses(self, points: tuple, a: int, b: int) -> bool:
+        """Whether orbit a of an orbit-by-orbit piece, continued back to the parameter of orbit
+        b = a - 1 (against the direction it was traced in), is orbit b (`_leads_to`).
+        Where the orbit the tracer came from ends at a fold or loses stability between the two,
+        its Newton's method lands on another orbit, which need not lead back. Checked only where
+        either orbit is near a stability boundary (a Floquet multiplier of modulus NEAR_BOUNDARY or
+        more) or their leading multipliers differ by MULTIPLIER_CHANGE or more."""
+        lead = [float(np.max(np.abs(pt.result.floquet_multipliers), initial=0.0)) for pt in points[b:a + 1]]
+        if max(lead) < NEAR_BOUNDARY and abs(lead[1] - lead[0]) < MULTIPLIER_CHANGE:
+            return True
+        return self._leads_to(list(points[a:a + 2][::-1]), points[b])
+
+    def _leads_to(self, points: list, target: SweepPoint) -> bool:
+        """Whether the orbit continued from the last of `points` to target's parameter (`_next_orbit`)
+        is target's orbit: x(0) within MATCH_STATE, stroke amplitude within MATCH_AMPLITUDE / 4."""
+        at = self._next_orbit(points, target.parameter)
+        return at.success and float(np.linalg.norm(at.orbit.Z[:, 0] - state(target))) < MATCH_STATE \
+            and abs(at.metrics["stroke_amplitude"] - amplitude(target)) < MATCH_AMPLITUDE / 4
 
     def _land(self, point: SweepPoint, lam: float):
         """Where CVODES marched from `point`'s orbit at parameter lam settles: (the verified orbit

@@ -138,12 +138,18 @@ class Walker:
     direction `sign` (None if it cannot start). `land(point, lam)`: (orbit point or None, cycles,
     periodic) of CVODES marched from the point's orbit at parameter lam. `check(point)`: the point
     verified by CVODES, for a point whose instability comes from the collocation's multipliers
-    alone (checked before the walk marches away from it)."""
+    alone (checked before the walk marches away from it). `reverse(points, a, b)`: whether step a -> b
+    = a - 1 of an orbit-by-orbit piece holds against the direction it was traced in (else it
+    becomes a break: the walk marches across). `confirm(point, target)`: whether an orbit continued
+    to the parameter of a point of an orbit-by-orbit piece is that point's orbit (where x(0) between
+    two of its orbits, far apart, is no linear read: the lock's ringing)."""
 
     def __init__(self, pieces: list, lo: float, hi: float, extend: Callable, land: Callable,
-                 min_jump: float = MIN_JUMP, check: Callable | None = None):
+                 min_jump: float = MIN_JUMP, check: Callable | None = None, reverse: Callable | None = None,
+                 confirm: Callable | None = None):
         self.pieces, self.lo, self.hi = pieces, lo, hi
-        self.extend, self.land, self.check = extend, land, check
+        self.extend, self.land, self.check, self.reverse, self.confirm = extend, land, check, reverse, confirm
+        self._reversed: set = set()         # (piece, index) of steps checked by `reverse`
         self.min_jump = min_jump
         self.probe = PROBE * (hi - lo)
 
@@ -183,7 +189,7 @@ class Walker:
             points = self.pieces[k].points
             s = self._orientation(k, i, sign)
             j = i
-            while s and self._connected(k, j, j + s) and (points[j + s].parameter - points[j].parameter) * sign > 0 \
+            while s and self._passes(k, j, j + s) and (points[j + s].parameter - points[j].parameter) * sign > 0 \
                     and self._stable(k, j + s):
                 j += s
                 points = self.pieces[k].points
@@ -296,7 +302,7 @@ class Walker:
         it): the landing branch between the end of the last stretch and the landing is covered too."""
         s = self._orientation(k, i, sign)
         pts = self.pieces[k].points
-        while s and self._connected(k, i, i - s) and (pts[i].parameter - pts[i - s].parameter) * sign > 0 \
+        while s and self._passes(k, i, i - s) and (pts[i].parameter - pts[i - s].parameter) * sign > 0 \
                 and sign * (pts[i - s].parameter - back_to) >= 0 and self._stable(k, i - s):
             i -= s
             pts = self.pieces[k].points
@@ -304,9 +310,11 @@ class Walker:
 
     def find(self, lam: float, point, sign: int, exclude=None) -> tuple[int, int] | None:
         """The position (piece, index) of a traced stable orbit at parameter lam matching `point`
-        (MATCH_STATE, MATCH_AMPLITUDE), from which the piece goes on in the direction `sign`."""
+        (MATCH_STATE, MATCH_AMPLITUDE), from which the piece goes on in the direction `sign`. On an
+        orbit-by-orbit piece, an orbit that matches in stroke amplitude alone is `confirm`ed at the
+        nearer of the two orbits (the closest such pair only)."""
         z, amp = state(point), amplitude(point)
-        best = None
+        best, unsure = None, None
         for k, piece in enumerate(self.pieces):
             pts = piece.points
             for a in range(len(pts) - 1):
@@ -320,8 +328,18 @@ class Walker:
                 if sign * (ahead - lam) <= 1e-12 * max(1.0, abs(lam)):
                     continue            # the pair ends here: nothing to go on along
                 d = distance_between(z, amp, pts[a], pts[b], lam)
+                behind = a if (lb - la) * sign > 0 else b
                 if d is not None and (best is None or d < best[0]):
-                    best = (d, k, a if (lb - la) * sign > 0 else b)
+                    best = (d, k, behind)
+                off = abs(np.interp(lam, *zip(*sorted([(la, amplitude(pts[a])), (lb, amplitude(pts[b]))]))) - amp)
+                if d is None and piece.method == "orbit_by_orbit" and off < MATCH_AMPLITUDE + BOW * abs(
+                        amplitude(pts[b]) - amplitude(pts[a])) and (unsure is None or off < unsure[0]):
+                    near = a if abs(la - lam) <= abs(lb - lam) else b
+                    unsure = (off, k, behind, near)
+        if best is None and unsure is not None and self.confirm is not None:
+            _, k, behind, near = unsure
+            if self.confirm(point, self.pieces[k].points[near]):
+                return k, behind
         return None if best is None else best[1:]
 
     def _micro_fold(self, k: int, j: int, s: int, sign: int):
@@ -367,6 +385,21 @@ class Walker:
         ways = [s for s in (1, -1)
                 if self._connected(k, i, i + s) and (pts[i + s].parameter - pts[i].parameter) * sign > 0]
         return next((s for s in ways if holds(pts[i + s])), ways[0] if ways else 0)
+
+    def _passes(self, k: int, a: int, b: int) -> bool:
+        """Whether the walk may step from point a to point b of piece k: connected and, against the
+        direction an orbit-by-orbit piece was traced in, confirmed by `reverse` (once; a step it
+        does not confirm becomes a break)."""
+        piece = self.pieces[k]
+        if not self._connected(k, a, b):
+            return False
+        if b > a or piece.method != "orbit_by_orbit" or self.reverse is None or (k, a) in self._reversed:
+            return True
+        self._reversed.add((k, a))
+        if self.reverse(piece.points, a, b):
+            return True
+        self.pieces[k] = replace(piece, breaks=piece.breaks | {a})
+        return False
 
     def _connected(self, k: int, a: int, b: int) -> bool:
         n = len(self.pieces[k].points)
