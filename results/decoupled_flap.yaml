@@ -40,18 +40,18 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.030620593002822716
+    solve_time_s: 0.05574008199619129
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.03981547099829186
+    total_time_s: 0.07225698299589567
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.06090319099894259
+  build_time_s: 0.12298853499669349
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.12641651499870932
-  date: '2026-12-18T02:22:12Z'
+  wall_time_s: 0.2435206809968804
+  date: '2026-12-18T04:01:41Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]

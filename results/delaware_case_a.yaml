@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.027830677005113102
+    solve_time_s: 0.0353140910010552
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.1612506570018013
+    total_time_s: 0.2704611509980168
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10161212499951944
+  build_time_s: 0.19755994199658744
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.5306192490024841
-  date: '2026-12-18T02:22:13Z'
+  wall_time_s: 0.856195172003936
+  date: '2026-12-18T04:01:42Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]

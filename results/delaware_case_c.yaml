@@ -39,18 +39,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 10
-    solve_time_s: 0.0314430229991558
+    solve_time_s: 0.03709796199837001
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.24997336500382517
+    total_time_s: 0.25562747300136834
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10812398999405559
+  build_time_s: 0.1053898489990388
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.7028085909987567
-  date: '2026-12-18T02:22:15Z'
+  wall_time_s: 0.6921339309992618
+  date: '2026-12-18T04:01:44Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355656, -1.1237656218480552, 52.13970712654471, 0.22605876368120859]

@@ -41,35 +41,35 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.014345214003697038
+    solve_time_s: 0.019598892002250068
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.020709481999801937
+    total_time_s: 0.028892316004203167
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.08009399900038261
+    time_s: 0.07154480900499038
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
     pieces: 1
-    continuation_time_s: 0.08015326999884564
-    start_time_s: 0.06292874400241999
+    continuation_time_s: 0.07160269700398203
+    start_time_s: 0.07737255199754145
     start: harmonic balance
-    verification_time_s: 0.6623819149972405
-    walk_time_s: 0.13969380900380202
-    total_time_s: 0.9451577380023082
+    verification_time_s: 0.8418098030015244
+    walk_time_s: 0.2418235629957053
+    total_time_s: 1.2326086149987532
     retraced_folds: []
     first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.08726706100424053
+  build_time_s: 0.07328690099529922
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 1.0352269369977876
-  date: '2026-12-18T02:22:16Z'
+  wall_time_s: 1.3105197359982412
+  date: '2026-12-18T04:01:46Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,35 +41,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.030576239005313255
+    solve_time_s: 0.04832154999894556
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.23376570300024468
+    total_time_s: 0.35776670499762986
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.4361991319965455
+    time_s: 0.6020022750017233
     jacobian_evaluations: 425
     rejected_steps: 4
     event_mesh_renewals: 22
     folds_stepped_over: 0
     points: 107
     pieces: 3
-    continuation_time_s: 0.4362429449975025
-    start_time_s: 0.6607746450026752
+    continuation_time_s: 0.6020571980043314
+    start_time_s: 0.9668883419944905
     start: harmonic balance + CVODES cycles
-    verification_time_s: 1.3104207510041306
-    walk_time_s: 6.1893958279979415
-    total_time_s: 8.59683416900225
+    verification_time_s: 2.0974606789968675
+    walk_time_s: 6.408472904004157
+    total_time_s: 10.074879122999846
     retraced_folds: [19.437550605595746, 18.707190807095657]
     first_piece: the branch retraced the fold at 19.4373
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.16175413000019034
+  build_time_s: 0.2903566189997946
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 8.76180613500037
-  date: '2026-12-18T02:22:25Z'
+  wall_time_s: 10.37019148300169
+  date: '2026-12-18T04:01:57Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -403,7 +403,7 @@ sweep:
   hysteresis_band:
   - [18.70719080699183, 19.437607794762148]
   micro_folds:
-  - {from: 18.857936679680225, to: 18.910539275425993, reason: loss_of_stability, sweep: decreasing, span_deg: 2.128547828473784}
+  - {from: 18.88146713483214, to: 18.910539275425993, reason: loss_of_stability, sweep: decreasing, span_deg: 2.128547828473784}
   unstable_stretches: []
   gaps: []
   pieces:

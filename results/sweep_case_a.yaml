@@ -41,35 +41,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.028605378000065684
+    solve_time_s: 0.05308393800078193
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.052889343998685945
+    total_time_s: 0.09530732800340047
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.0517633950003074
+    time_s: 1.389897082997777
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 208
     pieces: 3
-    continuation_time_s: 1.0518100120025338
-    start_time_s: 0.11779397800273728
+    continuation_time_s: 1.3899558429984609
+    start_time_s: 0.21232212700124364
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.8973885499945027
-    walk_time_s: 2.1013862090039765
-    total_time_s: 7.16837874900375
+    verification_time_s: 4.74161398599972
+    walk_time_s: 2.773960402002558
+    total_time_s: 9.117852358001983
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.15853312800027197
+  build_time_s: 0.3225029280001763
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 7.330458830001589
-  date: '2026-12-18T02:22:33Z'
+  wall_time_s: 9.444808395004657
+  date: '2026-12-18T04:02:07Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -321,8 +321,8 @@ sweep:
   - {from: 14.5331642197784, to: 14.62615731386289, reason: micro_fold, sweep: increasing, span_deg: 1.0100845848526867}
   - {from: 14.376174971952027, to: 14.609738912991178, reason: micro_fold, sweep: decreasing, span_deg: 2.2823170394042034}
   - {from: 13.886332844206592, to: 13.975015673621852, reason: micro_fold, sweep: decreasing, span_deg: 0.8156746687040074}
-  - {from: 13.496836827916038, to: 13.546836827916039, reason: micro_fold, sweep: decreasing, span_deg: 0.4834190675668037}
-  - {from: 13.330516524515298, to: 13.38255330026753, reason: micro_fold, sweep: decreasing, span_deg: 0.39808041179996784}
+  - {from: 13.497573722106544, to: 13.546836827916039, reason: micro_fold, sweep: decreasing, span_deg: 0.4834190675668037}
+  - {from: 13.352705759699646, to: 13.38255330026753, reason: micro_fold, sweep: decreasing, span_deg: 0.39808041179996784}
   - {from: 12.814555434588526, to: 12.847327838713817, reason: micro_fold, sweep: decreasing, span_deg: 0.18885246849983012}
   - {from: 12.069539762135454, to: 12.114022813941904, reason: micro_fold, sweep: decreasing, span_deg: 0.11751606848763964}
   unstable_stretches: []

@@ -41,35 +41,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.03192540600139182
+    solve_time_s: 0.032784903996798676
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.06714491000457201
+    total_time_s: 0.06960839300154475
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.2459754869996686
+    time_s: 1.5949024980000104
     jacobian_evaluations: 1259
     rejected_steps: 49
     event_mesh_renewals: 49
     folds_stepped_over: 1
     points: 290
     pieces: 6
-    continuation_time_s: 1.2460265929985326
-    start_time_s: 0.1791772279975703
+    continuation_time_s: 1.5949626810033806
+    start_time_s: 0.186249341997609
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.0483881320033106
-    walk_time_s: 4.952588107997144
-    total_time_s: 9.426180060996558
+    verification_time_s: 3.424667043997033
+    walk_time_s: 6.00451919700572
+    total_time_s: 11.210398264003743
     retraced_folds: []
     first_piece: 'dense: 4 folds within 0.293 at 12.4121 (contacts change faster than continuation follows)'
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1592433580008219
+  build_time_s: 0.23730641399743035
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 9.589273147998028
-  date: '2026-12-18T02:22:43Z'
+  wall_time_s: 11.451921703999687
+  date: '2026-12-18T04:02:19Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -364,7 +364,7 @@ sweep:
   - {from: 13.84315707145213, to: 13.922150651628796, reason: micro_fold, sweep: increasing, span_deg: 0.6887875251884256}
   - {from: 13.749502897501126, to: 13.913436531828735, reason: micro_fold, sweep: decreasing, span_deg: 1.4561589744073562}
   - {from: 12.812607581551317, to: 12.885697727850133, reason: micro_fold, sweep: decreasing, span_deg: 1.1704619243661154}
-  - {from: 12.362851678703835, to: 12.412851678703836, reason: micro_fold, sweep: decreasing, span_deg: 1.0808996899927275}
+  - {from: 12.385922969433238, to: 12.412851678703836, reason: micro_fold, sweep: decreasing, span_deg: 1.0808996899927275}
   - {from: 12.117964787832657, to: 12.146695441073025, reason: micro_fold, sweep: decreasing, span_deg: 0.6914312227566147}
   - {from: 11.967255785836688, to: 12.017255785836689, reason: micro_fold, sweep: decreasing, span_deg: 1.1907595779283506}
   - {from: 11.920966877732113, to: 11.93714277565927, reason: micro_fold, sweep: decreasing, span_deg: 0.42069548583402705}

@@ -262,3 +262,20 @@ def test_a_landing_that_matches_an_orbit_by_orbit_piece_in_amplitude_alone_is_co
     down = Walker([upper, lower], 0.0, 3.0, extend, landing, confirm=confirm).walk(-1, 1, 24)
     assert down.gaps == [] and [j.direction for j in down.jumps] == ["up"] and confirmed
     assert down.stretches[-1].piece == 0 and down.stretches[-1].lower == pytest.approx(0.0)
+
+
+def test_a_slow_landing_march_is_no_unstable_stretch_where_the_landing_orbits_reach_back():
+    """A stable stretch ends at a loss of stability at 1; the march from its last orbit settles only
+    from 1.05 on (slow, a multiplier near 1), on another orbit that is stable back to 0.9: the
+    walk goes on from 1 along that orbit and reports no stretch without a stable orbit."""
+    first = Piece(tuple(point(lam, (50 + lam) * DEG, stable=lam <= 1) for lam in np.linspace(0, 1.5, 16)),
+                  changes={11: 1.0})
+    other = Piece(tuple(point(lam, (52 + lam) * DEG) for lam in np.linspace(0.9, 2, 12)))
+
+    def slow(pt, lam):
+        return (point(lam, (52 + lam) * DEG), 200, True) if lam >= 1.05 else (None, 200, False)
+
+    up = Walker([first, other], 0.0, 2.0, no_extension, slow).walk(1, 0, 0)
+    assert up.gaps == [] and up.jumps == [] and up.unstable == []
+    assert up.stretches[-1].piece == 1 and up.stretches[-1].lower == pytest.approx(1.0)
+    assert holes(up, 0.0, 2.0) == []

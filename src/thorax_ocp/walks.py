@@ -272,17 +272,21 @@ class Walker:
                 out.reached = end
                 return None
             lam += sign * self.probe * 4
-        if unstable_from is not None:
+        found = self._go_on(out, landed, sign, end, "the branch could not be continued from the landing orbit")
+        if found is not None:       # the stable orbits of the landing piece back toward at_lam cover the way
+            found = self._rewound(*found, sign, at_lam)
+            resumed = self.pieces[found[0]].points[found[1]].parameter
+            lam = resumed if sign * (lam - resumed) > 0 else lam
+        if unstable_from is not None and sign * (lam - unstable_from) > 0:
             out.unstable.append(self._gap(unstable_from, lam, sign, "no period-1 steady state within the march"))
         a0, a1 = amplitude(point), amplitude(landed)
         if abs(a1 - a0) >= self.min_jump:
             out.jumps.append(Jump("up" if a1 > a0 else "down", float(at_lam), out.sweep, a0, a1,
-                                  kind if unstable_from is None else "loss_of_stability", float(lam), cycles))
+                                  kind if unstable_from is None else "loss_of_stability", landed.parameter, cycles))
         else:
             a, b = sorted((point.parameter, lam))
             out.micro_folds.append(Span(a, b, "micro_fold" if kind == "fold" else kind, out.sweep, abs(a1 - a0)))
-        found = self._go_on(out, landed, sign, end, "the branch could not be continued from the landing orbit")
-        return None if found is None else self._rewound(*found, sign, at_lam)
+        return found
 
     def _go_on(self, out: Walk, point, sign: int, end: float, why: str, exclude=None) -> tuple[int, int] | None:
         """Where the walk goes on from `point`: a traced piece that holds it, else a new piece traced
