@@ -20,8 +20,8 @@ verification and study settings of problems/hysteresis_case_b.yaml, start/stop t
 and swept by the real command, `thorax-ocp solve <file> --out <dir>`, one subprocess after another,
 with one fresh kernel cache (THORAX_OCP_CACHE) for the whole run. continuation_s is that
 subprocess's wall time less the one-time compile of its model structure's kernels (the result's
-provenance.build_time_s: a machine compiles them once, and a design of a new element count or
-chord law is a new structure); march_s the wall times of the design's up and down march sweeps,
+provenance.compile_time_s, the time it waited for the compiler in the solver's build or later: a
+machine compiles them once, and a design of a new element count or chord law is a new structure); march_s the wall times of the design's up and down march sweeps,
 summed.
 
 Classification (`classify`):
@@ -318,9 +318,9 @@ def main(argv: list[str] | None = None) -> None:
             path.write_text(yaml.safe_dump({k: v for k, v in draft["problem"].items() if k != "f0"}, sort_keys=False))
             run = solve(path, scratch / "results", env, args.timeout)
             kind, reasons = classify(run["result"], draft)
-            built = ((run["result"] or {}).get("provenance") or {}).get("build_time_s", 0.0)
-            item = {"draft": draft, "tool": run, "class": kind, "reasons": reasons, "build_s": built,
-                    "continuation_s": run["wall_s"] - built, "march_s": draft["march_s"]}
+            compiling = ((run["result"] or {}).get("provenance") or {}).get("compile_time_s", 0.0)
+            item = {"draft": draft, "tool": run, "class": kind, "reasons": reasons, "compile_s": compiling,
+                    "continuation_s": run["wall_s"] - compiling, "march_s": draft["march_s"]}
             print(line(item), flush=True)
             items.append(item)
             if args.keep and kind != "right":

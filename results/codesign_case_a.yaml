@@ -58,15 +58,16 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 145, solve_time_s: 1.7450807820132468, constraint_violation: 1.3751499938763345e-13, passes: 4,
-    wall_time_s: 2.4205142469945713, method: reduced, orbit_solves: 290, newton_iterations: 1368}
+    iterations: 145, solve_time_s: 1.825074462001794, constraint_violation: 1.3751499938763345e-13, passes: 4,
+    wall_time_s: 2.539581459997862, method: reduced, orbit_solves: 290, newton_iterations: 1368}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.26983965700492263
+  build_time_s: 0.23694459599937545
+  compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 5.791340315001435
-  date: '2026-12-18T04:01:35Z'
+  wall_time_s: 6.110617222999281
+  date: '2026-12-18T04:16:45Z'
 codesign:
   objective: {kind: eq5, aggregate: weighted, value: 0.3032200171037345, initial_value: 0.4711634023838149}
   variables:
@@ -386,8 +387,8 @@ codesign:
   sensitivities:
   - {constraint: delta_Jy lower bound, point: null, bound: 0.5, value: 0.5000124994339904, d_cost_d_bound: 0.05171396387664261,
     unit: cost per unit (scaling factor)}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 145, solve_time_s: 1.7450807820132468, constraint_violation: 1.3751499938763345e-13,
-    passes: 4, wall_time_s: 2.4205142469945713, method: reduced, orbit_solves: 290, newton_iterations: 1368}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 145, solve_time_s: 1.825074462001794, constraint_violation: 1.3751499938763345e-13,
+    passes: 4, wall_time_s: 2.539581459997862, method: reduced, orbit_solves: 290, newton_iterations: 1368}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}

@@ -54,15 +54,16 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 2.404677009995794, constraint_violation: 4.047109869453891e-15, passes: 2,
-    wall_time_s: 2.5164720639950247, method: full}
+    iterations: 40, solve_time_s: 2.345361813000636, constraint_violation: 4.047109869453891e-15, passes: 2,
+    wall_time_s: 2.4318387239982258, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 1.052998937004304
+  build_time_s: 1.0381208960025106
+  compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 3.687657574999321
-  date: '2026-12-18T04:01:40Z'
+  wall_time_s: 3.5468316769984085
+  date: '2026-12-18T04:16:49Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315664, initial_value: -0.2477143715098205}
   variables:
@@ -916,8 +917,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846635,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 2.404677009995794, constraint_violation: 4.047109869453891e-15,
-    passes: 2, wall_time_s: 2.5164720639950247, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 2.345361813000636, constraint_violation: 4.047109869453891e-15,
+    passes: 2, wall_time_s: 2.4318387239982258, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811758, K_f2: 7.728176596993164e-15}

@@ -40,18 +40,19 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.05574008199619129
+    solve_time_s: 0.032702941003663
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.07225698299589567
+    total_time_s: 0.04218407599546481
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.12298853499669349
+  build_time_s: 0.06540711599518545
+  compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.2435206809968804
-  date: '2026-12-18T04:01:41Z'
+  wall_time_s: 0.13758470899483655
+  date: '2026-12-18T04:16:50Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]

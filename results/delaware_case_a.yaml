@@ -39,18 +39,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.0353140910010552
+    solve_time_s: 0.027480772005219478
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.2704611509980168
+    total_time_s: 0.15933485900313826
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.19755994199658744
+  build_time_s: 0.10206083500088425
+  compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.856195172003936
-  date: '2026-12-18T04:01:42Z'
+  wall_time_s: 0.5136057490017265
+  date: '2026-12-18T04:16:51Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]

@@ -39,18 +39,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.036244292998162564
+    solve_time_s: 0.02892656999756582
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.3282872199997655
+    total_time_s: 0.287370796999312
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11318732199288206
+  build_time_s: 0.09815614300168818
+  compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.8376526579959318
-  date: '2026-12-18T04:01:43Z'
+  wall_time_s: 0.9165124659994035
+  date: '2026-12-18T04:16:52Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041283630055022, -1.1329220912753248, 92.38977436899347, -3.3352933076084073]

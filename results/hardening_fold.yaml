@@ -41,35 +41,36 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.019598892002250068
+    solve_time_s: 0.01143876100104535
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.028892316004203167
+    total_time_s: 0.016984124995360617
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.07154480900499038
+    time_s: 0.04734523100341903
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
     pieces: 1
-    continuation_time_s: 0.07160269700398203
-    start_time_s: 0.07737255199754145
+    continuation_time_s: 0.047392059001140296
+    start_time_s: 0.04388617400400108
     start: harmonic balance
-    verification_time_s: 0.8418098030015244
-    walk_time_s: 0.2418235629957053
-    total_time_s: 1.2326086149987532
+    verification_time_s: 0.7397077810019255
+    walk_time_s: 0.14145564799400745
+    total_time_s: 0.9724416620010743
     retraced_folds: []
     first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.07328690099529922
+  build_time_s: 0.057993260998046026
+  compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 1.3105197359982412
-  date: '2026-12-18T04:01:46Z'
+  wall_time_s: 1.0333873919953476
+  date: '2026-12-18T04:16:54Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

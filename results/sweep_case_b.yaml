@@ -41,35 +41,36 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.032784903996798676
+    solve_time_s: 0.033039722002286
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.06960839300154475
+    total_time_s: 0.07134586600295734
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.5949024980000104
+    time_s: 1.529911772995547
     jacobian_evaluations: 1259
     rejected_steps: 49
     event_mesh_renewals: 49
     folds_stepped_over: 1
     points: 290
     pieces: 6
-    continuation_time_s: 1.5949626810033806
-    start_time_s: 0.186249341997609
+    continuation_time_s: 1.529972116004501
+    start_time_s: 0.18548233500041533
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.424667043997033
-    walk_time_s: 6.00451919700572
-    total_time_s: 11.210398264003743
+    verification_time_s: 3.214513708000595
+    walk_time_s: 5.766269385996566
+    total_time_s: 10.696237545002077
     retraced_folds: []
     first_piece: 'dense: 4 folds within 0.293 at 12.4121 (contacts change faster than continuation follows)'
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.23730641399743035
+  build_time_s: 0.17319279100047424
+  compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 11.451921703999687
-  date: '2026-12-18T04:02:19Z'
+  wall_time_s: 10.873684983998828
+  date: '2026-12-18T04:17:23Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -54,6 +54,7 @@ POLICIES = ("wait", "background", "never")
 LOG = logging.getLogger(__name__)
 _IDLE: list = []            # tasks for the time spent waiting for a compiler
 _URGENT: queue.SimpleQueue = queue.SimpleQueue()     # kernels of `soon`, in the order asked
+_WAITED = [0.0]             # seconds this process has waited for compilers (`waited`)
 
 
 def _environment_policy() -> str | None:
@@ -134,7 +135,11 @@ def load(job: Job) -> Path:
         raise NotBuilt(f"{job.name}: compiling in the background")
     LOG.info("compiling %s with %s (once per machine, kept in %s; this study waits for it: faster overall)",
              job.name, COMPILER, CACHE)
-    return build(job)
+    start = time.perf_counter()
+    try:
+        return build(job)
+    finally:
+        _WAITED[0] += time.perf_counter() - start
 
 
 def soon(job: Job) -> Callable[[], Path]:
@@ -155,7 +160,9 @@ def soon(job: Job) -> Callable[[], Path]:
     def wait() -> Path:
         while _IDLE and not outcome["done"].is_set():
             _IDLE.pop(0)()
+        start = time.perf_counter()
         outcome["done"].wait()
+        _WAITED[0] += time.perf_counter() - start
         if "error" in outcome:
             raise outcome["error"]
         return outcome["path"]
@@ -184,6 +191,12 @@ def _urgent_worker() -> threading.Thread:
 def _load_as(mode: str, job: Job) -> Path:
     with building(mode):
         return load(job)
+
+
+def waited() -> float:
+    """Seconds this process has waited for compilers so far (kernels of the cache it built or
+    waited for: none where the cache has them)."""
+    return _WAITED[0]
 
 
 def while_waiting(task: Callable[[], object]) -> None:

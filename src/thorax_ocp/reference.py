@@ -100,6 +100,8 @@ def _common(status: list[Key], mesh: list[Key], solver: list[Key]) -> list[Key]:
         Key("provenance.integrator.name", "", "cvodes"),
         Key("provenance.integrator.tolerance", "1", "relative and absolute tolerance"),
         Key("provenance.build_time_s", "s", "time to build the solver (code generation, compilation)"),
+        Key("provenance.compile_time_s", "s", "time the study waited for the C compiler, in the build or later "
+            "(once per machine and model structure; 0 where the kernel cache has every kernel)"),
         Key("provenance.kernels", "", "how each numerical kernel loaded in the process ran: kernel name -> "
             "compiled | virtual machine | numpy"),
         Key("provenance.wall_time_s", "s", "wall time of the study"),

@@ -81,7 +81,23 @@ def complex_pairs(values) -> list[list[float]]:
     return [[float(z.real), float(z.imag)] for z in values]
 
 
-def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> dict:
+@dataclass(frozen=True)
+class Clock:
+    """When a study started: the wall clock and the time this process had waited for the C compiler."""
+
+    wall: float = field(default_factory=time.perf_counter)
+    compiling: float = field(default_factory=build.waited)
+
+    def times(self, build_time: float) -> dict:
+        """The provenance's times since the start (the solver's build, the compiler's waits within
+        the build or later: once per machine and model structure, and the wall time), the kernels
+        that ran and the date."""
+        return {"build_time_s": build_time, "compile_time_s": build.waited() - self.compiling,
+                "kernels": native.kernels(), "wall_time_s": time.perf_counter() - self.wall,
+                "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+
+
+def provenance(solver: OrbitSolver, result: OrbitResult, clock: Clock) -> dict:
     return {
         **_versions(),
         # the mesh the orbit verified on (finer than the problem's where it refined itself)
@@ -91,10 +107,7 @@ def provenance(solver: OrbitSolver, result: OrbitResult, wall_time: float) -> di
                  "largest_interval": float(result.orbit.widths.max())},
         "solver": dict(result.solver),
         "integrator": {"name": "cvodes", "tolerance": solver.verification.integrator_tolerance},
-        "build_time_s": solver.build_time,
-        "kernels": native.kernels(),
-        "wall_time_s": wall_time,
-        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        **clock.times(solver.build_time),
     }
 
 
@@ -117,7 +130,7 @@ def run_problem(spec: ProblemSpec, progress=None) -> StudyOutcome:
 
 def run_orbit(spec: ProblemSpec) -> StudyOutcome:
     """Study `orbit`: the periodic orbit of the problem, verified."""
-    start = time.perf_counter()
+    clock = Clock()
     solver = build_solver(spec)
     p = configure.parameter_vector(spec)
     result = solver.solve(p)
@@ -131,7 +144,7 @@ def run_orbit(spec: ProblemSpec) -> StudyOutcome:
         "status": {"success": result.success, "message": result.message, "code": result.status,
                    "stable": result.stable},
         "problem": spec.to_dict(),
-        "provenance": provenance(solver, result, time.perf_counter() - start),
+        "provenance": provenance(solver, result, clock),
         "orbit": orbit_block(result, samples, startup),
         "coexisting_orbits": [orbit_block(other, solver.samples(other, spec.study.samples),
                                           replace(startup, attracting=False)) for other in coexisting],
@@ -149,7 +162,7 @@ def continuation_settings(spec: ProblemSpec) -> ContinuationSettings:
 
 def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
     """Study `sweep`: the branch, its special points, peaks and jumps (module `sweep`)."""
-    start = time.perf_counter()
+    clock = Clock()
     st = spec.study
     key = catalog.canonical_key_path(st.parameter)
     name, factor = configure.key_path_parameter(key)
@@ -212,9 +225,7 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
                        "start_orbit": result.start.solver if result.start else {},
                        "continuation": {"corrector": "Newton (condensed collocation)", **result.stats},
                        "integrator": {"name": "cvodes", "tolerance": orbit_solver.verification.integrator_tolerance},
-                       "build_time_s": solver.build_time, "kernels": native.kernels(),
-                       "wall_time_s": time.perf_counter() - start,
-                       "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
+                       **clock.times(solver.build_time)},
         "sweep": {"parameter": st.parameter, "key_path": key, "points": len(result.points),
                   "special_points": [special_entry(sp) for sp in result.special_points],
                   "peaks": peaks, "jumps": jumps,
@@ -257,7 +268,7 @@ def codesign_solver(spec: ProblemSpec, custom=()) -> CodesignSolver:
 def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
     """Study `codesign` (package `codesign`): the optimum, its verification, sensitivities,
     the Fig. 8 patterns if asked, and the mechanism spec (a problem file)."""
-    start = time.perf_counter()
+    clock = Clock()
     st = spec.study
     solver = codesign_solver(spec, custom)
     p = configure.parameter_vector(spec)
@@ -296,9 +307,7 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
                                 "scheme": solver.mesh.scheme, "widths": "adapted to each pass's orbit"},
                        "solver": {"nlp": NLP_METHODS[solver.method], **result.kkt},
                        "integrator": {"name": "cvodes", "tolerance": orbit_solver.verification.integrator_tolerance},
-                       "build_time_s": solver.build_time, "kernels": native.kernels(),
-                       "wall_time_s": time.perf_counter() - start,
-                       "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
+                       **clock.times(solver.build_time)},
         "codesign": codesign,
     }
     if points:
