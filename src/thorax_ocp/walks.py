@@ -123,12 +123,18 @@ def distance_between(z: np.ndarray, amp: float, a, b, lam: float, amplitude_tole
     MATCH_STATE or amplitude_tolerance, each plus `bow` times the two points' own difference (the
     linear read between two orbits far apart is off by a share of their difference)."""
     w = (lam - a.parameter) / (b.parameter - a.parameter)
-    za, zb, aa, ab = state(a), state(b), amplitude(a), amplitude(b)
+    za, zb = state(a), state(b)
     d = float(np.linalg.norm(z - ((1 - w) * za + w * zb)))
     if d < MATCH_STATE + bow * np.linalg.norm(zb - za) and \
-            abs((1 - w) * aa + w * ab - amp) < amplitude_tolerance + bow * abs(ab - aa):
+            abs(amplitude_between(a, b, lam) - amp) < amplitude_tolerance + bow * abs(amplitude(b) - amplitude(a)):
         return d
     return None
+
+
+def amplitude_between(a, b, lam: float) -> float:
+    """The stroke amplitude at parameter lam read linearly between sweep points a and b."""
+    w = (lam - a.parameter) / (b.parameter - a.parameter)
+    return (1 - w) * amplitude(a) + w * amplitude(b)
 
 
 class Walker:
@@ -335,11 +341,11 @@ class Walker:
                 behind = a if (lb - la) * sign > 0 else b
                 if d is not None and (best is None or d < best[0]):
                     best = (d, k, behind)
-                off = abs(np.interp(lam, *zip(*sorted([(la, amplitude(pts[a])), (lb, amplitude(pts[b]))]))) - amp)
-                if d is None and piece.method == "orbit_by_orbit" and off < MATCH_AMPLITUDE + BOW * abs(
-                        amplitude(pts[b]) - amplitude(pts[a])) and (unsure is None or off < unsure[0]):
-                    near = a if abs(la - lam) <= abs(lb - lam) else b
-                    unsure = (off, k, behind, near)
+                if d is None and piece.method == "orbit_by_orbit":
+                    off = abs(amplitude_between(pts[a], pts[b], lam) - amp)
+                    if off < MATCH_AMPLITUDE + BOW * abs(amplitude(pts[b]) - amplitude(pts[a])) \
+                            and (unsure is None or off < unsure[0]):
+                        unsure = (off, k, behind, a if abs(la - lam) <= abs(lb - lam) else b)
         if best is None and unsure is not None and self.confirm is not None:
             _, k, behind, near = unsure
             if self.confirm(point, self.pieces[k].points[near]):
