@@ -56,7 +56,7 @@ def flap_problem(tmp_path, study: dict, **model) -> Problem:
 
 #: the longest tests (the shipped 600-interval sweeps), started first so that parallel workers
 #: share the rest of the suite around them
-SLOW_FIRST = ("test_shipped_sweep_problem_solves",)
+SLOW_FIRST = ("test_shipped_sweep_problem_solves", "test_shipped_synthetic_fit_recovers_the_truth")
 
 
 def pytest_collection_modifyitems(items):

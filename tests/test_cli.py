@@ -395,9 +395,10 @@ COMMITTED_RESULTS = sorted((ROOT / "results").glob("*.yaml"))
 @pytest.mark.parametrize("path", COMMITTED_RESULTS, ids=lambda p: p.name)
 def test_committed_results_have_exactly_the_documented_keys(path):
     doc = load_result(path)
-    kind = "spec" if path.name.endswith(".spec.yaml") else doc["problem"]["study"]["kind"]
+    kind = ("spec" if path.name.endswith(".spec.yaml") else "fitted" if path.name.endswith(".fitted.yaml")
+            else doc["problem"]["study"]["kind"])
     assert kind in RESULT_KEYS
-    assert check_documented_keys(kind, doc) > 20
+    assert check_documented_keys(kind, doc) > (5 if kind == "fitted" else 20)
 
 
 @pytest.mark.parametrize("args", [["--help"], ["solve", "--help"], ["validate", "--help"]],

@@ -7,6 +7,9 @@
     outcome = problem.solve()
     problem.write(outcome, "results")
 
+A fit's measurements (`study.data`) are read relative to the problem file
+(`from_yaml`), or to the working directory for a `Problem` built from a spec.
+
 A constraint or objective term is a function of the symbolic orbit of one
 operating point (`codesign.OrbitSymbols`: node states, outputs at the
 collocation points, cycle means, design values, all CasADi SX expressions).
@@ -23,13 +26,28 @@ from typing import Callable
 import numpy as np
 
 from .codesign import CustomTerm, OrbitSymbols
+from .configure import fit_sd
 from .io import atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file
+from .measurements import Measurements, read_measurements
 from .problem import ProblemError, ProblemSpec
-from .studies import StudyOutcome, run_codesign, run_problem
+from .studies import StudyOutcome, fit_responses, run_codesign, run_problem
 
 SPEC_HEADER = ("# Mechanism spec written by thorax-ocp (study codesign): a problem file with the tuned\n"
                "# parameters; `mechanism` holds what a builder needs (stiffness laws, deflection ranges,\n"
                "# peak torques and energies, inertia targets). Solve it: thorax-ocp solve <this file>\n")
+FITTED_HEADER = ("# Fitted model written by thorax-ocp (study fit): the problem's model with the estimated\n"
+                 "# parameters, as an orbit problem; sweeps and co-designs can start from it.\n"
+                 "# Solve it: thorax-ocp solve <this file>\n")
+
+
+def load_data(spec: ProblemSpec, directory: str | os.PathLike = ".") -> Measurements | None:
+    """A fit's measurements (`study.data` relative to `directory`), checked against the study (raises
+    `ProblemError` naming the line and column); None for the other studies."""
+    if spec.study.kind != "fit":
+        return None
+    data = read_measurements(Path(directory) / spec.study.data)
+    fit_sd(spec, data)
+    return data
 
 
 @dataclass
@@ -38,15 +56,18 @@ class Problem:
 
     spec: ProblemSpec
     custom: list[CustomTerm] = field(default_factory=list)
+    data: Measurements | None = None        # a fit's measurements (default: read when solved)
 
     @classmethod
     def from_yaml(cls, path: str | os.PathLike) -> "Problem":
-        """Read and validate a problem file (raises `ProblemError` naming the key path)."""
-        return cls(load_problem_file(path))
+        """Read and validate a problem file, and a fit's data file beside it (raises `ProblemError`
+        naming the key path, or the data file's line and column)."""
+        spec = load_problem_file(path)
+        return cls(spec, data=load_data(spec, Path(path).parent))
 
     def with_updates(self, path: str, value: object) -> "Problem":
         """A copy with one key path set, e.g. `("model.excitation.frequency_hz", 9.0)`."""
-        return Problem(self.spec.with_updates(path, value), list(self.custom))
+        return Problem(self.spec.with_updates(path, value), list(self.custom), self.data)
 
     def add_constraint(self, function: Callable[[OrbitSymbols], object], lower: float = -np.inf,
                        upper: float = np.inf, name: str = "custom constraint",
@@ -78,10 +99,12 @@ class Problem:
         """Run the study; a solver failure is an outcome with success False, not an exception."""
         if self.spec.study.kind == "codesign":
             return run_codesign(self.spec, progress, self.custom)
-        return run_problem(self.spec, progress)
+        data = self.data if self.data is not None else load_data(self.spec)
+        return run_problem(self.spec, progress, data)
 
     def write(self, outcome: StudyOutcome, out_dir: str | os.PathLike = "results", plot: bool = True) -> list[Path]:
-        """Write `<name>.yaml` (and `<name>.spec.yaml`, figures) as `thorax-ocp solve` does."""
+        """Write `<name>.yaml` (and `<name>.spec.yaml` or `<name>.fitted.yaml`, figures) as `thorax-ocp solve`
+        does (a fit's figure sweeps its initial and fitted models first)."""
         out = Path(out_dir)
         name = self.spec.name
         written = [out / f"{name}.yaml"]
@@ -89,9 +112,17 @@ class Problem:
         if outcome.spec_document is not None:
             written.append(out / f"{name}.spec.yaml")
             atomic_write_text(written[-1], SPEC_HEADER + dump_yaml(outcome.spec_document))
+        if outcome.fitted_document is not None:
+            written.append(out / f"{name}.fitted.yaml")
+            atomic_write_text(written[-1], FITTED_HEADER + dump_yaml(outcome.fitted_document))
         if plot:
-            from .plots import frequency_response, rotation_patterns, time_history
-            if outcome.sweep is not None and outcome.sweep.points:
+            from .plots import fit_response, frequency_response, rotation_patterns, time_history
+            if outcome.fit is not None:
+                if outcome.fit.orbits:
+                    written.append(out / f"{name}.png")
+                    atomic_write_bytes(written[-1], fit_response(outcome.document, fit_responses(self.spec, outcome),
+                                                                 name))
+            elif outcome.sweep is not None and outcome.sweep.points:
                 written.append(out / f"{name}.png")
                 atomic_write_bytes(written[-1], frequency_response([outcome.document], name))
             elif outcome.plot_samples:
@@ -104,4 +135,4 @@ class Problem:
         return written
 
 
-__all__ = ["Problem", "OrbitSymbols"]
+__all__ = ["Problem", "OrbitSymbols", "load_data"]

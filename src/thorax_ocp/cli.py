@@ -31,12 +31,14 @@ def _log_to_stderr() -> None:
 
 
 def _load(path: str, frequency: float | None = None):
-    """The validated problem of a file; on invalid input, print why and exit 2."""
+    """The validated problem of a file, and a fit's measurements (None for other studies); on invalid
+    input, print why and exit 2."""
+    from .api import load_data
     try:
         spec = load_problem_file(path)
         if frequency is not None:
             spec = spec.with_updates("model.excitation.frequency_hz", frequency)
-        return spec
+        return spec, load_data(spec, Path(path).parent)
     except ProblemError as err:
         click.echo(f"{path}: invalid problem file:", err=True)
         for line in str(err).splitlines():
@@ -70,7 +72,7 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
     if frequency is not None and frequency <= 0:
         click.echo(f"--frequency: got {frequency:g}; expected a number > 0 (Hz)", err=True)
         sys.exit(EXIT_INVALID)
-    specs = [_load(path, frequency) for path in problems]
+    loaded = [_load(path, frequency) for path in problems]
     _check_out_dir(out_dir)
     from .api import Problem                    # heavy imports only when solving
     from .build import while_waiting
@@ -81,19 +83,21 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
     _log_to_stderr()
 
     failed = 0
-    for spec in specs:
+    for spec, data in loaded:
         what = (f"{spec.study.parameter} from {spec.study.start:g} to {spec.study.stop:g}"
                 if spec.study.kind == "sweep" else
                 f"variables {', '.join(spec.study.variables)}" if spec.study.kind == "codesign" else
-                f"{spec.model.excitation.frequency_hz:g} Hz")
+                f"{', '.join(spec.study.parameters)} to {data.count} values of {data.source}"
+                if spec.study.kind == "fit" else f"{spec.model.excitation.frequency_hz:g} Hz")
         click.echo(f"{spec.name}: solving {spec.study.kind} "
                    f"({spec.model.type} model, {what}, "
                    f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
                    err=True)
+        problem = Problem(spec, data=data)
         with _ProgressBars(spec) as progress:
-            outcome = Problem(spec).solve(progress)
+            outcome = problem.solve(progress)
         try:
-            written = Problem(spec).write(outcome, out_dir, plot)
+            written = problem.write(outcome, out_dir, plot)
         except OSError as err:
             click.echo(f"--out {out_dir}: cannot write the result files ({err}); give a writable directory",
                        err=True)
@@ -101,10 +105,14 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         result_path = written[0]
         if outcome.spec_document is not None:
             click.echo(f"  wrote {written[1]} (the tuned mechanism; solve it as a problem file)")
+        if outcome.fitted_document is not None:
+            click.echo(f"  wrote {written[1]} (the fitted model; solve it as a problem file)")
         click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: "
                    f"{outcome.document['status']['message']}")
         if "sweep" in outcome.document:
             _echo_sweep(outcome.document["sweep"])
+        elif "fit" in outcome.document:
+            _echo_fit(outcome.document["fit"])
         elif "codesign" in outcome.document:
             _echo_codesign(outcome.document["codesign"])
         elif outcome.orbit is not None:
@@ -134,7 +142,7 @@ class _ProgressBars:
     only (disable=None: tqdm stays silent when stderr is not a TTY); nothing for an orbit."""
 
     def __init__(self, spec):
-        self.enabled = spec.study.kind in ("sweep", "codesign")
+        self.enabled = spec.study.kind in ("sweep", "codesign", "fit")
         self.bars: dict = {}
 
     def __enter__(self):
@@ -145,7 +153,8 @@ class _ProgressBars:
         if phase not in self.bars:
             for bar in self.bars.values():
                 bar.close()
-            unit = {"verification": "points", "codesign": "passes"}.get(phase, "of range")
+            unit = {"verification": "points", "codesign": "passes", "fit": "iterations",
+                    "profiles": "parameters"}.get(phase, "of range")
             self.bars[phase] = tqdm(total=total, desc=phase, unit=unit, file=sys.stderr, leave=False,
                                     disable=None, bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.4g}/{total:.4g} [{elapsed}]")
         bar = self.bars[phase]
@@ -176,6 +185,15 @@ def _echo_codesign(codesign: dict) -> None:
         click.echo(f"  pattern {pat['pattern']}: C_L {pat['lift_coefficient']:.3f}, L/D {pat['lift_to_drag']:.3f}, "
                    f"flip phase {pat['flip_phase_deg']:.1f} deg" + ("" if pat["success"] else
                    f" (orbit {pat['status']}: residual {pat['periodicity_residual']:.1e})"))
+
+
+def _echo_fit(fit: dict) -> None:
+    for path, v in fit["parameters"].items():
+        spread = (f" +- {v['standard_error']:.3g}, 95 % [{v['ci95'][0]:.6g}, {v['ci95'][1]:.6g}]"
+                  if v["standard_error"] is not None else " (not determined)")
+        bound = f" (at {v['at_bound']} bound)" if v["at_bound"] else ""
+        click.echo(f"  {path} = {v['estimate']:.6g}{spread} (from {v['initial']:.6g}){bound}")
+    click.echo(f"  chi2 {fit['chi2']:.4g} on {fit['dof']} degrees of freedom (from {fit['initial_chi2']:.4g})")
 
 
 def _echo_sweep(sweep: dict) -> None:
@@ -222,7 +240,7 @@ def compare(results: tuple[str, ...], out_path: str, title: str) -> None:
 @click.argument("problem", type=click.Path(dir_okay=False))
 def validate(problem: str) -> None:
     """Check PROBLEM and print what is wrong (exit 2) or a summary (exit 0)."""
-    spec = _load(problem)
+    spec, _ = _load(problem)
     click.echo(f"{problem}: valid ({spec.name}: {spec.model.type} model, study {spec.study.kind})")
 
 

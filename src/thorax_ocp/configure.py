@@ -4,7 +4,7 @@ Maps the docs/problem-files.md problem keys onto `model.PARAMETERS` (SI, radians
 through the catalog of scalars (`catalog`), resolves the problem key paths of
 scalar parameters (e.g. `model.flap_spring.K2`) for the studies that vary one
 (continuation), and turns a codesign study into the objects of the package
-`codesign`.
+`codesign` and a fit study into those of `fit`.
 """
 from __future__ import annotations
 
@@ -13,9 +13,12 @@ import numpy as np
 from . import catalog
 from .codesign import DesignVariable, Objective, OperatingPoint, Requirements
 from .collocation import Mesh
+from .fit import FitParameter
+from .measurements import COLUMNS, Measurements
 from .metrics import GRAM_FORCE
 from .model import PARAM_LAYOUT, ModelStructure
 from .problem import EllipticChord, ProblemSpec, TableChord
+from .spec_base import MISSING, ProblemError
 
 DEG = np.pi / 180
 
@@ -116,3 +119,55 @@ def requirements(spec: ProblemSpec):
         max_stroke_amplitude=None if c.max_stroke_amplitude_deg is None else c.max_stroke_amplitude_deg * DEG,
         max_rotation_amplitude=None if c.max_rotation_amplitude_deg is None else c.max_rotation_amplitude_deg * DEG,
         max_floquet_modulus=c.max_floquet_modulus, require_stable=c.stable)
+
+
+# -- fit ---------------------------------------------------------------------
+def fit_parameters(spec: ProblemSpec) -> list[FitParameter]:
+    """The fitted parameters of a fit study, with bounds and starting values (file units)."""
+    out = []
+    for path, v in spec.study.parameters.items():
+        s = catalog.key_path(path)
+        out.append(FitParameter(path, s.lower if v.lower is None else v.lower, s.upper if v.upper is None else v.upper,
+                                resolve(spec, path) if v.initial is None else v.initial))
+    return out
+
+
+def fit_start(spec: ProblemSpec) -> np.ndarray:
+    """The model parameter vector with the fitted parameters at their starting values."""
+    q = PARAM_LAYOUT.unpack(parameter_vector(spec))
+    for par in fit_parameters(spec):
+        q[par.scalar.parameter] = par.scalar.to_si(par.initial)
+    return PARAM_LAYOUT.pack(q)
+
+
+def fit_sd(spec: ProblemSpec, data: Measurements) -> np.ndarray:
+    """The standard deviation of every data value (rows x `measurements.COLUMNS`, NaN where none is
+    measured): weights sd: the row's <name>_sd, else study.sd; equal: 1. Raises `ProblemError` where a
+    value has none, or where the data hold fewer values than the fit has parameters (weights equal:
+    no more)."""
+    st, n = spec.study, data.frequency_hz.size
+    sd = np.full((n, len(COLUMNS)), np.nan)
+    issues = []
+    for i, name in enumerate(COLUMNS):
+        if name not in data.values:
+            continue
+        measured = np.isfinite(data.values[name])
+        if st.weights == "equal":
+            sd[measured, i] = 1.0
+            continue
+        column = np.where(np.isfinite(data.sd[name]), data.sd[name], st.sd.get(name, np.nan))
+        missing = measured & ~np.isfinite(column)
+        if missing.any():
+            line = data.lines[int(np.argmax(missing))]
+            issues.append((f"study.sd.{name}", MISSING, f"a standard deviation of {name} (file units): {data.source} "
+                           f"line {line} has a value and no {name}_sd; or weights: equal"))
+        sd[measured, i] = column[measured]
+    k = len(st.parameters)
+    needed = k + 1 if st.weights == "equal" else k
+    if data.count < needed:
+        issues.append(("study.data", f"{data.count} values in {data.source}",
+                       f"at least {needed} measured values for {k} fitted parameter(s)"
+                       + (" (weights equal estimate the scatter too)" if st.weights == "equal" else "")))
+    if issues:
+        raise ProblemError(issues)
+    return sd

@@ -246,14 +246,17 @@ class PeriodicNewton:
             return None
         return _Iteration(self, h, row_Z, row_lam)
 
-    def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray, directions):
+    def sensitivities(self, Z: np.ndarray, p: np.ndarray, h: np.ndarray | Alignment, directions,
+                      events: bool = False):
         """dZ/dt of the orbit Z(p + t dp) at t = 0 for each direction dp of the model parameters
         (implicit-function theorem on the collocation equations; Z must solve them at p), and the
-        orbit's monodromy (the same linearization)."""
+        orbit's monodromy (the same linearization). On an event mesh h (an `Alignment`) the events'
+        phases move too; with `events`, each item is (dZ/dt, d event phases/dt)."""
         zero, out, lin = np.zeros_like(Z), [], None
         for dp in directions:
             lin = self.linearize(Z, p, h, dp)
-            out.append(self.solve(lin, zero, 1.0, [(False, 1.0)])[0][0])
+            dZ, _, de = self.solve(lin, zero, 1.0, [(False, 1.0)])[0]
+            out.append((dZ, de) if events else dZ)
         return out, (lin if lin is not None else self.linearize(Z, p, h)).monodromy
 
     def solve(self, lin: Linearization, row_Z: np.ndarray, row_lam: float,

@@ -150,7 +150,7 @@ class OrbitSolver:
         self._newton = None
         self._seed_integrator = self.integrator.with_tolerance(SEED_TOLERANCE)
         self._shooting_integrators = tuple((self.integrator.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE)
-        self._reseed_integrator = self.integrator.with_tolerance(WARM_RESEED_TOLERANCE)
+        self.reseed_integrator = self.integrator.with_tolerance(WARM_RESEED_TOLERANCE)
         self.build_time = time.perf_counter() - build_start
 
     # ------------------------------------------------------------------
@@ -301,7 +301,7 @@ class OrbitSolver:
             # where they now are, which the previous orbit does not; first a quick one, kept if its
             # orbit verifies, then one at the cold seed's tolerance
             reseeding = self.structure.kind == "full" and reseed
-            integrators = (self._reseed_integrator, self._seed_integrator) if reseeding else ()
+            integrators = (self.reseed_integrator, self._seed_integrator) if reseeding else ()
             for integrator in integrators:
                 seed = self.simulated_seed(p, warm.Z[:, 0], WARM_RESEED_CYCLES, integrator)
                 if seed is None:

@@ -10,6 +10,8 @@
   small grey crosses), the bench sweeps' jumps as arrows and their hysteresis
   bands shaded, stretches without a stable period-1 orbit as bars along the
   axis; several result documents overlay in one figure.
+- `fit_response` draws a fit like Fig. 12: the measurements with their error
+  bars, and the frequency responses at the initial and the fitted parameters.
 """
 from __future__ import annotations
 
@@ -121,6 +123,37 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
     axes[0].add_artist(first)
     axes[1].legend(handles=handles, loc="upper left", frameon=False, fontsize=8)
     axes[0].set_title(title)
+    return _png(fig)
+
+
+def fit_response(document: dict, responses: dict, title: str = "") -> bytes:
+    """PNG bytes of a fit: one row per measured column, the data (circles: sweeps up, squares: down,
+    bars: 1 sd) and the responses {label: arrays} of `studies.fit_responses` (solid stable, dashed
+    unstable; grey the initial, blue the fitted)."""
+    from .measurements import COLUMNS
+    points = document["fit"]["points"]
+    names = [name for name in COLUMNS if any(name in pt for pt in points)]
+    fig, axes = plt.subplots(len(names), 1, figsize=(7.0, 2.6 * len(names) + 0.8), sharex=True, squeeze=False)
+    styles = {"initial": ("0.6", "initial"), "fitted": ("C0", "fitted")}
+    for ax, name in zip(axes[:, 0], names):
+        for label, response in responses.items():
+            color, text = styles[label]
+            x, y, stable = response["frequency_hz"], response[name], response["stable"]
+            for k, run in enumerate(_runs(stable, [i for i in range(1, x.size)
+                                                   if response["piece"][i] != response["piece"][i - 1]])):
+                ax.plot(x[run], y[run], color=color, lw=1.6, ls="-" if stable[run.start] else "--",
+                        label=text if k == 0 else None)
+        for direction, marker in (("up", "o"), ("down", "s")):
+            rows = [pt for pt in points if name in pt and pt["direction"] == direction]
+            if rows:
+                ax.errorbar([pt["frequency_hz"] for pt in rows], [pt[name]["measured"] for pt in rows],
+                            yerr=[pt[name]["sd"] for pt in rows], fmt=marker, color="k", ms=4, mfc="white",
+                            capsize=2, lw=1.0, label="measured" + (" (sweep down)" if direction == "down" else ""))
+        ax.set_ylabel(COLUMNS[name].label)
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(loc="upper left", frameon=False, fontsize=8)
+    axes[-1, 0].set_xlabel("drive frequency (Hz)")
+    axes[0, 0].set_title(title)
     return _png(fig)
 
 

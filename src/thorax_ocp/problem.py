@@ -263,6 +263,8 @@ class ProblemSpec(_Spec):
 
     @model_validator(mode="after")
     def _codesign_fits_model(self) -> "ProblemSpec":
+        if self.study.kind == "fit":
+            return self._fit_fits_model()
         if self.study.kind != "codesign":
             return self
         for name in self.study.variables:
@@ -275,6 +277,17 @@ class ProblemSpec(_Spec):
                                "a pterostigma {mass, span_position, chord_position} (its mass is a design variable)")
         if self.study.patterns and self.model.type != "full":
             raise _problem(("study", "patterns"), True, "false (the Fig. 8 patterns need model type full)")
+        return self
+
+    def _fit_fits_model(self) -> "ProblemSpec":
+        for path in self.study.parameters:
+            node = self
+            for key in path.split("."):
+                node = getattr(node, key) if node is not None else None
+            if node is None:
+                section = path.rsplit(".", 1)[0]
+                raise _problem(("study", "parameters", path), {}, f"a parameter the model has ({section} is absent"
+                               + (": the decoupled model has no rotation spring)" if "rotation_spring" in path else ")"))
         return self
 
     def to_dict(self) -> dict:

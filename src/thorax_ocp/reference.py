@@ -17,6 +17,7 @@ from typing import Annotated, Any, Literal, Union, get_args, get_origin
 import annotated_types as at
 from pydantic import BaseModel
 
+from .measurements import COLUMNS
 from .problem import STUDY_KINDS, ProblemSpec
 
 __all__ = ["Key", "RESULT_KEYS", "problem_rows", "documented_keys", "markdown"]
@@ -251,6 +252,68 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("orbit", "", "the orbit at the first operating point (absent if the study found none)", optional=True),
         *_orbit_block("orbit"),
     ],
+    "fit": [
+        *_common([Key("status.identifiable", "", "false where the data cannot determine the parameters")], [],
+                 [Key("provenance.data", "", "the data file: file (as in study.data), sha256, rows, values"),
+                  *(Key(f"provenance.data.{k}", "", m) for k, m in (
+                      ("file", "study.data"), ("sha256", "SHA-256 hash of the file's bytes"),
+                      ("rows", "data rows"), ("values", "measured values (cells that are not empty)"))),
+                  Key("provenance.solver", "", "method, iterations, orbit_solves, newton_iterations, marches "
+                      "(bench-sweep jumps at the start), solve_time_s")]),
+        Key("fit", "", "the estimates and their uncertainty"),
+        Key("fit.parameters", "", "every fitted parameter, in the order of study.parameters"),
+        Key("fit.parameters.<name>", "", "one parameter (its key path)"),
+        Key("fit.parameters.<name>.estimate", "parameter units", "the estimate"),
+        Key("fit.parameters.<name>.initial", "parameter units", "the starting value"),
+        Key("fit.parameters.<name>.standard_error", "parameter units", "from the covariance (null: not determined)"),
+        Key("fit.parameters.<name>.ci95", "parameter units", "95 % Wald interval [low, high] (null: not determined)"),
+        Key("fit.parameters.<name>.at_bound", "", "false | lower | upper"),
+        Key("fit.parameters.<name>.lower", "parameter units", "lower bound (null: none)"),
+        Key("fit.parameters.<name>.upper", "parameter units", "upper bound (null: none)"),
+        Key("fit.parameters.<name>.unit", "", "the parameter's unit"),
+        Key("fit.parameters.<name>.profile_ci95", "parameter units", "95 % profile-likelihood interval (chi2 + "
+            "3.84); an end is null where the profile did not reach it", optional=True),
+        Key("fit.correlation", "1", "correlation matrix of the estimates, in the order of parameters"),
+        Key("fit.chi2", "1", "sum of the squared residuals at the estimate"),
+        Key("fit.dof", "", "degrees of freedom: data values - fitted parameters"),
+        Key("fit.reduced_chi2", "1", "chi2 / dof"),
+        Key("fit.initial_chi2", "1", "chi2 at the starting values"),
+        Key("fit.points", "", "one per data row"),
+        Key("fit.points[].frequency_hz", "Hz", "the row's drive frequency"),
+        Key("fit.points[].direction", "", "up | down: the bench sweep whose branch the row's orbit is on"),
+        *(k for name in COLUMNS for k in (
+            Key(f"fit.points[].{name}", "", "a measured column of the row", optional=True),
+            *(Key(f"fit.points[].{name}.{part}", "column units", meaning) for part, meaning in (
+                ("measured", "the data value"), ("sd", "its standard deviation (weights equal: 1)"),
+                ("fitted", "the model's value at the estimate"), ("initial", "the model's value at the start"),
+                ("residual", "(fitted - measured) / sd"))))),
+        Key("fit.points[].stable", "", "stability of the row's orbit at the estimate", optional=True),
+        Key("fit.points[].verification", "", "the CVODES verification status of that orbit", optional=True),
+        Key("fit.identifiable", "", "false where the Jacobian is rank-deficient"),
+        Key("fit.message", "", "the parameter combination the data cannot separate", optional=True),
+        Key("fit.covariance", "", "the Gauss-Newton covariance (J^T W J)^-1, the orbits eliminated"),
+        Key("fit.covariance.method", "", "gauss_newton"),
+        Key("fit.covariance.condition_number", "1", "condition number of J^T W J in the scaled parameters"),
+        Key("fit.covariance.scaled_by_reduced_chi2", "", "true for weights equal"),
+        Key("fit.covariance.matrix", "parameter units", "the covariance matrix"),
+        Key("fit.covariance.intervals", "", "student_t (scaled) | normal (absolute)"),
+        Key("fit.profiles", "", "study.profiles: [value, chi2] along each parameter, the others refitted",
+            optional=True),
+        Key("fit.profiles.<name>", "", "the profile of one parameter"),
+        Key("fitted_problem", "", "<name>.fitted.yaml, written beside (null where no orbit was found)"),
+        Key("orbits", "", "the verified orbit of every operating point (frequency and direction) at the estimate"),
+        Key("orbits[].direction", "", "up | down"),
+        *_orbit_block("orbits[]"),
+    ],
+    "fitted": [
+        Key("format", "", "thorax-ocp/1: a problem file"),
+        Key("name", "", "<name>_fitted"),
+        Key("description", "", "which fit it comes from"),
+        Key("model", "", "the model with the estimates"),
+        Key("discretization", "", "the fit's"),
+        Key("verification", "", "the fit's"),
+        Key("study", "", "kind orbit (at the model's own drive frequency)"),
+    ],
     "spec": [
         Key("format", "", "thorax-ocp/1: a problem file"),
         Key("name", "", "<name>_tuned"),
@@ -456,6 +519,8 @@ _RESULT_INTRO = {
     "sweep": "`<name>.yaml` of study kind `sweep`: the branch in `orbits` (no `orbit` block).",
     "codesign": "`<name>.yaml` of study kind `codesign`; the tuned mechanism is written beside it as "
                 "`<name>.spec.yaml`.",
+    "fit": "`<name>.yaml` of study kind `fit`; the fitted model is written beside it as `<name>.fitted.yaml`.",
+    "fitted": "`<name>.fitted.yaml`, written by a fit study: a problem file (study kind `orbit`).",
     "spec": "`<name>.spec.yaml`, written by a codesign study: a problem file (study kind `orbit`) plus "
             "`mechanism`.",
 }
@@ -466,7 +531,8 @@ def _result_section() -> list[str]:
            "Written whole or not at all. Keys marked *(optional)* appear only where the study produces "
            "them (e.g. `samples` when study.samples > 0).", ""]
     for kind, keys in RESULT_KEYS.items():
-        title = "`<name>.spec.yaml` (codesign)" if kind == "spec" else f"Study kind `{kind}`"
+        title = {"spec": "`<name>.spec.yaml` (codesign)", "fitted": "`<name>.fitted.yaml` (fit)"}.get(
+            kind, f"Study kind `{kind}`")
         rows = [(k.path, k.unit, k.meaning + (" *(optional)*" if k.optional else "")) for k in keys]
         out += [f"### {title}", "", _RESULT_INTRO[kind], "", *_table(("key", "unit", "meaning"), rows)]
     return out

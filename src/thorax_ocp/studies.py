@@ -1,7 +1,7 @@
 """Run the study of a problem and assemble its result document (docs/problem-files.md).
 
 `run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep` or `codesign`) and returns a `StudyOutcome`: the result document (plain data,
+`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
 ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
 """
 from __future__ import annotations
@@ -18,6 +18,8 @@ from . import build, catalog, configure, native
 from .codesign import CodesignResult, CodesignSolver
 from .codesign.sensitivities import mechanism_data, tidy
 from .continuation import ContinuationSettings
+from .fit import FitResult, FitSolver
+from .measurements import COLUMNS, Measurements, read_measurements
 from .metrics import GRAM_FORCE, result_metrics
 from .model import PARAM_LAYOUT
 from .orbit import OrbitResult, OrbitSolver, VerificationOptions
@@ -40,6 +42,8 @@ class StudyOutcome:
     sweep: SweepResult | None = None
     codesign: CodesignResult | None = None
     spec_document: dict | None = None       # codesign: the tuned mechanism as a problem file
+    fit: FitResult | None = None
+    fitted_document: dict | None = None     # fit: the model with the estimates as a problem file
 
 
 def verification_options(spec: ProblemSpec) -> VerificationOptions:
@@ -116,15 +120,18 @@ def _versions() -> dict:
             "numpy": np.__version__, "python": platform.python_version()}
 
 
-def run_problem(spec: ProblemSpec, progress=None) -> StudyOutcome:
+def run_problem(spec: ProblemSpec, progress=None, data: Measurements | None = None) -> StudyOutcome:
     """Run the problem's study and return its result document.
 
     An orbit does not wait for kernels that are not compiled yet (they run on the virtual
-    machine and are compiled in the background); sweeps and co-designs, which evaluate them
+    machine and are compiled in the background); sweeps, co-designs and fits, which evaluate them
     many times, wait (environment THORAX_OCP_BUILD overrides). `progress(phase, done, total)`
-    is called as a sweep advances."""
-    run = {"sweep": run_sweep, "codesign": run_codesign}.get(spec.study.kind)
+    is called as a sweep advances. `data`: a fit's measurements (default: `study.data` read
+    relative to the working directory)."""
+    run = {"sweep": run_sweep, "codesign": run_codesign, "fit": run_fit}.get(spec.study.kind)
     with build.building(build.study_policy("background" if run is None else "wait")):
+        if run is run_fit:
+            return run_fit(spec, progress, data)
         return run_orbit(spec) if run is None else run(spec, progress)
 
 
@@ -389,3 +396,149 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
              "study": {"kind": "orbit", "samples": spec.study.samples}, "mechanism": mechanism}
     parse_problem(tuned)          # the spec must load back as a problem file
     return tuned
+
+
+# ---------------------------------------------------------------------------
+# Study fit
+# ---------------------------------------------------------------------------
+FIT_METHOD = ("Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the collocation equations, "
+              "their parameter sensitivities by the implicit-function theorem")
+
+
+def fit_solver(spec: ProblemSpec, data: Measurements) -> FitSolver:
+    """The fit of a problem's study to its measurements (raises `ProblemError` on data the study cannot use)."""
+    sd = configure.fit_sd(spec, data)
+    solver = OrbitSolver(configure.model_structure(spec), configure.mesh(spec), verification_options(spec),
+                         max_intervals=spec.discretization.max_intervals)
+    return FitSolver(solver, configure.fit_parameters(spec), data, sd, scaled=spec.study.weights == "equal")
+
+
+def run_fit(spec: ProblemSpec, progress=None, data: Measurements | None = None) -> StudyOutcome:
+    """Study `fit` (module `fit`): the estimates, their uncertainty, the residuals, the verified orbits
+    at the estimate, and the fitted model as an orbit problem."""
+    clock = Clock()
+    st = spec.study
+    data = read_measurements(st.data) if data is None else data
+    solver = fit_solver(spec, data)
+    result = solver.solve(configure.fit_start(spec), st.max_iterations, st.tolerance,
+                          st.profile_points if st.profiles else 0, progress)
+    document = {
+        "format": RESULT_FORMAT,
+        "name": spec.name,
+        "status": {"success": result.success, "message": result.message, "code": result.status,
+                   "identifiable": result.identifiable},
+        "problem": spec.to_dict(),
+        "provenance": {**_versions(),
+                       "mesh": {"intervals": solver.solver.mesh.intervals, "degree": solver.solver.mesh.degree,
+                                "scheme": solver.solver.mesh.scheme},
+                       "data": {"file": st.data, "sha256": data.sha256, "rows": int(data.frequency_hz.size),
+                                "values": data.count},
+                       "solver": {"method": FIT_METHOD, "iterations": result.iterations, **result.stats},
+                       "integrator": {"name": "cvodes",
+                                      "tolerance": solver.solver.verification.integrator_tolerance},
+                       **clock.times(solver.solver.build_time)},
+        "fit": fit_block(result, st.profiles),
+        "fitted_problem": f"{spec.name}.fitted.yaml",
+        "orbits": [{"direction": direction, **orbit_block(o, None)}
+                   for (_, direction), o in zip(result.points, result.orbits)],
+    }
+    fitted = fitted_problem(spec, result) if result.orbits else None
+    if fitted is None:
+        document["fitted_problem"] = None
+    return StudyOutcome(result.success, document, result.orbits[0] if result.orbits else None, fit=result,
+                        fitted_document=fitted)
+
+
+def fit_block(result: FitResult, profiles: bool) -> dict:
+    """The `fit` mapping of a result file (docs/problem-files.md)."""
+    def number(x) -> float | None:
+        return float(x) if np.isfinite(x) else None
+
+    parameters = {}
+    for i, par in enumerate(result.parameters):
+        entry = {"estimate": float(result.estimate[i]), "initial": par.initial,
+                 "standard_error": number(result.standard_error[i]),
+                 "ci95": [number(v) for v in result.ci95[i]] if np.isfinite(result.standard_error[i]) else None,
+                 "at_bound": result.at_bound[i] or False,
+                 "lower": number(par.lower), "upper": number(par.upper), "unit": par.scalar.unit}
+        if result.profiles:
+            entry["profile_ci95"] = list(result.profiles[i].ci95)
+        parameters[par.key_path] = entry
+    points = []
+    for r, frequency in enumerate(result.row_point):
+        orbit = result.orbits[frequency] if result.orbits else None
+        row = {"frequency_hz": float(result.points[frequency][0]), "direction": result.points[frequency][1]}
+        for c, name in enumerate(COLUMNS):
+            if np.isfinite(result.measured[r, c]):
+                row[name] = {"measured": float(result.measured[r, c]), "sd": float(result.sd[r, c]),
+                             "fitted": number(result.fitted[r, c]), "initial": number(result.initial_fitted[r, c]),
+                             "residual": number(result.residuals[r, c])}
+        if orbit is not None:
+            row.update(stable=orbit.stable, verification=orbit.status)
+        points.append(row)
+    block = {
+        "parameters": parameters,
+        "correlation": [[number(v) for v in row] for row in result.correlation],
+        "chi2": number(result.chi2), "dof": result.dof, "reduced_chi2": number(result.reduced_chi2),
+        "initial_chi2": number(result.initial_chi2),
+        "points": points,
+        "identifiable": result.identifiable,
+        "covariance": {"method": "gauss_newton", "condition_number": number(result.condition_number),
+                       "scaled_by_reduced_chi2": result.scaled,
+                       "matrix": [[number(v) for v in row] for row in result.covariance],
+                       "intervals": "student_t" if result.scaled else "normal"},
+    }
+    if not result.identifiable:
+        block["message"] = result.message
+    if profiles:
+        block["profiles"] = {pr.key_path: [[float(v), float(c)] for v, c in zip(pr.values, pr.chi2)]
+                             for pr in result.profiles}
+    return block
+
+
+def fitted_problem(spec: ProblemSpec, result: FitResult) -> dict:
+    """The model with the estimates, as an orbit problem at the problem file's own drive frequency."""
+    data = spec.to_dict()
+    for par, value in zip(result.parameters, result.estimate):
+        *sections, key = par.key_path.split(".")
+        node = data
+        for section in sections:
+            node = node[section]
+        node[key] = float(value)
+    fitted = {"format": data["format"], "name": f"{spec.name}_fitted",
+              "description": (f"The model of {spec.name} with the parameters fitted to {spec.study.data} "
+                              f"(chi2 {result.chi2:.4g} on {result.dof} degrees of freedom), as an orbit problem."),
+              "model": data["model"], "discretization": data["discretization"], "verification": data["verification"],
+              "study": {"kind": "orbit"}}
+    parse_problem(fitted)          # must load back as a problem file
+    return fitted
+
+
+def fit_responses(spec: ProblemSpec, outcome: StudyOutcome, margin: float = 0.1) -> dict:
+    """The frequency responses of a fit at its initial and fitted parameters over the measured range,
+    widened by `margin` of it each side (sweeps, continued through folds): label -> {"frequency_hz",
+    "stable", "piece", and every column of `measurements.COLUMNS`: arrays}; a sweep that finds no
+    orbit is left out."""
+    result = outcome.fit
+    frequencies = [f for f, _ in result.points]
+    low, high = min(frequencies), max(frequencies)
+    width = max(high - low, 0.1 * high)
+    settings = ContinuationSettings(start=max(low - margin * width, 0.5 * low), stop=high + margin * width,
+                                    step=0.05, min_step=1e-5, max_step=min(0.5, width / 20), max_points=1500,
+                                    tolerance=1e-9, max_iterations=10, target_iterations=6, scale=None)
+    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi,
+                         verification_options(spec), max_intervals=spec.discretization.max_intervals)
+    p = configure.fit_start(spec)
+    q = PARAM_LAYOUT.unpack(p)
+    for par, value in zip(result.parameters, result.estimate):
+        q[par.scalar.parameter] = par.scalar.to_si(value)
+    out = {}
+    for label, params in (("initial", p), ("fitted", PARAM_LAYOUT.pack(q))):
+        sweep = solver.solve(params, settings, "none")
+        if sweep.points:
+            out[label] = {"frequency_hz": np.array([pt.parameter for pt in sweep.points]),
+                          "stable": np.array([pt.stable for pt in sweep.points]),
+                          "piece": np.array([pt.piece for pt in sweep.points]),
+                          **{name: np.array([pt.result.metrics[c.metric] * c.factor for pt in sweep.points])
+                             for name, c in COLUMNS.items()}}
+    return out

@@ -1,4 +1,4 @@
-"""The study sections of a problem file: `orbit`, `sweep` and `codesign` (docs/problem-files.md).
+"""The study sections of a problem file: `orbit`, `sweep`, `codesign` and `fit` (docs/problem-files.md).
 
 Each is a frozen pydantic model; `STUDY_KINDS` tags them by `kind` for `problem.ProblemSpec`."""
 from __future__ import annotations
@@ -7,7 +7,8 @@ from typing import Literal, Optional
 
 from pydantic import Field, field_validator, model_validator
 
-from .catalog import DESIGN, DESIGN_NAMES, KEY_PATHS
+from .catalog import DESIGN, DESIGN_NAMES, FREQUENCY_KEY, KEY_PATHS
+from .measurements import COLUMNS
 from .spec_base import MISSING, DesignName, Int, NonNegNum, Num, PosNum, _problem, _Spec
 
 
@@ -191,6 +192,73 @@ class CodesignStudy(_Spec):
         return self
 
 
+class FitParameterSpec(_Spec):
+    """Bounds and starting value of one fitted parameter (file units); omitted: the catalog's bounds
+    (e.g. >= 0 for a stiffness) and the model's value."""
+
+    lower: Optional[Num] = Field(None, description="lower bound (default: the catalog's, e.g. 0)")
+    upper: Optional[Num] = Field(None, description="upper bound (default: the catalog's, or none)")
+    initial: Optional[Num] = Field(None, description="starting value (default: the model's value)")
+
+
+class FitStudy(_Spec):
+    """Study `fit`: weighted least squares of measured frequency responses over the periodic orbits
+    at every measured frequency (Gauss-Newton on exact orbit sensitivities), with the Gauss-Newton
+    covariance of the estimates, their intervals and, on request, profile likelihoods.
+
+    The result holds the estimates, standard errors, 95 % intervals, correlations, chi2, the
+    residuals of every data value, and the verified orbit of every measured frequency; the model
+    with the estimates is written beside it as an orbit problem `<name>.fitted.yaml`.
+    """
+
+    kind: Literal["fit"] = Field(description="the study kind")
+    data: str = Field(strict=True, min_length=1, description=(
+        "CSV file of measurements, relative to the problem file: frequency_hz, then any of "
+        + ", ".join(COLUMNS) + ", each with an optional <name>_sd column, and an optional direction "
+        "(up | down: the bench sweep of the row)"))
+    parameters: dict[str, FitParameterSpec] = Field(description=(
+        "the fitted parameters: key paths of scalar model parameters (as a sweep's parameter, not "
+        "the drive frequency), each {lower, upper, initial} (all optional)"))
+    weights: Literal["sd", "equal"] = Field("sd", description=(
+        "sd: the *_sd columns (or study.sd) are absolute 1-sigma errors and the covariance is not "
+        "rescaled; equal: unit weights, the covariance scaled by the reduced chi2"))
+    sd: dict[Literal[tuple(COLUMNS)], PosNum] = Field(default_factory=dict, description=(
+        "standard deviation of each column where a row has no <name>_sd value (file units)"))
+    profiles: bool = Field(False, strict=True, description=(
+        "also trace the profile likelihood (chi2 with the other parameters refitted) along each parameter"))
+    profile_points: Int = Field(6, ge=2, le=50, description="profile points on each side of the estimate")
+    max_iterations: Int = Field(50, ge=1, description="Gauss-Newton (Levenberg-Marquardt) iterations")
+    tolerance: Num = Field(1e-6, gt=0, description=(
+        "convergence: a Gauss-Newton step would lower chi2 by less than this (relative), or the last step "
+        "changed chi2 by less and the parameters by less than its square root (relative)"))
+
+    @field_validator("parameters")
+    @classmethod
+    def _known_parameters(cls, v: dict) -> dict:
+        for path in v:
+            if path in (FREQUENCY_KEY, "frequency_hz"):
+                raise _problem((path,), path, "a model parameter other than the drive frequency (the data's "
+                               "frequency_hz column sets it)")
+            if path not in KEY_PATHS:
+                raise _problem((path,), path, "the key path of a scalar model parameter: "
+                               + ", ".join(k for k in KEY_PATHS if k != FREQUENCY_KEY))
+        return v
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "FitStudy":
+        if not self.parameters:
+            raise _problem(("parameters",), {}, "at least one fitted parameter")
+        for path, v in self.parameters.items():
+            lower = KEY_PATHS[path].lower if v.lower is None else v.lower
+            upper = KEY_PATHS[path].upper if v.upper is None else v.upper
+            if lower >= upper:
+                raise _problem(("parameters", path, "upper"), upper, f"a value > lower ({lower:g})")
+            if v.initial is not None and not (lower <= v.initial <= upper):
+                raise _problem(("parameters", path, "initial"), v.initial,
+                               f"a value within the bounds [{lower:g}, {upper:g}]")
+        return self
+
+
 # Studies form a union tagged by `kind` (missing kind = orbit); add members here.
-STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy}
+STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy, "fit": FitStudy}
 PLANNED_STUDY_KINDS: tuple[str, ...] = ()

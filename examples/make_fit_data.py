@@ -1,0 +1,81 @@
+"""Write the measurements of `problems/fit_synthetic_b.yaml`: a bench sweep of case B by CVODES
+marching at a known "true" parameter set, plus seeded Gaussian noise.
+
+    .venv/bin/python examples/make_fit_data.py
+
+The truth differs from the problem file's starting values (docs/model.md §8):
+
+    model.flap_spring.K1     0.0088 N m/rad    (start 0.008)
+    model.aero.force_scale   0.8               (start 1.0)
+    model.alpha_star_deg     28 deg            (start 25)
+
+At each frequency, 7 to 12.5 Hz in steps of 0.5 Hz, the march starts from the last frequency's steady
+state (the first from rest) and runs until a cycle moves the state by less than 1e-7; the stroke
+amplitude, mean lift and aero power of the last cycle (docs/model.md §6) get noise of standard deviation
+0.5 deg, 0.05 gf and 0.004 W (numpy's default_rng(2026)), and those standard deviations are the file's
+*_sd columns.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from thorax_ocp import configure
+from thorax_ocp.io import load_problem_file
+from thorax_ocp.metrics import GRAM_FORCE, orbit_metrics
+from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
+from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
+
+ROOT = Path(__file__).resolve().parents[1]
+PROBLEM = ROOT / "problems" / "fit_synthetic_b.yaml"
+TRUTH = {"model.flap_spring.K1": 0.0088, "model.aero.force_scale": 0.8, "model.alpha_star_deg": 28.0}
+FREQUENCIES = np.arange(7.0, 12.51, 0.5)
+SD = {"stroke_amplitude_deg": 0.5, "mean_lift_gf": 0.05, "aero_power_W": 0.004}
+SEED = 2026
+
+
+def bench_sweep(spec, truth: dict, frequencies, tol: float = 1e-7) -> list[dict]:
+    """The metrics (file units) of the steady states of a CVODES bench sweep up `frequencies`."""
+    for path, value in truth.items():
+        spec = spec.with_updates(path, value)
+    model = ThoraxModel(configure.model_structure(spec))
+    integrator = CycleIntegrator(model, tol=1e-10)
+    p0 = configure.parameter_vector(spec)
+    q = PARAM_LAYOUT.unpack(p0)
+    z, out = np.zeros(model.nx), []
+    for f in frequencies:
+        q["omega_e"] = 2 * np.pi * f
+        p = PARAM_LAYOUT.pack(q)
+        march = march_to_steady_state(integrator, p, z, tol=tol, max_cycles=3000)
+        if not march.success:
+            raise RuntimeError(f"{f:g} Hz: {march.message}")
+        z = march.initial_state
+        phases, zs, means, _ = integrator.dense_means(z, p, 4000)
+        x = model.full_state(zs, model.along("outputs", zs, phases, p), 2 * np.pi * f)
+        m = orbit_metrics(phases, x, means, rho=float(q["rho"]), S_2=model.derived_values(p)["S_2"],
+                          frequency_hz=float(f))
+        out.append({"stroke_amplitude_deg": np.degrees(m["stroke_amplitude"]),
+                    "mean_lift_gf": m["mean_lift"] / GRAM_FORCE, "aero_power_W": m["aero_power"]})
+    return out
+
+
+def main() -> None:
+    spec = load_problem_file(PROBLEM)
+    rng = np.random.default_rng(SEED)
+    lines = ["# Synthetic bench sweep of case B: CVODES marching at " +
+             ", ".join(f"{k} = {v:g}" for k, v in TRUTH.items()) +
+             f", plus Gaussian noise (seed {SEED}); written by examples/make_fit_data.py",
+             "frequency_hz," + ",".join(f"{c},{c}_sd" for c in SD)]
+    for f, m in zip(FREQUENCIES, bench_sweep(spec, TRUTH, FREQUENCIES)):
+        cells = [f"{f:g}"]
+        for c, sd in SD.items():
+            cells += [f"{m[c] + sd * rng.standard_normal():.5g}", f"{sd:g}"]
+        lines.append(",".join(cells))
+    path = PROBLEM.parent / spec.study.data
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()
