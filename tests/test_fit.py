@@ -251,3 +251,33 @@ def test_shipped_paper_fit_matches_both_values_with_no_degree_of_freedom_left():
     kappa = fit["parameters"]["model.aero.force_scale"]
     assert kappa["estimate"] < 1 and kappa["standard_error"] > 0 and fit["covariance"]["intervals"] == "normal"
     assert outcome.fitted_document["model"]["aero"]["force_scale"] == kappa["estimate"]
+
+
+def test_rows_inside_a_hysteresis_band_follow_their_bench_sweep(tmp_path):
+    """hardening_fold (eq. 4, a band 18.55-19.85 Hz): rows marked up and down at the same frequencies
+    inside the band are compared with the upper and the lower branch, as CVODES bench sweeps up and down
+    meet them; the fit from a perturbed start gives back the spring."""
+    spec = load_problem_file(ROOT / "problems" / "hardening_fold.yaml")
+    truth = {"model.flap_spring.K1": 0.008}
+    up, down = [17.0, 18.0, 18.75, 19.25, 19.6], [21.0, 20.5, 19.6, 19.25, 18.75]
+    rows = make_fit_data.bench_sweep(spec, truth, up, tol=1e-9) + make_fit_data.bench_sweep(spec, truth, down, tol=1e-9)
+    directions = ["up"] * len(up) + ["down"] * len(down)
+    lines = ["frequency_hz,direction,stroke_amplitude_deg,mean_lift_gf"] + [
+        f"{f:g},{d},{r['stroke_amplitude_deg']:.8g},{r['mean_lift_gf']:.8g}" for f, d, r in zip(up + down, directions, rows)]
+    (tmp_path / "data.csv").write_text("\n".join(lines) + "\n")
+    data = yaml.safe_load((ROOT / "problems" / "hardening_fold.yaml").read_text())
+    data.update(name="band_fit", study={"kind": "fit", "data": "data.csv", "sd": {"stroke_amplitude_deg": 0.5,
+                                                                                   "mean_lift_gf": 0.05},
+                                        "parameters": {"model.flap_spring.K1": {"initial": 0.0081}}})
+    path = tmp_path / "band_fit.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    outcome = Problem.from_yaml(path).solve()
+    fit = outcome.document["fit"]
+    assert outcome.success
+    assert fit["parameters"]["model.flap_spring.K1"]["estimate"] == pytest.approx(0.008, rel=1e-4)
+    for pt, row in zip(fit["points"], rows):
+        assert pt["stroke_amplitude_deg"]["fitted"] == pytest.approx(row["stroke_amplitude_deg"], abs=0.05)
+        assert pt["stable"]
+    inside = {(pt["frequency_hz"], pt["direction"]): pt["stroke_amplitude_deg"]["fitted"] for pt in fit["points"]}
+    for f in (18.75, 19.25, 19.6):
+        assert inside[(f, "up")] - inside[(f, "down")] > 20          # the upper branch up, the lower down
