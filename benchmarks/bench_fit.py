@@ -20,7 +20,6 @@ Last line: bench_fit: points=<n> parameters=<k> fit_s=<x> nested_s=<y> nested_ov
 """
 from __future__ import annotations
 
-import importlib.util
 import os
 import time
 from pathlib import Path
@@ -34,7 +33,7 @@ from thorax_ocp import configure, studies  # noqa: E402
 from thorax_ocp.api import load_data  # noqa: E402
 from thorax_ocp.io import load_problem_file  # noqa: E402
 from thorax_ocp.measurements import COLUMNS  # noqa: E402
-from thorax_ocp.metrics import GRAM_FORCE, orbit_metrics  # noqa: E402
+from thorax_ocp.metrics import orbit_metrics  # noqa: E402
 from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel  # noqa: E402
 from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state  # noqa: E402
 

@@ -12,7 +12,7 @@ from scipy import stats
 
 from thorax_ocp import configure, studies
 from thorax_ocp.api import Problem, load_data
-from thorax_ocp.fit import student_t_quantile
+from thorax_ocp.fit_statistics import student_t_quantile
 from thorax_ocp.io import load_problem_file
 
 from conftest import FLAP, ROOT

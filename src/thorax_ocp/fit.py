@@ -31,23 +31,21 @@ import casadi as ca
 import numpy as np
 
 from . import catalog
+from .collocation import TWO_PI
 from .events import Alignment, align, consistent
+from .fit_statistics import DCHI2_95, NORMAL_975, gauss_newton_covariance, profile_crossing, student_t_quantile
 from .measurements import COLUMNS, Measurements
 from .model import OUTPUT_NAMES, PARAM_LAYOUT
 from .native import THREADS, Batched, concurrently
-from .seeds import adapted_widths
 from .orbit import NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, SHAPE_SAMPLES, WARM_RESEED_CYCLES, Orbit, \
     OrbitResult, OrbitSolver
+from .seeds import adapted_widths
 from .simulate import march_to_steady_state
-from .collocation import TWO_PI
 
-IDENTIFIABLE_RATIO = 1e-6     # singular values of the column-normalised Jacobian below this (relative): rank-deficient
-DCHI2_95 = 3.841458820694124  # chi2 quantile 0.95 with one degree of freedom: the profile's 95 % interval
-NORMAL_975 = 1.959963984540054
 PROFILE_STOP = 2.5            # a profile side ends beyond this many times DCHI2_95
 INITIAL_DAMPING = 1e-3        # Levenberg-Marquardt: mu = this x max diag(J^T J) at the start
 MAX_DAMPING = 1e12            # ... and the fit stops when mu exceeds this x max diag(J^T J)
-WIDTH_STEP = 1e-6            # central difference of theta_f at fixed phases in the nodes' motion (rad per unit)
+WIDTH_STEP = 1e-6             # central difference of theta_f at fixed phases in the nodes' motion (rad per unit)
 MARCH_CYCLES = 600            # a bench-sweep jump: cycles of the march to the new steady state
 MARCH_TOLERANCE = 1e-8
 _DRAG, _LIFT, _POWER = (OUTPUT_NAMES.index(n) for n in ("drag", "lift", "aero_power"))
@@ -491,30 +489,23 @@ class FitSolver:
 
     def _covariance(self, J: np.ndarray, chi2: float, dof: int):
         """(covariance in file units, condition number of J^T J, identifiable, the undetermined combination)."""
-        norms = np.linalg.norm(J, axis=0)
+        covariance, condition, null = gauss_newton_covariance(J, chi2, dof, self.scaled)
+        if null is None:
+            return covariance * np.outer(self.scale, self.scale), condition, True, ""
         names = [par.key_path for par in self.parameters]
-        dead = [names[i] for i in range(len(names)) if norms[i] == 0]
-        if dead:
-            return (np.full((len(names),) * 2, np.nan), math.inf, False,
-                    f"{', '.join(dead)} change(s) no fitted value: the data cannot determine it; fix it or measure more")
-        _, sv, Vt = np.linalg.svd(J / norms, full_matrices=False)
-        A = J.T @ J
-        condition = float(np.linalg.cond(A))
-        if sv[-1] < IDENTIFIABLE_RATIO * sv[0]:
-            change = Vt[-1] / norms * self.scale                       # file units
-            relative = change / np.where(self.theta0 != 0, np.abs(self.theta0), self.scale)
-            change = change * 0.01 / np.max(np.abs(relative))              # the largest: 1 %
-            units = [("" if par.scalar.unit == "1" else " " + par.scalar.unit) for par in self.parameters]
-            parts = [f"{names[i]} by {change[i]:+.4g}{units[i]}"
-                     for i in range(len(names)) if abs(relative[i]) > 0.05 * np.max(np.abs(relative))]
-            message = ("the data determine only a combination of the parameters: changing " + " and ".join(parts)
-                       + " together leaves every fitted value unchanged (to first order); fix one of them or add "
-                       "data that separate them")
-            return np.full((len(names),) * 2, np.nan), condition, False, message
-        covariance = np.linalg.inv(A)
-        if self.scaled:
-            covariance = covariance * (chi2 / dof if dof > 0 else math.nan)
-        return covariance * np.outer(self.scale, self.scale), condition, True, ""
+        if np.count_nonzero(null) == 1:
+            return covariance, condition, False, (f"{names[int(np.argmax(np.abs(null)))]} changes no fitted value: "
+                                                  "the data cannot determine it; fix it or measure more")
+        change = null * self.scale                                         # file units
+        relative = change / np.where(self.theta0 != 0, np.abs(self.theta0), self.scale)
+        change = change * 0.01 / np.max(np.abs(relative))                  # the largest: 1 %
+        units = [("" if par.scalar.unit == "1" else " " + par.scalar.unit) for par in self.parameters]
+        parts = [f"{names[i]} by {change[i]:+.4g}{units[i]}"
+                 for i in range(len(names)) if abs(relative[i]) > 0.05 * np.max(np.abs(relative))]
+        return covariance, condition, False, (
+            "the data determine only a combination of the parameters: changing " + " and ".join(parts)
+            + " together leaves every fitted value unchanged (to first order); fix one of them or add data that "
+            "separate them")
 
     def _profile(self, points, base, s_hat, i, se, chi2_hat, count, max_iterations, tolerance) -> Profile:
         """chi2 along parameter i, the others refitted, each point warm from the last (both sides of s_hat)."""
@@ -543,42 +534,7 @@ class FitSolver:
         profile = sides[0][::-1] + [(estimate, chi2_hat)] + sides[1]
         values, chi2 = (np.array(v) for v in zip(*profile))
         return Profile(self.parameters[i].key_path, values, chi2,
-                       (_crossing(sides[0], estimate, chi2_hat), _crossing(sides[1], estimate, chi2_hat)))
+                       (profile_crossing(sides[0], estimate, chi2_hat), profile_crossing(sides[1], estimate, chi2_hat)))
 
 
-def _crossing(side: list, estimate: float, chi2_hat: float) -> float | None:
-    """Where a profile side first crosses chi2_hat + DCHI2_95 (linear interpolation); None if it does not."""
-    last_value, last_rise = estimate, 0.0
-    for value, chi2 in side:
-        rise = chi2 - chi2_hat
-        if rise >= DCHI2_95:
-            return float(last_value + (DCHI2_95 - last_rise) / (rise - last_rise) * (value - last_value))
-        last_value, last_rise = value, rise
-    return None
-
-
-def student_t_quantile(probability: float, dof: int) -> float:
-    """The quantile of Student's t distribution with `dof` degrees of freedom (NaN for dof < 1): its
-    density integrated by Gauss-Legendre quadrature, the quantile by bisection."""
-    if dof < 1:
-        return math.nan
-    nodes, weights = np.polynomial.legendre.leggauss(200)
-    log_norm = math.lgamma((dof + 1) / 2) - math.lgamma(dof / 2) - 0.5 * math.log(dof * math.pi)
-
-    def cdf(x: float) -> float:
-        t = 0.5 * x * (nodes + 1)
-        density = np.exp(log_norm - (dof + 1) / 2 * np.log1p(t * t / dof))
-        return 0.5 + 0.5 * x * float(weights @ density)
-
-    low, high = 0.0, 1.0
-    while cdf(high) < probability:
-        low, high = high, 2 * high
-    for _ in range(200):
-        mid = 0.5 * (low + high)
-        low, high = (mid, high) if cdf(mid) < probability else (low, mid)
-        if high - low < 1e-13 * high:
-            break
-    return 0.5 * (low + high)
-
-
-__all__ = ["FitSolver", "FitParameter", "FitResult", "Profile", "student_t_quantile"]
+__all__ = ["FitSolver", "FitParameter", "FitResult", "Profile"]
