@@ -263,7 +263,8 @@ def test_rows_inside_a_hysteresis_band_follow_their_bench_sweep(tmp_path):
     rows = make_fit_data.bench_sweep(spec, truth, up, tol=1e-9) + make_fit_data.bench_sweep(spec, truth, down, tol=1e-9)
     directions = ["up"] * len(up) + ["down"] * len(down)
     lines = ["frequency_hz,direction,stroke_amplitude_deg,mean_lift_gf"] + [
-        f"{f:g},{d},{r['stroke_amplitude_deg']:.8g},{r['mean_lift_gf']:.8g}" for f, d, r in zip(up + down, directions, rows)]
+        f"{f:g},{d},{r['stroke_amplitude_deg']:.8g},{r['mean_lift_gf']:.8g}"
+        for f, d, r in zip(up + down, directions, rows)]
     (tmp_path / "data.csv").write_text("\n".join(lines) + "\n")
     data = yaml.safe_load((ROOT / "problems" / "hardening_fold.yaml").read_text())
     data.update(name="band_fit", study={"kind": "fit", "data": "data.csv", "sd": {"stroke_amplitude_deg": 0.5,
@@ -281,3 +282,19 @@ def test_rows_inside_a_hysteresis_band_follow_their_bench_sweep(tmp_path):
     inside = {(pt["frequency_hz"], pt["direction"]): pt["stroke_amplitude_deg"]["fitted"] for pt in fit["points"]}
     for f in (18.75, 19.25, 19.6):
         assert inside[(f, "up")] - inside[(f, "down")] > 20          # the upper branch up, the lower down
+
+
+def test_a_fit_without_collocated_orbits_fails_and_says_so(tmp_path):
+    """The paper's lock form on case B: shooting finds the orbit, collocation does not; the fit, which
+    follows collocated orbits, ends with success false and a result, not an exception."""
+    (tmp_path / "data.csv").write_text("frequency_hz,mean_lift_gf,mean_lift_gf_sd\n9,4.0,0.1\n10,4.2,0.1\n")
+    data = yaml.safe_load((ROOT / "problems" / "delaware_case_b.yaml").read_text())
+    data["model"]["rotation_spring"]["lock_form"] = "paper"
+    data["discretization"] = {"intervals": 150, "max_intervals": 150}     # no refinement: shooting at once
+    data.update(name="paper_lock_fit", study={"kind": "fit", "data": "data.csv",
+                                              "parameters": {"model.aero.force_scale": {}}})
+    path = tmp_path / "paper_lock_fit.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    outcome = Problem.from_yaml(path).solve()
+    assert outcome.success is False and outcome.document["status"]["code"] == "orbit_failed"
+    assert outcome.document["fitted_problem"] is None and outcome.document["orbits"] == []

@@ -212,8 +212,13 @@ class FitSolver:
                         if result.status == "not_converged":
                             return None, (f"no orbit at {self.points[j][0]:g} Hz on {self.solver.mesh.intervals} "
                                           f"intervals at the initial parameters: {result.message}")
-                    point = self._newton(result.orbit.widths, result.orbit.widths, result.orbit.Z, p) or _Point(
-                        result.orbit.Z, result.orbit.widths, p, result.orbit.widths)   # on its event mesh
+                    h = result.orbit.widths
+                    point = self._newton(h, h, result.orbit.Z, p, plain=True)          # on its event mesh
+                    if point is None:
+                        return None, (f"the orbit at {self.points[j][0]:g} Hz ({direction}) solves no collocation "
+                                      f"equations on {self.solver.mesh.intervals} intervals (found by "
+                                      f"{result.solver.get('method', 'collocation')}): the fit follows collocated "
+                                      "orbits; raise discretization.intervals")
                 points[j] = last = point
         if len({pt.h.size for pt in points}) > 1:        # a later orbit refined the mesh: all onto it
             for j, pt in enumerate(points):
@@ -222,7 +227,10 @@ class FitSolver:
                     if result.status == "not_converged":
                         return None, f"no orbit at {self.points[j][0]:g} Hz on {self.solver.mesh.intervals} intervals"
                     h = result.orbit.widths
-                    points[j] = self._newton(h, h, result.orbit.Z, pt.p) or _Point(result.orbit.Z, h, pt.p, h)
+                    points[j] = self._newton(h, h, result.orbit.Z, pt.p, plain=True)
+                    if points[j] is None:
+                        return None, (f"no collocated orbit at {self.points[j][0]:g} Hz on "
+                                      f"{self.solver.mesh.intervals} intervals")
         return points, ""
 
     def _stable(self, point: _Point) -> bool:
@@ -271,8 +279,9 @@ class FitSolver:
                        + (mesh.interpolate(Z[:1], h + WIDTH_STEP * dh, extremes)[0]
                           - mesh.interpolate(Z[:1], h - WIDTH_STEP * dh, extremes)[0]) / (2 * WIDTH_STEP)
                        for i, dh in enumerate(point.dh)])
+        ratio = (d_lift * drag - lift * d_drag) / drag ** 2 if drag > 0 else np.full(k, math.nan)
         derivatives = {"stroke_amplitude": 0.5 * (at[:, 0] - at[:, 1]), "mean_lift": d_lift, "aero_power": d_power,
-                       "lift_to_drag": (d_lift * drag - lift * d_drag) / drag ** 2 if drag > 0 else np.full(k, math.nan)}
+                       "lift_to_drag": ratio}
         return out, np.array([derivatives[c.metric] * c.factor for c in COLUMNS.values()])
 
     def _follow(self, point: _Point, p: np.ndarray, s: np.ndarray) -> _Point | None:
