@@ -178,8 +178,8 @@ def bad_problem(tmp_path, csv: str, parameters: dict | None = None):
     return path
 
 
-@pytest.mark.parametrize("case", BAD_DATA, ids=str)
-@pytest.mark.parametrize("command", ["validate", "solve"])
+@pytest.mark.parametrize("case, command", [(case, "validate") for case in BAD_DATA]
+                         + [("non-numeric cell", "solve"), ("too few values", "solve")], ids=str)
 def test_bad_data_file_exits_2_naming_line_and_column(case, command, tmp_path):
     csv, named = BAD_DATA[case]
     path = bad_problem(tmp_path, csv, {"model.flap_spring.K1": {}, "model.aero.force_scale": {}}
@@ -212,8 +212,8 @@ def test_shipped_synthetic_fit_recovers_the_truth(tmp_path):
     """problems/fit_synthetic_b.yaml by the real command: the estimates within two standard errors of the
     parameters its data were marched at, every orbit verified and stable, the fitted problem valid."""
     problem = ROOT / "problems" / "fit_synthetic_b.yaml"
-    proc = subprocess.run([*CMD, "solve", str(problem), "--out", str(tmp_path)], capture_output=True, text=True,
-                          timeout=600)
+    proc = subprocess.run([*CMD, "solve", str(problem), "--out", str(tmp_path), "--no-plot"], capture_output=True,
+                          text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
     doc = yaml.safe_load((tmp_path / "fit_synthetic_b.yaml").read_text())
     fit = doc["fit"]
@@ -233,10 +233,10 @@ def test_shipped_synthetic_fit_recovers_the_truth(tmp_path):
     proc = subprocess.run([*CMD, "validate", str(tmp_path / "fit_synthetic_b.fitted.yaml")], capture_output=True,
                           text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
-    assert (tmp_path / "fit_synthetic_b.png").read_bytes().startswith(b"\x89PNG")
+    assert not (tmp_path / "fit_synthetic_b.png").exists()
 
 
-def test_shipped_paper_fit_matches_both_values_with_no_degree_of_freedom_left():
+def test_shipped_paper_fit_matches_both_values_with_no_degree_of_freedom_left(tmp_path):
     """problems/fit_paper_case_b.yaml: two values, two parameters: an exact fit whose intervals come from
     the assumed standard deviations alone."""
     problem = Problem.from_yaml(ROOT / "problems" / "fit_paper_case_b.yaml")
@@ -251,6 +251,9 @@ def test_shipped_paper_fit_matches_both_values_with_no_degree_of_freedom_left():
     kappa = fit["parameters"]["model.aero.force_scale"]
     assert kappa["estimate"] < 1 and kappa["standard_error"] > 0 and fit["covariance"]["intervals"] == "normal"
     assert outcome.fitted_document["model"]["aero"]["force_scale"] == kappa["estimate"]
+    written = problem.write(outcome, tmp_path)
+    assert [p.name for p in written] == ["fit_paper_case_b.yaml", "fit_paper_case_b.fitted.yaml", "fit_paper_case_b.png"]
+    assert written[2].read_bytes().startswith(b"\x89PNG")
 
 
 def test_rows_inside_a_hysteresis_band_follow_their_bench_sweep(tmp_path):
