@@ -301,3 +301,11 @@ def test_a_fit_without_collocated_orbits_fails_and_says_so(tmp_path):
     outcome = Problem.from_yaml(path).solve()
     assert outcome.success is False and outcome.document["status"]["code"] == "orbit_failed"
     assert outcome.document["fitted_problem"] is None and outcome.document["orbits"] == []
+
+
+def test_a_parameter_ending_at_its_bound_is_flagged(truth_rows, tmp_path):
+    bounds = {**BOUNDS, "model.flap_spring.K1": {"lower": 0.004, "upper": 0.0083}}      # the truth is 0.0085
+    fit = flap_fit(tmp_path, truth_rows, bounds).solve().document["fit"]
+    k1 = fit["parameters"]["model.flap_spring.K1"]
+    assert k1["at_bound"] == "upper" and k1["estimate"] == pytest.approx(0.0083, rel=1e-9)
+    assert fit["parameters"]["model.aero.force_scale"]["at_bound"] is False
