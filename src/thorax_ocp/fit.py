@@ -193,7 +193,7 @@ class FitSolver:
             last = None
             for j in chain:
                 p = self.parameters_at(base, s, j)
-                point = None if last is None else self._follow(last, p, s)
+                point = None if last is None else (self._follow([last], [p], s) or [None])[0]
                 if point is None or not self._stable(point):
                     if last is None:
                         result = self.solver.solve(p)
@@ -207,31 +207,30 @@ class FitSolver:
                                       f"parameters: {result.message}")
                     while self.solver.mesh.intervals < result.orbit.widths.size:
                         self.solver = self.solver.finer
-                    if result.orbit.widths.size != self.solver.mesh.intervals:
-                        result = self.solver.solve_on_mesh(p, result.orbit, fallbacks=False, ipopt=False)
-                        if result.status == "not_converged":
-                            return None, (f"no orbit at {self.points[j][0]:g} Hz on {self.solver.mesh.intervals} "
-                                          f"intervals at the initial parameters: {result.message}")
-                    h = result.orbit.widths
-                    point = self._newton(h, h, result.orbit.Z, p, plain=True)          # on its event mesh
+                    point = self._collocated(result.orbit)
                     if point is None:
                         return None, (f"the orbit at {self.points[j][0]:g} Hz ({direction}) solves no collocation "
                                       f"equations on {self.solver.mesh.intervals} intervals (found by "
                                       f"{result.solver.get('method', 'collocation')}): the fit follows collocated "
                                       "orbits; raise discretization.intervals")
                 points[j] = last = point
-        if len({pt.h.size for pt in points}) > 1:        # a later orbit refined the mesh: all onto it
-            for j, pt in enumerate(points):
-                if pt.h.size != self.solver.mesh.intervals:
-                    result = self.solver.solve_on_mesh(pt.p, Orbit(pt.Z, pt.h, pt.p), fallbacks=False, ipopt=False)
-                    if result.status == "not_converged":
-                        return None, f"no orbit at {self.points[j][0]:g} Hz on {self.solver.mesh.intervals} intervals"
-                    h = result.orbit.widths
-                    points[j] = self._newton(h, h, result.orbit.Z, pt.p, plain=True)
-                    if points[j] is None:
-                        return None, (f"no collocated orbit at {self.points[j][0]:g} Hz on "
-                                      f"{self.solver.mesh.intervals} intervals")
+        for j, pt in enumerate(points):                 # a later orbit refined the mesh: all onto it
+            if pt.h.size != self.solver.mesh.intervals:
+                points[j] = self._collocated(Orbit(pt.Z, pt.h, pt.p))
+                if points[j] is None:
+                    return None, (f"no collocated orbit at {self.points[j][0]:g} Hz on "
+                                  f"{self.solver.mesh.intervals} intervals")
         return points, ""
+
+    def _collocated(self, orbit: Orbit) -> _Point | None:
+        """An orbit as a point of the fit: on this solver's mesh (re-solved there if it is on another),
+        on the event mesh of its contacts; None where it solves no collocation equations (shooting)."""
+        if orbit.widths.size != self.solver.mesh.intervals:
+            result = self.solver.solve_on_mesh(orbit.p, orbit, fallbacks=False, ipopt=False)
+            if result.status == "not_converged":
+                return None
+            orbit = result.orbit
+        return self._newton(orbit.widths, orbit.widths, orbit.Z, orbit.p, plain=True)
 
     def _stable(self, point: _Point) -> bool:
         """Whether an orbit is stable by the multipliers of its collocation monodromy."""
@@ -284,13 +283,17 @@ class FitSolver:
                        "lift_to_drag": ratio}
         return out, np.array([derivatives[c.metric] * c.factor for c in COLUMNS.values()])
 
-    def _follow(self, point: _Point, p: np.ndarray, s: np.ndarray) -> _Point | None:
-        """The orbit of `point` at new parameters p (scaled s): `_predicted`, else `_reseeded`."""
-        reached = self._predicted(point, p, s)
-        if reached is None and self.solver.structure.kind == "full":
-            (seed,) = self._seeds([(p, point.Z[:, 0])])
-            reached = None if seed is None else self._reseeded(point, p, seed)
-        return reached
+    def _follow(self, points: list[_Point], ps: list[np.ndarray], s: np.ndarray) -> list[_Point] | None:
+        """The orbits of `points` at new parameters ps (scaled s): `_predicted`, and where that fails
+        `_reseeded` from seeds simulated in parallel; None where one is not found."""
+        new = [self._predicted(pt, q, s) for pt, q in zip(points, ps)]
+        missing = [j for j, pt in enumerate(new) if pt is None]
+        if missing and self.solver.structure.kind == "full":
+            for j, seed in zip(missing, self._seeds([(ps[j], points[j].Z[:, 0]) for j in missing])):
+                new[j] = None if seed is None else self._reseeded(points[j], ps[j], seed)
+                if new[j] is None:
+                    break
+        return None if any(pt is None for pt in new) else new
 
     def _predicted(self, point: _Point, p: np.ndarray, s: np.ndarray) -> _Point | None:
         """Newton from the orbit the point's sensitivities predict at p (scaled s); None if it fails."""
@@ -350,19 +353,9 @@ class FitSolver:
         are at s already), the weighted residuals of every data value and, with `jacobian`, their
         derivatives in s. (None, None, None) where an orbit is lost."""
         if follow:
-            # Newton from the predicted orbits; where it fails, from re-simulated seeds (in parallel)
-            ps = [self.parameters_at(base, s, j) for j in range(len(points))]
-            new = [self._predicted(pt, q, s) for pt, q in zip(points, ps)]
-            missing = [j for j, pt in enumerate(new) if pt is None]
-            if missing and self.solver.structure.kind == "full":
-                seeds = self._seeds([(ps[j], points[j].Z[:, 0]) for j in missing])
-                for j, seed in zip(missing, seeds):
-                    new[j] = None if seed is None else self._reseeded(points[j], ps[j], seed)
-                    if new[j] is None:
-                        break
-            if any(pt is None for pt in new):
+            points = self._follow(points, [self.parameters_at(base, s, j) for j in range(len(points))], s)
+            if points is None:
                 return None, None, None
-            points = new
         values, derivatives = zip(*(self.metrics(pt, jacobian) for pt in points))
         for pt in points:
             pt.s = np.array(s, dtype=float)

@@ -390,12 +390,19 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
                    "operating_points": [op.label for op in solver.points]},
         **mechanism_data(solver.model, p, dense),
     }
-    tuned = {"format": data["format"], "name": f"{spec.name}_tuned",
-             "description": f"Mechanism tuned by the codesign study {spec.name}: its optimum, as an orbit problem.",
-             "model": m, "discretization": data["discretization"], "verification": data["verification"],
-             "study": {"kind": "orbit", "samples": spec.study.samples}, "mechanism": mechanism}
-    parse_problem(tuned)          # the spec must load back as a problem file
-    return tuned
+    return orbit_problem(data, f"{spec.name}_tuned",
+                         f"Mechanism tuned by the codesign study {spec.name}: its optimum, as an orbit problem.",
+                         {"kind": "orbit", "samples": spec.study.samples}, mechanism=mechanism)
+
+
+def orbit_problem(data: dict, name: str, description: str, study: dict, **extra) -> dict:
+    """A problem file of the model in `data` (a problem as a dict, its discretization and verification
+    kept) with the given name, description and orbit study; checked to load back as a problem file."""
+    problem = {"format": data["format"], "name": name, "description": description, "model": data["model"],
+               "discretization": data["discretization"], "verification": data["verification"], "study": study,
+               **extra}
+    parse_problem(problem)
+    return problem
 
 
 # ---------------------------------------------------------------------------
@@ -505,13 +512,10 @@ def fitted_problem(spec: ProblemSpec, result: FitResult) -> dict:
         for section in sections:
             node = node[section]
         node[key] = float(value)
-    fitted = {"format": data["format"], "name": f"{spec.name}_fitted",
-              "description": (f"The model of {spec.name} with the parameters fitted to {spec.study.data} "
-                              f"(chi2 {result.chi2:.4g} on {result.dof} degrees of freedom), as an orbit problem."),
-              "model": data["model"], "discretization": data["discretization"], "verification": data["verification"],
-              "study": {"kind": "orbit"}}
-    parse_problem(fitted)          # must load back as a problem file
-    return fitted
+    return orbit_problem(data, f"{spec.name}_fitted",
+                         f"The model of {spec.name} with the parameters fitted to {spec.study.data} "
+                         f"(chi2 {result.chi2:.4g} on {result.dof} degrees of freedom), as an orbit problem.",
+                         {"kind": "orbit"})
 
 
 def fit_responses(spec: ProblemSpec, outcome: StudyOutcome, margin: float = 0.1) -> dict:
