@@ -46,7 +46,7 @@ from thorax_ocp.codesign import CodesignSolver
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.metrics import GRAM_FORCE
 from thorax_ocp.build import CACHE
-from thorax_ocp.orbit import reference_steady_state
+from thorax_ocp.simulate import reference_steady_state
 from thorax_ocp.problem import parse_problem
 from thorax_ocp.studies import codesign_solver
 

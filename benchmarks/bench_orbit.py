@@ -26,7 +26,7 @@ import numpy as np
 from thorax_ocp import configure
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.orbit import reference_steady_state
+from thorax_ocp.simulate import reference_steady_state
 from thorax_ocp.studies import build_solver
 
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "delaware_case_a.yaml"

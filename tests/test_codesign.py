@@ -18,7 +18,8 @@ from thorax_ocp import configure
 from thorax_ocp.api import Problem
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.orbit import OrbitSolver, adapted_widths, reference_steady_state
+from thorax_ocp.orbit import OrbitSolver, adapted_widths
+from thorax_ocp.simulate import reference_steady_state
 from thorax_ocp.problem import parse_problem
 from thorax_ocp.studies import codesign_solver
 

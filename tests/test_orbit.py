@@ -12,7 +12,8 @@ import pytest
 from thorax_ocp import native
 from thorax_ocp.collocation import Mesh
 from thorax_ocp.model import PARAM_LAYOUT, ModelStructure, ThoraxModel
-from thorax_ocp.orbit import OrbitSolver, harmonic_balance, reference_steady_state
+from thorax_ocp.orbit import OrbitSolver, harmonic_balance
+from thorax_ocp.simulate import reference_steady_state
 from thorax_ocp.simulate import CycleIntegrator
 
 from conftest import params

@@ -12,7 +12,7 @@ import pytest
 from thorax_ocp import configure
 from thorax_ocp.io import load_problem_file
 from thorax_ocp.metrics import shape_metrics
-from thorax_ocp.orbit import reference_steady_state
+from thorax_ocp.simulate import reference_steady_state
 from thorax_ocp.studies import build_solver, run_problem
 
 from conftest import ORBIT_PROBLEMS, PROBLEMS

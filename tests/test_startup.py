@@ -2,7 +2,7 @@
 meshes and the shooting fallback (modules `startup`, `shooting`, `orbit`).
 
 The reference is CVODES time-marching from rest until the cycle map changes the state by less than
-1e-8 (`orbit.reference_steady_state`), independent of the collocation and of the study's own start-up
+1e-8 (`simulate.reference_steady_state`), independent of the collocation and of the study's own start-up
 march (which stops within the orbit's accuracy). Both wings are full models with the paper's lock form,
 from a random draw around docs/model.md §8."""
 from __future__ import annotations
@@ -14,7 +14,8 @@ import yaml
 from thorax_ocp import configure, startup
 from thorax_ocp.api import Problem
 from thorax_ocp.io import load_problem_file
-from thorax_ocp.orbit import OrbitSolver, VerificationOptions, reference_steady_state
+from thorax_ocp.orbit import OrbitSolver, VerificationOptions
+from thorax_ocp.simulate import reference_steady_state
 from thorax_ocp.seeds import adapted_widths
 from thorax_ocp.shooting import SHOOT_TOLERANCE
 from thorax_ocp.studies import build_solver

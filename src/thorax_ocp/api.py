@@ -95,8 +95,15 @@ class Problem:
             raise ProblemError([("study.kind", self.spec.study.kind,
                                  f"codesign ({what} acts on the co-design NLP)")])
 
-    def solve(self, progress=None) -> StudyOutcome:
-        """Run the study; a solver failure is an outcome with success False, not an exception."""
+    def solve(self, progress=None, out_dir: str | os.PathLike | None = None, scheduler: str | None = None,
+              resume: bool = False, workers: int | None = None) -> StudyOutcome:
+        """Run the study; a solver failure is an outcome with success False, not an exception.
+        An ensemble writes its table's parts to `out_dir` (default the working directory) as chunks
+        complete, on the Dask cluster at `scheduler` (default study.scheduler, or a local cluster of
+        `workers` processes); `resume` skips the chunks already written there."""
+        if self.spec.study.kind == "ensemble":
+            from .ensemble_study import run_ensemble
+            return run_ensemble(self.spec, progress, out_dir, scheduler, resume, workers)
         if self.spec.study.kind == "codesign":
             return run_codesign(self.spec, progress, self.custom)
         data = self.data if self.data is not None else load_data(self.spec)
@@ -115,6 +122,16 @@ class Problem:
         if outcome.fitted_document is not None:
             written.append(out / f"{name}.fitted.yaml")
             atomic_write_text(written[-1], FITTED_HEADER + dump_yaml(outcome.fitted_document))
+        if outcome.table is not None:
+            from .ensemble_study import grid_shape, write_table
+            written.append(write_table(self.spec, outcome.table, out))
+            if plot:
+                from .plots import ensemble_figures
+                for suffix, figure in ensemble_figures(outcome.document, outcome.table, grid_shape(self.spec),
+                                                       name).items():
+                    written.append(out / f"{name}_{suffix}.png")
+                    atomic_write_bytes(written[-1], figure)
+            return written
         if plot:
             from .plots import fit_response, frequency_response, rotation_patterns, time_history
             if outcome.fit is not None:

@@ -64,7 +64,12 @@ def main() -> None:
               help="Directory for <name>.yaml and <name>.png.")
 @click.option("--frequency", type=float, default=None, help="Override model.excitation.frequency_hz (Hz).")
 @click.option("--plot/--no-plot", default=True, show_default=True, help="Write the time-history figure.")
-def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot: bool) -> None:
+@click.option("--scheduler", default=None, metavar="ADDRESS",
+              help="An ensemble on the Dask cluster of this scheduler (e.g. tcp://host:8786; default: "
+                   "study.scheduler, or a local cluster).")
+@click.option("--resume", is_flag=True, help="An ensemble: skip the chunks of samples already written in --out.")
+def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot: bool, scheduler: str | None,
+          resume: bool) -> None:
     """Run the study of each PROBLEM file and write its result file.
 
     All files are validated first: if any is invalid, nothing is written.
@@ -73,6 +78,13 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         click.echo(f"--frequency: got {frequency:g}; expected a number > 0 (Hz)", err=True)
         sys.exit(EXIT_INVALID)
     loaded = [_load(path, frequency) for path in problems]
+    if scheduler is not None:
+        try:
+            loaded = [(spec.with_updates("study.scheduler", scheduler) if spec.study.kind == "ensemble" else spec, data)
+                      for spec, data in loaded]
+        except ProblemError as err:
+            click.echo(f"--scheduler: {err}", err=True)
+            sys.exit(EXIT_INVALID)
     _check_out_dir(out_dir)
     from .api import Problem                    # heavy imports only when solving
     from .build import while_waiting
@@ -88,14 +100,22 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
                 if spec.study.kind == "sweep" else
                 f"variables {', '.join(spec.study.variables)}" if spec.study.kind == "codesign" else
                 f"{', '.join(spec.study.parameters)} to {data.count} values of {data.source}"
-                if spec.study.kind == "fit" else f"{spec.model.excitation.frequency_hz:g} Hz")
+                if spec.study.kind == "fit" else
+                f"{spec.study.method} over {', '.join([*spec.study.parameters, *spec.study.groups])}, "
+                f"base {spec.study.base.kind}" if spec.study.kind == "ensemble" else
+                f"{spec.model.excitation.frequency_hz:g} Hz")
         click.echo(f"{spec.name}: solving {spec.study.kind} "
                    f"({spec.model.type} model, {what}, "
                    f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
                    err=True)
         problem = Problem(spec, data=data)
-        with _ProgressBars(spec) as progress:
-            outcome = problem.solve(progress)
+        try:
+            with _ProgressBars(spec) as progress:
+                outcome = problem.solve(progress, out_dir=out_dir, resume=resume)
+        except ProblemError as err:        # an ensemble's cluster that cannot run it
+            for line in str(err).splitlines():
+                click.echo(f"{spec.name}: {line}", err=True)
+            sys.exit(EXIT_INVALID)
         try:
             written = problem.write(outcome, out_dir, plot)
         except OSError as err:
@@ -109,7 +129,10 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
             click.echo(f"  wrote {written[1]} (the fitted model; solve it as a problem file)")
         click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: "
                    f"{outcome.document['status']['message']}")
-        if "sweep" in outcome.document:
+        if "ensemble" in outcome.document:
+            _echo_ensemble(outcome.document["ensemble"])
+            click.echo(f"  wrote {written[1]} (one row a sample)")
+        elif "sweep" in outcome.document:
             _echo_sweep(outcome.document["sweep"])
         elif "fit" in outcome.document:
             _echo_fit(outcome.document["fit"])
@@ -142,7 +165,7 @@ class _ProgressBars:
     only (disable=None: tqdm stays silent when stderr is not a TTY); nothing for an orbit."""
 
     def __init__(self, spec):
-        self.enabled = spec.study.kind in ("sweep", "codesign", "fit")
+        self.enabled = spec.study.kind in ("sweep", "codesign", "fit", "ensemble")
         self.bars: dict = {}
 
     def __enter__(self):
@@ -154,7 +177,7 @@ class _ProgressBars:
             for bar in self.bars.values():
                 bar.close()
             unit = {"verification": "points", "codesign": "passes", "fit": "iterations",
-                    "profiles": "parameters"}.get(phase, "of range")
+                    "profiles": "parameters", "ensemble": "samples"}.get(phase, "of range")
             self.bars[phase] = tqdm(total=total, desc=phase, unit=unit, file=sys.stderr, leave=False,
                                     disable=None, bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.4g}/{total:.4g} [{elapsed}]")
         bar = self.bars[phase]
@@ -185,6 +208,16 @@ def _echo_codesign(codesign: dict) -> None:
         click.echo(f"  pattern {pat['pattern']}: C_L {pat['lift_coefficient']:.3f}, L/D {pat['lift_to_drag']:.3f}, "
                    f"flip phase {pat['flip_phase_deg']:.1f} deg" + ("" if pat["success"] else
                    f" (orbit {pat['status']}: residual {pat['periodicity_residual']:.1e})"))
+
+
+def _echo_ensemble(block: dict) -> None:
+    lo, hi = block["yield_ci95"]
+    click.echo(f"  {block['samples']} samples on {block['workers']} workers: {block['succeeded']} solved, "
+               f"failures {', '.join(f'{k} {v}' for k, v in block['failures'].items() if v) or 'none'}; "
+               f"yield {block['yield']:.3f} (95 % {lo:.3f}-{hi:.3f})")
+    for name, entry in block["requirements"].items():
+        most = f", most influential: {entry['most_influential']}" if entry.get("most_influential") else ""
+        click.echo(f"  {name} {entry['limit']}: met by {entry['met']:.3f}{most}")
 
 
 def _echo_fit(fit: dict) -> None:

@@ -113,3 +113,19 @@ def result_metrics(m: dict[str, float]) -> dict[str, float]:
         "flip_phase_deg": m["flip_phase"] * deg,
         "flip_duration": m["flip_duration"],
     }
+
+
+#: requirements on an orbit (the co-design's constraints and an ensemble's yield; `stable` apart):
+#: name in a problem file -> (key of `result_metrics` or an orbit's `max_floquet_modulus`, sense)
+REQUIREMENTS: dict[str, tuple[str, str]] = {
+    "min_lift_gf": ("mean_lift_gf", ">="),
+    "max_aero_power_W": ("aero_power_W", "<="),
+    "max_stroke_amplitude_deg": ("stroke_amplitude_deg", "<="),
+    "max_rotation_amplitude_deg": ("rotation_amplitude_deg", "<="),
+    "max_floquet_modulus": ("max_floquet_modulus", "<="),
+}
+
+
+def meets(name: str, limit: float, value: float) -> bool:
+    """Whether `value` of the metric of requirement `name` meets `limit` (False where it is NaN)."""
+    return bool(value >= limit) if REQUIREMENTS[name][1] == ">=" else bool(value <= limit)

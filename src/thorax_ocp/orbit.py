@@ -12,29 +12,22 @@ Without a previous orbit it starts robustly from the problem alone:
    dynamically consistent seed (a simulated guess, not a march to the steady
    state: it stops once the cycle map moves the state by < SEED_CHANGE);
 3. the collocation equations are solved from the seed: the full model's by the
-   condensed Newton of the warm re-solves (below; on case A it takes IPOPT's 4
-   steps, to the same orbit, in 20 ms against IPOPT's 0.3 s), first on a mesh
-   adapted to the seed (intervals equidistribute the pitch acceleration, so the
-   lock's contacts and ringing are resolved), then on uniform and perturbed
-   meshes (the interval widths are NLP parameters: no rebuild); the decoupled
-   model's by IPOPT. The stiff lock (K_r3 >> K_r1, eps_theta small) makes the
-   discrete equations piecewise nearly non-smooth: whether Newton converges
-   depends on where the nodes fall relative to the contact events;
-4. then the mesh refinement and the shooting below, and IPOPT on the meshes
-   of step 3 last.
+   condensed Newton of the warm re-solves (below), first on a mesh adapted to the
+   seed (intervals equidistribute the pitch acceleration, so the lock's contacts
+   and ringing are resolved), then on uniform and perturbed meshes (the widths
+   are NLP parameters: no rebuild); the decoupled model's by IPOPT. Near the
+   stiff lock whether Newton converges depends on where the nodes fall relative
+   to the contact events;
+4. then the mesh refinement and the shooting below, and IPOPT last.
 
-A warm re-solve (a previous orbit at nearby parameters) first runs Newton's
-method on the same collocation equations, condensed (`newton`: IPOPT's step
-without its barrier and filter, at a fraction of the cost), for the full model
-on the event mesh of the previous orbit (`events`: the lock's contacts pinned to
-interval edges whose phases are unknowns; case A from 10 Hz: Newton converges at
-9.9-10.2 Hz in 3-5 iterations, where on the previous mesh itself it diverges
-beyond +-0.02 Hz), then on the previous mesh. Its orbit is kept if it verifies;
-otherwise a seed is re-simulated from the previous x(0) (CVODES at 1e-5 first:
-it only has to reach Newton's basin; then at the cold seed's tolerance) and
-Newton, then IPOPT, solve from it on a mesh adapted to it (from one seed the
-equations can have several solutions: case A, 10.3 Hz warm from 10 Hz, Newton's
-orbit failed verification and IPOPT's verified).
+A warm re-solve (a previous orbit at nearby parameters) first runs Newton's method on the same
+collocation equations, condensed (`newton`: IPOPT's step without its barrier and filter), for
+the full model on the event mesh of the previous orbit (`events`: the lock's contacts pinned to
+interval edges whose phases are unknowns; case A from 10 Hz: 3-5 iterations at 9.9-10.2 Hz, where
+on the previous mesh itself it diverges beyond +-0.02 Hz), then on the previous mesh. Its orbit is
+kept if it verifies; otherwise a seed is re-simulated from the previous x(0) (CVODES at 1e-5
+first, then at the cold seed's tolerance) and Newton, then IPOPT, solve from it on a mesh adapted
+to it (from one seed the equations can have several solutions).
 
 A solve refines its own mesh: an orbit that converges but misses x(0) by more
 than the periodicity tolerance, or the energy balance by more than its
@@ -43,11 +36,12 @@ warm-started, up to `max_intervals` (default MAX_INTERVALS). Where no mesh
 verifies an orbit (the paper's lock form: `shooting`), the orbit is found by
 shooting on the CVODES cycle map and sampled on the mesh.
 
-Every orbit is then verified (docs/model.md §6): one cycle is re-integrated from
-x(0) by CVODES at tight tolerance (`periodicity_residual`), the monodromy
-matrix gives the Floquet multipliers (`stable`; the two integrations run on
-two threads), and the energy balance P_in = P_aero + P_damp is checked.
-`success` requires a converged solve and a residual below `periodicity_tolerance`.
+Every orbit is then verified (docs/model.md §6): one cycle is re-integrated from x(0) by CVODES
+at tight tolerance (`periodicity_residual`), the monodromy matrix gives the Floquet multipliers
+(`stable`; CVODES's variational equations beside the cycle, on two threads, or with
+`multipliers: collocation` the collocation monodromy away from |mu| = 1), and the energy balance
+P_in = P_aero + P_damp is checked. `success` requires a converged solve and a residual below
+`periodicity_tolerance`.
 """
 from __future__ import annotations
 
@@ -66,7 +60,7 @@ from .native import concurrently
 from .newton import PeriodicNewton
 from .seeds import adapted_widths, harmonic_balance, mesh_variants
 from .shooting import SHOOT_COARSE, shoot
-from .simulate import CycleIntegrator, MarchResult, march_to_steady_state
+from .simulate import CycleIntegrator
 from .solver import NLPSolver, SolveStats
 
 SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics and seeds
@@ -78,6 +72,8 @@ WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct
 WARM_RESEED_TOLERANCE = 1e-5    # first at this CVODES tolerance, then at SEED_TOLERANCE (case A, 9-11 Hz
                                 # from the 10 Hz orbit: at 1e-7 alone 8 of 11 re-solves verified in 270 ms,
                                 # at 1e-5 alone 9 of 11 in 130 ms; the case-C scan lost 2 of 17 at 1e-5 alone)
+#: `multipliers: collocation` trusts the collocation monodromy's multipliers inside |mu| < 1 - this
+COLLOCATION_MARGIN = 0.1
 NEWTON_MAX_ITER = 12        # condensed Newton iterations of a warm re-solve
 NEWTON_TOLERANCE = 1e-9     # Newton has converged when no scaled node state moves by more
 NEWTON_MAX_STEP = 5.0       # a larger correction of a scaled node state counts as divergence
@@ -90,6 +86,7 @@ class VerificationOptions:
     periodicity_tolerance: float = 1e-2
     energy_tolerance: float = 1e-3
     integrator_tolerance: float = 1e-10
+    multipliers: str = "cvodes"     # or "collocation": of the collocation monodromy, CVODES's near |mu| = 1
 
 
 @dataclass(frozen=True)
@@ -542,11 +539,7 @@ class OrbitSolver:
             residual, multipliers = float(checked[0]), np.linalg.eigvals(checked[1])
         else:
             try:
-                self.integrator.variational             # built here, not in a thread
-                (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
-                                                  lambda: self.integrator.monodromy(z0, p))
-                residual = float(np.linalg.norm(zf - z0))
-                multipliers = np.linalg.eigvals(monodromy)
+                residual, multipliers, info["multipliers"] = self._checked(orbit)
             except RuntimeError as err:
                 residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
                 info["verification_error"] = str(err)
@@ -571,6 +564,22 @@ class OrbitSolver:
         return OrbitResult(success, status, message, frequency, initial_state, metrics, multipliers,
                            stable, residual, float(energy), orbit, info)
 
+    def _checked(self, orbit: Orbit) -> tuple[float, np.ndarray, str]:
+        """(periodicity residual, Floquet multipliers, their source) of an orbit; the collocation
+        monodromy's multipliers only where all lie within |mu| < 1 - COLLOCATION_MARGIN."""
+        Z, p = orbit.Z, orbit.p
+        z0 = Z[:, 0]
+        if self.verification.multipliers == "collocation" and self.use_newton:
+            zf, _ = self.integrator.cycle(z0, p)
+            multipliers = np.linalg.eigvals(self.newton.linearize(Z, p, orbit.widths).monodromy)
+            if np.all(np.abs(multipliers) < 1 - COLLOCATION_MARGIN):
+                return float(np.linalg.norm(zf - z0)), multipliers, "collocation"
+            return float(np.linalg.norm(zf - z0)), np.linalg.eigvals(self.integrator.monodromy(z0, p)), "cvodes"
+        self.integrator.variational             # built here, not in a thread
+        (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
+                                          lambda: self.integrator.monodromy(z0, p))
+        return float(np.linalg.norm(zf - z0)), np.linalg.eigvals(monodromy), "cvodes"
+
     def sample(self, orbit: Orbit, phases: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Unscaled full state (4 x n) and outputs (ny x n) of an orbit at the given phases."""
         z = self.mesh.interpolate(orbit.Z, orbit.widths, phases)
@@ -588,13 +597,4 @@ class OrbitSolver:
                 "theta_e": y[OUTPUT_NAMES.index("theta_e")]}
 
 
-def reference_steady_state(solver: OrbitSolver, p: np.ndarray, z0=None, tol: float = 1e-8,
-                           max_cycles: int = 3000) -> MarchResult:
-    """CVODES time-marching to the steady state (the independent reference of tests and benchmarks)."""
-    if z0 is None:
-        z0 = np.zeros(solver.model.nx)
-    return march_to_steady_state(solver.integrator, p, z0, tol=tol, max_cycles=max_cycles)
-
-
-__all__ = ["OrbitSolver", "OrbitResult", "Orbit", "VerificationOptions", "harmonic_balance", "reference_steady_state",
-           "mesh_variants"]
+__all__ = ["OrbitSolver", "OrbitResult", "Orbit", "VerificationOptions", "harmonic_balance", "mesh_variants"]

@@ -12,6 +12,10 @@
   axis; several result documents overlay in one figure.
 - `fit_response` draws a fit like Fig. 12: the measurements with their error
   bars, and the frequency responses at the initial and the fitted parameters.
+- `ensemble_figures` draws an ensemble: histograms of its metrics with the
+  requirements' limits, a scatter matrix of its most influential parameters
+  (samples that meet the requirements apart from those that do not), and for
+  a 2-D grid a heat map of the main metric with the requirement's contour.
 """
 from __future__ import annotations
 
@@ -196,4 +200,94 @@ def rotation_patterns(patterns: list[dict], title: str = "") -> bytes:
     ax_t.grid(alpha=0.3)
     fig.suptitle(title)
     fig.tight_layout()
+    return _png(fig)
+
+
+#: the metrics an ensemble's figures show first, per base study
+ENSEMBLE_METRICS = {"orbit": ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg", "max_floquet_modulus"),
+                    "sweep": ("peak_lift_gf", "peak_stroke_amplitude_deg", "peak_lift_frequency_hz",
+                              "hysteresis_width_hz"),
+                    "codesign": ("cost", "point0.mean_lift_gf", "point0.aero_power_W", "point0.stroke_amplitude_deg")}
+
+
+def ensemble_figures(document: dict, table, grid: tuple[int, ...] | None, title: str = "") -> dict[str, bytes]:
+    """PNG bytes of an ensemble's figures: `histograms`, `scatter` and, for a 2-D grid, `map`."""
+    block = document["ensemble"]
+    base = document["problem"]["study"]["base"]["kind"]
+    limits = {entry["metric"]: entry["limit"] for entry in block["requirements"].values() if "metric" in entry}
+    shown = [m for m in dict.fromkeys([*limits, *ENSEMBLE_METRICS[base]]) if m in table.column_names][:4]
+    ok = np.array(table.column("success").to_pylist(), dtype=bool)
+    met = np.array(table.column("meets_requirements").to_pylist(), dtype=bool)
+    figures = {"histograms": _histograms(table, shown, limits, ok, block, title)}
+    dims = list(block["sensitivities"])
+    main = shown[0]
+    ranked = sorted(dims, key=lambda d: -abs(np.nan_to_num(block["sensitivities"][d].get(main, 0.0))))[:3]
+    figures["scatter"] = _scatter_matrix(table, ranked, main, ok, met, title)
+    if grid is not None and len(grid) == 2:
+        figures["map"] = _heat_map(table, dims, grid, main, limits.get(main), title)
+    return figures
+
+
+def _histograms(table, shown, limits, ok, block, title) -> bytes:
+    fig, axes = plt.subplots(1, len(shown), figsize=(3.2 * len(shown), 3.0), squeeze=False)
+    for ax, name in zip(axes[0], shown):
+        v = np.asarray(table.column(name).to_numpy(zero_copy_only=False), dtype=float)[ok]
+        v = v[np.isfinite(v)]
+        if v.size:
+            ax.hist(v, bins=min(40, max(5, int(np.sqrt(v.size)))), color="C0", alpha=0.8)
+        if name in limits:
+            ax.axvline(limits[name], color="C3", ls="--", lw=1.5, label="requirement")
+            ax.legend(frameon=False, fontsize=8)
+        ax.set_xlabel(name)
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("samples")
+    fig.suptitle(f"{title}: yield {block['yield']:.3f} (95 % {block['yield_ci95'][0]:.3f}-"
+                 f"{block['yield_ci95'][1]:.3f}), {block['succeeded']}/{block['samples']} solved")
+    return _png(fig)
+
+
+def _scatter_matrix(table, dims, main, ok, met, title) -> bytes:
+    k = len(dims)
+    fig, axes = plt.subplots(k, k, figsize=(2.6 * k + 0.6, 2.6 * k), squeeze=False)
+    y = np.asarray(table.column(main).to_numpy(zero_copy_only=False), dtype=float)
+    cols = {d: np.asarray(table.column(d).to_numpy(), dtype=float) for d in dims}
+    for r, dr in enumerate(dims):
+        for c, dc in enumerate(dims):
+            ax = axes[r][c]
+            if r == c:        # the metric against the parameter
+                ax.scatter(cols[dc][ok], y[ok], s=3, c=np.where(met[ok], "C0", "C3"))
+                ax.set_ylabel(main if c == 0 else "")
+            elif r > c:
+                ax.scatter(cols[dc][~met], cols[dr][~met], s=3, color="C3", label="misses")
+                ax.scatter(cols[dc][met], cols[dr][met], s=3, color="C0", label="meets")
+                ax.set_ylabel(dr if c == 0 else "")
+            else:
+                ax.axis("off")
+                continue
+            ax.set_xlabel(dc if r == k - 1 else "")
+            ax.ticklabel_format(style="sci", scilimits=(-2, 3), useOffset=False)
+            ax.tick_params(labelsize=7)
+            ax.grid(alpha=0.3)
+    fig.suptitle(f"{title}: most influential parameters on {main} (blue: meets the requirements)")
+    return _png(fig)
+
+
+def _heat_map(table, dims, grid, main, limit, title) -> bytes:
+    x = np.asarray(table.column(dims[0]).to_numpy(), dtype=float).reshape(grid)
+    y = np.asarray(table.column(dims[1]).to_numpy(), dtype=float).reshape(grid)
+    z = np.asarray(table.column(main).to_numpy(zero_copy_only=False), dtype=float).reshape(grid)
+    fig, ax = plt.subplots(figsize=(6.4, 5.0))
+    mesh = ax.pcolormesh(x, y, z, shading="nearest", cmap="viridis")
+    fig.colorbar(mesh, ax=ax, label=main)
+    if limit is not None and np.isfinite(z).sum() > 3 and np.nanmin(z) < limit < np.nanmax(z):
+        ax.contour(x, y, z, levels=[limit], colors="w", linewidths=1.5)
+    best = np.unravel_index(np.nanargmax(np.where(np.isfinite(z), z, -np.inf)), grid)
+    ax.plot(x[best], y[best], "r*", ms=12, label=f"best {main} {z[best]:.3g}")
+    for axis, values in ((ax.set_xscale, x[:, 0]), (ax.set_yscale, y[0])):
+        if np.all(values > 0) and values.size > 2 and np.allclose(np.diff(np.log(values)), np.diff(np.log(values))[0]):
+            axis("log")
+    ax.set_xlabel(dims[0])
+    ax.set_ylabel(dims[1])
+    ax.legend(loc="upper right", frameon=True, fontsize=8)
+    ax.set_title(f"{title}: {main} (white: the requirement; failed samples blank)")
     return _png(fig)

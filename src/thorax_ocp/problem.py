@@ -19,7 +19,7 @@ from typing import Annotated, Any, Literal, Optional, Union, get_args, get_origi
 
 from pydantic import BaseModel, Discriminator, Field, Tag, ValidationError, field_validator, model_validator
 
-from .catalog import DESIGN_NAMES, ROTATIONAL_DESIGN
+from .catalog import DESIGN_NAMES, ROTATIONAL_DESIGN, canonical_key_path
 from .spec_base import MISSING, Int, NonNegNum, Num, PosNum, ProblemError, _problem, _Spec
 from .study_spec import (PLANNED_STUDY_KINDS, STUDY_KINDS, CodesignStudy, DesignVariableSpec, ObjectiveSpec,
                          OperatingPointSpec, OrbitStudy, RequirementsSpec, SweepStudy)
@@ -219,11 +219,15 @@ class VerificationSpec(_Spec):
     - `energy_tolerance`: relative energy-balance error |P_in - P_aero - P_damp| / P_in
       above which the result is flagged.
     - `integrator_tolerance`: relative and absolute tolerance of the CVODES check integration.
+    - `multipliers`: where the Floquet multipliers come from (the periodicity check is CVODES's either way).
     """
 
     periodicity_tolerance: Num = Field(1e-2, gt=0, description="max scaled periodicity residual (1)")
     energy_tolerance: Num = Field(1e-3, gt=0, description="max relative energy-balance error (1)")
     integrator_tolerance: Num = Field(1e-10, gt=0, description="CVODES rel/abs tolerance (1)")
+    multipliers: Literal["cvodes", "collocation"] = Field("cvodes", description=(
+        "Floquet multipliers from CVODES's variational equations, or (collocation; 2x faster, for "
+        "ensembles) from the collocation monodromy, CVODES's where the largest is within 0.1 of 1"))
 
 
 def _study_tag(v: Any) -> Optional[str]:
@@ -262,37 +266,58 @@ class ProblemSpec(_Spec):
         return v
 
     @model_validator(mode="after")
-    def _codesign_fits_model(self) -> "ProblemSpec":
-        if self.study.kind == "fit":
-            return self._fit_fits_model()
-        if self.study.kind != "codesign":
+    def _study_fits_model(self) -> "ProblemSpec":
+        study, where = self.study, ("study",)
+        if study.kind == "ensemble":
+            self._ensemble_fits_model()
+            study, where = study.base, ("study", "base")
+        if study.kind == "fit":
+            for path in study.parameters:
+                self._nominal(where + ("parameters", path), path)
+        if study.kind != "codesign":
             return self
-        for name in self.study.variables:
+        for name in study.variables:
             if self.model.type == "decoupled" and name in ROTATIONAL_DESIGN:
-                raise _problem(("study", "variables", name), {}, "a variable of the decoupled model: "
+                raise _problem(where + ("variables", name), {}, "a variable of the decoupled model: "
                                + ", ".join(n for n in DESIGN_NAMES if n not in ROTATIONAL_DESIGN)
                                + f" ({name} acts on the wing rotation, which eq. 4 does not model)")
             if name == "pterostigma_mass" and self.model.wing.pterostigma is None:
                 raise _problem(("model", "wing", "pterostigma"), None,
                                "a pterostigma {mass, span_position, chord_position} (its mass is a design variable)")
-        if self.study.patterns and self.model.type != "full":
-            raise _problem(("study", "patterns"), True, "false (the Fig. 8 patterns need model type full)")
+        if study.patterns and self.model.type != "full":
+            raise _problem(where + ("patterns",), True, "false (the Fig. 8 patterns need model type full)")
         return self
 
-    def _fit_fits_model(self) -> "ProblemSpec":
-        for path in self.study.parameters:
-            node = self
-            for key in path.split("."):
-                node = getattr(node, key) if node is not None else None
-            if node is None:
-                section = path.rsplit(".", 1)[0]
-                raise _problem(("study", "parameters", path), {}, f"a parameter the model has ({section} is absent"
-                               + (": the decoupled model has no rotation spring)" if "rotation_spring" in path else ")"))
-        return self
+    def _nominal(self, where: tuple, path: str) -> float:
+        """The model's value of a key path (file units); an error at `where` if its section is absent."""
+        node = self
+        for key in canonical_key_path(path).split("."):
+            node = getattr(node, key) if node is not None else None
+        if node is None:
+            section = path.rsplit(".", 1)[0]
+            raise _problem(where, {}, f"a parameter the model has ({section} is absent"
+                           + (": the decoupled model has no rotation spring)" if "rotation_spring" in path else ")"))
+        return float(node)
+
+    def _ensemble_fits_model(self) -> None:
+        st = self.study
+        for path, d in st.parameters.items():
+            nominal = self._nominal(("study", "parameters", path), path)
+            if nominal == 0 and (d.relative_sd is not None or d.relative_half_width is not None):
+                key = "relative_sd" if d.relative_sd is not None else "relative_half_width"
+                raise _problem(("study", "parameters", path, key), getattr(d, key),
+                               f"sd or half_width: the nominal value of {path} is 0")
+            if d.distribution == "lognormal" and d.median is None and nominal <= 0:
+                raise _problem(("study", "parameters", path, "median"), MISSING,
+                               f"a median > 0 (the nominal value of {path} is {nominal:g})")
+        for name, g in st.groups.items():
+            for i, path in enumerate(g.paths):
+                if self._nominal(("study", "groups", name, "paths", i), path) == 0:
+                    raise _problem(("study", "groups", name, "paths", i), path, "a parameter whose nominal value is not 0")
 
     def to_dict(self) -> dict:
         """Plain dict (defaults filled in), ready to dump as YAML."""
-        return self.model_dump(mode="python")
+        return self.model_dump(mode="python", by_alias=True)
 
     def with_updates(self, path: str, value: object) -> "ProblemSpec":
         """A new validated spec with the dotted key `path` set to `value`."""

@@ -58,6 +58,16 @@ class Distribution:
     def grid(values) -> "Distribution":
         return Distribution("grid", values=tuple(float(v) for v in values))
 
+    @property
+    def spread(self) -> float:
+        """A scale of the values drawn (their standard deviation before truncation; a grid's or a
+        uniform's range / sqrt(12)): the unit of distances between samples."""
+        if self.kind == "grid":
+            return (max(self.values) - min(self.values)) / math.sqrt(12) if len(self.values) > 1 else 1.0
+        if self.kind == "uniform":
+            return (self.upper - self.lower) / math.sqrt(12)
+        return self.mean * self.sd if self.kind == "lognormal" else self.sd
+
     def ppf(self, u: np.ndarray) -> np.ndarray:
         """The inverse CDF at probabilities u in (0, 1) (grid: the value of stratum floor(u count))."""
         u = np.asarray(u, dtype=float)

@@ -208,3 +208,10 @@ def march_to_steady_state(integrator: CycleIntegrator, p, z0, tol: float = 1e-8,
             z = z_next
     return MarchResult(False, f"no steady state within {max_cycles} cycles (last change {change:.2e})",
                        max_cycles, z, change, means)
+
+
+def reference_steady_state(solver, p, z0=None, tol: float = 1e-8, max_cycles: int = 3000) -> MarchResult:
+    """CVODES time-marching from rest (or z0) to the steady state with an orbit solver's integrator:
+    the independent reference of tests and benchmarks."""
+    z0 = np.zeros(solver.model.nx) if z0 is None else z0
+    return march_to_steady_state(solver.integrator, p, z0, tol=tol, max_cycles=max_cycles)

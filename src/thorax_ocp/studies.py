@@ -44,11 +44,12 @@ class StudyOutcome:
     spec_document: dict | None = None       # codesign: the tuned mechanism as a problem file
     fit: FitResult | None = None
     fitted_document: dict | None = None     # fit: the model with the estimates as a problem file
+    table: object | None = None             # ensemble: the samples (a pyarrow Table)
 
 
 def verification_options(spec: ProblemSpec) -> VerificationOptions:
     v = spec.verification
-    return VerificationOptions(v.periodicity_tolerance, v.energy_tolerance, v.integrator_tolerance)
+    return VerificationOptions(v.periodicity_tolerance, v.energy_tolerance, v.integrator_tolerance, v.multipliers)
 
 
 def build_solver(spec: ProblemSpec) -> OrbitSolver:

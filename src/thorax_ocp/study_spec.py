@@ -1,14 +1,18 @@
-"""The study sections of a problem file: `orbit`, `sweep`, `codesign` and `fit` (docs/problem-files.md).
+"""The study sections of a problem file: `orbit`, `sweep`, `codesign`, `fit` and `ensemble` (docs/problem-files.md).
 
 Each is a frozen pydantic model; `STUDY_KINDS` tags them by `kind` for `problem.ProblemSpec`."""
 from __future__ import annotations
 
-from typing import Literal, Optional
+import re
+from typing import Annotated, Literal, Optional, Union
 
-from pydantic import Field, field_validator, model_validator
+import numpy as np
+from pydantic import Discriminator, Field, Tag, field_validator, model_validator
 
+from . import catalog
 from .catalog import DESIGN, DESIGN_NAMES, FREQUENCY_KEY, KEY_PATHS
 from .measurements import COLUMNS
+from .metrics import REQUIREMENTS
 from .spec_base import MISSING, DesignName, Int, NonNegNum, Num, PosNum, _problem, _Spec
 
 
@@ -259,6 +263,184 @@ class FitStudy(_Spec):
         return self
 
 
+class GridRange(_Spec):
+    """Grid values from `from` to `to`: `count` of them, evenly spaced (or geometrically, with `log`)."""
+
+    start: Num = Field(alias="from", description="first value")
+    stop: Num = Field(alias="to", description="last value")
+    count: Int = Field(ge=2, description="number of values")
+    log: bool = Field(False, strict=True, description="geometric spacing (from and to > 0)")
+
+    @model_validator(mode="after")
+    def _range(self) -> "GridRange":
+        if self.start == self.stop:
+            raise _problem(("to",), self.stop, f"a value different from from ({self.start:g})")
+        if self.log and min(self.start, self.stop) <= 0:
+            raise _problem(("from",), self.start, "values > 0 (log spacing)")
+        return self
+
+    def values(self) -> list[float]:
+        make = np.geomspace if self.log else np.linspace
+        return [float(v) for v in make(self.start, self.stop, self.count)]
+
+
+DISTRIBUTIONS = ("normal", "lognormal", "uniform")
+
+
+class DistributionSpec(_Spec):
+    """How one sampled parameter (or a group's factor) scatters, in file units: a distribution about
+    its nominal value (the problem's), or grid values (method grid)."""
+
+    distribution: Optional[Literal[DISTRIBUTIONS]] = Field(None, description=(
+        "normal: `sd` or `relative_sd` about `mean` (default the nominal value), truncated at the "
+        "catalog's bounds (e.g. >= 0 for a stiffness); lognormal: `median` (default nominal) and "
+        "`relative_sd`; uniform: `lower` and `upper`, or `half_width` or `relative_half_width` about "
+        "the nominal value"))
+    grid: Optional[Union[list[Num], GridRange]] = Field(None, description=(
+        "method grid only: the values, a list or {from, to, count, log}"))
+    mean: Optional[Num] = Field(None, description="normal: the mean (default: the nominal value)")
+    median: Optional[PosNum] = Field(None, description="lognormal: the median (default: the nominal value)")
+    sd: Optional[PosNum] = Field(None, description="normal: the standard deviation (file units)")
+    relative_sd: Optional[PosNum] = Field(None, description=(
+        "normal: sd / nominal value; lognormal: standard deviation / mean"))
+    lower: Optional[Num] = Field(None, description="uniform: the lower end")
+    upper: Optional[Num] = Field(None, description="uniform: the upper end")
+    half_width: Optional[PosNum] = Field(None, description="uniform: nominal -/+ this")
+    relative_half_width: Optional[PosNum] = Field(None, description="uniform: nominal x (1 -/+ this)")
+
+    @model_validator(mode="after")
+    def _one_form(self) -> "DistributionSpec":
+        given = {k for k in ("mean", "median", "sd", "relative_sd", "lower", "upper", "half_width",
+                             "relative_half_width") if getattr(self, k) is not None}
+        if self.grid is not None:
+            if self.distribution is not None or given:
+                key = "distribution" if self.distribution is not None else sorted(given)[0]
+                raise _problem((key,), getattr(self, key), "nothing beside grid values")
+            if isinstance(self.grid, list) and len(set(self.grid)) < len(self.grid) or not self.grid:
+                raise _problem(("grid",), self.grid, "distinct values (at least one)")
+            return self
+        if self.distribution is None:
+            raise _problem(("distribution",), MISSING, "one of " + ", ".join(DISTRIBUTIONS) + " (or grid values)")
+        allowed = {"normal": ({"sd", "relative_sd"}, {"mean"}), "lognormal": ({"relative_sd"}, {"median"}),
+                   "uniform": ({"lower", "half_width", "relative_half_width"}, {"upper"})}[self.distribution]
+        for key in sorted(given - allowed[0] - allowed[1]):
+            raise _problem((key,), getattr(self, key), f"no {key} for a {self.distribution} distribution")
+        scale = given & allowed[0]
+        if len(scale) != 1:
+            names = " or ".join(sorted(allowed[0]))
+            raise _problem((sorted(scale)[1] if scale else sorted(allowed[0])[0],),
+                           getattr(self, sorted(scale)[1]) if len(scale) > 1 else MISSING,
+                           f"exactly one of {names}" + (" (with upper)" if self.distribution == "uniform" else ""))
+        if self.distribution == "uniform" and (self.lower is None) != (self.upper is None):
+            raise _problem(("upper" if self.upper is None else "lower",), MISSING, "lower and upper together")
+        if self.lower is not None and self.upper is not None and self.lower >= self.upper:
+            raise _problem(("upper",), self.upper, f"a value > lower ({self.lower:g})")
+        return self
+
+    def grid_values(self) -> list[float] | None:
+        if self.grid is None:
+            return None
+        return self.grid.values() if isinstance(self.grid, GridRange) else [float(v) for v in self.grid]
+
+
+class GroupSpec(DistributionSpec):
+    """Key paths scaled together by one draw of a factor (nominal 1): `relative_sd` is the factor's sd."""
+
+    paths: list[str] = Field(min_length=1, description="key paths of scalar model parameters")
+
+    @field_validator("paths")
+    @classmethod
+    def _known_paths(cls, v: list[str]) -> list[str]:
+        for i, path in enumerate(v):
+            if path not in KEY_PATHS:
+                raise _problem((i,), path, "the key path of a scalar model parameter")
+        return v
+
+
+_BASE_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy}
+BaseStudy = Annotated[Union[tuple(Annotated[cls, Tag(kind)] for kind, cls in _BASE_KINDS.items())],
+                      Discriminator(lambda v: v.get("kind", "orbit") if isinstance(v, dict) else getattr(v, "kind", None))]
+_ADDRESS = re.compile(r"(tcp|tls|inproc|ws|wss|ucx)://\S+")
+
+
+class EnsembleStudy(_Spec):
+    """Study `ensemble`: many variants of one problem, each solved by the base study, on Dask.
+
+    Samples are drawn by Monte Carlo, a Latin hypercube or a full grid over scalar key paths (file
+    units); groups scale several paths by one factor. Each sample's outcome (metrics of its base
+    study, whether it meets the requirements) is a row of the table `<name>.samples.parquet`; the
+    result holds the yield with its Wilson interval, quantiles and standardized regression
+    coefficients.
+    """
+
+    kind: Literal["ensemble"] = Field(description="the study kind")
+    base: BaseStudy = Field(default_factory=OrbitStudy, description=(
+        "the study each sample runs: {kind: orbit | sweep | codesign, ...its keys}"))
+    samples: Int = Field(1000, ge=1, description="Monte Carlo / Latin hypercube size (a grid sets its own)")
+    method: Literal["monte_carlo", "latin_hypercube", "grid"] = Field("monte_carlo", description=(
+        "monte_carlo | latin_hypercube (distributions through their inverse CDF) | grid (full factorial)"))
+    seed: Int = Field(1, ge=0, description="sample i draws from numpy.random.default_rng([i, seed])")
+    parameters: dict[str, DistributionSpec] = Field(default_factory=dict, description=(
+        "sampled parameters: key paths of scalar model parameters (as a sweep's parameter), each a "
+        "distribution or grid values"))
+    groups: dict[str, GroupSpec] = Field(default_factory=dict, description=(
+        "name -> {paths, distribution of the factor}: several paths scaled by one draw"))
+    requirements: RequirementsSpec = Field(default_factory=RequirementsSpec, description=(
+        "what counts for the yield: " + ", ".join(REQUIREMENTS) + ", stable (the co-design's constraint names)"))
+    scheduler: Optional[str] = Field(None, strict=True, description=(
+        "null: a local cluster on this machine (one worker process per core); or the address of a "
+        "running Dask scheduler, e.g. tcp://host:8786 (--scheduler overrides)"))
+    chunk_size: Int = Field(50, ge=1, le=100_000, description=(
+        "samples per Dask task (fixed by the plan, not by the workers; each warm-starts along its chunk)"))
+    table: Literal["parquet", "csv"] = Field("parquet", description="format of the samples table")
+
+    @field_validator("parameters")
+    @classmethod
+    def _known_parameters(cls, v: dict) -> dict:
+        for path in v:
+            if catalog.canonical_key_path(path) not in KEY_PATHS:
+                raise _problem((path,), path, "the key path of a scalar model parameter: " + ", ".join(KEY_PATHS))
+        return v
+
+    @field_validator("scheduler")
+    @classmethod
+    def _address(cls, v: str | None) -> str | None:
+        if v is not None and not _ADDRESS.fullmatch(v):
+            raise ValueError("null or a scheduler address such as tcp://host:8786")
+        return v
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "EnsembleStudy":
+        if not self.parameters and not self.groups:
+            raise _problem(("parameters",), {}, "at least one sampled parameter or group")
+        entries = [(("parameters", k), d) for k, d in self.parameters.items()] + \
+                  [(("groups", k), d) for k, d in self.groups.items()]
+        for where, d in entries:
+            if self.method == "grid" and d.grid is None:
+                raise _problem(where + ("grid",), MISSING, "grid values (method grid samples a full grid)")
+            if self.method != "grid" and d.grid is not None:
+                raise _problem(where + ("grid",), d.grid_values(),
+                               f"a distribution ({self.method} draws samples; grid values need method grid)")
+        base = self.base
+        if base.kind == "sweep":
+            swept = catalog.canonical_key_path(base.parameter)
+            for path in self.parameters:
+                if catalog.canonical_key_path(path) == swept:
+                    raise _problem(("parameters", path), path, f"a parameter other than the base sweep's ({base.parameter})")
+        if base.kind == "codesign":
+            tuned = {DESIGN[n].key_path for n in base.variables}
+            for path in self.parameters:
+                if catalog.canonical_key_path(path) in tuned:
+                    raise _problem(("parameters", path), path, "a parameter the base co-design does not tune")
+        if base.kind == "sweep":
+            for key in ("max_aero_power_W", "max_rotation_amplitude_deg", "max_floquet_modulus"):
+                if getattr(self.requirements, key) is not None:
+                    raise _problem(("requirements", key), getattr(self.requirements, key),
+                                   "requirements on a sweep's peaks: min_lift_gf, max_stroke_amplitude_deg, stable")
+        return self
+
+
 # Studies form a union tagged by `kind` (missing kind = orbit); add members here.
-STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy, "fit": FitStudy}
+STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy, "fit": FitStudy,
+               "ensemble": EnsembleStudy}
 PLANNED_STUDY_KINDS: tuple[str, ...] = ()

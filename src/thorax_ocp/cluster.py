@@ -1,0 +1,166 @@
+"""An ensemble's chunks on Dask (`dask.distributed`): a local cluster or an existing scheduler.
+
+Without an address, a `LocalCluster` on this machine: one worker process per core with one thread
+each (IPOPT's MUMPS is not thread-safe) and the native kernels on one thread. With an address
+(`study.scheduler` or `--scheduler`), the workers of that cluster, which must run the client's
+thorax_ocp and CasADi with one thread each: checked before any sample.
+
+Each chunk of samples (`ensemble.chunks`) is one task with an explicit key. A worker builds the
+base study's solver once (cached in its process) and solves its chunks with it. Results stream
+back as chunks complete (`as_completed`). A chunk whose workers died `allowed-failures` times
+(the scheduler's setting) is split into one task a sample, and a sample that still kills every
+worker it meets gets its row with status `worker_lost`. No equation of docs/model.md here.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import os
+import uuid
+from contextlib import contextmanager
+from importlib import metadata
+from typing import Callable, Iterator
+
+import casadi as ca
+
+from .ensemble import Rows, SampleSolver, chunks
+from .problem import ProblemSpec, parse_problem
+from .spec_base import ProblemError
+
+#: worker deaths a task survives on a local cluster before it counts as lost (the scheduler's
+#: `distributed.scheduler.allowed-failures`; an existing cluster keeps its own)
+LOCAL_ALLOWED_FAILURES = 2
+#: environment of the local cluster's workers: the native kernels on one thread
+WORKER_ENV = {"THORAX_OCP_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+
+_SOLVERS: dict[str, SampleSolver] = {}     # on a worker: the solver of each ensemble it has run
+
+
+def versions() -> dict:
+    """What a worker must share with the client, and its native kernels' threads."""
+    from . import native
+    return {"thorax_ocp": metadata.version("thorax-ocp"), "casadi": ca.__version__, "threads": native.THREADS}
+
+
+def problem_key(data: dict) -> str:
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def run_chunk(data: dict, ids: list[int]) -> list[dict]:
+    """A task: the rows of samples `ids` of the ensemble problem `data` (its solver built once per
+    worker process)."""
+    from distributed import get_worker
+    key = problem_key(data)
+    if key not in _SOLVERS:
+        _SOLVERS.clear()
+        _SOLVERS[key] = SampleSolver(parse_problem(data))
+    try:
+        worker = get_worker().address
+    except ValueError:
+        worker = "local"
+    return _SOLVERS[key].run(ids, worker)
+
+
+@contextmanager
+def connect(address: str | None, workers: int | None = None) -> Iterator:
+    """A `distributed.Client`: of a local cluster (`workers` processes, default one per core), or of
+    the scheduler at `address`, whose workers are checked (ProblemError naming study.scheduler)."""
+    import dask
+    from distributed import Client, LocalCluster
+    if address is None:
+        n = workers or os.cpu_count() or 1
+        with dask.config.set({"distributed.scheduler.allowed-failures": LOCAL_ALLOWED_FAILURES,
+                              "distributed.worker.daemon": False}):
+            with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, env=WORKER_ENV,
+                              dashboard_address=None, silence_logs=logging.ERROR) as cluster, \
+                    Client(cluster) as client:
+                check_workers(client, "local")
+                yield client
+        return
+    try:
+        client = Client(address, timeout=30)
+    except (OSError, TimeoutError) as err:
+        raise ProblemError([("study.scheduler", address, f"the address of a running Dask scheduler ({err})")]) \
+            from None
+    with client:
+        check_workers(client, address)
+        yield client
+
+
+def check_workers(client, address: str) -> None:
+    """Stop before any sample unless every worker runs this thorax_ocp and CasADi, one thread each."""
+    client.wait_for_workers(1, timeout=60)
+    mine = versions()
+    issues = []
+    for worker, theirs in client.run(versions).items():
+        for name in ("thorax_ocp", "casadi"):
+            if theirs[name] != mine[name]:
+                issues.append(("study.scheduler", address, f"workers with {name} {mine[name]} (the client's); "
+                               f"{worker} runs {theirs[name]}: install the same version there"))
+    for worker, threads in client.nthreads().items():
+        if threads != 1:
+            issues.append(("study.scheduler", address, f"workers with one thread each (MUMPS is not thread-safe); "
+                           f"{worker} has {threads}: start them with `dask worker --nthreads 1 --nworkers N`"))
+    if issues:
+        raise ProblemError(issues)
+
+
+def run_chunks(client, spec: ProblemSpec, todo: list[int], on_rows: Callable[[int, list[dict]], None]) -> None:
+    """Run chunks `todo` (indices into `ensemble.chunks`) of an ensemble on the client's cluster,
+    calling on_rows(chunk, rows) as each completes (rows in sample order, every sample once)."""
+    from distributed import as_completed
+    from distributed.scheduler import KilledWorker
+    data = spec.to_dict()
+    layout = Rows(spec)
+    all_chunks = chunks(layout.plan.count, spec.study.chunk_size)
+    token = uuid.uuid4().hex[:8]
+    futures = {}
+    for k in todo:
+        key = f"thorax-ocp-{spec.name}-{token}-chunk-{k}"
+        futures[client.submit(run_chunk, data, list(all_chunks[k]), key=key, pure=False)] = (k, None)
+    pending = as_completed(list(futures))
+    split: dict[int, dict[int, dict]] = {}
+    before: dict[int, int] = {}             # a split chunk: the runs its workers died in
+    for future in pending:
+        k, sample = futures.pop(future)
+        attempts = 1 + _suspicious(client, future.key) + (0 if sample is None else before[k])
+        error = future.exception() if future.status != "finished" else None
+        if error is None:
+            rows = future.result()
+            for row in rows:
+                row["attempts"] = attempts
+        elif isinstance(error, KilledWorker) and sample is None:
+            # the chunk's workers died: one task a sample, to find the one that kills them
+            split[k], before[k] = {}, attempts
+            for i in all_chunks[k]:
+                f = client.submit(run_chunk, data, [i], key=f"{future.key}-sample-{i}", pure=False)
+                futures[f] = (k, i)
+                pending.add(f)
+            future.release()
+            continue
+        else:
+            status = "worker_lost" if isinstance(error, KilledWorker) else "exception"
+            rows = [layout.failed(i, status, f"{type(error).__name__}: {error}", attempts)
+                    for i in (all_chunks[k] if sample is None else [sample])]
+        future.release()
+        if sample is None:
+            on_rows(k, rows)
+            continue
+        split[k][sample] = rows[0]
+        if len(split[k]) == len(all_chunks[k]):
+            on_rows(k, [split[k][i] for i in all_chunks[k]])
+
+
+def _suspicious(client, key: str) -> int:
+    """How many times the task `key` was on a worker that died (0 if the scheduler forgot it)."""
+    def count(dask_scheduler, key=key):
+        ts = dask_scheduler.tasks.get(key)
+        return 0 if ts is None else int(ts.suspicious)
+    try:
+        return int(client.run_on_scheduler(count))
+    except Exception:          # noqa: BLE001 - a scheduler without the attribute: one attempt
+        return 0
+
+
+__all__ = ["connect", "check_workers", "run_chunks", "run_chunk", "versions", "LOCAL_ALLOWED_FAILURES"]

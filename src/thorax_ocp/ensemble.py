@@ -1,0 +1,377 @@
+"""The samples of an ensemble solved by its base study, chunk by chunk (no Dask here: `cluster`
+sends the chunks to the workers). Each sample is the ensemble's problem with the plan's values of
+sample i (`sampling`), solved by the base study (orbit, sweep or co-design; docs/model.md §6-7);
+its row holds its inputs, status, metrics and whether it meets the requirements.
+
+A `SampleSolver` builds the base study's solver once and solves many samples with it. For an
+orbit it first solves the nominal orbit and its sensitivities to every parameter the plan moves
+(the implicit-function theorem on the collocation equations, events included); a sample starts
+from the orbit they predict, then from the nearest orbit already solved in its chunk (the
+orbit solver's warm start, which re-seeds by CVODES where the lock's contacts moved), then cold.
+Every orbit is verified by CVODES like any orbit (periodicity residual, Floquet multipliers).
+
+The chunks are fixed by the plan (consecutive sample ids), and within a chunk the samples are
+solved in a fixed order (a nearest-neighbour tour from the nominal values in the plan's own units),
+so a sample's row depends on neither the workers nor retries.
+"""
+from __future__ import annotations
+
+import math
+import os
+import time
+import traceback
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import catalog, configure, native, studies
+from .events import align, consistent
+from .metrics import GRAM_FORCE, REQUIREMENTS, meets, result_metrics
+from .model import PARAM_LAYOUT
+from .orbit import NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, Orbit, OrbitResult
+from .problem import ProblemSpec
+from .sampling import Plan
+
+STATUSES = ("ok", "solver_failed", "exception", "worker_lost", "timeout")
+#: orbit metrics of a sample (result file units), beside `stable`
+ORBIT_METRICS = ("stroke_amplitude_deg", "rotation_amplitude_deg", "mean_lift_gf", "mean_drag_N", "lift_to_drag",
+                 "aero_power_W", "input_power_W", "alpha_midstroke_deg", "flip_phase_deg", "max_floquet_modulus",
+                 "periodicity_residual", "energy_balance_error")
+SWEEP_METRICS = ("peak_stroke_amplitude_deg", "peak_stroke_frequency_hz", "peak_lift_gf", "peak_lift_frequency_hz",
+                 "jumps", "first_jump_up_hz", "first_jump_down_hz", "hysteresis_width_hz")
+#: requirements a sweep's sample meets at its peaks: name -> the metric
+SWEEP_REQUIREMENTS = {"min_lift_gf": "peak_lift_gf", "max_stroke_amplitude_deg": "peak_stroke_amplitude_deg"}
+#: environment variable of the fault injection the tests use: sample ids whose worker exits
+FAULT_ENV = "THORAX_OCP_TEST_EXIT_ON_SAMPLES"
+
+
+def chunks(count: int, size: int) -> list[range]:
+    """The sample ids of every chunk: consecutive ids, `size` a chunk (fixed by the plan)."""
+    return [range(i, min(i + size, count)) for i in range(0, count, size)]
+
+
+def metric_names(spec: ProblemSpec) -> tuple[str, ...]:
+    """The float metric columns of an ensemble's samples (its base study's metrics)."""
+    base = spec.study.base
+    if base.kind == "sweep":
+        return SWEEP_METRICS
+    if base.kind == "orbit":
+        return ORBIT_METRICS
+    names = ["cost"] + [f"design.{v}" for v in base.variables]
+    for k in range(max(1, len(base.operating_points))):
+        names += [f"point{k}.{m}" for m in ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg",
+                                             "rotation_amplitude_deg", "max_floquet_modulus")]
+    return tuple(names)
+
+
+def requirement_names(spec: ProblemSpec) -> tuple[str, ...]:
+    """The requirements an ensemble's yield counts (those given, and `stable` where true)."""
+    r = spec.study.requirements
+    return tuple(n for n in REQUIREMENTS if getattr(r, n) is not None) + (("stable",) if r.stable else ())
+
+
+def tour(plan: Plan, ids) -> list[int]:
+    """The order a chunk's samples are solved in: from the one nearest the nominal values, each next
+    the nearest not yet solved (distances in units of each dimension's spread)."""
+    ids = list(ids)
+    if len(ids) < 3:
+        return ids
+    x = np.array([_coordinates(plan, i) for i in ids])
+    order, left = [], list(range(len(ids)))
+    at = np.zeros(x.shape[1])
+    while left:
+        j = min(left, key=lambda k: float(np.sum((x[k] - at) ** 2)))
+        order.append(ids[j])
+        left.remove(j)
+        at = x[j]
+    return order
+
+
+def _coordinates(plan: Plan, i: int) -> np.ndarray:
+    values, nominal = plan.values(i), _nominal_values(plan)
+    return np.array([(values[name] - nominal[name]) / (d.spread or 1.0) for name, d in plan.dimensions])
+
+
+def _nominal_values(plan: Plan) -> dict[str, float]:
+    """The centre of each dimension: a group's factor 1, a parameter's distribution mean or median
+    (a uniform's or grid's midpoint)."""
+    out = {}
+    for name, d in plan.dimensions:
+        if name.startswith("group:") and d.kind != "grid":
+            out[name] = 1.0
+        elif d.kind in ("normal", "lognormal"):
+            out[name] = d.mean
+        elif d.kind == "uniform":
+            out[name] = 0.5 * (d.lower + d.upper)
+        else:
+            out[name] = 0.5 * (min(d.values) + max(d.values))
+    return out
+
+
+@dataclass(frozen=True)
+class Sample:
+    """One sample's outcome: its metrics (file units; NaN where it failed) and how it was found."""
+
+    status: str
+    message: str
+    metrics: dict
+    stable: bool | None
+    warm_from: int | None
+    start: str
+    wall_s: float
+
+
+class Rows:
+    """The columns of an ensemble's table and the row of each sample (inputs, status, metrics,
+    requirements met, and how it was solved)."""
+
+    def __init__(self, spec: ProblemSpec, plan: Plan | None = None):
+        self.spec = spec
+        self.plan = configure.ensemble_plan(spec) if plan is None else plan
+        self.kind = spec.study.base.kind
+        self.metric_names = metric_names(spec)
+        self.requirements = requirement_names(spec)
+        self.inputs = tuple(self.plan.values(0)) if self.plan.count else ()
+
+    def row(self, i: int, values: dict, sample: Sample, worker: str, attempts: int = 1) -> dict:
+        """The table row of a sample."""
+        ok = sample.status == "ok"
+        row = {"sample_id": i, **values, "success": ok, "status": sample.status, "message": sample.message,
+               "stable": sample.stable}
+        for name in self.metric_names:
+            row[name] = float(sample.metrics.get(name, math.nan)) if ok else math.nan
+        met = []
+        for name in self.requirements:
+            flag = ok and (bool(sample.stable) if name == "stable" else
+                           meets(name, getattr(self.spec.study.requirements, name),
+                                 sample.metrics.get(self.requirement_metric(name), math.nan)))
+            row[f"meets_{name}"] = flag
+            met.append(flag)
+        row["meets_requirements"] = ok and all(met)
+        row.update({"worker": worker, "attempts": attempts, "warm_from": sample.warm_from, "start": sample.start,
+                    "wall_s": sample.wall_s})
+        return row
+
+    def failed(self, i: int, status: str, message: str, attempts: int) -> dict:
+        """The row of a sample whose task never returned (its inputs, no metrics)."""
+        return self.row(i, self.plan.values(i), Sample(status, message, {}, None, None, "", 0.0), "", attempts)
+
+    def requirement_metric(self, requirement: str) -> str:
+        """The metric a requirement bounds (a sweep's: at its peaks; a co-design's: its worst point;
+        None for `stable`)."""
+        if requirement == "stable":
+            return None
+        if self.kind == "sweep":
+            return SWEEP_REQUIREMENTS[requirement]
+        if self.kind == "codesign":      # the worst operating point
+            return f"worst.{REQUIREMENTS[requirement][0]}"
+        return REQUIREMENTS[requirement][0]
+
+
+class SampleSolver:
+    """The base study of an ensemble, built once, solving sample after sample (on one worker)."""
+
+    def __init__(self, spec: ProblemSpec):
+        self.spec, self.plan = spec, configure.ensemble_plan(spec)
+        self.rows = Rows(spec, self.plan)
+        self.base = configure.base_problem(spec)
+        self.kind = self.base.study.kind
+        self.p0 = configure.parameter_vector(self.base)
+        self._tangents = None
+        if self.kind == "orbit":
+            self.solver = studies.build_solver(self.base)
+            self._prepare_predictions()
+        elif self.kind == "sweep":
+            st = self.base.study
+            name, factor = configure.key_path_parameter(st.parameter)
+            from .sweep import SweepSolver
+            self.solver = SweepSolver(configure.model_structure(self.base), configure.mesh(self.base), name, factor,
+                                      studies.verification_options(self.base),
+                                      max_intervals=self.base.discretization.max_intervals)
+        else:
+            self.solver = studies.codesign_solver(self.base)
+
+    # ------------------------------------------------------------------
+    def parameters(self, i: int) -> tuple[dict, np.ndarray]:
+        """The inputs of sample i (key path or group -> value) and its model parameter vector."""
+        values = self.plan.values(i)
+        q = PARAM_LAYOUT.unpack(self.p0)
+        for path, v in values.items():
+            if not path.startswith("group:"):
+                s = catalog.key_path(path)
+                q[s.parameter] = s.to_si(v)
+        return values, PARAM_LAYOUT.pack(q)
+
+    def run(self, ids, worker: str = "") -> list[dict]:
+        """The rows of the samples `ids` (one chunk), solved in the chunk's tour order and returned in
+        id order; a sample whose study fails is a row with its status, never an exception."""
+        faults = {int(v) for v in os.environ.get(FAULT_ENV, "").split(",") if v.strip()}
+        self._solved: list[tuple[int, np.ndarray, Orbit]] = []
+        if self._tangents is not None:
+            self._anchors = [(np.zeros(len(self._moved)), self._tangents[0], self._tangents[1])]
+        rows = {}
+        for i in tour(self.plan, ids):
+            if i in faults:
+                os._exit(70)                # fault injection (tests): the worker dies on this sample
+            values, p = self.parameters(i)
+            t0 = time.perf_counter()
+            try:
+                sample = self._solve(i, p)
+            except Exception as err:        # noqa: BLE001 - a sample's failure is a row
+                sample = Sample("exception", f"{type(err).__name__}: {err}; {traceback.format_exc(limit=2)}",
+                                {}, None, None, "", time.perf_counter() - t0)
+            rows[i] = self.rows.row(i, values, sample, worker)
+        return [rows[i] for i in ids]
+
+    # ------------------------------------------------------------------
+    def _solve(self, i: int, p: np.ndarray) -> Sample:
+        t0 = time.perf_counter()
+        if self.kind == "orbit":
+            result, warm_from, start = self._orbit(p)
+            if result.success:
+                self._solved.append((i, self._scaled(p), result.orbit))
+            return Sample("ok" if result.success else "solver_failed", result.message, orbit_metrics(result),
+                          result.stable, warm_from, start, time.perf_counter() - t0)
+        if self.kind == "sweep":
+            return self._sweep(p, t0)
+        return self._codesign(p, t0)
+
+    def _prepare_predictions(self) -> None:
+        """The nominal orbit and its sensitivities to each model parameter the plan moves (per unit
+        of that parameter's spread), on the event mesh of its contacts (full model)."""
+        self._nominal = self.solver.solve(self.p0)
+        self._moved = sorted({PARAM_LAYOUT.index(catalog.key_path(path).parameter)
+                              for path in list(self.spec.study.parameters) +
+                              [p for g in self.spec.study.groups.values() for p in g.paths]})
+        self._unit = np.array([max(abs(self.p0[j]), 1e-12) for j in self._moved])
+        self._tangents = None
+        if not self._nominal.success or self._nominal.solver.get("method") == "shooting":
+            return
+        orbit = self._nominal.orbit
+        newton, mesh = self.solver.newton, self.solver.mesh
+        aligned = align(mesh, orbit.Z, orbit.widths, self.p0) if self.solver.structure.kind == "full" else None
+        h, Z = aligned if aligned else (orbit.widths, orbit.Z)
+        lam = newton.value(self.p0)
+        out = newton.correct(Z, lam, self.p0, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE,
+                             NEWTON_MAX_STEP)
+        if out.status != "converged":
+            return
+        directions = []
+        for j, unit in zip(self._moved, self._unit):
+            d = np.zeros(PARAM_LAYOUT.size)
+            d[j] = unit
+            directions.append(d)
+        tangents, _ = newton.sensitivities(out.Z, self.p0, out.h, directions, events=True)
+        self._tangents = (out.Z, out.h, tangents)
+
+    def _scaled(self, p: np.ndarray) -> np.ndarray:
+        return (p[self._moved] - self.p0[self._moved]) / self._unit
+
+    def _orbit(self, p: np.ndarray) -> tuple[OrbitResult, int | None, str]:
+        """A sample's orbit: Newton from the nominal orbit's first-order prediction, then the orbit
+        solver's warm start from the nearest orbit solved in the chunk (or the nominal), then cold."""
+        s = self._scaled(p)
+        if self._tangents is not None:
+            result = self._predicted(p, s)
+            if result is not None and result.success:
+                return result, None, "predicted"
+        warm, warm_from = (self._nominal.orbit if self._nominal.success else None), None
+        if self._solved:
+            k = int(np.argmin([np.sum((x - s) ** 2) for _, x, _ in self._solved]))
+            if np.sum((self._solved[k][1] - s) ** 2) < np.sum(s ** 2) or warm is None:
+                warm_from, warm = self._solved[k][0], self._solved[k][2]
+        if warm is not None:
+            result = self.solver.solve(p, warm=warm)
+            if result.success:
+                return result, warm_from, "warm"
+        return self.solver.solve(p), None, "cold"
+
+    def _predicted(self, p: np.ndarray, s: np.ndarray) -> OrbitResult | None:
+        """Newton from the first-order prediction of the orbit at p (scaled s) from the nearest orbit on
+        the nominal orbit's event mesh (the nominal, or a sample of the chunk predicted before), by the
+        nominal orbit's sensitivities; None where it does not converge on that event mesh."""
+        tangents = self._tangents[2]
+        s0, Z0, h0 = min(self._anchors, key=lambda a: float(np.sum((a[0] - s) ** 2)))
+        ds = s - s0
+        Z = Z0 + sum(si * dZ for si, (dZ, _) in zip(ds, tangents))
+        h = h0
+        if hasattr(h0, "moved"):
+            h = h0.moved(sum(si * de for si, (_, de) in zip(ds, tangents)))
+            if np.any(h.widths <= 0):
+                return None
+        newton, mesh = self.solver.newton, self.solver.mesh
+        lam = newton.value(p)
+        out = newton.correct(Z, lam, p, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE,
+                             NEWTON_MAX_STEP)
+        if out.status != "converged":
+            return None
+        widths = out.h.widths if hasattr(out.h, "widths") else out.h
+        if hasattr(out.h, "widths") and not consistent(out.h, mesh, out.Z, p):
+            return None
+        result = self.solver.result_of(Orbit(out.Z, widths, p), {"method": "newton", "start": "ensemble prediction"})
+        if result.success:
+            self._anchors.append((s, out.Z, out.h))
+        return self.solver.refined(result)[0] if self.solver.needs_finer_mesh(result) else result
+
+    def _sweep(self, p: np.ndarray, t0: float) -> Sample:
+        st = self.base.study
+        result = self.solver.solve(p, studies.continuation_settings(self.base), st.verify, None,
+                                   np.radians(st.min_jump_deg))
+        return Sample("ok" if result.success else "solver_failed", result.message, sweep_metrics(result),
+                      _peak_stable(result), None, "sweep", time.perf_counter() - t0)
+
+    def _codesign(self, p: np.ndarray, t0: float) -> Sample:
+        st = self.base.study
+        result = self.solver.solve(p, starts=list(st.starts), max_passes=st.max_passes)
+        m = {"cost": result.cost, **{f"design.{k}": v for k, v in result.design.items()}}
+        for k, pt in enumerate(result.points):
+            om = orbit_metrics(pt.orbit)
+            m.update({f"point{k}.{name}": om[name] for name in ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg",
+                                                                "rotation_amplitude_deg", "max_floquet_modulus")})
+        for name, (metric, sense) in REQUIREMENTS.items():
+            values = [m.get(f"point{k}.{metric}", math.nan) for k in range(len(result.points))]
+            m[f"worst.{metric}"] = (min if sense == ">=" else max)(values) if values else math.nan
+        stable = bool(result.points) and all(pt.orbit.stable for pt in result.points)
+        return Sample("ok" if result.success else "solver_failed", result.message, m, stable, None, "codesign",
+                      time.perf_counter() - t0)
+
+
+def orbit_metrics(result: OrbitResult) -> dict:
+    """The metrics of a sample's orbit (result file units)."""
+    m = result_metrics(result.metrics)
+    m["max_floquet_modulus"] = float(np.max(np.abs(result.floquet_multipliers), initial=0.0))
+    m["periodicity_residual"] = result.periodicity_residual
+    m["energy_balance_error"] = result.energy_balance_error
+    return m
+
+
+def sweep_metrics(result) -> dict:
+    """A sweep sample's metrics: its peaks, jumps and the width of its hysteresis bands."""
+    peaks = result.peaks
+    m = {}
+    if "stroke_amplitude" in peaks:
+        m["peak_stroke_amplitude_deg"] = math.degrees(peaks["stroke_amplitude"]["value"])
+        m["peak_stroke_frequency_hz"] = peaks["stroke_amplitude"]["frequency_hz"]
+    if "mean_lift" in peaks:
+        m["peak_lift_gf"] = peaks["mean_lift"]["value"] / GRAM_FORCE
+        m["peak_lift_frequency_hz"] = peaks["mean_lift"]["frequency_hz"]
+    m["jumps"] = float(len(result.jumps))
+    for direction in ("up", "down"):
+        at = [j.at for j in result.jumps if j.sweep == direction]
+        m[f"first_jump_{direction}_hz"] = min(at) if direction == "up" and at else (max(at) if at else math.nan)
+    m["hysteresis_width_hz"] = float(sum(abs(b[1] - b[0]) for b in result.hysteresis_bands))
+    return m
+
+
+def _peak_stable(result) -> bool | None:
+    peak = result.peaks.get("mean_lift")
+    return None if peak is None else bool(peak["stable"])
+
+
+def worker_threads() -> int:
+    """The native kernels' threads in this process (1 on an ensemble's workers)."""
+    return native.THREADS
+
+
+__all__ = ["SampleSolver", "Sample", "Rows", "chunks", "tour", "metric_names", "requirement_names", "orbit_metrics",
+           "STATUSES", "FAULT_ENV"]
