@@ -31,8 +31,10 @@ from .spec_base import ProblemError
 #: worker deaths a task survives on a local cluster before it counts as lost (the scheduler's
 #: `distributed.scheduler.allowed-failures`; an existing cluster keeps its own)
 LOCAL_ALLOWED_FAILURES = 2
+CONNECT_TIMEOUT_S = 10          # to reach an existing scheduler
 #: environment of the local cluster's workers: the native kernels on one thread
-WORKER_ENV = {"THORAX_OCP_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+WORKER_ENV = {"THORAX_OCP_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+              "THORAX_OCP_BUILD": "wait"}
 
 _SOLVERS: dict[str, SampleSolver] = {}     # on a worker: the solver of each ensemble it has run
 
@@ -70,16 +72,27 @@ def connect(address: str | None, workers: int | None = None) -> Iterator:
     from distributed import Client, LocalCluster
     if address is None:
         n = workers or os.cpu_count() or 1
-        with dask.config.set({"distributed.scheduler.allowed-failures": LOCAL_ALLOWED_FAILURES,
-                              "distributed.worker.daemon": False}):
-            with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, env=WORKER_ENV,
-                              dashboard_address=None, silence_logs=logging.ERROR) as cluster, \
-                    Client(cluster) as client:
-                check_workers(client, "local")
-                yield client
+        # the workers are spawned with this environment (the native kernels read it on import, before a
+        # nanny's own `env` applies) and without the statistical profiler (it samples every 10 ms)
+        saved = {k: os.environ.get(k) for k in WORKER_ENV}
+        os.environ.update(WORKER_ENV)
+        try:
+            with dask.config.set({"distributed.scheduler.allowed-failures": LOCAL_ALLOWED_FAILURES,
+                                  "distributed.worker.daemon": False, "distributed.worker.profile.enabled": False}):
+                with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, env=WORKER_ENV,
+                                  dashboard_address=None, silence_logs=logging.ERROR) as cluster, \
+                        Client(cluster) as client:
+                    check_workers(client, "local")
+                    yield client
+        finally:
+            for k, v in saved.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
         return
     try:
-        client = Client(address, timeout=30)
+        client = Client(address, timeout=CONNECT_TIMEOUT_S)
     except (OSError, TimeoutError) as err:
         raise ProblemError([("study.scheduler", address, f"the address of a running Dask scheduler ({err})")]) \
             from None

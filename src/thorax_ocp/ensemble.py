@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import catalog, configure, native, studies
-from .events import align, consistent
+from .events import Alignment, align, consistent
 from .metrics import GRAM_FORCE, REQUIREMENTS, meets, result_metrics
 from .model import PARAM_LAYOUT
 from .orbit import NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, Orbit, OrbitResult
@@ -41,7 +41,8 @@ SWEEP_METRICS = ("peak_stroke_amplitude_deg", "peak_stroke_frequency_hz", "peak_
                  "jumps", "first_jump_up_hz", "first_jump_down_hz", "hysteresis_width_hz")
 #: requirements a sweep's sample meets at its peaks: name -> the metric
 SWEEP_REQUIREMENTS = {"min_lift_gf": "peak_lift_gf", "max_stroke_amplitude_deg": "peak_stroke_amplitude_deg"}
-#: environment variable of the fault injection the tests use: sample ids whose worker exits
+#: environment variable of the fault injection the tests use: "i,j,..." the samples whose worker exits
+#: every time, "i,j,...@DIR" only the first time (a marker file in DIR)
 FAULT_ENV = "THORAX_OCP_TEST_EXIT_ON_SAMPLES"
 
 
@@ -205,14 +206,19 @@ class SampleSolver:
     def run(self, ids, worker: str = "") -> list[dict]:
         """The rows of the samples `ids` (one chunk), solved in the chunk's tour order and returned in
         id order; a sample whose study fails is a row with its status, never an exception."""
-        faults = {int(v) for v in os.environ.get(FAULT_ENV, "").split(",") if v.strip()}
+        faults, _, once = os.environ.get(FAULT_ENV, "").partition("@")
+        faults = {int(v) for v in faults.split(",") if v.strip()}
         self._solved: list[tuple[int, np.ndarray, Orbit]] = []
         if self._tangents is not None:
             self._anchors = [(np.zeros(len(self._moved)), self._tangents[0], self._tangents[1])]
         rows = {}
         for i in tour(self.plan, ids):
-            if i in faults:
-                os._exit(70)                # fault injection (tests): the worker dies on this sample
+            if i in faults:                 # fault injection (tests): the worker dies on this sample
+                marker = os.path.join(once, f"died-on-sample-{i}") if once else None
+                if marker is None or not os.path.exists(marker):
+                    if marker:
+                        open(marker, "w").close()
+                    os._exit(70)
             values, p = self.parameters(i)
             t0 = time.perf_counter()
             try:
@@ -248,6 +254,7 @@ class SampleSolver:
         if not self._nominal.success or self._nominal.solver.get("method") == "shooting":
             return
         orbit = self._nominal.orbit
+        self._base_widths = orbit.widths
         newton, mesh = self.solver.newton, self.solver.mesh
         aligned = align(mesh, orbit.Z, orbit.widths, self.p0) if self.solver.structure.kind == "full" else None
         h, Z = aligned if aligned else (orbit.widths, orbit.Z)
@@ -287,31 +294,50 @@ class SampleSolver:
         return self.solver.solve(p), None, "cold"
 
     def _predicted(self, p: np.ndarray, s: np.ndarray) -> OrbitResult | None:
-        """Newton from the first-order prediction of the orbit at p (scaled s) from the nearest orbit on
-        the nominal orbit's event mesh (the nominal, or a sample of the chunk predicted before), by the
-        nominal orbit's sensitivities; None where it does not converge on that event mesh."""
-        tangents = self._tangents[2]
+        """Newton from the first-order prediction of the orbit at p (scaled s) by the nominal orbit's
+        sensitivities, from the nearest orbit on its event mesh (the nominal, or a sample predicted
+        before in the chunk); where Newton diverges, in two halves; where the contacts changed, once
+        more on the event mesh of the contacts it reached. None where that fails."""
         s0, Z0, h0 = min(self._anchors, key=lambda a: float(np.sum((a[0] - s) ** 2)))
-        ds = s - s0
+        reached = self._newton_from(Z0, h0, s - s0, p)
+        if reached is None:                     # halfway first
+            half = self.p0.copy()
+            half[self._moved] = self.p0[self._moved] + self._unit * 0.5 * (s + s0)
+            mid = self._newton_from(Z0, h0, 0.5 * (s - s0), half, realign=False)
+            reached = None if mid is None else self._newton_from(*mid, 0.5 * (s - s0), p)
+        if reached is None:
+            return None
+        Z, h = reached
+        widths = h.widths if isinstance(h, Alignment) else h
+        result = self.solver.result_of(Orbit(Z, widths, p), {"method": "newton", "start": "ensemble prediction"})
+        if result.success and (not isinstance(h, Alignment) or h.mesh is self._tangents[1].mesh):
+            self._anchors.append((s, Z, h))
+        return self.solver.refined(result)[0] if self.solver.needs_finer_mesh(result) else result
+
+    def _newton_from(self, Z0, h0, ds: np.ndarray, p: np.ndarray, realign: bool = True):
+        """(Z, mesh) of Newton at p from (Z0, h0) moved by ds along the nominal sensitivities; None if it
+        does not converge (or its contacts are not those pinned, after one re-alignment with `realign`)."""
+        tangents = self._tangents[2]
         Z = Z0 + sum(si * dZ for si, (dZ, _) in zip(ds, tangents))
         h = h0
-        if hasattr(h0, "moved"):
+        if isinstance(h0, Alignment):
             h = h0.moved(sum(si * de for si, (_, de) in zip(ds, tangents)))
             if np.any(h.widths <= 0):
                 return None
         newton, mesh = self.solver.newton, self.solver.mesh
         lam = newton.value(p)
-        out = newton.correct(Z, lam, p, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE,
-                             NEWTON_MAX_STEP)
-        if out.status != "converged":
-            return None
-        widths = out.h.widths if hasattr(out.h, "widths") else out.h
-        if hasattr(out.h, "widths") and not consistent(out.h, mesh, out.Z, p):
-            return None
-        result = self.solver.result_of(Orbit(out.Z, widths, p), {"method": "newton", "start": "ensemble prediction"})
-        if result.success:
-            self._anchors.append((s, out.Z, out.h))
-        return self.solver.refined(result)[0] if self.solver.needs_finer_mesh(result) else result
+        for attempt in range(2 if realign else 1):
+            out = newton.correct(Z, lam, p, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE,
+                                 NEWTON_MAX_STEP)
+            if out.status != "converged":
+                return None
+            if not isinstance(out.h, Alignment) or consistent(out.h, mesh, out.Z, p):
+                return out.Z, out.h
+            aligned = align(mesh, out.Z, out.h.widths, p, self._base_widths) if realign else None
+            if aligned is None:
+                return None
+            h, Z = aligned
+        return None
 
     def _sweep(self, p: np.ndarray, t0: float) -> Sample:
         st = self.base.study

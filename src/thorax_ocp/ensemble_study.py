@@ -59,11 +59,7 @@ def run_ensemble(spec: ProblemSpec, progress=None, out_dir: str | Path | None = 
     tbl_schema = schema(layout)
     all_chunks = chunks(layout.plan.count, spec.study.chunk_size)
     parts = parts_directory(spec, out_dir if out_dir is not None else Path.cwd())
-    parts.mkdir(parents=True, exist_ok=True)
-    if not resume:
-        for old in parts.glob("chunk-*.parquet"):
-            old.unlink()
-    done = {int(f.stem.split("-")[1]) for f in parts.glob("chunk-*.parquet")}
+    done = {int(f.stem.split("-")[1]) for f in parts.glob("chunk-*.parquet")} if resume else set()
     todo = [k for k in range(len(all_chunks)) if k not in done]
     finished = sum(len(all_chunks[k]) for k in done)
     address = scheduler or spec.study.scheduler
@@ -82,8 +78,12 @@ def run_ensemble(spec: ProblemSpec, progress=None, out_dir: str | Path | None = 
 
     n_workers = 0
     if todo:
-        with connect(address, workers) as client:
+        with connect(address, workers) as client:      # before anything is written
             n_workers = len(client.scheduler_info()["workers"])
+            parts.mkdir(parents=True, exist_ok=True)
+            for old in parts.glob("chunk-*.parquet"):
+                if int(old.stem.split("-")[1]) not in done:
+                    old.unlink()
             run_chunks(client, spec, todo, on_rows)
     table = pa.concat_tables([pq.read_table(parts / f"chunk-{k:06d}.parquet", schema=tbl_schema)
                               for k in range(len(all_chunks))]).sort_by("sample_id")
@@ -100,8 +100,7 @@ def run_ensemble(spec: ProblemSpec, progress=None, out_dir: str | Path | None = 
         "status": {"success": success, "message": message, "code": "completed" if success else "no_sample_solved"},
         "problem": spec.to_dict(),
         "provenance": {**_versions(), "base_study": spec.study.base.kind,
-                       "integrator": {"name": "cvodes", "tolerance": spec.verification.integrator_tolerance,
-                                      "multipliers": spec.verification.multipliers},
+                       "integrator": {"name": "cvodes", "tolerance": spec.verification.integrator_tolerance},
                        "wall_time_s": time.perf_counter() - t0, "compile_time_s": build.waited(),
                        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
         "ensemble": block,

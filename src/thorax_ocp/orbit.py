@@ -38,9 +38,8 @@ shooting on the CVODES cycle map and sampled on the mesh.
 
 Every orbit is then verified (docs/model.md §6): one cycle is re-integrated from x(0) by CVODES
 at tight tolerance (`periodicity_residual`), the monodromy matrix gives the Floquet multipliers
-(`stable`; CVODES's variational equations beside the cycle, on two threads, or with
-`multipliers: collocation` the collocation monodromy away from |mu| = 1), and the energy balance
-P_in = P_aero + P_damp is checked. `success` requires a converged solve and a residual below
+(`stable`; the variational equations, integrated beside the cycle on two threads), and the energy
+balance P_in = P_aero + P_damp is checked. `success` requires a converged solve and a residual below
 `periodicity_tolerance`.
 """
 from __future__ import annotations
@@ -72,8 +71,6 @@ WARM_RESEED_CYCLES = 4      # cycles re-simulated from a warm orbit whose direct
 WARM_RESEED_TOLERANCE = 1e-5    # first at this CVODES tolerance, then at SEED_TOLERANCE (case A, 9-11 Hz
                                 # from the 10 Hz orbit: at 1e-7 alone 8 of 11 re-solves verified in 270 ms,
                                 # at 1e-5 alone 9 of 11 in 130 ms; the case-C scan lost 2 of 17 at 1e-5 alone)
-#: `multipliers: collocation` trusts the collocation monodromy's multipliers inside |mu| < 1 - this
-COLLOCATION_MARGIN = 0.1
 NEWTON_MAX_ITER = 12        # condensed Newton iterations of a warm re-solve
 NEWTON_TOLERANCE = 1e-9     # Newton has converged when no scaled node state moves by more
 NEWTON_MAX_STEP = 5.0       # a larger correction of a scaled node state counts as divergence
@@ -86,7 +83,6 @@ class VerificationOptions:
     periodicity_tolerance: float = 1e-2
     energy_tolerance: float = 1e-3
     integrator_tolerance: float = 1e-10
-    multipliers: str = "cvodes"     # or "collocation": of the collocation monodromy, CVODES's near |mu| = 1
 
 
 @dataclass(frozen=True)
@@ -539,7 +535,11 @@ class OrbitSolver:
             residual, multipliers = float(checked[0]), np.linalg.eigvals(checked[1])
         else:
             try:
-                residual, multipliers, info["multipliers"] = self._checked(orbit)
+                self.integrator.variational             # built here, not in a thread
+                (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
+                                                  lambda: self.integrator.monodromy(z0, p))
+                residual = float(np.linalg.norm(zf - z0))
+                multipliers = np.linalg.eigvals(monodromy)
             except RuntimeError as err:
                 residual, multipliers = float("inf"), np.full(self.model.nx, np.nan + 0j)
                 info["verification_error"] = str(err)
@@ -563,22 +563,6 @@ class OrbitSolver:
             message += f"; energy balance error {energy:.1e} exceeds energy_tolerance {tol.energy_tolerance:g}"
         return OrbitResult(success, status, message, frequency, initial_state, metrics, multipliers,
                            stable, residual, float(energy), orbit, info)
-
-    def _checked(self, orbit: Orbit) -> tuple[float, np.ndarray, str]:
-        """(periodicity residual, Floquet multipliers, their source) of an orbit; the collocation
-        monodromy's multipliers only where all lie within |mu| < 1 - COLLOCATION_MARGIN."""
-        Z, p = orbit.Z, orbit.p
-        z0 = Z[:, 0]
-        if self.verification.multipliers == "collocation" and self.use_newton:
-            zf, _ = self.integrator.cycle(z0, p)
-            multipliers = np.linalg.eigvals(self.newton.linearize(Z, p, orbit.widths).monodromy)
-            if np.all(np.abs(multipliers) < 1 - COLLOCATION_MARGIN):
-                return float(np.linalg.norm(zf - z0)), multipliers, "collocation"
-            return float(np.linalg.norm(zf - z0)), np.linalg.eigvals(self.integrator.monodromy(z0, p)), "cvodes"
-        self.integrator.variational             # built here, not in a thread
-        (zf, _), monodromy = concurrently(lambda: self.integrator.cycle(z0, p),
-                                          lambda: self.integrator.monodromy(z0, p))
-        return float(np.linalg.norm(zf - z0)), np.linalg.eigvals(monodromy), "cvodes"
 
     def sample(self, orbit: Orbit, phases: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Unscaled full state (4 x n) and outputs (ny x n) of an orbit at the given phases."""

@@ -289,5 +289,5 @@ def _heat_map(table, dims, grid, main, limit, title) -> bytes:
     ax.set_xlabel(dims[0])
     ax.set_ylabel(dims[1])
     ax.legend(loc="upper right", frameon=True, fontsize=8)
-    ax.set_title(f"{title}: {main} (white: the requirement; failed samples blank)")
+    ax.set_title(f"{title}: {main}" + ("" if limit is None else f" (white: {limit:g})"))
     return _png(fig)

@@ -219,15 +219,11 @@ class VerificationSpec(_Spec):
     - `energy_tolerance`: relative energy-balance error |P_in - P_aero - P_damp| / P_in
       above which the result is flagged.
     - `integrator_tolerance`: relative and absolute tolerance of the CVODES check integration.
-    - `multipliers`: where the Floquet multipliers come from (the periodicity check is CVODES's either way).
     """
 
     periodicity_tolerance: Num = Field(1e-2, gt=0, description="max scaled periodicity residual (1)")
     energy_tolerance: Num = Field(1e-3, gt=0, description="max relative energy-balance error (1)")
     integrator_tolerance: Num = Field(1e-10, gt=0, description="CVODES rel/abs tolerance (1)")
-    multipliers: Literal["cvodes", "collocation"] = Field("cvodes", description=(
-        "Floquet multipliers from CVODES's variational equations, or (collocation; 2x faster, for "
-        "ensembles) from the collocation monodromy, CVODES's where the largest is within 0.1 of 1"))
 
 
 def _study_tag(v: Any) -> Optional[str]:

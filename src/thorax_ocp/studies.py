@@ -49,7 +49,7 @@ class StudyOutcome:
 
 def verification_options(spec: ProblemSpec) -> VerificationOptions:
     v = spec.verification
-    return VerificationOptions(v.periodicity_tolerance, v.energy_tolerance, v.integrator_tolerance, v.multipliers)
+    return VerificationOptions(v.periodicity_tolerance, v.energy_tolerance, v.integrator_tolerance)
 
 
 def build_solver(spec: ProblemSpec) -> OrbitSolver:
