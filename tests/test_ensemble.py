@@ -294,3 +294,22 @@ def test_workers_with_other_versions_or_threads_stop_the_run():
         with pytest.raises(ProblemError) as err:
             check_workers(_Client(theirs, threads), "tcp://host:8786")
         assert [issue[0] for issue in err.value.issues] == ["study.scheduler"]
+
+
+def test_multipliers_of_the_event_mesh_match_tight_cvodes():
+    """A predicted sample's Floquet multipliers (its event mesh's collocation monodromy) against CVODES's
+    variational equations at 1e-9 from the same x(0)."""
+    solver = SampleSolver(load_problem_file(TOLERANCE))
+    tight = solver.solver.integrator.with_tolerance(1e-10, 1e-9)
+    checked = 0
+    for i in range(8):
+        _, p = solver.parameters(i)
+        result, _, start = solver.orbit(p)
+        assert result.success
+        if result.solver.get("multipliers") != "event mesh":
+            continue
+        reference = np.linalg.eigvals(tight.monodromy(result.orbit.Z[:, 0], p))
+        assert np.max(np.abs(result.floquet_multipliers)) == pytest.approx(np.max(np.abs(reference)), rel=2e-3)
+        assert result.stable == bool(np.all(np.abs(reference) < 1))
+        checked += 1
+    assert checked >= 5

@@ -41,6 +41,9 @@ SWEEP_METRICS = ("peak_stroke_amplitude_deg", "peak_stroke_frequency_hz", "peak_
                  "jumps", "first_jump_up_hz", "first_jump_down_hz", "hysteresis_width_hz")
 #: requirements a sweep's sample meets at its peaks: name -> the metric
 SWEEP_REQUIREMENTS = {"min_lift_gf": "peak_lift_gf", "max_stroke_amplitude_deg": "peak_stroke_amplitude_deg"}
+#: Floquet multipliers of a predicted sample come from its event mesh's collocation monodromy where all
+#: lie below this modulus, from CVODES's variational equations otherwise (near the unit circle)
+EVENT_MESH_MULTIPLIERS_BELOW = 0.9
 #: environment variable of the fault injection the tests use: "i,j,..." the samples whose worker exits
 #: every time, "i,j,...@DIR" only the first time (a marker file in DIR)
 FAULT_ENV = "THORAX_OCP_TEST_EXIT_ON_SAMPLES"
@@ -120,6 +123,7 @@ class Sample:
     warm_from: int | None
     start: str
     wall_s: float
+    floquet_from: str = ""          # event_mesh (collocation) | cvodes
 
 
 class Rows:
@@ -150,7 +154,7 @@ class Rows:
             met.append(flag)
         row["meets_requirements"] = ok and all(met)
         row.update({"worker": worker, "attempts": attempts, "warm_from": sample.warm_from, "start": sample.start,
-                    "wall_s": sample.wall_s})
+                    "floquet_from": sample.floquet_from, "wall_s": sample.wall_s})
         return row
 
     def failed(self, i: int, status: str, message: str, attempts: int) -> dict:
@@ -191,6 +195,7 @@ class SampleSolver:
                                       max_intervals=self.base.discretization.max_intervals)
         else:
             self.solver = studies.codesign_solver(self.base)
+        self.new_chunk()
 
     # ------------------------------------------------------------------
     def parameters(self, i: int) -> tuple[dict, np.ndarray]:
@@ -203,14 +208,19 @@ class SampleSolver:
                 q[s.parameter] = s.to_si(v)
         return values, PARAM_LAYOUT.pack(q)
 
+    def new_chunk(self) -> None:
+        """Forget the orbits of the last chunk: a chunk's samples start from the nominal orbit and from
+        each other only, so that its rows do not depend on which chunks ran before on this worker."""
+        self._solved: list[tuple[int, np.ndarray, Orbit]] = []
+        if self._tangents is not None:
+            self._anchors = [(np.zeros(len(self._moved)), self._tangents[0], self._tangents[1])]
+
     def run(self, ids, worker: str = "") -> list[dict]:
         """The rows of the samples `ids` (one chunk), solved in the chunk's tour order and returned in
         id order; a sample whose study fails is a row with its status, never an exception."""
         faults, _, once = os.environ.get(FAULT_ENV, "").partition("@")
         faults = {int(v) for v in faults.split(",") if v.strip()}
-        self._solved: list[tuple[int, np.ndarray, Orbit]] = []
-        if self._tangents is not None:
-            self._anchors = [(np.zeros(len(self._moved)), self._tangents[0], self._tangents[1])]
+        self.new_chunk()
         rows = {}
         for i in tour(self.plan, ids):
             if i in faults:                 # fault injection (tests): the worker dies on this sample
@@ -233,11 +243,12 @@ class SampleSolver:
     def _solve(self, i: int, p: np.ndarray) -> Sample:
         t0 = time.perf_counter()
         if self.kind == "orbit":
-            result, warm_from, start = self._orbit(p)
+            result, warm_from, start = self.orbit(p)
             if result.success:
                 self._solved.append((i, self._scaled(p), result.orbit))
+            source = "event_mesh" if result.solver.get("multipliers") == "event mesh" else "cvodes"
             return Sample("ok" if result.success else "solver_failed", result.message, orbit_metrics(result),
-                          result.stable, warm_from, start, time.perf_counter() - t0)
+                          result.stable, warm_from, start, time.perf_counter() - t0, source)
         if self.kind == "sweep":
             return self._sweep(p, t0)
         return self._codesign(p, t0)
@@ -274,7 +285,7 @@ class SampleSolver:
     def _scaled(self, p: np.ndarray) -> np.ndarray:
         return (p[self._moved] - self.p0[self._moved]) / self._unit
 
-    def _orbit(self, p: np.ndarray) -> tuple[OrbitResult, int | None, str]:
+    def orbit(self, p: np.ndarray) -> tuple[OrbitResult, int | None, str]:
         """A sample's orbit: Newton from the nominal orbit's first-order prediction, then the orbit
         solver's warm start from the nearest orbit solved in the chunk (or the nominal), then cold."""
         s = self._scaled(p)
@@ -308,11 +319,38 @@ class SampleSolver:
         if reached is None:
             return None
         Z, h = reached
-        widths = h.widths if isinstance(h, Alignment) else h
-        result = self.solver.result_of(Orbit(Z, widths, p), {"method": "newton", "start": "ensemble prediction"})
-        if result.success and (not isinstance(h, Alignment) or h.mesh is self._tangents[1].mesh):
-            self._anchors.append((s, Z, h))
+        if isinstance(h, Alignment):
+            if h.mesh is self._tangents[1].mesh:        # the nominal's contacts: a start for the next
+                self._anchors.append((s, Z, h))
+            reached = self._on_own_mesh(Z, h, p)
+            if reached is not None:
+                Z, h = reached
+        widths, monodromy, info = h, None, {"method": "newton", "start": "ensemble prediction"}
+        if isinstance(h, Alignment):
+            # the event mesh's monodromy, its contacts following x(0): within 6e-4 of CVODES at 1e-9 on
+            # the shipped samples, closer than CVODES at the variational equations' own 1e-4
+            widths, monodromy = h.widths, self.solver.newton.linearize(Z, p, h).monodromy
+            if np.max(np.abs(np.linalg.eigvals(monodromy))) < EVENT_MESH_MULTIPLIERS_BELOW:
+                info["multipliers"] = "event mesh"
+            else:
+                monodromy = None
+        result = self.solver.result_of(Orbit(Z, widths, p), info, monodromy=monodromy)
         return self.solver.refined(result)[0] if self.solver.needs_finer_mesh(result) else result
+
+    def _on_own_mesh(self, Z: np.ndarray, h: Alignment, p: np.ndarray):
+        """The orbit re-solved on the event mesh of its contacts over a mesh adapted to it (the nominal's
+        event mesh, stretched where the contacts moved, resolves a sample less well: aero power 1.7e-4
+        from a 2400-interval orbit against 2e-7 on its own mesh); None where Newton fails there."""
+        base = self.solver.widths_for(Orbit(Z, h.widths, p))
+        aligned = align(self.solver.mesh, Z, h.widths, p, base)
+        if aligned is None:
+            return None
+        newton, lam = self.solver.newton, self.solver.newton.value(p)
+        out = newton.correct(aligned[1], lam, p, aligned[0], (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER,
+                             NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+        if out.status != "converged" or not consistent(out.h, self.solver.mesh, out.Z, p):
+            return None
+        return out.Z, out.h
 
     def _newton_from(self, Z0, h0, ds: np.ndarray, p: np.ndarray, realign: bool = True):
         """(Z, mesh) of Newton at p from (Z0, h0) moved by ds along the nominal sensitivities; None if it

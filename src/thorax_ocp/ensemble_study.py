@@ -37,7 +37,7 @@ def schema(layout: Rows) -> pa.Schema:
     fields += [(m, pa.float64()) for m in layout.metric_names]
     fields += [(f"meets_{r}", pa.bool_()) for r in layout.requirements] + [("meets_requirements", pa.bool_())]
     fields += [("worker", pa.string()), ("attempts", pa.int32()), ("warm_from", pa.int64()), ("start", pa.string()),
-               ("wall_s", pa.float64())]
+               ("floquet_from", pa.string()), ("wall_s", pa.float64())]
     return pa.schema(fields)
 
 

@@ -486,7 +486,8 @@ class OrbitSolver:
 
     def result_of(self, orbit: Orbit, info: dict, converged: bool = True, solver_message: str = "",
                   multipliers: np.ndarray | None = None, means: dict | None = None,
-                  checked: tuple[float, np.ndarray] | None = None) -> OrbitResult:
+                  checked: tuple[float, np.ndarray] | None = None,
+                  monodromy: np.ndarray | None = None) -> OrbitResult:
         """Metrics and verification of a collocated orbit (docs/model.md §6).
 
         With `multipliers` (e.g. of the collocation monodromy) the CVODES
@@ -494,8 +495,9 @@ class OrbitSolver:
         periodicity residual, and stability from the given multipliers.
         `means`: the cycle means (as `simulate.QUADRATURES`) where they are known better than
         by the mesh's quadrature (a sampled orbit). `checked`: (periodicity residual, monodromy) of
-        that same CVODES check, where it was done already (shooting). An orbit that did not converge
-        is not re-integrated.
+        that same CVODES check, where it was done already (shooting). `monodromy`: the orbit's, known
+        already (the collocation monodromy of an event mesh, its contacts following x(0)): CVODES then
+        integrates the cycle alone. An orbit that did not converge is not re-integrated.
         """
         info = dict(info)
         Z, p = orbit.Z, orbit.p
@@ -533,6 +535,13 @@ class OrbitSolver:
             residual, multipliers = float("nan"), np.full(self.model.nx, np.nan + 0j)
         elif checked is not None:
             residual, multipliers = float(checked[0]), np.linalg.eigvals(checked[1])
+        elif monodromy is not None:
+            try:
+                residual = float(np.linalg.norm(self.integrator.cycle(z0, p)[0] - z0))
+            except RuntimeError as err:
+                residual = float("inf")
+                info["verification_error"] = str(err)
+            multipliers = np.linalg.eigvals(monodromy)
         else:
             try:
                 self.integrator.variational             # built here, not in a thread

@@ -188,7 +188,8 @@ _RESULT_INTRO = {
                 "`hysteresis_width_hz`, a co-design's `cost`, `design.<variable>`, `point<k>.<metric>`); "
                 "`meets_<requirement>` and `meets_requirements`; `worker`; `attempts` (runs of its task, "
                 "retries after a worker died included); `warm_from` (the sample whose orbit started it, "
-                "null for none); `start` (predicted, warm, cold, sweep, codesign) and `wall_s`.",
+                "null for none); `start` (predicted, warm, cold, sweep, codesign); `floquet_from` (event_mesh: "
+                "the collocation monodromy of its event mesh, cvodes: the variational equations) and `wall_s`.",
     "fitted": "`<name>.fitted.yaml`, written by a fit study: a problem file (study kind `orbit`).",
     "spec": "`<name>.spec.yaml`, written by a codesign study: a problem file (study kind `orbit`) plus "
             "`mechanism`.",
