@@ -313,3 +313,51 @@ def test_multipliers_of_the_event_mesh_match_tight_cvodes():
         assert result.stable == bool(np.all(np.abs(reference) < 1))
         checked += 1
     assert checked >= 5
+
+
+def test_sweep_samples_equal_their_sweeps_solved_alone():
+    """Base study sweep: each sample's peaks and jumps are those of its variant's own sweep study."""
+    from thorax_ocp.studies import run_sweep
+    data = yaml.safe_load((ROOT / "problems" / "hardening_fold.yaml").read_text())
+    sweep = {**data["study"], "verify": "special"}
+    data["study"] = {"kind": "ensemble", "base": sweep, "samples": 2, "seed": 2,
+                     "parameters": {"model.flap_spring.K2": {"distribution": "normal", "relative_sd": 0.05}},
+                     "requirements": {"min_lift_gf": 20.0, "stable": True}}
+    spec = parse_problem(data)
+    solver = SampleSolver(spec)
+    for row in solver.run([0, 1]):
+        assert row["status"] == "ok", row["message"]
+        variant = configure.base_problem(spec).with_updates("model.flap_spring.K2", row["model.flap_spring.K2"])
+        alone_doc = run_sweep(variant).document["sweep"]
+        assert row["peak_lift_gf"] == pytest.approx(alone_doc["peaks"]["mean_lift"]["value_gf"], rel=1e-9)
+        assert row["peak_stroke_amplitude_deg"] == pytest.approx(
+            alone_doc["peaks"]["stroke_amplitude"]["value_deg"], rel=1e-9)
+        assert row["jumps"] == len(alone_doc["jumps"]) == 2
+        up = [j["parameter"] for j in alone_doc["jumps"] if j["sweep"] == "increasing"]
+        down = [j["parameter"] for j in alone_doc["jumps"] if j["sweep"] == "decreasing"]
+        assert row["first_jump_sweeping_up"] == pytest.approx(min(up), rel=1e-9)
+        assert row["first_jump_sweeping_down"] == pytest.approx(max(down), rel=1e-9)
+        assert row["hysteresis_width"] == pytest.approx(sum(b - a for a, b in alone_doc["hysteresis_band"]), rel=1e-9)
+        assert row["meets_requirements"] == (row["peak_lift_gf"] >= 20.0 and row["stable"])
+
+
+def test_codesign_samples_equal_their_codesigns_solved_alone(tmp_path):
+    """Base study codesign (the decoupled flap, K_f1 tuned for lift): each sample's optimum is that of
+    its variant's own co-design."""
+    from conftest import flap_problem
+    from thorax_ocp.studies import run_codesign
+    problem = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}})
+    data = problem.spec.to_dict()
+    data["study"] = {"kind": "ensemble", "base": data["study"], "samples": 2, "seed": 4,
+                     "parameters": {"model.air_density": {"distribution": "uniform", "lower": 1.0, "upper": 1.3}},
+                     "requirements": {"min_lift_gf": 0.0, "stable": True}}
+    spec = parse_problem(data)
+    solver = SampleSolver(spec)
+    for row in solver.run([0, 1]):
+        assert row["status"] == "ok", row["message"]
+        variant = configure.base_problem(spec).with_updates("model.air_density", row["model.air_density"])
+        alone_doc = run_codesign(variant).document["codesign"]
+        assert row["cost"] == pytest.approx(alone_doc["objective"]["value"], rel=1e-6)
+        assert row["design.K_f1"] == pytest.approx(alone_doc["variables"]["K_f1"]["value"], rel=1e-5)
+        point = alone_doc["operating_points"][0]["metrics"]
+        assert row["point0.mean_lift_gf"] == pytest.approx(point["mean_lift_gf"], rel=1e-6)

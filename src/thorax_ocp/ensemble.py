@@ -38,7 +38,7 @@ ORBIT_METRICS = ("stroke_amplitude_deg", "rotation_amplitude_deg", "mean_lift_gf
                  "aero_power_W", "input_power_W", "alpha_midstroke_deg", "flip_phase_deg", "max_floquet_modulus",
                  "periodicity_residual", "energy_balance_error")
 SWEEP_METRICS = ("peak_stroke_amplitude_deg", "peak_stroke_frequency_hz", "peak_lift_gf", "peak_lift_frequency_hz",
-                 "jumps", "first_jump_up_hz", "first_jump_down_hz", "hysteresis_width_hz")
+                 "jumps", "first_jump_sweeping_up", "first_jump_sweeping_down", "hysteresis_width")
 #: requirements a sweep's sample meets at its peaks: name -> the metric
 SWEEP_REQUIREMENTS = {"min_lift_gf": "peak_lift_gf", "max_stroke_amplitude_deg": "peak_stroke_amplitude_deg"}
 #: Floquet multipliers of a predicted sample come from its event mesh's collocation monodromy where all
@@ -212,8 +212,9 @@ class SampleSolver:
         """Forget the orbits of the last chunk: a chunk's samples start from the nominal orbit and from
         each other only, so that its rows do not depend on which chunks ran before on this worker."""
         self._solved: list[tuple[int, np.ndarray, Orbit]] = []
+        self._current: int | None = None       # the sample being solved
         if self._tangents is not None:
-            self._anchors = [(np.zeros(len(self._moved)), self._tangents[0], self._tangents[1])]
+            self._anchors = [(None, np.zeros(len(self._moved)), self._tangents[0], self._tangents[1])]
 
     def run(self, ids, worker: str = "") -> list[dict]:
         """The rows of the samples `ids` (one chunk), solved in the chunk's tour order and returned in
@@ -243,6 +244,7 @@ class SampleSolver:
     def _solve(self, i: int, p: np.ndarray) -> Sample:
         t0 = time.perf_counter()
         if self.kind == "orbit":
+            self._current = i
             result, warm_from, start = self.orbit(p)
             if result.success:
                 self._solved.append((i, self._scaled(p), result.orbit))
@@ -254,8 +256,8 @@ class SampleSolver:
         return self._codesign(p, t0)
 
     def _prepare_predictions(self) -> None:
-        """The nominal orbit and its sensitivities to each model parameter the plan moves (per unit
-        of that parameter's spread), on the event mesh of its contacts (full model)."""
+        """The nominal orbit and its sensitivities to each model parameter the plan moves (per relative
+        change of that parameter), on the event mesh of its contacts (full model)."""
         self._nominal = self.solver.solve(self.p0)
         self._moved = sorted({PARAM_LAYOUT.index(catalog.key_path(path).parameter)
                               for path in list(self.spec.study.parameters) +
@@ -290,9 +292,9 @@ class SampleSolver:
         solver's warm start from the nearest orbit solved in the chunk (or the nominal), then cold."""
         s = self._scaled(p)
         if self._tangents is not None:
-            result = self._predicted(p, s)
+            result, anchor = self._predicted(p, s)
             if result is not None and result.success:
-                return result, None, "predicted"
+                return result, anchor, "predicted"
         warm, warm_from = (self._nominal.orbit if self._nominal.success else None), None
         if self._solved:
             k = int(np.argmin([np.sum((x - s) ** 2) for _, x, _ in self._solved]))
@@ -304,12 +306,13 @@ class SampleSolver:
                 return result, warm_from, "warm"
         return self.solver.solve(p), None, "cold"
 
-    def _predicted(self, p: np.ndarray, s: np.ndarray) -> OrbitResult | None:
+    def _predicted(self, p: np.ndarray, s: np.ndarray) -> tuple[OrbitResult | None, int | None]:
         """Newton from the first-order prediction of the orbit at p (scaled s) by the nominal orbit's
         sensitivities, from the nearest orbit on its event mesh (the nominal, or a sample predicted
         before in the chunk); where Newton diverges, in two halves; where the contacts changed, once
-        more on the event mesh of the contacts it reached. None where that fails."""
-        s0, Z0, h0 = min(self._anchors, key=lambda a: float(np.sum((a[0] - s) ** 2)))
+        more on the event mesh of the contacts it reached. Returns the orbit (None where that fails)
+        and the sample it started from (None: the nominal)."""
+        anchor, s0, Z0, h0 = min(self._anchors, key=lambda a: float(np.sum((a[1] - s) ** 2)))
         reached = self._newton_from(Z0, h0, s - s0, p)
         if reached is None:                     # halfway first
             half = self.p0.copy()
@@ -317,11 +320,11 @@ class SampleSolver:
             mid = self._newton_from(Z0, h0, 0.5 * (s - s0), half, realign=False)
             reached = None if mid is None else self._newton_from(*mid, 0.5 * (s - s0), p)
         if reached is None:
-            return None
+            return None, anchor
         Z, h = reached
         if isinstance(h, Alignment):
             if h.mesh is self._tangents[1].mesh:        # the nominal's contacts: a start for the next
-                self._anchors.append((s, Z, h))
+                self._anchors.append((self._current, s, Z, h))
             reached = self._on_own_mesh(Z, h, p)
             if reached is not None:
                 Z, h = reached
@@ -335,7 +338,7 @@ class SampleSolver:
             else:
                 monodromy = None
         result = self.solver.result_of(Orbit(Z, widths, p), info, monodromy=monodromy)
-        return self.solver.refined(result)[0] if self.solver.needs_finer_mesh(result) else result
+        return (self.solver.refined(result)[0] if self.solver.needs_finer_mesh(result) else result), anchor
 
     def _on_own_mesh(self, Z: np.ndarray, h: Alignment, p: np.ndarray):
         """The orbit re-solved on the event mesh of its contacts over a mesh adapted to it (the nominal's
@@ -410,7 +413,8 @@ def orbit_metrics(result: OrbitResult) -> dict:
 
 
 def sweep_metrics(result) -> dict:
-    """A sweep sample's metrics: its peaks, jumps and the width of its hysteresis bands."""
+    """A sweep sample's metrics: its peaks, its jumps (where the first happens sweeping up and down, in
+    the swept parameter's units) and the width of its hysteresis bands (the same units)."""
     peaks = result.peaks
     m = {}
     if "stroke_amplitude" in peaks:
@@ -420,10 +424,11 @@ def sweep_metrics(result) -> dict:
         m["peak_lift_gf"] = peaks["mean_lift"]["value"] / GRAM_FORCE
         m["peak_lift_frequency_hz"] = peaks["mean_lift"]["frequency_hz"]
     m["jumps"] = float(len(result.jumps))
-    for direction in ("up", "down"):
-        at = [j.at for j in result.jumps if j.sweep == direction]
-        m[f"first_jump_{direction}_hz"] = min(at) if direction == "up" and at else (max(at) if at else math.nan)
-    m["hysteresis_width_hz"] = float(sum(abs(b[1] - b[0]) for b in result.hysteresis_bands))
+    up = [j.parameter for j in result.jumps if j.sweep == "increasing"]
+    down = [j.parameter for j in result.jumps if j.sweep == "decreasing"]
+    m["first_jump_sweeping_up"] = min(up) if up else math.nan
+    m["first_jump_sweeping_down"] = max(down) if down else math.nan
+    m["hysteresis_width"] = float(sum(abs(b[1] - b[0]) for b in result.hysteresis_bands))
     return m
 
 

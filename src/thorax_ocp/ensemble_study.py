@@ -1,7 +1,7 @@
 """Study `ensemble` (docs/problem-files.md): its samples run on Dask (`cluster`), their table and
 the result block: the yield with its Wilson interval, quantiles of the metrics, and standardized
-regression coefficients of every metric on every sampled parameter (`sampling`). No equation of
-docs/model.md here; each sample is solved by its base study (`ensemble`).
+regression coefficients of every metric on every sampled parameter (docs/model.md §10, by
+`sampling`); each sample is solved by its base study (`ensemble`).
 
 The table is written in parts, one file a chunk, as chunks complete (`<name>.samples.parts/`), so
 a run of 10^5-10^6 samples holds little in flight and `resume` skips the chunks already written;

@@ -206,7 +206,7 @@ def rotation_patterns(patterns: list[dict], title: str = "") -> bytes:
 #: the metrics an ensemble's figures show first, per base study
 ENSEMBLE_METRICS = {"orbit": ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg", "max_floquet_modulus"),
                     "sweep": ("peak_lift_gf", "peak_stroke_amplitude_deg", "peak_lift_frequency_hz",
-                              "hysteresis_width_hz"),
+                              "hysteresis_width"),
                     "codesign": ("cost", "point0.mean_lift_gf", "point0.aero_power_W", "point0.stroke_amplitude_deg")}
 
 

@@ -1,6 +1,6 @@
 """Sampling plans of ensembles: which parameter values each sample of a Monte Carlo, Latin hypercube
-or grid study runs (the variants of one problem; no equation of docs/model.md), and the statistics
-of their outcomes (the yield's Wilson interval, standardized regression coefficients).
+or grid study runs (the variants of one problem), and the statistics of their outcomes (the yield's
+Wilson interval, standardized regression coefficients): docs/model.md §10.
 
 A plan draws the scalar parameters of the catalog (key paths, file units) from distributions:
 normal (`sd` or `relative_sd` about the nominal value, truncated at the catalog's bounds, e.g.
