@@ -124,7 +124,7 @@ def run_chunks(client, spec: ProblemSpec, todo: list[int], on_rows: Callable[[in
     calling on_rows(chunk, rows) as each completes (rows in sample order, every sample once)."""
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
-    data = spec.to_dict()
+    data = client.scatter(spec.to_dict(), broadcast=True, hash=False)    # once to every worker, not per task
     layout = Rows(spec)
     all_chunks = chunks(layout.plan.count, spec.study.chunk_size)
     token = uuid.uuid4().hex[:8]
