@@ -18,11 +18,13 @@ import json
 import logging
 import os
 import uuid
+from concurrent.futures import CancelledError
 from contextlib import contextmanager
 from importlib import metadata
 from typing import Callable, Iterator
 
 import casadi as ca
+from distributed.diagnostics.plugin import WorkerPlugin
 
 from .ensemble import Rows, SampleSolver, chunks
 from .problem import ProblemSpec, parse_problem
@@ -32,11 +34,13 @@ from .spec_base import ProblemError
 #: `distributed.scheduler.allowed-failures`; an existing cluster keeps its own)
 LOCAL_ALLOWED_FAILURES = 2
 CONNECT_TIMEOUT_S = 10          # to reach an existing scheduler
+RESUBMISSIONS = 3               # a task whose result was lost after it ended is submitted again this often
 #: environment of the local cluster's workers: the native kernels on one thread
 WORKER_ENV = {"THORAX_OCP_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
               "THORAX_OCP_BUILD": "wait"}
 
-_SOLVERS: dict[str, SampleSolver] = {}     # on a worker: the solver of each ensemble it has run
+_SOLVERS: dict[str, SampleSolver] = {}     # on a worker: the solver of the ensemble it runs
+_PROBLEMS: dict[str, dict] = {}            # on a worker: the problems given by ProblemPlugin
 
 
 def versions() -> dict:
@@ -49,14 +53,28 @@ def problem_key(data: dict) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def run_chunk(data: dict, ids: list[int]) -> list[dict]:
-    """A task: the rows of samples `ids` of the ensemble problem `data` (its solver built once per
+class ProblemPlugin(WorkerPlugin):
+    """A Dask worker plugin that gives every worker, restarted ones included, the ensemble's problem
+    (its validated mapping), so that tasks name it by its key instead of carrying it."""
+
+    def __init__(self, data: dict):
+        self.data, self.key = data, problem_key(data)
+        self.name = f"thorax-ocp-problem-{self.key}"
+
+    def setup(self, worker) -> None:
+        _PROBLEMS[self.key] = self.data
+
+    def teardown(self, worker) -> None:
+        _PROBLEMS.pop(self.key, None)
+
+
+def run_chunk(key: str, ids: list[int]) -> list[dict]:
+    """A task: the rows of samples `ids` of the ensemble problem `key` (its solver built once per
     worker process)."""
     from distributed import get_worker
-    key = problem_key(data)
     if key not in _SOLVERS:
         _SOLVERS.clear()
-        _SOLVERS[key] = SampleSolver(parse_problem(data))
+        _SOLVERS[key] = SampleSolver(parse_problem(_PROBLEMS[key]))
     try:
         worker = get_worker().address
     except ValueError:
@@ -124,45 +142,59 @@ def run_chunks(client, spec: ProblemSpec, todo: list[int], on_rows: Callable[[in
     calling on_rows(chunk, rows) as each completes (rows in sample order, every sample once)."""
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
-    data = client.scatter(spec.to_dict(), broadcast=True, hash=False)    # once to every worker, not per task
+    plugin = ProblemPlugin(spec.to_dict())
+    client.register_plugin(plugin)
+    data = plugin.key
     layout = Rows(spec)
     all_chunks = chunks(layout.plan.count, spec.study.chunk_size)
     token = uuid.uuid4().hex[:8]
     futures = {}
+
+    def submit(k: int, ids, key: str, sample: int | None, resubmitted: int = 0):
+        future = client.submit(run_chunk, data, list(ids), key=key, pure=False)
+        futures[future] = (k, sample, resubmitted)
+        return future
+
     for k in todo:
-        key = f"thorax-ocp-{spec.name}-{token}-chunk-{k}"
-        futures[client.submit(run_chunk, data, list(all_chunks[k]), key=key, pure=False)] = (k, None)
-    pending = as_completed(list(futures))
+        submit(k, all_chunks[k], f"thorax-ocp-{spec.name}-{token}-chunk-{k}", None)
+    pending = as_completed(list(futures), with_results=True, raise_errors=False)
     split: dict[int, dict[int, dict]] = {}
     before: dict[int, int] = {}             # a split chunk: the runs its workers died in
-    for future in pending:
-        k, sample = futures.pop(future)
+    for future, result in pending:
+        k, sample, resubmitted = futures.pop(future)
         attempts = 1 + _suspicious(client, future.key) + (0 if sample is None else before[k])
-        error = future.exception() if future.status != "finished" else None
+        error = None
+        if future.status == "cancelled":
+            error = CancelledError(f"{future.key} cancelled")
+        elif future.status == "error":
+            error = future.exception()
+        future.release()
+        if isinstance(error, CancelledError) and resubmitted < RESUBMISSIONS:
+            # a result lost with its worker after the task ended, which the scheduler then forgot
+            pending.add(submit(k, all_chunks[k] if sample is None else [sample], f"{future.key}-again", sample,
+                               resubmitted + 1))
+            continue
         if error is None:
-            rows = future.result()
+            rows = result
             for row in rows:
-                row["attempts"] = attempts
+                row["attempts"] = attempts + resubmitted
         elif isinstance(error, KilledWorker) and sample is None:
             # the chunk's workers died: one task a sample, to find the one that kills them
-            split[k], before[k] = {}, attempts
+            split[k], before[k] = {}, attempts + resubmitted
             for i in all_chunks[k]:
-                f = client.submit(run_chunk, data, [i], key=f"{future.key}-sample-{i}", pure=False)
-                futures[f] = (k, i)
-                pending.add(f)
-            future.release()
+                pending.add(submit(k, [i], f"{future.key}-sample-{i}", i))
             continue
         else:
-            status = "worker_lost" if isinstance(error, KilledWorker) else "exception"
-            rows = [layout.failed(i, status, f"{type(error).__name__}: {error}", attempts)
+            status = "worker_lost" if isinstance(error, (KilledWorker, CancelledError)) else "exception"
+            rows = [layout.failed(i, status, f"{type(error).__name__}: {error}", attempts + resubmitted)
                     for i in (all_chunks[k] if sample is None else [sample])]
-        future.release()
         if sample is None:
             on_rows(k, rows)
             continue
         split[k][sample] = rows[0]
         if len(split[k]) == len(all_chunks[k]):
             on_rows(k, [split[k][i] for i in all_chunks[k]])
+    client.unregister_worker_plugin(plugin.name)
 
 
 def _suspicious(client, key: str) -> int:
@@ -176,4 +208,4 @@ def _suspicious(client, key: str) -> int:
         return 0
 
 
-__all__ = ["connect", "check_workers", "run_chunks", "run_chunk", "versions", "LOCAL_ALLOWED_FAILURES"]
+__all__ = ["connect", "check_workers", "run_chunks", "run_chunk", "versions", "ProblemPlugin", "LOCAL_ALLOWED_FAILURES"]
