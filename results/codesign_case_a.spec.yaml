@@ -3,7 +3,8 @@
 # peak torques and energies, inertia targets). Solve it: thorax-ocp solve <this file>
 format: thorax-ocp/1
 name: codesign_case_a_tuned
-description: 'Mechanism tuned by the codesign study codesign_case_a: its optimum, as an orbit problem.'
+description: 'Mechanism tuned by the codesign study codesign_case_a: its optimum, as an orbit problem
+  (every number to 4 significant digits).'
 model:
   type: full
   air_density: 1.2
@@ -11,10 +12,10 @@ model:
     span: 0.13
     chord: 0.02
     elements: 10
-    inertia: {Jx: 1.516e-06, Jy: 8.000199990943846e-09, Jz: 1.5e-06, Jyz: 3.601793471477228e-08}
+    inertia: {Jx: 1.516e-06, Jy: 8.0e-09, Jz: 1.5e-06, Jyz: 3.602e-08}
     pterostigma: null
-  flap_spring: {K1: 0.006975088648164062, K2: 2.3639991126265843e-07}
-  rotation_spring: {K1: 0.00011571541594260994, K2: 8.246366230046155e-09, K3: 0.2, lock_form: stop, damping: 5.096342842023112e-07}
+  flap_spring: {K1: 0.006975, K2: 2.364e-07}
+  rotation_spring: {K1: 0.0001157, K2: 8.246e-09, K3: 0.2, lock_form: stop, damping: 5.096e-07}
   alpha_star_deg: 25.0
   aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
   excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
@@ -27,30 +28,29 @@ mechanism:
     study: codesign
     problem: codesign_case_a
     objective: eq5
-    cost: 0.3032200171037345
+    cost: 0.3032
     success: true
     operating_points: [10 Hz]
   drive: {frequency_hz: 10.0, amplitude_deg: 30.0}
   flap_spring:
     law: tau = K1 d + K2 d^3, d = theta_e - theta_f (N m, rad)
-    K1_N_m_per_rad: 0.006975088648164062
-    K2_N_m_per_rad3: 2.3639991126265843e-07
-    deflection_range_deg: [-69.59115124335626, 69.5911509175512]
-    peak_torque_N_m: 0.008472329425635543
-    peak_energy_J: 0.005145094669615115
+    K1_N_m_per_rad: 0.006975
+    K2_N_m_per_rad3: 2.364e-07
+    deflection_range_deg: [-69.59, 69.59]
+    peak_torque_N_m: 0.008472
+    peak_energy_J: 0.005145
     drive_frequency_hz: 10.0
-  inertia: {Jy_kg_m2: 8.000199990943846e-09, Jyz_kg_m2: 3.601793471477228e-08, delta_Jy: 0.5000124994339904,
-    delta_Jyz: 0.5002490932607261, note: 'J_y, J_yz of wing plus pterostigma after scaling (docs/model.md
-      §7)'}
+  inertia: {Jy_kg_m2: 8.0e-09, Jyz_kg_m2: 3.602e-08, delta_Jy: 0.5, delta_Jyz: 0.5002, note: 'J_y, J_yz
+      of wing plus pterostigma after scaling (docs/model.md §7)'}
   rotation_spring:
     law: tau = K1 theta_r + K2 theta_r^3, plus the lock K3 (|theta_r| - theta_r*) beyond theta_r*
-    K1_N_m_per_rad: 0.00011571541594260994
-    K2_N_m_per_rad3: 8.246366230046155e-09
+    K1_N_m_per_rad: 0.0001157
+    K2_N_m_per_rad3: 8.246e-09
     K3_N_m_per_rad: 0.2
     lock_angle_deg: 65.0
-    damping_N_m_s_per_rad: 5.096342842023112e-07
-    deflection_range_deg: [-66.95002666611025, 66.95002638307955]
-    peak_spring_torque_N_m: 0.00013522643504085844
-    peak_lock_torque_N_m: 0.006806877165062364
-    peak_energy_J: 0.000194836034920678
+    damping_N_m_s_per_rad: 5.096e-07
+    deflection_range_deg: [-66.95, 66.95]
+    peak_spring_torque_N_m: 0.0001352
+    peak_lock_torque_N_m: 0.006807
+    peak_energy_J: 0.0001948
     drive_frequency_hz: 10.0

@@ -4,7 +4,7 @@
 format: thorax-ocp/1
 name: codesign_flap_multipoint_tuned
 description: 'Mechanism tuned by the codesign study codesign_flap_multipoint: its optimum, as an orbit
-  problem.'
+  problem (every number to 4 significant digits).'
 model:
   type: decoupled
   air_density: 1.2
@@ -14,7 +14,7 @@ model:
     elements: 10
     inertia: {Jx: 1.516e-06, Jy: 1.6e-08, Jz: 1.5e-06, Jyz: 7.2e-08}
     pterostigma: {mass: 5.0e-05, span_position: 0.13, chord_position: 0.0}
-  flap_spring: {K1: 0.007212480163811758, K2: 7.728176596993164e-15}
+  flap_spring: {K1: 0.007212, K2: 7.728e-15}
   rotation_spring: null
   alpha_star_deg: 25.0
   aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
@@ -28,17 +28,17 @@ mechanism:
     study: codesign
     problem: codesign_flap_multipoint
     objective: max_lift
-    cost: -2.1251519159315664
+    cost: -2.125
     success: true
     operating_points: [9 Hz, 10 Hz, 11 Hz]
   drive: {frequency_hz: 9.0, amplitude_deg: 30.0}
   flap_spring:
     law: tau = K1 d + K2 d^3, d = theta_e - theta_f (N m, rad)
-    K1_N_m_per_rad: 0.007212480163811758
-    K2_N_m_per_rad3: 7.728176596993164e-15
-    deflection_range_deg: [-99.59170098022724, 99.59170098022715]
-    peak_torque_N_m: 0.012536755305658709
-    peak_energy_J: 0.01089571340395444
+    K1_N_m_per_rad: 0.007212
+    K2_N_m_per_rad3: 7.728e-15
+    deflection_range_deg: [-99.59, 99.59]
+    peak_torque_N_m: 0.01254
+    peak_energy_J: 0.0109
     drive_frequency_hz: 9.0
   inertia: {Jy_kg_m2: 1.6e-08, Jyz_kg_m2: 7.2e-08, delta_Jy: 1.0, delta_Jyz: 1.0, note: 'J_y, J_yz of
       wing plus pterostigma after scaling (docs/model.md §7)'}

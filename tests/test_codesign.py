@@ -136,12 +136,13 @@ def test_spec_round_trip(flap_optimum, tmp_path):
     tuned = Problem.from_yaml(spec_path)
     assert tuned.spec.study.kind == "orbit"
     mech = tuned.spec.mechanism
-    assert mech["flap_spring"]["K1_N_m_per_rad"] == pytest.approx(outcome.codesign.design["K_f1"])
+    # every number of the spec to 4 significant digits
+    assert mech["flap_spring"]["K1_N_m_per_rad"] == pytest.approx(outcome.codesign.design["K_f1"], rel=5e-4)
     assert mech["flap_spring"]["peak_torque_N_m"] > 0 and mech["flap_spring"]["peak_energy_J"] > 0
     again = tuned.solve()
     assert again.success
     for key in ("mean_lift", "mean_drag", "aero_power", "stroke_amplitude", "lift_to_drag"):
-        assert again.orbit.metrics[key] == pytest.approx(outcome.orbit.metrics[key], rel=1e-4), key
+        assert again.orbit.metrics[key] == pytest.approx(outcome.orbit.metrics[key], rel=1e-3), key
 
 
 def test_multipoint_worst_case(tmp_path):
@@ -243,3 +244,21 @@ def test_optimum_missing_the_tolerance_is_verified_on_a_finer_mesh():
     again = solver.orbit_solver.solve_on_mesh(point.orbit.orbit.p, warm=point.orbit.orbit)
     assert again.orbit.widths.size == 300 and again.metrics["mean_lift"] == pytest.approx(
         coarse.metrics["mean_lift"], rel=1e-3)
+
+
+def _floats(node):
+    if isinstance(node, dict):
+        for v in node.values():
+            yield from _floats(v)
+    elif isinstance(node, list):
+        for v in node:
+            yield from _floats(v)
+    elif isinstance(node, float):
+        yield node
+
+
+@pytest.mark.parametrize("path", SHIPPED_SPECS, ids=lambda p: p.name)
+def test_shipped_spec_states_every_number_to_four_significant_digits(path):
+    floats = list(_floats(yaml.safe_load(path.read_text())))
+    assert len(floats) > 20
+    assert [x for x in floats if x != 0 and float(f"{x:.3e}") != x] == []

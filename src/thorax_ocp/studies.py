@@ -16,7 +16,7 @@ import numpy as np
 
 from . import build, catalog, configure, native
 from .codesign import CodesignResult, CodesignSolver
-from .codesign.sensitivities import mechanism_data, tidy
+from .codesign.sensitivities import mechanism_data, significant, tidy
 from .continuation import ContinuationSettings
 from .fit import FitResult, FitSolver
 from .measurements import COLUMNS, Measurements, read_measurements
@@ -391,9 +391,10 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
                    "operating_points": [op.label for op in solver.points]},
         **mechanism_data(solver.model, p, dense),
     }
-    return orbit_problem(data, f"{spec.name}_tuned",
-                         f"Mechanism tuned by the codesign study {spec.name}: its optimum, as an orbit problem.",
-                         {"kind": "orbit", "samples": spec.study.samples}, mechanism=mechanism)
+    return significant(orbit_problem(
+        data, f"{spec.name}_tuned", f"Mechanism tuned by the codesign study {spec.name}: its optimum, as an orbit "
+        "problem (every number to 4 significant digits).", {"kind": "orbit", "samples": spec.study.samples},
+        mechanism=mechanism))
 
 
 def orbit_problem(data: dict, name: str, description: str, study: dict, **extra) -> dict:

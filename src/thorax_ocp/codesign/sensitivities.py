@@ -10,6 +10,8 @@ inertias after the design scalings (§7).
 """
 from __future__ import annotations
 
+import math
+
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -111,6 +113,18 @@ def mechanism_data(model: ThoraxModel, p: np.ndarray, dense: list[dict]) -> dict
             "peak_energy_J": float(np.max(energy)),
             "drive_frequency_hz": tidy(q["omega_e"] / (2 * np.pi))}
     return out
+
+
+def significant(data, digits: int = 4):
+    """`data` (nested mappings and lists) with every float rounded to `digits` significant digits:
+    a spec states what a builder can order, not the optimizer's round-off."""
+    if isinstance(data, dict):
+        return {k: significant(v, digits) for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [significant(v, digits) for v in data]
+    if isinstance(data, float) and math.isfinite(data) and data != 0:
+        return float(f"{data:.{digits - 1}e}")
+    return data
 
 
 def tidy(x: float) -> float:
