@@ -32,3 +32,10 @@ study:
     - {frequency_hz: 9}
     - {frequency_hz: 10}
     - {frequency_hz: 11}
+  # the spring's tolerance band that keeps the constraints at all three points at a yield of 95 %,
+  # the air density scattered by 2 % (the stroke limit binds at 9 Hz: the spec says what margin it needs)
+  tolerances:
+    yield: 0.95
+    samples: 1000
+    scatter:
+      model.air_density: {distribution: normal, relative_sd: 0.02}

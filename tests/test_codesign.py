@@ -180,6 +180,8 @@ def test_shipped_codesign_problem(path):
     if not full:
         for key, value in SMOKE_BUDGET.items():
             problem = problem.with_updates(f"study.{key}", value)
+        if problem.spec.study.tolerances is not None:        # its confirming ensembles: 50 samples
+            problem = problem.with_updates("study.tolerances.samples", 50)
     outcome = problem.solve()
     doc = outcome.document
     assert {"format", "name", "status", "problem", "provenance", "codesign"} <= set(doc)

@@ -105,7 +105,11 @@ class Problem:
             from .ensemble_study import run_ensemble
             return run_ensemble(self.spec, progress, out_dir, scheduler, resume, workers)
         if self.spec.study.kind == "codesign":
-            return run_codesign(self.spec, progress, self.custom)
+            outcome = run_codesign(self.spec, progress, self.custom)
+            if self.spec.study.tolerances is not None and outcome.spec_document is not None:
+                from .tolerances import with_tolerances
+                outcome = with_tolerances(self.spec, outcome, out_dir, workers)
+            return outcome
         data = self.data if self.data is not None else load_data(self.spec)
         return run_problem(self.spec, progress, data)
 

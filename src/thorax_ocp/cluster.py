@@ -17,6 +17,7 @@ import hashlib
 import json
 import logging
 import os
+import time
 import uuid
 from concurrent.futures import CancelledError
 from contextlib import contextmanager
@@ -34,6 +35,7 @@ from .spec_base import ProblemError
 #: `distributed.scheduler.allowed-failures`; an existing cluster keeps its own)
 LOCAL_ALLOWED_FAILURES = 2
 CONNECT_TIMEOUT_S = 10          # to reach an existing scheduler
+STALL_S = 120                   # a cluster without any worker this long loses the samples still out
 RESUBMISSIONS = 3               # a task whose result was lost after it ended is submitted again this often
 #: environment of the local cluster's workers: the native kernels on one thread
 WORKER_ENV = {"THORAX_OCP_THREADS": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
@@ -98,7 +100,8 @@ def connect(address: str | None, workers: int | None = None) -> Iterator:
             with dask.config.set({"distributed.scheduler.allowed-failures": LOCAL_ALLOWED_FAILURES,
                                   "distributed.worker.daemon": False, "distributed.worker.profile.enabled": False}):
                 with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, env=WORKER_ENV,
-                                  dashboard_address=None, silence_logs=logging.ERROR) as cluster, \
+                                  dashboard_address=":0",      # any free port, never a clash at 8787
+                                  silence_logs=logging.ERROR) as cluster, \
                         Client(cluster) as client:
                     check_workers(client, "local")
                     yield client
@@ -160,7 +163,18 @@ def run_chunks(client, spec: ProblemSpec, todo: list[int], on_rows: Callable[[in
     pending = as_completed(list(futures), with_results=True, raise_errors=False)
     split: dict[int, dict[int, dict]] = {}
     before: dict[int, int] = {}             # a split chunk: the runs its workers died in
-    for future, result in pending:
+    for future, result in _completed(client, pending):
+        if future is None:                  # no worker left: every sample still out is lost
+            for f, (k, sample, resubmitted) in list(futures.items()):
+                rows = [layout.failed(i, "worker_lost", f"no worker on the cluster for {STALL_S:g} s", 1 + resubmitted)
+                        for i in (all_chunks[k] if sample is None else [sample])]
+                if sample is None:
+                    on_rows(k, rows)
+                else:
+                    split[k][sample] = rows[0]
+                    if len(split[k]) == len(all_chunks[k]):
+                        on_rows(k, [split[k][i] for i in all_chunks[k]])
+            break
         k, sample, resubmitted = futures.pop(future)
         attempts = 1 + _suspicious(client, future.key) + (0 if sample is None else before[k])
         error = None
@@ -195,6 +209,27 @@ def run_chunks(client, spec: ProblemSpec, todo: list[int], on_rows: Callable[[in
         if len(split[k]) == len(all_chunks[k]):
             on_rows(k, [split[k][i] for i in all_chunks[k]])
     client.unregister_worker_plugin(plugin.name)
+
+
+def _completed(client, pending) -> Iterator[tuple]:
+    """(future, result) as each completes; (None, None) once the cluster has had no worker for STALL_S
+    (a nanny that could not restart its worker), so that a run never waits forever."""
+    checked, alone_since = time.monotonic(), None
+    while not pending.is_empty():
+        if pending.has_ready():
+            alone_since = None
+            yield next(pending)
+            continue
+        time.sleep(0.05)
+        if time.monotonic() - checked > 1.0:          # ask the scheduler once a second
+            checked = time.monotonic()
+            if client.nthreads():
+                alone_since = None
+            elif alone_since is None:
+                alone_since = checked
+            elif checked - alone_since > STALL_S:
+                yield None, None
+                return
 
 
 def _suspicious(client, key: str) -> int:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import shutil
+from contextlib import nullcontext
 import time
 from pathlib import Path
 
@@ -50,10 +51,11 @@ def table_name(spec: ProblemSpec) -> str:
 
 
 def run_ensemble(spec: ProblemSpec, progress=None, out_dir: str | Path | None = None, scheduler: str | None = None,
-                 resume: bool = False, workers: int | None = None) -> StudyOutcome:
+                 resume: bool = False, workers: int | None = None, client=None) -> StudyOutcome:
     """Run an ensemble: every sample's row (chunks written to `out_dir`'s parts directory as they
     complete; with `resume`, chunks already there are not run again), then the result block.
-    `scheduler` overrides study.scheduler; `workers`: of the local cluster (default one per core)."""
+    `scheduler` overrides study.scheduler; `workers`: of the local cluster (default one per core);
+    `client`: a connected `distributed.Client` to use instead (`cluster.connect`)."""
     t0 = time.perf_counter()
     layout = Rows(spec)
     tbl_schema = schema(layout)
@@ -78,8 +80,8 @@ def run_ensemble(spec: ProblemSpec, progress=None, out_dir: str | Path | None = 
 
     n_workers = 0
     if todo:
-        with connect(address, workers) as client:      # before anything is written
-            n_workers = len(client.scheduler_info()["workers"])
+        with (nullcontext(client) if client is not None else connect(address, workers)) as client:
+            n_workers = len(client.scheduler_info()["workers"])      # connected before anything is written
             parts.mkdir(parents=True, exist_ok=True)
             for old in parts.glob("chunk-*.parquet"):
                 if int(old.stem.split("-")[1]) not in done:

@@ -221,6 +221,10 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.starts[].status", "", "IPOPT status"),
         Key("codesign.starts[].iterations", "", "IPOPT iterations"),
         Key("codesign.patterns", "", "the Fig. 8 patterns (study.patterns: true)", optional=True),
+        Key("codesign.tolerances", "", "study.tolerances: the parts' bands (bands_pct, null where no band holds "
+            "every requirement), the stack-up's first guess, sensitivity_per_percent, each requirement's check "
+            "(margin, scatter_sd, needed_margin where it cannot hold) and the yield the ensembles achieved",
+            optional=True),
         Key("codesign.patterns[].pattern", "", "optimal | no rotational stiffness | no rotational stiffness, "
             "original inertias"),
         Key("codesign.patterns[].design", "", "K_r1, K_r2, delta_Jy, delta_Jyz of the pattern"),
@@ -358,6 +362,8 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("study", "", "kind orbit (at the first operating point)"),
         Key("mechanism", "", "what a builder needs; not used by any study"),
         Key("mechanism.source", "", "study, problem, objective, cost, success, operating_points"),
+        Key("mechanism.tolerances", "", "the co-design's tolerance study (codesign.tolerances, 4 significant "
+            "digits): tolerance band of every part in %, sensitivity per 1 %, the yield achieved", optional=True),
         Key("mechanism.drive", "", "frequency_hz (Hz), amplitude_deg (deg)"),
         Key("mechanism.flap_spring", "", "the flap spring to build"),
         Key("mechanism.flap_spring.law", "", "tau = K1 d + K2 d^3, d = theta_e - theta_f"),

@@ -161,6 +161,9 @@ class CodesignStudy(_Spec):
     max_iterations: Int = Field(150, ge=1, description="IPOPT iterations per pass")
     patterns: bool = Field(False, strict=True, description=(
         "also solve the paper's Fig. 8 patterns: K_r1 = K_r2 = 0 with the optimal and with the original inertias"))
+    tolerances: Optional["TolerancesSpec"] = Field(None, description=(
+        "tolerance bands of the tuned parts that keep the requirements at a yield (docs/model.md §10); "
+        "written into the spec"))
     samples: Int = Field(201, ge=11, description="time samples of each orbit written to the result")
 
     @model_validator(mode="after")
@@ -191,6 +194,13 @@ class CodesignStudy(_Spec):
         if self.constraints.max_floquet_modulus is not None and self.method == "full":
             raise _problem(("method",), self.method, "reduced or auto: constraints.max_floquet_modulus "
                            "needs the orbit's monodromy at every iterate (the reduced space)")
+        if self.tolerances is not None:
+            r = self.tolerances.requirements or self.constraints
+            if all(getattr(r, n) is None for n in REQUIREMENTS):
+                raise _problem(("tolerances", "requirements"), MISSING, "the requirements the bands keep ("
+                               + ", ".join(REQUIREMENTS) + "): the co-design has no constraints")
+            if "frequency_hz" in self.variables or "amplitude_deg" in self.variables:
+                raise _problem(("tolerances",), "...", "no tolerances where the drive is a design variable")
         if self.patterns and not {"K_r1", "K_r2"} & set(self.variables):
             raise _problem(("patterns",), True, "false, or design variables including K_r1 or K_r2")
         return self
@@ -357,6 +367,33 @@ class GroupSpec(DistributionSpec):
         return v
 
 
+class TolerancesSpec(_Spec):
+    """Tolerance bands of a co-design's tuned parts (springs, damper, inertias): relative bands, every
+    part uniform within its band and `scatter` drawn as given, that keep the requirements at the
+    operating points at the asked yield (the Wilson lower bound of an ensemble)."""
+
+    target_yield: Num = Field(0.95, alias="yield", gt=0, lt=1, description="the yield the bands keep")
+    requirements: Optional[RequirementsSpec] = Field(None, description=(
+        "the requirements the yield counts (the co-design's constraint names; default: its constraints)"))
+    scatter: dict[str, DistributionSpec] = Field(default_factory=dict, description=(
+        "parameters that are not tuned parts (key paths, e.g. model.alpha_star_deg), each a distribution"))
+    samples: Int = Field(1000, ge=50, description="samples of each confirming ensemble")
+    objective: Literal["smallest", "product"] = Field("smallest", description=(
+        "maximize the smallest band (all equal) or the product of bands (wide where insensitive)"))
+    seed: Int = Field(1, ge=0, description="the ensembles' seed")
+
+    @field_validator("scatter")
+    @classmethod
+    def _known_scatter(cls, v: dict) -> dict:
+        for path, d in v.items():
+            if catalog.canonical_key_path(path) not in KEY_PATHS:
+                raise _problem((path,), path, "the key path of a scalar model parameter")
+            if d.grid is not None:
+                raise _problem((path, "grid"), d.grid_values(), "a distribution (normal, lognormal or uniform)")
+        return v
+
+
+CodesignStudy.model_rebuild()
 _BASE_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy}
 BaseStudy = Annotated[Union[tuple(Annotated[cls, Tag(kind)] for kind, cls in _BASE_KINDS.items())],
                       Discriminator(lambda v: v.get("kind", "orbit") if isinstance(v, dict) else getattr(v, "kind", None))]
