@@ -24,13 +24,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import catalog, configure, native, studies
+from . import catalog, configure, studies
 from .events import Alignment, align, consistent
 from .metrics import GRAM_FORCE, REQUIREMENTS, meets, result_metrics
 from .model import PARAM_LAYOUT
 from .orbit import NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, Orbit, OrbitResult
 from .problem import ProblemSpec
 from .sampling import Plan
+from .sweep import SweepSolver
 
 STATUSES = ("ok", "solver_failed", "exception", "worker_lost", "timeout")
 #: orbit metrics of a sample (result file units), beside `stable`
@@ -189,7 +190,6 @@ class SampleSolver:
         elif self.kind == "sweep":
             st = self.base.study
             name, factor = configure.key_path_parameter(st.parameter)
-            from .sweep import SweepSolver
             self.solver = SweepSolver(configure.model_structure(self.base), configure.mesh(self.base), name, factor,
                                       studies.verification_options(self.base),
                                       max_intervals=self.base.discretization.max_intervals)
@@ -435,11 +435,6 @@ def sweep_metrics(result) -> dict:
 def _peak_stable(result) -> bool | None:
     peak = result.peaks.get("mean_lift")
     return None if peak is None else bool(peak["stable"])
-
-
-def worker_threads() -> int:
-    """The native kernels' threads in this process (1 on an ensemble's workers)."""
-    return native.THREADS
 
 
 __all__ = ["SampleSolver", "Sample", "Rows", "chunks", "tour", "metric_names", "requirement_names", "orbit_metrics",

@@ -105,8 +105,7 @@ def sensitivities(spec: ProblemSpec, tuned: dict, parts: dict[str, str]) -> list
         for path, d in solver.plan.dimensions:
             if path in parts.values():
                 continue
-            sd = d.spread if not path.startswith("group:") else d.spread
-            for m, v in _difference(solver, path, 0.5 * sd, metrics).items():
+            for m, v in _difference(solver, path, 0.5 * d.spread, metrics).items():
                 variance[m] += v ** 2          # (f(+sd/2) - f(-sd/2))^2 = (sd f')^2
         out.append({"point": point, "nominal": nominal, "per_percent": per_percent, "scatter_variance": variance})
     return out
