@@ -33,9 +33,12 @@ study:
     - {frequency_hz: 10}
     - {frequency_hz: 11}
   # the spring's tolerance band that keeps the constraints at all three points at a yield of 95 %,
-  # the air density scattered by 2 % (the stroke limit binds at 9 Hz: the spec says what margin it needs)
+  # the air density scattered by 2 %. The stroke limit binds at 9 Hz, so no band holds it: the spec
+  # says what margin it needs, and the robust optimum (the limit tightened by the margin a 2 % spring
+  # needs) is written as <name>.robust.spec.yaml with its band
   tolerances:
     yield: 0.95
     samples: 1000
+    robust_band_pct: 2
     scatter:
       model.air_density: {distribution: normal, relative_sd: 0.02}

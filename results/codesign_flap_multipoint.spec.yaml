@@ -40,6 +40,10 @@ mechanism:
     peak_torque_N_m: 0.01254
     peak_energy_J: 0.0109
     drive_frequency_hz: 9.0
+    K1_tolerance_pct: null
+    K1_sensitivity_per_percent:
+      max_aero_power_W: {9 Hz: 0.003636, 10 Hz: 0.005274, 11 Hz: 0.002891}
+      max_stroke_amplitude_deg: {9 Hz: 0.6618, 10 Hz: 1.165, 11 Hz: 0.9977}
   inertia: {Jy_kg_m2: 1.6e-08, Jyz_kg_m2: 7.2e-08, delta_Jy: 1.0, delta_Jyz: 1.0, note: 'J_y, J_yz of
       wing plus pterostigma after scaling (docs/model.md §7)'}
   tolerances:
@@ -48,54 +52,24 @@ mechanism:
     samples: 1000
     method: linearized stack-up of the orbit's sensitivities, confirmed by ensembles
     requirements:
-    - requirement: max_aero_power_W
-      operating_point: {frequency_hz: 9.0}
-      limit: 1.5
-      value: 0.1656
-      margin: 1.334
-      scatter_sd: 0.001607
-      holds: true
+    - {requirement: max_aero_power_W, operating_point: 9 Hz, limit: 1.5, value: 0.1656, margin: 1.334,
+      scatter_sd: 0.001607, holds: true}
     - requirement: max_stroke_amplitude_deg
-      operating_point: {frequency_hz: 9.0}
+      operating_point: 9 Hz
       limit: 90.0
       value: 90.0
       margin: -0.0001324
       scatter_sd: 0.8881
       holds: false
-      needed_margin: {1%: 2.315, 2%: 2.805, 5%: 5.044}
-    - requirement: max_aero_power_W
-      operating_point: {frequency_hz: 10.0}
-      limit: 1.5
-      value: 0.1053
-      margin: 1.395
-      scatter_sd: 0.0001233
-      holds: true
-    - requirement: max_stroke_amplitude_deg
-      operating_point: {frequency_hz: 10.0}
-      limit: 90.0
-      value: 69.6
-      margin: 20.4
-      scatter_sd: 0.4894
-      holds: true
-    - requirement: max_aero_power_W
-      operating_point: {frequency_hz: 11.0}
-      limit: 1.5
-      value: 0.04658
-      margin: 1.453
-      scatter_sd: 0.0004932
-      holds: true
-    - requirement: max_stroke_amplitude_deg
-      operating_point: {frequency_hz: 11.0}
-      limit: 90.0
-      value: 48.19
-      margin: 41.81
-      scatter_sd: 0.1504
-      holds: true
-    sensitivity_per_percent:
-      K_f1:
-        max_aero_power_W: {frequency_hz 9: 0.003636, frequency_hz 10: 0.005274, frequency_hz 11: 0.002891}
-        max_stroke_amplitude_deg: {frequency_hz 9: 0.6618, frequency_hz 10: 1.165, frequency_hz 11: 0.9977}
-    stack_up_bands_pct: {K_f1: 12.65}
-    bands_pct: null
+      needed_margin: {1%: 2.429, 2%: 2.943, 5%: 5.293}
+    - {requirement: max_aero_power_W, operating_point: 10 Hz, limit: 1.5, value: 0.1053, margin: 1.395,
+      scatter_sd: 0.0001233, holds: true}
+    - {requirement: max_stroke_amplitude_deg, operating_point: 10 Hz, limit: 90.0, value: 69.6, margin: 20.4,
+      scatter_sd: 0.4894, holds: true}
+    - {requirement: max_aero_power_W, operating_point: 11 Hz, limit: 1.5, value: 0.04658, margin: 1.453,
+      scatter_sd: 0.0004932, holds: true}
+    - {requirement: max_stroke_amplitude_deg, operating_point: 11 Hz, limit: 90.0, value: 48.19, margin: 41.81,
+      scatter_sd: 0.1504, holds: true}
+    stack_up_bands_pct: {flap_spring.K1: 12.05}
     achieved: null
     message: 'no band holds every requirement at the asked yield: see requirements[].needed_margin'

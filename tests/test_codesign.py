@@ -180,8 +180,8 @@ def test_shipped_codesign_problem(path):
     if not full:
         for key, value in SMOKE_BUDGET.items():
             problem = problem.with_updates(f"study.{key}", value)
-        if problem.spec.study.tolerances is not None:        # its confirming ensembles: 50 samples
-            problem = problem.with_updates("study.tolerances.samples", 50)
+    if problem.spec.study.tolerances is not None:        # its confirming ensembles: 100 samples
+        problem = problem.with_updates("study.tolerances.samples", 100)
     outcome = problem.solve()
     doc = outcome.document
     assert {"format", "name", "status", "problem", "provenance", "codesign"} <= set(doc)
@@ -203,6 +203,8 @@ def test_shipped_codesign_problem(path):
         m = pt["metrics"]
         assert m["stroke_amplitude_deg"] <= req.max_stroke_amplitude_deg * (1 + 2e-3)
         assert m["aero_power_W"] <= req.max_aero_power_W
+    robust = doc["codesign"].get("robust")            # the active stroke limit, backed off for a 2 % spring
+    assert robust["success"] and robust["constraints"]["max_stroke_amplitude_deg"] < req.max_stroke_amplitude_deg
 
 
 SHIPPED_SPECS = sorted((ROOT / "results").glob("*.spec.yaml"))
@@ -210,12 +212,14 @@ SHIPPED_SPECS = sorted((ROOT / "results").glob("*.spec.yaml"))
 
 @pytest.mark.parametrize("path", SHIPPED_SPECS, ids=lambda p: p.name)
 def test_shipped_spec_solves_to_its_codesign_metrics(path):
-    """The committed mechanism specs load as problem files and solve back to the committed optimum."""
+    """The committed mechanism specs (a robust one too) load as problem files and solve back to the
+    committed optimum."""
     tuned = Problem.from_yaml(path)
     outcome = tuned.solve()
     assert outcome.success, outcome.document["status"]["message"]
-    source = yaml.safe_load((ROOT / "results" / f"{tuned.spec.mechanism['source']['problem']}.yaml").read_text())
-    committed = source["codesign"]["operating_points"][0]["metrics"]
+    origin = tuned.spec.mechanism["source"]
+    source = yaml.safe_load((ROOT / "results" / f"{origin['problem']}.yaml").read_text())["codesign"]
+    committed = (source["robust"] if origin.get("robust") else source)["operating_points"][0]["metrics"]
     m = outcome.document["orbit"]["metrics"]
     for key in ("mean_lift_gf", "mean_drag_N", "aero_power_W", "stroke_amplitude_deg"):
         assert m[key] == pytest.approx(committed[key], rel=5e-3), key

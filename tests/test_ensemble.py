@@ -52,7 +52,7 @@ def write(tmp_path, data: dict, name: str = "ensemble.yaml"):
 # Plans
 # ---------------------------------------------------------------------------
 
-@pytest.mark.parametrize("change, key", [
+BAD_PLANS = [
     ({"parameters": {"model.flap_spring.K9": {"distribution": "normal", "sd": 1e-4}}},
      "study.parameters.model.flap_spring.K9"),
     ({"parameters": {"model.flap_spring.K1": {"distribution": "normal", "sd": -1e-4}}},
@@ -67,21 +67,33 @@ def write(tmp_path, data: dict, name: str = "ensemble.yaml"):
                               "relative_sd": 0.1}}}, "study.groups.membrane.paths[0]"),
     ({"scheduler": "host:8786"}, "study.scheduler"),
     ({"base": {"kind": "fit"}}, "study.base.kind"),
-])
-def test_bad_plans_exit_2_naming_the_key(tmp_path, change, key):
+]
+
+
+@pytest.mark.parametrize("change, key", BAD_PLANS)
+def test_bad_plans_are_refused_naming_the_key(change, key):
     data = small_ensemble()
     data["study"].update(change)
-    path = write(tmp_path, data)
     with pytest.raises(ProblemError) as err:
         parse_problem(data)
     assert key in [issue[0] for issue in err.value.issues]
-    proc = subprocess.run([sys.executable, "-m", "thorax_ocp.cli", "validate", str(path)], capture_output=True,
+
+
+def test_bad_plans_exit_2_naming_the_key_with_nothing_written(tmp_path):
+    paths = []
+    for k, (change, key) in enumerate(BAD_PLANS):
+        data = small_ensemble()
+        data["study"].update(change)
+        data["name"] = f"bad_{k}"
+        paths.append(str(write(tmp_path, data, f"bad_{k}.yaml")))
+    proc = subprocess.run([sys.executable, "-m", "thorax_ocp.cli", "validate", paths[0]], capture_output=True,
                           text=True, cwd=tmp_path)
-    assert proc.returncode == 2
-    assert key in proc.stderr
-    proc = subprocess.run([sys.executable, "-m", "thorax_ocp.cli", "solve", str(path), "--out", "out"],
+    assert proc.returncode == 2 and BAD_PLANS[0][1] in proc.stderr
+    proc = subprocess.run([sys.executable, "-m", "thorax_ocp.cli", "solve", *paths, "--out", "out"],
                           capture_output=True, text=True, cwd=tmp_path)
     assert proc.returncode == 2 and not (tmp_path / "out").exists()
+    for path, (change, key) in zip(paths, BAD_PLANS):            # every file's issues are reported
+        assert key in proc.stderr, path
 
 
 def test_grid_plan_is_the_full_factorial_in_row_major_order():
@@ -265,7 +277,8 @@ def test_cli_writes_the_result_table_and_figures(tmp_path):
 def test_an_unreachable_scheduler_exits_2_with_nothing_written(tmp_path):
     path = write(tmp_path, small_ensemble())
     proc = subprocess.run([sys.executable, "-m", "thorax_ocp.cli", "solve", path.name, "--out", "out",
-                           "--scheduler", "tcp://127.0.0.1:9"], capture_output=True, text=True, cwd=tmp_path)
+                           "--scheduler", "tcp://127.0.0.1:9"], capture_output=True, text=True, cwd=tmp_path,
+                          env={**os.environ, "DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT": "1s"})
     assert proc.returncode == 2
     assert "study.scheduler" in proc.stderr
     assert not (tmp_path / "out").exists() or not list((tmp_path / "out").glob("*.yaml"))

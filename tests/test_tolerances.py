@@ -1,7 +1,8 @@
 """Tolerance bands of a co-design (`study.tolerances`): on the decoupled flap (60 intervals), K_f1 and
 K_f2 tuned for L/D with a lift requirement 0.1 gf below the optimum's, the air density scattered by
 2 %. An independent ensemble (another seed) drawn uniformly within the reported bands meets the
-yield within its interval; bands widened by 50 % miss it; an active requirement (the lift maximized
+yield within its interval; bands widened by 50 % miss it; the sensitivities agree with cold solves
+of the tuned spec; an active requirement (the lift maximized
 under a 90 deg stroke limit) reports the margin it needs instead of a band."""
 import copy
 
@@ -11,7 +12,8 @@ import yaml
 from thorax_ocp.api import Problem
 from thorax_ocp.ensemble_study import run_ensemble
 from thorax_ocp.problem import ProblemError, parse_problem
-from thorax_ocp.tolerances import BAND_CAP, ensemble_problem
+from thorax_ocp.studies import run_problem
+from thorax_ocp.tolerances import BAND_CAP, CONFIRMATIONS, RESOLUTION, ensemble_problem
 
 from conftest import FLAP
 
@@ -51,14 +53,40 @@ def test_reported_bands_meet_the_yield_in_an_independent_ensemble(banded, tmp_pa
     block = outcome.document["codesign"]["tolerances"]
     assert outcome.success
     assert block["achieved"]["yield_ci95"][0] >= YIELD and block["achieved"]["samples"] == SAMPLES
-    assert set(block["bands_pct"]) == {"K_f1", "K_f2"}
+    assert set(block["bands_pct"]) == {"flap_spring.K1", "flap_spring.K2"}
     assert all(0 < b < 100 * BAND_CAP for b in block["bands_pct"].values())
-    assert block["sensitivity_per_percent"]["K_f1"]["min_lift_gf"]["model excitation"] != 0
+    (label, per_percent), = block["sensitivity_per_percent"]["flap_spring.K1"]["min_lift_gf"].items()
+    assert label == "10 Hz" and per_percent != 0
+    # the widest factor of the stack-up's bands that holds is within RESOLUTION of one that misses
+    lo, hi = block["scale_of_stack_up"], block["scale_that_misses"]
+    assert hi is not None and lo < hi <= (1 + RESOLUTION) * lo and block["confirming_ensembles"] <= CONFIRMATIONS
     value, (low, high) = independent_yield(spec, outcome, 1.0, tmp_path)
     assert high >= YIELD                       # the independent draw is consistent with the asked yield
-    # the spec states the bands, to 4 significant digits
-    mech = outcome.spec_document["mechanism"]["tolerances"]
-    assert mech["bands_pct"]["K_f1"] == pytest.approx(block["bands_pct"]["K_f1"], rel=5e-4)
+    # the spec states each part's band and sensitivities in its section, to 4 significant digits
+    mech = outcome.spec_document["mechanism"]
+    for key in ("K1", "K2"):
+        band = block["bands_pct"][f"flap_spring.{key}"]
+        assert mech["flap_spring"][f"{key}_tolerance_pct"] == pytest.approx(band, rel=5e-4)
+        sens = block["sensitivity_per_percent"][f"flap_spring.{key}"]["min_lift_gf"]["10 Hz"]
+        assert mech["flap_spring"][f"{key}_sensitivity_per_percent"]["min_lift_gf"]["10 Hz"] == pytest.approx(
+            sens, rel=5e-4)
+    assert mech["tolerances"]["achieved"]["samples"] == SAMPLES
+    assert mech["tolerances"]["achieved"]["yield"] == pytest.approx(block["achieved"]["yield"], rel=5e-4)
+
+
+def test_sensitivities_match_cold_solves_of_the_tuned_mechanism(banded):
+    """The reported change of the lift per 1 % of each part (central differences at +-1 % of orbits
+    predicted from the tuned one) against cold solves of the tuned spec at +-0.5 %."""
+    spec, outcome = banded
+    tuned = parse_problem({k: v for k, v in outcome.spec_document.items() if k != "mechanism"})
+    block = outcome.document["codesign"]["tolerances"]
+    for key in ("K1", "K2"):
+        path = f"model.flap_spring.{key}"
+        value = getattr(tuned.model.flap_spring, key)
+        lift = [run_problem(tuned.with_updates(path, value * (1 + sign * 0.005))).document["orbit"]["metrics"]
+                ["mean_lift_gf"] for sign in (1, -1)]
+        reported = block["sensitivity_per_percent"][f"flap_spring.{key}"]["min_lift_gf"]["10 Hz"]
+        assert reported == pytest.approx((lift[0] - lift[1]) / 1.0, rel=5e-3, abs=1e-6), key
 
 
 @pytest.mark.slow
@@ -69,10 +97,11 @@ def test_bands_widened_by_half_miss_the_yield(banded, tmp_path):
 
 
 @pytest.mark.slow
-def test_an_active_requirement_reports_the_margin_it_needs(tmp_path):
+def test_an_active_requirement_reports_the_margin_it_needs_and_the_robust_optimum_keeps_it(tmp_path):
     data = flap({"objective": {"kind": "max_lift"}, "constraints": {"max_stroke_amplitude_deg": 90},
-                 "tolerances": {"yield": YIELD, "samples": SAMPLES, "scatter": SCATTER}})
-    outcome = Problem(parse_problem(data)).solve(out_dir=tmp_path)
+                 "tolerances": {"yield": YIELD, "samples": SAMPLES, "scatter": SCATTER, "robust_band_pct": 2}})
+    problem = Problem(parse_problem(data))
+    outcome = problem.solve(out_dir=tmp_path)
     block = outcome.document["codesign"]["tolerances"]
     assert block["bands_pct"] is None and block["achieved"] is None
     (check,) = block["requirements"]
@@ -80,6 +109,29 @@ def test_an_active_requirement_reports_the_margin_it_needs(tmp_path):
     assert abs(check["margin"]) < 1e-2            # deg: the stroke limit is active at the optimum
     needed = check["needed_margin"]
     assert 0 < needed["1%"] < needed["2%"] < needed["5%"]
+    # the robust optimum: the limit tightened by the margin 2 % bands need, bands that keep the yield
+    robust = outcome.document["codesign"]["robust"]
+    assert robust["success"] and robust["constraints"]["max_stroke_amplitude_deg"] == pytest.approx(90 - needed["2%"])
+    assert robust["operating_points"][0]["metrics"]["stroke_amplitude_deg"] <= (90 - needed["2%"]) * (1 + 1e-3)
+    assert robust["cost"] > outcome.document["codesign"]["objective"]["value"]     # it lifts less
+    bands = robust["tolerances"]["bands_pct"]
+    # the back-off is linearized: the stroke's curvature in K_f1 leaves a narrower band than the 2 % asked
+    assert set(bands) == {"flap_spring.K1"} and 1.0 <= bands["flap_spring.K1"] <= 2.0 * (1 + RESOLUTION)
+    (robust_check,) = robust["tolerances"]["requirements"]
+    assert robust_check["limit"] == 90 and robust_check["holds"]
+    assert robust["tolerances"]["achieved"]["yield_ci95"][0] >= YIELD
+    written = {p.name for p in problem.write(outcome, tmp_path / "out", plot=False)}
+    assert written == {"flap_tolerances.yaml", "flap_tolerances.spec.yaml", "flap_tolerances.robust.spec.yaml"}
+    spec = yaml.safe_load((tmp_path / "out" / "flap_tolerances.robust.spec.yaml").read_text())
+    assert spec["mechanism"]["flap_spring"]["K1_tolerance_pct"] == pytest.approx(bands["flap_spring.K1"], rel=5e-4)
+    assert spec["mechanism"]["source"]["robust"] is True
+    # an independent ensemble of the robust mechanism within its band is consistent with the yield
+    robust_spec = parse_problem({k: v for k, v in spec.items() if k != "mechanism"})
+    independent = ensemble_problem(parse_problem(data), spec, {}, {"flap_spring.K1": bands["flap_spring.K1"] / 100},
+                                   SAMPLES, seed=99)
+    assert robust_spec.model.flap_spring.K1 == independent.model.flap_spring.K1
+    low, high = run_ensemble(independent, out_dir=tmp_path / "check", workers=2).document["ensemble"]["yield_ci95"]
+    assert high >= YIELD
 
 
 def test_tolerances_need_requirements():

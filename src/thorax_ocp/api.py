@@ -106,9 +106,12 @@ class Problem:
             return run_ensemble(self.spec, progress, out_dir, scheduler, resume, workers)
         if self.spec.study.kind == "codesign":
             outcome = run_codesign(self.spec, progress, self.custom)
-            if self.spec.study.tolerances is not None and outcome.spec_document is not None:
-                from .tolerances import with_tolerances
+            tolerances = self.spec.study.tolerances
+            if tolerances is not None and outcome.spec_document is not None:
+                from .tolerances import with_robust, with_tolerances
                 outcome = with_tolerances(self.spec, outcome, out_dir, workers)
+                if tolerances.robust_band_pct is not None:
+                    outcome = with_robust(self.spec, outcome, out_dir, workers, self.custom)
             return outcome
         data = self.data if self.data is not None else load_data(self.spec)
         return run_problem(self.spec, progress, data)
@@ -123,6 +126,9 @@ class Problem:
         if outcome.spec_document is not None:
             written.append(out / f"{name}.spec.yaml")
             atomic_write_text(written[-1], SPEC_HEADER + dump_yaml(outcome.spec_document))
+        if outcome.robust_spec_document is not None:
+            written.append(out / f"{name}.robust.spec.yaml")
+            atomic_write_text(written[-1], SPEC_HEADER + dump_yaml(outcome.robust_spec_document))
         if outcome.fitted_document is not None:
             written.append(out / f"{name}.fitted.yaml")
             atomic_write_text(written[-1], FITTED_HEADER + dump_yaml(outcome.fitted_document))

@@ -30,9 +30,9 @@ def _log_to_stderr() -> None:
         logger.setLevel(logging.INFO)
 
 
-def _load(path: str, frequency: float | None = None):
+def _load(path: str, frequency: float | None = None, exit_invalid: bool = True):
     """The validated problem of a file, and a fit's measurements (None for other studies); on invalid
-    input, print why and exit 2."""
+    input, print why and exit 2 (or, with exit_invalid False, return None)."""
     from .api import load_data
     try:
         spec = load_problem_file(path)
@@ -49,7 +49,9 @@ def _load(path: str, frequency: float | None = None):
         else:
             click.echo("Fix the keys above; `thorax-ocp schema --markdown` lists every key with its units.",
                        err=True)
-        sys.exit(EXIT_INVALID)
+        if exit_invalid:
+            sys.exit(EXIT_INVALID)
+        return None
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -72,12 +74,15 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
           resume: bool) -> None:
     """Run the study of each PROBLEM file and write its result file.
 
-    All files are validated first: if any is invalid, nothing is written.
+    All files are validated first: if any is invalid, the issues of every file are
+    printed and nothing is written.
     """
     if frequency is not None and frequency <= 0:
         click.echo(f"--frequency: got {frequency:g}; expected a number > 0 (Hz)", err=True)
         sys.exit(EXIT_INVALID)
-    loaded = [_load(path, frequency) for path in problems]
+    loaded = [_load(path, frequency, exit_invalid=False) for path in problems]     # every file's issues
+    if None in loaded:
+        sys.exit(EXIT_INVALID)
     if scheduler is not None:
         try:
             loaded = [(spec.with_updates("study.scheduler", scheduler) if spec.study.kind == "ensemble" else spec, data)
@@ -125,6 +130,8 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
         result_path = written[0]
         if outcome.spec_document is not None:
             click.echo(f"  wrote {written[1]} (the tuned mechanism; solve it as a problem file)")
+        if outcome.robust_spec_document is not None:
+            click.echo(f"  wrote {written[2]} (the robust mechanism; solve it as a problem file)")
         if outcome.fitted_document is not None:
             click.echo(f"  wrote {written[1]} (the fitted model; solve it as a problem file)")
         click.echo(f"{spec.name}: {'success' if outcome.success else 'FAILED'}: "
@@ -208,6 +215,29 @@ def _echo_codesign(codesign: dict) -> None:
         click.echo(f"  pattern {pat['pattern']}: C_L {pat['lift_coefficient']:.3f}, L/D {pat['lift_to_drag']:.3f}, "
                    f"flip phase {pat['flip_phase_deg']:.1f} deg" + ("" if pat["success"] else
                    f" (orbit {pat['status']}: residual {pat['periodicity_residual']:.1e})"))
+    if codesign.get("tolerances"):
+        _echo_tolerances(codesign["tolerances"])
+    robust = codesign.get("robust")
+    if robust:
+        limits = ", ".join(f"{n} {v:.4g}" for n, v in robust["constraints"].items() if n != "stable")
+        click.echo(f"  robust optimum ({limits}): {'success' if robust['success'] else 'FAILED'}, "
+                   f"cost {robust['cost']:.6g}")
+        if robust["tolerances"]:
+            _echo_tolerances(robust["tolerances"])
+
+
+def _echo_tolerances(block: dict) -> None:
+    if block["bands_pct"]:
+        a = block["achieved"]
+        bands = ", ".join(f"{part} +-{b:.3g} %" for part, b in block["bands_pct"].items())
+        click.echo(f"  tolerances: {bands}; yield {a['yield']:.3f} (95 % {a['yield_ci95'][0]:.3f}-"
+                   f"{a['yield_ci95'][1]:.3f}, {a['samples']} samples; asked {block['target_yield']:g})")
+        return
+    for check in block["requirements"]:
+        if not check["holds"]:
+            needed = ", ".join(f"{m:.3g} with bands of {b}" for b, m in check["needed_margin"].items())
+            click.echo(f"  tolerances: {check['requirement']} at {check['operating_point']} cannot hold at the "
+                       f"yield {block['target_yield']:g} (margin {check['margin']:.3g}); it needs a margin of {needed}")
 
 
 def _echo_ensemble(block: dict) -> None:

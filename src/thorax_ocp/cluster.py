@@ -34,7 +34,6 @@ from .spec_base import ProblemError
 #: worker deaths a task survives on a local cluster before it counts as lost (the scheduler's
 #: `distributed.scheduler.allowed-failures`; an existing cluster keeps its own)
 LOCAL_ALLOWED_FAILURES = 2
-CONNECT_TIMEOUT_S = 10          # to reach an existing scheduler
 STALL_S = 120                   # a cluster without any worker this long loses the samples still out
 RESUBMISSIONS = 3               # a task whose result was lost after it ended is submitted again this often
 #: environment of the local cluster's workers: the native kernels on one thread
@@ -113,7 +112,7 @@ def connect(address: str | None, workers: int | None = None) -> Iterator:
                     os.environ[k] = v
         return
     try:
-        client = Client(address, timeout=CONNECT_TIMEOUT_S)
+        client = Client(address)          # waits Dask's distributed.comm.timeouts.connect
     except (OSError, TimeoutError) as err:
         raise ProblemError([("study.scheduler", address, f"the address of a running Dask scheduler ({err})")]) \
             from None

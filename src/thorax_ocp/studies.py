@@ -42,6 +42,7 @@ class StudyOutcome:
     sweep: SweepResult | None = None
     codesign: CodesignResult | None = None
     spec_document: dict | None = None       # codesign: the tuned mechanism as a problem file
+    robust_spec_document: dict | None = None    # codesign: the robust optimum's (study.tolerances.robust_band_pct)
     fit: FitResult | None = None
     fitted_document: dict | None = None     # fit: the model with the estimates as a problem file
     table: object | None = None             # ensemble: the samples (a pyarrow Table)

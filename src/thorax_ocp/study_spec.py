@@ -381,6 +381,10 @@ class TolerancesSpec(_Spec):
     objective: Literal["smallest", "product"] = Field("smallest", description=(
         "maximize the smallest band (all equal) or the product of bands (wide where insensitive)"))
     seed: Int = Field(1, ge=0, description="the ensembles' seed")
+    robust_band_pct: Optional[Num] = Field(None, gt=0, le=50, description=(
+        "where a requirement cannot hold at the yield (an active constraint, or a margin the scatter uses "
+        "up): re-run the co-design with its limit tightened by the margin that bands of this size need, "
+        "and give that robust optimum's bands (its spec <name>.robust.spec.yaml); null: only report the margin"))
 
     @field_validator("scatter")
     @classmethod
@@ -391,6 +395,16 @@ class TolerancesSpec(_Spec):
             if d.grid is not None:
                 raise _problem((path, "grid"), d.grid_values(), "a distribution (normal, lognormal or uniform)")
         return v
+
+    @model_validator(mode="after")
+    def _enough_samples(self) -> "TolerancesSpec":
+        # a confirming ensemble whose samples all meet the requirements has a Wilson lower bound of
+        # n / (n + z^2) (95 %): below the yield, no band could ever be confirmed
+        needed = int(np.ceil(self.target_yield * 1.959963984540054 ** 2 / (1 - self.target_yield)))
+        if self.samples < needed:
+            raise _problem(("samples",), self.samples, f"at least {needed} samples to confirm a yield of "
+                           f"{self.target_yield:g} (the 95 % Wilson lower bound of n of n samples is n / (n + 3.84))")
+        return self
 
 
 CodesignStudy.model_rebuild()

@@ -8,40 +8,50 @@ yield (the Wilson lower bound of an ensemble at least the yield).
 1. Sensitivities: each requirement's metric at each operating point per 1 % of each part (central
    differences of the tuned orbit at +-1 %), and per standard deviation of each scatter parameter.
 2. A linearized stack-up gives the first guess: with margin M (from the optimum's value to the
-   limit) and z the normal quantile of the yield each requirement gets (the asked yield shared out
-   over requirements and points, Bonferroni), the metric's standard deviation
+   limit) and z the normal quantile of the yield each requirement gets (the yield a confirming
+   ensemble must show for its Wilson lower bound to reach the asked one, shared out over
+   requirements and points, Bonferroni), the metric's standard deviation
    sqrt(sd_scatter^2 + sum (s_j b_j)^2 / 3) must stay below M / z. The bands maximize the smallest
    band (all equal) or the product of bands (b_j inversely proportional to |s_j|), at most BAND_CAP.
-3. Ensembles confirm: the bands are scaled by one factor, bisected over at most CONFIRMATIONS
-   ensembles, to the largest whose yield's Wilson lower bound reaches the asked yield.
+3. Ensembles confirm: the bands are scaled by one factor, bisected (geometrically) over at most
+   CONFIRMATIONS ensembles until the largest factor that holds is within RESOLUTION of the smallest
+   that does not: the largest whose yield's Wilson lower bound reaches the asked yield.
 
 A requirement whose margin the scatter alone uses up gets no band; there the result gives the
-margin on the requirement that the asked yield needs, with bands of 1, 2 and 5 %.
+margin on the requirement that the asked yield needs, with bands of 1, 2 and 5 %. With
+`robust_band_pct`, the co-design is re-run with those limits tightened by the margin bands of that
+size need (a robust optimum), and the study repeated on it against the original limits.
 """
 from __future__ import annotations
 
 import math
+import tempfile
+from dataclasses import replace
 from pathlib import Path
 from statistics import NormalDist
 
 import numpy as np
 
-from . import catalog
+from . import catalog, configure
 from .ensemble import SampleSolver, orbit_metrics
 from .cluster import connect
+from .codesign.sensitivities import significant
 from .ensemble_study import run_ensemble
 from .metrics import REQUIREMENTS
 from .model import PARAM_LAYOUT
 from .problem import ProblemSpec, parse_problem
 from .sampling import wilson_interval
+from .studies import StudyOutcome, run_codesign
 
-#: the parts a band applies to: design variable -> key path of the part in the tuned spec
-PARTS = {"K_f1": "model.flap_spring.K1", "K_f2": "model.flap_spring.K2", "K_r1": "model.rotation_spring.K1",
-         "K_r2": "model.rotation_spring.K2", "mu_r": "model.rotation_spring.damping",
-         "delta_Jy": "model.wing.inertia.Jy", "delta_Jyz": "model.wing.inertia.Jyz"}
+#: the parts a band applies to: design variable -> the part, `<section of the spec's mechanism>.<key>`
+#: (the band of an inertia is on J_y or J_yz itself, wing plus pterostigma, not on its scaling)
+PARTS = {"K_f1": "flap_spring.K1", "K_f2": "flap_spring.K2", "K_r1": "rotation_spring.K1",
+         "K_r2": "rotation_spring.K2", "mu_r": "rotation_spring.damping", "delta_Jy": "inertia.Jy",
+         "delta_Jyz": "inertia.Jyz"}
 BAND_CAP = 0.5                  # the widest band offered, +-50 %
 STEP = 0.01                     # central differences at +-1 %
-CONFIRMATIONS = 4               # ensembles that confirm and scale the bands
+CONFIRMATIONS = 8               # ensembles at most that confirm and scale the bands
+RESOLUTION = 0.05               # ... until the widest factor found is within 5 % of one that fails
 ZERO_PART = 1e-6                # a part below this fraction of its catalog scale is not built: no band
 BACK_OFF_BANDS = (0.01, 0.02, 0.05)
 
@@ -62,16 +72,24 @@ def _value(tuned: dict, path: str) -> float:
     return float(node)
 
 
+def model_path(part: str) -> str:
+    """The key path of a part in the tuned problem."""
+    section, key = part.split(".")
+    return f"model.wing.inertia.{key}" if section == "inertia" else f"model.{part}"
+
+
 def tuned_parts(spec: ProblemSpec, tuned: dict) -> dict[str, str]:
-    """Part name -> key path of the co-design's tuned parts that are built (non-zero)."""
-    return {name: PARTS[name] for name in spec.study.variables if name in PARTS
-            and abs(_value(tuned, PARTS[name])) > ZERO_PART * catalog.key_path(PARTS[name]).scale}
+    """Part -> key path of the co-design's tuned parts that are built (non-zero)."""
+    parts = {PARTS[name]: model_path(PARTS[name]) for name in spec.study.variables if name in PARTS}
+    return {part: path for part, path in parts.items()
+            if abs(_value(tuned, path)) > ZERO_PART * catalog.key_path(path).scale}
 
 
-def points_of(spec: ProblemSpec) -> list[dict]:
-    """The excitation of each operating point, as overrides of the model's ({}: its own)."""
-    return [{k: getattr(pt, k) for k in ("frequency_hz", "amplitude_deg") if getattr(pt, k) is not None}
-            for pt in spec.study.operating_points] or [{}]
+def points_of(spec: ProblemSpec) -> list[tuple[str, dict]]:
+    """(label, excitation) of each operating point, the excitation as overrides of the model's."""
+    points = [{k: getattr(pt, k) for k in ("frequency_hz", "amplitude_deg") if getattr(pt, k) is not None}
+              for pt in spec.study.operating_points] or [{}]
+    return [(op.label, point) for op, point in zip(configure.operating_points(spec), points, strict=True)]
 
 
 def ensemble_problem(spec: ProblemSpec, tuned: dict, point: dict, bands: dict[str, float], samples: int,
@@ -82,8 +100,8 @@ def ensemble_problem(spec: ProblemSpec, tuned: dict, point: dict, bands: dict[st
     data = {k: v for k, v in tuned.items() if k != "mechanism"}
     data["name"] = f"{spec.name}_tolerances"
     data["model"] = {**data["model"], "excitation": {**data["model"]["excitation"], **point}}
-    parameters = {PARTS[name]: {"distribution": "uniform", "relative_half_width": max(b, 1e-9)}
-                  for name, b in bands.items()}
+    parameters = {model_path(part): {"distribution": "uniform", "relative_half_width": max(b, 1e-9)}
+                  for part, b in bands.items()}
     parameters.update({path: d.model_dump(exclude_none=True, by_alias=True) for path, d in st.scatter.items()})
     req = requirements_of(spec)
     data["study"] = {"kind": "ensemble", "base": {"kind": "orbit"}, "samples": samples, "seed": seed,
@@ -96,7 +114,7 @@ def sensitivities(spec: ProblemSpec, tuned: dict, parts: dict[str, str]) -> list
     part, and its variance from the scatter (a first-order sum over the scatter parameters)."""
     metrics = sorted({REQUIREMENTS[n][0] for n in requirements_of(spec) if n != "stable"})
     out = []
-    for point in points_of(spec):
+    for label, point in points_of(spec):
         solver = SampleSolver(ensemble_problem(spec, tuned, point, {n: STEP for n in parts}, 1, 0))
         nominal = _metrics(solver, solver.p0)
         per_percent = {name: {m: v / (2 * 100 * STEP) for m, v in _difference(solver, path, STEP * _value(
@@ -107,7 +125,8 @@ def sensitivities(spec: ProblemSpec, tuned: dict, parts: dict[str, str]) -> list
                 continue
             for m, v in _difference(solver, path, 0.5 * d.spread, metrics).items():
                 variance[m] += v ** 2          # (f(+sd/2) - f(-sd/2))^2 = (sd f')^2
-        out.append({"point": point, "nominal": nominal, "per_percent": per_percent, "scatter_variance": variance})
+        out.append({"point": point, "label": label, "nominal": nominal, "per_percent": per_percent,
+                    "scatter_variance": variance})
     return out
 
 
@@ -134,7 +153,7 @@ def stack_up(spec: ProblemSpec, sens: list[dict], parts: dict[str, str]) -> tupl
     the scatter's standard deviation, and whether a band can hold it (else the margin it needs)."""
     req = {n: v for n, v in requirements_of(spec).items() if n != "stable"}
     st = spec.study.tolerances
-    z = NormalDist().inv_cdf(1 - (1 - st.target_yield) / max(1, len(req) * len(sens)))
+    z = NormalDist().inv_cdf(1 - (1 - confirmed_yield(st.target_yield, st.samples)) / max(1, len(req) * len(sens)))
     names = list(parts)
     bands = np.full(len(names), BAND_CAP)
     checks = []
@@ -146,15 +165,28 @@ def stack_up(spec: ProblemSpec, sens: list[dict], parts: dict[str, str]) -> tupl
             s = np.array([entry["per_percent"][p][metric] * 100 for p in names])     # per unit relative change
             sd_scatter = math.sqrt(entry["scatter_variance"][metric])
             budget = (margin / z) ** 2 - sd_scatter ** 2 if margin > 0 else -1.0
-            check = {"requirement": n, "operating_point": entry["point"] or "model excitation", "limit": limit,
+            check = {"requirement": n, "operating_point": entry["label"], "limit": limit,
                      "value": value, "margin": margin, "scatter_sd": sd_scatter, "holds": budget > 0}
             if budget > 0:
                 bands = np.minimum(bands, _bands(s, 3 * budget, st.objective))
             else:
-                check["needed_margin"] = {f"{100 * b:g}%": z * math.sqrt(sd_scatter ** 2 + float(np.sum(s ** 2)) * b * b / 3)
-                                          for b in BACK_OFF_BANDS}
+                per_band = float(np.sum(s ** 2)) / 3           # variance per unit band^2, all bands equal
+                check["needed_margin"] = {f"{100 * b:g}%": z * math.sqrt(sd_scatter ** 2 + per_band * b * b)
+                                          for b in _back_off_bands(st)}
             checks.append(check)
     return dict(zip(names, bands.tolist())), checks
+
+
+def confirmed_yield(target: float, samples: int) -> float:
+    """The smallest yield an ensemble of `samples` must show for its Wilson lower bound to reach
+    `target`: the yield the stack-up aims at."""
+    met = next(k for k in range(math.ceil(target * samples), samples + 1) if wilson_interval(k, samples)[0] >= target)
+    return min(met, samples - 0.5) / samples          # all samples: as if half of one missed
+
+
+def _back_off_bands(st) -> list[float]:
+    """The bands (relative) the needed margins are given for: BACK_OFF_BANDS and the robust band."""
+    return sorted({*BACK_OFF_BANDS, *([st.robust_band_pct / 100] if st.robust_band_pct else [])})
 
 
 def _bands(s: np.ndarray, budget: float, objective: str) -> np.ndarray:
@@ -181,7 +213,7 @@ def ensemble_yield(spec: ProblemSpec, tuned: dict, bands: dict[str, float], samp
     """(yield, Wilson interval, samples) of the tuned mechanism with the parts uniform within `bands`:
     a sample meets the requirements where it meets them at every operating point (the same draws)."""
     met = None
-    for k, point in enumerate(points_of(spec)):
+    for k, (_, point) in enumerate(points_of(spec)):
         problem = ensemble_problem(spec, tuned, point, bands, samples, seed)
         table = run_ensemble(problem, out_dir=out_dir / f"point{k}", client=client).table
         flags = np.array(table.column("meets_requirements").to_pylist(), dtype=bool)
@@ -207,48 +239,118 @@ def tolerance_study(spec: ProblemSpec, tuned: dict, out_dir: Path, workers: int 
                       "message": "no band holds every requirement at the asked yield: see requirements[].needed_margin"})
         return block
     lo, hi, best = 0.0, None, None
-    factor = 1.0
+    factor, runs = 1.0, 0
     with connect(None, workers) as client:          # one cluster for every confirming ensemble
-        for _ in range(CONFIRMATIONS):
+        while runs < CONFIRMATIONS:
             bands = {n: min(BAND_CAP, factor * b) for n, b in guess.items()}
             y, ci, n = ensemble_yield(spec, tuned, bands, st.samples, st.seed, out_dir, client)
+            runs += 1
             if ci[0] >= st.target_yield:
                 lo, best = factor, (bands, y, ci, n)
                 if all(b >= BAND_CAP for b in bands.values()):
                     break
-                factor = factor * 1.5 if hi is None else 0.5 * (factor + hi)
             else:
                 hi = factor
-                factor = 0.5 * (lo + factor)
+            if hi is not None and lo > 0 and hi <= (1 + RESOLUTION) * lo:
+                break
+            factor = 2 * factor if hi is None else (0.5 * hi if lo == 0 else math.sqrt(lo * hi))
     if best is None:
         block.update({"bands_pct": None, "achieved": None,
                       "message": f"the ensembles did not confirm bands of {factor:.3g} times the stack-up's"})
         return block
     bands, y, ci, n = best
     block.update({"bands_pct": {p: 100 * b for p, b in bands.items()}, "scale_of_stack_up": lo,
+                  "scale_that_misses": hi, "confirming_ensembles": runs,
                   "achieved": {"yield": y, "yield_ci95": list(ci), "samples": n}})
     return block
 
 
-def _per_part(spec: ProblemSpec, sens: list[dict], name: str) -> dict:
+def _per_part(spec: ProblemSpec, sens: list[dict], part: str) -> dict:
     """requirement -> operating point -> the change of its metric per 1 % of the part."""
-    return {n: {_label(e["point"]): e["per_percent"][name][REQUIREMENTS[n][0]] for e in sens}
+    return {n: {e["label"]: e["per_percent"][part][REQUIREMENTS[n][0]] for e in sens}
             for n in requirements_of(spec) if n != "stable"}
 
 
-def _label(point: dict) -> str:
-    return ", ".join(f"{k} {v:g}" for k, v in point.items()) or "model excitation"
+def mechanism_tolerances(mechanism: dict, block: dict) -> dict:
+    """The spec's `mechanism` with the tolerance study: in each part's section its band
+    (`<key>_tolerance_pct`, null where no band holds) and sensitivities
+    (`<key>_sensitivity_per_percent`), and under `tolerances` the yield, the requirements' checks
+    and the method."""
+    out = {k: dict(v) if isinstance(v, dict) else v for k, v in mechanism.items()}
+    bands = block.get("bands_pct") or {}
+    for part, sensitivity in block["sensitivity_per_percent"].items():
+        section, key = part.split(".")
+        out[section][f"{key}_tolerance_pct"] = bands.get(part)
+        out[section][f"{key}_sensitivity_per_percent"] = sensitivity
+    out["tolerances"] = {k: v for k, v in block.items() if k not in ("bands_pct", "sensitivity_per_percent")}
+    return out
 
 
-def with_tolerances(spec: ProblemSpec, outcome, out_dir=None, workers: int | None = None):
+def with_tolerances(spec: ProblemSpec, outcome: StudyOutcome, out_dir=None, workers: int | None = None) -> StudyOutcome:
     """A co-design's outcome with its tolerance study: the block under `codesign.tolerances` and, to 4
     significant digits, under the spec's `mechanism.tolerances`."""
-    import tempfile
-    from dataclasses import replace
-    from .codesign.sensitivities import significant
     with tempfile.TemporaryDirectory(dir=out_dir) as tmp:
         block = tolerance_study(spec, outcome.spec_document, Path(tmp), workers)
     document = {**outcome.document, "codesign": {**outcome.document["codesign"], "tolerances": block}}
     tuned = dict(outcome.spec_document)
-    tuned["mechanism"] = {**tuned["mechanism"], "tolerances": significant(block)}
+    tuned["mechanism"] = significant(mechanism_tolerances(tuned["mechanism"], block))
     return replace(outcome, document=document, spec_document=tuned)
+
+
+def robust_problem(spec: ProblemSpec, design: dict[str, float], checks: list[dict]) -> ProblemSpec | None:
+    """The co-design with every limit that cannot hold at the yield tightened by the margin that bands
+    of `robust_band_pct` need (the most over the operating points), started from the optimum `design`
+    alone; its tolerance study counts the original requirements. None where every requirement holds."""
+    st = spec.study.tolerances
+    key = f"{st.robust_band_pct:g}%"
+    tightened: dict[str, float] = {}
+    for c in checks:
+        if c["holds"] or not math.isfinite(c["needed_margin"][key]):
+            continue
+        n, sense = c["requirement"], REQUIREMENTS[c["requirement"]][1]
+        limit = c["limit"] + c["needed_margin"][key] if sense == ">=" else c["limit"] - c["needed_margin"][key]
+        tightened[n] = (max if sense == ">=" else min)(tightened.get(n, limit), limit)
+    if not tightened:
+        return None
+    req = requirements_of(spec)
+    data = spec.to_dict()
+    study = data["study"]
+    study.update(starts=[], patterns=False,
+                 constraints={**study["constraints"], **tightened},
+                 variables={n: {**v, "initial": design[n]} for n, v in study["variables"].items()},
+                 tolerances={**study["tolerances"], "robust_band_pct": None,
+                             "requirements": {**{n: v for n, v in req.items() if n != "stable"},
+                                              "stable": bool(req.get("stable"))}})
+    return parse_problem(data)
+
+
+def with_robust(spec: ProblemSpec, outcome: StudyOutcome, out_dir=None, workers: int | None = None,
+                custom=()) -> StudyOutcome:
+    """Where a requirement cannot hold at the yield, the outcome with the robust optimum
+    (`robust_problem`) and its tolerance study under `codesign.robust`, and its spec."""
+    block = outcome.document["codesign"]
+    design = {n: v["value"] for n, v in block["variables"].items()}
+    problem = robust_problem(spec, design, block["tolerances"]["requirements"])
+    if problem is None:
+        return outcome
+    robust = run_codesign(problem, custom=custom)
+    if robust.spec_document is not None:
+        robust = with_tolerances(problem, robust, out_dir, workers)
+    r = robust.document["codesign"]
+    written = robust.spec_document is not None
+    summary = {"band_pct": spec.study.tolerances.robust_band_pct,
+               "constraints": {n: v for n, v in problem.to_dict()["study"]["constraints"].items() if v is not None},
+               "success": robust.success, "status": robust.document["status"], "cost": r["objective"]["value"],
+               "design": {n: v["value"] for n, v in r["variables"].items()},
+               "operating_points": [{"label": pt["label"], "metrics": pt["metrics"]} for pt in r["operating_points"]],
+               "tolerances": r.get("tolerances"), "spec": f"{spec.name}.robust.spec.yaml" if written else None}
+    document = {**outcome.document, "codesign": {**block, "robust": summary}}
+    tuned = None
+    if written:
+        tuned = {**robust.spec_document, "name": f"{spec.name}_robust_tuned",
+                 "description": f"Robust mechanism of the codesign study {spec.name}: its optimum with the limits "
+                                f"tightened by the margin bands of {summary['band_pct']:g} % need, as an orbit problem "
+                                f"(every number to 4 significant digits)."}
+        tuned["mechanism"] = {**tuned["mechanism"], "source": {**tuned["mechanism"]["source"], "robust": True,
+                                                               "constraints": significant(summary["constraints"])}}
+    return replace(outcome, document=document, robust_spec_document=tuned)
