@@ -29,15 +29,14 @@ def flap(study: dict) -> dict:
     return data
 
 
-@pytest.fixture(scope="module")
-def banded(tmp_path_factory):
+def banded(tmp_path):
+    """The co-design with its tolerance study, and its spec."""
     optimum = Problem(parse_problem(flap({"objective": {"kind": "max_lift_to_drag"}}))).solve()
     lift = optimum.document["codesign"]["operating_points"][0]["metrics"]["mean_lift_gf"]
     data = flap({"objective": {"kind": "max_lift_to_drag"}, "constraints": {"min_lift_gf": lift - 0.1},
                  "tolerances": {"yield": YIELD, "samples": SAMPLES, "scatter": SCATTER}})
     spec = parse_problem(data)
-    outcome = Problem(spec).solve(out_dir=tmp_path_factory.mktemp("bands"))
-    return spec, outcome
+    return spec, Problem(spec).solve(out_dir=tmp_path)
 
 
 def independent_yield(spec, outcome, widen: float, tmp_path) -> tuple[float, list[float]]:
@@ -48,52 +47,45 @@ def independent_yield(spec, outcome, widen: float, tmp_path) -> tuple[float, lis
 
 
 @pytest.mark.slow
-def test_reported_bands_meet_the_yield_in_an_independent_ensemble(banded, tmp_path):
-    spec, outcome = banded
+def test_reported_bands_meet_the_yield_and_bands_half_again_as_wide_miss_it(tmp_path):
+    """Every check of one co-design's bands in one test (a module fixture would be solved again on
+    each pytest worker)."""
+    spec, outcome = banded(tmp_path)
     block = outcome.document["codesign"]["tolerances"]
     assert outcome.success
     assert block["achieved"]["yield_ci95"][0] >= YIELD and block["achieved"]["samples"] == SAMPLES
     assert set(block["bands_pct"]) == {"flap_spring.K1", "flap_spring.K2"}
     assert all(0 < b < 100 * BAND_CAP for b in block["bands_pct"].values())
-    (label, per_percent), = block["sensitivity_per_percent"]["flap_spring.K1"]["min_lift_gf"].items()
-    assert label == "10 Hz" and per_percent != 0
     # the widest factor of the stack-up's bands that holds is within RESOLUTION of one that misses
     lo, hi = block["scale_of_stack_up"], block["scale_that_misses"]
     assert hi is not None and lo < hi <= (1 + RESOLUTION) * lo and block["confirming_ensembles"] <= CONFIRMATIONS
-    value, (low, high) = independent_yield(spec, outcome, 1.0, tmp_path)
-    assert high >= YIELD                       # the independent draw is consistent with the asked yield
+    # independent ensembles (another seed): within the bands consistent with the asked yield, within
+    # bands widened by 50 % not
+    value, (low, high) = independent_yield(spec, outcome, 1.0, tmp_path / "as_reported")
+    assert high >= YIELD
+    value, (low, high) = independent_yield(spec, outcome, 1.5, tmp_path / "wider")
+    assert high < YIELD
     # the spec states each part's band and sensitivities in its section, to 4 significant digits
     mech = outcome.spec_document["mechanism"]
     for key in ("K1", "K2"):
         band = block["bands_pct"][f"flap_spring.{key}"]
         assert mech["flap_spring"][f"{key}_tolerance_pct"] == pytest.approx(band, rel=5e-4)
-        sens = block["sensitivity_per_percent"][f"flap_spring.{key}"]["min_lift_gf"]["10 Hz"]
+        sens = block["sensitivity_per_percent"][f"flap_spring.{key}"]["min_lift_gf"]
+        assert list(sens) == ["10 Hz"]
         assert mech["flap_spring"][f"{key}_sensitivity_per_percent"]["min_lift_gf"]["10 Hz"] == pytest.approx(
-            sens, rel=5e-4)
+            sens["10 Hz"], rel=5e-4)
     assert mech["tolerances"]["achieved"]["samples"] == SAMPLES
     assert mech["tolerances"]["achieved"]["yield"] == pytest.approx(block["achieved"]["yield"], rel=5e-4)
-
-
-def test_sensitivities_match_cold_solves_of_the_tuned_mechanism(banded):
-    """The reported change of the lift per 1 % of each part (central differences at +-1 % of orbits
-    predicted from the tuned one) against cold solves of the tuned spec at +-0.5 %."""
-    spec, outcome = banded
+    # the change of the lift per 1 % of each part (central differences at +-1 % of orbits predicted
+    # from the tuned one) against cold solves of the tuned spec at +-0.5 %
     tuned = parse_problem({k: v for k, v in outcome.spec_document.items() if k != "mechanism"})
-    block = outcome.document["codesign"]["tolerances"]
     for key in ("K1", "K2"):
         path = f"model.flap_spring.{key}"
         value = getattr(tuned.model.flap_spring, key)
         lift = [run_problem(tuned.with_updates(path, value * (1 + sign * 0.005))).document["orbit"]["metrics"]
                 ["mean_lift_gf"] for sign in (1, -1)]
         reported = block["sensitivity_per_percent"][f"flap_spring.{key}"]["min_lift_gf"]["10 Hz"]
-        assert reported == pytest.approx((lift[0] - lift[1]) / 1.0, rel=5e-3, abs=1e-6), key
-
-
-@pytest.mark.slow
-def test_bands_widened_by_half_miss_the_yield(banded, tmp_path):
-    spec, outcome = banded
-    value, (low, high) = independent_yield(spec, outcome, 1.5, tmp_path)
-    assert high < YIELD
+        assert reported == pytest.approx(lift[0] - lift[1], rel=5e-3, abs=1e-6), key
 
 
 @pytest.mark.slow
