@@ -96,7 +96,10 @@ def connect(address: str | None, workers: int | None = None) -> Iterator:
         saved = {k: os.environ.get(k) for k in WORKER_ENV}
         os.environ.update(WORKER_ENV)
         try:
+            # a worker holds one task at a time (Dask's default saturation gives a one-thread worker
+            # two): a worker that dies takes no queued chunk down with it
             with dask.config.set({"distributed.scheduler.allowed-failures": LOCAL_ALLOWED_FAILURES,
+                                  "distributed.scheduler.worker-saturation": 1.0,
                                   "distributed.worker.daemon": False, "distributed.worker.profile.enabled": False}):
                 with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, env=WORKER_ENV,
                                   dashboard_address=":0",      # any free port, never a clash at 8787

@@ -25,10 +25,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import catalog, configure, studies
-from .events import Alignment, align, consistent
+from .events import Alignment, align
 from .metrics import GRAM_FORCE, REQUIREMENTS, meets, result_metrics
 from .model import PARAM_LAYOUT
-from .orbit import NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, Orbit, OrbitResult
+from .orbit import Orbit, OrbitResult
 from .problem import ProblemSpec
 from .sampling import Plan
 from .sweep import SweepSolver
@@ -268,12 +268,10 @@ class SampleSolver:
             return
         orbit = self._nominal.orbit
         self._base_widths = orbit.widths
-        newton, mesh = self.solver.newton, self.solver.mesh
-        aligned = align(mesh, orbit.Z, orbit.widths, self.p0) if self.solver.structure.kind == "full" else None
+        aligned = align(self.solver.mesh, orbit.Z, orbit.widths, self.p0) \
+            if self.solver.structure.kind == "full" else None
         h, Z = aligned if aligned else (orbit.widths, orbit.Z)
-        lam = newton.value(self.p0)
-        out = newton.correct(Z, lam, self.p0, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE,
-                             NEWTON_MAX_STEP)
+        out, _ = self.solver.correct_at(Z, self.p0, h)
         if out.status != "converged":
             return
         directions = []
@@ -281,7 +279,7 @@ class SampleSolver:
             d = np.zeros(PARAM_LAYOUT.size)
             d[j] = unit
             directions.append(d)
-        tangents, _ = newton.sensitivities(out.Z, self.p0, out.h, directions, events=True)
+        tangents, _ = self.solver.newton.sensitivities(out.Z, self.p0, out.h, directions, events=True)
         self._tangents = (out.Z, out.h, tangents)
 
     def _scaled(self, p: np.ndarray) -> np.ndarray:
@@ -348,12 +346,8 @@ class SampleSolver:
         aligned = align(self.solver.mesh, Z, h.widths, p, base)
         if aligned is None:
             return None
-        newton, lam = self.solver.newton, self.solver.newton.value(p)
-        out = newton.correct(aligned[1], lam, p, aligned[0], (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER,
-                             NEWTON_TOLERANCE, NEWTON_MAX_STEP)
-        if out.status != "converged" or not consistent(out.h, self.solver.mesh, out.Z, p):
-            return None
-        return out.Z, out.h
+        out, ok = self.solver.correct_at(aligned[1], p, aligned[0])
+        return (out.Z, out.h) if ok else None
 
     def _newton_from(self, Z0, h0, ds: np.ndarray, p: np.ndarray, realign: bool = True):
         """(Z, mesh) of Newton at p from (Z0, h0) moved by ds along the nominal sensitivities; None if it
@@ -365,16 +359,13 @@ class SampleSolver:
             h = h0.moved(sum(si * de for si, (_, de) in zip(ds, tangents)))
             if np.any(h.widths <= 0):
                 return None
-        newton, mesh = self.solver.newton, self.solver.mesh
-        lam = newton.value(p)
         for attempt in range(2 if realign else 1):
-            out = newton.correct(Z, lam, p, h, (np.zeros_like(Z), 1.0), lam, NEWTON_MAX_ITER, NEWTON_TOLERANCE,
-                                 NEWTON_MAX_STEP)
+            out, ok = self.solver.correct_at(Z, p, h)
+            if ok:
+                return out.Z, out.h
             if out.status != "converged":
                 return None
-            if not isinstance(out.h, Alignment) or consistent(out.h, mesh, out.Z, p):
-                return out.Z, out.h
-            aligned = align(mesh, out.Z, out.h.widths, p, self._base_widths) if realign else None
+            aligned = align(self.solver.mesh, out.Z, out.h.widths, p, self._base_widths) if realign else None
             if aligned is None:
                 return None
             h, Z = aligned

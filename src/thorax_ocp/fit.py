@@ -32,13 +32,12 @@ import numpy as np
 
 from . import catalog
 from .collocation import TWO_PI
-from .events import Alignment, align, consistent
+from .events import Alignment, align
 from .fit_statistics import DCHI2_95, NORMAL_975, gauss_newton_covariance, profile_crossing, student_t_quantile
 from .measurements import COLUMNS, Measurements
 from .model import OUTPUT_NAMES, PARAM_LAYOUT
 from .native import THREADS, Batched, concurrently
-from .orbit import NEWTON_MAX_ITER, NEWTON_MAX_STEP, NEWTON_TOLERANCE, SHAPE_SAMPLES, WARM_RESEED_CYCLES, Orbit, \
-    OrbitResult, OrbitSolver
+from .orbit import SHAPE_SAMPLES, WARM_RESEED_CYCLES, Orbit, OrbitResult, OrbitSolver
 from .seeds import adapted_widths
 from .simulate import march_to_steady_state
 
@@ -331,16 +330,11 @@ class FitSolver:
         mesh of its contacts on the base mesh (full model; kept if its events stay consistent), on h itself
         where it has none (or, with `plain`, where that fails). On one base, chi2 is a smooth function of
         the parameters between the lock's grazings."""
-        newton, mesh = self.solver.newton, self.solver.mesh
-        lam = newton.value(p)
-        aligned = align(mesh, guess, h, p, base) if self.solver.structure.kind == "full" else None
+        aligned = align(self.solver.mesh, guess, h, p, base) if self.solver.structure.kind == "full" else None
         for mesh_h, Z0 in ([aligned] if aligned else []) + ([(h, guess)] if plain or not aligned else []):
-            result = newton.correct(Z0, lam, p, mesh_h, (np.zeros_like(Z0), 1.0), lam, NEWTON_MAX_ITER,
-                                    NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+            result, ok = self.solver.correct_at(Z0, p, mesh_h)
             self.newton_iterations += result.iterations
-            if result.status != "converged":
-                continue
-            if mesh_h is not h and not consistent(result.h, mesh, result.Z, p):
+            if not ok:
                 continue
             self.orbit_solves += 1
             if mesh_h is h:

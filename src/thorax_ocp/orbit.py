@@ -51,7 +51,7 @@ import casadi as ca
 import numpy as np
 
 from .collocation import TWO_PI, Mesh, Transcription
-from .events import Alignment, align
+from .events import Alignment, align, consistent
 from .layout import Layout
 from .metrics import orbit_metrics
 from .model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
@@ -398,13 +398,20 @@ class OrbitSolver:
             self._newton = PeriodicNewton(self.model, self.mesh, "omega_e")
         return self._newton
 
+    def correct_at(self, Z0: np.ndarray, p: np.ndarray, h):
+        """Newton on the collocation equations at fixed p from Z0 on the mesh h (widths, or an `Alignment`):
+        its `NewtonResult`, and whether it converged with the contacts pinned (`events.consistent`)."""
+        lam = self.newton.value(p)          # held: the row (0, 1) fixes d lambda = 0
+        result = self.newton.correct(np.asarray(Z0, dtype=float), lam, p, h, (np.zeros(np.shape(Z0)), 1.0), lam,
+                                     NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+        return result, result.status == "converged" and (not isinstance(result.h, Alignment)
+                                                         or consistent(result.h, self.mesh, result.Z, p))
+
     def _newton_solve(self, p, h, Z0) -> tuple[SolveStats, np.ndarray]:
         """Newton's method on the collocation equations at fixed parameters, from Z0, on the mesh h
         (widths, or an event mesh whose events move); returns its statistics and the final widths."""
-        start, lam = time.perf_counter(), self.newton.value(p)
-        row = (np.zeros(np.shape(Z0)), 1.0)           # holds the parameter: d lambda = 0
-        result = self.newton.correct(np.asarray(Z0, dtype=float), lam, p, h, row, lam, NEWTON_MAX_ITER,
-                                     NEWTON_TOLERANCE, NEWTON_MAX_STEP)
+        start = time.perf_counter()
+        result, _ = self.correct_at(Z0, p, h)
         ok = result.status == "converged"
         x = self.transcription.layout.pack({"Z": result.Z if ok else Z0})
         status = "Newton_" + result.status.capitalize()

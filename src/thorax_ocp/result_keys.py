@@ -95,6 +95,15 @@ def _common(status: list[Key], mesh: list[Key], solver: list[Key]) -> list[Key]:
     ]
 
 
+def _tolerance_keys(section: str, key: str, what: str) -> list[Key]:
+    """A tuned part's band and sensitivities in its section of a spec (study.tolerances)."""
+    return [Key(f"mechanism.{section}.{key}_tolerance_pct", "%",
+                f"study.tolerances: the band +- of {what} (null where no band holds)", optional=True),
+            Key(f"mechanism.{section}.{key}_sensitivity_per_percent", "metric units",
+                f"study.tolerances: requirement -> operating point -> change of its metric per 1 % of {what}",
+                optional=True)]
+
+
 #: study kind -> keys of its result file; "spec" is the codesign study's `<name>.spec.yaml`
 RESULT_KEYS: dict[str, list[Key]] = {
     "orbit": [
@@ -385,14 +394,8 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("mechanism.flap_spring.law", "", "tau = K1 d + K2 d^3, d = theta_e - theta_f"),
         Key("mechanism.flap_spring.K1_N_m_per_rad", "N m/rad", "linear stiffness"),
         Key("mechanism.flap_spring.K2_N_m_per_rad3", "N m/rad^3", "cubic stiffness"),
-        Key("mechanism.flap_spring.K1_tolerance_pct", "%",
-            "study.tolerances: the band +- of K1 (null where no band holds)", optional=True),
-        Key("mechanism.flap_spring.K1_sensitivity_per_percent", "metric units",
-            "study.tolerances: requirement -> operating point -> change of its metric per 1 % of K1", optional=True),
-        Key("mechanism.flap_spring.K2_tolerance_pct", "%",
-            "study.tolerances: the band +- of K2 (null where no band holds)", optional=True),
-        Key("mechanism.flap_spring.K2_sensitivity_per_percent", "metric units",
-            "study.tolerances: requirement -> operating point -> change of its metric per 1 % of K2", optional=True),
+        *_tolerance_keys("flap_spring", "K1", "K1"),
+        *_tolerance_keys("flap_spring", "K2", "K2"),
         Key("mechanism.flap_spring.deflection_range_deg", "deg", "[min, max] deflection over the cycles"),
         Key("mechanism.flap_spring.peak_torque_N_m", "N m", "largest |torque|"),
         Key("mechanism.flap_spring.peak_energy_J", "J", "largest stored energy"),
@@ -400,14 +403,8 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("mechanism.inertia", "", "wing plus pterostigma inertias after scaling"),
         Key("mechanism.inertia.Jy_kg_m2", "kg m^2", "J_y"),
         Key("mechanism.inertia.Jyz_kg_m2", "kg m^2", "J_yz"),
-        Key("mechanism.inertia.Jy_tolerance_pct", "%",
-            "study.tolerances: the band +- of J_y (null where no band holds)", optional=True),
-        Key("mechanism.inertia.Jy_sensitivity_per_percent", "metric units",
-            "study.tolerances: requirement -> operating point -> change of its metric per 1 % of J_y", optional=True),
-        Key("mechanism.inertia.Jyz_tolerance_pct", "%",
-            "study.tolerances: the band +- of J_yz (null where no band holds)", optional=True),
-        Key("mechanism.inertia.Jyz_sensitivity_per_percent", "metric units",
-            "study.tolerances: requirement -> operating point -> change of its metric per 1 % of J_yz", optional=True),
+        *_tolerance_keys("inertia", "Jy", "J_y"),
+        *_tolerance_keys("inertia", "Jyz", "J_yz"),
         Key("mechanism.inertia.delta_Jy", "1", "scaling of J_y"),
         Key("mechanism.inertia.delta_Jyz", "1", "scaling of J_yz"),
         Key("mechanism.inertia.note", "", "what the values are"),
@@ -418,19 +415,9 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("mechanism.rotation_spring.K3_N_m_per_rad", "N m/rad", "lock stiffness"),
         Key("mechanism.rotation_spring.lock_angle_deg", "deg", "theta_r* where the lock engages"),
         Key("mechanism.rotation_spring.damping_N_m_s_per_rad", "N m s/rad", "rotational damping"),
-        Key("mechanism.rotation_spring.K1_tolerance_pct", "%",
-            "study.tolerances: the band +- of K1 (null where no band holds)", optional=True),
-        Key("mechanism.rotation_spring.K1_sensitivity_per_percent", "metric units",
-            "study.tolerances: requirement -> operating point -> change of its metric per 1 % of K1", optional=True),
-        Key("mechanism.rotation_spring.K2_tolerance_pct", "%",
-            "study.tolerances: the band +- of K2 (null where no band holds)", optional=True),
-        Key("mechanism.rotation_spring.K2_sensitivity_per_percent", "metric units",
-            "study.tolerances: requirement -> operating point -> change of its metric per 1 % of K2", optional=True),
-        Key("mechanism.rotation_spring.damping_tolerance_pct", "%",
-            "study.tolerances: the band +- of the damping (null where no band holds)", optional=True),
-        Key("mechanism.rotation_spring.damping_sensitivity_per_percent", "metric units",
-            "study.tolerances: requirement -> operating point -> change of its metric per 1 % of the damping",
-            optional=True),
+        *_tolerance_keys("rotation_spring", "K1", "K1"),
+        *_tolerance_keys("rotation_spring", "K2", "K2"),
+        *_tolerance_keys("rotation_spring", "damping", "the damping"),
         Key("mechanism.rotation_spring.deflection_range_deg", "deg", "[min, max] theta_r over the cycles"),
         Key("mechanism.rotation_spring.peak_spring_torque_N_m", "N m", "largest |spring torque|"),
         Key("mechanism.rotation_spring.peak_lock_torque_N_m", "N m", "largest lock torque"),
