@@ -112,8 +112,9 @@ def test_an_active_requirement_reports_the_margin_it_needs_and_the_robust_optimu
     (robust_check,) = robust["tolerances"]["requirements"]
     assert robust_check["limit"] == 90 and robust_check["holds"]
     assert robust["tolerances"]["achieved"]["yield_ci95"][0] >= YIELD
-    written = {p.name for p in problem.write(outcome, tmp_path / "out", plot=False)}
-    assert written == {"flap_tolerances.yaml", "flap_tolerances.spec.yaml", "flap_tolerances.robust.spec.yaml"}
+    written = {p.name for p in problem.write(outcome, tmp_path / "out")}
+    assert written == {"flap_tolerances.yaml", "flap_tolerances.spec.yaml", "flap_tolerances.robust.spec.yaml",
+                       "flap_tolerances.png", "flap_tolerances_tolerances.png", "flap_tolerances_robust_tolerances.png"}
     spec = yaml.safe_load((tmp_path / "out" / "flap_tolerances.robust.spec.yaml").read_text())
     assert spec["mechanism"]["flap_spring"]["K1_tolerance_pct"] == pytest.approx(bands["flap_spring.K1"], rel=5e-4)
     assert spec["mechanism"]["source"]["robust"] is True

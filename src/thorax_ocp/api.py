@@ -143,7 +143,7 @@ class Problem:
                     atomic_write_bytes(written[-1], figure)
             return written
         if plot:
-            from .plots import fit_response, frequency_response, rotation_patterns, time_history
+            from .plots import fit_response, frequency_response, rotation_patterns, time_history, tolerance_bands
             if outcome.fit is not None:
                 if outcome.fit.orbits:
                     written.append(out / f"{name}.png")
@@ -155,10 +155,16 @@ class Problem:
             elif outcome.plot_samples:
                 written.append(out / f"{name}.png")
                 atomic_write_bytes(written[-1], time_history(outcome.plot_samples, name))
-            patterns = outcome.document.get("codesign", {}).get("patterns")
-            if patterns:
+            codesign = outcome.document.get("codesign", {})
+            if codesign.get("patterns"):
                 written.append(out / f"{name}_patterns.png")
-                atomic_write_bytes(written[-1], rotation_patterns(patterns, f"{name}: rotational patterns (Fig. 8)"))
+                atomic_write_bytes(written[-1], rotation_patterns(codesign["patterns"],
+                                                                  f"{name}: rotational patterns (Fig. 8)"))
+            for suffix, block in (("tolerances", codesign.get("tolerances")),
+                                  ("robust_tolerances", (codesign.get("robust") or {}).get("tolerances"))):
+                if block and block["sensitivity_per_percent"]:
+                    written.append(out / f"{name}_{suffix}.png")
+                    atomic_write_bytes(written[-1], tolerance_bands(block, f"{name}: {suffix.replace('_', ' ')}"))
         return written
 
 

@@ -233,11 +233,13 @@ def _echo_tolerances(block: dict) -> None:
         click.echo(f"  tolerances: {bands}; yield {a['yield']:.3f} (95 % {a['yield_ci95'][0]:.3f}-"
                    f"{a['yield_ci95'][1]:.3f}, {a['samples']} samples; asked {block['target_yield']:g})")
         return
-    for check in block["requirements"]:
-        if not check["holds"]:
-            needed = ", ".join(f"{m:.3g} with bands of {b}" for b, m in check["needed_margin"].items())
-            click.echo(f"  tolerances: {check['requirement']} at {check['operating_point']} cannot hold at the "
-                       f"yield {block['target_yield']:g} (margin {check['margin']:.3g}); it needs a margin of {needed}")
+    failing = [check for check in block["requirements"] if not check["holds"]]
+    for check in failing:
+        needed = ", ".join(f"{m:.3g} with bands of {b}" for b, m in check["needed_margin"].items())
+        click.echo(f"  tolerances: {check['requirement']} at {check['operating_point']} cannot hold at the "
+                   f"yield {block['target_yield']:g} (margin {check['margin']:.3g}); it needs a margin of {needed}")
+    if not failing:
+        click.echo(f"  tolerances: {block['message']}")
 
 
 def _echo_ensemble(block: dict) -> None:

@@ -12,6 +12,9 @@
   axis; several result documents overlay in one figure.
 - `fit_response` draws a fit like Fig. 12: the measurements with their error
   bars, and the frequency responses at the initial and the fitted parameters.
+- `tolerance_bands` draws a co-design's tolerance study as a tornado chart: each
+  part's change of every requirement's metric at the edges of its band, beside
+  the limit and the scatter's spread.
 - `ensemble_figures` draws an ensemble: histograms of its metrics with the
   requirements' limits, a scatter matrix of its most influential parameters
   (samples that meet the requirements apart from those that do not), and for
@@ -27,7 +30,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .metrics import GRAM_FORCE  # noqa: E402
+from .metrics import GRAM_FORCE, REQUIREMENTS  # noqa: E402
 
 DEG = 180 / np.pi
 
@@ -161,8 +164,8 @@ def fit_response(document: dict, responses: dict, title: str = "") -> bytes:
     return _png(fig)
 
 
-def _png(fig) -> bytes:
-    fig.tight_layout()
+def _png(fig, rect=(0, 0, 1, 1)) -> bytes:
+    fig.tight_layout(rect=rect)
     buffer = _io.BytesIO()
     fig.savefig(buffer, format="png", dpi=120)
     plt.close(fig)
@@ -201,6 +204,47 @@ def rotation_patterns(patterns: list[dict], title: str = "") -> bytes:
     fig.suptitle(title)
     fig.tight_layout()
     return _png(fig)
+
+
+def tolerance_bands(block: dict, title: str = "") -> bytes:
+    """PNG bytes of a tolerance study (`codesign.tolerances`) as a tornado chart: for each requirement, at
+    its operating point with the least margin, each part's change of the metric at the edges of its band
+    (linear in the sensitivities; +-1 % where no band holds), largest on top, the limit (dashed) and
+    +-1 sd of the scatter (shaded)."""
+    bands = block["bands_pct"]
+    tightest: dict[str, dict] = {}
+    for check in block["requirements"]:
+        if check["margin"] < tightest.get(check["requirement"], {"margin": np.inf})["margin"]:
+            tightest[check["requirement"]] = check
+    parts = list(block["sensitivity_per_percent"])
+    width = np.array([bands[p] if bands else 1.0 for p in parts])
+    effects = {name: np.array([block["sensitivity_per_percent"][p][name][c["operating_point"]] for p in parts]) * width
+               for name, c in tightest.items()}
+    order = np.argsort([max(abs(e[j]) / max(abs(tightest[n]["margin"]), 1e-12) for n, e in effects.items())
+                        for j in range(len(parts))])           # barh draws the first at the bottom
+    fig, axes = plt.subplots(1, len(tightest), figsize=(max(7.0, 4.4 * len(tightest)), 2.0 + 0.45 * len(parts)),
+                             squeeze=False)
+    y = np.arange(len(parts))
+    for ax, (name, check) in zip(axes[0], tightest.items()):
+        effect = effects[name][order]
+        ax.barh(y, effect, color="C0", label="part at +band")
+        ax.barh(y, -effect, color="C0", alpha=0.45, label="part at -band")
+        ax.axvspan(-check["scatter_sd"], check["scatter_sd"], color="0.85", zorder=0, label="scatter, 1 sd")
+        metric, sense = REQUIREMENTS[name]
+        ax.axvline(-check["margin"] if sense == ">=" else check["margin"], color="C3", ls="--", lw=1.5,
+                   label="the limit")
+        ax.axvline(0, color="0.4", lw=0.8)
+        ax.set_yticks(y, [f"{parts[j]} ±{width[j]:.3g} %" for j in order], fontsize=8)
+        ax.set_xlabel(f"change of {metric} at {check['operating_point']}")
+        ax.set_title(f"{name} {check['limit']:g} (margin {check['margin']:.3g})", fontsize=9)
+        ax.grid(alpha=0.3, axis="x")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, frameon=False, fontsize=8)
+    achieved = block.get("achieved")
+    fig.suptitle(f"{title}: yield {achieved['yield']:.3f} (95 % {achieved['yield_ci95'][0]:.3f}-"
+                 f"{achieved['yield_ci95'][1]:.3f}, {achieved['samples']} samples)" if achieved else
+                 f"{title}: no band holds the yield {block['target_yield']:g}", fontsize=10)
+    return _png(fig, rect=(0, 0.1, 1, 1))      # room for the legend below
 
 
 #: the metrics an ensemble's figures show first, per base study

@@ -235,8 +235,9 @@ def tolerance_study(spec: ProblemSpec, tuned: dict, out_dir: Path, workers: int 
              "sensitivity_per_percent": {name: _per_part(spec, sens, name) for name in parts},
              "stack_up_bands_pct": {n: 100 * b for n, b in guess.items()}}
     if not all(c["holds"] for c in checks) or not parts:
-        block.update({"bands_pct": None, "achieved": None,
-                      "message": "no band holds every requirement at the asked yield: see requirements[].needed_margin"})
+        why = ("no band holds every requirement at the asked yield: see requirements[].needed_margin" if parts else
+               "no tuned part is built (all are zero): there is nothing to give a band")
+        block.update({"bands_pct": None, "achieved": None, "message": why})
         return block
     lo, hi, best = 0.0, None, None
     factor, runs = 1.0, 0
