@@ -4,7 +4,7 @@
 format: thorax-ocp/1
 name: codesign_flap_multipoint_robust_tuned
 description: 'Robust mechanism of the codesign study codesign_flap_multipoint: its optimum with the limits
-  tightened by the margin bands of 2 % need, as an orbit problem (every number to 4 significant digits).'
+  backed off for parts within +-2 %, as an orbit problem (every number to 4 significant digits).'
 model:
   type: decoupled
   air_density: 1.2
@@ -14,7 +14,7 @@ model:
     elements: 10
     inertia: {Jx: 1.516e-06, Jy: 1.6e-08, Jz: 1.5e-06, Jyz: 7.2e-08}
     pterostigma: {mass: 5.0e-05, span_position: 0.13, chord_position: 0.0}
-  flap_spring: {K1: 0.006929, K2: 7.412e-15}
+  flap_spring: {K1: 0.006988, K2: 6.296e-15}
   rotation_spring: null
   alpha_star_deg: 25.0
   aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 1.0}
@@ -28,24 +28,24 @@ mechanism:
     study: codesign
     problem: codesign_flap_multipoint
     objective: max_lift
-    cost: -1.8
+    cost: -1.865
     success: true
     operating_points: [9 Hz, 10 Hz, 11 Hz]
     robust: true
-    constraints: {max_aero_power_W: 1.5, max_stroke_amplitude_deg: 87.06, stable: true}
+    constraints: {max_aero_power_W: 1.5, max_stroke_amplitude_deg: 87.73, stable: true}
   drive: {frequency_hz: 9.0, amplitude_deg: 30.0}
   flap_spring:
     law: tau = K1 d + K2 d^3, d = theta_e - theta_f (N m, rad)
-    K1_N_m_per_rad: 0.006929
-    K2_N_m_per_rad3: 7.412e-15
+    K1_N_m_per_rad: 0.006988
+    K2_N_m_per_rad3: 6.296e-15
     deflection_range_deg: [-99.91, 99.91]
-    peak_torque_N_m: 0.01208
-    peak_energy_J: 0.01053
+    peak_torque_N_m: 0.01219
+    peak_energy_J: 0.01063
     drive_frequency_hz: 9.0
-    K1_tolerance_pct: 3.226
+    K1_tolerance_pct: 2.107
     K1_sensitivity_per_percent:
-      max_aero_power_W: {9 Hz: 0.004136, 10 Hz: 0.004635, 11 Hz: 0.002256}
-      max_stroke_amplitude_deg: {9 Hz: 0.8038, 10 Hz: 1.176, 11 Hz: 0.9188}
+      max_aero_power_W: {9 Hz: 0.004049, 10 Hz: 0.004778, 11 Hz: 0.00238}
+      max_stroke_amplitude_deg: {9 Hz: 0.7752, 10 Hz: 1.176, 11 Hz: 0.9358}
   inertia: {Jy_kg_m2: 1.6e-08, Jyz_kg_m2: 7.2e-08, delta_Jy: 1.0, delta_Jyz: 1.0, note: 'J_y, J_yz of
       wing plus pterostigma after scaling (docs/model.md §7)'}
   tolerances:
@@ -54,23 +54,23 @@ mechanism:
     samples: 1000
     method: linearized stack-up of the orbit's sensitivities, confirmed by ensembles
     requirements:
-    - {requirement: max_aero_power_W, operating_point: 9 Hz, limit: 1.5, value: 0.1499, margin: 1.35,
-      scatter_sd: 0.001346, holds: true}
-    - {requirement: max_stroke_amplitude_deg, operating_point: 9 Hz, limit: 90.0, value: 87.06, margin: 2.939,
-      scatter_sd: 0.838, holds: true}
-    - {requirement: max_aero_power_W, operating_point: 10 Hz, limit: 1.5, value: 0.08543, margin: 1.415,
-      scatter_sd: 0.0001223, holds: true}
-    - {requirement: max_stroke_amplitude_deg, operating_point: 10 Hz, limit: 90.0, value: 64.91, margin: 25.09,
-      scatter_sd: 0.4002, holds: true}
-    - {requirement: max_aero_power_W, operating_point: 11 Hz, limit: 1.5, value: 0.03632, margin: 1.464,
-      scatter_sd: 0.0004505, holds: true}
-    - {requirement: max_stroke_amplitude_deg, operating_point: 11 Hz, limit: 90.0, value: 44.35, margin: 45.65,
-      scatter_sd: 0.1117, holds: true}
-    stack_up_bands_pct: {flap_spring.K1: 1.759}
-    scale_of_stack_up: 1.834
-    scale_that_misses: 1.915
-    confirming_ensembles: 6
+    - {requirement: max_aero_power_W, operating_point: 9 Hz, limit: 1.5, value: 0.1534, margin: 1.347,
+      scatter_sd: 0.001406, holds: true}
+    - {requirement: max_stroke_amplitude_deg, operating_point: 9 Hz, limit: 90.0, value: 87.73, margin: 2.269,
+      scatter_sd: 0.85, holds: true}
+    - {requirement: max_aero_power_W, operating_point: 10 Hz, limit: 1.5, value: 0.08942, margin: 1.411,
+      scatter_sd: 7.785e-05, holds: true}
+    - {requirement: max_stroke_amplitude_deg, operating_point: 10 Hz, limit: 90.0, value: 65.91, margin: 24.09,
+      scatter_sd: 0.4186, holds: true}
+    - {requirement: max_aero_power_W, operating_point: 11 Hz, limit: 1.5, value: 0.03829, margin: 1.462,
+      scatter_sd: 0.0004612, holds: true}
+    - {requirement: max_stroke_amplitude_deg, operating_point: 11 Hz, limit: 90.0, value: 45.14, margin: 44.86,
+      scatter_sd: 0.119, holds: true}
+    stack_up_bands_pct: {flap_spring.K1: 0.6833}
+    scale_of_stack_up: 3.084
+    scale_that_misses: 3.221
+    confirming_ensembles: 7
     achieved:
-      yield: 0.968
-      yield_ci95: [0.9552, 0.9772]
+      yield: 0.965
+      yield_ci95: [0.9517, 0.9747]
       samples: 1000

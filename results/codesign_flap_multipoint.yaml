@@ -64,14 +64,14 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 1.5866274019999764, constraint_violation: 4.047109869453891e-15, passes: 2,
-    wall_time_s: 1.6975923619997957, method: full}
+    iterations: 40, solve_time_s: 1.5069663229996877, constraint_violation: 4.047109869453891e-15, passes: 2,
+    wall_time_s: 1.6018284780002432, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.9993096059997697
+  build_time_s: 0.9794274729993049
   compile_time_s: 0.0
   kernels: {cycle_ode: compiled, model_outputs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 2.7670915089997834
-  date: '2026-12-23T14:13:50Z'
+  wall_time_s: 2.6482682429996203
+  date: '2026-12-23T14:55:17Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315664, initial_value: -0.2477143715098205}
   variables:
@@ -925,8 +925,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846635,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 1.5866274019999764, constraint_violation: 4.047109869453891e-15,
-    passes: 2, wall_time_s: 1.6975923619997957, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 1.5069663229996877, constraint_violation: 4.047109869453891e-15,
+    passes: 2, wall_time_s: 1.6018284780002432, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811758, K_f2: 7.728176596993164e-15}
@@ -967,104 +967,113 @@ codesign:
     message: 'no band holds every requirement at the asked yield: see requirements[].needed_margin'
   robust:
     band_pct: 2.0
-    constraints: {max_aero_power_W: 1.5, max_stroke_amplitude_deg: 87.056641547046, stable: true}
+    constraints: {max_aero_power_W: 1.5, max_stroke_amplitude_deg: 87.73006433831229, stable: true}
     success: true
-    status: {success: true, message: 'optimum found (Solve_Succeeded, 55 iterations) and verified at 3
-        operating point(s): stable, attracting, residual 5.3e-07', code: optimal, stable: true}
-    cost: -1.7995137349823525
-    design: {K_f1: 0.006928708819067955, K_f2: 7.412283958625658e-15}
+    status: {success: true, message: 'optimum found (Solve_Succeeded, 28 iterations) and verified at 3
+        operating point(s): stable, attracting, residual 6.3e-07', code: optimal, stable: true}
+    cost: -1.86458127300659
+    design: {K_f1: 0.006988367482659499, K_f2: 6.296249371135783e-15}
     operating_points:
     - label: 9 Hz
       metrics:
-        stroke_amplitude_deg: 87.05776352660331
-        mean_lift_N: 0.045453203625847205
-        mean_lift_gf: 4.634936866906354
-        mean_drag_N: 0.021195176768165066
-        lift_to_drag: 2.1445069377348833
-        lift_coefficient: 1.4046788342670709
-        aero_power_W: 0.14991027960314504
+        stroke_amplitude_deg: 87.73467875912316
+        mean_lift_N: 0.046161093593096246
+        mean_lift_gf: 4.707121554567181
+        mean_drag_N: 0.02152527128102406
+        lift_to_drag: 2.1445069374707617
+        lift_coefficient: 1.4046271571239237
+        aero_power_W: 0.15342126636435233
         damping_power_W: 0.0
-        input_power_W: 0.149910279771359
-        rotation_amplitude_deg: 64.9999997376548
-        alpha_midstroke_deg: 25.0000002623452
-        flip_phase_deg: -0.01486465958515572
-        flip_duration: 0.00025
-        floquet_multipliers:
-        - [0.2917397704395062, 0.0]
-        - [0.19149405311394632, 0.0]
-        stable: true
-        periodicity_residual: 5.334257358893821e-07
-    - label: 10 Hz
-      metrics:
-        stroke_amplitude_deg: 64.90338026411524
-        mean_lift_N: 0.03121990554844565
-        mean_lift_gf: 3.1835443855389607
-        mean_drag_N: 0.01455808087386975
-        lift_to_drag: 2.1445069455880104
-        lift_coefficient: 1.4060783582256093
-        aero_power_W: 0.0854059695345812
-        damping_power_W: 0.0
-        input_power_W: 0.08540596965026556
-        rotation_amplitude_deg: 64.9999996189175
-        alpha_midstroke_deg: 25.000000381082494
-        flip_phase_deg: 0.01742924524234089
-        flip_duration: 0.00025
-        floquet_multipliers:
-        - [0.21068635600691804, 0.26836021416656847]
-        - [0.21068635600691804, -0.26836021416656847]
-        stable: true
-        periodicity_residual: 4.273092994940207e-07
-    - label: 11 Hz
-      metrics:
-        stroke_amplitude_deg: 44.346391599232945
-        mean_lift_N: 0.017647201370447854
-        mean_lift_gf: 1.7995137351131991
-        mean_drag_N: 0.008229024973798184
-        lift_to_drag: 2.1445069648758914
-        lift_coefficient: 1.4069752791278816
-        aero_power_W: 0.03631468363487251
-        damping_power_W: 0.0
-        input_power_W: 0.03631468370236829
-        rotation_amplitude_deg: 64.99999932680005
-        alpha_midstroke_deg: 25.000000673199953
-        flip_phase_deg: 0.006958450449332891
+        input_power_W: 0.15342126653891114
+        rotation_amplitude_deg: 64.99999974165607
+        alpha_midstroke_deg: 25.000000258343935
+        flip_phase_deg: 0.018087417012261253
         flip_duration: .nan
         floquet_multipliers:
-        - [0.08560616018253388, 0.4719275029617625]
-        - [0.08560616018253388, -0.4719275029617625]
+        - [0.30378301162514904, 0.0]
+        - [0.17982330267796154, 0.0]
         stable: true
-        periodicity_residual: 2.567179026961788e-08
+        periodicity_residual: 2.684950738242626e-07
+    - label: 10 Hz
+      metrics:
+        stroke_amplitude_deg: 65.91217826559304
+        mean_lift_N: 0.032196740861108804
+        mean_lift_gf: 3.283153866112159
+        mean_drag_N: 0.015013586660920696
+        lift_to_drag: 2.144506944827157
+        lift_coefficient: 1.4060253614306721
+        aero_power_W: 0.08944274278602249
+        damping_power_W: 0.0
+        input_power_W: 0.08944274290708974
+        rotation_amplitude_deg: 64.99999963044743
+        alpha_midstroke_deg: 25.000000369552563
+        flip_phase_deg: -0.0069216162493266386
+        flip_duration: .nan
+        floquet_multipliers:
+        - [0.21352676165689088, 0.2588151538814648]
+        - [0.21352676165689088, -0.2588151538814648]
+        stable: true
+        periodicity_residual: 6.340356895374867e-07
+    - label: 11 Hz
+      metrics:
+        stroke_amplitude_deg: 45.14147311474736
+        mean_lift_N: 0.018285295941466707
+        mean_lift_gf: 1.8645812730613112
+        mean_drag_N: 0.00852657335889039
+        lift_to_drag: 2.144506963327912
+        lift_coefficient: 1.4069470059929337
+        aero_power_W: 0.03830137572146831
+        damping_power_W: 0.0
+        input_power_W: 0.038301375791251424
+        rotation_amplitude_deg: 64.99999935026287
+        alpha_midstroke_deg: 25.000000649737128
+        flip_phase_deg: 0.016494658923544316
+        flip_duration: .nan
+        floquet_multipliers:
+        - [0.09399056034513335, 0.46392675104737746]
+        - [0.09399056034513335, -0.46392675104737746]
+        stable: true
+        periodicity_residual: 6.940429725982042e-08
     tolerances:
       target_yield: 0.95
       objective: smallest
       samples: 1000
       method: linearized stack-up of the orbit's sensitivities, confirmed by ensembles
       requirements:
-      - {requirement: max_aero_power_W, operating_point: 9 Hz, limit: 1.5, value: 0.1499276695392826,
-        margin: 1.3500723304607174, scatter_sd: 0.0013456942099110691, holds: true}
-      - {requirement: max_stroke_amplitude_deg, operating_point: 9 Hz, limit: 90.0, value: 87.06114164489581,
-        margin: 2.9388583551041876, scatter_sd: 0.837980668843656, holds: true}
-      - {requirement: max_aero_power_W, operating_point: 10 Hz, limit: 1.5, value: 0.0854254517140668,
-        margin: 1.414574548285933, scatter_sd: 0.00012231685205522924, holds: true}
-      - {requirement: max_stroke_amplitude_deg, operating_point: 10 Hz, limit: 90.0, value: 64.90832375609399,
-        margin: 25.091676243906008, scatter_sd: 0.40015978112536743, holds: true}
-      - {requirement: max_aero_power_W, operating_point: 11 Hz, limit: 1.5, value: 0.03632416216311767,
-        margin: 1.4636758378368824, scatter_sd: 0.000450503726307408, holds: true}
-      - {requirement: max_stroke_amplitude_deg, operating_point: 11 Hz, limit: 90.0, value: 44.35025126956735,
-        margin: 45.64974873043265, scatter_sd: 0.1116775976562252, holds: true}
+      - {requirement: max_aero_power_W, operating_point: 9 Hz, limit: 1.5, value: 0.1533999665824423,
+        margin: 1.3466000334175576, scatter_sd: 0.0014064858382598355, holds: true}
+      - {requirement: max_stroke_amplitude_deg, operating_point: 9 Hz, limit: 90.0, value: 87.73060880520963,
+        margin: 2.269391194790373, scatter_sd: 0.850038860833763, holds: true}
+      - {requirement: max_aero_power_W, operating_point: 10 Hz, limit: 1.5, value: 0.08941760777705483,
+        margin: 1.4105823922229452, scatter_sd: 7.784809718629215e-05, holds: true}
+      - {requirement: max_stroke_amplitude_deg, operating_point: 10 Hz, limit: 90.0, value: 65.90598574473991,
+        margin: 24.09401425526009, scatter_sd: 0.4186146422568413, holds: true}
+      - {requirement: max_aero_power_W, operating_point: 11 Hz, limit: 1.5, value: 0.03828886077569765,
+        margin: 1.4617111392243023, scatter_sd: 0.0004611642125847068, holds: true}
+      - {requirement: max_stroke_amplitude_deg, operating_point: 11 Hz, limit: 90.0, value: 45.13655296614088,
+        margin: 44.86344703385912, scatter_sd: 0.11902300437281355, holds: true}
       sensitivity_per_percent:
         flap_spring.K1:
-          max_aero_power_W: {9 Hz: 0.004135871688674117, 10 Hz: 0.0046349651027956795, 11 Hz: 0.002256434990486618}
-          max_stroke_amplitude_deg: {9 Hz: 0.8038407019527867, 10 Hz: 1.1761952105379017, 11 Hz: 0.9187626597944352}
-      stack_up_bands_pct: {flap_spring.K1: 1.758918524426984}
-      bands_pct: {flap_spring.K1: 3.2258707971342773}
-      scale_of_stack_up: 1.8340080864093424
-      scale_that_misses: 1.9152065613971472
-      confirming_ensembles: 6
+          max_aero_power_W: {9 Hz: 0.004049235148521346, 10 Hz: 0.004778079588071027, 11 Hz: 0.0023801821595201}
+          max_stroke_amplitude_deg: {9 Hz: 0.7751699403913079, 10 Hz: 1.17628208000216, 11 Hz: 0.9357566999111704}
+      stack_up_bands_pct: {flap_spring.K1: 0.6832631605949746}
+      bands_pct: {flap_spring.K1: 2.1074716857440285}
+      scale_of_stack_up: 3.084421650815882
+      scale_that_misses: 3.220980663898509
+      confirming_ensembles: 7
       achieved:
-        yield: 0.968
-        yield_ci95: [0.9551752619162314, 0.9772428921412891]
+        yield: 0.965
+        yield_ci95: [0.9517133776255466, 0.9747277369828871]
         samples: 1000
+    passes:
+    - back_off: {max_stroke_amplitude_deg: 2.943358452954002}
+      success: true
+      cost: -1.7995137349823525
+      smallest_band_pct: 3.2258707971342773
+    - back_off: {max_stroke_amplitude_deg: 2.2699356616877173}
+      success: true
+      cost: -1.86458127300659
+      smallest_band_pct: 2.1074716857440285
     spec: codesign_flap_multipoint.robust.spec.yaml
 orbit:
   frequency_hz: 9.0

@@ -13,7 +13,7 @@ from thorax_ocp.api import Problem
 from thorax_ocp.ensemble_study import run_ensemble
 from thorax_ocp.problem import ProblemError, parse_problem
 from thorax_ocp.studies import run_problem
-from thorax_ocp.tolerances import BAND_CAP, CONFIRMATIONS, RESOLUTION, ensemble_problem
+from thorax_ocp.tolerances import BAND_CAP, CONFIRMATIONS, RESOLUTION, ROBUST_PASSES, ROBUST_SLACK, ensemble_problem
 
 from conftest import FLAP
 
@@ -101,14 +101,19 @@ def test_an_active_requirement_reports_the_margin_it_needs_and_the_robust_optimu
     assert abs(check["margin"]) < 1e-2            # deg: the stroke limit is active at the optimum
     needed = check["needed_margin"]
     assert 0 < needed["1%"] < needed["2%"] < needed["5%"]
-    # the robust optimum: the limit tightened by the margin 2 % bands need, bands that keep the yield
+    # the robust optimum: first the limit tightened by the margin 2 % bands need, then backed off further
+    # until the confirmed band is about 2 % (the stroke curves in K_f1: the linear margin is too small)
     robust = outcome.document["codesign"]["robust"]
-    assert robust["success"] and robust["constraints"]["max_stroke_amplitude_deg"] == pytest.approx(90 - needed["2%"])
-    assert robust["operating_points"][0]["metrics"]["stroke_amplitude_deg"] <= (90 - needed["2%"]) * (1 + 1e-3)
+    first, *more = robust["passes"]
+    assert first["back_off"]["max_stroke_amplitude_deg"] == pytest.approx(needed["2%"])
+    assert 1 <= len(robust["passes"]) <= ROBUST_PASSES
+    limit = robust["constraints"]["max_stroke_amplitude_deg"]
+    assert robust["success"] and limit < 90 - needed["2%"]
+    assert robust["operating_points"][0]["metrics"]["stroke_amplitude_deg"] <= limit * (1 + 1e-3)
     assert robust["cost"] > outcome.document["codesign"]["objective"]["value"]     # it lifts less
     bands = robust["tolerances"]["bands_pct"]
-    # the back-off is linearized: the stroke's curvature in K_f1 leaves a narrower band than the 2 % asked
-    assert set(bands) == {"flap_spring.K1"} and 1.0 <= bands["flap_spring.K1"] <= 2.0 * (1 + RESOLUTION)
+    assert set(bands) == {"flap_spring.K1"}
+    assert 2.0 * (1 - RESOLUTION) <= bands["flap_spring.K1"] <= 2.0 * (1 + ROBUST_SLACK)
     (robust_check,) = robust["tolerances"]["requirements"]
     assert robust_check["limit"] == 90 and robust_check["holds"]
     assert robust["tolerances"]["achieved"]["yield_ci95"][0] >= YIELD

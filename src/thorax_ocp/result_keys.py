@@ -236,7 +236,7 @@ RESULT_KEYS: dict[str, list[Key]] = {
             "hold), the confirming ensembles' scale_of_stack_up, scale_that_misses and count, and the yield they "
             "achieved", optional=True),
         Key("codesign.robust", "", "study.tolerances.robust_band_pct, where a requirement cannot hold: the "
-            "co-design re-run with its limits tightened by the margin bands of that size need", optional=True),
+            "co-design re-run with its limits backed off until its bands reach that size", optional=True),
         Key("codesign.robust.band_pct", "%", "the band the back-off is for"),
         Key("codesign.robust.constraints", "constraint units", "the tightened constraints"),
         Key("codesign.robust.success", "", "whether the robust optimum was found and verified"),
@@ -246,6 +246,8 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.robust.operating_points", "", "label and metrics at each operating point"),
         Key("codesign.robust.tolerances", "", "its tolerance study against the original requirements (as "
             "codesign.tolerances)"),
+        Key("codesign.robust.passes", "", "each robust co-design: back_off (requirement -> margin, its units), "
+            "success, cost, smallest_band_pct"),
         Key("codesign.robust.spec", "", "<name>.robust.spec.yaml (null if no optimum)"),
         Key("codesign.patterns[].pattern", "", "optimal | no rotational stiffness | no rotational stiffness, "
             "original inertias"),

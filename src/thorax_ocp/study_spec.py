@@ -383,8 +383,8 @@ class TolerancesSpec(_Spec):
     seed: Int = Field(1, ge=0, description="the ensembles' seed")
     robust_band_pct: Optional[Num] = Field(None, gt=0, le=50, description=(
         "where a requirement cannot hold at the yield (an active constraint, or a margin the scatter uses "
-        "up): re-run the co-design with its limit tightened by the margin that bands of this size need, "
-        "and give that robust optimum's bands (its spec <name>.robust.spec.yaml); null: only report the margin"))
+        "up): re-run the co-design with its limit backed off until every part gets a band of about this "
+        "size, and give that robust optimum (its spec <name>.robust.spec.yaml); null: only report the margin"))
 
     @field_validator("scatter")
     @classmethod

@@ -19,8 +19,8 @@ yield (the Wilson lower bound of an ensemble at least the yield).
 
 A requirement whose margin the scatter alone uses up gets no band; there the result gives the
 margin on the requirement that the asked yield needs, with bands of 1, 2 and 5 %. With
-`robust_band_pct`, the co-design is re-run with those limits tightened by the margin bands of that
-size need (a robust optimum), and the study repeated on it against the original limits.
+`robust_band_pct`, the co-design is re-run with those limits backed off until its own study, against
+the original limits, confirms bands of that size (a robust optimum, `with_robust`).
 """
 from __future__ import annotations
 
@@ -54,6 +54,8 @@ CONFIRMATIONS = 8               # ensembles at most that confirm and scale the b
 RESOLUTION = 0.05               # ... until the widest factor found is within 5 % of one that fails
 ZERO_PART = 1e-6                # a part below this fraction of its catalog scale is not built: no band
 BACK_OFF_BANDS = (0.01, 0.02, 0.05)
+ROBUST_PASSES = 3               # robust co-designs at most, each moving the back-off toward the band asked
+ROBUST_SLACK = 0.25             # ... until the smallest band is within -RESOLUTION and +this of it
 
 
 def requirements_of(spec: ProblemSpec) -> dict:
@@ -153,7 +155,7 @@ def stack_up(spec: ProblemSpec, sens: list[dict], parts: dict[str, str]) -> tupl
     the scatter's standard deviation, and whether a band can hold it (else the margin it needs)."""
     req = {n: v for n, v in requirements_of(spec).items() if n != "stable"}
     st = spec.study.tolerances
-    z = NormalDist().inv_cdf(1 - (1 - confirmed_yield(st.target_yield, st.samples)) / max(1, len(req) * len(sens)))
+    z = _quantile(st, len(req) * len(sens))
     names = list(parts)
     bands = np.full(len(names), BAND_CAP)
     checks = []
@@ -170,11 +172,20 @@ def stack_up(spec: ProblemSpec, sens: list[dict], parts: dict[str, str]) -> tupl
             if budget > 0:
                 bands = np.minimum(bands, _bands(s, 3 * budget, st.objective))
             else:
-                per_band = float(np.sum(s ** 2)) / 3           # variance per unit band^2, all bands equal
-                check["needed_margin"] = {f"{100 * b:g}%": z * math.sqrt(sd_scatter ** 2 + per_band * b * b)
-                                          for b in _back_off_bands(st)}
+                check["needed_margin"] = {f"{100 * b:g}%": _needed(z, sd_scatter, s, b) for b in _back_off_bands(st)}
             checks.append(check)
     return dict(zip(names, bands.tolist())), checks
+
+
+def _quantile(st, checks: int) -> float:
+    """z of the stack-up: the normal quantile of the yield a confirming ensemble must show, shared out
+    over `checks` requirements x operating points (Bonferroni)."""
+    return NormalDist().inv_cdf(1 - (1 - confirmed_yield(st.target_yield, st.samples)) / max(1, checks))
+
+
+def _needed(z: float, sd_scatter: float, s: np.ndarray, band: float) -> float:
+    """The margin a requirement needs with every part at +-band (relative): z sqrt(sd^2 + sum s_j^2 b^2 / 3)."""
+    return z * math.sqrt(sd_scatter ** 2 + float(np.sum(s ** 2)) * band * band / 3)
 
 
 def confirmed_yield(target: float, samples: int) -> float:
@@ -298,22 +309,11 @@ def with_tolerances(spec: ProblemSpec, outcome: StudyOutcome, out_dir=None, work
     return replace(outcome, document=document, spec_document=tuned)
 
 
-def robust_problem(spec: ProblemSpec, design: dict[str, float], checks: list[dict]) -> ProblemSpec | None:
-    """The co-design with every limit that cannot hold at the yield tightened by the margin that bands
-    of `robust_band_pct` need (the most over the operating points), started from the optimum `design`
-    alone; its tolerance study counts the original requirements. None where every requirement holds."""
-    st = spec.study.tolerances
-    key = f"{st.robust_band_pct:g}%"
-    tightened: dict[str, float] = {}
-    for c in checks:
-        if c["holds"] or not math.isfinite(c["needed_margin"][key]):
-            continue
-        n, sense = c["requirement"], REQUIREMENTS[c["requirement"]][1]
-        limit = c["limit"] + c["needed_margin"][key] if sense == ">=" else c["limit"] - c["needed_margin"][key]
-        tightened[n] = (max if sense == ">=" else min)(tightened.get(n, limit), limit)
-    if not tightened:
-        return None
+def robust_problem(spec: ProblemSpec, design: dict[str, float], back_off: dict[str, float]) -> ProblemSpec:
+    """The co-design with each requirement's limit in `back_off` tightened by that margin, started from
+    `design` alone; its tolerance study counts the original requirements."""
     req = requirements_of(spec)
+    tightened = {n: req[n] + m if REQUIREMENTS[n][1] == ">=" else req[n] - m for n, m in back_off.items()}
     data = spec.to_dict()
     study = data["study"]
     study.update(starts=[], patterns=False,
@@ -327,30 +327,66 @@ def robust_problem(spec: ProblemSpec, design: dict[str, float], checks: list[dic
 
 def with_robust(spec: ProblemSpec, outcome: StudyOutcome, out_dir=None, workers: int | None = None,
                 custom=()) -> StudyOutcome:
-    """Where a requirement cannot hold at the yield, the outcome with the robust optimum
-    (`robust_problem`) and its tolerance study under `codesign.robust`, and its spec."""
+    """Where a requirement cannot hold at the yield, the outcome with a robust optimum under
+    `codesign.robust` (and its spec): the co-design with those limits backed off until the smallest
+    band its tolerance study confirms is the one asked (`robust_band_pct`, within -RESOLUTION and
+    +ROBUST_SLACK). The first back-off is the margin the stack-up says bands of that size need; each
+    further one scales it by the stack-up's ratio of the margins for the asked and the confirmed band
+    (at most ROBUST_PASSES co-designs). The robust optimum is the best-cost pass whose bands reach the
+    asked one, else the pass with the widest."""
+    st = spec.study.tolerances
     block = outcome.document["codesign"]
-    design = {n: v["value"] for n, v in block["variables"].items()}
-    problem = robust_problem(spec, design, block["tolerances"]["requirements"])
-    if problem is None:
+    nominal = block["tolerances"]
+    failing = [c for c in nominal["requirements"] if not c["holds"]]
+    if not failing or not nominal["sensitivity_per_percent"]:
         return outcome
-    robust = run_codesign(problem, custom=custom)
-    if robust.spec_document is not None:
-        robust = with_tolerances(problem, robust, out_dir, workers)
+    target, z = st.robust_band_pct / 100, _quantile(st, len(nominal["requirements"]))
+
+    def needed(check: dict, band: float) -> float:
+        s = np.array([sens[check["requirement"]][check["operating_point"]] * 100
+                      for sens in nominal["sensitivity_per_percent"].values()])
+        return _needed(z, check["scatter_sd"], s, band)
+
+    tightest = {}
+    for c in sorted(failing, key=lambda c: needed(c, target)):
+        tightest[c["requirement"]] = c      # each requirement at its point that needs the most
+    back_off = {n: needed(c, target) for n, c in tightest.items()}
+    design = {n: v["value"] for n, v in block["variables"].items()}
+    passes, chosen = [], None
+    for _ in range(ROBUST_PASSES):
+        problem = robust_problem(spec, design, back_off)
+        robust = run_codesign(problem, custom=custom)
+        if robust.spec_document is not None:
+            robust = with_tolerances(problem, robust, out_dir, workers)
+        r = robust.document["codesign"]
+        bands = (r.get("tolerances") or {}).get("bands_pct")
+        band = min(bands.values()) / 100 if bands else 0.0
+        passes.append({"back_off": dict(back_off), "success": robust.success, "cost": r["objective"]["value"],
+                       "smallest_band_pct": 100 * band})
+        reaches = robust.success and band >= (1 - RESOLUTION) * target
+        if chosen is None or (reaches, -r["objective"]["value"] if reaches else band) > chosen[0]:
+            chosen = ((reaches, -r["objective"]["value"] if reaches else band), problem, robust)
+        if not robust.success or (reaches and band <= (1 + ROBUST_SLACK) * target):
+            break
+        back_off = {n: m * needed(tightest[n], target) / max(needed(tightest[n], band), 1e-12)
+                    for n, m in back_off.items()}
+        design = {n: v["value"] for n, v in r["variables"].items()}
+    _, problem, robust = chosen
     r = robust.document["codesign"]
     written = robust.spec_document is not None
-    summary = {"band_pct": spec.study.tolerances.robust_band_pct,
+    summary = {"band_pct": st.robust_band_pct,
                "constraints": {n: v for n, v in problem.to_dict()["study"]["constraints"].items() if v is not None},
                "success": robust.success, "status": robust.document["status"], "cost": r["objective"]["value"],
                "design": {n: v["value"] for n, v in r["variables"].items()},
                "operating_points": [{"label": pt["label"], "metrics": pt["metrics"]} for pt in r["operating_points"]],
-               "tolerances": r.get("tolerances"), "spec": f"{spec.name}.robust.spec.yaml" if written else None}
+               "tolerances": r.get("tolerances"), "passes": passes,
+               "spec": f"{spec.name}.robust.spec.yaml" if written else None}
     document = {**outcome.document, "codesign": {**block, "robust": summary}}
     tuned = None
     if written:
         tuned = {**robust.spec_document, "name": f"{spec.name}_robust_tuned",
                  "description": f"Robust mechanism of the codesign study {spec.name}: its optimum with the limits "
-                                f"tightened by the margin bands of {summary['band_pct']:g} % need, as an orbit problem "
+                                f"backed off for parts within +-{summary['band_pct']:g} %, as an orbit problem "
                                 f"(every number to 4 significant digits)."}
         tuned["mechanism"] = {**tuned["mechanism"], "source": {**tuned["mechanism"]["source"], "robust": True,
                                                                "constraints": significant(summary["constraints"])}}
