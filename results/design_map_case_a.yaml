@@ -29,7 +29,7 @@ problem:
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-06}
   study:
     kind: ensemble
-    base: {kind: orbit, samples: 201, solver: auto, startup: true}
+    base: {kind: orbit, samples: 201, solver: auto, startup: false}
     samples: 1000
     method: grid
     seed: 1
@@ -70,9 +70,9 @@ provenance:
   python: 3.11.7
   base_study: orbit
   integrator: {name: cvodes, tolerance: 1.0e-06}
-  wall_time_s: 16.767142243999842
+  wall_time_s: 16.010878606000006
   compile_time_s: 0.0
-  date: '2026-12-21T20:54:00Z'
+  date: '2026-12-23T15:05:08Z'
 ensemble:
   samples: 625
   method: grid
@@ -87,37 +87,37 @@ ensemble:
     stable: {limit: true, met: 1.0}
   stable_fraction: 1.0
   quantiles:
-    stroke_amplitude_deg: {p05: 63.72738710731546, p50: 72.06930096422165, p95: 76.86360654802155, mean: 71.21430297675752}
-    rotation_amplitude_deg: {p05: 65.4610032543145, p50: 66.84595909560015, p95: 67.35291088223124, mean: 66.66025436721438}
-    mean_lift_gf: {p05: 2.711059746306743, p50: 3.497749918348434, p95: 3.988272987841107, mean: 3.4256747398868987}
-    mean_drag_N: {p05: 0.013500666675284396, p50: 0.017541606390880992, p95: 0.020345676741696624, mean: 0.0171803214170251}
-    lift_to_drag: {p05: 1.7665547486765247, p50: 1.9844588121272326, p95: 2.0394283721823463, mean: 1.956899749496334}
-    aero_power_W: {p05: 0.07885552989079612, p50: 0.11155138531646848, p95: 0.13382049542457158, mean: 0.10932392313862466}
-    input_power_W: {p05: 0.08217933090841528, p50: 0.11523295014122537, p95: 0.13805473688703848, mean: 0.11290412038482031}
-    alpha_midstroke_deg: {p05: 24.706339767377955, p50: 24.786842135252304, p95: 24.919129836814157, mean: 24.800222010694384}
-    flip_phase_deg: {p05: -34.51884072844115, p50: -25.377612877702063, p95: -10.932618318740737, mean: -24.275814820396427}
-    max_floquet_modulus: {p05: 0.15083721458261545, p50: 0.18992218409602268, p95: 0.26584617717818926,
-      mean: 0.20312620652777044}
-    periodicity_residual: {p05: 5.0904011577258194e-06, p50: 9.541695436955702e-05, p95: 0.0006473095237863062,
-      mean: 0.00017854428711750505}
-    energy_balance_error: {p05: -4.047606512983211e-06, p50: 1.1827005847435829e-07, p95: 8.920259633977306e-06,
-      mean: 3.541985744569025e-06}
+    stroke_amplitude_deg: {p05: 63.7273897357881, p50: 72.06930096422177, p95: 76.86360654802152, mean: 71.21428835284179}
+    rotation_amplitude_deg: {p05: 65.46100325431453, p50: 66.84596755833809, p95: 67.35289618064927, mean: 66.66025547700261}
+    mean_lift_gf: {p05: 2.7110661883593132, p50: 3.4977499183484424, p95: 3.9882729878411127, mean: 3.425674155194583}
+    mean_drag_N: {p05: 0.01350062729316754, p50: 0.017541606390880843, p95: 0.02034567674169661, mean: 0.017180327743764774}
+    lift_to_drag: {p05: 1.7665521761412943, p50: 1.9844566582614331, p95: 2.039428372182345, mean: 1.9568984830479204}
+    aero_power_W: {p05: 0.07885622494118269, p50: 0.11155138531646851, p95: 0.13382049542457236, mean: 0.10932397101419247}
+    input_power_W: {p05: 0.08217952519945787, p50: 0.11523295014122549, p95: 0.13805473688703837, mean: 0.11290412367006546}
+    alpha_midstroke_deg: {p05: 24.70633976737784, p50: 24.78705977477775, p95: 24.919128905644342, mean: 24.800162721649166}
+    flip_phase_deg: {p05: -34.518781293237126, p50: -25.377613742934905, p95: -10.932617952837084, mean: -24.275818372510013}
+    max_floquet_modulus: {p05: 0.15051380813226223, p50: 0.18978098723142361, p95: 0.2658461771774995,
+      mean: 0.20311093986545056}
+    periodicity_residual: {p05: 5.321978866505563e-06, p50: 9.344632142795279e-05, p95: 0.0006719582835986524,
+      mean: 0.00018778277168719082}
+    energy_balance_error: {p05: -6.10255007287956e-06, p50: 2.275278113662049e-07, p95: 8.581986687146e-06,
+      mean: 2.9961377563620534e-06}
   sensitivities:
-    model.flap_spring.K1: {stroke_amplitude_deg: -0.4427620205090167, rotation_amplitude_deg: -0.0915177980082023,
-      mean_lift_gf: -0.4557283596263294, mean_drag_N: -0.4058332400473049, lift_to_drag: -0.1602307044433878,
-      aero_power_W: -0.45398770617102163, input_power_W: -0.45116474341171703, alpha_midstroke_deg: 0.1821636338751581,
-      flip_phase_deg: -0.006713781539527139, max_floquet_modulus: -0.4427693903059146, periodicity_residual: -0.35696770830818925,
-      energy_balance_error: -0.19659927974940106}
-    model.rotation_spring.K1: {stroke_amplitude_deg: -0.32233526891728864, rotation_amplitude_deg: -0.9791118695545682,
-      mean_lift_gf: 0.1627232897100722, mean_drag_N: 0.4805679055565163, lift_to_drag: -0.7809431727118299,
-      aero_power_W: -0.18754850471652745, input_power_W: -0.21600785599991756, alpha_midstroke_deg: 0.8547654679343124,
-      flip_phase_deg: 0.976543441599812, max_floquet_modulus: 0.12908794476215138, periodicity_residual: -0.2472753207100275,
-      energy_balance_error: -0.07681490000992894}
-  sensitivities_r2: {stroke_amplitude_deg: 0.2999382323932075, rotation_amplitude_deg: 0.9670355604549129,
-    mean_lift_gf: 0.23416720678177283, mean_drag_N: 0.39564613057827047, lift_to_drag: 0.6355461176516439,
-    aero_power_W: 0.24127927897583112, input_power_W: 0.25020901955144115, alpha_midstroke_deg: 0.7638075946795677,
-    flip_phase_deg: 0.9536821681941678, max_floquet_modulus: 0.21270843047478738, periodicity_residual: 0.18857102900704736,
-    energy_balance_error: 0.044551805661518507}
+    model.flap_spring.K1: {stroke_amplitude_deg: -0.4427541924426317, rotation_amplitude_deg: -0.09152236314764152,
+      mean_lift_gf: -0.4557221314815962, mean_drag_N: -0.4058323643682591, lift_to_drag: -0.16022236364128417,
+      aero_power_W: -0.4539858264500621, input_power_W: -0.45116016536562914, alpha_midstroke_deg: 0.17952815767365665,
+      flip_phase_deg: -0.006712578671560432, max_floquet_modulus: -0.4429188325868651, periodicity_residual: -0.3418330801239281,
+      energy_balance_error: -0.183619675991448}
+    model.rotation_spring.K1: {stroke_amplitude_deg: -0.32233162307128943, rotation_amplitude_deg: -0.9791155018244658,
+      mean_lift_gf: 0.16272433233211028, mean_drag_N: 0.4805675032216165, lift_to_drag: -0.7809305633396719,
+      aero_power_W: -0.18755177007242532, input_power_W: -0.2160082051416903, alpha_midstroke_deg: 0.8544648636459442,
+      flip_phase_deg: 0.9765434150040716, max_floquet_modulus: 0.12917406260984465, periodicity_residual: -0.23218481620679637,
+      energy_balance_error: -0.057989106930004176}
+  sensitivities_r2: {stroke_amplitude_deg: 0.2999289501572986, rotation_amplitude_deg: 0.9670435088691057,
+    mean_lift_gf: 0.2341618694550599, mean_drag_N: 0.39564503312138954, lift_to_drag: 0.6355237505688179,
+    aero_power_W: 0.24127879707484556, input_power_W: 0.25020503950127615, alpha_midstroke_deg: 0.7623405626031805,
+    flip_phase_deg: 0.9536821001002375, max_floquet_modulus: 0.21286303071124335, periodicity_residual: 0.17075964354399586,
+    energy_balance_error: 0.03707892193374396}
   sensitivity_method: standardized regression coefficients (linear least squares on the solved samples)
   starts: {predicted: 216, warm: 409}
   table: design_map_case_a.samples.parquet

@@ -31,7 +31,7 @@ problem:
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-06}
   study:
     kind: ensemble
-    base: {kind: orbit, samples: 201, solver: auto, startup: true}
+    base: {kind: orbit, samples: 201, solver: auto, startup: false}
     samples: 2000
     method: monte_carlo
     seed: 1
@@ -72,9 +72,9 @@ provenance:
   python: 3.11.7
   base_study: orbit
   integrator: {name: cvodes, tolerance: 1.0e-06}
-  wall_time_s: 43.972574937999525
+  wall_time_s: 41.98322849099986
   compile_time_s: 0.0
-  date: '2026-12-21T20:53:41Z'
+  date: '2026-12-23T15:04:50Z'
 ensemble:
   samples: 2000
   method: monte_carlo
@@ -89,57 +89,57 @@ ensemble:
     stable: {limit: true, met: 1.0}
   stable_fraction: 1.0
   quantiles:
-    stroke_amplitude_deg: {p05: 72.3284567211932, p50: 76.62423450625168, p95: 81.39684533360347, mean: 76.67688745803773}
-    rotation_amplitude_deg: {p05: 65.11153785726361, p50: 66.99509530996856, p95: 68.74958690042007, mean: 66.98403542639248}
-    mean_lift_gf: {p05: 3.6790278636703864, p50: 3.942735099011956, p95: 4.2402699805292325, mean: 3.9462277436771576}
-    mean_drag_N: {p05: 0.018419713455573857, p50: 0.018943571233185887, p95: 0.019218685866720403, mean: 0.01890062324394951}
-    lift_to_drag: {p05: 1.8890888046219405, p50: 2.047296295826497, p95: 2.2158763514673874, mean: 2.04823123832084}
-    aero_power_W: {p05: 0.12482108094033653, p50: 0.13183302648335682, p95: 0.13997761957137125, mean: 0.13191942204821555}
-    input_power_W: {p05: 0.1284491519739717, p50: 0.13573067347249723, p95: 0.14415450683372097, mean: 0.13583805592351053}
-    alpha_midstroke_deg: {p05: 22.93711950714198, p50: 24.697192560381517, p95: 26.56658018340591, mean: 24.716962891450493}
-    flip_phase_deg: {p05: -25.662732031149027, p50: -24.61895914610659, p95: -23.691053449339893, mean: -24.642369477086184}
-    max_floquet_modulus: {p05: 0.1736980071518696, p50: 0.24318578146664654, p95: 0.2787000565030567,
-      mean: 0.2389509353852569}
-    periodicity_residual: {p05: 2.906808991212747e-05, p50: 0.0002811544099288078, p95: 0.0004941341060435693,
-      mean: 0.0002735476656710588}
-    energy_balance_error: {p05: -3.6958960346673792e-06, p50: 9.483378923270601e-07, p95: 6.157028259958211e-06,
-      mean: 1.0830272283872414e-06}
+    stroke_amplitude_deg: {p05: 72.32842447067303, p50: 76.6242345062517, p95: 81.39684533360361, mean: 76.67688747010781}
+    rotation_amplitude_deg: {p05: 65.11153785726356, p50: 66.99509530996855, p95: 68.74958690042006, mean: 66.98403668224346}
+    mean_lift_gf: {p05: 3.6790268995984032, p50: 3.9427350990119434, p95: 4.240269980529257, mean: 3.9462277028004027}
+    mean_drag_N: {p05: 0.01841956908628782, p50: 0.018943571233185852, p95: 0.01921868586672032, mean: 0.018900624285997487}
+    lift_to_drag: {p05: 1.889088804621938, p50: 2.047296295826497, p95: 2.2158763514673865, mean: 2.04823111056804}
+    aero_power_W: {p05: 0.12482129170086612, p50: 0.13183325850197247, p95: 0.13997761957137209, mean: 0.1319194219766826}
+    input_power_W: {p05: 0.12844919953240067, p50: 0.13573067347249737, p95: 0.14415450683372097, mean: 0.13583805482054406}
+    alpha_midstroke_deg: {p05: 22.937119507142018, p50: 24.69719256038158, p95: 26.56658018340589, mean: 24.71696864379699}
+    flip_phase_deg: {p05: -25.662732031149034, p50: -24.618959146106448, p95: -23.691048682054976, mean: -24.642369399607613}
+    max_floquet_modulus: {p05: 0.17371728123308347, p50: 0.24321173707533628, p95: 0.2789072137363023,
+      mean: 0.23895504237386384}
+    periodicity_residual: {p05: 3.0986711382556626e-05, p50: 0.00028073455040907665, p95: 0.0004935433834676092,
+      mean: 0.0002744759134294255}
+    energy_balance_error: {p05: -3.607119414326485e-06, p50: 9.172373413090619e-07, p95: 6.155093199055487e-06,
+      mean: 1.0739935371223744e-06}
   sensitivities:
-    model.flap_spring.K1: {stroke_amplitude_deg: -0.058865765579335996, rotation_amplitude_deg: -0.003333631652021523,
-      mean_lift_gf: -0.10437128316456917, mean_drag_N: -0.3153023968715846, lift_to_drag: -0.00744204760412034,
-      aero_power_W: -0.18428485647572235, input_power_W: -0.18012491262460817, alpha_midstroke_deg: 0.0012814277166466985,
-      flip_phase_deg: -0.010082695841491279, max_floquet_modulus: -0.8375408649884469, periodicity_residual: 0.08009844556281509,
-      energy_balance_error: 0.026855728664643183}
-    model.flap_spring.K2: {stroke_amplitude_deg: -0.004319929061236433, rotation_amplitude_deg: -0.00021730818036286292,
-      mean_lift_gf: -0.006069228621194203, mean_drag_N: -0.015784764494916975, lift_to_drag: -0.0016170127907982335,
-      aero_power_W: -0.009949614782486196, input_power_W: -0.009767317495258054, alpha_midstroke_deg: -0.0006790641129462149,
-      flip_phase_deg: -0.001822902779106704, max_floquet_modulus: -0.00730760382845138, periodicity_residual: -0.05770036958424919,
-      energy_balance_error: 0.006735985607544154}
-    model.rotation_spring.K1: {stroke_amplitude_deg: -0.022047741652917265, rotation_amplitude_deg: -0.027423236129123247,
-      mean_lift_gf: 0.040690237726240544, mean_drag_N: 0.198777457549989, lift_to_drag: -0.01585008277435986,
-      aero_power_W: -0.0607884866569862, input_power_W: -0.06568391475765407, alpha_midstroke_deg: 0.003091583320340503,
-      flip_phase_deg: 0.8361492265659346, max_floquet_modulus: -0.028310424784836193, periodicity_residual: -0.045326775431281864,
-      energy_balance_error: -0.04105910750766266}
-    model.rotation_spring.K2: {stroke_amplitude_deg: 0.0013607017595526475, rotation_amplitude_deg: 0.00017808566873438492,
-      mean_lift_gf: 0.0019571666455064883, mean_drag_N: 0.002694659903023876, lift_to_drag: 0.0009479866905645113,
-      aero_power_W: 0.002889737229329289, input_power_W: 0.0028369024731741935, alpha_midstroke_deg: 0.00011984069466624048,
-      flip_phase_deg: 0.0008808694604238045, max_floquet_modulus: 0.010794222089040299, periodicity_residual: 0.005529750751980495,
-      energy_balance_error: 0.0025923505382689205}
-    model.alpha_star_deg: {stroke_amplitude_deg: -0.9812526499696835, rotation_amplitude_deg: -0.9971118280486015,
-      mean_lift_gf: -0.951688163280044, mean_drag_N: 0.5307390209192385, lift_to_drag: -0.9924455066164267,
-      aero_power_W: -0.8645911750410983, input_power_W: -0.8729245915458994, alpha_midstroke_deg: 0.9999563298916331,
-      flip_phase_deg: 0.2941658263736099, max_floquet_modulus: -0.35305005065989054, periodicity_residual: 0.032786911817646425,
-      energy_balance_error: -0.0016113617053775781}
-    group:membrane: {stroke_amplitude_deg: -0.08124890006882561, rotation_amplitude_deg: 0.11380778748486445,
-      mean_lift_gf: -0.10101035205556627, mean_drag_N: 0.02043424597213383, lift_to_drag: -0.09572390953869744,
-      aero_power_W: -0.13619514222290074, input_power_W: -0.11581629784580834, alpha_midstroke_deg: -0.0024026074902787067,
-      flip_phase_deg: 0.4561165066753524, max_floquet_modulus: -0.03928482572131892, periodicity_residual: 0.014072347371013904,
-      energy_balance_error: 0.05787936252224825}
-  sensitivities_r2: {stroke_amplitude_deg: 0.9769991260204123, rotation_amplitude_deg: 0.9998880168111944,
-    mean_lift_gf: 0.9382954854000145, mean_drag_N: 0.4043549367693692, lift_to_drag: 0.9980444667273836,
-    aero_power_W: 0.8083016378478898, input_power_W: 0.8159068049269802, alpha_midstroke_deg: 0.9995619751753844,
-    flip_phase_deg: 0.9968468306195243, max_floquet_modulus: 0.8349562495962366, periodicity_residual: 0.013237387823707536,
-    energy_balance_error: 0.005440728956211727}
+    model.flap_spring.K1: {stroke_amplitude_deg: -0.05886580933216972, rotation_amplitude_deg: -0.0033336629865364344,
+      mean_lift_gf: -0.1043716360338847, mean_drag_N: -0.315303512319119, lift_to_drag: -0.007441904684383003,
+      aero_power_W: -0.18428519839371763, input_power_W: -0.180125381306759, alpha_midstroke_deg: 0.0012714049042785384,
+      flip_phase_deg: -0.010082456801559194, max_floquet_modulus: -0.8377081292642802, periodicity_residual: 0.08402349213499061,
+      energy_balance_error: 0.023759345058006955}
+    model.flap_spring.K2: {stroke_amplitude_deg: -0.004319835193499905, rotation_amplitude_deg: -0.0002168395938205725,
+      mean_lift_gf: -0.006069346141648585, mean_drag_N: -0.015788220884470128, lift_to_drag: -0.0016161611980628487,
+      aero_power_W: -0.009950168878242141, input_power_W: -0.009767543235173759, alpha_midstroke_deg: -0.0006830051030149442,
+      flip_phase_deg: -0.0018227193476071085, max_floquet_modulus: -0.007358371805545737, periodicity_residual: -0.04943863692337097,
+      energy_balance_error: 0.010850523478870694}
+    model.rotation_spring.K1: {stroke_amplitude_deg: -0.022047809269446716, rotation_amplitude_deg: -0.02742272573562282,
+      mean_lift_gf: 0.04069007058937972, mean_drag_N: 0.19877771777788428, lift_to_drag: -0.015850400064886735,
+      aero_power_W: -0.060788623128743016, input_power_W: -0.06568420536444533, alpha_midstroke_deg: 0.0030877584104692588,
+      flip_phase_deg: 0.8361490019286575, max_floquet_modulus: -0.027974749400100835, periodicity_residual: -0.0416740320594176,
+      energy_balance_error: -0.0435769159303631}
+    model.rotation_spring.K2: {stroke_amplitude_deg: 0.0013604165412001473, rotation_amplitude_deg: 0.00017957598322344403,
+      mean_lift_gf: 0.001957102068294389, mean_drag_N: 0.002696200438719224, lift_to_drag: 0.0009474999681503289,
+      aero_power_W: 0.0028906734676838225, input_power_W: 0.0028370893682782847, alpha_midstroke_deg: 0.00011175361972678012,
+      flip_phase_deg: 0.0008803644909654291, max_floquet_modulus: 0.010399670346137098, periodicity_residual: 0.01388779078686723,
+      energy_balance_error: -0.007557062702681987}
+    model.alpha_star_deg: {stroke_amplitude_deg: -0.9812526730570833, rotation_amplitude_deg: -0.9971118279666676,
+      mean_lift_gf: -0.9516881245384191, mean_drag_N: 0.5307415212388241, lift_to_drag: -0.9924453010335506,
+      aero_power_W: -0.8645905402801988, input_power_W: -0.8729243134494801, alpha_midstroke_deg: 0.9999561809006278,
+      flip_phase_deg: 0.29416630579208075, max_floquet_modulus: -0.3530300861188163, periodicity_residual: 0.02427381260304634,
+      energy_balance_error: -0.016428420971661327}
+    group:membrane: {stroke_amplitude_deg: -0.08124897820630263, rotation_amplitude_deg: 0.1138075039597189,
+      mean_lift_gf: -0.10101024564372074, mean_drag_N: 0.020439429002216, lift_to_drag: -0.09572515994346095,
+      aero_power_W: -0.1361954695575422, input_power_W: -0.11581629674594793, alpha_midstroke_deg: -0.002382630755558557,
+      flip_phase_deg: 0.45611671184903807, max_floquet_modulus: -0.03940007286414411, periodicity_residual: 0.023574058571885506,
+      energy_balance_error: 0.06084672718817868}
+  sensitivities_r2: {stroke_amplitude_deg: 0.976999183645724, rotation_amplitude_deg: 0.9998879922947591,
+    mean_lift_gf: 0.9382954414511823, mean_drag_N: 0.40435886747385363, lift_to_drag: 0.998044306495845,
+    aero_power_W: 0.8083008095326736, input_power_W: 0.8159065255358944, alpha_midstroke_deg: 0.9995625687484326,
+    flip_phase_deg: 0.9968469129692207, max_floquet_modulus: 0.8351877176551625, periodicity_residual: 0.012525388327768505,
+    energy_balance_error: 0.006160754838081761}
   sensitivity_method: standardized regression coefficients (linear least squares on the solved samples)
   starts: {predicted: 1741, warm: 259}
   table: tolerance_case_a.samples.parquet

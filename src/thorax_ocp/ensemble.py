@@ -31,6 +31,7 @@ from .model import PARAM_LAYOUT
 from .orbit import Orbit, OrbitResult
 from .problem import ProblemSpec
 from .sampling import Plan
+from .startup import reached_orbit
 from .sweep import SweepSolver
 
 STATUSES = ("ok", "solver_failed", "exception", "worker_lost", "timeout")
@@ -125,6 +126,7 @@ class Sample:
     start: str
     wall_s: float
     floquet_from: str = ""          # event_mesh (collocation) | cvodes
+    attracting: bool | None = None  # whether start-up from rest ends on its orbit (None: not marched)
 
 
 class Rows:
@@ -143,12 +145,12 @@ class Rows:
         """The table row of a sample."""
         ok = sample.status == "ok"
         row = {"sample_id": i, **values, "success": ok, "status": sample.status, "message": sample.message,
-               "stable": sample.stable}
+               "stable": sample.stable, "attracting": sample.attracting}
         for name in self.metric_names:
             row[name] = float(sample.metrics.get(name, math.nan)) if ok else math.nan
         met = []
         for name in self.requirements:
-            flag = ok and (bool(sample.stable) if name == "stable" else
+            flag = ok and (bool(sample.stable) and sample.attracting is not False if name == "stable" else
                            meets(name, getattr(self.spec.study.requirements, name),
                                  sample.metrics.get(self.requirement_metric(name), math.nan)))
             row[f"meets_{name}"] = flag
@@ -249,8 +251,14 @@ class SampleSolver:
             if result.success:
                 self._solved.append((i, self._scaled(p), result.orbit))
             source = "event_mesh" if result.solver.get("multipliers") == "event mesh" else "cvodes"
+            attracting = None
+            if result.success and self.base.study.startup:
+                reached, march, _ = reached_orbit(self.solver, p, result)
+                if reached.orbit is not result.orbit:          # start-up ends on another orbit
+                    start, source = "start-up", "cvodes"
+                result, attracting = reached, bool(march.attracting)
             return Sample("ok" if result.success else "solver_failed", result.message, orbit_metrics(result),
-                          result.stable, warm_from, start, time.perf_counter() - t0, source)
+                          result.stable, warm_from, start, time.perf_counter() - t0, source, attracting)
         if self.kind == "sweep":
             return self._sweep(p, t0)
         return self._codesign(p, t0)

@@ -34,7 +34,8 @@ QUANTILES = {"p05": 5, "p50": 50, "p95": 95}
 def schema(layout: Rows) -> pa.Schema:
     """The table's explicit schema (a column of NaN or nulls keeps its type), in the rows' order."""
     fields = [("sample_id", pa.int64())] + [(n, pa.float64()) for n in layout.inputs]
-    fields += [("success", pa.bool_()), ("status", pa.string()), ("message", pa.string()), ("stable", pa.bool_())]
+    fields += [("success", pa.bool_()), ("status", pa.string()), ("message", pa.string()), ("stable", pa.bool_()),
+               ("attracting", pa.bool_())]
     fields += [(m, pa.float64()) for m in layout.metric_names]
     fields += [(f"meets_{r}", pa.bool_()) for r in layout.requirements] + [("meets_requirements", pa.bool_())]
     fields += [("worker", pa.string()), ("attempts", pa.int32()), ("warm_from", pa.int64()), ("start", pa.string()),

@@ -183,12 +183,13 @@ _RESULT_INTRO = {
                 "`<name>.samples.parquet` (or `.csv`), one row a sample, in sample order: `sample_id`; the "
                 "inputs (each sampled key path, each group's factor `group:<name>` and the paths it scales); "
                 "`success`; `status` (ok, solver_failed, exception, worker_lost, timeout); `message`; "
-                "`stable`; the base study's metrics (NaN where it failed; an orbit's in result-file units, "
+                "`stable`; `attracting` (an orbit base with `startup`: whether start-up from rest ends on "
+                "its orbit, the one reported; null otherwise); the base study's metrics (NaN where it failed; an orbit's in result-file units, "
                 "a sweep's `peak_*`, `jumps`, `first_jump_sweeping_up`, "
                 "`first_jump_sweeping_down`, `hysteresis_width` (swept parameter units), a co-design's `cost`, `design.<variable>`, `point<k>.<metric>`); "
                 "`meets_<requirement>` and `meets_requirements`; `worker`; `attempts` (runs of its task, "
                 "retries after a worker died included); `warm_from` (the sample whose orbit started it, "
-                "null for none); `start` (predicted, warm, cold, sweep, codesign); `floquet_from` (event_mesh: "
+                "null for none); `start` (predicted, warm, cold, start-up, sweep, codesign); `floquet_from` (event_mesh: "
                 "the collocation monodromy of its event mesh, cvodes: the variational equations) and `wall_s`.",
     "fitted": "`<name>.fitted.yaml`, written by a fit study: a problem file (study kind `orbit`).",
     "spec": "`<name>.spec.yaml`, written by a codesign study: a problem file (study kind `orbit`) plus "

@@ -407,8 +407,17 @@ class TolerancesSpec(_Spec):
         return self
 
 
+class EnsembleOrbitBase(OrbitStudy):
+    """An ensemble's orbit base: each sample's orbit, marched from rest only where asked."""
+
+    startup: bool = Field(False, strict=True, description=(
+        "march every sample from rest (the mechanism's start-up) and take the orbit it reaches; the "
+        "table's `attracting` says whether start-up ends there (false: the orbit solved, `attracting` "
+        "null; marching costs about as much again as the solve)"))
+
+
 CodesignStudy.model_rebuild()
-_BASE_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy}
+_BASE_KINDS = {"orbit": EnsembleOrbitBase, "sweep": SweepStudy, "codesign": CodesignStudy}
 BaseStudy = Annotated[Union[tuple(Annotated[cls, Tag(kind)] for kind, cls in _BASE_KINDS.items())],
                       Discriminator(lambda v: v.get("kind", "orbit") if isinstance(v, dict) else getattr(v, "kind", None))]
 _ADDRESS = re.compile(r"(tcp|tls|inproc|ws|wss|ucx)://\S+")
