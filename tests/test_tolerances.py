@@ -102,7 +102,7 @@ def test_an_active_requirement_reports_the_margin_it_needs_and_the_robust_optimu
     needed = check["needed_margin"]
     assert 0 < needed["1%"] < needed["2%"] < needed["5%"]
     # the robust optimum: first the limit tightened by the margin 2 % bands need, then backed off further
-    # until the confirmed band is about 2 % (the stroke curves in K_f1: the linear margin is too small)
+    # until the confirmed band is about 2 % (the linear margin is too small here)
     robust = outcome.document["codesign"]["robust"]
     first, *more = robust["passes"]
     assert first["back_off"]["max_stroke_amplitude_deg"] == pytest.approx(needed["2%"])
