@@ -2,8 +2,8 @@
 K_f2 tuned for L/D with a lift requirement 0.1 gf below the optimum's, the air density scattered by
 2 %. An independent ensemble (another seed) drawn uniformly within the reported bands meets the
 yield within its interval; bands widened by 50 % miss it; the sensitivities agree with cold solves
-of the tuned spec; an active requirement (the lift maximized
-under a 90 deg stroke limit) reports the margin it needs instead of a band."""
+of the tuned spec. An active requirement (the lift maximized under a 90 deg stroke limit) reports the
+margin it needs instead of a band, and its robust optimum backs the limit off until a 2 % band holds."""
 import copy
 
 import pytest
