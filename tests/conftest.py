@@ -41,6 +41,23 @@ def case_a_params():
     return params()
 
 
+#: two stable period-1 orbits of case A's mechanism with the paper's lock, about 4 deg of stroke apart;
+#: the problem's own solve finds the one start-up from rest does not reach
+COEXISTING = {"wing": {"span": 0.1374, "chord": 0.01584, "elements": 9},
+              "flap_spring": {"K1": 0.01083, "K2": 0.002361},
+              "rotation_spring": {"K1": 9.463e-5, "K2": 8.765e-5, "K3": 0.1176, "lock_form": "paper",
+                                  "damping": 2.008e-7},
+              "alpha_star_deg": 18.01, "excitation": {"amplitude_deg": 26.76, "frequency_hz": 14.52}}
+
+
+def case_a_data(model: dict) -> dict:
+    """problems/delaware_case_a.yaml as a mapping, its model sections updated by `model`."""
+    data = yaml.safe_load((ROOT / "problems" / "delaware_case_a.yaml").read_text())
+    for key, value in model.items():
+        data["model"][key] = {**data["model"][key], **value} if isinstance(value, dict) else value
+    return data
+
+
 def flap_problem(tmp_path, study: dict, **model) -> Problem:
     """The decoupled flap problem with a linear spring as a codesign study (60 intervals)."""
     data = yaml.safe_load(FLAP.read_text())

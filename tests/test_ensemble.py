@@ -21,7 +21,7 @@ from thorax_ocp.io import load_problem_file
 from thorax_ocp.problem import ProblemError, parse_problem
 from thorax_ocp.studies import build_solver, run_problem
 
-from conftest import ROOT
+from conftest import COEXISTING, ROOT, case_a_data
 
 TOLERANCE = ROOT / "problems" / "tolerance_case_a.yaml"
 DESIGN_MAP = ROOT / "problems" / "design_map_case_a.yaml"
@@ -376,23 +376,12 @@ def test_codesign_samples_equal_their_codesigns_solved_alone(tmp_path):
         assert row["point0.mean_lift_gf"] == pytest.approx(point["mean_lift_gf"], rel=1e-6)
 
 
-#: two stable period-1 orbits about 4 deg of stroke apart (tests/test_startup.py): the problem's own
-#: solve finds the one start-up from rest does not reach
-COEXISTING = {"wing": {"span": 0.1374, "chord": 0.01584, "elements": 9},
-              "flap_spring": {"K1": 0.01083, "K2": 0.002361},
-              "rotation_spring": {"K1": 9.463e-5, "K2": 8.765e-5, "K3": 0.1176, "lock_form": "paper",
-                                  "damping": 2.008e-7},
-              "alpha_star_deg": 18.01, "excitation": {"amplitude_deg": 26.76, "frequency_hz": 14.52}}
-
-
 @pytest.mark.parametrize("startup", [True, False])
 def test_an_orbit_base_with_startup_takes_the_orbit_start_up_reaches(startup):
     """With base.startup, each sample is the orbit start-up from rest reaches (`attracting` true), as an
     orbit study of the variant reports it; without, the orbit solved from the problem (`attracting`
     null), as the variant's study without start-up reports it."""
-    data = yaml.safe_load((ROOT / "problems" / "delaware_case_a.yaml").read_text())
-    for key, value in COEXISTING.items():
-        data["model"][key] = {**data["model"][key], **value} if isinstance(value, dict) else value
+    data = case_a_data(COEXISTING)
     data["name"] = "coexisting_ensemble"
     data["study"] = {"kind": "ensemble", "base": {"kind": "orbit", "startup": startup}, "samples": 2, "seed": 1,
                      "parameters": {"model.air_density": {"distribution": "uniform", "relative_half_width": 0.002}},

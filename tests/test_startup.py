@@ -20,7 +20,7 @@ from thorax_ocp.seeds import adapted_widths
 from thorax_ocp.shooting import SHOOT_TOLERANCE
 from thorax_ocp.studies import build_solver
 
-from conftest import ROOT
+from conftest import COEXISTING, ROOT, case_a_data
 
 GRAM = 9.80665e-3
 CASE_A = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
@@ -30,20 +30,11 @@ PAPER_LOCK = {"wing": {"span": 0.1369, "chord": 0.01884, "elements": 13},
               "rotation_spring": {"K1": 2.151e-4, "K2": 6.505e-5, "K3": 0.3065, "lock_form": "paper",
                                   "damping": 2.167e-7},
               "alpha_star_deg": 17.70, "excitation": {"amplitude_deg": 30.82, "frequency_hz": 13.93}}
-#: two stable period-1 orbits, about 4 deg of stroke apart; the problem's own solve finds the one
-#: start-up from rest does not reach
-COEXISTING = {"wing": {"span": 0.1374, "chord": 0.01584, "elements": 9},
-              "flap_spring": {"K1": 0.01083, "K2": 0.002361},
-              "rotation_spring": {"K1": 9.463e-5, "K2": 8.765e-5, "K3": 0.1176, "lock_form": "paper",
-                                  "damping": 2.008e-7},
-              "alpha_star_deg": 18.01, "excitation": {"amplitude_deg": 26.76, "frequency_hz": 14.52}}
 
 
 def problem(tmp_path, name: str, model: dict, **sections) -> Problem:
-    data = yaml.safe_load((ROOT / "problems" / "delaware_case_a.yaml").read_text())
+    data = case_a_data(model)
     data["name"] = name
-    for key, value in model.items():
-        data["model"][key] = {**data["model"][key], **value} if isinstance(value, dict) else value
     data.update(sections)
     path = tmp_path / f"{name}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))

@@ -398,21 +398,20 @@ class OrbitSolver:
             self._newton = PeriodicNewton(self.model, self.mesh, "omega_e")
         return self._newton
 
-    def correct_at(self, Z0: np.ndarray, p: np.ndarray, h):
+    def correct_at(self, Z0: np.ndarray, p: np.ndarray, h, contacts: bool = True):
         """Newton on the collocation equations at fixed p from Z0 on the mesh h (widths, or an `Alignment`):
-        its `NewtonResult`, and whether it converged with the contacts pinned (`events.consistent`)."""
+        its `NewtonResult`, and whether it converged (with `contacts`: its contacts still pinned, `consistent`)."""
         lam = self.newton.value(p)          # held: the row (0, 1) fixes d lambda = 0
         result = self.newton.correct(np.asarray(Z0, dtype=float), lam, p, h, (np.zeros(np.shape(Z0)), 1.0), lam,
                                      NEWTON_MAX_ITER, NEWTON_TOLERANCE, NEWTON_MAX_STEP)
-        return result, result.status == "converged" and (not isinstance(result.h, Alignment)
-                                                         or consistent(result.h, self.mesh, result.Z, p))
+        return result, result.status == "converged" and not (contacts and isinstance(result.h, Alignment)
+                                                             and not consistent(result.h, self.mesh, result.Z, p))
 
     def _newton_solve(self, p, h, Z0) -> tuple[SolveStats, np.ndarray]:
         """Newton's method on the collocation equations at fixed parameters, from Z0, on the mesh h
         (widths, or an event mesh whose events move); returns its statistics and the final widths."""
         start = time.perf_counter()
-        result, _ = self.correct_at(Z0, p, h)
-        ok = result.status == "converged"
+        result, ok = self.correct_at(Z0, p, h, contacts=False)      # the solve's checks judge the contacts
         x = self.transcription.layout.pack({"Z": result.Z if ok else Z0})
         status = "Newton_" + result.status.capitalize()
         widths = (result.h if ok else h).widths if isinstance(h, Alignment) else h

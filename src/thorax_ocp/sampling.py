@@ -23,6 +23,8 @@ from statistics import NormalDist
 
 import numpy as np
 
+from .fit_statistics import NORMAL_975
+
 _NORMAL = NormalDist()
 METHODS = ("monte_carlo", "latin_hypercube", "grid")
 
@@ -163,7 +165,7 @@ class Plan:
         return names, np.array([[row[n] for n in names] for row in rows])
 
 
-def wilson_interval(successes: int, trials: int, z: float = 1.959963984540054) -> tuple[float, float]:
+def wilson_interval(successes: int, trials: int, z: float = NORMAL_975) -> tuple[float, float]:
     """The Wilson score interval of a binomial proportion (95 % by default)."""
     if trials == 0:
         return 0.0, 1.0

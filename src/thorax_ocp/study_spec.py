@@ -11,6 +11,7 @@ from pydantic import Discriminator, Field, Tag, field_validator, model_validator
 
 from . import catalog
 from .catalog import DESIGN, DESIGN_NAMES, FREQUENCY_KEY, KEY_PATHS
+from .fit_statistics import NORMAL_975
 from .measurements import COLUMNS
 from .metrics import REQUIREMENTS
 from .spec_base import MISSING, DesignName, Int, NonNegNum, Num, PosNum, _problem, _Spec
@@ -400,7 +401,7 @@ class TolerancesSpec(_Spec):
     def _enough_samples(self) -> "TolerancesSpec":
         # a confirming ensemble whose samples all meet the requirements has a Wilson lower bound of
         # n / (n + z^2) (95 %): below the yield, no band could ever be confirmed
-        needed = int(np.ceil(self.target_yield * 1.959963984540054 ** 2 / (1 - self.target_yield)))
+        needed = int(np.ceil(self.target_yield * NORMAL_975 ** 2 / (1 - self.target_yield)))
         if self.samples < needed:
             raise _problem(("samples",), self.samples, f"at least {needed} samples to confirm a yield of "
                            f"{self.target_yield:g} (the 95 % Wilson lower bound of n of n samples is n / (n + 3.84))")

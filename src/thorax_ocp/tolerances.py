@@ -67,13 +67,6 @@ def requirements_of(spec: ProblemSpec) -> dict:
     return {**out, **({"stable": True} if r.stable else {})}
 
 
-def _value(tuned: dict, path: str) -> float:
-    node = tuned
-    for key in path.split("."):
-        node = node[key]
-    return float(node)
-
-
 def model_path(part: str) -> str:
     """The key path of a part in the tuned problem."""
     section, key = part.split(".")
@@ -83,8 +76,9 @@ def model_path(part: str) -> str:
 def tuned_parts(spec: ProblemSpec, tuned: dict) -> dict[str, str]:
     """Part -> key path of the co-design's tuned parts that are built (non-zero)."""
     parts = {PARTS[name]: model_path(PARTS[name]) for name in spec.study.variables if name in PARTS}
+    problem = parse_problem({k: v for k, v in tuned.items() if k != "mechanism"})
     return {part: path for part, path in parts.items()
-            if abs(_value(tuned, path)) > ZERO_PART * catalog.key_path(path).scale}
+            if abs(configure.resolve(problem, path)) > ZERO_PART * catalog.key_path(path).scale}
 
 
 def points_of(spec: ProblemSpec) -> list[tuple[str, dict]]:
@@ -119,8 +113,9 @@ def sensitivities(spec: ProblemSpec, tuned: dict, parts: dict[str, str]) -> list
     for label, point in points_of(spec):
         solver = SampleSolver(ensemble_problem(spec, tuned, point, {n: STEP for n in parts}, 1, 0))
         nominal = _metrics(solver, solver.p0)
-        per_percent = {name: {m: v / (2 * 100 * STEP) for m, v in _difference(solver, path, STEP * _value(
-            tuned, path), metrics).items()} for name, path in parts.items()}
+        per_percent = {name: {m: v / (2 * 100 * STEP) for m, v in _difference(
+            solver, path, STEP * configure.resolve(solver.base, path), metrics).items()}
+            for name, path in parts.items()}
         variance = {m: 0.0 for m in metrics}
         for path, d in solver.plan.dimensions:
             if path in parts.values():
@@ -325,6 +320,11 @@ def robust_problem(spec: ProblemSpec, design: dict[str, float], back_off: dict[s
     return parse_problem(data)
 
 
+def _design(codesign: dict) -> dict[str, float]:
+    """The design variables' values of a result's `codesign` block."""
+    return {n: v["value"] for n, v in codesign["variables"].items()}
+
+
 def with_robust(spec: ProblemSpec, outcome: StudyOutcome, out_dir=None, workers: int | None = None,
                 custom=()) -> StudyOutcome:
     """Where a requirement cannot hold at the yield, the outcome with a robust optimum under
@@ -351,7 +351,7 @@ def with_robust(spec: ProblemSpec, outcome: StudyOutcome, out_dir=None, workers:
     for c in sorted(failing, key=lambda c: needed(c, target)):
         tightest[c["requirement"]] = c      # each requirement at its point that needs the most
     back_off = {n: needed(c, target) for n, c in tightest.items()}
-    design = {n: v["value"] for n, v in block["variables"].items()}
+    design = _design(block)
     passes, chosen = [], None
     for _ in range(ROBUST_PASSES):
         problem = robust_problem(spec, design, back_off)
@@ -364,20 +364,21 @@ def with_robust(spec: ProblemSpec, outcome: StudyOutcome, out_dir=None, workers:
         passes.append({"back_off": dict(back_off), "success": robust.success, "cost": r["objective"]["value"],
                        "smallest_band_pct": 100 * band})
         reaches = robust.success and band >= (1 - RESOLUTION) * target
-        if chosen is None or (reaches, -r["objective"]["value"] if reaches else band) > chosen[0]:
-            chosen = ((reaches, -r["objective"]["value"] if reaches else band), problem, robust)
+        score = (reaches, -r["objective"]["value"] if reaches else band)     # best cost, else widest band
+        if chosen is None or score > chosen[0]:
+            chosen = (score, problem, robust)
         if not robust.success or (reaches and band <= (1 + ROBUST_SLACK) * target):
             break
         back_off = {n: m * needed(tightest[n], target) / max(needed(tightest[n], band), 1e-12)
                     for n, m in back_off.items()}
-        design = {n: v["value"] for n, v in r["variables"].items()}
+        design = _design(r)
     _, problem, robust = chosen
     r = robust.document["codesign"]
     written = robust.spec_document is not None
     summary = {"band_pct": st.robust_band_pct,
                "constraints": {n: v for n, v in problem.to_dict()["study"]["constraints"].items() if v is not None},
                "success": robust.success, "status": robust.document["status"], "cost": r["objective"]["value"],
-               "design": {n: v["value"] for n, v in r["variables"].items()},
+               "design": _design(r),
                "operating_points": [{"label": pt["label"], "metrics": pt["metrics"]} for pt in r["operating_points"]],
                "tolerances": r.get("tolerances"), "passes": passes,
                "spec": f"{spec.name}.robust.spec.yaml" if written else None}
