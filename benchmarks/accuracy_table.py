@@ -13,11 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from thorax_ocp import configure
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.metrics import shape_metrics
-from thorax_ocp.simulate import reference_steady_state
-from thorax_ocp.studies import build_solver
+from thorax_ocp.model.metrics import shape_metrics
+from thorax_ocp.orbit.cvodes import reference_steady_state
+from thorax_ocp.orbit.inputs import build_solver
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -28,7 +28,7 @@ def main() -> None:
     for path in sorted((ROOT / "problems").glob("*.yaml")):
         spec = load_problem_file(path)
         solver = build_solver(spec)
-        p = configure.parameter_vector(spec)
+        p = model_values.parameter_vector(spec)
         result = solver.solve(p)
         ref = reference_steady_state(solver, p, tol=1e-8, max_cycles=2000)
         phases, zs, ys = solver.integrator.dense(ref.initial_state, p, 8000)

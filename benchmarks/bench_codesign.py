@@ -41,14 +41,14 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import minimize
 
-from thorax_ocp import configure
-from thorax_ocp.codesign import CodesignSolver
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.metrics import GRAM_FORCE
-from thorax_ocp.build import CACHE
-from thorax_ocp.simulate import reference_steady_state
-from thorax_ocp.problem import parse_problem
-from thorax_ocp.studies import codesign_solver
+from thorax_ocp.design.inputs import codesign_solver
+from thorax_ocp.design.solver import CodesignSolver
+from thorax_ocp.kernels.build_cache import CACHE
+from thorax_ocp.model.metrics import GRAM_FORCE
+from thorax_ocp.orbit.cvodes import reference_steady_state
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.problem.schema import parse_problem
 
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "delaware_case_a.yaml"
 VARIABLES = ("K_r1", "K_r2", "delta_Jy", "delta_Jyz", "mu_r", "K_f1", "K_f2")
@@ -120,7 +120,7 @@ class MarchObjective:
 
 
 def run_ocp(spec, max_passes: int):
-    p = configure.parameter_vector(spec)
+    p = model_values.parameter_vector(spec)
     cached = len(list(CACHE.glob("*.so"))) if CACHE.is_dir() else 0
     print(f"ocp: {cached} compiled binaries in {CACHE} before the build (an empty cache adds about a "
           "minute of compilation, mostly the SIMD loops)")

@@ -8,7 +8,7 @@
   included.
 * serial (cold): each variant as its own orbit problem, one after another in this process on one
   core (THORAX_OCP_THREADS=1): its solver built, its orbit solved from the problem alone and verified
-  (`studies.build_solver`, `OrbitSolver.solve`). The kernel cache is warm for both.
+  (`orbit_inputs.build_solver`, `OrbitSolver.solve`). The kernel cache is warm for both.
 * serial warm: one `ensemble.SampleSolver` in this process on one core, over the same chunks in the
   same order, warm-starting as the workers do.
 * The samples' cycle metrics (COMPARED) against the cold loop's, relative; the Floquet modulus and
@@ -37,9 +37,11 @@ os.environ.setdefault("THORAX_OCP_BUILD", "wait")
 import pyarrow.parquet as pq  # noqa: E402
 import yaml  # noqa: E402
 
-from thorax_ocp import configure, studies  # noqa: E402
-from thorax_ocp.ensemble import SampleSolver, chunks, orbit_metrics  # noqa: E402
-from thorax_ocp.problem import parse_problem  # noqa: E402
+from thorax_ocp.ensembles import inputs as ensemble_inputs
+from thorax_ocp.ensembles.samples import SampleSolver, chunks, orbit_metrics  # noqa: E402
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.schema import parse_problem  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEM = ROOT / "problems" / "tolerance_case_a.yaml"
@@ -57,7 +59,8 @@ def noop(i):
 def scheduler_overhead() -> float:
     """Seconds per task of TINY_TASKS tasks that do nothing, on a 2-worker local cluster."""
     from distributed import wait
-    from thorax_ocp.cluster import connect
+
+    from thorax_ocp.ensembles.cluster import connect
     with connect(None, 2) as client:
         client.gather(client.map(noop, range(100)))          # warm
         t0 = time.perf_counter()
@@ -102,7 +105,7 @@ def main() -> None:
     print(f"serial warm: {serial_warm_s:.1f} s")
 
     # serial cold: each variant built, solved and verified on its own
-    base = configure.base_problem(spec)
+    base = ensemble_inputs.base_problem(spec)
     t0 = time.perf_counter()
     cold = []
     for i in range(opts.samples):
@@ -110,7 +113,7 @@ def main() -> None:
         for key, value in warm_solver.plan.values(i).items():
             if not key.startswith("group:"):
                 variant = variant.with_updates(key, value)
-        result = studies.build_solver(variant).solve(configure.parameter_vector(variant))
+        result = orbit_inputs.build_solver(variant).solve(model_values.parameter_vector(variant))
         cold.append((result.success, orbit_metrics(result)))
     serial_s = time.perf_counter() - t0
     print(f"serial cold: {serial_s:.1f} s, {sum(ok for ok, _ in cold)} solved")
@@ -129,7 +132,7 @@ def main() -> None:
     print(f"scheduler overhead: {overhead * 1e3:.2f} ms a task ({TINY_TASKS} tasks that do nothing); "
           f"a chunk of {spec.study.chunk_size} samples costs about {1e3 * ensemble_s / opts.samples * spec.study.chunk_size:.0f} ms")
     if opts.scaling:
-        from thorax_ocp.ensemble_study import run_ensemble
+        from thorax_ocp.studies.ensemble_study import run_ensemble
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
             run_ensemble(spec, out_dir=tmp, workers=1)

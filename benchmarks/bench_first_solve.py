@@ -26,7 +26,7 @@ from pathlib import Path
 
 import yaml
 
-from thorax_ocp import build
+from thorax_ocp.kernels import build_cache
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = ROOT / "problems" / "delaware_case_a.yaml"
@@ -75,7 +75,7 @@ def main() -> None:
         first, cached = {}, {}
         for name, path in problems.items():
             first[name] = solve(path, scratch / "first", env)
-            left = build.processes(cache)
+            left = build_cache.processes(cache)
             if left:
                 raise SystemExit(f"{name}: processes {left} still running after the command exited")
         for name, path in problems.items():

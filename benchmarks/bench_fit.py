@@ -4,7 +4,7 @@ The problem: problems/fit_synthetic_b.yaml (case B, full model, 600x3): K_f1, ka
 to 36 values (stroke amplitude, mean lift, aero power) at 12 frequencies, 7-12.5 Hz, from the
 reference values.
 
-* fit: the study's solver built (`studies.fit_solver`) and solved (`FitSolver.solve`: the start-up
+* fit: the study's solver built (`calibration_inputs.fit_solver`) and solved (`FitSolver.solve`: the start-up
   orbits, Levenberg-Marquardt on the exact orbit sensitivities, the CVODES verification of every orbit
   at the estimate), without the profiles and the figure. `fit_s` is its wall time.
 * nested: scipy's `least_squares` with its default tolerances (method trf), `'2-point'` differences,
@@ -29,13 +29,14 @@ os.environ.setdefault("THORAX_OCP_BUILD", "wait")
 import numpy as np  # noqa: E402
 from scipy.optimize import least_squares  # noqa: E402
 
-from thorax_ocp import configure, studies  # noqa: E402
 from thorax_ocp.api import load_data  # noqa: E402
-from thorax_ocp.io import load_problem_file  # noqa: E402
-from thorax_ocp.measurements import COLUMNS  # noqa: E402
-from thorax_ocp.metrics import orbit_metrics  # noqa: E402
-from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel  # noqa: E402
-from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state  # noqa: E402
+from thorax_ocp.calibration import inputs as calibration_inputs
+from thorax_ocp.model.metrics import orbit_metrics  # noqa: E402
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel  # noqa: E402
+from thorax_ocp.orbit.cvodes import CycleIntegrator, march_to_steady_state  # noqa: E402
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file  # noqa: E402
+from thorax_ocp.problem.measurements import COLUMNS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEM = ROOT / "problems" / "fit_synthetic_b.yaml"
@@ -46,10 +47,10 @@ class Marches:
     """Weighted residuals of the data by CVODES marches (the nested fit's inner loop)."""
 
     def __init__(self, spec, data, sd: np.ndarray):
-        self.model = ThoraxModel(configure.model_structure(spec))
+        self.model = ThoraxModel(model_values.model_structure(spec))
         self.integrator = CycleIntegrator(self.model, tol=1e-10)
-        self.base = PARAM_LAYOUT.unpack(configure.fit_start(spec))
-        self.parameters = configure.fit_parameters(spec)
+        self.base = PARAM_LAYOUT.unpack(calibration_inputs.fit_start(spec))
+        self.parameters = calibration_inputs.fit_parameters(spec)
         self.frequencies = data.frequency_hz
         self.measured = np.column_stack([data.values.get(c, np.full(self.frequencies.size, np.nan)) for c in COLUMNS])
         self.sd = sd
@@ -95,16 +96,16 @@ def main() -> None:
     k = len(spec.study.parameters)
 
     t0 = time.perf_counter()
-    solver = studies.fit_solver(spec, data)
-    result = solver.solve(configure.fit_start(spec), spec.study.max_iterations, spec.study.tolerance, 0)
+    solver = calibration_inputs.fit_solver(spec, data)
+    result = solver.solve(calibration_inputs.fit_start(spec), spec.study.max_iterations, spec.study.tolerance, 0)
     fit_s = time.perf_counter() - t0
     print(f"fit: {result.status} in {result.iterations} iterations, {fit_s:.2f} s ({solver.orbit_solves} orbit "
           f"solves, {solver.newton_iterations} Newton iterations); chi2 {result.chi2:.4f}")
     for par, value, se in zip(result.parameters, result.estimate, result.standard_error):
         print(f"fit: {par.key_path} = {value:.6g} +- {se:.3g}")
 
-    marches = Marches(spec, data, configure.fit_sd(spec, data))
-    parameters = configure.fit_parameters(spec)
+    marches = Marches(spec, data, calibration_inputs.fit_sd(spec, data))
+    parameters = calibration_inputs.fit_parameters(spec)
     x0 = np.array([par.initial for par in parameters])
     bounds = (np.array([par.lower for par in parameters]), np.array([par.upper for par in parameters]))
     t0 = time.perf_counter()

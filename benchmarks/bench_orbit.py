@@ -23,11 +23,11 @@ from pathlib import Path
 
 import numpy as np
 
-from thorax_ocp import configure
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.simulate import reference_steady_state
-from thorax_ocp.studies import build_solver
+from thorax_ocp.model.thorax import PARAM_LAYOUT
+from thorax_ocp.orbit.cvodes import reference_steady_state
+from thorax_ocp.orbit.inputs import build_solver
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
 
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "delaware_case_a.yaml"
 WARM_REPEATS = 20
@@ -35,7 +35,7 @@ WARM_REPEATS = 20
 
 def main() -> None:
     spec = load_problem_file(PROBLEM)
-    p = configure.parameter_vector(spec)
+    p = model_values.parameter_vector(spec)
 
     start = time.perf_counter()
     solver = build_solver(spec)

@@ -47,12 +47,14 @@ from pathlib import Path
 
 import numpy as np
 
-from thorax_ocp import configure
-from thorax_ocp.continuation import ContinuationSettings
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
-from thorax_ocp.studies import continuation_settings, verification_options
-from thorax_ocp.sweep import SweepSolver
+from thorax_ocp.continuation.branch import ContinuationSettings
+from thorax_ocp.continuation.inputs import continuation_settings
+from thorax_ocp.continuation.sweep import SweepSolver
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.orbit.cvodes import CycleIntegrator, march_to_steady_state
+from thorax_ocp.orbit.inputs import verification_options
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
 
 PROBLEMS = Path(__file__).resolve().parents[1] / "problems"
 FREQUENCY = "model.excitation.frequency_hz"
@@ -68,12 +70,12 @@ MAX_JUMPS_SHOWN = 4
 
 
 def continuation(name: str, spec, settings: ContinuationSettings) -> tuple[SweepSolver, object]:
-    parameter, factor = configure.key_path_parameter("frequency_hz")
+    parameter, factor = model_values.key_path_parameter("frequency_hz")
     start = time.perf_counter()
-    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), parameter, factor,
+    solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), parameter, factor,
                          verification_options(spec))
     built = time.perf_counter() - start
-    result = solver.solve(configure.parameter_vector(spec), settings, verify="none")
+    result = solver.solve(model_values.parameter_vector(spec), settings, verify="none")
     st = result.stats
     print(f"{name}: solver built in {built:.2f} s; {settings.start:g} -> {settings.stop:g} Hz on "
           f"{spec.discretization.intervals} intervals (max_step {settings.max_step:g}, "
@@ -113,7 +115,7 @@ def march(name: str, spec, solver: SweepSolver, start: float, stop: float) -> tu
     z = np.zeros(solver.orbit_solver.model.nx)
     reached, cycles, finals, elapsed = 0, 0, [], 0.0
     for f in frequencies:
-        p = configure.parameter_vector(spec.with_updates(FREQUENCY, float(f)))
+        p = model_values.parameter_vector(spec.with_updates(FREQUENCY, float(f)))
         t0 = time.perf_counter()
         m = march_to_steady_state(integ, p, z, tol=MARCH_TOL, max_cycles=MARCH_MAX_CYCLES)
         elapsed += time.perf_counter() - t0

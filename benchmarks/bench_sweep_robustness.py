@@ -64,8 +64,8 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_robustness import LOCK_FORMS, ROOT, _round, design, key_parameters, solve  # noqa: E402
 import independent_model  # noqa: E402  (tests/independent_model.py, on sys.path via bench_robustness)
+from bench_robustness import LOCK_FORMS, ROOT, _round, design, key_parameters, solve  # noqa: E402
 
 SETTINGS = ROOT / "problems" / "hysteresis_case_b.yaml"    # discretization, verification, study
 HARDENING_K2_OVER_K1 = (0.8, 1.6)    # rad^-2, K2 0.004-0.019 N m/rad^3 (bench_robustness's K2 <= 0.003)

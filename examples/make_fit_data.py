@@ -21,11 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
-from thorax_ocp import configure
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.metrics import GRAM_FORCE, orbit_metrics
-from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
-from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
+from thorax_ocp.model.metrics import GRAM_FORCE, orbit_metrics
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
+from thorax_ocp.orbit.cvodes import CycleIntegrator, march_to_steady_state
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEM = ROOT / "problems" / "fit_synthetic_b.yaml"
@@ -39,9 +39,9 @@ def bench_sweep(spec, truth: dict, frequencies, tol: float = 1e-7) -> list[dict]
     """The metrics (file units) of the steady states of a CVODES bench sweep up `frequencies`."""
     for path, value in truth.items():
         spec = spec.with_updates(path, value)
-    model = ThoraxModel(configure.model_structure(spec))
+    model = ThoraxModel(model_values.model_structure(spec))
     integrator = CycleIntegrator(model, tol=1e-10)
-    p0 = configure.parameter_vector(spec)
+    p0 = model_values.parameter_vector(spec)
     q = PARAM_LAYOUT.unpack(p0)
     z, out = np.zeros(model.nx), []
     for f in frequencies:

@@ -14,8 +14,8 @@ import pytest
 import yaml
 
 from thorax_ocp.api import Problem
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT
+from thorax_ocp.model.thorax import PARAM_LAYOUT
+from thorax_ocp.problem.files import load_problem_file
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))

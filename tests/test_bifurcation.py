@@ -5,8 +5,15 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from thorax_ocp.bifurcation import (LOCATE_TOLERANCE, SPECIAL_KINDS, indicators, locate, on_unit_circle,
-                                    sorted_multipliers, special_points)
+from thorax_ocp.continuation.special_points import (
+    LOCATE_TOLERANCE,
+    SPECIAL_KINDS,
+    indicators,
+    locate,
+    on_unit_circle,
+    sorted_multipliers,
+    special_points,
+)
 
 
 def point(s: float, t_lambda: float, multipliers) -> SimpleNamespace:

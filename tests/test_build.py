@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from thorax_ocp import build, native
+from thorax_ocp.kernels import build_cache, machine_code
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -23,17 +23,17 @@ def _function(name="kernel_test"):
 
 @pytest.fixture
 def cache(tmp_path, monkeypatch):
-    monkeypatch.setattr(build, "CACHE", tmp_path / "cache")
-    build._builder.cache_clear()
+    monkeypatch.setattr(build_cache, "CACHE", tmp_path / "cache")
+    build_cache._builder.cache_clear()
     yield tmp_path / "cache"
-    build._builder().stop()
-    build._builder.cache_clear()
+    build_cache._builder().stop()
+    build_cache._builder.cache_clear()
 
 
 def test_compiled_code_agrees_with_the_virtual_machine(cache):
     f = _function()
-    fast = native.compiled(f, True)
-    assert native.kernels()["kernel_test"] == "compiled"
+    fast = machine_code.compiled(f, True)
+    assert machine_code.kernels()["kernel_test"] == "compiled"
     points = np.random.default_rng(3).normal(size=(3, 200))
     np.testing.assert_allclose(np.asarray(fast(points)), np.asarray(f(points)), rtol=1e-14, atol=1e-14)
 
@@ -42,28 +42,28 @@ def test_kernel_needed_soon_is_compiled_under_the_background_policy(cache):
     """`compiled_soon` starts the compiler at once, also where the policy does not wait, and runs
     the tasks of `while_waiting` while it waits; with `never`, the virtual machine."""
     done = []
-    with build.building("background"):
-        pending = native.compiled_soon(_function("kernel_soon"), None)
-        build.while_waiting(lambda: done.append(True))
+    with build_cache.building("background"):
+        pending = machine_code.compiled_soon(_function("kernel_soon"), None)
+        build_cache.while_waiting(lambda: done.append(True))
         f = pending()
-    assert f.is_a("External") and native.kernels()["kernel_soon"] == "compiled" and done == [True]
-    with build.building("never"):
-        pending = native.compiled_soon(_function("kernel_soon_never"), None)
+    assert f.is_a("External") and machine_code.kernels()["kernel_soon"] == "compiled" and done == [True]
+    with build_cache.building("never"):
+        pending = machine_code.compiled_soon(_function("kernel_soon_never"), None)
     assert not pending().is_a("External")
     assert not list(cache.glob("kernel_soon_never_*.so"))
 
 
 def test_background_policy_runs_on_the_virtual_machine_and_builds_meanwhile(cache):
     f = _function("kernel_background")
-    with build.building("background"):
-        first = native.compiled(f, None)
-        assert not first.is_a("External") and native.kernels()["kernel_background"] == "virtual machine"
+    with build_cache.building("background"):
+        first = machine_code.compiled(f, None)
+        assert not first.is_a("External") and machine_code.kernels()["kernel_background"] == "virtual machine"
         deadline = time.monotonic() + 60
         while not list(cache.glob("kernel_background_*.so")) and time.monotonic() < deadline:
             time.sleep(0.1)
         assert len(list(cache.glob("kernel_background_*.so"))) == 1
-        second = native.compiled(f, None)
-    assert native.kernels()["kernel_background"] == "compiled"
+        second = machine_code.compiled(f, None)
+    assert machine_code.kernels()["kernel_background"] == "compiled"
     points = np.random.default_rng(4).normal(size=(3, 50))
     np.testing.assert_allclose(np.asarray(second(points)), np.asarray(first(points)), rtol=1e-14, atol=1e-14)
 
@@ -75,43 +75,43 @@ def test_builder_is_stopped_with_its_partial_files(cache):
     y = big
     for _ in range(60):
         y = ca.sin(y) * ca.cos(y[::-1]) + y
-    with build.building("background"):
-        native.compiled(ca.Function("kernel_slow", [big], [y]), None)
+    with build_cache.building("background"):
+        machine_code.compiled(ca.Function("kernel_slow", [big], [y]), None)
     time.sleep(1.0)
-    build._builder().stop()
-    assert build.processes(cache) == []
+    build_cache._builder().stop()
+    assert build_cache.processes(cache) == []
     assert not list(cache.glob("build-*")) and not list(cache.glob("kernel_slow_*.so"))
 
 
 def test_builder_ends_with_a_process_that_is_killed(tmp_path):
     """A process killed outright (no exit handlers) takes its builder and compiler with it."""
     cache = tmp_path / "cache"
-    script = ("import os, signal, time, casadi as ca; from thorax_ocp import build, native\n"
+    script = ("import os, signal, time, casadi as ca; from thorax_ocp.kernels import build_cache, machine_code\n"
               "x = ca.SX.sym('x', 40); y = x\n"
               "for _ in range(60): y = ca.sin(y) * ca.cos(y[::-1]) + y\n"
-              "with build.building('background'): native.compiled(ca.Function('kernel_orphan', [x], [y]), None)\n"
+              "with build_cache.building('background'): machine_code.compiled(ca.Function('kernel_orphan', [x], [y]), None)\n"
               "time.sleep(1.0); os.kill(os.getpid(), signal.SIGKILL)\n")
     run = subprocess.run([sys.executable, "-c", script], env={**os.environ, "THORAX_OCP_CACHE": str(cache)})
     assert run.returncode == -9
     deadline = time.monotonic() + 10
-    while build.processes(cache) and time.monotonic() < deadline:
+    while build_cache.processes(cache) and time.monotonic() < deadline:
         time.sleep(0.1)
-    assert build.processes(cache) == []
+    assert build_cache.processes(cache) == []
     assert not list(cache.glob("build-*"))
 
 
 def test_never_policy_uses_no_compiler(cache):
     x = ca.SX.sym("x", 2)
-    with build.building("never"):
-        assert not native.compiled(_function("kernel_never"), None).is_a("External")
-        assert not native.Batched("batched_never", [x], [2 * x]).native
+    with build_cache.building("never"):
+        assert not machine_code.compiled(_function("kernel_never"), None).is_a("External")
+        assert not machine_code.Batched("batched_never", [x], [2 * x]).native
     assert not list(cache.glob("*.so"))
 
 
 def test_several_processes_build_the_same_kernel_at_once(cache):
     """Four processes compiling the same new kernel at the same moment: all load it, one binary."""
     script = ("import sys, casadi as ca; sys.path.insert(0, %r); from test_build import _function; "
-              "from thorax_ocp import native; f = native.compiled(_function('kernel_race'), True); "
+              "from thorax_ocp.kernels import machine_code; f = machine_code.compiled(_function('kernel_race'), True); "
               "print(float(f([1, 2, 3])[0]))" % str(Path(__file__).parent))
     env = {**os.environ, "THORAX_OCP_CACHE": str(cache), "THORAX_OCP_BUILD": "wait"}
     runs = [subprocess.Popen([sys.executable, "-c", script], env=env, stdout=subprocess.PIPE, text=True)
@@ -134,7 +134,7 @@ def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
     command = [str(Path(sys.executable).with_name("thorax-ocp")), "solve", str(problem), "--no-plot"]
     done = subprocess.run([*command, "--out", str(out)], env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    assert build.processes(cache) == []
+    assert build_cache.processes(cache) == []
     first = yaml.safe_load((out / "delaware_case_a.yaml").read_text())
     assert "virtual machine" in first["provenance"]["kernels"].values()
     assert first["status"]["code"] == "verified"

@@ -16,15 +16,15 @@ from typing import Union, get_args, get_origin
 
 import numpy as np
 import pytest
+from conftest import ROOT
 from pydantic import BaseModel
 
-from thorax_ocp import catalog, configure
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT, PARAMETER_NAMES
-from thorax_ocp.problem import ProblemError, ProblemSpec, parse_problem
-from thorax_ocp.spec_base import DesignName
-
-from conftest import ROOT
+from thorax_ocp.design import inputs as design_inputs
+from thorax_ocp.model.thorax import PARAM_LAYOUT, PARAMETER_NAMES
+from thorax_ocp.problem import catalog, model_values
+from thorax_ocp.problem.fields import DesignName, ProblemError
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.problem.schema import ProblemSpec, parse_problem
 
 CASE_B = ROOT / "problems" / "delaware_case_b.yaml"
 
@@ -114,8 +114,8 @@ def test_design_bounds_of_a_study_are_the_catalogs():
     data = load_problem_file(CASE_B).to_dict()
     data["study"] = {"kind": "codesign", "variables": {name: {} for name in catalog.DESIGN_NAMES}}
     spec = parse_problem(data)
-    p = configure.parameter_vector(spec)
-    variables = configure.design_variables(spec, p)
+    p = model_values.parameter_vector(spec)
+    variables = design_inputs.design_variables(spec, p)
     assert [v.name for v in variables] == list(catalog.DESIGN_NAMES)
     bounds = {v.name: (v.lower, v.upper) for v in variables}
     assert bounds["delta_Jy"] == bounds["delta_Jyz"] == (0.5, 2.0)
@@ -157,7 +157,7 @@ def test_force_scale_sweep_validates_and_resolves():
     data = load_problem_file(CASE_B).to_dict()
     spec = parse_problem({**data, "study": {"kind": "sweep", "parameter": "model.aero.force_scale",
                                             "start": 1.0, "stop": 0.6, "step": 0.02, "max_step": 0.1}})
-    assert configure.key_path_parameter(spec.study.parameter) == ("kappa", 1.0)
+    assert model_values.key_path_parameter(spec.study.parameter) == ("kappa", 1.0)
     assert spec.model.aero.force_scale == 1.0
     bad = {**data, "model": {**data["model"], "aero": {**data["model"]["aero"], "force_scale": 0.0}}}
     with pytest.raises(ProblemError) as err:
@@ -169,7 +169,7 @@ def test_parameter_vector_of_a_problem_file():
     """Case B (pterostigma, rotation spring) against its file's values converted here by hand."""
     spec = load_problem_file(CASE_B)
     m = spec.model
-    q = PARAM_LAYOUT.unpack(configure.parameter_vector(spec))
+    q = PARAM_LAYOUT.unpack(model_values.parameter_vector(spec))
     expected = {
         "rho": m.air_density, "span": m.wing.span, "chord": m.wing.chord,
         "Jx": m.wing.inertia.Jx, "Jy": m.wing.inertia.Jy, "Jz": m.wing.inertia.Jz, "Jyz": m.wing.inertia.Jyz,
@@ -189,9 +189,9 @@ def test_parameter_vector_of_a_problem_file():
     data = spec.to_dict()
     data["model"] = {**data["model"], "type": "decoupled", "rotation_spring": None}
     data["model"]["wing"] = {**data["model"]["wing"], "pterostigma": None}
-    q = PARAM_LAYOUT.unpack(configure.parameter_vector(parse_problem(data)))
+    q = PARAM_LAYOUT.unpack(model_values.parameter_vector(parse_problem(data)))
     assert all(q[n] == 0.0 for n in ("m_pt", "r_pt", "zeta_pt", "K_r1", "K_r2", "K_r3", "mu_r"))
-    assert configure.resolve(parse_problem(data), "model.wing.pterostigma.mass") is None
+    assert model_values.resolve(parse_problem(data), "model.wing.pterostigma.mass") is None
 
 
 def test_sensitivity_units():

@@ -16,9 +16,9 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from invalid_inputs import CORPUS
-from thorax_ocp.reference import RESULT_KEYS, documented_keys
+
+from thorax_ocp.output.result_keys import RESULT_KEYS, documented_keys
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))

@@ -13,17 +13,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
-
-from thorax_ocp import configure
-from thorax_ocp.api import Problem
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT
-from thorax_ocp.orbit import OrbitSolver, adapted_widths
-from thorax_ocp.simulate import reference_steady_state
-from thorax_ocp.problem import parse_problem
-from thorax_ocp.studies import codesign_solver
-
 from conftest import CODESIGN_PROBLEMS, ROOT, flap_problem
+
+from thorax_ocp.api import Problem
+from thorax_ocp.design.inputs import codesign_solver
+from thorax_ocp.model.thorax import PARAM_LAYOUT
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.orbit.cvodes import reference_steady_state
+from thorax_ocp.orbit.solver import OrbitSolver
+from thorax_ocp.orbit.starting_guesses import adapted_widths
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.problem.schema import parse_problem
 
 
 @pytest.fixture(scope="module")
@@ -40,8 +41,8 @@ def test_known_optimum_against_brute_force_scan(flap_optimum):
     K_opt = outcome.codesign.design["K_f1"]
     # brute force: verified orbits on a grid of K_f1, the lift maximum by a parabola through the best three
     spec = problem.spec
-    solver = OrbitSolver(configure.model_structure(spec), configure.mesh(spec))
-    p = configure.parameter_vector(spec)
+    solver = OrbitSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec))
+    p = model_values.parameter_vector(spec)
     grid = np.linspace(0.006, 0.016, 21)
     lifts, warm = [], None
     for K in grid:
@@ -192,7 +193,7 @@ def test_shipped_codesign_problem(path):
         return
     assert outcome.success, doc["status"]["message"]
     # every operating point against CVODES time-marching (independent of the collocation)
-    solver = OrbitSolver(configure.model_structure(problem.spec), configure.mesh(problem.spec))
+    solver = OrbitSolver(model_values.model_structure(problem.spec), orbit_inputs.mesh(problem.spec))
     for pt in outcome.codesign.points:
         march = reference_steady_state(solver, pt.orbit.orbit.p, tol=1e-8, max_cycles=400)
         assert march.success
@@ -235,7 +236,7 @@ def test_optimum_missing_the_tolerance_is_verified_on_a_finer_mesh():
     data["study"] = {"kind": "codesign", "variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}}
     spec = parse_problem(data)
     solver = codesign_solver(spec)
-    p = configure.parameter_vector(spec)
+    p = model_values.parameter_vector(spec)
     seed, _ = solver.orbit_solver._seed(p)
     adapted = adapted_widths(solver.orbit_solver.model, seed, p, 300)
     coarse = solver.orbit_solver.solve_on_mesh(p, widths=adapted)

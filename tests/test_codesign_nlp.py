@@ -5,26 +5,26 @@ from __future__ import annotations
 
 import casadi as ca
 import numpy as np
-
-from thorax_ocp import configure
-from thorax_ocp.catalog import design
-from thorax_ocp.codesign import CodesignSolver, CustomTerm, DesignVariable, Objective, OperatingPoint, Requirements
-from thorax_ocp.collocation import Mesh
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT
-
 from conftest import ROOT
+
+from thorax_ocp.design.solver import CodesignSolver
+from thorax_ocp.design.types import CustomTerm, DesignVariable, Objective, OperatingPoint, Requirements
+from thorax_ocp.model.thorax import PARAM_LAYOUT
+from thorax_ocp.orbit.collocation import Mesh
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.catalog import design
+from thorax_ocp.problem.files import load_problem_file
 
 
 def test_structured_derivatives_match_casadi_ad():
     spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
-    p0 = configure.parameter_vector(spec)
+    p0 = model_values.parameter_vector(spec)
     q0 = PARAM_LAYOUT.unpack(p0)
     variables = [DesignVariable(n, design(n).lower, design(n).upper, q0[design(n).parameter] / design(n).factor)
                  for n in ("K_r1", "delta_Jy", "K_f1")]
     custom = [CustomTerm(lambda o: o.outputs["flap_torque"] ** 2, upper=1e-3, name="torque"),
               CustomTerm(lambda o: o.states[1, :] ** 4, weight=0.1)]
-    solver = CodesignSolver(configure.model_structure(spec), Mesh(6, 2), variables,
+    solver = CodesignSolver(model_values.model_structure(spec), Mesh(6, 2), variables,
                             [OperatingPoint({}), OperatingPoint({"omega_e": 60.0})],
                             Objective("eq5", aggregate="worst"), Requirements(min_lift_N=0.01, max_stroke_amplitude=1.0),
                             custom, method="full")

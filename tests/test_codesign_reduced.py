@@ -5,14 +5,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from thorax_ocp import configure
-from thorax_ocp.catalog import design
-from thorax_ocp.codesign import CodesignSolver, DesignVariable, Objective, OperatingPoint, Requirements
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT
-
 from conftest import ROOT, flap_problem
+
+from thorax_ocp.design.solver import CodesignSolver
+from thorax_ocp.design.types import DesignVariable, Objective, OperatingPoint, Requirements
+from thorax_ocp.model.thorax import PARAM_LAYOUT
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.catalog import design
+from thorax_ocp.problem.files import load_problem_file
 
 
 def test_reduced_space_gradient_matches_finite_differences():
@@ -21,12 +22,12 @@ def test_reduced_space_gradient_matches_finite_differences():
     The step is small (1e-5 of the scaled design): at 1e-3 the differences still see the
     cost's ripples (README, smoothing continuation)."""
     spec = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
-    p0 = configure.parameter_vector(spec)
+    p0 = model_values.parameter_vector(spec)
     q0 = PARAM_LAYOUT.unpack(p0)
     names = ("K_r1", "delta_Jy", "mu_r", "K_f1")
     variables = [DesignVariable(n, design(n).lower, design(n).upper, q0[design(n).parameter] / design(n).factor)
                  for n in names]
-    solver = CodesignSolver(configure.model_structure(spec), configure.mesh(spec), variables, [OperatingPoint({})],
+    solver = CodesignSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), variables, [OperatingPoint({})],
                             Objective("eq5"), Requirements(min_lift_N=0.01))
     start = solver.orbit_solver.solve(p0)
     assert start.success

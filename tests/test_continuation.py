@@ -2,13 +2,13 @@
 against Newton's own solutions on the arclength hyperplanes."""
 import numpy as np
 import pytest
-
-from thorax_ocp import configure
-from thorax_ocp.continuation import BranchMetric, ContinuationSettings
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.sweep import SweepSolver
-
 from conftest import ROOT
+
+from thorax_ocp.continuation.branch import BranchMetric, ContinuationSettings
+from thorax_ocp.continuation.sweep import SweepSolver
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
 
 FOLD_PROBLEM = ROOT / "problems" / "hardening_fold.yaml"
 
@@ -18,10 +18,10 @@ def test_predictor_bent_through_the_previous_point_is_third_order():
     by the curvature through the point at -ds it misses by O(ds^3) (branch points from Newton to
     1e-12 as the reference)."""
     spec = load_problem_file(FOLD_PROBLEM).with_updates("discretization.intervals", 60)
-    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
+    solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), "omega_e", 2 * np.pi, jit=False)
     tracer = solver.tracer
     settings = ContinuationSettings(16.0, 16.2, step=0.05, max_step=0.1, tolerance=1e-12, max_iterations=20)
-    p = solver.newton.parameters(configure.parameter_vector(spec), 16.0)
+    p = solver.newton.parameters(model_values.parameter_vector(spec), 16.0)
     start = solver.orbit_solver.solve(p)
     branch = tracer.trace(start.orbit.Z, p, start.orbit.widths, settings)
     point = branch.points[1]                        # near the peak of the resonance: a curved branch
@@ -42,9 +42,9 @@ def test_traced_points_lie_on_their_arclength_hyperplanes():
     (<t, u - u_prev>_W = ds in the branch's metric), every tangent is a unit vector, and the branch
     ends exactly at `stop`."""
     spec = load_problem_file(FOLD_PROBLEM).with_updates("discretization.intervals", 60)
-    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
+    solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), "omega_e", 2 * np.pi, jit=False)
     settings = ContinuationSettings(16.0, 17.0, step=0.05, max_step=0.2)
-    p = solver.newton.parameters(configure.parameter_vector(spec), 16.0)
+    p = solver.newton.parameters(model_values.parameter_vector(spec), 16.0)
     start = solver.orbit_solver.solve(p)
     branch = solver.tracer.trace(start.orbit.Z, p, start.orbit.widths, settings)
     assert branch.success, branch.message

@@ -12,16 +12,18 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 import yaml
-
-from thorax_ocp import configure
-from thorax_ocp.cluster import check_workers, versions
-from thorax_ocp.ensemble import FAULT_ENV, ORBIT_METRICS, Rows, SampleSolver, chunks, orbit_metrics, tour
-from thorax_ocp.ensemble_study import parts_directory, run_ensemble, schema
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.problem import ProblemError, parse_problem
-from thorax_ocp.studies import build_solver, run_problem
-
 from conftest import COEXISTING, ROOT, case_a_data
+
+from thorax_ocp.ensembles import inputs as ensemble_inputs
+from thorax_ocp.ensembles.cluster import check_workers, versions
+from thorax_ocp.ensembles.samples import FAULT_ENV, ORBIT_METRICS, Rows, SampleSolver, chunks, orbit_metrics, tour
+from thorax_ocp.orbit.inputs import build_solver
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.fields import ProblemError
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.problem.schema import parse_problem
+from thorax_ocp.studies.ensemble_study import parts_directory, run_ensemble, schema
+from thorax_ocp.studies.run import run_problem
 
 TOLERANCE = ROOT / "problems" / "tolerance_case_a.yaml"
 DESIGN_MAP = ROOT / "problems" / "design_map_case_a.yaml"
@@ -98,7 +100,7 @@ def test_bad_plans_exit_2_naming_the_key_with_nothing_written(tmp_path):
 
 def test_grid_plan_is_the_full_factorial_in_row_major_order():
     spec = load_problem_file(DESIGN_MAP)
-    plan = configure.ensemble_plan(spec)
+    plan = ensemble_inputs.ensemble_plan(spec)
     assert plan.count == 625
     k1 = np.linspace(5e-3, 1e-2, 25)
     kr = np.geomspace(3e-5, 4e-4, 25)
@@ -111,10 +113,10 @@ def test_grid_plan_is_the_full_factorial_in_row_major_order():
 
 def test_tolerance_plan_draws_the_issue_scatter():
     spec = load_problem_file(TOLERANCE)
-    plan = configure.ensemble_plan(spec)
+    plan = ensemble_inputs.ensemble_plan(spec)
     names, X = plan.table()
     col = {n: X[:, j] for j, n in enumerate(names)}
-    nominal = {p: configure.resolve(spec, p) for p in names if not p.startswith("group:")}
+    nominal = {p: model_values.resolve(spec, p) for p in names if not p.startswith("group:")}
     for path in ("model.flap_spring.K1", "model.flap_spring.K2", "model.rotation_spring.K1",
                  "model.rotation_spring.K2"):
         assert np.std(col[path]) / nominal[path] == pytest.approx(0.05, rel=0.08)
@@ -126,7 +128,7 @@ def test_tolerance_plan_draws_the_issue_scatter():
 
 
 def test_tour_visits_every_sample_of_a_chunk_once():
-    plan = configure.ensemble_plan(load_problem_file(TOLERANCE))
+    plan = ensemble_inputs.ensemble_plan(load_problem_file(TOLERANCE))
     ids = list(range(50, 100))
     order = tour(plan, ids)
     assert sorted(order) == ids
@@ -138,12 +140,12 @@ def test_tour_visits_every_sample_of_a_chunk_once():
 
 def alone(spec, values: dict):
     """A sample's variant as its own orbit problem, solved cold by a solver built for it."""
-    base = configure.base_problem(spec)
+    base = ensemble_inputs.base_problem(spec)
     for path, value in values.items():
         if not path.startswith("group:"):
             base = base.with_updates(path, value)
     solver = build_solver(base)
-    return solver.solve(configure.parameter_vector(base))
+    return solver.solve(model_values.parameter_vector(base))
 
 
 @pytest.mark.parametrize("path, ids", [(TOLERANCE, range(6)), (DESIGN_MAP, (0, 24, 312, 337, 600, 624))],
@@ -330,7 +332,7 @@ def test_multipliers_of_the_event_mesh_match_tight_cvodes():
 
 def test_sweep_samples_equal_their_sweeps_solved_alone():
     """Base study sweep: each sample's peaks and jumps are those of its variant's own sweep study."""
-    from thorax_ocp.studies import run_sweep
+    from thorax_ocp.studies.sweep_study import run_sweep
     data = yaml.safe_load((ROOT / "problems" / "hardening_fold.yaml").read_text())
     sweep = {**data["study"], "verify": "special"}
     data["study"] = {"kind": "ensemble", "base": sweep, "samples": 2, "seed": 2,
@@ -340,7 +342,7 @@ def test_sweep_samples_equal_their_sweeps_solved_alone():
     solver = SampleSolver(spec)
     for row in solver.run([0, 1]):
         assert row["status"] == "ok", row["message"]
-        variant = configure.base_problem(spec).with_updates("model.flap_spring.K2", row["model.flap_spring.K2"])
+        variant = ensemble_inputs.base_problem(spec).with_updates("model.flap_spring.K2", row["model.flap_spring.K2"])
         alone_doc = run_sweep(variant).document["sweep"]
         assert row["peak_lift_gf"] == pytest.approx(alone_doc["peaks"]["mean_lift"]["value_gf"], rel=1e-9)
         assert row["peak_stroke_amplitude_deg"] == pytest.approx(
@@ -358,7 +360,8 @@ def test_codesign_samples_equal_their_codesigns_solved_alone(tmp_path):
     """Base study codesign (the decoupled flap, K_f1 tuned for lift): each sample's optimum is that of
     its variant's own co-design."""
     from conftest import flap_problem
-    from thorax_ocp.studies import run_codesign
+
+    from thorax_ocp.studies.codesign_study import run_codesign
     problem = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}})
     data = problem.spec.to_dict()
     data["study"] = {"kind": "ensemble", "base": data["study"], "samples": 2, "seed": 4,
@@ -368,7 +371,7 @@ def test_codesign_samples_equal_their_codesigns_solved_alone(tmp_path):
     solver = SampleSolver(spec)
     for row in solver.run([0, 1]):
         assert row["status"] == "ok", row["message"]
-        variant = configure.base_problem(spec).with_updates("model.air_density", row["model.air_density"])
+        variant = ensemble_inputs.base_problem(spec).with_updates("model.air_density", row["model.air_density"])
         alone_doc = run_codesign(variant).document["codesign"]
         assert row["cost"] == pytest.approx(alone_doc["objective"]["value"], rel=1e-6)
         assert row["design.K_f1"] == pytest.approx(alone_doc["variables"]["K_f1"]["value"], rel=1e-5)

@@ -7,11 +7,10 @@
 """
 import numpy as np
 import pytest
-
-from thorax_ocp.collocation import TWO_PI, Mesh
-from thorax_ocp.events import EventMesh, contacts, stop_angle
-
 from test_newton import random_orbit_point
+
+from thorax_ocp.orbit.collocation import TWO_PI, Mesh
+from thorax_ocp.orbit.event_meshes import EventMesh, contacts, stop_angle
 
 
 def test_contacts_of_a_sine_are_its_crossings_of_the_stops():

@@ -8,14 +8,13 @@ import sys
 import numpy as np
 import pytest
 import yaml
+from conftest import FLAP, ROOT
 from scipy import stats
 
-from thorax_ocp import configure, studies
 from thorax_ocp.api import Problem, load_data
-from thorax_ocp.fit_statistics import student_t_quantile
-from thorax_ocp.io import load_problem_file
-
-from conftest import FLAP, ROOT
+from thorax_ocp.calibration import inputs as calibration_inputs
+from thorax_ocp.calibration.statistics import student_t_quantile
+from thorax_ocp.problem.files import load_problem_file
 
 CMD = [sys.executable, "-m", "thorax_ocp.cli"]
 SPEC = importlib.util.spec_from_file_location("make_fit_data", ROOT / "examples" / "make_fit_data.py")
@@ -122,8 +121,8 @@ def test_jacobian_matches_central_differences(problem, truth_rows, tmp_path):
         data = type(data)(data.source, data.frequency_hz[4:5], data.direction[4:5],
                           {k: v[4:5] for k, v in data.values.items()}, {k: v[4:5] for k, v in data.sd.items()},
                           data.lines[4:5])
-    solver = studies.fit_solver(spec, data)
-    base = configure.fit_start(spec)
+    solver = calibration_inputs.fit_solver(spec, data)
+    base = calibration_inputs.fit_start(spec)
     k = len(solver.parameters)
     points, _ = solver.start(base, np.zeros(k))
     points, r, J = solver.evaluate(points, base, np.zeros(k), True, follow=False)

@@ -10,12 +10,11 @@ orbits the marched sweeps settle on.
 """
 import numpy as np
 import pytest
-
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.studies import run_problem
-
 from conftest import ROOT
 from independent_model import march_sweep
+
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.studies.run import run_problem
 
 PROBLEM = ROOT / "problems" / "hysteresis_case_b.yaml"
 STEP = 0.25

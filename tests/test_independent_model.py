@@ -18,11 +18,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-
 from independent_model import DEG, GF, OUTPUTS, Design, functions, march_from_rest
-from thorax_ocp.configure import model_structure, parameter_vector
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
+
+from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.problem.model_values import model_structure, parameter_vector
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -14,10 +14,10 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from invalid_inputs import CORPUS, FLAP
-from thorax_ocp.io import MAX_DEPTH, load_problem_file, load_yaml_file
-from thorax_ocp.problem import ProblemError
+
+from thorax_ocp.problem.fields import ProblemError
+from thorax_ocp.problem.files import MAX_DEPTH, load_problem_file, load_yaml_file
 
 ROOT = Path(__file__).resolve().parents[1]
 

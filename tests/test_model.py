@@ -19,10 +19,26 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from thorax_ocp.model import (OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel, abs_eps,
-                              blade_elements, blade_forces, coriolis, derived_quantities,
-                              inertias, lock_arguments, lock_switches, lock_torque, mass_matrix,
-                              normal_coefficient, plus_eps, sign_eps, step_eps)
+from thorax_ocp.model.thorax import (
+    OUTPUT_NAMES,
+    PARAM_LAYOUT,
+    ModelStructure,
+    ThoraxModel,
+    abs_eps,
+    blade_elements,
+    blade_forces,
+    coriolis,
+    derived_quantities,
+    inertias,
+    lock_arguments,
+    lock_switches,
+    lock_torque,
+    mass_matrix,
+    normal_coefficient,
+    plus_eps,
+    sign_eps,
+    step_eps,
+)
 
 DEG = np.pi / 180
 

@@ -6,28 +6,28 @@ import dataclasses
 import casadi as ca
 import numpy as np
 import pytest
-
-from thorax_ocp import configure
-from thorax_ocp.collocation import Mesh, Transcription
-from thorax_ocp.events import Alignment, EventMesh
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
-from thorax_ocp.newton import NewtonResult, PeriodicNewton
-from thorax_ocp.orbit import OrbitSolver
-
 from conftest import ROOT
+
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.orbit.collocation import Mesh, Transcription
+from thorax_ocp.orbit.event_meshes import Alignment, EventMesh
+from thorax_ocp.orbit.newton import NewtonResult, PeriodicNewton
+from thorax_ocp.orbit.solver import OrbitSolver
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
 
 
 def random_orbit_point(problem: str, mesh: Mesh, seed: int):
     """(model, mesh, p, Z, h, rng): a shipped problem's model and parameters, random node states and
     perturbed interval widths summing to 2 pi (a point to linearize at, not an orbit)."""
     spec = load_problem_file(ROOT / "problems" / f"{problem}.yaml")
-    model = ThoraxModel(configure.model_structure(spec))
+    model = ThoraxModel(model_values.model_structure(spec))
     rng = np.random.default_rng(seed)
     Z = rng.normal(0, 0.3, (model.nx, mesh.nodes))
     h = mesh.uniform() * (1 + 0.2 * rng.uniform(-1, 1, mesh.intervals))
     h *= 2 * np.pi / h.sum()
-    return model, mesh, configure.parameter_vector(spec), Z, h, rng
+    return model, mesh, model_values.parameter_vector(spec), Z, h, rng
 
 
 @pytest.mark.parametrize("jit", [False, True], ids=["virtual_machine", "simd"])
@@ -130,9 +130,9 @@ def test_correct_returns_a_frozen_result_on_the_orbit(jit):
     """From a collocated orbit Newton converges at once and stays on it; the outcome is a frozen
     NewtonResult whose linearization is on the orbit's mesh; far from it Newton fails as a result."""
     spec = load_problem_file(ROOT / "problems" / "decoupled_flap.yaml").with_updates("discretization.intervals", 30)
-    mesh = configure.mesh(spec)
-    solver = OrbitSolver(configure.model_structure(spec), mesh)
-    orbit = solver.solve(configure.parameter_vector(spec)).orbit
+    mesh = orbit_inputs.mesh(spec)
+    solver = OrbitSolver(model_values.model_structure(spec), mesh)
+    orbit = solver.solve(model_values.parameter_vector(spec)).orbit
     newton = PeriodicNewton(solver.model, mesh, "omega_e", 2 * np.pi, jit=jit)
     lam = newton.value(orbit.p)
     hold = (np.zeros_like(orbit.Z), 1.0)

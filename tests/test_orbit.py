@@ -8,15 +8,14 @@ under mesh refinement; the compiled kernels against CasADi's virtual machine.
 import casadi as ca
 import numpy as np
 import pytest
-
-from thorax_ocp import native
-from thorax_ocp.collocation import Mesh
-from thorax_ocp.model import PARAM_LAYOUT, ModelStructure, ThoraxModel
-from thorax_ocp.orbit import OrbitSolver, harmonic_balance
-from thorax_ocp.simulate import reference_steady_state
-from thorax_ocp.simulate import CycleIntegrator
-
 from conftest import params
+
+from thorax_ocp.kernels import machine_code
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ModelStructure, ThoraxModel
+from thorax_ocp.orbit.collocation import Mesh
+from thorax_ocp.orbit.cvodes import CycleIntegrator, reference_steady_state
+from thorax_ocp.orbit.solver import OrbitSolver
+from thorax_ocp.orbit.starting_guesses import harmonic_balance
 
 DECOUPLED = ModelStructure(kind="decoupled")
 
@@ -243,11 +242,11 @@ def test_orbit_nlp_jacobian_from_compiled_intervals_matches_casadi():
 
 
 def test_verification_on_two_threads_matches_serial(monkeypatch):
-    """The CVODES residual and monodromy computed concurrently (native.concurrently) equal the
+    """The CVODES residual and monodromy computed concurrently (machine_code.concurrently) equal the
     serial ones exactly."""
     solver = OrbitSolver(DECOUPLED, Mesh(60, 3, "radau"))
     result = solver.solve(params())
-    monkeypatch.setattr(native, "THREADS", 2)
+    monkeypatch.setattr(machine_code, "THREADS", 2)
     threaded = solver.result_of(result.orbit, {})
     assert threaded.periodicity_residual == result.periodicity_residual
     np.testing.assert_array_equal(threaded.floquet_multipliers, result.floquet_multipliers)

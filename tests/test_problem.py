@@ -7,11 +7,12 @@ import numpy as np
 import pytest
 import yaml
 
-from thorax_ocp import io
-from thorax_ocp.io import (atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file,
-                           load_yaml_file, to_builtin)
-from thorax_ocp.problem import (MISSING, EllipticChord, OrbitStudy, ProblemError,
-                                TableChord, parse_problem, problem_json_schema)
+from thorax_ocp.output import files as output_files
+from thorax_ocp.output.files import atomic_write_bytes, atomic_write_text, dump_yaml, to_builtin
+from thorax_ocp.problem.fields import MISSING, ProblemError
+from thorax_ocp.problem.files import load_problem_file, load_yaml_file
+from thorax_ocp.problem.schema import EllipticChord, TableChord, parse_problem, problem_json_schema
+from thorax_ocp.problem.study_sections import OrbitStudy
 
 
 def case_a() -> dict:
@@ -349,7 +350,7 @@ def raiser(exc):
 
 @pytest.mark.parametrize("exc", [OSError("disk full"), KeyboardInterrupt()])
 def test_atomic_write_failure_leaves_nothing(tmp_path, monkeypatch, exc):
-    monkeypatch.setattr(io.os, "replace", raiser(exc))
+    monkeypatch.setattr(output_files.os, "replace", raiser(exc))
     with pytest.raises(type(exc)):
         atomic_write_text(tmp_path / "out.yaml", "half")
     assert os.listdir(tmp_path) == []
@@ -358,7 +359,7 @@ def test_atomic_write_failure_leaves_nothing(tmp_path, monkeypatch, exc):
 def test_atomic_write_failure_keeps_old_file(tmp_path, monkeypatch):
     path = tmp_path / "out.yaml"
     atomic_write_text(path, "old")
-    monkeypatch.setattr(io.os, "replace", raiser(OSError("x")))
+    monkeypatch.setattr(output_files.os, "replace", raiser(OSError("x")))
     with pytest.raises(OSError):
         atomic_write_text(path, "new")
     assert path.read_text() == "old" and os.listdir(tmp_path) == ["out.yaml"]

@@ -8,14 +8,14 @@ within 0.5 %, stroke amplitude within 0.2 deg, energy balance within 0.1 %.
 """
 import numpy as np
 import pytest
-
-from thorax_ocp import configure
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.metrics import shape_metrics
-from thorax_ocp.simulate import reference_steady_state
-from thorax_ocp.studies import build_solver, run_problem
-
 from conftest import ORBIT_PROBLEMS, PROBLEMS
+
+from thorax_ocp.model.metrics import shape_metrics
+from thorax_ocp.orbit.cvodes import reference_steady_state
+from thorax_ocp.orbit.inputs import build_solver
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.studies.run import run_problem
 
 DEG = np.pi / 180
 
@@ -40,7 +40,7 @@ def test_shipped_problem_solves_and_matches_cvodes(solved):
     assert outcome.success, result.message
     assert result.stable
 
-    p = configure.parameter_vector(spec)
+    p = model_values.parameter_vector(spec)
     reference_solver = build_solver(spec)
     reference = reference_steady_state(reference_solver, p, tol=1e-8, max_cycles=400)
     assert reference.success, reference.message
@@ -85,7 +85,7 @@ def test_fine_mesh_initial_state_matches_cvodes_within_1e4(name):
     spec = load_problem_file(next(p for p in PROBLEMS if p.stem == name))
     spec = spec.with_updates("discretization.intervals", 2400)
     solver = build_solver(spec)
-    p = configure.parameter_vector(spec)
+    p = model_values.parameter_vector(spec)
     result = solver.solve(p)
     assert result.success, result.message
     reference = reference_steady_state(solver, p, tol=1e-8, max_cycles=400)

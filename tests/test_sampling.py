@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from thorax_ocp.sampling import Distribution, Group, Plan, standardized_regression, wilson_interval
+from thorax_ocp.ensembles.sampling import Distribution, Group, Plan, standardized_regression, wilson_interval
 
 K1, ALPHA = "model.flap_spring.K1", "model.alpha_star_deg"
 JY, JYZ = "model.wing.inertia.Jy", "model.wing.inertia.Jyz"

@@ -10,17 +10,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
-
-from thorax_ocp import configure, startup
-from thorax_ocp.api import Problem
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.orbit import OrbitSolver, VerificationOptions
-from thorax_ocp.simulate import reference_steady_state
-from thorax_ocp.seeds import adapted_widths
-from thorax_ocp.shooting import SHOOT_TOLERANCE
-from thorax_ocp.studies import build_solver
-
 from conftest import COEXISTING, ROOT, case_a_data
+
+from thorax_ocp.api import Problem
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.orbit import startup
+from thorax_ocp.orbit.cvodes import reference_steady_state
+from thorax_ocp.orbit.inputs import build_solver
+from thorax_ocp.orbit.shooting import SHOOT_TOLERANCE
+from thorax_ocp.orbit.solver import OrbitSolver, VerificationOptions
+from thorax_ocp.orbit.starting_guesses import adapted_widths
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
 
 GRAM = 9.80665e-3
 CASE_A = load_problem_file(ROOT / "problems" / "delaware_case_a.yaml")
@@ -43,7 +44,7 @@ def problem(tmp_path, name: str, model: dict, **sections) -> Problem:
 
 def marched(prob: Problem, z0=None):
     """CVODES from rest (or z0) to a cycle-map change of 1e-8."""
-    march = reference_steady_state(build_solver(prob.spec), configure.parameter_vector(prob.spec), z0=z0,
+    march = reference_steady_state(build_solver(prob.spec), model_values.parameter_vector(prob.spec), z0=z0,
                                    max_cycles=600)
     assert march.success, march.message
     return march
@@ -59,7 +60,7 @@ def assert_matches(metrics: dict, march, stroke_deg: float):
 def stroke_of(prob: Problem, march) -> float:
     """Stroke amplitude (deg) of the marched cycle, from dense CVODES output."""
     solver = build_solver(prob.spec)
-    _, zs, _ = solver.integrator.dense(march.initial_state, configure.parameter_vector(prob.spec), 4000)
+    _, zs, _ = solver.integrator.dense(march.initial_state, model_values.parameter_vector(prob.spec), 4000)
     return float(np.degrees(zs[0].max() - zs[0].min()) / 2)
 
 
@@ -117,10 +118,10 @@ def test_mesh_refines_itself_up_to_the_cap(tmp_path):
     ringing leaves a residual of about 6e-3 there; the solve goes on to 600 intervals, where it
     verifies. Capped at 300, the solve fails (without fallbacks), or finds the orbit by shooting."""
     prob = problem(tmp_path, "refined", {}, verification={"periodicity_tolerance": 3e-3})
-    spec, p = prob.spec, configure.parameter_vector(prob.spec)
+    spec, p = prob.spec, model_values.parameter_vector(prob.spec)
 
     def solver(cap: int) -> OrbitSolver:
-        return OrbitSolver(configure.model_structure(spec), configure.mesh(spec),
+        return OrbitSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec),
                            build_solver(spec).verification, max_intervals=cap)
 
     fine = solver(2400)
@@ -144,9 +145,9 @@ def test_mesh_refines_itself_up_to_the_cap(tmp_path):
 def test_energy_balance_beyond_its_tolerance_refines_the_mesh():
     """Case A on 300 intervals verifies with an energy balance error of about 1.3e-4; with an
     energy_tolerance of 5e-5 the solve goes on to 600 intervals, where the error is about 1e-5."""
-    solver = OrbitSolver(configure.model_structure(CASE_A), configure.mesh(CASE_A),
+    solver = OrbitSolver(model_values.model_structure(CASE_A), orbit_inputs.mesh(CASE_A),
                          VerificationOptions(energy_tolerance=5e-5))
-    result = solver.solve(configure.parameter_vector(CASE_A))
+    result = solver.solve(model_values.parameter_vector(CASE_A))
     assert result.success and result.orbit.widths.size == 600
     assert abs(result.energy_balance_error) < 5e-5
     assert result.solver["meshes"] == ["300 intervals: verified", "600 intervals: verified"]

@@ -12,16 +12,16 @@ import dataclasses
 
 import numpy as np
 import pytest
-
-from thorax_ocp import configure
-from thorax_ocp.continuation import ContinuationSettings
-from thorax_ocp.io import load_problem_file
-from thorax_ocp.model import PARAM_LAYOUT, ThoraxModel
-from thorax_ocp.simulate import CycleIntegrator, march_to_steady_state
-from thorax_ocp.studies import run_problem
-from thorax_ocp.sweep import SweepSolver
-
 from conftest import ROOT, SWEEP_PROBLEMS
+
+from thorax_ocp.continuation.branch import ContinuationSettings
+from thorax_ocp.continuation.sweep import SweepSolver
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
+from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.orbit.cvodes import CycleIntegrator, march_to_steady_state
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.studies.run import run_problem
 
 FOLD_PROBLEM = ROOT / "problems" / "hardening_fold.yaml"
 DEG = np.pi / 180
@@ -75,8 +75,8 @@ def test_fold_frequencies_and_response_match_harmonic_balance(fold_sweep):
     assert result.success, result.message
     folds = sorted(sp.point.parameter for sp in result.special_points if sp.kind == "fold")
     assert len(folds) == 2
-    model = ThoraxModel(configure.model_structure(spec))
-    p = configure.parameter_vector(spec)
+    model = ThoraxModel(model_values.model_structure(spec))
+    p = model_values.parameter_vector(spec)
     curve = harmonic_balance_curve(model, p, np.linspace(10, 110, 401) * DEG)
     reference = sorted(f for f, _ in hb_folds(curve))
     assert len(reference) == 2
@@ -126,7 +126,7 @@ def test_collocation_multipliers_match_cvodes_on_smooth_model(fold_sweep):
 def test_branch_stability_against_time_marching(fold_sweep):
     spec, outcome = fold_sweep
     points = outcome.sweep.points
-    model = ThoraxModel(configure.model_structure(spec))
+    model = ThoraxModel(model_values.model_structure(spec))
     integrator = CycleIntegrator(model, tol=1e-9)
     stable = [pt for pt in points if pt.stable]
     unstable = [pt for pt in points if not pt.stable]
@@ -150,13 +150,13 @@ def test_slow_up_sweep_by_time_marching_jumps_at_the_fold(fold_sweep):
     upper = max(sp.point.parameter for sp in result.special_points if sp.kind == "fold")
     jump = next(j for j in result.jumps if j.sweep == "increasing")
     assert jump.direction == "down" and jump.parameter == pytest.approx(upper)
-    model = ThoraxModel(configure.model_structure(spec))
+    model = ThoraxModel(model_values.model_structure(spec))
     integrator = CycleIntegrator(model, tol=1e-8)
     start = next(pt for pt in result.points if pt.parameter > upper - 0.6 and pt.stable)
     z = start.result.orbit.Z[:, 0]
     amplitudes, frequencies = [], np.arange(upper - 0.4, upper + 0.41, 0.05)
     for f in frequencies:
-        p = configure.parameter_vector(spec.with_updates("model.excitation.frequency_hz", float(f)))
+        p = model_values.parameter_vector(spec.with_updates("model.excitation.frequency_hz", float(f)))
         march = march_to_steady_state(integrator, p, z, tol=1e-7, max_cycles=400)
         z = march.initial_state
         _, zs, _ = integrator.dense(z, p, 1000)
@@ -172,14 +172,14 @@ def test_sweep_in_a_model_parameter():
     orbit that a direct solve finds at the end value."""
     spec = load_problem_file(ROOT / "problems" / "decoupled_flap.yaml").with_updates(
         "discretization.intervals", 60)
-    name, factor = configure.key_path_parameter("model.excitation.amplitude_deg")
-    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), name, factor, jit=False)
-    result = solver.solve(configure.parameter_vector(spec), ContinuationSettings(20.0, 35.0, step=0.5, max_step=2.0),
+    name, factor = model_values.key_path_parameter("model.excitation.amplitude_deg")
+    solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), name, factor, jit=False)
+    result = solver.solve(model_values.parameter_vector(spec), ContinuationSettings(20.0, 35.0, step=0.5, max_step=2.0),
                           verify="special")
     assert result.success, result.message
     last = result.points[-1]
     assert last.parameter == pytest.approx(35.0)
-    direct = solver.orbit_solver.solve(configure.parameter_vector(
+    direct = solver.orbit_solver.solve(model_values.parameter_vector(
         spec.with_updates("model.excitation.amplitude_deg", 35.0)))
     assert direct.success
     assert last.result.metrics["mean_lift"] == pytest.approx(direct.metrics["mean_lift"], rel=1e-8)
@@ -206,9 +206,9 @@ def test_sweep_starts_from_the_problem_frequency_when_the_cold_start_fails(monke
     continues to `start` first; its first point is then the orbit a direct solve finds there."""
     spec = load_problem_file(ROOT / "problems" / "decoupled_flap.yaml").with_updates(
         "discretization.intervals", 60)
-    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
+    solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), "omega_e", 2 * np.pi, jit=False)
     solve = solver.orbit_solver.solve
-    start_p = configure.parameter_vector(spec.with_updates("model.excitation.frequency_hz", 8.0))
+    start_p = model_values.parameter_vector(spec.with_updates("model.excitation.frequency_hz", 8.0))
 
     def cold_start_fails_at_8_hz(p, **kwargs):
         result = solve(p, **kwargs)
@@ -217,7 +217,7 @@ def test_sweep_starts_from_the_problem_frequency_when_the_cold_start_fails(monke
         return result
 
     monkeypatch.setattr(solver.orbit_solver, "solve", cold_start_fails_at_8_hz)
-    result = solver.solve(configure.parameter_vector(spec), ContinuationSettings(8.0, 12.0, step=0.1, max_step=0.5),
+    result = solver.solve(model_values.parameter_vector(spec), ContinuationSettings(8.0, 12.0, step=0.1, max_step=0.5),
                           verify="special")
     assert result.success, result.message
     assert result.stats["start"].startswith("continued from the orbit at 10")
@@ -232,9 +232,9 @@ def test_folds_that_are_not_confirmed_are_stepped_over(monkeypatch):
     slow up-sweep does, and the fold is reported as stepped over; the bench sweep up still marches
     across it and lands on the lower branch."""
     spec = load_problem_file(FOLD_PROBLEM).with_updates("discretization.intervals", 60)
-    solver = SweepSolver(configure.model_structure(spec), configure.mesh(spec), "omega_e", 2 * np.pi, jit=False)
+    solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), "omega_e", 2 * np.pi, jit=False)
     monkeypatch.setattr(solver, "_genuine_fold", lambda fold: False)
-    result = solver.solve(configure.parameter_vector(spec), ContinuationSettings(17.0, 22.0, step=0.05, max_step=0.2),
+    result = solver.solve(model_values.parameter_vector(spec), ContinuationSettings(17.0, 22.0, step=0.05, max_step=0.2),
                           verify="special")
     assert result.success, result.message
     first = result.pieces[0]
@@ -254,7 +254,8 @@ def test_a_fold_met_twice_is_reported_as_a_retraced_branch():
     """A branch that turns at the same fold twice, the same way, has retraced nearly coincident
     strands; a pair of folds close together (an S-shape: one turns each way) has not."""
     from types import SimpleNamespace as N
-    from thorax_ocp.sweep import retraced_folds
+
+    from thorax_ocp.continuation.sweep import retraced_folds
 
     def fold(lam, amp_deg, index):
         return N(kind="fold", index=index, point=N(parameter=lam, result=N(metrics={"stroke_amplitude": amp_deg * DEG})))

@@ -8,14 +8,21 @@ import copy
 
 import pytest
 import yaml
+from conftest import FLAP
 
 from thorax_ocp.api import Problem
-from thorax_ocp.ensemble_study import run_ensemble
-from thorax_ocp.problem import ProblemError, parse_problem
-from thorax_ocp.studies import run_problem
-from thorax_ocp.tolerances import BAND_CAP, CONFIRMATIONS, RESOLUTION, ROBUST_PASSES, ROBUST_SLACK, ensemble_problem
-
-from conftest import FLAP
+from thorax_ocp.problem.fields import ProblemError
+from thorax_ocp.problem.schema import parse_problem
+from thorax_ocp.studies.ensemble_study import run_ensemble
+from thorax_ocp.studies.run import run_problem
+from thorax_ocp.studies.tolerance_study import (
+    BAND_CAP,
+    CONFIRMATIONS,
+    RESOLUTION,
+    ROBUST_PASSES,
+    ROBUST_SLACK,
+    ensemble_problem,
+)
 
 YIELD, SAMPLES = 0.9, 300
 SCATTER = {"model.air_density": {"distribution": "normal", "relative_sd": 0.02}}

@@ -9,7 +9,7 @@ from types import SimpleNamespace as N
 import numpy as np
 import pytest
 
-from thorax_ocp.walks import MIN_JUMP, Piece, Walker, hysteresis_bands, walk_amplitude
+from thorax_ocp.continuation.bench_sweeps import MIN_JUMP, Piece, Walker, hysteresis_bands, walk_amplitude
 
 DEG = np.pi / 180
 

@@ -25,12 +25,17 @@ from typing import Callable
 
 import numpy as np
 
-from .codesign import CustomTerm, OrbitSymbols
-from .configure import fit_sd
-from .io import atomic_write_bytes, atomic_write_text, dump_yaml, load_problem_file
-from .measurements import Measurements, read_measurements
-from .problem import ProblemError, ProblemSpec
-from .studies import StudyOutcome, fit_responses, run_codesign, run_problem
+from thorax_ocp.calibration.inputs import fit_sd
+from thorax_ocp.design.types import CustomTerm, OrbitSymbols
+from thorax_ocp.output.files import atomic_write_bytes, atomic_write_text, dump_yaml
+from thorax_ocp.problem.fields import ProblemError
+from thorax_ocp.problem.files import load_problem_file
+from thorax_ocp.problem.measurements import Measurements, read_measurements
+from thorax_ocp.problem.schema import ProblemSpec
+from thorax_ocp.studies.codesign_study import run_codesign
+from thorax_ocp.studies.fit_study import fit_responses
+from thorax_ocp.studies.outcome import StudyOutcome
+from thorax_ocp.studies.run import run_problem
 
 SPEC_HEADER = ("# Mechanism spec written by thorax-ocp (study codesign): a problem file with the tuned\n"
                "# parameters; `mechanism` holds what a builder needs (stiffness laws, deflection ranges,\n"
@@ -102,13 +107,13 @@ class Problem:
         complete, on the Dask cluster at `scheduler` (default study.scheduler, or a local cluster of
         `workers` processes); `resume` skips the chunks already written there."""
         if self.spec.study.kind == "ensemble":
-            from .ensemble_study import run_ensemble
+            from thorax_ocp.studies.ensemble_study import run_ensemble
             return run_ensemble(self.spec, progress, out_dir, scheduler, resume, workers)
         if self.spec.study.kind == "codesign":
             outcome = run_codesign(self.spec, progress, self.custom)
             tolerances = self.spec.study.tolerances
             if tolerances is not None and outcome.spec_document is not None:
-                from .tolerances import with_robust, with_tolerances
+                from thorax_ocp.studies.tolerance_study import with_robust, with_tolerances
                 outcome = with_tolerances(self.spec, outcome, out_dir, workers)
                 if tolerances.robust_band_pct is not None:
                     outcome = with_robust(self.spec, outcome, out_dir, workers, self.custom)
@@ -133,17 +138,23 @@ class Problem:
             written.append(out / f"{name}.fitted.yaml")
             atomic_write_text(written[-1], FITTED_HEADER + dump_yaml(outcome.fitted_document))
         if outcome.table is not None:
-            from .ensemble_study import grid_shape, write_table
+            from thorax_ocp.studies.ensemble_study import grid_shape, write_table
             written.append(write_table(self.spec, outcome.table, out))
             if plot:
-                from .plots import ensemble_figures
+                from thorax_ocp.output.plots import ensemble_figures
                 for suffix, figure in ensemble_figures(outcome.document, outcome.table, grid_shape(self.spec),
                                                        name).items():
                     written.append(out / f"{name}_{suffix}.png")
                     atomic_write_bytes(written[-1], figure)
             return written
         if plot:
-            from .plots import fit_response, frequency_response, rotation_patterns, time_history, tolerance_bands
+            from thorax_ocp.output.plots import (
+                fit_response,
+                frequency_response,
+                rotation_patterns,
+                time_history,
+                tolerance_bands,
+            )
             if outcome.fit is not None:
                 if outcome.fit.orbits:
                     written.append(out / f"{name}.png")

@@ -15,8 +15,10 @@ from pathlib import Path
 
 import click
 
-from .io import atomic_write_bytes, load_problem_file, load_yaml_file
-from .problem import ProblemError, problem_json_schema
+from thorax_ocp.output.files import atomic_write_bytes
+from thorax_ocp.problem.fields import ProblemError
+from thorax_ocp.problem.files import load_problem_file, load_yaml_file
+from thorax_ocp.problem.schema import problem_json_schema
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
 
@@ -33,7 +35,7 @@ def _log_to_stderr() -> None:
 def _load(path: str, frequency: float | None = None, exit_invalid: bool = True):
     """The validated problem of a file, and a fit's measurements (None for other studies); on invalid
     input, print why and exit 2 (or, with exit_invalid False, return None)."""
-    from .api import load_data
+    from thorax_ocp.api import load_data
     try:
         spec = load_problem_file(path)
         if frequency is not None:
@@ -91,11 +93,11 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
             click.echo(f"--scheduler: {err}", err=True)
             sys.exit(EXIT_INVALID)
     _check_out_dir(out_dir)
-    from .api import Problem                    # heavy imports only when solving
-    from .build import while_waiting
+    from thorax_ocp.api import Problem  # heavy imports only when solving
+    from thorax_ocp.kernels.build_cache import while_waiting
 
     if plot:
-        while_waiting(lambda: importlib.import_module("thorax_ocp.plots"))
+        while_waiting(lambda: importlib.import_module("thorax_ocp.output.plots"))
 
     _log_to_stderr()
 
@@ -296,7 +298,7 @@ def compare(results: tuple[str, ...], out_path: str, title: str) -> None:
                        "study kind sweep first", err=True)
             sys.exit(EXIT_INVALID)
         documents.append(doc)
-    from .plots import frequency_response
+    from thorax_ocp.output.plots import frequency_response
     atomic_write_bytes(Path(out_path), frequency_response(documents, title))
     click.echo(f"wrote {out_path}")
 
@@ -315,7 +317,7 @@ def validate(problem: str) -> None:
 def schema(markdown: bool) -> None:
     """Print the JSON schema of problem files (every key, its type, units and default)."""
     if markdown:
-        from .reference import markdown as reference
+        from thorax_ocp.output.reference_page import markdown as reference
         click.echo(reference(main), nl=False)
         return
     click.echo(json.dumps(problem_json_schema(), indent=2))

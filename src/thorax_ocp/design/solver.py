@@ -1,0 +1,292 @@
+"""The co-design driver (study codesign): starts, smoothing stages and passes of the NLP, and
+the verification of the optimum.
+
+The paper (eqs. 5-7, docs/model.md §7) wraps time-marched simulations in an
+optimiser. Here the design vector and the collocated periodic orbit of every
+operating point are the unknowns of one NLP (`nlp.CodesignNLP`), solved in
+passes, each on meshes re-adapted to the last orbits, by one of two methods:
+`reduced` (IPOPT on the design, the orbits eliminated by Newton at every
+iterate, `reduced.ReducedSpace`; default for the full model, whose stiff lock
+makes the collocation equations' Newton basin small, and with a stability
+margin) and `full` (design and orbits together, trust-region passes). The
+design first passes through wider lock smoothings (eps_theta of §4,
+`SMOOTHING_SCHEDULE`), one solve each.
+
+The optimum is verified per operating point like every orbit (CVODES residual,
+Floquet multipliers and energy balance of §6), CVODES time-marching from rest
+checks that it is the attracting steady state, and the multipliers give the
+sensitivity of the optimal cost to every active bound and constraint
+(`sensitivities`).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+import numpy as np
+
+from thorax_ocp.design import sensitivities as _sensitivities
+from thorax_ocp.design.full_space import CodesignNLP
+from thorax_ocp.design.reduced_space import ReducedSpace
+from thorax_ocp.design.types import (
+    MEANS,
+    CodesignResult,
+    CustomTerm,
+    DesignVariable,
+    Objective,
+    OperatingPoint,
+    PointResult,
+    Requirements,
+)
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ModelStructure
+from thorax_ocp.orbit.collocation import Mesh
+from thorax_ocp.orbit.ipopt import SolveStats
+from thorax_ocp.orbit.solver import Orbit, OrbitSolver, VerificationOptions
+from thorax_ocp.orbit.startup import startup_of
+
+TRUST_RADIUS = 1.0          # first trust region: each scaled design variable within s ± radius max(|s|, 1)
+MIN_TRUST_RADIUS = 1e-3
+MAX_TRUST_RADIUS = 8.0
+MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re-adapted to the last orbit)
+DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it,
+COST_CHANGE = 1e-4          # and so does one that changes the optimal cost by less than this (relative; case A
+                            # stopped at 0.303736 with 1e-3, 9e-4 above where the next passes go, 0.303080)
+EPS_THETA = PARAM_LAYOUT.index("eps_theta")
+#: eps_theta (rad) the design passes through before the model's own: the stiff lock's smoothing at
+#: 1e-3 leaves the cost of a 300-interval orbit rough at the 1e-3 scale of the scaled design
+SMOOTHING_SCHEDULE = (1e-2,)
+
+
+@dataclass
+class _Run:
+    """The state of one start as its passes go (internal; the result is `CodesignResult`)."""
+
+    initial: list                               # starting design (file units)
+    design: dict                                # name -> value (file units), the last accepted
+    stats: SolveStats | None = None             # the accepted pass's IPOPT result; None: no pass accepted
+    iterations: int = 0
+    time_s: float = 0.0
+    initial_cost: float = float("nan")
+    message: str = ""
+    passes: int = 0
+    trust_region_limited: bool = False          # the last pass ended on its trust region, still moving
+    floquet: tuple = (np.zeros(0), np.zeros(0))  # (max |mu|, multiplier) per point (reduced space)
+    orbits: list = field(default_factory=list)   # the optimum's orbit per point
+    violation: float = float("nan")             # largest constraint violation at the optimum
+
+
+class CodesignSolver(CodesignNLP):
+    """The co-design NLP of one model structure, mesh and design space (build once, solve many)."""
+
+    def __init__(self, structure: ModelStructure, mesh: Mesh, variables: list[DesignVariable],
+                 points: list[OperatingPoint], objective: Objective = Objective(),
+                 requirements: Requirements = Requirements(), custom: list[CustomTerm] = (),
+                 verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
+                 method: Literal["auto", "reduced", "full"] = "auto", smoothing_schedule=SMOOTHING_SCHEDULE,
+                 max_intervals: int | None = None):
+        build_start = time.perf_counter()
+        self.trust_radius = TRUST_RADIUS
+        self.orbit_solver = OrbitSolver(structure, mesh, verification, max_intervals=max_intervals)
+        stability = requirements.max_floquet_modulus is not None
+        if stability and method == "full":
+            raise ValueError("max_floquet_modulus needs method 'reduced' (or 'auto'): the full space has no "
+                             "monodromy at its iterates")
+        self.method = method if method != "auto" else ("reduced" if structure.nx == 4 or stability else "full")
+        self.smoothing_schedule = tuple(smoothing_schedule)
+        super().__init__(structure, mesh, variables, points, objective, requirements, custom, ipopt or {},
+                         full=self.method == "full")
+        self.reduced = ReducedSpace(self, ipopt or {}) if self.method == "reduced" else None
+        self.build_time = time.perf_counter() - build_start
+
+    # ------------------------------------------------------------------
+    def solve(self, p: np.ndarray, starts: list[dict] | None = None, max_passes: int = MAX_PASSES,
+              verify: bool = True, progress=None) -> CodesignResult:
+        """Optimise the design from the problem's parameters p (and further starting designs).
+
+        Each start solves the orbits at its design (robust start of `OrbitSolver`), then the
+        NLP in trust-region passes: each pass bounds the move of the scaled design, and the
+        next pass starts from its orbits on a mesh re-adapted to them (at most `max_passes`).
+        The best converged start is verified and reported; every start is listed.
+        """
+        t0 = time.perf_counter()
+        initial = [v.initial for v in self.variables]
+        designs = [initial] + [[start.get(v.name, v.initial) for v in self.variables] for start in (starts or [])]
+        bases = self.base_parameters(p)
+        runs = []
+        for i, values in enumerate(designs):
+            tick = None if progress is None else (
+                lambda n, i=i: progress("codesign", i * max_passes + n, len(designs) * max_passes))
+            runs.append(self._solve_from(bases, values, max_passes, tick))
+            if tick:
+                tick(max_passes)            # this start is done, whether or not it used every pass
+        converged = [r for r in runs if r.stats is not None and r.stats.success]
+        best = min(converged, key=lambda r: r.stats.f) if converged else runs[0]
+        start_report = tuple({"initial": dict(zip([v.name for v in self.variables], r.initial)),
+                              "design": r.design, "cost": r.stats.f if r.stats else float("nan"),
+                              "status": r.stats.status if r.stats else r.message,
+                              "iterations": r.iterations} for r in runs)
+        initial_cost = runs[0].initial_cost
+        if best.stats is None:
+            return CodesignResult(False, "not_converged", best.message, dict(zip(
+                [v.name for v in self.variables], initial)), dict(zip([v.name for v in self.variables], initial)),
+                float("nan"), initial_cost, (), (), {}, start_report)
+        stats, orbits = best.stats, best.orbits
+        design = best.design
+        kkt = {"ipopt_status": stats.status, "iterations": best.iterations, "solve_time_s": best.time_s,
+               "constraint_violation": best.violation, "passes": best.passes,
+               "wall_time_s": time.perf_counter() - t0, "method": self.method}
+        if self.reduced is not None:
+            kkt.update(orbit_solves=self.reduced.orbit_solves, newton_iterations=self.reduced.newton_iterations)
+        params = [o.p for o in orbits]
+        costs = np.asarray(self._costs(stats.x, self._parameters(orbits))).ravel()
+        points = tuple(self._verify(o, float(c), verify) for o, c in zip(orbits, costs))
+        sens = tuple(self.sensitivities(stats, orbits, best.floquet))
+        if not stats.success:
+            status, ok = "not_converged", False
+            message = f"{stats.message} after {best.iterations} iterations; the last iterate is reported"
+        elif best.trust_region_limited:
+            status, ok = "not_converged", False
+            message = (f"no optimum within {best.passes} trust-region passes ({best.iterations} IPOPT "
+                       "iterations): the last design is still moving; raise study.max_passes, or start from it")
+        elif not all(pt.orbit.success for pt in points):
+            status, ok = "not_verified", False
+            message = "; ".join(f"point {j}: {pt.orbit.message}" for j, pt in enumerate(points) if not pt.orbit.success)
+        elif self.requirements.require_stable and not all(pt.orbit.stable and pt.attracting for pt in points):
+            status, ok = "unstable", False
+            message = ("the optimum orbit is not the attracting steady state at every operating point; "
+                       "add a stroke or rotation limit, or start from another design")
+        else:
+            status, ok = "optimal", True
+            message = (f"optimum found ({stats.status}, {best.iterations} iterations) and verified at "
+                       f"{len(points)} operating point(s): stable, attracting, residual "
+                       f"{max(pt.orbit.periodicity_residual for pt in points):.1e}")
+        return CodesignResult(ok, status, message, design, dict(zip([v.name for v in self.variables], initial)),
+                              float(stats.f), initial_cost, points, sens, kkt, start_report, tuple(params))
+
+    def _start_orbits(self, bases, values, run: _Run, where: str, warm: list[Orbit] | None = None):
+        """Orbits of a design at every operating point (robust start of `OrbitSolver`, each on a mesh
+        adapted to it; warm-started from `warm`, one orbit per point, where given) and the NLP guess
+        from them; None (and run.message) if one has none."""
+        orbits, metrics = [], []
+        for j, base in enumerate(bases):
+            p = self.design_parameters(base, values)
+            res = None if warm is None else self.orbit_solver.solve(p, warm=warm[j])
+            if res is None or res.status not in ("verified", "not_periodic"):
+                res = self.orbit_solver.solve(p)
+            if res.status not in ("verified", "not_periodic"):
+                run.message = f"no periodic orbit at the {where}: {res.message}"
+                return None
+            orbits.append(res.orbit)
+            metrics.append({name: res.metrics[name] for name in MEANS})
+        return orbits, self._guess(orbits, values, metrics)
+
+    def _solve_from(self, bases, values, max_passes: int, tick=None) -> _Run:
+        names = [v.name for v in self.variables]
+        run = _Run(initial=list(values), design=dict(zip(names, values)))
+        started = self._start_orbits(bases, values, run, "starting design")
+        if started is None:
+            return run
+        orbits, w = started
+        run.initial_cost = float(self._f_g(w, self._parameters([replace(o, p=b) for o, b in zip(orbits, bases)]))[0])
+        lbx0, ubx0 = self.bounds()
+        sl = self.layout.slice("s")
+        schedule = [e for e in self.smoothing_schedule if e > max(b[EPS_THETA] for b in bases)
+                    and self.model.nx == 4]                 # eps_theta smooths the lock of the full model
+        stats = accepted = None
+        for stage, eps in enumerate(schedule + [None]):
+            # smoothing continuation: one pass at each wider eps_theta, then passes at the model's own
+            final = eps is None
+            stage_bases = [b if final else _with(b, EPS_THETA, eps) for b in bases]
+            if stage:       # orbits at this stage's smoothing (from the last stage's), on meshes adapted to them
+                warm = None
+                if accepted is not None:
+                    V, widths = self.layout.unpack(accepted[0].x), self.parameter_layout.unpack(accepted[1])
+                    warm = [Orbit(V[f"Z{j}"], widths[f"h{j}"], b) for j, b in enumerate(stage_bases)]
+                started = self._start_orbits(stage_bases, values, run, f"design of smoothing stage {stage}", warm)
+                if started is None:
+                    return run
+                orbits, w = started
+            P = self._parameters([replace(o, p=b) for o, b in zip(orbits, stage_bases)])
+            radius = self.trust_radius if self.reduced is None else np.inf     # the reduced space needs none
+            center, accepted, last_cost = w[sl].copy(), None, np.inf
+            for _ in range(max_passes if final else 1):
+                # trust region (full space): the scaled design may move by radius * max(|s|, 1) per pass
+                lbx, ubx = lbx0.copy(), ubx0.copy()
+                width = radius * np.maximum(np.abs(center), 1.0)
+                lbx[sl] = np.maximum(lbx0[sl], center - width)
+                ubx[sl] = np.minimum(ubx0[sl], center + width)
+                stats = (self.reduced.solve(w, P, lbx, ubx, [o.p for o in orbits], accepted and accepted[0])
+                         if self.reduced is not None else self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx))
+                run.iterations += stats.iterations
+                run.time_s += stats.time_s
+                run.passes += 1
+                if tick:
+                    tick(run.passes)
+                if not stats.success:
+                    radius /= 4
+                    if radius < MIN_TRUST_RADIUS or not np.isfinite(radius):
+                        break
+                    continue
+                s_new = stats.x[sl]
+                values = np.atleast_1d(s_new) * self.scale
+                tol = 1e-6 * np.maximum(np.abs(s_new), 1.0)
+                limited = bool(np.any((s_new - lbx[sl] < tol) & (lbx[sl] > lbx0[sl]))
+                               or np.any((ubx[sl] - s_new < tol) & (ubx[sl] < ubx0[sl])))
+                moved = float(np.max(np.abs(s_new - center) / np.maximum(np.abs(center), 1.0)))
+                settled = abs(stats.f - last_cost) <= COST_CHANGE * abs(stats.f)
+                floquet = self.reduced.floquet if self.reduced is not None else (np.zeros(0), np.zeros(0))
+                accepted, center, last_cost = (stats, P, floquet), s_new.copy(), stats.f
+                run.trust_region_limited = limited or (moved >= DESIGN_CHANGE and not settled)
+                if not final or not run.trust_region_limited:
+                    break
+                if limited:
+                    radius = min(2 * radius, MAX_TRUST_RADIUS)
+                # re-adapt the mesh to the new orbits and continue from them
+                V = self.layout.unpack(stats.x)
+                new = []
+                for j, base in enumerate(stage_bases):
+                    orb = Orbit(V[f"Z{j}"], orbits[j].widths, self.design_parameters(base, values))
+                    h = self.orbit_solver.widths_for(orb)
+                    new.append(Orbit(self.orbit_solver.interpolate(orb, h), h, orb.p))
+                ms = [{name: float(V[f"M{j}"][i]) for i, name in enumerate(MEANS)} for j in range(len(new))]
+                w = self._guess(new, values, ms)
+                P = self._parameters([replace(o, p=b) for o, b in zip(new, stage_bases)])
+                orbits = new
+        if accepted is None:
+            run.message = f"IPOPT did not converge from this start ({stats.status})"
+            return run
+        stats, P, run.floquet = accepted
+        V = self.layout.unpack(stats.x)
+        s = np.atleast_1d(V["s"])
+        values = s * self.scale
+        run.design = dict(zip(names, (float(x) for x in values)))
+        run.orbits = [Orbit(V[f"Z{j}"], P_h, self.design_parameters(b, values)) for j, (b, P_h) in
+                         enumerate(zip(bases, [self.parameter_layout.unpack(P)[f"h{j}"] for j in range(len(bases))]))]
+        g = np.asarray(self._g(stats.x, P)).ravel()
+        run.violation = float(np.max(np.maximum(self.lbg - g, 0) + np.maximum(g - self.ubg, 0)))
+        run.stats = stats
+        return run
+
+    def _verify(self, orb: Orbit, cost: float, verify: bool) -> PointResult:
+        """Verification of the orbit (module `orbit`; where its residual misses the tolerance, re-solved
+        on finer meshes, `OrbitSolver.refined`) and its start-up from rest (module `startup`)."""
+        result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
+        if self.orbit_solver.needs_finer_mesh(result):
+            fine, _ = self.orbit_solver.refined(result)
+            if fine.success and fine.orbit.widths.size > self.mesh.intervals:
+                result = replace(fine, solver={**fine.solver, "start": (
+                    f"codesign optimum, re-solved on {fine.orbit.widths.size} intervals: on {self.mesh.intervals} "
+                    f"its residual {result.periodicity_residual:.1e} or energy balance error "
+                    f"{result.energy_balance_error:.1e} missed its tolerance")})
+        return PointResult(result, cost, startup_of(self.orbit_solver, result) if verify else None)
+
+    def sensitivities(self, stats: SolveStats, orbits: list[Orbit], floquet=(np.zeros(0), np.zeros(0))) -> list[dict]:
+        """d(optimal cost)/d(bound) of every active design bound and requirement (`sensitivities`)."""
+        return _sensitivities.sensitivities(self, stats, orbits, floquet)
+
+
+def _with(p: np.ndarray, index: int, value: float) -> np.ndarray:
+    q = np.array(p, dtype=float)
+    q[index] = value
+    return q

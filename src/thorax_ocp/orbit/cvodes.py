@@ -1,0 +1,217 @@
+"""CVODES time integration of the thorax model (independent of the NLP).
+
+Used to verify every collocated orbit (docs/model.md §6): the cycle map
+`z(2 pi) = Phi(z(0))` re-integrated at tight tolerance gives the
+`periodicity_residual`, and its Jacobian (the variational equations,
+integrated with the state) the monodromy matrix and the Floquet multipliers.
+The same integrator time-marches to the steady state, the reference that the
+tests and benchmarks compare against.
+Cycle integrals of the outputs (lift, |drag|, powers) are CVODES quadratures,
+integrated only where the means are asked for. CVODES calls the right-hand sides
+and their Jacobians as compiled code (`native.compiled`).
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from thorax_ocp.kernels.machine_code import compiled, compiled_soon
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
+
+TWO_PI = 2 * np.pi
+#: outputs integrated over a cycle (cycle means); drag enters as |D| (eq. 3)
+QUADRATURES = ("lift", "abs_drag", "aero_power", "damping_power", "input_power")
+
+
+class CycleIntegrator:
+    """Cycle map, monodromy and dense cycle output of one model (CVODES, BDF).
+
+    The right-hand sides are machine code (`native.compiled`, once per machine and model
+    structure) unless `jit` is False: CVODES calls them thousands of times a cycle, where
+    CasADi's virtual machine takes 18 us a call (measured, case A).
+    """
+
+    def __init__(self, model: ThoraxModel, tol: float = 1e-10, max_steps: int = 200000,
+                 variational_tol: float | None = None, jit: bool | None = None):
+        """`tol`: CVODES rel/abs tolerance of the cycle map; `variational_tol`: of the
+        monodromy matrix (default max(100 tol, 1e-8): Floquet multipliers need less)."""
+        self.model, self._jit = model, jit
+        z = ca.SX.sym("z", model.nx)
+        tau = ca.SX.sym("tau")
+        p = ca.SX.sym("p", PARAM_LAYOUT.size)
+        ex = model.expressions(z, tau, p)
+        quad = ca.vertcat(ex["lift"], ca.fabs(ex["drag"]), ex["aero_power"],
+                          ex["damping_power"], ex["input_power"]) / TWO_PI
+        # shared by the copies of `with_tolerance`; the quadratures and the variational equations
+        # compiled on first use. The right-hand side is compiled whatever the build policy (the seeds
+        # of orbits are integrated with it, and their round-off decides the adapted meshes), its
+        # compiler running while the rest is built
+        self._functions = {"ode": compiled_soon(_dae("cycle_ode", tau, z, p, ex["dz"]), jit, jacobian=True),
+                           "symbols": (tau, z, p, ex["dz"], quad)}
+        self._configure(tol, max_steps, variational_tol)
+
+    def _configure(self, tol: float, max_steps: int, variational_tol: float | None) -> None:
+        self.tol, self._max_steps, self._variational_tol = tol, max_steps, variational_tol
+        self._opts = {"abstol": tol, "reltol": tol, "max_num_steps": max_steps}
+        self._cycle = self._cycle_means = self._variational = None
+        self._dense: dict[int, ca.Function] = {}
+        self._dense_means: dict[int, ca.Function] = {}
+
+    def _ode(self) -> ca.Function:
+        """The right-hand side (waiting for its compiler the first time)."""
+        if not isinstance(self._functions["ode"], ca.Function):
+            self._functions["ode"] = self._functions["ode"]()
+        return self._functions["ode"]
+
+    def with_tolerance(self, tol: float, variational_tol: float | None = None) -> CycleIntegrator:
+        """This integrator at another tolerance (the compiled model shared, nothing rebuilt)."""
+        other = copy.copy(self)
+        other._configure(tol, self._max_steps, variational_tol)
+        return other
+
+    @property
+    def variational(self) -> ca.Function:
+        """The variational equations dPhi/dtau = (df/dz) Phi integrated with the state over a cycle."""
+        if self._variational is None:
+            if "variational" not in self._functions:
+                tau, z, p, dz, _ = self._functions["symbols"]
+                Phi = ca.SX.sym("Phi", z.numel(), z.numel())
+                A = ca.jacobian(dz, z)
+                ode = _dae("variational_ode", tau, ca.vertcat(z, ca.vec(Phi)), p, ca.vertcat(dz, ca.vec(A @ Phi)))
+                self._functions["variational"] = compiled(ode, self._jit,
+                                                          jacobian=_newton_matrix(ode, A, tau, z, p))
+            tol = self._variational_tol or max(100 * self.tol, 1e-8)
+            self._variational = ca.integrator("variational", "cvodes", self._functions["variational"], 0.0, TWO_PI,
+                                              {"abstol": tol, "reltol": tol, "max_num_steps": self._max_steps})
+        return self._variational
+
+    def cycle(self, z0, p, means: bool = False) -> tuple[np.ndarray, dict[str, float]]:
+        """z(2 pi) from z(0), and with `means` the cycle means of QUADRATURES (else {})."""
+        if not means:
+            if self._cycle is None:
+                self._cycle = ca.integrator("cycle", "cvodes", self._ode(), 0.0, TWO_PI, self._opts)
+            return np.asarray(self._cycle(x0=z0, p=p)["xf"]).ravel(), {}
+        if self._cycle_means is None:
+            self._cycle_means = self._with_quadratures("cycle_means", TWO_PI)
+        out = self._cycle_means(x0=z0, p=p)
+        return np.asarray(out["xf"]).ravel(), dict(zip(QUADRATURES, np.asarray(out["qf"]).ravel()))
+
+    def _with_quadratures(self, name: str, grid) -> ca.Function:
+        """An integrator of the state and QUADRATURES from 0 to each phase of the grid."""
+        if "quadratures" not in self._functions:
+            tau, z, p_sym, dz, quad = self._functions["symbols"]
+            self._functions["quadratures"] = compiled(_dae("cycle_ode_quadratures", tau, z, p_sym, dz, quad),
+                                                      self._jit, jacobian=True)
+        return ca.integrator(name, "cvodes", self._functions["quadratures"], 0.0, grid,
+                             {**self._opts, "quad_err_con": True})
+
+    def monodromy(self, z0, p) -> np.ndarray:
+        """dz(2 pi)/dz(0), from the variational equations."""
+        nx = self.model.nx
+        x0 = np.concatenate([np.asarray(z0, dtype=float).ravel(), np.eye(nx).ravel(order="F")])
+        xf = np.asarray(self.variational(x0=x0, p=p)["xf"]).ravel()
+        return xf[nx:].reshape(nx, nx, order="F")
+
+    def states_at(self, z0, p, phases) -> np.ndarray:
+        """States (nx x n) at the given phases in [0, 2 pi] of the cycle from z0 (CVODES output at each)."""
+        grid, inverse = np.unique(np.asarray(phases, dtype=float), return_inverse=True)
+        later = grid[grid > 0]
+        function = ca.integrator("states_at", "cvodes", self._ode(), 0.0, later.tolist(), self._opts)
+        xs = np.asarray(function(x0=z0, p=p)["xf"]).reshape(self.model.nx, -1)
+        if later.size < grid.size:
+            xs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), xs])
+        return xs[:, inverse]
+
+    def dense(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Phases, states (nx x n) and outputs (ny x n) on a uniform grid over [0, 2 pi)."""
+        if samples not in self._dense:
+            grid = np.linspace(0.0, TWO_PI, samples + 1)[1:]
+            self._dense[samples] = ca.integrator("dense", "cvodes", self._ode(), 0.0, grid, self._opts)
+        phases = np.linspace(0.0, TWO_PI, samples + 1)[:-1]
+        zs = np.asarray(self._dense[samples](x0=z0, p=p)["xf"])
+        zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), zs[:, :-1]])
+        ys = self.model.along("outputs", zs, phases, p)
+        return phases, zs, ys
+
+    def dense_means(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, dict[str, float], np.ndarray]:
+        """Phases and states (nx x n) on a uniform grid over [0, 2 pi), the cycle means of
+        QUADRATURES, and z(2 pi), from one integration."""
+        if samples not in self._dense_means:
+            self._dense_means[samples] = self._with_quadratures("dense_means",
+                                                                np.linspace(0.0, TWO_PI, samples + 1)[1:])
+        out = self._dense_means[samples](x0=z0, p=p)
+        xs = np.asarray(out["xf"])
+        zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), xs[:, :-1]])
+        means = dict(zip(QUADRATURES, np.asarray(out["qf"])[:, -1]))
+        return np.linspace(0.0, TWO_PI, samples + 1)[:-1], zs, means, xs[:, -1]
+
+
+def _dae(name: str, tau, x, p, ode, quad=None) -> ca.Function:
+    """An ODE in CasADi's integrator signature (t, x, z, p, u) -> (ode, alg, quad, zero),
+    differentiable in x only (all CVODES needs)."""
+    none = ca.SX(0, 1)
+    return ca.Function(name, [tau, x, none, p, none], [ode, none, none if quad is None else quad, none],
+                       ca.dyn_in(), ca.dyn_out(),
+                       {"is_diff_in": [False, True, False, False, False],
+                        "is_diff_out": [True, False, False, False]})
+
+
+def _newton_matrix(dae: ca.Function, A, tau, z, p) -> ca.Function:
+    """The Jacobian CVODES's Newton iterations use for the variational equations: blockdiag(A, ..., A).
+
+    The exact Jacobian also holds d(A Phi)/dz (second derivatives of the model: a 5x larger
+    function, 7 s of compilation against 1.4 s); an approximate Newton matrix changes only
+    how fast CVODES's corrector converges, not the solution its error control accepts.
+    """
+    exact = dae.jacobian()
+    inputs = [exact.sx_in(i) for i in range(exact.n_in())]
+    A = ca.substitute(A, ca.vertcat(tau, z, p), ca.vertcat(inputs[0], inputs[1][:z.numel()], inputs[3]))
+    blocks = dae.nnz_in(1) // z.numel()
+    outputs = [ca.kron(ca.SX.eye(blocks), A) if exact.name_out(i) == "jac_ode_x"
+               else ca.SX(*exact.size_out(i)) for i in range(exact.n_out())]
+    return ca.Function(exact.name(), inputs, outputs, exact.name_in(), exact.name_out())
+
+
+@dataclass(frozen=True)
+class MarchResult:
+    """Time-marching to a periodic steady state by repeated cycle maps."""
+
+    success: bool
+    message: str
+    cycles: int
+    initial_state: np.ndarray     # scaled z at the start of the last cycle
+    change: float                 # ||Phi(z) - z|| over the last cycle (scaled state)
+    means: dict
+
+
+def march_to_steady_state(integrator: CycleIntegrator, p, z0, tol: float = 1e-8,
+                          max_cycles: int = 2000) -> MarchResult:
+    """Integrate cycle after cycle from z0 until the cycle map changes z by < tol; the
+    means are those of the last cycle (integrated once more, with the quadratures)."""
+    z = np.asarray(z0, dtype=float)
+    change, means = np.inf, {}
+    for n in range(1, max_cycles + 1):
+        try:
+            z_next, _ = integrator.cycle(z, p)
+            if (change := float(np.linalg.norm(z_next - z))) < tol or n == max_cycles:
+                means = integrator.cycle(z, p, means=True)[1]
+        except RuntimeError as err:
+            return MarchResult(False, f"integrator failed: {err}", n, z, np.inf, {})
+        if change < tol:
+            return MarchResult(True, "steady state", n, z, change, means)
+        if not np.all(np.isfinite(z_next)):
+            return MarchResult(False, "state diverged", n, z, np.inf, {})
+        if n < max_cycles:
+            z = z_next
+    return MarchResult(False, f"no steady state within {max_cycles} cycles (last change {change:.2e})",
+                       max_cycles, z, change, means)
+
+
+def reference_steady_state(solver, p, z0=None, tol: float = 1e-8, max_cycles: int = 3000) -> MarchResult:
+    """CVODES time-marching from rest (or z0) to the steady state with an orbit solver's integrator:
+    the independent reference of tests and benchmarks."""
+    z0 = np.zeros(solver.model.nx) if z0 is None else z0
+    return march_to_steady_state(solver.integrator, p, z0, tol=tol, max_cycles=max_cycles)

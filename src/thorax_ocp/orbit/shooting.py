@@ -1,0 +1,102 @@
+"""Periodic orbits by shooting on the CVODES cycle map `z(2 pi) = Phi(z(0))` (docs/model.md §6).
+
+`shoot` is the fallback of `orbit.OrbitSolver` where the collocation equations do
+not converge on any mesh up to the cap. The paper's lock form jumps by K_r3 theta_r*
+within eps_theta of the stop (docs/model.md §4): each contact is a stiff impact that
+lasts about 1e-3 of the cycle, and Newton's method and IPOPT on the collocation
+equations stall even from the exact orbit (their steps carry nodes deep into the
+saturated switch, where the wall's stiffness vanishes from the Jacobian). CVODES's error
+control resolves each impact in time. From a seed state the map is iterated until it
+moves the state by less than SHOOT_MARCH_CHANGE (stable orbits attract; the lock's
+orbits have multipliers of 0.1-0.5), then Newton's method `z <- z - (M - I)^-1 (Phi(z) -
+z)` (M the monodromy from the variational equations) converges to the fixed point.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from thorax_ocp.kernels.machine_code import concurrently
+from thorax_ocp.orbit.cvodes import CycleIntegrator
+
+SHOOT_MARCH_CYCLES = 60         # cycles marched at most before Newton's method takes over
+SHOOT_MARCH_CHANGE = 1e-4       # ... or once the cycle map moves the state by less
+SHOOT_MAX_ITER = 8              # Newton iterations on the cycle map
+SHOOT_COARSE = ((1e-7, 3e-2), (1e-8, 3e-4))    # (CVODES tolerance, miss): Newton's iterations integrate
+                                # the cycle map at the tolerance while the last miss is above the miss (the
+                                # map's own error there is 30 times smaller; paper lock: 0.07 s and 0.13 s a
+                                # cycle with the monodromy, 0.23 s at the tolerance of the check, 1e-10)
+SHOOT_DENSE_BELOW = 3e-4        # below the last of them, at the check's tolerance, with the dense output and
+                                # the means (Newton's iterations there miss by 2-7 times the square of the
+                                # miss before: the iterate converges)
+SHOOT_TOLERANCE = 5e-6          # converged when the cycle map misses the state by less (CVODES's own
+                                # round-off at 1e-10 is 1e-8-1e-7 on the paper lock; the monodromy's error at
+                                # 1e-8 makes Newton's method converge linearly below 1e-4, by about 1e-2 an
+                                # iteration; the verification's default periodicity tolerance is 1e-2)
+
+
+@dataclass(frozen=True)
+class Shot:
+    """Outcome of `shoot`: the fixed point z (scaled state at tau = 0) if `success`."""
+
+    success: bool
+    message: str
+    state: np.ndarray
+    residual: float             # ||Phi(z) - z||
+    cycles: int                 # cycles marched
+    iterations: int             # Newton iterations
+    monodromy: np.ndarray | None = None     # dPhi/dz at z (the CVODES check of the orbit, done here)
+    dense: tuple | None = None      # (phases, states, cycle means) of `CycleIntegrator.dense_means` at z
+
+
+def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
+          march: CycleIntegrator | None = None, settle: bool = True, samples: int | None = None,
+          coarse: tuple = ()) -> Shot:
+    """The periodic orbit through the fixed point of the cycle map near the orbit reached from z0;
+    `march`: the integrator of the march (default `integrator`, that of Newton's method and of the
+    converged orbit). `coarse`: (integrator, miss) pairs, loosest first, for Newton's iterations
+    while the last miss is above the miss (`SHOOT_COARSE`). Without `settle`, Newton's method starts
+    from z0 itself (extrapolated along a branch of orbits), with no march, and stops where the miss
+    grows. With `samples`, the cycle map is integrated with the dense output and the means
+    (`Shot.dense`, which the orbit needs) where it should converge."""
+    z = np.asarray(z0, dtype=float)
+    cycles, change = 0, np.inf
+    try:
+        for cycles in range(1, SHOOT_MARCH_CYCLES + 1 if settle else 1):
+            z_next, _ = (march or integrator).cycle(z, p)
+            change = float(np.linalg.norm(z_next - z))
+            z = z_next
+            if change < SHOOT_MARCH_CHANGE or not np.all(np.isfinite(z)):
+                break
+        # one level of the ladder at a time, never back: a coarser level's miss is off by its own error.
+        # The dense output only from a miss measured at the top
+        ladder, top = [coarser for coarser, _ in coarse] + [integrator], len(coarse)
+        residual, monodromy, last, dense = np.inf, None, change, None       # last: the march's last move
+        level = next((i for i, (_, miss) in enumerate(coarse) if last > miss), top)
+        for iteration in range(SHOOT_MAX_ITER + 1):
+            before = level
+            if iteration and level < top and not last > coarse[level][1]:
+                level += 1
+            at = ladder[level]
+            if samples and level == before == top and iteration and last < SHOOT_DENSE_BELOW:
+                (*dense, z_next), monodromy = concurrently(lambda: integrator.dense_means(z, p, samples),
+                                                           lambda: integrator.monodromy(z, p))
+            else:
+                (z_next, _), monodromy = concurrently(lambda: at.cycle(z, p), lambda: at.monodromy(z, p))
+            r = z_next - z
+            residual = float(np.linalg.norm(r))
+            if residual < SHOOT_TOLERANCE and at is integrator or iteration == SHOOT_MAX_ITER \
+                    or not (settle or residual < last or level != before):
+                break
+            last = residual
+            z = z - np.linalg.solve(monodromy - np.eye(z.size), r)
+    except (RuntimeError, np.linalg.LinAlgError) as err:
+        return Shot(False, f"shooting failed: {err}", z, np.inf, cycles, 0)
+    if residual < SHOOT_TOLERANCE and at is integrator:
+        return Shot(True, "cycle map converged", z, residual, cycles, iteration, monodromy,
+                    tuple(dense) if dense else None)
+    return Shot(False, f"Newton's method on the cycle map stalled at {residual:.1e}", z, residual, cycles, iteration)
+
+
+__all__ = ["Shot", "shoot"]

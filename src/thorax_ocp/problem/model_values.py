@@ -1,0 +1,65 @@
+"""From a validated problem to the numerical objects: model structure, parameter vector, mesh.
+
+Maps the docs/problem-files.md problem keys onto `model.PARAMETERS` (SI, radians)
+through the catalog of scalars (`catalog`), resolves the problem key paths of
+scalar parameters (e.g. `model.flap_spring.K2`) for the studies that vary one
+(continuation), and turns a codesign study into the objects of the package
+`codesign`, a fit study into those of `fit` and an ensemble into its sampling plan.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from thorax_ocp.model.thorax import PARAM_LAYOUT, ModelStructure
+from thorax_ocp.problem import catalog
+from thorax_ocp.problem.schema import EllipticChord, ProblemSpec, TableChord
+
+DEG = np.pi / 180
+
+
+def model_structure(spec: ProblemSpec) -> ModelStructure:
+    m = spec.model
+    chord = m.wing.chord
+    kwargs = {}
+    if isinstance(chord, EllipticChord):
+        shape = "elliptic"
+    elif isinstance(chord, TableChord):
+        shape = "table"
+        kwargs = {"chord_table": (tuple(chord.r), tuple(chord.c)), "table_span": m.wing.span}
+    else:
+        shape = "rectangular"
+    return ModelStructure(
+        kind=m.type, elements=m.wing.elements, chord_shape=shape,
+        normal_coefficient=m.aero.normal_coefficient,
+        lock_form=m.rotation_spring.lock_form if m.rotation_spring else "stop", **kwargs)
+
+
+def resolve(spec: ProblemSpec, path: str):
+    """The value (file units) of the dotted key `path` of a problem; None where an optional
+    section on the way is absent (e.g. model.wing.pterostigma.mass without a pterostigma)."""
+    node = spec
+    for key in catalog.canonical_key_path(path).split("."):
+        if node is None:
+            return None
+        if key not in type(node).model_fields:
+            raise KeyError(f"no key {key!r} in {path!r}")
+        node = getattr(node, key)
+    return node
+
+
+def parameter_vector(spec: ProblemSpec) -> np.ndarray:
+    """The model parameter vector p of a problem (docs/model.md units: SI, rad): every scalar of the
+    catalog from its key path (its `absent` value where the file has none), and the chord."""
+    chord = spec.model.wing.chord
+    values = {"chord": chord.root if isinstance(chord, EllipticChord) else
+              (0.0 if isinstance(chord, TableChord) else chord)}
+    for s in catalog.SCALARS:
+        value = None if s.key_path is None else resolve(spec, s.key_path)
+        values[s.parameter] = s.absent if value is None else s.to_si(value)
+    return PARAM_LAYOUT.pack(values)
+
+
+def key_path_parameter(path: str) -> tuple[str, float]:
+    """(model parameter name, factor from file units to SI/rad) of a key path or alias."""
+    s = catalog.key_path(path)
+    return s.parameter, s.factor

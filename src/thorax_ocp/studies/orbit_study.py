@@ -1,0 +1,39 @@
+"""Run the study of a problem and assemble its result document (docs/problem-files.md).
+
+`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
+`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
+ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from thorax_ocp.orbit.inputs import build_solver
+from thorax_ocp.orbit.startup import reached_orbit
+from thorax_ocp.problem import model_values
+from thorax_ocp.problem.schema import ProblemSpec
+from thorax_ocp.studies.outcome import PLOT_SAMPLES, RESULT_FORMAT, Clock, StudyOutcome, orbit_block, provenance
+
+
+def run_orbit(spec: ProblemSpec) -> StudyOutcome:
+    """Study `orbit`: the periodic orbit of the problem, verified."""
+    clock = Clock()
+    solver = build_solver(spec)
+    p = model_values.parameter_vector(spec)
+    result = solver.solve(p)
+    startup, coexisting = None, []
+    if spec.study.startup:
+        result, startup, coexisting = reached_orbit(solver, p, result)
+    samples = solver.samples(result, spec.study.samples)
+    document = {
+        "format": RESULT_FORMAT,
+        "name": spec.name,
+        "status": {"success": result.success, "message": result.message, "code": result.status,
+                   "stable": result.stable},
+        "problem": spec.to_dict(),
+        "provenance": provenance(solver, result, clock),
+        "orbit": orbit_block(result, samples, startup),
+        "coexisting_orbits": [orbit_block(other, solver.samples(other, spec.study.samples),
+                                          replace(startup, attracting=False)) for other in coexisting],
+    }
+    return StudyOutcome(result.success, document, result, solver.samples(result, PLOT_SAMPLES))

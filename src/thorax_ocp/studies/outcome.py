@@ -1,0 +1,116 @@
+"""Run the study of a problem and assemble its result document (docs/problem-files.md).
+
+`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
+`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
+ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""
+from __future__ import annotations
+
+import platform
+import time
+from dataclasses import dataclass, field
+from importlib import metadata
+
+import casadi as ca
+import numpy as np
+
+from thorax_ocp.calibration.fit import FitResult
+from thorax_ocp.continuation.sweep import SweepResult
+from thorax_ocp.design.types import CodesignResult
+from thorax_ocp.kernels import build_cache, machine_code
+from thorax_ocp.model.metrics import result_metrics
+from thorax_ocp.orbit.solver import OrbitResult, OrbitSolver
+from thorax_ocp.orbit.startup import Startup
+from thorax_ocp.problem.schema import parse_problem
+
+RESULT_FORMAT = "thorax-ocp-result/1"
+
+
+PLOT_SAMPLES = 2001      # figures resolve the lock's pitch ringing
+
+
+@dataclass(frozen=True)
+class StudyOutcome:
+    success: bool
+    document: dict
+    orbit: OrbitResult | None = None
+    plot_samples: dict = field(default_factory=dict, repr=False)   # dense samples for figures
+    sweep: SweepResult | None = None
+    codesign: CodesignResult | None = None
+    spec_document: dict | None = None       # codesign: the tuned mechanism as a problem file
+    robust_spec_document: dict | None = None    # codesign: the robust optimum's (study.tolerances.robust_band_pct)
+    fit: FitResult | None = None
+    fitted_document: dict | None = None     # fit: the model with the estimates as a problem file
+    table: object | None = None             # ensemble: the samples (a pyarrow Table)
+
+
+def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | None = None) -> dict:
+    """The `orbit` mapping of a result file (without `samples` if None; `startup: null` without a
+    start-up march)."""
+    metrics = result_metrics(result.metrics)
+    metrics["floquet_multipliers"] = complex_pairs(result.floquet_multipliers)
+    metrics["stable"] = result.stable
+    metrics["periodicity_residual"] = result.periodicity_residual
+    return {
+        "frequency_hz": result.frequency_hz,
+        "initial_state": [float(v) for v in result.initial_state],
+        "metrics": metrics,
+        "verification": {
+            "status": result.status,
+            "energy_balance_error": result.energy_balance_error,
+            "intervals": int(result.orbit.widths.size),     # the mesh it verified on (it refines itself)
+        },
+        **({} if samples is None else {"samples": {k: np.asarray(v, dtype=float).tolist()
+                                                   for k, v in samples.items() if k != "theta_e"}}),
+        "startup": None if startup is None else startup.block(),
+    }
+
+
+def complex_pairs(values) -> list[list[float]]:
+    """Complex numbers as [re, im] pairs (docs/problem-files.md floquet_multipliers)."""
+    return [[float(z.real), float(z.imag)] for z in values]
+
+
+@dataclass(frozen=True)
+class Clock:
+    """When a study started: the wall clock and the time this process had waited for the C compiler."""
+
+    wall: float = field(default_factory=time.perf_counter)
+    compiling: float = field(default_factory=build_cache.waited)
+
+    def times(self, build_time: float) -> dict:
+        """The provenance's times since the start (the solver's build, the compiler's waits within
+        the build or later: once per machine and model structure, and the wall time), the kernels
+        that ran and the date."""
+        return {"build_time_s": build_time, "compile_time_s": build_cache.waited() - self.compiling,
+                "kernels": machine_code.kernels(), "wall_time_s": time.perf_counter() - self.wall,
+                "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+
+
+def provenance(solver: OrbitSolver, result: OrbitResult, clock: Clock) -> dict:
+    return {
+        **_versions(),
+        # the mesh the orbit verified on (finer than the problem's where it refined itself)
+        "mesh": {"intervals": int(result.orbit.widths.size), "degree": solver.mesh.degree,
+                 "scheme": solver.mesh.scheme, "widths": result.solver["mesh"],
+                 "smallest_interval": float(result.orbit.widths.min()),
+                 "largest_interval": float(result.orbit.widths.max())},
+        "solver": dict(result.solver),
+        "integrator": {"name": "cvodes", "tolerance": solver.verification.integrator_tolerance},
+        **clock.times(solver.build_time),
+    }
+
+
+def _versions() -> dict:
+    return {"thorax_ocp": metadata.version("thorax-ocp"), "casadi": ca.__version__,
+            "numpy": np.__version__, "python": platform.python_version()}
+
+
+def orbit_problem(data: dict, name: str, description: str, study: dict, **extra) -> dict:
+    """A problem file of the model in `data` (a problem as a dict, its discretization and verification
+    kept) with the given name, description and orbit study; checked to load back as a problem file."""
+    problem = {"format": data["format"], "name": name, "description": description, "model": data["model"],
+               "discretization": data["discretization"], "verification": data["verification"], "study": study,
+               **extra}
+    parse_problem(problem)
+    return problem

@@ -1,0 +1,31 @@
+"""Run the study of a problem and assemble its result document (docs/problem-files.md).
+
+`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
+`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
+ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""
+from __future__ import annotations
+
+from thorax_ocp.kernels import build_cache
+from thorax_ocp.problem.measurements import Measurements
+from thorax_ocp.problem.schema import ProblemSpec
+from thorax_ocp.studies.codesign_study import run_codesign
+from thorax_ocp.studies.fit_study import run_fit
+from thorax_ocp.studies.orbit_study import run_orbit
+from thorax_ocp.studies.outcome import StudyOutcome
+from thorax_ocp.studies.sweep_study import run_sweep
+
+
+def run_problem(spec: ProblemSpec, progress=None, data: Measurements | None = None) -> StudyOutcome:
+    """Run the problem's study and return its result document.
+
+    An orbit does not wait for kernels that are not compiled yet (they run on the virtual
+    machine and are compiled in the background); sweeps, co-designs and fits, which evaluate them
+    many times, wait (environment THORAX_OCP_BUILD overrides). `progress(phase, done, total)`
+    is called as a sweep advances. `data`: a fit's measurements (default: `study.data` read
+    relative to the working directory)."""
+    run = {"sweep": run_sweep, "codesign": run_codesign, "fit": run_fit}.get(spec.study.kind)
+    with build_cache.building(build_cache.study_policy("background" if run is None else "wait")):
+        if run is run_fit:
+            return run_fit(spec, progress, data)
+        return run_orbit(spec) if run is None else run(spec, progress)
