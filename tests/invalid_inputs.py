@@ -1,4 +1,4 @@
-"""Problem files that are not problem files: the corpus of tests/test_io.py and tests/test_cli.py.
+"""Problem files that are not problem files: the corpus of tests/problem/test_files.py and tests/test_cli.py.
 
 `CORPUS` maps a case id to (make, path): `make(directory)` writes the input in
 `directory` and returns its path; `path` is the key path of the first issue

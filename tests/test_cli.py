@@ -19,8 +19,8 @@ import yaml
 from invalid_inputs import CORPUS
 
 from thorax_ocp.output.result_keys import RESULT_KEYS, documented_keys
+from cases import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
 FLAP = ROOT / "problems" / "decoupled_flap.yaml"
 COARSE = {"intervals": 40, "degree": 3, "scheme": "radau"}

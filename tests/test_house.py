@@ -5,8 +5,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from cases import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 MAX_MODULE_LINES = 600
 #: what would point outside the repository: the contract files and the paths around it
 OUTSIDE = re.compile("|".join([r"\.\./" + "shared", "shared" + "/spec", r"\bMODEL\.md", r"\bFORMATS\.md"]))

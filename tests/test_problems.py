@@ -1,5 +1,5 @@
 """Every shipped orbit problem file is validated, solved, and checked against CVODES
-(the sweep problems: tests/test_sweep.py).
+(the sweep problems: tests/continuation/test_sweep.py).
 
 The reference is CVODES time-marching from rest to the periodic steady state
 (cycle-map change < 1e-8), with cycle means integrated as CVODES quadratures:
@@ -8,7 +8,7 @@ within 0.5 %, stroke amplitude within 0.2 deg, energy balance within 0.1 %.
 """
 import numpy as np
 import pytest
-from conftest import ORBIT_PROBLEMS, PROBLEMS
+from cases import ORBIT_PROBLEMS, PROBLEMS
 
 from thorax_ocp.model.metrics import shape_metrics
 from thorax_ocp.orbit.cvodes import reference_steady_state

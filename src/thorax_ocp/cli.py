@@ -16,6 +16,7 @@ from pathlib import Path
 import click
 
 from thorax_ocp.output.files import atomic_write_bytes
+from thorax_ocp.output.sweep_summary import summary_lines
 from thorax_ocp.problem.fields import ProblemError
 from thorax_ocp.problem.files import load_problem_file, load_yaml_file
 from thorax_ocp.problem.schema import problem_json_schema
@@ -264,19 +265,8 @@ def _echo_fit(fit: dict) -> None:
 
 
 def _echo_sweep(sweep: dict) -> None:
-    for sp in sweep["special_points"]:
-        note = (" (stepped over: CVODES does not confirm it)" if sp["stepped_over"] else
-                " (not confirmed by CVODES)" if sp["confirmed_by_cvodes"] is False else "")
-        click.echo(f"  {sp['kind']} at {sp['parameter']:.5g}: stroke amplitude {sp['stroke_amplitude_deg']:.2f} deg, "
-                   f"mean lift {sp['mean_lift_gf']:.3f} gf{note}")
-    for name, peak in sweep["peaks"].items():
-        value = peak.get("value_deg", peak.get("value_gf"))
-        unit = "deg" if "value_deg" in peak else "gf"
-        click.echo(f"  peak {name.replace('_', ' ')} {value:.3f} {unit} at {peak['parameter']:.5g}")
-    for jump in sweep["jumps"]:
-        click.echo(f"  jump {jump['direction']} at {jump['parameter']:.5g} when sweeping "
-                   f"{'up' if jump['sweep'] == 'increasing' else 'down'} "
-                   f"({jump['from_stroke_amplitude_deg']:.1f} -> {jump['to_stroke_amplitude_deg']:.1f} deg)")
+    for line in summary_lines(sweep):
+        click.echo(f"  {line}")
 
 
 @main.command()

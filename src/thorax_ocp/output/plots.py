@@ -6,8 +6,9 @@
 - `frequency_response` draws sweeps like the paper's Fig. 12: stroke
   amplitude, mean lift and aero power against the swept parameter, solid
   where the orbit is stable and dashed where it is not (dots where orbits were
-  solved one by one), special points marked (those CVODES does not confirm as
-  small grey crosses), the bench sweeps' jumps as arrows and their hysteresis
+  solved one by one), physical special points marked plainly, the lock's
+  micro-folds as small light dots and points CVODES does not confirm as small
+  grey crosses (`output.sweep_summary` tells them apart), the bench sweeps' jumps as arrows and their hysteresis
   bands shaded, stretches without a stable period-1 orbit as bars along the
   axis; several result documents overlay in one figure.
 - `fit_response` draws a fit like Fig. 12: the measurements with their error
@@ -31,6 +32,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from thorax_ocp.model.metrics import GRAM_FORCE, REQUIREMENTS  # noqa: E402
+from thorax_ocp.output.sweep_summary import KIND_NAMES, classify  # noqa: E402
 
 DEG = 180 / np.pi
 
@@ -62,8 +64,8 @@ def time_history(samples: dict, title: str = "") -> bytes:
 #: rows of the frequency-response figure: (metric key of a result file, axis label)
 RESPONSE_ROWS = (("stroke_amplitude_deg", r"$\Theta_f$ (deg)"), ("mean_lift_gf", r"$\bar L$ (gf)"),
                  ("aero_power_W", r"$\bar P_a$ (W)"))
-SPECIAL_MARKERS = {"fold": ("o", "fold"), "period_doubling": ("s", "period doubling"),
-                   "neimark_sacker": ("D", "Neimark-Sacker"), "branch_point": ("^", "branch point")}
+SPECIAL_MARKERS = {kind: (marker, KIND_NAMES[kind]) for kind, marker in
+                   (("fold", "o"), ("period_doubling", "s"), ("neimark_sacker", "D"), ("branch_point", "^"))}
 
 
 def _runs(values: np.ndarray, cuts=()) -> list[slice]:
@@ -80,6 +82,7 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
     for n, doc in enumerate(documents):
         color = f"C{n}"
         orbits, sweep = doc["orbits"], doc["sweep"]
+        features = classify(sweep)
         x = np.array([o["parameter"] for o in orbits])
         stable = np.array([bool(o["stable"]) for o in orbits])
         pieces = sweep.get("pieces", [])
@@ -102,15 +105,16 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
                     ax.annotate("", (jump["parameter"], jump["to_stroke_amplitude_deg"]),
                                 (jump["parameter"], jump["from_stroke_amplitude_deg"]),
                                 arrowprops={"arrowstyle": "->", "color": color, "lw": 1.0, "ls": ":"})
-            size = 6 if len(sweep["special_points"]) <= 20 else 3.5       # many micro-folds: small marks
-            for sp in sweep["special_points"]:
-                if sp.get("stepped_over") or sp.get("confirmed_by_cvodes") is False:
-                    ax.plot(sp["parameter"], sp[key], "x", color="0.45", ms=size * 2 / 3, mew=1.0)
-                    seen_kinds.add("artifact")
-                    continue
-                marker, _ = SPECIAL_MARKERS[sp["kind"]]
-                ax.plot(sp["parameter"], sp[key], marker, color=color, mfc="white", mew=1.2, ms=size)
+            for sp in features.physical:
+                ax.plot(sp["parameter"], sp[key], SPECIAL_MARKERS[sp["kind"]][0], color=color, mfc="white",
+                        mew=1.2, ms=6)
                 seen_kinds.add(sp["kind"])
+            for sp in features.micro_folds:
+                ax.plot(sp["parameter"], sp[key], ".", color=color, alpha=0.35, ms=4)
+                seen_kinds.add("micro_fold")
+            for sp in features.unconfirmed:
+                ax.plot(sp["parameter"], sp[key], "x", color="0.6", ms=3.5, mew=0.8)
+                seen_kinds.add("unconfirmed")
             for stretch in sweep.get("unstable_stretches", []):      # no stable period-1 orbit: a bar below
                 ax.axvspan(stretch["from"], stretch["to"], ymin=0.0, ymax=0.025, color=color, alpha=0.7, lw=0)
                 seen_kinds.add("no_period_1")
@@ -124,8 +128,11 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
                            label=SPECIAL_MARKERS[k][1]) for k in SPECIAL_MARKERS if k in seen_kinds]
     if "no_period_1" in seen_kinds:
         handles.append(plt.Line2D([], [], color="0.3", lw=4, alpha=0.7, label="no stable period-1 orbit"))
-    if "artifact" in seen_kinds:
-        handles.append(plt.Line2D([], [], color="0.45", ls="", marker="x", label="not confirmed by CVODES"))
+    if "micro_fold" in seen_kinds:
+        handles.append(plt.Line2D([], [], color="0.3", ls="", marker=".", alpha=0.35, ms=4,
+                                  label="micro-fold (bench change below the jump threshold)"))
+    if "unconfirmed" in seen_kinds:
+        handles.append(plt.Line2D([], [], color="0.6", ls="", marker="x", ms=3.5, label="not confirmed by CVODES"))
     first = axes[0].legend(loc="upper left", frameon=False, fontsize=8)
     axes[0].add_artist(first)
     axes[1].legend(handles=handles, loc="upper left", frameon=False, fontsize=8)

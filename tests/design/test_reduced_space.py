@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import ROOT, flap_problem
+from cases import ROOT, flap_problem
 
 from thorax_ocp.design.solver import CodesignSolver
 from thorax_ocp.design.types import DesignVariable, Objective, OperatingPoint, Requirements

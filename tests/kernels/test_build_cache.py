@@ -11,8 +11,8 @@ import pytest
 import yaml
 
 from thorax_ocp.kernels import build_cache, machine_code
+from cases import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def _function(name="kernel_test"):
@@ -110,7 +110,7 @@ def test_never_policy_uses_no_compiler(cache):
 
 def test_several_processes_build_the_same_kernel_at_once(cache):
     """Four processes compiling the same new kernel at the same moment: all load it, one binary."""
-    script = ("import sys, casadi as ca; sys.path.insert(0, %r); from test_build import _function; "
+    script = ("import sys, casadi as ca; sys.path.insert(0, %r); from test_build_cache import _function; "
               "from thorax_ocp.kernels import machine_code; f = machine_code.compiled(_function('kernel_race'), True); "
               "print(float(f([1, 2, 3])[0]))" % str(Path(__file__).parent))
     env = {**os.environ, "THORAX_OCP_CACHE": str(cache), "THORAX_OCP_BUILD": "wait"}

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
-from conftest import CODESIGN_PROBLEMS, ROOT, flap_problem
+from cases import CODESIGN_PROBLEMS, ROOT, flap_problem
 
 from thorax_ocp.api import Problem
 from thorax_ocp.design.inputs import codesign_solver

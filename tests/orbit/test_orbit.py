@@ -8,7 +8,7 @@ under mesh refinement; the compiled kernels against CasADi's virtual machine.
 import casadi as ca
 import numpy as np
 import pytest
-from conftest import params
+from cases import params
 
 from thorax_ocp.kernels import machine_code
 from thorax_ocp.model.thorax import PARAM_LAYOUT, ModelStructure, ThoraxModel

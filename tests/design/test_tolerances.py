@@ -8,7 +8,7 @@ import copy
 
 import pytest
 import yaml
-from conftest import FLAP
+from cases import FLAP
 
 from thorax_ocp.api import Problem
 from thorax_ocp.problem.fields import ProblemError

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 import yaml
-from conftest import FLAP, ROOT
+from cases import FLAP, ROOT
 from scipy import stats
 
 from thorax_ocp.api import Problem, load_data

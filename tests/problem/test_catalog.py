@@ -16,7 +16,7 @@ from typing import Union, get_args, get_origin
 
 import numpy as np
 import pytest
-from conftest import ROOT
+from cases import ROOT
 from pydantic import BaseModel
 
 from thorax_ocp.design import inputs as design_inputs

@@ -18,8 +18,8 @@ from invalid_inputs import CORPUS, FLAP
 
 from thorax_ocp.problem.fields import ProblemError
 from thorax_ocp.problem.files import MAX_DEPTH, load_problem_file, load_yaml_file
+from cases import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize("case", list(CORPUS))

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import casadi as ca
 import numpy as np
-from conftest import ROOT
+from cases import ROOT
 
 from thorax_ocp.design.solver import CodesignSolver
 from thorax_ocp.design.types import CustomTerm, DesignVariable, Objective, OperatingPoint, Requirements

@@ -10,7 +10,7 @@ orbits the marched sweeps settle on.
 """
 import numpy as np
 import pytest
-from conftest import ROOT
+from cases import ROOT
 from independent_model import march_sweep
 
 from thorax_ocp.problem.files import load_problem_file

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
-from conftest import COEXISTING, ROOT, case_a_data
+from cases import COEXISTING, ROOT, case_a_data
 
 from thorax_ocp.api import Problem
 from thorax_ocp.orbit import inputs as orbit_inputs

@@ -6,7 +6,7 @@ import dataclasses
 import casadi as ca
 import numpy as np
 import pytest
-from conftest import ROOT
+from cases import ROOT
 
 from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
 from thorax_ocp.orbit import inputs as orbit_inputs

@@ -12,7 +12,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import ROOT, SWEEP_PROBLEMS
+from cases import ROOT, SWEEP_PROBLEMS
 
 from thorax_ocp.continuation.branch import ContinuationSettings
 from thorax_ocp.continuation.sweep import SweepSolver

@@ -2,7 +2,7 @@
 against Newton's own solutions on the arclength hyperplanes."""
 import numpy as np
 import pytest
-from conftest import ROOT
+from cases import ROOT
 
 from thorax_ocp.continuation.branch import BranchMetric, ContinuationSettings
 from thorax_ocp.continuation.sweep import SweepSolver

@@ -12,7 +12,7 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 import yaml
-from conftest import COEXISTING, ROOT, case_a_data
+from cases import COEXISTING, ROOT, case_a_data
 
 from thorax_ocp.ensembles import inputs as ensemble_inputs
 from thorax_ocp.ensembles.cluster import check_workers, versions
@@ -359,7 +359,7 @@ def test_sweep_samples_equal_their_sweeps_solved_alone():
 def test_codesign_samples_equal_their_codesigns_solved_alone(tmp_path):
     """Base study codesign (the decoupled flap, K_f1 tuned for lift): each sample's optimum is that of
     its variant's own co-design."""
-    from conftest import flap_problem
+    from cases import flap_problem
 
     from thorax_ocp.studies.codesign_study import run_codesign
     problem = flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}})
