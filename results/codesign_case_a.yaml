@@ -49,6 +49,7 @@ problem:
     max_passes: 40
     max_iterations: 150
     patterns: true
+    tolerances: null
     samples: 201
   mechanism: null
 provenance:
@@ -58,16 +59,16 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 145, solve_time_s: 1.825074462001794, constraint_violation: 1.3751499938763345e-13, passes: 4,
-    wall_time_s: 2.539581459997862, method: reduced, orbit_solves: 290, newton_iterations: 1368}
+    iterations: 145, solve_time_s: 1.807014821999985, constraint_violation: 1.3751499938763345e-13, passes: 4,
+    wall_time_s: 30.181747137000002, method: reduced, orbit_solves: 290, newton_iterations: 1368}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.23694459599937545
-  compile_time_s: 0.0
+  build_time_s: 12.276604847999977
+  compile_time_s: 39.534878763999984
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 6.110617222999281
-  date: '2026-12-18T04:16:45Z'
+  wall_time_s: 46.64238327600003
+  date: '2026-12-23T19:53:54Z'
 codesign:
   objective: {kind: eq5, aggregate: weighted, value: 0.3032200171037345, initial_value: 0.4711634023838149}
   variables:
@@ -387,8 +388,8 @@ codesign:
   sensitivities:
   - {constraint: delta_Jy lower bound, point: null, bound: 0.5, value: 0.5000124994339904, d_cost_d_bound: 0.05171396387664261,
     unit: cost per unit (scaling factor)}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 145, solve_time_s: 1.825074462001794, constraint_violation: 1.3751499938763345e-13,
-    passes: 4, wall_time_s: 2.539581459997862, method: reduced, orbit_solves: 290, newton_iterations: 1368}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 145, solve_time_s: 1.807014821999985, constraint_violation: 1.3751499938763345e-13,
+    passes: 4, wall_time_s: 30.181747137000002, method: reduced, orbit_solves: 290, newton_iterations: 1368}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}

@@ -35,6 +35,7 @@ from thorax_ocp.problem.schema import ProblemSpec
 from thorax_ocp.studies.codesign_study import run_codesign
 from thorax_ocp.studies.fit_study import fit_responses
 from thorax_ocp.studies.outcome import StudyOutcome
+from thorax_ocp.studies.progress import REPORTING_KINDS, ProgressReport
 from thorax_ocp.studies.run import run_problem
 
 SPEC_HEADER = ("# Mechanism spec written by thorax-ocp (study codesign): a problem file with the tuned\n"
@@ -100,12 +101,19 @@ class Problem:
             raise ProblemError([("study.kind", self.spec.study.kind,
                                  f"codesign ({what} acts on the co-design NLP)")])
 
-    def solve(self, progress=None, out_dir: str | os.PathLike | None = None, scheduler: str | None = None,
-              resume: bool = False, workers: int | None = None) -> StudyOutcome:
+    def solve(self, progress: Callable | str | None = "auto", out_dir: str | os.PathLike | None = None,
+              scheduler: str | None = None, resume: bool = False, workers: int | None = None) -> StudyOutcome:
         """Run the study; a solver failure is an outcome with success False, not an exception.
-        An ensemble writes its table's parts to `out_dir` (default the working directory) as chunks
+        `progress`: "auto" reports as `thorax-ocp solve` does (a bar on a terminal, the logger
+        `thorax_ocp.progress` otherwise), a callable `progress(phase, done, total)` is called instead,
+        None reports nothing. An ensemble writes its table's parts to `out_dir` (default the working directory) as chunks
         complete, on the Dask cluster at `scheduler` (default study.scheduler, or a local cluster of
         `workers` processes); `resume` skips the chunks already written there."""
+        if progress == "auto":
+            if self.spec.study.kind not in REPORTING_KINDS:
+                return self.solve(None, out_dir, scheduler, resume, workers)
+            with ProgressReport(self.spec.name) as report:
+                return self.solve(report, out_dir, scheduler, resume, workers)
         if self.spec.study.kind == "ensemble":
             from thorax_ocp.studies.ensemble_study import run_ensemble
             return run_ensemble(self.spec, progress, out_dir, scheduler, resume, workers)

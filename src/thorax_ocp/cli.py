@@ -118,8 +118,7 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
                    err=True)
         problem = Problem(spec, data=data)
         try:
-            with _ProgressBars(spec) as progress:
-                outcome = problem.solve(progress, out_dir=out_dir, resume=resume)
+            outcome = problem.solve(out_dir=out_dir, resume=resume)
         except ProblemError as err:        # an ensemble's cluster that cannot run it
             for line in str(err).splitlines():
                 click.echo(f"{spec.name}: {line}", err=True)
@@ -168,36 +167,6 @@ def _check_out_dir(out_dir: str) -> None:
         what = "is not a directory" if not existing.is_dir() else "is not writable"
         click.echo(f"--out {out_dir}: {existing} {what}; give a writable directory", err=True)
         sys.exit(EXIT_INVALID)
-
-
-class _ProgressBars:
-    """tqdm bars for the phases of a sweep (continuation, verification) or a co-design, on a terminal
-    only (disable=None: tqdm stays silent when stderr is not a TTY); nothing for an orbit."""
-
-    def __init__(self, spec):
-        self.enabled = spec.study.kind in ("sweep", "codesign", "fit", "ensemble")
-        self.bars: dict = {}
-
-    def __enter__(self):
-        return self if self.enabled else None
-
-    def __call__(self, phase: str, done: float, total: float) -> None:
-        from tqdm import tqdm
-        if phase not in self.bars:
-            for bar in self.bars.values():
-                bar.close()
-            unit = {"verification": "points", "codesign": "passes", "fit": "iterations",
-                    "profiles": "parameters", "ensemble": "samples"}.get(phase, "of range")
-            self.bars[phase] = tqdm(total=total, desc=phase, unit=unit, file=sys.stderr, leave=False,
-                                    disable=None, bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.4g}/{total:.4g} [{elapsed}]")
-        bar = self.bars[phase]
-        bar.n = done
-        bar.refresh()
-
-    def __exit__(self, *exc):
-        for bar in self.bars.values():
-            bar.close()
-        return False
 
 
 def _echo_codesign(codesign: dict) -> None:

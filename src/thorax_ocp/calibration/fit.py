@@ -91,32 +91,59 @@ class FitResult:
     NaN where a value was not measured)."""
 
     success: bool
-    status: str                 # converged | max_iterations | stalled | not_identifiable | orbit_failed | not_verified
+    """The fit converged, the parameters are identifiable and every orbit is verified."""
+    status: str
+    """converged | max_iterations | stalled | not_identifiable | orbit_failed | not_verified."""
     message: str
+    """What happened, and what to do where it failed."""
     parameters: tuple[FitParameter, ...]
+    """The fitted parameters: key paths, bounds and starts."""
     estimate: np.ndarray
-    standard_error: np.ndarray  # NaN where not identifiable
-    ci95: np.ndarray            # k x 2 (Wald)
+    """The estimates, one per parameter."""
+    standard_error: np.ndarray
+    """Standard errors of the estimates (NaN where not identifiable)."""
+    ci95: np.ndarray
+    """Wald 95 % intervals, k x 2."""
     at_bound: tuple[str | None, ...]
+    """`lower` or `upper` where an estimate is at its bound, else None."""
     covariance: np.ndarray
+    """Covariance of the estimates, k x k."""
     correlation: np.ndarray
+    """Correlation of the estimates, k x k."""
     condition_number: float
-    scaled: bool                # covariance scaled by the reduced chi2 (weights equal)
+    """Condition number of J^T J, the weighted Gauss-Newton matrix."""
+    scaled: bool
+    """Covariance scaled by the reduced chi2 (equal weights)."""
     chi2: float
+    """Weighted sum of squared residuals at the estimate."""
     dof: int
+    """Degrees of freedom: measured values minus parameters."""
     identifiable: bool
-    identifiability: str        # the undetermined combination, where there is one
-    measured: np.ndarray        # rows x columns
+    """Whether the data determine every parameter."""
+    identifiability: str
+    """The undetermined combination of parameters, where there is one."""
+    measured: np.ndarray
+    """Measured values, rows x columns."""
     sd: np.ndarray
+    """1-sigma errors of the measured values, rows x columns."""
     fitted: np.ndarray
+    """Model values at the estimate, rows x columns."""
     initial_fitted: np.ndarray
+    """Model values at the start, rows x columns."""
     initial_chi2: float
-    orbits: tuple[OrbitResult, ...]     # per operating point, verified at the estimate
-    points: tuple[tuple[float, str], ...]   # (frequency, direction) of each operating point
+    """chi2 at the start."""
+    orbits: tuple[OrbitResult, ...]
+    """The verified orbit of every operating point at the estimate."""
+    points: tuple[tuple[float, str], ...]
+    """(frequency, direction) of every operating point."""
     row_point: np.ndarray
+    """The operating point of every data row."""
     iterations: int
+    """Gauss-Newton iterations."""
     profiles: tuple[Profile, ...] = ()
+    """chi2 profiles, on request."""
     stats: dict = field(default_factory=dict)
+    """Orbit solves, Newton iterations and times."""
 
     @property
     def reduced_chi2(self) -> float:

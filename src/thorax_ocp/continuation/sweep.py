@@ -110,20 +110,35 @@ class SweepResult:
     """Outcome of a sweep; a failure is a result with `success=False`."""
 
     success: bool
+    """Both bench sweeps cover the whole range and the branch was traced."""
     status: str
+    """complete | gaps | start_failed (the result file's `status.code`)."""
     message: str
+    """What was found, and what to do where the sweep fell short."""
     points: tuple = ()
+    """The branch's points (`continuation.branch.BranchPoint`), in order along the branch."""
     special_points: tuple = ()
+    """Folds, period doublings, Neimark-Sacker points and branch points met on the branch."""
     peaks: dict = field(default_factory=dict)
-    jumps: tuple = ()                # walks.Jump, of both walks
+    """Largest stroke amplitude and mean lift on stable stretches of the branch."""
+    jumps: tuple = ()
+    """The jumps of both bench sweeps (`continuation.bench_sweeps.Jump`)."""
     start: OrbitResult | None = None
+    """The orbit the branch starts from."""
     stats: dict = field(default_factory=dict)
-    pieces: tuple = ()               # walks.Piece
-    walks: tuple = ()                # walks.Walk: the increasing and the decreasing bench sweep
-    micro_folds: tuple = ()          # walks.Span
-    gaps: tuple = ()                 # walks.Span: stretches no walk could cover
-    unstable_stretches: tuple = ()   # walks.Span: no stable period-1 orbit
-    hysteresis_bands: tuple = ()     # [low, high] pairs
+    """Continuation statistics: steps, rejected steps, corrector iterations, times."""
+    pieces: tuple = ()
+    """Pieces of the branch (`continuation.bench_sweeps.Piece`): traced, or solved orbit by orbit."""
+    walks: tuple = ()
+    """The increasing and the decreasing bench sweep (`continuation.bench_sweeps.Walk`)."""
+    micro_folds: tuple = ()
+    """Spans where a bench sweep's stroke amplitude changes by less than the jump threshold."""
+    gaps: tuple = ()
+    """Stretches no bench sweep could cover."""
+    unstable_stretches: tuple = ()
+    """Stretches with no stable period-1 orbit."""
+    hysteresis_bands: tuple = ()
+    """[low, high] ranges where the two bench sweeps are on different orbits."""
 
 
 class SweepSolver:

@@ -106,8 +106,11 @@ class PointResult:
     """The verified optimum orbit at one operating point."""
 
     orbit: OrbitResult
+    """The orbit at the optimum design, verified by CVODES."""
     cost: float
-    startup: Startup | None       # the march from rest (None: not verified)
+    """This operating point's share of the objective."""
+    startup: Startup | None
+    """The march from rest to this orbit (None: not verified)."""
 
     @property
     def attracting(self) -> bool:
@@ -117,18 +120,32 @@ class PointResult:
 
 @dataclass(frozen=True)
 class CodesignResult:
+    """Outcome of a co-design; a failure is a result with `success=False` and the design it reached."""
+
     success: bool
-    status: str                   # optimal | not_converged | not_verified | unstable
+    """The NLP converged and every operating point's orbit is verified (and stable where required)."""
+    status: str
+    """optimal | not_converged | not_verified | unstable."""
     message: str
-    design: dict                  # name -> value (file units)
+    """What happened, and what to do where it failed."""
+    design: dict
+    """Design variable name -> optimum value (file units)."""
     initial_design: dict
+    """Design variable name -> starting value (file units)."""
     cost: float
+    """The objective at the optimum."""
     initial_cost: float
+    """The objective at the starting design."""
     points: tuple[PointResult, ...]
+    """The verified optimum orbit of every operating point."""
     sensitivities: tuple[dict, ...]
+    """d cost / d bound of every active bound and constraint."""
     kkt: dict
+    """IPOPT's final status, iterations, times and KKT residuals."""
     starts: tuple[dict, ...] = ()
-    parameters: tuple[np.ndarray, ...] = field(default=(), repr=False)   # model parameters per point
+    """The starts tried (multi-start) and their costs."""
+    parameters: tuple[np.ndarray, ...] = field(default=(), repr=False)
+    """The model parameter vector of every operating point at the optimum."""
 
 
 __all__ = ["DesignVariable", "OperatingPoint", "Requirements", "Objective", "OrbitSymbols", "CustomTerm",

@@ -99,17 +99,29 @@ class OrbitResult:
     """Outcome of one orbit solve; a failure is a result with `success=False`."""
 
     success: bool
-    status: str                 # verified | not_converged | not_periodic | verification_failed | unverified
+    """Whether the orbit converged and passed its verification."""
+    status: str
+    """verified | not_converged | not_periodic | verification_failed | unverified."""
     message: str
+    """What happened, and what to do where it failed."""
     frequency_hz: float
-    initial_state: np.ndarray   # x(0) = (theta_f, theta_r, dtheta_f, dtheta_r), rad and rad/s
-    metrics: dict               # SI and rad, keys of metrics.orbit_metrics
+    """The drive frequency omega_e / 2 pi (Hz)."""
+    initial_state: np.ndarray
+    """x(0) = (theta_f, theta_r, dtheta_f, dtheta_r) at t = 0 (rad, rad/s)."""
+    metrics: dict
+    """Cycle metrics in SI units and rad (keys of `model.metrics.orbit_metrics`)."""
     floquet_multipliers: np.ndarray
+    """The four Floquet multipliers of the CVODES monodromy matrix (complex)."""
     stable: bool
+    """All Floquet multipliers inside the unit circle."""
     periodicity_residual: float
+    """||x(T) - x(0)|| in the scaled state after a CVODES march over one cycle from x(0)."""
     energy_balance_error: float
+    """|P_in - P_aero - P_damp| / P_in over the cycle."""
     orbit: Orbit = field(repr=False)
+    """The collocated (or shot) trajectory: nodes, mesh and parameters."""
     solver: dict = field(default_factory=dict)
+    """How the orbit was found: method, meshes tried, iterations and times."""
 
 
 class OrbitSolver:

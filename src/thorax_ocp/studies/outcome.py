@@ -31,17 +31,41 @@ PLOT_SAMPLES = 2001      # figures resolve the lock's pitch ringing
 
 @dataclass(frozen=True)
 class StudyOutcome:
+    """What a study gives: its result document and the solver results behind it (those of its kind;
+    the others None). A solver failure is an outcome with `success` False."""
+
     success: bool
+    """Whether the study succeeded (the result file's `status.success`)."""
     document: dict
+    """The result file as a mapping (docs/problem-files.md lists every key)."""
     orbit: OrbitResult | None = None
-    plot_samples: dict = field(default_factory=dict, repr=False)   # dense samples for figures
+    """orbit: the periodic steady state."""
+    plot_samples: dict = field(default_factory=dict, repr=False)
+    """orbit: dense samples of one cycle for the Fig. 2 figure (t, theta_f, theta_r, theta_e, lift_N)."""
     sweep: SweepResult | None = None
+    """sweep: the branch, its special points and the bench sweeps."""
     codesign: CodesignResult | None = None
-    spec_document: dict | None = None       # codesign: the tuned mechanism as a problem file
-    robust_spec_document: dict | None = None    # codesign: the robust optimum's (study.tolerances.robust_band_pct)
+    """codesign: the optimum design and its orbits."""
+    spec_document: dict | None = None
+    """codesign: the tuned mechanism as a problem file (`<name>.spec.yaml`)."""
+    robust_spec_document: dict | None = None
+    """codesign with `study.tolerances.robust_band_pct`: the robust optimum as a problem file."""
     fit: FitResult | None = None
-    fitted_document: dict | None = None     # fit: the model with the estimates as a problem file
-    table: object | None = None             # ensemble: the samples (a pyarrow Table)
+    """fit: estimates, their statistics and the orbits at the estimate."""
+    fitted_document: dict | None = None
+    """fit: the model with the estimates as a problem file (`<name>.fitted.yaml`)."""
+    table: object | None = None
+    """ensemble: one row a sample, failures included (a pyarrow Table)."""
+
+    @property
+    def status(self) -> str:
+        """The result file's `status.code` (e.g. verified, complete, optimal, converged)."""
+        return self.document["status"]["code"]
+
+    @property
+    def message(self) -> str:
+        """The result file's `status.message`: what happened, and what to do where it failed."""
+        return self.document["status"]["message"]
 
 
 def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | None = None) -> dict:
