@@ -9,7 +9,6 @@ if "PYTEST_XDIST_WORKER" in os.environ:         # parallel workers share the cor
 os.environ.setdefault("THORAX_OCP_BUILD", "wait")
 
 import pytest
-
 from cases import params
 
 

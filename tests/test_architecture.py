@@ -9,9 +9,9 @@ import subprocess
 import sys
 
 import pytest
+from cases import ROOT
 
 import thorax_ocp
-from cases import ROOT
 
 SPEC = importlib.util.spec_from_file_location("import_graph", ROOT / "docs" / "import_graph.py")
 import_graph = importlib.util.module_from_spec(SPEC)

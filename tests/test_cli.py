@@ -16,10 +16,10 @@ from pathlib import Path
 
 import pytest
 import yaml
+from cases import ROOT
 from invalid_inputs import CORPUS
 
 from thorax_ocp.output.result_keys import RESULT_KEYS, documented_keys
-from cases import ROOT
 
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))
 FLAP = ROOT / "problems" / "decoupled_flap.yaml"

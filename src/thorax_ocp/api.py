@@ -11,7 +11,7 @@ A fit's measurements (`study.data`) are read relative to the problem file
 (`from_yaml`), or to the working directory for a `Problem` built from a spec.
 
 A constraint or objective term is a function of the symbolic orbit of one
-operating point (`codesign.OrbitSymbols`: node states, outputs at the
+operating point (`thorax_ocp.OrbitSymbols`: node states, outputs at the
 collocation points, cycle means, design values, all CasADi SX expressions).
 Constraints and terms apply to the co-design NLP (study kind `codesign`);
 `write` writes the same files as `thorax-ocp solve`.
@@ -106,8 +106,8 @@ class Problem:
         """Run the study; a solver failure is an outcome with success False, not an exception.
         `progress`: "auto" reports as `thorax-ocp solve` does (a bar on a terminal, the logger
         `thorax_ocp.progress` otherwise), a callable `progress(phase, done, total)` is called instead,
-        None reports nothing. An ensemble writes its table's parts to `out_dir` (default the working directory) as chunks
-        complete, on the Dask cluster at `scheduler` (default study.scheduler, or a local cluster of
+        None reports nothing. An ensemble writes its table's parts to `out_dir` (default the working
+        directory) as chunks complete, on the Dask cluster at `scheduler` (default study.scheduler, or a local cluster of
         `workers` processes); `resume` skips the chunks already written there."""
         if progress == "auto":
             if self.spec.study.kind not in REPORTING_KINDS:

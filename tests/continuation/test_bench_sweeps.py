@@ -1,4 +1,4 @@
-"""The bench sweeps over traced pieces (`walks.Walker`), on synthetic branches with known answers.
+"""The bench sweeps over traced pieces (`bench_sweeps.Walker`), on synthetic branches with known answers.
 
 A branch point is a stand-in with a parameter, a stroke amplitude (also its x(0), so that
 matching is by amplitude) and a stability flag. The landing march is a stand-in too: it

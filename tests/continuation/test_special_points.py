@@ -1,4 +1,4 @@
-"""Test functions and special-point location (`bifurcation`) on synthetic branch points, where
+"""Test functions and special-point location (`special_points`) on synthetic branch points, where
 the special points are known in closed form."""
 from types import SimpleNamespace
 

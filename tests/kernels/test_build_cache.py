@@ -1,4 +1,4 @@
-"""The kernel cache and its build policies (module `build`), and the first solve on a fresh cache."""
+"""The kernel cache and its build policies (module `kernels.build_cache`), and the first solve on a fresh cache."""
 import os
 import subprocess
 import sys
@@ -9,10 +9,9 @@ import casadi as ca
 import numpy as np
 import pytest
 import yaml
-
-from thorax_ocp.kernels import build_cache, machine_code
 from cases import ROOT
 
+from thorax_ocp.kernels import build_cache, machine_code
 
 
 def _function(name="kernel_test"):

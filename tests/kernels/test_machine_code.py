@@ -1,4 +1,4 @@
-"""Machine code for the kernels (`native`): compiled CasADi functions, the batched SIMD loops
+"""Machine code for the kernels (`kernels.machine_code`): compiled CasADi functions, the batched SIMD loops
 and the packaged hand-written C (csrc/), against CasADi's virtual machine and the compiler's
 warnings."""
 import ctypes

@@ -17,13 +17,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 import yaml
+from cases import ROOT
 from independent_model import DEG, GF, OUTPUTS, Design, functions, march_from_rest
 
 from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
 from thorax_ocp.problem.files import load_problem_file
 from thorax_ocp.problem.model_values import model_structure, parameter_vector
-from cases import ROOT
-
 
 #: docs/model.md §8, case A
 BASE = Design(span=0.13, chord=0.02, Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8, K_f1=0.008, K_f2=0.001,

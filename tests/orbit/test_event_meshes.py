@@ -1,4 +1,4 @@
-"""Event meshes (`events`) against independent references.
+"""Event meshes (`event_meshes`) against independent references.
 
 * Contact detection from node states against the analytic crossings of a sine.
 * The event mesh's widths and their derivatives (`coupling`) against finite differences.

@@ -2,7 +2,7 @@
 meshes and the shooting fallback (modules `startup`, `shooting`, `orbit`).
 
 The reference is CVODES time-marching from rest until the cycle map changes the state by less than
-1e-8 (`simulate.reference_steady_state`), independent of the collocation and of the study's own start-up
+1e-8 (`cvodes.reference_steady_state`), independent of the collocation and of the study's own start-up
 march (which stops within the orbit's accuracy). Both wings are full models with the paper's lock form,
 from a random draw around docs/model.md §8."""
 from __future__ import annotations
@@ -17,8 +17,9 @@ from thorax_ocp.orbit import inputs as orbit_inputs
 from thorax_ocp.orbit import startup
 from thorax_ocp.orbit.cvodes import reference_steady_state
 from thorax_ocp.orbit.inputs import build_solver
+from thorax_ocp.orbit.results import VerificationOptions
 from thorax_ocp.orbit.shooting import SHOOT_TOLERANCE
-from thorax_ocp.orbit.solver import OrbitSolver, VerificationOptions
+from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.orbit.starting_guesses import adapted_widths
 from thorax_ocp.problem import model_values
 from thorax_ocp.problem.files import load_problem_file

@@ -14,12 +14,11 @@ from pathlib import Path
 
 import pytest
 import yaml
+from cases import ROOT
 from invalid_inputs import CORPUS, FLAP
 
 from thorax_ocp.problem.fields import ProblemError
 from thorax_ocp.problem.files import MAX_DEPTH, load_problem_file, load_yaml_file
-from cases import ROOT
-
 
 
 @pytest.mark.parametrize("case", list(CORPUS))

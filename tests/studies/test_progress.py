@@ -4,6 +4,7 @@ import io
 import logging
 
 from cases import flap_problem
+
 from thorax_ocp import ProgressReport
 
 

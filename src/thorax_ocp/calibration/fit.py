@@ -8,7 +8,7 @@ row's frequency and y_c one of the metrics of §6 (`measurements.COLUMNS`).
 Levenberg-Marquardt on Gauss-Newton steps, the orbits eliminated through the
 collocation equations (§6): at every trial theta, Newton's method
 (`newton.PeriodicNewton`) solves each orbit from the one its sensitivities
-predict, on the event mesh of its contacts (`events`); the implicit-function
+predict, on the event mesh of its contacts (`event_meshes`); the implicit-function
 theorem gives dZ/dtheta (one condensed linear solve per parameter), and the
 metrics' derivatives follow from it exactly (the cycle means by their
 quadrature, the stroke amplitude at its extremes). No time-marched inner loop.
@@ -41,7 +41,8 @@ from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT
 from thorax_ocp.orbit.collocation import TWO_PI
 from thorax_ocp.orbit.cvodes import march_to_steady_state
 from thorax_ocp.orbit.event_meshes import Alignment, align
-from thorax_ocp.orbit.solver import SHAPE_SAMPLES, WARM_RESEED_CYCLES, Orbit, OrbitResult, OrbitSolver
+from thorax_ocp.orbit.results import Orbit, OrbitResult
+from thorax_ocp.orbit.solver import SHAPE_SAMPLES, WARM_RESEED_CYCLES, OrbitSolver
 from thorax_ocp.orbit.starting_guesses import adapted_widths
 from thorax_ocp.problem import catalog
 from thorax_ocp.problem.fields import NORMAL_975

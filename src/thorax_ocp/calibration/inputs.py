@@ -1,8 +1,5 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""From a fit study of a problem to its solver: the fitted parameters (key paths, bounds, starts), the
+measurements' 1-sigma errors and the `FitSolver` of `calibration.fit` (docs/model.md §9).
 """
 from __future__ import annotations
 
@@ -11,7 +8,6 @@ import numpy as np
 from thorax_ocp.calibration.fit import FitParameter, FitSolver
 from thorax_ocp.model.thorax import PARAM_LAYOUT
 from thorax_ocp.orbit import inputs as orbit_inputs
-from thorax_ocp.orbit.inputs import verification_options
 from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.fields import MISSING, ProblemError
@@ -23,8 +19,8 @@ from thorax_ocp.problem.schema import ProblemSpec
 def fit_solver(spec: ProblemSpec, data: Measurements) -> FitSolver:
     """The fit of a problem's study to its measurements (raises `ProblemError` on data the study cannot use)."""
     sd = fit_sd(spec, data)
-    solver = OrbitSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), verification_options(spec),
-                         max_intervals=spec.discretization.max_intervals)
+    solver = OrbitSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec),
+                         orbit_inputs.verification_options(spec), max_intervals=spec.discretization.max_intervals)
     return FitSolver(solver, fit_parameters(spec), data, sd, scaled=spec.study.weights == "equal")
 
 

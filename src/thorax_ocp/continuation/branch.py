@@ -1,29 +1,6 @@
-"""Pseudo-arclength continuation of collocated periodic orbits in one scalar parameter.
-
-The unknowns are the node states Z of the collocation equations g(Z, lambda) = 0
-of `collocation` (docs/model.md §6: x(T) = x(0)) and the continuation parameter
-lambda, a scalar model parameter in file units (p[i] = factor * lambda). One
-equation closes the system, the pseudo-arclength condition
-
-    <t, u - (u_prev + ds t)>_W = 0,    u = (Z, lambda),
-
-with `t` the unit tangent of the branch at the previous point and W the
-weights of `BranchMetric`. Turning points (folds) are passed in either
-direction: lambda is an unknown like the states. The corrector is the condensed
-Newton method of `newton` (`PeriodicNewton`), which gives every point's Floquet
-multipliers and tangent with its last step. It starts from the tangent
-predictor, bent by the curvature through the point before (where it lies on the
-same mesh): u_prev + ds t + c ds^2, an O(ds^3) error.
-
-For the full model the branch is traced on event meshes (`events`): the
-lock's contact entries and exits are pinned to interval edges whose phases are
-unknowns of the corrector too. A point's event mesh is renewed (the orbit moved
-onto a new one and corrected there) when a contact appears or fades, or a
-segment has shrunk or grown by half.
-
-Special points (folds, period doubling, Neimark-Sacker, branch points) are
-found and located by `bifurcation`; a fold that an independent check rejects
-is stepped over (the branch jumps past it, as a slow sweep would).
+"""The types of a traced branch: the weighted metric of the pseudo-arclength condition, the
+continuation's settings, one point of a branch, the branch, and the result of a sweep
+(docs/model.md §6). No solver here: `continuation.tracer` and `continuation.sweep` make them.
 """
 from __future__ import annotations
 
@@ -32,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from thorax_ocp.orbit.event_meshes import Alignment
+from thorax_ocp.orbit.results import OrbitResult
 
 
 @dataclass(frozen=True)
@@ -102,3 +80,39 @@ class Branch:
     points: tuple
     special_points: tuple
     stats: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """Outcome of a sweep; a failure is a result with `success=False`."""
+
+    success: bool
+    """Both bench sweeps cover the whole range and the branch was traced."""
+    status: str
+    """complete | gaps | start_failed (the result file's `status.code`)."""
+    message: str
+    """What was found, and what to do where the sweep fell short."""
+    points: tuple = ()
+    """The branch's points (`continuation.branch.BranchPoint`), in order along the branch."""
+    special_points: tuple = ()
+    """Folds, period doublings, Neimark-Sacker points and branch points met on the branch."""
+    peaks: dict = field(default_factory=dict)
+    """Largest stroke amplitude and mean lift on stable stretches of the branch."""
+    jumps: tuple = ()
+    """The jumps of both bench sweeps (`continuation.bench_sweeps.Jump`)."""
+    start: OrbitResult | None = None
+    """The orbit the branch starts from."""
+    stats: dict = field(default_factory=dict)
+    """Continuation statistics: steps, rejected steps, corrector iterations, times."""
+    pieces: tuple = ()
+    """Pieces of the branch (`continuation.bench_sweeps.Piece`): traced, or solved orbit by orbit."""
+    walks: tuple = ()
+    """The increasing and the decreasing bench sweep (`continuation.bench_sweeps.Walk`)."""
+    micro_folds: tuple = ()
+    """Spans where a bench sweep's stroke amplitude changes by less than the jump threshold."""
+    gaps: tuple = ()
+    """Stretches no bench sweep could cover."""
+    unstable_stretches: tuple = ()
+    """Stretches with no stable period-1 orbit."""
+    hysteresis_bands: tuple = ()
+    """[low, high] ranges where the two bench sweeps are on different orbits."""

@@ -1,8 +1,5 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""From a sweep study of a problem to the continuation's settings (`ContinuationSettings`): the swept
+key path, its range, step sizes and the special points to detect.
 """
 from __future__ import annotations
 

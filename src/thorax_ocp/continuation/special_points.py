@@ -1,6 +1,6 @@
 """Special points of a branch of periodic orbits: their test functions and their location.
 
-A branch point of `continuation` carries the Floquet multipliers mu of its
+A branch point of `continuation.tracer` carries the Floquet multipliers mu of its
 discrete orbit (the eigenvalues of the collocation monodromy matrix M of
 `newton`, docs/model.md §6: the orbit is stable when every |mu| < 1) and its
 unit tangent. Between consecutive points a sign change of

@@ -1,11 +1,11 @@
-"""Study `sweep`: the branch of periodic orbits over a parameter range (frequency response).
+"""The sweep solver: the branch of periodic orbits over a parameter range (frequency response).
 
-The orbit at the start of the range is computed and verified by `orbit`; the
-branch is then traced by pseudo-arclength continuation (`continuation`) from
+The orbit at the start of the range is computed and verified by `orbit.solver`; the
+branch is then traced by pseudo-arclength continuation (`continuation.tracer`) from
 its mesh (for the full model on event meshes made from it), through folds in
 either direction. Every branch point gets
 the metrics of docs/model.md §6 and, by default, the CVODES verification of
-`orbit` (periodicity residual, Floquet multipliers, `stable`). On top of the
+`orbit.solver` (periodicity residual, Floquet multipliers, `stable`). On top of the
 special points located by the continuation (folds, period doubling,
 Neimark-Sacker, branch points) the study reports the peaks of the stroke
 amplitude and of the mean lift (Θ_f*, ω_e* of the paper's Fig. 12) and the
@@ -35,12 +35,13 @@ from thorax_ocp.continuation.bench_sweeps import (
     hysteresis_bands,
     state,
 )
-from thorax_ocp.continuation.branch import Branch, BranchPoint, ContinuationSettings
+from thorax_ocp.continuation.branch import Branch, BranchPoint, ContinuationSettings, SweepResult
 from thorax_ocp.continuation.tracer import ContinuationTracer
 from thorax_ocp.model.thorax import ModelStructure
 from thorax_ocp.orbit.collocation import Mesh
 from thorax_ocp.orbit.newton import PeriodicNewton
-from thorax_ocp.orbit.solver import Orbit, OrbitResult, OrbitSolver, VerificationOptions
+from thorax_ocp.orbit.results import Orbit, OrbitResult, VerificationOptions
+from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.orbit.startup import march_from_rest, reached_orbit
 
 #: metrics whose branch maximum is reported (name in OrbitResult.metrics)
@@ -58,7 +59,7 @@ RETRACE_TOLERANCE = 1e-5     # relative: two folds this close in the parameter (
                              # amplitude, turned the same way) are one fold met twice
 RETRACE_STOP = (1e-4, np.radians(0.5))   # a piece stops at a fold this close (relative parameter, stroke
                              # amplitude) to one it met, turned the same way: it jumped strands and retraces
-LANDING_CYCLES = 200         # CVODES cycles at most of a landing march (walks.Walker): near a fold the
+LANDING_CYCLES = 200         # CVODES cycles at most of a landing march (bench_sweeps.Walker): near a fold the
                              # bottleneck of the vanished orbit slows it (case B, K_f2 = 0.01: 50 cycles);
 LANDING_TOLERANCE = 1e-7     # its CVODES tolerance; it has settled once a cycle moves the state by less than
 LANDING_CHANGE = 1e-5        # this (Newton on the collocation equations or shooting then finds the orbit)
@@ -88,7 +89,7 @@ class SweepPoint:
     collocation_multipliers: np.ndarray = field(repr=False)
     arclength: float = 0.0
     newton_iterations: int = 0
-    piece: int = 0                   # the piece of the branch it belongs to (`walks.Piece`)
+    piece: int = 0                   # the piece of the branch it belongs to (`bench_sweeps.Piece`)
 
     @property
     def stable(self) -> bool:
@@ -103,42 +104,6 @@ class SpecialSweepPoint:
     located: bool
     confirmed: bool | None = None    # by the CVODES multipliers (None: not verified)
     stepped_over: bool = False       # a fold CVODES does not confirm: the branch jumps past it
-
-
-@dataclass(frozen=True)
-class SweepResult:
-    """Outcome of a sweep; a failure is a result with `success=False`."""
-
-    success: bool
-    """Both bench sweeps cover the whole range and the branch was traced."""
-    status: str
-    """complete | gaps | start_failed (the result file's `status.code`)."""
-    message: str
-    """What was found, and what to do where the sweep fell short."""
-    points: tuple = ()
-    """The branch's points (`continuation.branch.BranchPoint`), in order along the branch."""
-    special_points: tuple = ()
-    """Folds, period doublings, Neimark-Sacker points and branch points met on the branch."""
-    peaks: dict = field(default_factory=dict)
-    """Largest stroke amplitude and mean lift on stable stretches of the branch."""
-    jumps: tuple = ()
-    """The jumps of both bench sweeps (`continuation.bench_sweeps.Jump`)."""
-    start: OrbitResult | None = None
-    """The orbit the branch starts from."""
-    stats: dict = field(default_factory=dict)
-    """Continuation statistics: steps, rejected steps, corrector iterations, times."""
-    pieces: tuple = ()
-    """Pieces of the branch (`continuation.bench_sweeps.Piece`): traced, or solved orbit by orbit."""
-    walks: tuple = ()
-    """The increasing and the decreasing bench sweep (`continuation.bench_sweeps.Walk`)."""
-    micro_folds: tuple = ()
-    """Spans where a bench sweep's stroke amplitude changes by less than the jump threshold."""
-    gaps: tuple = ()
-    """Stretches no bench sweep could cover."""
-    unstable_stretches: tuple = ()
-    """Stretches with no stable period-1 orbit."""
-    hysteresis_bands: tuple = ()
-    """[low, high] ranges where the two bench sweeps are on different orbits."""
 
 
 class SweepSolver:
@@ -161,7 +126,7 @@ class SweepSolver:
         """The frequency response from settings.start to settings.stop; p gives all other parameters.
 
         The branch is traced from the start (the first piece), then walked as bench sweeps
-        in both directions (`walks`), which trace further pieces where they need them; a change
+        in both directions (`bench_sweeps`), which trace further pieces where they need them; a change
         of stroke amplitude of min_jump (rad) or more at the end of a stable stretch is a jump."""
         t0 = time.perf_counter()
         p0 = self.newton.parameters(p, settings.start)
@@ -601,4 +566,4 @@ def peaks(points: list[SweepPoint]) -> dict[str, dict]:
     return out
 
 
-__all__ = ["SweepSolver", "SweepResult", "SweepPoint", "SpecialSweepPoint", "Jump", "peaks", "PEAK_METRICS"]
+__all__ = ["SweepSolver", "SweepPoint", "SpecialSweepPoint", "Jump", "peaks", "PEAK_METRICS"]

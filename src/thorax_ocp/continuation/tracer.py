@@ -15,14 +15,14 @@ multipliers and tangent with its last step. It starts from the tangent
 predictor, bent by the curvature through the point before (where it lies on the
 same mesh): u_prev + ds t + c ds^2, an O(ds^3) error.
 
-For the full model the branch is traced on event meshes (`events`): the
+For the full model the branch is traced on event meshes (`event_meshes`): the
 lock's contact entries and exits are pinned to interval edges whose phases are
 unknowns of the corrector too. A point's event mesh is renewed (the orbit moved
 onto a new one and corrected there) when a contact appears or fades, or a
 segment has shrunk or grown by half.
 
 Special points (folds, period doubling, Neimark-Sacker, branch points) are
-found and located by `bifurcation`; a fold that an independent check rejects
+found and located by `special_points`; a fold that an independent check rejects
 is stepped over (the branch jumps past it, as a slow sweep would).
 """
 from __future__ import annotations
@@ -62,7 +62,7 @@ class ContinuationTracer:
         same mesh, or along `previous` = (tZ, tlambda) given on it) and multipliers.
 
         For the full model the orbit is then moved onto the event mesh of its contacts
-        (`events.align`) and corrected there, if its mesh is not one already or its contacts no
+        (`event_meshes.align`) and corrected there, if its mesh is not one already or its contacts no
         longer match the pinned events (one appeared or vanished). The new mesh's tangent keeps
         the direction of lambda of the tangent on the old one (node states on two meshes are not
         comparable where contacts move)."""

@@ -3,7 +3,7 @@ and the design, one transcription (docs/model.md §6-7, eqs. 5-7).
 
     min  aggregate_j f_j(M_j)        f_j: eq. (5) w1 (L_ref/L̄)² + w2 (D̄/L̄)², or max L̄,
                                           max L̄/D̄, min P̄_a (`types.Objective`)
-    s.t. collocation and periodicity of orbit j (module `collocation`), j = 1..n_points
+    s.t. collocation and periodicity of orbit j (`orbit.collocation`), j = 1..n_points
          M_j = cycle means of orbit j (lifted: L̄, D̄ = mean |D| (eq. 3), P̄_a, P̄_in, P̄_damp; §6)
          L̄_j >= weight, P̄_a,j <= actuator power, Θ_f,j <= limit, max|θ_r| <= limit,
          user constraints g(orbit) (`types.CustomTerm`),
@@ -41,7 +41,7 @@ from thorax_ocp.model.layout import Layout
 from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
 from thorax_ocp.orbit.collocation import TWO_PI, Mesh, interval_symbols, scatter
 from thorax_ocp.orbit.ipopt import NLPSolver
-from thorax_ocp.orbit.solver import Orbit
+from thorax_ocp.orbit.results import Orbit
 from thorax_ocp.problem import catalog
 
 DRAG_SMOOTHING = 1e-7       # N: |D| ~ sqrt(D² + eps²) in the mean drag (eq. 3)
@@ -123,7 +123,7 @@ class CodesignNLP:
         cont = z_next - ca.mtimes(Zk, ca.DM(D))
         interval = ca.Function("codesign_interval", [Zk, z_next, Yk, hk, tk, sk, Pk],
                                [residuals[0], cont, residuals[1]], {"cse": True})
-        # the full space's derivatives (the reduced space has its own, `reduced.ReducedSpace`; building
+        # the full space's derivatives (the reduced space has its own, `reduced_space.ReducedSpace`; building
         # these took 1.1 s of case A's 2.1 s build)
         if full:
             lam_coll, lam_y = ca.SX.sym("lam_coll", nx, d), ca.SX.sym("lam_y", ny, d)
@@ -348,7 +348,7 @@ def _quadrature(mesh: Mesh, h):
     return ca.vec(ca.mtimes(ca.DM(mesh.weights), h.T)) / TWO_PI
 
 
-def _integrands(Y) -> dict:
+def mean_integrands(Y) -> dict:
     """The integrands of the cycle means (MEANS) from outputs Y (one column per point); mean |D|
     is smoothed by DRAG_SMOOTHING."""
     out = {name: Y[i, :] for i, name in enumerate(OUTPUT_NAMES)}
@@ -359,4 +359,4 @@ def _integrands(Y) -> dict:
 
 def _cycle_means(Y, quad) -> dict:
     """The lifted cycle means (MEANS) from the outputs Y at the collocation points."""
-    return {name: ca.mtimes(integrand, quad) for name, integrand in _integrands(Y).items()}
+    return {name: ca.mtimes(integrand, quad) for name, integrand in mean_integrands(Y).items()}

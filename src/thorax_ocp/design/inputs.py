@@ -1,8 +1,6 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""From a co-design study of a problem to its objects (docs/model.md §7): design variables and
+their bounds, operating points, the objective of eq. (5) or another, the requirements, and the
+`CodesignSolver` of `design.solver` with its NLP method.
 """
 from __future__ import annotations
 
@@ -13,7 +11,6 @@ from thorax_ocp.design.types import DesignVariable, Objective, OperatingPoint, R
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.model.thorax import PARAM_LAYOUT
 from thorax_ocp.orbit import inputs as orbit_inputs
-from thorax_ocp.orbit.inputs import verification_options
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.model_values import DEG
 from thorax_ocp.problem.schema import ProblemSpec
@@ -28,7 +25,7 @@ def codesign_solver(spec: ProblemSpec, custom=()) -> CodesignSolver:
     return CodesignSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec),
                           design_variables(spec, p), operating_points(spec),
                           objective(spec), requirements(spec), list(custom),
-                          verification_options(spec), ipopt={"max_iter": st.max_iterations},
+                          orbit_inputs.verification_options(spec), ipopt={"max_iter": st.max_iterations},
                           method=st.method, smoothing_schedule=st.smoothing_schedule,
                           max_intervals=spec.discretization.max_intervals)
 

@@ -16,7 +16,7 @@ from dataclasses import replace
 import casadi as ca
 import numpy as np
 
-from thorax_ocp.design.full_space import _integrands
+from thorax_ocp.design.full_space import mean_integrands
 from thorax_ocp.design.types import MEANS
 from thorax_ocp.kernels.machine_code import Batched, InPlace
 from thorax_ocp.model.layout import Layout
@@ -64,7 +64,7 @@ class ReducedSpace:
         z, tau, p = ca.SX.sym("z", model.nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
         dz, dp = ca.SX.sym("dz", model.nx, nd), ca.SX.sym("dp", PARAM_LAYOUT.size, nd)
         y = model.outputs(z, tau, p)
-        integrands = _integrands(y)
+        integrands = mean_integrands(y)
         m = ca.vertcat(*[integrands[name] for name in MEANS])
         seeds = ca.vertcat(dz, dp)
         # SIMD loops over the collocation points (p and dp shared)

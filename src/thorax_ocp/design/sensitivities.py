@@ -18,7 +18,7 @@ import numpy as np
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
 from thorax_ocp.orbit.ipopt import SolveStats
-from thorax_ocp.orbit.solver import Orbit
+from thorax_ocp.orbit.results import Orbit
 from thorax_ocp.problem.catalog import unit_of
 
 if TYPE_CHECKING:

@@ -3,10 +3,10 @@ the verification of the optimum.
 
 The paper (eqs. 5-7, docs/model.md §7) wraps time-marched simulations in an
 optimiser. Here the design vector and the collocated periodic orbit of every
-operating point are the unknowns of one NLP (`nlp.CodesignNLP`), solved in
+operating point are the unknowns of one NLP (`full_space.CodesignNLP`), solved in
 passes, each on meshes re-adapted to the last orbits, by one of two methods:
 `reduced` (IPOPT on the design, the orbits eliminated by Newton at every
-iterate, `reduced.ReducedSpace`; default for the full model, whose stiff lock
+iterate, `reduced_space.ReducedSpace`; default for the full model, whose stiff lock
 makes the collocation equations' Newton basin small, and with a stability
 margin) and `full` (design and orbits together, trust-region passes). The
 design first passes through wider lock smoothings (eps_theta of §4,
@@ -42,7 +42,8 @@ from thorax_ocp.design.types import (
 from thorax_ocp.model.thorax import PARAM_LAYOUT, ModelStructure
 from thorax_ocp.orbit.collocation import Mesh
 from thorax_ocp.orbit.ipopt import SolveStats
-from thorax_ocp.orbit.solver import Orbit, OrbitSolver, VerificationOptions
+from thorax_ocp.orbit.results import Orbit, VerificationOptions
+from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.orbit.startup import startup_of
 
 TRUST_RADIUS = 1.0          # first trust region: each scaled design variable within s ± radius max(|s|, 1)
@@ -269,8 +270,8 @@ class CodesignSolver(CodesignNLP):
         return run
 
     def _verify(self, orb: Orbit, cost: float, verify: bool) -> PointResult:
-        """Verification of the orbit (module `orbit`; where its residual misses the tolerance, re-solved
-        on finer meshes, `OrbitSolver.refined`) and its start-up from rest (module `startup`)."""
+        """Verification of the orbit (`orbit.solver`; where its residual misses the tolerance, re-solved
+        on finer meshes, `OrbitSolver.refined`) and its start-up from rest (`orbit.startup`)."""
         result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
         if self.orbit_solver.needs_finer_mesh(result):
             fine, _ = self.orbit_solver.refined(result)

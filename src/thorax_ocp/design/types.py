@@ -13,7 +13,7 @@ from typing import Callable, Literal
 import numpy as np
 
 from thorax_ocp.model.metrics import GRAM_FORCE
-from thorax_ocp.orbit.solver import OrbitResult
+from thorax_ocp.orbit.results import OrbitResult
 from thorax_ocp.orbit.startup import Startup
 
 OBJECTIVES = ("eq5", "max_lift", "max_lift_to_drag", "min_power")

@@ -5,7 +5,7 @@ each (IPOPT's MUMPS is not thread-safe) and the native kernels on one thread. Wi
 (`study.scheduler` or `--scheduler`), the workers of that cluster, which must run the client's
 thorax_ocp and CasADi with one thread each: checked before any sample.
 
-Each chunk of samples (`ensemble.chunks`) is one task with an explicit key. A worker builds the
+Each chunk of samples (`samples.chunks`) is one task with an explicit key. A worker builds the
 base study's solver once (cached in its process) and solves its chunks with it. Results stream
 back as chunks complete (`as_completed`). A chunk whose workers died `allowed-failures` times
 (the scheduler's setting) is split into one task a sample, and a sample that still kills every
@@ -143,7 +143,7 @@ def check_workers(client, address: str) -> None:
 
 
 def run_chunks(client, spec: ProblemSpec, todo: list[int], on_rows: Callable[[int, list[dict]], None]) -> None:
-    """Run chunks `todo` (indices into `ensemble.chunks`) of an ensemble on the client's cluster,
+    """Run chunks `todo` (indices into `samples.chunks`) of an ensemble on the client's cluster,
     calling on_rows(chunk, rows) as each completes (rows in sample order, every sample once)."""
     from distributed import as_completed
     from distributed.scheduler import KilledWorker

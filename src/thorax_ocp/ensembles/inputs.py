@@ -1,10 +1,6 @@
-"""From a validated problem to the numerical objects: model structure, parameter vector, mesh.
-
-Maps the docs/problem-files.md problem keys onto `model.PARAMETERS` (SI, radians)
-through the catalog of scalars (`catalog`), resolves the problem key paths of
-scalar parameters (e.g. `model.flap_spring.K2`) for the studies that vary one
-(continuation), and turns a codesign study into the objects of the package
-`codesign`, a fit study into those of `fit` and an ensemble into its sampling plan.
+"""From an ensemble study of a problem to its sampling plan (`ensembles.sampling.Plan`): the base
+problem every sample varies, and each parameter's distribution in the catalog's units
+(docs/model.md §10).
 """
 from __future__ import annotations
 

@@ -33,7 +33,7 @@ from thorax_ocp.model.metrics import GRAM_FORCE, REQUIREMENTS, meets, result_met
 from thorax_ocp.model.thorax import PARAM_LAYOUT
 from thorax_ocp.orbit import inputs as orbit_inputs
 from thorax_ocp.orbit.event_meshes import Alignment, align
-from thorax_ocp.orbit.solver import Orbit, OrbitResult
+from thorax_ocp.orbit.results import Orbit, OrbitResult
 from thorax_ocp.orbit.startup import reached_orbit
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.schema import ProblemSpec

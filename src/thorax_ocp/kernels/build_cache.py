@@ -75,7 +75,7 @@ class NotBuilt(OSError):
 @dataclass(frozen=True)
 class Job:
     """A kernel to build. `kind`: `casadi` (CasADi's C code of the serialized `functions`),
-    `batched` (the SIMD loop of `native.batched_source` over the serialized function
+    `batched` (the SIMD loop of `machine_code.batched_source` over the serialized function
     `functions[0]`, with inputs `shared` shared by all points) or `c` (the C text `source`).
     `flags`: compiler flag sets, tried in turn (the first that compiles is used)."""
     kind: str

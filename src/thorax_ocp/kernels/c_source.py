@@ -1,27 +1,6 @@
-"""Machine code for the numerical kernels: CasADi SX functions compiled with the C compiler.
-
-* `compiled`: a function as CasADi's own generated C code (a casadi Function), optionally
-  with its Jacobian (e.g. the right-hand side of the CVODES integrators).
-* `Batched`: a function evaluated at many points at once (e.g. every collocation
-  interval), SIMD across the points. Its SX instructions are written as the body
-  of one C loop that the compiler vectorizes (`#pragma omp simd`), the elementary
-  functions taken from glibc's vector math library (libmvec); OpenMP hands large
-  batches to THREADS threads in blocks of BLOCK points (the results do not depend on
-  the number of threads).
-* `library`: hand-written C (e.g. the condensed Newton step of `newton`, shipped as
-  csrc/condensed.c and loaded by `packaged_library`), its functions typed for ctypes.
-* `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
-
-It knows nothing of the model or the NLP: `model` (outputs along an orbit),
-`simulate` (the CVODES right-hand sides), `collocation` (interval Jacobians),
-`newton` (the Newton kernels), `orbit` and `codesign` use it.
-
-Binaries are kept in the kernel cache of module `build` (once per machine); what happens
-where one is missing (compile now, compile in the background, or not at all) is its build
-policy. Where a kernel is not compiled, the function runs on CasADi's virtual machine (and
-the hand-written C on its numpy twin): the same operations, equal to round-off (the compiler
-may fuse multiply-adds). `compiled_soon` compiles whatever the policy (but `never`), for a
-function whose every bit matters. `kernels()` says which ran.
+"""C source of a batched kernel: a CasADi SX function written as the body of one SIMD loop over many
+points (`#pragma omp simd`), the elementary functions of glibc's vector math library (libmvec),
+with OpenMP blocks of BLOCK points for threads. Text only: `kernels.machine_code` compiles it.
 """
 from __future__ import annotations
 

@@ -12,11 +12,11 @@
   csrc/condensed.c and loaded by `packaged_library`), its functions typed for ctypes.
 * `concurrently`: independent evaluations (e.g. two CVODES integrations) on THREADS threads.
 
-It knows nothing of the model or the NLP: `model` (outputs along an orbit),
-`simulate` (the CVODES right-hand sides), `collocation` (interval Jacobians),
-`newton` (the Newton kernels), `orbit` and `codesign` use it.
+It knows nothing of the model or the NLP: `model.thorax` (outputs along an orbit),
+`orbit.cvodes` (the CVODES right-hand sides), `collocation` (interval Jacobians),
+`orbit.newton` (the Newton kernels), `orbit.solver` and `design` use it.
 
-Binaries are kept in the kernel cache of module `build` (once per machine); what happens
+Binaries are kept in the kernel cache of module `kernels.build_cache` (once per machine); what happens
 where one is missing (compile now, compile in the background, or not at all) is its build
 policy. Where a kernel is not compiled, the function runs on CasADi's virtual machine (and
 the hand-written C on its numpy twin): the same operations, equal to round-off (the compiler

@@ -162,7 +162,7 @@ class ThoraxModel:
 
     def along(self, name: str, z: np.ndarray, phases: np.ndarray, p: np.ndarray) -> np.ndarray:
         """`rhs` or `outputs` evaluated numerically at n samples (z: nx x n), as one SIMD loop over
-        the samples (`native.Batched`, compiled on first use)."""
+        the samples (`machine_code.Batched`, compiled on first use)."""
         if name not in self._batched:
             zs, tau, ps = ca.SX.sym("z", self.nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
             self._batched[name] = Batched(f"model_{name}", [zs, tau, ps], [getattr(self, name)(zs, tau, ps)],

@@ -209,7 +209,7 @@ class Transcription:
         """`nlp_jac_g(x=w, p=[p; h]) -> (g, dg/dw)`, for IPOPT's `jac_g` option.
 
         Each interval's Jacobian nonzeros come from one compiled SX function
-        (`native.compiled`, once per machine), mapped over the mesh and scattered
+        (`machine_code.compiled`, once per machine), mapped over the mesh and scattered
         into the sparse Jacobian: CasADi's own MX Jacobian of the mapped graph is
         evaluated by its virtual machine, 58 ms a call against 5 ms (case A, 300 x 3).
         Valid only where `p` is a free symbol (an NLP parameter), not an expression of `w`.

@@ -8,7 +8,7 @@ The same integrator time-marches to the steady state, the reference that the
 tests and benchmarks compare against.
 Cycle integrals of the outputs (lift, |drag|, powers) are CVODES quadratures,
 integrated only where the means are asked for. CVODES calls the right-hand sides
-and their Jacobians as compiled code (`native.compiled`).
+and their Jacobians as compiled code (`machine_code.compiled`).
 """
 from __future__ import annotations
 
@@ -29,7 +29,7 @@ QUADRATURES = ("lift", "abs_drag", "aero_power", "damping_power", "input_power")
 class CycleIntegrator:
     """Cycle map, monodromy and dense cycle output of one model (CVODES, BDF).
 
-    The right-hand sides are machine code (`native.compiled`, once per machine and model
+    The right-hand sides are machine code (`machine_code.compiled`, once per machine and model
     structure) unless `jit` is False: CVODES calls them thousands of times a cycle, where
     CasADi's virtual machine takes 18 us a call (measured, case A).
     """

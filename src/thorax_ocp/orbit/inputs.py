@@ -1,13 +1,11 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""From a problem to its orbit solver: the collocation mesh (`discretization`), the CVODES verification
+options (`verification`) and the `OrbitSolver` of the problem's model structure.
 """
 from __future__ import annotations
 
 from thorax_ocp.orbit.collocation import Mesh
-from thorax_ocp.orbit.solver import OrbitSolver, VerificationOptions
+from thorax_ocp.orbit.results import VerificationOptions
+from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.problem import model_values
 from thorax_ocp.problem.schema import ProblemSpec
 

@@ -5,8 +5,8 @@ of `collocation` (docs/model.md §6: the equations of motion at the collocation
 points of every interval, continuity, and the periodicity condition x(T) = x(0))
 and a scalar model parameter lambda in file units (p[i] = factor * lambda), with
 one more equation <row, u> = target on u = (Z, lambda) that closes the system (the
-pseudo-arclength condition of `continuation`, or lambda fixed). Orbits
-(`orbit`), sweeps (`continuation`, `sweep`) and co-design solve it here.
+pseudo-arclength condition of `continuation.tracer`, or lambda fixed). Orbits
+(`orbit.solver`), sweeps (`continuation`) and co-design (`design`) solve it here.
 
 Newton's method solves it by condensation, as in AUTO: on every interval the
 d stage states are eliminated (a batch of small dense solves), which leaves
@@ -16,15 +16,15 @@ the M_k is the monodromy matrix of the discrete orbit (docs/model.md §6), so
 every orbit's Floquet multipliers come with its last Newton step, and so does
 the tangent of a branch.
 
-On an event mesh (`events.Alignment`: the lock's contact entries and exits at
+On an event mesh (`event_meshes.Alignment`: the lock's contact entries and exits at
 the stops +-theta_r*, docs/model.md §2 and §4, pinned to interval edges) the
 events' phases are unknowns too, each held by its event condition (one more row
 of the condensed system per event), so contacts do not move across the nodes.
 
 The interval linearization runs as one SIMD loop over the intervals
-(`native.Batched`; for second-order models the stage velocities are eliminated
+(`machine_code.Batched`; for second-order models the stage velocities are eliminated
 first, `_stage_solve`), the chain and the condensed step as the packaged C file
-csrc/condensed.c (`native.packaged_library`): the step's arclength row by the
+csrc/condensed.c (`machine_code.packaged_library`): the step's arclength row by the
 adjoint recursion y_k = e_k + M_k^T y_{k+1}, its corrections rebuilt by the
 chain's recursion, and a whole Newton iteration (loop, chain, step) one call;
 both are cached on disk, compiled once per machine. Without a compiler numpy
@@ -49,7 +49,7 @@ STALL_SIZE, STALL_CONTRACTION = 0.03, 0.7   # the tracer's corrector has stalled
                                 # contact; measured on cases A and B: no converging corrector does this, the stalled
                                 # ones failed after up to 10 iterations; the branches are unchanged)
 _LONG, _INT, _DOUBLE, _PTR = ctypes.c_long, ctypes.c_int, ctypes.c_double, ctypes.c_void_p
-# (restype, *argtypes) of csrc/condensed.c's functions; arrays by address (`native.pointer`)
+# (restype, *argtypes) of csrc/condensed.c's functions; arrays by address (`machine_code.pointer`)
 _CONDENSED_SIGNATURES = {
     "condensed_chain": (None, _LONG, _LONG, _LONG, *[_PTR] * 5),
     "condensed_step": (_INT, *[_LONG] * 4, *[_PTR] * 10, _DOUBLE, _LONG, *[_PTR] * 5),
@@ -109,12 +109,12 @@ class NewtonResult:
 class PeriodicNewton:
     """Newton steps of the periodic collocation equations with one free model parameter.
 
-    `parameter` is a name of `model.PARAMETERS`; lambda is in the caller's
+    `parameter` is a name of `model.thorax.PARAMETERS`; lambda is in the caller's
     units, p[parameter] = factor * lambda. Per interval one SX function
     evaluates the residuals and Jacobian and eliminates the stages, as one SIMD
-    loop over the intervals (`native.Batched`); C code chains the interval maps
+    loop over the intervals (`machine_code.Batched`); C code chains the interval maps
     around the cycle and solves the condensed system. On an event mesh
-    (`events.Alignment`) the pinned events' phases are unknowns too, held by
+    (`event_meshes.Alignment`) the pinned events' phases are unknowns too, held by
     their event conditions. `jit`: True requires the compiler, None uses it when
     it works (else CasADi's virtual machine and numpy), False never.
     """
@@ -251,7 +251,7 @@ class PeriodicNewton:
         """dZ/dt of the orbit Z(p + t dp) at t = 0 for each direction dp of the model parameters
         (implicit-function theorem on the collocation equations; Z must solve them at p), and the
         orbit's monodromy (the same linearization). On an event mesh h (an `Alignment`) the events'
-        phases move too; with `events`, each item is (dZ/dt, d event phases/dt)."""
+        phases move too; with `event_meshes`, each item is (dZ/dt, d event phases/dt)."""
         zero, out, lin = np.zeros_like(Z), [], None
         for dp in directions:
             lin = self.linearize(Z, p, h, dp)

@@ -1,6 +1,6 @@
 """Periodic orbits by shooting on the CVODES cycle map `z(2 pi) = Phi(z(0))` (docs/model.md §6).
 
-`shoot` is the fallback of `orbit.OrbitSolver` where the collocation equations do
+`shoot` is the fallback of `orbit.solver.OrbitSolver` where the collocation equations do
 not converge on any mesh up to the cap. The paper's lock form jumps by K_r3 theta_r*
 within eps_theta of the stop (docs/model.md §4): each contact is a stiff impact that
 lasts about 1e-3 of the cycle, and Newton's method and IPOPT on the collocation

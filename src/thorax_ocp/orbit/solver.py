@@ -1,4 +1,5 @@
-"""Study `orbit`: the periodic steady state, computed directly and verified.
+"""The orbit solver: the periodic steady state of one model structure and mesh, computed directly
+and verified.
 
 `OrbitSolver` builds the collocation NLP of one model structure and mesh once
 (model parameters and interval widths are NLP parameters) and solves it for
@@ -6,7 +7,7 @@ any parameter vector, warm-started from a previous orbit when one is given.
 
 Without a previous orbit it starts robustly from the problem alone:
 
-1. harmonic balance of the decoupled model (`seeds`, eq. 4) gives the flap
+1. harmonic balance of the decoupled model (`starting_guesses`, eq. 4) gives the flap
    motion, the wing held at -theta_r* sign(dtheta_f);
 2. for the full model, up to SEED_CYCLES CVODES cycles from that state give a
    dynamically consistent seed (a simulated guess, not a march to the steady
@@ -22,7 +23,7 @@ Without a previous orbit it starts robustly from the problem alone:
 
 A warm re-solve (a previous orbit at nearby parameters) first runs Newton's method on the same
 collocation equations, condensed (`newton`: IPOPT's step without its barrier and filter), for
-the full model on the event mesh of the previous orbit (`events`: the lock's contacts pinned to
+the full model on the event mesh of the previous orbit (`event_meshes`: the lock's contacts pinned to
 interval edges whose phases are unknowns; case A from 10 Hz: 3-5 iterations at 9.9-10.2 Hz, where
 on the previous mesh itself it diverges beyond +-0.02 Hz), then on the previous mesh. Its orbit is
 kept if it verifies; otherwise a seed is re-simulated from the previous x(0) (CVODES at 1e-5
@@ -45,7 +46,7 @@ balance P_in = P_aero + P_damp is checked. `success` requires a converged solve 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import casadi as ca
 import numpy as np
@@ -59,6 +60,7 @@ from thorax_ocp.orbit.cvodes import CycleIntegrator
 from thorax_ocp.orbit.event_meshes import Alignment, align, consistent
 from thorax_ocp.orbit.ipopt import NLPSolver, SolveStats
 from thorax_ocp.orbit.newton import PeriodicNewton
+from thorax_ocp.orbit.results import Orbit, OrbitResult, VerificationOptions
 from thorax_ocp.orbit.shooting import SHOOT_COARSE, shoot
 from thorax_ocp.orbit.starting_guesses import adapted_widths, harmonic_balance, mesh_variants
 
@@ -76,52 +78,6 @@ NEWTON_TOLERANCE = 1e-9     # Newton has converged when no scaled node state mov
 NEWTON_MAX_STEP = 5.0       # a larger correction of a scaled node state counts as divergence
 MAX_INTERVALS = 2400        # default cap of the self-refining mesh (discretization.max_intervals)
 STATE_SEED_CYCLES = 2       # CVODES cycles from a given state (`solve(state=...)`) for the seed
-
-
-@dataclass(frozen=True)
-class VerificationOptions:
-    periodicity_tolerance: float = 1e-2
-    energy_tolerance: float = 1e-3
-    integrator_tolerance: float = 1e-10
-
-
-@dataclass(frozen=True)
-class Orbit:
-    """A collocated orbit: node states (scaled), interval widths and its parameters."""
-
-    Z: np.ndarray
-    widths: np.ndarray
-    p: np.ndarray
-
-
-@dataclass(frozen=True)
-class OrbitResult:
-    """Outcome of one orbit solve; a failure is a result with `success=False`."""
-
-    success: bool
-    """Whether the orbit converged and passed its verification."""
-    status: str
-    """verified | not_converged | not_periodic | verification_failed | unverified."""
-    message: str
-    """What happened, and what to do where it failed."""
-    frequency_hz: float
-    """The drive frequency omega_e / 2 pi (Hz)."""
-    initial_state: np.ndarray
-    """x(0) = (theta_f, theta_r, dtheta_f, dtheta_r) at t = 0 (rad, rad/s)."""
-    metrics: dict
-    """Cycle metrics in SI units and rad (keys of `model.metrics.orbit_metrics`)."""
-    floquet_multipliers: np.ndarray
-    """The four Floquet multipliers of the CVODES monodromy matrix (complex)."""
-    stable: bool
-    """All Floquet multipliers inside the unit circle."""
-    periodicity_residual: float
-    """||x(T) - x(0)|| in the scaled state after a CVODES march over one cycle from x(0)."""
-    energy_balance_error: float
-    """|P_in - P_aero - P_damp| / P_in over the cycle."""
-    orbit: Orbit = field(repr=False)
-    """The collocated (or shot) trajectory: nodes, mesh and parameters."""
-    solver: dict = field(default_factory=dict)
-    """How the orbit was found: method, meshes tried, iterations and times."""
 
 
 class OrbitSolver:
@@ -511,7 +467,7 @@ class OrbitSolver:
         With `multipliers` (e.g. of the collocation monodromy) the CVODES
         verification is skipped: the result has status `unverified`, no
         periodicity residual, and stability from the given multipliers.
-        `means`: the cycle means (as `simulate.QUADRATURES`) where they are known better than
+        `means`: the cycle means (as `cvodes.QUADRATURES`) where they are known better than
         by the mesh's quadrature (a sampled orbit). `checked`: (periodicity residual, monodromy) of
         that same CVODES check, where it was done already (shooting). `monodromy`: the orbit's, known
         already (the collocation monodromy of an event mesh, its contacts following x(0)): CVODES then

@@ -1,4 +1,4 @@
-"""Starting guesses and meshes of an orbit solve (module `orbit`).
+"""Starting guesses and meshes of an orbit solve (`orbit.solver`).
 
 * `harmonic_balance`: the one-harmonic balance of the decoupled model, eq. (4) of
   docs/model.md §5, with the equivalent linear spring and damping of the hardening

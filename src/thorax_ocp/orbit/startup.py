@@ -14,7 +14,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from thorax_ocp.orbit.cvodes import CycleIntegrator
-from thorax_ocp.orbit.solver import OrbitResult, OrbitSolver
+from thorax_ocp.orbit.results import OrbitResult
+from thorax_ocp.orbit.solver import OrbitSolver
 
 STARTUP_TOLERANCE = 1e-8        # CVODES tolerance of the march (100x below STARTUP_CHANGE: the noise)
 STARTUP_CHANGE = 1e-6           # the march has settled once a cycle moves the scaled state by less

@@ -1,16 +1,7 @@
-"""Files: reading problem files, writing YAML results whole or not at all.
-
-- :func:`load_problem_file` reads a problem file (docs/problem-files.md) into a validated
-  :class:`~thorax_ocp.problem.ProblemSpec`; every failure (missing file, not
-  UTF-8, too large, YAML syntax, nesting deeper than MAX_DEPTH, aliases that
-  expand too far, tags other than the plain YAML types, duplicate keys, invalid
-  content) is a :class:`ProblemError`. :func:`load_yaml_file` reads other YAML
-  files (result files) the same way.
-- :func:`to_builtin` / :func:`dump_yaml` turn results (numpy, dataclasses,
-  pydantic models, complex numbers) into plain YAML.
-- :func:`atomic_write_text` / :func:`atomic_write_bytes` write through a
-  temporary file and ``os.replace``, so a crash or Ctrl-C never leaves a
-  half-written file.
+"""Result files written whole or not at all: results (numpy arrays, dataclasses, pydantic models,
+complex numbers) as plain YAML (`to_builtin`, `dump_yaml`), and writes through a temporary file
+and `os.replace` (`atomic_write_text`, `atomic_write_bytes`), so a crash or Ctrl-C never leaves a
+half-written file.
 """
 from __future__ import annotations
 

@@ -142,7 +142,7 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
 
 def fit_response(document: dict, responses: dict, title: str = "") -> bytes:
     """PNG bytes of a fit: one row per measured column, the data (circles: sweeps up, squares: down,
-    bars: 1 sd) and the responses {label: arrays} of `studies.fit_responses` (solid stable, dashed
+    bars: 1 sd) and the responses {label: arrays} of `fit_study.fit_responses` (solid stable, dashed
     unstable; grey the initial, blue the fitted)."""
     from thorax_ocp.problem.measurements import COLUMNS
     points = document["fit"]["points"]

@@ -1,10 +1,7 @@
-"""From a validated problem to the numerical objects: model structure, parameter vector, mesh.
-
-Maps the docs/problem-files.md problem keys onto `model.PARAMETERS` (SI, radians)
-through the catalog of scalars (`catalog`), resolves the problem key paths of
-scalar parameters (e.g. `model.flap_spring.K2`) for the studies that vary one
-(continuation), and turns a codesign study into the objects of the package
-`codesign`, a fit study into those of `fit` and an ensemble into its sampling plan.
+"""The model values a problem gives: its model structure (full or decoupled, blade elements, chord
+shape, normal-force coefficient, lock form), its parameter vector on `model.thorax.PARAMETERS` (SI,
+radians) through the catalog of scalars (`problem.catalog`), the value under a key path (e.g.
+`model.flap_spring.K2`), and the model parameter and unit factor of a scalar key path.
 """
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Validated problem specification (the problem file of docs/problem-files.md).
 
-A problem file (YAML, read by :mod:`thorax_ocp.io`) is parsed into a frozen
+A problem file (YAML, read by :mod:`thorax_ocp.problem.files`) is parsed into a frozen
 :class:`ProblemSpec` by :func:`parse_problem`. Everything the user can write is
 declared here, with SI units in the field descriptions (angles in degrees only
 under keys ending in ``_deg``); :func:`problem_json_schema` prints it as a JSON

@@ -1,6 +1,6 @@
 """The study sections of a problem file: `orbit`, `sweep`, `codesign`, `fit` and `ensemble` (docs/problem-files.md).
 
-Each is a frozen pydantic model; `STUDY_KINDS` tags them by `kind` for `problem.ProblemSpec`."""
+Each is a frozen pydantic model; `STUDY_KINDS` tags them by `kind` for `problem.schema.ProblemSpec`."""
 from __future__ import annotations
 
 import re

@@ -1,8 +1,6 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""Study `codesign`: the optimum of `design.solver` as a result document: the design, the verified
+orbit of every operating point, the sensitivities of the cost, the paper's Fig. 8 rotational
+patterns, and the mechanism spec (a problem file of the tuned mechanism, with a builder's data).
 """
 from __future__ import annotations
 
@@ -21,9 +19,9 @@ from thorax_ocp.studies.outcome import (
     RESULT_FORMAT,
     Clock,
     StudyOutcome,
-    _versions,
     orbit_block,
     orbit_problem,
+    versions,
 )
 
 # ---------------------------------------------------------------------------
@@ -41,7 +39,7 @@ PATTERN_VARIABLES = tuple(dict.fromkeys(name for o in PATTERNS.values() for name
 
 
 def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
-    """Study `codesign` (package `codesign`): the optimum, its verification, sensitivities,
+    """Study `codesign` (package `design`): the optimum, its verification, sensitivities,
     the Fig. 8 patterns if asked, and the mechanism spec (a problem file)."""
     clock = Clock()
     st = spec.study
@@ -77,7 +75,7 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
         "status": {"success": result.success, "message": result.message, "code": result.status,
                    "stable": all(pt.orbit.stable for pt in result.points) if result.points else False},
         "problem": spec.to_dict(),
-        "provenance": {**_versions(),
+        "provenance": {**versions(),
                        "mesh": {"intervals": solver.mesh.intervals, "degree": solver.mesh.degree,
                                 "scheme": solver.mesh.scheme, "widths": "adapted to each pass's orbit"},
                        "solver": {"nlp": NLP_METHODS[solver.method], **result.kkt},

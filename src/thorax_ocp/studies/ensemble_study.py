@@ -1,7 +1,7 @@
 """Study `ensemble` (docs/problem-files.md): its samples run on Dask (`cluster`), their table and
 the result block: the yield with its Wilson interval, quantiles of the metrics, and standardized
 regression coefficients of every metric on every sampled parameter (docs/model.md §10, by
-`sampling`); each sample is solved by its base study (`ensemble`).
+`sampling`); each sample is solved by its base study (`ensembles.samples`).
 
 The table is written in parts, one file a chunk, as chunks complete (`<name>.samples.parts/`), so
 a run of 10^5-10^6 samples holds little in flight and `resume` skips the chunks already written;
@@ -27,7 +27,7 @@ from thorax_ocp.ensembles.sampling import standardized_regression, wilson_interv
 from thorax_ocp.kernels import build_cache
 from thorax_ocp.output.files import atomic_write_bytes
 from thorax_ocp.problem.schema import ProblemSpec
-from thorax_ocp.studies.outcome import RESULT_FORMAT, StudyOutcome, _versions
+from thorax_ocp.studies.outcome import RESULT_FORMAT, StudyOutcome, versions
 
 QUANTILES = {"p05": 5, "p50": 50, "p95": 95}
 
@@ -103,7 +103,7 @@ def run_ensemble(spec: ProblemSpec, progress=None, out_dir: str | Path | None = 
         "name": spec.name,
         "status": {"success": success, "message": message, "code": "completed" if success else "no_sample_solved"},
         "problem": spec.to_dict(),
-        "provenance": {**_versions(), "base_study": spec.study.base.kind,
+        "provenance": {**versions(), "base_study": spec.study.base.kind,
                        "integrator": {"name": "cvodes", "tolerance": spec.verification.integrator_tolerance},
                        "wall_time_s": time.perf_counter() - t0, "compile_time_s": build_cache.waited(),
                        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},

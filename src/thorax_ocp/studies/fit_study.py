@@ -1,8 +1,6 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""Study `fit`: the calibration of `calibration.fit` as a result document (estimates, standard
+errors, intervals, correlations, residuals, profiles), the fitted model as a problem file, and the
+frequency responses at the initial and the fitted parameters for its figure.
 """
 from __future__ import annotations
 
@@ -10,16 +8,14 @@ import numpy as np
 
 from thorax_ocp.calibration import inputs as calibration_inputs
 from thorax_ocp.calibration.fit import FitResult
-from thorax_ocp.calibration.inputs import fit_solver
 from thorax_ocp.continuation.branch import ContinuationSettings
 from thorax_ocp.continuation.sweep import SweepSolver
 from thorax_ocp.model.thorax import PARAM_LAYOUT
 from thorax_ocp.orbit import inputs as orbit_inputs
-from thorax_ocp.orbit.inputs import verification_options
 from thorax_ocp.problem import model_values
 from thorax_ocp.problem.measurements import COLUMNS, Measurements, read_measurements
 from thorax_ocp.problem.schema import ProblemSpec
-from thorax_ocp.studies.outcome import RESULT_FORMAT, Clock, StudyOutcome, _versions, orbit_block, orbit_problem
+from thorax_ocp.studies.outcome import RESULT_FORMAT, Clock, StudyOutcome, orbit_block, orbit_problem, versions
 
 # ---------------------------------------------------------------------------
 # Study fit
@@ -29,12 +25,12 @@ FIT_METHOD = ("Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on th
 
 
 def run_fit(spec: ProblemSpec, progress=None, data: Measurements | None = None) -> StudyOutcome:
-    """Study `fit` (module `fit`): the estimates, their uncertainty, the residuals, the verified orbits
+    """Study `fit` (`calibration.fit`): the estimates, their uncertainty, the residuals, the verified orbits
     at the estimate, and the fitted model as an orbit problem."""
     clock = Clock()
     st = spec.study
     data = read_measurements(st.data) if data is None else data
-    solver = fit_solver(spec, data)
+    solver = calibration_inputs.fit_solver(spec, data)
     result = solver.solve(calibration_inputs.fit_start(spec), st.max_iterations, st.tolerance,
                           st.profile_points if st.profiles else 0, progress)
     document = {
@@ -43,7 +39,7 @@ def run_fit(spec: ProblemSpec, progress=None, data: Measurements | None = None) 
         "status": {"success": result.success, "message": result.message, "code": result.status,
                    "identifiable": result.identifiable},
         "problem": spec.to_dict(),
-        "provenance": {**_versions(),
+        "provenance": {**versions(),
                        "mesh": {"intervals": solver.solver.mesh.intervals, "degree": solver.solver.mesh.degree,
                                 "scheme": solver.solver.mesh.scheme},
                        "data": {"file": st.data, "sha256": data.sha256, "rows": int(data.frequency_hz.size),
@@ -139,7 +135,7 @@ def fit_responses(spec: ProblemSpec, outcome: StudyOutcome, margin: float = 0.1)
                                     step=0.05, min_step=1e-5, max_step=min(0.5, width / 20), max_points=1500,
                                     tolerance=1e-9, max_iterations=10, target_iterations=6, scale=None)
     solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), "omega_e", 2 * np.pi,
-                         verification_options(spec), max_intervals=spec.discretization.max_intervals)
+                         orbit_inputs.verification_options(spec), max_intervals=spec.discretization.max_intervals)
     p = calibration_inputs.fit_start(spec)
     q = PARAM_LAYOUT.unpack(p)
     for par, value in zip(result.parameters, result.estimate):

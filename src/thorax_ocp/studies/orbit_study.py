@@ -1,8 +1,5 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""Study `orbit`: the periodic steady state of the problem (`orbit.solver`), its start-up from rest
+and the coexisting orbits at the same drive, as a result document.
 """
 from __future__ import annotations
 

@@ -1,8 +1,7 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""What every study gives: the `StudyOutcome` (its result document and the solver results behind it),
+and the blocks of result documents that several study kinds share: an orbit's mapping, complex
+numbers as pairs, the provenance (versions, mesh, times), the orbit problem file of a tuned or
+fitted model (docs/problem-files.md).
 """
 from __future__ import annotations
 
@@ -15,11 +14,12 @@ import casadi as ca
 import numpy as np
 
 from thorax_ocp.calibration.fit import FitResult
-from thorax_ocp.continuation.sweep import SweepResult
+from thorax_ocp.continuation.branch import SweepResult
 from thorax_ocp.design.types import CodesignResult
 from thorax_ocp.kernels import build_cache, machine_code
 from thorax_ocp.model.metrics import result_metrics
-from thorax_ocp.orbit.solver import OrbitResult, OrbitSolver
+from thorax_ocp.orbit.results import OrbitResult
+from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.orbit.startup import Startup
 from thorax_ocp.problem.schema import parse_problem
 
@@ -113,7 +113,7 @@ class Clock:
 
 def provenance(solver: OrbitSolver, result: OrbitResult, clock: Clock) -> dict:
     return {
-        **_versions(),
+        **versions(),
         # the mesh the orbit verified on (finer than the problem's where it refined itself)
         "mesh": {"intervals": int(result.orbit.widths.size), "degree": solver.mesh.degree,
                  "scheme": solver.mesh.scheme, "widths": result.solver["mesh"],
@@ -125,7 +125,8 @@ def provenance(solver: OrbitSolver, result: OrbitResult, clock: Clock) -> dict:
     }
 
 
-def _versions() -> dict:
+def versions() -> dict:
+    """The versions of thorax_ocp, CasADi, numpy and Python, for a result's provenance."""
     return {"thorax_ocp": metadata.version("thorax-ocp"), "casadi": ca.__version__,
             "numpy": np.__version__, "python": platform.python_version()}
 

@@ -1,8 +1,5 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""A problem in, its study's outcome out: `run_problem` dispatches to the study kinds (orbit, sweep,
+codesign, fit) under the problem's build policy for the compiled kernels. No YAML or CLI here.
 """
 from __future__ import annotations
 

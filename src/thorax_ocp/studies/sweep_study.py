@@ -1,8 +1,6 @@
-"""Run the study of a problem and assemble its result document (docs/problem-files.md).
-
-`run_problem(spec)` builds the solver of the problem, runs its study (`orbit`,
-`sweep`, `codesign` or `fit`) and returns a `StudyOutcome`: the result document (plain data,
-ready for YAML) and the objects behind it (for plots). No YAML or CLI here.
+"""Study `sweep`: the frequency response of `continuation.sweep` as a result document: the branch's
+orbits, special points, peaks, jumps, hysteresis bands, micro-folds, gaps, pieces and the bench
+sweeps.
 """
 from __future__ import annotations
 
@@ -12,24 +10,23 @@ from thorax_ocp.continuation.inputs import continuation_settings
 from thorax_ocp.continuation.sweep import SweepSolver
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.orbit import inputs as orbit_inputs
-from thorax_ocp.orbit.inputs import verification_options
 from thorax_ocp.orbit.startup import startup_of
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.schema import ProblemSpec
-from thorax_ocp.studies.outcome import RESULT_FORMAT, Clock, StudyOutcome, _versions, complex_pairs, orbit_block
+from thorax_ocp.studies.outcome import RESULT_FORMAT, Clock, StudyOutcome, complex_pairs, orbit_block, versions
 
 #: peaks of a sweep in the result file: metric -> (key, factor from SI/rad)
 PEAK_UNITS = {"stroke_amplitude": ("value_deg", 180 / np.pi), "mean_lift": ("value_gf", 1 / GRAM_FORCE)}
 
 
 def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
-    """Study `sweep`: the branch, its special points, peaks and jumps (module `sweep`)."""
+    """Study `sweep`: the branch, its special points, peaks and jumps (`continuation.sweep`)."""
     clock = Clock()
     st = spec.study
     key = catalog.canonical_key_path(st.parameter)
     name, factor = model_values.key_path_parameter(key)
     solver = SweepSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec), name, factor,
-                         verification_options(spec), max_intervals=spec.discretization.max_intervals)
+                         orbit_inputs.verification_options(spec), max_intervals=spec.discretization.max_intervals)
     result = solver.solve(model_values.parameter_vector(spec), continuation_settings(spec), st.verify, progress,
                           np.radians(st.min_jump_deg))
     orbit_solver = solver.orbit_solver
@@ -81,7 +78,7 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
         "name": spec.name,
         "status": {"success": result.success, "message": result.message, "code": result.status},
         "problem": spec.to_dict(),
-        "provenance": {**_versions(),
+        "provenance": {**versions(),
                        "mesh": {"intervals": orbit_solver.mesh.intervals, "degree": orbit_solver.mesh.degree,
                                 "scheme": orbit_solver.mesh.scheme},
                        "start_orbit": result.start.solver if result.start else {},
