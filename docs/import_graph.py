@@ -142,8 +142,8 @@ def draw(path: Path = FIGURE) -> Path:
     position = {node: (column * COLUMN, -(row - (len(members) - 1) / 2) * ROW)
                 for column, members in columns.items() for row, node in enumerate(members)}
     fig, ax = plt.subplots(figsize=(1.45 * len(columns) + 0.6, 3.8))
-    for source, targets in reduction(packages).items():
-        for target in targets:
+    for source, targets in sorted(reduction(packages).items()):
+        for target in sorted(targets):
             (x0, y0), (x1, y1) = position[target], position[source]
             ax.annotate("", (x1 - 0.5, y1), (x0 + 0.5, y0), zorder=1,
                         arrowprops={"arrowstyle": "-|>", "color": "0.6", "lw": 0.7, "shrinkA": 1, "shrinkB": 1,

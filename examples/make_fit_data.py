@@ -1,7 +1,7 @@
 """Write the measurements of `problems/fit_synthetic_b.yaml`: a bench sweep of case B by CVODES
 marching at a known "true" parameter set, plus seeded Gaussian noise.
 
-    .venv/bin/python examples/make_fit_data.py
+    .venv/bin/python examples/make_fit_data.py [--out FILE]     # default: the problem's data file
 
 The truth differs from the problem file's starting values (docs/model.md §8):
 
@@ -17,6 +17,7 @@ amplitude, mean lift and aero power of the last cycle (docs/model.md §6) get no
 """
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 import numpy as np
@@ -61,6 +62,9 @@ def bench_sweep(spec, truth: dict, frequencies, tol: float = 1e-7) -> list[dict]
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=None, help="the CSV file to write (default: problems/data/fit_synthetic_b.csv)")
+    args = parser.parse_args()
     spec = load_problem_file(PROBLEM)
     rng = np.random.default_rng(SEED)
     lines = ["# Synthetic bench sweep of case B: CVODES marching at " +
@@ -72,7 +76,7 @@ def main() -> None:
         for c, sd in SD.items():
             cells += [f"{m[c] + sd * rng.standard_normal():.5g}", f"{sd:g}"]
         lines.append(",".join(cells))
-    path = PROBLEM.parent / spec.study.data
+    path = Path(args.out) if args.out else PROBLEM.parent / spec.study.data
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     print(f"wrote {path}")
 

@@ -31,20 +31,26 @@ def upstroke_lift(orbit):
     return ca.sum2(w * orbit.outputs["lift"]) / ca.sum2(w)
 
 
-problem = (Problem.from_yaml(ROOT / "problems" / "codesign_flap_multipoint.yaml")
-           .with_updates("study.operating_points", [])
-           .with_updates("study.constraints.min_lift_gf", 1.0)
-           .with_updates("study.objective", {"kind": "min_power"}))
-problem.add_constraint(upstroke_lift, lower=MIN_UPSTROKE_GF * GF, name="upstroke lift")
-outcome = problem.solve()
-for name, outcome in (("min power, upstroke lift", outcome),):
+def main() -> None:
+    problem = (Problem.from_yaml(ROOT / "problems" / "codesign_flap_multipoint.yaml")
+               .with_updates("study.operating_points", [])
+               .with_updates("study.tolerances", None)
+               .with_updates("study.constraints.min_lift_gf", 1.0)
+               .with_updates("study.objective", {"kind": "min_power"}))
+    problem.add_constraint(upstroke_lift, lower=MIN_UPSTROKE_GF * GF, name="upstroke lift")
+    outcome = problem.solve()
     q = outcome.codesign.design
     m = outcome.orbit.metrics
-    print(f"{name:20s}: K_f1 {q['K_f1']:.5f}, K_f2 {q['K_f2']:.2e}, mean lift {m['mean_lift'] / GF:.3f} gf, "
-          f"aero power {m['aero_power']:.4f} W, stroke {m['stroke_amplitude'] * 57.29578:.1f} deg "
-          f"({outcome.document['status']['code']})")
-    pt = outcome.codesign.points[0]
-    print(f"  stable {pt.orbit.stable}, attracting from rest {pt.attracting} (march ends {pt.march_distance:.2e} "
-          "from the orbit)")
+    print(f"min power, upstroke lift: K_f1 {q['K_f1']:.5f}, K_f2 {q['K_f2']:.2e}, mean lift "
+          f"{m['mean_lift'] / GF:.3f} gf, aero power {m['aero_power']:.4f} W, stroke "
+          f"{m['stroke_amplitude'] * 57.29578:.1f} deg ({outcome.status})")
+    point = outcome.codesign.points[0]
+    march = (f"march from rest ends {point.startup.distance:.2e} from the orbit" if point.startup is not None
+             else "not marched")
+    print(f"  stable {point.orbit.stable}, attracting from rest {point.attracting} ({march})")
     for sens in outcome.document["codesign"]["sensitivities"]:
         print(f"  active: {sens['constraint']}, d cost / d bound = {sens['d_cost_d_bound']:.4g} {sens['unit']}")
+
+
+if __name__ == "__main__":      # the guard every script of thorax_ocp carries (docs: Getting started)
+    main()

@@ -69,16 +69,16 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 127, solve_time_s: 1.9664298940001572, constraint_violation: 1.4234078325736643e-13, passes: 3,
-    wall_time_s: 2.443377803999965, method: reduced, orbit_solves: 185, newton_iterations: 1158}
+    iterations: 127, solve_time_s: 2.180429984, constraint_violation: 1.4234078325736643e-13, passes: 3,
+    wall_time_s: 2.966258266000011, method: reduced, orbit_solves: 185, newton_iterations: 1158}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1758249900001374
+  build_time_s: 0.3740715939999859
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 2.810389851999844
-  date: '2026-12-23T14:03:59Z'
+  wall_time_s: 3.6165307740000117
+  date: '2026-12-23T19:54:00Z'
 codesign:
   objective: {kind: eq5, aggregate: weighted, value: 0.3031383788196777, initial_value: 0.4711634023838149}
   variables:
@@ -398,8 +398,8 @@ codesign:
   sensitivities:
   - {constraint: delta_Jy lower bound, point: null, bound: 0.5, value: 0.5, d_cost_d_bound: 0.04539996105609862,
     unit: cost per unit (scaling factor)}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 127, solve_time_s: 1.9664298940001572, constraint_violation: 1.4234078325736643e-13,
-    passes: 3, wall_time_s: 2.443377803999965, method: reduced, orbit_solves: 185, newton_iterations: 1158}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 127, solve_time_s: 2.180429984, constraint_violation: 1.4234078325736643e-13,
+    passes: 3, wall_time_s: 2.966258266000011, method: reduced, orbit_solves: 185, newton_iterations: 1158}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}

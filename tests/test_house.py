@@ -59,7 +59,8 @@ def test_readme_is_the_users_document_and_ci_runs_its_commands():
     blocks = re.findall(r"```bash\n(.*?)\n```", readme, re.DOTALL)
     install, tests = blocks[0].strip(), blocks[1].strip()
     ci = (ROOT / ".ci" / "run").read_text()
-    assert "pip install --quiet -e '.[test]'" in ci and "thorax-ocp solve" in install
+    assert "pip install --quiet -e '.[test,docs]'" in ci and "thorax-ocp solve" in install
+    assert "mkdocs build --strict" in ci
     assert tests.replace(".venv/bin/", "") in ci.replace(".venv/bin/", "")
 
 
