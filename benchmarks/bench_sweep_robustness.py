@@ -63,8 +63,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import independent_model  # noqa: E402  (tests/independent_model.py, on sys.path via bench_robustness)
+sys.path[:0] = [str(Path(__file__).resolve().parent), str(Path(__file__).resolve().parents[1] / "tests")]
+import independent_model  # noqa: E402  (tests/independent_model.py)
 from bench_robustness import LOCK_FORMS, ROOT, _round, design, key_parameters, solve  # noqa: E402
 
 SETTINGS = ROOT / "problems" / "hysteresis_case_b.yaml"    # discretization, verification, study
@@ -160,7 +160,7 @@ def rejection(draft: dict) -> str | None:
 def covering_amplitudes(doc: dict, walk: str, f: float) -> list[float]:
     """Stroke amplitudes (deg) at f of the stretches of the sweep's walk `walk` that cover f
     (linear between their orbits, from where the stretch begins; as walk_amplitudes of
-    tests/test_hysteresis.py)."""
+    tests/continuation/test_hysteresis.py)."""
     orbits, found = doc["orbits"], []
     for stretch in doc["sweep"]["walks"][walk]:
         points = orbits[stretch["points"][0]:stretch["points"][1] + 1]

@@ -64,14 +64,16 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 100, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: ipopt on design and orbits (structured exact Hessian), ipopt_status: Solve_Succeeded,
-    iterations: 40, solve_time_s: 1.5069663229996877, constraint_violation: 4.047109869453891e-15, passes: 2,
-    wall_time_s: 1.6018284780002432, method: full}
+    iterations: 40, solve_time_s: 1.7486013980003463, constraint_violation: 4.047109869453891e-15, passes: 2,
+    wall_time_s: 1.8467367260000174, method: full}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.9794274729993049
+  build_time_s: 1.0237543349999214
   compile_time_s: 0.0
-  kernels: {cycle_ode: compiled, model_outputs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 2.6482682429996203
-  date: '2026-12-23T14:55:17Z'
+  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
+    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 2.944815108000057
+  date: '2026-12-23T20:07:43Z'
 codesign:
   objective: {kind: max_lift, aggregate: worst, value: -2.1251519159315664, initial_value: -0.2477143715098205}
   variables:
@@ -925,8 +927,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_stroke_amplitude (upper), point: 0, bound: 90.0, value: 89.99999999992166, d_cost_d_bound: -0.12765102747846635,
     unit: cost per deg}
-  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 1.5069663229996877, constraint_violation: 4.047109869453891e-15,
-    passes: 2, wall_time_s: 1.6018284780002432, method: full}
+  kkt: {ipopt_status: Solve_Succeeded, iterations: 40, solve_time_s: 1.7486013980003463, constraint_violation: 4.047109869453891e-15,
+    passes: 2, wall_time_s: 1.8467367260000174, method: full}
   starts:
   - initial: {K_f1: 0.004, K_f2: 0.0}
     design: {K_f1: 0.007212480163811758, K_f2: 7.728176596993164e-15}

@@ -40,19 +40,19 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.032702941003663
+    solve_time_s: 0.03539590200011844
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.04218407599546481
+    total_time_s: 0.045517281000002185
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.06540711599518545
+  build_time_s: 0.07068288899995423
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.13758470899483655
-  date: '2026-12-18T04:16:50Z'
+  wall_time_s: 0.14970099900006062
+  date: '2026-12-23T20:12:04Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.35496512872049235, -1.1344640102885142, 97.818182411898, 0.0]

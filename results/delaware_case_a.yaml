@@ -39,19 +39,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 4
-    solve_time_s: 0.027480772005219478
+    solve_time_s: 0.030074904999992214
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (4 it)']
-    total_time_s: 0.15933485900313826
+    total_time_s: 0.17596669099998508
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10206083500088425
+  build_time_s: 0.10986588300011135
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.5136057490017265
-  date: '2026-12-18T04:16:51Z'
+  wall_time_s: 0.5858944289998362
+  date: '2026-12-23T20:12:05Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8139455137673389, -1.128764095709904, 52.241254070899515, -8.326220687407515]

@@ -39,19 +39,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 6
-    solve_time_s: 0.02892656999756582
+    solve_time_s: 0.03422305200001574
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (6 it)']
-    total_time_s: 0.287370796999312
+    total_time_s: 0.312410982000074
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.09815614300168818
+  build_time_s: 0.10547850600005404
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.9165124659994035
-  date: '2026-12-18T04:16:52Z'
+  wall_time_s: 0.8039608020001197
+  date: '2026-12-23T20:12:06Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.3041283630055022, -1.1329220912753248, 92.38977436899347, -3.3352933076084073]

@@ -39,19 +39,19 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 10
-    solve_time_s: 0.032600771002762485
+    solve_time_s: 0.03349275199980184
     start: harmonic balance + CVODES cycles
     mesh: uniform
     attempts: ['adapted (Newton): Newton_Diverged (5 it)', 'uniform (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.3101958309998736
+    total_time_s: 0.2715376290000222
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.16590336000081152
+  build_time_s: 0.1053561669998544
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 0.893395375002001
-  date: '2026-12-18T04:16:53Z'
+  wall_time_s: 0.6823613380001916
+  date: '2026-12-23T20:12:07Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.8129652995355656, -1.1237656218480552, 52.13970712654471, 0.22605876368120859]

@@ -70,9 +70,9 @@ provenance:
   python: 3.11.7
   base_study: orbit
   integrator: {name: cvodes, tolerance: 1.0e-06}
-  wall_time_s: 16.010878606000006
-  compile_time_s: 0.0
-  date: '2026-12-23T15:05:08Z'
+  wall_time_s: 18.705767256999934
+  compile_time_s: 39.534878763999984
+  date: '2026-12-23T20:12:26Z'
 ensemble:
   samples: 625
   method: grid

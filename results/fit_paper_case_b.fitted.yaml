@@ -3,7 +3,7 @@
 # Solve it: thorax-ocp solve <this file>
 format: thorax-ocp/1
 name: fit_paper_case_b_fitted
-description: The model of fit_paper_case_b with the parameters fitted to data/paper_case_b.csv (chi2 1.645e-25
+description: The model of fit_paper_case_b with the parameters fitted to data/paper_case_b.csv (chi2 7.325e-25
   on 0 degrees of freedom), as an orbit problem.
 model:
   type: full
@@ -16,8 +16,8 @@ model:
     pterostigma: {mass: 5.0e-05, span_position: 0.13, chord_position: 0.0}
   flap_spring: {K1: 0.008, K2: 0.001}
   rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: stop, damping: 2.0e-07}
-  alpha_star_deg: 32.66185859203745
-  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 0.6156213510435532}
+  alpha_star_deg: 32.66185859203783
+  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 0.6156213510435202}
   excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
   smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
 discretization: {intervals: 600, degree: 3, scheme: radau, max_intervals: 2400}

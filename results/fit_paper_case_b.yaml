@@ -1,6 +1,6 @@
 format: thorax-ocp-result/1
 name: fit_paper_case_b
-status: {success: true, message: 'fit converged in 17 iterations: chi2 1.645e-25 on 0 degrees of freedom',
+status: {success: true, message: 'fit converged in 16 iterations: chi2 7.325e-25 on 0 degrees of freedom',
   code: converged, identifiable: true}
 problem:
   format: thorax-ocp/1
@@ -52,107 +52,108 @@ provenance:
   data: {file: data/paper_case_b.csv, sha256: 5e78fc40ded9bad8df12aa83046e07e9d46752c9001695b85b2eecc70c68572d,
     rows: 1, values: 2}
   solver: {method: 'Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the collocation equations,
-      their parameter sensitivities by the implicit-function theorem', iterations: 17, orbit_solves: 87,
-    newton_iterations: 256, marches: 0, solve_time_s: 1.8180147149998902}
+      their parameter sensitivities by the implicit-function theorem', iterations: 16, orbit_solves: 87,
+    newton_iterations: 257, marches: 0, solve_time_s: 1.944151981999994}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.14356493099990075
-  compile_time_s: 1.7991278439999405
+  build_time_s: 0.14444047500001034
+  compile_time_s: 1.7592516899999282
   kernels: {condensed: compiled, cycle_ode: compiled, fit_node: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 3.7706528449998586
-  date: '2026-12-21T17:50:55Z'
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 3.8578065979997973
+  date: '2026-12-23T20:12:31Z'
 fit:
   parameters:
     model.aero.force_scale:
-      estimate: 0.6156213510435532
+      estimate: 0.6156213510435202
       initial: 1.0
-      standard_error: 0.053336913047534705
-      ci95: [0.5110829224238407, 0.7201597796632657]
+      standard_error: 0.05333691304828337
+      ci95: [0.5110829224223403, 0.7201597796647001]
       at_bound: false
       lower: 0.3
       upper: 1.5
       unit: '1'
-      profile_ci95: [0.5327251108003594, 0.7225882619426955]
+      profile_ci95: [0.5327253073464596, 0.7225909437260367]
     model.alpha_star_deg:
-      estimate: 32.66185859203745
+      estimate: 32.66185859203783
       initial: 25.0
-      standard_error: 0.5751306390224589
-      ci95: [31.53462325314792, 33.789093930926974]
+      standard_error: 0.5751306390215065
+      ci95: [31.534623253150173, 33.78909393092549]
       at_bound: false
       lower: 10.0
       upper: 60.0
       unit: deg
-      profile_ci95: [31.66278714626224, 33.80263906867274]
+      profile_ci95: [31.662906591220015, 33.80263906867424]
   correlation:
-  - [1.0000000000000002, -0.32735114464902837]
-  - [-0.3273511446490284, 0.9999999999999998]
-  chi2: 1.6445562017441272e-25
+  - [1.0, -0.32735114467198045]
+  - [-0.3273511446719805, 1.0000000000000002]
+  chi2: 7.3247707202034e-25
   dof: 0
   reduced_chi2: null
-  initial_chi2: 331.3623728092779
+  initial_chi2: 331.36237280925866
   points:
   - frequency_hz: 10.0
     direction: up
-    mean_lift_gf: {measured: 4.15, sd: 0.1, fitted: 4.150000000000034, initial: 5.968839798685543, residual: 3.375077994860476e-13}
-    aero_power_W: {measured: 0.24, sd: 0.01, fitted: 0.24000000000000224, initial: 0.24737937315109843,
-      residual: 2.248201624865942e-13}
+    mean_lift_gf: {measured: 4.15, sd: 0.1, fitted: 4.149999999999976, initial: 5.968839798685491, residual: -2.398081733190338e-13}
+    aero_power_W: {measured: 0.24, sd: 0.01, fitted: 0.2400000000000082, initial: 0.2473793731510954,
+      residual: 8.215650382226158e-13}
     stable: true
     verification: verified
   identifiable: true
   covariance:
     method: gauss_newton
-    condition_number: 6.310379055526211
+    condition_number: 6.310379055859525
     scaled_by_reduced_chi2: false
     matrix:
-    - [0.002844826293440278, -0.0100417231786477]
-    - [-0.010041723178647701, 0.33077525194238183]
+    - [0.002844826293520141, -0.010041723179476093]
+    - [-0.010041723179476094, 0.3307752519412865]
     intervals: normal
   profiles:
     model.aero.force_scale:
-    - [0.4556106119009491, 14.943303695197027]
-    - [0.49561329668660015, 7.851948297313571]
-    - [0.5356159814722512, 3.5290567814849703]
-    - [0.5756186662579021, 0.6286561042053237]
-    - [0.6156213510435532, 1.6445562017441272e-25]
-    - [0.6556240358292043, 0.49809387651408366]
-    - [0.6956267206148552, 2.302389487293883]
-    - [0.7356294054005063, 4.585897861635164]
-    - [0.7756320901861573, 7.259171821015948]
+    - [0.45561061189867014, 14.943303628241473]
+    - [0.49561329668488274, 7.851975211645408]
+    - [0.5356159814710952, 3.529077579390149]
+    - [0.5756186662573077, 0.6286561042271289]
+    - [0.6156213510435202, 7.3247707202034e-25]
+    - [0.6556240358297328, 0.49809387652693626]
+    - [0.6956267206159453, 2.3019199664763472]
+    - [0.7356294054021579, 4.5858977858985615]
+    - [0.7756320901883704, 7.259171821319857]
     model.alpha_star_deg:
-    - [30.936466674970074, 11.890834665465794]
-    - [31.367814654236916, 6.901217030498544]
-    - [31.799162633503762, 2.4268319385796326]
-    - [32.23051061277061, 0.5690531527096329]
-    - [32.66185859203745, 1.6445562017441272e-25]
-    - [33.09320657130429, 0.5009308547783118]
-    - [33.52455455057114, 2.134239277278981]
-    - [33.955902529837985, 4.7823755534162]
-    - [34.38725050910483, 8.40131369351102]
+    - [30.936466674973314, 11.891089942948351]
+    - [31.367814654239446, 6.905139372051082]
+    - [31.799162633505574, 2.4268319385552566]
+    - [32.2305106127717, 0.5690531527099187]
+    - [32.66185859203783, 7.3247707202034e-25]
+    - [33.093206571303966, 0.5009308548339031]
+    - [33.524554550570095, 2.1342392772940895]
+    - [33.95590252983622, 4.782375553379285]
+    - [34.38725050910236, 8.40131369336734]
 fitted_problem: fit_paper_case_b.fitted.yaml
 orbits:
 - direction: up
   frequency_hz: 10.0
-  initial_state: [0.1935550535329553, -0.9676728724966159, 90.26603082690507, 15.309137339324467]
+  initial_state: [0.1935550535330035, -0.9676728724965973, 90.26603082690725, 15.309137339278008]
   metrics:
-    stroke_amplitude_deg: 88.57590793219232
-    mean_lift_N: 0.040697597500000335
-    mean_lift_gf: 4.150000000000034
-    mean_drag_N: 0.032505064114021966
-    lift_to_drag: 1.2520386779500088
-    lift_coefficient: 0.9841246682971644
-    aero_power_W: 0.24000000000000224
-    damping_power_W: 0.0022719043614195062
-    input_power_W: 0.24230200079033432
-    rotation_amplitude_deg: 61.3547494300658
-    alpha_midstroke_deg: 32.48861211812944
-    flip_phase_deg: -12.635430627740503
+    stroke_amplitude_deg: 88.57590793219406
+    mean_lift_N: 0.040697597499999766
+    mean_lift_gf: 4.149999999999976
+    mean_drag_N: 0.03250506411402288
+    lift_to_drag: 1.252038677949956
+    lift_coefficient: 0.9841246682971123
+    aero_power_W: 0.2400000000000082
+    damping_power_W: 0.0022719043614194403
+    input_power_W: 0.24230200079033914
+    rotation_amplitude_deg: 61.35474943006552
+    alpha_midstroke_deg: 32.48861211812587
+    flip_phase_deg: -12.635430627739346
     flip_duration: 0.13925
     floquet_multipliers:
-    - [0.27227598389154417, 0.0]
-    - [0.16548817264959784, 0.0]
-    - [0.07423744459428308, 0.0]
-    - [1.934792632502505e-07, 0.0]
+    - [0.2722556561793156, 0.0]
+    - [0.16549607789604662, 0.0]
+    - [0.07424139271537117, 0.0]
+    - [1.934919292863124e-07, 0.0]
     stable: true
-    periodicity_residual: 0.002246148315931728
-  verification: {status: verified, energy_balance_error: 0.00012421040195459415, intervals: 600}
+    periodicity_residual: 0.002246139307769222
+  verification: {status: verified, energy_balance_error: 0.0001242104019501672, intervals: 600}
   startup: null

@@ -4,7 +4,7 @@
 format: thorax-ocp/1
 name: fit_synthetic_b_fitted
 description: The model of fit_synthetic_b with the parameters fitted to data/fit_synthetic_b.csv (chi2
-  24.74 on 33 degrees of freedom), as an orbit problem.
+  24.71 on 33 degrees of freedom), as an orbit problem.
 model:
   type: full
   air_density: 1.2
@@ -14,10 +14,10 @@ model:
     elements: 10
     inertia: {Jx: 1.516e-06, Jy: 1.6e-08, Jz: 1.5e-06, Jyz: 7.2e-08}
     pterostigma: {mass: 5.0e-05, span_position: 0.13, chord_position: 0.0}
-  flap_spring: {K1: 0.008806308544285466, K2: 0.001}
+  flap_spring: {K1: 0.008808930937217834, K2: 0.001}
   rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: stop, damping: 2.0e-07}
-  alpha_star_deg: 28.002163971563146
-  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 0.7992388918557407}
+  alpha_star_deg: 28.006424331126556
+  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 0.7992273798766759}
   excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
   smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
 discretization: {intervals: 600, degree: 3, scheme: radau, max_intervals: 2400}

@@ -41,36 +41,36 @@ provenance:
     method: ipopt
     status: Solve_Succeeded
     iterations: 3
-    solve_time_s: 0.01143876100104535
+    solve_time_s: 0.012697390000084852
     start: harmonic balance
     mesh: uniform
     attempts: ['uniform: Solve_Succeeded (3 it)']
-    total_time_s: 0.016984124995360617
+    total_time_s: 0.020887255999923582
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.04734523100341903
+    time_s: 0.04686634100016818
     jacobian_evaluations: 192
     rejected_steps: 1
     event_mesh_renewals: 0
     folds_stepped_over: 0
     points: 84
     pieces: 1
-    continuation_time_s: 0.047392059001140296
-    start_time_s: 0.04388617400400108
+    continuation_time_s: 0.04692100300007951
+    start_time_s: 0.05307663600001433
     start: harmonic balance
-    verification_time_s: 0.7397077810019255
-    walk_time_s: 0.14145564799400745
-    total_time_s: 0.9724416620010743
+    verification_time_s: 0.5806154310000693
+    walk_time_s: 0.18738006199987467
+    total_time_s: 0.8679931320000378
     retraced_folds: []
     first_piece: branch traced from 12 to 24
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.057993260998046026
+  build_time_s: 0.11632958400014104
   compile_time_s: 0.0
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
-    variational_ode: compiled}
-  wall_time_s: 1.0333873919953476
-  date: '2026-12-18T04:16:54Z'
+  kernels: {condensed: compiled, cycle_ode: compiled, fit_node: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 0.9878756970001632
+  date: '2026-12-23T20:13:22Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,36 +41,36 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.03053763599746162
+    solve_time_s: 0.03277354500005458
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.23496105200320017
+    total_time_s: 0.25803797499997927
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.48028877699834993
+    time_s: 0.46689971799992236
     jacobian_evaluations: 425
     rejected_steps: 4
     event_mesh_renewals: 22
     folds_stepped_over: 0
     points: 107
     pieces: 3
-    continuation_time_s: 0.48033778900571633
-    start_time_s: 0.6549564299930353
+    continuation_time_s: 0.46695443099997647
+    start_time_s: 0.7246499949999361
     start: harmonic balance + CVODES cycles
-    verification_time_s: 1.7027447599975858
-    walk_time_s: 5.71243911000056
-    total_time_s: 8.550478088996897
+    verification_time_s: 1.3458796319998783
+    walk_time_s: 5.302602882000201
+    total_time_s: 7.840086939999992
     retraced_folds: [19.437550605595746, 18.707190807095657]
     first_piece: the branch retraced the fold at 19.4373
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.16127980199962622
+  build_time_s: 0.17835242399996787
   compile_time_s: 0.0
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
-    variational_ode: compiled}
-  wall_time_s: 8.716370027999801
-  date: '2026-12-18T04:17:03Z'
+  kernels: {condensed: compiled, cycle_ode: compiled, fit_node: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 8.022370655999794
+  date: '2026-12-23T20:13:30Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -41,36 +41,36 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.03271563599992078
+    solve_time_s: 0.03170619299999089
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.0595005239956663
+    total_time_s: 0.05968184099992868
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.114127090004331
+    time_s: 1.2765196430000287
     jacobian_evaluations: 1083
     rejected_steps: 61
     event_mesh_renewals: 41
     folds_stepped_over: 1
     points: 208
     pieces: 3
-    continuation_time_s: 1.1141850390049512
-    start_time_s: 0.13858945099491393
+    continuation_time_s: 1.276583884000047
+    start_time_s: 0.13584183100010705
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.697743652999634
-    walk_time_s: 2.639565876001143
-    total_time_s: 7.590084019000642
+    verification_time_s: 3.733608158999914
+    walk_time_s: 2.2860808739999356
+    total_time_s: 7.432114748000004
     retraced_folds: []
     first_piece: branch traced from 5 to 15
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.16360067899950081
+  build_time_s: 0.1876710279998406
   compile_time_s: 0.0
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
-    variational_ode: compiled}
-  wall_time_s: 7.7589263939953526
-  date: '2026-12-18T04:17:12Z'
+  kernels: {condensed: compiled, cycle_ode: compiled, fit_node: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 7.624387423999906
+  date: '2026-12-23T20:13:39Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

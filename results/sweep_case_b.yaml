@@ -41,36 +41,36 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.033039722002286
+    solve_time_s: 0.032466780000049766
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.07134586600295734
+    total_time_s: 0.07045588500000122
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.529911772995547
+    time_s: 1.3232669009998972
     jacobian_evaluations: 1259
     rejected_steps: 49
     event_mesh_renewals: 49
     folds_stepped_over: 1
     points: 290
     pieces: 6
-    continuation_time_s: 1.529972116004501
-    start_time_s: 0.18548233500041533
+    continuation_time_s: 1.3233305800001745
+    start_time_s: 0.17935619699983363
     start: harmonic balance + CVODES cycles
-    verification_time_s: 3.214513708000595
-    walk_time_s: 5.766269385996566
-    total_time_s: 10.696237545002077
+    verification_time_s: 2.7600915259999965
+    walk_time_s: 4.707431105999831
+    total_time_s: 8.970209408999835
     retraced_folds: []
     first_piece: 'dense: 4 folds within 0.293 at 12.4121 (contacts change faster than continuation follows)'
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.17319279100047424
+  build_time_s: 0.16969811600006324
   compile_time_s: 0.0
-  kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
-    model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
-    variational_ode: compiled}
-  wall_time_s: 10.873684983998828
-  date: '2026-12-18T04:17:23Z'
+  kernels: {condensed: compiled, cycle_ode: compiled, fit_node: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
+    reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 9.144198791999997
+  date: '2026-12-23T20:13:48Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

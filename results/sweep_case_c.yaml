@@ -41,36 +41,36 @@ provenance:
     method: shooting
     status: cycle map converged
     iterations: 6
-    solve_time_s: 1.29468959299993
+    solve_time_s: 1.234178418000056
     start: 60 CVODES cycles, then Newton on the cycle map
     mesh: adapted (sampled by CVODES)
     attempts: []
-    total_time_s: 1.8129557880020002
+    total_time_s: 1.7288583980000567
     meshes: ['600 intervals: not_converged', 'shooting: verified']
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.0012239520001458004
+    time_s: 0.0011906330000783782
     jacobian_evaluations: 1
     rejected_steps: 0
     event_mesh_renewals: 0
     points: 905
     pieces: 29
-    continuation_time_s: 0.0012623439979506657
-    start_time_s: 14.35690802300087
+    continuation_time_s: 0.001215980000097261
+    start_time_s: 14.338523787999975
     start: 60 CVODES cycles, then Newton on the cycle map
-    verification_time_s: 2.2632004402112216e-05
-    walk_time_s: 213.45843362599408
-    total_time_s: 227.8166266249973
+    verification_time_s: 2.3363999844150385e-05
+    walk_time_s: 196.7562665370001
+    total_time_s: 211.09602966900002
     retraced_folds: [12.208707214652385]
     first_piece: Newton did not converge on the starting orbit
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.2812688409976545
+  build_time_s: 0.22044879100008075
   compile_time_s: 0.0
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
-    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled,
-    reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 228.10935310200148
-  date: '2026-12-18T04:21:12Z'
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, fit_node: compiled,
+    interval_newton_events: compiled, model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled,
+    reduced_node: compiled, reduced_node_values: compiled, variational_ode: compiled}
+  wall_time_s: 211.32265251700005
+  date: '2026-12-23T20:17:21Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz

@@ -72,9 +72,9 @@ provenance:
   python: 3.11.7
   base_study: orbit
   integrator: {name: cvodes, tolerance: 1.0e-06}
-  wall_time_s: 41.98322849099986
-  compile_time_s: 0.0
-  date: '2026-12-23T15:04:50Z'
+  wall_time_s: 79.86198802800004
+  compile_time_s: 43.83847318299985
+  date: '2026-12-23T20:18:42Z'
 ensemble:
   samples: 2000
   method: monte_carlo

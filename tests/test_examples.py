@@ -95,3 +95,34 @@ def test_included_files_exist():
     for page in PAGES:
         for path in re.findall(r'^--8<-- "([^"]+)"', page.read_text(), re.MULTILINE):
             assert (ROOT / path).is_file(), f"{page.name}: {path}"
+
+
+ARGPARSE_BENCHMARKS = sorted(p.name for p in (ROOT / "benchmarks").glob("*.py") if "argparse" in p.read_text())
+
+
+@pytest.mark.parametrize("name", ARGPARSE_BENCHMARKS)
+def test_benchmark_imports_resolve(name, tmp_path):
+    """Each benchmark starts (its imports resolve on the new package paths): `--help` only, no timing."""
+    done = run_script(ROOT / "benchmarks" / name, tmp_path, "--help", timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.startswith("usage:")
+
+
+def test_every_thorax_ocp_import_of_scripts_resolves():
+    """Benchmarks and examples import thorax_ocp only by paths and names that exist."""
+    import ast
+    import importlib
+    import importlib.util
+
+    missing = []
+    for script in sorted([*(ROOT / "benchmarks").glob("*.py"), *(ROOT / "examples").glob("*.py")]):
+        for node in ast.walk(ast.parse(script.read_text())):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("thorax_ocp"):
+                module = importlib.import_module(node.module)
+                missing += [f"{script.name}: {node.module}.{a.name}" for a in node.names if not hasattr(module, a.name)
+                            and importlib.util.find_spec(f"{node.module}.{a.name}") is None]
+            elif isinstance(node, ast.Import):
+                for alias in node.names:
+                    if alias.name.startswith("thorax_ocp") and importlib.util.find_spec(alias.name) is None:
+                        missing.append(f"{script.name}: {alias.name}")
+    assert missing == []

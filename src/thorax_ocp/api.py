@@ -107,8 +107,8 @@ class Problem:
         `progress`: "auto" reports as `thorax-ocp solve` does (a bar on a terminal, the logger
         `thorax_ocp.progress` otherwise), a callable `progress(phase, done, total)` is called instead,
         None reports nothing. An ensemble writes its table's parts to `out_dir` (default the working
-        directory) as chunks complete, on the Dask cluster at `scheduler` (default study.scheduler, or a local cluster of
-        `workers` processes); `resume` skips the chunks already written there."""
+        directory) as chunks complete, on the Dask cluster at `scheduler` (default study.scheduler,
+        or a local cluster of `workers` processes); `resume` skips the chunks already written there."""
         if progress == "auto":
             if self.spec.study.kind not in REPORTING_KINDS:
                 return self.solve(None, out_dir, scheduler, resume, workers)
