@@ -109,9 +109,9 @@ def test_never_policy_uses_no_compiler(cache):
 
 def test_several_processes_build_the_same_kernel_at_once(cache):
     """Four processes compiling the same new kernel at the same moment: all load it, one binary."""
-    script = ("import sys, casadi as ca; sys.path.insert(0, %r); from test_build_cache import _function; "
+    script = ("import sys, casadi as ca; sys.path[:0] = %r; from test_build_cache import _function; "
               "from thorax_ocp.kernels import machine_code; f = machine_code.compiled(_function('kernel_race'), True); "
-              "print(float(f([1, 2, 3])[0]))" % str(Path(__file__).parent))
+              "print(float(f([1, 2, 3])[0]))" % [str(Path(__file__).parent), str(ROOT / "tests")])
     env = {**os.environ, "THORAX_OCP_CACHE": str(cache), "THORAX_OCP_BUILD": "wait"}
     runs = [subprocess.Popen([sys.executable, "-c", script], env=env, stdout=subprocess.PIPE, text=True)
             for _ in range(4)]
