@@ -11,7 +11,7 @@ from pathlib import Path
 import yaml
 from mkdocs.structure.files import File
 
-from thorax_ocp.output.sweep_summary import summary_lines
+from thorax_ocp.output.sweep_summary import min_jump_of, summary_lines
 
 ROOT = Path(__file__).resolve().parents[1]
 #: sweep results whose command-line summary a page shows (docs/snippets/<name>.summary.txt)
@@ -25,7 +25,7 @@ def on_pre_build(config, **kwargs):
     module.draw()
     for name in SUMMARIES:
         document = yaml.safe_load((ROOT / "results" / f"{name}.yaml").read_text())
-        text = "".join(f"  {line}\n" for line in summary_lines(document["sweep"]))
+        text = "".join(f"  {line}\n" for line in summary_lines(document["sweep"], min_jump_of(document)))
         path = ROOT / "docs" / "snippets" / f"{name}.summary.txt"
         if not path.exists() or path.read_text() != text:
             path.write_text(text)

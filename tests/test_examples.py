@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from cases import ROOT
-from thorax_ocp.output.sweep_summary import summary_lines
+from thorax_ocp.output.sweep_summary import min_jump_of, summary_lines
 from thorax_ocp.problem.schema import parse_problem
 
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
@@ -88,7 +88,7 @@ def test_study_block_is_a_valid_study_section(page, code):
 def test_docs_sweep_summary_is_the_committed_results():
     shown = (ROOT / "docs" / "snippets" / "sweep_case_b.summary.txt").read_text().splitlines()
     document = yaml.safe_load((ROOT / "results" / "sweep_case_b.yaml").read_text())
-    assert [line.strip() for line in shown] == summary_lines(document["sweep"])
+    assert [line.strip() for line in shown] == summary_lines(document["sweep"], min_jump_of(document))
 
 
 def test_included_files_exist():

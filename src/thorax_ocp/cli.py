@@ -16,7 +16,7 @@ from pathlib import Path
 import click
 
 from thorax_ocp.output.files import atomic_write_bytes
-from thorax_ocp.output.sweep_summary import summary_lines
+from thorax_ocp.output.sweep_summary import min_jump_of, summary_lines
 from thorax_ocp.problem.fields import ProblemError
 from thorax_ocp.problem.files import load_problem_file, load_yaml_file
 from thorax_ocp.problem.schema import problem_json_schema
@@ -142,7 +142,7 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
             _echo_ensemble(outcome.document["ensemble"])
             click.echo(f"  wrote {written[1]} (one row a sample)")
         elif "sweep" in outcome.document:
-            _echo_sweep(outcome.document["sweep"])
+            _echo_sweep(outcome.document)
         elif "fit" in outcome.document:
             _echo_fit(outcome.document["fit"])
         elif "codesign" in outcome.document:
@@ -233,8 +233,8 @@ def _echo_fit(fit: dict) -> None:
     click.echo(f"  chi2 {fit['chi2']:.4g} on {fit['dof']} degrees of freedom (from {fit['initial_chi2']:.4g})")
 
 
-def _echo_sweep(sweep: dict) -> None:
-    for line in summary_lines(sweep):
+def _echo_sweep(document: dict) -> None:
+    for line in summary_lines(document["sweep"], min_jump_of(document)):
         click.echo(f"  {line}")
 
 

@@ -64,3 +64,19 @@ def test_figure_draws_a_document_with_every_kind_of_point():
     document = {"name": "synthetic", "orbits": document.pop("orbits"), "sweep": document}
     png = frequency_response([document])
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and np.frombuffer(png, np.uint8).size > 10_000
+
+
+def test_a_small_s_shape_is_a_micro_fold_but_a_jump_fold_is_physical():
+    """Folds that are neighbours along the branch and whose stroke amplitudes differ by less than the
+    jump threshold bound an S a bench sweep steps over; the fold a bench sweep jumps at stays."""
+    folds = [dict(point("fold", 19.4376), stroke_amplitude_deg=76.46, between_points=[40, 41]),
+             dict(point("fold", 19.4314), stroke_amplitude_deg=74.38, between_points=[42, 43]),
+             dict(point("fold", 18.7072), stroke_amplitude_deg=36.96, between_points=[82, 83]),
+             dict(point("fold", 18.7762), stroke_amplitude_deg=43.56, between_points=[86, 87])]
+    sweep = {**sweep_document(), "special_points": folds, "micro_folds": [],
+             "jumps": [{"parameter": 19.4376, "at": "fold", "direction": "down", "sweep": "increasing",
+                        "from_stroke_amplitude_deg": 76.8, "to_stroke_amplitude_deg": 23.3}]}
+    features = classify(sweep, min_jump_deg=5.0)
+    assert [p["parameter"] for p in features.micro_folds] == [19.4314]
+    assert sorted(p["parameter"] for p in features.physical) == [18.7072, 18.7762, 19.4376]
+    assert [p["parameter"] for p in classify(sweep, min_jump_deg=7.0).micro_folds] == [19.4314, 18.7072, 18.7762]

@@ -8,9 +8,10 @@
   where the orbit is stable and dashed where it is not (dots where orbits were
   solved one by one), physical special points marked plainly, the lock's
   micro-folds as small light dots and points CVODES does not confirm as small
-  grey crosses (`output.sweep_summary` tells them apart), the bench sweeps' jumps as arrows and their hysteresis
-  bands shaded, stretches without a stable period-1 orbit as bars along the
-  axis; several result documents overlay in one figure.
+  grey crosses (`output.sweep_summary` tells them apart), the bench sweeps'
+  jumps as arrows and their hysteresis bands shaded, stretches without a stable
+  period-1 orbit as bars along the axis; several result documents overlay in
+  one figure.
 - `fit_response` draws a fit like Fig. 12: the measurements with their error
   bars, and the frequency responses at the initial and the fitted parameters.
 - `tolerance_bands` draws a co-design's tolerance study as a tornado chart: each
@@ -32,7 +33,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from thorax_ocp.model.metrics import GRAM_FORCE, REQUIREMENTS  # noqa: E402
-from thorax_ocp.output.sweep_summary import KIND_NAMES, classify  # noqa: E402
+from thorax_ocp.output.sweep_summary import KIND_NAMES, classify, min_jump_of  # noqa: E402
 
 DEG = 180 / np.pi
 
@@ -82,7 +83,7 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
     for n, doc in enumerate(documents):
         color = f"C{n}"
         orbits, sweep = doc["orbits"], doc["sweep"]
-        features = classify(sweep)
+        features = classify(sweep, min_jump_of(doc))
         x = np.array([o["parameter"] for o in orbits])
         stable = np.array([bool(o["stable"]) for o in orbits])
         pieces = sweep.get("pieces", [])
