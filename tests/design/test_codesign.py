@@ -79,6 +79,29 @@ def test_several_starts_reach_the_same_optimum(flap_optimum):
     assert max(s["cost"] for s in starts) - min(s["cost"] for s in starts) < 1e-9
 
 
+def test_a_start_orbit_on_a_finer_mesh_is_moved_onto_the_nlps(flap_optimum, tmp_path):
+    """An orbit solve that refines its mesh (or shoots and samples on the cap's mesh) hands the co-design
+    an orbit on more intervals than its NLP has; the start maps it onto the NLP's mesh and the co-design
+    reaches the same optimum (it used to stop with a numpy broadcast error)."""
+    problem, reference = flap_optimum
+    spec = problem.spec.with_updates("study.starts", [])
+    solver = codesign_solver(spec)
+    fine = OrbitSolver(model_values.model_structure(spec), orbit_inputs.mesh(spec.with_updates(
+        "discretization.intervals", 2 * spec.discretization.intervals)), orbit_inputs.verification_options(spec))
+    coarse_solve = solver.orbit_solver.solve
+    calls = []
+
+    def finer(p, warm=None, **kwargs):
+        calls.append(warm is None)
+        return fine.solve(p) if warm is None else coarse_solve(p, warm=warm, **kwargs)
+
+    solver.orbit_solver.solve = finer
+    result = solver.solve(model_values.parameter_vector(spec), max_passes=spec.study.max_passes)
+    assert calls and calls[0]
+    assert result.success, result.message
+    assert result.design["K_f1"] == pytest.approx(reference.codesign.design["K_f1"], rel=1e-4)
+
+
 def test_active_bound_and_its_sensitivity(tmp_path):
     upper = 0.009                       # below the unconstrained optimum (about 0.0104)
 

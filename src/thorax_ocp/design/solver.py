@@ -59,6 +59,12 @@ EPS_THETA = PARAM_LAYOUT.index("eps_theta")
 SMOOTHING_SCHEDULE = (1e-2,)
 
 
+#: what to do where the co-design NLP (collocation) cannot follow orbits that only shooting finds
+SHOT_HINT = ("; its orbits at the start were found by shooting on the CVODES cycle map, because collocation "
+             "does not converge on them (the paper's lock form), and the co-design NLP holds its orbits by "
+             "collocation: co-design this mechanism with rotation_spring.lock_form: stop")
+
+
 @dataclass
 class _Run:
     """The state of one start as its passes go (internal; the result is `CodesignResult`)."""
@@ -75,6 +81,7 @@ class _Run:
     floquet: tuple = (np.zeros(0), np.zeros(0))  # (max |mu|, multiplier) per point (reduced space)
     orbits: list = field(default_factory=list)   # the optimum's orbit per point
     violation: float = float("nan")             # largest constraint violation at the optimum
+    shot: bool = False                          # a start orbit was found by shooting, not by collocation
 
 
 class CodesignSolver(CodesignNLP):
@@ -178,7 +185,12 @@ class CodesignSolver(CodesignNLP):
             if res.status not in ("verified", "not_periodic"):
                 run.message = f"no periodic orbit at the {where}: {res.message}"
                 return None
-            orbits.append(res.orbit)
+            orbit = res.orbit
+            if orbit.widths.size != self.mesh.intervals:      # refined or shot on a finer mesh: onto the NLP's
+                h = self.orbit_solver.widths_for(orbit)
+                orbit = Orbit(self.orbit_solver.interpolate(orbit, h), h, orbit.p)
+            run.shot |= res.solver.get("method") == "shooting"
+            orbits.append(orbit)
             metrics.append({name: res.metrics[name] for name in MEANS})
         return orbits, self._guess(orbits, values, metrics)
 
@@ -255,7 +267,9 @@ class CodesignSolver(CodesignNLP):
                 P = self._parameters([replace(o, p=b) for o, b in zip(new, stage_bases)])
                 orbits = new
         if accepted is None:
-            run.message = f"IPOPT did not converge from this start ({stats.status})"
+            why = f": {stats.message}" if stats.status == "Error" and stats.message else ""
+            run.message = (f"IPOPT did not converge from this start ({stats.status}{why})"
+                           + (SHOT_HINT if run.shot else ""))
             return run
         stats, P, run.floquet = accepted
         V = self.layout.unpack(stats.x)
