@@ -115,6 +115,45 @@ class CycleIntegrator:
         xf = np.asarray(self.variational(x0=x0, p=p)["xf"]).ravel()
         return xf[nx:].reshape(nx, nx, order="F")
 
+    def parametric(self, z0, p, directions, phases=()) -> dict:
+        """One cycle from z0 with its first-order sensitivities: to z0 (the variational equations) and
+        along the parameter directions (the k columns of dp/ds, forward sensitivities), at the given
+        phases in (0, 2 pi) and at 2 pi (the last column). Returns `z` (nx x n), `dz0` (n x nx x nx),
+        `ds` (n x nx x k), and `means`: {name of QUADRATURES: (cycle mean, d/dz0 (nx), d/ds (k))}. At
+        the tolerance of the cycle map: on the paper's lock the sensitivities at the monodromy's looser
+        tolerance (1e-8) miss finite differences by up to 20 %, at 1e-10 by 1e-4 (case A)."""
+        directions = np.asarray(directions, dtype=float).reshape(PARAM_LAYOUT.size, -1)
+        nx, k = self.model.nx, directions.shape[1]
+        grid = sorted({float(t) for t in phases if 0 < t < TWO_PI} | {TWO_PI})
+        integrator = ca.integrator("parametric", "cvodes", self._parametric_ode(k), 0.0, grid,
+                                   {**self._opts, "quad_err_con": True})
+        x0 = np.concatenate([np.asarray(z0, dtype=float).ravel(), np.eye(nx).ravel(order="F"), np.zeros(nx * k)])
+        out = integrator(x0=x0, p=np.concatenate([np.asarray(p, dtype=float), directions.ravel(order="F")]))
+        xs, q = np.asarray(out["xf"]), np.asarray(out["qf"])[:, -1]
+        n = len(QUADRATURES)
+        dz0 = np.stack([xs[nx:nx + nx * nx, i].reshape(nx, nx, order="F") for i in range(len(grid))])
+        ds = np.stack([xs[nx + nx * nx:, i].reshape(nx, k, order="F") for i in range(len(grid))])
+        q_z0, q_s = q[n:n + n * nx].reshape(n, nx, order="F"), q[n + n * nx:].reshape(n, k, order="F")
+        return {"phases": np.array(grid), "z": xs[:nx], "dz0": dz0, "ds": ds,
+                "means": {name: (q[i], q_z0[i], q_s[i]) for i, name in enumerate(QUADRATURES)}}
+
+    def _parametric_ode(self, k: int) -> ca.Function:
+        """The state, its sensitivities to z(0) (Phi) and along k parameter directions (S, with
+        dS/dtau = A S + (df/dp) D), and the quadratures with theirs; p carries (p, vec(D))."""
+        name = f"parametric_ode_{k}"
+        if name not in self._functions:
+            tau, z, p, dz, quad = self._functions["symbols"]
+            nx = z.numel()
+            Phi, S = ca.SX.sym("Phi", nx, nx), ca.SX.sym("S", nx, k)
+            D = ca.SX.sym("D", p.numel(), k)
+            A, qz = ca.jacobian(dz, z), ca.jacobian(quad, z)
+            ode = ca.vertcat(dz, ca.vec(A @ Phi), ca.vec(A @ S + ca.jacobian(dz, p) @ D))
+            quadratures = ca.vertcat(quad, ca.vec(qz @ Phi), ca.vec(qz @ S + ca.jacobian(quad, p) @ D))
+            pd = ca.vertcat(p, ca.vec(D))
+            dae = _dae(name, tau, ca.vertcat(z, ca.vec(Phi), ca.vec(S)), pd, ode, quadratures)
+            self._functions[name] = compiled(dae, self._jit, jacobian=_newton_matrix(dae, A, tau, z, pd))
+        return self._functions[name]
+
     def states_at(self, z0, p, phases) -> np.ndarray:
         """States (nx x n) at the given phases in [0, 2 pi] of the cycle from z0 (CVODES output at each)."""
         grid, inverse = np.unique(np.asarray(phases, dtype=float), return_inverse=True)

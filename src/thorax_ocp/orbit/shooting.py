@@ -10,6 +10,10 @@ control resolves each impact in time. From a seed state the map is iterated unti
 moves the state by less than SHOOT_MARCH_CHANGE (stable orbits attract; the lock's
 orbits have multipliers of 0.1-0.5), then Newton's method `z <- z - (M - I)^-1 (Phi(z) -
 z)` (M the monodromy from the variational equations) converges to the fixed point.
+
+`shot_sensitivities` differentiates a shot orbit along parameter directions, for studies that need
+derivatives (fits, co-designs): the implicit-function theorem on the fixed point, with the cycle's
+sensitivities to z(0) and to the parameters from CVODES.
 """
 from __future__ import annotations
 
@@ -30,6 +34,7 @@ SHOOT_COARSE = ((1e-7, 3e-2), (1e-8, 3e-4))    # (CVODES tolerance, miss): Newto
 SHOOT_DENSE_BELOW = 3e-4        # below the last of them, at the check's tolerance, with the dense output and
                                 # the means (Newton's iterations there miss by 2-7 times the square of the
                                 # miss before: the iterate converges)
+STROKE_SAMPLES = 4000          # dense samples of a cycle where the stroke's extremes are found
 SHOOT_TOLERANCE = 5e-6          # converged when the cycle map misses the state by less (CVODES's own
                                 # round-off at 1e-10 is 1e-8-1e-7 on the paper lock; the monodromy's error at
                                 # 1e-8 makes Newton's method converge linearly below 1e-4, by about 1e-2 an
@@ -99,4 +104,39 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     return Shot(False, f"Newton's method on the cycle map stalled at {residual:.1e}", z, residual, cycles, iteration)
 
 
-__all__ = ["Shot", "shoot"]
+@dataclass(frozen=True)
+class ShotSensitivities:
+    """First-order sensitivities of a shot orbit along k parameter directions (the columns of dp/ds)."""
+
+    state: np.ndarray           # dz*/ds (nx x k): the fixed point's
+    monodromy: np.ndarray       # dPhi/dz at the fixed point
+    means: dict                 # name of QUADRATURES -> (cycle mean, d/ds (k))
+    stroke_amplitude: tuple     # (half the range of theta_f over the cycle (rad), d/ds (k))
+
+
+def shot_sensitivities(integrator: CycleIntegrator, z: np.ndarray, p: np.ndarray, directions: np.ndarray,
+                       samples: int = STROKE_SAMPLES) -> ShotSensitivities:
+    """The derivatives of a shot orbit (z: the cycle map's fixed point at p) along the parameter
+    directions: the implicit-function theorem on z* = Phi(z*, p(s)) gives dz*/ds = (I - M)^-1 dPhi/ds,
+    and every quantity of the cycle from z* moves by d/dz0 dz*/ds + d/ds (CVODES forward sensitivities,
+    `CycleIntegrator.parametric`). The stroke amplitude's derivative is that of theta_f at the extremes
+    of its `samples`-point dense cycle (an extreme does not move to first order)."""
+    phases, zs, _ = integrator.dense(z, p, samples)
+    extremes = (phases[int(np.argmax(zs[0]))], phases[int(np.argmin(zs[0]))])
+    out = integrator.parametric(z, p, directions, [t for t in extremes if t > 0])
+    at = {float(t): i for i, t in enumerate(out["phases"])}
+    monodromy, dphi = out["dz0"][-1], out["ds"][-1]
+    dz = np.linalg.solve(np.eye(z.size) - monodromy, dphi)
+
+    def theta_f(t):             # value and derivative along s of theta_f at phase t of the cycle from z*
+        if t == 0:
+            return z[0], dz[0]
+        i = at[float(t)]
+        return out["z"][0, i], out["dz0"][i][0] @ dz + out["ds"][i][0]
+
+    (high, d_high), (low, d_low) = theta_f(extremes[0]), theta_f(extremes[1])
+    means = {name: (value, d_z0 @ dz + d_s) for name, (value, d_z0, d_s) in out["means"].items()}
+    return ShotSensitivities(dz, monodromy, means, (0.5 * (high - low), 0.5 * (d_high - d_low)))
+
+
+__all__ = ["Shot", "shoot", "ShotSensitivities", "shot_sensitivities"]
