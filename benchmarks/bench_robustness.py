@@ -25,6 +25,10 @@ Each wrong design with an orbit is then diagnosed by marching the independent mo
 tool's x(0): it stays there (a second stable steady state that start-up from rest does not
 reach), returns to the start-up steady state (the tool's metrics are inaccurate), or neither.
 
+Each design's line and each lock form's count say how the tool solved its orbit (the result's
+provenance.solver.method: newton or ipopt on the collocation equations, or shooting on the CVODES
+cycle map).
+
 Run: python benchmarks/bench_robustness.py [--designs 30] [--seed 1] [--only stop|paper]
                                            [--report PATH] [--keep DIR] [--jobs 2]
 Last line: bench_robustness: designs=<n> right=<r> honest_failures=<h> wrong=<w>
@@ -33,6 +37,7 @@ Last line: bench_robustness: designs=<n> right=<r> honest_failures=<h> wrong=<w>
 from __future__ import annotations
 
 import argparse
+import collections
 import json
 import math
 import multiprocessing
@@ -226,6 +231,11 @@ def classify(ref: dict, run: dict) -> tuple[str, list[str]]:
     return ("right" if not reasons else "wrong"), reasons
 
 
+def method_of(run: dict) -> str:
+    """How the tool solved the orbit (its result's provenance.solver.method), or '-'."""
+    return str((((run["result"] or {}).get("provenance") or {}).get("solver") or {}).get("method", "-"))
+
+
 def key_parameters(problem: dict) -> str:
     m = problem["model"]
     w, chord = m["wing"], m["wing"]["chord"]
@@ -261,7 +271,7 @@ def line(item: dict) -> str:
     status = " ".join(str(status).split())
     reasons = f" [{'; '.join(item['reasons'])}]" if item["reasons"] else ""
     return (f"{item['index']:3d} {item['lock_form']:5s} {key_parameters(item['problem'])} | {item['class']:14s} | "
-            f"{ref_text} | {tool_text} {run['wall_s']:5.2f}s | {status[:90]}{reasons}")
+            f"{ref_text} | {tool_text} {run['wall_s']:5.2f}s by {method_of(run)} | {status[:90]}{reasons}")
 
 
 def summary_of_result(result: dict | None) -> dict | None:
@@ -330,8 +340,9 @@ def main(argv: list[str] | None = None) -> None:
     median_first = statistics.median(item["tool"]["wall_s"] for item in items)
     for form in forms:
         mine = [item for item in items if item["lock_form"] == form]
+        methods = collections.Counter(method_of(item["tool"]) for item in mine)
         print(f"{form}: " + ", ".join(f"{k} {sum(item['class'] == k for item in mine)}" for k in count)
-              + f" of {len(mine)}")
+              + f" of {len(mine)}; solved by " + ", ".join(f"{m} {n}" for m, n in sorted(methods.items())))
     print(f"wall time {total_s:.1f} s (reference marches {march_s:.1f} s, solves "
           f"{sum(item['tool']['wall_s'] for item in items):.1f} s)")
     failing = [item for item in items if item["class"] != "right"]
