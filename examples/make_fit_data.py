@@ -1,7 +1,7 @@
-"""Write the measurements of `problems/fit_synthetic_b.yaml`: a bench sweep of case B by CVODES
-marching at a known "true" parameter set, plus seeded Gaussian noise.
+"""Write the measurements of `problems/fit_synthetic_b.yaml` (or of `fit_paper_lock_a.yaml`): a bench
+sweep by CVODES marching at a known "true" parameter set, plus seeded Gaussian noise.
 
-    .venv/bin/python examples/make_fit_data.py [--out FILE]     # default: the problem's data file
+    .venv/bin/python examples/make_fit_data.py [--problem fit_paper_lock_a] [--out FILE]   # default: its data file
 
 The truth differs from the problem file's starting values (docs/model.md §8):
 
@@ -14,6 +14,10 @@ state (the first from rest) and runs until a cycle moves the state by less than 
 amplitude, mean lift and aero power of the last cycle (docs/model.md §6) get noise of standard deviation
 0.5 deg, 0.05 gf and 0.004 W (numpy's default_rng(2026)), and those standard deviations are the file's
 *_sd columns.
+
+`fit_paper_lock_a` is case A with the paper's lock form, whose orbits only shooting finds: force_scale
+0.9 and alpha_star_deg 27 (start 1.0 and 25), at 8.5 to 11.5 Hz in steps of 1 Hz, the same noise from
+default_rng(7).
 """
 from __future__ import annotations
 
@@ -29,11 +33,15 @@ from thorax_ocp.problem import model_values
 from thorax_ocp.problem.files import load_problem_file
 
 ROOT = Path(__file__).resolve().parents[1]
-PROBLEM = ROOT / "problems" / "fit_synthetic_b.yaml"
 TRUTH = {"model.flap_spring.K1": 0.0088, "model.aero.force_scale": 0.8, "model.alpha_star_deg": 28.0}
 FREQUENCIES = np.arange(7.0, 12.51, 0.5)
 SD = {"stroke_amplitude_deg": 0.5, "mean_lift_gf": 0.05, "aero_power_W": 0.004}
 SEED = 2026
+#: problem -> (what its data are of, truth, frequencies, seed)
+DATASETS = {"fit_synthetic_b": ("case B", TRUTH, FREQUENCIES, SEED),
+            "fit_paper_lock_a": ("case A with the paper lock", {"model.aero.force_scale": 0.9,
+                                                                "model.alpha_star_deg": 27.0},
+                                 np.arange(8.5, 11.51, 1.0), 7)}
 
 
 def bench_sweep(spec, truth: dict, frequencies, tol: float = 1e-7) -> list[dict]:
@@ -63,20 +71,23 @@ def bench_sweep(spec, truth: dict, frequencies, tol: float = 1e-7) -> list[dict]
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=None, help="the CSV file to write (default: problems/data/fit_synthetic_b.csv)")
+    parser.add_argument("--problem", default="fit_synthetic_b", choices=sorted(DATASETS))
+    parser.add_argument("--out", default=None, help="the CSV file to write (default: the problem's data file)")
     args = parser.parse_args()
-    spec = load_problem_file(PROBLEM)
-    rng = np.random.default_rng(SEED)
-    lines = ["# Synthetic bench sweep of case B: CVODES marching at " +
-             ", ".join(f"{k} = {v:g}" for k, v in TRUTH.items()) +
-             f", plus Gaussian noise (seed {SEED}); written by examples/make_fit_data.py",
+    what, truth, frequencies, seed = DATASETS[args.problem]
+    problem = ROOT / "problems" / f"{args.problem}.yaml"
+    spec = load_problem_file(problem)
+    rng = np.random.default_rng(seed)
+    lines = [f"# Synthetic bench sweep of {what}: CVODES marching at " +
+             ", ".join(f"{k} = {v:g}" for k, v in truth.items()) +
+             f", plus Gaussian noise (seed {seed}); written by examples/make_fit_data.py",
              "frequency_hz," + ",".join(f"{c},{c}_sd" for c in SD)]
-    for f, m in zip(FREQUENCIES, bench_sweep(spec, TRUTH, FREQUENCIES)):
+    for f, m in zip(frequencies, bench_sweep(spec, truth, frequencies)):
         cells = [f"{f:g}"]
         for c, sd in SD.items():
             cells += [f"{m[c] + sd * rng.standard_normal():.5g}", f"{sd:g}"]
         lines.append(",".join(cells))
-    path = Path(args.out) if args.out else PROBLEM.parent / spec.study.data
+    path = Path(args.out) if args.out else problem.parent / spec.study.data
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     print(f"wrote {path}")
 

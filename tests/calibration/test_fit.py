@@ -235,6 +235,26 @@ def test_shipped_synthetic_fit_recovers_the_truth(tmp_path):
     assert not (tmp_path / "fit_synthetic_b.png").exists()
 
 
+@pytest.mark.slow
+def test_paper_lock_fit_recovers_the_marched_truth(tmp_path):
+    """problems/fit_paper_lock_a.yaml: case A with the paper's lock form, whose orbits only shooting
+    finds, fitted to CVODES marches at known parameters (the shipped CSV): the estimates within two
+    standard errors of the truth, every orbit found by shooting, verified and stable."""
+    problem = Problem.from_yaml(ROOT / "problems" / "fit_paper_lock_a.yaml")
+    outcome = problem.solve()
+    fit = outcome.document["fit"]
+    assert outcome.success, outcome.message
+    assert fit["identifiable"] and fit["dof"] == 12 - 2
+    _, truth, _, _ = make_fit_data.DATASETS["fit_paper_lock_a"]
+    for path, value in truth.items():
+        p = fit["parameters"][path]
+        assert abs(p["estimate"] - value) < 2 * p["standard_error"], (path, p)
+        assert p["estimate"] != p["initial"]
+    assert all(o.solver["method"] == "shooting" and o.success and o.stable for o in outcome.fit.orbits)
+    assert all(pt["stable"] and pt["verification"] == "verified" for pt in fit["points"])
+    assert fit["chi2"] < 0.1 * outcome.fit.initial_chi2
+
+
 def test_shipped_paper_fit_matches_both_values_with_no_degree_of_freedom_left(tmp_path):
     """problems/fit_paper_case_b.yaml: two values, two parameters: an exact fit whose intervals come from
     the assumed standard deviations alone."""

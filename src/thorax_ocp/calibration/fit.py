@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from thorax_ocp.calibration.shot_points import ShotPoint, ShotPoints
 from thorax_ocp.calibration.statistics import (
     DCHI2_95,
     gauss_newton_covariance,
@@ -195,6 +196,7 @@ class FitSolver:
         self.directions = np.zeros((PARAM_LAYOUT.size, k))
         for i, par in enumerate(parameters):
             self.directions[PARAM_LAYOUT.index(par.scalar.parameter), i] = par.scalar.factor * par.scale
+        self.shots = ShotPoints(solver, self.directions)        # the orbits collocation does not solve
         model = solver.model
         z, tau, p = ca.SX.sym("z", model.nx), ca.SX.sym("tau"), ca.SX.sym("p", PARAM_LAYOUT.size)
         dz, dtau, dp = ca.SX.sym("dz", model.nx, k), ca.SX.sym("dtau", 1, k), ca.SX.sym("dp", PARAM_LAYOUT.size, k)
@@ -232,23 +234,25 @@ class FitSolver:
                         result = self.solver.solve(p)
                     else:
                         self.marches += 1
-                        march = march_to_steady_state(self.solver.integrator, p, last.Z[:, 0], MARCH_TOLERANCE,
+                        march = march_to_steady_state(self.solver.integrator, p, _state(last), MARCH_TOLERANCE,
                                                       MARCH_CYCLES)
                         result = self.solver.solve(p, state=march.initial_state)
                     if not result.success:
                         return None, (f"no orbit at {self.points[j][0]:g} Hz ({direction}) at the initial "
                                       f"parameters: {result.message}")
-                    while self.solver.mesh.intervals < result.orbit.widths.size:
-                        self.solver = self.solver.finer
-                    point = self._collocated(result.orbit)
+                    if result.solver.get("method") == "shooting":      # followed on the cycle map
+                        point = self.shots.point(result.orbit.Z[:, 0], p)
+                    else:
+                        while self.solver.mesh.intervals < result.orbit.widths.size:
+                            self.solver = self.solver.finer
+                        point = self._collocated(result.orbit)
                     if point is None:
                         return None, (f"the orbit at {self.points[j][0]:g} Hz ({direction}) solves no collocation "
-                                      f"equations on {self.solver.mesh.intervals} intervals (found by "
-                                      f"{result.solver.get('method', 'collocation')}): the fit follows collocated "
-                                      "orbits; raise discretization.intervals")
+                                      f"equations on {self.solver.mesh.intervals} intervals: raise "
+                                      "discretization.intervals")
                 points[j] = last = point
         for j, pt in enumerate(points):                 # a later orbit refined the mesh: all onto it
-            if pt.h.size != self.solver.mesh.intervals:
+            if isinstance(pt, _Point) and pt.h.size != self.solver.mesh.intervals:
                 points[j] = self._collocated(Orbit(pt.Z, pt.h, pt.p))
                 if points[j] is None:
                     return None, (f"no collocated orbit at {self.points[j][0]:g} Hz on "
@@ -267,6 +271,8 @@ class FitSolver:
 
     def _stable(self, point: _Point) -> bool:
         """Whether an orbit is stable by the multipliers of its collocation monodromy."""
+        if isinstance(point, ShotPoint):
+            return self.shots.stable(point)
         monodromy = self.solver.newton.linearize(point.Z, point.p, point.h).monodromy
         return bool(np.all(np.abs(np.linalg.eigvals(monodromy)) < 1))
 
@@ -274,6 +280,8 @@ class FitSolver:
         """The metrics of COLUMNS at an orbit (file units) and, with `jacobian`, their derivatives in the
         scaled parameters (columns x k): the orbit's sensitivities (stored in `point`) move its node states
         and, on an event mesh, its events' phases and so its nodes' phases and quadrature weights."""
+        if isinstance(point, ShotPoint):
+            return self.shots.metrics(point, jacobian)
         mesh, Z, h, p = self.solver.mesh, point.Z, point.h, point.p
         k, nx = len(self.parameters), self.solver.model.nx
         cols = mesh.collocation_columns
@@ -319,8 +327,9 @@ class FitSolver:
     def _follow(self, points: list[_Point], ps: list[np.ndarray], s: np.ndarray) -> list[_Point] | None:
         """The orbits of `points` at new parameters ps (scaled s): `_predicted`, and where that fails
         `_reseeded` from seeds simulated in parallel; None where one is not found."""
-        new = [self._predicted(pt, q, s) for pt, q in zip(points, ps)]
-        missing = [j for j, pt in enumerate(new) if pt is None]
+        new = [self.shots.follow(pt, q, s) if isinstance(pt, ShotPoint) else self._predicted(pt, q, s)
+               for pt, q in zip(points, ps)]
+        missing = [j for j, pt in enumerate(new) if pt is None and isinstance(points[j], _Point)]
         if missing and self.solver.structure.kind == "full":
             for j, seed in zip(missing, self._seeds([(ps[j], points[j].Z[:, 0]) for j in missing])):
                 new[j] = None if seed is None else self._reseeded(points[j], ps[j], seed)
@@ -505,7 +514,7 @@ class FitSolver:
                          nan, nan, chi2, (), self.points, self.row_point, 0, (), self._stats(t0))
 
     def _stats(self, t0: float) -> dict:
-        return {"orbit_solves": self.orbit_solves, "newton_iterations": self.newton_iterations,
+        return {"orbit_solves": self.orbit_solves + self.shots.solves, "newton_iterations": self.newton_iterations,
                 "marches": self.marches, "solve_time_s": time.perf_counter() - t0}
 
     def _fitted(self, points: list[_Point]) -> np.ndarray:
@@ -514,6 +523,8 @@ class FitSolver:
 
     def _verified(self, point: _Point) -> OrbitResult:
         """The orbit of a point verified like any orbit (CVODES; a finer mesh where it misses)."""
+        if isinstance(point, ShotPoint):
+            return self.shots.verified(point)
         result = self.solver.result_of(Orbit(point.Z, point.h, point.p), {"method": "newton", "start": "fit"})
         return self.solver.refined(result)[0] if self.solver.needs_finer_mesh(result) else result
 
@@ -567,4 +578,10 @@ class FitSolver:
                        (profile_crossing(sides[0], estimate, chi2_hat), profile_crossing(sides[1], estimate, chi2_hat)))
 
 
+def _state(point) -> np.ndarray:
+    """The scaled state at tau = 0 of a fit's orbit, collocated or shot."""
+    return point.z if isinstance(point, ShotPoint) else point.Z[:, 0]
+
+
 __all__ = ["FitSolver", "FitParameter", "FitResult", "Profile"]
+

@@ -22,6 +22,9 @@ from thorax_ocp.studies.outcome import RESULT_FORMAT, Clock, StudyOutcome, orbit
 # ---------------------------------------------------------------------------
 FIT_METHOD = ("Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the collocation equations, "
               "their parameter sensitivities by the implicit-function theorem")
+#: the method where the orbits are shot (the paper's lock form)
+FIT_METHOD_SHOT = ("Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the CVODES cycle map (shooting), "
+                   "their parameter sensitivities by the implicit-function theorem on its fixed point")
 
 
 def run_fit(spec: ProblemSpec, progress=None, data: Measurements | None = None) -> StudyOutcome:
@@ -44,7 +47,9 @@ def run_fit(spec: ProblemSpec, progress=None, data: Measurements | None = None) 
                                 "scheme": solver.solver.mesh.scheme},
                        "data": {"file": st.data, "sha256": data.sha256, "rows": int(data.frequency_hz.size),
                                 "values": data.count},
-                       "solver": {"method": FIT_METHOD, "iterations": result.iterations, **result.stats},
+                       "solver": {"method": FIT_METHOD_SHOT if any(o.solver.get("method") == "shooting"
+                                                                   for o in result.orbits) else FIT_METHOD,
+                                  "iterations": result.iterations, **result.stats},
                        "integrator": {"name": "cvodes",
                                       "tolerance": solver.solver.verification.integrator_tolerance},
                        **clock.times(solver.solver.build_time)},

@@ -1,0 +1,89 @@
+"""The orbits of a fit that collocation does not solve (the paper's lock form): shot orbits.
+
+A fit follows one orbit per operating point as its parameters move (docs/model.md §9). Where the
+orbit solver finds an orbit only by shooting on the CVODES cycle map (docs/model.md §6), the fit
+follows it by Newton's method on the cycle map, from the fixed point its sensitivities predict, and
+differentiates its metrics by the implicit-function theorem on the fixed point
+(`orbit.shooting.shot_sensitivities`: CVODES sensitivities of one cycle to z(0) and to the fitted
+parameters). The metrics are those of the collocated orbits: half the range of theta_f over the cycle,
+and the cycle means of lift, |drag| and aero power, as CVODES quadratures.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from thorax_ocp.orbit.shooting import SHOOT_COARSE, STROKE_SAMPLES, shoot, shot_sensitivities
+from thorax_ocp.orbit.solver import OrbitSolver
+from thorax_ocp.problem.measurements import COLUMNS
+
+
+@dataclass
+class ShotPoint:
+    """The orbit an operating point follows: the cycle map's fixed point z (scaled state at tau = 0) at
+    parameters p, and at scaled parameters s its sensitivity dz/ds (None: not yet)."""
+
+    z: np.ndarray
+    p: np.ndarray
+    s: np.ndarray | None = None
+    dz: np.ndarray | None = None
+
+
+class ShotPoints:
+    """Follow, measure and verify shot orbits of one orbit solver along the fit's parameter directions
+    (the columns of dp/ds)."""
+
+    def __init__(self, solver: OrbitSolver, directions: np.ndarray):
+        self.solver, self.directions = solver, directions
+        self.integrator = solver.integrator
+        self.coarse = tuple((self.integrator.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE)
+        self.solves = 0
+
+    @staticmethod
+    def point(orbit_z: np.ndarray, p: np.ndarray) -> ShotPoint:
+        return ShotPoint(np.asarray(orbit_z, dtype=float).copy(), np.asarray(p, dtype=float))
+
+    def follow(self, point: ShotPoint, p: np.ndarray, s: np.ndarray) -> ShotPoint | None:
+        """The orbit of `point` at parameters p (scaled s): Newton on the cycle map from the fixed point
+        its sensitivity predicts, else from its own after a march; None if neither converges."""
+        guess = point.z if point.dz is None else point.z + point.dz @ (np.asarray(s) - point.s)
+        shot = shoot(self.integrator, p, guess, settle=False, coarse=self.coarse)
+        if not shot.success:
+            shot = shoot(self.integrator, p, point.z, coarse=self.coarse)
+        if not shot.success:
+            return None
+        self.solves += 1
+        return ShotPoint(shot.state, np.asarray(p, dtype=float))
+
+    def metrics(self, point: ShotPoint, jacobian: bool) -> tuple[np.ndarray, np.ndarray | None]:
+        """The metrics of COLUMNS at a shot orbit (file units) and, with `jacobian`, their derivatives in
+        the scaled parameters (columns x k; the point's dz/ds is stored)."""
+        if jacobian:
+            sens = shot_sensitivities(self.integrator, point.z, point.p, self.directions)
+            point.dz = sens.state
+            means = {name: value for name, (value, _) in sens.means.items()}
+            d = {name: derivative for name, (_, derivative) in sens.means.items()}
+            stroke, d_stroke = sens.stroke_amplitude
+        else:
+            _, means = self.integrator.cycle(point.z, point.p, means=True)
+            _, zs, _ = self.integrator.dense(point.z, point.p, STROKE_SAMPLES)
+            stroke = 0.5 * (zs[0].max() - zs[0].min())
+        lift, drag = means["lift"], means["abs_drag"]
+        values = {"stroke_amplitude": stroke, "mean_lift": lift, "aero_power": means["aero_power"],
+                  "lift_to_drag": lift / drag if drag > 0 else np.nan}
+        out = np.array([values[c.metric] * c.factor for c in COLUMNS.values()])
+        if not jacobian:
+            return out, None
+        ratio = (d["lift"] * drag - lift * d["abs_drag"]) / drag ** 2 if drag > 0 else np.full(len(d["lift"]), np.nan)
+        derivatives = {"stroke_amplitude": d_stroke, "mean_lift": d["lift"], "aero_power": d["aero_power"],
+                       "lift_to_drag": ratio}
+        return out, np.array([derivatives[c.metric] * c.factor for c in COLUMNS.values()])
+
+    def stable(self, point: ShotPoint) -> bool:
+        """Whether the shot orbit is stable by the multipliers of its CVODES monodromy."""
+        return bool(np.all(np.abs(np.linalg.eigvals(self.integrator.monodromy(point.z, point.p))) < 1))
+
+    def verified(self, point: ShotPoint):
+        """The shot orbit verified like any orbit (sampled on the solver's mesh, checked by CVODES)."""
+        return self.solver.shooting(point.p, point.z, settle=False)
