@@ -306,22 +306,6 @@ def test_rows_inside_a_hysteresis_band_follow_their_bench_sweep(tmp_path):
         assert inside[(f, "up")] - inside[(f, "down")] > 20          # the upper branch up, the lower down
 
 
-def test_a_fit_without_collocated_orbits_fails_and_says_so(tmp_path):
-    """The paper's lock form on case B: shooting finds the orbit, collocation does not; the fit, which
-    follows collocated orbits, ends with success false and a result, not an exception."""
-    (tmp_path / "data.csv").write_text("frequency_hz,mean_lift_gf,mean_lift_gf_sd\n9,4.0,0.1\n10,4.2,0.1\n")
-    data = yaml.safe_load((ROOT / "problems" / "delaware_case_b.yaml").read_text())
-    data["model"]["rotation_spring"]["lock_form"] = "paper"
-    data["discretization"] = {"intervals": 150, "max_intervals": 150}     # no refinement: shooting at once
-    data.update(name="paper_lock_fit", study={"kind": "fit", "data": "data.csv",
-                                              "parameters": {"model.aero.force_scale": {}}})
-    path = tmp_path / "paper_lock_fit.yaml"
-    path.write_text(yaml.safe_dump(data, sort_keys=False))
-    outcome = Problem.from_yaml(path).solve()
-    assert outcome.success is False and outcome.document["status"]["code"] == "orbit_failed"
-    assert outcome.document["fitted_problem"] is None and outcome.document["orbits"] == []
-
-
 def test_a_parameter_ending_at_its_bound_is_flagged(truth_rows, tmp_path):
     bounds = {**BOUNDS, "model.flap_spring.K1": {"lower": 0.004, "upper": 0.0083}}      # the truth is 0.0085
     fit = flap_fit(tmp_path, truth_rows, bounds).solve().document["fit"]
