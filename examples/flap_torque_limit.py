@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from thorax_ocp.api import Problem
+from thorax_ocp import Problem
 
 ROOT = Path(__file__).resolve().parents[1]
 LIMIT = 0.012          # N m

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from thorax_ocp.api import Problem
+from thorax_ocp import Problem
 
 ROOT = Path(__file__).resolve().parents[1]
 GF = 9.80665e-3

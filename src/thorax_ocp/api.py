@@ -1,6 +1,6 @@
 """Python API: load a problem file, add custom constraints and objective terms, solve, write.
 
-    from thorax_ocp.api import Problem
+    from thorax_ocp import Problem
     problem = Problem.from_yaml("problems/codesign_case_a.yaml")
     problem.add_constraint(lambda orbit: orbit.outputs["flap_torque"], lower=-0.02, upper=0.02,
                            name="peak flap torque")
