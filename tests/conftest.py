@@ -23,8 +23,9 @@ SLOW_FIRST = ("test_shipped_sweep_problem_solves", "test_shipped_codesign_proble
               "test_an_active_requirement_reports_the_margin_it_needs_and_the_robust_optimum_keeps_it",
               "test_upstroke_lift_example_runs", "test_jumps_and_band_match_slow_march_sweeps",
               "test_paper_lock_orbit_from_the_problem_alone", "test_shipped_synthetic_fit_recovers_the_truth",
+              "test_paper_lock_fit_recovers_the_marched_truth",
               "test_reported_bands_meet_the_yield_and_bands_half_again_as_wide_miss_it",
-              "test_first_solve_on_a_fresh_cache_uses_the_virtual_machine", "test_make_fit_data_writes_the_shipped_measurements")
+              "test_first_solve_on_a_fresh_cache_uses_the_virtual_machine")
 
 
 #: the longest of all (case C's sweep through its many bifurcations), first of the first

@@ -66,12 +66,14 @@ def test_upstroke_lift_example_runs(tmp_path):
     assert "upstroke lift (lower)" in done.stdout          # the requirement binds
 
 
-@pytest.mark.slow
 def test_make_fit_data_writes_the_shipped_measurements(tmp_path):
+    """The example marches the shipped paper-lock fit's data again, to the byte (its 4 frequencies: the
+    12 of fit_synthetic_b take 25 s and run the same code)."""
     out = tmp_path / "fit.csv"
-    done = run_script(ROOT / "examples" / "make_fit_data.py", tmp_path, "--out", str(out))
+    done = run_script(ROOT / "examples" / "make_fit_data.py", tmp_path, "--problem", "fit_paper_lock_a",
+                      "--out", str(out))
     assert done.returncode == 0, done.stderr[-3000:]
-    assert out.read_bytes() == (ROOT / "problems" / "data" / "fit_synthetic_b.csv").read_bytes()
+    assert out.read_bytes() == (ROOT / "problems" / "data" / "fit_paper_lock_a.csv").read_bytes()
 
 
 STUDY_BLOCKS = [(name, code) for name, code in blocks("yaml") if code.startswith("study:")]
