@@ -204,10 +204,8 @@ def test_shipped_codesign_problem(path):
     if not full:
         for key, value in SMOKE_BUDGET.items():
             problem = problem.with_updates(f"study.{key}", value)
-    if problem.spec.study.tolerances is not None:
-        # validated with the file; the tolerance study itself (its ensembles and the robust re-design) is
-        # tested on the same flap model by tests/design/test_tolerances.py, and asserted nothing here
-        problem = problem.with_updates("study.tolerances", None)
+    if problem.spec.study.tolerances is not None:        # its confirming ensembles: 100 samples
+        problem = problem.with_updates("study.tolerances.samples", 100)
     outcome = problem.solve()
     doc = outcome.document
     assert {"format", "name", "status", "problem", "provenance", "codesign"} <= set(doc)
