@@ -55,195 +55,195 @@ provenance:
     rows: 4, values: 12}
   solver: {method: 'Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the CVODES cycle map
       (shooting), their parameter sensitivities by the implicit-function theorem on its fixed point',
-    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 40.86214974399991}
+    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 71.26334093699916}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.18860967899945535
+  build_time_s: 0.23379391500020574
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, fit_node: compiled,
     interval_newton_events: compiled, model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled,
     parametric_ode_2: compiled, variational_ode: compiled}
-  wall_time_s: 41.06894806800028
-  date: '2026-12-23T21:25:15Z'
+  wall_time_s: 71.52916416100015
+  date: '2026-12-23T22:32:04Z'
 fit:
   parameters:
     model.aero.force_scale:
-      estimate: 0.9197672915774555
+      estimate: 0.9197671172988563
       initial: 1.0
-      standard_error: 0.017241742387637142
-      ci95: [0.8859740974669691, 0.9535604856879419]
+      standard_error: 0.017241811317838064
+      ci95: [0.8859737880876586, 0.953560446510054]
       at_bound: false
       lower: 0.3
       upper: 1.5
       unit: '1'
     model.alpha_star_deg:
-      estimate: 26.863323750144993
+      estimate: 26.863325499953532
       initial: 25.0
-      standard_error: 0.17681904002856266
-      ci95: [26.516764799908064, 27.20988270038192]
+      standard_error: 0.1768206691083929
+      ci95: [26.516763356778807, 27.20988764312826]
       at_bound: false
       lower: 15.0
       upper: 45.0
       unit: deg
   correlation:
-  - [1.0000000000000002, -0.6139549560637678]
-  - [-0.6139549560637678, 1.0]
-  chi2: 3.450204024102557
+  - [1.0, -0.6139603787057751]
+  - [-0.6139603787057749, 0.9999999999999998]
+  chi2: 3.450203804652216
   dof: 10
-  reduced_chi2: 0.3450204024102557
+  reduced_chi2: 0.3450203804652216
   initial_chi2: 146.08661808253487
   points:
   - frequency_hz: 8.5
     direction: up
-    stroke_amplitude_deg: {measured: 55.392, sd: 0.5, fitted: 55.34280925065811, initial: 55.66844113263728,
-      residual: -0.09838149868379276}
-    mean_lift_gf: {measured: 1.6428, sd: 0.05, fitted: 1.6480788522039573, initial: 1.7228624119350764,
-      residual: 0.10557704407914592}
-    aero_power_W: {measured: 0.044769, sd: 0.004, fitted: 0.04585017580185168, initial: 0.04403345173077621,
-      residual: 0.27029395046291976}
+    stroke_amplitude_deg: {measured: 55.392, sd: 0.5, fitted: 55.34280688077344, initial: 55.66844113263728,
+      residual: -0.09838623845313066}
+    mean_lift_gf: {measured: 1.6428, sd: 0.05, fitted: 1.648078543068445, initial: 1.7228624119350764,
+      residual: 0.10557086136889993}
+    aero_power_W: {measured: 0.044769, sd: 0.004, fitted: 0.04585017067504799, initial: 0.04403345173077621,
+      residual: 0.27029266876199726}
     stable: true
     verification: verified
   - frequency_hz: 9.5
     direction: up
-    stroke_amplitude_deg: {measured: 62.919, sd: 0.5, fitted: 63.221496798066255, initial: 64.55556970991135,
-      residual: 0.6049935961325161}
-    mean_lift_gf: {measured: 2.5308, sd: 0.05, fitted: 2.5791101453981033, initial: 2.7361989943371445,
-      residual: 0.9662029079620638}
-    aero_power_W: {measured: 0.084063, sd: 0.004, fitted: 0.08785907412675535, initial: 0.0871488890564524,
-      residual: 0.9490185316888382}
+    stroke_amplitude_deg: {measured: 62.919, sd: 0.5, fitted: 63.22149720428339, initial: 64.55556970991135,
+      residual: 0.6049944085667818}
+    mean_lift_gf: {measured: 2.5308, sd: 0.05, fitted: 2.57910989438914, initial: 2.7361989943371445,
+      residual: 0.9661978877827959}
+    aero_power_W: {measured: 0.084063, sd: 0.004, fitted: 0.08785907597464863, initial: 0.0871488890564524,
+      residual: 0.9490189936621589}
     stable: true
     verification: verified
   - frequency_hz: 10.5
     direction: up
-    stroke_amplitude_deg: {measured: 67.807, sd: 0.5, fitted: 67.65914124348997, initial: 69.3276354772024,
-      residual: -0.2957175130200653}
-    mean_lift_gf: {measured: 3.5556, sd: 0.05, fitted: 3.5186458383012256, initial: 3.7941079872011136,
-      residual: -0.7390832339754905}
-    aero_power_W: {measured: 0.13923, sd: 0.004, fitted: 0.14102576239955608, initial: 0.14237148065851496,
-      residual: 0.44894059988902224}
+    stroke_amplitude_deg: {measured: 67.807, sd: 0.5, fitted: 67.65914109829059, initial: 69.3276354772024,
+      residual: -0.2957178034188246}
+    mean_lift_gf: {measured: 3.5556, sd: 0.05, fitted: 3.5186455138807338, initial: 3.7941079872011136,
+      residual: -0.7390897223853266}
+    aero_power_W: {measured: 0.13923, sd: 0.004, fitted: 0.14102576277029705, initial: 0.14237148065851496,
+      residual: 0.44894069257426367}
     stable: true
     verification: verified
   - frequency_hz: 11.5
     direction: up
-    stroke_amplitude_deg: {measured: 66.996, sd: 0.5, fitted: 67.1329726456945, initial: 69.39284405670811,
-      residual: 0.2739452913889977}
-    mean_lift_gf: {measured: 4.1156, sd: 0.05, fitted: 4.119462797408967, initial: 4.497507129569235,
-      residual: 0.07725594817934223}
-    aero_power_W: {measured: 0.18415, sd: 0.004, fitted: 0.1821909642899215, initial: 0.1882639601746565,
-      residual: -0.4897589275196304}
+    stroke_amplitude_deg: {measured: 66.996, sd: 0.5, fitted: 67.13297297777912, initial: 69.39284405670811,
+      residual: 0.2739459555582471}
+    mean_lift_gf: {measured: 4.1156, sd: 0.05, fitted: 4.1194624749807955, initial: 4.497507129569235,
+      residual: 0.07724949961591676}
+    aero_power_W: {measured: 0.18415, sd: 0.004, fitted: 0.18219096528305564, initial: 0.1882639601746565,
+      residual: -0.48975867923609084}
     stable: true
     verification: verified
   identifiable: true
   covariance:
     method: gauss_newton
-    condition_number: 10.92646892166955
+    condition_number: 10.926511732096866
     scaled_by_reduced_chi2: false
     matrix:
-    - [0.00029727768056164337, -0.0018717450351425084]
-    - [-0.0018717450351425084, 0.03126497291662245]
+    - [0.0002972800575199288, -0.001871786295129528]
+    - [-0.0018717862951295274, 0.031265549023939763]
     intervals: normal
 fitted_problem: fit_paper_lock_a.fitted.yaml
 orbits:
 - direction: up
   frequency_hz: 8.5
-  initial_state: [0.8523366809670866, -0.9820992092575327, 25.604370791484396, 22.978366774865805]
+  initial_state: [0.852336763276518, -0.9820991643725252, 25.60436838998473, 22.9783661440353]
   metrics:
-    stroke_amplitude_deg: 55.34280811664056
-    mean_lift_N: 0.016162132403417986
-    mean_lift_gf: 1.648078844806125
-    mean_drag_N: 0.012631620861244256
-    lift_to_drag: 1.2794979029972218
-    lift_coefficient: 1.3856418660091376
-    aero_power_W: 0.04585017495136416
-    damping_power_W: 0.0010879942477829488
-    input_power_W: 0.04693816260276035
-    rotation_amplitude_deg: 63.10362067523009
-    alpha_midstroke_deg: 27.088280098822466
-    flip_phase_deg: -13.921376292219104
+    stroke_amplitude_deg: 55.34280908577434
+    mean_lift_N: 0.016162130287729785
+    mean_lift_gf: 1.648078629065969
+    mean_drag_N: 0.012631620766771786
+    lift_to_drag: 1.279497745075217
+    lift_coefficient: 1.3856416360938015
+    aero_power_W: 0.045850174458846316
+    damping_power_W: 0.0010879942673874823
+    input_power_W: 0.04693816094397502
+    rotation_amplitude_deg: 63.10360779341207
+    alpha_midstroke_deg: 27.088278268221103
+    flip_phase_deg: -13.92137399814281
     flip_duration: 0.168
     floquet_multipliers:
-    - [-0.07641914955653692, 0.10630725863408465]
-    - [-0.07641914955653692, -0.10630725863408465]
-    - [0.005959060788522725, 0.0]
-    - [5.118929819469744e-06, 0.0]
+    - [-0.07633472198268565, 0.10646198788723074]
+    - [-0.07633472198268565, -0.10646198788723074]
+    - [0.005971930236261704, 0.0]
+    - [5.102238366078036e-06, 0.0]
     stable: true
-    periodicity_residual: 1.105057653800583e-06
-  verification: {status: verified, energy_balance_error: -1.4053355302864962e-07, intervals: 300}
+    periodicity_residual: 1.3301359509742035e-06
+  verification: {status: verified, energy_balance_error: -1.657981186013616e-07, intervals: 300}
   startup: null
 - direction: up
   frequency_hz: 9.5
-  initial_state: [0.8122433633476571, -1.0822986954164735, 43.58759008059977, 9.413715327859538]
+  initial_state: [0.8122433753667274, -1.0822987164652944, 43.587590808133676, 9.413741408899114]
   metrics:
-    stroke_amplitude_deg: 63.221496921164906
-    mean_lift_N: 0.025292430506256645
-    mean_lift_gf: 2.579110145284745
-    mean_drag_N: 0.018368304375312557
-    lift_to_drag: 1.3769605506020621
-    lift_coefficient: 1.3302288935344622
-    aero_power_W: 0.08785907444404681
-    damping_power_W: 0.0016105449612850457
-    input_power_W: 0.08946961951746527
-    rotation_amplitude_deg: 63.173627120675405
-    alpha_midstroke_deg: 27.14919995214467
-    flip_phase_deg: -16.368645772438196
+    stroke_amplitude_deg: 63.22149730990674
+    mean_lift_N: 0.025292428034471456
+    mean_lift_gf: 2.579109893232802
+    mean_drag_N: 0.018368304794875275
+    lift_to_drag: 1.3769603845820328
+    lift_coefficient: 1.3302287471746561
+    aero_power_W: 0.08785907583092785
+    damping_power_W: 0.0016105449433731745
+    input_power_W: 0.08946962071405248
+    rotation_amplitude_deg: 63.17364262896371
+    alpha_midstroke_deg: 27.149204030578144
+    flip_phase_deg: -16.368641607163852
     flip_duration: 0.14475000000000002
     floquet_multipliers:
-    - [0.03539114835007947, 0.1131800162933426]
-    - [0.03539114835007947, -0.1131800162933426]
-    - [0.017624189052267033, 0.0]
-    - [5.215500073660977e-07, 0.0]
+    - [0.03533004354365817, 0.11316987974859992]
+    - [0.03533004354365817, -0.11316987974859992]
+    - [0.017590776926080708, 0.0]
+    - [5.228012636788896e-07, 0.0]
     stable: true
-    periodicity_residual: 2.7897102919198743e-09
-  verification: {status: verified, energy_balance_error: 1.253312707355214e-09, intervals: 300}
+    periodicity_residual: 1.100672568624328e-08
+  verification: {status: verified, energy_balance_error: -6.73396619064969e-10, intervals: 300}
   startup: null
 - direction: up
   frequency_hz: 10.5
-  initial_state: [0.6099807162959198, -1.1005498166439387, 62.66798401890088, -11.543489256675674]
+  initial_state: [0.6099807215728246, -1.1005497643066733, 62.66801842455494, -11.545033542955323]
   metrics:
-    stroke_amplitude_deg: 67.65914096921847
-    mean_lift_N: 0.034506128158689406
-    mean_lift_gf: 3.5186458330509813
-    mean_drag_N: 0.02419415098193064
-    lift_to_drag: 1.4262177740587074
-    lift_coefficient: 1.2971113067285307
-    aero_power_W: 0.1410257623747465
-    damping_power_W: 0.002174088260009866
-    input_power_W: 0.14319985024402782
-    rotation_amplitude_deg: 63.16627773590989
-    alpha_midstroke_deg: 27.05907388025831
-    flip_phase_deg: -18.639692298296886
+    stroke_amplitude_deg: 67.65914107366427
+    mean_lift_N: 0.034506125189633134
+    mean_lift_gf: 3.5186455302914994
+    mean_drag_N: 0.024194151501048415
+    lift_to_drag: 1.4262176207393702
+    lift_coefficient: 1.2971111911147568
+    aero_power_W: 0.14102576237752526
+    damping_power_W: 0.002174088152128275
+    input_power_W: 0.14319985025519258
+    rotation_amplitude_deg: 63.16631675009821
+    alpha_midstroke_deg: 27.059077541381242
+    flip_phase_deg: -18.639687178124277
     flip_duration: 0.131
     floquet_multipliers:
-    - [0.1044279000297717, 0.050942659607567324]
-    - [0.1044279000297717, -0.050942659607567324]
-    - [0.06729444968009522, 0.0]
-    - [7.754538469212666e-08, 0.0]
+    - [0.10447092241499298, 0.05092270845311363]
+    - [0.10447092241499298, -0.05092270845311363]
+    - [0.06651432441130731, 0.0]
+    - [7.841893969100654e-08, 0.0]
     stable: true
-    periodicity_residual: 5.634014590804556e-07
-  verification: {status: verified, energy_balance_error: -2.728554257461453e-09, intervals: 300}
+    periodicity_residual: 1.0824622634831267e-06
+  verification: {status: verified, energy_balance_error: -1.916628792860399e-09, intervals: 300}
   startup: null
 - direction: up
   frequency_hz: 11.5
-  initial_state: [0.2980407624006777, -1.0596279551826953, 74.72024962395156, 10.053254028498504]
+  initial_state: [0.29804053048432866, -1.0596276896707166, 74.72019278392577, 10.053723860584702]
   metrics:
-    stroke_amplitude_deg: 67.13299835845271
-    mean_lift_N: 0.040398145046214105
-    mean_lift_gf: 4.11946434778585
-    mean_drag_N: 0.028308142812297973
-    lift_to_drag: 1.4270856733372081
-    lift_coefficient: 1.285897125844787
-    aero_power_W: 0.18219109817646453
-    damping_power_W: 0.0026454523123510243
-    input_power_W: 0.18483649716160586
-    rotation_amplitude_deg: 63.23327728749632
-    alpha_midstroke_deg: 27.03215170999595
-    flip_phase_deg: -19.97203817717076
+    stroke_amplitude_deg: 67.13297279824405
+    mean_lift_N: 0.04039812655056004
+    mean_lift_gf: 4.119462461754018
+    mean_drag_N: 0.028308139916974756
+    lift_to_drag: 1.427085165929098
+    lift_coefficient: 1.2858975163017572
+    aero_power_W: 0.18219096461626894
+    damping_power_W: 0.002645450069362359
+    input_power_W: 0.1848364145564046
+    rotation_amplitude_deg: 63.23340641340562
+    alpha_midstroke_deg: 27.032179919926335
+    flip_phase_deg: -19.972006321782352
     flip_duration: 0.131
     floquet_multipliers:
-    - [7.36350636021399e-08, 0.0]
-    - [0.1633937222502494, 0.0]
-    - [0.11094695524045328, 0.0]
-    - [0.08280139107387056, 0.0]
+    - [7.518685402052583e-08, 0.0]
+    - [0.16166359009055437, 0.0]
+    - [0.10894870912362555, 0.0]
+    - [0.08346107048924317, 0.0]
     stable: true
-    periodicity_residual: 4.139301724499556e-06
-  verification: {status: verified, energy_balance_error: -2.8851017261402606e-07, intervals: 300}
+    periodicity_residual: 4.25338954035112e-08
+  verification: {status: verified, energy_balance_error: -6.991409201740546e-10, intervals: 300}
   startup: null

@@ -119,21 +119,21 @@ def shot_sensitivities(integrator: CycleIntegrator, z: np.ndarray, p: np.ndarray
     """The derivatives of a shot orbit (z: the cycle map's fixed point at p) along the parameter
     directions: the implicit-function theorem on z* = Phi(z*, p(s)) gives dz*/ds = (I - M)^-1 dPhi/ds,
     and every quantity of the cycle from z* moves by d/dz0 dz*/ds + d/ds (CVODES forward sensitivities,
-    `CycleIntegrator.parametric`). The stroke amplitude's derivative is that of theta_f at the extremes
-    of its `samples`-point dense cycle (an extreme does not move to first order)."""
-    phases, zs, _ = integrator.dense(z, p, samples)
-    extremes = (phases[int(np.argmax(zs[0]))], phases[int(np.argmin(zs[0]))])
-    out = integrator.parametric(z, p, directions, [t for t in extremes if t > 0])
-    at = {float(t): i for i, t in enumerate(out["phases"])}
+    `CycleIntegrator.parametric`, one integration with the dense output). The stroke amplitude's
+    derivative is that of theta_f at the extremes of its `samples`-point dense cycle (an extreme does not
+    move to first order)."""
+    grid = np.linspace(0.0, 2 * np.pi, samples + 1)[1:-1]      # one integration: the dense cycle and 2 pi
+    out = integrator.parametric(z, p, directions, grid)
     monodromy, dphi = out["dz0"][-1], out["ds"][-1]
     dz = np.linalg.solve(np.eye(z.size) - monodromy, dphi)
+    theta = np.concatenate([[z[0]], out["z"][0, :-1]])          # theta_f at 0 and at every grid phase
 
-    def theta_f(t):             # value and derivative along s of theta_f at phase t of the cycle from z*
-        if t == 0:
+    def theta_f(i):             # value and derivative along s of theta_f at sample i of the cycle from z*
+        if i == 0:
             return z[0], dz[0]
-        i = at[float(t)]
-        return out["z"][0, i], out["dz0"][i][0] @ dz + out["ds"][i][0]
+        return theta[i], out["dz0"][i - 1][0] @ dz + out["ds"][i - 1][0]
 
+    extremes = (int(np.argmax(theta)), int(np.argmin(theta)))
     (high, d_high), (low, d_low) = theta_f(extremes[0]), theta_f(extremes[1])
     means = {name: (value, d_z0 @ dz + d_s) for name, (value, d_z0, d_s) in out["means"].items()}
     return ShotSensitivities(dz, monodromy, means, (0.5 * (high - low), 0.5 * (d_high - d_low)))
