@@ -17,15 +17,15 @@ def case_a_params():
     return params()
 
 
-#: the longest tests, longest first (the shipped 600-interval sweeps, the shipped co-designs with their
-#: tolerance studies, ...), started before the rest so that parallel workers share the rest around them
-SLOW_FIRST = ("test_shipped_sweep_problem_solves", "test_shipped_codesign_problem",
+#: the longest tests, longest first (the shipped 600-interval sweeps, the shipped flap co-design with its
+#: tolerance study, ...), started before the rest so that parallel workers share the rest around them
+SLOW_FIRST = ("test_shipped_sweep_problem_solves",
               "test_an_active_requirement_reports_the_margin_it_needs_and_the_robust_optimum_keeps_it",
-              "test_upstroke_lift_example_runs", "test_jumps_and_band_match_slow_march_sweeps",
-              "test_paper_lock_orbit_from_the_problem_alone", "test_shipped_synthetic_fit_recovers_the_truth",
-              "test_paper_lock_fit_recovers_the_marched_truth",
+              "test_jumps_and_band_match_slow_march_sweeps", "test_shipped_synthetic_fit_recovers_the_truth",
+              "test_paper_lock_fit_recovers_the_marched_truth", "test_paper_lock_orbit_from_the_problem_alone",
               "test_reported_bands_meet_the_yield_and_bands_half_again_as_wide_miss_it",
-              "test_first_solve_on_a_fresh_cache_uses_the_virtual_machine")
+              "test_first_solve_on_a_fresh_cache_uses_the_virtual_machine", "test_upstroke_lift_example_runs",
+              "test_shipped_codesign_problem")
 
 
 #: the longest of all (case C's sweep through its many bifurcations), first of the first

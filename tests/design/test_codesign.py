@@ -204,8 +204,11 @@ def test_shipped_codesign_problem(path):
     if not full:
         for key, value in SMOKE_BUDGET.items():
             problem = problem.with_updates(f"study.{key}", value)
-    if problem.spec.study.tolerances is not None:        # its confirming ensembles: 100 samples
-        problem = problem.with_updates("study.tolerances.samples", 100)
+    if problem.spec.study.tolerances is not None:
+        # the flap co-design's tolerance study and robust optimum: test_tolerances; the others' with
+        # 100-sample confirming ensembles
+        problem = (problem.with_updates("study.tolerances", None) if full
+                   else problem.with_updates("study.tolerances.samples", 100))
     outcome = problem.solve()
     doc = outcome.document
     assert {"format", "name", "status", "problem", "provenance", "codesign"} <= set(doc)
@@ -227,8 +230,6 @@ def test_shipped_codesign_problem(path):
         m = pt["metrics"]
         assert m["stroke_amplitude_deg"] <= req.max_stroke_amplitude_deg * (1 + 2e-3)
         assert m["aero_power_W"] <= req.max_aero_power_W
-    robust = doc["codesign"].get("robust")            # the active stroke limit, backed off for a 2 % spring
-    assert robust["success"] and robust["constraints"]["max_stroke_amplitude_deg"] < req.max_stroke_amplitude_deg
 
 
 SHIPPED_SPECS = sorted((ROOT / "results").glob("*.spec.yaml"))

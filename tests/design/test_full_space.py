@@ -23,7 +23,10 @@ def test_structured_derivatives_match_casadi_ad():
     variables = [DesignVariable(n, design(n).lower, design(n).upper, q0[design(n).parameter] / design(n).factor)
                  for n in ("K_r1", "delta_Jy", "K_f1")]
     custom = [CustomTerm(lambda o: o.outputs["flap_torque"] ** 2, upper=1e-3, name="torque"),
-              CustomTerm(lambda o: o.states[1, :] ** 4, weight=0.1)]
+              CustomTerm(lambda o: o.states[1, :] ** 4, weight=0.1),
+              # a ratio of cycle sums: a dense block of the Hessian (as examples/upstroke_lift.py)
+              CustomTerm(lambda o: ca.sum2(o.weights * o.states[2, :] ** 2 * o.outputs["lift"])
+                         / ca.sum2(o.weights * o.states[2, :] ** 2), lower=0.0, name="ratio")]
     solver = CodesignSolver(model_values.model_structure(spec), Mesh(6, 2), variables,
                             [OperatingPoint({}), OperatingPoint({"omega_e": 60.0})],
                             Objective("eq5", aggregate="worst"), Requirements(min_lift_N=0.01, max_stroke_amplitude=1.0),

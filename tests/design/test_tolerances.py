@@ -2,13 +2,14 @@
 K_f2 tuned for L/D with a lift requirement 0.1 gf below the optimum's, the air density scattered by
 2 %. An independent ensemble (another seed) drawn uniformly within the reported bands meets the
 yield within its interval; bands widened by 50 % miss it; the sensitivities agree with cold solves
-of the tuned spec. An active requirement (the lift maximized under a 90 deg stroke limit) reports the
-margin it needs instead of a band, and its robust optimum backs the limit off until a 2 % band holds."""
+of the tuned spec. An active requirement (the shipped problems/codesign_flap_multipoint.yaml: the worst
+lift of three frequencies maximized under a 90 deg stroke limit) reports the margin it needs instead of a
+band, and its robust optimum backs the limit off until a 2 % band holds."""
 import copy
 
 import pytest
 import yaml
-from cases import FLAP
+from cases import FLAP, ROOT
 
 from thorax_ocp.api import Problem
 from thorax_ocp.problem.fields import ProblemError
@@ -25,6 +26,7 @@ from thorax_ocp.studies.tolerance_study import (
 )
 
 YIELD, SAMPLES = 0.9, 300
+ACTIVE_SAMPLES = 100        # the shipped co-design's confirming ensembles
 SCATTER = {"model.air_density": {"distribution": "normal", "relative_sd": 0.02}}
 
 
@@ -97,46 +99,50 @@ def test_reported_bands_meet_the_yield_and_bands_half_again_as_wide_miss_it(tmp_
 
 @pytest.mark.slow
 def test_an_active_requirement_reports_the_margin_it_needs_and_the_robust_optimum_keeps_it(tmp_path):
-    data = flap({"objective": {"kind": "max_lift"}, "constraints": {"max_stroke_amplitude_deg": 90},
-                 "tolerances": {"yield": YIELD, "samples": SAMPLES, "scatter": SCATTER, "robust_band_pct": 2}})
-    problem = Problem(parse_problem(data))
+    """The shipped multi-point flap co-design (its tolerance study with 100-sample ensembles)."""
+    problem = Problem.from_yaml(ROOT / "problems" / "codesign_flap_multipoint.yaml").with_updates(
+        "study.tolerances.samples", ACTIVE_SAMPLES)
+    target = problem.spec.study.tolerances.target_yield
     outcome = problem.solve(out_dir=tmp_path)
     block = outcome.document["codesign"]["tolerances"]
     assert block["bands_pct"] is None and block["achieved"] is None
-    (check,) = block["requirements"]
-    assert check["requirement"] == "max_stroke_amplitude_deg" and not check["holds"]
+    (check,) = [r for r in block["requirements"] if not r["holds"]]
+    assert (check["requirement"], check["operating_point"]) == ("max_stroke_amplitude_deg", "9 Hz")
     assert abs(check["margin"]) < 1e-2            # deg: the stroke limit is active at the optimum
     needed = check["needed_margin"]
     assert 0 < needed["1%"] < needed["2%"] < needed["5%"]
-    # the robust optimum: first the limit tightened by the margin 2 % bands need, then backed off further
-    # until the confirmed band is about 2 % (the linear margin is too small here)
+    # the robust optimum: first the limit tightened by the margin 2 % bands need, then the back-off moved
+    # until the confirmed band is about 2 %
     robust = outcome.document["codesign"]["robust"]
     first, *more = robust["passes"]
     assert first["back_off"]["max_stroke_amplitude_deg"] == pytest.approx(needed["2%"])
     assert 1 <= len(robust["passes"]) <= ROBUST_PASSES
     limit = robust["constraints"]["max_stroke_amplitude_deg"]
-    assert robust["success"] and limit < 90 - needed["2%"]
-    assert robust["operating_points"][0]["metrics"]["stroke_amplitude_deg"] <= limit * (1 + 1e-3)
+    assert robust["success"] and limit < 90
+    for pt in robust["operating_points"]:
+        assert pt["metrics"]["stroke_amplitude_deg"] <= limit * (1 + 1e-3)
     assert robust["cost"] > outcome.document["codesign"]["objective"]["value"]     # it lifts less
     bands = robust["tolerances"]["bands_pct"]
     assert set(bands) == {"flap_spring.K1"}
     assert 2.0 * (1 - RESOLUTION) <= bands["flap_spring.K1"] <= 2.0 * (1 + ROBUST_SLACK)
-    (robust_check,) = robust["tolerances"]["requirements"]
-    assert robust_check["limit"] == 90 and robust_check["holds"]
-    assert robust["tolerances"]["achieved"]["yield_ci95"][0] >= YIELD
+    checks = robust["tolerances"]["requirements"]
+    assert all(r["holds"] for r in checks) and len(checks) == len(block["requirements"])
+    assert all(r["limit"] == 90 for r in checks if r["requirement"] == "max_stroke_amplitude_deg")
+    assert robust["tolerances"]["achieved"]["yield_ci95"][0] >= target
+    name = problem.spec.name
     written = {p.name for p in problem.write(outcome, tmp_path / "out")}
-    assert written == {"flap_tolerances.yaml", "flap_tolerances.spec.yaml", "flap_tolerances.robust.spec.yaml",
-                       "flap_tolerances.png", "flap_tolerances_tolerances.png", "flap_tolerances_robust_tolerances.png"}
-    spec = yaml.safe_load((tmp_path / "out" / "flap_tolerances.robust.spec.yaml").read_text())
+    assert written == {f"{name}.yaml", f"{name}.spec.yaml", f"{name}.robust.spec.yaml", f"{name}.png",
+                       f"{name}_tolerances.png", f"{name}_robust_tolerances.png"}
+    spec = yaml.safe_load((tmp_path / "out" / f"{name}.robust.spec.yaml").read_text())
     assert spec["mechanism"]["flap_spring"]["K1_tolerance_pct"] == pytest.approx(bands["flap_spring.K1"], rel=5e-4)
     assert spec["mechanism"]["source"]["robust"] is True
-    # an independent ensemble of the robust mechanism within its band is consistent with the yield
+    # an independent ensemble (another seed) of the robust mechanism within its band is consistent with the yield
     robust_spec = parse_problem({k: v for k, v in spec.items() if k != "mechanism"})
-    independent = ensemble_problem(parse_problem(data), spec, {}, {"flap_spring.K1": bands["flap_spring.K1"] / 100},
+    independent = ensemble_problem(problem.spec, spec, {}, {"flap_spring.K1": bands["flap_spring.K1"] / 100},
                                    SAMPLES, seed=99)
     assert robust_spec.model.flap_spring.K1 == independent.model.flap_spring.K1
     low, high = run_ensemble(independent, out_dir=tmp_path / "check", workers=2).document["ensemble"]["yield_ci95"]
-    assert high >= YIELD
+    assert high >= target
 
 
 def test_tolerances_need_requirements():

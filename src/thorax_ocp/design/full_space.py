@@ -235,7 +235,9 @@ class CodesignNLP:
             return
         lam_rem = ca.SX.sym("lam_rem", g_rem.numel())
         sigma = ca.SX.sym("sigma")
-        rem_hessian = ca.triu(ca.hessian(sigma * f + ca.dot(lam_rem, g_rem), ws)[0])
+        # the Jacobian of the gradient: CasADi's `hessian` colours the matrix symmetrically, which takes 10x
+        # longer to build where a custom term over the cycle makes a dense block (24 s for a 600 x 600 one)
+        rem_hessian = ca.triu(ca.jacobian(ca.gradient(sigma * f + ca.dot(lam_rem, g_rem), ws), ws))
         remainder_hessian = ca.Function("codesign_remainder_hessian", [ws, Ps, sigma, lam_rem], [rem_hessian])
         lam_f = ca.MX.sym("lam_f")
         lam_g = ca.MX.sym("lam_g", g.numel())
