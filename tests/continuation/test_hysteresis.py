@@ -21,18 +21,13 @@ STEP = 0.25
 FREQUENCIES = np.arange(18.0, 20.0 + STEP / 2, STEP)
 
 
-@pytest.fixture(scope="module")
-def sweep():
-    return run_problem(load_problem_file(PROBLEM)).document
-
-
-@pytest.fixture(scope="module", params=["increasing", "decreasing"])
-def marched(request):
+def marched(sweep_name: str):
+    """The independent model's slow bench sweep (frequencies, stroke amplitudes in deg)."""
     model = load_problem_file(PROBLEM).to_dict()["model"]
-    frequencies = FREQUENCIES if request.param == "increasing" else FREQUENCIES[::-1]
+    frequencies = FREQUENCIES if sweep_name == "increasing" else FREQUENCIES[::-1]
     marches = march_sweep(model, frequencies)
     assert all(m.converged for m in marches), [m.message for m in marches]
-    return request.param, frequencies, np.array([m.stroke_amplitude_deg for m in marches])
+    return frequencies, np.array([m.stroke_amplitude_deg for m in marches])
 
 
 def marched_jump(frequencies, amplitudes):
@@ -57,19 +52,25 @@ def walk_amplitudes(doc, sweep, f):
 
 
 @pytest.mark.slow
-def test_jumps_and_band_match_slow_march_sweeps(sweep, marched):
-    name, frequencies, amplitudes = marched
+def test_jumps_and_band_match_slow_march_sweeps():
+    """The shipped problem solved once, against both marched sweeps (one test: a module fixture would
+    be solved again on each pytest worker)."""
+    sweep = run_problem(load_problem_file(PROBLEM)).document
     assert sweep["status"]["success"] is True and sweep["sweep"]["gaps"] == []
-    before, after, change = marched_jump(frequencies, amplitudes)
-    assert abs(change) > 30                                         # the marched sweep jumps
-    jumps = [j for j in sweep["sweep"]["jumps"] if j["sweep"] == name]
-    assert len(jumps) == 1
-    (jump,) = jumps
-    assert jump["direction"] == ("up" if change > 0 else "down")
-    assert min(before, after) <= jump["parameter"] <= max(before, after)
-    (band,) = sweep["sweep"]["hysteresis_band"]
-    assert min(before, after) <= band[1 if name == "increasing" else 0] <= max(before, after)
-    # the bench sweep's orbits are those the march settles on, at every marched frequency
-    for f, a in zip(frequencies, amplitudes):
-        covered = walk_amplitudes(sweep, name, f)
-        assert covered and min(abs(np.array(covered) - a)) < 1.0, (f, a, covered)
+    assert sweep["sweep"]["points"] == len(sweep["orbits"])
+    assert all("floquet_multipliers" in entry["metrics"] for entry in sweep["orbits"])
+    for name in ("increasing", "decreasing"):
+        frequencies, amplitudes = marched(name)
+        before, after, change = marched_jump(frequencies, amplitudes)
+        assert abs(change) > 30                                         # the marched sweep jumps
+        jumps = [j for j in sweep["sweep"]["jumps"] if j["sweep"] == name]
+        assert len(jumps) == 1
+        (jump,) = jumps
+        assert jump["direction"] == ("up" if change > 0 else "down")
+        assert min(before, after) <= jump["parameter"] <= max(before, after)
+        (band,) = sweep["sweep"]["hysteresis_band"]
+        assert min(before, after) <= band[1 if name == "increasing" else 0] <= max(before, after)
+        # the bench sweep's orbits are those the march settles on, at every marched frequency
+        for f, a in zip(frequencies, amplitudes):
+            covered = walk_amplitudes(sweep, name, f)
+            assert covered and min(abs(np.array(covered) - a)) < 1.0, (name, f, a, covered)

@@ -26,6 +26,7 @@ from thorax_ocp.studies.run import run_problem
 FOLD_PROBLEM = ROOT / "problems" / "hardening_fold.yaml"
 DEG = np.pi / 180
 SLOW_SWEEPS = ("sweep_case_a", "sweep_case_b")      # 600 intervals, full model
+CHECKED_ELSEWHERE = ("hysteresis_case_b",)            # solved and checked by test_hysteresis
 
 
 @pytest.fixture(scope="module")
@@ -188,7 +189,8 @@ def test_sweep_in_a_model_parameter():
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.slow) if p.stem in SLOW_SWEEPS else p
-                                  for p in SWEEP_PROBLEMS], ids=lambda p: p.stem)
+                                  for p in SWEEP_PROBLEMS if p.stem not in CHECKED_ELSEWHERE],
+                         ids=lambda p: p.stem)
 def test_shipped_sweep_problem_solves(path):
     spec = load_problem_file(path)
     outcome = run_problem(spec)
