@@ -55,15 +55,15 @@ provenance:
     rows: 4, values: 12}
   solver: {method: 'Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the CVODES cycle map
       (shooting), their parameter sensitivities by the implicit-function theorem on its fixed point',
-    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 71.26334093699916}
+    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 19.172184951999952}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.23379391500020574
+  build_time_s: 0.11433019399919431
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, fit_node: compiled,
     interval_newton_events: compiled, model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled,
     parametric_ode_2: compiled, variational_ode: compiled}
-  wall_time_s: 71.52916416100015
-  date: '2026-12-23T22:32:04Z'
+  wall_time_s: 19.297656427999755
+  date: '2026-12-23T23:59:08Z'
 fit:
   parameters:
     model.aero.force_scale:
@@ -90,46 +90,46 @@ fit:
   chi2: 3.450203804652216
   dof: 10
   reduced_chi2: 0.3450203804652216
-  initial_chi2: 146.08661808253487
+  initial_chi2: 146.08661666806233
   points:
   - frequency_hz: 8.5
     direction: up
-    stroke_amplitude_deg: {measured: 55.392, sd: 0.5, fitted: 55.34280688077344, initial: 55.66844113263728,
-      residual: -0.09838623845313066}
-    mean_lift_gf: {measured: 1.6428, sd: 0.05, fitted: 1.648078543068445, initial: 1.7228624119350764,
-      residual: 0.10557086136889993}
-    aero_power_W: {measured: 0.044769, sd: 0.004, fitted: 0.04585017067504799, initial: 0.04403345173077621,
-      residual: 0.27029266876199726}
+    stroke_amplitude_deg: {measured: 55.392, sd: 0.5, fitted: 55.342806870487095, initial: 55.668441133064285,
+      residual: -0.09838625902581555}
+    mean_lift_gf: {measured: 1.6428, sd: 0.05, fitted: 1.6480785435819398, initial: 1.7228624134079662,
+      residual: 0.10557087163879597}
+    aero_power_W: {measured: 0.044769, sd: 0.004, fitted: 0.04585017070955023, initial: 0.04403345178061798,
+      residual: 0.27029267738755586}
     stable: true
     verification: verified
   - frequency_hz: 9.5
     direction: up
-    stroke_amplitude_deg: {measured: 62.919, sd: 0.5, fitted: 63.22149720428339, initial: 64.55556970991135,
-      residual: 0.6049944085667818}
-    mean_lift_gf: {measured: 2.5308, sd: 0.05, fitted: 2.57910989438914, initial: 2.7361989943371445,
-      residual: 0.9661978877827959}
-    aero_power_W: {measured: 0.084063, sd: 0.004, fitted: 0.08785907597464863, initial: 0.0871488890564524,
-      residual: 0.9490189936621589}
+    stroke_amplitude_deg: {measured: 62.919, sd: 0.5, fitted: 63.221497221367194, initial: 64.55556966463766,
+      residual: 0.6049944427343945}
+    mean_lift_gf: {measured: 2.5308, sd: 0.05, fitted: 2.5791098965370978, initial: 2.736198996046183,
+      residual: 0.9661979307419521}
+    aero_power_W: {measured: 0.084063, sd: 0.004, fitted: 0.08785907545325619, initial: 0.08714888915061687,
+      residual: 0.9490188633140481}
     stable: true
     verification: verified
   - frequency_hz: 10.5
     direction: up
-    stroke_amplitude_deg: {measured: 67.807, sd: 0.5, fitted: 67.65914109829059, initial: 69.3276354772024,
-      residual: -0.2957178034188246}
-    mean_lift_gf: {measured: 3.5556, sd: 0.05, fitted: 3.5186455138807338, initial: 3.7941079872011136,
-      residual: -0.7390897223853266}
-    aero_power_W: {measured: 0.13923, sd: 0.004, fitted: 0.14102576277029705, initial: 0.14237148065851496,
-      residual: 0.44894069257426367}
+    stroke_amplitude_deg: {measured: 67.807, sd: 0.5, fitted: 67.65914110748098, initial: 69.32763556154994,
+      residual: -0.29571778503805035}
+    mean_lift_gf: {measured: 3.5556, sd: 0.05, fitted: 3.518645518550129, initial: 3.7941079855202804,
+      residual: -0.7390896289974247}
+    aero_power_W: {measured: 0.13923, sd: 0.004, fitted: 0.14102576249471588, initial: 0.14237148116617762,
+      residual: 0.4489406236789714}
     stable: true
     verification: verified
   - frequency_hz: 11.5
     direction: up
-    stroke_amplitude_deg: {measured: 66.996, sd: 0.5, fitted: 67.13297297777912, initial: 69.39284405670811,
-      residual: 0.2739459555582471}
-    mean_lift_gf: {measured: 4.1156, sd: 0.05, fitted: 4.1194624749807955, initial: 4.497507129569235,
-      residual: 0.07724949961591676}
-    aero_power_W: {measured: 0.18415, sd: 0.004, fitted: 0.18219096528305564, initial: 0.1882639601746565,
-      residual: -0.48975867923609084}
+    stroke_amplitude_deg: {measured: 66.996, sd: 0.5, fitted: 67.13297275177251, initial: 69.39284398541908,
+      residual: 0.2739455035450362}
+    mean_lift_gf: {measured: 4.1156, sd: 0.05, fitted: 4.119462468714614, initial: 4.4975071245167335,
+      residual: 0.07724937429228973}
+    aero_power_W: {measured: 0.18415, sd: 0.004, fitted: 0.18219096438922255, initial: 0.18826396168426965,
+      residual: -0.48975890269436356}
     stable: true
     verification: verified
   identifiable: true

@@ -324,11 +324,21 @@ class FitSolver:
                        "lift_to_drag": ratio}
         return out, np.array([derivatives[c.metric] * c.factor for c in COLUMNS.values()])
 
+    def _measured(self, points: list[_Point], jacobian: bool) -> list[tuple]:
+        """`metrics` of every point (the shot ones shared out over the lanes of `shots`)."""
+        shot = [j for j, pt in enumerate(points) if isinstance(pt, ShotPoint)]
+        out = [None if j in shot else self.metrics(pt, jacobian) for j, pt in enumerate(points)]
+        for j, m in zip(shot, self.shots.metrics_all([points[j] for j in shot], jacobian)):
+            out[j] = m
+        return out
+
     def _follow(self, points: list[_Point], ps: list[np.ndarray], s: np.ndarray) -> list[_Point] | None:
         """The orbits of `points` at new parameters ps (scaled s): `_predicted`, and where that fails
         `_reseeded` from seeds simulated in parallel; None where one is not found."""
-        new = [self.shots.follow(pt, q, s) if isinstance(pt, ShotPoint) else self._predicted(pt, q, s)
-               for pt, q in zip(points, ps)]
+        shot = [j for j, pt in enumerate(points) if isinstance(pt, ShotPoint)]
+        new = [None if j in shot else self._predicted(pt, q, s) for j, (pt, q) in enumerate(zip(points, ps))]
+        for j, pt in zip(shot, self.shots.follow_all([points[j] for j in shot], [ps[j] for j in shot], s)):
+            new[j] = pt
         missing = [j for j, pt in enumerate(new) if pt is None and isinstance(points[j], _Point)]
         if missing and self.solver.structure.kind == "full":
             for j, seed in zip(missing, self._seeds([(ps[j], points[j].Z[:, 0]) for j in missing])):
@@ -393,7 +403,8 @@ class FitSolver:
             points = self._follow(points, [self.parameters_at(base, s, j) for j in range(len(points))], s)
             if points is None:
                 return None, None, None
-        values, derivatives = zip(*(self.metrics(pt, jacobian) for pt in points))
+        measured = self._measured(points, jacobian)
+        values, derivatives = zip(*measured)
         for pt in points:
             pt.s = np.array(s, dtype=float)
         model = np.stack(values)[self.row_point]                           # rows x columns
@@ -518,7 +529,7 @@ class FitSolver:
                 "marches": self.marches, "solve_time_s": time.perf_counter() - t0}
 
     def _fitted(self, points: list[_Point]) -> np.ndarray:
-        values = np.stack([self.metrics(pt, False)[0] for pt in points])[self.row_point]
+        values = np.stack([m for m, _ in self._measured(points, False)])[self.row_point]
         return np.where(self.entries, values, np.nan)
 
     def _verified(self, point: _Point) -> OrbitResult:

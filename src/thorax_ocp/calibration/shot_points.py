@@ -7,13 +7,18 @@ differentiates its metrics by the implicit-function theorem on the fixed point
 (`orbit.shooting.shot_sensitivities`: CVODES sensitivities of one cycle to z(0) and to the fitted
 parameters). The metrics are those of the collocated orbits: half the range of theta_f over the cycle,
 and the cycle means of lift, |drag| and aero power, as CVODES quadratures.
+
+The points are independent: `follow_all` and `metrics_all` share them out over THREADS lanes, each
+with its own CVODES integrators (CasADi releases the GIL while CVODES runs).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
+from thorax_ocp.kernels.machine_code import THREADS, concurrently
 from thorax_ocp.orbit.shooting import SHOOT_COARSE, STROKE_SAMPLES, shoot, shot_sensitivities
 from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.problem.measurements import COLUMNS
@@ -22,52 +27,74 @@ from thorax_ocp.problem.measurements import COLUMNS
 @dataclass
 class ShotPoint:
     """The orbit an operating point follows: the cycle map's fixed point z (scaled state at tau = 0) at
-    parameters p, and at scaled parameters s its sensitivity dz/ds (None: not yet)."""
+    parameters p, and at scaled parameters s its sensitivity dz/ds (None: not yet). `dense`: the
+    phases, states and cycle means of the cycle from z, where shooting integrated them."""
 
     z: np.ndarray
     p: np.ndarray
     s: np.ndarray | None = None
     dz: np.ndarray | None = None
+    dense: tuple | None = None
 
 
 class ShotPoints:
     """Follow, measure and verify shot orbits of one orbit solver along the fit's parameter directions
     (the columns of dp/ds)."""
 
-    def __init__(self, solver: OrbitSolver, directions: np.ndarray):
+    def __init__(self, solver: OrbitSolver, directions: np.ndarray, lanes: int = THREADS):
         self.solver, self.directions = solver, directions
         self.integrator = solver.integrator
-        self.coarse = tuple((self.integrator.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE)
+        self.lanes = [self.integrator] + [self.integrator.copy() for _ in range(lanes - 1)]
+        self.coarse = [tuple((integrator.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE)
+                       for integrator in self.lanes]
         self.solves = 0
 
     @staticmethod
     def point(orbit_z: np.ndarray, p: np.ndarray) -> ShotPoint:
         return ShotPoint(np.asarray(orbit_z, dtype=float).copy(), np.asarray(p, dtype=float))
 
-    def follow(self, point: ShotPoint, p: np.ndarray, s: np.ndarray) -> ShotPoint | None:
+    def follow_all(self, points: list[ShotPoint], ps: list[np.ndarray], s: np.ndarray) -> list[ShotPoint | None]:
+        """`follow` of every point to its parameters, the points shared out over the lanes."""
+        return self._each(lambda lane, point, p: self.follow(point, p, s, lane), points, ps)
+
+    def metrics_all(self, points: list[ShotPoint], jacobian: bool) -> list[tuple]:
+        """`metrics` of every point, shared out over the lanes."""
+        return self._each(lambda lane, point: self.metrics(point, jacobian, lane), points)
+
+    def _each(self, function: Callable, *columns) -> list:
+        items, n = list(zip(*columns)), len(self.lanes)
+        done = concurrently(*(lambda lane=lane: [function(lane, *item) for item in items[lane::n]]
+                              for lane in range(min(n, len(items)))))
+        out = [None] * len(items)
+        for lane, results in enumerate(done):
+            out[lane::n] = results
+        return out
+
+    def follow(self, point: ShotPoint, p: np.ndarray, s: np.ndarray, lane: int = 0) -> ShotPoint | None:
         """The orbit of `point` at parameters p (scaled s): Newton on the cycle map from the fixed point
         its sensitivity predicts, else from its own after a march; None if neither converges."""
+        integrator, coarse = self.lanes[lane], self.coarse[lane]
         guess = point.z if point.dz is None else point.z + point.dz @ (np.asarray(s) - point.s)
-        shot = shoot(self.integrator, p, guess, settle=False, coarse=self.coarse)
+        shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES)
         if not shot.success:
-            shot = shoot(self.integrator, p, point.z, coarse=self.coarse)
+            shot = shoot(integrator, p, point.z, coarse=coarse, samples=STROKE_SAMPLES)
         if not shot.success:
             return None
         self.solves += 1
-        return ShotPoint(shot.state, np.asarray(p, dtype=float))
+        return ShotPoint(shot.state, np.asarray(p, dtype=float), dense=shot.dense)
 
-    def metrics(self, point: ShotPoint, jacobian: bool) -> tuple[np.ndarray, np.ndarray | None]:
+    def metrics(self, point: ShotPoint, jacobian: bool, lane: int = 0) -> tuple[np.ndarray, np.ndarray | None]:
         """The metrics of COLUMNS at a shot orbit (file units) and, with `jacobian`, their derivatives in
         the scaled parameters (columns x k; the point's dz/ds is stored)."""
+        integrator = self.lanes[lane]
         if jacobian:
-            sens = shot_sensitivities(self.integrator, point.z, point.p, self.directions)
+            sens = shot_sensitivities(integrator, point.z, point.p, self.directions)
             point.dz = sens.state
             means = {name: value for name, (value, _) in sens.means.items()}
             d = {name: derivative for name, (_, derivative) in sens.means.items()}
             stroke, d_stroke = sens.stroke_amplitude
         else:
-            _, means = self.integrator.cycle(point.z, point.p, means=True)
-            _, zs, _ = self.integrator.dense(point.z, point.p, STROKE_SAMPLES)
+            _, zs, means = point.dense or integrator.dense_means(point.z, point.p, STROKE_SAMPLES)[:3]
             stroke = 0.5 * (zs[0].max() - zs[0].min())
         lift, drag = means["lift"], means["abs_drag"]
         values = {"stroke_amplitude": stroke, "mean_lift": lift, "aero_power": means["aero_power"],

@@ -29,6 +29,7 @@ import ctypes
 import functools
 import os
 import subprocess
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from importlib import resources
 from pathlib import Path
@@ -287,8 +288,9 @@ class InPlace:
 
 def concurrently(*calls):
     """The results of the calls, run on THREADS threads (CasADi releases the GIL while it
-    evaluates, e.g. two CVODES integrations); the first exception raised is raised."""
-    if THREADS == 1 or len(calls) == 1:
+    evaluates, e.g. two CVODES integrations); the first exception raised is raised. Called from
+    one of those threads, the calls run in it, one after the other (the pool is busy)."""
+    if THREADS == 1 or len(calls) == 1 or threading.current_thread().name.startswith(_POOL_PREFIX):
         return [call() for call in calls]
     futures = [_pool().submit(call) for call in calls]
     return [future.result() for future in futures]
@@ -296,7 +298,10 @@ def concurrently(*calls):
 
 @functools.lru_cache(maxsize=1)
 def _pool() -> ThreadPoolExecutor:
-    return ThreadPoolExecutor(THREADS, thread_name_prefix="thorax_ocp")
+    return ThreadPoolExecutor(THREADS, thread_name_prefix=_POOL_PREFIX)
+
+
+_POOL_PREFIX = "thorax_ocp_pool"
 
 
 __all__ = ["compiled", "compiled_soon", "library", "packaged_library", "packaged_source", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer",

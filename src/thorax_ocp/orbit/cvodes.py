@@ -72,6 +72,10 @@ class CycleIntegrator:
         other._configure(tol, self._max_steps, variational_tol)
         return other
 
+    def copy(self) -> CycleIntegrator:
+        """This integrator with CVODES memories of its own (for another thread)."""
+        return self.with_tolerance(self.tol, self._variational_tol)
+
     @property
     def variational(self) -> ca.Function:
         """The variational equations dPhi/dtau = (df/dz) Phi integrated with the state over a cycle."""
