@@ -15,11 +15,17 @@ reference values.
   rest). The metrics are those of the marched cycle (docs/model.md §6, as examples/make_fit_data.py).
 * Both chi2 are then evaluated at their estimates by the same CVODES bench sweep from rest.
 
-Run: python benchmarks/bench_fit.py
-Last line: bench_fit: points=<n> parameters=<k> fit_s=<x> nested_s=<y> nested_over_fit=<r> fit_chi2=<a> nested_chi2=<b>
+With `--lock paper`, the same problem with the paper's lock form (`lock_form: paper`: the orbits are shot,
+docs/methods.md), the fit alone (each nested march there integrates the lock's ringing at 1e-10: hours; with
+`--nested` it runs as well).
+
+Run: python benchmarks/bench_fit.py [--lock paper [--nested]]
+Last line: bench_fit: [lock=paper ]points=<n> parameters=<k> fit_s=<x> [nested_s=<y> nested_over_fit=<r>]
+fit_chi2=<a> [nested_chi2=<b>]
 """
 from __future__ import annotations
 
+import argparse
 import os
 import time
 from pathlib import Path
@@ -91,7 +97,13 @@ class Marches:
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--lock", choices=("stop", "paper"), default="stop")
+    parser.add_argument("--nested", action="store_true", help="with --lock paper: the nested fit as well")
+    args = parser.parse_args()
     spec = load_problem_file(PROBLEM)
+    if args.lock == "paper":
+        spec = spec.with_updates("model.rotation_spring.lock_form", "paper")
     data = load_data(spec, PROBLEM.parent)
     k = len(spec.study.parameters)
 
@@ -99,11 +111,15 @@ def main() -> None:
     solver = calibration_inputs.fit_solver(spec, data)
     result = solver.solve(calibration_inputs.fit_start(spec), spec.study.max_iterations, spec.study.tolerance, 0)
     fit_s = time.perf_counter() - t0
-    print(f"fit: {result.status} in {result.iterations} iterations, {fit_s:.2f} s ({solver.orbit_solves} orbit "
+    print(f"fit: {result.status} in {result.iterations} iterations, {fit_s:.2f} s ({solver.orbit_solves + solver.shots.solves} orbit "
           f"solves, {solver.newton_iterations} Newton iterations); chi2 {result.chi2:.4f}")
     for par, value, se in zip(result.parameters, result.estimate, result.standard_error):
         print(f"fit: {par.key_path} = {value:.6g} +- {se:.3g}")
 
+    if args.lock == "paper" and not args.nested:
+        print(f"bench_fit: lock=paper points={data.frequency_hz.size} parameters={k} fit_s={fit_s:.3f} "
+              f"fit_chi2={result.chi2:.4f}")
+        return
     marches = Marches(spec, data, calibration_inputs.fit_sd(spec, data))
     parameters = calibration_inputs.fit_parameters(spec)
     x0 = np.array([par.initial for par in parameters])
@@ -119,7 +135,8 @@ def main() -> None:
     fit_chi2 = marches.chi2_from_rest(result.estimate)
     nested_chi2 = marches.chi2_from_rest(nested.x)
     print(f"chi2 by the same CVODES bench sweep: fit {fit_chi2:.4f}, nested {nested_chi2:.4f}")
-    print(f"bench_fit: points={data.frequency_hz.size} parameters={k} fit_s={fit_s:.3f} nested_s={nested_s:.3f} "
+    lock = "lock=paper " if args.lock == "paper" else ""
+    print(f"bench_fit: {lock}points={data.frequency_hz.size} parameters={k} fit_s={fit_s:.3f} nested_s={nested_s:.3f} "
           f"nested_over_fit={nested_s / fit_s:.2f} fit_chi2={fit_chi2:.4f} nested_chi2={nested_chi2:.4f}")
 
 

@@ -55,15 +55,15 @@ provenance:
     rows: 4, values: 12}
   solver: {method: 'Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the CVODES cycle map
       (shooting), their parameter sensitivities by the implicit-function theorem on its fixed point',
-    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 19.172184951999952}
+    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 23.546162177999577}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11433019399919431
+  build_time_s: 0.1068621210015408
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, fit_node: compiled,
     interval_newton_events: compiled, model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled,
     parametric_ode_2: compiled, variational_ode: compiled}
-  wall_time_s: 19.297656427999755
-  date: '2026-12-23T23:59:08Z'
+  wall_time_s: 23.66400226299993
+  date: '2026-12-24T00:09:24Z'
 fit:
   parameters:
     model.aero.force_scale:
@@ -187,10 +187,10 @@ orbits:
     flip_phase_deg: -16.368641607163852
     flip_duration: 0.14475000000000002
     floquet_multipliers:
-    - [0.03533004354365817, 0.11316987974859992]
-    - [0.03533004354365817, -0.11316987974859992]
-    - [0.017590776926080708, 0.0]
-    - [5.228012636788896e-07, 0.0]
+    - [0.03434291750545543, 0.11310193689042952]
+    - [0.03434291750545543, -0.11310193689042952]
+    - [0.017328566260854897, 0.0]
+    - [5.337831315227346e-07, 0.0]
     stable: true
     periodicity_residual: 1.100672568624328e-08
   verification: {status: verified, energy_balance_error: -6.73396619064969e-10, intervals: 300}
@@ -239,10 +239,10 @@ orbits:
     flip_phase_deg: -19.972006321782352
     flip_duration: 0.131
     floquet_multipliers:
-    - [7.518685402052583e-08, 0.0]
-    - [0.16166359009055437, 0.0]
-    - [0.10894870912362555, 0.0]
-    - [0.08346107048924317, 0.0]
+    - [7.622414222030471e-08, 0.0]
+    - [0.1607869443259849, 0.0]
+    - [0.10759635791211881, 0.0]
+    - [0.08379159737536017, 0.0]
     stable: true
     periodicity_residual: 4.25338954035112e-08
   verification: {status: verified, energy_balance_error: -6.991409201740546e-10, intervals: 300}

@@ -41,36 +41,35 @@ provenance:
     method: shooting
     status: cycle map converged
     iterations: 6
-    solve_time_s: 1.234178418000056
+    solve_time_s: 0.9512634250004339
     start: 60 CVODES cycles, then Newton on the cycle map
     mesh: adapted (sampled by CVODES)
     attempts: []
-    total_time_s: 1.7288583980000567
+    total_time_s: 1.355531320999944
     meshes: ['600 intervals: not_converged', 'shooting: verified']
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 0.0011906330000783782
+    time_s: 0.0011016059997928096
     jacobian_evaluations: 1
     rejected_steps: 0
     event_mesh_renewals: 0
     points: 905
     pieces: 29
-    continuation_time_s: 0.001215980000097261
-    start_time_s: 14.338523787999975
+    continuation_time_s: 0.0011337060004734667
+    start_time_s: 12.545804692999809
     start: 60 CVODES cycles, then Newton on the cycle map
-    verification_time_s: 2.3363999844150385e-05
-    walk_time_s: 196.7562665370001
-    total_time_s: 211.09602966900002
+    verification_time_s: 1.7111999113694765e-05
+    walk_time_s: 176.16781253299996
+    total_time_s: 188.71476804399936
     retraced_folds: [12.208707214652385]
     first_piece: Newton did not converge on the starting orbit
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.22044879100008075
+  build_time_s: 0.1720784190001723
   compile_time_s: 0.0
-  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, fit_node: compiled,
-    interval_newton_events: compiled, model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled,
-    reduced_node: compiled, reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 211.32265251700005
-  date: '2026-12-23T20:17:21Z'
+  kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
+    model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
+  wall_time_s: 188.90789939100068
+  date: '2026-12-24T00:08:58Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -743,10 +742,10 @@ sweep:
     - [-0.08667855966031318, 0.0]
     - [-5.003965494591015e-08, 0.0]
     floquet_multipliers:
-    - [0.44113168955589727, 0.0]
-    - [0.19383199829808323, 0.0]
-    - [0.10040779186598373, 0.0]
-    - [1.0940613856749645e-08, 0.0]
+    - [0.4409376944172995, 0.0]
+    - [0.19383318161122814, 0.0]
+    - [0.10040721452468349, 0.0]
+    - [1.0943761983586239e-08, 0.0]
     periodicity_residual: 1.3952385897401546e-07
   - kind: branch_point
     parameter: 11.567371494176575
@@ -1976,20 +1975,20 @@ orbits:
     flip_phase_deg: -41.14997513217222
     flip_duration: 0.22275
     floquet_multipliers:
-    - [-2.1082053915402246, 0.0]
-    - [-0.09429974413028483, 0.13256196030682071]
-    - [-0.09429974413028483, -0.13256196030682071]
-    - [-3.033472263028833e-06, 0.0]
+    - [-2.1081890682625835, 0.0]
+    - [-0.0942964682903937, 0.13255512966970587]
+    - [-0.0942964682903937, -0.13255512966970587]
+    - [-3.033764241692361e-06, 0.0]
     stable: false
     periodicity_residual: 5.783464239879059e-08
   verification: {status: verified, energy_balance_error: -2.2822700441411263e-09, intervals: 600}
   startup: null
   stable: false
   collocation_multipliers:
-  - [-2.1082053915402246, 0.0]
-  - [-0.09429974413028483, 0.13256196030682071]
-  - [-0.09429974413028483, -0.13256196030682071]
-  - [-3.033472263028833e-06, 0.0]
+  - [-2.1081890682625835, 0.0]
+  - [-0.0942964682903937, 0.13255512966970587]
+  - [-0.0942964682903937, -0.13255512966970587]
+  - [-3.033764241692361e-06, 0.0]
   arclength: 0.0
   newton_iterations: 0
 - parameter: 5.800000000000001
@@ -19546,10 +19545,10 @@ orbits:
     flip_phase_deg: -32.93706615195578
     flip_duration: 0.155875
     floquet_multipliers:
-    - [0.44532212085792394, 0.0]
-    - [0.19379678457153962, 0.0]
-    - [0.10023476514100663, 0.0]
-    - [1.0874403625484672e-08, 0.0]
+    - [0.4446459299797253, 0.0]
+    - [0.1937992815687133, 0.0]
+    - [0.10024460682312462, 0.0]
+    - [1.088656652314198e-08, 0.0]
     stable: true
     periodicity_residual: 6.38533970585137e-08
   verification: {status: verified, energy_balance_error: -2.8744191197027203e-09, intervals: 600}

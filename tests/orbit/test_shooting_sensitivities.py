@@ -1,6 +1,6 @@
-"""Derivatives of a shot orbit (the paper's lock form, where collocation does not converge) along
-parameter directions, against central finite differences of the located cycle map's fixed point: the
-fixed point itself, the cycle means and the stroke amplitude."""
+"""Derivatives of a shot orbit (the paper's lock form, where collocation does not converge) against
+central finite differences of the located cycle map: along parameter directions, of its fixed point,
+cycle means and stroke amplitude; in the state, its monodromy (the reported Floquet multipliers)."""
 import time
 
 import numpy as np
@@ -26,7 +26,7 @@ def shot_case_a():
     p = model_values.parameter_vector(spec)
     result = solver.solve(p)
     assert result.success and result.solver["method"] == "shooting", result.message
-    return solver.integrator, result.orbit.Z[:, 0], p
+    return solver.integrator, result.orbit.Z[:, 0], p, result
 
 
 def located(integrator, z, q):
@@ -38,7 +38,7 @@ def located(integrator, z, q):
 
 
 def test_shot_sensitivities_match_finite_differences(shot_case_a):
-    integrator, z, p = shot_case_a
+    integrator, z, p, _ = shot_case_a
     directions = np.zeros((PARAM_LAYOUT.size, 2))
     directions[PARAM_LAYOUT.index("K_f1"), 0] = 1e-3
     directions[PARAM_LAYOUT.index("alpha_star"), 1] = 0.02
@@ -53,3 +53,20 @@ def test_shot_sensitivities_match_finite_differences(shot_case_a):
         for name in ("lift", "abs_drag", "aero_power"):
             assert sens.means[name][1][i] == pytest.approx((mp[name] - mm[name]) / (2 * STEP), rel=5e-3), name
         assert sens.stroke_amplitude[1][i] == pytest.approx((sp - sm) / (2 * STEP), rel=5e-3)
+
+
+FLOQUET_STEP = 1e-4     # of the scaled state (the cycle map's round-off at 1e-10 is 1e-8-1e-7)
+
+
+def test_floquet_multipliers_match_finite_differences_of_the_cycle_map(shot_case_a):
+    """The smoothed lock has no switches to jump across (no saltation matrix): the variational
+    equations through each contact give the monodromy, here against central differences of the
+    cycle map at the check's tolerance."""
+    integrator, z, p, result = shot_case_a
+    fd = np.column_stack([(integrator.cycle(z + FLOQUET_STEP * e, p)[0] - integrator.cycle(z - FLOQUET_STEP * e, p)[0])
+                          / (2 * FLOQUET_STEP) for e in np.eye(z.size)])
+    reported = np.sort_complex(np.asarray(result.floquet_multipliers))
+    expected = np.sort_complex(np.linalg.eigvals(fd))
+    scale = np.max(np.abs(expected))
+    assert np.max(np.abs(reported - expected)) < 2e-3 * scale
+    assert np.max(np.abs(integrator.precise().monodromy(z, p) - fd)) < 2e-3 * np.max(np.abs(fd))

@@ -75,9 +75,9 @@ class ShotPoints:
         its sensitivity predicts, else from its own after a march; None if neither converges."""
         integrator, coarse = self.lanes[lane], self.coarse[lane]
         guess = point.z if point.dz is None else point.z + point.dz @ (np.asarray(s) - point.s)
-        shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES)
+        shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES, floquet=False)
         if not shot.success:
-            shot = shoot(integrator, p, point.z, coarse=coarse, samples=STROKE_SAMPLES)
+            shot = shoot(integrator, p, point.z, coarse=coarse, samples=STROKE_SAMPLES, floquet=False)
         if not shot.success:
             return None
         self.solves += 1

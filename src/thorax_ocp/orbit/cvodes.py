@@ -56,7 +56,7 @@ class CycleIntegrator:
     def _configure(self, tol: float, max_steps: int, variational_tol: float | None) -> None:
         self.tol, self._max_steps, self._variational_tol = tol, max_steps, variational_tol
         self._opts = {"abstol": tol, "reltol": tol, "max_num_steps": max_steps}
-        self._cycle = self._cycle_means = self._variational = None
+        self._cycle = self._cycle_means = self._variational = self._precise = None
         self._dense: dict[int, ca.Function] = {}
         self._dense_means: dict[int, ca.Function] = {}
 
@@ -75,6 +75,14 @@ class CycleIntegrator:
     def copy(self) -> CycleIntegrator:
         """This integrator with CVODES memories of its own (for another thread)."""
         return self.with_tolerance(self.tol, self._variational_tol)
+
+    def precise(self) -> CycleIntegrator:
+        """This integrator with its variational equations at its own tolerance, not the default 100 times
+        looser: the paper lock's Floquet multipliers within 0.1 % of finite differences of the cycle map,
+        not 1-2 % (docs/accuracy.md); at two to three times the monodromy's cost."""
+        if self._precise is None:
+            self._precise = self.with_tolerance(self.tol, self.tol)
+        return self._precise
 
     @property
     def variational(self) -> ca.Function:

@@ -57,14 +57,15 @@ class Shot:
 
 def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
           march: CycleIntegrator | None = None, settle: bool = True, samples: int | None = None,
-          coarse: tuple = ()) -> Shot:
+          coarse: tuple = (), floquet: bool = True) -> Shot:
     """The periodic orbit through the fixed point of the cycle map near the orbit reached from z0;
     `march`: the integrator of the march (default `integrator`, that of Newton's method and of the
     converged orbit). `coarse`: (integrator, miss) pairs, loosest first, for Newton's iterations
     while the last miss is above the miss (`SHOOT_COARSE`). Without `settle`, Newton's method starts
     from z0 itself (extrapolated along a branch of orbits), with no march, and stops where the miss
     grows. With `samples`, the cycle map is integrated with the dense output and the means
-    (`Shot.dense`, which the orbit needs) where it should converge."""
+    (`Shot.dense`, which the orbit needs) where it should converge, and with `floquet` the monodromy
+    there by `CycleIntegrator.precise` (`Shot.monodromy`: the orbit's Floquet multipliers)."""
     z = np.asarray(z0, dtype=float)
     cycles, change = 0, np.inf
     try:
@@ -85,8 +86,10 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
                 level += 1
             at = ladder[level]
             if samples and level == before == top and iteration and last < SHOOT_DENSE_BELOW:
+                variational = integrator.precise() if floquet else integrator
+                variational.variational                 # built here, not in a thread
                 (*dense, z_next), monodromy = concurrently(lambda: integrator.dense_means(z, p, samples),
-                                                           lambda: integrator.monodromy(z, p))
+                                                           lambda: variational.monodromy(z, p))
             else:
                 (z_next, _), monodromy = concurrently(lambda: at.cycle(z, p), lambda: at.monodromy(z, p))
             r = z_next - z
