@@ -125,7 +125,8 @@ def test_several_processes_build_the_same_kernel_at_once(cache):
 @pytest.mark.slow
 def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
     """The real command on an empty cache: the verified orbit, mostly on the virtual machine, no process
-    left behind; then, with every kernel compiled, the same orbit to 1e-12."""
+    left behind; then, with every kernel compiled (in the suite's own cache, which the other tests
+    fill), the same orbit to 1e-12."""
     cache, out = tmp_path / "cache", tmp_path / "out"
     env = {**os.environ, "THORAX_OCP_CACHE": str(cache)}
     env.pop("THORAX_OCP_BUILD", None)
@@ -137,7 +138,7 @@ def test_first_solve_on_a_fresh_cache_uses_the_virtual_machine(tmp_path):
     first = yaml.safe_load((out / "delaware_case_a.yaml").read_text())
     assert "virtual machine" in first["provenance"]["kernels"].values()
     assert first["status"]["code"] == "verified"
-    done = subprocess.run([*command, "--out", str(tmp_path / "compiled")], env={**env, "THORAX_OCP_BUILD": "wait"},
+    done = subprocess.run([*command, "--out", str(tmp_path / "compiled")], env={**os.environ, "THORAX_OCP_BUILD": "wait"},
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     full = yaml.safe_load((tmp_path / "compiled" / "delaware_case_a.yaml").read_text())
