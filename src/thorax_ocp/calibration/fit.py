@@ -403,8 +403,7 @@ class FitSolver:
             points = self._follow(points, [self.parameters_at(base, s, j) for j in range(len(points))], s)
             if points is None:
                 return None, None, None
-        measured = self._measured(points, jacobian)
-        values, derivatives = zip(*measured)
+        values, derivatives = zip(*self._measured(points, jacobian))
         for pt in points:
             pt.s = np.array(s, dtype=float)
         model = np.stack(values)[self.row_point]                           # rows x columns
