@@ -35,6 +35,7 @@ class ShotPoint:
     s: np.ndarray | None = None
     dz: np.ndarray | None = None
     dense: tuple | None = None
+    monodromy: np.ndarray | None = None     # at s, with dz
 
 
 class ShotPoints:
@@ -75,7 +76,12 @@ class ShotPoints:
         its sensitivity predicts, else from its own after a march; None if neither converges."""
         integrator, coarse = self.lanes[lane], self.coarse[lane]
         guess = point.z if point.dz is None else point.z + point.dz @ (np.asarray(s) - point.s)
-        shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES, floquet=False)
+        shot = None
+        if point.monodromy is not None:         # the chord method on the point's own monodromy first
+            shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES,
+                         jacobian=point.monodromy)
+        if shot is None or not shot.success:
+            shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES, floquet=False)
         if not shot.success:
             shot = shoot(integrator, p, point.z, coarse=coarse, samples=STROKE_SAMPLES, floquet=False)
         if not shot.success:
@@ -89,7 +95,7 @@ class ShotPoints:
         integrator = self.lanes[lane]
         if jacobian:
             sens = shot_sensitivities(integrator, point.z, point.p, self.directions)
-            point.dz = sens.state
+            point.dz, point.monodromy = sens.state, sens.monodromy
             means = {name: value for name, (value, _) in sens.means.items()}
             d = {name: derivative for name, (_, derivative) in sens.means.items()}
             stroke, d_stroke = sens.stroke_amplitude

@@ -57,7 +57,7 @@ class Shot:
 
 def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
           march: CycleIntegrator | None = None, settle: bool = True, samples: int | None = None,
-          coarse: tuple = (), floquet: bool = True) -> Shot:
+          coarse: tuple = (), floquet: bool = True, jacobian: np.ndarray | None = None) -> Shot:
     """The periodic orbit through the fixed point of the cycle map near the orbit reached from z0;
     `march`: the integrator of the march (default `integrator`, that of Newton's method and of the
     converged orbit). `coarse`: (integrator, miss) pairs, loosest first, for Newton's iterations
@@ -65,7 +65,9 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     from z0 itself (extrapolated along a branch of orbits), with no march, and stops where the miss
     grows. With `samples`, the cycle map is integrated with the dense output and the means
     (`Shot.dense`, which the orbit needs) where it should converge, and with `floquet` the monodromy
-    there by `CycleIntegrator.precise` (`Shot.monodromy`: the orbit's Floquet multipliers)."""
+    there by `CycleIntegrator.precise` (`Shot.monodromy`: the orbit's Floquet multipliers). With
+    `jacobian` (a nearby orbit's monodromy), Newton's method is the chord method on it: no variational
+    equations are integrated, and `Shot.monodromy` is that matrix."""
     z = np.asarray(z0, dtype=float)
     cycles, change = 0, np.inf
     try:
@@ -85,7 +87,11 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
             if iteration and level < top and not last > coarse[level][1]:
                 level += 1
             at = ladder[level]
-            if samples and level == before == top and iteration and last < SHOOT_DENSE_BELOW:
+            dense_stage = samples and level == before == top and iteration and last < SHOOT_DENSE_BELOW
+            if jacobian is not None:
+                monodromy = jacobian
+                *dense, z_next = integrator.dense_means(z, p, samples) if dense_stage else (at.cycle(z, p)[0],)
+            elif dense_stage:
                 variational = integrator.precise() if floquet else integrator
                 variational.variational                 # built here, not in a thread
                 (*dense, z_next), monodromy = concurrently(lambda: integrator.dense_means(z, p, samples),
