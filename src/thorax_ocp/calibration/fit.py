@@ -326,19 +326,14 @@ class FitSolver:
 
     def _measured(self, points: list[_Point], jacobian: bool) -> list[tuple]:
         """`metrics` of every point (the shot ones shared out over the lanes of `shots`)."""
-        shot = [j for j, pt in enumerate(points) if isinstance(pt, ShotPoint)]
-        out = [None if j in shot else self.metrics(pt, jacobian) for j, pt in enumerate(points)]
-        for j, m in zip(shot, self.shots.metrics_all([points[j] for j in shot], jacobian)):
-            out[j] = m
-        return out
+        return _by_kind(points, lambda j: self.metrics(points[j], jacobian),
+                        lambda shot: self.shots.metrics_all([points[j] for j in shot], jacobian))
 
     def _follow(self, points: list[_Point], ps: list[np.ndarray], s: np.ndarray) -> list[_Point] | None:
         """The orbits of `points` at new parameters ps (scaled s): `_predicted`, and where that fails
         `_reseeded` from seeds simulated in parallel; None where one is not found."""
-        shot = [j for j, pt in enumerate(points) if isinstance(pt, ShotPoint)]
-        new = [None if j in shot else self._predicted(pt, q, s) for j, (pt, q) in enumerate(zip(points, ps))]
-        for j, pt in zip(shot, self.shots.follow_all([points[j] for j in shot], [ps[j] for j in shot], s)):
-            new[j] = pt
+        new = _by_kind(points, lambda j: self._predicted(points[j], ps[j], s),
+                       lambda shot: self.shots.follow_all([points[j] for j in shot], [ps[j] for j in shot], s))
         missing = [j for j, pt in enumerate(new) if pt is None and isinstance(points[j], _Point)]
         if missing and self.solver.structure.kind == "full":
             for j, seed in zip(missing, self._seeds([(ps[j], points[j].Z[:, 0]) for j in missing])):
@@ -588,10 +583,19 @@ class FitSolver:
                        (profile_crossing(sides[0], estimate, chi2_hat), profile_crossing(sides[1], estimate, chi2_hat)))
 
 
+def _by_kind(points: list, collocated, shot) -> list:
+    """One value a point: collocated(j) for each collocated point j, and for the shot points the
+    values of shot(their indices), which takes them all at once."""
+    indices = [j for j, pt in enumerate(points) if isinstance(pt, ShotPoint)]
+    out = [None if j in indices else collocated(j) for j in range(len(points))]
+    for j, value in zip(indices, shot(indices) if indices else []):
+        out[j] = value
+    return out
+
+
 def _state(point) -> np.ndarray:
     """The scaled state at tau = 0 of a fit's orbit, collocated or shot."""
     return point.z if isinstance(point, ShotPoint) else point.Z[:, 0]
 
 
 __all__ = ["FitSolver", "FitParameter", "FitResult", "Profile"]
-

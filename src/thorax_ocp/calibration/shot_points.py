@@ -72,22 +72,19 @@ class ShotPoints:
         return out
 
     def follow(self, point: ShotPoint, p: np.ndarray, s: np.ndarray, lane: int = 0) -> ShotPoint | None:
-        """The orbit of `point` at parameters p (scaled s): Newton on the cycle map from the fixed point
-        its sensitivity predicts, else from its own after a march; None if neither converges."""
-        integrator, coarse = self.lanes[lane], self.coarse[lane]
+        """The orbit of `point` at parameters p (scaled s), from the fixed point its sensitivity predicts:
+        the chord method on the point's own monodromy, else Newton's method, else Newton's method from
+        its own fixed point after a march; None if none converges."""
         guess = point.z if point.dz is None else point.z + point.dz @ (np.asarray(s) - point.s)
-        shot = None
-        if point.monodromy is not None:         # the chord method on the point's own monodromy first
-            shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES,
-                         jacobian=point.monodromy)
-        if shot is None or not shot.success:
-            shot = shoot(integrator, p, guess, settle=False, coarse=coarse, samples=STROKE_SAMPLES, floquet=False)
-        if not shot.success:
-            shot = shoot(integrator, p, point.z, coarse=coarse, samples=STROKE_SAMPLES, floquet=False)
-        if not shot.success:
-            return None
-        self.solves += 1
-        return ShotPoint(shot.state, np.asarray(p, dtype=float), dense=shot.dense)
+        tries = ([{"z0": guess, "settle": False, "jacobian": point.monodromy}] if point.monodromy is not None
+                 else []) + [{"z0": guess, "settle": False}, {"z0": point.z}]
+        for kwargs in tries:
+            shot = shoot(self.lanes[lane], p, coarse=self.coarse[lane], samples=STROKE_SAMPLES, floquet=False,
+                         **kwargs)
+            if shot.success:
+                self.solves += 1
+                return ShotPoint(shot.state, np.asarray(p, dtype=float), dense=shot.dense)
+        return None
 
     def metrics(self, point: ShotPoint, jacobian: bool, lane: int = 0) -> tuple[np.ndarray, np.ndarray | None]:
         """The metrics of COLUMNS at a shot orbit (file units) and, with `jacobian`, their derivatives in
@@ -114,8 +111,10 @@ class ShotPoints:
         return out, np.array([derivatives[c.metric] * c.factor for c in COLUMNS.values()])
 
     def stable(self, point: ShotPoint) -> bool:
-        """Whether the shot orbit is stable by the multipliers of its CVODES monodromy."""
-        return bool(np.all(np.abs(np.linalg.eigvals(self.integrator.monodromy(point.z, point.p))) < 1))
+        """Whether the shot orbit is stable by the multipliers of its CVODES monodromy (that of its
+        verification, `CycleIntegrator.precise`)."""
+        monodromy = self.integrator.precise().monodromy(point.z, point.p)
+        return bool(np.all(np.abs(np.linalg.eigvals(monodromy)) < 1))
 
     def verified(self, point: ShotPoint):
         """The shot orbit verified like any orbit (sampled on the solver's mesh, checked by CVODES)."""
