@@ -584,8 +584,7 @@ class FitSolver:
 
 
 def _by_kind(points: list, collocated, shot) -> list:
-    """One value a point: collocated(j) for each collocated point j, and for the shot points the
-    values of shot(their indices), which takes them all at once."""
+    """One value a point: collocated(j) for a collocated point j, shot(indices) for all the shot ones."""
     indices = [j for j, pt in enumerate(points) if isinstance(pt, ShotPoint)]
     out = [None if j in indices else collocated(j) for j in range(len(points))]
     for j, value in zip(indices, shot(indices) if indices else []):
