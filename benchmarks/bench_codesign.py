@@ -28,15 +28,25 @@ its smoothed |D|, is printed beside it).
 Targets (printed, not asserted): ocp_s <= 10, nested_over_ocp >= 30,
 ocp_cost <= nested_cost (1 + 1e-3), the OCP optimum verified stable and attracting.
 
-Run: python benchmarks/bench_codesign.py [--maxiter N] [--max-passes N] [--march-tol TOL] [--quick]
-(--quick: a smoke run, SLSQP maxiter 2 and one OCP pass; not the benchmark's figures)
-Last line: bench_codesign: ocp_s=<x> nested_s=<y> nested_over_ocp=<r> ocp_cost=<a> nested_cost=<b>
+The same on the paper's lock form (`lock_form: paper`, problems/codesign_case_a_paper.yaml without its
+patterns), whose orbits the co-design shoots on the CVODES cycle map: ocp_s <= 30,
+nested_over_ocp >= 20, the same cost and verification targets.
+
+Run: python benchmarks/bench_codesign.py [--lock stop|paper|both] [--maxiter N] [--max-passes N]
+[--march-tol TOL] [--reuse-nested] [--quick]
+(--quick: a smoke run, SLSQP maxiter 2 and one OCP pass; not the benchmark's figures;
+--reuse-nested: the nested run's design, cost and time from its last measured run, saved in
+benchmarks/.last_nested_codesign_<lock>.json, to compare the OCP's timings before and after a change)
+Lines: bench_codesign: ocp_s=<x> nested_s=<y> nested_over_ocp=<r> ocp_cost=<a> nested_cost=<b>
+       bench_codesign_paper: the same keys, on the paper's lock form
 """
 from __future__ import annotations
 
 import argparse
+import json
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 from scipy.optimize import minimize
@@ -57,12 +67,17 @@ MARCH_TOL, MARCH_MAX_CYCLES = 1e-8, 3000
 FAILED_COST = 1e3                             # cost of a design whose march fails
 SLSQP_MAXITER, SLSQP_FTOL, SLSQP_EPS = 50, 1e-8, 1e-4
 QUICK_MAXITER, QUICK_PASSES = 2, 1
-TARGET_OCP_S, TARGET_RATIO, TARGET_COST_TOL = 10.0, 30.0, 1e-3
+TARGET_COST_TOL = 1e-3
+#: lock form -> (line label, target ocp_s, target nested_over_ocp)
+LOCKS = {"stop": ("bench_codesign", 10.0, 30.0), "paper": ("bench_codesign_paper", 30.0, 20.0)}
+LAST_NESTED = Path(__file__).resolve().parent / ".last_nested_codesign_{}.json"
 
 
-def codesign_spec():
-    """delaware_case_a as a codesign study: the seven variables (default bounds) and eq. (5)."""
+def codesign_spec(lock: str = "stop"):
+    """delaware_case_a as a codesign study: the seven variables (default bounds) and eq. (5), on a
+    lock form."""
     data = load_problem_file(PROBLEM).to_dict()
+    data["model"]["rotation_spring"]["lock_form"] = lock
     data["study"] = {"kind": "codesign", "variables": {name: {} for name in VARIABLES},
                      "objective": {"kind": "eq5"}}
     return parse_problem(data)
@@ -159,24 +174,48 @@ def main() -> None:
                         help="trust-region passes of the OCP (default: the study's max_passes)")
     parser.add_argument("--march-tol", type=float, default=MARCH_TOL,
                         help=f"cycle-map change ending each baseline march (default {MARCH_TOL:g})")
+    parser.add_argument("--lock", choices=("stop", "paper", "both"), default="both",
+                        help="lock form(s) of case A (default both: the stop lock's line, then the paper's)")
+    parser.add_argument("--reuse-nested", action="store_true",
+                        help="the nested baseline from its last measured run (no SLSQP run)")
     parser.add_argument("--quick", action="store_true",
                         help=f"smoke run: SLSQP maxiter {QUICK_MAXITER}, OCP max_passes {QUICK_PASSES} "
                              "(unless given); its figures are not the benchmark's")
     args = parser.parse_args()
     maxiter = args.maxiter if args.maxiter is not None else (QUICK_MAXITER if args.quick else SLSQP_MAXITER)
 
-    spec = codesign_spec()
-    passes = args.max_passes if args.max_passes is not None else (
-        QUICK_PASSES if args.quick else spec.study.max_passes)
-    if args.quick:
-        print(f"quick smoke run (SLSQP maxiter {maxiter}, OCP max_passes {passes}): not the benchmark's figures")
-    print(f"ocp: build and solve (max_passes {passes}) ...", flush=True)
-    solver, p, result, ocp_s = run_ocp(spec, passes)
-    objective, res, nested_s = run_nested(solver, p, maxiter, args.march_tol)
-    report(solver, result, ocp_s, objective, res, nested_s)
+    lines = []
+    for lock in (("stop", "paper") if args.lock == "both" else (args.lock,)):
+        spec = codesign_spec(lock)
+        passes = args.max_passes if args.max_passes is not None else (
+            QUICK_PASSES if args.quick else spec.study.max_passes)
+        if args.quick:
+            print(f"quick smoke run (SLSQP maxiter {maxiter}, OCP max_passes {passes}): not the benchmark's figures")
+        print(f"-- lock_form {lock} --\nocp: build and solve (max_passes {passes}) ...", flush=True)
+        solver, p, result, ocp_s = run_ocp(spec, passes)
+        if args.reuse_nested:
+            objective, res, nested_s = reuse_nested(solver, p, lock, args.march_tol)
+        else:
+            objective, res, nested_s = run_nested(solver, p, maxiter, args.march_tol)
+            if not args.quick:
+                LAST_NESTED.with_name(LAST_NESTED.name.format(lock)).write_text(json.dumps(
+                    {"x": list(map(float, res.x)), "fun": float(res.fun), "nit": int(res.nit), "nested_s": nested_s}))
+        lines.append(report(solver, result, ocp_s, objective, res, nested_s, lock))
+    print("\n".join(lines))
 
 
-def report(solver: CodesignSolver, result, ocp_s: float, objective: MarchObjective, res, nested_s: float) -> None:
+def reuse_nested(solver: CodesignSolver, p: np.ndarray, lock: str, tol: float):
+    """The nested run's result and time from its last measured run (`--reuse-nested`)."""
+    path = LAST_NESTED.with_name(LAST_NESTED.name.format(lock))
+    if not path.is_file():
+        raise SystemExit(f"--reuse-nested: no measured nested run in {path}; run without the flag first")
+    last = json.loads(path.read_text())
+    print(f"nested: reused from {path.name}: {last['nested_s']:.2f} s, {last['nit']} SLSQP iterations")
+    return MarchObjective(solver, p, tol), SimpleNamespace(x=np.array(last["x"]), fun=last["fun"]), last["nested_s"]
+
+
+def report(solver: CodesignSolver, result, ocp_s: float, objective: MarchObjective, res, nested_s: float,
+           lock: str = "stop") -> str:
     """Both optima by one evaluator, side by side; target checks; the last line."""
     # one evaluator for both optima: CVODES march from rest
     names = objective.names
@@ -215,16 +254,19 @@ def report(solver: CodesignSolver, result, ocp_s: float, objective: MarchObjecti
         stable = False
         print("ocp optimum: none (no verified point)")
 
+    label, target_s, target_ratio = LOCKS[lock]
     ratio = nested_s / ocp_s
-    checks = [(f"ocp_s <= {TARGET_OCP_S:g}", ocp_s <= TARGET_OCP_S, f"{ocp_s:.2f} s"),
-              (f"nested_over_ocp >= {TARGET_RATIO:g}", ratio >= TARGET_RATIO, f"{ratio:.2f}"),
+    checks = [(f"ocp_s <= {target_s:g}", ocp_s <= target_s, f"{ocp_s:.2f} s"),
+              (f"nested_over_ocp >= {target_ratio:g}", ratio >= target_ratio, f"{ratio:.2f}"),
               (f"ocp_cost <= nested_cost (1 + {TARGET_COST_TOL:g})",
                ocp_cost <= nested_cost * (1 + TARGET_COST_TOL), f"{ocp_cost / nested_cost - 1:+.2e} relative"),
               ("optimum verified stable and attracting", stable, f"status {result.status}")]
     for name, ok, value in checks:
-        print(f"target {name}: {'met' if ok else 'missed'} ({value})")
-    print(f"bench_codesign: ocp_s={ocp_s:.3f} nested_s={nested_s:.3f} nested_over_ocp={ratio:.3f} "
-          f"ocp_cost={ocp_cost:.6g} nested_cost={nested_cost:.6g}")
+        print(f"target {name} ({lock} lock): {'met' if ok else 'missed'} ({value})")
+    line = (f"{label}: ocp_s={ocp_s:.3f} nested_s={nested_s:.3f} nested_over_ocp={ratio:.3f} "
+            f"ocp_cost={ocp_cost:.6g} nested_cost={nested_cost:.6g}")
+    print(line)
+    return line
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ from typing import Callable
 
 import numpy as np
 
-from thorax_ocp.kernels.machine_code import THREADS, concurrently
+from thorax_ocp.kernels.machine_code import THREADS, shared_out
 from thorax_ocp.orbit.shooting import SHOOT_COARSE, STROKE_SAMPLES, shoot, shot_sensitivities
 from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.problem.measurements import COLUMNS
@@ -63,13 +63,7 @@ class ShotPoints:
         return self._each(lambda lane, point: self.metrics(point, jacobian, lane), points)
 
     def _each(self, function: Callable, *columns) -> list:
-        items, n = list(zip(*columns)), len(self.lanes)
-        done = concurrently(*(lambda lane=lane: [function(lane, *item) for item in items[lane::n]]
-                              for lane in range(min(n, len(items)))))
-        out = [None] * len(items)
-        for lane, results in enumerate(done):
-            out[lane::n] = results
-        return out
+        return shared_out(function, list(zip(*columns)), len(self.lanes))
 
     def follow(self, point: ShotPoint, p: np.ndarray, s: np.ndarray, lane: int = 0) -> ShotPoint | None:
         """The orbit of `point` at parameters p (scaled s), from the fixed point its sensitivity predicts:

@@ -175,20 +175,32 @@ class ReducedSpace:
         return np.concatenate([np.arange(L.slice(n).start, L.slice(n).stop) for n in self.outer.names])
 
     # ------------------------------------------------------------------
-    def _orbits(self, u: np.ndarray) -> list[np.ndarray]:
+    def _key(self, u: np.ndarray) -> bytes:
+        """The cache key of u: that of the last u cached where u is within round-off of it (IPOPT asks
+        again for a rejected trial point, rounded)."""
+        last = self._cache.get("u")
+        if last is not None and np.allclose(u, last, rtol=1e-12, atol=1e-14):
+            return last.tobytes()
+        return u.tobytes()
+
+    def _orbits(self, u: np.ndarray) -> list:
         """The orbits at u (cached for the last u, as is a failure: IPOPT asks for f and g apart)."""
-        key = u.tobytes()
-        if key not in self._cache:
+        key = self._key(u)
+        if self._cache.get("orbits at") != key:
             s = np.atleast_1d(self.outer.unpack(u)["s"])
             try:
-                orbits = [self._orbit(j, s, self.solver.design_parameters(b, s * self.solver.scale))
-                          for j, b in enumerate(self.bases)]
+                orbits = self._solve_orbits(s, [self.solver.design_parameters(b, s * self.solver.scale)
+                                                for b in self.bases])
             except EvaluationError as err:
                 orbits = err
-            self._cache = {key: orbits}
-        if isinstance(self._cache[key], EvaluationError):
-            raise self._cache[key]
-        return self._cache[key]
+            self._cache = {"u": np.array(u, dtype=float), "orbits at": key, "orbits": orbits}
+        if isinstance(self._cache["orbits"], EvaluationError):
+            raise self._cache["orbits"]
+        return self._cache["orbits"]
+
+    def _solve_orbits(self, s: np.ndarray, ps: list[np.ndarray]) -> list:
+        """The orbit of every point at the scaled design s (parameters ps)."""
+        return [self._orbit(j, s, p) for j, p in enumerate(ps)]
 
     def _orbit(self, j: int, s: np.ndarray, p: np.ndarray) -> np.ndarray:
         """Newton on the collocation equations of point j at the scaled design s (parameters p): from the
@@ -232,7 +244,7 @@ class ReducedSpace:
 
     def _evaluate(self, u: np.ndarray, jacobian: bool):
         """(f, g[, df/du, dg/du]) at u; where no orbit is found, values NaN (IPOPT shortens its step).
-        The values at the last u are cached (IPOPT asks for f and g apart)."""
+        The values and the derivatives at the last u are cached (IPOPT asks for f and g apart)."""
         try:
             Zs = self._orbits(u)
         except EvaluationError:
@@ -240,19 +252,20 @@ class ReducedSpace:
                 raise
             return np.nan, np.full(self.lbg.size, np.nan)
         c = self.objective_scale
-        key = ("values", u.tobytes(), c)
-        if not jacobian and key in self._cache:
-            return self._cache[key]
+        values, key = ("values", self._key(u), c), ("jacobian", self._key(u), c)
+        if (key if jacobian else values) in self._cache:
+            return self._cache[key if jacobian else values]
         w, dw_du, rho, drho = self._point(u, Zs, jacobian)
         (remainder,) = self._remainder(w, self.P)
         e = np.concatenate([remainder.ravel(), w[self.bounded], rho])
-        self._cache[key] = (c * e[0], e[1:])
+        self._cache[values] = (c * e[0], e[1:])
         if not jacobian:
-            return self._cache[key]
+            return self._cache[values]
         J_rho = np.zeros((rho.size, self.outer.size))
         J_rho[:, self.outer.slice("s")] = drho
         J = np.vstack([self._remainder_jacobian(w, self.P)[0] @ dw_du, dw_du[self.bounded], J_rho])
-        return c * e[0], e[1:], c * J[0], J[1:]
+        self._cache[key] = (c * e[0], e[1:], c * J[0], J[1:])
+        return self._cache[key]
 
     def _point(self, u: np.ndarray, Zs, jacobian: bool):
         """The full-space unknowns w at u with the orbits Zs (outputs and means from Z) and the stability
@@ -293,19 +306,25 @@ class ReducedSpace:
     def _floquet_modulus(self, Z, p, h, M=None, dZ=None):
         """max |mu| of the collocation monodromy M at the orbit Z and, with dZ (the sensitivities), its
         derivative in the scaled design: dM by forward differences of the monodromy along each
-        direction (Z + t dZ_i, p + t dp_i), d|mu| = Re(conj(mu) w^T dM v / w^T v) / |mu|."""
+        direction (Z + t dZ_i, p + t dp_i)."""
         newton = self.solver.orbit_solver.newton
         M = newton.linearize(Z, p, h).monodromy if M is None else M
-        mu, V = np.linalg.eig(M)
-        k = int(np.argmax(np.abs(mu)))
         if dZ is None:
-            return float(np.abs(mu[k])), None
-        nu, W = np.linalg.eig(M.T)
-        w, v = W[:, int(np.argmin(np.abs(nu - mu[k])))], V[:, k]
-        grad = np.empty(len(dZ))
-        for i, dz in enumerate(dZ):
-            dM = (newton.linearize(Z + FLOQUET_STEP * dz, p + FLOQUET_STEP * self._directions[:, i], h).monodromy
-                  - M) / FLOQUET_STEP
-            dmu = (w @ dM @ v) / (w @ v)
-            grad[i] = float(np.real(np.conj(mu[k]) * dmu)) / float(np.abs(mu[k]))
-        return float(np.abs(mu[k])), grad
+            return largest_modulus(M)
+        return largest_modulus(M, [lambda i=i: (newton.linearize(
+            Z + FLOQUET_STEP * dZ[i], p + FLOQUET_STEP * self._directions[:, i], h).monodromy - M) / FLOQUET_STEP
+            for i in range(len(dZ))])
+
+
+def largest_modulus(M: np.ndarray, derivatives=None) -> tuple[float, np.ndarray | None]:
+    """max |mu| over the eigenvalues of M and, with `derivatives` (one callable per direction, each
+    returning dM along it), its gradient d|mu| = Re(conj(mu) w^T dM v / w^T v) / |mu| (v, w the right
+    and left eigenvectors)."""
+    mu, V = np.linalg.eig(M)
+    k = int(np.argmax(np.abs(mu)))
+    if derivatives is None:
+        return float(np.abs(mu[k])), None
+    nu, W = np.linalg.eig(M.T)
+    w, v = W[:, int(np.argmin(np.abs(nu - mu[k])))], V[:, k]
+    grad = np.array([float(np.real(np.conj(mu[k]) * (w @ dM() @ v) / (w @ v))) for dM in derivatives])
+    return float(np.abs(mu[k])), grad / float(np.abs(mu[k]))

@@ -29,6 +29,7 @@ import numpy as np
 from thorax_ocp.design import sensitivities as _sensitivities
 from thorax_ocp.design.full_space import CodesignNLP
 from thorax_ocp.design.reduced_space import ReducedSpace
+from thorax_ocp.design.shot_space import ShotSpace
 from thorax_ocp.design.types import (
     MEANS,
     CodesignResult,
@@ -59,10 +60,15 @@ EPS_THETA = PARAM_LAYOUT.index("eps_theta")
 SMOOTHING_SCHEDULE = (1e-2,)
 
 
-#: what to do where the co-design NLP (collocation) cannot follow orbits that only shooting finds
-SHOT_HINT = ("; its orbits at the start were found by shooting on the CVODES cycle map, because collocation "
-             "does not converge on them (the paper's lock form), and the co-design NLP holds its orbits by "
-             "collocation: co-design this mechanism with rotation_spring.lock_form: stop")
+#: why a stability margin is refused on shot orbits, and what to do
+SHOT_MARGIN = ("constraints.max_floquet_modulus is not available where the orbits are shot on the CVODES cycle "
+               "map (the paper's lock form): there the largest Floquet multiplier passes from one eigenvalue to "
+               "another as the design moves (case A: d|mu|/dK_f1 of +6.2 beside a slope of +0.42 between "
+               "nearby designs), and IPOPT cannot follow it; drop the margin and keep constraints.stable, "
+               "which the verification of the optimum checks")
+#: what to do where the co-design NLP on shot orbits does not converge
+SHOT_HINT = ("; its orbits are shot on the CVODES cycle map (collocation does not converge on them, as on the "
+             "paper's lock form): start from another design (study.starts), or narrow the design bounds")
 
 
 @dataclass
@@ -105,7 +111,15 @@ class CodesignSolver(CodesignNLP):
         super().__init__(structure, mesh, variables, points, objective, requirements, custom, ipopt or {},
                          full=self.method == "full")
         self.reduced = ReducedSpace(self, ipopt or {}) if self.method == "reduced" else None
+        self._ipopt, self._shot_space = ipopt or {}, None
         self.build_time = time.perf_counter() - build_start
+
+    def shot_space(self) -> ShotSpace:
+        """The NLP on shot orbits (`shot_space.ShotSpace`), for designs whose orbits collocation does not
+        converge on (built on first use)."""
+        if self._shot_space is None:
+            self._shot_space = ShotSpace(self, self._ipopt)
+        return self._shot_space
 
     # ------------------------------------------------------------------
     def solve(self, p: np.ndarray, starts: list[dict] | None = None, max_passes: int = MAX_PASSES,
@@ -143,12 +157,13 @@ class CodesignSolver(CodesignNLP):
         design = best.design
         kkt = {"ipopt_status": stats.status, "iterations": best.iterations, "solve_time_s": best.time_s,
                "constraint_violation": best.violation, "passes": best.passes,
-               "wall_time_s": time.perf_counter() - t0, "method": self.method}
-        if self.reduced is not None:
-            kkt.update(orbit_solves=self.reduced.orbit_solves, newton_iterations=self.reduced.newton_iterations)
+               "wall_time_s": time.perf_counter() - t0, "method": "shooting" if best.shot else self.method}
+        space = self.shot_space() if best.shot else self.reduced
+        if space is not None:
+            kkt.update(orbit_solves=space.orbit_solves, newton_iterations=space.newton_iterations)
         params = [o.p for o in orbits]
         costs = np.asarray(self._costs(stats.x, self._parameters(orbits))).ravel()
-        points = tuple(self._verify(o, float(c), verify) for o, c in zip(orbits, costs))
+        points = tuple(self._verify(o, float(c), verify, best.shot) for o, c in zip(orbits, costs))
         sens = tuple(self.sensitivities(stats, orbits, best.floquet))
         if not stats.success:
             status, ok = "not_converged", False
@@ -201,11 +216,16 @@ class CodesignSolver(CodesignNLP):
         if started is None:
             return run
         orbits, w = started
+        if run.shot and self.requirements.max_floquet_modulus is not None:
+            run.message = SHOT_MARGIN
+            return run
         run.initial_cost = float(self._f_g(w, self._parameters([replace(o, p=b) for o, b in zip(orbits, bases)]))[0])
         lbx0, ubx0 = self.bounds()
         sl = self.layout.slice("s")
+        # eps_theta smooths the lock of the full model; shot orbits are followed at the model's own
+        space = self.shot_space() if run.shot else self.reduced
         schedule = [e for e in self.smoothing_schedule if e > max(b[EPS_THETA] for b in bases)
-                    and self.model.nx == 4]                 # eps_theta smooths the lock of the full model
+                    and self.model.nx == 4 and not run.shot]
         stats = accepted = None
         for stage, eps in enumerate(schedule + [None]):
             # smoothing continuation: one pass at each wider eps_theta, then passes at the model's own
@@ -221,7 +241,7 @@ class CodesignSolver(CodesignNLP):
                     return run
                 orbits, w = started
             P = self._parameters([replace(o, p=b) for o, b in zip(orbits, stage_bases)])
-            radius = self.trust_radius if self.reduced is None else np.inf     # the reduced space needs none
+            radius = self.trust_radius if space is None else np.inf     # the reduced spaces need none
             center, accepted, last_cost = w[sl].copy(), None, np.inf
             for _ in range(max_passes if final else 1):
                 # trust region (full space): the scaled design may move by radius * max(|s|, 1) per pass
@@ -229,8 +249,8 @@ class CodesignSolver(CodesignNLP):
                 width = radius * np.maximum(np.abs(center), 1.0)
                 lbx[sl] = np.maximum(lbx0[sl], center - width)
                 ubx[sl] = np.minimum(ubx0[sl], center + width)
-                stats = (self.reduced.solve(w, P, lbx, ubx, [o.p for o in orbits], accepted and accepted[0])
-                         if self.reduced is not None else self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx))
+                stats = (space.solve(w, P, lbx, ubx, [o.p for o in orbits], accepted and accepted[0])
+                         if space is not None else self.nlp.solve(w, P, self.lbg, self.ubg, lbx, ubx))
                 run.iterations += stats.iterations
                 run.time_s += stats.time_s
                 run.passes += 1
@@ -248,9 +268,10 @@ class CodesignSolver(CodesignNLP):
                                or np.any((ubx[sl] - s_new < tol) & (ubx[sl] < ubx0[sl])))
                 moved = float(np.max(np.abs(s_new - center) / np.maximum(np.abs(center), 1.0)))
                 settled = abs(stats.f - last_cost) <= COST_CHANGE * abs(stats.f)
-                floquet = self.reduced.floquet if self.reduced is not None else (np.zeros(0), np.zeros(0))
+                floquet = space.floquet if space is not None else (np.zeros(0), np.zeros(0))
                 accepted, center, last_cost = (stats, P, floquet), s_new.copy(), stats.f
-                run.trust_region_limited = limited or (moved >= DESIGN_CHANGE and not settled)
+                # shot orbits: CVODES samples them and integrates their means, whatever the mesh; one pass
+                run.trust_region_limited = limited or (moved >= DESIGN_CHANGE and not settled and not run.shot)
                 if not final or not run.trust_region_limited:
                     break
                 if limited:
@@ -279,15 +300,23 @@ class CodesignSolver(CodesignNLP):
         run.orbits = [Orbit(V[f"Z{j}"], P_h, self.design_parameters(b, values)) for j, (b, P_h) in
                          enumerate(zip(bases, [self.parameter_layout.unpack(P)[f"h{j}"] for j in range(len(bases))]))]
         g = np.asarray(self._g(stats.x, P)).ravel()
-        run.violation = float(np.max(np.maximum(self.lbg - g, 0) + np.maximum(g - self.ubg, 0)))
+        # shot orbits: the rows the reduced space keeps (their nodes are CVODES samples, not collocated)
+        rows = self.interval_constraints.size + space.rows if run.shot else np.arange(g.size)
+        violation = np.maximum(self.lbg - g, 0) + np.maximum(g - self.ubg, 0)
+        run.violation = float(np.max(violation[rows], initial=0.0))
         run.stats = stats
         return run
 
-    def _verify(self, orb: Orbit, cost: float, verify: bool) -> PointResult:
+    def _verify(self, orb: Orbit, cost: float, verify: bool, shot: bool = False) -> PointResult:
         """Verification of the orbit (`orbit.solver`; where its residual misses the tolerance, re-solved
-        on finer meshes, `OrbitSolver.refined`) and its start-up from rest (`orbit.startup`)."""
-        result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
-        if self.orbit_solver.needs_finer_mesh(result):
+        on finer meshes, `OrbitSolver.refined`; a shot orbit by shooting from its state at tau = 0) and
+        its start-up from rest (`orbit.startup`)."""
+        if shot:
+            result = self.orbit_solver.shooting(orb.p, orb.Z[:, 0], settle=False)
+            result = replace(result, solver={**result.solver, "start": "codesign optimum, shot"})
+        else:
+            result = self.orbit_solver.result_of(orb, {"start": "codesign optimum"})
+        if not shot and self.orbit_solver.needs_finer_mesh(result):
             fine, _ = self.orbit_solver.refined(result)
             if fine.success and fine.orbit.widths.size > self.mesh.intervals:
                 result = replace(fine, solver={**fine.solver, "start": (

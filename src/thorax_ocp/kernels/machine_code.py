@@ -296,6 +296,18 @@ def concurrently(*calls):
     return [future.result() for future in futures]
 
 
+def shared_out(function, items: list, lanes: int) -> list:
+    """[function(lane, *item) for item in items], the items shared out over `lanes` lanes (item i on
+    lane i % lanes, each lane's items one after the other, the lanes `concurrently`)."""
+    items = list(items)
+    done = concurrently(*(lambda lane=lane: [function(lane, *item) for item in items[lane::lanes]]
+                          for lane in range(min(lanes, len(items)))))
+    out = [None] * len(items)
+    for lane, results in enumerate(done):
+        out[lane::lanes] = results
+    return out
+
+
 @functools.lru_cache(maxsize=1)
 def _pool() -> ThreadPoolExecutor:
     return ThreadPoolExecutor(THREADS, thread_name_prefix=_POOL_PREFIX)
@@ -305,4 +317,4 @@ _POOL_PREFIX = "thorax_ocp_pool"
 
 
 __all__ = ["compiled", "compiled_soon", "library", "packaged_library", "packaged_source", "VECTOR_FLAGS", "PARALLEL_FLAGS", "pointer",
-           "Batched", "InPlace", "concurrently", "kernels", "THREADS"]
+           "Batched", "InPlace", "concurrently", "shared_out", "kernels", "THREADS"]

@@ -58,7 +58,7 @@ class CycleIntegrator:
         self._opts = {"abstol": tol, "reltol": tol, "max_num_steps": max_steps}
         self._cycle = self._cycle_means = self._variational = self._precise = None
         self._dense: dict[int, ca.Function] = {}
-        self._dense_means: dict[int, ca.Function] = {}
+        self._dense_means: dict = {}
 
     def _ode(self) -> ca.Function:
         """The right-hand side (waiting for its compiler the first time)."""
@@ -187,18 +187,20 @@ class CycleIntegrator:
         ys = self.model.along("outputs", zs, phases, p)
         return phases, zs, ys
 
-    def dense_means(self, z0, p, samples: int) -> tuple[np.ndarray, np.ndarray, dict[str, float], np.ndarray]:
-        """Phases and states (nx x n) on a uniform grid over [0, 2 pi), the cycle means of
-        QUADRATURES, and z(2 pi), from one integration."""
-        if samples not in self._dense_means:
-            self._dense_means[samples] = self._with_quadratures("dense_means",
-                                                                np.linspace(0.0, TWO_PI, samples + 1)[1:])
-        out = self._dense_means[samples](x0=z0, p=p)
+    def dense_means(self, z0, p, samples) -> tuple[np.ndarray, np.ndarray, dict[str, float], np.ndarray]:
+        """Phases and states (nx x n) of the cycle from z0, the cycle means of QUADRATURES, and z(2 pi),
+        from one integration. `samples`: the number of phases of a uniform grid over [0, 2 pi), or
+        the phases themselves (increasing, in [0, 2 pi), the first 0)."""
+        phases = (np.linspace(0.0, TWO_PI, samples + 1)[:-1] if np.isscalar(samples)
+                  else np.asarray(samples, dtype=float))
+        key = samples if np.isscalar(samples) else phases.tobytes()
+        if key not in self._dense_means:
+            self._dense_means[key] = self._with_quadratures("dense_means", np.append(phases[1:], TWO_PI))
+        out = self._dense_means[key](x0=z0, p=p)
         xs = np.asarray(out["xf"])
         zs = np.hstack([np.asarray(z0, dtype=float).reshape(-1, 1), xs[:, :-1]])
         means = dict(zip(QUADRATURES, np.asarray(out["qf"])[:, -1]))
-        return np.linspace(0.0, TWO_PI, samples + 1)[:-1], zs, means, xs[:, -1]
-
+        return phases, zs, means, xs[:, -1]
 
 def _dae(name: str, tau, x, p, ode, quad=None) -> ca.Function:
     """An ODE in CasADi's integrator signature (t, x, z, p, u) -> (ode, alg, quad, zero),

@@ -63,8 +63,9 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     converged orbit). `coarse`: (integrator, miss) pairs, loosest first, for Newton's iterations
     while the last miss is above the miss (`SHOOT_COARSE`). Without `settle`, Newton's method starts
     from z0 itself (extrapolated along a branch of orbits), with no march, and stops where the miss
-    grows. With `samples`, the cycle map is integrated with the dense output and the means
-    (`Shot.dense`, which the orbit needs) where it should converge, and with `floquet` the monodromy
+    grows. With `samples` (a number of uniform phases, or the phases: `CycleIntegrator.dense_means`),
+    the cycle map is integrated with the dense output and the means (`Shot.dense`, which the orbit
+    needs) where it should converge, and with `floquet` the monodromy
     there by `CycleIntegrator.precise` (`Shot.monodromy`: the orbit's Floquet multipliers). With
     `jacobian` (a nearby orbit's monodromy), Newton's method is the chord method on it: no variational
     equations are integrated, and `Shot.monodromy` is that matrix."""
@@ -87,7 +88,7 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
             if iteration and level < top and not last > coarse[level][1]:
                 level += 1
             at = ladder[level]
-            dense_stage = samples and level == before == top and iteration and last < SHOOT_DENSE_BELOW
+            dense_stage = samples is not None and level == before == top and iteration and last < SHOOT_DENSE_BELOW
             if jacobian is not None:
                 monodromy = jacobian
                 *dense, z_next = integrator.dense_means(z, p, samples) if dense_stage else (at.cycle(z, p)[0],)

@@ -101,17 +101,23 @@ def _at_bound(value: float, v) -> str | None:
 def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray) -> list[dict]:
     """The paper's Fig. 8 comparison at the first operating point: the optimum, then K_r1 = K_r2 = 0
     with everything else optimal, then also the original inertias (delta_Jy = delta_Jyz of the problem).
-    A pattern's orbit is solved warm from the optimum's, and cold (from the problem alone) if that
-    one does not verify (without the spring the wing rings on its lock: several orbits coexist)."""
+    A pattern's orbit is solved warm from the optimum's (a shot optimum's by shooting from its state),
+    and cold (from the problem alone) if that one does not verify (without the spring the wing rings on its lock: several orbits coexist)."""
     optimum = result.points[0].orbit
     optimal, original = PARAM_LAYOUT.unpack(optimum.orbit.p), PARAM_LAYOUT.unpack(p)
+    shot = optimum.solver.get("method") == "shooting"
     out = []
     for name, overrides in PATTERNS.items():
         q = dict(optimal)
         for key, value in overrides.items():
             param = catalog.design(key).parameter
             q[param] = original[param] if value is None else catalog.design(key).to_si(value)
-        orbit = optimum if not overrides else solver.orbit_solver.solve(PARAM_LAYOUT.pack(q), warm=optimum.orbit)
+        if not overrides:
+            orbit = optimum
+        elif shot:          # by shooting from the optimum's orbit: collocation would not converge
+            orbit = solver.orbit_solver.shooting(PARAM_LAYOUT.pack(q), optimum.orbit.Z[:, 0])
+        else:
+            orbit = solver.orbit_solver.solve(PARAM_LAYOUT.pack(q), warm=optimum.orbit)
         if not orbit.success:
             cold = solver.orbit_solver.solve(PARAM_LAYOUT.pack(q))
             orbit = cold if cold.success else orbit
