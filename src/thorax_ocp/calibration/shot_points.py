@@ -19,7 +19,7 @@ from typing import Callable
 import numpy as np
 
 from thorax_ocp.kernels.machine_code import THREADS, shared_out
-from thorax_ocp.orbit.shooting import SHOOT_COARSE, STROKE_SAMPLES, shoot, shot_sensitivities
+from thorax_ocp.orbit.shooting import STROKE_SAMPLES, shoot, shooting_lanes, shot_sensitivities
 from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.problem.measurements import COLUMNS
 
@@ -45,9 +45,7 @@ class ShotPoints:
     def __init__(self, solver: OrbitSolver, directions: np.ndarray, lanes: int = THREADS):
         self.solver, self.directions = solver, directions
         self.integrator = solver.integrator
-        self.lanes = [self.integrator] + [self.integrator.copy() for _ in range(lanes - 1)]
-        self.coarse = [tuple((integrator.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE)
-                       for integrator in self.lanes]
+        self.lanes, self.coarse = shooting_lanes(self.integrator, lanes)
         self.solves = 0
 
     @staticmethod

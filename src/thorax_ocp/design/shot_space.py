@@ -23,7 +23,7 @@ from thorax_ocp.design.types import MEANS
 from thorax_ocp.kernels.machine_code import THREADS, shared_out
 from thorax_ocp.orbit.cvodes import TWO_PI
 from thorax_ocp.orbit.ipopt import EvaluationError
-from thorax_ocp.orbit.shooting import SHOOT_COARSE, Shot, shoot
+from thorax_ocp.orbit.shooting import Shot, shoot, shooting_lanes
 
 #: the CVODES quadrature of each cycle mean of the NLP
 QUADRATURE_OF = {"mean_lift": "lift", "mean_drag": "abs_drag", "aero_power": "aero_power",
@@ -48,8 +48,7 @@ class ShotSpace(ReducedSpace):
     def __init__(self, solver, ipopt: dict):
         super().__init__(solver, {**SHOT_IPOPT, **ipopt})
         integrator = solver.orbit_solver.integrator
-        self.lanes = [integrator] + [integrator.copy() for _ in range(min(THREADS, len(solver.points)) - 1)]
-        self.coarse = [tuple((lane.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE) for lane in self.lanes]
+        self.lanes, self.coarse = shooting_lanes(integrator, min(THREADS, len(solver.points)))
 
     def start(self, P: np.ndarray, Zs, solved_at) -> None:
         """As `ReducedSpace.start`; the orbits Zs are sampled shot orbits, whose first node is the fixed point."""

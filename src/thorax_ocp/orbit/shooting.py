@@ -114,6 +114,13 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     return Shot(False, f"Newton's method on the cycle map stalled at {residual:.1e}", z, residual, cycles, iteration)
 
 
+def shooting_lanes(integrator: CycleIntegrator, n: int) -> tuple[list, list]:
+    """n lanes for shooting in threads: the integrator and n - 1 copies with CVODES memories of their own,
+    and each lane's `coarse` ladder (`SHOOT_COARSE`)."""
+    lanes = [integrator] + [integrator.copy() for _ in range(n - 1)]
+    return lanes, [tuple((lane.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE) for lane in lanes]
+
+
 @dataclass(frozen=True)
 class ShotSensitivities:
     """First-order sensitivities of a shot orbit along k parameter directions (the columns of dp/ds)."""
@@ -149,4 +156,4 @@ def shot_sensitivities(integrator: CycleIntegrator, z: np.ndarray, p: np.ndarray
     return ShotSensitivities(dz, monodromy, means, (0.5 * (high - low), 0.5 * (d_high - d_low)))
 
 
-__all__ = ["Shot", "shoot", "ShotSensitivities", "shot_sensitivities"]
+__all__ = ["Shot", "shoot", "shooting_lanes", "ShotSensitivities", "shot_sensitivities"]
