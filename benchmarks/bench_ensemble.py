@@ -17,8 +17,13 @@
 * The scheduler's overhead per task: TINY_TASKS tasks that do nothing, on the same kind of cluster.
   With `--scaling`, the ensemble also runs on 1 worker (through the API).
 
-Run: python benchmarks/bench_ensemble.py [--samples N] [--scaling]
-Last line: bench_ensemble: samples=<n> succeeded=<s> workers=<w> ensemble_s=<x> serial_s=<y>
+With `--lock paper` the same plan runs on the paper's lock form (`lock_form: paper`, every orbit shot on
+the CVODES cycle map), `--samples` 200 by default. A cold paper-lock orbit takes seconds, so the cold
+loop solves every `--cold-every`-th sample only (10 by default there, 1 on the stop lock); serial_s is
+its mean time a sample times the samples, and the metrics are compared on those samples.
+
+Run: python benchmarks/bench_ensemble.py [--samples N] [--scaling] [--lock stop|paper] [--cold-every K]
+Last line: bench_ensemble: [lock=paper ]samples=<n> succeeded=<s> workers=<w> ensemble_s=<x> serial_s=<y>
 serial_warm_s=<v> speedup=<r> per_sample_ms=<z> lost=<k>
 """
 from __future__ import annotations
@@ -71,11 +76,18 @@ def scheduler_overhead() -> float:
 
 def main() -> None:
     args = argparse.ArgumentParser()
-    args.add_argument("--samples", type=int, default=1000)
+    args.add_argument("--samples", type=int)
     args.add_argument("--scaling", action="store_true", help="also run the ensemble on 1 worker")
+    args.add_argument("--lock", choices=("stop", "paper"), default="stop")
+    args.add_argument("--cold-every", type=int, help="the cold loop solves every K-th sample")
     opts = args.parse_args()
+    paper = opts.lock == "paper"
+    opts.samples = opts.samples or (200 if paper else 1000)
+    every = opts.cold_every or (10 if paper else 1)
     data = yaml.safe_load(PROBLEM.read_text())
     data["study"]["samples"] = opts.samples
+    if paper:
+        data["model"]["rotation_spring"]["lock_form"] = "paper"
     data["name"] = "bench_ensemble"
     spec = parse_problem(data)
 
@@ -92,6 +104,7 @@ def main() -> None:
         table = pq.read_table(Path(tmp) / "bench_ensemble.samples.parquet").to_pylist()
         block = yaml.safe_load((Path(tmp) / "bench_ensemble.yaml").read_text())["ensemble"]
     ids = [r["sample_id"] for r in table]
+    by_id = {r["sample_id"]: r for r in table}
     lost = len(set(range(opts.samples)) - set(ids)) + (len(ids) - len(set(ids))) + \
         sum(r["status"] == "worker_lost" for r in table)
     print(f"ensemble: {ensemble_s:.1f} s, {block['succeeded']} of {opts.samples} solved on {block['workers']} workers, "
@@ -107,19 +120,20 @@ def main() -> None:
     # serial cold: each variant built, solved and verified on its own
     base = ensemble_inputs.base_problem(spec)
     t0 = time.perf_counter()
-    cold = []
-    for i in range(opts.samples):
+    cold, cold_ids = [], range(0, opts.samples, every)
+    for i in cold_ids:
         variant = base
         for key, value in warm_solver.plan.values(i).items():
             if not key.startswith("group:"):
                 variant = variant.with_updates(key, value)
         result = orbit_inputs.build_solver(variant).solve(model_values.parameter_vector(variant))
         cold.append((result.success, orbit_metrics(result)))
-    serial_s = time.perf_counter() - t0
-    print(f"serial cold: {serial_s:.1f} s, {sum(ok for ok, _ in cold)} solved")
+    serial_s = (time.perf_counter() - t0) * opts.samples / len(cold_ids)
+    print(f"serial cold: {serial_s:.1f} s, {sum(ok for ok, _ in cold)} of {len(cold_ids)} solved"
+          + (f" (every {every}th sample, its mean time a sample times {opts.samples})" if every > 1 else ""))
 
     worst = {name: 0.0 for name in COMPARED + APART}
-    for row, (ok, m) in zip(table, cold):
+    for row, (ok, m) in zip([by_id.get(i, {"success": False}) for i in cold_ids], cold):
         if ok and row["success"]:
             for name in worst:
                 worst[name] = max(worst[name], abs(row[name] - m[name]) / max(abs(m[name]), 1e-300))
@@ -141,8 +155,9 @@ def main() -> None:
               f"({one / ensemble_s:.2f}x)")
     succeeded = int(block["succeeded"])
     cold_succeeded = sum(ok for ok, _ in cold)
-    print(f"succeeded equals the cold loop's count: {succeeded == cold_succeeded} ({succeeded} vs {cold_succeeded})")
-    print(f"bench_ensemble: samples={opts.samples} succeeded={succeeded} workers={block['workers']} "
+    on_cold = sum(by_id.get(i, {}).get("success", False) for i in cold_ids)
+    print(f"the cold loop's samples: {on_cold} solved by the ensemble, {cold_succeeded} by the cold loop")
+    print(f"bench_ensemble: {'lock=paper ' if paper else ''}samples={opts.samples} succeeded={succeeded} workers={block['workers']} "
           f"ensemble_s={ensemble_s:.3f} serial_s={serial_s:.3f} serial_warm_s={serial_warm_s:.3f} "
           f"speedup={serial_s / ensemble_s:.2f} per_sample_ms={1e3 * ensemble_s / opts.samples:.2f} lost={lost}")
 

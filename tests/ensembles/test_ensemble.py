@@ -2,7 +2,8 @@
 solved alone (a cold orbit solve of that one problem, the shipped ensembles' samples included); a
 2-worker LocalCluster gives the rows of a 1-worker one; a worker killed mid-run loses and
 duplicates no sample; a sample that kills every worker it meets gets status worker_lost; resume
-skips the chunks written; the yield and its interval against scipy."""
+skips the chunks written; the yield and its interval against scipy; on the paper's lock form the samples
+are shot and equal independent marches from rest."""
 import math
 import os
 import subprocess
@@ -13,6 +14,7 @@ import pyarrow.parquet as pq
 import pytest
 import yaml
 from cases import COEXISTING, ROOT, case_a_data
+from independent_model import march_from_rest
 
 from thorax_ocp.ensembles import inputs as ensemble_inputs
 from thorax_ocp.ensembles.cluster import check_workers, versions
@@ -166,6 +168,27 @@ def test_shipped_samples_equal_their_variants_solved_alone(path, ids):
         assert row["stable"] == result.stable
         lift_ok = m["mean_lift_gf"] >= 3.8
         assert row["meets_requirements"] == (lift_ok and result.stable)
+
+
+def test_paper_lock_samples_are_shot_and_equal_independent_marches():
+    """On the paper's lock form the nominal orbit is shot, and every sample by the chord method from the
+    fixed point the nominal's sensitivities predict: its metrics against the independent model's IDAS
+    march from rest at the sample's values."""
+    data = small_ensemble(samples=2, chunk_size=2)
+    data["model"]["rotation_spring"]["lock_form"] = "paper"
+    data["verification"] = {}           # CVODES at its default tolerance: the paper lock's impacts need it
+    solver = SampleSolver(parse_problem(data))
+    assert solver._nominal.solver["method"] == "shooting"
+    for row in solver.run(range(2)):
+        assert row["status"] == "ok" and row["start"] == "predicted" and row["floquet_from"] == "cvodes"
+        assert row["periodicity_residual"] < 5e-6 and row["stable"]
+        model = yaml.safe_load(yaml.safe_dump(data["model"]))
+        model["flap_spring"]["K1"], model["alpha_star_deg"] = row["model.flap_spring.K1"], row["model.alpha_star_deg"]
+        marched = march_from_rest(model, tol=1e-9, change_tol=1e-6, multipliers=False)
+        assert marched.converged and marched.period == 1
+        for name in ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg"):
+            assert row[name] == pytest.approx(getattr(marched, name), rel=1e-6), name
+        assert row["rotation_amplitude_deg"] == pytest.approx(marched.rotation_amplitude_deg, rel=AGREEMENT)
 
 
 # ---------------------------------------------------------------------------

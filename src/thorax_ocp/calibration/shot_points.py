@@ -44,7 +44,7 @@ class ShotPoints:
 
     def __init__(self, solver: OrbitSolver, directions: np.ndarray, lanes: int = THREADS):
         self.solver, self.directions = solver, directions
-        self.integrator = solver.integrator
+        self.integrator = solver.shooting_integrator
         self.lanes, self.coarse = shooting_lanes(self.integrator, lanes)
         self.solves = 0
 

@@ -47,7 +47,7 @@ class ShotSpace(ReducedSpace):
 
     def __init__(self, solver, ipopt: dict):
         super().__init__(solver, {**SHOT_IPOPT, **ipopt})
-        integrator = solver.orbit_solver.integrator
+        integrator = solver.orbit_solver.shooting_integrator
         self.lanes, self.coarse = shooting_lanes(integrator, min(THREADS, len(solver.points)))
 
     def start(self, P: np.ndarray, Zs, solved_at) -> None:

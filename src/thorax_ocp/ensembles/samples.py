@@ -8,6 +8,9 @@ orbit it first solves the nominal orbit and its sensitivities to every parameter
 (the implicit-function theorem on the collocation equations, events included); a sample starts
 from the orbit they predict, then from the nearest orbit already solved in its chunk (the
 orbit solver's warm start, which re-seeds by CVODES where the lock's contacts moved), then cold.
+Where the nominal orbit was shot (the paper's lock form, docs/model.md §6), every sample is shot
+too: the chord method on the nominal's monodromy from the fixed point that the nominal's cycle-map
+sensitivities predict.
 Every orbit is verified by CVODES like any orbit (periodicity residual, Floquet multipliers).
 
 The chunks are fixed by the plan (consecutive sample ids), and within a chunk the samples are
@@ -189,7 +192,7 @@ class SampleSolver:
         self.base = ensemble_inputs.base_problem(spec)
         self.kind = self.base.study.kind
         self.p0 = model_values.parameter_vector(self.base)
-        self._tangents = None
+        self._tangents = self._shot = None
         if self.kind == "orbit":
             self.solver = orbit_inputs.build_solver(self.base)
             self._prepare_predictions()
@@ -275,8 +278,11 @@ class SampleSolver:
                               for path in list(self.spec.study.parameters) +
                               [p for g in self.spec.study.groups.values() for p in g.paths]})
         self._unit = np.array([max(abs(self.p0[j]), 1e-12) for j in self._moved])
-        self._tangents = None
-        if not self._nominal.success or self._nominal.solver.get("method") == "shooting":
+        self._tangents = self._shot = None
+        if not self._nominal.success:
+            return
+        if self._nominal.solver.get("method") == "shooting":
+            self._prepare_shot_predictions()
             return
         orbit = self._nominal.orbit
         self._base_widths = orbit.widths
@@ -294,6 +300,35 @@ class SampleSolver:
         tangents, _ = self.solver.newton.sensitivities(out.Z, self.p0, out.h, directions, events=True)
         self._tangents = (out.Z, out.h, tangents)
 
+    def _prepare_shot_predictions(self) -> None:
+        """A shot nominal orbit (the paper's lock form): the fixed point's sensitivities to each moved
+        parameter by the implicit-function theorem on the cycle map (one CVODES integration), and its
+        monodromy, on which the samples' Newton iterations are the chord method."""
+        z, directions = self._nominal.orbit.Z[:, 0], np.zeros((PARAM_LAYOUT.size, len(self._moved)))
+        directions[self._moved, np.arange(len(self._moved))] = self._unit
+        out = self.solver.shooting_integrator.parametric(z, self.p0, directions)
+        monodromy = out["dz0"][-1]
+        self._shot = (z, np.linalg.solve(np.eye(z.size) - monodromy, out["ds"][-1]), monodromy)
+
+    def _shot_orbit(self, p: np.ndarray, s: np.ndarray) -> tuple[OrbitResult, int | None, str]:
+        """A sample's orbit by shooting (the nominal was shot): the chord method from the fixed point
+        the nominal's sensitivities predict, sampled on the nominal's mesh; then the chord method from
+        the nearest sample shot in the chunk; then shooting from the nominal's fixed point (a march
+        first). The Floquet multipliers come from CVODES's variational equations at the orbit."""
+        z, dz, monodromy = self._shot
+        widths = self._nominal.orbit.widths
+        result = self.solver.shooting(p, z + dz @ s, settle=False, jacobian=monodromy, widths=widths)
+        if result.success:
+            return result, None, "predicted"
+        warm_from = None
+        if self._solved:
+            k = int(np.argmin([np.sum((x - s) ** 2) for _, x, _ in self._solved]))
+            warm_from, orbit = self._solved[k][0], self._solved[k][2]
+            result = self.solver.shooting(p, orbit.Z[:, 0], settle=False, jacobian=monodromy, widths=widths)
+            if result.success:
+                return result, warm_from, "warm"
+        return self.solver.shooting(p, z), None, "cold"
+
     def _scaled(self, p: np.ndarray) -> np.ndarray:
         return (p[self._moved] - self.p0[self._moved]) / self._unit
 
@@ -301,6 +336,8 @@ class SampleSolver:
         """A sample's orbit: Newton from the nominal orbit's first-order prediction, then the orbit
         solver's warm start from the nearest orbit solved in the chunk (or the nominal), then cold."""
         s = self._scaled(p)
+        if self._shot is not None:
+            return self._shot_orbit(p, s)
         if self._tangents is not None:
             result, anchor = self._predicted(p, s)
             if result is not None and result.success:

@@ -35,6 +35,7 @@ SHOOT_DENSE_BELOW = 3e-4        # below the last of them, at the check's toleran
                                 # the means (Newton's iterations there miss by 2-7 times the square of the
                                 # miss before: the iterate converges)
 STROKE_SAMPLES = 4000          # dense samples of a cycle where the stroke's extremes are found
+SHOOT_CHECK_TOLERANCE = 1e-10   # CVODES tolerance of the converged orbit's cycle map at the loosest (`OrbitSolver`)
 SHOOT_TOLERANCE = 5e-6          # converged when the cycle map misses the state by less (CVODES's own
                                 # round-off at 1e-10 is 1e-8-1e-7 on the paper lock; the monodromy's error at
                                 # 1e-8 makes Newton's method converge linearly below 1e-4, by about 1e-2 an
@@ -68,7 +69,8 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     needs) where it should converge, and with `floquet` the monodromy
     there by `CycleIntegrator.precise` (`Shot.monodromy`: the orbit's Floquet multipliers). With
     `jacobian` (a nearby orbit's monodromy), Newton's method is the chord method on it: no variational
-    equations are integrated, and `Shot.monodromy` is that matrix."""
+    equations are integrated but, with `floquet`, the dense stage's; without `floquet`, `Shot.monodromy`
+    is that matrix."""
     z = np.asarray(z0, dtype=float)
     cycles, change = 0, np.inf
     try:
@@ -89,7 +91,7 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
                 level += 1
             at = ladder[level]
             dense_stage = samples is not None and level == before == top and iteration and last < SHOOT_DENSE_BELOW
-            if jacobian is not None:
+            if jacobian is not None and not (dense_stage and floquet):
                 monodromy = jacobian
                 *dense, z_next = integrator.dense_means(z, p, samples) if dense_stage else (at.cycle(z, p)[0],)
             elif dense_stage:

@@ -61,7 +61,7 @@ from thorax_ocp.orbit.event_meshes import Alignment, align, consistent
 from thorax_ocp.orbit.ipopt import NLPSolver, SolveStats
 from thorax_ocp.orbit.newton import PeriodicNewton
 from thorax_ocp.orbit.results import Orbit, OrbitResult, VerificationOptions
-from thorax_ocp.orbit.shooting import SHOOT_COARSE, shoot
+from thorax_ocp.orbit.shooting import SHOOT_CHECK_TOLERANCE, SHOOT_COARSE, shoot
 from thorax_ocp.orbit.starting_guesses import adapted_widths, harmonic_balance, mesh_variants
 
 SHAPE_SAMPLES = 4000        # dense sampling for the shape metrics and seeds
@@ -111,6 +111,10 @@ class OrbitSolver:
         self._newton = None
         self._seed_integrator = self.integrator.with_tolerance(SEED_TOLERANCE)
         self._shooting_integrators = tuple((self.integrator.with_tolerance(tol), miss) for tol, miss in SHOOT_COARSE)
+        # shooting converges only where CVODES resolves the paper lock's impacts: at SHOOT_CHECK_TOLERANCE
+        # at least, whatever the verification's (a looser one is for collocated orbits)
+        self.shooting_integrator = self.integrator if self.integrator.tol <= SHOOT_CHECK_TOLERANCE else \
+            self.integrator.with_tolerance(SHOOT_CHECK_TOLERANCE)
         self.reseed_integrator = self.integrator.with_tolerance(WARM_RESEED_TOLERANCE)
         self.build_time = time.perf_counter() - build_start
 
@@ -187,21 +191,31 @@ class OrbitSolver:
                                       self.verification, self._ipopt, self.use_newton, self.max_intervals)
         return self._finer
 
-    def shooting(self, p: np.ndarray, z0: np.ndarray, t0: float | None = None, settle: bool = True) -> OrbitResult:
-        """The orbit by shooting from z0 (`shooting.shoot`, `settle`), sampled by CVODES at the nodes
-        of this mesh adapted to it, with its cycle means from CVODES's quadratures."""
+    def shooting(self, p: np.ndarray, z0: np.ndarray, t0: float | None = None, settle: bool = True,
+                 jacobian: np.ndarray | None = None, widths: np.ndarray | None = None) -> OrbitResult:
+        """The orbit by shooting from z0 (`shooting.shoot`, `settle`; `jacobian`: the chord method on a
+        nearby orbit's monodromy), sampled by CVODES at the nodes of this mesh adapted to it (or of
+        `widths`, a nearby orbit's: sampled in the shot's own last integration), with its cycle means
+        from CVODES's quadratures."""
         t0 = time.perf_counter() if t0 is None else t0
         start = time.perf_counter()
-        shot = shoot(self.integrator, p, z0, self._seed_integrator, settle, SHAPE_SAMPLES, self._shooting_integrators)
+        nodes = None if widths is None else np.unique(self.mesh.node_phases(widths), return_inverse=True)
+        shot = shoot(self.shooting_integrator, p, z0, self._seed_integrator, settle,
+                     SHAPE_SAMPLES if nodes is None else nodes[0][:-1], self._shooting_integrators, jacobian=jacobian)
         info = {"method": "shooting", "status": shot.message, "iterations": shot.iterations,
                 "solve_time_s": 0.0, "start": f"{shot.cycles} CVODES cycles, then Newton on the cycle map",
-                "mesh": "adapted (sampled by CVODES)", "attempts": [], "total_time_s": 0.0}
+                "mesh": "adapted (sampled by CVODES)" if nodes is None else "a nearby orbit's (sampled by CVODES)",
+                "attempts": [], "total_time_s": 0.0}
         z = shot.state
-        if shot.success:
+        if shot.success and nodes is not None and shot.dense is not None:
+            h, (_, zs, means) = widths, shot.dense
+            Z = np.hstack([zs, z[:, None]])[:, nodes[1]]        # the node at 2 pi: the fixed point
+        elif shot.success:
             try:
-                phases, zs, means = shot.dense or self.integrator.dense_means(z, p, SHAPE_SAMPLES)[:3]
+                phases, zs, means = shot.dense if nodes is None and shot.dense else \
+                    self.shooting_integrator.dense_means(z, p, SHAPE_SAMPLES)[:3]
                 h = adapted_widths(self.model, (phases, zs), p, self.mesh.intervals)
-                Z = self.integrator.states_at(z, p, self.mesh.node_phases(h))
+                Z = self.shooting_integrator.states_at(z, p, self.mesh.node_phases(h))
             except RuntimeError:
                 shot = replace(shot, success=False, message="CVODES failed sampling the shooting orbit")
         if not shot.success:
