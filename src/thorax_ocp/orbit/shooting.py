@@ -35,6 +35,8 @@ SHOOT_DENSE_BELOW = 3e-4        # below the last of them, at the check's toleran
                                 # the means (Newton's iterations there miss by 2-7 times the square of the
                                 # miss before: the iterate converges)
 STROKE_SAMPLES = 4000          # dense samples of a cycle where the stroke's extremes are found
+QUICK_FLOQUET_BELOW = 0.9       # `quick_floquet`: the default variational tolerance's multipliers (1-2 % off
+                                # on the paper lock) decide stability below this modulus
 SHOOT_CHECK_TOLERANCE = 1e-10   # CVODES tolerance of the converged orbit's cycle map at the loosest (`OrbitSolver`)
 SHOOT_TOLERANCE = 5e-6          # converged when the cycle map misses the state by less (CVODES's own
                                 # round-off at 1e-10 is 1e-8-1e-7 on the paper lock; the monodromy's error at
@@ -58,7 +60,8 @@ class Shot:
 
 def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
           march: CycleIntegrator | None = None, settle: bool = True, samples: int | None = None,
-          coarse: tuple = (), floquet: bool = True, jacobian: np.ndarray | None = None) -> Shot:
+          coarse: tuple = (), floquet: bool = True, jacobian: np.ndarray | None = None,
+          quick_floquet: bool = False) -> Shot:
     """The periodic orbit through the fixed point of the cycle map near the orbit reached from z0;
     `march`: the integrator of the march (default `integrator`, that of Newton's method and of the
     converged orbit). `coarse`: (integrator, miss) pairs, loosest first, for Newton's iterations
@@ -69,8 +72,10 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     needs) where it should converge, and with `floquet` the monodromy
     there by `CycleIntegrator.precise` (`Shot.monodromy`: the orbit's Floquet multipliers). With
     `jacobian` (a nearby orbit's monodromy), Newton's method is the chord method on it: no variational
-    equations are integrated but, with `floquet`, the dense stage's; without `floquet`, `Shot.monodromy`
-    is that matrix."""
+    equations are integrated but, with `floquet`, the converged orbit's; without `floquet`, `Shot.monodromy`
+    is that matrix. `quick_floquet`: the orbit's monodromy at the variational equations' default tolerance
+    where every multiplier lies below QUICK_FLOQUET_BELOW, by `CycleIntegrator.precise` only nearer the
+    unit circle."""
     z = np.asarray(z0, dtype=float)
     cycles, change = 0, np.inf
     try:
@@ -95,10 +100,10 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
                 monodromy = jacobian
                 *dense, z_next = integrator.dense_means(z, p, samples) if dense_stage else (at.cycle(z, p)[0],)
             elif dense_stage:
-                variational = integrator.precise() if floquet else integrator
-                variational.variational                 # built here, not in a thread
-                (*dense, z_next), monodromy = concurrently(lambda: integrator.dense_means(z, p, samples),
-                                                           lambda: variational.monodromy(z, p))
+                integrator.variational, integrator.precise().variational        # built here, not in a thread
+                (*dense, z_next), monodromy = concurrently(
+                    lambda: integrator.dense_means(z, p, samples),
+                    lambda: _floquet(integrator, z, p, quick_floquet) if floquet else integrator.monodromy(z, p))
             else:
                 (z_next, _), monodromy = concurrently(lambda: at.cycle(z, p), lambda: at.monodromy(z, p))
             r = z_next - z
@@ -111,9 +116,20 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
     except (RuntimeError, np.linalg.LinAlgError) as err:
         return Shot(False, f"shooting failed: {err}", z, np.inf, cycles, 0)
     if residual < SHOOT_TOLERANCE and at is integrator:
+        if jacobian is not None and floquet and monodromy is jacobian:     # converged before the dense stage
+            monodromy = _floquet(integrator, z, p, quick_floquet)
         return Shot(True, "cycle map converged", z, residual, cycles, iteration, monodromy,
                     tuple(dense) if dense else None)
     return Shot(False, f"Newton's method on the cycle map stalled at {residual:.1e}", z, residual, cycles, iteration)
+
+
+def _floquet(integrator: CycleIntegrator, z: np.ndarray, p: np.ndarray, quick: bool) -> np.ndarray:
+    """The monodromy whose eigenvalues are the orbit's Floquet multipliers (`shoot`, `quick_floquet`)."""
+    if quick:
+        monodromy = integrator.monodromy(z, p)
+        if np.max(np.abs(np.linalg.eigvals(monodromy))) < QUICK_FLOQUET_BELOW:
+            return monodromy
+    return integrator.precise().monodromy(z, p)
 
 
 def shooting_lanes(integrator: CycleIntegrator, n: int) -> tuple[list, list]:
