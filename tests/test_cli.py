@@ -436,6 +436,11 @@ def test_solve_sweep_writes_branch_and_figure(tmp_path):
     proc = run(tmp_path, "compare", "out/hardening_fold.yaml", "out/hardening_fold.yaml", "--out", "cmp.png")
     assert proc.returncode == 0, proc.stderr
     assert (tmp_path / "cmp.png").read_bytes()[:4] == b"\x89PNG"
+    proc = run(tmp_path, "compare", *["out/hardening_fold.yaml"] * 2, "--columns", "2", "--out", "side.png")
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "side.png").read_bytes()[:4] == b"\x89PNG"
+    proc = run(tmp_path, "compare", *["out/hardening_fold.yaml"] * 3, "--columns", "2", "--out", "odd.png")
+    assert proc.returncode == 2 and not (tmp_path / "odd.png").exists()
 
 
 def test_compare_rejects_a_file_that_is_not_a_sweep_result(tmp_path):

@@ -243,8 +243,14 @@ def _echo_sweep(document: dict) -> None:
 @click.option("--out", "out_path", required=True, type=click.Path(dir_okay=False),
               help="PNG file of the figure.")
 @click.option("--title", default="", help="Figure title.")
-def compare(results: tuple[str, ...], out_path: str, title: str) -> None:
+@click.option("--columns", default=1, show_default=True, type=click.IntRange(min=1),
+              help="Columns side by side: the RESULTS in order fill them in equal shares.")
+def compare(results: tuple[str, ...], out_path: str, title: str, columns: int) -> None:
     """Overlay the frequency responses of sweep RESULTS files (Fig. 12 style) in one figure."""
+    if len(results) % columns:
+        click.echo(f"--columns {columns}: {len(results)} result files do not fill {columns} columns evenly; "
+                   f"give a multiple of {columns} files", err=True)
+        sys.exit(EXIT_INVALID)
     documents = []
     for path in results:
         try:
@@ -258,7 +264,7 @@ def compare(results: tuple[str, ...], out_path: str, title: str) -> None:
             sys.exit(EXIT_INVALID)
         documents.append(doc)
     from thorax_ocp.output.plots import frequency_response
-    atomic_write_bytes(Path(out_path), frequency_response(documents, title))
+    atomic_write_bytes(Path(out_path), frequency_response(documents, title, columns))
     click.echo(f"wrote {out_path}")
 
 

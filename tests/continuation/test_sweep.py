@@ -7,12 +7,16 @@
 * Stable branch points against CVODES time-marching; unstable ones have a
   Floquet multiplier outside the unit circle and time-marching leaves them.
 * A slow up-sweep simulated by CVODES jumps near the computed fold.
+* The shipped sweeps on the paper's lock form: stable points against the independent model's
+  marches from rest.
 """
 import dataclasses
 
 import numpy as np
 import pytest
+import yaml
 from cases import ROOT, SWEEP_PROBLEMS
+from independent_model import march_from_rest
 
 from thorax_ocp.continuation.branch import ContinuationSettings
 from thorax_ocp.continuation.sweep import SweepSolver
@@ -25,7 +29,7 @@ from thorax_ocp.studies.run import run_problem
 
 FOLD_PROBLEM = ROOT / "problems" / "hardening_fold.yaml"
 DEG = np.pi / 180
-SLOW_SWEEPS = ("sweep_case_a", "sweep_case_b")      # 600 intervals, full model
+SLOW_SWEEPS = ("sweep_case_a", "sweep_case_b", "sweep_case_a_paper", "sweep_case_b_paper")   # 600 intervals, full model
 CHECKED_ELSEWHERE = ("hysteresis_case_b",)            # solved and checked by test_hysteresis
 
 
@@ -201,6 +205,16 @@ def test_shipped_sweep_problem_solves(path):
         assert {"parameter", "frequency_hz", "initial_state", "metrics", "stable"} <= set(entry)
         assert "floquet_multipliers" in entry["metrics"]
     assert {"stroke_amplitude", "mean_lift"} <= set(doc["sweep"]["peaks"])
+    if spec.model.rotation_spring.lock_form == "paper":      # the paper's lock: stable points against marches
+        for hz in (6.0, 10.0):
+            entry = min((o for o in doc["orbits"] if o["stable"]), key=lambda o: abs(o["frequency_hz"] - hz))
+            model = yaml.safe_load(yaml.safe_dump(doc["problem"]["model"]))
+            model["excitation"]["frequency_hz"] = entry["frequency_hz"]
+            marched = march_from_rest(model, tol=1e-9, change_tol=1e-6, multipliers=False)
+            assert marched.converged and marched.period == 1
+            metrics = entry["metrics"]
+            assert abs(metrics["stroke_amplitude_deg"] - marched.stroke_amplitude_deg) < 0.1
+            assert metrics["mean_lift_gf"] == pytest.approx(marched.mean_lift_gf, rel=5e-3)
 
 
 def test_sweep_starts_from_the_problem_frequency_when_the_cold_start_fails(monkeypatch):

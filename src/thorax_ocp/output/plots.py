@@ -11,7 +11,7 @@
   grey crosses (`output.sweep_summary` tells them apart), the bench sweeps'
   jumps as arrows and their hysteresis bands shaded, stretches without a stable
   period-1 orbit as bars along the axis; several result documents overlay in
-  one figure.
+  one figure, or in columns side by side.
 - `fit_response` draws a fit like Fig. 12: the measurements with their error
   bars, and the frequency responses at the initial and the fitted parameters.
 - `tolerance_bands` draws a co-design's tolerance study as a tornado chart: each
@@ -76,9 +76,24 @@ def _runs(values: np.ndarray, cuts=()) -> list[slice]:
     return [slice(a, b if b in cuts else min(b + 1, values.size)) for a, b in zip(edges[:-1], edges[1:])]
 
 
-def frequency_response(documents: list[dict], title: str = "") -> bytes:
-    """PNG bytes of a Fig. 12-style response of one or more sweep result documents."""
-    fig, axes = plt.subplots(len(RESPONSE_ROWS), 1, figsize=(7.0, 8.0), sharex=True)
+def frequency_response(documents: list[dict], title: str = "", columns: int = 1) -> bytes:
+    """PNG bytes of a Fig. 12-style response of one or more sweep result documents; with `columns`,
+    the documents in order fill that many columns of equal share (each overlaid within its column,
+    the rows' scales shared across the columns)."""
+    if columns < 1 or len(documents) % columns:
+        raise ValueError(f"{len(documents)} result files do not fill {columns} columns evenly")
+    fig, grid = plt.subplots(len(RESPONSE_ROWS), columns, figsize=(7.0 * (1 + 0.85 * (columns - 1)), 8.0),
+                             sharex="col", sharey="row", squeeze=False)
+    share = len(documents) // columns
+    for c in range(columns):
+        _response_column(grid[:, c], documents[c * share:(c + 1) * share], title if columns == 1 else "")
+    if columns > 1:
+        fig.suptitle(title)
+    return _png(fig)
+
+
+def _response_column(axes, documents: list[dict], title: str) -> None:
+    """One column of `frequency_response`: its rows of overlaid documents, with their legends."""
     seen_kinds = set()
     for n, doc in enumerate(documents):
         color = f"C{n}"
@@ -138,7 +153,6 @@ def frequency_response(documents: list[dict], title: str = "") -> bytes:
     axes[0].add_artist(first)
     axes[1].legend(handles=handles, loc="upper left", frameon=False, fontsize=8)
     axes[0].set_title(title)
-    return _png(fig)
 
 
 def fit_response(document: dict, responses: dict, title: str = "") -> bytes:
