@@ -312,22 +312,20 @@ class SampleSolver:
 
     def _shot_orbit(self, p: np.ndarray, s: np.ndarray) -> tuple[OrbitResult, int | None, str]:
         """A sample's orbit by shooting (the nominal was shot): the chord method from the fixed point
-        the nominal's sensitivities predict, sampled on the nominal's mesh; then the chord method from
+        the nominal's sensitivities predict, sampled on a mesh adapted to it (on the nominal's, the
+        rotation amplitude misses the lock's peaks by 4e-4-1.2e-3); then the chord method from
         the nearest sample shot in the chunk; then shooting from the nominal's fixed point (a march
         first). The Floquet multipliers come from CVODES's variational equations at the orbit (at their
         default tolerance where all lie well inside the unit circle: `shooting.QUICK_FLOQUET_BELOW`)."""
         z, dz, monodromy = self._shot
-        widths = self._nominal.orbit.widths
-        result = self.solver.shooting(p, z + dz @ s, settle=False, jacobian=monodromy, widths=widths,
-                                      quick_floquet=True)
+        result = self.solver.shooting(p, z + dz @ s, settle=False, jacobian=monodromy, quick_floquet=True)
         if result.success:
             return result, None, "predicted"
         warm_from = None
         if self._solved:
             k = int(np.argmin([np.sum((x - s) ** 2) for _, x, _ in self._solved]))
             warm_from, orbit = self._solved[k][0], self._solved[k][2]
-            result = self.solver.shooting(p, orbit.Z[:, 0], settle=False, jacobian=monodromy, widths=widths,
-                                          quick_floquet=True)
+            result = self.solver.shooting(p, orbit.Z[:, 0], settle=False, jacobian=monodromy, quick_floquet=True)
             if result.success:
                 return result, warm_from, "warm"
         return self.solver.shooting(p, z), None, "cold"

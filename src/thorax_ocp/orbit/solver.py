@@ -192,30 +192,19 @@ class OrbitSolver:
         return self._finer
 
     def shooting(self, p: np.ndarray, z0: np.ndarray, t0: float | None = None, settle: bool = True,
-                 jacobian: np.ndarray | None = None, widths: np.ndarray | None = None,
-                 quick_floquet: bool = False) -> OrbitResult:
+                 jacobian: np.ndarray | None = None, quick_floquet: bool = False) -> OrbitResult:
         """The orbit by shooting from z0 (`shooting.shoot`, `settle`; `jacobian`: the chord method on a
-        nearby orbit's monodromy), sampled by CVODES at the nodes of this mesh adapted to it (or of
-        `widths`, a nearby orbit's: sampled in the shot's own last integration), with its cycle means
-        from CVODES's quadratures; `quick_floquet`: `shooting.shoot`'s."""
+        nearby orbit's monodromy; `quick_floquet`), sampled by CVODES at the nodes of this mesh adapted
+        to it, with its cycle means from CVODES's quadratures."""
         t0 = time.perf_counter() if t0 is None else t0
         start = time.perf_counter()
-        nodes = None if widths is None else np.unique(self.mesh.node_phases(widths), return_inverse=True)
-        shot = shoot(self.shooting_integrator, p, z0, self._seed_integrator, settle,
-                     SHAPE_SAMPLES if nodes is None else nodes[0][:-1], self._shooting_integrators, jacobian=jacobian,
-                     quick_floquet=quick_floquet)
+        shot = shoot(self.shooting_integrator, p, z0, self._seed_integrator, settle, SHAPE_SAMPLES,
+                     self._shooting_integrators, jacobian=jacobian, quick_floquet=quick_floquet)
         info = {"method": "shooting", "status": shot.message, "iterations": shot.iterations,
                 "solve_time_s": 0.0, "start": f"{shot.cycles} CVODES cycles, then Newton on the cycle map",
-                "mesh": "adapted (sampled by CVODES)" if nodes is None else "a nearby orbit's (sampled by CVODES)",
-                "attempts": [], "total_time_s": 0.0}
+                "mesh": "adapted (sampled by CVODES)", "attempts": [], "total_time_s": 0.0}
         z = shot.state
-        if shot.success and nodes is not None:
-            try:
-                h, (_, zs, means) = widths, shot.dense or self.shooting_integrator.dense_means(z, p, nodes[0][:-1])[:3]
-                Z = np.hstack([zs, z[:, None]])[:, nodes[1]]        # the node at 2 pi: the fixed point
-            except RuntimeError:
-                shot = replace(shot, success=False, message="CVODES failed sampling the shooting orbit")
-        elif shot.success:
+        if shot.success:
             try:
                 phases, zs, means = shot.dense or self.shooting_integrator.dense_means(z, p, SHAPE_SAMPLES)[:3]
                 h = adapted_widths(self.model, (phases, zs), p, self.mesh.intervals)
