@@ -63,8 +63,6 @@ LANDING_CYCLES = 200         # CVODES cycles at most of a landing march (bench_s
                              # bottleneck of the vanished orbit slows it (case B, K_f2 = 0.01: 50 cycles);
 LANDING_TOLERANCE = 1e-7     # its CVODES tolerance; it has settled once a cycle moves the state by less than
 LANDING_CHANGE = 1e-5        # this (Newton on the collocation equations or shooting then finds the orbit)
-LANDING_PERIODS = (8, 1e-4)  # a landing march stops, not period-1, once settled on a period-n state, n <= 8
-                             # (`startup.march_from_rest`; case C: period-2 states past its period doublings)
 DENSE_POINTS = 30            # a piece stops (`dense`) where this many points span less than
 DENSE_FRACTION = 0.005       # this fraction of the range: contacts change faster than continuation follows;
 DENSE_FOLDS = 4              # ... or where this many folds lie within ORBIT_MAX_SPACING of the range (the
@@ -343,7 +341,7 @@ class SweepSolver:
         there as a SweepPoint, or None; the cycles marched; whether it settled on a period-1 state)."""
         p = self.newton.parameters(point.result.orbit.p, lam)
         march = march_from_rest(self._landing_integrator, p, z0=point.result.orbit.Z[:, 0],
-                                max_cycles=LANDING_CYCLES, settle=LANDING_CHANGE, periods=LANDING_PERIODS)
+                                max_cycles=LANDING_CYCLES, settle=LANDING_CHANGE)
         if not march.periodic:
             return None, march.cycles, False
         result = self.orbit_solver.solve_on_mesh(p, state=march.state, fallbacks=False, ipopt=False)

@@ -44,18 +44,14 @@ class Startup:
 
 def march_from_rest(integrator: CycleIntegrator, p: np.ndarray, target: np.ndarray | None = None,
                     residual: float = 0.0, z0: np.ndarray | None = None,
-                    max_cycles: int | None = None, settle: float = STARTUP_CHANGE,
-                    periods: tuple[int, float] | None = None) -> Startup:
+                    max_cycles: int | None = None, settle: float = STARTUP_CHANGE) -> Startup:
     """Cycles from rest (or z0) until the state is within max(ATTRACTION x residual, MATCH)
     of `target` (an orbit's scaled x(0)) and a cycle moves it by no more, or until it settles
-    elsewhere (a cycle moves it by less than `settle`), or for `max_cycles` (default STARTUP_CYCLES).
-    `periods` (n_max, tol): it also stops, not periodic, where it has settled on a period-n state
-    (2 <= n <= n_max: n cycles move the state by less than tol, and each of them by more than 100 tol)."""
+    elsewhere (a cycle moves it by less than `settle`), or for `max_cycles` (default STARTUP_CYCLES)."""
     max_cycles = STARTUP_CYCLES if max_cycles is None else max_cycles
     z = np.zeros(integrator.model.nx) if z0 is None else np.asarray(z0, dtype=float)
     threshold = max(ATTRACTION * residual, MATCH)
     change = distance = np.inf
-    history, changes = [z], []
     for n in range(1, max_cycles + 1):
         try:
             z_next, _ = integrator.cycle(z, p)
@@ -70,11 +66,6 @@ def march_from_rest(integrator: CycleIntegrator, p: np.ndarray, target: np.ndarr
                 return Startup(True, True, n, z, change, distance)
         if change < settle:
             return Startup(False, True, n, z, change, distance)
-        if periods is not None:
-            history, changes = (history + [z])[-periods[0] - 1:], (changes + [change])[-periods[0]:]
-            if any(np.linalg.norm(z - history[-1 - k]) < periods[1] and min(changes[-k:]) > 100 * periods[1]
-                   for k in range(2, len(history))):
-                return Startup(False, False, n, z, change, distance)
     return Startup(False, False, max_cycles, z, change, distance)
 
 
