@@ -205,7 +205,7 @@ def test_shipped_sweep_problem_solves(path):
         assert {"parameter", "frequency_hz", "initial_state", "metrics", "stable"} <= set(entry)
         assert "floquet_multipliers" in entry["metrics"]
     assert {"stroke_amplitude", "mean_lift"} <= set(doc["sweep"]["peaks"])
-    if spec.model.rotation_spring.lock_form == "paper":      # the paper's lock: stable points against marches
+    if getattr(spec.model.rotation_spring, "lock_form", None) == "paper":    # stable points against marches
         for hz in (6.0, 10.0):
             entry = min((o for o in doc["orbits"] if o["stable"]), key=lambda o: abs(o["frequency_hz"] - hz))
             model = yaml.safe_load(yaml.safe_dump(doc["problem"]["model"]))

@@ -100,7 +100,9 @@ def shoot(integrator: CycleIntegrator, p: np.ndarray, z0: np.ndarray,
                 monodromy = jacobian
                 *dense, z_next = integrator.dense_means(z, p, samples) if dense_stage else (at.cycle(z, p)[0],)
             elif dense_stage:
-                integrator.variational, integrator.precise().variational        # built here, not in a thread
+                integrator.variational                  # built here, not in a thread
+                if floquet:
+                    integrator.precise().variational
                 (*dense, z_next), monodromy = concurrently(
                     lambda: integrator.dense_means(z, p, samples),
                     lambda: _floquet(integrator, z, p, quick_floquet) if floquet else integrator.monodromy(z, p))
