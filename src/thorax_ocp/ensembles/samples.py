@@ -321,14 +321,16 @@ class SampleSolver:
         result = self.solver.shooting(p, z + dz @ s, settle=False, jacobian=monodromy, quick_floquet=True)
         if result.success:
             return result, None, "predicted"
-        warm_from = None
         if self._solved:
-            k = int(np.argmin([np.sum((x - s) ** 2) for _, x, _ in self._solved]))
-            warm_from, orbit = self._solved[k][0], self._solved[k][2]
+            warm_from, _, orbit = self._nearest_solved(s)
             result = self.solver.shooting(p, orbit.Z[:, 0], settle=False, jacobian=monodromy, quick_floquet=True)
             if result.success:
                 return result, warm_from, "warm"
         return self.solver.shooting(p, z), None, "cold"
+
+    def _nearest_solved(self, s: np.ndarray) -> tuple[int, np.ndarray, Orbit]:
+        """(sample id, scaled inputs, orbit) of the chunk's solved sample nearest to scaled inputs s."""
+        return min(self._solved, key=lambda solved: float(np.sum((solved[1] - s) ** 2)))
 
     def _scaled(self, p: np.ndarray) -> np.ndarray:
         return (p[self._moved] - self.p0[self._moved]) / self._unit
@@ -345,9 +347,9 @@ class SampleSolver:
                 return result, anchor, "predicted"
         warm, warm_from = (self._nominal.orbit if self._nominal.success else None), None
         if self._solved:
-            k = int(np.argmin([np.sum((x - s) ** 2) for _, x, _ in self._solved]))
-            if np.sum((self._solved[k][1] - s) ** 2) < np.sum(s ** 2) or warm is None:
-                warm_from, warm = self._solved[k][0], self._solved[k][2]
+            near, x, orbit = self._nearest_solved(s)
+            if np.sum((x - s) ** 2) < np.sum(s ** 2) or warm is None:
+                warm_from, warm = near, orbit
         if warm is not None:
             result = self.solver.solve(p, warm=warm)
             if result.success:
