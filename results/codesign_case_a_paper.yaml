@@ -60,18 +60,18 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 20, solve_time_s: 25.413325175002683, constraint_violation: 0.0, passes: 1, wall_time_s: 27.63442059299996,
+    iterations: 20, solve_time_s: 24.481595858997025, constraint_violation: 0.0, passes: 1, wall_time_s: 28.05560042999423,
     method: shooting, orbit_solves: 22, newton_iterations: 73}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.38200257499920554
+  build_time_s: 0.3685592679976253
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, interval_newton_events: compiled,
     model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled, parametric_ode_7: compiled,
     reduced_node: compiled, reduced_node_values: compiled, variational_ode: compiled}
-  wall_time_s: 31.098380936000467
-  date: '2026-12-24T02:59:21Z'
+  wall_time_s: 32.47727474500425
+  date: '2026-12-24T07:04:04Z'
 codesign:
-  objective: {kind: eq5, aggregate: weighted, value: 0.3177972210948708, initial_value: 0.5117160640307565}
+  objective: {kind: eq5, aggregate: weighted, value: 0.3177972412501687, initial_value: 0.5117160640307565}
   variables:
     K_r1: {value: 0.0001066394545781166, initial: 0.0001, lower: 0.0, upper: null, at_bound: null}
     K_r2: {value: 8.637945605842468e-11, initial: 5.0e-05, lower: 0.0, upper: null, at_bound: null}
@@ -83,7 +83,7 @@ codesign:
   operating_points:
   - label: 10 Hz
     weight: 1.0
-    cost: 0.3177972807081037
+    cost: 0.3177972458200211
     verified_on: {intervals: 300, note: 'codesign optimum, shot'}
     frequency_hz: 10.0
     initial_state: [0.5167105959033399, -1.131457936167815, 72.38958449036785, -0.9058270023450758]
@@ -393,14 +393,14 @@ codesign:
     unit: cost per unit (scaling factor)}
   - {constraint: K_f2 lower bound, point: null, bound: 0.0, value: 1.3821114877607584e-10, d_cost_d_bound: 0.20973739850363274,
     unit: cost per N m/rad^3}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 20, solve_time_s: 25.413325175002683, constraint_violation: 0.0,
-    passes: 1, wall_time_s: 27.63442059299996, method: shooting, orbit_solves: 22, newton_iterations: 73}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 20, solve_time_s: 24.481595858997025, constraint_violation: 0.0,
+    passes: 1, wall_time_s: 28.05560042999423, method: shooting, orbit_solves: 22, newton_iterations: 73}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}
     design: {K_r1: 0.0001066394545781166, K_r2: 8.637945605842468e-11, delta_Jy: 0.5, delta_Jyz: 0.6072944181531783,
       mu_r: 7.470721123573084e-07, K_f1: 0.006901971509505742, K_f2: 1.3821114877607584e-10}
-    cost: 0.3177972210948708
+    cost: 0.3177972412501687
     status: Solved_To_Acceptable_Level
     iterations: 20
   patterns:

@@ -49,6 +49,7 @@ class ShotSpace(ReducedSpace):
         super().__init__(solver, {**SHOT_IPOPT, **ipopt})
         integrator = solver.orbit_solver.shooting_integrator
         self.lanes, self.coarse = shooting_lanes(integrator, min(THREADS, len(solver.points)))
+        self._integrated: dict[int, tuple] = {}    # per point: ((z, p) as bytes, its `parametric` integration)
 
     def start(self, P: np.ndarray, Zs, solved_at) -> None:
         """As `ReducedSpace.start`; the orbits Zs are sampled shot orbits, whose first node is the fixed point."""
@@ -95,8 +96,7 @@ class ShotSpace(ReducedSpace):
 
     def _shoot(self, j: int, p: np.ndarray, lane: int, tries: list[dict]) -> Shot | None:
         for kwargs in tries:
-            shot = shoot(self.lanes[lane], p, coarse=self.coarse[lane], samples=self.grids[j][0], floquet=False,
-                         **kwargs)
+            shot = shoot(self.lanes[lane], p, coarse=self.coarse[lane], floquet=False, **kwargs)
             self.newton_iterations += shot.iterations
             if shot.success:
                 self.orbit_solves += 1
@@ -126,22 +126,19 @@ class ShotSpace(ReducedSpace):
 
     def _one(self, j: int, shot: Shot, p: np.ndarray, s: np.ndarray, jacobian: bool, lane: int):
         """Point j's orbit blocks {Z, Y, M} and, with `jacobian`, their derivatives in s (flattened rows x
-        directions)."""
+        directions). Values and derivatives come from one integration with its sensitivities, kept for the
+        orbit's last (z, p): IPOPT asks for the values first and for the gradient at the same point next."""
         integrator, z = self.lanes[lane], shot.state
         grid, index = self.grids[j]
         nx, nd = z.size, len(self.solver.variables)
-        if jacobian:
-            out = integrator.parametric(z, p, self._directions, grid[1:])
-            monodromy = out["dz0"][-1]
-            dz = np.linalg.solve(np.eye(nx) - monodromy, out["ds"][-1])
-            states = np.hstack([z[:, None], out["z"][:, :-1]])
-            dstates = np.concatenate([dz[None], np.einsum("nij,jk->nik", out["dz0"][:-1], dz) + out["ds"][:-1]])
-            means = {name: (value, d_z0 @ dz + d_s) for name, (value, d_z0, d_s) in out["means"].items()}
-            self.tangents[j] = (s.copy(), z, dz, monodromy)
-            self.last[j] = (z, p)
-        else:
-            _, states, quadratures = shot.dense if shot.dense is not None else integrator.dense_means(z, p, grid)[:3]
-            means = {name: (value, None) for name, value in quadratures.items()}
+        key = (z.tobytes(), p.tobytes())
+        if self._integrated.get(j, (None,))[0] != key:
+            self._integrated[j] = (key, integrator.parametric(z, p, self._directions, grid[1:]))
+        out = self._integrated[j][1]
+        monodromy = out["dz0"][-1]
+        dz = np.linalg.solve(np.eye(nx) - monodromy, out["ds"][-1])
+        states = np.hstack([z[:, None], out["z"][:, :-1]])
+        means = {name: (value, d_z0 @ dz + d_s) for name, (value, d_z0, d_s) in out["means"].items()}
         Z = states[:, index]
         n = len(self.cols)
         args = (Z[:, self.cols], np.reshape(self.phases[j], (1, n)), p)
@@ -149,11 +146,14 @@ class ShotSpace(ReducedSpace):
         blocks, derivatives = {f"Z{j}": Z, f"M{j}": M}, {}
         if not jacobian:
             blocks[f"Y{j}"] = self._node_values(*args)[0]
-        else:
-            dZ = dstates[index].transpose(2, 1, 0)                              # (direction, state, node)
-            Y, _, dY, _ = self._nodes(*args, dZ[:, :, self.cols].reshape(nd * nx, n), self._directions.ravel(order="F"))
-            blocks[f"Y{j}"] = Y
-            derivatives = {f"Z{j}": dZ.transpose(1, 2, 0).reshape(-1, nd, order="F"),
-                           f"Y{j}": dY.reshape(nd, -1, n).transpose(1, 2, 0).reshape(-1, nd, order="F"),
-                           f"M{j}": np.array([means[QUADRATURE_OF[name]][1] for name in MEANS])}
+            return blocks, derivatives
+        self.tangents[j] = (s.copy(), z, dz, monodromy)
+        self.last[j] = (z, p)
+        dstates = np.concatenate([dz[None], np.einsum("nij,jk->nik", out["dz0"][:-1], dz) + out["ds"][:-1]])
+        dZ = dstates[index].transpose(2, 1, 0)                              # (direction, state, node)
+        Y, _, dY, _ = self._nodes(*args, dZ[:, :, self.cols].reshape(nd * nx, n), self._directions.ravel(order="F"))
+        blocks[f"Y{j}"] = Y
+        derivatives = {f"Z{j}": dZ.transpose(1, 2, 0).reshape(-1, nd, order="F"),
+                       f"Y{j}": dY.reshape(nd, -1, n).transpose(1, 2, 0).reshape(-1, nd, order="F"),
+                       f"M{j}": np.array([means[QUADRATURE_OF[name]][1] for name in MEANS])}
         return blocks, derivatives
