@@ -21,7 +21,8 @@ FLAP = ROOT / "problems" / "decoupled_flap.yaml"
 CASE_A = dict(rho=1.2, span=0.13, chord=0.02, Jx=1.516e-6, Jy=1.6e-8, Jz=1.5e-6, Jyz=7.2e-8,
               m_pt=0.0, r_pt=0.0, zeta_pt=0.0, delta_Jy=1.0, delta_Jyz=1.0, K_f1=0.008, K_f2=0.001,
               K_r1=1e-4, K_r2=5e-5, K_r3=0.2, mu_r=2e-7, alpha_star=25 * DEG, v_point=0.75, p_cp=0.5, kappa=1.0,
-              Theta_e=30 * DEG, omega_e=2 * np.pi * 10, eps_theta=1e-3, eps_V=1e-3)
+              Theta_e=30 * DEG, omega_e=2 * np.pi * 10, eps_theta=1e-3, eps_V=1e-3,
+              L_ground=1.0, L_crank=1.0, L_coupler=1.0, L_rocker=1.0)   # links: unused by the cosine
 
 
 def params(**changes) -> np.ndarray:

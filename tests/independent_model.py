@@ -69,6 +69,8 @@ class Design:
     p_cp: float = 0.5
     kappa: float = 1.0
     Theta_e: float = 30 * DEG
+    links: tuple | None = None          # excitation four_bar: (ground, crank, coupler, rocker), m
+    harmonics: tuple = ()               # excitation harmonics: (order, amplitude rad, phase rad)
     eps_theta: float = 1e-3
     eps_V: float = 1e-3
 
@@ -123,7 +125,11 @@ class Design:
             alpha_star=float(model["alpha_star_deg"]) * DEG,
             law=aero.get("normal_coefficient", "dickinson1999"), v_point=float(aero.get("velocity_point", 0.75)),
             p_cp=float(aero.get("pressure_center", 0.5)), kappa=float(aero.get("force_scale", 1.0)),
-            Theta_e=float(drive.get("amplitude_deg", 30.0)) * DEG, frequency_hz=float(drive["frequency_hz"]),
+            Theta_e=float(drive.get("amplitude_deg") or 30.0) * DEG, frequency_hz=float(drive["frequency_hz"]),
+            links=tuple(float(drive["links"][k]) for k in ("ground_m", "crank_m", "coupler_m", "rocker_m"))
+            if drive.get("kind") == "four_bar" else None,
+            harmonics=tuple((int(h["order"]), float(h["amplitude_deg"]) * DEG, float(h.get("phase_deg", 0)) * DEG)
+                            for h in drive.get("harmonics") or ()) if drive.get("kind") == "harmonics" else (),
             eps_theta=float(smooth.get("eps_angle", 1e-3)), eps_V=float(smooth.get("eps_velocity", 1e-3)),
         )
 
@@ -224,6 +230,45 @@ def lock(d: Design, theta_r):
 OUTPUTS = ("lift", "drag", "aero_power", "damping_power", "input_power")
 
 
+def _rocker_angle(links, theta_2):
+    """The rocker's angle about its pivot (d, 0) with the crank at theta_2: the rocker pin is where the
+    coupler's circle about the crank pin meets the rocker's circle, the meeting point above the ground."""
+    d, a, b, c = links
+    A = ca.vertcat(a * ca.cos(theta_2), a * ca.sin(theta_2))
+    O4 = ca.DM([d, 0.0])
+    e = O4 - A
+    r = ca.norm_2(e)
+    along = (b * b - c * c + r * r) / (2 * r)               # from A toward O4, to the chord of the circles
+    half = ca.sqrt(b * b - along * along)
+    normal = ca.vertcat(-e[1], e[0]) / r
+    B = A + along * e / r + half * normal                   # the meeting point left of A -> O4: above
+    return ca.atan2(B[1], B[0] - d)
+
+
+def excitation(d: Design, t):
+    """theta_e(t): the cosine, the harmonics, or the crank-rocker's rocker from the middle of its
+    swing, t = 0 at the top (its extremes found by sampling the crank's turn, then refined)."""
+    if d.links is None and not d.harmonics:
+        return d.Theta_e * ca.cos(d.omega_e * t)
+    if d.harmonics:
+        return sum(A * ca.cos(k * d.omega_e * t + phi) for k, A, phi in d.harmonics)
+    s = ca.SX.sym("s")
+    rocker = ca.Function("rocker", [s], [_rocker_angle(d.links, s), ca.jacobian(_rocker_angle(d.links, s), s)])
+    turn = np.linspace(0, 2 * np.pi, 3601)
+    values = np.unwrap(np.array(rocker(turn.reshape(1, -1))[0]).ravel())
+    ends = []
+    for i in (int(np.argmax(values)), int(np.argmin(values))):
+        x = turn[i]
+        for _ in range(30):                                  # the stationary point: secant on d theta_4
+            g0, g1 = float(rocker(x)[1]), float(rocker(x + 1e-7)[1])
+            x -= g0 * 1e-7 / (g1 - g0)
+        ends.append((x, float(rocker(x)[0])))
+    (top_crank, top), (_, bottom) = ends
+    middle = math.atan2(math.sin(top) + math.sin(bottom), math.cos(top) + math.cos(bottom))
+    offset = rocker(top_crank + d.omega_e * t)[0] - middle
+    return ca.atan2(ca.sin(offset), ca.cos(offset))
+
+
 def equations(d: Design) -> dict:
     """SX expressions of the full model in (x, t): ``dx`` = dx/dt and the outputs of §3, §6."""
     x, t = ca.SX.sym("x", 4), ca.SX.sym("t")
@@ -235,8 +280,8 @@ def equations(d: Design) -> dict:
     M = ca.jacobian(p_dq, dq)
     C = ca.jtimes(p_dq, q, dq) - ca.gradient(T, q)
 
-    theta_e = d.Theta_e * ca.cos(d.omega_e * t)
-    dtheta_e = -d.Theta_e * d.omega_e * ca.sin(d.omega_e * t)
+    theta_e = excitation(d, t)
+    dtheta_e = ca.jacobian(theta_e, t)
     u = theta_e - q[0]
     tau_e = d.K_f1 * u + d.K_f2 * u ** 3
     G = ca.vertcat(-tau_e, d.K_r1 * theta_r + d.K_r2 * theta_r ** 3 + lock(d, theta_r))

@@ -52,6 +52,17 @@ def missing(directory: Path) -> Path:
     return directory / "no_such_dir" / "missing.yaml"
 
 
+LINKS = "links: {ground_m: 0.03, crank_m: 0.002, coupler_m: 0.029, rocker_m: 0.004}"
+
+
+def _four_bar_sweep(directory: Path) -> Path:
+    """decoupled_flap.yaml driven by a four-bar, its study a sweep of the drive amplitude."""
+    source = FLAP.read_text(encoding="utf-8").split("study:")[0].replace(
+        "{amplitude_deg: 30, frequency_hz: 10}", "{kind: four_bar, frequency_hz: 10, links: {ground_m: 0.03, "
+        "crank_m: 0.002, coupler_m: 0.029, rocker_m: 0.004}}")
+    return text(source + "study: {kind: sweep, parameter: amplitude_deg, start: 20, stop: 30}\n")(directory)
+
+
 CORPUS = {
     "deep_list": (text("x: " + "[" * DEPTH + "]" * DEPTH + "\n"), "<file>"),
     "deep_mapping": (text("x: " + "{k: " * DEPTH + "1" + "}" * DEPTH + "\n"), "<file>"),
@@ -93,4 +104,17 @@ CORPUS = {
     "two_documents": (text("format: thorax-ocp/1\n---\nformat: thorax-ocp/1\n"), "<file>"),
     "unhashable_key": (text("? [a, b]\n: 1\n"), "<file>"),
     "yaml_syntax": (text("format: [unclosed\n"), "<file>"),
+    "four_bar_without_links": (flap("{amplitude_deg: 30, frequency_hz: 10}", "{kind: four_bar, frequency_hz: 10}"),
+                               "model.excitation.links"),
+    "four_bar_with_amplitude": (flap("{amplitude_deg: 30, frequency_hz: 10}",
+                                     "{kind: four_bar, amplitude_deg: 30, frequency_hz: 10, " + LINKS + "}"),
+                                "model.excitation.amplitude_deg"),
+    "four_bar_not_a_crank_rocker": (flap("{amplitude_deg: 30, frequency_hz: 10}",
+                                         "{kind: four_bar, frequency_hz: 10, " + LINKS.replace("0.002", "0.005") + "}"),
+                                    "model.excitation.links.crank_m"),
+    "harmonics_repeated_order": (flap("{amplitude_deg: 30, frequency_hz: 10}", "{kind: harmonics, frequency_hz: 10, "
+                                      "harmonics: [{order: 1, amplitude_deg: 30}, {order: 1, amplitude_deg: 2}]}"),
+                                 "model.excitation.harmonics"),
+    "four_bar_sweeps_amplitude": (_four_bar_sweep,
+                                  "study.parameter"),
 }

@@ -55,7 +55,8 @@ def package_model(d: Design) -> tuple[ThoraxModel, np.ndarray]:
     kwargs = {"chord_table": d.chord_table, "table_span": d.span} if d.chord_shape == "table" else {}
     structure = ModelStructure(kind="full", elements=d.elements, chord_shape=d.chord_shape,
                                normal_coefficient=d.law, lock_form=d.lock_form, **kwargs)
-    values = {name: getattr(d, name) for name in PARAM_LAYOUT.names
+    links = dict(zip(("L_ground", "L_crank", "L_coupler", "L_rocker"), d.links or (1.0,) * 4))
+    values = {name: links[name] if name in links else getattr(d, name) for name in PARAM_LAYOUT.names
               if name not in ("chord", "omega_e")}
     values["chord"] = d.chord if d.chord is not None else 0.0
     values["omega_e"] = d.omega_e

@@ -50,6 +50,7 @@ CASE_A = dict(
     K_f1=0.008, K_f2=0.001, K_r1=1e-4, K_r2=5e-5, K_r3=0.2, mu_r=2e-7,
     alpha_star=25 * DEG, v_point=0.75, p_cp=0.5, kappa=1.0,
     Theta_e=30 * DEG, omega_e=2 * np.pi * 10, eps_theta=1e-3, eps_V=1e-3,
+    L_ground=1.0, L_crank=1.0, L_coupler=1.0, L_rocker=1.0,     # the four-bar's links: unused by the cosine
 )
 #: Case B: the pterostigma of §8 (0.05 g at r = R, zeta = 0); a variant with zeta > 0
 #: exercises the product-of-inertia increment.

@@ -180,7 +180,7 @@ def test_parameter_vector_of_a_problem_file():
         "alpha_star": np.radians(m.alpha_star_deg), "v_point": m.aero.velocity_point, "p_cp": m.aero.pressure_center,
         "kappa": m.aero.force_scale, "Theta_e": np.radians(m.excitation.amplitude_deg),
         "omega_e": 2 * np.pi * m.excitation.frequency_hz, "eps_theta": m.smoothing.eps_angle,
-        "eps_V": m.smoothing.eps_velocity,
+        "eps_V": m.smoothing.eps_velocity, "L_ground": 1.0, "L_crank": 1.0, "L_coupler": 1.0, "L_rocker": 1.0,
     }
     assert set(expected) == set(PARAMETER_NAMES)
     for name, value in expected.items():

@@ -8,7 +8,8 @@ expressions, shared by the collocation NLP and the CVODES integrator:
 * quasi-steady blade-element aerodynamics with the four C_1 laws and the
   empirical force factor kappa (`aero.force_scale`, §3);
 * the decoupled flapping model, eq. (4) (§5);
-* the outputs lift, drag and the powers of §6.
+* the outputs lift, drag and the powers of §6;
+* the excitation theta_e: the cosine, a sum of harmonics, or the crank-rocker of §11 (`four_bar`).
 
 The state is written in phase time `tau = omega_e t` and scaled,
 `z = (theta_f, theta_r, dtheta_f/omega_e, dtheta_r/omega_e)` (decoupled:
@@ -28,6 +29,7 @@ import casadi as ca
 import numpy as np
 
 from thorax_ocp.kernels.machine_code import Batched
+from thorax_ocp.model import four_bar
 from thorax_ocp.model.layout import Layout
 
 #: Scalar physical parameters, SI units, angles in rad (docs/model.md §2-8).
@@ -58,6 +60,10 @@ PARAMETERS: tuple[tuple[str, str], ...] = (
     ("omega_e", "excitation frequency, rad/s"),
     ("eps_theta", "smoothing width for angles, rad"),
     ("eps_V", "smoothing width for velocities, m/s"),
+    ("L_ground", "four-bar drive: ground link d, m (excitation four_bar)"),
+    ("L_crank", "four-bar drive: crank a, m"),
+    ("L_coupler", "four-bar drive: coupler b, m"),
+    ("L_rocker", "four-bar drive: rocker c, m"),
 )
 PARAMETER_NAMES = tuple(name for name, _ in PARAMETERS)
 PARAM_LAYOUT = Layout.of(**{name: 1 for name in PARAMETER_NAMES})
@@ -121,6 +127,10 @@ class ModelStructure:
     table_span: float | None = None
     normal_coefficient: NormalCoefficient = "dickinson1999"
     lock_form: Literal["stop", "paper"] = "stop"
+    #: theta_e(tau) (docs/model.md §2, §11): Theta_e cos tau; a sum of harmonics (order, amplitude rad,
+    #: phase rad); or the crank-rocker of links L_ground, L_crank, L_coupler, L_rocker at constant crank speed
+    excitation: Literal["cosine", "harmonics", "four_bar"] = "cosine"
+    harmonics: tuple[tuple[int, float, float], ...] = ()
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -298,10 +308,20 @@ def blade_forces(structure: ModelStructure, q: dict, theta_r, dtheta_f, dtheta_r
     return dF, r, c
 
 
-def _excitation(q, tau):
-    theta_e = q["Theta_e"] * ca.cos(tau)
-    dtheta_e = -q["Theta_e"] * q["omega_e"] * ca.sin(tau)
-    return theta_e, dtheta_e
+def _excitation(structure: ModelStructure, q, tau):
+    """theta_e and its time derivative at phase tau = omega_e t."""
+    if structure.excitation == "cosine":
+        return q["Theta_e"] * ca.cos(tau), -q["Theta_e"] * q["omega_e"] * ca.sin(tau)
+    if structure.excitation == "harmonics":
+        theta_e = sum(a * ca.cos(k * tau + phi) for k, a, phi in structure.harmonics)
+        rate = sum(-k * a * ca.sin(k * tau + phi) for k, a, phi in structure.harmonics)
+        return theta_e, q["omega_e"] * rate
+    phase = ca.SX.sym("phase")
+    links = (q["L_ground"], q["L_crank"], q["L_coupler"], q["L_rocker"])
+    theta = four_bar.excitation(links, phase)
+    shape = ca.Function("four_bar", [phase, ca.vertcat(*links)], [theta, ca.jacobian(theta, phase)])
+    theta_e, rate = shape(tau, ca.vertcat(*links))
+    return theta_e, q["omega_e"] * rate
 
 
 def _full_model(structure: ModelStructure, z, tau, p) -> dict:
@@ -310,7 +330,7 @@ def _full_model(structure: ModelStructure, z, tau, p) -> dict:
     theta_f, theta_r = z[0], z[1]
     dtheta_f, dtheta_r = w * z[2], w * z[3]
     J = inertias(q)
-    theta_e, dtheta_e = _excitation(q, tau)
+    theta_e, dtheta_e = _excitation(structure, q, tau)
     deflection = theta_e - theta_f
     tau_e = q["K_f1"] * deflection + q["K_f2"] * deflection ** 3
     G_f = -tau_e
@@ -355,7 +375,7 @@ def _decoupled_model(structure: ModelStructure, z, tau, p) -> dict:
     w = q["omega_e"]
     theta_f, dtheta_f = z[0], w * z[1]
     d = derived_quantities(structure, p)
-    theta_e, dtheta_e = _excitation(q, tau)
+    theta_e, dtheta_e = _excitation(structure, q, tau)
     deflection = theta_e - theta_f
     tau_e = q["K_f1"] * deflection + q["K_f2"] * deflection ** 3
 

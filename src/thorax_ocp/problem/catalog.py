@@ -86,6 +86,11 @@ SCALARS: tuple[Scalar, ...] = (
            design="frequency_hz"),
     Scalar("eps_theta", "eps_theta", "model.smoothing.eps_angle", "rad", 1e-3, lower=0.0),
     Scalar("eps_V", "eps_V", "model.smoothing.eps_velocity", "m/s", 1e-3, lower=0.0),
+    # the four-bar drive's links (excitation kind four_bar, docs/model.md §11); unused by the other kinds
+    Scalar("L_ground", "d", "model.excitation.links.ground_m", "m", 0.03, lower=0.0, absent=1.0),
+    Scalar("L_crank", "a", "model.excitation.links.crank_m", "m", 0.003, lower=0.0, absent=1.0),
+    Scalar("L_coupler", "b", "model.excitation.links.coupler_m", "m", 0.03, lower=0.0, absent=1.0),
+    Scalar("L_rocker", "c", "model.excitation.links.rocker_m", "m", 0.006, lower=0.0, absent=1.0),
 )
 
 #: key path -> scalar, in problem-file order (a sweep may continue in any of them)

@@ -1,12 +1,15 @@
 """The model values a problem gives: its model structure (full or decoupled, blade elements, chord
-shape, normal-force coefficient, lock form), its parameter vector on `model.thorax.PARAMETERS` (SI,
+shape, normal-force coefficient, lock form, excitation kind), its parameter vector on `model.thorax.PARAMETERS` (SI,
 radians) through the catalog of scalars (`problem.catalog`), the value under a key path (e.g.
 `model.flap_spring.K2`), and the model parameter and unit factor of a scalar key path.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from thorax_ocp.model import four_bar
 from thorax_ocp.model.thorax import PARAM_LAYOUT, ModelStructure
 from thorax_ocp.problem import catalog
 from thorax_ocp.problem.schema import EllipticChord, ProblemSpec, TableChord
@@ -28,7 +31,10 @@ def model_structure(spec: ProblemSpec) -> ModelStructure:
     return ModelStructure(
         kind=m.type, elements=m.wing.elements, chord_shape=shape,
         normal_coefficient=m.aero.normal_coefficient,
-        lock_form=m.rotation_spring.lock_form if m.rotation_spring else "stop", **kwargs)
+        lock_form=m.rotation_spring.lock_form if m.rotation_spring else "stop",
+        excitation=m.excitation.kind, harmonics=tuple(
+            (h.order, math.radians(h.amplitude_deg), math.radians(h.phase_deg)) for h in m.excitation.harmonics or ()),
+        **kwargs)
 
 
 def resolve(spec: ProblemSpec, path: str):
@@ -53,6 +59,12 @@ def parameter_vector(spec: ProblemSpec) -> np.ndarray:
     for s in catalog.SCALARS:
         value = None if s.key_path is None else resolve(spec, s.key_path)
         values[s.parameter] = s.absent if value is None else s.to_si(value)
+    drive = spec.model.excitation
+    if drive.kind == "four_bar":        # Theta_e: the linkage's (starting guesses take it)
+        values["Theta_e"] = float(four_bar.amplitude(tuple(values[k] for k in
+                                                           ("L_ground", "L_crank", "L_coupler", "L_rocker"))))
+    elif drive.kind == "harmonics":
+        values["Theta_e"] = math.radians(max(h.amplitude_deg for h in drive.harmonics))
     return PARAM_LAYOUT.pack(values)
 
 

@@ -17,8 +17,18 @@ from __future__ import annotations
 import re
 from typing import Annotated, Any, Literal, Optional, Union, get_args, get_origin
 
-from pydantic import BaseModel, Discriminator, Field, Tag, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    Discriminator,
+    Field,
+    Tag,
+    ValidationError,
+    field_validator,
+    model_serializer,
+    model_validator,
+)
 
+from thorax_ocp.model.four_bar import grashof_crank_rocker
 from thorax_ocp.problem.catalog import DESIGN_NAMES, ROTATIONAL_DESIGN, canonical_key_path
 from thorax_ocp.problem.fields import MISSING, Int, NonNegNum, Num, PosNum, ProblemError, _problem, _Spec
 from thorax_ocp.problem.study_sections import (
@@ -165,11 +175,76 @@ class AeroSpec(_Spec):
         "empirical factor kappa on the quasi-steady blade-element force, docs/model.md §3 (1)"))
 
 
-class ExcitationSpec(_Spec):
-    """Drive theta_e(t) = Theta_e cos(omega_e t)."""
+class LinksSpec(_Spec):
+    """The crank-rocker's link lengths (m), docs/model.md §11."""
 
-    amplitude_deg: Num = Field(30.0, gt=0, lt=180, description="drive amplitude Theta_e (deg)")
+    ground_m: Num = Field(gt=0, description="ground link d: the crank and rocker pivots' distance (m)")
+    crank_m: Num = Field(gt=0, description="crank a (m)")
+    coupler_m: Num = Field(gt=0, description="coupler b (m)")
+    rocker_m: Num = Field(gt=0, description="rocker c (m)")
+
+    @model_validator(mode="after")
+    def _crank_rocker(self) -> "LinksSpec":
+        links = (self.ground_m, self.crank_m, self.coupler_m, self.rocker_m)
+        if not grashof_crank_rocker(links):
+            raise _problem(("crank_m",), self.crank_m, "the shortest link, with shortest + longest <= the "
+                           "sum of the other two (Grashof: a crank that turns fully, a rocker that rocks)")
+        return self
+
+
+class HarmonicSpec(_Spec):
+    """One term A cos(k omega_e t + phi) of theta_e."""
+
+    order: Int = Field(ge=1, le=50, description="k (1: the drive frequency)")
+    amplitude_deg: Num = Field(ge=0, lt=180, description="A (deg)")
+    phase_deg: Num = Field(0.0, description="phi (deg)")
+
+
+class ExcitationSpec(_Spec):
+    """Drive theta_e(t): kind cosine, Theta_e cos(omega_e t); harmonics, a sum of them; four_bar, the
+    crank-rocker's rocker at constant crank speed (docs/model.md §11)."""
+
+    kind: Literal["cosine", "harmonics", "four_bar"] = Field("cosine", description=(
+        "cosine (amplitude_deg), harmonics (harmonics) or four_bar (links)"))
+    amplitude_deg: Num = Field(30.0, gt=0, lt=180, description="drive amplitude Theta_e, kind cosine only (deg)")
     frequency_hz: Num = Field(gt=0, description="drive frequency f = omega_e / 2 pi (Hz)")
+    links: Optional[LinksSpec] = Field(None, description="kind four_bar: the link lengths (m)")
+    harmonics: Optional[list[HarmonicSpec]] = Field(None, description="kind harmonics: the terms, orders distinct")
+
+    @model_validator(mode="after")
+    def _kind_keys(self) -> "ExcitationSpec":
+        if self.kind == "cosine":
+            for key in ("links", "harmonics"):
+                if getattr(self, key) is not None:
+                    raise _problem((key,), getattr(self, key), f"no {key} (kind cosine: amplitude_deg); "
+                                   f"set kind: {'four_bar' if key == 'links' else 'harmonics'}")
+            return self
+        if "amplitude_deg" in self.model_fields_set:
+            raise _problem(("amplitude_deg",), self.amplitude_deg, f"no amplitude_deg: kind {self.kind} sets "
+                           "theta_e by its " + ("links" if self.kind == "four_bar" else "harmonics"))
+        need = "links" if self.kind == "four_bar" else "harmonics"
+        other = "harmonics" if need == "links" else "links"
+        if getattr(self, other) is not None:
+            raise _problem((other,), getattr(self, other), f"no {other} (kind {self.kind} takes {need})")
+        if not getattr(self, need):
+            raise _problem((need,), MISSING if getattr(self, need) is None else getattr(self, need),
+                           "{ground_m, crank_m, coupler_m, rocker_m}" if need == "links"
+                           else "a list of {order, amplitude_deg, phase_deg}, at least one")
+        if need == "harmonics":
+            orders = [h.order for h in self.harmonics]
+            if len(set(orders)) != len(orders):
+                raise _problem(("harmonics",), orders, "distinct orders")
+        return self
+
+    @model_serializer(mode="wrap")
+    def _keys_of_its_kind(self, handler):
+        """Only the keys the kind takes (a cosine as {amplitude_deg, frequency_hz})."""
+        data = {k: v for k, v in handler(self).items() if v is not None}
+        if data.get("kind") == "cosine":
+            del data["kind"]
+        else:
+            del data["amplitude_deg"]
+        return data
 
 
 class SmoothingSpec(_Spec):
@@ -246,6 +321,7 @@ Study = Annotated[
     Discriminator(_study_tag),
 ]
 
+AMPLITUDE_KEY = "model.excitation.amplitude_deg"
 _NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
 
@@ -273,6 +349,8 @@ class ProblemSpec(_Spec):
     @model_validator(mode="after")
     def _study_fits_model(self) -> "ProblemSpec":
         study, where = self.study, ("study",)
+        if self.model.excitation.kind != "cosine":
+            self._no_drive_amplitude()
         if study.kind == "ensemble":
             self._ensemble_fits_model()
             study, where = study.base, ("study", "base")
@@ -292,6 +370,23 @@ class ProblemSpec(_Spec):
         if study.patterns and self.model.type != "full":
             raise _problem(where + ("patterns",), True, "false (the Fig. 8 patterns need model type full)")
         return self
+
+    def _no_drive_amplitude(self) -> None:
+        """With a harmonics or four_bar drive, nothing in the study may set or vary amplitude_deg."""
+        def walk(node, loc):
+            if isinstance(node, dict):
+                for key, value in node.items():
+                    if key in ("amplitude_deg", AMPLITUDE_KEY) and value is not None:
+                        raise _problem(loc + (key,), value, "no drive amplitude: the model's excitation is "
+                                       f"kind {self.model.excitation.kind}, which sets theta_e itself")
+                    walk(value, loc + (key,))
+            elif isinstance(node, (list, tuple)):
+                for i, value in enumerate(node):
+                    walk(value, loc + (i,))
+            elif node in ("amplitude_deg", AMPLITUDE_KEY):
+                raise _problem(loc, node, "another parameter: the model's excitation is kind "
+                               f"{self.model.excitation.kind}, which has no amplitude_deg")
+        walk(self.study.model_dump(mode="python", by_alias=True), ("study",))
 
     def _nominal(self, where: tuple, path: str) -> float:
         """The model's value of a key path (file units); an error at `where` if its section is absent."""

@@ -146,7 +146,9 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
     data = spec.to_dict()
     m = data["model"]
     m["flap_spring"].update(K1=float(q["K_f1"]), K2=float(q["K_f2"]))
-    m["excitation"].update(frequency_hz=tidy(q["omega_e"] / (2 * np.pi)), amplitude_deg=tidy(np.degrees(q["Theta_e"])))
+    m["excitation"]["frequency_hz"] = tidy(q["omega_e"] / (2 * np.pi))
+    if m["excitation"].get("kind", "cosine") == "cosine":         # harmonics and a four-bar set theta_e themselves
+        m["excitation"]["amplitude_deg"] = tidy(np.degrees(q["Theta_e"]))
     m["alpha_star_deg"] = tidy(np.degrees(q["alpha_star"]))
     if m["wing"].get("pterostigma"):
         m["wing"]["pterostigma"]["mass"] = float(q["m_pt"])
