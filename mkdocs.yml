@@ -16,6 +16,7 @@ nav:
       - Co-design: study-codesign.md
       - Fit: study-fit.md
       - Ensemble: study-ensemble.md
+      - Drive: study-drive.md
   - The model: model.md
   - Methods: methods.md
   - Accuracy: accuracy.md

@@ -145,6 +145,12 @@ class Problem:
         if outcome.fitted_document is not None:
             written.append(out / f"{name}.fitted.yaml")
             atomic_write_text(written[-1], FITTED_HEADER + dump_yaml(outcome.fitted_document))
+        if outcome.drive is not None:
+            if plot:
+                from thorax_ocp.output.drive_plots import drive_figure
+                written.append(out / f"{name}.png")
+                atomic_write_bytes(written[-1], drive_figure(outcome.drive, f"{name}: the crank-rocker drive"))
+            return written
         if outcome.table is not None:
             from thorax_ocp.studies.ensemble_study import grid_shape, write_table
             written.append(write_table(self.spec, outcome.table, out))

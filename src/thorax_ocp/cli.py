@@ -112,10 +112,13 @@ def solve(problems: tuple[str, ...], out_dir: str, frequency: float | None, plot
                 f"{spec.study.method} over {', '.join([*spec.study.parameters, *spec.study.groups])}, "
                 f"base {spec.study.base.kind}" if spec.study.kind == "ensemble" else
                 f"{spec.model.excitation.frequency_hz:g} Hz")
-        click.echo(f"{spec.name}: solving {spec.study.kind} "
-                   f"({spec.model.type} model, {what}, "
-                   f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
-                   err=True)
+        if spec.study.kind == "drive":
+            click.echo(f"{spec.name}: solving drive (links {spec.study.min_link_m:g}-{spec.study.max_link_m:g} m)",
+                       err=True)
+        else:
+            click.echo(f"{spec.name}: solving {spec.study.kind} ({spec.model.type} model, {what}, "
+                       f"{spec.discretization.intervals}x{spec.discretization.degree} {spec.discretization.scheme})",
+                       err=True)
         problem = Problem(spec, data=data)
         try:
             outcome = problem.solve(out_dir=out_dir, resume=resume)

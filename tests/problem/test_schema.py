@@ -212,7 +212,7 @@ def test_bad_elliptic_chord():
 
 def test_study_kind_unknown_and_codesign_checks():
     err = errors_of(edited(lambda d: d.update(study={"kind": "optimise"})))
-    assert str(err) == "study.kind: got 'optimise'; expected one of: orbit, sweep, codesign, fit, ensemble"
+    assert str(err) == "study.kind: got 'optimise'; expected one of: orbit, sweep, codesign, fit, ensemble, drive"
     err = errors_of(edited(lambda d: d.update(study={"kind": "codesign"})))
     assert_issue(err, "study.variables", "got nothing", "design variables")
     err = errors_of(edited(lambda d: d.update(study={"kind": "codesign", "variables": {"K_r9": {}}})))

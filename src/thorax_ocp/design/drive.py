@@ -57,8 +57,9 @@ def synthesize(amplitude_deg: float, max_link_m: float, min_link_m: float,
                           lbx=np.full(4, min_link_m), ubx=np.full(4, max_link_m))
     links = dict(zip(LINKS, result.x))
     if not result.success:
-        return DriveSynthesis(False, "not_converged", f"IPOPT: {result.message}; give a start "
-                              "(links) or widen the link envelope", None, np.nan)
+        return DriveSynthesis(False, "not_converged", f"{result.message}: no crank-rocker found for "
+                              f"Theta_e = {amplitude_deg:g} deg; widen the link envelope (max_link_m), lower the "
+                              "amplitude or widen transmission_angle_deg", None, np.nan)
     analysis = analyse(links)
     return DriveSynthesis(True, "optimal", "IPOPT converged", analysis, float(result.f))
 

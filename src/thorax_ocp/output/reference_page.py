@@ -176,6 +176,8 @@ def _problem_section() -> list[str]:
 
 _RESULT_INTRO = {
     "orbit": "`<name>.yaml` of study kind `orbit`.",
+    "drive": "`<name>.yaml` of study kind `drive`: the crank-rocker's links and kinematics (no orbit); "
+             "`<name>.png` draws the linkage and theta_e.",
     "sweep": "`<name>.yaml` of study kind `sweep`: the branch in `orbits` (no `orbit` block).",
     "codesign": "`<name>.yaml` of study kind `codesign`; the tuned mechanism is written beside it as "
                 "`<name>.spec.yaml`.",

@@ -104,8 +104,59 @@ def _tolerance_keys(section: str, key: str, what: str) -> list[Key]:
                 optional=True)]
 
 
+def _links(prefix: str, unit: str = "m") -> list[Key]:
+    """The four links under `prefix` (docs/model.md §11)."""
+    return [Key(f"{prefix}.{name}", unit, what) for name, what in (
+        ("ground_m", "ground link d: the crank pivot to the rocker pivot"), ("crank_m", "crank a"),
+        ("coupler_m", "coupler b"), ("rocker_m", "rocker c"))]
+
+
 #: study kind -> keys of its result file; "spec" is the codesign study's `<name>.spec.yaml`
 RESULT_KEYS: dict[str, list[Key]] = {
+    "drive": [
+        Key("format", "", "thorax-ocp-result/1"),
+        Key("name", "", "the problem's name"),
+        Key("status", "", "the outcome; with success false the file says why"),
+        Key("status.success", "", "true if the synthesis converged (exit status 0)"),
+        Key("status.message", "", "what happened, in words"),
+        Key("status.code", "", "optimal | not_converged"),
+        Key("problem", "", "the validated problem, defaults filled in"),
+        Key("provenance", "", "versions and times"),
+        *(Key(f"provenance.{name}", "", f"{what} version") for name, what in
+          (("thorax_ocp", "package"), ("casadi", "CasADi"), ("numpy", "NumPy"), ("python", "Python"))),
+        Key("provenance.wall_time_s", "s", "wall time of the study"),
+        Key("provenance.date", "", "UTC time the study ended (ISO 8601)"),
+        Key("drive", "", "the synthesized crank-rocker (docs/model.md §11); absent where the synthesis failed",
+            optional=True),
+        Key("drive.links", "m", "the link lengths"),
+        *_links("drive.links"),
+        Key("drive.amplitude_deg", "deg", "Theta_e: half the rocker's swing"),
+        Key("drive.mean_deg", "deg", "theta_e's mean over the cycle (measured from the middle of the swing)"),
+        Key("drive.time_ratio", "1", "the longer stroke's crank turn over the shorter's"),
+        Key("drive.transmission_angle_deg", "deg", "[smallest, largest] transmission angle over the crank's turn"),
+        Key("drive.harmonics", "", "theta_e = mean + sum_k A_k cos(k omega_e t + phi_k) at constant crank speed, "
+            "orders 1 to 5"),
+        Key("drive.harmonics[].order", "", "k"),
+        Key("drive.harmonics[].amplitude_deg", "deg", "A_k"),
+        Key("drive.harmonics[].phase_deg", "deg", "phi_k"),
+        Key("drive.second_harmonic_pct", "%", "A_2 / A_1"),
+        Key("drive.distortion_pct", "%", "sqrt(sum_{k=2..8} A_k^2) / A_1: what the synthesis minimizes"),
+        Key("drive.left_right_mismatch_deg", "deg", "largest |theta_e(t) - theta_e(-t)|: the mirrored linkage "
+            "on the same crank runs the motion backwards from the top of the swing"),
+        Key("drive.grashof", "", "true: the crank is the shortest link and turns fully"),
+        Key("drive.amplitude_per_percent_deg", "deg", "change of Theta_e per +1 % of each link"),
+        *_links("drive.amplitude_per_percent_deg", "deg"),
+        Key("drive.excitation", "", "model.excitation that drives a problem with this linkage (kind four_bar)"),
+        Key("drive.excitation.kind", "", "four_bar"),
+        Key("drive.excitation.frequency_hz", "Hz", "the model's drive frequency"),
+        Key("drive.excitation.links", "m", "the link lengths"),
+        *_links("drive.excitation.links"),
+        Key("drive.scan", "", "the check of the optimum: a grid of coupler and ground lengths, the crank at its "
+            "shortest, the rocker set for the amplitude"),
+        Key("drive.scan.points", "", "grid points"),
+        Key("drive.scan.best_distortion_pct", "%", "the least distortion on the grid (NaN: no feasible point)"),
+        Key("drive.scan.optimum_at_or_below", "", "true: the optimum's distortion is at most the grid's best"),
+    ],
     "orbit": [
         *_common([Key("status.stable", "", "whether the orbit is stable")],
                  [Key("provenance.mesh.widths", "1", "interval widths (fractions of the period)"),

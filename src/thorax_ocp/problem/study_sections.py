@@ -1,4 +1,5 @@
-"""The study sections of a problem file: `orbit`, `sweep`, `codesign`, `fit` and `ensemble` (docs/problem-files.md).
+"""The study sections of a problem file: `orbit`, `sweep`, `codesign`, `fit`, `ensemble` and `drive`
+(docs/problem-files.md).
 
 Each is a frozen pydantic model; `STUDY_KINDS` tags them by `kind` for `problem.schema.ProblemSpec`."""
 from __future__ import annotations
@@ -500,7 +501,30 @@ class EnsembleStudy(_Spec):
         return self
 
 
+class DriveStudy(_Spec):
+    """Study `drive`: the crank-rocker's link lengths for a rocker amplitude (docs/model.md §11)."""
+
+    kind: Literal["drive"]
+    amplitude_deg: Optional[Num] = Field(None, gt=0, lt=90, description=(
+        "rocker amplitude Theta_e to synthesize (deg; default: the model's model.excitation.amplitude_deg)"))
+    min_link_m: PosNum = Field(description="the shortest link a builder can make (m): the crank ends there")
+    max_link_m: PosNum = Field(description="the longest link the mechanism has room for (m)")
+    transmission_angle_deg: tuple[Num, Num] = Field((40.0, 140.0), description=(
+        "[smallest, largest] transmission angle over the crank's turn (deg)"))
+
+    @model_validator(mode="after")
+    def _envelope(self) -> "DriveStudy":
+        if self.max_link_m <= 2 * self.min_link_m:
+            raise _problem(("max_link_m",), self.max_link_m, f"a value > 2 min_link_m ({2 * self.min_link_m:g}): "
+                           "a crank-rocker's rocker is longer than its crank, its ground and coupler longer still")
+        lo, hi = self.transmission_angle_deg
+        if not 0 < lo < 90 < hi < 180:
+            raise _problem(("transmission_angle_deg",), [lo, hi], "[smallest, largest] with 0 < smallest < 90 "
+                           "< largest < 180 (deg)")
+        return self
+
+
 # Studies form a union tagged by `kind` (missing kind = orbit); add members here.
 STUDY_KINDS = {"orbit": OrbitStudy, "sweep": SweepStudy, "codesign": CodesignStudy, "fit": FitStudy,
-               "ensemble": EnsembleStudy}
+               "ensemble": EnsembleStudy, "drive": DriveStudy}
 PLANNED_STUDY_KINDS: tuple[str, ...] = ()

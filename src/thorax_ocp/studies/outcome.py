@@ -17,6 +17,7 @@ from thorax_ocp.calibration.fit import FitResult
 from thorax_ocp.continuation.branch import SweepResult
 from thorax_ocp.design.types import CodesignResult
 from thorax_ocp.kernels import build_cache, machine_code
+from thorax_ocp.model.four_bar import DriveAnalysis
 from thorax_ocp.model.metrics import result_metrics
 from thorax_ocp.orbit.results import OrbitResult
 from thorax_ocp.orbit.solver import OrbitSolver
@@ -56,6 +57,8 @@ class StudyOutcome:
     """fit: the model with the estimates as a problem file (`<name>.fitted.yaml`)."""
     table: object | None = None
     """ensemble: one row a sample, failures included (a pyarrow Table)."""
+    drive: DriveAnalysis | None = None
+    """drive: the synthesized linkage's kinematics."""
 
     @property
     def status(self) -> str:
