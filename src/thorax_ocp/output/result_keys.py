@@ -104,6 +104,16 @@ def _tolerance_keys(section: str, key: str, what: str) -> list[Key]:
                 optional=True)]
 
 
+def _head(success: str, message: str, codes: str, provenance: str, versions_note: str = "") -> list[Key]:
+    """The head of a result file without an orbit mesh: format, name, status, problem, versions."""
+    return [Key("format", "", "thorax-ocp-result/1"), Key("name", "", "the problem's name"),
+            Key("status", "", "the outcome; with success false the file says why"),
+            Key("status.success", "", success), Key("status.message", "", message), Key("status.code", "", codes),
+            Key("problem", "", "the validated problem, defaults filled in"), Key("provenance", "", provenance),
+            *(Key(f"provenance.{name}", "", f"{what} version{versions_note}") for name, what in
+              (("thorax_ocp", "package"), ("casadi", "CasADi"), ("numpy", "NumPy"), ("python", "Python")))]
+
+
 def _links(prefix: str, unit: str = "m") -> list[Key]:
     """The four links under `prefix` (docs/model.md §11)."""
     return [Key(f"{prefix}.{name}", unit, what) for name, what in (
@@ -114,16 +124,8 @@ def _links(prefix: str, unit: str = "m") -> list[Key]:
 #: study kind -> keys of its result file; "spec" is the codesign study's `<name>.spec.yaml`
 RESULT_KEYS: dict[str, list[Key]] = {
     "drive": [
-        Key("format", "", "thorax-ocp-result/1"),
-        Key("name", "", "the problem's name"),
-        Key("status", "", "the outcome; with success false the file says why"),
-        Key("status.success", "", "true if the synthesis converged (exit status 0)"),
-        Key("status.message", "", "what happened, in words"),
-        Key("status.code", "", "optimal | not_converged"),
-        Key("problem", "", "the validated problem, defaults filled in"),
-        Key("provenance", "", "versions and times"),
-        *(Key(f"provenance.{name}", "", f"{what} version") for name, what in
-          (("thorax_ocp", "package"), ("casadi", "CasADi"), ("numpy", "NumPy"), ("python", "Python"))),
+        *_head("true if the synthesis converged (exit status 0)", "what happened, in words",
+               "optimal | not_converged", "versions and times"),
         Key("provenance.wall_time_s", "s", "wall time of the study"),
         Key("provenance.date", "", "UTC time the study ended (ISO 8601)"),
         Key("drive", "", "the synthesized crank-rocker (docs/model.md §11); absent where the synthesis failed",
@@ -370,16 +372,9 @@ RESULT_KEYS: dict[str, list[Key]] = {
         *_orbit_block("orbits[]"),
     ],
     "ensemble": [
-        Key("format", "", "thorax-ocp-result/1"),
-        Key("name", "", "the problem's name"),
-        Key("status", "", "the outcome"),
-        Key("status.success", "", "true if every sample has its row and at least one was solved (exit status 0)"),
-        Key("status.message", "", "samples, solved, yield"),
-        Key("status.code", "", "completed | no_sample_solved"),
-        Key("problem", "", "the validated problem, defaults filled in"),
-        Key("provenance", "", "versions, the base study, the verification integrator, times"),
-        *(Key(f"provenance.{name}", "", f"{what} version (the workers run the same)") for name, what in
-          (("thorax_ocp", "package"), ("casadi", "CasADi"), ("numpy", "NumPy"), ("python", "Python"))),
+        *_head("true if every sample has its row and at least one was solved (exit status 0)",
+               "samples, solved, yield", "completed | no_sample_solved",
+               "versions, the base study, the verification integrator, times", " (the workers run the same)"),
         Key("provenance.base_study", "", "orbit | sweep | codesign"),
         Key("provenance.integrator", "", "the verification of every sample's orbits"),
         Key("provenance.integrator.name", "", "cvodes"),
