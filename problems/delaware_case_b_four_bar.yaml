@@ -28,6 +28,12 @@ model:
   alpha_star_deg: 25
   aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5}
   excitation: {kind: four_bar, frequency_hz: 10, links: {ground_m: 0.03, crank_m: 0.002, coupler_m: 0.02938, rocker_m: 0.004029}}
+  # an illustrative micro DC motor (the paper gives no motor data) through two gear stages (N = 20,
+  # eta = 0.8): K_t = 1.18 mN m/A, R_m = 1.5 ohm, I_0 = 40 mA at 3.7 V; friction B_s = 2e-7 N m s/rad
+  # at the crank; rockers of 2e-9 kg m^2 each
+  drive_train: {gear_ratio: 20, efficiency: 0.8, torque_constant_N_m_per_A: 1.18e-3, resistance_ohm: 1.5,
+                no_load_current_A: 0.04, supply_voltage_V: 3.7, shaft_damping_N_m_s: 2.0e-7,
+                rocker_inertia_kg_m2: 2.0e-9}
   smoothing: {eps_angle: 1.0e-3, eps_velocity: 1.0e-3}
 study:
   kind: orbit

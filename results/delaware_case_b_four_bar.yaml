@@ -27,6 +27,8 @@ problem:
       kind: four_bar
       frequency_hz: 10.0
       links: {ground_m: 0.03, crank_m: 0.002, coupler_m: 0.02938, rocker_m: 0.004029}
+    drive_train: {gear_ratio: 20.0, efficiency: 0.8, torque_constant_N_m_per_A: 0.00118, resistance_ohm: 1.5,
+      no_load_current_A: 0.04, supply_voltage_V: 3.7, shaft_damping_N_m_s: 2.0e-07, rocker_inertia_kg_m2: 2.0e-09}
     smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
   discretization: {intervals: 300, degree: 3, scheme: radau, max_intervals: 2400}
   verification: {periodicity_tolerance: 0.01, energy_tolerance: 0.001, integrator_tolerance: 1.0e-10}
@@ -43,18 +45,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 5
-    solve_time_s: 0.03612785400036955
+    solve_time_s: 0.03487992500595283
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.3242175710038282
+    total_time_s: 0.3225110909988871
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11413719299889635
+  build_time_s: 0.11776314100279706
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 0.9044258579961024
-  date: '2026-12-24T07:23:11Z'
+  wall_time_s: 0.8270339380032965
+  date: '2026-12-24T07:49:59Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.25841589607553456, -1.1423663074228463, 92.02319166915035, 22.707191447784894]
@@ -353,4 +355,13 @@ orbit:
       0.04310815121804986, 0.056108014814391746, 0.05399214772206151, 0.04561305684887865, 0.0438680822924812,
       0.052710744249286554]
   startup: {attracting: true, cycles: 7}
+  drive:
+    crank_torque_peak_N_m: 0.0166036774673788
+    crank_torque_rms_N_m: 0.009678299769099777
+    negative_torque_fraction: 0.05416666666666667
+    input_power_mean_W: 0.48625348173146027
+    input_power_peak_W: 1.0432398230818323
+    motor: {speed_rpm: 12000.000000000002, torque_N_m: 0.0010385152398745725, stall_torque_N_m: 0.002910666666666667,
+      torque_over_stall: 0.35679634901783297, current_A: 0.9200976609106547, current_rms_A: 0.5456894080968463,
+      voltage_V: 2.8629782238603645, electrical_power_W: 1.1148677288183053, bench_aero_power_W: 0.6674127653025886}
 coexisting_orbits: []

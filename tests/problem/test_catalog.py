@@ -81,8 +81,10 @@ def test_key_path_is_a_schema_field_with_the_same_unit(path):
 
 
 def test_schema_numbers_are_exactly_the_catalog_key_paths():
-    """The chord (a number or a shape) is the one scalar-like key outside the catalog."""
-    assert numeric_leaves() - {"model.wing.chord"} == set(catalog.KEY_PATHS)
+    """The chord (a number or a shape) is the one scalar-like key outside the catalog, besides the drive
+    train's, which enter no equation of motion (an orbit's motor is worked out after it is solved)."""
+    leaves = {p for p in numeric_leaves() if not p.startswith("model.drive_train.")}
+    assert leaves - {"model.wing.chord"} == set(catalog.KEY_PATHS)
 
 
 def test_every_scalar_is_a_model_parameter_and_every_design_variable_too():

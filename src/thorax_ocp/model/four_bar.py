@@ -73,6 +73,16 @@ def excitation(links, tau):
     return ca.atan2(ca.sin(offset), ca.cos(offset))
 
 
+def excitation_derivatives(links, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """theta_e, dtheta_e/dtau and d2theta_e/dtau2 at the phases tau (numbers; tau = theta_s - theta_s,top)."""
+    phase = ca.SX.sym("phase")
+    theta = excitation(tuple(float(v) for v in links), phase)
+    rate = ca.jacobian(theta, phase)
+    f = ca.Function("theta_e", [phase], [theta, rate, ca.jacobian(rate, phase)])
+    out = f(np.asarray(tau, dtype=float).reshape(1, -1))
+    return tuple(np.asarray(v).ravel() for v in out)
+
+
 def transmission_range(links):
     """(smallest, largest) transmission angle over the crank's turn (rad)."""
     d, a, b, c = links
@@ -154,6 +164,7 @@ def distortion(links, samples: int = SAMPLES):
 
 
 __all__ = [
+    "excitation_derivatives",
     "LINKS",
     "DriveAnalysis",
     "amplitude",

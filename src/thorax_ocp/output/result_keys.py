@@ -58,6 +58,35 @@ def _orbit_block(prefix: str) -> list[Key]:
             "null where it was not marched (study.startup false)"),
         Key(f"{prefix}.startup.attracting", "", "whether start-up ends on this orbit"),
         Key(f"{prefix}.startup.cycles", "", "drive cycles start-up took to reach this orbit (or marched in all)"),
+        *_drive_keys(f"{prefix}.drive"),
+    ]
+
+
+def _drive_keys(d: str) -> list[Key]:
+    """An orbit's crank torque and motor under a four-bar drive (docs/model.md §12), both sides together."""
+    m = f"{d}.motor"
+    return [
+        Key(d, "", "excitation kind four_bar: the crank torque and power of both sides, and with model.drive_train "
+            "the motor's operating point", optional=True),
+        Key(f"{d}.crank_torque_peak_N_m", "N m", "largest |T_s| over the cycle"),
+        Key(f"{d}.crank_torque_rms_N_m", "N m", "RMS of T_s over the cycle"),
+        Key(f"{d}.negative_torque_fraction", "1", "share of the cycle where T_s < 0: the wings drive the crank "
+            "back (regenerated energy, gear backlash)"),
+        Key(f"{d}.input_power_mean_W", "W", "mean T_s theta_s': twice the orbit's input_power_W (the rockers' kinetic "
+            "energy returns each cycle)"),
+        Key(f"{d}.input_power_peak_W", "W", "largest T_s theta_s'"),
+        Key(m, "", "model.drive_train: the motor's operating point over the cycle", optional=True),
+        Key(f"{m}.speed_rpm", "rpm", "N theta_s'"),
+        Key(f"{m}.torque_N_m", "N m", "largest |T_m|: (T_s + B_s theta_s') / (N eta) while driving, "
+            "(T_s + B_s theta_s') eta / N while driven back"),
+        Key(f"{m}.stall_torque_N_m", "N m", "K_t V / R_m at the supply voltage"),
+        Key(f"{m}.torque_over_stall", "1", "torque_N_m / stall_torque_N_m"),
+        Key(f"{m}.current_A", "A", "largest |I|, I = T_m / K_t + I_0"),
+        Key(f"{m}.current_rms_A", "A", "RMS of I"),
+        Key(f"{m}.voltage_V", "V", "largest V = R_m I + K_t N theta_s' (the supply must reach it)"),
+        Key(f"{m}.electrical_power_W", "W", "mean V I"),
+        Key(f"{m}.bench_aero_power_W", "W", "the paper's eq. (8), mean(V I - I^2 R_m - B_s theta_s'^2): what a bench "
+            "would call the aerodynamic power of both wings"),
     ]
 
 

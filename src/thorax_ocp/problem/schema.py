@@ -247,6 +247,20 @@ class ExcitationSpec(_Spec):
         return data
 
 
+class DriveTrainSpec(_Spec):
+    """Gears, DC motor and friction behind the four-bar's crank (docs/model.md §12)."""
+
+    gear_ratio: PosNum = Field(description="N: motor turns per crank turn (1)")
+    efficiency: Num = Field(1.0, gt=0, le=1, description="eta of the gears (1)")
+    torque_constant_N_m_per_A: PosNum = Field(description="K_t, also the back-emf constant (N m/A)")
+    resistance_ohm: PosNum = Field(description="R_m, the winding's resistance (ohm)")
+    no_load_current_A: NonNegNum = Field(0.0, description="I_0 (A)")
+    supply_voltage_V: PosNum = Field(description="the supply, which sets the stall torque K_t V / R_m (V)")
+    shaft_damping_N_m_s: NonNegNum = Field(0.0, description=(
+        "B_s: the friction of the mechanism without the wings, at the crank (N m s/rad)"))
+    rocker_inertia_kg_m2: NonNegNum = Field(0.0, description="J_r of each rocker about its pivot (kg m^2)")
+
+
 class SmoothingSpec(_Spec):
     """Widths of the smooth approximations of sign, abs and max (docs/model.md)."""
 
@@ -266,7 +280,16 @@ class ModelSpec(_Spec):
     alpha_star_deg: Num = Field(gt=0, lt=90, description="locked angle of attack alpha* (deg)")
     aero: AeroSpec = AeroSpec()
     excitation: ExcitationSpec
+    drive_train: Optional[DriveTrainSpec] = Field(None, description=(
+        "the gears and motor behind a four-bar drive (excitation kind four_bar): each orbit's motor operating point"))
     smoothing: SmoothingSpec = SmoothingSpec()
+
+    @model_validator(mode="after")
+    def _drive_train_for_four_bar(self) -> "ModelSpec":
+        if self.drive_train is not None and self.excitation.kind != "four_bar":
+            raise _problem(("drive_train",), {}, "no drive_train: it drives the crank of excitation kind four_bar "
+                           f"(the excitation is kind {self.excitation.kind})")
+        return self
 
     @model_validator(mode="after")
     def _rotation_spring_for_full(self) -> "ModelSpec":

@@ -19,6 +19,7 @@ from thorax_ocp.studies.outcome import (
     RESULT_FORMAT,
     Clock,
     StudyOutcome,
+    drive_of,
     orbit_block,
     orbit_problem,
     versions,
@@ -49,7 +50,8 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
     orbit_solver = solver.orbit_solver
     points = []
     for op, pt in zip(solver.points, result.points):
-        block = orbit_block(pt.orbit, orbit_solver.samples(pt.orbit, st.samples), pt.startup)
+        block = orbit_block(pt.orbit, orbit_solver.samples(pt.orbit, st.samples), pt.startup,
+                            drive_of(spec, orbit_solver, pt.orbit))
         points.append({"label": op.label, "weight": op.weight, "cost": pt.cost,
                        # the mesh of the verified orbit: finer than the study's where its residual missed
                        "verified_on": {"intervals": int(pt.orbit.orbit.widths.size), "note": pt.orbit.solver["start"]},

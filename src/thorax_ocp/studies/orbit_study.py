@@ -9,7 +9,15 @@ from thorax_ocp.orbit.inputs import build_solver
 from thorax_ocp.orbit.startup import reached_orbit
 from thorax_ocp.problem import model_values
 from thorax_ocp.problem.schema import ProblemSpec
-from thorax_ocp.studies.outcome import PLOT_SAMPLES, RESULT_FORMAT, Clock, StudyOutcome, orbit_block, provenance
+from thorax_ocp.studies.outcome import (
+    PLOT_SAMPLES,
+    RESULT_FORMAT,
+    Clock,
+    StudyOutcome,
+    drive_of,
+    orbit_block,
+    provenance,
+)
 
 
 def run_orbit(spec: ProblemSpec) -> StudyOutcome:
@@ -29,7 +37,7 @@ def run_orbit(spec: ProblemSpec) -> StudyOutcome:
                    "stable": result.stable},
         "problem": spec.to_dict(),
         "provenance": provenance(solver, result, clock),
-        "orbit": orbit_block(result, samples, startup),
+        "orbit": orbit_block(result, samples, startup, drive_of(spec, solver, result)),
         "coexisting_orbits": [orbit_block(other, solver.samples(other, spec.study.samples),
                                           replace(startup, attracting=False)) for other in coexisting],
     }

@@ -17,12 +17,15 @@ from thorax_ocp.calibration.fit import FitResult
 from thorax_ocp.continuation.branch import SweepResult
 from thorax_ocp.design.types import CodesignResult
 from thorax_ocp.kernels import build_cache, machine_code
+from thorax_ocp.model import four_bar
+from thorax_ocp.model.drive_train import DriveTrain, drive_block
 from thorax_ocp.model.four_bar import DriveAnalysis
 from thorax_ocp.model.metrics import result_metrics
+from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT
 from thorax_ocp.orbit.results import OrbitResult
 from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.orbit.startup import Startup
-from thorax_ocp.problem.schema import parse_problem
+from thorax_ocp.problem.schema import ProblemSpec, parse_problem
 
 RESULT_FORMAT = "thorax-ocp-result/1"
 
@@ -71,9 +74,10 @@ class StudyOutcome:
         return self.document["status"]["message"]
 
 
-def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | None = None) -> dict:
+def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | None = None,
+                drive: dict | None = None) -> dict:
     """The `orbit` mapping of a result file (without `samples` if None; `startup: null` without a
-    start-up march)."""
+    start-up march; `drive`: its crank torque and motor, `drive_of`)."""
     metrics = result_metrics(result.metrics)
     metrics["floquet_multipliers"] = complex_pairs(result.floquet_multipliers)
     metrics["stable"] = result.stable
@@ -90,7 +94,29 @@ def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | No
         **({} if samples is None else {"samples": {k: np.asarray(v, dtype=float).tolist()
                                                    for k, v in samples.items() if k != "theta_e"}}),
         "startup": None if startup is None else startup.block(),
+        **({} if drive is None else {"drive": drive}),
     }
+
+
+DRIVE_SAMPLES = 720     # phases of a cycle for the crank torque (its peak within 1e-5 of 7200, case B)
+
+
+def drive_of(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult) -> dict | None:
+    """An orbit's crank torque, power and motor operating point (docs/model.md §12) under a four-bar
+    drive; None under another excitation or for an orbit not solved."""
+    if spec.model.excitation.kind != "four_bar" or result.orbit is None \
+            or not np.all(np.isfinite(result.initial_state)):
+        return None
+    tau = np.linspace(0.0, 2 * np.pi, DRIVE_SAMPLES, endpoint=False)
+    _, y = solver.sample(result.orbit, tau)
+    q = PARAM_LAYOUT.unpack(result.orbit.p)              # the orbit's own links (a sweep may vary them)
+    _, ratio, curvature = four_bar.excitation_derivatives(
+        [float(q[k]) for k in ("L_ground", "L_crank", "L_coupler", "L_rocker")], tau)
+    t = spec.model.drive_train
+    train = None if t is None else DriveTrain(
+        t.gear_ratio, t.efficiency, t.torque_constant_N_m_per_A, t.resistance_ohm, t.no_load_current_A,
+        t.supply_voltage_V, t.shaft_damping_N_m_s, t.rocker_inertia_kg_m2)
+    return drive_block(y[OUTPUT_NAMES.index("flap_torque")], ratio, curvature, 2 * np.pi * result.frequency_hz, train)
 
 
 def complex_pairs(values) -> list[list[float]]:

@@ -13,7 +13,15 @@ from thorax_ocp.orbit import inputs as orbit_inputs
 from thorax_ocp.orbit.startup import startup_of
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.schema import ProblemSpec
-from thorax_ocp.studies.outcome import RESULT_FORMAT, Clock, StudyOutcome, complex_pairs, orbit_block, versions
+from thorax_ocp.studies.outcome import (
+    RESULT_FORMAT,
+    Clock,
+    StudyOutcome,
+    complex_pairs,
+    drive_of,
+    orbit_block,
+    versions,
+)
 
 #: peaks of a sweep in the result file: metric -> (key, factor from SI/rad)
 PEAK_UNITS = {"stroke_amplitude": ("value_deg", 180 / np.pi), "mean_lift": ("value_gf", 1 / GRAM_FORCE)}
@@ -34,7 +42,8 @@ def run_sweep(spec: ProblemSpec, progress=None) -> StudyOutcome:
     def orbit_entry(pt) -> dict:
         samples = orbit_solver.samples(pt.result, st.samples) if st.samples else None
         verified = st.startup and pt.result.status == "verified"
-        block = orbit_block(pt.result, samples, startup_of(orbit_solver, pt.result) if verified else None)
+        block = orbit_block(pt.result, samples, startup_of(orbit_solver, pt.result) if verified else None,
+                            drive_of(spec, orbit_solver, pt.result))
         return {"parameter": pt.parameter, "piece": pt.piece, **block, "stable": pt.stable,
                 "collocation_multipliers": complex_pairs(pt.collocation_multipliers),
                 "arclength": pt.arclength, "newton_iterations": pt.newton_iterations}
