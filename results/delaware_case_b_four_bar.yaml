@@ -45,18 +45,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 5
-    solve_time_s: 0.03487992500595283
+    solve_time_s: 0.03212791399710113
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.3225110909988871
+    total_time_s: 0.30553078000230016
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.11776314100279706
+  build_time_s: 0.10915424799895845
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 0.8270339380032965
-  date: '2026-12-24T07:49:59Z'
+  wall_time_s: 0.8072581260057632
+  date: '2026-12-24T07:53:26Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.25841589607553456, -1.1423663074228463, 92.02319166915035, 22.707191447784894]

@@ -45,35 +45,35 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 2
-    solve_time_s: 0.029930323995358776
+    solve_time_s: 0.030764646995521616
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (2 it)']
-    total_time_s: 0.06467469399649417
+    total_time_s: 0.0905796789957094
   continuation:
     corrector: Newton (condensed collocation)
-    time_s: 1.1394141519995173
+    time_s: 0.9485249089993886
     jacobian_evaluations: 1061
     rejected_steps: 36
     event_mesh_renewals: 53
     folds_stepped_over: 0
     points: 296
     pieces: 3
-    continuation_time_s: 1.1394583149958635
-    start_time_s: 0.15797209900483722
+    continuation_time_s: 0.9485692929956713
+    start_time_s: 0.1832202520017745
     start: harmonic balance + CVODES cycles
-    verification_time_s: 1.6687293280047015
-    walk_time_s: 8.012689391995082
-    total_time_s: 10.978849134000484
+    verification_time_s: 1.5714410900036455
+    walk_time_s: 8.055031878997397
+    total_time_s: 10.758262513998488
     retraced_folds: []
     first_piece: 'dense: 4 folds within 0.156 at 11.7201 (contacts change faster than continuation follows)'
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.1793676079978468
+  build_time_s: 0.17598396300309105
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 11.163351600996975
-  date: '2026-12-24T07:23:23Z'
+  wall_time_s: 10.947231716003444
+  date: '2026-12-24T07:53:22Z'
 sweep:
   parameter: frequency_hz
   key_path: model.excitation.frequency_hz
@@ -525,6 +525,8 @@ orbits:
     periodicity_residual: 3.0894679442475996e-08
   verification: {status: verified, energy_balance_error: 1.7202823855620105e-12, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0014488548516671006, crank_torque_rms_N_m: 0.0007934545581290465, negative_torque_fraction: 0.3,
+    input_power_mean_W: 0.01589567078785798, input_power_peak_W: 0.04551711758115293}
   stable: true
   collocation_multipliers:
   - [0.2512703583824738, 0.0]
@@ -560,6 +562,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7387503956220742e-12, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.001469126677487904, crank_torque_rms_N_m: 0.0008071664658003983, negative_torque_fraction: 0.3,
+    input_power_mean_W: 0.01631163480503912, input_power_peak_W: 0.046556126274049675}
   stable: true
   collocation_multipliers:
   - [0.26432810666976214, 0.0]
@@ -595,6 +599,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7842499864845881e-12, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0015005364952549243, crank_torque_rms_N_m: 0.0008294834185391938, negative_torque_fraction: 0.3,
+    input_power_mean_W: 0.0169872317627123, input_power_peak_W: 0.04820945236272139}
   stable: true
   collocation_multipliers:
   - [0.2332621807068488, 0.0]
@@ -630,6 +636,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.922865400041162e-12, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0015480855820817945, crank_torque_rms_N_m: 0.0008662135745803118, negative_torque_fraction: 0.3,
+    input_power_mean_W: 0.018094277876101496, input_power_peak_W: 0.050825925863282516}
   stable: true
   collocation_multipliers:
   - [0.23085599920241098, 0.1166536870952936]
@@ -665,6 +673,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.09344825914071e-12, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0016246659529188915, crank_torque_rms_N_m: 0.0009280742973471898, negative_torque_fraction: 0.3013888888888889,
+    input_power_mean_W: 0.0199375076309541, input_power_peak_W: 0.05518074831818131}
   stable: true
   collocation_multipliers:
   - [0.1878411221258126, 0.251088662764294]
@@ -700,6 +710,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.381103495456033e-12, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0017810639621344624, crank_torque_rms_N_m: 0.001037155058928494, negative_torque_fraction: 0.3055555555555556,
+    input_power_mean_W: 0.023070623611583557, input_power_peak_W: 0.06375788216062912}
   stable: true
   collocation_multipliers:
   - [-0.0064833880579247966, 0.4077631278999835]
@@ -735,6 +747,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.2007467720624173e-12, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0020557535671727302, crank_torque_rms_N_m: 0.0012035086649966212, negative_torque_fraction: 0.3194444444444444,
+    input_power_mean_W: 0.02744633934648324, input_power_peak_W: 0.07853167312965888}
   stable: true
   collocation_multipliers:
   - [-0.37262307847413373, 0.37570164664279954]
@@ -770,6 +784,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.741134357566101e-11, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0021546845132255493, crank_torque_rms_N_m: 0.0012606910022359178, negative_torque_fraction: 0.3236111111111111,
+    input_power_mean_W: 0.028871303150099288, input_power_peak_W: 0.08383066059527708}
   stable: true
   collocation_multipliers:
   - [-0.4589308921463358, 0.0]
@@ -805,6 +821,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0830876533480145e-09, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0021626577217827253, crank_torque_rms_N_m: 0.0012645020566998011, negative_torque_fraction: 0.3236111111111111,
+    input_power_mean_W: 0.028988114980878145, input_power_peak_W: 0.08421310580219282}
   stable: true
   collocation_multipliers:
   - [-0.6330060057459143, 0.0]
@@ -840,6 +858,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.624481538086077e-09, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0021712428947972743, crank_torque_rms_N_m: 0.0012683403039976495, negative_torque_fraction: 0.32222222222222224,
+    input_power_mean_W: 0.029114546116751915, input_power_peak_W: 0.08460897181767821}
   stable: true
   collocation_multipliers:
   - [-0.6551358835782696, 0.0]
@@ -875,6 +895,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.8310905962946917e-07, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002182493331890987, crank_torque_rms_N_m: 0.0012735149991363042, negative_torque_fraction: 0.32222222222222224,
+    input_power_mean_W: 0.029280064203203032, input_power_peak_W: 0.08513360718224473}
   stable: true
   collocation_multipliers:
   - [-0.6318111503293692, 0.0]
@@ -910,6 +932,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.337227347113412e-07, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0021978924637615434, crank_torque_rms_N_m: 0.0012809870271608252, negative_torque_fraction: 0.32222222222222224,
+    input_power_mean_W: 0.02950804626097361, input_power_peak_W: 0.08586867919295305}
   stable: true
   collocation_multipliers:
   - [-0.5926781557054502, 0.0]
@@ -945,6 +969,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.3682429494432506e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002211201832527585, crank_torque_rms_N_m: 0.0012877792910626971, negative_torque_fraction: 0.32222222222222224,
+    input_power_mean_W: 0.029709936580791886, input_power_peak_W: 0.0865152866887628}
   stable: true
   collocation_multipliers:
   - [-0.5427299591910107, 0.0]
@@ -980,6 +1006,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.499345424400601e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0022337525962297213, crank_torque_rms_N_m: 0.0013011963176760273, negative_torque_fraction: 0.32222222222222224,
+    input_power_mean_W: 0.0301282772445128, input_power_peak_W: 0.08762500358386742}
   stable: true
   collocation_multipliers:
   - [-0.2604751120760467, 0.0]
@@ -1015,6 +1043,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.2352878763072875e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002251548042003256, crank_torque_rms_N_m: 0.0013166080047759124, negative_torque_fraction: 0.32083333333333336,
+    input_power_mean_W: 0.03066146986581408, input_power_peak_W: 0.08851203999244446}
   stable: true
   collocation_multipliers:
   - [-0.30095817622001875, 0.0]
@@ -1050,6 +1080,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.6274574144568742e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0022618320672190685, crank_torque_rms_N_m: 0.0013246537635589208, negative_torque_fraction: 0.32083333333333336,
+    input_power_mean_W: 0.030920923709212796, input_power_peak_W: 0.08903148995819982}
   stable: true
   collocation_multipliers:
   - [-0.3242113203675468, 0.0]
@@ -1085,6 +1117,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.935485711734402e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0022782371105894658, crank_torque_rms_N_m: 0.0013367461765297257, negative_torque_fraction: 0.3194444444444444,
+    input_power_mean_W: 0.03129799835648318, input_power_peak_W: 0.0898630150675683}
   stable: true
   collocation_multipliers:
   - [-0.33639985556510826, 0.0]
@@ -1120,6 +1154,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.912583946734743e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0023111486560132358, crank_torque_rms_N_m: 0.0013593284960518553, negative_torque_fraction: 0.3194444444444444,
+    input_power_mean_W: 0.031979795355515026, input_power_peak_W: 0.0915328900171294}
   stable: true
   collocation_multipliers:
   - [-0.3657443230351646, 0.015346799546054175]
@@ -1155,6 +1191,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.5566206480011108e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002377600614180352, crank_torque_rms_N_m: 0.0014034262749641235, negative_torque_fraction: 0.31805555555555554,
+    input_power_mean_W: 0.03334639590893601, input_power_peak_W: 0.09492461270701923}
   stable: true
   collocation_multipliers:
   - [-0.3318745146874772, 0.0]
@@ -1190,6 +1228,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.595490814075174e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0023844197293607615, crank_torque_rms_N_m: 0.0014082600584250792, negative_torque_fraction: 0.31805555555555554,
+    input_power_mean_W: 0.03353012640245865, input_power_peak_W: 0.09527146648823485}
   stable: true
   collocation_multipliers:
   - [-0.27998752152361334, 0.0]
@@ -1225,6 +1265,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6450941369931503e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002393568666889391, crank_torque_rms_N_m: 0.0014143128819758147, negative_torque_fraction: 0.31666666666666665,
+    input_power_mean_W: 0.0337670175191267, input_power_peak_W: 0.0957274137718653}
   stable: true
   collocation_multipliers:
   - [-0.15557863581312137, 0.05888314103392163]
@@ -1260,6 +1302,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.718603269846201e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0024077073798369156, crank_torque_rms_N_m: 0.0014223823185395778, negative_torque_fraction: 0.31666666666666665,
+    input_power_mean_W: 0.03409109553151973, input_power_peak_W: 0.09641077712582008}
   stable: true
   collocation_multipliers:
   - [-0.11594036731386745, 0.09106698395598307]
@@ -1295,6 +1339,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.816383523233816e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002425887282689801, crank_torque_rms_N_m: 0.0014323344662756097, negative_torque_fraction: 0.31666666666666665,
+    input_power_mean_W: 0.03449221971205802, input_power_peak_W: 0.09728050128478863}
   stable: true
   collocation_multipliers:
   - [-0.16329398600492237, 0.05345511062668928]
@@ -1330,6 +1376,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.893763864982333e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002450793011170954, crank_torque_rms_N_m: 0.0014466766491069139, negative_torque_fraction: 0.31527777777777777,
+    input_power_mean_W: 0.03504195167802119, input_power_peak_W: 0.09848571544853929}
   stable: true
   collocation_multipliers:
   - [-0.21194931614986157, 0.01135619516671102]
@@ -1365,6 +1413,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.85047367106467e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0024635346779151345, crank_torque_rms_N_m: 0.0014541253724524904, negative_torque_fraction: 0.31527777777777777,
+    input_power_mean_W: 0.0353166234694639, input_power_peak_W: 0.09910819141140552}
   stable: true
   collocation_multipliers:
   - [-0.24210916056238024, 0.0]
@@ -1400,6 +1450,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.364860000662609e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002476499842474952, crank_torque_rms_N_m: 0.001461746750659669, negative_torque_fraction: 0.3138888888888889,
+    input_power_mean_W: 0.035592915812084916, input_power_peak_W: 0.0997441098257382}
   stable: true
   collocation_multipliers:
   - [-0.24526626060557347, 0.008955202833306955]
@@ -1435,6 +1487,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.521060750220108e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002491432108808069, crank_torque_rms_N_m: 0.001470560548130053, negative_torque_fraction: 0.3138888888888889,
+    input_power_mean_W: 0.035907991979964596, input_power_peak_W: 0.10047885306300158}
   stable: true
   collocation_multipliers:
   - [-0.2576387084511185, 0.0265296400001109]
@@ -1470,6 +1524,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.660367282573263e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0025166193522316487, crank_torque_rms_N_m: 0.0014854640841857805, negative_torque_fraction: 0.3138888888888889,
+    input_power_mean_W: 0.03643167443036642, input_power_peak_W: 0.10172339076395387}
   stable: true
   collocation_multipliers:
   - [-0.2766124270689333, 0.048605883837895554]
@@ -1505,6 +1561,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.705330878290512e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002560081399411276, crank_torque_rms_N_m: 0.0015112169096369843, negative_torque_fraction: 0.3125,
+    input_power_mean_W: 0.03731663407537608, input_power_peak_W: 0.10388348289317852}
   stable: true
   collocation_multipliers:
   - [-0.29838825621031406, 0.07952480570330367]
@@ -1540,6 +1598,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.578765943593235e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002637288293412702, crank_torque_rms_N_m: 0.0015569353460158897, negative_torque_fraction: 0.3125,
+    input_power_mean_W: 0.03884534471517987, input_power_peak_W: 0.10775267785688165}
   stable: true
   collocation_multipliers:
   - [-0.3245342454590171, 0.12407843388398855]
@@ -1575,6 +1635,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.303333140061434e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0027790016678125723, crank_torque_rms_N_m: 0.0016406322385202727, negative_torque_fraction: 0.30972222222222223,
+    input_power_mean_W: 0.04156384047674966, input_power_peak_W: 0.11493962389842406}
   stable: true
   collocation_multipliers:
   - [-0.3454533992670621, 0.18836497867487312]
@@ -1610,6 +1672,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.1552238160226705e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002909204447163328, crank_torque_rms_N_m: 0.00171736009325492, negative_torque_fraction: 0.30972222222222223,
+    input_power_mean_W: 0.04405614303505013, input_power_peak_W: 0.12163181143491884}
   stable: true
   collocation_multipliers:
   - [-0.3369008588666138, 0.16959951145486094]
@@ -1645,6 +1709,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.129683692846671e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002931982044947889, crank_torque_rms_N_m: 0.0017307202281099867, negative_torque_fraction: 0.30972222222222223,
+    input_power_mean_W: 0.04454693063881207, input_power_peak_W: 0.12281677178269786}
   stable: true
   collocation_multipliers:
   - [-0.27263435767122446, 0.051426313882395394]
@@ -1680,6 +1746,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.073939102560564e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0029555022856855005, crank_torque_rms_N_m: 0.0017445248132546686, negative_torque_fraction: 0.30972222222222223,
+    input_power_mean_W: 0.04514768536409398, input_power_peak_W: 0.12404617996477417}
   stable: true
   collocation_multipliers:
   - [-0.13721018624181475, 0.019348469134340247]
@@ -1715,6 +1783,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.898028400924128e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.002985803440344252, crank_torque_rms_N_m: 0.0017626848885853221, negative_torque_fraction: 0.30694444444444446,
+    input_power_mean_W: 0.04593026215400301, input_power_peak_W: 0.12561952429595044}
   stable: true
   collocation_multipliers:
   - [-0.2083155223045784, 0.0498327743801721]
@@ -1750,6 +1820,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.84113609289302e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0030026379857826684, crank_torque_rms_N_m: 0.0017726956008085205, negative_torque_fraction: 0.30694444444444446,
+    input_power_mean_W: 0.0463394204157981, input_power_peak_W: 0.12648775442834442}
   stable: true
   collocation_multipliers:
   - [-0.22570990474637442, 0.07987601084320672]
@@ -1785,6 +1857,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.640652925077899e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003025680189280014, crank_torque_rms_N_m: 0.0017863497010242244, negative_torque_fraction: 0.30694444444444446,
+    input_power_mean_W: 0.04688278735112808, input_power_peak_W: 0.1276737532573911}
   stable: true
   collocation_multipliers:
   - [-0.238672203465001, 0.11141972426588567]
@@ -1820,6 +1894,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.136041438396241e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0030573865162588625, crank_torque_rms_N_m: 0.0018049873776368828, negative_torque_fraction: 0.30416666666666664,
+    input_power_mean_W: 0.04760463258796006, input_power_peak_W: 0.12930589172392945}
   stable: true
   collocation_multipliers:
   - [-0.2471466247636515, 0.1431505651126333]
@@ -1855,6 +1931,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.6376281403533545e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003088752241268726, crank_torque_rms_N_m: 0.0018234968709275215, negative_torque_fraction: 0.30416666666666664,
+    input_power_mean_W: 0.048308200215040634, input_power_peak_W: 0.13091669826472077}
   stable: true
   collocation_multipliers:
   - [-0.250848931748534, 0.16801500652602283]
@@ -1890,6 +1968,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.646962677089802e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003132372246930052, crank_torque_rms_N_m: 0.0018491398073317256, negative_torque_fraction: 0.30416666666666664,
+    input_power_mean_W: 0.04926861839387716, input_power_peak_W: 0.13315943616612674}
   stable: true
   collocation_multipliers:
   - [-0.2523195086652005, 0.19583957487450687]
@@ -1925,6 +2005,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.6595983163519064e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0032085552152467337, crank_torque_rms_N_m: 0.0018938162124236687, negative_torque_fraction: 0.30277777777777776,
+    input_power_mean_W: 0.05091159144067951, input_power_peak_W: 0.13708342999281853}
   stable: true
   collocation_multipliers:
   - [-0.2498660814237832, 0.23426926616717822]
@@ -1960,6 +2042,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.6620154601649366e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0033454580389243294, crank_torque_rms_N_m: 0.0019738216983829168, negative_torque_fraction: 0.3013888888888889,
+    input_power_mean_W: 0.053796485107366225, input_power_peak_W: 0.1441658374543004}
   stable: true
   collocation_multipliers:
   - [-0.2399781836882499, 0.28466063262520475]
@@ -1995,6 +2079,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.6356318303267122e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0034696153397740103, crank_torque_rms_N_m: 0.0020460089228749472, negative_torque_fraction: 0.3,
+    input_power_mean_W: 0.056401463799025324, input_power_peak_W: 0.150639608646961}
   stable: true
   collocation_multipliers:
   - [-0.24075230819845347, 0.27654969979081495]
@@ -2030,6 +2116,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.603859603392725e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0035162348859960695, crank_torque_rms_N_m: 0.0020718157474711937, negative_torque_fraction: 0.2986111111111111,
+    input_power_mean_W: 0.05745908063884093, input_power_peak_W: 0.15310628765410292}
   stable: true
   collocation_multipliers:
   - [-0.22629007717326755, 0.06096216458275134]
@@ -2065,6 +2153,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5827433310287697e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0035319876588597904, crank_torque_rms_N_m: 0.0020808868917000178, negative_torque_fraction: 0.2972222222222222,
+    input_power_mean_W: 0.057882123461020174, input_power_peak_W: 0.1539589184632253}
   stable: true
   collocation_multipliers:
   - [-0.19281618024742153, 0.0577900013313877]
@@ -2100,6 +2190,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5556289814575174e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0035503081820217166, crank_torque_rms_N_m: 0.0020925834121185245, negative_torque_fraction: 0.2972222222222222,
+    input_power_mean_W: 0.05842440840384709, input_power_peak_W: 0.15496500173735078}
   stable: true
   collocation_multipliers:
   - [-0.19180456491963133, 0.09491777037280123]
@@ -2135,6 +2227,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5335363548747134e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0035774179543323114, crank_torque_rms_N_m: 0.002109440112597869, negative_torque_fraction: 0.29583333333333334,
+    input_power_mean_W: 0.05916920217324684, input_power_peak_W: 0.15642839082368007}
   stable: true
   collocation_multipliers:
   - [-0.1967612060990398, 0.15353562494557535]
@@ -2170,6 +2264,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.520253366411608e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0036167591273103704, crank_torque_rms_N_m: 0.00213322846879478, negative_torque_fraction: 0.29444444444444445,
+    input_power_mean_W: 0.06017784415032279, input_power_peak_W: 0.15852513056180267}
   stable: true
   collocation_multipliers:
   - [-0.19447485708792628, 0.19700178553116857]
@@ -2205,6 +2301,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.9978179857511412e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003672400986993903, crank_torque_rms_N_m: 0.0021663232689849775, negative_torque_fraction: 0.29305555555555557,
+    input_power_mean_W: 0.06153875929666958, input_power_peak_W: 0.16147023071446628}
   stable: true
   collocation_multipliers:
   - [-0.18708456374196278, 0.23407039956713832]
@@ -2240,6 +2338,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.444250279949065e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003704086587862689, crank_torque_rms_N_m: 0.0021850826422701113, negative_torque_fraction: 0.29305555555555557,
+    input_power_mean_W: 0.06229622615981495, input_power_peak_W: 0.16314734195484742}
   stable: true
   collocation_multipliers:
   - [-0.18227252494710738, 0.2509791956709566]
@@ -2275,6 +2375,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.45015899876032e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003745265634590976, crank_torque_rms_N_m: 0.0022094339325347163, negative_torque_fraction: 0.2916666666666667,
+    input_power_mean_W: 0.06327199816667117, input_power_peak_W: 0.16532144593205989}
   stable: true
   collocation_multipliers:
   - [-0.1757943042312573, 0.26788400089691666]
@@ -2310,6 +2412,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.451355030930547e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003815829232193538, crank_torque_rms_N_m: 0.0022510486278037077, negative_torque_fraction: 0.2902777777777778,
+    input_power_mean_W: 0.06492167981199885, input_power_peak_W: 0.1690466936306583}
   stable: true
   collocation_multipliers:
   - [-0.16460711126702426, 0.2914134282698275]
@@ -2345,6 +2449,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.428886380948125e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.003940006729791301, crank_torque_rms_N_m: 0.0023240055647459163, negative_torque_fraction: 0.28888888888888886,
+    input_power_mean_W: 0.06778187460252384, input_power_peak_W: 0.17561248849872765}
   stable: true
   collocation_multipliers:
   - [-0.14713542352487496, 0.3201419042071565]
@@ -2380,6 +2486,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.368397755412439e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004051727131204194, crank_torque_rms_N_m: 0.0023892387193518174, negative_torque_fraction: 0.2861111111111111,
+    input_power_mean_W: 0.07036535371094478, input_power_peak_W: 0.18156006360237856}
   stable: true
   collocation_multipliers:
   - [-0.16336359316269294, 0.29311022965245703]
@@ -2415,6 +2523,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.304247868124057e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004090330813591369, crank_torque_rms_N_m: 0.0024110679811659187, negative_torque_fraction: 0.2861111111111111,
+    input_power_mean_W: 0.07133751128476408, input_power_peak_W: 0.18366610249774395}
   stable: true
   collocation_multipliers:
   - [-0.2087089597955944, 0.14484924559439427]
@@ -2450,6 +2560,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.264821139255655e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004107799127115217, crank_torque_rms_N_m: 0.002421389519159179, negative_torque_fraction: 0.2847222222222222,
+    input_power_mean_W: 0.07184345490476234, input_power_peak_W: 0.1846454713762267}
   stable: true
   collocation_multipliers:
   - [-0.1895442571822597, 0.1223343001930556]
@@ -2485,6 +2597,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.225622803922308e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004130168443650679, crank_torque_rms_N_m: 0.002435389826057363, negative_torque_fraction: 0.2833333333333333,
+    input_power_mean_W: 0.07251661520162328, input_power_peak_W: 0.18590193397349095}
   stable: true
   collocation_multipliers:
   - [-0.1694650207292195, 0.16378923448729196]
@@ -2520,6 +2634,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.186046991694781e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004163106782293013, crank_torque_rms_N_m: 0.0024556610098138668, negative_torque_fraction: 0.2833333333333333,
+    input_power_mean_W: 0.07344804923588624, input_power_peak_W: 0.18772072274163837}
   stable: true
   collocation_multipliers:
   - [-0.15415960325496064, 0.2102885218721727]
@@ -2555,6 +2671,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.141485942510615e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004209771042950322, crank_torque_rms_N_m: 0.0024839315014237406, negative_torque_fraction: 0.28194444444444444,
+    input_power_mean_W: 0.07470313067114691, input_power_peak_W: 0.19026851359213987}
   stable: true
   collocation_multipliers:
   - [-0.14019733369198856, 0.24471446003766537]
@@ -2590,6 +2708,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.107055978302177e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004274534310274506, crank_torque_rms_N_m: 0.0025228444223504005, negative_torque_fraction: 0.28055555555555556,
+    input_power_mean_W: 0.07638970636727589, input_power_peak_W: 0.19378208047004458}
   stable: true
   collocation_multipliers:
   - [-0.12402671689519994, 0.27159875815224915]
@@ -2625,6 +2745,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.1142847696366064e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004364455171733244, crank_torque_rms_N_m: 0.002576532790245118, negative_torque_fraction: 0.2777777777777778,
+    input_power_mean_W: 0.07867538517845225, input_power_peak_W: 0.19864121783363758}
   stable: true
   collocation_multipliers:
   - [-0.10494118433229666, 0.2974684747870424]
@@ -2660,6 +2782,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.990434293557153e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0044768305918229815, crank_torque_rms_N_m: 0.00264337270697838, negative_torque_fraction: 0.275,
+    input_power_mean_W: 0.08148223964606835, input_power_peak_W: 0.20471265574833827}
   stable: true
   collocation_multipliers:
   - [-0.08586659075241795, 0.31818840271053517]
@@ -2695,6 +2819,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.7516819475252416e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00464559839182286, crank_torque_rms_N_m: 0.002742502867189396, negative_torque_fraction: 0.2722222222222222,
+    input_power_mean_W: 0.08569983062476541, input_power_peak_W: 0.2138864940804822}
   stable: true
   collocation_multipliers:
   - [-0.1270915995908371, 0.2721138709445751]
@@ -2730,6 +2856,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.692211202410959e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004671469467840142, crank_torque_rms_N_m: 0.0027571280298798535, negative_torque_fraction: 0.2722222222222222,
+    input_power_mean_W: 0.08640144186175482, input_power_peak_W: 0.2153378739439029}
   stable: true
   collocation_multipliers:
   - [-0.17130351200652028, 0.2017726747316706]
@@ -2765,6 +2893,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.626916940808132e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004699101577667255, crank_torque_rms_N_m: 0.0027739343339587925, negative_torque_fraction: 0.2708333333333333,
+    input_power_mean_W: 0.08724481777194372, input_power_peak_W: 0.21692595518343374}
   stable: true
   collocation_multipliers:
   - [-0.15318235196234553, 0.18474762658083335]
@@ -2800,6 +2930,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.556442334146498e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004737571200742272, crank_torque_rms_N_m: 0.00279798061412471, negative_torque_fraction: 0.26944444444444443,
+    input_power_mean_W: 0.08841099195110431, input_power_peak_W: 0.219116067223752}
   stable: true
   collocation_multipliers:
   - [-0.11724418679589517, 0.22710706799628852]
@@ -2835,6 +2967,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.476368622855783e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0047931933019461, crank_torque_rms_N_m: 0.002832081420112627, negative_torque_fraction: 0.26666666666666666,
+    input_power_mean_W: 0.09000012262716864, input_power_peak_W: 0.22222970484941607}
   stable: true
   collocation_multipliers:
   - [-0.09260207336117916, 0.2588940408610811]
@@ -2870,6 +3004,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.382572053407225e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0048702078788157525, crank_torque_rms_N_m: 0.0028787940528884376, negative_torque_fraction: 0.26666666666666666,
+    input_power_mean_W: 0.0921249303550733, input_power_peak_W: 0.22650468318339984}
   stable: true
   collocation_multipliers:
   - [-0.07170228684685917, 0.28169775884275744]
@@ -2905,6 +3041,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.2719561352714646e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.004976276774190153, crank_torque_rms_N_m: 0.0029427058080979222, negative_torque_fraction: 0.2638888888888889,
+    input_power_mean_W: 0.09498689381208685, input_power_peak_W: 0.2323684016664704}
   stable: true
   collocation_multipliers:
   - [-0.0501864479160531, 0.30037748622170846]
@@ -2940,6 +3078,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -8.723196411741522e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005124722446754247, crank_torque_rms_N_m: 0.003031444126474927, negative_torque_fraction: 0.2611111111111111,
+    input_power_mean_W: 0.0989330330574909, input_power_peak_W: 0.24056170646968653}
   stable: true
   collocation_multipliers:
   - [-0.029811963844479768, 0.3140651331990046]
@@ -2975,6 +3115,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0458892252335313e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005286776084230734, crank_torque_rms_N_m: 0.003126242762886085, negative_torque_fraction: 0.25555555555555554,
+    input_power_mean_W: 0.10332826246355495, input_power_peak_W: 0.2496552782386761}
   stable: true
   collocation_multipliers:
   - [-0.12832247853321543, 0.22584532060263798]
@@ -3010,6 +3152,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.0161653831479568e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005322952795891388, crank_torque_rms_N_m: 0.0031487385940200878, negative_torque_fraction: 0.25555555555555554,
+    input_power_mean_W: 0.1044745701602086, input_power_peak_W: 0.25177401742446925}
   stable: true
   collocation_multipliers:
   - [-0.09900991815832083, 0.22664984432284693]
@@ -3045,6 +3189,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9982604246798775e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005362065221933897, crank_torque_rms_N_m: 0.003172858282857683, negative_torque_fraction: 0.25277777777777777,
+    input_power_mean_W: 0.10566474509358438, input_power_peak_W: 0.25402974561240177}
   stable: true
   collocation_multipliers:
   - [-0.0700863877132695, 0.2489915435654987]
@@ -3080,6 +3226,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.984938281512795e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005417239760807135, crank_torque_rms_N_m: 0.0032062081225564714, negative_torque_fraction: 0.25277777777777777,
+    input_power_mean_W: 0.10726991593249238, input_power_peak_W: 0.2571720336627868}
   stable: true
   collocation_multipliers:
   - [-0.04821075615146014, 0.26679563539711404]
@@ -3115,6 +3263,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.974605496909654e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005493445432058246, crank_torque_rms_N_m: 0.0032516040807450304, negative_torque_fraction: 0.25,
+    input_power_mean_W: 0.1094187866905195, input_power_peak_W: 0.2614796925688758}
   stable: true
   collocation_multipliers:
   - [-0.02922554192484439, 0.2807425468966032]
@@ -3150,6 +3300,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9693669618079192e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005597919717859998, crank_torque_rms_N_m: 0.0033134142827517445, negative_torque_fraction: 0.24722222222222223,
+    input_power_mean_W: 0.11231162909673541, input_power_peak_W: 0.2673640893056879}
   stable: true
   collocation_multipliers:
   - [-0.010509927825629282, 0.2918351149456903]
@@ -3185,6 +3337,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9557775399226963e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005742083448698996, crank_torque_rms_N_m: 0.003398314556430868, negative_torque_fraction: 0.24444444444444444,
+    input_power_mean_W: 0.11626069259013518, input_power_peak_W: 0.2754787519994954}
   stable: true
   collocation_multipliers:
   - [0.007118645217861428, 0.29986771921005]
@@ -3220,6 +3374,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.8728866932267718e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005958048681682603, crank_torque_rms_N_m: 0.003525229209534805, negative_torque_fraction: 0.2388888888888889,
+    input_power_mean_W: 0.12244722494450543, input_power_peak_W: 0.28789884604131805}
   stable: true
   collocation_multipliers:
   - [-0.07238324287762296, 0.2371724671385111]
@@ -3255,6 +3411,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.380057857332072e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006076925050988432, crank_torque_rms_N_m: 0.003597821455954351, negative_torque_fraction: 0.2361111111111111,
+    input_power_mean_W: 0.1260958129221437, input_power_peak_W: 0.29486099013494543}
   stable: true
   collocation_multipliers:
   - [-0.010566353997177324, 0.26563630147291284]
@@ -3290,6 +3448,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.3536623881364435e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006144588180188626, crank_torque_rms_N_m: 0.003638264517942317, negative_torque_fraction: 0.23472222222222222,
+    input_power_mean_W: 0.12807883334458262, input_power_peak_W: 0.29877129117990037}
   stable: true
   collocation_multipliers:
   - [0.004082340762030779, 0.27275016280708764]
@@ -3325,6 +3485,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.667379730795378e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006236758498326847, crank_torque_rms_N_m: 0.0036928929594318475, negative_torque_fraction: 0.23333333333333334,
+    input_power_mean_W: 0.13072984597944234, input_power_peak_W: 0.3040796639011027}
   stable: true
   collocation_multipliers:
   - [0.01953088276011524, 0.27910056489864205]
@@ -3360,6 +3522,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.6259772460449025e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006332859432579584, crank_torque_rms_N_m: 0.0037495763455096492, negative_torque_fraction: 0.23055555555555557,
+    input_power_mean_W: 0.13347693202507743, input_power_peak_W: 0.309604898844143}
   stable: true
   collocation_multipliers:
   - [0.03072683144463831, 0.2828522059526391]
@@ -3395,6 +3559,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.541315862704233e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006432117659248132, crank_torque_rms_N_m: 0.003808007343029201, negative_torque_fraction: 0.22777777777777777,
+    input_power_mean_W: 0.13630657062285334, input_power_peak_W: 0.31532357070975076}
   stable: true
   collocation_multipliers:
   - [0.03720041659725379, 0.28451288879168435]
@@ -3430,6 +3596,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.408841185531522e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006569587159251518, crank_torque_rms_N_m: 0.003888799419561826, negative_torque_fraction: 0.225,
+    input_power_mean_W: 0.14029981303937886, input_power_peak_W: 0.3233309490663016}
   stable: true
   collocation_multipliers:
   - [-0.012952998826023042, 0.268083079682485]
@@ -3465,6 +3633,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.308923702994736e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006645554606016904, crank_torque_rms_N_m: 0.003934911453755865, negative_torque_fraction: 0.2222222222222222,
+    input_power_mean_W: 0.14274601074122556, input_power_peak_W: 0.3279279483709033}
   stable: true
   collocation_multipliers:
   - [-0.03089261410479889, 0.24412691711363743]
@@ -3500,6 +3670,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.208995317412604e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006754624520550646, crank_torque_rms_N_m: 0.004001234839153335, negative_torque_fraction: 0.21944444444444444,
+    input_power_mean_W: 0.14617452913941326, input_power_peak_W: 0.33444661414599347}
   stable: true
   collocation_multipliers:
   - [0.015442431852884495, 0.25627896037441034]
@@ -3535,6 +3707,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.091429982740628e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006904693390728338, crank_torque_rms_N_m: 0.004090663066603058, negative_torque_fraction: 0.21666666666666667,
+    input_power_mean_W: 0.15069933882003173, input_power_peak_W: 0.34331281012629444}
   stable: true
   collocation_multipliers:
   - [0.04072062176192822, 0.2642413435626169]
@@ -3570,6 +3744,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.958890403563665e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007110420782507932, crank_torque_rms_N_m: 0.004212357452268619, negative_torque_fraction: 0.2111111111111111,
+    input_power_mean_W: 0.15681286046466592, input_power_peak_W: 0.3554447509342835}
   stable: true
   collocation_multipliers:
   - [0.0599921269828548, 0.26704560619913814]
@@ -3605,6 +3781,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.733343148229245e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007401766030165663, crank_torque_rms_N_m: 0.004385703882450407, negative_torque_fraction: 0.20555555555555555,
+    input_power_mean_W: 0.16580803979137274, input_power_peak_W: 0.3729788381565848}
   stable: true
   collocation_multipliers:
   - [0.002067889531685286, 0.2431474165101635]
@@ -3640,6 +3818,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.599692793002059e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007568079579873362, crank_torque_rms_N_m: 0.004486357057553607, negative_torque_fraction: 0.2,
+    input_power_mean_W: 0.17113588423216505, input_power_peak_W: 0.38313233436667715}
   stable: true
   collocation_multipliers:
   - [0.050180077552945554, 0.24753508732217747]
@@ -3675,6 +3855,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.940648341262182e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007667730159261801, crank_torque_rms_N_m: 0.004545566302021129, negative_torque_fraction: 0.19722222222222222,
+    input_power_mean_W: 0.17422225760797558, input_power_peak_W: 0.38916751078428286}
   stable: true
   collocation_multipliers:
   - [0.06312579549267325, 0.24929135447618547]
@@ -3710,6 +3892,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.891191501093783e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007728432945418806, crank_torque_rms_N_m: 0.004581578841437508, negative_torque_fraction: 0.19722222222222222,
+    input_power_mean_W: 0.17609524046536407, input_power_peak_W: 0.3928397296735287}
   stable: true
   collocation_multipliers:
   - [0.06873663021106868, 0.24991760283972744]
@@ -3745,6 +3929,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.8277752812883454e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007808815874068071, crank_torque_rms_N_m: 0.004629202617670783, negative_torque_fraction: 0.19444444444444445,
+    input_power_mean_W: 0.1785698335588142, input_power_peak_W: 0.3977047069512786}
   stable: true
   collocation_multipliers:
   - [0.07497626266005619, 0.25024032432015586]
@@ -3780,6 +3966,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.743443048871586e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007916216293494522, crank_torque_rms_N_m: 0.004692502734518789, negative_torque_fraction: 0.19166666666666668,
+    input_power_mean_W: 0.18186061025754177, input_power_peak_W: 0.4042101062878884}
   stable: true
   collocation_multipliers:
   - [0.0811894776158388, 0.2497098858862936]
@@ -3815,6 +4003,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.629974592668165e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008060061039417579, crank_torque_rms_N_m: 0.004777311826933226, negative_torque_fraction: 0.18888888888888888,
+    input_power_mean_W: 0.18629372664979682, input_power_peak_W: 0.4129642145407792}
   stable: true
   collocation_multipliers:
   - [0.07966549456358818, 0.24787312646029017]
@@ -3850,6 +4040,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.460715687991897e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008246357596126123, crank_torque_rms_N_m: 0.0048889438383032165, negative_torque_fraction: 0.18472222222222223,
+    input_power_mean_W: 0.19235764586382126, input_power_peak_W: 0.4245928892909368}
   stable: true
   collocation_multipliers:
   - [0.0331133334596139, 0.23697284196448737]
@@ -3885,6 +4077,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.3155105940760676e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00843028080903779, crank_torque_rms_N_m: 0.004999862898357107, negative_torque_fraction: 0.17916666666666667,
+    input_power_mean_W: 0.1984002047146673, input_power_peak_W: 0.4361268816625317}
   stable: true
   collocation_multipliers:
   - [0.07203878281686746, 0.23327399737025056]
@@ -3920,6 +4114,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.1543554247384544e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008681769651043785, crank_torque_rms_N_m: 0.0051489325249638755, negative_torque_fraction: 0.1736111111111111,
+    input_power_mean_W: 0.2064241257874375, input_power_peak_W: 0.45179938214828924}
   stable: true
   collocation_multipliers:
   - [0.09295974415213548, 0.23178128969416056]
@@ -3955,6 +4151,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.96924360009199e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009025780122644019, crank_torque_rms_N_m: 0.005351540232744995, negative_torque_fraction: 0.16527777777777777,
+    input_power_mean_W: 0.21736106661796967, input_power_peak_W: 0.47334500595892415}
   stable: true
   collocation_multipliers:
   - [0.10076032477400691, 0.22878142635250304]
@@ -3990,6 +4188,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.8240319651670854e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009248734198443265, crank_torque_rms_N_m: 0.005484679469065874, negative_torque_fraction: 0.1597222222222222,
+    input_power_mean_W: 0.22478234742945635, input_power_peak_W: 0.48765994485276115}
   stable: true
   collocation_multipliers:
   - [0.06373117951944154, 0.2261316860035126]
@@ -4025,6 +4225,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.65637800047075e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00953907871098335, crank_torque_rms_N_m: 0.005658265181292717, negative_torque_fraction: 0.1527777777777778,
+    input_power_mean_W: 0.23452023152237986, input_power_peak_W: 0.5064463010781473}
   stable: true
   collocation_multipliers:
   - [0.09946083843515227, 0.2153647800562021]
@@ -4060,6 +4262,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.486794364182301e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009933078349883915, crank_torque_rms_N_m: 0.00589009268125776, negative_torque_fraction: 0.14305555555555555,
+    input_power_mean_W: 0.24745677770874225, input_power_peak_W: 0.5319283052821503}
   stable: true
   collocation_multipliers:
   - [0.11807492120666847, 0.20986955265274002]
@@ -4095,6 +4299,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.278049868381691e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010462166759925931, crank_torque_rms_N_m: 0.006201173644222714, negative_torque_fraction: 0.13194444444444445,
+    input_power_mean_W: 0.2650805997230797, input_power_peak_W: 0.5667162345159052}
   stable: true
   collocation_multipliers:
   - [0.10376861823195971, 0.20847693458307123]
@@ -4130,6 +4336,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.141131799540771e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010790452880946495, crank_torque_rms_N_m: 0.006396548507761086, negative_torque_fraction: 0.12361111111111112,
+    input_power_mean_W: 0.2764717388886223, input_power_peak_W: 0.5889021932985741}
   stable: true
   collocation_multipliers:
   - [0.11515572213032582, 0.19597570485533372]
@@ -4165,6 +4373,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.008571718321782e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01123224421807308, crank_torque_rms_N_m: 0.006655447329261854, negative_torque_fraction: 0.1125,
+    input_power_mean_W: 0.291547122179912, input_power_peak_W: 0.6188600920561349}
   stable: true
   collocation_multipliers:
   - [0.1332105532257154, 0.1870857404572872]
@@ -4200,6 +4410,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.693910873743097e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.011819389112633142, crank_torque_rms_N_m: 0.00699665711671395, negative_torque_fraction: 0.09861111111111111,
+    input_power_mean_W: 0.3116117700681079, input_power_peak_W: 0.6592528602508843}
   stable: true
   collocation_multipliers:
   - [0.1457576071415547, 0.17720092794296993]
@@ -4235,6 +4447,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6246351688883368e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.012163981488021766, crank_torque_rms_N_m: 0.007196527951293132, negative_torque_fraction: 0.09027777777777778,
+    input_power_mean_W: 0.3235349200034598, input_power_peak_W: 0.683399871539693}
   stable: true
   collocation_multipliers:
   - [0.14871851071671843, 0.17231101946112087]
@@ -4270,6 +4484,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.5446001505928236e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01260574913065218, crank_torque_rms_N_m: 0.007453654546403245, negative_torque_fraction: 0.07916666666666666,
+    input_power_mean_W: 0.339146468181835, input_power_peak_W: 0.7150175798033267}
   stable: true
   collocation_multipliers:
   - [0.14307292037591274, 0.17018677127164655]
@@ -4305,6 +4521,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.471617304925427e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013034001683537745, crank_torque_rms_N_m: 0.007702339088290427, negative_torque_fraction: 0.06527777777777778,
+    input_power_mean_W: 0.3545052373472982, input_power_peak_W: 0.7463426784282866}
   stable: true
   collocation_multipliers:
   - [0.14966104750911935, 0.15968381188075487]
@@ -4340,6 +4558,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.435041555175951e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013280894548354724, crank_torque_rms_N_m: 0.007844472170849255, negative_torque_fraction: 0.059722222222222225,
+    input_power_mean_W: 0.36335331218902034, input_power_peak_W: 0.7646284427772303}
   stable: true
   collocation_multipliers:
   - [0.1557923515852236, 0.15344971075511635]
@@ -4375,6 +4595,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3931895580358108e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013600297391564011, crank_torque_rms_N_m: 0.008027583291756953, negative_torque_fraction: 0.05138888888888889,
+    input_power_mean_W: 0.3748397054952483, input_power_peak_W: 0.7885774955352511}
   stable: true
   collocation_multipliers:
   - [0.1623646163589914, 0.14611708442479374]
@@ -4410,6 +4632,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3580037606392959e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013913964484472066, crank_torque_rms_N_m: 0.008206482536725132, negative_torque_fraction: 0.043055555555555555,
+    input_power_mean_W: 0.3861729834638412, input_power_peak_W: 0.8124601625355231}
   stable: true
   collocation_multipliers:
   - [0.1681297520536199, 0.13915257743495107]
@@ -4445,6 +4669,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3404387703304645e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014088882182018656, crank_torque_rms_N_m: 0.008305637682049238, negative_torque_fraction: 0.0375,
+    input_power_mean_W: 0.39250687558304664, input_power_peak_W: 0.8259443053341379}
   stable: true
   collocation_multipliers:
   - [0.1712262293019874, 0.13506621956296216]
@@ -4480,6 +4706,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.071581246556881e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014315519602656595, crank_torque_rms_N_m: 0.008433954327144805, negative_torque_fraction: 0.03194444444444444,
+    input_power_mean_W: 0.40076264982750703, input_power_peak_W: 0.8436221677407502}
   stable: true
   collocation_multipliers:
   - [0.17496910358427814, 0.1299331368848236]
@@ -4515,6 +4743,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.8490522959287915e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014443526009861384, crank_torque_rms_N_m: 0.008506132587271212, negative_torque_fraction: 0.02638888888888889,
+    input_power_mean_W: 0.40543910507026276, input_power_peak_W: 0.8537149089741977}
   stable: true
   collocation_multipliers:
   - [0.1770382194253856, 0.12689222096324737]
@@ -4550,6 +4780,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.5688902791977486e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014607881557438529, crank_torque_rms_N_m: 0.008598400295471207, negative_torque_fraction: 0.022222222222222223,
+    input_power_mean_W: 0.4114526675342899, input_power_peak_W: 0.8667908078689939}
   stable: true
   collocation_multipliers:
   - [0.17968290611059765, 0.12295576564718311]
@@ -4585,6 +4817,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.2243635027429368e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014818538603246473, crank_torque_rms_N_m: 0.008716477856140848, negative_torque_fraction: 0.015277777777777777,
+    input_power_mean_W: 0.4192103552908433, input_power_peak_W: 0.8837773967848596}
   stable: true
   collocation_multipliers:
   - [0.18303622854782808, 0.11761397304739567]
@@ -4620,6 +4854,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.8051565809834936e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01509527935901784, crank_torque_rms_N_m: 0.008870455276980533, negative_torque_fraction: 0.006944444444444444,
+    input_power_mean_W: 0.429440451903049, input_power_peak_W: 0.9064916643945716}
   stable: true
   collocation_multipliers:
   - [0.1874511271179867, 0.11014842104275914]
@@ -4655,6 +4891,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5968839804888557e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015238821689789028, crank_torque_rms_N_m: 0.008950007516155278, negative_torque_fraction: 0.001388888888888889,
+    input_power_mean_W: 0.43478143192651814, input_power_peak_W: 0.9184833075966575}
   stable: true
   collocation_multipliers:
   - [0.18976626686187348, 0.10600653871382174]
@@ -4690,6 +4928,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.3433163570370874e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015426137265025399, crank_torque_rms_N_m: 0.009053088248812258, negative_torque_fraction: 0.004166666666666667,
+    input_power_mean_W: 0.4417641703156636, input_power_peak_W: 0.9343577160352012}
   stable: true
   collocation_multipliers:
   - [0.19282317152610745, 0.10023164975578298]
@@ -4725,6 +4965,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.2609025325740065e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01566527412326563, crank_torque_rms_N_m: 0.009183979235789744, negative_torque_fraction: 0.0125,
+    input_power_mean_W: 0.4507434902244737, input_power_peak_W: 0.9550738415532133}
   stable: true
   collocation_multipliers:
   - [0.19677818006579034, 0.0920451945983862]
@@ -4760,6 +5002,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.016165997628446e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01579226773440642, crank_torque_rms_N_m: 0.009252795851531433, negative_torque_fraction: 0.018055555555555554,
+    input_power_mean_W: 0.4555201148486128, input_power_peak_W: 0.9662897987545277}
   stable: true
   collocation_multipliers:
   - [0.1987273904756819, 0.08690194621501372]
@@ -4795,6 +5039,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.00671497354181e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01586197923871095, crank_torque_rms_N_m: 0.009290560042565517, negative_torque_fraction: 0.020833333333333332,
+    input_power_mean_W: 0.4581597853527162, input_power_peak_W: 0.9725306993616182}
   stable: true
   collocation_multipliers:
   - [0.20031000146979933, 0.08418244062100907]
@@ -4830,6 +5076,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.992737161441555e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015951033171273058, crank_torque_rms_N_m: 0.009338381298406277, negative_torque_fraction: 0.02361111111111111,
+    input_power_mean_W: 0.4615224188285418, input_power_peak_W: 0.9805747832290097}
   stable: true
   collocation_multipliers:
   - [0.2018747437754411, 0.08078997863364394]
@@ -4865,6 +5113,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.973975416645178e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016063381610420997, crank_torque_rms_N_m: 0.009398246629536233, negative_torque_fraction: 0.029166666666666667,
+    input_power_mean_W: 0.4657656972580123, input_power_peak_W: 0.9908603079338933}
   stable: true
   collocation_multipliers:
   - [0.20397556345649215, 0.07558759602503638]
@@ -4900,6 +5150,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.110872018147207e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016209629736221046, crank_torque_rms_N_m: 0.009475709523600353, negative_torque_fraction: 0.034722222222222224,
+    input_power_mean_W: 0.4713180316297546, input_power_peak_W: 1.0045327179491728}
   stable: true
   collocation_multipliers:
   - [0.20669108048326407, 0.06804511435143244]
@@ -4935,6 +5187,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.941515612823721e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016287307647345935, crank_torque_rms_N_m: 0.009516394572144258, negative_torque_fraction: 0.03888888888888889,
+    input_power_mean_W: 0.47426471081372296, input_power_peak_W: 1.0119249664781518}
   stable: true
   collocation_multipliers:
   - [0.20834772057507023, 0.06348103627517841]
@@ -4970,6 +5224,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.6353558053115773e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016385204122978107, crank_torque_rms_N_m: 0.009567090393409295, negative_torque_fraction: 0.043055555555555555,
+    input_power_mean_W: 0.47797032276913404, input_power_peak_W: 1.0213939848409732}
   stable: true
   collocation_multipliers:
   - [0.21037103225560283, 0.05704372193587342]
@@ -5005,6 +5261,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.0695407836909988e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01643834540618274, crank_torque_rms_N_m: 0.009594620573005459, negative_torque_fraction: 0.04583333333333333,
+    input_power_mean_W: 0.4799978208433528, input_power_peak_W: 1.0266152192648184}
   stable: true
   collocation_multipliers:
   - [0.2116103657380883, 0.05241415121578617]
@@ -5040,6 +5298,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.1148459916989061e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016480456510069595, crank_torque_rms_N_m: 0.009616028844100804, negative_torque_fraction: 0.04861111111111111,
+    input_power_mean_W: 0.4815833315829611, input_power_peak_W: 1.0307789950104864}
   stable: true
   collocation_multipliers:
   - [0.21265379838110632, 0.04919035947218056]
@@ -5075,6 +5335,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.6528165085375654e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01653449181836747, crank_torque_rms_N_m: 0.00964361565315114, negative_torque_fraction: 0.05138888888888889,
+    input_power_mean_W: 0.4836365897663143, input_power_peak_W: 1.036186168034015}
   stable: true
   collocation_multipliers:
   - [0.21409442688109426, 0.044085940379631636]
@@ -5110,6 +5372,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.566679114727743e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016598448736648116, crank_torque_rms_N_m: 0.009675897066031024, negative_torque_fraction: 0.05416666666666667,
+    input_power_mean_W: 0.48605963569779426, input_power_peak_W: 1.0426866460572723}
   stable: true
   collocation_multipliers:
   - [0.21616244389126177, 0.03642509826039824]
@@ -5145,6 +5409,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.6073222603781096e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016675233666717533, crank_torque_rms_N_m: 0.009714042255044044, negative_torque_fraction: 0.058333333333333334,
+    input_power_mean_W: 0.4889571070568307, input_power_peak_W: 1.0506376393986192}
   stable: true
   collocation_multipliers:
   - [0.2193271584561602, 0.022688777631584976]
@@ -5180,6 +5446,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.612638605445791e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01677044642241555, crank_torque_rms_N_m: 0.009760754987189892, negative_torque_fraction: 0.06388888888888888,
+    input_power_mean_W: 0.49258395067472394, input_power_peak_W: 1.0608593169468987}
   stable: true
   collocation_multipliers:
   - [0.24785231162130106, 0.0]
@@ -5215,6 +5483,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3798030270558257e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016861658286176678, crank_torque_rms_N_m: 0.009804248745956095, negative_torque_fraction: 0.06944444444444445,
+    input_power_mean_W: 0.49608921194166833, input_power_peak_W: 1.0711365397103076}
   stable: true
   collocation_multipliers:
   - [0.2680756585831172, 0.0]
@@ -5250,6 +5520,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3512681813205933e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016909183952632526, crank_torque_rms_N_m: 0.009826490739993485, negative_torque_fraction: 0.07361111111111111,
+    input_power_mean_W: 0.4979526384849256, input_power_peak_W: 1.0767857935900322}
   stable: true
   collocation_multipliers:
   - [0.27617013304877414, 0.0]
@@ -5285,6 +5557,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.662358490368542e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016963802392951432, crank_torque_rms_N_m: 0.009851464482404586, negative_torque_fraction: 0.07777777777777778,
+    input_power_mean_W: 0.5001293199662247, input_power_peak_W: 1.083619175407126}
   stable: true
   collocation_multipliers:
   - [0.2843558723651075, 0.0]
@@ -5320,6 +5594,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.119120970124899e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017026664508702254, crank_torque_rms_N_m: 0.009879166608860701, negative_torque_fraction: 0.08333333333333333,
+    input_power_mean_W: 0.502672417724011, input_power_peak_W: 1.0920108132191813}
   stable: true
   collocation_multipliers:
   - [0.2951940592890325, 0.0]
@@ -5355,6 +5631,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.037454570404716e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01705500842869656, crank_torque_rms_N_m: 0.009891111107693798, negative_torque_fraction: 0.08611111111111111,
+    input_power_mean_W: 0.5038381983293596, input_power_peak_W: 1.0960686569839595}
   stable: true
   collocation_multipliers:
   - [0.3004675523030518, 0.0]
@@ -5390,6 +5668,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.930079670988941e-07, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01708742556456835, crank_torque_rms_N_m: 0.009904168194723692, negative_torque_fraction: 0.09027777777777778,
+    input_power_mean_W: 0.5051776466257069, input_power_peak_W: 1.1009566458888502}
   stable: true
   collocation_multipliers:
   - [0.3055928946046366, 0.0]
@@ -5425,6 +5705,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.2184796210333132e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017125197863082715, crank_torque_rms_N_m: 0.009918188512109037, negative_torque_fraction: 0.09583333333333334,
+    input_power_mean_W: 0.5067508999733461, input_power_peak_W: 1.1071397828054894}
   stable: true
   collocation_multipliers:
   - [0.3119753358688137, 0.0]
@@ -5460,6 +5742,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3892672400696932e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01717432748965037, crank_torque_rms_N_m: 0.009932809891780001, negative_torque_fraction: 0.10416666666666667,
+    input_power_mean_W: 0.508851143648381, input_power_peak_W: 1.1167501632215182}
   stable: true
   collocation_multipliers:
   - [0.3248580861226754, 0.0]
@@ -5495,6 +5779,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 8.39428469280122e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017191984750449665, crank_torque_rms_N_m: 0.009935871206384483, negative_torque_fraction: 0.10833333333333334,
+    input_power_mean_W: 0.5096327116259056, input_power_peak_W: 1.121167744093643}
   stable: true
   collocation_multipliers:
   - [0.3310623172345645, 0.0]
@@ -5530,6 +5816,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5218655634233263e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017210008420340615, crank_torque_rms_N_m: 0.009935527249331574, negative_torque_fraction: 0.11388888888888889,
+    input_power_mean_W: 0.5104242142200937, input_power_peak_W: 1.1269560473405222}
   stable: true
   collocation_multipliers:
   - [0.3394589298347123, 0.0]
@@ -5565,6 +5853,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6934737091844355e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01721583277499083, crank_torque_rms_N_m: 0.009932050417977538, negative_torque_fraction: 0.11805555555555555,
+    input_power_mean_W: 0.5107095253668683, input_power_peak_W: 1.1302721006976408}
   stable: true
   collocation_multipliers:
   - [0.3422798366388158, 0.0]
@@ -5600,6 +5890,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6772436163279835e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017218267575681352, crank_torque_rms_N_m: 0.009925763210682519, negative_torque_fraction: 0.12222222222222222,
+    input_power_mean_W: 0.5108494396867053, input_power_peak_W: 1.1336574562561832}
   stable: true
   collocation_multipliers:
   - [0.35675920046708753, 0.0]
@@ -5635,6 +5927,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7293457051154304e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017218221545546954, crank_torque_rms_N_m: 0.009922164741716354, negative_torque_fraction: 0.125,
+    input_power_mean_W: 0.5108538101764417, input_power_peak_W: 1.1350907469525264}
   stable: true
   collocation_multipliers:
   - [0.3575735785101895, 0.0]
@@ -5670,6 +5964,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.280108116555544e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017216681450521975, crank_torque_rms_N_m: 0.00991701274679505, negative_torque_fraction: 0.12638888888888888,
+    input_power_mean_W: 0.5108055607481397, input_power_peak_W: 1.1367618543876492}
   stable: true
   collocation_multipliers:
   - [0.3554584475074291, 0.0]
@@ -5705,6 +6001,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.9400600992422966e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01721402656108819, crank_torque_rms_N_m: 0.009909360354250036, negative_torque_fraction: 0.13055555555555556,
+    input_power_mean_W: 0.5106698419927138, input_power_peak_W: 1.1389046521871873}
   stable: true
   collocation_multipliers:
   - [0.3649994881230877, 0.0]
@@ -5740,6 +6038,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7991758724854856e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017206052280627566, crank_torque_rms_N_m: 0.009894723060048172, negative_torque_fraction: 0.13472222222222222,
+    input_power_mean_W: 0.5102511347955848, input_power_peak_W: 1.1420464817113751}
   stable: true
   collocation_multipliers:
   - [0.38920299138227843, 0.0]
@@ -5775,6 +6075,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.435781337466626e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01716998087120723, crank_torque_rms_N_m: 0.009860134154549111, negative_torque_fraction: 0.14166666666666666,
+    input_power_mean_W: 0.5088866818500984, input_power_peak_W: 1.1450057273154923}
   stable: true
   collocation_multipliers:
   - [0.3732711836545033, 0.0]
@@ -5810,6 +6112,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.5082373104968825e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.017130951878607897, crank_torque_rms_N_m: 0.00982878757220903, negative_torque_fraction: 0.14722222222222223,
+    input_power_mean_W: 0.5075020264215028, input_power_peak_W: 1.1460662162050106}
   stable: true
   collocation_multipliers:
   - [0.37549567625445684, 0.0]
@@ -5845,6 +6149,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.042073435073301e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0170692109726332, crank_torque_rms_N_m: 0.009782671170322952, negative_torque_fraction: 0.15416666666666667,
+    input_power_mean_W: 0.5053195293564128, input_power_peak_W: 1.1465475126255185}
   stable: true
   collocation_multipliers:
   - [0.38047899314294337, 0.0]
@@ -5880,6 +6186,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.759261119751606e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01697622930586602, crank_torque_rms_N_m: 0.009715018726754177, negative_torque_fraction: 0.16111111111111112,
+    input_power_mean_W: 0.5018999193580588, input_power_peak_W: 1.1461384182230283}
   stable: true
   collocation_multipliers:
   - [0.391187643977405, 0.0]
@@ -5915,6 +6223,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.1922982801852346e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016893684162493844, crank_torque_rms_N_m: 0.00965606679714127, negative_torque_fraction: 0.16805555555555557,
+    input_power_mean_W: 0.49875810316147096, input_power_peak_W: 1.1450820750208839}
   stable: true
   collocation_multipliers:
   - [0.4025727411603534, 0.0]
@@ -5950,6 +6260,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7514146369610377e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016860290262356636, crank_torque_rms_N_m: 0.009632660836212349, negative_torque_fraction: 0.17083333333333334,
+    input_power_mean_W: 0.4974733593593977, input_power_peak_W: 1.1444976526481407}
   stable: true
   collocation_multipliers:
   - [0.38397390917124874, 0.0]
@@ -5985,6 +6297,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.203025715708053e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016813828057772425, crank_torque_rms_N_m: 0.009600210503439743, negative_torque_fraction: 0.1736111111111111,
+    input_power_mean_W: 0.4956567796937989, input_power_peak_W: 1.143598151700347}
   stable: true
   collocation_multipliers:
   - [0.41870441110804846, 0.0]
@@ -6020,6 +6334,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3000431415968983e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016742179022499592, crank_torque_rms_N_m: 0.009549110086941958, negative_torque_fraction: 0.17916666666666667,
+    input_power_mean_W: 0.49268056309813246, input_power_peak_W: 1.1421791715028955}
   stable: true
   collocation_multipliers:
   - [0.49529060573218886, 0.0]
@@ -6055,6 +6371,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.872257679970509e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016684536344488375, crank_torque_rms_N_m: 0.009508740679282516, negative_torque_fraction: 0.18194444444444444,
+    input_power_mean_W: 0.4902981021334485, input_power_peak_W: 1.1407477831477868}
   stable: true
   collocation_multipliers:
   - [0.41487646223268776, 0.0]
@@ -6090,6 +6408,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.209337418501501e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01662876981848012, crank_torque_rms_N_m: 0.009472002008582853, negative_torque_fraction: 0.18472222222222223,
+    input_power_mean_W: 0.48818893836651905, input_power_peak_W: 1.1389166181843289}
   stable: true
   collocation_multipliers:
   - [0.40468397949448365, 0.0]
@@ -6125,6 +6445,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4702319849300028e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0165505289994121, crank_torque_rms_N_m: 0.009421161255211676, negative_torque_fraction: 0.18888888888888888,
+    input_power_mean_W: 0.48526619556576683, input_power_peak_W: 1.1361196589665157}
   stable: true
   collocation_multipliers:
   - [0.4037160148344358, 0.0]
@@ -6160,6 +6482,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.5870401081543935e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01644559428230248, crank_torque_rms_N_m: 0.009353451395688191, negative_torque_fraction: 0.19305555555555556,
+    input_power_mean_W: 0.48132081060887477, input_power_peak_W: 1.132198257334018}
   stable: true
   collocation_multipliers:
   - [0.4065731081347358, 0.0]
@@ -6195,6 +6519,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7569082928753278e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01630713306209122, crank_torque_rms_N_m: 0.009264299118496118, negative_torque_fraction: 0.2,
+    input_power_mean_W: 0.47602984104773227, input_power_peak_W: 1.1267584643629047}
   stable: true
   collocation_multipliers:
   - [0.41320129828267105, 0.0]
@@ -6230,6 +6556,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.728096161695871e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.016128660772701097, crank_torque_rms_N_m: 0.009150179754206608, negative_torque_fraction: 0.20694444444444443,
+    input_power_mean_W: 0.4690748956617941, input_power_peak_W: 1.1193897059843274}
   stable: true
   collocation_multipliers:
   - [0.43171470811448553, 0.0]
@@ -6265,6 +6593,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.777342209625877e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015974059659734075, crank_torque_rms_N_m: 0.009049947453045734, negative_torque_fraction: 0.21388888888888888,
+    input_power_mean_W: 0.46263648049483536, input_power_peak_W: 1.1128308920679846}
   stable: true
   collocation_multipliers:
   - [0.44704300338721936, 0.0]
@@ -6300,6 +6630,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7592714538884533e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01584942496258415, crank_torque_rms_N_m: 0.008972177226579668, negative_torque_fraction: 0.21805555555555556,
+    input_power_mean_W: 0.45786349605664234, input_power_peak_W: 1.106982869850797}
   stable: true
   collocation_multipliers:
   - [0.41295893371760606, 0.0]
@@ -6335,6 +6667,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.4324120229601764e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015736596022879204, crank_torque_rms_N_m: 0.008902576710872035, negative_torque_fraction: 0.2222222222222222,
+    input_power_mean_W: 0.45358143407016904, input_power_peak_W: 1.1015423581279817}
   stable: true
   collocation_multipliers:
   - [0.44048567313886666, 0.0]
@@ -6370,6 +6704,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.51344190398126e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015692200861258797, crank_torque_rms_N_m: 0.008875758953534763, negative_torque_fraction: 0.22361111111111112,
+    input_power_mean_W: 0.4519149052885923, input_power_peak_W: 1.0994108900085513}
   stable: true
   collocation_multipliers:
   - [0.45604354710949857, 0.0]
@@ -6405,6 +6741,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.737248052638229e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015632244302535805, crank_torque_rms_N_m: 0.00883805279059399, negative_torque_fraction: 0.225,
+    input_power_mean_W: 0.4495824879570357, input_power_peak_W: 1.096412926974129}
   stable: true
   collocation_multipliers:
   - [0.41998979592611313, 0.0]
@@ -6440,6 +6778,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.304235422963151e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015558776896369012, crank_torque_rms_N_m: 0.008793252276857117, negative_torque_fraction: 0.22777777777777777,
+    input_power_mean_W: 0.4467710770640421, input_power_peak_W: 1.092821808210836}
   stable: true
   collocation_multipliers:
   - [0.4129656890880602, 0.0]
@@ -6475,6 +6815,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.6410427499499267e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015455160238966382, crank_torque_rms_N_m: 0.008729701632174057, negative_torque_fraction: 0.23055555555555557,
+    input_power_mean_W: 0.44275258111443666, input_power_peak_W: 1.08767074861915}
   stable: true
   collocation_multipliers:
   - [0.4166226079759531, 0.0]
@@ -6510,6 +6852,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.71020956305651e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015304461518245998, crank_torque_rms_N_m: 0.008637339176827625, negative_torque_fraction: 0.23472222222222222,
+    input_power_mean_W: 0.4368115950938665, input_power_peak_W: 1.0801142964992883}
   stable: true
   collocation_multipliers:
   - [0.4690392330956334, 0.0]
@@ -6545,6 +6889,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.0731065577731668e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015197606310229143, crank_torque_rms_N_m: 0.008571113355928885, negative_torque_fraction: 0.2388888888888889,
+    input_power_mean_W: 0.432363497760193, input_power_peak_W: 1.074652464828152}
   stable: true
   collocation_multipliers:
   - [0.5942998212525199, 0.0]
@@ -6580,6 +6926,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.536250041893673e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015169939932720328, crank_torque_rms_N_m: 0.008553830920245928, negative_torque_fraction: 0.24027777777777778,
+    input_power_mean_W: 0.43113357533283964, input_power_peak_W: 1.07323339042799}
   stable: true
   collocation_multipliers:
   - [0.4812152215045624, 0.0]
@@ -6615,6 +6963,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.5924840416538954e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0150889729281268, crank_torque_rms_N_m: 0.008505033222413833, negative_torque_fraction: 0.24166666666666667,
+    input_power_mean_W: 0.42803147510187184, input_power_peak_W: 1.0689439840782848}
   stable: true
   collocation_multipliers:
   - [0.39244973285695106, 0.0]
@@ -6650,6 +7000,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.40144709321826e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015005706357080425, crank_torque_rms_N_m: 0.00845506954153606, negative_torque_fraction: 0.24444444444444444,
+    input_power_mean_W: 0.4248733321963341, input_power_peak_W: 1.0644873779979707}
   stable: true
   collocation_multipliers:
   - [0.38632491015476206, 0.0]
@@ -6685,6 +7037,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.294204709324616e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014897186593902486, crank_torque_rms_N_m: 0.008390320208228805, negative_torque_fraction: 0.24722222222222223,
+    input_power_mean_W: 0.4207577545556464, input_power_peak_W: 1.0586479992871687}
   stable: true
   collocation_multipliers:
   - [0.3881855918863081, 0.0]
@@ -6720,6 +7074,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.493597756624139e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014725717540175702, crank_torque_rms_N_m: 0.008287827511745451, negative_torque_fraction: 0.2513888888888889,
+    input_power_mean_W: 0.41417498638863526, input_power_peak_W: 1.0493518222677276}
   stable: true
   collocation_multipliers:
   - [0.39672356636312167, 0.0]
@@ -6755,6 +7111,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.1089335459436595e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014509833550284412, crank_torque_rms_N_m: 0.008158682447338849, negative_torque_fraction: 0.2569444444444444,
+    input_power_mean_W: 0.4057247934397776, input_power_peak_W: 1.0375207672184137}
   stable: true
   collocation_multipliers:
   - [0.42418259527771884, 0.0]
@@ -6790,6 +7148,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.320394768077517e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014323115415966845, crank_torque_rms_N_m: 0.008047067426777384, negative_torque_fraction: 0.2625,
+    input_power_mean_W: 0.3980856985098811, input_power_peak_W: 1.0271480307739302}
   stable: true
   collocation_multipliers:
   - [0.7034926606613245, 0.0]
@@ -6825,6 +7185,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.3729522573367259e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014313848480594908, crank_torque_rms_N_m: 0.008041410137091172, negative_torque_fraction: 0.2625,
+    input_power_mean_W: 0.39759141900711575, input_power_peak_W: 1.0266125994348951}
   stable: true
   collocation_multipliers:
   - [0.7032241599269038, 0.0]
@@ -6860,6 +7222,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4571133749509696e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014235445902110656, crank_torque_rms_N_m: 0.007995202301776246, negative_torque_fraction: 0.2652777777777778,
+    input_power_mean_W: 0.39457677514479644, input_power_peak_W: 1.0221523273608428}
   stable: true
   collocation_multipliers:
   - [0.3097075361248952, 0.03779060727442361]
@@ -6895,6 +7259,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.52368074275194e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014138998283022359, crank_torque_rms_N_m: 0.007938693946810233, negative_torque_fraction: 0.26666666666666666,
+    input_power_mean_W: 0.3909347804539583, input_power_peak_W: 1.0166628414947776}
   stable: true
   collocation_multipliers:
   - [0.3058755704016438, 0.045071206400454616]
@@ -6930,6 +7296,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.6092297878531995e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014013316343171173, crank_torque_rms_N_m: 0.007865199796653205, negative_torque_fraction: 0.2708333333333333,
+    input_power_mean_W: 0.3861701396008897, input_power_peak_W: 1.0094794391942237}
   stable: true
   collocation_multipliers:
   - [0.3052838632258804, 0.038897680238306316]
@@ -6965,6 +7333,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7537444713913842e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013816525662832485, crank_torque_rms_N_m: 0.007750200532973513, negative_torque_fraction: 0.275,
+    input_power_mean_W: 0.3786273442819079, input_power_peak_W: 0.998169044148786}
   stable: true
   collocation_multipliers:
   - [0.3218887674891363, 0.0]
@@ -7000,6 +7370,8 @@ orbits:
     periodicity_residual: 6.101659957568651e-05
   verification: {status: verified, energy_balance_error: 1.059434296801848e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01352052204153612, crank_torque_rms_N_m: 0.007577686234421163, negative_torque_fraction: 0.28194444444444444,
+    input_power_mean_W: 0.3670303267444534, input_power_peak_W: 0.9809698497813781}
   stable: true
   collocation_multipliers:
   - [0.42645993137781957, 0.0]
@@ -7035,6 +7407,8 @@ orbits:
     periodicity_residual: 0.0016829164760981943
   verification: {status: verified, energy_balance_error: 1.740093628877051e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013402174500498975, crank_torque_rms_N_m: 0.00750879574210847, negative_torque_fraction: 0.2847222222222222,
+    input_power_mean_W: 0.36203708352343383, input_power_peak_W: 0.9739526784156926}
   stable: false
   collocation_multipliers:
   - [1.201140805499508, 0.0]
@@ -7070,6 +7444,8 @@ orbits:
     periodicity_residual: 0.000622203947892012
   verification: {status: verified, energy_balance_error: 2.1232719505935733e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01333049734314317, crank_torque_rms_N_m: 0.007467654928117164, negative_torque_fraction: 0.2861111111111111,
+    input_power_mean_W: 0.3592582032833219, input_power_peak_W: 0.9696497863383521}
   stable: true
   collocation_multipliers:
   - [0.3066559728286441, 0.12678600919132002]
@@ -7105,6 +7481,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.303186545555851e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013238874890606198, crank_torque_rms_N_m: 0.007414936311765212, negative_torque_fraction: 0.28888888888888886,
+    input_power_mean_W: 0.3558239817933118, input_power_peak_W: 0.9642245383055127}
   stable: true
   collocation_multipliers:
   - [0.30371416635684156, 0.12639016591752952]
@@ -7140,6 +7518,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.512449223208083e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013120767041899316, crank_torque_rms_N_m: 0.007347332149618244, negative_torque_fraction: 0.2902777777777778,
+    input_power_mean_W: 0.35139315137428384, input_power_peak_W: 0.9572161592085927}
   stable: true
   collocation_multipliers:
   - [0.30258505894139875, 0.12404567923398375]
@@ -7175,6 +7555,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 2.816910452151431e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.012940167652569503, crank_torque_rms_N_m: 0.007244011567386354, negative_torque_fraction: 0.29444444444444445,
+    input_power_mean_W: 0.3445502029591465, input_power_peak_W: 0.9464499716913922}
   stable: true
   collocation_multipliers:
   - [0.3028640288477745, 0.11653834087411785]
@@ -7210,6 +7592,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 3.1771813499127545e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.012684189445019426, crank_torque_rms_N_m: 0.0070978879497323125, negative_torque_fraction: 0.3,
+    input_power_mean_W: 0.3346838171739736, input_power_peak_W: 0.9310890128028395}
   stable: true
   collocation_multipliers:
   - [0.30699220642252323, 0.0850607434750985]
@@ -7245,6 +7629,8 @@ orbits:
     periodicity_residual: 0.0006229322321249458
   verification: {status: verified, energy_balance_error: -5.209462584449339e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.012434809652723602, crank_torque_rms_N_m: 0.006956114608481721, negative_torque_fraction: 0.3055555555555556,
+    input_power_mean_W: 0.3246455051846648, input_power_peak_W: 0.9158787993383563}
   stable: true
   collocation_multipliers:
   - [0.7510923155224136, 0.0]
@@ -7280,6 +7666,8 @@ orbits:
     periodicity_residual: 0.00018760539083122185
   verification: {status: verified, energy_balance_error: -5.5015146598013504e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.012431955455634731, crank_torque_rms_N_m: 0.006954744000559073, negative_torque_fraction: 0.30694444444444446,
+    input_power_mean_W: 0.3243855449566969, input_power_peak_W: 0.915626225650991}
   stable: false
   collocation_multipliers:
   - [1.728630903421443, 0.0]
@@ -7315,6 +7703,8 @@ orbits:
     periodicity_residual: 0.00038345030443496977
   verification: {status: verified, energy_balance_error: -5.7223646313973615e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.012439077276456788, crank_torque_rms_N_m: 0.006958939986014615, negative_torque_fraction: 0.3055555555555556,
+    input_power_mean_W: 0.3245995542263965, input_power_peak_W: 0.9160106975541503}
   stable: false
   collocation_multipliers:
   - [1.0776978969701916, 0.0]
@@ -7350,6 +7740,8 @@ orbits:
     periodicity_residual: 0.0009222871282254292
   verification: {status: verified, energy_balance_error: -6.370692010901311e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01235707834861508, crank_torque_rms_N_m: 0.006912775803244217, negative_torque_fraction: 0.30694444444444446,
+    input_power_mean_W: 0.3215756475230016, input_power_peak_W: 0.9109957009429752}
   stable: true
   collocation_multipliers:
   - [0.299324038545313, 0.19222877617536546]
@@ -7385,6 +7777,8 @@ orbits:
     periodicity_residual: 0.001114895243491488
   verification: {status: verified, energy_balance_error: 9.696885662723681e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01212204008336043, crank_torque_rms_N_m: 0.00678081681900315, negative_torque_fraction: 0.3125,
+    input_power_mean_W: 0.3128988838256258, input_power_peak_W: 0.8966896084610183}
   stable: true
   collocation_multipliers:
   - [0.2931146469367232, 0.18742534335549554]
@@ -7420,6 +7814,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.918516670510424e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.011924373287457815, crank_torque_rms_N_m: 0.006670222531178555, negative_torque_fraction: 0.31527777777777777,
+    input_power_mean_W: 0.30551143256205593, input_power_peak_W: 0.884597446563059}
   stable: true
   collocation_multipliers:
   - [0.2923935012024282, 0.1806361424944243]
@@ -7455,6 +7851,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.047913501861847e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.011665699372461386, crank_torque_rms_N_m: 0.006525797047391244, negative_torque_fraction: 0.32083333333333336,
+    input_power_mean_W: 0.29566180878879667, input_power_peak_W: 0.8686692095079717}
   stable: true
   collocation_multipliers:
   - [0.295087347181565, 0.14689100847875924]
@@ -7490,6 +7888,8 @@ orbits:
     periodicity_residual: 0.004484868585884858
   verification: {status: verified, energy_balance_error: -2.097578811670445e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.011522992534641572, crank_torque_rms_N_m: 0.006446137919380087, negative_torque_fraction: 0.3236111111111111,
+    input_power_mean_W: 0.290074673176281, input_power_peak_W: 0.8598095536522294}
   stable: true
   collocation_multipliers:
   - [0.31744570686107965, 0.09856630675955123]
@@ -7525,6 +7925,8 @@ orbits:
     periodicity_residual: 0.006042623381330453
   verification: {status: verified, energy_balance_error: 1.5530668636813925e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.011401569078469058, crank_torque_rms_N_m: 0.006379226616129872, negative_torque_fraction: 0.3263888888888889,
+    input_power_mean_W: 0.28514678090371953, input_power_peak_W: 0.8521545226248618}
   stable: true
   collocation_multipliers:
   - [1.2115488125482523, 0.0]
@@ -7560,6 +7962,8 @@ orbits:
     periodicity_residual: 0.026128384402414856
   verification: {status: verified, energy_balance_error: 1.3594635680934912e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.011395554856961329, crank_torque_rms_N_m: 0.006375898355556521, negative_torque_fraction: 0.3263888888888889,
+    input_power_mean_W: 0.2848847299602723, input_power_peak_W: 0.8517647968995187}
   stable: true
   collocation_multipliers:
   - [1.0960825988364093, 0.0]
@@ -7595,6 +7999,8 @@ orbits:
     periodicity_residual: 8.564737102480151e-05
   verification: {status: verified, energy_balance_error: 1.953120855843266e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.011206921881504708, crank_torque_rms_N_m: 0.0062727832203174514, negative_torque_fraction: 0.33055555555555555,
+    input_power_mean_W: 0.2778946610320945, input_power_peak_W: 0.8398623113305832}
   stable: true
   collocation_multipliers:
   - [0.27297118780201785, 0.263948941057586]
@@ -7630,6 +8036,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4596853153168259e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01112129639543269, crank_torque_rms_N_m: 0.006225840857938065, negative_torque_fraction: 0.33194444444444443,
+    input_power_mean_W: 0.27481648346145626, input_power_peak_W: 0.8345533150702024}
   stable: true
   collocation_multipliers:
   - [0.2642304893549524, 0.27491322223381026]
@@ -7665,6 +8073,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.963477068102115e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010983369185830451, crank_torque_rms_N_m: 0.006150140289233181, negative_torque_fraction: 0.3347222222222222,
+    input_power_mean_W: 0.2698056430398479, input_power_peak_W: 0.8259945638656481}
   stable: true
   collocation_multipliers:
   - [0.27303666035581564, 0.25305394867932696]
@@ -7700,6 +8110,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.7784203390758117e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010803796549060694, crank_torque_rms_N_m: 0.006051854026804162, negative_torque_fraction: 0.3375,
+    input_power_mean_W: 0.26320855072743804, input_power_peak_W: 0.8148111295039968}
   stable: true
   collocation_multipliers:
   - [0.2747217456116512, 0.24528345157291623]
@@ -7735,6 +8147,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.2585173301705323e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01056203390055264, crank_torque_rms_N_m: 0.005919895761513905, negative_torque_fraction: 0.34305555555555556,
+    input_power_mean_W: 0.25414673910528485, input_power_peak_W: 0.7996857921378487}
   stable: true
   collocation_multipliers:
   - [0.279216020738889, 0.22526568377015102]
@@ -7770,6 +8184,8 @@ orbits:
     periodicity_residual: 0.00321499410817871
   verification: {status: verified, energy_balance_error: 4.2962367043891374e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010260710088892573, crank_torque_rms_N_m: 0.0057570667456686465, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.24222215399723884, input_power_peak_W: 0.7804298487529234}
   stable: true
   collocation_multipliers:
   - [0.8984445405241748, 0.0]
@@ -7805,6 +8221,8 @@ orbits:
     periodicity_residual: 0.0036199490459226046
   verification: {status: verified, energy_balance_error: -2.5790151908350918e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010261999833118172, crank_torque_rms_N_m: 0.005758024937287239, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.24215500859594505, input_power_peak_W: 0.7804107472983182}
   stable: false
   collocation_multipliers:
   - [1.6217962465195437, 0.0]
@@ -7840,6 +8258,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.5313222380959408e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010270161482819744, crank_torque_rms_N_m: 0.005762784104719485, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.24237790636639422, input_power_peak_W: 0.7808557169035711}
   stable: false
   collocation_multipliers:
   - [2.810042923886131, 0.0]
@@ -7875,6 +8295,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.459174555498622e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010286234328026925, crank_torque_rms_N_m: 0.005771843226410138, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.2429101548990484, input_power_peak_W: 0.7817984576993703}
   stable: false
   collocation_multipliers:
   - [3.7004235823389138, 0.0]
@@ -7910,6 +8332,8 @@ orbits:
     periodicity_residual: 0.005733528600790395
   verification: {status: verified, energy_balance_error: -2.433588228427598e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010291293418869776, crank_torque_rms_N_m: 0.005774674266243379, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.24308561407231144, input_power_peak_W: 0.7820977291113231}
   stable: false
   collocation_multipliers:
   - [2.3925962807052152, 0.0]
@@ -7945,6 +8369,8 @@ orbits:
     periodicity_residual: 0.0028565950567951337
   verification: {status: verified, energy_balance_error: -2.408590661851756e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010292849473051579, crank_torque_rms_N_m: 0.005775564348120064, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.2431428316097606, input_power_peak_W: 0.7821842917908872}
   stable: false
   collocation_multipliers:
   - [0.9494985064430639, 0.0]
@@ -7980,6 +8406,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.3582283876720944e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010276902516034499, crank_torque_rms_N_m: 0.005766918055123857, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.24260756065098185, input_power_peak_W: 0.7811788764931166}
   stable: true
   collocation_multipliers:
   - [0.27847825446093255, 0.3484960510469105]
@@ -8015,6 +8443,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.344079420605877e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010266584113693243, crank_torque_rms_N_m: 0.005761347691109106, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.24225885408123204, input_power_peak_W: 0.7805344179488835}
   stable: true
   collocation_multipliers:
   - [0.2666004882264271, 0.34523674282745354]
@@ -8050,6 +8480,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.329285686140638e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010253198508889718, crank_torque_rms_N_m: 0.00575413151964276, negative_torque_fraction: 0.3486111111111111,
+    input_power_mean_W: 0.24180601443405483, input_power_peak_W: 0.7796988216614589}
   stable: true
   collocation_multipliers:
   - [0.2600201674453644, 0.34231636258943815]
@@ -8085,6 +8517,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.3094154119523014e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010231909001324362, crank_torque_rms_N_m: 0.005742670364789391, negative_torque_fraction: 0.35,
+    input_power_mean_W: 0.2410846141299607, input_power_peak_W: 0.7783707092510075}
   stable: true
   collocation_multipliers:
   - [0.25487405808507413, 0.3395577872314358]
@@ -8120,6 +8554,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.2817780884497115e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010198041195005815, crank_torque_rms_N_m: 0.005724456204853527, negative_torque_fraction: 0.35,
+    input_power_mean_W: 0.2399345653841164, input_power_peak_W: 0.7762577851256325}
   stable: true
   collocation_multipliers:
   - [0.2509900304646442, 0.3371710000557878]
@@ -8155,6 +8591,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.2414485348451254e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0101444395367538, crank_torque_rms_N_m: 0.005695648602379672, negative_torque_fraction: 0.35138888888888886,
+    input_power_mean_W: 0.23810684895630982, input_power_peak_W: 0.7729150142877932}
   stable: true
   collocation_multipliers:
   - [0.24793449277052787, 0.3348366255962981]
@@ -8190,6 +8628,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.1795800391301807e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.010059774481607347, crank_torque_rms_N_m: 0.005650153226488704, negative_torque_fraction: 0.3527777777777778,
+    input_power_mean_W: 0.23520221398072827, input_power_peak_W: 0.7676333688262871}
   stable: true
   collocation_multipliers:
   - [0.24491347760106671, 0.33216852282490905]
@@ -8225,6 +8665,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.079140164265871e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009927293605535173, crank_torque_rms_N_m: 0.00557885013270799, negative_torque_fraction: 0.3541666666666667,
+    input_power_mean_W: 0.23060304860665357, input_power_peak_W: 0.7593691859377618}
   stable: true
   collocation_multipliers:
   - [0.2416423777944817, 0.3281969678200534]
@@ -8260,6 +8702,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.9036009017294505e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009720511832043281, crank_torque_rms_N_m: 0.005468060956604814, negative_torque_fraction: 0.35833333333333334,
+    input_power_mean_W: 0.22333936262589862, input_power_peak_W: 0.7464396774487845}
   stable: true
   collocation_multipliers:
   - [0.23898037619837909, 0.3222656058025829]
@@ -8295,6 +8739,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.544724928098415e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009401697365441677, crank_torque_rms_N_m: 0.005297903958056711, negative_torque_fraction: 0.36527777777777776,
+    input_power_mean_W: 0.21185160436229936, input_power_peak_W: 0.7264081959467183}
   stable: true
   collocation_multipliers:
   - [0.24161884113012133, 0.30408885867361496]
@@ -8330,6 +8776,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.1968392063843855e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009200498661168031, crank_torque_rms_N_m: 0.00519093461269796, negative_torque_fraction: 0.3680555555555556,
+    input_power_mean_W: 0.20433634653944957, input_power_peak_W: 0.71364561026974}
   stable: true
   collocation_multipliers:
   - [0.2515256101701792, 0.26998350799760423]
@@ -8365,6 +8813,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -1.693039513629652e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00907224336238894, crank_torque_rms_N_m: 0.005123057746692121, negative_torque_fraction: 0.37083333333333335,
+    input_power_mean_W: 0.19932163634809263, input_power_peak_W: 0.7053800732508291}
   stable: true
   collocation_multipliers:
   - [0.25055717051464377, 0.12300979158766505]
@@ -8400,6 +8850,8 @@ orbits:
     periodicity_residual: 0.0015420128465937059
   verification: {status: verified, energy_balance_error: -1.6030702275685475e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009015731251375345, crank_torque_rms_N_m: 0.0050937657107458486, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.19690989403636602, input_power_peak_W: 0.701591770612335}
   stable: true
   collocation_multipliers:
   - [0.8507757176779004, 0.0]
@@ -8435,6 +8887,8 @@ orbits:
     periodicity_residual: 0.002488533487693451
   verification: {status: verified, energy_balance_error: 3.9895222408338515e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009015759930077655, crank_torque_rms_N_m: 0.005094725759787768, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.1965976610705284, input_power_peak_W: 0.701387616708934}
   stable: false
   collocation_multipliers:
   - [2.7366494406412825, 0.0]
@@ -8470,6 +8924,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.110058735598351e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009028906562259248, crank_torque_rms_N_m: 0.005102103596511964, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.1969833583316336, input_power_peak_W: 0.7021423397051743}
   stable: false
   collocation_multipliers:
   - [4.808517721369891, 0.0]
@@ -8505,6 +8961,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.2651299512352205e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009048635068651894, crank_torque_rms_N_m: 0.005113167437999031, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.19763266563020668, input_power_peak_W: 0.7033118898085452}
   stable: false
   collocation_multipliers:
   - [3.0380751406349438, 0.0]
@@ -8540,6 +8998,8 @@ orbits:
     periodicity_residual: 0.0014876399281518985
   verification: {status: verified, energy_balance_error: 4.30527634124247e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00905043495717198, crank_torque_rms_N_m: 0.005114324403372423, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.19770809883548882, input_power_peak_W: 0.7034128705752946}
   stable: true
   collocation_multipliers:
   - [1.1450163824174924, 0.0]
@@ -8575,6 +9035,8 @@ orbits:
     periodicity_residual: 0.0006363231045797313
   verification: {status: verified, energy_balance_error: 4.3433899671512394e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009047811340212973, crank_torque_rms_N_m: 0.005113149653777678, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.19764619584562482, input_power_peak_W: 0.7032412699725873}
   stable: true
   collocation_multipliers:
   - [0.3305970126066159, 0.43371232908345697]
@@ -8610,6 +9072,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.36515800308366e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009043662215518687, crank_torque_rms_N_m: 0.005111073191331329, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.1975277969584774, input_power_peak_W: 0.7029792576239817}
   stable: true
   collocation_multipliers:
   - [0.2609890947575144, 0.4556044541129781]
@@ -8645,6 +9109,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.3839750983590125e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009038252500026803, crank_torque_rms_N_m: 0.005108299772789842, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.1973669661205332, input_power_peak_W: 0.7026407034984323}
   stable: true
   collocation_multipliers:
   - [0.2336272253075282, 0.45221787672840824]
@@ -8680,6 +9146,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.4060978230852606e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009029620219768341, crank_torque_rms_N_m: 0.005103821102433965, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.1971051899038509, input_power_peak_W: 0.7021024110557137}
   stable: true
   collocation_multipliers:
   - [0.2166576613206394, 0.4460401824725755]
@@ -8715,6 +9183,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.433201579708602e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.009015940176795653, crank_torque_rms_N_m: 0.005096665883457581, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.1966842663638794, input_power_peak_W: 0.7012518118005603}
   stable: true
   collocation_multipliers:
   - [0.2061935624112844, 0.4396878836557461]
@@ -8750,6 +9220,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.468211868207282e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00899432170440215, crank_torque_rms_N_m: 0.0050852787380734924, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.19601056642854525, input_power_peak_W: 0.6999108949496237}
   stable: true
   collocation_multipliers:
   - [0.19981826618990442, 0.4346041632929699]
@@ -8785,6 +9257,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.516223198857853e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008960074649706233, crank_torque_rms_N_m: 0.005067171390160946, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.19493420133899184, input_power_peak_W: 0.6977887368465843}
   stable: true
   collocation_multipliers:
   - [0.19503590619039762, 0.43052830822128474]
@@ -8820,6 +9294,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.58580590585304e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00890594773003262, crank_torque_rms_N_m: 0.0050385229682373195, negative_torque_fraction: 0.3736111111111111,
+    input_power_mean_W: 0.19322065790524065, input_power_peak_W: 0.6944367629888046}
   stable: true
   collocation_multipliers:
   - [0.19075272426927725, 0.4267077222062721]
@@ -8855,6 +9331,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.6916863762356226e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008820786360285455, crank_torque_rms_N_m: 0.0049934655806583034, negative_torque_fraction: 0.3763888888888889,
+    input_power_mean_W: 0.19050189260668005, input_power_peak_W: 0.6891646448194473}
   stable: true
   collocation_multipliers:
   - [0.1854735370375319, 0.42268971163769636]
@@ -8890,6 +9368,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.8601417356560164e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008687866138561607, crank_torque_rms_N_m: 0.00492325788859636, negative_torque_fraction: 0.37777777777777777,
+    input_power_mean_W: 0.18621006729408787, input_power_peak_W: 0.6809368661106731}
   stable: true
   collocation_multipliers:
   - [0.1806678298315531, 0.4168888581080059]
@@ -8925,6 +9405,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.1433430279300566e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008482640566949903, crank_torque_rms_N_m: 0.004815235395767997, negative_torque_fraction: 0.3819444444444444,
+    input_power_mean_W: 0.17947626549730605, input_power_peak_W: 0.668223774312506}
   stable: true
   collocation_multipliers:
   - [0.1745831511402804, 0.4090624190001446]
@@ -8960,6 +9442,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 5.674671207061299e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.008171344445015745, crank_torque_rms_N_m: 0.0046519106886278895, negative_torque_fraction: 0.3875,
+    input_power_mean_W: 0.16896614578785674, input_power_peak_W: 0.6489004021398662}
   stable: true
   collocation_multipliers:
   - [0.16720529247464372, 0.3957670628660395]
@@ -8995,6 +9479,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.110701647630166e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007699635467915014, crank_torque_rms_N_m: 0.004407617021364005, negative_torque_fraction: 0.3958333333333333,
+    input_power_mean_W: 0.15213558098147967, input_power_peak_W: 0.6192310986702316}
   stable: true
   collocation_multipliers:
   - [0.18915778234951278, 0.3165960332208182]
@@ -9030,6 +9516,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 7.594656401482635e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007623491536756755, crank_torque_rms_N_m: 0.004369079759459395, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14918796105238077, input_power_peak_W: 0.6142848428346559}
   stable: true
   collocation_multipliers:
   - [0.15500048323417018, 0.19946389411011986]
@@ -9065,6 +9553,8 @@ orbits:
     periodicity_residual: 0.0011558053924402467
   verification: {status: verified, energy_balance_error: 8.132254070463271e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007575826920536619, crank_torque_rms_N_m: 0.004345458778455688, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.1471551936375622, input_power_peak_W: 0.611066615218725}
   stable: true
   collocation_multipliers:
   - [0.7072968368464688, 0.0]
@@ -9100,6 +9590,8 @@ orbits:
     periodicity_residual: 0.003947928561760357
   verification: {status: verified, energy_balance_error: 8.705852995703232e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007564689919269264, crank_torque_rms_N_m: 0.004341144230439962, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14635984333292731, input_power_peak_W: 0.6100977928416708}
   stable: false
   collocation_multipliers:
   - [1.7836114850503235, 0.0]
@@ -9135,6 +9627,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.652699183075273e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007583181195742492, crank_torque_rms_N_m: 0.004351942032295997, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14674282946100872, input_power_peak_W: 0.6110608181102395}
   stable: false
   collocation_multipliers:
   - [4.661846865223233, 0.0]
@@ -9170,6 +9664,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -7.173330648787245e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00759568666553812, crank_torque_rms_N_m: 0.004358920033724682, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14707328289534785, input_power_peak_W: 0.6117759216947475}
   stable: false
   collocation_multipliers:
   - [7.213782100902934, 0.0]
@@ -9205,6 +9701,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.541554071265908e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007613089084849511, crank_torque_rms_N_m: 0.004368653188320337, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.1475777188263763, input_power_peak_W: 0.6127931587476458}
   stable: false
   collocation_multipliers:
   - [4.199776426066025, 0.0]
@@ -9240,6 +9738,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.374518905790773e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0076153693193068955, crank_torque_rms_N_m: 0.004370024611168783, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14765511481324767, input_power_peak_W: 0.6129253646403837}
   stable: false
   collocation_multipliers:
   - [1.946130581183454, 0.0]
@@ -9275,6 +9775,8 @@ orbits:
     periodicity_residual: 0.001442965481415546
   verification: {status: verified, energy_balance_error: -6.296212187726073e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00761566693585436, crank_torque_rms_N_m: 0.004370265006644818, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14767097722576408, input_power_peak_W: 0.6129412755299705}
   stable: false
   collocation_multipliers:
   - [1.1176448945675643, 0.0]
@@ -9310,6 +9812,8 @@ orbits:
     periodicity_residual: 0.00080526669041856
   verification: {status: verified, energy_balance_error: -6.174301936639274e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007614826040459774, crank_torque_rms_N_m: 0.004369954068843053, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.1476606922344417, input_power_peak_W: 0.6128879052583638}
   stable: true
   collocation_multipliers:
   - [0.28251474216843, 0.5232866563391795]
@@ -9345,6 +9849,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.085153580226709e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0076129874932652, crank_torque_rms_N_m: 0.004369078812573759, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14761970290201307, input_power_peak_W: 0.6127758267443094}
   stable: true
   collocation_multipliers:
   - [0.2064142089688391, 0.5785126814609808]
@@ -9380,6 +9886,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -6.008864999102239e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007610451450315413, crank_torque_rms_N_m: 0.00436781820929412, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14755822407567404, input_power_peak_W: 0.6126223833921364}
   stable: true
   collocation_multipliers:
   - [0.16164856855997395, 0.5835210502831204]
@@ -9415,6 +9923,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.921184091288459e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0076063331230353075, crank_torque_rms_N_m: 0.004365727847362668, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14745434186624176, input_power_peak_W: 0.6123741688827666}
   stable: true
   collocation_multipliers:
   - [0.1316306526670323, 0.5775104993527478]
@@ -9450,6 +9960,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.817070440058264e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007599731156696965, crank_torque_rms_N_m: 0.004362332822803403, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.1472835719077039, input_power_peak_W: 0.6119772160441241}
   stable: true
   collocation_multipliers:
   - [0.11217330128258178, 0.5688764166393974]
@@ -9485,6 +9997,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.688088376630022e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007589202537976163, crank_torque_rms_N_m: 0.004356873025663713, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14700650430003462, input_power_peak_W: 0.6113452178537058}
   stable: true
   collocation_multipliers:
   - [0.09955999009151947, 0.5607059172099111]
@@ -9520,6 +10034,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.519611470121014e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0075724499053389915, crank_torque_rms_N_m: 0.004348141216023682, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14656015682825396, input_power_peak_W: 0.6103407430234913}
   stable: true
   collocation_multipliers:
   - [0.09095130505439583, 0.5537609879359443]
@@ -9555,6 +10071,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -5.28674872075029e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007545850307288578, crank_torque_rms_N_m: 0.004334240124821388, negative_torque_fraction: 0.39861111111111114,
+    input_power_mean_W: 0.14584475021671664, input_power_peak_W: 0.6087471670413581}
   stable: true
   collocation_multipliers:
   - [0.0850764745096751, 0.5476170004900276]
@@ -9590,6 +10108,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.946771243021843e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007503755365434248, crank_torque_rms_N_m: 0.004312217429330319, negative_torque_fraction: 0.4013888888888889,
+    input_power_mean_W: 0.14470205175643713, input_power_peak_W: 0.6062271098704526}
   stable: true
   collocation_multipliers:
   - [0.07865287859862276, 0.5412237163573271]
@@ -9625,6 +10145,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -4.428707924089196e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0074375307494065936, crank_torque_rms_N_m: 0.004277578998693758, negative_torque_fraction: 0.4013888888888889,
+    input_power_mean_W: 0.14288513695165012, input_power_peak_W: 0.6022662926272824}
   stable: true
   collocation_multipliers:
   - [0.07232277560268424, 0.534387151133636]
@@ -9660,6 +10182,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -3.6111555721092423e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.007334304099432217, crank_torque_rms_N_m: 0.004223646859958497, negative_torque_fraction: 0.4013888888888889,
+    input_power_mean_W: 0.14001274625984372, input_power_peak_W: 0.5961007262999405}
   stable: true
   collocation_multipliers:
   - [0.06383307282226156, 0.5256588505924287]
@@ -9695,6 +10219,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: -2.2652863354225405e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0071754891368603245, crank_torque_rms_N_m: 0.004140844910657896, negative_torque_fraction: 0.4041666666666667,
+    input_power_mean_W: 0.13551006119916367, input_power_peak_W: 0.5866290049090931}
   stable: true
   collocation_multipliers:
   - [0.051491577238115, 0.5138003804003018]
@@ -9730,6 +10256,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 9.969407856293873e-08, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006936962150520234, crank_torque_rms_N_m: 0.004016776467958102, negative_torque_fraction: 0.4097222222222222,
+    input_power_mean_W: 0.12854956295513423, input_power_peak_W: 0.5724500132123265}
   stable: true
   collocation_multipliers:
   - [0.03759630204970884, 0.4979522053848113]
@@ -9765,6 +10293,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 4.820833740890566e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006588524734077894, crank_torque_rms_N_m: 0.0038369508464777278, negative_torque_fraction: 0.4152777777777778,
+    input_power_mean_W: 0.1179964389112333, input_power_peak_W: 0.5517986470302153}
   stable: true
   collocation_multipliers:
   - [0.017499957515582882, 0.476635745206686]
@@ -9800,6 +10330,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 1.4140752276834998e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.006184829296717058, crank_torque_rms_N_m: 0.0036309996525802596, negative_torque_fraction: 0.4236111111111111,
+    input_power_mean_W: 0.1050873927694866, input_power_peak_W: 0.5278958984578848}
   stable: true
   collocation_multipliers:
   - [0.007945868551244982, 0.4459345873757331]
@@ -9835,6 +10367,8 @@ orbits:
     periodicity_residual: 7.383949304167313e-05
   verification: {status: verified, energy_balance_error: 2.4561320724095e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00594188720526322, crank_torque_rms_N_m: 0.0035092378305476885, negative_torque_fraction: 0.42916666666666664,
+    input_power_mean_W: 0.09675591417699778, input_power_peak_W: 0.5133375428826916}
   stable: true
   collocation_multipliers:
   - [0.02125773186968237, 0.39371647789119646]
@@ -9870,6 +10404,8 @@ orbits:
     periodicity_residual: 0.00033766082451255376
   verification: {status: verified, energy_balance_error: 4.18391925970749e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0057729686186963535, crank_torque_rms_N_m: 0.0034298104137481388, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08984792071182232, input_power_peak_W: 0.5024979443105615}
   stable: false
   collocation_multipliers:
   - [1.002040645289622, 0.0]
@@ -9905,6 +10441,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.0536564656185346e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005805477793487257, crank_torque_rms_N_m: 0.003453700867485454, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08953594422542153, input_power_peak_W: 0.5036649211143106}
   stable: false
   collocation_multipliers:
   - [8.809013699608755, 0.0]
@@ -9940,6 +10478,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.251746077521162e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005821519854955413, crank_torque_rms_N_m: 0.003463373566984203, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08981328628801924, input_power_peak_W: 0.504503539431948}
   stable: false
   collocation_multipliers:
   - [9.14017279689147, 0.0]
@@ -9975,6 +10515,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.327110975982472e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005826776407439794, crank_torque_rms_N_m: 0.003466609554091646, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08991240935286891, input_power_peak_W: 0.5047835133927849}
   stable: false
   collocation_multipliers:
   - [4.05408611255954, 0.0]
@@ -10010,6 +10552,8 @@ orbits:
     periodicity_residual: 0.0014563902430204897
   verification: {status: verified, energy_balance_error: 6.365116102972837e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0058282711998225364, crank_torque_rms_N_m: 0.003467627842418757, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08994298911669094, input_power_peak_W: 0.5048634688552937}
   stable: false
   collocation_multipliers:
   - [1.6728447020167083, 0.0]
@@ -10045,6 +10589,8 @@ orbits:
     periodicity_residual: 0.0008747122788825635
   verification: {status: verified, energy_balance_error: 6.386368138109847e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00582840906971614, crank_torque_rms_N_m: 0.003467823298749655, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08994747401019726, input_power_peak_W: 0.5048712061064433}
   stable: true
   collocation_multipliers:
   - [0.7654491733015608, 0.0]
@@ -10080,6 +10626,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.406980128866873e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005827769804834188, crank_torque_rms_N_m: 0.003467596450124832, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08993824658433422, input_power_peak_W: 0.5048374555019717}
   stable: true
   collocation_multipliers:
   - [0.0023893815420818337, 0.6573203295965339]
@@ -10115,6 +10663,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.419668256280709e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005826820116766979, crank_torque_rms_N_m: 0.003467154978617554, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.0899218058281386, input_power_peak_W: 0.5047876089367228}
   stable: true
   collocation_multipliers:
   - [-0.04511017512641971, 0.6887860285060332]
@@ -10150,6 +10700,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.43047176219065e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0058255429530849265, crank_torque_rms_N_m: 0.0034665253958106623, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08989871163116818, input_power_peak_W: 0.5047206406667136}
   stable: true
   collocation_multipliers:
   - [-0.07849920489348314, 0.6962452957302521]
@@ -10185,6 +10737,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.442403844096617e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005823469404204598, crank_torque_rms_N_m: 0.0034654707087617884, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08986050314520201, input_power_peak_W: 0.5046118716409232}
   stable: true
   collocation_multipliers:
   - [-0.10648834445741973, 0.6949367519427898]
@@ -10220,6 +10774,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.455491016058604e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005820132531047179, crank_torque_rms_N_m: 0.0034637373431885285, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08979817026547256, input_power_peak_W: 0.5044368374049542}
   stable: true
   collocation_multipliers:
   - [-0.12809515055767645, 0.6888672400564627]
@@ -10255,6 +10811,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.469820830357024e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005814783991433429, crank_torque_rms_N_m: 0.003460920159914236, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08969728764780063, input_power_peak_W: 0.5041562373120335}
   stable: true
   collocation_multipliers:
   - [-0.1439345903124544, 0.681073595968262]
@@ -10290,6 +10848,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.485641046446244e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005806241168436906, crank_torque_rms_N_m: 0.003456378585956947, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08953470628751817, input_power_peak_W: 0.5037082537498304}
   stable: true
   collocation_multipliers:
   - [-0.1550855354997313, 0.6730535023594663]
@@ -10325,6 +10885,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.503548896851343e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.0057926286961429594, crank_torque_rms_N_m: 0.0034490982567591056, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08927374546638116, input_power_peak_W: 0.5029948283550353}
   stable: true
   collocation_multipliers:
   - [-0.16324246845155088, 0.6656971013964821]
@@ -10360,6 +10922,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.524706184833144e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005770997267086346, crank_torque_rms_N_m: 0.003437501546681435, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08885515221740617, input_power_peak_W: 0.5018619177055685}
   stable: true
   collocation_multipliers:
   - [-0.17157857262031415, 0.6568240568534651]
@@ -10395,6 +10959,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.550760642877849e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005736781351445988, crank_torque_rms_N_m: 0.00341915234387345, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08818491521835771, input_power_peak_W: 0.5000722745204456}
   stable: true
   collocation_multipliers:
   - [-0.17998097899136128, 0.6465773088107881]
@@ -10430,6 +10996,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.583383464277154e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005683085509114962, crank_torque_rms_N_m: 0.00339036445567547, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.0871153687812939, input_power_peak_W: 0.4972717173204898}
   stable: true
   collocation_multipliers:
   - [-0.18995453832883613, 0.6332121306304633]
@@ -10465,6 +11033,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.62283559475279e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005599771718956319, crank_torque_rms_N_m: 0.0033457437652119858, negative_torque_fraction: 0.43472222222222223,
+    input_power_mean_W: 0.08541797348249841, input_power_peak_W: 0.4929467552978297}
   stable: true
   collocation_multipliers:
   - [-0.20345441829434036, 0.614018033412527]
@@ -10500,6 +11070,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.665613825588838e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005472745544593414, crank_torque_rms_N_m: 0.0032778769238987478, negative_torque_fraction: 0.4375,
+    input_power_mean_W: 0.0827487172590784, input_power_peak_W: 0.4864034122797822}
   stable: true
   collocation_multipliers:
   - [-0.22113152108258963, 0.5870332858480455]
@@ -10535,6 +11107,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.70178089568703e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005284264086580984, crank_torque_rms_N_m: 0.0031775943310310955, negative_torque_fraction: 0.44027777777777777,
+    input_power_mean_W: 0.078632172804365, input_power_peak_W: 0.47682349113793726}
   stable: true
   collocation_multipliers:
   - [-0.24527494480068313, 0.5500292826135543]
@@ -10570,6 +11144,8 @@ orbits:
     periodicity_residual: .nan
   verification: {status: unverified, energy_balance_error: 6.718758528672523e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.005016841236349355, crank_torque_rms_N_m: 0.003035961004483199, negative_torque_fraction: 0.44305555555555554,
+    input_power_mean_W: 0.07251454536824438, input_power_peak_W: 0.46359922586466557}
   stable: true
   collocation_multipliers:
   - [-0.27774932107667716, 0.5028899193955785]
@@ -10605,6 +11181,8 @@ orbits:
     periodicity_residual: 0.0001729743587240142
   verification: {status: verified, energy_balance_error: 6.727321800041753e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.00481897524070432, crank_torque_rms_N_m: 0.0029318659247074973, negative_torque_fraction: 0.44722222222222224,
+    input_power_mean_W: 0.0678228495114257, input_power_peak_W: 0.4541777164208339}
   stable: true
   collocation_multipliers:
   - [-0.30403279312732934, 0.4686349336947447]
@@ -10640,6 +11218,8 @@ orbits:
     periodicity_residual: 0.001114895243491488
   verification: {status: verified, energy_balance_error: 9.696885662723681e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01212204008336043, crank_torque_rms_N_m: 0.00678081681900315, negative_torque_fraction: 0.3125,
+    input_power_mean_W: 0.3128988838256258, input_power_peak_W: 0.8966896084610183}
   stable: true
   collocation_multipliers:
   - [0.2931146469367232, 0.18742534335549554]
@@ -10675,6 +11255,8 @@ orbits:
     periodicity_residual: 0.0011755771813113521
   verification: {status: verified, energy_balance_error: 7.556912290159041e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.012744099704591689, crank_torque_rms_N_m: 0.007132203806752108, negative_torque_fraction: 0.2986111111111111,
+    input_power_mean_W: 0.33702330045247847, input_power_peak_W: 0.9346971491771461}
   stable: true
   collocation_multipliers:
   - [0.30527953436161465, 0.09747047207952925]
@@ -10710,6 +11292,8 @@ orbits:
     periodicity_residual: 6.292176969207446e-05
   verification: {status: verified, energy_balance_error: 4.22211328705063e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.01335449630265681, crank_torque_rms_N_m: 0.007481535530778928, negative_torque_fraction: 0.2861111111111111,
+    input_power_mean_W: 0.3601602706712476, input_power_peak_W: 0.9710749076234277}
   stable: true
   collocation_multipliers:
   - [0.31205404164453876, 0.12340759395134476]
@@ -10745,6 +11329,8 @@ orbits:
     periodicity_residual: 0.0014588668314353232
   verification: {status: verified, energy_balance_error: 1.218618656307398e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.013966405357942545, crank_torque_rms_N_m: 0.007837852383221603, negative_torque_fraction: 0.2708333333333333,
+    input_power_mean_W: 0.38438758676635687, input_power_peak_W: 1.0067946474111085}
   stable: true
   collocation_multipliers:
   - [0.304678645144551, 0.03704746019114545]
@@ -10780,6 +11366,8 @@ orbits:
     periodicity_residual: 0.00010797198735351804
   verification: {status: verified, energy_balance_error: 9.218049466942321e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.014551006514259262, crank_torque_rms_N_m: 0.008183329320904506, negative_torque_fraction: 0.2569444444444444,
+    input_power_mean_W: 0.407355872271455, input_power_peak_W: 1.0397940563066308}
   stable: true
   collocation_multipliers:
   - [0.41579307824826106, 0.0]
@@ -10815,6 +11403,8 @@ orbits:
     periodicity_residual: 7.740641460757176e-05
   verification: {status: verified, energy_balance_error: 2.0399668612134105e-05, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015100163360134243, crank_torque_rms_N_m: 0.00851178745805026, negative_torque_fraction: 0.24166666666666667,
+    input_power_mean_W: 0.4284547618746826, input_power_peak_W: 1.0695483044504528}
   stable: true
   collocation_multipliers:
   - [0.39364344432216325, 0.0]
@@ -10850,6 +11440,8 @@ orbits:
     periodicity_residual: 0.006161802493394269
   verification: {status: verified, energy_balance_error: -3.0573490039235005e-06, intervals: 600}
   startup: null
+  drive: {crank_torque_peak_N_m: 0.015586584549492855, crank_torque_rms_N_m: 0.00881026464263847, negative_torque_fraction: 0.2263888888888889,
+    input_power_mean_W: 0.4478404660755084, input_power_peak_W: 1.0942082976617187}
   stable: true
   collocation_multipliers:
   - [0.4142741999162841, 0.0]

@@ -284,6 +284,14 @@ class ModelSpec(_Spec):
         "the gears and motor behind a four-bar drive (excitation kind four_bar): each orbit's motor operating point"))
     smoothing: SmoothingSpec = SmoothingSpec()
 
+    @model_serializer(mode="wrap")
+    def _without_absent_drive_train(self, handler):
+        """A model without a drive train is written as before there was one."""
+        data = handler(self)
+        if data.get("drive_train", 0) is None:
+            del data["drive_train"]
+        return data
+
     @model_validator(mode="after")
     def _drive_train_for_four_bar(self) -> "ModelSpec":
         if self.drive_train is not None and self.excitation.kind != "four_bar":
