@@ -45,18 +45,18 @@ provenance:
     method: newton
     status: Newton_Converged
     iterations: 5
-    solve_time_s: 0.03212791399710113
+    solve_time_s: 0.044556208995345514
     start: harmonic balance + CVODES cycles
     mesh: adapted
     attempts: ['adapted (Newton): Newton_Converged (5 it)']
-    total_time_s: 0.30553078000230016
+    total_time_s: 0.3833369279964245
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10915424799895845
+  build_time_s: 0.13760251299390802
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, variational_ode: compiled}
-  wall_time_s: 0.8072581260057632
-  date: '2026-12-24T07:53:26Z'
+  wall_time_s: 0.9942267969963723
+  date: '2026-12-24T08:16:13Z'
 orbit:
   frequency_hz: 10.0
   initial_state: [0.25841589607553456, -1.1423663074228463, 92.02319166915035, 22.707191447784894]

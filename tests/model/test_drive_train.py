@@ -50,7 +50,8 @@ def test_an_ideal_motor_makes_eq_8_the_cranks_input_power():
 def test_the_orbits_drive_block_is_twice_its_input_power():
     data = yaml.safe_load((ROOT / "problems" / "delaware_case_b_four_bar.yaml").read_text())
     data["discretization"] = {"intervals": 300, "degree": 3, "scheme": "radau"}
-    doc = run_problem(parse_problem(data)).document
+    outcome = run_problem(parse_problem(data))
+    doc = outcome.document
     orbit = doc["orbit"]
     drive = orbit["drive"]
     assert drive["input_power_mean_W"] == pytest.approx(2 * orbit["metrics"]["input_power_W"], rel=1e-4)
@@ -58,3 +59,7 @@ def test_the_orbits_drive_block_is_twice_its_input_power():
     motor = drive["motor"]
     assert motor["torque_over_stall"] == pytest.approx(motor["torque_N_m"] / motor["stall_torque_N_m"])
     assert motor["bench_aero_power_W"] > 2 * orbit["metrics"]["aero_power_W"]
+    # the figure's histories (2001 phases) against the block's 720
+    torque, current = outcome.plot_samples["crank_torque_N_m"], outcome.plot_samples["motor_current_A"]
+    assert np.max(np.abs(torque)) == pytest.approx(drive["crank_torque_peak_N_m"], rel=1e-4)
+    assert np.max(np.abs(current)) == pytest.approx(motor["current_A"], rel=1e-4)

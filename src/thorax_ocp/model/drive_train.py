@@ -48,6 +48,15 @@ def crank_torque(tau_e: np.ndarray, ratio: np.ndarray, curvature: np.ndarray, om
     return 2 * (tau_e + rocker_inertia * omega_e ** 2 * curvature) * ratio
 
 
+def motor(T: np.ndarray, omega_e: float, train: DriveTrain) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The motor's torque T_m, current I and voltage V along a crank torque history T_s."""
+    load = T + train.shaft_damping * omega_e
+    N, eta = train.gear_ratio, train.efficiency
+    T_m = np.where(load >= 0, load / (N * eta), load * eta / N)
+    current = T_m / train.torque_constant + train.no_load_current
+    return T_m, current, train.resistance * current + train.torque_constant * N * omega_e
+
+
 def drive_block(tau_e: np.ndarray, ratio: np.ndarray, curvature: np.ndarray, omega_e: float,
                 train: DriveTrain | None = None) -> dict:
     """The `drive` block of an orbit: crank torque and power, and with a drive train the motor's
@@ -60,12 +69,8 @@ def drive_block(tau_e: np.ndarray, ratio: np.ndarray, curvature: np.ndarray, ome
              "input_power_peak_W": float(np.max(power))}
     if train is None:
         return block
-    load = T + train.shaft_damping * omega_e
-    N, eta = train.gear_ratio, train.efficiency
-    T_m = np.where(load >= 0, load / (N * eta), load * eta / N)
-    speed = N * omega_e
-    current = T_m / train.torque_constant + train.no_load_current
-    voltage = train.resistance * current + train.torque_constant * speed
+    T_m, current, voltage = motor(T, omega_e, train)
+    speed = train.gear_ratio * omega_e
     electrical = voltage * current
     stall = train.torque_constant * train.supply_voltage / train.resistance
     block["motor"] = {
@@ -79,4 +84,4 @@ def drive_block(tau_e: np.ndarray, ratio: np.ndarray, curvature: np.ndarray, ome
     return block
 
 
-__all__ = ["DriveTrain", "crank_torque", "drive_block"]
+__all__ = ["DriveTrain", "crank_torque", "drive_block", "motor"]

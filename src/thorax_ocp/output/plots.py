@@ -2,7 +2,8 @@
 
 - `time_history` draws one steady-state cycle like the paper's Fig. 2: flap
   angle theta_f, rotation theta_r and excitation theta_e (deg) against t/T,
-  with the lift below.
+  with the lift below, and under a four-bar drive the crank torque and the
+  motor current.
 - `frequency_response` draws sweeps like the paper's Fig. 12: stroke
   amplitude, mean lift and aero power against the swept parameter, solid
   where the orbit is stable and dashed where it is not (dots where orbits were
@@ -42,8 +43,10 @@ def time_history(samples: dict, title: str = "") -> bytes:
     """PNG bytes of a Fig. 2-style time history of one cycle."""
     t = np.asarray(samples["t"])
     s = t / t[-1] if t[-1] > 0 else t
-    fig, (ax, ax_l) = plt.subplots(2, 1, figsize=(7.0, 5.2), sharex=True,
-                                   gridspec_kw={"height_ratios": [2, 1]})
+    drive = "crank_torque_N_m" in samples            # a four-bar drive: the crank torque (and motor current) below
+    fig, axes = plt.subplots(3 if drive else 2, 1, figsize=(7.0, 7.2 if drive else 5.2), sharex=True,
+                             gridspec_kw={"height_ratios": [2, 1, 1] if drive else [2, 1]})
+    ax, ax_l = axes[:2]
     ax.plot(s, np.asarray(samples["theta_f"]) * DEG, color="C0", lw=1.8, label=r"$\theta_f$")
     ax.plot(s, np.asarray(samples["theta_r"]) * DEG, color="C3", lw=1.8, label=r"$\theta_r$")
     if "theta_e" in samples:
@@ -56,9 +59,19 @@ def time_history(samples: dict, title: str = "") -> bytes:
     ax_l.plot(s, np.asarray(samples["lift_N"]) / GRAM_FORCE, color="C2", lw=1.5)
     ax_l.axhline(0, color="0.8", lw=0.8)
     ax_l.set_ylabel("lift (gf)")
-    ax_l.set_xlabel("t / T")
-    ax_l.set_xlim(0, 1)
     ax_l.grid(alpha=0.3)
+    if drive:
+        ax_d = axes[2]
+        ax_d.plot(s, np.asarray(samples["crank_torque_N_m"]) * 1e3, color="C4", lw=1.5)
+        ax_d.axhline(0, color="0.8", lw=0.8)
+        ax_d.set_ylabel(r"crank $T_s$ (mN m)", color="C4")
+        ax_d.grid(alpha=0.3)
+        if "motor_current_A" in samples:
+            ax_i = ax_d.twinx()
+            ax_i.plot(s, np.asarray(samples["motor_current_A"]), color="C1", lw=1.2, ls="--")
+            ax_i.set_ylabel("motor current (A)", color="C1")
+    axes[-1].set_xlabel("t / T")
+    axes[-1].set_xlim(0, 1)
     return _png(fig)
 
 

@@ -15,6 +15,7 @@ from thorax_ocp.studies.outcome import (
     Clock,
     StudyOutcome,
     drive_of,
+    drive_samples,
     orbit_block,
     provenance,
 )
@@ -41,4 +42,5 @@ def run_orbit(spec: ProblemSpec) -> StudyOutcome:
         "coexisting_orbits": [orbit_block(other, solver.samples(other, spec.study.samples),
                                           replace(startup, attracting=False)) for other in coexisting],
     }
-    return StudyOutcome(result.success, document, result, solver.samples(result, PLOT_SAMPLES))
+    plot = {**solver.samples(result, PLOT_SAMPLES), **drive_samples(spec, solver, result, PLOT_SAMPLES)}
+    return StudyOutcome(result.success, document, result, plot)

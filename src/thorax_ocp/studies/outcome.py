@@ -18,7 +18,7 @@ from thorax_ocp.continuation.branch import SweepResult
 from thorax_ocp.design.types import CodesignResult
 from thorax_ocp.kernels import build_cache, machine_code
 from thorax_ocp.model import four_bar
-from thorax_ocp.model.drive_train import DriveTrain, drive_block
+from thorax_ocp.model.drive_train import DriveTrain, crank_torque, drive_block, motor
 from thorax_ocp.model.four_bar import DriveAnalysis
 from thorax_ocp.model.metrics import result_metrics
 from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT
@@ -101,22 +101,39 @@ def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | No
 DRIVE_SAMPLES = 720     # phases of a cycle for the crank torque (its peak within 1e-5 of 7200, case B)
 
 
-def drive_of(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult) -> dict | None:
-    """An orbit's crank torque, power and motor operating point (docs/model.md §12) under a four-bar
-    drive; None under another excitation or for an orbit not solved."""
+def _drive_inputs(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult, tau: np.ndarray):
+    """(tau_e, dtheta_e/dtheta_s, d2theta_e/dtheta_s2, omega_e, drive train) of an orbit at the phases tau,
+    with the orbit's own links (a sweep may vary them); None without a four-bar or an orbit."""
     if spec.model.excitation.kind != "four_bar" or result.orbit is None \
             or not np.all(np.isfinite(result.initial_state)):
         return None
-    tau = np.linspace(0.0, 2 * np.pi, DRIVE_SAMPLES, endpoint=False)
     _, y = solver.sample(result.orbit, tau)
-    q = PARAM_LAYOUT.unpack(result.orbit.p)              # the orbit's own links (a sweep may vary them)
+    q = PARAM_LAYOUT.unpack(result.orbit.p)
     _, ratio, curvature = four_bar.excitation_derivatives(
         [float(q[k]) for k in ("L_ground", "L_crank", "L_coupler", "L_rocker")], tau)
     t = spec.model.drive_train
     train = None if t is None else DriveTrain(
         t.gear_ratio, t.efficiency, t.torque_constant_N_m_per_A, t.resistance_ohm, t.no_load_current_A,
         t.supply_voltage_V, t.shaft_damping_N_m_s, t.rocker_inertia_kg_m2)
-    return drive_block(y[OUTPUT_NAMES.index("flap_torque")], ratio, curvature, 2 * np.pi * result.frequency_hz, train)
+    return y[OUTPUT_NAMES.index("flap_torque")], ratio, curvature, 2 * np.pi * result.frequency_hz, train
+
+
+def drive_of(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult) -> dict | None:
+    """An orbit's crank torque, power and motor operating point (docs/model.md §12) under a four-bar
+    drive; None under another excitation or for an orbit not solved."""
+    inputs = _drive_inputs(spec, solver, result, np.linspace(0.0, 2 * np.pi, DRIVE_SAMPLES, endpoint=False))
+    return None if inputs is None else drive_block(*inputs)
+
+
+def drive_samples(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult, count: int) -> dict:
+    """The crank torque (and the motor current) at `count` uniform phases over [0, 2 pi], for the figure;
+    {} without a four-bar drive."""
+    inputs = _drive_inputs(spec, solver, result, np.linspace(0.0, 2 * np.pi, count))
+    if inputs is None:
+        return {}
+    tau_e, ratio, curvature, omega_e, train = inputs
+    T = crank_torque(tau_e, ratio, curvature, omega_e, train.rocker_inertia if train else 0.0)
+    return {"crank_torque_N_m": T, **({} if train is None else {"motor_current_A": motor(T, omega_e, train)[1]})}
 
 
 def complex_pairs(values) -> list[list[float]]:
