@@ -22,12 +22,15 @@ CasADi expressions (the links may be NLP variables or model parameters).
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
 LINKS = ("ground_m", "crank_m", "coupler_m", "rocker_m")
+#: the model parameters of the links, in the order of LINKS (model.thorax.PARAMETERS)
+LINK_PARAMETERS = ("L_ground", "L_crank", "L_coupler", "L_rocker")
 HARMONIC_ORDERS = 5             # harmonics reported (orders 1..5)
 DISTORTION_ORDERS = 8           # harmonics 2..8 in `distortion`
 SAMPLES = 256                   # crank positions of a turn (the harmonics' DFT)
@@ -73,13 +76,19 @@ def excitation(links, tau):
     return ca.atan2(ca.sin(offset), ca.cos(offset))
 
 
+@functools.cache
+def excitation_function() -> ca.Function:
+    """(tau, links) -> (theta_e, dtheta_e/dtau, d2theta_e/dtau2), built once: the model's excitation and
+    each orbit's crank torque evaluate it."""
+    phase, links = ca.SX.sym("phase"), ca.SX.sym("links", 4)
+    theta = excitation(tuple(links[i] for i in range(4)), phase)
+    rate = ca.jacobian(theta, phase)
+    return ca.Function("four_bar_excitation", [phase, links], [theta, rate, ca.jacobian(rate, phase)])
+
+
 def excitation_derivatives(links, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """theta_e, dtheta_e/dtau and d2theta_e/dtau2 at the phases tau (numbers; tau = theta_s - theta_s,top)."""
-    phase = ca.SX.sym("phase")
-    theta = excitation(tuple(float(v) for v in links), phase)
-    rate = ca.jacobian(theta, phase)
-    f = ca.Function("theta_e", [phase], [theta, rate, ca.jacobian(rate, phase)])
-    out = f(np.asarray(tau, dtype=float).reshape(1, -1))
+    out = excitation_function()(np.asarray(tau, dtype=float).reshape(1, -1), np.asarray(links, dtype=float))
     return tuple(np.asarray(v).ravel() for v in out)
 
 
@@ -93,8 +102,8 @@ def transmission_range(links):
 def grashof_crank_rocker(links) -> bool:
     """Whether the crank is the shortest link and s + l <= p + q (it turns fully; the rocker rocks)."""
     d, a, b, c = (float(x) for x in links)
-    s, l = min(d, a, b, c), max(d, a, b, c)
-    return a == s and s + l <= d + a + b + c - s - l and d != s
+    shortest, longest = min(d, a, b, c), max(d, a, b, c)
+    return a == shortest != d and shortest + longest <= d + a + b + c - shortest - longest
 
 
 def _dft_matrices(samples: int, orders: int) -> tuple[np.ndarray, np.ndarray]:
@@ -146,7 +155,8 @@ def analyse(links: dict, samples: int = SAMPLES) -> DriveAnalysis:
     g = np.array(gradient(x)).ravel()
     mu = transmission_range(x)
     return DriveAnalysis(
-        links=dict(zip(LINKS, x)), amplitude_deg=float(np.degrees(amplitude(x))), mean_deg=float(np.degrees(theta.mean())),
+        links=dict(zip(LINKS, x)), amplitude_deg=float(np.degrees(amplitude(x))),
+        mean_deg=float(np.degrees(theta.mean())),
         time_ratio=float(max(down, 2 * np.pi - down) / min(down, 2 * np.pi - down)),
         transmission_angle_deg=(float(np.degrees(mu[0])), float(np.degrees(mu[1]))),
         harmonics=harmonics(theta), left_right_mismatch_deg=float(np.degrees(np.max(np.abs(theta - mirrored)))),
@@ -165,7 +175,9 @@ def distortion(links, samples: int = SAMPLES):
 
 __all__ = [
     "excitation_derivatives",
+    "excitation_function",
     "LINKS",
+    "LINK_PARAMETERS",
     "DriveAnalysis",
     "amplitude",
     "analyse",

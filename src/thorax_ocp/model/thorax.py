@@ -316,11 +316,7 @@ def _excitation(structure: ModelStructure, q, tau):
         theta_e = sum(a * ca.cos(k * tau + phi) for k, a, phi in structure.harmonics)
         rate = sum(-k * a * ca.sin(k * tau + phi) for k, a, phi in structure.harmonics)
         return theta_e, q["omega_e"] * rate
-    phase = ca.SX.sym("phase")
-    links = (q["L_ground"], q["L_crank"], q["L_coupler"], q["L_rocker"])
-    theta = four_bar.excitation(links, phase)
-    shape = ca.Function("four_bar", [phase, ca.vertcat(*links)], [theta, ca.jacobian(theta, phase)])
-    theta_e, rate = shape(tau, ca.vertcat(*links))
+    theta_e, rate, _ = four_bar.excitation_function()(tau, ca.vertcat(*(q[k] for k in four_bar.LINK_PARAMETERS)))
     return theta_e, q["omega_e"] * rate
 
 

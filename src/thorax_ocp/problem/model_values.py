@@ -61,8 +61,7 @@ def parameter_vector(spec: ProblemSpec) -> np.ndarray:
         values[s.parameter] = s.absent if value is None else s.to_si(value)
     drive = spec.model.excitation
     if drive.kind == "four_bar":        # Theta_e: the linkage's (starting guesses take it)
-        values["Theta_e"] = float(four_bar.amplitude(tuple(values[k] for k in
-                                                           ("L_ground", "L_crank", "L_coupler", "L_rocker"))))
+        values["Theta_e"] = float(four_bar.amplitude(tuple(values[k] for k in four_bar.LINK_PARAMETERS)))
     elif drive.kind == "harmonics":
         values["Theta_e"] = math.radians(max(h.amplitude_deg for h in drive.harmonics))
     return PARAM_LAYOUT.pack(values)

@@ -110,7 +110,7 @@ def _drive_inputs(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult, t
     _, y = solver.sample(result.orbit, tau)
     q = PARAM_LAYOUT.unpack(result.orbit.p)
     _, ratio, curvature = four_bar.excitation_derivatives(
-        [float(q[k]) for k in ("L_ground", "L_crank", "L_coupler", "L_rocker")], tau)
+        [float(q[k]) for k in four_bar.LINK_PARAMETERS], tau)
     t = spec.model.drive_train
     train = None if t is None else DriveTrain(
         t.gear_ratio, t.efficiency, t.torque_constant_N_m_per_A, t.resistance_ohm, t.no_load_current_A,
