@@ -63,6 +63,23 @@ def _four_bar_sweep(directory: Path) -> Path:
     return text(source + "study: {kind: sweep, parameter: amplitude_deg, start: 20, stop: 30}\n")(directory)
 
 
+def _codesign_on(excitation: str, constraints: str, drive_train: str = ""):
+    """decoupled_flap.yaml under `excitation` (and a `drive_train`), its study a co-design of K_f1 with
+    `constraints`."""
+    def make(directory: Path) -> Path:
+        source = FLAP.read_text(encoding="utf-8").split("study:")[0].replace(
+            "{amplitude_deg: 30, frequency_hz: 10}", excitation)
+        if drive_train:
+            source += f"  drive_train: {drive_train}\n"
+        return text(source + "study: {kind: codesign, variables: {K_f1: {}}, constraints: " + constraints + "}\n")(
+            directory)
+    return make
+
+
+FOUR_BAR = "{kind: four_bar, frequency_hz: 10, " + LINKS + "}"
+MOTOR = ("{gear_ratio: 20, efficiency: 0.8, torque_constant_N_m_per_A: 1.18e-3, resistance_ohm: 1.5, "
+         "no_load_current_A: 0.04, supply_voltage_V: 3.7}")
+
 CORPUS = {
     "deep_list": (text("x: " + "[" * DEPTH + "]" * DEPTH + "\n"), "<file>"),
     "deep_mapping": (text("x: " + "{k: " * DEPTH + "1" + "}" * DEPTH + "\n"), "<file>"),
@@ -117,4 +134,10 @@ CORPUS = {
                                  "model.excitation.harmonics"),
     "four_bar_sweeps_amplitude": (_four_bar_sweep,
                                   "study.parameter"),
+    "crank_torque_without_four_bar": (_codesign_on("{amplitude_deg: 30, frequency_hz: 10}",
+                                                   "{max_crank_torque_N_m: 0.01}"),
+                                      "study.constraints.max_crank_torque_N_m"),
+    "motor_current_without_drive_train": (_codesign_on(FOUR_BAR, "{max_motor_current_A: 0.8}"), "model.drive_train"),
+    "motor_current_below_no_load": (_codesign_on(FOUR_BAR, "{max_motor_current_A: 0.03}", MOTOR),
+                                    "study.constraints.max_motor_current_A"),
 }

@@ -6,6 +6,8 @@ and the design, one transcription (docs/model.md §6-7, eqs. 5-7).
     s.t. collocation and periodicity of orbit j (`orbit.collocation`), j = 1..n_points
          M_j = cycle means of orbit j (lifted: L̄, D̄ = mean |D| (eq. 3), P̄_a, P̄_in, P̄_damp; §6)
          L̄_j >= weight, P̄_a,j <= actuator power, Θ_f,j <= limit, max|θ_r| <= limit,
+         under a four-bar drive |T_s| <= limit and |I| <= limit at every collocation point and
+         mean V I <= limit (§12, `_drive_rows`),
          user constraints g(orbit) (`types.CustomTerm`),
          bounds of the design variables (defaults: the catalog's, eqs. 6-7 and positivity).
 
@@ -37,6 +39,8 @@ from thorax_ocp.design.types import (
     OrbitSymbols,
     Requirements,
 )
+from thorax_ocp.model import four_bar
+from thorax_ocp.model.drive_train import crank_torque, current_branches, electrical_power
 from thorax_ocp.model.layout import Layout
 from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, ThoraxModel
 from thorax_ocp.orbit.collocation import TWO_PI, Mesh, interval_symbols, scatter
@@ -195,6 +199,8 @@ class CodesignNLP:
             states = (ca.vertcat(Zc[0, :], Zc[1, :], omega * Zc[2, :], omega * Zc[3, :])
                       if nx == 4 else ca.vertcat(Zc[0, :], out["theta_r"], omega * Zc[1, :], out["dtheta_r"]))
             phase = _collocation_phases(mesh, h)
+            if req.on_drive:
+                rem += [(*row, j) for row in _drive_rows(req, out["flap_torque"], p_j, phase, quad)]
             sym = OrbitSymbols(j, Z, states, out, metrics, design, phase, quad.T)
             self.symbols.append(sym)
             cost_j = self.objective.value(M)
@@ -338,6 +344,27 @@ class CodesignNLP:
 def _starts(h):
     """Start phase of every interval of widths h."""
     return ca.vertcat(0, ca.cumsum(h)[:-1])
+
+
+def _drive_rows(req: Requirements, tau_e, p, phase, quad) -> list[tuple]:
+    """The drive requirements' rows (expression, lower, upper, name) of one orbit: the crank torque
+    T_s and the motor current's branches at every collocation point, the mean electrical input
+    (docs/model.md §12), from the flap torques tau_e at the collocation phases."""
+    n = int(phase.numel())
+    links = ca.vertcat(*[p[PARAM_LAYOUT.index(k)] for k in four_bar.LINK_PARAMETERS])
+    _, ratio, curvature = four_bar.excitation_function().map(n)(phase, ca.repmat(links, 1, n))
+    omega, train = p[PARAM_LAYOUT.index("omega_e")], req.drive_train
+    T = crank_torque(tau_e, ratio, curvature, omega, train.rocker_inertia if train else 0.0).T
+    rows = []
+    if req.max_crank_torque is not None:
+        rows.append((T, -req.max_crank_torque, req.max_crank_torque, "max_crank_torque"))
+    if req.max_motor_current_A is not None:
+        driving, driven = current_branches(T, omega, train)
+        rows += [(driving, -np.inf, req.max_motor_current_A, "max_motor_current"),
+                 (driven, -req.max_motor_current_A, np.inf, "max_motor_current")]
+    if req.max_drive_power_W is not None:
+        rows.append((electrical_power(T, omega, train, quad), -np.inf, req.max_drive_power_W, "max_drive_power"))
+    return rows
 
 
 def _collocation_phases(mesh: Mesh, h):

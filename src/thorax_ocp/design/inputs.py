@@ -72,4 +72,6 @@ def requirements(spec: ProblemSpec):
         max_aero_power_W=c.max_aero_power_W,
         max_stroke_amplitude=None if c.max_stroke_amplitude_deg is None else c.max_stroke_amplitude_deg * DEG,
         max_rotation_amplitude=None if c.max_rotation_amplitude_deg is None else c.max_rotation_amplitude_deg * DEG,
-        max_floquet_modulus=c.max_floquet_modulus, require_stable=c.stable)
+        max_floquet_modulus=c.max_floquet_modulus, require_stable=c.stable,
+        max_crank_torque=c.max_crank_torque_N_m, max_drive_power_W=c.max_drive_power_W,
+        max_motor_current_A=c.max_motor_current_A, drive_train=model_values.drive_train(spec))

@@ -25,6 +25,11 @@ if TYPE_CHECKING:
     from thorax_ocp.design.full_space import CodesignNLP
 
 DEG = np.pi / 180
+#: remainder rows' physical units: name -> (SI per unit, unit)
+ROW_UNITS = {"min_lift": (GRAM_FORCE, "gf"), "max_aero_power": (1.0, "W"), "max_stroke_amplitude": (DEG, "deg"),
+             "max_crank_torque": (1.0, "N m"), "max_drive_power": (1.0, "W"), "max_motor_current": (1.0, "A")}
+#: path constraints bounding |x| <= b as -b <= x <= b at every collocation point: reported as one, |x| <= b
+SYMMETRIC_ROWS = ("max_crank_torque", "max_motor_current")
 ACTIVE_TOLERANCE = 1e-4     # relative distance to a bound counted as active (the reduced space ends at
                             # an interior point: K_r2 of case A stops at 1.7e-5 of its scale)
 
@@ -54,6 +59,7 @@ def sensitivities(nlp: "CodesignNLP", stats: SolveStats, orbits: list[Orbit],
     lam_rem = stats.lam_g[nlp.interval_constraints.size:]
     g = np.asarray(nlp._g(stats.x, nlp._parameters(orbits))).ravel()[nlp.interval_constraints.size:]
     lbg, ubg = nlp.lbg[nlp.interval_constraints.size:], nlp.ubg[nlp.interval_constraints.size:]
+    active: dict = {}          # (name, point, side) -> [bound, values, multipliers]: a path constraint's rows as one
     for r, (name, j) in enumerate(nlp.remainder_rows):
         if name.startswith("definition") or name.startswith("theta_f range") or name.startswith("worst"):
             continue
@@ -63,10 +69,17 @@ def sensitivities(nlp: "CodesignNLP", stats: SolveStats, orbits: list[Orbit],
         side, bound = ("lower", lbg[r]) if lam < 0 else ("upper", ubg[r])
         if not np.isfinite(bound) or abs(lam) < 1e-10 or abs(g[r] - bound) > 1e-6 * max(1, abs(bound)):
             continue
-        scale, unit = {"min_lift": (GRAM_FORCE, "gf"), "max_aero_power": (1.0, "W"),
-                       "max_stroke_amplitude": (DEG, "deg")}.get(name, (1.0, "unit of the constraint"))
-        out.append({"constraint": f"{name} ({side})", "point": j, "bound": bound / scale, "value": g[r] / scale,
-                    "d_cost_d_bound": -lam * scale, "unit": f"cost per {unit}"})
+        if name in SYMMETRIC_ROWS:       # -b <= x <= b: both sides' rows bound |x| by b
+            side, bound, lam = "upper", abs(bound), lam if side == "upper" else -lam
+        entry = active.setdefault((name, j, side), [bound, [], []])
+        entry[1].append(abs(g[r]) if name in SYMMETRIC_ROWS else g[r])
+        entry[2].append(lam)
+    for (name, j, side), (bound, values, lams) in active.items():
+        scale, unit = ROW_UNITS.get(name, (1.0, "unit of the constraint"))
+        value = max(values) if side == "upper" else min(values)
+        out.append({"constraint": f"{name} ({side})", "point": j, "bound": bound / scale, "value": value / scale,
+                    "d_cost_d_bound": -float(np.sum(lams)) * scale, "unit": f"cost per {unit}",
+                    **({"rows": len(values)} if len(values) > 1 else {})})
     bound = nlp.requirements.max_floquet_modulus
     for j, (rho, lam) in enumerate(zip(*floquet)):
         if abs(lam) >= 1e-10 and abs(rho - bound) <= ACTIVE_TOLERANCE * bound:

@@ -12,6 +12,7 @@ from typing import Callable, Literal
 
 import numpy as np
 
+from thorax_ocp.model.drive_train import DriveTrain
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.orbit.results import OrbitResult
 from thorax_ocp.orbit.startup import Startup
@@ -46,6 +47,15 @@ class Requirements:
     max_rotation_amplitude: float | None = None   # rad (full model)
     max_floquet_modulus: float | None = None      # max |mu| of the collocation monodromy (reduced space)
     require_stable: bool = True
+    max_crank_torque: float | None = None         # N m, |T_s| of both sides (four-bar drive, docs/model.md §12)
+    max_drive_power_W: float | None = None        # mean V I of the motor (with drive_train)
+    max_motor_current_A: float | None = None      # |I| of the motor (with drive_train)
+    drive_train: DriveTrain | None = None         # the gears and motor the last two need
+
+    @property
+    def on_drive(self) -> bool:
+        """Whether any requirement bounds the drive (the crank torque or the motor)."""
+        return any(v is not None for v in (self.max_crank_torque, self.max_drive_power_W, self.max_motor_current_A))
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,7 @@ from thorax_ocp.ensembles.sampling import Plan
 from thorax_ocp.model.metrics import GRAM_FORCE, REQUIREMENTS, meets, result_metrics
 from thorax_ocp.model.thorax import PARAM_LAYOUT
 from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.orbit.drive import drive_values
 from thorax_ocp.orbit.event_meshes import Alignment, align
 from thorax_ocp.orbit.results import Orbit, OrbitResult
 from thorax_ocp.orbit.startup import reached_orbit
@@ -46,6 +47,9 @@ STATUSES = ("ok", "solver_failed", "exception", "worker_lost", "timeout")
 ORBIT_METRICS = ("stroke_amplitude_deg", "rotation_amplitude_deg", "mean_lift_gf", "mean_drag_N", "lift_to_drag",
                  "aero_power_W", "input_power_W", "alpha_midstroke_deg", "flip_phase_deg", "max_floquet_modulus",
                  "periodicity_residual", "energy_balance_error")
+#: the drive's metrics of an orbit under a four-bar (`metrics.drive_metrics`; NaN without a drive train)
+DRIVE_METRICS = ("crank_torque_peak_N_m", "drive_power_W", "motor_current_A")
+POINT_METRICS = ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg", "rotation_amplitude_deg", "max_floquet_modulus")
 SWEEP_METRICS = ("peak_stroke_amplitude_deg", "peak_stroke_frequency_hz", "peak_lift_gf", "peak_lift_frequency_hz",
                  "jumps", "first_jump_sweeping_up", "first_jump_sweeping_down", "hysteresis_width")
 #: requirements a sweep's sample meets at its peaks: name -> the metric
@@ -66,14 +70,14 @@ def chunks(count: int, size: int) -> list[range]:
 def metric_names(spec: ProblemSpec) -> tuple[str, ...]:
     """The float metric columns of an ensemble's samples (its base study's metrics)."""
     base = spec.study.base
+    drive = DRIVE_METRICS if spec.model.excitation.kind == "four_bar" else ()
     if base.kind == "sweep":
         return SWEEP_METRICS
     if base.kind == "orbit":
-        return ORBIT_METRICS
+        return ORBIT_METRICS + drive
     names = ["cost"] + [f"design.{v}" for v in base.variables]
     for k in range(max(1, len(base.operating_points))):
-        names += [f"point{k}.{m}" for m in ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg",
-                                             "rotation_amplitude_deg", "max_floquet_modulus")]
+        names += [f"point{k}.{m}" for m in POINT_METRICS + drive]
     return tuple(names)
 
 
@@ -192,6 +196,7 @@ class SampleSolver:
         self.base = ensemble_inputs.base_problem(spec)
         self.kind = self.base.study.kind
         self.p0 = model_values.parameter_vector(self.base)
+        self.train = model_values.drive_train(self.base)
         self._tangents = self._shot = None
         if self.kind == "orbit":
             self.solver = orbit_inputs.build_solver(self.base)
@@ -264,11 +269,16 @@ class SampleSolver:
                 if reached.orbit is not result.orbit:          # start-up ends on another orbit
                     start, source = "start-up", "cvodes"
                 result, attracting = reached, bool(march.attracting)
-            return Sample("ok" if result.success else "solver_failed", result.message, orbit_metrics(result),
+            return Sample("ok" if result.success else "solver_failed", result.message, self.metrics(result),
                           result.stable, warm_from, start, time.perf_counter() - t0, source, attracting)
         if self.kind == "sweep":
             return self._sweep(p, t0)
         return self._codesign(p, t0)
+
+    def metrics(self, result: OrbitResult) -> dict:
+        """An orbit's metrics (result file units), with its drive's under a four-bar."""
+        orbit_solver = self.solver if self.kind == "orbit" else self.solver.orbit_solver
+        return {**orbit_metrics(result), **drive_values(orbit_solver, result, self.train)}
 
     def _prepare_predictions(self) -> None:
         """The nominal orbit and its sensitivities to each model parameter the plan moves (per relative
@@ -435,9 +445,8 @@ class SampleSolver:
         result = self.solver.solve(p, starts=list(st.starts), max_passes=st.max_passes)
         m = {"cost": result.cost, **{f"design.{k}": v for k, v in result.design.items()}}
         for k, pt in enumerate(result.points):
-            om = orbit_metrics(pt.orbit)
-            m.update({f"point{k}.{name}": om[name] for name in ("mean_lift_gf", "aero_power_W", "stroke_amplitude_deg",
-                                                                "rotation_amplitude_deg", "max_floquet_modulus")})
+            om = self.metrics(pt.orbit)
+            m.update({f"point{k}.{name}": om.get(name, math.nan) for name in POINT_METRICS + DRIVE_METRICS})
         for name, (metric, sense) in REQUIREMENTS.items():
             values = [m.get(f"point{k}.{metric}", math.nan) for k in range(len(result.points))]
             m[f"worst.{metric}"] = (min if sense == ">=" else max)(values) if values else math.nan

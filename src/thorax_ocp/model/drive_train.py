@@ -17,14 +17,20 @@ overcomes the mechanism's friction B_s theta_s':
 
 The bench's aerodynamic power is eq. (8), mean(V I - I^2 R_m - B_s theta_s'^2): it holds the wing's
 damping, the gears' and the motor's no-load losses too, which the model's aero power does not.
+
+The co-design's drive requirements (docs/model.md §12) bound T_s and I at every collocation point
+and the mean of V I: |I| <= I_max is exact as two smooth rows, one a branch of T_m; in V I the
+switch between the branches is smoothed over LOAD_SMOOTHING of crank torque.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import casadi as ca
 import numpy as np
 
 RPM = 60 / (2 * np.pi)
+LOAD_SMOOTHING = 1e-6       # N m at the crank: |load| ~ sqrt(load^2 + this^2) in the power requirement
 
 
 @dataclass(frozen=True)
@@ -57,6 +63,26 @@ def motor(T: np.ndarray, omega_e: float, train: DriveTrain) -> tuple[np.ndarray,
     return T_m, current, train.resistance * current + train.torque_constant * N * omega_e
 
 
+def current_branches(T, omega_e: float, train: DriveTrain):
+    """The motor current along T_s on each branch of T_m, driving and driven back (numbers or CasADi):
+    for I_0 <= I_max, |I| <= I_max exactly where the first is <= I_max and the second >= -I_max."""
+    load = T + train.shaft_damping * omega_e
+    N, eta, K_t = train.gear_ratio, train.efficiency, train.torque_constant
+    return load / (N * eta * K_t) + train.no_load_current, load * eta / (N * K_t) + train.no_load_current
+
+
+def electrical_power(T, omega_e, train: DriveTrain, weights):
+    """The mean electrical input sum(w V I) along T_s (CasADi, quadrature weights w summing to 1), with
+    the switch of T_m between its branches smoothed over LOAD_SMOOTHING."""
+    load = T + train.shaft_damping * omega_e
+    N, eta = train.gear_ratio, train.efficiency
+    size = ca.sqrt(load * load + LOAD_SMOOTHING ** 2)
+    T_m = 0.5 * (load * (1 / (N * eta) + eta / N) + size * (1 / (N * eta) - eta / N))
+    current = T_m / train.torque_constant + train.no_load_current
+    voltage = train.resistance * current + train.torque_constant * N * omega_e
+    return ca.dot(ca.vec(weights), ca.vec(voltage * current))
+
+
 def drive_block(tau_e: np.ndarray, ratio: np.ndarray, curvature: np.ndarray, omega_e: float,
                 train: DriveTrain | None = None) -> dict:
     """The `drive` block of an orbit: crank torque and power, and with a drive train the motor's
@@ -84,4 +110,4 @@ def drive_block(tau_e: np.ndarray, ratio: np.ndarray, curvature: np.ndarray, ome
     return block
 
 
-__all__ = ["DriveTrain", "crank_torque", "drive_block", "motor"]
+__all__ = ["DriveTrain", "crank_torque", "current_branches", "drive_block", "electrical_power", "motor", "LOAD_SMOOTHING"]

@@ -116,14 +116,33 @@ def result_metrics(m: dict[str, float]) -> dict[str, float]:
 
 
 #: requirements on an orbit (the co-design's constraints and an ensemble's yield; `stable` apart):
-#: name in a problem file -> (key of `result_metrics` or an orbit's `max_floquet_modulus`, sense)
+#: name in a problem file -> (key of `result_metrics`, an orbit's `max_floquet_modulus` or a key of
+#: `drive_metrics`, sense)
 REQUIREMENTS: dict[str, tuple[str, str]] = {
     "min_lift_gf": ("mean_lift_gf", ">="),
     "max_aero_power_W": ("aero_power_W", "<="),
     "max_stroke_amplitude_deg": ("stroke_amplitude_deg", "<="),
     "max_rotation_amplitude_deg": ("rotation_amplitude_deg", "<="),
     "max_floquet_modulus": ("max_floquet_modulus", "<="),
+    "max_crank_torque_N_m": ("crank_torque_peak_N_m", "<="),
+    "max_drive_power_W": ("drive_power_W", "<="),
+    "max_motor_current_A": ("motor_current_A", "<="),
 }
+#: the requirements on the four-bar's drive (docs/model.md §12), and those that need a drive train
+DRIVE_REQUIREMENTS = ("max_crank_torque_N_m", "max_drive_power_W", "max_motor_current_A")
+MOTOR_REQUIREMENTS = ("max_drive_power_W", "max_motor_current_A")
+
+
+def drive_metrics(drive: dict | None) -> dict[str, float]:
+    """The metrics the drive requirements bound, from an orbit's `drive` block (none without one; the
+    motor's without a drive train): the crank torque's peak, the motor's mean electrical input power
+    and its peak current."""
+    if drive is None:
+        return {}
+    out = {"crank_torque_peak_N_m": drive["crank_torque_peak_N_m"]}
+    if "motor" in drive:
+        out.update(drive_power_W=drive["motor"]["electrical_power_W"], motor_current_A=drive["motor"]["current_A"])
+    return out
 
 
 def meets(name: str, limit: float, value: float) -> bool:

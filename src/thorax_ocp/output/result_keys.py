@@ -303,6 +303,8 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.sensitivities[].value", "constraint units", "the constrained value at the optimum"),
         Key("codesign.sensitivities[].d_cost_d_bound", "cost per unit", "sensitivity of the optimal cost"),
         Key("codesign.sensitivities[].unit", "", "the unit of d_cost_d_bound"),
+        Key("codesign.sensitivities[].rows", "", "a path constraint (crank torque, motor current): its active "
+            "collocation points, whose multipliers d_cost_d_bound sums"),
         Key("codesign.kkt", "", "IPOPT statistics: ipopt_status, iterations, solve_time_s, constraint_violation, "
             "passes, wall_time_s, method (reduced: also orbit_solves, newton_iterations)"),
         Key("codesign.starts", "", "every start: initial, design, cost, status, iterations"),

@@ -1,7 +1,7 @@
 """The model values a problem gives: its model structure (full or decoupled, blade elements, chord
 shape, normal-force coefficient, lock form, excitation kind), its parameter vector on `model.thorax.PARAMETERS` (SI,
 radians) through the catalog of scalars (`problem.catalog`), the value under a key path (e.g.
-`model.flap_spring.K2`), and the model parameter and unit factor of a scalar key path.
+`model.flap_spring.K2`), the model parameter and unit factor of a scalar key path, and the drive train.
 """
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ import math
 import numpy as np
 
 from thorax_ocp.model import four_bar
+from thorax_ocp.model.drive_train import DriveTrain
 from thorax_ocp.model.thorax import PARAM_LAYOUT, ModelStructure
 from thorax_ocp.problem import catalog
 from thorax_ocp.problem.schema import EllipticChord, ProblemSpec, TableChord
@@ -71,3 +72,11 @@ def key_path_parameter(path: str) -> tuple[str, float]:
     """(model parameter name, factor from file units to SI/rad) of a key path or alias."""
     s = catalog.key_path(path)
     return s.parameter, s.factor
+
+
+def drive_train(spec: ProblemSpec) -> DriveTrain | None:
+    """The model's gears and motor (docs/model.md §12); None without `model.drive_train`."""
+    t = spec.model.drive_train
+    return None if t is None else DriveTrain(
+        t.gear_ratio, t.efficiency, t.torque_constant_N_m_per_A, t.resistance_ohm, t.no_load_current_A,
+        t.supply_voltage_V, t.shaft_damping_N_m_s, t.rocker_inertia_kg_m2)

@@ -29,6 +29,7 @@ from pydantic import (
 )
 
 from thorax_ocp.model.four_bar import grashof_crank_rocker
+from thorax_ocp.problem import drive_rules
 from thorax_ocp.problem.catalog import DESIGN_NAMES, ROTATIONAL_DESIGN, canonical_key_path
 from thorax_ocp.problem.fields import MISSING, Int, NonNegNum, Num, PosNum, ProblemError, _problem, _Spec
 from thorax_ocp.problem.study_sections import (
@@ -352,7 +353,6 @@ Study = Annotated[
     Discriminator(_study_tag),
 ]
 
-AMPLITUDE_KEY = "model.excitation.amplitude_deg"
 _NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
 
@@ -381,7 +381,8 @@ class ProblemSpec(_Spec):
     def _study_fits_model(self) -> "ProblemSpec":
         study, where = self.study, ("study",)
         if self.model.excitation.kind != "cosine":
-            self._no_drive_amplitude()
+            drive_rules.no_drive_amplitude(self)
+        drive_rules.drive_requirements_fit_model(self)
         if study.kind == "ensemble":
             self._ensemble_fits_model()
             study, where = study.base, ("study", "base")
@@ -401,23 +402,6 @@ class ProblemSpec(_Spec):
         if study.patterns and self.model.type != "full":
             raise _problem(where + ("patterns",), True, "false (the Fig. 8 patterns need model type full)")
         return self
-
-    def _no_drive_amplitude(self) -> None:
-        """With a harmonics or four_bar drive, nothing in the study may set or vary amplitude_deg."""
-        def walk(node, loc):
-            if isinstance(node, dict):
-                for key, value in node.items():
-                    if key in ("amplitude_deg", AMPLITUDE_KEY) and value is not None:
-                        raise _problem(loc + (key,), value, "no drive amplitude: the model's excitation is "
-                                       f"kind {self.model.excitation.kind}, which sets theta_e itself")
-                    walk(value, loc + (key,))
-            elif isinstance(node, (list, tuple)):
-                for i, value in enumerate(node):
-                    walk(value, loc + (i,))
-            elif node in ("amplitude_deg", AMPLITUDE_KEY):
-                raise _problem(loc, node, "another parameter: the model's excitation is kind "
-                               f"{self.model.excitation.kind}, which has no amplitude_deg")
-        walk(self.study.model_dump(mode="python", by_alias=True), ("study",))
 
     def _nominal(self, where: tuple, path: str) -> float:
         """The model's value of a key path (file units); an error at `where` if its section is absent."""

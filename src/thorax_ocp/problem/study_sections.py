@@ -10,7 +10,7 @@ from typing import Annotated, Literal, Optional, Union
 import numpy as np
 from pydantic import Discriminator, Field, Tag, field_validator, model_validator
 
-from thorax_ocp.model.metrics import REQUIREMENTS
+from thorax_ocp.model.metrics import DRIVE_REQUIREMENTS, REQUIREMENTS
 from thorax_ocp.problem import catalog
 from thorax_ocp.problem.catalog import DESIGN, DESIGN_NAMES, FREQUENCY_KEY, KEY_PATHS
 from thorax_ocp.problem.fields import MISSING, NORMAL_975, DesignName, Int, NonNegNum, Num, PosNum, _problem, _Spec
@@ -128,6 +128,12 @@ class RequirementsSpec(_Spec):
         "every iterate (< 1: stable; method reduced)"))
     stable: bool = Field(True, strict=True, description=(
         "the optimum counts as a success only if it is stable and the attracting steady state"))
+    max_crank_torque_N_m: Optional[Num] = Field(None, gt=0, description=(
+        "peak |crank torque| of both sides <= this, N m (excitation kind four_bar; docs/model.md §12)"))
+    max_drive_power_W: Optional[Num] = Field(None, gt=0, description=(
+        "the motor's mean electrical input V I <= this, W (needs model.drive_train)"))
+    max_motor_current_A: Optional[Num] = Field(None, gt=0, description=(
+        "the motor's peak |current| <= this, A (needs model.drive_train; above its no-load current)"))
 
 
 class CodesignStudy(_Spec):
@@ -494,7 +500,7 @@ class EnsembleStudy(_Spec):
                 if catalog.canonical_key_path(path) in tuned:
                     raise _problem(("parameters", path), path, "a parameter the base co-design does not tune")
         if base.kind == "sweep":
-            for key in ("max_aero_power_W", "max_rotation_amplitude_deg", "max_floquet_modulus"):
+            for key in ("max_aero_power_W", "max_rotation_amplitude_deg", "max_floquet_modulus", *DRIVE_REQUIREMENTS):
                 if getattr(self.requirements, key) is not None:
                     raise _problem(("requirements", key), getattr(self.requirements, key),
                                    "requirements on a sweep's peaks: min_lift_gf, max_stroke_amplitude_deg, stable")

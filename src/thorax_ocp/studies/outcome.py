@@ -17,14 +17,13 @@ from thorax_ocp.calibration.fit import FitResult
 from thorax_ocp.continuation.branch import SweepResult
 from thorax_ocp.design.types import CodesignResult
 from thorax_ocp.kernels import build_cache, machine_code
-from thorax_ocp.model import four_bar
-from thorax_ocp.model.drive_train import DriveTrain, crank_torque, drive_block, motor
 from thorax_ocp.model.four_bar import DriveAnalysis
 from thorax_ocp.model.metrics import result_metrics
-from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT
+from thorax_ocp.orbit import drive
 from thorax_ocp.orbit.results import OrbitResult
 from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.orbit.startup import Startup
+from thorax_ocp.problem import model_values
 from thorax_ocp.problem.schema import ProblemSpec, parse_problem
 
 RESULT_FORMAT = "thorax-ocp-result/1"
@@ -98,42 +97,14 @@ def orbit_block(result: OrbitResult, samples: dict | None, startup: Startup | No
     }
 
 
-DRIVE_SAMPLES = 720     # phases of a cycle for the crank torque (its peak within 1e-5 of 7200, case B)
-
-
-def _drive_inputs(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult, tau: np.ndarray):
-    """(tau_e, dtheta_e/dtheta_s, d2theta_e/dtheta_s2, omega_e, drive train) of an orbit at the phases tau,
-    with the orbit's own links (a sweep may vary them); None without a four-bar or an orbit."""
-    if spec.model.excitation.kind != "four_bar" or result.orbit is None \
-            or not np.all(np.isfinite(result.initial_state)):
-        return None
-    _, y = solver.sample(result.orbit, tau)
-    q = PARAM_LAYOUT.unpack(result.orbit.p)
-    _, ratio, curvature = four_bar.excitation_derivatives(
-        [float(q[k]) for k in four_bar.LINK_PARAMETERS], tau)
-    t = spec.model.drive_train
-    train = None if t is None else DriveTrain(
-        t.gear_ratio, t.efficiency, t.torque_constant_N_m_per_A, t.resistance_ohm, t.no_load_current_A,
-        t.supply_voltage_V, t.shaft_damping_N_m_s, t.rocker_inertia_kg_m2)
-    return y[OUTPUT_NAMES.index("flap_torque")], ratio, curvature, 2 * np.pi * result.frequency_hz, train
-
-
 def drive_of(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult) -> dict | None:
-    """An orbit's crank torque, power and motor operating point (docs/model.md §12) under a four-bar
-    drive; None under another excitation or for an orbit not solved."""
-    inputs = _drive_inputs(spec, solver, result, np.linspace(0.0, 2 * np.pi, DRIVE_SAMPLES, endpoint=False))
-    return None if inputs is None else drive_block(*inputs)
+    """An orbit's crank torque, power and motor operating point under a four-bar drive (`orbit.drive`)."""
+    return drive.drive_of(solver, result, model_values.drive_train(spec))
 
 
 def drive_samples(spec: ProblemSpec, solver: OrbitSolver, result: OrbitResult, count: int) -> dict:
-    """The crank torque (and the motor current) at `count` uniform phases over [0, 2 pi], for the figure;
-    {} without a four-bar drive."""
-    inputs = _drive_inputs(spec, solver, result, np.linspace(0.0, 2 * np.pi, count))
-    if inputs is None:
-        return {}
-    tau_e, ratio, curvature, omega_e, train = inputs
-    T = crank_torque(tau_e, ratio, curvature, omega_e, train.rocker_inertia if train else 0.0)
-    return {"crank_torque_N_m": T, **({} if train is None else {"motor_current_A": motor(T, omega_e, train)[1]})}
+    """The crank torque (and the motor current) at `count` phases, for the figure (`orbit.drive`)."""
+    return drive.drive_samples(solver, result, model_values.drive_train(spec), count)
 
 
 def complex_pairs(values) -> list[list[float]]:

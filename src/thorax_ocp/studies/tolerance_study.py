@@ -35,7 +35,7 @@ import numpy as np
 from thorax_ocp.design import inputs as design_inputs
 from thorax_ocp.design.sensitivities import significant
 from thorax_ocp.ensembles.cluster import connect
-from thorax_ocp.ensembles.samples import SampleSolver, orbit_metrics
+from thorax_ocp.ensembles.samples import SampleSolver
 from thorax_ocp.ensembles.sampling import wilson_interval
 from thorax_ocp.model.metrics import REQUIREMENTS
 from thorax_ocp.model.thorax import PARAM_LAYOUT
@@ -132,7 +132,7 @@ def sensitivities(spec: ProblemSpec, tuned: dict, parts: dict[str, str]) -> list
 def _metrics(solver: SampleSolver, p: np.ndarray) -> dict:
     solver.new_chunk()
     result, _, _ = solver.orbit(p)
-    return {**orbit_metrics(result), "stable": result.stable} if result.success else {}
+    return {**solver.metrics(result), "stable": result.stable} if result.success else {}
 
 
 def _difference(solver: SampleSolver, path: str, step: float, metrics: list[str]) -> dict[str, float]:
