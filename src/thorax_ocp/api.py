@@ -181,6 +181,13 @@ class Problem:
                 written.append(out / f"{name}.png")
                 atomic_write_bytes(written[-1], time_history(outcome.plot_samples, name))
             codesign = outcome.document.get("codesign", {})
+            if codesign and "crank_torque_N_m" in outcome.plot_samples:
+                from thorax_ocp.model.four_bar import analyse
+                from thorax_ocp.output.drive_plots import drive_figure
+                links = self.spec.model.excitation.links.model_dump()
+                written.append(out / f"{name}_drive.png")
+                atomic_write_bytes(written[-1], drive_figure(analyse(links), f"{name}: the drive of the tuned "
+                                                             "mechanism", outcome.plot_samples))
             if codesign.get("patterns"):
                 written.append(out / f"{name}_patterns.png")
                 atomic_write_bytes(written[-1], rotation_patterns(codesign["patterns"],

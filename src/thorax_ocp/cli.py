@@ -190,6 +190,8 @@ def _echo_codesign(codesign: dict) -> None:
         click.echo(f"  pattern {pat['pattern']}: C_L {pat['lift_coefficient']:.3f}, L/D {pat['lift_to_drag']:.3f}, "
                    f"flip phase {pat['flip_phase_deg']:.1f} deg" + ("" if pat["success"] else
                    f" (orbit {pat['status']}: residual {pat['periodicity_residual']:.1e})"))
+    for name, part in codesign.get("parts", {}).items():
+        click.echo(f"  part {name}: {part['form']}, {'passes' if part['passes'] else 'FAILS'}: {part['message']}")
     if codesign.get("tolerances"):
         _echo_tolerances(codesign["tolerances"])
     robust = codesign.get("robust")

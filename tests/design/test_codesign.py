@@ -215,7 +215,7 @@ def test_shipped_codesign_problem(path):
     for pt, result in zip(doc["codesign"]["operating_points"], outcome.codesign.points):
         assert pt["verified_on"]["intervals"] == result.orbit.orbit.widths.size >= problem.spec.discretization.intervals
     if not full:
-        assert doc["status"]["code"] in ("optimal", "not_converged", "unstable")
+        assert doc["status"]["code"] in ("optimal", "not_converged", "unstable", "parts_fail")
         return
     assert outcome.success, doc["status"]["message"]
     # every operating point against CVODES time-marching (independent of the collocation)

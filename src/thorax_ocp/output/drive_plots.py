@@ -1,12 +1,13 @@
 """The drive's figure: the crank-rocker drawn at the top, the middle and the bottom of its swing (the
 left linkage its mirror image), and theta_e over one crank turn beside the cosine of the same amplitude,
-with the harmonics (docs/model.md §11)."""
+with the harmonics (docs/model.md §11); for a tuned mechanism also its orbit's crank torque and motor
+current over the cycle (§12)."""
 from __future__ import annotations
 
 import numpy as np
 
 from thorax_ocp.model import four_bar
-from thorax_ocp.output.plots import _png, plt
+from thorax_ocp.output.plots import _png, drive_panel, plt
 
 DEG = 180 / np.pi
 
@@ -19,10 +20,15 @@ def _positions(links: tuple, theta_2: float) -> np.ndarray:
                      [d + c * np.cos(theta_4), c * np.sin(theta_4)], [d, 0.0]])
 
 
-def drive_figure(analysis: four_bar.DriveAnalysis, title: str = "") -> bytes:
+def drive_figure(analysis: four_bar.DriveAnalysis, title: str = "", samples: dict | None = None) -> bytes:
+    """PNG bytes of the linkage in three positions and theta_e; with an orbit's `samples` (t,
+    crank_torque_N_m and motor_current_A) also the crank torque and current over its cycle."""
     links = tuple(analysis.links[k] for k in four_bar.LINKS)
     t = {k: float(v) for k, v in four_bar.toggles(links).items()}
-    fig, (ax_l, ax_t) = plt.subplots(2, 1, figsize=(9, 7.5), gridspec_kw={"height_ratios": [1, 1.3]})
+    torque = samples is not None and "crank_torque_N_m" in samples
+    fig, axes = plt.subplots(3 if torque else 2, 1, figsize=(9, 10 if torque else 7.5),
+                             gridspec_kw={"height_ratios": [1, 1.3, 1] if torque else [1, 1.3]})
+    ax_l, ax_t = axes[:2]
     moments = (("top", t["crank_top"]), ("middle", t["crank_top"] + np.pi / 2),
                ("bottom", t["crank_bottom"]))
     for (label, theta_2), colour in zip(moments, ("C0", "C1", "C2")):
@@ -50,6 +56,12 @@ def drive_figure(analysis: four_bar.DriveAnalysis, title: str = "") -> bytes:
     h = analysis.harmonics
     ax_t.set_title("harmonics (deg): " + ", ".join(f"{x['amplitude_deg']:.3g}" for x in h)
                    + f"; time ratio {analysis.time_ratio:.3f}", fontsize=9)
+    if torque:
+        time = np.asarray(samples["t"])
+        drive_panel(axes[2], time / time[-1], samples)
+        axes[2].set_xlabel("t/T")
+        axes[2].set_xlim(0, 1)
+        axes[2].set_title("the tuned orbit's crank torque (both sides) and motor current", fontsize=9)
     if title:
         fig.suptitle(title)
     return _png(fig, rect=(0, 0, 1, 0.95 if title else 1))

@@ -39,6 +39,18 @@ from thorax_ocp.output.sweep_summary import KIND_NAMES, classify, min_jump_of  #
 DEG = 180 / np.pi
 
 
+def drive_panel(ax, s: np.ndarray, samples: dict) -> None:
+    """The crank torque over the cycle (t/T = s) and, with a drive train, the motor current beside it."""
+    ax.plot(s, np.asarray(samples["crank_torque_N_m"]) * 1e3, color="C4", lw=1.5)
+    ax.axhline(0, color="0.8", lw=0.8)
+    ax.set_ylabel(r"crank $T_s$ (mN m)", color="C4")
+    ax.grid(alpha=0.3)
+    if "motor_current_A" in samples:
+        ax_i = ax.twinx()
+        ax_i.plot(s, np.asarray(samples["motor_current_A"]), color="C1", lw=1.2, ls="--")
+        ax_i.set_ylabel("motor current (A)", color="C1")
+
+
 def time_history(samples: dict, title: str = "") -> bytes:
     """PNG bytes of a Fig. 2-style time history of one cycle."""
     t = np.asarray(samples["t"])
@@ -61,15 +73,7 @@ def time_history(samples: dict, title: str = "") -> bytes:
     ax_l.set_ylabel("lift (gf)")
     ax_l.grid(alpha=0.3)
     if drive:
-        ax_d = axes[2]
-        ax_d.plot(s, np.asarray(samples["crank_torque_N_m"]) * 1e3, color="C4", lw=1.5)
-        ax_d.axhline(0, color="0.8", lw=0.8)
-        ax_d.set_ylabel(r"crank $T_s$ (mN m)", color="C4")
-        ax_d.grid(alpha=0.3)
-        if "motor_current_A" in samples:
-            ax_i = ax_d.twinx()
-            ax_i.plot(s, np.asarray(samples["motor_current_A"]), color="C1", lw=1.2, ls="--")
-            ax_i.set_ylabel("motor current (A)", color="C1")
+        drive_panel(axes[2], s, samples)
     axes[-1].set_xlabel("t / T")
     axes[-1].set_xlim(0, 1)
     return _png(fig)

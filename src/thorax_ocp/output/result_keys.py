@@ -303,8 +303,14 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.sensitivities[].value", "constraint units", "the constrained value at the optimum"),
         Key("codesign.sensitivities[].d_cost_d_bound", "cost per unit", "sensitivity of the optimal cost"),
         Key("codesign.sensitivities[].unit", "", "the unit of d_cost_d_bound"),
+        Key("codesign.parts", "", "study.parts: each part's form, material, sized, passes, fatigue_safety_factor, "
+            "message (the spec's mechanism.parts has the rest); a part that fails makes status.code parts_fail",
+            optional=True),
+        Key("codesign.parts.<name>", "", "rotation_spring, flap_spring, pterostigma"),
+        *(Key(f"codesign.parts.<name>.{k}", "", "as in the spec's mechanism.parts") for k in
+          ("form", "material", "sized", "passes", "fatigue_safety_factor", "message")),
         Key("codesign.sensitivities[].rows", "", "a path constraint (crank torque, motor current): its active "
-            "collocation points, whose multipliers d_cost_d_bound sums"),
+            "collocation points, whose multipliers d_cost_d_bound sums", optional=True),
         Key("codesign.kkt", "", "IPOPT statistics: ipopt_status, iterations, solve_time_s, constraint_violation, "
             "passes, wall_time_s, method (reduced: also orbit_solves, newton_iterations)"),
         Key("codesign.starts", "", "every start: initial, design, cost, status, iterations"),
@@ -468,6 +474,39 @@ RESULT_KEYS: dict[str, list[Key]] = {
             "digits) but the parts' bands and sensitivities, which are in the parts' sections: target_yield, "
             "objective, samples, method, requirements, stack_up_bands_pct, scale_of_stack_up, "
             "scale_that_misses, confirming_ensembles, achieved (yield, yield_ci95, samples)", optional=True),
+        Key("mechanism.parts", "", "study.parts: the mechanism's parts (docs/model.md §13)", optional=True),
+        Key("mechanism.parts.<name>", "", "rotation_spring, flap_spring, lock, pterostigma"),
+        Key("mechanism.parts.<name>.form", "", "cantilever_rod, torsion_bar, helical_torsion_pair, elastic_band, "
+            "tube; the lock's: stop lock | paper lock"),
+        *(Key(f"mechanism.parts.<name>.{k}", unit, what, optional=True) for k, unit, what in (
+            ("material", "", "the catalog's material (null: not sized)"),
+            ("sized", "", "false where the form cannot give the stiffness (the message says why)"),
+            ("passes", "", "meets its static allowable and the fatigue factor (a tube: true)"),
+            ("message", "", "what was chosen, or why not"),
+            ("dimensions", "m", "diameter_m, length_m, offset_m (rod); mean_diameter_m, active_turns, body_length_m "
+             "(coils); outside_diameter_m, inside_diameter_m, length_m (tube)"),
+            ("law", "", "the form's equivalent K1_N_m_per_rad, K2_N_m_per_rad3 (least squares over the range), the "
+             "tuned ones and max_departure_pct, of the peak torque"),
+            ("deflection_range_deg", "deg", "[min, max] deflection over the orbits"),
+            ("peak_stress_MPa", "MPa", "largest stress over the cycle (normal in bending, shear in torsion)"),
+            ("allowable_MPa", "MPa", "static allowable"),
+            ("fatigue_safety_factor", "1", "Goodman factor of the worst rainflow cycle (a composite: its allowable over "
+             "the peak stress)"),
+            ("required_fatigue_safety_factor", "1", "study.parts.fatigue_safety_factor"),
+            ("cycles", "1", "flap cycles of the fatigue check"),
+            ("miner_damage", "1", "Miner's sum of the rainflow cycles over `cycles` (null: a composite)"),
+            ("mass_g", "g", "mass (a coil pair: both)"),
+            ("tolerances_pct", "%", "each dimension's tolerance if it alone took the stiffness band"),
+            ("acceptance", "", "the torque gauge's table"),
+            ("acceptance[].deflection_deg", "deg", "deflection"),
+            ("acceptance[].torque_N_m", "N m", "the part's own law there (the tuned law where not sized)"),
+            ("acceptance[].low_N_m", "N m", "lower end of the stiffness band"),
+            ("acceptance[].high_N_m", "N m", "upper end of the stiffness band"),
+            ("lock_angle_deg", "deg", "the lock: theta_r* where it engages"),
+            ("peak_contact_torque_N_m", "N m", "the lock: largest contact torque"),
+            ("contacts_per_cycle", "1", "the lock: entries into |theta_r| >= theta_r* a cycle"),
+            ("contacts", "1", "the lock: contacts over `cycles`"),
+            ("inertia_added_kg_m2", "kg m^2", "the tube: its own inertia (Jx, Jy, Jz), added to the spec's wing"))),
         Key("mechanism.drive", "", "frequency_hz (Hz), amplitude_deg (deg)"),
         Key("mechanism.flap_spring", "", "the flap spring to build"),
         Key("mechanism.flap_spring.law", "", "tau = K1 d + K2 d^3, d = theta_e - theta_f"),

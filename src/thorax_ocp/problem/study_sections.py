@@ -11,6 +11,7 @@ import numpy as np
 from pydantic import Discriminator, Field, Tag, field_validator, model_validator
 
 from thorax_ocp.model.metrics import DRIVE_REQUIREMENTS, REQUIREMENTS
+from thorax_ocp.problem.parts_section import PartsSpec
 from thorax_ocp.problem import catalog
 from thorax_ocp.problem.catalog import DESIGN, DESIGN_NAMES, FREQUENCY_KEY, KEY_PATHS
 from thorax_ocp.problem.fields import MISSING, NORMAL_975, DesignName, Int, NonNegNum, Num, PosNum, _problem, _Spec
@@ -172,6 +173,8 @@ class CodesignStudy(_Spec):
         "tolerance bands of the tuned parts that keep the requirements at a yield (docs/model.md §10); "
         "written into the spec"))
     samples: Int = Field(201, ge=11, description="time samples of each orbit written to the result")
+    parts: Optional[PartsSpec] = Field(None, description=(
+        "size the tuned mechanism's springs, lock and pterostigma as parts (docs/model.md §13); written into the spec"))
 
     @model_validator(mode="after")
     def _consistent(self) -> "CodesignStudy":

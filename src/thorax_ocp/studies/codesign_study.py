@@ -12,6 +12,9 @@ from thorax_ocp.design.solver import CodesignSolver
 from thorax_ocp.design.types import CodesignResult
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.model.thorax import PARAM_LAYOUT
+from thorax_ocp.parts.build import PartsOptions, SpringOptions
+from thorax_ocp.parts.build import parts as build_parts
+from thorax_ocp.parts.springs import Envelope
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.schema import ProblemSpec
 from thorax_ocp.studies.outcome import (
@@ -20,6 +23,7 @@ from thorax_ocp.studies.outcome import (
     Clock,
     StudyOutcome,
     drive_of,
+    drive_samples,
     orbit_block,
     orbit_problem,
     versions,
@@ -89,8 +93,20 @@ def run_codesign(spec: ProblemSpec, progress=None, custom=()) -> StudyOutcome:
         document["orbit"] = {k: v for k, v in points[0].items()
                              if k not in ("label", "weight", "cost", "verified_on")}
     mechanism = mechanism_spec(spec, solver, result, dense) if result.points else None
-    return StudyOutcome(result.success, document, result.points[0].orbit if result.points else None,
-                        dense[0] if dense else {}, codesign=result, spec_document=mechanism)
+    success = result.success
+    if mechanism is not None and "parts" in mechanism["mechanism"]:
+        made = mechanism["mechanism"]["parts"]
+        codesign["parts"] = {name: {k: part.get(k) for k in ("form", "material", "sized", "passes",
+                                                              "fatigue_safety_factor", "message")}
+                             for name, part in made.items() if isinstance(part, dict) and "sized" in part}
+        failing = [name for name, part in codesign["parts"].items() if not part["passes"]]
+        if success and failing:     # the optimum holds, but the mechanism cannot be made as asked
+            success = False
+            document["status"].update(success=False, code="parts_fail", message=result.message + "; but "
+                                      + "; ".join(f"{n}: {codesign['parts'][n]['message']}" for n in failing))
+    plot = {**dense[0], **drive_samples(spec, orbit_solver, result.points[0].orbit, PLOT_SAMPLES)} if dense else {}
+    return StudyOutcome(success, document, result.points[0].orbit if result.points else None,
+                        plot, codesign=result, spec_document=mechanism)
 
 
 def _at_bound(value: float, v) -> str | None:
@@ -138,6 +154,21 @@ def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray
     return out
 
 
+def parts_of(spec: ProblemSpec, solver: CodesignSolver, q: dict, dense: list[dict]) -> dict:
+    """The `mechanism.parts` of the tuned mechanism (docs/model.md §13) from the study's `parts`."""
+    st = spec.study.parts
+    r, f = st.rotation_spring, st.flap_spring
+    tube = st.pterostigma
+    options = PartsOptions(
+        rotation_spring=SpringOptions(r.form, Envelope(r.max_length_m, r.min_length_m, offset=r.offset_m)),
+        flap_spring=SpringOptions(f.form, Envelope(f.max_length_m, f.min_length_m, f.max_outside_diameter_m)),
+        materials=tuple(st.materials), fatigue_safety_factor=st.fatigue_safety_factor, cycles=st.cycles,
+        stiffness_tolerance_pct=st.stiffness_tolerance_pct, tube_material=tube.material if tube else "brass",
+        tube_diameters=(tube.outside_diameter_m, tube.inside_diameter_m) if tube else None)
+    theta_star = solver.model.derived_values(PARAM_LAYOUT.pack(q))["theta_r_star"] if solver.model.nx == 4 else 0.0
+    return build_parts(q, dense, theta_star, solver.model.structure.lock_form, options)
+
+
 def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignResult, dense: list[dict]) -> dict:
     """The tuned mechanism as a problem file (study orbit at the first operating point) plus the
     builder's data in `mechanism`: stiffness laws, deflection ranges, peak torques and energies
@@ -166,6 +197,12 @@ def mechanism_spec(spec: ProblemSpec, solver: CodesignSolver, result: CodesignRe
                    "operating_points": [op.label for op in solver.points]},
         **mechanism_data(solver.model, p, dense),
     }
+    if spec.study.parts is not None:
+        mechanism["parts"] = parts_of(spec, solver, q, dense)
+        tube = mechanism["parts"].get("pterostigma")
+        if tube is not None:        # the tube's own inertia joins the wing's: the spec's model is the part's
+            for axis, value in tube["inertia_added_kg_m2"].items():
+                m["wing"]["inertia"][axis] = float(m["wing"]["inertia"][axis] + value)
     return significant(orbit_problem(
         data, f"{spec.name}_tuned", f"Mechanism tuned by the codesign study {spec.name}: its optimum, as an orbit "
         "problem (every number to 4 significant digits).", {"kind": "orbit", "samples": spec.study.samples},
