@@ -113,7 +113,8 @@ mechanism:
       - {deflection_deg: 22.42, torque_N_m: 2.278e-05, low_N_m: 2.164e-05, high_N_m: 2.392e-05}
       - {deflection_deg: 44.84, torque_N_m: 4.212e-05, low_N_m: 4.001e-05, high_N_m: 4.422e-05}
       - {deflection_deg: 67.27, torque_N_m: 5.509e-05, low_N_m: 5.233e-05, high_N_m: 5.784e-05}
-    lock: {form: stop lock, lock_angle_deg: 65.0, peak_contact_torque_N_m: 0.007959, contacts_per_cycle: 8,
+    lock: {form: stop lock, material: null, sized: true, passes: true, message: '8 contacts a cycle, the
+        peak contact torque to carry', lock_angle_deg: 65.0, peak_contact_torque_N_m: 0.007959, contacts_per_cycle: 8,
       contacts: 80000000.0, cycles: 10000000.0}
     pterostigma:
       form: tube

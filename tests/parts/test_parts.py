@@ -168,3 +168,6 @@ def test_parts_of_a_mechanism_and_an_elastic_band_reported_as_not_sized():
     rod = out["rotation_spring"]
     assert rod["sized"] and rod["tolerances_pct"]["diameter_m"] == pytest.approx(5.0 / 4)
     assert rod["tolerances_pct"]["length_m"] == pytest.approx(5.0 / 3)
+    assert out["lock"]["sized"] and out["lock"]["passes"]
+    # the decoupled model (no rotation spring, its theta_r the instantaneous flip): the flap spring alone
+    assert set(parts(q, dense, None, "stop", options)) == {"flap_spring", "pterostigma"}

@@ -306,7 +306,7 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.parts", "", "study.parts: each part's form, material, sized, passes, fatigue_safety_factor, "
             "message (the spec's mechanism.parts has the rest); a part that fails makes status.code parts_fail",
             optional=True),
-        Key("codesign.parts.<name>", "", "rotation_spring, flap_spring, pterostigma"),
+        Key("codesign.parts.<name>", "", "rotation_spring, flap_spring, lock, pterostigma"),
         *(Key(f"codesign.parts.<name>.{k}", "", "as in the spec's mechanism.parts") for k in
           ("form", "material", "sized", "passes", "fatigue_safety_factor", "message")),
         Key("codesign.sensitivities[].rows", "", "a path constraint (crank torque, motor current): its active "

@@ -91,7 +91,9 @@ def lock_block(theta_r: np.ndarray, theta_star: float, K_r3: float, lock_form: s
     torque = (K_r3 * np.maximum(np.abs(theta_r) - theta_star, 0) if lock_form == "stop"
               else np.where(inside, K_r3 * np.abs(theta_r), 0.0))
     contacts = int(np.count_nonzero(inside & ~np.roll(inside, 1)))
-    return {"form": f"{lock_form} lock", "lock_angle_deg": float(np.degrees(theta_star)),
+    return {"form": f"{lock_form} lock", "material": None, "sized": True, "passes": True,
+            "message": f"{contacts} contacts a cycle, the peak contact torque to carry",
+            "lock_angle_deg": float(np.degrees(theta_star)),
             "peak_contact_torque_N_m": float(torque.max()), "contacts_per_cycle": contacts,
             "contacts": contacts * cycles, "cycles": cycles}
 
@@ -112,9 +114,10 @@ def tube_block(mass: float, outside: float, inside: float, name: str) -> tuple[d
             "inertia_added_kg_m2": added}, added
 
 
-def parts(q: dict, dense: list[dict], theta_star: float, lock_form: str, options: PartsOptions) -> dict:
+def parts(q: dict, dense: list[dict], theta_star: float | None, lock_form: str, options: PartsOptions) -> dict:
     """Every part of the mechanism of parameters q (SI, `model.thorax.PARAMETERS`) over the orbits
-    sampled in `dense` (the first operating point's cycle for fatigue)."""
+    sampled in `dense` (the first operating point's cycle for fatigue); theta_star None: the decoupled
+    model, which has no rotation spring or lock."""
     n = options.fatigue_safety_factor
     flap = [s["theta_e"] - s["theta_f"] for s in dense]
     flap_range = _deflection_range(flap)
@@ -123,7 +126,7 @@ def parts(q: dict, dense: list[dict], theta_star: float, lock_form: str, options
     part = size("flap_spring", spring.form, q["K_f1"], q["K_f2"], flap[0], flap_range, spring.envelope,
                 options.materials, n, options.cycles)
     out["flap_spring"] = part_block(part, flap_range, q["K_f1"], q["K_f2"], options)
-    if "theta_r" in dense[0]:
+    if theta_star is not None:
         rotation = [s["theta_r"] for s in dense]
         rotation_range = _deflection_range(rotation)
         spring = options.rotation_spring

@@ -165,7 +165,7 @@ def parts_of(spec: ProblemSpec, solver: CodesignSolver, q: dict, dense: list[dic
         materials=tuple(st.materials), fatigue_safety_factor=st.fatigue_safety_factor, cycles=st.cycles,
         stiffness_tolerance_pct=st.stiffness_tolerance_pct, tube_material=tube.material if tube else "brass",
         tube_diameters=(tube.outside_diameter_m, tube.inside_diameter_m) if tube else None)
-    theta_star = solver.model.derived_values(PARAM_LAYOUT.pack(q))["theta_r_star"] if solver.model.nx == 4 else 0.0
+    theta_star = solver.model.derived_values(PARAM_LAYOUT.pack(q))["theta_r_star"] if solver.model.nx == 4 else None
     return build_parts(q, dense, theta_star, solver.model.structure.lock_form, options)
 
 
