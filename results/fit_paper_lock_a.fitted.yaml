@@ -16,8 +16,8 @@ model:
     pterostigma: null
   flap_spring: {K1: 0.008, K2: 0.001}
   rotation_spring: {K1: 0.0001, K2: 5.0e-05, K3: 0.2, lock_form: paper, damping: 2.0e-07}
-  alpha_star_deg: 26.863324639884667
-  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 0.9197671888483073}
+  alpha_star_deg: 26.863338550007835
+  aero: {normal_coefficient: dickinson1999, velocity_point: 0.75, pressure_center: 0.5, force_scale: 0.9197665688770517}
   excitation: {amplitude_deg: 30.0, frequency_hz: 10.0}
   smoothing: {eps_angle: 0.001, eps_velocity: 0.001}
 discretization: {intervals: 300, degree: 3, scheme: radau, max_intervals: 2400}

@@ -55,195 +55,196 @@ provenance:
     rows: 4, values: 12}
   solver: {method: 'Levenberg-Marquardt on Gauss-Newton steps; orbits by Newton on the CVODES cycle map
       (shooting), their parameter sensitivities by the implicit-function theorem on its fixed point',
-    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 16.932089846999588}
+    iterations: 8, orbit_solves: 35, newton_iterations: 0, marches: 0, solve_time_s: 17.019651425995107}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.10075883600075031
+  build_time_s: 0.10667929799819831
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, cycle_ode_quadratures: compiled, fit_node: compiled,
     interval_newton_events: compiled, model_outputs: compiled, model_rhs: compiled, orbit_interval_jacobian: compiled,
-    parametric_ode_2: compiled, variational_ode: compiled}
-  wall_time_s: 17.044387320001988
-  date: '2026-12-24T01:07:59Z'
+    parametric_ode_2: compiled, parametric_ode_7: compiled, reduced_node: compiled, reduced_node_values: compiled,
+    variational_ode: compiled}
+  wall_time_s: 17.13502408599743
+  date: '2026-12-24T10:36:42Z'
 fit:
   parameters:
     model.aero.force_scale:
-      estimate: 0.9197671888483073
+      estimate: 0.9197665688770517
       initial: 1.0
-      standard_error: 0.01724210445211861
-      ci95: [0.8859732851044771, 0.9535610925921375]
+      standard_error: 0.017241558371328666
+      ci95: [0.8859737354319024, 0.9535594023222009]
       at_bound: false
       lower: 0.3
       upper: 1.5
       unit: '1'
     model.alpha_star_deg:
-      estimate: 26.863324639884667
+      estimate: 26.863338550007835
       initial: 25.0
-      standard_error: 0.1768080105442726
-      ci95: [26.516787307039714, 27.20986197272962]
+      standard_error: 0.1768143563814511
+      ci95: [26.516788779550563, 27.209888320465108]
       at_bound: false
       lower: 15.0
       upper: 45.0
       unit: deg
   correlation:
-  - [1.0, -0.613934188937794]
-  - [-0.6139341889377937, 1.0]
-  chi2: 3.4502042406395814
+  - [1.0, -0.6139403721612189]
+  - [-0.6139403721612187, 1.0000000000000002]
+  chi2: 3.450200166634364
   dof: 10
-  reduced_chi2: 0.34502042406395816
+  reduced_chi2: 0.3450200166634364
   initial_chi2: 146.08661666806233
   points:
   - frequency_hz: 8.5
     direction: up
-    stroke_amplitude_deg: {measured: 55.392, sd: 0.5, fitted: 55.34280706710048, initial: 55.668441133064285,
-      residual: -0.09838586579904529}
-    mean_lift_gf: {measured: 1.6428, sd: 0.05, fitted: 1.6480786771216307, initial: 1.7228624134079662,
-      residual: 0.10557354243261319}
-    aero_power_W: {measured: 0.044769, sd: 0.004, fitted: 0.0458501725636253, initial: 0.04403345178061798,
-      residual: 0.2702931409063244}
+    stroke_amplitude_deg: {measured: 55.392, sd: 0.5, fitted: 55.34280359618195, initial: 55.668441133064285,
+      residual: -0.09839280763610248}
+    mean_lift_gf: {measured: 1.6428, sd: 0.05, fitted: 1.6480780326285687, initial: 1.7228624134079662,
+      residual: 0.10556065257137259}
+    aero_power_W: {measured: 0.044769, sd: 0.004, fitted: 0.0458501841901191, initial: 0.04403345178061798,
+      residual: 0.270296047529775}
     stable: true
     verification: verified
   - frequency_hz: 9.5
     direction: up
-    stroke_amplitude_deg: {measured: 62.919, sd: 0.5, fitted: 63.22149723046438, initial: 64.55556966463766,
-      residual: 0.604994460928765}
-    mean_lift_gf: {measured: 2.5308, sd: 0.05, fitted: 2.5791100025465585, initial: 2.736198996046183,
-      residual: 0.9662000509311675}
-    aero_power_W: {measured: 0.084063, sd: 0.004, fitted: 0.08785907472785662, initial: 0.08714888915061687,
-      residual: 0.9490186819641546}
+    stroke_amplitude_deg: {measured: 62.919, sd: 0.5, fitted: 63.221491230033415, initial: 64.55556966463766,
+      residual: 0.6049824600668359}
+    mean_lift_gf: {measured: 2.5308, sd: 0.05, fitted: 2.5791088572410845, initial: 2.736198996046183,
+      residual: 0.9661771448216872}
+    aero_power_W: {measured: 0.084063, sd: 0.004, fitted: 0.08785908436988127, initial: 0.08714888915061687,
+      residual: 0.9490210924703174}
     stable: true
     verification: verified
   - frequency_hz: 10.5
     direction: up
-    stroke_amplitude_deg: {measured: 67.807, sd: 0.5, fitted: 67.65914130303067, initial: 69.32763556154994,
-      residual: -0.29571739393867347}
-    mean_lift_gf: {measured: 3.5556, sd: 0.05, fitted: 3.5186456605327305, initial: 3.7941079855202804,
-      residual: -0.7390867893453912}
-    aero_power_W: {measured: 0.13923, sd: 0.004, fitted: 0.14102576235842032, initial: 0.14237148116617762,
-      residual: 0.4489405896050819}
+    stroke_amplitude_deg: {measured: 67.807, sd: 0.5, fitted: 67.65912748034995, initial: 69.32763556154994,
+      residual: -0.2957450393001011}
+    mean_lift_gf: {measured: 3.5556, sd: 0.05, fitted: 3.51864376155676, initial: 3.7941079855202804,
+      residual: -0.739124768864805}
+    aero_power_W: {measured: 0.13923, sd: 0.004, fitted: 0.1410257417800188, initial: 0.14237148116617762,
+      residual: 0.4489354450047042}
     stable: true
     verification: verified
   - frequency_hz: 11.5
     direction: up
-    stroke_amplitude_deg: {measured: 66.996, sd: 0.5, fitted: 67.13297299608477, initial: 69.39284398541908,
-      residual: 0.2739459921695584}
-    mean_lift_gf: {measured: 4.1156, sd: 0.05, fitted: 4.1194626320912775, initial: 4.4975071245167335,
-      residual: 0.07725264182555591}
-    aero_power_W: {measured: 0.18415, sd: 0.004, fitted: 0.1821909653979529, initial: 0.18826396168426965,
-      residual: -0.48975865051177625}
+    stroke_amplitude_deg: {measured: 66.996, sd: 0.5, fitted: 67.13297736793281, initial: 69.39284398541908,
+      residual: 0.2739547358656296}
+    mean_lift_gf: {measured: 4.1156, sd: 0.05, fitted: 4.119461952430285, initial: 4.4975071245167335,
+      residual: 0.0772390486057084}
+    aero_power_W: {measured: 0.18415, sd: 0.004, fitted: 0.1821910535319794, initial: 0.18826396168426965,
+      residual: -0.48973661700515286}
     stable: true
     verification: verified
   identifiable: true
   covariance:
     method: gauss_newton
-    condition_number: 10.927490265850812
+    condition_number: 10.926387251571539
     scaled_by_reduced_chi2: false
     matrix:
-    - [0.00029729016593776843, -0.001871604274266815]
-    - [-0.0018716042742668144, 0.031261072592623604]
+    - [0.0002972713350719336, -0.0018716310197651506]
+    - [-0.00187163101976515, 0.0312633166225868]
     intervals: normal
 fitted_problem: fit_paper_lock_a.fitted.yaml
 orbits:
 - direction: up
   frequency_hz: 8.5
-  initial_state: [0.8523367246814564, -0.9820989512715741, 25.604363402402353, 22.978363964342403]
+  initial_state: [0.8523366049114192, -0.9820984980878713, 25.604362185976154, 22.978402134421696]
   metrics:
-    stroke_amplitude_deg: 55.342806424624385
-    mean_lift_N: 0.01616212986743896
-    mean_lift_gf: 1.6480785862082323
-    mean_drag_N: 0.01263161976916078
-    lift_to_drag: 1.2794978128535563
-    lift_coefficient: 1.3856417333173625
-    aero_power_W: 0.04585016928405732
-    damping_power_W: 0.001087994120040853
-    input_power_W: 0.046938158550614825
-    rotation_amplitude_deg: 63.103610559542915
-    alpha_midstroke_deg: 27.088282218667416
-    flip_phase_deg: -13.921373892803654
+    stroke_amplitude_deg: 55.342801612945344
+    mean_lift_N: 0.016162122756161246
+    mean_lift_gf: 1.6480778610597142
+    mean_drag_N: 0.012631622286554461
+    lift_to_drag: 1.2794969948844
+    lift_coefficient: 1.3856413645841898
+    aero_power_W: 0.04585017716093365
+    damping_power_W: 0.0010879939333146031
+    input_power_W: 0.04693816901415998
+    rotation_amplitude_deg: 63.10358281321427
+    alpha_midstroke_deg: 27.08828771470107
+    flip_phase_deg: -13.921360487422762
     flip_duration: 0.168
     floquet_multipliers:
-    - [-0.07636914593291888, 0.10640200120497786]
-    - [-0.07636914593291888, -0.10640200120497786]
-    - [0.005966677108663107, 0.0]
-    - [5.109051528096363e-06, 0.0]
+    - [-0.076310808014813, 0.10650311656027991]
+    - [-0.076310808014813, -0.10650311656027991]
+    - [0.0059751006023730565, 0.0]
+    - [5.0981558601562e-06, 0.0]
     stable: true
-    periodicity_residual: 1.1595778135888655e-06
-  verification: {status: verified, energy_balance_error: -1.0340165656504038e-07, intervals: 300}
+    periodicity_residual: 6.224638826171859e-07
+  verification: {status: verified, energy_balance_error: -4.431549660974957e-08, intervals: 300}
   startup: null
 - direction: up
   frequency_hz: 9.5
-  initial_state: [0.812243372859976, -1.0822987143944074, 43.58759041912993, 9.413732346524306]
+  initial_state: [0.812243210037822, -1.082298675728402, 43.58759338028282, 9.413831077499934]
   metrics:
-    stroke_amplitude_deg: 63.221497166283115
-    mean_lift_N: 0.025292429087530113
-    mean_lift_gf: 2.5791100006149006
-    mean_drag_N: 0.01836830475098233
-    lift_to_drag: 1.3769604452026245
-    lift_coefficient: 1.3302288086030758
-    aero_power_W: 0.08785907525943316
-    damping_power_W: 0.0016105449423685963
-    input_power_W: 0.08946962009412406
-    rotation_amplitude_deg: 63.17363655584179
-    alpha_midstroke_deg: 27.149201806388675
-    flip_phase_deg: -16.368643195156892
+    stroke_amplitude_deg: 63.22149128066767
+    mean_lift_N: 0.025292417924036272
+    mean_lift_gf: 2.579108862255334
+    mean_drag_N: 0.01836830873188574
+    lift_to_drag: 1.3769595390201004
+    lift_coefficient: 1.3302284691464679
+    aero_power_W: 0.08785908432254691
+    damping_power_W: 0.001610544719293487
+    input_power_W: 0.0894696292912414
+    rotation_amplitude_deg: 63.17366395856743
+    alpha_midstroke_deg: 27.149231621048024
+    flip_phase_deg: -16.368627924458067
     flip_duration: 0.14475000000000002
     floquet_multipliers:
-    - [0.034338735267112945, 0.11310170659550227]
-    - [0.034338735267112945, -0.11310170659550227]
-    - [0.01732771339664123, 0.0]
-    - [5.338217051043405e-07, 0.0]
+    - [0.03433867129908179, 0.11310157482538746]
+    - [0.03433867129908179, -0.11310157482538746]
+    - [0.017327443034986928, 0.0]
+    - [5.338361952519745e-07, 0.0]
     stable: true
-    periodicity_residual: 1.4153490080328085e-08
-  verification: {status: verified, energy_balance_error: -1.2035113702699504e-09, intervals: 300}
+    periodicity_residual: 5.817201524743106e-09
+  verification: {status: verified, energy_balance_error: 2.787549318854504e-09, intervals: 300}
   startup: null
 - direction: up
   frequency_hz: 10.5
-  initial_state: [0.6099807210258668, -1.100549790243666, 62.66800166447729, -11.544259410885518]
+  initial_state: [0.6099805115696986, -1.1005494085787033, 62.66820688830802, -11.554073147932566]
   metrics:
-    stroke_amplitude_deg: 67.65914139952056
-    mean_lift_N: 0.03450612662915613
-    mean_lift_gf: 3.518645677081993
-    mean_drag_N: 0.024194151267352883
-    lift_to_drag: 1.4262176940142564
-    lift_coefficient: 1.2971112327333547
-    aero_power_W: 0.14102576260892047
-    damping_power_W: 0.002174088233125119
-    input_power_W: 0.14319985066329255
-    rotation_amplitude_deg: 63.16629766412504
-    alpha_midstroke_deg: 27.059075858136797
-    flip_phase_deg: -18.639689602608197
+    stroke_amplitude_deg: 67.65912754880952
+    mean_lift_N: 0.03450610785420657
+    mean_lift_gf: 3.5186437625699467
+    mean_drag_N: 0.024194156520319435
+    lift_to_drag: 1.4262166083461787
+    lift_coefficient: 1.297111058040029
+    aero_power_W: 0.141025742937253
+    damping_power_W: 0.0021740871643424462
+    input_power_W: 0.14319982926224142
+    rotation_amplitude_deg: 63.16644012008953
+    alpha_midstroke_deg: 27.059106902639723
+    flip_phase_deg: -18.639665994619126
     flip_duration: 0.131
     floquet_multipliers:
-    - [0.10455117203613692, 0.05072603404181907]
-    - [0.10455117203613692, -0.05072603404181907]
-    - [0.06785263082562591, 0.0]
-    - [7.689015089215611e-08, 0.0]
+    - [0.1046663291166898, 0.05055204608069505]
+    - [0.1046663291166898, -0.05055204608069505]
+    - [0.06770472183053804, 0.0]
+    - [7.701397979934804e-08, 0.0]
     stable: true
-    periodicity_residual: 3.2668500386785478e-06
-  verification: {status: verified, energy_balance_error: -1.2482767066530198e-09, intervals: 300}
+    periodicity_residual: 7.589112003794782e-07
+  verification: {status: verified, energy_balance_error: -5.861417808576665e-09, intervals: 300}
   startup: null
 - direction: up
   frequency_hz: 11.5
-  initial_state: [0.2980408221798969, -1.0596279753010893, 74.7202466678046, 10.053480226131343]
+  initial_state: [0.2980403848047979, -1.0596274701769208, 74.72017756160585, 10.053933111174095]
   metrics:
-    stroke_amplitude_deg: 67.13299860682471
-    mean_lift_N: 0.040398144166726935
-    mean_lift_gf: 4.119464258103117
-    mean_drag_N: 0.028308144219864613
-    lift_to_drag: 1.4270855713098436
-    lift_coefficient: 1.2858970883353151
-    aero_power_W: 0.18219109807367173
-    damping_power_W: 0.00264545207129797
-    input_power_W: 0.18483649650150355
-    rotation_amplitude_deg: 63.23331910724738
-    alpha_midstroke_deg: 27.032148072555163
-    flip_phase_deg: -19.972031549133472
+    stroke_amplitude_deg: 67.1329574266832
+    mean_lift_N: 0.04039810504652275
+    mean_lift_gf: 4.119460268952471
+    mean_drag_N: 0.028308145161540635
+    lift_to_drag: 1.427084141895934
+    lift_coefficient: 1.2858974206834135
+    aero_power_W: 0.18219092169756682
+    damping_power_W: 0.0026454487694905445
+    input_power_W: 0.18483636979401022
+    rotation_amplitude_deg: 63.233444141149356
+    alpha_midstroke_deg: 27.03221098016947
+    flip_phase_deg: -19.97198147486801
     flip_duration: 0.131
     floquet_multipliers:
-    - [7.438081128796625e-08, 0.0]
-    - [0.16275430173151317, 0.0]
-    - [0.1099434327084905, 0.0]
-    - [0.08303818801341599, 0.0]
+    - [7.622537698259713e-08, 0.0]
+    - [0.16078427753313476, 0.0]
+    - [0.10759650282782104, 0.0]
+    - [0.08379242030144564, 0.0]
     stable: true
-    periodicity_residual: 1.5480956349826737e-06
-  verification: {status: verified, energy_balance_error: -2.902211801600457e-07, intervals: 300}
+    periodicity_residual: 2.2835643991160284e-08
+  verification: {status: verified, energy_balance_error: -3.641313350686572e-09, intervals: 300}
   startup: null

@@ -24,6 +24,8 @@ from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
 TWO_PI = 2 * np.pi
 #: outputs integrated over a cycle (cycle means); drag enters as |D| (eq. 3)
 QUADRATURES = ("lift", "abs_drag", "aero_power", "damping_power", "input_power")
+#: absolute tolerance of the sensitivity states of `CycleIntegrator.parametric` at the loosest
+SENSITIVITY_ATOL = 1e-8
 
 
 class CycleIntegrator:
@@ -132,22 +134,34 @@ class CycleIntegrator:
         along the parameter directions (the k columns of dp/ds, forward sensitivities), at the given
         phases in (0, 2 pi) and at 2 pi (the last column). Returns `z` (nx x n), `dz0` (n x nx x nx),
         `ds` (n x nx x k), and `means`: {name of QUADRATURES: (cycle mean, d/dz0 (nx), d/ds (k))}. At
-        the tolerance of the cycle map: on the paper's lock the sensitivities at the monodromy's looser
-        tolerance (1e-8) miss finite differences by up to 20 %, at 1e-10 by 1e-4 (case A)."""
+        the tolerance of the cycle map, the sensitivities with an absolute tolerance of SENSITIVITY_ATOL
+        at the loosest (`_sensitivity_scale`)."""
         directions = np.asarray(directions, dtype=float).reshape(PARAM_LAYOUT.size, -1)
         nx, k = self.model.nx, directions.shape[1]
         grid = sorted({float(t) for t in phases if 0 < t < TWO_PI} | {TWO_PI})
         integrator = ca.integrator("parametric", "cvodes", self._parametric_ode(k), 0.0, grid,
                                    {**self._opts, "quad_err_con": True})
-        x0 = np.concatenate([np.asarray(z0, dtype=float).ravel(), np.eye(nx).ravel(order="F"), np.zeros(nx * k)])
-        out = integrator(x0=x0, p=np.concatenate([np.asarray(p, dtype=float), directions.ravel(order="F")]))
+        c = self._sensitivity_scale()
+        x0 = np.concatenate([np.asarray(z0, dtype=float).ravel(), np.eye(nx).ravel(order="F") / c, np.zeros(nx * k)])
+        out = integrator(x0=x0, p=np.concatenate([np.asarray(p, dtype=float), directions.ravel(order="F") / c]))
         xs, q = np.asarray(out["xf"]), np.asarray(out["qf"])[:, -1]
         n = len(QUADRATURES)
+        xs[nx:], q[n:] = c * xs[nx:], c * q[n:]
         dz0 = np.stack([xs[nx:nx + nx * nx, i].reshape(nx, nx, order="F") for i in range(len(grid))])
         ds = np.stack([xs[nx + nx * nx:, i].reshape(nx, k, order="F") for i in range(len(grid))])
         q_z0, q_s = q[n:n + n * nx].reshape(n, nx, order="F"), q[n + n * nx:].reshape(n, k, order="F")
         return {"phases": np.array(grid), "z": xs[:nx], "dz0": dz0, "ds": ds,
                 "means": {name: (q[i], q_z0[i], q_s[i]) for i, name in enumerate(QUADRATURES)}}
+
+    def _sensitivity_scale(self) -> float:
+        """The factor c by which `parametric` divides its sensitivity states (they are linear in their
+        initial values and forcing): CVODES's error test then holds them to reltol |S| + c abstol, an
+        absolute tolerance of SENSITIVITY_ATOL where the state's is tighter. Paper lock, case A at 1e-10,
+        7 design directions: 23000 steps a cycle at c = 1, 16500 at c = 100 (10000 for the state alone);
+        at c = 100 the monodromy moves by 4e-5 and the parameter sensitivities by 2e-5 (relative), within
+        their own error against central differences of the cycle map (7e-5). At c = 1000 (12900 steps)
+        they move by 4e-4 and 5e-5, and the paper-lock co-design of case A took 23 IPOPT iterations, not 20."""
+        return max(1.0, SENSITIVITY_ATOL / self.tol)
 
     def _parametric_ode(self, k: int) -> ca.Function:
         """The state, its sensitivities to z(0) (Phi) and along k parameter directions (S, with
