@@ -156,3 +156,39 @@ def test_tolerances_need_requirements():
         parse_problem(bad)
     assert [i[0] for i in err.value.issues] == ["study.tolerances.yield"]
 
+
+
+LINKS = {"ground_m": 0.03, "crank_m": 0.002, "coupler_m": 0.02938, "rocker_m": 0.004029}
+LINK_YIELD, LINK_SAMPLES = 0.8, 60
+
+
+def test_a_four_bar_codesign_bands_its_links_as_parts(tmp_path):
+    """Under a four-bar the links are parts too: each gets a band (in the spec's `mechanism.drive`) that the
+    confirming ensembles hold, and its change per 1 % (a central difference at +-1 %, within 2.3 % of the
+    derivative here: the linkage's Theta_e is curved in its links) agrees with cold orbit solves of the tuned
+    spec at +-1 %."""
+    def four_bar(study: dict) -> dict:
+        data = flap({"objective": {"kind": "max_lift_to_drag"}, **study})
+        data["model"]["excitation"] = {"kind": "four_bar", "frequency_hz": 10, "links": LINKS}
+        return data
+
+    optimum = Problem(parse_problem(four_bar({}))).solve()
+    lift = optimum.document["codesign"]["operating_points"][0]["metrics"]["mean_lift_gf"]
+    spec = parse_problem(four_bar({"tolerances": {"yield": LINK_YIELD, "samples": LINK_SAMPLES,
+                                                  "requirements": {"min_lift_gf": lift - 0.1}}}))
+    outcome = Problem(spec).solve(out_dir=tmp_path)
+    assert outcome.success, outcome.document["status"]["message"]
+    block = outcome.document["codesign"]["tolerances"]
+    links = {f"drive.{link}" for link in LINKS}
+    assert set(block["bands_pct"]) == {"flap_spring.K1", "flap_spring.K2"} | links
+    assert all(0 < b <= 100 * BAND_CAP for b in block["bands_pct"].values())
+    assert block["achieved"]["yield_ci95"][0] >= LINK_YIELD and block["achieved"]["samples"] == LINK_SAMPLES
+    drive = outcome.spec_document["mechanism"]["drive"]
+    tuned = parse_problem({k: v for k, v in outcome.spec_document.items() if k != "mechanism"})
+    for link in LINKS:
+        assert drive[f"{link}_tolerance_pct"] == pytest.approx(block["bands_pct"][f"drive.{link}"], rel=5e-4)
+        path = f"model.excitation.links.{link}"
+        lift = [run_problem(tuned.with_updates(path, LINKS[link] * (1 + sign * 0.01))).document["orbit"]["metrics"]
+                ["mean_lift_gf"] for sign in (1, -1)]
+        reported = block["sensitivity_per_percent"][f"drive.{link}"]["min_lift_gf"]["10 Hz"]
+        assert reported == pytest.approx((lift[0] - lift[1]) / 2, rel=2e-3, abs=1e-6), link

@@ -321,10 +321,10 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.starts[].iterations", "", "IPOPT iterations"),
         Key("codesign.patterns", "", "the Fig. 8 patterns (study.patterns: true)", optional=True),
         Key("codesign.tolerances", "", "study.tolerances: the parts' bands (bands_pct, by part: flap_spring.K1, "
-            "inertia.Jy, ...; null where no band holds every requirement), the stack-up's first guess, "
-            "sensitivity_per_percent, each requirement's check (margin, scatter_sd, needed_margin where it cannot "
-            "hold), the confirming ensembles' scale_of_stack_up, scale_that_misses and count, and the yield they "
-            "achieved", optional=True),
+            "inertia.Jy, ..., drive.coupler_m under a four-bar; null where no band holds every requirement), the "
+            "stack-up's first guess, sensitivity_per_percent, each requirement's check (margin, scatter_sd, "
+            "needed_margin where it cannot hold), the confirming ensembles' scale_of_stack_up, scale_that_misses and "
+            "count, and the yield they achieved", optional=True),
         Key("codesign.robust", "", "study.tolerances.robust_band_pct, where a requirement cannot hold: the "
             "co-design re-run with its limits backed off until its bands reach that size", optional=True),
         Key("codesign.robust.band_pct", "%", "the band the back-off is for"),
@@ -508,6 +508,8 @@ RESULT_KEYS: dict[str, list[Key]] = {
             ("contacts", "1", "the lock: contacts over `cycles`"),
             ("inertia_added_kg_m2", "kg m^2", "the tube: its own inertia (Jx, Jy, Jz), added to the spec's wing"))),
         Key("mechanism.drive", "", "frequency_hz (Hz), amplitude_deg (deg)"),
+        *(key for link in ("ground_m", "crank_m", "coupler_m", "rocker_m")
+          for key in _tolerance_keys("drive", link, f"the four-bar's {link[:-2]} link")),
         Key("mechanism.flap_spring", "", "the flap spring to build"),
         Key("mechanism.flap_spring.law", "", "tau = K1 d + K2 d^3, d = theta_e - theta_f"),
         Key("mechanism.flap_spring.K1_N_m_per_rad", "N m/rad", "linear stiffness"),

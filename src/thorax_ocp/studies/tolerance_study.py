@@ -1,9 +1,10 @@
 """Tolerance bands of a co-design's tuned parts (`study.tolerances` of a co-design; docs/model.md §10).
 
-The parts are the springs, damper and inertias the co-design tuned (those built, non-zero). Each
-gets a relative band +-b_j; with every part uniform within its band and the `scatter` parameters
-drawn from their distributions, the requirements must hold at every operating point at the asked
-yield (the Wilson lower bound of an ensemble at least the yield).
+The parts are the springs, damper and inertias the co-design tuned (those built, non-zero), and
+under a four-bar drive its four links. Each gets a relative band +-b_j; with every part uniform
+within its band and the `scatter` parameters drawn from their distributions, the requirements must
+hold at every operating point at the asked yield (the Wilson lower bound of an ensemble at least
+the yield).
 
 1. Sensitivities: each requirement's metric at each operating point per 1 % of each part (central
    differences of the tuned orbit at +-1 %), and per standard deviation of each scatter parameter.
@@ -37,6 +38,7 @@ from thorax_ocp.design.sensitivities import significant
 from thorax_ocp.ensembles.cluster import connect
 from thorax_ocp.ensembles.samples import SampleSolver
 from thorax_ocp.ensembles.sampling import wilson_interval
+from thorax_ocp.model.four_bar import LINKS
 from thorax_ocp.model.metrics import REQUIREMENTS
 from thorax_ocp.model.thorax import PARAM_LAYOUT
 from thorax_ocp.problem import catalog, model_values
@@ -50,6 +52,9 @@ from thorax_ocp.studies.outcome import StudyOutcome
 PARTS = {"K_f1": "flap_spring.K1", "K_f2": "flap_spring.K2", "K_r1": "rotation_spring.K1",
          "K_r2": "rotation_spring.K2", "mu_r": "rotation_spring.damping", "delta_Jy": "inertia.Jy",
          "delta_Jyz": "inertia.Jyz"}
+#: under a four-bar drive (`model.excitation.kind: four_bar`) each link is a part too, banded as made
+#: (the spec's `mechanism.drive.<link>_tolerance_pct`)
+LINK_PARTS = tuple(f"drive.{link}" for link in LINKS)
 BAND_CAP = 0.5                  # the widest band offered, +-50 %
 STEP = 0.01                     # central differences at +-1 %
 CONFIRMATIONS = 8               # ensembles at most that confirm and scale the bands
@@ -72,12 +77,16 @@ def requirements_of(spec: ProblemSpec) -> dict:
 def model_path(part: str) -> str:
     """The key path of a part in the tuned problem."""
     section, key = part.split(".")
-    return f"model.wing.inertia.{key}" if section == "inertia" else f"model.{part}"
+    return {"inertia": f"model.wing.inertia.{key}", "drive": f"model.excitation.links.{key}"}.get(section,
+                                                                                                f"model.{part}")
 
 
 def tuned_parts(spec: ProblemSpec, tuned: dict) -> dict[str, str]:
-    """Part -> key path of the co-design's tuned parts that are built (non-zero)."""
+    """Part -> key path of the co-design's tuned parts that are built (non-zero), and of the four-bar's
+    links where it drives the wing."""
     parts = {PARTS[name]: model_path(PARTS[name]) for name in spec.study.variables if name in PARTS}
+    if spec.model.excitation.kind == "four_bar":
+        parts.update({part: model_path(part) for part in LINK_PARTS})
     problem = parse_problem({k: v for k, v in tuned.items() if k != "mechanism"})
     return {part: path for part, path in parts.items()
             if abs(model_values.resolve(problem, path)) > ZERO_PART * catalog.key_path(path).scale}
@@ -289,7 +298,7 @@ def mechanism_tolerances(mechanism: dict, block: dict) -> dict:
     bands = block.get("bands_pct") or {}
     for part, sensitivity in block["sensitivity_per_percent"].items():
         section, key = part.split(".")
-        out[section][f"{key}_tolerance_pct"] = bands.get(part)
+        out.setdefault(section, {})[f"{key}_tolerance_pct"] = bands.get(part)
         out[section][f"{key}_sensitivity_per_percent"] = sensitivity
     out["tolerances"] = {k: v for k, v in block.items() if k not in ("bands_pct", "sensitivity_per_percent")}
     return out
