@@ -4,6 +4,7 @@ range-pair extraction, Miner's sum at the S-N line's ends, the sizing rule by ex
 geometry and the acceptance tables."""
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -171,3 +172,33 @@ def test_parts_of_a_mechanism_and_an_elastic_band_reported_as_not_sized():
     assert out["lock"]["sized"] and out["lock"]["passes"]
     # the decoupled model (no rotation spring, its theta_r the instantaneous flip): the flap spring alone
     assert set(parts(q, dense, None, "stop", options)) == {"flap_spring", "pterostigma"}
+
+
+INCH, KPSI, LBF_IN = 0.0254, 6.894757e6, 0.1129848
+
+
+def test_shigleys_example_10_8_torsion_spring():
+    """Shigley's Mechanical Engineering Design (10th ed.), Example 10-8: a stock helical torsion spring of
+    0.072 in music wire, outside diameter 19/32 in, 4.25 body turns (its straight ends neglected). The book's
+    results: S_ut = 201 kpsi in^m / d^0.145 = 294.4 kpsi (eq. 10-14, Table 10-4), S_y = 0.78 S_ut,
+    C = 7.247 and K_i = 1.115 (eq. 10-43), the torque at yield M_y = pi d^3 S_y / (32 K_i) = 7.546 lbf in
+    (eq. 10-44) and the rate k' = d^4 E / (10.8 D N) = 31.98 lbf in/turn with E = 28.5 Mpsi (eq. 10-51,
+    Table 10-5 for this diameter): 0.236 turn at M_y. The catalog holds A in SI (2211 MPa mm^m, the
+    table's rounding of 201 kpsi in^m: 0.25 % lower)."""
+    mat = material("music_wire")
+    d, outside = 0.072 * INCH, 19 / 32 * INCH
+    assert mat.ultimate_strength(d) == pytest.approx(294.4 * KPSI, rel=3e-3)
+    book = dataclasses.replace(mat, E=28.5e3 * KPSI, strength_A=201 * KPSI * (INCH * 1e3) ** 0.145)   # Pa mm^m
+    assert book.ultimate_strength(d) == pytest.approx(294.4 * KPSI, rel=2e-4)
+    rate = 31.98 * LBF_IN / (2 * math.pi)                                      # N m/rad
+    dims = springs._geometry("helical_torsion_pair", book, d, rate, Envelope(0.05, max_outside_diameter=outside), 1.0)
+    assert dims["mean_diameter_m"] / d == pytest.approx(7.247, abs=1e-3)
+    assert dims["active_turns"] == pytest.approx(4.25, rel=1e-3)
+    C = dims["mean_diameter_m"] / d
+    assert (4 * C * C - C - 1) / (4 * C * (C - 1)) == pytest.approx(1.115, abs=5e-4)
+    # at the book's yield torque the coil's bending stress is the static allowable 0.78 S_ut
+    yield_angle = 7.546 * LBF_IN / rate
+    assert yield_angle / (2 * math.pi) == pytest.approx(0.236, abs=5e-4)
+    peak, allowable, _, _ = springs._check("helical_torsion_pair", book, d, dims, np.array([0.0, yield_angle, 0.0]), 1.0)
+    assert allowable == pytest.approx(0.78 * 294.4 * KPSI, rel=2e-4)
+    assert peak == pytest.approx(allowable, rel=1e-3)
