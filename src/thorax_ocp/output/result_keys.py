@@ -507,7 +507,9 @@ RESULT_KEYS: dict[str, list[Key]] = {
             ("contacts_per_cycle", "1", "the lock: entries into |theta_r| >= theta_r* a cycle"),
             ("contacts", "1", "the lock: contacts over `cycles`"),
             ("inertia_added_kg_m2", "kg m^2", "the tube: its own inertia (Jx, Jy, Jz), added to the spec's wing"))),
-        Key("mechanism.drive", "", "frequency_hz (Hz), amplitude_deg (deg)"),
+        Key("mechanism.drive", "", "the drive of the first operating point"),
+        Key("mechanism.drive.frequency_hz", "Hz", "drive frequency"),
+        Key("mechanism.drive.amplitude_deg", "deg", "drive amplitude Theta_e"),
         *(key for link in ("ground_m", "crank_m", "coupler_m", "rocker_m")
           for key in _tolerance_keys("drive", link, f"the four-bar's {link[:-2]} link")),
         Key("mechanism.flap_spring", "", "the flap spring to build"),
