@@ -157,7 +157,6 @@ def test_tolerances_need_requirements():
     assert [i[0] for i in err.value.issues] == ["study.tolerances.yield"]
 
 
-
 LINKS = {"ground_m": 0.03, "crank_m": 0.002, "coupler_m": 0.02938, "rocker_m": 0.004029}
 LINK_YIELD, LINK_SAMPLES = 0.8, 60
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from thorax_ocp.model.four_bar import LINKS
 from thorax_ocp.problem.measurements import COLUMNS
 
 __all__ = ["Key", "RESULT_KEYS", "documented_keys"]
@@ -510,8 +511,7 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("mechanism.drive", "", "the drive of the first operating point"),
         Key("mechanism.drive.frequency_hz", "Hz", "drive frequency"),
         Key("mechanism.drive.amplitude_deg", "deg", "drive amplitude Theta_e"),
-        *(key for link in ("ground_m", "crank_m", "coupler_m", "rocker_m")
-          for key in _tolerance_keys("drive", link, f"the four-bar's {link[:-2]} link")),
+        *(key for link in LINKS for key in _tolerance_keys("drive", link, f"the four-bar's {link[:-2]} link")),
         Key("mechanism.flap_spring", "", "the flap spring to build"),
         Key("mechanism.flap_spring.law", "", "tau = K1 d + K2 d^3, d = theta_e - theta_f"),
         Key("mechanism.flap_spring.K1_N_m_per_rad", "N m/rad", "linear stiffness"),
