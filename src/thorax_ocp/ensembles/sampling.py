@@ -180,8 +180,10 @@ def standardized_regression(inputs: np.ndarray, output: np.ndarray) -> tuple[np.
     finite output), and the R^2 of that linear fit."""
     keep = np.isfinite(output)
     X, y = inputs[keep], output[keep]
+    if y.size <= X.shape[1] + 1:
+        return np.full(X.shape[1], math.nan), math.nan
     sx, sy = X.std(axis=0), y.std()
-    if y.size <= X.shape[1] + 1 or sy == 0:
+    if sy == 0:
         return np.full(X.shape[1], math.nan), math.nan
     Xs = np.where(sx > 0, (X - X.mean(axis=0)) / np.where(sx > 0, sx, 1), 0.0)
     ys = (y - y.mean()) / sy
