@@ -60,6 +60,7 @@ problem:
     samples: 201
     parts:
       fatigue_safety_factor: 2.0
+      constrain: true
       cycles: 10000000.0
       materials: [music_wire, stainless_302, titanium_6al4v, carbon_rod]
       stiffness_tolerance_pct: 5.0
@@ -74,16 +75,16 @@ provenance:
   python: 3.11.7
   mesh: {intervals: 300, degree: 3, scheme: radau, widths: adapted to each pass's orbit}
   solver: {nlp: 'ipopt on the design (limited-memory Hessian), orbits by Newton, exact gradients', ipopt_status: Solved_To_Acceptable_Level,
-    iterations: 293, solve_time_s: 22.1647250699898, constraint_violation: 5.5548966867297045e-09, passes: 10,
-    wall_time_s: 23.89590701499401, method: reduced, orbit_solves: 359, newton_iterations: 2839}
+    iterations: 293, solve_time_s: 19.54812967900216, constraint_violation: 5.5548966867297045e-09, passes: 10,
+    wall_time_s: 21.22992684000201, method: reduced, orbit_solves: 359, newton_iterations: 2839}
   integrator: {name: cvodes, tolerance: 1.0e-10}
-  build_time_s: 0.8473210590018425
+  build_time_s: 0.5867222919987398
   compile_time_s: 0.0
   kernels: {condensed: compiled, cycle_ode: compiled, interval_newton_events: compiled, model_outputs: compiled,
     model_rhs: compiled, orbit_interval_jacobian: compiled, reduced_node: compiled, reduced_node_values: compiled,
     variational_ode: compiled}
-  wall_time_s: 25.29847295199579
-  date: '2026-12-24T09:46:15Z'
+  wall_time_s: 22.164584496000316
+  date: '2026-12-24T13:12:11Z'
 codesign:
   objective: {kind: eq5, aggregate: weighted, value: 0.2661525593883701, initial_value: 0.3253741539784704}
   variables:
@@ -416,8 +417,8 @@ codesign:
     unit: cost per N m/rad^3}
   - {constraint: max_crank_torque (upper), point: 0, bound: 0.014, value: 0.014000005554896687, d_cost_d_bound: -5.419480489398458,
     unit: cost per N m, rows: 2}
-  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 293, solve_time_s: 22.1647250699898, constraint_violation: 5.5548966867297045e-09,
-    passes: 10, wall_time_s: 23.89590701499401, method: reduced, orbit_solves: 359, newton_iterations: 2839}
+  kkt: {ipopt_status: Solved_To_Acceptable_Level, iterations: 293, solve_time_s: 19.54812967900216, constraint_violation: 5.5548966867297045e-09,
+    passes: 10, wall_time_s: 21.22992684000201, method: reduced, orbit_solves: 359, newton_iterations: 2839}
   starts:
   - initial: {K_r1: 0.0001, K_r2: 5.0e-05, delta_Jy: 1.0, delta_Jyz: 1.0, mu_r: 2.0e-07, K_f1: 0.008,
       K_f2: 0.001}

@@ -293,3 +293,31 @@ def test_shipped_spec_states_every_number_to_four_significant_digits(path):
     floats = list(_floats(yaml.safe_load(path.read_text())))
     assert len(floats) > 20
     assert [x for x in floats if x != 0 and float(f"{x:.3e}") != x] == []
+
+
+def test_a_fatigue_factor_holds_a_part_and_its_sensitivity_matches_finite_differences(tmp_path):
+    """study.parts.fatigue_safety_factor in the NLP (`parts.limits`): the free optimum's flap spring (a
+    torsion bar within 0.1 m) cannot be made with a factor of 1.2; the co-design again holds the part of
+    the largest factor there, and its optimum's part, checked by rainflow over the verified CVODES orbit,
+    has the factor; the multiplier's d cost / d n matches a central difference of the optimal cost."""
+    def optimum(n, constrain=True):
+        return flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}, "parts": {
+            "fatigue_safety_factor": n, "constrain": constrain,
+            "flap_spring": {"form": "torsion_bar", "max_length_m": 0.1}}}).solve()
+
+    n = 1.2
+    free, held = optimum(n, constrain=False), optimum(n)
+    assert free.document["status"]["code"] == "parts_fail"
+    assert free.document["codesign"]["parts"]["flap_spring"]["fatigue_safety_factor"] < 0.9
+    assert held.success, held.document["status"]["message"]
+    part = held.document["codesign"]["parts"]["flap_spring"]
+    assert part["passes"] and n <= part["fatigue_safety_factor"] <= n * 1.003
+    assert held.codesign.cost > free.codesign.cost                          # the factor costs lift
+    starts = held.document["codesign"]["starts"]
+    assert len(starts) == 2 and starts[1]["initial"] == starts[0]["design"] and "held_parts" in starts[1]
+    (sens,) = [s for s in held.document["codesign"]["sensitivities"] if "fatigue_safety_factor" in s["constraint"]]
+    assert sens["bound"] == pytest.approx(n) and sens["value"] == pytest.approx(n * (1 + 1e-3), rel=1e-6)
+    step = 0.01
+    fd = (optimum(n + step).codesign.cost - optimum(n - step).codesign.cost) / (2 * step)
+    assert sens["d_cost_d_bound"] == pytest.approx(fd, rel=1e-2)
+    assert fd > 0

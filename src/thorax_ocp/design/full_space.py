@@ -46,9 +46,12 @@ from thorax_ocp.model.thorax import OUTPUT_NAMES, PARAM_LAYOUT, ModelStructure, 
 from thorax_ocp.orbit.collocation import TWO_PI, Mesh, interval_symbols, scatter
 from thorax_ocp.orbit.ipopt import NLPSolver
 from thorax_ocp.orbit.results import Orbit
+from thorax_ocp.parts import limits
 from thorax_ocp.problem import catalog
 
 DRAG_SMOOTHING = 1e-7       # N: |D| ~ sqrt(D² + eps²) in the mean drag (eq. 3)
+#: the parameters of each spring's law K1 d + K2 d³ (docs/model.md §2)
+SPRING_LAWS = {"flap_spring": ("K_f1", "K_f2"), "rotation_spring": ("K_r1", "K_r2")}
 
 
 class CodesignNLP:
@@ -105,12 +108,18 @@ class CodesignNLP:
             blocks[f"M{j}"] = len(MEANS)
             if stroke:
                 blocks[f"theta_f_range{j}"] = 2          # (max, min) of theta_f over the nodes
+        for limit in req.springs:
+            blocks[f"{limit.name}_range"] = 2        # (max, min) of its deflection over every point's samples
         blocks["s"] = nd
         if self.objective.aggregate == "worst":
             blocks["t"] = 1
         self.layout = Layout.of(**blocks)
         self.parameter_layout = Layout.of(**{f"P{j}": PARAM_LAYOUT.size for j in range(n_pts)},
-                                          **{f"h{j}": N for j in range(n_pts)})
+                                          **{f"h{j}": N for j in range(n_pts)},
+                                          **({"parts": (limits.CONSTANTS.size, len(req.springs))} if req.springs else {}))
+        # the held spring parts' constants (`parts.limits.CONSTANTS`), one column each (`solver._hold_parts`)
+        self._parts_off = np.tile(limits.OFF[:, None], (1, len(req.springs)))
+        self.part_constants = self._parts_off
         self.interval_constraints = Layout.of(**{f"{kind}{j}": shape for j in range(n_pts) for kind, shape in
                                                  (("collocation", (nx, N * d)), ("continuity", (nx, N)),
                                                   ("outputs", (ny, N * d)))})
@@ -201,6 +210,11 @@ class CodesignNLP:
             phase = _collocation_phases(mesh, h)
             if req.on_drive:
                 rem += [(*row, j) for row in _drive_rows(req, out["flap_torque"], p_j, phase, quad)]
+            for limit in req.springs:       # the deflection range's epigraph
+                hi, lo = Vs[f"{limit.name}_range"][0], Vs[f"{limit.name}_range"][1]
+                theta = _deflection(limit.name, states, out).T
+                rem += [(theta - hi, -np.inf, 0.0, f"{limit.name} deflection range", j),
+                        (theta - lo, 0.0, np.inf, f"{limit.name} deflection range", j)]
             sym = OrbitSymbols(j, Z, states, out, metrics, design, phase, quad.T)
             self.symbols.append(sym)
             cost_j = self.objective.value(M)
@@ -213,6 +227,12 @@ class CodesignNLP:
                 else:
                     cost_j = cost_j + term.weight * ca.sum1(value)
             costs.append(cost_j)
+        if req.springs:
+            p_0 = self._p_expression(Qs["P0"], Vs["s"])
+            for i, limit in enumerate(req.springs):
+                K1, K2 = (p_0[PARAM_LAYOUT.index(k)] for k in SPRING_LAWS[limit.name])
+                hi, lo = Vs[f"{limit.name}_range"][0], Vs[f"{limit.name}_range"][1]
+                rem += [(*row, None) for row in limits.rows(limit, K1, K2, lo, hi, Qs["parts"][:, i])]
         weights = np.array([pt.weight for pt in self.points], dtype=float)
         if self.objective.aggregate == "worst":
             f = Vs["t"]
@@ -224,10 +244,14 @@ class CodesignNLP:
         self.remainder_rows = []
         for e, lo, hi, name, j in rem:
             self.remainder_rows += [(name, j)] * int(e.numel())
-        self.lbg = np.concatenate([np.zeros(self.interval_constraints.size)] +
-                                  [np.full(int(e.numel()), lo) for e, lo, _, _, _ in rem])
-        self.ubg = np.concatenate([np.zeros(self.interval_constraints.size)] +
-                                  [np.full(int(e.numel()), hi) for e, _, hi, _, _ in rem])
+        self._lbg = np.concatenate([np.zeros(self.interval_constraints.size)] +
+                                   [np.full(int(e.numel()), lo) for e, lo, _, _, _ in rem])
+        self._ubg = np.concatenate([np.zeros(self.interval_constraints.size)] +
+                                   [np.full(int(e.numel()), hi) for e, _, hi, _, _ in rem])
+        # each spring's rows (its deflection range and limits), open where it is not held
+        self._spring_rows = [self.interval_constraints.size + np.array(
+            [r for r, (name, _) in enumerate(self.remainder_rows) if name.startswith(f"{limit.name} ")], dtype=int)
+            for limit in req.springs]
         remainder = ca.Function("codesign_remainder", [ws, Ps], [f, g_rem])
         self._remainder = remainder
         self._costs = ca.Function("codesign_costs", [ws, Ps], [ca.vertcat(*costs)])
@@ -275,6 +299,37 @@ class CodesignNLP:
         self.nlp = NLPSolver(w, P, g, f_mx, ipopt=opts, expand=False, name="codesign",
                              nlpsol_options={"hess_lag": hess_lag, "jac_g": jac_g})
 
+    @property
+    def lbg(self) -> np.ndarray:
+        """Lower bounds of the constraints (a spring's rows open where it is not held)."""
+        return self._row_bounds(self._lbg, -np.inf)
+
+    @property
+    def ubg(self) -> np.ndarray:
+        """Upper bounds of the constraints (a spring's rows open where it is not held)."""
+        return self._row_bounds(self._ubg, np.inf)
+
+    def pin_unheld(self, lbx: np.ndarray, ubx: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Copies of the bounds with the deflection range of each spring not held fixed at its value in w:
+        the NLP is then the one without it (IPOPT takes fixed variables out)."""
+        lbx, ubx = lbx.copy(), ubx.copy()
+        held = self.part_constants[limits.CONSTANTS.slice("held")].ravel() if self._spring_rows else ()
+        for limit, on in zip(self.requirements.springs, held):
+            if not on:
+                sl = self.layout.slice(f"{limit.name}_range")
+                lbx[sl] = ubx[sl] = w[sl]
+        return lbx, ubx
+
+    def _row_bounds(self, bounds: np.ndarray, open_value: float) -> np.ndarray:
+        held = self.part_constants[limits.CONSTANTS.slice("held")].ravel() if self._spring_rows else ()
+        if all(held):
+            return bounds
+        out = bounds.copy()
+        for rows, on in zip(self._spring_rows, held):
+            if not on:
+                out[rows] = open_value
+        return out
+
     def _interval_rows(self, j: int, k: int) -> np.ndarray:
         """Constraint rows of interval k of point j, in the order of the interval's residuals."""
         nx, ny, d = self.model.nx, len(OUTPUT_NAMES), self.mesh.degree
@@ -300,6 +355,8 @@ class CodesignNLP:
         lo["s"] = np.array([v.lower for v in self.variables]) / self.scale
         hi["s"] = np.array([v.upper for v in self.variables]) / self.scale
         lbx, ubx = self.layout.pack(lo), self.layout.pack(hi)
+        for limit in self.requirements.springs:     # a deflection range within a turn (and pinned where not held)
+            lo[f"{limit.name}_range"], hi[f"{limit.name}_range"] = -np.pi, np.pi
         theta_max = self.requirements.max_rotation_amplitude
         if theta_max is not None and self.model.nx == 4:
             for j in range(len(self.points)):
@@ -328,17 +385,35 @@ class CodesignNLP:
                 x[f"theta_f_range{j}"] = [orb.Z[0].max(), orb.Z[0].min()]
         if "t" in self.layout.names:
             x["t"] = 0.0
+        x.update({f"{limit.name}_range": 0.0 for limit in self.requirements.springs})   # set from w below
         w = self.layout.pack(x)
+        for limit in self.requirements.springs:
+            samples = np.concatenate([self.deflection_samples(limit.name, w, j) for j in range(len(orbits))])
+            w[self.layout.slice(f"{limit.name}_range")] = [samples.max(), samples.min()]
         if "t" in self.layout.names:
             w[self.layout.slice("t")] = float(np.max(np.asarray(self._costs(w, self._parameters(orbits)))))
         return w
 
     def _parameters(self, orbits: list[Orbit]) -> np.ndarray:
         return self.parameter_layout.pack({**{f"P{j}": o.p for j, o in enumerate(orbits)},
-                                           **{f"h{j}": o.widths for j, o in enumerate(orbits)}})
+                                           **{f"h{j}": o.widths for j, o in enumerate(orbits)},
+                                           **({"parts": self.part_constants} if self.requirements.springs else {})})
+
+    def deflection_samples(self, name: str, w: np.ndarray, j: int) -> np.ndarray:
+        """A spring's deflection at the collocation points of point j's orbit in the unknowns w."""
+        V = self.layout.unpack(w)
+        Y = np.asarray(V[f"Y{j}"])
+        return np.ravel(_deflection(name, np.asarray(V[f"Z{j}"])[:, self.mesh.collocation_columns],
+                                    {n: Y[i] for i, n in enumerate(OUTPUT_NAMES)}))
 
     def _g(self, w, P):
         return self._f_g(w, P)[1]
+
+
+def _deflection(name: str, states, out: dict):
+    """A spring's deflection at the collocation points: theta_e - theta_f (the flap spring), theta_r
+    (the rotation spring), from the states (theta_f first) and the outputs."""
+    return out["theta_e"] - states[0, :] if name == "flap_spring" else out["theta_r"]
 
 
 def _starts(h):

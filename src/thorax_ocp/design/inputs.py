@@ -11,6 +11,7 @@ from thorax_ocp.design.types import DesignVariable, Objective, OperatingPoint, R
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.model.thorax import PARAM_LAYOUT
 from thorax_ocp.orbit import inputs as orbit_inputs
+from thorax_ocp.parts.build import held_springs
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.model_values import DEG
 from thorax_ocp.problem.schema import ProblemSpec
@@ -66,7 +67,7 @@ def objective(spec: ProblemSpec):
 
 
 def requirements(spec: ProblemSpec):
-    c = spec.study.constraints
+    c, parts = spec.study.constraints, getattr(spec.study, "parts", None)
     return Requirements(
         min_lift_N=None if c.min_lift_gf is None else c.min_lift_gf * GRAM_FORCE,
         max_aero_power_W=c.max_aero_power_W,
@@ -74,4 +75,5 @@ def requirements(spec: ProblemSpec):
         max_rotation_amplitude=None if c.max_rotation_amplitude_deg is None else c.max_rotation_amplitude_deg * DEG,
         max_floquet_modulus=c.max_floquet_modulus, require_stable=c.stable,
         max_crank_torque=c.max_crank_torque_N_m, max_drive_power_W=c.max_drive_power_W,
-        max_motor_current_A=c.max_motor_current_A, drive_train=model_values.drive_train(spec))
+        max_motor_current_A=c.max_motor_current_A, drive_train=model_values.drive_train(spec),
+        springs=held_springs(parts.options(), spec.model.type == "full") if parts is not None and parts.constrain else ())

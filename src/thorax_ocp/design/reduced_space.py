@@ -90,9 +90,8 @@ class ReducedSpace:
         # the stability margin: max |Floquet multiplier| of every point (eigenvalues of the monodromy)
         self.rho_max = solver.requirements.max_floquet_modulus
         n_rho = 0 if self.rho_max is None else n_pts
-        self.lbg = np.concatenate([solver.lbg[n_interval + self.rows], lbx[self.bounded], np.full(n_rho, -np.inf)])
-        self.ubg = np.concatenate([solver.ubg[n_interval + self.rows], ubx[self.bounded],
-                                   np.full(n_rho, self.rho_max or np.inf)])
+        self._n_interval, self._n_rho = n_interval, n_rho
+        self._bounded_lbx, self._bounded_ubx = lbx[self.bounded], ubx[self.bounded]
         # parameter directions of the scaled design variables (columns)
         self._directions = solver.directions()
         # d(full-space unknowns)/du: the identity on the outer blocks; orbit blocks filled per evaluation
@@ -108,6 +107,18 @@ class ReducedSpace:
         self.objective_scale = 1.0
         self.orbit_solves = self.newton_iterations = 0
         self.floquet = (np.zeros(0), np.zeros(0))        # (max |mu|, multiplier) per point of the last solve
+
+    @property
+    def lbg(self) -> np.ndarray:
+        """Lower bounds of the reduced NLP's constraints (the full space's kept rows, the orbit bounds, the margin)."""
+        return np.concatenate([self.solver.lbg[self._n_interval + self.rows], self._bounded_lbx,
+                               np.full(self._n_rho, -np.inf)])
+
+    @property
+    def ubg(self) -> np.ndarray:
+        """Upper bounds of the reduced NLP's constraints."""
+        return np.concatenate([self.solver.ubg[self._n_interval + self.rows], self._bounded_ubx,
+                               np.full(self._n_rho, self.rho_max or np.inf)])
 
     # ------------------------------------------------------------------
     def solve(self, w: np.ndarray, P: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, solved_at,

@@ -19,6 +19,7 @@ from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.model.thorax import PARAM_LAYOUT, ThoraxModel
 from thorax_ocp.orbit.ipopt import SolveStats
 from thorax_ocp.orbit.results import Orbit
+from thorax_ocp.parts.limits import MARGIN as FATIGUE_MARGIN
 from thorax_ocp.problem.catalog import unit_of
 
 if TYPE_CHECKING:
@@ -27,7 +28,8 @@ if TYPE_CHECKING:
 DEG = np.pi / 180
 #: remainder rows' physical units: name -> (SI per unit, unit)
 ROW_UNITS = {"min_lift": (GRAM_FORCE, "gf"), "max_aero_power": (1.0, "W"), "max_stroke_amplitude": (DEG, "deg"),
-             "max_crank_torque": (1.0, "N m"), "max_drive_power": (1.0, "W"), "max_motor_current": (1.0, "A")}
+             "max_crank_torque": (1.0, "N m"), "max_drive_power": (1.0, "W"), "max_motor_current": (1.0, "A"),
+             "static_stress": (1.0, "share of the allowable"), "envelope": (1.0, "share of the envelope's limit")}
 #: path constraints bounding |x| <= b as -b <= x <= b at every collocation point: reported as one, |x| <= b
 SYMMETRIC_ROWS = ("max_crank_torque", "max_motor_current")
 ACTIVE_TOLERANCE = 1e-4     # relative distance to a bound counted as active (the reduced space ends at
@@ -61,7 +63,7 @@ def sensitivities(nlp: "CodesignNLP", stats: SolveStats, orbits: list[Orbit],
     lbg, ubg = nlp.lbg[nlp.interval_constraints.size:], nlp.ubg[nlp.interval_constraints.size:]
     active: dict = {}          # (name, point, side) -> [bound, values, multipliers]: a path constraint's rows as one
     for r, (name, j) in enumerate(nlp.remainder_rows):
-        if name.startswith("definition") or name.startswith("theta_f range") or name.startswith("worst"):
+        if name.startswith(("definition", "theta_f range", "worst")) or name.endswith("deflection range"):
             continue
         if lbg[r] == ubg[r]:
             continue
@@ -75,8 +77,13 @@ def sensitivities(nlp: "CodesignNLP", stats: SolveStats, orbits: list[Orbit],
         entry[1].append(abs(g[r]) if name in SYMMETRIC_ROWS else g[r])
         entry[2].append(lam)
     for (name, j, side), (bound, values, lams) in active.items():
-        scale, unit = ROW_UNITS.get(name, (1.0, "unit of the constraint"))
+        scale, unit = ROW_UNITS.get(name.split()[-1], (1.0, "unit of the constraint"))
         value = max(values) if side == "upper" else min(values)
+        if name.endswith("fatigue_safety_factor"):      # load <= 1/n, reported as the factor n
+            out.append({"constraint": f"{name} (lower)", "point": j, "bound": 1 / bound,
+                        "value": (1 + FATIGUE_MARGIN) / value, "d_cost_d_bound": float(np.sum(lams)) * bound ** 2,
+                        "unit": "cost per unit of the fatigue factor", **({"rows": len(values)} if len(values) > 1 else {})})
+            continue
         out.append({"constraint": f"{name} ({side})", "point": j, "bound": bound / scale, "value": value / scale,
                     "d_cost_d_bound": -float(np.sum(lams)) * scale, "unit": f"cost per {unit}",
                     **({"rows": len(values)} if len(values) > 1 else {})})

@@ -27,7 +27,7 @@ from typing import Literal
 import numpy as np
 
 from thorax_ocp.design import sensitivities as _sensitivities
-from thorax_ocp.design.full_space import CodesignNLP
+from thorax_ocp.design.full_space import SPRING_LAWS, CodesignNLP
 from thorax_ocp.design.reduced_space import ReducedSpace
 from thorax_ocp.design.shot_space import ShotSpace
 from thorax_ocp.design.types import (
@@ -46,10 +46,13 @@ from thorax_ocp.orbit.ipopt import SolveStats
 from thorax_ocp.orbit.results import Orbit, VerificationOptions
 from thorax_ocp.orbit.solver import OrbitSolver
 from thorax_ocp.orbit.startup import startup_of
+from thorax_ocp.parts import limits
+from thorax_ocp.parts.springs import ranked_parts
 
 TRUST_RADIUS = 1.0          # first trust region: each scaled design variable within s ± radius max(|s|, 1)
 MIN_TRUST_RADIUS = 1e-3
 MAX_TRUST_RADIUS = 8.0
+MAX_HOLDS = 3               # co-designs again with the springs held to their fatigue factor (`_hold_parts`)
 MAX_PASSES = 20             # NLP solves (trust-region passes, each on a mesh re-adapted to the last orbit)
 DESIGN_CHANGE = 1e-3        # a pass inside its trust region that moves the design less than this ends it,
 COST_CHANGE = 1e-4          # and so does one that changes the optimal cost by less than this (relative; case A
@@ -88,6 +91,8 @@ class _Run:
     orbits: list = field(default_factory=list)   # the optimum's orbit per point
     violation: float = float("nan")             # largest constraint violation at the optimum
     shot: bool = False                          # a start orbit was found by shooting, not by collocation
+    held: dict = field(default_factory=dict)    # spring -> the part held to its fatigue factor, or why none
+    owner: "CodesignSolver | None" = None        # the NLP of a held run (`CodesignSolver.held_solver`)
 
 
 class CodesignSolver(CodesignNLP):
@@ -98,7 +103,8 @@ class CodesignSolver(CodesignNLP):
                  requirements: Requirements = Requirements(), custom: list[CustomTerm] = (),
                  verification: VerificationOptions = VerificationOptions(), ipopt: dict | None = None,
                  method: Literal["auto", "reduced", "full"] = "auto", smoothing_schedule=SMOOTHING_SCHEDULE,
-                 max_intervals: int | None = None):
+                 max_intervals: int | None = None, holding: bool = False):
+        """`holding`: the twin of `held_solver`, whose NLP has the rows of `requirements.springs`."""
         build_start = time.perf_counter()
         self.trust_radius = TRUST_RADIUS
         self.orbit_solver = OrbitSolver(structure, mesh, verification, max_intervals=max_intervals)
@@ -108,8 +114,15 @@ class CodesignSolver(CodesignNLP):
                              "monodromy at its iterates")
         self.method = method if method != "auto" else ("reduced" if structure.nx == 4 or stability else "full")
         self.smoothing_schedule = tuple(smoothing_schedule)
-        super().__init__(structure, mesh, variables, points, objective, requirements, custom, ipopt or {},
-                         full=self.method == "full")
+        # springs held to their fatigue factor: a twin NLP with their rows, built where needed (`_hold_parts`)
+        self.held_springs, self._held_solver = () if holding else requirements.springs, None
+        self._held_args = dict(structure=structure, mesh=mesh, variables=variables, points=points, objective=objective,
+                               requirements=requirements, custom=custom, verification=verification, ipopt=ipopt,
+                               method=method, smoothing_schedule=smoothing_schedule, max_intervals=max_intervals,
+                               holding=True)
+        super().__init__(structure, mesh, variables, points, objective,
+                         requirements if holding else replace(requirements, springs=()), custom,
+                         ipopt or {}, full=self.method == "full")
         self.reduced = ReducedSpace(self, ipopt or {}) if self.method == "reduced" else None
         self._ipopt, self._shot_space = ipopt or {}, None
         self.build_time = time.perf_counter() - build_start
@@ -144,10 +157,14 @@ class CodesignSolver(CodesignNLP):
                 tick(max_passes)            # this start is done, whether or not it used every pass
         converged = [r for r in runs if r.stats is not None and r.stats.success]
         best = min(converged, key=lambda r: r.stats.f) if converged else runs[0]
+        if self.held_springs and best.stats is not None and best.stats.success:
+            best = self._hold_parts(bases, best, runs, max_passes)
+        nlp = best.owner or self        # the NLP the reported run solved
         start_report = tuple({"initial": dict(zip([v.name for v in self.variables], r.initial)),
                               "design": r.design, "cost": r.stats.f if r.stats else float("nan"),
                               "status": r.stats.status if r.stats else r.message,
-                              "iterations": r.iterations} for r in runs)
+                              "iterations": r.iterations, **({"held_parts": r.held} if r.held else {})}
+                             for r in runs)
         initial_cost = runs[0].initial_cost
         if best.stats is None:
             return CodesignResult(False, "not_converged", best.message, dict(zip(
@@ -157,14 +174,15 @@ class CodesignSolver(CodesignNLP):
         design = best.design
         kkt = {"ipopt_status": stats.status, "iterations": best.iterations, "solve_time_s": best.time_s,
                "constraint_violation": best.violation, "passes": best.passes,
-               "wall_time_s": time.perf_counter() - t0, "method": "shooting" if best.shot else self.method}
-        space = self.shot_space() if best.shot else self.reduced
+               "wall_time_s": time.perf_counter() - t0, "method": "shooting" if best.shot else self.method,
+               **({"held_parts": best.held} if best.held else {})}
+        space = nlp.shot_space() if best.shot else nlp.reduced
         if space is not None:
             kkt.update(orbit_solves=space.orbit_solves, newton_iterations=space.newton_iterations)
         params = [o.p for o in orbits]
-        costs = np.asarray(self._costs(stats.x, self._parameters(orbits))).ravel()
+        costs = np.asarray(nlp._costs(stats.x, nlp._parameters(orbits))).ravel()
         points = tuple(self._verify(o, float(c), verify, best.shot) for o, c in zip(orbits, costs))
-        sens = tuple(self.sensitivities(stats, orbits, best.floquet))
+        sens = tuple(nlp.sensitivities(stats, orbits, best.floquet))
         if not stats.success:
             status, ok = "not_converged", False
             message = f"{stats.message} after {best.iterations} iterations; the last iterate is reported"
@@ -245,7 +263,7 @@ class CodesignSolver(CodesignNLP):
             center, accepted, last_cost = w[sl].copy(), None, np.inf
             for _ in range(max_passes if final else 1):
                 # trust region (full space): the scaled design may move by radius * max(|s|, 1) per pass
-                lbx, ubx = lbx0.copy(), ubx0.copy()
+                lbx, ubx = self.pin_unheld(lbx0, ubx0, w)
                 width = radius * np.maximum(np.abs(center), 1.0)
                 lbx[sl] = np.maximum(lbx0[sl], center - width)
                 ubx[sl] = np.minimum(ubx0[sl], center + width)
@@ -306,6 +324,54 @@ class CodesignSolver(CodesignNLP):
         run.violation = float(np.max(violation[rows], initial=0.0))
         run.stats = stats
         return run
+
+    def held_solver(self) -> "CodesignSolver":
+        """The twin NLP with the rows of `held_springs` (`parts.limits`), built on first use."""
+        if self._held_solver is None:
+            self._held_solver = CodesignSolver(**self._held_args)
+        return self._held_solver
+
+    def _hold_parts(self, bases, best: _Run, runs: list, max_passes: int) -> _Run:
+        """Where the optimum's springs cannot all be made with the fatigue factor (`parts.springs.size`,
+        over the optimum's deflections at the collocation points), the co-design again from it with each
+        spring of `held_springs` held (`parts.limits`, the twin NLP `held_solver`) to one part: its k-th of
+        the largest fatigue factor at that optimum, k = 1 .. MAX_HOLDS, until a held co-design converges.
+        That run, else the best without."""
+        ranked, passing = self._ranked_parts(best.stats.x, best.orbits)
+        if passing:
+            return best
+        held_nlp = self.held_solver()
+        for k in range(MAX_HOLDS):
+            constants, held = held_nlp._parts_off.copy(), {}
+            for i, (limit, parts) in enumerate(zip(self.held_springs, ranked)):
+                if not parts:
+                    held[limit.name] = f"not held: no {limit.form} of the catalog fits the envelope or gives the law"
+                    continue
+                part = parts[min(k, len(parts) - 1)]
+                constants[:, i] = limits.constants(limit.form, part)
+                held[limit.name] = (f"{part.material.label}, d = {1e3 * part.diameter:.3g} mm, fatigue factor "
+                                    f"{part.fatigue_safety_factor:.3g} at the design it was chosen at")
+            held_nlp.part_constants = constants
+            run = held_nlp._solve_from(bases, [best.design[v.name] for v in self.variables], max_passes)
+            run.held, run.owner = held, held_nlp
+            runs.append(run)
+            if run.stats is not None and run.stats.success:
+                return run
+        return best
+
+    def _ranked_parts(self, w: np.ndarray, orbits: list[Orbit]) -> tuple[list[list], bool]:
+        """(each spring's parts that fit, largest fatigue factor first; whether every spring has one that
+        passes) over the deflections of unknowns w at the orbits' parameters."""
+        q = PARAM_LAYOUT.unpack(orbits[0].p)
+        ranked, passing = [], True
+        for limit in self.held_springs:
+            samples = [self.deflection_samples(limit.name, w, j) for j in range(len(orbits))]
+            span = (min(s.min() for s in samples), max(s.max() for s in samples))
+            K1, K2 = (q[k] for k in SPRING_LAWS[limit.name])
+            parts = ranked_parts(limit.form, K1, K2, samples[0], span, limit.envelope, limit.materials, limit.cycles)
+            ranked.append(parts)
+            passing &= any(c.passes(limit.safety_factor) for c in parts)
+        return ranked, passing
 
     def _verify(self, orb: Orbit, cost: float, verify: bool, shot: bool = False) -> PointResult:
         """Verification of the orbit (`orbit.solver`; where its residual misses the tolerance, re-solved

@@ -16,6 +16,7 @@ from thorax_ocp.model.drive_train import DriveTrain
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.orbit.results import OrbitResult
 from thorax_ocp.orbit.startup import Startup
+from thorax_ocp.parts.limits import SpringLimit
 
 OBJECTIVES = ("eq5", "max_lift", "max_lift_to_drag", "min_power")
 #: lifted cycle means of every operating point
@@ -51,6 +52,7 @@ class Requirements:
     max_drive_power_W: float | None = None        # mean V I of the motor (with drive_train)
     max_motor_current_A: float | None = None      # |I| of the motor (with drive_train)
     drive_train: DriveTrain | None = None         # the gears and motor the last two need
+    springs: tuple[SpringLimit, ...] = ()         # parts held to their fatigue factor (docs/model.md §13)
 
     @property
     def on_drive(self) -> bool:

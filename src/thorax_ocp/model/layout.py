@@ -63,7 +63,8 @@ class Layout:
         out = np.empty(self.size)
         for name, (r, c) in self.blocks:
             if name in values:
-                block = np.broadcast_to(np.asarray(values[name], dtype=float), (r, c) if c > 1 else (r,))
+                block = np.asarray(values[name], dtype=float)
+                block = np.broadcast_to(block if c > 1 or block.shape != (r, 1) else block[:, 0], (r, c) if c > 1 else (r,))
                 out[self.slice(name)] = np.reshape(block, r * c, order="F")
             elif fill is not None:
                 out[self.slice(name)] = fill

@@ -313,13 +313,17 @@ RESULT_KEYS: dict[str, list[Key]] = {
         Key("codesign.sensitivities[].rows", "", "a path constraint (crank torque, motor current): its active "
             "collocation points, whose multipliers d_cost_d_bound sums", optional=True),
         Key("codesign.kkt", "", "IPOPT statistics: ipopt_status, iterations, solve_time_s, constraint_violation, "
-            "passes, wall_time_s, method (reduced: also orbit_solves, newton_iterations)"),
+            "passes, wall_time_s, method (reduced: also orbit_solves, newton_iterations; held_parts where the "
+            "optimum holds its springs to their fatigue factor)"),
         Key("codesign.starts", "", "every start: initial, design, cost, status, iterations"),
         Key("codesign.starts[].initial", "variable units", "starting design"),
         Key("codesign.starts[].design", "variable units", "design reached"),
         Key("codesign.starts[].cost", "1", "cost reached"),
         Key("codesign.starts[].status", "", "IPOPT status"),
         Key("codesign.starts[].iterations", "", "IPOPT iterations"),
+        Key("codesign.starts[].held_parts", "", "study.parts: the co-design run again from the optimum with its "
+            "springs held to their fatigue factor (docs/model.md §13): each spring's held part, or why none",
+            optional=True),
         Key("codesign.patterns", "", "the Fig. 8 patterns (study.patterns: true)", optional=True),
         Key("codesign.tolerances", "", "study.tolerances: the parts' bands (bands_pct, by part: flap_spring.K1, "
             "inertia.Jy, ..., drive.coupler_m under a four-bar; null where no band holds every requirement), the "

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from thorax_ocp.parts.limits import SpringLimit
 from thorax_ocp.parts.materials import SPRING_MATERIALS, material
 from thorax_ocp.parts.springs import Envelope, Part, size
 
@@ -43,6 +44,14 @@ class PartsOptions:
     stiffness_tolerance_pct: float = 5.0
     tube_material: str = "brass"
     tube_diameters: tuple[float, float] | None = None      # (outside, inside), m
+
+
+def held_springs(options: PartsOptions, rotation: bool) -> tuple[SpringLimit, ...]:
+    """The springs a co-design holds to the fatigue factor (`parts.limits`): those of a form that is
+    sized (not an elastic band); the rotation spring with `rotation` (the full model)."""
+    chosen = [("flap_spring", options.flap_spring)] + ([("rotation_spring", options.rotation_spring)] if rotation else [])
+    return tuple(SpringLimit(name, spring.form, spring.envelope, options.fatigue_safety_factor, options.materials,
+                             options.cycles) for name, spring in chosen if spring.form != "elastic_band")
 
 
 def _deflection_range(histories) -> tuple[float, float]:
@@ -139,4 +148,4 @@ def parts(q: dict, dense: list[dict], theta_star: float | None, lock_form: str, 
     return out
 
 
-__all__ = ["PartsOptions", "SpringOptions", "acceptance", "lock_block", "parts", "tube_block"]
+__all__ = ["PartsOptions", "SpringOptions", "acceptance", "held_springs", "lock_block", "parts", "tube_block"]

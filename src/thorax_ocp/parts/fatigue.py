@@ -2,14 +2,15 @@
 Goodman line and Miner's sum.
 
 Cycles are counted by rainflow (ASTM E1049, the three-point rule) on one period of the history,
-started at its largest absolute extreme, so every cycle closes. A cycle of alternating stress
-S_a about a mean S_m has the Goodman factor n = 1 / (S_a/S_e + S_m/S_u) (a compressive mean counts
-as none), with S_e the fully reversed strength at 10^7 cycles and S_u the ultimate, both in the
-stress of the part (normal stress in bending, shear in torsion). For spring wire both come from
-Zimmerli's data: S_e = S_sa / (1 - S_sm/S_su) in shear, S_su = 0.67 S_ut, and in bending the shear
-values over 0.577 (Shigley 10th ed., §10-9 and §10-12). Miner's sum over N_cycles periods uses the
-S-N line through (10^3, 0.9 S_u) and (10^7, S_e) with the Goodman-equivalent amplitude
-S_a / (1 - S_m/S_u); below S_e a cycle does no damage (Shigley §6-7, §6-12).
+started at its largest absolute extreme, so every cycle closes. A cycle of alternating stress S_a
+about a mean S_m has the Goodman factor n = 1 / (S_a/S_e + S_m/S_u) (in bending a compressive mean
+counts as none; in torsion the mean shear counts by its magnitude), with S_e the fully reversed
+strength at 10^7 cycles and S_u the ultimate, both in the stress of the part (normal stress in
+bending, shear in torsion). For spring wire both come from Zimmerli's data: S_e = S_sa /
+(1 - S_sm/S_su) in shear, S_su = 0.67 S_ut, and in bending the shear values over 0.577 (Shigley 10th
+ed., §10-9 and §10-12). Miner's sum over N_cycles periods uses the S-N line through (10^3, 0.9 S_u)
+and (10^7, S_e) with the Goodman-equivalent amplitude S_a / (1 - S_m/S_u); below S_e a cycle does no
+damage (Shigley §6-7, §6-12).
 """
 from __future__ import annotations
 
@@ -41,9 +42,15 @@ def strengths(mat: Material, d: float, loading: str) -> tuple[float, float] | No
     return None
 
 
-def goodman_factor(amplitude: float, mean: float, S_e: float, S_u: float) -> float:
-    """n = 1 / (S_a/S_e + S_m/S_u), a compressive mean taken as zero."""
-    load = amplitude / S_e + max(mean, 0.0) / S_u
+def effective_mean(mean: float, two_sided: bool) -> float:
+    """The mean stress the Goodman line sees: a compressive mean as zero in bending; in torsion
+    (`two_sided`) the mean shear's magnitude, its sign being only a direction of twist."""
+    return abs(mean) if two_sided else max(mean, 0.0)
+
+
+def goodman_factor(amplitude: float, mean: float, S_e: float, S_u: float, two_sided: bool = False) -> float:
+    """n = 1 / (S_a/S_e + S_m/S_u), S_m the `effective_mean`."""
+    load = amplitude / S_e + effective_mean(mean, two_sided) / S_u
     return math.inf if load <= 0 else 1.0 / load
 
 
@@ -88,15 +95,17 @@ def rainflow(history: np.ndarray) -> list[tuple[float, float, float]]:
     return cycles
 
 
-def miner_damage(cycles, S_e: float, S_u: float, periods: float) -> float:
-    """Miner's sum over `periods` periods of the rainflow `cycles` (range, mean, count) of one period."""
+def miner_damage(cycles, S_e: float, S_u: float, periods: float, two_sided: bool = False) -> float:
+    """Miner's sum over `periods` periods of the rainflow `cycles` (range, mean, count) of one period,
+    the means as `effective_mean`."""
     b = math.log10(S_e / (0.9 * S_u)) / 4.0          # S-N slope through (1e3, 0.9 S_u) and (1e7, S_e)
     damage = 0.0
     for rng, mean, count in cycles:
         amplitude = 0.5 * rng
-        if max(mean, 0.0) >= S_u:
+        mean = effective_mean(mean, two_sided)
+        if mean >= S_u:
             return math.inf
-        equivalent = amplitude / (1 - max(mean, 0.0) / S_u)
+        equivalent = amplitude / (1 - mean / S_u)
         if equivalent < S_e:
             continue
         life = 1e3 * (equivalent / (0.9 * S_u)) ** (1 / b)
@@ -104,4 +113,4 @@ def miner_damage(cycles, S_e: float, S_u: float, periods: float) -> float:
     return damage * periods
 
 
-__all__ = ["goodman_factor", "miner_damage", "rainflow", "reversals", "strengths"]
+__all__ = ["effective_mean", "goodman_factor", "miner_damage", "rainflow", "reversals", "strengths"]

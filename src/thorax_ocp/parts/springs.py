@@ -88,6 +88,11 @@ def fitted_law(form: str, K1: float, K2: float, theta_range: tuple[float, float]
             "max_departure": departure}
 
 
+def curvature_factor(C):
+    """K_i of a helical torsion spring of index C = D/d (Shigley eq. 10-43)."""
+    return (4 * C * C - C - 1) / (4 * C * (C - 1))
+
+
 def _stress_histories(form: str, mat: Material, d: float, dims: dict, theta: np.ndarray) -> list[np.ndarray]:
     """The stress histories (Pa) of the part's critical fibres over the deflection history theta."""
     if form == "cantilever_rod":
@@ -97,8 +102,7 @@ def _stress_histories(form: str, mat: Material, d: float, dims: dict, theta: np.
         return list(1.5 * mat.E * d / L ** 2 * (np.cos(phi)[:, None] * delta[0] + np.sin(phi)[:, None] * delta[1]))
     if form == "torsion_bar":
         return [mat.G * d * theta / (2 * dims["length_m"])]
-    k, C = dims["stiffness"], dims["mean_diameter_m"] / d
-    K_i = (4 * C * C - C - 1) / (4 * C * (C - 1))
+    k, K_i = dims["stiffness"], curvature_factor(dims["mean_diameter_m"] / d)
     return [K_i * 32 * k * np.maximum(s * theta, 0) / (math.pi * d ** 3) for s in (1, -1)]
 
 
@@ -129,32 +133,48 @@ def _geometry(form: str, mat: Material, d: float, stiffness: float, envelope: En
             "stiffness": stiffness, "mass": mass}
 
 
+def loading(form: str) -> str:
+    """The stress a form carries: shear (a torsion bar) or bending (a rod, a coil's wire)."""
+    return "shear" if form == "torsion_bar" else "bending"
+
+
 def _check(form: str, mat: Material, d: float, dims: dict, theta: np.ndarray, periods: float):
     """(peak stress, static allowable, fatigue safety factor, Miner's damage) over the history."""
-    loading = "shear" if form == "torsion_bar" else "bending"
+    shear = loading(form) == "shear"
     S_ut = mat.ultimate_strength(d)
-    allowable = (mat.shear_static if loading == "shear" else mat.bending_static) * S_ut
+    allowable = (mat.shear_static if shear else mat.bending_static) * S_ut
     histories = _stress_histories(form, mat, d, dims, theta)
     peak = max(float(np.max(np.abs(h))) for h in histories)
-    limits = strengths(mat, d, loading)
+    limits = strengths(mat, d, loading(form))
     if limits is None:                  # a composite: peak stress against its reversed 1e7 allowable
         return peak, allowable, mat.fatigue_allowable * S_ut / peak if peak > 0 else math.inf, None
     factor, damage = math.inf, 0.0
     for h in histories:
         cycles = rainflow(h)
-        factor = min([factor] + [goodman_factor(0.5 * r, m, *limits) for r, m, _ in cycles])
-        damage = max(damage, miner_damage(cycles, *limits, periods))
+        factor = min([factor] + [goodman_factor(0.5 * r, m, *limits, shear) for r, m, _ in cycles])
+        damage = max(damage, miner_damage(cycles, *limits, periods, shear))
     return peak, allowable, factor, damage
 
 
-def size(name: str, form: str, K1: float, K2: float, theta: np.ndarray, theta_range: tuple[float, float],
-         envelope: Envelope, materials, safety_factor: float, periods: float) -> Part:
-    """The lightest part of `form` over the catalog's `materials` and preferred diameters that fits the
-    envelope, stays within its static allowable and has a fatigue factor >= `safety_factor` over the
-    deflection history theta (one period) repeated `periods` times, with Miner's damage <= 1. Without
-    one: the part with the largest fatigue factor that fits (passes False), or why none fits."""
-    law = fitted_law(form, K1, K2, theta_range)
-    theta_max = max(abs(theta_range[0]), abs(theta_range[1]))
+@dataclass(frozen=True)
+class Candidate:
+    """A part of one material and preferred diameter that fits the envelope, with its checks (Pa)."""
+
+    material: Material
+    diameter: float
+    dimensions: dict
+    peak_stress: float
+    allowable: float
+    fatigue_safety_factor: float
+    miner_damage: float | None
+
+    def passes(self, safety_factor: float) -> bool:
+        return (self.peak_stress <= self.allowable and self.fatigue_safety_factor >= safety_factor
+                and (self.miner_damage is None or self.miner_damage <= 1))
+
+
+def _unsized(name: str, form: str, K1: float, K2: float, law: dict) -> Part | None:
+    """Why the form gives no part for the tuned law (a Part not sized), or None if it can."""
     if form == "elastic_band":
         return Part(name, form, None, False, False, "an elastic band is not sized: rubber's law, creep and fatigue "
                     "are not in the catalog; measure the band against the acceptance table", law=law)
@@ -165,7 +185,15 @@ def size(name: str, form: str, K1: float, K2: float, theta: np.ndarray, theta_ra
         return Part(name, form, None, False, False, f"a {form} cannot give the tuned law: its law departs by "
                     f"{100 * law['max_departure']:.0f} % of the peak torque over the orbit's deflections (more than "
                     f"{100 * LAW_TOLERANCE:.0f} %); choose another form or bound K2 in the co-design", law=law)
-    best, fitting = None, None
+    return None
+
+
+def candidates(form: str, law: dict, theta: np.ndarray, theta_range: tuple[float, float], envelope: Envelope,
+               materials, periods: float) -> list[Candidate]:
+    """Every part of `form` over the catalog's `materials` and preferred diameters that fits the envelope
+    for the fitted `law`, checked over the deflection history theta (one period) repeated `periods` times."""
+    theta_max = max(abs(theta_range[0]), abs(theta_range[1]))
+    out = []
     for mat in (material(m) for m in materials):
         if form not in mat.forms:
             continue
@@ -173,27 +201,51 @@ def size(name: str, form: str, K1: float, K2: float, theta: np.ndarray, theta_ra
             if not mat.diameter_range[0] <= d <= mat.diameter_range[1]:
                 continue
             dims = _geometry(form, mat, d, law["amplitude"], envelope, theta_max)
-            if dims is None:
-                continue
-            peak, allowable, factor, damage = _check(form, mat, d, dims, theta, periods)
-            candidate = (mat, d, dims, peak, allowable, factor, damage)
-            ok = peak <= allowable and factor >= safety_factor and (damage is None or damage <= 1)
-            if ok and (best is None or dims["mass"] < best[2]["mass"]):
-                best = candidate
-            if fitting is None or factor > fitting[5]:
-                fitting = candidate
-    if best is None and fitting is None:
+            if dims is not None:
+                out.append(Candidate(mat, d, dims, *_check(form, mat, d, dims, theta, periods)))
+    return out
+
+
+def ranked_parts(form: str, K1: float, K2: float, theta: np.ndarray, theta_range: tuple[float, float],
+                 envelope: Envelope, materials, periods: float) -> list[Candidate]:
+    """The parts that fit, the largest fatigue factor first (none where the form gives no part): those a
+    co-design holds to its fatigue factor (`parts.limits`)."""
+    law = fitted_law(form, K1, K2, theta_range)
+    if _unsized("", form, K1, K2, law) is not None:
+        return []
+    found = candidates(form, law, theta, theta_range, envelope, materials, periods)
+    return sorted(found, key=lambda c: -c.fatigue_safety_factor)
+
+
+def size(name: str, form: str, K1: float, K2: float, theta: np.ndarray, theta_range: tuple[float, float],
+         envelope: Envelope, materials, safety_factor: float, periods: float) -> Part:
+    """The lightest part of `form` over the catalog's `materials` and preferred diameters that fits the
+    envelope, stays within its static allowable and has a fatigue factor >= `safety_factor` over the
+    deflection history theta (one period) repeated `periods` times, with Miner's damage <= 1. Without
+    one: the part with the largest fatigue factor that fits (passes False), or why none fits."""
+    law = fitted_law(form, K1, K2, theta_range)
+    unsized = _unsized(name, form, K1, K2, law)
+    if unsized is not None:
+        return unsized
+    found = candidates(form, law, theta, theta_range, envelope, materials, periods)
+    if not found:
         return Part(name, form, None, False, False, f"no {form} of the catalog's materials and preferred diameters "
                     "fits the envelope: enlarge it (parts.<part>.max_length_m or max_outside_diameter_m)", law=law)
-    mat, d, dims, peak, allowable, factor, damage = best or fitting
-    passes = best is not None
+    passing = [c for c in found if c.passes(safety_factor)]
+    passes = bool(passing)
+    best = (min(passing, key=lambda c: c.dimensions["mass"]) if passes
+            else max(found, key=lambda c: c.fatigue_safety_factor))
+    mat, d, dims = best.material, best.diameter, best.dimensions
+    factor = best.fatigue_safety_factor
     message = (f"{mat.label}, d = {1e3 * d:.3g} mm: fatigue factor {factor:.2f} (required {safety_factor:g})"
                if passes else f"no {form} fits the envelope with a fatigue factor of {safety_factor:g}: the best, "
-               f"{mat.label} d = {1e3 * d:.3g} mm, has {factor:.2f}{'' if peak <= allowable else ' and exceeds its static allowable'}"
+               f"{mat.label} d = {1e3 * d:.3g} mm, has {factor:.2f}"
+               f"{'' if best.peak_stress <= best.allowable else ' and exceeds its static allowable'}"
                "; enlarge the envelope or lower the orbit's deflection")
     dimensions = {k: v for k, v in dims.items() if k not in ("mass", "stiffness")}
-    return Part(name, form, mat.name, True, passes, message, dimensions, peak, allowable, factor, damage,
-                dims["mass"], law)
+    return Part(name, form, mat.name, True, passes, message, dimensions, best.peak_stress, best.allowable, factor,
+                best.miner_damage, dims["mass"], law)
 
 
-__all__ = ["Envelope", "FORMS", "LAW_TOLERANCE", "Part", "fitted_law", "size"]
+__all__ = ["Candidate", "Envelope", "FORMS", "LAW_TOLERANCE", "Part", "candidates", "curvature_factor", "fitted_law",
+           "loading", "ranked_parts", "size"]

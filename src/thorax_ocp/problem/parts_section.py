@@ -6,7 +6,9 @@ from typing import Literal, Optional
 
 from pydantic import Field, model_validator
 
+from thorax_ocp.parts.build import PartsOptions, SpringOptions
 from thorax_ocp.parts.materials import MATERIALS, SPRING_MATERIALS
+from thorax_ocp.parts.springs import Envelope
 from thorax_ocp.problem.fields import Num, PosNum, _problem, _Spec
 
 MaterialName = Literal[tuple(MATERIALS)]          # type: ignore[valid-type]
@@ -54,6 +56,9 @@ class PartsSpec(_Spec):
 
     fatigue_safety_factor: Num = Field(1.0, ge=1, description=(
         "the Goodman factor every spring must have over the orbit's stress history"))
+    constrain: bool = Field(True, description=(
+        "hold each sized spring to the fatigue factor, its static allowable and its envelope in the co-design "
+        "NLP (the part of the largest fatigue factor at the starting design); false: only check the optimum's parts"))
     cycles: Num = Field(1e7, gt=0, description="flap cycles of the fatigue check")
     materials: list[MaterialName] = Field(default_factory=lambda: list(SPRING_MATERIALS), description=(
         "spring materials to choose from: " + ", ".join(SPRING_MATERIALS)))
@@ -63,6 +68,16 @@ class PartsSpec(_Spec):
     flap_spring: FlapSpringPart = FlapSpringPart()
     pterostigma: Optional[PterostigmaPart] = Field(None, description=(
         "the pterostigma as a tube (with model.wing.pterostigma): its length for its mass, its own inertia"))
+
+    def options(self) -> PartsOptions:
+        """The sizing options of `parts.build`."""
+        r, f, tube = self.rotation_spring, self.flap_spring, self.pterostigma
+        return PartsOptions(
+            rotation_spring=SpringOptions(r.form, Envelope(r.max_length_m, r.min_length_m, offset=r.offset_m)),
+            flap_spring=SpringOptions(f.form, Envelope(f.max_length_m, f.min_length_m, f.max_outside_diameter_m)),
+            materials=tuple(self.materials), fatigue_safety_factor=self.fatigue_safety_factor, cycles=self.cycles,
+            stiffness_tolerance_pct=self.stiffness_tolerance_pct, tube_material=tube.material if tube else "brass",
+            tube_diameters=(tube.outside_diameter_m, tube.inside_diameter_m) if tube else None)
 
 
 __all__ = ["PartsSpec", "RotationSpringPart", "FlapSpringPart", "PterostigmaPart"]

@@ -12,9 +12,7 @@ from thorax_ocp.design.solver import CodesignSolver
 from thorax_ocp.design.types import CodesignResult
 from thorax_ocp.model.metrics import GRAM_FORCE
 from thorax_ocp.model.thorax import PARAM_LAYOUT
-from thorax_ocp.parts.build import PartsOptions, SpringOptions
 from thorax_ocp.parts.build import parts as build_parts
-from thorax_ocp.parts.springs import Envelope
 from thorax_ocp.problem import catalog, model_values
 from thorax_ocp.problem.schema import ProblemSpec
 from thorax_ocp.studies.outcome import (
@@ -156,15 +154,7 @@ def solve_patterns(solver: CodesignSolver, result: CodesignResult, p: np.ndarray
 
 def parts_of(spec: ProblemSpec, solver: CodesignSolver, q: dict, dense: list[dict]) -> dict:
     """The `mechanism.parts` of the tuned mechanism (docs/model.md §13) from the study's `parts`."""
-    st = spec.study.parts
-    r, f = st.rotation_spring, st.flap_spring
-    tube = st.pterostigma
-    options = PartsOptions(
-        rotation_spring=SpringOptions(r.form, Envelope(r.max_length_m, r.min_length_m, offset=r.offset_m)),
-        flap_spring=SpringOptions(f.form, Envelope(f.max_length_m, f.min_length_m, f.max_outside_diameter_m)),
-        materials=tuple(st.materials), fatigue_safety_factor=st.fatigue_safety_factor, cycles=st.cycles,
-        stiffness_tolerance_pct=st.stiffness_tolerance_pct, tube_material=tube.material if tube else "brass",
-        tube_diameters=(tube.outside_diameter_m, tube.inside_diameter_m) if tube else None)
+    options = spec.study.parts.options()
     theta_star = solver.model.derived_values(PARAM_LAYOUT.pack(q))["theta_r_star"] if solver.model.nx == 4 else None
     return build_parts(q, dense, theta_star, solver.model.structure.lock_form, options)
 
