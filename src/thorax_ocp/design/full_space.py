@@ -354,9 +354,9 @@ class CodesignNLP:
         hi = {name: np.inf for name in self.layout.names}
         lo["s"] = np.array([v.lower for v in self.variables]) / self.scale
         hi["s"] = np.array([v.upper for v in self.variables]) / self.scale
-        lbx, ubx = self.layout.pack(lo), self.layout.pack(hi)
-        for limit in self.requirements.springs:     # a deflection range within a turn (and pinned where not held)
+        for limit in self.requirements.springs:     # a deflection range within a turn
             lo[f"{limit.name}_range"], hi[f"{limit.name}_range"] = -np.pi, np.pi
+        lbx, ubx = self.layout.pack(lo), self.layout.pack(hi)
         theta_max = self.requirements.max_rotation_amplitude
         if theta_max is not None and self.model.nx == 4:
             for j in range(len(self.points)):
