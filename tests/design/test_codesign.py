@@ -299,11 +299,13 @@ def test_a_fatigue_factor_holds_a_part_and_its_sensitivity_matches_finite_differ
     """study.parts.fatigue_safety_factor in the NLP (`parts.limits`): the free optimum's flap spring (a
     torsion bar within 0.1 m) cannot be made with a factor of 1.2; the co-design again holds the part of
     the largest factor there, and its optimum's part, checked by rainflow over the verified CVODES orbit,
-    has the factor; the multiplier's d cost / d n matches a central difference of the optimal cost."""
-    def optimum(n, constrain=True):
-        return flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"}, "parts": {
-            "fatigue_safety_factor": n, "constrain": constrain,
-            "flap_spring": {"form": "torsion_bar", "max_length_m": 0.1}}}).solve()
+    has the factor; the multiplier's d cost / d n matches a central difference of the optimal cost; the
+    reduced space reaches the same optimum."""
+    def optimum(n, constrain=True, method="auto"):
+        parts = {"fatigue_safety_factor": n, "constrain": constrain,
+                 "flap_spring": {"form": "torsion_bar", "max_length_m": 0.1}}
+        return flap_problem(tmp_path, {"variables": {"K_f1": {}}, "objective": {"kind": "max_lift"},
+                                       "method": method, "parts": parts}).solve()
 
     n = 1.2
     free, held = optimum(n, constrain=False), optimum(n)
@@ -321,3 +323,6 @@ def test_a_fatigue_factor_holds_a_part_and_its_sensitivity_matches_finite_differ
     fd = (optimum(n + step).codesign.cost - optimum(n - step).codesign.cost) / (2 * step)
     assert sens["d_cost_d_bound"] == pytest.approx(fd, rel=1e-2)
     assert fd > 0
+    # the reduced space (its deflection range a smooth maximum, not an epigraph) reaches the same optimum
+    reduced = optimum(n, method="reduced")
+    assert reduced.codesign.design["K_f1"] == pytest.approx(held.codesign.design["K_f1"], rel=1e-5)

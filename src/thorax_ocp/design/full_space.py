@@ -108,7 +108,7 @@ class CodesignNLP:
             blocks[f"M{j}"] = len(MEANS)
             if stroke:
                 blocks[f"theta_f_range{j}"] = 2          # (max, min) of theta_f over the nodes
-        for limit in req.springs:
+        for limit in req.springs if full else ():
             blocks[f"{limit.name}_range"] = 2        # (max, min) of its deflection over every point's samples
         blocks["s"] = nd
         if self.objective.aggregate == "worst":
@@ -178,6 +178,7 @@ class CodesignNLP:
         Vs, Qs = self.layout.unpack(ws), self.parameter_layout.unpack(Ps)
         design = {v.name: self.scale[i] * Vs["s"][i] for i, v in enumerate(self.variables)}
         rem = []                                 # (expression, lower, upper, name, point)
+        deflections: dict = {}                   # spring -> its deflection at every point's collocation points
         costs = []
         self.symbols = []                        # OrbitSymbols of every point (for inspection)
         for j in range(n_pts):
@@ -210,11 +211,8 @@ class CodesignNLP:
             phase = _collocation_phases(mesh, h)
             if req.on_drive:
                 rem += [(*row, j) for row in _drive_rows(req, out["flap_torque"], p_j, phase, quad)]
-            for limit in req.springs:       # the deflection range's epigraph
-                hi, lo = Vs[f"{limit.name}_range"][0], Vs[f"{limit.name}_range"][1]
-                theta = _deflection(limit.name, states, out).T
-                rem += [(theta - hi, -np.inf, 0.0, f"{limit.name} deflection range", j),
-                        (theta - lo, 0.0, np.inf, f"{limit.name} deflection range", j)]
+            for limit in req.springs:
+                deflections.setdefault(limit.name, []).append(_deflection(limit.name, states, out))
             sym = OrbitSymbols(j, Z, states, out, metrics, design, phase, quad.T)
             self.symbols.append(sym)
             cost_j = self.objective.value(M)
@@ -231,7 +229,13 @@ class CodesignNLP:
             p_0 = self._p_expression(Qs["P0"], Vs["s"])
             for i, limit in enumerate(req.springs):
                 K1, K2 = (p_0[PARAM_LAYOUT.index(k)] for k in SPRING_LAWS[limit.name])
-                hi, lo = Vs[f"{limit.name}_range"][0], Vs[f"{limit.name}_range"][1]
+                theta = ca.horzcat(*deflections[limit.name]).T
+                if full:    # an epigraph: the exact Hessian takes its many near-active rows
+                    hi, lo = Vs[f"{limit.name}_range"][0], Vs[f"{limit.name}_range"][1]
+                    rem += [(theta - hi, -np.inf, 0.0, f"{limit.name} deflection range", None),
+                            (theta - lo, 0.0, np.inf, f"{limit.name} deflection range", None)]
+                else:       # the reduced spaces: one smooth row each (their limited-memory Hessian does not)
+                    hi, lo = limits.smooth_max(theta), -limits.smooth_max(-theta)
                 rem += [(*row, None) for row in limits.rows(limit, K1, K2, lo, hi, Qs["parts"][:, i])]
         weights = np.array([pt.weight for pt in self.points], dtype=float)
         if self.objective.aggregate == "worst":
@@ -315,7 +319,7 @@ class CodesignNLP:
         lbx, ubx = lbx.copy(), ubx.copy()
         held = self.part_constants[limits.CONSTANTS.slice("held")].ravel() if self._spring_rows else ()
         for limit, on in zip(self.requirements.springs, held):
-            if not on:
+            if not on and f"{limit.name}_range" in self.layout.names:
                 sl = self.layout.slice(f"{limit.name}_range")
                 lbx[sl] = ubx[sl] = w[sl]
         return lbx, ubx
@@ -354,8 +358,9 @@ class CodesignNLP:
         hi = {name: np.inf for name in self.layout.names}
         lo["s"] = np.array([v.lower for v in self.variables]) / self.scale
         hi["s"] = np.array([v.upper for v in self.variables]) / self.scale
-        for limit in self.requirements.springs:     # a deflection range within a turn
-            lo[f"{limit.name}_range"], hi[f"{limit.name}_range"] = -np.pi, np.pi
+        for name in self.layout.names:     # a spring's deflection range within a turn
+            if name.endswith("spring_range"):
+                lo[name], hi[name] = -np.pi, np.pi
         lbx, ubx = self.layout.pack(lo), self.layout.pack(hi)
         theta_max = self.requirements.max_rotation_amplitude
         if theta_max is not None and self.model.nx == 4:
@@ -385,11 +390,12 @@ class CodesignNLP:
                 x[f"theta_f_range{j}"] = [orb.Z[0].max(), orb.Z[0].min()]
         if "t" in self.layout.names:
             x["t"] = 0.0
-        x.update({f"{limit.name}_range": 0.0 for limit in self.requirements.springs})   # set from w below
+        ranges = [limit.name for limit in self.requirements.springs if f"{limit.name}_range" in self.layout.names]
+        x.update({f"{name}_range": 0.0 for name in ranges})   # set from w below
         w = self.layout.pack(x)
-        for limit in self.requirements.springs:
-            samples = np.concatenate([self.deflection_samples(limit.name, w, j) for j in range(len(orbits))])
-            w[self.layout.slice(f"{limit.name}_range")] = [samples.max(), samples.min()]
+        for name in ranges:
+            samples = np.concatenate([self.deflection_samples(name, w, j) for j in range(len(orbits))])
+            w[self.layout.slice(f"{name}_range")] = [samples.max(), samples.min()]
         if "t" in self.layout.names:
             w[self.layout.slice("t")] = float(np.max(np.asarray(self._costs(w, self._parameters(orbits)))))
         return w

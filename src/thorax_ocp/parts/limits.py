@@ -3,8 +3,10 @@
 
 The part held is one candidate of `springs.candidates` (its material and preferred diameter d fixed);
 its free dimension follows the tuned law: a bar's or rod's length L, a coil's active turns N_a. Its
-stresses then depend on the orbit only through the spring's deflection range [lo, hi], which the NLP
-bounds every deflection sample by (an epigraph: at the optimum lo and hi are the extremes).
+stresses then depend on the orbit only through the spring's deflection range [lo, hi] over the
+collocation points of every operating point: in the full space an epigraph (lo and hi unknowns bounding every sample; at the
+optimum they are the extremes), in the reduced spaces `smooth_max` of the samples (a row per sample
+near the extreme would be active at once, which their limited-memory Hessian does not take).
 
 - The law's amplitude A (k e^2 of the rod, the stiffness of a linear form) is `springs.fitted_law`'s
   least-squares fit over RANGE_POINTS deflections of [lo, hi].
@@ -26,7 +28,8 @@ make 1/load its allowable over its peak stress.
 
 The fatigue rows hold the Goodman load at or below 1/n (n the fatigue factor), the static rows the
 peak stress over the allowable at or below 1, the envelope rows each dimension over its limit at or
-below 1. They carry MARGIN: each holds its bound with 0.1 % to spare, for the check of the optimum
+below 1, and the law rows the form's law within LAW_TOLERANCE of the tuned one at every deflection
+of the fit (of the smaller tuned torque at the ends of the range). They carry MARGIN: each holds its bound with 0.1 % to spare, for the check of the optimum
 (`springs.size`), which samples the verified orbit on another grid than the NLP's nodes.
 """
 from __future__ import annotations
@@ -41,6 +44,7 @@ from thorax_ocp.model.layout import Layout
 from thorax_ocp.parts.fatigue import strengths
 from thorax_ocp.parts.springs import (
     FIBRES,
+    LAW_TOLERANCE,
     RANGE_POINTS,
     SMALL_DEFLECTION,
     Candidate,
@@ -51,6 +55,7 @@ from thorax_ocp.parts.springs import (
 
 MARGIN = 1e-3
 MIN_AMPLITUDE = 1e-12       # N m/rad: the law's amplitude is kept above this (a spring cut to nothing)
+SHARPNESS = 1e4             # 1/rad: `smooth_max` exceeds the largest sample by at most ln(samples)/SHARPNESS
 #: the candidate's numbers the rows take as NLP parameters (SI)
 CONSTANTS = Layout.of(held=1, diameter=1, E=1, G=1, endurance=1, ultimate=1, allowable=1, two_sided=1,
                       mean_diameter=1)
@@ -87,6 +92,13 @@ def constants(form: str, candidate: Candidate) -> np.ndarray:
                            "allowable": (mat.shear_static if shear else mat.bending_static) * S_ut,
                            "two_sided": two_sided,
                            "mean_diameter": candidate.dimensions.get("mean_diameter_m", 0.0)})
+
+
+def smooth_max(x):
+    """The log-sum-exp of the samples x (CasADi): smooth, at least their largest, and above it by at most
+    ln(x.numel()) / SHARPNESS (1e-3 rad for 20000 samples)."""
+    top = ca.mmax(x)
+    return top + ca.log(ca.sum1(ca.exp(SHARPNESS * (x - top)))) / SHARPNESS
 
 
 def law_amplitude(form: str, K1, K2, lo, hi):
@@ -139,6 +151,19 @@ def rows(limit: SpringLimit, K1, K2, lo, hi, c) -> list[tuple]:
         out += [(on * peak / c["allowable"], -np.inf, 1.0, f"{limit.name} static_stress")
                 for peak in (top, -bottom) if not (isinstance(peak, (int, float)) and peak == 0)]
     out += [(on * e, -np.inf, 1.0, f"{limit.name} envelope") for e in envelope]
+    return out + _law_rows(limit, K1, K2, lo, hi, A, c["held"])
+
+
+def _law_rows(limit: SpringLimit, K1, K2, lo, hi, A, held) -> list[tuple]:
+    """The form's law within LAW_TOLERANCE of the tuned one (`springs.fitted_law`'s departure), against
+    the smaller of the tuned torques at the ends of the range (the departure's peak torque is the larger)."""
+    ends = [K1 * e + K2 * e ** 3 for e in (lo, hi)]
+    out = []
+    for i in range(RANGE_POINTS):
+        theta = lo + (hi - lo) * (i / (RANGE_POINTS - 1))
+        gap = A * (ca.sin(theta) if limit.form == "cantilever_rod" else theta) - (K1 * theta + K2 * theta ** 3)
+        out += [(held * (((1 + MARGIN) * gap) ** 2 / (end ** 2 + MIN_AMPLITUDE ** 2) - LAW_TOLERANCE ** 2), -np.inf,
+                 0.0, f"{limit.name} law") for end in ends]
     return out
 
 
@@ -153,4 +178,5 @@ def factors(limit: SpringLimit, K1: float, K2: float, lo: float, hi: float, c: n
     return out
 
 
-__all__ = ["CONSTANTS", "MARGIN", "OFF", "SpringLimit", "constants", "factors", "law_amplitude", "rows"]
+__all__ = ["CONSTANTS", "MARGIN", "OFF", "SpringLimit", "constants", "factors", "law_amplitude", "rows",
+           "smooth_max"]
