@@ -317,15 +317,18 @@ class CodesignNLP:
         """Copies of the bounds with the deflection range of each spring not held fixed at its value in w:
         the NLP is then the one without it (IPOPT takes fixed variables out)."""
         lbx, ubx = lbx.copy(), ubx.copy()
-        held = self.part_constants[limits.CONSTANTS.slice("held")].ravel() if self._spring_rows else ()
-        for limit, on in zip(self.requirements.springs, held):
+        for limit, on in zip(self.requirements.springs, self._held()):
             if not on and f"{limit.name}_range" in self.layout.names:
                 sl = self.layout.slice(f"{limit.name}_range")
                 lbx[sl] = ubx[sl] = w[sl]
         return lbx, ubx
 
+    def _held(self) -> np.ndarray:
+        """Whether each spring of `requirements.springs` is held (its `part_constants` column's flag)."""
+        return self.part_constants[limits.CONSTANTS.slice("held")].ravel()
+
     def _row_bounds(self, bounds: np.ndarray, open_value: float) -> np.ndarray:
-        held = self.part_constants[limits.CONSTANTS.slice("held")].ravel() if self._spring_rows else ()
+        held = self._held()
         if all(held):
             return bounds
         out = bounds.copy()

@@ -4,9 +4,10 @@
 The part held is one candidate of `springs.candidates` (its material and preferred diameter d fixed);
 its free dimension follows the tuned law: a bar's or rod's length L, a coil's active turns N_a. Its
 stresses then depend on the orbit only through the spring's deflection range [lo, hi] over the
-collocation points of every operating point: in the full space an epigraph (lo and hi unknowns bounding every sample; at the
-optimum they are the extremes), in the reduced spaces `smooth_max` of the samples (a row per sample
-near the extreme would be active at once, which their limited-memory Hessian does not take).
+collocation points of every operating point: in the full space an epigraph (lo and hi unknowns
+bounding every sample; at the optimum they are the extremes), in the reduced spaces `smooth_max` of
+the samples (a row per sample near the extreme would be active at once, which their limited-memory
+Hessian does not take).
 
 - The law's amplitude A (k e^2 of the rod, the stiffness of a linear form) is `springs.fitted_law`'s
   least-squares fit over RANGE_POINTS deflections of [lo, hi].
@@ -29,8 +30,9 @@ make 1/load its allowable over its peak stress.
 The fatigue rows hold the Goodman load at or below 1/n (n the fatigue factor), the static rows the
 peak stress over the allowable at or below 1, the envelope rows each dimension over its limit at or
 below 1, and the law rows the form's law within LAW_TOLERANCE of the tuned one at every deflection
-of the fit (of the smaller tuned torque at the ends of the range). They carry MARGIN: each holds its bound with 0.1 % to spare, for the check of the optimum
-(`springs.size`), which samples the verified orbit on another grid than the NLP's nodes.
+of the fit (of the smaller tuned torque at the ends of the range). They carry MARGIN: each holds its
+bound with 0.1 % to spare, for the check of the optimum (`springs.size`), which samples the verified
+orbit on another grid than the NLP's nodes.
 """
 from __future__ import annotations
 
@@ -101,12 +103,17 @@ def smooth_max(x):
     return top + ca.log(ca.sum1(ca.exp(SHARPNESS * (x - top)))) / SHARPNESS
 
 
+def _fit_grid(form: str, lo, hi):
+    """`springs.fitted_law`'s deflections over [lo, hi] and the form's law shape at each (CasADi)."""
+    for i in range(RANGE_POINTS):
+        theta = lo + (hi - lo) * (i / (RANGE_POINTS - 1))
+        yield theta, ca.sin(theta) if form == "cantilever_rod" else theta
+
+
 def law_amplitude(form: str, K1, K2, lo, hi):
     """`springs.fitted_law`'s amplitude over [lo, hi] (CasADi)."""
     num = den = 0
-    for i in range(RANGE_POINTS):
-        theta = lo + (hi - lo) * (i / (RANGE_POINTS - 1))
-        shape = ca.sin(theta) if form == "cantilever_rod" else theta
+    for theta, shape in _fit_grid(form, lo, hi):
         num += shape * (K1 * theta + K2 * theta ** 3)
         den += shape * shape
     return num / den
@@ -159,9 +166,8 @@ def _law_rows(limit: SpringLimit, K1, K2, lo, hi, A, held) -> list[tuple]:
     the smaller of the tuned torques at the ends of the range (the departure's peak torque is the larger)."""
     ends = [K1 * e + K2 * e ** 3 for e in (lo, hi)]
     out = []
-    for i in range(RANGE_POINTS):
-        theta = lo + (hi - lo) * (i / (RANGE_POINTS - 1))
-        gap = A * (ca.sin(theta) if limit.form == "cantilever_rod" else theta) - (K1 * theta + K2 * theta ** 3)
+    for theta, shape in _fit_grid(limit.form, lo, hi):
+        gap = A * shape - (K1 * theta + K2 * theta ** 3)
         out += [(held * (((1 + MARGIN) * gap) ** 2 / (end ** 2 + MIN_AMPLITUDE ** 2) - LAW_TOLERANCE ** 2), -np.inf,
                  0.0, f"{limit.name} law") for end in ends]
     return out
@@ -173,6 +179,8 @@ def factors(limit: SpringLimit, K1: float, K2: float, lo: float, hi: float, c: n
     out: dict = {}
     for expr, _, _, name in rows(limit, K1, K2, lo, hi, c):
         kind = name.split()[-1]
+        if kind == "law":
+            continue
         out[kind] = max(out.get(kind, 0.0), float(ca.DM(expr)) / (1 + MARGIN))
     out["fatigue_safety_factor"] = 1 / out["fatigue_safety_factor"]
     return out

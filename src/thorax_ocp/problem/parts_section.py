@@ -57,8 +57,9 @@ class PartsSpec(_Spec):
     fatigue_safety_factor: Num = Field(1.0, ge=1, description=(
         "the Goodman factor every spring must have over the orbit's stress history"))
     constrain: bool = Field(True, description=(
-        "hold each sized spring to the fatigue factor, its static allowable and its envelope in the co-design "
-        "NLP (the part of the largest fatigue factor at the starting design); false: only check the optimum's parts"))
+        "where the co-design's optimum has a spring no part can make with the fatigue factor, solve again with each "
+        "sized spring held to one part (the largest fatigue factor there first): its fatigue factor, static allowable, "
+        "envelope and law as NLP constraints (docs/model.md §13); false: only check the optimum's parts"))
     cycles: Num = Field(1e7, gt=0, description="flap cycles of the fatigue check")
     materials: list[MaterialName] = Field(default_factory=lambda: list(SPRING_MATERIALS), description=(
         "spring materials to choose from: " + ", ".join(SPRING_MATERIALS)))
